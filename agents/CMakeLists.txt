@@ -1,0 +1,1 @@
+# agents library: targets are added as the library lands.

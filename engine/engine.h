@@ -1,0 +1,196 @@
+// The physics truth of mslsim (DESIGN §3): a Box2D world with the field, the ball and ten
+// robots, impacts applied by the engine's own restitution law, sensors and events.
+// This is the engine's whole public surface; everything else in engine/ is internal.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "field_geometry.h"
+#include "messages.h"
+
+namespace mslsim::engine {
+
+// ---- parameters (filled from the configuration in one place: matches/params_from_config) ----
+
+enum class BallModel : std::uint8_t { ConstantDeceleration, SlipThenRoll };
+
+struct BallParams {
+  double radius = 0.0;              // m
+  double mass = 0.0;                // kg
+  double bdf = 0.0;                 // rolling deceleration, m/s^2, < 0 (thesis' BDF)
+  BallModel model = BallModel::ConstantDeceleration;
+  double slide_to_roll_ratio = 0.0; // rolling speed / sliding speed at the end of the slip phase
+  double slip_deceleration = 0.0;   // m/s^2 (> 0) while sliding: mu_slide * g
+  double floor_restitution = 0.0;   // vertical COR of a bounce on the floor
+  double gravity = 0.0;             // m/s^2 (> 0)
+  double wall_restitution = 0.0;    // goal posts and net
+};
+
+struct RobotParams {
+  double mass = 0.0;                 // kg
+  double height = 0.0;               // m; a lobbed ball higher than this flies over
+  double max_speed = 0.0;            // m/s
+  double max_accel = 0.0;            // m/s^2 speeding up
+  double max_brake = 0.0;            // m/s^2 slowing down
+  double max_omega = 0.0;            // rad/s
+  double max_alpha = 0.0;            // rad/s^2
+  double with_ball_forward = 0.0;    // m/s, limits while holding the ball
+  double with_ball_sideways = 0.0;   // m/s (sideways and backwards)
+  double with_ball_omega = 0.0;      // rad/s
+  double with_ball_accel = 0.0;      // m/s^2
+  double max_kick_speed = 0.0;       // m/s flat
+  double max_lob_speed = 0.0;        // m/s
+  double min_lob_angle = 0.0;        // rad
+  double max_lob_angle = 0.0;        // rad
+  double capture_speed_certain = 0.0;  // relative speed below which the handler always captures, m/s
+  double capture_speed_max = 0.0;      // relative speed at which capture probability reaches 0, m/s
+  double capture_range = 0.0;          // ball centre distance in front of the mouth, m
+  double capture_half_angle = 0.0;     // rad either side of the heading
+  double handler_hold_release_tolerance = 0.0;  // m/s over the with-ball limits before the ball is lost
+};
+
+struct ImpactParams {
+  double e_n = 0.0;    // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
+  double e_t = 0.0;    // tangential coefficient of restitution
+  double noise = 0.0;  // standard deviation of e_n and e_t per impact
+};
+
+struct SensorParams {
+  double noise = 0.0;           // scale of all perception noise; 0 = perfect
+  double rate_hz = 0.0;         // vision frames per second
+  double latency = 0.0;         // s between capture and delivery
+  double range = 0.0;           // m; beyond this the ball and robots are not seen
+  double ball_sigma_a = 0.0;    // ball position sigma(d) = a d^2 + b d + c, m
+  double ball_sigma_b = 0.0;
+  double ball_sigma_c = 0.0;
+  double robot_sigma = 0.0;     // m, position noise of other robots
+  double self_sigma = 0.0;      // m, own localisation noise
+  double self_theta_sigma = 0.0;  // rad
+};
+
+struct EngineParams {
+  double dt = 0.0;  // fixed step, s
+  FieldGeometry field = kFieldMsl2024;
+  BallParams ball;
+  RobotParams robot;
+  ImpactParams impact;
+  SensorParams sensors;
+};
+
+// ---- truth ----------------------------------------------------------------------------------
+
+struct BallState {
+  double x = 0.0, y = 0.0, z = 0.0;     // z: height of the ball's bottom above the floor, m
+  double vx = 0.0, vy = 0.0, vz = 0.0;  // m/s
+  bool in_goal = false;                 // caught by a net; stays until placed again
+};
+
+struct RobotState {
+  Team team = Team::Home;
+  int id = 0;  // 1..5
+  double x = 0.0, y = 0.0, theta = 0.0;
+  double vx = 0.0, vy = 0.0, omega = 0.0;  // global frame
+  bool has_ball = false;
+  bool active = true;  // inactive robots are removed from the field (not simulated)
+};
+
+struct WorldState {
+  double t = 0.0;  // simulated time, s
+  BallState ball;
+  std::vector<RobotState> robots;  // home 1..5 then away 1..5
+};
+
+// ---- events (the referee's and the log's input) ----------------------------------------------
+
+enum class TouchHow : std::uint8_t { Kick, Push, Capture, Bounce };
+constexpr std::string_view to_string(TouchHow h) {
+  switch (h) {
+    case TouchHow::Kick: return "kick";
+    case TouchHow::Push: return "push";
+    case TouchHow::Capture: return "capture";
+    case TouchHow::Bounce: return "bounce";
+  }
+  return "?";
+}
+
+enum class EventKind : std::uint8_t {
+  Touch,        // a robot touched the ball: kick, push (housing impact), capture, bounce
+  Impact,       // ball-robot impact with its velocities (for experiments and the log)
+  Release,      // the ball handler lost or let go of the ball
+  LineCrossed,  // the whole ball crossed a touch line or goal line (out of the field)
+  GoalEntered,  // the whole ball passed the goal line between the posts under the crossbar
+  RobotContact, // two robots collided
+};
+
+enum class Line : std::uint8_t { Touch, Goal };
+
+struct Event {
+  EventKind kind = EventKind::Touch;
+  double t = 0.0;
+  Team team = Team::Home;  // robot involved (Touch, Impact, Release, RobotContact: the first)
+  int id = 0;
+  TouchHow how = TouchHow::Bounce;
+  double x = 0.0, y = 0.0;  // ball position at the event
+  // Impact: ball velocity just before and after, robot velocity at the contact point, normal.
+  Vec2 v_before, v_after, v_surface, normal;
+  // LineCrossed / GoalEntered
+  Line line = Line::Touch;
+  double z = 0.0;  // ball height at the crossing
+  // RobotContact: the other robot and the closing speed
+  Team other_team = Team::Home;
+  int other_id = 0;
+  double closing_speed = 0.0;
+};
+
+// ---- the world ------------------------------------------------------------------------------
+
+class World {
+ public:
+  // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (DESIGN §3).
+  World(const EngineParams& params, std::uint64_t seed, std::uint64_t episode = 0);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const EngineParams& params() const;
+  const FieldGeometry& field() const;
+
+  // Set-up (referee placement, episode starts, tests): teleports, zero velocity unless given.
+  void place_ball(double x, double y, double z = 0.0, double vx = 0.0, double vy = 0.0,
+                  double vz = 0.0);
+  void place_robot(Team team, int id, Pose pose, Vec2 velocity = {}, double omega = 0.0);
+  void set_robot_active(Team team, int id, bool active);
+
+  // The command a robot follows until the next one; limits are applied by the engine.
+  void command(Team team, int id, const DriveCommand& cmd);
+
+  // Advance one fixed step of params().dt.
+  void step();
+
+  double time() const;
+  const WorldState& state() const;
+  const RobotState& robot(Team team, int id) const;
+
+  // Events of the last step() only.
+  std::span<const Event> events() const;
+
+  // Vision: the newest frame for this robot whose delivery time has come, once; empty
+  // between frames. Noise and latency per SensorParams.
+  std::optional<Observation> observe(Team team, int id);
+
+  // A hash of the full truth state (positions, velocities, time), for golden tests.
+  std::uint64_t state_hash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mslsim::engine

@@ -1,0 +1,1 @@
+# matches library: targets are added as the library lands.

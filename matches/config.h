@@ -1,0 +1,85 @@
+// The configuration mechanism every part of mslsim uses (DESIGN §5): one JSON document of
+// named values with embedded defaults, each with its unit, range and source. Strict: unknown
+// keys (with a did-you-mean), wrong types, out-of-range values, NaN and infinity are errors
+// that name the file and line, or the key.
+//
+// The schema lives in matches/config/*.json (one fragment per part of the simulator), embedded
+// at build time. A fragment maps a dotted key to its description:
+//   "ball.bdf": {"default": -0.6, "unit": "m/s^2", "max": 0, "max_exclusive": true,
+//                "source": "turf roll tests", "doc": "rolling deceleration of the truth"}
+// Types come from the default (number, bool, string) or "type": "integer"; strings may list
+// "choices". The resolved configuration is nested JSON: {"ball": {"bdf": -0.6}, ...}.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mslsim {
+
+// Bad usage, configuration or input: the command exits with code 2 and prints what().
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ConfigType : std::uint8_t { Number, Integer, Bool, String };
+
+struct ConfigKey {
+  std::string key;  // dotted, e.g. "impact.e_n"
+  ConfigType type = ConfigType::Number;
+  nlohmann::json default_value;
+  std::optional<double> min, max;
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  std::vector<std::string> choices;  // allowed strings (String only); empty = any
+  std::string unit, source, doc;
+  std::string fragment;  // which schema fragment declares it
+};
+
+class Config {
+ public:
+  // Every key of the embedded schema, sorted by key.
+  static const std::vector<ConfigKey>& schema();
+  static const ConfigKey* find_key(std::string_view key);
+
+  // The embedded defaults.
+  static Config defaults();
+
+  // Merge a nested JSON file over the current values. Errors name the file and line.
+  void merge_file(const std::string& path);
+  // Merge a nested JSON object (a team file's parameters, a test's overrides). `origin` names
+  // where it came from in error messages; `prefix` restricts it below a key ("agents").
+  void merge_json(const nlohmann::json& doc, std::string_view origin, std::string_view prefix = "");
+  // One --set assignment "dotted.key=value"; the value is JSON (a bare word is a string).
+  void set(std::string_view assignment);
+  // Set one key to a JSON value, validated. `origin` names the source in errors.
+  void set_value(std::string_view key, const nlohmann::json& value, std::string_view origin);
+
+  double number(std::string_view key) const;  // Number or Integer keys
+  int integer(std::string_view key) const;
+  bool flag(std::string_view key) const;
+  const std::string& text(std::string_view key) const;
+  const nlohmann::json& value(std::string_view key) const;
+
+  // The resolved configuration as nested JSON (what `config dump` prints and logs carry).
+  nlohmann::json to_json() const;
+  // FNV-1a 64 of the compact dump, as 16 hex digits: identifies a configuration in results.
+  std::string hash() const;
+
+  friend bool operator==(const Config&, const Config&) = default;
+
+ private:
+  std::map<std::string, nlohmann::json, std::less<>> values_;
+};
+
+// "Did you mean" suggestion for an unknown key: the closest schema key, if close enough.
+std::optional<std::string> closest_config_key(std::string_view key);
+
+}  // namespace mslsim

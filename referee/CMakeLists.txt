@@ -1,0 +1,1 @@
+# referee library: targets are added as the library lands.

@@ -1,0 +1,1 @@
+# strategy library: targets are added as the library lands.

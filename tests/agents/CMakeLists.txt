@@ -1,0 +1,1 @@
+# tests of agents: added as the library lands.

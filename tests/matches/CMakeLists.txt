@@ -1,0 +1,1 @@
+# tests of matches: added as the library lands.

@@ -1,0 +1,1 @@
+# tests of referee: added as the library lands.

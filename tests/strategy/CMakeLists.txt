@@ -1,0 +1,1 @@
+# tests of strategy: added as the library lands.

@@ -1,0 +1,1 @@
+# tests of tools: added as the library lands.

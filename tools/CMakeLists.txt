@@ -1,0 +1,1 @@
+# tools library: targets are added as the library lands.

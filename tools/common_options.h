@@ -1,0 +1,41 @@
+// Options every running command takes (DESIGN §5): --config F, repeated --set key=value,
+// --seed S, --threads T, --json F ('-' = standard output).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "matches/config.h"
+
+namespace mslsim::tools {
+
+struct CommonOptions {
+  std::vector<std::string> config_files;
+  std::vector<std::string> sets;
+  std::uint64_t seed = 1;
+  int threads = 0;  // 0 = all cores
+  std::string json_out;
+};
+
+void add_common_options(CLI::App& cmd, CommonOptions& options);
+
+// Embedded defaults, then each --config file in order, then each --set in order.
+Config resolve_config(const CommonOptions& options);
+
+// Threads to use: --threads, or the machine's cores when 0.
+int thread_count(const CommonOptions& options);
+
+// Write a machine-readable result to --json (nothing when absent). A file is written to a
+// temporary beside it and renamed, so a failure never leaves a truncated result behind.
+void write_json_result(const CommonOptions& options, const nlohmann::json& result);
+
+// Parse "x,y" (or "x,y,vx,vy", ...) for flag `flag`; throws InputError naming the flag.
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag);
+// Parse a comma list of finite numbers of any length >= 1.
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag);
+
+}  // namespace mslsim::tools
