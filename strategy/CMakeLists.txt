@@ -1,1 +1,6 @@
-# strategy library: targets are added as the library lands.
+# strategy: the thesis' decision mathematics (DESIGN §1, §4). Eigen only.
+add_library(strategy STATIC
+  angles.cpp
+)
+target_include_directories(strategy PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strategy PUBLIC Eigen3::Eigen PRIVATE mslsim_flags)
