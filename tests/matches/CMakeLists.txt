@@ -1,1 +1,4 @@
-# tests of matches: added as the library lands.
+mslsim_add_test_suite(NAME config_tests
+  SOURCES test_config.cpp test_match_log.cpp
+  LIBS matches)
+target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -1,0 +1,59 @@
+// The match log, JSON Lines schema mslsim.log/1 (DESIGN §5): a header line, frame lines,
+// event lines, a summary line. Written by matches, read back by `mslsim render` and tests.
+#pragma once
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/field_geometry.h"
+#include "matches/config.h"
+
+namespace mslsim {
+
+inline constexpr std::string_view kLogSchema = "mslsim.log/1";
+
+// The field block of the header line.
+nlohmann::json field_to_json(const FieldGeometry& field);
+
+class MatchLogWriter {
+ public:
+  // Opens `path` (InputError when it cannot) and writes the header line.
+  MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
+                 const FieldGeometry& field);
+  ~MatchLogWriter();
+  MatchLogWriter(const MatchLogWriter&) = delete;
+  MatchLogWriter& operator=(const MatchLogWriter&) = delete;
+
+  // One line; `type` is added ("frame", "event", "summary").
+  void frame(nlohmann::json frame);
+  void event(nlohmann::json event);
+  void summary(nlohmann::json summary);  // the last line; closes the log
+  const std::string& path() const { return path_; }
+
+ private:
+  void write_line(const nlohmann::json& line);
+  std::string path_;
+  std::ofstream out_;
+  bool closed_ = false;
+};
+
+struct MatchLog {
+  nlohmann::json header;
+  std::vector<nlohmann::json> frames;  // in time order
+  std::vector<nlohmann::json> events;
+  nlohmann::json summary;              // null when the log has no summary line (still running)
+};
+
+// Reads a whole log. Malformed or truncated lines, a missing header, a wrong schema: InputError
+// naming the file and line.
+MatchLog read_match_log(const std::string& path);
+
+// The frame at simulated time t: the last frame at or before t (the first when t precedes it).
+const nlohmann::json& frame_at(const MatchLog& log, double t);
+
+}  // namespace mslsim

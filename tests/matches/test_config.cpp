@@ -1,0 +1,206 @@
+// The configuration mechanism: strictness on every error path, and the schema's own rules.
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "matches/config.h"
+
+namespace mslsim {
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Runs f, expects InputError, returns its message.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return {};
+}
+
+TEST(ConfigSchema, EveryKeyHasUnitSourceDocAndValidDefault) {
+  ASSERT_FALSE(Config::schema().empty());
+  for (const auto& k : Config::schema()) {
+    EXPECT_FALSE(k.source.empty()) << k.key;
+    EXPECT_FALSE(k.doc.empty()) << k.key;
+    if (k.type == ConfigType::Number || k.type == ConfigType::Integer) {
+      EXPECT_FALSE(k.unit.empty()) << k.key;
+      const double d = k.default_value.get<double>();
+      if (k.min) {
+        EXPECT_GE(d, *k.min) << k.key;
+      }
+      if (k.max) {
+        EXPECT_LE(d, *k.max) << k.key;
+      }
+    }
+  }
+}
+
+TEST(ConfigSchema, KeysAreSortedAndUnique) {
+  const auto& keys = Config::schema();
+  for (std::size_t i = 1; i < keys.size(); ++i) EXPECT_LT(keys[i - 1].key, keys[i].key);
+}
+
+TEST(ConfigDefaults, ResolveToNestedJson) {
+  const Config c = Config::defaults();
+  const auto j = c.to_json();
+  EXPECT_DOUBLE_EQ(j["corner"]["duration"].get<double>(), c.number("corner.duration"));
+}
+
+TEST(ConfigSet, AcceptsAValidValueAndChangesTheHash) {
+  Config c = Config::defaults();
+  const std::string before = c.hash();
+  c.set("corner.duration=12.5");
+  EXPECT_DOUBLE_EQ(c.number("corner.duration"), 12.5);
+  EXPECT_NE(c.hash(), before);
+  c.set("corner.duration=10");  // back to the default, spelled as an integer
+  EXPECT_EQ(c, Config::defaults());
+  EXPECT_EQ(c.hash(), before);
+}
+
+TEST(ConfigSet, UnknownKeySuggestsTheClosest) {
+  Config c = Config::defaults();
+  const std::string msg = error_of([&] { c.set("corner.durration=3"); });
+  EXPECT_NE(msg.find("unknown configuration key 'corner.durration'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'corner.duration'"), std::string::npos) << msg;
+}
+
+TEST(ConfigSet, RightLeafUnderTheWrongSectionIsSuggested) {
+  Config c = Config::defaults();
+  const std::string msg = error_of([&] { c.set("match.duration=3"); });
+  EXPECT_NE(msg.find("did you mean 'corner.duration'"), std::string::npos) << msg;
+}
+
+TEST(ConfigSet, FarOffKeyGetsNoSuggestion) {
+  Config c = Config::defaults();
+  const std::string msg = error_of([&] { c.set("zzzzzzzzzzzzzzzzzz.qqqqqqqqq=1"); });
+  EXPECT_EQ(msg.find("did you mean"), std::string::npos) << msg;
+}
+
+TEST(ConfigSet, WrongTypeNamesKeyAndExpectation) {
+  Config c = Config::defaults();
+  const std::string msg = error_of([&] { c.set("corner.duration=fast"); });
+  EXPECT_NE(msg.find("'corner.duration'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected a number"), std::string::npos) << msg;
+  EXPECT_NE(error_of([&] { c.set("corner.duration=true"); }).find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner.duration=[1]"); }).find("expected a number"), std::string::npos);
+}
+
+TEST(ConfigSet, OutOfRangeNamesTheBound) {
+  Config c = Config::defaults();
+  const std::string low = error_of([&] { c.set("corner.duration=0.1"); });
+  EXPECT_NE(low.find("must be >= 0.5"), std::string::npos) << low;
+  const std::string high = error_of([&] { c.set("corner.duration=1000"); });
+  EXPECT_NE(high.find("must be <= 120"), std::string::npos) << high;
+  EXPECT_NE(error_of([&] { c.set("corner.duration=-1"); }).find("must be >="), std::string::npos);
+}
+
+TEST(ConfigSet, NanAndInfinityAreRejected) {
+  Config c = Config::defaults();
+  for (const char* v : {"nan", "NaN", "inf", "-inf", "Infinity", "1e999"}) {
+    const std::string msg = error_of([&] { c.set(std::string("corner.duration=") + v); });
+    EXPECT_TRUE(msg.find("NaN and infinity") != std::string::npos ||
+                msg.find("must be <=") != std::string::npos)
+        << v << ": " << msg;
+  }
+}
+
+TEST(ConfigSet, MalformedAssignment) {
+  Config c = Config::defaults();
+  EXPECT_NE(error_of([&] { c.set("corner.duration"); }).find("expected dotted.key=value"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("=3"); }).find("expected dotted.key=value"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner=3"); }).find("unknown configuration key 'corner'"), std::string::npos);
+}
+
+TEST(ConfigSet, FailedSetChangesNothing) {
+  Config c = Config::defaults();
+  error_of([&] { c.set("corner.duration=-5"); });
+  EXPECT_EQ(c, Config::defaults());
+}
+
+TEST(ConfigFile, NestedAndDottedKeysMerge) {
+  Config c = Config::defaults();
+  c.merge_file(write_file("good.json", "{\n  // comments are allowed\n  \"corner\": {\"duration\": 7},\n"
+                                       "  \"log.rate_hz\": 5\n}\n"));
+  EXPECT_DOUBLE_EQ(c.number("corner.duration"), 7.0);
+  EXPECT_DOUBLE_EQ(c.number("log.rate_hz"), 5.0);
+}
+
+TEST(ConfigFile, UnknownKeyNamesFileAndLine) {
+  Config c = Config::defaults();
+  const std::string path = write_file("unknown.json", "{\n  \"corner\": {\n    \"duration\": 7,\n"
+                                                      "    \"durashun\": 8\n  }\n}\n");
+  const std::string msg = error_of([&] { c.merge_file(path); });
+  EXPECT_NE(msg.find("'corner.durashun'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(path + "' line 4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean 'corner.duration'"), std::string::npos) << msg;
+  EXPECT_EQ(c, Config::defaults()) << "a bad file changes no value";
+}
+
+TEST(ConfigFile, WrongTypeNamesLine) {
+  Config c = Config::defaults();
+  const std::string path = write_file("type.json", "{\"log\": {\n\"rate_hz\": \"often\"\n}}\n");
+  const std::string msg = error_of([&] { c.merge_file(path); });
+  EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("expected a number"), std::string::npos) << msg;
+}
+
+TEST(ConfigFile, SectionGivenAValue) {
+  Config c = Config::defaults();
+  const std::string msg = error_of([&] { c.merge_file(write_file("section.json", "{\"corner\": 3}")); });
+  EXPECT_NE(msg.find("section 'corner'"), std::string::npos) << msg;
+}
+
+TEST(ConfigFile, KeyGivenAnObject) {
+  Config c = Config::defaults();
+  const std::string msg =
+      error_of([&] { c.merge_file(write_file("object.json", "{\"corner\": {\"duration\": {\"x\": 1}}}")); });
+  EXPECT_NE(msg.find("got an object"), std::string::npos) << msg;
+}
+
+TEST(ConfigFile, MalformedJsonNamesLineAndColumn) {
+  Config c = Config::defaults();
+  const std::string path = write_file("broken.json", "{\n  \"corner\": {\"duration\": 7,,}\n}\n");
+  const std::string msg = error_of([&] { c.merge_file(path); });
+  EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("malformed JSON"), std::string::npos) << msg;
+}
+
+TEST(ConfigFile, TruncatedAndMissingAndNotAnObject) {
+  Config c = Config::defaults();
+  EXPECT_NE(error_of([&] { c.merge_file(write_file("trunc.json", "{\"corner\": {\"dura")); })
+                .find("malformed JSON"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { c.merge_file("/nonexistent/mslsim.json"); }).find("cannot be read"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { c.merge_file(write_file("array.json", "[1, 2]")); }).find("expected a JSON object"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { c.merge_file(write_file("empty.json", "")); }).find("malformed JSON"),
+            std::string::npos);
+}
+
+TEST(ConfigJson, PrefixRestrictsTeamFiles) {
+  Config c = Config::defaults();
+  const std::string msg =
+      error_of([&] { c.merge_json(nlohmann::json{{"duration", 3}}, "team 'x'", "log"); });
+  EXPECT_NE(msg.find("'log.duration'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("team 'x'"), std::string::npos) << msg;
+}
+
+TEST(ConfigAccess, ProgrammingErrorsAreNotInputErrors) {
+  const Config c = Config::defaults();
+  EXPECT_THROW(c.number("no.such.key"), std::logic_error);
+  EXPECT_THROW(c.flag("corner.duration"), std::logic_error);
+}
+
+}  // namespace
+}  // namespace mslsim

@@ -1,0 +1,42 @@
+#include <iostream>
+
+#include "tools/bench.h"
+#include "tools/commands.h"
+
+namespace mslsim::tools {
+
+void add_bench_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "bench", "throughput and micro-benchmarks, each as a ratio against a baseline run in the same process");
+  auto options = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *options);
+  auto only = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--only", *only, "parts to measure (default all)")
+      ->check(CLI::IsMember({"engine", "strategy", "agents", "matches"}))
+      ->delimiter(',');
+  auto quick = std::make_shared<bool>(false);
+  cmd->add_flag("--quick", *quick, "short measurements (a smoke run, figures are rough)");
+  cmd->callback([options, only, quick] {
+    BenchOptions bench{resolve_config(*options), options->seed, *quick ? 0.02 : 0.3, *quick};
+    const std::vector<std::string> parts =
+        only->empty() ? std::vector<std::string>{"engine", "strategy", "agents", "matches"} : *only;
+    nlohmann::json result = {{"schema", "mslsim.bench/1"}, {"seed", options->seed},
+                             {"config_hash", bench.config.hash()}};
+    for (const auto& part : parts) {
+      nlohmann::json r;
+      if (part == "engine") r = bench_engine(bench);
+      else if (part == "strategy") r = bench_strategy(bench);
+      else if (part == "agents") r = bench_agents(bench);
+      else r = bench_matches(bench);
+      std::cerr << part << ":";
+      for (const auto& [k, v] : r.items())
+        if (v.is_primitive()) std::cerr << "  " << k << "=" << v.dump();
+      std::cerr << "\n";
+      result[part] = std::move(r);
+    }
+    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    write_json_result(*options, result);
+  });
+}
+
+}  // namespace mslsim::tools

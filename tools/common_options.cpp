@@ -1,0 +1,96 @@
+#include "tools/common_options.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+namespace mslsim::tools {
+
+void add_common_options(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--config", o.config_files, "JSON configuration file(s) over the embedded defaults")
+      ->type_name("FILE");
+  cmd.add_option("--set", o.sets, "override one key: dotted.key=value (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  cmd.add_option("--seed", o.seed, "master seed of every random stream")->capture_default_str();
+  cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd.add_option("--json", o.json_out, "write the machine-readable result to FILE ('-' = stdout)")
+      ->type_name("FILE");
+}
+
+Config resolve_config(const CommonOptions& o) {
+  Config config = Config::defaults();
+  for (const auto& f : o.config_files) config.merge_file(f);
+  for (const auto& s : o.sets) config.set(s);
+  return config;
+}
+
+int thread_count(const CommonOptions& o) {
+  if (o.threads > 0) return o.threads;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
+  if (o.json_out.empty()) return;
+  const std::string text = result.dump(2) + "\n";
+  if (o.json_out == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  const std::filesystem::path target(o.json_out);
+  std::filesystem::path tmp = target;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError("--json '" + o.json_out + "': cannot be written");
+    out << text;
+    if (!out.flush()) throw InputError("--json '" + o.json_out + "': write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) throw InputError("--json '" + o.json_out + "': " + ec.message());
+}
+
+namespace {
+double parse_one(std::string_view part, const std::string& flag, const std::string& text) {
+  std::string s(part);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.erase(s.begin());
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
+    throw InputError(flag + " '" + text + "': '" + s + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(flag + " '" + text + "': NaN and infinity are not allowed");
+  return v;
+}
+}  // namespace
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(parse_one(std::string_view(text).substr(start, comma - start), flag, text));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag) {
+  auto v = parse_number_list(text, flag);
+  if (v.size() != count)
+    throw InputError(flag + " '" + text + "': expected " + std::to_string(count) +
+                     " comma-separated numbers, got " + std::to_string(v.size()));
+  return v;
+}
+
+}  // namespace mslsim::tools
