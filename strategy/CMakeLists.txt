@@ -1,6 +1,11 @@
 # strategy: the thesis' decision mathematics (DESIGN §1, §4). Eigen only.
 add_library(strategy STATIC
   angles.cpp
+  impact_model.cpp
+  dynamic_push.cpp
+  static_push.cpp
+  push_angle.cpp
+  push_pose.cpp
 )
 target_include_directories(strategy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strategy PUBLIC Eigen3::Eigen PRIVATE mslsim_flags)

@@ -129,6 +129,7 @@ struct PushSolution {
   Vec2 vr = Vec2::Zero();       // robot velocity at impact (global)
   Vec2 v2 = Vec2::Zero();       // outgoing ball velocity the forward model gives
   double direction_error = 0.0; // angle between v2 and the requested direction, rad
+  bool ball_separates = false;  // the pushed ball moves away from the surface (v2_p.y > vr_p.y)
   std::string reason;           // why not feasible (empty when feasible)
 };
 

@@ -1,1 +1,5 @@
-# tests of strategy: added as the library lands.
+mslsim_add_test_suite(NAME strategy_tests
+  SOURCES
+    test_impact_model.cpp
+    test_push_solver.cpp
+  LIBS strategy)
