@@ -292,6 +292,8 @@ void Config::merge_file(const std::string& path) {
     if (auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
     throw InputError("config file '" + path + "' line " + std::to_string(line) + " column " +
                      std::to_string(column) + ": malformed JSON: " + what);
+  } catch (const json::out_of_range& e) {
+    throw InputError("config file '" + path + "': a number overflows a double (" + std::string(e.what()) + ")");
   }
   if (!doc.is_object()) throw InputError("config file '" + path + "': expected a JSON object");
   Config trial = *this;  // all or nothing: a bad file changes no value
@@ -335,6 +337,8 @@ void Config::set(std::string_view assignment) {
       value = json::parse(text);
     } catch (const json::parse_error&) {
       value = text;  // a bare word: let the type check say what was expected
+    } catch (const json::out_of_range&) {
+      throw InputError("--set " + key + ": '" + text + "' overflows a double (NaN and infinity are not allowed)");
     }
   }
   set_value(key, value, "--set");

@@ -204,3 +204,14 @@ TEST(ConfigAccess, ProgrammingErrorsAreNotInputErrors) {
 
 }  // namespace
 }  // namespace mslsim
+
+namespace mslsim {
+namespace {
+TEST(ConfigFile, OverflowingNumberIsAnInputError) {
+  Config c = Config::defaults();
+  const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/overflow.json";
+  std::ofstream(path) << "{\"corner\": {\"duration\": 1e999}}";
+  EXPECT_THROW(c.merge_file(path), InputError);
+}
+}  // namespace
+}  // namespace mslsim
