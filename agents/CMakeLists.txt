@@ -1,1 +1,10 @@
-# agents library: targets are added as the library lands.
+# agents: the robot brains (DESIGN §1). Links strategy and messages only, never engine/referee.
+add_library(agents STATIC
+  ball_filter.cpp
+  bdf_estimator.cpp
+  world_model.cpp
+  role_assignment.cpp
+  skill_selector.cpp
+)
+target_include_directories(agents PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(agents PUBLIC strategy messages PRIVATE mslsim_flags)

@@ -1,1 +1,8 @@
-# tests of agents: added as the library lands.
+mslsim_add_test_suite(NAME agents_tests
+  SOURCES
+    test_team_frame.cpp
+    test_ball_filter.cpp
+    test_world_model.cpp
+    test_role_assignment.cpp
+    test_skill_selector.cpp
+  LIBS agents)

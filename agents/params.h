@@ -1,0 +1,241 @@
+// The agents' parameters (DESIGN §5): plain values, filled from the configuration in one place
+// (matches/agent_params.cpp, keys agents.*). The agents never parse configuration and contain
+// no tunable literals; every number here has a schema entry in matches/config/agents.json.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace mslsim::agents {
+
+// ---- names shared by the log, the decisions and the configuration --------------------------
+
+// The six roles of the thesis §2.2.2.1 (DESIGN §5 log names).
+enum class Role : std::uint8_t {
+  Goalkeeper,
+  AttackerMain,
+  AttackerAssist,
+  DefenderMain,
+  DefenderAssist,
+  DefenderAssist2,
+};
+inline constexpr int kRoleCount = 6;
+constexpr std::string_view to_string(Role r) {
+  switch (r) {
+    case Role::Goalkeeper: return "goalkeeper";
+    case Role::AttackerMain: return "attacker_main";
+    case Role::AttackerAssist: return "attacker_assist";
+    case Role::DefenderMain: return "defender_main";
+    case Role::DefenderAssist: return "defender_assist";
+    case Role::DefenderAssist2: return "defender_assist_2";
+  }
+  return "?";
+}
+
+// The candidate skills of the attacker main's skill selector (thesis §2.2.2.1). The names are
+// the keys agents.skill_selector.weights.<name>.
+enum class Skill : std::uint8_t { Shoot, Pass, Dribble, Lob, Push, Receive };
+inline constexpr int kSkillCount = 6;
+constexpr std::string_view to_string(Skill s) {
+  switch (s) {
+    case Skill::Shoot: return "shoot";
+    case Skill::Pass: return "pass";
+    case Skill::Dribble: return "dribble";
+    case Skill::Lob: return "lob";
+    case Skill::Push: return "push";
+    case Skill::Receive: return "receive";
+  }
+  return "?";
+}
+using SkillValues = std::array<double, kSkillCount>;
+
+// Which impact model the agents believe in (DESIGN §4): (3.14) as printed, or rigid-body.
+enum class ImpactBelief : std::uint8_t { Thesis, Rigid };
+// How the pusher reaches the POI: velocity limiting (4.16) as the thesis did, or the §6.2
+// time-and-velocity planner.
+enum class MotionPlanner : std::uint8_t { VelocityLimiting, TimeVelocity };
+// How the corner play is chosen (the corner benchmark's strategies).
+enum class CornerStrategy : std::uint8_t { Auto, Push, Handle };
+constexpr std::string_view to_string(CornerStrategy s) {
+  switch (s) {
+    case CornerStrategy::Auto: return "auto";
+    case CornerStrategy::Push: return "push";
+    case CornerStrategy::Handle: return "handle";
+  }
+  return "?";
+}
+
+// ---- parameter groups -----------------------------------------------------------------------
+
+// agents.rates.*: how often each layer runs (thesis §2.2.1: vision 68 Hz from the engine,
+// worldmodel 10 Hz, motion 1 kHz).
+struct RateParams {
+  double worldmodel_hz = 0.0;  // team sharing
+  double strategy_hz = 0.0;    // roles, skill selector, actions, motion (capped by the match tick)
+  double evaluation_hz = 0.0;  // expensive evaluations: mu-fields, rankings (cached between)
+};
+
+// agents.model.*: the agents' physical beliefs (may differ from the engine's truth).
+struct ModelParams {
+  double bdf = 0.0;  // ball deceleration factor, m/s^2, < 0 (thesis §3.3.2.2)
+  double e_n = 0.0;  // normal COR (thesis §3.3.2.3)
+  double e_t = 0.0;  // tangential COR
+  ImpactBelief impact = ImpactBelief::Thesis;
+};
+
+// agents.robot.*: what the agents believe about their own robots (planning limits, geometry).
+struct RobotBelief {
+  double max_speed = 0.0;          // m/s
+  double max_accel = 0.0;          // m/s^2
+  double max_omega = 0.0;          // rad/s
+  double max_alpha = 0.0;          // rad/s^2
+  double with_ball_forward = 0.0;  // m/s while holding the ball
+  double with_ball_sideways = 0.0; // m/s
+  double with_ball_omega = 0.0;    // rad/s
+  double radius = 0.0;             // circumscribed radius of the housing, m
+  double front_offset = 0.0;       // centre to the front face (mouth / push surface), m
+  double ball_radius = 0.0;        // m
+  double max_kick_speed = 0.0;     // m/s
+};
+
+// agents.worldmodel.*: the ball filter, robot tracking, team sharing, the BDF estimate.
+struct WorldModelParams {
+  double ball_sigma_a = 0.0;        // believed ball noise sigma(d) = a d^2 + b d + c, m
+  double ball_sigma_b = 0.0;
+  double ball_sigma_c = 0.0;
+  double ball_accel_sigma = 0.0;    // process noise (unmodelled acceleration), m/s^2
+  double ball_init_speed_sigma = 0.0;  // velocity uncertainty of a new or kicked ball, m/s
+  double ball_gate_sigmas = 0.0;    // innovation above this many sigmas: a kick or a bounce
+  double ball_lost_timeout = 0.0;   // s without a sighting before the own estimate is stale
+  double robot_smoothing = 0.0;     // 0..1, weight of a new robot sighting in its velocity
+  double robot_timeout = 0.0;       // s before an unseen robot is forgotten
+  double packet_loss = 0.0;         // probability a shared packet is lost
+  double intercept_radius = 0.0;    // ball this close to an opponent's centre: controlled by it, m
+  double intercept_rel_speed = 0.0; // m/s; ball slower than this relative to it: intercepted
+  bool bdf_estimate_use = false;    // use the online BDF estimate instead of the belief
+  double bdf_estimate_window = 0.0; // s of free rolling needed for one estimate
+  double bdf_estimate_min_speed = 0.0;  // m/s; slower rolling is ignored
+  double bdf_estimate_clearance = 0.0;  // m; rolling closer than this to a robot is ignored
+};
+
+// agents.roles.*: dynamic role assignment with hysteresis.
+struct RoleParams {
+  int goalkeeper_id = 0;          // the robot that keeps goal while it is in play
+  double attacker_hysteresis = 0.0;  // s: a challenger must reach the ball this much sooner
+  double keep_bonus = 0.0;        // m: cost reduction of keeping one's current role
+  double possession_radius = 0.0; // m: ball this close to a robot's mouth counts as its ball
+};
+
+// The partial ranking (3.2): lambda(x) = min(lambda_max, max(0, lambda_max (1 - x / zero_at))).
+struct PartialRankingParams {
+  double lambda_max = 0.0;
+  double zero_at = 0.0;
+};
+
+// agents.push.*: the push of thesis chapter 3, both sides.
+struct PushParams {
+  PartialRankingParams dist;         // POI to target distance, m
+  PartialRankingParams push_angle;   // |phi_push|, rad
+  PartialRankingParams orientation;  // |phi_orient|, rad
+  double trapezium_goal_half_width = 0.0;   // m, half width of the pusher trapezium at the goal line
+  double trapezium_far_half_width = 0.0;    // m, half width at its far side
+  double trapezium_depth = 0.0;             // m from the goal line into the field
+  double min_shooter_pusher_dist = 0.0;     // m, before the shot
+  double max_pusher_speed = 0.0;            // m/s, before the shot
+  double accuracy_angle = 0.0;              // rad: trapezium expansion of the ball's free path
+  double free_path_half_width = 0.0;        // m at the start of a free-path trapezium
+  double poi_min_dist = 0.0;                // m from the pusher along the pusher-target line
+  double poi_max_dist = 0.0;                // m
+  int poi_count = 0;                        // candidate POIs on that line
+  double shot_speed = 0.0;                  // m/s of the pass to the POI
+  double ball_arrival_speed_min = 0.0;      // m/s: the pass must still roll this fast at the POI
+  double target_behind = 0.0;               // m: velocity limiting target projected behind the POI
+  double dynamic_push_speed = 0.0;          // m/s wanted after a dynamic push (0: static only)
+  double dynamic_min_time = 0.0;            // s of ball travel needed to try a dynamic push
+  double pre_orient_dist = 0.0;             // m: the pre-orientation spot's distance from the target
+  double finished_margin = 0.0;             // m added to (robot radius + ball diameter), §3.3.2.1
+  double target_inset = 0.0;                // m: the target stays this far inside a post
+};
+
+// agents.skill_selector.*: rankings x weights, hysteresis (thesis §2.2.2.1).
+struct SkillSelectorParams {
+  SkillValues weights{};
+  double hysteresis = 0.0;
+  PartialRankingParams shoot_dist;       // distance to the goal, m
+  PartialRankingParams shoot_open;       // 1 - open fraction of the goal seen from the ball
+  PartialRankingParams pass_dist;        // pass length, m
+  PartialRankingParams pass_gain;        // receiver's distance to goal minus the passer's... m
+  PartialRankingParams dribble_block;    // nearest opponent ahead, m (ranking falls as it closes)
+  PartialRankingParams lob_dist;         // lob distance to the goal, m (how far from the ideal)
+  PartialRankingParams receive_dist;     // ball to receiver's reach, m
+  double lob_ideal_dist = 0.0;           // m: best lob shot distance
+  double lob_blocker_dist = 0.0;         // m: an opponent this close on the line makes the lob useful
+};
+
+// agents.kick.*: kick speeds.
+struct KickParams {
+  double shoot_speed = 0.0;     // m/s
+  double pass_speed_min = 0.0;  // m/s
+  double pass_speed_max = 0.0;  // m/s
+  double pass_arrival_speed = 0.0;  // m/s wanted at the receiver
+  double lob_speed = 0.0;       // m/s
+  double lob_angle = 0.0;       // rad
+  double aim_tolerance = 0.0;   // rad of heading error allowed when kicking
+};
+
+// agents.motion.*: from a target to a drive command.
+struct MotionParams {
+  MotionPlanner planner = MotionPlanner::VelocityLimiting;
+  double position_gain = 0.0;     // 1/s: proportional velocity towards the sub-target
+  double heading_gain = 0.0;      // 1/s
+  double arrive_tolerance = 0.0;  // m
+  double obstacle_clearance = 0.0;  // m kept between housings when passing an obstacle
+  double field_margin = 0.0;        // m the robots may use outside the lines (< border)
+};
+
+// agents.goalkeeper.*
+struct KeeperParams {
+  double line_depth = 0.0;      // m in front of the goal line the keeper stands on
+  double cover_fraction = 0.0;  // 0..1 of the goal half width the keeper may move to
+  double shot_min_speed = 0.0;  // m/s: a ball towards the goal faster than this is a shot
+};
+
+// agents.set_play.*: positioning at restarts (distances themselves are rulebook constants).
+struct SetPlayParams {
+  double distance_margin = 0.0;   // m added to the 3 / 2 / 1 m rule distances
+  double taker_wait = 0.0;        // s after START before the taker kicks (receivers settle)
+  double corner_receiver_dist = 0.0;  // m: receiver / pusher spot's distance from the goal line
+  double corner_receiver_x = 0.0;     // m: its lateral offset from the centre, towards the ball
+};
+
+// agents.mufield.*: the attacker-assist mu-field (thesis Fig. 2.12).
+struct AssistFieldParams {
+  double goal_weight = 0.0;       // weight of "close to the opponent goal"
+  double goal_zero_at = 0.0;      // m at which that term is zero
+  double opponent_weight = 0.0;   // Gaussian dip at opponents (negative contribution)
+  double opponent_sigma = 0.0;    // m
+  double sight_weight = 0.0;      // free line to the ball
+  double goal_sight_weight = 0.0; // free line to the goal
+  double ball_dist_min = 0.0;     // m: not closer to the ball than this
+  double ball_dist_weight = 0.0;
+  int grid_nx = 0;                // cells across
+  int grid_ny = 0;                // cells along the length
+};
+
+struct AgentParams {
+  RateParams rates;
+  ModelParams model;
+  RobotBelief robot;
+  WorldModelParams worldmodel;
+  RoleParams roles;
+  PushParams push;
+  SkillSelectorParams skill_selector;
+  KickParams kick;
+  MotionParams motion;
+  KeeperParams goalkeeper;
+  SetPlayParams set_play;
+  AssistFieldParams mufield;
+};
+
+}  // namespace mslsim::agents

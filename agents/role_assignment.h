@@ -1,0 +1,48 @@
+// Dynamic role assignment (thesis §2.2.2.1): exactly one goalkeeper, the robot in possession
+// or first at the ball is attacker main, the others take the remaining roles by the cheapest
+// matching to each role's spot. Hysteresis: the attacker main changes only when a challenger
+// reaches the ball clearly sooner, and keeping one's role earns a bonus in the matching.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "agents/params.h"
+#include "agents/team_frame.h"
+#include "engine/messages.h"
+
+namespace mslsim::agents {
+
+struct RoleInputs {
+  std::array<bool, kRobotsPerTeam> active{};   // robots in play (index id - 1)
+  std::array<V2, kRobotsPerTeam> pos{};        // team frame
+  std::array<double, kRobotsPerTeam> time_to_ball{};  // s, from the ball's predicted motion
+  std::optional<int> ball_holder;              // team-mate id holding the ball
+  std::optional<int> forced_attacker;          // a set play's taker (id)
+  bool defensive = false;                      // defender assist 2 replaces the attacker assist
+  std::array<V2, kRoleCount> spot{};           // where each role wants to be, index = Role
+};
+
+using RoleTable = std::array<std::optional<Role>, kRobotsPerTeam>;
+
+class RoleAssignment {
+ public:
+  RoleAssignment() = default;
+  explicit RoleAssignment(const RoleParams& params) : params_(params) {}
+
+  // New roles for this tick (inactive robots get none).
+  const RoleTable& assign(const RoleInputs& in);
+  const RoleTable& roles() const { return roles_; }
+  std::optional<int> holder_of(Role r) const;
+
+ private:
+  RoleParams params_{};
+  RoleTable roles_{};
+};
+
+// The earliest time a robot at `robot` moving at up to `speed` can be where the rolling ball
+// is (ball prediction (3.4)-(3.6)); `horizon` if never within it.
+double time_to_ball(const V2& robot, double speed, const V2& ball, const V2& ball_vel, double bdf,
+                    double horizon, double reach);
+
+}  // namespace mslsim::agents

@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "agents/role_assignment.h"
+#include "test_params.h"
+#include "test_random.h"
+
+using namespace mslsim;
+using namespace mslsim::agents;
+
+namespace {
+
+RoleInputs situation(test::Noise& n) {
+  RoleInputs in;
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    in.active[i] = true;
+    in.pos[i] = V2(n.uniform(-6, 6), n.uniform(-10, 10));
+  }
+  in.pos[0] = V2(0, -10.5);
+  in.spot[static_cast<int>(Role::AttackerAssist)] = V2(2, 7);
+  in.spot[static_cast<int>(Role::DefenderMain)] = V2(0, -6);
+  in.spot[static_cast<int>(Role::DefenderAssist)] = V2(-3, -3);
+  in.spot[static_cast<int>(Role::DefenderAssist2)] = V2(3, -3);
+  const V2 ball(n.uniform(-6, 6), n.uniform(-10, 10));
+  for (int i = 0; i < kRobotsPerTeam; ++i) in.time_to_ball[i] = (in.pos[i] - ball).norm() / 5.0;
+  return in;
+}
+
+int count(const RoleTable& t, Role r) {
+  return static_cast<int>(std::count(t.begin(), t.end(), std::optional<Role>(r)));
+}
+
+}  // namespace
+
+TEST(RoleAssignment, ExactlyOneGoalkeeperAndOneAttackerMain) {
+  test::Noise n(21);
+  RoleAssignment ra(test::role_params());
+  for (int k = 0; k < 1000; ++k) {
+    RoleInputs in = situation(n);
+    // Some robots out of play now and then (a removed robot).
+    for (int i = 0; i < kRobotsPerTeam; ++i) in.active[i] = n.uniform() > 0.15;
+    const int active = static_cast<int>(std::count(in.active.begin(), in.active.end(), true));
+    const RoleTable& t = ra.assign(in);
+    if (active == 0) continue;
+    EXPECT_EQ(count(t, Role::Goalkeeper), 1);
+    EXPECT_EQ(count(t, Role::AttackerMain), active >= 2 ? 1 : 0);
+    for (Role r : {Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist,
+                   Role::DefenderAssist2})
+      EXPECT_LE(count(t, r), 1);
+    for (int i = 0; i < kRobotsPerTeam; ++i) EXPECT_EQ(t[i].has_value(), in.active[i]);
+    if (in.active[0]) {
+      EXPECT_EQ(t[0], Role::Goalkeeper);  // the configured keeper
+    }
+  }
+}
+
+TEST(RoleAssignment, TheBallHolderIsAttackerMain) {
+  test::Noise n(2);
+  RoleAssignment ra(test::role_params());
+  RoleInputs in = situation(n);
+  in.ball_holder = 4;
+  in.time_to_ball[4 - 1] = 9.0;  // even if another is nominally closer
+  EXPECT_EQ(ra.assign(in)[3], Role::AttackerMain);
+}
+
+TEST(RoleAssignment, NoFlickerUnderSmallPerturbations) {
+  test::Noise n(4);
+  RoleAssignment ra(test::role_params());
+  RoleInputs base = situation(n);
+  // Two field players almost equally far from the ball, with the two defenders' spots equidistant.
+  base.time_to_ball = {3.0, 1.00, 1.05, 2.0, 2.5};
+  const RoleTable first = ra.assign(base);
+  int changes = 0;
+  RoleTable last = first;
+  for (int k = 0; k < 1000; ++k) {
+    RoleInputs in = base;
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      in.pos[i] += V2(n.normal(), n.normal()) * 0.05;  // 5 cm of localisation noise
+      in.time_to_ball[i] += 0.05 * n.normal();
+    }
+    const RoleTable& t = ra.assign(in);
+    if (t != last) ++changes;
+    last = t;
+  }
+  EXPECT_EQ(changes, 0);
+  EXPECT_EQ(last, first);
+}
+
+TEST(RoleAssignment, AClearlyFasterChallengerTakesOver) {
+  test::Noise n(8);
+  RoleAssignment ra(test::role_params());
+  RoleInputs in = situation(n);
+  in.time_to_ball = {3.0, 1.0, 2.0, 2.0, 2.0};
+  EXPECT_EQ(ra.assign(in)[1], Role::AttackerMain);
+  in.time_to_ball = {3.0, 1.0, 0.8, 2.0, 2.0};  // 0.2 s sooner: within the 0.3 s hysteresis
+  EXPECT_EQ(ra.assign(in)[1], Role::AttackerMain);
+  in.time_to_ball = {3.0, 1.0, 0.5, 2.0, 2.0};  // 0.5 s sooner: takes over
+  EXPECT_EQ(ra.assign(in)[2], Role::AttackerMain);
+  EXPECT_NE(ra.roles()[1], Role::AttackerMain);
+}
+
+TEST(RoleAssignment, DefensiveSituationsUseDefenderAssist2) {
+  test::Noise n(6);
+  RoleAssignment ra(test::role_params());
+  RoleInputs in = situation(n);
+  in.defensive = true;
+  const RoleTable& t = ra.assign(in);
+  EXPECT_EQ(count(t, Role::DefenderAssist2), 1);
+  EXPECT_EQ(count(t, Role::AttackerAssist), 0);
+}
+
+TEST(TimeToBall, StillBallIsDistanceOverSpeed) {
+  EXPECT_NEAR(time_to_ball(V2(0, 0), 2.0, V2(4.5, 0), V2(0, 0), -0.6, 10.0, 0.5), 2.0, 1e-3);
+  // A ball rolling straight at the robot at 2 m/s from 6.5 m: reach 0.5 -> gap 6 m closes at
+  // 2 m/s (robot) + ball speed; solve 6 = 2t + 2t - 0.3t^2 -> t = (4 - sqrt(16 - 7.2)) / 0.6.
+  const double expect = (4.0 - std::sqrt(16.0 - 7.2)) / 0.6;
+  EXPECT_NEAR(time_to_ball(V2(0, 0), 2.0, V2(6.5, 0), V2(-2, 0), -0.6, 10.0, 0.5), expect, 1e-3);
+}
