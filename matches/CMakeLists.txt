@@ -8,7 +8,8 @@ add_custom_command(OUTPUT ${fragments_cpp}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${fragments_cpp} "-DFRAGMENTS=${fragments_arg}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
   DEPENDS ${MSLSIM_CONFIG_FRAGMENTS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
-  COMMENT "Embedding configuration schema fragments")
+  COMMENT "Embedding configuration schema fragments"
+  VERBATIM)
 add_library(mslsim_config STATIC config.cpp ${fragments_cpp})
 target_include_directories(mslsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim_config PUBLIC nlohmann_json::nlohmann_json PRIVATE mslsim_flags)
