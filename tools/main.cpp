@@ -30,9 +30,13 @@ int main(int argc, char** argv) {
   mslsim::tools::add_render_command(app);
   mslsim::tools::add_config_command(app);
 
-  if (argc > 1 && argv[1][0] != '-' && app.get_subcommand_no_throw(argv[1]) == nullptr) {
-    std::string names;
-    for (const auto* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+  std::string names;
+  bool known = false;
+  for (const auto* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "mslsim: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
     return 2;
   }
