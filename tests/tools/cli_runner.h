@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdlib>
+
+#include <gtest/gtest.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -24,8 +26,13 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// `args` is appended to the binary's path verbatim (shell syntax).
-inline CliResult run_mslsim(const std::string& args, const std::string& tag = "cli") {
+// `args` is appended to the binary's path verbatim (shell syntax). Output files are named after
+// the running test, so tests that ctest runs in parallel never share them.
+inline CliResult run_mslsim(const std::string& args) {
+  static int counter = 0;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string tag = std::string(info ? info->test_suite_name() : "cli") + "." +
+                          (info ? info->name() : "run") + "." + std::to_string(counter++);
   const std::string out = tmp_path(tag + ".out"), err = tmp_path(tag + ".err");
   const std::string cmd = std::string(MSLSIM_BINARY) + " " + args + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());

@@ -36,7 +36,7 @@ TEST(Cli, ConfigDumpIsTheResolvedDefaults) {
 }
 
 TEST(Cli, ConfigDumpAppliesFilesThenSets) {
-  const std::string path = tmp_path("cfg.json");
+  const std::string path = tmp_path("files_then_sets.json");
   std::ofstream(path) << R"({"corner": {"duration": 8}, "log": {"rate_hz": 4}})";
   const auto r = run_mslsim("config dump --config " + path + " --set corner.duration=9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
