@@ -6,6 +6,8 @@ add_library(strategy STATIC
   static_push.cpp
   push_angle.cpp
   push_pose.cpp
+  profile_1d.cpp
+  time_velocity_planner.cpp
 )
 target_include_directories(strategy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strategy PUBLIC Eigen3::Eigen PRIVATE mslsim_flags)

@@ -2,4 +2,5 @@ mslsim_add_test_suite(NAME strategy_tests
   SOURCES
     test_impact_model.cpp
     test_push_solver.cpp
+    test_time_velocity_planner.cpp
   LIBS strategy)
