@@ -23,6 +23,22 @@ foreach(f engine_params.cpp experiment_cor.cpp referee_params.cpp agent_params.c
     list(APPEND MATCHES_SOURCES ${f})
   endif()
 endforeach()
+# Team presets: matches/teams/*.json, embedded like the schema.
+file(GLOB MSLSIM_TEAM_PRESETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/teams/*.json)
+list(SORT MSLSIM_TEAM_PRESETS)
+if(TARGET engine AND TARGET referee AND TARGET agents AND MSLSIM_TEAM_PRESETS
+   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/agent_params.cpp)
+  string(REPLACE ";" "|" teams_arg "${MSLSIM_TEAM_PRESETS}")
+  set(teams_cpp ${CMAKE_CURRENT_BINARY_DIR}/team_presets.cpp)
+  add_custom_command(OUTPUT ${teams_cpp}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${teams_cpp} "-DFRAGMENTS=${teams_arg}" -DFUNCTION=team_preset_files
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+    DEPENDS ${MSLSIM_TEAM_PRESETS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+    COMMENT "Embedding team presets"
+    VERBATIM)
+  list(APPEND MATCHES_SOURCES match_loop.cpp team_file.cpp match_runner.cpp ${teams_cpp})
+  set(MSLSIM_HAVE_MATCHES ON PARENT_SCOPE)
+endif()
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages TBB::tbb PRIVATE mslsim_flags)

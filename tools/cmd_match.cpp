@@ -1,12 +1,43 @@
-// Placeholder until this command lands; it says so instead of pretending to work.
+#include <iostream>
+
 #include "tools/commands.h"
+
+#if MSLSIM_HAVE_MATCHES
+#include "matches/match_runner.h"
+#endif
 
 namespace mslsim::tools {
 
 void add_match_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("match", "one full match between two teams (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'match' is not built yet in this version of mslsim"); });
+  auto* cmd = app.add_subcommand("match", "one full match of two halves between two teams");
+  auto options = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *options);
+  auto home = std::make_shared<std::string>("thesis2013");
+  auto away = std::make_shared<std::string>("thesis2013");
+  auto half = std::make_shared<double>(0.0);
+  auto log = std::make_shared<std::string>();
+  cmd->add_option("--home", *home, "home team: a preset name or a team file")->capture_default_str();
+  cmd->add_option("--away", *away, "away team: a preset name or a team file")->capture_default_str();
+  cmd->add_option("--half-duration", *half, "simulated seconds per half (default: referee.half_duration)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--log", *log, "write the match log (mslsim.log/1 JSON Lines) to FILE")->type_name("FILE");
+  cmd->callback([=] {
+#if MSLSIM_HAVE_MATCHES
+    Config config = resolve_config(*options);
+    if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");
+    MatchRequest request{config, options->seed, *home, *away, std::nullopt};
+    if (!log->empty()) request.log_path = *log;
+    const nlohmann::json result = play_match(request);
+    std::cerr << result["home"].get<std::string>() << " " << result["score"]["home"] << " - "
+              << result["score"]["away"] << " " << result["away"].get<std::string>() << "  ("
+              << result["simulated_s"].get<double>() << " s simulated in " << result["timing"]["wall_s"].get<double>()
+              << " s)\n";
+    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    write_json_result(*options, result);
+#else
+    throw std::runtime_error("'match' is not built yet in this version of mslsim (agents missing)");
+#endif
+  });
 }
 
 }  // namespace mslsim::tools

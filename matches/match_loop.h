@@ -1,0 +1,83 @@
+// One match or episode: the tick of DESIGN §1 that every runner shares (match, corners,
+// experiments, regression tests):
+//   engine.observe -> agents (worldmodel .. motion) -> DriveCommand -> engine step
+//   -> engine events -> referee -> RefboxCommand -> agents (next tick)
+// with an optional mslsim.log/1 log of frames and events.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "agents/agents.h"
+#include "engine/engine.h"
+#include "matches/config.h"
+#include "matches/match_log.h"
+#include "referee/referee.h"
+
+namespace mslsim {
+
+// A team: its name and its own resolved configuration (the base configuration with the team
+// file's `agents.*` parameters merged over it).
+struct TeamSpec {
+  std::string name;
+  Config config;
+};
+
+struct MatchSpec {
+  Config config;  // engine, referee and log keys are read from here
+  std::uint64_t seed = 1;
+  std::uint64_t episode = 0;
+  TeamSpec home;
+  TeamSpec away;
+};
+
+class MatchLoop {
+ public:
+  explicit MatchLoop(const MatchSpec& spec);
+  ~MatchLoop();
+  MatchLoop(const MatchLoop&) = delete;
+  MatchLoop& operator=(const MatchLoop&) = delete;
+
+  // Write frames (at log.rate_hz) and events to `log` from now on; the loop does not own it.
+  void attach_log(MatchLogWriter* log);
+
+  // Starts: a whole match (FIRST_HALF, kick-off), or an episode at a set piece.
+  void begin_match();
+  void begin_set_piece(RefboxCommandKind kind, std::optional<Team> team, Vec2 ball);
+
+  // One fixed step of sim.dt.
+  void tick();
+
+  double time() const;
+  engine::World& world();
+  const engine::World& world() const;
+  const referee::Referee& referee() const;
+  agents::TeamAgent& team(Team team);
+  const agents::TeamAgent& team(Team team) const;
+
+  // What the last tick (or begin_*) produced.
+  std::span<const referee::RefereeEvent> referee_events() const;
+  std::span<const engine::Event> engine_events() const;
+
+  // The log's summary line content: score and duration.
+  nlohmann::json summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// mslsim.log/1 JSON of the things the loop logs (DESIGN §5), also used by tests and tools.
+nlohmann::json ball_json(const engine::BallState& ball);
+nlohmann::json robot_json(const engine::RobotState& robot, const agents::RobotStatus* status);
+nlohmann::json referee_event_json(const referee::RefereeEvent& event);
+nlohmann::json touch_event_json(const engine::Event& event);
+nlohmann::json decision_event_json(Team team, const agents::DecisionEvent& event);
+
+}  // namespace mslsim

@@ -1,0 +1,51 @@
+#include "matches/match_runner.h"
+
+#include <chrono>
+#include <memory>
+
+#include "matches/match_loop.h"
+#include "matches/team_file.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+
+json play_match(const MatchRequest& request) {
+  MatchSpec spec{request.config, request.seed, 0, load_team(request.home, request.config),
+                 load_team(request.away, request.config)};
+  MatchLoop loop(spec);
+  std::unique_ptr<MatchLogWriter> log;
+  if (request.log_path) {
+    log = std::make_unique<MatchLogWriter>(*request.log_path, request.seed, request.config,
+                                           loop.world().field());
+    loop.attach_log(log.get());
+  }
+  const auto start = std::chrono::steady_clock::now();  // timing only, never the simulation
+  loop.begin_match();
+  json goals = json::array();
+  json fouls = json::array();
+  while (loop.referee().play_mode() != referee::PlayMode::Ended) {
+    loop.tick();
+    for (const auto& e : loop.referee_events()) {
+      if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(referee_event_json(e));
+      if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(referee_event_json(e));
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json summary = loop.summary();
+  if (log) log->summary(summary);
+  const auto score = loop.referee().score();
+  return {{"schema", "mslsim.match/1"},
+          {"seed", request.seed},
+          {"config_hash", request.config.hash()},
+          {"home", spec.home.name},
+          {"away", spec.away.name},
+          {"score", {{"home", score.home}, {"away", score.away}}},
+          {"goals", goals},
+          {"fouls", fouls},
+          {"simulated_s", loop.time()},
+          {"timing", {{"wall_s", wall}, {"simulated_s", loop.time()},
+                      {"realtime_factor", wall > 0 ? loop.time() / wall : 0.0}}}};
+}
+
+}  // namespace mslsim

@@ -1,0 +1,26 @@
+// `mslsim match`: one full match of two halves between two teams, as fast as the machine
+// allows, with an optional mslsim.log/1 log.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/config.h"
+
+namespace mslsim {
+
+struct MatchRequest {
+  Config config;
+  std::uint64_t seed = 1;
+  std::string home = "thesis2013";  // preset name or team file
+  std::string away = "thesis2013";
+  std::optional<std::string> log_path;
+};
+
+// Plays the match and returns the mslsim.match/1 result (wall-clock figures under "timing").
+nlohmann::json play_match(const MatchRequest& request);
+
+}  // namespace mslsim
