@@ -16,7 +16,7 @@ target_link_libraries(mslsim_config PUBLIC nlohmann_json::nlohmann_json PRIVATE 
 
 # matches: scenarios and runners wiring engine, referee and agents together; logs and results;
 # the one place that turns the configuration into each library's Params.
-set(MATCHES_SOURCES match_log.cpp)
+set(MATCHES_SOURCES match_log.cpp statistics.cpp)
 # While the libraries land in parallel, files and targets join as they appear.
 foreach(f engine_params.cpp experiment_cor.cpp referee_params.cpp agent_params.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})

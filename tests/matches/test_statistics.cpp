@@ -1,0 +1,87 @@
+// Wilson intervals and the exact McNemar test against hand-worked values and brute force.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "matches/statistics.h"
+
+namespace mslsim {
+namespace {
+
+TEST(Wilson, HandWorkedEightOfTen) {
+  // p = 0.8, n = 10, z = 1.96: centre (0.8 + 0.19208) / 1.38415 = 0.71679,
+  // half = 1.96 / 1.38415 * sqrt(0.016 + 0.0096040) = 0.22659 -> [0.4902, 0.9433].
+  const Interval ci = wilson_interval(8, 10);
+  EXPECT_NEAR(ci.lo, 0.4902, 1e-4);
+  EXPECT_NEAR(ci.hi, 0.9433, 1e-4);
+}
+
+TEST(Wilson, EdgesStayInsideTheUnitInterval) {
+  const Interval none = wilson_interval(0, 20);
+  EXPECT_DOUBLE_EQ(none.lo, 0.0);
+  EXPECT_NEAR(none.hi, 0.1611, 1e-4);  // z^2 / (n + z^2) = 3.8415 / 23.8415
+  const Interval all = wilson_interval(20, 20);
+  EXPECT_NEAR(all.lo, 1.0 - 0.1611, 1e-4);
+  EXPECT_DOUBLE_EQ(all.hi, 1.0);
+  const Interval empty = wilson_interval(0, 0);
+  EXPECT_DOUBLE_EQ(empty.lo, 0.0);
+  EXPECT_DOUBLE_EQ(empty.hi, 1.0);
+}
+
+TEST(Wilson, ContainsTheEstimateAndNarrowsWithN) {
+  for (int n = 1; n <= 400; n += 7) {
+    for (int k = 0; k <= n; k += std::max(1, n / 9)) {
+      const Interval ci = wilson_interval(k, n);
+      const double p = static_cast<double>(k) / n;
+      EXPECT_LE(ci.lo, p + 1e-12);
+      EXPECT_GE(ci.hi, p - 1e-12);
+      const Interval wider = wilson_interval(k, n);
+      const Interval narrower = wilson_interval(4 * k, 4 * n);
+      EXPECT_LT(narrower.hi - narrower.lo, wider.hi - wider.lo + 1e-12);
+    }
+  }
+}
+
+TEST(McNemar, HandWorkedOneAgainstNine) {
+  // n = 10, k = 1: 2 (C(10,0) + C(10,1)) / 2^10 = 22 / 1024.
+  EXPECT_NEAR(mcnemar_exact_p(1, 9), 22.0 / 1024.0, 1e-12);
+  EXPECT_NEAR(mcnemar_exact_p(9, 1), 22.0 / 1024.0, 1e-12);
+}
+
+TEST(McNemar, BalancedAndEmptyGiveOne) {
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(mcnemar_exact_p(5, 5), 1.0);
+  EXPECT_NEAR(mcnemar_exact_p(0, 1), 1.0, 1e-12);  // 2 * 1/2
+}
+
+TEST(McNemar, AgreesWithDirectBinomialSums) {
+  for (int b = 0; b <= 30; ++b) {
+    for (int c = 0; c <= 30; ++c) {
+      const int n = b + c, k = std::min(b, c);
+      double tail = 0.0, binom = 1.0;  // C(n, 0)
+      for (int i = 0; i <= k; ++i) {
+        tail += binom;
+        binom = binom * (n - i) / (i + 1);
+      }
+      const double expected = n == 0 ? 1.0 : std::min(1.0, 2.0 * tail / std::pow(2.0, n));
+      EXPECT_NEAR(mcnemar_exact_p(b, c), expected, 1e-10 * std::max(1.0, expected)) << b << "," << c;
+    }
+  }
+}
+
+TEST(McNemar, LargeCountsDoNotUnderflow) {
+  const double p = mcnemar_exact_p(4000, 5000);
+  EXPECT_GT(p, 0.0);
+  EXPECT_LT(p, 1e-20);
+  EXPECT_NEAR(mcnemar_exact_p(10000, 10000), 1.0, 1e-12);
+}
+
+TEST(Summaries, MeanAndMedian) {
+  EXPECT_DOUBLE_EQ(mean({}), 0.0);
+  EXPECT_DOUBLE_EQ(mean({1, 2, 6}), 3.0);
+  EXPECT_DOUBLE_EQ(median({5, 1, 3}), 3.0);
+  EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
+}
+
+}  // namespace
+}  // namespace mslsim
