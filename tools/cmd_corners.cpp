@@ -1,12 +1,68 @@
-// Placeholder until this command lands; it says so instead of pretending to work.
+#include <iostream>
+
 #include "tools/commands.h"
+
+#if MSLSIM_HAVE_MATCHES
+#include "matches/corner_benchmark.h"
+#endif
 
 namespace mslsim::tools {
 
 void add_corners_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("corners", "the corner benchmark: push versus ball handling (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'corners' is not built yet in this version of mslsim"); });
+  auto* cmd = app.add_subcommand(
+      "corners",
+      "the corner benchmark: paired active-corner episodes, push versus ball handling (receive, turn, shoot)");
+  auto options = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *options);
+  auto strategies = std::make_shared<std::vector<std::string>>();
+  auto episodes = std::make_shared<int>(100);
+  auto shard = std::make_shared<std::string>("1/1");
+  auto log_dir = std::make_shared<std::string>();
+  auto home = std::make_shared<std::string>("thesis2013");
+  auto away = std::make_shared<std::string>("thesis2013");
+  auto quiet = std::make_shared<bool>(false);
+  cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"push", "handle", "auto"}));
+  cmd->add_option("--episodes", *episodes, "situations; each is played once per strategy (paired)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
+  cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per episode into DIR")->type_name("DIR");
+  cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
+  cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
+  cmd->add_flag("--quiet", *quiet, "no progress line and no table");
+  cmd->callback([=] {
+#if MSLSIM_HAVE_MATCHES
+    CornerRequest request;
+    request.config = resolve_config(*options);
+    request.seed = options->seed;
+    request.episodes = *episodes;
+    if (!strategies->empty()) {
+      request.strategies.clear();
+      for (const auto& s : *strategies)
+        request.strategies.push_back(s == "push" ? agents::CornerStrategy::Push
+                                     : s == "handle" ? agents::CornerStrategy::Handle
+                                                     : agents::CornerStrategy::Auto);
+    }
+    request.home = *home;
+    request.away = *away;
+    request.threads = thread_count(*options);
+    request.shard = parse_shard(*shard);
+    if (!log_dir->empty()) request.log_dir = *log_dir;
+    request.progress = !*quiet;
+    const nlohmann::json result = run_corners(request);
+    if (!*quiet) std::cerr << corner_table(result);
+    if (options->json_out.empty()) {
+      nlohmann::json brief = result;
+      brief.erase("episode_results");
+      std::cout << brief.dump(2) << "\n";
+    }
+    write_json_result(*options, result);
+#else
+    throw std::runtime_error("'corners' is not built yet in this version of mslsim (agents missing)");
+#endif
+  });
 }
 
 }  // namespace mslsim::tools

@@ -1,12 +1,39 @@
-// Placeholder until this command lands; it says so instead of pretending to work.
+#include <fstream>
+#include <iostream>
+
 #include "tools/commands.h"
+
+#if MSLSIM_HAVE_MATCHES
+#include "matches/corner_benchmark.h"
+#endif
 
 namespace mslsim::tools {
 
 void add_merge_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("merge", "combine shard results into the unsharded result (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'merge' is not built yet in this version of mslsim"); });
+  auto* cmd = app.add_subcommand("merge", "combine the --shard K/N results of one corners run into the unsharded result");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("-");
+  cmd->add_option("results", *files, "shard results (mslsim.corners/1 JSON)")->required()->type_name("F...");
+  cmd->add_option("--json", *out, "where to write the merged result ('-' = stdout)")->capture_default_str();
+  cmd->callback([=] {
+#if MSLSIM_HAVE_MATCHES
+    std::vector<nlohmann::json> shards;
+    for (const auto& f : *files) {
+      std::ifstream in(f);
+      if (!in) throw InputError("merge: '" + f + "' cannot be read");
+      try {
+        shards.push_back(nlohmann::json::parse(in));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError("merge: '" + f + "' is not JSON: " + e.what());
+      }
+    }
+    CommonOptions o;
+    o.json_out = *out;
+    write_json_result(o, merge_corner_results(shards));
+#else
+    throw std::runtime_error("'merge' is not built yet in this version of mslsim (agents missing)");
+#endif
+  });
 }
 
 }  // namespace mslsim::tools

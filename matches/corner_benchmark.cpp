@@ -1,0 +1,394 @@
+#include "matches/corner_benchmark.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <numbers>
+#include <sstream>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "matches/match_loop.h"
+#include "matches/statistics.h"
+#include "matches/team_file.h"
+#include "referee/rules.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+using agents::CornerStrategy;
+
+std::string_view to_string(CornerOutcome o) {
+  switch (o) {
+    case CornerOutcome::Goal: return "goal";
+    case CornerOutcome::Saved: return "saved";
+    case CornerOutcome::Blocked: return "blocked";
+    case CornerOutcome::Intercepted: return "intercepted";
+    case CornerOutcome::Out: return "out";
+    case CornerOutcome::Timeout: return "timeout";
+    case CornerOutcome::Failed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+// splitmix64: the situation stream of episode k, independent of the strategy.
+struct SituationRandom {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+
+constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
+
+CornerStrategy strategy_from(const std::string& s) {
+  if (s == "push") return CornerStrategy::Push;
+  if (s == "handle") return CornerStrategy::Handle;
+  if (s == "auto") return CornerStrategy::Auto;
+  throw InputError("--strategy: unknown strategy '" + s + "' (expected push, handle, auto)");
+}
+
+Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
+  return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
+}
+
+}  // namespace
+
+CornerSituation corner_situation(const Config& config, std::uint64_t seed, int episode) {
+  const FieldGeometry field = *field_preset(config.text("field.preset"));
+  SituationRandom r{seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(episode) + 1) * 0xD1B54A32D192ED03ull ^
+                    kSituationStream};
+  CornerSituation s;
+  s.episode = episode;
+  s.corner_x_sign = (r.next() & 1) ? 1.0 : -1.0;
+  double lo = config.number("corner.receiver_dist_min"), hi = config.number("corner.receiver_dist_max");
+  if (hi < lo) std::swap(lo, hi);
+  s.receiver_dist = r.uniform(lo, hi);
+  s.receiver_x = r.uniform(0.0, config.number("corner.receiver_x_max"));
+  const double j = config.number("corner.start_jitter");
+  const double hl = field.half_length(), hw = field.half_width();
+  const double sx = s.corner_x_sign;
+  const double up = 0.5 * std::numbers::pi, down = -0.5 * std::numbers::pi;
+  // Home attacks +y: keeper in its goal, two defenders back, the taker near the corner, the
+  // pusher / receiver and one more attacker before the opponent goal.
+  s.home_start[0] = jittered(r, 0.0, -hl + 0.6, up, 0.0);
+  s.home_start[1] = jittered(r, -2.0, -2.0, up, j);
+  s.home_start[2] = jittered(r, 2.0, -2.0, up, j);
+  s.home_start[3] = jittered(r, sx * (hw - 2.0), hl - 3.5, up, j);
+  s.home_start[4] = jittered(r, sx * s.receiver_x, hl - s.receiver_dist - 1.0, up, j);
+  // Away defends: keeper on its line, four defenders near the penalty area.
+  s.away_start[0] = jittered(r, 0.0, hl - 0.6, down, 0.0);
+  s.away_start[1] = jittered(r, -1.5, hl - 2.5, down, j);
+  s.away_start[2] = jittered(r, 1.5, hl - 2.5, down, j);
+  s.away_start[3] = jittered(r, sx * 3.0, hl - 4.0, down, j);
+  s.away_start[4] = jittered(r, -sx * 1.0, hl - 5.5, down, j);
+  return s;
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t a = 0, b = 0;
+    const int k = std::stoi(text.substr(0, slash), &a);
+    const int n = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1 || n < 1 || k < 1 || k > n) throw std::invalid_argument("range");
+    return {k, n};
+  } catch (const std::exception&) {
+    throw InputError("--shard '" + text + "': expected K/N with 1 <= K <= N");
+  }
+}
+
+CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
+  CornerEpisode result;
+  result.episode = episode;
+  result.strategy = strategy;
+  const CornerSituation sit = corner_situation(req.config, req.seed, episode);
+  TeamSpec home = load_team(req.home, req.config);
+  TeamSpec away = load_team(req.away, req.config);
+  // The situation's pusher / receiver spot is the home team's set-play spot for this episode.
+  home.config.set_value("agents.set_play.corner_receiver_dist", sit.receiver_dist, "corner situation");
+  home.config.set_value("agents.set_play.corner_receiver_x", sit.receiver_x, "corner situation");
+  MatchLoop loop(MatchSpec{req.config, req.seed, static_cast<std::uint64_t>(episode), home, away});
+  std::unique_ptr<MatchLogWriter> log;
+  if (req.log_dir) {
+    const auto path = std::filesystem::path(*req.log_dir) /
+                      ("corner_" + std::to_string(episode) + "_" + std::string(agents::to_string(strategy)) + ".log");
+    log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field());
+    loop.attach_log(log.get());
+  }
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    loop.world().place_robot(Team::Home, i + 1, sit.home_start[i]);
+    loop.world().place_robot(Team::Away, i + 1, sit.away_start[i]);
+  }
+  loop.team(Team::Home).set_corner_strategy(strategy);
+  const FieldGeometry& field = loop.world().field();
+  const Vec2 ball = referee::corner_spot(field, loop.referee().params().corner_ball_inset, Team::Away,
+                                         {sit.corner_x_sign * field.half_width(), field.half_length()});
+  const int away_keeper = loop.referee().params().goalkeeper_id;
+  const double duration = req.config.number("corner.duration");
+  loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  std::optional<double> start;
+  std::optional<CornerOutcome> outcome;
+  // A generous cap on positioning + play: the referee gives START by its positioning time.
+  const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration + duration + 5.0;
+  while (!outcome && loop.time() < cap) {
+    loop.tick();
+    for (const auto& e : loop.referee_events()) {
+      if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start && !start)
+        start = e.t;
+      if (!start || outcome) continue;
+      if (e.kind == referee::RefereeEventKind::Goal) {
+        if (e.valid && e.team == Team::Home) {
+          outcome = CornerOutcome::Goal;
+          result.time_to_goal = e.t - *start;
+        } else {
+          outcome = CornerOutcome::Out;  // an invalid goal or an own goal ends the attack
+        }
+      } else if (e.kind == referee::RefereeEventKind::Out) {
+        outcome = CornerOutcome::Out;
+      } else if (e.kind == referee::RefereeEventKind::Foul) {
+        // A foul stops the corner: the attack is over (the defence's foul blocked it).
+        outcome = (e.robot && e.robot->team == Team::Away) ? CornerOutcome::Blocked : CornerOutcome::Intercepted;
+      }
+    }
+    if (start && !outcome) {
+      for (const auto& e : loop.engine_events()) {
+        if (e.kind != engine::EventKind::Touch || e.team != Team::Away) continue;
+        if (e.id == away_keeper) outcome = CornerOutcome::Saved;
+        else if (e.how == engine::TouchHow::Capture) outcome = CornerOutcome::Intercepted;
+        else outcome = CornerOutcome::Blocked;
+        break;
+      }
+      if (!outcome && loop.time() - *start >= duration) outcome = CornerOutcome::Timeout;
+    }
+  }
+  result.outcome = outcome.value_or(CornerOutcome::Timeout);
+  if (!start) {
+    result.outcome = CornerOutcome::Failed;
+    result.failure = "the referee never gave START";
+  }
+  const auto choice = loop.team(Team::Home).corner_choice();
+  result.chosen = choice ? std::string(agents::to_string(*choice)) : "none";
+  result.simulated_s = loop.time();
+  if (log) log->summary(loop.summary());
+  return result;
+}
+
+json corner_statistics(const json& episodes, const std::vector<std::string>& strategies) {
+  json stats = json::object();
+  std::map<std::string, std::map<int, bool>> success;  // strategy -> episode -> goal
+  for (const auto& name : strategies) {
+    std::int64_t n = 0, goals = 0;
+    json outcomes = json::object();
+    for (int o = 0; o < kCornerOutcomeCount; ++o) outcomes[std::string(to_string(static_cast<CornerOutcome>(o)))] = 0;
+    std::vector<double> times;
+    json chosen = json::object();
+    for (const auto& e : episodes) {
+      if (e["strategy"] != name) continue;
+      ++n;
+      const std::string outcome = e["outcome"];
+      outcomes[outcome] = outcomes[outcome].get<int>() + 1;
+      const bool goal = outcome == "goal";
+      success[name][e["episode"].get<int>()] = goal;
+      if (goal) {
+        ++goals;
+        times.push_back(e["time_to_goal_s"].get<double>());
+      }
+      if (name == "auto") {
+        const std::string c = e.value("chosen", "none");
+        chosen[c] = chosen.value(c, 0) + 1;
+      }
+    }
+    const Interval ci = wilson_interval(goals, n);
+    json s = {{"episodes", n},
+              {"goals", goals},
+              {"success_rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
+              {"ci95", {ci.lo, ci.hi}},
+              {"outcomes", outcomes},
+              {"time_to_goal_s", {{"mean", mean(times)}, {"median", median(times)}}}};
+    if (name == "auto") s["chosen"] = chosen;
+    stats[name] = std::move(s);
+  }
+  json paired = json::array();
+  for (std::size_t i = 0; i < strategies.size(); ++i) {
+    for (std::size_t j = i + 1; j < strategies.size(); ++j) {
+      std::int64_t both = 0, a_only = 0, b_only = 0, neither = 0;
+      for (const auto& [k, a] : success[strategies[i]]) {
+        auto it = success[strategies[j]].find(k);
+        if (it == success[strategies[j]].end()) continue;
+        const bool b = it->second;
+        (a && b ? both : a ? a_only : b ? b_only : neither) += 1;
+      }
+      paired.push_back({{"a", strategies[i]}, {"b", strategies[j]}, {"both", both}, {"a_only", a_only},
+                        {"b_only", b_only}, {"neither", neither}, {"mcnemar_p", mcnemar_exact_p(a_only, b_only)}});
+    }
+  }
+  return {{"strategies", stats}, {"paired", paired}};
+}
+
+json run_corners(const CornerRequest& req) {
+  if (req.episodes < 0) throw InputError("--episodes must be >= 0");
+  std::vector<std::string> names;
+  for (auto s : req.strategies) names.emplace_back(agents::to_string(s));
+  // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
+  load_team(req.home, req.config);
+  load_team(req.away, req.config);
+  if (req.log_dir) std::filesystem::create_directories(*req.log_dir);
+
+  std::vector<int> mine;  // this shard's episodes: k % N == K - 1
+  for (int k = 0; k < req.episodes; ++k)
+    if (k % req.shard.count == req.shard.index - 1) mine.push_back(k);
+  const std::size_t per = req.strategies.size();
+  std::vector<CornerEpisode> results(mine.size() * per);
+  std::atomic<std::size_t> done{0};
+  const auto start = std::chrono::steady_clock::now();  // progress and timing only
+  std::mutex progress_mutex;
+  auto last_progress = start;
+  const double interval = req.config.number("corner.progress_interval");
+
+  auto run_one = [&](std::size_t i) {
+    const int k = mine[i / per];
+    const CornerStrategy s = req.strategies[i % per];
+    try {
+      results[i] = play_corner_episode(req, k, s);
+    } catch (const std::exception& e) {
+      results[i] = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+    }
+    const std::size_t n = ++done;
+    if (req.progress) {
+      std::lock_guard lock(progress_mutex);
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >= interval || n == results.size()) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        std::cerr << "corners: " << n << "/" << results.size() << " episodes, " << std::fixed << std::setprecision(1)
+                  << (wall > 0 ? static_cast<double>(n) / wall : 0.0) << " /s\n";
+      }
+    }
+  };
+  tbb::task_arena arena(std::max(1, req.threads));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, results.size(), [&](std::size_t i) { run_one(i); });
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  json episodes = json::array();
+  double simulated = 0.0;
+  for (const auto& r : results) {
+    json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
+              {"outcome", std::string(to_string(r.outcome))}, {"time_to_goal_s", r.time_to_goal},
+              {"chosen", r.chosen}};
+    if (r.outcome == CornerOutcome::Failed) {
+      e["failure"] = r.failure;
+      e["seed"] = req.seed;
+    }
+    episodes.push_back(std::move(e));
+    simulated += r.simulated_s;
+  }
+  json stats = corner_statistics(episodes, names);
+  return {{"schema", "mslsim.corners/1"},
+          {"seed", req.seed},
+          {"episodes", req.episodes},
+          {"config_hash", req.config.hash()},
+          {"home", req.home},
+          {"away", req.away},
+          {"strategy_order", names},
+          {"shard", {{"index", req.shard.index}, {"count", req.shard.count}}},
+          {"strategies", stats["strategies"]},
+          {"paired", stats["paired"]},
+          {"episode_results", episodes},
+          {"timing", {{"wall_s", wall}, {"simulated_s", simulated}, {"threads", req.threads},
+                      {"episodes_per_s", wall > 0 ? static_cast<double>(results.size()) / wall : 0.0}}}};
+}
+
+json merge_corner_results(const std::vector<json>& shards) {
+  if (shards.empty()) throw InputError("merge: no results given");
+  const json& first = shards.front();
+  for (const auto& s : shards) {
+    if (s.value("schema", "") != "mslsim.corners/1") throw InputError("merge: a result is not mslsim.corners/1");
+    for (const char* key : {"seed", "episodes", "config_hash", "home", "away", "strategy_order"})
+      if (s[key] != first[key])
+        throw InputError(std::string("merge: the results differ in \"") + key + "\": not shards of the same work");
+    if (s["shard"]["count"] != first["shard"]["count"]) throw InputError("merge: shard counts differ");
+  }
+  std::vector<json> all;
+  std::set<int> indices;
+  for (const auto& s : shards) {
+    if (!indices.insert(s["shard"]["index"].get<int>()).second)
+      throw InputError("merge: shard " + s["shard"]["index"].dump() + " given twice");
+    for (const auto& e : s["episode_results"]) all.push_back(e);
+  }
+  if (static_cast<int>(indices.size()) != first["shard"]["count"].get<int>())
+    throw InputError("merge: " + std::to_string(indices.size()) + " of " + first["shard"]["count"].dump() +
+                     " shards given");
+  // The unsharded order: by episode, then the strategy order.
+  const auto order = first["strategy_order"].get<std::vector<std::string>>();
+  auto rank = [&](const json& e) {
+    const auto it = std::find(order.begin(), order.end(), e["strategy"].get<std::string>());
+    return std::pair(e["episode"].get<int>(), it - order.begin());
+  };
+  std::sort(all.begin(), all.end(), [&](const json& a, const json& b) { return rank(a) < rank(b); });
+  json episodes = all;
+  json stats = corner_statistics(episodes, order);
+  double wall = 0.0, simulated = 0.0;
+  for (const auto& s : shards) {
+    wall += s["timing"].value("wall_s", 0.0);
+    simulated += s["timing"].value("simulated_s", 0.0);
+  }
+  json out = first;
+  out["shard"] = {{"index", 1}, {"count", 1}};
+  out["strategies"] = stats["strategies"];
+  out["paired"] = stats["paired"];
+  out["episode_results"] = episodes;
+  out["timing"] = {{"wall_s", wall}, {"simulated_s", simulated}, {"merged_shards", shards.size()}};
+  return out;
+}
+
+std::string corner_table(const json& result) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "strategy  episodes  goals  success  95% CI          goal saved blocked intercepted  out timeout failed"
+       "  t_goal mean/median\n";
+  for (const auto& name : result["strategy_order"]) {
+    const json& s = result["strategies"][name.get<std::string>()];
+    const json& oc = s["outcomes"];
+    o << std::left << std::setw(8) << name.get<std::string>() << std::right << std::setw(10) << s["episodes"].get<int>()
+      << std::setw(7) << s["goals"].get<int>() << std::setw(8) << std::setprecision(1)
+      << 100.0 * s["success_rate"].get<double>() << "%  [" << std::setprecision(3) << s["ci95"][0].get<double>()
+      << ", " << s["ci95"][1].get<double>() << "]" << std::setw(6) << oc["goal"].get<int>() << std::setw(6)
+      << oc["saved"].get<int>() << std::setw(8) << oc["blocked"].get<int>() << std::setw(12)
+      << oc["intercepted"].get<int>() << std::setw(5) << oc["out"].get<int>() << std::setw(8)
+      << oc["timeout"].get<int>() << std::setw(7) << oc["failed"].get<int>() << "   " << std::setprecision(2)
+      << s["time_to_goal_s"]["mean"].get<double>() << " / " << s["time_to_goal_s"]["median"].get<double>() << " s\n";
+    if (s.contains("chosen")) {
+      o << "          auto chose:";
+      for (const auto& [k, v] : s["chosen"].items()) o << " " << k << " " << v.get<int>();
+      o << "\n";
+    }
+  }
+  for (const auto& p : result["paired"])
+    o << "paired " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": both "
+      << p["both"].get<int>() << ", " << p["a"].get<std::string>() << " only " << p["a_only"].get<int>() << ", "
+      << p["b"].get<std::string>() << " only " << p["b_only"].get<int>() << ", neither " << p["neither"].get<int>()
+      << ", exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>() << "\n";
+  return o.str();
+}
+
+}  // namespace mslsim
