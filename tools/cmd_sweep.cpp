@@ -1,12 +1,60 @@
-// Placeholder until this command lands; it says so instead of pretending to work.
+#include <iostream>
+
 #include "tools/commands.h"
+
+#if MSLSIM_HAVE_MATCHES
+#include "matches/sweep.h"
+#endif
 
 namespace mslsim::tools {
 
 void add_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "a grid of configuration values over paired corner episodes (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'sweep' is not built yet in this version of mslsim"); });
+  auto* cmd = app.add_subcommand("sweep", "a grid over configuration keys on paired corner episodes; names the best");
+  auto options = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *options);
+  auto params = std::make_shared<std::vector<std::string>>();
+  auto strategies = std::make_shared<std::vector<std::string>>();
+  auto episodes = std::make_shared<int>(100);
+  auto home = std::make_shared<std::string>("thesis2013");
+  auto away = std::make_shared<std::string>("thesis2013");
+  cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination)")
+      ->required()
+      ->type_name("KEY=V1,V2");
+  cmd->add_option("--strategy", *strategies, "strategies (default auto); the first judges the best")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"push", "handle", "auto"}));
+  cmd->add_option("--episodes", *episodes, "paired corner episodes per grid point")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
+  cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
+  cmd->callback([=] {
+#if MSLSIM_HAVE_MATCHES
+    CornerRequest request;
+    request.config = resolve_config(*options);
+    request.seed = options->seed;
+    request.episodes = *episodes;
+    request.strategies = {agents::CornerStrategy::Auto};
+    if (!strategies->empty()) {
+      request.strategies.clear();
+      for (const auto& s : *strategies)
+        request.strategies.push_back(s == "push" ? agents::CornerStrategy::Push
+                                     : s == "handle" ? agents::CornerStrategy::Handle
+                                                     : agents::CornerStrategy::Auto);
+    }
+    request.home = *home;
+    request.away = *away;
+    request.threads = thread_count(*options);
+    std::vector<SweepParam> grid;
+    for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
+    const nlohmann::json result = run_sweep(request, grid);
+    std::cerr << sweep_table(result);
+    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    write_json_result(*options, result);
+#else
+    throw std::runtime_error("'sweep' is not built yet in this version of mslsim (agents missing)");
+#endif
+  });
 }
 
 }  // namespace mslsim::tools
