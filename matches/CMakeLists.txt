@@ -36,7 +36,7 @@ if(TARGET engine AND TARGET referee AND TARGET agents AND MSLSIM_TEAM_PRESETS
     DEPENDS ${MSLSIM_TEAM_PRESETS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
     COMMENT "Embedding team presets"
     VERBATIM)
-  list(APPEND MATCHES_SOURCES match_loop.cpp team_file.cpp match_runner.cpp corner_benchmark.cpp sweep.cpp ${teams_cpp})
+  list(APPEND MATCHES_SOURCES match_loop.cpp team_file.cpp match_runner.cpp corner_benchmark.cpp sweep.cpp experiment_push_accuracy.cpp ${teams_cpp})
   set(MSLSIM_HAVE_MATCHES ON PARENT_SCOPE)
 endif()
 add_library(matches STATIC ${MATCHES_SOURCES})

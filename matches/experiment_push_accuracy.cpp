@@ -1,0 +1,147 @@
+#include "matches/experiment_push_accuracy.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "matches/match_loop.h"
+#include "matches/statistics.h"
+#include "matches/team_file.h"
+#include "referee/rules.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+
+std::vector<PushAccuracySituation> default_push_accuracy_situations() {
+  // Fig. 5.1 and 5.2 of the thesis are sketches "not to scale"; these two pusher spots are an
+  // off-centre one on the corner's side and a central one, both within the pusher trapezium.
+  return {{"situation_1", 1.0, 3.0, 1.5}, {"situation_2", 1.0, 2.5, 0.3}};
+}
+
+namespace {
+
+struct Trial {
+  enum class Result { Kept, Discarded, Missed } result = Result::Missed;
+  double offset = 0.0;  // |x where the ball crossed the goal line - target x|, m
+};
+
+Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial, int situation_index) {
+  TeamSpec home = load_team(req.team, req.config);
+  home.config.set_value("agents.set_play.corner_receiver_dist", sit.pusher_dist, "push-accuracy situation");
+  home.config.set_value("agents.set_play.corner_receiver_x", sit.pusher_x, "push-accuracy situation");
+  home.config.set_value("agents.push.poi_min_dist", req.shot_distance, "push-accuracy D_s");
+  home.config.set_value("agents.push.poi_max_dist", req.shot_distance, "push-accuracy D_s");
+  TeamSpec away = load_team(req.team, req.config);
+  const std::uint64_t episode = static_cast<std::uint64_t>(situation_index) * 1000003ull + static_cast<std::uint64_t>(trial);
+  MatchLoop loop(MatchSpec{req.config, req.seed, episode, home, away});
+  const FieldGeometry& field = loop.world().field();
+  const double hl = field.half_length();
+  // Two robots only: the shooter and the pusher; everyone else leaves the field.
+  for (int id = 1; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Away, id, false);
+  for (int id = 1; id <= kRobotsPerTeam; ++id)
+    if (id != 4 && id != 5) loop.world().set_robot_active(Team::Home, id, false);
+  const double sx = sit.corner_x_sign;
+  const Vec2 pusher{sx * sit.pusher_x, hl - sit.pusher_dist};
+  loop.world().place_robot(Team::Home, 4, {sx * (field.half_width() - 1.5), hl - 2.0, 0.5 * 3.141592653589793});
+  loop.world().place_robot(Team::Home, 5, {pusher.x, pusher.y, 0.5 * 3.141592653589793});
+  loop.team(Team::Home).set_corner_strategy(agents::CornerStrategy::Push);
+  const Vec2 ball = referee::corner_spot(field, loop.referee().params().corner_ball_inset, Team::Away,
+                                         {sx * field.half_width(), hl});
+  loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  const Vec2 target{0.0, hl};
+  // The pusher-target line: the shot should cross it at D_s from the pusher.
+  const double lx = target.x - pusher.x, ly = target.y - pusher.y;
+  const double llen = std::hypot(lx, ly);
+  const double ux = lx / llen, uy = ly / llen;
+  auto side = [&](double x, double y) { return ux * (y - pusher.y) - uy * (x - pusher.x); };
+  bool kicked = false, crossed_line = false;
+  double prev_side = 0.0;
+  Trial t;
+  const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration +
+                     req.config.number("corner.duration") + 5.0;
+  while (loop.time() < cap) {
+    loop.tick();
+    const auto& b = loop.world().state().ball;
+    for (const auto& e : loop.engine_events())
+      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.id == 4 && e.how == engine::TouchHow::Kick)
+        kicked = true;
+    if (kicked && !crossed_line) {
+      const double s = side(b.x, b.y);
+      if (prev_side != 0.0 && (s > 0) != (prev_side > 0)) {
+        crossed_line = true;
+        const double along = ux * (b.x - pusher.x) + uy * (b.y - pusher.y);
+        if (std::fabs(along - req.shot_distance) > req.discard) {
+          t.result = Trial::Result::Discarded;
+          return t;
+        }
+      }
+      prev_side = s;
+    }
+    for (const auto& e : loop.engine_events()) {
+      if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal && e.y > 0 && crossed_line) {
+        t.result = Trial::Result::Kept;
+        t.offset = std::fabs(e.x - target.x);
+        return t;
+      }
+    }
+    if (loop.referee().play_mode() == referee::PlayMode::Stopped && kicked) break;
+  }
+  t.result = Trial::Result::Missed;
+  return t;
+}
+
+}  // namespace
+
+json run_push_accuracy(const PushAccuracyRequest& req) {
+  if (req.trials < 1) throw InputError("--trials must be >= 1");
+  const auto situations = req.situations.empty() ? default_push_accuracy_situations() : req.situations;
+  load_team(req.team, req.config);
+  std::vector<Trial> trials(situations.size() * static_cast<std::size_t>(req.trials));
+  const auto start = std::chrono::steady_clock::now();
+  tbb::task_arena arena(std::max(1, req.threads));
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, trials.size(), [&](std::size_t i) {
+      const std::size_t s = i / static_cast<std::size_t>(req.trials);
+      trials[i] = run_trial(req, situations[s], static_cast<int>(i % static_cast<std::size_t>(req.trials)),
+                            static_cast<int>(s));
+    });
+  });
+  json rows = json::array();
+  std::vector<double> all;
+  for (std::size_t s = 0; s < situations.size(); ++s) {
+    std::vector<double> offsets;
+    int discarded = 0, missed = 0;
+    for (int k = 0; k < req.trials; ++k) {
+      const Trial& t = trials[s * static_cast<std::size_t>(req.trials) + static_cast<std::size_t>(k)];
+      if (t.result == Trial::Result::Kept) offsets.push_back(t.offset);
+      else if (t.result == Trial::Result::Discarded) ++discarded;
+      else ++missed;
+    }
+    all.insert(all.end(), offsets.begin(), offsets.end());
+    rows.push_back({{"name", situations[s].name},
+                    {"pusher", {{"x", situations[s].corner_x_sign * situations[s].pusher_x},
+                                {"dist_from_goal_line", situations[s].pusher_dist}}},
+                    {"kept", offsets.size()},
+                    {"discarded", discarded},
+                    {"missed", missed},
+                    {"mean_abs_offset_m", mean(offsets)},
+                    {"median_abs_offset_m", median(offsets)},
+                    {"offsets_m", offsets}});
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {{"schema", "mslsim.experiment.push_accuracy/1"},
+          {"seed", req.seed},
+          {"episodes", trials.size()},
+          {"config_hash", req.config.hash()},
+          {"shot_distance_m", req.shot_distance},
+          {"discard_m", req.discard},
+          {"situations", rows},
+          {"mean_abs_offset_m", mean(all)},
+          {"thesis_mean_abs_offset_m", 0.14},
+          {"timing", {{"wall_s", wall}}}};
+}
+
+}  // namespace mslsim
