@@ -66,7 +66,7 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
     loop.tick();
     const auto& b = loop.world().state().ball;
     for (const auto& e : loop.engine_events())
-      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.id == 4 && e.how == engine::TouchHow::Kick)
+      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick)
         kicked = true;
     if (kicked && !crossed_line) {
       const double s = side(b.x, b.y);
