@@ -5,6 +5,13 @@ add_library(agents STATIC
   world_model.cpp
   role_assignment.cpp
   skill_selector.cpp
+  motion.cpp
+  scene.cpp
+  skill_rankings.cpp
+  push_play.cpp
+  role_behaviours.cpp
+  set_plays.cpp
+  team_agent.cpp
 )
 target_include_directories(agents PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(agents PUBLIC strategy messages PRIVATE mslsim_flags)

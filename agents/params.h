@@ -138,39 +138,45 @@ struct PushParams {
   PartialRankingParams dist;         // POI to target distance, m
   PartialRankingParams push_angle;   // |phi_push|, rad
   PartialRankingParams orientation;  // |phi_orient|, rad
-  double trapezium_goal_half_width = 0.0;   // m, half width of the pusher trapezium at the goal line
-  double trapezium_far_half_width = 0.0;    // m, half width at its far side
-  double trapezium_depth = 0.0;             // m from the goal line into the field
-  double min_shooter_pusher_dist = 0.0;     // m, before the shot
-  double max_pusher_speed = 0.0;            // m/s, before the shot
-  double accuracy_angle = 0.0;              // rad: trapezium expansion of the ball's free path
-  double free_path_half_width = 0.0;        // m at the start of a free-path trapezium
-  double poi_min_dist = 0.0;                // m from the pusher along the pusher-target line
-  double poi_max_dist = 0.0;                // m
-  int poi_count = 0;                        // candidate POIs on that line
-  double shot_speed = 0.0;                  // m/s of the pass to the POI
-  double ball_arrival_speed_min = 0.0;      // m/s: the pass must still roll this fast at the POI
-  double target_behind = 0.0;               // m: velocity limiting target projected behind the POI
-  double dynamic_push_speed = 0.0;          // m/s wanted after a dynamic push (0: static only)
-  double dynamic_min_time = 0.0;            // s of ball travel needed to try a dynamic push
-  double pre_orient_dist = 0.0;             // m: the pre-orientation spot's distance from the target
-  double finished_margin = 0.0;             // m added to (robot radius + ball diameter), §3.3.2.1
-  double target_inset = 0.0;                // m: the target stays this far inside a post
+  double zone_goal_half_width = 0.0;  // m, half width of the pusher trapezium at the goal line
+  double zone_far_half_width = 0.0;   // m, half width at its far side
+  double zone_depth = 0.0;            // m from the goal line into the field
+  double min_shooter_pusher_dist = 0.0;  // m, before the shot
+  double max_pusher_speed = 0.0;         // m/s, before the shot
+  double accuracy_offset = 0.0;   // m: the push's average offset (thesis §5.1: 0.14) ...
+  double accuracy_distance = 0.0; // m: ... at this distance; gives the trapezium expansion (3.26)
+  int poi_count = 0;              // candidate POIs on the pusher-target line (push mu-field)
+  double poi_min_dist = 0.0;      // m: the nearest candidate's distance from the pusher ...
+  double poi_max_dist = 0.0;      // m: ... and the farthest (thesis §5.1 fixes D_s = 1.2 m)
+  double arrival_speed = 0.0;     // m/s the pass should still have at the POI
+  double target_behind = 0.0;     // m: velocity limiting target projected behind the POI (§4.4)
+  double dynamic_push_speed = 0.0;  // m/s wanted after a dynamic push (time-velocity planner)
+  double finished_margin = 0.0;   // m added to (robot radius + ball diameter), §3.3.2.1 cond. 4
+  double target_inset = 0.0;      // m: the goal target stays this far inside a post
+  double ready_dist = 0.0;        // m: the pusher is in its pre-orientation pose within this ...
+  double ready_angle = 0.0;       // rad: ... and this
+  double ready_timeout = 0.0;     // s after START the shooter waits at most for the pusher
 };
 
-// agents.skill_selector.*: rankings x weights, hysteresis (thesis §2.2.2.1).
+// agents.skill_selector.*: rankings x weights, hysteresis (thesis §2.2.2.1). The thesis gives
+// only the push ranking; the others are sums of partial rankings (3.2) over our measures.
 struct SkillSelectorParams {
   SkillValues weights{};
   double hysteresis = 0.0;
-  PartialRankingParams shoot_dist;       // distance to the goal, m
-  PartialRankingParams shoot_open;       // 1 - open fraction of the goal seen from the ball
-  PartialRankingParams pass_dist;        // pass length, m
-  PartialRankingParams pass_gain;        // receiver's distance to goal minus the passer's... m
-  PartialRankingParams dribble_block;    // nearest opponent ahead, m (ranking falls as it closes)
-  PartialRankingParams lob_dist;         // lob distance to the goal, m (how far from the ideal)
-  PartialRankingParams receive_dist;     // ball to receiver's reach, m
-  double lob_ideal_dist = 0.0;           // m: best lob shot distance
-  double lob_blocker_dist = 0.0;         // m: an opponent this close on the line makes the lob useful
+  PartialRankingParams shoot_dist;   // ball to goal distance, m
+  double shoot_open_max = 0.0;       // ranking for a fully open goal mouth
+  int goal_samples = 0;              // points across the goal mouth for the open fraction
+  PartialRankingParams pass_dist;    // pass length, m
+  double pass_receiver_weight = 0.0; // x the receiver's shoot ranking
+  double pass_min_dist = 0.0;        // m: a shorter pass is no pass
+  double dribble_max = 0.0;          // ranking with free space ahead
+  double dribble_free_dist = 0.0;    // m of free space ahead for the full dribble ranking
+  double dribble_limit = 0.0;        // m: stop dribbling this far from where the ball was caught
+  PartialRankingParams lob_dist;     // |distance to goal - lob_ideal_dist|, m
+  double lob_ideal_dist = 0.0;       // m
+  double lob_blocked_max = 0.0;      // x (1 - open fraction): a lob helps when the shot is blocked
+  PartialRankingParams receive_offset;  // ball path's distance from the receiver, m
+  PartialRankingParams receive_speed;   // ball speed relative to the receiver, m/s
 };
 
 // agents.kick.*: kick speeds.
@@ -182,6 +188,14 @@ struct KickParams {
   double lob_speed = 0.0;       // m/s
   double lob_angle = 0.0;       // rad
   double aim_tolerance = 0.0;   // rad of heading error allowed when kicking
+  double detect_speed = 0.0;    // m/s: the ball moving this fast away from the kicker: kicked
+  double reach = 0.0;           // m from the front face within which a placed ball is kicked
+};
+
+// agents.defence.*: the defenders' positions.
+struct DefenceParams {
+  double block_dist = 0.0;  // m from the own goal centre on the ball-goal line (defender main)
+  double mark_dist = 0.0;   // m from a marked opponent, goal-side (defender assists)
 };
 
 // agents.motion.*: from a target to a drive command.
@@ -207,6 +221,7 @@ struct SetPlayParams {
   double taker_wait = 0.0;        // s after START before the taker kicks (receivers settle)
   double corner_receiver_dist = 0.0;  // m: receiver / pusher spot's distance from the goal line
   double corner_receiver_x = 0.0;     // m: its lateral offset from the centre, towards the ball
+  double retouch_lock = 0.0;      // s the taker stays off the ball after its kick (double touch)
 };
 
 // agents.mufield.*: the attacker-assist mu-field (thesis Fig. 2.12).
@@ -234,6 +249,7 @@ struct AgentParams {
   KickParams kick;
   MotionParams motion;
   KeeperParams goalkeeper;
+  DefenceParams defence;
   SetPlayParams set_play;
   AssistFieldParams mufield;
 };

@@ -1,0 +1,99 @@
+// The agents' public surface (DESIGN §1): one TeamAgent runs the five robots of a team, each
+// with the thesis' stack (§2.2.2): Observation -> WorldModel -> RoleAssignment -> role
+// behaviour / SkillSelector -> Action -> motion -> DriveCommand (robot frame). It sees the
+// world only through observations and referee commands, and acts only through drive commands.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "agents/params.h"
+#include "engine/field_geometry.h"
+#include "engine/messages.h"
+
+namespace mslsim::agents {
+
+// What a robot is doing (DESIGN §5: snake_case names containing the skill they serve).
+enum class ActionKind : std::uint8_t {
+  Idle,             // "idle": no role (out of play) or the game is stopped
+  Stop,             // "stop": standing still at STOP, half time, end
+  MoveTo,           // "move_to": to a pose with obstacle-avoiding sub-targets
+  SetPlayPosition,  // "move_to_set_play": positioning before START
+  InterceptBall,    // "intercept_ball": get a free ball with the handler
+  Receive,          // "receive": intercept a pass with the handler (orient to the ball)
+  Shoot,            // "turn_and_shoot": aim at the goal and kick
+  Pass,             // "pass": aim at a team-mate and kick flat
+  PassForPush,      // "push_pass": the shooter's pass to the POI of a team-mate's push
+  Lob,              // "lob_shot": a lob at the goal
+  Dribble,          // "dribble": carry the ball towards the goal
+  PreOrient,        // "pre_orient": the pusher waits in its pre-orientation pose (§3.2)
+  PushStatic,       // "push_static": the pusher stands at the POI at impact
+  PushDynamic,      // "push_dynamic": the pusher moves through the POI at impact
+  KeeperCover,      // "keeper_cover": on the ball-goal line
+  KeeperSave,       // "keeper_save": intercepting a shot
+  DefendBlock,      // "defend_block": on the ball-goal line ahead of the keeper
+  DefendMark,       // "defend_mark": marking an opponent
+  AssistPosition,   // "assist_move_to": the attacker assist's mu-field spot
+};
+std::string_view to_string(ActionKind a);
+
+struct RobotStatus {
+  bool active = false;
+  std::optional<Role> role;
+  ActionKind action = ActionKind::Idle;
+  std::optional<Skill> skill;  // the attacker main's current skill
+};
+std::string_view role_name(const RobotStatus& s);  // "" when no role
+
+// A role or action change, with the rankings that decided (DESIGN §5 `role` / `action` events).
+struct DecisionEvent {
+  enum class Kind : std::uint8_t { Role, Action } kind = Kind::Action;
+  double t = 0.0;
+  int id = 0;
+  std::string_view from;  // static names (to_string of Role / ActionKind); "" = none
+  std::string_view to;
+  bool has_rankings = false;  // skill-selector decisions carry their rankings
+  SkillValues rankings{};     // unweighted, [0, 1]
+  SkillValues weighted{};     // x agents.skill_selector.weights
+};
+
+class TeamAgent {
+ public:
+  TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed);
+  ~TeamAgent();
+  TeamAgent(TeamAgent&&) noexcept;
+  TeamAgent& operator=(TeamAgent&&) noexcept;
+  TeamAgent(const TeamAgent&) = delete;
+  TeamAgent& operator=(const TeamAgent&) = delete;
+
+  Team team() const;
+
+  void on_refbox(const RefboxCommand& command);
+  // A vision frame for one of this team's robots (obs.team must be this team).
+  void on_observation(const Observation& obs);
+  // One strategy/motion step at simulated time t; the commands for robots 1..5 (index id - 1).
+  // Layers below the strategy rate keep their last output between their own ticks.
+  std::array<DriveCommand, kRobotsPerTeam> tick(double t);
+
+  RobotStatus status(int id) const;
+  // Role and action changes made by the last tick().
+  std::span<const DecisionEvent> decisions() const;
+
+  // The corner benchmark's strategy for this team's active corners (default auto).
+  void set_corner_strategy(CornerStrategy s);
+  // The skill the corner taker chose at the last active corner (push or pass), if any.
+  std::optional<Skill> corner_choice() const;
+
+  // The online ball-deceleration estimate of robot id's worldmodel, if it has one.
+  std::optional<double> bdf_estimate(int id) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mslsim::agents

@@ -1,0 +1,108 @@
+#include "agents/motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mslsim::agents {
+
+V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
+              double inflate) {
+  const V2 d = to - from;
+  const double len = d.norm();
+  if (len <= 0.0) return to;
+  const V2 u = d / len;
+  const V2 n(-u.y(), u.x());
+  double first = std::numeric_limits<double>::infinity();
+  const strategy::Circle* hit = nullptr;
+  for (const strategy::Circle& c : obstacles) {
+    const double r = c.radius + inflate;
+    const V2 rel = c.centre - from;
+    const double along = rel.dot(u);
+    const double across = rel.dot(n);
+    if (std::abs(across) >= r) continue;
+    if (along < 0.0 || along > len + r) continue;
+    // Targets inside an obstacle's zone cannot be avoided; the robot at its edge neither.
+    if ((to - c.centre).norm() < r || rel.norm() < r) continue;
+    if (along < first) {
+      first = along;
+      hit = &c;
+    }
+  }
+  if (hit == nullptr) return to;
+  const double r = hit->radius + inflate;
+  const V2 rel = hit->centre - from;
+  const double across = rel.dot(n);
+  // Pass on the side away from the obstacle's centre, a little wider than the zone.
+  const double side = across > 0.0 ? -1.0 : 1.0;
+  constexpr double kWiden = 1.05;  // pass just outside the inflated zone, not along its edge
+  return hit->centre + n * (side * r * kWiden);
+}
+
+double approach_speed(double dist, double vmax, double amax, double gain) {
+  if (dist <= 0.0) return 0.0;
+  return std::min({vmax, std::sqrt(2.0 * amax * dist), gain * dist});
+}
+
+double turn_rate(double error, double omega_max, double alpha_max, double gain) {
+  const double mag = std::min({omega_max, std::sqrt(2.0 * alpha_max * std::abs(error)),
+                               gain * std::abs(error)});
+  return error >= 0.0 ? mag : -mag;
+}
+
+V2 clip_with_ball(const V2& v, double forward, double sideways) {
+  // Each component within its limit, keeping the direction (scale the whole vector).
+  double scale = 1.0;
+  const double fx = v.x() > 0.0 ? forward : sideways;
+  if (std::abs(v.x()) > fx) scale = std::min(scale, fx / std::abs(v.x()));
+  if (std::abs(v.y()) > sideways) scale = std::min(scale, sideways / std::abs(v.y()));
+  return v * scale;
+}
+
+DriveCommand drive(const MotionGoal& goal, const SelfState& self,
+                   std::span<const strategy::Circle> obstacles, const MotionParams& motion,
+                   const RobotBelief& robot, const FieldGeometry& field) {
+  DriveCommand cmd;
+  cmd.handler_on = goal.handler_on;
+  cmd.kick = goal.kick;
+  cmd.kick_speed = goal.kick_speed;
+  cmd.kick_lob_angle = goal.kick_lob_angle;
+  const double vmax = std::min(robot.max_speed, goal.speed_limit);
+
+  V2 v = V2::Zero();
+  if (goal.velocity_mode) {
+    v = goal.velocity;
+    const double s = v.norm();
+    if (s > vmax) v *= vmax / s;
+  } else {
+    // Keep the target on the field plus the margin the robots may use outside the lines.
+    V2 target = goal.target;
+    const double hx = field.half_width() + motion.field_margin;
+    const double hy = field.half_length() + motion.field_margin;
+    target.x() = std::clamp(target.x(), -hx, hx);
+    target.y() = std::clamp(target.y(), -hy, hy);
+    const V2 via = goal.avoid_obstacles
+                       ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance)
+                       : target;
+    const double to_via = (via - self.pos).norm();
+    // Through a sub-target the robot need not stop: brake only for the remaining path.
+    const double remaining = to_via + (target - via).norm();
+    if (to_via > motion.arrive_tolerance * 0.5 || remaining > motion.arrive_tolerance * 0.5) {
+      const double speed = approach_speed(remaining, vmax, robot.max_accel, motion.position_gain);
+      if (to_via > 0.0) v = (via - self.pos) / to_via * speed;
+    }
+  }
+
+  V2 v_robot = to_robot_frame(v, self.theta);
+  double omega_max = robot.max_omega;
+  if (self.has_ball) {
+    v_robot = clip_with_ball(v_robot, robot.with_ball_forward, robot.with_ball_sideways);
+    omega_max = robot.with_ball_omega;
+  }
+  cmd.vx = v_robot.x();
+  cmd.vy = v_robot.y();
+  cmd.omega = turn_rate(wrap_angle(goal.heading - self.theta), omega_max, robot.max_alpha,
+                        motion.heading_gain);
+  return cmd;
+}
+
+}  // namespace mslsim::agents

@@ -1,0 +1,57 @@
+// From an action's goal to a drive command (thesis §2.2.2.2 sub-target planner, §2.2.3
+// trapezoidal motion, §4.4 velocity limiting): team frame in, robot frame out.
+#pragma once
+
+#include <limits>
+#include <span>
+
+#include "agents/params.h"
+#include "agents/team_frame.h"
+#include "engine/field_geometry.h"
+#include "engine/messages.h"
+#include "strategy/strategy.h"
+
+namespace mslsim::agents {
+
+struct MotionGoal {
+  V2 target = V2::Zero();      // team frame
+  double heading = 0.0;        // team frame
+  // Velocity mode: command this velocity (team frame) instead of driving to `target` — the
+  // pusher's velocity limiting (4.16) and the time-and-velocity planner produce it.
+  bool velocity_mode = false;
+  V2 velocity = V2::Zero();
+  double speed_limit = std::numeric_limits<double>::infinity();  // m/s, below the robot's own
+  bool avoid_obstacles = true;
+  bool handler_on = true;
+  bool kick = false;
+  double kick_speed = 0.0;
+  double kick_lob_angle = 0.0;
+};
+
+struct SelfState {
+  V2 pos = V2::Zero();
+  V2 vel = V2::Zero();
+  double theta = 0.0;
+  bool has_ball = false;
+};
+
+// The first obstacle (inflated by the robot's radius and the clearance) on the straight path
+// gives a sub-target beside it, on the side that deviates least; else the target itself.
+V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
+              double inflate);
+
+// Speed towards a point at `dist` that brakes to rest there (the trapezoidal planner's cases in
+// closed form: cruise at vmax, brake at amax), linear near the target for a calm arrival.
+double approach_speed(double dist, double vmax, double amax, double gain);
+
+// Rotation speed towards a heading error with the same shape.
+double turn_rate(double error, double omega_max, double alpha_max, double gain);
+
+// Clip a robot-frame velocity to the with-ball limits (forward / sideways and backwards).
+V2 clip_with_ball(const V2& v_robot, double forward, double sideways);
+
+DriveCommand drive(const MotionGoal& goal, const SelfState& self,
+                   std::span<const strategy::Circle> obstacles, const MotionParams& motion,
+                   const RobotBelief& robot, const FieldGeometry& field);
+
+}  // namespace mslsim::agents

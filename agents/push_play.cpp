@@ -1,0 +1,294 @@
+#include "agents/push_play.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "agents/housing.h"
+#include "agents/skill_rankings.h"
+
+namespace mslsim::agents {
+
+namespace {
+
+// Resolution of the scans for where a rolling ball can be met; strategy::ball_intercept refines
+// the crossing by bisection, so this only has to be finer than the robot's reaction.
+constexpr double kInterceptScanStep = 0.02;  // s
+
+strategy::ImpactModel impact_model(const AgentParams& p) {
+  return p.model.impact == ImpactBelief::Rigid ? strategy::ImpactModel::Rigid
+                                                : strategy::ImpactModel::Thesis;
+}
+
+double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
+}  // namespace
+
+SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_radius) {
+  static const auto surfaces = push_surfaces();
+  SurfacePose sp;
+  sp.surface = surface;
+  sp.pose = strategy::pose_for_push(poi, phi_s, surfaces[surface], ball_radius);
+  return sp;
+}
+
+SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
+  SurfacePose best;
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kPushSurfaceCount; ++i) {
+    const SurfacePose sp = surface_pose(i, poi, phi_s, ball_radius);
+    const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
+    if (turn < least) {
+      least = turn;
+      best = sp;
+    }
+  }
+  return best;
+}
+
+PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
+  const AgentParams& p = *s.params;
+  const double r_ball = p.robot.ball_radius;
+  const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
+  PushStep step;
+  step.goal.handler_on = false;  // a push, not a capture
+  step.goal.avoid_obstacles = false;
+
+  if (!task.shot) {
+    // §3.2 pre-orienting: the static-push orientation for the planned pass, at the spot.
+    const strategy::PushSolution st =
+        strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
+    const double phi = st.feasible ? st.phi_s : 0.0;
+    if (task.surface < 0) task.surface = best_surface(task.planned_poi, phi, s.self.theta, r_ball).surface;
+    const SurfacePose sp = surface_pose(task.surface, task.planned_poi, phi, r_ball);
+    step.action = ActionKind::PreOrient;
+    step.goal.target = task.spot;
+    step.goal.heading = sp.pose.heading;
+    step.goal.avoid_obstacles = true;
+    step.poi = task.planned_poi;
+    return step;
+  }
+
+  // §3.3.2.1 condition 1: the opponent took the ball.
+  if (intercepted) {
+    step.status = PushStatus::Aborted;
+    step.reason = "intercepted";
+    return step;
+  }
+  if (!s.ball.valid) {
+    step.status = PushStatus::Aborted;
+    step.reason = "ball_lost";
+    return step;
+  }
+  // Condition 4: the ball came within the threshold and left again.
+  const double threshold = p.robot.radius + 2.0 * r_ball + p.push.finished_margin;
+  const double d_ball = (s.ball.pos - s.self.pos).norm();
+  if (d_ball < threshold) task.was_close = true;
+  if (task.was_close) {
+    step.action = ActionKind::PushDynamic;
+    step.goal.target = s.self.pos;
+    step.goal.heading = s.self.theta;
+    if (d_ball > threshold) {
+      step.status = PushStatus::Finished;
+      step.reason = "pushed";
+    }
+    return step;
+  }
+
+  // The POI: where the ball's path crosses the line from the pusher to the target.
+  const double speed = s.ball.vel.norm();
+  const V2 to_target = task.target - s.self.pos;
+  if (speed <= 0.0 || to_target.norm() <= 0.0) {
+    step.status = PushStatus::Aborted;
+    step.reason = "ball_stopped";
+    return step;
+  }
+  const V2 u = s.ball.vel / speed;
+  const V2 w = to_target.normalized();
+  const double denom = u.x() * w.y() - u.y() * w.x();
+  const V2 rel = s.self.pos - s.ball.pos;
+  // ball + a u = self + b w  ->  a = cross(rel, w) / cross(u, w)
+  const double a = denom != 0.0 ? (rel.x() * w.y() - rel.y() * w.x()) / denom : -1.0;
+  const double b = denom != 0.0 ? (rel.x() * u.y() - rel.y() * u.x()) / denom : 0.0;
+  // Condition 2: no crossing ahead of the ball (it moved past the POI), or it stops before.
+  if (a <= 0.0 || b < -p.robot.radius) {
+    step.status = PushStatus::Aborted;
+    step.reason = "ball_past_poi";
+    return step;
+  }
+  const V2 poi = s.ball.pos + u * a;
+  const strategy::BallTravel travel = strategy::ball_time_to_distance(s.ball_motion(), a, s.ball_belief());
+  if (!travel.reached) {
+    step.status = PushStatus::Aborted;
+    step.reason = "ball_stops_before_poi";
+    return step;
+  }
+  const double t_bp = travel.time;
+  const strategy::BallMotion at_poi = strategy::predict_ball(s.ball_motion(), t_bp, s.ball_belief());
+  const V2 v1 = at_poi.vel;
+  const V2 v2_dir = task.target - poi;
+  step.poi = poi;
+  step.t_ball_to_poi = t_bp;
+
+  // Condition 3: the hard conditions of §3.3.1.2 that hold during the whole push.
+  {
+    strategy::PushSituation ps = push_situation(s, task.shooter, task.shooter_id,
+                                                {s.self.pos, s.self.theta}, s.self.vel, s.self_id,
+                                                task.target, true);
+    ps.poi = poi;
+    ps.surfaces = push_surfaces_vector();
+    const strategy::PushRanking r = strategy::push_ranking(ps, push_ranking_params(p, *s.field));
+    if (r.failed != strategy::PushHardCondition::None) {
+      step.status = PushStatus::Aborted;
+      step.reason = strategy::to_string(r.failed);
+      return step;
+    }
+  }
+
+  // The surface rotation: static push first; then, for the velocity the robot will have, the
+  // push angle (the thesis' Alg. 3.1 replaced by the exact search).
+  const strategy::PushSolution st = strategy::solve_static_push(v1, v2_dir, coeffs);
+  double phi = st.feasible ? st.phi_s : 0.0;
+  if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, r_ball).surface;
+  SurfacePose sp = surface_pose(task.surface, poi, phi, r_ball);
+
+  if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0) {
+    const strategy::PushSolution dyn = strategy::solve_dynamic_push(
+        v1, v2_dir.normalized() * p.push.dynamic_push_speed, impact_model(p), coeffs);
+    if (dyn.feasible) {
+      sp = best_surface(poi, dyn.phi_s, s.self.theta, r_ball);
+      strategy::TrajectoryRequest req;
+      req.from.pos = s.self.pos;
+      req.from.vel = s.self.vel;
+      req.to.pos = sp.pose.pos;
+      req.to.vel = dyn.vr;
+      req.time = t_bp;
+      req.vmax = p.robot.max_speed;
+      req.amax = p.robot.max_accel;
+      const strategy::Trajectory traj = strategy::plan_trajectory(req);
+      const double lookahead = std::min(traj.duration, 1.0 / p.rates.strategy_hz);
+      step.action = ActionKind::PushDynamic;
+      step.goal.velocity_mode = true;
+      step.goal.velocity = traj.at(lookahead).vel;
+      step.goal.heading = sp.pose.heading;
+      return step;
+    }
+  }
+
+  // Velocity limiting (4.16): reach the POI pose when the ball does, target projected behind.
+  strategy::VelocityLimit vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
+  if (vl.speed > 0.0) {
+    strategy::PushAngleRequest req;
+    req.v1 = v1;
+    req.v2 = v2_dir;
+    req.vr = vl.velocity;
+    req.model = impact_model(p);
+    req.coeffs = coeffs;
+    req.method = strategy::PushAngleMethod::Search;
+    const strategy::PushSolution pa = strategy::solve_push_angle(req);
+    if (pa.feasible) {
+      phi = pa.phi_s;
+      sp = surface_pose(task.surface, poi, phi, r_ball);
+      vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
+    }
+  }
+  const double dist = (sp.pose.pos - s.self.pos).norm();
+  step.goal.heading = sp.pose.heading;
+  if (dist <= p.motion.arrive_tolerance) {
+    step.action = ActionKind::PushStatic;  // waiting at the POI: the ball comes to the robot
+    step.goal.target = sp.pose.pos;
+  } else {
+    step.action = ActionKind::PushDynamic;
+    step.goal.velocity_mode = true;
+    step.goal.velocity = vl.velocity;
+  }
+  return step;
+}
+
+ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted) {
+  const AgentParams& p = *s.params;
+  ReceiveStep step;
+  step.goal.handler_on = true;
+  if (s.self.has_ball) {
+    step.done = true;
+    step.goal.target = s.self.pos;
+    step.goal.heading = s.self.theta;
+    return step;
+  }
+  if (!s.ball.valid) {
+    step.goal.target = spot;
+    step.goal.heading = s.self.theta;
+    step.missed = shot;
+    return step;
+  }
+  if (!shot) {
+    step.goal.target = spot;
+    step.goal.heading = heading_to(s.self.pos, s.ball.pos);
+    return step;
+  }
+  if (intercepted) {
+    step.missed = true;
+    return step;
+  }
+  const double speed = s.ball.vel.norm();
+  if (speed < p.kick.detect_speed) {
+    // The pass died: go and take it like a free ball.
+    step.goal = intercept_ball_goal(s);
+    return step;
+  }
+  const V2 u = s.ball.vel / speed;
+  strategy::RobotReach reach;
+  reach.pos = s.self.pos;
+  reach.vel = s.self.vel;
+  reach.reach_radius = p.robot.front_offset + p.robot.ball_radius;
+  reach.vmax = p.robot.max_speed;
+  reach.amax = p.robot.max_accel;
+  const double horizon = strategy::ball_stop_time(s.ball_motion(), s.ball_belief());
+  const strategy::BallIntercept hit =
+      strategy::ball_intercept(s.ball_motion(), s.ball_belief(), reach, horizon, kInterceptScanStep);
+  const V2 meet = hit.found ? hit.point : s.ball.pos + u * strategy::ball_stop_distance(s.ball_motion(), s.ball_belief());
+  // Mouth towards the ball, centre behind the meeting point along the ball's path.
+  step.goal.target = meet + u * (p.robot.front_offset + p.robot.ball_radius);
+  step.goal.heading = std::atan2(-u.y(), -u.x());
+  step.goal.avoid_obstacles = false;
+  // The ball passed the receiver without being caught.
+  if ((s.self.pos - s.ball.pos).dot(u) < -p.robot.radius && !hit.found) step.missed = true;
+  return step;
+}
+
+MotionGoal intercept_ball_goal(const Scene& s) {
+  const AgentParams& p = *s.params;
+  MotionGoal g;
+  g.handler_on = true;
+  const double mouth = p.robot.front_offset + p.robot.ball_radius;
+  if (!s.ball.valid) {
+    g.target = s.self.pos;
+    g.heading = s.self.theta;
+    return g;
+  }
+  V2 ball = s.ball.pos;
+  const double speed = s.ball.vel.norm();
+  if (speed >= p.kick.detect_speed) {
+    strategy::RobotReach reach;
+    reach.pos = s.self.pos;
+    reach.vel = s.self.vel;
+    reach.reach_radius = mouth;
+    reach.vmax = p.robot.max_speed;
+    reach.amax = p.robot.max_accel;
+    const double horizon = strategy::ball_stop_time(s.ball_motion(), s.ball_belief());
+    const strategy::BallIntercept hit =
+        strategy::ball_intercept(s.ball_motion(), s.ball_belief(), reach, horizon, kInterceptScanStep);
+    ball = hit.found ? hit.point
+                     : strategy::predict_ball(s.ball_motion(), horizon, s.ball_belief()).pos;
+  }
+  const V2 to_ball = ball - s.self.pos;
+  const double d = to_ball.norm();
+  const V2 dir = d > 0.0 ? V2(to_ball / d) : V2(std::cos(s.self.theta), std::sin(s.self.theta));
+  g.target = ball - dir * mouth;
+  g.heading = std::atan2(dir.y(), dir.x());
+  // The ball itself is no obstacle, the robots are.
+  g.avoid_obstacles = d > 2.0 * mouth;
+  return g;
+}
+
+}  // namespace mslsim::agents

@@ -1,0 +1,64 @@
+// The push of thesis chapter 3 from the pusher's side (§3.3.2, Fig. 3.4): pre-orienting before
+// the shot (§3.2), then each tick the POI where the ball's path crosses the line from the pusher
+// to the target, the reversed impact model for the surface rotation (static push, or the push
+// angle for the robot's own velocity: the dynamic push), (3.28) for the pose, and the motion by
+// velocity limiting (4.16) or the time-and-velocity planner; ended by the four finished
+// conditions of §3.3.2.1. The receiver's side of a ball-handling pass is here too.
+#pragma once
+
+#include <string_view>
+
+#include "agents/agents.h"
+#include "agents/motion.h"
+#include "agents/scene.h"
+
+namespace mslsim::agents {
+
+struct PushTask {
+  V2 target = V2::Zero();       // where the pushed ball should go (team frame)
+  V2 planned_poi = V2::Zero();  // the shooter's POI
+  V2 shooter = V2::Zero();      // where the pass comes from
+  V2 spot = V2::Zero();         // the pre-orientation location (§3.2)
+  int shooter_id = 0;
+  bool shot = false;            // the pass is on its way
+  int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
+  bool was_close = false;       // finished condition 4: the ball came within the threshold
+};
+
+enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
+
+struct PushStep {
+  ActionKind action = ActionKind::PreOrient;
+  MotionGoal goal;
+  PushStatus status = PushStatus::Running;
+  std::string_view reason;  // why it finished or aborted
+  V2 poi = V2::Zero();
+  double t_ball_to_poi = 0.0;
+};
+
+// One tick of the pusher. `intercepted` is the worldmodel's flag (condition 1).
+PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted);
+
+// The surface (index) and pose that give the surface rotation phi_s with the least rotation
+// from the robot's current heading.
+struct SurfacePose {
+  int surface = 0;
+  strategy::RobotPose pose;
+};
+SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius);
+SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_radius);
+
+// The receiver of a flat pass (ball handling): face the ball, then move onto its path with
+// the mouth towards it (§1.2: little speed across the ball's path).
+struct ReceiveStep {
+  ActionKind action = ActionKind::Receive;
+  MotionGoal goal;
+  bool done = false;    // holding the ball
+  bool missed = false;  // the ball passed or stopped out of reach, or was intercepted
+};
+ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted);
+
+// Going for a free ball with the handler: the earliest point the robot can reach on its path.
+MotionGoal intercept_ball_goal(const Scene& s);
+
+}  // namespace mslsim::agents

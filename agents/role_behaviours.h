@@ -1,0 +1,40 @@
+// The behaviours of the roles without the ball (thesis §2.2.2.1): the goalkeeper covers the
+// ball-goal line and saves shots, the defenders block and mark, the attacker assist takes the
+// best spot of its mu-field (thesis Fig. 2.12).
+#pragma once
+
+#include <optional>
+
+#include "agents/agents.h"
+#include "agents/motion.h"
+#include "agents/scene.h"
+
+namespace mslsim::agents {
+
+struct BehaviourStep {
+  ActionKind action = ActionKind::MoveTo;
+  MotionGoal goal;
+};
+
+// Keeper: on the line `line_depth` in front of the goal, on the ball-goal-centre line; when a
+// shot heads for the goal, where its path crosses that line.
+BehaviourStep goalkeeper_step(const Scene& s);
+// True when the ball's path crosses the own goal line between the posts (with a ball radius).
+bool shot_on_own_goal(const Scene& s);
+
+// Defender main: on the ball-own-goal line, block_dist from the goal centre.
+BehaviourStep defender_block_step(const Scene& s);
+// Defender assist (k = 0) and assist 2 (k = 1): goal-side of the k-th most dangerous opponent
+// (nearest to our goal, the ball carrier excluded).
+BehaviourStep defender_mark_step(const Scene& s, int k);
+// The spot a marking defender wants (for role matching); the block spot likewise.
+V2 mark_spot(const Scene& s, int k);
+V2 block_spot(const Scene& s);
+
+// The attacker-assist mu-field (Fig. 2.12): near the opponent goal, free lines to the ball and
+// the goal, away from opponents and not too near the ball. Evaluated on a coarse grid over the
+// opponent half; returns the best local maximum.
+V2 assist_spot(const Scene& s);
+strategy::MuField assist_field(const Scene& s);
+
+}  // namespace mslsim::agents

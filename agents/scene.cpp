@@ -1,0 +1,63 @@
+#include "agents/scene.h"
+
+#include <algorithm>
+
+namespace mslsim::agents {
+
+void build_scene(Scene& s, const WorldModel& wm, double t, const AgentParams& params,
+                 const FieldGeometry& field) {
+  s.t = t;
+  s.field = &field;
+  s.params = &params;
+  s.self_id = wm.self_id();
+  s.self = {wm.self_pos(), wm.self_vel(), wm.self_theta(), wm.has_ball()};
+  s.ball = wm.ball();
+  s.bdf = wm.bdf();
+  s.mates = wm.teammates();
+  s.opponents.clear();
+  s.obstacles.clear();
+  for (const RobotTrack& o : wm.opponents()) {
+    if (!o.valid) continue;
+    s.opponents.push_back({o.pos, params.robot.radius});
+    s.obstacles.push_back({o.pos, params.robot.radius});
+  }
+  for (const RobotTrack& m : s.mates)
+    if (m.valid && m.id != s.self_id) s.obstacles.push_back({m.pos, params.robot.radius});
+}
+
+bool lane_free(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
+               double half_width, double expansion) {
+  strategy::Trapezium shape;
+  shape.start_half_width = half_width;
+  shape.expansion = expansion;
+  return strategy::trapezium_free(from, to, shape, obstacles);
+}
+
+GoalView goal_view(const Scene& s, const V2& from) {
+  const FieldGeometry& f = *s.field;
+  const AgentParams& p = *s.params;
+  const double half = 0.5 * f.goal_width - f.goal_post_radius - p.robot.ball_radius;
+  const int n = std::max(2, p.skill_selector.goal_samples);
+  GoalView view;
+  int open = 0, best_len = 0, best_start = 0, run = 0;
+  for (int i = 0; i < n; ++i) {
+    const V2 point(-half + 2.0 * half * i / (n - 1), f.half_length());
+    const bool free = lane_free(from, point, s.opponents, p.robot.ball_radius);
+    if (free) {
+      ++open;
+      ++run;
+      if (run > best_len) {
+        best_len = run;
+        best_start = i - run + 1;
+      }
+    } else {
+      run = 0;
+    }
+  }
+  view.open_fraction = static_cast<double>(open) / n;
+  const double mid = best_len > 0 ? best_start + 0.5 * (best_len - 1) : 0.5 * (n - 1);
+  view.aim = V2(-half + 2.0 * half * mid / (n - 1), f.half_length());
+  return view;
+}
+
+}  // namespace mslsim::agents

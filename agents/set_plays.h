@@ -1,0 +1,47 @@
+// Set plays for every restart (DESIGN §3b), active and passive: where each role stands before
+// START, keeping the rule distances (opponents 3 m, the taker's team-mates 2 m, everyone 1 m at
+// a dropped ball, everyone in the own half at kick-off), the taker behind the ball facing its
+// aim, the receiver or pusher of the corner play before the goal (thesis Fig. 3.1).
+#pragma once
+
+#include <optional>
+
+#include "agents/params.h"
+#include "agents/scene.h"
+#include "engine/messages.h"
+
+namespace mslsim::agents {
+
+// Rulebook distances (MSL Rules & Regulations, DESIGN §3b), m.
+inline constexpr double kOpponentDistance = 3.0;
+inline constexpr double kTeammateDistance = 2.0;
+inline constexpr double kDroppedBallDistance = 1.0;
+// The ball is in play once it moved this far after START (DESIGN §3b), m ...
+inline constexpr double kInPlayDistance = 0.5;
+// ... or this long after START the defenders may approach anyway (DESIGN §3b), s.
+inline constexpr double kRestartTimeout = 7.0;
+
+struct SetPiece {
+  RefboxCommandKind kind = RefboxCommandKind::Freekick;
+  bool ours = false;
+  V2 ball = V2::Zero();  // team frame
+};
+
+// The distance a non-taking robot keeps from the ball (margin included).
+double keep_distance(const SetPiece& sp, const SetPlayParams& p);
+// `target` moved radially out of the circle of radius `dist` around `ball` (towards the own goal
+// when it is at the centre), and into the own half at a kick-off.
+V2 keep_clear(const V2& target, const V2& ball, double dist);
+
+// Where the corner play's receiver / pusher waits (team frame).
+V2 corner_spot(const SetPiece& sp, const SetPlayParams& p, const FieldGeometry& f);
+// Where the taker aims from the ball before START: the corner spot, or a team-mate's spot.
+V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist);
+// The taker's pose behind the ball facing `aim`.
+strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
+
+// The positioning target of a role at a set piece (before START, and for the passive team
+// until the ball is in play). `assist` is the attacker assist's normal-play spot.
+strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist);
+
+}  // namespace mslsim::agents

@@ -1,0 +1,158 @@
+#include "agents/skill_rankings.h"
+
+#include "agents/housing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mslsim::agents {
+
+namespace {
+strategy::PartialRankingParams sp(const PartialRankingParams& p) {
+  return {p.lambda_max, p.zero_at};
+}
+}  // namespace
+
+double rising_ranking(double x, double lambda_max, double full) {
+  if (full <= 0.0) return lambda_max;
+  return lambda_max * std::clamp(x / full, 0.0, 1.0);
+}
+
+double shoot_ranking(const Scene& s, const V2& from) {
+  if (from.y() < 0.0) return 0.0;
+  const auto& p = s.params->skill_selector;
+  const double dist = (s.opp_goal() - from).norm();
+  const GoalView view = goal_view(s, from);
+  if (view.open_fraction <= 0.0) return 0.0;
+  return strategy::partial_ranking(dist, sp(p.shoot_dist)) + p.shoot_open_max * view.open_fraction;
+}
+
+double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
+  const auto& p = s.params->skill_selector;
+  if (!mate.valid) return 0.0;
+  const double len = (mate.pos - from).norm();
+  if (len < p.pass_min_dist) return 0.0;
+  // The lane ends at the receiver's mouth side: stop short of its housing.
+  const V2 end = from + (mate.pos - from) * ((len - s.params->robot.radius) / len);
+  if (!lane_free(from, end, s.opponents, s.params->robot.ball_radius)) return 0.0;
+  return strategy::partial_ranking(len, sp(p.pass_dist)) +
+         p.pass_receiver_weight * shoot_ranking(s, mate.pos);
+}
+
+double dribble_ranking(const Scene& s, double dribbled) {
+  const auto& p = s.params->skill_selector;
+  if (dribbled >= p.dribble_limit) return 0.0;
+  const V2 from = s.self.pos;
+  const V2 dir = (s.opp_goal() - from).normalized();
+  const double corridor = 2.0 * s.params->robot.radius;
+  double free = (s.opp_goal() - from).norm();
+  for (const strategy::Circle& o : s.opponents) {
+    const V2 rel = o.centre - from;
+    const double along = rel.dot(dir);
+    const double across = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
+    if (along > 0.0 && across < corridor + o.radius) free = std::min(free, along);
+  }
+  return rising_ranking(free, p.dribble_max, p.dribble_free_dist);
+}
+
+double lob_ranking(const Scene& s, const V2& from) {
+  if (from.y() < 0.0) return 0.0;
+  const auto& p = s.params->skill_selector;
+  const double dist = (s.opp_goal() - from).norm();
+  const GoalView view = goal_view(s, from);
+  const double distance_part = strategy::partial_ranking(std::abs(dist - p.lob_ideal_dist), sp(p.lob_dist));
+  return distance_part + p.lob_blocked_max * (1.0 - view.open_fraction) * (distance_part > 0.0 ? 1.0 : 0.0);
+}
+
+double receive_ranking(const Scene& s, const V2& receiver) {
+  const auto& p = s.params->skill_selector;
+  if (!s.ball.valid) return 0.0;
+  const double speed = s.ball.vel.norm();
+  if (speed <= 0.0) return 0.0;
+  const V2 dir = s.ball.vel / speed;
+  const V2 rel = receiver - s.ball.pos;
+  const double along = rel.dot(dir);
+  if (along <= 0.0) return 0.0;  // the ball moves away
+  const strategy::BallTravel travel =
+      strategy::ball_time_to_distance(s.ball_motion(), along, s.ball_belief());
+  if (!travel.reached) return 0.0;
+  const double offset = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
+  const double arrival = std::max(0.0, speed + s.bdf * travel.time);
+  return strategy::partial_ranking(offset, sp(p.receive_offset)) +
+         strategy::partial_ranking(arrival, sp(p.receive_speed));
+}
+
+strategy::PushRankingParams push_ranking_params(const AgentParams& p, const FieldGeometry& /*f*/) {
+  strategy::PushRankingParams r;
+  r.dist = sp(p.push.dist);
+  r.push_angle = sp(p.push.push_angle);
+  r.orientation = sp(p.push.orientation);
+  const double expansion = strategy::expansion_from_accuracy(p.push.accuracy_offset, p.push.accuracy_distance);
+  r.ball_path = {p.robot.ball_radius, 0.0};
+  r.pushed_path = {p.robot.ball_radius, expansion};
+  r.pusher_path = {p.robot.radius, 0.0};
+  r.zone_depth = p.push.zone_depth;
+  r.zone_near_half_width = p.push.zone_goal_half_width;
+  r.zone_far_half_width = p.push.zone_far_half_width;
+  r.min_shooter_distance = p.push.min_shooter_pusher_dist;
+  r.max_pusher_speed = p.push.max_pusher_speed;
+  r.coeffs = {p.model.e_n, p.model.e_t};
+  return r;
+}
+
+strategy::PushSituation push_situation(const Scene& s, const V2& shooter, int shooter_id,
+                                       const strategy::RobotPose& pusher, const V2& pusher_vel,
+                                       int pusher_id, const V2& target, bool ball_shot) {
+  strategy::PushSituation ps;
+  ps.ball = s.ball.valid ? s.ball.pos : shooter;
+  ps.shooter = shooter;
+  ps.pusher = pusher;
+  ps.pusher_vel = pusher_vel;
+  ps.target = target;
+  ps.ball_radius = s.params->robot.ball_radius;
+  ps.goal_line_y = s.field->half_length();
+  ps.ball_shot = ball_shot;
+  ps.obstacles = s.opponents;
+  for (const RobotTrack& m : s.mates)
+    if (m.valid && m.id != shooter_id && m.id != pusher_id)
+      ps.obstacles.push_back({m.pos, s.params->robot.radius});
+  return ps;
+}
+
+PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const RobotTrack& pusher,
+                   bool ball_shot) {
+  const AgentParams& p = *s.params;
+  PushPlan plan;
+  if (!pusher.valid) return plan;
+  // The target: the open part of the goal seen from the pusher, inset from the posts.
+  plan.target = goal_view(s, pusher.pos).aim;
+  const double post = 0.5 * s.field->goal_width - p.push.target_inset;
+  plan.target.x() = std::clamp(plan.target.x(), -post, post);
+  const V2 to_target = plan.target - pusher.pos;
+  const double len = to_target.norm();
+  if (len <= p.push.poi_min_dist) return plan;
+  const V2 dir = to_target / len;
+  const strategy::PushRankingParams rp = push_ranking_params(p, *s.field);
+  strategy::PushSituation ps = push_situation(s, shooter, shooter_id, {pusher.pos, pusher.theta},
+                                              pusher.vel, pusher.id, plan.target, ball_shot);
+  ps.surfaces = push_surfaces_vector();
+  const double d_max = std::min(p.push.poi_max_dist, len - p.robot.radius);
+  const int n = std::max(2, p.push.poi_count);
+  double best = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double d = p.push.poi_min_dist + (d_max - p.push.poi_min_dist) * i / std::max(1, n - 1);
+    ps.poi = pusher.pos + dir * d;
+    const strategy::PushRanking r = strategy::push_ranking(ps, rp);
+    // The largest value on the line (ties: the nearer POI, less travel for the pusher).
+    if (r.value > best) {
+      best = r.value;
+      plan.found = true;
+      plan.poi = ps.poi;
+      plan.ranking = r;
+    }
+    if (i == 0 && !plan.found) plan.ranking = r;  // why the nearest candidate fails
+  }
+  return plan;
+}
+
+}  // namespace mslsim::agents

@@ -1,0 +1,52 @@
+// Rankings in [0, 1] of the attacker main's candidate skills (thesis §2.2.2.1). The push
+// ranking is the thesis' (§3.3.1.2, strategy::push_ranking); the thesis gives no formula for the
+// others, so each is a sum of partial rankings (3.2) over a measure that a strategy developer
+// would name first, with its parameters under agents.skill_selector.*.
+#pragma once
+
+#include <optional>
+
+#include "agents/scene.h"
+
+namespace mslsim::agents {
+
+// A rising partial ranking: 0 at x = 0, lambda_max from x >= full (the mirror of (3.2)).
+double rising_ranking(double x, double lambda_max, double full);
+
+// Shooting from `from`: 0 in the own half (no goal from there, DESIGN §3b), else distance to
+// the goal (3.2) plus the open fraction of the goal mouth.
+double shoot_ranking(const Scene& s, const V2& from);
+
+// A flat pass from `from` to team-mate `mate`: 0 when too short or its lane is blocked; else
+// its length (3.2) plus the receiver's own shoot ranking.
+double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);
+
+// Dribbling towards the goal: free space ahead, 0 once the dribble limit is used up.
+double dribble_ranking(const Scene& s, double dribbled);
+
+// A lob at the goal: useful when the flat shot is blocked, at about the ideal distance.
+double lob_ranking(const Scene& s, const V2& from);
+
+// Receiving the moving ball with the handler at `receiver`: how close the ball's path passes
+// and how fast it arrives relative to the receiver.
+double receive_ranking(const Scene& s, const V2& receiver);
+
+// The push situation for pusher `pusher` (team frame) and target, filled with the scene's
+// obstacles (all robots but the shooter and the pusher).
+strategy::PushSituation push_situation(const Scene& s, const V2& shooter, int shooter_id,
+                                       const strategy::RobotPose& pusher, const V2& pusher_vel,
+                                       int pusher_id, const V2& target, bool ball_shot);
+strategy::PushRankingParams push_ranking_params(const AgentParams& p, const FieldGeometry& f);
+
+// The POI for a planned push (§3.3.1.1): the push mu-field on the reachable part of the line
+// from the pusher towards the target, its largest local maximum.
+struct PushPlan {
+  bool found = false;
+  V2 poi = V2::Zero();
+  V2 target = V2::Zero();
+  strategy::PushRanking ranking;
+};
+PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const RobotTrack& pusher,
+                   bool ball_shot);
+
+}  // namespace mslsim::agents

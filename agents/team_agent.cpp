@@ -1,0 +1,873 @@
+// The team: five worldmodels, one role assignment, per-robot behaviours, and the set plays.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "agents/agents.h"
+#include "agents/housing.h"
+#include "agents/motion.h"
+#include "agents/push_play.h"
+#include "agents/role_assignment.h"
+#include "agents/role_behaviours.h"
+#include "agents/scene.h"
+#include "agents/set_plays.h"
+#include "agents/skill_rankings.h"
+#include "agents/skill_selector.h"
+#include "agents/world_model.h"
+
+namespace mslsim::agents {
+
+std::string_view to_string(ActionKind a) {
+  switch (a) {
+    case ActionKind::Idle: return "idle";
+    case ActionKind::Stop: return "stop";
+    case ActionKind::MoveTo: return "move_to";
+    case ActionKind::SetPlayPosition: return "move_to_set_play";
+    case ActionKind::InterceptBall: return "intercept_ball";
+    case ActionKind::Receive: return "receive";
+    case ActionKind::Shoot: return "turn_and_shoot";
+    case ActionKind::Pass: return "pass";
+    case ActionKind::PassForPush: return "push_pass";
+    case ActionKind::Lob: return "lob_shot";
+    case ActionKind::Dribble: return "dribble";
+    case ActionKind::PreOrient: return "pre_orient";
+    case ActionKind::PushStatic: return "push_static";
+    case ActionKind::PushDynamic: return "push_dynamic";
+    case ActionKind::KeeperCover: return "keeper_cover";
+    case ActionKind::KeeperSave: return "keeper_save";
+    case ActionKind::DefendBlock: return "defend_block";
+    case ActionKind::DefendMark: return "defend_mark";
+    case ActionKind::AssistPosition: return "assist_move_to";
+  }
+  return "?";
+}
+
+std::string_view role_name(const RobotStatus& s) { return s.role ? to_string(*s.role) : std::string_view{}; }
+
+namespace {
+
+double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
+enum class Phase : std::uint8_t {
+  Play,         // ball in play (normal game)
+  Stopped,      // STOP, GOAL, before a half: stand still
+  Positioning,  // a set piece was given: move to the set-play poses
+  Restart,      // START given, ball not yet in play
+  Halted,       // half time, end of game
+};
+
+// A planned pass between two team-mates (shared through team communication).
+struct TeamPlan {
+  enum class Kind : std::uint8_t { None, Push, Receive } kind = Kind::None;
+  int passer = 0;
+  int receiver = 0;
+  bool shot = false;
+  double t_shot = 0.0;
+  PushTask push;
+  V2 spot = V2::Zero();  // the receiver's waiting spot
+};
+
+// Kick speed so that a ball rolling with `bdf` still has `arrival` after `dist` (3.5), (3.6).
+double kick_speed_for(double dist, double arrival, double bdf, double lo, double hi) {
+  return std::clamp(std::sqrt(arrival * arrival - 2.0 * bdf * dist), lo, hi);
+}
+
+}  // namespace
+
+struct TeamAgent::Impl {
+  Team team;
+  AgentParams p;
+  FieldGeometry field;
+  TeamFrame frame;
+  std::mt19937_64 rng;
+
+  std::array<WorldModel, kRobotsPerTeam> wm;
+  std::array<double, kRobotsPerTeam> last_obs{};
+  std::array<bool, kRobotsPerTeam> active{};
+  std::array<Scene, kRobotsPerTeam> scene;
+  RoleAssignment roles;
+  std::array<SkillSelector, kRobotsPerTeam> selector;
+  std::array<RobotStatus, kRobotsPerTeam> status{};
+  std::array<DriveCommand, kRobotsPerTeam> cmd{};
+  std::vector<DecisionEvent> events;
+
+  double next_share = 0.0, next_strategy = 0.0, next_eval = 0.0;
+  bool started = false;
+
+  Phase phase = Phase::Play;
+  SetPiece set_piece;
+  double t_start = 0.0;
+  int taker = 0;
+  bool taker_kicked = false;
+  int locked = 0;  // the restart taker, kept off the ball (double touch)
+  double locked_until = 0.0;
+
+  TeamPlan plan;
+  CornerStrategy corner_strategy = CornerStrategy::Auto;
+  std::optional<Skill> corner_choice;
+  bool corner_play = false;   // the current plan comes from an active corner
+  int force_shoot = 0;        // a corner receiver that must turn and shoot (handle)
+
+  // Cached evaluations (at agents.rates.evaluation_hz).
+  V2 assist = V2::Zero();
+  SkillValues cached_rankings{};
+  int cached_for = 0;
+  int best_pass_mate = 0, best_push_mate = 0;
+  PushPlan cached_push;
+
+  std::array<bool, kRobotsPerTeam> had_ball{};
+  std::array<V2, kRobotsPerTeam> catch_pos{};
+  std::array<int, kRobotsPerTeam> kick_pending{};  // kick issued, waiting to see the ball leave
+
+  Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
+      : team(t), p(params), field(f), frame(t), rng(seed ^ (t == Team::Home ? 0x9E3779B97F4A7C15ULL : 0xC2B2AE3D27D4EB4FULL)),
+        roles(params.roles) {
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      wm[i] = WorldModel(t, i + 1, params.worldmodel, params.model, params.robot);
+      selector[i] = SkillSelector(params.skill_selector);
+      last_obs[i] = -std::numeric_limits<double>::infinity();
+      scene[i].opponents.reserve(2 * kRobotsPerTeam);
+      scene[i].obstacles.reserve(2 * kRobotsPerTeam);
+    }
+    events.reserve(4 * kRobotsPerTeam);
+  }
+
+  double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+  void emit_action(double t, int id, ActionKind from, ActionKind to, const SkillChoice* choice) {
+    DecisionEvent e;
+    e.kind = DecisionEvent::Kind::Action;
+    e.t = t;
+    e.id = id;
+    e.from = to_string(from);
+    e.to = to_string(to);
+    if (choice) {
+      e.has_rankings = true;
+      e.rankings = choice->rankings;
+      e.weighted = choice->weighted;
+    }
+    events.push_back(e);
+  }
+
+  // ---- refbox ----------------------------------------------------------------------------
+  void on_refbox(const RefboxCommand& c) {
+    switch (c.kind) {
+      case RefboxCommandKind::Stop:
+      case RefboxCommandKind::Goal:
+      case RefboxCommandKind::FirstHalf:
+      case RefboxCommandKind::SecondHalf:
+        phase = Phase::Stopped;
+        plan = {};
+        break;
+      case RefboxCommandKind::HalfTime:
+      case RefboxCommandKind::EndGame:
+        phase = Phase::Halted;
+        plan = {};
+        break;
+      case RefboxCommandKind::Start:
+        if (phase == Phase::Positioning) {
+          phase = set_piece.kind == RefboxCommandKind::DropBall ? Phase::Play : Phase::Restart;
+          t_start = c.t;
+        } else {
+          phase = Phase::Play;
+        }
+        break;
+      default:  // a set piece
+        phase = Phase::Positioning;
+        set_piece.kind = c.kind;
+        set_piece.ours = c.team && *c.team == team;
+        set_piece.ball = frame.point(c.ball);
+        taker = 0;
+        taker_kicked = false;
+        plan = {};
+        corner_play = false;
+        force_shoot = 0;
+        if (set_piece.ours && c.kind == RefboxCommandKind::Corner) corner_choice.reset();
+        for (auto& s : selector) s.reset();
+        break;
+    }
+  }
+
+  // ---- one strategy tick ----------------------------------------------------------------
+  std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
+    events.clear();
+    if (started && t + 1e-12 < next_strategy) return cmd;
+    started = true;
+    next_strategy = t + 1.0 / p.rates.strategy_hz;
+
+    // Team communication at the worldmodel rate, through a lossy channel.
+    if (t >= next_share) {
+      next_share = t + 1.0 / p.rates.worldmodel_hz;
+      for (int i = 0; i < kRobotsPerTeam; ++i) {
+        if (!active[i]) continue;
+        const SharedPacket packet = wm[i].make_packet(t);
+        for (int j = 0; j < kRobotsPerTeam; ++j)
+          if (j != i && uniform() >= p.worldmodel.packet_loss) wm[j].on_packet(packet);
+      }
+    }
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      active[i] = t - last_obs[i] <= p.worldmodel.robot_timeout;
+      if (!active[i]) continue;
+      wm[i].update(t);
+      build_scene(scene[i], wm[i], t, p, field);
+    }
+    int coordinator = 0;
+    for (int i = kRobotsPerTeam; i >= 1; --i)
+      if (active[i - 1]) coordinator = i;
+    if (coordinator == 0) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) set_inactive(t, i);
+      return cmd;
+    }
+    const Scene& view = scene[coordinator - 1];
+
+    update_phase(t, view);
+    const bool evaluate = t >= next_eval;
+    if (evaluate) {
+      next_eval = t + 1.0 / p.rates.evaluation_hz;
+      assist = assist_spot(view);
+    }
+    assign_roles(t, view);
+
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (!active[i]) {
+        set_inactive(t, i);
+        continue;
+      }
+      act(t, i + 1, evaluate);
+    }
+    return cmd;
+  }
+
+  void set_inactive(double t, int i) {
+    if (status[i].active || status[i].role) {
+      if (status[i].role) {
+        DecisionEvent e;
+        e.kind = DecisionEvent::Kind::Role;
+        e.t = t;
+        e.id = i + 1;
+        e.from = to_string(*status[i].role);
+        e.to = "";
+        events.push_back(e);
+      }
+    }
+    status[i] = {};
+    cmd[i] = {};
+  }
+
+  void update_phase(double t, const Scene& view) {
+    if (phase == Phase::Positioning && taker == 0 && set_piece.ours) taker = nearest_field_robot(set_piece.ball);
+    if (phase == Phase::Restart) {
+      const bool moved = view.ball.valid && (view.ball.pos - set_piece.ball).norm() >= kInPlayDistance;
+      if (moved || (!set_piece.ours && t - t_start >= kRestartTimeout)) {
+        phase = Phase::Play;
+        if (set_piece.ours && taker != 0) {
+          locked = taker;
+          locked_until = t + p.set_play.retouch_lock;
+        }
+      }
+    }
+    if (locked != 0) {
+      const bool other_has = view.ball.valid && wm[locked - 1].teammate_with_ball() &&
+                             *wm[locked - 1].teammate_with_ball() != locked;
+      if (t >= locked_until || other_has || wm[locked - 1].intercepted_by_opponent()) locked = 0;
+    }
+  }
+
+  int nearest_field_robot(const V2& where) const {
+    int best = 0;
+    double d_best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (!active[i] || i + 1 == p.roles.goalkeeper_id) continue;
+      const double d = (scene[i].self.pos - where).norm();
+      if (d < d_best) {
+        d_best = d;
+        best = i + 1;
+      }
+    }
+    return best;
+  }
+
+  void assign_roles(double t, const Scene& view) {
+    RoleInputs in;
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      in.active[i] = active[i];
+      // Own pose from the robot itself; the coordinator would know it through sharing.
+      in.pos[i] = active[i] ? scene[i].self.pos : V2::Zero();
+      const double horizon = 2.0 * field.length / p.robot.max_speed;
+      in.time_to_ball[i] =
+          view.ball.valid
+              ? time_to_ball(in.pos[i], p.robot.max_speed, view.ball.pos, view.ball.vel, view.bdf,
+                             horizon, p.robot.front_offset + p.robot.ball_radius)
+              : (in.pos[i] - V2::Zero()).norm() / p.robot.max_speed;
+      if (i + 1 == locked) in.time_to_ball[i] = horizon;
+    }
+    in.ball_holder = view.mates[view.self_id - 1].has_ball ? std::optional<int>(view.self_id)
+                                                              : wm[view.self_id - 1].teammate_with_ball();
+    if (in.ball_holder && *in.ball_holder == locked) in.ball_holder.reset();
+    if ((phase == Phase::Positioning || phase == Phase::Restart) && set_piece.ours && taker != 0)
+      in.forced_attacker = taker;
+    // The plan's passer stays attacker main until it has passed; the receiver is the next one.
+    if (phase == Phase::Play && plan.kind != TeamPlan::Kind::None) {
+      if (!plan.shot) in.forced_attacker = plan.passer;
+      else if (plan.receiver != 0) in.forced_attacker = plan.receiver;
+    }
+    const bool passive = (phase == Phase::Positioning || phase == Phase::Restart) && !set_piece.ours;
+    in.defensive = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
+                               wm[view.self_id - 1].opponent_controls_ball());
+    const V2 ball = view.ball.valid ? view.ball.pos : V2::Zero();
+    Scene g = view;
+    g.ball.valid = true;
+    g.ball.pos = ball;
+    in.spot[static_cast<int>(Role::AttackerAssist)] =
+        (phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)
+            ? corner_spot(set_piece, p.set_play, field)
+            : assist;
+    in.spot[static_cast<int>(Role::DefenderMain)] = block_spot(g);
+    in.spot[static_cast<int>(Role::DefenderAssist)] = mark_spot(g, 0);
+    in.spot[static_cast<int>(Role::DefenderAssist2)] = mark_spot(g, 1);
+    in.spot[static_cast<int>(Role::AttackerMain)] = ball;
+    in.spot[static_cast<int>(Role::Goalkeeper)] = view.own_goal();
+
+    const RoleTable before = roles.roles();
+    const RoleTable& now = roles.assign(in);
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (before[i] == now[i]) continue;
+      DecisionEvent e;
+      e.kind = DecisionEvent::Kind::Role;
+      e.t = t;
+      e.id = i + 1;
+      e.from = before[i] ? to_string(*before[i]) : "";
+      e.to = now[i] ? to_string(*now[i]) : "";
+      events.push_back(e);
+      if (now[i] != Role::AttackerMain) selector[i].reset();
+    }
+  }
+
+  // ---- per robot --------------------------------------------------------------------------
+  void act(double t, int id, bool evaluate) {
+    const int i = id - 1;
+    Scene& s = scene[i];
+    const std::optional<Role> role = roles.roles()[i];
+    MotionGoal goal;
+    goal.target = s.self.pos;
+    goal.heading = s.self.theta;
+    ActionKind action = ActionKind::Stop;
+    const SkillChoice* choice = nullptr;
+    SkillChoice made;
+
+    // Dribble bookkeeping: where the ball was caught.
+    if (s.self.has_ball && !had_ball[i]) catch_pos[i] = s.self.pos;
+    had_ball[i] = s.self.has_ball;
+
+    if (!role) {
+      action = ActionKind::Idle;
+    } else if (phase == Phase::Stopped || phase == Phase::Halted) {
+      action = ActionKind::Stop;
+      goal.handler_on = false;
+      // Standing still: a zero command.
+      finish(t, id, action, nullptr, DriveCommand{});
+      return;
+    } else if (phase == Phase::Positioning || (phase == Phase::Restart && !set_piece.ours)) {
+      const strategy::RobotPose pose = set_play_pose(*role, set_piece, s, assist);
+      action = ActionKind::SetPlayPosition;
+      goal.target = pose.pos;
+      goal.heading = pose.heading;
+      goal.handler_on = false;
+      if (*role == Role::Goalkeeper) action = ActionKind::KeeperCover;
+      if (plan_pusher_preorient(id, goal)) action = ActionKind::PreOrient;
+    } else if (phase == Phase::Restart && set_piece.ours) {
+      restart_taker_or_wait(t, id, *role, goal, action, made, choice);
+    } else if (plan.kind != TeamPlan::Kind::None && (id == plan.receiver || id == plan.passer)) {
+      plan_step(t, id, goal, action, made, choice, evaluate);
+    } else {
+      role_step(t, id, *role, goal, action, made, choice, evaluate);
+    }
+    finish(t, id, action, choice, drive(goal, s.self, s.obstacles, p.motion, p.robot, field));
+    status[i].role = role;
+  }
+
+  void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
+    const int i = id - 1;
+    if (status[i].action != action || (choice && choice->changed)) emit_action(t, id, status[i].action, action, choice);
+    status[i].active = true;
+    status[i].role = roles.roles()[i];
+    status[i].action = action;
+    status[i].skill = selector[i].current();
+    cmd[i] = c;
+    if (c.kick) kick_pending[i] = kick_pending[i] + 1;
+  }
+
+  // Before START of an own corner: the plan's pusher already pre-orients at its spot.
+  bool plan_pusher_preorient(int id, MotionGoal& goal) {
+    if (!(set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)) return false;
+    if (roles.roles()[id - 1] != Role::AttackerAssist) return false;
+    if (corner_strategy == CornerStrategy::Handle) return false;
+    const Scene& s = scene[id - 1];
+    PushTask task;
+    task.spot = goal.target;
+    task.shooter = set_piece.ball;
+    task.target = goal_view(s, goal.target).aim;
+    const double post = 0.5 * field.goal_width - p.push.target_inset;
+    task.target.x() = std::clamp(task.target.x(), -post, post);
+    const V2 dir = (task.target - goal.target).normalized();
+    task.planned_poi = goal.target + dir * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+    const PushStep st = pusher_step(s, task, false);
+    goal.heading = st.goal.heading;
+    return true;
+  }
+
+  // The kicker's "is it gone?" test: the ball moving away from the robot.
+  bool ball_left(const Scene& s) const {
+    if (!s.ball.valid || s.self.has_ball) return false;
+    const V2 rel = s.ball.pos - s.self.pos;
+    return s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel.dot(rel) > 0.0;
+  }
+
+  // Aim the ball at `aim` and kick at `speed` (lob angle 0 = flat) when the heading is right.
+  // With the ball in the handler the robot turns in place; without, it drives to the ball.
+  void aim_and_kick(const Scene& s, const V2& aim, double speed, double lob, MotionGoal& goal) {
+    const V2 ball = s.ball.valid ? s.ball.pos : s.self.pos;
+    const double want = heading_to(s.self.has_ball ? s.self.pos : ball, aim);
+    goal.heading = want;
+    goal.handler_on = true;
+    if (s.self.has_ball) {
+      goal.target = s.self.pos;
+    } else {
+      // Behind the placed or free ball, mouth on it.
+      const V2 dir(std::cos(want), std::sin(want));
+      goal.target = ball - dir * (p.robot.front_offset + p.robot.ball_radius);
+      goal.avoid_obstacles = false;
+    }
+    const double err = std::abs(wrap_angle(want - s.self.theta));
+    const V2 mouth = s.self.pos + V2(std::cos(s.self.theta), std::sin(s.self.theta)) * p.robot.front_offset;
+    const bool at_ball = s.self.has_ball ||
+                         (s.ball.valid && (s.ball.pos - mouth).norm() <= p.robot.ball_radius + p.kick.reach);
+    if (err <= p.kick.aim_tolerance && at_ball) {
+      goal.kick = true;
+      goal.kick_speed = std::min(speed, p.robot.max_kick_speed);
+      goal.kick_lob_angle = lob;
+    }
+  }
+
+  // ---- the restart taker ------------------------------------------------------------------
+  void restart_taker_or_wait(double t, int id, Role role, MotionGoal& goal, ActionKind& action,
+                             SkillChoice& made, const SkillChoice*& choice) {
+    const Scene& s = scene[id - 1];
+    if (id != taker) {
+      // Team-mates hold their set-play spots (a corner pusher keeps pre-orienting).
+      if (plan.kind != TeamPlan::Kind::None && id == plan.receiver) {
+        plan_step(t, id, goal, action, made, choice, false);
+        return;
+      }
+      const strategy::RobotPose pose = set_play_pose(role, set_piece, s, assist);
+      goal.target = pose.pos;
+      goal.heading = pose.heading;
+      action = role == Role::Goalkeeper ? ActionKind::KeeperCover : ActionKind::SetPlayPosition;
+      if (plan_pusher_preorient(id, goal)) action = ActionKind::PreOrient;
+      return;
+    }
+    if (taker_kicked) {
+      // Kicked: back off the ball (no second touch) until it is in play.
+      goal.target = s.self.pos;
+      goal.heading = s.self.theta;
+      goal.handler_on = false;
+      action = plan.kind == TeamPlan::Kind::Push ? ActionKind::PassForPush : ActionKind::Pass;
+      return;
+    }
+    if (t - t_start < p.set_play.taker_wait) {
+      const strategy::RobotPose pose = taker_pose(set_piece.ball, taker_aim(set_piece, s, assist), p);
+      goal.target = pose.pos;
+      goal.heading = pose.heading;
+      goal.handler_on = false;
+      action = ActionKind::SetPlayPosition;
+      return;
+    }
+    if (set_piece.kind == RefboxCommandKind::Penalty) {
+      // A penalty is direct: shoot.
+      aim_and_kick(s, goal_view(s, s.ball.valid ? s.ball.pos : set_piece.ball).aim, p.kick.shoot_speed, 0.0, goal);
+      action = ActionKind::Shoot;
+      if (goal.kick) taker_kicked = true;
+      return;
+    }
+    // Indirect: pass or push-pass to a team-mate (the corner play for an own corner).
+    const bool corner = set_piece.kind == RefboxCommandKind::Corner;
+    int mate = 0;
+    for (int i = 0; i < kRobotsPerTeam; ++i)
+      if (active[i] && roles.roles()[i] == Role::AttackerAssist) mate = i + 1;
+    if (mate == 0) mate = best_pass_target(s, id);
+    if (mate == 0) {
+      // Nobody to pass to: kick it forward along the touch line.
+      aim_and_kick(s, s.opp_goal(), p.kick.pass_speed_min, 0.0, goal);
+      action = ActionKind::Pass;
+      if (goal.kick) taker_kicked = true;
+      return;
+    }
+    const RobotTrack& m = s.mates[mate - 1];
+    const PushPlan push = plan_push(s, s.ball.valid ? s.ball.pos : set_piece.ball, id, m, false);
+    const V2 from = s.ball.valid ? s.ball.pos : set_piece.ball;
+    SkillValues r{};
+    r[static_cast<int>(Skill::Push)] = push.found ? push.ranking.value : 0.0;
+    r[static_cast<int>(Skill::Pass)] = pass_ranking(s, from, m);
+    bool use_push = false;
+    if (corner && corner_strategy == CornerStrategy::Push) {
+      use_push = true;
+    } else if (corner && corner_strategy == CornerStrategy::Handle) {
+      use_push = false;
+    } else {
+      // A pass always remains possible at a restart (the ranking may be 0 with a blocked lane).
+      r[static_cast<int>(Skill::Pass)] = std::max(r[static_cast<int>(Skill::Pass)], 1e-6);
+      const auto c = selector[id - 1].select(r);
+      use_push = c && c->skill == Skill::Push;
+      if (c) {
+        made = *c;
+        choice = &made;
+      }
+    }
+    if (corner) corner_choice = use_push ? Skill::Push : Skill::Pass;
+    corner_play = corner;
+    if (use_push) {
+      // The pusher's POI: the push mu-field's, or (forced, nothing ranked) the middle of the range.
+      V2 poi = push.poi, target = push.target;
+      if (!push.found) {
+        target = goal_view(s, m.pos).aim;
+        const double post = 0.5 * field.goal_width - p.push.target_inset;
+        target.x() = std::clamp(target.x(), -post, post);
+        poi = m.pos + (target - m.pos).normalized() * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+      }
+      const bool ready = pusher_ready(mate, from, poi, target) ||
+                         t - t_start >= p.push.ready_timeout;
+      const bool hard_ok = !push.found || push.ranking.failed == strategy::PushHardCondition::None;
+      if (plan.kind != TeamPlan::Kind::Push) start_push_plan(id, mate, from, poi, target);
+      plan.push.planned_poi = poi;
+      plan.push.target = target;
+      const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf,
+                                          p.kick.pass_speed_min, p.kick.pass_speed_max);
+      aim_and_kick(s, poi, speed, 0.0, goal);
+      if (!(ready && (hard_ok || corner_strategy == CornerStrategy::Push || t - t_start >= p.push.ready_timeout))) goal.kick = false;
+      action = ActionKind::PassForPush;
+    } else {
+      if (plan.kind != TeamPlan::Kind::Receive) start_receive_plan(id, mate);
+      const double d = (m.pos - from).norm();
+      aim_and_kick(s, m.pos, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+      action = ActionKind::Pass;
+    }
+    if (goal.kick) {
+      taker_kicked = true;
+      plan.shot = true;
+      plan.t_shot = t;
+      plan.push.shot = true;
+      for (auto& w : wm) w.clear_intercepted();
+    }
+  }
+
+  bool pusher_ready(int mate, const V2& from, const V2& poi, const V2& target) {
+    const Scene& ms = scene[mate - 1];
+    const strategy::PushSolution st = strategy::solve_static_push(poi - from, target - poi, {p.model.e_n, p.model.e_t});
+    if (!st.feasible) return false;
+    const SurfacePose sp = best_surface(poi, st.phi_s, ms.self.theta, p.robot.ball_radius);
+    return std::abs(wrap_angle(sp.pose.heading - ms.self.theta)) <= p.push.ready_angle &&
+           ms.self.vel.norm() <= p.push.max_pusher_speed;
+  }
+
+  void start_push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target) {
+    plan = {};
+    plan.kind = TeamPlan::Kind::Push;
+    plan.passer = passer;
+    plan.receiver = receiver;
+    plan.push.shooter = from;
+    plan.push.shooter_id = passer;
+    plan.push.planned_poi = poi;
+    plan.push.target = target;
+    plan.push.spot = scene[receiver - 1].self.pos;
+    plan.spot = plan.push.spot;
+  }
+
+  void start_receive_plan(int passer, int receiver) {
+    plan = {};
+    plan.kind = TeamPlan::Kind::Receive;
+    plan.passer = passer;
+    plan.receiver = receiver;
+    plan.spot = scene[receiver - 1].self.pos;
+  }
+
+  int best_pass_target(const Scene& s, int self_id) const {
+    int best = 0;
+    double value = 0.0;
+    const V2 from = s.ball.valid ? s.ball.pos : s.self.pos;
+    for (const RobotTrack& m : s.mates) {
+      if (!m.valid || m.id == self_id || m.id == p.roles.goalkeeper_id) continue;
+      const double r = pass_ranking(s, from, m);
+      if (r > value) {
+        value = r;
+        best = m.id;
+      }
+    }
+    return best;
+  }
+
+  // ---- a planned pass in normal play ------------------------------------------------------
+  void plan_step(double t, int id, MotionGoal& goal, ActionKind& action, SkillChoice& made,
+                 const SkillChoice*& choice, bool evaluate) {
+    const Scene& s = scene[id - 1];
+    if (id == plan.passer && !plan.shot) {
+      // The passer executes the pass it chose (role_step chose it; keep it until kicked).
+      role_step(t, id, Role::AttackerMain, goal, action, made, choice, evaluate);
+      return;
+    }
+    if (id == plan.passer) {
+      // Passed: no second touch; hand over to normal play.
+      goal.target = s.self.pos;
+      goal.heading = s.self.theta;
+      goal.handler_on = false;
+      action = ActionKind::MoveTo;
+      if (plan.kind == TeamPlan::Kind::None || id != plan.receiver) {
+        // Move back towards the assist spot while the plan runs.
+        goal.target = assist;
+        goal.handler_on = true;
+        action = ActionKind::AssistPosition;
+      }
+      return;
+    }
+    // The receiver.
+    if (plan.kind == TeamPlan::Kind::Push) {
+      const PushStep st = pusher_step(s, plan.push, wm[id - 1].intercepted_by_opponent());
+      goal = st.goal;
+      action = st.action;
+      if (st.status != PushStatus::Running) {
+        plan = {};
+        action = ActionKind::MoveTo;
+      }
+      return;
+    }
+    const ReceiveStep st = receiver_step(s, plan.spot, plan.shot, wm[id - 1].intercepted_by_opponent());
+    goal = st.goal;
+    action = ActionKind::Receive;
+    if (st.done) {
+      if (corner_play && corner_strategy == CornerStrategy::Handle) force_shoot = id;
+      plan = {};
+    } else if (st.missed) {
+      plan = {};
+    }
+  }
+
+  // ---- role behaviours in normal play -----------------------------------------------------
+  void role_step(double t, int id, Role role, MotionGoal& goal, ActionKind& action, SkillChoice& made,
+                 const SkillChoice*& choice, bool evaluate) {
+    const Scene& s = scene[id - 1];
+    switch (role) {
+      case Role::Goalkeeper: {
+        const BehaviourStep b = goalkeeper_step(s);
+        goal = b.goal;
+        action = b.action;
+        return;
+      }
+      case Role::DefenderMain: {
+        const BehaviourStep b = defender_block_step(s);
+        goal = b.goal;
+        action = b.action;
+        return;
+      }
+      case Role::DefenderAssist:
+      case Role::DefenderAssist2: {
+        const BehaviourStep b = defender_mark_step(s, role == Role::DefenderAssist ? 0 : 1);
+        goal = b.goal;
+        action = b.action;
+        return;
+      }
+      case Role::AttackerAssist:
+        goal.target = assist;
+        goal.heading = heading_to(assist, s.ball.valid ? s.ball.pos : V2::Zero());
+        action = ActionKind::AssistPosition;
+        return;
+      case Role::AttackerMain:
+        attacker_main(t, id, goal, action, made, choice, evaluate);
+        return;
+    }
+  }
+
+  void attacker_main(double t, int id, MotionGoal& goal, ActionKind& action, SkillChoice& made,
+                     const SkillChoice*& choice, bool evaluate) {
+    const int i = id - 1;
+    const Scene& s = scene[i];
+    if (id == locked) {
+      goal.target = assist;
+      action = ActionKind::AssistPosition;
+      return;
+    }
+    if (!s.self.has_ball) {
+      force_shoot = force_shoot == id ? 0 : force_shoot;
+      // A ball on its way to us: receive it, or push it on (the receiving pusher).
+      const double rec = receive_ranking(s, s.self.pos);
+      if (rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm[i].opponent_controls_ball()) {
+        SkillValues r{};
+        r[static_cast<int>(Skill::Receive)] = rec;
+        PushTask task;
+        task.shot = true;
+        task.shooter = s.ball.pos;
+        task.target = goal_view(s, s.self.pos).aim;
+        const double post = 0.5 * field.goal_width - p.push.target_inset;
+        task.target.x() = std::clamp(task.target.x(), -post, post);
+        {
+          strategy::PushSituation ps = push_situation(s, s.ball.pos, 0, {s.self.pos, s.self.theta},
+                                                      s.self.vel, id, task.target, true);
+          // POI: where the ball passes nearest to the robot.
+          const V2 u = s.ball.vel.normalized();
+          ps.poi = s.ball.pos + u * (s.self.pos - s.ball.pos).dot(u);
+          ps.surfaces = push_surfaces_vector();
+          r[static_cast<int>(Skill::Push)] = strategy::push_ranking(ps, push_ranking_params(p, field)).value;
+        }
+        const auto c = selector[i].select(r);
+        if (c) {
+          made = *c;
+          choice = &made;
+          if (c->skill == Skill::Push) {
+            plan = {};
+            plan.kind = TeamPlan::Kind::Push;
+            plan.receiver = id;
+            plan.shot = true;
+            plan.push = task;
+            plan.push.shooter_id = 0;
+            const PushStep st = pusher_step(s, plan.push, wm[i].intercepted_by_opponent());
+            goal = st.goal;
+            action = st.action;
+            if (st.status != PushStatus::Running) plan = {};
+            return;
+          }
+        }
+        const ReceiveStep st = receiver_step(s, s.self.pos, true, false);
+        goal = st.goal;
+        action = ActionKind::Receive;
+        return;
+      }
+      goal = intercept_ball_goal(s);
+      action = ActionKind::InterceptBall;
+      return;
+    }
+
+    // With the ball: the skill selector (rankings cached at the evaluation rate).
+    if (evaluate || cached_for != id) {
+      cached_for = id;
+      SkillValues r{};
+      r[static_cast<int>(Skill::Shoot)] = shoot_ranking(s, s.self.pos);
+      best_pass_mate = best_pass_target(s, id);
+      r[static_cast<int>(Skill::Pass)] =
+          best_pass_mate ? pass_ranking(s, s.self.pos, s.mates[best_pass_mate - 1]) : 0.0;
+      r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, (s.self.pos - catch_pos[i]).norm());
+      r[static_cast<int>(Skill::Lob)] = lob_ranking(s, s.self.pos);
+      double best_push = 0.0;
+      best_push_mate = 0;
+      for (const RobotTrack& m : s.mates) {
+        if (!m.valid || m.id == id || m.id == p.roles.goalkeeper_id) continue;
+        const PushPlan pp = plan_push(s, s.self.pos, id, m, false);
+        if (pp.found && pp.ranking.value > best_push) {
+          best_push = pp.ranking.value;
+          best_push_mate = m.id;
+          cached_push = pp;
+        }
+      }
+      r[static_cast<int>(Skill::Push)] = best_push;
+      cached_rankings = r;
+    }
+    SkillValues r = cached_rankings;
+    if (force_shoot == id) {
+      selector[i].force(Skill::Shoot);
+      r = {};
+      r[static_cast<int>(Skill::Shoot)] = 1.0;
+    }
+    const auto c = selector[i].select(r);
+    if (!c) {
+      // Nothing ranks: carry the ball towards the goal.
+      goal.target = s.self.pos + (s.opp_goal() - s.self.pos).normalized();
+      goal.heading = heading_to(s.self.pos, s.opp_goal());
+      action = ActionKind::Dribble;
+      return;
+    }
+    made = *c;
+    choice = &made;
+    switch (c->skill) {
+      case Skill::Shoot:
+        aim_and_kick(s, goal_view(s, s.self.pos).aim, p.kick.shoot_speed, 0.0, goal);
+        action = ActionKind::Shoot;
+        break;
+      case Skill::Lob:
+        aim_and_kick(s, s.opp_goal(), p.kick.lob_speed, p.kick.lob_angle, goal);
+        action = ActionKind::Lob;
+        break;
+      case Skill::Dribble:
+        goal.target = s.self.pos + (s.opp_goal() - s.self.pos).normalized() * p.skill_selector.dribble_free_dist;
+        goal.heading = heading_to(s.self.pos, s.opp_goal());
+        action = ActionKind::Dribble;
+        break;
+      case Skill::Pass:
+      case Skill::Receive: {
+        const int mate = best_pass_mate;
+        if (mate == 0) break;
+        const RobotTrack& m = s.mates[mate - 1];
+        if (plan.kind != TeamPlan::Kind::Receive || plan.receiver != mate) start_receive_plan(id, mate);
+        const double d = (m.pos - s.self.pos).norm();
+        aim_and_kick(s, m.pos, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+        action = ActionKind::Pass;
+        break;
+      }
+      case Skill::Push: {
+        const int mate = best_push_mate;
+        if (mate == 0) break;
+        if (plan.kind != TeamPlan::Kind::Push || plan.receiver != mate)
+          start_push_plan(id, mate, s.self.pos, cached_push.poi, cached_push.target);
+        plan.push.planned_poi = cached_push.poi;
+        plan.push.target = cached_push.target;
+        const double speed = kick_speed_for((cached_push.poi - s.self.pos).norm(), p.push.arrival_speed, s.bdf,
+                                            p.kick.pass_speed_min, p.kick.pass_speed_max);
+        aim_and_kick(s, cached_push.poi, speed, 0.0, goal);
+        if (!pusher_ready(mate, s.self.pos, cached_push.poi, cached_push.target)) goal.kick = false;
+        action = ActionKind::PassForPush;
+        break;
+      }
+    }
+    if (goal.kick && (c->skill == Skill::Pass || c->skill == Skill::Push)) {
+      plan.shot = true;
+      plan.t_shot = t;
+      plan.push.shot = true;
+      plan.push.shooter = s.self.pos;
+      for (auto& w : wm) w.clear_intercepted();
+    }
+    if (goal.kick && force_shoot == id) force_shoot = 0;
+  }
+};
+
+TeamAgent::TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(team, params, field, seed)) {}
+TeamAgent::~TeamAgent() = default;
+TeamAgent::TeamAgent(TeamAgent&&) noexcept = default;
+TeamAgent& TeamAgent::operator=(TeamAgent&&) noexcept = default;
+
+Team TeamAgent::team() const { return impl_->team; }
+
+void TeamAgent::on_refbox(const RefboxCommand& command) { impl_->on_refbox(command); }
+
+void TeamAgent::on_observation(const Observation& obs) {
+  if (obs.team != impl_->team || obs.id < 1 || obs.id > kRobotsPerTeam) return;
+  impl_->wm[obs.id - 1].on_observation(obs);
+  impl_->last_obs[obs.id - 1] = std::max(impl_->last_obs[obs.id - 1], obs.t_capture);
+}
+
+std::array<DriveCommand, kRobotsPerTeam> TeamAgent::tick(double t) { return impl_->tick(t); }
+
+RobotStatus TeamAgent::status(int id) const {
+  if (id < 1 || id > kRobotsPerTeam) return {};
+  return impl_->status[id - 1];
+}
+
+std::span<const DecisionEvent> TeamAgent::decisions() const { return impl_->events; }
+
+void TeamAgent::set_corner_strategy(CornerStrategy s) { impl_->corner_strategy = s; }
+std::optional<Skill> TeamAgent::corner_choice() const { return impl_->corner_choice; }
+
+std::optional<double> TeamAgent::bdf_estimate(int id) const {
+  if (id < 1 || id > kRobotsPerTeam) return std::nullopt;
+  return impl_->wm[id - 1].bdf_estimate();
+}
+
+}  // namespace mslsim::agents
