@@ -2,4 +2,13 @@
 add_library(messages INTERFACE)
 target_include_directories(messages INTERFACE ${PROJECT_SOURCE_DIR})
 
-# engine: the physics truth. Sources are added by the engine work (world.cpp, ...).
+# engine: the physics truth (Box2D stays private: engine.h never shows it).
+add_library(engine STATIC
+  world.cpp
+  ball_motion.cpp
+  drive_limits.cpp
+  housing_contact.cpp
+  vision.cpp
+  box2d_timer.cpp)
+target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(engine PUBLIC messages PRIVATE box2d::box2d mslsim_flags)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -15,7 +16,7 @@
 
 namespace mslsim::engine {
 
-// ---- parameters (filled from the configuration in one place: matches/params_from_config) ----
+// ---- parameters (filled from the configuration in one place: matches/engine_params.cpp) -----
 
 enum class BallModel : std::uint8_t { ConstantDeceleration, SlipThenRoll };
 
@@ -28,7 +29,7 @@ struct BallParams {
   double slip_deceleration = 0.0;   // m/s^2 (> 0) while sliding: mu_slide * g
   double floor_restitution = 0.0;   // vertical COR of a bounce on the floor
   double gravity = 0.0;             // m/s^2 (> 0)
-  double wall_restitution = 0.0;    // goal posts and net
+  double wall_restitution = 0.0;    // goal posts, side nets from outside and the barrier
 };
 
 struct RobotParams {
@@ -49,15 +50,21 @@ struct RobotParams {
   double max_lob_angle = 0.0;        // rad
   double capture_speed_certain = 0.0;  // relative speed below which the handler always captures, m/s
   double capture_speed_max = 0.0;      // relative speed at which capture probability reaches 0, m/s
-  double capture_range = 0.0;          // ball centre distance in front of the mouth, m
-  double capture_half_angle = 0.0;     // rad either side of the heading
+  double capture_range = 0.0;          // m, robot centre to ball centre (the ball touching the
+                                       // front face is at 0.258 + radius)
+  double capture_half_angle = 0.0;     // rad either side of the heading, seen from the robot centre
   double handler_hold_release_tolerance = 0.0;  // m/s over the with-ball limits before the ball is lost
+  double handler_depth = 0.0;          // m of the held ball inside the front face (rule: <= 1/3 diameter)
+  double contact_friction = 0.0;       // Box2D friction of robot-robot and robot-barrier contacts
+  double contact_restitution = 0.0;    // Box2D restitution of robot-robot and robot-barrier contacts
 };
 
 struct ImpactParams {
   double e_n = 0.0;    // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
   double e_t = 0.0;    // tangential coefficient of restitution
   double noise = 0.0;  // standard deviation of e_n and e_t per impact
+  double push_speed = 0.0;  // m/s: a housing impact is a push when the surface moves into the
+                            // ball at least this fast along the normal, else a bounce
 };
 
 struct SensorParams {
@@ -82,12 +89,28 @@ struct EngineParams {
   SensorParams sensors;
 };
 
+// ---- the robot housing ----------------------------------------------------------------------
+
+// The 10-sided housing outline in the robot frame (x forward to the mouth, y left), counter-
+// clockwise. Face i is the flat edge from vertex i to vertex (i + 1) % 10; face 0 is the front
+// face with the ball-handler mouth, face 5 the flat back. Falcons robot model (DESIGN §3).
+inline constexpr int kHousingFaces = 10;
+inline constexpr int kFrontFace = 0;
+inline constexpr Vec2 kHousingOutline[kHousingFaces] = {
+    {0.258, -0.066}, {0.258, 0.066},   {0.216, 0.177},   {0.074, 0.259},  {-0.110, 0.227},
+    {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177},
+};
+// The back corners' y (+-0.150) are not in the Falcons outline of DESIGN §3; any value below
+// 0.201 keeps the housing convex. The mouth is the centre of the front face.
+inline constexpr Vec2 kMouth = {0.258, 0.0};
+
 // ---- truth ----------------------------------------------------------------------------------
 
 struct BallState {
   double x = 0.0, y = 0.0, z = 0.0;     // z: height of the ball's bottom above the floor, m
   double vx = 0.0, vy = 0.0, vz = 0.0;  // m/s
   bool in_goal = false;                 // caught by a net; stays until placed again
+  bool sliding = false;                 // slip phase of the slip_roll model (never for bdf)
 };
 
 struct RobotState {
@@ -118,13 +141,19 @@ constexpr std::string_view to_string(TouchHow h) {
   return "?";
 }
 
+// Touch how: kick = the kicker fired; capture = the ball handler caught the ball; push = the
+// ball hit the housing while the housing moved into it (surface normal speed >= impact.push_speed,
+// a dynamic push); bounce = the ball hit the housing of a robot that did not move into it (a
+// static robot: the thesis' static push, or a ball that simply bounced off).
+// Every push and bounce comes with an Impact event of the same step.
 enum class EventKind : std::uint8_t {
-  Touch,        // a robot touched the ball: kick, push (housing impact), capture, bounce
-  Impact,       // ball-robot impact with its velocities (for experiments and the log)
-  Release,      // the ball handler lost or let go of the ball
+  Touch,        // a robot touched the ball: kick, push, capture, bounce (see above)
+  Impact,       // ball-housing impact with its velocities and the face hit
+  Release,      // the ball handler lost or let go of the ball (not after a kick: Touch kick)
   LineCrossed,  // the whole ball crossed a touch line or goal line (out of the field)
-  GoalEntered,  // the whole ball passed the goal line between the posts under the crossbar
-  RobotContact, // two robots collided
+  GoalEntered,  // the whole ball passed the goal line between the posts with its bottom under
+                // the crossbar; y > 0: the away team's goal. Comes with that step's LineCrossed.
+  RobotContact, // two robots started touching
 };
 
 enum class Line : std::uint8_t { Touch, Goal };
@@ -138,6 +167,7 @@ struct Event {
   double x = 0.0, y = 0.0;  // ball position at the event
   // Impact: ball velocity just before and after, robot velocity at the contact point, normal.
   Vec2 v_before, v_after, v_surface, normal;
+  int face = -1;  // Impact / Touch push|bounce: housing face hit (kHousingOutline), -1 otherwise
   // LineCrossed / GoalEntered
   Line line = Line::Touch;
   double z = 0.0;  // ball height at the crossing
@@ -187,6 +217,9 @@ class World {
 
   // A hash of the full truth state (positions, velocities, time), for golden tests.
   std::uint64_t state_hash() const;
+
+  // Which robot holds the ball, if any.
+  std::optional<std::pair<Team, int>> ball_holder() const;
 
  private:
   struct Impl;

@@ -1,12 +1,59 @@
-// Placeholder until this command lands; it says so instead of pretending to work.
+// `mslsim experiment`: the thesis' experiments in simulation (DESIGN §5).
+//   cor             the COR experiment [§3.3.2.3] (matches/experiment_cor.h)
+//   push-accuracy   the push accuracy experiment [§5.1]: added by the agents work, below.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "matches/experiment_cor.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {
 
+namespace {
+
+void add_cor(CLI::App& experiment) {
+  auto* cmd = experiment.add_subcommand(
+      "cor", "the thesis' COR experiment: a static robot, the ball shot at a push surface from 2 m; "
+             "e_n (and e_t when oblique) measured from the trajectory before and after the impact");
+  auto common = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *common);
+  auto speeds = std::make_shared<std::string>("1,2,3,4,5");
+  auto angle = std::make_shared<double>(0.0);
+  auto face = std::make_shared<int>(2);
+  cmd->add_option("--speeds", *speeds, "ball speeds just before the impact, m/s (comma list)")
+      ->capture_default_str();
+  cmd->add_option("--angle", *angle, "incoming angle from the surface normal, deg (0 = perpendicular)")
+      ->capture_default_str();
+  cmd->add_option("--face", *face, "housing face shot at (0 = front/mouth, 5 = back)")->capture_default_str();
+  cmd->callback([common, speeds, angle, face] {
+    const Config config = resolve_config(*common);
+    CorExperimentOptions options;
+    options.speeds = parse_number_list(*speeds, "--speeds");
+    options.angle_deg = *angle;
+    options.face = *face;
+    options.seed = common->seed;
+    const nlohmann::json result = experiment_cor(config, options);
+    std::ostream& out = common->json_out == "-" ? std::cerr : std::cout;
+    out << "experiment cor: face " << options.face << ", " << options.angle_deg
+        << " deg, configured e_n " << result["configured"]["e_n"] << " e_t " << result["configured"]["e_t"] << "\n";
+    for (const auto& row : result["rows"]) {
+      out << "  speed_in " << row["speed_in"].get<double>() << " m/s  speed_out "
+          << row["speed_out"].get<double>() << " m/s  e_n " << row["e_n"].get<double>();
+      if (!row["e_t"].is_null()) out << "  e_t " << row["e_t"].get<double>();
+      out << "\n";
+    }
+    write_json_result(*common, result);
+  });
+}
+
+}  // namespace
+
 void add_experiment_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("experiment", "the thesis' experiments: cor, push-accuracy (not built yet)");
-  cmd->allow_extras();
-  cmd->callback([] { throw std::runtime_error("'experiment' is not built yet in this version of mslsim"); });
+  auto* experiment = app.add_subcommand("experiment", "the thesis' experiments in simulation: cor, push-accuracy");
+  experiment->require_subcommand(1);
+  add_cor(*experiment);
+  // push-accuracy [§5.1]: add_push_accuracy(*experiment) goes here (agents/matches work).
 }
 
 }  // namespace mslsim::tools

@@ -1,0 +1,18 @@
+// One robot's vision frame from the truth (internal): noise per SensorParams scaled by
+// sensors.noise, the CAMBADA ball model sigma(d) = a d^2 + b d + c, and the vision range.
+#pragma once
+
+#include "engine/engine.h"
+#include "engine/random_stream.h"
+
+namespace mslsim::engine {
+
+// Ball position sigma at distance d (m), unscaled.
+double ball_sigma(const SensorParams& params, double distance);
+
+// The frame robot `viewer` (index into truth.robots) sees now. With params.noise == 0 the
+// stream is not drawn from and the frame is the exact truth.
+Observation capture_observation(const WorldState& truth, std::size_t viewer,
+                                const SensorParams& params, RandomStream& rng);
+
+}  // namespace mslsim::engine

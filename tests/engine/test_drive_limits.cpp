@@ -1,0 +1,101 @@
+// The drive limits hold over random command sequences: speed <= 5 m/s, speeding up <= 2.5 m/s^2,
+// any change of velocity <= 4 m/s^2, |omega| <= 6 rad/s, |alpha| <= 5 rad/s^2; and a command
+// within the limits is reached.
+#include <gtest/gtest.h>
+
+#include "engine/random_stream.h"
+#include "engine_test_support.h"
+
+namespace mslsim::engine::testing {
+namespace {
+
+TEST(DriveLimits, NeverExceededOverRandomCommandSequences) {
+  const EngineParams p = quiet_params();
+  const RobotParams& r = p.robot;
+  const double eps = 2e-5;
+  RandomStream rng(99);
+  World w(p, 3);
+  clear_robots(w);
+  w.set_robot_active(Team::Home, 1, true);
+  double max_speed_seen = 0.0;
+  for (int seq = 0; seq < 150; ++seq) {
+    w.place_robot(Team::Home, 1, {0.0, 0.0, 2.0 * kPi * rng.uniform()});
+    for (int c = 0; c < 4; ++c) {
+      DriveCommand cmd;
+      cmd.vx = 14.0 * rng.uniform() - 7.0;
+      cmd.vy = 14.0 * rng.uniform() - 7.0;
+      cmd.omega = 20.0 * rng.uniform() - 10.0;
+      w.command(Team::Home, 1, cmd);
+      const int steps = static_cast<int>((0.1 + 0.2 * rng.uniform()) / p.dt);
+      for (int k = 0; k < steps; ++k) {
+        const RobotState before = w.robot(Team::Home, 1);
+        w.step();
+        const RobotState& after = w.robot(Team::Home, 1);
+        const double s0 = std::hypot(before.vx, before.vy), s1 = std::hypot(after.vx, after.vy);
+        const double dv = std::hypot(after.vx - before.vx, after.vy - before.vy);
+        ASSERT_LE(s1, r.max_speed + eps);
+        ASSERT_LE(s1 - s0, r.max_accel * p.dt + eps);
+        ASSERT_LE(dv, r.max_brake * p.dt + eps);
+        ASSERT_LE(std::abs(after.omega), r.max_omega + eps);
+        ASSERT_LE(std::abs(after.omega - before.omega), r.max_alpha * p.dt + eps);
+        max_speed_seen = std::max(max_speed_seen, s1);
+      }
+    }
+  }
+  EXPECT_GT(max_speed_seen, 1.5);  // the limits were actually exercised
+}
+
+TEST(DriveLimits, ACommandWithinTheLimitsIsReachedInTheRobotFrame) {
+  const EngineParams p = quiet_params();
+  World w(p, 3);
+  clear_robots(w);
+  add_robot(w, Team::Home, 1, {0.0, 0.0, kPi / 2});
+  DriveCommand cmd;
+  cmd.vx = 2.0;  // forward = +y at heading pi/2
+  cmd.vy = 1.0;  // left = -x
+  w.command(Team::Home, 1, cmd);
+  // |v| = sqrt(5) at 2.5 m/s^2: reached after about 0.9 s.
+  for (int k = 0; k < static_cast<int>(0.85 / p.dt); ++k) w.step();
+  EXPECT_LT(std::hypot(w.robot(Team::Home, 1).vx, w.robot(Team::Home, 1).vy), std::sqrt(5.0));
+  for (int k = 0; k < static_cast<int>(0.2 / p.dt); ++k) w.step();
+  EXPECT_NEAR(w.robot(Team::Home, 1).vx, -1.0, 1e-4);
+  EXPECT_NEAR(w.robot(Team::Home, 1).vy, 2.0, 1e-4);
+  // Braking at 4 m/s^2: stopped after sqrt(5) / 4 = 0.56 s.
+  w.command(Team::Home, 1, DriveCommand{});
+  for (int k = 0; k < static_cast<int>(0.5 / p.dt); ++k) w.step();
+  EXPECT_GT(std::hypot(w.robot(Team::Home, 1).vx, w.robot(Team::Home, 1).vy), 0.1);
+  for (int k = 0; k < static_cast<int>(0.1 / p.dt); ++k) w.step();
+  EXPECT_NEAR(std::hypot(w.robot(Team::Home, 1).vx, w.robot(Team::Home, 1).vy), 0.0, 1e-5);
+}
+
+TEST(DriveLimits, RobotsCollideWithEachOtherAndTheBarrier) {
+  const EngineParams p = quiet_params();
+  World w(p, 3);
+  clear_robots(w);
+  add_robot(w, Team::Home, 1, {0.0, 0.0, 0.0});
+  DriveCommand go;
+  go.vx = 3.0;
+  w.command(Team::Home, 1, go);
+  // Drives along +x into the barrier at half_width + border and stays inside it.
+  for (int k = 0; k < static_cast<int>(6.0 / p.dt); ++k) w.step();
+  const double barrier = p.field.half_width() + p.field.border;
+  EXPECT_LT(w.robot(Team::Home, 1).x + kMouth.x, barrier + 0.005);
+  EXPECT_GT(w.robot(Team::Home, 1).x + kMouth.x, barrier - 0.05);
+  // Two robots never overlap: their centres stay at least two front half-lengths apart head on.
+  World v(p, 3);
+  clear_robots(v);
+  add_robot(v, Team::Home, 1, {-1.0, 0.0, 0.0});
+  add_robot(v, Team::Away, 1, {1.0, 0.0, kPi});
+  v.command(Team::Home, 1, go);
+  v.command(Team::Away, 1, go);
+  bool contact = false;
+  for (int k = 0; k < static_cast<int>(2.0 / p.dt); ++k) {
+    v.step();
+    contact |= has_event(v, EventKind::RobotContact);
+    EXPECT_GT(v.robot(Team::Away, 1).x - v.robot(Team::Home, 1).x, 2.0 * kMouth.x - 0.02);
+  }
+  EXPECT_TRUE(contact);
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
