@@ -15,6 +15,7 @@ Observation capture_observation(const WorldState& truth, std::size_t viewer,
   auto draw = [&](double sigma) { return noisy ? p.noise * sigma * rng.normal() : 0.0; };
 
   Observation o;
+  o.robots.reserve(truth.robots.size() - 1);
   o.t_capture = truth.t;
   o.team = me.team;
   o.id = me.id;
@@ -24,7 +25,8 @@ Observation capture_observation(const WorldState& truth, std::size_t viewer,
   o.has_ball = me.has_ball;
 
   const BallState& b = truth.ball;
-  const double d = std::hypot(b.x - me.x, b.y - me.y);
+  const double dx = b.x - me.x, dy = b.y - me.y;
+  const double d = std::sqrt(dx * dx + dy * dy);
   if (d <= p.range) {
     const double sigma = ball_sigma(p, d);
     o.ball_seen = true;
@@ -34,7 +36,8 @@ Observation capture_observation(const WorldState& truth, std::size_t viewer,
   for (std::size_t i = 0; i < truth.robots.size(); ++i) {
     const RobotState& r = truth.robots[i];
     if (i == viewer || !r.active) continue;
-    if (std::hypot(r.x - me.x, r.y - me.y) > p.range) continue;
+    const double rx = r.x - me.x, ry = r.y - me.y;
+    if (rx * rx + ry * ry > p.range * p.range) continue;
     ObservedRobot seen;
     seen.team = r.team;
     seen.id = r.id;
