@@ -11,14 +11,10 @@
 namespace mslsim::referee {
 
 namespace {
-// The housing outline in the robot frame (x forward to the ball mouth), counter-clockwise: the
-// Falcons robot model of DESIGN §3 (front face x = +0.258 with the mouth below it), the same
-// vertices as the engine's housing. It is convex, so it is its own convex hull. The back
-// corners' y (0.150 m) is not in DESIGN; it does not affect the front, where the ball is held.
-constexpr Vec2 kHull[] = {{0.258, -0.066}, {0.258, 0.066},   {0.216, 0.177},   {0.074, 0.259},
-                          {-0.110, 0.227}, {-0.259, 0.150},  {-0.259, -0.150}, {-0.110, -0.227},
-                          {0.074, -0.259}, {0.216, -0.177}};
-constexpr std::size_t kHullSize = std::size(kHull);
+// The housing's outline (engine::kHousingOutline, the Falcons robot model of DESIGN §3) is
+// convex, so it is its own convex hull: the rule's hull is measured against it directly.
+constexpr auto& kHull = engine::kHousingOutline;
+constexpr std::size_t kHullSize = std::size(engine::kHousingOutline);
 
 double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const double ex = b.x - a.x, ey = b.y - a.y;

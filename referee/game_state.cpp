@@ -111,6 +111,7 @@ void Referee::give_set_piece(const engine::WorldState& s, const Restart& r) {
   positioning_start_ = s.t;
   spot_ = r.ball;
   restart_team_ = r.team;
+  restart_direct_ = r.kind == RefboxCommandKind::Penalty;
   pending_.reset();
   taken_ = false;
 }
@@ -366,7 +367,8 @@ void Referee::update_play(const engine::WorldState& s, std::span<const engine::E
       ctx.last_touch = last_touch_->robot;
       ctx.last_touch_robot_position = last_touch_->robot_position;
     }
-    ctx.restart_team = restart_team_;
+    // Every MSL restart is indirect except the penalty, which may score directly.
+    ctx.restart_team = restart_direct_ ? std::nullopt : restart_team_;
     ctx.touchers = touchers_;
     const GoalDecision d = judge_goal(field_, params_, ball_radius_, {e.x, e.y}, e.z, ctx);
     RefereeEvent g;
@@ -411,7 +413,8 @@ void Referee::update_play(const engine::WorldState& s, std::span<const engine::E
       case engine::EventKind::RobotContact: {
         Vec2 where;
         if (const auto offender =
-                charging_offender(e, s.robots, params_.charging_closing_speed, &where)) {
+                charging_offender(e, s.robots, previous_robots_,
+                                  params_.charging_closing_speed, &where)) {
           foul(s, *offender, FoulRule::Charging, where);
           return;
         }
@@ -484,6 +487,7 @@ std::span<const RefereeEvent> Referee::update(const engine::WorldState& s,
       s.t - half_start_ + kTimeEpsilon >= params_.half_duration) {
     end_half(s);
   }
+  previous_robots_ = s.robots;
   return out_;
 }
 

@@ -1,7 +1,8 @@
 // Goal validity (DESIGN §3b): the whole ball over the goal line between the posts and under the
 // crossbar; no restart scores directly (MSL set pieces are indirect: a second robot of the team
 // must touch, unless an opponent touched it — FIFA Law 13 "touched another player"); the
-// shooter must be in the opponent half; own goals count. An invalid goal restarts as the ball
+// shooter must be in the opponent half; own goals count. A penalty (FIFA Law 14) may score
+// directly: the caller then passes no restart team. An invalid goal restarts as the ball
 // over the goal line would: a goal kick for the defenders (a corner for the attackers when a
 // team put its own restart straight into its own goal, FIFA Law 13.2).
 #include <algorithm>

@@ -267,6 +267,7 @@ class Referee {
   double start_t_ = 0.0;
   bool taken_ = false;
   std::optional<Team> restart_team_;
+  bool restart_direct_ = false;       // a penalty may score directly (FIFA Law 14)
   std::optional<RobotRef> kicker_;
   bool kicker_alone_ = true;          // no robot but the kicker touched since it took the kick
   std::vector<RobotRef> touchers_;    // distinct robots that touched since START
@@ -276,6 +277,7 @@ class Referee {
   double progress_t_ = 0.0;
   RobotTrack tracks_[2 * kRobotsPerTeam];
   std::optional<double> crowded_since_[2];
+  std::vector<engine::RobotState> previous_robots_;  // the last tick's robots (charging)
 };
 
 }  // namespace mslsim::referee

@@ -91,9 +91,12 @@ bool standing_still(const engine::RobotState& r, double still_speed, double stil
 // ---- charging.cpp ----------------------------------------------------------------------------------
 
 // A contact between robots of different teams closing faster than the threshold is charging;
-// the faster-moving robot is the offender. `where` receives the contact point (midpoint).
+// the offender is the robot that drove harder into the other: the larger velocity component
+// towards the other robot, taken from `before` (the step before the contact: the collision
+// itself has already exchanged momentum in `now`). `where` receives the midpoint.
 std::optional<RobotRef> charging_offender(const engine::Event& contact,
-                                          std::span<const engine::RobotState> robots,
+                                          std::span<const engine::RobotState> now,
+                                          std::span<const engine::RobotState> before,
                                           double closing_speed_threshold, Vec2* where);
 
 const engine::RobotState* find_robot(std::span<const engine::RobotState> robots, Team team,

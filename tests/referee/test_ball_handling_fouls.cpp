@@ -85,14 +85,14 @@ TEST(Dribble, StandingStill) {
   EXPECT_FALSE(standing_still(r, 0.1, 0.2));
 }
 
-TEST(Charging, FasterMoverOfDifferentTeamsIsTheOffender) {
+TEST(Charging, TheRobotDrivingIntoTheOtherIsTheOffender) {
   std::vector<engine::RobotState> rs = {
       robot(Team::Home, 2, {0.0, 0.0}, 0.0, {2.0, 0.0}),
       robot(Team::Away, 3, {0.5, 0.0}, 0.0, {-0.3, 0.0}),
       robot(Team::Away, 4, {0.5, 0.5}, 0.0, {0.0, 0.0}),
   };
   Vec2 where;
-  auto off = charging_offender(contact(1.0, Team::Away, 3, Team::Home, 2, 2.3), rs, 1.5, &where);
+  auto off = charging_offender(contact(1.0, Team::Away, 3, Team::Home, 2, 2.3), rs, rs, 1.5, &where);
   ASSERT_TRUE(off.has_value());
   EXPECT_EQ(*off, (RobotRef{Team::Home, 2}));
   EXPECT_NEAR(where.x, 0.25, 1e-12);
@@ -100,12 +100,30 @@ TEST(Charging, FasterMoverOfDifferentTeamsIsTheOffender) {
   // Mirror: the away robot is the faster one.
   rs[0].vx = 0.2;
   rs[1].vx = -2.0;
-  off = charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 2.2), rs, 1.5, &where);
+  off = charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 2.2), rs, rs, 1.5, &where);
   ASSERT_TRUE(off.has_value());
   EXPECT_EQ(*off, (RobotRef{Team::Away, 3}));
   // Below the threshold, or between team-mates: no foul.
-  EXPECT_FALSE(charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 1.4), rs, 1.5, &where));
-  EXPECT_FALSE(charging_offender(contact(1.0, Team::Away, 4, Team::Away, 3, 3.0), rs, 1.5, &where));
+  // After the collision both move together; the step before decides: the away robot was
+  // standing, the home robot drove into it at 2 m/s.
+  std::vector<engine::RobotState> after = rs, before = rs;
+  after[0].vx = after[1].vx = 1.0;
+  before[0].vx = 2.0;
+  before[1].vx = 0.0;
+  off = charging_offender(contact(1.0, Team::Away, 3, Team::Home, 2, 2.0), after, before, 1.5,
+                          &where);
+  ASSERT_TRUE(off.has_value());
+  EXPECT_EQ(*off, (RobotRef{Team::Home, 2}));
+  // A robot driving sideways past (no approach) is not the one charging.
+  before[0].vx = 0.0;
+  before[0].vy = 3.0;
+  before[1].vx = -1.0;
+  off = charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 2.0), after, before, 1.5,
+                          &where);
+  ASSERT_TRUE(off.has_value());
+  EXPECT_EQ(*off, (RobotRef{Team::Away, 3}));
+  EXPECT_FALSE(charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 1.4), rs, rs, 1.5, &where));
+  EXPECT_FALSE(charging_offender(contact(1.0, Team::Away, 4, Team::Away, 3, 3.0), rs, rs, 1.5, &where));
 }
 
 }  // namespace

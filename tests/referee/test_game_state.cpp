@@ -239,6 +239,24 @@ TEST_P(Game, AnInvalidGoalIsLoggedAndRestartsWithAGoalKick) {
   expect_at(c->command.ball, P(3.5, 7.4));
 }
 
+TEST_P(Game, APenaltyMayScoreDirectly) {
+  make();
+  put(home(4), 0.0, 7.0);
+  put(away(1), 0.0, 10.6);  // the keeper in its goal area
+  put(away(3), 0.0, 4.0);
+  record(ref->begin_set_piece(now(), K::Penalty, H(), P(0.0, 7.4)));
+  const auto st = tick_until([](const auto& o) { return has_command(o, K::Start); }, 2.0);
+  EXPECT_TRUE(of_kind(st, E::TooClose).empty());
+  tick({touch(t, H(), 4, P(0.0, 7.4))});
+  move_ball(0.0, 8.0);
+  ASSERT_EQ(of_kind(tick(), E::SetPieceTaken).size(), 1u);
+  move_ball(0.2, 11.05);
+  const auto goals = of_kind(tick({goal_entered(t, P(0.2, 11.05))}), E::Goal);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_TRUE(goals[0].valid);
+  EXPECT_EQ(ref->score().of(H()), 1);
+}
+
 TEST_P(Game, OutOverTheTouchLineIsAThrowInForTheOpponents) {
   free_kick_in_play();
   tick({touch(t, A(), 3, P(6.5, 1.0))});

@@ -119,20 +119,20 @@ TEST_P(RefereeWorld, SetPieceCommandsPlaceTheBallInTheWorld) {
   world.place_ball(s.p(2.0, 3.0).x, s.p(2.0, 3.0).y);
   const Vec2 spot = s.p(6.75, 10.75);
   ref.begin_set_piece(world, K::Corner, s.t(Team::Home), spot);
-  EXPECT_NEAR(ball().x, spot.x, 1e-9);
-  EXPECT_NEAR(ball().y, spot.y, 1e-9);
+  EXPECT_NEAR(ball().x, spot.x, 1e-6);
+  EXPECT_NEAR(ball().y, spot.y, 1e-6);
   // Knocked away during positioning: START puts it back.
   world.place_ball(s.p(5.5, 9.0).x, s.p(5.5, 9.0).y);
   ASSERT_TRUE(run_until_command(K::Start, 2.0));
-  EXPECT_NEAR(ball().x, spot.x, 1e-9);
-  EXPECT_NEAR(ball().y, spot.y, 1e-9);
+  EXPECT_NEAR(ball().x, spot.x, 1e-6);
+  EXPECT_NEAR(ball().y, spot.y, 1e-6);
 }
 
 TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
   formation();
   place(Team::Home, 3, 0.0, -0.35, kPi / 2);  // the kick-off taker behind the ball
   ref.begin_match(world);
-  EXPECT_NEAR(ball().x, 0.0, 1e-12);
+  EXPECT_NEAR(ball().x, 0.0, 1e-6);
   ASSERT_TRUE(run_until_command(K::Start, 1.0));
 
   // Kick-off: home 3 passes forward; home 2 receives at (0, 3) facing its own goal.
@@ -170,8 +170,8 @@ TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
   // The conceding team kicks off; the scorers go back to their half.
   ASSERT_TRUE(run_until_command(K::Kickoff, 2.0));
   EXPECT_EQ(ref.last_command().team, s.t(Team::Away));
-  EXPECT_NEAR(ball().x, 0.0, 1e-12);
-  EXPECT_NEAR(ball().y, 0.0, 1e-12);
+  EXPECT_NEAR(ball().x, 0.0, 1e-6);
+  EXPECT_NEAR(ball().y, 0.0, 1e-6);
   formation();
   place(Team::Away, 3, -0.35, 0.0, 0.0);  // the away taker beside the ball, facing +x
   ASSERT_TRUE(run_until_command(K::Start, 2.0));
@@ -184,7 +184,7 @@ TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
   ASSERT_TRUE(run_until_command(K::Throwin, 2.0));
   EXPECT_EQ(ref.last_command().team, s.t(Team::Home));
   // On the touch line where it crossed.
-  EXPECT_NEAR(std::abs(ball().x), 7.0, 1e-9);
+  EXPECT_NEAR(std::abs(ball().x), 7.0, 1e-6);
   EXPECT_GT(s.vx(ball().x), 0.0);
   EXPECT_LT(std::abs(ball().y), 0.5);
 
@@ -223,6 +223,91 @@ TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
   EXPECT_TRUE(of_kind(log, E::Foul).empty());
   EXPECT_TRUE(of_kind(log, E::TooClose).empty());
   EXPECT_EQ(of_kind(log, E::SetPieceTaken).size(), 3u);
+}
+
+TEST_P(RefereeWorld, AShotStraightFromTheKickoffIsNoGoal) {
+  formation();
+  place(Team::Home, 3, 0.0, -0.35, kPi / 2);
+  ref.begin_match(world);
+  ASSERT_TRUE(run_until_command(K::Start, 1.0));
+  DriveCommand shot;
+  shot.kick = true;
+  shot.kick_speed = 8.0;
+  world.command(s.t(Team::Home), 3, shot);
+  ASSERT_TRUE(run_until_command(K::Stop, 4.0));
+  const auto goals = of_kind(log, E::Goal);
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_FALSE(goals[0].valid);
+  EXPECT_EQ(goals[0].reason, GoalInvalidReason::Indirect);
+  EXPECT_EQ(ref.score(), Score{});
+  ASSERT_TRUE(run_until_command(K::Goalkick, 2.0));
+  EXPECT_EQ(ref.last_command().team, s.t(Team::Away));
+  EXPECT_NEAR(std::abs(ball().x), 3.5, 1e-6);  // Box2D keeps positions in float
+  EXPECT_NEAR(ball().y, s.p(0.0, 7.4).y, 1e-6);
+}
+
+TEST_P(RefereeWorld, OverTheGoalLineByAnAttackerIsAGoalKick) {
+  formation();
+  ref.begin_set_piece(world, K::DropBall, std::nullopt, s.p(4.0, 8.0));
+  ASSERT_TRUE(run_until_command(K::Start, 1.0));
+  place(Team::Home, 4, 4.0, 7.65, kPi / 2);
+  DriveCommand kick;
+  kick.kick = true;
+  kick.kick_speed = 3.0;
+  world.command(s.t(Team::Home), 4, kick);
+  ASSERT_TRUE(run_until_command(K::Stop, 4.0));
+  const auto outs = of_kind(log, E::Out);
+  ASSERT_EQ(outs.size(), 1u);
+  EXPECT_EQ(outs[0].line, engine::Line::Goal);
+  EXPECT_EQ(outs[0].robot, (RobotRef{s.t(Team::Home), 4}));
+  ASSERT_TRUE(run_until_command(K::Goalkick, 2.0));
+  EXPECT_EQ(ref.last_command().team, s.t(Team::Away));
+  EXPECT_NEAR(ball().x, s.p(3.5, 7.4).x, 1e-6);
+  EXPECT_NEAR(ball().y, s.p(3.5, 7.4).y, 1e-6);
+}
+
+TEST_P(RefereeWorld, DribblingTheHeldBallMoreThanThreeMetresIsAFoul) {
+  formation();
+  ref.begin_set_piece(world, K::DropBall, std::nullopt, s.p(0.0, 2.0));
+  ASSERT_TRUE(run_until_command(K::Start, 1.0));
+  place(Team::Home, 2, 0.0, 1.65, kPi / 2);
+  const double end = world.time() + 1.0;
+  while (!world.robot(s.t(Team::Home), 2).has_ball && world.time() < end) step();
+  ASSERT_TRUE(world.robot(s.t(Team::Home), 2).has_ball);
+  const Vec2 caught = ball();
+  DriveCommand drive;
+  drive.vx = 1.2;  // forward, within the with-ball limit
+  world.command(s.t(Team::Home), 2, drive);
+  ASSERT_TRUE(run_until_command(K::Stop, 6.0));
+  const auto fouls = of_kind(log, E::Foul);
+  ASSERT_EQ(fouls.size(), 1u);
+  EXPECT_EQ(fouls[0].rule, FoulRule::DribbleDistance);
+  EXPECT_EQ(fouls[0].robot, (RobotRef{s.t(Team::Home), 2}));
+  const double dribbled = std::hypot(fouls[0].x - caught.x, fouls[0].y - caught.y);
+  EXPECT_GT(dribbled, 3.0);
+  EXPECT_LT(dribbled, 3.01);  // called within one step of crossing the limit
+  ASSERT_TRUE(run_until_command(K::Freekick, 2.0));
+  EXPECT_EQ(ref.last_command().team, s.t(Team::Away));
+}
+
+TEST_P(RefereeWorld, DrivingIntoAnOpponentIsCharging) {
+  formation();
+  ref.begin_set_piece(world, K::DropBall, std::nullopt, s.p(4.0, 3.0));
+  ASSERT_TRUE(run_until_command(K::Start, 1.0));
+  place(Team::Home, 2, -3.0, -4.0, kPi / 2);
+  place(Team::Away, 3, -3.0, 0.0, -kPi / 2);
+  DriveCommand ram;
+  ram.vx = 3.0;
+  world.command(s.t(Team::Home), 2, ram);
+  ASSERT_TRUE(run_until_command(K::Stop, 4.0));
+  const auto fouls = of_kind(log, E::Foul);
+  ASSERT_EQ(fouls.size(), 1u);
+  EXPECT_EQ(fouls[0].rule, FoulRule::Charging);
+  EXPECT_EQ(fouls[0].robot, (RobotRef{s.t(Team::Home), 2}));
+  ASSERT_TRUE(run_until_command(K::Freekick, 2.0));
+  EXPECT_EQ(ref.last_command().team, s.t(Team::Away));
+  EXPECT_NEAR(ball().x, s.p(-3.0, -0.26).x, 0.05);  // where they met
+  EXPECT_NEAR(ball().y, s.p(-3.0, -0.26).y, 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSides, RefereeWorld, testing::Values(Side{false}, Side{true}),
