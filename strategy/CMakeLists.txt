@@ -8,6 +8,12 @@ add_library(strategy STATIC
   push_pose.cpp
   profile_1d.cpp
   time_velocity_planner.cpp
+  trapezoid_planner.cpp
+  cubic_planner.cpp
+  velocity_limiting.cpp
+  ball_prediction.cpp
+  mu_field.cpp
+  push_ranking.cpp
 )
 target_include_directories(strategy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(strategy PUBLIC Eigen3::Eigen PRIVATE mslsim_flags)

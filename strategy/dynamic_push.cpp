@@ -36,7 +36,7 @@ PushSolution solve_dynamic_push(const Vec2& v1, const Vec2& v2, ImpactModel mode
     out.feasible = true;
     out.phi_s = phi;
     out.vr = {s * vryp, c * vryp};  // (3.24), (3.25): Vr = R(-phi) (0, Vr_yp)
-    out.v2 = forward_impact(v1, out.vr, phi, model, coeffs);
+    out.v2 = detail::forward_impact_cs(v1, out.vr, c, s, model, coeffs);
     out.direction_error = v2.norm() > 0.0 ? angle_between(out.v2, v2) : 0.0;
     out.ball_separates = v2yp > vryp;
     return out;

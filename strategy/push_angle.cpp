@@ -13,16 +13,21 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Turn the forward model's pi-periodic answer into a surface on the ball's side and fill in
-// the solution's facts.
-PushSolution finish(const PushAngleRequest& r, double phi) {
+// the solution's facts. (c, s) = (cos phi, sin phi), so no trigonometry is repeated.
+PushSolution finish(const PushAngleRequest& r, double phi, double c, double s) {
   PushSolution out;
-  if (!ball_arrives(r.v1, r.vr, phi)) phi += kPi;
+  auto normal = [&](const Vec2& v) { return c * v.y() + s * v.x(); };  // push-frame y, (3.8)
+  if (!(normal(r.v1) - normal(r.vr) < 0.0)) {  // the other side: phi + pi
+    phi += kPi;
+    c = -c;
+    s = -s;
+  }
   out.phi_s = detail::wrap_two_pi(phi);
   out.vr = r.vr;
-  out.v2 = forward_impact(r.v1, r.vr, out.phi_s, r.model, r.coeffs);
+  out.v2 = detail::forward_impact_cs(r.v1, r.vr, c, s, r.model, r.coeffs);
   out.direction_error = out.v2.norm() > 0.0 ? angle_between(out.v2, r.v2) : kPi;
-  out.ball_separates = to_push_frame(out.v2, out.phi_s).y() > to_push_frame(r.vr, out.phi_s).y();
-  const bool arrives = ball_arrives(r.v1, r.vr, out.phi_s);
+  out.ball_separates = normal(out.v2) > normal(r.vr);
+  const bool arrives = normal(r.v1) - normal(r.vr) < 0.0;
   out.feasible = arrives && out.direction_error <= r.max_direction_error;
   if (!arrives) {
     out.reason = "the ball does not move towards the surface at any rotation (relative velocity zero)";
@@ -31,6 +36,8 @@ PushSolution finish(const PushAngleRequest& r, double phi) {
   }
   return out;
 }
+
+PushSolution finish(const PushAngleRequest& r, double phi) { return finish(r, phi, std::cos(phi), std::sin(phi)); }
 
 // Algorithm 3.1 over [0, pi) with `smallestDiff = angleDiff` restored.
 double brute_force_angle(const PushAngleRequest& r) {
@@ -94,31 +101,41 @@ PushSolution exact_search(const PushAngleRequest& r) {
   const Vec2 P = 0.5 * (f0 + f90), Q = 0.5 * (f0 - f90), S = f45 - P;
   const Vec2& d = r.v2;
   const double a = detail::cross(d, P), b = detail::cross(d, Q), c = detail::cross(d, S);
-  const double rho = std::hypot(b, c);
-  bool have = false;
-  PushSolution best;
-  double best_key = -std::numeric_limits<double>::infinity();
+  const double rho = std::sqrt(b * b + c * c);
   if (rho > 0.0 && std::abs(a) <= rho * (1.0 + 1e-12)) {
-    const double delta = std::atan2(c, b);
-    const double w = std::acos(std::clamp(-a / rho, -1.0, 1.0));
-    for (double u : {delta + w, delta - w}) {
-      const double phi = 0.5 * u;
+    // u = 2 phi = delta +- w with cos(delta), sin(delta) = (b, c) / rho and cos(w) = -a / rho:
+    // the candidates' cosines and sines follow without trigonometry.
+    const double cd = b / rho, sd = c / rho;
+    const double cw = std::clamp(-a / rho, -1.0, 1.0), sw = std::sqrt(std::max(0.0, 1.0 - cw * cw));
+    bool have = false;
+    double best_c = 1.0, best_s = 0.0, best_key = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      const double cu = cd * cw - sd * sign * sw, su = sd * cw + cd * sign * sw;
       // The root of the cross product must point along d, not against it.
-      const Vec2 v2 = P + Q * std::cos(u) + S * std::sin(u);
-      if (!(v2.dot(d) > 0.0)) continue;
-      PushSolution s = finish(r, phi);
-      if (!s.feasible) continue;
+      if (!((P + Q * cu + S * su).dot(d) > 0.0)) continue;
+      // cos and sin of phi = u / 2 (half-angle; the model is pi-periodic, any branch will do).
+      double ch = std::sqrt(std::max(0.0, 0.5 * (1.0 + cu)));
+      double sh = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - cu))), su);
+      const Vec2 rel = r.vr - r.v1;
+      double approach = ch * rel.y() + sh * rel.x();  // (Vr - V1) along the normal, (3.8)
+      if (approach < 0.0) {  // the ball arrives on the other side: phi + pi
+        ch = -ch, sh = -sh, approach = -approach;
+      }
+      if (!(approach > 0.0)) continue;
+      const Vec2 v2 = detail::forward_impact_cs(r.v1, r.vr, ch, sh, r.model, r.coeffs);
+      const bool separates = ch * (v2 - r.vr).y() + sh * (v2 - r.vr).x() > 0.0;
       // Two exact rotations: prefer one where the ball separates, then the squarer impact.
-      const double approach = to_push_frame(r.vr - r.v1, s.phi_s).y();
-      const double key = (s.ball_separates ? 1e300 : 0.0) + approach;
+      const double key = (separates ? 1e300 : 0.0) + approach;
       if (!have || key > best_key) {
-        best = s;
-        best_key = key;
         have = true;
+        best_c = ch, best_s = sh, best_key = key;
       }
     }
+    if (have) {
+      PushSolution sol = finish(r, std::atan2(best_s, best_c), best_c, best_s);
+      if (sol.feasible) return sol;
+    }
   }
-  if (have) return best;
   return finish(r, closest_angle(r));
 }
 

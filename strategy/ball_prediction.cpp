@@ -1,0 +1,139 @@
+// Ball prediction library of Listing 3.1 (§3.3.2.2): (3.4)-(3.6) with the thesis' average BDF,
+// and the slide-then-roll belief of its reference [7] as two such phases.
+#include <algorithm>
+#include <cmath>
+
+#include "strategy/strategy.h"
+
+namespace mslsim::strategy {
+namespace {
+
+// Constant-deceleration phases along the ball's direction: (deceleration < 0, duration).
+struct Phase {
+  double decel;
+  double duration;
+};
+struct Phases {
+  Phase p[2];
+  int n = 0;
+};
+
+Phases phases_of(const BallMotion& ball, const BallBelief& b) {
+  Phases out;
+  const double v = ball.vel.norm();
+  if (b.model == BallModel::SlideThenRoll && v > ball.roll_speed && b.slide_decel < 0.0) {
+    const double v_roll = std::max(ball.roll_speed, 0.0);
+    out.p[out.n++] = {b.slide_decel, (v - v_roll) / -b.slide_decel};
+    out.p[out.n++] = {b.bdf, v_roll / -b.bdf};
+  } else {
+    out.p[out.n++] = {b.bdf, v / -b.bdf};  // (3.4)
+  }
+  return out;
+}
+
+}  // namespace
+
+BallMotion predict_ball(const BallMotion& ball, double dt, const BallBelief& belief) {
+  BallMotion out = ball;
+  double v = ball.vel.norm();
+  if (!(v > 0.0) || !(dt > 0.0)) return out;
+  const Vec2 dir = ball.vel / v;
+  const Phases ph = phases_of(ball, belief);
+  double left = dt, dist = 0.0;
+  for (int k = 0; k < ph.n && left > 0.0; ++k) {
+    const double t = std::min(left, ph.p[k].duration);  // substitute t_stop for dt (3.4)
+    dist += v * t + 0.5 * ph.p[k].decel * t * t;        // (3.5)
+    v = std::max(0.0, v + ph.p[k].decel * t);           // (3.6)
+    left -= t;
+    if (k == 0 && ph.n == 2 && left > 0.0) out.roll_speed = 0.0;  // now rolling
+  }
+  out.pos = ball.pos + dir * dist;
+  out.vel = dir * v;
+  return out;
+}
+
+double ball_stop_time(const BallMotion& ball, const BallBelief& belief) {
+  const Phases ph = phases_of(ball, belief);
+  double t = 0.0;
+  for (int k = 0; k < ph.n; ++k) t += ph.p[k].duration;
+  return t;
+}
+
+double ball_stop_distance(const BallMotion& ball, const BallBelief& belief) {
+  return (predict_ball(ball, ball_stop_time(ball, belief), belief).pos - ball.pos).norm();
+}
+
+BallTravel ball_time_to_distance(const BallMotion& ball, double dist, const BallBelief& belief) {
+  BallTravel out;
+  double v = ball.vel.norm();
+  if (dist <= 0.0) {
+    out.reached = true;
+    return out;
+  }
+  const Phases ph = phases_of(ball, belief);
+  double t = 0.0, covered = 0.0;
+  for (int k = 0; k < ph.n; ++k) {
+    const double a = ph.p[k].decel, T = ph.p[k].duration;
+    const double d_phase = v * T + 0.5 * a * T * T;
+    if (covered + d_phase >= dist) {
+      // Solve (3.5) for the time: 0.5 a t^2 + v t - s = 0, the earlier root, written without
+      // cancellation.
+      const double s = dist - covered;
+      const double disc = std::max(0.0, v * v + 2.0 * a * s);
+      out.time = t + 2.0 * s / (v + std::sqrt(disc));
+      out.dist_reached = dist;
+      out.reached = true;
+      return out;
+    }
+    covered += d_phase;
+    t += T;
+    v = std::max(0.0, v + a * T);
+  }
+  out.time = t;
+  out.dist_reached = covered;
+  out.reached = false;
+  return out;
+}
+
+Segment ball_trajectory(const BallMotion& ball, double length) {
+  const double v = ball.vel.norm();
+  if (!(v > 0.0)) return {ball.pos, ball.pos};
+  return {ball.pos, ball.pos + ball.vel / v * length};
+}
+
+BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
+                             double horizon, double step) {
+  auto gap = [&](double t) {
+    const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
+    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    const Vec2 centre = robot.pos + robot.vel * t;
+    return (predict_ball(ball, t, belief).pos - centre).norm() - (robot.reach_radius + grow);
+  };
+  BallIntercept out;
+  if (!(step > 0.0)) return out;
+  double prev = 0.0;
+  if (gap(0.0) <= 0.0) {
+    out.found = true;
+  } else {
+    for (double t = step; t <= horizon + 1e-12; t += step) {
+      if (gap(t) <= 0.0) {
+        double lo = prev, hi = t;
+        for (int i = 0; i < 60; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (gap(mid) <= 0.0 ? hi : lo) = mid;
+        }
+        out.found = true;
+        out.t = hi;
+        break;
+      }
+      prev = t;
+    }
+  }
+  if (out.found) {
+    out.ball = predict_ball(ball, out.t, belief);
+    out.point = out.ball.pos;
+  }
+  return out;
+}
+
+}  // namespace mslsim::strategy
