@@ -17,7 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The same scripted drive for both: every robot weaves at up to 2 m/s.
+// The same scripted drive for both (global frame, within every limit: at most 2.5 m/s,
+// 1.4 m/s^2, 1.5 rad/s), so that both worlds move their bodies alike.
 void drive(int i, double t, double& vx, double& vy, double& omega) {
   vx = 2.0 * std::sin(0.7 * t + i);
   vy = 1.5 * std::cos(0.4 * t + 2 * i);
@@ -54,16 +55,19 @@ Pair measure(const engine::EngineParams& p, std::uint64_t seed, double min_time)
     world.place_robot(team, id, {-4.0 + 2.0 * (id - 1), (team == Team::Home ? -1.0 : 1.0) * (2.0 + 0.5 * i), 0.0});
   }
   world.place_ball(0.0, 0.0, 0.0, 1.0, 2.0);
-  long k = 0;
   r.world_us = time_per_step(
       [&] {
         const double t = world.time();
-        if (k++ % 10 == 0) {
-          for (int i = 0; i < 2 * kRobotsPerTeam; ++i) {
-            DriveCommand c;
-            drive(i, t, c.vx, c.vy, c.omega);
-            world.command(i < kRobotsPerTeam ? Team::Home : Team::Away, i % kRobotsPerTeam + 1, c);
-          }
+        for (int i = 0; i < 2 * kRobotsPerTeam; ++i) {
+          const Team team = i < kRobotsPerTeam ? Team::Home : Team::Away;
+          const int id = i % kRobotsPerTeam + 1;
+          double vx, vy;
+          DriveCommand c;
+          drive(i, t, vx, vy, c.omega);
+          const double th = world.robot(team, id).theta;  // commands are in the robot frame
+          c.vx = std::cos(th) * vx + std::sin(th) * vy;
+          c.vy = -std::sin(th) * vx + std::cos(th) * vy;
+          world.command(team, id, c);
         }
         world.step();
         for (int i = 0; i < 2 * kRobotsPerTeam; ++i)
