@@ -116,9 +116,13 @@ void Referee::give_set_piece(const engine::WorldState& s, const Restart& r) {
   taken_ = false;
 }
 
+bool Referee::ball_displaced(const engine::WorldState& s) const {
+  return s.ball.in_goal || dist(ball_of(s), spot_) > params_.placement_tolerance;
+}
+
 void Referee::give_start(const engine::WorldState& s) {
   // A ball that was moved during positioning goes back to its spot with START.
-  const bool displaced = s.ball.in_goal || dist(ball_of(s), spot_) > params_.placement_tolerance;
+  const bool displaced = ball_displaced(s);
   emit_command(s, RefboxCommandKind::Start, std::nullopt,
                displaced ? std::optional<Vec2>(spot_) : std::nullopt);
   mode_ = PlayMode::Play;
@@ -195,7 +199,10 @@ void Referee::end_half(const engine::WorldState& s) {
 void Referee::update_set_piece(const engine::WorldState& s) {
   const double elapsed = s.t - positioning_start_;
   if (elapsed + kTimeEpsilon < params_.positioning_min_time) return;
-  const auto close = too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, spot_,
+  // Distances count from the ball where it is (a taker may nudge it within the placement
+  // tolerance), or from its spot when START will put it back there.
+  const Vec2 ball = ball_displaced(s) ? spot_ : ball_of(s);
+  const auto close = too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, ball,
                                       s.robots);
   if (close.empty()) {
     give_start(s);

@@ -236,6 +236,7 @@ class Referee {
   void call_restart(const engine::WorldState& s, const Restart& r);  // STOP now, command later
   void give_set_piece(const engine::WorldState& s, const Restart& r);
   void give_start(const engine::WorldState& s);
+  bool ball_displaced(const engine::WorldState& s) const;
   void end_half(const engine::WorldState& s);
   void update_set_piece(const engine::WorldState& s);
   void update_play(const engine::WorldState& s, std::span<const engine::Event> events);

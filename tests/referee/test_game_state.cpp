@@ -146,6 +146,20 @@ TEST_P(Game, StartWaitsForTheRobotsAndRecordsTooCloseAtTheEndOfPositioning) {
   EXPECT_TRUE(of_kind(quick, E::TooClose).empty());
 }
 
+TEST_P(Game, DistancesCountFromWhereTheBallIs) {
+  make();
+  put(home(4), 1.0, 1.6);
+  put(away(2), 1.0, 5.05);  // 3.05 m from the spot
+  record(ref->begin_set_piece(now(), K::Freekick, H(), P(1.0, 2.0)));
+  move_ball(1.0, 2.08);     // nudged 0.08 m towards it (within the placement tolerance)
+  const auto out = tick_until([](const auto& o) { return has_command(o, K::Start); });
+  EXPECT_NEAR(t, 10.0, 1e-9);  // 2.97 m from the ball: too close until the time ran out
+  const auto close = of_kind(out, E::TooClose);
+  ASSERT_EQ(close.size(), 1u);
+  EXPECT_EQ(close[0].team, A());
+  EXPECT_FALSE(command_in(out, K::Start)->places_ball);
+}
+
 TEST_P(Game, BallInPlayAfterItMovedHalfAMetre) {
   start_free_kick();
   tick({touch(t, H(), 4, P(1.0, 2.0))});
