@@ -182,6 +182,9 @@ struct Event {
 class World {
  public:
   // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (DESIGN §3).
+  // All ten robots start active, waiting in the safety border beside their own half (x =
+  // -(half_width + border / 2), 1 m apart); the ball at rest on the centre spot.
+  // Throws std::invalid_argument for inconsistent params (engine_params() validates first).
   World(const EngineParams& params, std::uint64_t seed, std::uint64_t episode = 0);
   ~World();
   World(World&&) noexcept;
@@ -193,12 +196,17 @@ class World {
   const FieldGeometry& field() const;
 
   // Set-up (referee placement, episode starts, tests): teleports, zero velocity unless given.
+  // A placed ball rolls (no slip), is free (no holder) and out of the net; no events.
   void place_ball(double x, double y, double z = 0.0, double vx = 0.0, double vy = 0.0,
                   double vz = 0.0);
+  // Placing the robot that holds the ball leaves the ball where it was (no Release event).
   void place_robot(Team team, int id, Pose pose, Vec2 velocity = {}, double omega = 0.0);
+  // Inactive robots are off the field: no body, no frames, commands ignored.
   void set_robot_active(Team team, int id, bool active);
 
-  // The command a robot follows until the next one; limits are applied by the engine.
+  // The command a robot follows until the next one; limits are applied by the engine. Robot
+  // ids are 1..5 (std::out_of_range otherwise). A command with kick = true arms the kicker
+  // until it fires (once) or the next command; it fires when the ball is held or in reach.
   void command(Team team, int id, const DriveCommand& cmd);
 
   // Advance one fixed step of params().dt.
@@ -208,7 +216,7 @@ class World {
   const WorldState& state() const;
   const RobotState& robot(Team team, int id) const;
 
-  // Events of the last step() only.
+  // Events of the last step() only, in the order they happened within the step.
   std::span<const Event> events() const;
 
   // Vision: the newest frame for this robot whose delivery time has come, once; empty

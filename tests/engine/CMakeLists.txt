@@ -1,3 +1,6 @@
+# engine_tests link the engine and the configuration only: engine_params.cpp and
+# experiment_cor.cpp are compiled in directly, so the suite does not wait on the other
+# libraries of `matches`.
 mslsim_add_test_suite(NAME engine_tests
   SOURCES
     test_ball_rolling.cpp
@@ -9,4 +12,7 @@ mslsim_add_test_suite(NAME engine_tests
     test_goals_lines.cpp
     test_sensors.cpp
     test_experiment_cor.cpp
-  LIBS engine matches)
+    test_engine_params.cpp
+    ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
+    ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
+  LIBS engine mslsim_config)

@@ -131,6 +131,27 @@ TEST(BallHandler, ACollisionBeyondTheLimitsLosesTheBall) {
   EXPECT_TRUE(released);
 }
 
+TEST(BallHandler, AnotherHousingReachingAHeldBallKnocksItLoose) {
+  World w(quiet_params(), 1);
+  clear_robots(w);
+  give_ball(w, Team::Home, 1, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(w.robot(Team::Home, 1).has_ball);
+  // An opponent drives its flat back into the held ball from the front.
+  add_robot(w, Team::Away, 3, {0.308 + 0.11 + 0.259 + 0.3, 0.0, 0.0});
+  DriveCommand back;
+  back.vx = -1.0;
+  w.command(Team::Away, 3, back);
+  bool released = false, away_touch = false;
+  for (int k = 0; k < 1000 && !away_touch; ++k) {
+    w.step();
+    released |= has_event(w, EventKind::Release);
+    for (const Event& e : w.events()) away_touch |= e.kind == EventKind::Touch && e.team == Team::Away;
+  }
+  EXPECT_TRUE(released);
+  EXPECT_TRUE(away_touch);
+  EXPECT_FALSE(w.ball_holder());
+}
+
 TEST(BallHandler, KicksAtTheCommandedSpeedPlusTheRobotsMotion) {
   for (double forward : {0.0, 1.0}) {
     World w(quiet_params(), 1);

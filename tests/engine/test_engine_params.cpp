@@ -1,0 +1,89 @@
+// The engine's keys in the configuration: the DESIGN §5 names exist, values reach the
+// EngineParams in the engine's units (angles in rad), bad combinations are InputErrors.
+#include <gtest/gtest.h>
+
+#include "engine_test_support.h"
+
+namespace mslsim::engine::testing {
+namespace {
+
+TEST(EngineParams, FixedKeysExistWithTheirDefaults) {
+  for (const char* key : {"sim.dt", "field.preset", "ball.bdf", "impact.e_n", "impact.e_t",
+                          "impact.noise", "sensors.noise"})
+    EXPECT_NE(Config::find_key(key), nullptr) << key;
+  const EngineParams p = default_params();
+  EXPECT_EQ(p.field.preset, "msl2024");
+  EXPECT_DOUBLE_EQ(p.ball.bdf, -0.6);
+  EXPECT_DOUBLE_EQ(p.impact.e_n, 0.71);
+  EXPECT_DOUBLE_EQ(p.robot.mass, 35.0);
+  EXPECT_DOUBLE_EQ(p.robot.max_speed, 5.0);
+  EXPECT_NEAR(p.robot.capture_half_angle, 20.0 * kPi / 180.0, 1e-15);
+  EXPECT_NEAR(p.robot.max_lob_angle, 48.0 * kPi / 180.0, 1e-15);
+  EXPECT_GE(p.dt, 0.002);
+  EXPECT_LE(p.dt, 0.005);
+  // Every engine key has a unit, a source and a doc.
+  int engine_keys = 0;
+  for (const ConfigKey& k : Config::schema()) {
+    if (k.fragment.find("engine") == std::string::npos) continue;
+    ++engine_keys;
+    EXPECT_FALSE(k.source.empty()) << k.key;
+    EXPECT_FALSE(k.doc.empty()) << k.key;
+  }
+  EXPECT_GT(engine_keys, 40);
+}
+
+TEST(EngineParams, SetValuesReachTheParams) {
+  Config c = Config::defaults();
+  c.set("field.preset=msl2016");
+  c.set("ball.model=slip_roll");
+  c.set("ball.bdf=-1.2");
+  c.set("robot.min_lob_angle=30");
+  c.set("sim.dt=0.004");
+  const EngineParams p = engine_params(c);
+  EXPECT_EQ(p.field.preset, "msl2016");
+  EXPECT_DOUBLE_EQ(p.field.length, 18.0);
+  EXPECT_EQ(p.ball.model, BallModel::SlipThenRoll);
+  EXPECT_DOUBLE_EQ(p.ball.bdf, -1.2);
+  EXPECT_NEAR(p.robot.min_lob_angle, kPi / 6.0, 1e-15);
+  EXPECT_DOUBLE_EQ(p.dt, 0.004);
+}
+
+TEST(EngineParams, BadValuesAreInputErrors) {
+  Config c = Config::defaults();
+  EXPECT_THROW(c.set("ball.bdf=0.3"), InputError);        // the BDF is < 0
+  EXPECT_THROW(c.set("field.preset=msl1999"), InputError);
+  EXPECT_THROW(c.set("ball.model=magnus"), InputError);
+  EXPECT_THROW(c.set("sim.dt=0"), InputError);
+  c.set("robot.min_lob_angle=60");
+  EXPECT_THROW(engine_params(c), InputError);  // above robot.max_lob_angle (48)
+  Config d = Config::defaults();
+  d.set("robot.capture_speed_certain=8");
+  EXPECT_THROW(engine_params(d), InputError);  // above robot.capture_speed_max (7)
+}
+
+TEST(EngineParams, TheWorldRejectsInconsistentParamsAndBadIds) {
+  EngineParams p = default_params();
+  p.dt = 0.0;
+  EXPECT_THROW(World(p, 1), std::invalid_argument);
+  World w(default_params(), 1);
+  EXPECT_THROW(w.command(Team::Home, 0, DriveCommand{}), std::out_of_range);
+  EXPECT_THROW((void)w.robot(Team::Away, 6), std::out_of_range);
+}
+
+TEST(EngineParams, AWorldStepsWithEveryRobotAndBothPresets) {
+  for (const char* preset : {"msl2024", "msl2016"}) {
+    Config c = Config::defaults();
+    c.set(std::string("field.preset=") + preset);
+    World w(engine_params(c), 1);
+    for (int k = 0; k < 100; ++k) w.step();
+    ASSERT_EQ(w.state().robots.size(), 10u);
+    // Waiting robots stand in the safety border, outside the touch line.
+    for (const RobotState& r : w.state().robots) {
+      EXPECT_LT(r.x, -w.field().half_width());
+      EXPECT_GT(r.x, -w.field().half_width() - w.field().border);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
