@@ -649,6 +649,8 @@ const EngineParams& World::params() const { return impl_->p; }
 const FieldGeometry& World::field() const { return impl_->p.field; }
 
 void World::place_ball(double x, double y, double z, double vx, double vy, double vz) {
+  for (double v : {x, y, z, vx, vy, vz})
+    if (!std::isfinite(v)) throw std::invalid_argument("place_ball: non-finite value");
   Impl& w = *impl_;
   if (w.holder >= 0) w.holder = -1;
   w.set_ball({x, y}, {vx, vy});
@@ -661,6 +663,8 @@ void World::place_ball(double x, double y, double z, double vx, double vy, doubl
 }
 
 void World::place_robot(Team team, int id, Pose pose, Vec2 velocity, double omega) {
+  for (double v : {pose.x, pose.y, pose.theta, velocity.x, velocity.y, omega})
+    if (!std::isfinite(v)) throw std::invalid_argument("place_robot: non-finite value");
   Impl& w = *impl_;
   const int i = robot_index(team, id);
   if (w.holder == i) w.holder = -1;  // the ball stays where it was

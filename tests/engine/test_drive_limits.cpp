@@ -91,7 +91,17 @@ TEST(DriveLimits, RobotsCollideWithEachOtherAndTheBarrier) {
   bool contact = false;
   for (int k = 0; k < static_cast<int>(2.0 / p.dt); ++k) {
     v.step();
-    contact |= has_event(v, EventKind::RobotContact);
+    if (const Event* e = find_event(v, EventKind::RobotContact)) {
+      // Each accelerated at 2.5 m/s^2 over half the gap (less Box2D's 2 x 1 cm polygon skin):
+      // v = sqrt(2 a s) each, closing at twice that. They rebound a little (restitution 0.1)
+      // and touch again, more slowly: a new contact each time.
+      const double s = 0.5 * (2.0 - 2.0 * kMouth.x - 0.02);
+      const double first = 2.0 * std::sqrt(2.0 * p.robot.max_accel * s);
+      if (!contact) EXPECT_NEAR(e->closing_speed, first, 0.05);
+      else EXPECT_LT(e->closing_speed, 0.2 * first);
+      contact = true;
+      EXPECT_EQ(e->other_team, Team::Away);
+    }
     EXPECT_GT(v.robot(Team::Away, 1).x - v.robot(Team::Home, 1).x, 2.0 * kMouth.x - 0.02);
   }
   EXPECT_TRUE(contact);

@@ -2,6 +2,8 @@
 // EngineParams in the engine's units (angles in rad), bad combinations are InputErrors.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "engine_test_support.h"
 
 namespace mslsim::engine::testing {
@@ -68,6 +70,19 @@ TEST(EngineParams, TheWorldRejectsInconsistentParamsAndBadIds) {
   World w(default_params(), 1);
   EXPECT_THROW(w.command(Team::Home, 0, DriveCommand{}), std::out_of_range);
   EXPECT_THROW((void)w.robot(Team::Away, 6), std::out_of_range);
+  EXPECT_THROW(w.place_ball(std::nan(""), 0.0), std::invalid_argument);
+  EXPECT_THROW(w.place_robot(Team::Home, 1, {0.0, std::numeric_limits<double>::infinity(), 0.0}),
+               std::invalid_argument);
+  // Non-finite commands are treated as a stop, never passed on to the physics.
+  DriveCommand bad;
+  bad.vx = std::nan("");
+  bad.omega = std::numeric_limits<double>::infinity();
+  bad.kick = true;
+  bad.kick_speed = std::nan("");
+  w.command(Team::Home, 1, bad);
+  for (int k = 0; k < 10; ++k) w.step();
+  EXPECT_TRUE(std::isfinite(w.robot(Team::Home, 1).x));
+  EXPECT_EQ(w.robot(Team::Home, 1).vx, 0.0);
 }
 
 TEST(EngineParams, AWorldStepsWithEveryRobotAndBothPresets) {
