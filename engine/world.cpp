@@ -396,14 +396,21 @@ struct World::Impl {
     push_event(e);
   }
 
+  // One capture decision per approach: taken when the ball is in the zone with the handler on
+  // (a handler switched on while the ball waits in the zone still gets its decision); after a
+  // kick, a release or a failed decision, the ball must leave the zone first.
   void try_capture() {
+    bool captured = false;
     for (int i = 0; i < kRobotCount; ++i) {
       RobotSlot& r = robots[i];
       if (!r.active) continue;
-      const bool now = in_capture_zone(i);
-      const bool entering = now && !r.in_zone;
-      r.in_zone = now;
-      if (!entering || !r.cmd.handler_on) continue;
+      if (captured) continue;  // the ball is in another mouth now
+      if (!in_capture_zone(i)) {
+        r.in_zone = false;
+        continue;
+      }
+      if (r.in_zone || !r.cmd.handler_on) continue;
+      r.in_zone = true;
       const Vec2 mouth = to_world(i, kMouth);
       const double rel = norm(ball_vel() - point_velocity(i, mouth));
       if (!within_ball_limits(robot_motion(i), robot_theta(i), p.robot, norm(kMouth))) continue;
@@ -412,14 +419,13 @@ struct World::Impl {
       else if (rel < p.robot.capture_speed_max)
         probability = (p.robot.capture_speed_max - rel) /
                       (p.robot.capture_speed_max - p.robot.capture_speed_certain);
-      const bool captured = probability >= 1.0 || (probability > 0.0 && capture_rng.uniform() < probability);
-      if (!captured) continue;
+      if (!(probability >= 1.0 || (probability > 0.0 && capture_rng.uniform() < probability))) continue;
       holder = i;
+      captured = true;
       hold_at_mouth(i);
       Event e = robot_event(EventKind::Touch, i);
       e.how = TouchHow::Capture;
       push_event(e);
-      return;
     }
   }
 

@@ -95,6 +95,21 @@ TEST(BallHandler, HoldsTheBallWithinTheWithBallLimits) {
   }
 }
 
+TEST(BallHandler, AHandlerSwitchedOnCapturesABallWaitingInTheMouth) {
+  World w(quiet_params(), 1);
+  clear_robots(w);
+  add_robot(w, Team::Home, 1, {0.0, 0.0, 0.0});
+  DriveCommand off;
+  off.handler_on = false;
+  w.command(Team::Home, 1, off);
+  w.place_ball(kMouth.x + w.params().ball.radius + 0.01, 0.0);
+  for (int k = 0; k < 50; ++k) w.step();
+  EXPECT_FALSE(w.robot(Team::Home, 1).has_ball);
+  w.command(Team::Home, 1, DriveCommand{});
+  w.step();
+  EXPECT_TRUE(w.robot(Team::Home, 1).has_ball);
+}
+
 TEST(BallHandler, HandlerOffReleasesTheBall) {
   World w(quiet_params(), 1);
   clear_robots(w);
