@@ -1,5 +1,7 @@
 #include "tools/svg_render.h"
 
+#include "engine/engine.h"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -9,12 +11,9 @@ namespace {
 
 using nlohmann::json;
 
-// Robot drawing outline in the robot frame (x forward): the DESIGN §3 housing (Falcons model),
-// drawn only; the engine owns the collision shape.
-constexpr double kOutline[][2] = {{0.258, -0.066}, {0.258, 0.066}, {0.216, 0.177}, {0.074, 0.259},
-                                  {-0.11, 0.227},  {-0.259, 0.1},  {-0.259, -0.1}, {-0.11, -0.227},
-                                  {0.074, -0.259}, {0.216, -0.177}};
-constexpr double kBallRadius = 0.11;  // FIFA size 5, drawn only
+// The ball is drawn with the radius of the log's configuration (ball.radius); a log written
+// by another tool without it gets a FIFA size 5 ball.
+constexpr double kDefaultBallRadius = 0.11;  // m
 
 double num(const json& j, const char* key, double fallback = 0.0) {
   auto it = j.find(key);
@@ -105,8 +104,8 @@ std::string render_frame_svg(const MatchLog& log, const json& frame, const SvgOp
       const double x = num(r, "x"), y = num(r, "y"), th = num(r, "theta");
       const double ct = std::cos(th), st = std::sin(th);
       o << "<polygon points=\"";
-      for (const auto& v : kOutline) {
-        const double gx = x + ct * v[0] - st * v[1], gy = y + st * v[0] + ct * v[1];
+      for (const auto& v : engine::kHousingOutline) {
+        const double gx = x + ct * v.x - st * v.y, gy = y + st * v.x + ct * v.y;
         o << fmt(c.sx(gy)) << "," << fmt(c.sy(gx)) << " ";
       }
       o << "\" fill=\"" << (home ? "#1f5fd6" : "#d62f8c") << "\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
@@ -127,11 +126,14 @@ std::string render_frame_svg(const MatchLog& log, const json& frame, const SvgOp
   // Ball: its shadow on the floor and the ball raised by its height.
   if (frame.contains("ball")) {
     const json& b = frame["ball"];
+    const json& config = log.header.contains("config") ? log.header["config"] : json::object();
+    const double ball_radius =
+        config.contains("ball") ? num(config["ball"], "radius", kDefaultBallRadius) : kDefaultBallRadius;
     const double x = num(b, "x"), y = num(b, "y"), z = num(b, "z");
-    o << "<circle cx=\"" << fmt(c.sx(y)) << "\" cy=\"" << fmt(c.sy(x)) << "\" r=\"" << fmt(c.s(kBallRadius))
+    o << "<circle cx=\"" << fmt(c.sx(y)) << "\" cy=\"" << fmt(c.sy(x)) << "\" r=\"" << fmt(c.s(ball_radius))
       << "\" fill=\"black\" fill-opacity=\"0.35\"/>\n";
     o << "<circle cx=\"" << fmt(c.sx(y)) << "\" cy=\"" << fmt(c.sy(x) - c.s(z)) << "\" r=\""
-      << fmt(c.s(kBallRadius)) << "\" fill=\"#ff8c00\" stroke=\"black\" stroke-width=\"1\"/>\n";
+      << fmt(c.s(ball_radius)) << "\" fill=\"#ff8c00\" stroke=\"black\" stroke-width=\"1\"/>\n";
     if (z > 0.01)
       o << "<text x=\"" << fmt(c.sx(y) + c.s(0.2)) << "\" y=\"" << fmt(c.sy(x) - c.s(z)) << "\" font-size=\"12\""
         << " fill=\"white\">z=" << fmt(z) << " m</text>\n";
