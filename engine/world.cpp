@@ -470,6 +470,25 @@ struct World::Impl {
     return u_n < 0.0;
   }
 
+  // A ball pushed out of a housing against the barrier would be pushed through it (Box2D's
+  // chain is one-sided): keep it inside, bouncing off as Box2D would.
+  void keep_inside_barrier() {
+    const double lim_x = p.field.half_width() + p.field.border - p.ball.radius;
+    const double lim_y = p.field.half_length() + p.field.border - p.ball.radius;
+    Vec2 pos = ball_pos(), v = ball_vel();
+    bool moved = false;
+    auto clamp_axis = [&](double& x, double& vx, double lim) {
+      if (std::abs(x) <= lim) return;
+      const double side = x > 0.0 ? 1.0 : -1.0;
+      x = side * lim;
+      if (vx * side > 0.0) vx = -p.ball.wall_restitution * vx;
+      moved = true;
+    };
+    clamp_axis(pos.x, v.x, lim_x);
+    clamp_axis(pos.y, v.y, lim_y);
+    if (moved) set_ball(pos, v);
+  }
+
   void impacts() {
     if (in_goal || vertical.z > p.robot.height) return;  // a lob flies over the robots
     for (int i = 0; i < kRobotCount; ++i) {
@@ -483,6 +502,7 @@ struct World::Impl {
       }
       impact_with(i);
     }
+    keep_inside_barrier();
   }
 
   // ---- lines and goals ----

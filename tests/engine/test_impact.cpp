@@ -133,6 +133,23 @@ TEST(Impact, OutgoingVelocityFollowsTheRigidBodyLawOverRandomCases) {
   EXPECT_LT(pushes, impacts - 50);
 }
 
+TEST(Impact, ABallPinnedAgainstTheBarrierStaysInside) {
+  EngineParams p = quiet_params();
+  World w(p, 1);
+  clear_robots(w);
+  const double barrier = p.field.half_width() + p.field.border;
+  add_robot(w, Team::Home, 1, {barrier - 1.0, 0.0, kPi});
+  DriveCommand back;  // backwards, the flat back first, towards the barrier
+  back.vx = -1.0;
+  back.handler_on = false;
+  w.command(Team::Home, 1, back);
+  w.place_ball(barrier - 0.5, 0.0);
+  for (int k = 0; k < 1000; ++k) {
+    w.step();
+    ASSERT_LE(w.state().ball.x, barrier - p.ball.radius + 1e-6) << "step " << k;
+  }
+}
+
 TEST(Impact, NoiseSpreadsTheCoefficients) {
   RandomStream rng(5);
   double sum = 0.0, sum2 = 0.0;
