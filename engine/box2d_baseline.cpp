@@ -92,4 +92,6 @@ double Box2dBaseline::checksum() const {
   return s;
 }
 
+double Box2dBaseline::profile_step_ms() const { return impl_->world.GetProfile().step; }
+
 }  // namespace mslsim::engine

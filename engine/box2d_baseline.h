@@ -21,6 +21,9 @@ class Box2dBaseline {
   void step();
   // Sum of positions: keeps the work observable to the optimiser.
   double checksum() const;
+  // Box2D's own profile of the last step (ms), timed inside libbox2d with b2Timer: 0 while
+  // the engine's override is in effect and the wall clock is off.
+  double profile_step_ms() const;
 
  private:
   struct Impl;

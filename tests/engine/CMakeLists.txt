@@ -13,6 +13,7 @@ mslsim_add_test_suite(NAME engine_tests
     test_sensors.cpp
     test_experiment_cor.cpp
     test_engine_params.cpp
+    test_box2d_timer.cpp
     ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
     ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
   LIBS engine mslsim_config)
