@@ -124,7 +124,6 @@ struct RoleParams {
   int goalkeeper_id = 0;          // the robot that keeps goal while it is in play
   double attacker_hysteresis = 0.0;  // s: a challenger must reach the ball this much sooner
   double keep_bonus = 0.0;        // m: cost reduction of keeping one's current role
-  double possession_radius = 0.0; // m: ball this close to a robot's mouth counts as its ball
 };
 
 // The partial ranking (3.2): lambda(x) = min(lambda_max, max(0, lambda_max (1 - x / zero_at))).

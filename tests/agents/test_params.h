@@ -57,7 +57,6 @@ inline RoleParams role_params() {
   r.goalkeeper_id = 1;
   r.attacker_hysteresis = 0.3;
   r.keep_bonus = 0.5;
-  r.possession_radius = 0.5;
   return r;
 }
 
