@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <utility>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "field_geometry.h"

@@ -606,7 +606,9 @@ struct World::Impl {
     for (int i = 0; i < kRobotCount; ++i) {
       RobotSlot& r = robots[i];
       if (!r.active || !r.kick_armed || in_goal) continue;
-      if (holder == i || (holder < 0 && in_capture_zone(i))) {
+      // A ball in reach that this robot has already dealt with (kicked, released, decided on)
+      // must leave the zone first: a kick re-armed every tick fires once per ball.
+      if (holder == i || (holder < 0 && !r.in_zone && in_capture_zone(i))) {
         kick(i);
         r.kick_armed = false;
       }

@@ -196,6 +196,23 @@ TEST(BallHandler, KicksAtTheCommandedSpeedPlusTheRobotsMotion) {
   }
 }
 
+TEST(BallHandler, AKickCommandRepeatedEveryStepFiresOncePerBall) {
+  World w(quiet_params(), 1);
+  clear_robots(w);
+  give_ball(w, Team::Home, 1, {0.0, 0.0, 0.0});
+  DriveCommand kick;
+  kick.kick = true;
+  kick.kick_speed = 3.0;
+  int kicks = 0;
+  for (int k = 0; k < 500; ++k) {
+    w.command(Team::Home, 1, kick);  // as an agent would, every tick
+    w.step();
+    for (const Event& e : w.events()) kicks += e.kind == EventKind::Touch && e.how == TouchHow::Kick;
+  }
+  EXPECT_EQ(kicks, 1);
+  EXPECT_NEAR(w.state().ball.vx, 3.0 + w.params().ball.bdf * (w.time() - 0.002 * 2), 0.02);
+}
+
 TEST(BallHandler, KickSpeedIsCappedAndAnArmedKickerFiresWhenTheBallArrives) {
   World w(quiet_params(), 1);
   clear_robots(w);
