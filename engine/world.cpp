@@ -653,6 +653,11 @@ struct World::Impl {
       RobotSlot& r = robots[i];
       if (!r.active) continue;
       r.frames.push_back(capture_observation(state, static_cast<std::size_t>(i), p.sensors, sensor_rng[i]));
+      // Frames superseded by a newer deliverable one are never returned: drop them, so the
+      // queue stays at latency x rate frames even for a robot nobody observes.
+      while (r.frames.size() >= 2 &&
+             r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9)
+        r.frames.pop_front();
     }
   }
 

@@ -102,6 +102,20 @@ TEST(Sensors, NoiseScaleMultipliesEverySigma) {
   EXPECT_NEAR(std::sqrt(ss / n - (s / n) * (s / n)), 2.0 * 0.039, 0.1 * 2.0 * 0.039);
 }
 
+TEST(Sensors, ARarelyObservedRobotGetsTheNewestDeliveredFrame) {
+  EngineParams p = quiet_params();
+  World w(p, 1);
+  clear_robots(w);
+  add_robot(w, Team::Home, 1, {0.0, 0.0, 0.0});
+  w.place_ball(2.0, 0.0, 0.0, 1.0, 0.0);
+  for (int k = 0; k < static_cast<int>(5.0 / p.dt); ++k) w.step();  // nobody observes
+  const auto o = w.observe(Team::Home, 1);
+  ASSERT_TRUE(o);
+  EXPECT_LE(w.time() - o->t_capture, p.sensors.latency + 1.0 / p.sensors.rate_hz + 1e-9);
+  EXPECT_GE(w.time() - o->t_capture, p.sensors.latency - 1e-9);
+  EXPECT_FALSE(w.observe(Team::Home, 1));  // once
+}
+
 TEST(Sensors, NothingIsSeenBeyondTheRange) {
   EngineParams p = quiet_params();
   World w(p, 1);
