@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "strategy/strategy.h"
 
@@ -17,6 +19,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHalfPi = std::numbers::pi / 2.0;
+constexpr double kSpeedSlack = 1e-9;  // relative, see plan_trajectory
 
 struct Axis {
   double x0, v0, x1, v1;
@@ -56,23 +59,24 @@ double next_feasible(const Axis& axis, double T) {
 
 // The earliest time both axes can arrive together for this split.
 double common_time(const Split& s) {
-  double T = std::max(s.x.min_time(), s.y.min_time());
+  const double tx = s.x.min_time(), ty = s.y.min_time();
+  // The slower axis can arrive at its own minimum time; only the faster one needs checking.
+  if (tx >= ty ? s.y.feasible(tx) : s.x.feasible(ty)) return std::max(tx, ty);
+  double T = std::max(tx, ty);
   for (int i = 0; i < 8 && std::isfinite(T); ++i) {
-    const double tx = next_feasible(s.x, T);
-    const double ty = next_feasible(s.y, tx);
-    if (ty == tx) return T = tx;
-    T = ty;
+    const double nx = next_feasible(s.x, T);
+    const double ny = next_feasible(s.y, nx);
+    if (ny == nx) return nx;
+    T = ny;
   }
   return kInf;
 }
 
-// Whether the norm bounds can hold at both ends for this split (the box must contain v0, v1).
-bool velocities_fit(const MotionState& from, const MotionState& to, double vmax, double alpha) {
-  const double c = std::cos(alpha), s = std::sin(alpha), tol = 1e-12 * (1.0 + vmax);
-  for (const Vec2& v : {from.vel, to.vel}) {
-    if (std::abs(v.x()) > vmax * c + tol || std::abs(v.y()) > vmax * s + tol) return false;
-  }
-  return true;
+// The splits whose speed box holds both end velocities: [lo, hi] (empty when lo > hi).
+std::pair<double, double> fit_range(const MotionState& from, const MotionState& to, double vmax) {
+  const double mx = std::max(std::abs(from.vel.x()), std::abs(to.vel.x())) / vmax;
+  const double my = std::max(std::abs(from.vel.y()), std::abs(to.vel.y())) / vmax;
+  return {std::asin(std::min(1.0, my)), std::acos(std::min(1.0, mx))};
 }
 
 struct Choice {
@@ -80,17 +84,20 @@ struct Choice {
   double T = kInf;
 };
 
-// Scan alpha over [0, pi/2] (ends included) and refine the best by golden section.
+// Scan alpha over the allowed splits (ends included) and refine the best by golden section.
 Choice fastest_split(const MotionState& from, const MotionState& to, double vmax, double amax, bool require_fit) {
-  constexpr int kScan = 48;
+  constexpr int kScan = 24;
   Choice best;
-  auto eval = [&](double alpha) {
-    if (require_fit && !velocities_fit(from, to, vmax, alpha)) return kInf;
-    return common_time(split_for(from, to, vmax, amax, alpha));
-  };
+  double lo0 = 0.0, hi0 = kHalfPi;
+  if (require_fit) {
+    std::tie(lo0, hi0) = fit_range(from, to, vmax);
+    if (lo0 > hi0 + 1e-12) return best;
+    hi0 = std::max(lo0, hi0);
+  }
+  auto eval = [&](double alpha) { return common_time(split_for(from, to, vmax, amax, std::clamp(alpha, lo0, hi0))); };
   int best_i = -1;
   for (int i = 0; i <= kScan; ++i) {
-    const double alpha = kHalfPi * i / kScan;
+    const double alpha = lo0 + (hi0 - lo0) * i / kScan;
     const double T = eval(alpha);
     if (T < best.T) {
       best = {alpha, T};
@@ -98,11 +105,11 @@ Choice fastest_split(const MotionState& from, const MotionState& to, double vmax
     }
   }
   if (best_i < 0) return best;
-  double lo = kHalfPi * std::max(0, best_i - 1) / kScan, hi = kHalfPi * std::min(kScan, best_i + 1) / kScan;
+  double lo = lo0 + (hi0 - lo0) * std::max(0, best_i - 1) / kScan, hi = lo0 + (hi0 - lo0) * std::min(kScan, best_i + 1) / kScan;
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
   double fa = eval(a), fb = eval(b);
-  for (int i = 0; i < 40 && hi - lo > 1e-9; ++i) {
+  for (int i = 0; i < 40 && hi - lo > 1e-7; ++i) {
     if (fa < fb) {
       hi = b, b = a, fb = fa, a = hi - g * (hi - lo), fa = eval(a);
     } else {
@@ -115,27 +122,31 @@ Choice fastest_split(const MotionState& from, const MotionState& to, double vmax
   return best;
 }
 
-// A split on which both axes arrive exactly at T, the nearest to `prefer`.
+// A split on which both axes arrive exactly at T, the nearest to `prefer` (tried first: for
+// T at or after the fastest time it usually works).
 std::optional<double> split_at_time(const MotionState& from, const MotionState& to, double vmax, double amax,
                                     double T, double prefer, bool require_fit) {
-  constexpr int kScan = 256;
-  std::optional<double> found;
-  double best_gap = kInf;
-  for (int i = 0; i <= kScan; ++i) {
-    const double alpha = kHalfPi * i / kScan;
-    if (require_fit && !velocities_fit(from, to, vmax, alpha)) continue;
+  double lo = 0.0, hi = kHalfPi;
+  if (require_fit) {
+    std::tie(lo, hi) = fit_range(from, to, vmax);
+    if (lo > hi + 1e-12) return std::nullopt;
+    hi = std::max(lo, hi);
+  }
+  auto works = [&](double alpha) {
     const Split s = split_for(from, to, vmax, amax, alpha);
-    if (!s.x.feasible(T) || !s.y.feasible(T)) continue;
-    if (std::abs(alpha - prefer) < best_gap) {
-      best_gap = std::abs(alpha - prefer);
-      found = alpha;
+    return s.x.feasible(T) && s.y.feasible(T);
+  };
+  prefer = std::clamp(prefer, lo, hi);
+  if (works(prefer)) return prefer;
+  constexpr int kScan = 256;
+  for (int step = 1; step <= kScan; ++step) {  // outwards from `prefer`
+    for (double sign : {-1.0, 1.0}) {
+      const double alpha = prefer + sign * (hi - lo) * step / kScan;
+      if (alpha < lo || alpha > hi) continue;
+      if (works(alpha)) return alpha;
     }
   }
-  if (!found && (!require_fit || velocities_fit(from, to, vmax, prefer))) {
-    const Split s = split_for(from, to, vmax, amax, prefer);
-    if (s.x.feasible(T) && s.y.feasible(T)) found = prefer;
-  }
-  return found;
+  return std::nullopt;
 }
 
 std::string seconds(double t) {
@@ -159,6 +170,22 @@ bool within_limits(const Trajectory& tr, double vmax, double amax, double& worst
     if (k < n) worst_a = std::max(worst_a, std::hypot(ax, ay));
   }
   return worst_v <= vmax * (1.0 + 1e-9) + 1e-12 && worst_a <= amax * (1.0 + 1e-9) + 1e-12;
+}
+
+// Whether one speed box (cos a, sin a) * vmax holds both velocities.
+bool has_fit(const Vec2& v0, const Vec2& v1, double vmax) {
+  const double mx = std::max(std::abs(v0.x()), std::abs(v1.x())) / vmax;
+  const double my = std::max(std::abs(v0.y()), std::abs(v1.y())) / vmax;
+  return mx * mx + my * my <= 1.0;
+}
+
+Profile1D prepend(double x0, double v0, double accel, double duration, const Profile1D& rest) {
+  Profile1D p;
+  p.x0 = x0;
+  p.v0 = v0;
+  if (duration > 0.0) p.pieces.push_back({duration, accel});
+  p.pieces.insert(p.pieces.end(), rest.pieces.begin(), rest.pieces.end());
+  return p;
 }
 
 }  // namespace
@@ -186,12 +213,17 @@ std::vector<TrajectorySample> Trajectory::samples(double dt) const {
   return out;
 }
 
-Trajectory plan_trajectory(const TrajectoryRequest& rq) {
+namespace {
+
+// The planner proper: one speed/acceleration split for the whole trajectory.
+Trajectory plan_split(const TrajectoryRequest& rq) {
   Trajectory tr;
   MotionState to = rq.to;
   std::string reason;
   if (to.vel.norm() > rq.vmax) {
-    reason = "target speed exceeds vmax; planned towards the target velocity clipped to vmax";
+    if (to.vel.norm() > rq.vmax * (1.0 + kSpeedSlack)) {
+      reason = "target speed exceeds vmax; planned towards the target velocity clipped to vmax";
+    }
     to.vel *= rq.vmax / to.vel.norm();
   }
   if (rq.from.vel.norm() > rq.vmax * (1.0 + 1e-12)) {
@@ -221,7 +253,6 @@ Trajectory plan_trajectory(const TrajectoryRequest& rq) {
   if (rq.time) {
     T = *rq.time;
     auto a = split_at_time(rq.from, to, rq.vmax, rq.amax, T, fast.alpha, fitted);
-    if (!a && fitted) a = split_at_time(rq.from, to, rq.vmax, rq.amax, T, fast.alpha, false);
     if (a && (!rq.plan_rotation || rot.feasible(T))) {
       alpha = *a;
     } else {
@@ -284,6 +315,80 @@ Trajectory plan_trajectory(const TrajectoryRequest& rq) {
   }
   tr.feasible = reason.empty() && on_time && limits_ok;
   tr.reason = reason;
+  return tr;
+}
+
+}  // namespace
+
+}  // namespace mslsim::strategy
+
+namespace mslsim::strategy {
+
+Trajectory plan_trajectory(const TrajectoryRequest& request) {
+  // Velocities exactly at vmax must fit the speed boxes despite rounding: plan with a bound
+  // larger by a relative 1e-9 (far below any physical meaning).
+  TrajectoryRequest rq = request;
+  rq.vmax *= 1.0 + kSpeedSlack;
+  // The split needs a speed box holding both end velocities. When they are fast in different
+  // directions there is none: brake straight along v0 at amax (|a| = amax, |v| falls) until
+  // one exists, then plan the rest with the split.
+  const double v0n = rq.from.vel.norm();
+  if (!(v0n > 0.0) || v0n > rq.vmax * (1.0 + 1e-12) || !(rq.to.vel.norm() <= rq.vmax) ||
+      has_fit(rq.from.vel, rq.to.vel, rq.vmax)) {
+    return plan_split(rq);
+  }
+  double lo = 0.0, hi = 1.0;  // the largest fraction of v0 that still fits with v1
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (has_fit(mid * rq.from.vel, rq.to.vel, rq.vmax) ? lo = mid : hi = mid);
+  }
+  const Vec2 u = rq.from.vel / v0n;
+  const double tb = (1.0 - lo) * v0n / rq.amax;
+  TrajectoryRequest rest = rq;
+  rest.from.pos = rq.from.pos + u * (v0n * tb - 0.5 * rq.amax * tb * tb);
+  rest.from.vel = rq.from.vel * lo;
+  rest.plan_rotation = false;
+  if (rq.time) {
+    if (*rq.time < tb) {
+      TrajectoryRequest fastest = request;
+      fastest.time.reset();
+      Trajectory f = plan_trajectory(fastest);
+      f.feasible = false;
+      f.reason = "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(f.duration);
+      return f;
+    }
+    rest.time = *rq.time - tb;
+  }
+  const Trajectory second = plan_split(rest);
+  Trajectory tr = second;
+  tr.duration = tb + second.duration;
+  tr.x = prepend(rq.from.pos.x(), rq.from.vel.x(), -rq.amax * u.x(), tb, second.x);
+  tr.y = prepend(rq.from.pos.y(), rq.from.vel.y(), -rq.amax * u.y(), tb, second.y);
+  if (rq.time && !second.feasible) {
+    TrajectoryRequest fastest = request;
+    fastest.time.reset();
+    const Trajectory f = plan_trajectory(fastest);
+    Trajectory out = f;
+    out.feasible = false;
+    out.reason = *rq.time < f.duration
+                     ? "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(f.duration)
+                     : "no profile within the limits arrives exactly at " + seconds(*rq.time);
+    return out;
+  }
+  if (rq.plan_rotation) {
+    const double goal = rq.from.theta + wrap_angle(rq.to.theta - rq.from.theta);
+    auto rot = plan_at_time_1d(rq.from.theta, rq.from.omega, goal, rq.to.omega, {rq.omega_max, rq.alpha_max}, tr.duration);
+    if (rot) {
+      tr.theta = *rot;
+    } else {
+      tr.theta = {rq.from.theta, rq.from.omega, {}};
+      tr.feasible = false;
+      tr.reason += std::string(tr.reason.empty() ? "" : "; ") + "the rotation cannot be synchronised to " +
+                   seconds(tr.duration);
+    }
+  } else {
+    tr.theta = {rq.from.theta, 0.0, {{tr.duration, 0.0}}};
+  }
   return tr;
 }
 
