@@ -1,7 +1,8 @@
 // The referee with a real engine::World and scripted robots (no agents): the ball is placed in
-// the world by the set-piece commands, and a short scripted half runs kick-off, a pass, a goal,
-// the kick-off of the conceding team, an out over the touch line, the throw-in and half time
-// from the engine's own events — for both teams on both sides of the field.
+// the world by the set-piece commands, and a short scripted match runs kick-off, a pass, a goal,
+// the kick-off of the conceding team, an out over the touch line, the throw-in, half time, the
+// second half's kick-off by the other team and the end of the game from the engine's own
+// events — for both teams on both sides of the field.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -223,6 +224,19 @@ TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
   EXPECT_TRUE(of_kind(log, E::Foul).empty());
   EXPECT_TRUE(of_kind(log, E::TooClose).empty());
   EXPECT_EQ(of_kind(log, E::SetPieceTaken).size(), 3u);
+
+  // The second half: kicked off by the other team than the first, then the end of the game.
+  ASSERT_TRUE(run_until_command(K::SecondHalf, 5.0));
+  EXPECT_EQ(ref.half(), 2);
+  EXPECT_EQ(ref.last_command().kind, K::Kickoff);
+  EXPECT_EQ(ref.last_command().team, A);
+  formation();
+  place(Team::Away, 3, 0.0, 0.35, -kPi / 2);
+  ASSERT_TRUE(run_until_command(K::Start, 2.0));
+  ASSERT_TRUE(run_until_command(K::EndGame, 25.0));
+  EXPECT_EQ(ref.play_mode(), PlayMode::Ended);
+  EXPECT_EQ(ref.score().of(H), 1);
+  EXPECT_EQ(ref.score().of(A), 0);
 }
 
 TEST_P(RefereeWorld, AShotStraightFromTheKickoffIsNoGoal) {
