@@ -397,8 +397,9 @@ struct World::Impl {
   }
 
   // One capture decision per approach: taken when the ball is in the zone with the handler on
-  // (a handler switched on while the ball waits in the zone still gets its decision); after a
-  // kick, a release or a failed decision, the ball must leave the zone first.
+  // and the robot within the with-ball limits (a handler switched on, or a robot slowing down,
+  // while the ball waits in the zone still gets its decision); after a kick, a release or a
+  // failed decision, the ball must leave the zone first.
   void try_capture() {
     bool captured = false;
     for (int i = 0; i < kRobotCount; ++i) {
@@ -410,10 +411,11 @@ struct World::Impl {
         continue;
       }
       if (r.in_zone || !r.cmd.handler_on) continue;
+      // Too fast for the handler: no decision yet (it comes once the robot has slowed down).
+      if (!within_ball_limits(robot_motion(i), robot_theta(i), p.robot, norm(kMouth))) continue;
       r.in_zone = true;
       const Vec2 mouth = to_world(i, kMouth);
       const double rel = norm(ball_vel() - point_velocity(i, mouth));
-      if (!within_ball_limits(robot_motion(i), robot_theta(i), p.robot, norm(kMouth))) continue;
       double probability = 0.0;
       if (rel <= p.robot.capture_speed_certain) probability = 1.0;
       else if (rel < p.robot.capture_speed_max)
