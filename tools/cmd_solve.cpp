@@ -53,7 +53,7 @@ void run_push(const PushArgs& a) {
   if (!a.e_n.empty()) k.e_n = number(a.e_n, "--e-n");
   if (!a.e_t.empty()) k.e_t = number(a.e_t, "--e-t");
   if (!(k.e_n > 0.0 && k.e_n <= 1.0)) throw InputError("--e-n: expected a number in (0, 1], got " + std::to_string(k.e_n));
-  if (!(k.e_t > 0.0 && k.e_t <= 1.0)) throw InputError("--e-t: expected a number in (0, 1], got " + std::to_string(k.e_t));
+  if (!(k.e_t >= 0.0 && k.e_t <= 1.0)) throw InputError("--e-t: expected a number in [0, 1], got " + std::to_string(k.e_t));
   st::ImpactModel model;
   if (a.model == "thesis") {
     model = st::ImpactModel::Thesis;
@@ -180,7 +180,7 @@ void add_solve_command(CLI::App& app) {
                    "or brute (Alg. 3.1)");
   push->add_option("--step", pa->step, "Alg. 3.1 step (rad)")->capture_default_str();
   push->add_option("--e-n", pa->e_n, "normal COR in (0, 1] (default: agents.model.e_n, or 0.71)");
-  push->add_option("--e-t", pa->e_t, "tangential COR in (0, 1] (default: agents.model.e_t, or 0.8)");
+  push->add_option("--e-t", pa->e_t, "tangential COR in [0, 1] (default: agents.model.e_t, or 0.8)");
   add_common_options(*push, pa->common);
   push->callback([pa] { run_push(*pa); });
 
