@@ -163,7 +163,7 @@ struct Event {
   double t = 0.0;
   Team team = Team::Home;  // robot involved (Touch, Impact, Release, RobotContact: the first)
   int id = 0;
-  TouchHow how = TouchHow::Bounce;
+  TouchHow how = TouchHow::Bounce;  // Touch; Impact: push or bounce as its Touch
   double x = 0.0, y = 0.0;  // ball position at the event
   // Impact: ball velocity just before and after, robot velocity at the contact point, normal.
   Vec2 v_before, v_after, v_surface, normal;

@@ -454,7 +454,9 @@ struct World::Impl {
       }
       const Vec2 u_t = u - u_n * n;
       v_after = v_s + (-e_n * u_n) * n + e_t * u_t;
+      const TouchHow how = dot(v_s, n) >= p.impact.push_speed ? TouchHow::Push : TouchHow::Bounce;
       Event impact = robot_event(EventKind::Impact, i);
+      impact.how = how;
       impact.v_before = v_b;
       impact.v_after = v_after;
       impact.v_surface = v_s;
@@ -462,7 +464,7 @@ struct World::Impl {
       impact.face = contact->face;
       push_event(impact);
       Event touch = robot_event(EventKind::Touch, i);
-      touch.how = dot(v_s, n) >= p.impact.push_speed ? TouchHow::Push : TouchHow::Bounce;
+      touch.how = how;
       touch.face = contact->face;
       push_event(touch);
     }
