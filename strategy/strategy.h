@@ -166,8 +166,9 @@ class StaticPushLut {
 // Push-surface angle for a given robot velocity vr: only v2's direction is matched.
 enum class PushAngleMethod : std::uint8_t {
   Brute,   // Algorithm 3.1 over [0, pi) at `step`, with its missing smallestDiff update
-  Search,  // exact: the forward model is a + b cos 2phi + c sin 2phi (fitted from three
-           // evaluations), so the cross product with v2 has closed-form roots, polished by Newton
+  Search,  // exact: the forward model is P + Q cos 2phi + S sin 2phi (fitted from three
+           // evaluations of it), so the cross product with v2 has closed-form roots; when no
+           // rotation matches, a scan + golden section gives the closest direction
 };
 struct PushAngleRequest {
   Vec2 v1 = Vec2::Zero();
@@ -333,7 +334,7 @@ struct MuMaximum {
   double value = 0.0;
   int i = 0, j = 0;  // grid indices (j = 0 for point lists)
 };
-// Strict local maxima over the 8-neighbourhood (plateaus: the first cell in index order),
+// Local maxima over the 8-neighbourhood (a plateau counts once, at its first cell in index order),
 // best first, at most top_n (0 = all).
 std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid, int top_n);
 // Local maxima of values along an ordered point list (a line), best first.

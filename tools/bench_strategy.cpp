@@ -14,19 +14,24 @@ namespace {
 
 namespace st = mslsim::strategy;
 
-// Mean wall time of one call of `body`, repeated until min_time_s has passed (at least once).
+// Wall time of one call of `body`: the fastest of five batches, each repeated for a fifth of
+// min_time_s (at least once), so that a batch preempted by other processes does not count.
 template <class F>
 double mean_seconds(double min_time_s, F&& body) {
   using clock = std::chrono::steady_clock;
-  long calls = 0;
-  const auto start = clock::now();
-  double elapsed = 0.0;
-  do {
-    body();
-    ++calls;
-    elapsed = std::chrono::duration<double>(clock::now() - start).count();
-  } while (elapsed < min_time_s);
-  return elapsed / static_cast<double>(calls);
+  double best = 1e300;
+  for (int batch = 0; batch < 5; ++batch) {
+    long calls = 0;
+    const auto start = clock::now();
+    double elapsed = 0.0;
+    do {
+      body();
+      ++calls;
+      elapsed = std::chrono::duration<double>(clock::now() - start).count();
+    } while (elapsed < min_time_s / 5.0);
+    best = std::min(best, elapsed / static_cast<double>(calls));
+  }
+  return best;
 }
 
 volatile double g_sink = 0.0;
