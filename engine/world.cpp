@@ -152,6 +152,11 @@ struct World::Impl {
   int holder = -1;
   bool out_goal = false, out_touch = false;
 
+  struct Segment {
+    Vec2 a, b;
+  };
+  std::vector<Segment> nets;  // the goal nets as Box2D has them, for keep_outside_nets()
+
   RandomStream impact_rng, capture_rng;
   std::array<RandomStream, kRobotCount> sensor_rng;
   std::int64_t frame_index = 0;
@@ -216,11 +221,13 @@ struct World::Impl {
         field->CreateFixture(&fd);
         b2EdgeShape side;
         side.SetTwoSided(to_b2({sx * px, post_y}), to_b2({sx * px, back_y}));
+        nets.push_back({{sx * px, post_y}, {sx * px, back_y}});
         fd.shape = &side;
         field->CreateFixture(&fd);
       }
       b2EdgeShape back;
       back.SetTwoSided(to_b2({-px, back_y}), to_b2({px, back_y}));
+      nets.push_back({{-px, back_y}, {px, back_y}});
       fd.shape = &back;
       field->CreateFixture(&fd);
     }
@@ -493,8 +500,33 @@ struct World::Impl {
     if (moved) set_ball(pos, v);
   }
 
+  // Likewise a ball squeezed between a housing and a net must not be pushed through the net
+  // (into the goal from outside, or out of it): back to the side it came from, touching.
+  void keep_outside_nets(Vec2 before) {
+    if (vertical.z > p.field.goal_height) return;  // above the nets
+    Vec2 pos = ball_pos(), v = ball_vel();
+    bool moved = false;
+    for (const Segment& net : nets) {
+      const Vec2 d = net.b - net.a;
+      const double len = norm(d);
+      const Vec2 nrm{-d.y / len, d.x / len};
+      const double s0 = dot(before - net.a, nrm), s1 = dot(pos - net.a, nrm);
+      if (s0 == 0.0 || s0 * s1 > 0.0) continue;  // still on its side
+      const Vec2 x = before + (s0 / (s0 - s1)) * (pos - before);
+      const double u = dot(x - net.a, d) / (len * len);
+      if (u < 0.0 || u > 1.0) continue;  // passed beside the net, not through it
+      const double side = s0 > 0.0 ? 1.0 : -1.0;
+      pos = pos + (side * p.ball.radius - s1) * nrm;
+      const double vn = dot(v, nrm);
+      if (vn * side < 0.0) v = v - ((1.0 + p.ball.wall_restitution) * vn) * nrm;
+      moved = true;
+    }
+    if (moved) set_ball(pos, v);
+  }
+
   void impacts() {
     if (in_goal || vertical.z > p.robot.height) return;  // a lob flies over the robots
+    const Vec2 before = ball_pos();
     for (int i = 0; i < kRobotCount; ++i) {
       if (!robots[i].active) continue;
       if (holder == i) continue;
@@ -506,6 +538,7 @@ struct World::Impl {
       }
       impact_with(i);
     }
+    keep_outside_nets(before);
     keep_inside_barrier();
   }
 

@@ -3,6 +3,8 @@
 // v2 = v_s - e_n u_n n + e_t u_t with u = v1 - (v_r + omega x r), over random cases.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "engine/housing_contact.h"
 #include "engine/random_stream.h"
 #include "engine_test_support.h"
@@ -148,6 +150,30 @@ TEST(Impact, ABallPinnedAgainstTheBarrierStaysInside) {
     w.step();
     ASSERT_LE(w.state().ball.x, barrier - p.ball.radius + 1e-6) << "step " << k;
   }
+}
+
+TEST(Impact, ABallPinnedAgainstTheOutsideOfANetDoesNotGoIn) {
+  EngineParams p = quiet_params();
+  World w(p, 1);
+  clear_robots(w);
+  const double net_x = 0.5 * p.field.goal_width + p.field.goal_post_radius;
+  const double y = p.field.half_length() + 0.3;
+  add_robot(w, Team::Home, 1, {net_x + 1.0, y, 0.0});
+  DriveCommand back;  // backwards, the flat back first, towards the side net
+  back.vx = -1.0;
+  back.handler_on = false;
+  w.command(Team::Home, 1, back);
+  w.place_ball(net_x + 0.5, y);
+  double min_x = 1e9;
+  for (int k = 0; k < 1000; ++k) {
+    w.step();
+    min_x = std::min(min_x, w.state().ball.x);
+    ASSERT_FALSE(has_event(w, EventKind::GoalEntered));
+  }
+  // Squeezed, the ball may be pressed into the net a little, but never through it.
+  EXPECT_GT(min_x, net_x);
+  EXPECT_GT(w.state().ball.x, net_x);
+  std::printf("min overlap with the net: %.4f m\n", net_x + p.ball.radius - min_x);
 }
 
 TEST(Impact, NoiseSpreadsTheCoefficients) {
