@@ -47,6 +47,14 @@ PushSolution solve_dynamic_push(const Vec2& v1, const Vec2& v2, ImpactModel mode
   return out;
 }
 
+Vec2 required_outgoing(const Vec2& poi, const Vec2& target, double speed) {
+  const Vec2 d = target - poi;  // (3.17)
+  const double n = d.norm();
+  return n > 0.0 ? Vec2(d * (speed / n)) : Vec2(Vec2::Zero());  // (3.18)
+}
+
+double angular_offset(double offset, double distance) { return std::atan(offset / distance); }  // (3.26)
+
 double push_angle(const Vec2& v1, const Vec2& v2) {
   return wrap_angle(std::atan2(v2.y(), v2.x()) - std::atan2(-v1.y(), -v1.x()));
 }

@@ -133,6 +133,12 @@ struct PushSolution {
   std::string reason;           // why not feasible (empty when feasible)
 };
 
+// (3.17)/(3.18): the outgoing ball velocity from the POI towards the target, `speed` long
+// (a static push only uses its direction). Zero when the POI is the target.
+Vec2 required_outgoing(const Vec2& poi, const Vec2& target, double speed);
+// (3.26): the angular offset that misses by `offset` at `distance`, rad.
+double angular_offset(double offset, double distance);
+
 // Dynamic push: (3.20) with V2_xg^2 under the root (both roots), (3.24)/(3.25) for `thesis`
 // and the rigid equivalent, with Vr_xp = 0 (3.22). Chooses the root where the ball arrives
 // on the surface's side; reaches v2 exactly when feasible.

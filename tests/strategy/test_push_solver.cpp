@@ -189,6 +189,16 @@ TEST(PushAngle, HandWorkedStaticCaseAgreesWithStaticSolver) {
   EXPECT_NEAR(angle_distance(s.phi_s, e.phi_s), 0.0, 1e-9);
 }
 
+TEST(PushTargets, Equations317318326) {
+  // POI (1, 1), target (4, 5): direction (3, 4) / 5, at 2 m/s -> (1.2, 1.6).
+  const Vec2 v = required_outgoing(Vec2(1, 1), Vec2(4, 5), 2.0);
+  EXPECT_NEAR(v.x(), 1.2, 1e-15);
+  EXPECT_NEAR(v.y(), 1.6, 1e-15);
+  // (3.27): 0.028 m at 3 m is below 0.0093 rad.
+  EXPECT_NEAR(angular_offset(0.028, 3.0), 0.0093, 5e-5);
+  EXPECT_LT(angular_offset(0.028, 3.0), 0.0094);
+}
+
 TEST(PushPose, SurfaceOffsetAndBallRadius) {
   // Front face 0.258 m ahead; phi_s = 0 puts the normal along +y: heading pi/2, robot centre
   // 0.258 + 0.11 below the POI (3.28).
