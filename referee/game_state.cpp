@@ -127,12 +127,13 @@ void Referee::give_start(const engine::WorldState& s) {
                displaced ? std::optional<Vec2>(spot_) : std::nullopt);
   mode_ = PlayMode::Play;
   start_t_ = s.t;
+  start_ball_ = displaced ? spot_ : ball_of(s);
   taken_ = false;
   kicker_.reset();
   kicker_alone_ = true;
   touchers_.clear();
   last_touch_.reset();
-  progress_point_ = spot_;
+  progress_point_ = start_ball_;
   progress_t_ = s.t;
   for (auto& tr : tracks_) tr = RobotTrack{};
   crowded_since_[0].reset();
@@ -435,7 +436,8 @@ void Referee::update_play(const engine::WorldState& s, std::span<const engine::E
   if (!taken_) {
     const bool held = std::any_of(s.robots.begin(), s.robots.end(),
                                   [](const engine::RobotState& r) { return r.has_ball; });
-    const bool moved = !held && dist(ball_of(s), spot_) >= params_.in_play_distance;
+    // In play once the free ball is 0.5 m from where it lay at START.
+    const bool moved = !held && dist(ball_of(s), start_ball_) >= params_.in_play_distance;
     const bool timeout = s.t - start_t_ + kTimeEpsilon >= params_.kick_limit;
     if (moved || timeout) {
       RefereeEvent t;

@@ -10,6 +10,16 @@
 //
 // The rule logic lives in small pure functions (referee/rules.h), one file per concept; this
 // class only sequences them.
+//
+// Choices where the rules leave room (see also matches/config/referee.json):
+// - Before START nothing a robot does counts; a ball moved further than the placement
+//   tolerance is put back on its spot with START.
+// - After START the first robot of the taking team to touch the ball is the kicker; it may
+//   touch it again until the free ball has moved 0.5 m (in play). A touch by any other robot
+//   also puts the ball in play. After that, the kicker's next touch before any other robot's
+//   is a double touch (FIFA Law 13.3).
+// - Distances are robot centre to ball centre; areas and halves use the robot centre.
+// - The teams do not change ends at half time (DESIGN §2: home always attacks +y).
 #pragma once
 
 #include <cstdint>
@@ -266,6 +276,7 @@ class Referee {
   double positioning_start_ = 0.0;
   Vec2 spot_;
   double start_t_ = 0.0;
+  Vec2 start_ball_;                   // where the ball lay at START
   bool taken_ = false;
   std::optional<Team> restart_team_;
   bool restart_direct_ = false;       // a penalty may score directly (FIFA Law 14)

@@ -177,6 +177,20 @@ TEST_P(Game, BallInPlayAfterItMovedHalfAMetre) {
   EXPECT_FALSE(ref->set_piece().has_value());
 }
 
+TEST_P(Game, InPlayCountsFromWhereTheBallLayAtStart) {
+  make();
+  put(home(4), 1.0, 1.6);
+  record(ref->begin_set_piece(now(), K::Freekick, H(), P(1.0, 2.0)));
+  move_ball(1.0, 2.08);  // nudged within the placement tolerance: not placed again
+  const auto st = tick_until([](const auto& o) { return has_command(o, K::Start); });
+  EXPECT_FALSE(command_in(st, K::Start)->places_ball);
+  tick({touch(t, H(), 4, P(1.0, 2.08))});
+  move_ball(1.0, 2.55);  // 0.55 m from the spot, 0.47 m from where it lay
+  EXPECT_TRUE(of_kind(tick(), E::SetPieceTaken).empty());
+  move_ball(1.0, 2.60);  // 0.52 m
+  EXPECT_EQ(of_kind(tick(), E::SetPieceTaken).size(), 1u);
+}
+
 TEST_P(Game, BallInPlaySevenSecondsAfterStartWithoutAKick) {
   start_free_kick();
   const double start = t;
