@@ -156,6 +156,7 @@ struct World::Impl {
     Vec2 a, b;
   };
   std::vector<Segment> nets;  // the goal nets as Box2D has them, for keep_outside_nets()
+  std::vector<Vec2> posts;    // the goal posts' centres
 
   RandomStream impact_rng, capture_rng;
   std::array<RandomStream, kRobotCount> sensor_rng;
@@ -217,6 +218,7 @@ struct World::Impl {
         b2CircleShape post;
         post.m_p = to_b2({sx * px, post_y});
         post.m_radius = static_cast<float>(f.goal_post_radius);
+        posts.push_back({sx * px, post_y});
         fd.shape = &post;
         field->CreateFixture(&fd);
         b2EdgeShape side;
@@ -500,8 +502,8 @@ struct World::Impl {
     if (moved) set_ball(pos, v);
   }
 
-  // Likewise a ball squeezed between a housing and a net must not be pushed through the net
-  // (into the goal from outside, or out of it): back to the side it came from, touching.
+  // Likewise a ball squeezed between a housing and a net or post must not be pushed through
+  // it (into the goal from outside, or out of it): back to the side it came from, touching.
   void keep_outside_nets(Vec2 before) {
     if (vertical.z > p.field.goal_height) return;  // above the nets
     Vec2 pos = ball_pos(), v = ball_vel();
@@ -519,6 +521,20 @@ struct World::Impl {
       pos = pos + (side * p.ball.radius - s1) * nrm;
       const double vn = dot(v, nrm);
       if (vn * side < 0.0) v = v - ((1.0 + p.ball.wall_restitution) * vn) * nrm;
+      moved = true;
+    }
+    // A post: out on the side the ball came from.
+    const double reach = p.field.goal_post_radius + p.ball.radius;
+    for (const Vec2& post : posts) {
+      const Vec2 off = pos - post;
+      if (dot(off, off) >= reach * reach) continue;
+      Vec2 from = before - post;
+      const double len = norm(from);
+      if (len == 0.0) continue;
+      from = (1.0 / len) * from;
+      pos = post + (reach + kSeparation) * from;
+      const double vn = dot(v, from);
+      if (vn < 0.0) v = v - ((1.0 + p.ball.wall_restitution) * vn) * from;
       moved = true;
     }
     if (moved) set_ball(pos, v);

@@ -176,6 +176,27 @@ TEST(Impact, ABallPinnedAgainstTheOutsideOfANetDoesNotGoIn) {
   std::printf("min overlap with the net: %.4f m\n", net_x + p.ball.radius - min_x);
 }
 
+TEST(Impact, ABallPinnedAgainstAPostStaysOnItsSide) {
+  EngineParams p = quiet_params();
+  World w(p, 1);
+  clear_robots(w);
+  const double post_x = 0.5 * p.field.goal_width + p.field.goal_post_radius;
+  const double post_y = p.field.half_length() - 0.5 * p.field.line_width;
+  add_robot(w, Team::Home, 1, {post_x, post_y - 1.0, -kPi / 2});
+  DriveCommand back;  // backwards, the flat back first, towards the post
+  back.vx = -1.0;
+  back.handler_on = false;
+  w.command(Team::Home, 1, back);
+  w.place_ball(post_x, post_y - 0.5);
+  double max_y = -1e9;
+  for (int k = 0; k < 1000; ++k) {
+    w.step();
+    max_y = std::max(max_y, w.state().ball.y);
+    ASSERT_FALSE(has_event(w, EventKind::GoalEntered));
+  }
+  EXPECT_LT(max_y, post_y);  // never past the post's centre
+}
+
 TEST(Impact, NoiseSpreadsTheCoefficients) {
   RandomStream rng(5);
   double sum = 0.0, sum2 = 0.0;
