@@ -324,70 +324,139 @@ Trajectory plan_split(const TrajectoryRequest& rq) {
 
 namespace mslsim::strategy {
 
+namespace {
+
+// A straight start and end around the split: brake along v0 from |v0| to lambda |v0| and, at the
+// end, accelerate along v1 from mu |v1| to |v1|, both at amax (|a| = amax, |v| monotone), so
+// that the split plans between slower velocities that one speed box can hold with room for
+// the other axis. `rq` carries the planning vmax.
+Trajectory compose(const TrajectoryRequest& rq, double lambda, double mu) {
+  const double a = rq.amax;
+  const double v0n = rq.from.vel.norm(), v1n = rq.to.vel.norm();
+  const Vec2 u0 = v0n > 0.0 ? Vec2(rq.from.vel / v0n) : Vec2(Vec2::Zero());
+  const Vec2 u1 = v1n > 0.0 ? Vec2(rq.to.vel / v1n) : Vec2(Vec2::Zero());
+  const double tb = (1.0 - lambda) * v0n / a, te = (1.0 - mu) * v1n / a;
+  TrajectoryRequest mid = rq;
+  mid.plan_rotation = false;
+  mid.from.pos = rq.from.pos + u0 * (v0n * tb - 0.5 * a * tb * tb);
+  mid.from.vel = rq.from.vel * lambda;
+  mid.to.pos = rq.to.pos - u1 * (mu * v1n * te + 0.5 * a * te * te);
+  mid.to.vel = rq.to.vel * mu;
+  Trajectory tr;
+  if (rq.time) {
+    if (*rq.time < tb + te) {
+      tr.reason = "too short for the straight start and end";
+      return tr;
+    }
+    mid.time = *rq.time - tb - te;
+  }
+  const Trajectory m = plan_split(mid);
+  tr = m;
+  tr.duration = tb + m.duration + te;
+  tr.x = prepend(rq.from.pos.x(), rq.from.vel.x(), -a * u0.x(), tb, m.x);
+  tr.y = prepend(rq.from.pos.y(), rq.from.vel.y(), -a * u0.y(), tb, m.y);
+  if (te > 0.0) {
+    tr.x.pieces.push_back({te, a * u1.x()});
+    tr.y.pieces.push_back({te, a * u1.y()});
+  }
+  return tr;
+}
+
+void plan_rotation_over(const TrajectoryRequest& rq, Trajectory& tr) {
+  if (!rq.plan_rotation) {
+    tr.theta = {rq.from.theta, 0.0, {{tr.duration, 0.0}}};
+    return;
+  }
+  const double goal = rq.from.theta + wrap_angle(rq.to.theta - rq.from.theta);
+  auto rot = plan_at_time_1d(rq.from.theta, rq.from.omega, goal, rq.to.omega, {rq.omega_max, rq.alpha_max}, tr.duration);
+  if (rot) {
+    tr.theta = *rot;
+    return;
+  }
+  tr.theta = {rq.from.theta, rq.from.omega, {}};
+  tr.feasible = false;
+  tr.reason += std::string(tr.reason.empty() ? "" : "; ") + "the rotation cannot be synchronised to " + seconds(tr.duration);
+}
+
+// The straight start/end fractions to try, from the least to the most conservative.
+std::vector<std::pair<double, double>> fallbacks(const TrajectoryRequest& rq) {
+  const double v0n = rq.from.vel.norm(), v1n = rq.to.vel.norm();
+  std::vector<std::pair<double, double>> out;
+  if (v0n > 0.0) {  // the largest fraction of v0 that fits one box with v1
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 60; ++i) {
+      const double m = 0.5 * (lo + hi);
+      (has_fit(m * rq.from.vel, rq.to.vel, rq.vmax) ? lo = m : hi = m);
+    }
+    if (lo > 0.0) out.emplace_back(lo, 1.0);
+  }
+  constexpr double kRoom = 0.7;  // end speeds at most this fraction of vmax leave room
+  out.emplace_back(v0n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v0n) : 1.0, v1n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v1n) : 1.0);
+  out.emplace_back(0.0, 0.0);  // rest to rest in the middle: always possible
+  return out;
+}
+
+// The fastest feasible plan: the split alone, unless it is slow (a narrow speed box) or
+// infeasible, in which case the straight start/end variants compete.
+Trajectory fastest_plan(const TrajectoryRequest& untimed) {
+  Trajectory best = plan_split(untimed);
+  // Neither axis can beat its own 1D optimum at the full bounds.
+  const double lower = std::max(
+      min_time_1d(untimed.from.pos.x(), untimed.from.vel.x(), untimed.to.pos.x(), untimed.to.vel.x(), {untimed.vmax, untimed.amax}),
+      min_time_1d(untimed.from.pos.y(), untimed.from.vel.y(), untimed.to.pos.y(), untimed.to.vel.y(), {untimed.vmax, untimed.amax}));
+  constexpr double kSlowFactor = 1.25;  // worth trying the alternatives beyond this
+  if (best.feasible && best.duration <= kSlowFactor * lower + 0.05) return best;
+  for (const auto& [lambda, mu] : fallbacks(untimed)) {
+    Trajectory t = compose(untimed, lambda, mu);
+    if (!t.feasible) continue;
+    plan_rotation_over(untimed, t);
+    if (t.feasible && (!best.feasible || t.duration < best.duration)) best = t;
+  }
+  return best;
+}
+
+Trajectory plan_within(const TrajectoryRequest& rq) {
+  TrajectoryRequest untimed = rq;
+  untimed.time.reset();
+  if (!rq.time) return fastest_plan(untimed);
+  Trajectory direct = plan_split(rq);
+  if (direct.feasible) return direct;
+  Trajectory fastest = fastest_plan(untimed);
+  if (*rq.time < fastest.duration) {
+    fastest.feasible = false;
+    fastest.reason = "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(fastest.duration);
+    return fastest;
+  }
+  for (const auto& [lambda, mu] : fallbacks(rq)) {
+    Trajectory t = compose(rq, lambda, mu);
+    if (!t.feasible) continue;
+    plan_rotation_over(rq, t);
+    if (t.feasible) return t;
+  }
+  fastest.feasible = false;
+  fastest.reason = "no profile within the limits arrives exactly at " + seconds(*rq.time);
+  return fastest;
+}
+
+}  // namespace
+
 Trajectory plan_trajectory(const TrajectoryRequest& request) {
   // Velocities exactly at vmax must fit the speed boxes despite rounding: plan with a bound
   // larger by a relative 1e-9 (far below any physical meaning).
   TrajectoryRequest rq = request;
   rq.vmax *= 1.0 + kSpeedSlack;
-  // The split needs a speed box holding both end velocities. When they are fast in different
-  // directions there is none: brake straight along v0 at amax (|a| = amax, |v| falls) until
-  // one exists, then plan the rest with the split.
-  const double v0n = rq.from.vel.norm();
-  if (!(v0n > 0.0) || v0n > rq.vmax * (1.0 + 1e-12) || !(rq.to.vel.norm() <= rq.vmax) ||
-      has_fit(rq.from.vel, rq.to.vel, rq.vmax)) {
-    return plan_split(rq);
+  std::string notes;
+  if (rq.to.vel.norm() > rq.vmax) {
+    notes = "target speed exceeds vmax; planned towards the target velocity clipped to vmax";
+    rq.to.vel *= rq.vmax / rq.to.vel.norm();
   }
-  double lo = 0.0, hi = 1.0;  // the largest fraction of v0 that still fits with v1
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (has_fit(mid * rq.from.vel, rq.to.vel, rq.vmax) ? lo = mid : hi = mid);
+  if (rq.from.vel.norm() > rq.vmax) {
+    notes += std::string(notes.empty() ? "" : "; ") + "start speed exceeds vmax; the trajectory brakes first";
   }
-  const Vec2 u = rq.from.vel / v0n;
-  const double tb = (1.0 - lo) * v0n / rq.amax;
-  TrajectoryRequest rest = rq;
-  rest.from.pos = rq.from.pos + u * (v0n * tb - 0.5 * rq.amax * tb * tb);
-  rest.from.vel = rq.from.vel * lo;
-  rest.plan_rotation = false;
-  if (rq.time) {
-    if (*rq.time < tb) {
-      TrajectoryRequest fastest = request;
-      fastest.time.reset();
-      Trajectory f = plan_trajectory(fastest);
-      f.feasible = false;
-      f.reason = "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(f.duration);
-      return f;
-    }
-    rest.time = *rq.time - tb;
-  }
-  const Trajectory second = plan_split(rest);
-  Trajectory tr = second;
-  tr.duration = tb + second.duration;
-  tr.x = prepend(rq.from.pos.x(), rq.from.vel.x(), -rq.amax * u.x(), tb, second.x);
-  tr.y = prepend(rq.from.pos.y(), rq.from.vel.y(), -rq.amax * u.y(), tb, second.y);
-  if (rq.time && !second.feasible) {
-    TrajectoryRequest fastest = request;
-    fastest.time.reset();
-    const Trajectory f = plan_trajectory(fastest);
-    Trajectory out = f;
-    out.feasible = false;
-    out.reason = *rq.time < f.duration
-                     ? "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(f.duration)
-                     : "no profile within the limits arrives exactly at " + seconds(*rq.time);
-    return out;
-  }
-  if (rq.plan_rotation) {
-    const double goal = rq.from.theta + wrap_angle(rq.to.theta - rq.from.theta);
-    auto rot = plan_at_time_1d(rq.from.theta, rq.from.omega, goal, rq.to.omega, {rq.omega_max, rq.alpha_max}, tr.duration);
-    if (rot) {
-      tr.theta = *rot;
-    } else {
-      tr.theta = {rq.from.theta, rq.from.omega, {}};
-      tr.feasible = false;
-      tr.reason += std::string(tr.reason.empty() ? "" : "; ") + "the rotation cannot be synchronised to " +
-                   seconds(tr.duration);
-    }
-  } else {
-    tr.theta = {rq.from.theta, 0.0, {{tr.duration, 0.0}}};
+  Trajectory tr = plan_within(rq);
+  if (!notes.empty()) {
+    tr.feasible = false;
+    tr.reason = tr.reason.empty() ? notes : notes + "; " + tr.reason;
   }
   return tr;
 }
