@@ -165,6 +165,36 @@ TEST(Planner2D, TooLittleTimeIsBestEffortWithReason) {
   check_trajectory(tr, rq, true);
 }
 
+TEST(Planner2D, EndVelocitiesAtVmaxInDifferentDirections) {
+  // No single speed box holds (3, 0) and (0, -3) at vmax 3: the straight start/end phases
+  // take over; still within the limits and exact at the end.
+  auto rq = request({0, 0}, {3, 0}, {0, 0}, {0, -3}, 3, 2.5);
+  const auto tr = plan_trajectory(rq);
+  ASSERT_TRUE(tr.feasible) << tr.reason;
+  check_trajectory(tr, rq, true);
+  // Arriving at full speed across the direction of travel.
+  auto rq2 = request({0, 0}, {0, 0}, {1, 1}, {5, 0}, 5, 2.5);
+  const auto tr2 = plan_trajectory(rq2);
+  ASSERT_TRUE(tr2.feasible) << tr2.reason;
+  check_trajectory(tr2, rq2, true);
+  EXPECT_LT(tr2.duration, 2.0 * (5.0 / 2.5) + 2.0);  // not a crawl through a thin speed box
+  rq2.time = tr2.duration + 3.0;
+  const auto tr3 = plan_trajectory(rq2);
+  ASSERT_TRUE(tr3.feasible) << tr3.reason;
+  EXPECT_NEAR(tr3.duration, *rq2.time, 1e-12);
+  check_trajectory(tr3, rq2, true);
+}
+
+TEST(Planner2D, OverspeedStartOrTargetIsReported) {
+  const auto a = plan_trajectory(request({0, 0}, {10, 0}, {1, 1}, {0, 0}, 5, 2.5));
+  EXPECT_FALSE(a.feasible);
+  EXPECT_NE(a.reason.find("start speed"), std::string::npos);
+  const auto b = plan_trajectory(request({0, 0}, {0, 0}, {1, 1}, {10, 0}, 5, 2.5));
+  EXPECT_FALSE(b.feasible);
+  EXPECT_NE(b.reason.find("target speed"), std::string::npos);
+  EXPECT_NEAR(b.at(b.duration).vel.x(), 5.0, 1e-6);  // towards the clipped velocity
+}
+
 TEST(Planner2D, RotationIsSynchronised) {
   auto rq = request({0, 0}, {0, 0}, {1, 0}, {0, 0}, 2, 2);
   rq.plan_rotation = true;
