@@ -420,8 +420,11 @@ VelocityLimit velocity_limiting(const Vec2& robot, const Vec2& poi, double t_bal
 // §6.2: reach a position and velocity (and optionally a heading and rotation speed) at a given
 // time, or as fast as possible, within norm bounds |v| <= vmax, |a| <= amax, and |omega| <=
 // omega_max, |alpha| <= alpha_max. Axes x, y share an acceleration/speed split
-// (cos alpha, sin alpha) searched for the earliest common time (Purwin & D'Andrea 2005);
-// rotation is synchronised to the same time.
+// (cos alpha, sin alpha) searched for the earliest common time (Purwin & D'Andrea 2005), the
+// faster axis re-planned to arrive exactly then; when no speed box holds both end velocities
+// (or only a thin one), a straight braking phase along v0 and/or a straight final acceleration
+// along v1 at amax frame the split. Rotation is synchronised to the same time. The result
+// never exceeds the bounds (up to 1e-9 relative) unless the start itself does.
 struct MotionState {
   Vec2 pos = Vec2::Zero();
   Vec2 vel = Vec2::Zero();
