@@ -7,6 +7,7 @@ set(REFEREE_TEST_SOURCES
   test_set_piece_distances.cpp
   test_ball_handling_fouls.cpp
   test_game_state.cpp
+  test_referee_properties.cpp
   test_referee_world.cpp)
 mslsim_add_test_suite(NAME referee_tests SOURCES ${REFEREE_TEST_SOURCES} LIBS referee)
 if(TARGET engine)
