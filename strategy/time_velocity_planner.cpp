@@ -156,18 +156,28 @@ std::string seconds(double t) {
   return o.str();
 }
 
-// Check the planned profiles against the norm bounds at every piece boundary and on a fine
-// grid: the last word on `feasible`.
+// Check the planned profiles against the norm bounds, exactly: on every interval between the
+// two axes' piece boundaries the velocity is affine (its norm convex, so largest at an end)
+// and the acceleration constant. The last word on `feasible`.
 bool within_limits(const Trajectory& tr, double vmax, double amax, double& worst_v, double& worst_a) {
   worst_v = worst_a = 0.0;
-  const int n = std::max(200, static_cast<int>(tr.duration / 1e-3));
-  for (int k = 0; k <= n; ++k) {
-    const double t = tr.duration * k / n;
-    double x, vx, ax, y, vy, ay;
+  std::vector<double> cuts{0.0, tr.duration};
+  for (const Profile1D* p : {&tr.x, &tr.y}) {
+    double t = 0.0;
+    for (const auto& piece : p->pieces) cuts.push_back(t += piece.duration);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  double x, vx, ax, y, vy, ay;
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    const double t = std::min(cuts[k], tr.duration);
     tr.x.evaluate(t, x, vx, ax);
     tr.y.evaluate(t, y, vy, ay);
     worst_v = std::max(worst_v, std::hypot(vx, vy));
-    if (k < n) worst_a = std::max(worst_a, std::hypot(ax, ay));
+    if (k + 1 < cuts.size() && cuts[k + 1] - t > 0.0) {
+      tr.x.evaluate(0.5 * (t + std::min(cuts[k + 1], tr.duration)), x, vx, ax);
+      tr.y.evaluate(0.5 * (t + std::min(cuts[k + 1], tr.duration)), y, vy, ay);
+      worst_a = std::max(worst_a, std::hypot(ax, ay));
+    }
   }
   return worst_v <= vmax * (1.0 + 1e-9) + 1e-12 && worst_a <= amax * (1.0 + 1e-9) + 1e-12;
 }
