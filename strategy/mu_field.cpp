@@ -95,9 +95,19 @@ Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
 }
 
 Eigen::ArrayXd evaluate_points(const MuField& field, std::span<const Vec2> points) {
-  Eigen::ArrayXd values = Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(points.size()));
+  const auto n = static_cast<Eigen::Index>(points.size());
+  Eigen::ArrayXd values = Eigen::ArrayXd::Zero(n), px(n), py(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    px(k) = points[static_cast<std::size_t>(k)].x();
+    py(k) = points[static_cast<std::size_t>(k)].y();
+  }
   for (const MuFunction& f : field.sub_fields) {
-    for (std::size_t k = 0; k < points.size(); ++k) values(static_cast<Eigen::Index>(k)) += mu_value(f, points[k]);
+    if (f.kind == MuKind::GaussianBell) {  // vectorised over the points
+      const double c = -1.0 / (2.0 * f.sigma * f.sigma);
+      values += f.beta * (((px - f.a.x()).square() + (py - f.a.y()).square()) * c).exp();
+      continue;
+    }
+    for (Eigen::Index k = 0; k < n; ++k) values(k) += mu_value(f, points[static_cast<std::size_t>(k)]);
   }
   return values;
 }
