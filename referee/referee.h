@@ -199,6 +199,7 @@ class Referee {
   std::span<const RefereeEvent> begin_match(const engine::WorldState& state);
   // Episode start directly at a set piece (STOP is implied): the set-piece command with the
   // ball at `ball`, then positioning and START as usual. The robots' poses are the caller's.
+  // An episode has no match clock (no HALF_TIME / END_GAME): the caller ends it.
   std::span<const RefereeEvent> begin_set_piece(const engine::WorldState& state,
                                                 RefboxCommandKind kind, std::optional<Team> team,
                                                 Vec2 ball);
