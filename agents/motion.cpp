@@ -80,9 +80,10 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
     const double hy = field.half_length() + motion.field_margin;
     target.x() = std::clamp(target.x(), -hx, hx);
     target.y() = std::clamp(target.y(), -hy, hy);
-    const V2 via = goal.avoid_obstacles
-                       ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance)
-                       : target;
+    V2 via = goal.avoid_obstacles
+                 ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance)
+                 : target;
+    if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius);
     const double to_via = (via - self.pos).norm();
     // Through a sub-target the robot need not stop: brake only for the remaining path.
     const double remaining = to_via + (target - via).norm();

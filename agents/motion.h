@@ -22,6 +22,9 @@ struct MotionGoal {
   V2 velocity = V2::Zero();
   double speed_limit = std::numeric_limits<double>::infinity();  // m/s, below the robot's own
   bool avoid_obstacles = true;
+  // One more circle to go around (the ball, when the robot must get behind it first).
+  bool avoid_extra = false;
+  strategy::Circle extra;
   bool handler_on = true;
   bool kick = false;
   double kick_speed = 0.0;

@@ -189,6 +189,7 @@ struct KickParams {
   double aim_tolerance = 0.0;   // rad of heading error allowed when kicking
   double detect_speed = 0.0;    // m/s: the ball moving this fast away from the kicker: kicked
   double reach = 0.0;           // m from the front face within which a placed ball is kicked
+  double approach_dist = 0.0;   // m behind the ball where the final straight approach begins
 };
 
 // agents.defence.*: the defenders' positions.

@@ -49,9 +49,14 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
   // Goalkeeper: the configured keeper while in play, else whoever kept goal, else the robot
   // nearest our goal line.
   int keeper = 0;
+  int n_active = 0;
+  for (int id = 1; id <= kRobotsPerTeam; ++id) n_active += active(id) ? 1 : 0;
+  // A stand-in keeper only when enough robots remain for an attacker main and one more field
+  // role: two robots left (an experiment's shooter and pusher) both stay field players.
+  constexpr int kMinForStandInKeeper = 3;
   if (active(params_.goalkeeper_id)) {
     keeper = params_.goalkeeper_id;
-  } else {
+  } else if (n_active >= kMinForStandInKeeper) {
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (active(id) && had(id, Role::Goalkeeper)) keeper = id;
     if (keeper == 0) {
@@ -63,11 +68,11 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
         }
     }
   }
-  if (keeper == 0) {
+  if (n_active == 0) {
     roles_ = next;
     return roles_;
   }
-  next[keeper - 1] = Role::Goalkeeper;
+  if (keeper != 0) next[keeper - 1] = Role::Goalkeeper;
 
   // Attacker main: the set play's taker, the ball holder, else the first at the ball with
   // hysteresis in favour of the current one.

@@ -1,4 +1,5 @@
-// Dynamic role assignment (thesis §2.2.2.1): exactly one goalkeeper, the robot in possession
+// Dynamic role assignment (thesis §2.2.2.1): exactly one goalkeeper (the configured one, or a
+// stand-in while three or more robots play), the robot in possession
 // or first at the ball is attacker main, the others take the remaining roles by the cheapest
 // matching to each role's spot. Hysteresis: the attacker main changes only when a challenger
 // reaches the ball clearly sooner, and keeping one's role earns a bonus in the matching.

@@ -119,7 +119,7 @@ struct TeamAgent::Impl {
 
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};
-  std::array<int, kRobotsPerTeam> kick_pending{};  // kick issued, waiting to see the ball leave
+  std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
       : team(t), p(params), field(f), frame(t), rng(seed ^ (t == Team::Home ? 0x9E3779B97F4A7C15ULL : 0xC2B2AE3D27D4EB4FULL)),
@@ -132,6 +132,7 @@ struct TeamAgent::Impl {
       scene[i].obstacles.reserve(2 * kRobotsPerTeam);
     }
     events.reserve(4 * kRobotsPerTeam);
+    zone_obstacles.reserve(2 * kRobotsPerTeam + 1);
   }
 
   double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
@@ -384,8 +385,17 @@ struct TeamAgent::Impl {
     } else {
       role_step(t, id, *role, goal, action, made, choice, evaluate);
     }
-    finish(t, id, action, choice, drive(goal, s.self, s.obstacles, p.motion, p.robot, field));
-    status[i].role = role;
+    // While positioning, the zone around the placed ball is an obstacle too (no touching it,
+    // no crossing the distance circle); the taker alone goes to the ball.
+    std::span<const strategy::Circle> obstacles = s.obstacles;
+    if (action == ActionKind::SetPlayPosition || action == ActionKind::PreOrient ||
+        (action == ActionKind::KeeperCover && phase != Phase::Play)) {
+      zone_obstacles.assign(s.obstacles.begin(), s.obstacles.end());
+      const double keep = keep_distance(set_piece, p.set_play);
+      if (id != taker) zone_obstacles.push_back({set_piece.ball, keep - p.robot.radius - p.motion.obstacle_clearance});
+      obstacles = zone_obstacles;
+    }
+    finish(t, id, action, choice, drive(goal, s.self, obstacles, p.motion, p.robot, field));
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
@@ -396,7 +406,6 @@ struct TeamAgent::Impl {
     status[i].action = action;
     status[i].skill = selector[i].current();
     cmd[i] = c;
-    if (c.kick) kick_pending[i] = kick_pending[i] + 1;
   }
 
   // Before START of an own corner: the plan's pusher already pre-orients at its spot.
@@ -432,19 +441,34 @@ struct TeamAgent::Impl {
     const double want = heading_to(s.self.has_ball ? s.self.pos : ball, aim);
     goal.heading = want;
     goal.handler_on = true;
+    bool lined_up = s.self.has_ball;
     if (s.self.has_ball) {
       goal.target = s.self.pos;
     } else {
-      // Behind the placed or free ball, mouth on it.
+      // Behind the placed or free ball, mouth on it: first to a point behind it (around the
+      // ball, not through it), then straight in along the aim.
       const V2 dir(std::cos(want), std::sin(want));
-      goal.target = ball - dir * (p.robot.front_offset + p.robot.ball_radius);
-      goal.avoid_obstacles = false;
+      const double mouth = p.robot.front_offset + p.robot.ball_radius;
+      const V2 rel = s.self.pos - ball;
+      const double behind = -rel.dot(dir);
+      const double across = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
+      // On the aim line behind the ball, no farther than the approach point.
+      lined_up = behind > 0.0 && across < p.robot.ball_radius &&
+                 behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
+      if (lined_up) {
+        goal.target = ball - dir * mouth;
+        goal.avoid_obstacles = false;
+      } else {
+        goal.target = ball - dir * (mouth + p.kick.approach_dist);
+        goal.avoid_extra = true;
+        goal.extra = {ball, p.robot.ball_radius + p.motion.obstacle_clearance};
+      }
     }
     const double err = std::abs(wrap_angle(want - s.self.theta));
     const V2 mouth = s.self.pos + V2(std::cos(s.self.theta), std::sin(s.self.theta)) * p.robot.front_offset;
     const bool at_ball = s.self.has_ball ||
                          (s.ball.valid && (s.ball.pos - mouth).norm() <= p.robot.ball_radius + p.kick.reach);
-    if (err <= p.kick.aim_tolerance && at_ball) {
+    if (err <= p.kick.aim_tolerance && at_ball && lined_up) {
       goal.kick = true;
       goal.kick_speed = std::min(speed, p.robot.max_kick_speed);
       goal.kick_lob_angle = lob;
@@ -697,7 +721,10 @@ struct TeamAgent::Impl {
       return;
     }
     if (!s.self.has_ball) {
-      force_shoot = force_shoot == id ? 0 : force_shoot;
+      // Lost the ball before passing: the planned pass is off.
+      if (plan.kind != TeamPlan::Kind::None && plan.passer == id && !plan.shot) plan = {};
+      // A corner receiver that lost the ball (shot or taken) is no longer bound to shoot.
+      if (force_shoot == id && s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed) force_shoot = 0;
       // A ball on its way to us: receive it, or push it on (the receiving pusher).
       const double rec = receive_ranking(s, s.self.pos);
       if (rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm[i].opponent_controls_ball()) {

@@ -102,6 +102,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
   p.kick.detect_speed = c.number("agents.kick.detect_speed");
   p.kick.reach = c.number("agents.kick.reach");
+  p.kick.approach_dist = c.number("agents.kick.approach_dist");
   p.motion.planner = c.text("agents.motion.planner") == "time_velocity" ? agents::MotionPlanner::TimeVelocity : agents::MotionPlanner::VelocityLimiting;
   p.motion.position_gain = c.number("agents.motion.position_gain");
   p.motion.heading_gain = c.number("agents.motion.heading_gain");

@@ -7,5 +7,14 @@ mslsim_add_test_suite(NAME agents_tests
     test_skill_selector.cpp
     test_agent_params.cpp
     test_motion.cpp
+    test_push_play.cpp
+    test_set_plays.cpp
     ${PROJECT_SOURCE_DIR}/matches/agent_params.cpp
   LIBS agents mslsim_config)
+
+# Scenario tests with the engine and the referee (their own small match loop).
+if(TARGET engine AND TARGET referee)
+  mslsim_add_test_suite(NAME agents_scenario_tests
+    SOURCES test_scenarios.cpp
+    LIBS agents engine referee matches)
+endif()

@@ -43,8 +43,9 @@ TEST(RoleAssignment, ExactlyOneGoalkeeperAndOneAttackerMain) {
     const int active = static_cast<int>(std::count(in.active.begin(), in.active.end(), true));
     const RoleTable& t = ra.assign(in);
     if (active == 0) continue;
-    EXPECT_EQ(count(t, Role::Goalkeeper), 1);
-    EXPECT_EQ(count(t, Role::AttackerMain), active >= 2 ? 1 : 0);
+    // One keeper: the configured one, or a stand-in when three or more robots remain.
+    EXPECT_EQ(count(t, Role::Goalkeeper), (in.active[0] || active >= 3) ? 1 : 0);
+    EXPECT_EQ(count(t, Role::AttackerMain), (active >= 2 || !in.active[0]) ? 1 : 0);
     for (Role r : {Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist,
                    Role::DefenderAssist2})
       EXPECT_LE(count(t, r), 1);

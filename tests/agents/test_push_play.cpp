@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agents/housing.h"
+#include "agents/push_play.h"
+#include "matches/agent_params.h"
+
+using namespace mslsim;
+using namespace mslsim::agents;
+
+namespace {
+
+struct Fixture {
+  AgentParams p = agent_params(Config::defaults());
+  FieldGeometry f = kFieldMsl2024;
+  Scene s;
+  PushTask task;
+  Fixture() {
+    s.field = &f;
+    s.params = &p;
+    s.self_id = 3;
+    s.bdf = p.model.bdf;
+    s.self.pos = V2(0.8, 8.0);
+    s.self.theta = 0.0;
+    for (int i = 0; i < kRobotsPerTeam; ++i) s.mates[i].id = i + 1;
+    s.mates[2].valid = true;
+    s.mates[2].pos = s.self.pos;
+    task.shooter = V2(6.8, 10.8);  // the corner arc
+    task.shooter_id = 2;
+    task.target = V2(0.4, 11.0);
+    task.spot = s.self.pos;
+    task.planned_poi = s.self.pos + (task.target - s.self.pos).normalized() * 1.2;
+  }
+  // The ball on its way from the shooter to the POI at `speed`, `along` metres out.
+  void shoot(double speed, double along) {
+    const V2 u = (task.planned_poi - task.shooter).normalized();
+    s.ball.valid = true;
+    s.ball.pos = task.shooter + u * along;
+    s.ball.vel = u * speed;
+    task.shot = true;
+  }
+};
+
+}  // namespace
+
+TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
+  Fixture fx;
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(st.action, ActionKind::PreOrient);
+  EXPECT_EQ(st.status, PushStatus::Running);
+  ASSERT_GE(fx.task.surface, 0);
+  EXPECT_EQ(st.goal.target, fx.task.spot);
+  EXPECT_FALSE(st.goal.handler_on);
+  // Independent check through the forward model: a static robot with this heading bounces the
+  // planned pass towards the target.
+  const double n = st.goal.heading + push_surfaces()[fx.task.surface].normal_angle;
+  const double phi = std::atan2(std::cos(n), std::sin(n));  // normal (cos n, sin n) = (sin phi, cos phi)
+  const V2 v1 = (fx.task.planned_poi - fx.task.shooter).normalized() * 3.0;
+  const V2 v2 = strategy::forward_impact(v1, V2::Zero(), phi, strategy::ImpactModel::Thesis,
+                                         {fx.p.model.e_n, fx.p.model.e_t});
+  const V2 want = fx.task.target - fx.task.planned_poi;
+  EXPECT_NEAR(std::atan2(v2.y(), v2.x()), std::atan2(want.y(), want.x()), 1e-6);
+  // And the ball arrives on the surface's side.
+  EXPECT_TRUE(strategy::ball_arrives(v1, V2::Zero(), phi));
+}
+
+TEST(PushPlay, AfterTheShotThePusherHeadsForThePoiInTime) {
+  Fixture fx;
+  fx.shoot(4.0, 1.0);
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(st.status, PushStatus::Running) << st.reason;
+  // The POI lies on the line pusher -> target (thesis §3.3.2.1 condition 2's POI).
+  const V2 w = (fx.task.target - fx.s.self.pos).normalized();
+  const V2 rel = st.poi - fx.s.self.pos;
+  EXPECT_NEAR(rel.x() * w.y() - rel.y() * w.x(), 0.0, 1e-9);
+  // and on the ball's path, reached after the predicted time (3.5).
+  const double d = (st.poi - fx.s.ball.pos).norm();
+  const double speed = 4.0, bdf = fx.p.model.bdf;
+  const double t_expect = (speed - std::sqrt(speed * speed + 2.0 * bdf * d)) / -bdf;
+  EXPECT_NEAR(st.t_ball_to_poi, t_expect, 1e-6);
+  EXPECT_TRUE(st.action == ActionKind::PushDynamic || st.action == ActionKind::PushStatic);
+  if (st.action == ActionKind::PushDynamic) {
+    ASSERT_TRUE(st.goal.velocity_mode);
+    // (4.16): about distance / time towards the POI pose.
+    EXPECT_GT(st.goal.velocity.dot(st.poi - fx.s.self.pos), 0.0);
+  }
+}
+
+TEST(PushPlay, FinishedCondition1InterceptedAborts) {
+  Fixture fx;
+  fx.shoot(4.0, 1.0);
+  const PushStep st = pusher_step(fx.s, fx.task, true);
+  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_EQ(st.reason, "intercepted");
+}
+
+TEST(PushPlay, FinishedCondition2BallPastThePoiAborts) {
+  Fixture fx;
+  fx.shoot(4.0, 1.0);
+  fx.s.ball.vel = -fx.s.ball.vel;  // rolling back towards the corner: no crossing ahead
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_EQ(st.reason, "ball_past_poi");
+}
+
+TEST(PushPlay, FinishedCondition3AHardConditionAborts) {
+  Fixture fx;
+  fx.shoot(4.0, 1.0);
+  // An opponent parks on the pushed ball's path to the target.
+  fx.s.opponents.push_back({fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_FALSE(st.reason.empty());
+}
+
+TEST(PushPlay, FinishedCondition4TheBallCameAndWent) {
+  Fixture fx;
+  fx.shoot(4.0, 1.0);
+  const double threshold = fx.p.robot.radius + 2.0 * fx.p.robot.ball_radius + fx.p.push.finished_margin;
+  fx.s.ball.pos = fx.s.self.pos + V2(threshold * 0.8, 0.0);
+  EXPECT_EQ(pusher_step(fx.s, fx.task, false).status, PushStatus::Running);
+  EXPECT_TRUE(fx.task.was_close);
+  fx.s.ball.pos = fx.s.self.pos + V2(0.0, threshold * 1.5);  // pushed away
+  fx.s.ball.vel = V2(0.0, 2.0);
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(st.status, PushStatus::Finished);
+  EXPECT_EQ(st.reason, "pushed");
+}
+
+TEST(PushPlay, SurfacePoseTouchesTheBallAtThePoi) {
+  // (3.28): with the pose, the ball centre at the POI is one ball radius off the surface centre
+  // along the surface normal (an independent reconstruction of the geometry).
+  const auto surfaces = push_surfaces();
+  for (int i = 0; i < kPushSurfaceCount; ++i) {
+    const V2 poi(1.0, 2.0);
+    const double phi = 0.3 + 0.5 * i;
+    const SurfacePose sp = surface_pose(i, poi, phi, 0.11);
+    const double c = std::cos(sp.pose.heading), s = std::sin(sp.pose.heading);
+    const V2 centre = sp.pose.pos + V2(c * surfaces[i].centre.x() - s * surfaces[i].centre.y(),
+                                       s * surfaces[i].centre.x() + c * surfaces[i].centre.y());
+    const V2 normal(std::sin(phi), std::cos(phi));
+    EXPECT_NEAR((centre + normal * 0.11 - poi).norm(), 0.0, 1e-12);
+  }
+}
+
+TEST(PushPlay, ReceiverFacesTheBallThenMovesOntoItsPath) {
+  Fixture fx;
+  fx.s.ball.valid = true;
+  fx.s.ball.pos = fx.task.shooter;
+  const ReceiveStep wait = receiver_step(fx.s, fx.task.spot, false, false);
+  const V2 to_ball = fx.task.shooter - fx.s.self.pos;
+  EXPECT_NEAR(wait.goal.heading, std::atan2(to_ball.y(), to_ball.x()), 1e-12);
+  EXPECT_TRUE(wait.goal.handler_on);
+  // Shot straight at the receiver at 4 m/s: it stays on the path, mouth towards the ball.
+  const V2 u = (fx.s.self.pos - fx.task.shooter).normalized();
+  fx.s.ball.pos = fx.task.shooter + u * 1.0;
+  fx.s.ball.vel = u * 4.0;
+  const ReceiveStep go = receiver_step(fx.s, fx.task.spot, true, false);
+  EXPECT_FALSE(go.missed);
+  EXPECT_NEAR(go.goal.heading, std::atan2(-u.y(), -u.x()), 1e-9);
+  const V2 rel = go.goal.target - fx.task.shooter;
+  EXPECT_NEAR(std::abs(rel.x() * u.y() - rel.y() * u.x()), 0.0, 1e-6);  // on the ball's line
+}

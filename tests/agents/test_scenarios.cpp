@@ -1,0 +1,231 @@
+// Scenario tests with the engine and the referee (the tick of DESIGN §1, written out here so the
+// agents can be tested before and apart from the matches runners): fixed situations, each
+// asserting an outcome and that the rules were kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "agents/agents.h"
+#include "engine/engine.h"
+#include "matches/agent_params.h"
+#include "matches/engine_params.h"
+#include "matches/referee_params.h"
+#include "referee/referee.h"
+#include "referee/rules.h"
+
+using namespace mslsim;
+
+namespace {
+
+// engine.observe -> agents -> drive commands -> engine.step -> referee -> agents.
+class Pitch {
+ public:
+  Pitch(const Config& home, const Config& away, std::uint64_t seed)
+      : config_(Config::defaults()),
+        engine_params_(engine_params(config_)),
+        world_(engine_params_, seed, 0),
+        referee_(referee_params(config_), engine_params_),
+        home_(Team::Home, agent_params(home), engine_params_.field, seed * 2 + 1),
+        away_(Team::Away, agent_params(away), engine_params_.field, seed * 2 + 2) {}
+
+  engine::World& world() { return world_; }
+  const referee::Referee& referee() const { return referee_; }
+  agents::TeamAgent& team(Team t) { return t == Team::Home ? home_ : away_; }
+  double time() const { return world_.time(); }
+  std::span<const referee::RefereeEvent> events() const { return events_; }
+
+  void begin_set_piece(RefboxCommandKind kind, std::optional<Team> team, Vec2 ball) {
+    deliver(referee_.begin_set_piece(world_, kind, team, ball));
+  }
+  void tick() {
+    for (Team t : {Team::Home, Team::Away})
+      for (int id = 1; id <= kRobotsPerTeam; ++id)
+        if (world_.robot(t, id).active)
+          if (auto obs = world_.observe(t, id)) team(t).on_observation(*obs);
+    const double now = world_.time();
+    const auto h = home_.tick(now);
+    const auto a = away_.tick(now);
+    for (int id = 1; id <= kRobotsPerTeam; ++id) {
+      world_.command(Team::Home, id, h[static_cast<std::size_t>(id - 1)]);
+      world_.command(Team::Away, id, a[static_cast<std::size_t>(id - 1)]);
+    }
+    world_.step();
+    deliver(referee_.update(world_));
+  }
+
+ private:
+  void deliver(std::span<const referee::RefereeEvent> events) {
+    events_.assign(events.begin(), events.end());
+    for (const auto& e : events_) {
+      if (e.kind != referee::RefereeEventKind::Refbox) continue;
+      home_.on_refbox(e.command);
+      away_.on_refbox(e.command);
+    }
+  }
+
+  Config config_;
+  engine::EngineParams engine_params_;
+  engine::World world_;
+  referee::Referee referee_;
+  agents::TeamAgent home_, away_;
+  std::vector<referee::RefereeEvent> events_;
+};
+
+constexpr double kHalfPi = 0.5 * std::numbers::pi;
+
+struct Outcome {
+  int home_goals = 0;
+  int away_goals = 0;
+  int fouls = 0;
+  std::set<std::string> pusher_actions;  // actions robot 5 of the home team used
+  bool pusher_had_ball = false;
+};
+
+// The thesis' corner (Fig. 3.1): home robot 4 takes the corner at the away goal's +x corner,
+// robot 5 waits before the goal; nobody else on the field (an open goal).
+Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy, std::uint64_t seed,
+                            double duration) {
+  Pitch loop(home, Config::defaults(), seed);
+  const FieldGeometry& f = loop.world().field();
+  const double hl = f.half_length(), hw = f.half_width();
+  for (int id = 1; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Away, id, false);
+  for (int id = 1; id <= 3; ++id) loop.world().set_robot_active(Team::Home, id, false);
+  loop.world().place_robot(Team::Home, 4, {hw - 1.5, hl - 2.0, kHalfPi});
+  loop.world().place_robot(Team::Home, 5, {1.0, hl - 3.0, kHalfPi});
+  loop.team(Team::Home).set_corner_strategy(strategy);
+  const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
+  loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  Outcome out;
+  while (loop.time() < duration) {
+    loop.tick();
+    out.pusher_actions.insert(std::string(agents::to_string(loop.team(Team::Home).status(5).action)));
+    out.pusher_had_ball |= loop.world().robot(Team::Home, 5).has_ball;
+    for (const auto& e : loop.events()) out.fouls += e.kind == referee::RefereeEventKind::Foul;
+    if (std::getenv("TRACE")) {
+      static int k = 0;
+      for (const auto& e : loop.events()) printf("t=%.3f event %s %s\n", loop.time(), std::string(referee::to_string(e.kind)).c_str(), e.kind == referee::RefereeEventKind::Refbox ? std::string(to_string(e.command.kind)).c_str() : e.kind == referee::RefereeEventKind::Foul ? std::string(referee::to_string(e.rule)).c_str() : "");
+      if (++k % 50 == 0) {
+        const auto& b = loop.world().state().ball;
+        const auto& r4 = loop.world().robot(Team::Home, 4);
+        const auto& r5 = loop.world().robot(Team::Home, 5);
+        printf("t=%.2f mode=%s ball=(%.2f,%.2f v %.2f,%.2f) r4=(%.2f,%.2f,%.2f %s %s) r5=(%.2f,%.2f,%.2f %s %s)\n", loop.time(),
+               std::string(referee::to_string(loop.referee().play_mode())).c_str(), b.x, b.y, b.vx, b.vy, r4.x, r4.y, r4.theta,
+               std::string(agents::to_string(loop.team(Team::Home).status(4).action)).c_str(), r4.has_ball ? "B" : "",
+               r5.x, r5.y, r5.theta, std::string(agents::to_string(loop.team(Team::Home).status(5).action)).c_str(), r5.has_ball ? "B" : "");
+      }
+    }
+    if (loop.referee().score().home > 0) break;
+  }
+  out.home_goals = loop.referee().score().home;
+  out.away_goals = loop.referee().score().away;
+  return out;
+}
+
+int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const char* required_action,
+                     int seeds, bool need_capture = false) {
+  int goals = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Outcome o = corner_on_open_goal(home, strategy, static_cast<std::uint64_t>(seed), 15.0);
+    EXPECT_EQ(o.fouls, 0) << "seed " << seed;
+    EXPECT_EQ(o.away_goals, 0) << "seed " << seed;
+    EXPECT_TRUE(o.pusher_actions.count(required_action)) << "seed " << seed << ": no " << required_action;
+    if (need_capture) {
+      EXPECT_TRUE(o.pusher_had_ball) << "seed " << seed;
+    }
+    goals += o.home_goals > 0;
+  }
+  return goals;
+}
+
+}  // namespace
+
+TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
+  Config home = Config::defaults();
+  // The POI at the pusher itself: it waits pre-oriented and the ball comes to it.
+  home.set("agents.push.poi_min_dist=0");
+  home.set("agents.push.poi_max_dist=0.05");
+  EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_static", 3), 2);
+}
+
+TEST(Scenario, DISABLED_DynamicPushScoresOnAnOpenGoal) {
+  Config home = Config::defaults();
+  home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
+  home.set("agents.push.poi_max_dist=1.2");
+  EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
+}
+
+TEST(Scenario, DISABLED_ReceiveTurnAndShootScoresOnAnOpenGoal) {
+  EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 3, true), 2);
+}
+
+TEST(Scenario, KeeperSavesASlowStraightShot) {
+  int saves = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    Pitch loop(Config::defaults(), Config::defaults(), static_cast<std::uint64_t>(seed));
+    const FieldGeometry& f = loop.world().field();
+    const double hl = f.half_length();
+    for (int id = 1; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Away, id, false);
+    for (int id = 2; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Home, id, false);
+    loop.world().place_robot(Team::Home, 1, {0.0, -hl + 0.5, kHalfPi});
+    const Vec2 spot{0.5, -hl + 5.0};
+    loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, spot);
+    while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
+    ASSERT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
+    // A slow straight shot at the goal, a little off the centre.
+    loop.world().place_ball(spot.x, spot.y, 0.0, -0.1, -3.0);
+    const double t_end = loop.time() + 4.0;
+    while (loop.time() < t_end) loop.tick();
+    EXPECT_EQ(loop.referee().score().away, 0) << "seed " << seed;
+    saves += loop.referee().score().away == 0;
+  }
+  EXPECT_EQ(saves, 3);
+}
+
+TEST(Scenario, DISABLED_PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
+  for (int seed = 1; seed <= 2; ++seed) {
+    Pitch loop(Config::defaults(), Config::defaults(), static_cast<std::uint64_t>(seed));
+    const FieldGeometry& f = loop.world().field();
+    const double hl = f.half_length(), hw = f.half_width();
+    // Home defends a corner at its own goal (-y); several home robots start inside 3 m.
+    loop.world().place_robot(Team::Home, 1, {0.0, -hl + 0.5, kHalfPi});
+    loop.world().place_robot(Team::Home, 2, {hw - 1.0, -hl + 1.5, kHalfPi});
+    loop.world().place_robot(Team::Home, 3, {hw - 2.5, -hl + 1.0, kHalfPi});
+    loop.world().place_robot(Team::Home, 4, {1.0, -hl + 3.0, kHalfPi});
+    loop.world().place_robot(Team::Home, 5, {-2.0, -hl + 4.0, kHalfPi});
+    loop.world().place_robot(Team::Away, 1, {0.0, hl - 0.5, -kHalfPi});
+    loop.world().place_robot(Team::Away, 2, {hw - 1.5, -hl + 2.5, -kHalfPi});
+    loop.world().place_robot(Team::Away, 3, {1.0, -hl + 4.0, -kHalfPi});
+    loop.world().place_robot(Team::Away, 4, {-1.0, -hl + 5.0, -kHalfPi});
+    loop.world().place_robot(Team::Away, 5, {0.0, 0.0, -kHalfPi});
+    const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Home, {hw, -hl});
+    loop.begin_set_piece(RefboxCommandKind::Corner, Team::Away, ball);
+    bool started = false, in_play = false;
+    double closest = 1e9;
+    int too_close_events = 0;
+    while (loop.time() < 30.0 && !in_play) {
+      loop.tick();
+      for (const auto& e : loop.events()) {
+        if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start) started = true;
+        if (e.kind == referee::RefereeEventKind::TooClose && e.team == Team::Home) ++too_close_events;
+        if (e.kind == referee::RefereeEventKind::SetPieceTaken) in_play = true;
+      }
+      if (!started) continue;
+      const auto& b = loop.world().state().ball;
+      if (std::hypot(b.x - ball.x, b.y - ball.y) >= 0.5) in_play = true;
+      if (in_play) break;
+      for (int id = 1; id <= kRobotsPerTeam; ++id) {
+        const auto& r = loop.world().robot(Team::Home, id);
+        closest = std::min(closest, std::hypot(r.x - b.x, r.y - b.y));
+      }
+    }
+    EXPECT_TRUE(started) << "seed " << seed;
+    EXPECT_EQ(too_close_events, 0) << "seed " << seed;
+    EXPECT_GE(closest, 3.0) << "seed " << seed;
+  }
+}

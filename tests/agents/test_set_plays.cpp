@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agents/set_plays.h"
+#include "matches/agent_params.h"
+#include "test_random.h"
+
+using namespace mslsim;
+using namespace mslsim::agents;
+
+namespace {
+
+struct Fixture {
+  AgentParams p = agent_params(Config::defaults());
+  FieldGeometry f = kFieldMsl2024;
+  Scene s;
+  explicit Fixture(test::Noise& n) {
+    s.field = &f;
+    s.params = &p;
+    s.self_id = 1;
+    s.bdf = p.model.bdf;
+    for (int i = 0; i < kRobotsPerTeam; ++i) s.mates[i].id = i + 1;
+    for (int o = 0; o < kRobotsPerTeam; ++o)
+      s.opponents.push_back({V2(n.uniform(-6.5, 6.5), n.uniform(-10.5, 10.5)), p.robot.radius});
+  }
+};
+
+constexpr Role kRoles[] = {Role::Goalkeeper, Role::AttackerMain, Role::AttackerAssist,
+                           Role::DefenderMain, Role::DefenderAssist, Role::DefenderAssist2};
+
+}  // namespace
+
+TEST(SetPlays, PassiveRobotsKeepThreeMetresFromTheBall) {
+  test::Noise n(31);
+  for (int k = 0; k < 500; ++k) {
+    Fixture fx(n);
+    SetPiece sp;
+    sp.kind = k % 2 ? RefboxCommandKind::Corner : RefboxCommandKind::Freekick;
+    sp.ours = false;
+    // Their corner in our half (team frame y < 0), or a free kick anywhere.
+    sp.ball = sp.kind == RefboxCommandKind::Corner ? V2(k % 4 < 2 ? 6.5 : -6.5, -10.5)
+                                                   : V2(n.uniform(-6, 6), n.uniform(-10, 10));
+    for (Role r : kRoles) {
+      const auto pose = set_play_pose(r, sp, fx.s, V2(0, 5));
+      // The rule distance (DESIGN §3b), the margin kept as well.
+      EXPECT_GE((pose.pos - sp.ball).norm(), kOpponentDistance + fx.p.set_play.distance_margin - 1e-9)
+          << to_string(r) << " at " << pose.pos.transpose() << " ball " << sp.ball.transpose();
+    }
+  }
+}
+
+TEST(SetPlays, TeamMatesOfTheTakerKeepTwoMetresAndTheTakerFacesItsAim) {
+  test::Noise n(32);
+  for (int k = 0; k < 500; ++k) {
+    Fixture fx(n);
+    SetPiece sp;
+    sp.kind = RefboxCommandKind::Corner;
+    sp.ours = true;
+    sp.ball = V2(k % 2 ? 6.5 : -6.5, 10.5);
+    for (Role r : kRoles) {
+      const auto pose = set_play_pose(r, sp, fx.s, V2(1, 6));
+      if (r == Role::AttackerMain) {
+        const V2 aim = taker_aim(sp, fx.s, V2(1, 6));
+        const V2 to_ball = sp.ball - pose.pos;
+        EXPECT_NEAR(std::atan2(to_ball.y(), to_ball.x()), pose.heading, 1e-9);  // ball ahead
+        const V2 to_aim = aim - sp.ball;
+        EXPECT_NEAR(std::atan2(to_aim.y(), to_aim.x()), pose.heading, 1e-9);    // aim beyond it
+        continue;
+      }
+      EXPECT_GE((pose.pos - sp.ball).norm(), kTeammateDistance + fx.p.set_play.distance_margin - 1e-9);
+    }
+    // The corner receiver / pusher waits before the goal (thesis Fig. 3.1).
+    const V2 spot = set_play_pose(Role::AttackerAssist, sp, fx.s, V2(1, 6)).pos;
+    EXPECT_NEAR(spot.y(), fx.f.half_length() - fx.p.set_play.corner_receiver_dist, 1e-9);
+    EXPECT_GT(spot.x() * sp.ball.x(), 0.0);  // on the corner's side
+  }
+}
+
+TEST(SetPlays, KickoffEveryoneInTheOwnHalf) {
+  test::Noise n(33);
+  for (bool ours : {true, false}) {
+    Fixture fx(n);
+    SetPiece sp;
+    sp.kind = RefboxCommandKind::Kickoff;
+    sp.ours = ours;
+    sp.ball = V2::Zero();
+    for (Role r : kRoles) {
+      const auto pose = set_play_pose(r, sp, fx.s, V2(2, 6));
+      EXPECT_LT(pose.pos.y(), 0.0) << to_string(r);
+      if (!(ours && r == Role::AttackerMain)) {
+        EXPECT_GE(pose.pos.norm(), (ours ? kTeammateDistance : kOpponentDistance) - 1e-9) << to_string(r);
+      }
+    }
+  }
+}
+
+TEST(SetPlays, DroppedBallOneMetre) {
+  test::Noise n(34);
+  Fixture fx(n);
+  SetPiece sp;
+  sp.kind = RefboxCommandKind::DropBall;
+  sp.ball = V2(1, 1);
+  for (Role r : kRoles)
+    EXPECT_GE((set_play_pose(r, sp, fx.s, V2(1, 1.5)).pos - sp.ball).norm(), kDroppedBallDistance - 1e-9);
+}
+
+TEST(SetPlays, KeepClearMovesRadially) {
+  const V2 out = keep_clear(V2(1, 0), V2(0, 0), 3.0);
+  EXPECT_NEAR(out.x(), 3.0, 1e-12);
+  EXPECT_NEAR(out.y(), 0.0, 1e-12);
+  EXPECT_EQ(keep_clear(V2(5, 0), V2(0, 0), 3.0), V2(5, 0));
+}
