@@ -57,13 +57,6 @@ struct SituationRandom {
 
 constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
 
-CornerStrategy strategy_from(const std::string& s) {
-  if (s == "push") return CornerStrategy::Push;
-  if (s == "handle") return CornerStrategy::Handle;
-  if (s == "auto") return CornerStrategy::Auto;
-  throw InputError("--strategy: unknown strategy '" + s + "' (expected push, handle, auto)");
-}
-
 Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
   return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
 }

@@ -139,16 +139,14 @@ json decision_event_json(Team team, const agents::DecisionEvent& e) {
 
 struct MatchLoop::Impl {
   Impl(const MatchSpec& spec)
-      : engine_params(engine_params_of(spec.config)),
-        world(engine_params, spec.seed, spec.episode),
-        referee(referee_params(spec.config), engine_params),
-        home(Team::Home, agent_params(spec.home.config), engine_params.field,
+      : physics(engine_params(spec.config)),
+        world(physics, spec.seed, spec.episode),
+        referee(referee_params(spec.config), physics),
+        home(Team::Home, agent_params(spec.home.config), physics.field,
              mix(spec.seed, spec.episode, kHomeAgentStream)),
-        away(Team::Away, agent_params(spec.away.config), engine_params.field,
+        away(Team::Away, agent_params(spec.away.config), physics.field,
              mix(spec.seed, spec.episode, kAwayAgentStream)),
         log_period(1.0 / spec.config.number("log.rate_hz")) {}
-
-  static engine::EngineParams engine_params_of(const Config& c) { return engine_params(c); }
 
   agents::TeamAgent& team(Team t) { return t == Team::Home ? home : away; }
 
@@ -190,7 +188,7 @@ struct MatchLoop::Impl {
                 {"robots", std::move(robots)}});
   }
 
-  engine::EngineParams engine_params;
+  engine::EngineParams physics;
   engine::World world;
   referee::Referee referee;
   agents::TeamAgent home;
