@@ -93,7 +93,7 @@ std::string render_frame_svg(const MatchLog& log, const json& frame, const SvgOp
     for (int xs : {-1, 1}) {
       const double cx = xs * 0.5 * W;
       o << "<path d=\"M " << fmt(c.sx(gl - side * r)) << " " << fmt(c.sy(cx)) << " A " << fmt(c.s(r)) << " "
-        << fmt(c.s(r)) << " 0 0 " << ((xs * side) > 0 ? 1 : 0) << " " << fmt(c.sx(gl)) << " "
+        << fmt(c.s(r)) << " 0 0 " << ((xs * side) > 0 ? 0 : 1) << " " << fmt(c.sx(gl)) << " "
         << fmt(c.sy(cx - xs * r)) << "\" " << line << "/>\n";
     }
   }
