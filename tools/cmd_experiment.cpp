@@ -1,11 +1,14 @@
 // `mslsim experiment`: the thesis' experiments in simulation (DESIGN §5).
 //   cor             the COR experiment [§3.3.2.3] (matches/experiment_cor.h)
-//   push-accuracy   the push accuracy experiment [§5.1]: added by the agents work, below.
+//   push-accuracy   the push accuracy experiment [§5.1] (matches/experiment_push_accuracy.h)
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "matches/experiment_cor.h"
+#if MSLSIM_HAVE_MATCHES
+#include "matches/experiment_push_accuracy.h"
+#endif
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -47,13 +50,55 @@ void add_cor(CLI::App& experiment) {
   });
 }
 
+void add_push_accuracy(CLI::App& experiment) {
+  auto* cmd = experiment.add_subcommand(
+      "push-accuracy",
+      "the thesis' push accuracy experiment (§5.1): a shooter in the corner passes to D_s on the line from a "
+      "pre-oriented pusher to the goal centre; the offset where the pushed ball crosses the goal line");
+  auto common = std::make_shared<CommonOptions>();
+  add_common_options(*cmd, *common);
+  auto trials = std::make_shared<int>(20);
+  auto shot = std::make_shared<double>(1.2);
+  auto discard = std::make_shared<double>(0.5);
+  auto team = std::make_shared<std::string>("thesis2013");
+  cmd->add_option("--trials", *trials, "pushes per situation")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--shot-distance", *shot, "D_s: the shot's target distance from the pusher on its line, m")
+      ->check(CLI::Range(0.3, 5.0))
+      ->capture_default_str();
+  cmd->add_option("--discard", *discard, "discard a shot crossing the line farther than this from D_s, m")
+      ->check(CLI::Range(0.0, 5.0))
+      ->capture_default_str();
+  cmd->add_option("--team", *team, "the team whose shooter and pusher play (preset or team file)")->capture_default_str();
+  cmd->callback([=] {
+#if MSLSIM_HAVE_MATCHES
+    PushAccuracyRequest req;
+    req.config = resolve_config(*common);
+    req.seed = common->seed;
+    req.trials = *trials;
+    req.shot_distance = *shot;
+    req.discard = *discard;
+    req.team = *team;
+    req.threads = thread_count(*common);
+    const nlohmann::json result = run_push_accuracy(req);
+    for (const auto& s : result["situations"])
+      std::cerr << s["name"].get<std::string>() << ": kept " << s["kept"] << ", discarded " << s["discarded"]
+                << ", missed " << s["missed"] << ", mean |offset| " << s["mean_abs_offset_m"].get<double>() << " m\n";
+    std::cerr << "overall mean |offset| " << result["mean_abs_offset_m"].get<double>() << " m (thesis: 0.14 m)\n";
+    if (common->json_out.empty()) std::cout << result.dump(2) << "\n";
+    write_json_result(*common, result);
+#else
+    throw std::runtime_error("'experiment push-accuracy' is not built yet in this version of mslsim (agents missing)");
+#endif
+  });
+}
+
 }  // namespace
 
 void add_experiment_command(CLI::App& app) {
   auto* experiment = app.add_subcommand("experiment", "the thesis' experiments in simulation: cor, push-accuracy");
   experiment->require_subcommand(1);
   add_cor(*experiment);
-  // push-accuracy [§5.1]: add_push_accuracy(*experiment) goes here (agents/matches work).
+  add_push_accuracy(*experiment);
 }
 
 }  // namespace mslsim::tools
