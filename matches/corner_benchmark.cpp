@@ -94,6 +94,18 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
   return s;
 }
 
+std::vector<CornerStrategy> parse_corner_strategies(const std::vector<std::string>& names) {
+  std::vector<CornerStrategy> out;
+  for (const auto& s : names) {
+    if (s == "push") out.push_back(CornerStrategy::Push);
+    else if (s == "handle") out.push_back(CornerStrategy::Handle);
+    else if (s == "auto") out.push_back(CornerStrategy::Auto);
+    else throw InputError("--strategy: unknown strategy '" + s + "' (expected push, handle, auto)");
+    if (std::count(out.begin(), out.end(), out.back()) > 1) throw InputError("--strategy: '" + s + "' given twice");
+  }
+  return out;
+}
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   try {

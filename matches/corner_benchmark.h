@@ -49,6 +49,8 @@ struct Shard {
   int count = 1;
 };
 Shard parse_shard(const std::string& text);  // "K/N"; InputError naming --shard
+// "push", "handle", "auto" -> strategies; InputError naming --strategy for anything else.
+std::vector<agents::CornerStrategy> parse_corner_strategies(const std::vector<std::string>& names);
 
 struct CornerRequest {
   Config config;

@@ -38,13 +38,7 @@ void add_corners_command(CLI::App& app) {
     request.config = resolve_config(*options);
     request.seed = options->seed;
     request.episodes = *episodes;
-    if (!strategies->empty()) {
-      request.strategies.clear();
-      for (const auto& s : *strategies)
-        request.strategies.push_back(s == "push" ? agents::CornerStrategy::Push
-                                     : s == "handle" ? agents::CornerStrategy::Handle
-                                                     : agents::CornerStrategy::Auto);
-    }
+    if (!strategies->empty()) request.strategies = parse_corner_strategies(*strategies);
     request.home = *home;
     request.away = *away;
     request.threads = thread_count(*options);
