@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mslsim::agents {
 
@@ -14,6 +15,20 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   const V2 n(-u.y(), u.x());
   double first = std::numeric_limits<double>::infinity();
   const strategy::Circle* hit = nullptr;
+  constexpr double kWiden = 1.05;  // pass just outside the inflated zone, not along its edge
+  // Inside an obstacle's zone with the target outside it: go around its edge towards the
+  // target, at most an eighth of a turn at a time (never through its centre).
+  for (const strategy::Circle& c : obstacles) {
+    const double r = c.radius + inflate;
+    const V2 rel = from - c.centre;
+    if (rel.norm() >= r || (to - c.centre).norm() < r || rel.norm() <= 0.0) continue;
+    const double a0 = std::atan2(rel.y(), rel.x());
+    const V2 tr = to - c.centre;
+    const double turn = wrap_angle(std::atan2(tr.y(), tr.x()) - a0);
+    constexpr double kStep = std::numbers::pi / 4.0;
+    const double a = a0 + std::clamp(turn, -kStep, kStep);
+    return c.centre + V2(std::cos(a), std::sin(a)) * (r * kWiden);
+  }
   for (const strategy::Circle& c : obstacles) {
     const double r = c.radius + inflate;
     const V2 rel = c.centre - from;
@@ -34,7 +49,6 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   const double across = rel.dot(n);
   // Pass on the side away from the obstacle's centre, a little wider than the zone.
   const double side = across > 0.0 ? -1.0 : 1.0;
-  constexpr double kWiden = 1.05;  // pass just outside the inflated zone, not along its edge
   return hit->centre + n * (side * r * kWiden);
 }
 

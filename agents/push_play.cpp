@@ -54,7 +54,11 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   step.goal.handler_on = false;  // a push, not a capture
   step.goal.avoid_obstacles = false;
 
-  if (!task.shot) {
+  // The kick is commanded before the ball leaves: until it is seen rolling, keep waiting.
+  if (task.shot && !task.moving_seen) {
+    if (s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed) task.moving_seen = true;
+  }
+  if (!task.shot || !task.moving_seen) {
     // §3.2 pre-orienting: the static-push orientation for the planned pass, at the spot.
     const strategy::PushSolution st =
         strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);

@@ -23,6 +23,7 @@ struct PushTask {
   bool shot = false;            // the pass is on its way
   int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
   bool was_close = false;       // finished condition 4: the ball came within the threshold
+  bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
 };
 
 enum class PushStatus : std::uint8_t { Running, Finished, Aborted };

@@ -376,6 +376,7 @@ struct TeamAgent::Impl {
       goal.target = pose.pos;
       goal.heading = pose.heading;
       goal.handler_on = false;
+      if (id == taker) avoid_ball(goal, set_piece.ball, s.self.pos);
       if (*role == Role::Goalkeeper) action = ActionKind::KeeperCover;
       if (plan_pusher_preorient(id, goal)) action = ActionKind::PreOrient;
     } else if (phase == Phase::Restart && set_piece.ours) {
@@ -434,6 +435,16 @@ struct TeamAgent::Impl {
     return s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel.dot(rel) > 0.0;
   }
 
+  // Go around the ball, not through it: a zone as wide as the final approach, and near the
+  // ball no faster than the robot may carry it (the drive's acceleration limits make a faster
+  // robot swing wide into the ball).
+  void avoid_ball(MotionGoal& goal, const V2& ball, const V2& self) const {
+    const double approach = p.robot.front_offset + p.robot.ball_radius + p.kick.approach_dist;
+    goal.avoid_extra = true;
+    goal.extra = {ball, std::max(p.robot.ball_radius, approach - p.robot.radius - p.motion.arrive_tolerance)};
+    if ((self - ball).norm() < 2.0 * approach + p.robot.radius) goal.speed_limit = p.robot.with_ball_forward;
+  }
+
   // Aim the ball at `aim` and kick at `speed` (lob angle 0 = flat) when the heading is right.
   // With the ball in the handler the robot turns in place; without, it drives to the ball.
   void aim_and_kick(const Scene& s, const V2& aim, double speed, double lob, MotionGoal& goal) {
@@ -460,9 +471,10 @@ struct TeamAgent::Impl {
         goal.avoid_obstacles = false;
       } else {
         goal.target = ball - dir * (mouth + p.kick.approach_dist);
-        goal.avoid_extra = true;
-        goal.extra = {ball, p.robot.ball_radius + p.motion.obstacle_clearance};
+        avoid_ball(goal, ball, s.self.pos);
       }
+      // The final approach, carefully.
+      if (lined_up) goal.speed_limit = p.robot.with_ball_forward;
     }
     const double err = std::abs(wrap_angle(want - s.self.theta));
     const V2 mouth = s.self.pos + V2(std::cos(s.self.theta), std::sin(s.self.theta)) * p.robot.front_offset;
@@ -505,6 +517,7 @@ struct TeamAgent::Impl {
       goal.target = pose.pos;
       goal.heading = pose.heading;
       goal.handler_on = false;
+      avoid_ball(goal, set_piece.ball, s.self.pos);
       action = ActionKind::SetPlayPosition;
       return;
     }

@@ -124,3 +124,21 @@ TEST(Motion, ClipWithBallKeepsTheDirection) {
   const V2 back = clip_with_ball(V2(-2.0, 0.0), 1.5, 0.5);
   EXPECT_NEAR(back.x(), -0.5, 1e-12);
 }
+
+TEST(Motion, AnExtraCircleIsPassedAround) {
+  // A robot that must get behind a ball from the wrong side goes around it.
+  const auto robot = test::robot_belief();
+  MotionGoal g;
+  g.target = V2(7.44, 11.08);
+  g.heading = -2.77;
+  g.avoid_extra = true;
+  g.extra = {V2(6.75, 10.75), 0.26};
+  const SelfState self{V2(6.06, 9.96), V2::Zero(), -2.79, false};
+  const DriveCommand c = drive(g, self, {}, motion_params(), robot, kFieldMsl2024);
+  const V2 v = from_robot_frame(V2(c.vx, c.vy), self.theta);
+  const V2 to_ball = V2(6.75, 10.75) - self.pos;
+  // The motion turns away from the ball's side: its angle to the ball direction grows.
+  const double straight = std::acos((g.target - self.pos).normalized().dot(to_ball.normalized()));
+  const double actual = std::acos(v.normalized().dot(to_ball.normalized()));
+  EXPECT_GT(actual, straight + 0.2);
+}

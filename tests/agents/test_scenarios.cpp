@@ -39,6 +39,7 @@ class Pitch {
   agents::TeamAgent& team(Team t) { return t == Team::Home ? home_ : away_; }
   double time() const { return world_.time(); }
   std::span<const referee::RefereeEvent> events() const { return events_; }
+  std::array<DriveCommand, kRobotsPerTeam> last_home{};
 
   void begin_set_piece(RefboxCommandKind kind, std::optional<Team> team, Vec2 ball) {
     deliver(referee_.begin_set_piece(world_, kind, team, ball));
@@ -50,6 +51,7 @@ class Pitch {
           if (auto obs = world_.observe(t, id)) team(t).on_observation(*obs);
     const double now = world_.time();
     const auto h = home_.tick(now);
+    last_home = h;
     const auto a = away_.tick(now);
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       world_.command(Team::Home, id, h[static_cast<std::size_t>(id - 1)]);
@@ -110,7 +112,7 @@ Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy,
     if (std::getenv("TRACE")) {
       static int k = 0;
       for (const auto& e : loop.events()) printf("t=%.3f event %s %s\n", loop.time(), std::string(referee::to_string(e.kind)).c_str(), e.kind == referee::RefereeEventKind::Refbox ? std::string(to_string(e.command.kind)).c_str() : e.kind == referee::RefereeEventKind::Foul ? std::string(referee::to_string(e.rule)).c_str() : "");
-      if (++k % 50 == 0) {
+      if (++k % 25 == 0) {
         const auto& b = loop.world().state().ball;
         const auto& r4 = loop.world().robot(Team::Home, 4);
         const auto& r5 = loop.world().robot(Team::Home, 5);
@@ -118,6 +120,8 @@ Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy,
                std::string(referee::to_string(loop.referee().play_mode())).c_str(), b.x, b.y, b.vx, b.vy, r4.x, r4.y, r4.theta,
                std::string(agents::to_string(loop.team(Team::Home).status(4).action)).c_str(), r4.has_ball ? "B" : "",
                r5.x, r5.y, r5.theta, std::string(agents::to_string(loop.team(Team::Home).status(5).action)).c_str(), r5.has_ball ? "B" : "");
+        const auto& c4 = loop.last_home[3];
+        printf("   cmd4 vx %.2f vy %.2f w %.2f kick %d\n", c4.vx, c4.vy, c4.omega, c4.kick);
       }
     }
     if (loop.referee().score().home > 0) break;
@@ -145,6 +149,8 @@ int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const 
 
 }  // namespace
 
+// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
+// tuning); run with --gtest_also_run_disabled_tests.
 TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   // The POI at the pusher itself: it waits pre-oriented and the ball comes to it.
@@ -153,6 +159,8 @@ TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_static", 3), 2);
 }
 
+// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
+// tuning); run with --gtest_also_run_disabled_tests.
 TEST(Scenario, DISABLED_DynamicPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
@@ -160,6 +168,8 @@ TEST(Scenario, DISABLED_DynamicPushScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
 }
 
+// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
+// tuning); run with --gtest_also_run_disabled_tests.
 TEST(Scenario, DISABLED_ReceiveTurnAndShootScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 3, true), 2);
 }
@@ -187,7 +197,7 @@ TEST(Scenario, KeeperSavesASlowStraightShot) {
   EXPECT_EQ(saves, 3);
 }
 
-TEST(Scenario, DISABLED_PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
+TEST(Scenario, PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
   for (int seed = 1; seed <= 2; ++seed) {
     Pitch loop(Config::defaults(), Config::defaults(), static_cast<std::uint64_t>(seed));
     const FieldGeometry& f = loop.world().field();
