@@ -247,6 +247,7 @@ void Config::set_value(std::string_view key, const json& value, std::string_view
   if (std::string err = check_value(*k, v); !err.empty())
     throw InputError("configuration key '" + std::string(key) + "'" + where + ": " + err);
   values_.insert_or_assign(k->key, std::move(v));
+  explicit_.insert(k->key);
 }
 
 void Config::merge_json(const json& doc, std::string_view origin, std::string_view prefix) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -73,10 +74,16 @@ class Config {
   // FNV-1a 64 of the compact dump, as 16 hex digits: identifies a configuration in results.
   std::string hash() const;
 
-  friend bool operator==(const Config&, const Config&) = default;
+  // Keys given a value since defaults() (by a file, --set or set_value), in order of key. Team
+  // files apply below them: what a user sets explicitly wins over a team preset.
+  const std::set<std::string, std::less<>>& explicit_keys() const { return explicit_; }
+
+  // Two configurations are equal when every value is; how a value got there does not matter.
+  friend bool operator==(const Config& a, const Config& b) { return a.values_ == b.values_; }
 
  private:
   std::map<std::string, nlohmann::json, std::less<>> values_;
+  std::set<std::string, std::less<>> explicit_;
 };
 
 // "Did you mean" suggestion for an unknown key: the closest schema key, if close enough.

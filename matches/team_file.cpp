@@ -29,6 +29,8 @@ TeamSpec team_from_json(const std::string& text, const std::string& origin, cons
     if (!doc["parameters"].is_object()) throw InputError(origin + ": \"parameters\" must be an object");
     team.config.merge_json(doc["parameters"], origin, "agents");
   }
+  // What the user set explicitly (--config, --set, a sweep's --param) wins over the team file.
+  for (const auto& key : base.explicit_keys()) team.config.set_value(key, base.value(key), "explicit setting");
   return team;
 }
 

@@ -215,3 +215,15 @@ TEST(ConfigFile, OverflowingNumberIsAnInputError) {
 }
 }  // namespace
 }  // namespace mslsim
+
+namespace mslsim {
+namespace {
+TEST(ConfigExplicit, TracksWhatWasSetButNotForEquality) {
+  Config c = Config::defaults();
+  EXPECT_TRUE(c.explicit_keys().empty());
+  c.set("corner.duration=10");  // the default value, but set explicitly
+  EXPECT_EQ(c.explicit_keys().count("corner.duration"), 1u);
+  EXPECT_EQ(c, Config::defaults());
+}
+}  // namespace
+}  // namespace mslsim
