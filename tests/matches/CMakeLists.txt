@@ -2,3 +2,12 @@ mslsim_add_test_suite(NAME config_tests
   SOURCES test_config.cpp test_match_log.cpp test_statistics.cpp
   LIBS matches)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The scenario suites need the whole stack (engine, referee, agents).
+if(MSLSIM_HAVE_MATCHES)
+  mslsim_add_test_suite(NAME matches_tests
+    SOURCES test_corner_benchmark.cpp test_team_file.cpp
+    LIBS matches)
+  target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+    MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

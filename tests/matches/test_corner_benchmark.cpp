@@ -1,0 +1,121 @@
+// The corner benchmark's batch contracts (issue 6): paired situations, results independent of
+// the thread count, shards that merge into exactly the unsharded result, statistics that agree
+// with the episode records, bad input named.
+#include <gtest/gtest.h>
+
+#include "matches/corner_benchmark.h"
+#include "matches/statistics.h"
+
+namespace mslsim {
+namespace {
+
+CornerRequest small_request(int episodes) {
+  CornerRequest r;
+  r.config = Config::defaults();
+  r.seed = 11;
+  r.episodes = episodes;
+  return r;
+}
+
+nlohmann::json without_timing(nlohmann::json j) {
+  j.erase("timing");
+  return j;
+}
+
+TEST(CornerSituation, DependsOnSeedAndEpisodeOnly) {
+  const Config c = Config::defaults();
+  const CornerSituation a = corner_situation(c, 5, 3), b = corner_situation(c, 5, 3);
+  EXPECT_EQ(a.receiver_dist, b.receiver_dist);
+  EXPECT_EQ(a.home_start[4].x, b.home_start[4].x);
+  const CornerSituation other = corner_situation(c, 5, 4);
+  EXPECT_NE(a.receiver_dist, other.receiver_dist);
+  for (int k = 0; k < 200; ++k) {
+    const CornerSituation s = corner_situation(c, 9, k);
+    EXPECT_GE(s.receiver_dist, c.number("corner.receiver_dist_min"));
+    EXPECT_LE(s.receiver_dist, c.number("corner.receiver_dist_max"));
+    EXPECT_LE(std::abs(s.receiver_x), c.number("corner.receiver_x_max"));
+    EXPECT_TRUE(s.corner_x_sign == 1.0 || s.corner_x_sign == -1.0);
+  }
+}
+
+TEST(CornerBatch, ThreadCountDoesNotChangeTheResult) {
+  CornerRequest one = small_request(6);
+  one.threads = 1;
+  CornerRequest two = one;
+  two.threads = 2;
+  nlohmann::json a = without_timing(run_corners(one)), b = without_timing(run_corners(two));
+  EXPECT_EQ(a, b);
+}
+
+TEST(CornerBatch, ShardsMergeIntoTheUnshardedResult) {
+  const CornerRequest whole = small_request(7);
+  std::vector<nlohmann::json> shards;
+  for (int k = 1; k <= 3; ++k) {
+    CornerRequest part = whole;
+    part.shard = {k, 3};
+    shards.push_back(run_corners(part));
+  }
+  EXPECT_EQ(without_timing(merge_corner_results(shards)), without_timing(run_corners(whole)));
+  // Shards in any order give the same merge.
+  std::swap(shards[0], shards[2]);
+  EXPECT_EQ(without_timing(merge_corner_results(shards)), without_timing(run_corners(whole)));
+}
+
+TEST(CornerBatch, MergeRejectsForeignOrMissingShards) {
+  CornerRequest part = small_request(2);
+  part.shard = {1, 2};
+  const nlohmann::json a = run_corners(part);
+  EXPECT_THROW(merge_corner_results({a}), InputError);     // shard 2 missing
+  EXPECT_THROW(merge_corner_results({a, a}), InputError);  // shard 1 twice
+  CornerRequest other = part;
+  other.seed = 12;
+  other.shard = {2, 2};
+  EXPECT_THROW(merge_corner_results({a, run_corners(other)}), InputError);  // other seed
+}
+
+TEST(CornerBatch, StatisticsAgreeWithTheEpisodeRecords) {
+  const nlohmann::json r = run_corners(small_request(8));
+  for (const auto& name : r["strategy_order"]) {
+    const auto& s = r["strategies"][name.get<std::string>()];
+    int goals = 0, n = 0, outcome_sum = 0;
+    for (const auto& e : r["episode_results"])
+      if (e["strategy"] == name) {
+        ++n;
+        goals += e["outcome"] == "goal";
+      }
+    for (const auto& [k, v] : s["outcomes"].items()) outcome_sum += v.get<int>();
+    EXPECT_EQ(s["episodes"].get<int>(), n);
+    EXPECT_EQ(s["goals"].get<int>(), goals);
+    EXPECT_EQ(outcome_sum, n);
+    const Interval ci = wilson_interval(goals, n);
+    EXPECT_DOUBLE_EQ(s["ci95"][0].get<double>(), ci.lo);
+    EXPECT_DOUBLE_EQ(s["ci95"][1].get<double>(), ci.hi);
+  }
+  ASSERT_EQ(r["paired"].size(), 3u);
+  for (const auto& p : r["paired"])
+    EXPECT_EQ(p["both"].get<int>() + p["a_only"].get<int>() + p["b_only"].get<int>() + p["neither"].get<int>(), 8);
+}
+
+TEST(CornerBatch, PairedEpisodesShareTheirSituation) {
+  // The same episode under two strategies starts from the same poses: its CORNER event's robots.
+  CornerRequest r = small_request(1);
+  const CornerEpisode push = play_corner_episode(r, 0, agents::CornerStrategy::Push);
+  const CornerEpisode handle = play_corner_episode(r, 0, agents::CornerStrategy::Handle);
+  EXPECT_EQ(push.episode, handle.episode);
+  EXPECT_NE(push.outcome, CornerOutcome::Failed) << push.failure;
+  EXPECT_NE(handle.outcome, CornerOutcome::Failed) << handle.failure;
+}
+
+TEST(CornerBatch, BadInputIsNamed) {
+  EXPECT_THROW(parse_shard("0/2"), InputError);
+  EXPECT_THROW(parse_shard("3/2"), InputError);
+  EXPECT_THROW(parse_shard("1-2"), InputError);
+  EXPECT_THROW(parse_shard("a/b"), InputError);
+  EXPECT_EQ(parse_shard("2/5").index, 2);
+  CornerRequest r = small_request(1);
+  r.home = "no_such_team";
+  EXPECT_THROW(run_corners(r), InputError);
+}
+
+}  // namespace
+}  // namespace mslsim
