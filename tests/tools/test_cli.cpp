@@ -1,5 +1,6 @@
 // Exit codes and messages of the command line (DESIGN §5): 0 success, 2 bad usage/config/input
 // with the cause named, never a crash.
+#include <cmath>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -94,6 +95,133 @@ TEST(Cli, RenderDrawsAFrameAndRejectsATruncatedLog) {
   EXPECT_TRUE(contains(r.err, "line 3")) << r.err;
   r = run_mslsim("render " + log + " --t -1 -o " + svg);
   EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace mslsim::testing
+
+namespace mslsim::testing {
+namespace {
+
+// (3.7)-(3.14) written out independently: rotate into the push frame, apply the printed model,
+// rotate back.
+std::pair<double, double> thesis_forward(double v1x, double v1y, double vrx, double vry, double phi, double en,
+                                         double et) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double v1xp = c * v1x - s * v1y, v1yp = c * v1y + s * v1x;
+  const double vryp = c * vry + s * vrx;
+  const double v2xp = et * v1xp, v2yp = en * (vryp - v1yp);
+  return {c * v2xp + s * v2yp, c * v2yp - s * v2xp};
+}
+
+TEST(CliSolve, DynamicPushReachesTheRequestedVelocity) {
+  const auto r = run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "mslsim.solve.push/1");
+  ASSERT_TRUE(j["feasible"].get<bool>());
+  const auto [x, y] = thesis_forward(-2, 0.5, j["vr"][0], j["vr"][1], j["phi_s"], 0.71, 0.8);
+  EXPECT_NEAR(x, 0.3, 1e-9);
+  EXPECT_NEAR(y, 3.0, 1e-9);
+}
+
+TEST(CliSolve, BadArgumentsNameTheFlag) {
+  auto r = run_mslsim("solve push --v1 1,x --v2 0,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--v1")) << r.err;
+  r = run_mslsim("solve push --v1 1,0,4 --v2 0,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--v1")) << r.err;
+  r = run_mslsim("solve push --v1 -1,0 --v2 nan,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--v2")) << r.err;
+  r = run_mslsim("solve trajectory --from 0,0,0,0 --to 1,0,0,0 --vmax -1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--vmax")) << r.err;
+  r = run_mslsim("solve trajectory --from 0,0,0 --to 1,0,0,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--from")) << r.err;
+}
+
+TEST(CliSolve, FastestRestToRestIsTheBangBangTime) {
+  // 3 m at amax 2.5 m/s^2 peaks at sqrt(3 * 2.5) = 2.74 m/s < vmax 5: T = 2 sqrt(d / a).
+  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --vmax 5 --amax 2.5 --sample 0.01");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "mslsim.solve.trajectory/1");
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  const double T = 2.0 * std::sqrt(3.0 / 2.5);
+  EXPECT_NEAR(j["duration"].get<double>(), T, 1e-6);
+  const auto& samples = j["samples"];
+  ASSERT_FALSE(samples.empty());
+  EXPECT_NEAR(samples.front()["t"].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(samples.back()["t"].get<double>(), T, 1e-9);
+  EXPECT_NEAR(samples.back()["x"].get<double>(), 3.0, 1e-6);
+  for (const auto& s : samples) EXPECT_LE(std::hypot(s["vx"].get<double>(), s["vy"].get<double>()), 5.0 + 1e-9);
+}
+
+TEST(CliSolve, TooLittleTimeIsInfeasibleNotAnError) {
+  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --time 0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_FALSE(j["reason"].get<std::string>().empty());
+}
+
+TEST(CliExperiment, CorMeasuresTheConfiguredCoefficients) {
+  const auto r = run_mslsim("experiment cor --speeds 2,3 --angle 30 --set impact.e_n=0.6 --set impact.e_t=0.7 --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "mslsim.experiment.cor/1");
+  ASSERT_EQ(j["rows"].size(), 2u);
+  for (const auto& row : j["rows"]) {
+    EXPECT_NEAR(row["e_n"].get<double>(), 0.6, 0.01);
+    EXPECT_NEAR(row["e_t"].get<double>(), 0.7, 0.01);
+  }
+}
+
+}  // namespace
+}  // namespace mslsim::testing
+
+namespace mslsim::testing {
+namespace {
+
+TEST(CliMatches, MatchWritesALogThatRenders) {
+  const std::string log = tmp_path("cli_match.log"), svg = tmp_path("cli_match.svg");
+  auto r = run_mslsim("match --half-duration 3 --seed 4 --log " + log + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "mslsim.match/1");
+  EXPECT_TRUE(j["score"].contains("home"));
+  r = run_mslsim("render " + log + " --t 2 -o " + svg);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_mslsim("match --home nobody --half-duration 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "nobody")) << r.err;
+}
+
+TEST(CliMatches, CornersResultHasTheContractFields) {
+  const auto r = run_mslsim("corners --episodes 2 --threads 1 --quiet --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "mslsim.corners/1");
+  EXPECT_EQ(j["episodes"], 2);
+  for (const char* s : {"push", "handle", "auto"}) {
+    const auto& st = j["strategies"][s];
+    EXPECT_EQ(st["episodes"], 2) << s;
+    EXPECT_EQ(st["ci95"].size(), 2u);
+    for (const char* o : {"goal", "saved", "blocked", "intercepted", "out", "timeout", "failed"})
+      EXPECT_TRUE(st["outcomes"].contains(o)) << s << " " << o;
+  }
+  EXPECT_TRUE(j["strategies"]["auto"].contains("chosen"));
+  EXPECT_EQ(j["paired"].size(), 3u);
+  EXPECT_TRUE(j["timing"].contains("wall_s"));
+  EXPECT_TRUE(j["timing"].contains("simulated_s"));
+  auto bad = run_mslsim("corners --episodes -3");
+  EXPECT_EQ(bad.exit_code, 2);
+  bad = run_mslsim("corners --shard 3/2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
 }  // namespace
