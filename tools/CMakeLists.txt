@@ -18,9 +18,6 @@ add_executable(mslsim
   svg_render.cpp)
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim PRIVATE matches CLI11::CLI11 mslsim_flags)
-if(MSLSIM_HAVE_MATCHES)
-  target_compile_definitions(mslsim PRIVATE MSLSIM_HAVE_MATCHES=1)
-endif()
 
 # Google Benchmark micro-benchmarks of each part, where they exist.
 foreach(part strategy engine agents)

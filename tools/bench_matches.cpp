@@ -8,14 +8,11 @@
 #include "matches/engine_params.h"
 #include "tools/bench.h"
 
-#if MSLSIM_HAVE_MATCHES
 #include "matches/corner_benchmark.h"
-#endif
 
 namespace mslsim::tools {
 
 nlohmann::json bench_matches(const BenchOptions& options) {
-#if MSLSIM_HAVE_MATCHES
   using Clock = std::chrono::steady_clock;
   const engine::EngineParams p = engine_params(options.config);
   // Bare Box2D: simulated seconds per wall second at the same step.
@@ -56,10 +53,6 @@ nlohmann::json bench_matches(const BenchOptions& options) {
           {"mean_episode_simulated_s", simulated / episodes},
           {"projected_10000_paired_corners_s_on_2_threads", 10000.0 * static_cast<double>(req.strategies.size()) /
                                                                (2.0 * episodes / wall)}};
-#else
-  (void)options;
-  return {{"available", false}, {"reason", "the agents are not built yet"}};
-#endif
 }
 
 }  // namespace mslsim::tools

@@ -2,9 +2,7 @@
 
 #include "tools/commands.h"
 
-#if MSLSIM_HAVE_MATCHES
 #include "matches/corner_benchmark.h"
-#endif
 
 namespace mslsim::tools {
 
@@ -33,7 +31,6 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
   cmd->callback([=] {
-#if MSLSIM_HAVE_MATCHES
     CornerRequest request;
     request.config = resolve_config(*options);
     request.seed = options->seed;
@@ -53,9 +50,6 @@ void add_corners_command(CLI::App& app) {
       std::cout << brief.dump(2) << "\n";
     }
     write_json_result(*options, result);
-#else
-    throw std::runtime_error("'corners' is not built yet in this version of mslsim (agents missing)");
-#endif
   });
 }
 

@@ -6,9 +6,7 @@
 #include <string>
 
 #include "matches/experiment_cor.h"
-#if MSLSIM_HAVE_MATCHES
 #include "matches/experiment_push_accuracy.h"
-#endif
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -70,7 +68,6 @@ void add_push_accuracy(CLI::App& experiment) {
       ->capture_default_str();
   cmd->add_option("--team", *team, "the team whose shooter and pusher play (preset or team file)")->capture_default_str();
   cmd->callback([=] {
-#if MSLSIM_HAVE_MATCHES
     PushAccuracyRequest req;
     req.config = resolve_config(*common);
     req.seed = common->seed;
@@ -86,9 +83,6 @@ void add_push_accuracy(CLI::App& experiment) {
     std::cerr << "overall mean |offset| " << result["mean_abs_offset_m"].get<double>() << " m (thesis: 0.14 m)\n";
     if (common->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*common, result);
-#else
-    throw std::runtime_error("'experiment push-accuracy' is not built yet in this version of mslsim (agents missing)");
-#endif
   });
 }
 

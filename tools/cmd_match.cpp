@@ -2,9 +2,7 @@
 
 #include "tools/commands.h"
 
-#if MSLSIM_HAVE_MATCHES
 #include "matches/match_runner.h"
-#endif
 
 namespace mslsim::tools {
 
@@ -22,7 +20,6 @@ void add_match_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--log", *log, "write the match log (mslsim.log/1 JSON Lines) to FILE")->type_name("FILE");
   cmd->callback([=] {
-#if MSLSIM_HAVE_MATCHES
     Config config = resolve_config(*options);
     if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");
     MatchRequest request{config, options->seed, *home, *away, std::nullopt};
@@ -34,9 +31,6 @@ void add_match_command(CLI::App& app) {
               << " s)\n";
     if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);
-#else
-    throw std::runtime_error("'match' is not built yet in this version of mslsim (agents missing)");
-#endif
   });
 }
 

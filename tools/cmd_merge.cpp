@@ -3,9 +3,7 @@
 
 #include "tools/commands.h"
 
-#if MSLSIM_HAVE_MATCHES
 #include "matches/corner_benchmark.h"
-#endif
 
 namespace mslsim::tools {
 
@@ -16,7 +14,6 @@ void add_merge_command(CLI::App& app) {
   cmd->add_option("results", *files, "shard results (mslsim.corners/1 JSON)")->required()->type_name("F...");
   cmd->add_option("--json", *out, "where to write the merged result ('-' = stdout)")->capture_default_str();
   cmd->callback([=] {
-#if MSLSIM_HAVE_MATCHES
     std::vector<nlohmann::json> shards;
     for (const auto& f : *files) {
       std::ifstream in(f);
@@ -30,9 +27,6 @@ void add_merge_command(CLI::App& app) {
     CommonOptions o;
     o.json_out = *out;
     write_json_result(o, merge_corner_results(shards));
-#else
-    throw std::runtime_error("'merge' is not built yet in this version of mslsim (agents missing)");
-#endif
   });
 }
 

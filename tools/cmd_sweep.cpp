@@ -2,9 +2,7 @@
 
 #include "tools/commands.h"
 
-#if MSLSIM_HAVE_MATCHES
 #include "matches/sweep.h"
-#endif
 
 namespace mslsim::tools {
 
@@ -29,7 +27,6 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->callback([=] {
-#if MSLSIM_HAVE_MATCHES
     CornerRequest request;
     request.config = resolve_config(*options);
     request.seed = options->seed;
@@ -45,9 +42,6 @@ void add_sweep_command(CLI::App& app) {
     std::cerr << sweep_table(result);
     if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);
-#else
-    throw std::runtime_error("'sweep' is not built yet in this version of mslsim (agents missing)");
-#endif
   });
 }
 

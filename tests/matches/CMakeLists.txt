@@ -3,17 +3,15 @@ mslsim_add_test_suite(NAME config_tests
   LIBS matches)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 
-# The scenario suites need the whole stack (engine, referee, agents).
-if(MSLSIM_HAVE_MATCHES)
-  mslsim_add_test_suite(NAME matches_tests
-    SOURCES test_corner_benchmark.cpp test_team_file.cpp
-    LIBS matches)
-  target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
-  # Golden log hashes hold for the Release binary they were recorded with (DESIGN §3: the same
-  # binary, config and seed); the sanitizer build (.ci/run) skips this label.
-  mslsim_add_test_suite(NAME regression_tests
-    SOURCES test_regression_matches.cpp
-    LIBS matches)
-  target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
-    MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+# The scenario suites: the whole stack (engine, referee, agents).
+mslsim_add_test_suite(NAME matches_tests
+  SOURCES test_corner_benchmark.cpp test_team_file.cpp
+  LIBS matches)
+target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+# Golden log hashes hold for the Release binary they were recorded with (DESIGN §3: the same
+# binary, config and seed); the sanitizer build (.ci/run) skips this label.
+mslsim_add_test_suite(NAME regression_tests
+  SOURCES test_regression_matches.cpp
+  LIBS matches)
+target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
