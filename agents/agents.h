@@ -46,6 +46,7 @@ struct RobotStatus {
   std::optional<Role> role;
   ActionKind action = ActionKind::Idle;
   std::optional<Skill> skill;  // the attacker main's current skill
+  Vec2 target{};               // where its motion goal points (global frame), for inspection
 };
 std::string_view role_name(const RobotStatus& s);  // "" when no role
 

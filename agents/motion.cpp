@@ -72,6 +72,24 @@ V2 clip_with_ball(const V2& v, double forward, double sideways) {
   return v * scale;
 }
 
+V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
+                       double radius, double gap_kept, double amax) {
+  V2 out = v;
+  for (const strategy::Circle& c : obstacles) {
+    const V2 d = c.centre - self;
+    const double dist = d.norm();
+    if (dist <= 0.0) continue;
+    const V2 u = d / dist;
+    const double closing = out.dot(u);
+    if (closing <= 0.0) continue;
+    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s).
+    const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
+    const double allowed = std::sqrt(2.0 * amax * room);
+    if (closing > allowed) out -= (closing - allowed) * u;
+  }
+  return out;
+}
+
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                    std::span<const strategy::Circle> obstacles, const MotionParams& motion,
                    const RobotBelief& robot, const FieldGeometry& field) {
@@ -106,6 +124,8 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
       if (to_via > 0.0) v = (via - self.pos) / to_via * speed;
     }
   }
+
+  v = brake_for_obstacles(v, self.pos, obstacles, robot.radius, motion.contact_gap, robot.max_accel);
 
   V2 v_robot = to_robot_frame(v, self.theta);
   double omega_max = robot.max_omega;

@@ -53,6 +53,11 @@ double turn_rate(double error, double omega_max, double alpha_max, double gain);
 // Clip a robot-frame velocity to the with-ball limits (forward / sideways and backwards).
 V2 clip_with_ball(const V2& v_robot, double forward, double sideways);
 
+// The velocity with its component towards each obstacle cut to what still stops `gap_kept`
+// short of it at `amax` (robots then never charge into each other, whatever their targets).
+V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
+                       double radius, double gap_kept, double amax);
+
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                    std::span<const strategy::Circle> obstacles, const MotionParams& motion,
                    const RobotBelief& robot, const FieldGeometry& field);

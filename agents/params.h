@@ -190,12 +190,14 @@ struct KickParams {
   double detect_speed = 0.0;    // m/s: the ball moving this fast away from the kicker: kicked
   double reach = 0.0;           // m from the front face within which a placed ball is kicked
   double approach_dist = 0.0;   // m behind the ball where the final straight approach begins
+  double confirm_time = 0.0;    // s: a restart kick not seen leaving by then is tried again
 };
 
 // agents.defence.*: the defenders' positions.
 struct DefenceParams {
   double block_dist = 0.0;  // m from the own goal centre on the ball-goal line (defender main)
   double mark_dist = 0.0;   // m from a marked opponent, goal-side (defender assists)
+  double mark_zone = 0.0;   // m from our goal: at the opponents' set pieces farther ones are left free
 };
 
 // agents.motion.*: from a target to a drive command.
@@ -206,6 +208,7 @@ struct MotionParams {
   double arrive_tolerance = 0.0;  // m
   double obstacle_clearance = 0.0;  // m kept between housings when passing an obstacle
   double field_margin = 0.0;        // m the robots may use outside the lines (< border)
+  double contact_gap = 0.0;         // m: the drive brakes to keep this gap to every robot
 };
 
 // agents.goalkeeper.*

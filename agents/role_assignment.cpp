@@ -45,6 +45,12 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
   RoleTable next{};
   auto active = [&](int id) { return id >= 1 && id <= kRobotsPerTeam && in.active[id - 1]; };
   auto had = [&](int id, Role r) { return previous[id - 1] == r; };
+  if (in.freeze) {
+    bool same = true;
+    for (int id = 1; id <= kRobotsPerTeam; ++id) same = same && active(id) == previous[id - 1].has_value();
+    if (in.forced_attacker && active(*in.forced_attacker)) same = same && had(*in.forced_attacker, Role::AttackerMain);
+    if (same) return roles_;
+  }
 
   // Goalkeeper: the configured keeper while in play, else whoever kept goal, else the robot
   // nearest our goal line.

@@ -21,6 +21,9 @@ struct RoleInputs {
   std::optional<int> ball_holder;              // team-mate id holding the ball
   std::optional<int> forced_attacker;          // a set play's taker (id)
   bool defensive = false;                      // defender assist 2 replaces the attacker assist
+  // Positioning for a set piece: keep the roles as they are while the same robots play (a
+  // swap would send two robots across each other's paths while the referee waits for them).
+  bool freeze = false;
   std::array<V2, kRoleCount> spot{};           // where each role wants to be, index = Role
 };
 

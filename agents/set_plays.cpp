@@ -1,6 +1,7 @@
 #include "agents/set_plays.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "agents/role_behaviours.h"
@@ -44,6 +45,30 @@ strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams&
   return pose;
 }
 
+V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k) {
+  const AgentParams& p = *s.params;
+  const V2 goal = s.own_goal();
+  // The taker (the opponent nearest the ball) is kept away by the rule distance; the others
+  // near our goal are the corner play's receivers: mark them, nearest to our goal first.
+  const strategy::Circle* taker = nullptr;
+  for (const auto& o : s.opponents)
+    if (!taker || (o.centre - sp.ball).norm() < (taker->centre - sp.ball).norm()) taker = &o;
+  std::array<V2, 2 * kRobotsPerTeam> threats{};
+  int n = 0;
+  for (const auto& o : s.opponents)
+    if (&o != taker && (o.centre - goal).norm() <= p.defence.mark_zone && n < static_cast<int>(threats.size()))
+      threats[n++] = o.centre;
+  std::sort(threats.begin(), threats.begin() + n,
+            [&](const V2& a, const V2& b) { return (a - goal).norm() < (b - goal).norm(); });
+  if (k < n) {
+    const V2 d = goal - threats[k];
+    return threats[k] + d.normalized() * std::min(p.defence.mark_dist, 0.5 * d.norm());
+  }
+  // Nobody to mark: cover a post at the defender's distance, near post first.
+  const double side = (sp.ball.x() >= 0.0 ? 1.0 : -1.0) * (k == 0 ? 1.0 : -1.0);
+  return {side * 0.5 * s.field->goal_width, goal.y() + p.defence.block_dist};
+}
+
 strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist) {
   const AgentParams& p = *s.params;
   const FieldGeometry& f = *s.field;
@@ -85,7 +110,8 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
       Scene g = s;
       g.ball.valid = true;
       g.ball.pos = sp.ball;
-      target = mark_spot(g, role == Role::DefenderAssist ? 0 : 1);
+      const int k = role == Role::DefenderAssist ? 0 : 1;
+      target = sp.ours ? mark_spot(g, k) : set_piece_mark_spot(s, sp, k);
       break;
     }
   }
@@ -99,6 +125,47 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
   pose.pos = target;
   pose.heading = heading_to(target, sp.ball);
   return pose;
+}
+
+}  // namespace mslsim::agents
+
+namespace mslsim::agents {
+
+void separate_targets(std::span<V2> targets, std::span<const bool> movable, const V2& ball,
+                      double keep, double separation, const V2& bounds) {
+  const auto free_at = [&](const V2& q, std::size_t upto) {
+    if (std::abs(q.x()) > bounds.x() || std::abs(q.y()) > bounds.y()) return false;
+    for (std::size_t j = 0; j < upto; ++j)
+      if ((targets[j] - q).norm() < separation) return false;
+    return true;
+  };
+  // Candidate offsets tried in growing steps on both sides: a tenth of the separation each.
+  constexpr int kSteps = 60;
+  for (std::size_t i = 1; i < targets.size(); ++i) {
+    if (!movable[i] || free_at(targets[i], i)) continue;
+    const V2 from_ball = targets[i] - ball;
+    const bool on_circle = std::abs(from_ball.norm() - keep) < 0.5 * separation;
+    const double step = 0.1 * separation;
+    for (int k = 1; k <= kSteps; ++k) {
+      bool placed = false;
+      for (const double side : {1.0, -1.0}) {
+        V2 q;
+        if (on_circle) {
+          const double a = std::atan2(from_ball.y(), from_ball.x()) + side * k * step / keep;
+          q = ball + keep * V2(std::cos(a), std::sin(a));
+        } else {
+          const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
+          q = targets[i] + side * k * step * V2(-dir.y(), dir.x());
+        }
+        if (free_at(q, i)) {
+          targets[i] = q;
+          placed = true;
+          break;
+        }
+      }
+      if (placed) break;
+    }
+  }
 }
 
 }  // namespace mslsim::agents

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 
 #include "agents/params.h"
 #include "agents/scene.h"
@@ -18,6 +19,8 @@ inline constexpr double kTeammateDistance = 2.0;
 inline constexpr double kDroppedBallDistance = 1.0;
 // The ball is in play once it moved this far after START (DESIGN §3b), m ...
 inline constexpr double kInPlayDistance = 0.5;
+// ... which a robot believes only when its estimate moved that far plus this many sigmas.
+inline constexpr double kInPlaySigmas = 2.0;
 // ... or this long after START the defenders may approach anyway (DESIGN §3b), s.
 inline constexpr double kRestartTimeout = 7.0;
 
@@ -40,8 +43,20 @@ V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist);
 // The taker's pose behind the ball facing `aim`.
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
 
+// A defender assist's spot (k = 0, 1) at the opponents' set piece: goal-side of the k-th
+// opponent near our goal other than the taker, else covering a goal post.
+V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k);
+
 // The positioning target of a role at a set piece (before START, and for the passive team
 // until the ball is in play). `assist` is the attacker assist's normal-play spot.
 strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist);
+
+// Two robots sent to the same spot push each other around and never settle (and the referee
+// waits for settled robots). Moves each target, in order, that lies closer than `separation`
+// to an earlier one: around the ball on its keep-distance circle when it is on that circle,
+// else sideways, to the nearest free place on either side, within |x| <= bounds.x() and
+// |y| <= bounds.y(). Earlier targets have priority.
+void separate_targets(std::span<V2> targets, std::span<const bool> movable, const V2& ball,
+                      double keep, double separation, const V2& bounds);
 
 }  // namespace mslsim::agents

@@ -100,7 +100,10 @@ struct TeamAgent::Impl {
   SetPiece set_piece;
   double t_start = 0.0;
   int taker = 0;
-  bool taker_kicked = false;
+  bool taker_kicked = false;  // the restart kick was seen leaving
+  bool kick_pending = false;  // commanded, not seen leaving yet (vision is a latency late)
+  double kick_sent = 0.0;
+  MotionGoal kick_goal;       // the commanded kick, repeated while pending
   int locked = 0;  // the restart taker, kept off the ball (double touch)
   double locked_until = 0.0;
 
@@ -117,6 +120,7 @@ struct TeamAgent::Impl {
   int best_pass_mate = 0, best_push_mate = 0;
   PushPlan cached_push;
 
+  std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
@@ -182,6 +186,7 @@ struct TeamAgent::Impl {
         set_piece.ball = frame.point(c.ball);
         taker = 0;
         taker_kicked = false;
+        kick_pending = false;
         plan = {};
         corner_play = false;
         force_shoot = 0;
@@ -230,6 +235,7 @@ struct TeamAgent::Impl {
       assist = assist_spot(view);
     }
     assign_roles(t, view);
+    if (phase == Phase::Positioning || phase == Phase::Restart) plan_set_play_poses();
 
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       if (!active[i]) {
@@ -239,6 +245,37 @@ struct TeamAgent::Impl {
       act(t, i + 1, evaluate);
     }
     return cmd;
+  }
+
+  // Every robot's set-play pose for this tick, separated so that no two share a spot (the
+  // taker and the keeper keep theirs; then by role order).
+  void plan_set_play_poses() {
+    std::array<int, kRobotsPerTeam> order{};
+    int n = 0;
+    const auto add = [&](int i) {
+      if (std::find(order.begin(), order.begin() + n, i) == order.begin() + n) order[n++] = i;
+    };
+    if (taker != 0 && active[taker - 1]) add(taker - 1);
+    for (int r = 0; r < kRoleCount; ++r)
+      for (int i = 0; i < kRobotsPerTeam; ++i)
+        if (active[i] && roles.roles()[i] && static_cast<int>(*roles.roles()[i]) == r) add(i);
+    std::array<V2, kRobotsPerTeam> targets{};
+    std::array<bool, kRobotsPerTeam> movable{};
+    for (int k = 0; k < n; ++k) {
+      const int i = order[k];
+      set_pose[i] = set_play_pose(*roles.roles()[i], set_piece, scene[i], assist);
+      targets[k] = set_pose[i].pos;
+      movable[k] = i + 1 != taker && roles.roles()[i] != Role::Goalkeeper;
+    }
+    const V2 bounds(field.half_width() - p.robot.radius, field.half_length() - p.robot.radius);
+    separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n), set_piece.ball,
+                     keep_distance(set_piece, p.set_play), 2.0 * p.robot.radius + p.motion.obstacle_clearance, bounds);
+    for (int k = 0; k < n; ++k) {
+      const int i = order[k];
+      if (targets[k] == set_pose[i].pos) continue;
+      set_pose[i].pos = targets[k];
+      set_pose[i].heading = heading_to(targets[k], set_piece.ball);
+    }
   }
 
   void set_inactive(double t, int i) {
@@ -260,9 +297,18 @@ struct TeamAgent::Impl {
   void update_phase(double t, const Scene& view) {
     if (phase == Phase::Positioning && taker == 0 && set_piece.ours) taker = nearest_field_robot(set_piece.ball);
     if (phase == Phase::Restart) {
-      const bool moved = view.ball.valid && (view.ball.pos - set_piece.ball).norm() >= kInPlayDistance;
+      // Moved 0.5 m: judged on the team's most certain own view of the ball, beyond its noise
+      // (a far robot's estimate of a still ball wanders by more than the rule's half metre).
+      const BallBelief* best = nullptr;
+      for (int i = 0; i < kRobotsPerTeam; ++i) {
+        const BallBelief& b = scene[i].ball;
+        if (active[i] && b.valid && b.own && (!best || b.sigma < best->sigma)) best = &b;
+      }
+      const bool moved =
+          best && (best->pos - set_piece.ball).norm() >= kInPlayDistance + kInPlaySigmas * best->sigma;
       if (moved || (!set_piece.ours && t - t_start >= kRestartTimeout)) {
         phase = Phase::Play;
+        if (kick_pending) confirm_restart_kick();  // in play: the kick went
         if (set_piece.ours && taker != 0) {
           locked = taker;
           locked_until = t + p.set_play.retouch_lock;
@@ -314,6 +360,7 @@ struct TeamAgent::Impl {
       if (!plan.shot) in.forced_attacker = plan.passer;
       else if (plan.receiver != 0) in.forced_attacker = plan.receiver;
     }
+    in.freeze = phase == Phase::Positioning || phase == Phase::Restart;
     const bool passive = (phase == Phase::Positioning || phase == Phase::Restart) && !set_piece.ours;
     in.defensive = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
                                wm[view.self_id - 1].opponent_controls_ball());
@@ -371,7 +418,7 @@ struct TeamAgent::Impl {
       finish(t, id, action, nullptr, DriveCommand{});
       return;
     } else if (phase == Phase::Positioning || (phase == Phase::Restart && !set_piece.ours)) {
-      const strategy::RobotPose pose = set_play_pose(*role, set_piece, s, assist);
+      const strategy::RobotPose pose = set_pose[i];
       action = ActionKind::SetPlayPosition;
       goal.target = pose.pos;
       goal.heading = pose.heading;
@@ -397,6 +444,7 @@ struct TeamAgent::Impl {
       obstacles = zone_obstacles;
     }
     finish(t, id, action, choice, drive(goal, s.self, obstacles, p.motion, p.robot, field));
+    status[i].target = frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
@@ -497,12 +545,27 @@ struct TeamAgent::Impl {
         plan_step(t, id, goal, action, made, choice, false);
         return;
       }
-      const strategy::RobotPose pose = set_play_pose(role, set_piece, s, assist);
+      const strategy::RobotPose pose = set_pose[id - 1];
       goal.target = pose.pos;
       goal.heading = pose.heading;
       action = role == Role::Goalkeeper ? ActionKind::KeeperCover : ActionKind::SetPlayPosition;
       if (plan_pusher_preorient(id, goal)) action = ActionKind::PreOrient;
       return;
+    }
+    if (!taker_kicked && kick_pending) {
+      if (ball_left(s)) {
+        confirm_restart_kick();
+      } else if (t - kick_sent > p.kick.confirm_time) {
+        kick_pending = false;  // it did not go (out of reach, not lined up): approach again
+      } else {
+        // Stand and keep the kicker armed: driving on after a ball a latency late would
+        // touch it a second time.
+        goal = kick_goal;
+        goal.target = s.self.pos;
+        goal.velocity_mode = false;
+        action = plan.kind == TeamPlan::Kind::Push ? ActionKind::PassForPush : ActionKind::Pass;
+        return;
+      }
     }
     if (taker_kicked) {
       // Kicked: back off the ball (no second touch) until it is in play.
@@ -525,7 +588,7 @@ struct TeamAgent::Impl {
       // A penalty is direct: shoot.
       aim_and_kick(s, goal_view(s, s.ball.valid ? s.ball.pos : set_piece.ball).aim, p.kick.shoot_speed, 0.0, goal);
       action = ActionKind::Shoot;
-      if (goal.kick) taker_kicked = true;
+      if (goal.kick) send_restart_kick(t, goal);
       return;
     }
     // Indirect: pass or push-pass to a team-mate (the corner play for an own corner).
@@ -538,7 +601,7 @@ struct TeamAgent::Impl {
       // Nobody to pass to: kick it forward along the touch line.
       aim_and_kick(s, s.opp_goal(), p.kick.pass_speed_min, 0.0, goal);
       action = ActionKind::Pass;
-      if (goal.kick) taker_kicked = true;
+      if (goal.kick) send_restart_kick(t, goal);
       return;
     }
     const RobotTrack& m = s.mates[mate - 1];
@@ -590,13 +653,24 @@ struct TeamAgent::Impl {
       aim_and_kick(s, m.pos, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
       action = ActionKind::Pass;
     }
-    if (goal.kick) {
-      taker_kicked = true;
+    if (goal.kick) send_restart_kick(t, goal);
+  }
+
+  void confirm_restart_kick() {
+    taker_kicked = true;
+    kick_pending = false;
+    if (plan.kind != TeamPlan::Kind::None) {
       plan.shot = true;
-      plan.t_shot = t;
+      plan.t_shot = kick_sent;
       plan.push.shot = true;
-      for (auto& w : wm) w.clear_intercepted();
     }
+    for (auto& w : wm) w.clear_intercepted();
+  }
+
+  void send_restart_kick(double t, const MotionGoal& goal) {
+    kick_pending = true;
+    kick_sent = t;
+    kick_goal = goal;
   }
 
   bool pusher_ready(int mate, const V2& from, const V2& poi, const V2& target) {

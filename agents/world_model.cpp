@@ -1,5 +1,6 @@
 #include "agents/world_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,8 +52,9 @@ void WorldModel::track(RobotTrack& tr, const V2& pos, double t) {
 void WorldModel::on_observation(const Observation& obs) {
   const double t = obs.t_capture;
   self_valid_ = true;
-  self_pos_ = frame_.point(obs.self.x, obs.self.y);
-  self_theta_ = frame_.heading(obs.self.theta);
+  self_t_ = t;
+  seen_pos_ = self_pos_ = frame_.point(obs.self.x, obs.self.y);
+  seen_theta_ = self_theta_ = frame_.heading(obs.self.theta);
   self_vel_ = frame_.vector(obs.self_velocity);
   self_omega_ = obs.self_omega;
   has_ball_ = obs.has_ball;
@@ -150,6 +152,16 @@ SharedPacket WorldModel::make_packet(double t) const {
 
 void WorldModel::update(double t) {
   t_ = t;
+  // The own pose is a vision latency old: bring it to now with its own velocity, as a robot's
+  // odometry would (a controller acting on a 0.1 s old pose overshoots every target).
+  if (self_valid_) {
+    const double lag = std::clamp(t - self_t_, 0.0, params_.robot_timeout);
+    self_pos_ = seen_pos_ + self_vel_ * lag;
+    self_theta_ = wrap_angle(seen_theta_ + self_omega_ * lag);
+    RobotTrack& me = mates_[self_id_ - 1];
+    me.pos = self_pos_;
+    me.theta = self_theta_;
+  }
   // Team-mates: a shared self-pose is better than a sighting, when it is newer.
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     if (i == self_id_ - 1) continue;
@@ -173,7 +185,7 @@ void WorldModel::update(double t) {
   const double d = bdf();
   if (filter_.initialised() && t - t_ball_seen_ <= params_.ball_lost_timeout) {
     const BallMotionEstimate b = filter_.predict(t);
-    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_};
+    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_, filter_.position_sigma()};
   } else {
     const SharedPacket* best = nullptr;
     for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -183,7 +195,7 @@ void WorldModel::update(double t) {
     }
     if (best != nullptr) {
       const BallMotionEstimate b = roll_ball({best->ball_pos, best->ball_vel}, d, t - best->ball_t);
-      ball_ = {true, false, t - best->ball_t, b.pos, b.vel, 0.0};
+      ball_ = {true, false, t - best->ball_t, b.pos, b.vel, 0.0, best->ball_sigma};
     }
   }
 

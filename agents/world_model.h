@@ -48,6 +48,7 @@ struct BallBelief {
   V2 pos = V2::Zero();
   V2 vel = V2::Zero();
   double z = 0.0;            // last observed height
+  double sigma = 0.0;        // standard deviation of the position, m
 };
 
 inline constexpr int kMaxOpponentTracks = 8;
@@ -108,6 +109,9 @@ class WorldModel {
   RobotBelief robot_{};
 
   bool self_valid_ = false;
+  double self_t_ = 0.0;       // capture time of the last own-pose observation
+  V2 seen_pos_ = V2::Zero();  // the own pose as last observed (self_pos_ is it brought to now)
+  double seen_theta_ = 0.0;
   V2 self_pos_ = V2::Zero();
   V2 self_vel_ = V2::Zero();
   double self_theta_ = 0.0;

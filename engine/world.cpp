@@ -86,6 +86,7 @@ struct RobotSlot {
   DriveCommand cmd;
   bool kick_armed = false;
   bool in_zone = false;  // the ball was in the capture zone last step: one decision per approach
+  bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
 };
 
@@ -393,6 +394,7 @@ struct World::Impl {
       v = point_velocity(i, ball_pos());
       robots[i].in_zone = true;
     }
+    robots[i].kicked_in_zone = true;
     v = v + (speed * std::cos(angle)) * heading;
     set_ball_velocity(v);
     // A held ball leaves with the handler's roll; a ball kicked from reach keeps its own spin.
@@ -658,10 +660,13 @@ struct World::Impl {
     // Kicks: an armed kicker fires once the ball is in the mouth or within reach.
     for (int i = 0; i < kRobotCount; ++i) {
       RobotSlot& r = robots[i];
-      if (!r.active || !r.kick_armed || in_goal) continue;
-      // A ball in reach that this robot has already dealt with (kicked, released, decided on)
-      // must leave the zone first: a kick re-armed every tick fires once per ball.
-      if (holder == i || (holder < 0 && !r.in_zone && in_capture_zone(i))) {
+      if (!r.active) continue;
+      if (r.kicked_in_zone && !in_capture_zone(i)) r.kicked_in_zone = false;
+      if (!r.kick_armed || in_goal) continue;
+      // A ball this robot has kicked must leave the zone first (a kick re-armed every tick
+      // fires once per ball); a ball that merely waits in reach (a capture declined, the
+      // handler off) is kicked when the kicker fires, as a real kicker would.
+      if (holder == i || (holder < 0 && !r.kicked_in_zone && in_capture_zone(i))) {
         kick(i);
         r.kick_armed = false;
       }
@@ -743,7 +748,7 @@ void World::place_ball(double x, double y, double z, double vx, double vy, doubl
   w.planar = {{vx, vy}, {vx, vy}};  // placed rolling
   w.vertical = {std::max(z, 0.0), vz};
   w.in_goal = false;
-  for (auto& r : w.robots) r.in_zone = false;
+  for (auto& r : w.robots) r.in_zone = r.kicked_in_zone = false;
   w.refresh_line_flags();
   w.sync_state();
 }
@@ -758,7 +763,7 @@ void World::place_robot(Team team, int id, Pose pose, Vec2 velocity, double omeg
   body->SetTransform(to_b2({pose.x, pose.y}), static_cast<float>(pose.theta));
   body->SetLinearVelocity(to_b2(velocity));
   body->SetAngularVelocity(static_cast<float>(omega));
-  w.robots[i].in_zone = false;
+  w.robots[i].in_zone = w.robots[i].kicked_in_zone = false;
   w.sync_state();
 }
 

@@ -83,7 +83,17 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
   s.home_start[0] = jittered(r, 0.0, -hl + 0.6, up, 0.0);
   s.home_start[1] = jittered(r, -2.0, -2.0, up, j);
   s.home_start[2] = jittered(r, 2.0, -2.0, up, j);
-  s.home_start[3] = jittered(r, sx * (hw - 2.0), hl - 3.5, up, j);
+  {
+    // The taker behind the ball as seen from the receiver spot (the corner play's line), a
+    // little off it: the thesis' shooter waits at the ball, not across the field.
+    const Vec2 ball = referee::corner_spot(field, config.number("referee.corner_ball_inset"), Team::Away,
+                                           {sx * hw, hl});
+    const double spot_x = sx * s.receiver_x, spot_y = hl - s.receiver_dist;
+    const double a = std::atan2(ball.y - spot_y, ball.x - spot_x) +
+                     r.uniform(-1.0, 1.0) * config.number("corner.taker_start_spread");
+    const double d = config.number("corner.taker_start_dist");
+    s.home_start[3] = {ball.x + d * std::cos(a), ball.y + d * std::sin(a), a + std::numbers::pi};
+  }
   s.home_start[4] = jittered(r, sx * s.receiver_x, hl - s.receiver_dist - 1.0, up, j);
   // Away defends: keeper on its line, four defenders near the penalty area.
   s.away_start[0] = jittered(r, 0.0, hl - 0.6, down, 0.0);

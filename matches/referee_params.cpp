@@ -17,6 +17,7 @@ referee::RefereeParams referee_params(const Config& c) {
                      std::to_string(p.positioning_min_time) + " s)");
   }
   p.placement_tolerance = c.number("referee.placement_tolerance");
+  p.placed_speed = c.number("referee.placed_speed");
   p.opponent_distance = c.number("referee.opponent_distance");
   p.teammate_distance = c.number("referee.teammate_distance");
   p.dropped_ball_distance = c.number("referee.dropped_ball_distance");

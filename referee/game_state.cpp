@@ -205,7 +205,11 @@ void Referee::update_set_piece(const engine::WorldState& s) {
   const Vec2 ball = ball_displaced(s) ? spot_ : ball_of(s);
   const auto close = too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, ball,
                                       s.robots);
-  if (close.empty()) {
+  // Placed: the distances hold and the robots have stopped moving (a referee waits for both).
+  const bool settled = std::none_of(s.robots.begin(), s.robots.end(), [&](const engine::RobotState& r) {
+    return r.active && std::hypot(r.vx, r.vy) > params_.placed_speed;
+  });
+  if (close.empty() && settled) {
     give_start(s);
     return;
   }

@@ -46,6 +46,7 @@ struct RefereeParams {
   double positioning_min_time = 0.0;  // s at least between the set-piece command and START
   double positioning_time = 0.0;      // s at most; START then even if robots are too close
   double placement_tolerance = 0.0;   // m; a ball moved further before START is placed again
+  double placed_speed = 0.0;          // m/s; START only once every robot is slower (placed)
   // Distances from the ball at a set piece (robot centre to ball centre)
   double opponent_distance = 0.0;      // m (rules: 3 m)
   double teammate_distance = 0.0;      // m, the taker's team-mates (rules: 2 m)

@@ -146,6 +146,28 @@ TEST_P(Game, StartWaitsForTheRobotsAndRecordsTooCloseAtTheEndOfPositioning) {
   EXPECT_TRUE(of_kind(quick, E::TooClose).empty());
 }
 
+
+TEST_P(Game, StartWaitsUntilTheRobotsAreStillAndComesByTheTimeLimitIfTheyNeverAre) {
+  make();
+  put(home(4), 1.0, 1.6);
+  record(ref->begin_set_piece(now(), K::Freekick, H(), P(1.0, 2.0)));
+  // Far from the ball but still driving (0.5 m/s > 0.2 m/s): not placed yet.
+  away(3).vx = 0.5;
+  for (const double end = t + 1.0; t < end;) EXPECT_FALSE(has_command(tick(), K::Start));
+  // Stopped: START at once, no too_close record.
+  away(3).vx = 0.1;
+  const double stopped = t;
+  const auto out = tick_until([](const auto& o) { return has_command(o, K::Start); }, 1.0);
+  EXPECT_LE(t - stopped, 0.05);
+  EXPECT_TRUE(of_kind(out, E::TooClose).empty());
+  // A robot that never stops: START by positioning_time (10 s) all the same.
+  make();
+  const double begin = t;
+  record(ref->begin_set_piece(now(), K::Freekick, H(), P(1.0, 2.0)));
+  home(2).vy = 1.0;
+  tick_until([](const auto& o) { return has_command(o, K::Start); }, 12.0);
+  EXPECT_NEAR(t - begin, 10.0, 1e-9);
+}
 TEST_P(Game, DistancesCountFromWhereTheBallIs) {
   make();
   put(home(4), 1.0, 1.6);
