@@ -1,30 +1,76 @@
 #include "agents/role_assignment.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "agents/ball_filter.h"
 
 namespace mslsim::agents {
 
+namespace {
+
+// The ball of roll_ball (3.4)-(3.6) at time t, with everything that does not depend on t
+// computed once per call: every TeamAgent tick asks this for five robots, and the scan and
+// bisection below evaluate it up to ~45 times each. Same operations in the same order as
+// roll_ball, so the positions are bit-identical to it.
+struct RollingBall {
+  RollingBall(const V2& pos, const V2& vel, double bdf)
+      : start(pos), speed(vel.norm()), moving(!(speed <= 0.0)) {  // roll_ball's test, NaN included
+    if (!moving) return;
+    t_stop = -speed / bdf;
+    dir = vel / speed;
+    half_bdf = 0.5 * bdf;
+  }
+  V2 at(double t) const {
+    if (!moving || t <= 0.0) return start;
+    const double tt = std::min(t, t_stop);
+    const double dist = speed * tt + half_bdf * tt * tt;
+    return start + dir * dist;
+  }
+  V2 start;
+  double speed;
+  bool moving;
+  double t_stop = 0.0;
+  double half_bdf = 0.0;
+  V2 dir = V2::Zero();
+};
+
+// Relative margin within which the sign of |d| - reach - v t is decided by the exact
+// expression; outside it the squared comparison cannot disagree with it (rounding errors are
+// ~1e-16 relative), so most evaluations need no square root.
+constexpr double kSignMargin = 1e-9;
+
+}  // namespace
+
 double time_to_ball(const V2& robot, double speed, const V2& ball, const V2& ball_vel, double bdf,
                     double horizon, double reach) {
   // Bisection on g(t) = |ball(t) - robot| - reach - speed t, which is positive at 0 when the
   // ball is out of reach; a rolling ball that slows makes g decrease after its first root is
   // crossed, so the first sign change on a coarse scan brackets the earliest meeting.
-  auto gap = [&](double t) {
-    const BallMotionEstimate b = roll_ball({ball, ball_vel}, bdf, t);
-    return (b.pos - robot).norm() - reach - speed * t;
+  const RollingBall rolling(ball, ball_vel, bdf);
+  // g(t) <= 0, exactly as (|ball(t) - robot| - reach - speed t) <= 0 evaluates.
+  auto met = [&](double t) {
+    const V2 d = rolling.at(t) - robot;
+    const double d2 = d.squaredNorm();
+    const double st = speed * t;
+    const double limit = reach + st;
+    if (limit > 0.0 && std::isfinite(d2) && std::isfinite(limit)) {
+      const double hi = limit * (1.0 + kSignMargin), lo = limit * (1.0 - kSignMargin);
+      if (d2 > hi * hi) return false;
+      if (d2 < lo * lo) return true;
+    }
+    return d.norm() - reach - st <= 0.0;
   };
-  if (gap(0.0) <= 0.0) return 0.0;
+  if (met(0.0)) return 0.0;
   constexpr int kScan = 32;
   double lo = 0.0;
   for (int i = 1; i <= kScan; ++i) {
     double hi = horizon * i / kScan;
-    if (gap(hi) <= 0.0) {
+    if (met(hi)) {
       for (int k = 0; k < 30; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (gap(mid) <= 0.0 ? hi : lo) = mid;
+        (met(mid) ? hi : lo) = mid;
         if (hi - lo < 1e-4) break;
       }
       return hi;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 
 #include "engine/messages.h"
 
@@ -20,6 +21,19 @@ constexpr Vec2 cross(double omega, Vec2 r) { return {-omega * r.y, omega * r.x};
 inline Vec2 rotate(Vec2 a, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   return {c * a.x - s * a.y, s * a.x + c * a.y};
+}
+
+// std::remainder(a, 2 pi), the heading in [-pi, pi], without glibc's slow general path for the
+// headings a step actually sees. Bit-identical: for |a| <= pi the remainder is a itself (a
+// tie at |a| = pi rounds the quotient to the even 0); for pi < |a| < 2.5 pi the quotient is
+// +-1 and a -+ 2 pi is exact (Sterbenz: a and 2 pi are within a factor 2), as remainder is;
+// an exact zero keeps the sign of a, as remainder's does.
+inline double remainder_two_pi(double a) {
+  constexpr double kPi = std::numbers::pi, kTwoPi = 2.0 * std::numbers::pi;
+  const double m = std::abs(a);
+  if (m <= kPi) return a;
+  if (m < 2.5 * kPi) return a > 0.0 ? a - kTwoPi : -(m - kTwoPi);  // -2 pi -> -0, as remainder
+  return std::remainder(a, kTwoPi);
 }
 
 }  // namespace mslsim::engine

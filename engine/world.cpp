@@ -32,6 +32,17 @@ constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 // A ball pushed out of a housing is left this far outside it (m), so the next step starts apart.
 constexpr double kSeparation = 1e-4;
+// Rounding allowance (m) of the quick "too far apart" tests below: a distance taken in the
+// global frame differs from the same distance in the robot frame by ~1e-16 relative, so with
+// this margin the quick test never rejects what the exact test would accept.
+constexpr double kQuickRejectMargin = 1e-6;
+
+// The housing's circumradius: no vertex is farther from the robot centre.
+double housing_circumradius() {
+  double r2 = 0.0;
+  for (const Vec2& v : kHousingOutline) r2 = std::max(r2, dot(v, v));
+  return std::sqrt(r2);
+}
 // Box2D treats contacts slower than this as inelastic (its default is 1 m/s, which would make
 // a slow ball stick to a post); small enough for any rolling ball to bounce.
 constexpr float kRestitutionThreshold = 0.05f;
@@ -160,6 +171,13 @@ struct World::Impl {
 
   RandomStream impact_rng, capture_rng;
   std::array<RandomStream, kRobotCount> sensor_rng;
+  // Squared centre distances beyond which a ball cannot touch a housing / be in a capture zone.
+  double contact_reach2 = 0.0;
+  double zone_reach2 = 0.0;
+  bool surely_apart(int i) const {
+    const Vec2 d = ball_pos() - robot_pos(i);
+    return dot(d, d) > contact_reach2;
+  }
   std::int64_t frame_index = 0;
 
   std::int64_t steps = 0;
@@ -168,6 +186,10 @@ struct World::Impl {
 
   Impl(const EngineParams& params, std::uint64_t seed, std::uint64_t episode) : p(params) {
     validate(p);
+    const double contact_reach = housing_circumradius() + p.ball.radius + kQuickRejectMargin;
+    contact_reach2 = contact_reach * contact_reach;
+    const double zone_reach = p.robot.capture_range + kQuickRejectMargin;
+    zone_reach2 = zone_reach * zone_reach;
     box2d_timer_override_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
@@ -366,7 +388,9 @@ struct World::Impl {
   }
 
   bool in_capture_zone(int i) const {
-    const Vec2 local = rotate(ball_pos() - robot_pos(i), -robot_theta(i));
+    const Vec2 rel = ball_pos() - robot_pos(i);
+    if (dot(rel, rel) > zone_reach2) return false;  // beyond capture_range (quick test)
+    const Vec2 local = rotate(rel, -robot_theta(i));
     const double d = norm(local);
     return vertical.z < p.ball.radius && d <= p.robot.capture_range &&
            std::abs(std::atan2(local.y, local.x)) <= p.robot.capture_half_angle;
@@ -546,6 +570,7 @@ struct World::Impl {
     for (int i = 0; i < kRobotCount; ++i) {
       if (!robots[i].active) continue;
       if (holder == i) continue;
+      if (surely_apart(i)) continue;  // no contact: the exact tests below would find none
       if (holder >= 0) {
         // Another housing reaching a held ball knocks it out of the handler.
         const auto c = housing_contact(rotate(ball_pos() - robot_pos(i), -robot_theta(i)), p.ball.radius);
@@ -689,7 +714,7 @@ struct World::Impl {
       s.id = r.id;
       s.x = pos.x;
       s.y = pos.y;
-      s.theta = std::remainder(robot_theta(i), 2.0 * std::numbers::pi);
+      s.theta = remainder_two_pi(robot_theta(i));
       s.vx = r.active ? m.v.x : 0.0;
       s.vy = r.active ? m.v.y : 0.0;
       s.omega = r.active ? m.omega : 0.0;

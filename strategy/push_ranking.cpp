@@ -87,9 +87,13 @@ PushRanking push_ranking(const PushSituation& s, const PushRankingParams& k) {
   static const std::vector<PushSurface> kCentreSurface{PushSurface{}};
   const auto& surfaces = s.surfaces.empty() ? kCentreSurface : s.surfaces;
   r.required_rotation = std::numeric_limits<double>::infinity();
+  // Only the heading of pose_for_push is needed, and its first term (the direction of the
+  // surface normal R(-phi_s) (0, 1)) is the same for every surface: the same expressions as
+  // pose_for_push, evaluated once (this loop is the agents' hottest at a restart).
+  const double normal_direction = std::atan2(std::cos(sol.phi_s), std::sin(sol.phi_s));
   for (const PushSurface& f : surfaces) {
-    const RobotPose pose = pose_for_push(s.poi, sol.phi_s, f, s.ball_radius);
-    r.required_rotation = std::min(r.required_rotation, std::abs(wrap_angle(pose.heading - s.pusher.heading)));
+    const double heading = wrap_angle(normal_direction - f.normal_angle);  // pose_for_push's phi_f
+    r.required_rotation = std::min(r.required_rotation, std::abs(wrap_angle(heading - s.pusher.heading)));
   }
   r.dist_rank = partial_ranking(r.dist, k.dist);
   r.push_angle_rank = partial_ranking(r.push_angle, k.push_angle);

@@ -3,7 +3,9 @@
 // and only here (and in results' "timing").
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <ctime>
 
 #include <nlohmann/json.hpp>
 
@@ -22,5 +24,39 @@ nlohmann::json bench_engine(const BenchOptions& options);    // bench_engine.cpp
 nlohmann::json bench_strategy(const BenchOptions& options);  // bench_strategy.cpp
 nlohmann::json bench_agents(const BenchOptions& options);    // bench_agents.cpp
 nlohmann::json bench_matches(const BenchOptions& options);   // bench_matches.cpp
+
+// Wall and CPU time of a stretch of work. On a machine shared with other jobs the wall time
+// also counts the time this process waited for a core; the CPU time does not, so the ratios
+// against a baseline are reported from CPU time (both are given). Thread CPU time for work on
+// the calling thread, process CPU time for work handed to a thread pool of one.
+class Stopwatch {
+ public:
+  enum class Cpu { Thread, Process };
+  explicit Stopwatch(Cpu cpu = Cpu::Thread)
+      : clock_(cpu == Cpu::Thread ? CLOCK_THREAD_CPUTIME_ID : CLOCK_PROCESS_CPUTIME_ID),
+        wall0_(std::chrono::steady_clock::now()),
+        cpu0_(cpu_now()) {}
+  double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count(); }
+  double cpu_s() const { return cpu_now() - cpu0_; }
+
+ private:
+  double cpu_now() const {
+    timespec ts{};
+    clock_gettime(clock_, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+  clockid_t clock_;
+  std::chrono::steady_clock::time_point wall0_;
+  double cpu0_;
+};
+
+// Bare Box2D stepping the bodies of a World (engine/box2d_baseline.h) with the scripted drive
+// the engine benchmark uses, for at least min_time_s: CPU and wall microseconds per step.
+struct Box2dFloor {
+  double cpu_us_per_step = 0.0;
+  double wall_us_per_step = 0.0;
+  long steps = 0;
+};
+Box2dFloor measure_box2d_floor(const Config& config, double min_time_s);  // bench_matches.cpp
 
 }  // namespace mslsim::tools

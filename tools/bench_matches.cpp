@@ -1,58 +1,98 @@
-// `mslsim bench --only matches`: the full stack (engine, referee, ten agents) on corner episodes
-// against bare Box2D stepping the same bodies at the same step, in one run (issue 6: goal 1.5x,
-// at most 3x per simulated second).
-#include <chrono>
+// `mslsim bench --only matches`: the full stack (engine, referee, ten agents, the match loop)
+// on paired corner episodes and on normal play from a match, against bare Box2D stepping the
+// same bodies at the same step, side by side in one run (issue 6 deliverable 7: goal 1.5x, at
+// most 3x per simulated second). Ratios come from CPU time (robust on a shared machine); the
+// wall-clock figures are reported beside them.
 #include <cmath>
 
 #include "engine/box2d_baseline.h"
-#include "matches/engine_params.h"
-#include "tools/bench.h"
-
 #include "matches/corner_benchmark.h"
+#include "matches/engine_params.h"
+#include "matches/match_runner.h"
+#include "tools/bench.h"
 
 namespace mslsim::tools {
 
-nlohmann::json bench_matches(const BenchOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const engine::EngineParams p = engine_params(options.config);
-  // Bare Box2D: simulated seconds per wall second at the same step.
+Box2dFloor measure_box2d_floor(const Config& config, double min_time_s) {
+  const engine::EngineParams p = engine_params(config);
   engine::Box2dBaseline bare(p);
   long steps = 0;
-  const auto b0 = Clock::now();
-  double bare_wall = 0.0;
-  do {
-    for (int k = 0; k < 1000; ++k, ++steps) {
+  auto run = [&](int n) {
+    for (int k = 0; k < n; ++k, ++steps) {
       const double t = static_cast<double>(steps) * p.dt;
       for (int i = 0; i < 2 * kRobotsPerTeam; ++i)
         bare.set_robot_velocity(i, 2.0 * std::sin(0.7 * t + i), 1.5 * std::cos(0.4 * t + 2 * i),
                                 1.5 * std::sin(0.3 * t + 0.5 * i));
       bare.step();
     }
-    bare_wall = std::chrono::duration<double>(Clock::now() - b0).count();
-  } while (bare_wall < options.min_time_s);
-  const double bare_sim_per_wall = static_cast<double>(steps) * p.dt / bare_wall;
+  };
+  run(200);  // warm-up
+  steps = 0;
+  const Stopwatch watch;
+  do run(1000);
+  while (watch.wall_s() < min_time_s);
+  Box2dFloor f;
+  f.cpu_us_per_step = 1e6 * watch.cpu_s() / static_cast<double>(steps);
+  f.wall_us_per_step = 1e6 * watch.wall_s() / static_cast<double>(steps);
+  f.steps = steps;
+  if (!std::isfinite(bare.checksum())) f.cpu_us_per_step = f.wall_us_per_step = -1.0;
+  return f;
+}
 
-  // The full stack: paired corner episodes on one thread (per-core figures, like the baseline).
+nlohmann::json bench_matches(const BenchOptions& options) {
+  const double dt = engine_params(options.config).dt;
+  const Box2dFloor floor = measure_box2d_floor(options.config, options.min_time_s);
+  const double box2d_sim_per_cpu = 1e6 * dt / floor.cpu_us_per_step;
+  const double box2d_sim_per_wall = 1e6 * dt / floor.wall_us_per_step;
+
+  // Paired corner episodes on a pool of one thread (per-core figures, like the baseline).
   CornerRequest req;
   req.config = options.config;
   req.seed = options.seed;
   req.episodes = options.quick ? 2 : 20;
   req.threads = 1;
-  const auto c0 = Clock::now();
+  const Stopwatch corner_watch(Stopwatch::Cpu::Process);
   const nlohmann::json r = run_corners(req);
-  const double wall = std::chrono::duration<double>(Clock::now() - c0).count();
+  const double c_wall = corner_watch.wall_s(), c_cpu = corner_watch.cpu_s();
   const double simulated = r["timing"]["simulated_s"].get<double>();
-  const double stack_sim_per_wall = simulated / wall;
   const double episodes = static_cast<double>(req.episodes) * static_cast<double>(req.strategies.size());
-  return {{"dt", p.dt},
+  const double mean_episode = simulated / episodes;
+  const double corner_sim_per_cpu = simulated / c_cpu;
+
+  // Normal play: a match from its kick-off (both halves short), on this thread.
+  Config match_config = options.config;
+  const double half = options.quick ? 2.0 : 20.0;
+  match_config.set_value("referee.half_duration", half, "bench");
+  const Stopwatch match_watch(Stopwatch::Cpu::Process);
+  const nlohmann::json m = play_match({match_config, options.seed, "thesis2013", "thesis2013", std::nullopt});
+  const double m_wall = match_watch.wall_s(), m_cpu = match_watch.cpu_s();
+  const double m_sim = m["simulated_s"].get<double>();
+  const double match_sim_per_cpu = m_sim / m_cpu;
+
+  // Two cores, each running whole episodes: episodes of n simulated seconds per second.
+  auto per_s_on_2 = [&](double n) { return 2.0 * corner_sim_per_cpu / n; };
+  return {{"dt", dt},
+          {"clock", "ratios from CPU time; *_wall from the wall clock (includes waiting for a core)"},
+          {"box2d_step_cpu_us", floor.cpu_us_per_step},
+          {"box2d_simulated_s_per_cpu_s", box2d_sim_per_cpu},
+          {"box2d_simulated_s_per_wall_s", box2d_sim_per_wall},
           {"corner_episodes", episodes},
-          {"corner_episodes_per_s", episodes / wall},
-          {"stack_simulated_s_per_wall_s", stack_sim_per_wall},
-          {"box2d_simulated_s_per_wall_s", bare_sim_per_wall},
-          {"stack_over_box2d", bare_sim_per_wall / stack_sim_per_wall},
-          {"mean_episode_simulated_s", simulated / episodes},
-          {"projected_10000_paired_corners_s_on_2_threads", 10000.0 * static_cast<double>(req.strategies.size()) /
-                                                               (2.0 * episodes / wall)}};
+          {"corner_episodes_per_cpu_s", episodes / c_cpu},
+          {"corner_episodes_per_s", episodes / c_wall},
+          {"corner_stack_simulated_s_per_cpu_s", corner_sim_per_cpu},
+          {"corner_stack_simulated_s_per_wall_s", simulated / c_wall},
+          {"corner_stack_over_box2d", box2d_sim_per_cpu / corner_sim_per_cpu},
+          {"corner_tick_cpu_us", 1e6 * c_cpu * dt / simulated},
+          {"mean_episode_simulated_s", mean_episode},
+          {"match_simulated_s", m_sim},
+          {"match_stack_simulated_s_per_cpu_s", match_sim_per_cpu},
+          {"match_stack_simulated_s_per_wall_s", m_sim / m_wall},
+          {"match_stack_over_box2d", box2d_sim_per_cpu / match_sim_per_cpu},
+          {"match_tick_cpu_us", 1e6 * m_cpu * dt / m_sim},
+          {"projected_episodes_per_s_2_threads", per_s_on_2(mean_episode)},
+          {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
+          {"projected_10000_paired_corners_s_on_2_threads",
+           10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)}};
 }
 
 }  // namespace mslsim::tools

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
+#include "agents/ball_filter.h"
 #include "agents/role_assignment.h"
 #include "test_params.h"
 #include "test_random.h"
@@ -117,4 +121,66 @@ TEST(TimeToBall, StillBallIsDistanceOverSpeed) {
   // 2 m/s (robot) + ball speed; solve 6 = 2t + 2t - 0.3t^2 -> t = (4 - sqrt(16 - 7.2)) / 0.6.
   const double expect = (4.0 - std::sqrt(16.0 - 7.2)) / 0.6;
   EXPECT_NEAR(time_to_ball(V2(0, 0), 2.0, V2(6.5, 0), V2(-2, 0), -0.6, 10.0, 0.5), expect, 1e-3);
+}
+
+namespace {
+
+// The definition, stated directly: the first sign change of |roll_ball(t) - robot| - reach -
+// speed t on a 32-step scan of the horizon, refined by bisection to 1e-4 s.
+double time_to_ball_by_definition(const V2& robot, double speed, const V2& ball, const V2& vel,
+                                  double bdf, double horizon, double reach) {
+  auto gap = [&](double t) {
+    return (roll_ball({ball, vel}, bdf, t).pos - robot).norm() - reach - speed * t;
+  };
+  if (gap(0.0) <= 0.0) return 0.0;
+  double lo = 0.0;
+  for (int i = 1; i <= 32; ++i) {
+    double hi = horizon * i / 32;
+    if (gap(hi) <= 0.0) {
+      for (int k = 0; k < 30; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (gap(mid) <= 0.0 ? hi : lo) = mid;
+        if (hi - lo < 1e-4) break;
+      }
+      return hi;
+    }
+    lo = hi;
+  }
+  return horizon;
+}
+
+}  // namespace
+
+// The role assignment compares these times with a hysteresis, so the fast evaluation must give
+// the very same double as the definition, not merely a close one.
+TEST(TimeToBall, BitIdenticalToTheDefinitionOverRandomSituations) {
+  test::Noise n(20261213);
+  int met = 0, never = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const V2 robot(n.uniform(-7, 7), n.uniform(-11, 11));
+    const V2 ball(n.uniform(-7, 7), n.uniform(-11, 11));
+    const double s = k % 7 == 0 ? 0.0 : n.uniform(0.0, 10.0);
+    const double a = n.uniform(-3.14159, 3.14159);
+    const V2 vel(s * std::cos(a), s * std::sin(a));
+    const double bdf = n.uniform(-1.5, -0.05);
+    const double speed = n.uniform(0.5, 3.0);
+    const double horizon = n.uniform(1.0, 20.0);
+    const double reach = n.uniform(0.2, 0.5);
+    const double want = time_to_ball_by_definition(robot, speed, ball, vel, bdf, horizon, reach);
+    const double got = time_to_ball(robot, speed, ball, vel, bdf, horizon, reach);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+        << "case " << k << ": " << got << " vs " << want;
+    met += want < horizon ? 1 : 0;
+    never += want == horizon ? 1 : 0;
+  }
+  EXPECT_GT(met, 1000);  // both branches exercised
+  EXPECT_GT(never, 10);
+}
+
+// Right at the boundary the squared shortcut must defer to the exact expression: a robot
+// exactly reach + speed t from a still ball meets it at t (not a step later or earlier).
+TEST(TimeToBall, MeetingExactlyAtAScanPointIsFound) {
+  // Still ball 2.5 m away, reach 0.5, speed 1: meets at t = 2 exactly, a scan point of horizon 32.
+  EXPECT_EQ(time_to_ball(V2(0, 0), 1.0, V2(2.5, 0), V2(0, 0), -0.6, 32.0, 0.5), 2.0);
+  EXPECT_EQ(time_to_ball(V2(0, 0), 1.0, V2(0.5, 0), V2(0, 0), -0.6, 32.0, 0.5), 0.0);
 }

@@ -7,4 +7,5 @@ mslsim_add_test_suite(NAME strategy_tests
     test_ball_prediction.cpp
     test_mu_field.cpp
     test_push_ranking.cpp
+    test_wrap_angle.cpp
   LIBS strategy)

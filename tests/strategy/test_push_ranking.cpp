@@ -2,7 +2,10 @@
 // that violates only it, the partials by hand, and the POI picked on the line mu-field.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -128,6 +131,34 @@ TEST(PushRanking, PoiFromTheLineMuField) {
   EXPECT_DOUBLE_EQ(c.ranking.value, *std::max_element(c.values.begin(), c.values.end()));
   s.obstacles.push_back(Circle{Vec2(0, 8.9), 0.3});  // blocks every pushed path
   EXPECT_FALSE(choose_poi(s, PushRankingParams{}, 30).found);
+}
+
+// The required rotation (§3.3.1.2, orientation partial) is the least turn of the pusher to any
+// push surface's pose at the POI (3.28): the same double as taking pose_for_push per surface.
+TEST(PushRanking, RequiredRotationIsTheLeastTurnToAnySurfacePose) {
+  std::mt19937_64 rng(3);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<PushSurface> surfaces;
+  for (int k = 0; k < 6; ++k)
+    surfaces.push_back({Vec2(uniform(-0.3, 0.3), uniform(-0.3, 0.3)), uniform(-std::numbers::pi, std::numbers::pi)});
+  const PushRankingParams params;
+  for (int k = 0; k < 2000; ++k) {
+    PushSituation s = base();
+    s.ball = Vec2(uniform(-6, 6), uniform(0, 9));
+    s.poi = Vec2(uniform(-3, 3), uniform(4, 8.5));
+    s.target = Vec2(uniform(-1, 1), 9.0);
+    s.pusher.heading = uniform(-7, 7);
+    s.surfaces = k % 5 == 0 ? std::vector<PushSurface>{} : surfaces;
+    const PushRanking r = push_ranking(s, params);
+    const PushSolution sol = solve_static_push(s.poi - s.ball, s.target - s.poi, params.coeffs);
+    const std::vector<PushSurface> used = s.surfaces.empty() ? std::vector<PushSurface>{PushSurface{}} : s.surfaces;
+    double least = std::numeric_limits<double>::infinity();
+    for (const PushSurface& f : used)
+      least = std::min(least, std::abs(wrap_angle(pose_for_push(s.poi, sol.phi_s, f, s.ball_radius).heading -
+                                                  s.pusher.heading)));
+    ASSERT_EQ(r.required_rotation, least) << "case " << k;
+    EXPECT_LE(r.required_rotation, std::numbers::pi);
+  }
 }
 
 }  // namespace

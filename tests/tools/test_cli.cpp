@@ -224,5 +224,37 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
+// The agents and matches benchmarks (issue 6): every tick phase reported, ratios against the
+// bare-Box2D floor of the same run, and the benchmark's phase-by-phase tick ends in the same
+// truth as MatchLoop itself (so it measures the real loop).
+TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
+  const std::string path = tmp_path("bench_agents_matches.json");
+  const auto r = run_mslsim("bench --quick --only agents,matches --json " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(path));
+  EXPECT_EQ(j["schema"], "mslsim.bench/1");
+  const auto& a = j["agents"];
+  ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);
+  for (const char* situation : {"corner", "match"}) {
+    const auto& s = a[situation];
+    EXPECT_TRUE(s["replica_matches_loop"].get<bool>()) << situation;
+    for (const char* phase : {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"})
+      EXPECT_GE(s["us_per_tick"][phase].get<double>(), 0.0) << situation << " " << phase;
+    EXPECT_GT(s["us_per_tick"]["agents_home"].get<double>(), 0.0) << situation;
+    EXPECT_GT(s["us_per_tick"]["engine_step"].get<double>(), 0.0) << situation;
+    EXPECT_GT(s["agents_over_box2d"].get<double>(), 0.0) << situation;
+    // dt = 2 ms: 500 ticks per simulated second.
+    EXPECT_NEAR(s["ticks"].get<double>() / s["simulated_s"].get<double>(), 500.0, 1.0) << situation;
+  }
+  EXPECT_GT(a["match"]["us_per_tick"]["logging"].get<double>(), 0.0);  // the match logs, to /dev/null
+  const auto& m = j["matches"];
+  EXPECT_EQ(m["corner_episodes"].get<double>(), 6.0);  // 2 situations x 3 strategies
+  for (const char* key : {"corner_episodes_per_s", "corner_stack_over_box2d", "match_stack_over_box2d",
+                          "box2d_simulated_s_per_wall_s", "corner_stack_simulated_s_per_wall_s",
+                          "projected_episodes_per_s_2_threads"})
+    EXPECT_GT(m[key].get<double>(), 0.0) << key;
+  EXPECT_GE(m["match_simulated_s"].get<double>(), 4.0);  // two halves of 2 s
+}
+
 }  // namespace
 }  // namespace mslsim::testing
