@@ -151,6 +151,7 @@ struct PushParams {
   double target_behind = 0.0;     // m: velocity limiting target projected behind the POI (§4.4)
   double dynamic_push_speed = 0.0;  // m/s wanted after a dynamic push (time-velocity planner)
   double finished_margin = 0.0;   // m added to (robot radius + ball diameter), §3.3.2.1 cond. 4
+  double track_vel_sigma = 0.0;   // m/s: the pass is tracked once its velocity is this certain
   double target_inset = 0.0;      // m: the goal target stays this far inside a post
   double ready_dist = 0.0;        // m: the pusher is in its pre-orientation pose within this ...
   double ready_angle = 0.0;       // rad: ... and this
@@ -198,6 +199,7 @@ struct DefenceParams {
   double block_dist = 0.0;  // m from the own goal centre on the ball-goal line (defender main)
   double mark_dist = 0.0;   // m from a marked opponent, goal-side (defender assists)
   double mark_zone = 0.0;   // m from our goal: at the opponents' set pieces farther ones are left free
+  bool set_piece_man_marking = false;  // at the opponents' set pieces: mark receivers, else cover the posts
 };
 
 // agents.motion.*: from a target to a drive command.
@@ -224,6 +226,8 @@ struct SetPlayParams {
   double taker_wait = 0.0;        // s after START before the taker kicks (receivers settle)
   double corner_receiver_dist = 0.0;  // m: receiver / pusher spot's distance from the goal line
   double corner_receiver_x = 0.0;     // m: its lateral offset from the centre, towards the ball
+  double corner_spot_search = 0.0;    // m: how far it may move off that spot for a free lane
+  double corner_lane_clearance = 0.0; // m: the lane clearance it looks for
   double retouch_lock = 0.0;      // s the taker stays off the ball after its kick (double touch)
 };
 

@@ -46,33 +46,17 @@ SurfacePose best_surface(const V2& poi, double phi_s, double heading, double bal
   return best;
 }
 
-PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
+namespace {
+
+// The push once the ball's path is known (seen, or planned): §3.3.2.1 conditions 1-4, the POI,
+// the surface rotation and the motion.
+PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
   const AgentParams& p = *s.params;
   const double r_ball = p.robot.ball_radius;
   const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
   PushStep step;
-  step.goal.handler_on = false;  // a push, not a capture
+  step.goal.handler_on = false;
   step.goal.avoid_obstacles = false;
-
-  // The kick is commanded before the ball leaves: until it is seen rolling, keep waiting.
-  if (task.shot && !task.moving_seen) {
-    if (s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed) task.moving_seen = true;
-  }
-  if (!task.shot || !task.moving_seen) {
-    // §3.2 pre-orienting: the static-push orientation for the planned pass, at the spot.
-    const strategy::PushSolution st =
-        strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
-    const double phi = st.feasible ? st.phi_s : 0.0;
-    if (task.surface < 0) task.surface = best_surface(task.planned_poi, phi, s.self.theta, r_ball).surface;
-    const SurfacePose sp = surface_pose(task.surface, task.planned_poi, phi, r_ball);
-    step.action = ActionKind::PreOrient;
-    step.goal.target = task.spot;
-    step.goal.heading = sp.pose.heading;
-    step.goal.avoid_obstacles = true;
-    step.poi = task.planned_poi;
-    return step;
-  }
-
   // §3.3.2.1 condition 1: the opponent took the ball.
   if (intercepted) {
     step.status = PushStatus::Aborted;
@@ -134,8 +118,9 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   step.poi = poi;
   step.t_ball_to_poi = t_bp;
 
-  // Condition 3: the hard conditions of §3.3.1.2 that hold during the whole push.
-  {
+  // Condition 3: the hard conditions of §3.3.1.2 that hold during the whole push (a forced
+  // push is tried whatever they say: the benchmark compares it with the forced reception).
+  if (!task.forced) {
     strategy::PushSituation ps = push_situation(s, task.shooter, task.shooter_id,
                                                 {s.self.pos, s.self.theta}, s.self.vel, s.self_id,
                                                 task.target, true);
@@ -208,6 +193,56 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   }
   return step;
 }
+
+
+}  // namespace
+
+PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
+  const AgentParams& p = *s.params;
+  const double r_ball = p.robot.ball_radius;
+  const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
+  PushStep step;
+  step.goal.handler_on = false;  // a push, not a capture
+  step.goal.avoid_obstacles = false;
+
+  // The kick is commanded before the ball leaves: until it is seen rolling, keep waiting.
+  // Its direction must be known too: a freshly kicked ball's velocity is a few noisy frames old,
+  // and the conditions below would abort on a wrong one.
+  if (task.shot && !task.moving_seen) {
+    if (s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel_sigma <= p.push.track_vel_sigma)
+      task.moving_seen = true;
+  }
+  // Kicked, not yet tracked: the team knows the planned pass (shooter, POI, kick speed and
+  // time), so the pusher starts on the predicted ball instead of standing a latency late.
+  if (task.shot && !task.moving_seen && task.kick_speed > 0.0 && s.t >= task.t_kick) {
+    Scene planned = s;
+    const V2 dir = (task.planned_poi - task.shooter).normalized();
+    strategy::BallMotion kicked;
+    kicked.pos = task.shooter;
+    kicked.vel = dir * task.kick_speed;
+    const strategy::BallMotion now = strategy::predict_ball(kicked, s.t - task.t_kick, s.ball_belief());
+    planned.ball.valid = true;
+    planned.ball.pos = now.pos;
+    planned.ball.vel = now.vel;
+    return pusher_track(planned, task, intercepted);
+  }
+  if (!task.shot || !task.moving_seen) {
+    // §3.2 pre-orienting: the static-push orientation for the planned pass, at the spot.
+    const strategy::PushSolution st =
+        strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
+    const double phi = st.feasible ? st.phi_s : 0.0;
+    if (task.surface < 0) task.surface = best_surface(task.planned_poi, phi, s.self.theta, r_ball).surface;
+    const SurfacePose sp = surface_pose(task.surface, task.planned_poi, phi, r_ball);
+    step.action = ActionKind::PreOrient;
+    step.goal.target = task.spot;
+    step.goal.heading = sp.pose.heading;
+    step.goal.avoid_obstacles = true;
+    step.poi = task.planned_poi;
+    return step;
+  }
+  return pusher_track(s, task, intercepted);
+}
+
 
 ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted) {
   const AgentParams& p = *s.params;

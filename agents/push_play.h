@@ -24,6 +24,9 @@ struct PushTask {
   int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
   bool was_close = false;       // finished condition 4: the ball came within the threshold
   bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
+  bool forced = false;          // the push must be tried (corner benchmark): no abort on cond. 3
+  double t_kick = 0.0;          // when the pass was kicked ...
+  double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
 };
 
 enum class PushStatus : std::uint8_t { Running, Finished, Aborted };

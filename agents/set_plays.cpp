@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "agents/role_behaviours.h"
 
@@ -60,7 +61,7 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k) {
       threats[n++] = o.centre;
   std::sort(threats.begin(), threats.begin() + n,
             [&](const V2& a, const V2& b) { return (a - goal).norm() < (b - goal).norm(); });
-  if (k < n) {
+  if (k < n && p.defence.set_piece_man_marking) {
     const V2 d = goal - threats[k];
     return threats[k] + d.normalized() * std::min(p.defence.mark_dist, 0.5 * d.norm());
   }
@@ -166,6 +167,54 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
       if (placed) break;
     }
   }
+}
+
+}  // namespace mslsim::agents
+
+namespace mslsim::agents {
+
+double lane_clearance(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
+                      double ball_radius) {
+  double least = std::numeric_limits<double>::infinity();
+  const V2 d = to - from;
+  const double len2 = d.squaredNorm();
+  for (const strategy::Circle& o : opponents) {
+    const double u = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+    least = std::min(least, (from + u * d - o.centre).norm() - o.radius - ball_radius);
+  }
+  return least;
+}
+
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current) {
+  const AgentParams& p = *s.params;
+  const FieldGeometry& f = *s.field;
+  const double search = p.set_play.corner_spot_search;
+  // Lanes are judged to where the pass goes: a push's POI lies towards the goal.
+  const double poi_ahead = 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+  const auto score = [&](const V2& q) {
+    const V2 poi = q + (s.opp_goal() - q).normalized() * poi_ahead;
+    const double lane = std::min(lane_clearance(sp.ball, q, s.opponents, p.robot.ball_radius),
+                                 lane_clearance(sp.ball, poi, s.opponents, p.robot.ball_radius));
+    return std::min(lane, p.set_play.corner_lane_clearance) - kSpotDriftCost * (q - nominal).norm();
+  };
+  const double y_max = f.half_length() - f.goal_area_depth - p.robot.radius;
+  const double x_max = f.half_width() - p.robot.radius;
+  V2 best = current;
+  double best_score = score(current) + kSpotKeepBonus;
+  const int n = static_cast<int>(std::floor(search / kSpotGridStep));
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const V2 q = nominal + kSpotGridStep * V2(i, j);
+      if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
+      if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
+      const double v = score(q);
+      if (v > best_score) {
+        best_score = v;
+        best = q;
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace mslsim::agents

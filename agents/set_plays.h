@@ -43,6 +43,20 @@ V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist);
 // The taker's pose behind the ball facing `aim`.
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
 
+// The smallest gap between the ball rolling from -> to and the opponents' housings, m.
+double lane_clearance(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
+                      double ball_radius);
+
+// The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
+// nominal spot, the one whose passing lanes from the ball (to the spot and to a push POI
+// before it) clear the opponents by agents.set_play.corner_lane_clearance, drifting as little
+// as possible; `current` is kept unless another is clearly better (no wandering).
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current);
+// Its search: a grid of this step (m), a cost per metre of drift, a bonus for staying.
+inline constexpr double kSpotGridStep = 0.25;
+inline constexpr double kSpotDriftCost = 0.2;
+inline constexpr double kSpotKeepBonus = 0.1;
+
 // A defender assist's spot (k = 0, 1) at the opponents' set piece: goal-side of the k-th
 // opponent near our goal other than the taker, else covering a goal post.
 V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k);

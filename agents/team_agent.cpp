@@ -121,6 +121,9 @@ struct TeamAgent::Impl {
   PushPlan cached_push;
 
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
+  V2 corner_spot_now = V2::Zero();  // the corner receiver's chosen spot
+  bool corner_spot_set = false;
+  bool evaluate_now = false;
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
@@ -187,6 +190,7 @@ struct TeamAgent::Impl {
         taker = 0;
         taker_kicked = false;
         kick_pending = false;
+        corner_spot_set = false;
         plan = {};
         corner_play = false;
         force_shoot = 0;
@@ -235,6 +239,7 @@ struct TeamAgent::Impl {
       assist = assist_spot(view);
     }
     assign_roles(t, view);
+    evaluate_now = evaluate;
     if (phase == Phase::Positioning || phase == Phase::Restart) plan_set_play_poses();
 
     for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -264,6 +269,14 @@ struct TeamAgent::Impl {
     for (int k = 0; k < n; ++k) {
       const int i = order[k];
       set_pose[i] = set_play_pose(*roles.roles()[i], set_piece, scene[i], assist);
+      if (set_piece.ours && set_piece.kind == RefboxCommandKind::Corner && roles.roles()[i] == Role::AttackerAssist) {
+        // The corner receiver looks for a free lane (re-judged at the evaluation rate).
+        if (!corner_spot_set) corner_spot_now = set_pose[i].pos;
+        if (!corner_spot_set || evaluate_now)
+          corner_spot_now = best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now);
+        corner_spot_set = true;
+        set_pose[i].pos = corner_spot_now;
+      }
       targets[k] = set_pose[i].pos;
       movable[k] = i + 1 != taker && roles.roles()[i] != Role::Goalkeeper;
     }
@@ -370,7 +383,7 @@ struct TeamAgent::Impl {
     g.ball.pos = ball;
     in.spot[static_cast<int>(Role::AttackerAssist)] =
         (phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)
-            ? corner_spot(set_piece, p.set_play, field)
+            ? (corner_spot_set ? corner_spot_now : corner_spot(set_piece, p.set_play, field))
             : assist;
     in.spot[static_cast<int>(Role::DefenderMain)] = block_spot(g);
     in.spot[static_cast<int>(Role::DefenderAssist)] = mark_spot(g, 0);
@@ -515,7 +528,9 @@ struct TeamAgent::Impl {
       lined_up = behind > 0.0 && across < p.robot.ball_radius &&
                  behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
       if (lined_up) {
-        goal.target = ball - dir * mouth;
+        // Into the ball by the reach: stopping within the arrival tolerance must still leave
+        // the ball inside the kicker's (and handler's) zone.
+        goal.target = ball - dir * (mouth - p.kick.reach);
         goal.avoid_obstacles = false;
       } else {
         goal.target = ball - dir * (mouth + p.kick.approach_dist);
@@ -663,6 +678,8 @@ struct TeamAgent::Impl {
       plan.shot = true;
       plan.t_shot = kick_sent;
       plan.push.shot = true;
+      plan.push.t_kick = kick_sent;
+      plan.push.kick_speed = kick_goal.kick_speed;
     }
     for (auto& w : wm) w.clear_intercepted();
   }
@@ -692,6 +709,8 @@ struct TeamAgent::Impl {
     plan.push.planned_poi = poi;
     plan.push.target = target;
     plan.push.spot = scene[receiver - 1].self.pos;
+    plan.push.forced = phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner &&
+                       corner_strategy == CornerStrategy::Push;
     plan.spot = plan.push.spot;
   }
 
@@ -945,6 +964,8 @@ struct TeamAgent::Impl {
       plan.t_shot = t;
       plan.push.shot = true;
       plan.push.shooter = s.self.pos;
+      plan.push.t_kick = t;
+      plan.push.kick_speed = goal.kick_speed;
       for (auto& w : wm) w.clear_intercepted();
     }
     if (goal.kick && force_shoot == id) force_shoot = 0;

@@ -146,6 +146,7 @@ SharedPacket WorldModel::make_packet(double t) const {
     p.ball_pos = b.pos;
     p.ball_vel = b.vel;
     p.ball_sigma = filter_.position_sigma();
+    p.ball_vel_sigma = filter_.velocity_sigma();
   }
   return p;
 }
@@ -185,7 +186,7 @@ void WorldModel::update(double t) {
   const double d = bdf();
   if (filter_.initialised() && t - t_ball_seen_ <= params_.ball_lost_timeout) {
     const BallMotionEstimate b = filter_.predict(t);
-    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_, filter_.position_sigma()};
+    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_, filter_.position_sigma(), filter_.velocity_sigma()};
   } else {
     const SharedPacket* best = nullptr;
     for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -195,7 +196,7 @@ void WorldModel::update(double t) {
     }
     if (best != nullptr) {
       const BallMotionEstimate b = roll_ball({best->ball_pos, best->ball_vel}, d, t - best->ball_t);
-      ball_ = {true, false, t - best->ball_t, b.pos, b.vel, 0.0, best->ball_sigma};
+      ball_ = {true, false, t - best->ball_t, b.pos, b.vel, 0.0, best->ball_sigma, best->ball_vel_sigma};
     }
   }
 

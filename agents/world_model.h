@@ -38,6 +38,7 @@ struct SharedPacket {
   V2 ball_pos = V2::Zero();
   V2 ball_vel = V2::Zero();
   double ball_sigma = 0.0;
+  double ball_vel_sigma = 0.0;
 };
 
 // The ball as the worldmodel believes it now.
@@ -49,6 +50,7 @@ struct BallBelief {
   V2 vel = V2::Zero();
   double z = 0.0;            // last observed height
   double sigma = 0.0;        // standard deviation of the position, m
+  double vel_sigma = 0.0;    // standard deviation of the velocity, m/s
 };
 
 inline constexpr int kMaxOpponentTracks = 8;

@@ -63,6 +63,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.push.target_behind = c.number("agents.push.target_behind");
   p.push.dynamic_push_speed = c.number("agents.push.dynamic_push_speed");
   p.push.finished_margin = c.number("agents.push.finished_margin");
+  p.push.track_vel_sigma = c.number("agents.push.track_vel_sigma");
   p.push.target_inset = c.number("agents.push.target_inset");
   p.push.ready_dist = c.number("agents.push.ready_dist");
   p.push.ready_angle = c.number("agents.push.ready_angle");
@@ -117,10 +118,13 @@ agents::AgentParams agent_params(const Config& c) {
   p.defence.block_dist = c.number("agents.defence.block_dist");
   p.defence.mark_dist = c.number("agents.defence.mark_dist");
   p.defence.mark_zone = c.number("agents.defence.mark_zone");
+  p.defence.set_piece_man_marking = c.text("agents.defence.set_piece_marking") == "man";
   p.set_play.distance_margin = c.number("agents.set_play.distance_margin");
   p.set_play.taker_wait = c.number("agents.set_play.taker_wait");
   p.set_play.corner_receiver_dist = c.number("agents.set_play.corner_receiver_dist");
   p.set_play.corner_receiver_x = c.number("agents.set_play.corner_receiver_x");
+  p.set_play.corner_spot_search = c.number("agents.set_play.corner_spot_search");
+  p.set_play.corner_lane_clearance = c.number("agents.set_play.corner_lane_clearance");
   p.set_play.retouch_lock = c.number("agents.set_play.retouch_lock");
   p.mufield.goal_weight = c.number("agents.mufield.goal_weight");
   p.mufield.goal_zero_at = c.number("agents.mufield.goal_zero_at");

@@ -152,6 +152,10 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
     loop.world().place_robot(Team::Home, i + 1, sit.home_start[i]);
     loop.world().place_robot(Team::Away, i + 1, sit.away_start[i]);
   }
+  // The defence: the keeper and the first corner.defenders field robots (the thesis' own
+  // corner experiments, §5.1, had a keeper only).
+  const int defenders = req.config.integer("corner.defenders");
+  for (int id = 2 + defenders; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Away, id, false);
   loop.team(Team::Home).set_corner_strategy(strategy);
   const FieldGeometry& field = loop.world().field();
   const Vec2 ball = referee::corner_spot(field, loop.referee().params().corner_ball_inset, Team::Away,
