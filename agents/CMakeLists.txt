@@ -10,6 +10,7 @@ add_library(agents STATIC
   skill_rankings.cpp
   push_play.cpp
   role_behaviours.cpp
+  penalty_area_rule.cpp
   set_plays.cpp
   team_agent.cpp
 )

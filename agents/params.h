@@ -196,6 +196,8 @@ struct KickParams {
 struct DefenceParams {
   double block_dist = 0.0;  // m from the own goal centre on the ball-goal line (defender main)
   double mark_dist = 0.0;   // m from a marked opponent, goal-side (defender assists)
+  double area_margin = 0.0; // m the own penalty area is grown by for the one-robot rule
+  double area_settle = 0.0; // m inside that grown area before a robot counts as already in it
 };
 
 // agents.motion.*: from a target to a drive command.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/penalty_area_rule.h"
+
 namespace mslsim::agents {
 
 namespace {
@@ -54,13 +56,34 @@ BehaviourStep goalkeeper_step(const Scene& s) {
   return out;
 }
 
+namespace {
+// Where the ray from `from` along the unit vector `u` leaves the guarded area (from inside it).
+double exit_distance(const GuardedArea& a, const V2& from, const V2& u) {
+  double d = std::numeric_limits<double>::infinity();
+  if (u.y() > 0.0) d = std::min(d, (a.front_y - from.y()) / u.y());
+  if (u.x() != 0.0) d = std::min(d, (a.half_width - from.x() * (u.x() > 0.0 ? 1.0 : -1.0)) / std::abs(u.x()));
+  return d;
+}
+GuardedArea own_area(const Scene& s) { return guarded_area(*s.field, s.params->defence.area_margin); }
+}  // namespace
+
 V2 block_spot(const Scene& s) {
   const V2 goal = s.own_goal();
   const V2 ball = s.ball.valid ? s.ball.pos : V2(0.0, 0.0);
   const V2 d = ball - goal;
   const double len = d.norm();
   const double dist = std::min(s.params->defence.block_dist, 0.5 * len);
-  return len > 0.0 ? V2(goal + d / len * dist) : V2(goal + V2(0.0, dist));
+  if (len <= 0.0) return goal + V2(0.0, dist);
+  const V2 u = d / len;
+  const V2 spot = goal + u * dist;
+  // Outside the own penalty area when the ball leaves room for it (DESIGN §3b: one field robot
+  // in the area, better the ball chaser or a marker): further out on the same line, at the
+  // area's edge, no nearer to the ball than the marking distance.
+  const GuardedArea area = own_area(s);
+  if (!inside(area, spot)) return spot;
+  const double exit = exit_distance(area, goal, u);
+  if (exit > len - s.params->defence.mark_dist) return spot;
+  return nearest_outside(area, goal + u * exit);
 }
 
 BehaviourStep defender_block_step(const Scene& s) {
@@ -92,14 +115,17 @@ V2 mark_spot(const Scene& s, int k) {
     return (a->centre - goal).norm() < (b->centre - goal).norm();
   });
   if (k >= n) {
-    // Nobody to mark: a side spot between ball and goal.
+    // Nobody to mark: a side spot between ball and goal, outside the own penalty area.
     const double side = k == 0 ? -1.0 : 1.0;
-    return block_spot(s) + V2(side * s.params->defence.mark_dist, 0.0);
+    return nearest_outside(own_area(s), block_spot(s) + V2(side * s.params->defence.mark_dist, 0.0));
   }
   const V2 opp = list[k]->centre;
   const V2 d = goal - opp;
   const double len = d.norm();
-  return len > 0.0 ? V2(opp + d / len * s.params->defence.mark_dist) : opp;
+  const V2 spot = len > 0.0 ? V2(opp + d / len * s.params->defence.mark_dist) : opp;
+  // One field robot may be in the own penalty area (DESIGN §3b): the marker of the most
+  // dangerous opponent follows it in; the second marker waits at the area's edge.
+  return k == 0 ? spot : nearest_outside(own_area(s), spot);
 }
 
 BehaviourStep defender_mark_step(const Scene& s, int k) {

@@ -22,10 +22,13 @@ BehaviourStep goalkeeper_step(const Scene& s);
 // True when the ball's path crosses the own goal line between the posts (with a ball radius).
 bool shot_on_own_goal(const Scene& s);
 
-// Defender main: on the ball-own-goal line, block_dist from the goal centre.
+// Defender main: on the ball-own-goal line, block_dist from the goal centre, or further out at
+// the edge of the own penalty area (grown by agents.defence.area_margin) when that spot is in it
+// and the ball is far enough beyond the edge (the marking distance).
 BehaviourStep defender_block_step(const Scene& s);
 // Defender assist (k = 0) and assist 2 (k = 1): goal-side of the k-th most dangerous opponent
-// (nearest to our goal, the ball carrier excluded).
+// (nearest to our goal, the ball carrier excluded); only the first follows it into the own
+// penalty area, the second keeps to the area's edge (the one-robot rule, DESIGN §3b).
 BehaviourStep defender_mark_step(const Scene& s, int k);
 // The spot a marking defender wants (for role matching); the block spot likewise.
 V2 mark_spot(const Scene& s, int k);

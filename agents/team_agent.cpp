@@ -8,6 +8,7 @@
 #include "agents/agents.h"
 #include "agents/housing.h"
 #include "agents/motion.h"
+#include "agents/penalty_area_rule.h"
 #include "agents/push_play.h"
 #include "agents/role_assignment.h"
 #include "agents/role_behaviours.h"
@@ -121,6 +122,17 @@ struct TeamAgent::Impl {
   std::array<V2, kRobotsPerTeam> catch_pos{};
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
+  // One robot's goal for this tick, between choosing it and driving it (the penalty-area rule
+  // looks at all five first).
+  struct Intent {
+    MotionGoal goal;
+    ActionKind action = ActionKind::Idle;
+    SkillChoice made;
+    bool has_choice = false;
+    bool stop = false;  // standing still: a zero command
+  };
+  std::array<Intent, kRobotsPerTeam> intent{};
+
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
       : team(t), p(params), field(f), frame(t), rng(seed ^ (t == Team::Home ? 0x9E3779B97F4A7C15ULL : 0xC2B2AE3D27D4EB4FULL)),
         roles(params.roles) {
@@ -231,14 +243,47 @@ struct TeamAgent::Impl {
     }
     assign_roles(t, view);
 
+    for (int i = 0; i < kRobotsPerTeam; ++i)
+      if (active[i]) act(t, i + 1, evaluate);
+    keep_penalty_area_rule();
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       if (!active[i]) {
         set_inactive(t, i);
         continue;
       }
-      act(t, i + 1, evaluate);
+      drive_robot(t, i + 1);
     }
     return cmd;
+  }
+
+  // DESIGN §3b: at most one field robot in the own penalty area (agents/penalty_area_rule.h).
+  // Robots that cannot be moved (velocity mode, with the ball, standing still) only occupy it.
+  void keep_penalty_area_rule() {
+    std::array<AreaRequest, kRobotsPerTeam> req{};
+    std::array<int, kRobotsPerTeam> who{};
+    int n = 0;
+    const bool set_play = phase == Phase::Positioning || phase == Phase::Restart;
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (!active[i] || i + 1 == p.roles.goalkeeper_id) continue;
+      const Intent& in = intent[i];
+      const std::optional<Role> role = roles.roles()[i];
+      AreaRequest& r = req[n];
+      r.pos = scene[i].self.pos;
+      r.target = in.goal.target;
+      // A stand-in goalkeeper is a field robot for the referee, but its post is not negotiable.
+      r.movable = !in.stop && !in.goal.velocity_mode && !scene[i].self.has_ball && role != Role::Goalkeeper;
+      // The robot going for the ball: the taker at a restart, the attacker main in play.
+      r.urgent = set_play ? i + 1 == taker : role == Role::AttackerMain;
+      r.rank = role == Role::DefenderMain ? 1 : 0;
+      who[n++] = i;
+    }
+    std::optional<strategy::Circle> keep_out;
+    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play)};
+    const AreaRuling ruling = agents::keep_penalty_area_rule(
+        std::span<const AreaRequest>(req.data(), n), guarded_area(field, p.defence.area_margin),
+        p.defence.area_settle, keep_out);
+    for (int k = 0; k < n; ++k)
+      if (ruling.moved[k]) intent[who[k]].goal.target = ruling.targets[k];
   }
 
   void set_inactive(double t, int i) {
@@ -349,7 +394,7 @@ struct TeamAgent::Impl {
   // ---- per robot --------------------------------------------------------------------------
   void act(double t, int id, bool evaluate) {
     const int i = id - 1;
-    Scene& s = scene[i];
+    const Scene& s = scene[i];
     const std::optional<Role> role = roles.roles()[i];
     MotionGoal goal;
     goal.target = s.self.pos;
@@ -368,7 +413,7 @@ struct TeamAgent::Impl {
       action = ActionKind::Stop;
       goal.handler_on = false;
       // Standing still: a zero command.
-      finish(t, id, action, nullptr, DriveCommand{});
+      intent[i] = {goal, action, made, false, true};
       return;
     } else if (phase == Phase::Positioning || (phase == Phase::Restart && !set_piece.ours)) {
       const strategy::RobotPose pose = set_play_pose(*role, set_piece, s, assist);
@@ -386,6 +431,18 @@ struct TeamAgent::Impl {
     } else {
       role_step(t, id, *role, goal, action, made, choice, evaluate);
     }
+    intent[i] = {goal, action, choice ? *choice : SkillChoice{}, choice != nullptr, false};
+  }
+
+  void drive_robot(double t, int id) {
+    const int i = id - 1;
+    const Intent& in = intent[i];
+    if (in.stop) {
+      finish(t, id, in.action, nullptr, DriveCommand{});
+      return;
+    }
+    const Scene& s = scene[i];
+    const ActionKind action = in.action;
     // While positioning, the zone around the placed ball is an obstacle too (no touching it,
     // no crossing the distance circle); the taker alone goes to the ball.
     std::span<const strategy::Circle> obstacles = s.obstacles;
@@ -396,7 +453,7 @@ struct TeamAgent::Impl {
       if (id != taker) zone_obstacles.push_back({set_piece.ball, keep - p.robot.radius - p.motion.obstacle_clearance});
       obstacles = zone_obstacles;
     }
-    finish(t, id, action, choice, drive(goal, s.self, obstacles, p.motion, p.robot, field));
+    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field));
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {

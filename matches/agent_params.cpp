@@ -114,6 +114,8 @@ agents::AgentParams agent_params(const Config& c) {
   p.goalkeeper.shot_min_speed = c.number("agents.goalkeeper.shot_min_speed");
   p.defence.block_dist = c.number("agents.defence.block_dist");
   p.defence.mark_dist = c.number("agents.defence.mark_dist");
+  p.defence.area_margin = c.number("agents.defence.area_margin");
+  p.defence.area_settle = c.number("agents.defence.area_settle");
   p.set_play.distance_margin = c.number("agents.set_play.distance_margin");
   p.set_play.taker_wait = c.number("agents.set_play.taker_wait");
   p.set_play.corner_receiver_dist = c.number("agents.set_play.corner_receiver_dist");
@@ -138,6 +140,8 @@ agents::AgentParams agent_params(const Config& c) {
     throw InputError("agents.push.poi_max_dist: expected at least agents.push.poi_min_dist");
   if (p.kick.pass_speed_max < p.kick.pass_speed_min)
     throw InputError("agents.kick.pass_speed_max: expected at least agents.kick.pass_speed_min");
+  if (p.defence.area_settle > p.defence.area_margin)
+    throw InputError("agents.defence.area_settle: expected at most agents.defence.area_margin");
   return p;
 }
 
