@@ -118,8 +118,10 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
   AreaRuling out;
   const int n = std::min<int>(static_cast<int>(robots.size()), kRobotsPerTeam);
   const GuardedArea settled = grown(area, -settle);
-  // Precedence as a tuple: the larger wins.
-  using Key = std::tuple<bool, bool, bool, int, double, int>;
+  // Precedence as a tuple: the larger wins. The ball chaser and a robot already inside count
+  // only while they want to be inside (one that is leaving needs no permit); of the robots
+  // already inside, the deepest (it would take longest to leave).
+  using Key = std::tuple<bool, bool, bool, bool, double, int, double, int>;
   std::optional<Key> best;
   for (int i = 0; i < n; ++i) {
     const AreaRequest& r = robots[i];
@@ -128,7 +130,8 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
     const bool wants = r.movable && inside(area, r.target);
     if (!in_now && !wants && !(!r.movable && inside(area, r.pos))) continue;
     const bool fixed_inside = !r.movable && inside(area, r.pos);
-    const Key k{fixed_inside, r.urgent, in_now, r.rank, wants ? depth(area, r.target) : -1.0, -i};
+    const Key k{fixed_inside, r.urgent && wants, in_now && wants, in_now, in_now ? depth(area, r.pos) : 0.0,
+                r.rank, wants ? depth(area, r.target) : -1.0, -i};
     if (!best || k > *best) {
       best = k;
       out.permit = i;
@@ -138,11 +141,15 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
   for (int i = 0; i < n; ++i) {
     const AreaRequest& r = robots[i];
     if (i == out.permit || !r.movable) continue;
-    V2 target = nearest_outside(area, r.target, keep_out);
+    // Out of the area by the shortest way when inside (the referee's clock runs), else to the
+    // edge point nearest to where it wanted to be.
+    const bool in_now = inside(settled, r.pos);
+    V2 target = r.target;
+    if (inside(area, r.target)) target = nearest_outside(area, in_now ? r.pos : r.target, keep_out);
     // On the way round, not through: an outside robot whose straight path would cross the area
     // first heads for the front corner on its side, or when already in front of the area, for
     // the one on the target's side (from there the way on runs along the edge).
-    if (!inside(settled, r.pos) && crosses(settled, r.pos, target)) {
+    if (!in_now && crosses(settled, r.pos, target)) {
       const double side_x = r.pos.y() >= settled.front_y ? target.x() : r.pos.x();
       const double side = side_x < 0.0 ? -1.0 : 1.0;
       target = V2(side * area.half_width, area.front_y);

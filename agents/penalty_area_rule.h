@@ -48,8 +48,8 @@ struct AreaRequest {
   // False when the target cannot be changed (velocity mode, the robot with the ball): it only
   // occupies the area by its position.
   bool movable = true;
-  // The ball chaser: the permit is its even over a robot already inside (the ball may be in the
-  // area, and only the robot going for it may follow it there).
+  // The ball chaser: when its target is inside, the permit is its even over a robot already
+  // inside (the ball may be in the area, and only the robot going for it may follow it there).
   bool urgent = false;
   int rank = 0;  // after "already inside": higher wins (the defender main over the markers)
 };
@@ -61,12 +61,14 @@ struct AreaRuling {
 };
 
 // At most one of `robots` (at most kRobotsPerTeam) gets a target inside `area`. The permit goes,
-// in this order, to a robot that cannot be moved and is inside, the urgent robot, a robot
-// already inside (`area` shrunk by `settle`: a robot parked on the boundary is not inside), the
-// higher rank, the target deepest inside (farthest from the boundary), the lower index. Every
-// other movable robot with a target inside gets the nearest boundary point outside `keep_out`;
-// while a permit is held, one whose straight path would cross the area (shrunk by `settle`)
-// goes first to the front corner on its way round. Targets outside are left alone otherwise.
+// in this order, to a robot that cannot be moved and is inside, the urgent robot with a target
+// inside, a robot already inside (`area` shrunk by `settle`: a robot parked on the boundary is
+// not inside) that wants to stay, then one leaving (the deepest of them), the higher rank, the target deepest inside (farthest from the boundary),
+// the lower index. Every other movable robot with a target inside gets the boundary point
+// outside `keep_out` nearest to it, or, when the robot itself is inside, nearest to the robot
+// (the shortest way out); while a permit is held, an outside robot whose straight path would
+// cross the area (shrunk by `settle`) goes first to the front corner on its way round. Targets
+// outside are left alone otherwise.
 AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const GuardedArea& area,
                                   double settle,
                                   const std::optional<strategy::Circle>& keep_out = std::nullopt);

@@ -257,7 +257,9 @@ struct TeamAgent::Impl {
   }
 
   // DESIGN §3b: at most one field robot in the own penalty area (agents/penalty_area_rule.h).
-  // Robots that cannot be moved (velocity mode, with the ball, standing still) only occupy it.
+  // Robots that cannot be moved (velocity mode, with the ball) only occupy it. At a STOP the
+  // robots inside without the permit walk out: the set piece that follows leaves them too
+  // little time (START after agents' positioning, then referee.area_violation_time).
   void keep_penalty_area_rule() {
     std::array<AreaRequest, kRobotsPerTeam> req{};
     std::array<int, kRobotsPerTeam> who{};
@@ -271,19 +273,28 @@ struct TeamAgent::Impl {
       r.pos = scene[i].self.pos;
       r.target = in.goal.target;
       // A stand-in goalkeeper is a field robot for the referee, but its post is not negotiable.
-      r.movable = !in.stop && !in.goal.velocity_mode && !scene[i].self.has_ball && role != Role::Goalkeeper;
+      r.movable = (!in.stop || phase == Phase::Stopped) && !in.goal.velocity_mode && !scene[i].self.has_ball &&
+                  role != Role::Goalkeeper;
       // The robot going for the ball: the taker at a restart, the attacker main in play.
       r.urgent = set_play ? i + 1 == taker : role == Role::AttackerMain;
       r.rank = role == Role::DefenderMain ? 1 : 0;
       who[n++] = i;
     }
     std::optional<strategy::Circle> keep_out;
-    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play)};
+    // A robot's width clear of the set piece's zone: one skirting the zone's rim would slide in.
+    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play) + p.robot.radius};
     const AreaRuling ruling = agents::keep_penalty_area_rule(
         std::span<const AreaRequest>(req.data(), n), guarded_area(field, p.defence.area_margin),
         p.defence.area_settle, keep_out);
-    for (int k = 0; k < n; ++k)
-      if (ruling.moved[k]) intent[who[k]].goal.target = ruling.targets[k];
+    for (int k = 0; k < n; ++k) {
+      if (!ruling.moved[k]) continue;
+      Intent& in = intent[who[k]];
+      in.goal.target = ruling.targets[k];
+      if (in.stop) {
+        in.stop = false;
+        in.action = ActionKind::MoveTo;
+      }
+    }
   }
 
   void set_inactive(double t, int i) {

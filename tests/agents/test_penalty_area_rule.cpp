@@ -93,6 +93,18 @@ TEST(PenaltyAreaRule, TheRobotAlreadyInsideKeepsThePermitOverADeeperNewcomer) {
   EXPECT_NEAR(out.targets[0].y(), kFront, 1e-12);
 }
 
+TEST(PenaltyAreaRule, OfTwoRobotsInsideTheDeeperStaysAndTheOtherTakesTheShortestWayOut) {
+  std::vector<AreaRequest> r(2);
+  r[0] = {{-3.0, -9.5}, {0.0, -10.0}, true, false, 1};  // near the left edge, wants the middle
+  r[1] = {{0.5, -10.2}, {0.5, -10.2}};                   // deeper, stays
+  const AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
+  EXPECT_EQ(out.permit, 1);
+  EXPECT_FALSE(out.moved[1]);
+  // Out through the left edge (0.75 m away), not the front one nearest to its target.
+  EXPECT_NEAR(out.targets[0].x(), -kHalfWidth, 1e-12);
+  EXPECT_NEAR(out.targets[0].y(), -9.5, 1e-12);
+}
+
 TEST(PenaltyAreaRule, TheBallChaserGetsThePermitEvenOverARobotInside) {
   std::vector<AreaRequest> r(3);
   r[0] = {{-1.0, -9.5}, {-1.0, -9.5}};  // a marker inside
@@ -238,18 +250,19 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
         }
         continue;
       }
-      // A target inside, moved: onto the edge, the nearest edge point (outside the zone), and
-      // the robot's way there does not cut through the area.
+      // A target inside, moved: onto the edge (outside the zone).
       ASSERT_TRUE(out.moved[i]) << k;
       ++moved_in;
       const V2 q = out.targets[i];
       const bool corner = std::abs(std::abs(q.x()) - kHalfWidth) < 1e-12 && std::abs(q.y() - kFront) < 1e-12;
       EXPECT_LT(to_edge(q), 1e-9) << k;
+      // The edge point nearest to the target, or to the robot when it is inside (its way out).
+      const V2 from = in_box(r[i].pos, -kSettle) ? r[i].pos : r[i].target;
       if (!corner) {
-        EXPECT_NEAR((q - r[i].target).norm(), brute_nearest_edge(r[i].target, zone), 2e-3) << k;
+        EXPECT_NEAR((q - from).norm(), brute_nearest_edge(from, zone), 2e-3) << k;
         if (zone) {
           EXPECT_GE((q - zone->centre).norm(), zone->radius - 1e-9) << k;
-          zoned += (nearest_outside(a, r[i].target) - q).norm() > 1e-6;
+          zoned += (nearest_outside(a, from) - q).norm() > 1e-6;
         }
       }
     }
