@@ -281,8 +281,7 @@ struct TeamAgent::Impl {
       who[n++] = i;
     }
     std::optional<strategy::Circle> keep_out;
-    // A robot's width clear of the set piece's zone: one skirting the zone's rim would slide in.
-    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play) + p.robot.radius};
+    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play)};
     const AreaRuling ruling = agents::keep_penalty_area_rule(
         std::span<const AreaRequest>(req.data(), n), guarded_area(field, p.defence.area_margin),
         p.defence.area_settle, keep_out);
