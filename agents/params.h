@@ -200,6 +200,8 @@ struct DefenceParams {
   double mark_dist = 0.0;   // m from a marked opponent, goal-side (defender assists)
   double mark_zone = 0.0;   // m from our goal: at the opponents' set pieces farther ones are left free
   bool set_piece_man_marking = false;  // at the opponents' set pieces: mark receivers, else cover the posts
+  double area_margin = 0.0; // m the own penalty area is grown by for the one-robot rule
+  double area_settle = 0.0; // m inside that grown area before a robot counts as already in it
 };
 
 // agents.motion.*: from a target to a drive command.
