@@ -187,6 +187,9 @@ struct TeamAgent::Impl {
         plan = {};
         break;
       case RefboxCommandKind::Start:
+        // START puts a ball knocked during positioning back on its spot: what the robots saw
+        // of it before is stale (and would look like "moved 0.5 m" to the passive team).
+        for (auto& w : wm) w.forget_ball_before(c.t);
         if (phase == Phase::Positioning) {
           phase = set_piece.kind == RefboxCommandKind::DropBall ? Phase::Play : Phase::Restart;
           t_start = c.t;

@@ -102,7 +102,7 @@ void WorldModel::on_observation(const Observation& obs) {
     bdf_estimator_.interrupt();
     t_ball_seen_ = t;
     ball_z_ = 0.0;
-  } else if (obs.ball_seen) {
+  } else if (obs.ball_seen && t >= ball_ignore_before_) {
     filter_.set_bdf(bdf());
     const V2 z = frame_.point(obs.ball);
     const bool jumped = filter_.update(t, z, ball_sigma((z - self_pos_).norm()));
@@ -191,7 +191,7 @@ void WorldModel::update(double t) {
     const SharedPacket* best = nullptr;
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       if (!packet_valid_[i] || !packets_[i].ball_valid) continue;
-      if (t - packets_[i].ball_t > params_.ball_lost_timeout) continue;
+      if (t - packets_[i].ball_t > params_.ball_lost_timeout || packets_[i].ball_t < ball_ignore_before_) continue;
       if (best == nullptr || packets_[i].ball_t > best->ball_t) best = &packets_[i];
     }
     if (best != nullptr) {

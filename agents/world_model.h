@@ -70,6 +70,12 @@ class WorldModel {
   // Advance derived state to time t (ball belief, possession, the intercepted flag).
   void update(double t);
 
+  // The ball was placed at time t (START): drop the estimate and every sighting captured before.
+  void forget_ball_before(double t) {
+    filter_.reset();
+    shared_ball_valid_ = false;
+    ball_ignore_before_ = t;
+  }
   // A new pass or shot of ours starts: the intercepted flag re-arms.
   void clear_intercepted() { intercepted_ = false; }
 
@@ -126,6 +132,7 @@ class WorldModel {
   double t_ball_seen_ = -1.0;
   SharedPacket best_shared_ball_{};
   bool shared_ball_valid_ = false;
+  double ball_ignore_before_ = -1.0;  // ball sightings captured before this are stale
   BallBelief ball_;
 
   std::array<RobotTrack, kRobotsPerTeam> mates_{};

@@ -158,7 +158,7 @@ TEST_P(Game, StartWaitsUntilTheRobotsAreStillAndComesByTheTimeLimitIfTheyNeverAr
   away(3).vx = 0.1;
   const double stopped = t;
   const auto out = tick_until([](const auto& o) { return has_command(o, K::Start); }, 1.0);
-  EXPECT_LE(t - stopped, 0.05);
+  EXPECT_LE(t - stopped, 0.05 + 1e-9);  // the next 0.05 s tick
   EXPECT_TRUE(of_kind(out, E::TooClose).empty());
   // A robot that never stops: START by positioning_time (10 s) all the same.
   make();

@@ -54,7 +54,7 @@ TEST(RefereeParamsFromConfig, EveryKeyHasUnitSourceAndDoc) {
       EXPECT_FALSE(k.unit.empty()) << k.key;
     }
   }
-  EXPECT_EQ(n, 25);
+  EXPECT_EQ(n, 26);
 }
 
 TEST(RefereeParamsFromConfig, OverridesAndBadValues) {
