@@ -54,13 +54,19 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k) {
   const strategy::Circle* taker = nullptr;
   for (const auto& o : s.opponents)
     if (!taker || (o.centre - sp.ball).norm() < (taker->centre - sp.ball).norm()) taker = &o;
+  // Insertion by distance to our goal (a handful of robots).
   std::array<V2, 2 * kRobotsPerTeam> threats{};
   int n = 0;
-  for (const auto& o : s.opponents)
-    if (&o != taker && (o.centre - goal).norm() <= p.defence.mark_zone && n < static_cast<int>(threats.size()))
-      threats[n++] = o.centre;
-  std::sort(threats.begin(), threats.begin() + n,
-            [&](const V2& a, const V2& b) { return (a - goal).norm() < (b - goal).norm(); });
+  for (const auto& o : s.opponents) {
+    if (&o == taker || (o.centre - goal).norm() > p.defence.mark_zone || n >= static_cast<int>(threats.size()))
+      continue;
+    int at = n++;
+    while (at > 0 && (threats[at - 1] - goal).norm() > (o.centre - goal).norm()) {
+      threats[at] = threats[at - 1];
+      --at;
+    }
+    threats[at] = o.centre;
+  }
   if (k < n && p.defence.set_piece_man_marking) {
     const V2 d = goal - threats[k];
     return threats[k] + d.normalized() * std::min(p.defence.mark_dist, 0.5 * d.norm());
