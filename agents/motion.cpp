@@ -16,12 +16,15 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   double first = std::numeric_limits<double>::infinity();
   const strategy::Circle* hit = nullptr;
   constexpr double kWiden = 1.05;  // pass just outside the inflated zone, not along its edge
+  // A target this close to a zone's edge counts as on it: neither a detour round the zone nor
+  // an escape along it (both flip with the position noise and make the robot dither).
+  constexpr double kEdge = 0.1;  // m
   // Inside an obstacle's zone with the target outside it: go around its edge towards the
   // target, at most an eighth of a turn at a time (never through its centre).
   for (const strategy::Circle& c : obstacles) {
     const double r = c.radius + inflate;
     const V2 rel = from - c.centre;
-    if (rel.norm() >= r || (to - c.centre).norm() < r || rel.norm() <= 0.0) continue;
+    if (rel.norm() >= r || (to - c.centre).norm() < r + kEdge || rel.norm() <= 0.0) continue;
     const double a0 = std::atan2(rel.y(), rel.x());
     const V2 tr = to - c.centre;
     const double turn = wrap_angle(std::atan2(tr.y(), tr.x()) - a0);
@@ -37,7 +40,7 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
     if (std::abs(across) >= r) continue;
     if (along < 0.0 || along > len + r) continue;
     // Targets inside an obstacle's zone cannot be avoided; the robot at its edge neither.
-    if ((to - c.centre).norm() < r || rel.norm() < r) continue;
+    if ((to - c.centre).norm() < r + kEdge || rel.norm() < r) continue;
     if (along < first) {
       first = along;
       hit = &c;

@@ -169,6 +169,7 @@ struct SkillSelectorParams {
   PartialRankingParams pass_dist;    // pass length, m
   double pass_receiver_weight = 0.0; // x the receiver's shoot ranking
   double pass_min_dist = 0.0;        // m: a shorter pass is no pass
+  double pass_pressure_time = 0.0;   // s of spare time a receiver needs for the full pass ranking (0 = off)
   double dribble_max = 0.0;          // ranking with free space ahead
   double dribble_free_dist = 0.0;    // m of free space ahead for the full dribble ranking
   double dribble_limit = 0.0;        // m: stop dribbling this far from where the ball was caught
@@ -229,7 +230,8 @@ struct SetPlayParams {
   double corner_receiver_dist = 0.0;  // m: receiver / pusher spot's distance from the goal line
   double corner_receiver_x = 0.0;     // m: its lateral offset from the centre, towards the ball
   double corner_spot_search = 0.0;    // m: how far it may move off that spot for a free lane
-  double corner_lane_clearance = 0.0; // m: the lane clearance it looks for
+  double corner_lane_clearance = 0.0; // m: the lane margin (beyond a defender's reach) it looks for
+  double defender_reaction = 0.0;     // s an opponent needs before it moves for a pass
   double retouch_lock = 0.0;      // s the taker stays off the ball after its kick (double touch)
 };
 

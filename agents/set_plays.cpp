@@ -179,29 +179,37 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
 
 namespace mslsim::agents {
 
-double lane_clearance(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                      double ball_radius) {
+double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
+                   const LaneThreat& threat) {
   double least = std::numeric_limits<double>::infinity();
   const V2 d = to - from;
   const double len2 = d.squaredNorm();
   for (const strategy::Circle& o : opponents) {
     const double u = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
-    least = std::min(least, (from + u * d - o.centre).norm() - o.radius - ball_radius);
+    const double gap = (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
+    // How far it gets towards the lane before the ball passes: it reacts, then accelerates.
+    const double t = u * std::sqrt(len2) / threat.ball_speed;
+    const double moving = std::max(0.0, t - threat.reaction);
+    least = std::min(least, gap - 0.5 * threat.accel * moving * moving);
   }
   return least;
+}
+
+double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot) {
+  const AgentParams& p = *s.params;
+  const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction, p.robot.max_accel};
+  // A push's POI lies towards the goal from the pusher: the pass goes there.
+  const V2 poi = spot + (s.opp_goal() - spot).normalized() * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+  return std::min(lane_margin(sp.ball, spot, s.opponents, threat), lane_margin(sp.ball, poi, s.opponents, threat));
 }
 
 V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current) {
   const AgentParams& p = *s.params;
   const FieldGeometry& f = *s.field;
   const double search = p.set_play.corner_spot_search;
-  // Lanes are judged to where the pass goes: a push's POI lies towards the goal.
-  const double poi_ahead = 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
   const auto score = [&](const V2& q) {
-    const V2 poi = q + (s.opp_goal() - q).normalized() * poi_ahead;
-    const double lane = std::min(lane_clearance(sp.ball, q, s.opponents, p.robot.ball_radius),
-                                 lane_clearance(sp.ball, poi, s.opponents, p.robot.ball_radius));
-    return std::min(lane, p.set_play.corner_lane_clearance) - kSpotDriftCost * (q - nominal).norm();
+    return std::min(corner_lane_margin(s, sp, q), p.set_play.corner_lane_clearance) -
+           kSpotDriftCost * (q - nominal).norm();
   };
   const double y_max = f.half_length() - f.goal_area_depth - p.robot.radius;
   const double x_max = f.half_width() - p.robot.radius;

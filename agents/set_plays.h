@@ -43,13 +43,25 @@ V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist);
 // The taker's pose behind the ball facing `aim`.
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
 
-// The smallest gap between the ball rolling from -> to and the opponents' housings, m.
-double lane_clearance(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                      double ball_radius);
+// Who may cut a pass off: the ball's radius and speed, and an opponent's reaction time and
+// acceleration.
+struct LaneThreat {
+  double ball_radius = 0.0;  // m
+  double ball_speed = 0.0;   // m/s
+  double reaction = 0.0;     // s
+  double accel = 0.0;        // m/s^2
+};
+// The smallest margin between a ball rolling from -> to and the opponents' housings, each gap
+// less the distance that opponent can cover towards the lane before the ball passes it, m.
+double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
+                   const LaneThreat& threat);
+// The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
+// a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
+double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot);
 
 // The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
-// nominal spot, the one whose passing lanes from the ball (to the spot and to a push POI
-// before it) clear the opponents by agents.set_play.corner_lane_clearance, drifting as little
+// nominal spot, the one whose passing lanes from the ball (corner_lane_margin) clear the
+// opponents by agents.set_play.corner_lane_clearance, drifting as little
 // as possible; `current` is kept unless another is clearly better (no wandering).
 V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current);
 // Its search: a grid of this step (m), a cost per metre of drift, a bonus for staying.

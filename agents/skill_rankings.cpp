@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mslsim::agents {
 
@@ -35,8 +36,27 @@ double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
   // The lane ends at the receiver's mouth side: stop short of its housing.
   const V2 end = from + (mate.pos - from) * ((len - s.params->robot.radius) / len);
   if (!lane_free(from, end, s.opponents, s.params->robot.ball_radius)) return 0.0;
-  return strategy::partial_ranking(len, sp(p.pass_dist)) +
-         p.pass_receiver_weight * shoot_ranking(s, mate.pos);
+  return (strategy::partial_ranking(len, sp(p.pass_dist)) + p.pass_receiver_weight * shoot_ranking(s, mate.pos)) *
+         receiver_freedom(s, from, mate.pos);
+}
+
+double receiver_freedom(const Scene& s, const V2& from, const V2& receiver) {
+  const AgentParams& p = *s.params;
+  const auto& sel = p.skill_selector;
+  if (sel.pass_pressure_time <= 0.0) return 1.0;
+  // Receive, turn from the passer to the goal with the ball, shoot (§1.2: ball handling is
+  // slow): the time it needs against the time the nearest opponent needs to get there.
+  const V2 facing = from - receiver, to_goal = s.opp_goal() - receiver;
+  const double turn = std::abs(wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - std::atan2(facing.y(), facing.x())));
+  const double needs = turn / p.robot.with_ball_omega;
+  const double keeper_line = s.field->half_length() - s.field->goal_area_depth;
+  double arrives = std::numeric_limits<double>::infinity();
+  for (const strategy::Circle& o : s.opponents) {
+    if (o.centre.y() > keeper_line && std::abs(o.centre.x()) < 0.5 * s.field->goal_area_width) continue;  // the keeper stays home
+    const double gap = std::max(0.0, (o.centre - receiver).norm() - o.radius - p.robot.radius);
+    arrives = std::min(arrives, gap / p.robot.max_speed);
+  }
+  return std::clamp((arrives - needs) / sel.pass_pressure_time, 0.0, 1.0);
 }
 
 double dribble_ranking(const Scene& s, double dribbled) {

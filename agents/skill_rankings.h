@@ -19,6 +19,9 @@ double shoot_ranking(const Scene& s, const V2& from);
 
 // A flat pass from `from` to team-mate `mate`: 0 when too short or its lane is blocked; else
 // its length (3.2) plus the receiver's own shoot ranking.
+// 0..1: how much time a receiver at `receiver` has to turn to the goal with the ball before the
+// nearest opponent (the keeper aside) is on it, over agents.skill_selector.pass_pressure_time.
+double receiver_freedom(const Scene& s, const V2& from, const V2& receiver);
 double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);
 
 // Dribbling towards the goal: free space ahead, 0 once the dribble limit is used up.

@@ -123,6 +123,7 @@ struct TeamAgent::Impl {
 
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   V2 corner_spot_now = V2::Zero();  // the corner receiver's chosen spot
+  V2 live_ball = V2::Zero();        // the placed ball where the team sees it before it is in play
   bool corner_spot_set = false;
   bool evaluate_now = false;
   std::array<bool, kRobotsPerTeam> had_ball{};
@@ -189,7 +190,8 @@ struct TeamAgent::Impl {
       case RefboxCommandKind::Start:
         // START puts a ball knocked during positioning back on its spot: what the robots saw
         // of it before is stale (and would look like "moved 0.5 m" to the passive team).
-        for (auto& w : wm) w.forget_ball_before(c.t);
+        if (phase == Phase::Positioning)
+          for (auto& w : wm) w.ball_placed(c.t, set_piece.ball);
         if (phase == Phase::Positioning) {
           phase = set_piece.kind == RefboxCommandKind::DropBall ? Phase::Play : Phase::Restart;
           t_start = c.t;
@@ -202,6 +204,7 @@ struct TeamAgent::Impl {
         set_piece.kind = c.kind;
         set_piece.ours = c.team && *c.team == team;
         set_piece.ball = frame.point(c.ball);
+        live_ball = set_piece.ball;
         taker = 0;
         taker_kicked = false;
         kick_pending = false;
@@ -286,12 +289,19 @@ struct TeamAgent::Impl {
     std::array<bool, kRobotsPerTeam> movable{};
     for (int k = 0; k < n; ++k) {
       const int i = order[k];
-      set_pose[i] = set_play_pose(*roles.roles()[i], set_piece, scene[i], assist);
+      SetPiece live = set_piece;
+      live.ball = live_ball;
+      set_pose[i] = set_play_pose(*roles.roles()[i], live, scene[i], assist);
       if (set_piece.ours && set_piece.kind == RefboxCommandKind::Corner && roles.roles()[i] == Role::AttackerAssist) {
         // The corner receiver looks for a free lane (re-judged at the evaluation rate).
         if (!corner_spot_set) corner_spot_now = set_pose[i].pos;
-        if (!corner_spot_set || evaluate_now)
+        // ... until START: then it holds still for the pass (a moving pusher cannot push). A
+        // spot once chosen is kept while its lanes stay open (the defence reacts to every move).
+        if (!corner_spot_set || (evaluate_now && phase == Phase::Positioning &&
+                                 corner_lane_margin(scene[i], set_piece, corner_spot_now) < 0.5 * p.set_play.corner_lane_clearance))
+        {
           corner_spot_now = best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now);
+        }
         corner_spot_set = true;
         set_pose[i].pos = corner_spot_now;
       }
@@ -299,13 +309,13 @@ struct TeamAgent::Impl {
       movable[k] = i + 1 != taker && roles.roles()[i] != Role::Goalkeeper;
     }
     const V2 bounds(field.half_width() - p.robot.radius, field.half_length() - p.robot.radius);
-    separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n), set_piece.ball,
+    separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n), live_ball,
                      keep_distance(set_piece, p.set_play), 2.0 * p.robot.radius + p.motion.obstacle_clearance, bounds);
     for (int k = 0; k < n; ++k) {
       const int i = order[k];
       if (targets[k] == set_pose[i].pos) continue;
       set_pose[i].pos = targets[k];
-      set_pose[i].heading = heading_to(targets[k], set_piece.ball);
+      set_pose[i].heading = heading_to(targets[k], live_ball);
     }
   }
 
@@ -334,7 +344,7 @@ struct TeamAgent::Impl {
       who[n++] = i;
     }
     std::optional<strategy::Circle> keep_out;
-    if (set_play) keep_out = strategy::Circle{set_piece.ball, keep_distance(set_piece, p.set_play)};
+    if (set_play) keep_out = strategy::Circle{live_ball, keep_distance(set_piece, p.set_play)};
     const AreaRuling ruling = agents::keep_penalty_area_rule(
         std::span<const AreaRequest>(req.data(), n), guarded_area(field, p.defence.area_margin),
         p.defence.area_settle, keep_out);
@@ -348,6 +358,7 @@ struct TeamAgent::Impl {
       }
     }
   }
+
 
   void set_inactive(double t, int i) {
     if (status[i].active || status[i].role) {
@@ -377,6 +388,10 @@ struct TeamAgent::Impl {
       }
       const bool moved =
           best && (best->pos - set_piece.ball).norm() >= kInPlayDistance + kInPlaySigmas * best->sigma;
+      // The passive team keeps its distance from the ball where it is (a taker may nudge it
+      // up to the half metre before it is in play), never less than from its spot.
+      live_ball = set_piece.ball;
+      if (best && !set_piece.ours && (best->pos - set_piece.ball).norm() < kInPlayDistance) live_ball = best->pos;
       if (moved || (!set_piece.ours && t - t_start >= kRestartTimeout)) {
         phase = Phase::Play;
         if (kick_pending) confirm_restart_kick();  // in play: the kick went
@@ -523,7 +538,10 @@ struct TeamAgent::Impl {
         (action == ActionKind::KeeperCover && phase != Phase::Play)) {
       zone_obstacles.assign(s.obstacles.begin(), s.obstacles.end());
       const double keep = keep_distance(set_piece, p.set_play);
-      if (id != taker) zone_obstacles.push_back({set_piece.ball, keep - p.robot.radius - p.motion.obstacle_clearance});
+      // The zone lies half the margin inside the ring the targets are on (still outside the rule
+      // distance): a target exactly on a zone's edge makes the robot dither around it.
+      const double zone = keep - 0.5 * p.set_play.distance_margin;
+      if (id != taker) zone_obstacles.push_back({live_ball, zone - p.robot.radius - p.motion.obstacle_clearance});
       obstacles = zone_obstacles;
     }
     finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field));

@@ -122,6 +122,15 @@ void WorldModel::on_observation(const Observation& obs) {
   }
 }
 
+void WorldModel::ball_placed(double t, const V2& pos) {
+  filter_.hold(t, pos, V2::Zero());
+  t_ball_seen_ = t;
+  ball_z_ = 0.0;
+  bdf_estimator_.interrupt();
+  shared_ball_valid_ = false;
+  ball_ignore_before_ = t;
+}
+
 void WorldModel::on_packet(const SharedPacket& packet) {
   if (packet.sender < 1 || packet.sender > kRobotsPerTeam || packet.sender == self_id_) return;
   const int i = packet.sender - 1;
@@ -186,7 +195,10 @@ void WorldModel::update(double t) {
   const double d = bdf();
   if (filter_.initialised() && t - t_ball_seen_ <= params_.ball_lost_timeout) {
     const BallMotionEstimate b = filter_.predict(t);
-    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_, filter_.position_sigma(), filter_.velocity_sigma()};
+    // The position's sigma brought to now: the velocity's uncertainty over the prediction.
+    const double lead = std::max(0.0, t - filter_.time());
+    const double ps = filter_.position_sigma(), vs = filter_.velocity_sigma();
+    ball_ = {true, true, t - t_ball_seen_, b.pos, b.vel, ball_z_, std::hypot(ps, lead * vs), vs};
   } else {
     const SharedPacket* best = nullptr;
     for (int i = 0; i < kRobotsPerTeam; ++i) {

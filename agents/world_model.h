@@ -70,12 +70,9 @@ class WorldModel {
   // Advance derived state to time t (ball belief, possession, the intercepted flag).
   void update(double t);
 
-  // The ball was placed at time t (START): drop the estimate and every sighting captured before.
-  void forget_ball_before(double t) {
-    filter_.reset();
-    shared_ball_valid_ = false;
-    ball_ignore_before_ = t;
-  }
+  // The referee placed the ball at `pos` (team frame) at time t (START): that is known exactly,
+  // and every sighting captured before is stale.
+  void ball_placed(double t, const V2& pos);
   // A new pass or shot of ours starts: the intercepted flag re-arms.
   void clear_intercepted() { intercepted_ = false; }
 

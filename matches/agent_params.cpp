@@ -83,6 +83,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.skill_selector.pass_dist.zero_at = c.number("agents.skill_selector.pass_dist.zero_at");
   p.skill_selector.pass_receiver_weight = c.number("agents.skill_selector.pass_receiver_weight");
   p.skill_selector.pass_min_dist = c.number("agents.skill_selector.pass_min_dist");
+  p.skill_selector.pass_pressure_time = c.number("agents.skill_selector.pass_pressure_time");
   p.skill_selector.dribble_max = c.number("agents.skill_selector.dribble_max");
   p.skill_selector.dribble_free_dist = c.number("agents.skill_selector.dribble_free_dist");
   p.skill_selector.dribble_limit = c.number("agents.skill_selector.dribble_limit");
@@ -127,6 +128,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.set_play.corner_receiver_x = c.number("agents.set_play.corner_receiver_x");
   p.set_play.corner_spot_search = c.number("agents.set_play.corner_spot_search");
   p.set_play.corner_lane_clearance = c.number("agents.set_play.corner_lane_clearance");
+  p.set_play.defender_reaction = c.number("agents.set_play.defender_reaction");
   p.set_play.retouch_lock = c.number("agents.set_play.retouch_lock");
   p.mufield.goal_weight = c.number("agents.mufield.goal_weight");
   p.mufield.goal_zero_at = c.number("agents.mufield.goal_zero_at");
