@@ -47,6 +47,7 @@ struct RobotStatus {
   ActionKind action = ActionKind::Idle;
   std::optional<Skill> skill;  // the attacker main's current skill
   Vec2 target{};               // where its motion goal points (global frame), for inspection
+  double target_heading = 0.0; // and the heading it wants there (global frame)
 };
 std::string_view role_name(const RobotStatus& s);  // "" when no role
 

@@ -75,20 +75,42 @@ V2 clip_with_ball(const V2& v, double forward, double sideways) {
   return v * scale;
 }
 
+namespace {
+constexpr int kBrakePasses = 8;
+constexpr double kBrakeTolerance = 1e-9;  // m/s
+}  // namespace
+
 V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
                        double radius, double gap_kept, double amax) {
+  // One cut can undo another (two robots more than 90 degrees apart): repeat the passes until
+  // every limit holds; each cut only removes speed, so this settles.
   V2 out = v;
+  for (int pass = 0; pass < kBrakePasses; ++pass) {
+    bool cut = false;
+    for (const strategy::Circle& c : obstacles) {
+      const V2 d = c.centre - self;
+      const double dist = d.norm();
+      if (dist <= 0.0) continue;
+      const V2 u = d / dist;
+      const double closing = out.dot(u);
+      if (closing <= 0.0) continue;
+      // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s).
+      const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
+      const double allowed = std::sqrt(2.0 * amax * room);
+      if (closing > allowed + kBrakeTolerance) {
+        out -= (closing - allowed) * u;
+        cut = true;
+      }
+    }
+    if (!cut) return out;
+  }
+  // Still not settled (a wedge of obstacles): stopping satisfies every limit.
   for (const strategy::Circle& c : obstacles) {
     const V2 d = c.centre - self;
     const double dist = d.norm();
     if (dist <= 0.0) continue;
-    const V2 u = d / dist;
-    const double closing = out.dot(u);
-    if (closing <= 0.0) continue;
-    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s).
     const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
-    const double allowed = std::sqrt(2.0 * amax * room);
-    if (closing > allowed) out -= (closing - allowed) * u;
+    if (out.dot(d / dist) > std::sqrt(2.0 * amax * room) + kBrakeTolerance) return V2::Zero();
   }
   return out;
 }

@@ -11,6 +11,13 @@ namespace mslsim::agents {
 
 namespace {
 double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+// A copy of `s` in per-thread storage that keeps its vectors' capacity: the set-play poses ask
+// "what if the ball were at its spot" for every robot on every tick.
+Scene& scratch_scene(const Scene& s) {
+  thread_local Scene g;
+  g = s;
+  return g;
+}
 }  // namespace
 
 double keep_distance(const SetPiece& sp, const SetPlayParams& p) {
@@ -85,7 +92,7 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
   V2 target = V2::Zero();
   switch (role) {
     case Role::Goalkeeper: {
-      Scene g = s;  // the keeper covers the placed ball
+      Scene& g = scratch_scene(s);  // the keeper covers the placed ball
       g.ball.valid = true;
       g.ball.pos = sp.ball;
       g.ball.vel = V2::Zero();
@@ -106,7 +113,7 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
       else target = assist;
       break;
     case Role::DefenderMain: {
-      Scene g = s;
+      Scene& g = scratch_scene(s);
       g.ball.valid = true;
       g.ball.pos = sp.ball;
       target = block_spot(g);
@@ -114,7 +121,7 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
     }
     case Role::DefenderAssist:
     case Role::DefenderAssist2: {
-      Scene g = s;
+      Scene& g = scratch_scene(s);
       g.ball.valid = true;
       g.ball.pos = sp.ball;
       const int k = role == Role::DefenderAssist ? 0 : 1;
@@ -184,13 +191,36 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
   double least = std::numeric_limits<double>::infinity();
   const V2 d = to - from;
   const double len2 = d.squaredNorm();
-  for (const strategy::Circle& o : opponents) {
-    const double u = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+  const double len = std::sqrt(len2);
+  // At lane fraction u: the gap to the opponent less how far it gets towards that point before
+  // the ball does (it reacts, then accelerates). Its reach grows along the lane, so the least
+  // may lie beyond the nearest point: the nearest point and samples along the lane.
+  const auto margin_at = [&](const strategy::Circle& o, double u) {
     const double gap = (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
-    // How far it gets towards the lane before the ball passes: it reacts, then accelerates.
-    const double t = u * std::sqrt(len2) / threat.ball_speed;
-    const double moving = std::max(0.0, t - threat.reaction);
-    least = std::min(least, gap - 0.5 * threat.accel * moving * moving);
+    const double moving = std::max(0.0, u * len / threat.ball_speed - threat.reaction);
+    return gap - 0.5 * threat.accel * moving * moving;
+  };
+  for (const strategy::Circle& o : opponents) {
+    const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+    least = std::min(least, margin_at(o, nearest));
+    int best = 0;
+    double best_value = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= kLaneSamples; ++k) {
+      const double v = margin_at(o, static_cast<double>(k) / kLaneSamples);
+      if (v < best_value) {
+        best_value = v;
+        best = k;
+      }
+    }
+    // Refined between the best sample's neighbours (golden section: smooth there).
+    double lo = std::max(0.0, (best - 1.0) / kLaneSamples), hi = std::min(1.0, (best + 1.0) / kLaneSamples);
+    constexpr double kGolden = 0.6180339887498949;
+    for (int it = 0; it < kLaneRefinements; ++it) {
+      const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+      if (margin_at(o, a) < margin_at(o, b)) hi = b;
+      else lo = a;
+    }
+    least = std::min({least, best_value, margin_at(o, 0.5 * (lo + hi))});
   }
   return least;
 }

@@ -55,6 +55,10 @@ struct LaneThreat {
 // less the distance that opponent can cover towards the lane before the ball passes it, m.
 double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
                    const LaneThreat& threat);
+// Samples along the lane for that least (plus each opponent's nearest point), refined around
+// the least sample.
+inline constexpr int kLaneSamples = 40;
+inline constexpr int kLaneRefinements = 30;  // golden-section steps around the least sample
 // The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
 // a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
 double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot);

@@ -124,6 +124,11 @@ struct TeamAgent::Impl {
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   V2 corner_spot_now = V2::Zero();  // the corner receiver's chosen spot
   V2 live_ball = V2::Zero();        // the placed ball where the team sees it before it is in play
+  PushPlan taker_push;              // the restart taker's rankings, cached at evaluation_hz
+  double taker_pass = 0.0;
+  int taker_eval_mate = 0;
+  bool taker_eval_valid = false;
+  Scene role_view;                  // scratch: the coordinator's view with the ball made valid
   bool corner_spot_set = false;
   bool evaluate_now = false;
   std::array<bool, kRobotsPerTeam> had_ball{};
@@ -209,6 +214,7 @@ struct TeamAgent::Impl {
         taker_kicked = false;
         kick_pending = false;
         corner_spot_set = false;
+        taker_eval_valid = false;
         plan = {};
         corner_play = false;
         force_shoot = 0;
@@ -451,7 +457,8 @@ struct TeamAgent::Impl {
     in.defensive = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
                                wm[view.self_id - 1].opponent_controls_ball());
     const V2 ball = view.ball.valid ? view.ball.pos : V2::Zero();
-    Scene g = view;
+    Scene& g = role_view;  // a copy into kept storage: no allocation per tick
+    g = view;
     g.ball.valid = true;
     g.ball.pos = ball;
     in.spot[static_cast<int>(Role::AttackerAssist)] =
@@ -546,6 +553,7 @@ struct TeamAgent::Impl {
     }
     finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field));
     status[i].target = frame.to_global(in.goal.velocity_mode ? V2(s.self.pos + in.goal.velocity) : in.goal.target);
+    status[i].target_heading = frame.heading_to_global(in.goal.heading);
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
@@ -708,11 +716,19 @@ struct TeamAgent::Impl {
       return;
     }
     const RobotTrack& m = s.mates[mate - 1];
-    const PushPlan push = plan_push(s, s.ball.valid ? s.ball.pos : set_piece.ball, id, m, false);
     const V2 from = s.ball.valid ? s.ball.pos : set_piece.ball;
+    // The rankings at the evaluation rate, like the attacker main's (12 push rankings a tick
+    // were a fifth of a corner episode's cost).
+    if (evaluate_now || !taker_eval_valid || taker_eval_mate != mate) {
+      taker_push = plan_push(s, from, id, m, false);
+      taker_pass = pass_ranking(s, from, m);
+      taker_eval_mate = mate;
+      taker_eval_valid = true;
+    }
+    const PushPlan& push = taker_push;
     SkillValues r{};
     r[static_cast<int>(Skill::Push)] = push.found ? push.ranking.value : 0.0;
-    r[static_cast<int>(Skill::Pass)] = pass_ranking(s, from, m);
+    r[static_cast<int>(Skill::Pass)] = taker_pass;
     bool use_push = false;
     if (corner && corner_strategy == CornerStrategy::Push) {
       use_push = true;

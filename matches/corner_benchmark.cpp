@@ -56,6 +56,10 @@ struct SituationRandom {
 };
 
 constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
+// Fast positioning: rounds of "let the agents look, then put every robot at its target", and
+// how long they look each round (a worldmodel cycle: their view of the others is fresh).
+constexpr int kFastPositioningRounds = 2;
+constexpr double kFastPositioningLook = 0.12;  // s
 
 Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
   return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
@@ -163,6 +167,21 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
   const int away_keeper = loop.referee().params().goalkeeper_id;
   const double duration = req.config.number("corner.duration");
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  if (req.config.flag("corner.fast_positioning")) {
+    // The teams' walk to their set-play places is the same in every episode and takes seconds
+    // of simulation; put them there instead (twice: a place depends on the others' places).
+    for (int round = 0; round < kFastPositioningRounds; ++round) {
+      const double until = loop.time() + kFastPositioningLook;
+      while (loop.time() < until) loop.tick();
+      for (Team t : {Team::Home, Team::Away})
+        for (int id = 1; id <= kRobotsPerTeam; ++id) {
+          if (!loop.world().robot(t, id).active) continue;
+          const agents::RobotStatus st = loop.team(t).status(id);
+          if (!st.role) continue;
+          loop.world().place_robot(t, id, {st.target.x, st.target.y, st.target_heading});
+        }
+    }
+  }
   std::optional<double> start;
   std::optional<CornerOutcome> outcome;
   // A generous cap on positioning + play: the referee gives START by its positioning time.

@@ -132,9 +132,12 @@ TEST(CornerPlayGeometry, LaneMarginHandWorkedCases) {
     const std::vector<strategy::Circle> o{{c, 0.3}};
     return lane_margin(from, to, o, th);
   };
-  // Beside the middle of an 8 m lane, 1 m off: gap 1 - 0.3 - 0.11 = 0.59; the ball passes after
-  // 4 / 8 = 0.5 s, the opponent moves for 0.4 s: 0.5 * 2.5 * 0.16 = 0.2 m.
-  EXPECT_NEAR(one(V2(0, 0), V2(8, 0), V2(4, 1)), 0.39, 1e-12);
+  // Beside the middle of an 8 m lane, 1 m off: at the nearest point gap 1 - 0.3 - 0.11 = 0.59;
+  // the ball passes after 4 / 8 = 0.5 s, the opponent moves for 0.4 s: 0.5 * 2.5 * 0.16 = 0.2 m,
+  // 0.39. A little further on its reach has grown faster than its distance: the least is lower.
+  const double beside = one(V2(0, 0), V2(8, 0), V2(4, 1));
+  EXPECT_LT(beside, 0.39);
+  EXPECT_NEAR(beside, sampled_interception_margin(V2(0, 0), V2(8, 0), {{V2(4, 1), 0.3}}, th, 20000), 1e-3);
   // Beyond the end of a 4 m lane, 2 m on: gap 1.59; the ball arrives at the end after 0.5 s.
   EXPECT_NEAR(one(V2(0, 0), V2(4, 0), V2(6, 0)), 1.39, 1e-12);
   // Behind the passer: the nearest point is the start, passed at t = 0: no reach.
@@ -148,10 +151,10 @@ TEST(CornerPlayGeometry, LaneMarginHandWorkedCases) {
   // On the lane: overlapping by 0.41 and 0.2 m more reach.
   EXPECT_NEAR(one(V2(0, 0), V2(8, 0), V2(4, 0)), -0.61, 1e-12);
   // A rotated copy of the first case (the lane along (3, 4) / 5, the opponent 1 m to its left).
-  EXPECT_NEAR(one(V2(1, 1), V2(1 + 8 * 0.6, 1 + 8 * 0.8), V2(1 + 4 * 0.6 - 0.8, 1 + 4 * 0.8 + 0.6)), 0.39, 1e-12);
+  EXPECT_NEAR(one(V2(1, 1), V2(1 + 8 * 0.6, 1 + 8 * 0.8), V2(1 + 4 * 0.6 - 0.8, 1 + 4 * 0.8 + 0.6)), beside, 1e-9);
   // Several opponents: the worst counts; none: nothing to fear.
   const std::vector<strategy::Circle> two{{V2(4, 1), 0.3}, {V2(-1, 0), 0.3}};
-  EXPECT_NEAR(lane_margin(V2(0, 0), V2(8, 0), two, th), 0.39, 1e-12);
+  EXPECT_NEAR(lane_margin(V2(0, 0), V2(8, 0), two, th), beside, 1e-12);
   EXPECT_EQ(lane_margin(V2(0, 0), V2(8, 0), std::vector<strategy::Circle>{}, th), kInf);
 }
 
@@ -173,9 +176,9 @@ TEST(CornerPlayGeometry, LaneMarginWithoutReachIsTheSampledClearance) {
   }
 }
 
-TEST(CornerPlayGeometry, LaneMarginMatchesTheSampledClosestPointWithReach) {
-  // With the reach term: the header's definition evaluated by sampling (nearest sample to each
-  // opponent, reach at the time the ball passes it).
+TEST(CornerPlayGeometry, LaneMarginIsNeverAboveTheClosestPointMargin) {
+  // With the reach term: never more optimistic than the margin at each opponent's nearest point
+  // (found here by sampling), which the least over the lane includes.
   test::Noise n(102);
   for (int k = 0; k < 1000; ++k) {
     const LaneThreat th{0.11, n.uniform(3.0, 10.0), n.uniform(0.0, 0.5), n.uniform(1.0, 4.0)};
@@ -185,13 +188,13 @@ TEST(CornerPlayGeometry, LaneMarginMatchesTheSampledClosestPointWithReach) {
     for (int i = 0; i < m; ++i) opps.push_back({V2(n.uniform(-7, 7), n.uniform(4, 11)), 0.3});
     const double expected = sampled_closest_point_margin(from, to, opps, th, 4000);
     // Spacing <= 15 m / 4000; the reach's slope a (t - reaction) / v is < 4 * 5 / 3 per metre.
-    EXPECT_NEAR(lane_margin(from, to, opps, th), expected, 0.03) << k;
+    EXPECT_LE(lane_margin(from, to, opps, th), expected + 0.03) << k;
   }
 }
 
 TEST(CornerPlayGeometry, LaneMarginIsNeverBelowThePhysicalInterceptionMargin) {
-  // The margin is taken at the lane's nearest point only, so it is never below the least
-  // margin over every point of the lane (where an opponent could also meet the ball later).
+  // The margin is taken at samples of the lane (and each nearest point), so it is never below
+  // the least margin over every point of the lane, and close to it.
   test::Noise n(103);
   const LaneThreat th{0.11, 8.0, 0.1, 2.5};
   double worst = 0.0;
@@ -201,26 +204,25 @@ TEST(CornerPlayGeometry, LaneMarginIsNeverBelowThePhysicalInterceptionMargin) {
     const double code = lane_margin(from, to, opps, th);
     const double physical = sampled_interception_margin(from, to, opps, th, 3000);
     EXPECT_GE(code, physical - 2e-3) << k;
+    EXPECT_NEAR(code, physical, 0.05) << k;
     if (code < 0.5) worst = std::max(worst, code - physical);
   }
   RecordProperty("lane_margin_optimism_below_0_5_m", std::to_string(worst));
 }
 
-// BUG / model gap (agents/set_plays.cpp lane_margin): the reach is taken only at the lane's
-// point nearest the opponent, but the opponent's reach keeps growing (quadratically) after
-// the ball passes that point while its distance to the lane grows only slowly at first, so it
-// can meet the ball later along the lane. Hand-worked: a 10 m pass at 8 m/s along +x, an
+// The opponent's reach keeps growing (quadratically) after the ball passes the lane's point
+// nearest it while its distance to the lane grows only slowly at first, so it can meet the ball
+// later along the lane (found as a bug in the nearest-point model, fixed). Hand-worked: a 10 m pass at 8 m/s along +x, an
 // opponent (r 0.3) 1.5 m off the lane at x = 8: lane_margin = 1.5 - 0.41 - 0.5 * 2.5 * 0.9^2 =
 // 0.0775, but at x = 8.45 (t = 1.056 s) the gap is sqrt(0.45^2 + 1.5^2) - 0.41 = 1.156 and the
 // reach 1.25 * 0.956^2 = 1.143: only 0.013 m. Over random corner passes the closest-point value
 // is up to ~0.15 m optimistic at margins below 0.5 m (half the 0.3 m corner_lane_clearance).
-TEST(CornerPlayGeometry, DISABLED_LaneMarginIsTheLeastOverTheWholeLane) {
+TEST(CornerPlayGeometry, LaneMarginIsTheLeastOverTheWholeLane) {
   const LaneThreat th{0.11, 8.0, 0.1, 2.5};
   const std::vector<strategy::Circle> o{{V2(8, 1.5), 0.3}};
-  EXPECT_NEAR(lane_margin(V2(0, 0), V2(10, 0), o, th), 0.0775, 1e-12);  // passes: the current model
   const double physical = sampled_interception_margin(V2(0, 0), V2(10, 0), o, th, 10000);
   EXPECT_NEAR(physical, 0.013, 1e-3);
-  EXPECT_NEAR(lane_margin(V2(0, 0), V2(10, 0), o, th), physical, 0.005);  // fails: 0.0775 vs 0.013
+  EXPECT_NEAR(lane_margin(V2(0, 0), V2(10, 0), o, th), physical, 0.005);  // not the nearest point's 0.0775
 }
 
 // ---- corner_lane_margin ----------------------------------------------------------------------
@@ -696,13 +698,11 @@ TEST(CornerPlayGeometry, BrakeForObstaclesNeverSpeedsUpRandom) {
   }
 }
 
-// BUG (agents/motion.cpp brake_for_obstacles): the obstacles are treated one after another in a
-// single pass, and cutting the closing component towards a later obstacle raises the one
-// towards an earlier obstacle when they lie more than 90 degrees apart. Here, wedged between
-// two robots in contact at +-60 degrees and driving straight between them at 1 m/s, the robot
-// still closes on the first one at 0.375 m/s (it should stop closing on both: (0, 0) or a
-// velocity away from both). The header promises the component towards EACH obstacle is cut.
-TEST(CornerPlayGeometry, DISABLED_BrakeForObstaclesHoldsForEveryObstacleOfAWedge) {
+// Cutting the closing component towards one obstacle can raise the one towards another when
+// they lie more than 90 degrees apart (a single pass had that bug, now fixed by repeating the
+// passes). Wedged between two robots in contact at +-60 degrees and driving straight between
+// them at 1 m/s, the robot must stop closing on both: (0, 0) or a velocity away from both.
+TEST(CornerPlayGeometry, BrakeForObstaclesHoldsForEveryObstacleOfAWedge) {
   const double c = 0.5, s = std::sqrt(3.0) / 2.0;
   const V2 ua(c, s), ub(c, -s);
   const double contact = 0.3 + 0.3 + 0.05;  // room 0 to both

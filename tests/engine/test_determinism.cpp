@@ -9,10 +9,13 @@
 namespace mslsim::engine::testing {
 namespace {
 
+constexpr double kSceneStep = 0.002;  // s
+
 // Ten robots driving scripted patterns, a ball kicked around, impacts with noise, sensors on.
 std::uint64_t run_scene(std::uint64_t seed, int steps, std::vector<Observation>* frames = nullptr,
                         double sensor_noise = 1.0) {
   EngineParams p = default_params();
+  p.dt = kSceneStep;  // the golden hash is of this scene, whatever the configured default step
   p.impact.noise = 0.03;
   p.sensors.noise = sensor_noise;
   World w(p, seed, 3);

@@ -15,3 +15,8 @@ mslsim_add_test_suite(NAME regression_tests
   LIBS matches)
 target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
   MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Heavy statistics (label heavy_tests): the default step against a 1 ms step.
+mslsim_add_test_suite(NAME heavy_tests
+  SOURCES test_step_agreement.cpp
+  LIBS matches)

@@ -243,8 +243,9 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
     EXPECT_GT(s["us_per_tick"]["agents_home"].get<double>(), 0.0) << situation;
     EXPECT_GT(s["us_per_tick"]["engine_step"].get<double>(), 0.0) << situation;
     EXPECT_GT(s["agents_over_box2d"].get<double>(), 0.0) << situation;
-    // dt = 2 ms: 500 ticks per simulated second.
-    EXPECT_NEAR(s["ticks"].get<double>() / s["simulated_s"].get<double>(), 500.0, 1.0) << situation;
+    // One tick per configured step.
+    const double per_second = 1.0 / Config::defaults().number("sim.dt");
+    EXPECT_NEAR(s["ticks"].get<double>() / s["simulated_s"].get<double>(), per_second, 1.0) << situation;
   }
   EXPECT_GT(a["match"]["us_per_tick"]["logging"].get<double>(), 0.0);  // the match logs, to /dev/null
   const auto& m = j["matches"];
