@@ -200,9 +200,16 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
     const double moving = std::max(0.0, u * len / threat.ball_speed - threat.reaction);
     return gap - 0.5 * threat.accel * moving * moving;
   };
+  const double longest_run = std::max(0.0, len / threat.ball_speed - threat.reaction);
+  const double most_reach = 0.5 * threat.accel * longest_run * longest_run;
   for (const strategy::Circle& o : opponents) {
     const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
-    least = std::min(least, margin_at(o, nearest));
+    const double at_nearest = margin_at(o, nearest);
+    least = std::min(least, at_nearest);
+    // No point of the lane can be worse than its nearest gap less the most reach: skip it.
+    if (at_nearest + 0.5 * threat.accel * std::pow(std::max(0.0, nearest * len / threat.ball_speed - threat.reaction), 2) -
+            most_reach >= least)
+      continue;
     int best = 0;
     double best_value = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= kLaneSamples; ++k) {
@@ -251,6 +258,8 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
       const V2 q = nominal + kSpotGridStep * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
+      // A score is at most the clearance sought less the drift: skip what cannot win.
+      if (p.set_play.corner_lane_clearance - kSpotDriftCost * (q - nominal).norm() <= best_score) continue;
       const double v = score(q);
       if (v > best_score) {
         best_score = v;

@@ -57,8 +57,8 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
                    const LaneThreat& threat);
 // Samples along the lane for that least (plus each opponent's nearest point), refined around
 // the least sample.
-inline constexpr int kLaneSamples = 40;
-inline constexpr int kLaneRefinements = 30;  // golden-section steps around the least sample
+inline constexpr int kLaneSamples = 16;
+inline constexpr int kLaneRefinements = 20;  // golden-section steps around the least sample
 // The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
 // a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
 double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot);
@@ -69,7 +69,7 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot);
 // as possible; `current` is kept unless another is clearly better (no wandering).
 V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current);
 // Its search: a grid of this step (m), a cost per metre of drift, a bonus for staying.
-inline constexpr double kSpotGridStep = 0.25;
+inline constexpr double kSpotGridStep = 0.5;
 inline constexpr double kSpotDriftCost = 0.2;
 inline constexpr double kSpotKeepBonus = 0.1;
 

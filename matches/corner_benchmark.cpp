@@ -58,8 +58,10 @@ struct SituationRandom {
 constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
 // Fast positioning: rounds of "let the agents look, then put every robot at its target", and
 // how long they look each round (a worldmodel cycle: their view of the others is fresh).
-constexpr int kFastPositioningRounds = 2;
-constexpr double kFastPositioningLook = 0.12;  // s
+constexpr int kFastPositioningRounds = 6;
+constexpr double kFastPositioningLook = 0.12;     // s
+constexpr double kFastPositioningSettled = 0.1;  // m: targets this close to where robots are
+constexpr double kFastPositioningClearance = 0.7;  // m between centres: two housings and a gap
 
 Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
   return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
@@ -169,17 +171,30 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
   if (req.config.flag("corner.fast_positioning")) {
     // The teams' walk to their set-play places is the same in every episode and takes seconds
-    // of simulation; put them there instead (twice: a place depends on the others' places).
+    // of simulation; put them there instead (in rounds: a place depends on the others' places).
+    // Until no robot has to move any more (a receiver looks for a free lane, the defence
+    // answers), at most kFastPositioningRounds rounds.
     for (int round = 0; round < kFastPositioningRounds; ++round) {
       const double until = loop.time() + kFastPositioningLook;
       while (loop.time() < until) loop.tick();
+      double moved = 0.0;
       for (Team t : {Team::Home, Team::Away})
         for (int id = 1; id <= kRobotsPerTeam; ++id) {
-          if (!loop.world().robot(t, id).active) continue;
+          const engine::RobotState& r = loop.world().robot(t, id);
+          if (!r.active) continue;
           const agents::RobotStatus st = loop.team(t).status(id);
           if (!st.role) continue;
+          // Never onto another robot (overlapping bodies would be thrown apart): it walks.
+          bool free = true;
+          for (const engine::RobotState& o : loop.world().state().robots)
+            if (o.active && !(o.team == t && o.id == id) &&
+                std::hypot(o.x - st.target.x, o.y - st.target.y) < kFastPositioningClearance)
+              free = false;
+          if (!free) continue;
+          moved = std::max(moved, std::hypot(st.target.x - r.x, st.target.y - r.y));
           loop.world().place_robot(t, id, {st.target.x, st.target.y, st.target_heading});
         }
+      if (round > 0 && moved < kFastPositioningSettled) break;
     }
   }
   std::optional<double> start;
