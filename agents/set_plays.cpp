@@ -187,7 +187,7 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
 namespace mslsim::agents {
 
 double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                   const LaneThreat& threat) {
+                   const LaneThreat& threat, double stop_below) {
   double least = std::numeric_limits<double>::infinity();
   const V2 d = to - from;
   const double len2 = d.squaredNorm();
@@ -206,6 +206,7 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
     const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
     const double at_nearest = margin_at(o, nearest);
     least = std::min(least, at_nearest);
+    if (least < stop_below) return least;
     // No point of the lane can be worse than its nearest gap less the most reach: skip it.
     if (at_nearest + 0.5 * threat.accel * std::pow(std::max(0.0, nearest * len / threat.ball_speed - threat.reaction), 2) -
             most_reach >= least)
@@ -228,16 +229,19 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
       else lo = a;
     }
     least = std::min({least, best_value, margin_at(o, 0.5 * (lo + hi))});
+    if (least < stop_below) return least;
   }
   return least;
 }
 
-double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot) {
+double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, double stop_below) {
   const AgentParams& p = *s.params;
   const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction, p.robot.max_accel};
   // A push's POI lies towards the goal from the pusher: the pass goes there.
   const V2 poi = spot + (s.opp_goal() - spot).normalized() * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
-  return std::min(lane_margin(sp.ball, spot, s.opponents, threat), lane_margin(sp.ball, poi, s.opponents, threat));
+  const double to_spot = lane_margin(sp.ball, spot, s.opponents, threat, stop_below);
+  if (to_spot < stop_below) return to_spot;
+  return std::min(to_spot, lane_margin(sp.ball, poi, s.opponents, threat, stop_below));
 }
 
 V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current) {
@@ -258,9 +262,11 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
       const V2 q = nominal + kSpotGridStep * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      // A score is at most the clearance sought less the drift: skip what cannot win.
-      if (p.set_play.corner_lane_clearance - kSpotDriftCost * (q - nominal).norm() <= best_score) continue;
-      const double v = score(q);
+      // A score is at most the clearance sought less the drift: skip what cannot win, and stop
+      // judging a lane once it cannot.
+      const double drift = kSpotDriftCost * (q - nominal).norm();
+      if (p.set_play.corner_lane_clearance - drift <= best_score) continue;
+      const double v = std::min(corner_lane_margin(s, sp, q, best_score + drift), p.set_play.corner_lane_clearance) - drift;
       if (v > best_score) {
         best_score = v;
         best = q;

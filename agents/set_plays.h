@@ -4,6 +4,7 @@
 // aim, the receiver or pusher of the corner play before the goal (thesis Fig. 3.1).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -53,15 +54,18 @@ struct LaneThreat {
 };
 // The smallest margin between a ball rolling from -> to and the opponents' housings, each gap
 // less the distance that opponent can cover towards the lane before the ball passes it, m.
+// `stop_below`: once the margin is known to be below it, the value returned is some margin
+// below it (the caller only needs to know it loses).
 double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                   const LaneThreat& threat);
+                   const LaneThreat& threat, double stop_below = -std::numeric_limits<double>::infinity());
 // Samples along the lane for that least (plus each opponent's nearest point), refined around
 // the least sample.
 inline constexpr int kLaneSamples = 16;
 inline constexpr int kLaneRefinements = 20;  // golden-section steps around the least sample
 // The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
 // a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
-double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot);
+double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
+                          double stop_below = -std::numeric_limits<double>::infinity());
 
 // The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
 // nominal spot, the one whose passing lanes from the ball (corner_lane_margin) clear the

@@ -32,6 +32,8 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
   TeamSpec home = load_team(req.team, req.config);
   home.config.set_value("agents.set_play.corner_receiver_dist", sit.pusher_dist, "push-accuracy situation");
   home.config.set_value("agents.set_play.corner_receiver_x", sit.pusher_x, "push-accuracy situation");
+  // The thesis' pusher stands at a fixed position (no looking for a freer lane: there is nobody).
+  home.config.set_value("agents.set_play.corner_spot_search", 0.0, "push-accuracy situation");
   home.config.set_value("agents.push.poi_min_dist", req.shot_distance, "push-accuracy D_s");
   home.config.set_value("agents.push.poi_max_dist", req.shot_distance, "push-accuracy D_s");
   TeamSpec away = load_team(req.team, req.config);
