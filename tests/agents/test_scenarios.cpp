@@ -149,8 +149,9 @@ int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const 
 
 }  // namespace
 
-// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
-// tuning); run with --gtest_also_run_disabled_tests.
+// Disabled (issue 5): with the POI at the pusher it scores in 2 of 3 seeds, but never as a
+// static push: the pre-orientation spot is the robot's centre, not the push pose for the POI,
+// so the pusher always moves into the ball (push_dynamic). Run with --gtest_also_run_disabled_tests.
 TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   // The POI at the pusher itself: it waits pre-oriented and the ball comes to it.
@@ -159,17 +160,15 @@ TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_static", 3), 2);
 }
 
-// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
-// tuning); run with --gtest_also_run_disabled_tests.
-TEST(Scenario, DISABLED_DynamicPushScoresOnAnOpenGoal) {
+TEST(Scenario, DynamicPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
   home.set("agents.push.poi_max_dist=1.2");
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
 }
 
-// Disabled: scores in 1 of 3 seeds so far (the taker's approach and the pusher's timing need
-// tuning); run with --gtest_also_run_disabled_tests.
+// Disabled (issue 5): scores in 1 of 3 seeds (the corner benchmark's keeper-only handle rate
+// is about 45%); run with --gtest_also_run_disabled_tests.
 TEST(Scenario, DISABLED_ReceiveTurnAndShootScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 3, true), 2);
 }
