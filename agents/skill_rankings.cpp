@@ -40,6 +40,19 @@ double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
          receiver_freedom(s, from, mate.pos);
 }
 
+double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
+  const auto& p = s.params->skill_selector;
+  if (!mate.valid) return 0.0;
+  const double len = (mate.pos - from).norm();
+  if (len < p.pass_min_dist) return 0.0;
+  return strategy::partial_ranking(len, sp(p.pass_dist)) + p.pass_receiver_weight * shoot_ranking(s, mate.pos);
+}
+
+double soft_push_ranking(const strategy::PushRanking& r) {
+  // The (3.2) partials the ranking sums when no hard condition fails.
+  return r.dist_rank + r.push_angle_rank + r.orientation_rank;
+}
+
 double receiver_freedom(const Scene& s, const V2& from, const V2& receiver) {
   const AgentParams& p = *s.params;
   const auto& sel = p.skill_selector;

@@ -23,6 +23,10 @@ double shoot_ranking(const Scene& s, const V2& from);
 // nearest opponent (the keeper aside) is on it, over agents.skill_selector.pass_pressure_time.
 double receiver_freedom(const Scene& s, const V2& from, const V2& receiver);
 double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);
+// The same rankings without their yes/no parts (free lanes, receiver freedom; the push's hard
+// conditions): what a restart that must be taken compares when neither really ranks.
+double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);
+double soft_push_ranking(const strategy::PushRanking& r);
 
 // Dribbling towards the goal: free space ahead, 0 once the dribble limit is used up.
 double dribble_ranking(const Scene& s, double dribbled);

@@ -71,6 +71,9 @@ struct TeamPlan {
 };
 
 // Kick speed so that a ball rolling with `bdf` still has `arrival` after `dist` (3.5), (3.6).
+// Soft rankings that decide a restart when neither skill really ranks stay below this.
+constexpr double kFallbackScale = 1e-3;
+
 double kick_speed_for(double dist, double arrival, double bdf, double lo, double hi) {
   return std::clamp(std::sqrt(arrival * arrival - 2.0 * bdf * dist), lo, hi);
 }
@@ -126,6 +129,7 @@ struct TeamAgent::Impl {
   V2 live_ball = V2::Zero();        // the placed ball where the team sees it before it is in play
   PushPlan taker_push;              // the restart taker's rankings, cached at evaluation_hz
   double taker_pass = 0.0;
+  double taker_push_soft = 0.0, taker_pass_soft = 0.0;  // without hard conditions / lanes
   int taker_eval_mate = 0;
   bool taker_eval_valid = false;
   Scene role_view;                  // scratch: the coordinator's view with the ball made valid
@@ -722,6 +726,8 @@ struct TeamAgent::Impl {
     if (evaluate_now || !taker_eval_valid || taker_eval_mate != mate) {
       taker_push = plan_push(s, from, id, m, false);
       taker_pass = pass_ranking(s, from, m);
+      taker_push_soft = soft_push_ranking(taker_push.ranking);
+      taker_pass_soft = soft_pass_ranking(s, from, m);
       taker_eval_mate = mate;
       taker_eval_valid = true;
     }
@@ -735,8 +741,14 @@ struct TeamAgent::Impl {
     } else if (corner && corner_strategy == CornerStrategy::Handle) {
       use_push = false;
     } else {
-      // A pass always remains possible at a restart (the ranking may be 0 with a blocked lane).
-      r[static_cast<int>(Skill::Pass)] = std::max(r[static_cast<int>(Skill::Pass)], 1e-6);
+      // A restart must be taken: when neither ranks (a hard condition of the push fails, the
+      // pass lane is blocked), their soft values decide, scaled far below any real ranking, so
+      // that the weights still steer the choice.
+      if (r[static_cast<int>(Skill::Push)] <= 0.0 && r[static_cast<int>(Skill::Pass)] <= 0.0) {
+        r[static_cast<int>(Skill::Push)] = kFallbackScale * taker_push_soft;
+        r[static_cast<int>(Skill::Pass)] = kFallbackScale * taker_pass_soft;
+      }
+      r[static_cast<int>(Skill::Pass)] = std::max(r[static_cast<int>(Skill::Pass)], kFallbackScale * 1e-3);
       const auto c = selector[id - 1].select(r);
       use_push = c && c->skill == Skill::Push;
       if (c) {
