@@ -23,7 +23,8 @@ std::map<std::string, std::map<std::string, int>> outcome_counts(const nlohmann:
 }
 
 TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStepAgreeWithAOneMillisecondStep) {
-  CornerRequest coarse{Config::defaults()};
+  CornerRequest coarse;
+  coarse.config = Config::defaults();
   coarse.episodes = kEpisodes;
   coarse.threads = 0;
   CornerRequest fine = coarse;
