@@ -23,6 +23,9 @@ std::vector<PushAccuracySituation> default_push_accuracy_situations() {
 
 namespace {
 
+// The pass is judged once the ball rolls this fast after the kick (its direction is settled).
+constexpr double kShotSeenSpeed = 0.5;  // m/s
+
 struct Trial {
   enum class Result { Kept, Discarded, Missed } result = Result::Missed;
   double offset = 0.0;  // |x where the ball crossed the goal line - target x|, m
@@ -58,9 +61,7 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
   const double lx = target.x - pusher.x, ly = target.y - pusher.y;
   const double llen = std::hypot(lx, ly);
   const double ux = lx / llen, uy = ly / llen;
-  auto side = [&](double x, double y) { return ux * (y - pusher.y) - uy * (x - pusher.x); };
   bool kicked = false, crossed_line = false;
-  double prev_side = 0.0;
   Trial t;
   const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration +
                      req.config.number("corner.duration") + 5.0;
@@ -71,16 +72,20 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
       if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick)
         kicked = true;
     if (kicked && !crossed_line) {
-      const double s = side(b.x, b.y);
-      if (prev_side != 0.0 && (s > 0) != (prev_side > 0)) {
+      // Where the shot would cross the pusher-target line: from the pass's own straight path
+      // (the push meets it on that line and sends it along the line, so it may never cross).
+      const double speed = std::hypot(b.vx, b.vy);
+      const double denom = b.vx * uy - b.vy * ux;  // cross(v, u)
+      if (speed > kShotSeenSpeed && std::fabs(denom) > 1e-9) {
         crossed_line = true;
-        const double along = ux * (b.x - pusher.x) + uy * (b.y - pusher.y);
+        // pusher + along u = ball + s v  ->  along = cross(ball - pusher, v) / cross(u, v)
+        const double rx = b.x - pusher.x, ry = b.y - pusher.y;
+        const double along = (rx * b.vy - ry * b.vx) / (ux * b.vy - uy * b.vx);
         if (std::fabs(along - req.shot_distance) > req.discard) {
           t.result = Trial::Result::Discarded;
           return t;
         }
       }
-      prev_side = s;
     }
     for (const auto& e : loop.engine_events()) {
       if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal && e.y > 0 && crossed_line) {
