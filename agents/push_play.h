@@ -29,6 +29,10 @@ struct PushTask {
   double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
 };
 
+// The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate
+// range on the pusher-target line (agents.push.poi_min_dist / poi_max_dist), m from the pusher.
+inline double planned_poi_distance(const PushParams& p) { return 0.5 * (p.poi_min_dist + p.poi_max_dist); }
+
 enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
 
 struct PushStep {

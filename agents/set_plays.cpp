@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/push_play.h"
 #include "agents/role_behaviours.h"
 
 namespace mslsim::agents {
@@ -195,22 +196,22 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
   // At lane fraction u: the gap to the opponent less how far it gets towards that point before
   // the ball does (it reacts, then accelerates). Its reach grows along the lane, so the least
   // may lie beyond the nearest point: the nearest point and samples along the lane.
-  const auto margin_at = [&](const strategy::Circle& o, double u) {
-    const double gap = (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
+  const auto reach_at = [&](double u) {
     const double moving = std::max(0.0, u * len / threat.ball_speed - threat.reaction);
-    return gap - 0.5 * threat.accel * moving * moving;
+    return 0.5 * threat.accel * moving * moving;
   };
-  const double longest_run = std::max(0.0, len / threat.ball_speed - threat.reaction);
-  const double most_reach = 0.5 * threat.accel * longest_run * longest_run;
+  const auto gap_at = [&](const strategy::Circle& o, double u) {
+    return (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
+  };
+  const auto margin_at = [&](const strategy::Circle& o, double u) { return gap_at(o, u) - reach_at(u); };
+  const double most_reach = reach_at(1.0);
   for (const strategy::Circle& o : opponents) {
     const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double at_nearest = margin_at(o, nearest);
-    least = std::min(least, at_nearest);
+    const double gap_nearest = gap_at(o, nearest);
+    least = std::min(least, gap_nearest - reach_at(nearest));
     if (least < stop_below) return least;
     // No point of the lane can be worse than its nearest gap less the most reach: skip it.
-    if (at_nearest + 0.5 * threat.accel * std::pow(std::max(0.0, nearest * len / threat.ball_speed - threat.reaction), 2) -
-            most_reach >= least)
-      continue;
+    if (gap_nearest - most_reach >= least) continue;
     int best = 0;
     double best_value = std::numeric_limits<double>::infinity();
     for (int k = 0; k <= kLaneSamples; ++k) {
@@ -238,7 +239,7 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, do
   const AgentParams& p = *s.params;
   const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction, p.robot.max_accel};
   // A push's POI lies towards the goal from the pusher: the pass goes there.
-  const V2 poi = spot + (s.opp_goal() - spot).normalized() * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+  const V2 poi = spot + (s.opp_goal() - spot).normalized() * planned_poi_distance(p.push);
   const double to_spot = lane_margin(sp.ball, spot, s.opponents, threat, stop_below);
   if (to_spot < stop_below) return to_spot;
   return std::min(to_spot, lane_margin(sp.ball, poi, s.opponents, threat, stop_below));

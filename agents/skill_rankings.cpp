@@ -36,8 +36,7 @@ double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
   // The lane ends at the receiver's mouth side: stop short of its housing.
   const V2 end = from + (mate.pos - from) * ((len - s.params->robot.radius) / len);
   if (!lane_free(from, end, s.opponents, s.params->robot.ball_radius)) return 0.0;
-  return (strategy::partial_ranking(len, sp(p.pass_dist)) + p.pass_receiver_weight * shoot_ranking(s, mate.pos)) *
-         receiver_freedom(s, from, mate.pos);
+  return soft_pass_ranking(s, from, mate) * receiver_freedom(s, from, mate.pos);
 }
 
 double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
@@ -152,15 +151,19 @@ strategy::PushSituation push_situation(const Scene& s, const V2& shooter, int sh
   return ps;
 }
 
+V2 push_target(const Scene& s, const V2& pusher) {
+  V2 target = goal_view(s, pusher).aim;
+  const double post = 0.5 * s.field->goal_width - s.params->push.target_inset;
+  target.x() = std::clamp(target.x(), -post, post);
+  return target;
+}
+
 PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const RobotTrack& pusher,
                    bool ball_shot) {
   const AgentParams& p = *s.params;
   PushPlan plan;
   if (!pusher.valid) return plan;
-  // The target: the open part of the goal seen from the pusher, inset from the posts.
-  plan.target = goal_view(s, pusher.pos).aim;
-  const double post = 0.5 * s.field->goal_width - p.push.target_inset;
-  plan.target.x() = std::clamp(plan.target.x(), -post, post);
+  plan.target = push_target(s, pusher.pos);
   const V2 to_target = plan.target - pusher.pos;
   const double len = to_target.norm();
   if (len <= p.push.poi_min_dist) return plan;

@@ -45,6 +45,10 @@ strategy::PushSituation push_situation(const Scene& s, const V2& shooter, int sh
                                        int pusher_id, const V2& target, bool ball_shot);
 strategy::PushRankingParams push_ranking_params(const AgentParams& p, const FieldGeometry& f);
 
+// Where a push from `pusher` should send the ball: the open part of the goal seen from there,
+// kept agents.push.target_inset inside the posts.
+V2 push_target(const Scene& s, const V2& pusher);
+
 // The POI for a planned push (§3.3.1.1): the push mu-field on the reachable part of the line
 // from the pusher towards the target, its largest local maximum.
 struct PushPlan {

@@ -71,8 +71,10 @@ struct TeamPlan {
 };
 
 // Kick speed so that a ball rolling with `bdf` still has `arrival` after `dist` (3.5), (3.6).
-// Soft rankings that decide a restart when neither skill really ranks stay below this.
+// Soft rankings that decide a restart when neither skill really ranks stay below this ...
 constexpr double kFallbackScale = 1e-3;
+// ... and a pass, the restart that is always possible, never ranks below this.
+constexpr double kRestartPassFloor = kFallbackScale * 1e-3;
 
 double kick_speed_for(double dist, double arrival, double bdf, double lo, double hi) {
   return std::clamp(std::sqrt(arrival * arrival - 2.0 * bdf * dist), lo, hi);
@@ -297,10 +299,10 @@ struct TeamAgent::Impl {
         if (active[i] && roles.roles()[i] && static_cast<int>(*roles.roles()[i]) == r) add(i);
     std::array<V2, kRobotsPerTeam> targets{};
     std::array<bool, kRobotsPerTeam> movable{};
+    SetPiece live = set_piece;
+    live.ball = live_ball;
     for (int k = 0; k < n; ++k) {
       const int i = order[k];
-      SetPiece live = set_piece;
-      live.ball = live_ball;
       set_pose[i] = set_play_pose(*roles.roles()[i], live, scene[i], assist);
       if (set_piece.ours && set_piece.kind == RefboxCommandKind::Corner && roles.roles()[i] == Role::AttackerAssist) {
         // The corner receiver looks for a free lane (re-judged at the evaluation rate).
@@ -579,11 +581,9 @@ struct TeamAgent::Impl {
     PushTask task;
     task.spot = goal.target;
     task.shooter = set_piece.ball;
-    task.target = goal_view(s, goal.target).aim;
-    const double post = 0.5 * field.goal_width - p.push.target_inset;
-    task.target.x() = std::clamp(task.target.x(), -post, post);
+    task.target = push_target(s, goal.target);
     const V2 dir = (task.target - goal.target).normalized();
-    task.planned_poi = goal.target + dir * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+    task.planned_poi = goal.target + dir * planned_poi_distance(p.push);
     const PushStep st = pusher_step(s, task, false);
     goal.heading = st.goal.heading;
     return true;
@@ -748,7 +748,7 @@ struct TeamAgent::Impl {
         r[static_cast<int>(Skill::Push)] = kFallbackScale * taker_push_soft;
         r[static_cast<int>(Skill::Pass)] = kFallbackScale * taker_pass_soft;
       }
-      r[static_cast<int>(Skill::Pass)] = std::max(r[static_cast<int>(Skill::Pass)], kFallbackScale * 1e-3);
+      r[static_cast<int>(Skill::Pass)] = std::max(r[static_cast<int>(Skill::Pass)], kRestartPassFloor);
       const auto c = selector[id - 1].select(r);
       use_push = c && c->skill == Skill::Push;
       if (c) {
@@ -762,10 +762,8 @@ struct TeamAgent::Impl {
       // The pusher's POI: the push mu-field's, or (forced, nothing ranked) the middle of the range.
       V2 poi = push.poi, target = push.target;
       if (!push.found) {
-        target = goal_view(s, m.pos).aim;
-        const double post = 0.5 * field.goal_width - p.push.target_inset;
-        target.x() = std::clamp(target.x(), -post, post);
-        poi = m.pos + (target - m.pos).normalized() * 0.5 * (p.push.poi_min_dist + p.push.poi_max_dist);
+        target = push_target(s, m.pos);
+        poi = m.pos + (target - m.pos).normalized() * planned_poi_distance(p.push);
       }
       const bool ready = pusher_ready(mate, from, poi, target) ||
                          t - t_start >= p.push.ready_timeout;
@@ -955,9 +953,7 @@ struct TeamAgent::Impl {
         PushTask task;
         task.shot = true;
         task.shooter = s.ball.pos;
-        task.target = goal_view(s, s.self.pos).aim;
-        const double post = 0.5 * field.goal_width - p.push.target_inset;
-        task.target.x() = std::clamp(task.target.x(), -post, post);
+        task.target = push_target(s, s.self.pos);
         {
           strategy::PushSituation ps = push_situation(s, s.ball.pos, 0, {s.self.pos, s.self.theta},
                                                       s.self.vel, id, task.target, true);
