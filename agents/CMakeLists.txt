@@ -12,6 +12,7 @@ add_library(agents STATIC
   role_behaviours.cpp
   penalty_area_rule.cpp
   set_plays.cpp
+  shot_lane.cpp
   team_agent.cpp
 )
 target_include_directories(agents PUBLIC ${PROJECT_SOURCE_DIR})

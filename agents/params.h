@@ -193,6 +193,7 @@ struct KickParams {
   double reach = 0.0;           // m from the front face within which a placed ball is kicked
   double approach_dist = 0.0;   // m behind the ball where the final straight approach begins
   double confirm_time = 0.0;    // s: a restart kick not seen leaving by then is tried again
+  double track_vel_sigma = 0.0; // m/s: a receiver judges the pass's path once its velocity is this certain
 };
 
 // agents.defence.*: the defenders' positions.
@@ -245,6 +246,8 @@ struct AssistFieldParams {
   double goal_sight_weight = 0.0; // free line to the goal
   double ball_dist_min = 0.0;     // m: not closer to the ball than this
   double ball_dist_weight = 0.0;
+  double shot_lane_weight = 0.0;  // out of the line from the ball to the goal (no blocking the shot)
+  double shot_lane_width = 0.0;   // m beyond a housing's reach of that line where the term is zero
   int grid_nx = 0;                // cells across
   int grid_ny = 0;                // cells along the length
 };

@@ -260,7 +260,9 @@ ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool interc
     step.missed = shot;
     return step;
   }
-  if (!shot) {
+  // Until the kicked ball's velocity is certain, its path is not known (a fresh kick's filtered
+  // velocity overshoots for a few frames): the pass was aimed at the spot, so hold it.
+  if (!shot || s.ball.vel_sigma > p.kick.track_vel_sigma) {
     step.goal.target = spot;
     step.goal.heading = heading_to(s.self.pos, s.ball.pos);
     return step;

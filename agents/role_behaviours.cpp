@@ -168,6 +168,15 @@ strategy::MuField assist_field(const Scene& s) {
     away.r0 = 0.0;
     away.r1 = m.ball_dist_min;
     field.sub_fields.push_back(away);
+    // Not in the ball holder's way to the goal: a housing there blocks the shot.
+    strategy::MuFunction lane;
+    lane.kind = strategy::MuKind::LineDistance;
+    lane.beta = -m.shot_lane_weight;
+    lane.a = s.ball.pos;
+    lane.b = s.opp_goal();
+    lane.r0 = s.params->robot.radius + s.params->robot.ball_radius;
+    lane.r1 = lane.r0 + m.shot_lane_width;
+    field.sub_fields.push_back(lane);
   }
   strategy::MuFunction goal_sight;
   goal_sight.kind = strategy::MuKind::LineOfSight;

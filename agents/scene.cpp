@@ -1,6 +1,7 @@
 #include "agents/scene.h"
 
 #include <algorithm>
+#include <array>
 
 namespace mslsim::agents {
 
@@ -38,11 +39,18 @@ GoalView goal_view(const Scene& s, const V2& from) {
   const AgentParams& p = *s.params;
   const double half = 0.5 * f.goal_width - f.goal_post_radius - p.robot.ball_radius;
   const int n = std::max(2, p.skill_selector.goal_samples);
+  // A team-mate in the line stops the ball as well as an opponent does; a robot standing on
+  // `from` itself (the view from a mate's own spot) is the shooter, not a blocker.
+  std::array<strategy::Circle, kMaxOpponentTracks + kRobotsPerTeam> blockers{};
+  std::size_t nb = 0;
+  for (const strategy::Circle& c : s.obstacles)
+    if (nb < blockers.size() && (c.centre - from).norm() > c.radius) blockers[nb++] = c;
+  const std::span<const strategy::Circle> in_the_way(blockers.data(), nb);
   GoalView view;
   int open = 0, best_len = 0, best_start = 0, run = 0;
   for (int i = 0; i < n; ++i) {
     const V2 point(-half + 2.0 * half * i / (n - 1), f.half_length());
-    const bool free = lane_free(from, point, s.opponents, p.robot.ball_radius);
+    const bool free = lane_free(from, point, in_the_way, p.robot.ball_radius);
     if (free) {
       ++open;
       ++run;

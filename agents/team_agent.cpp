@@ -14,6 +14,7 @@
 #include "agents/role_behaviours.h"
 #include "agents/scene.h"
 #include "agents/set_plays.h"
+#include "agents/shot_lane.h"
 #include "agents/skill_rankings.h"
 #include "agents/skill_selector.h"
 #include "agents/world_model.h"
@@ -532,7 +533,26 @@ struct TeamAgent::Impl {
     } else {
       role_step(t, id, *role, goal, action, made, choice, evaluate);
     }
+    if (phase == Phase::Play && *role != Role::Goalkeeper) keep_out_of_shot_lane(i, action, goal);
     intent[i] = {goal, action, choice ? *choice : SkillChoice{}, choice != nullptr, false};
+  }
+
+  // Team-mates on their way somewhere wait at the edge of the ball holder's way to the goal
+  // rather than walk through it (it may shoot any moment).
+  void keep_out_of_shot_lane(int i, ActionKind action, MotionGoal& goal) const {
+    if (action != ActionKind::AssistPosition && action != ActionKind::MoveTo && action != ActionKind::DefendBlock &&
+        action != ActionKind::DefendMark)
+      return;
+    const Scene& s = scene[i];
+    const std::optional<int> holder = wm[i].teammate_with_ball();
+    if (goal.velocity_mode || s.self.has_ball || !holder || *holder == i + 1 || !s.ball.valid) return;
+    const double post = 0.5 * field.goal_width - field.goal_post_radius;
+    ShotLane lane;
+    lane.ball = s.ball.pos;
+    lane.post_left = {-post, field.half_length()};
+    lane.post_right = {post, field.half_length()};
+    lane.margin = p.robot.radius + p.robot.ball_radius + p.motion.obstacle_clearance;
+    goal.target = clear_of_shot_lane(lane, s.self.pos, goal.target);
   }
 
   void drive_robot(double t, int id) {

@@ -103,6 +103,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.kick.lob_angle = c.number("agents.kick.lob_angle");
   p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
   p.kick.detect_speed = c.number("agents.kick.detect_speed");
+  p.kick.track_vel_sigma = c.number("agents.kick.track_vel_sigma");
   p.kick.reach = c.number("agents.kick.reach");
   p.kick.approach_dist = c.number("agents.kick.approach_dist");
   p.kick.confirm_time = c.number("agents.kick.confirm_time");
@@ -138,6 +139,8 @@ agents::AgentParams agent_params(const Config& c) {
   p.mufield.goal_sight_weight = c.number("agents.mufield.goal_sight_weight");
   p.mufield.ball_dist_min = c.number("agents.mufield.ball_dist_min");
   p.mufield.ball_dist_weight = c.number("agents.mufield.ball_dist_weight");
+  p.mufield.shot_lane_weight = c.number("agents.mufield.shot_lane_weight");
+  p.mufield.shot_lane_width = c.number("agents.mufield.shot_lane_width");
   p.mufield.grid_nx = c.integer("agents.mufield.grid_nx");
   p.mufield.grid_ny = c.integer("agents.mufield.grid_ny");
   // (3.3): the push ranking's maxima sum to at most 1.

@@ -11,6 +11,8 @@ mslsim_add_test_suite(NAME agents_tests
     test_set_plays.cpp
     test_penalty_area_rule.cpp
     test_corner_play_geometry.cpp
+    test_shot_lane.cpp
+    test_scene.cpp
     ${PROJECT_SOURCE_DIR}/matches/agent_params.cpp
   LIBS agents mslsim_config)
 

@@ -162,3 +162,22 @@ TEST(PushPlay, ReceiverFacesTheBallThenMovesOntoItsPath) {
   const V2 rel = go.goal.target - fx.task.shooter;
   EXPECT_NEAR(std::abs(rel.x() * u.y() - rel.y() * u.x()), 0.0, 1e-6);  // on the ball's line
 }
+
+TEST(PushPlay, ReceiverJudgesThePassOnlyOnceItsVelocityIsCertain) {
+  Fixture fx;
+  fx.s.ball.valid = true;
+  // A fresh kick: the filter's velocity still overshoots in a wrong direction (away from the
+  // receiver, which would read "the ball passed me"), with a large sigma.
+  const V2 u = (fx.s.self.pos - fx.task.shooter).normalized();
+  fx.s.ball.pos = fx.task.shooter + u * 0.3;
+  fx.s.ball.vel = V2(-u.y(), u.x()) * 10.0;
+  fx.s.ball.vel_sigma = 2.0 * fx.p.kick.track_vel_sigma;
+  const ReceiveStep early = receiver_step(fx.s, fx.task.spot, true, false);
+  EXPECT_FALSE(early.missed);
+  EXPECT_EQ(early.goal.target, fx.task.spot);  // holds the spot the pass was aimed at
+  // The same estimate once certain is believed: the receiver leaves its spot for that path.
+  fx.s.ball.vel_sigma = 0.5 * fx.p.kick.track_vel_sigma;
+  const ReceiveStep sure = receiver_step(fx.s, fx.task.spot, true, false);
+  EXPECT_GT((sure.goal.target - fx.task.spot).norm(), 0.5);
+  EXPECT_NEAR(sure.goal.heading, std::atan2(-u.x(), u.y()), 1e-9);  // mouth against that velocity
+}

@@ -167,10 +167,10 @@ TEST(Scenario, DynamicPushScoresOnAnOpenGoal) {
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
 }
 
-// Disabled (issue 5): scores in 1 of 3 seeds (the corner benchmark's keeper-only handle rate
-// is about 45%); run with --gtest_also_run_disabled_tests.
-TEST(Scenario, DISABLED_ReceiveTurnAndShootScoresOnAnOpenGoal) {
-  EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 3, true), 2);
+// The handle corner on an open goal: the taker passes, robot 5 receives with its handler, turns
+// and shoots; the passer keeps out of the shot's way. 18 of the first 20 seeds scored when this was written (two bounced off the handler).
+TEST(Scenario, ReceiveTurnAndShootScoresOnAnOpenGoal) {
+  EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 10, true), 9);
 }
 
 TEST(Scenario, KeeperSavesASlowStraightShot) {
