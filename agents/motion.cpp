@@ -81,22 +81,27 @@ constexpr double kBrakeTolerance = 1e-9;  // m/s
 }  // namespace
 
 V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
-                       double radius, double gap_kept, double amax) {
+                       double radius, double gap_kept, double amax, std::span<const V2> velocities) {
+  // How fast `out` may run towards obstacle k (v^2 = 2 a s on the room left, on top of the speed
+  // at which the obstacle moves away; never towards one that closes in by itself).
+  const auto limit = [&](std::size_t k, const V2& u, double dist) {
+    const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
+    const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
+    return std::max(0.0, std::sqrt(2.0 * amax * room) + receding);
+  };
   // One cut can undo another (two robots more than 90 degrees apart): repeat the passes until
   // every limit holds; each cut only removes speed, so this settles.
   V2 out = v;
   for (int pass = 0; pass < kBrakePasses; ++pass) {
     bool cut = false;
-    for (const strategy::Circle& c : obstacles) {
-      const V2 d = c.centre - self;
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      const V2 d = obstacles[k].centre - self;
       const double dist = d.norm();
       if (dist <= 0.0) continue;
       const V2 u = d / dist;
       const double closing = out.dot(u);
       if (closing <= 0.0) continue;
-      // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s).
-      const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
-      const double allowed = std::sqrt(2.0 * amax * room);
+      const double allowed = limit(k, u, dist);
       if (closing > allowed + kBrakeTolerance) {
         out -= (closing - allowed) * u;
         cut = true;
@@ -105,19 +110,19 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
     if (!cut) return out;
   }
   // Still not settled (a wedge of obstacles): stopping satisfies every limit.
-  for (const strategy::Circle& c : obstacles) {
-    const V2 d = c.centre - self;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const V2 d = obstacles[k].centre - self;
     const double dist = d.norm();
     if (dist <= 0.0) continue;
-    const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
-    if (out.dot(d / dist) > std::sqrt(2.0 * amax * room) + kBrakeTolerance) return V2::Zero();
+    if (out.dot(d / dist) > limit(k, d / dist, dist) + kBrakeTolerance) return V2::Zero();
   }
   return out;
 }
 
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                    std::span<const strategy::Circle> obstacles, const MotionParams& motion,
-                   const RobotBelief& robot, const FieldGeometry& field) {
+                   const RobotBelief& robot, const FieldGeometry& field,
+                   std::span<const V2> obstacle_velocities) {
   DriveCommand cmd;
   cmd.handler_on = goal.handler_on;
   cmd.kick = goal.kick;
@@ -150,7 +155,8 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
     }
   }
 
-  v = brake_for_obstacles(v, self.pos, obstacles, robot.radius, motion.contact_gap, robot.max_accel);
+  v = brake_for_obstacles(v, self.pos, obstacles, robot.radius, motion.contact_gap, robot.max_accel,
+                          obstacle_velocities);
 
   V2 v_robot = to_robot_frame(v, self.theta);
   double omega_max = robot.max_omega;

@@ -55,11 +55,15 @@ V2 clip_with_ball(const V2& v_robot, double forward, double sideways);
 
 // The velocity with its component towards each obstacle cut to what still stops `gap_kept`
 // short of it at `amax` (robots then never charge into each other, whatever their targets).
+// `velocities[k]`, where given, is obstacle k's own velocity: the limit is on the closing speed
+// (a robot may follow one that moves away; it never drives towards one that comes at it).
+// Obstacles beyond the end of `velocities` stand still.
 V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
-                       double radius, double gap_kept, double amax);
+                       double radius, double gap_kept, double amax, std::span<const V2> velocities = {});
 
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                    std::span<const strategy::Circle> obstacles, const MotionParams& motion,
-                   const RobotBelief& robot, const FieldGeometry& field);
+                   const RobotBelief& robot, const FieldGeometry& field,
+                   std::span<const V2> obstacle_velocities = {});
 
 }  // namespace mslsim::agents

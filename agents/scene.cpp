@@ -17,13 +17,22 @@ void build_scene(Scene& s, const WorldModel& wm, double t, const AgentParams& pa
   s.mates = wm.teammates();
   s.opponents.clear();
   s.obstacles.clear();
+  s.obstacle_vel.clear();
   for (const RobotTrack& o : wm.opponents()) {
     if (!o.valid) continue;
-    s.opponents.push_back({o.pos, params.robot.radius});
-    s.obstacles.push_back({o.pos, params.robot.radius});
+    // A sighting is a vision latency (and up to a frame) old: where the opponent is now, as the
+    // own pose is (a robot at 3 m/s is 0.3-0.45 m on; braking on the old place charges it).
+    const V2 now = o.pos + o.vel * std::clamp(t - o.t_seen, 0.0, params.worldmodel.robot_timeout);
+    s.opponents.push_back({now, params.robot.radius});
+    s.obstacles.push_back({now, params.robot.radius});
+    s.obstacle_vel.push_back(o.vel);
   }
+  // Team-mates' poses come brought to now by the worldmodel (shared packets).
   for (const RobotTrack& m : s.mates)
-    if (m.valid && m.id != s.self_id) s.obstacles.push_back({m.pos, params.robot.radius});
+    if (m.valid && m.id != s.self_id) {
+      s.obstacles.push_back({m.pos, params.robot.radius});
+      s.obstacle_vel.push_back(m.vel);
+    }
 }
 
 bool lane_free(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,

@@ -25,7 +25,8 @@ struct Scene {
   double bdf = 0.0;
   std::array<RobotTrack, kRobotsPerTeam> mates{};
   std::vector<strategy::Circle> opponents;  // housings of the opponents seen
-  std::vector<strategy::Circle> obstacles;  // everyone but self (for motion)
+  std::vector<strategy::Circle> obstacles;  // everyone but self (for motion), brought to now
+  std::vector<V2> obstacle_vel;             // their velocities, in the same order
 
   V2 opp_goal() const { return {0.0, field->half_length()}; }
   V2 own_goal() const { return {0.0, -field->half_length()}; }

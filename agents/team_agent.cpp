@@ -161,7 +161,8 @@ struct TeamAgent::Impl {
       selector[i] = SkillSelector(params.skill_selector);
       last_obs[i] = -std::numeric_limits<double>::infinity();
       scene[i].opponents.reserve(2 * kRobotsPerTeam);
-      scene[i].obstacles.reserve(2 * kRobotsPerTeam);
+      scene[i].obstacles.reserve(kMaxOpponentTracks + kRobotsPerTeam);
+      scene[i].obstacle_vel.reserve(kMaxOpponentTracks + kRobotsPerTeam);
     }
     events.reserve(4 * kRobotsPerTeam);
     zone_obstacles.reserve(2 * kRobotsPerTeam + 1);
@@ -577,7 +578,7 @@ struct TeamAgent::Impl {
       if (id != taker) zone_obstacles.push_back({live_ball, zone - p.robot.radius - p.motion.obstacle_clearance});
       obstacles = zone_obstacles;
     }
-    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field));
+    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field, s.obstacle_vel));
     status[i].target = frame.to_global(in.goal.velocity_mode ? V2(s.self.pos + in.goal.velocity) : in.goal.target);
     status[i].target_heading = frame.heading_to_global(in.goal.heading);
   }

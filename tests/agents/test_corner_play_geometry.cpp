@@ -712,6 +712,46 @@ TEST(CornerPlayGeometry, BrakeForObstaclesHoldsForEveryObstacleOfAWedge) {
   EXPECT_LE(out.dot(ub), 1e-9) << out.transpose();
 }
 
+// Moving obstacles: the limit is on the closing speed, never a drive towards one coming at us.
+TEST(CornerPlayGeometry, BrakeForMovingObstaclesHandWorked) {
+  const std::vector<strategy::Circle> o{{V2(2, 0), 0.3}};
+  // Room 1.35 m: 2.598 m/s of closing. Moving away at 1 m/s: up to 3.598 m/s towards it.
+  const std::vector<V2> away{V2(1, 0.7)};
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, away).x(), std::sqrt(6.75) + 1.0, 1e-12);
+  // Coming at us at 2 m/s: 0.598 m/s; at 3 m/s: not at all (it is not pushed back, though).
+  const std::vector<V2> coming{V2(-2, 0)}, fast{V2(-3, 0)};
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, coming).x(), std::sqrt(6.75) - 2.0, 1e-12);
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, fast).x(), 0.0, 1e-12);
+  EXPECT_EQ(brake_for_obstacles(V2(-1, 1), V2(0, 0), o, 0.3, 0.05, 2.5, fast), V2(-1, 1));
+  // An obstacle beyond the velocities given stands still (the set-piece zone appended last).
+  const std::vector<strategy::Circle> two{{V2(2, 0), 0.3}, {V2(0, 2), 0.3}};
+  const V2 out = brake_for_obstacles(V2(0, 4), V2(0, 0), two, 0.3, 0.05, 2.5, away);
+  EXPECT_NEAR(out.y(), std::sqrt(6.75), 1e-12);
+}
+
+TEST(CornerPlayGeometry, BrakeForMovingObstaclesRandom) {
+  test::Noise n(110);
+  for (int k = 0; k < 1000; ++k) {
+    std::vector<strategy::Circle> o;
+    std::vector<V2> w;
+    const int m = 1 + k % 3;
+    for (int i = 0; i < m; ++i) {
+      const double a = n.uniform(-0.25 * std::numbers::pi, 0.25 * std::numbers::pi);  // within a quarter turn
+      o.push_back({n.uniform(0.7, 4.0) * V2(std::cos(a), std::sin(a)), 0.3});
+      w.emplace_back(n.uniform(-3, 3), n.uniform(-3, 3));
+    }
+    const V2 v(n.uniform(-5, 5), n.uniform(-5, 5));
+    const V2 out = brake_for_obstacles(v, V2(0, 0), o, 0.3, 0.05, 2.5, w);
+    EXPECT_LE(out.norm(), v.norm() + 1e-12) << k;
+    for (int i = 0; i < m; ++i) {
+      const double dist = o[i].centre.norm();
+      const V2 u = o[i].centre / dist;
+      const double allowed = std::max(0.0, std::sqrt(2.0 * 2.5 * std::max(0.0, dist - 0.65)) + w[i].dot(u));
+      EXPECT_LE(out.dot(u), allowed + 1e-9) << k << " " << i;
+    }
+  }
+}
+
 // ---- sub_target near zone edges --------------------------------------------------------------
 
 TEST(CornerPlayGeometry, SubTargetNearAZoneEdgeNeedsNoDetour) {

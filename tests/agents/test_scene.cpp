@@ -62,3 +62,33 @@ TEST(GoalView, TheRobotStandingAtTheViewpointIsTheShooterNotABlocker) {
   const GoalView v = goal_view(fx.s, spot);
   EXPECT_DOUBLE_EQ(v.open_fraction, 1.0);
 }
+
+// The scene's opponents are where they are now, not where the last (latency-old) frame saw
+// them: an opponent driving at 3 m/s is 0.3 m on after 0.1 s.
+TEST(Scene, OpponentsAreBroughtToNowWithTheirTrackedVelocity) {
+  const AgentParams p = agent_params(Config::defaults());
+  const FieldGeometry f = kFieldMsl2024;
+  WorldModel wm(Team::Home, 4, p.worldmodel, p.model, p.robot);
+  const double dt = 1.0 / 68.0, speed = 3.0;
+  double t = 0.0;
+  for (int k = 0; k < 120; ++k, t += dt) {  // long enough for the alpha-beta tracker to settle
+    Observation o;
+    o.t_capture = t;
+    o.team = Team::Home;
+    o.id = 4;
+    o.self = Pose{-3.0, 0.0, 0.0};
+    o.robots.push_back({Team::Away, 1, -4.0 + speed * t, 2.0, 0.0});
+    wm.on_observation(o);
+    wm.update(t);
+  }
+  const double t_seen = t - dt, now = t_seen + 0.1;
+  wm.update(now);
+  Scene s;
+  build_scene(s, wm, now, p, f);
+  ASSERT_EQ(s.opponents.size(), 1u);
+  ASSERT_EQ(s.obstacle_vel.size(), s.obstacles.size());
+  EXPECT_NEAR(s.opponents[0].centre.x(), -4.0 + speed * now, 0.01);
+  EXPECT_NEAR(s.opponents[0].centre.y(), 2.0, 0.01);
+  EXPECT_NEAR(s.obstacle_vel[0].x(), speed, 0.05);
+  EXPECT_EQ(s.obstacles[0].centre, s.opponents[0].centre);
+}
