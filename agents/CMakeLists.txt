@@ -11,6 +11,7 @@ add_library(agents STATIC
   push_play.cpp
   role_behaviours.cpp
   penalty_area_rule.cpp
+  goal_area_rule.cpp
   set_plays.cpp
   shot_lane.cpp
   team_agent.cpp

@@ -215,6 +215,7 @@ struct MotionParams {
   double obstacle_clearance = 0.0;  // m kept between housings when passing an obstacle
   double field_margin = 0.0;        // m the robots may use outside the lines (< border)
   double contact_gap = 0.0;         // m: the drive brakes to keep this gap to every robot
+  double goal_area_margin = 0.0;    // m the robots' targets keep outside the opponents' goal area
 };
 
 // agents.goalkeeper.*

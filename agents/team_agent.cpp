@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "agents/agents.h"
+#include "agents/goal_area_rule.h"
 #include "agents/housing.h"
 #include "agents/motion.h"
 #include "agents/penalty_area_rule.h"
@@ -565,6 +566,9 @@ struct TeamAgent::Impl {
     }
     const Scene& s = scene[i];
     const ActionKind action = in.action;
+    MotionGoal goal = in.goal;
+    // No robot may stay in the opponents' goal area (DESIGN §3b): no target there, whatever chose it.
+    if (!goal.velocity_mode) goal.target = outside_opponent_goal_area(field, p.motion.goal_area_margin, goal.target);
     // While positioning, the zone around the placed ball is an obstacle too (no touching it,
     // no crossing the distance circle); the taker alone goes to the ball.
     std::span<const strategy::Circle> obstacles = s.obstacles;
@@ -578,9 +582,9 @@ struct TeamAgent::Impl {
       if (id != taker) zone_obstacles.push_back({live_ball, zone - p.robot.radius - p.motion.obstacle_clearance});
       obstacles = zone_obstacles;
     }
-    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field, s.obstacle_vel));
-    status[i].target = frame.to_global(in.goal.velocity_mode ? V2(s.self.pos + in.goal.velocity) : in.goal.target);
-    status[i].target_heading = frame.heading_to_global(in.goal.heading);
+    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(goal, s.self, obstacles, p.motion, p.robot, field, s.obstacle_vel));
+    status[i].target = frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
+    status[i].target_heading = frame.heading_to_global(goal.heading);
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {

@@ -114,6 +114,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.motion.obstacle_clearance = c.number("agents.motion.obstacle_clearance");
   p.motion.field_margin = c.number("agents.motion.field_margin");
   p.motion.contact_gap = c.number("agents.motion.contact_gap");
+  p.motion.goal_area_margin = c.number("agents.motion.goal_area_margin");
   p.goalkeeper.line_depth = c.number("agents.goalkeeper.line_depth");
   p.goalkeeper.cover_fraction = c.number("agents.goalkeeper.cover_fraction");
   p.goalkeeper.shot_min_speed = c.number("agents.goalkeeper.shot_min_speed");

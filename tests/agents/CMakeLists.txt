@@ -10,6 +10,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_push_play.cpp
     test_set_plays.cpp
     test_penalty_area_rule.cpp
+    test_goal_area_rule.cpp
     test_corner_play_geometry.cpp
     test_shot_lane.cpp
     test_scene.cpp
