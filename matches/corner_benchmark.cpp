@@ -169,14 +169,26 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
   const int away_keeper = loop.referee().params().goalkeeper_id;
   const double duration = req.config.number("corner.duration");
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  std::optional<double> start;
+  const auto watch_start = [&] {
+    for (const auto& e : loop.referee_events())
+      if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start && !start)
+        start = e.t;
+  };
   if (req.config.flag("corner.fast_positioning")) {
     // The teams' walk to their set-play places is the same in every episode and takes seconds
     // of simulation; put them there instead (in rounds: a place depends on the others' places).
     // Until no robot has to move any more (a receiver looks for a free lane, the defence
     // answers), at most kFastPositioningRounds rounds.
-    for (int round = 0; round < kFastPositioningRounds; ++round) {
+    // START may come during a round (the robots are placed and still): then no robot is moved
+    // any more, the corner is on.
+    for (int round = 0; round < kFastPositioningRounds && !start; ++round) {
       const double until = loop.time() + kFastPositioningLook;
-      while (loop.time() < until) loop.tick();
+      while (loop.time() < until && !start) {
+        loop.tick();
+        watch_start();
+      }
+      if (start) break;
       double moved = 0.0;
       for (Team t : {Team::Home, Team::Away})
         for (int id = 1; id <= kRobotsPerTeam; ++id) {
@@ -197,15 +209,13 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
       if (round > 0 && moved < kFastPositioningSettled) break;
     }
   }
-  std::optional<double> start;
   std::optional<CornerOutcome> outcome;
   // A generous cap on positioning + play: the referee gives START by its positioning time.
   const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration + duration + 5.0;
   while (!outcome && loop.time() < cap) {
     loop.tick();
+    watch_start();
     for (const auto& e : loop.referee_events()) {
-      if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start && !start)
-        start = e.t;
       if (!start || outcome) continue;
       if (e.kind == referee::RefereeEventKind::Goal) {
         if (e.valid && e.team == Team::Home) {
