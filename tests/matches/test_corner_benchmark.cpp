@@ -3,6 +3,10 @@
 // with the episode records, bad input named.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include "matches/corner_benchmark.h"
 #include "matches/statistics.h"
 
@@ -36,6 +40,41 @@ TEST(CornerSituation, DependsOnSeedAndEpisodeOnly) {
     EXPECT_LE(std::abs(s.receiver_x), c.number("corner.receiver_x_max"));
     EXPECT_TRUE(s.corner_x_sign == 1.0 || s.corner_x_sign == -1.0);
   }
+}
+
+// Every episode is one corner: one CORNER, one START (it may come while fast positioning still
+// places the robots, which must then stop), and the end at most corner.duration after START.
+// A START missed during fast positioning once let episodes run on into a second corner.
+TEST(CornerEpisode, IsOneCornerFromStartToItsEnd) {
+  CornerRequest req = small_request(0);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mslsim_test_one_corner";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  req.log_dir = dir.string();
+  const double duration = req.config.number("corner.duration");
+  for (int k = 0; k < 12; ++k)
+    for (agents::CornerStrategy s : req.strategies) {
+      const CornerEpisode e = play_corner_episode(req, k, s);
+      EXPECT_NE(e.outcome, CornerOutcome::Failed) << k << " " << e.failure;
+      std::ifstream log(dir / ("corner_" + std::to_string(k) + "_" + std::string(agents::to_string(s)) + ".log"));
+      ASSERT_TRUE(log) << k;
+      int corners = 0, starts = 0;
+      double t_start = -1.0, t_end = -1.0;
+      for (std::string line; std::getline(log, line);) {
+        const nlohmann::json j = nlohmann::json::parse(line);
+        if (j.value("type", "") == "summary") t_end = j["duration_s"];
+        if (j.value("kind", "") != "refbox") continue;
+        corners += j["command"] == "CORNER";
+        if (j["command"] == "START") {
+          ++starts;
+          t_start = j["t"];
+        }
+      }
+      EXPECT_EQ(corners, 1) << k;
+      EXPECT_EQ(starts, 1) << k;
+      EXPECT_LE(t_end - t_start, duration + 1e-9) << k;
+    }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CornerBatch, ThreadCountDoesNotChangeTheResult) {
