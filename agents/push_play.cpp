@@ -127,7 +127,11 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
     ps.poi = poi;
     ps.surfaces = push_surfaces_vector();
     const strategy::PushRanking r = strategy::push_ranking(ps, push_ranking_params(p, *s.field));
-    if (r.failed != strategy::PushHardCondition::None) {
+    // Once shot, a defender moving into a path (the thesis aborts, §3.3.1.2: "crossing ... not
+    // implemented") is a reason to stop only if the handler could take the ball instead: a ball
+    // too fast for it is lost by an abort, while pushing it on may still score or win a rebound.
+    const bool abort_helps = !task.shot || v1.norm() < p.skill_selector.receive_speed.zero_at;
+    if (r.failed != strategy::PushHardCondition::None && abort_helps) {
       step.status = PushStatus::Aborted;
       step.reason = strategy::to_string(r.failed);
       return step;

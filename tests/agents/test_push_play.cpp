@@ -114,6 +114,27 @@ TEST(PushPlay, FinishedCondition3AHardConditionAborts) {
   EXPECT_FALSE(st.reason.empty());
 }
 
+// Our extension of condition 3 after the shot: an abort only helps when the handler could take
+// the ball instead (below the receive ranking's zero speed, the capture limit); a faster pass is
+// pushed on whatever moved into its way.
+TEST(PushPlay, FinishedCondition3AfterTheShotOnlyWhileTheBallCouldBeReceived) {
+  const double limit = agent_params(Config::defaults()).skill_selector.receive_speed.zero_at;
+  for (const double speed : {limit - 1.0, limit + 1.0}) {
+    Fixture fx;
+    fx.shoot(speed, 1.0);
+    fx.task.moving_seen = true;
+    fx.s.ball.vel_sigma = 0.0;
+    fx.s.opponents.push_back({fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
+    const PushStep st = pusher_step(fx.s, fx.task, false);
+    if (speed < limit) {
+      EXPECT_EQ(st.status, PushStatus::Aborted) << speed;
+      EXPECT_EQ(st.reason, "pushed_path_blocked") << speed;
+    } else {
+      EXPECT_EQ(st.status, PushStatus::Running) << speed;
+    }
+  }
+}
+
 TEST(PushPlay, FinishedCondition4TheBallCameAndWent) {
   Fixture fx;
   fx.shoot(4.0, 1.0);
