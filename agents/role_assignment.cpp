@@ -86,16 +86,19 @@ std::optional<int> RoleAssignment::holder_of(Role r) const {
   return std::nullopt;
 }
 
-const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
-  const RoleTable previous = roles_;
-  RoleTable next{};
+RoleAssignment::Prelude RoleAssignment::prelude(const RoleInputs& in) const {
+  Prelude out;
+  const RoleTable& previous = roles_;
   auto active = [&](int id) { return id >= 1 && id <= kRobotsPerTeam && in.active[id - 1]; };
   auto had = [&](int id, Role r) { return previous[id - 1] == r; };
   if (in.freeze) {
     bool same = true;
     for (int id = 1; id <= kRobotsPerTeam; ++id) same = same && active(id) == previous[id - 1].has_value();
     if (in.forced_attacker && active(*in.forced_attacker)) same = same && had(*in.forced_attacker, Role::AttackerMain);
-    if (same) return roles_;
+    if (same) {
+      out.frozen = true;
+      return out;
+    }
   }
 
   // Goalkeeper: the configured keeper while in play, else whoever kept goal, else the robot
@@ -120,21 +123,54 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
         }
     }
   }
-  if (n_active == 0) {
+  out.n_active = n_active;
+  out.keeper = keeper;
+  // Attacker main: the set play's taker, else the ball holder (else the first at the ball).
+  auto field = [&](int id) { return active(id) && id != keeper; };
+  if (in.forced_attacker && field(*in.forced_attacker)) out.attacker = *in.forced_attacker;
+  else if (in.ball_holder && field(*in.ball_holder)) out.attacker = *in.ball_holder;
+  for (int id = 1; id <= kRobotsPerTeam; ++id) out.n_field += field(id) ? 1 : 0;
+  return out;
+}
+
+std::array<Role, 4> RoleAssignment::matching_order(const RoleInputs& in) {
+  return in.defensive ? std::array<Role, 4>{Role::DefenderMain, Role::DefenderAssist, Role::DefenderAssist2,
+                                            Role::AttackerAssist}
+                      : std::array<Role, 4>{Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist,
+                                            Role::DefenderAssist2};
+}
+
+RoleAssignment::Needs RoleAssignment::needs(const RoleInputs& in) const {
+  Needs out;
+  const Prelude pre = prelude(in);
+  if (pre.frozen || pre.n_active == 0) return out;
+  out.time_to_ball = pre.attacker == 0;
+  // Any field robot becomes attacker main; the matching hands out the first of the rest.
+  const int n = std::max(0, pre.n_field - 1);
+  const std::array<Role, 4> order = matching_order(in);
+  for (int k = 0; k < n && k < static_cast<int>(order.size()); ++k) out.spot[static_cast<int>(order[k])] = true;
+  return out;
+}
+
+const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
+  const RoleTable previous = roles_;
+  RoleTable next{};
+  auto active = [&](int id) { return id >= 1 && id <= kRobotsPerTeam && in.active[id - 1]; };
+  auto had = [&](int id, Role r) { return previous[id - 1] == r; };
+  const Prelude pre = prelude(in);
+  if (pre.frozen) return roles_;
+  if (pre.n_active == 0) {
     roles_ = next;
     return roles_;
   }
+  const int keeper = pre.keeper;
   if (keeper != 0) next[keeper - 1] = Role::Goalkeeper;
 
   // Attacker main: the set play's taker, the ball holder, else the first at the ball with
   // hysteresis in favour of the current one.
   auto field = [&](int id) { return active(id) && id != keeper; };
-  int attacker = 0;
-  if (in.forced_attacker && field(*in.forced_attacker)) {
-    attacker = *in.forced_attacker;
-  } else if (in.ball_holder && field(*in.ball_holder)) {
-    attacker = *in.ball_holder;
-  } else {
+  int attacker = pre.attacker;
+  if (attacker == 0) {
     int best = 0;
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (field(id) && (best == 0 || in.time_to_ball[id - 1] < in.time_to_ball[best - 1])) best = id;
@@ -152,11 +188,7 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
   int n = 0;
   for (int id = 1; id <= kRobotsPerTeam; ++id)
     if (field(id) && id != attacker) rest[n++] = id;
-  const std::array<Role, 4> order =
-      in.defensive ? std::array<Role, 4>{Role::DefenderMain, Role::DefenderAssist,
-                                         Role::DefenderAssist2, Role::AttackerAssist}
-                   : std::array<Role, 4>{Role::AttackerAssist, Role::DefenderMain,
-                                         Role::DefenderAssist, Role::DefenderAssist2};
+  const std::array<Role, 4> order = matching_order(in);
   std::array<int, 4> perm{0, 1, 2, 3};
   std::array<int, 4> best_perm = perm;
   double best_cost = std::numeric_limits<double>::infinity();

@@ -36,10 +36,30 @@ class RoleAssignment {
 
   // New roles for this tick (inactive robots get none).
   const RoleTable& assign(const RoleInputs& in);
+  // Which of the expensive inputs assign(in) reads, from the cheap ones (active, pos, holder,
+  // forced attacker, defensive, freeze): time_to_ball not while the roles are frozen nor when a
+  // forced attacker or the ball holder is attacker main; a role's spot only when that role is
+  // handed out by the matching. The caller may leave the others unset.
+  struct Needs {
+    bool time_to_ball = false;
+    std::array<bool, kRoleCount> spot{};  // index = Role
+  };
+  Needs needs(const RoleInputs& in) const;
   const RoleTable& roles() const { return roles_; }
   std::optional<int> holder_of(Role r) const;
 
  private:
+  // The parts of assign() decided before the time to the ball is needed.
+  struct Prelude {
+    bool frozen = false;  // the roles stay as they are
+    int n_active = 0;
+    int keeper = 0;
+    int attacker = 0;     // forced or ball holder; 0 = the first at the ball
+    int n_field = 0;      // active robots other than the keeper
+  };
+  static std::array<Role, 4> matching_order(const RoleInputs& in);
+  Prelude prelude(const RoleInputs& in) const;
+
   RoleParams params_{};
   RoleTable roles_{};
 };

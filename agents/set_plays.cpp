@@ -45,6 +45,19 @@ V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist) {
   return assist;
 }
 
+bool taker_aim_uses_assist(const SetPiece& sp) {
+  return sp.kind != RefboxCommandKind::Corner && sp.kind != RefboxCommandKind::Penalty;
+}
+
+bool set_play_pose_uses_assist(Role role, const SetPiece& sp) {
+  switch (role) {
+    case Role::AttackerMain: return sp.ours && sp.kind != RefboxCommandKind::DropBall && taker_aim_uses_assist(sp);
+    case Role::AttackerAssist:
+      return !(sp.ours && sp.kind == RefboxCommandKind::Corner) && sp.kind != RefboxCommandKind::Kickoff;
+    default: return false;
+  }
+}
+
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p) {
   const V2 d = aim - ball;
   const V2 dir = d.norm() > 0.0 ? V2(d.normalized()) : V2(0.0, 1.0);

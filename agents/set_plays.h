@@ -41,6 +41,9 @@ V2 keep_clear(const V2& target, const V2& ball, double dist);
 V2 corner_spot(const SetPiece& sp, const SetPlayParams& p, const FieldGeometry& f);
 // Where the taker aims from the ball before START: the corner spot, or a team-mate's spot.
 V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist);
+// Whether taker_aim reads `assist` (the corner and the penalty have aims of their own): the
+// attacker assist's mu-field is evaluated only when something reads it.
+bool taker_aim_uses_assist(const SetPiece& sp);
 // The taker's pose behind the ball facing `aim`.
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
 
@@ -84,6 +87,8 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k);
 // The positioning target of a role at a set piece (before START, and for the passive team
 // until the ball is in play). `assist` is the attacker assist's normal-play spot.
 strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist);
+// Whether set_play_pose(role, sp, ...) reads `assist`.
+bool set_play_pose_uses_assist(Role role, const SetPiece& sp);
 
 // Two robots sent to the same spot push each other around and never settle (and the referee
 // waits for settled robots). Moves each target, in order, that lies closer than `separation`

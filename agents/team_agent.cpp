@@ -119,8 +119,11 @@ struct TeamAgent::Impl {
   bool corner_play = false;   // the current plan comes from an active corner
   int force_shoot = 0;        // a corner receiver that must turn and shoot (handle)
 
-  // Cached evaluations (at agents.rates.evaluation_hz).
+  // Cached evaluations (at agents.rates.evaluation_hz). The attacker assist's spot is evaluated
+  // on the view of the evaluation tick, but only once something reads it (assist_now()).
   V2 assist = V2::Zero();
+  Scene assist_view;
+  bool assist_fresh = true;
   SkillValues cached_rankings{};
   int cached_for = 0;
   int best_pass_mate = 0, best_push_mate = 0;
@@ -162,11 +165,21 @@ struct TeamAgent::Impl {
       scene[i].opponents.reserve(2 * kRobotsPerTeam);
       scene[i].obstacles.reserve(2 * kRobotsPerTeam);
     }
+    assist_view.opponents.reserve(2 * kRobotsPerTeam);
+    assist_view.obstacles.reserve(2 * kRobotsPerTeam);
     events.reserve(4 * kRobotsPerTeam);
     zone_obstacles.reserve(2 * kRobotsPerTeam + 1);
   }
 
   double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+  const V2& assist_now() {
+    if (!assist_fresh) {
+      assist = assist_spot(assist_view);
+      assist_fresh = true;
+    }
+    return assist;
+  }
 
   void emit_action(double t, int id, ActionKind from, ActionKind to, const SkillChoice* choice) {
     DecisionEvent e;
@@ -233,7 +246,10 @@ struct TeamAgent::Impl {
   // ---- one strategy tick ----------------------------------------------------------------
   std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
     events.clear();
-    if (started && t + 1e-12 < next_strategy) return cmd;
+    if (started && t + 1e-12 < next_strategy) {
+      motion_tick(t);
+      return cmd;
+    }
     started = true;
     next_strategy = t + 1.0 / p.rates.strategy_hz;
 
@@ -266,7 +282,8 @@ struct TeamAgent::Impl {
     const bool evaluate = t >= next_eval;
     if (evaluate) {
       next_eval = t + 1.0 / p.rates.evaluation_hz;
-      assist = assist_spot(view);
+      assist_view = view;  // a copy into kept storage
+      assist_fresh = false;
     }
     assign_roles(t, view);
     evaluate_now = evaluate;
@@ -303,7 +320,8 @@ struct TeamAgent::Impl {
     live.ball = live_ball;
     for (int k = 0; k < n; ++k) {
       const int i = order[k];
-      set_pose[i] = set_play_pose(*roles.roles()[i], live, scene[i], assist);
+      const Role role = *roles.roles()[i];
+      set_pose[i] = set_play_pose(role, live, scene[i], set_play_pose_uses_assist(role, live) ? assist_now() : V2(V2::Zero()));
       if (set_piece.ours && set_piece.kind == RefboxCommandKind::Corner && roles.roles()[i] == Role::AttackerAssist) {
         // The corner receiver looks for a free lane (re-judged at the evaluation rate).
         if (!corner_spot_set) corner_spot_now = set_pose[i].pos;
@@ -440,13 +458,6 @@ struct TeamAgent::Impl {
       in.active[i] = active[i];
       // Own pose from the robot itself; the coordinator would know it through sharing.
       in.pos[i] = active[i] ? scene[i].self.pos : V2::Zero();
-      const double horizon = 2.0 * field.length / p.robot.max_speed;
-      in.time_to_ball[i] =
-          view.ball.valid
-              ? time_to_ball(in.pos[i], p.robot.max_speed, view.ball.pos, view.ball.vel, view.bdf,
-                             horizon, p.robot.front_offset + p.robot.ball_radius)
-              : (in.pos[i] - V2::Zero()).norm() / p.robot.max_speed;
-      if (i + 1 == locked) in.time_to_ball[i] = horizon;
     }
     in.ball_holder = view.mates[view.self_id - 1].has_ball ? std::optional<int>(view.self_id)
                                                               : wm[view.self_id - 1].teammate_with_ball();
@@ -462,21 +473,39 @@ struct TeamAgent::Impl {
     const bool passive = (phase == Phase::Positioning || phase == Phase::Restart) && !set_piece.ours;
     in.defensive = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
                                wm[view.self_id - 1].opponent_controls_ball());
+    // Only what the assignment will read (the time to the ball and the mu-field cost).
+    const RoleAssignment::Needs needs = roles.needs(in);
+    const auto needed = [&](Role r) { return needs.spot[static_cast<int>(r)]; };
     const V2 ball = view.ball.valid ? view.ball.pos : V2::Zero();
-    Scene& g = role_view;  // a copy into kept storage: no allocation per tick
-    g = view;
-    g.ball.valid = true;
-    g.ball.pos = ball;
-    in.spot[static_cast<int>(Role::AttackerAssist)] =
-        (phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)
-            ? (corner_spot_set ? corner_spot_now : corner_spot(set_piece, p.set_play, field))
-            : assist;
-    in.spot[static_cast<int>(Role::DefenderMain)] = block_spot(g);
-    in.spot[static_cast<int>(Role::DefenderAssist)] = mark_spot(g, 0);
-    in.spot[static_cast<int>(Role::DefenderAssist2)] = mark_spot(g, 1);
+    if (needed(Role::DefenderMain) || needed(Role::DefenderAssist) || needed(Role::DefenderAssist2)) {
+      Scene& g = role_view;  // a copy into kept storage: no allocation per tick
+      g = view;
+      g.ball.valid = true;
+      g.ball.pos = ball;
+      if (needed(Role::DefenderMain)) in.spot[static_cast<int>(Role::DefenderMain)] = block_spot(g);
+      if (needed(Role::DefenderAssist)) in.spot[static_cast<int>(Role::DefenderAssist)] = mark_spot(g, 0);
+      if (needed(Role::DefenderAssist2)) in.spot[static_cast<int>(Role::DefenderAssist2)] = mark_spot(g, 1);
+    }
+    if (needed(Role::AttackerAssist))
+      in.spot[static_cast<int>(Role::AttackerAssist)] =
+          (phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)
+              ? (corner_spot_set ? corner_spot_now : corner_spot(set_piece, p.set_play, field))
+              : assist_now();
     in.spot[static_cast<int>(Role::AttackerMain)] = ball;
     in.spot[static_cast<int>(Role::Goalkeeper)] = view.own_goal();
 
+    if (needs.time_to_ball) {
+      for (int i = 0; i < kRobotsPerTeam; ++i) {
+        if (!active[i]) continue;  // never read
+        const double horizon = 2.0 * field.length / p.robot.max_speed;
+        in.time_to_ball[i] =
+            view.ball.valid
+                ? time_to_ball(in.pos[i], p.robot.max_speed, view.ball.pos, view.ball.vel, view.bdf,
+                               horizon, p.robot.front_offset + p.robot.ball_radius)
+                : (in.pos[i] - V2::Zero()).norm() / p.robot.max_speed;
+        if (i + 1 == locked) in.time_to_ball[i] = horizon;
+      }
+    }
     const RoleTable before = roles.roles();
     const RoleTable& now = roles.assign(in);
     for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -535,6 +564,18 @@ struct TeamAgent::Impl {
     intent[i] = {goal, action, choice ? *choice : SkillChoice{}, choice != nullptr, false};
   }
 
+  // Between strategy ticks (agents.rates.strategy_hz below the match tick): the motion layer
+  // alone, at every tick, drives each robot's held goal from its own pose brought to now
+  // (thesis §2.2.1: motion runs faster than the decisions it executes).
+  void motion_tick(double t) {
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (!status[i].active || intent[i].stop) continue;
+      wm[i].advance_self(t);
+      scene[i].self = {wm[i].self_pos(), wm[i].self_vel(), wm[i].self_theta(), wm[i].has_ball()};
+      cmd[i] = motion_command(i + 1);
+    }
+  }
+
   void drive_robot(double t, int id) {
     const int i = id - 1;
     const Intent& in = intent[i];
@@ -542,6 +583,13 @@ struct TeamAgent::Impl {
       finish(t, id, in.action, nullptr, DriveCommand{});
       return;
     }
+    finish(t, id, in.action, in.has_choice ? &in.made : nullptr, motion_command(id));
+  }
+
+  // The motion layer for robot id: its intent's goal to a drive command, and the status target.
+  DriveCommand motion_command(int id) {
+    const int i = id - 1;
+    const Intent& in = intent[i];
     const Scene& s = scene[i];
     const ActionKind action = in.action;
     // While positioning, the zone around the placed ball is an obstacle too (no touching it,
@@ -557,9 +605,10 @@ struct TeamAgent::Impl {
       if (id != taker) zone_obstacles.push_back({live_ball, zone - p.robot.radius - p.motion.obstacle_clearance});
       obstacles = zone_obstacles;
     }
-    finish(t, id, action, in.has_choice ? &in.made : nullptr, drive(in.goal, s.self, obstacles, p.motion, p.robot, field));
+    const DriveCommand c = drive(in.goal, s.self, obstacles, p.motion, p.robot, field);
     status[i].target = frame.to_global(in.goal.velocity_mode ? V2(s.self.pos + in.goal.velocity) : in.goal.target);
     status[i].target_heading = frame.heading_to_global(in.goal.heading);
+    return c;
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
@@ -691,7 +740,7 @@ struct TeamAgent::Impl {
       return;
     }
     if (t - t_start < p.set_play.taker_wait) {
-      const strategy::RobotPose pose = taker_pose(set_piece.ball, taker_aim(set_piece, s, assist), p);
+      const strategy::RobotPose pose = taker_pose(set_piece.ball, taker_aim(set_piece, s, taker_aim_uses_assist(set_piece) ? assist_now() : V2(V2::Zero())), p);
       goal.target = pose.pos;
       goal.heading = pose.heading;
       goal.handler_on = false;
@@ -868,7 +917,7 @@ struct TeamAgent::Impl {
       action = ActionKind::MoveTo;
       if (plan.kind == TeamPlan::Kind::None || id != plan.receiver) {
         // Move back towards the assist spot while the plan runs.
-        goal.target = assist;
+        goal.target = assist_now();
         goal.handler_on = true;
         action = ActionKind::AssistPosition;
       }
@@ -921,7 +970,7 @@ struct TeamAgent::Impl {
         return;
       }
       case Role::AttackerAssist:
-        goal.target = assist;
+        goal.target = assist_now();
         goal.heading = heading_to(assist, s.ball.valid ? s.ball.pos : V2::Zero());
         action = ActionKind::AssistPosition;
         return;
@@ -936,7 +985,7 @@ struct TeamAgent::Impl {
     const int i = id - 1;
     const Scene& s = scene[i];
     if (id == locked) {
-      goal.target = assist;
+      goal.target = assist_now();
       action = ActionKind::AssistPosition;
       return;
     }

@@ -160,18 +160,21 @@ SharedPacket WorldModel::make_packet(double t) const {
   return p;
 }
 
-void WorldModel::update(double t) {
-  t_ = t;
+void WorldModel::advance_self(double t) {
   // The own pose is a vision latency old: bring it to now with its own velocity, as a robot's
   // odometry would (a controller acting on a 0.1 s old pose overshoots every target).
-  if (self_valid_) {
-    const double lag = std::clamp(t - self_t_, 0.0, params_.robot_timeout);
-    self_pos_ = seen_pos_ + self_vel_ * lag;
-    self_theta_ = wrap_angle(seen_theta_ + self_omega_ * lag);
-    RobotTrack& me = mates_[self_id_ - 1];
-    me.pos = self_pos_;
-    me.theta = self_theta_;
-  }
+  if (!self_valid_) return;
+  const double lag = std::clamp(t - self_t_, 0.0, params_.robot_timeout);
+  self_pos_ = seen_pos_ + self_vel_ * lag;
+  self_theta_ = wrap_angle(seen_theta_ + self_omega_ * lag);
+  RobotTrack& me = mates_[self_id_ - 1];
+  me.pos = self_pos_;
+  me.theta = self_theta_;
+}
+
+void WorldModel::update(double t) {
+  t_ = t;
+  advance_self(t);
   // Team-mates: a shared self-pose is better than a sighting, when it is newer.
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     if (i == self_id_ - 1) continue;

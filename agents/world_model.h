@@ -69,6 +69,9 @@ class WorldModel {
   SharedPacket make_packet(double t) const;
   // Advance derived state to time t (ball belief, possession, the intercepted flag).
   void update(double t);
+  // Only the own pose brought to time t (what the motion layer needs between strategy ticks);
+  // update(t) does this too.
+  void advance_self(double t);
 
   // The referee placed the ball at `pos` (team frame) at time t (START): that is known exactly,
   // and every sighting captured before is stale.
