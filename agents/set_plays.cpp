@@ -174,15 +174,17 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
     const V2 from_ball = targets[i] - ball;
     const bool on_circle = std::abs(from_ball.norm() - keep) < 0.5 * separation;
     const double step = 0.1 * separation;
+    // The same for every candidate (computed once; the candidates are bit-identical).
+    const double a0 = on_circle ? std::atan2(from_ball.y(), from_ball.x()) : 0.0;
+    const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
     for (int k = 1; k <= kSteps; ++k) {
       bool placed = false;
       for (const double side : {1.0, -1.0}) {
         V2 q;
         if (on_circle) {
-          const double a = std::atan2(from_ball.y(), from_ball.x()) + side * k * step / keep;
+          const double a = a0 + side * k * step / keep;
           q = ball + keep * V2(std::cos(a), std::sin(a));
         } else {
-          const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
           q = targets[i] + side * k * step * V2(-dir.y(), dir.x());
         }
         if (free_at(q, i)) {
@@ -218,31 +220,52 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
   };
   const auto margin_at = [&](const strategy::Circle& o, double u) { return gap_at(o, u) - reach_at(u); };
   const double most_reach = reach_at(1.0);
-  for (const strategy::Circle& o : opponents) {
+  // First every opponent's nearest point (cheap), so that the least is low before the costly
+  // search along the lane starts and prunes more of it.
+  constexpr std::size_t kMaxOpponents = 16;
+  std::array<double, kMaxOpponents> nearest_gap{};
+  const std::size_t n = std::min(opponents.size(), kMaxOpponents);
+  for (std::size_t k = 0; k < opponents.size(); ++k) {
+    const strategy::Circle& o = opponents[k];
     const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
     const double gap_nearest = gap_at(o, nearest);
+    if (k < n) nearest_gap[k] = gap_nearest;
     least = std::min(least, gap_nearest - reach_at(nearest));
     if (least < stop_below) return least;
+  }
+  for (std::size_t k = 0; k < opponents.size(); ++k) {
+    const strategy::Circle& o = opponents[k];
+    double gap_nearest = 0.0;
+    if (k < n) {
+      gap_nearest = nearest_gap[k];
+    } else {
+      const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+      gap_nearest = gap_at(o, nearest);
+    }
     // No point of the lane can be worse than its nearest gap less the most reach: skip it.
     if (gap_nearest - most_reach >= least) continue;
     int best = 0;
     double best_value = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= kLaneSamples; ++k) {
-      const double v = margin_at(o, static_cast<double>(k) / kLaneSamples);
+    for (int k2 = 0; k2 <= kLaneSamples; ++k2) {
+      const double v = margin_at(o, static_cast<double>(k2) / kLaneSamples);
       if (v < best_value) {
         best_value = v;
-        best = k;
+        best = k2;
       }
     }
-    // Refined between the best sample's neighbours (golden section: smooth there).
+    // Refined between the best sample's neighbours (golden section: smooth there) ...
     double lo = std::max(0.0, (best - 1.0) / kLaneSamples), hi = std::min(1.0, (best + 1.0) / kLaneSamples);
+    least = std::min(least, best_value);
+    if (least < stop_below) return least;
+    // ... unless no point there can be worse than the nearest gap less the reach at its end.
+    if (gap_nearest - reach_at(hi) >= least) continue;
     constexpr double kGolden = 0.6180339887498949;
     for (int it = 0; it < kLaneRefinements; ++it) {
       const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
       if (margin_at(o, a) < margin_at(o, b)) hi = b;
       else lo = a;
     }
-    least = std::min({least, best_value, margin_at(o, 0.5 * (lo + hi))});
+    least = std::min(least, margin_at(o, 0.5 * (lo + hi)));
     if (least < stop_below) return least;
   }
   return least;

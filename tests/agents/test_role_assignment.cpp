@@ -184,3 +184,67 @@ TEST(TimeToBall, MeetingExactlyAtAScanPointIsFound) {
   EXPECT_EQ(time_to_ball(V2(0, 0), 1.0, V2(2.5, 0), V2(0, 0), -0.6, 32.0, 0.5), 2.0);
   EXPECT_EQ(time_to_ball(V2(0, 0), 1.0, V2(0.5, 0), V2(0, 0), -0.6, 32.0, 0.5), 0.0);
 }
+
+// The lazy inputs: whatever assign() does not need (RoleAssignment::needs) may be anything.
+// Second method: the same assignment with those inputs scrambled gives the same roles.
+TEST(RoleAssignment, InputsItSaysItDoesNotNeedDoNotChangeTheRoles) {
+  test::Noise n(77);
+  int skipped_time = 0, skipped_spot = 0;
+  for (int k = 0; k < 1000; ++k) {
+    RoleAssignment a(test::role_params()), b(test::role_params());
+    // A history: both start from the same roles.
+    RoleInputs warm = situation(n);
+    a.assign(warm);
+    b.assign(warm);
+    RoleInputs in = situation(n);
+    for (int i = 0; i < kRobotsPerTeam; ++i) in.active[i] = n.uniform() > 0.15;
+    if (n.uniform() < 0.3) in.ball_holder = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
+    if (n.uniform() < 0.3) in.forced_attacker = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
+    in.defensive = n.uniform() < 0.5;
+    in.freeze = n.uniform() < 0.3;
+    const RoleAssignment::Needs needs = a.needs(in);
+    RoleInputs scrambled = in;
+    if (!needs.time_to_ball) {
+      ++skipped_time;
+      for (double& t : scrambled.time_to_ball) t = n.uniform(0, 20);
+    }
+    for (int r = 0; r < kRoleCount; ++r) {
+      if (needs.spot[r]) continue;
+      ++skipped_spot;
+      scrambled.spot[r] = V2(n.uniform(-6, 6), n.uniform(-10, 10));
+    }
+    EXPECT_EQ(a.assign(in), b.assign(scrambled)) << "case " << k;
+  }
+  // The cases cover both answers.
+  EXPECT_GT(skipped_time, 100);
+  EXPECT_GT(skipped_spot, 1000);
+}
+
+// Hand-worked: five robots, keeper 1 in play, nobody forced: the first at the ball is needed;
+// attacking order, three others to match: attacker assist, defender main, defender assist.
+TEST(RoleAssignment, NeedsTheTimeToBallAndTheFirstThreeSpotsInNormalPlay) {
+  RoleAssignment ra(test::role_params());
+  RoleInputs in;
+  for (int i = 0; i < kRobotsPerTeam; ++i) in.active[i] = true;
+  RoleAssignment::Needs needs = ra.needs(in);
+  EXPECT_TRUE(needs.time_to_ball);
+  EXPECT_TRUE(needs.spot[static_cast<int>(Role::AttackerAssist)]);
+  EXPECT_TRUE(needs.spot[static_cast<int>(Role::DefenderMain)]);
+  EXPECT_TRUE(needs.spot[static_cast<int>(Role::DefenderAssist)]);
+  EXPECT_FALSE(needs.spot[static_cast<int>(Role::DefenderAssist2)]);
+  // Defending: the attacker assist is the fourth role, never handed out to three robots.
+  in.defensive = true;
+  needs = ra.needs(in);
+  EXPECT_FALSE(needs.spot[static_cast<int>(Role::AttackerAssist)]);
+  EXPECT_TRUE(needs.spot[static_cast<int>(Role::DefenderAssist2)]);
+  // A ball holder is attacker main: no time to the ball.
+  in.ball_holder = 3;
+  EXPECT_FALSE(ra.needs(in).time_to_ball);
+  // Frozen with the same robots in play as the roles held: nothing at all.
+  ra.assign(in);
+  in.freeze = true;
+  in.ball_holder.reset();
+  needs = ra.needs(in);
+  EXPECT_FALSE(needs.time_to_ball);
+  for (int r = 0; r < kRoleCount; ++r) EXPECT_FALSE(needs.spot[r]);
+}

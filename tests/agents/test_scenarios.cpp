@@ -242,3 +242,45 @@ TEST(Scenario, PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
     EXPECT_GE(closest_to_ball, 3.0 - 0.5) << "seed " << seed;
   }
 }
+
+// agents.rates.strategy_hz below the match tick: decisions (role and action events) come only
+// on strategy ticks, every 1 / strategy_hz; between them the motion layer still drives the held
+// goal from the robot's own pose brought to now, so the commands of a robot on its way change
+// from tick to tick (a held command would repeat exactly).
+TEST(Scenario, BetweenStrategyTicksOnlyTheMotionLayerRuns) {
+  Config home = Config::defaults();
+  home.set_value("agents.rates.strategy_hz", 100.0, "test");
+  Pitch loop(home, Config::defaults(), 3);
+  const FieldGeometry& f = loop.world().field();
+  const double hl = f.half_length(), hw = f.half_width();
+  const double dt = loop.world().params().dt;
+  ASSERT_NEAR(dt, 0.005, 1e-12);  // two match ticks per strategy tick at 100 Hz
+  for (int id = 1; id <= kRobotsPerTeam; ++id) {
+    loop.world().place_robot(Team::Home, id, {-4.0 + 2.0 * id, -3.0, kHalfPi});
+    loop.world().place_robot(Team::Away, id, {-4.0 + 2.0 * id, 3.0, -kHalfPi});
+  }
+  const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
+  loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  int strategy_ticks_with_events = 0, motion_ticks = 0, motion_ticks_changed = 0;
+  std::array<DriveCommand, kRobotsPerTeam> before{};
+  for (int k = 0; k < 400; ++k) {
+    const bool strategy_tick = k % 2 == 0;
+    loop.tick();
+    const auto& decisions = loop.team(Team::Home).decisions();
+    if (strategy_tick) {
+      strategy_ticks_with_events += decisions.empty() ? 0 : 1;
+    } else {
+      EXPECT_TRUE(decisions.empty()) << "tick " << k;
+      ++motion_ticks;
+      bool changed = false;
+      for (int i = 0; i < kRobotsPerTeam; ++i)
+        changed = changed || loop.last_home[i].vx != before[i].vx || loop.last_home[i].vy != before[i].vy ||
+                  loop.last_home[i].omega != before[i].omega;
+      motion_ticks_changed += changed ? 1 : 0;
+    }
+    before = loop.last_home;
+  }
+  EXPECT_GT(strategy_ticks_with_events, 0);
+  // The robots walk to their set-play places for most of these two seconds.
+  EXPECT_GT(motion_ticks_changed, motion_ticks / 2);
+}

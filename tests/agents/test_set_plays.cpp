@@ -111,3 +111,40 @@ TEST(SetPlays, KeepClearMovesRadially) {
   EXPECT_NEAR(out.y(), 0.0, 1e-12);
   EXPECT_EQ(keep_clear(V2(5, 0), V2(0, 0), 3.0), V2(5, 0));
 }
+
+// The lazy attacker-assist spot: where set_play_pose / taker_aim say they do not read it, two
+// very different assist spots give the same pose (second method: perturbation); where they say
+// they do, some role and set piece shows it matters.
+TEST(SetPlays, PosesThatDoNotUseTheAssistSpotIgnoreIt) {
+  test::Noise n(47);
+  constexpr RefboxCommandKind kKinds[] = {RefboxCommandKind::Kickoff, RefboxCommandKind::Freekick,
+                                          RefboxCommandKind::Goalkick, RefboxCommandKind::Throwin,
+                                          RefboxCommandKind::Corner, RefboxCommandKind::Penalty,
+                                          RefboxCommandKind::DropBall};
+  int used_and_mattered = 0;
+  for (int k = 0; k < 300; ++k) {
+    Fixture fx(n);
+    for (const RefboxCommandKind kind : kKinds) {
+      for (const bool ours : {false, true}) {
+        SetPiece sp;
+        sp.kind = kind;
+        sp.ours = ours;
+        sp.ball = V2(n.uniform(-6, 6), n.uniform(-10, 10));
+        const V2 a1(n.uniform(-6, 6), n.uniform(0, 8)), a2(n.uniform(-6, 6), n.uniform(0, 8));
+        if (!taker_aim_uses_assist(sp)) {
+          EXPECT_EQ(taker_aim(sp, fx.s, a1), taker_aim(sp, fx.s, a2));
+        }
+        for (Role r : kRoles) {
+          const auto p1 = set_play_pose(r, sp, fx.s, a1), p2 = set_play_pose(r, sp, fx.s, a2);
+          if (!set_play_pose_uses_assist(r, sp)) {
+            EXPECT_EQ(p1.pos, p2.pos) << to_string(r) << " " << to_string(kind) << " ours " << ours;
+            EXPECT_EQ(p1.heading, p2.heading);
+          } else if (p1.pos != p2.pos) {
+            ++used_and_mattered;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(used_and_mattered, 100);
+}
