@@ -293,21 +293,41 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
   const double x_max = f.half_width() - p.robot.radius;
   V2 best = current;
   double best_score = score(current) + kSpotKeepBonus;
-  const int n = static_cast<int>(std::floor(search / kSpotGridStep));
+  // The grid in the order of growing drift, so that a good spot is found early and the many
+  // that cannot beat it are skipped; the winner is the one the row-by-row scan would keep (the
+  // first of the best in that order: ties go to the lower scan index).
+  struct Candidate {
+    V2 q;
+    double drift;
+    int index;  // in the row-by-row scan
+  };
+  constexpr int kMaxCandidates = 41 * 41;
+  std::array<Candidate, kMaxCandidates> cand;
+  int m = 0;
+  const int n = std::min(static_cast<int>(std::floor(search / kSpotGridStep)), 20);
   for (int i = -n; i <= n; ++i) {
     for (int j = -n; j <= n; ++j) {
       const V2 q = nominal + kSpotGridStep * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      // A score is at most the clearance sought less the drift: skip what cannot win, and stop
-      // judging a lane once it cannot.
-      const double drift = kSpotDriftCost * (q - nominal).norm();
-      if (p.set_play.corner_lane_clearance - drift <= best_score) continue;
-      const double v = std::min(corner_lane_margin(s, sp, q, best_score + drift), p.set_play.corner_lane_clearance) - drift;
-      if (v > best_score) {
-        best_score = v;
-        best = q;
-      }
+      cand[m] = {q, kSpotDriftCost * (q - nominal).norm(), m};
+      ++m;
+    }
+  }
+  std::stable_sort(cand.begin(), cand.begin() + m,
+                   [](const Candidate& a, const Candidate& b) { return a.drift < b.drift; });
+  int best_index = -1;  // the current spot comes before the scan
+  for (int k = 0; k < m; ++k) {
+    const Candidate& c = cand[k];
+    // A score is at most the clearance sought less the drift: skip what cannot win, and stop
+    // judging a lane once it cannot.
+    const double bound = p.set_play.corner_lane_clearance - c.drift;
+    if (bound < best_score || (bound == best_score && c.index > best_index)) continue;
+    const double v = std::min(corner_lane_margin(s, sp, c.q, best_score + c.drift), p.set_play.corner_lane_clearance) - c.drift;
+    if (v > best_score || (v == best_score && c.index < best_index)) {
+      best_score = v;
+      best = c.q;
+      best_index = c.index;
     }
   }
   return best;

@@ -934,3 +934,44 @@ TEST(CornerPlayGeometry, OwnPoseLatencyRandom) {
     EXPECT_NEAR((wm.self_pos() - expected).norm(), 0.0, 1e-9) << k;
   }
 }
+
+// The search's pruning and order are a speed-up only: the definition — every grid point within
+// the search radius, in front of the goal area, on the field and outside the keep distance, row
+// by row, a point replacing the best only when strictly better, the current spot first with its
+// bonus — picks the same spot, over many random defences (a second method, no pruning).
+TEST(CornerPlayGeometry, BestCornerSpotIsTheFullScansChoice) {
+  test::Noise n(606);
+  int moved = 0;
+  for (int k = 0; k < 300; ++k) {
+    World w;
+    const SetPiece sp = our_corner(k % 2 ? 1.0 : -1.0);
+    const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
+    const int opponents = 1 + k % 5;
+    for (int o = 0; o < opponents; ++o) w.opponent(n.uniform(-3.0, 6.5) * (k % 2 ? 1.0 : -1.0), n.uniform(5.0, 10.5));
+    const V2 current = nominal + V2(n.uniform(-1, 1), n.uniform(-1, 1));
+    const SpotBounds b = spot_bounds(w);
+    const double clearance = w.p.set_play.corner_lane_clearance;
+    const auto score = [&](const V2& q) {
+      return std::min(corner_lane_margin(w.s, sp, q), clearance) - kSpotDriftCost * (q - nominal).norm();
+    };
+    V2 want = current;
+    double best = score(current) + kSpotKeepBonus;
+    const int steps = static_cast<int>(std::floor(w.p.set_play.corner_spot_search / kSpotGridStep));
+    for (int i = -steps; i <= steps; ++i)
+      for (int j = -steps; j <= steps; ++j) {
+        const V2 q = nominal + kSpotGridStep * V2(i, j);
+        if ((q - nominal).norm() > w.p.set_play.corner_spot_search || q.y() > b.y_max || std::abs(q.x()) > b.x_max ||
+            (q - sp.ball).norm() < b.keep)
+          continue;
+        const double v = score(q);
+        if (v > best) {
+          best = v;
+          want = q;
+        }
+      }
+    const V2 got = best_corner_spot(w.s, sp, nominal, current);
+    EXPECT_EQ(got, want) << "case " << k << ": " << got.transpose() << " vs " << want.transpose();
+    moved += got != current ? 1 : 0;
+  }
+  EXPECT_GT(moved, 30);
+}
