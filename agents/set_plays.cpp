@@ -135,11 +135,15 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
     }
     case Role::DefenderAssist:
     case Role::DefenderAssist2: {
+      const int k = role == Role::DefenderAssist ? 0 : 1;
+      if (!sp.ours) {
+        target = set_piece_mark_spot(s, sp, k);
+        break;
+      }
       Scene& g = scratch_scene(s);
       g.ball.valid = true;
       g.ball.pos = sp.ball;
-      const int k = role == Role::DefenderAssist ? 0 : 1;
-      target = sp.ours ? mark_spot(g, k) : set_piece_mark_spot(s, sp, k);
+      target = mark_spot(g, k);
       break;
     }
   }
