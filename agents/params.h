@@ -72,7 +72,7 @@ constexpr std::string_view to_string(CornerStrategy s) {
 // worldmodel 10 Hz, motion 1 kHz).
 struct RateParams {
   double worldmodel_hz = 0.0;  // team sharing
-  double strategy_hz = 0.0;    // roles, skill selector, actions, motion (capped by the match tick)
+  double strategy_hz = 0.0;    // worldmodel .. actions (capped by the match tick); motion runs every tick
   double evaluation_hz = 0.0;  // expensive evaluations: mu-fields, rankings (cached between)
 };
 

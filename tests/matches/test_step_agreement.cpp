@@ -1,6 +1,7 @@
-// Issue 6: the corner benchmark's outcome rates at the default step agree with a 1 ms step
-// within their 95% Wilson intervals (the step is a cost, not a result). Heavy: hundreds of
-// episodes at 1 ms; the ctest label is `heavy_tests` (tools/run test -LE heavy skips it).
+// Issue 6: the corner benchmark's outcome rates at the default step and strategy rate agree with
+// a 1 ms step and the full strategy rate within their 95% Wilson intervals (the step and the
+// rate are costs, not results). Heavy: hundreds of episodes at 1 ms; the ctest label is
+// `heavy_tests` (tools/run test -LE heavy skips it).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -22,17 +23,10 @@ std::map<std::string, std::map<std::string, int>> outcome_counts(const nlohmann:
   return counts;
 }
 
-TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStepAgreeWithAOneMillisecondStep) {
-  CornerRequest coarse;
-  coarse.config = Config::defaults();
-  coarse.episodes = kEpisodes;
-  coarse.threads = 0;
-  CornerRequest fine = coarse;
-  fine.config.set_value("sim.dt", kFineStep, "test");
-  ASSERT_GT(coarse.config.number("sim.dt"), kFineStep);
-  const auto a = outcome_counts(run_corners(coarse));
-  const auto b = outcome_counts(run_corners(fine));
-  // Every outcome of every strategy: the two 95% intervals overlap.
+// Every outcome of every strategy: the two 95% Wilson intervals overlap.
+void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::json& result_b, const char* what) {
+  const auto a = outcome_counts(result_a);
+  const auto b = outcome_counts(result_b);
   for (const auto& [strategy, by_outcome] : a) {
     for (const char* outcome : {"goal", "saved", "blocked", "intercepted", "out", "timeout"}) {
       const auto count = [&](const auto& m) {
@@ -43,9 +37,39 @@ TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStepAgreeWithAOneMillisecondSt
       };
       const Interval ia = wilson_interval(count(a), kEpisodes), ib = wilson_interval(count(b), kEpisodes);
       EXPECT_TRUE(ia.lo <= ib.hi && ib.lo <= ia.hi)
-          << strategy << " " << outcome << ": " << count(a) << " vs " << count(b) << " of " << kEpisodes;
+          << what << ": " << strategy << " " << outcome << ": " << count(a) << " vs " << count(b) << " of " << kEpisodes;
     }
   }
+}
+
+// The fine reference: a 1 ms step and the strategy at the thesis' 1 kHz (§2.2.1, §3.3).
+constexpr double kFullStrategyRate = 1000.0;  // Hz
+
+CornerRequest default_request() {
+  CornerRequest r;
+  r.config = Config::defaults();
+  r.episodes = kEpisodes;
+  r.threads = 0;
+  return r;
+}
+
+TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultsAgreeWithTheFineReference) {
+  const CornerRequest coarse = default_request();
+  CornerRequest fine = coarse;
+  fine.config.set_value("sim.dt", kFineStep, "test");
+  fine.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
+  ASSERT_GT(coarse.config.number("sim.dt"), kFineStep);
+  expect_outcome_rates_agree(run_corners(coarse), run_corners(fine), "default vs 1 ms step, 1 kHz strategy");
+}
+
+// The strategy rate alone (agents.rates.strategy_hz below the match tick, the motion layer at
+// every tick): the same corners at the default step with the strategy at every tick.
+TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStrategyRateAgreeWithTheFullRate) {
+  const CornerRequest coarse = default_request();
+  ASSERT_LT(coarse.config.number("agents.rates.strategy_hz"), 1.0 / coarse.config.number("sim.dt"));
+  CornerRequest full = coarse;
+  full.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
+  expect_outcome_rates_agree(run_corners(coarse), run_corners(full), "default vs strategy at every tick");
 }
 
 }  // namespace
