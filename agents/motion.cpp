@@ -1,6 +1,7 @@
 #include "agents/motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -78,9 +79,9 @@ V2 clip_with_ball(const V2& v, double forward, double sideways) {
 namespace {
 constexpr int kBrakePasses = 8;
 constexpr double kBrakeTolerance = 1e-9;  // m/s
-}  // namespace
 
-V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
+// The plain form, for more obstacles than brake_for_obstacles keeps limits for.
+V2 brake_for_obstacles_slow(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
                        double radius, double gap_kept, double amax) {
   // One cut can undo another (two robots more than 90 degrees apart): repeat the passes until
   // every limit holds; each cut only removes speed, so this settles.
@@ -112,6 +113,49 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
     const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
     if (out.dot(d / dist) > std::sqrt(2.0 * amax * room) + kBrakeTolerance) return V2::Zero();
   }
+  return out;
+}
+}  // namespace
+
+
+V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
+                       double radius, double gap_kept, double amax) {
+  // Each obstacle's direction and allowed closing speed do not depend on the velocity: computed
+  // once (the same operations, so the same values), then the passes only project.
+  struct Limit {
+    V2 u;
+    double allowed;
+  };
+  constexpr std::size_t kMaxLimits = 32;
+  std::array<Limit, kMaxLimits> limits;
+  std::size_t n = 0;
+  for (const strategy::Circle& c : obstacles) {
+    const V2 d = c.centre - self;
+    const double dist = d.norm();
+    if (dist <= 0.0) continue;
+    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s).
+    const double room = std::max(0.0, dist - c.radius - radius - gap_kept);
+    if (n == kMaxLimits) return brake_for_obstacles_slow(v, self, obstacles, radius, gap_kept, amax);
+    limits[n++] = {d / dist, std::sqrt(2.0 * amax * room)};
+  }
+  // One cut can undo another (two robots more than 90 degrees apart): repeat the passes until
+  // every limit holds; each cut only removes speed, so this settles.
+  V2 out = v;
+  for (int pass = 0; pass < kBrakePasses; ++pass) {
+    bool cut = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double closing = out.dot(limits[k].u);
+      if (closing <= 0.0) continue;
+      if (closing > limits[k].allowed + kBrakeTolerance) {
+        out -= (closing - limits[k].allowed) * limits[k].u;
+        cut = true;
+      }
+    }
+    if (!cut) return out;
+  }
+  // Still not settled (a wedge of obstacles): stopping satisfies every limit.
+  for (std::size_t k = 0; k < n; ++k)
+    if (out.dot(limits[k].u) > limits[k].allowed + kBrakeTolerance) return V2::Zero();
   return out;
 }
 
