@@ -136,13 +136,16 @@ Shard parse_shard(const std::string& text) {
   }
 }
 
-CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
+namespace {
+
+// One episode with the two teams already loaded (a batch loads them once, not per episode).
+CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy,
+                                         const TeamSpec& home_team, const TeamSpec& away) {
   CornerEpisode result;
   result.episode = episode;
   result.strategy = strategy;
   const CornerSituation sit = corner_situation(req.config, req.seed, episode);
-  TeamSpec home = load_team(req.home, req.config);
-  TeamSpec away = load_team(req.away, req.config);
+  TeamSpec home = home_team;
   // The situation's pusher / receiver spot is the home team's set-play spot for this episode.
   home.config.set_value("agents.set_play.corner_receiver_dist", sit.receiver_dist, "corner situation");
   home.config.set_value("agents.set_play.corner_receiver_x", sit.receiver_x, "corner situation");
@@ -244,6 +247,13 @@ CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerS
   return result;
 }
 
+}  // namespace
+
+CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
+  return play_loaded_corner_episode(req, episode, strategy, load_team(req.home, req.config),
+                                    load_team(req.away, req.config));
+}
+
 json corner_statistics(const json& episodes, const std::vector<std::string>& strategies) {
   json stats = json::object();
   std::map<std::string, std::map<int, bool>> success;  // strategy -> episode -> goal
@@ -301,8 +311,8 @@ json run_corners(const CornerRequest& req) {
   std::vector<std::string> names;
   for (auto s : req.strategies) names.emplace_back(agents::to_string(s));
   // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
-  load_team(req.home, req.config);
-  load_team(req.away, req.config);
+  const TeamSpec home = load_team(req.home, req.config);
+  const TeamSpec away = load_team(req.away, req.config);
   if (req.log_dir) std::filesystem::create_directories(*req.log_dir);
 
   std::vector<int> mine;  // this shard's episodes: k % N == K - 1
@@ -320,7 +330,7 @@ json run_corners(const CornerRequest& req) {
     const int k = mine[i / per];
     const CornerStrategy s = req.strategies[i % per];
     try {
-      results[i] = play_corner_episode(req, k, s);
+      results[i] = play_loaded_corner_episode(req, k, s, home, away);
     } catch (const std::exception& e) {
       results[i] = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
     }
