@@ -181,11 +181,30 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
     // The same for every candidate (computed once; the candidates are bit-identical).
     const double a0 = on_circle ? std::atan2(from_ball.y(), from_ball.x()) : 0.0;
     const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
+    // On the circle, each candidate's exact place needs a cosine and a sine. A running rotation
+    // gives it to within ~1e-14 m: a candidate that is taken by more than kSure there is taken
+    // exactly too, and only the others are computed exactly (the same candidates, the same
+    // choice).
+    constexpr double kSure = 1e-9;  // m
+    const double turn = step / keep;
+    const V2 step_rot(std::cos(turn), std::sin(turn));
+    std::array<V2, 2> approx{V2(std::cos(a0), std::sin(a0)), V2(std::cos(a0), std::sin(a0))};
+    const auto surely_taken = [&](const V2& q) {
+      if (std::abs(q.x()) > bounds.x() + kSure || std::abs(q.y()) > bounds.y() + kSure) return true;
+      for (std::size_t j = 0; j < i; ++j)
+        if ((targets[j] - q).norm() < separation - kSure) return true;
+      return false;
+    };
     for (int k = 1; k <= kSteps; ++k) {
       bool placed = false;
       for (const double side : {1.0, -1.0}) {
         V2 q;
         if (on_circle) {
+          // Rotate the running direction by one step towards this side.
+          V2& r = approx[side > 0.0 ? 0 : 1];
+          const double sy = side * step_rot.y();
+          r = V2(r.x() * step_rot.x() - r.y() * sy, r.x() * sy + r.y() * step_rot.x());
+          if (surely_taken(ball + keep * r)) continue;
           const double a = a0 + side * k * step / keep;
           q = ball + keep * V2(std::cos(a), std::sin(a));
         } else {

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "agents/set_plays.h"
 #include "matches/agent_params.h"
@@ -147,4 +149,67 @@ TEST(SetPlays, PosesThatDoNotUseTheAssistSpotIgnoreIt) {
     }
   }
   EXPECT_GT(used_and_mattered, 100);
+}
+
+// separate_targets' shortcut on the keep-distance circle (an approximate place first, the exact
+// one only when it may be free) changes nothing: the definition — the candidates in growing
+// steps, either side, each placed by its own cosine and sine — moves every target to the same
+// place, bit for bit, over many random crowded set plays (second method, no shortcut).
+TEST(SetPlays, SeparateTargetsIsTheCandidateScansChoice) {
+  test::Noise n(808);
+  const V2 bounds(6.7, 10.7);
+  int moved = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const V2 ball(n.uniform(-6.5, 6.5), n.uniform(-10.5, 10.5));
+    const double keep = n.uniform() < 0.5 ? 2.3 : 3.3;
+    const double separation = 0.7;
+    std::vector<V2> targets;
+    std::vector<char> movable;
+    for (int i = 0; i < 5; ++i) {
+      // Mostly on the keep circle near one another, some anywhere.
+      const double a = n.uniform(-0.6, 0.6) + (k % 7);
+      targets.push_back(n.uniform() < 0.8 ? V2(ball + keep * V2(std::cos(a), std::sin(a)))
+                                          : V2(n.uniform(-6.5, 6.5), n.uniform(-10.5, 10.5)));
+      movable.push_back(i > 0 && n.uniform() < 0.9);
+    }
+    std::vector<V2> want = targets;
+    for (std::size_t i = 1; i < want.size(); ++i) {
+      const auto free_at = [&](const V2& q) {
+        if (std::abs(q.x()) > bounds.x() || std::abs(q.y()) > bounds.y()) return false;
+        for (std::size_t j = 0; j < i; ++j)
+          if ((want[j] - q).norm() < separation) return false;
+        return true;
+      };
+      if (!movable[i] || free_at(want[i])) continue;
+      const V2 from_ball = want[i] - ball;
+      const bool on_circle = std::abs(from_ball.norm() - keep) < 0.5 * separation;
+      const double step = 0.1 * separation;
+      bool placed = false;
+      for (int s = 1; s <= 60 && !placed; ++s)
+        for (const double side : {1.0, -1.0}) {
+          V2 q;
+          if (on_circle) {
+            const double a = std::atan2(from_ball.y(), from_ball.x()) + side * s * step / keep;
+            q = ball + keep * V2(std::cos(a), std::sin(a));
+          } else {
+            const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
+            q = want[i] + side * s * step * V2(-dir.y(), dir.x());
+          }
+          if (free_at(q)) {
+            want[i] = q;
+            placed = true;
+            break;
+          }
+        }
+    }
+    std::array<bool, 5> mov{};
+    for (int i = 0; i < 5; ++i) mov[i] = movable[i] != 0;
+    std::vector<V2> got = targets;
+    separate_targets(got, mov, ball, keep, separation, bounds);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i], want[i]) << "case " << k << " target " << i;
+      moved += got[i] != targets[i] ? 1 : 0;
+    }
+  }
+  EXPECT_GT(moved, 500);
 }
