@@ -1,6 +1,6 @@
 // Seeded random streams of the engine (DESIGN §3 determinism): each stream derives from
 // (seed, episode, stream id) by a fixed splitmix64-style hash; the draws are our own
-// (uniform from the top 53 bits, Box-Muller normals), so they are the same on every libstdc++.
+// (uniform from the top 53 bits, polar-method normals), so they are the same on every libstdc++.
 #pragma once
 
 #include <cmath>
@@ -40,15 +40,30 @@ class RandomStream {
   }
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
-  // Standard normal by Box-Muller (one of the pair; simple and portable).
+  // Standard normal by Marsaglia's polar method (portable, no trigonometry): a point drawn
+  // uniformly in the unit disc gives two independent normals, one now and one at the next call
+  // (the vision noise draws some twenty per frame: one logarithm and square root per pair).
   double normal() {
-    const double u1 = 1.0 - uniform();  // (0, 1]
-    const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u = 0.0, v = 0.0, s = 0.0;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * f;
+    has_spare_ = true;
+    return u * f;
   }
 
  private:
   std::uint64_t state_;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
 };
 
 }  // namespace mslsim::engine
