@@ -1,8 +1,10 @@
 #include "agents/motion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace mslsim::agents {
 
@@ -78,45 +80,58 @@ V2 clip_with_ball(const V2& v, double forward, double sideways) {
 namespace {
 constexpr int kBrakePasses = 8;
 constexpr double kBrakeTolerance = 1e-9;  // m/s
-}  // namespace
 
-V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
-                       double radius, double gap_kept, double amax, std::span<const V2> velocities) {
-  // How fast `out` may run towards obstacle k (v^2 = 2 a s on the room left, on top of the speed
-  // at which the obstacle moves away; never towards one that closes in by itself).
-  const auto limit = [&](std::size_t k, const V2& u, double dist) {
-    const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
-    const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
-    return std::max(0.0, std::sqrt(2.0 * amax * room) + receding);
-  };
+// One obstacle's direction and the closing speed allowed towards it.
+struct BrakeLimit {
+  V2 u;
+  double allowed;
+};
+
+V2 brake_with_limits(const V2& v, std::span<const BrakeLimit> limits) {
   // One cut can undo another (two robots more than 90 degrees apart): repeat the passes until
   // every limit holds; each cut only removes speed, so this settles.
   V2 out = v;
   for (int pass = 0; pass < kBrakePasses; ++pass) {
     bool cut = false;
-    for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      const V2 d = obstacles[k].centre - self;
-      const double dist = d.norm();
-      if (dist <= 0.0) continue;
-      const V2 u = d / dist;
-      const double closing = out.dot(u);
+    for (const BrakeLimit& l : limits) {
+      const double closing = out.dot(l.u);
       if (closing <= 0.0) continue;
-      const double allowed = limit(k, u, dist);
-      if (closing > allowed + kBrakeTolerance) {
-        out -= (closing - allowed) * u;
+      if (closing > l.allowed + kBrakeTolerance) {
+        out -= (closing - l.allowed) * l.u;
         cut = true;
       }
     }
     if (!cut) return out;
   }
   // Still not settled (a wedge of obstacles): stopping satisfies every limit.
+  for (const BrakeLimit& l : limits)
+    if (out.dot(l.u) > l.allowed + kBrakeTolerance) return V2::Zero();
+  return out;
+}
+}  // namespace
+
+V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
+                       double radius, double gap_kept, double amax, std::span<const V2> velocities) {
+  // Each obstacle's direction and allowed closing speed do not depend on the velocity: computed
+  // once, then the passes only project (no allocation for a team's worth of obstacles).
+  constexpr std::size_t kInlineLimits = 32;
+  std::array<BrakeLimit, kInlineLimits> inline_limits;
+  std::vector<BrakeLimit> many;
+  if (obstacles.size() > kInlineLimits) many.resize(obstacles.size());
+  const std::span<BrakeLimit> store = many.empty() ? std::span<BrakeLimit>(inline_limits) : std::span<BrakeLimit>(many);
+  std::size_t n = 0;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const V2 d = obstacles[k].centre - self;
     const double dist = d.norm();
     if (dist <= 0.0) continue;
-    if (out.dot(d / dist) > limit(k, d / dist, dist) + kBrakeTolerance) return V2::Zero();
+    const V2 u = d / dist;
+    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s), on top of the
+    // speed at which the obstacle moves away; never towards one that closes in by itself.
+    const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
+    const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
+    store[n++] = {u, std::max(0.0, std::sqrt(2.0 * amax * room) + receding)};
   }
-  return out;
+  return brake_with_limits(v, std::span<const BrakeLimit>(store.data(), n));
 }
 
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,

@@ -45,6 +45,19 @@ V2 taker_aim(const SetPiece& sp, const Scene& s, const V2& assist) {
   return assist;
 }
 
+bool taker_aim_uses_assist(const SetPiece& sp) {
+  return sp.kind != RefboxCommandKind::Corner && sp.kind != RefboxCommandKind::Penalty;
+}
+
+bool set_play_pose_uses_assist(Role role, const SetPiece& sp) {
+  switch (role) {
+    case Role::AttackerMain: return sp.ours && sp.kind != RefboxCommandKind::DropBall && taker_aim_uses_assist(sp);
+    case Role::AttackerAssist:
+      return !(sp.ours && sp.kind == RefboxCommandKind::Corner) && sp.kind != RefboxCommandKind::Kickoff;
+    default: return false;
+  }
+}
+
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p) {
   const V2 d = aim - ball;
   const V2 dir = d.norm() > 0.0 ? V2(d.normalized()) : V2(0.0, 1.0);
@@ -122,11 +135,15 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
     }
     case Role::DefenderAssist:
     case Role::DefenderAssist2: {
+      const int k = role == Role::DefenderAssist ? 0 : 1;
+      if (!sp.ours) {
+        target = set_piece_mark_spot(s, sp, k);
+        break;
+      }
       Scene& g = scratch_scene(s);
       g.ball.valid = true;
       g.ball.pos = sp.ball;
-      const int k = role == Role::DefenderAssist ? 0 : 1;
-      target = sp.ours ? mark_spot(g, k) : set_piece_mark_spot(s, sp, k);
+      target = mark_spot(g, k);
       break;
     }
   }
@@ -161,15 +178,36 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
     const V2 from_ball = targets[i] - ball;
     const bool on_circle = std::abs(from_ball.norm() - keep) < 0.5 * separation;
     const double step = 0.1 * separation;
+    // The same for every candidate (computed once; the candidates are bit-identical).
+    const double a0 = on_circle ? std::atan2(from_ball.y(), from_ball.x()) : 0.0;
+    const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
+    // On the circle, each candidate's exact place needs a cosine and a sine. A running rotation
+    // gives it to within ~1e-14 m: a candidate that is taken by more than kSure there is taken
+    // exactly too, and only the others are computed exactly (the same candidates, the same
+    // choice).
+    constexpr double kSure = 1e-9;  // m
+    const double turn = step / keep;
+    const V2 step_rot(std::cos(turn), std::sin(turn));
+    std::array<V2, 2> approx{V2(std::cos(a0), std::sin(a0)), V2(std::cos(a0), std::sin(a0))};
+    const auto surely_taken = [&](const V2& q) {
+      if (std::abs(q.x()) > bounds.x() + kSure || std::abs(q.y()) > bounds.y() + kSure) return true;
+      for (std::size_t j = 0; j < i; ++j)
+        if ((targets[j] - q).norm() < separation - kSure) return true;
+      return false;
+    };
     for (int k = 1; k <= kSteps; ++k) {
       bool placed = false;
       for (const double side : {1.0, -1.0}) {
         V2 q;
         if (on_circle) {
-          const double a = std::atan2(from_ball.y(), from_ball.x()) + side * k * step / keep;
+          // Rotate the running direction by one step towards this side.
+          V2& r = approx[side > 0.0 ? 0 : 1];
+          const double sy = side * step_rot.y();
+          r = V2(r.x() * step_rot.x() - r.y() * sy, r.x() * sy + r.y() * step_rot.x());
+          if (surely_taken(ball + keep * r)) continue;
+          const double a = a0 + side * k * step / keep;
           q = ball + keep * V2(std::cos(a), std::sin(a));
         } else {
-          const V2 dir = from_ball.norm() > 0.0 ? V2(from_ball.normalized()) : V2(1.0, 0.0);
           q = targets[i] + side * k * step * V2(-dir.y(), dir.x());
         }
         if (free_at(q, i)) {
@@ -205,31 +243,52 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
   };
   const auto margin_at = [&](const strategy::Circle& o, double u) { return gap_at(o, u) - reach_at(u); };
   const double most_reach = reach_at(1.0);
-  for (const strategy::Circle& o : opponents) {
+  // First every opponent's nearest point (cheap), so that the least is low before the costly
+  // search along the lane starts and prunes more of it.
+  constexpr std::size_t kMaxOpponents = 16;
+  std::array<double, kMaxOpponents> nearest_gap{};
+  const std::size_t n = std::min(opponents.size(), kMaxOpponents);
+  for (std::size_t k = 0; k < opponents.size(); ++k) {
+    const strategy::Circle& o = opponents[k];
     const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
     const double gap_nearest = gap_at(o, nearest);
+    if (k < n) nearest_gap[k] = gap_nearest;
     least = std::min(least, gap_nearest - reach_at(nearest));
     if (least < stop_below) return least;
+  }
+  for (std::size_t k = 0; k < opponents.size(); ++k) {
+    const strategy::Circle& o = opponents[k];
+    double gap_nearest = 0.0;
+    if (k < n) {
+      gap_nearest = nearest_gap[k];
+    } else {
+      const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+      gap_nearest = gap_at(o, nearest);
+    }
     // No point of the lane can be worse than its nearest gap less the most reach: skip it.
     if (gap_nearest - most_reach >= least) continue;
     int best = 0;
     double best_value = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= kLaneSamples; ++k) {
-      const double v = margin_at(o, static_cast<double>(k) / kLaneSamples);
+    for (int k2 = 0; k2 <= kLaneSamples; ++k2) {
+      const double v = margin_at(o, static_cast<double>(k2) / kLaneSamples);
       if (v < best_value) {
         best_value = v;
-        best = k;
+        best = k2;
       }
     }
-    // Refined between the best sample's neighbours (golden section: smooth there).
+    // Refined between the best sample's neighbours (golden section: smooth there) ...
     double lo = std::max(0.0, (best - 1.0) / kLaneSamples), hi = std::min(1.0, (best + 1.0) / kLaneSamples);
+    least = std::min(least, best_value);
+    if (least < stop_below) return least;
+    // ... unless no point there can be worse than the nearest gap less the reach at its end.
+    if (gap_nearest - reach_at(hi) >= least) continue;
     constexpr double kGolden = 0.6180339887498949;
     for (int it = 0; it < kLaneRefinements; ++it) {
       const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
       if (margin_at(o, a) < margin_at(o, b)) hi = b;
       else lo = a;
     }
-    least = std::min({least, best_value, margin_at(o, 0.5 * (lo + hi))});
+    least = std::min(least, margin_at(o, 0.5 * (lo + hi)));
     if (least < stop_below) return least;
   }
   return least;
@@ -257,21 +316,41 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
   const double x_max = f.half_width() - p.robot.radius;
   V2 best = current;
   double best_score = score(current) + kSpotKeepBonus;
-  const int n = static_cast<int>(std::floor(search / kSpotGridStep));
+  // The grid in the order of growing drift, so that a good spot is found early and the many
+  // that cannot beat it are skipped; the winner is the one the row-by-row scan would keep (the
+  // first of the best in that order: ties go to the lower scan index).
+  struct Candidate {
+    V2 q;
+    double drift;
+    int index;  // in the row-by-row scan
+  };
+  constexpr int kMaxCandidates = 41 * 41;
+  std::array<Candidate, kMaxCandidates> cand;
+  int m = 0;
+  const int n = std::min(static_cast<int>(std::floor(search / kSpotGridStep)), 20);
   for (int i = -n; i <= n; ++i) {
     for (int j = -n; j <= n; ++j) {
       const V2 q = nominal + kSpotGridStep * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      // A score is at most the clearance sought less the drift: skip what cannot win, and stop
-      // judging a lane once it cannot.
-      const double drift = kSpotDriftCost * (q - nominal).norm();
-      if (p.set_play.corner_lane_clearance - drift <= best_score) continue;
-      const double v = std::min(corner_lane_margin(s, sp, q, best_score + drift), p.set_play.corner_lane_clearance) - drift;
-      if (v > best_score) {
-        best_score = v;
-        best = q;
-      }
+      cand[m] = {q, kSpotDriftCost * (q - nominal).norm(), m};
+      ++m;
+    }
+  }
+  std::stable_sort(cand.begin(), cand.begin() + m,
+                   [](const Candidate& a, const Candidate& b) { return a.drift < b.drift; });
+  int best_index = -1;  // the current spot comes before the scan
+  for (int k = 0; k < m; ++k) {
+    const Candidate& c = cand[k];
+    // A score is at most the clearance sought less the drift: skip what cannot win, and stop
+    // judging a lane once it cannot.
+    const double bound = p.set_play.corner_lane_clearance - c.drift;
+    if (bound < best_score || (bound == best_score && c.index > best_index)) continue;
+    const double v = std::min(corner_lane_margin(s, sp, c.q, best_score + c.drift), p.set_play.corner_lane_clearance) - c.drift;
+    if (v > best_score || (v == best_score && c.index < best_index)) {
+      best_score = v;
+      best = c.q;
+      best_index = c.index;
     }
   }
   return best;
