@@ -35,6 +35,14 @@ inline std::array<strategy::PushSurface, kPushSurfaceCount> push_surfaces() {
   return out;
 }
 
+// Half the length of push surface k (its centre is the planned contact; the ball may land this
+// far along it before the vertex region turns the normal).
+inline double push_surface_half_length(int k) {
+  const auto& a = kHousing[k + 2];
+  const auto& b = kHousing[(k + 3) % 10];
+  return 0.5 * std::hypot(b[0] - a[0], b[1] - a[1]);
+}
+
 // The same, as the vector strategy::PushSituation takes (built once).
 inline const std::vector<strategy::PushSurface>& push_surfaces_vector() {
   static const std::vector<strategy::PushSurface> list = [] {

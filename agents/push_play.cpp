@@ -15,12 +15,22 @@ namespace {
 // the crossing by bisection, so this only has to be finer than the robot's reaction.
 constexpr double kInterceptScanStep = 0.02;  // s
 
+// Push surfaces whose lengths differ by less than this are equally wide (the housing's
+// mirrored faces differ by rounding only).
+constexpr double kSameWidth = 1e-3;  // m
+
 strategy::ImpactModel impact_model(const AgentParams& p) {
   return p.model.impact == ImpactBelief::Rigid ? strategy::ImpactModel::Rigid
                                                 : strategy::ImpactModel::Thesis;
 }
 
 double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+
+// Shortest time from rest to rest over `dist` at `vmax` and `amax` (the trapezoidal profile).
+double rest_to_rest_time(double dist, double vmax, double amax) {
+  if (dist <= vmax * vmax / amax) return 2.0 * std::sqrt(dist / amax);
+  return dist / vmax + vmax / amax;
+}
 
 }  // namespace
 
@@ -44,6 +54,31 @@ SurfacePose best_surface(const V2& poi, double phi_s, double heading, double bal
     }
   }
   return best;
+}
+
+SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
+  SurfacePose best;
+  double widest = -1.0, least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kPushSurfaceCount; ++i) {
+    const SurfacePose sp = surface_pose(i, poi, phi_s, ball_radius);
+    const double half = push_surface_half_length(i);
+    const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
+    if (half > widest + kSameWidth || (half > widest - kSameWidth && turn < least)) {
+      widest = std::max(widest, half);
+      least = turn;
+      best = sp;
+    }
+  }
+  return best;
+}
+
+SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
+                           double ball_radius) {
+  const strategy::PushSolution st =
+      strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
+  const double phi = st.feasible ? st.phi_s : 0.0;
+  if (task.surface < 0) task.surface = widest_surface(task.planned_poi, phi, heading, ball_radius).surface;
+  return surface_pose(task.surface, task.planned_poi, phi, ball_radius);
 }
 
 namespace {
@@ -73,7 +108,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
   const double d_ball = (s.ball.pos - s.self.pos).norm();
   if (d_ball < threshold) task.was_close = true;
   if (task.was_close) {
-    step.action = ActionKind::PushDynamic;
+    step.action = task.static_push ? ActionKind::PushStatic : ActionKind::PushDynamic;
     step.goal.target = s.self.pos;
     step.goal.heading = s.self.theta;
     if (d_ball > threshold) {
@@ -83,9 +118,11 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
     return step;
   }
 
-  // The POI: where the ball's path crosses the line from the pusher to the target.
+  // The POI: where the ball's path crosses the planned line from the pusher's spot through the
+  // planned POI to the target (§3.3.1.1). The line stays where it was planned: drawn from the
+  // moving robot's centre, the POI would move whenever the robot does.
   const double speed = s.ball.vel.norm();
-  const V2 to_target = task.target - s.self.pos;
+  const V2 to_target = task.target - task.planned_poi;
   if (speed <= 0.0 || to_target.norm() <= 0.0) {
     step.status = PushStatus::Aborted;
     step.reason = "ball_stopped";
@@ -94,12 +131,14 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
   const V2 u = s.ball.vel / speed;
   const V2 w = to_target.normalized();
   const double denom = u.x() * w.y() - u.y() * w.x();
-  const V2 rel = s.self.pos - s.ball.pos;
-  // ball + a u = self + b w  ->  a = cross(rel, w) / cross(u, w)
+  const V2 rel = task.planned_poi - s.ball.pos;
+  // ball + a u = planned_poi + b w  ->  a = cross(rel, w) / cross(u, w)
   const double a = denom != 0.0 ? (rel.x() * w.y() - rel.y() * w.x()) / denom : -1.0;
   const double b = denom != 0.0 ? (rel.x() * u.y() - rel.y() * u.x()) / denom : 0.0;
-  // Condition 2: no crossing ahead of the ball (it moved past the POI), or it stops before.
-  if (a <= 0.0 || b < -p.robot.radius) {
+  // Condition 2: no crossing ahead of the ball (it moved past the POI), or one behind the
+  // pusher's spot, or it stops before.
+  const double spot_along = (task.spot - task.planned_poi).dot(w);
+  if (a <= 0.0 || b < spot_along - p.robot.radius) {
     step.status = PushStatus::Aborted;
     step.reason = "ball_past_poi";
     return step;
@@ -164,7 +203,21 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
     }
   }
 
-  // Velocity limiting (4.16): reach the POI pose when the ball does, target projected behind.
+  // Static push (§3.2): a pose the robot can reach and stop in before the ball does is waited
+  // for standing, pre-oriented for the ball's current path; once chosen, it stays a static push
+  // (a robot slowing into the pose would otherwise switch to a dynamic push at the last moment).
+  const double dist_static = (sp.pose.pos - s.self.pos).norm();
+  if (task.static_push || dist_static <= p.motion.arrive_tolerance ||
+      rest_to_rest_time(dist_static, p.robot.max_speed, p.robot.max_accel) <= t_bp) {
+    task.static_push = true;
+    step.action = ActionKind::PushStatic;
+    step.goal.target = sp.pose.pos;
+    step.goal.heading = sp.pose.heading;
+    return step;
+  }
+
+  // Dynamic push, velocity limiting (4.16): reach the POI pose when the ball does, target
+  // projected behind.
   strategy::VelocityLimit vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
   if (vl.speed > 0.0) {
     strategy::PushAngleRequest req;
@@ -181,16 +234,10 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
       vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
     }
   }
-  const double dist = (sp.pose.pos - s.self.pos).norm();
   step.goal.heading = sp.pose.heading;
-  if (dist <= p.motion.arrive_tolerance) {
-    step.action = ActionKind::PushStatic;  // waiting at the POI: the ball comes to the robot
-    step.goal.target = sp.pose.pos;
-  } else {
-    step.action = ActionKind::PushDynamic;
-    step.goal.velocity_mode = true;
-    step.goal.velocity = vl.velocity;
-  }
+  step.action = ActionKind::PushDynamic;
+  step.goal.velocity_mode = true;
+  step.goal.velocity = vl.velocity;
   return step;
 }
 
@@ -208,9 +255,21 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   // The kick is commanded before the ball leaves: until it is seen rolling, keep waiting.
   // Its direction must be known too: a freshly kicked ball's velocity is a few noisy frames old,
   // and the conditions below would abort on a wrong one.
-  if (task.shot && !task.moving_seen) {
-    if (s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel_sigma <= p.push.track_vel_sigma)
-      task.moving_seen = true;
+  const bool tracked = s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel_sigma <= p.push.track_vel_sigma;
+  if (task.shot && tracked && !task.was_close) {
+    task.moving_seen = true;
+    task.last_track = s.ball_motion();
+    task.t_last_track = s.t;
+  }
+  // Tracked once, then lost before the push (a filter restart on a noisy frame, the ball out of
+  // sight): go on with the last good track, not with a ball that seems to stand still.
+  if (task.moving_seen && !tracked && !task.was_close) {
+    Scene held = s;
+    const strategy::BallMotion now = strategy::predict_ball(task.last_track, s.t - task.t_last_track, s.ball_belief());
+    held.ball.valid = true;
+    held.ball.pos = now.pos;
+    held.ball.vel = now.vel;
+    return pusher_track(held, task, intercepted);
   }
   // Kicked, not yet tracked: the team knows the planned pass (shooter, POI, kick speed and
   // time), so the pusher starts on the predicted ball instead of standing a latency late.
@@ -227,14 +286,11 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
     return pusher_track(planned, task, intercepted);
   }
   if (!task.shot || !task.moving_seen) {
-    // §3.2 pre-orienting: the static-push orientation for the planned pass, at the spot.
-    const strategy::PushSolution st =
-        strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
-    const double phi = st.feasible ? st.phi_s : 0.0;
-    if (task.surface < 0) task.surface = best_surface(task.planned_poi, phi, s.self.theta, r_ball).surface;
-    const SurfacePose sp = surface_pose(task.surface, task.planned_poi, phi, r_ball);
+    // §3.2 pre-orienting: the static-push orientation for the planned pass, in the pose (3.28)
+    // whose surface meets the planned POI, so that a pass on its plan is pushed standing still.
+    const SurfacePose sp = preorient_pose(task, s.self.theta, coeffs, r_ball);
     step.action = ActionKind::PreOrient;
-    step.goal.target = task.spot;
+    step.goal.target = sp.pose.pos;
     step.goal.heading = sp.pose.heading;
     step.goal.avoid_obstacles = true;
     step.poi = task.planned_poi;

@@ -18,13 +18,16 @@ struct PushTask {
   V2 target = V2::Zero();       // where the pushed ball should go (team frame)
   V2 planned_poi = V2::Zero();  // the shooter's POI
   V2 shooter = V2::Zero();      // where the pass comes from
-  V2 spot = V2::Zero();         // the pre-orientation location (§3.2)
+  V2 spot = V2::Zero();         // the pusher's fixed spot: the POI line runs from it to the target
   int shooter_id = 0;
   bool shot = false;            // the pass is on its way
   int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
   bool was_close = false;       // finished condition 4: the ball came within the threshold
   bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
   bool forced = false;          // the push must be tried (corner benchmark): no abort on cond. 3
+  bool static_push = false;     // committed to waiting in the pose (static push, §3.2)
+  strategy::BallMotion last_track;  // the last reliable sight of the pass (worldmodel) ...
+  double t_last_track = 0.0;         // ... and when
   double t_kick = 0.0;          // when the pass was kicked ...
   double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
 };
@@ -55,6 +58,16 @@ struct SurfacePose {
 };
 SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius);
 SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_radius);
+
+// The surface with the most room for a POI error (the widest face; of equally wide ones the
+// least rotation from `heading`), for a push prepared in advance.
+SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double ball_radius);
+
+// §3.2 pre-orienting: the static push for the planned pass (shooter -> planned POI -> target)
+// and the pose (3.28) that meets the planned POI with the task's surface (chosen now, the
+// widest, if none is yet: there is time to turn before the pass).
+SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
+                           double ball_radius);
 
 // The receiver of a flat pass (ball handling): face the ball, then move onto its path with
 // the mouth towards it (§1.2: little speed across the ball's path).

@@ -585,8 +585,31 @@ struct TeamAgent::Impl {
     const V2 dir = (task.target - goal.target).normalized();
     task.planned_poi = goal.target + dir * planned_poi_distance(p.push);
     const PushStep st = pusher_step(s, task, false);
+    goal.target = st.goal.target;  // the push pose (3.28) for the planned POI
     goal.heading = st.goal.heading;
     return true;
+  }
+
+  // Where the line to the target of a push to `m` starts: the pusher's fixed spot (its corner
+  // spot, or the spot of a push already planned), not where the pre-orienting robot stands, so
+  // that the POI the shooter aims at stays where the pusher waits for it.
+  RobotTrack push_anchor(const RobotTrack& m) const {
+    RobotTrack a = m;
+    if (plan.kind == TeamPlan::Kind::Push && plan.receiver == m.id) {
+      a.pos = plan.push.spot;
+    } else if (set_piece.ours && set_piece.kind == RefboxCommandKind::Corner && m.id >= 1 &&
+               roles.roles()[m.id - 1] == Role::AttackerAssist && phase != Phase::Play) {
+      a.pos = set_pose[m.id - 1].pos;
+    }
+    return a;
+  }
+
+  // A push pass leaves along the heading the robot has when the kicker fires; a turning robot's
+  // pose is a latency old and extrapolated, so the pass waits for a settled, tight aim.
+  bool push_pass_aimed(int id, const Scene& s, const V2& poi) const {
+    const V2 from = s.self.has_ball || !s.ball.valid ? s.self.pos : s.ball.pos;
+    const double err = std::abs(wrap_angle(heading_to(from, poi) - s.self.theta));
+    return err <= p.kick.push_aim_tolerance && std::abs(wm[id - 1].self_omega()) <= p.kick.push_aim_omega;
   }
 
   // The kicker's "is it gone?" test: the ball moving away from the robot.
@@ -720,11 +743,12 @@ struct TeamAgent::Impl {
       return;
     }
     const RobotTrack& m = s.mates[mate - 1];
+    const RobotTrack anchor = push_anchor(m);
     const V2 from = s.ball.valid ? s.ball.pos : set_piece.ball;
     // The rankings at the evaluation rate, like the attacker main's (12 push rankings a tick
     // were a fifth of a corner episode's cost).
     if (evaluate_now || !taker_eval_valid || taker_eval_mate != mate) {
-      taker_push = plan_push(s, from, id, m, false);
+      taker_push = plan_push(s, from, id, anchor, false);
       taker_pass = pass_ranking(s, from, m);
       taker_push_soft = soft_push_ranking(taker_push.ranking);
       taker_pass_soft = soft_pass_ranking(s, from, m);
@@ -762,18 +786,19 @@ struct TeamAgent::Impl {
       // The pusher's POI: the push mu-field's, or (forced, nothing ranked) the middle of the range.
       V2 poi = push.poi, target = push.target;
       if (!push.found) {
-        target = push_target(s, m.pos);
-        poi = m.pos + (target - m.pos).normalized() * planned_poi_distance(p.push);
+        target = push_target(s, anchor.pos);
+        poi = anchor.pos + (target - anchor.pos).normalized() * planned_poi_distance(p.push);
       }
-      const bool ready = pusher_ready(mate, from, poi, target) ||
-                         t - t_start >= p.push.ready_timeout;
       const bool hard_ok = !push.found || push.ranking.failed == strategy::PushHardCondition::None;
-      if (plan.kind != TeamPlan::Kind::Push) start_push_plan(id, mate, from, poi, target);
+      if (plan.kind != TeamPlan::Kind::Push) start_push_plan(id, mate, from, poi, target, anchor.pos);
       plan.push.planned_poi = poi;
       plan.push.target = target;
+      const bool ready = pusher_ready(mate, from, poi, target) ||
+                         t - t_start >= p.push.ready_timeout;
       const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf,
                                           p.kick.pass_speed_min, p.kick.pass_speed_max);
       aim_and_kick(s, poi, speed, 0.0, goal);
+      if (goal.kick && !push_pass_aimed(id, s, poi)) goal.kick = false;
       if (!(ready && (hard_ok || corner_strategy == CornerStrategy::Push || t - t_start >= p.push.ready_timeout))) goal.kick = false;
       action = ActionKind::PassForPush;
     } else {
@@ -804,16 +829,22 @@ struct TeamAgent::Impl {
     kick_goal = goal;
   }
 
+  // §3.2: the pusher stands pre-oriented in the push pose for the planned POI, slow enough.
   bool pusher_ready(int mate, const V2& from, const V2& poi, const V2& target) {
     const Scene& ms = scene[mate - 1];
     const strategy::PushSolution st = strategy::solve_static_push(poi - from, target - poi, {p.model.e_n, p.model.e_t});
     if (!st.feasible) return false;
-    const SurfacePose sp = best_surface(poi, st.phi_s, ms.self.theta, p.robot.ball_radius);
+    PushTask task = plan.push;
+    task.shooter = from;
+    task.planned_poi = poi;
+    task.target = target;
+    const SurfacePose sp = preorient_pose(task, ms.self.theta, {p.model.e_n, p.model.e_t}, p.robot.ball_radius);
     return std::abs(wrap_angle(sp.pose.heading - ms.self.theta)) <= p.push.ready_angle &&
+           (sp.pose.pos - ms.self.pos).norm() <= p.push.ready_dist &&
            ms.self.vel.norm() <= p.push.max_pusher_speed;
   }
 
-  void start_push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target) {
+  void start_push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target, const V2& spot) {
     plan = {};
     plan.kind = TeamPlan::Kind::Push;
     plan.passer = passer;
@@ -822,7 +853,7 @@ struct TeamAgent::Impl {
     plan.push.shooter_id = passer;
     plan.push.planned_poi = poi;
     plan.push.target = target;
-    plan.push.spot = scene[receiver - 1].self.pos;
+    plan.push.spot = spot;
     plan.push.forced = phase != Phase::Play && set_piece.ours && set_piece.kind == RefboxCommandKind::Corner &&
                        corner_strategy == CornerStrategy::Push;
     plan.spot = plan.push.spot;
@@ -1005,7 +1036,7 @@ struct TeamAgent::Impl {
       best_push_mate = 0;
       for (const RobotTrack& m : s.mates) {
         if (!m.valid || m.id == id || m.id == p.roles.goalkeeper_id) continue;
-        const PushPlan pp = plan_push(s, s.self.pos, id, m, false);
+        const PushPlan pp = plan_push(s, s.self.pos, id, push_anchor(m), false);
         if (pp.found && pp.ranking.value > best_push) {
           best_push = pp.ranking.value;
           best_push_mate = m.id;
@@ -1060,12 +1091,13 @@ struct TeamAgent::Impl {
         const int mate = best_push_mate;
         if (mate == 0) break;
         if (plan.kind != TeamPlan::Kind::Push || plan.receiver != mate)
-          start_push_plan(id, mate, s.self.pos, cached_push.poi, cached_push.target);
+          start_push_plan(id, mate, s.self.pos, cached_push.poi, cached_push.target, push_anchor(s.mates[mate - 1]).pos);
         plan.push.planned_poi = cached_push.poi;
         plan.push.target = cached_push.target;
         const double speed = kick_speed_for((cached_push.poi - s.self.pos).norm(), p.push.arrival_speed, s.bdf,
                                             p.kick.pass_speed_min, p.kick.pass_speed_max);
         aim_and_kick(s, cached_push.poi, speed, 0.0, goal);
+        if (goal.kick && !push_pass_aimed(id, s, cached_push.poi)) goal.kick = false;
         if (!pusher_ready(mate, s.self.pos, cached_push.poi, cached_push.target)) goal.kick = false;
         action = ActionKind::PassForPush;
         break;

@@ -102,6 +102,8 @@ agents::AgentParams agent_params(const Config& c) {
   p.kick.lob_speed = c.number("agents.kick.lob_speed");
   p.kick.lob_angle = c.number("agents.kick.lob_angle");
   p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
+  p.kick.push_aim_tolerance = c.number("agents.kick.push_aim_tolerance");
+  p.kick.push_aim_omega = c.number("agents.kick.push_aim_omega");
   p.kick.detect_speed = c.number("agents.kick.detect_speed");
   p.kick.reach = c.number("agents.kick.reach");
   p.kick.approach_dist = c.number("agents.kick.approach_dist");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -29,7 +30,23 @@ constexpr double kShotSeenSpeed = 0.5;  // m/s
 struct Trial {
   enum class Result { Kept, Discarded, Missed } result = Result::Missed;
   double offset = 0.0;  // |x where the ball crossed the goal line - target x|, m
+  double goal_line_x = 0.0;  // signed x of the crossing (kept trials)
+  double along = 0.0;   // where the pass crossed the pusher-target line, m from the pusher
+  // The pusher's first impact (what the push did): the action it ran, its motion, the ball.
+  bool impact = false;
+  std::string action;
+  int face = -1;
+  double robot_x = 0.0, robot_y = 0.0, heading = 0.0, want_heading = 0.0;
+  double robot_speed = 0.0, omega = 0.0, surface_speed = 0.0;
+  Vec2 v_before, v_after;
+  double out_error = 0.0;  // angle from the ball's outgoing velocity to the target, rad (signed)
+  double face_offset = 0.0;  // ball centre along the face hit, from the face's centre, m
+  double face_half = 0.0;    // half the face's length, m
 };
+
+const char* result_name(Trial::Result r) {
+  return r == Trial::Result::Kept ? "kept" : r == Trial::Result::Discarded ? "discarded" : "missed";
+}
 
 Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial, int situation_index) {
   TeamSpec home = load_team(req.team, req.config);
@@ -68,9 +85,41 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
   while (loop.time() < cap) {
     loop.tick();
     const auto& b = loop.world().state().ball;
-    for (const auto& e : loop.engine_events())
-      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick)
+    for (const auto& e : loop.engine_events()) {
+      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick) {
         kicked = true;
+      }
+      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && !t.impact) {
+        t.impact = true;
+        const auto& r = loop.world().robot(Team::Home, 5);
+        const agents::RobotStatus st = loop.team(Team::Home).status(5);
+        t.action = std::string(agents::to_string(st.action));
+        t.face = e.face;
+        t.robot_x = r.x;
+        t.robot_y = r.y;
+        t.heading = r.theta;
+        t.want_heading = st.target_heading;
+        t.robot_speed = std::hypot(r.vx, r.vy);
+        t.omega = r.omega;
+        t.surface_speed = std::hypot(e.v_surface.x, e.v_surface.y);
+        t.v_before = e.v_before;
+        t.v_after = e.v_after;
+        const double aim = std::atan2(target.y - e.y, target.x - e.x);
+        {
+          // The ball centre in the robot frame, along the face from its centre.
+          const double c = std::cos(r.theta), sn = std::sin(r.theta);
+          const double bx = c * (e.x - r.x) + sn * (e.y - r.y), by = -sn * (e.x - r.x) + c * (e.y - r.y);
+          if (e.face >= 0) {
+            const Vec2 fa = engine::kHousingOutline[static_cast<std::size_t>(e.face)];
+            const Vec2 fb = engine::kHousingOutline[static_cast<std::size_t>((e.face + 1) % engine::kHousingFaces)];
+            const double fx = fb.x - fa.x, fy = fb.y - fa.y, fl = std::hypot(fx, fy);
+            t.face_offset = ((bx - 0.5 * (fa.x + fb.x)) * fx + (by - 0.5 * (fa.y + fb.y)) * fy) / fl;
+            t.face_half = 0.5 * fl;
+          }
+        }
+        t.out_error = std::remainder(std::atan2(e.v_after.y, e.v_after.x) - aim, 2.0 * 3.141592653589793);
+      }
+    }
     if (kicked && !crossed_line) {
       // Where the shot would cross the pusher-target line: from the pass's own straight path
       // (the push meets it on that line and sends it along the line, so it may never cross).
@@ -81,6 +130,7 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
         // pusher + along u = ball + s v  ->  along = cross(ball - pusher, v) / cross(u, v)
         const double rx = b.x - pusher.x, ry = b.y - pusher.y;
         const double along = (rx * b.vy - ry * b.vx) / (ux * b.vy - uy * b.vx);
+        t.along = along;
         if (std::fabs(along - req.shot_distance) > req.discard) {
           t.result = Trial::Result::Discarded;
           return t;
@@ -91,6 +141,7 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
       if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal && e.y > 0 && crossed_line) {
         t.result = Trial::Result::Kept;
         t.offset = std::fabs(e.x - target.x);
+        t.goal_line_x = e.x - target.x;
         return t;
       }
     }
@@ -120,9 +171,27 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
   std::vector<double> all;
   for (std::size_t s = 0; s < situations.size(); ++s) {
     std::vector<double> offsets;
+    json details = json::array();
     int discarded = 0, missed = 0;
     for (int k = 0; k < req.trials; ++k) {
       const Trial& t = trials[s * static_cast<std::size_t>(req.trials) + static_cast<std::size_t>(k)];
+      json d = {{"result", result_name(t.result)}, {"along_m", t.along}};
+      if (t.result == Trial::Result::Kept) d["goal_line_offset_m"] = t.goal_line_x;
+      if (t.impact)
+        d["impact"] = {{"action", t.action},
+                       {"face", t.face},
+                       {"robot", {t.robot_x, t.robot_y}},
+                       {"heading", t.heading},
+                       {"wanted_heading", t.want_heading},
+                       {"robot_speed", t.robot_speed},
+                       {"omega", t.omega},
+                       {"surface_speed", t.surface_speed},
+                       {"v_before", {t.v_before.x, t.v_before.y}},
+                       {"v_after", {t.v_after.x, t.v_after.y}},
+                       {"out_direction_error_rad", t.out_error},
+                       {"face_offset_m", t.face_offset},
+                       {"face_half_length_m", t.face_half}};
+      details.push_back(d);
       if (t.result == Trial::Result::Kept) offsets.push_back(t.offset);
       else if (t.result == Trial::Result::Discarded) ++discarded;
       else ++missed;
@@ -136,7 +205,8 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
                     {"missed", missed},
                     {"mean_abs_offset_m", mean(offsets)},
                     {"median_abs_offset_m", median(offsets)},
-                    {"offsets_m", offsets}});
+                    {"offsets_m", offsets},
+                    {"trials", details}});
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {{"schema", "mslsim.experiment.push_accuracy/1"},

@@ -50,8 +50,19 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   EXPECT_EQ(st.action, ActionKind::PreOrient);
   EXPECT_EQ(st.status, PushStatus::Running);
   ASSERT_GE(fx.task.surface, 0);
-  EXPECT_EQ(st.goal.target, fx.task.spot);
   EXPECT_FALSE(st.goal.handler_on);
+  // §3.2 / (3.28): the robot waits where the chosen surface meets the planned POI: the surface
+  // centre (robot frame, turned by the heading) plus a ball radius along its outward normal.
+  const strategy::PushSurface surf = push_surfaces()[fx.task.surface];
+  const double c = std::cos(st.goal.heading), sn = std::sin(st.goal.heading);
+  const V2 centre = st.goal.target + V2(c * surf.centre.x() - sn * surf.centre.y(), sn * surf.centre.x() + c * surf.centre.y());
+  const double na = st.goal.heading + surf.normal_angle;
+  const V2 ball_at = centre + V2(std::cos(na), std::sin(na)) * fx.p.robot.ball_radius;
+  EXPECT_NEAR((ball_at - fx.task.planned_poi).norm(), 0.0, 1e-9);
+  // The prepared push uses the widest face, the flat back (0.30 m, DESIGN §3's outline: x = -0.259,
+  // |y| <= 0.150): the most room for a pass that misses the POI.
+  EXPECT_NEAR(surf.centre.x(), -0.259, 1e-12);
+  EXPECT_NEAR(surf.centre.y(), 0.0, 1e-12);
   // Independent check through the forward model: a static robot with this heading bounces the
   // planned pass towards the target.
   const double n = st.goal.heading + push_surfaces()[fx.task.surface].normal_angle;

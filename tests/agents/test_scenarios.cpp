@@ -86,6 +86,7 @@ struct Outcome {
   int away_goals = 0;
   int fouls = 0;
   std::set<std::string> pusher_actions;  // actions robot 5 of the home team used
+  std::string pusher_action_at_impact;   // its action when the ball first hit its housing
   bool pusher_had_ball = false;
 };
 
@@ -108,6 +109,9 @@ Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy,
     loop.tick();
     out.pusher_actions.insert(std::string(agents::to_string(loop.team(Team::Home).status(5).action)));
     out.pusher_had_ball |= loop.world().robot(Team::Home, 5).has_ball;
+    for (const auto& e : loop.world().events())
+      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && out.pusher_action_at_impact.empty())
+        out.pusher_action_at_impact = std::string(agents::to_string(loop.team(Team::Home).status(5).action));
     for (const auto& e : loop.events()) out.fouls += e.kind == referee::RefereeEventKind::Foul;
     if (std::getenv("TRACE")) {
       static int k = 0;
@@ -149,21 +153,31 @@ int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const 
 
 }  // namespace
 
-// Disabled (issue 5): with the POI at the pusher it scores in 2 of 3 seeds, but never as a
-// static push: the pre-orientation spot is the robot's centre, not the push pose for the POI,
-// so the pusher always moves into the ball (push_dynamic). Run with --gtest_also_run_disabled_tests.
-TEST(Scenario, DISABLED_PreOrientedStaticPushScoresOnAnOpenGoal) {
+// The pusher waits pre-oriented in the push pose (3.28) for the planned POI (§3.2) and the pass
+// comes to it: the action when the ball hits its housing is the static push, and it scores.
+TEST(Scenario, PreOrientedStaticPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
-  // The POI at the pusher itself: it waits pre-oriented and the ball comes to it.
-  home.set("agents.push.poi_min_dist=0");
-  home.set("agents.push.poi_max_dist=0.05");
-  EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_static", 3), 2);
+  home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
+  home.set("agents.push.poi_max_dist=1.2");
+  int goals = 0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const Outcome o = corner_on_open_goal(home, agents::CornerStrategy::Push, static_cast<std::uint64_t>(seed), 15.0);
+    EXPECT_EQ(o.fouls, 0) << "seed " << seed;
+    EXPECT_EQ(o.away_goals, 0) << "seed " << seed;
+    EXPECT_EQ(o.pusher_action_at_impact, "push_static") << "seed " << seed;
+    EXPECT_FALSE(o.pusher_had_ball) << "seed " << seed;  // a push, not a capture
+    goals += o.home_goals > 0;
+  }
+  EXPECT_EQ(goals, 3);
 }
 
+// A pusher pre-oriented in its pose pushes standing; the dynamic push (the robot moving into the
+// ball at impact, §3.2) is the time-and-velocity planner's (§6.2), which meets the ball at speed.
 TEST(Scenario, DynamicPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
   home.set("agents.push.poi_max_dist=1.2");
+  home.set("agents.motion.planner=time_velocity");
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
 }
 
