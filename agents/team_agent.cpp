@@ -585,7 +585,9 @@ struct TeamAgent::Impl {
     const V2 dir = (task.target - goal.target).normalized();
     task.planned_poi = goal.target + dir * planned_poi_distance(p.push);
     const PushStep st = pusher_step(s, task, false);
-    goal.target = st.goal.target;  // the push pose (3.28) for the planned POI
+    // A corner that must be pushed waits in the push pose (3.28) for the planned POI; while the
+    // taker may still pass instead, the pusher keeps its spot (a receiver there) and only turns.
+    if (corner_strategy == CornerStrategy::Push) goal.target = st.goal.target;
     goal.heading = st.goal.heading;
     return true;
   }

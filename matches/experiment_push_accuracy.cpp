@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 
 #include <tbb/parallel_for.h>
@@ -27,6 +29,50 @@ namespace {
 // The pass is judged once the ball rolls this fast after the kick (its direction is settled).
 constexpr double kShotSeenSpeed = 0.5;  // m/s
 
+}  // namespace
+
+PushAccuracyProbe::PushAccuracyProbe(Vec2 pusher, Vec2 target, double shot_distance, double discard)
+    : pusher_(pusher), target_(target), shot_distance_(shot_distance), discard_(discard),
+      along_(std::numeric_limits<double>::quiet_NaN()) {
+  const double lx = target.x - pusher.x, ly = target.y - pusher.y;
+  const double len = std::hypot(lx, ly);
+  u_ = {lx / len, ly / len};
+}
+
+PushAccuracyProbe::Result PushAccuracyProbe::observe(const engine::BallState& b,
+                                                     std::span<const engine::Event> events) {
+  if (result_ != Result::Pending) return result_;
+  if (!judged_) last_v_ = {b.vx, b.vy};
+  if (shot_ && !judged_) {
+    // Where the shot would cross the pusher-target line: from the pass's own straight path
+    // (the push meets it on that line and sends it along the line, so it may never cross).
+    const double speed = std::hypot(b.vx, b.vy);
+    const double denom = b.vx * u_.y - b.vy * u_.x;  // cross(v, u)
+    if (speed > kShotSeenSpeed && std::fabs(denom) > 1e-9) {
+      judged_ = true;
+      // pusher + along u = ball + s v  ->  along = cross(ball - pusher, v) / cross(u, v)
+      const double rx = b.x - pusher_.x, ry = b.y - pusher_.y;
+      along_ = (rx * b.vy - ry * b.vx) / (u_.x * b.vy - u_.y * b.vx);
+      if (std::fabs(along_ - shot_distance_) > discard_) return result_ = Result::Discarded;
+    }
+  }
+  if (!judged_) return result_;
+  for (const auto& e : events) {
+    if (e.kind != engine::EventKind::LineCrossed || e.line != engine::Line::Goal) continue;
+    if ((e.y > 0.0) != (target_.y > 0.0)) continue;  // the other goal line
+    // The event comes once the whole ball is over the line; where its centre crossed the line
+    // lies back along its straight path (the thesis' tape measure on the goal line). The net
+    // has stopped the ball by now: its path is the last tick's velocity.
+    const double x = std::fabs(last_v_.y) > 0.0 ? e.x - last_v_.x / last_v_.y * (e.y - target_.y) : e.x;
+    offset_ = x - target_.x;
+    return result_ = Result::Kept;
+  }
+  last_v_ = {b.vx, b.vy};
+  return result_;
+}
+
+namespace {
+
 struct Trial {
   enum class Result { Kept, Discarded, Missed } result = Result::Missed;
   double offset = 0.0;  // |x where the ball crossed the goal line - target x|, m
@@ -46,6 +92,35 @@ struct Trial {
 
 const char* result_name(Trial::Result r) {
   return r == Trial::Result::Kept ? "kept" : r == Trial::Result::Discarded ? "discarded" : "missed";
+}
+
+// The pusher's first impact: its action, motion and the ball's velocities (what the push did).
+void record_impact(MatchLoop& loop, const engine::Event& e, const Vec2& target, Trial& t) {
+  t.impact = true;
+  const auto& r = loop.world().robot(Team::Home, 5);
+  const agents::RobotStatus st = loop.team(Team::Home).status(5);
+  t.action = std::string(agents::to_string(st.action));
+  t.face = e.face;
+  t.robot_x = r.x;
+  t.robot_y = r.y;
+  t.heading = r.theta;
+  t.want_heading = st.target_heading;
+  t.robot_speed = std::hypot(r.vx, r.vy);
+  t.omega = r.omega;
+  t.surface_speed = std::hypot(e.v_surface.x, e.v_surface.y);
+  t.v_before = e.v_before;
+  t.v_after = e.v_after;
+  const double aim = std::atan2(target.y - e.y, target.x - e.x);
+  t.out_error = std::remainder(std::atan2(e.v_after.y, e.v_after.x) - aim, 2.0 * std::numbers::pi);
+  if (e.face < 0) return;
+  // The ball centre in the robot frame, along the face from the face's centre.
+  const double c = std::cos(r.theta), sn = std::sin(r.theta);
+  const double bx = c * (e.x - r.x) + sn * (e.y - r.y), by = -sn * (e.x - r.x) + c * (e.y - r.y);
+  const Vec2 fa = engine::kHousingOutline[static_cast<std::size_t>(e.face)];
+  const Vec2 fb = engine::kHousingOutline[static_cast<std::size_t>((e.face + 1) % engine::kHousingFaces)];
+  const double fx = fb.x - fa.x, fy = fb.y - fa.y, fl = std::hypot(fx, fy);
+  t.face_offset = ((bx - 0.5 * (fa.x + fb.x)) * fx + (by - 0.5 * (fa.y + fb.y)) * fy) / fl;
+  t.face_half = 0.5 * fl;
 }
 
 Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial, int situation_index) {
@@ -74,76 +149,31 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
                                          {sx * field.half_width(), hl});
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
   const Vec2 target{0.0, hl};
-  // The pusher-target line: the shot should cross it at D_s from the pusher.
-  const double lx = target.x - pusher.x, ly = target.y - pusher.y;
-  const double llen = std::hypot(lx, ly);
-  const double ux = lx / llen, uy = ly / llen;
-  bool kicked = false, crossed_line = false;
+  PushAccuracyProbe probe(pusher, target, req.shot_distance, req.discard);
+  bool kicked = false;
   Trial t;
   const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration +
                      req.config.number("corner.duration") + 5.0;
   while (loop.time() < cap) {
     loop.tick();
-    const auto& b = loop.world().state().ball;
     for (const auto& e : loop.engine_events()) {
-      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick) {
+      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick && !kicked) {
         kicked = true;
+        probe.shot();
       }
-      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && !t.impact) {
-        t.impact = true;
-        const auto& r = loop.world().robot(Team::Home, 5);
-        const agents::RobotStatus st = loop.team(Team::Home).status(5);
-        t.action = std::string(agents::to_string(st.action));
-        t.face = e.face;
-        t.robot_x = r.x;
-        t.robot_y = r.y;
-        t.heading = r.theta;
-        t.want_heading = st.target_heading;
-        t.robot_speed = std::hypot(r.vx, r.vy);
-        t.omega = r.omega;
-        t.surface_speed = std::hypot(e.v_surface.x, e.v_surface.y);
-        t.v_before = e.v_before;
-        t.v_after = e.v_after;
-        const double aim = std::atan2(target.y - e.y, target.x - e.x);
-        {
-          // The ball centre in the robot frame, along the face from its centre.
-          const double c = std::cos(r.theta), sn = std::sin(r.theta);
-          const double bx = c * (e.x - r.x) + sn * (e.y - r.y), by = -sn * (e.x - r.x) + c * (e.y - r.y);
-          if (e.face >= 0) {
-            const Vec2 fa = engine::kHousingOutline[static_cast<std::size_t>(e.face)];
-            const Vec2 fb = engine::kHousingOutline[static_cast<std::size_t>((e.face + 1) % engine::kHousingFaces)];
-            const double fx = fb.x - fa.x, fy = fb.y - fa.y, fl = std::hypot(fx, fy);
-            t.face_offset = ((bx - 0.5 * (fa.x + fb.x)) * fx + (by - 0.5 * (fa.y + fb.y)) * fy) / fl;
-            t.face_half = 0.5 * fl;
-          }
-        }
-        t.out_error = std::remainder(std::atan2(e.v_after.y, e.v_after.x) - aim, 2.0 * 3.141592653589793);
-      }
+      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && !t.impact) record_impact(loop, e, target, t);
     }
-    if (kicked && !crossed_line) {
-      // Where the shot would cross the pusher-target line: from the pass's own straight path
-      // (the push meets it on that line and sends it along the line, so it may never cross).
-      const double speed = std::hypot(b.vx, b.vy);
-      const double denom = b.vx * uy - b.vy * ux;  // cross(v, u)
-      if (speed > kShotSeenSpeed && std::fabs(denom) > 1e-9) {
-        crossed_line = true;
-        // pusher + along u = ball + s v  ->  along = cross(ball - pusher, v) / cross(u, v)
-        const double rx = b.x - pusher.x, ry = b.y - pusher.y;
-        const double along = (rx * b.vy - ry * b.vx) / (ux * b.vy - uy * b.vx);
-        t.along = along;
-        if (std::fabs(along - req.shot_distance) > req.discard) {
-          t.result = Trial::Result::Discarded;
-          return t;
-        }
-      }
+    const PushAccuracyProbe::Result r = probe.observe(loop.world().state().ball, loop.engine_events());
+    t.along = probe.along();
+    if (r == PushAccuracyProbe::Result::Discarded) {
+      t.result = Trial::Result::Discarded;
+      return t;
     }
-    for (const auto& e : loop.engine_events()) {
-      if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal && e.y > 0 && crossed_line) {
-        t.result = Trial::Result::Kept;
-        t.offset = std::fabs(e.x - target.x);
-        t.goal_line_x = e.x - target.x;
-        return t;
-      }
+    if (r == PushAccuracyProbe::Result::Kept) {
+      t.result = Trial::Result::Kept;
+      t.goal_line_x = probe.offset();
+      t.offset = std::fabs(probe.offset());
+      return t;
     }
     if (loop.referee().play_mode() == referee::PlayMode::Stopped && kicked) break;
   }

@@ -6,11 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/engine.h"
 #include "matches/config.h"
 
 namespace mslsim {
@@ -34,6 +36,32 @@ struct PushAccuracyRequest {
 };
 
 std::vector<PushAccuracySituation> default_push_accuracy_situations();
+
+// What one trial measures (§5.1), fed the truth tick by tick; apart from the agents so that a
+// scripted push with known geometry can check it. Global frame; the target on the goal line
+// y = target.y that the pushed ball must cross.
+class PushAccuracyProbe {
+ public:
+  enum class Result : std::uint8_t { Pending, Kept, Discarded };
+  PushAccuracyProbe(Vec2 pusher, Vec2 target, double shot_distance, double discard);
+  // The pass was kicked: from the next moving ball on, its straight path is judged.
+  void shot() { shot_ = true; }
+  // One tick: the ball after the step and the step's engine events. Returns the result so far.
+  Result observe(const engine::BallState& ball, std::span<const engine::Event> events);
+  Result result() const { return result_; }
+  // Where the pass's straight path crosses the pusher-target line, m from the pusher along it
+  // (NaN until judged).
+  double along() const { return along_; }
+  // Signed x of the ball centre where it crossed the goal line, less the target's (kept only).
+  double offset() const { return offset_; }
+
+ private:
+  Vec2 pusher_, target_, u_, last_v_;
+  double shot_distance_, discard_;
+  bool shot_ = false, judged_ = false;
+  Result result_ = Result::Pending;
+  double along_, offset_ = 0.0;
+};
 
 // mslsim.experiment.push_accuracy/1
 nlohmann::json run_push_accuracy(const PushAccuracyRequest& request);
