@@ -156,6 +156,7 @@ struct PushParams {
   double ready_dist = 0.0;        // m: the pusher is in its pre-orientation pose within this ...
   double ready_angle = 0.0;       // rad: ... and this
   double ready_timeout = 0.0;     // s after START the shooter waits at most for the pusher
+  bool predict_from_kick_heading = false;  // until tracked, the pass runs along the kicker's heading (else the plan)
 };
 
 // agents.skill_selector.*: rankings x weights, hysteresis (thesis §2.2.2.1). The thesis gives

@@ -85,7 +85,7 @@ namespace {
 
 // The push once the ball's path is known (seen, or planned): §3.3.2.1 conditions 1-4, the POI,
 // the surface rotation and the motion.
-PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
+PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool ball_seen) {
   const AgentParams& p = *s.params;
   const double r_ball = p.robot.ball_radius;
   const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
@@ -103,15 +103,19 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted) {
     step.reason = "ball_lost";
     return step;
   }
-  // Condition 4: the ball came within the threshold and left again.
+  // Condition 4: the ball came within the threshold and left again (a ball seen, not one
+  // predicted from the plan or an old track: that may run ahead of the real one).
   const double threshold = p.robot.radius + 2.0 * r_ball + p.push.finished_margin;
   const double d_ball = (s.ball.pos - s.self.pos).norm();
-  if (d_ball < threshold) task.was_close = true;
+  if (d_ball < threshold && ball_seen) task.was_close = true;
   if (task.was_close) {
     step.action = task.static_push ? ActionKind::PushStatic : ActionKind::PushDynamic;
     step.goal.target = s.self.pos;
     step.goal.heading = s.self.theta;
-    if (d_ball > threshold) {
+    // Beyond it again and moving away: a noisy own pose must not end the push of a ball that is
+    // still coming.
+    const bool leaving = (s.ball.pos - s.self.pos).dot(s.ball.vel - s.self.vel) > 0.0;
+    if (d_ball > threshold && leaving) {
       step.status = PushStatus::Finished;
       step.reason = "pushed";
     }
@@ -269,13 +273,15 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
     held.ball.valid = true;
     held.ball.pos = now.pos;
     held.ball.vel = now.vel;
-    return pusher_track(held, task, intercepted);
+    return pusher_track(held, task, intercepted, false);
   }
   // Kicked, not yet tracked: the team knows the planned pass (shooter, POI, kick speed and
   // time), so the pusher starts on the predicted ball instead of standing a latency late.
   if (task.shot && !task.moving_seen && task.kick_speed > 0.0 && s.t >= task.t_kick) {
     Scene planned = s;
-    const V2 dir = (task.planned_poi - task.shooter).normalized();
+    // Along the kicker's heading when it fired (a team-mate's own pose, shared), else the plan.
+    const bool heading = p.push.predict_from_kick_heading && task.kick_dir.norm() > 0.0;
+    const V2 dir = heading ? V2(task.kick_dir.normalized()) : V2((task.planned_poi - task.shooter).normalized());
     strategy::BallMotion kicked;
     kicked.pos = task.shooter;
     kicked.vel = dir * task.kick_speed;
@@ -283,7 +289,7 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
     planned.ball.valid = true;
     planned.ball.pos = now.pos;
     planned.ball.vel = now.vel;
-    return pusher_track(planned, task, intercepted);
+    return pusher_track(planned, task, intercepted, false);
   }
   if (!task.shot || !task.moving_seen) {
     // §3.2 pre-orienting: the static-push orientation for the planned pass, in the pose (3.28)
@@ -296,7 +302,7 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
     step.poi = task.planned_poi;
     return step;
   }
-  return pusher_track(s, task, intercepted);
+  return pusher_track(s, task, intercepted, true);
 }
 
 

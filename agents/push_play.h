@@ -30,6 +30,7 @@ struct PushTask {
   double t_last_track = 0.0;         // ... and when
   double t_kick = 0.0;          // when the pass was kicked ...
   double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
+  V2 kick_dir = V2::Zero();     // ... and where: the kicker's heading (zero = the planned pass)
 };
 
 // The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate

@@ -110,6 +110,7 @@ struct TeamAgent::Impl {
   bool kick_pending = false;  // commanded, not seen leaving yet (vision is a latency late)
   double kick_sent = 0.0;
   MotionGoal kick_goal;       // the commanded kick, repeated while pending
+  double kick_theta = 0.0;    // the taker's heading when it sent the kick (the pass's direction)
   int locked = 0;  // the restart taker, kept off the ball (double touch)
   double locked_until = 0.0;
 
@@ -821,6 +822,7 @@ struct TeamAgent::Impl {
       plan.push.shot = true;
       plan.push.t_kick = kick_sent;
       plan.push.kick_speed = kick_goal.kick_speed;
+      plan.push.kick_dir = V2(std::cos(kick_theta), std::sin(kick_theta));
     }
     for (auto& w : wm) w.clear_intercepted();
   }
@@ -829,6 +831,7 @@ struct TeamAgent::Impl {
     kick_pending = true;
     kick_sent = t;
     kick_goal = goal;
+    if (taker >= 1) kick_theta = scene[taker - 1].self.theta;
   }
 
   // §3.2: the pusher stands pre-oriented in the push pose for the planned POI, slow enough.
@@ -1112,6 +1115,7 @@ struct TeamAgent::Impl {
       plan.push.shooter = s.self.pos;
       plan.push.t_kick = t;
       plan.push.kick_speed = goal.kick_speed;
+      plan.push.kick_dir = V2(std::cos(s.self.theta), std::sin(s.self.theta));
       for (auto& w : wm) w.clear_intercepted();
     }
     if (goal.kick && force_shoot == id) force_shoot = 0;

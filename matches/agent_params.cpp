@@ -66,6 +66,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.push.track_vel_sigma = c.number("agents.push.track_vel_sigma");
   p.push.target_inset = c.number("agents.push.target_inset");
   p.push.ready_dist = c.number("agents.push.ready_dist");
+  p.push.predict_from_kick_heading = c.text("agents.push.pass_prediction") == "kick_heading";
   p.push.ready_angle = c.number("agents.push.ready_angle");
   p.push.ready_timeout = c.number("agents.push.ready_timeout");
   p.skill_selector.weights[0] = c.number("agents.skill_selector.weights.shoot");

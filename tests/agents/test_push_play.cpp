@@ -173,3 +173,36 @@ TEST(PushPlay, ReceiverFacesTheBallThenMovesOntoItsPath) {
   const V2 rel = go.goal.target - fx.task.shooter;
   EXPECT_NEAR(std::abs(rel.x() * u.y() - rel.y() * u.x()), 0.0, 1e-6);  // on the ball's line
 }
+
+// Kicked but not yet tracked: the pusher predicts the pass from the kicker's heading when it
+// fired (agents.push.pass_prediction = kick_heading), and meets it where that line crosses the
+// planned pusher-target line; with `plan` it keeps the planned POI.
+TEST(PushPlay, UntilTrackedThePassIsPredictedAlongTheKickersHeading) {
+  for (bool heading : {true, false}) {
+    Fixture fx;
+    fx.p.push.predict_from_kick_heading = heading;
+    fx.task.shot = true;
+    fx.task.t_kick = 0.0;
+    fx.task.kick_speed = 6.0;
+    const V2 planned = (fx.task.planned_poi - fx.task.shooter).normalized();
+    const double off = 0.03;  // rad: the kicker fired this far off the plan
+    const V2 d(std::cos(off) * planned.x() - std::sin(off) * planned.y(),
+               std::sin(off) * planned.x() + std::cos(off) * planned.y());
+    fx.task.kick_dir = d;
+    fx.s.t = 0.1;
+    fx.s.ball.valid = false;  // the worldmodel has not got the pass yet
+    const PushStep st = pusher_step(fx.s, fx.task, false);
+    ASSERT_EQ(st.status, PushStatus::Running) << st.reason;
+    // shooter + a d = planned_poi + b w, by Cramer's rule.
+    const V2 w = (fx.task.target - fx.task.planned_poi).normalized();
+    const V2 dir = heading ? d : planned;
+    const V2 r = fx.task.planned_poi - fx.task.shooter;
+    const double det = dir.x() * (-w.y()) - dir.y() * (-w.x());
+    const double a = (r.x() * (-w.y()) - r.y() * (-w.x())) / det;
+    const V2 expect = fx.task.shooter + dir * a;
+    EXPECT_NEAR((st.poi - expect).norm(), 0.0, 1e-9) << (heading ? "kick_heading" : "plan");
+    if (!heading) {
+      EXPECT_NEAR((st.poi - fx.task.planned_poi).norm(), 0.0, 1e-9);
+    }
+  }
+}
