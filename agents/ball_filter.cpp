@@ -88,6 +88,18 @@ void BallFilter::hold(double t, const V2& pos, const V2& vel) {
   updates_since_reset_ = 2;
 }
 
+void BallFilter::kicked(double since) {
+  if (!initialised_) return;
+  const double v0 = params_.ball_init_speed_sigma * params_.ball_init_speed_sigma;
+  const double moved = params_.ball_init_speed_sigma * std::max(0.0, since);
+  p_.topRightCorner<2, 2>().setZero();
+  p_.bottomLeftCorner<2, 2>().setZero();
+  p_(0, 0) += moved * moved;
+  p_(1, 1) += moved * moved;
+  p_(2, 2) = p_(3, 3) = v0;
+  updates_since_reset_ = 0;
+}
+
 BallMotionEstimate BallFilter::predict(double t) const {
   return roll_ball({x_.head<2>(), x_.tail<2>()}, bdf_, t - t_);
 }

@@ -32,6 +32,10 @@ class BallFilter {
   // Known state (the ball in one's own handler): position and velocity are taken as exact.
   void hold(double t, const V2& pos, const V2& vel);
   void reset() { initialised_ = false; }
+  // The team knows the ball was kicked `since` seconds ago: its velocity is unknown again and its
+  // position as uncertain as a kick could have moved it (a standing ball seen from far has a
+  // measurement sigma so wide that the gate would not see the kick for a long time).
+  void kicked(double since);
 
   bool initialised() const { return initialised_; }
   double time() const { return t_; }

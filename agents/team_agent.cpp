@@ -407,7 +407,7 @@ struct TeamAgent::Impl {
       if (best && !set_piece.ours && (best->pos - set_piece.ball).norm() < kInPlayDistance) live_ball = best->pos;
       if (moved || (!set_piece.ours && t - t_start >= kRestartTimeout)) {
         phase = Phase::Play;
-        if (kick_pending) confirm_restart_kick();  // in play: the kick went
+        if (kick_pending) confirm_restart_kick(t);  // in play: the kick went
         if (set_piece.ours && taker != 0) {
           locked = taker;
           locked_until = t + p.set_play.retouch_lock;
@@ -695,7 +695,7 @@ struct TeamAgent::Impl {
     }
     if (!taker_kicked && kick_pending) {
       if (ball_left(s)) {
-        confirm_restart_kick();
+        confirm_restart_kick(t);
       } else if (t - kick_sent > p.kick.confirm_time) {
         kick_pending = false;  // it did not go (out of reach, not lined up): approach again
       } else {
@@ -813,7 +813,7 @@ struct TeamAgent::Impl {
     if (goal.kick) send_restart_kick(t, goal);
   }
 
-  void confirm_restart_kick() {
+  void confirm_restart_kick(double t) {
     taker_kicked = true;
     kick_pending = false;
     if (plan.kind != TeamPlan::Kind::None) {
@@ -824,7 +824,10 @@ struct TeamAgent::Impl {
       plan.push.kick_speed = kick_goal.kick_speed;
       plan.push.kick_dir = V2(std::cos(kick_theta), std::sin(kick_theta));
     }
-    for (auto& w : wm) w.clear_intercepted();
+    for (auto& w : wm) {
+      w.clear_intercepted();
+      w.ball_kicked(kick_sent, t);  // the ball the team's filters held still is moving now
+    }
   }
 
   void send_restart_kick(double t, const MotionGoal& goal) {
@@ -1116,7 +1119,10 @@ struct TeamAgent::Impl {
       plan.push.t_kick = t;
       plan.push.kick_speed = goal.kick_speed;
       plan.push.kick_dir = V2(std::cos(s.self.theta), std::sin(s.self.theta));
-      for (auto& w : wm) w.clear_intercepted();
+      for (auto& w : wm) {
+        w.clear_intercepted();
+        if (c->skill == Skill::Push) w.ball_kicked(t, t);
+      }
     }
     if (goal.kick && force_shoot == id) force_shoot = 0;
   }

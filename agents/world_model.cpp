@@ -131,6 +131,11 @@ void WorldModel::ball_placed(double t, const V2& pos) {
   ball_ignore_before_ = t;
 }
 
+void WorldModel::ball_kicked(double t_kick, double now) {
+  filter_.kicked(now - t_kick);
+  bdf_estimator_.interrupt();
+}
+
 void WorldModel::on_packet(const SharedPacket& packet) {
   if (packet.sender < 1 || packet.sender > kRobotsPerTeam || packet.sender == self_id_) return;
   const int i = packet.sender - 1;

@@ -73,6 +73,8 @@ class WorldModel {
   // The referee placed the ball at `pos` (team frame) at time t (START): that is known exactly,
   // and every sighting captured before is stale.
   void ball_placed(double t, const V2& pos);
+  // A team-mate kicked the ball at `t_kick` (the team knows its own kicks): see BallFilter::kicked.
+  void ball_kicked(double t_kick, double now);
   // A new pass or shot of ours starts: the intercepted flag re-arms.
   void clear_intercepted() { intercepted_ = false; }
 

@@ -130,3 +130,31 @@ TEST(BdfEstimator, ShortOrInterruptedRollingGivesNoEstimate) {
   est.interrupt();
   EXPECT_FALSE(est.estimate().has_value());
 }
+
+// A placed ball seen from far (sigma 0.34 m at 6 m, CAMBADA's model) is kicked at 7 m/s: the gate
+// misses the kick for a long time and the settled filter, sure of a standing ball, lags it. Told
+// of the kick (the team knows its own kicks), the filter learns the pass from the next frames.
+TEST(BallFilter, AKickTheTeamKnowsOfIsLearntFromFarAway) {
+  const auto params = test::worldmodel_params();
+  double err_told = 0.0, err_untold = 0.0;
+  const int runs = 100;
+  for (int run = 0; run < runs; ++run) {
+    for (bool told : {true, false}) {
+      test::Noise n(5000 + run);
+      const Rolling truth{V2(0.0, 0.0), V2(-0.95, -0.31).normalized(), 7.0, -0.6};
+      BallFilter f(params, -0.6);
+      const double sigma = 0.34, dt = 1.0 / 68.0;
+      f.hold(0.0, truth.p0, V2::Zero());  // placed for the restart
+      double t = dt;
+      for (int k = 0; k < 68; ++k, t += dt) f.update(t, truth.p0 + V2(n.normal(), n.normal()) * sigma, sigma);
+      const double t_kick = t;
+      if (told) f.kicked(0.0);
+      for (int k = 0; k < 34; ++k, t += dt)  // half a second of the pass
+        f.update(t, truth.pos(t - t_kick) + V2(n.normal(), n.normal()) * sigma, sigma);
+      const double e = (f.predict(t).vel - truth.dir * truth.speed(t - t_kick)).norm();
+      (told ? err_told : err_untold) += e / runs;
+    }
+  }
+  EXPECT_LT(err_told, 0.6);    // m/s, against a 7 m/s pass (0.36 measured)
+  EXPECT_GT(err_untold, 1.0);  // the defect this guards against (1.6 measured)
+}

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "matches/engine_params.h"
 #include "matches/experiment_push_accuracy.h"
@@ -111,16 +112,22 @@ TEST(PushAccuracyExperiment, ProbeDiscardsAPassThatMissesDsByMoreThanHalfAMetre)
 }
 
 // The whole experiment with perfect perception: every trial kept, within a few cm (issue 6
-// deliverable 5).
+// deliverable 5). The thesis' pusher (`thesis2013`: the pass predicted from the plan until the
+// worldmodel has it) keeps the taker's aim error that it learns of late; predicted along the
+// taker's heading, the push is within a centimetre or two.
 TEST(PushAccuracyExperiment, PerfectPerceptionPushesWithinAFewCentimetres) {
-  PushAccuracyRequest req;
-  req.config = Config::defaults();
-  req.config.set("sensors.noise=0");
-  req.config.set("impact.noise=0");
-  req.trials = 2;
-  const nlohmann::json r = run_push_accuracy(req);
-  for (const auto& s : r["situations"]) {
-    EXPECT_EQ(s["kept"].get<int>(), 2) << s["name"];
-    EXPECT_LT(s["mean_abs_offset_m"].get<double>(), 0.05) << s["name"];
+  for (const char* prediction : {"plan", "kick_heading"}) {
+    PushAccuracyRequest req;
+    req.config = Config::defaults();
+    req.config.set("sensors.noise=0");
+    req.config.set("impact.noise=0");
+    req.config.set(std::string("agents.push.pass_prediction=") + prediction);
+    req.trials = 2;
+    const nlohmann::json r = run_push_accuracy(req);
+    for (const auto& s : r["situations"]) {
+      EXPECT_EQ(s["kept"].get<int>(), 2) << s["name"] << " " << prediction;
+      EXPECT_LT(s["mean_abs_offset_m"].get<double>(), std::string(prediction) == "plan" ? 0.08 : 0.02)
+          << s["name"] << " " << prediction;
+    }
   }
 }
