@@ -43,7 +43,7 @@ bool lane_free(const V2& from, const V2& to, std::span<const strategy::Circle> o
   return strategy::trapezium_free(from, to, shape, obstacles);
 }
 
-GoalView goal_view(const Scene& s, const V2& from) {
+GoalView goal_view(const Scene& s, const V2& from, int shooter_id) {
   const FieldGeometry& f = *s.field;
   const AgentParams& p = *s.params;
   const double half = 0.5 * f.goal_width - f.goal_post_radius - p.robot.ball_radius;
@@ -52,8 +52,11 @@ GoalView goal_view(const Scene& s, const V2& from) {
   // `from` itself (the view from a mate's own spot) is the shooter, not a blocker.
   std::array<strategy::Circle, kMaxOpponentTracks + kRobotsPerTeam> blockers{};
   std::size_t nb = 0;
+  const bool skip_mate = shooter_id >= 1 && shooter_id <= kRobotsPerTeam && s.mates[shooter_id - 1].valid;
   for (const strategy::Circle& c : s.obstacles)
-    if (nb < blockers.size() && (c.centre - from).norm() > c.radius) blockers[nb++] = c;
+    if (nb < blockers.size() && (c.centre - from).norm() > c.radius &&
+        !(skip_mate && c.centre == s.mates[shooter_id - 1].pos))
+      blockers[nb++] = c;
   const std::span<const strategy::Circle> in_the_way(blockers.data(), nb);
   GoalView view;
   int open = 0, best_len = 0, best_start = 0, run = 0;

@@ -57,6 +57,8 @@ struct GoalView {
   double open_fraction = 0.0;
   V2 aim = V2::Zero();
 };
-GoalView goal_view(const Scene& s, const V2& from);
+// `shooter_id` (a team-mate's id, 0 = none) does not block either: the pusher standing in its
+// push pose ahead of the spot the view is taken from.
+GoalView goal_view(const Scene& s, const V2& from, int shooter_id = 0);
 
 }  // namespace mslsim::agents

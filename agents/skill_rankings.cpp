@@ -151,8 +151,8 @@ strategy::PushSituation push_situation(const Scene& s, const V2& shooter, int sh
   return ps;
 }
 
-V2 push_target(const Scene& s, const V2& pusher) {
-  V2 target = goal_view(s, pusher).aim;
+V2 push_target(const Scene& s, const V2& pusher, int pusher_id) {
+  V2 target = goal_view(s, pusher, pusher_id).aim;
   const double post = 0.5 * s.field->goal_width - s.params->push.target_inset;
   target.x() = std::clamp(target.x(), -post, post);
   return target;
@@ -163,7 +163,7 @@ PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const Robo
   const AgentParams& p = *s.params;
   PushPlan plan;
   if (!pusher.valid) return plan;
-  plan.target = push_target(s, pusher.pos);
+  plan.target = push_target(s, pusher.pos, pusher.id);
   const V2 to_target = plan.target - pusher.pos;
   const double len = to_target.norm();
   if (len <= p.push.poi_min_dist) return plan;

@@ -47,7 +47,7 @@ strategy::PushRankingParams push_ranking_params(const AgentParams& p, const Fiel
 
 // Where a push from `pusher` should send the ball: the open part of the goal seen from there,
 // kept agents.push.target_inset inside the posts.
-V2 push_target(const Scene& s, const V2& pusher);
+V2 push_target(const Scene& s, const V2& pusher, int pusher_id = 0);
 
 // The POI for a planned push (§3.3.1.1): the push mu-field on the reachable part of the line
 // from the pusher towards the target, its largest local maximum.

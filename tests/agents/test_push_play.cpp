@@ -50,8 +50,19 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   EXPECT_EQ(st.action, ActionKind::PreOrient);
   EXPECT_EQ(st.status, PushStatus::Running);
   ASSERT_GE(fx.task.surface, 0);
-  EXPECT_EQ(st.goal.target, fx.task.spot);
   EXPECT_FALSE(st.goal.handler_on);
+  // §3.2 / (3.28): the robot waits where the chosen surface meets the planned POI: the surface
+  // centre (robot frame, turned by the heading) plus a ball radius along its outward normal.
+  const strategy::PushSurface surf = push_surfaces()[fx.task.surface];
+  const double c = std::cos(st.goal.heading), sn = std::sin(st.goal.heading);
+  const V2 centre = st.goal.target + V2(c * surf.centre.x() - sn * surf.centre.y(), sn * surf.centre.x() + c * surf.centre.y());
+  const double na = st.goal.heading + surf.normal_angle;
+  const V2 ball_at = centre + V2(std::cos(na), std::sin(na)) * fx.p.robot.ball_radius;
+  EXPECT_NEAR((ball_at - fx.task.planned_poi).norm(), 0.0, 1e-9);
+  // The prepared push uses the widest face, the flat back (0.30 m, DESIGN §3's outline: x = -0.259,
+  // |y| <= 0.150): the most room for a pass that misses the POI.
+  EXPECT_NEAR(surf.centre.x(), -0.259, 1e-12);
+  EXPECT_NEAR(surf.centre.y(), 0.0, 1e-12);
   // Independent check through the forward model: a static robot with this heading bounces the
   // planned pass towards the target.
   const double n = st.goal.heading + push_surfaces()[fx.task.surface].normal_angle;
@@ -201,4 +212,37 @@ TEST(PushPlay, ReceiverJudgesThePassOnlyOnceItsVelocityIsCertain) {
   const ReceiveStep sure = receiver_step(fx.s, fx.task.spot, true, false);
   EXPECT_GT((sure.goal.target - fx.task.spot).norm(), 0.5);
   EXPECT_NEAR(sure.goal.heading, std::atan2(-u.x(), u.y()), 1e-9);  // mouth against that velocity
+}
+
+// Kicked but not yet tracked: the pusher predicts the pass from the kicker's heading when it
+// fired (agents.push.pass_prediction = kick_heading), and meets it where that line crosses the
+// planned pusher-target line; with `plan` it keeps the planned POI.
+TEST(PushPlay, UntilTrackedThePassIsPredictedAlongTheKickersHeading) {
+  for (bool heading : {true, false}) {
+    Fixture fx;
+    fx.p.push.predict_from_kick_heading = heading;
+    fx.task.shot = true;
+    fx.task.t_kick = 0.0;
+    fx.task.kick_speed = 6.0;
+    const V2 planned = (fx.task.planned_poi - fx.task.shooter).normalized();
+    const double off = 0.03;  // rad: the kicker fired this far off the plan
+    const V2 d(std::cos(off) * planned.x() - std::sin(off) * planned.y(),
+               std::sin(off) * planned.x() + std::cos(off) * planned.y());
+    fx.task.kick_dir = d;
+    fx.s.t = 0.1;
+    fx.s.ball.valid = false;  // the worldmodel has not got the pass yet
+    const PushStep st = pusher_step(fx.s, fx.task, false);
+    ASSERT_EQ(st.status, PushStatus::Running) << st.reason;
+    // shooter + a d = planned_poi + b w, by Cramer's rule.
+    const V2 w = (fx.task.target - fx.task.planned_poi).normalized();
+    const V2 dir = heading ? d : planned;
+    const V2 r = fx.task.planned_poi - fx.task.shooter;
+    const double det = dir.x() * (-w.y()) - dir.y() * (-w.x());
+    const double a = (r.x() * (-w.y()) - r.y() * (-w.x())) / det;
+    const V2 expect = fx.task.shooter + dir * a;
+    EXPECT_NEAR((st.poi - expect).norm(), 0.0, 1e-9) << (heading ? "kick_heading" : "plan");
+    if (!heading) {
+      EXPECT_NEAR((st.poi - fx.task.planned_poi).norm(), 0.0, 1e-9);
+    }
+  }
 }

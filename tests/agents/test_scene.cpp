@@ -63,6 +63,20 @@ TEST(GoalView, TheRobotStandingAtTheViewpointIsTheShooterNotABlocker) {
   EXPECT_DOUBLE_EQ(v.open_fraction, 1.0);
 }
 
+TEST(GoalView, ThePusherAheadOfItsSpotDoesNotBlockItsOwnPush) {
+  ViewFixture fx;
+  // Team-mate 2 stands in its push pose 1 m ahead of its spot, on the line to the goal.
+  const V2 spot(0.0, 8.0), pose(0.0, 9.0);
+  fx.s.mates[1].id = 2;
+  fx.s.mates[1].valid = true;
+  fx.s.mates[1].pos = pose;
+  fx.mate_at(pose);
+  EXPECT_LT(goal_view(fx.s, spot).open_fraction, 1.0);
+  const GoalView own = goal_view(fx.s, spot, 2);
+  EXPECT_DOUBLE_EQ(own.open_fraction, 1.0);
+  EXPECT_NEAR(own.aim.x(), 0.0, 1e-12);
+}
+
 // The scene's opponents are where they are now, not where the last (latency-old) frame saw
 // them: an opponent driving at 3 m/s is 0.3 m on after 0.1 s.
 TEST(Scene, OpponentsAreBroughtToNowWithTheirTrackedVelocity) {
