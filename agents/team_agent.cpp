@@ -1143,11 +1143,23 @@ struct TeamAgent::Impl {
       r[static_cast<int>(Skill::Shoot)] = 1.0;
     }
     const auto c = selector[i].select(r);
+    // The rule's dribble distance counts from where the ball was caught (DESIGN §3b): no
+    // carrying beyond agents.skill_selector.dribble_limit, whatever the skill's target.
+    const auto dribble_to = [&](const V2& target) {
+      const V2 from_catch = target - catch_pos[i];
+      const double limit = p.skill_selector.dribble_limit;
+      return from_catch.norm() <= limit ? target : V2(catch_pos[i] + from_catch.normalized() * limit);
+    };
     if (!c) {
-      // Nothing ranks: carry the ball towards the goal.
-      goal.target = s.self.pos + (s.opp_goal() - s.self.pos).normalized();
-      goal.heading = heading_to(s.self.pos, s.opp_goal());
-      action = ActionKind::Dribble;
+      // Nothing ranks: carry the ball towards the goal while the rule allows, then shoot anyway.
+      if ((s.self.pos - catch_pos[i]).norm() < p.skill_selector.dribble_limit) {
+        goal.target = dribble_to(s.self.pos + (s.opp_goal() - s.self.pos).normalized());
+        goal.heading = heading_to(s.self.pos, s.opp_goal());
+        action = ActionKind::Dribble;
+      } else {
+        aim_and_kick(s, goal_view(s, s.self.pos).aim, p.kick.shoot_speed, 0.0, goal);
+        action = ActionKind::Shoot;
+      }
       return;
     }
     made = *c;
@@ -1162,7 +1174,7 @@ struct TeamAgent::Impl {
         action = ActionKind::Lob;
         break;
       case Skill::Dribble:
-        goal.target = s.self.pos + (s.opp_goal() - s.self.pos).normalized() * p.skill_selector.dribble_free_dist;
+        goal.target = dribble_to(s.self.pos + (s.opp_goal() - s.self.pos).normalized() * p.skill_selector.dribble_free_dist);
         goal.heading = heading_to(s.self.pos, s.opp_goal());
         action = ActionKind::Dribble;
         break;
