@@ -172,6 +172,12 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
   const int away_keeper = loop.referee().params().goalkeeper_id;
   const double duration = req.config.number("corner.duration");
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
+  std::optional<double> start;
+  const auto note_start = [&] {
+    for (const auto& e : loop.referee_events())
+      if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start && !start)
+        start = e.t;
+  };
   if (req.config.flag("corner.fast_positioning")) {
     // The teams' walk to their set-play places is the same in every episode and takes seconds
     // of simulation; put them there instead (in rounds: a place depends on the others' places).
@@ -179,7 +185,11 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
     // answers), at most kFastPositioningRounds rounds.
     for (int round = 0; round < kFastPositioningRounds; ++round) {
       const double until = loop.time() + kFastPositioningLook;
-      while (loop.time() < until) loop.tick();
+      while (loop.time() < until && !start) {
+        loop.tick();
+        note_start();  // the referee may find everyone placed already: the corner is on
+      }
+      if (start) break;
       double moved = 0.0;
       for (Team t : {Team::Home, Team::Away})
         for (int id = 1; id <= kRobotsPerTeam; ++id) {
@@ -200,7 +210,6 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
       if (round > 0 && moved < kFastPositioningSettled) break;
     }
   }
-  std::optional<double> start;
   std::optional<CornerOutcome> outcome;
   // A generous cap on positioning + play: the referee gives START by its positioning time.
   const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration + duration + 5.0;
