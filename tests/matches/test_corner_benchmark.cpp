@@ -106,6 +106,21 @@ TEST(CornerBatch, PairedEpisodesShareTheirSituation) {
   EXPECT_NE(handle.outcome, CornerOutcome::Failed) << handle.failure;
 }
 
+// The referee may give START while the fast positioning is still placing robots (everyone
+// settled by referee.positioning_min_time): the episode starts there. Seed 1, episode 83 at the
+// defaults was such a corner: it failed ("never gave START"); others took their outcome from a
+// later restart.
+TEST(CornerBatch, AStartDuringFastPositioningStartsTheEpisode) {
+  CornerRequest r = small_request(1);
+  r.seed = 1;
+  ASSERT_TRUE(r.config.flag("corner.fast_positioning"));
+  const CornerEpisode e = play_corner_episode(r, 83, agents::CornerStrategy::Handle);
+  EXPECT_NE(e.outcome, CornerOutcome::Failed) << e.failure;
+  // Outcome within the corner's duration after a START by positioning_min_time: the episode
+  // ends well before the positioning time could have run out.
+  EXPECT_LT(e.simulated_s, r.config.number("referee.positioning_time"));
+}
+
 TEST(CornerBatch, BadInputIsNamed) {
   EXPECT_THROW(parse_shard("0/2"), InputError);
   EXPECT_THROW(parse_shard("3/2"), InputError);
