@@ -15,7 +15,7 @@ TEST(AgentParams, DefaultsAreTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(p.model.e_t, 0.8);
   EXPECT_EQ(p.model.impact, agents::ImpactBelief::Thesis);
   EXPECT_DOUBLE_EQ(p.rates.worldmodel_hz, 10.0);
-  EXPECT_DOUBLE_EQ(p.rates.strategy_hz, 100.0);  // the motion layer alone runs at the match tick
+  EXPECT_DOUBLE_EQ(p.rates.strategy_hz, 1000.0);
   EXPECT_DOUBLE_EQ(p.worldmodel.packet_loss, 0.05);
   EXPECT_DOUBLE_EQ(p.push.accuracy_offset, 0.14);
   EXPECT_EQ(p.motion.planner, agents::MotionPlanner::VelocityLimiting);

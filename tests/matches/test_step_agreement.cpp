@@ -1,6 +1,5 @@
-// Issue 6: the corner benchmark's outcome rates at the default step and strategy rate agree with
-// a 1 ms step and the full strategy rate within their 95% Wilson intervals (the step and the
-// rate are costs, not results). Heavy: hundreds of episodes at 1 ms; the ctest label is
+// Issue 6: the corner benchmark's outcome rates at the default step agree with a 1 ms step and
+// the full strategy rate within their 95% Wilson intervals (the step is a cost, not a result). Heavy: hundreds of episodes at 1 ms; the ctest label is
 // `heavy_tests` (tools/run test -LE heavy skips it).
 #include <gtest/gtest.h>
 
@@ -60,16 +59,6 @@ TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultsAgreeWithTheFineReference) {
   fine.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
   ASSERT_GT(coarse.config.number("sim.dt"), kFineStep);
   expect_outcome_rates_agree(run_corners(coarse), run_corners(fine), "default vs 1 ms step, 1 kHz strategy");
-}
-
-// The strategy rate alone (agents.rates.strategy_hz below the match tick, the motion layer at
-// every tick): the same corners at the default step with the strategy at every tick.
-TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStrategyRateAgreeWithTheFullRate) {
-  const CornerRequest coarse = default_request();
-  ASSERT_LT(coarse.config.number("agents.rates.strategy_hz"), 1.0 / coarse.config.number("sim.dt"));
-  CornerRequest full = coarse;
-  full.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
-  expect_outcome_rates_agree(run_corners(coarse), run_corners(full), "default vs strategy at every tick");
 }
 
 }  // namespace
