@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "agents/goal_area_rule.h"
+
 namespace mslsim::agents {
 
 V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
@@ -161,6 +163,8 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                  ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance)
                  : target;
     if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius);
+    // A way round an obstacle may not lead through the opponents' goal area either (DESIGN §3b).
+    if (via != target) via = outside_opponent_goal_area(field, motion.goal_area_margin, via);
     const double to_via = (via - self.pos).norm();
     // Through a sub-target the robot need not stop: brake only for the remaining path.
     const double remaining = to_via + (target - via).norm();

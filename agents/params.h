@@ -192,6 +192,9 @@ struct KickParams {
   double aim_tolerance = 0.0;   // rad of heading error allowed when kicking
   double push_aim_tolerance = 0.0;  // rad: the same for a push pass (the pusher waits on its line)
   double push_aim_omega = 0.0;      // rad/s: a push pass waits for the rotation to settle below this
+  double hold_still_budget = 0.0;   // s: held still this long with the ball, the pass goes when aimed
+  double hold_still_speed = 0.0;    // m/s: below this (and hold_still_omega) the robot stands still
+  double hold_still_omega = 0.0;    // rad/s
   double detect_speed = 0.0;    // m/s: the ball moving this fast away from the kicker: kicked
   double reach = 0.0;           // m from the front face within which a placed ball is kicked
   double approach_dist = 0.0;   // m behind the ball where the final straight approach begins

@@ -144,7 +144,8 @@ struct TeamAgent::Impl {
   bool corner_spot_set = false;
   bool evaluate_now = false;
   std::array<bool, kRobotsPerTeam> had_ball{};
-  std::array<V2, kRobotsPerTeam> catch_pos{};
+  std::array<V2, kRobotsPerTeam> catch_pos{};  // the ball (at the mouth) where it was caught
+  std::array<double, kRobotsPerTeam> still_since{};  // s: when the robot last moved or had no ball
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
   // One robot's goal for this tick, between choosing it and driving it (the penalty-area rule
@@ -538,8 +539,12 @@ struct TeamAgent::Impl {
     SkillChoice made;
 
     // Dribble bookkeeping: where the ball was caught.
-    if (s.self.has_ball && !had_ball[i]) catch_pos[i] = s.self.pos;
+    if (s.self.has_ball && !had_ball[i]) catch_pos[i] = mouth_at(s.self.pos, s.self.theta);
     had_ball[i] = s.self.has_ball;
+    // Holding the ball at standstill is a foul after 1 s (DESIGN §3b): the clock, by its own view.
+    const bool moving = s.self.vel.norm() >= p.kick.hold_still_speed ||
+                        std::abs(wm[i].self_omega()) >= p.kick.hold_still_omega;
+    if (!s.self.has_ball || moving) still_since[i] = t;
 
     if (!role) {
       action = ActionKind::Idle;
@@ -691,6 +696,15 @@ struct TeamAgent::Impl {
 
   // A push pass leaves along the heading the robot has when the kicker fires; a turning robot's
   // pose is a latency old and extrapolated, so the pass waits for a settled, tight aim.
+  // Where the held ball is: at the mouth, ahead of the centre.
+  V2 mouth_at(const V2& pos, double theta) const {
+    return pos + V2(std::cos(theta), std::sin(theta)) * (p.robot.front_offset + p.robot.ball_radius);
+  }
+
+  // Held still with the ball for agents.kick.hold_still_budget: waiting longer is a foul, so
+  // a pass goes as soon as it is aimed (the push's extra waits are waived).
+  bool must_release(int id, double t) const { return t - still_since[id - 1] >= p.kick.hold_still_budget; }
+
   bool push_pass_aimed(int id, const Scene& s, const V2& poi) const {
     const V2 from = s.self.has_ball || !s.ball.valid ? s.self.pos : s.ball.pos;
     const double err = std::abs(wrap_angle(heading_to(from, poi) - s.self.theta));
@@ -883,8 +897,10 @@ struct TeamAgent::Impl {
       const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf,
                                           p.kick.pass_speed_min, p.kick.pass_speed_max);
       aim_and_kick(s, poi, speed, 0.0, goal);
-      if (goal.kick && !push_pass_aimed(id, s, poi)) goal.kick = false;
-      if (!(ready && (hard_ok || corner_strategy == CornerStrategy::Push || t - t_start >= p.push.ready_timeout))) goal.kick = false;
+      const bool release = must_release(id, t);
+      if (goal.kick && !release && !push_pass_aimed(id, s, poi)) goal.kick = false;
+      if (!release && !(ready && (hard_ok || corner_strategy == CornerStrategy::Push || t - t_start >= p.push.ready_timeout)))
+        goal.kick = false;
       action = ActionKind::PassForPush;
     } else {
       if (plan.kind != TeamPlan::Kind::Receive) start_receive_plan(id, mate);
@@ -1018,11 +1034,51 @@ struct TeamAgent::Impl {
   }
 
   // ---- role behaviours in normal play -----------------------------------------------------
+  // A slow ball in the own penalty area that the keeper is nearest to of all robots is the
+  // keeper's to take (the field robots may not crowd the area, DESIGN §3b).
+  bool keeper_takes_ball(const Scene& s, int id) const {
+    if (!s.ball.valid || s.ball.vel.norm() >= p.kick.detect_speed) return false;
+    const V2 b = s.ball.pos;
+    if (std::abs(b.x()) > 0.5 * field.penalty_area_width || b.y() > -field.half_length() + field.penalty_area_depth)
+      return false;
+    const double mine = (b - s.self.pos).norm();
+    for (const RobotTrack& m : s.mates)
+      if (m.valid && m.id != id && (b - m.pos).norm() < mine) return false;
+    for (const strategy::Circle& o : s.opponents)
+      if ((b - o.centre).norm() < mine) return false;
+    return true;
+  }
+
+  // A keeper with the ball gets rid of it (holding it still is a foul after 1 s, DESIGN §3b):
+  // a flat pass to the best-placed field player, or, with nobody free, a clearance at the
+  // opponents' goal.
+  void keeper_clear(const Scene& s, int id, MotionGoal& goal, ActionKind& action) {
+    const int mate = best_pass_target(s, id);
+    if (mate != 0) {
+      const V2 to = s.mates[mate - 1].pos;
+      const double d = (to - s.self.pos).norm();
+      aim_and_kick(s, to, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+      action = ActionKind::Pass;
+    } else {
+      aim_and_kick(s, s.opp_goal(), p.kick.shoot_speed, 0.0, goal);
+      action = ActionKind::Shoot;
+    }
+  }
+
   void role_step(double t, int id, Role role, MotionGoal& goal, ActionKind& action, SkillChoice& made,
                  const SkillChoice*& choice, bool evaluate) {
     const Scene& s = scene[id - 1];
     switch (role) {
       case Role::Goalkeeper: {
+        if (s.self.has_ball) {
+          keeper_clear(s, id, goal, action);
+          return;
+        }
+        if (keeper_takes_ball(s, id)) {
+          goal = intercept_ball_goal(s);
+          action = ActionKind::InterceptBall;
+          return;
+        }
         const BehaviourStep b = goalkeeper_step(s);
         goal = b.goal;
         action = b.action;
@@ -1120,7 +1176,7 @@ struct TeamAgent::Impl {
       best_pass_mate = best_pass_target(s, id);
       r[static_cast<int>(Skill::Pass)] =
           best_pass_mate ? pass_ranking(s, s.self.pos, s.mates[best_pass_mate - 1]) : 0.0;
-      r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, (s.self.pos - catch_pos[i]).norm());
+      r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, (mouth_at(s.self.pos, s.self.theta) - catch_pos[i]).norm());
       r[static_cast<int>(Skill::Lob)] = lob_ranking(s, s.self.pos);
       double best_push = 0.0;
       best_push_mate = 0;
@@ -1143,22 +1199,33 @@ struct TeamAgent::Impl {
       r[static_cast<int>(Skill::Shoot)] = 1.0;
     }
     const auto c = selector[i].select(r);
-    // The rule's dribble distance counts from where the ball was caught (DESIGN §3b): no
-    // carrying beyond agents.skill_selector.dribble_limit, whatever the skill's target.
+    // The rule's dribble distance is the ball's from where it was caught (DESIGN §3b): no
+    // carrying it beyond agents.skill_selector.dribble_limit, whatever the skill's target (the
+    // ball sits at the mouth, so a turn moves it too).
     const auto dribble_to = [&](const V2& target) {
-      const V2 from_catch = target - catch_pos[i];
+      const double heading = heading_to(s.self.pos, s.opp_goal());
+      const V2 to_mouth = mouth_at(target, heading) - target;
+      const V2 from_catch = target + to_mouth - catch_pos[i];
       const double limit = p.skill_selector.dribble_limit;
-      return from_catch.norm() <= limit ? target : V2(catch_pos[i] + from_catch.normalized() * limit);
+      return from_catch.norm() <= limit ? target : V2(catch_pos[i] + from_catch.normalized() * limit - to_mouth);
     };
-    if (!c) {
+    // Carrying the ball on is no longer an option once it is at the rule's limits (distance, or
+    // standing still with it: a blocked or finished dribble); then it is shot anyway.
+    const bool may_carry = (mouth_at(s.self.pos, s.self.theta) - catch_pos[i]).norm() < p.skill_selector.dribble_limit &&
+                           !must_release(id, t);
+    if (!c || (c->skill == Skill::Dribble && !may_carry)) {
       // Nothing ranks: carry the ball towards the goal while the rule allows, then shoot anyway.
-      if ((s.self.pos - catch_pos[i]).norm() < p.skill_selector.dribble_limit) {
+      if (!c && may_carry) {
         goal.target = dribble_to(s.self.pos + (s.opp_goal() - s.self.pos).normalized());
         goal.heading = heading_to(s.self.pos, s.opp_goal());
         action = ActionKind::Dribble;
       } else {
         aim_and_kick(s, goal_view(s, s.self.pos).aim, p.kick.shoot_speed, 0.0, goal);
         action = ActionKind::Shoot;
+      }
+      if (c) {  // the decision stays logged with its rankings
+        made = *c;
+        choice = &made;
       }
       return;
     }
@@ -1199,8 +1266,10 @@ struct TeamAgent::Impl {
         const double speed = kick_speed_for((cached_push.poi - s.self.pos).norm(), p.push.arrival_speed, s.bdf,
                                             p.kick.pass_speed_min, p.kick.pass_speed_max);
         aim_and_kick(s, cached_push.poi, speed, 0.0, goal);
-        if (goal.kick && !push_pass_aimed(id, s, cached_push.poi)) goal.kick = false;
-        if (!pusher_ready(mate, s.self.pos, cached_push.poi, cached_push.target)) goal.kick = false;
+        if (!must_release(id, t)) {
+          if (goal.kick && !push_pass_aimed(id, s, cached_push.poi)) goal.kick = false;
+          if (!pusher_ready(mate, s.self.pos, cached_push.poi, cached_push.target)) goal.kick = false;
+        }
         action = ActionKind::PassForPush;
         break;
       }

@@ -105,6 +105,9 @@ agents::AgentParams agent_params(const Config& c) {
   p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
   p.kick.push_aim_tolerance = c.number("agents.kick.push_aim_tolerance");
   p.kick.push_aim_omega = c.number("agents.kick.push_aim_omega");
+  p.kick.hold_still_budget = c.number("agents.kick.hold_still_budget");
+  p.kick.hold_still_speed = c.number("agents.kick.hold_still_speed");
+  p.kick.hold_still_omega = c.number("agents.kick.hold_still_omega");
   p.kick.detect_speed = c.number("agents.kick.detect_speed");
   p.kick.track_vel_sigma = c.number("agents.kick.track_vel_sigma");
   p.kick.reach = c.number("agents.kick.reach");

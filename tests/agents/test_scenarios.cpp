@@ -298,3 +298,69 @@ TEST(Scenario, BetweenStrategyTicksOnlyTheMotionLayerRuns) {
   // The robots walk to their set-play places for most of these two seconds.
   EXPECT_GT(motion_ticks_changed, motion_ticks / 2);
 }
+
+namespace {
+
+// Play a lone home robot `id` with the ball at its mouth (the others and the away team off the
+// field except the listed ones) for `seconds` of play; the fouls the referee called and whether
+// the robot still holds the ball at the end.
+struct HoldOutcome {
+  std::vector<referee::FoulRule> fouls;
+  double ball_travel = 0.0;  // m the ball got from where the robot was given it
+  bool holds_at_end = false;
+};
+HoldOutcome play_holder(int id, Vec2 at, double heading, std::uint64_t seed, double seconds) {
+  Pitch loop(Config::defaults(), Config::defaults(), seed);
+  for (int k = 1; k <= kRobotsPerTeam; ++k) {
+    loop.world().set_robot_active(Team::Away, k, false);
+    if (k != id) loop.world().set_robot_active(Team::Home, k, false);
+  }
+  loop.world().place_robot(Team::Home, id, {at.x, at.y, heading});
+  // Into play by a dropped ball elsewhere, then the ball at the robot's mouth.
+  loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, {at.x + 3.0, at.y + 3.0});
+  while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
+  EXPECT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
+  const double mouth = Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
+  const Vec2 ball{at.x + std::cos(heading) * mouth, at.y + std::sin(heading) * mouth};
+  const auto& r0 = loop.world().robot(Team::Home, id);
+  loop.world().place_robot(Team::Home, id, {r0.x, r0.y, r0.theta});
+  loop.world().place_ball(ball.x, ball.y, 0.0, 0.0, 0.0);
+  HoldOutcome out;
+  const double t_end = loop.time() + seconds;
+  while (loop.time() < t_end && loop.referee().play_mode() == referee::PlayMode::Play) {
+    loop.tick();
+    for (const auto& e : loop.events())
+      if (e.kind == referee::RefereeEventKind::Foul) out.fouls.push_back(e.rule);
+    const auto& b = loop.world().state().ball;
+    out.ball_travel = std::max(out.ball_travel, std::hypot(b.x - ball.x, b.y - ball.y));
+  }
+  out.holds_at_end = loop.world().robot(Team::Home, id).has_ball;
+  return out;
+}
+
+}  // namespace
+
+// A keeper that has caught the ball passes or clears it: holding it at standstill for more than
+// 1 s is a foul (MSL rules, ball handling; DESIGN §3b). A team-mate upfield is not needed: with
+// nobody free it clears at the far goal.
+TEST(Scenario, AKeeperWithTheBallGetsRidOfItWithinASecond) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const double hl = engine_params(Config::defaults()).field.half_length();
+    const HoldOutcome o = play_holder(1, {0.3, -hl + 0.5}, kHalfPi, seed, 3.0);
+    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": " << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
+    EXPECT_GT(o.ball_travel, 3.0) << "seed " << seed;
+    EXPECT_FALSE(o.holds_at_end) << "seed " << seed;
+  }
+}
+
+// A lone attacker with the ball in its own half: nothing to pass to, no shot from there; it
+// carries the ball towards the goal, but never beyond the rule's 3 m from where it caught it,
+// and does not stand holding it (DESIGN §3b), then shoots.
+TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const HoldOutcome o = play_holder(4, {1.0, -3.0}, 0.0, seed, 8.0);
+    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": " << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
+    EXPECT_FALSE(o.holds_at_end) << "seed " << seed;
+    EXPECT_GT(o.ball_travel, 3.0) << "seed " << seed;  // it let the ball go (a shot), not carried it
+  }
+}
