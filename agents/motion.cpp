@@ -127,11 +127,14 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
     const double dist = d.norm();
     if (dist <= 0.0) continue;
     const V2 u = d / dist;
-    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s), on top of the
-    // speed at which the obstacle moves away; never towards one that closes in by itself.
-    const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
+    // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s). One moving
+    // away may stop any moment: only the room it would still take braking counts (the safe
+    // distance of two braking vehicles, w^2 / 2a more), not its speed; never towards one that
+    // closes in by itself.
+    double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
     const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
-    store[n++] = {u, std::max(0.0, std::sqrt(2.0 * amax * room) + receding)};
+    if (receding > 0.0) room += receding * receding / (2.0 * amax);
+    store[n++] = {u, std::max(0.0, std::sqrt(2.0 * amax * room) + std::min(receding, 0.0))};
   }
   return brake_with_limits(v, std::span<const BrakeLimit>(store.data(), n));
 }

@@ -715,9 +715,10 @@ TEST(CornerPlayGeometry, BrakeForObstaclesHoldsForEveryObstacleOfAWedge) {
 // Moving obstacles: the limit is on the closing speed, never a drive towards one coming at us.
 TEST(CornerPlayGeometry, BrakeForMovingObstaclesHandWorked) {
   const std::vector<strategy::Circle> o{{V2(2, 0), 0.3}};
-  // Room 1.35 m: 2.598 m/s of closing. Moving away at 1 m/s: up to 3.598 m/s towards it.
+  // Room 1.35 m: 2.598 m/s of closing. Moving away at 1 m/s, it could brake to a stop in
+  // 1 / (2 * 2.5) = 0.2 m more: room 1.55 m, sqrt(2 * 2.5 * 1.55) = 2.784 m/s (not 2.598 + 1).
   const std::vector<V2> away{V2(1, 0.7)};
-  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, away).x(), std::sqrt(6.75) + 1.0, 1e-12);
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, away).x(), std::sqrt(7.75), 1e-12);
   // Coming at us at 2 m/s: 0.598 m/s; at 3 m/s: not at all (it is not pushed back, though).
   const std::vector<V2> coming{V2(-2, 0)}, fast{V2(-3, 0)};
   EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, coming).x(), std::sqrt(6.75) - 2.0, 1e-12);
@@ -746,7 +747,9 @@ TEST(CornerPlayGeometry, BrakeForMovingObstaclesRandom) {
     for (int i = 0; i < m; ++i) {
       const double dist = o[i].centre.norm();
       const V2 u = o[i].centre / dist;
-      const double allowed = std::max(0.0, std::sqrt(2.0 * 2.5 * std::max(0.0, dist - 0.65)) + w[i].dot(u));
+      // Two robots braking at 2.5 m/s^2 stay apart: v^2 / 2a <= room + w^2 / 2a when it moves away.
+      const double w_away = std::max(0.0, w[i].dot(u)), w_coming = std::min(0.0, w[i].dot(u));
+      const double allowed = std::max(0.0, std::sqrt(2.0 * 2.5 * std::max(0.0, dist - 0.65) + w_away * w_away) + w_coming);
       EXPECT_LE(out.dot(u), allowed + 1e-9) << k << " " << i;
     }
   }
