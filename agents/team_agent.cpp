@@ -1026,7 +1026,9 @@ struct TeamAgent::Impl {
     goal = st.goal;
     action = ActionKind::Receive;
     if (st.done) {
-      if (corner_play && corner_strategy == CornerStrategy::Handle) force_shoot = id;
+      // Ball handling at a corner is receive, turn and shoot (thesis §1.2): the receiver of the
+      // corner pass shoots whether the play was forced (handle) or chosen by the taker (auto).
+      if (corner_play && corner_strategy != CornerStrategy::Push) force_shoot = id;
       plan = {};
     } else if (st.missed) {
       plan = {};
