@@ -45,6 +45,8 @@ struct RobotParams {
   double with_ball_omega = 0.0;      // rad/s
   double with_ball_accel = 0.0;      // m/s^2
   double max_kick_speed = 0.0;       // m/s flat
+  double kick_speed_noise = 0.0;     // standard deviation of the kick speed, relative (0 = exact)
+  double kick_angle_noise = 0.0;     // standard deviation of the kick direction, rad (0 = exact)
   double max_lob_speed = 0.0;        // m/s
   double min_lob_angle = 0.0;        // rad
   double max_lob_angle = 0.0;        // rad

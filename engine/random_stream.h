@@ -9,10 +9,12 @@
 
 namespace mslsim::engine {
 
-// Stream ids: one per robot's sensors (robot index 0..9), one for impacts, one for captures.
+// Stream ids: one per robot's sensors (robot index 0..9), one for impacts, one for captures,
+// one for the kickers' spread.
 inline constexpr std::uint64_t kStreamSensorsBase = 0x100;
 inline constexpr std::uint64_t kStreamImpacts = 0x200;
 inline constexpr std::uint64_t kStreamCaptures = 0x201;
+inline constexpr std::uint64_t kStreamKicks = 0x202;
 
 // splitmix64 finaliser (Steele, Lea, Flood 2014).
 constexpr std::uint64_t splitmix64(std::uint64_t x) {

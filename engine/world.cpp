@@ -170,7 +170,7 @@ struct World::Impl {
   std::vector<Segment> nets;  // the goal nets as Box2D has them, for keep_outside_nets()
   std::vector<Vec2> posts;    // the goal posts' centres
 
-  RandomStream impact_rng, capture_rng;
+  RandomStream impact_rng, capture_rng, kick_rng;
   std::array<RandomStream, kRobotCount> sensor_rng;
   // Squared centre distances beyond which a ball cannot touch a housing / be in a capture zone.
   double contact_reach2 = 0.0;
@@ -194,6 +194,7 @@ struct World::Impl {
     box2d_timer_override_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
+    kick_rng = RandomStream(derive_stream_seed(seed, episode, kStreamKicks));
     for (int i = 0; i < kRobotCount; ++i)
       sensor_rng[i] = RandomStream(derive_stream_seed(seed, episode, kStreamSensorsBase + i));
     listener.goal_height = p.field.goal_height;
@@ -410,7 +411,12 @@ struct World::Impl {
     } else {
       angle = 0.0;
     }
-    const Vec2 heading = rotate({1.0, 0.0}, robot_theta(i));
+    // The kicker's spread (robot.kick_*_noise): drawn only when configured, from its own stream,
+    // so that an exact kicker leaves every other stream's draws as they were.
+    double spread = 0.0;
+    if (p.robot.kick_speed_noise > 0.0) speed = std::max(0.0, speed * (1.0 + p.robot.kick_speed_noise * kick_rng.normal()));
+    if (p.robot.kick_angle_noise > 0.0) spread = p.robot.kick_angle_noise * kick_rng.normal();
+    const Vec2 heading = rotate({1.0, 0.0}, robot_theta(i) + spread);
     Vec2 v;
     if (was_held) {
       v = release_to_front(i);

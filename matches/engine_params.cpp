@@ -41,6 +41,8 @@ engine::EngineParams engine_params(const Config& c) {
   r.with_ball_omega = c.number("robot.with_ball_omega");
   r.with_ball_accel = c.number("robot.with_ball_accel");
   r.max_kick_speed = c.number("robot.max_kick_speed");
+  r.kick_speed_noise = c.number("robot.kick_speed_noise");
+  r.kick_angle_noise = c.number("robot.kick_angle_noise");
   r.max_lob_speed = c.number("robot.max_lob_speed");
   r.min_lob_angle = radians(c.number("robot.min_lob_angle"));
   r.max_lob_angle = radians(c.number("robot.max_lob_angle"));

@@ -196,6 +196,42 @@ TEST(BallHandler, KicksAtTheCommandedSpeedPlusTheRobotsMotion) {
   }
 }
 
+// robot.kick_speed_noise / kick_angle_noise: a standing robot's kicks spread with the configured
+// standard deviations about the commanded speed and its heading (sample moments of 400 kicks,
+// one world each: the kick stream is seeded per world); without them, exact.
+TEST(BallHandler, KickSpreadHasTheConfiguredStandardDeviations) {
+  constexpr int kKicks = 400;
+  constexpr double kSpeed = 6.0, kSpeedSd = 0.05, kAngleSd = 0.03;
+  double sum_s = 0.0, sum_s2 = 0.0, sum_a = 0.0, sum_a2 = 0.0;
+  for (int k = 0; k < kKicks; ++k) {
+    EngineParams p = quiet_params();
+    p.robot.kick_speed_noise = kSpeedSd;
+    p.robot.kick_angle_noise = kAngleSd;
+    World w(p, static_cast<std::uint64_t>(k + 1));
+    clear_robots(w);
+    give_ball(w, Team::Home, 1, {0.0, -6.0, kPi / 2});
+    DriveCommand drive;
+    drive.kick = true;
+    drive.kick_speed = kSpeed;
+    w.command(Team::Home, 1, drive);
+    w.step();
+    ASSERT_TRUE(find_event(w, EventKind::Touch));
+    const double vx = w.state().ball.vx, vy = w.state().ball.vy;
+    const double rel = std::hypot(vx, vy) / kSpeed - 1.0;
+    const double angle = std::atan2(vy, vx) - kPi / 2;
+    sum_s += rel;
+    sum_s2 += rel * rel;
+    sum_a += angle;
+    sum_a2 += angle * angle;
+  }
+  const double n = kKicks;
+  // Standard error of a mean sd/sqrt(400) = sd/20; of an sd about sd/sqrt(800).
+  EXPECT_NEAR(sum_s / n, 0.0, 4.0 * kSpeedSd / 20.0);
+  EXPECT_NEAR(sum_a / n, 0.0, 4.0 * kAngleSd / 20.0);
+  EXPECT_NEAR(std::sqrt(sum_s2 / n), kSpeedSd, 4.0 * kSpeedSd / std::sqrt(800.0));
+  EXPECT_NEAR(std::sqrt(sum_a2 / n), kAngleSd, 4.0 * kAngleSd / std::sqrt(800.0));
+}
+
 TEST(BallHandler, AKickCommandRepeatedEveryStepFiresOncePerBall) {
   World w(quiet_params(), 1);
   clear_robots(w);
