@@ -124,6 +124,7 @@ struct RoleParams {
   int goalkeeper_id = 0;          // the robot that keeps goal while it is in play
   double attacker_hysteresis = 0.0;  // s: a challenger must reach the ball this much sooner
   double keep_bonus = 0.0;        // m: cost reduction of keeping one's current role
+  double min_dwell = 0.0;         // s: a role won by time to the ball or by the matching is kept this long
 };
 
 // The partial ranking (3.2): lambda(x) = min(lambda_max, max(0, lambda_max (1 - x / zero_at))).

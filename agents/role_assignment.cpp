@@ -41,6 +41,10 @@ struct RollingBall {
 // ~1e-16 relative), so most evaluations need no square root.
 constexpr double kSignMargin = 1e-9;
 
+// A matching cost bonus (m) larger than any field's distances: a dwelling robot keeps its role
+// whenever that role is handed out at all.
+constexpr double kDwellBonus = 1e6;
+
 }  // namespace
 
 double time_to_ball(const V2& robot, double speed, const V2& ball, const V2& ball_vel, double bdf,
@@ -78,6 +82,12 @@ double time_to_ball(const V2& robot, double speed, const V2& ball, const V2& bal
     lo = hi;
   }
   return horizon;
+}
+
+// Within min_dwell of its last change a robot keeps the role it won (no flicker between two
+// robots whose times to the ball or matching costs cross back and forth).
+bool RoleAssignment::dwelling(const RoleInputs& in, int id) const {
+  return in.t - since_[id - 1] < params_.min_dwell;
 }
 
 std::optional<int> RoleAssignment::holder_of(Role r) const {
@@ -177,7 +187,7 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
     attacker = best;
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       if (field(id) && had(id, Role::AttackerMain) && best != 0 &&
-          in.time_to_ball[best - 1] > in.time_to_ball[id - 1] - params_.attacker_hysteresis)
+          (in.time_to_ball[best - 1] > in.time_to_ball[id - 1] - params_.attacker_hysteresis || dwelling(in, id)))
         attacker = id;
     }
   }
@@ -198,7 +208,7 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
       const Role r = order[perm[k]];
       const int id = rest[k];
       cost += (in.pos[id - 1] - in.spot[static_cast<int>(r)]).norm();
-      if (had(id, r)) cost -= params_.keep_bonus;
+      if (had(id, r)) cost -= dwelling(in, id) ? kDwellBonus : params_.keep_bonus;
     }
     if (cost < best_cost) {
       best_cost = cost;
@@ -207,6 +217,8 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
   } while (std::next_permutation(perm.begin(), perm.begin() + n));
   // Permuting the first n entries only: the n highest-priority roles are always the ones used.
   for (int k = 0; k < n; ++k) next[rest[k] - 1] = order[best_perm[k]];
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    if (next[i] != previous[i]) since_[i] = in.t;
   roles_ = next;
   return roles_;
 }

@@ -25,6 +25,7 @@ struct RoleInputs {
   // swap would send two robots across each other's paths while the referee waits for them).
   bool freeze = false;
   std::array<V2, kRoleCount> spot{};           // where each role wants to be, index = Role
+  double t = 0.0;                              // s: now (for the roles' dwell time)
 };
 
 using RoleTable = std::array<std::optional<Role>, kRobotsPerTeam>;
@@ -60,8 +61,13 @@ class RoleAssignment {
   static std::array<Role, 4> matching_order(const RoleInputs& in);
   Prelude prelude(const RoleInputs& in) const;
 
+  bool dwelling(const RoleInputs& in, int id) const;
+
   RoleParams params_{};
   RoleTable roles_{};
+  // When each robot's role last changed (s; -inf: never).
+  std::array<double, kRobotsPerTeam> since_{-kNever, -kNever, -kNever, -kNever, -kNever};
+  static constexpr double kNever = 1e300;
 };
 
 // The earliest time a robot at `robot` moving at up to `speed` can be where the rolling ball

@@ -114,6 +114,8 @@ struct TeamAgent::Impl {
   MotionGoal kick_goal;       // the commanded kick, repeated while pending
   double kick_theta = 0.0;    // the taker's heading when it sent the kick (the pass's direction)
   int locked = 0;  // the restart taker, kept off the ball (double touch)
+  bool defensive = false;          // defender assist 2 instead of the attacker assist
+  double defensive_since = -1e300; // s: when `defensive` last changed
   double locked_until = 0.0;
 
   TeamPlan plan;
@@ -146,6 +148,7 @@ struct TeamAgent::Impl {
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};  // the ball (at the mouth) where it was caught
   std::array<double, kRobotsPerTeam> still_since{};  // s: when the robot last moved or had no ball
+  std::array<double, kRobotsPerTeam> kicked_at{-1e300, -1e300, -1e300, -1e300, -1e300};  // s: its last kick command
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
   // One robot's goal for this tick, between choosing it and driving it (the penalty-area rule
@@ -459,6 +462,7 @@ struct TeamAgent::Impl {
 
   void assign_roles(double t, const Scene& view) {
     RoleInputs in;
+    in.t = t;
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       in.active[i] = active[i];
       // Own pose from the robot itself; the coordinator would know it through sharing.
@@ -467,6 +471,9 @@ struct TeamAgent::Impl {
     in.ball_holder = view.mates[view.self_id - 1].has_ball ? std::optional<int>(view.self_id)
                                                               : wm[view.self_id - 1].teammate_with_ball();
     if (in.ball_holder && *in.ball_holder == locked) in.ball_holder.reset();
+    // A robot that has just kicked still feels the ball in its mouth for a few frames: it is not
+    // the holder (else the roles swing between it and the pass's receiver every tick).
+    if (in.ball_holder && t - kicked_at[*in.ball_holder - 1] < p.kick.confirm_time) in.ball_holder.reset();
     if ((phase == Phase::Positioning || phase == Phase::Restart) && set_piece.ours && taker != 0)
       in.forced_attacker = taker;
     // The plan's passer stays attacker main until it has passed; the receiver is the next one.
@@ -476,8 +483,15 @@ struct TeamAgent::Impl {
     }
     in.freeze = phase == Phase::Positioning || phase == Phase::Restart;
     const bool passive = (phase == Phase::Positioning || phase == Phase::Restart) && !set_piece.ours;
-    in.defensive = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
-                               wm[view.self_id - 1].opponent_controls_ball());
+    // Defending in the own half while the opponents have the ball; the switch, like a role,
+    // holds for agents.roles.min_dwell (a contested ball would swap two roles every few ticks).
+    const bool defend_now = passive || (view.ball.valid && view.ball.pos.y() < 0.0 &&
+                                        wm[view.self_id - 1].opponent_controls_ball());
+    if (defend_now != defensive && (passive || t - defensive_since >= p.roles.min_dwell)) {
+      defensive = defend_now;
+      defensive_since = t;
+    }
+    in.defensive = defensive;
     // Only what the assignment will read (the time to the ball and the mu-field cost).
     const RoleAssignment::Needs needs = roles.needs(in);
     const auto needed = [&](Role r) { return needs.spot[static_cast<int>(r)]; };
@@ -571,6 +585,7 @@ struct TeamAgent::Impl {
       role_step(t, id, *role, goal, action, made, choice, evaluate);
     }
     if (phase == Phase::Play && *role != Role::Goalkeeper) keep_out_of_shot_lane(i, action, goal);
+    if (goal.kick) kicked_at[i] = t;
     intent[i] = {goal, action, choice ? *choice : SkillChoice{}, choice != nullptr, false};
   }
 

@@ -105,6 +105,53 @@ TEST(RoleAssignment, AClearlyFasterChallengerTakesOver) {
   EXPECT_NE(ra.roles()[1], Role::AttackerMain);
 }
 
+// agents.roles.min_dwell: a role won by the time to the ball is kept that long even against a
+// clearly faster challenger; the ball holder takes over at once.
+TEST(RoleAssignment, ARoleWonIsKeptForTheDwellTime) {
+  test::Noise n(8);
+  RoleParams params = test::role_params();
+  params.min_dwell = 0.5;
+  RoleAssignment ra(params);
+  RoleInputs in = situation(n);
+  in.t = 10.0;
+  in.time_to_ball = {3.0, 1.0, 2.0, 2.0, 2.0};
+  EXPECT_EQ(ra.assign(in)[1], Role::AttackerMain);
+  in.t = 10.2;
+  in.time_to_ball = {3.0, 1.0, 0.2, 2.0, 2.0};  // 0.8 s sooner, but 2 won 0.2 s ago
+  EXPECT_EQ(ra.assign(in)[1], Role::AttackerMain);
+  in.t = 10.5;  // dwell over: the challenger takes over
+  EXPECT_EQ(ra.assign(in)[2], Role::AttackerMain);
+  EXPECT_NE(ra.roles()[1], Role::AttackerMain);
+  in.t = 10.6;  // 0.1 s later robot 4 has the ball: at once
+  in.ball_holder = 4;
+  EXPECT_EQ(ra.assign(in)[3], Role::AttackerMain);
+}
+
+// The matching too: a robot that took a role keeps it for the dwell time even when another
+// assignment becomes cheaper.
+TEST(RoleAssignment, TheMatchingKeepsARoleForTheDwellTime) {
+  test::Noise n(9);
+  RoleParams params = test::role_params();
+  params.min_dwell = 0.5;
+  RoleAssignment ra(params);
+  RoleInputs in = situation(n);
+  in.time_to_ball = {3.0, 0.1, 2.0, 2.0, 2.0};
+  in.t = 0.0;
+  const RoleTable first = ra.assign(in);
+  // Robots 3 and 4 trade places: the cheapest matching now trades their roles too.
+  const std::optional<Role> r3 = first[2], r4 = first[3];
+  ASSERT_TRUE(r3 && r4);
+  RoleInputs swapped = in;
+  swapped.pos[2] = in.spot[static_cast<int>(*r4)];
+  swapped.pos[3] = in.spot[static_cast<int>(*r3)];
+  swapped.t = 0.3;
+  EXPECT_EQ(ra.assign(swapped), first);  // within the dwell
+  swapped.t = 0.6;
+  const RoleTable& later = ra.assign(swapped);
+  EXPECT_EQ(later[2], r4);
+  EXPECT_EQ(later[3], r3);
+}
+
 TEST(RoleAssignment, DefensiveSituationsUseDefenderAssist2) {
   test::Noise n(6);
   RoleAssignment ra(test::role_params());

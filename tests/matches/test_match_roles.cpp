@@ -1,0 +1,66 @@
+// Issue 5: roles are assigned dynamically with hysteresis so that they do not flicker, read back
+// from a match log as a user would: every `role` event, and how long each robot kept the role it
+// left. A short match (two halves of 60 s) between the thesis' tuning and the push-averse team.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <utility>
+
+#include "matches/match_log.h"
+#include "matches/match_runner.h"
+
+namespace mslsim {
+namespace {
+
+TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) {
+  MatchRequest r;
+  r.config = Config::defaults();
+  r.config.set_value("referee.half_duration", 60.0, "test");
+  r.seed = 4;
+  r.home = "thesis2013";
+  r.away = "push_averse";
+  r.log_path = std::string(MSLSIM_TEST_TMPDIR) + "/roles.log";
+  play_match(r);
+  const MatchLog log = read_match_log(*r.log_path);
+
+  std::map<std::pair<std::string, int>, double> since;
+  int stints = 0, short_stints = 0;
+  for (const auto& e : log.events) {
+    if (e.value("kind", "") != "role") continue;
+    const auto key = std::make_pair(e.at("team").get<std::string>(), e.at("id").get<int>());
+    const double t = e.at("t").get<double>();
+    if (since.count(key)) {
+      ++stints;
+      // Shorter than the worldmodel period (10 Hz): a flicker, not a decision.
+      if (t - since[key] < 0.1) ++short_stints;
+    }
+    since[key] = t;
+  }
+  ASSERT_GT(stints, 20);  // the roles do change with the play
+  EXPECT_LE(short_stints, stints / 50) << short_stints << " of " << stints << " roles kept less than 0.1 s";
+
+  // In every frame of play: one goalkeeper and one attacker main per team with robots on the field.
+  int frames_checked = 0;
+  for (const auto& f : log.frames) {
+    std::map<std::string, int> keepers, attackers, active;
+    for (const auto& rb : f.at("robots")) {
+      const std::string team = rb.at("team").get<std::string>();
+      const std::string role = rb.value("role", "");
+      if (role.empty()) continue;
+      ++active[team];
+      keepers[team] += role == "goalkeeper";
+      attackers[team] += role == "attacker_main";
+    }
+    for (const auto& [team, n] : active) {
+      if (n < 3) continue;
+      EXPECT_EQ(keepers[team], 1) << "t " << f.at("t").get<double>() << " " << team;
+      EXPECT_EQ(attackers[team], 1) << "t " << f.at("t").get<double>() << " " << team;
+      ++frames_checked;
+    }
+  }
+  EXPECT_GT(frames_checked, 100);
+}
+
+}  // namespace
+}  // namespace mslsim
