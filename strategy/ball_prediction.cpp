@@ -101,31 +101,94 @@ Segment ball_trajectory(const BallMotion& ball, double length) {
   return {ball.pos, ball.pos + ball.vel / v * length};
 }
 
+namespace {
+
+// predict_ball's position along one ball's path with the speed, direction and phases worked out
+// once: the same operations in the same order as predict_ball, so the same positions.
+struct BallPath {
+  BallPath(const BallMotion& b, const BallBelief& belief) : ball(b) {
+    v0 = ball.vel.norm();
+    moving = v0 > 0.0;
+    if (!moving) return;
+    dir = ball.vel / v0;
+    ph = phases_of(ball, belief);
+  }
+  Vec2 pos(double dt) const {
+    if (!moving || !(dt > 0.0)) return ball.pos;
+    double v = v0, left = dt, dist = 0.0;
+    for (int k = 0; k < ph.n && left > 0.0; ++k) {
+      const double t = std::min(left, ph.p[k].duration);
+      dist += v * t + 0.5 * ph.p[k].decel * t * t;
+      v = std::max(0.0, v + ph.p[k].decel * t);
+      left -= t;
+    }
+    return ball.pos + dir * dist;
+  }
+  // No phase speeds the ball up: it never moves faster than it does now.
+  bool never_faster() const {
+    for (int k = 0; k < ph.n; ++k)
+      if (!(ph.p[k].decel < 0.0)) return false;
+    return true;
+  }
+  const BallMotion& ball;
+  double v0 = 0.0;
+  bool moving = false;
+  Vec2 dir = Vec2::Zero();
+  Phases ph;
+};
+
+// A gap known to exceed this by the rate bound is positive whatever the rounding of the
+// computed one (metres; rounding is some 1e-14 m on a field).
+constexpr double kGapBoundMargin = 1e-9;
+
+// How fast the gap between the ball and the robot's reach can close at most (m/s): the ball's
+// speed (it only slows down), the robot's drift and its reach's growth (at most vmax).
+double gap_closing_bound(double ball_speed, const RobotReach& robot) {
+  return ball_speed + robot.vel.norm() + std::max(0.0, robot.vmax);
+}
+
+}  // namespace
+
 BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
                              double horizon, double step) {
+  const BallPath path(ball, belief);
+  const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
   auto gap = [&](double t) {
-    const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
     const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
     const Vec2 centre = robot.pos + robot.vel * t;
-    return (predict_ball(ball, t, belief).pos - centre).norm() - (robot.reach_radius + grow);
+    return (path.pos(t) - centre).norm() - (robot.reach_radius + grow);
   };
   BallIntercept out;
   if (!(step > 0.0)) return out;
+  // The gap closes no faster than the ball, the robot's drift and its reach grow together: a
+  // sample it cannot have closed by is skipped without changing which sample first closes it.
+  const bool bounded = path.never_faster();
+  const double rate = gap_closing_bound(path.moving ? path.v0 : 0.0, robot);
   double prev = 0.0;
-  if (gap(0.0) <= 0.0) {
+  const double g0 = gap(0.0);
+  if (g0 <= 0.0) {
     out.found = true;
   } else {
+    double t_known = 0.0, g_known = g0;  // the last evaluated sample and its gap
     for (double t = step; t <= horizon + 1e-12; t += step) {
-      if (gap(t) <= 0.0) {
+      if (bounded && (t - t_known) * rate < g_known - kGapBoundMargin) {
+        prev = t;
+        continue;
+      }
+      const double g = gap(t);
+      if (g <= 0.0) {
         double lo = prev, hi = t;
         for (int i = 0; i < 60; ++i) {
           const double mid = 0.5 * (lo + hi);
+          if (mid == lo || mid == hi) break;  // lo and hi adjacent: no further step moves them
           (gap(mid) <= 0.0 ? hi : lo) = mid;
         }
         out.found = true;
         out.t = hi;
         break;
       }
+      t_known = t;
+      g_known = g;
       prev = t;
     }
   }

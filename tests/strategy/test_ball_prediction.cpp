@@ -95,5 +95,68 @@ TEST(BallPrediction, InterceptByAStandingRobot) {
   EXPECT_NEAR((m.point - mover.pos).norm(), 0.4 + grow, 1e-6);
 }
 
+
+// The plain definition of the scan: every sample's gap evaluated with predict_ball, the first
+// closed one refined by 60 halvings.
+BallIntercept every_sample_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
+                                     double horizon, double step) {
+  auto gap = [&](double t) {
+    const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
+    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    return (predict_ball(ball, t, belief).pos - (robot.pos + robot.vel * t)).norm() - (robot.reach_radius + grow);
+  };
+  BallIntercept out;
+  double prev = 0.0;
+  if (gap(0.0) <= 0.0) {
+    out.found = true;
+  } else {
+    for (double t = step; t <= horizon + 1e-12; t += step) {
+      if (gap(t) <= 0.0) {
+        double lo = prev, hi = t;
+        for (int i = 0; i < 60; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (gap(mid) <= 0.0 ? hi : lo) = mid;
+        }
+        out.found = true;
+        out.t = hi;
+        break;
+      }
+      prev = t;
+    }
+  }
+  if (out.found) out.point = predict_ball(ball, out.t, belief).pos;
+  return out;
+}
+
+TEST(BallPrediction, InterceptSkipsOnlySamplesThatCannotClose) {
+  // The scan skips samples the gap cannot have closed by and stops halving once the bracket's
+  // ends are adjacent: the same first sample and the same time, bit for bit, as evaluating
+  // every sample, for both ball models, robots standing and moving, met and missed balls.
+  test::Rng rng(20261217);
+  int found = 0;
+  for (int k = 0; k < 1000; ++k) {
+    BallBelief belief{rng.uniform(-1.5, -0.3)};
+    BallMotion ball{rng.vec(-6.0, 6.0), rng.vec(-8.0, 8.0), 0.0};
+    if (k % 3 == 0) {
+      belief.model = BallModel::SlideThenRoll;
+      ball.roll_speed = belief.slide_to_roll * ball.vel.norm();
+    }
+    const RobotReach robot{rng.vec(-6.0, 6.0), rng.vec(-3.0, 3.0), rng.uniform(0.2, 0.5),
+                           k % 5 == 0 ? 0.0 : rng.uniform(1.0, 5.0), k % 7 == 0 ? 0.0 : rng.uniform(0.5, 3.0)};
+    const double horizon = ball_stop_time(ball, belief);
+    const double step = k % 2 == 0 ? 0.02 : 0.01;
+    const BallIntercept a = ball_intercept(ball, belief, robot, horizon, step);
+    const BallIntercept b = every_sample_intercept(ball, belief, robot, horizon, step);
+    ASSERT_EQ(a.found, b.found) << "case " << k;
+    EXPECT_EQ(a.t, b.t) << "case " << k;
+    EXPECT_EQ(a.point.x(), b.point.x()) << "case " << k;
+    EXPECT_EQ(a.point.y(), b.point.y()) << "case " << k;
+    found += a.found;
+  }
+  // Both kinds of case are covered.
+  EXPECT_GT(found, 100);
+  EXPECT_LT(found, 900);
+}
+
 }  // namespace
 }  // namespace mslsim::strategy
