@@ -80,6 +80,9 @@ V2 clip_with_ball(const V2& v, double forward, double sideways) {
 namespace {
 constexpr int kBrakePasses = 8;
 constexpr double kBrakeTolerance = 1e-9;  // m/s
+// Margin of the bound that leaves out limits that cannot cut (m/s, and relative on the
+// squares): far above the rounding of the few operations involved.
+constexpr double kBrakeBoundMargin = 1e-6;
 
 // One obstacle's direction and the closing speed allowed towards it.
 struct BrakeLimit {
@@ -114,20 +117,32 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
                        double radius, double gap_kept, double amax, std::span<const V2> velocities) {
   // Each obstacle's direction and allowed closing speed do not depend on the velocity: computed
   // once, then the passes only project (no allocation for a team's worth of obstacles).
+  // Standing still: no obstacle is closed on, nothing to cut.
+  if (v.x() == 0.0 && v.y() == 0.0) return v;
   constexpr std::size_t kInlineLimits = 32;
   std::array<BrakeLimit, kInlineLimits> inline_limits;
   std::vector<BrakeLimit> many;
   if (obstacles.size() > kInlineLimits) many.resize(obstacles.size());
   const std::span<BrakeLimit> store = many.empty() ? std::span<BrakeLimit>(inline_limits) : std::span<BrakeLimit>(many);
+  // A cut only takes speed away, so no closing speed ever exceeds |v| <= |v.x| + |v.y|: a limit
+  // that allows more than that (with a margin far above the rounding) never cuts, and is left
+  // out without changing the result.
+  const double speed_bound = std::abs(v.x()) + std::abs(v.y()) + kBrakeBoundMargin;
   std::size_t n = 0;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const V2 d = obstacles[k].centre - self;
     const double dist = d.norm();
     if (dist <= 0.0) continue;
-    const V2 u = d / dist;
     // Closing no faster than a stop at amax before the gap allows (v^2 = 2 a s), on top of the
     // speed at which the obstacle moves away; never towards one that closes in by itself.
     const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
+    if (amax > 0.0) {
+      // allowed >= sqrt(2 amax room) - |velocity| and |velocity| <= |x| + |y|.
+      const double drift = k < velocities.size() ? std::abs(velocities[k].x()) + std::abs(velocities[k].y()) : 0.0;
+      const double need = speed_bound + drift;
+      if (2.0 * amax * room >= need * need * (1.0 + kBrakeBoundMargin)) continue;
+    }
+    const V2 u = d / dist;
     const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
     store[n++] = {u, std::max(0.0, std::sqrt(2.0 * amax * room) + receding)};
   }

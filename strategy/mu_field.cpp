@@ -85,10 +85,32 @@ Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
     }
     values.matrix().noalias() += gx * gy.transpose();
   }
-  for (const MuFunction& f : field.sub_fields) {
-    if (f.kind == MuKind::GaussianBell) continue;
+  // The other sub-fields cell by cell, with the kind chosen once per sub-field (the same
+  // expressions as mu_value, so the same values).
+  const auto add_cells = [&](auto&& value) {
     for (int j = 0; j < grid.ny; ++j) {
-      for (int i = 0; i < grid.nx; ++i) values(i, j) += mu_value(f, Vec2(xs(i), ys(j)));
+      for (int i = 0; i < grid.nx; ++i) values(i, j) += value(Vec2(xs(i), ys(j)));
+    }
+  };
+  for (const MuFunction& f : field.sub_fields) {
+    switch (f.kind) {
+      case MuKind::GaussianBell:
+        break;
+      case MuKind::RampNear:
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down((p - f.a).norm(), f.r0, f.r1); });
+        break;
+      case MuKind::RampFar:
+        add_cells([&](const Vec2& p) { return f.beta * (1.0 - ramp_down((p - f.a).norm(), f.r0, f.r1)); });
+        break;
+      case MuKind::LineDistance:
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down(segment_distance(p, f.a, f.b), f.r0, f.r1); });
+        break;
+      case MuKind::LineOfSight:
+        add_cells([&](const Vec2& p) { return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta; });
+        break;
+      case MuKind::Region:
+        add_cells([&](const Vec2& p) { return mu_value(f, p); });
+        break;
     }
   }
   return values;
@@ -142,6 +164,32 @@ void keep_best(std::vector<MuMaximum>& maxima, int top_n) {
 std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid, int top_n) {
   std::vector<MuMaximum> out;
   const auto nx = static_cast<int>(values.rows()), ny = static_cast<int>(values.cols());
+  if (top_n == 1 && nx > 0 && ny > 0) {
+    // The best one only: the first cell in index order that holds the greatest value is a
+    // local maximum (no neighbour is greater, none before it equal) and the sort puts it first.
+    // Without a NaN, that is the same answer as the full search below.
+    int bi = 0, bj = 0;
+    double best = values(0, 0);
+    bool no_nan = true;
+    for (int j = 0; j < ny && no_nan; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double v = values(i, j);
+        if (std::isnan(v)) {
+          no_nan = false;
+          break;
+        }
+        if (v > best) {
+          best = v;
+          bi = i;
+          bj = j;
+        }
+      }
+    }
+    if (no_nan) {
+      out.push_back({grid.cell(bi, bj), best, bi, bj});
+      return out;
+    }
+  }
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const double v = values(i, j);

@@ -687,6 +687,62 @@ TEST(CornerPlayGeometry, BrakeForObstaclesWithinAQuarterTurnRandom) {
   }
 }
 
+// The plain definition: every obstacle's limit kept, the passes repeated until none cuts.
+V2 brake_keeping_every_limit(const V2& v, const V2& self, const std::vector<strategy::Circle>& obstacles,
+                             double radius, double gap, double amax, const std::vector<V2>& velocities) {
+  std::vector<std::pair<V2, double>> limits;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const V2 d = obstacles[k].centre - self;
+    const double dist = d.norm();
+    if (dist <= 0.0) continue;
+    const V2 u = d / dist;
+    const double room = std::max(0.0, dist - obstacles[k].radius - radius - gap);
+    const double receding = k < velocities.size() ? velocities[k].dot(u) : 0.0;
+    limits.emplace_back(u, std::max(0.0, std::sqrt(2.0 * amax * room) + receding));
+  }
+  V2 out = v;
+  for (int pass = 0; pass < 8; ++pass) {
+    bool cut = false;
+    for (const auto& [u, allowed] : limits) {
+      const double closing = out.dot(u);
+      if (closing <= 0.0) continue;
+      if (closing > allowed + 1e-9) {
+        out -= (closing - allowed) * u;
+        cut = true;
+      }
+    }
+    if (!cut) return out;
+  }
+  for (const auto& [u, allowed] : limits)
+    if (out.dot(u) > allowed + 1e-9) return V2::Zero();
+  return out;
+}
+
+TEST(CornerPlayGeometry, BrakeForObstaclesLeavesOutOnlyLimitsThatCannotCut) {
+  // Far obstacles, whose limit allows more than the robot's speed, are left out: the result is
+  // the same, bit for bit, as keeping every limit, near and far, moving and still, at rest too.
+  test::Noise n(110);
+  int braked = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const V2 self(n.uniform(-5, 5), n.uniform(-5, 5));
+    std::vector<strategy::Circle> o;
+    std::vector<V2> vel;
+    const int m = 1 + k % 10;
+    for (int i = 0; i < m; ++i) {
+      o.push_back({self + V2(n.uniform(-6, 6), n.uniform(-6, 6)), n.uniform(0.1, 0.4)});
+      vel.push_back(k % 3 == 0 ? V2(V2::Zero()) : V2(n.uniform(-3, 3), n.uniform(-3, 3)));
+    }
+    const V2 v = k % 17 == 0 ? V2(V2::Zero()) : V2(n.uniform(-5, 5), n.uniform(-5, 5));
+    const double amax = k % 11 == 0 ? 0.0 : n.uniform(1.0, 4.0);
+    const V2 a = brake_for_obstacles(v, self, o, 0.3, 0.05, amax, vel);
+    const V2 b = brake_keeping_every_limit(v, self, o, 0.3, 0.05, amax, vel);
+    EXPECT_EQ(a.x(), b.x()) << k;
+    EXPECT_EQ(a.y(), b.y()) << k;
+    braked += a != v;
+  }
+  EXPECT_GT(braked, 300);  // the cases do brake
+}
+
 TEST(CornerPlayGeometry, BrakeForObstaclesNeverSpeedsUpRandom) {
   test::Noise n(109);
   for (int k = 0; k < 1000; ++k) {

@@ -114,6 +114,55 @@ TEST(MuField, MaximaAgainstDenseScan) {
   }
 }
 
+TEST(MuField, GridOfEveryNonBellKindEqualsSubFunctions) {
+  // Ramps, a line, a line of sight with blockers and a region: each cell of the grid is the sum
+  // of mu_value over the sub-fields at that cell.
+  test::Rng rng(74);
+  const FieldGrid grid;
+  for (int trial = 0; trial < 3; ++trial) {
+    MuField f;
+    const auto point = [&] { return Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9)); };
+    f.sub_fields.push_back({MuKind::RampNear, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0.5, 4.0, {}});
+    f.sub_fields.push_back({MuKind::RampFar, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 1.0, 3.0, {}});
+    f.sub_fields.push_back({MuKind::LineDistance, rng.uniform(-1, 1), point(), point(), 1, 0.3, 1.5, {}});
+    f.sub_fields.push_back({MuKind::LineOfSight, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0, 1,
+                            {Circle{point(), 0.3}, Circle{point(), 0.5}, Circle{point(), 0.26}}});
+    f.sub_fields.push_back({MuKind::Region, rng.uniform(-1, 1), point(), point(), 1, 1.0, 1, {}});
+    const Eigen::ArrayXXd v = evaluate_grid(f, grid);
+    double worst = 0.0;
+    for (int j = 0; j < grid.ny; ++j) {
+      for (int i = 0; i < grid.nx; ++i) {
+        double sum = 0.0;
+        for (const auto& m : f.sub_fields) sum += mu_value(m, grid.cell(i, j));
+        worst = std::max(worst, std::abs(sum - v(i, j)));
+      }
+    }
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
+TEST(MuField, BestMaximumIsTheFirstOfAllMaxima) {
+  // The top-1 search answers exactly what the full list's first entry is, also on plateaus
+  // (values rounded to a coarse step, so that many cells tie) and on a flat grid.
+  test::Rng rng(75);
+  FieldGrid grid;
+  grid.nx = 30;
+  grid.ny = 20;
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::ArrayXXd v = evaluate_grid(random_field(rng, trial % 2 == 1), grid);
+    if (trial % 4 >= 2) v = (v * 4.0).round() / 4.0;
+    if (trial == 39) v.setConstant(0.25);
+    const auto all = grid_maxima(v, grid, 0);
+    const auto top = grid_maxima(v, grid, 1);
+    ASSERT_FALSE(all.empty());
+    ASSERT_EQ(top.size(), 1u);
+    EXPECT_EQ(top.front().i, all.front().i) << "trial " << trial;
+    EXPECT_EQ(top.front().j, all.front().j) << "trial " << trial;
+    EXPECT_EQ(top.front().value, all.front().value) << "trial " << trial;
+    EXPECT_EQ(top.front().pos, all.front().pos) << "trial " << trial;
+  }
+}
+
 TEST(MuField, LineMaxima) {
   const std::vector<Vec2> pts = line_points(Vec2(0, 0), Vec2(6, 0), 7);
   Eigen::ArrayXd v(7);
