@@ -36,6 +36,10 @@ V2 closest_in_lane(const ShotLane& l, const V2& p) {
 // width is at least a robot's (then bisection finds the edge itself).
 constexpr int kWaySamples = 64;
 constexpr int kEdgeBisections = 30;
+// Skipping samples: distances known this much clear of the margin (m; the rounding is some
+// 1e-15 m) in a triangle of more than this area (m^2 x 2).
+constexpr double kSkipMargin = 1e-9;
+constexpr double kDegenerateArea = 1e-9;
 
 }  // namespace
 
@@ -60,10 +64,23 @@ V2 clear_of_shot_lane(const ShotLane& lane, const V2& from, const V2& to) {
     return c + normal.normalized() * lane.margin;
   }
   // The first sample of the way inside the lane, then the edge between it and the one before.
+  // The distance to a triangle changes by at most the way moved: samples that cannot have come
+  // within the margin since the last evaluated one are skipped (not for a degenerate triangle,
+  // whose "inside" test is a line). The same first sample, so the same result.
+  const double way = (to - from).norm();
+  const bool lipschitz = std::abs(cross(lane.post_left - lane.ball, lane.post_right - lane.ball)) > kDegenerateArea;
+  double s_known = 0.0, d_known = d_from;
   double prev = 0.0;
   for (int k = 1; k <= kWaySamples; ++k) {
     const double s = static_cast<double>(k) / kWaySamples;
-    if (shot_lane_distance(lane, from + s * (to - from)) >= lane.margin) {
+    if (lipschitz && (s - s_known) * way < d_known - lane.margin - kSkipMargin) {
+      prev = s;
+      continue;
+    }
+    const double d = shot_lane_distance(lane, from + s * (to - from));
+    if (d >= lane.margin) {
+      s_known = s;
+      d_known = d;
       prev = s;
       continue;
     }

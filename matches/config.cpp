@@ -239,15 +239,27 @@ Config Config::defaults() {
   return c;
 }
 
-void Config::set_value(std::string_view key, const json& value, std::string_view origin) {
-  const ConfigKey* k = find_key(key);
+namespace {
+// The key's schema entry and the value as it is stored; throws on an unknown key or a bad value.
+std::pair<const ConfigKey*, json> checked(std::string_view key, const json& value, std::string_view origin) {
+  const ConfigKey* k = Config::find_key(key);
   const std::string where = origin.empty() ? "" : " (" + std::string(origin) + ")";
   if (!k) throw InputError(unknown_key_message(key) + where);
   json v = value;
   if (std::string err = check_value(*k, v); !err.empty())
     throw InputError("configuration key '" + std::string(key) + "'" + where + ": " + err);
+  return {k, std::move(v)};
+}
+}  // namespace
+
+void Config::set_value(std::string_view key, const json& value, std::string_view origin) {
+  auto [k, v] = checked(key, value, origin);
   values_.insert_or_assign(k->key, std::move(v));
   explicit_.insert(k->key);
+}
+
+void Config::validate(std::string_view key, const json& value, std::string_view origin) {
+  checked(key, value, origin);
 }
 
 void Config::merge_json(const json& doc, std::string_view origin, std::string_view prefix) {

@@ -62,6 +62,8 @@ class Config {
   void set(std::string_view assignment);
   // Set one key to a JSON value, validated. `origin` names the source in errors.
   void set_value(std::string_view key, const nlohmann::json& value, std::string_view origin);
+  // What set_value checks, without a configuration to store into: throws the same InputError.
+  static void validate(std::string_view key, const nlohmann::json& value, std::string_view origin);
 
   double number(std::string_view key) const;  // Number or Integer keys
   int integer(std::string_view key) const;

@@ -138,18 +138,42 @@ Shard parse_shard(const std::string& text) {
 
 namespace {
 
-// One episode with the two teams already loaded (a batch loads them once, not per episode).
+constexpr const char* kReceiverDistKey = "agents.set_play.corner_receiver_dist";
+constexpr const char* kReceiverXKey = "agents.set_play.corner_receiver_x";
+constexpr const char* kSituationOrigin = "corner situation";
+
+// The episode's match loop. The situation's pusher / receiver spot is the home team's set-play
+// spot for this episode: set in the batch's resolved parameters (checked as the configuration
+// would check it), or, without those, in a copy of the team's configuration.
+std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, const CornerSituation& sit,
+                                        const TeamSpec& home_team, const TeamSpec& away,
+                                        const ResolvedMatch* resolved) {
+  const auto k = static_cast<std::uint64_t>(episode);
+  if (resolved) {
+    Config::validate(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
+    Config::validate(kReceiverXKey, sit.receiver_x, kSituationOrigin);
+    ResolvedMatch r = *resolved;
+    r.home.set_play.corner_receiver_dist = sit.receiver_dist;
+    r.home.set_play.corner_receiver_x = sit.receiver_x;
+    return std::make_unique<MatchLoop>(r, req.seed, k);
+  }
+  TeamSpec home = home_team;
+  home.config.set_value(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
+  home.config.set_value(kReceiverXKey, sit.receiver_x, kSituationOrigin);
+  return std::make_unique<MatchLoop>(MatchSpec{req.config, req.seed, k, home, away});
+}
+
+// One episode with the two teams already loaded (a batch loads them once, not per episode) and,
+// when they could be resolved, their parameters too.
 CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy,
-                                         const TeamSpec& home_team, const TeamSpec& away) {
+                                         const TeamSpec& home_team, const TeamSpec& away,
+                                         const ResolvedMatch* resolved) {
   CornerEpisode result;
   result.episode = episode;
   result.strategy = strategy;
   const CornerSituation sit = corner_situation(req.config, req.seed, episode);
-  TeamSpec home = home_team;
-  // The situation's pusher / receiver spot is the home team's set-play spot for this episode.
-  home.config.set_value("agents.set_play.corner_receiver_dist", sit.receiver_dist, "corner situation");
-  home.config.set_value("agents.set_play.corner_receiver_x", sit.receiver_x, "corner situation");
-  MatchLoop loop(MatchSpec{req.config, req.seed, static_cast<std::uint64_t>(episode), home, away});
+  const std::unique_ptr<MatchLoop> loop_owner = episode_loop(req, episode, sit, home_team, away, resolved);
+  MatchLoop& loop = *loop_owner;
   std::unique_ptr<MatchLogWriter> log;
   if (req.log_dir) {
     const auto path = std::filesystem::path(*req.log_dir) /
@@ -261,7 +285,7 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
 
 CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
   return play_loaded_corner_episode(req, episode, strategy, load_team(req.home, req.config),
-                                    load_team(req.away, req.config));
+                                    load_team(req.away, req.config), nullptr);
 }
 
 json corner_statistics(const json& episodes, const std::vector<std::string>& strategies) {
@@ -324,6 +348,14 @@ json run_corners(const CornerRequest& req) {
   const TeamSpec home = load_team(req.home, req.config);
   const TeamSpec away = load_team(req.away, req.config);
   if (req.log_dir) std::filesystem::create_directories(*req.log_dir);
+  // The engine, referee and agent parameters once for the batch (each episode copies them).
+  // Should they not resolve, every episode resolves its own and records why it failed.
+  std::optional<ResolvedMatch> resolved;
+  try {
+    resolved = resolve_match(req.config, home, away);
+  } catch (const std::exception&) {
+    resolved.reset();
+  }
 
   std::vector<int> mine;  // this shard's episodes: k % N == K - 1
   for (int k = 0; k < req.episodes; ++k)
@@ -340,7 +372,7 @@ json run_corners(const CornerRequest& req) {
     const int k = mine[i / per];
     const CornerStrategy s = req.strategies[i % per];
     try {
-      results[i] = play_loaded_corner_episode(req, k, s, home, away);
+      results[i] = play_loaded_corner_episode(req, k, s, home, away, resolved ? &*resolved : nullptr);
     } catch (const std::exception& e) {
       results[i] = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
     }

@@ -137,16 +137,20 @@ json decision_event_json(Team team, const agents::DecisionEvent& e) {
   return j;
 }
 
+ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return {engine_params(config), referee_params(config), agent_params(home.config), agent_params(away.config),
+          config.number("log.rate_hz")};
+}
+
 struct MatchLoop::Impl {
-  Impl(const MatchSpec& spec)
-      : physics(engine_params(spec.config)),
-        world(physics, spec.seed, spec.episode),
-        referee(referee_params(spec.config), physics),
-        home(Team::Home, agent_params(spec.home.config), physics.field,
-             mix(spec.seed, spec.episode, kHomeAgentStream)),
-        away(Team::Away, agent_params(spec.away.config), physics.field,
-             mix(spec.seed, spec.episode, kAwayAgentStream)),
-        log_period(1.0 / spec.config.number("log.rate_hz")) {}
+  Impl(const MatchSpec& spec) : Impl(resolve_match(spec.config, spec.home, spec.away), spec.seed, spec.episode) {}
+  Impl(const ResolvedMatch& r, std::uint64_t seed, std::uint64_t episode)
+      : physics(r.physics),
+        world(physics, seed, episode),
+        referee(r.referee, physics),
+        home(Team::Home, r.home, physics.field, mix(seed, episode, kHomeAgentStream)),
+        away(Team::Away, r.away, physics.field, mix(seed, episode, kAwayAgentStream)),
+        log_period(1.0 / r.log_rate_hz) {}
 
   agents::TeamAgent& team(Team t) { return t == Team::Home ? home : away; }
 
@@ -200,6 +204,8 @@ struct MatchLoop::Impl {
 };
 
 MatchLoop::MatchLoop(const MatchSpec& spec) : impl_(std::make_unique<Impl>(spec)) {}
+MatchLoop::MatchLoop(const ResolvedMatch& params, std::uint64_t seed, std::uint64_t episode)
+    : impl_(std::make_unique<Impl>(params, seed, episode)) {}
 MatchLoop::~MatchLoop() = default;
 
 void MatchLoop::attach_log(MatchLogWriter* log) {

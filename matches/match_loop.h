@@ -37,9 +37,22 @@ struct MatchSpec {
   TeamSpec away;
 };
 
+// The parameters a match loop reads from its configurations, resolved: a batch of episodes
+// resolves them once and copies them into each episode's loop (no per-episode parsing).
+struct ResolvedMatch {
+  engine::EngineParams physics;
+  referee::RefereeParams referee;
+  agents::AgentParams home;
+  agents::AgentParams away;
+  double log_rate_hz = 0.0;
+};
+ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
+
 class MatchLoop {
  public:
   explicit MatchLoop(const MatchSpec& spec);
+  // The same loop from parameters already resolved (resolve_match of the spec's parts).
+  MatchLoop(const ResolvedMatch& params, std::uint64_t seed, std::uint64_t episode);
   ~MatchLoop();
   MatchLoop(const MatchLoop&) = delete;
   MatchLoop& operator=(const MatchLoop&) = delete;

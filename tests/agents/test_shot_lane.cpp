@@ -118,3 +118,53 @@ TEST(ShotLane, PropertiesOverRandomLanesAndWays) {
   }
   EXPECT_GT(crossed, 100);  // the random ways do cross often enough for the test to mean something
 }
+
+namespace {
+
+// The way's search by its plain definition: every one of the 64 samples' distances evaluated,
+// the first one within the margin refined by 30 halvings (the robot starting outside the margin).
+V2 clear_evaluating_every_sample(const ShotLane& lane, const V2& from, const V2& to) {
+  double prev = 0.0;
+  for (int k = 1; k <= 64; ++k) {
+    const double s = static_cast<double>(k) / 64;
+    if (shot_lane_distance(lane, from + s * (to - from)) >= lane.margin) {
+      prev = s;
+      continue;
+    }
+    double lo = prev, hi = s;
+    for (int it = 0; it < 30; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (shot_lane_distance(lane, from + mid * (to - from)) >= lane.margin ? lo : hi) = mid;
+    }
+    return from + lo * (to - from);
+  }
+  return to;
+}
+
+TEST(ShotLane, SkippedSamplesCannotBeInTheLane) {
+  // Samples that cannot have come within the margin (the distance changes by at most the way
+  // moved) are skipped: the same stopping point, bit for bit, as evaluating every sample.
+  test::Noise n(2026);
+  int stopped = 0, compared = 0;
+  for (int k = 0; k < 4000; ++k) {
+    ShotLane l;
+    l.ball = V2(n.uniform(-5.0, 5.0), n.uniform(0.0, 9.0));
+    const double post = n.uniform(0.3, 1.2);
+    l.post_left = V2(-post, 11.0);
+    l.post_right = V2(post, 11.0);
+    l.margin = n.uniform(0.3, 0.8);
+    const V2 from(n.uniform(-7.0, 7.0), n.uniform(-2.0, 11.0));
+    const V2 to(n.uniform(-7.0, 7.0), n.uniform(-2.0, 11.0));
+    if (shot_lane_distance(l, from) < l.margin) continue;  // the other branch: no way search
+    ++compared;
+    const V2 a = clear_of_shot_lane(l, from, to);
+    const V2 b = clear_evaluating_every_sample(l, from, to);
+    EXPECT_EQ(a.x(), b.x()) << k;
+    EXPECT_EQ(a.y(), b.y()) << k;
+    stopped += b != to;
+  }
+  EXPECT_GT(compared, 2000);
+  EXPECT_GT(stopped, 300);  // many ways do enter the lane
+}
+
+}  // namespace

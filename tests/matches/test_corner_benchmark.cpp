@@ -160,6 +160,52 @@ TEST(CornerBatch, AStartDuringFastPositioningStartsTheEpisode) {
   EXPECT_LT(e.simulated_s, r.config.number("referee.positioning_time"));
 }
 
+TEST(CornerBatch, ResolvedOnceEqualsResolvedPerEpisode) {
+  // The batch resolves the engine, referee and agent parameters once and sets the episode's
+  // receiver spot in its copy; a single episode resolves its own configuration with the spot
+  // set in it. Both give the same episodes, field by field.
+  CornerRequest r = small_request(4);
+  r.threads = 1;
+  const nlohmann::json batch = run_corners(r);
+  const auto& episodes = batch["episode_results"];
+  ASSERT_EQ(episodes.size(), 4u * r.strategies.size());
+  std::size_t i = 0;
+  for (int k = 0; k < 4; ++k)
+    for (agents::CornerStrategy s : r.strategies) {
+      const CornerEpisode e = play_corner_episode(r, k, s);
+      const nlohmann::json& b = episodes[i++];
+      EXPECT_EQ(b["episode"].get<int>(), k);
+      EXPECT_EQ(b["strategy"].get<std::string>(), std::string(agents::to_string(s)));
+      EXPECT_EQ(b["outcome"].get<std::string>(), std::string(to_string(e.outcome))) << k;
+      EXPECT_EQ(b["time_to_goal_s"].get<double>(), e.time_to_goal) << k;
+      EXPECT_EQ(b["chosen"].get<std::string>(), e.chosen) << k;
+    }
+}
+
+TEST(Config, ValidateChecksAsSetValueDoes) {
+  Config c = Config::defaults();
+  EXPECT_NO_THROW(Config::validate("agents.set_play.corner_receiver_dist", 3.5, "test"));
+  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"agents.set_play.corner_receiver_dist", 0.0},   // min exclusive
+           {"agents.set_play.corner_receiver_x", 11.0},     // above max
+           {"agents.set_play.corner_receiver_x", "wide"},   // not a number
+           {"agents.set_play.no_such_key", 1.0}}) {
+    std::string a, b;
+    try {
+      Config::validate(key, value, "test");
+    } catch (const InputError& e) {
+      a = e.what();
+    }
+    try {
+      c.set_value(key, value, "test");
+    } catch (const InputError& e) {
+      b = e.what();
+    }
+    EXPECT_FALSE(a.empty()) << key;
+    EXPECT_EQ(a, b) << key;
+  }
+}
+
 TEST(CornerBatch, BadInputIsNamed) {
   EXPECT_THROW(parse_shard("0/2"), InputError);
   EXPECT_THROW(parse_shard("3/2"), InputError);
