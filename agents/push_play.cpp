@@ -42,34 +42,50 @@ SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_r
   return sp;
 }
 
+namespace {
+// The robot's heading when surface i pushes with rotation phi_s, from the normal's angle
+// atan2(cos phi_s, sin phi_s) worked out once: strategy::pose_for_push's heading, the same
+// operations, so the same value. The choices below need the headings of all surfaces and the
+// whole pose of the chosen one only.
+struct SurfaceHeadings {
+  explicit SurfaceHeadings(double phi_s) : normal(std::atan2(std::cos(phi_s), std::sin(phi_s))) {}
+  double operator()(int i) const {
+    static const auto surfaces = push_surfaces();
+    return strategy::wrap_angle(normal - surfaces[i].normal_angle);
+  }
+  double normal;
+};
+}  // namespace
+
 SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
-  SurfacePose best;
+  const SurfaceHeadings heading_of(phi_s);
+  int best = -1;
   double least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
-    const SurfacePose sp = surface_pose(i, poi, phi_s, ball_radius);
-    const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
+    const double turn = std::abs(wrap_angle(heading_of(i) - heading));
     if (turn < least) {
       least = turn;
-      best = sp;
+      best = i;
     }
   }
-  return best;
+  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, ball_radius);
 }
 
 SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
-  SurfacePose best;
+  const SurfaceHeadings heading_of(phi_s);
+  int best = -1;
   double widest = -1.0, least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
-    const SurfacePose sp = surface_pose(i, poi, phi_s, ball_radius);
     const double half = push_surface_half_length(i);
-    const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
-    if (half > widest + kSameWidth || (half > widest - kSameWidth && turn < least)) {
+    if (!(half > widest - kSameWidth)) continue;  // narrower: never chosen, whatever its turn
+    const double turn = std::abs(wrap_angle(heading_of(i) - heading));
+    if (half > widest + kSameWidth || turn < least) {
       widest = std::max(widest, half);
       least = turn;
-      best = sp;
+      best = i;
     }
   }
-  return best;
+  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, ball_radius);
 }
 
 SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,

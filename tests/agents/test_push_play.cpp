@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "agents/housing.h"
 #include "agents/push_play.h"
@@ -246,3 +248,43 @@ TEST(PushPlay, UntilTrackedThePassIsPredictedAlongTheKickersHeading) {
     }
   }
 }
+
+namespace {
+
+// The surface choices by their plain definition: every surface's whole pose, then the least
+// turn (best) or the widest face with the least turn among equally wide ones (widest).
+SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, double r, bool widest_first) {
+  SurfacePose best;
+  double widest = -1.0, least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kPushSurfaceCount; ++i) {
+    const SurfacePose sp = surface_pose(i, poi, phi_s, r);
+    const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
+    const double half = push_surface_half_length(i);
+    const bool take = widest_first ? (half > widest + 1e-3 || (half > widest - 1e-3 && turn < least)) : turn < least;
+    if (take) {
+      widest = std::max(widest, half);
+      least = turn;
+      best = sp;
+    }
+  }
+  return best;
+}
+
+TEST(PushPlay, SurfaceChoicesNeedOnlyTheChosenPose) {
+  std::mt19937_64 rng(77);
+  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (int k = 0; k < 2000; ++k) {
+    const V2 poi(u(-6, 6), u(-9, 9));
+    const double phi = u(-3.2, 3.2), heading = u(-3.2, 3.2), r = 0.11;
+    for (bool widest_first : {false, true}) {
+      const SurfacePose a = widest_first ? widest_surface(poi, phi, heading, r) : best_surface(poi, phi, heading, r);
+      const SurfacePose b = best_of_all_poses(poi, phi, heading, r, widest_first);
+      EXPECT_EQ(a.surface, b.surface) << k;
+      EXPECT_EQ(a.pose.heading, b.pose.heading) << k;
+      EXPECT_EQ(a.pose.pos.x(), b.pose.pos.x()) << k;
+      EXPECT_EQ(a.pose.pos.y(), b.pose.pos.y()) << k;
+    }
+  }
+}
+
+}  // namespace
