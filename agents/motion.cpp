@@ -21,11 +21,16 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   // A target this close to a zone's edge counts as on it: neither a detour round the zone nor
   // an escape along it (both flip with the position noise and make the robot dither).
   constexpr double kEdge = 0.1;  // m
+  // A squared distance this far above r^2 has a root above r whatever the rounding (relative).
+  constexpr double kSurelyOutside = 1.0 + 1e-9;
   // Inside an obstacle's zone with the target outside it: go around its edge towards the
   // target, at most an eighth of a turn at a time (never through its centre).
   for (const strategy::Circle& c : obstacles) {
     const double r = c.radius + inflate;
     const V2 rel = from - c.centre;
+    // Clearly outside (its norm, the root of the same squared norm, cannot round below r):
+    // the test below without its square root.
+    if (r >= 0.0 && rel.squaredNorm() > r * r * kSurelyOutside) continue;
     if (rel.norm() >= r || (to - c.centre).norm() < r + kEdge || rel.norm() <= 0.0) continue;
     const double a0 = std::atan2(rel.y(), rel.x());
     const V2 tr = to - c.centre;

@@ -140,6 +140,9 @@ struct BallPath {
 // A gap known to exceed this by the rate bound is positive whatever the rounding of the
 // computed one (metres; rounding is some 1e-14 m on a field).
 constexpr double kGapBoundMargin = 1e-9;
+// Relative margin within which the sign of |d| - reach is left to the square root; outside it
+// the squared comparison cannot disagree (rounding errors are ~1e-16 relative).
+constexpr double kSignMargin = 1e-9;
 
 // How fast the gap between the ball and the robot's reach can close at most (m/s): the ball's
 // speed (it only slows down), the robot's drift and its reach's growth (at most vmax).
@@ -157,6 +160,21 @@ BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, c
     const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
     const Vec2 centre = robot.pos + robot.vel * t;
     return (path.pos(t) - centre).norm() - (robot.reach_radius + grow);
+  };
+  // gap(t) <= 0, as gap evaluates it: the squared comparison decides unless the distance is
+  // within a relative kSignMargin of the reach (then the square root does, as in gap).
+  auto closed = [&](double t) {
+    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    const Vec2 centre = robot.pos + robot.vel * t;
+    const Vec2 d = path.pos(t) - centre;
+    const double reach = robot.reach_radius + grow;
+    const double d2 = d.squaredNorm();
+    if (reach > 0.0 && std::isfinite(d2) && std::isfinite(reach)) {
+      const double hi = reach * (1.0 + kSignMargin), lo = reach * (1.0 - kSignMargin);
+      if (d2 > hi * hi) return false;
+      if (d2 < lo * lo) return true;
+    }
+    return d.norm() - reach <= 0.0;
   };
   BallIntercept out;
   if (!(step > 0.0)) return out;
@@ -181,7 +199,7 @@ BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, c
         for (int i = 0; i < 60; ++i) {
           const double mid = 0.5 * (lo + hi);
           if (mid == lo || mid == hi) break;  // lo and hi adjacent: no further step moves them
-          (gap(mid) <= 0.0 ? hi : lo) = mid;
+          (closed(mid) ? hi : lo) = mid;
         }
         out.found = true;
         out.t = hi;
