@@ -16,16 +16,40 @@ double ramp_down(double d, double r0, double r1) {
   return (r1 - d) / (r1 - r0);
 }
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+// The squared distance from p to the segment a-b; its root is the distance (Eigen's norm is
+// the root of the same squared norm).
+double segment_distance_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  return (p - (a + t * ab)).squaredNorm();
+}
+
+// Squared distances this far beyond a bound (relative) have roots beyond it whatever the
+// rounding (~1e-16): the comparisons below skip the root there and take it only near a bound.
+constexpr double kSquaredAbove = 1.0 + 1e-9, kSquaredBelow = 1.0 - 1e-9;
+
+// ramp_down(sqrt(d2), r0, r1), the root taken only on the ramp itself.
+double ramp_down_sq(double d2, double r0, double r1) {
+  if (0.0 <= r0 && r0 < r1) {
+    if (d2 > r1 * r1 * kSquaredAbove) return 0.0;
+    if (d2 < r0 * r0 * kSquaredBelow) return 1.0;
+  }
+  return ramp_down(std::sqrt(d2), r0, r1);
+}
+
+// sqrt(d2) <= r, the root taken only near r.
+bool within_sq(double d2, double r) {
+  if (r > 0.0) {
+    if (d2 > r * r * kSquaredAbove) return false;
+    if (d2 < r * r * kSquaredBelow) return true;
+  }
+  return std::sqrt(d2) <= r;
 }
 
 bool segment_blocked(const Vec2& p, const Vec2& q, const std::vector<Circle>& blockers) {
   for (const Circle& c : blockers) {
-    if (segment_distance(c.centre, p, q) <= c.radius) return true;
+    if (within_sq(segment_distance_sq(c.centre, p, q), c.radius)) return true;
   }
   return false;
 }
@@ -44,11 +68,11 @@ double mu_value(const MuFunction& f, const Vec2& p) {
     case MuKind::GaussianBell:
       return f.beta * std::exp(-(p - f.a).squaredNorm() / (2.0 * f.sigma * f.sigma));
     case MuKind::RampNear:
-      return f.beta * ramp_down((p - f.a).norm(), f.r0, f.r1);
+      return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1);
     case MuKind::RampFar:
-      return f.beta * (1.0 - ramp_down((p - f.a).norm(), f.r0, f.r1));
+      return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1));
     case MuKind::LineDistance:
-      return f.beta * ramp_down(segment_distance(p, f.a, f.b), f.r0, f.r1);
+      return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1);
     case MuKind::LineOfSight:
       return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta;
     case MuKind::Region: {
@@ -97,13 +121,13 @@ Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
       case MuKind::GaussianBell:
         break;
       case MuKind::RampNear:
-        add_cells([&](const Vec2& p) { return f.beta * ramp_down((p - f.a).norm(), f.r0, f.r1); });
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1); });
         break;
       case MuKind::RampFar:
-        add_cells([&](const Vec2& p) { return f.beta * (1.0 - ramp_down((p - f.a).norm(), f.r0, f.r1)); });
+        add_cells([&](const Vec2& p) { return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1)); });
         break;
       case MuKind::LineDistance:
-        add_cells([&](const Vec2& p) { return f.beta * ramp_down(segment_distance(p, f.a, f.b), f.r0, f.r1); });
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1); });
         break;
       case MuKind::LineOfSight:
         add_cells([&](const Vec2& p) { return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta; });

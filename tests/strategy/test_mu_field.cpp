@@ -141,6 +141,36 @@ TEST(MuField, GridOfEveryNonBellKindEqualsSubFunctions) {
   }
 }
 
+TEST(MuField, RampsAndSightsBitForBitByTheirDistances) {
+  // Ramps and lines of sight skip the square root where the ramp's ends decide: the values are
+  // exactly those of the distance formulas, also at points placed on the ends themselves.
+  const auto ramp = [](double d, double r0, double r1) { return d <= r0 ? 1.0 : d >= r1 ? 0.0 : (r1 - d) / (r1 - r0); };
+  const auto seg = [](const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * ab)).norm();
+  };
+  test::Rng rng(76);
+  for (int k = 0; k < 5000; ++k) {
+    const Vec2 a(rng.uniform(-6, 6), rng.uniform(-9, 9)), b(rng.uniform(-6, 6), rng.uniform(-9, 9));
+    const double r0 = k % 4 == 0 ? 0.0 : rng.uniform(0.1, 2.0), r1 = r0 + rng.uniform(0.1, 3.0);
+    const double beta = rng.uniform(-1, 1);
+    // A random point, or one exactly at a ramp end along a random direction.
+    const double ang = rng.uniform(-3.2, 3.2);
+    const Vec2 p = k % 3 == 0 ? Vec2(a + (k % 2 ? r0 : r1) * Vec2(std::cos(ang), std::sin(ang)))
+                              : Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9));
+    const MuFunction near{MuKind::RampNear, beta, a, b, 1, r0, r1, {}};
+    const MuFunction far{MuKind::RampFar, beta, a, b, 1, r0, r1, {}};
+    const MuFunction line{MuKind::LineDistance, beta, a, b, 1, r0, r1, {}};
+    EXPECT_EQ(mu_value(near, p), beta * ramp((p - a).norm(), r0, r1)) << k;
+    EXPECT_EQ(mu_value(far, p), beta * (1.0 - ramp((p - a).norm(), r0, r1))) << k;
+    EXPECT_EQ(mu_value(line, p), beta * ramp(seg(p, a, b), r0, r1)) << k;
+    const Circle c{Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9)), rng.uniform(0.2, 0.6)};
+    const MuFunction sight{MuKind::LineOfSight, beta, a, b, 1, 0, 1, {c}};
+    EXPECT_EQ(mu_value(sight, p), seg(c.centre, p, a) <= c.radius ? 0.0 : beta) << k;
+  }
+}
+
 TEST(MuField, BestMaximumIsTheFirstOfAllMaxima) {
   // The top-1 search answers exactly what the full list's first entry is, also on plateaus
   // (values rounded to a coarse step, so that many cells tie) and on a flat grid.
