@@ -48,8 +48,17 @@ bool within_sq(double d2, double r) {
 }
 
 bool segment_blocked(const Vec2& p, const Vec2& q, const std::vector<Circle>& blockers) {
+  // A blocker whose centre lies beyond the segment's bounding box grown by its radius (and a
+  // margin far above the rounding) is farther than its radius from the segment: not looked at.
+  constexpr double kBoxMargin = 1e-9;  // m
+  const double x_lo = std::min(p.x(), q.x()) - kBoxMargin, x_hi = std::max(p.x(), q.x()) + kBoxMargin;
+  const double y_lo = std::min(p.y(), q.y()) - kBoxMargin, y_hi = std::max(p.y(), q.y()) + kBoxMargin;
   for (const Circle& c : blockers) {
-    if (within_sq(segment_distance_sq(c.centre, p, q), c.radius)) return true;
+    const double r = c.radius;
+    if (r >= 0.0 && (c.centre.x() < x_lo - r || c.centre.x() > x_hi + r || c.centre.y() < y_lo - r ||
+                     c.centre.y() > y_hi + r))
+      continue;
+    if (within_sq(segment_distance_sq(c.centre, p, q), r)) return true;
   }
   return false;
 }
