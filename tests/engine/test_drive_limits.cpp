@@ -3,6 +3,10 @@
 // within the limits is reached.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "engine/drive_limits.h"
 #include "engine/random_stream.h"
 #include "engine_test_support.h"
 
@@ -105,6 +109,80 @@ TEST(DriveLimits, RobotsCollideWithEachOtherAndTheBarrier) {
     EXPECT_GT(v.robot(Team::Away, 1).x - v.robot(Team::Home, 1).x, 2.0 * kMouth.x - 0.02);
   }
   EXPECT_TRUE(contact);
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
+
+namespace mslsim::engine::testing {
+namespace {
+
+// limit_drive by its plain definition: every norm taken as a root.
+DriveState limit_drive_with_roots(const DriveState& current, double theta, const DriveCommand& cmd,
+                                  const RobotParams& p, bool holding_ball, double dt) {
+  const auto n = [](Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); };
+  const auto clamp = [&](Vec2 v, double max) {
+    if (!(n(v) > max)) return v;
+    const double k = max / n(v);
+    return Vec2{k * v.x, k * v.y};
+  };
+  Vec2 local{cmd.vx, cmd.vy};
+  double omega = cmd.omega;
+  if (!std::isfinite(local.x) || !std::isfinite(local.y)) local = {};
+  if (!std::isfinite(omega)) omega = 0.0;
+  local = clamp(local, p.max_speed);
+  double max_omega = p.max_omega, accel = p.max_accel, brake = p.max_brake;
+  if (holding_ball) {
+    local.x = std::clamp(local.x, -p.with_ball_sideways, p.with_ball_forward);
+    local.y = std::clamp(local.y, -p.with_ball_sideways, p.with_ball_sideways);
+    max_omega = std::min(max_omega, p.with_ball_omega);
+    accel = std::min(accel, p.with_ball_accel);
+    brake = std::min(brake, p.with_ball_accel);
+  }
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Vec2 desired{c * local.x - s * local.y, s * local.x + c * local.y};
+  const Vec2 change{desired.x - current.v.x, desired.y - current.v.y};
+  const double limit = (n(desired) > n(current.v) ? accel : brake) * dt;
+  const Vec2 step = clamp(change, limit);
+  DriveState next;
+  next.v = {current.v.x + step.x, current.v.y + step.y};
+  if (n(next.v) > p.max_speed && n(next.v) > n(current.v)) next.v = current.v;
+  omega = std::clamp(omega, -max_omega, max_omega);
+  next.omega = current.omega + std::clamp(omega - current.omega, -p.max_alpha * dt, p.max_alpha * dt);
+  return next;
+}
+
+TEST(DriveLimits, SquaredPreTestsGiveTheSameMotionBitForBit) {
+  // The limits compare squared speeds unless they are within 1e-9 of a bound: the same motion
+  // as taking every root, for commands within, at and beyond the limits, from rest and moving.
+  const RobotParams p = quiet_params().robot;
+  RandomStream rng(2027);
+  const double dt = 0.005;
+  for (int k = 0; k < 20000; ++k) {
+    DriveState current;
+    const double a = 2.0 * kPi * rng.uniform();
+    const double speed = k % 5 == 0 ? 0.0 : k % 7 == 0 ? p.max_speed : 7.0 * rng.uniform();
+    current.v = {speed * std::cos(a), speed * std::sin(a)};
+    current.omega = 12.0 * rng.uniform() - 6.0;
+    DriveCommand cmd;
+    const double b = 2.0 * kPi * rng.uniform();
+    // On the speed limit exactly, just off it, or anywhere.
+    const double want = k % 3 == 0 ? p.max_speed * (1.0 + (rng.uniform() - 0.5) * 1e-12) : 8.0 * rng.uniform();
+    cmd.vx = want * std::cos(b);
+    cmd.vy = want * std::sin(b);
+    if (k % 11 == 0) {  // the command equals the current motion (in the robot frame)
+      cmd.vx = current.v.x;
+      cmd.vy = current.v.y;
+    }
+    cmd.omega = 20.0 * rng.uniform() - 10.0;
+    const double theta = k % 11 == 0 ? 0.0 : 2.0 * kPi * rng.uniform() - kPi;
+    const bool ball = k % 4 == 0;
+    const DriveState x = limit_drive(current, theta, cmd, p, ball, dt);
+    const DriveState y = limit_drive_with_roots(current, theta, cmd, p, ball, dt);
+    EXPECT_EQ(x.v.x, y.v.x) << k;
+    EXPECT_EQ(x.v.y, y.v.y) << k;
+    EXPECT_EQ(x.omega, y.omega) << k;
+  }
 }
 
 }  // namespace
