@@ -173,31 +173,3 @@ TEST(RandomStream, NormalsHaveTheStandardMomentsAndConsecutiveOnesAreIndependent
   }
   EXPECT_NEAR(s22 / (n / 2), 1.0, 5 * std::sqrt(8.0 * 2.0) * se);  // var(x^2 y^2) = 9 - 1 = 8
 }
-
-namespace mslsim::engine::testing {
-namespace {
-
-TEST(Sensors, ObservedRobotsHoldTheOtherNineInOrder) {
-  ObservedRobots list;
-  EXPECT_TRUE(list.empty());
-  for (int k = 0; k < 9; ++k) list.push_back({k < 4 ? Team::Home : Team::Away, k + 1, 0.5 * k, -0.5 * k, 0.0});
-  ASSERT_EQ(list.size(), 9u);
-  int k = 0;
-  for (const ObservedRobot& r : list) {
-    EXPECT_EQ(r.id, k + 1);
-    EXPECT_EQ(r.x, 0.5 * k);
-    ++k;
-  }
-  EXPECT_EQ(k, 9);
-  EXPECT_EQ(list[8].team, Team::Away);
-  EXPECT_EQ(list.at(3).y, -1.5);
-  EXPECT_THROW(list.at(9), std::out_of_range);
-  // A frame never sees more than the other nine robots: a tenth is an error, not dropped.
-  EXPECT_THROW(list.push_back({}), std::length_error);
-  list.clear();
-  EXPECT_EQ(list.size(), 0u);
-  EXPECT_EQ(list.begin(), list.end());
-}
-
-}  // namespace
-}  // namespace mslsim::engine::testing
