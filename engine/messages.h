@@ -4,11 +4,8 @@
 // away team's goal, x across, angles counter-clockwise from +x, SI units.
 #pragma once
 
-#include <array>
-#include <cstddef>
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -42,34 +39,6 @@ struct ObservedRobot {
   double theta = 0.0;  // only meaningful for team-mates (opponents' heading is not observed)
 };
 
-// The robots one frame sees: at most every other robot of both teams, held inline (each robot
-// gets some 68 frames a second: no allocation per frame). A vector's read interface.
-class ObservedRobots {
- public:
-  static constexpr std::size_t kCapacity = 2 * kRobotsPerTeam - 1;
-  void push_back(const ObservedRobot& r) {
-    if (n_ == kCapacity) throw std::length_error("Observation: more robots than the other nine");
-    items_[n_++] = r;
-  }
-  void clear() { n_ = 0; }
-  std::size_t size() const { return n_; }
-  bool empty() const { return n_ == 0; }
-  const ObservedRobot& operator[](std::size_t i) const { return items_[i]; }
-  ObservedRobot& operator[](std::size_t i) { return items_[i]; }
-  const ObservedRobot& at(std::size_t i) const {
-    if (i >= n_) throw std::out_of_range("Observation: no such observed robot");
-    return items_[i];
-  }
-  const ObservedRobot* begin() const { return items_.data(); }
-  const ObservedRobot* end() const { return items_.data() + n_; }
-  ObservedRobot* begin() { return items_.data(); }
-  ObservedRobot* end() { return items_.data() + n_; }
-
- private:
-  std::array<ObservedRobot, kCapacity> items_{};
-  std::size_t n_ = 0;
-};
-
 // What one robot perceives, captured at `t_capture` and delivered `latency` later.
 // Ball spin is never observed (DESIGN §3). Self state comes from localisation + encoders.
 struct Observation {
@@ -83,7 +52,7 @@ struct Observation {
   bool ball_seen = false;
   Vec2 ball;                   // noisy ball position (ground projection), m
   double ball_z = 0.0;         // estimated ball height, m (0 when rolling)
-  ObservedRobots robots;  // everyone else in range, both teams
+  std::vector<ObservedRobot> robots;  // everyone else in range, both teams
 };
 
 // ---- agent -> engine ------------------------------------------------------------------------

@@ -15,6 +15,7 @@ Observation capture_observation(const WorldState& truth, std::size_t viewer,
   auto draw = [&](double sigma) { return noisy ? p.noise * sigma * rng.normal() : 0.0; };
 
   Observation o;
+  o.robots.reserve(truth.robots.size() - 1);
   o.t_capture = truth.t;
   o.team = me.team;
   o.id = me.id;
