@@ -16,16 +16,49 @@ double ramp_down(double d, double r0, double r1) {
   return (r1 - d) / (r1 - r0);
 }
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+// The squared distance from p to the segment a-b; its root is the distance (Eigen's norm is
+// the root of the same squared norm).
+double segment_distance_sq(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  return (p - (a + t * ab)).squaredNorm();
+}
+
+// Squared distances this far beyond a bound (relative) have roots beyond it whatever the
+// rounding (~1e-16): the comparisons below skip the root there and take it only near a bound.
+constexpr double kSquaredAbove = 1.0 + 1e-9, kSquaredBelow = 1.0 - 1e-9;
+
+// ramp_down(sqrt(d2), r0, r1), the root taken only on the ramp itself.
+double ramp_down_sq(double d2, double r0, double r1) {
+  if (0.0 <= r0 && r0 < r1) {
+    if (d2 > r1 * r1 * kSquaredAbove) return 0.0;
+    if (d2 < r0 * r0 * kSquaredBelow) return 1.0;
+  }
+  return ramp_down(std::sqrt(d2), r0, r1);
+}
+
+// sqrt(d2) <= r, the root taken only near r.
+bool within_sq(double d2, double r) {
+  if (r > 0.0) {
+    if (d2 > r * r * kSquaredAbove) return false;
+    if (d2 < r * r * kSquaredBelow) return true;
+  }
+  return std::sqrt(d2) <= r;
 }
 
 bool segment_blocked(const Vec2& p, const Vec2& q, const std::vector<Circle>& blockers) {
+  // A blocker whose centre lies beyond the segment's bounding box grown by its radius (and a
+  // margin far above the rounding) is farther than its radius from the segment: not looked at.
+  constexpr double kBoxMargin = 1e-9;  // m
+  const double x_lo = std::min(p.x(), q.x()) - kBoxMargin, x_hi = std::max(p.x(), q.x()) + kBoxMargin;
+  const double y_lo = std::min(p.y(), q.y()) - kBoxMargin, y_hi = std::max(p.y(), q.y()) + kBoxMargin;
   for (const Circle& c : blockers) {
-    if (segment_distance(c.centre, p, q) <= c.radius) return true;
+    const double r = c.radius;
+    if (r >= 0.0 && (c.centre.x() < x_lo - r || c.centre.x() > x_hi + r || c.centre.y() < y_lo - r ||
+                     c.centre.y() > y_hi + r))
+      continue;
+    if (within_sq(segment_distance_sq(c.centre, p, q), r)) return true;
   }
   return false;
 }
@@ -44,11 +77,11 @@ double mu_value(const MuFunction& f, const Vec2& p) {
     case MuKind::GaussianBell:
       return f.beta * std::exp(-(p - f.a).squaredNorm() / (2.0 * f.sigma * f.sigma));
     case MuKind::RampNear:
-      return f.beta * ramp_down((p - f.a).norm(), f.r0, f.r1);
+      return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1);
     case MuKind::RampFar:
-      return f.beta * (1.0 - ramp_down((p - f.a).norm(), f.r0, f.r1));
+      return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1));
     case MuKind::LineDistance:
-      return f.beta * ramp_down(segment_distance(p, f.a, f.b), f.r0, f.r1);
+      return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1);
     case MuKind::LineOfSight:
       return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta;
     case MuKind::Region: {
@@ -85,10 +118,32 @@ Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
     }
     values.matrix().noalias() += gx * gy.transpose();
   }
-  for (const MuFunction& f : field.sub_fields) {
-    if (f.kind == MuKind::GaussianBell) continue;
+  // The other sub-fields cell by cell, with the kind chosen once per sub-field (the same
+  // expressions as mu_value, so the same values).
+  const auto add_cells = [&](auto&& value) {
     for (int j = 0; j < grid.ny; ++j) {
-      for (int i = 0; i < grid.nx; ++i) values(i, j) += mu_value(f, Vec2(xs(i), ys(j)));
+      for (int i = 0; i < grid.nx; ++i) values(i, j) += value(Vec2(xs(i), ys(j)));
+    }
+  };
+  for (const MuFunction& f : field.sub_fields) {
+    switch (f.kind) {
+      case MuKind::GaussianBell:
+        break;
+      case MuKind::RampNear:
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1); });
+        break;
+      case MuKind::RampFar:
+        add_cells([&](const Vec2& p) { return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1)); });
+        break;
+      case MuKind::LineDistance:
+        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1); });
+        break;
+      case MuKind::LineOfSight:
+        add_cells([&](const Vec2& p) { return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta; });
+        break;
+      case MuKind::Region:
+        add_cells([&](const Vec2& p) { return mu_value(f, p); });
+        break;
     }
   }
   return values;
@@ -142,6 +197,32 @@ void keep_best(std::vector<MuMaximum>& maxima, int top_n) {
 std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid, int top_n) {
   std::vector<MuMaximum> out;
   const auto nx = static_cast<int>(values.rows()), ny = static_cast<int>(values.cols());
+  if (top_n == 1 && nx > 0 && ny > 0) {
+    // The best one only: the first cell in index order that holds the greatest value is a
+    // local maximum (no neighbour is greater, none before it equal) and the sort puts it first.
+    // Without a NaN, that is the same answer as the full search below.
+    int bi = 0, bj = 0;
+    double best = values(0, 0);
+    bool no_nan = true;
+    for (int j = 0; j < ny && no_nan; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double v = values(i, j);
+        if (std::isnan(v)) {
+          no_nan = false;
+          break;
+        }
+        if (v > best) {
+          best = v;
+          bi = i;
+          bj = j;
+        }
+      }
+    }
+    if (no_nan) {
+      out.push_back({grid.cell(bi, bj), best, bi, bj});
+      return out;
+    }
+  }
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const double v = values(i, j);

@@ -114,6 +114,85 @@ TEST(MuField, MaximaAgainstDenseScan) {
   }
 }
 
+TEST(MuField, GridOfEveryNonBellKindEqualsSubFunctions) {
+  // Ramps, a line, a line of sight with blockers and a region: each cell of the grid is the sum
+  // of mu_value over the sub-fields at that cell.
+  test::Rng rng(74);
+  const FieldGrid grid;
+  for (int trial = 0; trial < 3; ++trial) {
+    MuField f;
+    const auto point = [&] { return Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9)); };
+    f.sub_fields.push_back({MuKind::RampNear, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0.5, 4.0, {}});
+    f.sub_fields.push_back({MuKind::RampFar, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 1.0, 3.0, {}});
+    f.sub_fields.push_back({MuKind::LineDistance, rng.uniform(-1, 1), point(), point(), 1, 0.3, 1.5, {}});
+    f.sub_fields.push_back({MuKind::LineOfSight, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0, 1,
+                            {Circle{point(), 0.3}, Circle{point(), 0.5}, Circle{point(), 0.26}}});
+    f.sub_fields.push_back({MuKind::Region, rng.uniform(-1, 1), point(), point(), 1, 1.0, 1, {}});
+    const Eigen::ArrayXXd v = evaluate_grid(f, grid);
+    double worst = 0.0;
+    for (int j = 0; j < grid.ny; ++j) {
+      for (int i = 0; i < grid.nx; ++i) {
+        double sum = 0.0;
+        for (const auto& m : f.sub_fields) sum += mu_value(m, grid.cell(i, j));
+        worst = std::max(worst, std::abs(sum - v(i, j)));
+      }
+    }
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
+TEST(MuField, RampsAndSightsBitForBitByTheirDistances) {
+  // Ramps and lines of sight skip the square root where the ramp's ends decide: the values are
+  // exactly those of the distance formulas, also at points placed on the ends themselves.
+  const auto ramp = [](double d, double r0, double r1) { return d <= r0 ? 1.0 : d >= r1 ? 0.0 : (r1 - d) / (r1 - r0); };
+  const auto seg = [](const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * ab)).norm();
+  };
+  test::Rng rng(76);
+  for (int k = 0; k < 5000; ++k) {
+    const Vec2 a(rng.uniform(-6, 6), rng.uniform(-9, 9)), b(rng.uniform(-6, 6), rng.uniform(-9, 9));
+    const double r0 = k % 4 == 0 ? 0.0 : rng.uniform(0.1, 2.0), r1 = r0 + rng.uniform(0.1, 3.0);
+    const double beta = rng.uniform(-1, 1);
+    // A random point, or one exactly at a ramp end along a random direction.
+    const double ang = rng.uniform(-3.2, 3.2);
+    const Vec2 p = k % 3 == 0 ? Vec2(a + (k % 2 ? r0 : r1) * Vec2(std::cos(ang), std::sin(ang)))
+                              : Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9));
+    const MuFunction near{MuKind::RampNear, beta, a, b, 1, r0, r1, {}};
+    const MuFunction far{MuKind::RampFar, beta, a, b, 1, r0, r1, {}};
+    const MuFunction line{MuKind::LineDistance, beta, a, b, 1, r0, r1, {}};
+    EXPECT_EQ(mu_value(near, p), beta * ramp((p - a).norm(), r0, r1)) << k;
+    EXPECT_EQ(mu_value(far, p), beta * (1.0 - ramp((p - a).norm(), r0, r1))) << k;
+    EXPECT_EQ(mu_value(line, p), beta * ramp(seg(p, a, b), r0, r1)) << k;
+    const Circle c{Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9)), rng.uniform(0.2, 0.6)};
+    const MuFunction sight{MuKind::LineOfSight, beta, a, b, 1, 0, 1, {c}};
+    EXPECT_EQ(mu_value(sight, p), seg(c.centre, p, a) <= c.radius ? 0.0 : beta) << k;
+  }
+}
+
+TEST(MuField, BestMaximumIsTheFirstOfAllMaxima) {
+  // The top-1 search answers exactly what the full list's first entry is, also on plateaus
+  // (values rounded to a coarse step, so that many cells tie) and on a flat grid.
+  test::Rng rng(75);
+  FieldGrid grid;
+  grid.nx = 30;
+  grid.ny = 20;
+  for (int trial = 0; trial < 40; ++trial) {
+    Eigen::ArrayXXd v = evaluate_grid(random_field(rng, trial % 2 == 1), grid);
+    if (trial % 4 >= 2) v = (v * 4.0).round() / 4.0;
+    if (trial == 39) v.setConstant(0.25);
+    const auto all = grid_maxima(v, grid, 0);
+    const auto top = grid_maxima(v, grid, 1);
+    ASSERT_FALSE(all.empty());
+    ASSERT_EQ(top.size(), 1u);
+    EXPECT_EQ(top.front().i, all.front().i) << "trial " << trial;
+    EXPECT_EQ(top.front().j, all.front().j) << "trial " << trial;
+    EXPECT_EQ(top.front().value, all.front().value) << "trial " << trial;
+    EXPECT_EQ(top.front().pos, all.front().pos) << "trial " << trial;
+  }
+}
+
 TEST(MuField, LineMaxima) {
   const std::vector<Vec2> pts = line_points(Vec2(0, 0), Vec2(6, 0), 7);
   Eigen::ArrayXd v(7);
