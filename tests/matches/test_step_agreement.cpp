@@ -1,10 +1,13 @@
 // Issue 6: the corner benchmark's outcome rates at the default step agree with a 1 ms step and
-// the full strategy rate within their 95% Wilson intervals (the step is a cost, not a result). Heavy: hundreds of episodes at 1 ms; the ctest label is
-// `heavy_tests` (tools/run test -LE heavy skips it).
+// the full strategy rate within their 95% Wilson intervals, and the paired goals pass the exact
+// McNemar test (the step is a cost, not a result). Heavy: hundreds of episodes at 1 ms; the
+// ctest label is `heavy_tests` (tools/run test -LE heavy skips it).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "matches/corner_benchmark.h"
 #include "matches/statistics.h"
@@ -41,6 +44,31 @@ void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::
   }
 }
 
+// Paired: episode k is the same corner at both steps, so a step that changed the outcome would
+// show in the discordant pairs long before the intervals part. Per strategy, goal or not: the
+// exact McNemar test does not reject equality at the 1% level.
+void expect_paired_goals_agree(const nlohmann::json& result_a, const nlohmann::json& result_b, const char* what) {
+  std::map<std::pair<std::string, int>, bool> goal_a;
+  for (const auto& e : result_a.at("episode_results"))
+    goal_a[{e.at("strategy").get<std::string>(), e.at("episode").get<int>()}] = e.at("outcome") == "goal";
+  std::map<std::string, std::pair<std::int64_t, std::int64_t>> discordant;
+  int paired = 0;
+  for (const auto& e : result_b.at("episode_results")) {
+    const std::string strategy = e.at("strategy").get<std::string>();
+    const auto a = goal_a.find({strategy, e.at("episode").get<int>()});
+    if (a == goal_a.end()) continue;
+    ++paired;
+    const bool b = e.at("outcome") == "goal";
+    auto& [a_only, b_only] = discordant[strategy];
+    a_only += a->second && !b;
+    b_only += b && !a->second;
+  }
+  EXPECT_EQ(paired, static_cast<int>(goal_a.size()));
+  for (const auto& [strategy, d] : discordant)
+    EXPECT_GE(mcnemar_exact_p(d.first, d.second), 0.01)
+        << what << ": " << strategy << " goals only at the first " << d.first << ", only at the second " << d.second;
+}
+
 // The fine reference: a 1 ms step and the strategy at the thesis' 1 kHz (§2.2.1, §3.3).
 constexpr double kFullStrategyRate = 1000.0;  // Hz
 
@@ -58,7 +86,9 @@ TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultsAgreeWithTheFineReference) {
   fine.config.set_value("sim.dt", kFineStep, "test");
   fine.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
   ASSERT_GT(coarse.config.number("sim.dt"), kFineStep);
-  expect_outcome_rates_agree(run_corners(coarse), run_corners(fine), "default vs 1 ms step, 1 kHz strategy");
+  const nlohmann::json a = run_corners(coarse), b = run_corners(fine);
+  expect_outcome_rates_agree(a, b, "default vs 1 ms step, 1 kHz strategy");
+  expect_paired_goals_agree(a, b, "default vs 1 ms step, 1 kHz strategy");
 }
 
 }  // namespace
