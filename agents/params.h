@@ -5,9 +5,13 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 
 namespace mslsim::agents {
+
+// The time of an event that never happened (s): every clock "since" it has run forever.
+inline constexpr double kLongAgo = -std::numeric_limits<double>::infinity();
 
 // ---- names shared by the log, the decisions and the configuration --------------------------
 

@@ -65,9 +65,8 @@ class RoleAssignment {
 
   RoleParams params_{};
   RoleTable roles_{};
-  // When each robot's role last changed (s; -inf: never).
-  std::array<double, kRobotsPerTeam> since_{-kNever, -kNever, -kNever, -kNever, -kNever};
-  static constexpr double kNever = 1e300;
+  // When each robot's role last changed (s).
+  std::array<double, kRobotsPerTeam> since_{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
 };
 
 // The earliest time a robot at `robot` moving at up to `speed` can be where the rolling ball

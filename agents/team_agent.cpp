@@ -115,7 +115,7 @@ struct TeamAgent::Impl {
   double kick_theta = 0.0;    // the taker's heading when it sent the kick (the pass's direction)
   int locked = 0;  // the restart taker, kept off the ball (double touch)
   bool defensive = false;          // defender assist 2 instead of the attacker assist
-  double defensive_since = -1e300; // s: when `defensive` last changed
+  double defensive_since = kLongAgo;  // s: when `defensive` last changed
   double locked_until = 0.0;
 
   TeamPlan plan;
@@ -148,7 +148,7 @@ struct TeamAgent::Impl {
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};  // the ball (at the mouth) where it was caught
   std::array<double, kRobotsPerTeam> still_since{};  // s: when the robot last moved or had no ball
-  std::array<double, kRobotsPerTeam> kicked_at{-1e300, -1e300, -1e300, -1e300, -1e300};  // s: its last kick command
+  std::array<double, kRobotsPerTeam> kicked_at{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};  // s: last kick command
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
   // One robot's goal for this tick, between choosing it and driving it (the penalty-area rule
@@ -709,17 +709,28 @@ struct TeamAgent::Impl {
     return a;
   }
 
-  // A push pass leaves along the heading the robot has when the kicker fires; a turning robot's
-  // pose is a latency old and extrapolated, so the pass waits for a settled, tight aim.
   // Where the held ball is: at the mouth, ahead of the centre.
   V2 mouth_at(const V2& pos, double theta) const {
     return pos + V2(std::cos(theta), std::sin(theta)) * (p.robot.front_offset + p.robot.ball_radius);
+  }
+
+  // How far robot i has carried the ball it holds (the rule counts the ball, DESIGN §3b).
+  double dribbled(int i) const {
+    const Scene& s = scene[i];
+    return (mouth_at(s.self.pos, s.self.theta) - catch_pos[i]).norm();
   }
 
   // Held still with the ball for agents.kick.hold_still_budget: waiting longer is a foul, so
   // a pass goes as soon as it is aimed (the push's extra waits are waived).
   bool must_release(int id, double t) const { return t - still_since[id - 1] >= p.kick.hold_still_budget; }
 
+  // A flat pass over `dist` that arrives at agents.kick.pass_arrival_speed.
+  double pass_kick_speed(const Scene& s, double dist) const {
+    return kick_speed_for(dist, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max);
+  }
+
+  // A push pass leaves along the heading the robot has when the kicker fires; a turning robot's
+  // pose is a latency old and extrapolated, so the pass waits for a settled, tight aim.
   bool push_pass_aimed(int id, const Scene& s, const V2& poi) const {
     const V2 from = s.self.has_ball || !s.ball.valid ? s.self.pos : s.ball.pos;
     const double err = std::abs(wrap_angle(heading_to(from, poi) - s.self.theta));
@@ -920,7 +931,7 @@ struct TeamAgent::Impl {
     } else {
       if (plan.kind != TeamPlan::Kind::Receive) start_receive_plan(id, mate);
       const double d = (m.pos - from).norm();
-      aim_and_kick(s, m.pos, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+      aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0, goal);
       action = ActionKind::Pass;
     }
     if (goal.kick) send_restart_kick(t, goal);
@@ -1074,7 +1085,7 @@ struct TeamAgent::Impl {
     if (mate != 0) {
       const V2 to = s.mates[mate - 1].pos;
       const double d = (to - s.self.pos).norm();
-      aim_and_kick(s, to, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+      aim_and_kick(s, to, pass_kick_speed(s, d), 0.0, goal);
       action = ActionKind::Pass;
     } else {
       aim_and_kick(s, s.opp_goal(), p.kick.shoot_speed, 0.0, goal);
@@ -1193,7 +1204,7 @@ struct TeamAgent::Impl {
       best_pass_mate = best_pass_target(s, id);
       r[static_cast<int>(Skill::Pass)] =
           best_pass_mate ? pass_ranking(s, s.self.pos, s.mates[best_pass_mate - 1]) : 0.0;
-      r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, (mouth_at(s.self.pos, s.self.theta) - catch_pos[i]).norm());
+      r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, dribbled(i));
       r[static_cast<int>(Skill::Lob)] = lob_ranking(s, s.self.pos);
       double best_push = 0.0;
       best_push_mate = 0;
@@ -1228,8 +1239,7 @@ struct TeamAgent::Impl {
     };
     // Carrying the ball on is no longer an option once it is at the rule's limits (distance, or
     // standing still with it: a blocked or finished dribble); then it is shot anyway.
-    const bool may_carry = (mouth_at(s.self.pos, s.self.theta) - catch_pos[i]).norm() < p.skill_selector.dribble_limit &&
-                           !must_release(id, t);
+    const bool may_carry = dribbled(i) < p.skill_selector.dribble_limit && !must_release(id, t);
     if (!c || (c->skill == Skill::Dribble && !may_carry)) {
       // Nothing ranks: carry the ball towards the goal while the rule allows, then shoot anyway.
       if (!c && may_carry) {
@@ -1269,7 +1279,7 @@ struct TeamAgent::Impl {
         const RobotTrack& m = s.mates[mate - 1];
         if (plan.kind != TeamPlan::Kind::Receive || plan.receiver != mate) start_receive_plan(id, mate);
         const double d = (m.pos - s.self.pos).norm();
-        aim_and_kick(s, m.pos, kick_speed_for(d, p.kick.pass_arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), 0.0, goal);
+        aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0, goal);
         action = ActionKind::Pass;
         break;
       }

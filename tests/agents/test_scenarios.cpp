@@ -301,9 +301,9 @@ TEST(Scenario, BetweenStrategyTicksOnlyTheMotionLayerRuns) {
 
 namespace {
 
-// Play a lone home robot `id` with the ball at its mouth (the others and the away team off the
-// field except the listed ones) for `seconds` of play; the fouls the referee called and whether
-// the robot still holds the ball at the end.
+// Play a lone home robot `id` (everyone else off the field) with the ball at rest at its mouth
+// for `seconds` of play: the fouls the referee called, how far the ball got, and whether the
+// robot still holds it at the end.
 struct HoldOutcome {
   std::vector<referee::FoulRule> fouls;
   double ball_travel = 0.0;  // m the ball got from where the robot was given it
@@ -322,8 +322,8 @@ HoldOutcome play_holder(int id, Vec2 at, double heading, std::uint64_t seed, dou
   EXPECT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
   const double mouth = Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
   const Vec2 ball{at.x + std::cos(heading) * mouth, at.y + std::sin(heading) * mouth};
-  const auto& r0 = loop.world().robot(Team::Home, id);
-  loop.world().place_robot(Team::Home, id, {r0.x, r0.y, r0.theta});
+  // Back where it started (it may have moved for the dropped ball), at rest, the ball at its mouth.
+  loop.world().place_robot(Team::Home, id, {at.x, at.y, heading});
   loop.world().place_ball(ball.x, ball.y, 0.0, 0.0, 0.0);
   HoldOutcome out;
   const double t_end = loop.time() + seconds;
