@@ -23,10 +23,11 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
 # Flags every target of ours gets. Portable code generation and no fused multiply-add,
-# so that logs and hashes are identical across machines (DESIGN §6).
+# so that logs and hashes are identical across machines (DESIGN §6). -fno-math-errno: nothing
+# reads errno, and without it every sqrt is a call; the results are the same IEEE values.
 add_library(mslsim_flags INTERFACE)
 target_compile_options(mslsim_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion -ffp-contract=off)
+  -Wno-sign-conversion -ffp-contract=off -fno-math-errno)
 if(MSLSIM_WERROR)
   target_compile_options(mslsim_flags INTERFACE -Werror)
 endif()

@@ -574,7 +574,7 @@ struct TeamAgent::Impl {
       goal.target = pose.pos;
       goal.heading = pose.heading;
       goal.handler_on = false;
-      if (id == taker) avoid_ball(goal, set_piece.ball, s.self.pos);
+      if (id == taker) approach_placed_ball(goal, set_piece.ball, s.self.pos);
       if (*role == Role::Goalkeeper) action = ActionKind::KeeperCover;
       if (plan_pusher_preorient(id, goal)) action = ActionKind::PreOrient;
     } else if (phase == Phase::Restart && set_piece.ours) {
@@ -752,6 +752,27 @@ struct TeamAgent::Impl {
     goal.avoid_extra = true;
     goal.extra = {ball, std::max(p.robot.ball_radius, approach - p.robot.radius - p.motion.arrive_tolerance)};
     if ((self - ball).norm() < 2.0 * approach + p.robot.radius) goal.speed_limit = p.robot.with_ball_forward;
+  }
+
+  // The taker's way to its place at the placed ball (goal.target, behind it): round the ball to
+  // the approach point first, then straight in. Its place lies inside the zone avoid_ball keeps
+  // clear, where no way round is planned: coming from the wrong side it walked into the ball.
+  void approach_placed_ball(MotionGoal& goal, const V2& ball, const V2& self) const {
+    const V2 back = goal.target - ball;
+    if (back.norm() <= 0.0) return;
+    const V2 dir = -back / back.norm();  // the way the ball will be played
+    const double mouth = p.robot.front_offset + p.robot.ball_radius;
+    const V2 rel = self - ball;
+    const double behind = -rel.dot(dir);
+    const double across = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
+    const bool lined_up = behind > 0.0 && across < p.robot.ball_radius + p.motion.arrive_tolerance &&
+                          behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
+    if (lined_up) {
+      goal.speed_limit = p.robot.with_ball_forward;
+      return;
+    }
+    goal.target = ball - dir * (mouth + p.kick.approach_dist);
+    avoid_ball(goal, ball, self);
   }
 
   // Aim the ball at `aim` and kick at `speed` (lob angle 0 = flat) when the heading is right.

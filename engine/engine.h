@@ -205,6 +205,10 @@ class World {
   void place_robot(Team team, int id, Pose pose, Vec2 velocity = {}, double omega = 0.0);
   // Inactive robots are off the field: no body, no frames, commands ignored.
   void set_robot_active(Team team, int id, bool active);
+  // The gap (m) between this robot's housing, were it at `pose`, and the nearest housing of
+  // another active robot: where a robot can be placed without bodies overlapping (<= 0 when
+  // they would). +infinity with no other robot on the field.
+  double robot_clearance(Team team, int id, Pose pose) const;
 
   // The command a robot follows until the next one; limits are applied by the engine. Robot
   // ids are 1..5 (std::out_of_range otherwise). A command with kick = true arms the kicker

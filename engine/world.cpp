@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
+#include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
 #include "engine/ball_motion.h"
@@ -827,6 +829,34 @@ const RobotState& World::robot(Team team, int id) const {
 std::span<const Event> World::events() const { return impl_->events; }
 std::optional<Observation> World::observe(Team team, int id) {
   return impl_->observe(robot_index(team, id));
+}
+
+double World::robot_clearance(Team team, int id, Pose pose) const {
+  for (double v : {pose.x, pose.y, pose.theta})
+    if (!std::isfinite(v)) throw std::invalid_argument("robot_clearance: non-finite pose");
+  const Impl& w = *impl_;
+  const int i = robot_index(team, id);
+  const b2Transform at(to_b2({pose.x, pose.y}), b2Rot(static_cast<float>(pose.theta)));
+  double gap = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < static_cast<int>(w.robots.size()); ++j) {
+    if (j == i || !w.robots[j].active) continue;
+    const b2Body* other = w.robots[j].body;
+    for (const b2Fixture* a = w.robots[i].body->GetFixtureList(); a; a = a->GetNext())
+      for (const b2Fixture* b = other->GetFixtureList(); b; b = b->GetNext()) {
+        b2DistanceInput in;
+        in.proxyA.Set(a->GetShape(), 0);
+        in.proxyB.Set(b->GetShape(), 0);
+        in.transformA = at;
+        in.transformB = other->GetTransform();
+        in.useRadii = true;  // the polygons' skin counts: Box2D keeps bodies that far apart
+        b2SimplexCache cache;
+        cache.count = 0;
+        b2DistanceOutput out;
+        b2Distance(&out, &cache, &in);
+        gap = std::min(gap, static_cast<double>(out.distance));
+      }
+  }
+  return gap;
 }
 
 std::optional<std::pair<Team, int>> World::ball_holder() const {

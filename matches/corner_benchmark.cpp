@@ -56,12 +56,6 @@ struct SituationRandom {
 };
 
 constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
-// Fast positioning: rounds of "let the agents look, then put every robot at its target", and
-// how long they look each round (a worldmodel cycle: their view of the others is fresh).
-constexpr int kFastPositioningRounds = 6;
-constexpr double kFastPositioningLook = 0.12;     // s
-constexpr double kFastPositioningSettled = 0.1;  // m: targets this close to where robots are
-constexpr double kFastPositioningClearance = 0.7;  // m between centres: two housings and a gap
 
 Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
   return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
@@ -204,13 +198,17 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
   };
   if (req.config.flag("corner.fast_positioning")) {
     // The teams' walk to their set-play places is the same in every episode and takes seconds
-    // of simulation; put them there instead (in rounds: a place depends on the others' places).
-    // Until no robot has to move any more (a receiver looks for a free lane, the defence
-    // answers), at most kFastPositioningRounds rounds.
+    // of simulation; put them there instead, in rounds (a place depends on the others' places:
+    // a receiver looks for a free lane, the defence answers) until no robot has to move.
     // START may come during a round (the robots are placed and still): then no robot is moved
     // any more, the corner is on.
-    for (int round = 0; round < kFastPositioningRounds && !start; ++round) {
-      const double until = loop.time() + kFastPositioningLook;
+    const int rounds = req.config.integer("corner.fast_positioning_rounds");
+    const double look = req.config.number("corner.fast_positioning_look");
+    const double settled = req.config.number("corner.fast_positioning_settled");
+    const double gap = req.config.number("corner.fast_positioning_gap");
+    int calm = 0;
+    for (int round = 0; round < rounds && !start; ++round) {
+      const double until = loop.time() + look;
       while (loop.time() < until && !start) {
         loop.tick();
         watch_start();
@@ -223,17 +221,15 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
           if (!r.active) continue;
           const agents::RobotStatus st = loop.team(t).status(id);
           if (!st.role) continue;
+          const Pose target{st.target.x, st.target.y, st.target_heading};
+          const double distance = std::hypot(target.x - r.x, target.y - r.y);
+          moved = std::max(moved, distance);
           // Never onto another robot (overlapping bodies would be thrown apart): it walks.
-          bool free = true;
-          for (const engine::RobotState& o : loop.world().state().robots)
-            if (o.active && !(o.team == t && o.id == id) &&
-                std::hypot(o.x - st.target.x, o.y - st.target.y) < kFastPositioningClearance)
-              free = false;
-          if (!free) continue;
-          moved = std::max(moved, std::hypot(st.target.x - r.x, st.target.y - r.y));
-          loop.world().place_robot(t, id, {st.target.x, st.target.y, st.target_heading});
+          if (loop.world().robot_clearance(t, id, target) < gap) continue;
+          loop.world().place_robot(t, id, target);
         }
-      if (round > 0 && moved < kFastPositioningSettled) break;
+      calm = moved < settled ? calm + 1 : 0;
+      if (calm >= 2) break;
     }
   }
   std::optional<CornerOutcome> outcome;

@@ -18,6 +18,7 @@ referee::RefereeParams referee_params(const Config& c) {
   }
   p.placement_tolerance = c.number("referee.placement_tolerance");
   p.placed_speed = c.number("referee.placed_speed");
+  p.placed_hold = c.number("referee.placed_hold");
   p.opponent_distance = c.number("referee.opponent_distance");
   p.teammate_distance = c.number("referee.teammate_distance");
   p.dropped_ball_distance = c.number("referee.dropped_ball_distance");

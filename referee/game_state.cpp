@@ -109,6 +109,7 @@ void Referee::give_set_piece(const engine::WorldState& s, const Restart& r) {
   set_piece_ = last_command_;
   mode_ = PlayMode::SetPiece;
   positioning_start_ = s.t;
+  placed_since_.reset();
   spot_ = r.ball;
   restart_team_ = r.team;
   restart_direct_ = r.kind == RefboxCommandKind::Penalty;
@@ -199,17 +200,23 @@ void Referee::end_half(const engine::WorldState& s) {
 
 void Referee::update_set_piece(const engine::WorldState& s) {
   const double elapsed = s.t - positioning_start_;
-  if (elapsed + kTimeEpsilon < params_.positioning_min_time) return;
   // Distances count from the ball where it is (a taker may nudge it within the placement
   // tolerance), or from its spot when START will put it back there.
   const Vec2 ball = ball_displaced(s) ? spot_ : ball_of(s);
   const auto close = too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, ball,
                                       s.robots);
-  // Placed: the distances hold and the robots have stopped moving (a referee waits for both).
+  // Placed: the distances hold and the robots have stopped moving (a referee waits for both),
+  // and have for placed_hold: a robot that merely passes through zero speed is not standing.
   const bool settled = std::none_of(s.robots.begin(), s.robots.end(), [&](const engine::RobotState& r) {
     return r.active && std::hypot(r.vx, r.vy) > params_.placed_speed;
   });
   if (close.empty() && settled) {
+    if (!placed_since_) placed_since_ = s.t;
+  } else {
+    placed_since_.reset();
+  }
+  if (elapsed + kTimeEpsilon < params_.positioning_min_time) return;
+  if (placed_since_ && s.t - *placed_since_ + kTimeEpsilon >= params_.placed_hold) {
     give_start(s);
     return;
   }

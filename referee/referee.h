@@ -47,6 +47,7 @@ struct RefereeParams {
   double positioning_time = 0.0;      // s at most; START then even if robots are too close
   double placement_tolerance = 0.0;   // m; a ball moved further before START is placed again
   double placed_speed = 0.0;          // m/s; START only once every robot is slower (placed)
+  double placed_hold = 0.0;           // s the robots must have stayed placed before START
   // Distances from the ball at a set piece (robot centre to ball centre)
   double opponent_distance = 0.0;      // m (rules: 3 m)
   double teammate_distance = 0.0;      // m, the taker's team-mates (rules: 2 m)
@@ -276,6 +277,7 @@ class Referee {
   double pending_at_ = 0.0;
   // Set piece and the restart being played
   double positioning_start_ = 0.0;
+  std::optional<double> placed_since_;  // since when the distances hold and every robot stands
   Vec2 spot_;
   double start_t_ = 0.0;
   Vec2 start_ball_;                   // where the ball lay at START

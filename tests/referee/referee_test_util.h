@@ -27,6 +27,7 @@ inline RefereeParams rule_params() {
   p.positioning_time = 10.0;
   p.placement_tolerance = 0.1;
   p.placed_speed = 0.2;
+  p.placed_hold = 0.25;
   p.opponent_distance = 3.0;
   p.teammate_distance = 2.0;
   p.dropped_ball_distance = 1.0;

@@ -154,11 +154,18 @@ TEST_P(Game, StartWaitsUntilTheRobotsAreStillAndComesByTheTimeLimitIfTheyNeverAr
   // Far from the ball but still driving (0.5 m/s > 0.2 m/s): not placed yet.
   away(3).vx = 0.5;
   for (const double end = t + 1.0; t < end;) EXPECT_FALSE(has_command(tick(), K::Start));
-  // Stopped: START at once, no too_close record.
+  // Slow for 0.15 s, less than placed_hold (0.25 s), then driving again: it only passed
+  // through a stop (as a robot does that turns round), no START.
+  away(3).vx = 0.1;
+  for (const double end = t + 0.15; t < end - 1e-9;) EXPECT_FALSE(has_command(tick(), K::Start));
+  away(3).vx = 0.5;
+  for (const double end = t + 0.5; t < end;) EXPECT_FALSE(has_command(tick(), K::Start));
+  // Stopped for good: START once it has stood placed_hold, no too_close record.
   away(3).vx = 0.1;
   const double stopped = t;
   const auto out = tick_until([](const auto& o) { return has_command(o, K::Start); }, 1.0);
-  EXPECT_LE(t - stopped, 0.05 + 1e-9);  // the next 0.05 s tick
+  // The next 0.05 s tick is the first that sees it standing; START placed_hold after that.
+  EXPECT_NEAR(t - stopped, 0.05 + 0.25, 1e-9);
   EXPECT_TRUE(of_kind(out, E::TooClose).empty());
   // A robot that never stops: START by positioning_time (10 s) all the same.
   make();

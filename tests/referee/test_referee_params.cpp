@@ -31,6 +31,7 @@ TEST(RefereeParamsFromConfig, DefaultsAreTheRulebookValues) {
   EXPECT_EQ(got.positioning_time, want.positioning_time);
   EXPECT_EQ(got.placement_tolerance, want.placement_tolerance);
   EXPECT_EQ(got.placed_speed, want.placed_speed);
+  EXPECT_EQ(got.placed_hold, want.placed_hold);
   EXPECT_EQ(got.stuck_time, want.stuck_time);
   EXPECT_EQ(got.stuck_distance, want.stuck_distance);
   EXPECT_EQ(got.still_speed, want.still_speed);
@@ -54,7 +55,7 @@ TEST(RefereeParamsFromConfig, EveryKeyHasUnitSourceAndDoc) {
       EXPECT_FALSE(k.unit.empty()) << k.key;
     }
   }
-  EXPECT_EQ(n, 26);
+  EXPECT_EQ(n, 27);
 }
 
 TEST(RefereeParamsFromConfig, OverridesAndBadValues) {
