@@ -29,6 +29,7 @@ enum class ActionKind : std::uint8_t {
   Pass,             // "pass": aim at a team-mate and kick flat
   PassForPush,      // "push_pass": the shooter's pass to the POI of a team-mate's push
   Lob,              // "lob_shot": a lob at the goal
+  LobPass,          // "lob_pass": aim at a team-mate and lob over the opponents between
   Dribble,          // "dribble": carry the ball towards the goal
   PreOrient,        // "pre_orient": the pusher waits in its pre-orientation pose (§3.2)
   PushStatic,       // "push_static": the pusher stands at the POI at impact

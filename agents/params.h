@@ -85,6 +85,8 @@ struct ModelParams {
   double bdf = 0.0;  // ball deceleration factor, m/s^2, < 0 (thesis §3.3.2.2)
   double e_n = 0.0;  // normal COR (thesis §3.3.2.3)
   double e_t = 0.0;  // tangential COR
+  double gravity = 0.0;            // m/s^2, on a lobbed ball
+  double floor_restitution = 0.0;  // a lobbed ball's bounces, vertical
   ImpactBelief impact = ImpactBelief::Thesis;
 };
 
@@ -101,6 +103,8 @@ struct RobotBelief {
   double front_offset = 0.0;       // centre to the front face (mouth / push surface), m
   double ball_radius = 0.0;        // m
   double max_kick_speed = 0.0;     // m/s
+  double height = 0.0;             // m: a lob must fly higher over a robot
+  double max_lob_speed = 0.0;      // m/s
 };
 
 // agents.worldmodel.*: the ball filter, robot tracking, team sharing, the BDF estimate.
@@ -181,6 +185,7 @@ struct SkillSelectorParams {
   double dribble_limit = 0.0;        // m: stop dribbling this far from where the ball was caught
   PartialRankingParams lob_dist;     // |distance to goal - lob_ideal_dist|, m
   double lob_ideal_dist = 0.0;       // m
+  double lob_pass_factor = 0.0;      // a lob pass ranks this fraction of the flat pass (flat lane blocked)
   double lob_blocked_max = 0.0;      // x (1 - open fraction): a lob helps when the shot is blocked
   PartialRankingParams receive_offset;  // ball path's distance from the receiver, m
   PartialRankingParams receive_speed;   // ball speed relative to the receiver, m/s
@@ -194,6 +199,9 @@ struct KickParams {
   double pass_arrival_speed = 0.0;  // m/s wanted at the receiver
   double lob_speed = 0.0;       // m/s
   double lob_angle = 0.0;       // rad
+  double lob_pass_angle = 0.0;  // rad, a lob pass's elevation
+  double lob_pass_clearance = 0.0;     // m above the robots' height over every opponent below it
+  double lob_pass_catch_margin = 0.0;  // m before the receiver's mouth the bounces are low
   double aim_tolerance = 0.0;   // rad of heading error allowed when kicking
   double push_aim_tolerance = 0.0;  // rad: the same for a push pass (the pusher waits on its line)
   double push_aim_omega = 0.0;      // rad/s: a push pass waits for the rotation to settle below this

@@ -326,7 +326,7 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
 }
 
 
-ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted) {
+ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted, std::optional<V2> lob_catch) {
   const AgentParams& p = *s.params;
   ReceiveStep step;
   step.goal.handler_on = true;
@@ -360,6 +360,14 @@ ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool interc
     return step;
   }
   const V2 u = s.ball.vel / speed;
+  // A lob still bouncing high (before its catch point, seen from the spot): meeting it early
+  // would let it bounce off the housing. Wait where its path passes the spot, no nearer.
+  if (lob_catch && (s.ball.pos - *lob_catch).dot(spot - *lob_catch) < 0.0) {
+    step.goal.target = s.ball.pos + u * std::max(0.0, (spot - s.ball.pos).dot(u));
+    step.goal.heading = std::atan2(-u.y(), -u.x());
+    step.goal.avoid_obstacles = false;
+    return step;
+  }
   strategy::RobotReach reach;
   reach.pos = s.self.pos;
   reach.vel = s.self.vel;

@@ -6,6 +6,8 @@
 // conditions of §3.3.2.1. The receiver's side of a ball-handling pass is here too.
 #pragma once
 
+#include <optional>
+
 #include <string_view>
 
 #include "agents/agents.h"
@@ -78,7 +80,10 @@ struct ReceiveStep {
   bool done = false;    // holding the ball
   bool missed = false;  // the ball passed or stopped out of reach, or was intercepted
 };
-ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted);
+// A lob pass (lob_catch: where its bounces have become lower than the handler takes): the
+// receiver holds its spot facing the ball until the ball is past that point.
+ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted,
+                          std::optional<V2> lob_catch = std::nullopt);
 
 // Going for a free ball with the handler: the earliest point the robot can reach on its path.
 MotionGoal intercept_ball_goal(const Scene& s);

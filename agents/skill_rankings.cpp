@@ -47,6 +47,45 @@ double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate)
   return strategy::partial_ranking(len, sp(p.pass_dist)) + p.pass_receiver_weight * shoot_ranking(s, mate.pos);
 }
 
+LobPass lob_pass(const Scene& s, const V2& from, const RobotTrack& mate) {
+  const AgentParams& p = *s.params;
+  const auto& sel = p.skill_selector;
+  LobPass lob;
+  if (sel.lob_pass_factor <= 0.0 || !mate.valid) return lob;
+  const double len = (mate.pos - from).norm();
+  if (len < sel.pass_min_dist) return lob;
+  const V2 u = (mate.pos - from) / len;
+  const strategy::LobBelief belief{p.model.gravity, p.model.floor_restitution};
+  const double catch_height = p.robot.ball_radius;
+  const double mouth = p.robot.front_offset + p.robot.ball_radius;
+  const auto speed = strategy::lob_speed_for_catch(len - mouth - p.kick.lob_pass_catch_margin, p.kick.lob_pass_angle,
+                                                   catch_height, p.kick.pass_speed_min, p.robot.max_lob_speed, belief);
+  const strategy::LobFlight flight = strategy::lob_flight(*speed, p.kick.lob_pass_angle, catch_height, belief);
+  const double over = p.robot.height + p.kick.lob_pass_clearance;
+  for (const strategy::Circle& o : s.opponents) {
+    const V2 rel = o.centre - from;
+    const double along = rel.dot(u);
+    const double across = std::abs(rel.x() * u.y() - rel.y() * u.x());
+    if (across >= o.radius + p.robot.ball_radius || along + o.radius <= 0.0 || along - o.radius >= len) continue;
+    // Under the first flight it must pass above the whole housing (the flight is concave: its
+    // lowest point over the housing is at one of its edges); where it bounces or rolls, no one.
+    if (along - o.radius <= 0.0 || along + o.radius >= flight.first_landing) return lob;
+    if (std::min(strategy::lob_height_at(*speed, p.kick.lob_pass_angle, along - o.radius, belief),
+                 strategy::lob_height_at(*speed, p.kick.lob_pass_angle, along + o.radius, belief)) < over)
+      return lob;
+  }
+  const double arrival = sel.receive_speed.lambda_max > 0.0
+                             ? strategy::partial_ranking(flight.horizontal_speed, sp(sel.receive_speed)) /
+                                   sel.receive_speed.lambda_max
+                             : 1.0;
+  lob.found = true;
+  lob.speed = *speed;
+  lob.angle = p.kick.lob_pass_angle;
+  lob.catchable_from = flight.catchable_from;
+  lob.ranking = sel.lob_pass_factor * soft_pass_ranking(s, from, mate) * receiver_freedom(s, from, mate.pos) * arrival;
+  return lob;
+}
+
 double soft_push_ranking(const strategy::PushRanking& r) {
   // The (3.2) partials the ranking sums when no hard condition fails.
   return r.dist_rank + r.push_angle_rank + r.orientation_rank;

@@ -31,6 +31,21 @@ double soft_push_ranking(const strategy::PushRanking& r);
 // Dribbling towards the goal: free space ahead, 0 once the dribble limit is used up.
 double dribble_ranking(const Scene& s, double dribbled);
 
+// A lob pass to team-mate `mate` (not in the thesis): the kick at agents.kick.lob_pass_angle
+// whose bounces are lower than the ball radius agents.kick.lob_pass_catch_margin before the
+// receiver's mouth (its handler takes only such a ball) and that flies agents.robot.height +
+// lob_pass_clearance over every opponent under its flight; no opponent may stand where it
+// bounces or rolls. Ranked lob_pass_factor x the flat pass's soft ranking x receiver freedom x
+// how slowly it arrives (the receive_speed partial over its maximum).
+struct LobPass {
+  bool found = false;
+  double speed = 0.0;           // m/s along the kick
+  double angle = 0.0;           // rad above the floor
+  double catchable_from = 0.0;  // m from `from` along the pass: the bounces are low from here
+  double ranking = 0.0;
+};
+LobPass lob_pass(const Scene& s, const V2& from, const RobotTrack& mate);
+
 // A lob at the goal: useful when the flat shot is blocked, at about the ideal distance.
 double lob_ranking(const Scene& s, const V2& from);
 

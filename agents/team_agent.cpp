@@ -34,6 +34,7 @@ std::string_view to_string(ActionKind a) {
     case ActionKind::Pass: return "pass";
     case ActionKind::PassForPush: return "push_pass";
     case ActionKind::Lob: return "lob_shot";
+    case ActionKind::LobPass: return "lob_pass";
     case ActionKind::Dribble: return "dribble";
     case ActionKind::PreOrient: return "pre_orient";
     case ActionKind::PushStatic: return "push_static";
@@ -70,6 +71,8 @@ struct TeamPlan {
   double t_shot = 0.0;
   PushTask push;
   V2 spot = V2::Zero();  // the receiver's waiting spot
+  bool lob = false;          // a lob pass: the receiver waits until its bounces are low
+  V2 lob_catch = V2::Zero();  // from here on along the pass
 };
 
 // Kick speed so that a ball rolling with `bdf` still has `arrival` after `dist` (3.5), (3.6).
@@ -133,6 +136,7 @@ struct TeamAgent::Impl {
   int cached_for = 0;
   int best_pass_mate = 0, best_push_mate = 0;
   PushPlan cached_push;
+  LobPass cached_lob;  // found: the flat lanes are blocked and the pass to best_pass_mate is lobbed
 
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   V2 corner_spot_now = V2::Zero();  // the corner receiver's chosen spot
@@ -1069,7 +1073,8 @@ struct TeamAgent::Impl {
       }
       return;
     }
-    const ReceiveStep st = receiver_step(s, plan.spot, plan.shot, wm[id - 1].intercepted_by_opponent());
+    const ReceiveStep st = receiver_step(s, plan.spot, plan.shot, wm[id - 1].intercepted_by_opponent(),
+                                         plan.lob ? std::optional<V2>(plan.lob_catch) : std::nullopt);
     goal = st.goal;
     action = ActionKind::Receive;
     if (st.done) {
@@ -1225,6 +1230,19 @@ struct TeamAgent::Impl {
       best_pass_mate = best_pass_target(s, id);
       r[static_cast<int>(Skill::Pass)] =
           best_pass_mate ? pass_ranking(s, s.self.pos, s.mates[best_pass_mate - 1]) : 0.0;
+      // Every flat lane blocked: a lob over the blockers, to the mate it ranks best for.
+      cached_lob = {};
+      if (r[static_cast<int>(Skill::Pass)] <= 0.0) {
+        for (const RobotTrack& m : s.mates) {
+          if (!m.valid || m.id == id || m.id == p.roles.goalkeeper_id) continue;
+          const LobPass lob = lob_pass(s, s.self.pos, m);
+          if (lob.found && lob.ranking > cached_lob.ranking) {
+            cached_lob = lob;
+            best_pass_mate = m.id;
+          }
+        }
+        if (cached_lob.found) r[static_cast<int>(Skill::Pass)] = cached_lob.ranking;
+      }
       r[static_cast<int>(Skill::Dribble)] = dribble_ranking(s, dribbled(i));
       r[static_cast<int>(Skill::Lob)] = lob_ranking(s, s.self.pos);
       double best_push = 0.0;
@@ -1299,6 +1317,16 @@ struct TeamAgent::Impl {
         if (mate == 0) break;
         const RobotTrack& m = s.mates[mate - 1];
         if (plan.kind != TeamPlan::Kind::Receive || plan.receiver != mate) start_receive_plan(id, mate);
+        if (cached_lob.found) {
+          // The receiver takes it where its bounces are low: from the catch point on.
+          const V2 u = (m.pos - s.self.pos).normalized();
+          plan.lob_catch = s.self.pos + u * cached_lob.catchable_from;
+          plan.lob = true;
+          aim_and_kick(s, m.pos, cached_lob.speed, cached_lob.angle, goal);
+          action = ActionKind::LobPass;
+          break;
+        }
+        plan.lob = false;
         const double d = (m.pos - s.self.pos).norm();
         aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0, goal);
         action = ActionKind::Pass;

@@ -222,7 +222,8 @@ void WorldModel::update(double t) {
 
   // Possession by an opponent (thesis §3.3.2.1 condition 1: the "intercepted" flag).
   opponent_control_ = false;
-  if (ball_.valid) {
+  // A ball in flight higher than a handler takes (a lob) is nobody's, whoever it flies over.
+  if (ball_.valid && ball_.z < robot_.ball_radius) {
     for (const RobotTrack& o : opponents_) {
       if (!o.valid) continue;
       if ((ball_.pos - o.pos).norm() < params_.intercept_radius &&

@@ -12,6 +12,8 @@ agents::AgentParams agent_params(const Config& c) {
   p.model.bdf = c.number("agents.model.bdf");
   p.model.e_n = c.number("agents.model.e_n");
   p.model.e_t = c.number("agents.model.e_t");
+  p.model.gravity = c.number("agents.model.gravity");
+  p.model.floor_restitution = c.number("agents.model.floor_restitution");
   p.model.impact = c.text("agents.model.impact") == "rigid" ? agents::ImpactBelief::Rigid : agents::ImpactBelief::Thesis;
   p.robot.max_speed = c.number("agents.robot.max_speed");
   p.robot.max_accel = c.number("agents.robot.max_accel");
@@ -24,6 +26,8 @@ agents::AgentParams agent_params(const Config& c) {
   p.robot.front_offset = c.number("agents.robot.front_offset");
   p.robot.ball_radius = c.number("agents.robot.ball_radius");
   p.robot.max_kick_speed = c.number("agents.robot.max_kick_speed");
+  p.robot.height = c.number("agents.robot.height");
+  p.robot.max_lob_speed = c.number("agents.robot.max_lob_speed");
   p.worldmodel.ball_sigma_a = c.number("agents.worldmodel.ball_sigma_a");
   p.worldmodel.ball_sigma_b = c.number("agents.worldmodel.ball_sigma_b");
   p.worldmodel.ball_sigma_c = c.number("agents.worldmodel.ball_sigma_c");
@@ -92,6 +96,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.skill_selector.lob_dist.lambda_max = c.number("agents.skill_selector.lob_dist.lambda_max");
   p.skill_selector.lob_dist.zero_at = c.number("agents.skill_selector.lob_dist.zero_at");
   p.skill_selector.lob_ideal_dist = c.number("agents.skill_selector.lob_ideal_dist");
+  p.skill_selector.lob_pass_factor = c.number("agents.skill_selector.lob_pass_factor");
   p.skill_selector.lob_blocked_max = c.number("agents.skill_selector.lob_blocked_max");
   p.skill_selector.receive_offset.lambda_max = c.number("agents.skill_selector.receive_offset.lambda_max");
   p.skill_selector.receive_offset.zero_at = c.number("agents.skill_selector.receive_offset.zero_at");
@@ -103,6 +108,9 @@ agents::AgentParams agent_params(const Config& c) {
   p.kick.pass_arrival_speed = c.number("agents.kick.pass_arrival_speed");
   p.kick.lob_speed = c.number("agents.kick.lob_speed");
   p.kick.lob_angle = c.number("agents.kick.lob_angle");
+  p.kick.lob_pass_angle = c.number("agents.kick.lob_pass_angle");
+  p.kick.lob_pass_clearance = c.number("agents.kick.lob_pass_clearance");
+  p.kick.lob_pass_catch_margin = c.number("agents.kick.lob_pass_catch_margin");
   p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
   p.kick.push_aim_tolerance = c.number("agents.kick.push_aim_tolerance");
   p.kick.push_aim_omega = c.number("agents.kick.push_aim_omega");

@@ -12,6 +12,7 @@ add_library(strategy STATIC
   cubic_planner.cpp
   velocity_limiting.cpp
   ball_prediction.cpp
+  lob_flight.cpp
   mu_field.cpp
   push_ranking.cpp
 )

@@ -95,6 +95,30 @@ struct BallIntercept {
 BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
                              double horizon, double step);
 
+// Lob flight (not in the thesis; DESIGN §3's lob): a ball kicked at `angle` above the floor
+// with `speed` along it flies without drag, bounces with the floor's vertical restitution and
+// keeps its horizontal speed until it rolls. z is the height of the ball's bottom.
+struct LobBelief {
+  double gravity = 9.81;           // m/s^2
+  double floor_restitution = 0.65;  // vertical, per bounce
+};
+struct LobFlight {
+  double horizontal_speed = 0.0;  // m/s, over the floor while it flies and bounces
+  double first_landing = 0.0;     // m from the kick point along the floor
+  double apex = 0.0;              // m, the highest z of the first flight
+  // m from the kick point: from here on no bounce rises to `catch_height` (a ball handler
+  // takes only a ball lower than its radius), and the time after the kick it is there.
+  double catchable_from = 0.0;
+  double catchable_time = 0.0;
+};
+LobFlight lob_flight(double speed, double angle, double catch_height, const LobBelief& belief);
+// The ball's z at floor distance x during the first flight (0 from its landing on).
+double lob_height_at(double speed, double angle, double x, const LobBelief& belief);
+// The fastest kick in [v_min, v_max] whose ball is catchable within `dist` (catchable_from
+// grows with the speed); none when even v_min lands its bounces farther.
+std::optional<double> lob_speed_for_catch(double dist, double angle, double catch_height, double v_min,
+                                          double v_max, const LobBelief& belief);
+
 // ---------------------------------------------------------------------------------------------
 // 2. Impact models (§3.3.2.3, (3.7)-(3.14), DESIGN §4)
 // ---------------------------------------------------------------------------------------------

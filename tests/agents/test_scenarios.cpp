@@ -40,6 +40,7 @@ class Pitch {
   double time() const { return world_.time(); }
   std::span<const referee::RefereeEvent> events() const { return events_; }
   std::array<DriveCommand, kRobotsPerTeam> last_home{};
+  std::set<int> frozen_away;
 
   void begin_set_piece(RefboxCommandKind kind, std::optional<Team> team, Vec2 ball) {
     deliver(referee_.begin_set_piece(world_, kind, team, ball));
@@ -55,7 +56,8 @@ class Pitch {
     const auto a = away_.tick(now);
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       world_.command(Team::Home, id, h[static_cast<std::size_t>(id - 1)]);
-      world_.command(Team::Away, id, a[static_cast<std::size_t>(id - 1)]);
+      // A frozen away robot stands where it was put (a blocker, not a player).
+      world_.command(Team::Away, id, frozen_away.count(id) ? DriveCommand{} : a[static_cast<std::size_t>(id - 1)]);
     }
     world_.step();
     deliver(referee_.update(world_));
@@ -363,4 +365,62 @@ TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
     EXPECT_FALSE(o.holds_at_end) << "seed " << seed;
     EXPECT_GT(o.ball_travel, 3.0) << "seed " << seed;  // it let the ball go (a shot), not carried it
   }
+}
+
+// A lob pass over a blocker (not in the thesis; "pass flat or lob", issue 5): the flat lane to
+// the only team-mate is blocked by an opponent 2.2 m ahead of the ball holder, the mate is
+// 9 m away and free. The holder lobs, the ball flies over the blocker, and the mate takes it
+// with its handler once the bounces are low, without a foul. The team does not dribble: the
+// 2 m free in front of the holder would rank a dribble (0.3) far above the long lob.
+TEST(Scenario, ALobPassFliesOverABlockerAndIsReceived) {
+  int received = 0;
+  Config home = Config::defaults();
+  home.set_value("agents.skill_selector.weights.dribble", 0.0, "test");
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Pitch loop(home, Config::defaults(), seed);
+    for (int k = 1; k <= kRobotsPerTeam; ++k) {
+      loop.world().set_robot_active(Team::Away, k, k == 3);
+      loop.world().set_robot_active(Team::Home, k, k == 4 || k == 5);
+    }
+    loop.frozen_away.insert(3);
+    const Vec2 at{0.0, -4.0};
+    loop.world().place_robot(Team::Home, 4, {at.x, at.y, kHalfPi});
+    loop.world().place_robot(Team::Home, 5, {0.4, 5.0, -kHalfPi});
+    loop.world().place_robot(Team::Away, 3, {0.0, -1.8, -kHalfPi});
+    loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, {4.0, -6.0});
+    while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
+    ASSERT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
+    const double mouth = Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
+    loop.world().place_robot(Team::Home, 4, {at.x, at.y, kHalfPi});
+    loop.world().place_robot(Team::Home, 5, {0.4, 5.0, -kHalfPi});
+    loop.world().place_robot(Team::Away, 3, {0.0, -1.8, -kHalfPi});
+    loop.world().place_ball(at.x, at.y + mouth, 0.0, 0.0, 0.0);
+    std::set<std::string> passer_actions;
+    bool mate_had_ball = false;
+    double highest = 0.0;
+    bool passed_over = false;
+    int fouls = 0;
+    const double t_end = loop.time() + 6.0;
+    while (loop.time() < t_end && loop.referee().play_mode() == referee::PlayMode::Play && !mate_had_ball) {
+      loop.tick();
+      passer_actions.insert(std::string(agents::to_string(loop.team(Team::Home).status(4).action)));
+      mate_had_ball = loop.world().robot(Team::Home, 5).has_ball;
+      highest = std::max(highest, loop.world().state().ball.z);
+      for (const auto& e : loop.events()) fouls += e.kind == referee::RefereeEventKind::Foul;
+      // Over the blocker, not off it (later a ball bounced off the mate may roll back into it).
+      const bool beyond = loop.world().state().ball.y > -1.8 + 0.5;
+      passed_over |= beyond;
+      for (const auto& e : loop.world().events())
+        EXPECT_FALSE(!passed_over && e.kind == engine::EventKind::Impact && e.team == Team::Away)
+            << "seed " << seed << ": the blocker was hit at t = " << loop.time() << ", ball z " << loop.world().state().ball.z;
+    }
+    EXPECT_TRUE(passer_actions.count("lob_pass")) << "seed " << seed;
+    EXPECT_GT(highest, 0.8) << "seed " << seed;  // over the blocker's 80 cm
+    EXPECT_TRUE(passed_over) << "seed " << seed;
+    EXPECT_EQ(fouls, 0) << "seed " << seed;
+    received += mate_had_ball;
+  }
+  // It arrives at about 4.4 m/s, where the handler captures with a probability of about 2/3
+  // (robot.capture_speed_certain 3 m/s, _max 7 m/s).
+  EXPECT_GE(received, 3);
 }

@@ -8,4 +8,5 @@ mslsim_add_test_suite(NAME strategy_tests
     test_mu_field.cpp
     test_push_ranking.cpp
     test_wrap_angle.cpp
+    test_lob_flight.cpp
   LIBS strategy)
