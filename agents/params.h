@@ -133,6 +133,7 @@ struct RoleParams {
   double attacker_hysteresis = 0.0;  // s: a challenger must reach the ball this much sooner
   double keep_bonus = 0.0;        // m: cost reduction of keeping one's current role
   double min_dwell = 0.0;         // s: a role won by time to the ball or by the matching is kept this long
+  double action_hold = 0.0;       // s: a receive or a keeper save goes on this long after its test last held
 };
 
 // The partial ranking (3.2): lambda(x) = min(lambda_max, max(0, lambda_max (1 - x / zero_at))).

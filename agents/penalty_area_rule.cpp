@@ -123,11 +123,21 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
   // already inside, the deepest (it would take longest to leave).
   using Key = std::tuple<bool, bool, bool, bool, double, int, double, int>;
   std::optional<Key> best;
+  // Wanting in: a target inside the area; but a robot standing (its target within `settle` of
+  // where it is) outside the settled area does not: the band between is its hysteresis. A robot
+  // moved out stops at the edge within its arrival tolerance, and its own noisy position as its
+  // target (at STOP) would otherwise take it back in and out every few ticks.
+  std::array<bool, kRobotsPerTeam> wants_in{};
+  for (int i = 0; i < n; ++i) {
+    const AreaRequest& r = robots[i];
+    const bool standing = (r.target - r.pos).norm() <= settle;
+    wants_in[i] = inside(standing && !inside(settled, r.pos) ? settled : area, r.target);
+  }
   for (int i = 0; i < n; ++i) {
     const AreaRequest& r = robots[i];
     out.targets[i] = r.target;
     const bool in_now = inside(settled, r.pos);
-    const bool wants = r.movable && inside(area, r.target);
+    const bool wants = r.movable && wants_in[i];
     if (!in_now && !wants && !(!r.movable && inside(area, r.pos))) continue;
     const bool fixed_inside = !r.movable && inside(area, r.pos);
     const Key k{fixed_inside, r.urgent && wants, in_now && wants, in_now, in_now ? depth(area, r.pos) : 0.0,
@@ -145,7 +155,7 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
     // edge point nearest to where it wanted to be.
     const bool in_now = inside(settled, r.pos);
     V2 target = r.target;
-    if (inside(area, r.target)) target = nearest_outside(area, in_now ? r.pos : r.target, keep_out);
+    if (wants_in[i]) target = nearest_outside(area, in_now ? r.pos : r.target, keep_out);
     // On the way round, not through: an outside robot whose straight path would cross the area
     // first heads for the front corner on its side, or when already in front of the area, for
     // the one on the target's side (from there the way on runs along the edge).

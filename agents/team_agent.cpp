@@ -152,6 +152,10 @@ struct TeamAgent::Impl {
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};  // the ball (at the mouth) where it was caught
   std::array<double, kRobotsPerTeam> still_since{};  // s: when the robot last moved or had no ball
+  // s: when the receive / save test last held (agents.roles.action_hold), and the save's goal then.
+  std::array<double, kRobotsPerTeam> receive_held{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
+  std::array<double, kRobotsPerTeam> save_held{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
+  std::array<MotionGoal, kRobotsPerTeam> save_goal{};
   std::array<double, kRobotsPerTeam> kicked_at{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};  // s: last kick command
   std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
 
@@ -1136,6 +1140,15 @@ struct TeamAgent::Impl {
         const BehaviourStep b = goalkeeper_step(s);
         goal = b.goal;
         action = b.action;
+        if (action == ActionKind::KeeperSave) {
+          save_held[id - 1] = t;
+          save_goal[id - 1] = goal;
+        } else if (status[id - 1].action == ActionKind::KeeperSave && t - save_held[id - 1] < p.roles.action_hold) {
+          // The shot test flickers at its edges: the save goes on a moment towards where it aimed.
+          goal = save_goal[id - 1];
+          if (s.ball.valid) goal.heading = heading_to(goal.target, s.ball.pos);
+          action = ActionKind::KeeperSave;
+        }
         return;
       }
       case Role::DefenderMain: {
@@ -1178,7 +1191,18 @@ struct TeamAgent::Impl {
       if (force_shoot == id && s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed) force_shoot = 0;
       // A ball on its way to us: receive it, or push it on (the receiving pusher).
       const double rec = receive_ranking(s, s.self.pos);
-      if (rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm[i].opponent_controls_ball()) {
+      const bool receivable = rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm[i].opponent_controls_ball();
+      if (receivable) receive_held[i] = t;
+      // The receive test flickers at its edges (its ranking's terms touch zero): a receive goes
+      // on for agents.roles.action_hold after the test last held.
+      if (!receivable && status[i].action == ActionKind::Receive && t - receive_held[i] < p.roles.action_hold &&
+          s.ball.valid && !wm[i].opponent_controls_ball()) {
+        const ReceiveStep st = receiver_step(s, s.self.pos, true, false);
+        goal = st.goal;
+        action = ActionKind::Receive;
+        return;
+      }
+      if (receivable) {
         SkillValues r{};
         r[static_cast<int>(Skill::Receive)] = rec;
         PushTask task;

@@ -48,6 +48,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.roles.attacker_hysteresis = c.number("agents.roles.attacker_hysteresis");
   p.roles.keep_bonus = c.number("agents.roles.keep_bonus");
   p.roles.min_dwell = c.number("agents.roles.min_dwell");
+  p.roles.action_hold = c.number("agents.roles.action_hold");
   p.push.dist.lambda_max = c.number("agents.push.ranking.dist.lambda_max");
   p.push.dist.zero_at = c.number("agents.push.ranking.dist.zero_at");
   p.push.push_angle.lambda_max = c.number("agents.push.ranking.push_angle.lambda_max");

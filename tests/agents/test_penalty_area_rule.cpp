@@ -126,6 +126,30 @@ TEST(PenaltyAreaRule, TheDefenderMainWinsOverAMarkerWhenNeitherIsInside) {
   EXPECT_FALSE(in_box(out.targets[0]));
 }
 
+// At STOP every robot's target is where it stands. One walked out to the edge stops within its
+// arrival tolerance, a few cm inside the guarded area; it is not sent to the edge again each
+// time its noisy position says "inside" (that was move_to <-> stop every few ticks).
+TEST(PenaltyAreaRule, ARobotStandingInTheMarginBandIsNotMovedAgain) {
+  std::vector<AreaRequest> r(2);
+  r[0] = {{0.5, -9.9}, {0.5, -9.9}};                        // the permit holder, deep inside
+  const V2 band{kHalfWidth - 0.03, -9.6};                   // 3 cm inside the guarded edge
+  r[1] = {band, band};
+  AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
+  EXPECT_EQ(out.permit, 0);
+  EXPECT_FALSE(out.moved[1]);
+  EXPECT_EQ(out.targets[1], band);
+  // Deeper than the band (inside the settled area) it is still sent out by the shortest way.
+  r[1] = {{kHalfWidth - kSettle - 0.05, -9.6}, {kHalfWidth - kSettle - 0.05, -9.6}};
+  out = keep_penalty_area_rule(r, area(), kSettle);
+  EXPECT_TRUE(out.moved[1]);
+  EXPECT_NEAR(out.targets[1].x(), kHalfWidth, 1e-12);
+  // And a robot in the band that wants to go deeper is a claim as before.
+  r[1] = {band, {1.0, -10.0}};
+  out = keep_penalty_area_rule(r, area(), kSettle);
+  EXPECT_TRUE(out.moved[1]);
+  EXPECT_FALSE(in_box(out.targets[1]));
+}
+
 TEST(PenaltyAreaRule, ARobotWithTheBallInsideOccupiesTheAreaAndIsNeverMoved) {
   std::vector<AreaRequest> r(2);
   r[0] = {{0.0, -6.0}, {0.0, -10.0}, true, true};     // urgent, but ...
@@ -199,7 +223,9 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
     int fixed_inside = 0, movable_inside = 0;
     for (int i = 0; i < count; ++i) {
       if (!r[i].movable && in_box(r[i].pos)) ++fixed_inside;
-      if (r[i].movable && in_box(out.targets[i])) ++movable_inside;
+      // A robot standing in the band between the settled and the guarded area is no claim.
+      const bool standing_in_band = (r[i].target - r[i].pos).norm() <= kSettle && !in_box(r[i].pos, -kSettle);
+      if (r[i].movable && in_box(out.targets[i]) && !(standing_in_band && out.targets[i] == r[i].target)) ++movable_inside;
       if (!r[i].movable) {
         EXPECT_EQ(out.targets[i], r[i].target) << k;
       }

@@ -1,6 +1,6 @@
 // Issue 5: roles are assigned dynamically with hysteresis so that they do not flicker, read back
 // from a match log as a user would: every `role` event, and how long each robot kept the role it
-// left. A short match (two halves of 60 s) between the thesis' tuning and the push-averse team.
+// left; the same for the actions. A short match (two halves of 60 s) between the thesis' tuning and the push-averse team.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -39,6 +39,25 @@ TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) 
   }
   ASSERT_GT(stints, 20);  // the roles do change with the play
   EXPECT_LE(short_stints, stints / 50) << short_stints << " of " << stints << " roles kept less than 0.1 s";
+
+  // Actions: a receive or a keeper save goes on for agents.roles.action_hold after its test last
+  // held, and a robot standing at the edge of its own penalty area at STOP is not sent out again
+  // each time its noisy position says "inside". Without these, about a fifth of all actions
+  // lasted less than 50 ms (a full match at seed 1: 1799 of 7973; now 370 of 6487).
+  std::map<std::pair<std::string, int>, double> action_since;
+  int actions = 0, short_actions = 0;
+  for (const auto& e : log.events) {
+    if (e.value("kind", "") != "action") continue;
+    const auto key = std::make_pair(e.at("team").get<std::string>(), e.at("id").get<int>());
+    const double t = e.at("t").get<double>();
+    if (action_since.count(key)) {
+      ++actions;
+      if (t - action_since[key] < 0.05) ++short_actions;
+    }
+    action_since[key] = t;
+  }
+  ASSERT_GT(actions, 100);
+  EXPECT_LE(short_actions, actions / 20) << short_actions << " of " << actions << " actions kept less than 50 ms";
 
   // In every frame of play: one goalkeeper and one attacker main per team with robots on the field.
   int frames_checked = 0;
