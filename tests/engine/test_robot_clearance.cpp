@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -79,6 +80,32 @@ TEST(RobotClearance, RandomPosesLieBetweenTheInAndCircumcircleBounds) {
     const double gap = w.robot_clearance(Team::Home, 1, trial);
     EXPECT_GE(gap, std::max(0.0, r - 2 * circum - kSkin) - kFloatTol) << k;
     EXPECT_LE(gap, std::max(0.0, r - 2 * in - kSkin) + kFloatTol) << k;
+  }
+}
+
+// The nearest-first cut (robots whose centre-distance bound exceeds the least gap found are not
+// measured) returns the same minimum as measuring every robot: the gap to each robot alone,
+// the others off the field, and the least of those, bit for bit.
+TEST(RobotClearance, TheNearestFirstCutGivesTheMinimumOverEveryRobot) {
+  World w(quiet_params(), 1);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 100; ++k) {
+    std::array<Pose, 2 * kRobotsPerTeam> poses{};
+    for (Pose& q : poses) q = {4.0 * u(rng), 6.0 * u(rng), 3.2 * u(rng)};
+    const Pose trial{4.0 * u(rng), 6.0 * u(rng), 3.2 * u(rng)};
+    double least = std::numeric_limits<double>::infinity();
+    for (int only = 1; only < 2 * kRobotsPerTeam; ++only) {  // robot 0 (home 1) is the trial one
+      clear_robots(w);
+      add_robot(w, Team::Home, 1, poses[0]);
+      const Team t = only < kRobotsPerTeam ? Team::Home : Team::Away;
+      add_robot(w, t, only % kRobotsPerTeam + 1, poses[static_cast<std::size_t>(only)]);
+      least = std::min(least, w.robot_clearance(Team::Home, 1, trial));
+    }
+    clear_robots(w);
+    for (int i = 0; i < 2 * kRobotsPerTeam; ++i)
+      add_robot(w, i < kRobotsPerTeam ? Team::Home : Team::Away, i % kRobotsPerTeam + 1, poses[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(w.robot_clearance(Team::Home, 1, trial), least) << k;
   }
 }
 
