@@ -228,6 +228,9 @@ class World {
   // Vision: the newest frame for this robot whose delivery time has come, once; empty
   // between frames. Noise and latency per SensorParams.
   std::optional<Observation> observe(Team team, int id);
+  // The same into `out` (true when there was a frame; `out` is left as it was otherwise). The
+  // frame's storage is swapped with `out`'s and kept for later frames: no allocation per frame.
+  bool observe(Team team, int id, Observation& out);
 
   // A hash of the full truth state (positions, velocities, time), for golden tests.
   std::uint64_t state_hash() const;

@@ -1,6 +1,8 @@
 #include "engine/vision.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace mslsim::engine {
 
@@ -10,11 +12,21 @@ double ball_sigma(const SensorParams& p, double d) {
 
 Observation capture_observation(const WorldState& truth, std::size_t viewer,
                                 const SensorParams& p, RandomStream& rng) {
+  Observation o;
+  capture_observation(truth, viewer, p, rng, o);
+  return o;
+}
+
+void capture_observation(const WorldState& truth, std::size_t viewer, const SensorParams& p,
+                         RandomStream& rng, Observation& o) {
   const RobotState& me = truth.robots[viewer];
   const bool noisy = p.noise > 0.0;
   auto draw = [&](double sigma) { return noisy ? p.noise * sigma * rng.normal() : 0.0; };
 
-  Observation o;
+  std::vector<ObservedRobot> robots = std::move(o.robots);
+  robots.clear();
+  o = Observation{};
+  o.robots = std::move(robots);
   o.robots.reserve(truth.robots.size() - 1);
   o.t_capture = truth.t;
   o.team = me.team;
@@ -46,7 +58,6 @@ Observation capture_observation(const WorldState& truth, std::size_t viewer,
     seen.theta = r.team == me.team ? r.theta : 0.0;  // opponents' heading is not observed
     o.robots.push_back(seen);
   }
-  return o;
 }
 
 }  // namespace mslsim::engine

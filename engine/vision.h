@@ -14,5 +14,9 @@ double ball_sigma(const SensorParams& params, double distance);
 // stream is not drawn from and the frame is the exact truth.
 Observation capture_observation(const WorldState& truth, std::size_t viewer,
                                 const SensorParams& params, RandomStream& rng);
+// The same frame written into `out` (every field; its robot list keeps its storage, so a
+// recycled frame needs no allocation).
+void capture_observation(const WorldState& truth, std::size_t viewer, const SensorParams& params,
+                         RandomStream& rng, Observation& out);
 
 }  // namespace mslsim::engine

@@ -105,6 +105,7 @@ struct RobotSlot {
   bool in_zone = false;  // the ball was in the capture zone last step: one decision per approach
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
+  std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
 };
 
 class ContactListener : public b2ContactListener {
@@ -747,12 +748,20 @@ struct World::Impl {
     for (int i = 0; i < kRobotCount; ++i) {
       RobotSlot& r = robots[i];
       if (!r.active) continue;
-      r.frames.push_back(capture_observation(state, static_cast<std::size_t>(i), p.sensors, sensor_rng[i]));
+      Observation o;
+      if (!r.spare.empty()) {
+        o = std::move(r.spare.back());
+        r.spare.pop_back();
+      }
+      capture_observation(state, static_cast<std::size_t>(i), p.sensors, sensor_rng[i], o);
+      r.frames.push_back(std::move(o));
       // Frames superseded by a newer deliverable one are never returned: drop them, so the
       // queue stays at latency x rate frames even for a robot nobody observes.
       while (r.frames.size() >= 2 &&
-             r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9)
+             r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9) {
+        r.spare.push_back(std::move(r.frames.front()));
         r.frames.pop_front();
+      }
     }
   }
 
@@ -764,6 +773,18 @@ struct World::Impl {
       r.frames.pop_front();
     }
     return out;
+  }
+
+  bool observe(int i, Observation& out) {
+    RobotSlot& r = robots[i];
+    bool found = false;
+    while (!r.frames.empty() && r.frames.front().t_capture + p.sensors.latency <= state.t + 1e-9) {
+      std::swap(out, r.frames.front());
+      r.spare.push_back(std::move(r.frames.front()));
+      r.frames.pop_front();
+      found = true;
+    }
+    return found;
   }
 };
 
@@ -833,6 +854,10 @@ const RobotState& World::robot(Team team, int id) const {
 std::span<const Event> World::events() const { return impl_->events; }
 std::optional<Observation> World::observe(Team team, int id) {
   return impl_->observe(robot_index(team, id));
+}
+
+bool World::observe(Team team, int id, Observation& out) {
+  return impl_->observe(robot_index(team, id), out);
 }
 
 double World::robot_clearance(Team team, int id, Pose pose) const {

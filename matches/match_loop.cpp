@@ -154,6 +154,8 @@ struct MatchLoop::Impl {
 
   agents::TeamAgent& team(Team t) { return t == Team::Home ? home : away; }
 
+  Observation frame;  // the frame being delivered (its storage swapped with the engine's)
+
   void deliver(std::span<const referee::RefereeEvent> events) {
     referee_events.assign(events.begin(), events.end());
     for (const auto& e : referee_events) {
@@ -231,7 +233,7 @@ void MatchLoop::tick() {
   for (Team t : {Team::Home, Team::Away})
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (m.world.robot(t, id).active)
-        if (auto obs = m.world.observe(t, id)) m.team(t).on_observation(*obs);
+        if (m.world.observe(t, id, m.frame)) m.team(t).on_observation(m.frame);
   // Decisions and drive commands.
   const double now = m.world.time();
   const auto home_cmds = m.home.tick(now);

@@ -12,8 +12,10 @@ namespace {
 constexpr double kSceneStep = 0.002;  // s
 
 // Ten robots driving scripted patterns, a ball kicked around, impacts with noise, sensors on.
+// With `recycle` the frames are read through observe(team, id, out) into one kept Observation,
+// and each robot only every (robot index % 3 + 1)-th step (frames in between are superseded).
 std::uint64_t run_scene(std::uint64_t seed, int steps, std::vector<Observation>* frames = nullptr,
-                        double sensor_noise = 1.0) {
+                        double sensor_noise = 1.0, bool recycle = false, bool sparse = false) {
   EngineParams p = default_params();
   p.dt = kSceneStep;  // the golden hash is of this scene, whatever the configured default step
   p.impact.noise = 0.03;
@@ -39,13 +41,46 @@ std::uint64_t run_scene(std::uint64_t seed, int steps, std::vector<Observation>*
       c.kick_speed = 6.0;
       c.kick_lob_angle = i % 3 == 0 ? 0.6 : 0.0;
       if ((k % 50) == 0 || c.kick) w.command(team, id, c);
-      if (frames) {
-        if (auto o = w.observe(team, id)) frames->push_back(*o);
+      if (frames && (!sparse || k % (i % 3 + 1) == 0)) {
+        if (recycle) {
+          thread_local Observation out;
+          if (w.observe(team, id, out)) frames->push_back(out);
+        } else if (auto o = w.observe(team, id)) {
+          frames->push_back(*o);
+        }
       }
     }
     w.step();
   }
   return w.state_hash();
+}
+
+bool same_frame(const Observation& a, const Observation& b) {
+  if (a.t_capture != b.t_capture || a.team != b.team || a.id != b.id || a.self.x != b.self.x ||
+      a.self.y != b.self.y || a.self.theta != b.self.theta || a.self_velocity.x != b.self_velocity.x ||
+      a.self_velocity.y != b.self_velocity.y || a.self_omega != b.self_omega || a.has_ball != b.has_ball ||
+      a.ball_seen != b.ball_seen || a.ball.x != b.ball.x || a.ball.y != b.ball.y || a.ball_z != b.ball_z ||
+      a.robots.size() != b.robots.size())
+    return false;
+  for (std::size_t k = 0; k < a.robots.size(); ++k) {
+    const ObservedRobot &p = a.robots[k], &q = b.robots[k];
+    if (p.team != q.team || p.id != q.id || p.x != q.x || p.y != q.y || p.theta != q.theta) return false;
+  }
+  return true;
+}
+
+// Frames read into a kept Observation (their storage recycled, superseded ones dropped) are the
+// frames observe() returns, field for field.
+TEST(Determinism, RecycledFramesAreTheSameFrames) {
+  for (bool sparse : {false, true}) {
+    std::vector<Observation> fresh, recycled;
+    const std::uint64_t h1 = run_scene(5, 1500, &fresh, 1.0, false, sparse);
+    const std::uint64_t h2 = run_scene(5, 1500, &recycled, 1.0, true, sparse);
+    EXPECT_EQ(h1, h2);
+    ASSERT_EQ(fresh.size(), recycled.size()) << sparse;
+    ASSERT_GT(fresh.size(), 1000u);
+    for (std::size_t k = 0; k < fresh.size(); ++k) EXPECT_TRUE(same_frame(fresh[k], recycled[k])) << sparse << " " << k;
+  }
 }
 
 TEST(Determinism, TwoRunsOfAFixedSceneAreIdentical) {
