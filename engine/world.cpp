@@ -40,6 +40,10 @@ constexpr double kSeparation = 1e-4;
 constexpr double kQuickRejectMargin = 1e-6;
 
 // The housing's circumradius: no vertex is farther from the robot centre.
+// Rounding allowance (m) of robot_clearance's nearest-first cut: Box2D measures in float
+// (~1e-6 m over the field), far below this, so a robot cut off could never have a smaller gap.
+constexpr double kClearanceRejectMargin = 1e-3;
+
 double housing_circumradius() {
   double r2 = 0.0;
   for (const Vec2& v : kHousingOutline) r2 = std::max(r2, dot(v, v));
@@ -101,6 +105,7 @@ struct RobotSlot {
   bool in_zone = false;  // the ball was in the capture zone last step: one decision per approach
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
+  std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
 };
 
 class ContactListener : public b2ContactListener {
@@ -743,12 +748,20 @@ struct World::Impl {
     for (int i = 0; i < kRobotCount; ++i) {
       RobotSlot& r = robots[i];
       if (!r.active) continue;
-      r.frames.push_back(capture_observation(state, static_cast<std::size_t>(i), p.sensors, sensor_rng[i]));
+      Observation o;
+      if (!r.spare.empty()) {
+        o = std::move(r.spare.back());
+        r.spare.pop_back();
+      }
+      capture_observation(state, static_cast<std::size_t>(i), p.sensors, sensor_rng[i], o);
+      r.frames.push_back(std::move(o));
       // Frames superseded by a newer deliverable one are never returned: drop them, so the
       // queue stays at latency x rate frames even for a robot nobody observes.
       while (r.frames.size() >= 2 &&
-             r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9)
+             r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9) {
+        r.spare.push_back(std::move(r.frames.front()));
         r.frames.pop_front();
+      }
     }
   }
 
@@ -760,6 +773,18 @@ struct World::Impl {
       r.frames.pop_front();
     }
     return out;
+  }
+
+  bool observe(int i, Observation& out) {
+    RobotSlot& r = robots[i];
+    bool found = false;
+    while (!r.frames.empty() && r.frames.front().t_capture + p.sensors.latency <= state.t + 1e-9) {
+      std::swap(out, r.frames.front());
+      r.spare.push_back(std::move(r.frames.front()));
+      r.frames.pop_front();
+      found = true;
+    }
+    return found;
   }
 };
 
@@ -831,16 +856,33 @@ std::optional<Observation> World::observe(Team team, int id) {
   return impl_->observe(robot_index(team, id));
 }
 
+bool World::observe(Team team, int id, Observation& out) {
+  return impl_->observe(robot_index(team, id), out);
+}
+
 double World::robot_clearance(Team team, int id, Pose pose) const {
   for (double v : {pose.x, pose.y, pose.theta})
     if (!std::isfinite(v)) throw std::invalid_argument("robot_clearance: non-finite pose");
   const Impl& w = *impl_;
   const int i = robot_index(team, id);
   const b2Transform at(to_b2({pose.x, pose.y}), b2Rot(static_cast<float>(pose.theta)));
-  double gap = std::numeric_limits<double>::infinity();
+  // The other robots nearest first, by a lower bound of their gap: the centre distance less
+  // two housings' reach (circumradius and Box2D's skin). Once that bound exceeds the smallest
+  // gap found (by more than Box2D's float rounding), no farther robot can lower it: the same
+  // minimum as measuring every pair.
+  const double reach = 2.0 * (housing_circumradius() + static_cast<double>(b2_polygonRadius));
+  std::array<std::pair<double, int>, kRobotCount> near{};
+  int n = 0;
   for (int j = 0; j < static_cast<int>(w.robots.size()); ++j) {
     if (j == i || !w.robots[j].active) continue;
-    const b2Body* other = w.robots[j].body;
+    const b2Vec2 d = w.robots[j].body->GetPosition() - at.p;
+    near[n++] = {std::hypot(static_cast<double>(d.x), static_cast<double>(d.y)) - reach, j};
+  }
+  std::sort(near.begin(), near.begin() + n);
+  double gap = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    if (near[k].first > gap + kClearanceRejectMargin) break;
+    const b2Body* other = w.robots[near[k].second].body;
     for (const b2Fixture* a = w.robots[i].body->GetFixtureList(); a; a = a->GetNext())
       for (const b2Fixture* b = other->GetFixtureList(); b; b = b->GetNext()) {
         b2DistanceInput in;
