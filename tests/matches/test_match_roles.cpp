@@ -13,6 +13,24 @@
 namespace mslsim {
 namespace {
 
+// Every `kind` event (role or action) ends the robot's stint in what it left: how many stints
+// there were, and how many were shorter than `limit` seconds.
+std::pair<int, int> stints_of(const MatchLog& log, const std::string& kind, double limit) {
+  std::map<std::pair<std::string, int>, double> since;
+  int stints = 0, short_stints = 0;
+  for (const auto& e : log.events) {
+    if (e.value("kind", "") != kind) continue;
+    const auto key = std::make_pair(e.at("team").get<std::string>(), e.at("id").get<int>());
+    const double t = e.at("t").get<double>();
+    if (since.count(key)) {
+      ++stints;
+      if (t - since[key] < limit) ++short_stints;
+    }
+    since[key] = t;
+  }
+  return {stints, short_stints};
+}
+
 TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) {
   MatchRequest r;
   r.config = Config::defaults();
@@ -24,19 +42,8 @@ TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) 
   play_match(r);
   const MatchLog log = read_match_log(*r.log_path);
 
-  std::map<std::pair<std::string, int>, double> since;
-  int stints = 0, short_stints = 0;
-  for (const auto& e : log.events) {
-    if (e.value("kind", "") != "role") continue;
-    const auto key = std::make_pair(e.at("team").get<std::string>(), e.at("id").get<int>());
-    const double t = e.at("t").get<double>();
-    if (since.count(key)) {
-      ++stints;
-      // Shorter than the worldmodel period (10 Hz): a flicker, not a decision.
-      if (t - since[key] < 0.1) ++short_stints;
-    }
-    since[key] = t;
-  }
+  // Shorter than the worldmodel period (10 Hz): a flicker, not a decision.
+  const auto [stints, short_stints] = stints_of(log, "role", 0.1);
   ASSERT_GT(stints, 20);  // the roles do change with the play
   EXPECT_LE(short_stints, stints / 50) << short_stints << " of " << stints << " roles kept less than 0.1 s";
 
@@ -44,18 +51,7 @@ TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) 
   // held, and a robot standing at the edge of its own penalty area at STOP is not sent out again
   // each time its noisy position says "inside". Without these, about a fifth of all actions
   // lasted less than 50 ms (a full match at seed 1: 1799 of 7973; now 370 of 6487).
-  std::map<std::pair<std::string, int>, double> action_since;
-  int actions = 0, short_actions = 0;
-  for (const auto& e : log.events) {
-    if (e.value("kind", "") != "action") continue;
-    const auto key = std::make_pair(e.at("team").get<std::string>(), e.at("id").get<int>());
-    const double t = e.at("t").get<double>();
-    if (action_since.count(key)) {
-      ++actions;
-      if (t - action_since[key] < 0.05) ++short_actions;
-    }
-    action_since[key] = t;
-  }
+  const auto [actions, short_actions] = stints_of(log, "action", 0.05);
   ASSERT_GT(actions, 100);
   EXPECT_LE(short_actions, actions / 20) << short_actions << " of " << actions << " actions kept less than 50 ms";
 
