@@ -71,8 +71,8 @@ struct TeamPlan {
   double t_shot = 0.0;
   PushTask push;
   V2 spot = V2::Zero();  // the receiver's waiting spot
-  bool lob = false;          // a lob pass: the receiver waits until its bounces are low
-  V2 lob_catch = V2::Zero();  // from here on along the pass
+  // A lob pass: where along it the bounces have become low; the receiver waits until then.
+  std::optional<V2> lob_catch;
 };
 
 // Kick speed so that a ball rolling with `bdf` still has `arrival` after `dist` (3.5), (3.6).
@@ -762,6 +762,16 @@ struct TeamAgent::Impl {
     if ((self - ball).norm() < 2.0 * approach + p.robot.radius) goal.speed_limit = p.robot.with_ball_forward;
   }
 
+  // On the line through the ball along `dir`, behind it, within `across` of the line and no
+  // farther back than the approach point: from here the robot goes straight in.
+  bool lined_up_behind(const V2& self, const V2& ball, const V2& dir, double across) const {
+    const V2 rel = self - ball;
+    const double behind = -rel.dot(dir);
+    const double off = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
+    const double mouth = p.robot.front_offset + p.robot.ball_radius;
+    return behind > 0.0 && off < across && behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
+  }
+
   // The taker's way to its place at the placed ball (goal.target, behind it): round the ball to
   // the approach point first, then straight in. Its place lies inside the zone avoid_ball keeps
   // clear, where no way round is planned: coming from the wrong side it walked into the ball.
@@ -770,12 +780,7 @@ struct TeamAgent::Impl {
     if (back.norm() <= 0.0) return;
     const V2 dir = -back / back.norm();  // the way the ball will be played
     const double mouth = p.robot.front_offset + p.robot.ball_radius;
-    const V2 rel = self - ball;
-    const double behind = -rel.dot(dir);
-    const double across = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
-    const bool lined_up = behind > 0.0 && across < p.robot.ball_radius + p.motion.arrive_tolerance &&
-                          behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
-    if (lined_up) {
+    if (lined_up_behind(self, ball, dir, p.robot.ball_radius + p.motion.arrive_tolerance)) {
       goal.speed_limit = p.robot.with_ball_forward;
       return;
     }
@@ -798,12 +803,7 @@ struct TeamAgent::Impl {
       // ball, not through it), then straight in along the aim.
       const V2 dir(std::cos(want), std::sin(want));
       const double mouth = p.robot.front_offset + p.robot.ball_radius;
-      const V2 rel = s.self.pos - ball;
-      const double behind = -rel.dot(dir);
-      const double across = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
-      // On the aim line behind the ball, no farther than the approach point.
-      lined_up = behind > 0.0 && across < p.robot.ball_radius &&
-                 behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
+      lined_up = lined_up_behind(s.self.pos, ball, dir, p.robot.ball_radius);
       if (lined_up) {
         // Into the ball by the reach: stopping within the arrival tolerance must still leave
         // the ball inside the kicker's (and handler's) zone.
@@ -1078,7 +1078,7 @@ struct TeamAgent::Impl {
       return;
     }
     const ReceiveStep st = receiver_step(s, plan.spot, plan.shot, wm[id - 1].intercepted_by_opponent(),
-                                         plan.lob ? std::optional<V2>(plan.lob_catch) : std::nullopt);
+                                         plan.lob_catch);
     goal = st.goal;
     action = ActionKind::Receive;
     if (st.done) {
@@ -1345,12 +1345,11 @@ struct TeamAgent::Impl {
           // The receiver takes it where its bounces are low: from the catch point on.
           const V2 u = (m.pos - s.self.pos).normalized();
           plan.lob_catch = s.self.pos + u * cached_lob.catchable_from;
-          plan.lob = true;
           aim_and_kick(s, m.pos, cached_lob.speed, cached_lob.angle, goal);
           action = ActionKind::LobPass;
           break;
         }
-        plan.lob = false;
+        plan.lob_catch.reset();
         const double d = (m.pos - s.self.pos).norm();
         aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0, goal);
         action = ActionKind::Pass;

@@ -56,6 +56,9 @@ struct SituationRandom {
 };
 
 constexpr std::uint64_t kSituationStream = 0xC0127E5ull;
+// Fast positioning ends after this many successive rounds without a move (corner.fast_positioning_settled):
+// one calm round may only be the defence not having seen the attack's last move yet.
+constexpr int kFastPositioningCalmRounds = 2;
 
 Pose jittered(SituationRandom& r, double x, double y, double theta, double jitter) {
   return {x + r.uniform(-jitter, jitter), y + r.uniform(-jitter, jitter), theta};
@@ -229,7 +232,7 @@ CornerEpisode play_loaded_corner_episode(const CornerRequest& req, int episode, 
           loop.world().place_robot(t, id, target);
         }
       calm = moved < settled ? calm + 1 : 0;
-      if (calm >= 2) break;
+      if (calm >= kFastPositioningCalmRounds) break;
     }
   }
   std::optional<CornerOutcome> outcome;

@@ -15,6 +15,13 @@ using namespace mslsim::agents;
 
 namespace {
 
+// The test parameters with agents.roles.min_dwell = dwell (s).
+RoleParams with_dwell(double dwell) {
+  RoleParams p = test::role_params();
+  p.min_dwell = dwell;
+  return p;
+}
+
 RoleInputs situation(test::Noise& n) {
   RoleInputs in;
   for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -109,9 +116,7 @@ TEST(RoleAssignment, AClearlyFasterChallengerTakesOver) {
 // clearly faster challenger; the ball holder takes over at once.
 TEST(RoleAssignment, ARoleWonIsKeptForTheDwellTime) {
   test::Noise n(8);
-  RoleParams params = test::role_params();
-  params.min_dwell = 0.5;
-  RoleAssignment ra(params);
+  RoleAssignment ra(with_dwell(0.5));
   RoleInputs in = situation(n);
   in.t = 10.0;
   in.time_to_ball = {3.0, 1.0, 2.0, 2.0, 2.0};
@@ -131,9 +136,7 @@ TEST(RoleAssignment, ARoleWonIsKeptForTheDwellTime) {
 // assignment becomes cheaper.
 TEST(RoleAssignment, TheMatchingKeepsARoleForTheDwellTime) {
   test::Noise n(9);
-  RoleParams params = test::role_params();
-  params.min_dwell = 0.5;
-  RoleAssignment ra(params);
+  RoleAssignment ra(with_dwell(0.5));
   RoleInputs in = situation(n);
   in.time_to_ball = {3.0, 0.1, 2.0, 2.0, 2.0};
   in.t = 0.0;

@@ -63,6 +63,15 @@ inline int run_until(World& w, const std::function<bool(const World&)>& done, in
 }
 
 // A robot holding the ball: placed at `pose`, the ball dropped at its mouth and captured.
+// A command that stands still and kicks (lob_angle 0: flat) at `speed`.
+inline DriveCommand kick_command(double speed, double lob_angle = 0.0) {
+  DriveCommand c;
+  c.kick = true;
+  c.kick_speed = speed;
+  c.kick_lob_angle = lob_angle;
+  return c;
+}
+
 inline void give_ball(World& w, Team t, int id, Pose pose) {
   add_robot(w, t, id, pose);
   const double d = kMouth.x + w.params().ball.radius + 0.005;

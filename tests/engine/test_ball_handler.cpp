@@ -210,10 +210,7 @@ TEST(BallHandler, KickSpreadHasTheConfiguredStandardDeviations) {
     World w(p, static_cast<std::uint64_t>(k + 1));
     clear_robots(w);
     give_ball(w, Team::Home, 1, {0.0, -6.0, kPi / 2});
-    DriveCommand drive;
-    drive.kick = true;
-    drive.kick_speed = kSpeed;
-    w.command(Team::Home, 1, drive);
+    w.command(Team::Home, 1, kick_command(kSpeed));
     w.step();
     ASSERT_TRUE(find_event(w, EventKind::Touch));
     const double vx = w.state().ball.vx, vy = w.state().ball.vy;
@@ -236,9 +233,7 @@ TEST(BallHandler, AKickCommandRepeatedEveryStepFiresOncePerBall) {
   World w(quiet_params(), 1);
   clear_robots(w);
   give_ball(w, Team::Home, 1, {0.0, 0.0, 0.0});
-  DriveCommand kick;
-  kick.kick = true;
-  kick.kick_speed = 3.0;
+  const DriveCommand kick = kick_command(3.0);
   int kicks = 0;
   for (int k = 0; k < 500; ++k) {
     w.command(Team::Home, 1, kick);  // as an agent would, every tick
@@ -253,9 +248,7 @@ TEST(BallHandler, KickSpeedIsCappedAndAnArmedKickerFiresWhenTheBallArrives) {
   World w(quiet_params(), 1);
   clear_robots(w);
   add_robot(w, Team::Home, 1, {0.0, 0.0, 0.0});
-  DriveCommand kick;
-  kick.kick = true;
-  kick.kick_speed = 25.0;
+  DriveCommand kick = kick_command(25.0);
   kick.handler_on = false;
   w.command(Team::Home, 1, kick);
   w.place_ball(1.5, 0.0, 0.0, -1.5, 0.0);

@@ -67,10 +67,7 @@ TEST(BallRolling, SlipToRollMatchesTheHollowSphere) {
       clear_robots(w);
       give_ball(w, Team::Home, 1, {0.0, -9.0, kPi / 2});
       ASSERT_TRUE(w.robot(Team::Home, 1).has_ball);
-      DriveCommand kick;
-      kick.kick = true;
-      kick.kick_speed = v0;
-      w.command(Team::Home, 1, kick);
+      w.command(Team::Home, 1, kick_command(v0));
       w.step();
       ASSERT_TRUE(has_event(w, EventKind::Touch));
       const double t_kick = w.time();
@@ -98,10 +95,7 @@ TEST(BallRolling, BdfModelNeverSlides) {
   World w(p, 1);
   clear_robots(w);
   give_ball(w, Team::Home, 1, {0.0, 0.0, 0.0});
-  DriveCommand kick;
-  kick.kick = true;
-  kick.kick_speed = 6.0;
-  w.command(Team::Home, 1, kick);
+  w.command(Team::Home, 1, kick_command(6.0));
   w.step();
   EXPECT_FALSE(w.state().ball.sliding);
   EXPECT_NEAR(ball_speed(w), 6.0 + p.ball.bdf * 0.0, 0.01);

@@ -18,11 +18,7 @@ Flight lob(EngineParams p, double speed, double angle) {
   clear_robots(w);
   give_ball(w, Team::Home, 1, {0.0, -9.0, kPi / 2});
   EXPECT_TRUE(w.robot(Team::Home, 1).has_ball);
-  DriveCommand kick;
-  kick.kick = true;
-  kick.kick_speed = speed;
-  kick.kick_lob_angle = angle;
-  w.command(Team::Home, 1, kick);
+  w.command(Team::Home, 1, kick_command(speed, angle));
   w.step();
   w.set_robot_active(Team::Home, 1, false);
   Flight f;
@@ -79,11 +75,7 @@ TEST(Lob, PassesOverARobotLowerThanTheBall) {
     clear_robots(w);
     give_ball(w, Team::Home, 1, {0.0, -9.0, kPi / 2});
     add_robot(w, Team::Away, 2, {0.0, -6.0, -kPi / 2});
-    DriveCommand kick;
-    kick.kick = true;
-    kick.kick_speed = 8.0;
-    kick.kick_lob_angle = lobbed ? kPi / 4 : 0.0;
-    w.command(Team::Home, 1, kick);
+    w.command(Team::Home, 1, kick_command(8.0, lobbed ? kPi / 4 : 0.0));
     bool away_touched = false;
     for (int k = 0; k < 1000; ++k) {
       w.step();
