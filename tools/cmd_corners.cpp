@@ -23,7 +23,7 @@ void add_corners_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", *episodes, "situations; each is played once per strategy (paired)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0.0))
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
   cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per episode into DIR")->type_name("DIR");

@@ -59,12 +59,12 @@ void add_push_accuracy(CLI::App& experiment) {
   auto shot = std::make_shared<double>(1.2);
   auto discard = std::make_shared<double>(0.5);
   auto team = std::make_shared<std::string>("thesis2013");
-  cmd->add_option("--trials", *trials, "pushes per situation")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--trials", *trials, "pushes per situation")->check(greater_than(0.0))->capture_default_str();
   cmd->add_option("--shot-distance", *shot, "D_s: the shot's target distance from the pusher on its line, m")
-      ->check(CLI::Range(0.3, 5.0))
+      ->check(within(0.3, 5.0))
       ->capture_default_str();
   cmd->add_option("--discard", *discard, "discard a shot crossing the line farther than this from D_s, m")
-      ->check(CLI::Range(0.0, 5.0))
+      ->check(within(0.0, 5.0))
       ->capture_default_str();
   cmd->add_option("--team", *team, "the team whose shooter and pusher play (preset or team file)")->capture_default_str();
   cmd->callback([=] {

@@ -14,11 +14,11 @@ void add_render_command(CLI::App& app) {
   auto options = std::make_shared<SvgOptions>();
   cmd->add_option("log", *log_path, "match log (mslsim.log/1)")->required()->type_name("LOG");
   cmd->add_option("--t", *t, "simulated time in s: the last frame at or before it")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0.0))
       ->capture_default_str();
   cmd->add_option("-o,--output", *out, "SVG file to write ('-' = stdout)")->required()->type_name("F.svg");
   cmd->add_option("--scale", options->pixels_per_metre, "pixels per metre")
-      ->check(CLI::Range(5.0, 400.0))
+      ->check(within(5.0, 400.0))
       ->capture_default_str();
   cmd->callback([log_path, t, out, options] {
     const MatchLog log = read_match_log(*log_path);

@@ -1,15 +1,71 @@
 #include "tools/common_options.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 namespace mslsim::tools {
+
+namespace {
+
+// The shortest text that reads back as x ("0", "0.3", "5").
+std::string shortest(double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// A finite number spelled out completely, or nothing.
+std::optional<double> number_in(const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+CLI::Validator bounded(std::function<bool(double)> ok, std::string expectation, std::string name) {
+  return CLI::Validator(
+      [ok = std::move(ok), expectation](std::string& text) -> std::string {
+        const std::optional<double> v = number_in(text);
+        if (!v) return "must be a finite number, got '" + text + "'";
+        if (!ok(*v)) return "must be " + expectation + ", got " + text;
+        return {};
+      },
+      std::move(name));
+}
+
+}  // namespace
+
+CLI::Validator at_least(double lo) {
+  return bounded([lo](double v) { return v >= lo; }, ">= " + shortest(lo), lo == 0.0 ? "NONNEGATIVE" : ">=" + shortest(lo));
+}
+
+CLI::Validator greater_than(double lo) {
+  return bounded([lo](double v) { return v > lo; }, "> " + shortest(lo), lo == 0.0 ? "POSITIVE" : ">" + shortest(lo));
+}
+
+CLI::Validator within(double lo, double hi) {
+  return bounded([lo, hi](double v) { return v >= lo && v <= hi; }, "in [" + shortest(lo) + ", " + shortest(hi) + "]",
+                 "[" + shortest(lo) + ", " + shortest(hi) + "]");
+}
+
+CLI::Validator unsigned_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        return digits ? std::string() : "must be a whole number >= 0, got '" + text + "'";
+      },
+      "");  // the type name says UINT already
+}
 
 void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--config", o.config_files, "JSON configuration file(s) over the embedded defaults")
@@ -17,9 +73,9 @@ void add_common_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--set", o.sets, "override one key: dotted.key=value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  cmd.add_option("--seed", o.seed, "master seed of every random stream")->capture_default_str();
+  cmd.add_option("--seed", o.seed, "master seed of every random stream")->check(unsigned_integer())->capture_default_str();
   cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
-      ->check(CLI::NonNegativeNumber)
+      ->check(at_least(0.0))
       ->capture_default_str();
   cmd.add_option("--json", o.json_out, "write the machine-readable result to FILE ('-' = stdout)")
       ->type_name("FILE");

@@ -23,6 +23,14 @@ struct CommonOptions {
 
 void add_common_options(CLI::App& cmd, CommonOptions& options);
 
+// Checks of a numeric option that say what is wrong ("must be >= 0, got -5"); CLI11's own
+// NonNegativeNumber and Range print their bounds to six decimals, up to DBL_MAX. The option's
+// name is put in front by CLI11.
+CLI::Validator at_least(double lo);                // value >= lo
+CLI::Validator greater_than(double lo);            // value > lo
+CLI::Validator within(double lo, double hi);       // lo <= value <= hi
+CLI::Validator unsigned_integer();                 // digits only: "-1" is not wrapped round
+
 // Embedded defaults, then each --config file in order, then each --set in order.
 Config resolve_config(const CommonOptions& options);
 

@@ -2,6 +2,7 @@
 // with the cause named, never a crash.
 #include <cmath>
 #include <fstream>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -114,6 +115,26 @@ std::pair<double, double> thesis_forward(double v1x, double v1y, double vrx, dou
   return {c * v2xp + s * v2yp, c * v2yp - s * v2xp};
 }
 
+// A bad number names its option, the rule and the value, and is a usage error (exit 2); an
+// unsigned seed spelled negative is not wrapped round to 2^64 - 1.
+TEST(Cli, BadNumbersNameTheOptionTheRuleAndTheValue) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"corners --threads -1", "--threads: must be >= 0, got -1"},
+      {"corners --threads two", "--threads: must be a finite number, got 'two'"},
+      {"corners --seed -1", "--seed: must be a whole number >= 0, got '-1'"},
+      {"match --seed 1.5", "--seed: must be a whole number >= 0, got '1.5'"},
+      {"experiment push-accuracy --trials 0", "--trials: must be > 0, got 0"},
+      {"experiment push-accuracy --shot-distance 9", "--shot-distance: must be in [0.3, 5], got 9"},
+      {"experiment push-accuracy --discard nan", "--discard: must be a finite number, got 'nan'"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_mslsim(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_TRUE(contains(r.err, message)) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+}
+
 TEST(CliSolve, DynamicPushReachesTheRequestedVelocity) {
   const auto r = run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -219,6 +240,7 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(j["timing"].contains("simulated_s"));
   auto bad = run_mslsim("corners --episodes -3");
   EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "--episodes: must be >= 0, got -3")) << bad.err;
   bad = run_mslsim("corners --shard 3/2");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
