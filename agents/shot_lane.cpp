@@ -84,10 +84,32 @@ V2 clear_of_shot_lane(const ShotLane& lane, const V2& from, const V2& to) {
       prev = s;
       continue;
     }
+    // The edge by bisection. The same bound decides a halving without the distance where it
+    // can: from the last distance known outside the margin (at s_known) and the last one known
+    // inside it (at s_in), a midpoint that cannot have come within, or cannot have left, the
+    // margin goes to its side as its distance would send it. The same halvings, so the same edge.
     double lo = prev, hi = s;
+    double s_in = s, d_in = d;
     for (int it = 0; it < kEdgeBisections; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (shot_lane_distance(lane, from + mid * (to - from)) >= lane.margin ? lo : hi) = mid;
+      if (lipschitz && d_known - std::abs(mid - s_known) * way > lane.margin + kSkipMargin) {
+        lo = mid;
+        continue;
+      }
+      if (lipschitz && d_in + std::abs(s_in - mid) * way < lane.margin - kSkipMargin) {
+        hi = mid;
+        continue;
+      }
+      const double dm = shot_lane_distance(lane, from + mid * (to - from));
+      if (dm >= lane.margin) {
+        lo = mid;
+        s_known = mid;
+        d_known = dm;
+      } else {
+        hi = mid;
+        s_in = mid;
+        d_in = dm;
+      }
     }
     return from + lo * (to - from);
   }

@@ -167,4 +167,30 @@ TEST(ShotLane, SkippedSamplesCannotBeInTheLane) {
   EXPECT_GT(stopped, 300);  // many ways do enter the lane
 }
 
+TEST(ShotLane, BisectionStepsDecidedByTheBoundAreThoseOfTheDistance) {
+  // Ways aimed into the lane (head-on and oblique, short and long): the edge's halvings that the
+  // distance bound decides go the way the distance would send them, bit for bit the same edge.
+  test::Noise n(2027);
+  int stopped = 0;
+  for (int k = 0; k < 4000; ++k) {
+    ShotLane l;
+    l.ball = V2(n.uniform(-4.0, 4.0), n.uniform(0.0, 8.0));
+    const double post = n.uniform(0.3, 1.2);
+    l.post_left = V2(-post, 11.0);
+    l.post_right = V2(post, 11.0);
+    l.margin = n.uniform(0.3, 0.8);
+    const V2 inside = l.ball + n.uniform(0.1, 0.9) * (V2(n.uniform(-post, post), 11.0) - l.ball);
+    const double a = n.uniform(-3.14159, 3.14159);
+    const V2 from = inside + n.uniform(l.margin + 0.05, 6.0) * V2(std::cos(a), std::sin(a));
+    const V2 to = from + n.uniform(0.5, 2.0) * (inside - from);
+    if (shot_lane_distance(l, from) < l.margin) continue;
+    const V2 got = clear_of_shot_lane(l, from, to);
+    const V2 want = clear_evaluating_every_sample(l, from, to);
+    EXPECT_EQ(got.x(), want.x()) << k;
+    EXPECT_EQ(got.y(), want.y()) << k;
+    stopped += want != to;
+  }
+  EXPECT_GT(stopped, 2000);
+}
+
 }  // namespace
