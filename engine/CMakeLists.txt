@@ -10,6 +10,7 @@ add_library(engine STATIC
   housing_contact.cpp
   vision.cpp
   box2d_timer.cpp
+  box2d_aabb.cpp
   box2d_baseline.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC messages PRIVATE box2d::box2d mslsim_flags)

@@ -5,6 +5,7 @@
 
 #include <box2d/box2d.h>
 
+#include "engine/box2d_aabb.h"
 #include "engine/box2d_timer.h"
 #include "engine/housing_contact.h"
 
@@ -22,6 +23,7 @@ struct Box2dBaseline::Impl {
 
   explicit Impl(const EngineParams& params) : p(params) {
     box2d_timer_override_linked();
+    box2d_aabb_override_linked();
     world.SetAllowSleeping(false);
     const FieldGeometry& f = p.field;
     b2BodyDef fdef;

@@ -15,6 +15,7 @@
 #include <box2d/box2d.h>
 
 #include "engine/ball_motion.h"
+#include "engine/box2d_aabb.h"
 #include "engine/box2d_timer.h"
 #include "engine/drive_limits.h"
 #include "engine/engine.h"
@@ -199,6 +200,7 @@ struct World::Impl {
     const double zone_reach = p.robot.capture_range + kQuickRejectMargin;
     zone_reach2 = zone_reach * zone_reach;
     box2d_timer_override_linked();
+    box2d_aabb_override_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
     kick_rng = RandomStream(derive_stream_seed(seed, episode, kStreamKicks));

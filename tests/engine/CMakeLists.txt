@@ -14,8 +14,9 @@ mslsim_add_test_suite(NAME engine_tests
     test_experiment_cor.cpp
     test_engine_params.cpp
     test_box2d_timer.cpp
+    test_box2d_aabb.cpp
     test_heading_wrap.cpp
     test_robot_clearance.cpp
     ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
     ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
-  LIBS engine mslsim_config)
+  LIBS engine mslsim_config box2d::box2d)
