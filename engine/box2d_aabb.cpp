@@ -7,12 +7,34 @@
 
 #include <emmintrin.h>
 
+#include <box2d/b2_broad_phase.h>
 #include <box2d/b2_collision.h>
+#include <box2d/b2_fixture.h>
 #include <box2d/b2_polygon_shape.h>
 
 namespace mslsim::engine {
 
 int box2d_aabb_override_linked() { return 1; }
+
+bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& displacement) {
+  // The fattened box: the swept one grown by the extension, and stretched by the predicted
+  // motion (the multiplier times the displacement) on the side it moves to.
+  const b2Vec2 grow(b2_aabbExtension, b2_aabbExtension);
+  b2Vec2 lo = swept.lowerBound - grow;
+  b2Vec2 hi = swept.upperBound + grow;
+  const b2Vec2 ahead = b2_aabbMultiplier * displacement;
+  if (ahead.x < 0.0f) lo.x += ahead.x;
+  else hi.x += ahead.x;
+  if (ahead.y < 0.0f) lo.y += ahead.y;
+  else hi.y += ahead.y;
+  // Kept while the tree's box still holds the swept one and is no larger than the fattened box
+  // grown by four more extensions.
+  if (!tree.Contains(swept)) return false;
+  b2AABB limit;
+  limit.lowerBound = lo - 4.0f * grow;
+  limit.upperBound = hi + 4.0f * grow;
+  return limit.Contains(tree);
+}
 
 }  // namespace mslsim::engine
 
@@ -41,4 +63,28 @@ void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 chil
   _mm_store_ps(hi, _mm_add_ps(upper, r));
   aabb->lowerBound.Set(lo[0], lo[1]);
   aabb->upperBound.Set(hi[0], hi[1]);
+}
+
+void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, const b2Transform& xf2) {
+  // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
+  // box leaves its fattened one (broad_phase_keeps, the tree's own first test): otherwise the
+  // library's MoveProxy returns at once and changes nothing, so it is not called. A polygon's
+  // boxes come from the override above directly (no virtual call).
+  const b2PolygonShape* polygon =
+      m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
+  for (int32 i = 0; i < m_proxyCount; ++i) {
+    b2FixtureProxy& proxy = m_proxies[i];
+    b2AABB at1, at2;
+    if (polygon != nullptr) {
+      polygon->b2PolygonShape::ComputeAABB(&at1, xf1, proxy.childIndex);
+      polygon->b2PolygonShape::ComputeAABB(&at2, xf2, proxy.childIndex);
+    } else {
+      m_shape->ComputeAABB(&at1, xf1, proxy.childIndex);
+      m_shape->ComputeAABB(&at2, xf2, proxy.childIndex);
+    }
+    proxy.aabb.Combine(at1, at2);
+    const b2Vec2 displacement = at2.GetCenter() - at1.GetCenter();
+    if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb, displacement)) continue;
+    broadPhase->MoveProxy(proxy.proxyId, proxy.aabb, displacement);
+  }
 }

@@ -4,9 +4,22 @@
 // of a vertex in one SSE register: each lane does the library's operations in its order
 // (b2Mul's products, difference and sum, then b2Min / b2Max, which are minps / maxps exactly),
 // so every bound is the library's, bit for bit.
+//
+// b2Fixture::Synchronize is overridden there too: it computes a polygon's two boxes without the
+// virtual call, and calls the broad phase's MoveProxy only when the tree would move the proxy
+// (broad_phase_keeps is b2DynamicTree::MoveProxy's own first test, which returns false before
+// it changes anything): some 2% of a corner batch's instructions went to those calls.
 #pragma once
 
+#include <box2d/b2_collision.h>
+#include <box2d/b2_math.h>
+
 namespace mslsim::engine {
+
+// Box2D 2.4's test for a moved proxy (b2DynamicTree::MoveProxy): the tree's fat box `tree` still
+// holds the swept box and is not more than four extensions larger than the fattened swept box
+// (grown by b2_aabbExtension, stretched by b2_aabbMultiplier x displacement ahead).
+bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& displacement);
 
 // Referenced by World and the Box2D baseline so that the override's object file is linked.
 int box2d_aabb_override_linked();

@@ -8,6 +8,7 @@
 #include <random>
 
 #include <box2d/b2_collision.h>
+#include <box2d/b2_dynamic_tree.h>
 #include <box2d/b2_math.h>
 #include <box2d/b2_polygon_shape.h>
 
@@ -16,19 +17,22 @@
 namespace mslsim::engine::testing {
 namespace {
 
-// Box2D 2.4's b2PolygonShape::ComputeAABB (b2_polygon_shape.cpp), scalar.
+// The bounds by their definition (Box2D 2.4, b2_polygon_shape.cpp), one float at a time: each
+// vertex to the world with b2Mul, the running least and greatest kept as b2Min / b2Max keep them
+// (a later equal value replaces the kept one), then the polygon's radius off and on.
 b2AABB aabb_by_definition(const b2PolygonShape& s, const b2Transform& xf) {
-  b2Vec2 lower = b2Mul(xf, s.m_vertices[0]);
-  b2Vec2 upper = lower;
+  const b2Vec2 first = b2Mul(xf, s.m_vertices[0]);
+  float lo_x = first.x, lo_y = first.y, hi_x = first.x, hi_y = first.y;
   for (int32 i = 1; i < s.m_count; ++i) {
-    const b2Vec2 v = b2Mul(xf, s.m_vertices[i]);
-    lower = b2Min(lower, v);
-    upper = b2Max(upper, v);
+    const b2Vec2 w = b2Mul(xf, s.m_vertices[i]);
+    lo_x = lo_x < w.x ? lo_x : w.x;
+    lo_y = lo_y < w.y ? lo_y : w.y;
+    hi_x = hi_x > w.x ? hi_x : w.x;
+    hi_y = hi_y > w.y ? hi_y : w.y;
   }
-  const b2Vec2 r(s.m_radius, s.m_radius);
   b2AABB out;
-  out.lowerBound = lower - r;
-  out.upperBound = upper + r;
+  out.lowerBound.Set(lo_x - s.m_radius, lo_y - s.m_radius);
+  out.upperBound.Set(hi_x + s.m_radius, hi_y + s.m_radius);
   return out;
 }
 
@@ -67,6 +71,42 @@ TEST(Box2dAabb, PolygonBoundsAreTheLibrarysBitForBit) {
     ASSERT_EQ(bits(got.upperBound.x), bits(want.upperBound.x)) << k;
     ASSERT_EQ(bits(got.upperBound.y), bits(want.upperBound.y)) << k;
   }
+}
+
+// broad_phase_keeps is the tree's own test: over random boxes and motions, it holds exactly when
+// the library's b2DynamicTree::MoveProxy leaves the proxy where it is (returns false).
+TEST(Box2dAabb, BroadPhaseKeepsExactlyWhenTheTreeDoesNotMove) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<float> place(-10.0f, 10.0f), size(0.05f, 0.6f), step(-0.3f, 0.3f);
+  b2DynamicTree tree;
+  b2AABB box;
+  box.lowerBound.Set(0.0f, 0.0f);
+  box.upperBound.Set(0.5f, 0.5f);
+  const int32 id = tree.CreateProxy(box, nullptr);
+  b2AABB other = box;  // a second proxy, so that the tree has inner nodes
+  other.lowerBound.Set(3.0f, 3.0f);
+  other.upperBound.Set(3.5f, 3.5f);
+  tree.CreateProxy(other, nullptr);
+  int kept = 0, moved = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Mostly small moves of the same box (kept), now and then a jump or a shrink (moved).
+    if (k % 50 == 0) {
+      const float x = place(rng), y = place(rng);
+      box.lowerBound.Set(x, y);
+      box.upperBound.Set(x + size(rng), y + size(rng));
+    }
+    const b2Vec2 d(k % 7 == 0 ? 0.0f : 0.05f * step(rng), k % 5 == 0 ? -0.0f : 0.05f * step(rng));
+    box.lowerBound += d;
+    box.upperBound += d;
+    if (k % 97 == 0) box.upperBound = box.lowerBound + b2Vec2(0.01f, 0.01f);  // much smaller
+    const bool keeps = broad_phase_keeps(tree.GetFatAABB(id), box, d);
+    const bool tree_moved = tree.MoveProxy(id, box, d);
+    ASSERT_EQ(keeps, !tree_moved) << k;
+    kept += keeps ? 1 : 0;
+    moved += tree_moved ? 1 : 0;
+  }
+  EXPECT_GT(kept, 5000);
+  EXPECT_GT(moved, 500);
 }
 
 }  // namespace
