@@ -19,6 +19,25 @@ Scene& scratch_scene(const Scene& s) {
   g = s;
   return g;
 }
+
+// The ball of `s` put at the placed ball's spot (at rest, or keeping its velocity) while this
+// lives, and the scene's own ball back afterwards: "what if the ball were at its spot" asked of
+// a scene that may be changed, without a copy of it.
+class PlacedBall {
+ public:
+  PlacedBall(Scene& s, const V2& spot, bool at_rest) : s_(s), own_(s.ball) {
+    s.ball.valid = true;
+    s.ball.pos = spot;
+    if (at_rest) s.ball.vel = V2::Zero();
+  }
+  ~PlacedBall() { s_.ball = own_; }
+  PlacedBall(const PlacedBall&) = delete;
+  PlacedBall& operator=(const PlacedBall&) = delete;
+
+ private:
+  Scene& s_;
+  const BallBelief own_;
+};
 }  // namespace
 
 double keep_distance(const SetPiece& sp, const SetPlayParams& p) {
@@ -98,6 +117,10 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k) {
 }
 
 strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist) {
+  return set_play_pose(role, sp, scratch_scene(s), assist);
+}
+
+strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, Scene& s, const V2& assist) {
   const AgentParams& p = *s.params;
   const FieldGeometry& f = *s.field;
   const double keep = keep_distance(sp, p.set_play);
@@ -106,11 +129,8 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
   V2 target = V2::Zero();
   switch (role) {
     case Role::Goalkeeper: {
-      Scene& g = scratch_scene(s);  // the keeper covers the placed ball
-      g.ball.valid = true;
-      g.ball.pos = sp.ball;
-      g.ball.vel = V2::Zero();
-      target = goalkeeper_step(g).goal.target;
+      const PlacedBall placed(s, sp.ball, true);  // the keeper covers the placed ball
+      target = goalkeeper_step(s).goal.target;
       break;
     }
     case Role::AttackerMain:
@@ -127,10 +147,8 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
       else target = assist;
       break;
     case Role::DefenderMain: {
-      Scene& g = scratch_scene(s);
-      g.ball.valid = true;
-      g.ball.pos = sp.ball;
-      target = block_spot(g);
+      const PlacedBall placed(s, sp.ball, false);
+      target = block_spot(s);
       break;
     }
     case Role::DefenderAssist:
@@ -140,10 +158,8 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s,
         target = set_piece_mark_spot(s, sp, k);
         break;
       }
-      Scene& g = scratch_scene(s);
-      g.ball.valid = true;
-      g.ball.pos = sp.ball;
-      target = mark_spot(g, k);
+      const PlacedBall placed(s, sp.ball, false);
+      target = mark_spot(s, k);
       break;
     }
   }

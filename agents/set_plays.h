@@ -87,6 +87,10 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k);
 // The positioning target of a role at a set piece (before START, and for the passive team
 // until the ball is in play). `assist` is the attacker assist's normal-play spot.
 strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, const Scene& s, const V2& assist);
+// The same pose from a scene that may be changed: the roles that ask "what if the ball were at
+// its spot" put the placed ball into `s` itself for the question and its own ball back after it
+// (no copy of the scene; `s` is as it was when this returns).
+strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, Scene& s, const V2& assist);
 // Whether set_play_pose(role, sp, ...) reads `assist`.
 bool set_play_pose_uses_assist(Role role, const SetPiece& sp);
 

@@ -213,3 +213,35 @@ TEST(SetPlays, SeparateTargetsIsTheCandidateScansChoice) {
   }
   EXPECT_GT(moved, 500);
 }
+
+TEST(SetPlays, PoseFromAChangeableSceneIsTheSameAndLeavesTheSceneAsItWas) {
+  // The pose from a scene the roles may change (the placed ball put into it for the question,
+  // its own ball back afterwards) is the pose from a const scene, bit for bit, and the scene's
+  // ball is unchanged after it: own and placed, moving and still, ours and theirs.
+  test::Noise n(32);
+  for (int k = 0; k < 500; ++k) {
+    Fixture fx(n);
+    fx.s.ball.valid = k % 3 != 0;
+    fx.s.ball.own = k % 2 == 0;
+    fx.s.ball.pos = V2(n.uniform(-6, 6), n.uniform(-10, 10));
+    fx.s.ball.vel = V2(n.uniform(-3, 3), n.uniform(-3, 3));
+    fx.s.ball.sigma = n.uniform(0.0, 0.1);
+    const BallBelief before = fx.s.ball;
+    SetPiece sp;
+    sp.kind = k % 4 == 0 ? RefboxCommandKind::Freekick : RefboxCommandKind::Corner;
+    sp.ours = k % 5 < 2;
+    sp.ball = V2(k % 2 ? 6.5 : -6.5, k % 8 < 4 ? -10.5 : 10.5);
+    for (Role r : kRoles) {
+      const Scene& as_const = fx.s;
+      const auto want = set_play_pose(r, sp, as_const, V2(1, 5));
+      const auto got = set_play_pose(r, sp, fx.s, V2(1, 5));
+      EXPECT_EQ(got.pos, want.pos) << to_string(r) << " " << k;
+      EXPECT_EQ(got.heading, want.heading) << to_string(r) << " " << k;
+      EXPECT_EQ(fx.s.ball.valid, before.valid);
+      EXPECT_EQ(fx.s.ball.own, before.own);
+      EXPECT_EQ(fx.s.ball.pos, before.pos);
+      EXPECT_EQ(fx.s.ball.vel, before.vel);
+      EXPECT_EQ(fx.s.ball.sigma, before.sigma);
+    }
+  }
+}
