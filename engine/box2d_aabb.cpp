@@ -7,6 +7,9 @@
 
 #include <emmintrin.h>
 
+#include <cstring>
+
+#include <box2d/b2_body.h>
 #include <box2d/b2_broad_phase.h>
 #include <box2d/b2_collision.h>
 #include <box2d/b2_fixture.h>
@@ -37,6 +40,25 @@ bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& di
 }
 
 }  // namespace mslsim::engine
+
+namespace {
+
+// The same 16 bytes: the same floats, signed zeros and all (a box is a function of them).
+bool same_bits(const b2Transform& a, const b2Transform& b) { return std::memcmp(&a, &b, sizeof(b2Transform)) == 0; }
+
+// The memo's slot of fixture f (claimed on its first synchronisation), or -1 when it is full.
+int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f) {
+  for (int k = 0; k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k) {
+    if (memo.fixture[k] == f) return k;
+    if (memo.fixture[k] == nullptr) {
+      memo.fixture[k] = f;
+      return k;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
 
 void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 childIndex) const {
   B2_NOT_USED(childIndex);
@@ -72,12 +94,28 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
   // boxes come from the override above directly (no virtual call).
   const b2PolygonShape* polygon =
       m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
+  auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
+  if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
   for (int32 i = 0; i < m_proxyCount; ++i) {
     b2FixtureProxy& proxy = m_proxies[i];
     b2AABB at1, at2;
     if (polygon != nullptr) {
-      polygon->b2PolygonShape::ComputeAABB(&at1, xf1, proxy.childIndex);
-      polygon->b2PolygonShape::ComputeAABB(&at2, xf2, proxy.childIndex);
+      const int k = memo != nullptr && m_proxyCount == 1 ? memo_slot(*memo, this) : -1;
+      if (k >= 0 && memo->valid[k] && same_bits(memo->xf[k], xf1)) {
+        at1 = memo->box[k];
+      } else {
+        polygon->b2PolygonShape::ComputeAABB(&at1, xf1, proxy.childIndex);
+      }
+      if (same_bits(xf2, xf1)) {
+        at2 = at1;
+      } else {
+        polygon->b2PolygonShape::ComputeAABB(&at2, xf2, proxy.childIndex);
+      }
+      if (k >= 0) {
+        memo->xf[k] = xf2;
+        memo->box[k] = at2;
+        memo->valid[k] = true;
+      }
     } else {
       m_shape->ComputeAABB(&at1, xf1, proxy.childIndex);
       m_shape->ComputeAABB(&at2, xf2, proxy.childIndex);

@@ -107,6 +107,7 @@ struct RobotSlot {
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
   std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
+  FixtureBoxMemo boxes;  // the housing halves' last broad-phase boxes (box2d_aabb.h)
 };
 
 class ContactListener : public b2ContactListener {
@@ -297,6 +298,7 @@ struct World::Impl {
     b2BodyDef def;
     def.type = b2_dynamicBody;
     def.position = to_b2({-(p.field.half_width() + 0.5 * p.field.border), side * (1.0 + (r.id - 1))});
+    def.userData.pointer = reinterpret_cast<std::uintptr_t>(&r.boxes);
     r.body = b2->CreateBody(&def);
     // The 10-sided housing as two convex halves (Box2D allows 8 vertices per polygon).
     const double density = p.robot.mass / housing_area();

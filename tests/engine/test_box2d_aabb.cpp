@@ -6,11 +6,15 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
+#include <box2d/b2_body.h>
 #include <box2d/b2_collision.h>
 #include <box2d/b2_dynamic_tree.h>
 #include <box2d/b2_math.h>
+#include <box2d/b2_fixture.h>
 #include <box2d/b2_polygon_shape.h>
+#include <box2d/b2_world.h>
 
 #include "engine/box2d_aabb.h"
 
@@ -107,6 +111,71 @@ TEST(Box2dAabb, BroadPhaseKeepsExactlyWhenTheTreeDoesNotMove) {
   }
   EXPECT_GT(kept, 5000);
   EXPECT_GT(moved, 500);
+}
+
+// Two worlds stepped alike, one whose bodies keep their boxes in a FixtureBoxMemo and one whose
+// do not: every fixture's broad-phase box and every body's transform stay bit-equal, through
+// pushes, collisions and teleports (SetTransform).
+TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
+  struct Twin {
+    b2World world{b2Vec2(0.0f, 0.0f)};
+    std::vector<b2Body*> bodies;
+  };
+  std::vector<FixtureBoxMemo> memos(6);
+  Twin with, without;
+  for (Twin* t : {&with, &without}) {
+    b2BodyDef wall;
+    b2Body* field = t->world.CreateBody(&wall);
+    b2PolygonShape box;
+    box.SetAsBox(0.2f, 5.0f, b2Vec2(5.2f, 0.0f), 0.0f);
+    field->CreateFixture(&box, 0.0f);
+    for (int i = 0; i < 6; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(-3.0f + 1.1f * static_cast<float>(i), 0.3f * static_cast<float>(i % 2));
+      if (t == &with) def.userData.pointer = reinterpret_cast<std::uintptr_t>(&memos[static_cast<std::size_t>(i)]);
+      b2Body* b = t->world.CreateBody(&def);
+      for (float side : {1.0f, -1.0f}) {
+        b2Vec2 v[4] = {{0.0f, 0.0f}, {0.25f, 0.0f}, {0.2f, side * 0.2f}, {0.0f, side * 0.25f}};
+        b2PolygonShape half;
+        half.Set(v, 4);
+        b->CreateFixture(&half, 1.0f);
+      }
+      t->bodies.push_back(b);
+    }
+  }
+  std::mt19937_64 rng(20261219);
+  std::uniform_real_distribution<float> speed(-3.0f, 3.0f), spin(-4.0f, 4.0f), place(-4.0f, 4.0f);
+  int reused = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k % 6);
+    const b2Vec2 v(speed(rng), speed(rng));
+    const float w = spin(rng);
+    const bool teleport = k % 97 == 0;
+    const b2Vec2 to(place(rng), place(rng));
+    for (Twin* t : {&with, &without}) {
+      t->bodies[i]->SetLinearVelocity(v);
+      t->bodies[i]->SetAngularVelocity(w);
+      if (teleport) t->bodies[i]->SetTransform(to, w);
+      t->world.Step(0.005f, 8, 3);
+    }
+    for (std::size_t j = 0; j < 6; ++j) {
+      const b2Transform& a = with.bodies[j]->GetTransform();
+      const b2Transform& b = without.bodies[j]->GetTransform();
+      ASSERT_EQ(bits(a.p.x), bits(b.p.x)) << k;
+      ASSERT_EQ(bits(a.q.s), bits(b.q.s)) << k;
+      const b2Fixture* fa = with.bodies[j]->GetFixtureList();
+      const b2Fixture* fb = without.bodies[j]->GetFixtureList();
+      for (; fa != nullptr && fb != nullptr; fa = fa->GetNext(), fb = fb->GetNext()) {
+        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.x), bits(fb->GetAABB(0).lowerBound.x)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.y), bits(fb->GetAABB(0).lowerBound.y)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.x), bits(fb->GetAABB(0).upperBound.x)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.y), bits(fb->GetAABB(0).upperBound.y)) << k;
+      }
+    }
+  }
+  for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] ? 1 : 0;
+  EXPECT_EQ(reused, 6);  // every body's two fixtures used their memo
 }
 
 }  // namespace
