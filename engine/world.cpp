@@ -15,6 +15,7 @@
 #include <box2d/box2d.h>
 
 #include "engine/ball_motion.h"
+#include "engine/box2d_aabb.h"
 #include "engine/box2d_timer.h"
 #include "engine/drive_limits.h"
 #include "engine/engine.h"
@@ -106,6 +107,7 @@ struct RobotSlot {
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
   std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
+  FixtureBoxMemo boxes;  // the housing halves' last broad-phase boxes (box2d_aabb.h)
 };
 
 class ContactListener : public b2ContactListener {
@@ -199,6 +201,7 @@ struct World::Impl {
     const double zone_reach = p.robot.capture_range + kQuickRejectMargin;
     zone_reach2 = zone_reach * zone_reach;
     box2d_timer_override_linked();
+    box2d_aabb_override_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
     kick_rng = RandomStream(derive_stream_seed(seed, episode, kStreamKicks));
@@ -295,6 +298,7 @@ struct World::Impl {
     b2BodyDef def;
     def.type = b2_dynamicBody;
     def.position = to_b2({-(p.field.half_width() + 0.5 * p.field.border), side * (1.0 + (r.id - 1))});
+    def.userData.pointer = reinterpret_cast<std::uintptr_t>(&r.boxes);
     r.body = b2->CreateBody(&def);
     // The 10-sided housing as two convex halves (Box2D allows 8 vertices per polygon).
     const double density = p.robot.mass / housing_area();

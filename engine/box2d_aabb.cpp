@@ -1,0 +1,128 @@
+// b2PolygonShape::ComputeAABB overridden (see box2d_aabb.h). Box2D 2.4's definition
+// (b2_polygon_shape.cpp):
+//   lower = upper = b2Mul(xf, v[0]); for each further vertex v = b2Mul(xf, v[i]):
+//   lower = b2Min(lower, v), upper = b2Max(upper, v); then lower - r, upper + r (r = m_radius),
+// with b2Mul(xf, v) = ((c vx - s vy) + px, (s vx + c vy) + py) and b2Min(a, b) = a < b ? a : b.
+#include "engine/box2d_aabb.h"
+
+#include <emmintrin.h>
+
+#include <cstring>
+
+#include <box2d/b2_body.h>
+#include <box2d/b2_broad_phase.h>
+#include <box2d/b2_collision.h>
+#include <box2d/b2_fixture.h>
+#include <box2d/b2_polygon_shape.h>
+
+namespace mslsim::engine {
+
+int box2d_aabb_override_linked() { return 1; }
+
+bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& displacement) {
+  // The fattened box: the swept one grown by the extension, and stretched by the predicted
+  // motion (the multiplier times the displacement) on the side it moves to.
+  const b2Vec2 grow(b2_aabbExtension, b2_aabbExtension);
+  b2Vec2 lo = swept.lowerBound - grow;
+  b2Vec2 hi = swept.upperBound + grow;
+  const b2Vec2 ahead = b2_aabbMultiplier * displacement;
+  if (ahead.x < 0.0f) lo.x += ahead.x;
+  else hi.x += ahead.x;
+  if (ahead.y < 0.0f) lo.y += ahead.y;
+  else hi.y += ahead.y;
+  // Kept while the tree's box still holds the swept one and is no larger than the fattened box
+  // grown by four more extensions.
+  if (!tree.Contains(swept)) return false;
+  b2AABB limit;
+  limit.lowerBound = lo - 4.0f * grow;
+  limit.upperBound = hi + 4.0f * grow;
+  return limit.Contains(tree);
+}
+
+}  // namespace mslsim::engine
+
+namespace {
+
+// The same 16 bytes: the same floats, signed zeros and all (a box is a function of them).
+bool same_bits(const b2Transform& a, const b2Transform& b) { return std::memcmp(&a, &b, sizeof(b2Transform)) == 0; }
+
+// The memo's slot of fixture f (claimed on its first synchronisation), or -1 when it is full.
+int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f) {
+  for (int k = 0; k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k) {
+    if (memo.fixture[k] == f) return k;
+    if (memo.fixture[k] == nullptr) {
+      memo.fixture[k] = f;
+      return k;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 childIndex) const {
+  B2_NOT_USED(childIndex);
+  // Lanes (x, y, -, -): x = (c vx) - (s vy) + px and y = (s vx) - ((-c) vy) + py, the library's
+  // operations in its order (a - ((-c) b) is a + c b exactly: negation is exact and commutes
+  // with the rounding). minps / maxps are b2Min / b2Max exactly (a < b ? a : b, a > b ? a : b),
+  // taken in the library's order too (which of two equal zeros is kept depends on it).
+  const __m128 cs = _mm_setr_ps(xf.q.c, xf.q.s, 0.0f, 0.0f);
+  const __m128 sn = _mm_setr_ps(xf.q.s, -xf.q.c, 0.0f, 0.0f);
+  const __m128 p = _mm_setr_ps(xf.p.x, xf.p.y, 0.0f, 0.0f);
+  const auto world = [&](const b2Vec2& v) {
+    return _mm_add_ps(_mm_sub_ps(_mm_mul_ps(cs, _mm_set1_ps(v.x)), _mm_mul_ps(sn, _mm_set1_ps(v.y))), p);
+  };
+  __m128 lower = world(m_vertices[0]);
+  __m128 upper = lower;
+  for (int32 i = 1; i < m_count; ++i) {
+    const __m128 v = world(m_vertices[i]);
+    lower = _mm_min_ps(lower, v);
+    upper = _mm_max_ps(upper, v);
+  }
+  const __m128 r = _mm_set1_ps(m_radius);
+  alignas(16) float lo[4], hi[4];
+  _mm_store_ps(lo, _mm_sub_ps(lower, r));
+  _mm_store_ps(hi, _mm_add_ps(upper, r));
+  aabb->lowerBound.Set(lo[0], lo[1]);
+  aabb->upperBound.Set(hi[0], hi[1]);
+}
+
+void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, const b2Transform& xf2) {
+  // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
+  // box leaves its fattened one (broad_phase_keeps, the tree's own first test): otherwise the
+  // library's MoveProxy returns at once and changes nothing, so it is not called. A polygon's
+  // boxes come from the override above directly (no virtual call).
+  const b2PolygonShape* polygon =
+      m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
+  auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
+  if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
+  for (int32 i = 0; i < m_proxyCount; ++i) {
+    b2FixtureProxy& proxy = m_proxies[i];
+    b2AABB at1, at2;
+    if (polygon != nullptr) {
+      const int k = memo != nullptr && m_proxyCount == 1 ? memo_slot(*memo, this) : -1;
+      if (k >= 0 && memo->valid[k] && same_bits(memo->xf[k], xf1)) {
+        at1 = memo->box[k];
+      } else {
+        polygon->b2PolygonShape::ComputeAABB(&at1, xf1, proxy.childIndex);
+      }
+      if (same_bits(xf2, xf1)) {
+        at2 = at1;
+      } else {
+        polygon->b2PolygonShape::ComputeAABB(&at2, xf2, proxy.childIndex);
+      }
+      if (k >= 0) {
+        memo->xf[k] = xf2;
+        memo->box[k] = at2;
+        memo->valid[k] = true;
+      }
+    } else {
+      m_shape->ComputeAABB(&at1, xf1, proxy.childIndex);
+      m_shape->ComputeAABB(&at2, xf2, proxy.childIndex);
+    }
+    proxy.aabb.Combine(at1, at2);
+    const b2Vec2 displacement = at2.GetCenter() - at1.GetCenter();
+    if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb, displacement)) continue;
+    broadPhase->MoveProxy(proxy.proxyId, proxy.aabb, displacement);
+  }
+}

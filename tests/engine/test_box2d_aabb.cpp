@@ -1,0 +1,182 @@
+// The b2PolygonShape::ComputeAABB override (engine/box2d_aabb.h) gives the library's bounds bit
+// for bit: Box2D 2.4's definition, stated directly, over random polygons and transforms.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <box2d/b2_body.h>
+#include <box2d/b2_collision.h>
+#include <box2d/b2_dynamic_tree.h>
+#include <box2d/b2_math.h>
+#include <box2d/b2_fixture.h>
+#include <box2d/b2_polygon_shape.h>
+#include <box2d/b2_world.h>
+
+#include "engine/box2d_aabb.h"
+
+namespace mslsim::engine::testing {
+namespace {
+
+// The bounds by their definition (Box2D 2.4, b2_polygon_shape.cpp), one float at a time: each
+// vertex to the world with b2Mul, the running least and greatest kept as b2Min / b2Max keep them
+// (a later equal value replaces the kept one), then the polygon's radius off and on.
+b2AABB aabb_by_definition(const b2PolygonShape& s, const b2Transform& xf) {
+  const b2Vec2 first = b2Mul(xf, s.m_vertices[0]);
+  float lo_x = first.x, lo_y = first.y, hi_x = first.x, hi_y = first.y;
+  for (int32 i = 1; i < s.m_count; ++i) {
+    const b2Vec2 w = b2Mul(xf, s.m_vertices[i]);
+    lo_x = lo_x < w.x ? lo_x : w.x;
+    lo_y = lo_y < w.y ? lo_y : w.y;
+    hi_x = hi_x > w.x ? hi_x : w.x;
+    hi_y = hi_y > w.y ? hi_y : w.y;
+  }
+  b2AABB out;
+  out.lowerBound.Set(lo_x - s.m_radius, lo_y - s.m_radius);
+  out.upperBound.Set(hi_x + s.m_radius, hi_y + s.m_radius);
+  return out;
+}
+
+std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
+
+TEST(Box2dAabb, PolygonBoundsAreTheLibrarysBitForBit) {
+  EXPECT_EQ(box2d_aabb_override_linked(), 1);
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f), angle(-7.0f, 7.0f);
+  for (int k = 0; k < 20000; ++k) {
+    b2PolygonShape shape;
+    if (k % 5 == 0) {
+      shape.SetAsBox(0.1f + std::abs(coord(rng)), 0.1f + std::abs(coord(rng)));
+    } else {
+      b2Vec2 v[b2_maxPolygonVertices];
+      const int n = 3 + k % (b2_maxPolygonVertices - 2);
+      for (int i = 0; i < n; ++i) {
+        const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
+        const float r = 0.2f + std::abs(coord(rng));
+        v[i].Set(r * std::cos(a), r * std::sin(a));
+      }
+      shape.Set(v, n);
+    }
+    // Now and then a radius of 0 (the override then keeps the library's order: a zero's sign),
+    // and a vertex on an axis so that a transformed coordinate can be an exact zero.
+    if (k % 13 == 0) shape.m_radius = 0.0f;
+    if (k % 3 == 0) shape.m_vertices[0].Set(0.0f, shape.m_vertices[0].y);
+    b2Transform xf;
+    // Now and then a position or rotation of exact zeros (signed zeros in the products).
+    xf.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)), k % 11 == 0 ? 0.0f : angle(rng));
+    b2AABB got;
+    shape.ComputeAABB(&got, xf, 0);
+    const b2AABB want = aabb_by_definition(shape, xf);
+    ASSERT_EQ(bits(got.lowerBound.x), bits(want.lowerBound.x)) << k;
+    ASSERT_EQ(bits(got.lowerBound.y), bits(want.lowerBound.y)) << k;
+    ASSERT_EQ(bits(got.upperBound.x), bits(want.upperBound.x)) << k;
+    ASSERT_EQ(bits(got.upperBound.y), bits(want.upperBound.y)) << k;
+  }
+}
+
+// broad_phase_keeps is the tree's own test: over random boxes and motions, it holds exactly when
+// the library's b2DynamicTree::MoveProxy leaves the proxy where it is (returns false).
+TEST(Box2dAabb, BroadPhaseKeepsExactlyWhenTheTreeDoesNotMove) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<float> place(-10.0f, 10.0f), size(0.05f, 0.6f), step(-0.3f, 0.3f);
+  b2DynamicTree tree;
+  b2AABB box;
+  box.lowerBound.Set(0.0f, 0.0f);
+  box.upperBound.Set(0.5f, 0.5f);
+  const int32 id = tree.CreateProxy(box, nullptr);
+  b2AABB other = box;  // a second proxy, so that the tree has inner nodes
+  other.lowerBound.Set(3.0f, 3.0f);
+  other.upperBound.Set(3.5f, 3.5f);
+  tree.CreateProxy(other, nullptr);
+  int kept = 0, moved = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Mostly small moves of the same box (kept), now and then a jump or a shrink (moved).
+    if (k % 50 == 0) {
+      const float x = place(rng), y = place(rng);
+      box.lowerBound.Set(x, y);
+      box.upperBound.Set(x + size(rng), y + size(rng));
+    }
+    const b2Vec2 d(k % 7 == 0 ? 0.0f : 0.05f * step(rng), k % 5 == 0 ? -0.0f : 0.05f * step(rng));
+    box.lowerBound += d;
+    box.upperBound += d;
+    if (k % 97 == 0) box.upperBound = box.lowerBound + b2Vec2(0.01f, 0.01f);  // much smaller
+    const bool keeps = broad_phase_keeps(tree.GetFatAABB(id), box, d);
+    const bool tree_moved = tree.MoveProxy(id, box, d);
+    ASSERT_EQ(keeps, !tree_moved) << k;
+    kept += keeps ? 1 : 0;
+    moved += tree_moved ? 1 : 0;
+  }
+  EXPECT_GT(kept, 5000);
+  EXPECT_GT(moved, 500);
+}
+
+// Two worlds stepped alike, one whose bodies keep their boxes in a FixtureBoxMemo and one whose
+// do not: every fixture's broad-phase box and every body's transform stay bit-equal, through
+// pushes, collisions and teleports (SetTransform).
+TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
+  struct Twin {
+    b2World world{b2Vec2(0.0f, 0.0f)};
+    std::vector<b2Body*> bodies;
+  };
+  std::vector<FixtureBoxMemo> memos(6);
+  Twin with, without;
+  for (Twin* t : {&with, &without}) {
+    b2BodyDef wall;
+    b2Body* field = t->world.CreateBody(&wall);
+    b2PolygonShape box;
+    box.SetAsBox(0.2f, 5.0f, b2Vec2(5.2f, 0.0f), 0.0f);
+    field->CreateFixture(&box, 0.0f);
+    for (int i = 0; i < 6; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(-3.0f + 1.1f * static_cast<float>(i), 0.3f * static_cast<float>(i % 2));
+      if (t == &with) def.userData.pointer = reinterpret_cast<std::uintptr_t>(&memos[static_cast<std::size_t>(i)]);
+      b2Body* b = t->world.CreateBody(&def);
+      for (float side : {1.0f, -1.0f}) {
+        b2Vec2 v[4] = {{0.0f, 0.0f}, {0.25f, 0.0f}, {0.2f, side * 0.2f}, {0.0f, side * 0.25f}};
+        b2PolygonShape half;
+        half.Set(v, 4);
+        b->CreateFixture(&half, 1.0f);
+      }
+      t->bodies.push_back(b);
+    }
+  }
+  std::mt19937_64 rng(20261219);
+  std::uniform_real_distribution<float> speed(-3.0f, 3.0f), spin(-4.0f, 4.0f), place(-4.0f, 4.0f);
+  int reused = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k % 6);
+    const b2Vec2 v(speed(rng), speed(rng));
+    const float w = spin(rng);
+    const bool teleport = k % 97 == 0;
+    const b2Vec2 to(place(rng), place(rng));
+    for (Twin* t : {&with, &without}) {
+      t->bodies[i]->SetLinearVelocity(v);
+      t->bodies[i]->SetAngularVelocity(w);
+      if (teleport) t->bodies[i]->SetTransform(to, w);
+      t->world.Step(0.005f, 8, 3);
+    }
+    for (std::size_t j = 0; j < 6; ++j) {
+      const b2Transform& a = with.bodies[j]->GetTransform();
+      const b2Transform& b = without.bodies[j]->GetTransform();
+      ASSERT_EQ(bits(a.p.x), bits(b.p.x)) << k;
+      ASSERT_EQ(bits(a.q.s), bits(b.q.s)) << k;
+      const b2Fixture* fa = with.bodies[j]->GetFixtureList();
+      const b2Fixture* fb = without.bodies[j]->GetFixtureList();
+      for (; fa != nullptr && fb != nullptr; fa = fa->GetNext(), fb = fb->GetNext()) {
+        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.x), bits(fb->GetAABB(0).lowerBound.x)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.y), bits(fb->GetAABB(0).lowerBound.y)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.x), bits(fb->GetAABB(0).upperBound.x)) << k;
+        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.y), bits(fb->GetAABB(0).upperBound.y)) << k;
+      }
+    }
+  }
+  for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] ? 1 : 0;
+  EXPECT_EQ(reused, 6);  // every body's two fixtures used their memo
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
