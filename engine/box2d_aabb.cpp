@@ -5,7 +5,9 @@
 // with b2Mul(xf, v) = ((c vx - s vy) + px, (s vx + c vy) + py) and b2Min(a, b) = a < b ? a : b.
 #include "engine/box2d_aabb.h"
 
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
 
 #include <cstring>
 
@@ -60,6 +62,7 @@ int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f) {
 
 }  // namespace
 
+#if defined(__SSE2__)  // elsewhere the library's own definition stays
 void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 childIndex) const {
   B2_NOT_USED(childIndex);
   // Lanes (x, y, -, -): x = (c vx) - (s vy) + px and y = (s vx) - ((-c) vy) + py, the library's
@@ -86,6 +89,7 @@ void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 chil
   aabb->lowerBound.Set(lo[0], lo[1]);
   aabb->upperBound.Set(hi[0], hi[1]);
 }
+#endif
 
 void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, const b2Transform& xf2) {
   // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
