@@ -21,6 +21,21 @@ ShotLane worked_lane() {
   return l;
 }
 
+// A random lane to the goal line y = 11 (posts at +-half): ball x in [-bx, bx], y in [y0, y1];
+// drawn in the order ball x, ball y, half, margin.
+ShotLane random_goal_lane(mslsim::agents::test::Noise& noise, double bx, double y0, double y1, double half_lo,
+                          double half_hi, double margin_lo, double margin_hi) {
+  ShotLane l;
+  const double x = noise.uniform(-bx, bx);
+  const double y = noise.uniform(y0, y1);
+  l.ball = V2(x, y);
+  const double half = noise.uniform(half_lo, half_hi);
+  l.post_left = V2(-half, 11.0);
+  l.post_right = V2(half, 11.0);
+  l.margin = noise.uniform(margin_lo, margin_hi);
+  return l;
+}
+
 // Independent distance to the triangle: the least distance over a fine grid of its points.
 double brute_distance(const ShotLane& l, const V2& p) {
   double best = 1e9;
@@ -80,12 +95,7 @@ TEST(ShotLane, PropertiesOverRandomLanesAndWays) {
   mslsim::agents::test::Noise noise(2026);
   int crossed = 0;
   for (int k = 0; k < 1000; ++k) {
-    ShotLane l;
-    l.ball = V2(noise.uniform(-5, 5), noise.uniform(2, 9));
-    const double half = noise.uniform(0.8, 1.2);
-    l.post_left = V2(-half, 11.0);
-    l.post_right = V2(half, 11.0);
-    l.margin = noise.uniform(0.3, 0.6);
+    const ShotLane l = random_goal_lane(noise, 5, 2, 9, 0.8, 1.2, 0.3, 0.6);
     const V2 from(noise.uniform(-6, 6), noise.uniform(0, 11));
     const V2 to(noise.uniform(-6, 6), noise.uniform(0, 11));
     const V2 r = clear_of_shot_lane(l, from, to);
@@ -147,12 +157,7 @@ TEST(ShotLane, SkippedSamplesCannotBeInTheLane) {
   test::Noise n(2026);
   int stopped = 0, compared = 0;
   for (int k = 0; k < 4000; ++k) {
-    ShotLane l;
-    l.ball = V2(n.uniform(-5.0, 5.0), n.uniform(0.0, 9.0));
-    const double post = n.uniform(0.3, 1.2);
-    l.post_left = V2(-post, 11.0);
-    l.post_right = V2(post, 11.0);
-    l.margin = n.uniform(0.3, 0.8);
+    const ShotLane l = random_goal_lane(n, 5.0, 0.0, 9.0, 0.3, 1.2, 0.3, 0.8);
     const V2 from(n.uniform(-7.0, 7.0), n.uniform(-2.0, 11.0));
     const V2 to(n.uniform(-7.0, 7.0), n.uniform(-2.0, 11.0));
     if (shot_lane_distance(l, from) < l.margin) continue;  // the other branch: no way search
@@ -173,12 +178,8 @@ TEST(ShotLane, BisectionStepsDecidedByTheBoundAreThoseOfTheDistance) {
   test::Noise n(2027);
   int stopped = 0;
   for (int k = 0; k < 4000; ++k) {
-    ShotLane l;
-    l.ball = V2(n.uniform(-4.0, 4.0), n.uniform(0.0, 8.0));
-    const double post = n.uniform(0.3, 1.2);
-    l.post_left = V2(-post, 11.0);
-    l.post_right = V2(post, 11.0);
-    l.margin = n.uniform(0.3, 0.8);
+    const ShotLane l = random_goal_lane(n, 4.0, 0.0, 8.0, 0.3, 1.2, 0.3, 0.8);
+    const double post = l.post_right.x();
     const V2 inside = l.ball + n.uniform(0.1, 0.9) * (V2(n.uniform(-post, post), 11.0) - l.ball);
     const double a = n.uniform(-3.14159, 3.14159);
     const V2 from = inside + n.uniform(l.margin + 0.05, 6.0) * V2(std::cos(a), std::sin(a));
