@@ -326,12 +326,12 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
   const double search = p.set_play.corner_spot_search;
   const auto score = [&](const V2& q) {
     return std::min(corner_lane_margin(s, sp, q), p.set_play.corner_lane_clearance) -
-           kSpotDriftCost * (q - nominal).norm();
+           p.set_play.corner_spot_drift_cost * (q - nominal).norm();
   };
   const double y_max = f.half_length() - f.goal_area_depth - p.robot.radius;
   const double x_max = f.half_width() - p.robot.radius;
   V2 best = current;
-  double best_score = score(current) + kSpotKeepBonus;
+  double best_score = score(current) + p.set_play.corner_spot_keep_bonus;
   // The grid in the order of growing drift, so that a good spot is found early and the many
   // that cannot beat it are skipped; the winner is the one the row-by-row scan would keep (the
   // first of the best in that order: ties go to the lower scan index).
@@ -343,13 +343,13 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
   constexpr int kMaxCandidates = 41 * 41;
   std::array<Candidate, kMaxCandidates> cand;
   int m = 0;
-  const int n = std::min(static_cast<int>(std::floor(search / kSpotGridStep)), 20);
+  const int n = std::min(static_cast<int>(std::floor(search / p.set_play.corner_spot_grid)), 20);
   for (int i = -n; i <= n; ++i) {
     for (int j = -n; j <= n; ++j) {
-      const V2 q = nominal + kSpotGridStep * V2(i, j);
+      const V2 q = nominal + p.set_play.corner_spot_grid * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      cand[m] = {q, kSpotDriftCost * (q - nominal).norm(), m};
+      cand[m] = {q, p.set_play.corner_spot_drift_cost * (q - nominal).norm(), m};
       ++m;
     }
   }

@@ -75,10 +75,8 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
 // opponents by agents.set_play.corner_lane_clearance, drifting as little
 // as possible; `current` is kept unless another is clearly better (no wandering).
 V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current);
-// Its search: a grid of this step (m), a cost per metre of drift, a bonus for staying.
-inline constexpr double kSpotGridStep = 0.5;
-inline constexpr double kSpotDriftCost = 0.2;
-inline constexpr double kSpotKeepBonus = 0.1;
+// Its search: a grid of agents.set_play.corner_spot_grid, a cost per metre of drift
+// (corner_spot_drift_cost) and a bonus for staying (corner_spot_keep_bonus).
 
 // A defender assist's spot (k = 0, 1) at the opponents' set piece: goal-side of the k-th
 // opponent near our goal other than the taker, else covering a goal post.

@@ -146,6 +146,9 @@ agents::AgentParams agent_params(const Config& c) {
   p.set_play.corner_receiver_x = c.number("agents.set_play.corner_receiver_x");
   p.set_play.corner_spot_search = c.number("agents.set_play.corner_spot_search");
   p.set_play.corner_lane_clearance = c.number("agents.set_play.corner_lane_clearance");
+  p.set_play.corner_spot_grid = c.number("agents.set_play.corner_spot_grid");
+  p.set_play.corner_spot_drift_cost = c.number("agents.set_play.corner_spot_drift_cost");
+  p.set_play.corner_spot_keep_bonus = c.number("agents.set_play.corner_spot_keep_bonus");
   p.set_play.defender_reaction = c.number("agents.set_play.defender_reaction");
   p.set_play.retouch_lock = c.number("agents.set_play.retouch_lock");
   p.mufield.goal_weight = c.number("agents.mufield.goal_weight");

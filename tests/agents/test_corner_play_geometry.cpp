@@ -48,6 +48,9 @@ struct World {
     p.set_play.corner_receiver_x = 1.0;
     p.set_play.corner_spot_search = 2.5;
     p.set_play.corner_lane_clearance = 0.3;
+    p.set_play.corner_spot_grid = 0.5;
+    p.set_play.corner_spot_drift_cost = 0.2;
+    p.set_play.corner_spot_keep_bonus = 0.1;
     p.set_play.defender_reaction = 0.1;
     p.defence.block_dist = 3.5;
     p.defence.mark_dist = 1.0;
@@ -304,11 +307,11 @@ TEST(CornerPlayGeometry, BestCornerSpotLeavesABlockedLane) {
         if (m >= w.p.set_play.corner_lane_clearance) nearest_clear = std::min(nearest_clear, std::hypot(dx, dy));
       }
     ASSERT_GT(best_found, w.p.set_play.corner_lane_clearance);
-    // The clearance is a soft target traded against the drift (kSpotDriftCost per metre): the
+    // The clearance is a soft target traded against the drift (agents.set_play.corner_spot_drift_cost per metre): the
     // chosen spot clears the lane by the clearance less at most what drifting on to the
     // nearest fully clear spot (5 cm scan) would cost, plus half a search cell's diagonal.
     EXPECT_GE(after, w.p.set_play.corner_lane_clearance -
-                         kSpotDriftCost * (nearest_clear - (got - nominal).norm() + kSpotGridStep * std::sqrt(0.5)))
+                         w.p.set_play.corner_spot_drift_cost * (nearest_clear - (got - nominal).norm() + w.p.set_play.corner_spot_grid * std::sqrt(0.5)))
         << got.transpose() << " nearest clear spot " << nearest_clear << " m off";
     EXPECT_LE((got - nominal).norm(), w.p.set_play.corner_spot_search + 1e-9);
   }
@@ -1053,14 +1056,14 @@ TEST(CornerPlayGeometry, BestCornerSpotIsTheFullScansChoice) {
     const SpotBounds b = spot_bounds(w);
     const double clearance = w.p.set_play.corner_lane_clearance;
     const auto score = [&](const V2& q) {
-      return std::min(corner_lane_margin(w.s, sp, q), clearance) - kSpotDriftCost * (q - nominal).norm();
+      return std::min(corner_lane_margin(w.s, sp, q), clearance) - w.p.set_play.corner_spot_drift_cost * (q - nominal).norm();
     };
     V2 want = current;
-    double best = score(current) + kSpotKeepBonus;
-    const int steps = static_cast<int>(std::floor(w.p.set_play.corner_spot_search / kSpotGridStep));
+    double best = score(current) + w.p.set_play.corner_spot_keep_bonus;
+    const int steps = static_cast<int>(std::floor(w.p.set_play.corner_spot_search / w.p.set_play.corner_spot_grid));
     for (int i = -steps; i <= steps; ++i)
       for (int j = -steps; j <= steps; ++j) {
-        const V2 q = nominal + kSpotGridStep * V2(i, j);
+        const V2 q = nominal + w.p.set_play.corner_spot_grid * V2(i, j);
         if ((q - nominal).norm() > w.p.set_play.corner_spot_search || q.y() > b.y_max || std::abs(q.x()) > b.x_max ||
             (q - sp.ball).norm() < b.keep)
           continue;
