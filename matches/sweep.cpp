@@ -1,6 +1,7 @@
 #include "matches/sweep.h"
 
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 namespace mslsim {
@@ -54,13 +55,15 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
   std::optional<std::size_t> best;
   double best_rate = -1.0;
   const std::string judged = std::string(agents::to_string(base.strategies.front()));
-  for (const auto& point : sweep_grid(params)) {
+  const auto points = sweep_grid(params);
+  for (std::size_t i = 0; i < points.size(); ++i) {
     CornerRequest req = base;
     json settings = json::object();
-    for (const auto& [key, value] : point) {
+    for (const auto& [key, value] : points[i]) {
       req.config.set_value(key, value, "--param");
       settings[key] = value;
     }
+    if (base.progress) std::cerr << "sweep: grid point " << i + 1 << "/" << points.size() << " " << settings.dump() << "\n";
     const json r = run_corners(req);
     wall += r["timing"]["wall_s"].get<double>();
     simulated += r["timing"]["simulated_s"].get<double>();

@@ -15,6 +15,7 @@ void add_sweep_command(CLI::App& app) {
   auto episodes = std::make_shared<int>(100);
   auto home = std::make_shared<std::string>("thesis2013");
   auto away = std::make_shared<std::string>("thesis2013");
+  auto quiet = std::make_shared<bool>(false);
   cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination)")
       ->required()
       ->type_name("KEY=V1,V2");
@@ -26,6 +27,7 @@ void add_sweep_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
+  cmd->add_flag("--quiet", *quiet, "no progress lines and no table");
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -36,10 +38,11 @@ void add_sweep_command(CLI::App& app) {
     request.home = *home;
     request.away = *away;
     request.threads = thread_count(*options);
+    request.progress = !*quiet;
     std::vector<SweepParam> grid;
     for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
     const nlohmann::json result = run_sweep(request, grid);
-    std::cerr << sweep_table(result);
+    if (!*quiet) std::cerr << sweep_table(result);
     if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);
   });
