@@ -320,13 +320,13 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, do
   return std::min(to_spot, lane_margin(sp.ball, poi, s.opponents, threat, stop_below));
 }
 
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current) {
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost) {
   const AgentParams& p = *s.params;
   const FieldGeometry& f = *s.field;
   const double search = p.set_play.corner_spot_search;
   const auto score = [&](const V2& q) {
     return std::min(corner_lane_margin(s, sp, q), p.set_play.corner_lane_clearance) -
-           p.set_play.corner_spot_drift_cost * (q - nominal).norm();
+           drift_cost * (q - nominal).norm();
   };
   const double y_max = f.half_length() - f.goal_area_depth - p.robot.radius;
   const double x_max = f.half_width() - p.robot.radius;
@@ -349,7 +349,7 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
       const V2 q = nominal + p.set_play.corner_spot_grid * V2(i, j);
       if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
       if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      cand[m] = {q, p.set_play.corner_spot_drift_cost * (q - nominal).norm(), m};
+      cand[m] = {q, drift_cost * (q - nominal).norm(), m};
       ++m;
     }
   }

@@ -73,10 +73,11 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
 // The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
 // nominal spot, the one whose passing lanes from the ball (corner_lane_margin) clear the
 // opponents by agents.set_play.corner_lane_clearance, drifting as little
-// as possible; `current` is kept unless another is clearly better (no wandering).
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current);
-// Its search: a grid of agents.set_play.corner_spot_grid, a cost per metre of drift
-// (corner_spot_drift_cost) and a bonus for staying (corner_spot_keep_bonus).
+// as possible; `current` is kept unless another is clearly better (no wandering). Its search: a
+// grid of agents.set_play.corner_spot_grid, `drift_cost` (m of lane margin) per metre of drift
+// (corner_spot_drift_cost for a corner play that must pass, corner_push_drift_cost for one that may push) and a bonus
+// for staying (corner_spot_keep_bonus).
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost);
 
 // A defender assist's spot (k = 0, 1) at the opponents' set piece: goal-side of the k-th
 // opponent near our goal other than the taker, else covering a goal post.

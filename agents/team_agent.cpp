@@ -346,7 +346,11 @@ struct TeamAgent::Impl {
         if (!corner_spot_set || (evaluate_now && phase == Phase::Positioning &&
                                  corner_lane_margin(scene[i], set_piece, corner_spot_now) < 0.5 * p.set_play.corner_lane_clearance))
         {
-          corner_spot_now = best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now);
+          // A push scores from near the goal; only a corner play that must pass (handle) needs
+          // the free lane enough to drift far for it.
+          const double drift_cost = corner_strategy == CornerStrategy::Handle ? p.set_play.corner_spot_drift_cost
+                                                                              : p.set_play.corner_push_drift_cost;
+          corner_spot_now = best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now, drift_cost);
         }
         corner_spot_set = true;
         set_pose[i].pos = corner_spot_now;

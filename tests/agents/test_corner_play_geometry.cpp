@@ -272,13 +272,13 @@ TEST(CornerPlayGeometry, BestCornerSpotWithoutOpponentsStaysPut) {
   const SetPiece sp = our_corner();
   const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
   EXPECT_NEAR((nominal - V2(1, 8)).norm(), 0.0, 1e-12);
-  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, nominal), nominal);
+  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, nominal, w.p.set_play.corner_spot_drift_cost), nominal);
   // A current spot close to the nominal one is kept (no wandering) ...
   const V2 near = nominal + V2(0.2, -0.1);
-  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, near), near);
+  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, near, w.p.set_play.corner_spot_drift_cost), near);
   // ... one far off it, with nothing to avoid, goes back to the nominal spot.
   const V2 far = nominal + V2(-2.0, 0.0);
-  EXPECT_NEAR((best_corner_spot(w.s, sp, nominal, far) - nominal).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((best_corner_spot(w.s, sp, nominal, far, w.p.set_play.corner_spot_drift_cost) - nominal).norm(), 0.0, 1e-12);
 }
 
 TEST(CornerPlayGeometry, BestCornerSpotLeavesABlockedLane) {
@@ -291,7 +291,7 @@ TEST(CornerPlayGeometry, BestCornerSpotLeavesABlockedLane) {
     w.opponent(mid.x(), mid.y());
     const double before = corner_lane_margin(w.s, sp, nominal);
     ASSERT_LT(before, 0.0);
-    const V2 got = best_corner_spot(w.s, sp, nominal, nominal);
+    const V2 got = best_corner_spot(w.s, sp, nominal, nominal, w.p.set_play.corner_spot_drift_cost);
     const double after = corner_lane_margin(w.s, sp, got);
     EXPECT_GT(after, before + 0.5) << got.transpose();
     // A spot clearing the lane by the clearance exists within the search (a brute-force scan
@@ -334,7 +334,7 @@ TEST(CornerPlayGeometry, BestCornerSpotStaysInItsRegionAndIsStable) {
       } while ((current - nominal).norm() > 2.5 || current.y() > b.y_max || std::abs(current.x()) > b.x_max ||
                (current - sp.ball).norm() < b.keep);
     }
-    const V2 got = best_corner_spot(w.s, sp, nominal, current);
+    const V2 got = best_corner_spot(w.s, sp, nominal, current, w.p.set_play.corner_spot_drift_cost);
     EXPECT_LE((got - nominal).norm(), w.p.set_play.corner_spot_search + 1e-9) << k;
     EXPECT_LE(got.y(), b.y_max + 1e-9) << k;
     EXPECT_LE(std::abs(got.x()), b.x_max + 1e-9) << k;
@@ -346,8 +346,30 @@ TEST(CornerPlayGeometry, BestCornerSpotStaysInItsRegionAndIsStable) {
           << k;
     }
     // No wandering: from the chosen spot, the same scene keeps it.
-    EXPECT_EQ(best_corner_spot(w.s, sp, nominal, got), got) << k;
+    EXPECT_EQ(best_corner_spot(w.s, sp, nominal, got, w.p.set_play.corner_spot_drift_cost), got) << k;
   }
+}
+
+// A dearer drift (a pusher's, agents.set_play.corner_push_drift_cost) never ends farther off the
+// nominal spot: maximising min(margin, clearance) - cost x drift, the best drift cannot grow
+// with the cost (if the dearer search chose a farther spot, the cheaper one would prefer it
+// too, and the other way round: both would be ties). Over many random defences, from the
+// nominal spot.
+TEST(CornerPlayGeometry, ADearerDriftNeverChoosesAFartherSpot) {
+  test::Noise n(818);
+  int nearer = 0;
+  for (int k = 0; k < 300; ++k) {
+    World w;
+    const SetPiece sp = our_corner(k % 2 ? 1.0 : -1.0);
+    const int m = 1 + k % 5;
+    for (int i = 0; i < m; ++i) w.opponent(n.uniform(-6.5, 6.5), n.uniform(4.0, 10.7));
+    const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
+    const V2 cheap = best_corner_spot(w.s, sp, nominal, nominal, 0.2);
+    const V2 dear = best_corner_spot(w.s, sp, nominal, nominal, 0.5);
+    EXPECT_LE((dear - nominal).norm(), (cheap - nominal).norm() + 1e-9) << k;
+    nearer += (dear - nominal).norm() < (cheap - nominal).norm() - 1e-9;
+  }
+  EXPECT_GT(nearer, 10);  // the cost does change the choice in some defences
 }
 
 // ---- set_piece_mark_spot ---------------------------------------------------------------------
@@ -1073,7 +1095,7 @@ TEST(CornerPlayGeometry, BestCornerSpotIsTheFullScansChoice) {
           want = q;
         }
       }
-    const V2 got = best_corner_spot(w.s, sp, nominal, current);
+    const V2 got = best_corner_spot(w.s, sp, nominal, current, w.p.set_play.corner_spot_drift_cost);
     EXPECT_EQ(got, want) << "case " << k << ": " << got.transpose() << " vs " << want.transpose();
     moved += got != current ? 1 : 0;
   }
