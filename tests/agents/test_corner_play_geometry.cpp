@@ -319,6 +319,7 @@ TEST(CornerPlayGeometry, BestCornerSpotLeavesABlockedLane) {
 
 TEST(CornerPlayGeometry, BestCornerSpotStaysInItsRegionAndIsStable) {
   test::Noise n(104);
+  int dearer_nearer = 0;
   for (int k = 0; k < 1000; ++k) {
     World w;
     const SetPiece sp = our_corner(k % 2 ? 1.0 : -1.0);
@@ -347,29 +348,16 @@ TEST(CornerPlayGeometry, BestCornerSpotStaysInItsRegionAndIsStable) {
     }
     // No wandering: from the chosen spot, the same scene keeps it.
     EXPECT_EQ(best_corner_spot(w.s, sp, nominal, got, w.p.set_play.corner_spot_drift_cost), got) << k;
-  }
-}
-
-// A dearer drift (a pusher's, agents.set_play.corner_push_drift_cost) never ends farther off the
-// nominal spot: maximising min(margin, clearance) - cost x drift, the best drift cannot grow
-// with the cost (if the dearer search chose a farther spot, the cheaper one would prefer it
-// too, and the other way round: both would be ties). Over many random defences, from the
-// nominal spot.
-TEST(CornerPlayGeometry, ADearerDriftNeverChoosesAFartherSpot) {
-  test::Noise n(818);
-  int nearer = 0;
-  for (int k = 0; k < 300; ++k) {
-    World w;
-    const SetPiece sp = our_corner(k % 2 ? 1.0 : -1.0);
-    const int m = 1 + k % 5;
-    for (int i = 0; i < m; ++i) w.opponent(n.uniform(-6.5, 6.5), n.uniform(4.0, 10.7));
-    const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
+    // A dearer drift (a pusher's, agents.set_play.corner_push_drift_cost) never ends farther off
+    // the nominal spot: maximising min(margin, clearance) - cost x drift, the best drift cannot
+    // grow with the cost (if the dearer search chose a farther spot, the cheaper one would
+    // prefer it too, and the other way round: both would be ties).
     const V2 cheap = best_corner_spot(w.s, sp, nominal, nominal, 0.2);
     const V2 dear = best_corner_spot(w.s, sp, nominal, nominal, 0.5);
     EXPECT_LE((dear - nominal).norm(), (cheap - nominal).norm() + 1e-9) << k;
-    nearer += (dear - nominal).norm() < (cheap - nominal).norm() - 1e-9;
+    dearer_nearer += (dear - nominal).norm() < (cheap - nominal).norm() - 1e-9;
   }
-  EXPECT_GT(nearer, 10);  // the cost does change the choice in some defences
+  EXPECT_GT(dearer_nearer, 10);  // the cost does change the choice in some defences
 }
 
 // ---- set_piece_mark_spot ---------------------------------------------------------------------
