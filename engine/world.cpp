@@ -40,11 +40,11 @@ constexpr double kSeparation = 1e-4;
 // this margin the quick test never rejects what the exact test would accept.
 constexpr double kQuickRejectMargin = 1e-6;
 
-// The housing's circumradius: no vertex is farther from the robot centre.
 // Rounding allowance (m) of robot_clearance's nearest-first cut: Box2D measures in float
 // (~1e-6 m over the field), far below this, so a robot cut off could never have a smaller gap.
 constexpr double kClearanceRejectMargin = 1e-3;
 
+// The housing's circumradius: no vertex is farther from the robot centre.
 double housing_circumradius() {
   double r2 = 0.0;
   for (const Vec2& v : kHousingOutline) r2 = std::max(r2, dot(v, v));
@@ -770,13 +770,9 @@ struct World::Impl {
   }
 
   std::optional<Observation> observe(int i) {
-    RobotSlot& r = robots[i];
-    std::optional<Observation> out;
-    while (!r.frames.empty() && r.frames.front().t_capture + p.sensors.latency <= state.t + 1e-9) {
-      out = std::move(r.frames.front());
-      r.frames.pop_front();
-    }
-    return out;
+    Observation o;
+    if (!observe(i, o)) return std::nullopt;
+    return o;
   }
 
   bool observe(int i, Observation& out) {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <string_view>
 #include <thread>
 
 namespace mslsim::tools {
@@ -23,20 +24,19 @@ std::string shortest(double x) {
   return std::string(buf, r.ptr);
 }
 
-// A finite number spelled out completely, or nothing.
-std::optional<double> number_in(const std::string& text) {
+// A number that is the whole of `s` (NaN and infinity included), or nothing.
+std::optional<double> whole_number(std::string_view s) {
   double v = 0.0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, v);
-  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) return std::nullopt;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
   return v;
 }
 
 CLI::Validator bounded(std::function<bool(double)> ok, std::string expectation, std::string name) {
   return CLI::Validator(
       [ok = std::move(ok), expectation](std::string& text) -> std::string {
-        const std::optional<double> v = number_in(text);
-        if (!v) return "must be a finite number, got '" + text + "'";
+        const std::optional<double> v = whole_number(text);
+        if (!v || !std::isfinite(*v)) return "must be a finite number, got '" + text + "'";
         if (!ok(*v)) return "must be " + expectation + ", got " + text;
         return {};
       },
@@ -120,12 +120,10 @@ double parse_one(std::string_view part, const std::string& flag, const std::stri
   std::string s(part);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.erase(s.begin());
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
-    throw InputError(flag + " '" + text + "': '" + s + "' is not a number");
-  if (!std::isfinite(v)) throw InputError(flag + " '" + text + "': NaN and infinity are not allowed");
-  return v;
+  const std::optional<double> v = whole_number(s);
+  if (!v) throw InputError(flag + " '" + text + "': '" + s + "' is not a number");
+  if (!std::isfinite(*v)) throw InputError(flag + " '" + text + "': NaN and infinity are not allowed");
+  return *v;
 }
 }  // namespace
 
