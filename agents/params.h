@@ -256,6 +256,7 @@ struct SetPlayParams {
   double corner_spot_grid = 0.0;      // m: the step of its search grid (at most 20 steps each way)
   double corner_spot_drift_cost = 0.0;  // m of lane margin a metre of drift off the nominal spot costs
   double corner_push_drift_cost = 0.0;  // the same for a corner play that may push (push, auto)
+  bool corner_push_forecast = true;     // auto: the push's spot only while the push would rank there
   double corner_spot_keep_bonus = 0.0;  // m of lane margin the current spot is ahead (no wandering)
   double defender_reaction = 0.0;     // s an opponent needs before it moves for a pass
   double retouch_lock = 0.0;      // s the taker stays off the ball after its kick (double touch)

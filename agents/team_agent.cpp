@@ -148,6 +148,7 @@ struct TeamAgent::Impl {
   bool taker_eval_valid = false;
   Scene role_view;                  // scratch: the coordinator's view with the ball made valid
   bool corner_spot_set = false;
+  bool corner_spot_for_push = true;  // auto: the receiver stands where the push would rank
   bool evaluate_now = false;
   std::array<bool, kRobotsPerTeam> had_ball{};
   std::array<V2, kRobotsPerTeam> catch_pos{};  // the ball (at the mouth) where it was caught
@@ -249,6 +250,7 @@ struct TeamAgent::Impl {
         taker_kicked = false;
         kick_pending = false;
         corner_spot_set = false;
+        corner_spot_for_push = true;
         taker_eval_valid = false;
         plan = {};
         corner_play = false;
@@ -343,9 +345,25 @@ struct TeamAgent::Impl {
         if (!corner_spot_set) corner_spot_now = set_pose[i].pos;
         // ... until START: then it holds still for the pass (a moving pusher cannot push). A
         // spot once chosen is kept while its lanes stay open (the defence reacts to every move).
-        if (!corner_spot_set || (evaluate_now && phase == Phase::Positioning &&
-                                 corner_lane_margin(scene[i], set_piece, corner_spot_now) < 0.5 * p.set_play.corner_lane_clearance))
-        {
+        const bool judge = !corner_spot_set || (evaluate_now && phase == Phase::Positioning);
+        const bool lanes_closed =
+            !corner_spot_set || corner_lane_margin(scene[i], set_piece, corner_spot_now) < 0.5 * p.set_play.corner_lane_clearance;
+        if (judge && corner_strategy == CornerStrategy::Auto && p.set_play.corner_push_forecast) {
+          // A corner play that may pass or push stands at the push's spot if the push would rank
+          // there, else at the pass's (the push's spot is a poor receiver's spot: in 1000 paired
+          // corners, seed 1, the receptions from it scored 51 where the pass's spot scored 74).
+          const V2 push_spot = corner_spot_for_push && !lanes_closed
+                                   ? corner_spot_now
+                                   : best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now,
+                                                      p.set_play.corner_push_drift_cost);
+          const bool was_for_push = corner_spot_for_push;
+          corner_spot_for_push = push_would_rank(i, push_spot);
+          if (corner_spot_for_push)
+            corner_spot_now = push_spot;
+          else if (was_for_push || lanes_closed)
+            corner_spot_now = best_corner_spot(scene[i], set_piece, set_pose[i].pos, corner_spot_now,
+                                               p.set_play.corner_spot_drift_cost);
+        } else if (judge && lanes_closed) {
           // A push scores from near the goal; only a corner play that must pass (handle) needs
           // the free lane enough to drift far for it.
           const double drift_cost = corner_strategy == CornerStrategy::Handle ? p.set_play.corner_spot_drift_cost
@@ -691,7 +709,7 @@ struct TeamAgent::Impl {
   bool plan_pusher_preorient(int id, MotionGoal& goal) {
     if (!(set_piece.ours && set_piece.kind == RefboxCommandKind::Corner)) return false;
     if (roles.roles()[id - 1] != Role::AttackerAssist) return false;
-    if (corner_strategy == CornerStrategy::Handle) return false;
+    if (corner_strategy == CornerStrategy::Handle || (corner_strategy == CornerStrategy::Auto && !corner_spot_for_push)) return false;
     const Scene& s = scene[id - 1];
     PushTask task;
     task.spot = goal.target;
@@ -705,6 +723,19 @@ struct TeamAgent::Impl {
     if (corner_strategy == CornerStrategy::Push) goal.target = st.goal.target;
     goal.heading = st.goal.heading;
     return true;
+  }
+
+  // Would the taker's push to robot i rank (no hard condition fails, §3.3.1.1) with i standing
+  // still at `spot`? The corner receiver's forecast while positioning.
+  bool push_would_rank(int i, const V2& spot) const {
+    if (taker == 0) return true;
+    RobotTrack at;
+    at.id = i + 1;
+    at.valid = true;
+    at.pos = spot;
+    at.theta = scene[i].self.theta;
+    const Scene& view = active[taker - 1] ? scene[taker - 1] : scene[i];  // the taker decides
+    return plan_push(view, live_ball, taker, at, false).found;
   }
 
   // Where the line to the target of a push to `m` starts: the pusher's fixed spot (its corner

@@ -150,6 +150,7 @@ agents::AgentParams agent_params(const Config& c) {
   p.set_play.corner_spot_drift_cost = c.number("agents.set_play.corner_spot_drift_cost");
   p.set_play.corner_push_drift_cost = c.number("agents.set_play.corner_push_drift_cost");
   p.set_play.corner_spot_keep_bonus = c.number("agents.set_play.corner_spot_keep_bonus");
+  p.set_play.corner_push_forecast = c.flag("agents.set_play.corner_push_forecast");
   p.set_play.defender_reaction = c.number("agents.set_play.defender_reaction");
   p.set_play.retouch_lock = c.number("agents.set_play.retouch_lock");
   p.mufield.goal_weight = c.number("agents.mufield.goal_weight");

@@ -3,6 +3,7 @@
 // with the episode records, bad input named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -133,6 +134,25 @@ TEST(CornerBatch, StatisticsAgreeWithTheEpisodeRecords) {
   ASSERT_EQ(r["paired"].size(), 3u);
   for (const auto& p : r["paired"])
     EXPECT_EQ(p["both"].get<int>() + p["a_only"].get<int>() + p["b_only"].get<int>() + p["neither"].get<int>(), 8);
+}
+
+// Issue 6: both forced strategies are real (each scores in some corners and fails in others),
+// and the selector, choosing between them corner by corner, scores at least as often as the
+// better of the two on the same paired corners.
+TEST(CornerBatch, BothForcedStrategiesAreRealAndAutoDoesAtLeastAsWell) {
+  CornerRequest r;
+  r.config = Config::defaults();
+  r.seed = 1;
+  r.episodes = 300;
+  r.threads = 0;
+  const nlohmann::json result = run_corners(r);
+  const auto goals = [&](const char* s) { return result["strategies"][s]["goals"].get<int>(); };
+  for (const char* forced : {"push", "handle"}) {
+    EXPECT_GT(goals(forced), 0) << forced;
+    EXPECT_LT(goals(forced), r.episodes) << forced;
+  }
+  EXPECT_GE(goals("auto"), std::max(goals("push"), goals("handle")))
+      << "push " << goals("push") << ", handle " << goals("handle") << ", auto " << goals("auto");
 }
 
 TEST(CornerBatch, PairedEpisodesShareTheirSituation) {
