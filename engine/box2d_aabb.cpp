@@ -9,6 +9,8 @@
 #include <emmintrin.h>
 #endif
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <box2d/b2_body.h>
@@ -41,19 +43,80 @@ bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& di
   return limit.Contains(tree);
 }
 
+BoxSlack keep_slack(const b2AABB& tree, const b2AABB& ref_box, PolygonReach reach, float radius) {
+  // Float rounding: a box bound is a few roundings (2^-24 relative each) of numbers no larger
+  // than `size` (while the tree's box holds the boxes: Box2D's rotations are sin / cos, so
+  // |p| <= |bound| + the reach), and the tree's test, the slack and the shifts round a few times
+  // more: 1e-5 relative is some ten times all of it.
+  const float size = std::max(std::max(std::abs(tree.lowerBound.x), std::abs(tree.lowerBound.y)),
+                              std::max(std::abs(tree.upperBound.x), std::abs(tree.upperBound.y))) +
+                     2.0f * (reach.x + reach.y) + std::abs(radius);
+  const float margin = 1e-5f * (1.0f + size);
+  // Each bound moved by at most d (and the margin): the tree's box still holds the swept box
+  // while d <= the room to its edge, and is not too large while d <= its excess over the
+  // nearest fattened bound less the five extensions (the predicted-motion stretch only enlarges
+  // the fattened box, so leaving it out is safe; the float sum 0.5 is below the extensions' real
+  // 0.5000000075, on the safe side too).
+  const float five = b2_aabbExtension + 4.0f * b2_aabbExtension;
+  const auto axis = [&](float lo, float hi, float t_lo, float t_hi) {
+    const float room = std::min(lo - t_lo, t_hi - hi);
+    const float excess = std::min(t_lo - lo, hi - t_hi) + five - margin;
+    return std::min(room, excess) - 2.0f * margin;
+  };
+  BoxSlack slack;
+  slack.x = axis(ref_box.lowerBound.x, ref_box.upperBound.x, tree.lowerBound.x, tree.upperBound.x);
+  slack.y = axis(ref_box.lowerBound.y, ref_box.upperBound.y, tree.lowerBound.y, tree.upperBound.y);
+  return slack;
+}
+
+b2Vec2 box_shift(const b2Transform& ref, const b2Transform& xf, PolygonReach reach) {
+  const float dc = std::abs(xf.q.c - ref.q.c), ds = std::abs(xf.q.s - ref.q.s);
+  return {dc * reach.x + ds * reach.y + std::abs(xf.p.x - ref.p.x), ds * reach.x + dc * reach.y + std::abs(xf.p.y - ref.p.y)};
+}
+
+bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref, PolygonReach reach,
+                 float radius, const b2Transform& xf1, const b2Transform& xf2) {
+  const BoxSlack slack = keep_slack(tree, ref_box, reach, radius);
+  const b2Vec2 d1 = box_shift(ref, xf1, reach), d2 = box_shift(ref, xf2, reach);
+  return d1.x <= slack.x && d1.y <= slack.y && d2.x <= slack.x && d2.y <= slack.y;
+}
+
 }  // namespace mslsim::engine
 
 namespace {
 
 // The same 16 bytes: the same floats, signed zeros and all (a box is a function of them).
 bool same_bits(const b2Transform& a, const b2Transform& b) { return std::memcmp(&a, &b, sizeof(b2Transform)) == 0; }
+bool same_bits(const b2AABB& a, const b2AABB& b) { return std::memcmp(&a, &b, sizeof(b2AABB)) == 0; }
 
-// The memo's slot of fixture f (claimed on its first synchronisation), or -1 when it is full.
-int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f) {
+// surely_kept for a memo's fixture k, the slack found again only when the tree's box has changed.
+bool memo_surely_kept(mslsim::engine::FixtureBoxMemo& memo, int k, const b2AABB& tree, float radius,
+                      const b2Transform& xf1, const b2Transform& xf2) {
+  if (!memo.slack_valid[k] || !same_bits(memo.tree[k], tree)) {
+    memo.tree[k] = tree;
+    memo.slack[k] = mslsim::engine::keep_slack(tree, memo.box[k], memo.reach[k], radius);
+    memo.slack_valid[k] = true;
+  }
+  const mslsim::engine::BoxSlack slack = memo.slack[k];
+  const b2Vec2 d1 = mslsim::engine::box_shift(memo.xf[k], xf1, memo.reach[k]);
+  if (!(d1.x <= slack.x && d1.y <= slack.y)) return false;
+  const b2Vec2 d2 = mslsim::engine::box_shift(memo.xf[k], xf2, memo.reach[k]);
+  return d2.x <= slack.x && d2.y <= slack.y;
+}
+
+// The memo's slot of fixture f (claimed on its first synchronisation, with its polygon's
+// reach), or -1 when it is full.
+int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f, const b2PolygonShape& polygon) {
   for (int k = 0; k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k) {
     if (memo.fixture[k] == f) return k;
     if (memo.fixture[k] == nullptr) {
       memo.fixture[k] = f;
+      mslsim::engine::PolygonReach reach;
+      for (int32 i = 0; i < polygon.m_count; ++i) {
+        reach.x = std::max(reach.x, std::abs(polygon.m_vertices[i].x));
+        reach.y = std::max(reach.y, std::abs(polygon.m_vertices[i].y));
+      }
+      memo.reach[k] = reach;
       return k;
     }
   }
@@ -95,7 +158,9 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
   // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
   // box leaves its fattened one (broad_phase_keeps, the tree's own first test): otherwise the
   // library's MoveProxy returns at once and changes nothing, so it is not called. A polygon's
-  // boxes come from the override above directly (no virtual call).
+  // boxes come from the override above directly (no virtual call). With a memo, a proxy the
+  // tree surely keeps (its boxes bounded from the memo's, surely_kept) needs no box at all: its
+  // proxy.aabb stays as it was (only GetAABB reads it) and the memo keeps the box it bounds from.
   const b2PolygonShape* polygon =
       m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
   auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
@@ -104,7 +169,10 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
     b2FixtureProxy& proxy = m_proxies[i];
     b2AABB at1, at2;
     if (polygon != nullptr) {
-      const int k = memo != nullptr && m_proxyCount == 1 ? memo_slot(*memo, this) : -1;
+      const int k = memo != nullptr && m_proxyCount == 1 ? memo_slot(*memo, this, *polygon) : -1;
+      if (k >= 0 && memo->valid[k] &&
+          memo_surely_kept(*memo, k, broadPhase->GetFatAABB(proxy.proxyId), polygon->m_radius, xf1, xf2))
+        continue;
       if (k >= 0 && memo->valid[k] && same_bits(memo->xf[k], xf1)) {
         at1 = memo->box[k];
       } else {
@@ -119,6 +187,7 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
         memo->xf[k] = xf2;
         memo->box[k] = at2;
         memo->valid[k] = true;
+        memo->slack_valid[k] = false;  // a new box: its slack is found when next asked
       }
     } else {
       m_shape->ComputeAABB(&at1, xf1, proxy.childIndex);

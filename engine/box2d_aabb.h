@@ -13,6 +13,10 @@
 // A body may keep its polygon fixtures' last boxes in a FixtureBoxMemo (its user data points to
 // one; World's robots do): a step's start transform is the last step's end transform, bit for
 // bit, so the start box is the one computed then (the same function of the same floats).
+// With a memo, a step whose boxes surely stay inside the tree's fat box (surely_kept: a bound of
+// how far the memo's box can have moved since) computes no box at all: the tree would keep the
+// proxy, so nothing the simulation uses changes. Only b2Fixture::GetAABB then reads the box of
+// the last tree test (stale, as Box2D's manual says it may be).
 #pragma once
 
 #include <cstdint>
@@ -29,8 +33,36 @@ namespace mslsim::engine {
 // (grown by b2_aabbExtension, stretched by b2_aabbMultiplier x displacement ahead).
 bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& displacement);
 
-// The boxes of a body's (up to two) polygon fixtures at the transform each was last synchronised
-// to. b2Fixture::Synchronize reuses one when the transform asked for has the very same bits.
+// A polygon's reach in its own frame: the largest |x| and |y| of its vertices.
+struct PolygonReach {
+  float x = 0.0f;
+  float y = 0.0f;
+};
+
+// How far each bound of a polygon's box at some transform (`ref_box`) may move, per axis, with
+// the tree's fat box `tree` still holding the swept box and no more than the four extensions too
+// large (broad_phase_keeps), less a float-rounding margin; negative when it may not move at all.
+struct BoxSlack {
+  float x = -1.0f;
+  float y = -1.0f;
+};
+BoxSlack keep_slack(const b2AABB& tree, const b2AABB& ref_box, PolygonReach reach, float radius);
+
+// How far a bound of a polygon's box can move from transform `ref` to `xf`, per axis: a vertex
+// moves at most |dc| |vx| + |ds| |vy| + |dpx| in x (and |ds| |vx| + |dc| |vy| + |dpy| in y).
+b2Vec2 box_shift(const b2Transform& ref, const b2Transform& xf, PolygonReach reach);
+
+// True only if the tree keeps the proxy of a polygon whose box at `ref` is `ref_box` after it
+// moved to the swept box of its boxes at xf1 and xf2 (both shifts within the slack). False
+// says nothing: the exact test must decide.
+bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref, PolygonReach reach,
+                 float radius, const b2Transform& xf1, const b2Transform& xf2);
+
+// The boxes of a body's (up to two) polygon fixtures, each at the transform it was last computed
+// for (and the polygon's reach, taken when the fixture claims its slot: a fixture's shape does
+// not change). b2Fixture::Synchronize reuses a box when the transform asked for has the very
+// same bits, and bounds the boxes from it as surely_kept does, with the slack kept for the
+// tree box it was found for (the tree's box changes only when the proxy moves).
 struct FixtureBoxMemo {
   static constexpr std::uint64_t kMagic = 0x6D736C73696D4242ULL;  // checked before use
   static constexpr int kFixtures = 2;
@@ -38,7 +70,11 @@ struct FixtureBoxMemo {
   const b2Fixture* fixture[kFixtures] = {nullptr, nullptr};
   b2Transform xf[kFixtures];
   b2AABB box[kFixtures];
+  PolygonReach reach[kFixtures];
   bool valid[kFixtures] = {false, false};
+  b2AABB tree[kFixtures];  // the tree's fat box the slack was found for
+  BoxSlack slack[kFixtures];
+  bool slack_valid[kFixtures] = {false, false};
 };
 
 // Referenced by World and the Box2D baseline so that the override's object file is linked.

@@ -2,14 +2,18 @@
 // for bit: Box2D 2.4's definition, stated directly, over random polygons and transforms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <vector>
 
 #include <box2d/b2_body.h>
+#include <box2d/b2_broad_phase.h>
 #include <box2d/b2_collision.h>
+#include <box2d/b2_contact_manager.h>
 #include <box2d/b2_dynamic_tree.h>
 #include <box2d/b2_math.h>
 #include <box2d/b2_fixture.h>
@@ -113,9 +117,100 @@ TEST(Box2dAabb, BroadPhaseKeepsExactlyWhenTheTreeDoesNotMove) {
   EXPECT_GT(moved, 500);
 }
 
+// surely_kept is never wrong: over random polygons, fat boxes (some stretched by a fast move)
+// and transforms near the memo's, whenever it holds the library's b2DynamicTree::MoveProxy,
+// given the exact swept box and displacement, leaves the proxy where it is; and it holds often.
+TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f), angle(-7.0f, 7.0f);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const auto box_at = [](const b2PolygonShape& s, const b2Transform& xf) {
+    b2AABB b;
+    s.ComputeAABB(&b, xf, 0);
+    return b;
+  };
+  const auto near = [&](const b2Transform& from, float reach) {
+    b2Transform xf;
+    xf.Set(from.p + reach * b2Vec2(unit(rng), unit(rng)), from.q.GetAngle() + 2.0f * reach * unit(rng));
+    return xf;
+  };
+  int sure = 0, kept = 0, huge = 0;
+  for (int k = 0; k < 20000; ++k) {
+    b2PolygonShape shape;
+    b2Vec2 v[b2_maxPolygonVertices];
+    const int n = 3 + k % (b2_maxPolygonVertices - 2);
+    for (int i = 0; i < n; ++i) {
+      const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
+      const float r = 0.05f + std::abs(coord(rng));
+      v[i].Set(0.1f * coord(rng) + r * std::cos(a), r * std::sin(a));
+    }
+    shape.Set(v, n);
+    if (k % 13 == 0) shape.m_radius = 0.0f;
+    PolygonReach reach;
+    for (int i = 0; i < shape.m_count; ++i) {
+      reach.x = std::max(reach.x, std::abs(shape.m_vertices[i].x));
+      reach.y = std::max(reach.y, std::abs(shape.m_vertices[i].y));
+    }
+    // The tree's box: made at xf0, now and then moved on with a (fast) predicted motion.
+    b2Transform xf0;
+    xf0.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)), k % 11 == 0 ? 0.0f : angle(rng));
+    b2DynamicTree tree;
+    const int32 id = tree.CreateProxy(box_at(shape, xf0), nullptr);
+    if (k % 3 == 0) {
+      const b2Transform xm = near(xf0, 0.3f);
+      const b2Vec2 d = (k % 2 == 0 ? 0.5f : 0.02f) * b2Vec2(unit(rng), unit(rng));
+      tree.MoveProxy(id, box_at(shape, xm), d);
+      xf0 = xm;
+    }
+    // The memo's transform and box, and this step's two transforms, near the tree's: at scales
+    // from far inside the fat box to well beyond it.
+    const float scale = k % 4 == 0 ? 0.003f : k % 4 == 1 ? 0.03f : k % 4 == 2 ? 0.08f : 0.3f;
+    const b2Transform ref = k % 5 == 0 ? xf0 : near(xf0, scale);
+    const b2Transform xf1 = k % 6 == 0 ? ref : near(ref, scale);
+    const b2Transform xf2 = k % 8 == 0 ? xf1 : near(xf1, scale);
+    const b2AABB fat = tree.GetFatAABB(id);
+    const bool surely = surely_kept(fat, box_at(shape, ref), ref, reach, shape.m_radius, xf1, xf2);
+    const b2AABB at1 = box_at(shape, xf1), at2 = box_at(shape, xf2);
+    b2AABB swept;
+    swept.Combine(at1, at2);
+    const b2Vec2 displacement = at2.GetCenter() - at1.GetCenter();
+    const bool library_keeps = !tree.MoveProxy(id, swept, displacement);
+    if (surely) {
+      ASSERT_TRUE(library_keeps) << k;
+    }
+    sure += surely ? 1 : 0;
+    kept += library_keeps ? 1 : 0;
+    huge += !library_keeps && fat.Contains(swept) ? 1 : 0;  // moved only because too large
+  }
+  EXPECT_GT(huge, 100);
+  EXPECT_GT(kept, 8000);
+  EXPECT_GT(sure, kept / 2);
+}
+
+// The tree's fat box of every fixture proxy in a world (what its collisions are found from).
+std::map<const b2Fixture*, b2AABB> fat_boxes(const b2World& world) {
+  struct Collect {
+    const b2BroadPhase* broad_phase;
+    std::map<const b2Fixture*, b2AABB> boxes;
+    bool QueryCallback(int32 proxy_id) {
+      const auto* proxy = static_cast<const b2FixtureProxy*>(broad_phase->GetUserData(proxy_id));
+      boxes[proxy->fixture] = broad_phase->GetFatAABB(proxy_id);
+      return true;
+    }
+  };
+  const b2BroadPhase& broad_phase = world.GetContactManager().m_broadPhase;
+  Collect all{&broad_phase, {}};
+  b2AABB everywhere;
+  everywhere.lowerBound.Set(-1e6f, -1e6f);
+  everywhere.upperBound.Set(1e6f, 1e6f);
+  broad_phase.Query(&all, everywhere);
+  return all.boxes;
+}
+
 // Two worlds stepped alike, one whose bodies keep their boxes in a FixtureBoxMemo and one whose
-// do not: every fixture's broad-phase box and every body's transform stay bit-equal, through
-// pushes, collisions and teleports (SetTransform).
+// do not: every fixture's broad-phase (fat) box, every contact and every body's transform stay
+// bit-equal, through pushes, collisions and teleports (SetTransform). The memo's fixtures skip
+// most box computations (their GetAABB is then the last tree test's, which nothing reads).
 TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
   struct Twin {
     b2World world{b2Vec2(0.0f, 0.0f)};
@@ -146,7 +241,16 @@ TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
   }
   std::mt19937_64 rng(20261219);
   std::uniform_real_distribution<float> speed(-3.0f, 3.0f), spin(-4.0f, 4.0f), place(-4.0f, 4.0f);
-  int reused = 0;
+  int reused = 0, skipped = 0;
+  // Fixtures whose GetAABB differs from the twin's: the memo skipped computing their boxes.
+  const auto stale_boxes = [](const std::vector<b2Body*>& a, const std::vector<b2Body*>& b) {
+    int n = 0;
+    for (std::size_t j = 0; j < a.size(); ++j)
+      for (const b2Fixture *fa = a[j]->GetFixtureList(), *fb = b[j]->GetFixtureList(); fa && fb;
+           fa = fa->GetNext(), fb = fb->GetNext())
+        n += bits(fa->GetAABB(0).upperBound.x) != bits(fb->GetAABB(0).upperBound.x) ? 1 : 0;
+    return n;
+  };
   for (int k = 0; k < 2000; ++k) {
     const std::size_t i = static_cast<std::size_t>(k % 6);
     const b2Vec2 v(speed(rng), speed(rng));
@@ -164,18 +268,26 @@ TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
       const b2Transform& b = without.bodies[j]->GetTransform();
       ASSERT_EQ(bits(a.p.x), bits(b.p.x)) << k;
       ASSERT_EQ(bits(a.q.s), bits(b.q.s)) << k;
+      ASSERT_EQ(bits(a.p.y), bits(b.p.y)) << k;
+      ASSERT_EQ(bits(a.q.c), bits(b.q.c)) << k;
       const b2Fixture* fa = with.bodies[j]->GetFixtureList();
       const b2Fixture* fb = without.bodies[j]->GetFixtureList();
+      const auto boxes_a = fat_boxes(with.world), boxes_b = fat_boxes(without.world);
       for (; fa != nullptr && fb != nullptr; fa = fa->GetNext(), fb = fb->GetNext()) {
-        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.x), bits(fb->GetAABB(0).lowerBound.x)) << k;
-        ASSERT_EQ(bits(fa->GetAABB(0).lowerBound.y), bits(fb->GetAABB(0).lowerBound.y)) << k;
-        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.x), bits(fb->GetAABB(0).upperBound.x)) << k;
-        ASSERT_EQ(bits(fa->GetAABB(0).upperBound.y), bits(fb->GetAABB(0).upperBound.y)) << k;
+        const b2AABB& ba = boxes_a.at(fa);
+        const b2AABB& bb = boxes_b.at(fb);
+        ASSERT_EQ(bits(ba.lowerBound.x), bits(bb.lowerBound.x)) << k;
+        ASSERT_EQ(bits(ba.lowerBound.y), bits(bb.lowerBound.y)) << k;
+        ASSERT_EQ(bits(ba.upperBound.x), bits(bb.upperBound.x)) << k;
+        ASSERT_EQ(bits(ba.upperBound.y), bits(bb.upperBound.y)) << k;
       }
     }
+    ASSERT_EQ(with.world.GetContactCount(), without.world.GetContactCount()) << k;
+    skipped += stale_boxes(with.bodies, without.bodies);
   }
   for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] ? 1 : 0;
   EXPECT_EQ(reused, 6);  // every body's two fixtures used their memo
+  EXPECT_GT(skipped, 2000);  // and often computed no box at all
 }
 
 }  // namespace
