@@ -18,6 +18,7 @@
 #include <box2d/b2_collision.h>
 #include <box2d/b2_fixture.h>
 #include <box2d/b2_polygon_shape.h>
+#include <box2d/b2_world.h>
 
 namespace mslsim::engine {
 
@@ -89,19 +90,15 @@ namespace {
 bool same_bits(const b2Transform& a, const b2Transform& b) { return std::memcmp(&a, &b, sizeof(b2Transform)) == 0; }
 bool same_bits(const b2AABB& a, const b2AABB& b) { return std::memcmp(&a, &b, sizeof(b2AABB)) == 0; }
 
-// surely_kept for a memo's fixture k, the slack found again only when the tree's box has changed.
-bool memo_surely_kept(mslsim::engine::FixtureBoxMemo& memo, int k, const b2AABB& tree, float radius,
-                      const b2Transform& xf1, const b2Transform& xf2) {
+// The slack of a memo's fixture k in the tree's box `tree` (found again only when that box has
+// changed: it moves only with its proxy).
+mslsim::engine::BoxSlack memo_slack(mslsim::engine::FixtureBoxMemo& memo, int k, const b2AABB& tree, float radius) {
   if (!memo.slack_valid[k] || !same_bits(memo.tree[k], tree)) {
     memo.tree[k] = tree;
     memo.slack[k] = mslsim::engine::keep_slack(tree, memo.box[k], memo.reach[k], radius);
     memo.slack_valid[k] = true;
   }
-  const mslsim::engine::BoxSlack slack = memo.slack[k];
-  const b2Vec2 d1 = mslsim::engine::box_shift(memo.xf[k], xf1, memo.reach[k]);
-  if (!(d1.x <= slack.x && d1.y <= slack.y)) return false;
-  const b2Vec2 d2 = mslsim::engine::box_shift(memo.xf[k], xf2, memo.reach[k]);
-  return d2.x <= slack.x && d2.y <= slack.y;
+  return memo.slack[k];
 }
 
 // The memo's slot of fixture f (claimed on its first synchronisation, with its polygon's
@@ -158,9 +155,9 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
   // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
   // box leaves its fattened one (broad_phase_keeps, the tree's own first test): otherwise the
   // library's MoveProxy returns at once and changes nothing, so it is not called. A polygon's
-  // boxes come from the override above directly (no virtual call). With a memo, a proxy the
-  // tree surely keeps (its boxes bounded from the memo's, surely_kept) needs no box at all: its
-  // proxy.aabb stays as it was (only GetAABB reads it) and the memo keeps the box it bounds from.
+  // boxes come from the override above directly (no virtual call); a memo's box is reused for
+  // the same transform, and the memo keeps the end box (b2Body::SynchronizeFixtures below
+  // bounds the next steps' boxes from it).
   const b2PolygonShape* polygon =
       m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
   auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
@@ -170,9 +167,6 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
     b2AABB at1, at2;
     if (polygon != nullptr) {
       const int k = memo != nullptr && m_proxyCount == 1 ? memo_slot(*memo, this, *polygon) : -1;
-      if (k >= 0 && memo->valid[k] &&
-          memo_surely_kept(*memo, k, broadPhase->GetFatAABB(proxy.proxyId), polygon->m_radius, xf1, xf2))
-        continue;
       if (k >= 0 && memo->valid[k] && same_bits(memo->xf[k], xf1)) {
         at1 = memo->box[k];
       } else {
@@ -198,4 +192,57 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
     if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb, displacement)) continue;
     broadPhase->MoveProxy(proxy.proxyId, proxy.aabb, displacement);
   }
+}
+
+void b2Body::SynchronizeFixtures() {
+  // Box2D 2.4.1's own (b2_body.cpp), but an awake body with a memo takes its start transform from
+  // the memo when the sweep starts where the last one ended, bit for bit: that transform is the
+  // same function (q.Set(a), c - b2Mul(q, localCenter)) of the same floats.
+  b2BroadPhase* broadPhase = &m_world->m_contactManager.m_broadPhase;
+  if ((m_flags & b2Body::e_awakeFlag) == 0) {
+    for (b2Fixture* f = m_fixtureList; f != nullptr; f = f->m_next) f->Synchronize(broadPhase, m_xf, m_xf);
+    return;
+  }
+  auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_userData.pointer);
+  if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
+  using SweepEnd = mslsim::engine::FixtureBoxMemo::SweepEnd;
+  const SweepEnd start{m_sweep.c0.x, m_sweep.c0.y, m_sweep.a0, m_sweep.localCenter.x, m_sweep.localCenter.y};
+  b2Transform xf1;
+  if (memo != nullptr && memo->end_valid && std::memcmp(&start, &memo->end, sizeof(SweepEnd)) == 0) {
+    xf1 = memo->end_xf;
+  } else {
+    xf1.q.Set(m_sweep.a0);
+    xf1.p = m_sweep.c0 - b2Mul(xf1.q, m_sweep.localCenter);
+  }
+  if (memo != nullptr) {
+    // Every awake call comes right after SynchronizeTransform (b2World::Solve, SolveTOI): m_xf
+    // is the function of the sweep's end as it stands.
+    memo->end = {m_sweep.c.x, m_sweep.c.y, m_sweep.a, m_sweep.localCenter.x, m_sweep.localCenter.y};
+    memo->end_xf = m_xf;
+    memo->end_valid = true;
+    // Both housing halves with boxes at one transform (the memo's fixtures, in the body's order):
+    // when the tree surely keeps both proxies (each box shifts no farther than its slack,
+    // surely_kept), the library's Synchronize calls would change nothing the simulation reads
+    // (only each proxy.aabb, which GetAABB alone reads): none is made.
+    bool kept = memo->valid[0] && memo->valid[1] && std::memcmp(&memo->xf[0], &memo->xf[1], sizeof(b2Transform)) == 0;
+    const b2Fixture* f = m_fixtureList;
+    for (int k = 0; kept && k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k, f = f->m_next)
+      kept = f != nullptr && memo->fixture[k] == f && f->m_proxyCount == 1;
+    if (kept && f == nullptr) {
+      const mslsim::engine::PolygonReach reach{std::max(memo->reach[0].x, memo->reach[1].x),
+                                               std::max(memo->reach[0].y, memo->reach[1].y)};
+      const b2Vec2 d1 = mslsim::engine::box_shift(memo->xf[0], xf1, reach);
+      const b2Vec2 d2 = mslsim::engine::box_shift(memo->xf[0], m_xf, reach);
+      const b2Vec2 d = b2Max(d1, d2);
+      f = m_fixtureList;
+      for (int k = 0; kept && k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k, f = f->m_next) {
+        const mslsim::engine::BoxSlack slack =
+            memo_slack(*memo, k, broadPhase->GetFatAABB(f->m_proxies[0].proxyId), f->m_shape->m_radius);
+        kept = d.x <= slack.x && d.y <= slack.y;
+      }
+      if (kept) return;
+    }
+  }
+  // Otherwise the library's calls (each fixture's exact test; the memo's boxes all at m_xf after).
+  for (b2Fixture* fx = m_fixtureList; fx != nullptr; fx = fx->m_next) fx->Synchronize(broadPhase, xf1, m_xf);
 }

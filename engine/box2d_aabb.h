@@ -13,10 +13,17 @@
 // A body may keep its polygon fixtures' last boxes in a FixtureBoxMemo (its user data points to
 // one; World's robots do): a step's start transform is the last step's end transform, bit for
 // bit, so the start box is the one computed then (the same function of the same floats).
-// With a memo, a step whose boxes surely stay inside the tree's fat box (surely_kept: a bound of
-// how far the memo's box can have moved since) computes no box at all: the tree would keep the
-// proxy, so nothing the simulation uses changes. Only b2Fixture::GetAABB then reads the box of
-// the last tree test (stale, as Box2D's manual says it may be).
+// With a memo, a step whose boxes surely stay inside the tree's fat boxes (surely_kept: a bound
+// of how far the memo's boxes can have moved since) computes no box at all: the tree would keep
+// the proxies, so nothing the simulation uses changes. Only b2Fixture::GetAABB then reads the
+// box of the last tree test (stale, as Box2D's manual says it may be).
+//
+// That test is made per body in b2Body::SynchronizeFixtures, overridden too for a body with a
+// memo (both housing halves at once, their boxes kept at one transform). Its start transform is
+// the library's function of the sweep's start (c0, a0) and local centre, and the last step's
+// end transform was that function of the same three (SynchronizeTransform, just before every
+// awake SynchronizeFixtures): with the same bits it is taken from the memo instead of being
+// computed again (a sincosf and a rotation per robot and step).
 #pragma once
 
 #include <cstdint>
@@ -61,8 +68,8 @@ bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& r
 // The boxes of a body's (up to two) polygon fixtures, each at the transform it was last computed
 // for (and the polygon's reach, taken when the fixture claims its slot: a fixture's shape does
 // not change). b2Fixture::Synchronize reuses a box when the transform asked for has the very
-// same bits, and bounds the boxes from it as surely_kept does, with the slack kept for the
-// tree box it was found for (the tree's box changes only when the proxy moves).
+// same bits; b2Body::SynchronizeFixtures bounds the boxes from them as surely_kept does, with
+// each slack kept for the tree box it was found for (that box changes only when its proxy moves).
 struct FixtureBoxMemo {
   static constexpr std::uint64_t kMagic = 0x6D736C73696D4242ULL;  // checked before use
   static constexpr int kFixtures = 2;
@@ -75,6 +82,13 @@ struct FixtureBoxMemo {
   b2AABB tree[kFixtures];  // the tree's fat box the slack was found for
   BoxSlack slack[kFixtures];
   bool slack_valid[kFixtures] = {false, false};
+  // The body's sweep end at its last synchronisation (centre, angle, local centre) and the
+  // transform Box2D made of them (b2Body::SynchronizeFixtures).
+  struct SweepEnd {
+    float cx, cy, a, lx, ly;
+  } end{};
+  b2Transform end_xf;
+  bool end_valid = false;
 };
 
 // Referenced by World and the Box2D baseline so that the override's object file is linked.

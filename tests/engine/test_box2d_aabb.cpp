@@ -187,6 +187,44 @@ TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
   EXPECT_GT(sure, kept / 2);
 }
 
+// The SynchronizeFixtures override's own start transform (when the memo has none) is the
+// library's: Box2D's SynchronizeTransform leaves each body at q.Set(a), c - b2Mul(q, localCenter)
+// of its sweep, and the same expression here gives those bits, for bodies whose centre of mass
+// is off their origin, over random pushes and spins.
+TEST(Box2dAabb, StartTransformIsTheLibrarysBitForBit) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  std::vector<b2Body*> bodies;
+  for (int i = 0; i < 6; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(-6.0f + 2.1f * static_cast<float>(i), 0.5f * static_cast<float>(i % 3));
+    b2Body* b = world.CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(0.2f, 0.15f, b2Vec2(0.05f * static_cast<float>(i + 1), -0.03f * static_cast<float>(i)), 0.3f);
+    b->CreateFixture(&box, 1.0f);
+    bodies.push_back(b);
+  }
+  std::mt19937_64 rng(20261221);
+  std::uniform_real_distribution<float> speed(-3.0f, 3.0f), spin(-9.0f, 9.0f);
+  for (int k = 0; k < 3000; ++k) {
+    for (b2Body* b : bodies) {
+      b->SetLinearVelocity(b2Vec2(speed(rng), speed(rng)));
+      b->SetAngularVelocity(spin(rng));
+    }
+    world.Step(0.005f, 8, 3);
+    for (const b2Body* b : bodies) {
+      b2Transform mine;
+      mine.q.Set(b->GetAngle());
+      mine.p = b->GetWorldCenter() - b2Mul(mine.q, b->GetLocalCenter());
+      const b2Transform& library = b->GetTransform();
+      ASSERT_EQ(bits(mine.p.x), bits(library.p.x)) << k;
+      ASSERT_EQ(bits(mine.p.y), bits(library.p.y)) << k;
+      ASSERT_EQ(bits(mine.q.s), bits(library.q.s)) << k;
+      ASSERT_EQ(bits(mine.q.c), bits(library.q.c)) << k;
+    }
+  }
+}
+
 // The tree's fat box of every fixture proxy in a world (what its collisions are found from).
 std::map<const b2Fixture*, b2AABB> fat_boxes(const b2World& world) {
   struct Collect {
@@ -285,8 +323,8 @@ TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
     ASSERT_EQ(with.world.GetContactCount(), without.world.GetContactCount()) << k;
     skipped += stale_boxes(with.bodies, without.bodies);
   }
-  for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] ? 1 : 0;
-  EXPECT_EQ(reused, 6);  // every body's two fixtures used their memo
+  for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] && m.end_valid ? 1 : 0;
+  EXPECT_EQ(reused, 6);  // every body's two fixtures and its start transform used their memo
   EXPECT_GT(skipped, 2000);  // and often computed no box at all
 }
 
