@@ -7,6 +7,7 @@
 
 #include "engine/box2d_aabb.h"
 #include "engine/box2d_timer.h"
+#include "engine/box2d_toi.h"
 #include "engine/housing_contact.h"
 
 namespace mslsim::engine {
@@ -24,6 +25,7 @@ struct Box2dBaseline::Impl {
   explicit Impl(const EngineParams& params) : p(params) {
     box2d_timer_override_linked();
     box2d_aabb_override_linked();
+    box2d_toi_override_linked();
     world.SetAllowSleeping(false);
     const FieldGeometry& f = p.field;
     b2BodyDef fdef;
