@@ -25,6 +25,9 @@ inline Vec2 forward_impact_cs(const Vec2& v1, const Vec2& vr, double c, double s
   return {c * v2x + s * v2y, c * v2y - s * v2x};
 }
 
+// to_push_frame(v, phi_s).y() with the rotation given as (cos, sin) of phi_s: the same expression.
+inline double push_frame_y(const Vec2& v, double c, double s) { return c * v.y() + s * v.x(); }
+
 inline double wrap_two_pi(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   double w = std::fmod(a, kTwoPi);

@@ -36,10 +36,13 @@ PushSolution static_solution(const Vec2& v1, const Vec2& v2_direction, double th
   // The incoming ball in the push frame is |v1| (sin theta, -cos theta), at angle theta - pi/2.
   out.phi_s = detail::wrap_two_pi(theta - std::numbers::pi / 2.0 - std::atan2(v1.y(), v1.x()));
   out.vr = Vec2::Zero();
-  out.v2 = forward_impact(v1, out.vr, out.phi_s, ImpactModel::Thesis, coeffs);
+  // One rotation for the impact, the separation and the arrival (forward_impact, to_push_frame
+  // and ball_arrives each took the cosine and sine of phi_s again): the same expressions.
+  const double c = std::cos(out.phi_s), s = std::sin(out.phi_s);
+  out.v2 = detail::forward_impact_cs(v1, out.vr, c, s, ImpactModel::Thesis, coeffs);
   out.direction_error = angle_between(out.v2, v2_direction);
-  out.ball_separates = to_push_frame(out.v2, out.phi_s).y() > 0.0;
-  out.feasible = ball_arrives(v1, out.vr, out.phi_s) && out.ball_separates;
+  out.ball_separates = detail::push_frame_y(out.v2, c, s) > 0.0;
+  out.feasible = detail::push_frame_y(v1, c, s) - detail::push_frame_y(out.vr, c, s) < 0.0 && out.ball_separates;
   if (!out.feasible) out.reason = "the requested direction needs a grazing impact (push angle near pi)";
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "strategy/push_internal.h"
 #include "strategy/strategy.h"
 #include "tests/strategy/random.h"
 
@@ -26,6 +27,30 @@ TEST(ImpactModel, PushFrameFollowsEquations37To312) {
   const Vec2 back = from_push_frame(q, 0.3);
   EXPECT_NEAR(back.x(), 2.0, 1e-14);
   EXPECT_NEAR(back.y(), -1.0, 1e-14);
+}
+
+// The solvers' (cos, sin) forms are the angle forms bit for bit, given the angle's own cosine
+// and sine: forward_impact_cs is forward_impact (both models), push_frame_y is to_push_frame's y
+// and ball_arrives its difference, over random velocities and angles.
+TEST(ImpactModel, CosSinFormsAreTheAngleFormsBitForBit) {
+  test::Rng rng(20261223);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 v1 = rng.vec(-8.0, 8.0), vr = k % 3 == 0 ? Vec2(Vec2::Zero()) : rng.vec(-3.0, 3.0);
+    const double phi = rng.uniform(-7.0, 7.0);
+    const double c = std::cos(phi), s = std::sin(phi);
+    for (const ImpactModel model : {ImpactModel::Thesis, ImpactModel::Rigid}) {
+      const Vec2 a = forward_impact(v1, vr, phi, model, kCoeffs);
+      const Vec2 b = detail::forward_impact_cs(v1, vr, c, s, model, kCoeffs);
+      ASSERT_EQ(a.x(), b.x()) << k;
+      ASSERT_EQ(a.y(), b.y()) << k;
+      ASSERT_EQ(std::signbit(a.x()), std::signbit(b.x())) << k;
+      ASSERT_EQ(std::signbit(a.y()), std::signbit(b.y())) << k;
+    }
+    const double y = to_push_frame(v1, phi).y();
+    ASSERT_EQ(y, detail::push_frame_y(v1, c, s)) << k;
+    ASSERT_EQ(std::signbit(y), std::signbit(detail::push_frame_y(v1, c, s))) << k;
+    ASSERT_EQ(ball_arrives(v1, vr, phi), detail::push_frame_y(v1, c, s) - detail::push_frame_y(vr, c, s) < 0.0) << k;
+  }
 }
 
 TEST(ImpactModel, ThesisModelHandWorked) {
