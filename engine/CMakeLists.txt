@@ -12,6 +12,7 @@ add_library(engine STATIC
   box2d_timer.cpp
   box2d_aabb.cpp
   box2d_toi.cpp
+  box2d_collide.cpp
   box2d_baseline.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC messages ${CMAKE_DL_LIBS} PRIVATE box2d::box2d mslsim_flags)

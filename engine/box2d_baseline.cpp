@@ -6,6 +6,7 @@
 #include <box2d/box2d.h>
 
 #include "engine/box2d_aabb.h"
+#include "engine/box2d_collide.h"
 #include "engine/box2d_timer.h"
 #include "engine/box2d_toi.h"
 #include "engine/housing_contact.h"
@@ -26,6 +27,7 @@ struct Box2dBaseline::Impl {
     box2d_timer_override_linked();
     box2d_aabb_override_linked();
     box2d_toi_override_linked();
+    box2d_collide_override_linked();
     world.SetAllowSleeping(false);
     const FieldGeometry& f = p.field;
     b2BodyDef fdef;

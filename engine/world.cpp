@@ -16,6 +16,7 @@
 
 #include "engine/ball_motion.h"
 #include "engine/box2d_aabb.h"
+#include "engine/box2d_collide.h"
 #include "engine/box2d_timer.h"
 #include "engine/box2d_toi.h"
 #include "engine/drive_limits.h"
@@ -204,6 +205,7 @@ struct World::Impl {
     box2d_timer_override_linked();
     box2d_aabb_override_linked();
     box2d_toi_override_linked();
+    box2d_collide_override_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
     kick_rng = RandomStream(derive_stream_seed(seed, episode, kStreamKicks));

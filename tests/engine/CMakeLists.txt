@@ -16,6 +16,7 @@ mslsim_add_test_suite(NAME engine_tests
     test_box2d_timer.cpp
     test_box2d_aabb.cpp
     test_box2d_toi.cpp
+    test_box2d_collide.cpp
     test_heading_wrap.cpp
     test_robot_clearance.cpp
     ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp

@@ -1,0 +1,30 @@
+// b2CollidePolygons overridden (box2d_collide.cpp), as b2TimeOfImpact is (box2d_toi.h): Box2D
+// calls it every step for each pair of housing halves whose broad-phase boxes overlap (two
+// robots near each other), and nearly always finds them apart: it sets the manifold's point
+// count to 0 and returns as soon as one polygon's faces separate the other by more than their
+// radii (b2FindMaxSeparation over every face of A, then of B: some 2% of a corner batch's
+// instructions). The override measures that separation first along one face only, the face of
+// each polygon that looks most towards the other's centroid (surely_apart); when it already
+// exceeds the radii (and a rounding margin), the library's greatest separation does too, and the
+// override does what the library then does: point count 0, nothing else touched. Otherwise it
+// calls the library's own function.
+#pragma once
+
+#include <box2d/b2_collision.h>
+#include <box2d/b2_polygon_shape.h>
+
+namespace mslsim::engine {
+
+// True only if b2CollidePolygons leaves no manifold point: a face of A (or of B), the one whose
+// outward normal points most towards the other polygon's centroid, has every vertex of the other
+// polygon farther beyond it than the two radii and a rounding margin. False says nothing.
+bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b, const b2Transform& xf_b);
+
+// The library's b2CollidePolygons itself (libbox2d's definition, under the override), for tests.
+void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
+                              const b2PolygonShape* b, const b2Transform& xf_b);
+
+// Referenced by World and the Box2D baseline so that the override's object file is linked.
+int box2d_collide_override_linked();
+
+}  // namespace mslsim::engine

@@ -1,0 +1,71 @@
+// The b2CollidePolygons override (engine/box2d_collide.h) leaves every manifold as the library's:
+// surely_apart holds only when the library's own b2CollidePolygons finds no point, and then the
+// override's manifold is the library's byte for byte (the point count 0, the rest untouched), over
+// random housing-like halves and boxes placed near each other.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <box2d/b2_collision.h>
+#include <box2d/b2_polygon_shape.h>
+
+#include "engine/box2d_collide.h"
+
+namespace mslsim::engine::testing {
+namespace {
+
+b2PolygonShape random_polygon(std::mt19937_64& rng, int k) {
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  b2PolygonShape shape;
+  if (k % 4 == 0) {
+    shape.SetAsBox(0.05f + 0.2f * std::abs(unit(rng)), 0.05f + 0.2f * std::abs(unit(rng)),
+                   b2Vec2(0.1f * unit(rng), 0.1f * unit(rng)), unit(rng));
+    return shape;
+  }
+  b2Vec2 v[b2_maxPolygonVertices];
+  const int n = 3 + k % (b2_maxPolygonVertices - 2);
+  for (int i = 0; i < n; ++i) {
+    // Now and then a half disc (a housing half: the cut face through the origin).
+    const float span = k % 3 == 0 ? 3.1415926f : 6.2831853f;
+    const float a = span * static_cast<float>(i) / static_cast<float>(k % 3 == 0 ? n - 1 : n) + 0.1f * unit(rng);
+    const float r = 0.1f + 0.15f * std::abs(unit(rng));
+    v[i].Set(r * std::cos(a), r * std::sin(a));
+  }
+  shape.Set(v, n);
+  return shape;
+}
+
+TEST(Box2dCollide, SurelyApartOnlyWhenTheLibraryFindsNoPoint) {
+  EXPECT_EQ(box2d_collide_override_linked(), 1);
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), place(-10.0f, 10.0f), gap(0.0f, 0.9f);
+  int sure = 0, apart = 0, touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const b2PolygonShape a = random_polygon(rng, k), b = random_polygon(rng, k / 7 + 3);
+    b2Transform xf_a, xf_b;
+    xf_a.Set(b2Vec2(place(rng), place(rng)), 7.0f * unit(rng));
+    const float dir = 3.1415926f * unit(rng);
+    xf_b.Set(xf_a.p + gap(rng) * b2Vec2(std::cos(dir), std::sin(dir)), 7.0f * unit(rng));
+    // The same garbage in both manifolds: what the library leaves untouched must stay so.
+    b2Manifold library, got;
+    std::memset(static_cast<void*>(&library), 0x5a, sizeof library);
+    std::memset(static_cast<void*>(&got), 0x5a, sizeof got);
+    library_collide_polygons(&library, &a, xf_a, &b, xf_b);
+    b2CollidePolygons(&got, &a, xf_a, &b, xf_b);
+    const bool surely = surely_apart(a, xf_a, b, xf_b);
+    if (surely) {
+      ASSERT_EQ(library.pointCount, 0) << k;
+    }
+    ASSERT_EQ(std::memcmp(&library, &got, sizeof library), 0) << k;
+    sure += surely ? 1 : 0;
+    apart += library.pointCount == 0 ? 1 : 0;
+    touching += library.pointCount > 0 ? 1 : 0;
+  }
+  EXPECT_GT(touching, 2000);
+  EXPECT_GT(sure, apart / 2);
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
