@@ -3,6 +3,9 @@
 //   separationA = b2FindMaxSeparation(A, B) (the greatest, over A's faces, of the least
 //   n_i . (v_j - a_i) over B's vertices); if (separationA > totalRadius) return;
 //   the same with B's faces; if (separationB > totalRadius) return; ... (clipping)
+// and b2CollideEdgeAndPolygon's: manifold->pointCount = 0; the polygon into the edge's frame;
+//   normal1 = the edge's unit right normal; (one-sided edges: return if the centroid is behind);
+//   edge separation = the greater over +-normal1 of the least n . (v_i - v1); if > radius return.
 #include "engine/box2d_collide.h"
 
 #include <dlfcn.h>
@@ -19,23 +22,24 @@ int box2d_collide_override_linked() { return 1; }
 
 namespace {
 
-using CollidePolygons = void (*)(b2Manifold*, const b2PolygonShape*, const b2Transform&, const b2PolygonShape*,
-                                 const b2Transform&);
-
-// The library's definition: the next one after this program's in the dynamic linker's order.
-CollidePolygons library_definition() {
-  static const CollidePolygons f = [] {
-    void* p = dlsym(RTLD_NEXT, "_Z17b2CollidePolygonsP10b2ManifoldPK14b2PolygonShapeRK11b2TransformS3_S6_");
-    if (p == nullptr) {
-      std::fprintf(stderr, "mslsim: libbox2d's b2CollidePolygons not found under the override\n");
-      std::abort();
-    }
-    CollidePolygons g = nullptr;
-    std::memcpy(&g, &p, sizeof g);
-    return g;
-  }();
+// libbox2d's own definition of `name`: the next one after this program's in the dynamic
+// linker's order (the program's is the override).
+template <typename F>
+F library_definition(const char* name) {
+  void* p = dlsym(RTLD_NEXT, name);
+  if (p == nullptr) {
+    std::fprintf(stderr, "mslsim: libbox2d's %s not found under the override\n", name);
+    std::abort();
+  }
+  F f = nullptr;
+  std::memcpy(&f, &p, sizeof f);
   return f;
 }
+
+using CollidePolygons = void (*)(b2Manifold*, const b2PolygonShape*, const b2Transform&, const b2PolygonShape*,
+                                 const b2Transform&);
+using CollideEdgeAndPolygon = void (*)(b2Manifold*, const b2EdgeShape*, const b2Transform&, const b2PolygonShape*,
+                                       const b2Transform&);
 
 // Polygon 2's points in polygon 1's frame: xf1^T (xf2 v) (b2MulT of the two, as the library
 // composes them).
@@ -78,9 +82,34 @@ bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2Poly
   return face_separates(a, xf_a, b, xf_b, limit) || face_separates(b, xf_b, a, xf_a, limit);
 }
 
+bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge, const b2PolygonShape& polygon,
+                   const b2Transform& xf_polygon) {
+  const b2Transform to_edge = b2MulT(xf_edge, xf_polygon);
+  b2Vec2 along = edge.m_vertex2 - edge.m_vertex1;
+  if (!(along.Normalize() > 0.0f)) return false;
+  const b2Vec2 normal(along.y, -along.x);
+  // The side of the first vertex; every other must be beyond the radii on that side too.
+  const float place = std::max(std::max(std::abs(xf_edge.p.x), std::abs(xf_edge.p.y)),
+                               std::max(std::abs(xf_polygon.p.x), std::abs(xf_polygon.p.y)));
+  const float limit = polygon.m_radius + edge.m_radius + 1e-4f + 1e-5f * place;
+  const float side = b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[0]) - edge.m_vertex1) > 0.0f ? 1.0f : -1.0f;
+  for (int32 i = 0; i < polygon.m_count; ++i)
+    if (!(side * b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[i]) - edge.m_vertex1) > limit)) return false;
+  return true;
+}
+
 void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
                               const b2PolygonShape* b, const b2Transform& xf_b) {
-  library_definition()(manifold, a, xf_a, b, xf_b);
+  static const auto f = library_definition<CollidePolygons>(
+      "_Z17b2CollidePolygonsP10b2ManifoldPK14b2PolygonShapeRK11b2TransformS3_S6_");
+  f(manifold, a, xf_a, b, xf_b);
+}
+
+void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge, const b2Transform& xf_edge,
+                                      const b2PolygonShape* polygon, const b2Transform& xf_polygon) {
+  static const auto f = library_definition<CollideEdgeAndPolygon>(
+      "_Z23b2CollideEdgeAndPolygonP10b2ManifoldPK11b2EdgeShapeRK11b2TransformPK14b2PolygonShapeS6_");
+  f(manifold, edge, xf_edge, polygon, xf_polygon);
 }
 
 }  // namespace mslsim::engine
@@ -92,4 +121,13 @@ void b2CollidePolygons(b2Manifold* manifold, const b2PolygonShape* polyA, const 
     return;
   }
   mslsim::engine::library_collide_polygons(manifold, polyA, xfA, polyB, xfB);
+}
+
+void b2CollideEdgeAndPolygon(b2Manifold* manifold, const b2EdgeShape* edgeA, const b2Transform& xfA,
+                             const b2PolygonShape* polygonB, const b2Transform& xfB) {
+  if (mslsim::engine::surely_beside(*edgeA, xfA, *polygonB, xfB)) {
+    manifold->pointCount = 0;  // what the library sets before its early returns, and nothing else
+    return;
+  }
+  mslsim::engine::library_collide_edge_and_polygon(manifold, edgeA, xfA, polygonB, xfB);
 }

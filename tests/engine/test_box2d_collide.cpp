@@ -9,6 +9,7 @@
 #include <random>
 
 #include <box2d/b2_collision.h>
+#include <box2d/b2_edge_shape.h>
 #include <box2d/b2_polygon_shape.h>
 
 #include "engine/box2d_collide.h"
@@ -55,6 +56,50 @@ TEST(Box2dCollide, SurelyApartOnlyWhenTheLibraryFindsNoPoint) {
     library_collide_polygons(&library, &a, xf_a, &b, xf_b);
     b2CollidePolygons(&got, &a, xf_a, &b, xf_b);
     const bool surely = surely_apart(a, xf_a, b, xf_b);
+    if (surely) {
+      ASSERT_EQ(library.pointCount, 0) << k;
+    }
+    ASSERT_EQ(std::memcmp(&library, &got, sizeof library), 0) << k;
+    sure += surely ? 1 : 0;
+    apart += library.pointCount == 0 ? 1 : 0;
+    touching += library.pointCount > 0 ? 1 : 0;
+  }
+  EXPECT_GT(touching, 2000);
+  EXPECT_GT(sure, apart / 2);
+}
+
+// The same for b2CollideEdgeAndPolygon: surely_beside holds only when the library finds no point,
+// and the override's manifold is the library's byte for byte, over random two-sided edges (nets)
+// and one-sided chain edges (the barrier) with housing-like halves and boxes near them.
+TEST(Box2dCollide, SurelyBesideOnlyWhenTheLibraryFindsNoPoint) {
+  std::mt19937_64 rng(20261225);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), place(-10.0f, 10.0f), gap(0.0f, 0.6f);
+  int sure = 0, apart = 0, touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const b2PolygonShape polygon = random_polygon(rng, k);
+    b2EdgeShape edge;
+    const b2Vec2 v1(place(rng), place(rng));
+    const float a = 3.1415926f * unit(rng), len = 0.2f + 3.0f * std::abs(unit(rng));
+    const b2Vec2 d(std::cos(a), std::sin(a));
+    const b2Vec2 v2 = v1 + len * d;
+    if (k % 2 == 0) {
+      edge.SetTwoSided(v1, v2);
+    } else {
+      edge.SetOneSided(v1 - d, v1, v2, v2 + d);
+    }
+    b2Transform xf_edge;
+    xf_edge.Set(k % 3 == 0 ? b2Vec2(0.0f, 0.0f) : b2Vec2(unit(rng), unit(rng)), k % 3 == 0 ? 0.0f : unit(rng));
+    // The polygon beside the edge (either side), somewhere along it or past an end.
+    const b2Vec2 normal(d.y, -d.x);
+    const float t = -0.3f + 1.6f * std::abs(unit(rng));
+    b2Transform xf_polygon;
+    xf_polygon.Set(b2Mul(xf_edge, v1 + t * len * d + (k % 4 < 2 ? 1.0f : -1.0f) * gap(rng) * normal), 7.0f * unit(rng));
+    b2Manifold library, got;
+    std::memset(static_cast<void*>(&library), 0x5a, sizeof library);
+    std::memset(static_cast<void*>(&got), 0x5a, sizeof got);
+    library_collide_edge_and_polygon(&library, &edge, xf_edge, &polygon, xf_polygon);
+    b2CollideEdgeAndPolygon(&got, &edge, xf_edge, &polygon, xf_polygon);
+    const bool surely = surely_beside(edge, xf_edge, polygon, xf_polygon);
     if (surely) {
       ASSERT_EQ(library.pointCount, 0) << k;
     }
