@@ -8,33 +8,16 @@
 //   edge separation = the greater over +-normal1 of the least n . (v_i - v1); if > radius return.
 #include "engine/box2d_collide.h"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
+
+#include "engine/box2d_library.h"
 
 namespace mslsim::engine {
 
 int box2d_collide_override_linked() { return 1; }
 
 namespace {
-
-// libbox2d's own definition of `name`: the next one after this program's in the dynamic
-// linker's order (the program's is the override).
-template <typename F>
-F library_definition(const char* name) {
-  void* p = dlsym(RTLD_NEXT, name);
-  if (p == nullptr) {
-    std::fprintf(stderr, "mslsim: libbox2d's %s not found under the override\n", name);
-    std::abort();
-  }
-  F f = nullptr;
-  std::memcpy(&f, &p, sizeof f);
-  return f;
-}
 
 using CollidePolygons = void (*)(b2Manifold*, const b2PolygonShape*, const b2Transform&, const b2PolygonShape*,
                                  const b2Transform&);
@@ -100,14 +83,14 @@ bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge, const b2
 
 void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
                               const b2PolygonShape* b, const b2Transform& xf_b) {
-  static const auto f = library_definition<CollidePolygons>(
+  static const auto f = box2d_library_definition<CollidePolygons>(
       "_Z17b2CollidePolygonsP10b2ManifoldPK14b2PolygonShapeRK11b2TransformS3_S6_");
   f(manifold, a, xf_a, b, xf_b);
 }
 
 void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge, const b2Transform& xf_edge,
                                       const b2PolygonShape* polygon, const b2Transform& xf_polygon) {
-  static const auto f = library_definition<CollideEdgeAndPolygon>(
+  static const auto f = box2d_library_definition<CollideEdgeAndPolygon>(
       "_Z23b2CollideEdgeAndPolygonP10b2ManifoldPK11b2EdgeShapeRK11b2TransformPK14b2PolygonShapeS6_");
   f(manifold, edge, xf_edge, polygon, xf_polygon);
 }

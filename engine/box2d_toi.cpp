@@ -4,15 +4,13 @@
 // linearSlop / 4); SolveTOI gives every other answer alpha 1.
 #include "engine/box2d_toi.h"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include <box2d/b2_common.h>
+
+#include "engine/box2d_library.h"
 
 // libbox2d's call counter (b2_time_of_impact.cpp), kept counting every call.
 B2_API extern int32 b2_toiCalls;
@@ -24,21 +22,6 @@ int box2d_toi_override_linked() { return 1; }
 namespace {
 
 using TimeOfImpact = void (*)(b2TOIOutput*, const b2TOIInput*);
-
-// The library's definition: the next one after this program's in the dynamic linker's order.
-TimeOfImpact library_definition() {
-  static const TimeOfImpact f = [] {
-    void* p = dlsym(RTLD_NEXT, "_Z14b2TimeOfImpactP11b2TOIOutputPK10b2TOIInput");
-    if (p == nullptr) {
-      std::fprintf(stderr, "mslsim: libbox2d's b2TimeOfImpact not found under the override\n");
-      std::abort();
-    }
-    TimeOfImpact g = nullptr;
-    std::memcpy(&g, &p, sizeof g);
-    return g;
-  }();
-  return f;
-}
 
 // The same centre and angle at both ends of the sweep (bit for bit): the body stands.
 bool stands(const b2Sweep& s) {
@@ -116,7 +99,10 @@ bool surely_never_touching(const b2TOIInput& input) {
   return gap - reach - half_path - margin > target + tolerance;
 }
 
-void library_time_of_impact(b2TOIOutput* output, const b2TOIInput* input) { library_definition()(output, input); }
+void library_time_of_impact(b2TOIOutput* output, const b2TOIInput* input) {
+  static const auto f = box2d_library_definition<TimeOfImpact>("_Z14b2TimeOfImpactP11b2TOIOutputPK10b2TOIInput");
+  f(output, input);
+}
 
 }  // namespace mslsim::engine
 
