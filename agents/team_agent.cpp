@@ -346,8 +346,9 @@ struct TeamAgent::Impl {
         // ... until START: then it holds still for the pass (a moving pusher cannot push). A
         // spot once chosen is kept while its lanes stay open (the defence reacts to every move).
         const bool judge = !corner_spot_set || (evaluate_now && phase == Phase::Positioning);
-        const bool lanes_closed =
-            !corner_spot_set || corner_lane_margin(scene[i], set_piece, corner_spot_now) < 0.5 * p.set_play.corner_lane_clearance;
+        // (Judged only when the spot is: a lane margin is dear.)
+        const bool lanes_closed = judge && (!corner_spot_set || corner_lane_margin(scene[i], set_piece, corner_spot_now) <
+                                                                   0.5 * p.set_play.corner_lane_clearance);
         if (judge && corner_strategy == CornerStrategy::Auto && p.set_play.corner_push_forecast) {
           // A corner play that may pass or push stands at the push's spot if the push would rank
           // there, else at the pass's (the push's spot is a poor receiver's spot: in 1000 paired
