@@ -38,34 +38,46 @@ b2PolygonShape random_polygon(std::mt19937_64& rng, int k) {
   return shape;
 }
 
+// One random case: the override against the library's own function. The same garbage in both
+// manifolds first: what the library leaves untouched must stay so.
+struct Tally {
+  int sure = 0, apart = 0, touching = 0;
+};
+template <typename Library, typename Override>
+void compare_once(int k, bool surely, Tally& tally, Library library_call, Override override_call) {
+  b2Manifold library, got;
+  std::memset(static_cast<void*>(&library), 0x5a, sizeof library);
+  std::memset(static_cast<void*>(&got), 0x5a, sizeof got);
+  library_call(&library);
+  override_call(&got);
+  if (surely) {
+    ASSERT_EQ(library.pointCount, 0) << k;
+  }
+  ASSERT_EQ(std::memcmp(&library, &got, sizeof library), 0) << k;
+  tally.sure += surely ? 1 : 0;
+  tally.apart += library.pointCount == 0 ? 1 : 0;
+  tally.touching += library.pointCount > 0 ? 1 : 0;
+}
+
 TEST(Box2dCollide, SurelyApartOnlyWhenTheLibraryFindsNoPoint) {
   EXPECT_EQ(box2d_collide_override_linked(), 1);
   std::mt19937_64 rng(20261224);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), place(-10.0f, 10.0f), gap(0.0f, 0.9f);
-  int sure = 0, apart = 0, touching = 0;
+  Tally tally;
   for (int k = 0; k < 20000; ++k) {
     const b2PolygonShape a = random_polygon(rng, k), b = random_polygon(rng, k / 7 + 3);
     b2Transform xf_a, xf_b;
     xf_a.Set(b2Vec2(place(rng), place(rng)), 7.0f * unit(rng));
     const float dir = 3.1415926f * unit(rng);
     xf_b.Set(xf_a.p + gap(rng) * b2Vec2(std::cos(dir), std::sin(dir)), 7.0f * unit(rng));
-    // The same garbage in both manifolds: what the library leaves untouched must stay so.
-    b2Manifold library, got;
-    std::memset(static_cast<void*>(&library), 0x5a, sizeof library);
-    std::memset(static_cast<void*>(&got), 0x5a, sizeof got);
-    library_collide_polygons(&library, &a, xf_a, &b, xf_b);
-    b2CollidePolygons(&got, &a, xf_a, &b, xf_b);
-    const bool surely = surely_apart(a, xf_a, b, xf_b);
-    if (surely) {
-      ASSERT_EQ(library.pointCount, 0) << k;
-    }
-    ASSERT_EQ(std::memcmp(&library, &got, sizeof library), 0) << k;
-    sure += surely ? 1 : 0;
-    apart += library.pointCount == 0 ? 1 : 0;
-    touching += library.pointCount > 0 ? 1 : 0;
+    compare_once(
+        k, surely_apart(a, xf_a, b, xf_b), tally,
+        [&](b2Manifold* m) { library_collide_polygons(m, &a, xf_a, &b, xf_b); },
+        [&](b2Manifold* m) { b2CollidePolygons(m, &a, xf_a, &b, xf_b); });
+    if (HasFatalFailure()) return;
   }
-  EXPECT_GT(touching, 2000);
-  EXPECT_GT(sure, apart / 2);
+  EXPECT_GT(tally.touching, 2000);
+  EXPECT_GT(tally.sure, tally.apart / 2);
 }
 
 // The same for b2CollideEdgeAndPolygon: surely_beside holds only when the library finds no point,
@@ -74,7 +86,7 @@ TEST(Box2dCollide, SurelyApartOnlyWhenTheLibraryFindsNoPoint) {
 TEST(Box2dCollide, SurelyBesideOnlyWhenTheLibraryFindsNoPoint) {
   std::mt19937_64 rng(20261225);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), place(-10.0f, 10.0f), gap(0.0f, 0.6f);
-  int sure = 0, apart = 0, touching = 0;
+  Tally tally;
   for (int k = 0; k < 20000; ++k) {
     const b2PolygonShape polygon = random_polygon(rng, k);
     b2EdgeShape edge;
@@ -94,22 +106,14 @@ TEST(Box2dCollide, SurelyBesideOnlyWhenTheLibraryFindsNoPoint) {
     const float t = -0.3f + 1.6f * std::abs(unit(rng));
     b2Transform xf_polygon;
     xf_polygon.Set(b2Mul(xf_edge, v1 + t * len * d + (k % 4 < 2 ? 1.0f : -1.0f) * gap(rng) * normal), 7.0f * unit(rng));
-    b2Manifold library, got;
-    std::memset(static_cast<void*>(&library), 0x5a, sizeof library);
-    std::memset(static_cast<void*>(&got), 0x5a, sizeof got);
-    library_collide_edge_and_polygon(&library, &edge, xf_edge, &polygon, xf_polygon);
-    b2CollideEdgeAndPolygon(&got, &edge, xf_edge, &polygon, xf_polygon);
-    const bool surely = surely_beside(edge, xf_edge, polygon, xf_polygon);
-    if (surely) {
-      ASSERT_EQ(library.pointCount, 0) << k;
-    }
-    ASSERT_EQ(std::memcmp(&library, &got, sizeof library), 0) << k;
-    sure += surely ? 1 : 0;
-    apart += library.pointCount == 0 ? 1 : 0;
-    touching += library.pointCount > 0 ? 1 : 0;
+    compare_once(
+        k, surely_beside(edge, xf_edge, polygon, xf_polygon), tally,
+        [&](b2Manifold* m) { library_collide_edge_and_polygon(m, &edge, xf_edge, &polygon, xf_polygon); },
+        [&](b2Manifold* m) { b2CollideEdgeAndPolygon(m, &edge, xf_edge, &polygon, xf_polygon); });
+    if (HasFatalFailure()) return;
   }
-  EXPECT_GT(touching, 2000);
-  EXPECT_GT(sure, apart / 2);
+  EXPECT_GT(tally.touching, 2000);
+  EXPECT_GT(tally.sure, tally.apart / 2);
 }
 
 }  // namespace
