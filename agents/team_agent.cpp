@@ -346,7 +346,7 @@ struct TeamAgent::Impl {
         // ... until START: then it holds still for the pass (a moving pusher cannot push). A
         // spot once chosen is kept while its lanes stay open (the defence reacts to every move).
         const bool judge = !corner_spot_set || (evaluate_now && phase == Phase::Positioning);
-        // (Judged only when the spot is: a lane margin is dear.)
+        // Its lanes are judged only on the ticks its spot is (a lane margin is costly).
         const bool lanes_closed = judge && (!corner_spot_set || corner_lane_margin(scene[i], set_piece, corner_spot_now) <
                                                                    0.5 * p.set_play.corner_lane_clearance);
         if (judge && corner_strategy == CornerStrategy::Auto && p.set_play.corner_push_forecast) {
@@ -729,7 +729,7 @@ struct TeamAgent::Impl {
   // Would the taker's push to robot i rank (no hard condition fails, §3.3.1.1) with i standing
   // still at `spot`? The corner receiver's forecast while positioning.
   bool push_would_rank(int i, const V2& spot) const {
-    if (taker == 0) return true;
+    if (taker == 0) return true;  // no taker chosen yet: the push's spot, as without the forecast
     RobotTrack at;
     at.id = i + 1;
     at.valid = true;
