@@ -54,14 +54,21 @@ bool face_separates(const b2PolygonShape& p1, const b2Transform& xf1, const b2Po
   return true;
 }
 
+// The separation beyond which "no point" is certain for shapes of radii `radii` at xf_a and xf_b.
+// The library measures in float in one shape's frame, the shortcuts in another's: each some
+// 1e-6 m of rounding on a field (positions to 10 m, shapes to 1 m); 1e-4 m (and 1e-5 relative to
+// the positions) is far above both.
+float sure_separation(float radii, const b2Transform& xf_a, const b2Transform& xf_b) {
+  constexpr float kAbsolute = 1e-4f;  // m
+  constexpr float kRelative = 1e-5f;  // of the farther position's largest coordinate
+  const float place = std::max(std::max(std::abs(xf_a.p.x), std::abs(xf_a.p.y)), std::max(std::abs(xf_b.p.x), std::abs(xf_b.p.y)));
+  return radii + kAbsolute + kRelative * place;
+}
+
 }  // namespace
 
 bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b, const b2Transform& xf_b) {
-  // The library measures in float in B's frame, this in float in A's (or B's): each some 1e-6 m
-  // of rounding on a field (positions to 10 m, shapes to 1 m); 1e-4 m (and 1e-5 relative to the
-  // positions) is far above both.
-  const float place = std::max(std::max(std::abs(xf_a.p.x), std::abs(xf_a.p.y)), std::max(std::abs(xf_b.p.x), std::abs(xf_b.p.y)));
-  const float limit = a.m_radius + b.m_radius + 1e-4f + 1e-5f * place;
+  const float limit = sure_separation(a.m_radius + b.m_radius, xf_a, xf_b);
   return face_separates(a, xf_a, b, xf_b, limit) || face_separates(b, xf_b, a, xf_a, limit);
 }
 
@@ -72,9 +79,7 @@ bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge, const b2
   if (!(along.Normalize() > 0.0f)) return false;
   const b2Vec2 normal(along.y, -along.x);
   // The side of the first vertex; every other must be beyond the radii on that side too.
-  const float place = std::max(std::max(std::abs(xf_edge.p.x), std::abs(xf_edge.p.y)),
-                               std::max(std::abs(xf_polygon.p.x), std::abs(xf_polygon.p.y)));
-  const float limit = polygon.m_radius + edge.m_radius + 1e-4f + 1e-5f * place;
+  const float limit = sure_separation(polygon.m_radius + edge.m_radius, xf_edge, xf_polygon);
   const float side = b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[0]) - edge.m_vertex1) > 0.0f ? 1.0f : -1.0f;
   for (int32 i = 0; i < polygon.m_count; ++i)
     if (!(side * b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[i]) - edge.m_vertex1) > limit)) return false;

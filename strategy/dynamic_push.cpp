@@ -26,8 +26,8 @@ PushSolution solve_dynamic_push(const Vec2& v1, const Vec2& v2, ImpactModel mode
   for (int root = 0; root < 2; ++root) {
     const double phi = detail::wrap_two_pi(base + root * std::numbers::pi);
     const double c = std::cos(phi), s = std::sin(phi);
-    const double v1yp = c * v1.y() + s * v1.x();
-    const double v2yp = c * v2.y() + s * v2.x();
+    const double v1yp = detail::push_frame_y(v1, c, s);
+    const double v2yp = detail::push_frame_y(v2, c, s);
     // Normal law solved for Vr_yp, with Vr_xp = 0 (3.22): (3.21) for `thesis`, rigid-body
     // restitution V2_yp = Vr_yp - e_n (V1_yp - Vr_yp) for `rigid`.
     const double vryp = model == ImpactModel::Thesis ? v2yp / coeffs.e_n + v1yp

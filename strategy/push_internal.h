@@ -28,6 +28,11 @@ inline Vec2 forward_impact_cs(const Vec2& v1, const Vec2& vr, double c, double s
 // to_push_frame(v, phi_s).y() with the rotation given as (cos, sin) of phi_s: the same expression.
 inline double push_frame_y(const Vec2& v, double c, double s) { return c * v.y() + s * v.x(); }
 
+// ball_arrives(v1, vr, phi_s) with the rotation given as (cos, sin) of phi_s.
+inline bool ball_arrives_cs(const Vec2& v1, const Vec2& vr, double c, double s) {
+  return push_frame_y(v1, c, s) - push_frame_y(vr, c, s) < 0.0;
+}
+
 inline double wrap_two_pi(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   double w = std::fmod(a, kTwoPi);

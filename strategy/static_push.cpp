@@ -42,7 +42,7 @@ PushSolution static_solution(const Vec2& v1, const Vec2& v2_direction, double th
   out.v2 = detail::forward_impact_cs(v1, out.vr, c, s, ImpactModel::Thesis, coeffs);
   out.direction_error = angle_between(out.v2, v2_direction);
   out.ball_separates = detail::push_frame_y(out.v2, c, s) > 0.0;
-  out.feasible = detail::push_frame_y(v1, c, s) - detail::push_frame_y(out.vr, c, s) < 0.0 && out.ball_separates;
+  out.feasible = detail::ball_arrives_cs(v1, out.vr, c, s) && out.ball_separates;
   if (!out.feasible) out.reason = "the requested direction needs a grazing impact (push angle near pi)";
   return out;
 }

@@ -49,7 +49,7 @@ TEST(ImpactModel, CosSinFormsAreTheAngleFormsBitForBit) {
     const double y = to_push_frame(v1, phi).y();
     ASSERT_EQ(y, detail::push_frame_y(v1, c, s)) << k;
     ASSERT_EQ(std::signbit(y), std::signbit(detail::push_frame_y(v1, c, s))) << k;
-    ASSERT_EQ(ball_arrives(v1, vr, phi), detail::push_frame_y(v1, c, s) - detail::push_frame_y(vr, c, s) < 0.0) << k;
+    ASSERT_EQ(ball_arrives(v1, vr, phi), detail::ball_arrives_cs(v1, vr, c, s)) << k;
   }
 }
 
