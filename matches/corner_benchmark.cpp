@@ -339,87 +339,106 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
   return {{"strategies", stats}, {"paired", paired}};
 }
 
-json run_corners(const CornerRequest& req) {
-  if (req.episodes < 0) throw InputError("--episodes must be >= 0");
-  std::vector<std::string> names;
-  for (auto s : req.strategies) names.emplace_back(agents::to_string(s));
+namespace {
+
+json episode_record(const CornerEpisode& r, std::uint64_t seed) {
+  json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
+            {"outcome", std::string(to_string(r.outcome))}, {"time_to_goal_s", r.time_to_goal},
+            {"chosen", r.chosen}, {"simulated_s", r.simulated_s}};
+  if (r.outcome == CornerOutcome::Failed) {
+    e["failure"] = r.failure;
+    e["seed"] = seed;
+  }
+  return e;
+}
+
+}  // namespace
+
+CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
+  if (req_.episodes < 0) throw InputError("--episodes must be >= 0");
+  for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));
   // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
-  const TeamSpec home = load_team(req.home, req.config);
-  const TeamSpec away = load_team(req.away, req.config);
-  if (req.log_dir) std::filesystem::create_directories(*req.log_dir);
+  home_ = load_team(req_.home, req_.config);
+  away_ = load_team(req_.away, req_.config);
+  if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
   // The engine, referee and agent parameters once for the batch (each episode copies them).
   // Should they not resolve, every episode resolves its own and records why it failed.
-  std::optional<ResolvedMatch> resolved;
   try {
-    resolved = resolve_match(req.config, home, away);
+    resolved_ = resolve_match(req_.config, home_, away_);
   } catch (const std::exception&) {
-    resolved.reset();
+    resolved_.reset();
   }
+  for (int k = 0; k < req_.episodes; ++k)  // this shard's episodes: k % N == K - 1
+    if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
+}
 
-  std::vector<int> mine;  // this shard's episodes: k % N == K - 1
-  for (int k = 0; k < req.episodes; ++k)
-    if (k % req.shard.count == req.shard.index - 1) mine.push_back(k);
-  const std::size_t per = req.strategies.size();
-  std::vector<CornerEpisode> results(mine.size() * per);
-  std::atomic<std::size_t> done{0};
-  const auto start = std::chrono::steady_clock::now();  // progress and timing only
-  std::mutex progress_mutex;
-  auto last_progress = start;
-  const double interval = req.config.number("corner.progress_interval");
+std::int64_t CornerBatch::pieces() const {
+  return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
+}
 
-  auto run_one = [&](std::size_t i) {
-    const int k = mine[i / per];
-    const CornerStrategy s = req.strategies[i % per];
-    try {
-      results[i] = play_loaded_corner_episode(req, k, s, home, away, resolved ? &*resolved : nullptr);
-    } catch (const std::exception& e) {
-      results[i] = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
-    }
-    const std::size_t n = ++done;
-    if (req.progress) {
-      std::lock_guard lock(progress_mutex);
-      const auto now = std::chrono::steady_clock::now();
-      if (std::chrono::duration<double>(now - last_progress).count() >= interval || n == results.size()) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        std::cerr << "corners: " << n << "/" << results.size() << " episodes, " << std::fixed << std::setprecision(1)
-                  << (wall > 0 ? static_cast<double>(n) / wall : 0.0) << " /s\n";
-      }
-    }
-  };
-  tbb::task_arena arena(std::max(1, req.threads));
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, results.size(), [&](std::size_t i) { run_one(i); });
-  });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+json CornerBatch::play(std::int64_t piece) const {
+  const std::size_t per = req_.strategies.size();
+  const auto i = static_cast<std::size_t>(piece);
+  const int k = mine_[i / per];
+  const CornerStrategy s = req_.strategies[i % per];
+  CornerEpisode r;
+  try {
+    r = play_loaded_corner_episode(req_, k, s, home_, away_, resolved_ ? &*resolved_ : nullptr);
+  } catch (const std::exception& e) {
+    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+  }
+  return episode_record(r, req_.seed);
+}
 
+json CornerBatch::result(const std::vector<json>& records, double wall_s) const {
   json episodes = json::array();
   double simulated = 0.0;
-  for (const auto& r : results) {
-    json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
-              {"outcome", std::string(to_string(r.outcome))}, {"time_to_goal_s", r.time_to_goal},
-              {"chosen", r.chosen}};
-    if (r.outcome == CornerOutcome::Failed) {
-      e["failure"] = r.failure;
-      e["seed"] = req.seed;
-    }
+  for (const auto& r : records) {
+    json e = r;
+    simulated += e["simulated_s"].get<double>();
+    e.erase("simulated_s");  // timing, not a result
     episodes.push_back(std::move(e));
-    simulated += r.simulated_s;
   }
-  json stats = corner_statistics(episodes, names);
+  json stats = corner_statistics(episodes, names_);
+  const double n = static_cast<double>(records.size());
   return {{"schema", "mslsim.corners/1"},
-          {"seed", req.seed},
-          {"episodes", req.episodes},
-          {"config_hash", req.config.hash()},
-          {"home", req.home},
-          {"away", req.away},
-          {"strategy_order", names},
-          {"shard", {{"index", req.shard.index}, {"count", req.shard.count}}},
+          {"seed", req_.seed},
+          {"episodes", req_.episodes},
+          {"config_hash", req_.config.hash()},
+          {"home", req_.home},
+          {"away", req_.away},
+          {"strategy_order", names_},
+          {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
           {"strategies", stats["strategies"]},
           {"paired", stats["paired"]},
           {"episode_results", episodes},
-          {"timing", {{"wall_s", wall}, {"simulated_s", simulated}, {"threads", req.threads},
-                      {"episodes_per_s", wall > 0 ? static_cast<double>(results.size()) / wall : 0.0}}}};
+          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
+                      {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+}
+
+BatchProgressLine::BatchProgressLine(std::string label, std::int64_t total, double interval_s)
+    : label_(std::move(label)), total_(total), interval_s_(interval_s), start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void BatchProgressLine::count(std::int64_t done_now) {
+  done_ += done_now;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_).count() < interval_s_ && done_ != total_) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  std::cerr << label_ << ": " << done_ << "/" << total_ << " episodes, " << std::fixed << std::setprecision(1)
+            << (wall > 0 ? static_cast<double>(done_) / wall : 0.0) << " /s\n";
+}
+
+json run_corners(const CornerRequest& req) {
+  const CornerBatch batch(req);
+  std::optional<BatchProgressLine> progress;
+  if (req.progress) progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"));
+  BatchHooks hooks;
+  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
+  const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},
+                                     hooks);
+  return batch.result(out.records, out.wall_s);
 }
 
 json merge_corner_results(const std::vector<json>& shards) {

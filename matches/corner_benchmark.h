@@ -5,6 +5,7 @@
 // decides). Paired: episode k is the same situation and noise for every strategy.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -14,7 +15,9 @@
 
 #include "agents/params.h"
 #include "engine/messages.h"
+#include "matches/batch.h"
 #include "matches/config.h"
+#include "matches/match_loop.h"
 
 namespace mslsim {
 
@@ -69,6 +72,38 @@ struct CornerRequest {
 
 // One episode (used by the batch and by tests).
 CornerEpisode play_corner_episode(const CornerRequest& request, int episode, agents::CornerStrategy strategy);
+
+// A corner batch as pieces for run_batch (matches/batch.h): piece i is this shard's episode
+// i / S played with strategy i % S (S strategies). The teams are loaded and validated once.
+class CornerBatch {
+ public:
+  explicit CornerBatch(const CornerRequest& request);  // InputError on bad teams or counts
+  std::int64_t pieces() const;
+  nlohmann::json play(std::int64_t piece) const;  // thread-safe: the episode's record
+  // mslsim.corners/1 of the records of every piece, in piece order.
+  nlohmann::json result(const std::vector<nlohmann::json>& records, double wall_s) const;
+  const CornerRequest& request() const { return req_; }
+
+ private:
+  CornerRequest req_;
+  std::vector<std::string> names_;
+  TeamSpec home_, away_;
+  std::optional<ResolvedMatch> resolved_;
+  std::vector<int> mine_;
+};
+
+// "corners: 120/300 episodes, 41.2 /s" on stderr, at most every interval_s (and at the end).
+class BatchProgressLine {
+ public:
+  BatchProgressLine(std::string label, std::int64_t total, double interval_s);
+  void count(std::int64_t done_now);
+
+ private:
+  std::string label_;
+  std::int64_t total_ = 0, done_ = 0;
+  double interval_s_ = 1.0;
+  std::chrono::steady_clock::time_point start_, last_;
+};
 
 // The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly).
 nlohmann::json run_corners(const CornerRequest& request);

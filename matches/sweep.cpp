@@ -1,5 +1,6 @@
 #include "matches/sweep.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -50,29 +51,54 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
       if (params[i].key == params[j].key) throw InputError("sweep: --param " + params[i].key + " given twice");
+  // Every grid point's corner batch, played as one batch of pieces (row by row in piece order),
+  // so that threads, a ledger and MPI ranks see the whole sweep at once.
+  const auto points = sweep_grid(params);
+  std::vector<CornerBatch> batches;
+  std::vector<json> settings;
+  std::vector<std::int64_t> first{0};  // the first piece of each row
+  for (const auto& point : points) {
+    CornerRequest req = base;
+    req.progress = false;
+    json row = json::object();
+    for (const auto& [key, value] : point) {
+      req.config.set_value(key, value, "--param");
+      row[key] = value;
+    }
+    batches.emplace_back(req);
+    settings.push_back(std::move(row));
+    first.push_back(first.back() + batches.back().pieces());
+  }
+  const auto row_of = [&](std::int64_t piece) {
+    return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), piece) - first.begin() - 1);
+  };
+  std::optional<BatchProgressLine> progress;
+  if (base.progress) progress.emplace("sweep", first.back(), base.config.number("corner.progress_interval"));
+  BatchHooks hooks;
+  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
+  const BatchOutcome out = run_batch(
+      first.back(),
+      [&](std::int64_t piece) {
+        const std::size_t row = row_of(piece);
+        return batches[row].play(piece - first[row]);
+      },
+      base.threads, {}, hooks);
+
   json rows = json::array();
-  double wall = 0.0, simulated = 0.0;
+  double simulated = 0.0;
   std::optional<std::size_t> best;
   double best_rate = -1.0;
   const std::string judged = std::string(agents::to_string(base.strategies.front()));
-  const auto points = sweep_grid(params);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    CornerRequest req = base;
-    json settings = json::object();
-    for (const auto& [key, value] : points[i]) {
-      req.config.set_value(key, value, "--param");
-      settings[key] = value;
-    }
-    if (base.progress) std::cerr << "sweep: grid point " << i + 1 << "/" << points.size() << " " << settings.dump() << "\n";
-    const json r = run_corners(req);
-    wall += r["timing"]["wall_s"].get<double>();
+    const std::vector<json> records(out.records.begin() + first[i], out.records.begin() + first[i + 1]);
+    const json r = batches[i].result(records, 0.0);
     simulated += r["timing"]["simulated_s"].get<double>();
     const double rate = r["strategies"][judged]["success_rate"].get<double>();
     if (rate > best_rate) {  // ties keep the earlier grid point: deterministic
       best_rate = rate;
       best = rows.size();
     }
-    rows.push_back({{"params", settings}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
+    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
                     {"paired", r["paired"]}});
   }
   return {{"schema", "mslsim.sweep/1"},
@@ -82,7 +108,7 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
           {"judged_by", judged},
           {"rows", rows},
           {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
-          {"timing", {{"wall_s", wall}, {"simulated_s", simulated}}}};
+          {"timing", {{"wall_s", out.wall_s}, {"simulated_s", simulated}}}};
 }
 
 std::string sweep_table(const json& result) {
