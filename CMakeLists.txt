@@ -21,6 +21,19 @@ find_package(CLI11 2.0 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# OpenMPI is optional (DESIGN §5c): with it the same binary shares corners, sweeps and tournaments
+# among the ranks mpirun starts; without it everything else is the same.
+option(MSLSIM_MPI "Share batches among MPI ranks when MPI is found" ON)
+if(MSLSIM_MPI)
+  enable_language(C)  # FindMPI's C component (the C API, called from C++) needs it
+  find_package(MPI COMPONENTS C)
+endif()
+if(MPI_C_FOUND)
+  message(STATUS "mslsim: MPI ${MPI_C_VERSION} found (${MPIEXEC_EXECUTABLE}): batches share their pieces among the ranks")
+else()
+  message(STATUS "mslsim: building without MPI (install openmpi-bin and libopenmpi-dev for mpirun); "
+                 "everything else works the same")
+endif()
 
 # Flags every target of ours gets. Portable code generation and no fused multiply-add,
 # so that logs and hashes are identical across machines (DESIGN §6). -fno-math-errno: nothing

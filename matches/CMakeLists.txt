@@ -31,9 +31,16 @@ set(MATCHES_SOURCES
   match_log.cpp statistics.cpp
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
-  batch.cpp match_loop.cpp match_runner.cpp team_file.cpp corner_benchmark.cpp sweep.cpp
+  batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp match_loop.cpp match_runner.cpp team_file.cpp corner_benchmark.cpp sweep.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
   PRIVATE mslsim_flags)
+# MPI only in mpi_ranks.cpp (the process's ranks and their link); nothing else includes mpi.h.
+if(MPI_C_FOUND)
+  target_link_libraries(matches PRIVATE MPI::MPI_C)
+  # The C API only: mpi.h read by C++ would pull in the deprecated C++ bindings (libmpi_cxx).
+  set_source_files_properties(mpi_ranks.cpp PROPERTIES COMPILE_DEFINITIONS
+    "MSLSIM_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
+endif()

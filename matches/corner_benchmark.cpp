@@ -438,7 +438,10 @@ json run_corners(const CornerRequest& req) {
   if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
   const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},
                                      hooks);
-  return batch.result(out.records, out.wall_s);
+  if (!out.root) return json();  // another MPI rank: rank 0 has the records
+  json result = batch.result(out.records, out.wall_s);
+  result["timing"].update(batch_timing(out));
+  return result;
 }
 
 json merge_corner_results(const std::vector<json>& shards) {

@@ -83,6 +83,7 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
         return batches[row].play(piece - first[row]);
       },
       base.threads, {}, hooks);
+  if (!out.root) return json();  // another MPI rank: rank 0 has the records
 
   json rows = json::array();
   double simulated = 0.0;
@@ -101,6 +102,8 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
                     {"paired", r["paired"]}});
   }
+  json timing = {{"wall_s", out.wall_s}, {"simulated_s", simulated}};
+  timing.update(batch_timing(out));
   return {{"schema", "mslsim.sweep/1"},
           {"seed", base.seed},
           {"episodes", base.episodes},
@@ -108,7 +111,7 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
           {"judged_by", judged},
           {"rows", rows},
           {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
-          {"timing", {{"wall_s", out.wall_s}, {"simulated_s", simulated}}}};
+          {"timing", timing}};
 }
 
 std::string sweep_table(const json& result) {

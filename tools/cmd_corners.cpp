@@ -2,6 +2,7 @@
 
 #include "tools/commands.h"
 
+#include "matches/mpi_ranks.h"
 #include "matches/corner_benchmark.h"
 
 namespace mslsim::tools {
@@ -43,6 +44,7 @@ void add_corners_command(CLI::App& app) {
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
     const nlohmann::json result = run_corners(request);
+    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) std::cerr << corner_table(result);
     if (options->json_out.empty()) {
       nlohmann::json brief = result;

@@ -2,6 +2,7 @@
 
 #include "tools/commands.h"
 
+#include "matches/mpi_ranks.h"
 #include "matches/sweep.h"
 
 namespace mslsim::tools {
@@ -42,6 +43,7 @@ void add_sweep_command(CLI::App& app) {
     std::vector<SweepParam> grid;
     for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
     const nlohmann::json result = run_sweep(request, grid);
+    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) std::cerr << sweep_table(result);
     if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);

@@ -8,9 +8,17 @@
 #include <CLI/CLI.hpp>
 
 #include "matches/config.h"
+#include "matches/mpi_ranks.h"
 #include "tools/commands.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+// The commands whose work is shared among MPI ranks (DESIGN §5c); any other would run once per rank.
+bool shares_among_ranks(const std::string& command) {
+  return command == "corners" || command == "sweep" || command == "tournament";
+}
+
+int run(int argc, char** argv, const mslsim::MpiSession& session) {
   CLI::App app{
       "mslsim: a fast, deterministic RoboCup Middle-Size-League simulator and strategy benchmark.\n"
       "Two five-robot teams on a Box2D field, an MSL referee, and agents that run the full role /\n"
@@ -40,6 +48,17 @@ int main(int argc, char** argv) {
     std::cerr << "mslsim: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
     return 2;
   }
+  const std::string who = mslsim::rank_prefix();  // "" alone and on rank 0
+  if (session.refusal()) {
+    std::cerr << "mslsim: error: " << who << *session.refusal() << "\n";
+    return 2;
+  }
+  if (mslsim::process_ranks() > 1 && !(argc > 1 && shares_among_ranks(argv[1]))) {
+    if (mslsim::is_root())
+      std::cerr << "mslsim: error: under mpirun only corners, sweep and tournament share their work among the ranks; "
+                   "run this without mpirun\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -52,11 +71,19 @@ int main(int argc, char** argv) {
     app.exit(e);  // prints the message and usage hint
     return 2;
   } catch (const mslsim::InputError& e) {
-    std::cerr << "mslsim: error: " << e.what() << "\n";
+    std::cerr << "mslsim: error: " << who << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "mslsim: internal error: " << e.what() << "\n";
+    std::cerr << "mslsim: internal error: " << who << e.what() << "\n";
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mslsim::MpiSession session(argc, argv);  // MPI_Init only when started by mpirun or srun
+  const int code = run(argc, argv, session);
+  return session.exit(code);
 }

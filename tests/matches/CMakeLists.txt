@@ -20,3 +20,6 @@ target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_
 mslsim_add_test_suite(NAME heavy_tests
   SOURCES test_step_agreement.cpp
   LIBS matches)
+
+# The batch runner: threads inside a process, ranks of a job (as threads joined in-process).
+mslsim_add_test_suite(NAME batch_tests SOURCES test_batch.cpp test_batch_ranks.cpp LIBS matches)

@@ -1,0 +1,43 @@
+// A batch (matches/batch.h) shared among the ranks of a job (DESIGN §5c), over a RankLink.
+//
+// Rank 0 holds the dispenser of every piece not done. It plays pieces on its own lanes like a
+// single process, and one service thread answers the other ranks: each worker rank reports its
+// finished records and how many pieces it can take, rank 0 hands each record to `finished` (the
+// progress line, the ledger) as it arrives and answers with the next pieces. A worker keeps
+// a piece per lane in reserve while its pieces are short, so that its lanes never wait for an
+// answer; a free rank takes the next piece. Rank 0 returns every record in index order, so the
+// result is the single process's for any number of ranks; the other ranks return none.
+//
+// Nobody spins: the service thread sleeps between polls (backing off while nothing arrives), a
+// worker's link thread sleeps until a lane needs it. A worker reports at least every heartbeat,
+// so a rank that stops speaking (it died under a launcher that does not end the job, or hangs)
+// fails the batch, named, after `silence_s`; under mpirun a rank that dies ends the whole job at
+// once (mpirun names it). What finished before is in the ledger: `--resume` completes the run.
+#pragma once
+
+#include <cstdint>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/batch.h"
+#include "matches/rank_link.h"
+
+namespace mslsim {
+
+struct RankTimes {
+  double heartbeat_s = 10.0;   // a worker with nothing to report says so this often
+  double silence_s = 120.0;    // a rank not heard from for this long fails the batch
+  double poll_min_s = 20e-6;   // the first sleep between polls after a message ...
+  double poll_max_s = 1e-3;    // ... doubling up to this while nothing arrives
+  double reserve_below_s = 1.0;  // a worker keeps pieces in reserve while its pieces take less
+};
+
+// The batch on this rank of `link`: rank 0 returns the records (root true), any other rank
+// returns root false and no records. A worker's failure is rethrown on rank 0 naming the rank
+// and its host (an InputError stays one).
+BatchOutcome run_batch_ranks(RankLink& link, std::int64_t pieces, const PlayPiece& play, int threads,
+                             const std::map<std::int64_t, nlohmann::json>& done, const BatchHooks& hooks,
+                             const RankTimes& times = {});
+
+}  // namespace mslsim
