@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdlib>
+#include <iostream>
 #include <list>
 #include <memory>
 #include <stdexcept>
@@ -47,6 +48,8 @@ LauncherView launcher_view(const Environment& env) {
 namespace {
 
 constexpr int kBatchTag = 18;
+// How long a failing rank other than 0 waits for rank 0 to end the job before it does.
+constexpr std::chrono::seconds kRootFailureGrace{3};
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
@@ -140,10 +143,19 @@ MpiSession::MpiSession(int& argc, char**& argv) {
 
 MpiSession::~MpiSession() { exit(0); }
 
-int MpiSession::exit(int code) {
-  if (finalized_ || !g_link) return code;
+int MpiSession::exit(int code, const std::string& held_message) {
+  if (finalized_ || !g_link) {
+    std::cerr << held_message;
+    return code;
+  }
   finalized_ = true;
-  if (code != 0 && g_link->ranks() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  if (code != 0 && g_link->ranks() > 1) {
+    if (g_link->rank() != 0) {
+      std::this_thread::sleep_for(kRootFailureGrace);
+      std::cerr << held_message << std::flush;
+    }
+    MPI_Abort(MPI_COMM_WORLD, code);
+  }
   g_link->drain();
   g_link.reset();
   MPI_Finalize();
@@ -165,7 +177,10 @@ MpiSession::MpiSession(int&, char**&) {
 
 MpiSession::~MpiSession() = default;
 
-int MpiSession::exit(int code) { return code; }
+int MpiSession::exit(int code, const std::string& held_message) {
+  std::cerr << held_message;
+  return code;
+}
 
 RankLink* process_rank_link() { return nullptr; }
 

@@ -39,8 +39,10 @@ class MpiSession {
   const std::optional<std::string>& refusal() const { return refusal_; }
   // The process's exit with `code`. With several ranks a failure (code != 0) aborts the whole job
   // (MPI_Abort: the other ranks may be waiting for this one, and would hang in MPI_Finalize);
-  // a success finalizes MPI and returns 0.
-  int exit(int code);
+  // a success finalizes MPI and returns 0. On a rank other than 0 a failure first waits a few
+  // seconds for rank 0 to end the job (it meets the same bad input, and says so once), then
+  // prints `held_message` (what this rank would have said) and aborts.
+  int exit(int code, const std::string& held_message = {});
 
  private:
   std::optional<std::string> refusal_;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -18,7 +19,8 @@ bool shares_among_ranks(const std::string& command) {
   return command == "corners" || command == "sweep" || command == "tournament";
 }
 
-int run(int argc, char** argv, const mslsim::MpiSession& session) {
+// The command line; its own messages go to `out` and `err` (held back on MPI ranks other than 0).
+int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& out, std::ostream& err) {
   CLI::App app{
       "mslsim: a fast, deterministic RoboCup Middle-Size-League simulator and strategy benchmark.\n"
       "Two five-robot teams on a Box2D field, an MSL referee, and agents that run the full role /\n"
@@ -45,36 +47,36 @@ int run(int argc, char** argv, const mslsim::MpiSession& session) {
     known = known || (argc > 1 && sub->get_name() == argv[1]);
   }
   if (argc > 1 && argv[1][0] != '-' && !known) {
-    std::cerr << "mslsim: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+    err << "mslsim: error: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
     return 2;
   }
   const std::string who = mslsim::rank_prefix();  // "" alone and on rank 0
   if (session.refusal()) {
-    std::cerr << "mslsim: error: " << who << *session.refusal() << "\n";
+    err << "mslsim: error: " << who << *session.refusal() << "\n";
     return 2;
   }
   if (mslsim::process_ranks() > 1 && !(argc > 1 && shares_among_ranks(argv[1]))) {
     if (mslsim::is_root())
-      std::cerr << "mslsim: error: under mpirun only corners, sweep and tournament share their work among the ranks; "
+      err << "mslsim: error: under mpirun only corners, sweep and tournament share their work among the ranks; "
                    "run this without mpirun\n";
     return 2;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return app.exit(e, out, err);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message and usage hint
+    app.exit(e, out, err);  // prints the message and usage hint
     return 2;
   } catch (const mslsim::InputError& e) {
-    std::cerr << "mslsim: error: " << who << e.what() << "\n";
+    err << "mslsim: error: " << who << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "mslsim: internal error: " << who << e.what() << "\n";
+    err << "mslsim: internal error: " << who << e.what() << "\n";
     return 1;
   }
   return 0;
@@ -84,6 +86,10 @@ int run(int argc, char** argv, const mslsim::MpiSession& session) {
 
 int main(int argc, char** argv) {
   mslsim::MpiSession session(argc, argv);  // MPI_Init only when started by mpirun or srun
-  const int code = run(argc, argv, session);
-  return session.exit(code);
+  if (mslsim::is_root()) return session.exit(run(argc, argv, session, std::cout, std::cerr));
+  // Another rank: its messages wait, so that a failure every rank meets (bad input) is told once,
+  // by rank 0; a rank's own failure is told by it (MpiSession::exit).
+  std::ostringstream out, err;
+  const int code = run(argc, argv, session, out, err);
+  return session.exit(code, err.str());
 }

@@ -23,3 +23,25 @@ mslsim_add_test_suite(NAME heavy_tests
 
 # The batch runner: threads inside a process, ranks of a job (as threads joined in-process).
 mslsim_add_test_suite(NAME batch_tests SOURCES test_batch.cpp test_batch_ranks.cpp LIBS matches)
+
+# MPI (label mpi): the batch among real ranks, this binary started by mpirun; and the probe, a toy
+# batch that the fault tests (tests/tools/test_mpi_cli.cpp) kill and resume.
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(mpi_batch_tests test_mpi_batch.cpp)
+  target_link_libraries(mpi_batch_tests PRIVATE matches GTest::gtest mslsim_flags)
+  target_include_directories(mpi_batch_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  foreach(ranks 2 3)
+    add_test(NAME mpi_batch_np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:mpi_batch_tests>)
+    set_tests_properties(mpi_batch_np${ranks} PROPERTIES LABELS mpi TIMEOUT 120
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
+  add_executable(mpi_batch_probe mpi_batch_probe.cpp)
+  target_link_libraries(mpi_batch_probe PRIVATE matches mslsim_flags)
+  target_include_directories(mpi_batch_probe PRIVATE ${PROJECT_SOURCE_DIR})
+else()
+  # Say why the label is empty; CI (MSLSIM_MPI_REQUIRED) counts it a failure.
+  add_test(NAME mpi_unavailable COMMAND sh -c
+    "echo 'MPI tests skipped: no MPI or mpirun at configure time (install openmpi-bin libopenmpi-dev, reconfigure)'; test -z \"$MSLSIM_MPI_REQUIRED\" && exit 77; exit 1")
+  set_tests_properties(mpi_unavailable PROPERTIES LABELS mpi SKIP_RETURN_CODE 77)
+endif()

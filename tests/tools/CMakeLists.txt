@@ -3,3 +3,15 @@ mslsim_add_test_suite(NAME cli_tests SOURCES test_cli.cpp LIBS matches)
 add_dependencies(cli_tests mslsim)
 target_compile_definitions(cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
   MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# mslsim under mpirun (label mpi): results on ranks, and faults with the probe of tests/matches.
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(mpi_cli_tests test_mpi_cli.cpp)
+  target_link_libraries(mpi_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main mslsim_flags)
+  target_include_directories(mpi_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  add_dependencies(mpi_cli_tests mslsim mpi_batch_probe)
+  target_compile_definitions(mpi_cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
+    MSLSIM_PROBE="$<TARGET_FILE:mpi_batch_probe>" MSLSIM_MPIRUN="${MPIEXEC_EXECUTABLE}"
+    MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+  gtest_discover_tests(mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 200)
+endif()
