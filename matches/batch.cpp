@@ -114,8 +114,11 @@ json batch_timing(const BatchOutcome& out) {
   json t = {{"ranks", out.ranks}};
   if (out.ranks > 1) {
     t["rank_pieces"] = out.rank_pieces;
-    t["traffic_bytes_per_piece"] =
-        out.played > 0 ? static_cast<double>(out.traffic_bytes) / static_cast<double>(out.played) : 0.0;
+    // Per piece another rank played: its report (the record) and rank 0's answer.
+    const std::int64_t remote = out.played - out.rank_pieces.front();
+    t["traffic_bytes"] = out.traffic_bytes;
+    t["traffic_bytes_per_remote_piece"] =
+        remote > 0 ? static_cast<double>(out.traffic_bytes) / static_cast<double>(remote) : 0.0;
     t["service_cpu_s"] = out.service_cpu_s;
   }
   return t;
