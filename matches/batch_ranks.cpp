@@ -92,9 +92,14 @@ class RootService {
     }
     if (failure_) {
       dispenser_.fail(nullptr);  // rank 0's own lanes stop too
-      abandon_all();
+      tell_all(abandon());
     } else if (lanes_failed_) {
-      abandon_all();
+      tell_all(abandon());
+    } else {
+      RootReply closed;
+      closed.more = false;
+      closed.closed = true;
+      tell_all(closed);
     }
     cpu_s_ = thread_cpu_s();
   }
@@ -117,10 +122,15 @@ class RootService {
   void serve() {
     int active = link_.ranks() - 1;
     PollSleep sleep(times_.poll_min_s, times_.poll_max_s);
+    auto told_waiting = Clock::now();
     while (active > 0 && !failure_ && !lanes_failed_) {
       std::optional<RankDelivery> d = link_.receive(kAnyRank);
       if (!d) {
         check_silence();
+        if (seconds_since(told_waiting) >= times_.heartbeat_s) {
+          tell_waiting();  // the ranks that said goodbye: rank 0 is alive
+          told_waiting = Clock::now();
+        }
         sleep.wait();
         continue;
       }
@@ -193,17 +203,28 @@ class RootService {
     link_.send(to, std::move(bytes));
   }
 
-  void abandon_all() {
-    RootReply abandon;
-    abandon.more = false;
-    abandon.abandon = true;
+  static RootReply abandon() {
+    RootReply r;
+    r.more = false;
+    r.abandon = true;
+    return r;
+  }
+
+  void tell_waiting() {
+    RootReply waiting;
+    waiting.more = false;
     for (std::size_t r = 1; r < workers_.size(); ++r)
-      if (!workers_[r].bye) {
-        try {
-          send(static_cast<int>(r), abandon);
-        } catch (const std::exception&) {  // the rank may be gone: the failure is reported already
-        }
+      if (workers_[r].bye) send(static_cast<int>(r), waiting);
+  }
+
+  // Every worker, whether it said goodbye or not.
+  void tell_all(const RootReply& reply) {
+    for (std::size_t r = 1; r < workers_.size(); ++r) {
+      try {
+        send(static_cast<int>(r), reply);
+      } catch (const std::exception&) {  // the rank may be gone: a failure is reported already
       }
+    }
   }
 
   RankLink& link_;
@@ -335,7 +356,28 @@ class HandedPieces final : public PieceSource {
   std::optional<WorkerFailure> failure_;
 };
 
-// A worker rank's link thread: hello, then one report per answer, until goodbye or abandon.
+// After goodbye: rank 0's word that every rank said goodbye (or that the batch failed), while
+// rank 0 keeps saying it is alive. Latency does not matter here: the longer sleep.
+std::optional<WorkerFailure> await_closing(RankLink& link, const RankTimes& times) {
+  auto heard = Clock::now();
+  PollSleep sleep(times.poll_max_s, times.closing_poll_s);
+  while (true) {
+    if (const std::optional<RankDelivery> d = link.receive(0)) {
+      const RootReply r = decode_reply(d->bytes, 0);
+      if (r.closed || r.abandon) return std::nullopt;
+      heard = Clock::now();
+      continue;
+    }
+    if (seconds_since(heard) > times.silence_s)
+      return WorkerFailure{"rank 0 has not closed the batch nor spoken to " + rank_name(link.rank(), link.host()) +
+                               " for " + seconds_text(times.silence_s) + ": it died or hangs",
+                           false};
+    sleep.wait();
+  }
+}
+
+// A worker rank's link thread: hello, then one report per answer, until goodbye (then the
+// closing) or abandon.
 // Returns a failure of the link itself (rank 0 silent), if any.
 std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, std::int64_t pieces, int lanes,
                                          const RankTimes& times) {
@@ -359,7 +401,8 @@ std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, s
     }
     const RootReply reply = decode_reply(d->bytes, 0);
     handed.hand(reply);
-    if (last || reply.abandon) return std::nullopt;
+    if (reply.abandon) return std::nullopt;
+    if (last) return await_closing(link, times);
     report = handed.next_report(times.heartbeat_s);
   }
 }

@@ -5,8 +5,10 @@
 // finished records and how many pieces it can take, rank 0 hands each record to `finished` (the
 // progress line, the ledger) as it arrives and answers with the next pieces. A worker keeps
 // a piece per lane in reserve while its pieces are short, so that its lanes never wait for an
-// answer; a free rank takes the next piece. Rank 0 returns every record in index order, so the
-// result is the single process's for any number of ranks; the other ranks return none.
+// answer; a free rank takes the next piece. A worker with nothing left says goodbye and waits
+// until rank 0 closes the batch, once every rank has said goodbye: batches never overlap. Rank 0
+// returns every record in index order, so the result is the single process's for any number of
+// ranks; the other ranks return none.
 //
 // Nobody spins: the service thread sleeps between polls (backing off while nothing arrives), a
 // worker's link thread sleeps until a lane needs it. A worker reports at least every heartbeat,
@@ -31,6 +33,7 @@ struct RankTimes {
   double poll_min_s = 20e-6;   // the first sleep between polls after a message ...
   double poll_max_s = 1e-3;    // ... doubling up to this while nothing arrives
   double reserve_below_s = 1.0;  // a worker keeps pieces in reserve while its pieces take less
+  double closing_poll_s = 0.01;  // a worker's longest sleep while it waits for the others to finish
 };
 
 // The batch on this rank of `link`: rank 0 returns the records (root true), any other rank

@@ -17,6 +17,7 @@ constexpr const char* kFailure = "f";
 constexpr const char* kPieces = "p";
 constexpr const char* kMore = "m";
 constexpr const char* kAbandon = "a";
+constexpr const char* kClosed = "c";
 
 std::string to_bytes(const json& j) {
   const std::vector<std::uint8_t> cbor = json::to_cbor(j);
@@ -55,6 +56,7 @@ std::string encode(const RootReply& r) {
   if (!r.pieces.empty()) j[kPieces] = r.pieces;
   if (!r.more) j[kMore] = false;
   if (r.abandon) j[kAbandon] = true;
+  if (r.closed) j[kClosed] = true;
   return to_bytes(j);
 }
 
@@ -86,6 +88,7 @@ RootReply decode_reply(std::string_view bytes, int from) {
     if (j.contains(kPieces)) r.pieces = j.at(kPieces).get<std::vector<std::int64_t>>();
     r.more = j.value(kMore, true);
     r.abandon = j.value(kAbandon, false);
+    r.closed = j.value(kClosed, false);
   } catch (const json::exception& e) {
     throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed reply (" + e.what() + ")");
   }

@@ -167,6 +167,33 @@ TEST(BatchRanks, RankZeroReturnsTheSingleProcessRecordsForAnyRanksAndThreads) {
     }
 }
 
+TEST(BatchRanks, BatchesOneAfterAnotherNeverMeet) {
+  // A rank that has nothing left in one batch must not start the next one while rank 0 still
+  // waits for another rank (its next hello would be taken for this batch's).
+  const std::vector<std::int64_t> sizes{1, 0, 2, 7, 1, 30};
+  ThreadLinks links(3);
+  std::vector<std::vector<BatchOutcome>> outcomes(3);
+  std::vector<std::thread> ranks;
+  for (int r = 0; r < 3; ++r)
+    ranks.emplace_back([&, r] {
+      for (const std::int64_t n : sizes)
+        outcomes[static_cast<std::size_t>(r)].push_back(run_batch_ranks(
+            links[r], n,
+            [r](std::int64_t i) {
+              if (r == 2) std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the slow one
+              return toy_record(i);
+            },
+            2, {}, {}, quick_times()));
+    });
+  for (auto& t : ranks) t.join();
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    const BatchOutcome& root = outcomes[0][b];
+    EXPECT_TRUE(root.complete) << "batch " << b;
+    ASSERT_EQ(root.records.size(), static_cast<std::size_t>(sizes[b]));
+    for (std::int64_t i = 0; i < sizes[b]; ++i) EXPECT_EQ(root.records[static_cast<std::size_t>(i)], toy_record(i));
+  }
+}
+
 TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
   // Pieces long enough that no rank could play them all before the others ask.
   const RankRun run = run_on_ranks(3, 45, 1, {}, [](int, std::int64_t i) {

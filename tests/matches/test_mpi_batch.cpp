@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -97,7 +98,7 @@ TEST(MpiBatch, FewerPiecesThanRanksAndNoPiecesEndCleanly) {
 int main(int argc, char** argv) {
   mslsim::MpiSession session(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
-  if (!mslsim::is_root()) {
+  if (!mslsim::is_root() && !std::getenv("MSLSIM_TEST_EVERY_RANK_PRINTS")) {
     // One report: rank 0's. A failure on another rank still fails its exit code (and so mpirun's).
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
