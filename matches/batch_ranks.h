@@ -30,8 +30,8 @@ namespace mslsim {
 struct RankTimes {
   double heartbeat_s = 10.0;   // a worker with nothing to report says so this often
   double silence_s = 120.0;    // a rank not heard from for this long fails the batch
-  double poll_min_s = 20e-6;   // the first sleep between polls after a message ...
-  double poll_max_s = 1e-3;    // ... doubling up to this while nothing arrives
+  double poll_min_s = 50e-6;   // the first sleep between polls after a message ...
+  double poll_max_s = 2e-3;    // ... doubling up to this while nothing arrives (a reserve piece hides it)
   double reserve_below_s = 1.0;  // a worker keeps pieces in reserve while its pieces take less
   double closing_poll_s = 0.01;  // a worker's longest sleep while it waits for the others to finish
 };
