@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
   mslsim::MpiSession session(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   if (!mslsim::is_root() && !std::getenv("MSLSIM_TEST_EVERY_RANK_PRINTS")) {
-    // One report: rank 0's. A failure on another rank still fails its exit code (and so mpirun's).
+    // One report: rank 0's. A failure on another rank still fails its exit code (and so mpirun's);
+    // MSLSIM_TEST_EVERY_RANK_PRINTS=1 with mpirun --output-filename D shows each rank's own.
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
   }
