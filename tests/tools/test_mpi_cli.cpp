@@ -189,7 +189,7 @@ std::map<std::int64_t, json> records_in(const std::string& path, std::size_t& li
 }
 
 TEST_F(MpiCli, AKilledRankLosesNothingThatFinishedAndResumeCompletesTheRun) {
-  constexpr std::int64_t kPieces = 300;
+  constexpr std::int64_t kPieces = 600;
   const std::string records = tmp("records.jsonl");
   fs::remove(records);
   // Pieces of 15 ms or more while ranks are killed (mpirun takes about a second to end the job),
