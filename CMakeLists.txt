@@ -22,6 +22,64 @@ find_package(TBB REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
+# The Box2D overrides (engine/box2d_overrides/README.md) define functions of the shared libbox2d
+# 2.4.1, read its private members and call its own definitions through the dynamic linker: they
+# fit only that library. Built by default where the found Box2D is it (the version of its CMake
+# config, a shared library file); elsewhere the build goes without them, with the same results.
+get_target_property(_box2d_type box2d::box2d TYPE)
+get_target_property(_box2d_configs box2d::box2d IMPORTED_CONFIGURATIONS)
+set(_box2d_files "")
+foreach(_property IN ITEMS IMPORTED_LOCATION IMPORTED_LOCATION_${CMAKE_BUILD_TYPE})
+  get_target_property(_file box2d::box2d ${_property})
+  if(_file)
+    list(APPEND _box2d_files "${_file}")
+  endif()
+endforeach()
+if(_box2d_configs)
+  foreach(_config IN LISTS _box2d_configs)
+    string(TOUPPER "${_config}" _config)
+    get_target_property(_file box2d::box2d IMPORTED_LOCATION_${_config})
+    if(_file)
+      list(APPEND _box2d_files "${_file}")
+    endif()
+  endforeach()
+endif()
+list(REMOVE_DUPLICATES _box2d_files)
+set(_box2d_fits TRUE)
+set(_box2d_why "")
+if(NOT box2d_VERSION VERSION_EQUAL 2.4.1)
+  set(_box2d_fits FALSE)
+  string(APPEND _box2d_why " version ${box2d_VERSION}, not 2.4.1;")
+endif()
+if(NOT _box2d_type STREQUAL "SHARED_LIBRARY")
+  set(_box2d_fits FALSE)
+  string(APPEND _box2d_why " a ${_box2d_type}, not a SHARED_LIBRARY;")
+endif()
+if(NOT _box2d_files)
+  set(_box2d_fits FALSE)
+  string(APPEND _box2d_why " no library file named;")
+endif()
+foreach(_file IN LISTS _box2d_files)
+  if(NOT _file MATCHES "\\.so(\\.[0-9]+)*$")
+    set(_box2d_fits FALSE)
+    string(APPEND _box2d_why " ${_file} is not a .so;")
+  endif()
+endforeach()
+include(CMakeDependentOption)
+cmake_dependent_option(MSLSIM_BOX2D_OVERRIDES
+  "Build the Box2D overrides (engine/box2d_overrides; only for the shared libbox2d 2.4.1)" ON
+  "_box2d_fits" OFF)
+if(MSLSIM_BOX2D_OVERRIDES)
+  message(STATUS "Box2D overrides: ON (libbox2d ${box2d_VERSION}, shared: ${_box2d_files})")
+elseif(_box2d_fits)
+  message(STATUS "Box2D overrides: OFF (MSLSIM_BOX2D_OVERRIDES=OFF): the library's own functions, "
+    "the same results, a slower step")
+else()
+  message(WARNING "Box2D overrides: OFF. They were written for the shared libbox2d 2.4.1, and the "
+    "Box2D found (${box2d_DIR}) is not it:${_box2d_why} building without them (the same results, "
+    "a slower step; see engine/box2d_overrides/README.md).")
+endif()
+
 # Flags every target of ours gets. Portable code generation and no fused multiply-add,
 # so that logs and hashes are identical across machines (DESIGN §6). -fno-math-errno: nothing
 # reads errno, and without it every sqrt is a call; the results are the same IEEE values.

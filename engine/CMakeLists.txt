@@ -2,6 +2,9 @@
 add_library(messages INTERFACE)
 target_include_directories(messages INTERFACE ${PROJECT_SOURCE_DIR})
 
+# box2d_overrides: libbox2d 2.4.1's functions that we define ourselves (box2d_overrides/README.md).
+add_subdirectory(box2d_overrides)
+
 # engine: the physics truth (Box2D stays private: engine.h never shows it).
 add_library(engine STATIC
   world.cpp
@@ -9,10 +12,6 @@ add_library(engine STATIC
   drive_limits.cpp
   housing_contact.cpp
   vision.cpp
-  box2d_timer.cpp
-  box2d_aabb.cpp
-  box2d_toi.cpp
-  box2d_collide.cpp
   box2d_baseline.cpp)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine PUBLIC messages ${CMAKE_DL_LIBS} PRIVATE box2d::box2d mslsim_flags)
+target_link_libraries(engine PUBLIC messages box2d_overrides PRIVATE box2d::box2d mslsim_flags)

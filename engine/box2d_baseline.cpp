@@ -5,10 +5,7 @@
 
 #include <box2d/box2d.h>
 
-#include "engine/box2d_aabb.h"
-#include "engine/box2d_collide.h"
-#include "engine/box2d_timer.h"
-#include "engine/box2d_toi.h"
+#include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine/housing_contact.h"
 
 namespace mslsim::engine {
@@ -24,10 +21,7 @@ struct Box2dBaseline::Impl {
   b2Body* ball = nullptr;
 
   explicit Impl(const EngineParams& params) : p(params) {
-    box2d_timer_override_linked();
-    box2d_aabb_override_linked();
-    box2d_toi_override_linked();
-    box2d_collide_override_linked();
+    box2d_overrides_linked();
     world.SetAllowSleeping(false);
     const FieldGeometry& f = p.field;
     b2BodyDef fdef;

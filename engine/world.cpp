@@ -15,10 +15,8 @@
 #include <box2d/box2d.h>
 
 #include "engine/ball_motion.h"
-#include "engine/box2d_aabb.h"
-#include "engine/box2d_collide.h"
-#include "engine/box2d_timer.h"
-#include "engine/box2d_toi.h"
+#include "engine/box2d_overrides/box2d_overrides.h"
+#include "engine/box2d_overrides/fixture_boxes.h"
 #include "engine/drive_limits.h"
 #include "engine/engine.h"
 #include "engine/housing_contact.h"
@@ -109,7 +107,7 @@ struct RobotSlot {
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
   std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
-  FixtureBoxMemo boxes;  // the housing halves' last broad-phase boxes (box2d_aabb.h)
+  FixtureBoxMemo boxes;  // the housing halves' last broad-phase boxes (box2d_overrides/fixture_boxes.h)
 };
 
 class ContactListener : public b2ContactListener {
@@ -202,10 +200,7 @@ struct World::Impl {
     contact_reach2 = contact_reach * contact_reach;
     const double zone_reach = p.robot.capture_range + kQuickRejectMargin;
     zone_reach2 = zone_reach * zone_reach;
-    box2d_timer_override_linked();
-    box2d_aabb_override_linked();
-    box2d_toi_override_linked();
-    box2d_collide_override_linked();
+    box2d_overrides_linked();
     impact_rng = RandomStream(derive_stream_seed(seed, episode, kStreamImpacts));
     capture_rng = RandomStream(derive_stream_seed(seed, episode, kStreamCaptures));
     kick_rng = RandomStream(derive_stream_seed(seed, episode, kStreamKicks));

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/box2d_baseline.h"
-#include "engine/box2d_timer.h"
+#include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine/engine.h"
 #include "matches/engine_params.h"
 #include "tools/bench.h"

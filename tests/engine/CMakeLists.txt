@@ -1,6 +1,16 @@
 # engine_tests link the engine and the configuration only: engine_params.cpp and
 # experiment_cor.cpp are compiled in directly, so the suite does not wait on the other
 # libraries of `matches`.
+set(_box2d_override_tests "")
+if(MSLSIM_BOX2D_OVERRIDES)
+  # The overrides' own tests (engine/box2d_overrides/README.md): only where they are built.
+  set(_box2d_override_tests
+    test_box2d_timer.cpp
+    test_box2d_fixture_boxes.cpp
+    test_box2d_time_of_impact.cpp
+    test_box2d_collide.cpp
+    test_box2d_overrides_reached.cpp)
+endif()
 mslsim_add_test_suite(NAME engine_tests
   SOURCES
     test_ball_rolling.cpp
@@ -13,12 +23,9 @@ mslsim_add_test_suite(NAME engine_tests
     test_sensors.cpp
     test_experiment_cor.cpp
     test_engine_params.cpp
-    test_box2d_timer.cpp
-    test_box2d_aabb.cpp
-    test_box2d_toi.cpp
-    test_box2d_collide.cpp
+    ${_box2d_override_tests}
     test_heading_wrap.cpp
     test_robot_clearance.cpp
     ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
     ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
-  LIBS engine mslsim_config box2d::box2d)
+  LIBS engine box2d_overrides mslsim_config box2d::box2d)

@@ -1,7 +1,7 @@
-// The b2CollidePolygons override (engine/box2d_collide.h) leaves every manifold as the library's:
-// surely_apart holds only when the library's own b2CollidePolygons finds no point, and then the
-// override's manifold is the library's byte for byte (the point count 0, the rest untouched), over
-// random housing-like halves and boxes placed near each other.
+// The b2CollidePolygons override (engine/box2d_overrides/collide.h) leaves every manifold as the
+// library's: surely_apart holds only when the library's own b2CollidePolygons finds no point, and
+// then the override's manifold is the library's byte for byte (the point count 0, the rest
+// untouched), over random housing-like halves and boxes placed near each other.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <box2d/b2_edge_shape.h>
 #include <box2d/b2_polygon_shape.h>
 
-#include "engine/box2d_collide.h"
+#include "engine/box2d_overrides/collide.h"
 
 namespace mslsim::engine::testing {
 namespace {
@@ -60,7 +60,6 @@ void compare_once(int k, bool surely, Tally& tally, Library library_call, Overri
 }
 
 TEST(Box2dCollide, SurelyApartOnlyWhenTheLibraryFindsNoPoint) {
-  EXPECT_EQ(box2d_collide_override_linked(), 1);
   std::mt19937_64 rng(20261224);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), place(-10.0f, 10.0f), gap(0.0f, 0.9f);
   Tally tally;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/box2d_baseline.h"
-#include "engine/box2d_timer.h"
+#include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine_test_support.h"
 
 namespace mslsim::engine::testing {

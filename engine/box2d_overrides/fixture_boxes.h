@@ -1,4 +1,4 @@
-// b2PolygonShape::ComputeAABB overridden (box2d_aabb.cpp), as b2Timer is (box2d_timer.h): Box2D
+// b2PolygonShape::ComputeAABB overridden (fixture_boxes.cpp), as b2Timer is (timer.cpp): Box2D
 // calls it twice per fixture of every moving body on every step (b2Fixture::Synchronize), some
 // 7% of a corner batch's instructions. The override computes the same floats, both coordinates
 // of a vertex in one SSE register: each lane does the library's operations in its order
@@ -90,8 +90,5 @@ struct FixtureBoxMemo {
   b2Transform end_xf;
   bool end_valid = false;
 };
-
-// Referenced by World and the Box2D baseline so that the override's object file is linked.
-int box2d_aabb_override_linked();
 
 }  // namespace mslsim::engine

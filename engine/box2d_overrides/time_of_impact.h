@@ -1,4 +1,4 @@
-// b2TimeOfImpact overridden (box2d_toi.cpp), as b2Timer is (box2d_timer.h): Box2D's SolveTOI calls
+// b2TimeOfImpact overridden (time_of_impact.cpp), as b2Timer is (timer.cpp): Box2D's SolveTOI calls
 // it every step for each contact of a robot with a wall, post or net (a dynamic body with a
 // static one; the ball never meets a robot inside Box2D), some 4% of a corner batch's
 // instructions, and reads only whether the answer is "touching" (then the contact's time of
@@ -22,8 +22,5 @@ bool surely_never_touching(const b2TOIInput& input);
 
 // The library's b2TimeOfImpact itself (libbox2d's definition, under the override), for tests.
 void library_time_of_impact(b2TOIOutput* output, const b2TOIInput* input);
-
-// Referenced by World and the Box2D baseline so that the override's object file is linked.
-int box2d_toi_override_linked();
 
 }  // namespace mslsim::engine

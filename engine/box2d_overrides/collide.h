@@ -1,4 +1,4 @@
-// b2CollidePolygons overridden (box2d_collide.cpp), as b2TimeOfImpact is (box2d_toi.h): Box2D
+// b2CollidePolygons overridden (collide.cpp), as b2TimeOfImpact is (time_of_impact.h): Box2D
 // calls it every step for each pair of housing halves whose broad-phase boxes overlap (two
 // robots near each other), and nearly always finds them apart: it sets the manifold's point
 // count to 0 and returns as soon as one polygon's faces separate the other by more than their
@@ -39,8 +39,5 @@ void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* e
 // The library's b2CollidePolygons itself (libbox2d's definition, under the override), for tests.
 void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
                               const b2PolygonShape* b, const b2Transform& xf_b);
-
-// Referenced by World and the Box2D baseline so that the override's object file is linked.
-int box2d_collide_override_linked();
 
 }  // namespace mslsim::engine

@@ -1,9 +1,9 @@
-// b2PolygonShape::ComputeAABB overridden (see box2d_aabb.h). Box2D 2.4's definition
+// b2PolygonShape::ComputeAABB overridden (see fixture_boxes.h). Box2D 2.4's definition
 // (b2_polygon_shape.cpp):
 //   lower = upper = b2Mul(xf, v[0]); for each further vertex v = b2Mul(xf, v[i]):
 //   lower = b2Min(lower, v), upper = b2Max(upper, v); then lower - r, upper + r (r = m_radius),
 // with b2Mul(xf, v) = ((c vx - s vy) + px, (s vx + c vy) + py) and b2Min(a, b) = a < b ? a : b.
-#include "engine/box2d_aabb.h"
+#include "engine/box2d_overrides/fixture_boxes.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -20,9 +20,22 @@
 #include <box2d/b2_polygon_shape.h>
 #include <box2d/b2_world.h>
 
+#include "engine/box2d_overrides/internal.h"
+
 namespace mslsim::engine {
 
-int box2d_aabb_override_linked() { return 1; }
+namespace {
+// This thread's calls of each override, and those it answered itself (internal.h).
+thread_local constinit Box2dOverrideCalls aabb_calls{}, fixture_calls{}, body_calls{};
+}  // namespace
+
+namespace box2d_overrides {
+void read_fixture_boxes_calls(Box2dOverrideCounts& out) {
+  out[static_cast<int>(Box2dOverride::PolygonComputeAabb)] = aabb_calls;
+  out[static_cast<int>(Box2dOverride::FixtureSynchronize)] = fixture_calls;
+  out[static_cast<int>(Box2dOverride::BodySynchronizeFixtures)] = body_calls;
+}
+}  // namespace box2d_overrides
 
 bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& displacement) {
   // The fattened box: the swept one grown by the extension, and stretched by the predicted
@@ -125,6 +138,7 @@ int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f, const b2
 #if defined(__SSE2__)  // elsewhere the library's own definition stays
 void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 childIndex) const {
   B2_NOT_USED(childIndex);
+  ++mslsim::engine::aabb_calls.calls;  // no shortcut: always the library's bounds, computed here
   // Lanes (x, y, -, -): x = (c vx) - (s vy) + px and y = (s vx) - ((-c) vy) + py, the library's
   // operations in its order (a - ((-c) b) is a + c b exactly: negation is exact and commutes
   // with the rounding). minps / maxps are b2Min / b2Max exactly (a < b ? a : b, a > b ? a : b),
@@ -162,6 +176,8 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
       m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
   auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
   if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
+  ++mslsim::engine::fixture_calls.calls;
+  bool moved = false;
   for (int32 i = 0; i < m_proxyCount; ++i) {
     b2FixtureProxy& proxy = m_proxies[i];
     b2AABB at1, at2;
@@ -191,13 +207,16 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
     const b2Vec2 displacement = at2.GetCenter() - at1.GetCenter();
     if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb, displacement)) continue;
     broadPhase->MoveProxy(proxy.proxyId, proxy.aabb, displacement);
+    moved = true;
   }
+  if (!moved) ++mslsim::engine::fixture_calls.decided;
 }
 
 void b2Body::SynchronizeFixtures() {
   // Box2D 2.4.1's own (b2_body.cpp), but an awake body with a memo takes its start transform from
   // the memo when the sweep starts where the last one ended, bit for bit: that transform is the
   // same function (q.Set(a), c - b2Mul(q, localCenter)) of the same floats.
+  ++mslsim::engine::body_calls.calls;
   b2BroadPhase* broadPhase = &m_world->m_contactManager.m_broadPhase;
   if ((m_flags & b2Body::e_awakeFlag) == 0) {
     for (b2Fixture* f = m_fixtureList; f != nullptr; f = f->m_next) f->Synchronize(broadPhase, m_xf, m_xf);
@@ -240,7 +259,10 @@ void b2Body::SynchronizeFixtures() {
             memo_slack(*memo, k, broadPhase->GetFatAABB(f->m_proxies[0].proxyId), f->m_shape->m_radius);
         kept = d.x <= slack.x && d.y <= slack.y;
       }
-      if (kept) return;
+      if (kept) {
+        ++mslsim::engine::body_calls.decided;
+        return;
+      }
     }
   }
   // Otherwise the library's calls (each fixture's exact test; the memo's boxes all at m_xf after).

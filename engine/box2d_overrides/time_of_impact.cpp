@@ -1,8 +1,8 @@
-// b2TimeOfImpact overridden (see box2d_toi.h). Box2D 2.4.1 answers e_touching only when the
+// b2TimeOfImpact overridden (see time_of_impact.h). Box2D 2.4.1 answers e_touching only when the
 // distance of the two core shapes (b2Distance without radii) at some time t1 of the sweep is
 // below target + tolerance (target = max(linearSlop, rA + rB - 3 linearSlop), tolerance =
 // linearSlop / 4); SolveTOI gives every other answer alpha 1.
-#include "engine/box2d_toi.h"
+#include "engine/box2d_overrides/time_of_impact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,14 +10,22 @@
 
 #include <box2d/b2_common.h>
 
-#include "engine/box2d_library.h"
+#include "engine/box2d_overrides/internal.h"
+#include "engine/box2d_overrides/library_definition.h"
 
 // libbox2d's call counter (b2_time_of_impact.cpp), kept counting every call.
 B2_API extern int32 b2_toiCalls;
 
 namespace mslsim::engine {
 
-int box2d_toi_override_linked() { return 1; }
+namespace {
+// This thread's calls of the override, and those it answered itself (internal.h).
+thread_local constinit Box2dOverrideCalls toi_calls{};
+}  // namespace
+
+namespace box2d_overrides {
+void read_time_of_impact_calls(Box2dOverrideCounts& out) { out[static_cast<int>(Box2dOverride::TimeOfImpact)] = toi_calls; }
+}  // namespace box2d_overrides
 
 namespace {
 
@@ -107,7 +115,9 @@ void library_time_of_impact(b2TOIOutput* output, const b2TOIInput* input) {
 }  // namespace mslsim::engine
 
 void b2TimeOfImpact(b2TOIOutput* output, const b2TOIInput* input) {
+  ++mslsim::engine::toi_calls.calls;
   if (mslsim::engine::surely_never_touching(*input)) {
+    ++mslsim::engine::toi_calls.decided;
     ++b2_toiCalls;
     output->state = b2TOIOutput::e_separated;
     output->t = input->tMax;

@@ -1,4 +1,4 @@
-// b2CollidePolygons overridden (see box2d_collide.h). Box2D 2.4.1's definition starts:
+// b2CollidePolygons overridden (see collide.h). Box2D 2.4.1's definition starts:
 //   manifold->pointCount = 0; totalRadius = rA + rB;
 //   separationA = b2FindMaxSeparation(A, B) (the greatest, over A's faces, of the least
 //   n_i . (v_j - a_i) over B's vertices); if (separationA > totalRadius) return;
@@ -6,16 +6,27 @@
 // and b2CollideEdgeAndPolygon's: manifold->pointCount = 0; the polygon into the edge's frame;
 //   normal1 = the edge's unit right normal; (one-sided edges: return if the centroid is behind);
 //   edge separation = the greater over +-normal1 of the least n . (v_i - v1); if > radius return.
-#include "engine/box2d_collide.h"
+#include "engine/box2d_overrides/collide.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "engine/box2d_library.h"
+#include "engine/box2d_overrides/internal.h"
+#include "engine/box2d_overrides/library_definition.h"
 
 namespace mslsim::engine {
 
-int box2d_collide_override_linked() { return 1; }
+namespace {
+// This thread's calls of each override, and those it answered itself (internal.h).
+thread_local constinit Box2dOverrideCalls polygons_calls{}, edge_calls{};
+}  // namespace
+
+namespace box2d_overrides {
+void read_collide_calls(Box2dOverrideCounts& out) {
+  out[static_cast<int>(Box2dOverride::CollidePolygons)] = polygons_calls;
+  out[static_cast<int>(Box2dOverride::CollideEdgeAndPolygon)] = edge_calls;
+}
+}  // namespace box2d_overrides
 
 namespace {
 
@@ -104,7 +115,9 @@ void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* e
 
 void b2CollidePolygons(b2Manifold* manifold, const b2PolygonShape* polyA, const b2Transform& xfA,
                        const b2PolygonShape* polyB, const b2Transform& xfB) {
+  ++mslsim::engine::polygons_calls.calls;
   if (mslsim::engine::surely_apart(*polyA, xfA, *polyB, xfB)) {
+    ++mslsim::engine::polygons_calls.decided;
     manifold->pointCount = 0;  // what the library sets before either early return, and nothing else
     return;
   }
@@ -113,7 +126,9 @@ void b2CollidePolygons(b2Manifold* manifold, const b2PolygonShape* polyA, const 
 
 void b2CollideEdgeAndPolygon(b2Manifold* manifold, const b2EdgeShape* edgeA, const b2Transform& xfA,
                              const b2PolygonShape* polygonB, const b2Transform& xfB) {
+  ++mslsim::engine::edge_calls.calls;
   if (mslsim::engine::surely_beside(*edgeA, xfA, *polygonB, xfB)) {
+    ++mslsim::engine::edge_calls.decided;
     manifold->pointCount = 0;  // what the library sets before its early returns, and nothing else
     return;
   }

@@ -1,5 +1,5 @@
-// The library's own definition of a Box2D function this program overrides (box2d_toi.h,
-// box2d_collide.h): the next definition after the program's in the dynamic linker's order,
+// The library's own definition of a Box2D function this program overrides (time_of_impact.h,
+// collide.h): the next definition after the program's in the dynamic linker's order,
 // libbox2d's. An override calls it whenever its shortcut cannot decide.
 #pragma once
 

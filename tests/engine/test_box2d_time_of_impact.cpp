@@ -1,6 +1,7 @@
-// The b2TimeOfImpact override (engine/box2d_toi.h) answers as the library does wherever the
-// answer matters: surely_never_touching holds only when the library's own b2TimeOfImpact does not
-// answer e_touching, over random robot-like polygons swept past standing edges, posts and boxes.
+// The b2TimeOfImpact override (engine/box2d_overrides/time_of_impact.h) answers as the library does
+// wherever the answer matters: surely_never_touching holds only when the library's own
+// b2TimeOfImpact does not answer e_touching, over random robot-like polygons swept past standing
+// edges, posts and boxes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,13 +12,12 @@
 #include <box2d/b2_polygon_shape.h>
 #include <box2d/b2_time_of_impact.h>
 
-#include "engine/box2d_toi.h"
+#include "engine/box2d_overrides/time_of_impact.h"
 
 namespace mslsim::engine::testing {
 namespace {
 
 TEST(Box2dToi, SurelyNeverTouchingOnlyWhenTheLibraryIsNotTouching) {
-  EXPECT_EQ(box2d_toi_override_linked(), 1);
   std::mt19937_64 rng(20261222);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f), coord(-0.3f, 0.3f), place(-10.0f, 10.0f);
   std::uniform_real_distribution<float> gap(0.0f, 0.4f);
