@@ -8,6 +8,13 @@ add_subdirectory(box2d_overrides)
 # engine: the physics truth (Box2D stays private: engine.h never shows it).
 add_library(engine STATIC
   world.cpp
+  world_setup.cpp
+  ball_handler.cpp
+  ball_impacts.cpp
+  robot_contacts.cpp
+  goals_lines.cpp
+  observation.cpp
+  robot_clearance.cpp
   ball_motion.cpp
   drive_limits.cpp
   housing_contact.cpp
