@@ -13,19 +13,23 @@ if(MSLSIM_BOX2D_OVERRIDES)
 endif()
 mslsim_add_test_suite(NAME engine_tests
   SOURCES
+    test_world_setup.cpp
     test_ball_rolling.cpp
     test_lob.cpp
-    test_impact.cpp
+    test_housing_contact.cpp
+    test_ball_impacts.cpp
     test_ball_handler.cpp
     test_drive_limits.cpp
-    test_determinism.cpp
+    test_robot_contacts.cpp
+    test_robot_clearance.cpp
     test_goals_lines.cpp
     test_sensors.cpp
-    test_experiment_cor.cpp
-    test_engine_params.cpp
-    ${_box2d_override_tests}
+    test_random_stream.cpp
     test_heading_wrap.cpp
-    test_robot_clearance.cpp
+    test_determinism.cpp
+    test_engine_params.cpp
+    test_experiment_cor.cpp
+    ${_box2d_override_tests}
     ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
     ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
   LIBS engine box2d_overrides mslsim_config box2d::box2d)
