@@ -7,6 +7,7 @@
 
 #include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine/housing_contact.h"
+#include "engine/housing_halves.h"
 
 namespace mslsim::engine {
 
@@ -53,16 +54,7 @@ struct Box2dBaseline::Impl {
       def.type = b2_dynamicBody;
       def.position = v2(-4.0 + 2.0 * (i % kRobotsPerTeam), (i < kRobotsPerTeam ? -1.0 : 1.0) * (2.0 + 0.5 * i));
       robots[i] = world.CreateBody(&def);
-      for (double s : {1.0, -1.0}) {
-        b2Vec2 v[7];
-        int n = 0;
-        v[n++] = v2(kHousingOutline[1].x, 0.0);
-        for (int k = 1; k <= 5; ++k) v[n++] = v2(kHousingOutline[k].x, s * kHousingOutline[k].y);
-        v[n++] = v2(kHousingOutline[5].x, 0.0);
-        b2PolygonShape half;
-        half.Set(v, n);
-        robots[i]->CreateFixture(&half, density);
-      }
+      for (const b2PolygonShape& half : housing_halves()) robots[i]->CreateFixture(&half, density);
     }
     b2BodyDef bdef;
     bdef.type = b2_dynamicBody;

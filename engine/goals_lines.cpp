@@ -17,19 +17,17 @@ void World::Impl::lines_and_goals() {
   const FieldGeometry& f = p.field;
   const bool goal_now = std::abs(b.y) - p.ball.radius > f.half_length();
   const bool touch_now = std::abs(b.x) - p.ball.radius > f.half_width();
-  if (touch_now && !out_touch) {
+  const auto crossed = [&](Line line) {
     Event e;
     e.kind = EventKind::LineCrossed;
-    e.line = Line::Touch;
+    e.line = line;
     e.z = vertical.z;
     push_event(e);
-  }
+    return e;
+  };
+  if (touch_now && !out_touch) crossed(Line::Touch);
   if (goal_now && !out_goal) {
-    Event e;
-    e.kind = EventKind::LineCrossed;
-    e.line = Line::Goal;
-    e.z = vertical.z;
-    push_event(e);
+    const Event e = crossed(Line::Goal);
     if (!in_goal && vertical.z <= f.goal_height &&
         std::abs(b.x) < 0.5 * f.goal_width + f.goal_post_radius) {
       Event g = e;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/housing_contact.h"
+#include "engine/housing_halves.h"
 #include "engine/world_impl.h"
 
 namespace mslsim::engine {
@@ -119,16 +120,9 @@ void World::Impl::build_robot(int i) {
   def.position = to_b2({-(p.field.half_width() + 0.5 * p.field.border), side * (1.0 + (r.id - 1))});
   def.userData.pointer = reinterpret_cast<std::uintptr_t>(&r.boxes);
   r.body = b2->CreateBody(&def);
-  // The 10-sided housing as two convex halves (Box2D allows 8 vertices per polygon).
+  // The 10-sided housing as two convex halves (housing_halves.h).
   const double density = p.robot.mass / housing_area();
-  for (double s : {1.0, -1.0}) {
-    b2Vec2 v[7];
-    int n = 0;
-    v[n++] = to_b2({kHousingOutline[1].x, 0.0});
-    for (int k = 1; k <= 5; ++k) v[n++] = to_b2({kHousingOutline[k].x, s * kHousingOutline[k].y});
-    v[n++] = to_b2({kHousingOutline[5].x, 0.0});
-    b2PolygonShape half;
-    half.Set(v, n);
+  for (const b2PolygonShape& half : housing_halves()) {
     b2FixtureDef fd;
     fd.shape = &half;
     fd.density = static_cast<float>(density);

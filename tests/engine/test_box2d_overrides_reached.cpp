@@ -14,6 +14,7 @@
 #include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine/box2d_overrides/fixture_boxes.h"
 #include "engine/engine.h"
+#include "engine/housing_halves.h"
 #include "engine_test_support.h"
 
 namespace mslsim::engine::testing {
@@ -78,23 +79,14 @@ void expect_each_reached(const Box2dOverrideCounts& c, int steps) {
 
 b2Vec2 v2(double x, double y) { return {static_cast<float>(x), static_cast<float>(y)}; }
 
-// A robot as the engine builds it: the 10-sided housing as two convex halves.
+// A robot as the engine builds it: the housing's two convex halves.
 b2Body* add_housing(b2World& world, b2Vec2 at, FixtureBoxMemo* memo) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position = at;
   if (memo != nullptr) def.userData.pointer = reinterpret_cast<std::uintptr_t>(memo);
   b2Body* body = world.CreateBody(&def);
-  for (double s : {1.0, -1.0}) {
-    b2Vec2 v[7];
-    int n = 0;
-    v[n++] = v2(kHousingOutline[1].x, 0.0);
-    for (int k = 1; k <= 5; ++k) v[n++] = v2(kHousingOutline[k].x, s * kHousingOutline[k].y);
-    v[n++] = v2(kHousingOutline[5].x, 0.0);
-    b2PolygonShape half;
-    half.Set(v, n);
-    body->CreateFixture(&half, 100.0f);
-  }
+  for (const b2PolygonShape& half : housing_halves()) body->CreateFixture(&half, 100.0f);
   return body;
 }
 
