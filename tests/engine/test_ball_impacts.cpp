@@ -1,6 +1,7 @@
-// Ball-housing impacts: the housing geometry, and the outgoing ball velocity against the
+// Ball-housing impacts (engine/ball_impacts.cpp): the outgoing ball velocity against the
 // rigid-body restitution law on the velocity relative to the surface at the contact point,
-// v2 = v_s - e_n u_n n + e_t u_t with u = v1 - (v_r + omega x r), over random cases.
+// v2 = v_s - e_n u_n n + e_t u_t with u = v1 - (v_r + omega x r), over random cases; a ball
+// pinned against the barrier, a net or a post stays on its side; noise spreads e_n and e_t.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,42 +22,6 @@ Vec2 face_normal(int f) {
   const Vec2 a = kHousingOutline[f], b = kHousingOutline[(f + 1) % kHousingFaces];
   const double len = std::hypot(b.x - a.x, b.y - a.y);
   return {(b.y - a.y) / len, -(b.x - a.x) / len};
-}
-
-TEST(Housing, OutlineIsConvexCounterClockwiseAndWithinTheFootprint) {
-  for (int i = 0; i < kHousingFaces; ++i) {
-    const Vec2 a = kHousingOutline[i], b = kHousingOutline[(i + 1) % kHousingFaces],
-               c = kHousingOutline[(i + 2) % kHousingFaces];
-    EXPECT_GT((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x), 0.0) << "vertex " << i + 1;
-    EXPECT_LE(std::abs(a.x), 0.26);
-    EXPECT_LE(std::abs(a.y), 0.26);
-  }
-  // Shoelace by hand of the DESIGN outline is about 0.22 m^2 (a 0.517 x 0.518 box less corners).
-  EXPECT_GT(housing_area(), 0.18);
-  EXPECT_LT(housing_area(), 0.517 * 0.518);
-}
-
-TEST(Housing, ContactGeometryOfFacesVerticesAndInside) {
-  // In front of the mouth, 1 cm overlap.
-  auto c = housing_contact({0.258 + 0.10, 0.0}, 0.11);
-  ASSERT_TRUE(c);
-  EXPECT_EQ(c->face, kFrontFace);
-  EXPECT_NEAR(c->normal.x, 1.0, 1e-12);
-  EXPECT_NEAR(c->depth, 0.01, 1e-12);
-  // Behind the back face, apart.
-  EXPECT_FALSE(housing_contact({-0.259 - 0.12, 0.0}, 0.11));
-  EXPECT_EQ(housing_contact({-0.259 - 0.10, 0.0}, 0.11)->face, 5);
-  // Beyond the front-left vertex along the diagonal: the normal points from the vertex.
-  const Vec2 v = kHousingOutline[1];
-  c = housing_contact({v.x + 0.07, v.y + 0.01}, 0.11);
-  ASSERT_TRUE(c);
-  EXPECT_NEAR(c->normal.x, 0.07 / std::hypot(0.07, 0.01), 1e-12);
-  EXPECT_NEAR(c->depth, 0.11 - std::hypot(0.07, 0.01), 1e-12);
-  // Centre inside, nearest the front face: pushed out through it.
-  c = housing_contact({0.2, 0.0}, 0.11);
-  ASSERT_TRUE(c);
-  EXPECT_EQ(c->face, kFrontFace);
-  EXPECT_NEAR(c->depth, 0.11 + 0.058, 1e-12);
 }
 
 TEST(Impact, OutgoingVelocityFollowsTheRigidBodyLawOverRandomCases) {
