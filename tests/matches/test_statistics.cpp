@@ -1,6 +1,8 @@
 // Wilson intervals and the exact McNemar test against hand-worked values and brute force.
 #include <cmath>
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "matches/statistics.h"
@@ -74,6 +76,68 @@ TEST(McNemar, LargeCountsDoNotUnderflow) {
   EXPECT_GT(p, 0.0);
   EXPECT_LT(p, 1e-20);
   EXPECT_NEAR(mcnemar_exact_p(10000, 10000), 1.0, 1e-12);
+}
+
+// Newcombe's interval: its defining property, coverage. Paired outcomes drawn from known joint
+// probabilities: the 95% interval holds the true difference in about 95% of the samples.
+TEST(PairedDifference, CoversTheTrueDifferenceAtItsLevel) {
+  std::mt19937_64 rng(20261218);
+  struct Case { double both, a_only, b_only; int n; };
+  for (const Case c : {Case{0.10, 0.08, 0.03, 300}, Case{0.05, 0.10, 0.10, 500}, Case{0.30, 0.02, 0.06, 200}}) {
+    const double truth = c.a_only - c.b_only;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int covered = 0;
+    const int samples = 2000;
+    for (int s = 0; s < samples; ++s) {
+      std::int64_t cells[4] = {0, 0, 0, 0};
+      for (int i = 0; i < c.n; ++i) {
+        const double x = u(rng);
+        ++cells[x < c.both ? 0 : x < c.both + c.a_only ? 1 : x < c.both + c.a_only + c.b_only ? 2 : 3];
+      }
+      const Interval ci = paired_difference_interval(cells[0], cells[1], cells[2], cells[3]);
+      covered += ci.lo <= truth && truth <= ci.hi;
+    }
+    const double coverage = static_cast<double>(covered) / samples;
+    EXPECT_GT(coverage, 0.925) << truth;
+    EXPECT_LT(coverage, 0.975) << truth;
+  }
+}
+
+// Swapping the two plays negates the difference: the interval is mirrored.
+TEST(PairedDifference, SwappingThePlaysMirrorsTheInterval) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> cell(0, 60);
+  for (int k = 0; k < 1000; ++k) {
+    const int both = cell(rng), a = cell(rng), b = cell(rng), neither = cell(rng);
+    const Interval ab = paired_difference_interval(both, a, b, neither);
+    const Interval ba = paired_difference_interval(both, b, a, neither);
+    EXPECT_NEAR(ab.lo, -ba.hi, 1e-12);
+    EXPECT_NEAR(ab.hi, -ba.lo, 1e-12);
+    const double d = (static_cast<double>(a) - b) / (both + a + b + neither + 1e-300);
+    if (both + a + b + neither > 0) {
+      EXPECT_LE(ab.lo, d + 1e-12);
+      EXPECT_GE(ab.hi, d - 1e-12);
+    }
+  }
+}
+
+// No discordant pair: the difference is 0 and the interval straddles it; an empty table says
+// nothing.
+TEST(PairedDifference, EdgeCases) {
+  const Interval none = paired_difference_interval(10, 0, 0, 30);
+  EXPECT_LT(none.lo, 0.0);
+  EXPECT_GT(none.hi, 0.0);
+  const Interval empty = paired_difference_interval(0, 0, 0, 0);
+  EXPECT_EQ(empty.lo, -1.0);
+  EXPECT_EQ(empty.hi, 1.0);
+  // a always, b never, n = 50: both Wilson intervals have the half-width e = 1 - 50 / (50 + z^2)
+  // on their open side and no correlation (a margin is empty), so the lower limit is
+  // 1 - sqrt(2) e = 0.899099 (z = 1.959964).
+  const Interval all = paired_difference_interval(0, 50, 0, 0);
+  const double z2 = 1.959963984540054 * 1.959963984540054, e = 1.0 - 50.0 / (50.0 + z2);
+  EXPECT_NEAR(all.lo, 1.0 - std::sqrt(2.0) * e, 1e-12);
+  EXPECT_NEAR(all.lo, 0.899099, 1e-6);
+  EXPECT_DOUBLE_EQ(all.hi, 1.0);
 }
 
 TEST(Summaries, MeanAndMedian) {
