@@ -31,7 +31,9 @@ set(MATCHES_SOURCES
   match_log.cpp statistics.cpp
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
-  batch.cpp match_loop.cpp match_runner.cpp team_file.cpp corner_benchmark.cpp sweep.cpp
+  batch.cpp batch_progress.cpp match_loop.cpp match_runner.cpp team_file.cpp
+  corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
+  corner_batch.cpp corner_results.cpp corner_table.cpp sweep.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})

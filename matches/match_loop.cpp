@@ -35,6 +35,18 @@ constexpr std::uint64_t kAwayAgentStream = 102;
 
 }  // namespace
 
+std::string_view to_string(TickPhase phase) {
+  switch (phase) {
+    case TickPhase::Observation: return "observation";
+    case TickPhase::AgentsHome: return "agents_home";
+    case TickPhase::AgentsAway: return "agents_away";
+    case TickPhase::EngineStep: return "engine_step";
+    case TickPhase::Referee: return "referee";
+    case TickPhase::Logging: return "logging";
+  }
+  return "?";
+}
+
 json ball_json(const engine::BallState& b) {
   return {{"x", b.x}, {"y", b.y}, {"z", b.z}, {"vx", b.vx}, {"vy", b.vy}, {"vz", b.vz}};
 }
@@ -202,7 +214,12 @@ struct MatchLoop::Impl {
   double log_period;
   double next_frame = 0.0;
   MatchLogWriter* log = nullptr;
+  TickObserver* observer = nullptr;
   std::vector<referee::RefereeEvent> referee_events;
+
+  void phase_ends(TickPhase p) {
+    if (observer) observer->phase_ends(p);
+  }
 };
 
 MatchLoop::MatchLoop(const MatchSpec& spec) : impl_(std::make_unique<Impl>(spec)) {}
@@ -214,6 +231,8 @@ void MatchLoop::attach_log(MatchLogWriter* log) {
   impl_->log = log;
   impl_->next_frame = impl_->world.time();
 }
+
+void MatchLoop::set_tick_observer(TickObserver* observer) { impl_->observer = observer; }
 
 void MatchLoop::begin_match() {
   impl_->deliver(impl_->referee.begin_match(impl_->world));
@@ -229,24 +248,31 @@ void MatchLoop::begin_set_piece(RefboxCommandKind kind, std::optional<Team> team
 
 void MatchLoop::tick() {
   Impl& m = *impl_;
+  if (m.observer) m.observer->tick_begins();
   // Perception: each robot's vision frame, when one is due (68 Hz, with latency).
   for (Team t : {Team::Home, Team::Away})
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (m.world.robot(t, id).active)
         if (m.world.observe(t, id, m.frame)) m.team(t).on_observation(m.frame);
+  m.phase_ends(TickPhase::Observation);
   // Decisions and drive commands.
   const double now = m.world.time();
   const auto home_cmds = m.home.tick(now);
+  m.phase_ends(TickPhase::AgentsHome);
   const auto away_cmds = m.away.tick(now);
+  m.phase_ends(TickPhase::AgentsAway);
   for (int id = 1; id <= kRobotsPerTeam; ++id) {
     m.world.command(Team::Home, id, home_cmds[static_cast<std::size_t>(id - 1)]);
     m.world.command(Team::Away, id, away_cmds[static_cast<std::size_t>(id - 1)]);
   }
   // Physics, then the referee judges the new truth; its commands reach the agents next tick.
   m.world.step();
+  m.phase_ends(TickPhase::EngineStep);
   m.deliver(m.referee.update(m.world));
+  m.phase_ends(TickPhase::Referee);
   m.log_events(m.home.decisions(), m.away.decisions());
   m.log_frame_if_due();
+  m.phase_ends(TickPhase::Logging);
 }
 
 double MatchLoop::time() const { return impl_->world.time(); }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string_view>
 #include <memory>
 #include <optional>
 #include <span>
@@ -48,6 +49,20 @@ struct ResolvedMatch {
 };
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 
+// The phases of one tick, in the order they run (DESIGN §1).
+enum class TickPhase : std::uint8_t { Observation, AgentsHome, AgentsAway, EngineStep, Referee, Logging };
+inline constexpr int kTickPhaseCount = 6;
+std::string_view to_string(TickPhase phase);  // "observation", "agents_home", ... "logging"
+
+// Told when a tick begins and as each of its phases ends (a benchmark's phase timer). It only
+// watches: the tick is the same with or without one.
+class TickObserver {
+ public:
+  virtual ~TickObserver() = default;
+  virtual void tick_begins() = 0;
+  virtual void phase_ends(TickPhase phase) = 0;
+};
+
 class MatchLoop {
  public:
   explicit MatchLoop(const MatchSpec& spec);
@@ -59,6 +74,8 @@ class MatchLoop {
 
   // Write frames (at log.rate_hz) and events to `log` from now on; the loop does not own it.
   void attach_log(MatchLogWriter* log);
+  // Tell `observer` about every tick from now on (nullptr: nobody); the loop does not own it.
+  void set_tick_observer(TickObserver* observer);
 
   // Starts: a whole match (FIRST_HALF, kick-off), or an episode at a set piece.
   void begin_match();

@@ -3,6 +3,7 @@
 #include "tools/commands.h"
 
 #include "matches/corner_benchmark.h"
+#include "tools/corner_options.h"
 
 namespace mslsim::tools {
 

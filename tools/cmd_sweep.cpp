@@ -3,6 +3,7 @@
 #include "tools/commands.h"
 
 #include "matches/sweep.h"
+#include "tools/corner_options.h"
 
 namespace mslsim::tools {
 

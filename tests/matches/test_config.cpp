@@ -225,5 +225,30 @@ TEST(ConfigExplicit, TracksWhatWasSetButNotForEquality) {
   EXPECT_EQ(c.explicit_keys().count("corner.duration"), 1u);
   EXPECT_EQ(c, Config::defaults());
 }
+
+TEST(Config, ValidateChecksAsSetValueDoes) {
+  Config c = Config::defaults();
+  EXPECT_NO_THROW(Config::validate("agents.set_play.corner_receiver_dist", 3.5, "test"));
+  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"agents.set_play.corner_receiver_dist", 0.0},   // min exclusive
+           {"agents.set_play.corner_receiver_x", 11.0},     // above max
+           {"agents.set_play.corner_receiver_x", "wide"},   // not a number
+           {"agents.set_play.no_such_key", 1.0}}) {
+    std::string a, b;
+    try {
+      Config::validate(key, value, "test");
+    } catch (const InputError& e) {
+      a = e.what();
+    }
+    try {
+      c.set_value(key, value, "test");
+    } catch (const InputError& e) {
+      b = e.what();
+    }
+    EXPECT_FALSE(a.empty()) << key;
+    EXPECT_EQ(a, b) << key;
+  }
+}
+
 }  // namespace
 }  // namespace mslsim

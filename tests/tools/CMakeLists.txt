@@ -3,3 +3,5 @@ mslsim_add_test_suite(NAME cli_tests SOURCES test_cli.cpp LIBS matches)
 add_dependencies(cli_tests mslsim)
 target_compile_definitions(cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
   MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+# The command line's option parsing, without the binary.
+mslsim_add_test_suite(NAME cli_options_tests SOURCES test_corner_options.cpp LIBS cli_options)

@@ -1,0 +1,78 @@
+#include "matches/corner_batch.h"
+
+#include <filesystem>
+#include <optional>
+
+#include "matches/corner_results.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+using agents::CornerStrategy;
+
+CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
+  if (req_.episodes < 0) throw InputError("--episodes must be >= 0");
+  for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));
+  // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
+  teams_ = load_corner_teams(req_);
+  if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
+  for (int k = 0; k < req_.episodes; ++k)  // this shard's episodes: k % N == K - 1
+    if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
+}
+
+std::int64_t CornerBatch::pieces() const {
+  return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
+}
+
+json CornerBatch::play(std::int64_t piece) const {
+  const std::size_t per = req_.strategies.size();
+  const auto i = static_cast<std::size_t>(piece);
+  const int k = mine_[i / per];
+  const CornerStrategy s = req_.strategies[i % per];
+  CornerEpisode r;
+  try {
+    r = play_corner_episode(req_, teams_, k, s);
+  } catch (const std::exception& e) {
+    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+  }
+  return corner_episode_record(r, req_.seed);
+}
+
+json CornerBatch::result(const std::vector<json>& records, double wall_s) const {
+  json episodes = json::array();
+  double simulated = 0.0;
+  for (const auto& r : records) {
+    json e = r;
+    simulated += e["simulated_s"].get<double>();
+    e.erase("simulated_s");  // timing, not a result
+    episodes.push_back(std::move(e));
+  }
+  json stats = corner_statistics(episodes, names_);
+  const double n = static_cast<double>(records.size());
+  return {{"schema", "mslsim.corners/1"},
+          {"seed", req_.seed},
+          {"episodes", req_.episodes},
+          {"config_hash", req_.config.hash()},
+          {"home", req_.home},
+          {"away", req_.away},
+          {"strategy_order", names_},
+          {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
+          {"strategies", stats["strategies"]},
+          {"paired", stats["paired"]},
+          {"episode_results", episodes},
+          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
+                      {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+}
+
+json run_corners(const CornerRequest& req) {
+  const CornerBatch batch(req);
+  std::optional<BatchProgressLine> progress;
+  if (req.progress) progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"));
+  BatchHooks hooks;
+  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
+  const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},
+                                     hooks);
+  return batch.result(out.records, out.wall_s);
+}
+
+}  // namespace mslsim

@@ -1,0 +1,38 @@
+// A corner batch (issue 6, DESIGN §5 `mslsim corners`) as pieces for run_batch (matches/batch.h):
+// piece i is this shard's episode i / S played with strategy i % S (S strategies), its record
+// an episode record (corner_results.h). The teams are loaded and validated once.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/batch.h"
+#include "matches/batch_progress.h"
+#include "matches/corner_episode.h"
+#include "matches/corner_request.h"
+
+namespace mslsim {
+
+class CornerBatch {
+ public:
+  explicit CornerBatch(const CornerRequest& request);  // InputError on bad teams or counts
+  std::int64_t pieces() const;
+  nlohmann::json play(std::int64_t piece) const;  // thread-safe: the episode's record
+  // mslsim.corners/1 of the records of every piece, in piece order.
+  nlohmann::json result(const std::vector<nlohmann::json>& records, double wall_s) const;
+  const CornerRequest& request() const { return req_; }
+
+ private:
+  CornerRequest req_;
+  std::vector<std::string> names_;
+  CornerTeams teams_;
+  std::vector<int> mine_;
+};
+
+// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly).
+nlohmann::json run_corners(const CornerRequest& request);
+
+}  // namespace mslsim

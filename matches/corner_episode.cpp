@@ -1,0 +1,97 @@
+#include "matches/corner_episode.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "matches/corner_fast_positioning.h"
+#include "matches/corner_setup.h"
+#include "matches/corner_situation.h"
+#include "matches/team_file.h"
+
+namespace mslsim {
+
+using agents::CornerStrategy;
+
+namespace {
+
+constexpr const char* kReceiverDistKey = "agents.set_play.corner_receiver_dist";
+constexpr const char* kReceiverXKey = "agents.set_play.corner_receiver_x";
+constexpr const char* kSituationOrigin = "corner situation";
+
+// The episode's match loop. The situation's pusher / receiver spot is the home team's set-play
+// spot for this episode: set in the batch's resolved parameters (checked as the configuration
+// would check it), or, without those, in a copy of the team's configuration.
+std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, const CornerSituation& sit,
+                                        const CornerTeams& teams) {
+  const auto k = static_cast<std::uint64_t>(episode);
+  if (teams.resolved) {
+    Config::validate(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
+    Config::validate(kReceiverXKey, sit.receiver_x, kSituationOrigin);
+    ResolvedMatch r = *teams.resolved;
+    r.home.set_play.corner_receiver_dist = sit.receiver_dist;
+    r.home.set_play.corner_receiver_x = sit.receiver_x;
+    return std::make_unique<MatchLoop>(r, req.seed, k);
+  }
+  TeamSpec home = teams.home;
+  home.config.set_value(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
+  home.config.set_value(kReceiverXKey, sit.receiver_x, kSituationOrigin);
+  return std::make_unique<MatchLoop>(MatchSpec{req.config, req.seed, k, home, teams.away});
+}
+
+}  // namespace
+
+CornerTeams load_corner_teams(const CornerRequest& req) {
+  CornerTeams teams{load_team(req.home, req.config), load_team(req.away, req.config), std::nullopt};
+  try {
+    teams.resolved = resolve_match(req.config, teams.home, teams.away);
+  } catch (const std::exception&) {
+    teams.resolved.reset();
+  }
+  return teams;
+}
+
+CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& teams, int episode,
+                                  CornerStrategy strategy, TickObserver* observer) {
+  CornerEpisode result;
+  result.episode = episode;
+  result.strategy = strategy;
+  const CornerSituation sit = corner_situation(req.config, req.seed, episode);
+  const std::unique_ptr<MatchLoop> loop_owner = episode_loop(req, episode, sit, teams);
+  MatchLoop& loop = *loop_owner;
+  std::unique_ptr<MatchLogWriter> log;
+  if (req.log_dir) {
+    const auto path = std::filesystem::path(*req.log_dir) /
+                      ("corner_" + std::to_string(episode) + "_" + std::string(agents::to_string(strategy)) + ".log");
+    log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field());
+    loop.attach_log(log.get());
+  }
+  loop.set_tick_observer(observer);
+  set_up_corner(loop, sit, strategy, req.config.integer("corner.defenders"));
+  const double duration = req.config.number("corner.duration");
+  CornerJudge judge(loop.referee().params().goalkeeper_id, duration);
+  if (req.config.flag("corner.fast_positioning")) fast_position(loop, fast_positioning(req.config), judge);
+  // A generous cap on positioning + play: the referee gives START by its positioning time.
+  const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration + duration + 5.0;
+  while (!judge.outcome() && loop.time() < cap) {
+    loop.tick();
+    judge.see_tick(loop.time(), loop.referee_events(), loop.engine_events());
+  }
+  result.outcome = judge.outcome().value_or(CornerOutcome::Timeout);
+  result.time_to_goal = judge.time_to_goal();
+  if (!judge.start()) {
+    result.outcome = CornerOutcome::Failed;
+    result.failure = "the referee never gave START";
+  }
+  const auto choice = loop.team(Team::Home).corner_choice();
+  result.chosen = choice ? std::string(agents::to_string(*choice)) : "none";
+  result.simulated_s = loop.time();
+  if (log) log->summary(loop.summary());
+  return result;
+}
+
+CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
+  CornerTeams teams{load_team(req.home, req.config), load_team(req.away, req.config), std::nullopt};
+  return play_corner_episode(req, teams, episode, strategy);
+}
+
+}  // namespace mslsim

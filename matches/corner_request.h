@@ -1,0 +1,36 @@
+// What a corner batch is asked to play (issue 6, DESIGN §5 `mslsim corners`): the configuration,
+// the master seed, the number of situations, the strategies each is played with, the two teams,
+// and how the work is run (threads, a shard of it, logs, progress).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/params.h"
+#include "matches/config.h"
+
+namespace mslsim {
+
+struct Shard {
+  int index = 1;  // 1..count
+  int count = 1;
+};
+
+struct CornerRequest {
+  Config config;
+  std::uint64_t seed = 1;
+  int episodes = 100;
+  std::vector<agents::CornerStrategy> strategies{agents::CornerStrategy::Push,
+                                                 agents::CornerStrategy::Handle,
+                                                 agents::CornerStrategy::Auto};
+  std::string home = "thesis2013";
+  std::string away = "thesis2013";
+  int threads = 1;
+  Shard shard;
+  std::optional<std::string> log_dir;
+  bool progress = false;  // a progress line on stderr
+};
+
+}  // namespace mslsim

@@ -1,0 +1,27 @@
+// The corner benchmark's results (DESIGN §5 mslsim.corners/1): one record per played episode,
+// the per-strategy statistics and the paired comparisons of a list of records, and the merge of
+// shard results into exactly the unsharded result.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/corner_episode.h"
+
+namespace mslsim {
+
+// {"episode", "strategy", "outcome", "time_to_goal_s", "chosen", "simulated_s"}, and for a
+// failed episode its "failure" and the batch's "seed".
+nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
+
+// Statistics of a list of episode records (the "strategies" and "paired" blocks): Wilson
+// intervals of the success rates, exact McNemar tests of each pair of strategies.
+nlohmann::json corner_statistics(const nlohmann::json& episodes, const std::vector<std::string>& strategies);
+
+// Shard results of the same work -> exactly the unsharded result (outside "timing").
+nlohmann::json merge_corner_results(const std::vector<nlohmann::json>& shards);
+
+}  // namespace mslsim

@@ -1,0 +1,40 @@
+#include "matches/corner_table.h"
+
+#include <iomanip>
+#include <sstream>
+
+namespace mslsim {
+
+using nlohmann::json;
+
+std::string corner_table(const json& result) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "strategy  episodes  goals  success  95% CI          goal saved blocked intercepted  out timeout failed"
+       "  t_goal mean/median\n";
+  for (const auto& name : result["strategy_order"]) {
+    const json& s = result["strategies"][name.get<std::string>()];
+    const json& oc = s["outcomes"];
+    o << std::left << std::setw(8) << name.get<std::string>() << std::right << std::setw(10) << s["episodes"].get<int>()
+      << std::setw(7) << s["goals"].get<int>() << std::setw(8) << std::setprecision(1)
+      << 100.0 * s["success_rate"].get<double>() << "%  [" << std::setprecision(3) << s["ci95"][0].get<double>()
+      << ", " << s["ci95"][1].get<double>() << "]" << std::setw(6) << oc["goal"].get<int>() << std::setw(6)
+      << oc["saved"].get<int>() << std::setw(8) << oc["blocked"].get<int>() << std::setw(12)
+      << oc["intercepted"].get<int>() << std::setw(5) << oc["out"].get<int>() << std::setw(8)
+      << oc["timeout"].get<int>() << std::setw(7) << oc["failed"].get<int>() << "   " << std::setprecision(2)
+      << s["time_to_goal_s"]["mean"].get<double>() << " / " << s["time_to_goal_s"]["median"].get<double>() << " s\n";
+    if (s.contains("chosen")) {
+      o << "          auto chose:";
+      for (const auto& [k, v] : s["chosen"].items()) o << " " << k << " " << v.get<int>();
+      o << "\n";
+    }
+  }
+  for (const auto& p : result["paired"])
+    o << "paired " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": both "
+      << p["both"].get<int>() << ", " << p["a"].get<std::string>() << " only " << p["a_only"].get<int>() << ", "
+      << p["b"].get<std::string>() << " only " << p["b_only"].get<int>() << ", neither " << p["neither"].get<int>()
+      << ", exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>() << "\n";
+  return o.str();
+}
+
+}  // namespace mslsim

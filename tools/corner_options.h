@@ -1,0 +1,19 @@
+// Command-line values of the corner batches (`corners`, `sweep`): the strategy list and the
+// shard, parsed into the corner benchmark's types with errors naming the option.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "agents/params.h"
+#include "matches/corner_request.h"
+
+namespace mslsim::tools {
+
+// "K/N" with 1 <= K <= N; InputError naming --shard otherwise.
+Shard parse_shard(const std::string& text);
+// "push", "handle", "auto" -> strategies, in the order given; InputError naming --strategy for
+// anything else or a strategy given twice.
+std::vector<agents::CornerStrategy> parse_corner_strategies(const std::vector<std::string>& names);
+
+}  // namespace mslsim::tools
