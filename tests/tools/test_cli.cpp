@@ -246,9 +246,8 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
-// The agents and matches benchmarks (issue 6): every tick phase reported, ratios against the
-// bare-Box2D floor of the same run, and the benchmark's phase-by-phase tick ends in the same
-// truth as MatchLoop itself (so it measures the real loop).
+// The agents and matches benchmarks (issue 6): every tick phase of MatchLoop's own ticks
+// reported, ratios against the bare-Box2D floor of the same run.
 TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   const std::string path = tmp_path("bench_agents_matches.json");
   const auto r = run_mslsim("bench --quick --only agents,matches --json " + path);
@@ -259,7 +258,6 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);
   for (const char* situation : {"corner", "match"}) {
     const auto& s = a[situation];
-    EXPECT_TRUE(s["replica_matches_loop"].get<bool>()) << situation;
     for (const char* phase : {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"})
       EXPECT_GE(s["us_per_tick"][phase].get<double>(), 0.0) << situation << " " << phase;
     EXPECT_GT(s["us_per_tick"]["agents_home"].get<double>(), 0.0) << situation;
