@@ -1,5 +1,3 @@
-#include <iostream>
-
 #include "tools/commands.h"
 
 #include "matches/corner_benchmark.h"
@@ -44,12 +42,7 @@ void add_corners_command(CLI::App& app) {
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
     const nlohmann::json result = run_corners(request);
-    if (!*quiet) std::cerr << corner_table(result);
-    if (options->json_out.empty()) {
-      nlohmann::json brief = result;
-      brief.erase("episode_results");
-      std::cout << brief.dump(2) << "\n";
-    }
+    if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);
   });
 }

@@ -1,4 +1,4 @@
-#include <iostream>
+#include <sstream>
 
 #include "tools/commands.h"
 
@@ -25,11 +25,11 @@ void add_match_command(CLI::App& app) {
     MatchRequest request{config, options->seed, *home, *away, std::nullopt};
     if (!log->empty()) request.log_path = *log;
     const nlohmann::json result = play_match(request);
-    std::cerr << result["home"].get<std::string>() << " " << result["score"]["home"] << " - "
-              << result["score"]["away"] << " " << result["away"].get<std::string>() << "  ("
-              << result["simulated_s"].get<double>() << " s simulated in " << result["timing"]["wall_s"].get<double>()
-              << " s)\n";
-    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    std::ostringstream line;
+    line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
+         << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()
+         << " s simulated in " << result["timing"]["wall_s"].get<double>() << " s)\n";
+    print_summary(*options, line.str());
     write_json_result(*options, result);
   });
 }

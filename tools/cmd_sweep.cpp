@@ -1,5 +1,3 @@
-#include <iostream>
-
 #include "tools/commands.h"
 
 #include "matches/sweep.h"
@@ -43,8 +41,7 @@ void add_sweep_command(CLI::App& app) {
     std::vector<SweepParam> grid;
     for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
     const nlohmann::json result = run_sweep(request, grid);
-    if (!*quiet) std::cerr << sweep_table(result);
-    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    if (!*quiet) print_summary(*options, sweep_table(result));
     write_json_result(*options, result);
   });
 }

@@ -94,6 +94,10 @@ int thread_count(const CommonOptions& o) {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
+void print_summary(const CommonOptions& o, const std::string& text) {
+  (o.json_out == "-" ? std::cerr : std::cout) << text << std::flush;
+}
+
 void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   if (o.json_out.empty()) return;
   const std::string text = result.dump(2) + "\n";

@@ -37,6 +37,10 @@ Config resolve_config(const CommonOptions& options);
 // Threads to use: --threads, or the machine's cores when 0.
 int thread_count(const CommonOptions& options);
 
+// The human summary of a command (its table): on standard output, or on standard error when
+// the JSON result goes to standard output (--json -), so that stdout stays one JSON document.
+void print_summary(const CommonOptions& options, const std::string& text);
+
 // Write a machine-readable result to --json (nothing when absent). A file is written to a
 // temporary beside it and renamed, so a failure never leaves a truncated result behind.
 void write_json_result(const CommonOptions& options, const nlohmann::json& result);

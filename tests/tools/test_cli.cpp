@@ -246,6 +246,41 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
+// Issue 14: `corners` prints its table, and JSON only when asked: on stdout with --json -
+// (the table then on stderr), into the file with --json F (the table on stdout).
+TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
+  const std::string args = "corners --episodes 1 --threads 1 --strategy handle";
+  auto r = run_mslsim(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "strategy  episodes  goals")) << r.out;
+  EXPECT_TRUE(contains(r.out, "handle")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  EXPECT_FALSE(contains(r.err, "strategy  episodes")) << r.err;
+  r = run_mslsim(args + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "mslsim.corners/1");
+  EXPECT_TRUE(contains(r.err, "strategy  episodes  goals")) << r.err;
+  const std::string path = tmp_path("corners_table.json");
+  r = run_mslsim(args + " --json " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "strategy  episodes  goals")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(path))["episodes"], 1);
+  r = run_mslsim(args + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // sweep and match the same way.
+  r = run_mslsim("sweep --episodes 1 --threads 1 --param corner.duration=5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "best (by auto success rate)")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{\n")) << r.out;
+  r = run_mslsim("match --half-duration 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "s simulated in")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+}
+
 // The agents and matches benchmarks (issue 6): every tick phase of MatchLoop's own ticks
 // reported, ratios against the bare-Box2D floor of the same run.
 TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
