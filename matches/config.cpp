@@ -36,7 +36,7 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   if (!spec.is_object()) fail("description must be an object");
   static const std::vector<std::string> allowed = {"default", "type", "unit", "min", "max",
                                                    "min_exclusive", "max_exclusive", "choices",
-                                                   "source", "doc"};
+                                                   "source", "doc", "display_only"};
   for (const auto& [field, _] : spec.items())
     if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
       fail("unknown field '" + field + "'");
@@ -64,6 +64,8 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   k.min_exclusive = spec.value("min_exclusive", false);
   k.max_exclusive = spec.value("max_exclusive", false);
   if (spec.contains("choices")) k.choices = spec.at("choices").get<std::vector<std::string>>();
+  if (spec.contains("display_only") && !spec.at("display_only").is_boolean()) fail("display_only must be true or false");
+  k.display_only = spec.value("display_only", false);
   return k;
 }
 
@@ -160,7 +162,10 @@ bool is_section(std::string_view prefix) {
 
 std::string unknown_key_message(std::string_view key) {
   std::string msg = "unknown configuration key '" + std::string(key) + "'";
-  if (auto near = closest_config_key(key)) msg += " (did you mean '" + *near + "'?)";
+  // One team's key ("home.agents.K") is suggested under its team.
+  std::string_view scope;
+  if (key.starts_with("home.") || key.starts_with("away.")) scope = key.substr(0, 5);
+  if (auto near = closest_config_key(key.substr(scope.size()))) msg += " (did you mean '" + std::string(scope) + *near + "'?)";
   return msg;
 }
 
@@ -239,52 +244,105 @@ Config Config::defaults() {
   return c;
 }
 
-namespace {
-// The key's schema entry and the value as it is stored; throws on an unknown key or a bad value.
-std::pair<const ConfigKey*, json> checked(std::string_view key, const json& value, std::string_view origin) {
-  const ConfigKey* k = Config::find_key(key);
+std::string_view to_string(TeamScope scope) { return scope == TeamScope::Home ? "home" : "away"; }
+
+std::string ScopedKey::spelled() const { return scope ? std::string(to_string(*scope)) + "." + key : key; }
+
+ScopedKey parse_scoped_key(std::string_view key, std::string_view origin) {
   const std::string where = origin.empty() ? "" : " (" + std::string(origin) + ")";
-  if (!k) throw InputError(unknown_key_message(key) + where);
+  const std::size_t dot = key.find('.');
+  const std::string_view head = key.substr(0, dot);
+  const std::string_view rest = dot == std::string_view::npos ? std::string_view() : key.substr(dot + 1);
+  std::optional<TeamScope> scope;
+  if (head == "home") scope = TeamScope::Home;
+  else if (head == "away") scope = TeamScope::Away;
+  if (!scope) {
+    if (Config::find_key(key)) return {std::nullopt, std::string(key)};
+    // "hme.agents.K": a misspelt team rather than an unknown section.
+    if (!rest.empty() && !is_section(head) && rest.starts_with("agents."))
+      throw InputError("configuration key '" + std::string(key) + "'" + where + ": unknown team '" +
+                       std::string(head) + "' (one team's key is home.agents.KEY or away.agents.KEY)");
+    throw InputError(unknown_key_message(key) + where);
+  }
+  if (!rest.starts_with("agents."))
+    throw InputError("configuration key '" + std::string(key) + "'" + where +
+                     ": only agents.* keys belong to one team (expected " + std::string(head) + ".agents.KEY)");
+  if (!Config::find_key(rest))
+    throw InputError(unknown_key_message(key) + where);
+  return {scope, std::string(rest)};
+}
+
+namespace {
+// The value as the schema stores it; throws on a bad value. `spelled`: the key as given.
+json checked(const ConfigKey& k, std::string_view spelled, const json& value, std::string_view origin) {
+  const std::string where = origin.empty() ? "" : " (" + std::string(origin) + ")";
   json v = value;
-  if (std::string err = check_value(*k, v); !err.empty())
-    throw InputError("configuration key '" + std::string(key) + "'" + where + ": " + err);
-  return {k, std::move(v)};
+  if (std::string err = check_value(k, v); !err.empty())
+    throw InputError("configuration key '" + std::string(spelled) + "'" + where + ": " + err);
+  return v;
 }
 }  // namespace
 
 void Config::set_value(std::string_view key, const json& value, std::string_view origin) {
-  auto [k, v] = checked(key, value, origin);
-  values_.insert_or_assign(k->key, std::move(v));
-  explicit_.insert(k->key);
+  const ScopedKey sk = parse_scoped_key(key, origin);
+  json v = checked(*find_key(sk.key), key, value, origin);
+  if (sk.scope) {
+    team_values_[static_cast<std::size_t>(*sk.scope)].insert_or_assign(sk.key, std::move(v));
+    return;
+  }
+  values_.insert_or_assign(sk.key, std::move(v));
+  explicit_.insert(sk.key);
 }
 
 void Config::validate(std::string_view key, const json& value, std::string_view origin) {
-  checked(key, value, origin);
+  checked(*find_key(parse_scoped_key(key, origin).key), key, value, origin);
+}
+
+void Config::drop_team_values() {
+  for (auto& values : team_values_) values.clear();
 }
 
 void Config::merge_json(const json& doc, std::string_view origin, std::string_view prefix) {
   // Walk nested objects; a leaf is any non-object value. Dotted keys inside a level are allowed.
+  // `scope` spells one team's values (the schema paths are walked, the keys set with it).
   struct Walker {
     Config& config;
     std::string_view origin;
+    std::string scope;  // "" or "home." / "away."
     void walk(const json& node, const std::string& path) {
       if (!node.is_object()) {
         if (path.empty()) throw InputError(std::string(origin) + ": expected a JSON object");
         if (is_section(path) && !find_key(path))
-          throw InputError("configuration section '" + path + "' (" + std::string(origin) +
+          throw InputError("configuration section '" + scope + path + "' (" + std::string(origin) +
                            "): expected an object of keys, got " + describe(node));
-        config.set_value(path, node, origin);
+        config.set_value(scope + path, node, origin);
         return;
       }
       if (!path.empty() && find_key(path))
-        throw InputError("configuration key '" + path + "' (" + std::string(origin) +
+        throw InputError("configuration key '" + scope + path + "' (" + std::string(origin) +
                          "): expected " + type_name(find_key(path)->type) + ", got an object");
       if (!path.empty() && !is_section(path))
-        throw InputError(unknown_key_message(path) + " (" + std::string(origin) + ")");
+        throw InputError(unknown_key_message(scope + path) + " (" + std::string(origin) + ")");
       for (const auto& [k, v] : node.items()) walk(v, path.empty() ? k : path + "." + k);
     }
-  } walker{*this, origin};
-  walker.walk(doc, std::string(prefix));
+  };
+  if (!prefix.empty() || !doc.is_object()) {
+    Walker{*this, origin, ""}.walk(doc, std::string(prefix));
+    return;
+  }
+  json world = json::object();
+  for (const auto& [k, v] : doc.items()) {
+    if (k != "home" && k != "away") {
+      world[k] = v;
+      continue;
+    }
+    // One team's values: {"agents": {..}} only.
+    if (!v.is_object() || v.size() != 1 || !v.contains("agents"))
+      throw InputError("configuration section '" + k + "' (" + std::string(origin) +
+                       "): one team's values, expected {\"agents\": {..}}");
+    Walker{*this, origin, k + "."}.walk(v["agents"], "agents");
+  }
+  Walker{*this, origin, ""}.walk(world, "");
 }
 
 void Config::merge_file(const std::string& path) {
@@ -329,32 +387,35 @@ void Config::merge_file(const std::string& path) {
   *this = std::move(trial);
 }
 
-void Config::set(std::string_view assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0)
-    throw InputError("--set '" + std::string(assignment) + "': expected dotted.key=value");
-  const std::string key(assignment.substr(0, eq));
-  const std::string text(assignment.substr(eq + 1));
-  const ConfigKey* k = find_key(key);
-  if (!k) throw InputError("--set " + unknown_key_message(key));
-  json value;
+json Config::parse_value(std::string_view key, std::string_view text, std::string_view origin) {
+  const ConfigKey* k = find_key(parse_scoped_key(key, origin).key);
+  const std::string named = std::string(origin) + " " + std::string(key);
   std::string lower;
   for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (lower == "nan" || lower == "-nan" || lower == "inf" || lower == "-inf" || lower == "infinity" ||
       lower == "-infinity")
-    throw InputError("--set " + key + ": NaN and infinity are not allowed");
+    throw InputError(named + ": NaN and infinity are not allowed");
+  json value;
   if (k->type == ConfigType::String && (text.empty() || text.front() != '"')) {
-    value = text;
+    value = std::string(text);
   } else {
     try {
       value = json::parse(text);
     } catch (const json::parse_error&) {
-      value = text;  // a bare word: let the type check say what was expected
+      value = std::string(text);  // a bare word: let the type check say what was expected
     } catch (const json::out_of_range&) {
-      throw InputError("--set " + key + ": '" + text + "' overflows a double (NaN and infinity are not allowed)");
+      throw InputError(named + ": '" + std::string(text) + "' overflows a double (NaN and infinity are not allowed)");
     }
   }
-  set_value(key, value, "--set");
+  return checked(*k, key, value, origin);
+}
+
+void Config::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError("--set '" + std::string(assignment) + "': expected dotted.key=value");
+  const std::string_view key = assignment.substr(0, eq);
+  set_value(key, parse_value(key, assignment.substr(eq + 1), "--set"), "--set");
 }
 
 const json& Config::value(std::string_view key) const {
@@ -389,9 +450,14 @@ const std::string& Config::text(std::string_view key) const {
   return v.get_ref<const std::string&>();
 }
 
-json Config::to_json() const {
+namespace {
+json nested(const std::map<std::string, json, std::less<>>& values, bool with_display_only) {
   json out = json::object();
-  for (const auto& [key, v] : values_) {
+  for (const auto& [key, v] : values) {
+    if (!with_display_only) {
+      const ConfigKey* k = Config::find_key(key);
+      if (k && k->display_only) continue;
+    }
     json* node = &out;
     const auto parts = split_dots(key);
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) node = &(*node)[parts[i]];
@@ -399,9 +465,24 @@ json Config::to_json() const {
   }
   return out;
 }
+}  // namespace
 
-std::string Config::hash() const {
-  const std::string text = to_json().dump();
+json Config::to_json() const {
+  json out = nested(values_, true);
+  for (TeamScope scope : {TeamScope::Home, TeamScope::Away})
+    if (!team_values(scope).empty()) out[std::string(to_string(scope))] = nested(team_values(scope), true);
+  return out;
+}
+
+json Config::result_json() const {
+  json out = nested(values_, false);
+  for (TeamScope scope : {TeamScope::Home, TeamScope::Away})
+    if (!team_values(scope).empty()) out[std::string(to_string(scope))] = nested(team_values(scope), false);
+  return out;
+}
+
+std::string config_hash_of(const json& value) {
+  const std::string text = value.dump();
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
   for (unsigned char c : text) {
     h ^= c;
@@ -412,5 +493,7 @@ std::string Config::hash() const {
   for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = digits[h & 0xf];
   return out;
 }
+
+std::string Config::hash() const { return config_hash_of(result_json()); }
 
 }  // namespace mslsim

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "matches/corner_results.h"
+#include "matches/team_file.h"
 
 namespace mslsim {
 
@@ -19,6 +20,8 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
   for (int k = 0; k < req_.episodes; ++k)  // this shard's episodes: k % N == K - 1
     if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
 }
+
+std::string CornerBatch::config_hash() const { return run_config_hash(req_.config, teams_.home, teams_.away); }
 
 std::int64_t CornerBatch::pieces() const {
   return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
@@ -52,9 +55,10 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
   return {{"schema", "mslsim.corners/1"},
           {"seed", req_.seed},
           {"episodes", req_.episodes},
-          {"config_hash", req_.config.hash()},
+          {"config_hash", config_hash()},
           {"home", req_.home},
           {"away", req_.away},
+          {"teams", teams_json(teams_.home, teams_.away)},
           {"strategy_order", names_},
           {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
           {"strategies", stats["strategies"]},

@@ -24,6 +24,9 @@ class CornerBatch {
   // mslsim.corners/1 of the records of every piece, in piece order.
   nlohmann::json result(const std::vector<nlohmann::json>& records, double wall_s) const;
   const CornerRequest& request() const { return req_; }
+  const CornerTeams& teams() const { return teams_; }
+  // The run's configuration hash: the world and both teams' resolved parameters (team_file.h).
+  std::string config_hash() const;
 
  private:
   CornerRequest req_;

@@ -41,7 +41,8 @@ std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, c
 }  // namespace
 
 CornerTeams load_corner_teams(const CornerRequest& req) {
-  CornerTeams teams{load_team(req.home, req.config), load_team(req.away, req.config), std::nullopt};
+  CornerTeams teams{load_team(req.home, req.config, TeamScope::Home), load_team(req.away, req.config, TeamScope::Away),
+                    std::nullopt};
   try {
     teams.resolved = resolve_match(req.config, teams.home, teams.away);
   } catch (const std::exception&) {
@@ -62,7 +63,8 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   if (req.log_dir) {
     const auto path = std::filesystem::path(*req.log_dir) /
                       ("corner_" + std::to_string(episode) + "_" + std::string(agents::to_string(strategy)) + ".log");
-    log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field());
+    log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field(),
+                                           teams_json(teams.home, teams.away));
     loop.attach_log(log.get());
   }
   loop.set_tick_observer(observer);
@@ -90,7 +92,8 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
 }
 
 CornerEpisode play_corner_episode(const CornerRequest& req, int episode, CornerStrategy strategy) {
-  CornerTeams teams{load_team(req.home, req.config), load_team(req.away, req.config), std::nullopt};
+  CornerTeams teams{load_team(req.home, req.config, TeamScope::Home), load_team(req.away, req.config, TeamScope::Away),
+                    std::nullopt};
   return play_corner_episode(req, teams, episode, strategy);
 }
 

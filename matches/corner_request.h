@@ -10,6 +10,7 @@
 
 #include "agents/params.h"
 #include "matches/config.h"
+#include "matches/default_team.h"
 
 namespace mslsim {
 
@@ -25,8 +26,8 @@ struct CornerRequest {
   std::vector<agents::CornerStrategy> strategies{agents::CornerStrategy::Push,
                                                  agents::CornerStrategy::Handle,
                                                  agents::CornerStrategy::Auto};
-  std::string home = "thesis2013";
-  std::string away = "thesis2013";
+  std::string home{kDefaultTeam};  // preset name or team file
+  std::string away{kDefaultTeam};
   int threads = 1;
   Shard shard;
   std::optional<std::string> log_dir;

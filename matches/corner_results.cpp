@@ -79,7 +79,7 @@ json merge_corner_results(const std::vector<json>& shards) {
   const json& first = shards.front();
   for (const auto& s : shards) {
     if (s.value("schema", "") != "mslsim.corners/1") throw InputError("merge: a result is not mslsim.corners/1");
-    for (const char* key : {"seed", "episodes", "config_hash", "home", "away", "strategy_order"})
+    for (const char* key : {"seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order"})
       if (s[key] != first[key])
         throw InputError(std::string("merge: the results differ in \"") + key + "\": not shards of the same work");
     if (s["shard"]["count"] != first["shard"]["count"]) throw InputError("merge: shard counts differ");

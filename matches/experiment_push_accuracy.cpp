@@ -124,14 +124,14 @@ void record_impact(MatchLoop& loop, const engine::Event& e, const Vec2& target, 
 }
 
 Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial, int situation_index) {
-  TeamSpec home = load_team(req.team, req.config);
+  TeamSpec home = load_team(req.team, req.config, TeamScope::Home);
   home.config.set_value("agents.set_play.corner_receiver_dist", sit.pusher_dist, "push-accuracy situation");
   home.config.set_value("agents.set_play.corner_receiver_x", sit.pusher_x, "push-accuracy situation");
   // The thesis' pusher stands at a fixed position (no looking for a freer lane: there is nobody).
   home.config.set_value("agents.set_play.corner_spot_search", 0.0, "push-accuracy situation");
   home.config.set_value("agents.push.poi_min_dist", req.shot_distance, "push-accuracy D_s");
   home.config.set_value("agents.push.poi_max_dist", req.shot_distance, "push-accuracy D_s");
-  TeamSpec away = load_team(req.team, req.config);
+  TeamSpec away = load_team(req.team, req.config, TeamScope::Away);
   const std::uint64_t episode = static_cast<std::uint64_t>(situation_index) * 1000003ull + static_cast<std::uint64_t>(trial);
   MatchLoop loop(MatchSpec{req.config, req.seed, episode, home, away});
   const FieldGeometry& field = loop.world().field();

@@ -14,6 +14,7 @@
 
 #include "engine/engine.h"
 #include "matches/config.h"
+#include "matches/default_team.h"
 
 namespace mslsim {
 
@@ -30,7 +31,7 @@ struct PushAccuracyRequest {
   int trials = 20;           // per situation
   double shot_distance = 1.2;  // D_s, m (thesis §5.1)
   double discard = 0.5;        // m (thesis §5.1)
-  std::string team = "thesis2013";
+  std::string team{kDefaultTeam};
   std::vector<PushAccuracySituation> situations;  // empty: the two built-in situations
   int threads = 1;
 };

@@ -25,14 +25,16 @@ json field_to_json(const FieldGeometry& f) {
 }
 
 MatchLogWriter::MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
-                               const FieldGeometry& field)
+                               const FieldGeometry& field, const json& teams)
     : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
   if (!out_) throw InputError("log file '" + path + "': cannot be written");
-  write_line({{"type", "header"},
-              {"schema", kLogSchema},
-              {"seed", seed},
-              {"config", config.to_json()},
-              {"field", field_to_json(field)}});
+  json header = {{"type", "header"},
+                 {"schema", kLogSchema},
+                 {"seed", seed},
+                 {"config", config.to_json()},
+                 {"field", field_to_json(field)}};
+  if (!teams.is_null()) header["teams"] = teams;
+  write_line(header);
 }
 
 MatchLogWriter::~MatchLogWriter() { out_.flush(); }

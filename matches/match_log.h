@@ -22,9 +22,10 @@ nlohmann::json field_to_json(const FieldGeometry& field);
 
 class MatchLogWriter {
  public:
-  // Opens `path` (InputError when it cannot) and writes the header line.
+  // Opens `path` (InputError when it cannot) and writes the header line; `teams` (DESIGN §5b,
+  // team_file.h teams_json) goes into it when given.
   MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
-                 const FieldGeometry& field);
+                 const FieldGeometry& field, const nlohmann::json& teams = nullptr);
   ~MatchLogWriter();
   MatchLogWriter(const MatchLogWriter&) = delete;
   MatchLogWriter& operator=(const MatchLogWriter&) = delete;

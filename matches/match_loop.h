@@ -7,11 +7,12 @@
 
 #include <array>
 #include <cstdint>
-#include <string_view>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,11 +24,14 @@
 
 namespace mslsim {
 
-// A team: its name and its own resolved configuration (the base configuration with the team
-// file's `agents.*` parameters merged over it).
+// A team: its name, its own resolved configuration (matches/team_file.h: the base configuration
+// with the team chain's `agents.*` parameters, then the user's, merged over it) and where it
+// came from.
 struct TeamSpec {
   std::string name;
   Config config;
+  std::string origin;                // the preset's name or the team file's path
+  std::vector<std::string> extends;  // the presets and files it extends, nearest first
 };
 
 struct MatchSpec {

@@ -11,13 +11,14 @@ namespace mslsim {
 using nlohmann::json;
 
 json play_match(const MatchRequest& request) {
-  MatchSpec spec{request.config, request.seed, 0, load_team(request.home, request.config),
-                 load_team(request.away, request.config)};
+  MatchSpec spec{request.config, request.seed, 0, load_team(request.home, request.config, TeamScope::Home),
+                 load_team(request.away, request.config, TeamScope::Away)};
+  const json teams = teams_json(spec.home, spec.away);
   MatchLoop loop(spec);
   std::unique_ptr<MatchLogWriter> log;
   if (request.log_path) {
     log = std::make_unique<MatchLogWriter>(*request.log_path, request.seed, request.config,
-                                           loop.world().field());
+                                           loop.world().field(), teams);
     loop.attach_log(log.get());
   }
   const auto start = std::chrono::steady_clock::now();  // timing only, never the simulation
@@ -37,9 +38,10 @@ json play_match(const MatchRequest& request) {
   const auto score = loop.referee().score();
   return {{"schema", "mslsim.match/1"},
           {"seed", request.seed},
-          {"config_hash", request.config.hash()},
+          {"config_hash", run_config_hash(request.config, spec.home, spec.away)},
           {"home", spec.home.name},
           {"away", spec.away.name},
+          {"teams", teams},
           {"score", {{"home", score.home}, {"away", score.away}}},
           {"goals", goals},
           {"fouls", fouls},

@@ -9,14 +9,15 @@
 #include <nlohmann/json.hpp>
 
 #include "matches/config.h"
+#include "matches/default_team.h"
 
 namespace mslsim {
 
 struct MatchRequest {
   Config config;
   std::uint64_t seed = 1;
-  std::string home = "thesis2013";  // preset name or team file
-  std::string away = "thesis2013";
+  std::string home{kDefaultTeam};  // preset name or team file
+  std::string away{kDefaultTeam};
   std::optional<std::string> log_path;
 };
 

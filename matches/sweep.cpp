@@ -5,55 +5,20 @@
 #include <iostream>
 #include <sstream>
 
+#include "matches/team_file.h"
+
 namespace mslsim {
 
 using nlohmann::json;
 
-SweepParam parse_sweep_param(const std::string& text, const Config& base) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw InputError("--param '" + text + "': expected key=v1,v2,...");
-  SweepParam p{text.substr(0, eq), {}};
-  std::size_t start = eq + 1;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string v = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    Config trial = base;
-    try {
-      trial.set(p.key + "=" + v);
-    } catch (const InputError& e) {
-      throw InputError("--param '" + text + "': " + e.what());
-    }
-    p.values.push_back(trial.value(p.key));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return p;
-}
-
-std::vector<std::vector<std::pair<std::string, json>>> sweep_grid(const std::vector<SweepParam>& params) {
-  std::vector<std::vector<std::pair<std::string, json>>> grid{{}};
-  for (const auto& p : params) {
-    std::vector<std::vector<std::pair<std::string, json>>> next;
-    for (const auto& row : grid)
-      for (const auto& v : p.values) {
-        auto r = row;
-        r.emplace_back(p.key, v);
-        next.push_back(std::move(r));
-      }
-    grid = std::move(next);
-  }
-  return grid;
-}
-
-json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params) {
+json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) {
   if (params.empty()) throw InputError("sweep: give at least one --param key=v1,v2,...");
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
       if (params[i].key == params[j].key) throw InputError("sweep: --param " + params[i].key + " given twice");
   // Every grid point's corner batch, played as one batch of pieces (row by row in piece order),
   // so that threads, a ledger and MPI ranks see the whole sweep at once.
-  const auto points = sweep_grid(params);
+  const auto points = grid_points(params);
   std::vector<CornerBatch> batches;
   std::vector<json> settings;
   std::vector<std::int64_t> first{0};  // the first piece of each row
@@ -98,13 +63,14 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
       best_rate = rate;
       best = rows.size();
     }
-    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
-                    {"paired", r["paired"]}});
+    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
+                    {"strategies", r["strategies"]}, {"paired", r["paired"]}});
   }
   return {{"schema", "mslsim.sweep/1"},
           {"seed", base.seed},
           {"episodes", base.episodes},
-          {"config_hash", base.config.hash()},
+          {"config_hash", run_config_hash(base.config, load_team(base.home, base.config, TeamScope::Home),
+                                          load_team(base.away, base.config, TeamScope::Away))},
           {"judged_by", judged},
           {"rows", rows},
           {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},

@@ -1,5 +1,6 @@
-// `mslsim sweep` (issue 6, mslsim.sweep/1): a grid over configuration keys, each setting played
-// on the same paired corner episodes, with the best setting named.
+// `mslsim sweep` (issue 6, mslsim.sweep/1): a grid over configuration keys (param_grid.h; a key
+// may be one team's, home.agents.K), each setting played on the same paired corner episodes,
+// with the best setting named.
 #pragma once
 
 #include <string>
@@ -9,23 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "matches/corner_benchmark.h"
+#include "matches/param_grid.h"
 
 namespace mslsim {
 
-struct SweepParam {
-  std::string key;
-  std::vector<nlohmann::json> values;
-};
-
-// "key=v1,v2,..." -> a parameter; every value is validated against the schema (InputError
-// naming --param and the key).
-SweepParam parse_sweep_param(const std::string& text, const Config& base);
-
-// Every combination, the first parameter varying slowest.
-std::vector<std::vector<std::pair<std::string, nlohmann::json>>> sweep_grid(const std::vector<SweepParam>& params);
-
 // Runs `base` (its config, seed, episodes, strategies, teams, threads) once per grid point.
-nlohmann::json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params);
+// InputError for no parameter or a key given twice.
+nlohmann::json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params);
 
 std::string sweep_table(const nlohmann::json& result);
 

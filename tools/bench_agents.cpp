@@ -85,7 +85,8 @@ Breakdown corner_breakdown(const BenchOptions& o) {
 // Normal play: a match from its kick-off for `seconds` of simulated time (the first seconds
 // are the kick-off's positioning, as in any match), logged to /dev/null.
 Breakdown match_breakdown(const BenchOptions& o, double seconds) {
-  const MatchSpec spec{o.config, o.seed, 0, load_team("thesis2013", o.config), load_team("thesis2013", o.config)};
+  const MatchSpec spec{o.config, o.seed, 0, load_team(kDefaultTeam, o.config, TeamScope::Home),
+                       load_team(kDefaultTeam, o.config, TeamScope::Away)};
   MatchLoop loop(spec);
   MatchLogWriter log("/dev/null", spec.seed, spec.config, loop.world().field());
   loop.attach_log(&log);

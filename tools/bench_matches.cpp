@@ -7,6 +7,7 @@
 
 #include "engine/box2d_baseline.h"
 #include "matches/corner_benchmark.h"
+#include "matches/default_team.h"
 #include "matches/engine_params.h"
 #include "matches/match_runner.h"
 #include "tools/bench.h"
@@ -64,7 +65,7 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double half = options.quick ? 2.0 : 20.0;
   match_config.set_value("referee.half_duration", half, "bench");
   const Stopwatch match_watch(Stopwatch::Cpu::Process);
-  const nlohmann::json m = play_match({match_config, options.seed, "thesis2013", "thesis2013", std::nullopt});
+  const nlohmann::json m = play_match({match_config, options.seed, std::string(kDefaultTeam), std::string(kDefaultTeam), std::nullopt});
   const double m_wall = match_watch.wall_s(), m_cpu = match_watch.cpu_s();
   const double m_sim = m["simulated_s"].get<double>();
   const double match_sim_per_cpu = m_sim / m_cpu;

@@ -1,6 +1,7 @@
 #include "tools/commands.h"
 
 #include "matches/corner_benchmark.h"
+#include "matches/default_team.h"
 #include "tools/corner_options.h"
 
 namespace mslsim::tools {
@@ -15,8 +16,8 @@ void add_corners_command(CLI::App& app) {
   auto episodes = std::make_shared<int>(100);
   auto shard = std::make_shared<std::string>("1/1");
   auto log_dir = std::make_shared<std::string>();
-  auto home = std::make_shared<std::string>("thesis2013");
-  auto away = std::make_shared<std::string>("thesis2013");
+  auto home = std::make_shared<std::string>(kDefaultTeam);
+  auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "matches/default_team.h"
 #include "matches/experiment_cor.h"
 #include "matches/experiment_push_accuracy.h"
 #include "tools/commands.h"
@@ -58,7 +59,7 @@ void add_push_accuracy(CLI::App& experiment) {
   auto trials = std::make_shared<int>(20);
   auto shot = std::make_shared<double>(1.2);
   auto discard = std::make_shared<double>(0.5);
-  auto team = std::make_shared<std::string>("thesis2013");
+  auto team = std::make_shared<std::string>(kDefaultTeam);
   cmd->add_option("--trials", *trials, "pushes per situation")->check(greater_than(0.0))->capture_default_str();
   cmd->add_option("--shot-distance", *shot, "D_s: the shot's target distance from the pusher on its line, m")
       ->check(within(0.3, 5.0))

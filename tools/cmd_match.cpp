@@ -2,6 +2,7 @@
 
 #include "tools/commands.h"
 
+#include "matches/default_team.h"
 #include "matches/match_runner.h"
 
 namespace mslsim::tools {
@@ -10,8 +11,8 @@ void add_match_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("match", "one full match of two halves between two teams");
   auto options = std::make_shared<CommonOptions>();
   add_common_options(*cmd, *options);
-  auto home = std::make_shared<std::string>("thesis2013");
-  auto away = std::make_shared<std::string>("thesis2013");
+  auto home = std::make_shared<std::string>(kDefaultTeam);
+  auto away = std::make_shared<std::string>(kDefaultTeam);
   auto half = std::make_shared<double>(0.0);
   auto log = std::make_shared<std::string>();
   cmd->add_option("--home", *home, "home team: a preset name or a team file")->capture_default_str();

@@ -1,7 +1,9 @@
 #include "tools/commands.h"
 
+#include "matches/default_team.h"
 #include "matches/sweep.h"
 #include "tools/corner_options.h"
+#include "tools/grid_options.h"
 
 namespace mslsim::tools {
 
@@ -12,10 +14,10 @@ void add_sweep_command(CLI::App& app) {
   auto params = std::make_shared<std::vector<std::string>>();
   auto strategies = std::make_shared<std::vector<std::string>>();
   auto episodes = std::make_shared<int>(100);
-  auto home = std::make_shared<std::string>("thesis2013");
-  auto away = std::make_shared<std::string>("thesis2013");
+  auto home = std::make_shared<std::string>(kDefaultTeam);
+  auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
-  cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination)")
+  cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination); home.agents.K or away.agents.K for one team")
       ->required()
       ->type_name("KEY=V1,V2");
   cmd->add_option("--strategy", *strategies, "strategies (default auto); the first judges the best")
@@ -38,8 +40,8 @@ void add_sweep_command(CLI::App& app) {
     request.away = *away;
     request.threads = thread_count(*options);
     request.progress = !*quiet;
-    std::vector<SweepParam> grid;
-    for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
+    std::vector<GridParam> grid;
+    for (const auto& p : *params) grid.push_back(parse_grid_param(p, "--param"));
     const nlohmann::json result = run_sweep(request, grid);
     if (!*quiet) print_summary(*options, sweep_table(result));
     write_json_result(*options, result);

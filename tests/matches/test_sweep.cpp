@@ -1,6 +1,6 @@
-// `mslsim sweep` (issue 6, mslsim.sweep/1): values validated as --set validates them, every
-// combination of the grid, each grid point the very corner batch `corners --set` plays, and the
-// best point named by the first strategy's success rate (ties to the earlier point).
+// `mslsim sweep` (issue 6, mslsim.sweep/1): each grid point the very corner batch `corners --set`
+// plays, the best point named by the first strategy's success rate (ties to the earlier point),
+// a one-team key reaching that team only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,60 +24,6 @@ json without_timing(json j) {
   return j;
 }
 
-TEST(SweepParam, ValuesAreParsedAsTheSchemaTypesThem) {
-  const Config c = Config::defaults();
-  const SweepParam p = parse_sweep_param(std::string(kPushWeight) + "=0.1,2,0.25", c);
-  EXPECT_EQ(p.key, kPushWeight);
-  ASSERT_EQ(p.values.size(), 3u);
-  EXPECT_DOUBLE_EQ(p.values[0].get<double>(), 0.1);
-  EXPECT_DOUBLE_EQ(p.values[1].get<double>(), 2.0);
-  EXPECT_DOUBLE_EQ(p.values[2].get<double>(), 0.25);
-  const SweepParam flags = parse_sweep_param("corner.fast_positioning=false,true", c);
-  ASSERT_EQ(flags.values.size(), 2u);
-  EXPECT_EQ(flags.values[0], json(false));
-  EXPECT_EQ(flags.values[1], json(true));
-}
-
-TEST(SweepParam, BadTextNamesTheParamAndWhy) {
-  const Config c = Config::defaults();
-  const std::pair<std::string, std::string> cases[] = {
-      {std::string(kPushWeight), "expected key=v1,v2"},
-      {std::string(kPushWeight) + "=", "expected key=v1,v2"},
-      {"=1,2", "expected key=v1,v2"},
-      {"no.such.key=1", "unknown configuration key 'no.such.key'"},
-      {std::string(kPushWeight) + "=1,x", "expected a number"},
-      {std::string(kPushWeight) + "=1,nan", "NaN"},
-      {std::string(kPushWeight) + "=-1", ">="},  // below the schema's minimum
-      {std::string(kPushWeight) + "=1,,2", "expected a number"},
-  };
-  for (const auto& [text, why] : cases) {
-    try {
-      parse_sweep_param(text, c);
-      ADD_FAILURE() << text << " was accepted";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("--param"), std::string::npos) << text << ": " << what;
-      EXPECT_NE(what.find(why), std::string::npos) << text << ": " << what;
-    }
-  }
-}
-
-TEST(SweepGrid, IsEveryCombinationTheFirstParameterSlowest) {
-  const SweepParam a{"a", {json(1), json(2)}};
-  const SweepParam b{"b", {json("x"), json("y"), json("z")}};
-  const auto grid = sweep_grid({a, b});
-  ASSERT_EQ(grid.size(), 6u);
-  int k = 0;
-  for (int i : {1, 2})
-    for (const char* s : {"x", "y", "z"}) {
-      ASSERT_EQ(grid[static_cast<std::size_t>(k)].size(), 2u);
-      EXPECT_EQ(grid[static_cast<std::size_t>(k)][0], std::make_pair(std::string("a"), json(i))) << k;
-      EXPECT_EQ(grid[static_cast<std::size_t>(k)][1], std::make_pair(std::string("b"), json(s))) << k;
-      ++k;
-    }
-  EXPECT_EQ(sweep_grid({a}).size(), 2u);
-}
-
 CornerRequest small_request() {
   CornerRequest r;
   r.config = Config::defaults();
@@ -93,9 +39,7 @@ CornerRequest small_request() {
 // listed first: it judges).
 TEST(Sweep, EachRowIsTheCornerBatchOfItsSettingAndTheBestIsNamed) {
   const CornerRequest base = small_request();
-  const Config& c = base.config;
-  const std::vector<SweepParam> grid = {parse_sweep_param(std::string(kSearch) + "=2.5,0", c),
-                                        parse_sweep_param(std::string(kPushWeight) + "=0.1,2", c)};
+  const std::vector<GridParam> grid = {{kSearch, {2.5, 0.0}}, {kPushWeight, {0.1, 2.0}}};
   const json result = run_sweep(base, grid);
   EXPECT_EQ(result["schema"], "mslsim.sweep/1");
   EXPECT_EQ(result["judged_by"], "auto");
@@ -134,10 +78,34 @@ TEST(Sweep, EachRowIsTheCornerBatchOfItsSettingAndTheBestIsNamed) {
   EXPECT_EQ(without_timing(run_sweep(serial, grid)), without_timing(result));
 }
 
+// A one-team key (--param home.agents.K=..) moves the home team only: each row's home team has
+// its own hash, the away team one for all rows, and a row is `corners --set home.agents.K=V`.
+TEST(Sweep, AOneTeamKeyReachesThatTeamOnly) {
+  CornerRequest base = small_request();
+  base.episodes = 2;
+  const std::string key = std::string("home.") + kPushWeight;
+  const json result = run_sweep(base, {{key, {0.1, 2.0}}});
+  ASSERT_EQ(result["rows"].size(), 2u);
+  const json& a = result["rows"][0];
+  const json& b = result["rows"][1];
+  EXPECT_DOUBLE_EQ(a["params"][key].get<double>(), 0.1);
+  EXPECT_NE(a["teams"]["home"]["config_hash"], b["teams"]["home"]["config_hash"]);
+  EXPECT_EQ(a["teams"]["away"]["config_hash"], b["teams"]["away"]["config_hash"]);
+  EXPECT_NE(a["config_hash"], b["config_hash"]);
+  CornerRequest one = base;
+  one.config.set(key + "=2");
+  const json direct = without_timing(run_corners(one));
+  EXPECT_EQ(b["strategies"], direct["strategies"]);
+  EXPECT_EQ(b["config_hash"], direct["config_hash"]);
+  EXPECT_EQ(b["teams"], direct["teams"]);
+  // The away team is the one an unswept run plays.
+  EXPECT_EQ(a["teams"]["away"], without_timing(run_corners(base))["teams"]["away"]);
+}
+
 TEST(Sweep, NoParameterOrOneKeyTwiceIsAnError) {
   const CornerRequest base = small_request();
   EXPECT_THROW(run_sweep(base, {}), InputError);
-  const SweepParam p = parse_sweep_param(std::string(kPushWeight) + "=0.5,1", base.config);
+  const GridParam p{kPushWeight, {0.5, 1.0}};
   try {
     run_sweep(base, {p, p});
     ADD_FAILURE() << "a key given twice was accepted";

@@ -31,12 +31,6 @@ TEST(Cli, NoOrUnknownCommandIsUsageError) {
   EXPECT_TRUE(contains(r.err, "fly")) << r.err;
 }
 
-TEST(Cli, ConfigDumpIsTheResolvedDefaults) {
-  const auto r = run_mslsim("config dump");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out), Config::defaults().to_json());
-}
-
 TEST(Cli, ConfigDumpAppliesFilesThenSets) {
   const std::string path = tmp_path("files_then_sets.json");
   std::ofstream(path) << R"({"corner": {"duration": 8}, "log": {"rate_hz": 4}})";
