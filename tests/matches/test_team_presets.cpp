@@ -1,0 +1,50 @@
+// The presets say what they are (issue 19.4): each is thesis2013 with exactly the changes its
+// description names, and every preset describes itself.
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "matches/team_file.h"
+
+namespace mslsim {
+namespace {
+
+using nlohmann::json;
+
+// The agents.* keys in which team `a` differs from team `b`, with a's values.
+std::map<std::string, json> differences(const std::string& a, const std::string& b) {
+  const Config base = Config::defaults();
+  const TeamSpec ta = load_team(a, base), tb = load_team(b, base);
+  std::map<std::string, json> out;
+  for (const auto& k : Config::schema())
+    if (k.key.starts_with("agents.") && ta.config.value(k.key) != tb.config.value(k.key))
+      out[k.key] = ta.config.value(k.key);
+  return out;
+}
+
+TEST(TeamPresets, EveryPresetDescribesItself) {
+  for (const auto& f : team_preset_files()) {
+    const json doc = json::parse(f.text, nullptr, true, true);
+    EXPECT_FALSE(doc.value("description", "").empty()) << f.name;
+  }
+}
+
+// The thesis' future work and nothing else: the rigid impact belief and the §6.2 planner.
+TEST(TeamPresets, RigidPlannerIsThesis2013WithTheRigidBeliefAndTheTimeVelocityPlanner) {
+  EXPECT_EQ(load_team("rigid_planner", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  const std::map<std::string, json> expected{{"agents.model.impact", "rigid"},
+                                             {"agents.motion.planner", "time_velocity"}};
+  EXPECT_EQ(differences("rigid_planner", "thesis2013"), expected);
+}
+
+TEST(TeamPresets, HeadingPredictionIsThesis2013WithThePassFromTheHeadingAWideDsAndPushWeightOne) {
+  EXPECT_EQ(load_team("heading_prediction", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  const std::map<std::string, json> expected{{"agents.push.poi_min_dist", 0.6},
+                                             {"agents.push.poi_max_dist", 2.0},
+                                             {"agents.push.pass_prediction", "kick_heading"},
+                                             {"agents.skill_selector.weights.push", 1.0}};
+  EXPECT_EQ(differences("heading_prediction", "thesis2013"), expected);
+}
+
+}  // namespace
+}  // namespace mslsim
