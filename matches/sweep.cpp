@@ -48,6 +48,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
         return batches[row].play(piece - first[row]);
       },
       base.threads, {}, hooks);
+  if (!out.root) return json();  // another MPI rank: rank 0 has the records
 
   json rows = json::array();
   double simulated = 0.0;
@@ -66,6 +67,8 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
                     {"strategies", r["strategies"]}, {"paired", r["paired"]}});
   }
+  json timing = {{"wall_s", out.wall_s}, {"simulated_s", simulated}};
+  timing.update(batch_timing(out));
   return {{"schema", "mslsim.sweep/1"},
           {"seed", base.seed},
           {"episodes", base.episodes},
@@ -74,7 +77,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
           {"judged_by", judged},
           {"rows", rows},
           {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
-          {"timing", {{"wall_s", out.wall_s}, {"simulated_s", simulated}}}};
+          {"timing", timing}};
 }
 
 std::string sweep_table(const json& result) {

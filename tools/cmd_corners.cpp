@@ -2,6 +2,7 @@
 
 #include "matches/corner_benchmark.h"
 #include "matches/default_team.h"
+#include "matches/mpi_ranks.h"
 #include "tools/corner_options.h"
 
 namespace mslsim::tools {
@@ -43,6 +44,7 @@ void add_corners_command(CLI::App& app) {
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
     const nlohmann::json result = run_corners(request);
+    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);
   });

@@ -1,6 +1,7 @@
 #include "tools/commands.h"
 
 #include "matches/default_team.h"
+#include "matches/mpi_ranks.h"
 #include "matches/sweep.h"
 #include "tools/corner_options.h"
 #include "tools/grid_options.h"
@@ -43,6 +44,7 @@ void add_sweep_command(CLI::App& app) {
     std::vector<GridParam> grid;
     for (const auto& p : *params) grid.push_back(parse_grid_param(p, "--param"));
     const nlohmann::json result = run_sweep(request, grid);
+    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, sweep_table(result));
     write_json_result(*options, result);
   });
