@@ -37,6 +37,27 @@ TEST(TeamPresets, RigidPlannerIsThesis2013WithTheRigidBeliefAndTheTimeVelocityPl
   EXPECT_EQ(differences("rigid_planner", "thesis2013"), expected);
 }
 
+// One default team (issue 19.4): what --home plays when none is given is the embedded defaults,
+// which `config dump` shows; thesis2013 names its values and changes none of them.
+TEST(TeamPresets, Thesis2013IsTheEmbeddedDefaults) {
+  EXPECT_EQ(kDefaultTeam, "thesis2013");
+  const TeamSpec t = load_team("thesis2013", Config::defaults());
+  EXPECT_TRUE(t.extends.empty());
+  EXPECT_EQ(t.config, Config::defaults());
+  for (const auto& f : team_preset_files()) {
+    if (std::string(f.name) != "thesis2013.json") continue;
+    EXPECT_FALSE(json::parse(f.text, nullptr, true, true)["parameters"].empty()) << "it names its values";
+  }
+}
+
+TEST(TeamPresets, PushAverseIsThesis2013WithBallHandlingFirst) {
+  EXPECT_EQ(load_team("push_averse", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  const std::map<std::string, json> expected{{"agents.skill_selector.weights.pass", 1.2},
+                                             {"agents.skill_selector.weights.push", 0.1},
+                                             {"agents.skill_selector.weights.receive", 1.2}};
+  EXPECT_EQ(differences("push_averse", "thesis2013"), expected);
+}
+
 TEST(TeamPresets, HeadingPredictionIsThesis2013WithThePassFromTheHeadingAWideDsAndPushWeightOne) {
   EXPECT_EQ(load_team("heading_prediction", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
   const std::map<std::string, json> expected{{"agents.push.poi_min_dist", 0.6},

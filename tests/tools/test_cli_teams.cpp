@@ -49,6 +49,7 @@ TEST(CliTeams, ConfigDumpIsTheWorldAndTheDefaultTeam) {
   json all = dump("");
   const json team = dump("--team thesis2013");
   EXPECT_EQ(all["agents"], team["agents"]);
+  EXPECT_EQ(all, Config::defaults().to_json()) << "the default team's values are the embedded defaults";
   json world = Config::defaults().to_json();
   all.erase("agents");
   world.erase("agents");
