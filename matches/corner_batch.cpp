@@ -11,6 +11,10 @@ namespace mslsim {
 using nlohmann::json;
 using agents::CornerStrategy;
 
+std::vector<CornerStrategy> all_corner_strategies() {
+  return {CornerStrategy::Push, CornerStrategy::Handle, CornerStrategy::Auto};
+}
+
 CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
   if (req_.episodes < 0) throw InputError("--episodes must be >= 0");
   for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));

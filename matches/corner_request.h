@@ -19,13 +19,15 @@ struct Shard {
   int count = 1;
 };
 
+// push, handle, auto: every strategy, in the order results list them. (Out of line: GCC 12 at -O3
+// takes an inlined initializer list here for uninitialized, -Wmaybe-uninitialized.)
+std::vector<agents::CornerStrategy> all_corner_strategies();
+
 struct CornerRequest {
   Config config;
   std::uint64_t seed = 1;
   int episodes = 100;
-  std::vector<agents::CornerStrategy> strategies{agents::CornerStrategy::Push,
-                                                 agents::CornerStrategy::Handle,
-                                                 agents::CornerStrategy::Auto};
+  std::vector<agents::CornerStrategy> strategies = all_corner_strategies();
   std::string home{kDefaultTeam};  // preset name or team file
   std::string away{kDefaultTeam};
   int threads = 1;

@@ -5,25 +5,16 @@
 #include <algorithm>
 
 #include "matches/corner_batch.h"
+#include "tests/matches/corner_test_requests.h"
 
 namespace mslsim {
 namespace {
 
-CornerRequest small_request(int episodes) {
-  CornerRequest r;
-  r.config = Config::defaults();
-  r.seed = 11;
-  r.episodes = episodes;
-  return r;
-}
-
-nlohmann::json without_timing(nlohmann::json j) {
-  j.erase("timing");
-  return j;
-}
+using testing::without_timing;
+using testing::small_corner_request;
 
 TEST(CornerBatch, ThreadCountDoesNotChangeTheResult) {
-  CornerRequest one = small_request(6);
+  CornerRequest one = small_corner_request(6);
   one.threads = 1;
   CornerRequest two = one;
   two.threads = 2;
@@ -51,11 +42,10 @@ TEST(CornerBatch, BothForcedStrategiesAreRealAndAutoDoesAtLeastAsWell) {
 }
 
 TEST(CornerBatch, BadInputIsNamed) {
-  CornerRequest r = small_request(1);
+  CornerRequest r = small_corner_request(1);
   r.home = "no_such_team";
   EXPECT_THROW(run_corners(r), InputError);
-  r = small_request(-1);
-  EXPECT_THROW(run_corners(r), InputError);
+  EXPECT_THROW(run_corners(small_corner_request(-1)), InputError);
 }
 
 }  // namespace

@@ -8,24 +8,19 @@
 #include <string>
 
 #include "matches/corner_batch.h"
+#include "tests/matches/corner_test_requests.h"
 #include "matches/corner_episode.h"
 
 namespace mslsim {
 namespace {
 
-CornerRequest small_request(int episodes) {
-  CornerRequest r;
-  r.config = Config::defaults();
-  r.seed = 11;
-  r.episodes = episodes;
-  return r;
-}
+using testing::small_corner_request;
 
 // Every episode is one corner: one CORNER, one START (it may come while fast positioning still
 // places the robots, which must then stop), and the end at most corner.duration after START.
 // A START missed during fast positioning once let episodes run on into a second corner.
 TEST(CornerEpisode, IsOneCornerFromStartToItsEnd) {
-  CornerRequest req = small_request(0);
+  CornerRequest req = small_corner_request(0);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mslsim_test_one_corner";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -58,7 +53,7 @@ TEST(CornerEpisode, IsOneCornerFromStartToItsEnd) {
 
 TEST(CornerEpisode, PairedEpisodesShareTheirSituation) {
   // The same episode under two strategies starts from the same poses: its CORNER event's robots.
-  CornerRequest r = small_request(1);
+  CornerRequest r = small_corner_request(1);
   const CornerEpisode push = play_corner_episode(r, 0, agents::CornerStrategy::Push);
   const CornerEpisode handle = play_corner_episode(r, 0, agents::CornerStrategy::Handle);
   EXPECT_EQ(push.episode, handle.episode);
@@ -71,7 +66,7 @@ TEST(CornerEpisode, PairedEpisodesShareTheirSituation) {
 // defaults was such a corner: it failed ("never gave START"); others took their outcome from a
 // later restart.
 TEST(CornerEpisode, AStartDuringFastPositioningStartsTheEpisode) {
-  CornerRequest r = small_request(1);
+  CornerRequest r = small_corner_request(1);
   r.seed = 1;
   ASSERT_TRUE(r.config.flag("corner.fast_positioning"));
   const CornerEpisode e = play_corner_episode(r, 83, agents::CornerStrategy::Handle);
@@ -85,7 +80,7 @@ TEST(CornerEpisode, ResolvedOnceEqualsResolvedPerEpisode) {
   // The batch resolves the engine, referee and agent parameters once and sets the episode's
   // receiver spot in its copy; a single episode resolves its own configuration with the spot
   // set in it. Both give the same episodes, field by field.
-  CornerRequest r = small_request(4);
+  CornerRequest r = small_corner_request(4);
   r.threads = 1;
   const nlohmann::json batch = run_corners(r);
   const auto& episodes = batch["episode_results"];

@@ -6,27 +6,18 @@
 #include <algorithm>
 
 #include "matches/corner_batch.h"
+#include "tests/matches/corner_test_requests.h"
 #include "matches/corner_results.h"
 #include "matches/statistics.h"
 
 namespace mslsim {
 namespace {
 
-CornerRequest small_request(int episodes) {
-  CornerRequest r;
-  r.config = Config::defaults();
-  r.seed = 11;
-  r.episodes = episodes;
-  return r;
-}
-
-nlohmann::json without_timing(nlohmann::json j) {
-  j.erase("timing");
-  return j;
-}
+using testing::without_timing;
+using testing::small_corner_request;
 
 TEST(CornerResults, ShardsMergeIntoTheUnshardedResult) {
-  const CornerRequest whole = small_request(7);
+  const CornerRequest whole = small_corner_request(7);
   std::vector<nlohmann::json> shards;
   for (int k = 1; k <= 3; ++k) {
     CornerRequest part = whole;
@@ -40,7 +31,7 @@ TEST(CornerResults, ShardsMergeIntoTheUnshardedResult) {
 }
 
 TEST(CornerResults, MergeRejectsForeignOrMissingShards) {
-  CornerRequest part = small_request(2);
+  CornerRequest part = small_corner_request(2);
   part.shard = {1, 2};
   const nlohmann::json a = run_corners(part);
   EXPECT_THROW(merge_corner_results({a}), InputError);     // shard 2 missing
@@ -52,7 +43,7 @@ TEST(CornerResults, MergeRejectsForeignOrMissingShards) {
 }
 
 TEST(CornerResults, StatisticsAgreeWithTheEpisodeRecords) {
-  const nlohmann::json r = run_corners(small_request(8));
+  const nlohmann::json r = run_corners(small_corner_request(8));
   for (const auto& name : r["strategy_order"]) {
     const auto& s = r["strategies"][name.get<std::string>()];
     int goals = 0, n = 0, outcome_sum = 0;

@@ -10,6 +10,7 @@
 
 #include "matches/corner_benchmark.h"
 #include "matches/sweep.h"
+#include "tests/matches/corner_test_requests.h"
 
 namespace mslsim {
 namespace {
@@ -19,10 +20,7 @@ using nlohmann::json;
 constexpr const char* kPushWeight = "agents.skill_selector.weights.push";
 constexpr const char* kSearch = "agents.set_play.corner_spot_search";
 
-json without_timing(json j) {
-  j.erase("timing");
-  return j;
-}
+using testing::without_timing;
 
 CornerRequest small_request() {
   CornerRequest r;
