@@ -11,6 +11,8 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,11 +24,14 @@
 
 namespace mslsim {
 
-// A team: its name and its own resolved configuration (the base configuration with the team
-// file's `agents.*` parameters merged over it).
+// A team: its name, its own resolved configuration (matches/team_file.h: the base configuration
+// with the team chain's `agents.*` parameters, then the user's, merged over it) and where it
+// came from.
 struct TeamSpec {
   std::string name;
   Config config;
+  std::string origin;                // the preset's name or the team file's path
+  std::vector<std::string> extends;  // the presets and files it extends, nearest first
 };
 
 struct MatchSpec {
@@ -48,6 +53,20 @@ struct ResolvedMatch {
 };
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 
+// The phases of one tick, in the order they run (DESIGN §1).
+enum class TickPhase : std::uint8_t { Observation, AgentsHome, AgentsAway, EngineStep, Referee, Logging };
+inline constexpr int kTickPhaseCount = 6;
+std::string_view to_string(TickPhase phase);  // "observation", "agents_home", ... "logging"
+
+// Told when a tick begins and as each of its phases ends (a benchmark's phase timer). It only
+// watches: the tick is the same with or without one.
+class TickObserver {
+ public:
+  virtual ~TickObserver() = default;
+  virtual void tick_begins() = 0;
+  virtual void phase_ends(TickPhase phase) = 0;
+};
+
 class MatchLoop {
  public:
   explicit MatchLoop(const MatchSpec& spec);
@@ -59,6 +78,8 @@ class MatchLoop {
 
   // Write frames (at log.rate_hz) and events to `log` from now on; the loop does not own it.
   void attach_log(MatchLogWriter* log);
+  // Tell `observer` about every tick from now on (nullptr: nobody); the loop does not own it.
+  void set_tick_observer(TickObserver* observer);
 
   // Starts: a whole match (FIRST_HALF, kick-off), or an episode at a set piece.
   void begin_match();

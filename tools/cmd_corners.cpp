@@ -1,9 +1,9 @@
-#include <iostream>
-
 #include "tools/commands.h"
 
-#include "matches/mpi_ranks.h"
 #include "matches/corner_benchmark.h"
+#include "matches/default_team.h"
+#include "matches/mpi_ranks.h"
+#include "tools/corner_options.h"
 
 namespace mslsim::tools {
 
@@ -17,8 +17,8 @@ void add_corners_command(CLI::App& app) {
   auto episodes = std::make_shared<int>(100);
   auto shard = std::make_shared<std::string>("1/1");
   auto log_dir = std::make_shared<std::string>();
-  auto home = std::make_shared<std::string>("thesis2013");
-  auto away = std::make_shared<std::string>("thesis2013");
+  auto home = std::make_shared<std::string>(kDefaultTeam);
+  auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
@@ -45,12 +45,7 @@ void add_corners_command(CLI::App& app) {
     request.progress = !*quiet;
     const nlohmann::json result = run_corners(request);
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
-    if (!*quiet) std::cerr << corner_table(result);
-    if (options->json_out.empty()) {
-      nlohmann::json brief = result;
-      brief.erase("episode_results");
-      std::cout << brief.dump(2) << "\n";
-    }
+    if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);
   });
 }

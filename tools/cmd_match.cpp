@@ -1,7 +1,8 @@
-#include <iostream>
+#include <sstream>
 
 #include "tools/commands.h"
 
+#include "matches/default_team.h"
 #include "matches/match_runner.h"
 
 namespace mslsim::tools {
@@ -10,8 +11,8 @@ void add_match_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("match", "one full match of two halves between two teams");
   auto options = std::make_shared<CommonOptions>();
   add_common_options(*cmd, *options);
-  auto home = std::make_shared<std::string>("thesis2013");
-  auto away = std::make_shared<std::string>("thesis2013");
+  auto home = std::make_shared<std::string>(kDefaultTeam);
+  auto away = std::make_shared<std::string>(kDefaultTeam);
   auto half = std::make_shared<double>(0.0);
   auto log = std::make_shared<std::string>();
   cmd->add_option("--home", *home, "home team: a preset name or a team file")->capture_default_str();
@@ -25,11 +26,11 @@ void add_match_command(CLI::App& app) {
     MatchRequest request{config, options->seed, *home, *away, std::nullopt};
     if (!log->empty()) request.log_path = *log;
     const nlohmann::json result = play_match(request);
-    std::cerr << result["home"].get<std::string>() << " " << result["score"]["home"] << " - "
-              << result["score"]["away"] << " " << result["away"].get<std::string>() << "  ("
-              << result["simulated_s"].get<double>() << " s simulated in " << result["timing"]["wall_s"].get<double>()
-              << " s)\n";
-    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
+    std::ostringstream line;
+    line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
+         << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()
+         << " s simulated in " << result["timing"]["wall_s"].get<double>() << " s)\n";
+    print_summary(*options, line.str());
     write_json_result(*options, result);
   });
 }

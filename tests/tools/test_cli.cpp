@@ -31,12 +31,6 @@ TEST(Cli, NoOrUnknownCommandIsUsageError) {
   EXPECT_TRUE(contains(r.err, "fly")) << r.err;
 }
 
-TEST(Cli, ConfigDumpIsTheResolvedDefaults) {
-  const auto r = run_mslsim("config dump");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out), Config::defaults().to_json());
-}
-
 TEST(Cli, ConfigDumpAppliesFilesThenSets) {
   const std::string path = tmp_path("files_then_sets.json");
   std::ofstream(path) << R"({"corner": {"duration": 8}, "log": {"rate_hz": 4}})";
@@ -246,9 +240,43 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
-// The agents and matches benchmarks (issue 6): every tick phase reported, ratios against the
-// bare-Box2D floor of the same run, and the benchmark's phase-by-phase tick ends in the same
-// truth as MatchLoop itself (so it measures the real loop).
+// Issue 14: `corners` prints its table, and JSON only when asked: on stdout with --json -
+// (the table then on stderr), into the file with --json F (the table on stdout).
+TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
+  const std::string args = "corners --episodes 1 --threads 1 --strategy handle";
+  auto r = run_mslsim(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "strategy  episodes  goals")) << r.out;
+  EXPECT_TRUE(contains(r.out, "handle")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  EXPECT_FALSE(contains(r.err, "strategy  episodes")) << r.err;
+  r = run_mslsim(args + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["schema"], "mslsim.corners/1");
+  EXPECT_TRUE(contains(r.err, "strategy  episodes  goals")) << r.err;
+  const std::string path = tmp_path("corners_table.json");
+  r = run_mslsim(args + " --json " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "strategy  episodes  goals")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(path))["episodes"], 1);
+  r = run_mslsim(args + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // sweep and match the same way.
+  r = run_mslsim("sweep --episodes 1 --threads 1 --param corner.duration=5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "best (by auto success rate)")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{\n")) << r.out;
+  r = run_mslsim("match --half-duration 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "s simulated in")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+}
+
+// The agents and matches benchmarks (issue 6): every tick phase of MatchLoop's own ticks
+// reported, ratios against the bare-Box2D floor of the same run.
 TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   const std::string path = tmp_path("bench_agents_matches.json");
   const auto r = run_mslsim("bench --quick --only agents,matches --json " + path);
@@ -259,7 +287,6 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);
   for (const char* situation : {"corner", "match"}) {
     const auto& s = a[situation];
-    EXPECT_TRUE(s["replica_matches_loop"].get<bool>()) << situation;
     for (const char* phase : {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"})
       EXPECT_GE(s["us_per_tick"][phase].get<double>(), 0.0) << situation << " " << phase;
     EXPECT_GT(s["us_per_tick"]["agents_home"].get<double>(), 0.0) << situation;

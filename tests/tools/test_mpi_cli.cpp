@@ -111,7 +111,8 @@ TEST_F(MpiCli, CornersOnTwoAndThreeRanksGiveTheOneProcessResult) {
 }
 
 TEST_F(MpiCli, OneRankPrintsTheProgressTheTableAndTheResult) {
-  const Outcome r = run(mpirun(3) + kMslsim + " corners --episodes 6 --threads 1");
+  // JSON only when asked (issue 14.6): with --json - the table goes to stderr.
+  const Outcome r = run(mpirun(3) + kMslsim + " corners --episodes 6 --threads 1 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json brief = json::parse(r.out);  // the whole of stdout is one result
   EXPECT_EQ(brief["schema"], "mslsim.corners/1");

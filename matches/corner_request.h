@@ -1,0 +1,39 @@
+// What a corner batch is asked to play (issue 6, DESIGN §5 `mslsim corners`): the configuration,
+// the master seed, the number of situations, the strategies each is played with, the two teams,
+// and how the work is run (threads, a shard of it, logs, progress).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/params.h"
+#include "matches/config.h"
+#include "matches/default_team.h"
+
+namespace mslsim {
+
+struct Shard {
+  int index = 1;  // 1..count
+  int count = 1;
+};
+
+// push, handle, auto: every strategy, in the order results list them. (Out of line: GCC 12 at -O3
+// takes an inlined initializer list here for uninitialized, -Wmaybe-uninitialized.)
+std::vector<agents::CornerStrategy> all_corner_strategies();
+
+struct CornerRequest {
+  Config config;
+  std::uint64_t seed = 1;
+  int episodes = 100;
+  std::vector<agents::CornerStrategy> strategies = all_corner_strategies();
+  std::string home{kDefaultTeam};  // preset name or team file
+  std::string away{kDefaultTeam};
+  int threads = 1;
+  Shard shard;
+  std::optional<std::string> log_dir;
+  bool progress = false;  // a progress line on stderr
+};
+
+}  // namespace mslsim
