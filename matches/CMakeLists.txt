@@ -28,7 +28,7 @@ add_custom_command(OUTPUT ${teams_cpp}
   COMMENT "Embedding team presets"
   VERBATIM)
 set(MATCHES_SOURCES
-  match_log.cpp statistics.cpp
+  match_log.cpp log_file.cpp statistics.cpp
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
   match_loop.cpp match_runner.cpp team_file.cpp corner_benchmark.cpp sweep.cpp
@@ -36,4 +36,4 @@ set(MATCHES_SOURCES
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE mslsim_flags)
+  PRIVATE ZLIB::ZLIB mslsim_flags)

@@ -60,54 +60,91 @@ void MatchLogWriter::summary(json summary) {
   closed_ = true;
 }
 
-MatchLog read_match_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("log file '" + path + "': cannot be read");
-  MatchLog log;
-  std::string line;
-  std::size_t number = 0;
-  bool ended_with_newline = true;
-  while (std::getline(in, line)) {
-    ++number;
-    ended_with_newline = !in.eof();
-    if (line.empty()) continue;
-    const std::string where = "log file '" + path + "' line " + std::to_string(number);
-    json record;
-    try {
-      record = json::parse(line);
-    } catch (const json::parse_error& e) {
-      throw InputError(where + ": malformed or truncated JSON line (" + std::string(e.what()) + ")");
-    }
-    if (!record.is_object() || !record.contains("type") || !record["type"].is_string())
-      throw InputError(where + ": expected an object with a \"type\"");
-    const std::string type = record["type"];
-    if (number == 1) {
-      if (type != "header") throw InputError(where + ": the first line must be the header");
-      if (record.value("schema", "") != kLogSchema)
-        throw InputError(where + ": schema '" + record.value("schema", std::string("?")) +
-                         "' is not " + std::string(kLogSchema));
-      log.header = std::move(record);
-      continue;
-    }
-    if (!log.summary.is_null()) throw InputError(where + ": a line after the summary");
-    if (type == "frame") {
-      if (!record.contains("t") || !record["t"].is_number())
-        throw InputError(where + ": a frame without a numeric \"t\"");
-      if (!log.frames.empty() && record["t"].get<double>() < log.frames.back()["t"].get<double>())
-        throw InputError(where + ": frame time goes backwards");
-      log.frames.push_back(std::move(record));
-    } else if (type == "event") {
-      log.events.push_back(std::move(record));
-    } else if (type == "summary") {
-      log.summary = std::move(record);
-    } else {
-      throw InputError(where + ": unknown line type '" + type + "'");
-    }
+namespace {
+
+// Line 1 of a file that is no log: say what the file is when it is a result (a pretty-printed
+// result's first line is a lone '{'), so that the user knows which command reads it.
+[[noreturn]] void not_a_log(const std::string& path, const std::string& why) {
+  std::string schema;
+  try {
+    LogLineReader whole(path);
+    std::string text, line;
+    while (whole.next(line)) text += line + '\n';
+    const json j = json::parse(text);
+    if (j.is_object() && j.contains("schema") && j["schema"].is_string()) schema = j["schema"];
+  } catch (const std::exception&) {  // not JSON as a whole either: the line's own reason is all
   }
-  if (number == 0) throw InputError("log file '" + path + "': empty");
-  if (!ended_with_newline && log.summary.is_null())
-    throw InputError("log file '" + path + "' line " + std::to_string(number) +
-                     ": truncated (no newline at the end and no summary)");
+  std::string message = "log file '" + path + "' line 1: not a match log (" + std::string(kLogSchema) + "): ";
+  if (!schema.empty()) message += "it is a " + schema + " result (mslsim report draws results)";
+  else message += why;
+  throw InputError(message);
+}
+
+}  // namespace
+
+MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
+  std::string line;
+  if (!lines_.next(line)) throw InputError("log file '" + path + "': empty");
+  json record;
+  try {
+    record = json::parse(line);
+  } catch (const json::parse_error&) {
+    not_a_log(path, "the first line is not a JSON header line");
+  }
+  if (!record.is_object() || !record.contains("type") || !record["type"].is_string()) {
+    if (record.is_object() && record.contains("schema")) not_a_log(path, "no header line");
+    throw InputError(where() + ": expected an object with a \"type\"");
+  }
+  if (record["type"] != "header") throw InputError(where() + ": the first line must be the header");
+  if (record.value("schema", "") != kLogSchema)
+    throw InputError(where() + ": schema '" + record.value("schema", std::string("?")) + "' is not " +
+                     std::string(kLogSchema));
+  if (!lines_.last_line_had_newline()) throw InputError(where() + ": truncated (the header has no newline)");
+  header_ = std::move(record);
+}
+
+bool MatchLogReader::next(json& record) {
+  std::string line;
+  do {
+    if (!lines_.next(line)) return false;
+  } while (line.empty());
+  const std::string where = lines_.where();
+  try {
+    record = json::parse(line);
+  } catch (const json::parse_error& e) {
+    throw InputError(where + ": malformed or truncated JSON line (" + std::string(e.what()) + ")");
+  }
+  if (!record.is_object() || !record.contains("type") || !record["type"].is_string())
+    throw InputError(where + ": expected an object with a \"type\"");
+  if (has_summary_) throw InputError(where + ": a line after the summary");
+  const std::string& type = record["type"].get_ref<const std::string&>();
+  if (type == "frame") {
+    if (!record.contains("t") || !record["t"].is_number()) throw InputError(where + ": a frame without a numeric \"t\"");
+    const double t = record["t"].get<double>();
+    if (has_frame_ && t < last_frame_t_) throw InputError(where + ": frame time goes backwards");
+    has_frame_ = true;
+    last_frame_t_ = t;
+  } else if (type == "summary") {
+    has_summary_ = true;
+  } else if (type != "event") {
+    throw InputError(where + ": unknown line type '" + type + "'");
+  }
+  if (!lines_.last_line_had_newline() && !has_summary_)
+    throw InputError(where + ": truncated (no newline at the end and no summary)");
+  return true;
+}
+
+MatchLog read_match_log(const std::string& path) {
+  MatchLogReader reader(path);
+  MatchLog log;
+  log.header = reader.header();
+  json record;
+  while (reader.next(record)) {
+    const std::string type = record["type"];
+    if (type == "frame") log.frames.push_back(std::move(record));
+    else if (type == "event") log.events.push_back(std::move(record));
+    else log.summary = std::move(record);
+  }
   return log;
 }
 

@@ -12,6 +12,7 @@
 
 #include "engine/field_geometry.h"
 #include "matches/config.h"
+#include "matches/log_file.h"
 
 namespace mslsim {
 
@@ -49,8 +50,28 @@ struct MatchLog {
   nlohmann::json summary;              // null when the log has no summary line (still running)
 };
 
-// Reads a whole log. Malformed or truncated lines, a missing header, a wrong schema: InputError
-// naming the file and line.
+// A log read record by record, plain or gzip (a full match is too big to hold as JSON at once),
+// each line checked as it is read: the one reader of logs (read_match_log, render, replay).
+// Malformed or truncated lines, a missing header, a wrong schema, a file that is not a log:
+// InputError naming the file and line.
+class MatchLogReader {
+ public:
+  explicit MatchLogReader(const std::string& path);  // opens the log and reads its header line
+  const nlohmann::json& header() const { return header_; }
+  // The next frame, event or summary line (its "type" kept); false after the last one.
+  bool next(nlohmann::json& record);
+  std::string where() const { return lines_.where(); }  // "log file 'PATH' line N"
+  const std::string& path() const { return lines_.path(); }
+
+ private:
+  LogLineReader lines_;
+  nlohmann::json header_;
+  bool has_frame_ = false;
+  double last_frame_t_ = 0.0;
+  bool has_summary_ = false;
+};
+
+// Reads a whole log with MatchLogReader.
 MatchLog read_match_log(const std::string& path);
 
 // The frame at simulated time t: the last frame at or before t (the first when t precedes it).
