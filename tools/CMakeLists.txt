@@ -1,3 +1,16 @@
+# The replay and report pages' files (tools/web/), embedded like the configuration schema.
+file(GLOB MSLSIM_WEB_ASSETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html)
+list(SORT MSLSIM_WEB_ASSETS)
+string(REPLACE ";" "|" web_arg "${MSLSIM_WEB_ASSETS}")
+set(web_cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+add_custom_command(OUTPUT ${web_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${web_cpp} "-DFRAGMENTS=${web_arg}" -DFUNCTION=web_assets
+          -P ${PROJECT_SOURCE_DIR}/matches/embed_config.cmake
+  DEPENDS ${MSLSIM_WEB_ASSETS} ${PROJECT_SOURCE_DIR}/matches/embed_config.cmake
+  COMMENT "Embedding the replay and report pages"
+  VERBATIM)
+
 # mslsim: the command line, the only main() of the project.
 add_executable(mslsim
   main.cpp
@@ -15,7 +28,13 @@ add_executable(mslsim
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
-  svg_render.cpp)
+  svg_render.cpp
+  field_view.cpp
+  web_page.cpp
+  cmd_replay.cpp
+  cmd_report.cpp
+  replay_data.cpp
+  ${web_cpp})
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim PRIVATE matches CLI11::CLI11 mslsim_flags)
 

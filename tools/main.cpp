@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   mslsim::tools::add_solve_command(app);
   mslsim::tools::add_bench_command(app);
   mslsim::tools::add_render_command(app);
+  mslsim::tools::add_replay_command(app);
+  mslsim::tools::add_report_command(app);
   mslsim::tools::add_config_command(app);
 
   std::string names;

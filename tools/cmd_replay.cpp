@@ -1,0 +1,34 @@
+#include <iostream>
+
+#include "tools/commands.h"
+#include "tools/replay_data.h"
+#include "tools/web_page.h"
+
+namespace mslsim::tools {
+
+void add_replay_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("replay", "an HTML replay of a match or corner log (plain or .gz), self-contained");
+  auto log_path = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto options = std::make_shared<ReplayOptions>();
+  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/1, plain or gzip)")->required()->type_name("LOG");
+  cmd->add_option("-o,--output", *out, "HTML file to write")->required()->type_name("F.html");
+  cmd->add_option("--rate", options->max_rate_hz, "keep at most this many frames a second (0: every logged frame)")
+      ->check(at_least(0.0))
+      ->capture_default_str();
+  cmd->callback([log_path, out, options] {
+    MatchLogReader log(*log_path);
+    const nlohmann::json data = replay_data(log, *options);
+    const std::string page = html_page({"mslsim replay: " + *log_path,
+                                        {"page.css", "replay.css"},
+                                        "replay.html",
+                                        {"common.js", "replay_model.js", "replay_draw.js", "replay_ui.js"}},
+                                       data);
+    write_text_file(*out, page);
+    std::cerr << "wrote " << *out << " (" << data["frames"]["count"].get<std::size_t>() << " frames, "
+              << data["events"].size() << " events, " << data["decisions"].size() << " decisions; "
+              << (page.size() + 512 * 1024) / (1024 * 1024) << " MB)\n";
+  });
+}
+
+}  // namespace mslsim::tools
