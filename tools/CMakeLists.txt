@@ -11,6 +11,12 @@ add_custom_command(OUTPUT ${web_cpp}
   COMMENT "Embedding the replay and report pages"
   VERBATIM)
 
+# The pictures of logs (render's SVG, replay's data, the view they share), a library of their own
+# so that tests/tools can check their geometry without the command line.
+add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp)
+target_include_directories(mslsim_pictures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mslsim_pictures PUBLIC matches PRIVATE mslsim_flags)
+
 # mslsim: the command line, the only main() of the project.
 add_executable(mslsim
   main.cpp
@@ -28,15 +34,12 @@ add_executable(mslsim
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
-  svg_render.cpp
-  field_view.cpp
   web_page.cpp
   cmd_replay.cpp
   cmd_report.cpp
-  replay_data.cpp
   ${web_cpp})
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mslsim PRIVATE matches CLI11::CLI11 mslsim_flags)
+target_link_libraries(mslsim PRIVATE mslsim_pictures matches CLI11::CLI11 mslsim_flags)
 
 # Google Benchmark micro-benchmarks of each part, where they exist.
 foreach(part strategy engine agents)
