@@ -40,7 +40,8 @@ mslsim.Replay = class {
     }
     this.goals = this.events.filter((e) => e.kind === "goal" && e.valid !== false);
     this.start = this.n ? this.t[0] : 0;
-    this.end = this.n ? this.t[this.n - 1] : 0;
+    // The end: the last frame, or a last event after it (a corner log's goal and outcome).
+    this.end = Math.max(this.n ? this.t[this.n - 1] : 0, ...this.events.slice(-1).map((e) => e.t));
   }
 
   // The last frame at or before t (the first when t precedes it).

@@ -191,7 +191,10 @@ mslsim.ReplayApp = class {
     this.draw();
   }
 
+  // #t=SECONDS, and &robot=TEAM:ID to open with a robot's decisions shown.
   seekFromHash(first) {
+    const robot = /(?:^#|&)robot=(home|away):(\d+)/.exec(location.hash);
+    if (robot) this.selected = robot[1] + ":" + robot[2];
     const m = /(?:^#|&)t=([0-9.eE+-]+)/.exec(location.hash);
     const t = m ? Number(m[1]) : this.replay.start;
     this.seek(isFinite(t) ? t : this.replay.start);
@@ -206,9 +209,6 @@ mslsim.ReplayApp = class {
   draw() {
     const r = this.replay, state = r.stateAt(this.t);
     this.drawn = this.painter.draw(r, state, this.options());
-    const rect = this.canvas.getBoundingClientRect();
-    this.drawn.canvas = { left: rect.left + window.scrollX, top: rect.top + window.scrollY, width: rect.width, height: rect.height };
-    this.$("mslsim-drawn").textContent = JSON.stringify(this.drawn);
     const score = r.score(this.t);
     this.$("score").innerHTML = "";
     this.$("score").append(mslsim.el("span", { class: "home" }, this.painter.teamName("home") + " " + score.home), " – ",
@@ -224,6 +224,11 @@ mslsim.ReplayApp = class {
     this.moveCursor();
     this.markPastEvents();
     this.showRobot(state);
+    // What was drawn where, for tests and tools (docs/viewing.md); the canvas' place is taken
+    // after the bar above it got its text, which can change its height.
+    const rect = this.canvas.getBoundingClientRect();
+    this.drawn.canvas = { left: rect.left + window.scrollX, top: rect.top + window.scrollY, width: rect.width, height: rect.height };
+    this.$("mslsim-drawn").textContent = JSON.stringify(this.drawn);
   }
 
   buildTimeline() {
