@@ -41,9 +41,9 @@ mslsim.Painter = class {
     g.clearRect(0, 0, this.cssWidth, this.cssHeight);
     this.drawField(g);
     this.drawDirections(g);
-    if (options.plans) for (const plan of replay.plansAt(state.t)) this.drawPlan(g, plan);
+    const drawn = { t: state.t, frame: state.frame, alpha: state.alpha, ppm: view.ppm, origin: [view.ou, view.ov], robots: [], labels: [], plans: [] };
+    if (options.plans) for (const plan of replay.plansAt(state.t)) drawn.plans.push(this.drawPlan(g, plan));
     if (options.trail) this.drawTrail(g, replay.trail(state.frame, 2.0));
-    const drawn = { t: state.t, frame: state.frame, alpha: state.alpha, ppm: view.ppm, origin: [view.ou, view.ov], robots: [], labels: [] };
     const impacts = replay.impactsAt(state.t, 0.4);
     for (const r of state.robots) drawn.robots.push(this.drawRobot(g, r, options, impacts));
     drawn.ball = this.drawBall(g, state.ball);
@@ -172,6 +172,8 @@ mslsim.Painter = class {
       g.arc(view.u(target[0], target[1]), view.v(target[0], target[1]), 9, 0, 2 * Math.PI);
       g.stroke();
     }
+    const px = (p) => (p ? [view.u(p[0], p[1]), view.v(p[0], p[1])] : null);
+    return { team: e.team, id: e.id, poi: px(poi), target: px(target) };
   }
 
   drawRobot(g, r, options, impacts) {
