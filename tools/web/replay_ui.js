@@ -40,7 +40,7 @@ mslsim.describe = function (e) {
 // The address shows the time on pause, so that it can be passed on (replaceState: no hashchange).
 mslsim.setHash = function (t) {
   try {
-    history.replaceState(null, "", "#t=" + t.toFixed(2));
+    history.replaceState(null, "", "#t=" + t.toFixed(3));
   } catch (e) {  // some browsers refuse it for file:// pages; the address then stays as it was
   }
 };
@@ -231,32 +231,48 @@ mslsim.ReplayApp = class {
     this.$("mslsim-drawn").textContent = JSON.stringify(this.drawn);
   }
 
+  // The time line: one path of marks per kind and colour (a long match has thousands of
+  // events), a click jumps to the nearest event in its lane, or to the time clicked.
   buildTimeline() {
     const svg = this.$("timeline"), r = this.replay;
     svg.innerHTML = "";
-    const width = svg.clientWidth || 900, laneH = 13, left = 70;
-    this.timelineScale = (t) => left + ((t - r.start) / Math.max(1e-9, r.end - r.start)) * (width - left - 6);
+    const width = svg.clientWidth || 900, laneH = 13, left = 70, right = width - 6;
+    this.timelineScale = (t) => left + ((t - r.start) / Math.max(1e-9, r.end - r.start)) * (right - left);
     mslsim.laneNames.forEach((name, k) => {
       svg.append(mslsim.svg("text", { x: 4, y: 4 + laneH * (k + 1) - 3, "font-size": 10, fill: "#5d6874" }, name));
-      svg.append(mslsim.svg("line", { x1: left, x2: width - 6, y1: 4 + laneH * (k + 1) - 1, y2: 4 + laneH * (k + 1) - 1, stroke: "#eef0f2" }));
+      svg.append(mslsim.svg("line", { x1: left, x2: right, y1: 4 + laneH * (k + 1) - 1, y2: 4 + laneH * (k + 1) - 1, stroke: "#eef0f2" }));
     });
+    const paths = {};  // colour -> path data
+    this.marks = [];
     for (const e of r.events) {
       const kind = mslsim.eventKinds[mslsim.kindOf(e)];
       if (!kind) continue;
       const x = this.timelineScale(e.t), y = 4 + laneH * kind.lane;
       const colour = (e.kind === "goal" || e.kind === "foul") && this.painter.colours[e.team] ? this.painter.colours[e.team] : kind.colour;
       const w = e.kind === "goal" || e.kind === "push_plan" || mslsim.kindOf(e) === "push" ? 5 : 2.5;
-      const m = mslsim.svg("rect", { class: "marker", x: x - w / 2, y, width: w, height: laneH - 3, fill: colour, onclick: () => this.jump(e) },
-        mslsim.svg("title", {}, e.t.toFixed(2) + " s  " + mslsim.describe(e)));
-      svg.append(m);
+      paths[colour] = (paths[colour] || "") + "M" + (x - w / 2).toFixed(1) + " " + y + "h" + w + "v" + (laneH - 3) + "h" + -w + "z";
+      this.marks.push({ x, lane: kind.lane, e });
     }
+    for (const [colour, d] of Object.entries(paths)) svg.append(mslsim.svg("path", { class: "marker", d, fill: colour }));
     this.cursor = mslsim.svg("line", { y1: 0, y2: 76, stroke: "#c62828", "stroke-width": 1.5 });
     svg.append(this.cursor);
+    const nearest = (ev) => {
+      const rect = svg.getBoundingClientRect(), x = ev.clientX - rect.left, lane = Math.floor((ev.clientY - rect.top - 4) / laneH);
+      let best = null, bestD = 5;
+      for (const m of this.marks) if (m.lane === lane && Math.abs(m.x - x) < bestD) [best, bestD] = [m, Math.abs(m.x - x)];
+      return { best, t: r.start + ((x - left) / (right - left)) * (r.end - r.start) };
+    };
     svg.onclick = (ev) => {
-      if (ev.target.classList && ev.target.classList.contains("marker")) return;
-      const rect = svg.getBoundingClientRect();
-      const t = r.start + ((ev.clientX - rect.left - left) / (width - left - 6)) * (r.end - r.start);
-      this.seek(t);
+      const { best, t } = nearest(ev);
+      if (best) this.jump(best.e);
+      else this.seek(t);
+    };
+    const tip = mslsim.svg("title", {});  // the time line's tooltip: the event under the pointer
+    svg.prepend(tip);
+    svg.onmousemove = (ev) => {
+      const { best, t } = nearest(ev);
+      svg.style.cursor = best ? "pointer" : "crosshair";
+      tip.textContent = best ? best.e.t.toFixed(2) + " s  " + mslsim.describe(best.e) : t.toFixed(1) + " s";
     };
   }
 
@@ -288,23 +304,39 @@ mslsim.ReplayApp = class {
     }
   }
 
+  // The event list as one block of markup (thousands of rows build fast that way); a click on a
+  // row jumps to its event.
   buildEventList() {
     const list = this.$("event-list");
-    list.innerHTML = "";
-    this.eventRows = [];
     const kMaxRows = 3000;  // a long match's touches would make the list unwieldy
+    this.listed = [];
     for (const e of this.replay.events) {
       const kind = mslsim.kindOf(e);
       if (!this.eventKindsShown.has(kind) && mslsim.eventKinds[kind]) continue;
-      if (this.eventRows.length >= kMaxRows) break;
-      const row = mslsim.el("div", { onclick: () => this.jump(e) }, mslsim.el("span", { class: "t" }, e.t.toFixed(2)), mslsim.describe(e));
-      list.append(row);
-      this.eventRows.push([e.t, row]);
+      if (this.listed.length >= kMaxRows) break;
+      this.listed.push(e);
     }
+    list.innerHTML = this.listed.map((e, k) => '<div data-k="' + k + '"><span class="t">' + e.t.toFixed(2) + "</span>" + mslsim.escape(mslsim.describe(e)) + "</div>").join("");
+    list.onclick = (ev) => {
+      const row = ev.target.closest("[data-k]");
+      if (row) this.jump(this.listed[Number(row.dataset.k)]);
+    };
+    this.pastCount = 0;
+    this.markPastEvents();
   }
 
+  // Rows of events up to now are greyed; only the rows whose state changed are touched.
   markPastEvents() {
-    for (const [t, row] of this.eventRows || []) row.classList.toggle("past", t <= this.t + 1e-9);
+    if (!this.listed) return;
+    let lo = 0, hi = this.listed.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (this.listed[mid].t <= this.t + 1e-9) lo = mid + 1;
+      else hi = mid;
+    }
+    const rows = this.$("event-list").children;
+    for (let k = Math.min(lo, this.pastCount); k < Math.max(lo, this.pastCount); k++) rows[k].classList.toggle("past", k < lo);
+    this.pastCount = lo;
   }
 
   // The selected robot's last decisions before now, each with the skills' rankings (the raw
@@ -349,7 +381,7 @@ mslsim.ReplayApp = class {
 
 window.addEventListener("DOMContentLoaded", () => {
   try {
-    new mslsim.ReplayApp(mslsim.data());
+    mslsim.app = new mslsim.ReplayApp(mslsim.data());  // reachable from the console
   } catch (e) {
     mslsim.fail(e && e.stack ? e.stack : String(e));
   }
