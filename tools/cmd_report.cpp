@@ -63,7 +63,7 @@ void add_report_command(CLI::App& app) {
                        {"result", result},
                        {"field", {{"own", own_field}, {"preset", std::string(field.preset)},
                                   {"length", field.length}, {"width", field.width}}},
-                       {"view", FieldView(field, 1.0, 0.3).to_json()},
+                       {"view", FieldView(field, 1.0, kViewMargin).to_json()},
                        {"shapes", field_shapes_to_json(field_shapes(field))},
                        {"line_width", field.line_width},
                        {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}}};

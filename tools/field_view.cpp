@@ -89,6 +89,16 @@ json FieldView::to_json() const {
           {"v_max", v_max_}};
 }
 
+double logged_ball_radius(const json& header) {
+  constexpr double kFifaBallRadius = 0.11;  // m
+  const json* node = &header;
+  for (const char* key : {"config", "ball", "radius"}) {
+    if (!node->is_object() || !node->contains(key)) return kFifaBallRadius;
+    node = &(*node)[key];
+  }
+  return node->is_number() && node->get<double>() > 0.0 ? node->get<double>() : kFifaBallRadius;
+}
+
 std::vector<WorldPoint> housing_in_world(double x, double y, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   std::vector<WorldPoint> p;

@@ -24,6 +24,13 @@ using WorldPoint = std::array<double, 2>;  // global (x, y), m
 inline constexpr WorldPoint kAxisU = {0.0, 1.0};  // u = 0 x + 1 y
 inline constexpr WorldPoint kAxisV = {1.0, 0.0};  // v = 1 x + 0 y
 
+// Ground drawn beyond the safety border in every picture, m.
+inline constexpr double kViewMargin = 0.3;
+
+// The ball's radius in a log header's resolved configuration (ball.radius); a FIFA size 5 ball
+// (0.11 m, DESIGN §3) for a log that has none.
+double logged_ball_radius(const nlohmann::json& header);
+
 // Team colours of every picture (and the legend's).
 inline constexpr const char* kHomeColour = "#1f5fd6";
 inline constexpr const char* kAwayColour = "#d62f8c";

@@ -155,14 +155,12 @@ class Packer {
     }
     json head = header;
     head.erase("config");  // thousands of keys; the page needs only the few below
-    const json config = header.contains("config") ? header["config"] : json::object();
     const FieldGeometry field = field_from_json(header.contains("field") ? header["field"] : json::object());
     const FieldView view(field, 1.0, kViewMargin);
     return {{"format", "mslsim.replay/1"},
             {"source", source},
             {"header", head},
-            {"ball_radius", config_number(config, {"ball", "radius"}, kFifaBallRadius)},
-            {"half_duration", config_number(config, {"referee", "half_duration"}, 0.0)},
+            {"ball_radius", logged_ball_radius(header)},
             {"view", view.to_json()},
             {"shapes", field_shapes_to_json(field_shapes(field))},
             {"line_width", field.line_width},
@@ -182,18 +180,6 @@ class Packer {
   }
 
  private:
-  static constexpr double kFifaBallRadius = 0.11;  // m, a log without ball.radius (DESIGN §3)
-  static constexpr double kViewMargin = 0.3;       // m of ground drawn beyond the border
-
-  static double config_number(const json& config, std::initializer_list<const char*> path, double fallback) {
-    const json* node = &config;
-    for (const char* key : path) {
-      if (!node->is_object() || !node->contains(key)) return fallback;
-      node = &(*node)[key];
-    }
-    return node->is_number() ? node->get<double>() : fallback;
-  }
-
   RobotColumns& robot(const std::string& team, int id) {
     for (auto& r : robots_)
       if (r.team == team && r.id == id) return r;

@@ -14,8 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kDefaultBallRadius = 0.11;  // m: FIFA size 5, for a log without ball.radius
-constexpr double kViewMargin = 0.3;          // m of ground beyond the border
 constexpr double kLegendHeight = 62.0;       // px under the field
 constexpr double kLabelFont = 11.0;          // px
 constexpr double kCharWidth = 0.62;          // of the font size: DejaVu Sans' mean advance
@@ -258,9 +256,7 @@ std::string render_frame_svg(const SvgScene& s, const SvgOptions& options) {
   const double reach = view.pixels(kRobotReach);
   for (const auto& c : centres) blocked.push_back({c.u - reach, c.v - reach, 2 * reach, 2 * reach});
   if (s.frame.contains("ball") && s.frame["ball"].is_object()) {
-    const json& config = s.header.contains("config") ? s.header["config"] : json::object();
-    const double radius = config.contains("ball") ? num(config["ball"], "radius", kDefaultBallRadius) : kDefaultBallRadius;
-    blocked.push_back(draw_ball(o, view, s.frame["ball"], radius));
+    blocked.push_back(draw_ball(o, view, s.frame["ball"], logged_ball_radius(s.header)));
   }
   if (options.labels) draw_labels(o, view, robots, centres, blocked);
   draw_legend(o, view, s);
