@@ -28,7 +28,7 @@ add_custom_command(OUTPUT ${teams_cpp}
   COMMENT "Embedding team presets"
   VERBATIM)
 set(MATCHES_SOURCES
-  match_log.cpp statistics.cpp
+  match_log.cpp log_file.cpp statistics.cpp
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
   batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp batch_progress.cpp
@@ -39,7 +39,7 @@ set(MATCHES_SOURCES
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE mslsim_flags)
+  PRIVATE ZLIB::ZLIB mslsim_flags)
 # MPI only in mpi_ranks.cpp (the process's ranks and their link); nothing else includes mpi.h.
 if(MPI_C_FOUND)
   target_link_libraries(matches PRIVATE MPI::MPI_C)

@@ -38,6 +38,8 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   mslsim::tools::add_solve_command(app);
   mslsim::tools::add_bench_command(app);
   mslsim::tools::add_render_command(app);
+  mslsim::tools::add_replay_command(app);
+  mslsim::tools::add_report_command(app);
   mslsim::tools::add_config_command(app);
 
   std::string names;
