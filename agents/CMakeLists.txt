@@ -14,6 +14,16 @@ add_library(agents STATIC
   goal_area_rule.cpp
   set_plays.cpp
   shot_lane.cpp
+  pass_lane.cpp
+  ball_actions.cpp
+  rule_keeping.cpp
+  game_phase.cpp
+  team_plan.cpp
+  team_roles.cpp
+  restart_taker.cpp
+  corner_receiver.cpp
+  attacker_main.cpp
+  agents.cpp
   team_agent.cpp
 )
 target_include_directories(agents PUBLIC ${PROJECT_SOURCE_DIR})

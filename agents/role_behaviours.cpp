@@ -5,13 +5,53 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/ball_actions.h"
 #include "agents/penalty_area_rule.h"
+#include "agents/push_play.h"
+#include "agents/skill_rankings.h"
 
 namespace mslsim::agents {
 
+bool keeper_takes_ball(const Scene& s) {
+  const AgentParams& p = *s.params;
+  const FieldGeometry& field = *s.field;
+  if (!s.ball.valid || s.ball.vel.norm() >= p.kick.detect_speed) return false;
+  const V2 b = s.ball.pos;
+  if (std::abs(b.x()) > 0.5 * field.penalty_area_width || b.y() > -field.half_length() + field.penalty_area_depth)
+    return false;
+  const double mine = (b - s.self.pos).norm();
+  for (const RobotTrack& m : s.mates)
+    if (m.valid && m.id != s.self_id && (b - m.pos).norm() < mine) return false;
+  for (const strategy::Circle& o : s.opponents)
+    if ((b - o.centre).norm() < mine) return false;
+  return true;
+}
+
 namespace {
-double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+BehaviourStep keeper_clear(const Scene& s) {
+  const int mate = best_pass_target(s, s.self_id);
+  if (mate != 0) {
+    const V2 to = s.mates[mate - 1].pos;
+    const double d = (to - s.self.pos).norm();
+    return {ActionKind::Pass, aim_and_kick(s, to, pass_kick_speed(s, d), 0.0)};
+  }
+  return {ActionKind::Shoot, aim_and_kick(s, s.opp_goal(), s.params->kick.shoot_speed, 0.0)};
+}
 }  // namespace
+
+KeeperStep keeper_step(const Scene& s, const KeeperSave& save, ActionKind previous, double t) {
+  if (s.self.has_ball) return {keeper_clear(s), save};
+  if (keeper_takes_ball(s)) return {{ActionKind::InterceptBall, intercept_ball_goal(s)}, save};
+  KeeperStep out{goalkeeper_step(s), save};
+  if (out.step.action == ActionKind::KeeperSave) {
+    out.save = {t, out.step.goal};
+  } else if (previous == ActionKind::KeeperSave && t - save.held < s.params->roles.action_hold) {
+    out.step.goal = save.goal;
+    if (s.ball.valid) out.step.goal.heading = heading_to(out.step.goal.target, s.ball.pos);
+    out.step.action = ActionKind::KeeperSave;
+  }
+  return out;
+}
 
 bool shot_on_own_goal(const Scene& s) {
   const AgentParams& p = *s.params;
@@ -201,6 +241,23 @@ V2 assist_spot(const Scene& s) {
   const auto maxima = strategy::grid_maxima(values, grid, 1);
   if (maxima.empty()) return {0.0, 0.5 * s.field->half_length()};
   return maxima.front().pos;
+}
+
+BehaviourStep field_role_step(Role role, const Scene& s, const AssistSpot& assist) {
+  switch (role) {
+    case Role::DefenderMain: return defender_block_step(s);
+    case Role::DefenderAssist: return defender_mark_step(s, 0);
+    case Role::DefenderAssist2: return defender_mark_step(s, 1);
+    case Role::AttackerAssist: {
+      BehaviourStep b{ActionKind::AssistPosition, MotionGoal{}};
+      b.goal.target = assist.get();
+      b.goal.heading = heading_to(assist.get(), s.ball.valid ? s.ball.pos : V2::Zero());
+      return b;
+    }
+    case Role::Goalkeeper:
+    case Role::AttackerMain: break;
+  }
+  return {ActionKind::Stop, MotionGoal{}};
 }
 
 }  // namespace mslsim::agents

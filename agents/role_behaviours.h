@@ -16,6 +16,24 @@ struct BehaviourStep {
   MotionGoal goal;
 };
 
+// The goalkeeper in play: a held ball is cleared (holding it still is a foul after 1 s, DESIGN
+// §3b): a flat pass to the best-placed field player or, with nobody free, a clearance at the
+// opponents' goal; a slow ball in the own penalty area that it is nearest to of all robots is
+// its to take (the field robots may not crowd the area); else it covers and saves. The shot
+// test flickers at its edges: a save goes on towards where it aimed for agents.roles.action_hold
+// after the test last held (`previous`: the keeper's action of the last tick).
+struct KeeperSave {
+  double held = kLongAgo;  // s: when the shot test last held
+  MotionGoal goal;         // the save's goal then
+};
+struct KeeperStep {
+  BehaviourStep step;
+  KeeperSave save;
+};
+KeeperStep keeper_step(const Scene& s, const KeeperSave& save, ActionKind previous, double t);
+// Whether the keeper takes a slow ball in its own penalty area (it is the nearest robot to it).
+bool keeper_takes_ball(const Scene& s);
+
 // Keeper: on the line `line_depth` in front of the goal, on the ball-goal-centre line; when a
 // shot heads for the goal, where its path crosses that line.
 BehaviourStep goalkeeper_step(const Scene& s);
@@ -39,5 +57,36 @@ V2 block_spot(const Scene& s);
 // opponent half; returns the best local maximum.
 V2 assist_spot(const Scene& s);
 strategy::MuField assist_field(const Scene& s);
+
+// The attacker assist's spot, evaluated on the view of the last evaluation tick
+// (agents.rates.evaluation_hz), but only once something reads it (a mu-field is costly).
+class AssistSpot {
+ public:
+  void refresh(const Scene& view) {
+    view_ = view;  // a copy into kept storage
+    fresh_ = false;
+  }
+  const V2& get() const {
+    if (!fresh_) {
+      spot_ = assist_spot(view_);
+      fresh_ = true;
+    }
+    return spot_;
+  }
+  // Storage for the view's vectors (no allocation once warm).
+  void reserve(std::size_t robots) {
+    view_.opponents.reserve(robots);
+    view_.obstacles.reserve(robots);
+  }
+
+ private:
+  Scene view_;
+  mutable V2 spot_ = V2::Zero();
+  mutable bool fresh_ = true;
+};
+
+// The behaviours of the field roles without the ball (the defenders, the attacker assist at
+// its spot facing the ball; not the goalkeeper nor the attacker main).
+BehaviourStep field_role_step(Role role, const Scene& s, const AssistSpot& assist);
 
 }  // namespace mslsim::agents

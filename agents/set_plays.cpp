@@ -241,135 +241,47 @@ void separate_targets(std::span<V2> targets, std::span<const bool> movable, cons
 
 namespace mslsim::agents {
 
-double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                   const LaneThreat& threat, double stop_below) {
-  double least = std::numeric_limits<double>::infinity();
-  const V2 d = to - from;
-  const double len2 = d.squaredNorm();
-  const double len = std::sqrt(len2);
-  // At lane fraction u: the gap to the opponent less how far it gets towards that point before
-  // the ball does (it reacts, then accelerates). Its reach grows along the lane, so the least
-  // may lie beyond the nearest point: the nearest point and samples along the lane.
-  const auto reach_at = [&](double u) {
-    const double moving = std::max(0.0, u * len / threat.ball_speed - threat.reaction);
-    return 0.5 * threat.accel * moving * moving;
+TeamSetPlay team_set_play_poses(const SetPiece& live, const RoleTable& roles,
+                                const std::array<bool, kRobotsPerTeam>& active, int taker,
+                                std::array<Scene, kRobotsPerTeam>& scenes, const AssistSpot& assist) {
+  TeamSetPlay out;
+  const auto add = [&](int i) {
+    if (std::find(out.order.begin(), out.order.begin() + out.n, i) == out.order.begin() + out.n) out.order[out.n++] = i;
   };
-  const auto gap_at = [&](const strategy::Circle& o, double u) {
-    return (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
-  };
-  const auto margin_at = [&](const strategy::Circle& o, double u) { return gap_at(o, u) - reach_at(u); };
-  const double most_reach = reach_at(1.0);
-  // First every opponent's nearest point (cheap), so that the least is low before the costly
-  // search along the lane starts and prunes more of it.
-  constexpr std::size_t kMaxOpponents = 16;
-  std::array<double, kMaxOpponents> nearest_gap{};
-  const std::size_t n = std::min(opponents.size(), kMaxOpponents);
-  for (std::size_t k = 0; k < opponents.size(); ++k) {
-    const strategy::Circle& o = opponents[k];
-    const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const double gap_nearest = gap_at(o, nearest);
-    if (k < n) nearest_gap[k] = gap_nearest;
-    least = std::min(least, gap_nearest - reach_at(nearest));
-    if (least < stop_below) return least;
+  if (taker != 0 && active[taker - 1]) add(taker - 1);
+  for (int r = 0; r < kRoleCount; ++r)
+    for (int i = 0; i < kRobotsPerTeam; ++i)
+      if (active[i] && roles[i] && static_cast<int>(*roles[i]) == r) add(i);
+  for (int k = 0; k < out.n; ++k) {
+    const int i = out.order[k];
+    const Role role = *roles[i];
+    out.poses[i] = set_play_pose(role, live, scenes[i], set_play_pose_uses_assist(role, live) ? assist.get() : V2(V2::Zero()));
   }
-  for (std::size_t k = 0; k < opponents.size(); ++k) {
-    const strategy::Circle& o = opponents[k];
-    double gap_nearest = 0.0;
-    if (k < n) {
-      gap_nearest = nearest_gap[k];
-    } else {
-      const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
-      gap_nearest = gap_at(o, nearest);
-    }
-    // No point of the lane can be worse than its nearest gap less the most reach: skip it.
-    if (gap_nearest - most_reach >= least) continue;
-    int best = 0;
-    double best_value = std::numeric_limits<double>::infinity();
-    for (int k2 = 0; k2 <= kLaneSamples; ++k2) {
-      const double v = margin_at(o, static_cast<double>(k2) / kLaneSamples);
-      if (v < best_value) {
-        best_value = v;
-        best = k2;
-      }
-    }
-    // Refined between the best sample's neighbours (golden section: smooth there) ...
-    double lo = std::max(0.0, (best - 1.0) / kLaneSamples), hi = std::min(1.0, (best + 1.0) / kLaneSamples);
-    least = std::min(least, best_value);
-    if (least < stop_below) return least;
-    // ... unless no point there can be worse than the nearest gap less the reach at its end.
-    if (gap_nearest - reach_at(hi) >= least) continue;
-    constexpr double kGolden = 0.6180339887498949;
-    for (int it = 0; it < kLaneRefinements; ++it) {
-      const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
-      if (margin_at(o, a) < margin_at(o, b)) hi = b;
-      else lo = a;
-    }
-    least = std::min(least, margin_at(o, 0.5 * (lo + hi)));
-    if (least < stop_below) return least;
-  }
-  return least;
+  return out;
 }
 
-double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, double stop_below) {
-  const AgentParams& p = *s.params;
-  const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction, p.robot.max_accel};
-  // A push's POI lies towards the goal from the pusher: the pass goes there.
-  const V2 poi = spot + (s.opp_goal() - spot).normalized() * planned_poi_distance(p.push);
-  const double to_spot = lane_margin(sp.ball, spot, s.opponents, threat, stop_below);
-  if (to_spot < stop_below) return to_spot;
-  return std::min(to_spot, lane_margin(sp.ball, poi, s.opponents, threat, stop_below));
-}
-
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost) {
-  const AgentParams& p = *s.params;
-  const FieldGeometry& f = *s.field;
-  const double search = p.set_play.corner_spot_search;
-  const auto score = [&](const V2& q) {
-    return std::min(corner_lane_margin(s, sp, q), p.set_play.corner_lane_clearance) -
-           drift_cost * (q - nominal).norm();
-  };
-  const double y_max = f.half_length() - f.goal_area_depth - p.robot.radius;
-  const double x_max = f.half_width() - p.robot.radius;
-  V2 best = current;
-  double best_score = score(current) + p.set_play.corner_spot_keep_bonus;
-  // The grid in the order of growing drift, so that a good spot is found early and the many
-  // that cannot beat it are skipped; the winner is the one the row-by-row scan would keep (the
-  // first of the best in that order: ties go to the lower scan index).
-  struct Candidate {
-    V2 q;
-    double drift;
-    int index;  // in the row-by-row scan
-  };
-  constexpr int kMaxCandidates = 41 * 41;
-  std::array<Candidate, kMaxCandidates> cand;
-  int m = 0;
-  const int n = std::min(static_cast<int>(std::floor(search / p.set_play.corner_spot_grid)), 20);
-  for (int i = -n; i <= n; ++i) {
-    for (int j = -n; j <= n; ++j) {
-      const V2 q = nominal + p.set_play.corner_spot_grid * V2(i, j);
-      if ((q - nominal).norm() > search || q.y() > y_max || std::abs(q.x()) > x_max) continue;
-      if ((q - sp.ball).norm() < keep_distance(sp, p.set_play)) continue;
-      cand[m] = {q, drift_cost * (q - nominal).norm(), m};
-      ++m;
-    }
+std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(const TeamSetPlay& team, const RoleTable& roles,
+                                                                        int taker, const SetPiece& live,
+                                                                        const AgentParams& p, const FieldGeometry& f) {
+  std::array<strategy::RobotPose, kRobotsPerTeam> poses = team.poses;
+  std::array<V2, kRobotsPerTeam> targets{};
+  std::array<bool, kRobotsPerTeam> movable{};
+  const int n = team.n;
+  for (int k = 0; k < n; ++k) {
+    const int i = team.order[k];
+    targets[k] = poses[i].pos;
+    movable[k] = i + 1 != taker && roles[i] != Role::Goalkeeper;
   }
-  std::stable_sort(cand.begin(), cand.begin() + m,
-                   [](const Candidate& a, const Candidate& b) { return a.drift < b.drift; });
-  int best_index = -1;  // the current spot comes before the scan
-  for (int k = 0; k < m; ++k) {
-    const Candidate& c = cand[k];
-    // A score is at most the clearance sought less the drift: skip what cannot win, and stop
-    // judging a lane once it cannot.
-    const double bound = p.set_play.corner_lane_clearance - c.drift;
-    if (bound < best_score || (bound == best_score && c.index > best_index)) continue;
-    const double v = std::min(corner_lane_margin(s, sp, c.q, best_score + c.drift), p.set_play.corner_lane_clearance) - c.drift;
-    if (v > best_score || (v == best_score && c.index < best_index)) {
-      best_score = v;
-      best = c.q;
-      best_index = c.index;
-    }
+  const V2 bounds(f.half_width() - p.robot.radius, f.half_length() - p.robot.radius);
+  separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n), live.ball,
+                   keep_distance(live, p.set_play), 2.0 * p.robot.radius + p.motion.obstacle_clearance, bounds);
+  for (int k = 0; k < n; ++k) {
+    const int i = team.order[k];
+    if (targets[k] == poses[i].pos) continue;
+    poses[i].pos = targets[k];
+    poses[i].heading = heading_to(targets[k], live.ball);
   }
-  return best;
+  return poses;
 }
 
 }  // namespace mslsim::agents

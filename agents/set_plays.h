@@ -9,6 +9,8 @@
 #include <span>
 
 #include "agents/params.h"
+#include "agents/role_assignment.h"
+#include "agents/role_behaviours.h"
 #include "agents/scene.h"
 #include "engine/messages.h"
 
@@ -47,38 +49,6 @@ bool taker_aim_uses_assist(const SetPiece& sp);
 // The taker's pose behind the ball facing `aim`.
 strategy::RobotPose taker_pose(const V2& ball, const V2& aim, const AgentParams& p);
 
-// Who may cut a pass off: the ball's radius and speed, and an opponent's reaction time and
-// acceleration.
-struct LaneThreat {
-  double ball_radius = 0.0;  // m
-  double ball_speed = 0.0;   // m/s
-  double reaction = 0.0;     // s
-  double accel = 0.0;        // m/s^2
-};
-// The smallest margin between a ball rolling from -> to and the opponents' housings, each gap
-// less the distance that opponent can cover towards the lane before the ball passes it, m.
-// `stop_below`: once the margin is known to be below it, the value returned is some margin
-// below it (the caller only needs to know it loses).
-double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                   const LaneThreat& threat, double stop_below = -std::numeric_limits<double>::infinity());
-// Samples along the lane for that least (plus each opponent's nearest point), refined around
-// the least sample.
-inline constexpr int kLaneSamples = 16;
-inline constexpr int kLaneRefinements = 20;  // golden-section steps around the least sample
-// The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
-// a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
-double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
-                          double stop_below = -std::numeric_limits<double>::infinity());
-
-// The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
-// nominal spot, the one whose passing lanes from the ball (corner_lane_margin) clear the
-// opponents by agents.set_play.corner_lane_clearance, drifting as little
-// as possible; `current` is kept unless another is clearly better (no wandering). Its search: a
-// grid of agents.set_play.corner_spot_grid, `drift_cost` (m of lane margin) per metre of drift
-// (corner_spot_drift_cost for a corner play that must pass, corner_push_drift_cost for one that may push) and a bonus
-// for staying (corner_spot_keep_bonus).
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost);
-
 // A defender assist's spot (k = 0, 1) at the opponents' set piece: goal-side of the k-th
 // opponent near our goal other than the taker, else covering a goal post.
 V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k);
@@ -100,5 +70,25 @@ bool set_play_pose_uses_assist(Role role, const SetPiece& sp);
 // |y| <= bounds.y(). Earlier targets have priority.
 void separate_targets(std::span<V2> targets, std::span<const bool> movable, const V2& ball,
                       double keep, double separation, const V2& bounds);
+
+// ---- the team's poses ---------------------------------------------------------------------------
+
+// Every robot's set-play pose for this tick (index id - 1) before they are separated, and the
+// order of priority among them (the taker first, then by role; `n` robots in play).
+struct TeamSetPlay {
+  std::array<strategy::RobotPose, kRobotsPerTeam> poses{};
+  std::array<int, kRobotsPerTeam> order{};  // robot indices (id - 1)
+  int n = 0;
+};
+// `live`: the set piece with the ball where the team sees it; the scenes are only asked "what
+// if the ball were at its spot" (each as it was when this returns).
+TeamSetPlay team_set_play_poses(const SetPiece& live, const RoleTable& roles,
+                                const std::array<bool, kRobotsPerTeam>& active, int taker,
+                                std::array<Scene, kRobotsPerTeam>& scenes, const AssistSpot& assist);
+// The poses separated (separate_targets: the taker and the keeper keep theirs; then by the
+// order), a moved robot facing the ball.
+std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(const TeamSetPlay& team, const RoleTable& roles,
+                                                                        int taker, const SetPiece& live,
+                                                                        const AgentParams& p, const FieldGeometry& f);
 
 }  // namespace mslsim::agents

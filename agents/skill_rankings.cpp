@@ -39,6 +39,21 @@ double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
   return soft_pass_ranking(s, from, mate) * receiver_freedom(s, from, mate.pos);
 }
 
+int best_pass_target(const Scene& s, int self_id) {
+  int best = 0;
+  double value = 0.0;
+  const V2 from = s.ball.valid ? s.ball.pos : s.self.pos;
+  for (const RobotTrack& m : s.mates) {
+    if (!m.valid || m.id == self_id || m.id == s.params->roles.goalkeeper_id) continue;
+    const double r = pass_ranking(s, from, m);
+    if (r > value) {
+      value = r;
+      best = m.id;
+    }
+  }
+  return best;
+}
+
 double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate) {
   const auto& p = s.params->skill_selector;
   if (!mate.valid) return 0.0;

@@ -23,6 +23,9 @@ double shoot_ranking(const Scene& s, const V2& from);
 // nearest opponent (the keeper aside) is on it, over agents.skill_selector.pass_pressure_time.
 double receiver_freedom(const Scene& s, const V2& from, const V2& receiver);
 double pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);
+// The field player (not `self_id`, not the goalkeeper) a flat pass from the ball (or, without
+// one, from the robot) ranks best for; 0 when none ranks.
+int best_pass_target(const Scene& s, int self_id);
 // The same rankings without their yes/no parts (free lanes, receiver freedom; the push's hard
 // conditions): what a restart that must be taken compares when neither really ranks.
 double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate);

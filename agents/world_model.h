@@ -147,4 +147,17 @@ class WorldModel {
   double t_ = 0.0;
 };
 
+// Team communication (thesis §2.2.1): every robot in play sends its packet to each team-mate,
+// in id order; `lost()` draws whether one packet is lost on the way.
+template <class Lost>
+void share_packets(std::array<WorldModel, kRobotsPerTeam>& wm, const std::array<bool, kRobotsPerTeam>& active,
+                   double t, Lost&& lost) {
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    if (!active[i]) continue;
+    const SharedPacket packet = wm[i].make_packet(t);
+    for (int j = 0; j < kRobotsPerTeam; ++j)
+      if (j != i && !lost()) wm[j].on_packet(packet);
+  }
+}
+
 }  // namespace mslsim::agents

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "agents/motion.h"
+#include "agents/corner_receiver.h"
+#include "agents/pass_lane.h"
 #include "agents/set_plays.h"
 #include "agents/skill_rankings.h"
 #include "agents/world_model.h"

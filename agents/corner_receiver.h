@@ -1,0 +1,94 @@
+// The corner play's receiver / pusher (thesis Fig. 3.1): before START it looks for a spot whose
+// passing lanes from the ball stay free of the defenders (the spot search), standing where the
+// taker's push would rank when the play may push (the push forecast), and a pusher pre-orients
+// in its push pose (§3.2). After a reception at a corner it turns and shoots (§1.2). The corner
+// strategy (the corner benchmark's push, handle or auto) is an explicit input of each.
+#pragma once
+
+#include <limits>
+#include <optional>
+
+#include "agents/motion.h"
+#include "agents/scene.h"
+#include "agents/set_plays.h"
+
+namespace mslsim::agents {
+
+// ---- the spot search ---------------------------------------------------------------------------
+
+// The corner pass's margin to a receiver at `spot`: the worse of the lanes to the spot and to
+// a push POI before it (agents.kick.pass_speed_max, agents.set_play.defender_reaction).
+double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
+                          double stop_below = -std::numeric_limits<double>::infinity());
+
+// The corner receiver's / pusher's spot: within agents.set_play.corner_spot_search of its
+// nominal spot, the one whose passing lanes from the ball (corner_lane_margin) clear the
+// opponents by agents.set_play.corner_lane_clearance, drifting as little
+// as possible; `current` is kept unless another is clearly better (no wandering). Its search: a
+// grid of agents.set_play.corner_spot_grid, `drift_cost` (m of lane margin) per metre of drift
+// (corner_spot_drift_cost for a corner play that must pass, corner_push_drift_cost for one that may push) and a bonus
+// for staying (corner_spot_keep_bonus).
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost);
+
+// ---- the push forecast -------------------------------------------------------------------------
+
+// Would the taker's push to the receiver `receiver_id` rank (no hard condition fails,
+// §3.3.1.1) with it standing still at `spot`, facing `heading`? `taker_view`: the scene the
+// taker decides on (null: no taker chosen yet, then the push's spot, as without the forecast).
+bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int receiver_id, double heading,
+                     const V2& spot);
+
+// ---- the receiver's spot before START ----------------------------------------------------------
+
+struct CornerReceiverState {
+  V2 spot = V2::Zero();  // the chosen spot
+  bool spot_set = false;
+  bool for_push = true;  // auto: it stands where the push would rank
+};
+struct CornerSpotInputs {
+  const Scene& receiver;  // its scene
+  const SetPiece& set_piece;
+  V2 nominal = V2::Zero();  // its set-play pose's position
+  CornerStrategy strategy = CornerStrategy::Auto;
+  // An evaluation tick before START: the spot is judged again (after START it holds still for
+  // the pass: a moving pusher cannot push).
+  bool judge = false;
+  // The push forecast's inputs (push_would_rank).
+  const Scene* taker_view = nullptr;
+  int taker = 0;
+  V2 live_ball = V2::Zero();
+};
+// The spot for this tick. A spot once chosen is kept while its lanes stay open (the defence
+// reacts to every move); its lanes are judged only on the ticks its spot is (a lane margin is
+// costly). A play that may pass or push (auto, with agents.set_play.corner_push_forecast)
+// stands at the push's spot if the push would rank there, else at the pass's (the push's spot
+// is a poor receiver's spot: in 1000 paired corners, seed 1, the receptions from it scored 51
+// where the pass's spot scored 74). Otherwise only a play that must pass (handle) needs the
+// free lane enough to drift far for it.
+CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpotInputs& in);
+
+// The corner play in the team: the strategy it is played with (the corner benchmark's; auto
+// in a match), what the taker chose at the last own corner, whether the current plan comes
+// from an own corner, and the receiver's spot.
+struct CornerPlay {
+  CornerStrategy strategy = CornerStrategy::Auto;
+  std::optional<Skill> choice;
+  bool active = false;
+  CornerReceiverState receiver;
+};
+
+// ---- pre-orienting before START and the shot after a reception ---------------------------------
+
+// Before START of an own corner: the attacker assist, the plan's pusher, already pre-orients
+// at its spot (`goal`: its positioning goal; `for_push`: the receiver's state). A corner that
+// must be pushed waits in the push pose (3.28) for the planned POI; while the taker may still
+// pass instead, the pusher keeps its spot (a receiver there) and only turns. Nothing when it
+// does not pre-orient (no own corner, another role, a play that passes).
+std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal, const SetPiece& sp,
+                                           std::optional<Role> role, CornerStrategy strategy, bool for_push);
+
+// Ball handling at a corner is receive, turn and shoot (thesis §1.2): the receiver of the corner
+// pass shoots whether the play was forced (handle) or chosen by the taker (auto).
+bool shoots_after_reception(bool corner_play, CornerStrategy strategy);
+
+}  // namespace mslsim::agents

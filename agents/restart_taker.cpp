@@ -1,0 +1,175 @@
+#include "agents/restart_taker.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "agents/ball_actions.h"
+#include "agents/set_plays.h"
+
+namespace mslsim::agents {
+
+int choose_taker(const V2& ball, const std::array<Scene, kRobotsPerTeam>& scenes,
+                 const std::array<bool, kRobotsPerTeam>& active, int goalkeeper_id) {
+  int best = 0;
+  double d_best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    if (!active[i] || i + 1 == goalkeeper_id) continue;
+    const double d = (scenes[i].self.pos - ball).norm();
+    if (d < d_best) {
+      d_best = d;
+      best = i + 1;
+    }
+  }
+  return best;
+}
+
+RestartKickChoice restart_push_or_pass(const TakerRankings& r, std::optional<CornerStrategy> corner,
+                                       const SkillSelector& selector) {
+  if (corner == CornerStrategy::Push) return {true, false, std::nullopt};
+  if (corner == CornerStrategy::Handle) return {false, false, std::nullopt};
+  SkillValues v{};
+  v[static_cast<int>(Skill::Push)] = r.push.found ? r.push.ranking.value : 0.0;
+  v[static_cast<int>(Skill::Pass)] = r.pass;
+  if (v[static_cast<int>(Skill::Push)] <= 0.0 && v[static_cast<int>(Skill::Pass)] <= 0.0) {
+    v[static_cast<int>(Skill::Push)] = kFallbackScale * r.push_soft;
+    v[static_cast<int>(Skill::Pass)] = kFallbackScale * r.pass_soft;
+  }
+  v[static_cast<int>(Skill::Pass)] = std::max(v[static_cast<int>(Skill::Pass)], kRestartPassFloor);
+  const std::optional<SkillChoice> c = selector.choose(v);
+  return {c && c->skill == Skill::Push, true, c};
+}
+
+namespace {
+
+// The action the taker's kick serves.
+ActionKind kick_action(const TeamPlan& plan) {
+  return plan.kind == TeamPlan::Kind::Push ? ActionKind::PassForPush : ActionKind::Pass;
+}
+
+// The team-mate the taker plays to: the attacker assist, else the best pass target.
+int restart_mate(const TeamView& team, const Scene& s) {
+  int mate = 0;
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    if (team.active[i] && team.roles[i] == Role::AttackerAssist) mate = i + 1;
+  return mate != 0 ? mate : best_pass_target(s, s.self_id);
+}
+
+}  // namespace
+
+TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
+  const AgentParams& p = team.p;
+  const GamePhase& g = team.game;
+  const SetPiece& sp = g.set_piece;
+  const int id = in.taker.id;
+  const Scene& s = team.scene(id);
+  const double t = in.t;
+  TakerStep out;
+  out.intent = intent_of(hold_goal(s), ActionKind::Stop);
+  out.plan = in.plan;
+  out.taker = in.taker;
+  RestartKick& kick = out.taker.kick;
+  MotionGoal& goal = out.intent.goal;
+  const auto send = [&]() {
+    if (goal.kick) kick = send_restart_kick(kick, t, goal, s.self.theta);
+  };
+  if (!kick.kicked && kick.pending) {
+    if (ball_left(s)) {
+      kick = confirm_restart_kick(kick);
+      out.confirmed = kick.sent();
+    } else if (t - kick.t_sent > p.kick.confirm_time) {
+      kick.pending = false;  // it did not go (out of reach, not lined up): approach again
+    } else {
+      // Stand and keep the kicker armed: driving on after a ball a latency late would
+      // touch it a second time.
+      goal = kick.goal;
+      goal.target = s.self.pos;
+      goal.velocity_mode = false;
+      out.intent.action = kick_action(out.plan);
+      return out;
+    }
+  }
+  if (kick.kicked) {
+    // Kicked: back off the ball (no second touch) until it is in play.
+    goal.handler_on = false;
+    out.intent.action = kick_action(out.plan);
+    return out;
+  }
+  if (t - g.t_start < p.set_play.taker_wait) {
+    const V2 assist = taker_aim_uses_assist(sp) ? team.assist.get() : V2(V2::Zero());
+    const strategy::RobotPose pose = taker_pose(sp.ball, taker_aim(sp, s, assist), p);
+    goal.target = pose.pos;
+    goal.heading = pose.heading;
+    goal.handler_on = false;
+    goal = avoid_ball(goal, sp.ball, s.self.pos, p);
+    out.intent.action = ActionKind::SetPlayPosition;
+    return out;
+  }
+  if (sp.kind == RefboxCommandKind::Penalty) {
+    // A penalty is direct: shoot.
+    goal = aim_and_kick(s, goal_view(s, s.ball.valid ? s.ball.pos : sp.ball).aim, p.kick.shoot_speed, 0.0);
+    out.intent.action = ActionKind::Shoot;
+    send();
+    return out;
+  }
+  // Indirect: pass or push-pass to a team-mate (the corner play for an own corner).
+  const bool corner = sp.kind == RefboxCommandKind::Corner;
+  const int mate = restart_mate(team, s);
+  if (mate == 0) {
+    // Nobody to pass to: kick it forward along the touch line.
+    goal = aim_and_kick(s, s.opp_goal(), p.kick.pass_speed_min, 0.0);
+    out.intent.action = ActionKind::Pass;
+    send();
+    return out;
+  }
+  const RobotTrack& m = s.mates[mate - 1];
+  const RobotTrack anchor = push_anchor(m, out.plan, g, team.roles, team.set_pose);
+  const V2 from = s.ball.valid ? s.ball.pos : sp.ball;
+  TakerRankings& r = out.taker.rankings;
+  if (in.evaluate || !r.valid || r.mate != mate) {
+    r.push = plan_push(s, from, id, anchor, false);
+    r.pass = pass_ranking(s, from, m);
+    r.push_soft = soft_push_ranking(r.push.ranking);
+    r.pass_soft = soft_pass_ranking(s, from, m);
+    r.mate = mate;
+    r.valid = true;
+  }
+  const PushPlan& push = r.push;
+  const RestartKickChoice decision =
+      restart_push_or_pass(r, corner ? std::optional(in.corner_strategy) : std::nullopt, in.selector);
+  out.decision = decision;
+  out.corner = corner;
+  out.intent.selected = decision.selected;
+  out.intent.choice = decision.choice;
+  TeamPlan& plan = out.plan;
+  if (decision.push) {
+    // The pusher's POI: the push mu-field's, or (forced, nothing ranked) the middle of the range.
+    V2 poi = push.poi, target = push.target;
+    if (!push.found) {
+      target = push_target(s, anchor.pos, mate);
+      poi = anchor.pos + (target - anchor.pos).normalized() * planned_poi_distance(p.push);
+    }
+    const bool hard_ok = !push.found || push.ranking.failed == strategy::PushHardCondition::None;
+    const bool forced = corner && in.corner_strategy == CornerStrategy::Push;
+    if (plan.kind != TeamPlan::Kind::Push) plan = push_plan(id, mate, from, poi, target, anchor.pos, forced);
+    plan.push.planned_poi = poi;
+    plan.push.target = target;
+    const bool late = t - g.t_start >= p.push.ready_timeout;
+    const bool ready = pusher_ready(plan.push, team.scene(mate), from, poi, target) || late;
+    const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf, p.kick.pass_speed_min,
+                                        p.kick.pass_speed_max);
+    goal = aim_and_kick(s, poi, speed, 0.0);
+    const bool release = in.must_release;
+    if (goal.kick && !release && !push_pass_aimed(s, team.wm[id - 1].self_omega(), poi)) goal.kick = false;
+    if (!release && !(ready && (hard_ok || in.corner_strategy == CornerStrategy::Push || late))) goal.kick = false;
+    out.intent.action = ActionKind::PassForPush;
+  } else {
+    if (plan.kind != TeamPlan::Kind::Receive) plan = receive_plan(id, mate, team.scene(mate).self.pos);
+    const double d = (m.pos - from).norm();
+    goal = aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0);
+    out.intent.action = ActionKind::Pass;
+  }
+  send();
+  return out;
+}
+
+}  // namespace mslsim::agents
