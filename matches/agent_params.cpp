@@ -1,170 +1,249 @@
 // The only place that turns agents.* configuration keys into agents::AgentParams (DESIGN §5).
-// The key table is matches/config/agents.json (units, ranges, sources).
+// The key table is matches/config/agents.json (units, ranges, sources); the binding below is the
+// only list of which key sets which field (the fields' in-class defaults are the schema's,
+// tests/agents/test_agent_params.cpp).
 #include "matches/agent_params.h"
+
+#include <vector>
 
 namespace mslsim {
 
+namespace {
+
+using agents::ImpactBelief;
+using agents::MotionPlanner;
+using P = agents::AgentParams;
+
+AgentParamBinding number(std::string_view key, double& (*field)(P&)) {
+  return {.key = key, .number = field};
+}
+AgentParamBinding integer(std::string_view key, int& (*field)(P&)) {
+  return {.key = key, .integer = field};
+}
+AgentParamBinding flag(std::string_view key, bool& (*field)(P&)) {
+  return {.key = key, .flag = field};
+}
+AgentParamBinding choice(std::string_view key, void (*set)(P&, std::string_view), std::string_view (*get)(const P&)) {
+  return {.key = key, .set_text = set, .text = get};
+}
+
+}  // namespace
+
+std::span<const AgentParamBinding> agent_param_bindings() {
+  static const std::vector<AgentParamBinding> table = {
+      number("agents.rates.worldmodel_hz", [](P& p) -> double& { return p.rates.worldmodel_hz; }),
+      number("agents.rates.strategy_hz", [](P& p) -> double& { return p.rates.strategy_hz; }),
+      number("agents.rates.evaluation_hz", [](P& p) -> double& { return p.rates.evaluation_hz; }),
+      number("agents.model.bdf", [](P& p) -> double& { return p.model.bdf; }),
+      number("agents.model.e_n", [](P& p) -> double& { return p.model.e_n; }),
+      number("agents.model.e_t", [](P& p) -> double& { return p.model.e_t; }),
+      number("agents.model.gravity", [](P& p) -> double& { return p.model.gravity; }),
+      number("agents.model.floor_restitution", [](P& p) -> double& { return p.model.floor_restitution; }),
+      choice("agents.model.impact",
+             [](P& p, std::string_view v) { p.model.impact = v == "rigid" ? ImpactBelief::Rigid : ImpactBelief::Thesis; },
+             [](const P& p) -> std::string_view {
+               return p.model.impact == ImpactBelief::Rigid ? "rigid" : "thesis";
+             }),
+      number("agents.robot.max_speed", [](P& p) -> double& { return p.robot.max_speed; }),
+      number("agents.robot.max_accel", [](P& p) -> double& { return p.robot.max_accel; }),
+      number("agents.robot.max_omega", [](P& p) -> double& { return p.robot.max_omega; }),
+      number("agents.robot.max_alpha", [](P& p) -> double& { return p.robot.max_alpha; }),
+      number("agents.robot.with_ball_forward", [](P& p) -> double& { return p.robot.with_ball_forward; }),
+      number("agents.robot.with_ball_sideways", [](P& p) -> double& { return p.robot.with_ball_sideways; }),
+      number("agents.robot.with_ball_omega", [](P& p) -> double& { return p.robot.with_ball_omega; }),
+      number("agents.robot.radius", [](P& p) -> double& { return p.robot.radius; }),
+      number("agents.robot.front_offset", [](P& p) -> double& { return p.robot.front_offset; }),
+      number("agents.robot.ball_radius", [](P& p) -> double& { return p.robot.ball_radius; }),
+      number("agents.robot.max_kick_speed", [](P& p) -> double& { return p.robot.max_kick_speed; }),
+      number("agents.robot.height", [](P& p) -> double& { return p.robot.height; }),
+      number("agents.robot.max_lob_speed", [](P& p) -> double& { return p.robot.max_lob_speed; }),
+      number("agents.worldmodel.ball_sigma_a", [](P& p) -> double& { return p.worldmodel.ball_sigma_a; }),
+      number("agents.worldmodel.ball_sigma_b", [](P& p) -> double& { return p.worldmodel.ball_sigma_b; }),
+      number("agents.worldmodel.ball_sigma_c", [](P& p) -> double& { return p.worldmodel.ball_sigma_c; }),
+      number("agents.worldmodel.ball_accel_sigma", [](P& p) -> double& { return p.worldmodel.ball_accel_sigma; }),
+      number("agents.worldmodel.ball_init_speed_sigma",
+             [](P& p) -> double& { return p.worldmodel.ball_init_speed_sigma; }),
+      number("agents.worldmodel.ball_gate_sigmas", [](P& p) -> double& { return p.worldmodel.ball_gate_sigmas; }),
+      number("agents.worldmodel.ball_lost_timeout", [](P& p) -> double& { return p.worldmodel.ball_lost_timeout; }),
+      number("agents.worldmodel.robot_smoothing", [](P& p) -> double& { return p.worldmodel.robot_smoothing; }),
+      number("agents.worldmodel.robot_timeout", [](P& p) -> double& { return p.worldmodel.robot_timeout; }),
+      number("agents.worldmodel.packet_loss", [](P& p) -> double& { return p.worldmodel.packet_loss; }),
+      number("agents.worldmodel.intercept_radius", [](P& p) -> double& { return p.worldmodel.intercept_radius; }),
+      number("agents.worldmodel.intercept_rel_speed",
+             [](P& p) -> double& { return p.worldmodel.intercept_rel_speed; }),
+      flag("agents.worldmodel.bdf_estimate.use", [](P& p) -> bool& { return p.worldmodel.bdf_estimate_use; }),
+      number("agents.worldmodel.bdf_estimate.window",
+             [](P& p) -> double& { return p.worldmodel.bdf_estimate_window; }),
+      number("agents.worldmodel.bdf_estimate.min_speed",
+             [](P& p) -> double& { return p.worldmodel.bdf_estimate_min_speed; }),
+      number("agents.worldmodel.bdf_estimate.clearance",
+             [](P& p) -> double& { return p.worldmodel.bdf_estimate_clearance; }),
+      integer("agents.roles.goalkeeper_id", [](P& p) -> int& { return p.roles.goalkeeper_id; }),
+      number("agents.roles.attacker_hysteresis", [](P& p) -> double& { return p.roles.attacker_hysteresis; }),
+      number("agents.roles.keep_bonus", [](P& p) -> double& { return p.roles.keep_bonus; }),
+      number("agents.roles.min_dwell", [](P& p) -> double& { return p.roles.min_dwell; }),
+      number("agents.roles.action_hold", [](P& p) -> double& { return p.roles.action_hold; }),
+      number("agents.push.ranking.dist.lambda_max", [](P& p) -> double& { return p.push.dist.lambda_max; }),
+      number("agents.push.ranking.dist.zero_at", [](P& p) -> double& { return p.push.dist.zero_at; }),
+      number("agents.push.ranking.push_angle.lambda_max",
+             [](P& p) -> double& { return p.push.push_angle.lambda_max; }),
+      number("agents.push.ranking.push_angle.zero_at", [](P& p) -> double& { return p.push.push_angle.zero_at; }),
+      number("agents.push.ranking.orientation.lambda_max",
+             [](P& p) -> double& { return p.push.orientation.lambda_max; }),
+      number("agents.push.ranking.orientation.zero_at", [](P& p) -> double& { return p.push.orientation.zero_at; }),
+      number("agents.push.zone.goal_half_width", [](P& p) -> double& { return p.push.zone_goal_half_width; }),
+      number("agents.push.zone.far_half_width", [](P& p) -> double& { return p.push.zone_far_half_width; }),
+      number("agents.push.zone.depth", [](P& p) -> double& { return p.push.zone_depth; }),
+      number("agents.push.min_shooter_pusher_dist", [](P& p) -> double& { return p.push.min_shooter_pusher_dist; }),
+      number("agents.push.max_pusher_speed", [](P& p) -> double& { return p.push.max_pusher_speed; }),
+      number("agents.push.accuracy_offset", [](P& p) -> double& { return p.push.accuracy_offset; }),
+      number("agents.push.accuracy_distance", [](P& p) -> double& { return p.push.accuracy_distance; }),
+      integer("agents.push.poi_count", [](P& p) -> int& { return p.push.poi_count; }),
+      number("agents.push.poi_min_dist", [](P& p) -> double& { return p.push.poi_min_dist; }),
+      number("agents.push.poi_max_dist", [](P& p) -> double& { return p.push.poi_max_dist; }),
+      number("agents.push.arrival_speed", [](P& p) -> double& { return p.push.arrival_speed; }),
+      number("agents.push.target_behind", [](P& p) -> double& { return p.push.target_behind; }),
+      number("agents.push.dynamic_push_speed", [](P& p) -> double& { return p.push.dynamic_push_speed; }),
+      number("agents.push.finished_margin", [](P& p) -> double& { return p.push.finished_margin; }),
+      number("agents.push.track_vel_sigma", [](P& p) -> double& { return p.push.track_vel_sigma; }),
+      number("agents.push.target_inset", [](P& p) -> double& { return p.push.target_inset; }),
+      number("agents.push.ready_dist", [](P& p) -> double& { return p.push.ready_dist; }),
+      choice("agents.push.pass_prediction",
+             [](P& p, std::string_view v) { p.push.predict_from_kick_heading = v == "kick_heading"; },
+             [](const P& p) -> std::string_view {
+               return p.push.predict_from_kick_heading ? "kick_heading" : "plan";
+             }),
+      number("agents.push.ready_angle", [](P& p) -> double& { return p.push.ready_angle; }),
+      number("agents.push.ready_timeout", [](P& p) -> double& { return p.push.ready_timeout; }),
+      number("agents.skill_selector.weights.shoot", [](P& p) -> double& { return p.skill_selector.weights[0]; }),
+      number("agents.skill_selector.weights.pass", [](P& p) -> double& { return p.skill_selector.weights[1]; }),
+      number("agents.skill_selector.weights.dribble", [](P& p) -> double& { return p.skill_selector.weights[2]; }),
+      number("agents.skill_selector.weights.lob", [](P& p) -> double& { return p.skill_selector.weights[3]; }),
+      number("agents.skill_selector.weights.push", [](P& p) -> double& { return p.skill_selector.weights[4]; }),
+      number("agents.skill_selector.weights.receive", [](P& p) -> double& { return p.skill_selector.weights[5]; }),
+      number("agents.skill_selector.hysteresis", [](P& p) -> double& { return p.skill_selector.hysteresis; }),
+      number("agents.skill_selector.shoot_dist.lambda_max",
+             [](P& p) -> double& { return p.skill_selector.shoot_dist.lambda_max; }),
+      number("agents.skill_selector.shoot_dist.zero_at",
+             [](P& p) -> double& { return p.skill_selector.shoot_dist.zero_at; }),
+      number("agents.skill_selector.shoot_open_max", [](P& p) -> double& { return p.skill_selector.shoot_open_max; }),
+      integer("agents.skill_selector.goal_samples", [](P& p) -> int& { return p.skill_selector.goal_samples; }),
+      number("agents.skill_selector.pass_dist.lambda_max",
+             [](P& p) -> double& { return p.skill_selector.pass_dist.lambda_max; }),
+      number("agents.skill_selector.pass_dist.zero_at",
+             [](P& p) -> double& { return p.skill_selector.pass_dist.zero_at; }),
+      number("agents.skill_selector.pass_receiver_weight",
+             [](P& p) -> double& { return p.skill_selector.pass_receiver_weight; }),
+      number("agents.skill_selector.pass_min_dist", [](P& p) -> double& { return p.skill_selector.pass_min_dist; }),
+      number("agents.skill_selector.pass_pressure_time",
+             [](P& p) -> double& { return p.skill_selector.pass_pressure_time; }),
+      number("agents.skill_selector.dribble_max", [](P& p) -> double& { return p.skill_selector.dribble_max; }),
+      number("agents.skill_selector.dribble_free_dist",
+             [](P& p) -> double& { return p.skill_selector.dribble_free_dist; }),
+      number("agents.skill_selector.dribble_limit", [](P& p) -> double& { return p.skill_selector.dribble_limit; }),
+      number("agents.skill_selector.lob_dist.lambda_max",
+             [](P& p) -> double& { return p.skill_selector.lob_dist.lambda_max; }),
+      number("agents.skill_selector.lob_dist.zero_at",
+             [](P& p) -> double& { return p.skill_selector.lob_dist.zero_at; }),
+      number("agents.skill_selector.lob_ideal_dist", [](P& p) -> double& { return p.skill_selector.lob_ideal_dist; }),
+      number("agents.skill_selector.lob_pass_factor",
+             [](P& p) -> double& { return p.skill_selector.lob_pass_factor; }),
+      number("agents.skill_selector.lob_blocked_max",
+             [](P& p) -> double& { return p.skill_selector.lob_blocked_max; }),
+      number("agents.skill_selector.receive_offset.lambda_max",
+             [](P& p) -> double& { return p.skill_selector.receive_offset.lambda_max; }),
+      number("agents.skill_selector.receive_offset.zero_at",
+             [](P& p) -> double& { return p.skill_selector.receive_offset.zero_at; }),
+      number("agents.skill_selector.receive_speed.lambda_max",
+             [](P& p) -> double& { return p.skill_selector.receive_speed.lambda_max; }),
+      number("agents.skill_selector.receive_speed.zero_at",
+             [](P& p) -> double& { return p.skill_selector.receive_speed.zero_at; }),
+      number("agents.kick.shoot_speed", [](P& p) -> double& { return p.kick.shoot_speed; }),
+      number("agents.kick.pass_speed_min", [](P& p) -> double& { return p.kick.pass_speed_min; }),
+      number("agents.kick.pass_speed_max", [](P& p) -> double& { return p.kick.pass_speed_max; }),
+      number("agents.kick.pass_arrival_speed", [](P& p) -> double& { return p.kick.pass_arrival_speed; }),
+      number("agents.kick.lob_speed", [](P& p) -> double& { return p.kick.lob_speed; }),
+      number("agents.kick.lob_angle", [](P& p) -> double& { return p.kick.lob_angle; }),
+      number("agents.kick.lob_pass_angle", [](P& p) -> double& { return p.kick.lob_pass_angle; }),
+      number("agents.kick.lob_pass_clearance", [](P& p) -> double& { return p.kick.lob_pass_clearance; }),
+      number("agents.kick.lob_pass_catch_margin", [](P& p) -> double& { return p.kick.lob_pass_catch_margin; }),
+      number("agents.kick.aim_tolerance", [](P& p) -> double& { return p.kick.aim_tolerance; }),
+      number("agents.kick.push_aim_tolerance", [](P& p) -> double& { return p.kick.push_aim_tolerance; }),
+      number("agents.kick.push_aim_omega", [](P& p) -> double& { return p.kick.push_aim_omega; }),
+      number("agents.kick.hold_still_budget", [](P& p) -> double& { return p.kick.hold_still_budget; }),
+      number("agents.kick.hold_still_speed", [](P& p) -> double& { return p.kick.hold_still_speed; }),
+      number("agents.kick.hold_still_omega", [](P& p) -> double& { return p.kick.hold_still_omega; }),
+      number("agents.kick.detect_speed", [](P& p) -> double& { return p.kick.detect_speed; }),
+      number("agents.kick.track_vel_sigma", [](P& p) -> double& { return p.kick.track_vel_sigma; }),
+      number("agents.kick.reach", [](P& p) -> double& { return p.kick.reach; }),
+      number("agents.kick.approach_dist", [](P& p) -> double& { return p.kick.approach_dist; }),
+      number("agents.kick.confirm_time", [](P& p) -> double& { return p.kick.confirm_time; }),
+      choice("agents.motion.planner",
+             [](P& p, std::string_view v) {
+               p.motion.planner = v == "time_velocity" ? MotionPlanner::TimeVelocity : MotionPlanner::VelocityLimiting;
+             },
+             [](const P& p) -> std::string_view {
+               return p.motion.planner == MotionPlanner::TimeVelocity ? "time_velocity" : "velocity_limiting";
+             }),
+      number("agents.motion.position_gain", [](P& p) -> double& { return p.motion.position_gain; }),
+      number("agents.motion.heading_gain", [](P& p) -> double& { return p.motion.heading_gain; }),
+      number("agents.motion.arrive_tolerance", [](P& p) -> double& { return p.motion.arrive_tolerance; }),
+      number("agents.motion.obstacle_clearance", [](P& p) -> double& { return p.motion.obstacle_clearance; }),
+      number("agents.motion.field_margin", [](P& p) -> double& { return p.motion.field_margin; }),
+      number("agents.motion.contact_gap", [](P& p) -> double& { return p.motion.contact_gap; }),
+      number("agents.motion.goal_area_margin", [](P& p) -> double& { return p.motion.goal_area_margin; }),
+      number("agents.goalkeeper.line_depth", [](P& p) -> double& { return p.goalkeeper.line_depth; }),
+      number("agents.goalkeeper.cover_fraction", [](P& p) -> double& { return p.goalkeeper.cover_fraction; }),
+      number("agents.goalkeeper.shot_min_speed", [](P& p) -> double& { return p.goalkeeper.shot_min_speed; }),
+      number("agents.defence.block_dist", [](P& p) -> double& { return p.defence.block_dist; }),
+      number("agents.defence.mark_dist", [](P& p) -> double& { return p.defence.mark_dist; }),
+      number("agents.defence.mark_zone", [](P& p) -> double& { return p.defence.mark_zone; }),
+      choice("agents.defence.set_piece_marking",
+             [](P& p, std::string_view v) { p.defence.set_piece_man_marking = v == "man"; },
+             [](const P& p) -> std::string_view { return p.defence.set_piece_man_marking ? "man" : "zone"; }),
+      number("agents.defence.area_margin", [](P& p) -> double& { return p.defence.area_margin; }),
+      number("agents.defence.area_settle", [](P& p) -> double& { return p.defence.area_settle; }),
+      number("agents.set_play.distance_margin", [](P& p) -> double& { return p.set_play.distance_margin; }),
+      number("agents.set_play.taker_wait", [](P& p) -> double& { return p.set_play.taker_wait; }),
+      number("agents.set_play.corner_receiver_dist", [](P& p) -> double& { return p.set_play.corner_receiver_dist; }),
+      number("agents.set_play.corner_receiver_x", [](P& p) -> double& { return p.set_play.corner_receiver_x; }),
+      number("agents.set_play.corner_spot_search", [](P& p) -> double& { return p.set_play.corner_spot_search; }),
+      number("agents.set_play.corner_lane_clearance",
+             [](P& p) -> double& { return p.set_play.corner_lane_clearance; }),
+      number("agents.set_play.corner_spot_grid", [](P& p) -> double& { return p.set_play.corner_spot_grid; }),
+      number("agents.set_play.corner_spot_drift_cost",
+             [](P& p) -> double& { return p.set_play.corner_spot_drift_cost; }),
+      number("agents.set_play.corner_push_drift_cost",
+             [](P& p) -> double& { return p.set_play.corner_push_drift_cost; }),
+      number("agents.set_play.corner_spot_keep_bonus",
+             [](P& p) -> double& { return p.set_play.corner_spot_keep_bonus; }),
+      flag("agents.set_play.corner_push_forecast", [](P& p) -> bool& { return p.set_play.corner_push_forecast; }),
+      number("agents.set_play.defender_reaction", [](P& p) -> double& { return p.set_play.defender_reaction; }),
+      number("agents.set_play.retouch_lock", [](P& p) -> double& { return p.set_play.retouch_lock; }),
+      number("agents.mufield.goal_weight", [](P& p) -> double& { return p.mufield.goal_weight; }),
+      number("agents.mufield.goal_zero_at", [](P& p) -> double& { return p.mufield.goal_zero_at; }),
+      number("agents.mufield.opponent_weight", [](P& p) -> double& { return p.mufield.opponent_weight; }),
+      number("agents.mufield.opponent_sigma", [](P& p) -> double& { return p.mufield.opponent_sigma; }),
+      number("agents.mufield.sight_weight", [](P& p) -> double& { return p.mufield.sight_weight; }),
+      number("agents.mufield.goal_sight_weight", [](P& p) -> double& { return p.mufield.goal_sight_weight; }),
+      number("agents.mufield.ball_dist_min", [](P& p) -> double& { return p.mufield.ball_dist_min; }),
+      number("agents.mufield.ball_dist_weight", [](P& p) -> double& { return p.mufield.ball_dist_weight; }),
+      number("agents.mufield.shot_lane_weight", [](P& p) -> double& { return p.mufield.shot_lane_weight; }),
+      number("agents.mufield.shot_lane_width", [](P& p) -> double& { return p.mufield.shot_lane_width; }),
+      integer("agents.mufield.grid_nx", [](P& p) -> int& { return p.mufield.grid_nx; }),
+      integer("agents.mufield.grid_ny", [](P& p) -> int& { return p.mufield.grid_ny; }),
+  };
+  return table;
+}
+
 agents::AgentParams agent_params(const Config& c) {
   agents::AgentParams p;
-  p.rates.worldmodel_hz = c.number("agents.rates.worldmodel_hz");
-  p.rates.strategy_hz = c.number("agents.rates.strategy_hz");
-  p.rates.evaluation_hz = c.number("agents.rates.evaluation_hz");
-  p.model.bdf = c.number("agents.model.bdf");
-  p.model.e_n = c.number("agents.model.e_n");
-  p.model.e_t = c.number("agents.model.e_t");
-  p.model.gravity = c.number("agents.model.gravity");
-  p.model.floor_restitution = c.number("agents.model.floor_restitution");
-  p.model.impact = c.text("agents.model.impact") == "rigid" ? agents::ImpactBelief::Rigid : agents::ImpactBelief::Thesis;
-  p.robot.max_speed = c.number("agents.robot.max_speed");
-  p.robot.max_accel = c.number("agents.robot.max_accel");
-  p.robot.max_omega = c.number("agents.robot.max_omega");
-  p.robot.max_alpha = c.number("agents.robot.max_alpha");
-  p.robot.with_ball_forward = c.number("agents.robot.with_ball_forward");
-  p.robot.with_ball_sideways = c.number("agents.robot.with_ball_sideways");
-  p.robot.with_ball_omega = c.number("agents.robot.with_ball_omega");
-  p.robot.radius = c.number("agents.robot.radius");
-  p.robot.front_offset = c.number("agents.robot.front_offset");
-  p.robot.ball_radius = c.number("agents.robot.ball_radius");
-  p.robot.max_kick_speed = c.number("agents.robot.max_kick_speed");
-  p.robot.height = c.number("agents.robot.height");
-  p.robot.max_lob_speed = c.number("agents.robot.max_lob_speed");
-  p.worldmodel.ball_sigma_a = c.number("agents.worldmodel.ball_sigma_a");
-  p.worldmodel.ball_sigma_b = c.number("agents.worldmodel.ball_sigma_b");
-  p.worldmodel.ball_sigma_c = c.number("agents.worldmodel.ball_sigma_c");
-  p.worldmodel.ball_accel_sigma = c.number("agents.worldmodel.ball_accel_sigma");
-  p.worldmodel.ball_init_speed_sigma = c.number("agents.worldmodel.ball_init_speed_sigma");
-  p.worldmodel.ball_gate_sigmas = c.number("agents.worldmodel.ball_gate_sigmas");
-  p.worldmodel.ball_lost_timeout = c.number("agents.worldmodel.ball_lost_timeout");
-  p.worldmodel.robot_smoothing = c.number("agents.worldmodel.robot_smoothing");
-  p.worldmodel.robot_timeout = c.number("agents.worldmodel.robot_timeout");
-  p.worldmodel.packet_loss = c.number("agents.worldmodel.packet_loss");
-  p.worldmodel.intercept_radius = c.number("agents.worldmodel.intercept_radius");
-  p.worldmodel.intercept_rel_speed = c.number("agents.worldmodel.intercept_rel_speed");
-  p.worldmodel.bdf_estimate_use = c.flag("agents.worldmodel.bdf_estimate.use");
-  p.worldmodel.bdf_estimate_window = c.number("agents.worldmodel.bdf_estimate.window");
-  p.worldmodel.bdf_estimate_min_speed = c.number("agents.worldmodel.bdf_estimate.min_speed");
-  p.worldmodel.bdf_estimate_clearance = c.number("agents.worldmodel.bdf_estimate.clearance");
-  p.roles.goalkeeper_id = c.integer("agents.roles.goalkeeper_id");
-  p.roles.attacker_hysteresis = c.number("agents.roles.attacker_hysteresis");
-  p.roles.keep_bonus = c.number("agents.roles.keep_bonus");
-  p.roles.min_dwell = c.number("agents.roles.min_dwell");
-  p.roles.action_hold = c.number("agents.roles.action_hold");
-  p.push.dist.lambda_max = c.number("agents.push.ranking.dist.lambda_max");
-  p.push.dist.zero_at = c.number("agents.push.ranking.dist.zero_at");
-  p.push.push_angle.lambda_max = c.number("agents.push.ranking.push_angle.lambda_max");
-  p.push.push_angle.zero_at = c.number("agents.push.ranking.push_angle.zero_at");
-  p.push.orientation.lambda_max = c.number("agents.push.ranking.orientation.lambda_max");
-  p.push.orientation.zero_at = c.number("agents.push.ranking.orientation.zero_at");
-  p.push.zone_goal_half_width = c.number("agents.push.zone.goal_half_width");
-  p.push.zone_far_half_width = c.number("agents.push.zone.far_half_width");
-  p.push.zone_depth = c.number("agents.push.zone.depth");
-  p.push.min_shooter_pusher_dist = c.number("agents.push.min_shooter_pusher_dist");
-  p.push.max_pusher_speed = c.number("agents.push.max_pusher_speed");
-  p.push.accuracy_offset = c.number("agents.push.accuracy_offset");
-  p.push.accuracy_distance = c.number("agents.push.accuracy_distance");
-  p.push.poi_count = c.integer("agents.push.poi_count");
-  p.push.poi_min_dist = c.number("agents.push.poi_min_dist");
-  p.push.poi_max_dist = c.number("agents.push.poi_max_dist");
-  p.push.arrival_speed = c.number("agents.push.arrival_speed");
-  p.push.target_behind = c.number("agents.push.target_behind");
-  p.push.dynamic_push_speed = c.number("agents.push.dynamic_push_speed");
-  p.push.finished_margin = c.number("agents.push.finished_margin");
-  p.push.track_vel_sigma = c.number("agents.push.track_vel_sigma");
-  p.push.target_inset = c.number("agents.push.target_inset");
-  p.push.ready_dist = c.number("agents.push.ready_dist");
-  p.push.predict_from_kick_heading = c.text("agents.push.pass_prediction") == "kick_heading";
-  p.push.ready_angle = c.number("agents.push.ready_angle");
-  p.push.ready_timeout = c.number("agents.push.ready_timeout");
-  p.skill_selector.weights[0] = c.number("agents.skill_selector.weights.shoot");
-  p.skill_selector.weights[1] = c.number("agents.skill_selector.weights.pass");
-  p.skill_selector.weights[2] = c.number("agents.skill_selector.weights.dribble");
-  p.skill_selector.weights[3] = c.number("agents.skill_selector.weights.lob");
-  p.skill_selector.weights[4] = c.number("agents.skill_selector.weights.push");
-  p.skill_selector.weights[5] = c.number("agents.skill_selector.weights.receive");
-  p.skill_selector.hysteresis = c.number("agents.skill_selector.hysteresis");
-  p.skill_selector.shoot_dist.lambda_max = c.number("agents.skill_selector.shoot_dist.lambda_max");
-  p.skill_selector.shoot_dist.zero_at = c.number("agents.skill_selector.shoot_dist.zero_at");
-  p.skill_selector.shoot_open_max = c.number("agents.skill_selector.shoot_open_max");
-  p.skill_selector.goal_samples = c.integer("agents.skill_selector.goal_samples");
-  p.skill_selector.pass_dist.lambda_max = c.number("agents.skill_selector.pass_dist.lambda_max");
-  p.skill_selector.pass_dist.zero_at = c.number("agents.skill_selector.pass_dist.zero_at");
-  p.skill_selector.pass_receiver_weight = c.number("agents.skill_selector.pass_receiver_weight");
-  p.skill_selector.pass_min_dist = c.number("agents.skill_selector.pass_min_dist");
-  p.skill_selector.pass_pressure_time = c.number("agents.skill_selector.pass_pressure_time");
-  p.skill_selector.dribble_max = c.number("agents.skill_selector.dribble_max");
-  p.skill_selector.dribble_free_dist = c.number("agents.skill_selector.dribble_free_dist");
-  p.skill_selector.dribble_limit = c.number("agents.skill_selector.dribble_limit");
-  p.skill_selector.lob_dist.lambda_max = c.number("agents.skill_selector.lob_dist.lambda_max");
-  p.skill_selector.lob_dist.zero_at = c.number("agents.skill_selector.lob_dist.zero_at");
-  p.skill_selector.lob_ideal_dist = c.number("agents.skill_selector.lob_ideal_dist");
-  p.skill_selector.lob_pass_factor = c.number("agents.skill_selector.lob_pass_factor");
-  p.skill_selector.lob_blocked_max = c.number("agents.skill_selector.lob_blocked_max");
-  p.skill_selector.receive_offset.lambda_max = c.number("agents.skill_selector.receive_offset.lambda_max");
-  p.skill_selector.receive_offset.zero_at = c.number("agents.skill_selector.receive_offset.zero_at");
-  p.skill_selector.receive_speed.lambda_max = c.number("agents.skill_selector.receive_speed.lambda_max");
-  p.skill_selector.receive_speed.zero_at = c.number("agents.skill_selector.receive_speed.zero_at");
-  p.kick.shoot_speed = c.number("agents.kick.shoot_speed");
-  p.kick.pass_speed_min = c.number("agents.kick.pass_speed_min");
-  p.kick.pass_speed_max = c.number("agents.kick.pass_speed_max");
-  p.kick.pass_arrival_speed = c.number("agents.kick.pass_arrival_speed");
-  p.kick.lob_speed = c.number("agents.kick.lob_speed");
-  p.kick.lob_angle = c.number("agents.kick.lob_angle");
-  p.kick.lob_pass_angle = c.number("agents.kick.lob_pass_angle");
-  p.kick.lob_pass_clearance = c.number("agents.kick.lob_pass_clearance");
-  p.kick.lob_pass_catch_margin = c.number("agents.kick.lob_pass_catch_margin");
-  p.kick.aim_tolerance = c.number("agents.kick.aim_tolerance");
-  p.kick.push_aim_tolerance = c.number("agents.kick.push_aim_tolerance");
-  p.kick.push_aim_omega = c.number("agents.kick.push_aim_omega");
-  p.kick.hold_still_budget = c.number("agents.kick.hold_still_budget");
-  p.kick.hold_still_speed = c.number("agents.kick.hold_still_speed");
-  p.kick.hold_still_omega = c.number("agents.kick.hold_still_omega");
-  p.kick.detect_speed = c.number("agents.kick.detect_speed");
-  p.kick.track_vel_sigma = c.number("agents.kick.track_vel_sigma");
-  p.kick.reach = c.number("agents.kick.reach");
-  p.kick.approach_dist = c.number("agents.kick.approach_dist");
-  p.kick.confirm_time = c.number("agents.kick.confirm_time");
-  p.motion.planner = c.text("agents.motion.planner") == "time_velocity" ? agents::MotionPlanner::TimeVelocity : agents::MotionPlanner::VelocityLimiting;
-  p.motion.position_gain = c.number("agents.motion.position_gain");
-  p.motion.heading_gain = c.number("agents.motion.heading_gain");
-  p.motion.arrive_tolerance = c.number("agents.motion.arrive_tolerance");
-  p.motion.obstacle_clearance = c.number("agents.motion.obstacle_clearance");
-  p.motion.field_margin = c.number("agents.motion.field_margin");
-  p.motion.contact_gap = c.number("agents.motion.contact_gap");
-  p.motion.goal_area_margin = c.number("agents.motion.goal_area_margin");
-  p.goalkeeper.line_depth = c.number("agents.goalkeeper.line_depth");
-  p.goalkeeper.cover_fraction = c.number("agents.goalkeeper.cover_fraction");
-  p.goalkeeper.shot_min_speed = c.number("agents.goalkeeper.shot_min_speed");
-  p.defence.block_dist = c.number("agents.defence.block_dist");
-  p.defence.mark_dist = c.number("agents.defence.mark_dist");
-  p.defence.mark_zone = c.number("agents.defence.mark_zone");
-  p.defence.set_piece_man_marking = c.text("agents.defence.set_piece_marking") == "man";
-  p.defence.area_margin = c.number("agents.defence.area_margin");
-  p.defence.area_settle = c.number("agents.defence.area_settle");
-  p.set_play.distance_margin = c.number("agents.set_play.distance_margin");
-  p.set_play.taker_wait = c.number("agents.set_play.taker_wait");
-  p.set_play.corner_receiver_dist = c.number("agents.set_play.corner_receiver_dist");
-  p.set_play.corner_receiver_x = c.number("agents.set_play.corner_receiver_x");
-  p.set_play.corner_spot_search = c.number("agents.set_play.corner_spot_search");
-  p.set_play.corner_lane_clearance = c.number("agents.set_play.corner_lane_clearance");
-  p.set_play.corner_spot_grid = c.number("agents.set_play.corner_spot_grid");
-  p.set_play.corner_spot_drift_cost = c.number("agents.set_play.corner_spot_drift_cost");
-  p.set_play.corner_push_drift_cost = c.number("agents.set_play.corner_push_drift_cost");
-  p.set_play.corner_spot_keep_bonus = c.number("agents.set_play.corner_spot_keep_bonus");
-  p.set_play.corner_push_forecast = c.flag("agents.set_play.corner_push_forecast");
-  p.set_play.defender_reaction = c.number("agents.set_play.defender_reaction");
-  p.set_play.retouch_lock = c.number("agents.set_play.retouch_lock");
-  p.mufield.goal_weight = c.number("agents.mufield.goal_weight");
-  p.mufield.goal_zero_at = c.number("agents.mufield.goal_zero_at");
-  p.mufield.opponent_weight = c.number("agents.mufield.opponent_weight");
-  p.mufield.opponent_sigma = c.number("agents.mufield.opponent_sigma");
-  p.mufield.sight_weight = c.number("agents.mufield.sight_weight");
-  p.mufield.goal_sight_weight = c.number("agents.mufield.goal_sight_weight");
-  p.mufield.ball_dist_min = c.number("agents.mufield.ball_dist_min");
-  p.mufield.ball_dist_weight = c.number("agents.mufield.ball_dist_weight");
-  p.mufield.shot_lane_weight = c.number("agents.mufield.shot_lane_weight");
-  p.mufield.shot_lane_width = c.number("agents.mufield.shot_lane_width");
-  p.mufield.grid_nx = c.integer("agents.mufield.grid_nx");
-  p.mufield.grid_ny = c.integer("agents.mufield.grid_ny");
+  for (const AgentParamBinding& b : agent_param_bindings()) {
+    if (b.number) b.number(p) = c.number(b.key);
+    else if (b.integer) b.integer(p) = c.integer(b.key);
+    else if (b.flag) b.flag(p) = c.flag(b.key);
+    else b.set_text(p, c.text(b.key));
+  }
   // (3.3): the push ranking's maxima sum to at most 1.
   const double push_sum = p.push.dist.lambda_max + p.push.push_angle.lambda_max + p.push.orientation.lambda_max;
   if (push_sum > 1.0 + 1e-9)

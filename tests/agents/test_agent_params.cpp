@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -76,4 +78,103 @@ TEST(AgentParams, InconsistentValuesAreInputErrors) {
   Config d = Config::defaults();
   EXPECT_THROW(d.set("agents.model.bdf=0.5"), InputError);  // a BDF is negative
   EXPECT_THROW(d.set("agents.model.impact=elastic"), InputError);
+}
+
+namespace {
+
+// The schema's entry of an agents.* key.
+const ConfigKey& schema_key(std::string_view key) {
+  const ConfigKey* k = Config::find_key(key);
+  EXPECT_NE(k, nullptr) << key;
+  return *k;
+}
+
+// A valid value of `k` other than its default, one step off it (down first: several maxima sum
+// to exactly 1, thesis (3.3)); `up` for the other direction.
+nlohmann::json other_value(const ConfigKey& k, bool up) {
+  const nlohmann::json& d = k.default_value;
+  switch (k.type) {
+    case ConfigType::Bool: return !d.get<bool>();
+    case ConfigType::String:
+      for (const std::string& c : k.choices)
+        if (c != d.get<std::string>()) return c;
+      return d;
+    case ConfigType::Integer: {
+      const int v = d.get<int>() + (up ? 1 : -1);
+      return (k.min && v < *k.min) || (k.max && v > *k.max) ? d.get<int>() + (up ? -1 : 1) : v;
+    }
+    case ConfigType::Number: break;
+  }
+  const double x = d.get<double>();
+  const double step = x != 0.0 ? 1e-3 * std::abs(x) : 1e-3;
+  double v = x + (up ? step : -step);
+  if ((k.min && v <= *k.min) || (k.max && v >= *k.max)) v = x + (up ? -step : step);
+  return v;
+}
+
+// The field a binding reads, as JSON (to compare with the schema).
+nlohmann::json field_value(const AgentParamBinding& b, agents::AgentParams& p) {
+  if (b.number) return b.number(p);
+  if (b.integer) return b.integer(p);
+  if (b.flag) return b.flag(p);
+  return std::string(b.text(p));
+}
+
+}  // namespace
+
+// The parameter structs' in-class defaults are the schema's embedded defaults, field by field:
+// AgentParams{} is the team of matches/config/agents.json.
+TEST(AgentParams, InClassDefaultsAreTheSchemaDefaults) {
+  agents::AgentParams d;
+  for (const AgentParamBinding& b : agent_param_bindings()) {
+    const ConfigKey& k = schema_key(b.key);
+    EXPECT_EQ(field_value(b, d), k.default_value) << b.key;
+  }
+  // Nothing divides by zero on defaults (the rates were 0 once).
+  EXPECT_GT(d.rates.strategy_hz, 0.0);
+  EXPECT_GT(d.rates.worldmodel_hz, 0.0);
+  EXPECT_GT(d.rates.evaluation_hz, 0.0);
+}
+
+// Every agents.* key of the schema is bound to a field, once.
+TEST(AgentParams, EverySchemaKeyIsBoundOnce) {
+  std::set<std::string> bound;
+  for (const AgentParamBinding& b : agent_param_bindings()) {
+    EXPECT_TRUE(bound.insert(std::string(b.key)).second) << "bound twice: " << b.key;
+    const int accessors = (b.number != nullptr) + (b.integer != nullptr) + (b.flag != nullptr) + (b.text != nullptr);
+    EXPECT_EQ(accessors, 1) << b.key;
+    EXPECT_EQ(b.text != nullptr, b.set_text != nullptr) << b.key;
+  }
+  std::set<std::string> schema;
+  for (const ConfigKey& k : Config::schema())
+    if (k.key.rfind("agents.", 0) == 0) schema.insert(k.key);
+  EXPECT_EQ(bound, schema);
+}
+
+// Each key reaches its own field and no other: one key at a time set one step off its default,
+// only that key's field changes, to that value.
+TEST(AgentParams, EachKeyReachesItsOwnField) {
+  agents::AgentParams base = agent_params(Config::defaults());
+  for (const AgentParamBinding& b : agent_param_bindings()) {
+    const ConfigKey& k = schema_key(b.key);
+    std::optional<agents::AgentParams> p;
+    nlohmann::json v;
+    for (bool up : {false, true}) {
+      v = other_value(k, up);
+      Config c = Config::defaults();
+      c.set_value(b.key, v, "test");
+      try {
+        p = agent_params(c);
+        break;
+      } catch (const InputError&) {
+        // a cross-key rule (the push maxima, min <= max) forbids this side: try the other
+      }
+    }
+    ASSERT_TRUE(p.has_value()) << b.key;
+    EXPECT_EQ(field_value(b, *p), v) << b.key;
+    for (const AgentParamBinding& other : agent_param_bindings()) {
+      if (other.key == b.key) continue;
+      EXPECT_EQ(field_value(other, *p), field_value(other, base)) << b.key << " moved " << other.key;
+    }
+  }
 }

@@ -4,7 +4,6 @@
 
 #include "agents/ball_filter.h"
 #include "agents/bdf_estimator.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim::agents;
@@ -38,7 +37,7 @@ TEST(RollBall, MatchesConstantDecelerationAndStops) {
 }
 
 TEST(BallFilter, ConvergesToTheTrueRollingBall) {
-  const auto params = test::worldmodel_params();
+  const auto params = WorldModelParams{};
   double pos_sq = 0.0, vel_sq = 0.0;
   const int runs = 200;
   for (int run = 0; run < runs; ++run) {
@@ -65,7 +64,7 @@ TEST(BallFilter, ConvergesToTheTrueRollingBall) {
 }
 
 TEST(BallFilter, PredictsAheadWithTheBelievedDeceleration) {
-  const auto params = test::worldmodel_params();
+  const auto params = WorldModelParams{};
   BallFilter f(params, -0.6);
   const Rolling truth{V2(0, 0), V2(0, 1), 4.0, -0.6};
   const double dt = 1.0 / 68.0;
@@ -78,7 +77,7 @@ TEST(BallFilter, PredictsAheadWithTheBelievedDeceleration) {
 }
 
 TEST(BallFilter, AKickTripsTheGateAndTheVelocityIsRelearnt) {
-  const auto params = test::worldmodel_params();
+  const auto params = WorldModelParams{};
   BallFilter f(params, -0.6);
   test::Noise n(5);
   const double sigma = 0.04, dt = 1.0 / 68.0;
@@ -97,7 +96,7 @@ TEST(BallFilter, AKickTripsTheGateAndTheVelocityIsRelearnt) {
 }
 
 TEST(BdfEstimator, RecoversTheTrueDecelerationFromNoisyRolling) {
-  auto params = test::worldmodel_params();
+  auto params = WorldModelParams{};
   // Five rolls of the ball on a field whose true BDF (-0.45) differs from the belief (-0.6).
   const double true_bdf = -0.45;
   BdfEstimator est(params);
@@ -117,7 +116,7 @@ TEST(BdfEstimator, RecoversTheTrueDecelerationFromNoisyRolling) {
 }
 
 TEST(BdfEstimator, ShortOrInterruptedRollingGivesNoEstimate) {
-  auto params = test::worldmodel_params();
+  auto params = WorldModelParams{};
   BdfEstimator est(params);
   const Rolling truth{V2(0, 0), V2(1, 0), 3.0, -0.6};
   const double dt = 1.0 / 68.0;
@@ -135,7 +134,7 @@ TEST(BdfEstimator, ShortOrInterruptedRollingGivesNoEstimate) {
 // misses the kick for a long time and the settled filter, sure of a standing ball, lags it. Told
 // of the kick (the team knows its own kicks), the filter learns the pass from the next frames.
 TEST(BallFilter, AKickTheTeamKnowsOfIsLearntFromFarAway) {
-  const auto params = test::worldmodel_params();
+  const auto params = WorldModelParams{};
   double err_told = 0.0, err_untold = 0.0;
   const int runs = 100;
   for (int run = 0; run < runs; ++run) {

@@ -15,7 +15,6 @@
 #include "agents/skill_rankings.h"
 #include "agents/world_model.h"
 #include "matches/agent_params.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim;
@@ -937,7 +936,7 @@ TEST(CornerPlayGeometry, ReceiverFreedomIsMonotoneInTheOpponentsDistance) {
 
 namespace {
 WorldModel make_wm(Team team, int id) {
-  return WorldModel(team, id, test::worldmodel_params(), test::model_params(), test::robot_belief());
+  return WorldModel(team, id, WorldModelParams{}, ModelParams{}, RobotBelief{});
 }
 Observation seen(Team team, int id, double t, Pose self) {
   Observation o;

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "agents/motion.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim;
@@ -50,7 +49,7 @@ TEST(Motion, SubTargetGoesAroundTheObstacleAndIgnoresFreePaths) {
 }
 
 TEST(Motion, DriveCommandsStayWithinTheLimits) {
-  const auto robot = test::robot_belief();
+  const auto robot = RobotBelief{};
   const auto motion = motion_params();
   test::Noise n(17);
   for (int k = 0; k < 1000; ++k) {
@@ -81,7 +80,7 @@ TEST(Motion, DriveCommandsStayWithinTheLimits) {
 }
 
 TEST(Motion, CommandIsInTheRobotFrame) {
-  const auto robot = test::robot_belief();
+  const auto robot = RobotBelief{};
   MotionGoal g;
   g.target = V2(0, 10);
   g.heading = std::numbers::pi / 2;
@@ -100,7 +99,7 @@ TEST(Motion, CommandIsInTheRobotFrame) {
 }
 
 TEST(Motion, TargetsStayOnTheFieldAndKicksPassThrough) {
-  const auto robot = test::robot_belief();
+  const auto robot = RobotBelief{};
   MotionGoal g;
   g.target = V2(50, 0);  // far outside
   g.avoid_obstacles = false;
@@ -127,7 +126,7 @@ TEST(Motion, ClipWithBallKeepsTheDirection) {
 
 TEST(Motion, AnExtraCircleIsPassedAround) {
   // A robot that must get behind a ball from the wrong side goes around it.
-  const auto robot = test::robot_belief();
+  const auto robot = RobotBelief{};
   MotionGoal g;
   g.target = V2(7.44, 11.08);
   g.heading = -2.77;

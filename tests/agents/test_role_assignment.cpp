@@ -7,7 +7,6 @@
 
 #include "agents/ball_filter.h"
 #include "agents/role_assignment.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim;
@@ -15,9 +14,10 @@ using namespace mslsim::agents;
 
 namespace {
 
-// The test parameters with agents.roles.min_dwell = dwell (s).
+// The default parameters with agents.roles.min_dwell = dwell (s); most cases judge the
+// matching tick by tick, without a dwell.
 RoleParams with_dwell(double dwell) {
-  RoleParams p = test::role_params();
+  RoleParams p;
   p.min_dwell = dwell;
   return p;
 }
@@ -46,7 +46,7 @@ int count(const RoleTable& t, Role r) {
 
 TEST(RoleAssignment, ExactlyOneGoalkeeperAndOneAttackerMain) {
   test::Noise n(21);
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   for (int k = 0; k < 1000; ++k) {
     RoleInputs in = situation(n);
     // Some robots out of play now and then (a removed robot).
@@ -69,7 +69,7 @@ TEST(RoleAssignment, ExactlyOneGoalkeeperAndOneAttackerMain) {
 
 TEST(RoleAssignment, TheBallHolderIsAttackerMain) {
   test::Noise n(2);
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   RoleInputs in = situation(n);
   in.ball_holder = 4;
   in.time_to_ball[4 - 1] = 9.0;  // even if another is nominally closer
@@ -78,7 +78,7 @@ TEST(RoleAssignment, TheBallHolderIsAttackerMain) {
 
 TEST(RoleAssignment, NoFlickerUnderSmallPerturbations) {
   test::Noise n(4);
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   RoleInputs base = situation(n);
   // Two field players almost equally far from the ball, with the two defenders' spots equidistant.
   base.time_to_ball = {3.0, 1.00, 1.05, 2.0, 2.5};
@@ -101,7 +101,7 @@ TEST(RoleAssignment, NoFlickerUnderSmallPerturbations) {
 
 TEST(RoleAssignment, AClearlyFasterChallengerTakesOver) {
   test::Noise n(8);
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   RoleInputs in = situation(n);
   in.time_to_ball = {3.0, 1.0, 2.0, 2.0, 2.0};
   EXPECT_EQ(ra.assign(in)[1], Role::AttackerMain);
@@ -157,7 +157,7 @@ TEST(RoleAssignment, TheMatchingKeepsARoleForTheDwellTime) {
 
 TEST(RoleAssignment, DefensiveSituationsUseDefenderAssist2) {
   test::Noise n(6);
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   RoleInputs in = situation(n);
   in.defensive = true;
   const RoleTable& t = ra.assign(in);
@@ -241,7 +241,7 @@ TEST(RoleAssignment, InputsItSaysItDoesNotNeedDoNotChangeTheRoles) {
   test::Noise n(77);
   int skipped_time = 0, skipped_spot = 0;
   for (int k = 0; k < 1000; ++k) {
-    RoleAssignment a(test::role_params()), b(test::role_params());
+    RoleAssignment a(with_dwell(0.0)), b(with_dwell(0.0));
     // A history: both start from the same roles.
     RoleInputs warm = situation(n);
     a.assign(warm);
@@ -273,7 +273,7 @@ TEST(RoleAssignment, InputsItSaysItDoesNotNeedDoNotChangeTheRoles) {
 // Hand-worked: five robots, keeper 1 in play, nobody forced: the first at the ball is needed;
 // attacking order, three others to match: attacker assist, defender main, defender assist.
 TEST(RoleAssignment, NeedsTheTimeToBallAndTheFirstThreeSpotsInNormalPlay) {
-  RoleAssignment ra(test::role_params());
+  RoleAssignment ra(with_dwell(0.0));
   RoleInputs in;
   for (int i = 0; i < kRobotsPerTeam; ++i) in.active[i] = true;
   RoleAssignment::Needs needs = ra.needs(in);

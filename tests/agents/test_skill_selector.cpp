@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include "agents/skill_selector.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim::agents;
@@ -16,7 +15,7 @@ SkillValues only(double shoot, double push) {
 }  // namespace
 
 TEST(SkillSelector, HighestWeightedRankingWins) {
-  SkillSelector s(test::skill_selector_params());
+  SkillSelector s(SkillSelectorParams{});
   const auto c = s.select(only(0.3, 0.6));
   ASSERT_TRUE(c);
   EXPECT_EQ(c->skill, Skill::Push);
@@ -25,7 +24,7 @@ TEST(SkillSelector, HighestWeightedRankingWins) {
 }
 
 TEST(SkillSelector, DoesNotFlipWithinTheHysteresis) {
-  SkillSelector s(test::skill_selector_params());  // hysteresis 0.1
+  SkillSelector s(SkillSelectorParams{});  // hysteresis 0.1
   ASSERT_EQ(s.select(only(0.50, 0.45))->skill, Skill::Shoot);
   test::Noise n(3);
   int changes = 0;
@@ -47,7 +46,7 @@ TEST(SkillSelector, DoesNotFlipWithinTheHysteresis) {
 }
 
 TEST(SkillSelector, ALargerPushWeightMakesItChoosePush) {
-  auto p = test::skill_selector_params();
+  auto p = SkillSelectorParams{};
   SkillSelector plain(p);
   EXPECT_EQ(plain.select(only(0.7, 0.5))->skill, Skill::Shoot);
   p.weights[static_cast<int>(Skill::Push)] = 2.0;  // 0.5 x 2 = 1.0 > 0.7
@@ -59,7 +58,7 @@ TEST(SkillSelector, ALargerPushWeightMakesItChoosePush) {
 }
 
 TEST(SkillSelector, AnImpossibleCurrentSkillIsDropped) {
-  SkillSelector s(test::skill_selector_params());
+  SkillSelector s(SkillSelectorParams{});
   EXPECT_EQ(s.select(only(0.5, 0.45))->skill, Skill::Shoot);
   // Shooting became impossible (hard condition): push takes over despite the hysteresis.
   EXPECT_EQ(s.select(only(0.0, 0.05))->skill, Skill::Push);

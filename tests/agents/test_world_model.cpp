@@ -4,7 +4,6 @@
 #include <numbers>
 
 #include "agents/world_model.h"
-#include "test_params.h"
 #include "test_random.h"
 
 using namespace mslsim;
@@ -12,8 +11,8 @@ using namespace mslsim::agents;
 
 namespace {
 
-WorldModel make(Team team, int id, WorldModelParams p = test::worldmodel_params()) {
-  return WorldModel(team, id, p, test::model_params(), test::robot_belief());
+WorldModel make(Team team, int id, WorldModelParams p = WorldModelParams{}) {
+  return WorldModel(team, id, p, ModelParams{}, RobotBelief{});
 }
 
 Observation frame(Team team, int id, double t, Pose self) {
@@ -127,7 +126,7 @@ TEST(WorldModel, InterceptedByOpponentFlagLatchesAndClears) {
 }
 
 TEST(WorldModel, OnlineBdfEstimateReplacesTheBeliefWhenConfigured) {
-  auto p = test::worldmodel_params();
+  auto p = WorldModelParams{};
   p.bdf_estimate_use = true;
   WorldModel wm = make(Team::Home, 5, p);
   EXPECT_DOUBLE_EQ(wm.bdf(), -0.6);  // the belief until rolling was seen
