@@ -11,7 +11,15 @@ mslsim_add_test_suite(NAME agents_tests
     test_set_plays.cpp
     test_penalty_area_rule.cpp
     test_goal_area_rule.cpp
-    test_corner_play_geometry.cpp
+    test_pass_lane.cpp
+    test_corner_receiver.cpp
+    test_skill_rankings.cpp
+    test_ball_actions.cpp
+    test_rule_keeping.cpp
+    test_game_phase.cpp
+    test_team_plan.cpp
+    test_restart_taker.cpp
+    test_attacker_main.cpp
     test_shot_lane.cpp
     test_scene.cpp
     ${PROJECT_SOURCE_DIR}/matches/agent_params.cpp

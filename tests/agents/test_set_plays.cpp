@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "agents/set_plays.h"
+#include "corner_world.h"
 #include "matches/agent_params.h"
 #include "test_random.h"
 
@@ -244,4 +247,279 @@ TEST(SetPlays, PoseFromAChangeableSceneIsTheSameAndLeavesTheSceneAsItWas) {
       EXPECT_EQ(fx.s.ball.sigma, before.sigma);
     }
   }
+}
+
+// ---- set_piece_mark_spot ---------------------------------------------------------------------
+
+namespace {
+SetPiece their_corner(double side = 1.0) {
+  SetPiece sp;
+  sp.kind = RefboxCommandKind::Corner;
+  sp.ours = false;
+  sp.ball = V2(side * 6.5, -10.5);
+  return sp;
+}
+}  // namespace
+
+TEST(SetPlays, SetPieceZoneMarkingCoversThePosts) {
+  for (const double side : {1.0, -1.0}) {
+    test::World w;
+    w.p.defence.set_piece_man_marking = false;
+    const SetPiece sp = their_corner(side);
+    w.opponent(side * 6.8, -10.6);  // the taker
+    w.opponent(1.0, -8.0);          // receivers near our goal: left free in zone marking
+    w.opponent(-2.0, -6.0);
+    // Near post (the ball's side) first, at the defender distance before the goal: y = -11 + 3.5.
+    const V2 a = set_piece_mark_spot(w.s, sp, 0), b = set_piece_mark_spot(w.s, sp, 1);
+    EXPECT_NEAR(a.x(), side * 1.2, 1e-12);
+    EXPECT_NEAR(a.y(), -7.5, 1e-12);
+    EXPECT_NEAR(b.x(), -side * 1.2, 1e-12);
+    EXPECT_NEAR(b.y(), -7.5, 1e-12);
+  }
+}
+
+TEST(SetPlays, SetPieceManMarkingGoesGoalSideOfTheNearestReceivers) {
+  test::World w;
+  w.p.defence.set_piece_man_marking = true;
+  const SetPiece sp = their_corner();
+  // Listed far ones first: the order of the list must not matter.
+  w.opponent(0.0, 0.0);     // 11 m from our goal: beyond mark_zone, left free
+  w.opponent(-2.0, -6.0);   // sqrt(29) = 5.385 m from the goal
+  w.opponent(6.8, -10.6);   // the taker (nearest the ball) is kept away by the rule distance
+  w.opponent(1.0, -8.0);    // sqrt(10) = 3.162 m
+  // 1 m from the receiver towards the goal centre (0, -11).
+  const V2 a = set_piece_mark_spot(w.s, sp, 0);
+  EXPECT_NEAR(a.x(), 1.0 - 1.0 / std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(a.y(), -8.0 - 3.0 / std::sqrt(10.0), 1e-12);
+  const V2 b = set_piece_mark_spot(w.s, sp, 1);
+  EXPECT_NEAR(b.x(), -2.0 + 2.0 / std::sqrt(29.0), 1e-12);
+  EXPECT_NEAR(b.y(), -6.0 - 5.0 / std::sqrt(29.0), 1e-12);
+  // A receiver 0.5 m from the goal centre: halfway, not beyond the goal.
+  test::World c;
+  c.p.defence.set_piece_man_marking = true;
+  c.opponent(6.8, -10.6);
+  c.opponent(0.0, -10.5);
+  const V2 q = set_piece_mark_spot(c.s, sp, 0);
+  EXPECT_NEAR(q.x(), 0.0, 1e-12);
+  EXPECT_NEAR(q.y(), -10.75, 1e-12);
+  // Only one receiver: the second defender covers the far post.
+  const V2 r = set_piece_mark_spot(c.s, sp, 1);
+  EXPECT_NEAR(r.x(), -1.2, 1e-12);
+  EXPECT_NEAR(r.y(), -7.5, 1e-12);
+}
+
+TEST(SetPlays, SetPieceManMarkingLeavesTheTakerAndFarOpponents) {
+  test::World w;
+  w.p.defence.set_piece_man_marking = true;
+  const SetPiece sp = their_corner(-1.0);
+  w.opponent(-6.8, -10.6);  // the taker, 6.8 m from our goal (inside mark_zone) but never marked
+  w.opponent(3.0, -2.5);    // 9.0 m from the goal: outside the 8 m zone
+  const V2 a = set_piece_mark_spot(w.s, sp, 0), b = set_piece_mark_spot(w.s, sp, 1);
+  EXPECT_NEAR(a.x(), -1.2, 1e-12);  // the ball on the left: near post is x < 0
+  EXPECT_NEAR(a.y(), -7.5, 1e-12);
+  EXPECT_NEAR(b.x(), 1.2, 1e-12);
+  EXPECT_NEAR(b.y(), -7.5, 1e-12);
+}
+
+TEST(SetPlays, SetPieceManMarkingRandomScenes) {
+  // Against a brute-force reading of the rule: drop the opponent nearest the ball, keep those
+  // within mark_zone of our goal, sort by distance to it; defender k marks the k-th.
+  test::Noise n(105);
+  for (int k = 0; k < 1000; ++k) {
+    test::World w;
+    w.p.defence.set_piece_man_marking = true;
+    SetPiece sp;
+    sp.kind = k % 2 ? RefboxCommandKind::Corner : RefboxCommandKind::Freekick;
+    sp.ours = false;
+    sp.ball = sp.kind == RefboxCommandKind::Corner ? V2(k % 4 < 2 ? 6.5 : -6.5, -10.5)
+                                                   : V2(n.uniform(-6, 6), n.uniform(-10, 0));
+    const int m = 1 + k % 5;
+    for (int i = 0; i < m; ++i) w.opponent(n.uniform(-6.5, 6.5), n.uniform(-10.7, 0.0));
+    const V2 goal(0, -11);
+    std::size_t taker = 0;
+    for (std::size_t i = 1; i < w.s.opponents.size(); ++i)
+      if ((w.s.opponents[i].centre - sp.ball).norm() < (w.s.opponents[taker].centre - sp.ball).norm()) taker = i;
+    std::vector<double> dists;
+    std::vector<V2> marked;
+    for (std::size_t i = 0; i < w.s.opponents.size(); ++i)
+      if (i != taker && (w.s.opponents[i].centre - goal).norm() <= 8.0) marked.push_back(w.s.opponents[i].centre);
+    std::sort(marked.begin(), marked.end(),
+              [&](const V2& a, const V2& b) { return (a - goal).norm() < (b - goal).norm(); });
+    for (int d = 0; d < 2; ++d) {
+      const V2 got = set_piece_mark_spot(w.s, sp, d);
+      if (d < static_cast<int>(marked.size())) {
+        const V2 o = marked[d];
+        const double to_goal = (goal - o).norm();
+        // On the segment opponent -> goal centre, min(1 m, half of it) from the opponent.
+        EXPECT_NEAR((got - o).norm(), std::min(1.0, 0.5 * to_goal), 1e-9) << k;
+        EXPECT_NEAR((got - o).norm() + (goal - got).norm(), to_goal, 1e-9) << k;
+      } else {
+        const double near_side = sp.ball.x() >= 0.0 ? 1.0 : -1.0;
+        EXPECT_NEAR(got.x(), (d == 0 ? 1.0 : -1.0) * near_side * 1.2, 1e-12) << k;
+        EXPECT_NEAR(got.y(), -7.5, 1e-12) << k;
+      }
+    }
+  }
+}
+
+// ---- separate_targets ------------------------------------------------------------------------
+
+TEST(SetPlays, SeparateTargetsHandWorkedCases) {
+  const V2 ball(0, 0), bounds(7, 11);
+  {
+    // Both on the 3 m keep circle at the same spot: the second slides along the circle until
+    // the chord is 1 m (angle 2 asin(1/6) = 0.3346 rad), to within a search step (0.1 m of arc).
+    std::vector<V2> t{V2(3, 0), V2(3, 0)};
+    const bool mv[] = {true, true};
+    separate_targets(t, mv, ball, 3.0, 1.0, bounds);
+    EXPECT_EQ(t[0], V2(3, 0));
+    EXPECT_NEAR(t[1].norm(), 3.0, 1e-12);
+    EXPECT_GE((t[1] - t[0]).norm(), 1.0);
+    EXPECT_LT((t[1] - t[0]).norm(), 1.1);
+  }
+  {
+    // Off the circle (6 m from the ball): sideways, perpendicular to the ball's direction
+    // (here along x); |dx| >= sqrt(1 - 0.2^2) = 0.9798.
+    std::vector<V2> t{V2(0, -6), V2(0, -6.2)};
+    const bool mv[] = {true, true};
+    separate_targets(t, mv, ball, 3.0, 1.0, bounds);
+    EXPECT_EQ(t[0], V2(0, -6));
+    EXPECT_NEAR(t[1].y(), -6.2, 1e-12);
+    EXPECT_GE(std::abs(t[1].x()), 0.9798);
+    EXPECT_LT(std::abs(t[1].x()), 0.9798 + 0.1);
+  }
+  {
+    // Near the touch line |x| <= 1.5: the outward side is out of bounds, it goes inwards.
+    std::vector<V2> t{V2(1.0, -6), V2(1.0, -6)};
+    const bool mv[] = {true, true};
+    separate_targets(t, mv, ball, 3.0, 1.0, V2(1.5, 11));
+    EXPECT_LT(t[1].x(), 1.0);
+    EXPECT_LE(std::abs(t[1].x()), 1.5);
+    EXPECT_GE((t[1] - t[0]).norm(), 1.0);
+  }
+  {
+    // Immovable targets stay where they are, even when crowded; the movable one gives way to
+    // an earlier immovable one.
+    std::vector<V2> t{V2(0, -6), V2(0.2, -6), V2(0.1, -6)};
+    const bool mv[] = {true, false, true};
+    separate_targets(t, mv, ball, 3.0, 1.0, bounds);
+    EXPECT_EQ(t[1], V2(0.2, -6));
+    EXPECT_GE((t[2] - t[0]).norm(), 1.0);
+    EXPECT_GE((t[2] - t[1]).norm(), 1.0);
+  }
+  {
+    // Already apart: nothing moves.
+    std::vector<V2> t{V2(0, -6), V2(2, -6), V2(3, 0), V2(0, 3)};
+    const std::vector<V2> before = t;
+    const bool mv[] = {true, true, true, true};
+    separate_targets(t, mv, ball, 3.0, 1.0, bounds);
+    EXPECT_EQ(t, before);
+  }
+}
+
+namespace {
+bool free_point(const V2& q, const std::vector<V2>& earlier, double sep, const V2& bounds) {
+  if (std::abs(q.x()) > bounds.x() || std::abs(q.y()) > bounds.y()) return false;
+  for (const V2& e : earlier)
+    if ((e - q).norm() < sep) return false;
+  return true;
+}
+}  // namespace
+
+TEST(SetPlays, SeparateTargetsRandomScenes) {
+  // Up to four targets near the ball (at most three earlier ones, each blocking at most ~2.1
+  // separations of the 12-separation search path: a free place exists unless the touch line
+  // cuts the path), clustered so that they often collide.
+  test::Noise n(106);
+  const V2 bounds(7, 11);
+  int moved_total = 0, unsolved = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const V2 ball(n.uniform(-1, 1), n.uniform(-1, 1));
+    const double keep = n.uniform(2.0, 3.5), sep = n.uniform(0.3, 0.8);
+    const int m = 2 + k % 3;
+    std::vector<V2> t;
+    bool mv[4];
+    for (int i = 0; i < m; ++i) {
+      V2 q;
+      const double r = n.uniform();
+      if (i > 0 && r < 0.5) {
+        q = t[static_cast<std::size_t>(n.uniform() * i)] + V2(n.uniform(-sep, sep), n.uniform(-sep, sep));
+      } else if (r < 0.75) {
+        const double a = n.uniform(-std::numbers::pi, std::numbers::pi);
+        q = ball + keep * V2(std::cos(a), std::sin(a));
+      } else {
+        q = V2(n.uniform(-2, 2), n.uniform(-2, 2));
+      }
+      t.push_back(q);
+      mv[i] = n.uniform() < 0.8;
+    }
+    const std::vector<V2> before = t;
+    separate_targets(t, std::span<const bool>(mv, static_cast<std::size_t>(m)), ball, keep, sep, bounds);
+    EXPECT_EQ(t[0], before[0]) << k;
+    for (int i = 1; i < m; ++i) {
+      const std::vector<V2> earlier(t.begin(), t.begin() + i);
+      if (!mv[i]) {
+        EXPECT_EQ(t[i], before[i]) << k;
+        continue;
+      }
+      if (free_point(before[i], earlier, sep, bounds)) {
+        EXPECT_EQ(t[i], before[i]) << k << " " << i;  // already free: untouched
+        continue;
+      }
+      // The search path on either side, every 1% of sep: along the keep circle when the
+      // target was on it (within half a separation), else sideways.
+      const V2 rel = before[i] - ball;
+      const bool on_circle = std::abs(rel.norm() - keep) < 0.5 * sep;
+      const double h = 0.01 * sep, step = 0.1 * sep;
+      std::vector<V2> path_plus, path_minus;
+      const double a0 = std::atan2(rel.y(), rel.x());
+      const V2 dir = rel.normalized(), side(-dir.y(), dir.x());
+      for (double s = h; s <= 6.0 * sep; s += h) {
+        if (on_circle) {
+          path_plus.push_back(ball + keep * V2(std::cos(a0 + s / keep), std::sin(a0 + s / keep)));
+          path_minus.push_back(ball + keep * V2(std::cos(a0 - s / keep), std::sin(a0 - s / keep)));
+        } else {
+          path_plus.push_back(before[i] + s * side);
+          path_minus.push_back(before[i] - s * side);
+        }
+      }
+      // The longest free stretch of the path nearer than `upto`, on either side.
+      const auto longest_free = [&](double upto) {
+        double longest = 0.0;
+        for (const auto* path : {&path_plus, &path_minus}) {
+          int run = 0;
+          for (std::size_t j = 0; j < path->size() && h * static_cast<double>(j + 1) <= upto; ++j) {
+            run = free_point((*path)[j], earlier, sep, bounds) ? run + 1 : 0;
+            longest = std::max(longest, (run - 1) * h);
+          }
+        }
+        return longest;
+      };
+      if (t[i] == before[i]) {
+        // Left in conflict: only when the whole search path has no free stretch a step wide.
+        ++unsolved;
+        EXPECT_LT(longest_free(test::kInf), step + h) << k << " " << i;
+        continue;
+      }
+      ++moved_total;
+      EXPECT_TRUE(free_point(t[i], earlier, sep, bounds)) << k << " " << i;
+      double offset = 0.0;
+      if (on_circle) {
+        EXPECT_NEAR((t[i] - ball).norm(), keep, 1e-9) << k;
+        const V2 now = t[i] - ball;
+        offset = keep * std::abs(std::atan2(rel.x() * now.y() - rel.y() * now.x(), rel.dot(now)));
+      } else {
+        EXPECT_NEAR((t[i] - before[i]).dot(dir), 0.0, 1e-9) << k;
+        offset = std::abs((t[i] - before[i]).dot(side));
+      }
+      EXPECT_LE(offset, 6.0 * sep + 1e-9) << k;
+      // The nearest free place: no free stretch a search step wide lies entirely nearer than
+      // the chosen place less a step, on either side (it would hold a nearer search point).
+      EXPECT_LT(longest_free(offset - step), step + h) << k << " " << i << " moved " << offset;
+    }
+  }
+  EXPECT_GT(moved_total, 200);  // the scenes do collide
+  EXPECT_LT(unsolved, moved_total / 20);  // and nearly always a free place exists
+  RecordProperty("moved", moved_total);
+  RecordProperty("unsolved", unsolved);
 }

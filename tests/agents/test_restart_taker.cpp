@@ -1,0 +1,196 @@
+// The restart taker (agents/restart_taker.h): who takes, the one decision between push and pass
+// (forced strategies pin it, auto leaves it to the weighted rankings and the hysteresis, a
+// restart is always taken), and the taker's steps from its wait to its confirmed kick.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "agents/ball_actions.h"
+#include "agents/restart_taker.h"
+#include "team_fixture.h"
+#include "test_random.h"
+
+using namespace mslsim;
+using namespace mslsim::agents;
+
+namespace {
+
+TakerRankings rankings(double push, double pass, double push_soft = 0.0, double pass_soft = 0.0) {
+  TakerRankings r;
+  r.push.found = push > 0.0;
+  r.push.ranking.value = push;
+  r.pass = pass;
+  r.push_soft = push_soft;
+  r.pass_soft = pass_soft;
+  r.valid = true;
+  return r;
+}
+
+// An own set piece of `kind` restarted (START given at `t_start`) with the ball at `ball`, taken
+// by robot 4.
+void restart(test::TeamFixture& t, RefboxCommandKind kind, const V2& ball, double t_start) {
+  t.game.phase = Phase::Restart;
+  t.game.set_piece.kind = kind;
+  t.game.set_piece.ours = true;
+  t.game.set_piece.ball = ball;
+  t.game.live_ball = ball;
+  t.game.t_start = t_start;
+  t.ball(ball);
+}
+
+}  // namespace
+
+// The active field robot nearest the placed ball takes it; never the goalkeeper.
+TEST(RestartTaker, TheNearestFieldRobotTakes) {
+  test::TeamFixture t;
+  for (int id = 2; id <= 5; ++id) t.place(id, V2(id, 0.0), 0.0);
+  EXPECT_EQ(choose_taker(V2(4.2, 0.5), t.scenes, t.active, 1), 4);
+  t.active[3] = false;
+  EXPECT_EQ(choose_taker(V2(4.2, 0.5), t.scenes, t.active, 1), 5);
+  // The keeper at the ball does not take it.
+  EXPECT_EQ(choose_taker(V2(0.0, -10.4), t.scenes, t.active, 1), 2);
+  std::array<bool, kRobotsPerTeam> none{};
+  EXPECT_EQ(choose_taker(V2(0, 0), t.scenes, none, 1), 0);
+}
+
+// The corner benchmark's forced strategies pin the corner play's decision, whatever ranks.
+TEST(RestartTaker, ForcedStrategiesPinThePushOrPassDecision) {
+  const SkillSelector sel{SkillSelectorParams{}};
+  for (const TakerRankings& r : {rankings(0.0, 0.9), rankings(0.9, 0.0), rankings(0.0, 0.0)}) {
+    const RestartKickChoice push = restart_push_or_pass(r, CornerStrategy::Push, sel);
+    EXPECT_TRUE(push.push);
+    EXPECT_FALSE(push.selected);
+    const RestartKickChoice handle = restart_push_or_pass(r, CornerStrategy::Handle, sel);
+    EXPECT_FALSE(handle.push);
+    EXPECT_FALSE(handle.selected);
+  }
+}
+
+// Auto (and every restart that is not a corner) takes the better weighted ranking, keeping the
+// current skill within the hysteresis (0.1); the weights steer it.
+TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
+  const SkillSelector plain{SkillSelectorParams{}};
+  for (const std::optional<CornerStrategy> corner : {std::optional(CornerStrategy::Auto), std::optional<CornerStrategy>()}) {
+    EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), corner, plain).push);
+    EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), corner, plain).push);
+  }
+  SkillSelectorParams averse;
+  averse.weights[static_cast<int>(Skill::Push)] = 0.4;
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, SkillSelector{averse}).push);
+  // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
+  SkillSelector chose_pass{SkillSelectorParams{}};
+  chose_pass.force(Skill::Pass);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), CornerStrategy::Auto, chose_pass).push);
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), CornerStrategy::Auto, chose_pass).push);
+  const RestartKickChoice c = restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, plain);
+  ASSERT_TRUE(c.selected && c.choice);
+  EXPECT_EQ(c.choice->skill, Skill::Push);
+  EXPECT_DOUBLE_EQ(c.choice->rankings[static_cast<int>(Skill::Push)], 0.6);
+}
+
+// A restart must be taken: when neither ranks, their soft values decide; with no soft values
+// either, the pass (always possible) is taken.
+TEST(RestartTaker, ARestartIsAlwaysTaken) {
+  const SkillSelector sel{SkillSelectorParams{}};
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.0, 0.0, 0.7, 0.2), CornerStrategy::Auto, sel).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.0, 0.0, 0.2, 0.7), CornerStrategy::Auto, sel).push);
+  const RestartKickChoice floor = restart_push_or_pass(rankings(0.0, 0.0), CornerStrategy::Auto, sel);
+  ASSERT_TRUE(floor.choice);
+  EXPECT_EQ(floor.choice->skill, Skill::Pass);
+  // Property: any real ranking beats any soft one (they are scaled far below).
+  test::Noise n(3);
+  for (int k = 0; k < 200; ++k) {
+    const double real = n.uniform(0.01, 1.0);
+    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), CornerStrategy::Auto, sel).push);
+  }
+}
+
+// After START the taker waits agents.set_play.taker_wait at its pose behind the ball (going round
+// the ball), then shoots a penalty: lined up and aimed, it kicks and the kick is pending.
+TEST(RestartTaker, TheTakerWaitsThenShootsAPenalty) {
+  test::TeamFixture t;
+  const V2 ball(0.0, t.f.half_length() - t.f.penalty_mark);
+  restart(t, RefboxCommandKind::Penalty, ball, 10.0);
+  const double mouth = t.p.robot.front_offset + t.p.robot.ball_radius;
+  t.place(4, ball - V2(0.0, mouth), 0.5 * std::numbers::pi);
+  TeamPlan plan;
+  RestartTakerState taker;
+  taker.id = 4;
+  const SkillSelector sel{SkillSelectorParams{}};
+  TakerStep st = taker_step(t.view, {10.2, plan, taker, false, CornerStrategy::Auto, sel, false});
+  EXPECT_EQ(st.intent.action, ActionKind::SetPlayPosition);
+  EXPECT_FALSE(st.intent.goal.kick);
+  EXPECT_FALSE(st.intent.goal.handler_on);
+  st = taker_step(t.view, {10.6, plan, taker, false, CornerStrategy::Auto, sel, false});
+  EXPECT_EQ(st.intent.action, ActionKind::Shoot);
+  EXPECT_TRUE(st.intent.goal.kick);
+  EXPECT_TRUE(st.taker.kick.pending);
+  EXPECT_DOUBLE_EQ(st.taker.kick.t_sent, 10.6);
+  EXPECT_FALSE(st.decision);  // a penalty is direct: no push-or-pass decision
+}
+
+// The commanded kick is repeated standing still until it is seen leaving (then confirmed, the
+// taker backs off) or agents.kick.confirm_time has passed (then the taker approaches again).
+TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
+  test::TeamFixture t;
+  const V2 ball(6.5, 10.5);
+  restart(t, RefboxCommandKind::Freekick, ball, 10.0);
+  t.place(4, ball - V2(0.4, 0.0), 0.0);
+  MotionGoal commanded;
+  commanded.kick = true;
+  commanded.kick_speed = 6.0;
+  RestartTakerState taker;
+  taker.id = 4;
+  taker.kick = send_restart_kick(RestartKick{}, 11.0, commanded, 0.0);
+  const TeamPlan plan;
+  const SkillSelector sel{SkillSelectorParams{}};
+  TakerStep st = taker_step(t.view, {11.1, plan, taker, false, CornerStrategy::Auto, sel, false});
+  EXPECT_TRUE(st.intent.goal.kick);
+  EXPECT_EQ(st.intent.goal.target, t.scene(4).self.pos);
+  EXPECT_FALSE(st.confirmed);
+  // Seen leaving: confirmed with the command's time and speed; the taker backs off.
+  t.ball(ball + V2(0.3, 0.0), V2(5.0, 0.0));
+  st = taker_step(t.view, {11.2, plan, taker, false, CornerStrategy::Auto, sel, false});
+  ASSERT_TRUE(st.confirmed);
+  EXPECT_DOUBLE_EQ(st.confirmed->t, 11.0);
+  EXPECT_DOUBLE_EQ(st.confirmed->speed, 6.0);
+  EXPECT_TRUE(st.taker.kick.kicked);
+  EXPECT_FALSE(st.intent.goal.kick);
+  EXPECT_FALSE(st.intent.goal.handler_on);
+  // Not seen within the confirm time: tried again.
+  t.ball(ball);
+  st = taker_step(t.view, {11.0 + t.p.kick.confirm_time + 0.01, plan, taker, false, CornerStrategy::Auto, sel, false});
+  EXPECT_FALSE(st.taker.kick.pending);
+  EXPECT_FALSE(st.confirmed);
+}
+
+// At an own corner with a forced push the taker plans the push to the attacker assist, aims at
+// its POI, and reports the corner play's decision.
+TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
+  test::TeamFixture t;
+  const V2 ball(6.75, 10.75);
+  restart(t, RefboxCommandKind::Corner, ball, 10.0);
+  t.place(3, V2(1.0, 8.0), 0.0);
+  t.place(4, ball + V2(0.3, 0.3), -2.5);
+  t.set_pose[2].pos = V2(1.0, 8.0);
+  RestartTakerState taker;
+  taker.id = 4;
+  const SkillSelector sel{SkillSelectorParams{}};
+  const TakerStep st = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, sel, false});
+  ASSERT_TRUE(st.decision);
+  EXPECT_TRUE(st.decision->push);
+  EXPECT_TRUE(st.corner);
+  EXPECT_EQ(st.intent.action, ActionKind::PassForPush);
+  EXPECT_EQ(st.plan.kind, TeamPlan::Kind::Push);
+  EXPECT_EQ(st.plan.receiver, 3);
+  EXPECT_TRUE(st.plan.push.forced);
+  EXPECT_EQ(st.plan.push.spot, V2(1.0, 8.0));  // the anchor: the receiver's corner spot
+  EXPECT_TRUE(st.taker.rankings.valid);
+  EXPECT_EQ(st.taker.rankings.mate, 3);
+  // Handle: a pass to the same team-mate instead.
+  const TakerStep pass = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, sel, false});
+  EXPECT_EQ(pass.intent.action, ActionKind::Pass);
+  EXPECT_EQ(pass.plan.kind, TeamPlan::Kind::Receive);
+  EXPECT_FALSE(pass.decision->push);
+}
