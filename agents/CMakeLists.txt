@@ -16,6 +16,7 @@ add_library(agents STATIC
   shot_lane.cpp
   pass_lane.cpp
   ball_actions.cpp
+  housing.cpp
   rule_keeping.cpp
   game_phase.cpp
   team_plan.cpp

@@ -116,7 +116,7 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
     // POI: where the ball passes nearest to the robot.
     const V2 u = s.ball.vel.normalized();
     ps.poi = s.ball.pos + u * (s.self.pos - s.ball.pos).dot(u);
-    ps.surfaces = push_surfaces_vector();
+    ps.surfaces = push_surfaces(p.robot).list;
     r[idx(Skill::Push)] = strategy::push_ranking(ps, push_ranking_params(p, *s.field)).value;
   }
   const std::optional<SkillChoice> c = in.selector.choose(r);

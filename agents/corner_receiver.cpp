@@ -89,7 +89,7 @@ CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpo
   if (!st.spot_set) st.spot = in.nominal;
   const bool judge = !st.spot_set || in.judge;
   const bool lanes_closed =
-      judge && (!st.spot_set || corner_lane_margin(s, in.set_piece, st.spot) < 0.5 * p.corner_lane_clearance);
+      judge && (!st.spot_set || corner_lane_margin(s, in.set_piece, st.spot) < p.corner_lane_closed_fraction * p.corner_lane_clearance);
   if (judge && in.strategy == CornerStrategy::Auto && p.corner_push_forecast) {
     const V2 push_spot = st.for_push && !lanes_closed
                              ? st.spot

@@ -50,13 +50,13 @@ const BallBelief* most_certain_own_ball(const std::array<Scene, kRobotsPerTeam>&
   return best;
 }
 
-RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t) {
+RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t, const SetPlayParams& p) {
   const SetPiece& sp = g.set_piece;
   RestartWatch w;
-  const bool moved = best && (best->pos - sp.ball).norm() >= kInPlayDistance + kInPlaySigmas * best->sigma;
+  const bool moved = best && (best->pos - sp.ball).norm() >= p.in_play_distance + p.in_play_sigmas * best->sigma;
   w.live_ball = sp.ball;
-  if (best && !sp.ours && (best->pos - sp.ball).norm() < kInPlayDistance) w.live_ball = best->pos;
-  w.in_play = moved || (!sp.ours && t - g.t_start >= kRestartTimeout);
+  if (best && !sp.ours && (best->pos - sp.ball).norm() < p.in_play_distance) w.live_ball = best->pos;
+  w.in_play = moved || (!sp.ours && t - g.t_start >= p.kick_limit);
   return w;
 }
 

@@ -50,9 +50,9 @@ struct PhaseStep {
 PhaseStep apply_refbox(const GamePhase& now, const RefboxCommand& c, Team team, const TeamFrame& frame);
 
 // A restart's ball in play (DESIGN §3b), judged by the team's most certain own view of the
-// ball (`best`, null when none): moved the rule's distance beyond its noise (a far robot's
-// estimate of a still ball wanders by more than the rule's half metre), or, for the passive
-// team, the rule's time after START. The passive team keeps its distance from
+// ball (`best`, null when none): moved agents.set_play.in_play_distance plus in_play_sigmas of
+// its noise (a far robot's estimate of a still ball wanders by more than the rule's half metre),
+// or, for the passive team, agents.set_play.kick_limit after START. The passive team keeps its distance from
 // the ball where it is (a taker may nudge it up to the in-play distance before it is in play),
 // never less than from its spot.
 struct RestartWatch {
@@ -62,6 +62,6 @@ struct RestartWatch {
 // The team's most certain own view of the ball (its robots in play, own vision), null when none.
 const BallBelief* most_certain_own_ball(const std::array<Scene, kRobotsPerTeam>& scenes,
                                         const std::array<bool, kRobotsPerTeam>& active);
-RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t);
+RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t, const SetPlayParams& p);
 
 }  // namespace mslsim::agents

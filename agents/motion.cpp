@@ -11,7 +11,7 @@
 namespace mslsim::agents {
 
 V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
-              double inflate) {
+              double inflate, const MotionParams& motion) {
   const V2 d = to - from;
   const double len = d.norm();
   if (len <= 0.0) return to;
@@ -19,10 +19,11 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   const V2 n(-u.y(), u.x());
   double first = std::numeric_limits<double>::infinity();
   const strategy::Circle* hit = nullptr;
-  constexpr double kWiden = 1.05;  // pass just outside the inflated zone, not along its edge
+  // Pass just outside the inflated zone, not along its edge.
+  const double widen = motion.detour_widen;
   // A target this close to a zone's edge counts as on it: neither a detour round the zone nor
   // an escape along it (both flip with the position noise and make the robot dither).
-  constexpr double kEdge = 0.1;  // m
+  const double edge = motion.zone_edge;
   // A squared distance this far above r^2 has a root above r whatever the rounding (relative).
   constexpr double kSurelyOutside = 1.0 + 1e-9;
   // Inside an obstacle's zone with the target outside it: go around its edge towards the
@@ -33,13 +34,12 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
     // Clearly outside (its norm, the root of the same squared norm, cannot round below r):
     // the test below without its square root.
     if (r >= 0.0 && rel.squaredNorm() > r * r * kSurelyOutside) continue;
-    if (rel.norm() >= r || (to - c.centre).norm() < r + kEdge || rel.norm() <= 0.0) continue;
+    if (rel.norm() >= r || (to - c.centre).norm() < r + edge || rel.norm() <= 0.0) continue;
     const double a0 = std::atan2(rel.y(), rel.x());
     const V2 tr = to - c.centre;
     const double turn = wrap_angle(std::atan2(tr.y(), tr.x()) - a0);
-    constexpr double kStep = std::numbers::pi / 4.0;
-    const double a = a0 + std::clamp(turn, -kStep, kStep);
-    return c.centre + V2(std::cos(a), std::sin(a)) * (r * kWiden);
+    const double a = a0 + std::clamp(turn, -motion.escape_step, motion.escape_step);
+    return c.centre + V2(std::cos(a), std::sin(a)) * (r * widen);
   }
   for (const strategy::Circle& c : obstacles) {
     const double r = c.radius + inflate;
@@ -49,7 +49,7 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
     if (std::abs(across) >= r) continue;
     if (along < 0.0 || along > len + r) continue;
     // Targets inside an obstacle's zone cannot be avoided; the robot at its edge neither.
-    if ((to - c.centre).norm() < r + kEdge || rel.norm() < r) continue;
+    if ((to - c.centre).norm() < r + edge || rel.norm() < r) continue;
     if (along < first) {
       first = along;
       hit = &c;
@@ -61,7 +61,7 @@ V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> ob
   const double across = rel.dot(n);
   // Pass on the side away from the obstacle's centre, a little wider than the zone.
   const double side = across > 0.0 ? -1.0 : 1.0;
-  return hit->centre + n * (side * r * kWiden);
+  return hit->centre + n * (side * r * widen);
 }
 
 double approach_speed(double dist, double vmax, double amax, double gain) {
@@ -183,9 +183,9 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
     target.x() = std::clamp(target.x(), -hx, hx);
     target.y() = std::clamp(target.y(), -hy, hy);
     V2 via = goal.avoid_obstacles
-                 ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance)
+                 ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance, motion)
                  : target;
-    if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius);
+    if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius, motion);
     // A way round an obstacle may not lead through the opponents' goal area either (DESIGN §3b).
     if (via != target) via = outside_opponent_goal_area(field, motion.goal_area_margin, via);
     const double to_via = (via - self.pos).norm();

@@ -40,8 +40,10 @@ struct SelfState {
 
 // The first obstacle (inflated by the robot's radius and the clearance) on the straight path
 // gives a sub-target beside it, on the side that deviates least; else the target itself.
+// Its margins: agents.motion.detour_widen, zone_edge (a target that close to a zone's edge is on
+// it: no detour round it) and escape_step (from inside a zone round its edge, at most this turn).
 V2 sub_target(const V2& from, const V2& to, std::span<const strategy::Circle> obstacles,
-              double inflate);
+              double inflate, const MotionParams& motion);
 
 // Speed towards a point at `dist` that brakes to rest there (the trapezoidal planner's cases in
 // closed form: cruise at vmax, brake at amax), linear near the target for a calm arrival.

@@ -70,6 +70,11 @@ constexpr std::string_view to_string(CornerStrategy s) {
   return "?";
 }
 
+// The robot housing's outline in the robot frame (x forward to the mouth, y left), counter-
+// clockwise, m: face i runs from vertex i to vertex i + 1, face 0 is the front face with the mouth.
+inline constexpr int kHousingVertices = 10;
+using HousingOutline = std::array<std::array<double, 2>, kHousingVertices>;
+
 // ---- parameter groups -----------------------------------------------------------------------
 
 // agents.rates.*: how often each layer runs (thesis §2.2.1: vision 68 Hz from the engine,
@@ -105,6 +110,10 @@ struct RobotBelief {
   double max_kick_speed = 10.0;     // m/s
   double height = 0.8;              // m: a lob must fly higher over a robot
   double max_lob_speed = 9.5;       // m/s
+  // The housing (DESIGN §3, the Falcons robot model): the engine's, set by the configuration
+  // layer (matches/agent_params.cpp), which these defaults equal.
+  HousingOutline housing{{{0.258, -0.066}, {0.258, 0.066}, {0.216, 0.177}, {0.074, 0.259}, {-0.110, 0.227},
+                          {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177}}};
 };
 
 // agents.worldmodel.*: the ball filter, robot tracking, team sharing, the BDF estimate.
@@ -134,6 +143,7 @@ struct RoleParams {
   double keep_bonus = 0.5;           // m: cost reduction of keeping one's current role
   double min_dwell = 0.5;            // s: a role won by time to the ball or by the matching is kept this long
   double action_hold = 0.1;          // s: a receive or a keeper save goes on this long after its test last held
+  int stand_in_keeper_min = 3;       // a stand-in goalkeeper only while at least this many robots play
 };
 
 // The partial ranking (3.2): lambda(x) = min(lambda_max, max(0, lambda_max (1 - x / zero_at))).
@@ -229,13 +239,16 @@ struct DefenceParams {
 // agents.motion.*: from a target to a drive command.
 struct MotionParams {
   MotionPlanner planner = MotionPlanner::VelocityLimiting;
-  double position_gain = 3.0;        // 1/s: proportional velocity towards the sub-target
-  double heading_gain = 4.0;         // 1/s
-  double arrive_tolerance = 0.05;    // m
-  double obstacle_clearance = 0.15;  // m kept between housings when passing an obstacle
-  double field_margin = 0.5;         // m the robots may use outside the lines (< border)
-  double contact_gap = 0.05;         // m: the drive brakes to keep this gap to every robot
-  double goal_area_margin = 0.2;     // m the robots' targets keep outside the opponents' goal area
+  double position_gain = 3.0;               // 1/s: proportional velocity towards the sub-target
+  double heading_gain = 4.0;                // 1/s
+  double arrive_tolerance = 0.05;           // m
+  double obstacle_clearance = 0.15;         // m kept between housings when passing an obstacle
+  double field_margin = 0.5;                // m the robots may use outside the lines (< border)
+  double contact_gap = 0.05;                // m: the drive brakes to keep this gap to every robot
+  double goal_area_margin = 0.2;            // m the robots' targets keep outside the opponents' goal area
+  double detour_widen = 1.05;               // sub-targets this factor outside an inflated obstacle
+  double zone_edge = 0.1;                   // m: a target this near a zone's edge is on it (no detour)
+  double escape_step = 0.7853981633974483;  // rad (pi / 4): a turn round a zone's edge per sub-target
 };
 
 // agents.goalkeeper.*
@@ -245,21 +258,31 @@ struct KeeperParams {
   double shot_min_speed = 1.0;  // m/s: a ball towards the goal faster than this is a shot
 };
 
-// agents.set_play.*: positioning at restarts (distances themselves are rulebook constants).
+// agents.set_play.*: positioning at restarts and the rule distances the agents keep.
 struct SetPlayParams {
-  double distance_margin = 0.3;         // m added to the 3 / 2 / 1 m rule distances
-  double taker_wait = 0.5;              // s after START before the taker kicks (receivers settle)
-  double corner_receiver_dist = 3.0;    // m: receiver / pusher spot's distance from the goal line
-  double corner_receiver_x = 1.0;       // m: its lateral offset from the centre, towards the ball
-  double corner_spot_search = 2.5;      // m: how far it may move off that spot for a free lane
-  double corner_lane_clearance = 0.3;   // m: the lane margin (beyond a defender's reach) it looks for
-  double corner_spot_grid = 0.5;        // m: the step of its search grid (at most 20 steps each way)
-  double corner_spot_drift_cost = 0.2;  // m of lane margin a metre of drift off the nominal spot costs
-  double corner_push_drift_cost = 0.5;  // the same for a corner play that may push (push, auto)
-  bool corner_push_forecast = true;     // auto: the push's spot only while the push would rank there
-  double corner_spot_keep_bonus = 0.1;  // m of lane margin the current spot is ahead (no wandering)
-  double defender_reaction = 0.1;       // s an opponent needs before it moves for a pass
-  double retouch_lock = 3.0;            // s the taker stays off the ball after its kick (double touch)
+  double distance_margin = 0.3;  // m added to the rule distances below
+  // The rule distances and times (DESIGN §3b), by default the referee's (matches/config).
+  double opponent_distance = 3.0;            // m from the ball at the opponents' set piece
+  double teammate_distance = 2.0;            // m: the taker's team-mates
+  double dropped_ball_distance = 1.0;        // m: everyone at a dropped ball
+  double in_play_distance = 0.5;             // m the restart's ball moves to be in play ...
+  double in_play_sigmas = 2.0;               // ... believed beyond this many sigmas of the estimate
+  double kick_limit = 7.0;                   // s after START: in play for the defenders
+  double taker_wait = 0.5;                   // s after START before the taker kicks (receivers settle)
+  double corner_receiver_dist = 3.0;         // m: receiver / pusher spot's distance from the goal line
+  double corner_receiver_x = 1.0;            // m: its lateral offset from the centre, towards the ball
+  double corner_spot_search = 2.5;           // m: how far it may move off that spot for a free lane
+  double corner_lane_clearance = 0.3;        // m: the lane margin (beyond a defender's reach) it looks for
+  double corner_lane_closed_fraction = 0.5;  // a spot's lanes below this x clearance: searched again
+  double corner_spot_grid = 0.5;             // m: the step of its search grid (at most 20 steps each way)
+  double corner_spot_drift_cost = 0.2;       // m of lane margin a metre of drift off the nominal spot costs
+  double corner_push_drift_cost = 0.5;       // the same for a corner play that may push (push, auto)
+  bool corner_push_forecast = true;          // auto: the push's spot only while the push would rank there
+  double corner_spot_keep_bonus = 0.1;       // m of lane margin the current spot is ahead (no wandering)
+  double defender_reaction = 0.1;            // s an opponent needs before it moves for a pass
+  double retouch_lock = 3.0;                 // s the taker stays off the ball after its kick (double touch)
+  double fallback_scale = 1e-3;              // a restart where neither skill ranks: soft rankings x this decide
+  double pass_floor = 1e-6;                  // the least ranking of a pass at a restart (always possible)
 };
 
 // agents.mufield.*: the attacker-assist mu-field (thesis Fig. 2.12).

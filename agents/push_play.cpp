@@ -34,11 +34,10 @@ double rest_to_rest_time(double dist, double vmax, double amax) {
 
 }  // namespace
 
-SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_radius) {
-  static const auto surfaces = push_surfaces();
+SurfacePose surface_pose(int surface, const V2& poi, double phi_s, const RobotBelief& robot) {
   SurfacePose sp;
   sp.surface = surface;
-  sp.pose = strategy::pose_for_push(poi, phi_s, surfaces[surface], ball_radius);
+  sp.pose = strategy::pose_for_push(poi, phi_s, push_surfaces(robot).faces[surface], robot.ball_radius);
   return sp;
 }
 
@@ -48,17 +47,16 @@ namespace {
 // operations, so the same value. The choices below need the headings of all surfaces and the
 // whole pose of the chosen one only.
 struct SurfaceHeadings {
-  explicit SurfaceHeadings(double phi_s) : normal(std::atan2(std::cos(phi_s), std::sin(phi_s))) {}
-  double operator()(int i) const {
-    static const auto surfaces = push_surfaces();
-    return strategy::wrap_angle(normal - surfaces[i].normal_angle);
-  }
+  SurfaceHeadings(double phi_s, const RobotBelief& robot)
+      : normal(std::atan2(std::cos(phi_s), std::sin(phi_s))), surfaces(push_surfaces(robot).faces) {}
+  double operator()(int i) const { return strategy::wrap_angle(normal - surfaces[i].normal_angle); }
   double normal;
+  std::array<strategy::PushSurface, kPushSurfaceCount> surfaces;
 };
 }  // namespace
 
-SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
-  const SurfaceHeadings heading_of(phi_s);
+SurfacePose best_surface(const V2& poi, double phi_s, double heading, const RobotBelief& robot) {
+  const SurfaceHeadings heading_of(phi_s, robot);
   int best = -1;
   double least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
@@ -68,15 +66,16 @@ SurfacePose best_surface(const V2& poi, double phi_s, double heading, double bal
       best = i;
     }
   }
-  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, ball_radius);
+  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, robot);
 }
 
-SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double ball_radius) {
-  const SurfaceHeadings heading_of(phi_s);
+SurfacePose widest_surface(const V2& poi, double phi_s, double heading, const RobotBelief& robot) {
+  const SurfaceHeadings heading_of(phi_s, robot);
+  const PushSurfaces& faces = push_surfaces(robot);
   int best = -1;
   double widest = -1.0, least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
-    const double half = push_surface_half_length(i);
+    const double half = faces.half_length[i];
     if (!(half > widest - kSameWidth)) continue;  // narrower: never chosen, whatever its turn
     const double turn = std::abs(wrap_angle(heading_of(i) - heading));
     if (half > widest + kSameWidth || turn < least) {
@@ -85,16 +84,16 @@ SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double b
       best = i;
     }
   }
-  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, ball_radius);
+  return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, robot);
 }
 
 SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
-                           double ball_radius) {
+                           const RobotBelief& robot) {
   const strategy::PushSolution st =
       strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
   const double phi = st.feasible ? st.phi_s : 0.0;
-  if (task.surface < 0) task.surface = widest_surface(task.planned_poi, phi, heading, ball_radius).surface;
-  return surface_pose(task.surface, task.planned_poi, phi, ball_radius);
+  if (task.surface < 0) task.surface = widest_surface(task.planned_poi, phi, heading, robot).surface;
+  return surface_pose(task.surface, task.planned_poi, phi, robot);
 }
 
 namespace {
@@ -184,7 +183,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
                                                 {s.self.pos, s.self.theta}, s.self.vel, s.self_id,
                                                 task.target, true);
     ps.poi = poi;
-    ps.surfaces = push_surfaces_vector();
+    ps.surfaces = push_surfaces(p.robot).list;
     const strategy::PushRanking r = strategy::push_ranking(ps, push_ranking_params(p, *s.field));
     // Once shot, a defender moving into a path (the thesis aborts, §3.3.1.2: "crossing ... not
     // implemented") is a reason to stop only if the handler could take the ball instead: a ball
@@ -201,14 +200,14 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   // push angle (the thesis' Alg. 3.1 replaced by the exact search).
   const strategy::PushSolution st = strategy::solve_static_push(v1, v2_dir, coeffs);
   double phi = st.feasible ? st.phi_s : 0.0;
-  if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, r_ball).surface;
-  SurfacePose sp = surface_pose(task.surface, poi, phi, r_ball);
+  if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, p.robot).surface;
+  SurfacePose sp = surface_pose(task.surface, poi, phi, p.robot);
 
   if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0) {
     const strategy::PushSolution dyn = strategy::solve_dynamic_push(
         v1, v2_dir.normalized() * p.push.dynamic_push_speed, impact_model(p), coeffs);
     if (dyn.feasible) {
-      sp = best_surface(poi, dyn.phi_s, s.self.theta, r_ball);
+      sp = best_surface(poi, dyn.phi_s, s.self.theta, p.robot);
       strategy::TrajectoryRequest req;
       req.from.pos = s.self.pos;
       req.from.vel = s.self.vel;
@@ -254,7 +253,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
     const strategy::PushSolution pa = strategy::solve_push_angle(req);
     if (pa.feasible) {
       phi = pa.phi_s;
-      sp = surface_pose(task.surface, poi, phi, r_ball);
+      sp = surface_pose(task.surface, poi, phi, p.robot);
       vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
     }
   }
@@ -270,7 +269,6 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
 
 PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   const AgentParams& p = *s.params;
-  const double r_ball = p.robot.ball_radius;
   const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
   PushStep step;
   step.goal.handler_on = false;  // a push, not a capture
@@ -314,7 +312,7 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   if (!task.shot || !task.moving_seen) {
     // §3.2 pre-orienting: the static-push orientation for the planned pass, in the pose (3.28)
     // whose surface meets the planned POI, so that a pass on its plan is pushed standing still.
-    const SurfacePose sp = preorient_pose(task, s.self.theta, coeffs, r_ball);
+    const SurfacePose sp = preorient_pose(task, s.self.theta, coeffs, p.robot);
     step.action = ActionKind::PreOrient;
     step.goal.target = sp.pose.pos;
     step.goal.heading = sp.pose.heading;

@@ -53,24 +53,24 @@ struct PushStep {
 // One tick of the pusher. `intercepted` is the worldmodel's flag (condition 1).
 PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted);
 
-// The surface (index) and pose that give the surface rotation phi_s with the least rotation
+// Of `robot`'s housing (agents/housing.h), with its ball radius: the surface (index) and pose that give the surface rotation phi_s with the least rotation
 // from the robot's current heading.
 struct SurfacePose {
   int surface = 0;
   strategy::RobotPose pose;
 };
-SurfacePose best_surface(const V2& poi, double phi_s, double heading, double ball_radius);
-SurfacePose surface_pose(int surface, const V2& poi, double phi_s, double ball_radius);
+SurfacePose best_surface(const V2& poi, double phi_s, double heading, const RobotBelief& robot);
+SurfacePose surface_pose(int surface, const V2& poi, double phi_s, const RobotBelief& robot);
 
 // The surface with the most room for a POI error (the widest face; of equally wide ones the
 // least rotation from `heading`), for a push prepared in advance.
-SurfacePose widest_surface(const V2& poi, double phi_s, double heading, double ball_radius);
+SurfacePose widest_surface(const V2& poi, double phi_s, double heading, const RobotBelief& robot);
 
 // §3.2 pre-orienting: the static push for the planned pass (shooter -> planned POI -> target)
 // and the pose (3.28) that meets the planned POI with the task's surface (chosen now, the
 // widest, if none is yet: there is time to turn before the pass).
 SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
-                           double ball_radius);
+                           const RobotBelief& robot);
 
 // The receiver of a flat pass (ball handling): face the ball, then move onto its path with
 // the mouth towards it (§1.2: little speed across the ball's path).

@@ -24,17 +24,17 @@ int choose_taker(const V2& ball, const std::array<Scene, kRobotsPerTeam>& scenes
 }
 
 RestartKickChoice restart_push_or_pass(const TakerRankings& r, std::optional<CornerStrategy> corner,
-                                       const SkillSelector& selector) {
+                                       const SkillSelector& selector, const SetPlayParams& p) {
   if (corner == CornerStrategy::Push) return {true, false, std::nullopt};
   if (corner == CornerStrategy::Handle) return {false, false, std::nullopt};
   SkillValues v{};
   v[static_cast<int>(Skill::Push)] = r.push.found ? r.push.ranking.value : 0.0;
   v[static_cast<int>(Skill::Pass)] = r.pass;
   if (v[static_cast<int>(Skill::Push)] <= 0.0 && v[static_cast<int>(Skill::Pass)] <= 0.0) {
-    v[static_cast<int>(Skill::Push)] = kFallbackScale * r.push_soft;
-    v[static_cast<int>(Skill::Pass)] = kFallbackScale * r.pass_soft;
+    v[static_cast<int>(Skill::Push)] = p.fallback_scale * r.push_soft;
+    v[static_cast<int>(Skill::Pass)] = p.fallback_scale * r.pass_soft;
   }
-  v[static_cast<int>(Skill::Pass)] = std::max(v[static_cast<int>(Skill::Pass)], kRestartPassFloor);
+  v[static_cast<int>(Skill::Pass)] = std::max(v[static_cast<int>(Skill::Pass)], p.pass_floor);
   const std::optional<SkillChoice> c = selector.choose(v);
   return {c && c->skill == Skill::Push, true, c};
 }
@@ -135,7 +135,7 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
   }
   const PushPlan& push = r.push;
   const RestartKickChoice decision =
-      restart_push_or_pass(r, corner ? std::optional(in.corner_strategy) : std::nullopt, in.selector);
+      restart_push_or_pass(r, corner ? std::optional(in.corner_strategy) : std::nullopt, in.selector, p.set_play);
   out.decision = decision;
   out.corner = corner;
   out.intent.selected = decision.selected;

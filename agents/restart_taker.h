@@ -43,8 +43,6 @@ struct RestartTakerState {
 
 // What the restart is played as: a push pass (to the team-mate's push) or a pass, and the
 // skill selector's decision behind it when it made one.
-inline constexpr double kFallbackScale = 1e-3;
-inline constexpr double kRestartPassFloor = kFallbackScale * 1e-3;
 struct RestartKickChoice {
   bool push = false;
   bool selected = false;
@@ -54,11 +52,11 @@ struct RestartKickChoice {
 // forced strategy pins it (push, handle); auto, and every other restart, leaves it to the
 // skill selector (its weights and hysteresis) over the two rankings. A restart must be taken:
 // when neither ranks (a hard condition of the push fails, the pass lane is blocked), their soft
-// values decide, scaled far below any real ranking (kFallbackScale), so that the weights still
-// steer the choice; and a pass, the restart that is always possible, never ranks below
-// kRestartPassFloor.
+// values decide, scaled by agents.set_play.fallback_scale far below any real ranking, so that the
+// weights still steer the choice; and a pass, the restart that is always possible, never ranks
+// below agents.set_play.pass_floor.
 RestartKickChoice restart_push_or_pass(const TakerRankings& r, std::optional<CornerStrategy> corner,
-                                       const SkillSelector& selector);
+                                       const SkillSelector& selector, const SetPlayParams& p);
 
 // ---- the taker's step --------------------------------------------------------------------------
 

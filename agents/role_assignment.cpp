@@ -118,10 +118,9 @@ RoleAssignment::Prelude RoleAssignment::prelude(const RoleInputs& in) const {
   for (int id = 1; id <= kRobotsPerTeam; ++id) n_active += active(id) ? 1 : 0;
   // A stand-in keeper only when enough robots remain for an attacker main and one more field
   // role: two robots left (an experiment's shooter and pusher) both stay field players.
-  constexpr int kMinForStandInKeeper = 3;
   if (active(params_.goalkeeper_id)) {
     keeper = params_.goalkeeper_id;
-  } else if (n_active >= kMinForStandInKeeper) {
+  } else if (n_active >= params_.stand_in_keeper_min) {
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (active(id) && had(id, Role::Goalkeeper)) keeper = id;
     if (keeper == 0) {

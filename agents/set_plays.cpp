@@ -41,8 +41,8 @@ class PlacedBall {
 }  // namespace
 
 double keep_distance(const SetPiece& sp, const SetPlayParams& p) {
-  if (sp.kind == RefboxCommandKind::DropBall) return kDroppedBallDistance + p.distance_margin;
-  return (sp.ours ? kTeammateDistance : kOpponentDistance) + p.distance_margin;
+  if (sp.kind == RefboxCommandKind::DropBall) return p.dropped_ball_distance + p.distance_margin;
+  return (sp.ours ? p.teammate_distance : p.opponent_distance) + p.distance_margin;
 }
 
 V2 keep_clear(const V2& target, const V2& ball, double dist) {
@@ -142,7 +142,7 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, Scene& s, const
       break;
     case Role::AttackerAssist:
       if (sp.ours && sp.kind == RefboxCommandKind::Corner) target = corner_spot(sp, p.set_play, f);
-      else if (kickoff) target = V2(sp.ball.x() + p.set_play.distance_margin + kTeammateDistance,
+      else if (kickoff) target = V2(sp.ball.x() + p.set_play.distance_margin + p.set_play.teammate_distance,
                                     -p.robot.radius - p.set_play.distance_margin);
       else target = assist;
       break;

@@ -16,24 +16,14 @@
 
 namespace mslsim::agents {
 
-// Rulebook distances (MSL Rules & Regulations, DESIGN §3b), m.
-inline constexpr double kOpponentDistance = 3.0;
-inline constexpr double kTeammateDistance = 2.0;
-inline constexpr double kDroppedBallDistance = 1.0;
-// The ball is in play once it moved this far after START (DESIGN §3b), m ...
-inline constexpr double kInPlayDistance = 0.5;
-// ... which a robot believes only when its estimate moved that far plus this many sigmas.
-inline constexpr double kInPlaySigmas = 2.0;
-// ... or this long after START the defenders may approach anyway (DESIGN §3b), s.
-inline constexpr double kRestartTimeout = 7.0;
-
 struct SetPiece {
   RefboxCommandKind kind = RefboxCommandKind::Freekick;
   bool ours = false;
   V2 ball = V2::Zero();  // team frame
 };
 
-// The distance a non-taking robot keeps from the ball (margin included).
+// The distance a non-taking robot keeps from the ball: the rule's (agents.set_play.opponent_distance,
+// teammate_distance, dropped_ball_distance: the referee's by default), margin included.
 double keep_distance(const SetPiece& sp, const SetPlayParams& p);
 // `target` moved radially out of the circle of radius `dist` around `ball` (towards the own goal
 // when it is at the centre), and into the own half at a kick-off.

@@ -225,7 +225,7 @@ PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const Robo
   const strategy::PushRankingParams rp = push_ranking_params(p, *s.field);
   strategy::PushSituation ps = push_situation(s, shooter, shooter_id, {pusher.pos, pusher.theta},
                                               pusher.vel, pusher.id, plan.target, ball_shot);
-  ps.surfaces = push_surfaces_vector();
+  ps.surfaces = push_surfaces(s.params->robot).list;
   const double d_max = std::min(p.push.poi_max_dist, len - p.robot.radius);
   const int n = std::max(2, p.push.poi_count);
   double best = 0.0;

@@ -20,6 +20,7 @@
 #include "agents/team_plan.h"
 #include "agents/team_roles.h"
 #include "agents/team_view.h"
+#include "engine/seed_mix.h"
 
 namespace mslsim::agents {
 
@@ -64,7 +65,7 @@ struct TeamAgent::Impl {
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t), p(params), field(f), frame(t), rng(seed ^ (t == Team::Home ? 0x9E3779B97F4A7C15ULL : 0xC2B2AE3D27D4EB4FULL)),
+      : team(t), p(params), field(f), frame(t), rng(seed ^ team_key(t)),
         roles(params.roles) {
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       wm[i] = WorldModel(t, i + 1, params.worldmodel, params.model, params.robot);
@@ -185,7 +186,7 @@ struct TeamAgent::Impl {
     if (game.phase == Phase::Positioning && taker.id == 0 && sp.ours)
       taker.id = choose_taker(sp.ball, scene, active, p.roles.goalkeeper_id);
     if (game.phase == Phase::Restart) {
-      const RestartWatch w = watch_restart(game, most_certain_own_ball(scene, active), t);
+      const RestartWatch w = watch_restart(game, most_certain_own_ball(scene, active), t, p.set_play);
       game.live_ball = w.live_ball;
       if (w.in_play) {
         game.phase = Phase::Play;

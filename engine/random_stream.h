@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "engine/seed_mix.h"
+
 namespace mslsim::engine {
 
 // Stream ids: one per robot's sensors (robot index 0..9), one for impacts, one for captures,
@@ -16,13 +18,8 @@ inline constexpr std::uint64_t kStreamImpacts = 0x200;
 inline constexpr std::uint64_t kStreamCaptures = 0x201;
 inline constexpr std::uint64_t kStreamKicks = 0x202;
 
-// splitmix64 finaliser (Steele, Lea, Flood 2014).
-constexpr std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+// One splitmix64 step from x (engine/seed_mix.h).
+constexpr std::uint64_t splitmix64(std::uint64_t x) { return mix64(x + kGoldenGamma); }
 
 constexpr std::uint64_t derive_stream_seed(std::uint64_t seed, std::uint64_t episode,
                                            std::uint64_t stream) {
@@ -33,13 +30,7 @@ class RandomStream {
  public:
   explicit RandomStream(std::uint64_t state = 0) : state_(state) {}
 
-  std::uint64_t next_u64() {
-    state_ += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next_u64() { return mix64(state_ += kGoldenGamma); }
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
   // Standard normal by Marsaglia's polar method (portable, no trigonometry): a point drawn

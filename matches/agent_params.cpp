@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "engine/engine.h"
+
 namespace mslsim {
 
 namespace {
@@ -83,6 +85,7 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       number("agents.roles.keep_bonus", [](P& p) -> double& { return p.roles.keep_bonus; }),
       number("agents.roles.min_dwell", [](P& p) -> double& { return p.roles.min_dwell; }),
       number("agents.roles.action_hold", [](P& p) -> double& { return p.roles.action_hold; }),
+      integer("agents.roles.stand_in_keeper_min", [](P& p) -> int& { return p.roles.stand_in_keeper_min; }),
       number("agents.push.ranking.dist.lambda_max", [](P& p) -> double& { return p.push.dist.lambda_max; }),
       number("agents.push.ranking.dist.zero_at", [](P& p) -> double& { return p.push.dist.zero_at; }),
       number("agents.push.ranking.push_angle.lambda_max",
@@ -192,6 +195,9 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       number("agents.motion.field_margin", [](P& p) -> double& { return p.motion.field_margin; }),
       number("agents.motion.contact_gap", [](P& p) -> double& { return p.motion.contact_gap; }),
       number("agents.motion.goal_area_margin", [](P& p) -> double& { return p.motion.goal_area_margin; }),
+      number("agents.motion.detour_widen", [](P& p) -> double& { return p.motion.detour_widen; }),
+      number("agents.motion.zone_edge", [](P& p) -> double& { return p.motion.zone_edge; }),
+      number("agents.motion.escape_step", [](P& p) -> double& { return p.motion.escape_step; }),
       number("agents.goalkeeper.line_depth", [](P& p) -> double& { return p.goalkeeper.line_depth; }),
       number("agents.goalkeeper.cover_fraction", [](P& p) -> double& { return p.goalkeeper.cover_fraction; }),
       number("agents.goalkeeper.shot_min_speed", [](P& p) -> double& { return p.goalkeeper.shot_min_speed; }),
@@ -204,12 +210,21 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       number("agents.defence.area_margin", [](P& p) -> double& { return p.defence.area_margin; }),
       number("agents.defence.area_settle", [](P& p) -> double& { return p.defence.area_settle; }),
       number("agents.set_play.distance_margin", [](P& p) -> double& { return p.set_play.distance_margin; }),
+      number("agents.set_play.opponent_distance", [](P& p) -> double& { return p.set_play.opponent_distance; }),
+      number("agents.set_play.teammate_distance", [](P& p) -> double& { return p.set_play.teammate_distance; }),
+      number("agents.set_play.dropped_ball_distance",
+             [](P& p) -> double& { return p.set_play.dropped_ball_distance; }),
+      number("agents.set_play.in_play_distance", [](P& p) -> double& { return p.set_play.in_play_distance; }),
+      number("agents.set_play.in_play_sigmas", [](P& p) -> double& { return p.set_play.in_play_sigmas; }),
+      number("agents.set_play.kick_limit", [](P& p) -> double& { return p.set_play.kick_limit; }),
       number("agents.set_play.taker_wait", [](P& p) -> double& { return p.set_play.taker_wait; }),
       number("agents.set_play.corner_receiver_dist", [](P& p) -> double& { return p.set_play.corner_receiver_dist; }),
       number("agents.set_play.corner_receiver_x", [](P& p) -> double& { return p.set_play.corner_receiver_x; }),
       number("agents.set_play.corner_spot_search", [](P& p) -> double& { return p.set_play.corner_spot_search; }),
       number("agents.set_play.corner_lane_clearance",
              [](P& p) -> double& { return p.set_play.corner_lane_clearance; }),
+      number("agents.set_play.corner_lane_closed_fraction",
+             [](P& p) -> double& { return p.set_play.corner_lane_closed_fraction; }),
       number("agents.set_play.corner_spot_grid", [](P& p) -> double& { return p.set_play.corner_spot_grid; }),
       number("agents.set_play.corner_spot_drift_cost",
              [](P& p) -> double& { return p.set_play.corner_spot_drift_cost; }),
@@ -220,6 +235,8 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       flag("agents.set_play.corner_push_forecast", [](P& p) -> bool& { return p.set_play.corner_push_forecast; }),
       number("agents.set_play.defender_reaction", [](P& p) -> double& { return p.set_play.defender_reaction; }),
       number("agents.set_play.retouch_lock", [](P& p) -> double& { return p.set_play.retouch_lock; }),
+      number("agents.set_play.fallback_scale", [](P& p) -> double& { return p.set_play.fallback_scale; }),
+      number("agents.set_play.pass_floor", [](P& p) -> double& { return p.set_play.pass_floor; }),
       number("agents.mufield.goal_weight", [](P& p) -> double& { return p.mufield.goal_weight; }),
       number("agents.mufield.goal_zero_at", [](P& p) -> double& { return p.mufield.goal_zero_at; }),
       number("agents.mufield.opponent_weight", [](P& p) -> double& { return p.mufield.opponent_weight; }),
@@ -244,6 +261,11 @@ agents::AgentParams agent_params(const Config& c) {
     else if (b.flag) b.flag(p) = c.flag(b.key);
     else b.set_text(p, c.text(b.key));
   }
+  // The housing the agents believe in is the engine's robot housing (it has no configuration
+  // key of its own: the engine builds its bodies from engine::kHousingOutline).
+  static_assert(engine::kHousingFaces == agents::kHousingVertices);
+  for (int i = 0; i < agents::kHousingVertices; ++i)
+    p.robot.housing[i] = {engine::kHousingOutline[i].x, engine::kHousingOutline[i].y};
   // (3.3): the push ranking's maxima sum to at most 1.
   const double push_sum = p.push.dist.lambda_max + p.push.push_angle.lambda_max + p.push.orientation.lambda_max;
   if (push_sum > 1.0 + 1e-9)

@@ -36,7 +36,7 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   if (!spec.is_object()) fail("description must be an object");
   static const std::vector<std::string> allowed = {"default", "type", "unit", "min", "max",
                                                    "min_exclusive", "max_exclusive", "choices",
-                                                   "source", "doc"};
+                                                   "source", "doc", "default_from"};
   for (const auto& [field, _] : spec.items())
     if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
       fail("unknown field '" + field + "'");
@@ -64,6 +64,7 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   k.min_exclusive = spec.value("min_exclusive", false);
   k.max_exclusive = spec.value("max_exclusive", false);
   if (spec.contains("choices")) k.choices = spec.at("choices").get<std::vector<std::string>>();
+  if (spec.contains("default_from")) k.default_from = spec.at("default_from").get<std::string>();
   return k;
 }
 
@@ -131,6 +132,18 @@ std::vector<ConfigKey> load_schema() {
     // A key may not also be a prefix of another ("a.b" and "a.b.c").
     if (keys[i].key.starts_with(keys[i - 1].key + "."))
       throw std::logic_error("config schema: key '" + keys[i - 1].key + "' is also a section");
+  }
+  // A key that follows another: the other exists, is of its type, follows nobody itself, and has
+  // the same default (so that the defaults are the same whichever is read).
+  for (const ConfigKey& k : keys) {
+    if (k.default_from.empty()) continue;
+    const auto from = std::lower_bound(keys.begin(), keys.end(), k.default_from,
+                                       [](const ConfigKey& a, const std::string& s) { return a.key < s; });
+    if (from == keys.end() || from->key != k.default_from)
+      throw std::logic_error("config schema: key '" + k.key + "' follows the unknown key '" + k.default_from + "'");
+    if (from->type != k.type || !from->default_from.empty() || from->default_value != k.default_value)
+      throw std::logic_error("config schema: key '" + k.key + "' must have the type and default of '" +
+                             k.default_from + "', which follows no other key");
   }
   return keys;
 }
@@ -254,8 +267,15 @@ std::pair<const ConfigKey*, json> checked(std::string_view key, const json& valu
 
 void Config::set_value(std::string_view key, const json& value, std::string_view origin) {
   auto [k, v] = checked(key, value, origin);
+  // The keys that follow this one and were not set themselves take its value (checked against
+  // their own range first, so that a bad value changes nothing).
+  std::vector<std::pair<const ConfigKey*, json>> followers;
+  for (const ConfigKey& f : schema())
+    if (f.default_from == k->key && !explicit_.contains(f.key))
+      followers.push_back(checked(f.key, v, std::string(origin) + ", followed from '" + k->key + "'"));
   values_.insert_or_assign(k->key, std::move(v));
   explicit_.insert(k->key);
+  for (auto& [f, fv] : followers) values_.insert_or_assign(f->key, std::move(fv));
 }
 
 void Config::validate(std::string_view key, const json& value, std::string_view origin) {

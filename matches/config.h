@@ -8,7 +8,9 @@
 //   "ball.bdf": {"default": -0.6, "unit": "m/s^2", "max": 0, "max_exclusive": true,
 //                "source": "turf roll tests", "doc": "rolling deceleration of the truth"}
 // Types come from the default (number, bool, string) or "type": "integer"; strings may list
-// "choices". The resolved configuration is nested JSON: {"ball": {"bdf": -0.6}, ...}.
+// "choices". "default_from": "other.key" makes a key follow another one's value unless it is set
+// itself (an agents' rule distance reads the referee's by default); its "default" must equal the
+// other key's. The resolved configuration is nested JSON: {"ball": {"bdf": -0.6}, ...}.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +44,7 @@ struct ConfigKey {
   std::vector<std::string> choices;  // allowed strings (String only); empty = any
   std::string unit, source, doc;
   std::string fragment;  // which schema fragment declares it
+  std::string default_from;  // a key whose value this one follows unless set itself ("" = none)
 };
 
 class Config {
@@ -77,7 +80,8 @@ class Config {
   std::string hash() const;
 
   // Keys given a value since defaults() (by a file, --set or set_value), in order of key. Team
-  // files apply below them: what a user sets explicitly wins over a team preset.
+  // files apply below them: what a user sets explicitly wins over a team preset. A key that
+  // follows another (default_from) and was not set itself is not explicit.
   const std::set<std::string, std::less<>>& explicit_keys() const { return explicit_; }
 
   // Two configurations are equal when every value is; how a value got there does not matter.

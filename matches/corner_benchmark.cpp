@@ -16,6 +16,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "engine/seed_mix.h"
 #include "matches/match_loop.h"
 #include "matches/statistics.h"
 #include "matches/team_file.h"
@@ -44,12 +45,7 @@ namespace {
 // splitmix64: the situation stream of episode k, independent of the strategy.
 struct SituationRandom {
   std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return mix64(state += kGoldenGamma); }  // engine/seed_mix.h
   double uniform(double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
   }

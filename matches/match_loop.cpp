@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/seed_mix.h"
 #include "matches/agent_params.h"
 #include "matches/engine_params.h"
 #include "matches/referee_params.h"
@@ -21,13 +22,11 @@ json robot_ref_json(const std::optional<referee::RobotRef>& r) {
   return {{"team", std::string(to_string(r->team))}, {"id", r->id}};
 }
 
-// Different streams for the two teams' agents and the engine, from the one master seed.
+// Different streams for the two teams' agents and the engine, from the one master seed
+// (engine/seed_mix.h).
 std::uint64_t mix(std::uint64_t seed, std::uint64_t episode, std::uint64_t stream) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull ^ (episode + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
-                    (stream + 1) * 0x94D049BB133111EBull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return mix64(seed * kGoldenGamma ^ (episode + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
+               (stream + 1) * 0x94D049BB133111EBull);
 }
 
 constexpr std::uint64_t kHomeAgentStream = 101;

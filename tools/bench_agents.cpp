@@ -14,6 +14,7 @@
 
 #include "agents/agents.h"
 #include "engine/engine.h"
+#include "engine/seed_mix.h"
 #include "matches/agent_params.h"
 #include "matches/corner_benchmark.h"
 #include "matches/engine_params.h"
@@ -34,11 +35,8 @@ using Clock = std::chrono::steady_clock;
 // The agents' seeds as MatchLoop derives them (matches/match_loop.cpp); the replica check
 // below fails loudly if the two drift apart.
 std::uint64_t agent_seed(std::uint64_t seed, std::uint64_t episode, std::uint64_t stream) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull ^ (episode + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
-                    (stream + 1) * 0x94D049BB133111EBull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return mix64(seed * kGoldenGamma ^ (episode + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^
+               (stream + 1) * 0x94D049BB133111EBull);
 }
 
 enum Phase { kObservation, kAgentsHome, kAgentsAway, kEngineStep, kReferee, kLogging, kPhases };

@@ -66,7 +66,7 @@ struct SpotBounds {
 };
 inline SpotBounds spot_bounds(const World& w) {
   return {w.f.half_length() - w.f.goal_area_depth - w.p.robot.radius, w.f.half_width() - w.p.robot.radius,
-          kTeammateDistance + w.p.set_play.distance_margin};
+          2.0 + w.p.set_play.distance_margin};  // the rulebook's 2 m
 }
 
 }  // namespace mslsim::agents::test

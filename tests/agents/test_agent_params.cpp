@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "engine/engine.h"
 #include "matches/agent_params.h"
 
 using namespace mslsim;
@@ -177,4 +178,18 @@ TEST(AgentParams, EachKeyReachesItsOwnField) {
       EXPECT_EQ(field_value(other, *p), field_value(other, base)) << b.key << " moved " << other.key;
     }
   }
+}
+
+// The housing the agents believe in is the engine's (DESIGN §3 outline), in the parameters'
+// defaults and through the configuration layer alike.
+TEST(AgentParams, TheHousingIsTheEnginesOutline) {
+  const agents::AgentParams d;
+  const agents::AgentParams c = agent_params(Config::defaults());
+  for (int i = 0; i < agents::kHousingVertices; ++i) {
+    EXPECT_EQ(d.robot.housing[i][0], engine::kHousingOutline[i].x) << i;
+    EXPECT_EQ(d.robot.housing[i][1], engine::kHousingOutline[i].y) << i;
+    EXPECT_EQ(c.robot.housing[i], d.robot.housing[i]) << i;
+  }
+  // DESIGN §3: the front face at x = +0.258 is agents.robot.front_offset.
+  EXPECT_EQ(d.robot.housing[0][0], d.robot.front_offset);
 }

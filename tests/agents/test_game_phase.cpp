@@ -88,9 +88,9 @@ TEST(GamePhase, InPlayOnceTheBallMovedHalfAMetreBeyondItsNoise) {
     b.pos = g.set_piece.ball + d * V2(std::cos(a), std::sin(a));
     const double edge = 0.5 + 2.0 * b.sigma;
     if (std::abs(d - edge) < 1e-9) continue;  // rounding decides on the edge
-    EXPECT_EQ(watch_restart(g, &b, 1.0).in_play, d > edge) << d << " sigma " << b.sigma;
+    EXPECT_EQ(watch_restart(g, &b, 1.0, SetPlayParams{}).in_play, d > edge) << d << " sigma " << b.sigma;
   }
-  EXPECT_FALSE(watch_restart(g, nullptr, 1.0).in_play);  // nobody sees the ball
+  EXPECT_FALSE(watch_restart(g, nullptr, 1.0, SetPlayParams{}).in_play);  // nobody sees the ball
 }
 
 // Not kicked within 7 s of START, the defenders may approach (DESIGN §3b): the ball is in play
@@ -105,12 +105,12 @@ TEST(GamePhase, TheKickLimitAndTheNudgedBall) {
   b.valid = b.own = true;
   b.pos = g.set_piece.ball + V2(-0.3, 0.0);
   g.set_piece.ours = false;
-  EXPECT_FALSE(watch_restart(g, &b, 16.9).in_play);
-  EXPECT_TRUE(watch_restart(g, &b, 17.0).in_play);
-  EXPECT_EQ(watch_restart(g, &b, 12.0).live_ball, b.pos);
+  EXPECT_FALSE(watch_restart(g, &b, 16.9, SetPlayParams{}).in_play);
+  EXPECT_TRUE(watch_restart(g, &b, 17.0, SetPlayParams{}).in_play);
+  EXPECT_EQ(watch_restart(g, &b, 12.0, SetPlayParams{}).live_ball, b.pos);
   g.set_piece.ours = true;
-  EXPECT_FALSE(watch_restart(g, &b, 30.0).in_play);
-  EXPECT_EQ(watch_restart(g, &b, 12.0).live_ball, g.set_piece.ball);
+  EXPECT_FALSE(watch_restart(g, &b, 30.0, SetPlayParams{}).in_play);
+  EXPECT_EQ(watch_restart(g, &b, 12.0, SetPlayParams{}).live_ball, g.set_piece.ball);
 }
 
 // The team's most certain own view: the smallest sigma among its robots in play that see the

@@ -33,10 +33,10 @@ TEST(Motion, ApproachSpeedIsTheTrapezoidalProfile) {
 
 TEST(Motion, SubTargetGoesAroundTheObstacleAndIgnoresFreePaths) {
   const std::vector<strategy::Circle> none;
-  EXPECT_EQ(sub_target(V2(0, 0), V2(0, 5), none, 0.45), V2(0, 5));
+  EXPECT_EQ(sub_target(V2(0, 0), V2(0, 5), none, 0.45, MotionParams{}), V2(0, 5));
   // An obstacle on the straight line, slightly to the right: pass it on the left.
   const std::vector<strategy::Circle> one{{V2(0.1, 2.5), 0.3}};
-  const V2 via = sub_target(V2(0, 0), V2(0, 5), one, 0.45);
+  const V2 via = sub_target(V2(0, 0), V2(0, 5), one, 0.45, MotionParams{});
   EXPECT_LT(via.x(), 0.0);
   EXPECT_GT((via - one[0].centre).norm(), 0.75);  // outside the inflated zone
   // The straight segments start -> via and via -> target clear the zone... at least to via.
@@ -45,7 +45,7 @@ TEST(Motion, SubTargetGoesAroundTheObstacleAndIgnoresFreePaths) {
   EXPECT_GT(across, 0.3);
   // An obstacle beside the path is ignored.
   const std::vector<strategy::Circle> aside{{V2(2.0, 2.5), 0.3}};
-  EXPECT_EQ(sub_target(V2(0, 0), V2(0, 5), aside, 0.45), V2(0, 5));
+  EXPECT_EQ(sub_target(V2(0, 0), V2(0, 5), aside, 0.45, MotionParams{}), V2(0, 5));
 }
 
 TEST(Motion, DriveCommandsStayWithinTheLimits) {
@@ -343,14 +343,14 @@ TEST(Motion, SubTargetNearAZoneEdgeNeedsNoDetour) {
   const std::vector<strategy::Circle> o{{V2(4, 0), 0.3}};
   const double inflate = 0.45, r = 0.75;
   // A target 5 cm beyond the zone's far edge: on the edge, no detour.
-  EXPECT_EQ(sub_target(V2(0, 0), V2(4 + r + 0.05, 0), o, inflate), V2(4 + r + 0.05, 0));
+  EXPECT_EQ(sub_target(V2(0, 0), V2(4 + r + 0.05, 0), o, inflate, MotionParams{}), V2(4 + r + 0.05, 0));
   // 0.5 m beyond it: a detour beside the obstacle, just outside its zone.
-  const V2 via = sub_target(V2(0, 0), V2(4 + r + 0.5, 0), o, inflate);
+  const V2 via = sub_target(V2(0, 0), V2(4 + r + 0.5, 0), o, inflate, MotionParams{});
   EXPECT_NE(via, V2(4 + r + 0.5, 0));
   EXPECT_GT((via - o[0].centre).norm(), r);
   EXPECT_NEAR(via.x(), 4.0, 1e-12);  // beside the centre, across the path
   // From inside the zone towards a target on its edge: no escape manoeuvre either.
-  EXPECT_EQ(sub_target(V2(4.5, 0.1), V2(4, r + 0.05), o, inflate), V2(4, r + 0.05));
+  EXPECT_EQ(sub_target(V2(4.5, 0.1), V2(4, r + 0.05), o, inflate, MotionParams{}), V2(4, r + 0.05));
 }
 
 TEST(Motion, SubTargetNearAZoneEdgeRandom) {
@@ -365,12 +365,12 @@ TEST(Motion, SubTargetNearAZoneEdgeRandom) {
     // From anywhere (outside or inside the zone).
     const double b = n.uniform(-std::numbers::pi, std::numbers::pi);
     const V2 from = c + n.uniform(0.05, 6.0) * V2(std::cos(b), std::sin(b));
-    EXPECT_EQ(sub_target(from, to, o, inflate), to) << k;
+    EXPECT_EQ(sub_target(from, to, o, inflate, MotionParams{}), to) << k;
     // Control: the target well beyond the edge behind the obstacle, the robot outside in front
     // of it on the same line: a detour.
     const V2 far_to = c + (r + n.uniform(0.2, 2.0)) * V2(std::cos(a), std::sin(a));
     const V2 far_from = c - (r + n.uniform(0.2, 4.0)) * V2(std::cos(a), std::sin(a));
-    const V2 via = sub_target(far_from, far_to, o, inflate);
+    const V2 via = sub_target(far_from, far_to, o, inflate, MotionParams{});
     EXPECT_NE(via, far_to) << k;
     EXPECT_GT((via - c).norm(), r) << k;
   }

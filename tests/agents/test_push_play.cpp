@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "agents/housing.h"
@@ -55,7 +56,7 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   EXPECT_FALSE(st.goal.handler_on);
   // §3.2 / (3.28): the robot waits where the chosen surface meets the planned POI: the surface
   // centre (robot frame, turned by the heading) plus a ball radius along its outward normal.
-  const strategy::PushSurface surf = push_surfaces()[fx.task.surface];
+  const strategy::PushSurface surf = push_surfaces(fx.p.robot).faces[fx.task.surface];
   const double c = std::cos(st.goal.heading), sn = std::sin(st.goal.heading);
   const V2 centre = st.goal.target + V2(c * surf.centre.x() - sn * surf.centre.y(), sn * surf.centre.x() + c * surf.centre.y());
   const double na = st.goal.heading + surf.normal_angle;
@@ -67,7 +68,7 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   EXPECT_NEAR(surf.centre.y(), 0.0, 1e-12);
   // Independent check through the forward model: a static robot with this heading bounces the
   // planned pass towards the target.
-  const double n = st.goal.heading + push_surfaces()[fx.task.surface].normal_angle;
+  const double n = st.goal.heading + push_surfaces(fx.p.robot).faces[fx.task.surface].normal_angle;
   const double phi = std::atan2(std::cos(n), std::sin(n));  // normal (cos n, sin n) = (sin phi, cos phi)
   const V2 v1 = (fx.task.planned_poi - fx.task.shooter).normalized() * 3.0;
   const V2 v2 = strategy::forward_impact(v1, V2::Zero(), phi, strategy::ImpactModel::Thesis,
@@ -165,11 +166,12 @@ TEST(PushPlay, FinishedCondition4TheBallCameAndWent) {
 TEST(PushPlay, SurfacePoseTouchesTheBallAtThePoi) {
   // (3.28): with the pose, the ball centre at the POI is one ball radius off the surface centre
   // along the surface normal (an independent reconstruction of the geometry).
-  const auto surfaces = push_surfaces();
+  const RobotBelief robot;  // ball radius 0.11 m
+  const auto& surfaces = push_surfaces(robot).faces;
   for (int i = 0; i < kPushSurfaceCount; ++i) {
     const V2 poi(1.0, 2.0);
     const double phi = 0.3 + 0.5 * i;
-    const SurfacePose sp = surface_pose(i, poi, phi, 0.11);
+    const SurfacePose sp = surface_pose(i, poi, phi, robot);
     const double c = std::cos(sp.pose.heading), s = std::sin(sp.pose.heading);
     const V2 centre = sp.pose.pos + V2(c * surfaces[i].centre.x() - s * surfaces[i].centre.y(),
                                        s * surfaces[i].centre.x() + c * surfaces[i].centre.y());
@@ -253,13 +255,13 @@ namespace {
 
 // The surface choices by their plain definition: every surface's whole pose, then the least
 // turn (best) or the widest face with the least turn among equally wide ones (widest).
-SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, double r, bool widest_first) {
+SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, const RobotBelief& r, bool widest_first) {
   SurfacePose best;
   double widest = -1.0, least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
     const SurfacePose sp = surface_pose(i, poi, phi_s, r);
     const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
-    const double half = push_surface_half_length(i);
+    const double half = push_surfaces(r).half_length[i];
     const bool take = widest_first ? (half > widest + 1e-3 || (half > widest - 1e-3 && turn < least)) : turn < least;
     if (take) {
       widest = std::max(widest, half);
@@ -275,7 +277,8 @@ TEST(PushPlay, SurfaceChoicesNeedOnlyTheChosenPose) {
   const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   for (int k = 0; k < 2000; ++k) {
     const V2 poi(u(-6, 6), u(-9, 9));
-    const double phi = u(-3.2, 3.2), heading = u(-3.2, 3.2), r = 0.11;
+    const double phi = u(-3.2, 3.2), heading = u(-3.2, 3.2);
+    const RobotBelief r;
     for (bool widest_first : {false, true}) {
       const SurfacePose a = widest_first ? widest_surface(poi, phi, heading, r) : best_surface(poi, phi, heading, r);
       const SurfacePose b = best_of_all_poses(poi, phi, heading, r, widest_first);
@@ -288,3 +291,25 @@ TEST(PushPlay, SurfaceChoicesNeedOnlyTheChosenPose) {
 }
 
 }  // namespace
+
+// The push surfaces of any housing: on a regular decagon of circumradius R (vertex i at angle
+// (i - 0.5) 2 pi / 10) every face's centre is at the apothem R cos(pi / 10) along its outward
+// normal, and half of it is R sin(pi / 10) long; the push surfaces are faces 2 to 8.
+TEST(PushPlay, PushSurfacesOfARegularHousing) {
+  const double R = 0.3, step = 2.0 * std::numbers::pi / 10.0;
+  HousingOutline decagon{};
+  for (int i = 0; i < kHousingVertices; ++i) decagon[i] = {R * std::cos((i - 0.5) * step), R * std::sin((i - 0.5) * step)};
+  const PushSurfaces ps = push_surfaces(decagon);
+  ASSERT_EQ(ps.list.size(), static_cast<std::size_t>(kPushSurfaceCount));
+  for (int k = 0; k < kPushSurfaceCount; ++k) {
+    const double a = (k + 2) * step;  // face k + 2's outward direction
+    EXPECT_NEAR(wrap_angle(ps.faces[k].normal_angle - a), 0.0, 1e-12) << k;
+    EXPECT_NEAR((ps.faces[k].centre - R * std::cos(0.5 * step) * V2(std::cos(a), std::sin(a))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(ps.half_length[k], R * std::sin(0.5 * step), 1e-12);
+    EXPECT_EQ(ps.list[static_cast<std::size_t>(k)].normal_angle, ps.faces[k].normal_angle);
+  }
+  // A robot's own housing: the same as worked out directly.
+  RobotBelief robot;
+  robot.housing = decagon;
+  EXPECT_EQ(push_surfaces(robot).faces[3].normal_angle, ps.faces[3].normal_angle);
+}

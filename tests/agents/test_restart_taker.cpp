@@ -58,10 +58,10 @@ TEST(RestartTaker, TheNearestFieldRobotTakes) {
 TEST(RestartTaker, ForcedStrategiesPinThePushOrPassDecision) {
   const SkillSelector sel{SkillSelectorParams{}};
   for (const TakerRankings& r : {rankings(0.0, 0.9), rankings(0.9, 0.0), rankings(0.0, 0.0)}) {
-    const RestartKickChoice push = restart_push_or_pass(r, CornerStrategy::Push, sel);
+    const RestartKickChoice push = restart_push_or_pass(r, CornerStrategy::Push, sel, SetPlayParams{});
     EXPECT_TRUE(push.push);
     EXPECT_FALSE(push.selected);
-    const RestartKickChoice handle = restart_push_or_pass(r, CornerStrategy::Handle, sel);
+    const RestartKickChoice handle = restart_push_or_pass(r, CornerStrategy::Handle, sel, SetPlayParams{});
     EXPECT_FALSE(handle.push);
     EXPECT_FALSE(handle.selected);
   }
@@ -72,18 +72,18 @@ TEST(RestartTaker, ForcedStrategiesPinThePushOrPassDecision) {
 TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
   const SkillSelector plain{SkillSelectorParams{}};
   for (const std::optional<CornerStrategy> corner : {std::optional(CornerStrategy::Auto), std::optional<CornerStrategy>()}) {
-    EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), corner, plain).push);
-    EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), corner, plain).push);
+    EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), corner, plain, SetPlayParams{}).push);
+    EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), corner, plain, SetPlayParams{}).push);
   }
   SkillSelectorParams averse;
   averse.weights[static_cast<int>(Skill::Push)] = 0.4;
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, SkillSelector{averse}).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, SkillSelector{averse}, SetPlayParams{}).push);
   // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
   SkillSelector chose_pass{SkillSelectorParams{}};
   chose_pass.force(Skill::Pass);
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), CornerStrategy::Auto, chose_pass).push);
-  EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), CornerStrategy::Auto, chose_pass).push);
-  const RestartKickChoice c = restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, plain);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);
+  const RestartKickChoice c = restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, plain, SetPlayParams{});
   ASSERT_TRUE(c.selected && c.choice);
   EXPECT_EQ(c.choice->skill, Skill::Push);
   EXPECT_DOUBLE_EQ(c.choice->rankings[static_cast<int>(Skill::Push)], 0.6);
@@ -93,16 +93,16 @@ TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
 // either, the pass (always possible) is taken.
 TEST(RestartTaker, ARestartIsAlwaysTaken) {
   const SkillSelector sel{SkillSelectorParams{}};
-  EXPECT_TRUE(restart_push_or_pass(rankings(0.0, 0.0, 0.7, 0.2), CornerStrategy::Auto, sel).push);
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.0, 0.0, 0.2, 0.7), CornerStrategy::Auto, sel).push);
-  const RestartKickChoice floor = restart_push_or_pass(rankings(0.0, 0.0), CornerStrategy::Auto, sel);
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.0, 0.0, 0.7, 0.2), CornerStrategy::Auto, sel, SetPlayParams{}).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.0, 0.0, 0.2, 0.7), CornerStrategy::Auto, sel, SetPlayParams{}).push);
+  const RestartKickChoice floor = restart_push_or_pass(rankings(0.0, 0.0), CornerStrategy::Auto, sel, SetPlayParams{});
   ASSERT_TRUE(floor.choice);
   EXPECT_EQ(floor.choice->skill, Skill::Pass);
   // Property: any real ranking beats any soft one (they are scaled far below).
   test::Noise n(3);
   for (int k = 0; k < 200; ++k) {
     const double real = n.uniform(0.01, 1.0);
-    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), CornerStrategy::Auto, sel).push);
+    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), CornerStrategy::Auto, sel, SetPlayParams{}).push);
   }
 }
 

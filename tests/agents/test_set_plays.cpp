@@ -15,6 +15,13 @@ using namespace mslsim;
 using namespace mslsim::agents;
 
 namespace {
+// The rulebook distances (MSL Rules & Regulations, DESIGN §3b), m.
+constexpr double kOpponentDistance = 3.0;
+constexpr double kTeammateDistance = 2.0;
+constexpr double kDroppedBallDistance = 1.0;
+}  // namespace
+
+namespace {
 
 struct Fixture {
   AgentParams p = agent_params(Config::defaults());

@@ -1,5 +1,5 @@
 mslsim_add_test_suite(NAME config_tests
-  SOURCES test_config.cpp test_match_log.cpp test_statistics.cpp
+  SOURCES test_config.cpp test_match_log.cpp test_statistics.cpp test_seed_mix.cpp
   LIBS matches)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 

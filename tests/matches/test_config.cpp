@@ -227,3 +227,57 @@ TEST(ConfigExplicit, TracksWhatWasSetButNotForEquality) {
 }
 }  // namespace
 }  // namespace mslsim
+
+namespace mslsim {
+namespace {
+
+// "default_from": an agents' rule distance follows the referee's key unless set itself; a team
+// may still set its own (the explicit value wins whatever the referee's changes to after).
+TEST(ConfigFollow, AKeyFollowsItsSourceUnlessSetItself) {
+  Config c = Config::defaults();
+  EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"), c.number("referee.opponent_distance"));
+  c.set("referee.opponent_distance=4");
+  EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"), 4.0);
+  EXPECT_FALSE(c.explicit_keys().contains("agents.set_play.opponent_distance"));
+  c.set("agents.set_play.opponent_distance=3.5");
+  c.set("referee.opponent_distance=5");
+  EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"), 3.5);
+  // The dump carries the followed value, so the hash tells the two apart.
+  Config d = Config::defaults();
+  d.set("referee.kick_limit=9");
+  EXPECT_DOUBLE_EQ(d.to_json()["agents"]["set_play"]["kick_limit"].get<double>(), 9.0);
+  EXPECT_NE(d.hash(), Config::defaults().hash());
+}
+
+// Every follower has its source's default, and accepts every value its source accepts (so that
+// no referee setting is refused for an agents' key that merely follows it).
+TEST(ConfigFollow, FollowersShareTheDefaultAndTheRangeOfTheirSource) {
+  int n = 0;
+  for (const ConfigKey& k : Config::schema()) {
+    if (k.default_from.empty()) continue;
+    ++n;
+    const ConfigKey* from = Config::find_key(k.default_from);
+    ASSERT_NE(from, nullptr) << k.key;
+    EXPECT_EQ(from->type, k.type) << k.key;
+    EXPECT_EQ(from->default_value, k.default_value) << k.key;
+    EXPECT_TRUE(from->default_from.empty()) << k.key;
+    if (k.min) {
+      ASSERT_TRUE(from->min) << k.key;
+      EXPECT_LE(*k.min, *from->min) << k.key;
+      if (*k.min == *from->min) {
+        EXPECT_LE(k.min_exclusive, from->min_exclusive) << k.key;
+      }
+    }
+    if (k.max) {
+      ASSERT_TRUE(from->max) << k.key;
+      EXPECT_GE(*k.max, *from->max) << k.key;
+      if (*k.max == *from->max) {
+        EXPECT_LE(k.max_exclusive, from->max_exclusive) << k.key;
+      }
+    }
+  }
+  EXPECT_GE(n, 8);  // the rule distances and times, the standstill, the goalkeeper's id
+}
+
+}  // namespace
+}  // namespace mslsim

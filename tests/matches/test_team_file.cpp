@@ -55,5 +55,17 @@ TEST(TeamFile, BadFilesAreNamedInputErrors) {
   }
 }
 
+// The agents' rule distances follow the referee's keys through the team layer too: an explicit
+// referee setting reaches every team that does not set its own.
+TEST(TeamFile, RuleDistancesFollowTheRefereeUnlessTheTeamSetsItsOwn) {
+  Config base = Config::defaults();
+  base.set("referee.teammate_distance=2.5");
+  const std::string own = write("own_distance.json",
+                                R"({"name": "own", "parameters": {"set_play": {"teammate_distance": 2.2}}})");
+  const std::string none = write("no_distance.json", R"({"name": "plain", "parameters": {}})");
+  EXPECT_DOUBLE_EQ(load_team(none, base).config.number("agents.set_play.teammate_distance"), 2.5);
+  EXPECT_DOUBLE_EQ(load_team(own, base).config.number("agents.set_play.teammate_distance"), 2.2);
+}
+
 }  // namespace
 }  // namespace mslsim
