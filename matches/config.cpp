@@ -36,7 +36,7 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   if (!spec.is_object()) fail("description must be an object");
   static const std::vector<std::string> allowed = {"default", "type", "unit", "min", "max",
                                                    "min_exclusive", "max_exclusive", "choices",
-                                                   "source", "doc", "display_only"};
+                                                   "source", "doc", "display_only", "default_from"};
   for (const auto& [field, _] : spec.items())
     if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
       fail("unknown field '" + field + "'");
@@ -66,6 +66,7 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   if (spec.contains("choices")) k.choices = spec.at("choices").get<std::vector<std::string>>();
   if (spec.contains("display_only") && !spec.at("display_only").is_boolean()) fail("display_only must be true or false");
   k.display_only = spec.value("display_only", false);
+  if (spec.contains("default_from")) k.default_from = spec.at("default_from").get<std::string>();
   return k;
 }
 
@@ -133,6 +134,18 @@ std::vector<ConfigKey> load_schema() {
     // A key may not also be a prefix of another ("a.b" and "a.b.c").
     if (keys[i].key.starts_with(keys[i - 1].key + "."))
       throw std::logic_error("config schema: key '" + keys[i - 1].key + "' is also a section");
+  }
+  // A key that follows another: the other exists, is of its type, follows nobody itself, and has
+  // the same default (so that the defaults are the same whichever is read).
+  for (const ConfigKey& k : keys) {
+    if (k.default_from.empty()) continue;
+    const auto from = std::lower_bound(keys.begin(), keys.end(), k.default_from,
+                                       [](const ConfigKey& a, const std::string& s) { return a.key < s; });
+    if (from == keys.end() || from->key != k.default_from)
+      throw std::logic_error("config schema: key '" + k.key + "' follows the unknown key '" + k.default_from + "'");
+    if (from->type != k.type || !from->default_from.empty() || from->default_value != k.default_value)
+      throw std::logic_error("config schema: key '" + k.key + "' must have the type and default of '" +
+                             k.default_from + "', which follows no other key");
   }
   return keys;
 }
@@ -285,13 +298,21 @@ json checked(const ConfigKey& k, std::string_view spelled, const json& value, st
 
 void Config::set_value(std::string_view key, const json& value, std::string_view origin) {
   const ScopedKey sk = parse_scoped_key(key, origin);
-  json v = checked(*find_key(sk.key), key, value, origin);
+  const ConfigKey& k = *find_key(sk.key);
+  json v = checked(k, key, value, origin);
   if (sk.scope) {
     team_values_[static_cast<std::size_t>(*sk.scope)].insert_or_assign(sk.key, std::move(v));
     return;
   }
-  values_.insert_or_assign(sk.key, std::move(v));
-  explicit_.insert(sk.key);
+  // The keys that follow this one and were not set themselves take its value (checked against
+  // their own range first, so that a bad value changes nothing).
+  std::vector<std::pair<std::string, json>> followers;
+  for (const ConfigKey& f : schema())
+    if (f.default_from == k.key && !explicit_.contains(f.key))
+      followers.emplace_back(f.key, checked(f, f.key, v, std::string(origin) + ", followed from '" + k.key + "'"));
+  values_.insert_or_assign(k.key, std::move(v));
+  explicit_.insert(k.key);
+  for (auto& [f, fv] : followers) values_.insert_or_assign(f, std::move(fv));
 }
 
 void Config::validate(std::string_view key, const json& value, std::string_view origin) {

@@ -9,7 +9,9 @@
 //                "source": "turf roll tests", "doc": "rolling deceleration of the truth"}
 // Types come from the default (number, bool, string) or "type": "integer"; strings may list
 // "choices". A key that cannot change a result (how often progress is printed) says
-// "display_only": true: configuration hashes leave it out. The resolved configuration is nested
+// "display_only": true: configuration hashes leave it out. "default_from": "other.key" makes a key
+// follow another one's value unless it is set itself (an agents' rule distance reads the referee's
+// by default); its "default" must equal the other key's. The resolved configuration is nested
 // JSON: {"ball": {"bdf": -0.6}, ...}.
 #pragma once
 
@@ -46,6 +48,7 @@ struct ConfigKey {
   std::string unit, source, doc;
   std::string fragment;       // which schema fragment declares it
   bool display_only = false;  // cannot change a result: left out of hashes
+  std::string default_from;   // a key whose value this one follows unless set itself ("" = none)
 };
 
 // One team's side (issue 15, DESIGN §5b): "home.agents.K" and "away.agents.K" set agents.K
@@ -116,7 +119,8 @@ class Config {
   std::string hash() const;
 
   // Keys given a value since defaults() (by a file, --set or set_value), in order of key. Team
-  // files apply below them: what a user sets explicitly wins over a team preset.
+  // files apply below them: what a user sets explicitly wins over a team preset. A key that
+  // follows another (default_from) and was not set itself is not explicit.
   const std::set<std::string, std::less<>>& explicit_keys() const { return explicit_; }
 
   // Two configurations are equal when every value is; how a value got there does not matter.

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "engine/field_geometry.h"
+#include "engine/seed_mix.h"
 #include "referee/rules.h"
 
 namespace mslsim {
@@ -14,12 +15,7 @@ namespace {
 // splitmix64: the situation stream of episode k, independent of the strategy.
 struct SituationRandom {
   std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return mix64(state += kGoldenGamma); }  // engine/seed_mix.h
   double uniform(double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0);
   }
@@ -35,7 +31,7 @@ Pose jittered(SituationRandom& r, double x, double y, double theta, double jitte
 
 CornerSituation corner_situation(const Config& config, std::uint64_t seed, int episode) {
   const FieldGeometry field = *field_preset(config.text("field.preset"));
-  SituationRandom r{seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(episode) + 1) * 0xD1B54A32D192ED03ull ^
+  SituationRandom r{seed * kGoldenGamma ^ (static_cast<std::uint64_t>(episode) + 1) * 0xD1B54A32D192ED03ull ^
                     kSituationStream};
   CornerSituation s;
   s.episode = episode;
