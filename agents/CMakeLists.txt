@@ -18,6 +18,7 @@ add_library(agents STATIC
   ball_actions.cpp
   housing.cpp
   rule_keeping.cpp
+  corner_decision.cpp
   game_phase.cpp
   team_plan.cpp
   team_roles.cpp

@@ -64,6 +64,19 @@ struct DecisionEvent {
   SkillValues weighted{};     // x agents.skill_selector.weights
 };
 
+// How the last own corner's play was decided (issue 19): when, on which rankings, what the skill
+// selector chose freely and the play taken (the forced strategy's or the free choice).
+struct CornerDecisionRecord {
+  double t = 0.0;         // s
+  bool at_setup = false;  // before START (agents.set_play.corner_decide setup) or at the taker
+  Skill chosen = Skill::Pass;       // push or pass
+  Skill free_choice = Skill::Pass;  // what auto would play
+  double push_rank = 0.0, pass_rank = 0.0;  // (3.1) and the pass ranking, 0 when a hard condition fails
+  double push_soft = 0.0, pass_soft = 0.0;  // the same without their yes/no parts
+  int failed = 0;                           // the push's failed hard condition (strategy::PushHardCondition, 0: none)
+  Vec2 spot_push{}, spot_pass{};            // setup: the receiver's spot for each play (global frame)
+};
+
 class TeamAgent {
  public:
   TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed);
@@ -90,6 +103,8 @@ class TeamAgent {
   void set_corner_strategy(CornerStrategy s);
   // The skill the corner taker chose at the last active corner (push or pass), if any.
   std::optional<Skill> corner_choice() const;
+  // The same with what decided it.
+  std::optional<CornerDecisionRecord> corner_decision() const;
 
   // The online ball-deceleration estimate of robot id's worldmodel, if it has one.
   std::optional<double> bdf_estimate(int id) const;

@@ -83,14 +83,42 @@ bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int rec
   return plan_push(*taker_view, ball, taker, at, false).found;
 }
 
+SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker, const SetPiece& sp,
+                              const V2& nominal, const V2& ball) {
+  const SetPlayParams& p = receiver.params->set_play;
+  const bool open = corner_lane_margin(receiver, sp, nominal) >= p.corner_lane_closed_fraction * p.corner_lane_clearance;
+  SetupRanks out;
+  out.spot_push = open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_push_drift_cost);
+  out.spot_pass = open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_spot_drift_cost);
+  RobotTrack at;
+  at.id = receiver.self_id;
+  at.valid = true;
+  at.theta = receiver.self.theta;
+  at.pos = out.spot_push;
+  const PushPlan push = plan_push(taker_view, ball, taker, at, false);
+  out.ranks.push = push.found ? push.ranking.value : 0.0;
+  out.ranks.push_soft = soft_push_ranking(push.ranking);
+  out.ranks.failed = static_cast<int>(push.ranking.failed);
+  at.pos = out.spot_pass;
+  out.ranks.pass = pass_ranking(taker_view, ball, at);
+  out.ranks.pass_soft = soft_pass_ranking(taker_view, ball, at);
+  return out;
+}
+
 CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpotInputs& in) {
   const SetPlayParams& p = in.receiver.params->set_play;
   const Scene& s = in.receiver;
+  if (in.positioning == CornerPositioning::Nominal) {
+    // The decision is pending: both plays start from here, and the search starts afresh after it.
+    st.spot = in.nominal;
+    st.spot_set = false;
+    return st;
+  }
   if (!st.spot_set) st.spot = in.nominal;
   const bool judge = !st.spot_set || in.judge;
   const bool lanes_closed =
       judge && (!st.spot_set || corner_lane_margin(s, in.set_piece, st.spot) < p.corner_lane_closed_fraction * p.corner_lane_clearance);
-  if (judge && in.strategy == CornerStrategy::Auto && p.corner_push_forecast) {
+  if (judge && in.positioning == CornerPositioning::Shared && p.corner_push_forecast) {
     const V2 push_spot = st.for_push && !lanes_closed
                              ? st.spot
                              : best_corner_spot(s, in.set_piece, in.nominal, st.spot, p.corner_push_drift_cost);
@@ -102,7 +130,7 @@ CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpo
       st.spot = best_corner_spot(s, in.set_piece, in.nominal, st.spot, p.corner_spot_drift_cost);
   } else if (judge && lanes_closed) {
     const double drift_cost =
-        in.strategy == CornerStrategy::Handle ? p.corner_spot_drift_cost : p.corner_push_drift_cost;
+        in.positioning == CornerPositioning::Pass ? p.corner_spot_drift_cost : p.corner_push_drift_cost;
     st.spot = best_corner_spot(s, in.set_piece, in.nominal, st.spot, drift_cost);
   }
   st.spot_set = true;
@@ -110,10 +138,11 @@ CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpo
 }
 
 std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal, const SetPiece& sp,
-                                           std::optional<Role> role, CornerStrategy strategy, bool for_push) {
+                                           std::optional<Role> role, CornerPositioning positioning, bool for_push) {
   if (!(sp.ours && sp.kind == RefboxCommandKind::Corner)) return std::nullopt;
   if (role != Role::AttackerAssist) return std::nullopt;
-  if (strategy == CornerStrategy::Handle || (strategy == CornerStrategy::Auto && !for_push)) return std::nullopt;
+  if (positioning == CornerPositioning::Nominal || positioning == CornerPositioning::Pass) return std::nullopt;
+  if (positioning == CornerPositioning::Shared && !for_push) return std::nullopt;
   PushTask task;
   task.spot = goal.target;
   task.shooter = sp.ball;
@@ -122,13 +151,9 @@ std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goa
   task.planned_poi = goal.target + dir * planned_poi_distance(s.params->push);
   const PushStep st = pusher_step(s, task, false);
   MotionGoal out = goal;
-  if (strategy == CornerStrategy::Push) out.target = st.goal.target;
+  if (positioning == CornerPositioning::Push) out.target = st.goal.target;
   out.heading = st.goal.heading;
   return out;
-}
-
-bool shoots_after_reception(bool corner_play, CornerStrategy strategy) {
-  return corner_play && strategy != CornerStrategy::Push;
 }
 
 }  // namespace mslsim::agents

@@ -1,13 +1,15 @@
 // The corner play's receiver / pusher (thesis Fig. 3.1): before START it looks for a spot whose
 // passing lanes from the ball stay free of the defenders (the spot search), standing where the
 // taker's push would rank when the play may push (the push forecast), and a pusher pre-orients
-// in its push pose (§3.2). After a reception at a corner it turns and shoots (§1.2). The corner
-// strategy (the corner benchmark's push, handle or auto) is an explicit input of each.
+// in its push pose (§3.2). How it positions follows the corner play's decision
+// (agents/corner_decision.h): one positioning for both plays before a decision at the taker, or
+// the decided play's own.
 #pragma once
 
 #include <limits>
 #include <optional>
 
+#include "agents/corner_decision.h"
 #include "agents/motion.h"
 #include "agents/scene.h"
 #include "agents/set_plays.h"
@@ -43,13 +45,13 @@ bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int rec
 struct CornerReceiverState {
   V2 spot = V2::Zero();  // the chosen spot
   bool spot_set = false;
-  bool for_push = true;  // auto: it stands where the push would rank
+  bool for_push = true;  // shared positioning: it stands where the push would rank
 };
 struct CornerSpotInputs {
   const Scene& receiver;  // its scene
   const SetPiece& set_piece;
   V2 nominal = V2::Zero();  // its set-play pose's position
-  CornerStrategy strategy = CornerStrategy::Auto;
+  CornerPositioning positioning = CornerPositioning::Shared;
   // An evaluation tick before START: the spot is judged again (after START it holds still for
   // the pass: a moving pusher cannot push).
   bool judge = false;
@@ -60,35 +62,45 @@ struct CornerSpotInputs {
 };
 // The spot for this tick. A spot once chosen is kept while its lanes stay open (the defence
 // reacts to every move); its lanes are judged only on the ticks its spot is (a lane margin is
-// costly). A play that may pass or push (auto, with agents.set_play.corner_push_forecast)
-// stands at the push's spot if the push would rank there, else at the pass's (the push's spot
-// is a poor receiver's spot: in 1000 paired corners, seed 1, the receptions from it scored 51
-// where the pass's spot scored 74). Otherwise only a play that must pass (handle) needs the
-// free lane enough to drift far for it.
+// costly). While a setup decision is pending it stands at its nominal spot. A positioning shared
+// by both plays (with agents.set_play.corner_push_forecast) stands at the push's spot if the push
+// would rank there, else at the pass's (the push's spot is a poor receiver's spot: in 1000
+// paired corners, seed 1, the receptions from it scored 51 where the pass's spot scored 74).
+// Otherwise only a pass play needs the free lane enough to drift far for it.
 CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpotInputs& in);
 
 // The corner play in the team: the strategy it is played with (the corner benchmark's; auto
-// in a match), what the taker chose at the last own corner, whether the current plan comes
-// from an own corner, and the receiver's spot.
+// in a match), when the CORNER came, the play's decision (kept after the corner for the
+// benchmark's record), whether the current plan comes from an own corner, and the receiver's spot.
 struct CornerPlay {
   CornerStrategy strategy = CornerStrategy::Auto;
-  std::optional<Skill> choice;
+  double t_given = 0.0;  // s: the CORNER command
+  CornerDecision decision;
   bool active = false;
   CornerReceiverState receiver;
 };
 
+// ---- the decision before START (agents.set_play.corner_decide setup) ---------------------------
+
+// The rankings each play would have from its own spot: the push pass to the receiver standing at
+// the push's spot (corner_push_drift_cost), the pass to it at the pass's (corner_spot_drift_cost);
+// both spots are the nominal one while its lanes are open. From the taker's view `taker_view`
+// (`receiver`: the receiver's scene, `nominal`: its nominal spot, `ball`: the ball as seen).
+struct SetupRanks {
+  RestartRanks ranks;
+  V2 spot_push = V2::Zero(), spot_pass = V2::Zero();
+};
+SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker, const SetPiece& sp,
+                              const V2& nominal, const V2& ball);
+
 // ---- pre-orienting before START and the shot after a reception ---------------------------------
 
 // Before START of an own corner: the attacker assist, the plan's pusher, already pre-orients
-// at its spot (`goal`: its positioning goal; `for_push`: the receiver's state). A corner that
-// must be pushed waits in the push pose (3.28) for the planned POI; while the taker may still
-// pass instead, the pusher keeps its spot (a receiver there) and only turns. Nothing when it
-// does not pre-orient (no own corner, another role, a play that passes).
+// at its spot (`goal`: its positioning goal; `for_push`: the receiver's state). A push play
+// waits in the push pose (3.28) for the planned POI; while the taker may still pass instead
+// (a shared positioning), the pusher keeps its spot (a receiver there) and only turns. Nothing
+// when it does not pre-orient (no own corner, another role, a pass play, a pending decision).
 std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal, const SetPiece& sp,
-                                           std::optional<Role> role, CornerStrategy strategy, bool for_push);
-
-// Ball handling at a corner is receive, turn and shoot (thesis §1.2): the receiver of the corner
-// pass shoots whether the play was forced (handle) or chosen by the taker (auto).
-bool shoots_after_reception(bool corner_play, CornerStrategy strategy);
+                                           std::optional<Role> role, CornerPositioning positioning, bool for_push);
 
 }  // namespace mslsim::agents

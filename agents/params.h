@@ -61,6 +61,11 @@ enum class ImpactBelief : std::uint8_t { Thesis, Rigid };
 enum class MotionPlanner : std::uint8_t { VelocityLimiting, TimeVelocity };
 // How the corner play is chosen (the corner benchmark's strategies).
 enum class CornerStrategy : std::uint8_t { Auto, Push, Handle };
+// When an own corner's play (push or ball handling) is decided (issue 19): before START, each
+// play then positioning in its own way (setup), or at the taker's first ranking after START,
+// both plays having positioned alike (taker).
+enum class CornerDecide : std::uint8_t { Setup, Taker };
+constexpr std::string_view to_string(CornerDecide d) { return d == CornerDecide::Setup ? "setup" : "taker"; }
 constexpr std::string_view to_string(CornerStrategy s) {
   switch (s) {
     case CornerStrategy::Auto: return "auto";
@@ -277,7 +282,9 @@ struct SetPlayParams {
   double corner_spot_grid = 0.5;             // m: the step of its search grid (at most 20 steps each way)
   double corner_spot_drift_cost = 0.2;       // m of lane margin a metre of drift off the nominal spot costs
   double corner_push_drift_cost = 0.5;       // the same for a corner play that may push (push, auto)
-  bool corner_push_forecast = true;          // auto: the push's spot only while the push would rank there
+  bool corner_push_forecast = true;          // shared positioning: the push's spot only while the push would rank there
+  CornerDecide corner_decide = CornerDecide::Taker;  // when an own corner's play is decided
+  double corner_decide_delay = 0.25;         // s after the CORNER command before a setup decision
   double corner_spot_keep_bonus = 0.1;       // m of lane margin the current spot is ahead (no wandering)
   double defender_reaction = 0.1;            // s an opponent needs before it moves for a pass
   double retouch_lock = 3.0;                 // s the taker stays off the ball after its kick (double touch)

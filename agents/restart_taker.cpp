@@ -23,20 +23,8 @@ int choose_taker(const V2& ball, const std::array<Scene, kRobotsPerTeam>& scenes
   return best;
 }
 
-RestartKickChoice restart_push_or_pass(const TakerRankings& r, std::optional<CornerStrategy> corner,
-                                       const SkillSelector& selector, const SetPlayParams& p) {
-  if (corner == CornerStrategy::Push) return {true, false, std::nullopt};
-  if (corner == CornerStrategy::Handle) return {false, false, std::nullopt};
-  SkillValues v{};
-  v[static_cast<int>(Skill::Push)] = r.push.found ? r.push.ranking.value : 0.0;
-  v[static_cast<int>(Skill::Pass)] = r.pass;
-  if (v[static_cast<int>(Skill::Push)] <= 0.0 && v[static_cast<int>(Skill::Pass)] <= 0.0) {
-    v[static_cast<int>(Skill::Push)] = p.fallback_scale * r.push_soft;
-    v[static_cast<int>(Skill::Pass)] = p.fallback_scale * r.pass_soft;
-  }
-  v[static_cast<int>(Skill::Pass)] = std::max(v[static_cast<int>(Skill::Pass)], p.pass_floor);
-  const std::optional<SkillChoice> c = selector.choose(v);
-  return {c && c->skill == Skill::Push, true, c};
+RestartRanks TakerRankings::ranks() const {
+  return {push.found ? push.ranking.value : 0.0, pass, push_soft, pass_soft, static_cast<int>(push.ranking.failed)};
 }
 
 namespace {
@@ -134,8 +122,18 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     r.valid = true;
   }
   const PushPlan& push = r.push;
-  const RestartKickChoice decision =
-      restart_push_or_pass(r, corner ? std::optional(in.corner_strategy) : std::nullopt, in.selector, p.set_play);
+  RestartKickChoice decision;
+  if (!corner) {
+    decision = restart_push_or_pass(r.ranks(), in.selector, p.set_play);
+  } else {
+    // The corner play, decided once: before START, or now. What follows depends on the decision
+    // alone (the team agent imposes it on the taker's selector), whatever pinned it.
+    const CornerDecision d = in.corner_decision.made()
+                                 ? in.corner_decision
+                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play);
+    if (!in.corner_decision.made()) out.corner_decision = d;
+    decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
+  }
   out.decision = decision;
   out.corner = corner;
   out.intent.selected = decision.selected;
@@ -149,8 +147,10 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
       poi = anchor.pos + (target - anchor.pos).normalized() * planned_poi_distance(p.push);
     }
     const bool hard_ok = !push.found || push.ranking.failed == strategy::PushHardCondition::None;
-    const bool forced = corner && in.corner_strategy == CornerStrategy::Push;
-    if (plan.kind != TeamPlan::Kind::Push) plan = push_plan(id, mate, from, poi, target, anchor.pos, forced);
+    // A corner's push play is tried whatever its hard conditions say once decided (as the
+    // forced push always was): it is the play the benchmark compares with ball handling.
+    const bool committed = corner;
+    if (plan.kind != TeamPlan::Kind::Push) plan = push_plan(id, mate, from, poi, target, anchor.pos, committed);
     plan.push.planned_poi = poi;
     plan.push.target = target;
     const bool late = t - g.t_start >= p.push.ready_timeout;
@@ -160,7 +160,7 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     goal = aim_and_kick(s, poi, speed, 0.0);
     const bool release = in.must_release;
     if (goal.kick && !release && !push_pass_aimed(s, team.wm[id - 1].self_omega(), poi)) goal.kick = false;
-    if (!release && !(ready && (hard_ok || in.corner_strategy == CornerStrategy::Push || late))) goal.kick = false;
+    if (!release && !(ready && (hard_ok || committed || late))) goal.kick = false;
     out.intent.action = ActionKind::PassForPush;
   } else {
     if (plan.kind != TeamPlan::Kind::Receive) plan = receive_plan(id, mate, team.scene(mate).self.pos);

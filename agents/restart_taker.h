@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 
+#include "agents/corner_decision.h"
 #include "agents/robot_intent.h"
 #include "agents/rule_keeping.h"
 #include "agents/skill_rankings.h"
@@ -30,6 +31,7 @@ struct TakerRankings {
   double pass_soft = 0.0;
   int mate = 0;            // for whom
   bool valid = false;
+  RestartRanks ranks() const;  // the decision's inputs
 };
 
 // The restart taker's state between ticks: who takes, its rankings, its kick.
@@ -39,25 +41,6 @@ struct RestartTakerState {
   RestartKick kick;
 };
 
-// ---- the decision between push and pass --------------------------------------------------------
-
-// What the restart is played as: a push pass (to the team-mate's push) or a pass, and the
-// skill selector's decision behind it when it made one.
-struct RestartKickChoice {
-  bool push = false;
-  bool selected = false;
-  std::optional<SkillChoice> choice;
-};
-// The one decision between push and pass at a restart. At an own corner (`corner` set) a
-// forced strategy pins it (push, handle); auto, and every other restart, leaves it to the
-// skill selector (its weights and hysteresis) over the two rankings. A restart must be taken:
-// when neither ranks (a hard condition of the push fails, the pass lane is blocked), their soft
-// values decide, scaled by agents.set_play.fallback_scale far below any real ranking, so that the
-// weights still steer the choice; and a pass, the restart that is always possible, never ranks
-// below agents.set_play.pass_floor.
-RestartKickChoice restart_push_or_pass(const TakerRankings& r, std::optional<CornerStrategy> corner,
-                                       const SkillSelector& selector, const SetPlayParams& p);
-
 // ---- the taker's step --------------------------------------------------------------------------
 
 struct TakerInputs {
@@ -65,7 +48,9 @@ struct TakerInputs {
   const TeamPlan& plan;
   const RestartTakerState& taker;
   bool evaluate = false;  // an evaluation tick: the rankings are made again
+  // An own corner: the strategy (pins the decision) and the decision once made.
   CornerStrategy corner_strategy = CornerStrategy::Auto;
+  const CornerDecision& corner_decision;
   const SkillSelector& selector;
   bool must_release = false;  // the hold-still budget is used up (agents/rule_keeping.h)
 };
@@ -77,8 +62,11 @@ struct TakerStep {
   // The decision it made this tick (push or pass; at a corner, the corner play's).
   std::optional<RestartKickChoice> decision;
   bool corner = false;  // ... at an own corner
+  std::optional<CornerDecision> corner_decision;  // the corner play, decided this tick
 };
 // After START of an own set piece. The taker alone: the team-mates hold their set-play spots.
+// At an own corner the play is the corner decision's (made here at the taker's first ranking
+// when not made before START); every other restart is the skill selector's (restart_push_or_pass).
 TakerStep taker_step(const TeamView& team, const TakerInputs& in);
 
 }  // namespace mslsim::agents

@@ -109,7 +109,10 @@ struct TeamAgent::Impl {
         corner.receiver = {};
         corner.active = false;
         attacker.must_shoot = 0;
-        if (step.next.our_corner()) corner.choice.reset();
+        if (step.next.our_corner()) {
+          corner.decision = {};
+          corner.t_given = c.t;
+        }
         for (auto& s : selector) s.reset();
         break;
     }
@@ -164,7 +167,7 @@ struct TeamAgent::Impl {
     }
     assign_roles(t, coordinator_view);
     evaluate_now = evaluate;
-    if (game.set_play()) plan_set_play_poses();
+    if (game.set_play()) plan_set_play_poses(t);
 
     for (int i = 0; i < kRobotsPerTeam; ++i)
       if (active[i]) act(t, i + 1, evaluate);
@@ -219,8 +222,9 @@ struct TeamAgent::Impl {
   }
 
   // Every robot's set-play pose for this tick (agents/set_plays.h); the corner receiver takes
-  // its own spot (agents/corner_receiver.h) before they are separated.
-  void plan_set_play_poses() {
+  // its own spot (agents/corner_receiver.h) before they are separated, once a setup decision of
+  // the corner play is due, after it (agents/corner_decision.h).
+  void plan_set_play_poses(double t) {
     SetPiece live = game.set_piece;
     live.ball = game.live_ball;
     const int tk = taker.id;
@@ -229,13 +233,27 @@ struct TeamAgent::Impl {
       const int i = poses.order[k];
       if (!game.our_corner() || roles.roles()[i] != Role::AttackerAssist) continue;
       const Scene* taker_view = tk == 0 ? nullptr : active[tk - 1] ? &scene[tk - 1] : &scene[i];
+      if (p.set_play.corner_decide == CornerDecide::Setup && game.phase == Phase::Positioning && !corner.decision.made() &&
+          tk != 0 && active[tk - 1] && t - corner.t_given >= p.set_play.corner_decide_delay)
+        decide_at_setup(t, scene[i], scene[tk - 1], poses.poses[i].pos);
       corner.receiver = corner_receiver_spot(corner.receiver, {scene[i], game.set_piece, poses.poses[i].pos,
-                                                               corner.strategy, evaluate_now && game.phase == Phase::Positioning,
-                                                               taker_view, tk, game.live_ball});
+                                                               corner_positioning(p.set_play.corner_decide, corner.decision),
+                                                               evaluate_now && game.phase == Phase::Positioning,
+                                                               taker_view, taker.id, game.live_ball});
       poses.poses[i].pos = corner.receiver.spot;
     }
     const auto separated = separate_set_play_poses(poses, roles.roles(), tk, live, p, field);
     for (int k = 0; k < poses.n; ++k) set_pose[poses.order[k]] = separated[poses.order[k]];
+  }
+
+  // The corner play decided before START, from the rankings each play would have from its own
+  // spot as the taker sees them.
+  void decide_at_setup(double t, const Scene& receiver, const Scene& taker_view, const V2& nominal) {
+    const SetupRanks r = corner_setup_ranks(receiver, taker_view, taker.id, game.set_piece, nominal, game.live_ball);
+    corner.decision = decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
+    corner.decision.spot_push = r.spot_push;
+    corner.decision.spot_pass = r.spot_pass;
+    selector[taker.id - 1].force(corner.decision.chosen);
   }
 
   // ---- per robot --------------------------------------------------------------------------
@@ -283,7 +301,9 @@ struct TeamAgent::Impl {
       in.goal.handler_on = false;
       if (id == taker.id) in.goal = approach_placed_ball(in.goal, game.set_piece.ball, s.self.pos, p);
     }
-    if (const auto g = corner_preorient(s, in.goal, game.set_piece, role, corner.strategy, corner.receiver.for_push)) {
+    if (const auto g = corner_preorient(s, in.goal, game.set_piece, role,
+                                          corner_positioning(p.set_play.corner_decide, corner.decision),
+                                          corner.receiver.for_push)) {
       in.goal = *g;
       in.action = ActionKind::PreOrient;
     }
@@ -292,22 +312,23 @@ struct TeamAgent::Impl {
 
   RobotIntent taker_intent(double t, bool evaluate) {
     const int id = taker.id;
-    const TakerStep st = taker_step(view, {t, plan, taker, evaluate, corner.strategy, selector[id - 1],
+    const TakerStep st = taker_step(view, {t, plan, taker, evaluate, corner.strategy, corner.decision, selector[id - 1],
                                            must_release(ball_clock[id - 1], t, p.kick)});
     plan = st.plan;
     taker = st.taker;
     if (st.confirmed) on_kick(*st.confirmed, t);
-    if (st.decision) {
-      if (st.corner) corner.choice = st.decision->push ? Skill::Push : Skill::Pass;
-      corner.active = st.corner;
+    if (st.corner_decision) {
+      corner.decision = *st.corner_decision;
+      selector[id - 1].force(corner.decision.chosen);
     }
+    if (st.decision) corner.active = st.corner;
     return st.intent;
   }
 
   RobotIntent plan_intent(int id) {
     const PlanStep st = plan_step(plan, scene[id - 1], wm[id - 1].intercepted_by_opponent(), assist);
     plan = st.plan;
-    if (st.received && shoots_after_reception(corner.active, corner.strategy)) attacker.must_shoot = id;
+    if (st.received && shoots_after_reception(corner.active, corner.decision)) attacker.must_shoot = id;
     return st.intent;
   }
 
@@ -421,7 +442,31 @@ RobotStatus TeamAgent::status(int id) const {
 std::span<const DecisionEvent> TeamAgent::decisions() const { return impl_->events; }
 
 void TeamAgent::set_corner_strategy(CornerStrategy s) { impl_->corner.strategy = s; }
-std::optional<Skill> TeamAgent::corner_choice() const { return impl_->corner.choice; }
+std::optional<Skill> TeamAgent::corner_choice() const {
+  const CornerDecision& d = impl_->corner.decision;
+  return d.made() ? std::optional<Skill>(d.chosen) : std::nullopt;
+}
+
+std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
+  const Impl& m = *impl_;
+  const CornerDecision& d = m.corner.decision;
+  if (!d.made()) return std::nullopt;
+  CornerDecisionRecord r;
+  r.t = d.t;
+  r.at_setup = d.at_setup;
+  r.chosen = d.chosen;
+  r.free_choice = d.free_choice;
+  r.push_rank = d.ranks.push;
+  r.pass_rank = d.ranks.pass;
+  r.push_soft = d.ranks.push_soft;
+  r.pass_soft = d.ranks.pass_soft;
+  r.failed = d.ranks.failed;
+  if (d.at_setup) {
+    r.spot_push = m.frame.to_global(d.spot_push);
+    r.spot_pass = m.frame.to_global(d.spot_pass);
+  }
+  return r;
+}
 
 std::optional<double> TeamAgent::bdf_estimate(int id) const {
   if (id < 1 || id > kRobotsPerTeam) return std::nullopt;

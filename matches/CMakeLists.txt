@@ -33,8 +33,8 @@ set(MATCHES_SOURCES
   experiment_cor.cpp experiment_push_accuracy.cpp
   batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp batch_progress.cpp
   match_loop.cpp match_runner.cpp team_file.cpp
-  corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
-  corner_batch.cpp corner_results.cpp corner_table.cpp param_grid.cpp sweep.cpp
+  corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_trace.cpp corner_episode.cpp
+  corner_batch.cpp corner_results.cpp corner_selection.cpp corner_table.cpp param_grid.cpp sweep.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})

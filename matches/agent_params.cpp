@@ -233,6 +233,12 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       number("agents.set_play.corner_spot_keep_bonus",
              [](P& p) -> double& { return p.set_play.corner_spot_keep_bonus; }),
       flag("agents.set_play.corner_push_forecast", [](P& p) -> bool& { return p.set_play.corner_push_forecast; }),
+      choice("agents.set_play.corner_decide",
+             [](P& p, std::string_view v) {
+               p.set_play.corner_decide = v == "setup" ? agents::CornerDecide::Setup : agents::CornerDecide::Taker;
+             },
+             [](const P& p) -> std::string_view { return agents::to_string(p.set_play.corner_decide); }),
+      number("agents.set_play.corner_decide_delay", [](P& p) -> double& { return p.set_play.corner_decide_delay; }),
       number("agents.set_play.defender_reaction", [](P& p) -> double& { return p.set_play.defender_reaction; }),
       number("agents.set_play.retouch_lock", [](P& p) -> double& { return p.set_play.retouch_lock; }),
       number("agents.set_play.fallback_scale", [](P& p) -> double& { return p.set_play.fallback_scale; }),

@@ -67,6 +67,8 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
           {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
           {"strategies", stats["strategies"]},
           {"paired", stats["paired"]},
+          {"decide", teams_.home.config.text("agents.set_play.corner_decide")},
+          {"selection", stats["selection"]},
           {"episode_results", episodes},
           {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
                       {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};

@@ -74,10 +74,18 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   if (req.config.flag("corner.fast_positioning")) fast_position(loop, fast_positioning(req.config), judge);
   // A generous cap on positioning + play: the referee gives START by its positioning time.
   const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration + duration + 5.0;
+  std::optional<CornerTracer> tracer;
+  if (req.trace) tracer.emplace(loop.world().field());
   while (!judge.outcome() && loop.time() < cap) {
     loop.tick();
     judge.see_tick(loop.time(), loop.referee_events(), loop.engine_events());
+    if (tracer && judge.start()) {
+      CornerTracer::Statuses home{};
+      for (int id = 1; id <= kRobotsPerTeam; ++id) home[static_cast<std::size_t>(id - 1)] = loop.team(Team::Home).status(id);
+      tracer->see_tick(loop.time() - *judge.start(), loop.engine_events(), loop.world().state(), home);
+    }
   }
+  if (tracer) result.trace = tracer->trace();
   result.outcome = judge.outcome().value_or(CornerOutcome::Timeout);
   result.time_to_goal = judge.time_to_goal();
   if (!judge.start()) {
@@ -86,6 +94,7 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   }
   const auto choice = loop.team(Team::Home).corner_choice();
   result.chosen = choice ? std::string(agents::to_string(*choice)) : "none";
+  result.decision = loop.team(Team::Home).corner_decision();
   result.simulated_s = loop.time();
   if (log) log->summary(loop.summary());
   return result;

@@ -7,9 +7,11 @@
 #include <optional>
 #include <string>
 
+#include "agents/agents.h"
 #include "agents/params.h"
 #include "matches/corner_outcome.h"
 #include "matches/corner_request.h"
+#include "matches/corner_trace.h"
 #include "matches/match_loop.h"
 
 namespace mslsim {
@@ -22,6 +24,8 @@ struct CornerEpisode {
   std::string chosen;         // auto: the skill the corner taker chose ("push", "pass", ... or "none")
   std::string failure;        // failed: the reason
   double simulated_s = 0.0;
+  std::optional<agents::CornerDecisionRecord> decision;  // how the corner play was decided
+  std::optional<CornerTrace> trace;                      // what happened after START (request.trace)
 };
 
 // The two teams of a request, loaded and validated once for a batch, and their engine, referee

@@ -34,6 +34,7 @@ struct CornerRequest {
   Shard shard;
   std::optional<std::string> log_dir;
   bool progress = false;  // a progress line on stderr
+  bool trace = false;     // each episode record carries its trace (matches/corner_trace.h)
 };
 
 }  // namespace mslsim

@@ -5,7 +5,9 @@
 #include <set>
 
 #include "matches/config.h"
+#include "matches/corner_selection.h"
 #include "matches/statistics.h"
+#include "strategy/strategy.h"
 
 namespace mslsim {
 
@@ -15,6 +17,23 @@ json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
   json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
             {"outcome", std::string(to_string(r.outcome))}, {"time_to_goal_s", r.time_to_goal},
             {"chosen", r.chosen}, {"simulated_s", r.simulated_s}};
+  if (r.decision) {
+    const agents::CornerDecisionRecord& d = *r.decision;
+    e["decision"] = {{"t", d.t},
+                     {"at", d.at_setup ? "setup" : "taker"},
+                     {"chosen", std::string(agents::to_string(d.chosen))},
+                     {"free_choice", std::string(agents::to_string(d.free_choice))},
+                     {"push_rank", d.push_rank},
+                     {"pass_rank", d.pass_rank},
+                     {"push_soft", d.push_soft},
+                     {"pass_soft", d.pass_soft},
+                     {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))}};
+    if (d.at_setup) {
+      e["decision"]["spot_push"] = {d.spot_push.x, d.spot_push.y};
+      e["decision"]["spot_pass"] = {d.spot_pass.x, d.spot_pass.y};
+    }
+  }
+  if (r.trace) e["trace"] = trace_json(*r.trace);
   if (r.outcome == CornerOutcome::Failed) {
     e["failure"] = r.failure;
     e["seed"] = seed;
@@ -67,11 +86,15 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
         const bool b = it->second;
         (a && b ? both : a ? a_only : b ? b_only : neither) += 1;
       }
+      const std::int64_t n = both + a_only + b_only + neither;
+      const Interval d = paired_difference_interval(both, a_only, b_only, neither);
       paired.push_back({{"a", strategies[i]}, {"b", strategies[j]}, {"both", both}, {"a_only", a_only},
-                        {"b_only", b_only}, {"neither", neither}, {"mcnemar_p", mcnemar_exact_p(a_only, b_only)}});
+                        {"b_only", b_only}, {"neither", neither}, {"mcnemar_p", mcnemar_exact_p(a_only, b_only)},
+                        {"difference", n ? static_cast<double>(a_only - b_only) / static_cast<double>(n) : 0.0},
+                        {"difference_ci95", {d.lo, d.hi}}});
     }
   }
-  return {{"strategies", stats}, {"paired", paired}};
+  return {{"strategies", stats}, {"paired", paired}, {"selection", corner_selection(episodes)}};
 }
 
 json merge_corner_results(const std::vector<json>& shards) {
@@ -112,6 +135,7 @@ json merge_corner_results(const std::vector<json>& shards) {
   out["shard"] = {{"index", 1}, {"count", 1}};
   out["strategies"] = stats["strategies"];
   out["paired"] = stats["paired"];
+  out["selection"] = stats["selection"];
   out["episode_results"] = episodes;
   out["timing"] = {{"wall_s", wall}, {"simulated_s", simulated}, {"merged_shards", shards.size()}};
   return out;

@@ -13,12 +13,15 @@
 
 namespace mslsim {
 
-// {"episode", "strategy", "outcome", "time_to_goal_s", "chosen", "simulated_s"}, and for a
+// {"episode", "strategy", "outcome", "time_to_goal_s", "chosen", "simulated_s"}, the corner
+// play's "decision" when one was made ({t, at: setup|taker, chosen, free_choice, push_rank,
+// pass_rank, push_soft, pass_soft, push_failed, and at setup spot_push, spot_pass}), and for a
 // failed episode its "failure" and the batch's "seed".
 nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
 
-// Statistics of a list of episode records (the "strategies" and "paired" blocks): Wilson
-// intervals of the success rates, exact McNemar tests of each pair of strategies.
+// Statistics of a list of episode records (the "strategies", "paired" and "selection" blocks):
+// Wilson intervals of the success rates, exact McNemar tests of each pair of strategies, the
+// selector against the per-episode best forced play (matches/corner_selection.h).
 nlohmann::json corner_statistics(const nlohmann::json& episodes, const std::vector<std::string>& strategies);
 
 // Shard results of the same work -> exactly the unsharded result (outside "timing").

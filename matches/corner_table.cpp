@@ -33,7 +33,27 @@ std::string corner_table(const json& result) {
     o << "paired " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": both "
       << p["both"].get<int>() << ", " << p["a"].get<std::string>() << " only " << p["a_only"].get<int>() << ", "
       << p["b"].get<std::string>() << " only " << p["b_only"].get<int>() << ", neither " << p["neither"].get<int>()
-      << ", exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>() << "\n";
+      << ", exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>() << ", difference "
+      << std::setprecision(1) << 100.0 * p.value("difference", 0.0) << "% [" << 100.0 * p["difference_ci95"][0].get<double>()
+      << ", " << 100.0 * p["difference_ci95"][1].get<double>() << "]\n";
+  if (result.contains("selection") && result["selection"].is_object()) {
+    const json& sel = result["selection"];
+    const json& vs = sel["auto_vs_better"];
+    const std::string better = sel["better_forced"];
+    o << "decided at the " << result.value("decide", "taker") << ": per-episode best of push and handle "
+      << sel["oracle"]["goals"].get<int>() << " goals [" << std::setprecision(3) << sel["oracle"]["ci95"][0].get<double>()
+      << ", " << sel["oracle"]["ci95"][1].get<double>() << "], auto's regret " << sel["regret"]["goals"].get<int>()
+      << " goals (" << std::setprecision(1) << 100.0 * sel["regret"]["rate"].get<double>() << "% ["
+      << 100.0 * sel["regret"]["ci95"][0].get<double>() << ", " << 100.0 * sel["regret"]["ci95"][1].get<double>()
+      << "])\n";
+    o << "auto vs the better forced play (" << better << "): auto only " << vs["auto_only"].get<int>() << ", "
+      << better << " only " << vs["forced_only"].get<int>() << ", difference " << 100.0 * vs["difference"].get<double>()
+      << "% [" << 100.0 * vs["ci95"][0].get<double>() << ", " << 100.0 * vs["ci95"][1].get<double>()
+      << "], exact McNemar p = " << std::setprecision(4) << vs["mcnemar_p"].get<double>() << "\n";
+    const json& c = sel["consistency"];
+    o << "auto played the forced play it chose in " << c["auto_equals_chosen"].get<int>() << " of "
+      << c["episodes"].get<int>() << " episodes\n";
+  }
   return o.str();
 }
 

@@ -65,7 +65,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
       best = rows.size();
     }
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
-                    {"strategies", r["strategies"]}, {"paired", r["paired"]}});
+                    {"strategies", r["strategies"]}, {"paired", r["paired"]}, {"selection", r["selection"]}});
   }
   json timing = {{"wall_s", out.wall_s}, {"simulated_s", simulated}};
   timing.update(batch_timing(out));

@@ -20,6 +20,8 @@ void add_corners_command(CLI::App& app) {
   auto home = std::make_shared<std::string>(kDefaultTeam);
   auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
+  auto decide = std::make_shared<std::string>();
+  auto trace = std::make_shared<bool>(false);
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
@@ -30,10 +32,19 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per episode into DIR")->type_name("DIR");
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
+  cmd->add_option("--decide", *decide,
+                  "when the corner play is decided: taker (at the taker after START, one positioning for "
+                  "both plays) or setup (before START, each play positioned its own way); "
+                  "--set agents.set_play.corner_decide=X, default taker")
+      ->check(CLI::IsMember({"setup", "taker"}));
+  cmd->add_flag("--trace", *trace,
+               "each episode record carries what happened after START: the kick, whether the receiver "
+               "reached the pass first, how the ball left its push, the last touch");
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
+    if (!decide->empty()) request.config.set_value("agents.set_play.corner_decide", *decide, "--decide");
     request.seed = options->seed;
     request.episodes = *episodes;
     if (!strategies->empty()) request.strategies = parse_corner_strategies(*strategies);
@@ -43,6 +54,7 @@ void add_corners_command(CLI::App& app) {
     request.shard = parse_shard(*shard);
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
+    request.trace = *trace;
     const nlohmann::json result = run_corners(request);
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, corner_table(result));

@@ -201,8 +201,7 @@ TEST(CornerReceiver, ThePushForecast) {
   EXPECT_FALSE(push_would_rank(&w.s, sp.ball, 4, 3, 0.0, V2(1, 2)));
 }
 
-// Before START the spot is judged on the evaluation ticks only; a play that must pass (handle)
-// with open lanes stays at its nominal spot, and leaves it for a better lane when a defender
+// Before START the spot is judged on the evaluation ticks only; a pass play with open lanes stays at its nominal spot, and leaves it for a better lane when a defender
 // stands on it.
 TEST(CornerReceiver, TheSpotBeforeStart) {
   World w;
@@ -210,23 +209,29 @@ TEST(CornerReceiver, TheSpotBeforeStart) {
   const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
   w.s.self_id = 3;
   w.s.self.pos = nominal;
-  CornerReceiverState st = corner_receiver_spot({}, {w.s, sp, nominal, CornerStrategy::Handle, false, nullptr, 0, sp.ball});
+  CornerReceiverState st = corner_receiver_spot({}, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball});
   EXPECT_TRUE(st.spot_set);
   EXPECT_EQ(st.spot, nominal);
   const V2 mid = 0.5 * (sp.ball + nominal);
   w.opponent(mid.x(), mid.y());
   // Not an evaluation tick: the spot stays.
-  EXPECT_EQ(corner_receiver_spot(st, {w.s, sp, nominal, CornerStrategy::Handle, false, nullptr, 0, sp.ball}).spot,
+  EXPECT_EQ(corner_receiver_spot(st, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball}).spot,
             nominal);
   const CornerReceiverState moved =
-      corner_receiver_spot(st, {w.s, sp, nominal, CornerStrategy::Handle, true, nullptr, 0, sp.ball});
+      corner_receiver_spot(st, {w.s, sp, nominal, CornerPositioning::Pass, true, nullptr, 0, sp.ball});
   EXPECT_NE(moved.spot, nominal);
   EXPECT_GT(corner_lane_margin(w.s, sp, moved.spot), corner_lane_margin(w.s, sp, nominal) + 0.5);
+  // While a setup decision is pending the receiver stands at its nominal spot, whatever blocks it,
+  // and searches afresh once decided.
+  const CornerReceiverState pending =
+      corner_receiver_spot(moved, {w.s, sp, nominal, CornerPositioning::Nominal, true, nullptr, 0, sp.ball});
+  EXPECT_EQ(pending.spot, nominal);
+  EXPECT_FALSE(pending.spot_set);
 }
 
-// Pre-orienting before START: only the attacker assist at an own corner, not when the play must
-// pass (handle) or when auto's receiver stands where the push would not rank; a forced push waits
-// in the push pose, auto only turns at its spot.
+// Pre-orienting before START: only the attacker assist at an own corner, not for a pass play, a
+// pending decision, or a shared positioning whose receiver stands where the push would not rank;
+// a push play waits in the push pose, a shared positioning only turns at its spot.
 TEST(CornerReceiver, PreOrientingBeforeStart) {
   World w;
   const SetPiece sp = our_corner();
@@ -235,16 +240,17 @@ TEST(CornerReceiver, PreOrientingBeforeStart) {
   MotionGoal at_spot;
   at_spot.target = V2(1, 8);
   at_spot.heading = 0.3;
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerStrategy::Handle, true));
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerStrategy::Auto, false));
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::DefenderMain, CornerStrategy::Push, true));
+  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Pass, true));
+  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Nominal, true));
+  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, false));
+  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::DefenderMain, CornerPositioning::Push, true));
   SetPiece theirs = sp;
   theirs.ours = false;
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, theirs, Role::AttackerAssist, CornerStrategy::Push, true));
-  const auto turned = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerStrategy::Auto, true);
+  EXPECT_FALSE(corner_preorient(w.s, at_spot, theirs, Role::AttackerAssist, CornerPositioning::Push, true));
+  const auto turned = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, true);
   ASSERT_TRUE(turned);
   EXPECT_EQ(turned->target, at_spot.target);
-  const auto pushing = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerStrategy::Push, true);
+  const auto pushing = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Push, true);
   ASSERT_TRUE(pushing);
   EXPECT_DOUBLE_EQ(pushing->heading, turned->heading);
   // The pose the pusher's own step gives for the planned POI (1.3 m towards the goal target).
@@ -256,10 +262,3 @@ TEST(CornerReceiver, PreOrientingBeforeStart) {
   EXPECT_EQ(pushing->target, pusher_step(w.s, task, false).goal.target);
 }
 
-// Ball handling at a corner is receive, turn and shoot (thesis §1.2), unless the play pushes.
-TEST(CornerReceiver, TheReceiverOfACornerShoots) {
-  EXPECT_TRUE(shoots_after_reception(true, CornerStrategy::Handle));
-  EXPECT_TRUE(shoots_after_reception(true, CornerStrategy::Auto));
-  EXPECT_FALSE(shoots_after_reception(true, CornerStrategy::Push));
-  EXPECT_FALSE(shoots_after_reception(false, CornerStrategy::Handle));
-}

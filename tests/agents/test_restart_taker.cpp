@@ -1,6 +1,6 @@
-// The restart taker (agents/restart_taker.h): who takes, the one decision between push and pass
-// (forced strategies pin it, auto leaves it to the weighted rankings and the hysteresis, a
-// restart is always taken), and the taker's steps from its wait to its confirmed kick.
+// The restart taker (agents/restart_taker.h): who takes, the skill selector's decision between
+// push and pass (the weighted rankings and the hysteresis; a restart is always taken), and the
+// taker's steps from its wait to its confirmed kick, a corner's decided play included.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,15 +16,8 @@ using namespace mslsim::agents;
 
 namespace {
 
-TakerRankings rankings(double push, double pass, double push_soft = 0.0, double pass_soft = 0.0) {
-  TakerRankings r;
-  r.push.found = push > 0.0;
-  r.push.ranking.value = push;
-  r.pass = pass;
-  r.push_soft = push_soft;
-  r.pass_soft = pass_soft;
-  r.valid = true;
-  return r;
+RestartRanks rankings(double push, double pass, double push_soft = 0.0, double pass_soft = 0.0) {
+  return {push, pass, push_soft, pass_soft, 0};
 }
 
 // An own set piece of `kind` restarted (START given at `t_start`) with the ball at `ball`, taken
@@ -54,36 +47,21 @@ TEST(RestartTaker, TheNearestFieldRobotTakes) {
   EXPECT_EQ(choose_taker(V2(0, 0), t.scenes, none, 1), 0);
 }
 
-// The corner benchmark's forced strategies pin the corner play's decision, whatever ranks.
-TEST(RestartTaker, ForcedStrategiesPinThePushOrPassDecision) {
-  const SkillSelector sel{SkillSelectorParams{}};
-  for (const TakerRankings& r : {rankings(0.0, 0.9), rankings(0.9, 0.0), rankings(0.0, 0.0)}) {
-    const RestartKickChoice push = restart_push_or_pass(r, CornerStrategy::Push, sel, SetPlayParams{});
-    EXPECT_TRUE(push.push);
-    EXPECT_FALSE(push.selected);
-    const RestartKickChoice handle = restart_push_or_pass(r, CornerStrategy::Handle, sel, SetPlayParams{});
-    EXPECT_FALSE(handle.push);
-    EXPECT_FALSE(handle.selected);
-  }
-}
-
-// Auto (and every restart that is not a corner) takes the better weighted ranking, keeping the
-// current skill within the hysteresis (0.1); the weights steer it.
-TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
+// The skill selector takes the better weighted ranking, keeping the current skill within the
+// hysteresis (0.1); the weights steer it.
+TEST(RestartTaker, TheSelectorTakesTheBetterWeightedRanking) {
   const SkillSelector plain{SkillSelectorParams{}};
-  for (const std::optional<CornerStrategy> corner : {std::optional(CornerStrategy::Auto), std::optional<CornerStrategy>()}) {
-    EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), corner, plain, SetPlayParams{}).push);
-    EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), corner, plain, SetPlayParams{}).push);
-  }
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), plain, SetPlayParams{}).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), plain, SetPlayParams{}).push);
   SkillSelectorParams averse;
   averse.weights[static_cast<int>(Skill::Push)] = 0.4;
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, SkillSelector{averse}, SetPlayParams{}).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), SkillSelector{averse}, SetPlayParams{}).push);
   // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
   SkillSelector chose_pass{SkillSelectorParams{}};
   chose_pass.force(Skill::Pass);
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);
-  EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);
-  const RestartKickChoice c = restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, plain, SetPlayParams{});
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), chose_pass, SetPlayParams{}).push);
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), chose_pass, SetPlayParams{}).push);
+  const RestartKickChoice c = restart_push_or_pass(rankings(0.6, 0.3), plain, SetPlayParams{});
   ASSERT_TRUE(c.selected && c.choice);
   EXPECT_EQ(c.choice->skill, Skill::Push);
   EXPECT_DOUBLE_EQ(c.choice->rankings[static_cast<int>(Skill::Push)], 0.6);
@@ -93,16 +71,16 @@ TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
 // either, the pass (always possible) is taken.
 TEST(RestartTaker, ARestartIsAlwaysTaken) {
   const SkillSelector sel{SkillSelectorParams{}};
-  EXPECT_TRUE(restart_push_or_pass(rankings(0.0, 0.0, 0.7, 0.2), CornerStrategy::Auto, sel, SetPlayParams{}).push);
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.0, 0.0, 0.2, 0.7), CornerStrategy::Auto, sel, SetPlayParams{}).push);
-  const RestartKickChoice floor = restart_push_or_pass(rankings(0.0, 0.0), CornerStrategy::Auto, sel, SetPlayParams{});
+  EXPECT_TRUE(restart_push_or_pass(rankings(0.0, 0.0, 0.7, 0.2), sel, SetPlayParams{}).push);
+  EXPECT_FALSE(restart_push_or_pass(rankings(0.0, 0.0, 0.2, 0.7), sel, SetPlayParams{}).push);
+  const RestartKickChoice floor = restart_push_or_pass(rankings(0.0, 0.0), sel, SetPlayParams{});
   ASSERT_TRUE(floor.choice);
   EXPECT_EQ(floor.choice->skill, Skill::Pass);
   // Property: any real ranking beats any soft one (they are scaled far below).
   test::Noise n(3);
   for (int k = 0; k < 200; ++k) {
     const double real = n.uniform(0.01, 1.0);
-    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), CornerStrategy::Auto, sel, SetPlayParams{}).push);
+    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), sel, SetPlayParams{}).push);
   }
 }
 
@@ -118,11 +96,11 @@ TEST(RestartTaker, TheTakerWaitsThenShootsAPenalty) {
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
-  TakerStep st = taker_step(t.view, {10.2, plan, taker, false, CornerStrategy::Auto, sel, false});
+  TakerStep st = taker_step(t.view, {10.2, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false});
   EXPECT_EQ(st.intent.action, ActionKind::SetPlayPosition);
   EXPECT_FALSE(st.intent.goal.kick);
   EXPECT_FALSE(st.intent.goal.handler_on);
-  st = taker_step(t.view, {10.6, plan, taker, false, CornerStrategy::Auto, sel, false});
+  st = taker_step(t.view, {10.6, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false});
   EXPECT_EQ(st.intent.action, ActionKind::Shoot);
   EXPECT_TRUE(st.intent.goal.kick);
   EXPECT_TRUE(st.taker.kick.pending);
@@ -145,13 +123,13 @@ TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
   taker.kick = send_restart_kick(RestartKick{}, 11.0, commanded, 0.0);
   const TeamPlan plan;
   const SkillSelector sel{SkillSelectorParams{}};
-  TakerStep st = taker_step(t.view, {11.1, plan, taker, false, CornerStrategy::Auto, sel, false});
+  TakerStep st = taker_step(t.view, {11.1, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false});
   EXPECT_TRUE(st.intent.goal.kick);
   EXPECT_EQ(st.intent.goal.target, t.scene(4).self.pos);
   EXPECT_FALSE(st.confirmed);
   // Seen leaving: confirmed with the command's time and speed; the taker backs off.
   t.ball(ball + V2(0.3, 0.0), V2(5.0, 0.0));
-  st = taker_step(t.view, {11.2, plan, taker, false, CornerStrategy::Auto, sel, false});
+  st = taker_step(t.view, {11.2, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false});
   ASSERT_TRUE(st.confirmed);
   EXPECT_DOUBLE_EQ(st.confirmed->t, 11.0);
   EXPECT_DOUBLE_EQ(st.confirmed->speed, 6.0);
@@ -160,7 +138,7 @@ TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
   EXPECT_FALSE(st.intent.goal.handler_on);
   // Not seen within the confirm time: tried again.
   t.ball(ball);
-  st = taker_step(t.view, {11.0 + t.p.kick.confirm_time + 0.01, plan, taker, false, CornerStrategy::Auto, sel, false});
+  st = taker_step(t.view, {11.0 + t.p.kick.confirm_time + 0.01, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false});
   EXPECT_FALSE(st.taker.kick.pending);
   EXPECT_FALSE(st.confirmed);
 }
@@ -177,10 +155,15 @@ TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
-  const TakerStep st = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, sel, false});
+  const TakerStep st = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, CornerDecision{}, sel, false});
   ASSERT_TRUE(st.decision);
   EXPECT_TRUE(st.decision->push);
   EXPECT_TRUE(st.corner);
+  // Decided here, at the taker's first ranking: the corner play is pinned to the push.
+  ASSERT_TRUE(st.corner_decision);
+  EXPECT_EQ(st.corner_decision->chosen, Skill::Push);
+  EXPECT_FALSE(st.corner_decision->at_setup);
+  EXPECT_DOUBLE_EQ(st.corner_decision->t, 11.0);
   EXPECT_EQ(st.intent.action, ActionKind::PassForPush);
   EXPECT_EQ(st.plan.kind, TeamPlan::Kind::Push);
   EXPECT_EQ(st.plan.receiver, 3);
@@ -189,8 +172,39 @@ TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
   EXPECT_TRUE(st.taker.rankings.valid);
   EXPECT_EQ(st.taker.rankings.mate, 3);
   // Handle: a pass to the same team-mate instead.
-  const TakerStep pass = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, sel, false});
+  const TakerStep pass = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, CornerDecision{}, sel, false});
   EXPECT_EQ(pass.intent.action, ActionKind::Pass);
   EXPECT_EQ(pass.plan.kind, TeamPlan::Kind::Receive);
   EXPECT_FALSE(pass.decision->push);
+  // Both made the selector's free choice on the same rankings.
+  ASSERT_TRUE(pass.corner_decision);
+  EXPECT_EQ(pass.corner_decision->free_choice, st.corner_decision->free_choice);
+}
+
+// Once the corner play is decided the taker plays it whatever the strategy says and whatever
+// ranks now: a pass decision under the push strategy is a pass, a push decision under handle a
+// push (committed: the plan is the forced one), and no decision is made again.
+TEST(RestartTaker, ADecidedCornerPlayIsPlayedWhateverRanksNow) {
+  test::TeamFixture t;
+  const V2 ball(6.75, 10.75);
+  restart(t, RefboxCommandKind::Corner, ball, 10.0);
+  t.place(3, V2(1.0, 8.0), 0.0);
+  t.place(4, ball + V2(0.3, 0.3), -2.5);
+  t.set_pose[2].pos = V2(1.0, 8.0);
+  RestartTakerState taker;
+  taker.id = 4;
+  const SkillSelector sel{SkillSelectorParams{}};
+  CornerDecision pass;
+  pass.t = 9.5;
+  pass.chosen = Skill::Pass;
+  const TakerStep a = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, pass, sel, false});
+  EXPECT_EQ(a.plan.kind, TeamPlan::Kind::Receive);
+  EXPECT_FALSE(a.corner_decision);
+  EXPECT_FALSE(a.intent.selected);
+  CornerDecision push = pass;
+  push.chosen = Skill::Push;
+  const TakerStep b = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, push, sel, false});
+  EXPECT_EQ(b.plan.kind, TeamPlan::Kind::Push);
+  EXPECT_TRUE(b.plan.push.forced);
+  EXPECT_FALSE(b.corner_decision);
 }

@@ -7,7 +7,7 @@ target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURR
 # The scenario suites: the whole stack (engine, referee, agents).
 mslsim_add_test_suite(NAME matches_tests
   SOURCES test_corner_situation.cpp test_corner_setup.cpp test_corner_fast_positioning.cpp test_corner_outcome.cpp
-          test_corner_episode.cpp test_corner_batch.cpp test_corner_results.cpp test_match_loop_observer.cpp
+          test_corner_episode.cpp test_corner_batch.cpp test_corner_results.cpp test_corner_selection.cpp test_corner_trace.cpp test_match_loop_observer.cpp
           test_sweep.cpp test_team_file.cpp test_experiment_push_accuracy.cpp test_match_roles.cpp
   LIBS matches)
 target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -1,0 +1,22 @@
+// How well the corner play's selector chose (issue 19), from a batch's episode records with all
+// three strategies: the per-episode best of the two forced plays (the oracle: a goal when push
+// or handle scored in that episode), the selector's regret against it, auto against the better
+// forced play, and whether auto played exactly the forced play it chose (its outcome equal to
+// that play's, episode by episode; the free choice under each forced play equal to auto's).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace mslsim {
+
+// The "selection" block of a corners result (DESIGN §5 mslsim.corners/1), or null when the
+// records lack one of push, handle and auto. Paired over the episodes that have all three.
+//   oracle      {goals, success_rate, ci95}: Wilson
+//   regret      {goals, rate, ci95}: oracle - auto, Newcombe's paired interval
+//   better_forced, auto_vs_better {both, auto_only, forced_only, neither, mcnemar_p, difference, ci95}
+//   by_choice   {push|pass: {episodes, auto_goals, push_goals, handle_goals}}: where the choice cost
+//   consistency {episodes, auto_equals_chosen, mismatches: [episode...], free_choice_compared,
+//                free_choice_agrees}
+nlohmann::json corner_selection(const nlohmann::json& episodes);
+
+}  // namespace mslsim
