@@ -70,7 +70,9 @@ TEST(RestartTaker, ForcedStrategiesPinThePushOrPassDecision) {
 // Auto (and every restart that is not a corner) takes the better weighted ranking, keeping the
 // current skill within the hysteresis (0.1); the weights steer it.
 TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
-  const SkillSelector plain{SkillSelectorParams{}};
+  SkillSelectorParams equal;
+  equal.weights.fill(1.0);  // the rankings alone decide (the default team weighs the push 0.5)
+  const SkillSelector plain{equal};
   for (const std::optional<CornerStrategy> corner : {std::optional(CornerStrategy::Auto), std::optional<CornerStrategy>()}) {
     EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), corner, plain, SetPlayParams{}).push);
     EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), corner, plain, SetPlayParams{}).push);
@@ -79,7 +81,7 @@ TEST(RestartTaker, AutoTakesTheBetterWeightedRanking) {
   averse.weights[static_cast<int>(Skill::Push)] = 0.4;
   EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), CornerStrategy::Auto, SkillSelector{averse}, SetPlayParams{}).push);
   // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
-  SkillSelector chose_pass{SkillSelectorParams{}};
+  SkillSelector chose_pass{equal};
   chose_pass.force(Skill::Pass);
   EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);
   EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), CornerStrategy::Auto, chose_pass, SetPlayParams{}).push);

@@ -6,6 +6,13 @@
 using namespace mslsim::agents;
 
 namespace {
+// Every skill weighted 1: the rankings alone decide (the default team weighs the push 0.5).
+SkillSelectorParams equal_weights() {
+  SkillSelectorParams p;
+  p.weights.fill(1.0);
+  return p;
+}
+
 SkillValues only(double shoot, double push) {
   SkillValues v{};
   v[static_cast<int>(Skill::Shoot)] = shoot;
@@ -15,7 +22,7 @@ SkillValues only(double shoot, double push) {
 }  // namespace
 
 TEST(SkillSelector, HighestWeightedRankingWins) {
-  SkillSelector s(SkillSelectorParams{});
+  SkillSelector s(equal_weights());
   const auto c = s.select(only(0.3, 0.6));
   ASSERT_TRUE(c);
   EXPECT_EQ(c->skill, Skill::Push);
@@ -24,7 +31,7 @@ TEST(SkillSelector, HighestWeightedRankingWins) {
 }
 
 TEST(SkillSelector, DoesNotFlipWithinTheHysteresis) {
-  SkillSelector s(SkillSelectorParams{});  // hysteresis 0.1
+  SkillSelector s(equal_weights());  // hysteresis 0.1
   ASSERT_EQ(s.select(only(0.50, 0.45))->skill, Skill::Shoot);
   test::Noise n(3);
   int changes = 0;
