@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "matches/default_team.h"
 #include "matches/log_file.h"
 #include "matches/match_log.h"
 #include "tests/tools/browser.h"
@@ -169,10 +170,12 @@ TEST(Browser, ReplayDrawsTheLogsFramesAndSeekingChangesThePicture) {
   int changed = 0;
   for (std::size_t k = 0; k < ia.rgb.size(); ++k) changed += ia.rgb[k] != ib.rgb[k];
   EXPECT_GT(changed, 2000);
-  // The selected robot's decisions are listed.
+  // The selected robot's decisions are listed under its team's name (the log header's; both
+  // sides play the default team here).
   const std::size_t panel = b.dom.find("id=\"robot-panel\""), events = b.dom.find("id=\"events-panel\"");
   ASSERT_LT(panel, events);
-  EXPECT_NE(b.dom.substr(panel, events - panel).find("home 2"), std::string::npos) << b.dom.substr(panel, 400);
+  EXPECT_NE(b.dom.substr(panel, events - panel).find(std::string(kDefaultTeam) + " 2"), std::string::npos)
+      << b.dom.substr(panel, 400);
 }
 
 TEST(Browser, GzipCornerLogReplays) {
