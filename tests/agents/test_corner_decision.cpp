@@ -26,7 +26,9 @@ RestartRanks ranks(double push, double pass, double push_soft = 0.0, double pass
 // the free choice is the same under all three (it is the selector's, not the strategy's): the
 // better weighted ranking (weights 1, no current skill, so no hysteresis).
 TEST(CornerDecision, ForcedStrategiesPinThePlayAndAutoPlaysTheFreeChoice) {
-  const SkillSelector sel{SkillSelectorParams{}};
+  SkillSelectorParams equal;
+  equal.weights.fill(1.0);
+  const SkillSelector sel{equal};
   test::Noise n(19);
   for (int k = 0; k < 500; ++k) {
     const RestartRanks r = ranks(n.uniform(0, 1), n.uniform(0, 1));
@@ -48,6 +50,7 @@ TEST(CornerDecision, ForcedStrategiesPinThePlayAndAutoPlaysTheFreeChoice) {
 // The push weight steers auto (thesis §2.2.2.1: rankings x weights): 0.5 x 0.8 < 1 x 0.5.
 TEST(CornerDecision, TheWeightsSteerTheFreeChoice) {
   SkillSelectorParams half;
+  half.weights.fill(1.0);
   half.weights[static_cast<int>(Skill::Push)] = 0.5;
   const CornerDecision d =
       decide_corner_play(2.0, true, ranks(0.8, 0.5), CornerStrategy::Auto, SkillSelector{half}, SetPlayParams{});

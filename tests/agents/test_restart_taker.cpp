@@ -50,14 +50,16 @@ TEST(RestartTaker, TheNearestFieldRobotTakes) {
 // The skill selector takes the better weighted ranking, keeping the current skill within the
 // hysteresis (0.1); the weights steer it.
 TEST(RestartTaker, TheSelectorTakesTheBetterWeightedRanking) {
-  const SkillSelector plain{SkillSelectorParams{}};
+  SkillSelectorParams equal;
+  equal.weights.fill(1.0);  // the rankings alone decide (the default team weighs the push 0.5)
+  const SkillSelector plain{equal};
   EXPECT_TRUE(restart_push_or_pass(rankings(0.6, 0.3), plain, SetPlayParams{}).push);
   EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), plain, SetPlayParams{}).push);
   SkillSelectorParams averse;
   averse.weights[static_cast<int>(Skill::Push)] = 0.4;
   EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), SkillSelector{averse}, SetPlayParams{}).push);
   // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
-  SkillSelector chose_pass{SkillSelectorParams{}};
+  SkillSelector chose_pass{equal};
   chose_pass.force(Skill::Pass);
   EXPECT_FALSE(restart_push_or_pass(rankings(0.55, 0.5), chose_pass, SetPlayParams{}).push);
   EXPECT_TRUE(restart_push_or_pass(rankings(0.65, 0.5), chose_pass, SetPlayParams{}).push);
