@@ -40,7 +40,10 @@ json CornerBatch::play(std::int64_t piece) const {
   try {
     r = play_corner_episode(req_, teams_, k, s);
   } catch (const std::exception& e) {
-    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+    r = CornerEpisode{};
+    r.episode = k;
+    r.strategy = s;
+    r.failure = e.what();
   }
   return corner_episode_record(r, req_.seed);
 }

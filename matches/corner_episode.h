@@ -21,7 +21,7 @@ struct CornerEpisode {
   agents::CornerStrategy strategy = agents::CornerStrategy::Auto;
   CornerOutcome outcome = CornerOutcome::Failed;
   double time_to_goal = 0.0;  // s from START, goals only
-  std::string chosen;         // auto: the skill the corner taker chose ("push", "pass", ... or "none")
+  std::string chosen = "none";  // the skill the corner taker chose ("push", "pass") or "none"
   std::string failure;        // failed: the reason
   double simulated_s = 0.0;
   std::optional<agents::CornerDecisionRecord> decision;  // how the corner play was decided

@@ -131,6 +131,11 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
   home.config.set_value("agents.set_play.corner_spot_search", 0.0, "push-accuracy situation");
   home.config.set_value("agents.push.poi_min_dist", req.shot_distance, "push-accuracy D_s");
   home.config.set_value("agents.push.poi_max_dist", req.shot_distance, "push-accuracy D_s");
+  // The experiment pushes, known before START: the push play positions in its own way from the
+  // first tick (pre-oriented in its push pose, thesis §5.1), as the corner benchmark's setup
+  // decision does once made.
+  home.config.set_value("agents.set_play.corner_decide", "setup", "push-accuracy: the push is known before START");
+  home.config.set_value("agents.set_play.corner_decide_delay", 0.0, "push-accuracy: the push is known before START");
   TeamSpec away = load_team(req.team, req.config, TeamScope::Away);
   const std::uint64_t episode = static_cast<std::uint64_t>(situation_index) * 1000003ull + static_cast<std::uint64_t>(trial);
   MatchLoop loop(MatchSpec{req.config, req.seed, episode, home, away});
