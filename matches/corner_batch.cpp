@@ -40,7 +40,10 @@ json CornerBatch::play(std::int64_t piece) const {
   try {
     r = play_corner_episode(req_, teams_, k, s);
   } catch (const std::exception& e) {
-    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+    r = CornerEpisode{};
+    r.episode = k;
+    r.strategy = s;
+    r.failure = e.what();
   }
   return corner_episode_record(r, req_.seed);
 }
@@ -67,6 +70,8 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
           {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
           {"strategies", stats["strategies"]},
           {"paired", stats["paired"]},
+          {"decide", teams_.home.config.text("agents.set_play.corner_decide")},
+          {"selection", stats["selection"]},
           {"episode_results", episodes},
           {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
                       {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
