@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "engine/seed_mix.h"
 #include "matches/corner_fast_positioning.h"
 #include "matches/corner_setup.h"
 #include "matches/corner_situation.h"
@@ -21,21 +22,29 @@ constexpr const char* kSituationOrigin = "corner situation";
 // The episode's match loop. The situation's pusher / receiver spot is the home team's set-play
 // spot for this episode: set in the batch's resolved parameters (checked as the configuration
 // would check it), or, without those, in a copy of the team's configuration.
+// The seed of the episode's noise streams: the batch's, or another draw of them for the same
+// situations (corner.noise_draw).
+std::uint64_t noise_seed(const CornerRequest& req) {
+  const auto draw = static_cast<std::uint64_t>(req.config.integer("corner.noise_draw"));
+  return draw == 0 ? req.seed : mix64(req.seed ^ (draw * kGoldenGamma));
+}
+
 std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, const CornerSituation& sit,
                                         const CornerTeams& teams) {
   const auto k = static_cast<std::uint64_t>(episode);
+  const std::uint64_t seed = noise_seed(req);
   if (teams.resolved) {
     Config::validate(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
     Config::validate(kReceiverXKey, sit.receiver_x, kSituationOrigin);
     ResolvedMatch r = *teams.resolved;
     r.home.set_play.corner_receiver_dist = sit.receiver_dist;
     r.home.set_play.corner_receiver_x = sit.receiver_x;
-    return std::make_unique<MatchLoop>(r, req.seed, k);
+    return std::make_unique<MatchLoop>(r, seed, k);
   }
   TeamSpec home = teams.home;
   home.config.set_value(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
   home.config.set_value(kReceiverXKey, sit.receiver_x, kSituationOrigin);
-  return std::make_unique<MatchLoop>(MatchSpec{req.config, req.seed, k, home, teams.away});
+  return std::make_unique<MatchLoop>(MatchSpec{req.config, seed, k, home, teams.away});
 }
 
 }  // namespace

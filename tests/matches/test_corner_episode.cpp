@@ -100,3 +100,45 @@ TEST(CornerEpisode, ResolvedOnceEqualsResolvedPerEpisode) {
 
 }  // namespace
 }  // namespace mslsim
+
+namespace mslsim {
+namespace {
+
+// The robots at an episode's CORNER command, read from its log.
+nlohmann::json corner_robots(const std::filesystem::path& log_path) {
+  std::ifstream log(log_path);
+  for (std::string line; std::getline(log, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    if (j.value("kind", "") == "refbox" && j["command"] == "CORNER") return j["robots"];
+  }
+  return nullptr;
+}
+
+// Another noise draw (corner.noise_draw) plays the same situations: every robot where it was at
+// the CORNER command; the noise, and so some outcomes, differ.
+TEST(CornerEpisode, AnotherNoiseDrawKeepsTheSituations) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mslsim_test_noise_draw";
+  std::filesystem::remove_all(dir);
+  CornerRequest a = testing::small_corner_request(0);
+  a.log_dir = (dir / "a").string();
+  CornerRequest b = a;
+  b.log_dir = (dir / "b").string();
+  b.config.set_value("corner.noise_draw", 1, "test");
+  std::filesystem::create_directories(*a.log_dir);
+  std::filesystem::create_directories(*b.log_dir);
+  int differ = 0;
+  for (int k = 0; k < 8; ++k) {
+    const CornerEpisode ea = play_corner_episode(a, k, agents::CornerStrategy::Handle);
+    const CornerEpisode eb = play_corner_episode(b, k, agents::CornerStrategy::Handle);
+    const std::string name = "corner_" + std::to_string(k) + "_handle.log";
+    const nlohmann::json ra = corner_robots(dir / "a" / name), rb = corner_robots(dir / "b" / name);
+    ASSERT_FALSE(ra.is_null());
+    EXPECT_EQ(ra, rb) << "episode " << k;
+    differ += ea.outcome != eb.outcome || ea.time_to_goal != eb.time_to_goal || ea.simulated_s != eb.simulated_s;
+  }
+  EXPECT_GT(differ, 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace mslsim
