@@ -19,6 +19,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(SQLite3 3.31 REQUIRED)  # the batch ledger (DESIGN §5b)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
@@ -43,7 +44,7 @@ endif()
 #   engine    <- messages, Box2D
 #   referee   <- engine (reads the truth)
 #   agents    <- strategy, messages (never engine or referee)
-#   matches   <- all of the above, nlohmann-json, TBB
+#   matches   <- all of the above, nlohmann-json, TBB, SQLite
 #   tools     <- matches, CLI11 (the only main())
 add_subdirectory(engine)
 add_subdirectory(strategy)

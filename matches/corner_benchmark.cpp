@@ -16,6 +16,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "matches/batch_ledger.h"
+#include "matches/corner_ledger.h"
 #include "matches/match_loop.h"
 #include "matches/statistics.h"
 #include "matches/team_file.h"
@@ -430,15 +432,13 @@ void BatchProgressLine::count(std::int64_t done_now) {
             << (wall > 0 ? static_cast<double>(done_) / wall : 0.0) << " /s\n";
 }
 
-json run_corners(const CornerRequest& req) {
+json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
   const CornerBatch batch(req);
-  std::optional<BatchProgressLine> progress;
-  if (req.progress) progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"));
-  BatchHooks hooks;
-  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
-  const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},
-                                     hooks);
-  return batch.result(out.records, out.wall_s);
+  const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
+                          [&](const std::vector<json>& records, double wall_s) { return batch.result(records, wall_s); },
+                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes"};
+  if (!ledger) return run_recorded_batch(run);
+  return run_recorded_batch(run, ledger, corner_identity(req), corner_episode_table());
 }
 
 json merge_corner_results(const std::vector<json>& shards) {

@@ -105,8 +105,11 @@ class BatchProgressLine {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly).
-nlohmann::json run_corners(const CornerRequest& request);
+struct LedgerOptions;  // matches/batch_ledger.h
+
+// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly). With a
+// ledger (--ledger, --resume) it is resumable; a stop request throws BatchStopped.
+nlohmann::json run_corners(const CornerRequest& request, const LedgerOptions* ledger = nullptr);
 
 // Statistics of a list of episode records (the "strategies" and "paired" blocks).
 nlohmann::json corner_statistics(const nlohmann::json& episodes, const std::vector<std::string>& strategies);

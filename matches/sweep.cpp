@@ -5,6 +5,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "matches/batch_ledger.h"
+#include "matches/corner_ledger.h"
+
 namespace mslsim {
 
 using nlohmann::json;
@@ -46,7 +49,41 @@ std::vector<std::vector<std::pair<std::string, json>>> sweep_grid(const std::vec
   return grid;
 }
 
-json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params) {
+namespace {
+
+json sweep_result(const CornerRequest& base, std::size_t points, const std::vector<CornerBatch>& batches,
+                  const std::vector<json>& settings, const std::vector<std::int64_t>& first,
+                  const std::vector<json>& all, double wall_s) {
+  json rows = json::array();
+  double simulated = 0.0;
+  std::optional<std::size_t> best;
+  double best_rate = -1.0;
+  const std::string judged = std::string(agents::to_string(base.strategies.front()));
+  for (std::size_t i = 0; i < points; ++i) {
+    const std::vector<json> records(all.begin() + first[i], all.begin() + first[i + 1]);
+    const json r = batches[i].result(records, 0.0);
+    simulated += r["timing"]["simulated_s"].get<double>();
+    const double rate = r["strategies"][judged]["success_rate"].get<double>();
+    if (rate > best_rate) {  // ties keep the earlier grid point: deterministic
+      best_rate = rate;
+      best = rows.size();
+    }
+    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
+                    {"paired", r["paired"]}});
+  }
+  return {{"schema", "mslsim.sweep/1"},
+          {"seed", base.seed},
+          {"episodes", base.episodes},
+          {"config_hash", base.config.hash()},
+          {"judged_by", judged},
+          {"rows", rows},
+          {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
+          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}}}};
+}
+
+}  // namespace
+
+json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params, const LedgerOptions* ledger) {
   if (params.empty()) throw InputError("sweep: give at least one --param key=v1,v2,...");
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
@@ -72,43 +109,21 @@ json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params)
   const auto row_of = [&](std::int64_t piece) {
     return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), piece) - first.begin() - 1);
   };
-  std::optional<BatchProgressLine> progress;
-  if (base.progress) progress.emplace("sweep", first.back(), base.config.number("corner.progress_interval"));
-  BatchHooks hooks;
-  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
-  const BatchOutcome out = run_batch(
-      first.back(),
-      [&](std::int64_t piece) {
-        const std::size_t row = row_of(piece);
-        return batches[row].play(piece - first[row]);
-      },
-      base.threads, {}, hooks);
-
-  json rows = json::array();
-  double simulated = 0.0;
-  std::optional<std::size_t> best;
-  double best_rate = -1.0;
-  const std::string judged = std::string(agents::to_string(base.strategies.front()));
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::vector<json> records(out.records.begin() + first[i], out.records.begin() + first[i + 1]);
-    const json r = batches[i].result(records, 0.0);
-    simulated += r["timing"]["simulated_s"].get<double>();
-    const double rate = r["strategies"][judged]["success_rate"].get<double>();
-    if (rate > best_rate) {  // ties keep the earlier grid point: deterministic
-      best_rate = rate;
-      best = rows.size();
-    }
-    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"strategies", r["strategies"]},
-                    {"paired", r["paired"]}});
-  }
-  return {{"schema", "mslsim.sweep/1"},
-          {"seed", base.seed},
-          {"episodes", base.episodes},
-          {"config_hash", base.config.hash()},
-          {"judged_by", judged},
-          {"rows", rows},
-          {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
-          {"timing", {{"wall_s", out.wall_s}, {"simulated_s", simulated}}}};
+  // A piece's record also names its grid point, for the ledger's episodes table.
+  const auto play = [&](std::int64_t piece) {
+    const std::size_t row = row_of(piece);
+    json record = batches[row].play(piece - first[row]);
+    record["row"] = row;
+    record["params"] = settings[row];
+    return record;
+  };
+  const auto result = [&](const std::vector<json>& records, double wall_s) {
+    return sweep_result(base, points.size(), batches, settings, first, records, wall_s);
+  };
+  const RecordedBatch run{first.back(), play, base.threads, result, base.progress ? "sweep" : "",
+                          base.config.number("corner.progress_interval"), "episodes"};
+  if (!ledger) return run_recorded_batch(run);
+  return run_recorded_batch(run, ledger, sweep_identity(base, params), sweep_episode_table());
 }
 
 std::string sweep_table(const json& result) {

@@ -25,7 +25,9 @@ SweepParam parse_sweep_param(const std::string& text, const Config& base);
 std::vector<std::vector<std::pair<std::string, nlohmann::json>>> sweep_grid(const std::vector<SweepParam>& params);
 
 // Runs `base` (its config, seed, episodes, strategies, teams, threads) once per grid point.
-nlohmann::json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params);
+// With a ledger (--ledger, --resume) it is resumable; a stop request throws BatchStopped.
+nlohmann::json run_sweep(const CornerRequest& base, const std::vector<SweepParam>& params,
+                         const LedgerOptions* ledger = nullptr);
 
 std::string sweep_table(const nlohmann::json& result);
 

@@ -2,6 +2,7 @@
 add_executable(mslsim
   main.cpp
   common_options.cpp
+  ledger_options.cpp
   cmd_config.cpp
   cmd_solve.cpp
   cmd_experiment.cpp
@@ -15,6 +16,7 @@ add_executable(mslsim
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
+  bench_ledger.cpp
   svg_render.cpp)
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim PRIVATE matches CLI11::CLI11 mslsim_flags)

@@ -24,6 +24,9 @@ nlohmann::json bench_engine(const BenchOptions& options);    // bench_engine.cpp
 nlohmann::json bench_strategy(const BenchOptions& options);  // bench_strategy.cpp
 nlohmann::json bench_agents(const BenchOptions& options);    // bench_agents.cpp
 nlohmann::json bench_matches(const BenchOptions& options);   // bench_matches.cpp
+// The ledger writing `records` (corner episode records) for at least min_time_s, against a
+// corner piece's CPU time: ledger_us_per_piece, ledger_over_corner_piece (bench_ledger.cpp).
+nlohmann::json bench_ledger(const nlohmann::json& records, double piece_cpu_s, double min_time_s);
 
 // Wall and CPU time of a stretch of work. On a machine shared with other jobs the wall time
 // also counts the time this process waited for a core; the CPU time does not, so the ratios

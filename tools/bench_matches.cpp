@@ -71,7 +71,7 @@ nlohmann::json bench_matches(const BenchOptions& options) {
 
   // Two cores, each running whole episodes: episodes of n simulated seconds per second.
   auto per_s_on_2 = [&](double n) { return 2.0 * corner_sim_per_cpu / n; };
-  return {{"dt", dt},
+  nlohmann::json out = {{"dt", dt},
           {"clock", "ratios from CPU time; *_wall from the wall clock (includes waiting for a core)"},
           {"box2d_step_cpu_us", floor.cpu_us_per_step},
           {"box2d_simulated_s_per_cpu_s", box2d_sim_per_cpu},
@@ -93,6 +93,8 @@ nlohmann::json bench_matches(const BenchOptions& options) {
           {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
           {"projected_10000_paired_corners_s_on_2_threads",
            10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)}};
+  out.update(bench_ledger(r["episode_results"], c_cpu / episodes, options.min_time_s));
+  return out;
 }
 
 }  // namespace mslsim::tools

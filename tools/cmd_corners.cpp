@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "tools/commands.h"
+#include "tools/ledger_options.h"
 
 #include "matches/corner_benchmark.h"
 
@@ -19,6 +20,7 @@ void add_corners_command(CLI::App& app) {
   auto home = std::make_shared<std::string>("thesis2013");
   auto away = std::make_shared<std::string>("thesis2013");
   auto quiet = std::make_shared<bool>(false);
+  auto ledger = std::make_shared<LedgerCli>();
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
@@ -30,6 +32,7 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
+  add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -42,7 +45,8 @@ void add_corners_command(CLI::App& app) {
     request.shard = parse_shard(*shard);
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
-    const nlohmann::json result = run_corners(request);
+    nlohmann::json result;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
     if (!*quiet) std::cerr << corner_table(result);
     if (options->json_out.empty()) {
       nlohmann::json brief = result;

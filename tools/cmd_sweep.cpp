@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "tools/commands.h"
+#include "tools/ledger_options.h"
 
 #include "matches/sweep.h"
 
@@ -16,6 +17,7 @@ void add_sweep_command(CLI::App& app) {
   auto home = std::make_shared<std::string>("thesis2013");
   auto away = std::make_shared<std::string>("thesis2013");
   auto quiet = std::make_shared<bool>(false);
+  auto ledger = std::make_shared<LedgerCli>();
   cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination)")
       ->required()
       ->type_name("KEY=V1,V2");
@@ -28,6 +30,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines and no table");
+  add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -41,7 +44,8 @@ void add_sweep_command(CLI::App& app) {
     request.progress = !*quiet;
     std::vector<SweepParam> grid;
     for (const auto& p : *params) grid.push_back(parse_sweep_param(p, request.config));
-    const nlohmann::json result = run_sweep(request, grid);
+    nlohmann::json result;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_sweep(request, grid, ledger_options); });
     if (!*quiet) std::cerr << sweep_table(result);
     if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);

@@ -9,6 +9,11 @@
 
 namespace mslsim::tools {
 
+// Ends a command with this exit code, its message already printed (a stopped batch: 130, 143).
+struct CommandExit {
+  int code = 1;
+};
+
 void add_config_command(CLI::App& app);      // cmd_config.cpp: config dump
 void add_solve_command(CLI::App& app);       // cmd_solve.cpp: solve push | solve trajectory
 void add_experiment_command(CLI::App& app);  // cmd_experiment.cpp: experiment cor | push-accuracy

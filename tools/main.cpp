@@ -51,6 +51,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and usage hint
     return 2;
+  } catch (const mslsim::tools::CommandExit& e) {
+    return e.code;
   } catch (const mslsim::InputError& e) {
     std::cerr << "mslsim: error: " << e.what() << "\n";
     return 2;

@@ -20,3 +20,15 @@ target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_
 mslsim_add_test_suite(NAME heavy_tests
   SOURCES test_step_agreement.cpp
   LIBS matches)
+
+# The batch ledger: the library (SQLite opened directly, as a user's sqlite3 sees the file) and
+# the command line killed and resumed; the longer kill runs carry the label heavy.
+mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp LIBS matches SQLite::SQLite3)
+target_compile_definitions(ledger_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+foreach(suite ledger_cli_tests heavy_ledger_cli_tests)
+  mslsim_add_test_suite(NAME ${suite} SOURCES test_ledger_cli.cpp LIBS matches SQLite::SQLite3)
+  add_dependencies(${suite} mslsim)
+  target_compile_definitions(${suite} PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
+    MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+endforeach()
+target_compile_definitions(heavy_ledger_cli_tests PRIVATE MSLSIM_LEDGER_HEAVY=1)

@@ -1,0 +1,55 @@
+#include "matches/batch_ledger.h"
+
+#include "matches/corner_benchmark.h"  // BatchProgressLine
+
+namespace mslsim {
+
+using nlohmann::json;
+
+BatchStopped::BatchStopped(const std::string& ledger_path, std::int64_t recorded_pieces, std::int64_t total_pieces,
+                           const std::string& unit)
+    : std::runtime_error("stopped: " + std::to_string(recorded_pieces) + " of " + std::to_string(total_pieces) + " " +
+                         unit + " are recorded in the ledger '" + ledger_path + "'"),
+      path(ledger_path),
+      recorded(recorded_pieces),
+      total(total_pieces) {}
+
+json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options, const json& identity,
+                        const std::optional<LedgerTable>& table) {
+  std::optional<Ledger> ledger;
+  std::map<std::int64_t, json> done;
+  if (options) {
+    ledger.emplace(Ledger::open(options->path, identity, options->resume, table));
+    if (auto stored = ledger->result()) return *stored;  // finished before: nothing to play
+    done = ledger->done();
+  }
+  const auto from_ledger = static_cast<std::int64_t>(done.size());
+  std::optional<BatchProgressLine> progress;
+  if (!batch.progress_label.empty()) {
+    const std::string label =
+        from_ledger ? batch.progress_label + " (resumed: " + std::to_string(from_ledger) + " of " +
+                          std::to_string(batch.pieces) + " from the ledger)"
+                    : batch.progress_label;
+    progress.emplace(label, batch.pieces - from_ledger, batch.progress_interval_s);
+  }
+  BatchHooks hooks;
+  hooks.finished = [&](std::int64_t piece, const json& record) {
+    if (ledger) ledger->record(piece, record);
+    if (progress) progress->count(1);
+  };
+  if (options && options->stop_requested) hooks.stop_requested = options->stop_requested;
+  const BatchOutcome out = run_batch(batch.pieces, batch.play, batch.threads, done, hooks);
+  if (!out.complete) {
+    if (!ledger) throw std::logic_error("run_recorded_batch: a batch without a ledger was stopped");
+    ledger->flush();
+    throw BatchStopped(options->path, from_ledger + out.played, batch.pieces, batch.unit);
+  }
+  json result = batch.result(out.records, out.wall_s);
+  if (ledger) {
+    result["timing"]["pieces_from_ledger"] = from_ledger;
+    ledger->finish(result);
+  }
+  return result;
+}
+
+}  // namespace mslsim

@@ -1,0 +1,31 @@
+// --ledger F and --resume of the batch commands (corners, sweep, tournament; DESIGN §5b,
+// docs/ledger.md) and their clean stop: with a ledger, SIGINT or SIGTERM stops handing out
+// pieces, the running ones finish and are recorded, the ledger is flushed, the exact command to
+// resume is printed on stderr and the command exits with 128 + the signal (130 for SIGINT, 143
+// for SIGTERM). A second signal ends the process at once (the ledger is safe either way).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "matches/batch_ledger.h"
+
+namespace mslsim::tools {
+
+struct LedgerCli {
+  std::string path;
+  bool resume = false;
+};
+
+void add_ledger_options(CLI::App& cmd, LedgerCli& options);
+
+// Runs `body` with the ledger's options (nullptr without --ledger), with the stop signals caught
+// while it runs. A stopped batch (BatchStopped) is reported and ends in CommandExit.
+void run_with_ledger(const LedgerCli& options, const std::function<void(const LedgerOptions*)>& body);
+
+// The command line that continues this process's batch: its own arguments with --resume.
+std::string resume_command();
+
+}  // namespace mslsim::tools
