@@ -245,6 +245,14 @@ void remove_with_sidecars(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path + suffix, ec);
 }
 
+// On disk before it matters (a power cut; a kill alone loses nothing the kernel has).
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
 // A new ledger: built complete under a temporary name beside `path`, then hard-linked into place
 // (which fails when `path` appeared meanwhile) so that a kill never leaves half a ledger there.
 void create_ledger(const std::string& path, const json& identity, const std::optional<LedgerTable>& table) {
@@ -253,10 +261,11 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
   {
     Connection c = connect(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
     try {
-      c.exec("PRAGMA application_id = " + std::to_string(kLedgerApplicationId));
-      c.exec("PRAGMA user_version = " + std::to_string(kLedgerSchemaVersion));
+      c.exec("PRAGMA synchronous = OFF");  // synced once below, before it is linked into place
       c.exec("PRAGMA journal_mode = WAL");
       c.exec("BEGIN IMMEDIATE");
+      c.exec("PRAGMA application_id = " + std::to_string(kLedgerApplicationId));
+      c.exec("PRAGMA user_version = " + std::to_string(kLedgerSchemaVersion));
       c.exec("CREATE TABLE run(id INTEGER PRIMARY KEY CHECK (id = 1), schema TEXT NOT NULL, identity TEXT NOT NULL, "
              "created_utc TEXT NOT NULL, result TEXT, finished_utc TEXT)");
       c.exec("CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT NOT NULL)");
@@ -274,6 +283,7 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
       throw;
     }
   }  // closed: the WAL is checkpointed into the file and removed
+  sync_file(tmp);
   if (::link(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     if (err == EEXIST) {
@@ -286,9 +296,10 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
       remove_with_sidecars(tmp);
       refuse(path, "cannot be created: " + ec.message());
     }
-    return;
+  } else {
+    ::unlink(tmp.c_str());
   }
-  ::unlink(tmp.c_str());
+  sync_file(fs::absolute(path).parent_path().string());  // the new name itself
 }
 
 class LockFile {

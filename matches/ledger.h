@@ -34,7 +34,7 @@ inline constexpr int kLedgerApplicationId = 0x4D534C4C;  // PRAGMA application_i
 // pending one, whichever comes first (checked at each record; flush() and finish() commit at
 // once). A kill loses at most the pending pieces, which a resume plays again.
 inline constexpr int kLedgerCommitPieces = 16;
-inline constexpr std::chrono::milliseconds kLedgerCommitInterval{250};
+inline constexpr std::chrono::milliseconds kLedgerCommitInterval{500};
 // How long opening waits for another connection's write lock before calling the file locked.
 inline constexpr std::chrono::milliseconds kLedgerLockWait{200};
 // How long a commit waits for a reader's momentary lock (a WAL checkpoint) during the run.
