@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <iostream>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -154,6 +155,8 @@ TEST(LedgerCli, CornersKilledAtRandomMomentsAndResumedEqualTheUninterruptedRun) 
     EXPECT_EQ(got.dump(), expected.dump()) << "trial " << trial;
   }
   EXPECT_GE(kills, kTrials) << "the runs were mostly not interrupted: the test proves little";
+  RecordProperty("kills", kills);
+  std::cout << "[ ledger   ] " << kills << " kills -9 in " << kTrials << " ledgers, every one resumed to the same result\n";
 }
 
 TEST(LedgerCli, SweepKilledAtRandomMomentsAndResumedEqualsTheUninterruptedRun) {
