@@ -35,11 +35,12 @@ set(MATCHES_SOURCES
   match_loop.cpp match_runner.cpp team_file.cpp
   corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
   corner_batch.cpp corner_results.cpp corner_table.cpp param_grid.cpp sweep.cpp
+  ledger.cpp batch_ledger.cpp corner_ledger.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE mslsim_flags)
+  PRIVATE mslsim_flags SQLite::SQLite3)
 # MPI only in mpi_ranks.cpp (the process's ranks and their link); nothing else includes mpi.h.
 if(MPI_C_FOUND)
   target_link_libraries(matches PRIVATE MPI::MPI_C)
@@ -47,3 +48,5 @@ if(MPI_C_FOUND)
   set_source_files_properties(mpi_ranks.cpp PROPERTIES COMPILE_DEFINITIONS
     "MSLSIM_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1")
 endif()
+# The ledger's identity names the binary's version (matches/ledger.cpp).
+set_source_files_properties(ledger.cpp PROPERTIES COMPILE_DEFINITIONS MSLSIM_VERSION="${PROJECT_VERSION}")

@@ -15,8 +15,10 @@
 namespace mslsim {
 
 // Runs `base` (its config, seed, episodes, strategies, teams, threads) once per grid point.
-// InputError for no parameter or a key given twice.
-nlohmann::json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params);
+// InputError for no parameter or a key given twice. With a ledger (--ledger, --resume) it is
+// resumable; a stop request throws BatchStopped. On an MPI rank other than 0: null.
+nlohmann::json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params,
+                         const LedgerOptions* ledger = nullptr);
 
 std::string sweep_table(const nlohmann::json& result);
 

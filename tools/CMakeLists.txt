@@ -7,6 +7,7 @@ target_link_libraries(cli_options PUBLIC matches CLI11::CLI11 PRIVATE mslsim_fla
 # mslsim: the command line, the only main() of the project.
 add_executable(mslsim
   main.cpp
+  ledger_options.cpp
   cmd_config.cpp
   cmd_solve.cpp
   cmd_experiment.cpp
@@ -20,6 +21,7 @@ add_executable(mslsim
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
+  bench_ledger.cpp
   svg_render.cpp)
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim PRIVATE cli_options matches CLI11::CLI11 mslsim_flags)

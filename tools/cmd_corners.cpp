@@ -1,4 +1,5 @@
 #include "tools/commands.h"
+#include "tools/ledger_options.h"
 
 #include "matches/corner_benchmark.h"
 #include "matches/default_team.h"
@@ -20,6 +21,7 @@ void add_corners_command(CLI::App& app) {
   auto home = std::make_shared<std::string>(kDefaultTeam);
   auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
+  auto ledger = std::make_shared<LedgerCli>();
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
@@ -31,6 +33,7 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
+  add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -43,7 +46,8 @@ void add_corners_command(CLI::App& app) {
     request.shard = parse_shard(*shard);
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
-    const nlohmann::json result = run_corners(request);
+    nlohmann::json result;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);

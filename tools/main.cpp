@@ -72,6 +72,8 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   } catch (const CLI::ParseError& e) {
     app.exit(e, out, err);  // prints the message and usage hint
     return 2;
+  } catch (const mslsim::tools::CommandExit& e) {
+    return e.code;
   } catch (const mslsim::InputError& e) {
     err << "mslsim: error: " << who << e.what() << "\n";
     return 2;
