@@ -32,8 +32,9 @@ set(MATCHES_SOURCES
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
   batch.cpp match_loop.cpp match_runner.cpp team_file.cpp corner_benchmark.cpp sweep.cpp
+  kpi.cpp rating.cpp tournament.cpp tournament_standings.cpp tournament_ledger.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE mslsim_flags)
+  PRIVATE SQLite::SQLite3 mslsim_flags)

@@ -37,6 +37,66 @@ double mcnemar_exact_p(std::int64_t b, std::int64_t c) {
   return std::min(1.0, 2.0 * std::exp(log_sum));
 }
 
+namespace {
+
+// The continued fraction of the regularized incomplete beta function (modified Lentz).
+double beta_continued_fraction(double a, double b, double x) {
+  constexpr int kMaxTerms = 300;
+  constexpr double kEpsilon = 1e-15, kTiny = 1e-300;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::abs(d) < kTiny) d = kTiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= kMaxTerms; ++m) {
+    const double mm = static_cast<double>(m);
+    for (const double num : {mm * (b - mm) * x / ((a + 2 * mm - 1) * (a + 2 * mm)),
+                             -(a + mm) * (a + b + mm) * x / ((a + 2 * mm) * (a + 2 * mm + 1))}) {
+      d = 1.0 + num * d;
+      if (std::abs(d) < kTiny) d = kTiny;
+      c = 1.0 + num / c;
+      if (std::abs(c) < kTiny) c = kTiny;
+      d = 1.0 / d;
+      h *= d * c;
+    }
+    if (std::abs(d * c - 1.0) < kEpsilon) break;
+  }
+  return h;
+}
+
+// I_x(a, b).
+double regularized_beta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
+                                b * std::log1p(-x));
+  if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_continued_fraction(a, b, x) / a;
+  return 1.0 - front * beta_continued_fraction(b, a, 1.0 - x) / b;
+}
+
+}  // namespace
+
+double student_t_975(double df) {
+  const auto two_sided_tail = [df](double t) { return regularized_beta(0.5 * df, 0.5, df / (df + t * t)); };
+  double lo = 0.0, hi = 1.0;
+  while (two_sided_tail(hi) > 0.05) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-13 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (two_sided_tail(mid) > 0.05 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+MeanInterval mean_t_interval(const std::vector<double>& v) {
+  MeanInterval out{mean(v), std::nullopt};
+  if (v.size() < 2) return out;
+  double ss = 0.0;
+  for (double x : v) ss += (x - out.mean) * (x - out.mean);
+  const double n = static_cast<double>(v.size());
+  const double half = student_t_975(n - 1.0) * std::sqrt(ss / (n - 1.0) / n);
+  out.ci = Interval{out.mean - half, out.mean + half};
+  return out;
+}
+
 double mean(const std::vector<double>& v) {
   if (v.empty()) return 0.0;
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace mslsim {
@@ -19,6 +20,19 @@ Interval wilson_interval(std::int64_t successes, std::int64_t trials);
 // Exact two-sided McNemar p-value from the discordant pair counts (a only, b only): the
 // binomial test of min(b, c) against Binomial(b + c, 1/2), doubled and capped at 1.
 double mcnemar_exact_p(std::int64_t a_only, std::int64_t b_only);
+
+// The two-sided 95% quantile of Student's t with df >= 1 degrees of freedom (t_{0.975, df}):
+// 12.706 for df = 1, 2.228 for df = 10, 1.960 as df grows. From the regularized incomplete
+// beta function, P(|T| > t) = I_{df / (df + t^2)}(df / 2, 1 / 2), solved by bisection.
+double student_t_975(double df);
+
+// The mean of the values with its 95% t interval (mean -+ t_{0.975, n-1} s / sqrt(n)); no
+// interval (nullopt) for fewer than two values.
+struct MeanInterval {
+  double mean = 0.0;
+  std::optional<Interval> ci;
+};
+MeanInterval mean_t_interval(const std::vector<double>& values);
 
 double mean(const std::vector<double>& values);    // 0 when empty
 double median(std::vector<double> values);         // 0 when empty

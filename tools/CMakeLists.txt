@@ -11,6 +11,8 @@ add_executable(mslsim
   cmd_corners.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
+  cmd_tournament.cpp
+  cmd_standings.cpp
   bench_engine.cpp
   bench_strategy.cpp
   bench_agents.cpp

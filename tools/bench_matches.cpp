@@ -9,6 +9,7 @@
 #include "matches/corner_benchmark.h"
 #include "matches/engine_params.h"
 #include "matches/match_runner.h"
+#include "matches/tournament.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {
@@ -69,6 +70,25 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double m_sim = m["simulated_s"].get<double>();
   const double match_sim_per_cpu = m_sim / m_cpu;
 
+  // A tournament of the same short matches (two teams, both orders) through the batch runner
+  // on a pool of one thread: KPIs, records and standings included, it should cost what the
+  // matches cost (tournament_over_match about 1).
+  TournamentRequest tour;
+  tour.config = match_config;
+  tour.seed = options.seed;
+  tour.teams = {"thesis2013", "push_averse"};
+  tour.games = options.quick ? 1 : 2;
+  tour.threads = 1;
+  const Stopwatch tour_watch(Stopwatch::Cpu::Process);
+  const nlohmann::json t = run_tournament(tour);
+  const double t_cpu = tour_watch.cpu_s();
+  const double t_sim = t["timing"]["simulated_s"].get<double>();
+  const double t_games = static_cast<double>(t["games_played"].get<std::int64_t>());
+  const double tour_sim_per_cpu = t_sim / t_cpu;
+  // A full-length game: two halves of the configured referee.half_duration and the break.
+  const double full_game_s =
+      2.0 * options.config.number("referee.half_duration") + options.config.number("referee.half_time_break");
+
   // Two cores, each running whole episodes: episodes of n simulated seconds per second.
   auto per_s_on_2 = [&](double n) { return 2.0 * corner_sim_per_cpu / n; };
   return {{"dt", dt},
@@ -89,6 +109,12 @@ nlohmann::json bench_matches(const BenchOptions& options) {
           {"match_stack_simulated_s_per_wall_s", m_sim / m_wall},
           {"match_stack_over_box2d", box2d_sim_per_cpu / match_sim_per_cpu},
           {"match_tick_cpu_us", 1e6 * m_cpu * dt / m_sim},
+          {"tournament_games", t_games},
+          {"tournament_game_simulated_s", t_sim / t_games},
+          {"tournament_stack_simulated_s_per_cpu_s", tour_sim_per_cpu},
+          {"tournament_over_match", match_sim_per_cpu / tour_sim_per_cpu},
+          {"tournament_games_per_cpu_hour", 3600.0 * t_games / t_cpu},
+          {"tournament_full_games_per_cpu_hour", 3600.0 * tour_sim_per_cpu / full_game_s},
           {"projected_episodes_per_s_2_threads", per_s_on_2(mean_episode)},
           {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
           {"projected_10000_paired_corners_s_on_2_threads",

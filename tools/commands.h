@@ -18,5 +18,7 @@ void add_match_command(CLI::App& app);       // cmd_match.cpp
 void add_corners_command(CLI::App& app);     // cmd_corners.cpp
 void add_sweep_command(CLI::App& app);       // cmd_sweep.cpp
 void add_merge_command(CLI::App& app);       // cmd_merge.cpp
+void add_tournament_command(CLI::App& app);  // cmd_tournament.cpp
+void add_standings_command(CLI::App& app);   // cmd_standings.cpp
 
 }  // namespace mslsim::tools

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   mslsim::tools::add_match_command(app);
   mslsim::tools::add_sweep_command(app);
   mslsim::tools::add_merge_command(app);
+  mslsim::tools::add_tournament_command(app);
+  mslsim::tools::add_standings_command(app);
   mslsim::tools::add_experiment_command(app);
   mslsim::tools::add_solve_command(app);
   mslsim::tools::add_bench_command(app);

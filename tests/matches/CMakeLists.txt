@@ -20,3 +20,9 @@ target_compile_definitions(regression_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_
 mslsim_add_test_suite(NAME heavy_tests
   SOURCES test_step_agreement.cpp
   LIBS matches)
+
+# The tournament: ratings, KPIs, standings, the ledger's games table, and short round robins.
+mslsim_add_test_suite(NAME tournament_tests
+  SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp
+  LIBS matches SQLite::SQLite3)
+target_compile_definitions(tournament_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")

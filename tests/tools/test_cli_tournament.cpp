@@ -1,0 +1,68 @@
+// `mslsim tournament` and `mslsim standings` as a user meets them: the result's contract
+// fields, and bad input refused with exit 2 naming what was wrong.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/tools/cli_runner.h"
+
+namespace mslsim::testing {
+namespace {
+
+bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+
+TEST(CliTournament, ARoundRobinHasTheContractFields) {
+  const std::string out = tmp_path("tournament_small.json");
+  const auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --quiet --json " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(j["schema"], "mslsim.tournament/1");
+  EXPECT_EQ(j["games_total"], 2);
+  EXPECT_EQ(j["games_played"], 2);
+  ASSERT_EQ(j["standings"].size(), 2u);
+  for (const char* key : {"team", "played", "won", "drawn", "lost", "goals_for", "goals_against", "points", "rating",
+                          "rating_ci"})
+    EXPECT_TRUE(j["standings"][0].contains(key)) << key;
+  EXPECT_EQ(j["pairings"].size(), 1u);
+  EXPECT_EQ(j["teams"].size(), 2u);
+  EXPECT_TRUE(j["kpis"].contains("thesis2013"));
+  EXPECT_TRUE(j["timing"].contains("wall_s"));
+}
+
+TEST(CliTournament, TheTableAndProgressGoToStandardError) {
+  const auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --json /dev/null");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "tournament: 2/2 games")) << r.err;
+  EXPECT_TRUE(contains(r.err, "ETA")) << r.err;
+  EXPECT_TRUE(contains(r.err, "thesis2013 vs push_averse") || contains(r.err, "push_averse vs thesis2013")) << r.err;
+}
+
+TEST(CliTournament, BadInputIsExitTwoNamingIt) {
+  const std::string base = "tournament --half-duration 2 --quiet ";
+  struct Case {
+    std::string args, named;
+  };
+  for (const Case& c : {Case{"--teams thesis2013,nosuchteam --games 1", "nosuchteam"},
+                        Case{"--teams thesis2013,push_averse --games 0", "--games"},
+                        Case{"--teams thesis2013,push_averse --games -2", "--games"},
+                        Case{"--teams thesis2013,push_averse --games 1.5", "--games"},
+                        Case{"--teams thesis2013,push_averse --games 1 --vary agents.skill_selector.weights.puhs=1,2",
+                             "agents.skill_selector.weights.puhs"},
+                        Case{"--teams thesis2013,push_averse --games 1 --vary ball.bdf=-0.5,-0.6", "ball.bdf"},
+                        Case{"--teams thesis2013 --games 1", "two teams"},
+                        Case{"--teams thesis2013,push_averse --games 1 --resume", "--ledger"}}) {
+    const auto r = run_mslsim(base + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, c.named)) << c.args << ": " << r.err;
+  }
+}
+
+TEST(CliStandings, AMissingOrForeignLedgerIsExitTwoNamingIt) {
+  const auto r = run_mslsim("standings " + tmp_path("no_such.sqlite"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "no_such.sqlite")) << r.err;
+  const auto help = run_mslsim("standings --help");
+  EXPECT_EQ(help.exit_code, 0);
+}
+
+}  // namespace
+}  // namespace mslsim::testing
