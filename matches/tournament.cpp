@@ -311,7 +311,10 @@ json run_tournament(const TournamentRequest& req) {
   const TournamentBatch batch(req);
   std::unique_ptr<GameLedger> ledger;
   if (req.resume && !req.ledger) throw InputError("--resume needs --ledger F.sqlite");
-  if (req.ledger) ledger = open_game_ledger(*req.ledger, batch.identity(), req.resume);
+  if (req.ledger) {
+    ledger = open_game_ledger(*req.ledger, batch.identity(), req.resume);
+    if (auto stored = ledger->result()) return *stored;  // finished before: nothing to play
+  }
   const std::map<std::int64_t, json> done = ledger ? ledger->done() : std::map<std::int64_t, json>{};
   std::optional<TournamentProgress> progress;
   if (req.progress)

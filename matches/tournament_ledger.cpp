@@ -80,6 +80,7 @@ class SqliteGameLedger final : public GameLedger {
   void record(std::int64_t piece, const json& game) override { ledger_.record(piece, game); }
   void flush() override { ledger_.flush(); }
   void finish(const json& result) override { ledger_.finish(result); }
+  std::optional<json> result() const override { return ledger_.result(); }
 
  private:
   Ledger ledger_;
@@ -89,7 +90,9 @@ class SqliteGameLedger final : public GameLedger {
 std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const json& identity, bool resume) {
   LedgerTable table{"games", {}};
   for (const auto& c : games_columns()) table.columns.push_back({c.name, c.sql_type, c.json_pointer});
-  return std::make_unique<SqliteGameLedger>(Ledger::open(path, identity, resume, table));
+  json id = identity;
+  id["binary"] = binary_identity();
+  return std::make_unique<SqliteGameLedger>(Ledger::open(path, id, resume, table));
 }
 #else
 std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const json&, bool) {

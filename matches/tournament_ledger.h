@@ -39,10 +39,12 @@ class GameLedger {
   virtual void record(std::int64_t piece, const nlohmann::json& game) = 0;
   virtual void flush() = 0;
   virtual void finish(const nlohmann::json& result) = 0;
+  virtual std::optional<nlohmann::json> result() const = 0;  // the result of a finished ledger
 };
 
-// Opens (or, with resume, reopens) the ledger at `path` for a tournament of this identity.
-// InputError naming the file when it cannot be (not a ledger, another run's, locked, ...).
+// Opens (or, with resume, reopens) the ledger at `path` for a tournament of this identity (the
+// binary's own identity added). InputError naming the file when it cannot be (not a ledger,
+// another run's, locked, ...).
 std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const nlohmann::json& identity, bool resume);
 
 // Every game in the ledger's games table so far. InputError naming the file when it is

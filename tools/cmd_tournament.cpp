@@ -14,17 +14,19 @@ namespace {
 
 // The signal that asked the tournament to stop (0: none). Games already running finish and
 // reach the ledger; no new game starts.
-volatile std::sig_atomic_t stop_signal = 0;
-extern "C" void on_stop_signal(int sig) { stop_signal = sig; }
+std::atomic<int> stop_signal{0};  // lock-free: safe to store from a signal handler
+static_assert(std::atomic<int>::is_always_lock_free);
+void on_stop_signal(int sig) { stop_signal.store(sig); }
 
 // SIGINT and SIGTERM stop the tournament cleanly while it lives; the old handlers come back after.
 class StopSignals {
  public:
   StopSignals() {
-    stop_signal = 0;
+    stop_signal.store(0);
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;  // a second signal ends the process at once
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
   }
@@ -92,7 +94,7 @@ void add_tournament_command(CLI::App& app) {
     if (!ledger->empty()) request.ledger = *ledger;
     request.resume = *resume;
     request.progress = !*quiet;
-    request.stop_requested = [] { return stop_signal != 0; };
+    request.stop_requested = [] { return stop_signal.load() != 0; };
     nlohmann::json result;
     {
       const StopSignals signals;
@@ -117,7 +119,7 @@ void add_tournament_command(CLI::App& app) {
         std::cerr << "; without --ledger nothing is kept\n";
       }
       std::cerr << std::flush;
-      std::exit(128 + (stop_signal ? static_cast<int>(stop_signal) : SIGINT));
+      std::exit(128 + (stop_signal.load() ? stop_signal.load() : SIGINT));
     }
     if (options->json_out.empty()) {
       nlohmann::json brief = result;
