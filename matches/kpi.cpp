@@ -161,8 +161,7 @@ json kpi_json(const TeamKpis& k, const TeamKpis& opponent) {
   for (int i = 0; i < kSetPieceKinds; ++i)
     set_pieces[std::string(to_string(static_cast<SetPieceKind>(i)))] = k.set_pieces[static_cast<std::size_t>(i)];
   const double both = k.possession_s + opponent.possession_s;
-  return {{"goals", k.goals},
-          {"shots", k.shots},
+  return {{"shots", k.shots},
           {"shots_on_target", k.shots_on_target},
           {"passes", k.passes},
           {"passes_completed", k.passes_completed},

@@ -111,9 +111,10 @@ class KpiCollector {
 // The loop's last step as a KpiStep (the actions only when the ball was touched).
 KpiStep kpi_step(const MatchLoop& loop);
 
-// {"goals", "shots", "shots_on_target", "passes", "passes_completed", "pushes", "pushes_scored",
+// {"shots", "shots_on_target", "passes", "passes_completed", "pushes", "pushes_scored",
 //  "possession_s", "possession_share", "set_pieces": {kind: n}, "fouls", "distance_m"}; the
-// share is of both teams' possession time (0 when neither had any).
+// share is of both teams' possession time (0 when neither had any). The goals are the game
+// record's own (home_goals, away_goals).
 nlohmann::json kpi_json(const TeamKpis& team, const TeamKpis& opponent);
 
 }  // namespace mslsim

@@ -286,7 +286,6 @@ json TournamentBatch::result(const std::vector<json>& records, double wall_s) co
   json teams = json::array();
   for (const auto& e : entrants_)
     teams.push_back({{"name", e.name}, {"origin", e.origin}, {"vary", e.vary}, {"config_hash", e.team.config.hash()}});
-  const double played = static_cast<double>(s["games_played"].get<std::int64_t>());
   return {{"schema", "mslsim.tournament/1"},
           {"seed", req_.seed},
           {"games", req_.games},
@@ -302,9 +301,7 @@ json TournamentBatch::result(const std::vector<json>& records, double wall_s) co
           {"kpis", s["kpis"]},
           {"rating", s["rating"]},
           {"game_results", games},
-          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
-                      {"games_per_s", wall_s > 0 ? played / wall_s : 0.0},
-                      {"realtime_factor", wall_s > 0 ? simulated / wall_s : 0.0}}}};
+          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads}}}};
 }
 
 json run_tournament(const TournamentRequest& req) {
@@ -328,6 +325,14 @@ json run_tournament(const TournamentRequest& req) {
   const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, done,
                                      hooks);
   json result = batch.result(out.records, out.wall_s);
+  // This call's own pace: the games it played (a resumed ledger's games came for free).
+  double simulated_here = 0.0;
+  for (std::int64_t i = 0; i < batch.pieces(); ++i)
+    if (const json& r = out.records[static_cast<std::size_t>(i)]; !r.is_null() && !done.count(i))
+      simulated_here += r.value("simulated_s", 0.0);
+  result["timing"]["games_from_ledger"] = done.size();
+  result["timing"]["games_per_s"] = out.wall_s > 0 ? static_cast<double>(out.played) / out.wall_s : 0.0;
+  result["timing"]["realtime_factor"] = out.wall_s > 0 ? simulated_here / out.wall_s : 0.0;
   if (req.log_dir) {
     std::ofstream index(std::filesystem::path(*req.log_dir) / "index.jsonl", std::ios::trunc);
     for (std::int64_t i = 0; i < batch.pieces(); ++i) {

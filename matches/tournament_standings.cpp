@@ -186,6 +186,9 @@ json tournament_standings(const std::vector<std::string>& team_names, const std:
 
 namespace {
 
+// A rating as the table shows it (three decimals): no "-0.000" for a rounding residue.
+double shown(double x) { return std::abs(x) < 5e-4 ? 0.0 : x; }
+
 std::string signed_int(int v) {
   std::ostringstream o;
   o << std::showpos << v;
@@ -207,8 +210,8 @@ std::string standings_table(const json& r) {
       << s["drawn"].get<int>() << std::setw(5) << s["lost"].get<int>() << std::setw(6) << s["goals_for"].get<int>()
       << std::setw(6) << s["goals_against"].get<int>() << std::setw(6) << signed_int(s["goal_difference"].get<int>())
       << std::setw(6) << s["points"].get<int>() << std::setprecision(3) << std::showpos << std::setw(9)
-      << s["rating"].get<double>() << "  [" << s["rating_ci"][0].get<double>() << ", " << s["rating_ci"][1].get<double>()
-      << "]" << std::noshowpos << "\n";
+      << shown(s["rating"].get<double>()) << "  [" << shown(s["rating_ci"][0].get<double>()) << ", "
+      << shown(s["rating_ci"][1].get<double>()) << "]" << std::noshowpos << "\n";
   }
   if (!r["pairings"].empty()) o << "pairings (mean goal difference a - b per game, 95% t interval):\n";
   for (const auto& p : r["pairings"]) {

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include <unistd.h>
+
 #include "tools/commands.h"
 
 #include "matches/tournament.h"
@@ -16,7 +18,12 @@ namespace {
 // reach the ledger; no new game starts.
 std::atomic<int> stop_signal{0};  // lock-free: safe to store from a signal handler
 static_assert(std::atomic<int>::is_always_lock_free);
-void on_stop_signal(int sig) { stop_signal.store(sig); }
+void on_stop_signal(int sig) {
+  stop_signal.store(sig);
+  static const char msg[] = "\nmslsim: stopping: the running games finish and are kept (a second signal quits at once)\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  (void)ignored;
+}
 
 // SIGINT and SIGTERM stop the tournament cleanly while it lives; the old handlers come back after.
 class StopSignals {
@@ -114,6 +121,9 @@ void add_tournament_command(CLI::App& app) {
         for (const auto& s : options->sets) again += " --set " + shell_quoted(s);
         again += " --seed " + std::to_string(options->seed) + " --ledger " + shell_quoted(*ledger) + " --resume";
         if (!log_dir->empty()) again += " --log-dir " + shell_quoted(*log_dir);
+        if (options->threads > 0) again += " --threads " + std::to_string(options->threads);
+        if (!options->json_out.empty()) again += " --json " + shell_quoted(options->json_out);
+        if (*quiet) again += " --quiet";
         std::cerr << " and kept in " << *ledger << "; resume with:\n  " << again << "\n";
       } else {
         std::cerr << "; without --ledger nothing is kept\n";

@@ -88,7 +88,6 @@ TEST(Tournament, AGameIsTheMatchOfItsSeed) {
                                g["away"].get<std::string>(), std::nullopt});
     EXPECT_EQ(g["home_goals"], m["score"]["home"]);
     EXPECT_EQ(g["away_goals"], m["score"]["away"]);
-    EXPECT_EQ(g["kpi"]["home"]["goals"], m["score"]["home"]);
     EXPECT_DOUBLE_EQ(g["simulated_s"].get<double>(), m["simulated_s"].get<double>());
   }
 }
