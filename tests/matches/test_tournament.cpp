@@ -3,6 +3,7 @@
 // was stopped and resumed; --vary's names and scoping; bad input refused with its name.
 #include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,8 @@
 #include "matches/batch.h"
 #include "matches/match_runner.h"
 #include "matches/tournament.h"
+#include "matches/tournament_ledger.h"
+#include "matches/tournament_standings.h"
 
 namespace mslsim {
 namespace {
@@ -134,6 +137,36 @@ TEST(Tournament, StoppedAndResumedEqualsUninterrupted) {
     EXPECT_EQ(without_timing(batch.result(rest.records, 0.0)), without_timing(whole)) << "stopped after " << stop_after;
   }
 }
+
+#if __has_include("matches/ledger.h")
+TEST(Tournament, ALedgerStoppedAndResumedEqualsUninterrupted) {
+  const TournamentRequest req = small_request();
+  const json whole = run_tournament(req);
+  for (int stop_after : {0, 4}) {
+    const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/tournament_resume_" + std::to_string(stop_after) + ".sqlite";
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
+    TournamentRequest first = req;
+    first.ledger = path;
+    std::atomic<int> asked{0};
+    first.stop_requested = [&] { return asked++ >= stop_after; };
+    const json part = run_tournament(first);
+    EXPECT_FALSE(part["complete"].get<bool>());
+    EXPECT_EQ(part["games_played"], stop_after);
+    TournamentRequest again = req;
+    again.ledger = path;
+    again.resume = true;
+    again.threads = 2;
+    const json resumed = run_tournament(again);
+    EXPECT_EQ(resumed["timing"]["games_from_ledger"], stop_after);
+    EXPECT_EQ(without_timing(resumed), without_timing(whole)) << "stopped after " << stop_after;
+    // `mslsim standings` recomputes the same table from the ledger's games table.
+    std::vector<std::string> names;
+    for (const auto& t : whole["teams"]) names.push_back(t["name"]);
+    const json from_table = tournament_standings(names, read_ledger_games(path), 1.0);
+    for (const char* block : {"standings", "pairings", "kpis"}) EXPECT_EQ(from_table[block], whole[block]) << block;
+  }
+}
+#endif
 
 TEST(Tournament, VariantsAreNamedAndScopedToTheirOwnTeam) {
   TournamentRequest req = small_request();
