@@ -206,9 +206,9 @@ TournamentBatch::Game TournamentBatch::game_of(std::int64_t piece) const {
   const auto n = static_cast<std::int64_t>(entrants_.size());
   const std::int64_t pairs = n * (n - 1);
   const std::int64_t pair = piece % pairs;
-  const auto home = static_cast<int>(pair / (n - 1));
-  const auto other = static_cast<int>(pair % (n - 1));
-  return {home, other < home ? other : other + 1, piece / pairs};
+  // Diagonal d = 1 .. n-1: (i, i + d mod n) for i = 0 .. n-1, every team once home, once away.
+  const std::int64_t d = pair / n + 1, home = pair % n;
+  return {static_cast<int>(home), static_cast<int>((home + d) % n), piece / pairs};
 }
 
 std::string TournamentBatch::log_file(std::int64_t piece) const {

@@ -2,9 +2,11 @@
 // pair of teams plays `games` full matches (the real match loop, both teams' whole stacks),
 // played as pieces of one batch (matches/batch.h) on threads, optionally kept in a ledger.
 //
-// Pieces: with T teams there are P = T (T - 1) ordered pairs (i, j), i != j, numbered i-major;
-// piece p is game k = p / P of pair p % P, so the games go round by round (every pairing's game
-// 0, then every game 1, ...) and a partly played tournament is balanced.
+// Pieces: with T teams there are P = T (T - 1) ordered pairs; piece p is game k = p / P of pair
+// q = p % P, the pair (i, (i + d) mod T) with d = 1 + q / T and i = q mod T. So the games go
+// round by round (every pairing's game 0, then every game 1, ...), and within a round every
+// block of T pieces gives each team one home and one away game: a partly played tournament is
+// balanced.
 //
 // Seeds: game k of (A, B) and game k of (B, A) share one seed, a function of the master seed,
 // k and the unordered pair of team names only (not of the other teams, their order, or the

@@ -81,6 +81,32 @@ TEST(Tournament, PiecesGoRoundByRoundAndBothOrdersOfAGameShareItsSeed) {
   EXPECT_EQ(seeds.size(), 3u);  // one seed per unordered pair
 }
 
+TEST(Tournament, EveryBlockOfTeamsPiecesGivesEachTeamOneHomeAndOneAwayGame) {
+  TournamentRequest req = small_request(2);
+  req.teams = {"thesis2013", "push_averse", "rigid_planner"};
+  req.vary = {parse_vary("agents.skill_selector.weights.push=0.25,1", req.config)};  // 6 teams
+  const TournamentBatch batch(req);
+  const int n = static_cast<int>(batch.entrants().size());
+  std::set<std::pair<int, int>> round;
+  for (std::int64_t p = 0; p < batch.pieces(); ++p) {
+    if (p % (n * (n - 1)) == 0) round.clear();
+    if (p % n == 0) {
+      std::vector<int> home(static_cast<std::size_t>(n), 0), away(static_cast<std::size_t>(n), 0);
+      for (std::int64_t q = p; q < p + n; ++q) {
+        const auto [h, a] = batch.teams_of(q);
+        ++home[static_cast<std::size_t>(h)];
+        ++away[static_cast<std::size_t>(a)];
+      }
+      EXPECT_EQ(home, std::vector<int>(static_cast<std::size_t>(n), 1)) << "block at " << p;
+      EXPECT_EQ(away, std::vector<int>(static_cast<std::size_t>(n), 1)) << "block at " << p;
+    }
+    const auto [h, a] = batch.teams_of(p);
+    EXPECT_NE(h, a);
+    EXPECT_TRUE(round.insert({h, a}).second) << "pair repeated within a round at piece " << p;
+  }
+  EXPECT_EQ(round.size(), static_cast<std::size_t>(n * (n - 1)));
+}
+
 TEST(Tournament, AGameIsTheMatchOfItsSeed) {
   // A second runner: `mslsim match --seed S --home A --away B` (match_runner) plays the game again.
   const TournamentRequest req = small_request();
