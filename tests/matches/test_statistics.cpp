@@ -1,5 +1,6 @@
 // Wilson intervals and the exact McNemar test against hand-worked values and brute force.
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,29 @@ TEST(Summaries, MeanAndMedian) {
   EXPECT_DOUBLE_EQ(mean({1, 2, 6}), 3.0);
   EXPECT_DOUBLE_EQ(median({5, 1, 3}), 3.0);
   EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
+}
+
+TEST(StudentT, QuantilesAreTheTabulatedOnes) {
+  // t_{0.975, df} from the standard tables (to 9 digits); df = 1 is tan(0.475 pi) exactly.
+  EXPECT_NEAR(student_t_975(1), std::tan(0.475 * std::numbers::pi), 1e-9);
+  EXPECT_NEAR(student_t_975(2), 4.302652730, 1e-8);
+  EXPECT_NEAR(student_t_975(5), 2.570581836, 1e-8);
+  EXPECT_NEAR(student_t_975(10), 2.228138852, 1e-8);
+  EXPECT_NEAR(student_t_975(30), 2.042272456, 1e-8);
+  EXPECT_NEAR(student_t_975(1e7), 1.959963985, 1e-6);  // the normal quantile in the limit
+  // df = 2 in closed form: F(t) = 1/2 + t / (2 sqrt(2 + t^2)) = 0.975 gives t = sqrt(2 q^2 / (1 - q^2)), q = 0.95.
+  EXPECT_NEAR(student_t_975(2), std::sqrt(2.0 * 0.95 * 0.95 / (1.0 - 0.95 * 0.95)), 1e-10);
+}
+
+TEST(StudentT, MeanIntervalHandWorked) {
+  // 1, 2, 3, 6: mean 3, s^2 = (4 + 1 + 0 + 9) / 3 = 14 / 3, se = sqrt(14 / 12), t(3) = 3.182446305.
+  const MeanInterval m = mean_t_interval({1, 2, 3, 6});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  ASSERT_TRUE(m.ci);
+  EXPECT_NEAR(m.ci->lo, 3.0 - 3.182446305 * std::sqrt(14.0 / 12.0), 1e-8);
+  EXPECT_NEAR(m.ci->hi, 3.0 + 3.182446305 * std::sqrt(14.0 / 12.0), 1e-8);
+  EXPECT_FALSE(mean_t_interval({4}).ci);
+  EXPECT_FALSE(mean_t_interval({}).ci);
 }
 
 }  // namespace
