@@ -9,10 +9,10 @@ namespace mslsim {
 
 using nlohmann::json;
 
-SweepParam parse_sweep_param(const std::string& text, const Config& base) {
+SweepParam parse_sweep_param(const std::string& text, const Config& base, const std::string& flag) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw InputError("--param '" + text + "': expected key=v1,v2,...");
+    throw InputError(flag + " '" + text + "': expected key=v1,v2,...");
   SweepParam p{text.substr(0, eq), {}};
   std::size_t start = eq + 1;
   while (true) {
@@ -22,7 +22,7 @@ SweepParam parse_sweep_param(const std::string& text, const Config& base) {
     try {
       trial.set(p.key + "=" + v);
     } catch (const InputError& e) {
-      throw InputError("--param '" + text + "': " + e.what());
+      throw InputError(flag + " '" + text + "': " + e.what());
     }
     p.values.push_back(trial.value(p.key));
     if (comma == std::string::npos) break;

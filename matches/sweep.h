@@ -18,8 +18,8 @@ struct SweepParam {
 };
 
 // "key=v1,v2,..." -> a parameter; every value is validated against the schema (InputError
-// naming --param and the key).
-SweepParam parse_sweep_param(const std::string& text, const Config& base);
+// naming the flag, --param or the tournament's --vary, and the key).
+SweepParam parse_sweep_param(const std::string& text, const Config& base, const std::string& flag = "--param");
 
 // Every combination, the first parameter varying slowest.
 std::vector<std::vector<std::pair<std::string, nlohmann::json>>> sweep_grid(const std::vector<SweepParam>& params);

@@ -115,23 +115,11 @@ SweepParam parse_vary(const std::string& text, const Config& base) {
   }
   if (key.rfind(kAgentsPrefix, 0) != 0)
     throw InputError("--vary '" + text + "': " + key + " is not a team's key (only agents.* keys differ between teams)");
-  SweepParam p{key, {}};
-  std::size_t start = eq + 1;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string v = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    Config trial = base;
-    try {
-      trial.set(key + "=" + v);
-    } catch (const InputError& e) {
-      throw InputError("--vary '" + text + "': " + e.what());
-    }
-    if (std::find(p.values.begin(), p.values.end(), trial.value(key)) != p.values.end())
-      throw InputError("--vary '" + text + "': the value " + v + " is given twice");
-    p.values.push_back(trial.value(key));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  SweepParam p = parse_sweep_param(text, base, "--vary");
+  for (std::size_t i = 0; i < p.values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (p.values[i] == p.values[j])
+        throw InputError("--vary '" + text + "': the value " + p.values[i].dump() + " is given twice");
   return p;
 }
 
