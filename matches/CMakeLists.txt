@@ -38,3 +38,7 @@ add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
   PRIVATE SQLite::SQLite3 mslsim_flags)
+# The tournament's ledger seam uses the batch ledger (matches/ledger.h) once it is there.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ledger.h)
+  set_property(SOURCE tournament_ledger.cpp APPEND PROPERTY COMPILE_DEFINITIONS MSLSIM_HAS_LEDGER=1)
+endif()

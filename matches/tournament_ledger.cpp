@@ -7,9 +7,10 @@
 #include "matches/config.h"
 #include "matches/kpi.h"
 
-#if __has_include("matches/ledger.h")
+// MSLSIM_HAS_LEDGER: set by matches/CMakeLists.txt when matches/ledger.h exists (a compile
+// definition, so that the build and ccache see the change).
+#ifdef MSLSIM_HAS_LEDGER
 #include "matches/ledger.h"
-#define MSLSIM_HAS_LEDGER 1
 #endif
 
 namespace mslsim {
@@ -87,6 +88,8 @@ class SqliteGameLedger final : public GameLedger {
 };
 }  // namespace
 
+bool game_ledger_available() { return true; }
+
 std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const json& identity, bool resume) {
   LedgerTable table{"games", {}};
   for (const auto& c : games_columns()) table.columns.push_back({c.name, c.sql_type, c.json_pointer});
@@ -95,6 +98,8 @@ std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const json
   return std::make_unique<SqliteGameLedger>(Ledger::open(path, id, resume, table));
 }
 #else
+bool game_ledger_available() { return false; }
+
 std::unique_ptr<GameLedger> open_game_ledger(const std::string& path, const json&, bool) {
   throw InputError("--ledger '" + path + "': this build has no ledger yet (matches/ledger.h)");
 }

@@ -42,6 +42,9 @@ class GameLedger {
   virtual std::optional<nlohmann::json> result() const = 0;  // the result of a finished ledger
 };
 
+// Whether this build has the ledger (matches/ledger.h); without it --ledger is refused.
+bool game_ledger_available();
+
 // Opens (or, with resume, reopens) the ledger at `path` for a tournament of this identity (the
 // binary's own identity added). InputError naming the file when it cannot be (not a ledger,
 // another run's, locked, ...).

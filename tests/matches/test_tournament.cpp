@@ -164,8 +164,8 @@ TEST(Tournament, StoppedAndResumedEqualsUninterrupted) {
   }
 }
 
-#if __has_include("matches/ledger.h")
 TEST(Tournament, ALedgerStoppedAndResumedEqualsUninterrupted) {
+  if (!game_ledger_available()) GTEST_SKIP() << "this build has no ledger (matches/ledger.h)";
   const TournamentRequest req = small_request();
   const json whole = run_tournament(req);
   for (int stop_after : {0, 4}) {
@@ -192,7 +192,6 @@ TEST(Tournament, ALedgerStoppedAndResumedEqualsUninterrupted) {
     for (const char* block : {"standings", "pairings", "kpis"}) EXPECT_EQ(from_table[block], whole[block]) << block;
   }
 }
-#endif
 
 TEST(Tournament, VariantsAreNamedAndScopedToTheirOwnTeam) {
   TournamentRequest req = small_request();
