@@ -36,6 +36,7 @@ set(MATCHES_SOURCES
   corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
   corner_batch.cpp corner_results.cpp corner_table.cpp param_grid.cpp sweep.cpp
   ledger.cpp batch_ledger.cpp corner_ledger.cpp
+  kpi.cpp rating.cpp tournament.cpp tournament_standings.cpp tournament_ledger.cpp
   ${teams_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})

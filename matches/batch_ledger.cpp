@@ -33,13 +33,8 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   }
   const auto from_ledger = static_cast<std::int64_t>(done.size());
   std::optional<BatchProgressLine> progress;
-  if (!batch.progress_label.empty()) {
-    const std::string label =
-        from_ledger ? batch.progress_label + " (resumed: " + std::to_string(from_ledger) + " of " +
-                          std::to_string(batch.pieces) + " from the ledger)"
-                    : batch.progress_label;
-    progress.emplace(label, batch.pieces - from_ledger, batch.progress_interval_s);
-  }
+  if (!batch.progress_label.empty())
+    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit, from_ledger);
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t piece, const json& record) {
     if (ledger) ledger->record(piece, record);
@@ -53,7 +48,9 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
     ledger->flush();
     throw BatchStopped(options->path, from_ledger + out.played, batch.pieces, batch.unit);
   }
-  json result = batch.result(out.records, out.wall_s);
+  BatchPace pace{out.wall_s, out.played, {}};
+  for (const auto& [piece, record] : done) pace.from_ledger.insert(piece);
+  json result = batch.result(out.records, pace);
   result["timing"].update(batch_timing(out));
   if (ledger) {
     result["timing"]["pieces_from_ledger"] = from_ledger;

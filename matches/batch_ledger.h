@@ -1,12 +1,13 @@
 // A batch (matches/batch.h) kept in a ledger (matches/ledger.h, DESIGN §5b): the pieces the
 // ledger holds are not played again, every finished piece is recorded as it finishes, and a stop
 // request (SIGINT, SIGTERM) ends the batch cleanly with everything that finished recorded. The
-// one path behind `corners --ledger` and `sweep --ledger`; `tournament` can take it too.
+// one path behind `corners`, `sweep` and `tournament`, with a ledger or without.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,14 +35,22 @@ class BatchStopped : public std::runtime_error {
   std::int64_t total = 0;
 };
 
+// This call's pace, for a result's "timing" only: its wall-clock seconds, the pieces it played,
+// and the pieces a resumed ledger held (played by an earlier run).
+struct BatchPace {
+  double wall_s = 0.0;
+  std::int64_t played = 0;
+  std::set<std::int64_t> from_ledger;
+};
+
 struct RecordedBatch {
   std::int64_t pieces = 0;
   PlayPiece play;
   int threads = 1;
-  // The result of the whole batch from every piece's record in piece order; wall_s is this
-  // call's wall-clock time (timing only).
-  std::function<nlohmann::json(const std::vector<nlohmann::json>& records, double wall_s)> result;
-  std::string progress_label;  // a progress line on stderr ("corners: 120/300 episodes, ..."); empty: none
+  // The result of the whole batch from every piece's record in piece order.
+  std::function<nlohmann::json(const std::vector<nlohmann::json>& records, const BatchPace& pace)> result;
+  // A progress line on stderr (matches/batch_progress.h: "corners: 120/300 episodes, ..."); empty: none.
+  std::string progress_label;
   double progress_interval_s = 1.0;
   std::string unit = "pieces";  // what a piece is called in messages ("episodes", "games")
 };

@@ -77,7 +77,7 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
 json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
   const CornerBatch batch(req);
   const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
-                          [&](const std::vector<json>& records, double wall_s) { return batch.result(records, wall_s); },
+                          [&](const std::vector<json>& records, const BatchPace& pace) { return batch.result(records, pace.wall_s); },
                           req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes"};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());

@@ -23,7 +23,8 @@ using GridPoint = std::vector<std::pair<std::string, nlohmann::json>>;
 // Every combination, the first parameter varying slowest.
 std::vector<GridPoint> grid_points(const std::vector<GridParam>& params);
 
-// "key=value,key=value" of a grid point, in its order (variant names, table rows).
+// "key=value,key=value" of a grid point, in its order (variant names, table rows), each value
+// as it is typed: strings bare, numbers in their shortest exact text (2, 0.25).
 std::string grid_point_label(const GridPoint& point);
 
 }  // namespace mslsim

@@ -1,10 +1,12 @@
 // Statistics of the corner benchmark (DESIGN §5, mslsim.corners/1): Wilson score intervals of
 // success rates, the exact two-sided McNemar test of paired outcomes, and Newcombe's interval
-// of a paired difference.
+// of a paired difference; and of the tournament's pairings (mslsim.tournament/1): Student's t
+// interval of a mean.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace mslsim {
@@ -26,6 +28,19 @@ double mcnemar_exact_p(std::int64_t a_only, std::int64_t b_only);
 // (a_only - b_only) / n: `both`, `a_only`, `b_only`, `neither` are the four cells of the paired
 // table. n = 0 gives [-1, 1].
 Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only, std::int64_t neither);
+
+// The two-sided 95% quantile of Student's t with df >= 1 degrees of freedom (t_{0.975, df}):
+// 12.706 for df = 1, 2.228 for df = 10, 1.960 as df grows. From the regularized incomplete
+// beta function, P(|T| > t) = I_{df / (df + t^2)}(df / 2, 1 / 2), solved by bisection.
+double student_t_975(double df);
+
+// The mean of the values with its 95% t interval (mean -+ t_{0.975, n-1} s / sqrt(n)); no
+// interval (nullopt) for fewer than two values.
+struct MeanInterval {
+  double mean = 0.0;
+  std::optional<Interval> ci;
+};
+MeanInterval mean_t_interval(const std::vector<double>& values);
 
 double mean(const std::vector<double>& values);    // 0 when empty
 double median(std::vector<double> values);         // 0 when empty

@@ -82,8 +82,8 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
     record["params"] = settings[row];
     return record;
   };
-  const auto result = [&](const std::vector<json>& records, double wall_s) {
-    return sweep_result(base, points, batches, settings, first, records, wall_s);
+  const auto result = [&](const std::vector<json>& records, const BatchPace& pace) {
+    return sweep_result(base, points, batches, settings, first, records, pace.wall_s);
   };
   const RecordedBatch run{first.back(), play, base.threads, result, base.progress ? "sweep" : "",
                           base.config.number("corner.progress_interval"), "episodes"};

@@ -47,5 +47,7 @@ nlohmann::json teams_json(const TeamSpec& home, const TeamSpec& away);
 // The run's configuration hash (results' "config_hash"): the world's keys and both teams'
 // resolved agents.*, no display-only key. Equal resolutions hash equal however they were spelled.
 std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away);
+// The same for a tournament's entrants: the world's keys and each team's resolved agents.*, in order.
+std::string run_config_hash(const Config& config, const std::vector<TeamSpec>& teams);
 
 }  // namespace mslsim

@@ -65,7 +65,8 @@ std::string resume_command() {
   return shell_command(args);
 }
 
-void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOptions*)>& body) {
+void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOptions*)>& body,
+                     const std::string& stopped_note) {
   if (o.path.empty()) {
     body(nullptr);
     return;
@@ -78,6 +79,7 @@ void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOp
     const int sig = stop_signal.load();
     std::cerr << "mslsim: " << e.what() << " (stopped by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ")\n"
               << "mslsim: resume with: " << resume_command() << "\n";
+    if (!stopped_note.empty()) std::cerr << "mslsim: " << stopped_note << "\n";
     throw CommandExit{128 + (sig ? sig : SIGINT)};
   }
 }

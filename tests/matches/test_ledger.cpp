@@ -415,10 +415,13 @@ TEST(RecordedBatch, StoppedAndResumedGivesTheUninterruptedResult) {
     std::this_thread::sleep_for(std::chrono::microseconds(200));
     return json{{"i", i}, {"x", std::sqrt(static_cast<double>(i))}};
   };
-  batch.result = [](const std::vector<json>& records, double wall_s) {
+  std::int64_t last_played = -1, last_from_ledger = -1;
+  batch.result = [&](const std::vector<json>& records, const BatchPace& pace) {
+    last_played = pace.played;
+    last_from_ledger = static_cast<std::int64_t>(pace.from_ledger.size());
     double sum = 0.0;
     for (const auto& r : records) sum += r["x"].get<double>();
-    return json{{"sum", sum}, {"records", records}, {"timing", {{"wall_s", wall_s}}}};
+    return json{{"sum", sum}, {"records", records}, {"timing", {{"wall_s", pace.wall_s}}}};
   };
   json plain = run_recorded_batch(batch);
   plain.erase("timing");
@@ -442,6 +445,8 @@ TEST(RecordedBatch, StoppedAndResumedGivesTheUninterruptedResult) {
   json resumed = run_recorded_batch(batch, &options, kIdentity);
   EXPECT_EQ(plays.load() - before, kPieces - recorded) << "only the pieces not recorded are played";
   EXPECT_EQ(resumed["timing"]["pieces_from_ledger"].get<std::int64_t>(), recorded);
+  EXPECT_EQ(last_played, kPieces - recorded) << "the result is told this run's pace";
+  EXPECT_EQ(last_from_ledger, recorded);
   const json stored = *read_ledger(path).result;
   EXPECT_EQ(stored, resumed);
   resumed.erase("timing");

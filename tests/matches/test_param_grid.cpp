@@ -29,6 +29,10 @@ TEST(ParamGrid, APointsLabelIsItsKeysAndValuesInOrder) {
   const GridPoint p{{"home.agents.skill_selector.weights.push", json(0.25)}, {"corner.fast_positioning", json(false)}};
   EXPECT_EQ(grid_point_label(p), "home.agents.skill_selector.weights.push=0.25,corner.fast_positioning=false");
   EXPECT_EQ(grid_point_label({}), "");
+  // As typed on the command line: a number stored as a double in its shortest exact text, a
+  // string without quotes.
+  EXPECT_EQ(grid_point_label({{"k", json(2.0)}, {"m", json("rigid")}, {"n", json(0.1)}, {"i", json(3)}}),
+            "k=2,m=rigid,n=0.1,i=3");
 }
 
 }  // namespace
