@@ -7,6 +7,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "matches/mpi_ranks.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -69,6 +70,11 @@ void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOp
                      const std::string& stopped_note) {
   if (o.path.empty()) {
     body(nullptr);
+    return;
+  }
+  if (!is_root()) {  // another MPI rank: rank 0 alone keeps the ledger and hears the stop signals
+    const LedgerOptions options{o.path, o.resume, nullptr};
+    body(&options);
     return;
   }
   const StopSignals signals;

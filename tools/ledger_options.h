@@ -3,6 +3,8 @@
 // pieces, the running ones finish and are recorded, the ledger is flushed, the exact command to
 // resume is printed on stderr and the command exits with 128 + the signal (130 for SIGINT, 143
 // for SIGTERM). A second signal ends the process at once (the ledger is safe either way).
+// Under MPI ranks only rank 0 catches them (it alone hands out pieces and keeps the ledger); the
+// other ranks keep the default, so that mpirun's SIGTERM ends them.
 #pragma once
 
 #include <functional>

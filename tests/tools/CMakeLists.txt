@@ -9,7 +9,8 @@ mslsim_add_test_suite(NAME cli_options_tests SOURCES test_corner_options.cpp tes
 # mslsim under mpirun (label mpi): results on ranks, and faults with the probe of tests/matches.
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_executable(mpi_cli_tests test_mpi_cli.cpp)
-  target_link_libraries(mpi_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main mslsim_flags)
+  target_link_libraries(mpi_cli_tests PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 GTest::gtest GTest::gtest_main
+    mslsim_flags)
   target_include_directories(mpi_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(mpi_cli_tests mslsim mpi_batch_probe)
   target_compile_definitions(mpi_cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"

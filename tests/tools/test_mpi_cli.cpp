@@ -1,6 +1,8 @@
-// `mslsim` started by mpirun (label mpi, DESIGN §5c): corners and sweeps on 2 and 3 ranks give
-// the one-process result outside "timing"; one rank prints the progress, the table and the
-// result; each rank writes the logs of the episodes it played; bad input is told once; other
+// `mslsim` started by mpirun (label mpi, DESIGN §5c): corners, sweeps and tournaments on 2 and 3
+// ranks give the one-process result outside "timing"; one rank prints the progress, the table
+// and the result; each rank writes the logs of the episodes or games it played; rank 0 alone
+// keeps the ledger, and a ledger whose job was killed mid-run (SIGKILL to rank 0 or to a worker)
+// resumes, with mpirun or without, to the uninterrupted result; bad input is told once; other
 // commands refuse to run on ranks. Faults (tests/matches/mpi_batch_probe.cpp, toy pieces of
 // known records): a rank that dies mid-run, then rank 0 killed in the resumed run, lose nothing
 // that finished and never hang; the resume, with mpirun or without, completes the run and counts
@@ -15,12 +17,22 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <thread>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "tests/matches/toy_pieces.h"
+
+extern char** environ;
 
 namespace mslsim::testing {
 namespace {
@@ -152,11 +164,159 @@ TEST_F(MpiCli, SweepsOnTwoAndThreeRanksGiveTheOneProcessResult) {
   EXPECT_EQ(read_json(tmp("s3.json"))["timing"]["ranks"], 3);
 }
 
-// TODO(lead, once `mslsim tournament` is merged): TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult,
-// the same three runs as the sweep's (a tournament is a batch of games through run_batch), and, with
-// the ledger merged, the CLI-level kill and resume: mpirun -np 3 corners --ledger F, a rank killed
-// mid-run, then `corners --ledger F --resume` with mpirun and without, each equal to the
-// uninterrupted result.
+TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
+  // A tournament is a batch of games through run_batch, as a sweep is of episodes.
+  const std::string work =
+      " tournament --teams thesis2013,push_averse,heading_prediction --games 1 --half-duration 5 --seed 4 --quiet";
+  const std::string one_logs = tmp("tlogs1"), two_logs = tmp("tlogs2");
+  fs::remove_all(one_logs);
+  fs::remove_all(two_logs);
+  const Outcome one = run(kMslsim + work + " --threads 1 --log-dir " + one_logs + " --json " + tmp("t1.json"));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const Outcome two = run(mpirun(2) + kMslsim + work + " --threads 1 --log-dir " + two_logs + " --json " + tmp("t2.json"));
+  ASSERT_EQ(two.exit_code, 0) << two.err;
+  const Outcome three = run(mpirun(3) + kMslsim + work + " --threads 2 --json " + tmp("t3.json"));
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  const json single = read_json(tmp("t1.json"));
+  EXPECT_EQ(single["games_played"], 6);
+  for (const auto& [file, ranks] : {std::pair{"t2.json", 2}, std::pair{"t3.json", 3}}) {
+    const json shared = read_json(tmp(file));
+    EXPECT_EQ(without_timing(shared), without_timing(single)) << ranks << " ranks";
+    EXPECT_EQ(shared["timing"]["ranks"], ranks);
+    std::int64_t pieces = 0;
+    for (const auto& n : shared["timing"]["rank_pieces"]) pieces += n.get<std::int64_t>();
+    EXPECT_EQ(pieces, 6) << "3 teams, 6 ordered pairs, each game played once";
+  }
+  // Each rank writes the logs of the games it played, rank 0 the index: the one process's files.
+  std::set<std::string> names, shared_names;
+  for (const auto& e : fs::directory_iterator(one_logs)) names.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(two_logs)) shared_names.insert(e.path().filename().string());
+  EXPECT_EQ(shared_names, names);
+  EXPECT_EQ(names.size(), 7u) << "six games and index.jsonl";
+  for (const auto& n : names) EXPECT_EQ(slurp(two_logs + "/" + n), slurp(one_logs + "/" + n)) << n;
+  // With a ledger on ranks: rank 0 alone creates and writes it (another rank opening it too would
+  // find it existing or locked); resumed finished on three ranks it gives its stored result.
+  const std::string ledger = tmp("t.sqlite");
+  for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(ledger + suffix);
+  const Outcome kept = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger + " --json " + tmp("t2l.json"));
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_EQ(without_timing(read_json(tmp("t2l.json"))), without_timing(single));
+  const Outcome again =
+      run(mpirun(3) + kMslsim + work + " --threads 1 --ledger " + ledger + " --resume --json " + tmp("t3l.json"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(read_json(tmp("t3l.json")), read_json(tmp("t2l.json"))) << "the stored result, timing included";
+}
+
+// A command in the background, its output into files named after `tag`; the test waits for it.
+pid_t start(const std::string& command, const std::string& tag) {
+  const std::string cmd = "exec " + command + " >" + tmp(tag + ".out") + " 2>" + tmp(tag + ".err") + " </dev/null";
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  return pid;
+}
+
+// The exit code (128 + the signal), or kHung after killing it when it has not ended within `limit`.
+int wait_within(pid_t pid, std::chrono::seconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) != pid) {
+    if (std::chrono::steady_clock::now() > until) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return kHung;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+bool running(pid_t pid) {
+  int status = 0;
+  return waitpid(pid, &status, WNOHANG) == 0;
+}
+
+// The process mpirun `job` started as rank `rank` (its child with OMPI_COMM_WORLD_RANK=rank).
+std::optional<pid_t> rank_pid(pid_t job, int rank) {
+  const std::string wanted = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank);
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(slurp(e.path() / "stat"));
+    std::string pid, comm, state;
+    pid_t parent = 0;
+    stat >> pid >> comm >> state >> parent;  // comm is "(mslsim)": no spaces
+    if (parent != job) continue;
+    std::string environ_text = slurp(e.path() / "environ");
+    std::replace(environ_text.begin(), environ_text.end(), '\0', '\n');
+    std::istringstream lines(environ_text);
+    for (std::string line; std::getline(lines, line);)
+      if (line == wanted) return static_cast<pid_t>(std::stoi(name));
+  }
+  return std::nullopt;
+}
+
+// Pieces the ledger's pieces table holds now (docs/ledger.md), read as a user's sqlite3 would;
+// 0 while there is no ledger yet.
+std::size_t ledger_pieces(const std::string& path) {
+  if (!fs::exists(path)) return 0;
+  sqlite3* db = nullptr;
+  std::size_t n = 0;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_busy_timeout(db, 2000);
+    sqlite3_stmt* st = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT count(*) FROM pieces", -1, &st, nullptr) == SQLITE_OK &&
+        sqlite3_step(st) == SQLITE_ROW)
+      n = static_cast<std::size_t>(sqlite3_column_int64(st, 0));
+    sqlite3_finalize(st);
+  }
+  sqlite3_close(db);
+  return n;
+}
+
+TEST_F(MpiCli, ALedgerKilledMidRunOnRanksResumesWithOrWithoutMpirunToTheUninterruptedResult) {
+  constexpr std::size_t kPieces = 450;  // 150 paired corners of 3 strategies
+  const std::string work = " corners --episodes 150 --seed 5 --strategy push,handle,auto --quiet";
+  ASSERT_EQ(run(kMslsim + work + " --threads 2 --json " + tmp("lk_whole.json")).exit_code, 0);
+  const json expected = without_timing(read_json(tmp("lk_whole.json")));
+  struct Case {
+    int killed_rank;          // SIGKILL to the rank that holds the ledger (0) or to a worker (1)
+    std::string resume_with;  // the resume's launcher: mpirun -np 2, or none
+    std::string name;
+  };
+  for (const Case& c : {Case{0, mpirun(2), "lk_rank0"}, Case{1, "", "lk_rank1"}}) {
+    const std::string ledger = tmp(c.name + ".sqlite");
+    for (const char* suffix : {"", "-wal", "-shm", ".creating", ".creating-wal", ".creating-shm"})
+      fs::remove(ledger + suffix);
+    const pid_t job = start(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger, c.name);
+    // Mid-run: once the ledger holds some episodes, long before the last.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (running(job) && ledger_pieces(ledger) < 40 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const std::optional<pid_t> victim = rank_pid(job, c.killed_rank);
+    if (!victim) {
+      kill(job, SIGKILL);
+      wait_within(job, std::chrono::seconds(10));
+      FAIL() << c.name << ": rank " << c.killed_rank << " not found; the job ended before the kill?\n"
+             << slurp(tmp(c.name + ".err"));
+    }
+    kill(*victim, SIGKILL);
+    const int code = wait_within(job, std::chrono::seconds(60));
+    EXPECT_NE(code, 0) << c.name;
+    EXPECT_NE(code, kHung) << c.name << ": the job hung after the kill";
+    const std::size_t kept = ledger_pieces(ledger);
+    EXPECT_GT(kept, 0u) << c.name;
+    EXPECT_LT(kept, kPieces) << c.name << ": the kill came too late to test anything";
+    const Outcome resumed = run(c.resume_with + kMslsim + work + " --threads 1 --ledger " + ledger + " --resume --json " +
+                                tmp(c.name + ".json"));
+    ASSERT_EQ(resumed.exit_code, 0) << c.name << ": " << resumed.err;
+    const json got = read_json(tmp(c.name + ".json"));
+    EXPECT_EQ(without_timing(got), expected) << c.name;
+    EXPECT_EQ(got["timing"]["ranks"], c.resume_with.empty() ? 1 : 2) << c.name;
+    EXPECT_EQ(got["timing"]["pieces_from_ledger"].get<std::size_t>(), kept) << c.name << ": nothing kept was replayed";
+    EXPECT_EQ(ledger_pieces(ledger), kPieces) << c.name << ": every episode recorded, each once";
+  }
+}
 
 TEST_F(MpiCli, BadInputIsToldOnceAndOtherCommandsRefuseToRunOnRanks) {
   const Outcome bad = run(mpirun(3) + kMslsim + " corners --episodes 4 --set corner.duration=-1");
