@@ -35,11 +35,13 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
                     {"strategies", r["strategies"]}, {"paired", r["paired"]}});
   }
+  const TeamSpec home = load_team(base.home, base.config, TeamScope::Home);
+  const TeamSpec away = load_team(base.away, base.config, TeamScope::Away);
   return {{"schema", "mslsim.sweep/1"},
           {"seed", base.seed},
           {"episodes", base.episodes},
-          {"config_hash", run_config_hash(base.config, load_team(base.home, base.config, TeamScope::Home),
-                                          load_team(base.away, base.config, TeamScope::Away))},
+          {"config_hash", run_config_hash(base.config, home, away)},
+          {"teams", teams_json(home, away)},  // the base's; each row names its own
           {"judged_by", judged},
           {"rows", rows},
           {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},

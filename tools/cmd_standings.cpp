@@ -1,7 +1,6 @@
-#include <set>
-
 #include "tools/commands.h"
 
+#include "matches/ledger.h"
 #include "matches/tournament_ledger.h"
 #include "matches/tournament_standings.h"
 
@@ -19,15 +18,18 @@ void add_standings_command(CLI::App& app) {
   cmd->add_option("--json", options->json_out, "write the standings as JSON to FILE ('-' = stdout)")->type_name("FILE");
   cmd->callback([=] {
     const Config config = resolve_config(*options);
+    // The ledger's identity (refused, naming the file, when missing, foreign or corrupt) names
+    // the entrants in their order, those without a finished game too; the games table holds the
+    // games finished so far.
+    const LedgerSnapshot ledger = read_ledger(*path);
+    const std::string command = ledger.identity.value("command", "");
+    if (command != "tournament")
+      throw InputError("ledger '" + *path + "': not a tournament's (it keeps a " + command + " batch)");
     const std::vector<nlohmann::json> games = read_ledger_games(*path);
-    std::set<std::string> names;
-    for (const auto& g : games) {
-      names.insert(g.value("home", ""));
-      names.insert(g.value("away", ""));
-    }
-    nlohmann::json s = tournament_standings({names.begin(), names.end()}, games,
-                                            config.number("tournament.rating_prior_draws"));
-    nlohmann::json result = {{"schema", "mslsim.standings/1"}, {"ledger", *path}};
+    std::vector<std::string> names;
+    for (const auto& t : ledger.identity["teams"]) names.push_back(t["name"]);
+    nlohmann::json s = tournament_standings(names, games, config.number("tournament.rating_prior_draws"));
+    nlohmann::json result = {{"schema", "mslsim.standings/1"}, {"ledger", *path}, {"teams", ledger.identity["teams"]}};
     result.update(s);
     std::string text = *path + ": " + result["games_played"].dump() + " games played";
     if (result["games_failed"].get<int>() > 0) text += ", " + result["games_failed"].dump() + " failed";

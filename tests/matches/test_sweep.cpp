@@ -97,7 +97,10 @@ TEST(Sweep, AOneTeamKeyReachesThatTeamOnly) {
   EXPECT_EQ(b["config_hash"], direct["config_hash"]);
   EXPECT_EQ(b["teams"], direct["teams"]);
   // The away team is the one an unswept run plays.
-  EXPECT_EQ(a["teams"]["away"], without_timing(run_corners(base))["teams"]["away"]);
+  const json unswept = without_timing(run_corners(base));
+  EXPECT_EQ(a["teams"]["away"], unswept["teams"]["away"]);
+  // The sweep itself names the teams it was laid over: the unswept run's.
+  EXPECT_EQ(result["teams"], unswept["teams"]);
 }
 
 TEST(Sweep, NoParameterOrOneKeyTwiceIsAnError) {

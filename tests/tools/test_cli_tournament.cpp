@@ -1,5 +1,7 @@
 // `mslsim tournament` and `mslsim standings` as a user meets them: the result's contract
 // fields, and bad input refused with exit 2 naming what was wrong.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -71,6 +73,26 @@ TEST(CliStandings, AMissingOrForeignLedgerIsExitTwoNamingIt) {
   EXPECT_TRUE(contains(r.err, "no_such.sqlite")) << r.err;
   const auto help = run_mslsim("standings --help");
   EXPECT_EQ(help.exit_code, 0);
+}
+
+TEST(CliStandings, AFinishedLedgerGivesTheTournamentsStandingsAndACornersLedgerIsRefused) {
+  const std::string ledger = tmp_path("standings_cli.sqlite"), corners = tmp_path("standings_corners.sqlite");
+  for (const auto& f : {ledger, corners})
+    for (const char* suffix : {"", "-wal", "-shm"}) std::remove((f + suffix).c_str());
+  const auto t = run_mslsim("tournament --teams thesis2013,push_averse,heading_prediction --games 1 --half-duration 2 "
+                            "--quiet --ledger " + ledger + " --json " + tmp_path("standings_cli_t.json"));
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto s = run_mslsim("standings " + ledger + " --json " + tmp_path("standings_cli_s.json"));
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_TRUE(contains(s.out, "6 games played")) << s.out;
+  const auto tj = nlohmann::json::parse(slurp(tmp_path("standings_cli_t.json")));
+  const auto sj = nlohmann::json::parse(slurp(tmp_path("standings_cli_s.json")));
+  EXPECT_EQ(sj["schema"], "mslsim.standings/1");
+  for (const char* block : {"standings", "pairings", "kpis", "teams"}) EXPECT_EQ(sj[block], tj[block]) << block;
+  ASSERT_EQ(run_mslsim("corners --episodes 2 --strategy push --quiet --ledger " + corners).exit_code, 0);
+  const auto refused = run_mslsim("standings " + corners);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_TRUE(contains(refused.err, corners) && contains(refused.err, "not a tournament")) << refused.err;
 }
 
 }  // namespace
