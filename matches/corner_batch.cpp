@@ -77,7 +77,13 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
 json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
   const CornerBatch batch(req);
   const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
-                          [&](const std::vector<json>& records, const BatchPace& pace) { return batch.result(records, pace.wall_s); },
+                          [&](const std::vector<json>& records, const BatchPace& pace) {
+                            json result = batch.result(records, pace.wall_s);
+                            // This run's pace: the episodes it played, not those a resumed ledger held.
+                            result["timing"]["episodes_per_s"] =
+                                pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
+                            return result;
+                          },
                           req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes"};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
