@@ -205,6 +205,10 @@ TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
       run(mpirun(3) + kMslsim + work + " --threads 1 --ledger " + ledger + " --resume --json " + tmp("t3l.json"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(read_json(tmp("t3l.json")), read_json(tmp("t2l.json"))) << "the stored result, timing included";
+  // A refused ledger (here: it exists, no --resume) is told once, by rank 0, and ends the job with 2.
+  const Outcome refused = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger);
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_EQ(count(refused.err, "already exists"), 1u) << refused.err;
 }
 
 // A command in the background, its output into files named after `tag`; the test waits for it.
