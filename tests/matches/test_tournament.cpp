@@ -74,7 +74,9 @@ TEST(Tournament, PiecesGoRoundByRoundAndBothOrdersOfAGameShareItsSeed) {
     EXPECT_EQ(r["game"], 0);
     EXPECT_FALSE(r.contains("failure")) << r.dump();
     games.insert({r["game"].get<std::int64_t>(), r["home"].get<std::string>(), r["away"].get<std::string>()});
-    const auto& [lo, hi] = std::minmax(r["home"].get<std::string>(), r["away"].get<std::string>());
+    // std::minmax returns references: to named strings, not to temporaries.
+    const std::string home = r["home"].get<std::string>(), away = r["away"].get<std::string>();
+    const auto& [lo, hi] = std::minmax(home, away);
     const auto key = std::tuple(r["game"].get<std::int64_t>(), lo, hi);
     if (seeds.count(key)) {
       EXPECT_EQ(seeds[key], r["seed"].get<std::uint64_t>());
