@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "matches/batch_ledger.h"
+#include "matches/corner_ledger.h"
 #include "matches/corner_results.h"
 #include "matches/team_file.h"
 
@@ -77,18 +79,19 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
                       {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
 }
 
-json run_corners(const CornerRequest& req) {
+json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
   const CornerBatch batch(req);
-  std::optional<BatchProgressLine> progress;
-  if (req.progress) progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"));
-  BatchHooks hooks;
-  if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
-  const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},
-                                     hooks);
-  if (!out.root) return json();  // another MPI rank: rank 0 has the records
-  json result = batch.result(out.records, out.wall_s);
-  result["timing"].update(batch_timing(out));
-  return result;
+  const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
+                          [&](const std::vector<json>& records, const BatchPace& pace) {
+                            json result = batch.result(records, pace.wall_s);
+                            // This run's pace: the episodes it played, not those a resumed ledger held.
+                            result["timing"]["episodes_per_s"] =
+                                pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
+                            return result;
+                          },
+                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes"};
+  if (!ledger) return run_recorded_batch(run);
+  return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
 }
 
 }  // namespace mslsim

@@ -35,7 +35,11 @@ class CornerBatch {
   std::vector<int> mine_;
 };
 
-// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly).
-nlohmann::json run_corners(const CornerRequest& request);
+struct LedgerOptions;  // matches/batch_ledger.h
+
+// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly). With a
+// ledger (--ledger, --resume) it is resumable; a stop request throws BatchStopped. On an MPI
+// rank other than 0: null (rank 0 has the records, the result and the ledger).
+nlohmann::json run_corners(const CornerRequest& request, const LedgerOptions* ledger = nullptr);
 
 }  // namespace mslsim

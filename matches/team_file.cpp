@@ -158,11 +158,26 @@ json teams_json(const TeamSpec& home, const TeamSpec& away) {
   return {{"home", team_json(home)}, {"away", team_json(away)}};
 }
 
-std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+namespace {
+
+// The world's keys: the agents.* of the teams are in their resolutions; the base's are what they
+// were laid over.
+json world_json(const Config& config) {
   json world = config.result_json();
-  // The agents.* of both teams are in their resolutions; the base's are what they were laid over.
   for (const char* key : {"agents", "home", "away"}) world.erase(key);
-  return config_hash_of({{"world", world}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}});
+  return world;
+}
+
+}  // namespace
+
+std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return config_hash_of({{"world", world_json(config)}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}});
+}
+
+std::string run_config_hash(const Config& config, const std::vector<TeamSpec>& teams) {
+  json resolved = json::array();
+  for (const auto& t : teams) resolved.push_back(team_agents_json(t));
+  return config_hash_of({{"world", world_json(config)}, {"teams", resolved}});
 }
 
 }  // namespace mslsim

@@ -26,6 +26,7 @@ target_link_libraries(cli_options PUBLIC matches CLI11::CLI11 PRIVATE mslsim_fla
 # mslsim: the command line, the only main() of the project.
 add_executable(mslsim
   main.cpp
+  ledger_options.cpp
   cmd_config.cpp
   cmd_solve.cpp
   cmd_experiment.cpp
@@ -35,10 +36,13 @@ add_executable(mslsim
   cmd_corners.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
+  cmd_tournament.cpp
+  cmd_standings.cpp
   bench_engine.cpp
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
+  bench_ledger.cpp
   web_page.cpp
   cmd_replay.cpp
   cmd_report.cpp

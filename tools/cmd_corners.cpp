@@ -1,4 +1,5 @@
 #include "tools/commands.h"
+#include "tools/ledger_options.h"
 
 #include "matches/corner_benchmark.h"
 #include "matches/default_team.h"
@@ -22,6 +23,7 @@ void add_corners_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   auto decide = std::make_shared<std::string>();
   auto trace = std::make_shared<bool>(false);
+  auto ledger = std::make_shared<LedgerCli>();
   cmd->add_option("--strategy", *strategies, "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
@@ -41,6 +43,7 @@ void add_corners_command(CLI::App& app) {
                "each episode record carries what happened after START: the kick, whether the receiver "
                "reached the pass first, how the ball left its push, the last touch");
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
+  add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -55,7 +58,8 @@ void add_corners_command(CLI::App& app) {
     if (!log_dir->empty()) request.log_dir = *log_dir;
     request.progress = !*quiet;
     request.trace = *trace;
-    const nlohmann::json result = run_corners(request);
+    nlohmann::json result;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);

@@ -1,4 +1,5 @@
 #include "tools/commands.h"
+#include "tools/ledger_options.h"
 
 #include "matches/default_team.h"
 #include "matches/mpi_ranks.h"
@@ -18,6 +19,7 @@ void add_sweep_command(CLI::App& app) {
   auto home = std::make_shared<std::string>(kDefaultTeam);
   auto away = std::make_shared<std::string>(kDefaultTeam);
   auto quiet = std::make_shared<bool>(false);
+  auto ledger = std::make_shared<LedgerCli>();
   cmd->add_option("--param", *params, "key=v1,v2,... (repeatable: the grid is every combination); home.agents.K or away.agents.K for one team")
       ->required()
       ->type_name("KEY=V1,V2");
@@ -30,6 +32,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines and no table");
+  add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     CornerRequest request;
     request.config = resolve_config(*options);
@@ -43,7 +46,8 @@ void add_sweep_command(CLI::App& app) {
     request.progress = !*quiet;
     std::vector<GridParam> grid;
     for (const auto& p : *params) grid.push_back(parse_grid_param(p, "--param"));
-    const nlohmann::json result = run_sweep(request, grid);
+    nlohmann::json result;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_sweep(request, grid, ledger_options); });
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
     if (!*quiet) print_summary(*options, sweep_table(result));
     write_json_result(*options, result);

@@ -9,6 +9,11 @@
 
 namespace mslsim::tools {
 
+// Ends a command with this exit code, its message already printed (a stopped batch: 130, 143).
+struct CommandExit {
+  int code = 1;
+};
+
 void add_config_command(CLI::App& app);      // cmd_config.cpp: config dump
 void add_solve_command(CLI::App& app);       // cmd_solve.cpp: solve push | solve trajectory
 void add_experiment_command(CLI::App& app);  // cmd_experiment.cpp: experiment cor | push-accuracy
@@ -20,5 +25,7 @@ void add_sweep_command(CLI::App& app);       // cmd_sweep.cpp
 void add_merge_command(CLI::App& app);       // cmd_merge.cpp
 void add_replay_command(CLI::App& app);      // cmd_replay.cpp: replay LOG -o F.html
 void add_report_command(CLI::App& app);      // cmd_report.cpp: report RESULT.json -o F.html
+void add_tournament_command(CLI::App& app);  // cmd_tournament.cpp
+void add_standings_command(CLI::App& app);   // cmd_standings.cpp
 
 }  // namespace mslsim::tools

@@ -34,6 +34,8 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   mslsim::tools::add_match_command(app);
   mslsim::tools::add_sweep_command(app);
   mslsim::tools::add_merge_command(app);
+  mslsim::tools::add_tournament_command(app);
+  mslsim::tools::add_standings_command(app);
   mslsim::tools::add_experiment_command(app);
   mslsim::tools::add_solve_command(app);
   mslsim::tools::add_bench_command(app);
@@ -74,6 +76,8 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   } catch (const CLI::ParseError& e) {
     app.exit(e, out, err);  // prints the message and usage hint
     return 2;
+  } catch (const mslsim::tools::CommandExit& e) {
+    return e.code;
   } catch (const mslsim::InputError& e) {
     err << "mslsim: error: " << who << e.what() << "\n";
     return 2;

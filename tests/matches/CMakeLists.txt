@@ -48,3 +48,21 @@ else()
     "echo 'MPI tests skipped: no MPI or mpirun at configure time (install openmpi-bin libopenmpi-dev, reconfigure)'; test -z \"$MSLSIM_MPI_REQUIRED\" && exit 77; exit 1")
   set_tests_properties(mpi_unavailable PROPERTIES LABELS mpi SKIP_RETURN_CODE 77)
 endif()
+
+# The batch ledger: the library (SQLite opened directly, as a user's sqlite3 sees the file) and
+# the command line killed and resumed; the longer kill runs carry the label heavy.
+mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp LIBS matches SQLite::SQLite3)
+target_compile_definitions(ledger_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+foreach(suite ledger_cli_tests heavy_ledger_cli_tests)
+  mslsim_add_test_suite(NAME ${suite} SOURCES test_ledger_cli.cpp LIBS matches SQLite::SQLite3)
+  add_dependencies(${suite} mslsim)
+  target_compile_definitions(${suite} PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
+    MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+endforeach()
+target_compile_definitions(heavy_ledger_cli_tests PRIVATE MSLSIM_LEDGER_HEAVY=1)
+
+# The tournament: ratings, KPIs, standings, the ledger's games table, and short round robins.
+mslsim_add_test_suite(NAME tournament_tests
+  SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp
+  LIBS matches cli_options SQLite::SQLite3)
+target_compile_definitions(tournament_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
