@@ -64,6 +64,28 @@ struct DecisionEvent {
   SkillValues weighted{};     // x agents.skill_selector.weights
 };
 
+// True for the push action (push_static, push_dynamic): the log's `touch` says "push" only for
+// a robot doing it (DESIGN §5c).
+constexpr bool is_push_action(ActionKind a) { return a == ActionKind::PushStatic || a == ActionKind::PushDynamic; }
+
+// A push as its robot planned it when the push started (DESIGN §5c `push_plan`), global frame:
+// the POI (the ball's centre at impact), the push-surface rotation phi_s of (3.7)-(3.12) in
+// [0, 2 pi), the target, the ball's velocity predicted at the POI, the robot's planned velocity
+// at impact (zero for a static push) and the outgoing velocity of the agent's impact model.
+struct PushPlanEvent {
+  double t = 0.0;
+  int id = 0;
+  ActionKind action = ActionKind::PushStatic;  // push_static or push_dynamic
+  Vec2 poi{};
+  double phi_s = 0.0;
+  Vec2 target{};
+  Vec2 v1{};
+  Vec2 vr{};
+  Vec2 v2{};
+  double t_ball_to_poi = 0.0;  // s from the plan to the ball at the POI
+  int face = -1;               // the push surface's housing face (engine::kHousingOutline order)
+};
+
 class TeamAgent {
  public:
   TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed);
@@ -85,6 +107,8 @@ class TeamAgent {
   RobotStatus status(int id) const;
   // Role and action changes made by the last tick().
   std::span<const DecisionEvent> decisions() const;
+  // The pushes that started in the last tick(), with their plans.
+  std::span<const PushPlanEvent> push_plans() const;
 
   // The corner benchmark's strategy for this team's active corners (default auto).
   void set_corner_strategy(CornerStrategy s);

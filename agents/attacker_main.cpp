@@ -132,6 +132,7 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
     const PushStep st = pusher_step(s, out.plan.push, wm.intercepted_by_opponent());
     out.intent.goal = st.goal;
     out.intent.action = st.action;
+    out.intent.push_plan = st.plan;
     if (st.status != PushStatus::Running) out.plan = {};
     return out;
   }

@@ -7,8 +7,8 @@ namespace mslsim::agents {
 PushSurfaces push_surfaces(const HousingOutline& housing) {
   PushSurfaces out;
   for (int k = 0; k < kPushSurfaceCount; ++k) {
-    const auto& a = housing[k + 2];
-    const auto& b = housing[(k + 3) % kHousingVertices];
+    const auto& a = housing[housing_face(k)];
+    const auto& b = housing[(housing_face(k) + 1) % kHousingVertices];
     const double dx = b[0] - a[0], dy = b[1] - a[1];
     out.faces[k].centre = strategy::Vec2(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]));
     out.faces[k].normal_angle = std::atan2(-dx, dy);  // (dy, -dx) rotated: outward for CCW order

@@ -16,6 +16,9 @@ namespace mslsim::agents {
 // contact points lie within the ball handler's reach (the mouth would take the ball instead).
 // Outward normals from the counter-clockwise order.
 inline constexpr int kPushSurfaceCount = 7;
+// Push surface k is the housing's face kFirstPushFace + k (face i: vertex i to vertex i + 1).
+inline constexpr int kFirstPushFace = 2;
+constexpr int housing_face(int surface) { return surface < 0 ? -1 : kFirstPushFace + surface; }
 struct PushSurfaces {
   std::array<strategy::PushSurface, kPushSurfaceCount> faces{};
   // Half the length of each (its centre is the planned contact; the ball may land this far

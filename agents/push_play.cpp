@@ -200,6 +200,11 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   // push angle (the thesis' Alg. 3.1 replaced by the exact search).
   const strategy::PushSolution st = strategy::solve_static_push(v1, v2_dir, coeffs);
   double phi = st.feasible ? st.phi_s : 0.0;
+  // What the log records of the push (nothing here decides): the impact model's outgoing ball.
+  const auto plan = [&](double phi_s, const V2& vr, int surface) {
+    step.plan = PlannedPush{poi, phi_s, task.target, v1, vr,
+                         strategy::forward_impact(v1, vr, phi_s, impact_model(p), coeffs), t_bp, surface};
+  };
   if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, p.robot).surface;
   SurfacePose sp = surface_pose(task.surface, poi, phi, p.robot);
 
@@ -222,6 +227,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
       step.goal.velocity_mode = true;
       step.goal.velocity = traj.at(lookahead).vel;
       step.goal.heading = sp.pose.heading;
+      plan(dyn.phi_s, dyn.vr, sp.surface);
       return step;
     }
   }
@@ -236,6 +242,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
     step.action = ActionKind::PushStatic;
     step.goal.target = sp.pose.pos;
     step.goal.heading = sp.pose.heading;
+    plan(phi, V2::Zero(), sp.surface);
     return step;
   }
 
@@ -261,6 +268,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   step.action = ActionKind::PushDynamic;
   step.goal.velocity_mode = true;
   step.goal.velocity = vl.velocity;
+  plan(phi, vl.velocity, sp.surface);
   return step;
 }
 

@@ -41,6 +41,21 @@ inline double planned_poi_distance(const PushParams& p) { return 0.5 * (p.poi_mi
 
 enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
 
+// The push as the pusher plans it on a tick (team frame): the POI, the surface rotation, the
+// target, the ball's velocity predicted at the POI (v1), the robot's velocity planned at impact
+// (vr, zero for a static push) and the outgoing velocity the agent's impact model predicts (v2).
+// The log's push_plan event is this plan when a push starts (DESIGN §5c).
+struct PlannedPush {
+  V2 poi = V2::Zero();
+  double phi_s = 0.0;  // (3.7)-(3.12), [0, 2 pi)
+  V2 target = V2::Zero();
+  V2 v1 = V2::Zero();
+  V2 vr = V2::Zero();
+  V2 v2 = V2::Zero();
+  double t_ball_to_poi = 0.0;  // s
+  int surface = -1;            // index into push_surfaces()
+};
+
 struct PushStep {
   ActionKind action = ActionKind::PreOrient;
   MotionGoal goal;
@@ -48,6 +63,7 @@ struct PushStep {
   std::string_view reason;  // why it finished or aborted
   V2 poi = V2::Zero();
   double t_ball_to_poi = 0.0;
+  std::optional<PlannedPush> plan;  // a push_static / push_dynamic step whose POI is planned
 };
 
 // One tick of the pusher. `intercepted` is the worldmodel's flag (condition 1).

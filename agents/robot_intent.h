@@ -6,6 +6,7 @@
 
 #include "agents/agents.h"
 #include "agents/motion.h"
+#include "agents/push_play.h"
 #include "agents/skill_selector.h"
 
 namespace mslsim::agents {
@@ -18,6 +19,7 @@ struct RobotIntent {
   bool selected = false;
   std::optional<SkillChoice> choice;
   bool stop = false;  // standing still: a zero command
+  std::optional<PlannedPush> push_plan;  // a push's plan of this tick (the log's push_plan)
 };
 
 inline RobotIntent intent_of(const MotionGoal& goal, ActionKind action) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "agents/ball_actions.h"
 #include "agents/corner_receiver.h"
 #include "agents/game_phase.h"
+#include "agents/housing.h"
 #include "agents/restart_taker.h"
 #include "agents/role_behaviours.h"
 #include "agents/rule_keeping.h"
@@ -42,6 +44,7 @@ struct TeamAgent::Impl {
   std::array<RobotStatus, kRobotsPerTeam> status{};
   std::array<DriveCommand, kRobotsPerTeam> cmd{};
   std::vector<DecisionEvent> events;
+  std::vector<PushPlanEvent> push_plans;
   // The layers' clocks (agents.rates.*).
   double next_share = 0.0, next_strategy = 0.0, next_eval = 0.0;
   bool started = false;
@@ -77,6 +80,7 @@ struct TeamAgent::Impl {
     }
     assist.reserve(2 * kRobotsPerTeam);
     events.reserve(4 * kRobotsPerTeam);
+    push_plans.reserve(kRobotsPerTeam);
     zone_obstacles.reserve(2 * kRobotsPerTeam + 1);
   }
 
@@ -129,6 +133,7 @@ struct TeamAgent::Impl {
   // ---- one strategy tick ----------------------------------------------------------------
   std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
     events.clear();
+    push_plans.clear();
     if (started && t + 1e-12 < next_strategy) {
       motion_tick(t);
       return cmd;
@@ -349,6 +354,8 @@ struct TeamAgent::Impl {
 
   void drive_robot(double t, int id) {
     const RobotIntent& in = intent[id - 1];
+    if (is_push_action(in.action) && !is_push_action(status[id - 1].action) && in.push_plan)
+      push_plans.push_back(push_plan_event(t, id, in.action, *in.push_plan));
     if (in.stop) {
       finish(t, id, in.action, nullptr, DriveCommand{});
       return;
@@ -375,6 +382,17 @@ struct TeamAgent::Impl {
     status[i].target = frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
     status[i].target_heading = frame.heading_to_global(goal.heading);
     return c;
+  }
+
+  // A push's plan in the global frame (the log's push_plan): phi_s turns with the frame.
+  PushPlanEvent push_plan_event(double t, int id, ActionKind action, const PlannedPush& planned) const {
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    double phi = frame.flipped() ? planned.phi_s + std::numbers::pi : planned.phi_s;
+    phi = std::fmod(phi, kTwoPi);
+    if (phi < 0.0) phi += kTwoPi;
+    return {.t = t, .id = id, .action = action, .poi = frame.to_global(planned.poi), .phi_s = phi,
+            .target = frame.to_global(planned.target), .v1 = frame.to_global(planned.v1), .vr = frame.to_global(planned.vr),
+            .v2 = frame.to_global(planned.v2), .t_ball_to_poi = planned.t_ball_to_poi, .face = housing_face(planned.surface)};
   }
 
   void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
@@ -419,6 +437,7 @@ RobotStatus TeamAgent::status(int id) const {
 }
 
 std::span<const DecisionEvent> TeamAgent::decisions() const { return impl_->events; }
+std::span<const PushPlanEvent> TeamAgent::push_plans() const { return impl_->push_plans; }
 
 void TeamAgent::set_corner_strategy(CornerStrategy s) { impl_->corner.strategy = s; }
 std::optional<Skill> TeamAgent::corner_choice() const { return impl_->corner.choice; }

@@ -109,6 +109,7 @@ PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted, const
     const PushStep st = pusher_step(s, out.plan.push, intercepted);
     goal = st.goal;
     out.intent.action = st.action;
+    out.intent.push_plan = st.plan;
     if (st.status != PushStatus::Running) {
       out.plan = {};
       out.intent.action = ActionKind::MoveTo;

@@ -98,9 +98,10 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
     throw InputError(where() + ": expected an object with a \"type\"");
   }
   if (record["type"] != "header") throw InputError(where() + ": the first line must be the header");
-  if (record.value("schema", "") != kLogSchema)
-    throw InputError(where() + ": schema '" + record.value("schema", std::string("?")) + "' is not " +
-                     std::string(kLogSchema));
+  const std::string schema = record.value("schema", std::string("?"));
+  if (schema != kLogSchema && schema != kOldLogSchema)
+    throw InputError(where() + ": schema '" + schema + "' is not " + std::string(kLogSchema) + " (or " +
+                     std::string(kOldLogSchema) + ")");
   if (!lines_.last_line_had_newline()) throw InputError(where() + ": truncated (the header has no newline)");
   header_ = std::move(record);
 }

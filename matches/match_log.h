@@ -1,5 +1,6 @@
-// The match log, JSON Lines schema mslsim.log/1 (DESIGN §5): a header line, frame lines,
-// event lines, a summary line. Written by matches, read back by `mslsim render` and tests.
+// The match log, JSON Lines schema mslsim.log/2 (DESIGN §5, §5c; every field in docs/logs.md): a
+// header line, frame lines, event lines, a summary line. Written by matches, read back by
+// `mslsim render`, `replay` and tests, which read mslsim.log/1 logs as well.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +17,10 @@
 
 namespace mslsim {
 
-inline constexpr std::string_view kLogSchema = "mslsim.log/1";
+inline constexpr std::string_view kLogSchema = "mslsim.log/2";
+// /2 (issue 16): a touch's "push" means the push action (was: any housing moving into the ball),
+// a goal's x, y are where the ball's centre crossed the line; impact, push_plan, outcome events.
+inline constexpr std::string_view kOldLogSchema = "mslsim.log/1";
 
 // The field block of the header line.
 nlohmann::json field_to_json(const FieldGeometry& field);

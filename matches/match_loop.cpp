@@ -13,15 +13,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string_view line_name(engine::Line l) { return l == engine::Line::Touch ? "touch" : "goal"; }
-
-json team_or_null(const std::optional<Team>& t) { return t ? json(std::string(to_string(*t))) : json(nullptr); }
-
-json robot_ref_json(const std::optional<referee::RobotRef>& r) {
-  if (!r) return nullptr;
-  return {{"team", std::string(to_string(r->team))}, {"id", r->id}};
-}
-
 // Different streams for the two teams' agents and the engine, from the one master seed
 // (engine/seed_mix.h).
 std::uint64_t mix(std::uint64_t seed, std::uint64_t episode, std::uint64_t stream) {
@@ -44,108 +35,6 @@ std::string_view to_string(TickPhase phase) {
     case TickPhase::Logging: return "logging";
   }
   return "?";
-}
-
-json ball_json(const engine::BallState& b) {
-  return {{"x", b.x}, {"y", b.y}, {"z", b.z}, {"vx", b.vx}, {"vy", b.vy}, {"vz", b.vz}};
-}
-
-json robot_json(const engine::RobotState& r, const agents::RobotStatus* status) {
-  json j = {{"team", std::string(to_string(r.team))},
-            {"id", r.id},
-            {"x", r.x},
-            {"y", r.y},
-            {"theta", r.theta},
-            {"vx", r.vx},
-            {"vy", r.vy},
-            {"omega", r.omega},
-            {"has_ball", r.has_ball}};
-  j["role"] = status ? std::string(agents::role_name(*status)) : std::string();
-  j["action"] = status ? std::string(agents::to_string(status->action)) : std::string();
-  return j;
-}
-
-json referee_event_json(const referee::RefereeEvent& e) {
-  using referee::RefereeEventKind;
-  json j = {{"t", e.t}, {"kind", std::string(to_string(e.kind))}};
-  switch (e.kind) {
-    case RefereeEventKind::Refbox: {
-      j["command"] = std::string(to_string(e.command.kind));
-      j["team"] = team_or_null(e.command.team);
-      j["ball"] = ball_json(e.ball);
-      json robots = json::array();
-      for (const auto& r : e.robots)
-        if (r.active) robots.push_back(robot_json(r, nullptr));
-      for (auto& r : robots) {  // a snapshot of positions: roles belong to frames
-        r.erase("role");
-        r.erase("action");
-      }
-      j["robots"] = std::move(robots);
-      if (e.places_ball) j["placed"] = {{"x", e.command.ball.x}, {"y", e.command.ball.y}};
-      break;
-    }
-    case RefereeEventKind::Out:
-      j["line"] = std::string(line_name(e.line));
-      j["x"] = e.x;
-      j["y"] = e.y;
-      j["last_touch"] = robot_ref_json(e.robot);
-      break;
-    case RefereeEventKind::Goal:
-      j["team"] = team_or_null(e.team);
-      j["scorer"] = robot_ref_json(e.robot);
-      j["valid"] = e.valid;
-      if (!e.valid) j["reason"] = std::string(to_string(e.reason));
-      j["x"] = e.x;
-      j["y"] = e.y;
-      break;
-    case RefereeEventKind::Foul:
-      j["team"] = team_or_null(e.robot ? std::optional<Team>(e.robot->team) : e.team);
-      j["id"] = e.robot ? json(e.robot->id) : json(nullptr);
-      j["rule"] = std::string(to_string(e.rule));
-      j["x"] = e.x;
-      j["y"] = e.y;
-      break;
-    case RefereeEventKind::SetPieceTaken:
-      j["team"] = team_or_null(e.team);
-      j["id"] = e.robot ? json(e.robot->id) : json(nullptr);
-      j["by_timeout"] = e.by_timeout;
-      break;
-    case RefereeEventKind::TooClose:
-      j["team"] = team_or_null(e.team);
-      j["ids"] = e.ids;
-      break;
-  }
-  return j;
-}
-
-json touch_event_json(const engine::Event& e) {
-  return {{"t", e.t},
-          {"kind", "touch"},
-          {"team", std::string(to_string(e.team))},
-          {"id", e.id},
-          {"how", std::string(engine::to_string(e.how))},
-          {"x", e.x},
-          {"y", e.y}};
-}
-
-json decision_event_json(Team team, const agents::DecisionEvent& e) {
-  json j = {{"t", e.t},
-            {"kind", e.kind == agents::DecisionEvent::Kind::Role ? "role" : "action"},
-            {"team", std::string(to_string(team))},
-            {"id", e.id},
-            {"from", std::string(e.from)},
-            {"to", std::string(e.to)}};
-  if (e.has_rankings) {
-    json rankings = json::object(), weighted = json::object();
-    for (int s = 0; s < agents::kSkillCount; ++s) {
-      const auto name = std::string(agents::to_string(static_cast<agents::Skill>(s)));
-      rankings[name] = e.rankings[static_cast<std::size_t>(s)];
-      weighted[name] = e.weighted[static_cast<std::size_t>(s)];
-    }
-    j["rankings"] = std::move(rankings);
-    j["weighted"] = std::move(weighted);
-  }
-  return j;
 }
 
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away) {
@@ -176,14 +65,40 @@ struct MatchLoop::Impl {
     }
   }
 
+  // Of the robot that touched the ball: whether it is doing the push action. Its status is the
+  // one its agent drove this step with (agents tick before the step).
+  bool pushing(const engine::Event& e) const {
+    return agents::is_push_action((e.team == Team::Home ? home : away).status(e.id).action);
+  }
+
+  // Where the ball's centre crossed a goal line in the step from `before` (at t0), if it did;
+  // the newest crossing of each goal line is kept for the goal that follows it.
+  void note_goal_line(const engine::BallState& before, double t0) {
+    engine::BallState after = world.state().ball;
+    for (const auto& e : world.events())  // the net stops a ball that went in: its height as it crossed
+      if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal) after.z = e.z;
+    if (const auto c = goal_line_crossing(before, t0, after, world.time(), physics.field.half_length()))
+      crossing[c->y > 0.0 ? 1 : 0] = c;
+  }
+
+  json event_json(const referee::RefereeEvent& e) const {
+    if (e.kind != referee::RefereeEventKind::Goal) return referee_event_json(e);
+    return referee_event_json(e, crossing[e.y > 0.0 ? 1 : 0]);
+  }
+
   void log_events(std::span<const agents::DecisionEvent> home_decisions,
-                  std::span<const agents::DecisionEvent> away_decisions) {
+                  std::span<const agents::DecisionEvent> away_decisions,
+                  std::span<const agents::PushPlanEvent> home_plans, std::span<const agents::PushPlanEvent> away_plans) {
     if (!log) return;
     for (const auto& d : home_decisions) log->event(decision_event_json(Team::Home, d));
     for (const auto& d : away_decisions) log->event(decision_event_json(Team::Away, d));
-    for (const auto& e : world.events())
-      if (e.kind == engine::EventKind::Touch) log->event(touch_event_json(e));
-    for (const auto& e : referee_events) log->event(referee_event_json(e));
+    for (const auto& p : home_plans) log->event(push_plan_event_json(Team::Home, p));
+    for (const auto& p : away_plans) log->event(push_plan_event_json(Team::Away, p));
+    for (const auto& e : world.events()) {
+      if (e.kind == engine::EventKind::Touch) log->event(touch_event_json(e, pushing(e)));
+      if (e.kind == engine::EventKind::Impact) log->event(impact_event_json(e, pushing(e)));
+    }
+    for (const auto& e : referee_events) log->event(event_json(e));
   }
 
   void log_frame_if_due() {
@@ -215,6 +130,7 @@ struct MatchLoop::Impl {
   MatchLogWriter* log = nullptr;
   TickObserver* observer = nullptr;
   std::vector<referee::RefereeEvent> referee_events;
+  std::array<std::optional<GoalLineCrossing>, 2> crossing;  // the home team's goal line (-y), the away team's
 
   void phase_ends(TickPhase p) {
     if (observer) observer->phase_ends(p);
@@ -235,13 +151,13 @@ void MatchLoop::set_tick_observer(TickObserver* observer) { impl_->observer = ob
 
 void MatchLoop::begin_match() {
   impl_->deliver(impl_->referee.begin_match(impl_->world));
-  impl_->log_events({}, {});
+  impl_->log_events({}, {}, {}, {});
   impl_->log_frame_if_due();
 }
 
 void MatchLoop::begin_set_piece(RefboxCommandKind kind, std::optional<Team> team, Vec2 ball) {
   impl_->deliver(impl_->referee.begin_set_piece(impl_->world, kind, team, ball));
-  impl_->log_events({}, {});
+  impl_->log_events({}, {}, {}, {});
   impl_->log_frame_if_due();
 }
 
@@ -265,11 +181,13 @@ void MatchLoop::tick() {
     m.world.command(Team::Away, id, away_cmds[static_cast<std::size_t>(id - 1)]);
   }
   // Physics, then the referee judges the new truth; its commands reach the agents next tick.
+  const engine::BallState ball_before = m.world.state().ball;
   m.world.step();
+  m.note_goal_line(ball_before, now);
   m.phase_ends(TickPhase::EngineStep);
   m.deliver(m.referee.update(m.world));
   m.phase_ends(TickPhase::Referee);
-  m.log_events(m.home.decisions(), m.away.decisions());
+  m.log_events(m.home.decisions(), m.away.decisions(), m.home.push_plans(), m.away.push_plans());
   m.log_frame_if_due();
   m.phase_ends(TickPhase::Logging);
 }
@@ -282,6 +200,9 @@ agents::TeamAgent& MatchLoop::team(Team t) { return impl_->team(t); }
 const agents::TeamAgent& MatchLoop::team(Team t) const { return t == Team::Home ? impl_->home : impl_->away; }
 std::span<const referee::RefereeEvent> MatchLoop::referee_events() const { return impl_->referee_events; }
 std::span<const engine::Event> MatchLoop::engine_events() const { return impl_->world.events(); }
+
+json MatchLoop::event_json(const referee::RefereeEvent& e) const { return impl_->event_json(e); }
+std::string_view MatchLoop::touch_how(const engine::Event& e) const { return logged_touch_how(e, impl_->pushing(e)); }
 
 json MatchLoop::summary() const {
   const auto score = impl_->referee.score();

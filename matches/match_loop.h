@@ -2,7 +2,7 @@
 // experiments, regression tests):
 //   engine.observe -> agents (worldmodel .. motion) -> DriveCommand -> engine step
 //   -> engine events -> referee -> RefboxCommand -> agents (next tick)
-// with an optional mslsim.log/1 log of frames and events.
+// with an optional mslsim.log/2 log of frames and events (matches/log_events.h).
 #pragma once
 
 #include <array>
@@ -19,6 +19,8 @@
 #include "agents/agents.h"
 #include "engine/engine.h"
 #include "matches/config.h"
+#include "matches/goal_line_crossing.h"
+#include "matches/log_events.h"
 #include "matches/match_log.h"
 #include "referee/referee.h"
 
@@ -102,16 +104,15 @@ class MatchLoop {
   // The log's summary line content: score and duration.
   nlohmann::json summary() const;
 
+  // What the log makes of the last tick's events (DESIGN §5c): a referee event as logged (a goal
+  // with where the ball's centre crossed the line), and a touch's or impact's `how` (push only
+  // for a robot doing the push action, logged_touch_how).
+  nlohmann::json event_json(const referee::RefereeEvent& event) const;
+  std::string_view touch_how(const engine::Event& touch) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// mslsim.log/1 JSON of the things the loop logs (DESIGN §5), also used by tests and tools.
-nlohmann::json ball_json(const engine::BallState& ball);
-nlohmann::json robot_json(const engine::RobotState& robot, const agents::RobotStatus* status);
-nlohmann::json referee_event_json(const referee::RefereeEvent& event);
-nlohmann::json touch_event_json(const engine::Event& event);
-nlohmann::json decision_event_json(Team team, const agents::DecisionEvent& event);
 
 }  // namespace mslsim

@@ -28,8 +28,8 @@ json play_match(const MatchRequest& request) {
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
     for (const auto& e : loop.referee_events()) {
-      if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(referee_event_json(e));
-      if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(referee_event_json(e));
+      if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(loop.event_json(e));
+      if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(loop.event_json(e));
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

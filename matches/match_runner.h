@@ -1,5 +1,5 @@
 // `mslsim match`: one full match of two halves between two teams, as fast as the machine
-// allows, with an optional mslsim.log/1 log.
+// allows, with an optional mslsim.log/2 log.
 #pragma once
 
 #include <cstdint>

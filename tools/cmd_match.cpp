@@ -19,7 +19,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--away", *away, "away team: a preset name or a team file")->capture_default_str();
   cmd->add_option("--half-duration", *half, "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
-  cmd->add_option("--log", *log, "write the match log (mslsim.log/1 JSON Lines) to FILE")->type_name("FILE");
+  cmd->add_option("--log", *log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
   cmd->callback([=] {
     Config config = resolve_config(*options);
     if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");

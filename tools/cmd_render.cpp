@@ -12,7 +12,7 @@ void add_render_command(CLI::App& app) {
   auto t = std::make_shared<double>(0.0);
   auto out = std::make_shared<std::string>();
   auto options = std::make_shared<SvgOptions>();
-  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/1, plain or gzip)")->required()->type_name("LOG");
+  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/2 or /1, plain or gzip)")->required()->type_name("LOG");
   cmd->add_option("--t", *t, "simulated time in s: the last frame at or before it")
       ->check(at_least(0.0))
       ->capture_default_str();

@@ -11,7 +11,7 @@ void add_replay_command(CLI::App& app) {
   auto log_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto options = std::make_shared<ReplayOptions>();
-  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/1, plain or gzip)")->required()->type_name("LOG");
+  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/2 or /1, plain or gzip)")->required()->type_name("LOG");
   cmd->add_option("-o,--output", *out, "HTML file to write")->required()->type_name("F.html");
   cmd->add_option("--rate", options->max_rate_hz, "keep at most this many frames a second (0: every logged frame)")
       ->check(at_least(0.0))

@@ -1,4 +1,4 @@
-// The mslsim.log/1 writer and reader: a round trip, and the reader's errors on bad logs.
+// The mslsim.log/2 writer and reader: a round trip, the reader's errors on bad logs, /1 logs read.
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -25,7 +25,7 @@ TEST(MatchLog, RoundTripKeepsHeaderFramesEventsSummary) {
     w.summary({{"score", {{"home", 1}, {"away", 0}}}});
   }
   const MatchLog log = read_match_log(path);
-  EXPECT_EQ(log.header["schema"], "mslsim.log/1");
+  EXPECT_EQ(log.header["schema"], "mslsim.log/2");
   EXPECT_EQ(log.header["seed"], 42);
   EXPECT_DOUBLE_EQ(log.header["field"]["length"].get<double>(), 18.0);
   EXPECT_DOUBLE_EQ(log.header["field"]["penalty_mark"].get<double>(), 3.0);
@@ -71,13 +71,22 @@ TEST(MatchLog, ReaderRejectsBadStructure) {
   };
   expect_error("", "empty");
   expect_error("{\"type\":\"frame\",\"t\":0}\n", "first line must be the header");
-  expect_error("{\"type\":\"header\",\"schema\":\"other/2\"}\n", "is not mslsim.log/1");
+  expect_error("{\"type\":\"header\",\"schema\":\"other/2\"}\n", "is not mslsim.log/2 (or mslsim.log/1)");
   const std::string header = "{\"type\":\"header\",\"schema\":\"mslsim.log/1\"}\n";
   expect_error(header + "{\"type\":\"frame\",\"t\":1}\n{\"type\":\"frame\",\"t\":0.5}\n", "backwards");
   expect_error(header + "{\"type\":\"frame\"}\n", "without a numeric");
   expect_error(header + "{\"type\":\"blob\"}\n", "unknown line type");
   expect_error(header + "{\"type\":\"summary\"}\n{\"type\":\"frame\",\"t\":1}\n", "after the summary");
   expect_error(header + "[1]\n", "expected an object");
+}
+
+TEST(MatchLog, LogsOfTheFormerSchemaStillRead) {
+  const std::string p = tmp("old_schema.log");
+  std::ofstream(p, std::ios::trunc) << "{\"type\":\"header\",\"schema\":\"mslsim.log/1\",\"seed\":3}\n"
+                                    << "{\"type\":\"frame\",\"t\":0.5}\n{\"type\":\"summary\"}\n";
+  const MatchLog log = read_match_log(p);
+  EXPECT_EQ(log.header["seed"], 3);
+  EXPECT_EQ(log.frames.size(), 1u);
 }
 
 TEST(MatchLog, UnwritablePathIsAnInputError) {

@@ -29,8 +29,12 @@ mslsim.describe = function (e) {
     case "foul": return "foul " + who + (e.rule ? ": " + e.rule : "");
     case "out": return "out over the " + e.line + " line" + (e.last_touch ? " (last " + e.last_touch.team + " " + e.last_touch.id + ")" : "");
     case "touch": return who + " " + (e.how || "touch");
-    case "impact": return "impact " + who + " face " + e.face + (typeof e.v_in === "number" ? " " + e.v_in.toFixed(2) + " → " + (e.v_out || 0).toFixed(2) + " m/s" : "");
-    case "push_plan": return "push plan " + who + (typeof e.phi_s === "number" ? " φs " + e.phi_s.toFixed(2) : "");
+    case "impact": {  // v_in, v_out: velocity vectors [x, y] (mslsim.log/2), or speeds
+      const speed = (v) => (typeof v === "number" ? v : mslsim.point(v) ? Math.hypot(...mslsim.point(v)) : null);
+      const a = speed(e.v_in), b = speed(e.v_out);
+      return "impact " + who + " face " + e.face + (a !== null && b !== null ? " " + a.toFixed(2) + " → " + b.toFixed(2) + " m/s" : "");
+    }
+    case "push_plan": return "push plan " + who + (e.action ? " (" + e.action + ")" : "") + (typeof e.phi_s === "number" ? " φs " + e.phi_s.toFixed(2) : "");
     case "outcome": return "outcome: " + (e.outcome || e.result || JSON.stringify(e));
     case "set_piece_taken": return "set piece taken " + who;
     default: return e.kind + (who ? " " + who : "");
