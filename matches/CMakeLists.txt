@@ -27,6 +27,14 @@ add_custom_command(OUTPUT ${teams_cpp}
   DEPENDS ${MSLSIM_TEAM_PRESETS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
   COMMENT "Embedding team presets"
   VERBATIM)
+# The binary's version (matches/version.h), worked out from git at every build.
+set(version_cpp ${CMAKE_CURRENT_BINARY_DIR}/mslsim_version.cpp)
+add_custom_target(mslsim_version_file
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${version_cpp} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/write_version.cmake
+  BYPRODUCTS ${version_cpp}
+  COMMENT "mslsim version from git"
+  VERBATIM)
 set(MATCHES_SOURCES
   match_log.cpp log_file.cpp statistics.cpp
   engine_params.cpp referee_params.cpp agent_params.cpp
@@ -34,9 +42,10 @@ set(MATCHES_SOURCES
   batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp batch_progress.cpp
   match_loop.cpp log_events.cpp goal_line_crossing.cpp match_runner.cpp team_file.cpp
   corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
-  corner_batch.cpp corner_results.cpp corner_table.cpp param_grid.cpp sweep.cpp
-  ${teams_cpp})
+  corner_batch.cpp corner_results.cpp corner_logs.cpp corner_table.cpp param_grid.cpp sweep.cpp
+  ${teams_cpp} ${version_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
+add_dependencies(matches mslsim_version_file)
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
   PRIVATE ZLIB::ZLIB mslsim_flags)

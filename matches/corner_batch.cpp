@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <optional>
 
+#include "matches/corner_logs.h"
 #include "matches/corner_results.h"
+#include "matches/corner_situation.h"
 #include "matches/team_file.h"
 
 namespace mslsim {
@@ -40,7 +42,11 @@ json CornerBatch::play(std::int64_t piece) const {
   try {
     r = play_corner_episode(req_, teams_, k, s);
   } catch (const std::exception& e) {
-    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0};
+    r = CornerEpisode{k, s, CornerOutcome::Failed, 0.0, "none", e.what(), 0.0, nullptr};
+    try {
+      r.situation = corner_situation_json(corner_situation(req_.config, req_.seed, k));
+    } catch (const std::exception&) {  // the failure's reason is already recorded
+    }
   }
   return corner_episode_record(r, req_.seed);
 }
@@ -83,6 +89,7 @@ json run_corners(const CornerRequest& req) {
   if (!out.root) return json();  // another MPI rank: rank 0 has the records
   json result = batch.result(out.records, out.wall_s);
   result["timing"].update(batch_timing(out));
+  write_corner_log_index(req, result["episode_results"]);
   return result;
 }
 

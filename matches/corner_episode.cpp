@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "matches/corner_fast_positioning.h"
+#include "matches/corner_logs.h"
 #include "matches/corner_setup.h"
 #include "matches/corner_situation.h"
 #include "matches/team_file.h"
@@ -57,14 +58,14 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   result.episode = episode;
   result.strategy = strategy;
   const CornerSituation sit = corner_situation(req.config, req.seed, episode);
+  result.situation = corner_situation_json(sit);
   const std::unique_ptr<MatchLoop> loop_owner = episode_loop(req, episode, sit, teams);
   MatchLoop& loop = *loop_owner;
   std::unique_ptr<MatchLogWriter> log;
-  if (req.log_dir) {
-    const auto path = std::filesystem::path(*req.log_dir) /
-                      ("corner_" + std::to_string(episode) + "_" + std::string(agents::to_string(strategy)) + ".log");
+  if (req.log_dir && logs_strategy(req.log_only, agents::to_string(strategy))) {
+    const auto path = std::filesystem::path(*req.log_dir) / corner_log_name(episode, agents::to_string(strategy), req.log_gzip);
     log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field(),
-                                           teams_json(teams.home, teams.away));
+                                           teams_json(teams.home, teams.away), corner_log_header(sit, strategy));
     loop.attach_log(log.get());
   }
   loop.set_tick_observer(observer);
@@ -87,7 +88,12 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   const auto choice = loop.team(Team::Home).corner_choice();
   result.chosen = choice ? std::string(agents::to_string(*choice)) : "none";
   result.simulated_s = loop.time();
-  if (log) log->summary(loop.summary());
+  if (log) {
+    log->event(corner_outcome_event(result, loop.time()));
+    log->summary(loop.summary());
+    if (!keeps_log(req.log_only, agents::to_string(strategy), to_string(result.outcome), result.chosen))
+      std::filesystem::remove(log->path());  // --log-only: not one of the logs asked for
+  }
   return result;
 }
 

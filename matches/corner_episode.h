@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "agents/params.h"
 #include "matches/corner_outcome.h"
 #include "matches/corner_request.h"
@@ -22,6 +24,7 @@ struct CornerEpisode {
   std::string chosen;         // auto: the skill the corner taker chose ("push", "pass", ... or "none")
   std::string failure;        // failed: the reason
   double simulated_s = 0.0;
+  nlohmann::json situation;   // corner_situation_json (null when it could not be worked out)
 };
 
 // The two teams of a request, loaded and validated once for a batch, and their engine, referee

@@ -23,6 +23,14 @@ struct Shard {
 // takes an inlined initializer list here for uninitialized, -Wmaybe-uninitialized.)
 std::vector<agents::CornerStrategy> all_corner_strategies();
 
+// Which episodes' logs --log-dir keeps (--log-only, matches/corner_logs.h): an episode is kept
+// when its strategy, its outcome and its chosen skill are each in their list (an empty list: any).
+struct CornerLogFilter {
+  std::vector<std::string> strategies;
+  std::vector<std::string> outcomes;
+  std::vector<std::string> chosen;
+};
+
 struct CornerRequest {
   Config config;
   std::uint64_t seed = 1;
@@ -33,6 +41,8 @@ struct CornerRequest {
   int threads = 1;
   Shard shard;
   std::optional<std::string> log_dir;
+  bool log_gzip = false;       // --log-gz: corner_K_S.log.gz
+  CornerLogFilter log_only;    // --log-only
   bool progress = false;  // a progress line on stderr
 };
 

@@ -13,8 +13,9 @@ using nlohmann::json;
 
 json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
   json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
-            {"outcome", std::string(to_string(r.outcome))}, {"time_to_goal_s", r.time_to_goal},
-            {"chosen", r.chosen}, {"simulated_s", r.simulated_s}};
+            {"outcome", std::string(to_string(r.outcome))},
+            {"time_to_goal_s", r.outcome == CornerOutcome::Goal ? json(r.time_to_goal) : json(nullptr)},
+            {"chosen", r.chosen}, {"situation", r.situation}, {"simulated_s", r.simulated_s}};
   if (r.outcome == CornerOutcome::Failed) {
     e["failure"] = r.failure;
     e["seed"] = seed;
@@ -53,7 +54,8 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
               {"success_rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
               {"ci95", {ci.lo, ci.hi}},
               {"outcomes", outcomes},
-              {"time_to_goal_s", {{"mean", mean(times)}, {"median", median(times)}}}};
+              {"time_to_goal_s", {{"mean", times.empty() ? json(nullptr) : json(mean(times))},
+                                  {"median", times.empty() ? json(nullptr) : json(median(times))}}}};
     if (name == "auto") s["chosen"] = chosen;
     stats[name] = std::move(s);
   }

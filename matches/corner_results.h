@@ -13,8 +13,8 @@
 
 namespace mslsim {
 
-// {"episode", "strategy", "outcome", "time_to_goal_s", "chosen", "simulated_s"}, and for a
-// failed episode its "failure" and the batch's "seed".
+// {"episode", "strategy", "outcome", "time_to_goal_s" (null without a goal), "chosen", "situation"
+// (corner_situation_json), "simulated_s"}, and for a failed episode its "failure" and the seed.
 nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
 
 // Statistics of a list of episode records (the "strategies" and "paired" blocks): Wilson

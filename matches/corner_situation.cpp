@@ -55,6 +55,8 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
     const Vec2 ball = referee::corner_spot(field, config.number("referee.corner_ball_inset"), Team::Away,
                                            {sx * hw, hl});
     const double spot_x = sx * s.receiver_x, spot_y = hl - s.receiver_dist;
+    s.ball = ball;
+    s.spot = {spot_x, spot_y};
     const double a = std::atan2(ball.y - spot_y, ball.x - spot_x) +
                      r.uniform(-1.0, 1.0) * config.number("corner.taker_start_spread");
     const double d = config.number("corner.taker_start_dist");
@@ -68,6 +70,15 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
   s.away_start[3] = jittered(r, sx * 3.0, hl - 4.0, down, j);
   s.away_start[4] = jittered(r, -sx * 1.0, hl - 5.5, down, j);
   return s;
+}
+
+nlohmann::json corner_situation_json(const CornerSituation& s) {
+  return {{"side", s.corner_x_sign > 0.0 ? "right" : "left"},
+          {"corner_x_sign", s.corner_x_sign},
+          {"ball", {s.ball.x, s.ball.y}},
+          {"receiver_dist", s.receiver_dist},
+          {"receiver_x", s.receiver_x},
+          {"spot", {s.spot.x, s.spot.y}}};
 }
 
 }  // namespace mslsim

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/messages.h"
 #include "matches/config.h"
 
@@ -16,10 +18,18 @@ struct CornerSituation {
   double corner_x_sign = 1.0;     // +1: the corner at +x, -1: at -x (home attacks +y)
   double receiver_dist = 0.0;     // m from the goal line: the pusher / receiver spot
   double receiver_x = 0.0;        // m lateral offset towards the ball
+  Vec2 ball;                      // where the corner is taken (the referee's corner spot)
+  Vec2 spot;                      // the pusher / receiver spot (global frame)
   Pose home_start[kRobotsPerTeam];  // where the robots are at the CORNER command; the
   Pose away_start[kRobotsPerTeam];  // positioning phase moves them to their set-play places
 };
 
 CornerSituation corner_situation(const Config& config, std::uint64_t seed, int episode);
+
+// What a result's episode record and a corner log's header say of it (docs/logs.md): the side
+// ("right" is +x, on the right of the attacking home team facing the goal it attacks),
+// corner_x_sign, the ball's corner spot, the spot's distance from the goal line and lateral offset,
+// and the spot; points as [x, y], metres.
+nlohmann::json corner_situation_json(const CornerSituation& situation);
 
 }  // namespace mslsim

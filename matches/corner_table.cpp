@@ -7,6 +7,16 @@ namespace mslsim {
 
 using nlohmann::json;
 
+namespace {
+// A time, or "-" when there is none (no goal).
+std::string seconds(const json& t) {
+  if (t.is_null()) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << t.get<double>();
+  return o.str();
+}
+}  // namespace
+
 std::string corner_table(const json& result) {
   std::ostringstream o;
   o << std::fixed;
@@ -22,7 +32,7 @@ std::string corner_table(const json& result) {
       << oc["saved"].get<int>() << std::setw(8) << oc["blocked"].get<int>() << std::setw(12)
       << oc["intercepted"].get<int>() << std::setw(5) << oc["out"].get<int>() << std::setw(8)
       << oc["timeout"].get<int>() << std::setw(7) << oc["failed"].get<int>() << "   " << std::setprecision(2)
-      << s["time_to_goal_s"]["mean"].get<double>() << " / " << s["time_to_goal_s"]["median"].get<double>() << " s\n";
+      << seconds(s["time_to_goal_s"]["mean"]) << " / " << seconds(s["time_to_goal_s"]["median"]) << " s\n";
     if (s.contains("chosen")) {
       o << "          auto chose:";
       for (const auto& [k, v] : s["chosen"].items()) o << " " << k << " " << v.get<int>();

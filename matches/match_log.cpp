@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "matches/version.h"
+
 namespace mslsim {
 
 using nlohmann::json;
@@ -25,24 +27,24 @@ json field_to_json(const FieldGeometry& f) {
 }
 
 MatchLogWriter::MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
-                               const FieldGeometry& field, const json& teams)
-    : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
-  if (!out_) throw InputError("log file '" + path + "': cannot be written");
+                               const FieldGeometry& field, const json& teams, const json& extra)
+    : out_(path) {
   json header = {{"type", "header"},
                  {"schema", kLogSchema},
+                 {"version", std::string(mslsim_version())},
                  {"seed", seed},
                  {"config", config.to_json()},
                  {"field", field_to_json(field)}};
   if (!teams.is_null()) header["teams"] = teams;
+  if (extra.is_object()) header.update(extra);
   write_line(header);
 }
 
-MatchLogWriter::~MatchLogWriter() { out_.flush(); }
+MatchLogWriter::~MatchLogWriter() = default;  // LogLineWriter closes (a log without summary: still running)
 
 void MatchLogWriter::write_line(const json& line) {
-  if (closed_) throw std::logic_error("log '" + path_ + "' written after its summary");
-  out_ << line.dump() << '\n';
-  if (!out_) throw std::runtime_error("log '" + path_ + "': write failed");
+  if (closed_) throw std::logic_error("log '" + path() + "' written after its summary");
+  out_.write_line(line.dump());
 }
 
 void MatchLogWriter::frame(json frame) {
@@ -58,7 +60,7 @@ void MatchLogWriter::event(json event) {
 void MatchLogWriter::summary(json summary) {
   summary["type"] = "summary";
   write_line(summary);
-  out_.flush();
+  out_.close();
   closed_ = true;
 }
 

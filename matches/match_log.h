@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,10 +26,13 @@ nlohmann::json field_to_json(const FieldGeometry& field);
 
 class MatchLogWriter {
  public:
-  // Opens `path` (InputError when it cannot) and writes the header line; `teams` (DESIGN §5b,
-  // team_file.h teams_json) goes into it when given.
+  // Opens `path` (InputError when it cannot; gzip when it ends in .gz, log_file.h) and writes the
+  // header line: the schema, the binary's version, the seed, the resolved configuration, the
+  // field, `teams` (DESIGN §5b, team_file.h teams_json) when given, and the fields of `extra` (a
+  // corner episode's episode, strategy and situation).
   MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
-                 const FieldGeometry& field, const nlohmann::json& teams = nullptr);
+                 const FieldGeometry& field, const nlohmann::json& teams = nullptr,
+                 const nlohmann::json& extra = nullptr);
   ~MatchLogWriter();
   MatchLogWriter(const MatchLogWriter&) = delete;
   MatchLogWriter& operator=(const MatchLogWriter&) = delete;
@@ -39,12 +41,11 @@ class MatchLogWriter {
   void frame(nlohmann::json frame);
   void event(nlohmann::json event);
   void summary(nlohmann::json summary);  // the last line; closes the log
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return out_.path(); }
 
  private:
   void write_line(const nlohmann::json& line);
-  std::string path_;
-  std::ofstream out_;
+  LogLineWriter out_;
   bool closed_ = false;
 };
 

@@ -27,7 +27,13 @@ void add_corners_command(CLI::App& app) {
       ->check(at_least(0.0))
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
-  cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per episode into DIR")->type_name("DIR");
+  cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
+  auto log_gz = std::make_shared<bool>(false);
+  auto log_only = std::make_shared<std::string>();
+  cmd->add_flag("--log-gz", *log_gz, "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");
+  cmd->add_option("--log-only", *log_only,
+                  "keep only these logs: KEY=VALUE,... with keys strategy, outcome, chosen (e.g. outcome=goal,strategy=push)")
+      ->type_name("FILTER");
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress line and no table");
@@ -42,6 +48,7 @@ void add_corners_command(CLI::App& app) {
     request.threads = thread_count(*options);
     request.shard = parse_shard(*shard);
     if (!log_dir->empty()) request.log_dir = *log_dir;
+    set_log_options(request, *log_gz, *log_only);
     request.progress = !*quiet;
     const nlohmann::json result = run_corners(request);
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "matches/config.h"
+#include "matches/corner_logs.h"
 
 namespace mslsim::tools {
 
@@ -17,6 +18,13 @@ std::vector<agents::CornerStrategy> parse_corner_strategies(const std::vector<st
     if (std::count(out.begin(), out.end(), out.back()) > 1) throw InputError("--strategy: '" + s + "' given twice");
   }
   return out;
+}
+
+void set_log_options(CornerRequest& request, bool gzip, const std::string& only) {
+  if ((gzip || !only.empty()) && !request.log_dir)
+    throw InputError(std::string(gzip ? "--log-gz" : "--log-only") + " needs --log-dir DIR (the logs it applies to)");
+  request.log_gzip = gzip;
+  if (!only.empty()) request.log_only = parse_corner_log_filter(only);
 }
 
 Shard parse_shard(const std::string& text) {

@@ -10,6 +10,7 @@
 
 #include "matches/config.h"
 #include "matches/mpi_ranks.h"
+#include "matches/version.h"
 #include "tools/commands.h"
 
 namespace {
@@ -27,7 +28,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
       "skill-selector stack with the push action of 'Pushing Further' (TU/e, 2013).",
       "mslsim"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "mslsim 0.1.0");
+  app.set_version_flag("--version", "mslsim " + std::string(mslsim::mslsim_version()));
   app.fallthrough(false);
 
   mslsim::tools::add_corners_command(app);

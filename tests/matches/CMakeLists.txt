@@ -10,6 +10,7 @@ mslsim_add_test_suite(NAME matches_tests
   SOURCES test_corner_situation.cpp test_corner_setup.cpp test_corner_fast_positioning.cpp test_corner_outcome.cpp
           test_corner_episode.cpp test_corner_batch.cpp test_corner_results.cpp test_match_loop_observer.cpp
           test_sweep.cpp test_team_file.cpp test_experiment_push_accuracy.cpp test_match_roles.cpp test_log_events.cpp
+          test_corner_logs.cpp
   LIBS matches)
 target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Golden log hashes hold for the Release binary they were recorded with (DESIGN §3: the same

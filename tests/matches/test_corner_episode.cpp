@@ -93,7 +93,10 @@ TEST(CornerEpisode, ResolvedOnceEqualsResolvedPerEpisode) {
       EXPECT_EQ(b["episode"].get<int>(), k);
       EXPECT_EQ(b["strategy"].get<std::string>(), std::string(agents::to_string(s)));
       EXPECT_EQ(b["outcome"].get<std::string>(), std::string(to_string(e.outcome))) << k;
-      EXPECT_EQ(b["time_to_goal_s"].get<double>(), e.time_to_goal) << k;
+      // A time only for a goal (null otherwise).
+      if (e.outcome == CornerOutcome::Goal) EXPECT_EQ(b["time_to_goal_s"].get<double>(), e.time_to_goal) << k;
+      else EXPECT_TRUE(b["time_to_goal_s"].is_null()) << k;
+      EXPECT_EQ(b["situation"], e.situation) << k;
       EXPECT_EQ(b["chosen"].get<std::string>(), e.chosen) << k;
     }
 }

@@ -37,15 +37,17 @@ std::string fnv1a(std::string_view bytes) {
   return o.str();
 }
 
-// {"header": hash of line 1, "play": hash of the rest} of a log file.
+// {"header": hash of line 1 without the binary's "version" (it names the commit built), "play":
+// hash of the rest} of a log file.
 nlohmann::json log_hashes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   const std::size_t eol = std::min(text.size(), text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1);
-  return {{"header", fnv1a(std::string_view(text).substr(0, eol))},
-          {"play", fnv1a(std::string_view(text).substr(eol))}};
+  nlohmann::json header = nlohmann::json::parse(text.substr(0, eol));
+  header.erase("version");
+  return {{"header", fnv1a(header.dump() + "\n")}, {"play", fnv1a(std::string_view(text).substr(eol))}};
 }
 
 nlohmann::json golden() {
@@ -135,7 +137,8 @@ TEST(RegressionCorners, ReferenceBatchEndsAsRecorded) {
       const std::string c = e["chosen"];
       chosen[s] += c == "push" ? 'P' : c == "pass" ? 'p' : c == "none" ? '-' : '?';
     }
-    times[s] += e["time_to_goal_s"].dump() + ",";
+    // A time to goal is null without a goal (recorded as 0.0 before: the same hash).
+    times[s] += (e["time_to_goal_s"].is_null() ? nlohmann::json(0.0) : e["time_to_goal_s"]).dump() + ",";
   }
   for (const auto& [s, o] : outcomes) record[s] = {{"outcomes", o}, {"times_hash", fnv1a(times[s])}};
   record["auto"]["chosen"] = chosen["auto"];
