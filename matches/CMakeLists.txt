@@ -42,7 +42,7 @@ set(MATCHES_SOURCES
   batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp batch_progress.cpp
   match_loop.cpp log_events.cpp goal_line_crossing.cpp match_runner.cpp team_file.cpp
   corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
-  corner_batch.cpp corner_results.cpp corner_logs.cpp corner_table.cpp param_grid.cpp sweep.cpp
+  corner_batch.cpp corner_results.cpp corner_logs.cpp corner_table.cpp param_grid.cpp sweep.cpp sweep_best.cpp
   ${teams_cpp} ${version_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})
 add_dependencies(matches mslsim_version_file)

@@ -7,6 +7,7 @@
 #include "matches/corner_results.h"
 #include "matches/corner_situation.h"
 #include "matches/team_file.h"
+#include "matches/version.h"
 
 namespace mslsim {
 
@@ -63,6 +64,8 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
   json stats = corner_statistics(episodes, names_);
   const double n = static_cast<double>(records.size());
   return {{"schema", "mslsim.corners/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(req_.config, teams_.home, teams_.away)},
           {"seed", req_.seed},
           {"episodes", req_.episodes},
           {"config_hash", config_hash()},

@@ -5,6 +5,7 @@
 
 #include "matches/match_loop.h"
 #include "matches/team_file.h"
+#include "matches/version.h"
 
 namespace mslsim {
 
@@ -37,6 +38,8 @@ json play_match(const MatchRequest& request) {
   if (log) log->summary(summary);
   const auto score = loop.referee().score();
   return {{"schema", "mslsim.match/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(request.config, spec.home, spec.away)},
           {"seed", request.seed},
           {"config_hash", run_config_hash(request.config, spec.home, spec.away)},
           {"home", spec.home.name},

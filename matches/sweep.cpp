@@ -5,7 +5,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "matches/sweep_best.h"
 #include "matches/team_file.h"
+#include "matches/version.h"
 
 namespace mslsim {
 
@@ -52,31 +54,36 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
 
   json rows = json::array();
   double simulated = 0.0;
-  std::optional<std::size_t> best;
-  double best_rate = -1.0;
+  std::vector<EpisodeGoals> goals;  // per row, the judged strategy's
   const std::string judged = std::string(agents::to_string(base.strategies.front()));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::vector<json> records(out.records.begin() + first[i], out.records.begin() + first[i + 1]);
     const json r = batches[i].result(records, 0.0);
     simulated += r["timing"]["simulated_s"].get<double>();
-    const double rate = r["strategies"][judged]["success_rate"].get<double>();
-    if (rate > best_rate) {  // ties keep the earlier grid point: deterministic
-      best_rate = rate;
-      best = rows.size();
-    }
+    goals.emplace_back();
+    for (const auto& e : records)
+      if (e["strategy"] == judged) goals.back()[e["episode"].get<int>()] = e["outcome"] == "goal";
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
                     {"strategies", r["strategies"]}, {"paired", r["paired"]}});
   }
+  // The best by the judged strategy's success rate, ties named, every row paired against it.
+  const SweepBest best = sweep_best(goals);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["against_best"] = best.against_best[i];
+  json best_json = best.best;
+  if (!best_json["row"].is_null()) best_json["params"] = rows[best_json["row"].get<std::size_t>()]["params"];
   json timing = {{"wall_s", out.wall_s}, {"simulated_s", simulated}};
   timing.update(batch_timing(out));
+  const TeamSpec home = load_team(base.home, base.config, TeamScope::Home);
+  const TeamSpec away = load_team(base.away, base.config, TeamScope::Away);
   return {{"schema", "mslsim.sweep/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(base.config, home, away)},
           {"seed", base.seed},
           {"episodes", base.episodes},
-          {"config_hash", run_config_hash(base.config, load_team(base.home, base.config, TeamScope::Home),
-                                          load_team(base.away, base.config, TeamScope::Away))},
+          {"config_hash", run_config_hash(base.config, home, away)},
           {"judged_by", judged},
           {"rows", rows},
-          {"best", {{"row", *best}, {"params", rows[*best]["params"]}, {"success_rate", best_rate}}},
+          {"best", best_json},
           {"timing", timing}};
 }
 
@@ -84,16 +91,33 @@ std::string sweep_table(const json& result) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(3);
   const std::string judged = result["judged_by"];
+  const json& best = result["best"];
+  const auto tied = [&](std::size_t i) {
+    for (const auto& r : best["tied_rows"])
+      if (r.get<std::size_t>() == i) return true;
+    return false;
+  };
   for (std::size_t i = 0; i < result["rows"].size(); ++i) {
     const json& row = result["rows"][i];
-    o << (i == result["best"]["row"].get<std::size_t>() ? "* " : "  ");
+    // '*' the best, '=' a row tied with it.
+    o << (best["row"] == i ? "* " : tied(i) ? "= " : "  ");
     for (const auto& [k, v] : row["params"].items()) o << k << "=" << v.dump() << "  ";
     for (const auto& [name, s] : row["strategies"].items())
       o << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>() << ", "
         << s["ci95"][1].get<double>() << "]  ";
+    if (best["row"] != i && row.contains("against_best"))
+      o << "vs best: McNemar p = " << std::setprecision(4) << row["against_best"]["mcnemar_p"].get<double>()
+        << std::setprecision(3);
     o << "\n";
   }
-  o << "best (by " << judged << " success rate): " << result["best"]["params"].dump() << "\n";
+  if (best["row"].is_null()) {
+    o << "best: none (no grid point)\n";
+  } else if (best["tie"].get<bool>()) {
+    o << "best (by " << judged << " success rate): a tie of " << best["tied_rows"].size() << " rows ('*' and '='), "
+      << best["params"].dump() << " first\n";
+  } else {
+    o << "best (by " << judged << " success rate): " << best["params"].dump() << "\n";
+  }
   return o.str();
 }
 

@@ -158,11 +158,15 @@ json teams_json(const TeamSpec& home, const TeamSpec& away) {
   return {{"home", team_json(home)}, {"away", team_json(away)}};
 }
 
-std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+json run_configuration_json(const Config& config, const TeamSpec& home, const TeamSpec& away) {
   json world = config.result_json();
   // The agents.* of both teams are in their resolutions; the base's are what they were laid over.
   for (const char* key : {"agents", "home", "away"}) world.erase(key);
-  return config_hash_of({{"world", world}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}});
+  return {{"world", world}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}};
+}
+
+std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return config_hash_of(run_configuration_json(config, home, away));
 }
 
 }  // namespace mslsim

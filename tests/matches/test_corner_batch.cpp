@@ -5,6 +5,8 @@
 #include <algorithm>
 
 #include "matches/corner_batch.h"
+#include "matches/corner_situation.h"
+#include "matches/version.h"
 #include "tests/matches/corner_test_requests.h"
 
 namespace mslsim {
@@ -39,6 +41,44 @@ TEST(CornerBatch, BothForcedStrategiesAreRealAndAutoDoesAtLeastAsWell) {
   }
   EXPECT_GE(goals("auto"), std::max(goals("push"), goals("handle")))
       << "push " << goals("push") << ", handle " << goals("handle") << ", auto " << goals("auto");
+}
+
+// Issue 16.3: a result names the binary, carries what its config_hash covers (the world and each
+// team's resolved agents.*, one team's own value in that team only), each record's situation, and
+// no time to goal without a goal.
+TEST(CornerBatch, TheResultNamesItsBinaryConfigurationAndSituations) {
+  CornerRequest r = small_corner_request(6);
+  r.seed = 1;
+  r.config.set("home.agents.skill_selector.weights.push=0.7");
+  const nlohmann::json result = run_corners(r);
+  EXPECT_EQ(result["version"], std::string(mslsim_version()));
+  const nlohmann::json& c = result["configuration"];
+  EXPECT_EQ(config_hash_of(c), result["config_hash"]);
+  EXPECT_DOUBLE_EQ(c["home"]["agents"]["skill_selector"]["weights"]["push"].get<double>(), 0.7);
+  EXPECT_DOUBLE_EQ(c["away"]["agents"]["skill_selector"]["weights"]["push"].get<double>(),
+                   Config::defaults().number("agents.skill_selector.weights.push"));
+  EXPECT_DOUBLE_EQ(c["world"]["corner"]["duration"].get<double>(), r.config.number("corner.duration"));
+  EXPECT_FALSE(c["world"].contains("agents"));
+  for (const auto& e : result["episode_results"]) {
+    EXPECT_EQ(e["situation"], corner_situation_json(corner_situation(r.config, r.seed, e["episode"].get<int>())));
+    if (e["outcome"] == "goal") EXPECT_GT(e["time_to_goal_s"].get<double>(), 0.0);
+    else EXPECT_TRUE(e["time_to_goal_s"].is_null()) << e.dump();
+  }
+  for (const auto& [name, s] : result["strategies"].items()) {
+    EXPECT_EQ(s["goals"].get<int>() == 0, s["time_to_goal_s"]["mean"].is_null()) << name;
+    EXPECT_EQ(s["goals"].get<int>() == 0, s["time_to_goal_s"]["median"].is_null()) << name;
+  }
+}
+
+TEST(CornerBatch, WithoutGoalsTheTimesToGoalAreNull) {
+  CornerRequest r = small_corner_request(2);
+  r.config.set("corner.duration=0.5");  // too short for any goal
+  const nlohmann::json result = run_corners(r);
+  for (const auto& [name, s] : result["strategies"].items()) {
+    ASSERT_EQ(s["goals"], 0) << name;
+    EXPECT_TRUE(s["time_to_goal_s"]["mean"].is_null()) << name;
+    EXPECT_TRUE(s["time_to_goal_s"]["median"].is_null()) << name;
+  }
 }
 
 TEST(CornerBatch, BadInputIsNamed) {

@@ -67,9 +67,26 @@ TEST(Sweep, EachRowIsTheCornerBatchOfItsSettingAndTheBestIsNamed) {
   EXPECT_EQ(result["best"]["row"].get<std::size_t>(), best_row);
   EXPECT_EQ(result["best"]["params"], result["rows"][best_row]["params"]);
   EXPECT_DOUBLE_EQ(result["best"]["success_rate"].get<double>(), best_rate);
+  // Rows of the best rate are named as ties; each row's pairing with the best counts every episode,
+  // and its discordant cells differ by the two rows' goals.
+  const int episodes = base.episodes;
+  const int best_goals = result["rows"][best_row]["strategies"]["auto"]["goals"];
+  json tied = json::array();
+  for (std::size_t i = 0; i < 4; ++i) {
+    const json& row = result["rows"][i];
+    if (row["strategies"]["auto"]["success_rate"].get<double>() == best_rate) tied.push_back(i);
+    const json& vs = row["against_best"];
+    EXPECT_EQ(vs["row"].get<std::size_t>(), best_row);
+    EXPECT_EQ(vs["both"].get<int>() + vs["a_only"].get<int>() + vs["b_only"].get<int>() + vs["neither"].get<int>(), episodes);
+    EXPECT_EQ(vs["a_only"].get<int>() - vs["b_only"].get<int>(), row["strategies"]["auto"]["goals"].get<int>() - best_goals);
+  }
+  EXPECT_EQ(result["best"]["tied_rows"], tied);
+  EXPECT_EQ(result["best"]["tie"].get<bool>(), tied.size() > 1);
+  EXPECT_EQ(result["rows"][best_row]["against_best"]["mcnemar_p"].get<double>(), 1.0);
   // The table marks that row and names it.
   const std::string table = sweep_table(result);
-  EXPECT_NE(table.find("best (by auto success rate): " + result["best"]["params"].dump()), std::string::npos) << table;
+  EXPECT_NE(table.find("best (by auto success rate): "), std::string::npos) << table;
+  EXPECT_NE(table.find(result["best"]["params"].dump()), std::string::npos) << table;
   // The same again with one thread: the grid's results do not depend on it.
   CornerRequest serial = base;
   serial.threads = 1;

@@ -3,8 +3,8 @@
 "use strict";
 
 mslsim.reportSections = {
-  "mslsim.corners/1": { draw: (d, root) => mslsim.cornersReport(d, root), uses: ["schema", "seed", "episodes", "config_hash", "home", "away", "strategy_order", "shard", "strategies", "paired", "episode_results", "timing"] },
-  "mslsim.sweep/1": { draw: (d, root) => mslsim.sweepReport(d, root), uses: ["schema", "seed", "episodes", "config_hash", "judged_by", "rows", "best", "timing"] },
+  "mslsim.corners/1": { draw: (d, root) => mslsim.cornersReport(d, root), uses: ["schema", "version", "configuration", "seed", "episodes", "config_hash", "home", "away", "strategy_order", "shard", "strategies", "paired", "episode_results", "timing"] },
+  "mslsim.sweep/1": { draw: (d, root) => mslsim.sweepReport(d, root), uses: ["schema", "version", "configuration", "seed", "episodes", "config_hash", "judged_by", "rows", "best", "timing"] },
   "mslsim.tournament/1": { draw: (d, root) => mslsim.tournamentReport(d, root), uses: ["schema", "seed", "standings", "pairings", "games_total", "games_played", "timing"] },
 };
 
@@ -12,7 +12,7 @@ window.addEventListener("DOMContentLoaded", () => {
   try {
     const d = mslsim.data(), r = d.result, root = document.getElementById("report");
     const section = mslsim.reportSections[r.schema];
-    document.getElementById("source").textContent = d.source + " · " + r.schema;
+    document.getElementById("source").textContent = d.source + " · " + r.schema + (r.version ? " · mslsim " + r.version : "");
     section.draw(d, root);
     const rest = Object.keys(r).filter((k) => !section.uses.includes(k));
     if (rest.length) {

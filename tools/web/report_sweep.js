@@ -8,6 +8,8 @@ mslsim.sweepReport = function (d, root) {
   const names = [...new Set(rows.flatMap((row) => mslsim.strategyNames(row)))];
   const judged = r.judged_by || names[0];
   const bestRow = r.best && Number.isInteger(r.best.row) ? r.best.row : -1;
+  const tied = r.best && Array.isArray(r.best.tied_rows) ? r.best.tied_rows : [bestRow];  // rows of the best rate
+  const paired = rows.some((row) => row.against_best);  // each row against the best (McNemar)
   const colourOf = (n) => mslsim.palette[names.indexOf(n) % 10];
   const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
   const valuesOf = (k) => {
@@ -21,13 +23,17 @@ mslsim.sweepReport = function (d, root) {
     "; judged by " + judged + (r.best ? ", best: " + JSON.stringify(r.best.params) + " at " + mslsim.percent(r.best.success_rate) : "") + "."));
 
   root.append(el("h2", {}, "Grid"));
-  const head = keys.concat(names.flatMap((n) => [n + " goals", n + " success", n + " 95% interval"]));
+  const head = keys.concat(names.flatMap((n) => [n + " goals", n + " success", n + " 95% interval"])).concat(paired ? ["McNemar p vs best"] : []);
   root.append(mslsim.table(head, rows.map((row) => keys.map((k) => mslsim.cell((row.params || {})[k])).concat(names.flatMap((n) => {
     const s = (row.strategies || {})[n];
     if (!s) return ["–", "–", "–"];
     return [s.goals + "/" + s.episodes, mslsim.percent(s.success_rate), "[" + mslsim.percent((s.ci95 || [])[0]) + ", " + mslsim.percent((s.ci95 || [])[1]) + "]"];
-  }))), { nameColumns: keys.length, rowClass: (j) => (j === bestRow ? "best" : null) }));
-  if (bestRow >= 0) root.append(el("p", { class: "hint" }, "Highlighted: the best grid point by " + judged + "'s success rate."));
+  })).concat(paired ? [row.against_best ? mslsim.pValue(row.against_best.mcnemar_p) : "–"] : [])),
+  { nameColumns: keys.length, rowClass: (j) => (tied.includes(j) ? "best" : null) }));
+  if (bestRow >= 0)
+    root.append(el("p", { class: "hint" }, tied.length > 1
+      ? "Highlighted: a tie of " + tied.length + " grid points for the best " + judged + " success rate."
+      : "Highlighted: the best grid point by " + judged + "'s success rate."));
 
   // Success against each key: with other keys, one line per combination of their values.
   for (const k of keys) {
