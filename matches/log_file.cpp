@@ -83,7 +83,28 @@ bool LogLineReader::next(std::string& line) {
   return true;
 }
 
-LogLineWriter::LogLineWriter(const std::string& path) : path_(path), compressed_(is_gzip_path(path)) {
+std::optional<std::string> read_whole_file(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) return std::nullopt;
+  std::string text, chunk(kChunk, '\0');
+  for (;;) {
+    const int n = gzread(f, chunk.data(), kChunk);
+    std::string message;
+    const int code = gz_error(f, message);
+    if (n < 0 || (n == 0 && code != Z_OK)) {  // a cut gzip stream ends with an error, not at its end
+      gzclose_r(f);
+      throw InputError("file '" + path + "': truncated or corrupt gzip data (zlib: " + message + ")");
+    }
+    if (n == 0) break;
+    text.append(chunk, 0, static_cast<std::size_t>(n));
+  }
+  gzclose_r(f);
+  return text;
+}
+
+LogLineWriter::LogLineWriter(const std::string& path) : LogLineWriter(path, is_gzip_path(path)) {}
+
+LogLineWriter::LogLineWriter(const std::string& path, bool gzip) : path_(path), compressed_(gzip) {
   file_ = gzopen(path.c_str(), compressed_ ? kWriteMode : kPlainWriteMode);
   if (!file_) throw InputError("log file '" + path + "': cannot be written");
   gzbuffer(gz(file_), kChunk);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,10 @@ namespace mslsim {
 
 // True when `path` names a gzip file (it ends in ".gz"): the writer compresses those.
 bool is_gzip_path(std::string_view path);
+
+// The whole of a file, plain or gzip (told apart as LogLineReader does): results and team files
+// read the same way as logs. Nothing when it cannot be opened; corrupt gzip data: InputError.
+std::optional<std::string> read_whole_file(const std::string& path);
 
 class LogLineReader {
  public:
@@ -46,6 +51,8 @@ class LogLineWriter {
  public:
   // Creates or truncates `path`, gzip when is_gzip_path(path); InputError when it cannot.
   explicit LogLineWriter(const std::string& path);
+  // The same, gzip as `gzip` says (a temporary file whose name does not end in .gz).
+  LogLineWriter(const std::string& path, bool gzip);
   ~LogLineWriter();  // closes (errors are then lost: call close() to see them)
   LogLineWriter(const LogLineWriter&) = delete;
   LogLineWriter& operator=(const LogLineWriter&) = delete;

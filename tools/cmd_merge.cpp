@@ -1,5 +1,7 @@
-#include <fstream>
 #include <iostream>
+#include <optional>
+
+#include "matches/log_file.h"
 
 #include "tools/commands.h"
 
@@ -16,10 +18,10 @@ void add_merge_command(CLI::App& app) {
   cmd->callback([=] {
     std::vector<nlohmann::json> shards;
     for (const auto& f : *files) {
-      std::ifstream in(f);
-      if (!in) throw InputError("merge: '" + f + "' cannot be read");
+      const std::optional<std::string> text = read_whole_file(f);  // plain or gzip
+      if (!text) throw InputError("merge: '" + f + "' cannot be read");
       try {
-        shards.push_back(nlohmann::json::parse(in));
+        shards.push_back(nlohmann::json::parse(*text));
       } catch (const nlohmann::json::exception& e) {
         throw InputError("merge: '" + f + "' is not JSON: " + e.what());
       }

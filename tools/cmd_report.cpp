@@ -1,6 +1,8 @@
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+
+#include "matches/log_file.h"
 
 #include "tools/commands.h"
 #include "tools/field_view.h"
@@ -15,16 +17,14 @@ constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", 
 
 // The result file, checked: JSON, an object, one of the schemas the report draws.
 json read_result(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("result file '" + path + "': cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_whole_file(path);  // plain or gzip
+  if (!text) throw InputError("result file '" + path + "': cannot be read");
   json result;
   try {
-    result = json::parse(text.str());
+    result = json::parse(*text);
   } catch (const json::parse_error& e) {
     std::string first_line;
-    std::getline(std::istringstream(text.str()) >> std::ws, first_line);
+    std::getline(std::istringstream(*text) >> std::ws, first_line);
     try {  // a JSON Lines log: the first line is its header
       const json head = json::parse(first_line);
       if (head.is_object() && head.value("type", "") == "header")

@@ -1,12 +1,13 @@
 #include "tools/common_options.h"
 
+#include "matches/log_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -108,11 +109,14 @@ void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   const std::filesystem::path target(o.json_out);
   std::filesystem::path tmp = target;
   tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("--json '" + o.json_out + "': cannot be written");
-    out << text;
-    if (!out.flush()) throw InputError("--json '" + o.json_out + "': write failed");
+  try {  // gzip when the name ends in .gz, as logs (DESIGN §5c)
+    LogLineWriter out(tmp.string(), is_gzip_path(o.json_out));
+    out.write_line(result.dump(2));
+    out.close();
+  } catch (const InputError&) {
+    throw InputError("--json '" + o.json_out + "': cannot be written");
+  } catch (const std::runtime_error&) {
+    throw InputError("--json '" + o.json_out + "': write failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);

@@ -223,5 +223,28 @@ TEST(LogFile, AFileThatIsNoLogSaysSo) {
   EXPECT_NE(message(text).find("empty"), std::string::npos);
 }
 
+// Whole files (results, read as logs are): what the system's gzip wrote and plain text alike, a
+// gzip writer for a name without .gz, nothing for a missing file, an error for corrupt data.
+TEST(LogFile, WholeFilesReadPlainOrGzip) {
+  const auto lines = sample_lines(20, 9);
+  const std::string plain = tmp("whole.json");
+  write_bytes(plain, joined(lines));
+  ASSERT_EQ(std::system(("gzip -kf " + plain).c_str()), 0);
+  EXPECT_EQ(read_whole_file(plain), joined(lines));
+  EXPECT_EQ(read_whole_file(plain + ".gz"), joined(lines));
+  const std::string packed = tmp("whole.tmp");  // gzip though the name says nothing of it
+  {
+    LogLineWriter w(packed, true);
+    for (const auto& l : lines) w.write_line(l);
+    w.close();
+  }
+  EXPECT_EQ(read_bytes(packed).substr(0, 2), "\x1f\x8b");
+  EXPECT_EQ(read_whole_file(packed), joined(lines));
+  EXPECT_FALSE(read_whole_file(tmp("no_such_file.json")));
+  const std::string bytes = read_bytes(plain + ".gz");
+  write_bytes(tmp("cut.json.gz"), bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW(read_whole_file(tmp("cut.json.gz")), InputError);
+}
+
 }  // namespace
 }  // namespace mslsim
