@@ -40,7 +40,7 @@ set(MATCHES_SOURCES
   engine_params.cpp referee_params.cpp agent_params.cpp
   experiment_cor.cpp experiment_push_accuracy.cpp
   batch.cpp batch_ranks.cpp rank_messages.cpp mpi_ranks.cpp batch_progress.cpp
-  match_loop.cpp log_events.cpp goal_line_crossing.cpp match_runner.cpp team_file.cpp
+  match_loop.cpp log_events.cpp goal_line_crossing.cpp push_tally.cpp match_runner.cpp team_file.cpp
   corner_situation.cpp corner_setup.cpp corner_fast_positioning.cpp corner_outcome.cpp corner_episode.cpp
   corner_batch.cpp corner_results.cpp corner_logs.cpp corner_table.cpp param_grid.cpp sweep.cpp sweep_best.cpp
   ${teams_cpp} ${version_cpp})

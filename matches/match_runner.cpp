@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "matches/match_loop.h"
+#include "matches/push_tally.h"
 #include "matches/team_file.h"
 #include "matches/version.h"
 
@@ -26,8 +27,10 @@ json play_match(const MatchRequest& request) {
   loop.begin_match();
   json goals = json::array();
   json fouls = json::array();
+  PushTally pushes;
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
+    pushes.see_tick(loop);
     for (const auto& e : loop.referee_events()) {
       if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(loop.event_json(e));
       if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(loop.event_json(e));
@@ -48,6 +51,7 @@ json play_match(const MatchRequest& request) {
           {"score", {{"home", score.home}, {"away", score.away}}},
           {"goals", goals},
           {"fouls", fouls},
+          {"pushes", pushes.to_json()},
           {"simulated_s", loop.time()},
           {"timing", {{"wall_s", wall}, {"simulated_s", loop.time()},
                       {"realtime_factor", wall > 0 ? loop.time() / wall : 0.0}}}};

@@ -173,6 +173,11 @@ TEST(LogEvents, AMatchLogsPushesImpactsPlansAndGoalsConsistently) {
   EXPECT_GT(n.impacts, 0);
   EXPECT_GT(n.plans, 0);
   EXPECT_EQ(n.goals, static_cast<int>(result["goals"].size()));
+  // The result's pushes are the log's: started = push plans, touched = push touches.
+  const json& p = result["pushes"];
+  EXPECT_EQ(p["home"]["started"].get<int>() + p["away"]["started"].get<int>(), n.plans);
+  EXPECT_EQ(p["home"]["touched"].get<int>() + p["away"]["touched"].get<int>(), n.push_touches);
+  EXPECT_LE(p["home"]["scored"].get<int>() + p["away"]["scored"].get<int>(), n.push_touches);
 }
 
 TEST(LogEvents, CornerPushesLogTheirPlansAndPushTouches) {
