@@ -30,6 +30,8 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
 
 std::string CornerBatch::config_hash() const { return run_config_hash(req_.config, teams_.home, teams_.away); }
 
+std::int64_t CornerBatch::situations() const { return static_cast<std::int64_t>(mine_.size()); }
+
 std::int64_t CornerBatch::pieces() const {
   return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
 }
@@ -84,7 +86,9 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
 json run_corners(const CornerRequest& req) {
   const CornerBatch batch(req);
   std::optional<BatchProgressLine> progress;
-  if (req.progress) progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"));
+  if (req.progress)
+    progress.emplace("corners", batch.pieces(), req.config.number("corner.progress_interval"),
+                     corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size())));
   BatchHooks hooks;
   if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
   const BatchOutcome out = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads, {},

@@ -20,6 +20,7 @@ class CornerBatch {
  public:
   explicit CornerBatch(const CornerRequest& request);  // InputError on bad teams or counts
   std::int64_t pieces() const;
+  std::int64_t situations() const;  // this shard's episodes (each played once per strategy)
   nlohmann::json play(std::int64_t piece) const;  // thread-safe: the episode's record
   // mslsim.corners/1 of the records of every piece, in piece order.
   nlohmann::json result(const std::vector<nlohmann::json>& records, double wall_s) const;

@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
+
+#include "matches/batch_progress.h"
 
 #include "matches/match_loop.h"
 #include "matches/push_tally.h"
@@ -28,15 +31,22 @@ json play_match(const MatchRequest& request) {
   json goals = json::array();
   json fouls = json::array();
   PushTally pushes;
+  std::optional<MatchProgressLine> progress;
+  if (request.progress) {
+    const auto& r = loop.referee().params();
+    progress.emplace(2.0 * r.half_duration + r.half_time_break, request.config.number("corner.progress_interval"));
+  }
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
     pushes.see_tick(loop);
+    if (progress) progress->at(loop.time());
     for (const auto& e : loop.referee_events()) {
       if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(loop.event_json(e));
       if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(loop.event_json(e));
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress) progress->finish(loop.time());
   json summary = loop.summary();
   if (log) log->summary(summary);
   const auto score = loop.referee().score();

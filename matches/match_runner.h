@@ -19,6 +19,7 @@ struct MatchRequest {
   std::string home{kDefaultTeam};  // preset name or team file
   std::string away{kDefaultTeam};
   std::optional<std::string> log_path;
+  bool progress = false;  // a progress line on stderr (matches/batch_progress.h)
 };
 
 // Plays the match and returns the mslsim.match/1 result (wall-clock figures under "timing").

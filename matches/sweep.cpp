@@ -40,7 +40,11 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params) 
     return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), piece) - first.begin() - 1);
   };
   std::optional<BatchProgressLine> progress;
-  if (base.progress) progress.emplace("sweep", first.back(), base.config.number("corner.progress_interval"));
+  if (base.progress)
+    progress.emplace("sweep", first.back(), base.config.number("corner.progress_interval"),
+                     corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
+                                         static_cast<std::int64_t>(base.strategies.size()),
+                                         static_cast<std::int64_t>(batches.size())));
   BatchHooks hooks;
   if (progress) hooks.finished = [&](std::int64_t, const json&) { progress->count(1); };
   const BatchOutcome out = run_batch(

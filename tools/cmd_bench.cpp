@@ -9,7 +9,7 @@ void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "bench", "throughput and micro-benchmarks, each as a ratio against a baseline run in the same process");
   auto options = std::make_shared<CommonOptions>();
-  add_common_options(*cmd, *options);
+  add_common_options(*cmd, *options, false);  // measured on one thread: no --threads
   auto only = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--only", *only, "parts to measure (default all)")
       ->check(CLI::IsMember({"engine", "strategy", "agents", "matches"}))

@@ -19,7 +19,7 @@ void add_cor(CLI::App& experiment) {
       "cor", "the thesis' COR experiment: a static robot, the ball shot at a push surface from 2 m; "
              "e_n (and e_t when oblique) measured from the trajectory before and after the impact");
   auto common = std::make_shared<CommonOptions>();
-  add_common_options(*cmd, *common);
+  add_common_options(*cmd, *common, false);  // one robot, one ball: no --threads
   auto speeds = std::make_shared<std::string>("1,2,3,4,5");
   auto angle = std::make_shared<double>(0.0);
   auto face = std::make_shared<int>(2);

@@ -1,10 +1,14 @@
 // `mslsim solve push` and `mslsim solve trajectory` (DESIGN §5): the impact model inverted and
-// the time-and-velocity planner, as JSON on standard output (schemas mslsim.solve.push/1 and
-// mslsim.solve.trajectory/1) with a short summary on standard error.
+// the time-and-velocity planner: a table on standard output, the JSON result (schemas
+// mslsim.solve.push/1 and mslsim.solve.trajectory/1) where --json F says ('-': standard output,
+// the table then on standard error), as the other commands do.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "strategy/strategy.h"
@@ -34,9 +38,17 @@ double number(const std::string& text, const std::string& flag) { return parse_n
 
 nlohmann::json json_vec(const st::Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
-void emit(const CommonOptions& common, const nlohmann::json& result) {
-  if (common.json_out != "-") std::cout << result.dump(2) << "\n" << std::flush;
+// As the other commands: the table on standard output (standard error with --json -), the JSON
+// result only where --json says.
+void emit(const CommonOptions& common, const std::string& table, const nlohmann::json& result) {
+  print_summary(common, table);
   write_json_result(common, result);
+}
+
+std::string vec_text(const st::Vec2& v) {
+  std::ostringstream o;
+  o << "(" << v.x() << ", " << v.y() << ")";
+  return o.str();
 }
 
 struct PushArgs {
@@ -95,13 +107,22 @@ void run_push(const PushArgs& a) {
   out["e_n"] = k.e_n;
   out["e_t"] = k.e_t;
   if (!sol.feasible) out["reason"] = sol.reason;
-  emit(a.common, out);
-  std::cerr << "solve push (" << a.model << ", " << method << "): "
-            << (sol.feasible ? "feasible" : "infeasible: " + sol.reason) << "; phi_s = " << sol.phi_s
-            << " rad, vr = (" << sol.vr.x() << ", " << sol.vr.y() << "), v2 = (" << sol.v2.x() << ", "
-            << sol.v2.y() << ")";
-  if (direction_only) std::cerr << ", direction error " << sol.direction_error << " rad";
-  std::cerr << "\n";
+  std::ostringstream table;
+  table << "solve push (" << a.model << " model, " << method << ", e_n " << k.e_n << ", e_t " << k.e_t << ")\n"
+        << "  feasible        " << (sol.feasible ? "yes" : "no: " + sol.reason) << "\n"
+        << "  phi_s           " << sol.phi_s << " rad\n"
+        << "  vr              " << vec_text(sol.vr) << " m/s\n"
+        << "  v2              " << vec_text(sol.v2) << " m/s\n";
+  if (direction_only) table << "  direction error " << sol.direction_error << " rad\n";
+  table << "  ball separates  " << (sol.ball_separates ? "yes" : "no") << "\n";
+  emit(a.common, table.str(), out);
+}
+
+std::string sample_row(const nlohmann::json& s) {
+  char row[128];
+  std::snprintf(row, sizeof row, "%10.3f%10.3f%10.3f%10.3f%10.3f\n", s["t"].get<double>(), s["x"].get<double>(),
+                s["y"].get<double>(), s["vx"].get<double>(), s["vy"].get<double>());
+  return row;
 }
 
 struct TrajectoryArgs {
@@ -144,9 +165,17 @@ void run_trajectory(const TrajectoryArgs& a) {
                         {"vmax", rq.vmax},
                         {"amax", rq.amax},
                         {"samples", std::move(samples)}};
-  emit(a.common, out);
-  std::cerr << "solve trajectory: " << (tr.feasible ? "feasible" : "infeasible: " + tr.reason)
-            << "; duration " << tr.duration << " s, " << out["samples"].size() << " samples\n";
+  std::ostringstream table;
+  table << "solve trajectory (vmax " << rq.vmax << " m/s, amax " << rq.amax << " m/s^2): "
+        << (tr.feasible ? "feasible" : "infeasible: " + tr.reason) << ", duration " << tr.duration << " s, "
+        << out["samples"].size() << " samples (--json for all)\n"
+        << "         t         x         y        vx        vy\n";
+  // At most about ten rows, evenly spread, and the last.
+  const auto& all = out["samples"];
+  const std::size_t stride = std::max<std::size_t>(1, all.size() / 10);
+  for (std::size_t i = 0; i < all.size(); i += stride) table << sample_row(all[i]);
+  if (!all.empty() && (all.size() - 1) % stride != 0) table << sample_row(all.back());
+  emit(a.common, table.str(), out);
 }
 
 }  // namespace
@@ -167,7 +196,7 @@ void add_solve_command(CLI::App& app) {
       "With --vr (or --method search|brute): only V2's direction is matched for that robot velocity\n"
       "(Alg. 3.1 'brute' over [0, pi) at --step, or the exact 'search'); adds direction_error (rad).\n"
       "Models: 'thesis' = (3.13)/(3.14) as printed; 'rigid' = restitution of the velocity relative\n"
-      "to the moving surface. Output: {\"schema\":\"mslsim.solve.push/1\",\"feasible\",\"phi_s\",\"vr\",\"v2\",...}");
+      "to the moving surface. Prints a table; --json F (- = stdout) writes {\"schema\":\"mslsim.solve.push/1\",\"feasible\",\"phi_s\",\"vr\",\"v2\",...}");
   push->add_option("--v1", pa->v1, "incoming ball velocity X,Y (m/s)")->required()->type_name("X,Y");
   push->add_option("--v2", pa->v2, "wanted outgoing ball velocity X,Y (m/s; only its direction with --vr)")
       ->required()
@@ -181,7 +210,7 @@ void add_solve_command(CLI::App& app) {
   push->add_option("--step", pa->step, "Alg. 3.1 step (rad)")->capture_default_str();
   push->add_option("--e-n", pa->e_n, "normal COR in (0, 1] (default: agents.model.e_n, or 0.71)");
   push->add_option("--e-t", pa->e_t, "tangential COR in [0, 1] (default: agents.model.e_t, or 0.8)");
-  add_common_options(*push, pa->common);
+  add_common_options(*push, pa->common, false);  // one solution: no --threads
   push->callback([pa] { run_push(*pa); });
 
   auto ta = std::make_shared<TrajectoryArgs>();
@@ -191,7 +220,7 @@ void add_solve_command(CLI::App& app) {
       "another (thesis §6.2): the fastest when --time is absent, arriving exactly at --time otherwise.\n"
       "Infeasible requests (too little time) are not errors: feasible is false, reason says why and\n"
       "the samples are the best effort (the fastest trajectory). Samples every --sample s from t = 0\n"
-      "to t = duration inclusive. Output: {\"schema\":\"mslsim.solve.trajectory/1\",\"feasible\",\"reason\",\n"
+      "to t = duration inclusive. Prints a table; --json F (- = stdout) writes {\"schema\":\"mslsim.solve.trajectory/1\",\"feasible\",\"reason\",\n"
       "\"duration\",\"samples\":[{\"t\",\"x\",\"y\",\"vx\",\"vy\"}]}");
   traj->add_option("--from", ta->from, "start state X,Y,VX,VY (m, m/s)")->required()->type_name("X,Y,VX,VY");
   traj->add_option("--to", ta->to, "end state X,Y,VX,VY (m, m/s)")->required()->type_name("X,Y,VX,VY");
@@ -199,7 +228,7 @@ void add_solve_command(CLI::App& app) {
   traj->add_option("--vmax", ta->vmax, "speed bound (m/s; default: robot.max_speed)")->type_name("V");
   traj->add_option("--amax", ta->amax, "acceleration bound (m/s^2; default: robot.max_accel)")->type_name("A");
   traj->add_option("--sample", ta->sample, "sample interval (s)")->capture_default_str()->type_name("DT");
-  add_common_options(*traj, ta->common);
+  add_common_options(*traj, ta->common, false);
   traj->callback([ta] { run_trajectory(*ta); });
 }
 

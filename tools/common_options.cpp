@@ -68,16 +68,17 @@ CLI::Validator unsigned_integer() {
       "");  // the type name says UINT already
 }
 
-void add_common_options(CLI::App& cmd, CommonOptions& o) {
+void add_common_options(CLI::App& cmd, CommonOptions& o, bool threads) {
   cmd.add_option("--config", o.config_files, "JSON configuration file(s) over the embedded defaults")
       ->type_name("FILE");
   cmd.add_option("--set", o.sets, "override one key: dotted.key=value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   cmd.add_option("--seed", o.seed, "master seed of every random stream")->check(unsigned_integer())->capture_default_str();
-  cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
-      ->check(at_least(0.0))
-      ->capture_default_str();
+  if (threads)
+    cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
+        ->check(at_least(0.0))
+        ->capture_default_str();
   cmd.add_option("--json", o.json_out, "write the machine-readable result to FILE ('-' = stdout)")
       ->type_name("FILE");
 }

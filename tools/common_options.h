@@ -21,7 +21,9 @@ struct CommonOptions {
   std::string json_out;
 };
 
-void add_common_options(CLI::App& cmd, CommonOptions& options);
+// `threads`: whether the command takes --threads (match and solve do not: they run on one thread,
+// and an option they would ignore is refused as any unknown one, exit 2).
+void add_common_options(CLI::App& cmd, CommonOptions& options, bool threads = true);
 
 // Checks of a numeric option that say what is wrong ("must be >= 0, got -5"); CLI11's own
 // NonNegativeNumber and Range print their bounds to six decimals, up to DBL_MAX. The option's

@@ -130,7 +130,7 @@ TEST(Cli, BadNumbersNameTheOptionTheRuleAndTheValue) {
 }
 
 TEST(CliSolve, DynamicPushReachesTheRequestedVelocity) {
-  const auto r = run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8");
+  const auto r = run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "mslsim.solve.push/1");
@@ -160,7 +160,7 @@ TEST(CliSolve, BadArgumentsNameTheFlag) {
 
 TEST(CliSolve, FastestRestToRestIsTheBangBangTime) {
   // 3 m at amax 2.5 m/s^2 peaks at sqrt(3 * 2.5) = 2.74 m/s < vmax 5: T = 2 sqrt(d / a).
-  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --vmax 5 --amax 2.5 --sample 0.01");
+  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --vmax 5 --amax 2.5 --sample 0.01 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "mslsim.solve.trajectory/1");
@@ -176,11 +176,47 @@ TEST(CliSolve, FastestRestToRestIsTheBangBangTime) {
 }
 
 TEST(CliSolve, TooLittleTimeIsInfeasibleNotAnError) {
-  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --time 0.5");
+  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --time 0.5 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["feasible"].get<bool>());
   EXPECT_FALSE(j["reason"].get<std::string>().empty());
+}
+
+// Issue 16.6: solve prints a table and writes JSON where --json says, as the other commands do.
+TEST(CliSolve, PrintsATableAndJsonOnlyWhenAsked) {
+  const std::string args = "solve push --v1 -2,0.5 --v2 0.3,3";
+  auto r = run_mslsim(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "feasible        yes")) << r.out;
+  EXPECT_TRUE(contains(r.out, "phi_s")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  r = run_mslsim(args + " --json -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(contains(r.err, "phi_s           " )) << r.err;  // the table moved to stderr
+  const std::string path = tmp_path("solve_push.json");
+  r = run_mslsim(args + " --json " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "feasible")) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(path)), j);
+  r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "solve trajectory")) << r.out;
+  EXPECT_TRUE(contains(r.out, "     3.000     0.000     0.000     0.000")) << "the last sample, at rest at x = 3: " << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+}
+
+// Issue 16.6: commands that would ignore --threads refuse it as any unknown option.
+TEST(Cli, CommandsOfOneThreadRefuseThreads) {
+  for (const std::string cmd : {"match --half-duration 1", "solve push --v1 -1,0 --v2 0,1",
+                                "solve trajectory --from 0,0,0,0 --to 1,0,0,0", "experiment cor --speeds 2"}) {
+    const auto r = run_mslsim(cmd + " --threads 2");
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_TRUE(contains(r.err, "--threads")) << cmd << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << cmd;
+  }
+  EXPECT_EQ(run_mslsim("experiment push-accuracy --trials 1 --threads 2 --json " + tmp_path("pa.json")).exit_code, 0);
 }
 
 TEST(CliExperiment, CorMeasuresTheConfiguredCoefficients) {
@@ -273,6 +309,17 @@ TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "s simulated in")) << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  // Issue 16.6: match shows its progress on stderr (at least its last line), --quiet nothing.
+  EXPECT_TRUE(contains(r.err, "match: 4 of 4 s simulated")) << r.err;  // 2 x 1 s and the 2 s break
+  EXPECT_TRUE(contains(r.err, "x real time, done in")) << r.err;
+  r = run_mslsim("match --half-duration 1 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  // corners count situations and episodes.
+  r = run_mslsim("corners --episodes 2 --threads 1 --strategy push,handle");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "corners: 4 of 4 episodes (2 situations x 2 strategies)")) << r.err;
 }
 
 // The agents and matches benchmarks (issue 6): every tick phase of MatchLoop's own ticks
