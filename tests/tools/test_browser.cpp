@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -203,62 +204,58 @@ TEST(Browser, GzipCornerLogReplays) {
   expect_frame_drawn(frame, json::parse(p.element_text("mslsim-drawn")), img);
 }
 
-// The fields issue 16 adds to logs (DESIGN §5c), put into a corner log by hand: the header's
-// version, teams, episode, strategy and situation; push_plan, impact and outcome events; a goal's
-// own_goal and crossing point. The page draws them and names them.
+// The fields issue 16 adds to logs (DESIGN §5c, docs/logs.md), as a real corner log has them,
+// gzip: the header's version, teams, episode, strategy and situation; the push_plan, the impact
+// with its velocity vectors, the push touch, the goal with its crossing point and the closing
+// outcome. The page draws the plan where the view puts its POI and target, and names the rest.
 TEST(Browser, ReplayDrawsTheNewerLogFields) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
   const std::string dir = tmp_path("browser_newer_logs");
-  auto r = run_mslsim("corners --episodes 1 --strategy push --threads 1 --quiet --log-dir " + dir + " --json " + dir + ".json");
+  std::filesystem::remove_all(dir);
+  // Seed 1's episode 1 is a push that scores.
+  auto r = run_mslsim("corners --episodes 2 --seed 1 --strategy push --threads 1 --quiet --log-gz --log-dir " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string path = tmp_path("browser_newer.log");
-  const json poi = {1.5, 9.0}, target = {0.3, 11.0};
-  double plan_t = -1;
-  {
-    LogLineReader in(dir + "/corner_0_push.log");
-    LogLineWriter out(path);
-    std::string line;
-    while (in.next(line)) {
-      json j = json::parse(line);
-      if (j["type"] == "header") {
-        j["version"] = "0.1.0";
-        j["teams"] = {{"home", {{"name", "pushers"}, {"origin", "preset"}, {"config_hash", "0"}}},
-                      {"away", {{"name", "keepers"}, {"origin", "preset"}, {"config_hash", "1"}}}};
-        j["episode"] = 7;
-        j["strategy"] = "push";
-        j["situation"] = {{"side", "left"}, {"spot", {{"x", 1.5}, {"y", 9.0}}}};
-      }
-      if (j["type"] == "summary") {
-        out.write_line(json{{"type", "event"}, {"t", plan_t + 0.5}, {"kind", "impact"}, {"team", "home"}, {"id", 2},
-                            {"face", 0}, {"v_in", 3.1}, {"v_out", 5.2}}.dump());
-        out.write_line(json{{"type", "event"}, {"t", plan_t + 0.6}, {"kind", "goal"}, {"team", "home"}, {"valid", true},
-                            {"own_goal", false}, {"x", 0.2}, {"y", 11.1}, {"z", 0.1}}.dump());
-        out.write_line(json{{"type", "event"}, {"t", plan_t + 0.6}, {"kind", "outcome"}, {"outcome", "goal"}}.dump());
-      }
-      out.write_line(j.dump());
-      if (j["type"] == "frame" && plan_t < 0 && j["t"].get<double>() >= 1.0) {
-        plan_t = j["t"].get<double>();
-        out.write_line(json{{"type", "event"}, {"t", plan_t}, {"kind", "push_plan"}, {"team", "home"}, {"id", 2},
-                            {"poi", poi}, {"phi_s", 0.3}, {"target", {{"x", 0.3}, {"y", 11.0}}}, {"v2", {1.0, 4.0}}}.dump());
-      }
-    }
-    out.close();
+  const std::string path = dir + "/corner_1_push.log.gz";
+  const MatchLog log = read_match_log(path);
+  json plan, impact, outcome, goal;
+  for (const auto& e : log.events) {
+    if (e["kind"] == "push_plan" && plan.is_null()) plan = e;
+    if (e["kind"] == "impact" && e["how"] == "push") impact = e;
+    if (e["kind"] == "outcome") outcome = e;
+    if (e["kind"] == "goal") goal = e;
   }
+  ASSERT_FALSE(plan.is_null());
+  ASSERT_FALSE(impact.is_null()) << "the push met the ball";
+  ASSERT_EQ(outcome["outcome"], "goal");
+  ASSERT_TRUE(goal.is_object());
   const std::string html = tmp_path("browser_newer.html");
   r = run_mslsim("replay " + path + " -o " + html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const MatchLog log = read_match_log(path);
-  const json& frame = frame_near(log, plan_t + 0.1);
+  const json& frame = frame_near(log, plan["t"].get<double>() + 0.1);
   const PageLoad p = load_page(chromium, html, time_fragment(frame["t"]), "browser_newer");
   expect_loaded(p);
   const json drawn = json::parse(p.element_text("mslsim-drawn"));
   ASSERT_EQ(drawn["plans"].size(), 1u);
-  const Pixel at = expected_pixel(drawn, poi[0], poi[1]), to = expected_pixel(drawn, 0.3, 11.0);
+  const Pixel at = expected_pixel(drawn, plan["poi"][0], plan["poi"][1]);
+  const Pixel to = expected_pixel(drawn, plan["target"][0], plan["target"][1]);
   EXPECT_NEAR(drawn["plans"][0]["poi"][0].get<double>(), at.u, 0.01);
   EXPECT_NEAR(drawn["plans"][0]["poi"][1].get<double>(), at.v, 0.01);
   EXPECT_NEAR(drawn["plans"][0]["target"][0].get<double>(), to.u, 0.01);
   EXPECT_NEAR(drawn["plans"][0]["target"][1].get<double>(), to.v, 0.01);
-  for (const char* text : {"pushers v keepers", "corner episode 7", "strategy push", "impact home 2 face 0", "outcome: goal"})
+  const auto speed = [](const json& v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.2f", std::hypot(v[0].get<double>(), v[1].get<double>()));
+    return std::string(s);
+  };
+  const json& h = log.header;
+  const std::string side = h["situation"]["side"];
+  const std::string impact_text = "impact home " + impact["id"].dump() + " face " + impact["face"].dump() + " " +
+                                  speed(impact["v_in"]) + " → " + speed(impact["v_out"]) + " m/s";
+  for (const std::string& text : {h["teams"]["home"]["name"].get<std::string>() + " v " + h["teams"]["away"]["name"].get<std::string>(),
+                                 std::string("corner episode 1"), std::string("strategy push"), "corner " + side,
+                                 "mslsim " + h["version"].get<std::string>(), impact_text,
+                                 "push plan home " + plan["id"].dump() + " (" + plan["action"].get<std::string>() + ")",
+                                 "GOAL home by home " + goal["scorer"]["id"].dump(), std::string("outcome: goal")})
     EXPECT_NE(p.dom.find(text), std::string::npos) << text;
 }
 
@@ -279,6 +276,7 @@ TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
   expect_loaded(p);
   expect_not_blank(read_png(p.screenshot), 0.97);
   const json j = json::parse(slurp(result));
+  EXPECT_NE(p.dom.find("mslsim " + j["version"].get<std::string>()), std::string::npos) << "the binary that made it";
   // The error bars span the Wilson intervals of the result, in the strategies' order.
   const std::regex bar(R"re(data-lo="([^"]+)" data-hi="([^"]+)")re");
   std::vector<std::pair<double, double>> bars;
