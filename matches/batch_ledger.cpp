@@ -34,7 +34,8 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   const auto from_ledger = static_cast<std::int64_t>(done.size());
   std::optional<BatchProgressLine> progress;
   if (!batch.progress_label.empty())
-    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit, from_ledger);
+    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit, from_ledger,
+                     batch.progress_detail);
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t piece, const json& record) {
     if (ledger) ledger->record(piece, record);

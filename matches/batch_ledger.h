@@ -53,6 +53,7 @@ struct RecordedBatch {
   std::string progress_label;
   double progress_interval_s = 1.0;
   std::string unit = "pieces";  // what a piece is called in messages ("episodes", "games")
+  std::string progress_detail;  // what the pieces are made of ("300 situations x 3 strategies"); "" none
 };
 
 // Plays the batch and returns its result. With a ledger: a finished ledger gives its stored

@@ -5,8 +5,11 @@
 
 #include "matches/batch_ledger.h"
 #include "matches/corner_ledger.h"
+#include "matches/corner_logs.h"
 #include "matches/corner_results.h"
+#include "matches/corner_situation.h"
 #include "matches/team_file.h"
+#include "matches/version.h"
 
 namespace mslsim {
 
@@ -29,6 +32,8 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
 
 std::string CornerBatch::config_hash() const { return run_config_hash(req_.config, teams_.home, teams_.away); }
 
+std::int64_t CornerBatch::situations() const { return static_cast<std::int64_t>(mine_.size()); }
+
 std::int64_t CornerBatch::pieces() const {
   return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
 }
@@ -46,6 +51,10 @@ json CornerBatch::play(std::int64_t piece) const {
     r.episode = k;
     r.strategy = s;
     r.failure = e.what();
+    try {
+      r.situation = corner_situation_json(corner_situation(req_.config, req_.seed, k));
+    } catch (const std::exception&) {  // the failure's reason is already recorded
+    }
   }
   return corner_episode_record(r, req_.seed);
 }
@@ -62,6 +71,8 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
   json stats = corner_statistics(episodes, names_);
   const double n = static_cast<double>(records.size());
   return {{"schema", "mslsim.corners/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(req_.config, teams_.home, teams_.away)},
           {"seed", req_.seed},
           {"episodes", req_.episodes},
           {"config_hash", config_hash()},
@@ -84,12 +95,14 @@ json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
   const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
                           [&](const std::vector<json>& records, const BatchPace& pace) {
                             json result = batch.result(records, pace.wall_s);
+                            write_corner_log_index(req, result["episode_results"]);
                             // This run's pace: the episodes it played, not those a resumed ledger held.
                             result["timing"]["episodes_per_s"] =
                                 pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
                             return result;
                           },
-                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes"};
+                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes",
+                          corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()))};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
 }

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "agents/agents.h"
+#include <nlohmann/json.hpp>
+
 #include "agents/params.h"
 #include "matches/corner_outcome.h"
 #include "matches/corner_request.h"
@@ -26,6 +28,7 @@ struct CornerEpisode {
   double simulated_s = 0.0;
   std::optional<agents::CornerDecisionRecord> decision;  // how the corner play was decided
   std::optional<CornerTrace> trace;                      // what happened after START (request.trace)
+  nlohmann::json situation;   // corner_situation_json (null when it could not be worked out)
 };
 
 // The two teams of a request, loaded and validated once for a batch, and their engine, referee

@@ -13,10 +13,11 @@
 
 namespace mslsim {
 
-// {"episode", "strategy", "outcome", "time_to_goal_s", "chosen", "simulated_s"}, the corner
-// play's "decision" when one was made ({t, at: setup|taker, chosen, free_choice, push_rank,
-// pass_rank, push_soft, pass_soft, push_failed, and at setup spot_push, spot_pass}), and for a
-// failed episode its "failure" and the batch's "seed".
+// {"episode", "strategy", "outcome", "time_to_goal_s" (null without a goal), "chosen", "situation"
+// (corner_situation_json), "simulated_s"}, the corner play's "decision" when one was made ({t, at:
+// setup|taker, chosen, free_choice, push_rank, pass_rank, push_soft, pass_soft, push_failed, and at
+// setup spot_push, spot_pass}), with --trace its "trace", and for a failed episode its "failure"
+// and the seed.
 nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
 
 // Statistics of a list of episode records (the "strategies", "paired" and "selection" blocks):

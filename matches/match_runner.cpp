@@ -2,9 +2,14 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
+
+#include "matches/batch_progress.h"
 
 #include "matches/match_loop.h"
+#include "matches/push_tally.h"
 #include "matches/team_file.h"
+#include "matches/version.h"
 
 namespace mslsim {
 
@@ -25,18 +30,29 @@ json play_match(const MatchRequest& request) {
   loop.begin_match();
   json goals = json::array();
   json fouls = json::array();
+  PushTally pushes;
+  std::optional<MatchProgressLine> progress;
+  if (request.progress) {
+    const auto& r = loop.referee().params();
+    progress.emplace(2.0 * r.half_duration + r.half_time_break, request.config.number("corner.progress_interval"));
+  }
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
+    pushes.see_tick(loop);
+    if (progress) progress->at(loop.time());
     for (const auto& e : loop.referee_events()) {
-      if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(referee_event_json(e));
-      if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(referee_event_json(e));
+      if (e.kind == referee::RefereeEventKind::Goal) goals.push_back(loop.event_json(e));
+      if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(loop.event_json(e));
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress) progress->finish(loop.time());
   json summary = loop.summary();
   if (log) log->summary(summary);
   const auto score = loop.referee().score();
   return {{"schema", "mslsim.match/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(request.config, spec.home, spec.away)},
           {"seed", request.seed},
           {"config_hash", run_config_hash(request.config, spec.home, spec.away)},
           {"home", spec.home.name},
@@ -45,6 +61,7 @@ json play_match(const MatchRequest& request) {
           {"score", {{"home", score.home}, {"away", score.away}}},
           {"goals", goals},
           {"fouls", fouls},
+          {"pushes", pushes.to_json()},
           {"simulated_s", loop.time()},
           {"timing", {{"wall_s", wall}, {"simulated_s", loop.time()},
                       {"realtime_factor", wall > 0 ? loop.time() / wall : 0.0}}}};

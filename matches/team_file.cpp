@@ -170,8 +170,12 @@ json world_json(const Config& config) {
 
 }  // namespace
 
+json run_configuration_json(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return {{"world", world_json(config)}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}};
+}
+
 std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
-  return config_hash_of({{"world", world_json(config)}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}});
+  return config_hash_of(run_configuration_json(config, home, away));
 }
 
 std::string run_config_hash(const Config& config, const std::vector<TeamSpec>& teams) {

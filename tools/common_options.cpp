@@ -1,12 +1,13 @@
 #include "tools/common_options.h"
 
+#include "matches/log_file.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -67,16 +68,17 @@ CLI::Validator unsigned_integer() {
       "");  // the type name says UINT already
 }
 
-void add_common_options(CLI::App& cmd, CommonOptions& o) {
+void add_common_options(CLI::App& cmd, CommonOptions& o, bool threads) {
   cmd.add_option("--config", o.config_files, "JSON configuration file(s) over the embedded defaults")
       ->type_name("FILE");
   cmd.add_option("--set", o.sets, "override one key: dotted.key=value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   cmd.add_option("--seed", o.seed, "master seed of every random stream")->check(unsigned_integer())->capture_default_str();
-  cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
-      ->check(at_least(0.0))
-      ->capture_default_str();
+  if (threads)
+    cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
+        ->check(at_least(0.0))
+        ->capture_default_str();
   cmd.add_option("--json", o.json_out, "write the machine-readable result to FILE ('-' = stdout)")
       ->type_name("FILE");
 }
@@ -108,11 +110,14 @@ void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   const std::filesystem::path target(o.json_out);
   std::filesystem::path tmp = target;
   tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("--json '" + o.json_out + "': cannot be written");
-    out << text;
-    if (!out.flush()) throw InputError("--json '" + o.json_out + "': write failed");
+  try {  // gzip when the name ends in .gz, as logs (DESIGN §5c)
+    LogLineWriter out(tmp.string(), is_gzip_path(o.json_out));
+    out.write_line(result.dump(2));
+    out.close();
+  } catch (const InputError&) {
+    throw InputError("--json '" + o.json_out + "': cannot be written");
+  } catch (const std::runtime_error&) {
+    throw InputError("--json '" + o.json_out + "': write failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
