@@ -32,6 +32,16 @@ void restart(test::TeamFixture& t, RefboxCommandKind kind, const V2& ball, doubl
   t.ball(ball);
 }
 
+// An own corner from (6.75, 10.75) after START at 10 s: robot 4 behind the ball takes it, the
+// attacker assist 3 waits at its corner spot (1, 8).
+void own_corner_taken_by_4(test::TeamFixture& t) {
+  const V2 ball(6.75, 10.75);
+  restart(t, RefboxCommandKind::Corner, ball, 10.0);
+  t.place(3, V2(1.0, 8.0), 0.0);
+  t.place(4, ball + V2(0.3, 0.3), -2.5);
+  t.set_pose[2].pos = V2(1.0, 8.0);
+}
+
 }  // namespace
 
 // The active field robot nearest the placed ball takes it; never the goalkeeper.
@@ -149,11 +159,7 @@ TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
 // its POI, and reports the corner play's decision.
 TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
   test::TeamFixture t;
-  const V2 ball(6.75, 10.75);
-  restart(t, RefboxCommandKind::Corner, ball, 10.0);
-  t.place(3, V2(1.0, 8.0), 0.0);
-  t.place(4, ball + V2(0.3, 0.3), -2.5);
-  t.set_pose[2].pos = V2(1.0, 8.0);
+  own_corner_taken_by_4(t);
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
@@ -188,11 +194,7 @@ TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
 // push (committed: the plan is the forced one), and no decision is made again.
 TEST(RestartTaker, ADecidedCornerPlayIsPlayedWhateverRanksNow) {
   test::TeamFixture t;
-  const V2 ball(6.75, 10.75);
-  restart(t, RefboxCommandKind::Corner, ball, 10.0);
-  t.place(3, V2(1.0, 8.0), 0.0);
-  t.place(4, ball + V2(0.3, 0.3), -2.5);
-  t.set_pose[2].pos = V2(1.0, 8.0);
+  own_corner_taken_by_4(t);
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
