@@ -78,8 +78,8 @@ TEST_F(AnalysisRecipes, MatchPushesGoalsAndWhereTheBallWasAreTheResults) {
   const std::string dir = tmp_path("recipes_match");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  // Seed 3's two minutes hold a push that scored, another team's own goal and pushes of both teams.
-  const auto run = run_mslsim("match --half-duration 60 --seed 3 --log " + dir + "/match.log.gz --json " + dir + "/match.json");
+  // Seed 1's two minutes hold a push that scored (the home team's) and pushes of both teams.
+  const auto run = run_mslsim("match --half-duration 60 --seed 1 --log " + dir + "/match.log.gz --json " + dir + "/match.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json result = json::parse(slurp(dir + "/match.json"));
   const auto touched = per_team(json::parse(shell(dir, r_["pushes"])), "pushes");

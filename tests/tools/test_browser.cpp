@@ -238,10 +238,11 @@ TEST(Browser, ReplayDrawsTheNewerLogFields) {
   ASSERT_EQ(drawn["plans"].size(), 1u);
   const Pixel at = expected_pixel(drawn, plan["poi"][0], plan["poi"][1]);
   const Pixel to = expected_pixel(drawn, plan["target"][0], plan["target"][1]);
-  EXPECT_NEAR(drawn["plans"][0]["poi"][0].get<double>(), at.u, 0.01);
-  EXPECT_NEAR(drawn["plans"][0]["poi"][1].get<double>(), at.v, 0.01);
-  EXPECT_NEAR(drawn["plans"][0]["target"][0].get<double>(), to.u, 0.01);
-  EXPECT_NEAR(drawn["plans"][0]["target"][1].get<double>(), to.v, 0.01);
+  // Within the page's packing of positions (to 5 mm), as the robots above.
+  EXPECT_NEAR(drawn["plans"][0]["poi"][0].get<double>(), at.u, 0.5);
+  EXPECT_NEAR(drawn["plans"][0]["poi"][1].get<double>(), at.v, 0.5);
+  EXPECT_NEAR(drawn["plans"][0]["target"][0].get<double>(), to.u, 0.5);
+  EXPECT_NEAR(drawn["plans"][0]["target"][1].get<double>(), to.v, 0.5);
   const auto speed = [](const json& v) {
     char s[32];
     std::snprintf(s, sizeof s, "%.2f", std::hypot(v[0].get<double>(), v[1].get<double>()));

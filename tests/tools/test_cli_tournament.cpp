@@ -35,8 +35,9 @@ TEST(CliTournament, TheTablesGoToStandardOutputAndTheProgressToStandardError) {
   // the result is all of stdout and the tables go to stderr.
   const auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(contains(r.err, "tournament: 2/2 games")) << r.err;
-  EXPECT_TRUE(contains(r.err, "ETA")) << r.err;
+  // The last progress line: all games, their pace and the wall time (an ETA while running).
+  EXPECT_TRUE(contains(r.err, "tournament: 2 of 2 games")) << r.err;
+  EXPECT_TRUE(contains(r.err, "done in")) << r.err;
   EXPECT_TRUE(contains(r.out, "thesis2013 vs push_averse") || contains(r.out, "push_averse vs thesis2013")) << r.out;
   EXPECT_FALSE(contains(r.out, "mslsim.tournament/1")) << "no JSON unless asked";
   const auto j = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --json -");

@@ -129,7 +129,7 @@ TEST_F(MpiCli, OneRankPrintsTheProgressTheTableAndTheResult) {
   const json brief = json::parse(r.out);  // the whole of stdout is one result
   EXPECT_EQ(brief["schema"], "mslsim.corners/1");
   EXPECT_EQ(brief["timing"]["ranks"], 3);
-  EXPECT_EQ(count(r.err, "corners: 18/18 episodes"), 1u) << r.err;
+  EXPECT_EQ(count(r.err, "corners: 18 of 18 episodes"), 1u) << r.err;
   EXPECT_EQ(count(r.err, "strategy  episodes"), 1u) << r.err;
 }
 
