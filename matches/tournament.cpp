@@ -279,7 +279,7 @@ json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger) {
   const TournamentBatch batch(req);
   const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
                           [&](const std::vector<json>& records, const BatchPace& pace) { return batch.result(records, pace); },
-                          req.progress ? "tournament" : "", req.config.number("corner.progress_interval"), "games"};
+                          req.progress ? "tournament" : "", req.config.number("corner.progress_interval"), "games", ""};
   json result = ledger ? run_recorded_batch(run, ledger, batch.identity(), games_table()) : run_recorded_batch(run);
   if (result.is_null()) return result;  // another MPI rank: rank 0 has the records
   if (req.log_dir) batch.write_log_index(result);

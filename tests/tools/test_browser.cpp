@@ -300,6 +300,13 @@ TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
                          std::to_string(pair["b_only"].get<int>()) + "</td><td>" +
                          std::to_string(pair["neither"].get<int>()) + "</td>"),
               std::string::npos);
+  // The selector's section: the oracle's and the regret's goals, as the result has them.
+  const json& sel = j["selection"];
+  EXPECT_NE(p.dom.find("per-episode best of push and handle</td><td>" + std::to_string(sel["oracle"]["goals"].get<int>()) +
+                       "</td>"),
+            std::string::npos);
+  EXPECT_NE(p.dom.find("auto's regret against it</td><td>" + std::to_string(sel["regret"]["goals"].get<int>()) + "</td>"),
+            std::string::npos);
 }
 
 TEST(Browser, SweepAndTournamentReportsDraw) {

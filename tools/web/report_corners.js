@@ -23,6 +23,26 @@ mslsim.successTable = function (r, names) {
   return mslsim.table(["strategy", "episodes", "goals", "success rate", "95% interval (Wilson)", "time to goal mean (s)", "median (s)", "auto chose"], rows);
 };
 
+// The selector against the forced plays (result.selection): the per-episode best of push and
+// handle, auto's regret against it, auto against the better forced play, what each play scored
+// where auto chose each, and whether auto played the forced play it chose.
+mslsim.selectionSection = function (r, root) {
+  const el = mslsim.el, sel = r.selection, vs = sel.auto_vs_better || {}, c = sel.consistency || {};
+  const range = (ci) => "[" + mslsim.percent((ci || [])[0]) + ", " + mslsim.percent((ci || [])[1]) + "]";
+  root.append(el("h2", {}, "The selector against the forced plays"));
+  root.append(el("p", {}, "Decided " + (r.decide === "setup" ? "before START (setup)" : "at the taker") + ". Auto played the forced play it chose in " +
+    mslsim.cell(c.auto_equals_chosen) + " of " + mslsim.cell(c.episodes) + " episodes."));
+  root.append(mslsim.table(["", "goals", "rate", "95% interval"], [
+    ["per-episode best of push and handle", mslsim.cell(sel.oracle.goals), mslsim.percent(sel.oracle.success_rate), range(sel.oracle.ci95)],
+    ["auto's regret against it", mslsim.cell((sel.regret || {}).goals), mslsim.percent((sel.regret || {}).rate), range((sel.regret || {}).ci95)],
+    ["auto - " + sel.better_forced + " (the better forced play)", mslsim.cell((vs.auto_only ?? 0) - (vs.forced_only ?? 0)), mslsim.percent(vs.difference), range(vs.ci95)]]));
+  root.append(el("p", { class: "hint" }, "Paired intervals of a difference: Newcombe's method 10; auto against " + sel.better_forced +
+    ": auto only " + mslsim.cell(vs.auto_only) + ", " + sel.better_forced + " only " + mslsim.cell(vs.forced_only) + ", exact McNemar p " + mslsim.pValue(vs.mcnemar_p) + "."));
+  const by = sel.by_choice || {};
+  root.append(mslsim.table(["auto chose", "episodes", "auto scored", "push scored there", "handle scored there"],
+    Object.keys(by).map((k) => [k, mslsim.cell(by[k].episodes), mslsim.cell(by[k].auto_goals), mslsim.cell(by[k].push_goals), mslsim.cell(by[k].handle_goals)])));
+};
+
 mslsim.cornersReport = function (d, root) {
   const r = d.result, names = mslsim.strategyNames(r), el = mslsim.el;
   const colourOf = (n) => mslsim.palette[names.indexOf(n) % 10];
@@ -50,6 +70,8 @@ mslsim.cornersReport = function (d, root) {
         p.mcnemar_p < 0.05 ? (p.a_only > p.b_only ? p.a : p.b) + " better (p < 0.05)" : "no clear difference"]), { nameColumns: 2 }));
     root.append(el("p", { class: "hint" }, "Each pair counts the situations both strategies scored, only one of them, or neither; the exact two-sided McNemar test weighs the two 'only' counts."));
   }
+
+  if (r.selection && r.selection.oracle) mslsim.selectionSection(r, root);
 
   const episodes = Array.isArray(r.episode_results) ? r.episode_results : null;
   root.append(el("h2", {}, "Time to goal"));
