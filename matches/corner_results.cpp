@@ -81,19 +81,15 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
   json paired = json::array();
   for (std::size_t i = 0; i < strategies.size(); ++i) {
     for (std::size_t j = i + 1; j < strategies.size(); ++j) {
-      std::int64_t both = 0, a_only = 0, b_only = 0, neither = 0;
+      PairedTable t;
       for (const auto& [k, a] : success[strategies[i]]) {
         auto it = success[strategies[j]].find(k);
-        if (it == success[strategies[j]].end()) continue;
-        const bool b = it->second;
-        (a && b ? both : a ? a_only : b ? b_only : neither) += 1;
+        if (it != success[strategies[j]].end()) t.add(a, it->second);
       }
-      const std::int64_t n = both + a_only + b_only + neither;
-      const Interval d = paired_difference_interval(both, a_only, b_only, neither);
-      paired.push_back({{"a", strategies[i]}, {"b", strategies[j]}, {"both", both}, {"a_only", a_only},
-                        {"b_only", b_only}, {"neither", neither}, {"mcnemar_p", mcnemar_exact_p(a_only, b_only)},
-                        {"difference", n ? static_cast<double>(a_only - b_only) / static_cast<double>(n) : 0.0},
-                        {"difference_ci95", {d.lo, d.hi}}});
+      const Interval d = t.difference_ci95();
+      paired.push_back({{"a", strategies[i]}, {"b", strategies[j]}, {"both", t.both}, {"a_only", t.a_only},
+                        {"b_only", t.b_only}, {"neither", t.neither}, {"mcnemar_p", t.mcnemar_p()},
+                        {"difference", t.difference()}, {"difference_ci95", {d.lo, d.hi}}});
     }
   }
   return {{"strategies", stats}, {"paired", paired}, {"selection", corner_selection(episodes)}};

@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <map>
 #include <string>
-#include <vector>
 
 #include "matches/statistics.h"
 
@@ -41,11 +40,11 @@ json corner_selection(const json& episodes) {
     (s == "push" ? p.push : s == "handle" ? p.handle : p.automatic) = &e;
   }
   std::int64_t n = 0, oracle = 0, push_goals = 0, handle_goals = 0, auto_goals = 0;
-  std::int64_t oracle_only = 0, auto_beyond_oracle = 0, both_oracle = 0;
+  PairedTable regret;                        // oracle against auto
+  PairedTable against_push, against_handle;  // auto against each forced play
   std::int64_t equals_chosen = 0, free_compared = 0, free_agrees = 0;
   json mismatches = json::array();
   json by_choice = json::object();
-  std::vector<std::pair<bool, bool>> auto_push, auto_handle;  // (auto, forced) per episode
   for (const auto& [k, p] : by_episode) {
     if (!p.complete()) continue;
     ++n;
@@ -55,11 +54,9 @@ json corner_selection(const json& episodes) {
     push_goals += gp;
     handle_goals += gh;
     auto_goals += ga;
-    both_oracle += go && ga;
-    oracle_only += go && !ga;
-    auto_beyond_oracle += ga && !go;
-    auto_push.emplace_back(ga, gp);
-    auto_handle.emplace_back(ga, gh);
+    regret.add(go, ga);
+    against_push.add(ga, gp);
+    against_handle.add(ga, gh);
     const std::string c = chosen(*p.automatic);
     json& row = by_choice[c];
     if (row.is_null()) row = {{"episodes", 0}, {"auto_goals", 0}, {"push_goals", 0}, {"handle_goals", 0}};
@@ -81,11 +78,8 @@ json corner_selection(const json& episodes) {
     }
   }
   if (n == 0) return nullptr;
-  const std::int64_t neither = n - both_oracle - oracle_only - auto_beyond_oracle;
   const bool push_better = push_goals >= handle_goals;
-  const auto& pairs = push_better ? auto_push : auto_handle;
-  std::int64_t both = 0, auto_only = 0, forced_only = 0, none = 0;
-  for (const auto& [a, f] : pairs) (a && f ? both : a ? auto_only : f ? forced_only : none) += 1;
+  const PairedTable& vs = push_better ? against_push : against_handle;
   const auto rate = [n](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(n); };
   return {
       {"episodes", n},
@@ -93,16 +87,16 @@ json corner_selection(const json& episodes) {
       {"regret",
        {{"goals", oracle - auto_goals},
         {"rate", rate(oracle - auto_goals)},
-        {"ci95", interval_json(paired_difference_interval(both_oracle, oracle_only, auto_beyond_oracle, neither))}}},
+        {"ci95", interval_json(regret.difference_ci95())}}},
       {"better_forced", push_better ? "push" : "handle"},
       {"auto_vs_better",
-       {{"both", both},
-        {"auto_only", auto_only},
-        {"forced_only", forced_only},
-        {"neither", none},
-        {"mcnemar_p", mcnemar_exact_p(auto_only, forced_only)},
-        {"difference", rate(auto_only - forced_only)},
-        {"ci95", interval_json(paired_difference_interval(both, auto_only, forced_only, none))}}},
+       {{"both", vs.both},
+        {"auto_only", vs.a_only},
+        {"forced_only", vs.b_only},
+        {"neither", vs.neither},
+        {"mcnemar_p", vs.mcnemar_p()},
+        {"difference", vs.difference()},
+        {"ci95", interval_json(vs.difference_ci95())}}},
       {"by_choice", by_choice},
       {"consistency",
        {{"episodes", n},

@@ -29,6 +29,17 @@ double mcnemar_exact_p(std::int64_t a_only, std::int64_t b_only);
 // table. n = 0 gives [-1, 1].
 Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only, std::int64_t neither);
 
+// The four cells of a paired table: two plays' successes over the same episodes, one add() an
+// episode; its McNemar p, its difference of rates (a - b) / n and Newcombe's interval of it.
+struct PairedTable {
+  std::int64_t both = 0, a_only = 0, b_only = 0, neither = 0;
+  void add(bool a, bool b) { (a && b ? both : a ? a_only : b ? b_only : neither) += 1; }
+  std::int64_t n() const { return both + a_only + b_only + neither; }
+  double mcnemar_p() const { return mcnemar_exact_p(a_only, b_only); }
+  double difference() const { return n() ? static_cast<double>(a_only - b_only) / static_cast<double>(n()) : 0.0; }
+  Interval difference_ci95() const { return paired_difference_interval(both, a_only, b_only, neither); }
+};
+
 // The two-sided 95% quantile of Student's t with df >= 1 degrees of freedom (t_{0.975, df}):
 // 12.706 for df = 1, 2.228 for df = 10, 1.960 as df grows. From the regularized incomplete
 // beta function, P(|T| > t) = I_{df / (df + t^2)}(df / 2, 1 / 2), solved by bisection.

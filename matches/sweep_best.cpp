@@ -44,21 +44,19 @@ SweepBest sweep_best(const std::vector<EpisodeGoals>& rows) {
     if (same_rate(rows[i], rows[best])) tied.push_back(i);
   out.best = {{"row", best}, {"success_rate", rate_of(rows[best])}, {"tie", tied.size() > 1}, {"tied_rows", tied}};
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::int64_t both = 0, a_only = 0, b_only = 0, neither = 0;
+    PairedTable t;
     for (const auto& [episode, a] : rows[i]) {
       const auto it = rows[best].find(episode);
-      if (it == rows[best].end()) continue;
-      (a && it->second ? both : a ? a_only : it->second ? b_only : neither) += 1;
+      if (it != rows[best].end()) t.add(a, it->second);
     }
-    const std::int64_t n = both + a_only + b_only + neither;
-    const Interval ci = paired_difference_interval(both, a_only, b_only, neither);
+    const Interval ci = t.difference_ci95();
     out.against_best.push_back({{"row", best},
-                                {"both", both},
-                                {"a_only", a_only},
-                                {"b_only", b_only},
-                                {"neither", neither},
-                                {"mcnemar_p", mcnemar_exact_p(a_only, b_only)},
-                                {"difference", n ? static_cast<double>(a_only - b_only) / static_cast<double>(n) : 0.0},
+                                {"both", t.both},
+                                {"a_only", t.a_only},
+                                {"b_only", t.b_only},
+                                {"neither", t.neither},
+                                {"mcnemar_p", t.mcnemar_p()},
+                                {"difference", t.difference()},
                                 {"difference_ci95", {ci.lo, ci.hi}}});
   }
   return out;
