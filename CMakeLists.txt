@@ -108,6 +108,9 @@ if(MSLSIM_SANITIZE)
   target_compile_options(mslsim_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   target_link_options(mslsim_flags INTERFACE -fsanitize=address,undefined)
+  # GCC's manual (Instrumentation Options): sanitizers raise the rate of false -Wmaybe-uninitialized
+  # warnings (here inside libstdc++'s <regex>); the plain build keeps that warning as an error.
+  target_compile_options(mslsim_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 # Dependency rules (DESIGN §1), held by these target links:
