@@ -1,4 +1,5 @@
 #include <iostream>
+#include <sstream>
 
 #include "tools/bench.h"
 #include "tools/commands.h"
@@ -28,13 +29,13 @@ void add_bench_command(CLI::App& app) {
       else if (part == "strategy") r = bench_strategy(bench);
       else if (part == "agents") r = bench_agents(bench);
       else r = bench_matches(bench);
-      std::cerr << part << ":";
+      std::ostringstream line;  // each part's figures as it finishes; the JSON only with --json (DESIGN §5)
+      line << part << ":";
       for (const auto& [k, v] : r.items())
-        if (v.is_primitive()) std::cerr << "  " << k << "=" << v.dump();
-      std::cerr << "\n";
+        if (v.is_primitive()) line << "  " << k << "=" << v.dump();
+      print_summary(*options, line.str() + "\n");
       result[part] = std::move(r);
     }
-    if (options->json_out.empty()) std::cout << result.dump(2) << "\n";
     write_json_result(*options, result);
   });
 }

@@ -3,6 +3,7 @@
 //   push-accuracy   the push accuracy experiment [§5.1] (matches/experiment_push_accuracy.h)
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "matches/default_team.h"
@@ -78,11 +79,14 @@ void add_push_accuracy(CLI::App& experiment) {
     req.team = *team;
     req.threads = thread_count(*common);
     const nlohmann::json result = run_push_accuracy(req);
+    // The human summary, as every command prints it; the JSON only with --json (DESIGN §5).
+    std::ostringstream summary;
+    summary << "experiment push-accuracy: D_s " << req.shot_distance << " m, " << req.trials << " trials per situation\n";
     for (const auto& s : result["situations"])
-      std::cerr << s["name"].get<std::string>() << ": kept " << s["kept"] << ", discarded " << s["discarded"]
-                << ", missed " << s["missed"] << ", mean |offset| " << s["mean_abs_offset_m"].get<double>() << " m\n";
-    std::cerr << "overall mean |offset| " << result["mean_abs_offset_m"].get<double>() << " m (thesis: 0.14 m)\n";
-    if (common->json_out.empty()) std::cout << result.dump(2) << "\n";
+      summary << "  " << s["name"].get<std::string>() << ": kept " << s["kept"] << ", discarded " << s["discarded"]
+              << ", missed " << s["missed"] << ", mean |offset| " << s["mean_abs_offset_m"].get<double>() << " m\n";
+    summary << "  overall mean |offset| " << result["mean_abs_offset_m"].get<double>() << " m (thesis: 0.14 m)\n";
+    print_summary(*common, summary.str());
     write_json_result(*common, result);
   });
 }

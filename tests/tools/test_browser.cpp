@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -330,16 +331,55 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
   for (const auto& row : j["rows"]) rates.insert(row["strategies"]["push"]["success_rate"].get<double>());
   EXPECT_EQ(cells, rates);
 
-  const std::string tour_html = tmp_path("browser_tournament.html");
-  r = run_mslsim("report " + std::string(MSLSIM_SOURCE_DIR) + "/tests/tools/data/tournament_example.json -o " + tour_html);
+  // A real tournament, with a field of a later version added: the page draws what the command
+  // writes and still shows what it does not know.
+  const std::string tour = tmp_path("browser_tournament.json"), tour_html = tmp_path("browser_tournament.html");
+  r = run_mslsim("tournament --teams thesis2013,rigid_planner,push_averse --games 2 --half-duration 60 --seed 2 --threads 2 --quiet --json " + tour);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json tj = json::parse(slurp(tour));
+  tj["a_field_from_the_future"] = {{"answer", 42}};
+  {
+    std::ofstream out(tour);
+    out << tj.dump(1);
+  }
+  r = run_mslsim("report " + tour + " -o " + tour_html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const PageLoad t = load_page(chromium, tour_html, "", "browser_tournament_report", 1300, 1600);
   expect_loaded(t);
   expect_not_blank(read_png(t.screenshot), 0.97);
-  // pushy against the variant, both orders: 3-1-0 at home, and 3 wins, 1 loss away (by hand).
-  EXPECT_NE(t.dom.find("6–1–1"), std::string::npos);
   EXPECT_NE(t.dom.find("a_field_from_the_future"), std::string::npos) << "a field the report does not know is shown";
-  EXPECT_NE(t.dom.find("[0.050, 0.780]"), std::string::npos) << "pushy's rating interval";
+  EXPECT_EQ(t.dom.find("game_results</h3>"), std::string::npos) << "the games are drawn as a table of their own, not as other fields";
+  // Each team's row of the matrix against each other team holds the pairing's mean goal
+  // difference from the row's side: as written for a against b, negated for b against a.
+  const auto& pairings = tj["pairings"];
+  ASSERT_EQ(pairings.size(), 3u);
+  ASSERT_TRUE(std::any_of(pairings.begin(), pairings.end(), [](const json& p) { return p["mean_goal_difference"] != 0.0; }))
+      << "seed 2 gives pairings that are not level, so that a cell's sign is tested";
+  std::multiset<double> means, expected;
+  for (std::size_t at = 0; (at = t.dom.find("data-mean=\"", at)) != std::string::npos; ++at)
+    means.insert(std::stod(t.dom.substr(at + 11)));
+  for (const auto& p : pairings) {
+    expected.insert(p["mean_goal_difference"].get<double>());
+    expected.insert(-p["mean_goal_difference"].get<double>());
+  }
+  ASSERT_EQ(means.size(), 6u);
+  auto e = expected.begin();
+  for (const double c : means) EXPECT_NEAR(c, *e++, 1e-9);
+  // The leader's rating interval and every team's shots, as the result has them.
+  const json& first = tj["standings"][0];
+  char interval[64];
+  const auto sign = [](double v) { return std::string(v > 0 ? "+" : v < 0 ? "\u2212" : ""); };
+  const double lo = first["rating_ci"][0].get<double>(), hi = first["rating_ci"][1].get<double>();
+  std::snprintf(interval, sizeof interval, "%.3f, ", std::fabs(lo));
+  EXPECT_NE(t.dom.find("[" + sign(lo) + interval + sign(hi)), std::string::npos) << first.dump();
+  const std::size_t kpi_section = t.dom.find("<h2>KPIs</h2>");
+  ASSERT_NE(kpi_section, std::string::npos);
+  for (const auto& [team, k] : tj["kpis"].items())
+    EXPECT_NE(t.dom.find("<td class=\"name\">" + team + "</td><td>" + std::to_string(k["shots"].get<int>()) + "</td><td>" +
+                             std::to_string(k["shots_on_target"].get<int>()) + "</td>",
+                         kpi_section),
+              std::string::npos)
+        << team;
 }
 
 }  // namespace

@@ -219,6 +219,18 @@ TEST(Cli, CommandsOfOneThreadRefuseThreads) {
   EXPECT_EQ(run_mslsim("experiment push-accuracy --trials 1 --threads 2 --json " + tmp_path("pa.json")).exit_code, 0);
 }
 
+// Without --json a summary, as every command prints one: the situations and the overall offset.
+TEST(CliExperiment, PushAccuracyPrintsASummaryAndJsonOnlyWhenAsked) {
+  const auto r = run_mslsim("experiment push-accuracy --trials 1 --threads 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "overall mean |offset|")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
+  const auto piped = run_mslsim("experiment push-accuracy --trials 1 --threads 1 --json -");
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(nlohmann::json::parse(piped.out)["schema"], "mslsim.experiment.push_accuracy/1");
+  EXPECT_TRUE(contains(piped.err, "overall mean |offset|")) << piped.err;
+}
+
 TEST(CliExperiment, CorMeasuresTheConfiguredCoefficients) {
   const auto r = run_mslsim("experiment cor --speeds 2,3 --angle 30 --set impact.e_n=0.6 --set impact.e_t=0.7 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -330,6 +342,9 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(path));
   EXPECT_EQ(j["schema"], "mslsim.bench/1");
+  // A summary line per part on stdout, the JSON only in the file (DESIGN §5: a short human summary).
+  EXPECT_TRUE(contains(r.out, "agents:") && contains(r.out, "matches:")) << r.out;
+  EXPECT_FALSE(contains(r.out, "{")) << r.out;
   const auto& a = j["agents"];
   ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);
   for (const char* situation : {"corner", "match"}) {

@@ -1,84 +1,105 @@
-// The tournament report (mslsim.tournament/1, DESIGN §5b): standings, Bradley-Terry ratings with
-// their intervals, and the pairwise matrix. Fields the report does not know are shown as tables.
+// The tournament report (mslsim.tournament/1, docs/tournament.md): the entrants, the standings,
+// the Bradley-Terry ratings with their intervals, the pairwise matrix of mean goal differences,
+// the teams' KPIs and the games. It reads the result as `mslsim tournament` writes it.
 "use strict";
 
-mslsim.standingColumns = ["team", "played", "won", "drawn", "lost", "goals_for", "goals_against", "points", "rating", "rating_ci"];
+mslsim.tournamentUses = ["schema", "version", "seed", "games", "half_duration_s", "complete", "config_hash", "teams",
+  "games_total", "games_played", "games_failed", "standings", "pairings", "kpis", "rating", "game_results", "timing"];
 
-// One pairing as {a, b, games, aWins, draws, bWins, aGoals, bGoals} from the names a result may
-// use (home/away, a/b, team_a/team_b, teams: [a, b]); null when it names no two teams.
-mslsim.normalisePairing = function (p) {
-  if (!p || typeof p !== "object") return null;
-  const pick = (...keys) => keys.map((k) => p[k]).find((v) => v !== undefined);
-  let a = pick("home", "a", "team_a", "first"), b = pick("away", "b", "team_b", "second");
-  if (Array.isArray(p.teams) && p.teams.length === 2) [a, b] = p.teams;
-  if (a && typeof a === "object") a = a.name || a.team;
-  if (b && typeof b === "object") b = b.name || b.team;
-  if (typeof a !== "string" || typeof b !== "string") return null;
-  const num = (...keys) => {
-    const v = pick(...keys);
-    return typeof v === "number" ? v : undefined;
-  };
-  return {
-    a, b,
-    games: num("games", "played", "games_played", "n"),
-    aWins: num("home_wins", "a_wins", "wins_a", "won", "wins"),
-    draws: num("draws", "drawn"),
-    bWins: num("away_wins", "b_wins", "wins_b", "lost", "losses"),
-    aGoals: num("home_goals", "a_goals", "goals_a", "goals_for"),
-    bGoals: num("away_goals", "b_goals", "goals_b", "goals_against"),
-  };
+// The pairing of row team and column team, seen from the row: {games, w, d, l, gf, ga, mean, ci}
+// (mean goal difference row - column per game, its interval), or null when they did not meet.
+mslsim.pairingFrom = function (pairings, row, col) {
+  for (const p of pairings) {
+    const flip = p.a === col && p.b === row;
+    if (!flip && !(p.a === row && p.b === col)) continue;
+    const ci = Array.isArray(p.ci95) ? (flip ? [-p.ci95[1], -p.ci95[0]] : p.ci95) : null;
+    return {
+      games: p.games, d: p.draws,
+      w: flip ? p.b_wins : p.a_wins, l: flip ? p.a_wins : p.b_wins,
+      gf: flip ? p.b_goals : p.a_goals, ga: flip ? p.a_goals : p.b_goals,
+      mean: flip ? -p.mean_goal_difference : p.mean_goal_difference, ci,
+    };
+  }
+  return null;
 };
 
+mslsim.signed = (v, digits) => (typeof v === "number" && isFinite(v) ? (v > 0 ? "+" : v < 0 ? "−" : "") + Math.abs(v).toFixed(digits) : "–");
+
 mslsim.tournamentReport = function (d, root) {
-  const r = d.result, el = mslsim.el;
+  const r = d.result, el = mslsim.el, fixed = mslsim.fixed;
   const standings = Array.isArray(r.standings) ? r.standings : [];
+  const entrants = Array.isArray(r.teams) ? r.teams : [];
+  const pairings = Array.isArray(r.pairings) ? r.pairings : [];
   root.append(el("h1", {}, "Tournament"));
-  root.append(el("p", {}, standings.length + " teams; " + (r.games_played ?? "?") + " of " + (r.games_total ?? "?") + " games played" +
-    (r.seed !== undefined ? ", seed " + r.seed : "") + (r.games_per_pairing ? ", " + r.games_per_pairing + " games per ordered pair" : "") + "."));
+  root.append(el("p", {}, entrants.length + " teams; " + r.games_played + " of " + r.games_total + " games played (" +
+    r.games + " per ordered pair, halves of " + r.half_duration_s + " s), seed " + r.seed + "."));
+  if (r.complete === false || r.games_failed > 0)
+    root.append(el("p", { class: "note" }, "Not complete: " + (r.games_total - r.games_played) + " games not played, " +
+      (r.games_failed || 0) + " failed (see game_results). The standings count the games that finished."));
+
+  root.append(el("h2", {}, "Teams"));
+  root.append(mslsim.table(["team", "origin", "extends", "varied", "hash of agents.*"], entrants.map((t) => [
+    t.name, t.origin, (t.extends || []).join(" ← ") || "–",
+    Object.entries(t.vary || {}).map(([k, v]) => k + " = " + v).join(", ") || "–", t.config_hash])));
 
   root.append(el("h2", {}, "Standings"));
-  const extra = [...new Set(standings.flatMap((s) => Object.keys(s)))].filter((k) => !mslsim.standingColumns.includes(k));
-  const cols = mslsim.standingColumns.filter((c) => standings.some((s) => c in s)).concat(extra);
-  root.append(mslsim.table(["#"].concat(cols.map((c) => c.replace(/_/g, " "))), standings.map((s, k) => [String(k + 1)].concat(cols.map((c) =>
-    c === "rating_ci" && Array.isArray(s[c]) ? "[" + mslsim.fixed(s[c][0], 3) + ", " + mslsim.fixed(s[c][1], 3) + "]" : c === "rating" ? mslsim.fixed(s[c], 3) : mslsim.cell(s[c])))), { nameColumns: 2 }));
+  root.append(mslsim.table(["#", "team", "played", "won", "drawn", "lost", "goals for", "goals against", "goal difference", "points", "rating", "95% interval"],
+    standings.map((s, k) => [String(k + 1), s.team, s.played, s.won, s.drawn, s.lost, s.goals_for, s.goals_against,
+      mslsim.signed(s.goal_difference, 0), s.points, mslsim.signed(s.rating, 3),
+      Array.isArray(s.rating_ci) ? "[" + mslsim.signed(s.rating_ci[0], 3) + ", " + mslsim.signed(s.rating_ci[1], 3) + "]" : "–"]),
+    { nameColumns: 2 }));
 
   if (standings.some((s) => isFinite(s.rating))) {
     root.append(el("h2", {}, "Ratings"));
-    root.append(mslsim.chart.intervalRows(standings.map((s) => ({ label: String(s.team), value: s.rating, lo: (s.rating_ci || [])[0], hi: (s.rating_ci || [])[1] })), { xLabel: "Bradley-Terry rating with its 95% interval" }));
+    root.append(mslsim.chart.intervalRows(standings.map((s) => ({ label: String(s.team), value: s.rating, lo: (s.rating_ci || [])[0], hi: (s.rating_ci || [])[1] })),
+      { xLabel: "Bradley-Terry rating with its 95% interval" }));
+    if (r.rating && r.rating.scale) root.append(el("p", { class: "hint" }, "Rating: " + r.rating.scale + "; a draw " + r.rating.draw + ", " +
+      r.rating.prior_draws + " virtual drawn game(s) per pairing; " + r.rating.interval + "."));
   }
 
   root.append(el("h2", {}, "Pairwise"));
-  const raw = Array.isArray(r.pairings) ? r.pairings : r.pairings && typeof r.pairings === "object" ? Object.values(r.pairings) : [];
-  const pairs = raw.map(mslsim.normalisePairing).filter((p) => p);
-  if (!pairs.length) {
-    root.append(el("p", { class: "note" }, raw.length ? "The pairings name no two teams the report can read; they are listed below." : "The result has no pairings."));
-    if (raw.length) root.append(mslsim.genericTable(raw));
-    return;
-  }
-  // Row team against column team, both orders of play together: wins-draws-losses and goals.
-  const teams = standings.length ? standings.map((s) => String(s.team)) : [...new Set(pairs.flatMap((p) => [p.a, p.b]))];
-  for (const p of pairs) for (const t of [p.a, p.b]) if (!teams.includes(t)) teams.push(t);
-  const cell = {};
-  const add = (row, col, w, dr, l, gf, ga) => {
-    const c = (cell[row + "\u0000" + col] = cell[row + "\u0000" + col] || { w: 0, d: 0, l: 0, gf: 0, ga: 0, known: false });
-    c.w += w || 0; c.d += dr || 0; c.l += l || 0; c.gf += gf || 0; c.ga += ga || 0;
-    c.known = c.known || [w, dr, l].some((v) => v !== undefined);
-  };
-  for (const p of pairs) {
-    add(p.a, p.b, p.aWins, p.draws, p.bWins, p.aGoals, p.bGoals);
-    add(p.b, p.a, p.bWins, p.draws, p.aWins, p.bGoals, p.aGoals);
-  }
-  const t = el("table", { class: "matrix" }, el("tr", {}, el("th", { class: "name" }, "row against column"), teams.map((c) => el("th", {}, c))));
+  const teams = standings.map((s) => String(s.team));
+  for (const p of pairings) for (const t of [p.a, p.b]) if (!teams.includes(t)) teams.push(t);
+  const m = el("table", { class: "matrix" }, el("tr", {}, el("th", { class: "name" }, "row against column"), teams.map((c) => el("th", {}, c))));
   for (const row of teams) {
-    t.append(el("tr", {}, el("th", { class: "name" }, row), teams.map((col) => {
-      const c = cell[row + "\u0000" + col];
-      if (row === col || !c) return el("td", { class: "empty" }, row === col ? "" : "–");
-      const games = c.w + c.d + c.l, share = games ? (c.w + c.d / 2) / games : 0.5;
-      const colour = "hsl(" + Math.round(120 * share) + ", 60%, " + (88 - 10 * Math.abs(share - 0.5)) + "%)";
-      return el("td", { style: "background:" + colour, title: row + " against " + col + ": " + c.w + " won, " + c.d + " drawn, " + c.l + " lost; goals " + c.gf + ":" + c.ga },
-        c.known ? c.w + "–" + c.d + "–" + c.l : "", el("br"), el("span", { class: "hint" }, c.gf + ":" + c.ga));
+    m.append(el("tr", {}, el("th", { class: "name" }, row), teams.map((col) => {
+      const c = row === col ? null : mslsim.pairingFrom(pairings, row, col);
+      if (!c) return el("td", { class: "empty" }, row === col ? "" : "–");
+      // Coloured by the mean goal difference; pale where its interval holds 0 (or is unknown).
+      const clear = c.ci && (c.ci[0] > 0 || c.ci[1] < 0);
+      const hue = c.mean > 0 ? 120 : c.mean < 0 ? 0 : 60;
+      const colour = "hsl(" + hue + ", " + (clear ? 60 : 35) + "%, " + (clear ? 80 : 91) + "%)";
+      const interval = c.ci ? "[" + mslsim.signed(c.ci[0], 2) + ", " + mslsim.signed(c.ci[1], 2) + "]" : "no interval under two games";
+      return el("td", { style: "background:" + colour, "data-mean": c.mean,
+        title: row + " against " + col + ", both orders: " + c.games + " games, " + c.w + " won, " + c.d + " drawn, " + c.l + " lost; goals " + c.gf + ":" + c.ga },
+        el("b", {}, mslsim.signed(c.mean, 2)), el("br"), el("span", { class: "hint" }, interval), el("br"),
+        el("span", { class: "hint" }, c.w + "–" + c.d + "–" + c.l + ", " + c.gf + ":" + c.ga));
     })));
   }
-  root.append(t);
-  root.append(el("p", { class: "hint" }, "Cell: the row team's won–drawn–lost against the column team over both orders of play, and its goals for:against; green where it took more than half the points."));
+  root.append(m);
+  root.append(el("p", { class: "hint" }, "Cell: the row team's mean goal difference per game against the column team over both orders of play, " +
+    "its 95% t interval, then won–drawn–lost and goals for:against. Green where the row team scored more, red where fewer; strong where the interval excludes 0."));
+
+  const kpis = r.kpis && typeof r.kpis === "object" ? r.kpis : {};
+  if (Object.keys(kpis).length) {
+    root.append(el("h2", {}, "KPIs"));
+    const setPieces = (k) => Object.entries(k.set_pieces || {}).filter(([name]) => name !== "corner").reduce((n, [, v]) => n + v, 0);
+    const order = teams.filter((t) => t in kpis).concat(Object.keys(kpis).filter((t) => !teams.includes(t)));
+    root.append(mslsim.table(["team", "shots", "on target", "passes", "completed", "pushes", "pushes scored", "possession", "corners", "other set pieces", "fouls", "distance driven"],
+      order.map((t) => {
+        const k = kpis[t];
+        return [t, k.shots, k.shots_on_target, k.passes, k.passes_completed, k.pushes, k.pushes_scored, mslsim.percent(k.possession_share),
+          (k.set_pieces || {}).corner, setPieces(k), k.fouls, fixed(k.distance_m, 0) + " m"];
+      })));
+    root.append(el("p", { class: "hint" }, "Summed over each team's games (docs/tournament.md, KPIs); possession: its share of both sides' possession time in its games."));
+  }
+
+  const games = Array.isArray(r.game_results) ? r.game_results : [];
+  if (games.length) {
+    root.append(el("h2", {}, "Games"));
+    const limit = 400;
+    root.append(mslsim.table(["game", "home", "score", "away", "seed", "note"], games.slice(0, limit).map((g) => [
+      g.game, g.home, g.failure ? "–" : g.home_goals + " : " + g.away_goals, g.away, g.seed, g.failure || ""]), { nameColumns: 0 }));
+    if (games.length > limit) root.append(el("p", { class: "hint" }, "first " + limit + " of " + games.length + " games"));
+  }
 };
