@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <ctime>
 #include <deque>
@@ -265,7 +266,7 @@ BatchOutcome run_root(RankLink& link, std::int64_t pieces, const PlayPiece& play
 // for the link thread to report them.
 class HandedPieces final : public PieceSource {
  public:
-  HandedPieces(int lanes, double reserve_below_s) : lanes_(lanes), reserve_below_s_(reserve_below_s) {}
+  HandedPieces(int lanes, const RankTimes& times) : lanes_(lanes), times_(times) {}
 
   std::optional<std::int64_t> next() override {
     std::unique_lock lock(m_);
@@ -334,17 +335,24 @@ class HandedPieces final : public PieceSource {
   }
 
  private:
-  // Lanes, and while pieces are short a piece in reserve for each, so no lane waits for rank 0.
+  // A piece per lane, and while pieces are short the reserve: the pieces the lanes play in
+  // reserve_s at the mean time of those finished (at least one per lane), so no lane waits for rank 0.
   std::int64_t want() const {
     if (!more_ || stopped_) return 0;
-    const bool reserve = finished_ > 0 && busy_s_ < reserve_below_s_ * static_cast<double>(finished_);
-    const std::int64_t room = lanes_ * (reserve ? 2 : 1);
-    return std::max<std::int64_t>(0, room - static_cast<std::int64_t>(queue_.size()) - running_);
+    return std::max<std::int64_t>(0, lanes_ + reserve() - static_cast<std::int64_t>(queue_.size()) - running_);
+  }
+  std::int64_t reserve() const {
+    if (finished_ == 0) return 0;
+    const double mean_s = busy_s_ / static_cast<double>(finished_);
+    if (mean_s >= times_.reserve_below_s) return 0;
+    const double cap = static_cast<double>(times_.reserve_max_per_lane) * lanes_;
+    const double pieces = mean_s > 0.0 ? std::ceil(times_.reserve_s * lanes_ / mean_s) : cap;
+    return static_cast<std::int64_t>(std::clamp(pieces, static_cast<double>(lanes_), cap));
   }
   bool finished() const { return !more_ && queue_.empty() && running_ == 0 && outbox_.empty(); }
 
   const int lanes_;
-  const double reserve_below_s_;
+  const RankTimes times_;
   std::mutex m_;
   std::condition_variable lanes_cv_, link_cv_;
   std::deque<std::int64_t> queue_;
@@ -410,7 +418,7 @@ std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, s
 BatchOutcome run_worker(RankLink& link, std::int64_t pieces, const PlayPiece& play, int threads,
                         const RankTimes& times) {
   const auto lanes = lane_count(threads);
-  HandedPieces handed(lanes, times.reserve_below_s);
+  HandedPieces handed(lanes, times);
   std::optional<WorkerFailure> link_failure;
   std::thread linker([&] {
     try {

@@ -4,8 +4,8 @@
 // single process, and one service thread answers the other ranks: each worker rank reports its
 // finished records and how many pieces it can take, rank 0 hands each record to `finished` (the
 // progress line, the ledger) as it arrives and answers with the next pieces. A worker keeps
-// a piece per lane in reserve while its pieces are short, so that its lanes never wait for an
-// answer; a free rank takes the next piece. A worker with nothing left says goodbye and waits
+// short pieces in reserve (worth a few round trips), so that its lanes never wait for an answer;
+// a free rank takes the next piece. A worker with nothing left says goodbye and waits
 // until rank 0 closes the batch, once every rank has said goodbye: batches never overlap. Rank 0
 // returns every record in index order, so the result is the single process's for any number of
 // ranks; the other ranks return none.
@@ -32,7 +32,11 @@ struct RankTimes {
   double silence_s = 120.0;    // a rank not heard from for this long fails the batch
   double poll_min_s = 50e-6;   // the first sleep between polls after a message ...
   double poll_max_s = 2e-3;    // ... doubling up to this while nothing arrives (a reserve piece hides it)
-  double reserve_below_s = 1.0;  // a worker keeps pieces in reserve while its pieces take less
+  // A worker keeps this much work queued beyond its running pieces, reckoned at its pieces' mean
+  // time, so that its lanes never wait for rank 0's answer (a round trip of up to twice poll_max_s)...
+  double reserve_s = 0.05;
+  double reserve_below_s = 1.0;  // ... while its pieces take less than this (a long game queued would delay the end)
+  int reserve_max_per_lane = 32;  // and never more pieces than this per lane
   double closing_poll_s = 0.01;  // a worker's longest sleep while it waits for the others to finish
 };
 

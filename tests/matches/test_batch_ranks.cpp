@@ -195,8 +195,9 @@ TEST(BatchRanks, BatchesOneAfterAnotherNeverMeet) {
 }
 
 TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
-  // Pieces long enough that no rank could play them all before the others ask.
-  const RankRun run = run_on_ranks(3, 45, 1, {}, [](int, std::int64_t i) {
+  // Pieces long enough, and enough of them, that no rank could play them all before the others
+  // ask, nor take them all into its reserve (50 ms of work: 17 pieces).
+  const RankRun run = run_on_ranks(3, 150, 1, {}, [](int, std::int64_t i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
     return json{{"episode", i}, {"strategy", "handle"}, {"outcome", "blocked"}, {"time_to_goal_s", 0.0},
                 {"chosen", "none"}, {"simulated_s", 6.34 + 0.01 * static_cast<double>(i)}};
@@ -209,6 +210,29 @@ TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
   // goodbyes and heartbeats.
   EXPECT_LT(static_cast<double>(root.traffic_bytes) / static_cast<double>(remote), 300.0);
   EXPECT_GT(static_cast<double>(root.traffic_bytes) / static_cast<double>(remote), 60.0);
+}
+
+// Issue 18.3: a worker's lanes do not wait for rank 0's answers. Here each answer takes 10 to 20 ms
+// (both sides poll every 10 ms) and a piece 2 ms. Keeping one piece per lane in reserve, a worker
+// would play about 4 ms of work per round trip, a sixth of the pieces; with the reserve worth
+// `reserve_s` of its pieces it plays about as many as rank 0. Without any reserve at all, far fewer.
+TEST(BatchRanks, AWorkersReserveHidesRankZerosSlowAnswers) {
+  RankTimes times = quick_times();
+  times.poll_min_s = times.poll_max_s = 0.01;
+  const auto sleepy = [](int, std::int64_t i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return play_toy(i);
+  };
+  constexpr std::int64_t kPieces = 400;
+  const RankRun run = run_on_ranks(2, kPieces, 1, {}, sleepy, times);
+  ASSERT_FALSE(run.errors[0]) << what(run.errors[0]);
+  EXPECT_GT(run.plays[1], kPieces * 35 / 100) << "rank 1 played " << run.plays[1] << " of " << kPieces;
+  times.reserve_s = 0.0;  // one piece per lane in reserve
+  const RankRun thin = run_on_ranks(2, kPieces, 1, {}, sleepy, times);
+  ASSERT_FALSE(thin.errors[0]) << what(thin.errors[0]);
+  EXPECT_LT(thin.plays[1], kPieces * 30 / 100) << "rank 1 played " << thin.plays[1] << " of " << kPieces;
+  for (std::int64_t i = 0; i < kPieces; ++i)
+    EXPECT_EQ(run.outcomes[0].records[static_cast<std::size_t>(i)], thin.outcomes[0].records[static_cast<std::size_t>(i)]);
 }
 
 TEST(BatchRanks, PiecesDoneBeforeAreNotPlayedAgain) {
@@ -278,8 +302,10 @@ TEST(BatchRanks, AWorkersFailureFailsTheBatchOnRankZeroNamingTheRankAndHost) {
 }
 
 TEST(BatchRanks, RankZerosOwnFailureEndsTheWorkersToo) {
-  const RankRun run = run_on_ranks(3, 40, 1, {}, [](int rank, std::int64_t i) -> json {
-    if (rank == 0 && i >= 5) throw std::runtime_error("rank zero broke");
+  // Rank 0's first piece throws (pieces enough that the workers' reserves cannot take them all
+  // before rank 0's lane starts).
+  const RankRun run = run_on_ranks(3, 400, 1, {}, [](int rank, std::int64_t i) -> json {
+    if (rank == 0) throw std::runtime_error("rank zero broke");
     return play_toy(i);
   });
   ASSERT_TRUE(run.errors[0]);
