@@ -114,16 +114,19 @@ std::string sweep_table(const json& result) {
   };
   for (std::size_t i = 0; i < result["rows"].size(); ++i) {
     const json& row = result["rows"][i];
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(3);
     // '*' the best, '=' a row tied with it.
-    o << (best["row"] == i ? "* " : tied(i) ? "= " : "  ");
-    for (const auto& [k, v] : row["params"].items()) o << k << "=" << v.dump() << "  ";
+    line << (best["row"] == i ? "* " : tied(i) ? "= " : "  ");
+    for (const auto& [k, v] : row["params"].items()) line << k << "=" << v.dump() << "  ";
     for (const auto& [name, s] : row["strategies"].items())
-      o << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>() << ", "
-        << s["ci95"][1].get<double>() << "]  ";
+      line << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>() << ", "
+           << s["ci95"][1].get<double>() << "]  ";
     if (best["row"] != i && row.contains("against_best"))
-      o << "vs best: McNemar p = " << std::setprecision(4) << row["against_best"]["mcnemar_p"].get<double>()
-        << std::setprecision(3);
-    o << "\n";
+      line << "vs best: McNemar p = " << std::setprecision(4) << row["against_best"]["mcnemar_p"].get<double>();
+    std::string text = line.str();
+    text.erase(text.find_last_not_of(' ') + 1);
+    o << text << "\n";
   }
   if (best["row"].is_null()) {
     o << "best: none (no grid point)\n";

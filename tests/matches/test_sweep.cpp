@@ -87,6 +87,7 @@ TEST(Sweep, EachRowIsTheCornerBatchOfItsSettingAndTheBestIsNamed) {
   const std::string table = sweep_table(result);
   EXPECT_NE(table.find("best (by auto success rate): "), std::string::npos) << table;
   EXPECT_NE(table.find(result["best"]["params"].dump()), std::string::npos) << table;
+  EXPECT_EQ(table.find(" \n"), std::string::npos) << "no line ends in a space: " << table;
   // The same again with one thread: the grid's results do not depend on it.
   CornerRequest serial = base;
   serial.threads = 1;
