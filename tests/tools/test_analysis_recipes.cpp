@@ -25,13 +25,25 @@ using testing::run_mslsim;
 using testing::slurp;
 using testing::tmp_path;
 
-// name -> the shell command of each "<!-- recipe: name -->" block of the page.
-std::map<std::string, std::string> recipes() {
-  const std::string page = slurp(std::string(MSLSIM_SOURCE_DIR) + "/docs/analysis.md");
+// name -> the shell command of each "<!-- recipe: name -->" block of a page of the repository.
+std::map<std::string, std::string> recipes_of(const std::string& page_path) {
+  const std::string page = slurp(std::string(MSLSIM_SOURCE_DIR) + "/" + page_path);
   std::map<std::string, std::string> out;
   const std::regex block(R"(<!-- recipe: ([a-z_]+) -->\n```sh\n([\s\S]*?)\n```)");
   for (std::sregex_iterator it(page.begin(), page.end(), block), end; it != end; ++it) out[(*it)[1]] = (*it)[2];
   return out;
+}
+std::map<std::string, std::string> recipes() { return recipes_of("docs/analysis.md"); }
+
+// The README shows some of the page's recipes: each exactly as the page has it, so that the
+// tests below run the README's too.
+TEST(AnalysisRecipesInTheReadme, AreThePagesRecipesWordForWord) {
+  const auto page = recipes(), readme = recipes_of("README.md");
+  for (const char* name : {"pushes", "scored", "goals"}) EXPECT_TRUE(readme.count(name)) << "README.md has no recipe " << name;
+  for (const auto& [name, command] : readme) {
+    ASSERT_TRUE(page.count(name)) << "README.md's recipe " << name << " is not in docs/analysis.md";
+    EXPECT_EQ(command, page.at(name)) << "README.md's recipe " << name << " differs from docs/analysis.md's";
+  }
 }
 
 // Runs `command` with the shell in `dir`; its standard output.
