@@ -101,6 +101,19 @@ class MpiCli : public ::testing::Test {
   }
 };
 
+// A failing run ends with MPI_Abort, and mpirun exits with the rank's code. Debian 12's mpirun
+// (Open MPI 4.1.4, PMIx 4.2) now and then crashes in its own teardown after an abort (SIGSEGV in
+// PMIx_server_finalize under orte_finalize, seen about once in 30 aborts on a loaded machine):
+// the run failed all the same, and the ranks' messages came before. That crash, and only that
+// one, stands for the expected code.
+void expect_abort_exit(const Outcome& r, int code) {
+  const bool launcher_crashed = r.exit_code == 128 + SIGSEGV && r.err.find("orte_finalize") != std::string::npos &&
+                                r.err.find("mpiexec") != std::string::npos;
+  if (!launcher_crashed) {
+    EXPECT_EQ(r.exit_code, code) << r.err;
+  }
+}
+
 TEST_F(MpiCli, CornersOnTwoAndThreeRanksGiveTheOneProcessResult) {
   const std::string work = " corners --episodes 24 --seed 3 --strategy push,handle,auto";
   const Outcome one = run(kMslsim + work + " --threads 1 --quiet --json " + tmp("c1.json"));
@@ -207,7 +220,7 @@ TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
   EXPECT_EQ(read_json(tmp("t3l.json")), read_json(tmp("t2l.json"))) << "the stored result, timing included";
   // A refused ledger (here: it exists, no --resume) is told once, by rank 0, and ends the job with 2.
   const Outcome refused = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger);
-  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  expect_abort_exit(refused, 2);
   EXPECT_EQ(count(refused.err, "already exists"), 1u) << refused.err;
 }
 
@@ -324,17 +337,17 @@ TEST_F(MpiCli, ALedgerKilledMidRunOnRanksResumesWithOrWithoutMpirunToTheUninterr
 
 TEST_F(MpiCli, BadInputIsToldOnceAndOtherCommandsRefuseToRunOnRanks) {
   const Outcome bad = run(mpirun(3) + kMslsim + " corners --episodes 4 --set corner.duration=-1");
-  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  expect_abort_exit(bad, 2);
   EXPECT_EQ(count(bad.err, "corner.duration"), 1u) << bad.err;
   const Outcome other = run(mpirun(2) + kMslsim + " config dump");
-  EXPECT_EQ(other.exit_code, 2) << other.err;
+  expect_abort_exit(other, 2);
   EXPECT_EQ(other.out, "");
   EXPECT_EQ(count(other.err, "only corners, sweep and tournament share their work"), 1u) << other.err;
 }
 
 TEST_F(MpiCli, AFailingRankFailsTheRunNamingTheRankAndItsHost) {
   const Outcome r = run(mpirun(3) + kProbe + " --pieces 40 --piece-ms 2 --throw-rank 1");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  expect_abort_exit(r, 1);
   EXPECT_NE(r.err.find("rank 1 ("), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("broke on purpose"), std::string::npos) << r.err;
 }
