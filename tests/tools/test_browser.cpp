@@ -299,8 +299,10 @@ TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
   for (const auto& pair : j["paired"])
     EXPECT_NE(p.dom.find("<td>" + std::to_string(pair["a_only"].get<int>()) + "</td><td>" +
                          std::to_string(pair["b_only"].get<int>()) + "</td><td>" +
-                         std::to_string(pair["neither"].get<int>()) + "</td>"),
-              std::string::npos);
+                         std::to_string(pair["neither"].get<int>()) + "</td><td>" + percent(pair["difference"]) + " [" +
+                         percent(pair["difference_ci95"][0]) + ", " + percent(pair["difference_ci95"][1]) + "]</td>"),
+              std::string::npos)
+        << pair.dump();
   // The selector's section: the oracle's and the regret's goals, as the result has them.
   const json& sel = j["selection"];
   EXPECT_NE(p.dom.find("per-episode best of push and handle</td><td>" + std::to_string(sel["oracle"]["goals"].get<int>()) +

@@ -247,3 +247,11 @@ mslsim.genericTable = function (value, limit = 200) {
   if (isObj(value)) return mslsim.table(["key", "value"], Object.entries(value).map(([k, v]) => [k, mslsim.cell(v)]));
   return mslsim.el("pre", {}, JSON.stringify(value, null, 1).slice(0, 4000));
 };
+
+// The two sides of a corners or sweep result (`teams`: {home, away}, docs/teams.md): each team's
+// name, origin, extends chain and hash of its resolved agents.*.
+mslsim.sidesTable = function (teams) {
+  const sides = ["home", "away"].filter((k) => teams && teams[k]);
+  return mslsim.table(["side", "team", "origin", "extends", "hash of agents.*"], sides.map((k) => [k, teams[k].name, teams[k].origin,
+    (teams[k].extends || []).join(" ← ") || "–", teams[k].config_hash]));
+};

@@ -50,6 +50,7 @@ mslsim.cornersReport = function (d, root) {
   root.append(el("p", {}, (r.episodes ?? "?") + " paired episodes (every strategy plays the same situations), seed " + r.seed +
     ", " + (r.home || "home") + " attacking against " + (r.away || "away") + ", configuration " + (r.config_hash || "?") +
     (r.shard && r.shard.count > 1 ? ", shard " + r.shard.index + " of " + r.shard.count : "") + "."));
+  if (r.teams) root.append(mslsim.sidesTable(r.teams));
 
   root.append(el("h2", {}, "Success"));
   root.append(mslsim.successTable(r, names));
@@ -65,10 +66,12 @@ mslsim.cornersReport = function (d, root) {
 
   if (Array.isArray(r.paired) && r.paired.length) {
     root.append(el("h2", {}, "Paired comparison"));
-    root.append(mslsim.table(["a", "b", "both", "a only", "b only", "neither", "McNemar p (exact)", ""],
-      r.paired.map((p) => [p.a, p.b, mslsim.cell(p.both), mslsim.cell(p.a_only), mslsim.cell(p.b_only), mslsim.cell(p.neither), mslsim.pValue(p.mcnemar_p),
+    const diff = (p) => typeof p.difference === "number" ? mslsim.percent(p.difference) + (Array.isArray(p.difference_ci95) ?
+      " [" + mslsim.percent(p.difference_ci95[0]) + ", " + mslsim.percent(p.difference_ci95[1]) + "]" : "") : "–";
+    root.append(mslsim.table(["a", "b", "both", "a only", "b only", "neither", "a − b [95%]", "McNemar p (exact)", ""],
+      r.paired.map((p) => [p.a, p.b, mslsim.cell(p.both), mslsim.cell(p.a_only), mslsim.cell(p.b_only), mslsim.cell(p.neither), diff(p), mslsim.pValue(p.mcnemar_p),
         p.mcnemar_p < 0.05 ? (p.a_only > p.b_only ? p.a : p.b) + " better (p < 0.05)" : "no clear difference"]), { nameColumns: 2 }));
-    root.append(el("p", { class: "hint" }, "Each pair counts the situations both strategies scored, only one of them, or neither; the exact two-sided McNemar test weighs the two 'only' counts."));
+    root.append(el("p", { class: "hint" }, "Each pair counts the situations both strategies scored, only one of them, or neither; a − b is the difference of the success rates with Newcombe's paired 95% interval; the exact two-sided McNemar test weighs the two 'only' counts."));
   }
 
   if (r.selection && r.selection.oracle) mslsim.selectionSection(r, root);

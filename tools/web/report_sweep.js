@@ -21,6 +21,7 @@ mslsim.sweepReport = function (d, root) {
   root.append(el("h1", {}, "Parameter sweep"));
   root.append(el("p", {}, rows.length + " grid points over " + keys.join(", ") + "; " + (r.episodes ?? "?") + " paired episodes each, seed " + r.seed +
     "; judged by " + judged + (r.best ? ", best: " + JSON.stringify(r.best.params) + " at " + mslsim.percent(r.best.success_rate) : "") + "."));
+  if (r.teams) root.append(mslsim.sidesTable(r.teams), el("p", { class: "hint" }, "The teams before the grid's values (a home.agents.* key moves the home team only)."));
 
   root.append(el("h2", {}, "Grid"));
   const head = keys.concat(names.flatMap((n) => [n + " goals", n + " success", n + " 95% interval"])).concat(paired ? ["McNemar p vs best"] : []);
