@@ -125,8 +125,15 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   if (d_ball < threshold && ball_seen) task.was_close = true;
   if (task.was_close) {
     step.action = task.static_push ? ActionKind::PushStatic : ActionKind::PushDynamic;
-    step.goal.target = s.self.pos;
     step.goal.heading = s.self.theta;
+    if (task.dynamic_push) {
+      // The planner's dynamic push goes through the ball at the velocity it built up: braking
+      // into the pose now would take away the vr the push was planned with.
+      step.goal.velocity_mode = true;
+      step.goal.velocity = s.self.vel;
+    } else {
+      step.goal.target = s.self.pos;
+    }
     // Beyond it again and moving away: a noisy own pose must not end the push of a ball that is
     // still coming.
     const bool leaving = (s.ball.pos - s.self.pos).dot(s.ball.vel - s.self.vel) > 0.0;
@@ -208,26 +215,47 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, p.robot).surface;
   SurfacePose sp = surface_pose(task.surface, poi, phi, p.robot);
 
+  // The time-and-velocity planner's dynamic push (§6.2): meet the ball at the POI with the robot
+  // velocity vr that sends it on at dynamic_push_speed, when a trajectory gets there in time.
+  // Otherwise the push is planned as without the planner (below): a plan the robot cannot drive
+  // would leave it standing with its surface turned for a velocity it does not have.
   if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0) {
     const strategy::PushSolution dyn = strategy::solve_dynamic_push(
         v1, v2_dir.normalized() * p.push.dynamic_push_speed, impact_model(p), coeffs);
     if (dyn.feasible) {
-      sp = best_surface(poi, dyn.phi_s, s.self.theta, p.robot);
+      const SurfacePose dyn_sp = best_surface(poi, dyn.phi_s, s.self.theta, p.robot);
       strategy::TrajectoryRequest req;
       req.from.pos = s.self.pos;
       req.from.vel = s.self.vel;
-      req.to.pos = sp.pose.pos;
+      req.to.pos = dyn_sp.pose.pos;
       req.to.vel = dyn.vr;
       req.time = t_bp;
       req.vmax = p.robot.max_speed;
       req.amax = p.robot.max_accel;
       const strategy::Trajectory traj = strategy::plan_trajectory(req);
-      const double lookahead = std::min(traj.duration, 1.0 / p.rates.strategy_hz);
+      // A feasible plan replaces the one followed; once begun, the dynamic push stays one (as a
+      // static push stays static) and follows its last feasible plan in time: re-made from a
+      // robot a little off it, the rest of a fixed-time plan soon turns infeasible.
+      if (traj.feasible && !task.static_push) {
+        task.dynamic_push = true;
+        task.dynamic_plan = traj;
+        task.dynamic_t0 = s.t;
+        plan(dyn.phi_s, dyn.vr, dyn_sp.surface);
+        task.dynamic_push_plan = *step.plan;
+      }
+    }
+    if (task.dynamic_push) {
+      const strategy::Trajectory& tr = task.dynamic_plan;
+      const double tau = std::min(tr.duration, s.t - task.dynamic_t0);
+      // The velocity the plan has when this command ends (it holds until the next strategy
+      // tick): commanding it sooner would drive the robot at a fraction of its acceleration.
+      const double ahead = std::min(tr.duration, tau + std::max(1.0 / p.rates.strategy_hz, s.command_period));
       step.action = ActionKind::PushDynamic;
       step.goal.velocity_mode = true;
-      step.goal.velocity = traj.at(lookahead).vel;
-      step.goal.heading = sp.pose.heading;
-      plan(dyn.phi_s, dyn.vr, sp.surface);
+      step.goal.velocity = tr.at(ahead).vel + p.motion.position_gain * (tr.at(tau).pos - s.self.pos);
+      const PlannedPush& pp = task.dynamic_push_plan;
+      step.goal.heading = surface_pose(pp.surface, pp.poi, pp.phi_s, p.robot).pose.heading;
+      step.plan = pp;
       return step;
     }
   }

@@ -16,31 +16,6 @@
 
 namespace mslsim::agents {
 
-struct PushTask {
-  V2 target = V2::Zero();       // where the pushed ball should go (team frame)
-  V2 planned_poi = V2::Zero();  // the shooter's POI
-  V2 shooter = V2::Zero();      // where the pass comes from
-  V2 spot = V2::Zero();         // the pusher's fixed spot: the POI line runs from it to the target
-  int shooter_id = 0;
-  bool shot = false;            // the pass is on its way
-  int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
-  bool was_close = false;       // finished condition 4: the ball came within the threshold
-  bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
-  bool forced = false;          // the push must be tried (corner benchmark): no abort on cond. 3
-  bool static_push = false;     // committed to waiting in the pose (static push, §3.2)
-  strategy::BallMotion last_track;  // the last reliable sight of the pass (worldmodel) ...
-  double t_last_track = 0.0;         // ... and when
-  double t_kick = 0.0;          // when the pass was kicked ...
-  double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
-  V2 kick_dir = V2::Zero();     // ... and where: the kicker's heading (zero = the planned pass)
-};
-
-// The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate
-// range on the pusher-target line (agents.push.poi_min_dist / poi_max_dist), m from the pusher.
-inline double planned_poi_distance(const PushParams& p) { return 0.5 * (p.poi_min_dist + p.poi_max_dist); }
-
-enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
-
 // The push as the pusher plans it on a tick (team frame): the POI, the surface rotation, the
 // target, the ball's velocity predicted at the POI (v1), the robot's velocity planned at impact
 // (vr, zero for a static push) and the outgoing velocity the agent's impact model predicts (v2).
@@ -55,6 +30,36 @@ struct PlannedPush {
   double t_ball_to_poi = 0.0;  // s
   int surface = -1;            // index into push_surfaces()
 };
+
+struct PushTask {
+  V2 target = V2::Zero();       // where the pushed ball should go (team frame)
+  V2 planned_poi = V2::Zero();  // the shooter's POI
+  V2 shooter = V2::Zero();      // where the pass comes from
+  V2 spot = V2::Zero();         // the pusher's fixed spot: the POI line runs from it to the target
+  int shooter_id = 0;
+  bool shot = false;            // the pass is on its way
+  int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
+  bool was_close = false;       // finished condition 4: the ball came within the threshold
+  bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
+  bool forced = false;          // the push must be tried (corner benchmark): no abort on cond. 3
+  bool static_push = false;     // committed to waiting in the pose (static push, §3.2)
+  bool dynamic_push = false;    // committed to the planner's dynamic push (§6.2): its trajectory was feasible
+  strategy::Trajectory dynamic_plan;  // ... the last feasible one, followed in time from ...
+  double dynamic_t0 = 0.0;            // ... when it was made (s)
+  PlannedPush dynamic_push_plan;      // ... and the push it drives
+  strategy::BallMotion last_track;  // the last reliable sight of the pass (worldmodel) ...
+  double t_last_track = 0.0;         // ... and when
+  double t_kick = 0.0;          // when the pass was kicked ...
+  double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
+  V2 kick_dir = V2::Zero();     // ... and where: the kicker's heading (zero = the planned pass)
+};
+
+// The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate
+// range on the pusher-target line (agents.push.poi_min_dist / poi_max_dist), m from the pusher.
+inline double planned_poi_distance(const PushParams& p) { return 0.5 * (p.poi_min_dist + p.poi_max_dist); }
+
+enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
+
 
 struct PushStep {
   ActionKind action = ActionKind::PreOrient;

@@ -47,6 +47,7 @@ struct TeamAgent::Impl {
   std::vector<PushPlanEvent> push_plans;
   // The layers' clocks (agents.rates.*).
   double next_share = 0.0, next_strategy = 0.0, next_eval = 0.0;
+  double last_strategy = -1.0;  // the previous strategy tick's time (none yet: -1)
   bool started = false;
   bool evaluate_now = false;
 
@@ -143,6 +144,10 @@ struct TeamAgent::Impl {
     }
     started = true;
     next_strategy = t + 1.0 / p.rates.strategy_hz;
+    // How long this tick's commands hold: the spacing of the strategy ticks so far (the match
+    // tick caps agents.rates.strategy_hz).
+    const double command_period = std::max(1.0 / p.rates.strategy_hz, last_strategy >= 0.0 ? t - last_strategy : 0.0);
+    last_strategy = t;
 
     // Team communication at the worldmodel rate, through a lossy channel.
     if (t >= next_share) {
@@ -154,6 +159,7 @@ struct TeamAgent::Impl {
       if (!active[i]) continue;
       wm[i].update(t);
       build_scene(scene[i], wm[i], t, p, field);
+      scene[i].command_period = command_period;
     }
     int coordinator = 0;
     for (int i = kRobotsPerTeam; i >= 1; --i)

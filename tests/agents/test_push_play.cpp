@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "agents/housing.h"
 #include "agents/push_play.h"
@@ -312,4 +313,114 @@ TEST(PushPlay, PushSurfacesOfARegularHousing) {
   RobotBelief robot;
   robot.housing = decagon;
   EXPECT_EQ(push_surfaces(robot).faces[3].normal_angle, ps.faces[3].normal_angle);
+}
+
+namespace {
+
+// The pusher of `fx` driven in a closed loop as a match drives it: a command every `dt` (the
+// strategy at every tick), held for the tick, the robot's velocity following it within its
+// acceleration (the engine's rule, engine/drive_limits.cpp, written out here) and a position
+// goal held standing (the pusher is at its pose). The ball rolls at the belief's deceleration.
+// Returns the robot at the moment the ball reaches the POI, and the last plan.
+struct DrivenPush {
+  V2 pos = V2::Zero(), vel = V2::Zero();
+  std::optional<PlannedPush> plan;
+  bool dynamic = false;  // some step was a dynamic push
+  bool reached = false;  // the ball reached the POI
+  std::string ended;     // why the push ended before, if it did
+};
+DrivenPush drive_push(Fixture& fx, double dt) {
+  DrivenPush out;
+  fx.s.command_period = dt;
+  const double a = fx.p.robot.max_accel;
+  for (double t = 0.0; t < 3.0; t += dt) {
+    const PushStep st = pusher_step(fx.s, fx.task, false);
+    if (st.status != PushStatus::Running) {
+      out.ended = std::string(st.reason) + " at t = " + std::to_string(t) + " " + std::to_string(static_cast<int>(st.action));
+      break;
+    }
+    if (st.plan) out.plan = st.plan;
+    out.dynamic = out.dynamic || st.action == ActionKind::PushDynamic;
+    const V2 u = fx.s.ball.vel.normalized();
+    if (!out.plan || (out.plan->poi - fx.s.ball.pos).dot(u) <= 0.0) {
+      out.reached = out.plan.has_value();
+      break;
+    }
+    const V2 cmd = st.goal.velocity_mode ? st.goal.velocity : V2::Zero();
+    V2 dv = cmd - fx.s.self.vel;
+    if (dv.norm() > a * dt) dv *= a * dt / dv.norm();
+    fx.s.self.vel += dv;
+    fx.s.self.pos += fx.s.self.vel * dt;
+    const double speed = std::max(0.0, fx.s.ball.vel.norm() + fx.p.model.bdf * dt);
+    fx.s.ball.pos += fx.s.ball.vel * dt;
+    fx.s.ball.vel = u * speed;
+    fx.s.t += dt;
+  }
+  out.pos = fx.s.self.pos;
+  out.vel = fx.s.self.vel;
+  return out;
+}
+
+// The pusher standing at its pre-oriented pose, the planner the time-and-velocity one (§6.2).
+Fixture standing_time_velocity_pusher() {
+  Fixture fx;
+  fx.p.motion.planner = MotionPlanner::TimeVelocity;
+  const PushStep pre = pusher_step(fx.s, fx.task, false);
+  fx.s.self.pos = pre.goal.target;
+  fx.s.self.theta = pre.goal.heading;
+  fx.s.mates[2].pos = fx.s.self.pos;
+  return fx;
+}
+
+}  // namespace
+
+// A slow pass leaves time to build up speed: the dynamic push is driven as planned, the robot
+// meeting the ball at the plan's pose with the plan's velocity. Commands read the plan's velocity
+// at the end of the tick they hold for; read 1 ms ahead, a 5 ms tick would drive the robot at a
+// fifth of its acceleration and it would arrive nearly standing.
+TEST(PushPlay, ADynamicPushIsDrivenAsPlanned) {
+  Fixture fx = standing_time_velocity_pusher();
+  fx.p.push.dynamic_push_speed = 3.0;  // a little more than the static rebound: the robot meets the ball at about 0.6 m/s
+  fx.shoot(4.0, 3.0);
+  const DrivenPush d = drive_push(fx, 0.005);
+  ASSERT_TRUE(d.reached) << d.ended;
+  ASSERT_TRUE(d.dynamic);
+  ASSERT_TRUE(d.plan);
+  const V2 vr = d.plan->vr;
+  ASSERT_GT(vr.norm(), 0.2) << "a dynamic push that moves";
+  const SurfacePose pose = surface_pose(d.plan->surface, d.plan->poi, d.plan->phi_s, fx.p.robot);
+  EXPECT_LT((d.pos - pose.pose.pos).norm(), 0.05);
+  EXPECT_NEAR(d.vel.x(), vr.x(), 0.25 * vr.norm());
+  EXPECT_NEAR(d.vel.y(), vr.y(), 0.25 * vr.norm());
+}
+
+// A corner pass (7.5 m/s) 0.7 s from the POI: to send it on at 4 m/s the robot would need more
+// than 1 m/s there, and a robot standing at its pose reaches at most 0.414 a T (back off, then
+// accelerate through the pose: 0.72 m/s at a = 2.5 m/s^2). No dynamic push then: it pushes
+// standing, with the static push's surface angle, which sends the ball to the target.
+TEST(PushPlay, ADynamicPushTheRobotCannotDriveIsAStaticPush) {
+  Fixture fx = standing_time_velocity_pusher();
+  const V2 u = (fx.task.planned_poi - fx.task.shooter).normalized();
+  const double to_poi = 7.5 * 0.7;
+  fx.shoot(7.5, (fx.task.planned_poi - fx.task.shooter).norm() - to_poi);
+  const PushStep st = pusher_step(fx.s, fx.task, false);
+  ASSERT_EQ(st.status, PushStatus::Running) << st.reason;
+  ASSERT_TRUE(st.plan);
+  const V2 v1 = st.plan->v1;  // the pass as it reaches the POI
+  EXPECT_NEAR(v1.dot(u), 7.5 + fx.p.model.bdf * st.t_ball_to_poi, 0.01);
+  // The independent bound: the dynamic solution's robot velocity against what a standing robot
+  // can reach in the time the ball needs.
+  const strategy::PushSolution dyn = strategy::solve_dynamic_push(
+      v1, (fx.task.target - st.poi).normalized() * fx.p.push.dynamic_push_speed, strategy::ImpactModel::Thesis,
+      {fx.p.model.e_n, fx.p.model.e_t});
+  ASSERT_TRUE(dyn.feasible);
+  const double reach = (std::sqrt(2.0) / (2.0 + std::sqrt(2.0))) * fx.p.robot.max_accel * st.t_ball_to_poi;
+  ASSERT_GT(dyn.vr.norm(), reach);
+  EXPECT_EQ(st.action, ActionKind::PushStatic);
+  EXPECT_EQ(st.plan->vr, V2::Zero());
+  // Standing, its surface sends the pass at the target (the forward model, robot at rest).
+  const V2 v2 = strategy::forward_impact(v1, V2::Zero(), st.plan->phi_s, strategy::ImpactModel::Thesis,
+                                         {fx.p.model.e_n, fx.p.model.e_t});
+  const V2 want = fx.task.target - st.poi;
+  EXPECT_NEAR(std::atan2(v2.y(), v2.x()), std::atan2(want.y(), want.x()), 0.02);
 }

@@ -179,11 +179,15 @@ TEST(Scenario, PreOrientedStaticPushScoresOnAnOpenGoal) {
 
 // A pusher pre-oriented in its pose pushes standing; the dynamic push (the robot moving into the
 // ball at impact, §3.2) is the time-and-velocity planner's (§6.2), which meets the ball at speed.
+// From its pose, in the 0.7 s of an 8 m/s corner pass, a robot can drive only a small vr: here
+// the push wants 5.5 m/s out, a little more than the standing rebound gives (the default 4 m/s
+// would need more than 1 m/s against the ball, and the push is then static).
 TEST(Scenario, DynamicPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
   home.set("agents.push.poi_min_dist=1.2");  // D_s of the thesis §5.1
   home.set("agents.push.poi_max_dist=1.2");
   home.set("agents.motion.planner=time_velocity");
+  home.set("agents.push.dynamic_push_speed=5.5");
   EXPECT_GE(goals_over_seeds(home, agents::CornerStrategy::Push, "push_dynamic", 3), 2);
 }
 
