@@ -219,7 +219,8 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   // velocity vr that sends it on at dynamic_push_speed, when a trajectory gets there in time.
   // Otherwise the push is planned as without the planner (below): a plan the robot cannot drive
   // would leave it standing with its surface turned for a velocity it does not have.
-  if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0) {
+  // (A push committed to standing plans no trajectory: it could not become dynamic.)
+  if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0 && !task.static_push) {
     const strategy::PushSolution dyn = strategy::solve_dynamic_push(
         v1, v2_dir.normalized() * p.push.dynamic_push_speed, impact_model(p), coeffs);
     if (dyn.feasible) {
@@ -236,7 +237,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
       // A feasible plan replaces the one followed; once begun, the dynamic push stays one (as a
       // static push stays static) and follows its last feasible plan in time: re-made from a
       // robot a little off it, the rest of a fixed-time plan soon turns infeasible.
-      if (traj.feasible && !task.static_push) {
+      if (traj.feasible) {
         task.dynamic_push = true;
         task.dynamic_plan = traj;
         task.dynamic_t0 = s.t;
