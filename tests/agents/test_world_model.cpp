@@ -148,27 +148,13 @@ TEST(WorldModel, OnlineBdfEstimateReplacesTheBeliefWhenConfigured) {
 
 // ---- WorldModel: the placed ball and the own pose over the latency ---------------------------
 
-namespace {
-WorldModel make_wm(Team team, int id) {
-  return WorldModel(team, id, WorldModelParams{}, ModelParams{}, RobotBelief{});
-}
-Observation seen(Team team, int id, double t, Pose self) {
-  Observation o;
-  o.t_capture = t;
-  o.team = team;
-  o.id = id;
-  o.self = self;
-  return o;
-}
-}  // namespace
-
 TEST(WorldModel, BallPlacedIsExactAndOlderSightingsAreStale) {
-  WorldModel wm = make_wm(Team::Home, 2);
+  WorldModel wm = make(Team::Home, 2);
   const double dt = 1.0 / 68.0;
   double t = 0.0;
   // The ball rolls along +x at 2 m/s before the placement.
   for (int k = 0; k < 20; ++k, t += dt) {
-    Observation o = seen(Team::Home, 2, t, Pose{0, 0, 0});
+    Observation o = frame(Team::Home, 2, t, Pose{0, 0, 0});
     o.ball_seen = true;
     o.ball = {2.0 * t, 1.0};
     wm.on_observation(o);
@@ -184,7 +170,7 @@ TEST(WorldModel, BallPlacedIsExactAndOlderSightingsAreStale) {
   EXPECT_EQ(wm.ball().pos, placed);
   EXPECT_EQ(wm.ball().vel, V2::Zero());
   // A sighting captured before the placement (delivered late) does not move it ...
-  Observation late = seen(Team::Home, 2, t_place - 0.02, Pose{0, 0, 0});
+  Observation late = frame(Team::Home, 2, t_place - 0.02, Pose{0, 0, 0});
   late.ball_seen = true;
   late.ball = {2.0 * (t_place - 0.02), 1.0};
   wm.on_observation(late);
@@ -193,7 +179,7 @@ TEST(WorldModel, BallPlacedIsExactAndOlderSightingsAreStale) {
   EXPECT_EQ(wm.ball().pos, placed);
   EXPECT_EQ(wm.ball().vel, V2::Zero());
   // ... one captured after it does: the ball seen 10 cm further along x.
-  Observation fresh = seen(Team::Home, 2, t_place + 0.12, Pose{6.0, 9.5, 0});  // near: small sigma
+  Observation fresh = frame(Team::Home, 2, t_place + 0.12, Pose{6.0, 9.5, 0});  // near: small sigma
   fresh.ball_seen = true;
   fresh.ball = {placed.x() + 0.1, placed.y()};
   wm.on_observation(fresh);
@@ -205,8 +191,8 @@ TEST(WorldModel, BallPlacedIsExactAndOlderSightingsAreStale) {
 
 TEST(WorldModel, BallPlacedInTheAwayTeamsFrame) {
   // The position is given in the team frame: the away team's belief is exactly that point.
-  WorldModel wm = make_wm(Team::Away, 3);
-  wm.on_observation(seen(Team::Away, 3, 0.0, Pose{1, 1, 0}));
+  WorldModel wm = make(Team::Away, 3);
+  wm.on_observation(frame(Team::Away, 3, 0.0, Pose{1, 1, 0}));
   wm.ball_placed(0.1, V2(-6.5, 10.5));
   wm.update(0.3);
   ASSERT_TRUE(wm.ball().valid);
@@ -215,8 +201,8 @@ TEST(WorldModel, BallPlacedInTheAwayTeamsFrame) {
 }
 
 TEST(WorldModel, OwnPoseIsBroughtForwardOverTheLatency) {
-  WorldModel wm = make_wm(Team::Home, 2);
-  Observation o = seen(Team::Home, 2, 1.0, Pose{1.0, 2.0, 0.3});
+  WorldModel wm = make(Team::Home, 2);
+  Observation o = frame(Team::Home, 2, 1.0, Pose{1.0, 2.0, 0.3});
   o.self_velocity = {0.5, -1.0};
   o.self_omega = 0.4;
   wm.on_observation(o);
@@ -231,14 +217,14 @@ TEST(WorldModel, OwnPoseIsBroughtForwardOverTheLatency) {
   EXPECT_NEAR(wm.self_pos().y(), 1.75, 1e-12);
   EXPECT_NEAR(wm.self_vel().x(), 0.5, 1e-12);  // the velocity itself is as observed
   // A new observation starts again from its own pose.
-  wm.on_observation(seen(Team::Home, 2, 1.3, Pose{3.0, 3.0, 0.0}));
+  wm.on_observation(frame(Team::Home, 2, 1.3, Pose{3.0, 3.0, 0.0}));
   wm.update(1.3);
   EXPECT_NEAR((wm.self_pos() - V2(3, 3)).norm(), 0.0, 1e-12);
 }
 
 TEST(WorldModel, OwnPoseLatencyInTheAwayTeamsFrame) {
-  WorldModel wm = make_wm(Team::Away, 4);
-  Observation o = seen(Team::Away, 4, 2.0, Pose{1.0, 2.0, 0.0});
+  WorldModel wm = make(Team::Away, 4);
+  Observation o = frame(Team::Away, 4, 2.0, Pose{1.0, 2.0, 0.0});
   o.self_velocity = {0.5, -1.0};
   wm.on_observation(o);
   wm.update(2.1);
@@ -251,10 +237,10 @@ TEST(WorldModel, OwnPoseLatencyRandom) {
   test::Noise n(112);
   for (int k = 0; k < 1000; ++k) {
     const Team team = k % 2 ? Team::Home : Team::Away;
-    WorldModel wm = make_wm(team, 1 + k % kRobotsPerTeam);
+    WorldModel wm = make(team, 1 + k % kRobotsPerTeam);
     const double t0 = n.uniform(0, 100), lag = n.uniform(0.0, 0.5);
     const Pose pose{n.uniform(-7, 7), n.uniform(-11, 11), n.uniform(-3, 3)};
-    Observation o = seen(team, 1 + k % kRobotsPerTeam, t0, pose);
+    Observation o = frame(team, 1 + k % kRobotsPerTeam, t0, pose);
     o.self_velocity = {n.uniform(-4, 4), n.uniform(-4, 4)};
     wm.on_observation(o);
     wm.update(t0 + lag);
