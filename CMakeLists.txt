@@ -121,6 +121,7 @@ endif()
 #   agents    <- strategy, messages (never engine or referee)
 #   matches   <- all of the above, nlohmann-json, TBB, SQLite
 #   tools     <- matches, CLI11 (the only main())
+add_subdirectory(messages)
 add_subdirectory(engine)
 add_subdirectory(strategy)
 add_subdirectory(referee)

@@ -12,8 +12,8 @@
 #include <string_view>
 
 #include "agents/params.h"
-#include "engine/field_geometry.h"
-#include "engine/messages.h"
+#include "messages/field_geometry.h"
+#include "messages/messages.h"
 
 namespace mslsim::agents {
 

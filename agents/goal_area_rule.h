@@ -5,7 +5,7 @@
 #pragma once
 
 #include "agents/team_frame.h"
-#include "engine/field_geometry.h"
+#include "messages/field_geometry.h"
 
 namespace mslsim::agents {
 

@@ -7,8 +7,8 @@
 
 #include "agents/params.h"
 #include "agents/team_frame.h"
-#include "engine/field_geometry.h"
-#include "engine/messages.h"
+#include "messages/field_geometry.h"
+#include "messages/messages.h"
 #include "strategy/strategy.h"
 
 namespace mslsim::agents {

@@ -1,5 +1,5 @@
 // The agents' parameters (DESIGN §5): plain values, filled from the configuration in one place
-// (matches/agent_params.cpp, keys agents.*). The agents never parse configuration and contain
+// (matches/config/agent_params.cpp, keys agents.*). The agents never parse configuration and contain
 // no tunable literals; every number here has a schema entry in matches/config/agents.json.
 #pragma once
 
@@ -116,7 +116,7 @@ struct RobotBelief {
   double height = 0.8;              // m: a lob must fly higher over a robot
   double max_lob_speed = 9.5;       // m/s
   // The housing (DESIGN §3, the Falcons robot model): the engine's, set by the configuration
-  // layer (matches/agent_params.cpp), which these defaults equal.
+  // layer (matches/config/agent_params.cpp), which these defaults equal.
   HousingOutline housing{{{0.258, -0.066}, {0.258, 0.066}, {0.216, 0.177}, {0.074, 0.259}, {-0.110, 0.227},
                           {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177}}};
 };

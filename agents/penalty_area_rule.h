@@ -10,8 +10,8 @@
 #include <span>
 
 #include "agents/team_frame.h"
-#include "engine/field_geometry.h"
-#include "engine/messages.h"
+#include "messages/field_geometry.h"
+#include "messages/messages.h"
 #include "strategy/strategy.h"
 
 namespace mslsim::agents {

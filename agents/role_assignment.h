@@ -10,7 +10,7 @@
 
 #include "agents/params.h"
 #include "agents/team_frame.h"
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::agents {
 

@@ -10,7 +10,7 @@
 #include "agents/params.h"
 #include "agents/team_frame.h"
 #include "agents/world_model.h"
-#include "engine/field_geometry.h"
+#include "messages/field_geometry.h"
 #include "strategy/strategy.h"
 
 namespace mslsim::agents {

@@ -12,7 +12,7 @@
 #include "agents/role_assignment.h"
 #include "agents/role_behaviours.h"
 #include "agents/scene.h"
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::agents {
 

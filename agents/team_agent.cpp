@@ -22,7 +22,7 @@
 #include "agents/team_plan.h"
 #include "agents/team_roles.h"
 #include "agents/team_view.h"
-#include "engine/seed_mix.h"
+#include "messages/seed_mix.h"
 
 namespace mslsim::agents {
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::agents {
 

@@ -11,7 +11,7 @@
 #include "agents/bdf_estimator.h"
 #include "agents/params.h"
 #include "agents/team_frame.h"
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::agents {
 

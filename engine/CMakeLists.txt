@@ -1,7 +1,3 @@
-# messages: the plain structs that cross between engine, referee and agents (header-only).
-add_library(messages INTERFACE)
-target_include_directories(messages INTERFACE ${PROJECT_SOURCE_DIR})
-
 # box2d_overrides: libbox2d 2.4.1's functions that we define ourselves (box2d_overrides/README.md).
 add_subdirectory(box2d_overrides)
 

@@ -11,12 +11,12 @@
 #include <utility>
 #include <vector>
 
-#include "field_geometry.h"
-#include "messages.h"
+#include "messages/field_geometry.h"
+#include "messages/messages.h"
 
 namespace mslsim::engine {
 
-// ---- parameters (filled from the configuration in one place: matches/engine_params.cpp) -----
+// ---- parameters (filled from the configuration in one place: matches/config/engine_params.cpp) -----
 
 enum class BallModel : std::uint8_t { ConstantDeceleration, SlipThenRoll };
 

@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::engine {
 

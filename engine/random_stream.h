@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "engine/seed_mix.h"
+#include "messages/seed_mix.h"
 
 namespace mslsim::engine {
 
@@ -18,7 +18,7 @@ inline constexpr std::uint64_t kStreamImpacts = 0x200;
 inline constexpr std::uint64_t kStreamCaptures = 0x201;
 inline constexpr std::uint64_t kStreamKicks = 0x202;
 
-// One splitmix64 step from x (engine/seed_mix.h).
+// One splitmix64 step from x (messages/seed_mix.h).
 constexpr std::uint64_t splitmix64(std::uint64_t x) { return mix64(x + kGoldenGamma); }
 
 constexpr std::uint64_t derive_stream_seed(std::uint64_t seed, std::uint64_t episode,

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/messages.h"
+#include "messages/messages.h"
 
 namespace mslsim::engine {
 

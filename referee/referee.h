@@ -3,7 +3,7 @@
 // distances, goals, out of play and fouls. Every decision is a RefereeEvent, which the match
 // log writes as an `event` line (DESIGN §5).
 //
-// Use: construct with the parameters (matches/referee_params.h fills them from the
+// Use: construct with the parameters (matches/config/referee_params.h fills them from the
 // configuration) and the field; call begin_match() (or begin_set_piece() for an episode that
 // starts at a set piece), then update() once per tick after world.step(). Agents receive
 // last_command() / set_piece().
@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "engine/engine.h"
-#include "engine/field_geometry.h"
-#include "engine/messages.h"
+#include "messages/field_geometry.h"
+#include "messages/messages.h"
 
 namespace mslsim::referee {
 

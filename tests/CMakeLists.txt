@@ -10,6 +10,7 @@ function(mslsim_add_test_suite)
   gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_NAME})
 endfunction()
 
+add_subdirectory(messages)
 add_subdirectory(engine)
 add_subdirectory(strategy)
 add_subdirectory(referee)

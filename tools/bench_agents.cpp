@@ -3,18 +3,18 @@
 // same bodies at the same step, and the rest of the tick broken down: engine step (Box2D,
 // the engine's own laws and the vision capture), observation delivery, referee, logging.
 //
-// The ticks are MatchLoop's own (matches/match_loop.h): a PhaseTimer, the loop's TickObserver,
+// The ticks are MatchLoop's own (matches/match/match_loop.h): a PhaseTimer, the loop's TickObserver,
 // reads the steady clock (cheap) as each phase ends; the figures are scaled by the run's thread
 // CPU time over its wall time, so time spent waiting for a core on a shared machine is not charged.
 #include <array>
 #include <chrono>
 #include <cmath>
 
-#include "matches/corner_benchmark.h"
-#include "matches/engine_params.h"
-#include "matches/match_log.h"
-#include "matches/match_loop.h"
-#include "matches/team_file.h"
+#include "matches/corners/corner_benchmark.h"
+#include "matches/config/engine_params.h"
+#include "matches/match/match_log.h"
+#include "matches/match/match_loop.h"
+#include "matches/config/team_file.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {

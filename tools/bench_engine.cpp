@@ -8,7 +8,7 @@
 #include "engine/box2d_baseline.h"
 #include "engine/box2d_overrides/box2d_overrides.h"
 #include "engine/engine.h"
-#include "matches/engine_params.h"
+#include "matches/config/engine_params.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {

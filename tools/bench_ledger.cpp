@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "matches/corner_ledger.h"
-#include "matches/ledger.h"
+#include "matches/corners/corner_ledger.h"
+#include "matches/batch/ledger.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {

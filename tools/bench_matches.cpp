@@ -6,11 +6,11 @@
 #include <cmath>
 
 #include "engine/box2d_baseline.h"
-#include "matches/corner_benchmark.h"
-#include "matches/default_team.h"
-#include "matches/engine_params.h"
-#include "matches/match_runner.h"
-#include "matches/tournament.h"
+#include "matches/corners/corner_benchmark.h"
+#include "matches/config/default_team.h"
+#include "matches/config/engine_params.h"
+#include "matches/match/match_runner.h"
+#include "matches/tournament/tournament.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {

@@ -2,8 +2,8 @@
 
 #include "tools/commands.h"
 
-#include "matches/default_team.h"
-#include "matches/team_file.h"
+#include "matches/config/default_team.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim::tools {
 

@@ -1,9 +1,9 @@
 #include "tools/commands.h"
 #include "tools/ledger_options.h"
 
-#include "matches/corner_benchmark.h"
-#include "matches/default_team.h"
-#include "matches/mpi_ranks.h"
+#include "matches/corners/corner_benchmark.h"
+#include "matches/config/default_team.h"
+#include "matches/batch/mpi_ranks.h"
 #include "tools/corner_options.h"
 
 namespace mslsim::tools {

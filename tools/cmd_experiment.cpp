@@ -1,14 +1,14 @@
 // `mslsim experiment`: the thesis' experiments in simulation (DESIGN §5).
-//   cor             the COR experiment [§3.3.2.3] (matches/experiment_cor.h)
-//   push-accuracy   the push accuracy experiment [§5.1] (matches/experiment_push_accuracy.h)
+//   cor             the COR experiment [§3.3.2.3] (matches/experiments/experiment_cor.h)
+//   push-accuracy   the push accuracy experiment [§5.1] (matches/experiments/experiment_push_accuracy.h)
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
-#include "matches/default_team.h"
-#include "matches/experiment_cor.h"
-#include "matches/experiment_push_accuracy.h"
+#include "matches/config/default_team.h"
+#include "matches/experiments/experiment_cor.h"
+#include "matches/experiments/experiment_push_accuracy.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {

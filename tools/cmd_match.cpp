@@ -2,8 +2,8 @@
 
 #include "tools/commands.h"
 
-#include "matches/default_team.h"
-#include "matches/match_runner.h"
+#include "matches/config/default_team.h"
+#include "matches/match/match_runner.h"
 
 namespace mslsim::tools {
 

@@ -1,11 +1,11 @@
 #include <iostream>
 #include <optional>
 
-#include "matches/log_file.h"
+#include "matches/match/log_file.h"
 
 #include "tools/commands.h"
 
-#include "matches/corner_benchmark.h"
+#include "matches/corners/corner_benchmark.h"
 
 namespace mslsim::tools {
 

@@ -2,7 +2,7 @@
 #include <optional>
 #include <sstream>
 
-#include "matches/log_file.h"
+#include "matches/match/log_file.h"
 
 #include "tools/commands.h"
 #include "tools/field_view.h"

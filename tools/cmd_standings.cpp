@@ -1,8 +1,8 @@
 #include "tools/commands.h"
 
-#include "matches/ledger.h"
-#include "matches/tournament_ledger.h"
-#include "matches/tournament_standings.h"
+#include "matches/batch/ledger.h"
+#include "matches/tournament/tournament_ledger.h"
+#include "matches/tournament/tournament_standings.h"
 
 namespace mslsim::tools {
 

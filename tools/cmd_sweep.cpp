@@ -1,9 +1,9 @@
 #include "tools/commands.h"
 #include "tools/ledger_options.h"
 
-#include "matches/default_team.h"
-#include "matches/mpi_ranks.h"
-#include "matches/sweep.h"
+#include "matches/config/default_team.h"
+#include "matches/batch/mpi_ranks.h"
+#include "matches/corners/sweep.h"
 #include "tools/corner_options.h"
 #include "tools/grid_options.h"
 

@@ -1,9 +1,9 @@
 #include "tools/commands.h"
 
-#include "matches/ledger.h"
-#include "matches/mpi_ranks.h"
-#include "matches/tournament.h"
-#include "matches/tournament_standings.h"
+#include "matches/batch/ledger.h"
+#include "matches/batch/mpi_ranks.h"
+#include "matches/tournament/tournament.h"
+#include "matches/tournament/tournament_standings.h"
 #include "tools/grid_options.h"
 #include "tools/ledger_options.h"
 

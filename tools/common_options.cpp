@@ -1,6 +1,6 @@
 #include "tools/common_options.h"
 
-#include "matches/log_file.h"
+#include "matches/match/log_file.h"
 
 #include <algorithm>
 #include <cerrno>

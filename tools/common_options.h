@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 
 namespace mslsim::tools {
 

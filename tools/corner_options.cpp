@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "matches/config.h"
-#include "matches/corner_logs.h"
+#include "matches/config/config.h"
+#include "matches/corners/corner_logs.h"
 
 namespace mslsim::tools {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "agents/params.h"
-#include "matches/corner_request.h"
+#include "matches/corners/corner_request.h"
 
 namespace mslsim::tools {
 
@@ -15,7 +15,7 @@ Shard parse_shard(const std::string& text);
 // "push", "handle", "auto" -> strategies, in the order given; InputError naming --strategy for
 // anything else or a strategy given twice.
 std::vector<agents::CornerStrategy> parse_corner_strategies(const std::vector<std::string>& names);
-// --log-gz and --log-only (matches/corner_logs.h) into `request`; InputError naming the option when
+// --log-gz and --log-only (matches/corners/corner_logs.h) into `request`; InputError naming the option when
 // either is given without --log-dir, or for a bad filter.
 void set_log_options(CornerRequest& request, bool gzip, const std::string& only);
 

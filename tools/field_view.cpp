@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "engine/engine.h"
-#include "matches/config.h"
+#include "matches/config/config.h"
 
 namespace mslsim::tools {
 namespace {

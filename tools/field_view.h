@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/field_geometry.h"
+#include "messages/field_geometry.h"
 
 namespace mslsim::tools {
 

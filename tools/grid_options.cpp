@@ -1,6 +1,6 @@
 #include "tools/grid_options.h"
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 
 namespace mslsim::tools {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "matches/param_grid.h"
+#include "matches/config/param_grid.h"
 
 namespace mslsim::tools {
 

@@ -7,7 +7,7 @@
 #include <csignal>
 #include <iostream>
 
-#include "matches/mpi_ranks.h"
+#include "matches/batch/mpi_ranks.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {

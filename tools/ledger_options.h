@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "matches/batch_ledger.h"
+#include "matches/batch/batch_ledger.h"
 
 namespace mslsim::tools {
 

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "matches/config.h"
-#include "matches/mpi_ranks.h"
+#include "matches/config/config.h"
+#include "matches/batch/mpi_ranks.h"
 #include "matches/version.h"
 #include "tools/commands.h"
 

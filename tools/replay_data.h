@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "matches/match_log.h"
+#include "matches/match/match_log.h"
 
 namespace mslsim::tools {
 

@@ -4,7 +4,7 @@
 
 #include <span>
 
-#include "matches/config_fragments.h"
+#include "matches/config/config_fragments.h"
 
 namespace mslsim {
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 #include "tools/web_assets.h"
 
 namespace mslsim::tools {

@@ -5,7 +5,6 @@ mslsim_add_test_suite(NAME agents_tests
     test_world_model.cpp
     test_role_assignment.cpp
     test_skill_selector.cpp
-    test_agent_params.cpp
     test_motion.cpp
     test_push_play.cpp
     test_set_plays.cpp
@@ -23,7 +22,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_attacker_main.cpp
     test_shot_lane.cpp
     test_scene.cpp
-    ${PROJECT_SOURCE_DIR}/matches/agent_params.cpp
+    ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp
   LIBS agents mslsim_config)
 
 # Scenario tests with the engine and the referee (their own small match loop).

@@ -9,7 +9,7 @@
 
 #include "agents/penalty_area_rule.h"
 #include "agents/role_behaviours.h"
-#include "matches/agent_params.h"
+#include "matches/config/agent_params.h"
 #include "test_random.h"
 
 using namespace mslsim;

@@ -8,7 +8,7 @@
 
 #include "agents/housing.h"
 #include "agents/push_play.h"
-#include "matches/agent_params.h"
+#include "matches/config/agent_params.h"
 
 using namespace mslsim;
 using namespace mslsim::agents;

@@ -13,9 +13,9 @@
 
 #include "agents/agents.h"
 #include "engine/engine.h"
-#include "matches/agent_params.h"
-#include "matches/engine_params.h"
-#include "matches/referee_params.h"
+#include "matches/config/agent_params.h"
+#include "matches/config/engine_params.h"
+#include "matches/config/referee_params.h"
 #include "referee/referee.h"
 #include "referee/rules.h"
 

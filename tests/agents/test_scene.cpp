@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "agents/scene.h"
-#include "matches/agent_params.h"
+#include "matches/config/agent_params.h"
 
 using namespace mslsim;
 using namespace mslsim::agents;

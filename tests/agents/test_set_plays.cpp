@@ -8,7 +8,7 @@
 
 #include "agents/set_plays.h"
 #include "corner_world.h"
-#include "matches/agent_params.h"
+#include "matches/config/agent_params.h"
 #include "test_random.h"
 
 using namespace mslsim;

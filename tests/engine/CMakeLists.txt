@@ -1,6 +1,5 @@
-# engine_tests link the engine and the configuration only: engine_params.cpp and
-# experiment_cor.cpp are compiled in directly, so the suite does not wait on the other
-# libraries of `matches`.
+# engine_tests link the engine and the configuration only: engine_params.cpp is compiled in
+# directly, so the suite does not wait on the other libraries of `matches`.
 set(_box2d_override_tests "")
 if(MSLSIM_BOX2D_OVERRIDES)
   # The overrides' own tests (engine/box2d_overrides/README.md): only where they are built.
@@ -28,8 +27,6 @@ mslsim_add_test_suite(NAME engine_tests
     test_heading_wrap.cpp
     test_determinism.cpp
     test_engine_params.cpp
-    test_experiment_cor.cpp
     ${_box2d_override_tests}
-    ${PROJECT_SOURCE_DIR}/matches/engine_params.cpp
-    ${PROJECT_SOURCE_DIR}/matches/experiment_cor.cpp
+    ${PROJECT_SOURCE_DIR}/matches/config/engine_params.cpp
   LIBS engine box2d_overrides mslsim_config box2d::box2d)

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "engine/engine.h"
-#include "matches/config.h"
-#include "matches/engine_params.h"
+#include "matches/config/config.h"
+#include "matches/config/engine_params.h"
 
 namespace mslsim::engine::testing {
 

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "matches/corner_request.h"
+#include "matches/corners/corner_request.h"
 
 namespace mslsim::testing {
 

@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "matches/batch.h"
-#include "matches/mpi_ranks.h"
+#include "matches/batch/batch.h"
+#include "matches/batch/mpi_ranks.h"
 #include "tests/matches/toy_pieces.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// The batch runner in one process (matches/batch.h): records in index order whatever the threads,
+// The batch runner in one process (matches/batch/batch.h): records in index order whatever the threads,
 // `finished` once per piece and never two at once, pieces done before not played again, a stop
 // that hands out no more pieces, a piece's exception rethrown. Ranks: test_batch_ranks.cpp.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "matches/batch.h"
+#include "matches/batch/batch.h"
 #include "tests/matches/toy_pieces.h"
 
 namespace mslsim {

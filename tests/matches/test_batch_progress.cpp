@@ -1,8 +1,8 @@
-// Progress lines (matches/batch_progress.h): the text of a line worked by hand, the rate, the time
+// Progress lines (matches/batch/batch_progress.h): the text of a line worked by hand, the rate, the time
 // left at that rate, and what a batch's episodes are made of.
 #include <gtest/gtest.h>
 
-#include "matches/batch_progress.h"
+#include "matches/batch/batch_progress.h"
 
 namespace mslsim {
 namespace {

@@ -1,4 +1,4 @@
-// A batch shared among ranks (matches/batch_ranks.h, DESIGN §5c), with the ranks as threads of
+// A batch shared among ranks (matches/batch/batch_ranks.h, DESIGN §5c), with the ranks as threads of
 // this process joined by an in-process link: rank 0 returns exactly the records one process
 // gets, whatever the ranks and threads; only rank 0 calls `finished`, once per piece; pieces
 // done before are not played again; a worker's failure, a silent worker, a silent rank 0 and
@@ -18,11 +18,11 @@
 #include <thread>
 #include <vector>
 
-#include "matches/batch.h"
-#include "matches/batch_ranks.h"
-#include "matches/config.h"
-#include "matches/mpi_ranks.h"
-#include "matches/rank_messages.h"
+#include "matches/batch/batch.h"
+#include "matches/batch/batch_ranks.h"
+#include "matches/config/config.h"
+#include "matches/batch/mpi_ranks.h"
+#include "matches/batch/rank_messages.h"
 #include "tests/matches/toy_pieces.h"
 
 namespace mslsim {

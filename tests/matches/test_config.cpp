@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 
 namespace mslsim {
 namespace {

@@ -1,11 +1,11 @@
-// The corner batch (matches/corner_batch.h): results independent of the thread count, both
+// The corner batch (matches/corners/corner_batch.h): results independent of the thread count, both
 // forced strategies real and auto at least as good, bad input named.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "matches/corner_batch.h"
-#include "matches/corner_situation.h"
+#include "matches/corners/corner_batch.h"
+#include "matches/corners/corner_situation.h"
 #include "matches/version.h"
 #include "tests/matches/corner_test_requests.h"
 

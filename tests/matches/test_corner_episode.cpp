@@ -1,4 +1,4 @@
-// One corner episode (matches/corner_episode.h): one corner from CORNER to its end, the same
+// One corner episode (matches/corners/corner_episode.h): one corner from CORNER to its end, the same
 // situation for every strategy, START during fast positioning, the batch's resolved parameters
 // equal to an episode's own.
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "matches/corner_batch.h"
+#include "matches/corners/corner_batch.h"
 #include "tests/matches/corner_test_requests.h"
-#include "matches/corner_episode.h"
+#include "matches/corners/corner_episode.h"
 
 namespace mslsim {
 namespace {

@@ -1,13 +1,13 @@
-// Fast positioning (matches/corner_fast_positioning.h): the robots are put where their agents
+// Fast positioning (matches/corners/corner_fast_positioning.h): the robots are put where their agents
 // want them, never onto one another, within the configured rounds, and START comes sooner than
 // after the walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "matches/corner_fast_positioning.h"
-#include "matches/corner_setup.h"
-#include "matches/team_file.h"
+#include "matches/corners/corner_fast_positioning.h"
+#include "matches/corners/corner_setup.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

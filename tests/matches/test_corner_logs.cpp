@@ -1,4 +1,4 @@
-// A corner batch's --log-dir (matches/corner_logs.h, DESIGN §5c): logs that say which episode,
+// A corner batch's --log-dir (matches/corners/corner_logs.h, DESIGN §5c): logs that say which episode,
 // strategy, teams and situation they are and end with their outcome; index.jsonl equal to the
 // result; --log-only keeping exactly the logs asked for; --log-gz; a bad filter named.
 #include <filesystem>
@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/corner_batch.h"
-#include "matches/corner_logs.h"
-#include "matches/log_file.h"
-#include "matches/match_log.h"
+#include "matches/corners/corner_batch.h"
+#include "matches/corners/corner_logs.h"
+#include "matches/match/log_file.h"
+#include "matches/match/match_log.h"
 #include "matches/version.h"
 #include "tests/matches/corner_test_requests.h"
 

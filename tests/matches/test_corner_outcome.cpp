@@ -1,10 +1,10 @@
-// The corner judge (matches/corner_outcome.h) on hand-made ticks: each rule of how a corner
+// The corner judge (matches/corners/corner_outcome.h) on hand-made ticks: each rule of how a corner
 // ends, before and after START, and which event wins when one tick has several.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "matches/corner_outcome.h"
+#include "matches/corners/corner_outcome.h"
 
 namespace mslsim {
 namespace {

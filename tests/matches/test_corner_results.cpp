@@ -1,13 +1,13 @@
-// The corner benchmark's results (matches/corner_results.h): shards that merge into exactly
+// The corner benchmark's results (matches/corners/corner_results.h): shards that merge into exactly
 // the unsharded result, foreign or missing shards refused, statistics that agree with the
 // episode records.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "matches/corner_batch.h"
+#include "matches/corners/corner_batch.h"
 #include "tests/matches/corner_test_requests.h"
-#include "matches/corner_results.h"
+#include "matches/corners/corner_results.h"
 #include "matches/statistics.h"
 
 namespace mslsim {

@@ -1,4 +1,4 @@
-// The corner play's selector against the forced plays (matches/corner_selection.h, issue 19):
+// The corner play's selector against the forced plays (matches/corners/corner_selection.h, issue 19):
 // worked tables of the oracle, the regret and auto against the better forced play, and, on real
 // episodes, that auto plays exactly the forced play it chose, episode by episode, whether the
 // play is decided at the taker or before START.
@@ -7,8 +7,8 @@
 #include <map>
 #include <string>
 
-#include "matches/corner_batch.h"
-#include "matches/corner_selection.h"
+#include "matches/corners/corner_batch.h"
+#include "matches/corners/corner_selection.h"
 #include "matches/statistics.h"
 #include "tests/matches/corner_test_requests.h"
 

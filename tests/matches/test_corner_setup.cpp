@@ -1,12 +1,12 @@
-// The start of a corner episode (matches/corner_setup.h): the situation's poses, the defence
+// The start of a corner episode (matches/corners/corner_setup.h): the situation's poses, the defence
 // reduced to its keeper and corner.defenders field robots, and the referee's CORNER for home
 // with the ball inside the corner arc (MSL rules: inset from both lines).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "matches/corner_setup.h"
-#include "matches/team_file.h"
+#include "matches/corners/corner_setup.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

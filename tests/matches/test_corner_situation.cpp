@@ -1,11 +1,11 @@
-// The corner situation (matches/corner_situation.h): a function of (seed, episode) and the
+// The corner situation (matches/corners/corner_situation.h): a function of (seed, episode) and the
 // corner.* keys, inside their ranges, with the taker behind the ball at its configured distance.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/field_geometry.h"
-#include "matches/corner_situation.h"
+#include "messages/field_geometry.h"
+#include "matches/corners/corner_situation.h"
 
 namespace mslsim {
 namespace {

@@ -1,11 +1,11 @@
-// The corner episode's trace (matches/corner_trace.h) on scripted ticks worked by hand, and on a
+// The corner episode's trace (matches/corners/corner_trace.h) on scripted ticks worked by hand, and on a
 // real traced batch: a trace never changes the play.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "matches/corner_batch.h"
-#include "matches/corner_trace.h"
+#include "matches/corners/corner_batch.h"
+#include "matches/corners/corner_trace.h"
 #include "tests/matches/corner_test_requests.h"
 
 namespace mslsim {

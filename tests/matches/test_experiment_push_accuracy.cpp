@@ -7,8 +7,8 @@
 #include <numbers>
 #include <string>
 
-#include "matches/engine_params.h"
-#include "matches/experiment_push_accuracy.h"
+#include "matches/config/engine_params.h"
+#include "matches/experiments/experiment_push_accuracy.h"
 
 using namespace mslsim;
 

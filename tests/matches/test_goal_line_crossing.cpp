@@ -2,7 +2,7 @@
 // within a step, and every step that does not cross.
 #include <gtest/gtest.h>
 
-#include "matches/goal_line_crossing.h"
+#include "matches/match/goal_line_crossing.h"
 
 namespace mslsim {
 namespace {

@@ -1,13 +1,13 @@
-// The KPI collector (matches/kpi.h) on scripted event sequences, each worked out by hand from
+// The KPI collector (matches/match/kpi.h) on scripted event sequences, each worked out by hand from
 // the definitions in docs/tournament.md; and on a real match, the counts checked against the
 // referee's own score and commands.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "matches/kpi.h"
-#include "matches/match_loop.h"
-#include "matches/team_file.h"
+#include "matches/match/kpi.h"
+#include "matches/match/match_loop.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

@@ -19,7 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matches/ledger.h"
+#include "matches/batch/ledger.h"
 #include "tests/tools/cli_runner.h"
 
 extern char** environ;

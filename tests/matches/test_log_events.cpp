@@ -13,9 +13,9 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/corner_episode.h"
-#include "matches/log_events.h"
-#include "matches/match_runner.h"
+#include "matches/corners/corner_episode.h"
+#include "matches/match/log_events.h"
+#include "matches/match/match_runner.h"
 #include "strategy/strategy.h"
 #include "tests/matches/corner_test_requests.h"
 

@@ -1,4 +1,4 @@
-// Log files line by line, plain or gzip (matches/log_file.h), and the log reader on top of them:
+// Log files line by line, plain or gzip (matches/match/log_file.h), and the log reader on top of them:
 // a round trip both ways, files made by the system's own gzip, truncated and corrupt gzip data,
 // and files that are not logs.
 #include <cstdlib>
@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/log_file.h"
-#include "matches/match_log.h"
+#include "matches/match/log_file.h"
+#include "matches/match/match_log.h"
 
 namespace mslsim {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/match_log.h"
+#include "matches/match/match_log.h"
 
 namespace mslsim {
 namespace {

@@ -1,11 +1,11 @@
-// The match loop's tick observer (matches/match_loop.h, the benchmark's phase timer): told of
+// The match loop's tick observer (matches/match/match_loop.h, the benchmark's phase timer): told of
 // every tick and of its six phases in order, and the play is the same with or without one.
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "matches/match_loop.h"
-#include "matches/team_file.h"
+#include "matches/match/match_loop.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <utility>
 
-#include "matches/match_log.h"
-#include "matches/match_runner.h"
+#include "matches/match/match_log.h"
+#include "matches/match/match_runner.h"
 
 namespace mslsim {
 namespace {

@@ -10,8 +10,8 @@
 #include <map>
 #include <set>
 
-#include "matches/batch.h"
-#include "matches/mpi_ranks.h"
+#include "matches/batch/batch.h"
+#include "matches/batch/mpi_ranks.h"
 #include "tests/matches/toy_pieces.h"
 
 namespace mslsim {

@@ -1,8 +1,8 @@
-// A grid over configuration keys (matches/param_grid.h): every combination, the first parameter
+// A grid over configuration keys (matches/config/param_grid.h): every combination, the first parameter
 // varying slowest, and its points' labels.
 #include <gtest/gtest.h>
 
-#include "matches/param_grid.h"
+#include "matches/config/param_grid.h"
 
 namespace mslsim {
 namespace {

@@ -1,4 +1,4 @@
-// The Bradley-Terry rating (matches/rating.h) against closed forms worked by hand, a second
+// The Bradley-Terry rating (matches/tournament/rating.h) against closed forms worked by hand, a second
 // method (the MM algorithm of Hunter 2004), and the round robin's order theorem.
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/rating.h"
+#include "matches/tournament/rating.h"
 
 namespace mslsim {
 namespace {

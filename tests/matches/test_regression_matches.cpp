@@ -15,8 +15,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matches/corner_benchmark.h"
-#include "matches/match_runner.h"
+#include "matches/corners/corner_benchmark.h"
+#include "matches/match/match_runner.h"
 
 namespace mslsim {
 namespace {

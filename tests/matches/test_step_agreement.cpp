@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "matches/corner_benchmark.h"
+#include "matches/corners/corner_benchmark.h"
 #include "matches/statistics.h"
 
 namespace mslsim {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "matches/corner_benchmark.h"
-#include "matches/sweep.h"
+#include "matches/corners/corner_benchmark.h"
+#include "matches/corners/sweep.h"
 #include "tests/matches/corner_test_requests.h"
 
 namespace mslsim {

@@ -1,8 +1,8 @@
-// A sweep's best grid point (matches/sweep_best.h): the first of the highest rates, exact ties
+// A sweep's best grid point (matches/corners/sweep_best.h): the first of the highest rates, exact ties
 // named, each row paired against the best on its episodes, worked by hand.
 #include <gtest/gtest.h>
 
-#include "matches/sweep_best.h"
+#include "matches/corners/sweep_best.h"
 
 namespace mslsim {
 namespace {

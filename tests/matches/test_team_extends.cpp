@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/agent_params.h"
-#include "matches/team_file.h"
+#include "matches/config/agent_params.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

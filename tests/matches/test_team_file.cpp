@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/team_file.h"
+#include "matches/config/team_file.h"
 
 namespace mslsim {
 namespace {

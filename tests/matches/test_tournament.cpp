@@ -1,4 +1,4 @@
-// The tournament (matches/tournament.h): seeds shared by both orders of a pairing and each game
+// The tournament (matches/tournament/tournament.h): seeds shared by both orders of a pairing and each game
 // the `mslsim match` of its seed; the same result whatever the thread count and however often it
 // was stopped and resumed, with a ledger or without; --vary's names and scoping; the teams block
 // of main's teams (origin, extends, config_hash) for every entrant; bad input refused with its name.
@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/batch.h"
-#include "matches/match_runner.h"
-#include "matches/team_file.h"
-#include "matches/tournament.h"
-#include "matches/tournament_ledger.h"
-#include "matches/tournament_standings.h"
+#include "matches/batch/batch.h"
+#include "matches/match/match_runner.h"
+#include "matches/config/team_file.h"
+#include "matches/tournament/tournament.h"
+#include "matches/tournament/tournament_ledger.h"
+#include "matches/tournament/tournament_standings.h"
 #include "tools/grid_options.h"
 
 namespace mslsim {

@@ -1,5 +1,5 @@
-// Standings from game records (matches/tournament_standings.h) against a small tournament
-// worked by hand, and the ledger's games table read back (matches/tournament_ledger.h), also
+// Standings from game records (matches/tournament/tournament_standings.h) against a small tournament
+// worked by hand, and the ledger's games table read back (matches/tournament/tournament_ledger.h), also
 // while a writer holds it open.
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include "matches/config.h"
-#include "matches/rating.h"
-#include "matches/tournament_ledger.h"
-#include "matches/tournament_standings.h"
+#include "matches/config/config.h"
+#include "matches/tournament/rating.h"
+#include "matches/tournament/tournament_ledger.h"
+#include "matches/tournament/tournament_standings.h"
 
 namespace mslsim {
 namespace {

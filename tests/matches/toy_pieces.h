@@ -1,4 +1,4 @@
-// Pieces for the batch tests (matches/batch.h, batch_ranks.h): piece i's record is a known
+// Pieces for the batch tests (matches/batch/batch.h, batch_ranks.h): piece i's record is a known
 // function of i alone (with doubles that must travel bit for bit), and pieces differ in length, as
 // corner episodes and games do.
 #pragma once

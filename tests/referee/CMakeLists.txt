@@ -13,7 +13,7 @@ mslsim_add_test_suite(NAME referee_tests SOURCES ${REFEREE_TEST_SOURCES} LIBS re
 if(TARGET engine)
   target_compile_definitions(referee_tests PRIVATE MSLSIM_HAVE_ENGINE=1)
 endif()
-# The referee.* keys through the configuration mechanism (matches/referee_params.cpp).
+# The referee.* keys through the configuration mechanism (matches/config/referee_params.cpp).
 if(TARGET matches)
   target_sources(referee_tests PRIVATE test_referee_params.cpp)
   target_link_libraries(referee_tests PRIVATE matches)

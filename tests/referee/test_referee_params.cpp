@@ -2,8 +2,8 @@
 // every key is documented with unit and source, and bad values are input errors.
 #include <string>
 
-#include "matches/config.h"
-#include "matches/referee_params.h"
+#include "matches/config/config.h"
+#include "matches/config/referee_params.h"
 #include "tests/referee/referee_test_util.h"
 
 namespace mslsim::referee::test {

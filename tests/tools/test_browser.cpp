@@ -12,9 +12,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matches/default_team.h"
-#include "matches/log_file.h"
-#include "matches/match_log.h"
+#include "matches/config/default_team.h"
+#include "matches/match/log_file.h"
+#include "matches/match/match_log.h"
 #include "tests/tools/browser.h"
 #include "tests/tools/png_image.h"
 

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matches/log_file.h"
-#include "matches/match_log.h"
+#include "matches/match/log_file.h"
+#include "matches/match/match_log.h"
 #include "tests/tools/cli_runner.h"
 
 namespace mslsim {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 #include "tests/tools/cli_runner.h"
 
 namespace mslsim::testing {

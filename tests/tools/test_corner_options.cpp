@@ -2,7 +2,7 @@
 // list, with bad input named.
 #include <gtest/gtest.h>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 #include "tools/corner_options.h"
 
 namespace mslsim::tools {

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "matches/config.h"
+#include "matches/config/config.h"
 #include "tools/grid_options.h"
 
 namespace mslsim::tools {

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "matches/match_log.h"
+#include "matches/match/match_log.h"
 #include "tools/field_view.h"
 #include "tools/replay_data.h"
 #include "tools/svg_render.h"

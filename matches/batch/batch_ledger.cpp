@@ -1,0 +1,63 @@
+#include "matches/batch/batch_ledger.h"
+
+#include "matches/batch/batch_progress.h"
+#include "matches/batch/mpi_ranks.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+
+BatchStopped::BatchStopped(const std::string& ledger_path, std::int64_t recorded_pieces, std::int64_t total_pieces,
+                           const std::string& unit)
+    : std::runtime_error("stopped: " + std::to_string(recorded_pieces) + " of " + std::to_string(total_pieces) + " " +
+                         unit + " are recorded in the ledger '" + ledger_path + "'"),
+      path(ledger_path),
+      recorded(recorded_pieces),
+      total(total_pieces) {}
+
+json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options, const json& identity,
+                        const std::optional<LedgerTable>& table) {
+  // Under MPI ranks only rank 0 opens the ledger (its `finished` hook sees every rank's
+  // records); the other ranks never touch the file, and play what rank 0 hands out.
+  const bool root = is_root();
+  std::optional<Ledger> ledger;
+  std::map<std::int64_t, json> done;
+  if (options && root) {
+    ledger.emplace(Ledger::open(options->path, identity, options->resume, table));
+    done = ledger->done();
+    if (auto stored = ledger->result()) {  // finished before: nothing to play
+      // The other ranks have joined this batch: close it with every piece done.
+      if (process_ranks() > 1) run_batch(batch.pieces, batch.play, batch.threads, done);
+      return *stored;
+    }
+  }
+  const auto from_ledger = static_cast<std::int64_t>(done.size());
+  std::optional<BatchProgressLine> progress;
+  if (!batch.progress_label.empty())
+    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit, from_ledger,
+                     batch.progress_detail);
+  BatchHooks hooks;
+  hooks.finished = [&](std::int64_t piece, const json& record) {
+    if (ledger) ledger->record(piece, record);
+    if (progress) progress->count(1);
+  };
+  if (ledger && options->stop_requested) hooks.stop_requested = options->stop_requested;
+  const BatchOutcome out = run_batch(batch.pieces, batch.play, batch.threads, done, hooks);
+  if (!out.root) return json();  // another MPI rank: rank 0 has the records
+  if (!out.complete) {
+    if (!ledger) throw std::logic_error("run_recorded_batch: a batch without a ledger was stopped");
+    ledger->flush();
+    throw BatchStopped(options->path, from_ledger + out.played, batch.pieces, batch.unit);
+  }
+  BatchPace pace{out.wall_s, out.played, {}};
+  for (const auto& [piece, record] : done) pace.from_ledger.insert(piece);
+  json result = batch.result(out.records, pace);
+  result["timing"].update(batch_timing(out));
+  if (ledger) {
+    result["timing"]["pieces_from_ledger"] = from_ledger;
+    ledger->finish(result);
+  }
+  return result;
+}
+
+}  // namespace mslsim

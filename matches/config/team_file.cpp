@@ -1,0 +1,187 @@
+#include "matches/config/team_file.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+namespace mslsim {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+// One team of a chain, as read: where it came from and its fields.
+struct TeamLayer {
+  std::string origin;  // the preset's name or the file's path
+  std::string label;   // "team preset 'x'" or "team file 'p'", for errors
+  std::string id;      // what a cycle is judged by: the preset's name or the file's canonical path
+  bool preset = false;
+  std::optional<fs::path> dir;  // a file's folder: where its relative `extends` is found
+  json doc;
+};
+
+std::string preset_list() {
+  std::string names;
+  for (const auto& n : team_preset_names()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
+json parse_team(const std::string& text, const std::string& label) {
+  json doc;
+  try {
+    doc = json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(byte, text.size())), '\n');
+    throw InputError(label + " line " + std::to_string(line) + ": malformed JSON: " + e.what());
+  }
+  if (!doc.is_object()) throw InputError(label + ": expected a JSON object");
+  for (const auto& [key, _] : doc.items())
+    if (key != "name" && key != "description" && key != "extends" && key != "parameters")
+      throw InputError(label + ": unknown field '" + key + "' (expected name, description, extends, parameters)");
+  if (!doc.contains("name") || !doc["name"].is_string() || doc["name"].get<std::string>().empty())
+    throw InputError(label + ": \"name\" must be a non-empty string");
+  if (doc.contains("description") && !doc["description"].is_string())
+    throw InputError(label + ": \"description\" must be a string");
+  if (doc.contains("extends") && (!doc["extends"].is_string() || doc["extends"].get<std::string>().empty()))
+    throw InputError(label + ": \"extends\" must name a preset or a team file");
+  if (doc.contains("parameters") && !doc["parameters"].is_object())
+    throw InputError(label + ": \"parameters\" must be an object");
+  return doc;
+}
+
+// A preset by name, else a file (relative to `dir` when given and the path is relative).
+std::optional<TeamLayer> read_layer(std::string_view name_or_path, const std::optional<fs::path>& dir) {
+  for (const auto& f : team_preset_files())
+    if (std::string(f.name) == std::string(name_or_path) + ".json") {
+      const std::string name(name_or_path);
+      const std::string label = "team preset '" + name + "'";
+      return TeamLayer{name, label, "preset:" + name, true, std::nullopt, parse_team(std::string(f.text), label)};
+    }
+  fs::path path{std::string(name_or_path)};
+  if (dir && path.is_relative()) path = *dir / path;
+  path = path.lexically_normal();
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path)) return std::nullopt;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  const std::string label = "team file '" + path.string() + "'";
+  return TeamLayer{path.string(), label, "file:" + (ec ? path : canonical).string(), false, path.parent_path(),
+                   parse_team(buffer.str(), label)};
+}
+
+// The chain of `name_or_path`, the team itself first.
+std::vector<TeamLayer> read_chain(std::string_view name_or_path) {
+  std::vector<TeamLayer> chain;
+  std::optional<TeamLayer> layer = read_layer(name_or_path, std::nullopt);
+  if (!layer)
+    throw InputError("team '" + std::string(name_or_path) + "': neither a preset (" + preset_list() +
+                     ") nor a readable file");
+  while (true) {
+    const auto seen = std::find_if(chain.begin(), chain.end(), [&](const TeamLayer& l) { return l.id == layer->id; });
+    if (seen != chain.end()) {
+      std::string cycle;
+      for (auto it = seen; it != chain.end(); ++it) cycle += it->origin + " -> ";
+      throw InputError(chain.front().label + ": its extends chain is a cycle: " + cycle + layer->origin);
+    }
+    chain.push_back(std::move(*layer));
+    const TeamLayer& child = chain.back();
+    if (!child.doc.contains("extends")) return chain;
+    const std::string parent = child.doc["extends"];
+    // A preset extends presets only: it is embedded, so it has no folder to find a file in.
+    layer = read_layer(parent, child.dir);
+    if (!layer || (child.preset && !layer->preset)) {
+      std::string what = "neither a preset (" + preset_list() + ")";
+      if (!child.preset)
+        what += " nor a readable file (relative to '" + (child.dir->empty() ? std::string(".") : child.dir->string()) + "')";
+      throw InputError(child.label + ": extends '" + parent + "', " + what);
+    }
+  }
+}
+
+TeamSpec resolve_team(std::string_view name_or_path, const Config& base, std::optional<TeamScope> side) {
+  const std::vector<TeamLayer> chain = read_chain(name_or_path);
+  TeamSpec team{chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}};
+  for (std::size_t i = 1; i < chain.size(); ++i) team.extends.push_back(chain[i].origin);
+  // The root first: each team overrides only what it names.
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    if (it->doc.contains("parameters")) team.config.merge_json(it->doc["parameters"], it->label, "agents");
+  // What the user set for both teams (--config, --set, a sweep's --param) wins over the chain,
+  for (const auto& key : base.explicit_keys()) team.config.set_value(key, base.value(key), "explicit setting");
+  // and what the user set for this team wins over that.
+  if (side)
+    for (const auto& [key, value] : base.team_values(*side))
+      team.config.set_value(key, value, std::string(to_string(*side)) + ".agents setting");
+  team.config.drop_team_values();
+  return team;
+}
+
+}  // namespace
+
+std::vector<std::string> team_preset_names() {
+  std::vector<std::string> names;
+  for (const auto& f : team_preset_files()) {
+    std::string n(f.name);
+    if (n.ends_with(".json")) n.resize(n.size() - 5);
+    names.push_back(n);
+  }
+  return names;
+}
+
+TeamSpec load_team(std::string_view name_or_path, const Config& base) {
+  return resolve_team(name_or_path, base, std::nullopt);
+}
+
+TeamSpec load_team(std::string_view name_or_path, const Config& base, TeamScope side) {
+  return resolve_team(name_or_path, base, side);
+}
+
+json team_agents_json(const TeamSpec& team) {
+  json all = team.config.result_json();
+  return {{"agents", all["agents"]}};
+}
+
+std::string team_config_hash(const TeamSpec& team) { return config_hash_of(team_agents_json(team)); }
+
+json team_json(const TeamSpec& team) {
+  return {{"name", team.name}, {"origin", team.origin}, {"extends", team.extends},
+          {"config_hash", team_config_hash(team)}};
+}
+
+json teams_json(const TeamSpec& home, const TeamSpec& away) {
+  return {{"home", team_json(home)}, {"away", team_json(away)}};
+}
+
+namespace {
+
+// The world's keys: the agents.* of the teams are in their resolutions; the base's are what they
+// were laid over.
+json world_json(const Config& config) {
+  json world = config.result_json();
+  for (const char* key : {"agents", "home", "away"}) world.erase(key);
+  return world;
+}
+
+}  // namespace
+
+json run_configuration_json(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return {{"world", world_json(config)}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}};
+}
+
+std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {
+  return config_hash_of(run_configuration_json(config, home, away));
+}
+
+std::string run_config_hash(const Config& config, const std::vector<TeamSpec>& teams) {
+  json resolved = json::array();
+  for (const auto& t : teams) resolved.push_back(team_agents_json(t));
+  return config_hash_of({{"world", world_json(config)}, {"teams", resolved}});
+}
+
+}  // namespace mslsim

@@ -1,0 +1,110 @@
+#include "matches/corners/corner_batch.h"
+
+#include <filesystem>
+#include <optional>
+
+#include "matches/batch/batch_ledger.h"
+#include "matches/corners/corner_ledger.h"
+#include "matches/corners/corner_logs.h"
+#include "matches/corners/corner_results.h"
+#include "matches/corners/corner_situation.h"
+#include "matches/config/team_file.h"
+#include "matches/version.h"
+
+namespace mslsim {
+
+using nlohmann::json;
+using agents::CornerStrategy;
+
+std::vector<CornerStrategy> all_corner_strategies() {
+  return {CornerStrategy::Push, CornerStrategy::Handle, CornerStrategy::Auto};
+}
+
+CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
+  if (req_.episodes < 0) throw InputError("--episodes must be >= 0");
+  for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));
+  // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
+  teams_ = load_corner_teams(req_);
+  if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
+  for (int k = 0; k < req_.episodes; ++k)  // this shard's episodes: k % N == K - 1
+    if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
+}
+
+std::string CornerBatch::config_hash() const { return run_config_hash(req_.config, teams_.home, teams_.away); }
+
+std::int64_t CornerBatch::situations() const { return static_cast<std::int64_t>(mine_.size()); }
+
+std::int64_t CornerBatch::pieces() const {
+  return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
+}
+
+json CornerBatch::play(std::int64_t piece) const {
+  const std::size_t per = req_.strategies.size();
+  const auto i = static_cast<std::size_t>(piece);
+  const int k = mine_[i / per];
+  const CornerStrategy s = req_.strategies[i % per];
+  CornerEpisode r;
+  try {
+    r = play_corner_episode(req_, teams_, k, s);
+  } catch (const std::exception& e) {
+    r = CornerEpisode{};
+    r.episode = k;
+    r.strategy = s;
+    r.failure = e.what();
+    try {
+      r.situation = corner_situation_json(corner_situation(req_.config, req_.seed, k));
+    } catch (const std::exception&) {  // the failure's reason is already recorded
+    }
+  }
+  return corner_episode_record(r, req_.seed);
+}
+
+json CornerBatch::result(const std::vector<json>& records, double wall_s) const {
+  json episodes = json::array();
+  double simulated = 0.0;
+  for (const auto& r : records) {
+    json e = r;
+    simulated += e["simulated_s"].get<double>();
+    e.erase("simulated_s");  // timing, not a result
+    episodes.push_back(std::move(e));
+  }
+  json stats = corner_statistics(episodes, names_);
+  const double n = static_cast<double>(records.size());
+  return {{"schema", "mslsim.corners/1"},
+          {"version", std::string(mslsim_version())},
+          {"configuration", run_configuration_json(req_.config, teams_.home, teams_.away)},
+          {"seed", req_.seed},
+          {"episodes", req_.episodes},
+          {"config_hash", config_hash()},
+          {"home", req_.home},
+          {"away", req_.away},
+          {"teams", teams_json(teams_.home, teams_.away)},
+          {"strategy_order", names_},
+          {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
+          {"strategies", stats["strategies"]},
+          {"paired", stats["paired"]},
+          {"decide", teams_.home.config.text("agents.set_play.corner_decide")},
+          {"selection", stats["selection"]},
+          {"episode_results", episodes},
+          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
+                      {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+}
+
+json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
+  const CornerBatch batch(req);
+  const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
+                          [&](const std::vector<json>& records, const BatchPace& pace) {
+                            json result = batch.result(records, pace.wall_s);
+                            write_corner_log_index(req, result["episode_results"]);
+                            // This run's pace: the episodes it played, not those a resumed ledger held.
+                            result["timing"]["episodes_per_s"] =
+                                pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
+                            return result;
+                          },
+                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes",
+                          corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()))};
+  if (!ledger) return run_recorded_batch(run);
+  return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
+}
+
+}  // namespace mslsim

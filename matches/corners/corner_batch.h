@@ -1,0 +1,46 @@
+// A corner batch (issue 6, DESIGN §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
+// piece i is this shard's episode i / S played with strategy i % S (S strategies), its record
+// an episode record (corner_results.h). The teams are loaded and validated once.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/batch/batch.h"
+#include "matches/batch/batch_progress.h"
+#include "matches/corners/corner_episode.h"
+#include "matches/corners/corner_request.h"
+
+namespace mslsim {
+
+class CornerBatch {
+ public:
+  explicit CornerBatch(const CornerRequest& request);  // InputError on bad teams or counts
+  std::int64_t pieces() const;
+  std::int64_t situations() const;  // this shard's episodes (each played once per strategy)
+  nlohmann::json play(std::int64_t piece) const;  // thread-safe: the episode's record
+  // mslsim.corners/1 of the records of every piece, in piece order.
+  nlohmann::json result(const std::vector<nlohmann::json>& records, double wall_s) const;
+  const CornerRequest& request() const { return req_; }
+  const CornerTeams& teams() const { return teams_; }
+  // The run's configuration hash: the world and both teams' resolved parameters (team_file.h).
+  std::string config_hash() const;
+
+ private:
+  CornerRequest req_;
+  std::vector<std::string> names_;
+  CornerTeams teams_;
+  std::vector<int> mine_;
+};
+
+struct LedgerOptions;  // matches/batch/batch_ledger.h
+
+// The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly). With a
+// ledger (--ledger, --resume) it is resumable; a stop request throws BatchStopped. On an MPI
+// rank other than 0: null (rank 0 has the records, the result and the ledger).
+nlohmann::json run_corners(const CornerRequest& request, const LedgerOptions* ledger = nullptr);
+
+}  // namespace mslsim

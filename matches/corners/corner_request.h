@@ -1,0 +1,50 @@
+// What a corner batch is asked to play (issue 6, DESIGN §5 `mslsim corners`): the configuration,
+// the master seed, the number of situations, the strategies each is played with, the two teams,
+// and how the work is run (threads, a shard of it, logs, progress).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/params.h"
+#include "matches/config/config.h"
+#include "matches/config/default_team.h"
+
+namespace mslsim {
+
+struct Shard {
+  int index = 1;  // 1..count
+  int count = 1;
+};
+
+// push, handle, auto: every strategy, in the order results list them. (Out of line: GCC 12 at -O3
+// takes an inlined initializer list here for uninitialized, -Wmaybe-uninitialized.)
+std::vector<agents::CornerStrategy> all_corner_strategies();
+
+// Which episodes' logs --log-dir keeps (--log-only, matches/corners/corner_logs.h): an episode is kept
+// when its strategy, its outcome and its chosen skill are each in their list (an empty list: any).
+struct CornerLogFilter {
+  std::vector<std::string> strategies;
+  std::vector<std::string> outcomes;
+  std::vector<std::string> chosen;
+};
+
+struct CornerRequest {
+  Config config;
+  std::uint64_t seed = 1;
+  int episodes = 100;
+  std::vector<agents::CornerStrategy> strategies = all_corner_strategies();
+  std::string home{kDefaultTeam};  // preset name or team file
+  std::string away{kDefaultTeam};
+  int threads = 1;
+  Shard shard;
+  std::optional<std::string> log_dir;
+  bool log_gzip = false;       // --log-gz: corner_K_S.log.gz
+  CornerLogFilter log_only;    // --log-only
+  bool progress = false;  // a progress line on stderr
+  bool trace = false;     // each episode record carries its trace (matches/corners/corner_trace.h)
+};
+
+}  // namespace mslsim

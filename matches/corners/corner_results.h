@@ -1,0 +1,31 @@
+// The corner benchmark's results (DESIGN §5 mslsim.corners/1): one record per played episode,
+// the per-strategy statistics and the paired comparisons of a list of records, and the merge of
+// shard results into exactly the unsharded result.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "matches/corners/corner_episode.h"
+
+namespace mslsim {
+
+// {"episode", "strategy", "outcome", "time_to_goal_s" (null without a goal), "chosen", "situation"
+// (corner_situation_json), "simulated_s"}, the corner play's "decision" when one was made ({t, at:
+// setup|taker, chosen, free_choice, push_rank, pass_rank, push_soft, pass_soft, push_failed, and at
+// setup spot_push, spot_pass}), with --trace its "trace", and for a failed episode its "failure"
+// and the seed.
+nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
+
+// Statistics of a list of episode records (the "strategies", "paired" and "selection" blocks):
+// Wilson intervals of the success rates, exact McNemar tests of each pair of strategies, the
+// selector against the per-episode best forced play (matches/corners/corner_selection.h).
+nlohmann::json corner_statistics(const nlohmann::json& episodes, const std::vector<std::string>& strategies);
+
+// Shard results of the same work -> exactly the unsharded result (outside "timing").
+nlohmann::json merge_corner_results(const std::vector<nlohmann::json>& shards);
+
+}  // namespace mslsim
