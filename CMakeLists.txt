@@ -95,12 +95,16 @@ else()
     "a slower step; see engine/box2d_overrides/README.md).")
 endif()
 
+# Position-independent code everywhere: the Python module (python/, a shared object) links the same
+# static libraries as the binary. -fno-semantic-interposition keeps the inlining of a non-PIC build.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # Flags every target of ours gets. Portable code generation and no fused multiply-add,
 # so that logs and hashes are identical across machines (DESIGN §6). -fno-math-errno: nothing
 # reads errno, and without it every sqrt is a call; the results are the same IEEE values.
 add_library(mslsim_flags INTERFACE)
 target_compile_options(mslsim_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion -ffp-contract=off -fno-math-errno)
+  -Wno-sign-conversion -ffp-contract=off -fno-math-errno -fno-semantic-interposition)
 if(MSLSIM_WERROR)
   target_compile_options(mslsim_flags INTERFACE -Werror)
 endif()
@@ -128,6 +132,8 @@ add_subdirectory(referee)
 add_subdirectory(agents)
 add_subdirectory(matches)
 add_subdirectory(tools)
+add_subdirectory(python)
+add_subdirectory(examples)
 
 enable_testing()
 add_subdirectory(tests)

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -77,6 +78,11 @@ struct CornerDecisionRecord {
   Vec2 spot_push{}, spot_pass{};            // setup: the receiver's spot for each play (global frame)
 };
 
+// A chooser of auto's corner play of one's own (the Python module's selector, a plugin's): given the
+// decision as made (free_choice the skill selector's, chosen not yet final), push or pass. It may
+// throw: the exception leaves TeamAgent::tick.
+using CornerChooser = std::function<Skill(const CornerDecisionRecord&)>;
+
 // True for the push action (push_static, push_dynamic): the log's `touch` says "push" only for
 // a robot doing it (DESIGN §5c).
 constexpr bool is_push_action(ActionKind a) { return a == ActionKind::PushStatic || a == ActionKind::PushDynamic; }
@@ -98,6 +104,8 @@ struct PushPlanEvent {
   double t_ball_to_poi = 0.0;  // s from the plan to the ball at the POI
   int face = -1;               // the push surface's housing face (engine::kHousingOutline order)
 };
+
+class TeamController;  // agents/team_controller.h
 
 class TeamAgent {
  public:
@@ -125,6 +133,13 @@ class TeamAgent {
 
   // The corner benchmark's strategy for this team's active corners (default auto).
   void set_corner_strategy(CornerStrategy s);
+  // Auto's corner play chosen by `chooser` instead of the skill selector (empty: the selector's);
+  // forced strategies stay pinned.
+  void set_corner_chooser(CornerChooser chooser);
+  // The whole team driven by `controller` (a plugin team) instead of the built-in stack: it gets
+  // the referee's commands and the observations, tick() returns its commands, and the robots'
+  // status stays idle. Null: the built-in stack again.
+  void set_controller(std::shared_ptr<TeamController> controller);
   // The skill the corner taker chose at the last active corner (push or pass), if any.
   std::optional<Skill> corner_choice() const;
   // The same with what decided it.

@@ -18,7 +18,7 @@ RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelecto
 }
 
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
-                                  const SkillSelector& selector, const SetPlayParams& p) {
+                                  const SkillSelector& selector, const SetPlayParams& p, const CornerHook* hook) {
   const RestartKickChoice free = restart_push_or_pass(ranks, selector, p);
   CornerDecision d;
   d.t = t;
@@ -27,6 +27,7 @@ CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& r
   d.selection = free.choice;
   d.free_choice = free.push ? Skill::Push : Skill::Pass;
   d.chosen = strategy == CornerStrategy::Push ? Skill::Push : strategy == CornerStrategy::Handle ? Skill::Pass : d.free_choice;
+  if (strategy == CornerStrategy::Auto && hook && *hook) d.chosen = (*hook)(d) == Skill::Push ? Skill::Push : Skill::Pass;
   return d;
 }
 

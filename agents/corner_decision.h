@@ -7,6 +7,7 @@
 // receiver turns and shoots), so that auto plays exactly the forced play it chose.
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "agents/params.h"
@@ -47,9 +48,15 @@ struct CornerDecision {
   V2 spot_push = V2::Zero(), spot_pass = V2::Zero();  // setup: the spots the plays take (team frame)
   bool made() const { return t >= 0.0; }
 };
-// The decision at time t: the selector's free choice, pinned by a forced strategy.
+// A chooser of auto's play of one's own (a Python selector, a plugin's; agents.h CornerChooser):
+// given the decision as made (its free choice the skill selector's), it returns the play, push or pass.
+using CornerHook = std::function<Skill(const CornerDecision&)>;
+
+// The decision at time t: the selector's free choice, pinned by a forced strategy; under auto the
+// hook's answer when there is one (the free choice stays the skill selector's).
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
-                                  const SkillSelector& selector, const SetPlayParams& p);
+                                  const SkillSelector& selector, const SetPlayParams& p,
+                                  const CornerHook* hook = nullptr);
 
 // How the corner receiver positions before START: at its nominal spot while a setup decision
 // is pending; as a push play (the push's spot, in its push pose) or a pass play (the pass's

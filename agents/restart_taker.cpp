@@ -130,7 +130,7 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     // alone (the team agent imposes it on the taker's selector), whatever pinned it.
     const CornerDecision d = in.corner_decision.made()
                                  ? in.corner_decision
-                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play);
+                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play, in.corner_hook);
     if (!in.corner_decision.made()) out.corner_decision = d;
     decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
   }

@@ -53,6 +53,7 @@ struct TakerInputs {
   const CornerDecision& corner_decision;
   const SkillSelector& selector;
   bool must_release = false;  // the hold-still budget is used up (agents/rule_keeping.h)
+  const CornerHook* corner_hook = nullptr;  // auto's chooser of one's own, if any
 };
 struct TakerStep {
   RobotIntent intent;

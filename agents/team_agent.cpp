@@ -20,6 +20,7 @@
 #include "agents/role_behaviours.h"
 #include "agents/rule_keeping.h"
 #include "agents/team_plan.h"
+#include "agents/team_controller.h"
 #include "agents/team_roles.h"
 #include "agents/team_view.h"
 #include "messages/seed_mix.h"
@@ -56,6 +57,10 @@ struct TeamAgent::Impl {
   RestartTakerState taker;
   TeamPlan plan;
   CornerPlay corner;
+  CornerChooser corner_chooser;  // auto's corner play of one's own (set_corner_chooser), if any
+  CornerHook corner_hook;        // the same on the decision as made here
+  CornerDecisionRecord corner_record(const CornerDecision& d) const;  // global frame
+  std::shared_ptr<TeamController> controller;  // a team's control of one's own, if any
   AttackerMainState attacker;
   std::array<KeeperSave, kRobotsPerTeam> keeper{};
   std::array<BallHandlingClock, kRobotsPerTeam> ball_clock{};
@@ -264,6 +269,9 @@ struct TeamAgent::Impl {
     corner.decision = decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
     corner.decision.spot_push = r.spot_push;
     corner.decision.spot_pass = r.spot_pass;
+    // A chooser of one's own sees the decision with its spots.
+    if (corner.strategy == CornerStrategy::Auto && corner_hook)
+      corner.decision.chosen = corner_hook(corner.decision) == Skill::Push ? Skill::Push : Skill::Pass;
     selector[taker.id - 1].force(corner.decision.chosen);
   }
 
@@ -324,7 +332,7 @@ struct TeamAgent::Impl {
   RobotIntent taker_intent(double t, bool evaluate) {
     const int id = taker.id;
     const TakerStep st = taker_step(view, {t, plan, taker, evaluate, corner.strategy, corner.decision, selector[id - 1],
-                                           must_release(ball_clock[id - 1], t, p.kick)});
+                                           must_release(ball_clock[id - 1], t, p.kick), &corner_hook});
     plan = st.plan;
     taker = st.taker;
     if (st.confirmed) on_kick(*st.confirmed, t);
@@ -448,15 +456,22 @@ TeamAgent& TeamAgent::operator=(TeamAgent&&) noexcept = default;
 
 Team TeamAgent::team() const { return impl_->team; }
 
-void TeamAgent::on_refbox(const RefboxCommand& command) { impl_->on_refbox(command); }
+void TeamAgent::on_refbox(const RefboxCommand& command) {
+  if (impl_->controller) return impl_->controller->on_refbox(command);
+  impl_->on_refbox(command);
+}
 
 void TeamAgent::on_observation(const Observation& obs) {
   if (obs.team != impl_->team || obs.id < 1 || obs.id > kRobotsPerTeam) return;
+  if (impl_->controller) return impl_->controller->on_observation(obs);
   impl_->wm[obs.id - 1].on_observation(obs);
   impl_->last_obs[obs.id - 1] = std::max(impl_->last_obs[obs.id - 1], obs.t_capture);
 }
 
-std::array<DriveCommand, kRobotsPerTeam> TeamAgent::tick(double t) { return impl_->tick(t); }
+std::array<DriveCommand, kRobotsPerTeam> TeamAgent::tick(double t) {
+  if (impl_->controller) return impl_->controller->tick(t);
+  return impl_->tick(t);
+}
 
 RobotStatus TeamAgent::status(int id) const {
   if (id < 1 || id > kRobotsPerTeam) return {};
@@ -472,10 +487,24 @@ std::optional<Skill> TeamAgent::corner_choice() const {
   return d.made() ? std::optional<Skill>(d.chosen) : std::nullopt;
 }
 
+void TeamAgent::set_controller(std::shared_ptr<TeamController> controller) { impl_->controller = std::move(controller); }
+
+void TeamAgent::set_corner_chooser(CornerChooser chooser) {
+  Impl& m = *impl_;
+  m.corner_chooser = std::move(chooser);
+  m.corner_hook = nullptr;
+  if (m.corner_chooser)  // Impl stays where it is for the agent's life (it moves by its pointer)
+    m.corner_hook = [&m](const CornerDecision& d) { return m.corner_chooser(m.corner_record(d)); };
+}
+
 std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
-  const Impl& m = *impl_;
-  const CornerDecision& d = m.corner.decision;
+  const CornerDecision& d = impl_->corner.decision;
   if (!d.made()) return std::nullopt;
+  return impl_->corner_record(d);
+}
+
+CornerDecisionRecord TeamAgent::Impl::corner_record(const CornerDecision& d) const {
+  const Impl& m = *this;
   CornerDecisionRecord r;
   r.t = d.t;
   r.at_setup = d.at_setup;

@@ -41,6 +41,7 @@ set(MATCHES_SOURCES
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp
   match/goal_line_crossing.cpp match/push_tally.cpp match/match_runner.cpp match/kpi.cpp
+  match/log_tables.cpp plugin/plugin_library.cpp plugin/plugin_team.cpp
   experiments/experiment_cor.cpp experiments/experiment_push_accuracy.cpp
   batch/batch.cpp batch/batch_ranks.cpp batch/rank_messages.cpp batch/mpi_ranks.cpp
   batch/batch_progress.cpp batch/ledger.cpp batch/batch_ledger.cpp
@@ -56,7 +57,7 @@ add_library(matches STATIC ${MATCHES_SOURCES})
 add_dependencies(matches mslsim_version_file)
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE ZLIB::ZLIB mslsim_flags SQLite::SQLite3)
+  PRIVATE ZLIB::ZLIB mslsim_flags SQLite::SQLite3 ${CMAKE_DL_LIBS})
 # MPI only in batch/mpi_ranks.cpp (the process's ranks and their link); nothing else includes mpi.h.
 if(MPI_C_FOUND)
   target_link_libraries(matches PRIVATE MPI::MPI_C)

@@ -4,37 +4,29 @@
 
 #include "matches/config/default_team.h"
 #include "matches/match/match_runner.h"
+#include "tools/command_requests.h"
 
 namespace mslsim::tools {
 
 void add_match_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("match", "one full match of two halves between two teams");
-  auto options = std::make_shared<CommonOptions>();
-  add_common_options(*cmd, *options, false);  // one match runs on one thread: no --threads
-  auto home = std::make_shared<std::string>(kDefaultTeam);
-  auto away = std::make_shared<std::string>(kDefaultTeam);
-  auto half = std::make_shared<double>(0.0);
-  auto log = std::make_shared<std::string>();
-  cmd->add_option("--home", *home, "home team: a preset name or a team file")->capture_default_str();
-  cmd->add_option("--away", *away, "away team: a preset name or a team file")->capture_default_str();
-  cmd->add_option("--half-duration", *half, "simulated seconds per half (default: referee.half_duration)")
+  auto args = std::make_shared<MatchArgs>();
+  MatchArgs& a = *args;
+  add_common_options(*cmd, a.common, false);  // one match runs on one thread: no --threads
+  cmd->add_option("--home", a.home, "home team: a preset name or a team file")->capture_default_str();
+  cmd->add_option("--away", a.away, "away team: a preset name or a team file")->capture_default_str();
+  cmd->add_option("--half-duration", a.half_duration, "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
-  auto quiet = std::make_shared<bool>(false);
-  cmd->add_flag("--quiet", *quiet, "no progress line and no summary");
-  cmd->add_option("--log", *log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
+  cmd->add_flag("--quiet", a.quiet, "no progress line and no summary");
+  cmd->add_option("--log", a.log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
   cmd->callback([=] {
-    Config config = resolve_config(*options);
-    if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");
-    MatchRequest request{config, options->seed, *home, *away, std::nullopt};
-    if (!log->empty()) request.log_path = *log;
-    request.progress = !*quiet;
-    const nlohmann::json result = play_match(request);
+    const nlohmann::json result = play_match(match_request(*args));
     std::ostringstream line;
     line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
          << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()
          << " s simulated in " << result["timing"]["wall_s"].get<double>() << " s)\n";
-    if (!*quiet) print_summary(*options, line.str());
-    write_json_result(*options, result);
+    if (!args->quiet) print_summary(args->common, line.str());
+    write_json_result(args->common, result);
   });
 }
 

@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "matches/plugin/plugin_library.h"
+
 namespace mslsim {
 
 using nlohmann::json;
@@ -41,8 +43,8 @@ json parse_team(const std::string& text, const std::string& label) {
   }
   if (!doc.is_object()) throw InputError(label + ": expected a JSON object");
   for (const auto& [key, _] : doc.items())
-    if (key != "name" && key != "description" && key != "extends" && key != "parameters")
-      throw InputError(label + ": unknown field '" + key + "' (expected name, description, extends, parameters)");
+    if (key != "name" && key != "description" && key != "extends" && key != "parameters" && key != "plugin")
+      throw InputError(label + ": unknown field '" + key + "' (expected name, description, extends, parameters, plugin)");
   if (!doc.contains("name") || !doc["name"].is_string() || doc["name"].get<std::string>().empty())
     throw InputError(label + ": \"name\" must be a non-empty string");
   if (doc.contains("description") && !doc["description"].is_string())
@@ -51,6 +53,8 @@ json parse_team(const std::string& text, const std::string& label) {
     throw InputError(label + ": \"extends\" must name a preset or a team file");
   if (doc.contains("parameters") && !doc["parameters"].is_object())
     throw InputError(label + ": \"parameters\" must be an object");
+  if (doc.contains("plugin") && (!doc["plugin"].is_string() || doc["plugin"].get<std::string>().empty()))
+    throw InputError(label + ": \"plugin\" must name a shared library (PATH.so, relative to the team file)");
   return doc;
 }
 
@@ -107,8 +111,18 @@ std::vector<TeamLayer> read_chain(std::string_view name_or_path) {
 
 TeamSpec resolve_team(std::string_view name_or_path, const Config& base, std::optional<TeamScope> side) {
   const std::vector<TeamLayer> chain = read_chain(name_or_path);
-  TeamSpec team{chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}};
+  TeamSpec team{chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}, {}};
   for (std::size_t i = 1; i < chain.size(); ++i) team.extends.push_back(chain[i].origin);
+  // The nearest plugin of the chain (a preset has none: it has no folder), loaded once to check it.
+  for (const TeamLayer& layer : chain)
+    if (layer.doc.contains("plugin")) {
+      if (layer.preset) throw InputError(layer.label + ": a preset cannot name a plugin");
+      fs::path path{layer.doc["plugin"].get<std::string>()};
+      if (path.is_relative()) path = *layer.dir / path;
+      team.plugin = path.lexically_normal().string();
+      check_plugin(team.plugin, layer.label);
+      break;
+    }
   // The root first: each team overrides only what it names.
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
     if (it->doc.contains("parameters")) team.config.merge_json(it->doc["parameters"], it->label, "agents");
@@ -150,8 +164,10 @@ json team_agents_json(const TeamSpec& team) {
 std::string team_config_hash(const TeamSpec& team) { return config_hash_of(team_agents_json(team)); }
 
 json team_json(const TeamSpec& team) {
-  return {{"name", team.name}, {"origin", team.origin}, {"extends", team.extends},
-          {"config_hash", team_config_hash(team)}};
+  json j = {{"name", team.name}, {"origin", team.origin}, {"extends", team.extends},
+            {"config_hash", team_config_hash(team)}};
+  if (!team.plugin.empty()) j["plugin"] = team.plugin;
+  return j;
 }
 
 json teams_json(const TeamSpec& home, const TeamSpec& away) {

@@ -9,6 +9,7 @@
 #include "matches/corners/corner_results.h"
 #include "matches/corners/corner_situation.h"
 #include "matches/config/team_file.h"
+#include "matches/own_code_error.h"
 #include "matches/version.h"
 
 namespace mslsim {
@@ -46,6 +47,8 @@ json CornerBatch::play(std::int64_t piece) const {
   CornerEpisode r;
   try {
     r = play_corner_episode(req_, teams_, k, s);
+  } catch (const OwnCodeError&) {
+    throw;  // the user's code failed: the batch ends with it
   } catch (const std::exception& e) {
     r = CornerEpisode{};
     r.episode = k;

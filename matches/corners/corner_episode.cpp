@@ -6,6 +6,7 @@
 #include "messages/seed_mix.h"
 #include "matches/corners/corner_fast_positioning.h"
 #include "matches/corners/corner_logs.h"
+#include "matches/corners/corner_results.h"
 #include "matches/corners/corner_setup.h"
 #include "matches/corners/corner_situation.h"
 #include "matches/config/team_file.h"
@@ -79,6 +80,17 @@ CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& t
   }
   loop.set_tick_observer(observer);
   set_up_corner(loop, sit, strategy, req.config.integer("corner.defenders"));
+  if (strategy == CornerStrategy::Auto && req.selector) {
+    const std::uint64_t episode_seed = noise_seed(req);
+    loop.team(Team::Home).set_corner_chooser([&req, episode, episode_seed](const agents::CornerDecisionRecord& d) {
+      nlohmann::json decision = corner_decision_json(d);
+      decision.erase("chosen");
+      decision["episode"] = episode;
+      decision["seed"] = req.seed;
+      decision["noise_seed"] = episode_seed;
+      return req.selector(decision);
+    });
+  }
   const double duration = req.config.number("corner.duration");
   CornerJudge judge(loop.referee().params().goalkeeper_id, duration);
   if (req.config.flag("corner.fast_positioning")) fast_position(loop, fast_positioning(req.config), judge);

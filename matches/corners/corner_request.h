@@ -4,9 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "agents/params.h"
 #include "matches/config/config.h"
@@ -31,6 +34,13 @@ struct CornerLogFilter {
   std::vector<std::string> chosen;
 };
 
+// Auto's corner play chosen by code of one's own (docs/design.md §5d, the Python module's
+// `selector`): given the decision (corner_decision_json without "chosen", plus "episode", "seed"
+// the batch's and "noise_seed" the episode's noise streams'), push or pass. Called once per auto
+// episode from the batch's threads at once; forced strategies never call it. What it throws ends
+// the batch: throw OwnCodeError (matches/own_code_error.h) to have the cause rethrown as it was.
+using CornerSelector = std::function<agents::Skill(const nlohmann::json& decision)>;
+
 struct CornerRequest {
   Config config;
   std::uint64_t seed = 1;
@@ -45,6 +55,7 @@ struct CornerRequest {
   CornerLogFilter log_only;    // --log-only
   bool progress = false;  // a progress line on stderr
   bool trace = false;     // each episode record carries its trace (matches/corners/corner_trace.h)
+  CornerSelector selector;  // auto's corner play of one's own (empty: the skill selector's)
 };
 
 }  // namespace mslsim

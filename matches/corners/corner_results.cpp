@@ -13,27 +13,29 @@ namespace mslsim {
 
 using nlohmann::json;
 
+json corner_decision_json(const agents::CornerDecisionRecord& d) {
+  json j = {{"t", d.t},
+            {"at", d.at_setup ? "setup" : "taker"},
+            {"chosen", std::string(agents::to_string(d.chosen))},
+            {"free_choice", std::string(agents::to_string(d.free_choice))},
+            {"push_rank", d.push_rank},
+            {"pass_rank", d.pass_rank},
+            {"push_soft", d.push_soft},
+            {"pass_soft", d.pass_soft},
+            {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))}};
+  if (d.at_setup) {
+    j["spot_push"] = {d.spot_push.x, d.spot_push.y};
+    j["spot_pass"] = {d.spot_pass.x, d.spot_pass.y};
+  }
+  return j;
+}
+
 json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
   json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
             {"outcome", std::string(to_string(r.outcome))},
             {"time_to_goal_s", r.outcome == CornerOutcome::Goal ? json(r.time_to_goal) : json(nullptr)},
             {"chosen", r.chosen}, {"situation", r.situation}, {"simulated_s", r.simulated_s}};
-  if (r.decision) {
-    const agents::CornerDecisionRecord& d = *r.decision;
-    e["decision"] = {{"t", d.t},
-                     {"at", d.at_setup ? "setup" : "taker"},
-                     {"chosen", std::string(agents::to_string(d.chosen))},
-                     {"free_choice", std::string(agents::to_string(d.free_choice))},
-                     {"push_rank", d.push_rank},
-                     {"pass_rank", d.pass_rank},
-                     {"push_soft", d.push_soft},
-                     {"pass_soft", d.pass_soft},
-                     {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))}};
-    if (d.at_setup) {
-      e["decision"]["spot_push"] = {d.spot_push.x, d.spot_push.y};
-      e["decision"]["spot_pass"] = {d.spot_pass.x, d.spot_pass.y};
-    }
-  }
+  if (r.decision) e["decision"] = corner_decision_json(*r.decision);
   if (r.trace) e["trace"] = trace_json(*r.trace);
   if (r.outcome == CornerOutcome::Failed) {
     e["failure"] = r.failure;

@@ -19,6 +19,8 @@ namespace mslsim {
 // setup spot_push, spot_pass}), with --trace its "trace", and for a failed episode its "failure"
 // and the seed.
 nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
+// The "decision" block of a record: what a chooser of one's own is given (CornerRequest::selector).
+nlohmann::json corner_decision_json(const agents::CornerDecisionRecord& decision);
 
 // Statistics of a list of episode records (the "strategies", "paired" and "selection" blocks):
 // Wilson intervals of the success rates, exact McNemar tests of each pair of strategies, the

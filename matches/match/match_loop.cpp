@@ -6,6 +6,7 @@
 #include "matches/config/agent_params.h"
 #include "matches/config/engine_params.h"
 #include "matches/config/referee_params.h"
+#include "matches/plugin/plugin_team.h"
 
 namespace mslsim {
 
@@ -39,7 +40,7 @@ std::string_view to_string(TickPhase phase) {
 
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away) {
   return {engine_params(config), referee_params(config), agent_params(home.config), agent_params(away.config),
-          config.number("log.rate_hz")};
+          config.number("log.rate_hz"), home.plugin, away.plugin};
 }
 
 struct MatchLoop::Impl {
@@ -50,7 +51,24 @@ struct MatchLoop::Impl {
         referee(r.referee, physics),
         home(Team::Home, r.home, physics.field, mix(seed, episode, kHomeAgentStream)),
         away(Team::Away, r.away, physics.field, mix(seed, episode, kAwayAgentStream)),
-        log_period(1.0 / r.log_rate_hz) {}
+        log_period(1.0 / r.log_rate_hz) {
+    attach_plugin(Team::Home, r.home_plugin, r.home, seed, episode);
+    attach_plugin(Team::Away, r.away_plugin, r.away, seed, episode);
+  }
+
+  // A plugin team (docs/plugins.md) drives its team or chooses its corner plays, as it says.
+  void attach_plugin(Team t, const std::string& path, const agents::AgentParams& params, std::uint64_t seed,
+                     std::uint64_t episode) {
+    if (path.empty()) return;
+    auto plugin = std::make_shared<PluginTeam>(open_plugin(path, std::string(to_string(t)) + " team"),
+                                               PluginTeamSetup{t, seed, episode, physics.field, physics.robot,
+                                                               params.rates.strategy_hz});
+    if (plugin->chooses_corner())
+      team(t).set_corner_chooser([p = plugin.get()](const agents::CornerDecisionRecord& d) { return p->choose_corner(d); });
+    if (plugin->drives()) team(t).set_controller(plugin);
+    plugins[static_cast<std::size_t>(t)] = std::move(plugin);
+  }
+  std::array<std::shared_ptr<PluginTeam>, 2> plugins;  // home, away
 
   agents::TeamAgent& team(Team t) { return t == Team::Home ? home : away; }
 
@@ -89,6 +107,10 @@ struct MatchLoop::Impl {
   void log_events(std::span<const agents::DecisionEvent> home_decisions,
                   std::span<const agents::DecisionEvent> away_decisions,
                   std::span<const agents::PushPlanEvent> home_plans, std::span<const agents::PushPlanEvent> away_plans) {
+    for (const Team t : {Team::Home, Team::Away})
+      if (const auto& plugin = plugins[static_cast<std::size_t>(t)])
+        for (const PluginClamp& c : plugin->take_clamps())
+          if (log) log->event(plugin_clamp_event_json(t, c));
     if (!log) return;
     for (const auto& d : home_decisions) log->event(decision_event_json(Team::Home, d));
     for (const auto& d : away_decisions) log->event(decision_event_json(Team::Away, d));

@@ -34,6 +34,7 @@ struct TeamSpec {
   Config config;
   std::string origin;                // the preset's name or the team file's path
   std::vector<std::string> extends;  // the presets and files it extends, nearest first
+  std::string plugin;                // a plugin team's shared library (docs/plugins.md), checked; "" none
 };
 
 struct MatchSpec {
@@ -52,6 +53,7 @@ struct ResolvedMatch {
   agents::AgentParams home;
   agents::AgentParams away;
   double log_rate_hz = 0.0;
+  std::string home_plugin, away_plugin;  // TeamSpec::plugin of each side
 };
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 

@@ -47,6 +47,39 @@ TEST(CornerDecision, ForcedStrategiesPinThePlayAndAutoPlaysTheFreeChoice) {
   }
 }
 
+// A chooser of one's own (CornerHook) replaces auto's choice and nothing else: over random
+// rankings a hook answering the opposite of the free choice is played under auto, never asked
+// under push or handle (they stay pinned), and the free choice stays the selector's.
+TEST(CornerDecision, AHookOfOnesOwnChoosesAutosPlayAndForcedStrategiesStayPinned) {
+  SkillSelectorParams equal;
+  equal.weights.fill(1.0);
+  const SkillSelector sel{equal};
+  test::Noise n(23);
+  int calls = 0;
+  const CornerHook opposite = [&calls](const CornerDecision& d) {
+    ++calls;
+    return d.free_choice == Skill::Push ? Skill::Pass : Skill::Push;
+  };
+  for (int k = 0; k < 300; ++k) {
+    const RestartRanks r = ranks(n.uniform(0, 1), n.uniform(0, 1));
+    const Skill better = r.push > r.pass ? Skill::Push : Skill::Pass;
+    const Skill other = better == Skill::Push ? Skill::Pass : Skill::Push;
+    calls = 0;
+    const CornerDecision push = decide_corner_play(1.0, false, r, CornerStrategy::Push, sel, SetPlayParams{}, &opposite);
+    const CornerDecision handle = decide_corner_play(1.0, false, r, CornerStrategy::Handle, sel, SetPlayParams{}, &opposite);
+    EXPECT_EQ(calls, 0);
+    const CornerDecision automatic = decide_corner_play(1.0, false, r, CornerStrategy::Auto, sel, SetPlayParams{}, &opposite);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(push.chosen, Skill::Push);
+    EXPECT_EQ(handle.chosen, Skill::Pass);
+    EXPECT_EQ(automatic.chosen, other);
+    EXPECT_EQ(automatic.free_choice, better);
+  }
+  const CornerHook empty;
+  EXPECT_EQ(decide_corner_play(1.0, false, ranks(0.9, 0.1), CornerStrategy::Auto, sel, SetPlayParams{}, &empty).chosen,
+            Skill::Push);
+}
+
 // The push weight steers auto (thesis §2.2.2.1: rankings x weights): 0.5 x 0.8 < 1 x 0.5.
 TEST(CornerDecision, TheWeightsSteerTheFreeChoice) {
   SkillSelectorParams half;

@@ -1,6 +1,6 @@
 mslsim_add_test_suite(NAME config_tests
   SOURCES test_config.cpp test_config_hash.cpp test_team_scope.cpp test_team_precedence.cpp test_team_extends.cpp
-          test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_statistics.cpp test_agent_params.cpp
+          test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_log_tables.cpp test_statistics.cpp test_agent_params.cpp
           test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp
   LIBS matches)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -68,3 +68,17 @@ mslsim_add_test_suite(NAME tournament_tests
   SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp
   LIBS matches cli_options SQLite::SQLite3)
 target_compile_definitions(tournament_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Plugin teams (docs/plugins.md): loading and refusing them, clamping their commands, with two
+# test plugins built here and the examples' libraries.
+foreach(plugin wrong_abi wild_commands)
+  add_library(test_plugin_${plugin} MODULE plugins/${plugin}.c)
+  target_include_directories(test_plugin_${plugin} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_plugin_${plugin} PRIVATE m)
+  set_target_properties(test_plugin_${plugin} PROPERTIES C_VISIBILITY_PRESET hidden)
+endforeach()
+mslsim_add_test_suite(NAME plugin_tests SOURCES test_plugin_team.cpp LIBS matches)
+add_dependencies(plugin_tests test_plugin_wrong_abi test_plugin_wild_commands striker_team corner_selector)
+target_compile_definitions(plugin_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+  WRONG_ABI_PLUGIN="$<TARGET_FILE:test_plugin_wrong_abi>" WILD_PLUGIN="$<TARGET_FILE:test_plugin_wild_commands>"
+  EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples")
