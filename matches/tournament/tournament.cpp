@@ -163,8 +163,13 @@ std::pair<int, int> TournamentBatch::teams_of(std::int64_t piece) const {
 
 ResolvedMatch TournamentBatch::match_params(std::int64_t piece) const {
   const Game g = game_of(piece);
-  return {physics_, referee_, agents_[static_cast<std::size_t>(g.home)], agents_[static_cast<std::size_t>(g.away)],
-          req_.config.number("log.rate_hz")};
+  return {physics_,
+          referee_,
+          agents_[static_cast<std::size_t>(g.home)],
+          agents_[static_cast<std::size_t>(g.away)],
+          req_.config.number("log.rate_hz"),
+          entrants_[static_cast<std::size_t>(g.home)].team.plugin,
+          entrants_[static_cast<std::size_t>(g.away)].team.plugin};
 }
 
 json TournamentBatch::play(std::int64_t piece) const {

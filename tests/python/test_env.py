@@ -37,6 +37,7 @@ def test_corner_decision_env_random_and_scripted_policies():
 def test_robot_motion_env_a_scripted_controller_reaches_the_target_and_random_moves_do_not():
     env = mslsim.RobotMotionEnv(max_steps=150)
     obs, info = env.reset(seed=5)
+    first_obs = obs
     assert env.observation_space.contains(obs)
     assert env.action_space.shape == (3,)
     # Scripted: a proportional controller in the robot frame, clipped by the action space.
@@ -49,9 +50,11 @@ def test_robot_motion_env_a_scripted_controller_reaches_the_target_and_random_mo
         if terminated or truncated:
             break
     assert terminated, info
-    start = np.hypot(info["distance"], 0)
     assert info["distance"] <= env.reach
-    assert total > 0.5  # at least the minimum distance was gained, minus the last reach
+    # The rewards add up to the distance and heading error gained from the start to the end.
+    d0, h0 = np.hypot(first_obs[0], first_obs[1]), abs(first_obs[2])
+    expected = (d0 - info["distance"]) + env.heading_weight * (h0 - info["heading_error"])
+    assert abs(total - expected) < 1e-9
     # Random actions from the same start: reaching the target within as many steps is not expected.
     env.action_space.seed(3)
     obs, _ = env.reset(seed=5)
@@ -62,7 +65,6 @@ def test_robot_motion_env_a_scripted_controller_reaches_the_target_and_random_mo
             break
     assert not terminated
     assert info["distance"] > env.reach and first >= env.min_distance
-    assert start >= 0
     # The same seed, the same episode.
     a, _ = env.reset(seed=9)
     b, _ = env.reset(seed=9)
