@@ -20,10 +20,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(SQLite3 3.31 REQUIRED)  # the batch ledger (DESIGN §5b)
+find_package(SQLite3 3.31 REQUIRED)  # the batch ledger (docs/design.md §5b)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
-# OpenMPI is optional (DESIGN §5c): with it the same binary shares corners, sweeps and tournaments
+# OpenMPI is optional (docs/design.md §5c): with it the same binary shares corners, sweeps and tournaments
 # among the ranks mpirun starts; without it everything else is the same.
 option(MSLSIM_MPI "Share batches among MPI ranks when MPI is found" ON)
 if(MSLSIM_MPI)
@@ -96,7 +96,7 @@ else()
 endif()
 
 # Flags every target of ours gets. Portable code generation and no fused multiply-add,
-# so that logs and hashes are identical across machines (DESIGN §6). -fno-math-errno: nothing
+# so that logs and hashes are identical across machines (docs/design.md §6). -fno-math-errno: nothing
 # reads errno, and without it every sqrt is a call; the results are the same IEEE values.
 add_library(mslsim_flags INTERFACE)
 target_compile_options(mslsim_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -113,7 +113,7 @@ if(MSLSIM_SANITIZE)
   target_compile_options(mslsim_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 
-# Dependency rules (DESIGN §1), held by these target links:
+# Dependency rules (docs/design.md §1), held by these target links:
 #   messages  <- header-only plain structs shared by engine, referee, agents
 #   strategy  <- Eigen only
 #   engine    <- messages, Box2D

@@ -1,4 +1,4 @@
-# agents: the robot brains (DESIGN §1). Links strategy and messages only, never engine/referee.
+# agents: the robot brains (docs/design.md §1). Links strategy and messages only, never engine/referee.
 add_library(agents STATIC
   ball_filter.cpp
   bdf_estimator.cpp

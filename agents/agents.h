@@ -1,4 +1,4 @@
-// The agents' public surface (DESIGN §1): one TeamAgent runs the five robots of a team, each
+// The agents' public surface (docs/design.md §1): one TeamAgent runs the five robots of a team, each
 // with the thesis' stack (§2.2.2): Observation -> WorldModel -> RoleAssignment -> role
 // behaviour / SkillSelector -> Action -> motion -> DriveCommand (robot frame). It sees the
 // world only through observations and referee commands, and acts only through drive commands.
@@ -17,7 +17,7 @@
 
 namespace mslsim::agents {
 
-// What a robot is doing (DESIGN §5: snake_case names containing the skill they serve).
+// What a robot is doing (docs/design.md §5: snake_case names containing the skill they serve).
 enum class ActionKind : std::uint8_t {
   Idle,             // "idle": no role (out of play) or the game is stopped
   Stop,             // "stop": standing still at STOP, half time, end
@@ -52,7 +52,7 @@ struct RobotStatus {
 };
 std::string_view role_name(const RobotStatus& s);  // "" when no role
 
-// A role or action change, with the rankings that decided (DESIGN §5 `role` / `action` events).
+// A role or action change, with the rankings that decided (docs/design.md §5 `role` / `action` events).
 struct DecisionEvent {
   enum class Kind : std::uint8_t { Role, Action } kind = Kind::Action;
   double t = 0.0;
@@ -64,7 +64,7 @@ struct DecisionEvent {
   SkillValues weighted{};     // x agents.skill_selector.weights
 };
 
-// How the last own corner's play was decided (issue 19): when, on which rankings, what the skill
+// How the last own corner's play was decided: when, on which rankings, what the skill
 // selector chose freely and the play taken (the forced strategy's or the free choice).
 struct CornerDecisionRecord {
   double t = 0.0;         // s
@@ -78,10 +78,10 @@ struct CornerDecisionRecord {
 };
 
 // True for the push action (push_static, push_dynamic): the log's `touch` says "push" only for
-// a robot doing it (DESIGN §5c).
+// a robot doing it (docs/design.md §5c).
 constexpr bool is_push_action(ActionKind a) { return a == ActionKind::PushStatic || a == ActionKind::PushDynamic; }
 
-// A push as its robot planned it when the push started (DESIGN §5c `push_plan`), global frame:
+// A push as its robot planned it when the push started (docs/design.md §5c `push_plan`), global frame:
 // the POI (the ball's centre at impact), the push-surface rotation phi_s of (3.7)-(3.12) in
 // [0, 2 pi), the target, the ball's velocity predicted at the POI, the robot's planned velocity
 // at impact (zero for a static push) and the outgoing velocity of the agent's impact model.

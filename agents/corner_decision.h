@@ -1,4 +1,4 @@
-// The corner play's one decision (issue 19; thesis §3.3.1: the ball holder's skill selector
+// The corner play's one decision (thesis §3.3.1: the ball holder's skill selector
 // chooses between the push and ball handling). It is made once per own corner: at the taker's
 // first ranking after START (agents.set_play.corner_decide taker), or before START
 // (setup) from the rankings the two plays would have from their own spots. The corner

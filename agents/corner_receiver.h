@@ -64,8 +64,8 @@ struct CornerSpotInputs {
 // reacts to every move); its lanes are judged only on the ticks its spot is (a lane margin is
 // costly). While a setup decision is pending it stands at its nominal spot. A positioning shared
 // by both plays (with agents.set_play.corner_push_forecast) stands at the push's spot if the push
-// would rank there, else at the pass's (the push's spot is a poor receiver's spot: in 1000
-// paired corners, seed 1, the receptions from it scored 51 where the pass's spot scored 74).
+// would rank there, else at the pass's (the push's spot is a poor receiver's spot,
+// docs/defaults.md).
 // Otherwise only a pass play needs the free lane enough to drift far for it.
 CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpotInputs& in);
 

@@ -1,4 +1,4 @@
-// The game phase as the team sees it (DESIGN §3b): what the RefBox commands do to it, and when a
+// The game phase as the team sees it (docs/design.md §3b): what the RefBox commands do to it, and when a
 // restart's ball is in play. STOP, GOAL and the halves' start stop the robots; a set-piece
 // command starts the positioning; START begins the restart (a dropped ball is in play at once)
 // or resumes play; the ball is in play once it moved the rule's distance from its spot, or,
@@ -49,7 +49,7 @@ struct PhaseStep {
 };
 PhaseStep apply_refbox(const GamePhase& now, const RefboxCommand& c, Team team, const TeamFrame& frame);
 
-// A restart's ball in play (DESIGN §3b), judged by the team's most certain own view of the
+// A restart's ball in play (docs/design.md §3b), judged by the team's most certain own view of the
 // ball (`best`, null when none): moved agents.set_play.in_play_distance plus in_play_sigmas of
 // its noise (a far robot's estimate of a still ball wanders by more than the rule's half metre),
 // or, for the passive team, agents.set_play.kick_limit after START. The passive team keeps its distance from

@@ -186,7 +186,7 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                  ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance, motion)
                  : target;
     if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius, motion);
-    // A way round an obstacle may not lead through the opponents' goal area either (DESIGN §3b).
+    // A way round an obstacle may not lead through the opponents' goal area either (docs/design.md §3b).
     if (via != target) via = outside_opponent_goal_area(field, motion.goal_area_margin, via);
     const double to_via = (via - self.pos).norm();
     // Through a sub-target the robot need not stop: brake only for the remaining path.

@@ -1,4 +1,4 @@
-// The agents' parameters (DESIGN §5): plain values, filled from the configuration in one place
+// The agents' parameters (docs/design.md §5): plain values, filled from the configuration in one place
 // (matches/config/agent_params.cpp, keys agents.*). The agents never parse configuration and contain
 // no tunable literals; every number here has a schema entry in matches/config/agents.json.
 #pragma once
@@ -15,7 +15,7 @@ inline constexpr double kLongAgo = -std::numeric_limits<double>::infinity();
 
 // ---- names shared by the log, the decisions and the configuration --------------------------
 
-// The six roles of the thesis §2.2.2.1 (DESIGN §5 log names).
+// The six roles of the thesis §2.2.2.1 (docs/design.md §5 log names).
 enum class Role : std::uint8_t {
   Goalkeeper,
   AttackerMain,
@@ -54,14 +54,14 @@ constexpr std::string_view to_string(Skill s) {
 }
 using SkillValues = std::array<double, kSkillCount>;
 
-// Which impact model the agents believe in (DESIGN §4): (3.14) as printed, or rigid-body.
+// Which impact model the agents believe in (docs/design.md §4): (3.14) as printed, or rigid-body.
 enum class ImpactBelief : std::uint8_t { Thesis, Rigid };
 // How the pusher reaches the POI: velocity limiting (4.16) as the thesis did, or the §6.2
 // time-and-velocity planner.
 enum class MotionPlanner : std::uint8_t { VelocityLimiting, TimeVelocity };
 // How the corner play is chosen (the corner benchmark's strategies).
 enum class CornerStrategy : std::uint8_t { Auto, Push, Handle };
-// When an own corner's play (push or ball handling) is decided (issue 19): before START, each
+// When an own corner's play (push or ball handling) is decided: before START, each
 // play then positioning in its own way (setup), or at the taker's first ranking after START,
 // both plays having positioned alike (taker).
 enum class CornerDecide : std::uint8_t { Setup, Taker };
@@ -115,7 +115,7 @@ struct RobotBelief {
   double max_kick_speed = 10.0;     // m/s
   double height = 0.8;              // m: a lob must fly higher over a robot
   double max_lob_speed = 9.5;       // m/s
-  // The housing (DESIGN §3, the Falcons robot model): the engine's, set by the configuration
+  // The housing (docs/design.md §3, the Falcons robot model): the engine's, set by the configuration
   // layer (matches/config/agent_params.cpp), which these defaults equal.
   HousingOutline housing{{{0.258, -0.066}, {0.258, 0.066}, {0.216, 0.177}, {0.074, 0.259}, {-0.110, 0.227},
                           {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177}}};
@@ -266,7 +266,7 @@ struct KeeperParams {
 // agents.set_play.*: positioning at restarts and the rule distances the agents keep.
 struct SetPlayParams {
   double distance_margin = 0.3;  // m added to the rule distances below
-  // The rule distances and times (DESIGN §3b), by default the referee's (matches/config).
+  // The rule distances and times (docs/design.md §3b), by default the referee's (matches/config).
   double opponent_distance = 3.0;            // m from the ball at the opponents' set piece
   double teammate_distance = 2.0;            // m: the taker's team-mates
   double dropped_ball_distance = 1.0;        // m: everyone at a dropped ball

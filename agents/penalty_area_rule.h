@@ -1,4 +1,4 @@
-// The own-penalty-area rule on the agents' side (DESIGN §3b, referee FoulRule::PenaltyAreaCrowded):
+// The own-penalty-area rule on the agents' side (docs/design.md §3b, referee FoulRule::PenaltyAreaCrowded):
 // at most one robot besides the goalkeeper may stay inside its own penalty area. Given the
 // targets the behaviours chose for the team's field robots in one tick, keep at most one of
 // them inside the area grown by a margin and move the others just outside it.

@@ -19,7 +19,7 @@ namespace mslsim::agents {
 // The push as the pusher plans it on a tick (team frame): the POI, the surface rotation, the
 // target, the ball's velocity predicted at the POI (v1), the robot's velocity planned at impact
 // (vr, zero for a static push) and the outgoing velocity the agent's impact model predicts (v2).
-// The log's push_plan event is this plan when a push starts (DESIGN §5c).
+// The log's push_plan event is this plan when a push starts (docs/design.md §5c).
 struct PlannedPush {
   V2 poi = V2::Zero();
   double phi_s = 0.0;  // (3.7)-(3.12), [0, 2 pi)

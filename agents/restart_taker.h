@@ -1,4 +1,4 @@
-// The restart taker of an own set piece (DESIGN §3b): the field robot nearest the placed ball.
+// The restart taker of an own set piece (docs/design.md §3b): the field robot nearest the placed ball.
 // Before START it goes round the ball to its place behind it; after START it waits for the
 // receivers to settle (agents.set_play.taker_wait), then a penalty is shot, and any other
 // restart (indirect) is passed or push-passed to a team-mate, the corner play for an own

@@ -116,7 +116,7 @@ V2 block_spot(const Scene& s) {
   if (len <= 0.0) return goal + V2(0.0, dist);
   const V2 u = d / len;
   const V2 spot = goal + u * dist;
-  // Outside the own penalty area when the ball leaves room for it (DESIGN §3b: one field robot
+  // Outside the own penalty area when the ball leaves room for it (docs/design.md §3b: one field robot
   // in the area, better the ball chaser or a marker): further out on the same line, at the
   // area's edge, no nearer to the ball than the marking distance.
   const GuardedArea area = own_area(s);
@@ -163,7 +163,7 @@ V2 mark_spot(const Scene& s, int k) {
   const V2 d = goal - opp;
   const double len = d.norm();
   const V2 spot = len > 0.0 ? V2(opp + d / len * s.params->defence.mark_dist) : opp;
-  // One field robot may be in the own penalty area (DESIGN §3b): the marker of the most
+  // One field robot may be in the own penalty area (docs/design.md §3b): the marker of the most
   // dangerous opponent follows it in; the second marker waits at the area's edge.
   return k == 0 ? spot : nearest_outside(own_area(s), spot);
 }

@@ -16,8 +16,8 @@ struct BehaviourStep {
   MotionGoal goal;
 };
 
-// The goalkeeper in play: a held ball is cleared (holding it still is a foul after 1 s, DESIGN
-// §3b): a flat pass to the best-placed field player or, with nobody free, a clearance at the
+// The goalkeeper in play: a held ball is cleared (holding it still is a foul after 1 s,
+// docs/design.md §3b): a flat pass to the best-placed field player or, with nobody free, a clearance at the
 // opponents' goal; a slow ball in the own penalty area that it is nearest to of all robots is
 // its to take (the field robots may not crowd the area); else it covers and saves. The shot
 // test flickers at its edges: a save goes on towards where it aimed for agents.roles.action_hold
@@ -46,7 +46,7 @@ bool shot_on_own_goal(const Scene& s);
 BehaviourStep defender_block_step(const Scene& s);
 // Defender assist (k = 0) and assist 2 (k = 1): goal-side of the k-th most dangerous opponent
 // (nearest to our goal, the ball carrier excluded); only the first follows it into the own
-// penalty area, the second keeps to the area's edge (the one-robot rule, DESIGN §3b).
+// penalty area, the second keeps to the area's edge (the one-robot rule, docs/design.md §3b).
 BehaviourStep defender_mark_step(const Scene& s, int k);
 // The spot a marking defender wants (for role matching); the block spot likewise.
 V2 mark_spot(const Scene& s, int k);

@@ -8,7 +8,7 @@ namespace mslsim::agents {
 
 V2 dribble_to(const BallHandlingClock& clock, const V2& target, const V2& self_pos, const V2& opp_goal,
               const AgentParams& p) {
-  // The rule's dribble distance is the ball's from where it was caught (DESIGN §3b).
+  // The rule's dribble distance is the ball's from where it was caught (docs/design.md §3b).
   const double heading = heading_to(self_pos, opp_goal);
   const V2 to_mouth = mouth_at(p.robot, target, heading) - target;
   const V2 from_catch = target + to_mouth - clock.catch_pos;

@@ -1,4 +1,4 @@
-// The rules the team keeps by itself (DESIGN §3b), each a small function of what it reads:
+// The rules the team keeps by itself (docs/design.md §3b), each a small function of what it reads:
 // the ball-handling clocks (dribbling at most 3 m from the catch point, holding the ball still
 // at most 1 s), the taker's retouch lock (no second touch), at most one field robot in the own
 // penalty area (agents/penalty_area_rule.h), no target in the opponents' goal area

@@ -1,4 +1,4 @@
-// Set plays for every restart (DESIGN §3b), active and passive: where each role stands before
+// Set plays for every restart (docs/design.md §3b), active and passive: where each role stands before
 // START, keeping the rule distances (opponents 3 m, the taker's team-mates 2 m, everyone 1 m at
 // a dropped ball, everyone in the own half at kick-off), the taker behind the ball facing its
 // aim, the receiver or pusher of the corner play before the goal (thesis Fig. 3.1).

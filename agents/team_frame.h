@@ -1,4 +1,4 @@
-// The one place where global coordinates become team coordinates and back (DESIGN §2).
+// The one place where global coordinates become team coordinates and back (docs/design.md §2).
 // In its team frame every agent attacks +y: the home frame is the global frame, the away frame
 // is the global frame turned by pi. Positions and velocities rotate alike; headings add pi.
 // Robot-frame drive commands need no conversion (they are relative to the robot itself).

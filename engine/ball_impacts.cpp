@@ -1,4 +1,4 @@
-// Ball-housing impacts (DESIGN §3: rigid-body restitution at the contact point, the thesis'
+// Ball-housing impacts (docs/design.md §3: rigid-body restitution at the contact point, the thesis'
 // e_n [§3.3.2.3]), applied by the engine itself since the ball never meets a robot inside Box2D;
 // and the ball pushed out of a housing kept out of the nets, posts and barrier it was pushed into.
 #include <algorithm>

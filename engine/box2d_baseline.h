@@ -1,4 +1,4 @@
-// The benchmark's floor (DESIGN §6): bare Box2D stepping the same bodies as a World (field
+// The benchmark's floor (docs/design.md §6): bare Box2D stepping the same bodies as a World (field
 // barrier, four posts and the nets, ten robots, the ball) with no engine logic: each step only
 // sets the robots' velocities and steps. Box2D stays hidden behind this class.
 #pragma once

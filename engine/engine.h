@@ -1,4 +1,4 @@
-// The physics truth of mslsim (DESIGN §3): a Box2D world with the field, the ball and ten
+// The physics truth of mslsim (docs/design.md §3): a Box2D world with the field, the ball and ten
 // robots, impacts applied by the engine's own restitution law, sensors and events.
 // This is the engine's whole public surface; everything else in engine/ is internal.
 #pragma once
@@ -95,14 +95,14 @@ struct EngineParams {
 
 // The 10-sided housing outline in the robot frame (x forward to the mouth, y left), counter-
 // clockwise. Face i is the flat edge from vertex i to vertex (i + 1) % 10; face 0 is the front
-// face with the ball-handler mouth, face 5 the flat back. Falcons robot model (DESIGN §3).
+// face with the ball-handler mouth, face 5 the flat back. Falcons robot model (docs/design.md §3).
 inline constexpr int kHousingFaces = 10;
 inline constexpr int kFrontFace = 0;
 inline constexpr Vec2 kHousingOutline[kHousingFaces] = {
     {0.258, -0.066}, {0.258, 0.066},   {0.216, 0.177},   {0.074, 0.259},  {-0.110, 0.227},
     {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177},
 };
-// The back corners' y (+-0.150) are not in the Falcons outline of DESIGN §3; any value below
+// The back corners' y (+-0.150) are not in the Falcons outline of docs/design.md §3; any value below
 // 0.201 keeps the housing convex. The mouth is the centre of the front face.
 inline constexpr Vec2 kMouth = {0.258, 0.0};
 
@@ -183,7 +183,7 @@ struct Event {
 
 class World {
  public:
-  // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (DESIGN §3).
+  // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (docs/design.md §3).
   // All ten robots start active, waiting in the safety border beside their own half (x =
   // -(half_width + border / 2), 1 m apart); the ball at rest on the centre spot.
   // Throws std::invalid_argument for inconsistent params (engine_params() validates first).

@@ -1,5 +1,5 @@
 // The ball over a line (the whole ball beyond it: LineCrossed) and into a goal (between the posts,
-// under the crossbar: GoalEntered; the net then keeps it), DESIGN §3b.
+// under the crossbar: GoalEntered; the net then keeps it), docs/design.md §3b.
 #include <cmath>
 
 #include "engine/world_impl.h"

@@ -1,4 +1,4 @@
-// Seeded random streams of the engine (DESIGN §3 determinism): each stream derives from
+// Seeded random streams of the engine (docs/design.md §3 determinism): each stream derives from
 // (seed, episode, stream id) by a fixed splitmix64-style hash; the draws are our own
 // (uniform from the top 53 bits, polar-method normals), so they are the same on every libstdc++.
 #pragma once

@@ -1,4 +1,4 @@
-// Statistics of the corner benchmark (DESIGN §5, mslsim.corners/1): Wilson score intervals of
+// Statistics of the corner benchmark (docs/design.md §5, mslsim.corners/1): Wilson score intervals of
 // success rates, the exact two-sided McNemar test of paired outcomes, and Newcombe's interval
 // of a paired difference; and of the tournament's pairings (mslsim.tournament/1): Student's t
 // interval of a mean.

@@ -1,4 +1,4 @@
-// Field dimensions of the MSL rulebooks (DESIGN §3b). Part of the header-only `messages`
+// Field dimensions of the MSL rulebooks (docs/design.md §3b). Part of the header-only `messages`
 // target: agents know the field they play on without reading the engine's truth.
 // Global frame: the field's length runs along y (home goal at y = -length/2, away goal at
 // y = +length/2), its width along x.

@@ -1,6 +1,6 @@
-// The messages that cross between engine, referee and agents (DESIGN §1).
+// The messages that cross between engine, referee and agents (docs/design.md §1).
 // Plain value types, header-only target `messages`: the only thing agents share with the
-// engine and the referee. Global frame (DESIGN §2): origin at the centre spot, +y towards the
+// engine and the referee. Global frame (docs/design.md §2): origin at the centre spot, +y towards the
 // away team's goal, x across, angles counter-clockwise from +x, SI units.
 #pragma once
 
@@ -40,7 +40,7 @@ struct ObservedRobot {
 };
 
 // What one robot perceives, captured at `t_capture` and delivered `latency` later.
-// Ball spin is never observed (DESIGN §3). Self state comes from localisation + encoders.
+// Ball spin is never observed (docs/design.md §3). Self state comes from localisation + encoders.
 struct Observation {
   double t_capture = 0.0;  // simulated time the frame describes, s
   Team team = Team::Home;

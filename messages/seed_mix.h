@@ -1,6 +1,6 @@
 // The one seed mixer of mslsim (part of the header-only `messages` target, so that the agents
 // may use it): splitmix64's output function. Every random stream derives from the master seed
-// through it (DESIGN §3 determinism): the engine's streams (engine/random_stream.h), the corner
+// through it (docs/design.md §3 determinism): the engine's streams (engine/random_stream.h), the corner
 // situations (matches/corner_benchmark.cpp), the agents' seeds (matches/match/match_loop.cpp).
 #pragma once
 

@@ -1,4 +1,4 @@
-# referee: the MSL rules (DESIGN §3b). Reads the engine's truth; links engine PUBLIC.
+# referee: the MSL rules (docs/design.md §3b). Reads the engine's truth; links engine PUBLIC.
 # The rule logic (everything but referee_world.cpp) uses only the engine's header types, so
 # the rule tests link without the engine's implementation.
 add_library(referee STATIC

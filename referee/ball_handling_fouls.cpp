@@ -1,4 +1,4 @@
-// Ball handling (DESIGN §3b, MSL rules "ball handling"): the ball may enter the convex hull of
+// Ball handling (docs/design.md §3b, MSL rules "ball handling"): the ball may enter the convex hull of
 // the housing by at most 1/3 of its diameter; dribbling at most 3 m from where the ball was
 // caught, 2 m of it backwards; holding the ball at standstill at most 1 s.
 #include <algorithm>
@@ -11,7 +11,7 @@
 namespace mslsim::referee {
 
 namespace {
-// The housing's outline (engine::kHousingOutline, the Falcons robot model of DESIGN §3) is
+// The housing's outline (engine::kHousingOutline, the Falcons robot model of docs/design.md §3) is
 // convex, so it is its own convex hull: the rule's hull is measured against it directly.
 constexpr auto& kHull = engine::kHousingOutline;
 constexpr std::size_t kHullSize = std::size(engine::kHousingOutline);

@@ -1,4 +1,4 @@
-// Charging (DESIGN §3b fouls; FIFA Law 12 "charges / pushes an opponent"): two robots of
+// Charging (docs/design.md §3b fouls; FIFA Law 12 "charges / pushes an opponent"): two robots of
 // different teams collide closing faster than the threshold; the robot that drove into the
 // other (the larger approach speed just before the contact) is the offender.
 #include <cmath>

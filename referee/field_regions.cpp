@@ -1,4 +1,4 @@
-// Where a point lies on the MSL field (DESIGN §3b: lines belong to the areas they bound).
+// Where a point lies on the MSL field (docs/design.md §3b: lines belong to the areas they bound).
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// The referee's game state machine (DESIGN §3b): halves and half time; STOP, set-piece command
+// The referee's game state machine (docs/design.md §3b): halves and half time; STOP, set-piece command
 // with the placed ball, positioning, START; ball in play; goals, outs, fouls and a stuck game
 // lead back to STOP. The rule decisions themselves are the pure functions of referee/rules.h.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Goal validity (DESIGN §3b): the whole ball over the goal line between the posts and under the
+// Goal validity (docs/design.md §3b): the whole ball over the goal line between the posts and under the
 // crossbar; no restart scores directly (MSL set pieces are indirect: a second robot of the team
 // must touch, unless an opponent touched it — FIFA Law 13 "touched another player"); the
 // shooter must be in the opponent half; own goals count. A penalty (FIFA Law 14) may score

@@ -1,4 +1,4 @@
-// Out of play (DESIGN §3b): the whole ball over a line; the opponents of the last toucher
+// Out of play (docs/design.md §3b): the whole ball over a line; the opponents of the last toucher
 // restart. Touch line: throw-in where it crossed. Goal line: corner kick in the nearest corner
 // arc when a defender touched it last, goal kick from the nearest restart spot of the
 // penalty-mark line when an attacker did (FIFA Laws 15-17 with the MSL placements).
@@ -12,7 +12,7 @@ namespace mslsim::referee {
 Restart out_of_play_restart(const FieldGeometry& f, const RefereeParams& p, engine::Line line,
                             Vec2 crossing, std::optional<Team> last_touch_team) {
   if (!last_touch_team) {
-    // Nobody touched it since the restart: no team can be given the restart (DESIGN §3b:
+    // Nobody touched it since the restart: no team can be given the restart (docs/design.md §3b:
     // a dropped ball when no restart applies), inside the field where it left.
     return dropped_ball_restart(f, p, crossing);
   }

@@ -1,7 +1,7 @@
-// The referee of mslsim (DESIGN §3b): reads the engine's truth after every step and runs the
+// The referee of mslsim (docs/design.md §3b): reads the engine's truth after every step and runs the
 // game like an MSL referee with a RefBox — play modes, set pieces with their placement and
 // distances, goals, out of play and fouls. Every decision is a RefereeEvent, which the match
-// log writes as an `event` line (DESIGN §5).
+// log writes as an `event` line (docs/design.md §5).
 //
 // Use: construct with the parameters (matches/config/referee_params.h fills them from the
 // configuration) and the field; call begin_match() (or begin_set_piece() for an episode that
@@ -19,7 +19,7 @@
 //   also puts the ball in play. After that, the kicker's next touch before any other robot's
 //   is a double touch (FIFA Law 13.3).
 // - Distances are robot centre to ball centre; areas and halves use the robot centre.
-// - The teams do not change ends at half time (DESIGN §2: home always attacks +y).
+// - The teams do not change ends at half time (docs/design.md §2: home always attacks +y).
 #pragma once
 
 #include <cstdint>
@@ -145,7 +145,7 @@ struct RobotRef {
   friend bool operator==(const RobotRef&, const RobotRef&) = default;
 };
 
-// One decision of the referee; the log's `event` line (DESIGN §5). Which fields are meaningful
+// One decision of the referee; the log's `event` line (docs/design.md §5). Which fields are meaningful
 // depends on `kind`:
 //   refbox          command (kind, team, placed ball, t), places_ball, ball + robots snapshot
 //   out             line, x, y (where it crossed), robot = last touch (empty if none)

@@ -1,6 +1,6 @@
 // The referee's rule logic as small pure functions of value inputs (one file per concept), so
 // that each rule can be checked on hand-built situations. The Referee class sequences them.
-// Global frame (DESIGN §2): home defends the goal at y = -length/2 and attacks +y.
+// Global frame (docs/design.md §2): home defends the goal at y = -length/2 and attacks +y.
 #pragma once
 
 #include <optional>
@@ -18,7 +18,7 @@ int attack_sign(Team t);
 // The team whose own half holds p (y < 0: home; the centre line counts to both, home here).
 Team half_owner(Vec2 p);
 bool in_own_half(Team t, Vec2 p);  // the centre line belongs to both halves
-// Lines belong to the areas they bound (DESIGN §3b): the boundary counts as inside.
+// Lines belong to the areas they bound (docs/design.md §3b): the boundary counts as inside.
 bool in_field(const FieldGeometry& f, Vec2 p);
 bool in_penalty_area(const FieldGeometry& f, Team defending, Vec2 p);
 bool in_goal_area(const FieldGeometry& f, Team defending, Vec2 p);
@@ -74,7 +74,7 @@ GoalDecision judge_goal(const FieldGeometry& f, const RefereeParams& p, double b
 // The taker: the active robot of the taking team nearest the ball (lower id on a tie).
 std::optional<RobotRef> set_piece_taker(std::span<const engine::RobotState> robots,
                                         std::optional<Team> taking, Vec2 ball);
-// Robots that do not keep the set piece's distances (DESIGN §3b), in state order.
+// Robots that do not keep the set piece's distances (docs/design.md §3b), in state order.
 std::vector<RobotRef> too_close_robots(const FieldGeometry& f, const RefereeParams& p,
                                        RefboxCommandKind kind, std::optional<Team> taking,
                                        Vec2 ball, std::span<const engine::RobotState> robots);

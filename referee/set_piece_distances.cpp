@@ -1,4 +1,4 @@
-// Distances at a set piece (DESIGN §3b, MSL rules Law 13 adaptation): opponents at least 3 m
+// Distances at a set piece (docs/design.md §3b, MSL rules Law 13 adaptation): opponents at least 3 m
 // from the ball, one defender excepted inside its own penalty area (not at kick-off or goal
 // kick); the taker's team-mates at least 2 m; everyone 1 m at a dropped ball. Kick-off (FIFA
 // Law 8): every robot in its own half, the opponents outside the centre circle. Penalty

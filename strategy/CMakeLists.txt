@@ -1,4 +1,4 @@
-# strategy: the thesis' decision mathematics (DESIGN §1, §4). Eigen only.
+# strategy: the thesis' decision mathematics (docs/design.md §1, §4). Eigen only.
 add_library(strategy STATIC
   angles.cpp
   impact_model.cpp

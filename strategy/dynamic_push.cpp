@@ -1,4 +1,4 @@
-// Reversed impact model for the dynamic push: (3.19)-(3.25), DESIGN §4.
+// Reversed impact model for the dynamic push: (3.19)-(3.25), docs/design.md §4.
 #include <algorithm>
 #include <cmath>
 #include <numbers>

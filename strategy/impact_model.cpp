@@ -1,4 +1,4 @@
-// Forward COR impact models (§3.3.2.3, (3.7)-(3.14), DESIGN §4).
+// Forward COR impact models (§3.3.2.3, (3.7)-(3.14), docs/design.md §4).
 #include <cmath>
 
 #include "strategy/strategy.h"

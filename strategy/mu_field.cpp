@@ -1,6 +1,6 @@
 // Mu-fields (§2.2.4) and their evaluation over the field grid and point lists (§3.3.1.1).
 // Gaussian bells are separable, exp(-dx^2/2s^2) exp(-dy^2/2s^2), so a bell over the grid is one
-// rank-1 update of two short vectors (DESIGN §6: about 30 us for 12 bells on 180 x 120).
+// rank-1 update of two short vectors (docs/design.md §6; `mslsim bench --only strategy` measures it).
 #include <algorithm>
 #include <cmath>
 

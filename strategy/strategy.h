@@ -1,8 +1,8 @@
 // The strategy library: the thesis' decision mathematics as pure functions and value types
-// (DESIGN §1, §4). No state, no world, no configuration parsing: every tunable arrives in a
+// (docs/design.md §1, §4). No state, no world, no configuration parsing: every tunable arrives in a
 // plain Params struct filled by matches/<part>_params.cpp. Eigen only.
 //
-// Frames (DESIGN §2, §5): SI units; a team frame has +y towards the opponent goal. The push
+// Frames (docs/design.md §2, §5): SI units; a team frame has +y towards the opponent goal. The push
 // frame of (3.7)-(3.12) is the global frame rotated by phi_s:
 //   v_p = (cos phi_s * v.x - sin phi_s * v.y, cos phi_s * v.y + sin phi_s * v.x),
 // its +y axis is the push surface's outward normal (on the ball's side), so a ball arriving at
@@ -95,7 +95,7 @@ struct BallIntercept {
 BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
                              double horizon, double step);
 
-// Lob flight (not in the thesis; DESIGN §3's lob): a ball kicked at `angle` above the floor
+// Lob flight (not in the thesis; docs/design.md §3's lob): a ball kicked at `angle` above the floor
 // with `speed` along it flies without drag, bounces with the floor's vertical restitution and
 // keeps its horizontal speed until it rolls. z is the height of the ball's bottom.
 struct LobBelief {
@@ -120,7 +120,7 @@ std::optional<double> lob_speed_for_catch(double dist, double angle, double catc
                                           double v_max, const LobBelief& belief);
 
 // ---------------------------------------------------------------------------------------------
-// 2. Impact models (§3.3.2.3, (3.7)-(3.14), DESIGN §4)
+// 2. Impact models (§3.3.2.3, (3.7)-(3.14), docs/design.md §4)
 // ---------------------------------------------------------------------------------------------
 
 enum class ImpactModel : std::uint8_t {

@@ -1,5 +1,5 @@
 // `mslsim bench`: each part of the simulator measures itself against a baseline run in the
-// same process and reports ratios (DESIGN §5, mslsim.bench/1). Wall-clock time is used here
+// same process and reports ratios (docs/design.md §5, mslsim.bench/1). Wall-clock time is used here
 // and only here (and in results' "timing").
 #pragma once
 

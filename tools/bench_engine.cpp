@@ -1,7 +1,7 @@
 // `mslsim bench --only engine`: the step cost of the 11-body world (10 robots, the ball, the
 // field with posts) through World::step against bare Box2D stepping the same bodies with no
 // engine logic, in one run; both with the engine's b2Timer override (the default) and with the
-// packaged timer's wall-clock reads switched back on (DESIGN §6).
+// packaged timer's wall-clock reads switched back on (docs/design.md §6).
 #include <chrono>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// The ledger's cost in `mslsim bench --only matches` (DESIGN §5b: under 2% of a corner batch):
+// The ledger's cost in `mslsim bench --only matches` (docs/design.md §5b: under 2% of a corner batch):
 // real corner records written into a temporary ledger with its episodes table and its commit
 // batching, per piece, against the CPU time a corner piece takes on one thread.
 #include <unistd.h>

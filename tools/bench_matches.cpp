@@ -1,7 +1,7 @@
 // `mslsim bench --only matches`: the full stack (engine, referee, ten agents, the match loop)
 // on paired corner episodes and on normal play from a match, against bare Box2D stepping the
-// same bodies at the same step, side by side in one run (issue 6 deliverable 7: goal 1.5x, at
-// most 3x per simulated second). Ratios come from CPU time (robust on a shared machine); the
+// same bodies at the same step, side by side in one run (the goal: the full stack at most
+// 1.5x, never more than 3x, bare Box2D's time per simulated second). Ratios come from CPU time (robust on a shared machine); the
 // wall-clock figures are reported beside them.
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// `mslsim bench --only strategy` (DESIGN §5, mslsim.bench/1): the mu-field over the field and
+// `mslsim bench --only strategy` (docs/design.md §5, mslsim.bench/1): the mu-field over the field and
 // on a line, the push solvers and the planners, each against a baseline measured here (the
 // naive mu-field loop, Algorithm 3.1). Wall-clock time is used here and only here.
 #include <algorithm>
@@ -36,7 +36,7 @@ double mean_seconds(double min_time_s, F&& body) {
 
 volatile double g_sink = 0.0;
 
-// The naive evaluation: every bell at every cell (DESIGN §6's 1.8 ms baseline).
+// The naive evaluation: every bell at every cell (docs/design.md §6's naive baseline).
 Eigen::ArrayXXd naive_grid(const st::MuField& field, const st::FieldGrid& grid) {
   Eigen::ArrayXXd v = Eigen::ArrayXXd::Zero(grid.nx, grid.ny);
   for (int j = 0; j < grid.ny; ++j)

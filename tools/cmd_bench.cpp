@@ -29,7 +29,7 @@ void add_bench_command(CLI::App& app) {
       else if (part == "strategy") r = bench_strategy(bench);
       else if (part == "agents") r = bench_agents(bench);
       else r = bench_matches(bench);
-      std::ostringstream line;  // each part's figures as it finishes; the JSON only with --json (DESIGN §5)
+      std::ostringstream line;  // each part's figures as it finishes; the JSON only with --json (docs/design.md §5)
       line << part << ":";
       for (const auto& [k, v] : r.items())
         if (v.is_primitive()) line << "  " << k << "=" << v.dump();

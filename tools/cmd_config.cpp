@@ -25,7 +25,7 @@ nlohmann::json schema_json() {
   return out;
 }
 
-// The world's keys and the default team's resolved agents.* (issue 19.4: what --home plays when
+// The world's keys and the default team's resolved agents.* (what --home plays when
 // none is given); one team's own values, if any were set, under "home" and "away" as given.
 nlohmann::json world_and_default_team(const Config& config) {
   nlohmann::json out = load_team(kDefaultTeam, config).config.to_json();

@@ -67,7 +67,7 @@ void add_corners_command(CLI::App& app) {
     request.trace = *trace;
     nlohmann::json result;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
-    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);
   });

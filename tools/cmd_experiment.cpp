@@ -1,4 +1,4 @@
-// `mslsim experiment`: the thesis' experiments in simulation (DESIGN §5).
+// `mslsim experiment`: the thesis' experiments in simulation (docs/design.md §5).
 //   cor             the COR experiment [§3.3.2.3] (matches/experiments/experiment_cor.h)
 //   push-accuracy   the push accuracy experiment [§5.1] (matches/experiments/experiment_push_accuracy.h)
 #include <iostream>
@@ -79,7 +79,7 @@ void add_push_accuracy(CLI::App& experiment) {
     req.team = *team;
     req.threads = thread_count(*common);
     const nlohmann::json result = run_push_accuracy(req);
-    // The human summary, as every command prints it; the JSON only with --json (DESIGN §5).
+    // The human summary, as every command prints it; the JSON only with --json (docs/design.md §5).
     std::ostringstream summary;
     summary << "experiment push-accuracy: D_s " << req.shot_distance << " m, " << req.trials << " trials per situation\n";
     for (const auto& s : result["situations"])

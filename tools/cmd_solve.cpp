@@ -1,4 +1,4 @@
-// `mslsim solve push` and `mslsim solve trajectory` (DESIGN §5): the impact model inverted and
+// `mslsim solve push` and `mslsim solve trajectory` (docs/design.md §5): the impact model inverted and
 // the time-and-velocity planner: a table on standard output, the JSON result (schemas
 // mslsim.solve.push/1 and mslsim.solve.trajectory/1) where --json F says ('-': standard output,
 // the table then on standard error), as the other commands do.
@@ -19,7 +19,7 @@ namespace {
 
 namespace st = mslsim::strategy;
 
-// DESIGN §3 table, used only when the configuration has no such key yet.
+// docs/design.md §3 table, used only when the configuration has no such key yet.
 constexpr double kDesignRobotMaxSpeed = 5.0;  // m/s, the thesis §1.1
 constexpr double kDesignRobotMaxAccel = 2.5;  // m/s^2, NuBot / Carpe Noctem / Robotsports
 constexpr double kDesignEn = 0.71;            // the thesis §3.3.2.3

@@ -48,7 +48,7 @@ void add_sweep_command(CLI::App& app) {
     for (const auto& p : *params) grid.push_back(parse_grid_param(p, "--param"));
     nlohmann::json result;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_sweep(request, grid, ledger_options); });
-    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!*quiet) print_summary(*options, sweep_table(result));
     write_json_result(*options, result);
   });

@@ -54,7 +54,7 @@ void add_tournament_command(CLI::App& app) {
     const std::string so_far = "the standings so far: " + shell_command({process_arguments().front(), "standings", ledger->path});
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_tournament(request, ledger_options); },
                     so_far);
-    if (!is_root()) return;  // rank 0 writes the result and the tables (DESIGN §5c)
+    if (!is_root()) return;  // rank 0 writes the result and the tables (docs/design.md §5c)
     if (!*quiet) print_summary(*options, standings_table(result));
     write_json_result(*options, result);
   });

@@ -110,7 +110,7 @@ void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   const std::filesystem::path target(o.json_out);
   std::filesystem::path tmp = target;
   tmp += ".tmp";
-  try {  // gzip when the name ends in .gz, as logs (DESIGN §5c)
+  try {  // gzip when the name ends in .gz, as logs (docs/design.md §5c)
     LogLineWriter out(tmp.string(), is_gzip_path(o.json_out));
     out.write_line(result.dump(2));
     out.close();

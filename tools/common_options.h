@@ -1,4 +1,4 @@
-// Options every running command takes (DESIGN §5): --config F, repeated --set key=value,
+// Options every running command takes (docs/design.md §5): --config F, repeated --set key=value,
 // --seed S, --threads T, --json F ('-' = standard output).
 #pragma once
 

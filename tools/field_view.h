@@ -1,9 +1,9 @@
 // The one picture of the world that `render` (SVG) and `replay` (the HTML page) share: how the
 // world maps to the screen, the field's drawing and the robot housing, all in world metres.
 //
-// The field lies with its length across the screen: global +y (the home team's attack, DESIGN
-// §2) points right and global +x points down. On a screen whose v axis points down that is the
-// world turned by -90 degrees, a rotation and no mirror (DESIGN §5c): a counter-clockwise turn
+// The field lies with its length across the screen: global +y (the home team's attack,
+// docs/design.md §2) points right and global +x points down. On a screen whose v axis points down that is the
+// world turned by -90 degrees, a rotation and no mirror (docs/design.md §5c): a counter-clockwise turn
 // in the world, from +x towards +y, is a counter-clockwise turn on the screen, from down towards
 // right. The replay page takes these axes from to_json() and never restates them.
 #pragma once
@@ -28,7 +28,7 @@ inline constexpr WorldPoint kAxisV = {1.0, 0.0};  // v = 1 x + 0 y
 inline constexpr double kViewMargin = 0.3;
 
 // The ball's radius in a log header's resolved configuration (ball.radius); a FIFA size 5 ball
-// (0.11 m, DESIGN §3) for a log that has none.
+// (0.11 m, docs/design.md §3) for a log that has none.
 double logged_ball_radius(const nlohmann::json& header);
 
 // Team colours of every picture (and the legend's).
@@ -40,7 +40,7 @@ struct ScreenPoint {
   double v = 0.0;  // pixels down from its top edge
 };
 
-// The field block of a log header (DESIGN §5): every key present is read; a missing one takes
+// The field block of a log header (docs/design.md §5): every key present is read; a missing one takes
 // the msl2024 preset's value, so that a log of another tool still draws. InputError naming the
 // key when one is not a positive number.
 FieldGeometry field_from_json(const nlohmann::json& field);
@@ -63,7 +63,7 @@ class FieldView {
   double u_min_, u_max_, v_min_, v_max_;
 };
 
-// A robot's housing (DESIGN §3, engine::kHousingOutline) placed at (x, y) with heading theta.
+// A robot's housing (docs/design.md §3, engine::kHousingOutline) placed at (x, y) with heading theta.
 std::vector<WorldPoint> housing_in_world(double x, double y, double theta);
 // The housing outline in the robot frame (x forward to the mouth), for the page.
 nlohmann::json housing_to_json();

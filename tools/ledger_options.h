@@ -1,4 +1,4 @@
-// --ledger F and --resume of the batch commands (corners, sweep, tournament; DESIGN §5b,
+// --ledger F and --resume of the batch commands (corners, sweep, tournament; docs/design.md §5b,
 // docs/ledger.md) and their clean stop: with a ledger, SIGINT or SIGTERM stops handing out
 // pieces, the running ones finish and are recorded, the ledger is flushed, the exact command to
 // resume is printed on stderr and the command exits with 128 + the signal (130 for SIGINT, 143

@@ -1,4 +1,4 @@
-// mslsim: the command line (DESIGN §5). Exit 0 on success, 2 on bad usage, configuration or
+// mslsim: the command line (docs/design.md §5). Exit 0 on success, 2 on bad usage, configuration or
 // input (the message names the flag, key, file or line), 1 on an internal failure.
 #include <cstdio>
 #include <exception>
@@ -15,7 +15,7 @@
 
 namespace {
 
-// The commands whose work is shared among MPI ranks (DESIGN §5c); any other would run once per rank.
+// The commands whose work is shared among MPI ranks (docs/design.md §5c); any other would run once per rank.
 bool shares_among_ranks(const std::string& command) {
   return command == "corners" || command == "sweep" || command == "tournament";
 }

@@ -1,4 +1,4 @@
-// Google Benchmark micro-benchmarks of the strategy library (issue 3): the mu-field grid and
+// Google Benchmark micro-benchmarks of the strategy library: the mu-field grid and
 // line, the push solvers (Algorithm 3.1 against the exact search), the reversed models and the
 // planners. Same scenes as `mslsim bench --only strategy` (strategy/bench_scenes.h).
 #include <benchmark/benchmark.h>

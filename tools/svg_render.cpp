@@ -96,7 +96,7 @@ void draw_field(std::ostream& o, const FieldView& view, const FieldGeometry& fie
   }
 }
 
-// Which way each team plays (DESIGN §2: home attacks +y all match), in the border at -x.
+// Which way each team plays (docs/design.md §2: home attacks +y all match), in the border at -x.
 void draw_directions(std::ostream& o, const FieldView& view, const FieldGeometry& field, const json& header) {
   const double x = -field.half_width() - 0.5 * field.border;
   for (const auto& [team, sign] : {std::pair<std::string, double>{"home", 1.0}, {"away", -1.0}}) {
@@ -120,7 +120,7 @@ ScreenPoint draw_robot(std::ostream& o, const FieldView& view, const json& r) {
   const auto outline = housing_in_world(x, y, theta);
   o << "<polygon points=\"" << points(view, outline) << "\" fill=\"" << (home ? kHomeColour : kAwayColour)
     << "\" stroke=\"#111\" stroke-width=\"1.5\" stroke-linejoin=\"round\"/>\n";
-  // The front face (the ball mouth, DESIGN §3) drawn thick: the heading at a glance.
+  // The front face (the ball mouth, docs/design.md §3) drawn thick: the heading at a glance.
   const ScreenPoint f0 = view.to_screen(outline[engine::kFrontFace]);
   const ScreenPoint f1 = view.to_screen(outline[(engine::kFrontFace + 1) % engine::kHousingFaces]);
   o << "<line x1=\"" << fmt(f0.u) << "\" y1=\"" << fmt(f0.v) << "\" x2=\"" << fmt(f1.u) << "\" y2=\"" << fmt(f1.v)

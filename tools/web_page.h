@@ -1,4 +1,4 @@
-// The pages of `replay` and `report`: one self-contained HTML file each (DESIGN §5c), its style,
+// The pages of `replay` and `report`: one self-contained HTML file each (docs/design.md §5c), its style,
 // markup and scripts taken from tools/web/ (embedded in the binary at build time) and its data
 // as JSON in <script id="mslsim-data" type="application/json">. Nothing comes from the network.
 #pragma once

@@ -19,8 +19,8 @@ bool box2d_overrides_built();
 // static library's object file is linked only when something refers to it).
 int box2d_overrides_linked();
 
-// Debian's libbox2d times every step with gettimeofday (b2Timer, profiling only): about 40% of
-// a step (DESIGN §6). The overridden b2Timer does nothing by default; for the benchmark only, the
+// Debian's libbox2d times every step with gettimeofday (b2Timer, profiling only), a large
+// part of a step (docs/design.md §6; the share in README.md here). The overridden b2Timer does nothing by default; for the benchmark only, the
 // packaged behaviour (reading the wall clock) can be switched back on to measure the gain. Without
 // the overrides the library's timer always reads the clock, and this switch does nothing.
 void set_box2d_wall_clock_timer(bool on);

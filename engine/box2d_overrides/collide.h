@@ -2,8 +2,8 @@
 // calls it every step for each pair of housing halves whose broad-phase boxes overlap (two
 // robots near each other), and nearly always finds them apart: it sets the manifold's point
 // count to 0 and returns as soon as one polygon's faces separate the other by more than their
-// radii (b2FindMaxSeparation over every face of A, then of B: some 2% of a corner batch's
-// instructions). The override measures that separation first along one face only, the face of
+// radii (b2FindMaxSeparation over every face of A, then of B; its share of a corner batch in
+// README.md here). The override measures that separation first along one face only, the face of
 // each polygon that looks most towards the other's centroid (surely_apart); when it already
 // exceeds the radii (and a rounding margin), the library's greatest separation does too, and the
 // override does what the library then does: point count 0, nothing else touched. Otherwise it

@@ -1,6 +1,6 @@
 // b2PolygonShape::ComputeAABB overridden (fixture_boxes.cpp), as b2Timer is (timer.cpp): Box2D
-// calls it twice per fixture of every moving body on every step (b2Fixture::Synchronize), some
-// 7% of a corner batch's instructions. The override computes the same floats, both coordinates
+// calls it twice per fixture of every moving body on every step (b2Fixture::Synchronize; its
+// share of a corner batch in README.md here). The override computes the same floats, both coordinates
 // of a vertex in one SSE register: each lane does the library's operations in its order
 // (b2Mul's products, difference and sum, then b2Min / b2Max, which are minps / maxps exactly),
 // so every bound is the library's, bit for bit.
@@ -8,7 +8,7 @@
 // b2Fixture::Synchronize is overridden there too: it computes a polygon's two boxes without the
 // virtual call, and calls the broad phase's MoveProxy only when the tree would move the proxy
 // (broad_phase_keeps is b2DynamicTree::MoveProxy's own first test, which returns false before
-// it changes anything): some 2% of a corner batch's instructions went to those calls.
+// it changes anything).
 //
 // A body may keep its polygon fixtures' last boxes in a FixtureBoxMemo (its user data points to
 // one; World's robots do): a step's start transform is the last step's end transform, bit for

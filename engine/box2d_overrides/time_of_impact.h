@@ -1,8 +1,8 @@
 // b2TimeOfImpact overridden (time_of_impact.cpp), as b2Timer is (timer.cpp): Box2D's SolveTOI calls
 // it every step for each contact of a robot with a wall, post or net (a dynamic body with a
-// static one; the ball never meets a robot inside Box2D), some 4% of a corner batch's
-// instructions, and reads only whether the answer is "touching" (then the contact's time of
-// impact) or not (alpha 1). A robot standing beside a post or net is not touching it: when the
+// static one; the ball never meets a robot inside Box2D; its share in README.md here), and
+// reads only whether the answer is "touching" (then the contact's time of impact) or not
+// (alpha 1). A robot standing beside a post or net is not touching it: when the
 // shapes surely stay farther apart over the whole sweep than the library's touching distance
 // (surely_never_touching), the override answers "separated" at once; otherwise it calls the
 // library's own function, so SolveTOI decides exactly as before.

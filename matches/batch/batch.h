@@ -1,5 +1,5 @@
 // A batch of independent pieces: the one runner behind `corners`, `sweep` and `tournament`
-// (DESIGN §5b ledger, §5c MPI). Piece i (0 <= i < pieces) is played by a deterministic function
+// (docs/design.md §5b ledger, §5c MPI). Piece i (0 <= i < pieces) is played by a deterministic function
 // of i alone into a small JSON record (an episode of one strategy, a game). The runner plays the
 // pieces not already done, on `threads` inside this process, hands each finished record to the
 // `finished` hook on one thread at a time (the ledger writes it, the progress line counts it),
@@ -40,7 +40,7 @@ struct BatchOutcome {
   bool complete = true;    // every piece has a record
   std::int64_t played = 0;  // pieces played by this call
   double wall_s = 0.0;      // wall-clock seconds of this call (timing only)
-  // MPI ranks (DESIGN §5c). `root`: this process holds the records and writes the result, the
+  // MPI ranks (docs/design.md §5c). `root`: this process holds the records and writes the result, the
   // table and the ledger (rank 0, or no MPI). On another rank `records` is empty.
   int ranks = 1;
   bool root = true;

@@ -1,4 +1,4 @@
-// A batch (matches/batch/batch.h) kept in a ledger (matches/batch/ledger.h, DESIGN §5b): the pieces the
+// A batch (matches/batch/batch.h) kept in a ledger (matches/batch/ledger.h, docs/design.md §5b): the pieces the
 // ledger holds are not played again, every finished piece is recorded as it finishes, and a stop
 // request (SIGINT, SIGTERM) ends the batch cleanly with everything that finished recorded. The
 // one path behind `corners`, `sweep` and `tournament`, with a ledger or without.

@@ -1,4 +1,4 @@
-// A batch (matches/batch/batch.h) shared among the ranks of a job (DESIGN §5c), over a RankLink.
+// A batch (matches/batch/batch.h) shared among the ranks of a job (docs/design.md §5c), over a RankLink.
 //
 // Rank 0 holds the dispenser of every piece not done. It plays pieces on its own lanes like a
 // single process, and one service thread answers the other ranks: each worker rank reports its

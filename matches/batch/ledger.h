@@ -1,4 +1,4 @@
-// A crash-safe ledger of a batch (DESIGN §5b, docs/ledger.md): one SQLite file in WAL mode that
+// A crash-safe ledger of a batch (docs/design.md §5b, docs/ledger.md): one SQLite file in WAL mode that
 // holds the run's identity, every finished piece's record and, once the batch is done, its
 // result. A batch killed at any moment (SIGKILL included) and resumed from its ledger plays only
 // the pieces not recorded, so its result is that of an uninterrupted run: nothing is lost (a piece

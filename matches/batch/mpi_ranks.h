@@ -1,4 +1,4 @@
-// This process's place in an MPI job (DESIGN §5c). The same `mslsim` binary runs alone or as
+// This process's place in an MPI job (docs/design.md §5c). The same `mslsim` binary runs alone or as
 // one of the ranks that `mpirun -np N` (or Slurm's `srun`) starts: MPI is initialised only when
 // the environment shows such a launcher, so a process started without one runs exactly as it
 // would without MPI, with no MPI call, message or cost. The build works without OpenMPI

@@ -1,4 +1,4 @@
-// Messages between the ranks of one job (DESIGN §5c): the transport a batch shares its pieces
+// Messages between the ranks of one job (docs/design.md §5c): the transport a batch shares its pieces
 // over. MPI's is matches/batch/mpi_ranks.cpp; tests use one made of threads in one process. Every call
 // returns at once: a rank that waits sleeps between polls of its own choosing, because OpenMPI's
 // blocking calls spin a core.

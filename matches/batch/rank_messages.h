@@ -1,4 +1,4 @@
-// What the ranks of a batch say to each other (DESIGN §5c; the protocol is in matches/batch/batch_ranks.h).
+// What the ranks of a batch say to each other (docs/design.md §5c; the protocol is in matches/batch/batch_ranks.h).
 // A worker rank reports to rank 0 (its finished records, how many pieces it wants, at its start who
 // it is, at its end goodbye, or why it failed); rank 0 answers every report with pieces to play.
 // After its goodbye a worker waits for rank 0 to close the batch (keeping it told that rank 0 is

@@ -1,4 +1,4 @@
-// The only place that turns agents.* configuration keys into agents::AgentParams (DESIGN §5).
+// The only place that turns agents.* configuration keys into agents::AgentParams (docs/design.md §5).
 // The key table is matches/config/agents.json (units, ranges, sources); the binding below is the
 // only list of which key sets which field (the fields' in-class defaults are the schema's,
 // tests/agents/test_agent_params.cpp).

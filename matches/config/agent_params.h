@@ -1,4 +1,4 @@
-// The agents' parameters from the configuration (DESIGN §5): every agents.* key of
+// The agents' parameters from the configuration (docs/design.md §5): every agents.* key of
 // matches/config/agents.json, read here and nowhere else.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The configuration mechanism every part of mslsim uses (DESIGN §5): one JSON document of
+// The configuration mechanism every part of mslsim uses (docs/design.md §5): one JSON document of
 // named values with embedded defaults, each with its unit, range and source. Strict: unknown
 // keys (with a did-you-mean), wrong types, out-of-range values, NaN and infinity are errors
 // that name the file and line, or the key.
@@ -51,7 +51,7 @@ struct ConfigKey {
   std::string default_from;   // a key whose value this one follows unless set itself ("" = none)
 };
 
-// One team's side (issue 15, DESIGN §5b): "home.agents.K" and "away.agents.K" set agents.K
+// One team's side (docs/design.md §5b): "home.agents.K" and "away.agents.K" set agents.K
 // for that team only; "agents.K" sets it for both.
 enum class TeamScope : std::uint8_t { Home, Away };
 std::string_view to_string(TeamScope scope);  // "home", "away"

@@ -1,4 +1,4 @@
-// The default team (issue 19.4): what --home and --away play when none is given, and what
+// The default team: what --home and --away play when none is given, and what
 // `config dump` shows. Its preset's values are the embedded agents.* defaults.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Teams (issue 15, DESIGN §5b; the format in docs/teams.md). A team is a preset
+// Teams (docs/design.md §5b; the format in docs/teams.md). A team is a preset
 // (matches/config/teams/*.json, embedded) or a file, both
 //   {"name": "..", "description": "..", "extends": "<preset or file>", "parameters": {<agents.*>}}
 // `parameters` are agents.* keys, nested, without the "agents" prefix, and override only what

@@ -1,4 +1,4 @@
-// A corner batch (issue 6, DESIGN §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
+// A corner batch (docs/design.md §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
 // piece i is this shard's episode i / S played with strategy i % S (S strategies), its record
 // an episode record (corner_results.h). The teams are loaded and validated once.
 #pragma once

@@ -1,4 +1,4 @@
-// The corner benchmark (issue 6, DESIGN §5 mslsim.corners/1): seeded active-corner situations
+// The corner benchmark (docs/design.md §5 mslsim.corners/1): seeded active-corner situations
 // for the home team, played from the referee's CORNER to the end of the episode (a goal, the
 // ball out, lost to an opponent, or corner.duration seconds after START), for the strategies
 // push (the corner play must push), handle (receive, turn, shoot) and auto (the skill selector

@@ -1,4 +1,4 @@
-// One corner episode (issue 6): the situation of (seed, episode) set up (corner_setup.h), the
+// One corner episode: the situation of (seed, episode) set up (corner_setup.h), the
 // robots put at their set-play places (corner_fast_positioning.h), then played tick by tick until
 // the judge names its outcome (corner_outcome.h). The home team's pusher / receiver spot is the
 // situation's.

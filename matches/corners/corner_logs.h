@@ -1,4 +1,4 @@
-// The logs of a corner batch's --log-dir (DESIGN §5c, docs/logs.md): one log per episode and
+// The logs of a corner batch's --log-dir (docs/design.md §5c, docs/logs.md): one log per episode and
 // strategy, corner_K_STRATEGY.log (or .log.gz with --log-gz), whose header names the episode, the
 // strategy and the situation and whose last event is the `outcome`; `--log-only` keeps some of
 // them; and index.jsonl, one line per kept log: episode, strategy, outcome, chosen,

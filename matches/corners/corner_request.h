@@ -1,4 +1,4 @@
-// What a corner batch is asked to play (issue 6, DESIGN §5 `mslsim corners`): the configuration,
+// What a corner batch is asked to play (docs/design.md §5 `mslsim corners`): the configuration,
 // the master seed, the number of situations, the strategies each is played with, the two teams,
 // and how the work is run (threads, a shard of it, logs, progress).
 #pragma once

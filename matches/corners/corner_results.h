@@ -1,4 +1,4 @@
-// The corner benchmark's results (DESIGN §5 mslsim.corners/1): one record per played episode,
+// The corner benchmark's results (docs/design.md §5 mslsim.corners/1): one record per played episode,
 // the per-strategy statistics and the paired comparisons of a list of records, and the merge of
 // shard results into exactly the unsharded result.
 #pragma once

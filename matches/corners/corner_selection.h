@@ -1,4 +1,4 @@
-// How well the corner play's selector chose (issue 19), from a batch's episode records with all
+// How well the corner play's selector chose, from a batch's episode records with all
 // three strategies: the per-episode best of the two forced plays (the oracle: a goal when push
 // or handle scored in that episode), the selector's regret against it, auto against the better
 // forced play, and whether auto played exactly the forced play it chose (its outcome equal to
@@ -9,7 +9,7 @@
 
 namespace mslsim {
 
-// The "selection" block of a corners result (DESIGN §5 mslsim.corners/1), or null when the
+// The "selection" block of a corners result (docs/design.md §5 mslsim.corners/1), or null when the
 // records lack one of push, handle and auto. Paired over the episodes that have all three.
 //   oracle      {goals, success_rate, ci95}: Wilson
 //   regret      {goals, rate, ci95}: oracle - auto, Newcombe's paired interval

@@ -1,4 +1,4 @@
-// The start of a corner episode (issue 6): the situation's robots on the field, the defence
+// The start of a corner episode: the situation's robots on the field, the defence
 // reduced to corner.defenders field robots and its keeper (the thesis' own corner experiments,
 // §5.1, had a keeper only), the home team's corner strategy pinned, and the referee's CORNER for
 // the home team at the corner arc of the situation's side.

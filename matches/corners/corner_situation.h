@@ -1,4 +1,4 @@
-// A corner episode's situation (issue 6, DESIGN §5 "paired"): where the corner is, the home
+// A corner episode's situation (docs/design.md §5 "paired"): where the corner is, the home
 // team's pusher / receiver spot, and every robot's pose at the CORNER command. It is derived from
 // (seed, episode) and the corner.* keys only, never from the strategy, so that episode k is the
 // same situation for push, handle and auto.

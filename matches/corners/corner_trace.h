@@ -1,5 +1,5 @@
 // What happened in a corner episode after START, for the question "why did this play score or
-// fail" (issue 19): the taker's kick, whether the corner receiver / pusher reached the pass
+// fail": the taker's kick, whether the corner receiver / pusher reached the pass
 // before the defence, how the ball left its push (the pusher's action, face and speed at the
 // impact, the ball's speed out and where its straight path crosses the goal line), and who ended
 // the attack where. Built from each tick's engine events and the home team's robot statuses;

@@ -1,4 +1,4 @@
-// `mslsim sweep` (issue 6, mslsim.sweep/1): a grid over configuration keys (param_grid.h; a key
+// `mslsim sweep` (mslsim.sweep/1): a grid over configuration keys (param_grid.h; a key
 // may be one team's, home.agents.K), each setting played on the same paired corner episodes,
 // with the best setting named.
 #pragma once

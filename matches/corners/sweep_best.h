@@ -1,4 +1,4 @@
-// A sweep's best grid point (mslsim.sweep/1 "best", DESIGN §5): the highest success rate of the
+// A sweep's best grid point (mslsim.sweep/1 "best", docs/design.md §5): the highest success rate of the
 // judged strategy, the points tied with it named as ties, and every point paired against the best
 // on the same episodes: the exact McNemar test and Newcombe's interval of the difference
 // (matches/statistics.h).

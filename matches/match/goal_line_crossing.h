@@ -1,5 +1,5 @@
-// Where the ball's centre crossed a goal line (DESIGN §5c: a goal's x, y, z): the engine reports a
-// goal once the whole ball is over the line (DESIGN §3b), a ball radius and a few steps later;
+// Where the ball's centre crossed a goal line (docs/design.md §5c: a goal's x, y, z): the engine reports a
+// goal once the whole ball is over the line (docs/design.md §3b), a ball radius and a few steps later;
 // the centre's crossing lies within one step, between the ball before and after it.
 #pragma once
 

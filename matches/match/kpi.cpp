@@ -81,7 +81,7 @@ void KpiCollector::on_touch(const engine::Event& e, ActionKind action) {
 }
 
 void KpiCollector::on_goal_entered(const engine::Event& e) {
-  // y > 0: the away team's goal, attacked by home (DESIGN §2).
+  // y > 0: the away team's goal, attacked by home (docs/design.md §2).
   const Team attacking = e.y > 0 ? Team::Home : Team::Away;
   if (pending_ == Pending::Shot && pending_by_.team == attacking) {
     ++kpis_.of(attacking).shots_on_target;

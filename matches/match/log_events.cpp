@@ -113,7 +113,7 @@ json touch_event_json(const engine::Event& e, bool pushing) {
 
 json impact_event_json(const engine::Event& e, bool pushing) {
   // The ball's velocity relative to the moving surface, along the outward normal n and the
-  // tangent (n turned +90 deg): the parts the restitution law acts on (DESIGN §3).
+  // tangent (n turned +90 deg): the parts the restitution law acts on (docs/design.md §3).
   const Vec2 tangent{-e.normal.y, e.normal.x};
   const auto along = [&](const Vec2& v, const Vec2& axis) {
     return (v.x - e.v_surface.x) * axis.x + (v.y - e.v_surface.y) * axis.y;

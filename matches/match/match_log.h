@@ -1,4 +1,4 @@
-// The match log, JSON Lines schema mslsim.log/2 (DESIGN §5, §5c; every field in docs/logs.md): a
+// The match log, JSON Lines schema mslsim.log/2 (docs/design.md §5, §5c; every field in docs/logs.md): a
 // header line, frame lines, event lines, a summary line. Written by matches, read back by
 // `mslsim render`, `replay` and tests, which read mslsim.log/1 logs as well.
 #pragma once
@@ -17,7 +17,7 @@
 namespace mslsim {
 
 inline constexpr std::string_view kLogSchema = "mslsim.log/2";
-// /2 (issue 16): a touch's "push" means the push action (was: any housing moving into the ball),
+// /2: a touch's "push" means the push action (was: any housing moving into the ball),
 // a goal's x, y are where the ball's centre crossed the line; impact, push_plan, outcome events.
 inline constexpr std::string_view kOldLogSchema = "mslsim.log/1";
 
@@ -28,7 +28,7 @@ class MatchLogWriter {
  public:
   // Opens `path` (InputError when it cannot; gzip when it ends in .gz, log_file.h) and writes the
   // header line: the schema, the binary's version, the seed, the resolved configuration, the
-  // field, `teams` (DESIGN §5b, team_file.h teams_json) when given, and the fields of `extra` (a
+  // field, `teams` (docs/design.md §5b, team_file.h teams_json) when given, and the fields of `extra` (a
   // corner episode's episode, strategy and situation).
   MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
                  const FieldGeometry& field, const nlohmann::json& teams = nullptr,

@@ -1,4 +1,4 @@
-// One match or episode: the tick of DESIGN §1 that every runner shares (match, corners,
+// One match or episode: the tick of docs/design.md §1 that every runner shares (match, corners,
 // experiments, regression tests):
 //   engine.observe -> agents (worldmodel .. motion) -> DriveCommand -> engine step
 //   -> engine events -> referee -> RefboxCommand -> agents (next tick)
@@ -55,7 +55,7 @@ struct ResolvedMatch {
 };
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 
-// The phases of one tick, in the order they run (DESIGN §1).
+// The phases of one tick, in the order they run (docs/design.md §1).
 enum class TickPhase : std::uint8_t { Observation, AgentsHome, AgentsAway, EngineStep, Referee, Logging };
 inline constexpr int kTickPhaseCount = 6;
 std::string_view to_string(TickPhase phase);  // "observation", "agents_home", ... "logging"
@@ -104,7 +104,7 @@ class MatchLoop {
   // The log's summary line content: score and duration.
   nlohmann::json summary() const;
 
-  // What the log makes of the last tick's events (DESIGN §5c): a referee event as logged (a goal
+  // What the log makes of the last tick's events (docs/design.md §5c): a referee event as logged (a goal
   // with where the ball's centre crossed the line), and a touch's or impact's `how` (push only
   // for a robot doing the push action, logged_touch_how).
   nlohmann::json event_json(const referee::RefereeEvent& event) const;

@@ -1,4 +1,4 @@
-// Bradley-Terry ratings of a tournament (DESIGN §5b): team i beats team j with probability
+// Bradley-Terry ratings of a tournament (docs/design.md §5b): team i beats team j with probability
 // 1 / (1 + exp(theta_j - theta_i)); a draw counts half a win to each (Bradley & Terry 1952; the
 // draw rule as in the FIDE / chess rating tradition). The log-strengths theta are fitted by
 // maximum likelihood (Newton's method on the concave log-likelihood) and anchored at a mean of 0.

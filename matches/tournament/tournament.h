@@ -1,4 +1,4 @@
-// `mslsim tournament` (DESIGN §5b, mslsim.tournament/1): a round robin in which every ordered
+// `mslsim tournament` (docs/design.md §5b, mslsim.tournament/1): a round robin in which every ordered
 // pair of teams plays `games` full matches (the real match loop, both teams' whole stacks),
 // played as pieces of one batch (matches/batch/batch_ledger.h) on threads and MPI ranks, optionally
 // kept in a ledger (its games table: matches/tournament/tournament_ledger.h).

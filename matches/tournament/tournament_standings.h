@@ -1,4 +1,4 @@
-// The standings of a tournament (DESIGN §5b mslsim.tournament/1) from its game records, the
+// The standings of a tournament (docs/design.md §5b mslsim.tournament/1) from its game records, the
 // same for `mslsim tournament` and for `mslsim standings LEDGER` (which reads the records back
 // from the ledger's games table): points (3 a win, 1 a draw), goals, the Bradley-Terry rating
 // with its 95% interval (matches/tournament/rating.h), the pairwise table and the teams' KPIs summed.

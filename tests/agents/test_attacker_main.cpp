@@ -35,7 +35,7 @@ AttackerStep step(test::TeamFixture& t, const SkillSelector& sel, const BallHand
 }  // namespace
 
 // Shoot is viable from the opponent half with the goal mouth open and scores higher nearer the
-// goal; from the own half there is no goal (DESIGN §3b), so it is not viable.
+// goal; from the own half there is no goal (docs/design.md §3b), so it is not viable.
 TEST(AttackerMain, ShootIsViableInTheOpponentHalfAndScoresByDistance) {
   test::TeamFixture t;
   holds_ball(t, V2(0.0, 6.0));

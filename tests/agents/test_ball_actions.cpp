@@ -40,7 +40,7 @@ TEST(BallActions, TheMouthIsAheadOfTheCentreByTheFrontFaceAndABallRadius) {
   const RobotBelief r;
   const V2 m = mouth_at(r, V2(1.0, 2.0), 0.5 * kPi);
   EXPECT_NEAR(m.x(), 1.0, 1e-12);
-  EXPECT_NEAR(m.y(), 2.0 + 0.258 + 0.11, 1e-12);  // DESIGN §3: front face at x = +0.258
+  EXPECT_NEAR(m.y(), 2.0 + 0.258 + 0.11, 1e-12);  // docs/design.md §3: front face at x = +0.258
 }
 
 // A robot holding the ball turns in place and kicks once its heading is within

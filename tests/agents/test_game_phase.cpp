@@ -1,4 +1,4 @@
-// The game phase (agents/game_phase.h) against the RefBox sequence of DESIGN §3b: STOP, a
+// The game phase (agents/game_phase.h) against the RefBox sequence of docs/design.md §3b: STOP, a
 // set-piece command with its placed ball, positioning, START, the ball in play after 0.5 m
 // (or, for the defenders, after 7 s).
 #include <gtest/gtest.h>
@@ -52,7 +52,7 @@ TEST(GamePhase, TheRefboxSequenceOfASetPiece) {
   EXPECT_TRUE(halted.next.stopped());
 }
 
-// The away team sees the same corner in its own frame (DESIGN §2: turned by pi) and as theirs.
+// The away team sees the same corner in its own frame (docs/design.md §2: turned by pi) and as theirs.
 TEST(GamePhase, TheAwayTeamSeesTheSetPieceInItsFrame) {
   const PhaseStep st = apply_refbox(GamePhase{}, command(RefboxCommandKind::Corner, 2.0, Team::Home, {6.75, 10.75}),
                                     Team::Away, TeamFrame(Team::Away));
@@ -71,7 +71,7 @@ TEST(GamePhase, ADroppedBallIsInPlayAtStart) {
   EXPECT_EQ(st.change, PhaseChange::Started);
 }
 
-// In play once the ball moved 0.5 m (DESIGN §3b), believed beyond two of the estimate's sigmas;
+// In play once the ball moved 0.5 m (docs/design.md §3b), believed beyond two of the estimate's sigmas;
 // seeded random displacements and noises.
 TEST(GamePhase, InPlayOnceTheBallMovedHalfAMetreBeyondItsNoise) {
   test::Noise n(5);
@@ -93,7 +93,7 @@ TEST(GamePhase, InPlayOnceTheBallMovedHalfAMetreBeyondItsNoise) {
   EXPECT_FALSE(watch_restart(g, nullptr, 1.0, SetPlayParams{}).in_play);  // nobody sees the ball
 }
 
-// Not kicked within 7 s of START, the defenders may approach (DESIGN §3b): the ball is in play
+// Not kicked within 7 s of START, the defenders may approach (docs/design.md §3b): the ball is in play
 // for the passive team, never by the clock for the taking team; the passive team keeps its
 // distance from the ball where it is while nudged less than 0.5 m.
 TEST(GamePhase, TheKickLimitAndTheNudgedBall) {

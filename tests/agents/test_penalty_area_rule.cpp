@@ -1,4 +1,4 @@
-// The one-robot penalty-area rule on the agents' side (DESIGN §3b, FoulRule::PenaltyAreaCrowded).
+// The one-robot penalty-area rule on the agents' side (docs/design.md §3b, FoulRule::PenaltyAreaCrowded).
 // Expectations come from the rulebook box (2.25 m deep, 6.9 m wide on the 22 m field) written out
 // here, a brute-force scan of the area's edge, and dense sampling of paths.
 #include <gtest/gtest.h>

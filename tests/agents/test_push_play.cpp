@@ -63,7 +63,7 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   const double na = st.goal.heading + surf.normal_angle;
   const V2 ball_at = centre + V2(std::cos(na), std::sin(na)) * fx.p.robot.ball_radius;
   EXPECT_NEAR((ball_at - fx.task.planned_poi).norm(), 0.0, 1e-9);
-  // The prepared push uses the widest face, the flat back (0.30 m, DESIGN §3's outline: x = -0.259,
+  // The prepared push uses the widest face, the flat back (0.30 m, docs/design.md §3's outline: x = -0.259,
   // |y| <= 0.150): the most room for a pass that misses the POI.
   EXPECT_NEAR(surf.centre.x(), -0.259, 1e-12);
   EXPECT_NEAR(surf.centre.y(), 0.0, 1e-12);

@@ -1,4 +1,4 @@
-// The rules the team keeps by itself (agents/rule_keeping.h) against the rulebook (DESIGN §3b):
+// The rules the team keeps by itself (agents/rule_keeping.h) against the rulebook (docs/design.md §3b):
 // the dribble distance, the hold-still budget, the retouch lock, one field robot in the own
 // penalty area, the opponents' goal area, the placed ball's zone.
 #include <gtest/gtest.h>
@@ -36,7 +36,7 @@ TEST(RuleKeeping, TheCatchPointIsTheMouthAtTheCatch) {
   EXPECT_NEAR(dribbled(c, robot(V2(1, 1), std::numbers::pi, true), p.robot), 2.0 * 0.368, 1e-12);
 }
 
-// Holding the ball at standstill at most 1 s (DESIGN §3b): the pass must go after
+// Holding the ball at standstill at most 1 s (docs/design.md §3b): the pass must go after
 // agents.kick.hold_still_budget of standing (0.7 s); moving or turning resets the clock.
 TEST(RuleKeeping, HoldStillBudget) {
   const AgentParams p;
@@ -75,7 +75,7 @@ TEST(RuleKeeping, DribbleToNeverCarriesTheBallBeyondTheLimit) {
   }
 }
 
-// No second touch by the taker (DESIGN §3b): it stays locked for agents.set_play.retouch_lock
+// No second touch by the taker (docs/design.md §3b): it stays locked for agents.set_play.retouch_lock
 // unless a team-mate has the ball or an opponent intercepted it.
 TEST(RuleKeeping, RetouchLock) {
   const AgentParams p;
@@ -87,7 +87,7 @@ TEST(RuleKeeping, RetouchLock) {
   EXPECT_EQ(release_lock(l, 10.5, false, true).id, 0);
 }
 
-// At most one field robot in the own penalty area (DESIGN §3b): three field robots sent into it
+// At most one field robot in the own penalty area (docs/design.md §3b): three field robots sent into it
 // in play, one keeps its target there (the attacker main going for the ball), the others are
 // sent to the area's edge; the goalkeeper is not counted.
 TEST(RuleKeeping, OneFieldRobotInTheOwnPenaltyArea) {

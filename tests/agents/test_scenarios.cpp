@@ -1,4 +1,4 @@
-// Scenario tests with the engine and the referee (the tick of DESIGN §1, written out here so the
+// Scenario tests with the engine and the referee (the tick of docs/design.md §1, written out here so the
 // agents can be tested before and apart from the matches runners): fixed situations, each
 // asserting an outcome and that the rules were kept.
 #include <gtest/gtest.h>
@@ -158,7 +158,7 @@ int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const 
 // The pusher waits pre-oriented in the push pose (3.28) for the planned POI (§3.2) and the pass
 // comes to it: the action when the ball hits its housing is the static push, and it scores. The
 // pass is predicted from the taker's heading (preset heading_prediction), as when this was
-// written; with the plan's prediction (thesis2013, the defaults since issue 19) seed 2's pass
+// written; with the plan's prediction (thesis2013, the default team) seed 2's pass
 // ends in the pusher's handler: 2 goals of 3.
 TEST(Scenario, PreOrientedStaticPushScoresOnAnOpenGoal) {
   Config home = Config::defaults();
@@ -351,7 +351,7 @@ HoldOutcome play_holder(int id, Vec2 at, double heading, std::uint64_t seed, dou
 }  // namespace
 
 // A keeper that has caught the ball passes or clears it: holding it at standstill for more than
-// 1 s is a foul (MSL rules, ball handling; DESIGN §3b). A team-mate upfield is not needed: with
+// 1 s is a foul (MSL rules, ball handling; docs/design.md §3b). A team-mate upfield is not needed: with
 // nobody free it clears at the far goal.
 TEST(Scenario, AKeeperWithTheBallGetsRidOfItWithinASecond) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -365,7 +365,7 @@ TEST(Scenario, AKeeperWithTheBallGetsRidOfItWithinASecond) {
 
 // A lone attacker with the ball in its own half: nothing to pass to, no shot from there; it
 // carries the ball towards the goal, but never beyond the rule's 3 m from where it caught it,
-// and does not stand holding it (DESIGN §3b), then shoots.
+// and does not stand holding it (docs/design.md §3b), then shoots.
 TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const HoldOutcome o = play_holder(4, {1.0, -3.0}, 0.0, seed, 8.0);
@@ -375,7 +375,7 @@ TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
   }
 }
 
-// A lob pass over a blocker (not in the thesis; "pass flat or lob", issue 5): the flat lane to
+// A lob pass over a blocker (not in the thesis; "pass flat or lob"): the flat lane to
 // the only team-mate is blocked by an opponent 2.2 m ahead of the ball holder, the mate is
 // 9 m away and free. The holder lobs, the ball flies over the blocker, and the mate takes it
 // with its handler once the bounces are low, without a foul. The team does not dribble: the

@@ -15,7 +15,7 @@ using namespace mslsim;
 using namespace mslsim::agents;
 
 namespace {
-// The rulebook distances (MSL Rules & Regulations, DESIGN §3b), m.
+// The rulebook distances (MSL Rules & Regulations, docs/design.md §3b), m.
 constexpr double kOpponentDistance = 3.0;
 constexpr double kTeammateDistance = 2.0;
 constexpr double kDroppedBallDistance = 1.0;
@@ -55,7 +55,7 @@ TEST(SetPlays, PassiveRobotsKeepThreeMetresFromTheBall) {
                                                    : V2(n.uniform(-6, 6), n.uniform(-10, 10));
     for (Role r : kRoles) {
       const auto pose = set_play_pose(r, sp, fx.s, V2(0, 5));
-      // The rule distance (DESIGN §3b), the margin kept as well.
+      // The rule distance (docs/design.md §3b), the margin kept as well.
       EXPECT_GE((pose.pos - sp.ball).norm(), kOpponentDistance + fx.p.set_play.distance_margin - 1e-9)
           << to_string(r) << " at " << pose.pos.transpose() << " ball " << sp.ball.transpose();
     }

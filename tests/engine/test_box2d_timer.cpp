@@ -1,4 +1,4 @@
-// The b2Timer override (DESIGN §6) is in effect inside libbox2d itself: Box2D's own step
+// The b2Timer override (docs/design.md §6) is in effect inside libbox2d itself: Box2D's own step
 // profile, timed by b2Timer within the library, reads 0 unless the wall clock is switched on.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The engine's keys in the configuration: the DESIGN §5 names exist, values reach the
+// The engine's keys in the configuration: the docs/design.md §5 names exist, values reach the
 // EngineParams in the engine's units (angles in rad), bad combinations are InputErrors.
 #include <gtest/gtest.h>
 

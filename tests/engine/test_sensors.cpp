@@ -76,7 +76,7 @@ TEST(Sensors, NoiseFollowsTheConfiguredSigmas) {
   }
   ASSERT_GT(n, 2500);
   auto sd = [n](double s, double ss) { return std::sqrt(ss / n - (s / n) * (s / n)); };
-  const double sigma_ball = 0.01 * d * d - 0.01 * d + 0.039;  // CAMBADA, DESIGN §3
+  const double sigma_ball = 0.01 * d * d - 0.01 * d + 0.039;  // CAMBADA, docs/design.md §3
   EXPECT_NEAR(sd(sx, sxx), sigma_ball, 0.1 * sigma_ball);
   EXPECT_NEAR(sx / n, 0.0, 0.01);
   EXPECT_NEAR(sd(rx, rxx), p.sensors.robot_sigma, 0.1 * p.sensors.robot_sigma);

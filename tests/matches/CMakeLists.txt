@@ -13,7 +13,7 @@ mslsim_add_test_suite(NAME matches_tests
           test_corner_logs.cpp test_experiment_cor.cpp
   LIBS matches)
 target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
-# Golden log hashes hold for the Release binary they were recorded with (DESIGN §3: the same
+# Golden log hashes hold for the Release binary they were recorded with (docs/design.md §3: the same
 # binary, config and seed); the sanitizer build (.ci/run) skips this label.
 mslsim_add_test_suite(NAME regression_tests
   SOURCES test_regression_matches.cpp

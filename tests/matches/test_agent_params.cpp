@@ -12,7 +12,7 @@ using namespace mslsim;
 
 TEST(AgentParams, DefaultsAreTheDocumentedValues) {
   const agents::AgentParams p = agent_params(Config::defaults());
-  // DESIGN §5 fixed keys with the thesis' values.
+  // docs/design.md §5 fixed keys with the thesis' values.
   EXPECT_DOUBLE_EQ(p.model.bdf, -0.6);
   EXPECT_DOUBLE_EQ(p.model.e_n, 0.71);
   EXPECT_DOUBLE_EQ(p.model.e_t, 0.8);
@@ -180,7 +180,7 @@ TEST(AgentParams, EachKeyReachesItsOwnField) {
   }
 }
 
-// The housing the agents believe in is the engine's (DESIGN §3 outline), in the parameters'
+// The housing the agents believe in is the engine's (docs/design.md §3 outline), in the parameters'
 // defaults and through the configuration layer alike.
 TEST(AgentParams, TheHousingIsTheEnginesOutline) {
   const agents::AgentParams d;
@@ -190,6 +190,6 @@ TEST(AgentParams, TheHousingIsTheEnginesOutline) {
     EXPECT_EQ(d.robot.housing[i][1], engine::kHousingOutline[i].y) << i;
     EXPECT_EQ(c.robot.housing[i], d.robot.housing[i]) << i;
   }
-  // DESIGN §3: the front face at x = +0.258 is agents.robot.front_offset.
+  // docs/design.md §3: the front face at x = +0.258 is agents.robot.front_offset.
   EXPECT_EQ(d.robot.housing[0][0], d.robot.front_offset);
 }

@@ -1,4 +1,4 @@
-// A batch shared among ranks (matches/batch/batch_ranks.h, DESIGN §5c), with the ranks as threads of
+// A batch shared among ranks (matches/batch/batch_ranks.h, docs/design.md §5c), with the ranks as threads of
 // this process joined by an in-process link: rank 0 returns exactly the records one process
 // gets, whatever the ranks and threads; only rank 0 calls `finished`, once per piece; pieces
 // done before are not played again; a worker's failure, a silent worker, a silent rank 0 and
@@ -212,7 +212,7 @@ TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
   EXPECT_GT(static_cast<double>(root.traffic_bytes) / static_cast<double>(remote), 60.0);
 }
 
-// Issue 18.3: a worker's lanes do not wait for rank 0's answers. Here each answer takes 10 to 20 ms
+// A worker's lanes do not wait for rank 0's answers. Here each answer takes 10 to 20 ms
 // (both sides poll every 10 ms) and a piece 2 ms. Keeping one piece per lane in reserve, a worker
 // would play about 4 ms of work per round trip, a sixth of the pieces; with the reserve worth
 // `reserve_s` of its pieces it plays about as many as rank 0. Without any reserve at all, far fewer.

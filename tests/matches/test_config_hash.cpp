@@ -1,4 +1,4 @@
-// Configuration hashes (issue 15.1, DESIGN §5b): a run's config_hash covers the world's keys and
+// Configuration hashes (docs/design.md §5b): a run's config_hash covers the world's keys and
 // both teams' resolved agents.*, no display-only key; a team's own hash its resolved agents.*.
 // Different teams give different hashes, equal resolutions equal ones however they are spelled.
 #include <fstream>

@@ -24,7 +24,7 @@ TEST(CornerBatch, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(a, b);
 }
 
-// Issue 6: both forced strategies are real (each scores in some corners and fails in others),
+// Both forced strategies are real (each scores in some corners and fails in others),
 // and the selector, choosing between them corner by corner, scores at least as often as the
 // better of the two on the same paired corners.
 TEST(CornerBatch, BothForcedStrategiesAreRealAndAutoDoesAtLeastAsWell) {
@@ -43,7 +43,7 @@ TEST(CornerBatch, BothForcedStrategiesAreRealAndAutoDoesAtLeastAsWell) {
       << "push " << goals("push") << ", handle " << goals("handle") << ", auto " << goals("auto");
 }
 
-// Issue 16.3: a result names the binary, carries what its config_hash covers (the world and each
+// A result names the binary, carries what its config_hash covers (the world and each
 // team's resolved agents.*, one team's own value in that team only), each record's situation, and
 // no time to goal without a goal.
 TEST(CornerBatch, TheResultNamesItsBinaryConfigurationAndSituations) {

@@ -1,4 +1,4 @@
-// A corner batch's --log-dir (matches/corners/corner_logs.h, DESIGN §5c): logs that say which episode,
+// A corner batch's --log-dir (matches/corners/corner_logs.h, docs/design.md §5c): logs that say which episode,
 // strategy, teams and situation they are and end with their outcome; index.jsonl equal to the
 // result; --log-only keeping exactly the logs asked for; --log-gz; a bad filter named.
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The corner play's selector against the forced plays (matches/corners/corner_selection.h, issue 19):
+// The corner play's selector against the forced plays (matches/corners/corner_selection.h):
 // worked tables of the oracle, the regret and auto against the better forced play, and, on real
 // episodes, that auto plays exactly the forced play it chose, episode by episode, whether the
 // play is decided at the taker or before START.
@@ -92,7 +92,7 @@ TEST(CornerSelection, NothingToCompareWithoutTheThreeStrategies) {
   EXPECT_TRUE(corner_selection(json::array()).is_null());
 }
 
-// The contract of issue 19 on real episodes: with the play decided at the taker or before START,
+// The selector's contract on real episodes: with the play decided at the taker or before START,
 // auto's outcome is, episode by episode, the outcome of the forced play it chose, and each
 // forced play's free choice is auto's choice (the three play alike up to the decision).
 class AutoPlaysTheForcedPlayItChose : public ::testing::TestWithParam<const char*> {};

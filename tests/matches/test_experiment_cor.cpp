@@ -1,5 +1,5 @@
 // The COR experiment measures back the configured coefficients from the ball's trajectory,
-// for more than one configured value (issue 2: how it will be checked).
+// for more than one configured value (how it will be checked).
 #include <gtest/gtest.h>
 
 #include "matches/experiments/experiment_cor.h"

@@ -15,7 +15,7 @@ using namespace mslsim;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kBackFaceX = 0.259;  // DESIGN §3 housing outline: flat back at x = -0.259
+constexpr double kBackFaceX = 0.259;  // docs/design.md §3 housing outline: flat back at x = -0.259
 
 struct ScriptedPush {
   PushAccuracyProbe::Result result = PushAccuracyProbe::Result::Pending;
@@ -75,7 +75,7 @@ TEST(PushAccuracyExperiment, ProbeMeasuresAStraightPushBackAtTheGoalLine) {
 }
 
 // An oblique static push: the hand-worked rigid restitution (thesis (3.13), (3.14) for a standing
-// robot; DESIGN §3) with e_n 0.71, e_t 0.8, the normal at 70 deg and the ball coming along 215 deg
+// robot; docs/design.md §3) with e_n 0.71, e_t 0.8, the normal at 70 deg and the ball coming along 215 deg
 // (35 deg incidence): v1 = (cos 215, sin 215); in the face's frame t = (sin 70, -cos 70),
 // v1.n = cos 145 = -0.81915, v1.t = cos(215 - (-20)) = cos 235 = -0.57358;
 // v2 = 0.8 (-0.57358) t + 0.71 (0.81915) n = (-0.43119 + 0.19892, 0.15694 + 0.54653)
@@ -111,10 +111,10 @@ TEST(PushAccuracyExperiment, ProbeDiscardsAPassThatMissesDsByMoreThanHalfAMetre)
   EXPECT_NEAR(r.along, 1.8, 1e-3);
 }
 
-// The whole experiment with perfect perception: every trial kept, within a few cm (issue 6
-// deliverable 5). The thesis' pusher (`thesis2013`: the pass predicted from the plan until the
-// worldmodel has it) keeps the taker's aim error that it learns of late; predicted along the
-// taker's heading, the push is within a centimetre or two.
+// The whole experiment with perfect perception: every trial kept, within a few cm. The thesis'
+// pusher (`thesis2013`: the pass predicted from the plan until the worldmodel has it) keeps
+// the taker's aim error that it learns of late; predicted along the taker's heading, the push
+// is within a centimetre or two.
 TEST(PushAccuracyExperiment, PerfectPerceptionPushesWithinAFewCentimetres) {
   for (const char* prediction : {"plan", "kick_heading"}) {
     PushAccuracyRequest req;

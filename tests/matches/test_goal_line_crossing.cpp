@@ -1,4 +1,4 @@
-// Where the ball's centre crossed a goal line (DESIGN §5c): worked cases of the interpolation
+// Where the ball's centre crossed a goal line (docs/design.md §5c): worked cases of the interpolation
 // within a step, and every step that does not cross.
 #include <gtest/gtest.h>
 

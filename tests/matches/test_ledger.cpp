@@ -1,4 +1,4 @@
-// The batch ledger (matches/batch/ledger.h, DESIGN §5b): records read back exactly as written, every
+// The batch ledger (matches/batch/ledger.h, docs/design.md §5b): records read back exactly as written, every
 // refused file is an InputError naming it, commits are batched as documented, a process killed
 // at random moments leaves only whole pieces behind, and a stopped batch resumed from its ledger
 // gives the uninterrupted batch's result.

@@ -1,4 +1,4 @@
-// `--ledger` and `--resume` as a user meets them (DESIGN §5b, docs/ledger.md): `mslsim corners`
+// `--ledger` and `--resume` as a user meets them (docs/design.md §5b, docs/ledger.md): `mslsim corners`
 // and `mslsim sweep` killed with SIGKILL at random moments (after a random delay, or once the
 // ledger holds a random number of pieces) and resumed, until done, give exactly the result of an
 // uninterrupted run outside "timing"; SIGINT and SIGTERM stop cleanly and print the command that

@@ -1,4 +1,4 @@
-// The events of mslsim.log/2 (DESIGN §5c, docs/logs.md): an impact's parts worked by hand, a
+// The events of mslsim.log/2 (docs/design.md §5c, docs/logs.md): an impact's parts worked by hand, a
 // touch's `how` joined with the toucher's action, a goal's own_goal; and, over the logs of real
 // matches and corner episodes, every push touch by a robot doing the push action and no other,
 // every impact with its touch, every push plan at the start of a push with the outgoing velocity

@@ -1,4 +1,4 @@
-// Issue 5: roles are assigned dynamically with hysteresis so that they do not flicker, read back
+// Roles are assigned dynamically with hysteresis so that they do not flicker, read back
 // from a match log as a user would: every `role` event, and how long each robot kept the role it
 // left; the same for the actions. A short match (two halves of 60 s) between the thesis' tuning and the push-averse team.
 #include <gtest/gtest.h>

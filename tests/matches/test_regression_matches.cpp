@@ -1,4 +1,4 @@
-// Regression matches (issue 6): fixed-seed matches and corner episodes whose logs are kept as
+// Regression matches: fixed-seed matches and corner episodes whose logs are kept as
 // hashes in tests/matches/golden/regression_hashes.json, and a small reference corner batch kept
 // episode by episode. Each log has two hashes: "header" (line 1: seed, resolved configuration,
 // teams, field) and "play" (every later line: frames, events, summary). A restructuring keeps

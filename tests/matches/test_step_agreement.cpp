@@ -1,4 +1,4 @@
-// Issue 6: the corner benchmark's outcome rates at the default step agree with a 1 ms step and
+// The corner benchmark's outcome rates at the default step agree with a 1 ms step and
 // the full strategy rate within their 95% Wilson intervals, and the paired goals pass the exact
 // McNemar test (the step is a cost, not a result). Heavy: hundreds of episodes at 1 ms; the
 // ctest label is `heavy_tests` (tools/run test -LE heavy skips it).

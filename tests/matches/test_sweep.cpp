@@ -1,4 +1,4 @@
-// `mslsim sweep` (issue 6, mslsim.sweep/1): each grid point the very corner batch `corners --set`
+// `mslsim sweep` (mslsim.sweep/1): each grid point the very corner batch `corners --set`
 // plays, the best point named by the first strategy's success rate (ties to the earlier point),
 // a one-team key reaching that team only.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Team files that extend others (issue 15.1, DESIGN §5b): a preset or a file as the parent,
+// Team files that extend others (docs/design.md §5b): a preset or a file as the parent,
 // chains of both, relative paths relative to the extending file, each team overriding only what
 // it names; a cycle names its files, a missing parent is named.
 #include <filesystem>

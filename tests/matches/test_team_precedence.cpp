@@ -1,4 +1,4 @@
-// The order in which a team's agents.* are resolved (issue 15.1, docs/teams.md), lowest first:
+// The order in which a team's agents.* are resolved (docs/teams.md), lowest first:
 // the embedded defaults, the team chain (its root first), --config files and --set agents.K in
 // command order (both teams), then --set home.agents.K / away.agents.K (one team). A one-team
 // value wins over a both-teams value whatever the order they were given in.

@@ -1,4 +1,4 @@
-// The presets say what they are (issue 19.4): each is thesis2013 with exactly the changes its
+// The presets say what they are: each is thesis2013 with exactly the changes its
 // description names, and every preset describes itself.
 #include <map>
 
@@ -37,7 +37,7 @@ TEST(TeamPresets, RigidPlannerIsThesis2013WithTheRigidBeliefAndTheTimeVelocityPl
   EXPECT_EQ(differences("rigid_planner", "thesis2013"), expected);
 }
 
-// One default team (issue 19.4): what --home plays when none is given is the embedded defaults,
+// One default team: what --home plays when none is given is the embedded defaults,
 // which `config dump` shows; thesis2013 names its values and changes none of them.
 TEST(TeamPresets, Thesis2013IsTheEmbeddedDefaults) {
   EXPECT_EQ(kDefaultTeam, "thesis2013");

@@ -1,4 +1,4 @@
-// One team's values (issue 15.1, DESIGN §5b): --set home.agents.K=V and away.agents.K=V reach
+// One team's values (docs/design.md §5b): --set home.agents.K=V and away.agents.K=V reach
 // only their team, agents.K both; a --config file's "home": {"agents": ..} the same; a scope
 // other than home or away, a one-team key outside agents.*, an unknown key after the scope are
 // errors naming the key.

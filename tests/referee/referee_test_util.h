@@ -14,9 +14,9 @@
 
 namespace mslsim::referee::test {
 
-constexpr double kBallRadius = 0.11;  // FIFA size 5 (DESIGN §3)
+constexpr double kBallRadius = 0.11;  // FIFA size 5 (docs/design.md §3)
 
-// The rulebook values of DESIGN §3b and the referee.json defaults, written out independently.
+// The rulebook values of docs/design.md §3b and the referee.json defaults, written out independently.
 inline RefereeParams rule_params() {
   RefereeParams p;
   p.half_duration = 900.0;

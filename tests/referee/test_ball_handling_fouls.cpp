@@ -1,4 +1,4 @@
-// Ball handling (DESIGN §3b): at most 1/3 of the ball's diameter inside the housing's convex
+// Ball handling (docs/design.md §3b): at most 1/3 of the ball's diameter inside the housing's convex
 // hull, dribbling at most 3 m from the catch point (2 m backwards), holding at standstill at
 // most 1 s. The hull depth is checked against hand-placed balls in front of known faces over
 // many random robot poses.

@@ -1,4 +1,4 @@
-// Field regions against the rulebook dimensions (DESIGN §3b): 22 x 14 m, penalty area
+// Field regions against the rulebook dimensions (docs/design.md §3b): 22 x 14 m, penalty area
 // 2.25 x 6.9 m, goal area 0.75 x 3.9 m, penalty mark 3.6 m; the lines belong to their areas.
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // The referee's game state machine on hand-built truth (no engine): the set-piece sequence
 // (STOP, command with the placed ball, positioning, START), ball in play, goals, outs, fouls,
-// a stuck game, halves — each for both teams on both sides of the field (DESIGN §3b).
+// a stuck game, halves — each for both teams on both sides of the field (docs/design.md §3b).
 #include <algorithm>
 #include <functional>
 

@@ -1,4 +1,4 @@
-// Goal validity (DESIGN §3b): indirect restarts need a second robot of the team (or an
+// Goal validity (docs/design.md §3b): indirect restarts need a second robot of the team (or an
 // opponent's touch), the shooter must be in the opponent half, own goals count, no goal over
 // the crossbar; an invalid goal restarts with a goal kick (a corner when a team's own restart
 // went straight into its own goal).

@@ -1,4 +1,4 @@
-// The referee.* configuration keys: embedded defaults are the rulebook values (DESIGN §3b),
+// The referee.* configuration keys: embedded defaults are the rulebook values (docs/design.md §3b),
 // every key is documented with unit and source, and bad values are input errors.
 #include <string>
 

@@ -1,5 +1,5 @@
 // Properties of the referee over many seeded random games (random robots, ball and engine
-// events, hand-built truth): the RefBox command sequence keeps its grammar (DESIGN §3b: STOP,
+// events, hand-built truth): the RefBox command sequence keeps its grammar (docs/design.md §3b: STOP,
 // set-piece command with the placed ball, positioning, START), every decision stops play,
 // placements lie inside the field, positioning lasts between its limits, and the score is the
 // count of valid goal events — whatever happens on the field.

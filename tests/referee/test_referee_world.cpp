@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 using K = RefboxCommandKind;
 using E = RefereeEventKind;
 
-// The engine defaults of DESIGN §3 (matches/config/engine.json), written out so that this suite
+// The engine defaults of docs/design.md §3 (matches/config/engine.json), written out so that this suite
 // needs no configuration; perfect sensors and impacts without noise.
 engine::EngineParams world_params() {
   engine::EngineParams p;

@@ -1,4 +1,4 @@
-// Restart placement (DESIGN §3b): throw-in on the touch line where the ball crossed; corner in
+// Restart placement (docs/design.md §3b): throw-in on the touch line where the ball crossed; corner in
 // the nearest corner arc; goal kick on the nearest restart spot of the penalty-mark line; free
 // kick where the foul happened (nearest restart spot inside a penalty area); penalty on the
 // penalty mark; dropped ball where the ball was.

@@ -1,4 +1,4 @@
-// Set-piece distances (DESIGN §3b): opponents 3 m (one defender excepted in its own penalty
+// Set-piece distances (docs/design.md §3b): opponents 3 m (one defender excepted in its own penalty
 // area, not at kick-off or goal kick), the taker's team-mates 2 m, everyone 1 m at a dropped
 // ball; kick-off: own half and opponents outside the centre circle; penalty: all but the taker
 // and the defending goalkeeper in its goal area keep 3 m.

@@ -1,4 +1,4 @@
-// Forward impact models (3.7)-(3.14) and the rigid-body law of DESIGN §4, against hand-worked
+// Forward impact models (3.7)-(3.14) and the rigid-body law of docs/design.md §4, against hand-worked
 // numbers.
 #include <cmath>
 #include <numbers>
@@ -87,7 +87,7 @@ TEST(ImpactModel, ModelsAgreeForStaticAndDifferByVrForDynamic) {
     const Vec2 a = forward_impact(v1, Vec2::Zero(), phi, ImpactModel::Thesis, kCoeffs);
     const Vec2 b = forward_impact(v1, Vec2::Zero(), phi, ImpactModel::Rigid, kCoeffs);
     EXPECT_NEAR((a - b).norm(), 0.0, 1e-12);
-    // With a robot velocity along the normal only, DESIGN §4: they differ by exactly Vr_yp.
+    // With a robot velocity along the normal only, docs/design.md §4: they differ by exactly Vr_yp.
     const double vn = rng.uniform(-3, 3);
     const Vec2 vr = from_push_frame(Vec2(0.0, vn), phi);
     const Vec2 ta = to_push_frame(forward_impact(v1, vr, phi, ImpactModel::Thesis, kCoeffs), phi);

@@ -23,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-// The documented view (docs/viewing.md, DESIGN §5c): the field's length across the screen,
+// The documented view (docs/viewing.md, docs/design.md §5c): the field's length across the screen,
 // global +y to the right and +x down, one scale; the page reports its scale and the pixel of
 // the world origin. Written out here on its own, not taken from the code under test.
 struct Pixel {
@@ -205,7 +205,7 @@ TEST(Browser, GzipCornerLogReplays) {
   expect_frame_drawn(frame, json::parse(p.element_text("mslsim-drawn")), img);
 }
 
-// The fields issue 16 adds to logs (DESIGN §5c, docs/logs.md), as a real corner log has them,
+// The fields mslsim.log/2 adds to logs (docs/design.md §5c, docs/logs.md), as a real corner log has them,
 // gzip: the header's version, teams, episode, strategy and situation; the push_plan, the impact
 // with its velocity vectors, the push touch, the goal with its crossing point and the closing
 // outcome. The page draws the plan where the view puts its POI and target, and names the rest.

@@ -1,4 +1,4 @@
-// Exit codes and messages of the command line (DESIGN §5): 0 success, 2 bad usage/config/input
+// Exit codes and messages of the command line (docs/design.md §5): 0 success, 2 bad usage/config/input
 // with the cause named, never a crash.
 #include <cmath>
 #include <fstream>
@@ -183,7 +183,7 @@ TEST(CliSolve, TooLittleTimeIsInfeasibleNotAnError) {
   EXPECT_FALSE(j["reason"].get<std::string>().empty());
 }
 
-// Issue 16.6: solve prints a table and writes JSON where --json says, as the other commands do.
+// Solve prints a table and writes JSON where --json says, as the other commands do.
 TEST(CliSolve, PrintsATableAndJsonOnlyWhenAsked) {
   const std::string args = "solve push --v1 -2,0.5 --v2 0.3,3";
   auto r = run_mslsim(args);
@@ -207,7 +207,7 @@ TEST(CliSolve, PrintsATableAndJsonOnlyWhenAsked) {
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
 }
 
-// Issue 16.6: commands that would ignore --threads refuse it as any unknown option.
+// Commands that would ignore --threads refuse it as any unknown option.
 TEST(Cli, CommandsOfOneThreadRefuseThreads) {
   for (const std::string cmd : {"match --half-duration 1", "solve push --v1 -1,0 --v2 0,1",
                                 "solve trajectory --from 0,0,0,0 --to 1,0,0,0", "experiment cor --speeds 2"}) {
@@ -288,7 +288,7 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
 }
 
-// Issue 14: `corners` prints its table, and JSON only when asked: on stdout with --json -
+// `corners` prints its table, and JSON only when asked: on stdout with --json -
 // (the table then on stderr), into the file with --json F (the table on stdout).
 TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
   const std::string args = "corners --episodes 1 --threads 1 --strategy handle";
@@ -321,7 +321,7 @@ TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "s simulated in")) << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
-  // Issue 16.6: match shows its progress on stderr (at least its last line), --quiet nothing.
+  // Match shows its progress on stderr (at least its last line), --quiet nothing.
   EXPECT_TRUE(contains(r.err, "match: 4 of 4 s simulated")) << r.err;  // 2 x 1 s and the 2 s break
   EXPECT_TRUE(contains(r.err, "x real time, done in")) << r.err;
   r = run_mslsim("match --half-duration 1 --quiet");
@@ -334,7 +334,7 @@ TEST(CliMatches, CornersPrintTheirTableAndJsonOnlyWhenAsked) {
   EXPECT_TRUE(contains(r.err, "corners: 4 of 4 episodes (2 situations x 2 strategies)")) << r.err;
 }
 
-// The agents and matches benchmarks (issue 6): every tick phase of MatchLoop's own ticks
+// The agents and matches benchmarks: every tick phase of MatchLoop's own ticks
 // reported, ratios against the bare-Box2D floor of the same run.
 TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   const std::string path = tmp_path("bench_agents_matches.json");
@@ -342,7 +342,7 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(path));
   EXPECT_EQ(j["schema"], "mslsim.bench/1");
-  // A summary line per part on stdout, the JSON only in the file (DESIGN §5: a short human summary).
+  // A summary line per part on stdout, the JSON only in the file (docs/design.md §5: a short human summary).
   EXPECT_TRUE(contains(r.out, "agents:") && contains(r.out, "matches:")) << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
   const auto& a = j["agents"];

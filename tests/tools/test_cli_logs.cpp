@@ -1,4 +1,4 @@
-// Logs and results on the command line (issue 16, DESIGN §5c): a name ending in .gz is gzip for
+// Logs and results on the command line (docs/design.md §5c): a name ending in .gz is gzip for
 // match --log, corners --log-gz and --json, and every reader (render, replay, report, merge) takes
 // it; corners --log-only keeps the logs asked for, with their index; the binary names its version.
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Teams on the command line (issue 15.1, DESIGN §5b): config dump --team, one team's --set and
+// Teams on the command line (docs/design.md §5b): config dump --team, one team's --set and
 // --param, every result and log header naming both teams, bad scopes refused with exit 2.
 #include <fstream>
 

@@ -31,7 +31,7 @@ TEST(CliTournament, ARoundRobinHasTheContractFields) {
 }
 
 TEST(CliTournament, TheTablesGoToStandardOutputAndTheProgressToStandardError) {
-  // As corners and sweep (issue 14.6): the tables on stdout, JSON only when asked; with --json -
+  // As corners and sweep: the tables on stdout, JSON only when asked; with --json -
   // the result is all of stdout and the tables go to stderr.
   const auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;

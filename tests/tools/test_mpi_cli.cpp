@@ -1,4 +1,4 @@
-// `mslsim` started by mpirun (label mpi, DESIGN §5c): corners, sweeps and tournaments on 2 and 3
+// `mslsim` started by mpirun (label mpi, docs/design.md §5c): corners, sweeps and tournaments on 2 and 3
 // ranks give the one-process result outside "timing"; one rank prints the progress, the table
 // and the result; each rank writes the logs of the episodes or games it played; rank 0 alone
 // keeps the ledger, and a ledger whose job was killed mid-run (SIGKILL to rank 0 or to a worker)
@@ -136,7 +136,7 @@ TEST_F(MpiCli, CornersOnTwoAndThreeRanksGiveTheOneProcessResult) {
 }
 
 TEST_F(MpiCli, OneRankPrintsTheProgressTheTableAndTheResult) {
-  // JSON only when asked (issue 14.6): with --json - the table goes to stderr.
+  // JSON only when asked: with --json - the table goes to stderr.
   const Outcome r = run(mpirun(3) + kMslsim + " corners --episodes 6 --threads 1 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json brief = json::parse(r.out);  // the whole of stdout is one result

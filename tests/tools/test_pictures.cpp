@@ -45,7 +45,7 @@ TEST(FieldView, IsARotationOfTheWorldNotAMirror) {
 TEST(FieldView, HomeDefendsTheLeftAndHeadingsTurnCounterClockwise) {
   const FieldView view(kFieldMsl2024, 40.0, 0.3);
   const auto home_goal = view.to_screen(0, -11), away_goal = view.to_screen(0, 11);
-  EXPECT_LT(home_goal.u, away_goal.u);  // +y (home's attack, DESIGN §2) to the right
+  EXPECT_LT(home_goal.u, away_goal.u);  // +y (home's attack, docs/design.md §2) to the right
   EXPECT_NEAR(home_goal.v, away_goal.v, 1e-9);
   const auto centre = view.to_screen(0, 0), plus_x = view.to_screen(1, 0), plus_y = view.to_screen(0, 1);
   EXPECT_GT(plus_x.v, centre.v);  // +x down
@@ -98,7 +98,7 @@ TEST(FieldShapes, AreTheRulebookField) {
 }
 
 TEST(Housing, TheFrontFaceTurnsWithTheHeading) {
-  // Heading pi/2 faces +y: the front face (DESIGN §3, x = +0.258 in the robot frame) lies at
+  // Heading pi/2 faces +y: the front face (docs/design.md §3, x = +0.258 in the robot frame) lies at
   // y = 1 + 0.258 across x = 2 -+ 0.066.
   const auto p = housing_in_world(2.0, 1.0, std::numbers::pi / 2);
   EXPECT_NEAR(p[0][1], 1.258, 1e-12);
@@ -224,7 +224,7 @@ TEST(SvgRender, RobotsScoreAndLabelsWhereTheyBelong) {
   const auto& robots = scene.frame["robots"];
   ASSERT_EQ(centres.size(), robots.size());
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    // The mean of the outline's ten vertices (DESIGN §3: x = 0.258, 0.258, 0.216, 0.074, -0.11,
+    // The mean of the outline's ten vertices (docs/design.md §3: x = 0.258, 0.258, 0.216, 0.074, -0.11,
     // -0.259 and their mirror images) lies 0.0358 m ahead of the centre, on the robot's axis.
     const double th = robots[k]["theta"], off = 0.0358;
     const auto [eu, ev] = documented(kFieldMsl2024, 30.0, robots[k]["x"].get<double>() + off * std::cos(th),

@@ -1,5 +1,5 @@
 // replay, report and render at the command line: what they write, and exit 2 naming the file for
-// input of the wrong kind (DESIGN §5: the message names the file and what was expected).
+// input of the wrong kind (docs/design.md §5: the message names the file and what was expected).
 #include <fstream>
 #include <vector>
 

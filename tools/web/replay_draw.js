@@ -91,7 +91,7 @@ mslsim.Painter = class {
     }
   }
 
-  // Which way each team plays (DESIGN §2: home attacks +y, the whole match), drawn in the border
+  // Which way each team plays (docs/design.md §2: home attacks +y, the whole match), drawn in the border
   // beside the touch line at -x, as an arrow along the screen direction of +y or -y.
   drawDirections(g) {
     const view = this.view, f = this.d.header.field || {};
@@ -185,7 +185,7 @@ mslsim.Painter = class {
     g.strokeStyle = r.key === options.selected ? "#ffeb3b" : "#111";
     g.lineWidth = r.key === options.selected ? 3 : 1.5;
     g.stroke();
-    // The front face (the mouth, DESIGN §3) drawn thick: the heading at a glance.
+    // The front face (the mouth, docs/design.md §3) drawn thick: the heading at a glance.
     const f = this.d.housing.front_face || 0;
     this.path(g, [world[f], world[(f + 1) % world.length]], false);
     g.strokeStyle = "#ffd54f";

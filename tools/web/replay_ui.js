@@ -14,7 +14,7 @@ mslsim.eventKinds = {
   impact: { lane: 4, colour: "#5e35b1", label: "impacts" },
 };
 mslsim.laneNames = ["goals", "RefBox", "fouls, out", "touches", "impacts"];
-// A touch by the push action (DESIGN §5c) is a kind of its own in the time line and the list.
+// A touch by the push action (docs/design.md §5c) is a kind of its own in the time line and the list.
 mslsim.kindOf = (e) => (e.kind === "touch" && e.how === "push" ? "push" : e.kind);
 
 mslsim.describe = function (e) {

@@ -1,4 +1,4 @@
-// The corners report (mslsim.corners/1, DESIGN §5): success with Wilson intervals, outcomes,
+// The corners report (mslsim.corners/1, docs/design.md §5): success with Wilson intervals, outcomes,
 // the paired comparison with McNemar p, time to goal, and where the receiver or pusher stood.
 "use strict";
 
