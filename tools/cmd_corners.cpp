@@ -44,7 +44,7 @@ void add_corners_command(CLI::App& app) {
     const CornerRequest request = corners_request(*args);
     nlohmann::json result;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
-    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!args->quiet) print_summary(args->common, corner_table(result));
     write_json_result(args->common, result);
   });

@@ -33,7 +33,7 @@ void add_sweep_command(CLI::App& app) {
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) {
       result = run_sweep(request.first, request.second, ledger_options);
     });
-    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!args->quiet) print_summary(args->common, sweep_table(result));
     write_json_result(args->common, result);
   });
