@@ -23,7 +23,7 @@
 static const double kKeeperLine = 0.5;       /* m ahead of the own goal line */
 static const double kRestartDistance = 3.2;  /* m from the ball at an opponent's restart (rule: 3) */
 static const double kBehindBall = 0.45;      /* m behind the ball, lining up to take it */
-static const double kShootRange = 7.0;       /* m to the goal's centre */
+static const double kShootRange = 9.0;       /* m to the goal's centre: a shot; further, a long ball */
 static const double kAimTolerance = 0.08;    /* rad: shoot or pass when facing the aim this well */
 static const double kShotSpeed = 9.0;        /* m/s */
 static const double kPassSpeed = 5.0;        /* m/s */
@@ -42,6 +42,8 @@ typedef struct team {
   double start_t;       /* s: the last START */
   int set_piece_at_start; /* the set piece that START started */
   int set_piece_team_at_start;
+  int taker;            /* an own restart's taker (robot index), -1 none */
+  int taker_kicked;     /* it has kicked: it may not touch the ball again before another robot */
 } team;
 
 static double wrap(double a) {
@@ -98,11 +100,13 @@ static mslsim_robot_command play_ball(const team* t, const mslsim_observation* o
   const double facing = atan2(ay - o->y, ax - o->x);
   mslsim_robot_command c = go(t, o, o->x, o->y, facing);
   const double range = hypot(ax - o->x, ay - o->y);
-  if (fabs(wrap(facing - o->theta)) < kAimTolerance && (!shot || range < kShootRange)) {
+  if (fabs(wrap(facing - o->theta)) < kAimTolerance) {
+    /* Facing the aim: kick (out of shooting range a long ball towards the goal, rather than a
+     * dribble the rules would cut short). */
     c.kick = 1;
-    c.kick_speed = speed;
-  } else if (shot && fabs(wrap(facing - o->theta)) < kAimTolerance) {
-    c.vx = kDribbleSpeed;  /* facing the goal, out of range: carry it */
+    c.kick_speed = shot && range >= kShootRange ? kPassSpeed : speed;
+  } else if (shot) {
+    c.vx = kDribbleSpeed * 0.2;  /* turning with the ball: creep forward, keep it */
   }
   return c;
 }
@@ -129,12 +133,19 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
   const mslsim_observation* keeper = &in->robots[0];
   if (keeper->valid) out[0] = go(t, keeper, kx, -gy + t->attack * kKeeperLine, atan2(by - keeper->y, bx - keeper->x));
 
-  /* The field robots: the nearest to the ball plays it (or takes the restart). */
+  /* The field robots: the nearest to the ball plays it (or takes the restart). An own restart's
+   * taker that has kicked leaves the ball to the others until the restart is over (no double
+   * touch). */
+  if (!restart_on || !own_restart) {
+    t->taker = -1;
+    t->taker_kicked = 0;
+  }
   int nearest = -1;
   double nearest_d = 1e300;
   for (int i = 1; i < MSLSIM_ROBOTS_PER_TEAM; ++i) {
     const mslsim_observation* o = &in->robots[i];
     if (!o->valid || !seen) continue;
+    if (i == t->taker && t->taker_kicked) continue;
     const double d = hypot(bx - o->x, by - o->y);
     if (d < nearest_d) {
       nearest_d = d;
@@ -151,10 +162,14 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
       if (restart_on && own_restart) {
         /* Pass to the wing team-mate. */
         const double rx = t->wing * 0.5 * t->setup.field_width * 0.5, ry = by + t->attack * 2.0;
-        if (positioning)
-          out[i] = go(t, o, bx, by - t->attack * kBehindBall, atan2(ry - by, rx - bx));
-        else
+        if (positioning) {
+          const double aim = atan2(ry - by, rx - bx);  /* behind the ball on the pass's line */
+          out[i] = go(t, o, bx - kBehindBall * cos(aim), by - kBehindBall * sin(aim), aim);
+        } else {
+          t->taker = i;
           out[i] = play_ball(t, o, bx, by, rx, ry, kPassSpeed, 0);
+          if (out[i].kick) t->taker_kicked = 1;
+        }
       } else {
         out[i] = play_ball(t, o, bx, by, 0.0, gy, kShotSpeed, 1);
       }
@@ -220,6 +235,7 @@ EXPORT int mslsim_plugin_create(const mslsim_plugin_setup* setup, mslsim_plugin*
   t->set_piece = MSLSIM_STOP;
   t->set_piece_at_start = MSLSIM_STOP;
   t->set_piece_team = -1;
+  t->taker = -1;
   out->self = t;
   out->destroy = destroy;
   out->on_refbox = on_refbox;

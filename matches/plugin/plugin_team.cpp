@@ -15,7 +15,7 @@ nlohmann::json plugin_clamp_event_json(Team team, const PluginClamp& c) {
 }
 
 double clamp_command(double value, double lo, double hi, bool& clamped) {
-  const double v = std::isnan(value) ? 0.0 : std::clamp(value, lo, hi);
+  const double v = std::clamp(std::isnan(value) ? 0.0 : value, lo, hi);
   clamped = std::isnan(value) || v != value;
   return v;
 }
