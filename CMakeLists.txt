@@ -21,6 +21,7 @@ find_package(CLI11 2.0 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(SQLite3 3.31 REQUIRED)  # the batch ledger (DESIGN §5b)
+find_package(NLopt 2.7 REQUIRED)  # `mslsim tune`'s derivative-free search (docs/tune.md)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 # OpenMPI is optional (DESIGN §5c): with it the same binary shares corners, sweeps and tournaments

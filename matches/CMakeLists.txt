@@ -48,7 +48,7 @@ set(MATCHES_SOURCES
   corners/corner_outcome.cpp corners/corner_trace.cpp corners/corner_episode.cpp
   corners/corner_batch.cpp corners/corner_results.cpp corners/corner_selection.cpp
   corners/corner_logs.cpp corners/corner_table.cpp corners/corner_ledger.cpp
-  corners/sweep.cpp corners/sweep_best.cpp
+  corners/sweep.cpp corners/sweep_best.cpp corners/tune_space.cpp corners/tune.cpp
   tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp
   tournament/tournament_ledger.cpp
   ${teams_cpp} ${version_cpp})
@@ -56,7 +56,7 @@ add_library(matches STATIC ${MATCHES_SOURCES})
 add_dependencies(matches mslsim_version_file)
 target_include_directories(matches PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches PUBLIC mslsim_config messages engine referee agents strategy TBB::tbb
-  PRIVATE ZLIB::ZLIB mslsim_flags SQLite::SQLite3)
+  PRIVATE ZLIB::ZLIB mslsim_flags SQLite::SQLite3 NLopt::nlopt)
 # MPI only in batch/mpi_ranks.cpp (the process's ranks and their link); nothing else includes mpi.h.
 if(MPI_C_FOUND)
   target_link_libraries(matches PRIVATE MPI::MPI_C)

@@ -35,6 +35,7 @@ add_executable(mslsim
   cmd_match.cpp
   cmd_corners.cpp
   cmd_sweep.cpp
+  cmd_tune.cpp
   cmd_merge.cpp
   cmd_tournament.cpp
   cmd_standings.cpp

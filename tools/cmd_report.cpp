@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tournament/1"};
+constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tune/1", "mslsim.tournament/1"};
 
 // The result file, checked: JSON, an object, one of the schemas the report draws.
 json read_result(const std::string& path) {
@@ -40,16 +40,16 @@ json read_result(const std::string& path) {
   for (const char* s : kReportSchemas)
     if (schema == s) return result;
   throw InputError("result file '" + path + "': schema '" + schema +
-                   "' is not one the report draws (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)");
+                   "' is not one the report draws (mslsim.corners/1, mslsim.sweep/1, mslsim.tune/1, mslsim.tournament/1)");
 }
 
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep or tournament result");
+  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep, tune or tournament result");
   auto result_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("result", *result_path, "result JSON (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)")
+  cmd->add_option("result", *result_path, "result JSON (mslsim.corners/1, mslsim.sweep/1, mslsim.tune/1, mslsim.tournament/1)")
       ->required()
       ->type_name("RESULT.json");
   cmd->add_option("-o,--output", *out, "HTML file to write")->required()->type_name("F.html");
@@ -70,7 +70,7 @@ void add_report_command(CLI::App& app) {
     const std::string page = html_page({"mslsim report: " + *result_path,
                                         {"page.css", "report.css"},
                                         "report.html",
-                                        {"common.js", "report_charts.js", "report_corners.js", "report_sweep.js",
+                                        {"common.js", "report_charts.js", "report_corners.js", "report_sweep.js", "report_tune.js",
                                          "report_tournament.js", "report.js"}},
                                        data);
     write_text_file(*out, page);

@@ -22,6 +22,7 @@ void add_render_command(CLI::App& app);      // cmd_render.cpp: render LOG --t S
 void add_match_command(CLI::App& app);       // cmd_match.cpp
 void add_corners_command(CLI::App& app);     // cmd_corners.cpp
 void add_sweep_command(CLI::App& app);       // cmd_sweep.cpp
+void add_tune_command(CLI::App& app);        // cmd_tune.cpp
 void add_merge_command(CLI::App& app);       // cmd_merge.cpp
 void add_replay_command(CLI::App& app);      // cmd_replay.cpp: replay LOG -o F.html
 void add_report_command(CLI::App& app);      // cmd_report.cpp: report RESULT.json -o F.html

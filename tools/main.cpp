@@ -34,6 +34,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   mslsim::tools::add_corners_command(app);
   mslsim::tools::add_match_command(app);
   mslsim::tools::add_sweep_command(app);
+  mslsim::tools::add_tune_command(app);
   mslsim::tools::add_merge_command(app);
   mslsim::tools::add_tournament_command(app);
   mslsim::tools::add_standings_command(app);

@@ -384,5 +384,34 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
         << team;
 }
 
+// A tune's report: the trace has one point per evaluation at its training success, and the best
+// point's row is the highlighted one.
+TEST(Browser, TuneReportDrawsTheSearchTrace) {
+  MSLSIM_REQUIRE_CHROMIUM(chromium);
+  const std::string result = tmp_path("browser_tune.json"), html = tmp_path("browser_tune.html");
+  auto r = run_mslsim("tune --param agents.skill_selector.weights.push=0.1:2 --param agents.skill_selector.weights.pass=0.2:2 "
+                      "--episodes 6 --evaluations 5 --validate-seed 3 --threads 2 --quiet --json " + result);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mslsim("report " + result + " -o " + html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const PageLoad p = load_page(chromium, html, "", "browser_tune_report", 1300, 2200);
+  expect_loaded(p);
+  expect_not_blank(read_png(p.screenshot), 0.97);
+  const json j = json::parse(slurp(result));
+  const std::regex point(R"re(data-series="auto success per evaluation" data-evaluation="(\d+)" data-value="([^"]+)")re");
+  std::map<int, double> drawn;
+  for (std::sregex_iterator it(p.dom.begin(), p.dom.end(), point), end; it != end; ++it)
+    drawn[std::stoi((*it)[1])] = std::stod((*it)[2]);
+  ASSERT_EQ(drawn.size(), j["evaluations"].size());
+  for (std::size_t i = 0; i < j["evaluations"].size(); ++i) {
+    const json& t = j["evaluations"][i]["train"];
+    EXPECT_NEAR(drawn[static_cast<int>(i)], t["goals"].get<double>() / t["episodes"].get<double>(), 1e-12) << i;
+  }
+  // Each parameter has its trace, and the start and best table shows the validation goals.
+  for (const auto& s : j["params"]) EXPECT_NE(p.dom.find(s["key"].get<std::string>() + " over the evaluations"), std::string::npos);
+  const json& v = j["best"]["validation"];
+  EXPECT_NE(p.dom.find(std::to_string(v["goals"].get<int>()) + "/" + std::to_string(v["episodes"].get<int>())), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mslsim::testing
