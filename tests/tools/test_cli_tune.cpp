@@ -56,7 +56,10 @@ TEST(CliTune, TheBestPointReproducesWithCorners) {
   EXPECT_EQ(corners["config_hash"], j["best"]["config_hash"]) << args;
   EXPECT_EQ(corners["episodes"], 10);
   // And on the validation seed, the best's validation goals.
-  const CliResult v = run_mslsim("corners " + args + " --seed 6 --threads 2 --quiet --json " + again);
+  std::string on_6 = args;
+  ASSERT_NE(on_6.find("--seed 5 "), std::string::npos) << args;
+  on_6.replace(on_6.find("--seed 5 "), 9, "--seed 6 ");
+  const CliResult v = run_mslsim("corners " + on_6 + " --threads 2 --quiet --json " + again);
   ASSERT_EQ(v.exit_code, 0) << v.err;
   EXPECT_EQ(json::parse(slurp(again))["strategies"]["auto"]["goals"], j["best"]["validation"]["goals"]);
 }
