@@ -17,7 +17,7 @@ bool contains(const std::string& text, const std::string& needle) { return text.
 
 TEST(Cli, HelpExitsZero) {
   EXPECT_EQ(run_mslsim("--help").exit_code, 0);
-  for (const char* cmd : {"corners", "match", "sweep", "merge", "experiment", "solve", "bench", "render", "config"}) {
+  for (const char* cmd : {"corners", "match", "sweep", "tune", "merge", "experiment", "solve", "bench", "render", "config"}) {
     const auto r = run_mslsim(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd << ": " << r.err;
     EXPECT_TRUE(contains(r.out, "Usage")) << cmd;
