@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -17,73 +18,75 @@
 namespace mslsim::engine {
 
 // ---- parameters (filled from the configuration in one place: matches/config/engine_params.cpp) -----
+// The in-class defaults are the schema's (matches/config/engine.json), in the engine's units
+// (angles in rad): EngineParams{} is the default world (tests/engine/test_engine_params.cpp).
 
 enum class BallModel : std::uint8_t { ConstantDeceleration, SlipThenRoll };
 
 struct BallParams {
-  double radius = 0.0;              // m
-  double mass = 0.0;                // kg
-  double bdf = 0.0;                 // rolling deceleration, m/s^2, < 0 (thesis' BDF)
+  double radius = 0.11;              // m
+  double mass = 0.43;                // kg
+  double bdf = -0.6;                 // rolling deceleration, m/s^2, < 0 (thesis' BDF)
   BallModel model = BallModel::ConstantDeceleration;
-  double slide_to_roll_ratio = 0.0; // rolling speed / sliding speed at the end of the slip phase
-  double slip_deceleration = 0.0;   // m/s^2 (> 0) while sliding: mu_slide * g
-  double floor_restitution = 0.0;   // vertical COR of a bounce on the floor
-  double gravity = 0.0;             // m/s^2 (> 0)
-  double wall_restitution = 0.0;    // goal posts, side nets from outside and the barrier
+  double slide_to_roll_ratio = 0.61; // rolling speed / sliding speed at the end of the slip phase
+  double slip_deceleration = 3.9;   // m/s^2 (> 0) while sliding: mu_slide * g
+  double floor_restitution = 0.65;   // vertical COR of a bounce on the floor
+  double gravity = 9.81;             // m/s^2 (> 0)
+  double wall_restitution = 0.5;    // goal posts, side nets from outside and the barrier
 };
 
 struct RobotParams {
-  double mass = 0.0;                 // kg
-  double height = 0.0;               // m; a lobbed ball higher than this flies over
-  double max_speed = 0.0;            // m/s
-  double max_accel = 0.0;            // m/s^2 speeding up
-  double max_brake = 0.0;            // m/s^2 slowing down
-  double max_omega = 0.0;            // rad/s
-  double max_alpha = 0.0;            // rad/s^2
-  double with_ball_forward = 0.0;    // m/s, limits while holding the ball
-  double with_ball_sideways = 0.0;   // m/s (sideways and backwards)
-  double with_ball_omega = 0.0;      // rad/s
-  double with_ball_accel = 0.0;      // m/s^2
-  double max_kick_speed = 0.0;       // m/s flat
+  double mass = 35.0;                 // kg
+  double height = 0.8;               // m; a lobbed ball higher than this flies over
+  double max_speed = 5.0;            // m/s
+  double max_accel = 2.5;            // m/s^2 speeding up
+  double max_brake = 4.0;            // m/s^2 slowing down
+  double max_omega = 6.0;            // rad/s
+  double max_alpha = 5.0;            // rad/s^2
+  double with_ball_forward = 1.5;    // m/s, limits while holding the ball
+  double with_ball_sideways = 0.5;   // m/s (sideways and backwards)
+  double with_ball_omega = 2.5;      // rad/s
+  double with_ball_accel = 1.0;      // m/s^2
+  double max_kick_speed = 10.0;       // m/s flat
   double kick_speed_noise = 0.0;     // standard deviation of the kick speed, relative (0 = exact)
   double kick_angle_noise = 0.0;     // standard deviation of the kick direction, rad (0 = exact)
-  double max_lob_speed = 0.0;        // m/s
-  double min_lob_angle = 0.0;        // rad
-  double max_lob_angle = 0.0;        // rad
-  double capture_speed_certain = 0.0;  // relative speed below which the handler always captures, m/s
-  double capture_speed_max = 0.0;      // relative speed at which capture probability reaches 0, m/s
-  double capture_range = 0.0;          // m, robot centre to ball centre (the ball touching the
+  double max_lob_speed = 9.5;        // m/s
+  double min_lob_angle = 17.0 * std::numbers::pi / 180.0;        // rad
+  double max_lob_angle = 48.0 * std::numbers::pi / 180.0;        // rad
+  double capture_speed_certain = 3.0;  // relative speed below which the handler always captures, m/s
+  double capture_speed_max = 7.0;      // relative speed at which capture probability reaches 0, m/s
+  double capture_range = 0.4;          // m, robot centre to ball centre (the ball touching the
                                        // front face is at 0.258 + radius)
-  double capture_half_angle = 0.0;     // rad either side of the heading, seen from the robot centre
-  double handler_hold_release_tolerance = 0.0;  // m/s over the with-ball limits before the ball is lost
-  double handler_depth = 0.0;          // m of the held ball inside the front face (rule: <= 1/3 diameter)
-  double contact_friction = 0.0;       // Box2D friction of robot-robot and robot-barrier contacts
-  double contact_restitution = 0.0;    // Box2D restitution of robot-robot and robot-barrier contacts
+  double capture_half_angle = 20.0 * std::numbers::pi / 180.0;     // rad either side of the heading, seen from the robot centre
+  double handler_hold_release_tolerance = 0.3;  // m/s over the with-ball limits before the ball is lost
+  double handler_depth = 0.06;          // m of the held ball inside the front face (rule: <= 1/3 diameter)
+  double contact_friction = 0.3;       // Box2D friction of robot-robot and robot-barrier contacts
+  double contact_restitution = 0.1;    // Box2D restitution of robot-robot and robot-barrier contacts
 };
 
 struct ImpactParams {
-  double e_n = 0.0;    // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
-  double e_t = 0.0;    // tangential coefficient of restitution
+  double e_n = 0.71;    // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
+  double e_t = 0.8;    // tangential coefficient of restitution
   double noise = 0.0;  // standard deviation of e_n and e_t per impact
-  double push_speed = 0.0;  // m/s: a housing impact is a push when the surface moves into the
+  double push_speed = 0.05;  // m/s: a housing impact is a push when the surface moves into the
                             // ball at least this fast along the normal, else a bounce
 };
 
 struct SensorParams {
-  double noise = 0.0;           // scale of all perception noise; 0 = perfect
-  double rate_hz = 0.0;         // vision frames per second
-  double latency = 0.0;         // s between capture and delivery
-  double range = 0.0;           // m; beyond this the ball and robots are not seen
-  double ball_sigma_a = 0.0;    // ball position sigma(d) = a d^2 + b d + c, m
-  double ball_sigma_b = 0.0;
-  double ball_sigma_c = 0.0;
-  double robot_sigma = 0.0;     // m, position noise of other robots
-  double self_sigma = 0.0;      // m, own localisation noise
-  double self_theta_sigma = 0.0;  // rad
+  double noise = 1.0;           // scale of all perception noise; 0 = perfect
+  double rate_hz = 68.0;         // vision frames per second
+  double latency = 0.1;         // s between capture and delivery
+  double range = 8.0;           // m; beyond this the ball and robots are not seen
+  double ball_sigma_a = 0.01;    // ball position sigma(d) = a d^2 + b d + c, m
+  double ball_sigma_b = -0.01;
+  double ball_sigma_c = 0.039;
+  double robot_sigma = 0.05;     // m, position noise of other robots
+  double self_sigma = 0.02;      // m, own localisation noise
+  double self_theta_sigma = 0.01;  // rad
 };
 
 struct EngineParams {
-  double dt = 0.0;  // fixed step, s
+  double dt = 0.005;  // fixed step, s
   FieldGeometry field = kFieldMsl2024;
   BallParams ball;
   RobotParams robot;

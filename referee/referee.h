@@ -34,45 +34,46 @@
 
 namespace mslsim::referee {
 
-// Filled from the `referee.*` configuration keys (matches/config/referee.json holds the
-// defaults with their rulebook sources). Zero here: a Referee is never built from these.
+// Filled from the `referee.*` configuration keys (matches/config/referee_params.cpp). The
+// in-class defaults are the schema's (matches/config/referee.json, with their rulebook sources):
+// RefereeParams{} is the default referee (tests/referee/test_referee_params.cpp).
 struct RefereeParams {
   // Match
-  double half_duration = 0.0;        // s per half (rules: 15 min)
-  double half_time_break = 0.0;      // s of simulated break between HALF_TIME and SECOND_HALF
+  double half_duration = 900.0;        // s per half (rules: 15 min)
+  double half_time_break = 2.0;      // s of simulated break between HALF_TIME and SECOND_HALF
   Team first_kickoff = Team::Home;   // kicks off the first half; the other team the second
   // Set-piece sequence: STOP, (stop_duration) set-piece command, positioning, START
-  double stop_duration = 0.0;         // s between STOP and the set-piece command
-  double positioning_min_time = 0.0;  // s at least between the set-piece command and START
-  double positioning_time = 0.0;      // s at most; START then even if robots are too close
-  double placement_tolerance = 0.0;   // m; a ball moved further before START is placed again
-  double placed_speed = 0.0;          // m/s; START only once every robot is slower (placed)
-  double placed_hold = 0.0;           // s the robots must have stayed placed before START
+  double stop_duration = 1.0;         // s between STOP and the set-piece command
+  double positioning_min_time = 0.5;  // s at least between the set-piece command and START
+  double positioning_time = 10.0;      // s at most; START then even if robots are too close
+  double placement_tolerance = 0.1;   // m; a ball moved further before START is placed again
+  double placed_speed = 0.2;          // m/s; START only once every robot is slower (placed)
+  double placed_hold = 0.25;           // s the robots must have stayed placed before START
   // Distances from the ball at a set piece (robot centre to ball centre)
-  double opponent_distance = 0.0;      // m (rules: 3 m)
-  double teammate_distance = 0.0;      // m, the taker's team-mates (rules: 2 m)
-  double dropped_ball_distance = 0.0;  // m, everyone (rules: 1 m)
+  double opponent_distance = 3.0;      // m (rules: 3 m)
+  double teammate_distance = 2.0;      // m, the taker's team-mates (rules: 2 m)
+  double dropped_ball_distance = 1.0;  // m, everyone (rules: 1 m)
   // Ball in play
-  double in_play_distance = 0.0;  // m the ball must move freely after START (rules: 0.5 m)
-  double kick_limit = 0.0;        // s after START without a kick: in play anyway (rules: 7 s)
+  double in_play_distance = 0.5;  // m the ball must move freely after START (rules: 0.5 m)
+  double kick_limit = 7.0;        // s after START without a kick: in play anyway (rules: 7 s)
   // Stuck game: the ball must move stuck_distance within stuck_time, else a dropped ball
-  double stuck_time = 0.0;      // s
-  double stuck_distance = 0.0;  // m
+  double stuck_time = 10.0;      // s
+  double stuck_distance = 0.5;  // m
   // Ball handling (rules: 1/3 of the diameter, 3 m, 2 m backwards, 1 s at standstill)
-  double max_intrusion_fraction = 0.0;  // of the ball diameter inside the housing's convex hull
-  double max_dribble_distance = 0.0;    // m from where the ball was caught
-  double max_backward_dribble = 0.0;    // m against the robot's heading from the catch point
-  double max_hold_still_time = 0.0;     // s holding the ball at standstill
-  double still_speed = 0.0;             // m/s below which a robot stands still
-  double still_omega = 0.0;             // rad/s below which a robot does not turn
+  double max_intrusion_fraction = 1.0 / 3.0;  // of the ball diameter inside the housing's convex hull
+  double max_dribble_distance = 3.0;    // m from where the ball was caught
+  double max_backward_dribble = 2.0;    // m against the robot's heading from the catch point
+  double max_hold_still_time = 1.0;     // s holding the ball at standstill
+  double still_speed = 0.1;             // m/s below which a robot stands still
+  double still_omega = 0.2;             // rad/s below which a robot does not turn
   // Other fouls
-  double charging_closing_speed = 0.0;  // m/s; a robot contact closing faster is charging
-  double area_violation_time = 0.0;     // s a penalty-area / goal-area violation may last
+  double charging_closing_speed = 1.5;  // m/s; a robot contact closing faster is charging
+  double area_violation_time = 1.0;     // s a penalty-area / goal-area violation may last
   // Placement
-  double restart_spot_x = 0.0;     // m, |x| of the restart spots on the penalty-mark lines
-  double corner_ball_inset = 0.0;  // m of the ball centre from both lines inside the corner arc
+  double restart_spot_x = 3.5;     // m, |x| of the restart spots on the penalty-mark lines
+  double corner_ball_inset = 0.25;  // m of the ball centre from both lines inside the corner arc
   // Who is the goalkeeper (robot id 1..5 of each team)
-  int goalkeeper_id = 0;
+  int goalkeeper_id = 1;
 };
 
 enum class PlayMode : std::uint8_t { Stopped, SetPiece, Play, HalfTime, Ended };

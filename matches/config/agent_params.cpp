@@ -261,12 +261,7 @@ std::span<const AgentParamBinding> agent_param_bindings() {
 
 agents::AgentParams agent_params(const Config& c) {
   agents::AgentParams p;
-  for (const AgentParamBinding& b : agent_param_bindings()) {
-    if (b.number) b.number(p) = c.number(b.key);
-    else if (b.integer) b.integer(p) = c.integer(b.key);
-    else if (b.flag) b.flag(p) = c.flag(b.key);
-    else b.set_text(p, c.text(b.key));
-  }
+  apply_bindings(agent_param_bindings(), c, p);
   // The housing the agents believe in is the engine's robot housing (it has no configuration
   // key of its own: the engine builds its bodies from engine::kHousingOutline).
   static_assert(engine::kHousingFaces == agents::kHousingVertices);

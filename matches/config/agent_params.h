@@ -3,23 +3,15 @@
 #pragma once
 
 #include <span>
-#include <string_view>
 
 #include "agents/params.h"
 #include "matches/config/config.h"
+#include "matches/config/param_binding.h"
 
 namespace mslsim {
 
-// One agents.* key and the field of AgentParams it sets: exactly one of the accessors is given,
-// by the key's type (a string key is a choice between named values).
-struct AgentParamBinding {
-  std::string_view key;
-  double& (*number)(agents::AgentParams&) = nullptr;
-  int& (*integer)(agents::AgentParams&) = nullptr;
-  bool& (*flag)(agents::AgentParams&) = nullptr;
-  void (*set_text)(agents::AgentParams&, std::string_view) = nullptr;
-  std::string_view (*text)(const agents::AgentParams&) = nullptr;
-};
+// One agents.* key and the field of AgentParams it sets (matches/config/param_binding.h).
+using AgentParamBinding = ParamBinding<agents::AgentParams>;
 // Every agents.* key of the schema, each once.
 std::span<const AgentParamBinding> agent_param_bindings();
 

@@ -1,42 +1,72 @@
-// Fills referee::RefereeParams from the `referee.*` keys of matches/config/referee.json.
+// The only place that turns the `referee.*` keys of matches/config/referee.json into
+// referee::RefereeParams: one binding per key (matches/config/param_binding.h); the fields'
+// in-class defaults are the schema's (tests/referee/test_referee_params.cpp).
 #include "matches/config/referee_params.h"
+
+#include <string>
+#include <vector>
 
 namespace mslsim {
 
+namespace {
+
+using P = referee::RefereeParams;
+
+RefereeParamBinding number(std::string_view key, double& (*field)(P&)) {
+  return {.key = key, .number = field};
+}
+RefereeParamBinding integer(std::string_view key, int& (*field)(P&)) {
+  return {.key = key, .integer = field};
+}
+RefereeParamBinding choice(std::string_view key, void (*set)(P&, std::string_view), std::string_view (*get)(const P&)) {
+  return {.key = key, .set_text = set, .text = get};
+}
+
+}  // namespace
+
+std::span<const RefereeParamBinding> referee_param_bindings() {
+  static const std::vector<RefereeParamBinding> table = {
+      choice("referee.first_kickoff",
+             [](P& p, std::string_view v) { p.first_kickoff = v == "away" ? Team::Away : Team::Home; },
+             [](const P& p) -> std::string_view { return p.first_kickoff == Team::Away ? "away" : "home"; }),
+      number("referee.half_duration", [](P& p) -> double& { return p.half_duration; }),
+      number("referee.half_time_break", [](P& p) -> double& { return p.half_time_break; }),
+      number("referee.stop_duration", [](P& p) -> double& { return p.stop_duration; }),
+      number("referee.positioning_min_time", [](P& p) -> double& { return p.positioning_min_time; }),
+      number("referee.positioning_time", [](P& p) -> double& { return p.positioning_time; }),
+      number("referee.placement_tolerance", [](P& p) -> double& { return p.placement_tolerance; }),
+      number("referee.placed_speed", [](P& p) -> double& { return p.placed_speed; }),
+      number("referee.placed_hold", [](P& p) -> double& { return p.placed_hold; }),
+      number("referee.opponent_distance", [](P& p) -> double& { return p.opponent_distance; }),
+      number("referee.teammate_distance", [](P& p) -> double& { return p.teammate_distance; }),
+      number("referee.dropped_ball_distance", [](P& p) -> double& { return p.dropped_ball_distance; }),
+      number("referee.in_play_distance", [](P& p) -> double& { return p.in_play_distance; }),
+      number("referee.kick_limit", [](P& p) -> double& { return p.kick_limit; }),
+      number("referee.stuck_time", [](P& p) -> double& { return p.stuck_time; }),
+      number("referee.stuck_distance", [](P& p) -> double& { return p.stuck_distance; }),
+      number("referee.ball_handling.max_intrusion_fraction", [](P& p) -> double& { return p.max_intrusion_fraction; }),
+      number("referee.ball_handling.max_dribble_distance", [](P& p) -> double& { return p.max_dribble_distance; }),
+      number("referee.ball_handling.max_backward_dribble", [](P& p) -> double& { return p.max_backward_dribble; }),
+      number("referee.ball_handling.max_hold_still_time", [](P& p) -> double& { return p.max_hold_still_time; }),
+      number("referee.ball_handling.still_speed", [](P& p) -> double& { return p.still_speed; }),
+      number("referee.ball_handling.still_omega", [](P& p) -> double& { return p.still_omega; }),
+      number("referee.charging.closing_speed", [](P& p) -> double& { return p.charging_closing_speed; }),
+      number("referee.area_violation_time", [](P& p) -> double& { return p.area_violation_time; }),
+      number("referee.restart_spot_x", [](P& p) -> double& { return p.restart_spot_x; }),
+      number("referee.corner_ball_inset", [](P& p) -> double& { return p.corner_ball_inset; }),
+      integer("referee.goalkeeper_id", [](P& p) -> int& { return p.goalkeeper_id; }),
+  };
+  return table;
+}
+
 referee::RefereeParams referee_params(const Config& c) {
   referee::RefereeParams p;
-  p.half_duration = c.number("referee.half_duration");
-  p.half_time_break = c.number("referee.half_time_break");
-  p.first_kickoff = c.text("referee.first_kickoff") == "away" ? Team::Away : Team::Home;
-  p.stop_duration = c.number("referee.stop_duration");
-  p.positioning_min_time = c.number("referee.positioning_min_time");
-  p.positioning_time = c.number("referee.positioning_time");
+  apply_bindings(referee_param_bindings(), c, p);
   if (p.positioning_time < p.positioning_min_time) {
     throw InputError("referee.positioning_time (" + std::to_string(p.positioning_time) +
                      " s) must be >= referee.positioning_min_time (" +
                      std::to_string(p.positioning_min_time) + " s)");
   }
-  p.placement_tolerance = c.number("referee.placement_tolerance");
-  p.placed_speed = c.number("referee.placed_speed");
-  p.placed_hold = c.number("referee.placed_hold");
-  p.opponent_distance = c.number("referee.opponent_distance");
-  p.teammate_distance = c.number("referee.teammate_distance");
-  p.dropped_ball_distance = c.number("referee.dropped_ball_distance");
-  p.in_play_distance = c.number("referee.in_play_distance");
-  p.kick_limit = c.number("referee.kick_limit");
-  p.stuck_time = c.number("referee.stuck_time");
-  p.stuck_distance = c.number("referee.stuck_distance");
-  p.max_intrusion_fraction = c.number("referee.ball_handling.max_intrusion_fraction");
-  p.max_dribble_distance = c.number("referee.ball_handling.max_dribble_distance");
-  p.max_backward_dribble = c.number("referee.ball_handling.max_backward_dribble");
-  p.max_hold_still_time = c.number("referee.ball_handling.max_hold_still_time");
-  p.still_speed = c.number("referee.ball_handling.still_speed");
-  p.still_omega = c.number("referee.ball_handling.still_omega");
-  p.charging_closing_speed = c.number("referee.charging.closing_speed");
-  p.area_violation_time = c.number("referee.area_violation_time");
-  p.restart_spot_x = c.number("referee.restart_spot_x");
-  p.corner_ball_inset = c.number("referee.corner_ball_inset");
-  p.goalkeeper_id = c.integer("referee.goalkeeper_id");
   return p;
 }
 

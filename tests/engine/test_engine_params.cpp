@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "engine_test_support.h"
+#include "tests/param_binding_checks.h"
 
 namespace mslsim::engine::testing {
 namespace {
@@ -61,6 +62,45 @@ TEST(EngineParams, BadValuesAreInputErrors) {
   Config d = Config::defaults();
   d.set("robot.capture_speed_certain=8");
   EXPECT_THROW(engine_params(d), InputError);  // above robot.capture_speed_max (7)
+}
+
+}  // namespace
+}  // namespace mslsim::engine::testing
+
+// The engine's one binding table (matches/config/engine_params.cpp) against the schema
+// (matches/config/engine.json), as the agents' and the referee's are checked.
+namespace mslsim::engine::testing {
+namespace {
+
+bool is_engine_key(const ConfigKey& k) { return k.fragment.find("engine") != std::string::npos; }
+
+// EngineParams{} is the default world: every field holds the schema's default in the engine's
+// units. Written out for a few, from the sources (thesis §1.1, §3.3.2.3; CAMBADA; the rulebook).
+TEST(EngineParams, InClassDefaultsAreTheSchemaDefaults) {
+  param_checks::expect_in_class_defaults_are_the_schemas(engine_param_bindings());
+  const EngineParams d;
+  EXPECT_EQ(d.dt, 0.005);
+  EXPECT_EQ(d.field.preset, "msl2024");
+  EXPECT_EQ(d.field.length, 22.0);
+  EXPECT_EQ(d.robot.mass, 35.0);
+  EXPECT_EQ(d.robot.max_kick_speed, 10.0);
+  EXPECT_EQ(d.impact.e_n, 0.71);
+  EXPECT_EQ(d.ball.model, BallModel::ConstantDeceleration);
+  EXPECT_NEAR(d.robot.min_lob_angle, 17.0 * kPi / 180.0, 1e-15);
+  EXPECT_NEAR(d.robot.capture_half_angle, kPi / 9.0, 1e-15);  // 20 deg
+  EXPECT_EQ(d.sensors.ball_sigma_c, 0.039);
+  EXPECT_EQ(d.sensors.noise, 1.0);
+  // And a world can be built from them.
+  EXPECT_NO_THROW(World(d, 1));
+}
+
+TEST(EngineParams, EverySchemaKeyIsBoundOnce) {
+  param_checks::expect_every_key_bound_once(engine_param_bindings(),
+                                            std::function<bool(const ConfigKey&)>(is_engine_key));
+}
+
+TEST(EngineParams, EachKeyReachesItsOwnField) {
+  param_checks::expect_each_key_reaches_its_own_field(engine_param_bindings(), &engine_params);
 }
 
 }  // namespace

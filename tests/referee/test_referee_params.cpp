@@ -4,6 +4,7 @@
 
 #include "matches/config/config.h"
 #include "matches/config/referee_params.h"
+#include "tests/param_binding_checks.h"
 #include "tests/referee/referee_test_util.h"
 
 namespace mslsim::referee::test {
@@ -78,6 +79,30 @@ TEST(RefereeParamsFromConfig, OverridesAndBadValues) {
     EXPECT_NE(std::string(e.what()).find("referee.positioning_time"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("referee.positioning_min_time"), std::string::npos);
   }
+}
+
+// The referee's one binding table (matches/config/referee_params.cpp) against the schema:
+// RefereeParams{} is the default referee, field by field, and it is the rulebook's (written out
+// independently in rule_params()).
+TEST(RefereeParamsFromConfig, InClassDefaultsAreTheSchemaDefaults) {
+  param_checks::expect_in_class_defaults_are_the_schemas(referee_param_bindings());
+  const RefereeParams d;
+  const RefereeParams rule = rule_params();
+  for (const RefereeParamBinding& b : referee_param_bindings()) {
+    RefereeParams a = d, r = rule;
+    EXPECT_EQ(param_checks::field_value(b, a), param_checks::field_value(b, r)) << b.key;
+  }
+  EXPECT_NO_THROW(Referee(d, kFieldMsl2024, kBallRadius));
+}
+
+TEST(RefereeParamsFromConfig, EverySchemaKeyIsBoundOnce) {
+  param_checks::expect_every_key_bound_once(
+      referee_param_bindings(),
+      std::function<bool(const ConfigKey&)>([](const ConfigKey& k) { return k.key.rfind("referee.", 0) == 0; }));
+}
+
+TEST(RefereeParamsFromConfig, EachKeyReachesItsOwnField) {
+  param_checks::expect_each_key_reaches_its_own_field(referee_param_bindings(), &referee_params);
 }
 
 }  // namespace
