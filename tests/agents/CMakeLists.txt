@@ -22,6 +22,9 @@ mslsim_add_test_suite(NAME agents_tests
     test_attacker_main.cpp
     test_shot_lane.cpp
     test_scene.cpp
+    test_team_roles.cpp
+    test_role_behaviours.cpp
+    test_team_agent.cpp
     ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp
   LIBS agents mslsim_config)
 

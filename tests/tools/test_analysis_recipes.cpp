@@ -35,15 +35,16 @@ std::map<std::string, std::string> recipes_of(const std::string& page_path) {
 }
 std::map<std::string, std::string> recipes() { return recipes_of("docs/analysis.md"); }
 
-// The README shows some of the page's recipes: each exactly as the page has it, so that the
-// tests below run the README's too.
-TEST(AnalysisRecipesInTheReadme, AreThePagesRecipesWordForWord) {
+// The README shows one of the page's recipes and links the rest: the one it shows is the page's,
+// word for word, so that the tests below run the README's too.
+TEST(AnalysisRecipesInTheReadme, ShowsOneOfThePagesRecipesWordForWord) {
   const auto page = recipes(), readme = recipes_of("README.md");
-  for (const char* name : {"pushes", "scored", "goals"}) EXPECT_TRUE(readme.count(name)) << "README.md has no recipe " << name;
-  for (const auto& [name, command] : readme) {
-    ASSERT_TRUE(page.count(name)) << "README.md's recipe " << name << " is not in docs/analysis.md";
-    EXPECT_EQ(command, page.at(name)) << "README.md's recipe " << name << " differs from docs/analysis.md's";
-  }
+  ASSERT_EQ(readme.size(), 1u) << "README.md shows one recipe and links docs/analysis.md for the rest";
+  const auto& [name, command] = *readme.begin();
+  ASSERT_TRUE(page.count(name)) << "README.md's recipe " << name << " is not in docs/analysis.md";
+  EXPECT_EQ(command, page.at(name)) << "README.md's recipe " << name << " differs from docs/analysis.md's";
+  EXPECT_NE(slurp(std::string(MSLSIM_SOURCE_DIR) + "/README.md").find("](docs/analysis.md)"), std::string::npos)
+      << "README.md links docs/analysis.md";
 }
 
 // Runs `command` with the shell in `dir`; its standard output.
