@@ -47,6 +47,11 @@ struct AttackerMainState {
   std::array<double, kRobotsPerTeam> receive_held{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
   int must_shoot = 0;  // a corner receiver that must turn and shoot (agents/corner_receiver.h)
 };
+// A new set piece given: no corner receiver must shoot any more.
+inline AttackerMainState reset_on_set_piece(AttackerMainState s) {
+  s.must_shoot = 0;
+  return s;
+}
 
 struct AttackerInputs {
   double t = 0.0;

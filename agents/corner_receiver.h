@@ -79,6 +79,17 @@ struct CornerPlay {
   bool active = false;
   CornerReceiverState receiver;
 };
+// A new set piece given at `t`: no corner play active, the receiver's spot to be chosen again;
+// an own corner starts a new decision.
+inline CornerPlay reset_on_set_piece(CornerPlay c, bool our_corner, double t) {
+  c.receiver = {};
+  c.active = false;
+  if (our_corner) {
+    c.decision = {};
+    c.t_given = t;
+  }
+  return c;
+}
 
 // ---- the decision before START (agents.set_play.corner_decide setup) ---------------------------
 

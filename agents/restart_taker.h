@@ -40,6 +40,13 @@ struct RestartTakerState {
   TakerRankings rankings;
   RestartKick kick;
 };
+// A new set piece given: no taker chosen, no kick sent, the rankings to be made again.
+inline RestartTakerState reset_on_set_piece(RestartTakerState s) {
+  s.id = 0;
+  s.kick = {};
+  s.rankings.valid = false;
+  return s;
+}
 
 // ---- the taker's step --------------------------------------------------------------------------
 

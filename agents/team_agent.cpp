@@ -107,17 +107,11 @@ struct TeamAgent::Impl {
         break;
       case PhaseChange::Resumed: break;
       case PhaseChange::SetPieceGiven:
-        taker.id = 0;
-        taker.kick = {};
-        taker.rankings.valid = false;
+        // Each part resets itself (agents/restart_taker.h, corner_receiver.h, attacker_main.h).
+        taker = reset_on_set_piece(taker);
         plan = {};
-        corner.receiver = {};
-        corner.active = false;
-        attacker.must_shoot = 0;
-        if (step.next.our_corner()) {
-          corner.decision = {};
-          corner.t_given = c.t;
-        }
+        corner = reset_on_set_piece(corner, step.next.our_corner(), c.t);
+        attacker = reset_on_set_piece(attacker);
         for (auto& s : selector) s.reset();
         break;
     }

@@ -12,6 +12,9 @@
 #include <vector>
 
 #include "agents/agents.h"
+#include "agents/attacker_main.h"
+#include "agents/corner_receiver.h"
+#include "agents/restart_taker.h"
 
 using namespace mslsim;
 using namespace mslsim::agents;
@@ -214,4 +217,48 @@ TEST(TeamAgent, TheAwayTeamIsTheHomeTeamTurned) {
     EXPECT_NEAR(as.target.x, -hs.target.x, 1e-9) << id;
     EXPECT_NEAR(as.target.y, -hs.target.y, 1e-9) << id;
   }
+}
+
+// A new set piece resets each part by its own rule (the team agent writes into none of them):
+// the taker is chosen again with nothing sent, the corner play is inactive with its receiver's
+// spot to be chosen again (and, at an own corner, a new decision from the CORNER's time), and
+// no corner receiver must shoot; what the rule does not name is kept.
+TEST(TeamAgentParts, ANewSetPieceResetsEachPart) {
+  RestartTakerState taker;
+  taker.id = 4;
+  taker.kick.pending = true;
+  taker.kick.t_sent = 3.0;
+  taker.rankings.valid = true;
+  taker.rankings.pass = 0.7;
+  const RestartTakerState t2 = reset_on_set_piece(taker);
+  EXPECT_EQ(t2.id, 0);
+  EXPECT_FALSE(t2.kick.pending);
+  EXPECT_EQ(t2.kick.t_sent, 0.0);
+  EXPECT_FALSE(t2.rankings.valid);
+
+  CornerPlay corner;
+  corner.strategy = CornerStrategy::Push;
+  corner.active = true;
+  corner.t_given = 1.0;
+  corner.decision.t = 2.0;
+  corner.receiver.spot_set = true;
+  corner.receiver.spot = V2(1.0, 8.0);
+  const CornerPlay other_piece = reset_on_set_piece(corner, false, 5.0);
+  EXPECT_FALSE(other_piece.active);
+  EXPECT_FALSE(other_piece.receiver.spot_set);
+  EXPECT_EQ(other_piece.strategy, CornerStrategy::Push);  // the benchmark's, for every corner
+  EXPECT_EQ(other_piece.t_given, 1.0);
+  EXPECT_TRUE(other_piece.decision.made());
+  const CornerPlay own_corner = reset_on_set_piece(corner, true, 5.0);
+  EXPECT_FALSE(own_corner.active);
+  EXPECT_EQ(own_corner.t_given, 5.0);
+  EXPECT_FALSE(own_corner.decision.made());
+  EXPECT_EQ(own_corner.strategy, CornerStrategy::Push);
+
+  AttackerMainState attacker;
+  attacker.must_shoot = 3;
+  attacker.cached_for = 2;
+  const AttackerMainState a2 = reset_on_set_piece(attacker);
+  EXPECT_EQ(a2.must_shoot, 0);
+  EXPECT_EQ(a2.cached_for, 2);
 }
