@@ -17,6 +17,7 @@
 #include "matches/corners/corner_batch.h"
 #include "matches/config/param_grid.h"
 #include "matches/config/team_file.h"
+#include "matches/match/match_loop.h"
 #include "matches/statistics.h"
 #include "matches/version.h"
 
@@ -141,6 +142,9 @@ class Tuner {
     try {
       if (!start) apply_tune_point(r.config, params);
       batch.emplace(r);
+      // The cross-key rules of the resolved parameters (thesis (3.3) among them): a batch would
+      // play every episode into the same failure.
+      resolve_match(r.config, batch->teams().home, batch->teams().away);
     } catch (const InputError& e) {  // a point the configuration refuses (a cross-key rule)
       record["refused"] = e.what();
     }

@@ -154,6 +154,27 @@ TEST(Tune, AStoppedTuneResumesToTheSameResult) {
   EXPECT_THROW(run_tune(other, &resume), InputError);
 }
 
+// A point the configuration refuses (the push ranking's three maxima summing past 1, thesis
+// (3.3)) is recorded with the reason, plays nothing, and is never the best.
+TEST(Tune, ARefusedPointIsRecordedAndNeverBest) {
+  TuneRequest t = small_tune(3);
+  t.params = {parse_tune_param("agents.push.ranking.dist.lambda_max=0.2:0.6", "--param")};  // + 0.3 + 0.3
+  const json r = run_tune(t);
+  ASSERT_EQ(r["evaluations"].size(), 3u);
+  int refused = 0;
+  for (const auto& e : r["evaluations"]) {
+    const double v = e["params"]["agents.push.ranking.dist.lambda_max"];
+    EXPECT_EQ(e.contains("refused"), v > 0.4 + 1e-9) << e.dump();
+    if (e.contains("refused")) {
+      ++refused;
+      EXPECT_NE(e["refused"].get<std::string>().find("lambda_max"), std::string::npos) << e.dump();
+      EXPECT_FALSE(e.contains("train"));
+    }
+  }
+  EXPECT_EQ(refused, 1) << "the centre 0.4 and 0.2667 play, 0.5333 is refused";
+  EXPECT_LE(r["best"]["params"]["agents.push.ranking.dist.lambda_max"].get<double>(), 0.4 + 1e-9);
+}
+
 TEST(Tune, BadRequestsAreInputErrors) {
   TuneRequest t = small_tune(0);
   EXPECT_THROW(run_tune(t), InputError);
