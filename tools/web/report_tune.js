@@ -37,10 +37,21 @@ mslsim.tuneReport = function (d, root) {
 
   root.append(el("h2", {}, "Start and best"));
   const keys = space.map((p) => p.key);
+  // A column's name: the key's shortest tail of dotted parts that no other key ends with.
+  const label = (k) => {
+    const parts = k.split(".");
+    for (let n = 2; n < parts.length; n++) {
+      const tail = parts.slice(-n).join(".");
+      if (keys.filter((o) => o === tail || o.endsWith("." + tail)).length === 1) return tail;
+    }
+    return k;
+  };
+  const heads = keys.map(label);
   const row = (name, x) => [name].concat(keys.map((k) => mslsim.cell(((x || {}).params || {})[k])), [goals((x || {}).train), goals((x || {}).validation)]);
   const rows = [row("start", start)];
   if (best) rows.push(row("best (evaluation " + best.evaluation + ")", best));
-  root.append(mslsim.table(["point"].concat(keys, ["train goals", "validation goals"]), rows, { rowClass: (j) => (j === 1 ? "best" : null) }));
+  root.append(el("p", { class: "hint" }, "Columns: " + keys.map((k, i) => heads[i] + " = " + k).join("; ") + "."));
+  root.append(mslsim.table(["point"].concat(heads, ["train goals", "validation goals"]), rows, { rowClass: (j) => (j === 1 ? "best" : null) }));
   if (best)
     root.append(el("p", { class: "tune-paired" }, "Best minus start, paired on the same situations: training " + paired((best.train || {}).against_start) +
       (best.validation ? "; validation " + paired(best.validation.against_start) : "; no validation seed") + "."));
@@ -69,7 +80,7 @@ mslsim.tuneReport = function (d, root) {
   });
 
   root.append(el("h2", {}, "Evaluations"));
-  root.append(mslsim.table(["evaluation"].concat(keys, ["train goals"]), evals.map((e, j) => [String(j)].concat(keys.map((k) => mslsim.cell((e.params || {})[k])),
+  root.append(mslsim.table(["evaluation"].concat(heads, ["train goals"]), evals.map((e, j) => [String(j)].concat(keys.map((k) => mslsim.cell((e.params || {})[k])),
     [e.refused ? "refused: " + e.refused : goals(e.train) + (e.repeat_of != null ? " (= " + e.repeat_of + ")" : "")])),
   { rowClass: (j) => (best && j === best.evaluation ? "best" : null) }));
 };
