@@ -19,6 +19,7 @@ add_library(agents STATIC
   housing.cpp
   rule_keeping.cpp
   corner_decision.cpp
+  corner_features.cpp
   game_phase.cpp
   team_plan.cpp
   team_roles.cpp

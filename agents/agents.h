@@ -11,6 +11,7 @@
 #include <span>
 #include <string_view>
 
+#include "agents/corner_features.h"
 #include "agents/params.h"
 #include "messages/field_geometry.h"
 #include "messages/messages.h"
@@ -75,6 +76,7 @@ struct CornerDecisionRecord {
   double push_soft = 0.0, pass_soft = 0.0;  // the same without their yes/no parts
   int failed = 0;                           // the push's failed hard condition (strategy::PushHardCondition, 0: none)
   Vec2 spot_push{}, spot_pass{};            // setup: the receiver's spot for each play (global frame)
+  CornerFeatures features;                  // what the taker knew then, in the team frame
 };
 
 // True for the push action (push_static, push_dynamic): the log's `touch` says "push" only for

@@ -9,6 +9,7 @@
 
 #include <optional>
 
+#include "agents/corner_features.h"
 #include "agents/params.h"
 #include "agents/skill_selector.h"
 #include "agents/team_frame.h"
@@ -45,6 +46,7 @@ struct CornerDecision {
   RestartRanks ranks;               // what it was made on
   std::optional<SkillChoice> selection;  // the selector's record of the free choice
   V2 spot_push = V2::Zero(), spot_pass = V2::Zero();  // setup: the spots the plays take (team frame)
+  CornerFeatures features;          // what the taker knew (agents/corner_features.h)
   bool made() const { return t >= 0.0; }
 };
 // The decision at time t: the selector's free choice, pinned by a forced strategy.

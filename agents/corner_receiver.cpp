@@ -95,7 +95,8 @@ SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, in
   at.valid = true;
   at.theta = receiver.self.theta;
   at.pos = out.spot_push;
-  const PushPlan push = plan_push(taker_view, ball, taker, at, false);
+  out.push = plan_push(taker_view, ball, taker, at, false);
+  const PushPlan& push = out.push;
   out.ranks.push = push.found ? push.ranking.value : 0.0;
   out.ranks.push_soft = soft_push_ranking(push.ranking);
   out.ranks.failed = static_cast<int>(push.ranking.failed);

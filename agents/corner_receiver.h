@@ -13,6 +13,7 @@
 #include "agents/motion.h"
 #include "agents/scene.h"
 #include "agents/set_plays.h"
+#include "agents/skill_rankings.h"
 
 namespace mslsim::agents {
 
@@ -89,6 +90,7 @@ struct CornerPlay {
 struct SetupRanks {
   RestartRanks ranks;
   V2 spot_push = V2::Zero(), spot_pass = V2::Zero();
+  PushPlan push;  // the push's plan from spot_push
 };
 SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker, const SetPiece& sp,
                               const V2& nominal, const V2& ball);

@@ -131,7 +131,11 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     const CornerDecision d = in.corner_decision.made()
                                  ? in.corner_decision
                                  : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play);
-    if (!in.corner_decision.made()) out.corner_decision = d;
+    if (!in.corner_decision.made()) {
+      out.corner_decision = d;
+      out.corner_decision->features =
+          corner_features({s, from, m.pos, anchor.pos, mate, r.push, r.push_soft, r.pass, r.pass_soft});
+    }
     decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
   }
   out.decision = decision;

@@ -264,6 +264,8 @@ struct TeamAgent::Impl {
     corner.decision = decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
     corner.decision.spot_push = r.spot_push;
     corner.decision.spot_pass = r.spot_pass;
+    corner.decision.features = corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
+                                                 r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
     selector[taker.id - 1].force(corner.decision.chosen);
   }
 
@@ -486,6 +488,7 @@ std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
   r.push_soft = d.ranks.push_soft;
   r.pass_soft = d.ranks.pass_soft;
   r.failed = d.ranks.failed;
+  r.features = d.features;
   if (d.at_setup) {
     r.spot_push = m.frame.to_global(d.spot_push);
     r.spot_pass = m.frame.to_global(d.spot_pass);

@@ -48,7 +48,8 @@ set(MATCHES_SOURCES
   corners/corner_outcome.cpp corners/corner_trace.cpp corners/corner_episode.cpp
   corners/corner_batch.cpp corners/corner_results.cpp corners/corner_selection.cpp
   corners/corner_logs.cpp corners/corner_table.cpp corners/corner_ledger.cpp
-  corners/sweep.cpp corners/sweep_best.cpp
+  corners/sweep.cpp corners/sweep_best.cpp corners/ev_oracle.cpp corners/situation_summary.cpp
+  corners/corner_episode_csv.cpp corners/corner_analysis.cpp
   tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp
   tournament/tournament_ledger.cpp
   ${teams_cpp} ${version_cpp})

@@ -36,6 +36,7 @@ add_executable(mslsim
   cmd_corners.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
+  cmd_analyze.cpp
   cmd_tournament.cpp
   cmd_standings.cpp
   bench_engine.cpp

@@ -5,7 +5,11 @@
 // wall-clock figures are reported beside them.
 #include <cmath>
 
+#include "agents/corner_features.h"
+#include "agents/scene.h"
+#include "agents/skill_rankings.h"
 #include "engine/box2d_baseline.h"
+#include "matches/config/agent_params.h"
 #include "matches/corners/corner_benchmark.h"
 #include "matches/config/default_team.h"
 #include "matches/config/engine_params.h"
@@ -41,6 +45,47 @@ Box2dFloor measure_box2d_floor(const Config& config, double min_time_s) {
   return f;
 }
 
+namespace {
+
+// The decision-time features (agents/corner_features.h) of a corner as the taker sees it: the
+// ball at the right corner, the receiver 3 m before the goal, the keeper and four defenders.
+// Made once per corner episode; microseconds a call, on this thread's CPU clock.
+double corner_features_cpu_us(const Config& config, double min_time_s) {
+  const agents::AgentParams p = agent_params(config);
+  const FieldGeometry field = *field_preset(config.text("field.preset"));
+  agents::Scene s;
+  s.field = &field;
+  s.params = &p;
+  s.self_id = 4;
+  s.bdf = p.model.bdf;
+  const double hl = field.half_length(), hw = field.half_width();
+  const agents::V2 ball(hw - 0.25, hl - 0.25), spot(1.0, hl - 3.0);
+  s.self.pos = ball + agents::V2(0.3, 0.3);
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    s.mates[static_cast<std::size_t>(i)].id = i + 1;
+    s.mates[static_cast<std::size_t>(i)].valid = true;
+    s.mates[static_cast<std::size_t>(i)].pos = agents::V2(-2.0 + i, -2.0);
+  }
+  s.mates[4].pos = spot;
+  for (const agents::V2& o : {agents::V2(0.0, hl - 0.6), agents::V2(-1.5, hl - 2.5), agents::V2(1.5, hl - 2.5),
+                             agents::V2(3.0, hl - 4.0), agents::V2(-1.0, hl - 5.5)})
+    s.opponents.push_back({o, p.robot.radius});
+  s.obstacles = s.opponents;
+  s.obstacles.push_back({spot, p.robot.radius});
+  const agents::PushPlan push = agents::plan_push(s, ball, s.self_id, s.mates[4], false);
+  double sink = 0.0;
+  long calls = 0;
+  const Stopwatch watch;
+  do {
+    for (int k = 0; k < 100; ++k, ++calls)
+      sink += agents::corner_features({s, ball, spot, spot, 5, push, 0.5, 0.5, 0.5}).open_goal_width;
+  } while (watch.wall_s() < min_time_s);
+  const double us = 1e6 * watch.cpu_s() / static_cast<double>(calls);
+  return std::isfinite(sink) ? us : -1.0;
+}
+
+}  // namespace
+
 nlohmann::json bench_matches(const BenchOptions& options) {
   const double dt = engine_params(options.config).dt;
   const Box2dFloor floor = measure_box2d_floor(options.config, options.min_time_s);
@@ -60,6 +105,8 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double episodes = static_cast<double>(req.episodes) * static_cast<double>(req.strategies.size());
   const double mean_episode = simulated / episodes;
   const double corner_sim_per_cpu = simulated / c_cpu;
+  const double episode_cpu_us = 1e6 * c_cpu / episodes;
+  const double features_us = corner_features_cpu_us(options.config, options.quick ? 0.02 : 0.2);
 
   // Normal play: a match from its kick-off (both halves short), on this thread.
   Config match_config = options.config;
@@ -105,6 +152,9 @@ nlohmann::json bench_matches(const BenchOptions& options) {
           {"corner_stack_over_box2d", box2d_sim_per_cpu / corner_sim_per_cpu},
           {"corner_tick_cpu_us", 1e6 * c_cpu * dt / simulated},
           {"mean_episode_simulated_s", mean_episode},
+          {"corner_episode_cpu_us", episode_cpu_us},
+          {"corner_features_cpu_us", features_us},
+          {"corner_features_over_episode", features_us / episode_cpu_us},
           {"match_simulated_s", m_sim},
           {"match_stack_simulated_s_per_cpu_s", match_sim_per_cpu},
           {"match_stack_simulated_s_per_wall_s", m_sim / m_wall},

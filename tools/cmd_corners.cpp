@@ -2,6 +2,7 @@
 #include "tools/ledger_options.h"
 
 #include "matches/corners/corner_benchmark.h"
+#include "matches/corners/corner_episode_csv.h"
 #include "matches/config/default_team.h"
 #include "matches/batch/mpi_ranks.h"
 #include "tools/corner_options.h"
@@ -30,6 +31,13 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--episodes", *episodes, "situations; each is played once per strategy (paired)")
       ->check(at_least(0.0))
       ->capture_default_str();
+  auto draws = std::make_shared<int>(1);
+  auto table = std::make_shared<std::string>();
+  add_draws_option(*cmd, *draws);
+  cmd->add_option("--table", *table,
+                  "write one CSV row per episode (episode, draw, strategy, outcome, goal, chosen, the "
+                  "decision-time features); gzip when F ends in .gz")
+      ->type_name("F.csv[.gz]");
   cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
   cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
   auto log_gz = std::make_shared<bool>(false);
@@ -56,6 +64,8 @@ void add_corners_command(CLI::App& app) {
     if (!decide->empty()) request.config.set_value("agents.set_play.corner_decide", *decide, "--decide");
     request.seed = options->seed;
     request.episodes = *episodes;
+    request.draws = *draws;
+    if (!table->empty()) check_corner_csv_path(*table, "--table");  // before the batch: exit 2 now
     if (!strategies->empty()) request.strategies = parse_corner_strategies(*strategies);
     request.home = *home;
     request.away = *away;
@@ -68,6 +78,7 @@ void add_corners_command(CLI::App& app) {
     nlohmann::json result;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
     if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    if (!table->empty()) write_corner_csv(*table, result["episode_results"], "--table");
     if (!*quiet) print_summary(*options, corner_table(result));
     write_json_result(*options, result);
   });

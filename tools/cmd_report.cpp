@@ -2,6 +2,7 @@
 #include <optional>
 #include <sstream>
 
+#include "matches/corners/corner_analysis.h"
 #include "matches/match/log_file.h"
 
 #include "tools/commands.h"
@@ -43,6 +44,29 @@ json read_result(const std::string& path) {
                    "' is not one the report draws (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)");
 }
 
+// The per-situation section of a corners report: the main decision-time features binned, and
+// the spot's map (docs/corners.md "Per-situation analysis"); null for a result without them.
+json situation_analysis(const json& result) {
+  json features = json::array();
+  try {
+    for (const char* f : {"receiver_line_dist", "receiver_lateral", "pass_length", "defender_pass_line_dist",
+                          "open_goal_width", "keeper_poi_dist", "push_rank"})
+      features.push_back(corner_analysis(result, {f}, 5));
+    json map = corner_analysis(result, {"receiver_lateral", "receiver_line_dist"}, 4);
+    json choices = json::array();
+    for (const auto& e : result["episode_results"])
+      if (e["strategy"] == "auto" && e.value("draw", 0) == 0 && e.contains("decision") && e["decision"].contains("features")) {
+        const json& f = e["decision"]["features"];
+        if (f["receiver_lateral"].is_number() && f["receiver_line_dist"].is_number())
+          choices.push_back({f["receiver_lateral"], f["receiver_line_dist"], e["decision"]["chosen"]});
+      }
+    map["auto_choices"] = choices;
+    return {{"features", features}, {"map", map}};
+  } catch (const InputError&) {
+    return nullptr;  // no push and handle, or no features (an older result)
+  }
+}
+
 }  // namespace
 
 void add_report_command(CLI::App& app) {
@@ -58,7 +82,7 @@ void add_report_command(CLI::App& app) {
     // The field map draws on the result's own field when it names one, else the default field.
     const bool own_field = result.contains("field") && result["field"].is_object();
     const FieldGeometry field = field_from_json(own_field ? result["field"] : json::object());
-    const json data = {{"format", "mslsim.report/1"},
+    json data = {{"format", "mslsim.report/1"},
                        {"source", *result_path},
                        {"result", result},
                        {"field", {{"own", own_field}, {"preset", std::string(field.preset)},
@@ -67,10 +91,11 @@ void add_report_command(CLI::App& app) {
                        {"shapes", field_shapes_to_json(field_shapes(field))},
                        {"line_width", field.line_width},
                        {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}}};
+    if (result["schema"] == "mslsim.corners/1") data["analysis"] = situation_analysis(result);
     const std::string page = html_page({"mslsim report: " + *result_path,
                                         {"page.css", "report.css"},
                                         "report.html",
-                                        {"common.js", "report_charts.js", "report_corners.js", "report_sweep.js",
+                                        {"common.js", "report_charts.js", "report_corners.js", "report_situations.js", "report_sweep.js",
                                          "report_tournament.js", "report.js"}},
                                        data);
     write_text_file(*out, page);

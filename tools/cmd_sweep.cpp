@@ -29,6 +29,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--episodes", *episodes, "paired corner episodes per grid point")
       ->check(at_least(0.0))
       ->capture_default_str();
+  auto draws = std::make_shared<int>(1);
+  add_draws_option(*cmd, *draws);
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines and no table");
@@ -38,6 +40,7 @@ void add_sweep_command(CLI::App& app) {
     request.config = resolve_config(*options);
     request.seed = options->seed;
     request.episodes = *episodes;
+    request.draws = *draws;
     request.strategies = {agents::CornerStrategy::Auto};
     if (!strategies->empty()) request.strategies = parse_corner_strategies(*strategies);
     request.home = *home;

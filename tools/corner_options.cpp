@@ -27,6 +27,13 @@ void set_log_options(CornerRequest& request, bool gzip, const std::string& only)
   if (!only.empty()) request.log_only = parse_corner_log_filter(only);
 }
 
+void add_draws_option(CLI::App& cmd, int& draws) {
+  cmd.add_option("--draws", draws,
+                 "noise draws of every situation: draw d of episode k is episode k with corner.noise_draw=d")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+}
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   try {

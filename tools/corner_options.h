@@ -5,10 +5,15 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "agents/params.h"
 #include "matches/corners/corner_request.h"
 
 namespace mslsim::tools {
+
+// --draws N (an integer >= 1: the noise draws of every situation, docs/corners.md).
+void add_draws_option(CLI::App& cmd, int& draws);
 
 // "K/N" with 1 <= K <= N; InputError naming --shard otherwise.
 Shard parse_shard(const std::string& text);

@@ -46,11 +46,14 @@ std::string progress_text(const std::string& label, double done, double total, c
   return text;
 }
 
-std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies, std::int64_t grid_points) {
+std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies, std::int64_t grid_points,
+                                std::int64_t draws) {
   const auto counted = [](std::int64_t n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
   };
-  std::string text = counted(situations, "situation", "situations") + " x " + counted(strategies, "strategy", "strategies");
+  std::string text = counted(situations, "situation", "situations") + " x ";
+  if (draws != 1) text += counted(draws, "draw", "draws") + " x ";
+  text += counted(strategies, "strategy", "strategies");
   if (grid_points != 1) text = counted(grid_points, "grid point", "grid points") + " x " + text;
   return text;
 }

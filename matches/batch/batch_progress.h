@@ -22,8 +22,10 @@ std::string progress_text(const std::string& label, double done, double total, c
                           const std::string& detail, bool real_time, double wall_s, double played = -1.0);
 
 // What a corner batch's episodes are made of: "300 situations x 3 strategies", with
-// "4 grid points x " before it for a sweep (singulars for one).
-std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies, std::int64_t grid_points = 1);
+// "4 grid points x " before it for a sweep, " x 8 draws" after the situations with --draws
+// (singulars for one).
+std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies, std::int64_t grid_points = 1,
+                                std::int64_t draws = 1);
 
 class BatchProgressLine {
  public:

@@ -22,6 +22,7 @@ std::vector<CornerStrategy> all_corner_strategies() {
 
 CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
   if (req_.episodes < 0) throw InputError("--episodes must be >= 0");
+  if (req_.draws < 1) throw InputError("--draws must be >= 1 (the noise draws of every situation)");
   for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));
   // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
   teams_ = load_corner_teams(req_);
@@ -35,20 +36,23 @@ std::string CornerBatch::config_hash() const { return run_config_hash(req_.confi
 std::int64_t CornerBatch::situations() const { return static_cast<std::int64_t>(mine_.size()); }
 
 std::int64_t CornerBatch::pieces() const {
-  return static_cast<std::int64_t>(mine_.size() * req_.strategies.size());
+  return static_cast<std::int64_t>(mine_.size() * static_cast<std::size_t>(req_.draws) * req_.strategies.size());
 }
 
 json CornerBatch::play(std::int64_t piece) const {
   const std::size_t per = req_.strategies.size();
+  const auto draws = static_cast<std::size_t>(req_.draws);
   const auto i = static_cast<std::size_t>(piece);
-  const int k = mine_[i / per];
+  const int k = mine_[i / (per * draws)];
+  const int draw = static_cast<int>(req_.config.integer("corner.noise_draw")) + static_cast<int>((i / per) % draws);
   const CornerStrategy s = req_.strategies[i % per];
   CornerEpisode r;
   try {
-    r = play_corner_episode(req_, teams_, k, s);
+    r = play_corner_episode(req_, teams_, k, s, nullptr, draw);
   } catch (const std::exception& e) {
     r = CornerEpisode{};
     r.episode = k;
+    r.draw = draw;
     r.strategy = s;
     r.failure = e.what();
     try {
@@ -75,6 +79,7 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
           {"configuration", run_configuration_json(req_.config, teams_.home, teams_.away)},
           {"seed", req_.seed},
           {"episodes", req_.episodes},
+          {"draws", req_.draws},
           {"config_hash", config_hash()},
           {"home", req_.home},
           {"away", req_.away},
@@ -85,6 +90,7 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
           {"paired", stats["paired"]},
           {"decide", teams_.home.config.text("agents.set_play.corner_decide")},
           {"selection", stats["selection"]},
+          {"situations", stats["situations"]},
           {"episode_results", episodes},
           {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
                       {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
@@ -102,7 +108,7 @@ json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
                             return result;
                           },
                           req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes",
-                          corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()))};
+                          corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()), 1, req.draws)};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
 }

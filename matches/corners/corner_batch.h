@@ -1,6 +1,7 @@
-// A corner batch (issue 6, DESIGN §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
-// piece i is this shard's episode i / S played with strategy i % S (S strategies), its record
-// an episode record (corner_results.h). The teams are loaded and validated once.
+// A corner batch (docs/design.md §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
+// piece i is this shard's episode i / (D S) played with noise draw (i / S) % D and strategy i % S
+// (D draws, S strategies), its record an episode record (corner_results.h). The teams are loaded
+// and validated once.
 #pragma once
 
 #include <cstdint>

@@ -25,15 +25,15 @@ constexpr const char* kSituationOrigin = "corner situation";
 // would check it), or, without those, in a copy of the team's configuration.
 // The seed of the episode's noise streams: the batch's, or another draw of them for the same
 // situations (corner.noise_draw).
-std::uint64_t noise_seed(const CornerRequest& req) {
-  const auto draw = static_cast<std::uint64_t>(req.config.integer("corner.noise_draw"));
+std::uint64_t noise_seed(const CornerRequest& req, int noise_draw) {
+  const auto draw = static_cast<std::uint64_t>(noise_draw);
   return draw == 0 ? req.seed : mix64(req.seed ^ (draw * kGoldenGamma));
 }
 
-std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, const CornerSituation& sit,
+std::unique_ptr<MatchLoop> episode_loop(const CornerRequest& req, int episode, int draw, const CornerSituation& sit,
                                         const CornerTeams& teams) {
   const auto k = static_cast<std::uint64_t>(episode);
-  const std::uint64_t seed = noise_seed(req);
+  const std::uint64_t seed = noise_seed(req, draw);
   if (teams.resolved) {
     Config::validate(kReceiverDistKey, sit.receiver_dist, kSituationOrigin);
     Config::validate(kReceiverXKey, sit.receiver_x, kSituationOrigin);
@@ -62,17 +62,19 @@ CornerTeams load_corner_teams(const CornerRequest& req) {
 }
 
 CornerEpisode play_corner_episode(const CornerRequest& req, const CornerTeams& teams, int episode,
-                                  CornerStrategy strategy, TickObserver* observer) {
+                                  CornerStrategy strategy, TickObserver* observer, std::optional<int> draw) {
   CornerEpisode result;
   result.episode = episode;
+  result.draw = draw.value_or(static_cast<int>(req.config.integer("corner.noise_draw")));
   result.strategy = strategy;
   const CornerSituation sit = corner_situation(req.config, req.seed, episode);
   result.situation = corner_situation_json(sit);
-  const std::unique_ptr<MatchLoop> loop_owner = episode_loop(req, episode, sit, teams);
+  const std::unique_ptr<MatchLoop> loop_owner = episode_loop(req, episode, result.draw, sit, teams);
   MatchLoop& loop = *loop_owner;
   std::unique_ptr<MatchLogWriter> log;
   if (req.log_dir && logs_strategy(req.log_only, agents::to_string(strategy))) {
-    const auto path = std::filesystem::path(*req.log_dir) / corner_log_name(episode, agents::to_string(strategy), req.log_gzip);
+    const auto path = std::filesystem::path(*req.log_dir) / corner_log_name(episode, agents::to_string(strategy), req.log_gzip,
+                                                                         req.draws > 1 ? result.draw : -1);
     log = std::make_unique<MatchLogWriter>(path.string(), req.seed, req.config, loop.world().field(),
                                            teams_json(teams.home, teams.away), corner_log_header(sit, strategy));
     loop.attach_log(log.get());

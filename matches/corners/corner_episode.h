@@ -20,6 +20,7 @@ namespace mslsim {
 
 struct CornerEpisode {
   int episode = 0;
+  int draw = 0;  // the noise draw played (corner.noise_draw)
   agents::CornerStrategy strategy = agents::CornerStrategy::Auto;
   CornerOutcome outcome = CornerOutcome::Failed;
   double time_to_goal = 0.0;  // s from START, goals only
@@ -40,9 +41,12 @@ struct CornerTeams {
 };
 CornerTeams load_corner_teams(const CornerRequest& request);  // InputError on a bad team
 
-// One episode of the request's teams; `observer` (optional) is told about every tick.
+// One episode of the request's teams; `observer` (optional) is told about every tick. `draw`:
+// the noise draw to play (docs/corners.md "Repeated draws"), the request's corner.noise_draw
+// when absent.
 CornerEpisode play_corner_episode(const CornerRequest& request, const CornerTeams& teams, int episode,
-                                  agents::CornerStrategy strategy, TickObserver* observer = nullptr);
+                                  agents::CornerStrategy strategy, TickObserver* observer = nullptr,
+                                  std::optional<int> draw = std::nullopt);
 // The same, loading the teams first (tests, single episodes).
 CornerEpisode play_corner_episode(const CornerRequest& request, int episode, agents::CornerStrategy strategy);
 

@@ -16,6 +16,7 @@ json batch_identity(const std::string& command, const CornerRequest& r, const Te
   json id = {{"command", command},
              {"seed", r.seed},
              {"episodes", r.episodes},
+             {"draws", r.draws},
              {"strategies", strategies},
              {"teams", teams_json(home, away)},
              {"config_hash", run_config_hash(r.config, home, away)}};
@@ -24,10 +25,12 @@ json batch_identity(const std::string& command, const CornerRequest& r, const Te
 }
 
 std::vector<LedgerColumn> episode_columns() {
-  return {{"episode", "INTEGER", "/episode"},     {"strategy", "TEXT", "/strategy"},
+  return {{"episode", "INTEGER", "/episode"},     {"draw", "INTEGER", "/draw"},
+          {"strategy", "TEXT", "/strategy"},
           {"outcome", "TEXT", "/outcome"},        {"time_to_goal_s", "REAL", "/time_to_goal_s"},
           {"chosen", "TEXT", "/chosen"},          {"failure", "TEXT", "/failure"},
-          {"simulated_s", "REAL", "/simulated_s"}};
+          {"simulated_s", "REAL", "/simulated_s"},   {"push_failed", "TEXT", "/decision/push_failed"},
+          {"features", "TEXT", "/decision/features"}};
 }
 
 }  // namespace

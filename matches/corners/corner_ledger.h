@@ -21,8 +21,9 @@ nlohmann::json corner_identity(const CornerBatch& batch);
 // A sweep's: the same for its base batch (no shard) and every --param with its values.
 nlohmann::json sweep_identity(const CornerRequest& base, const std::vector<GridParam>& params);
 
-// episodes(episode INTEGER, strategy TEXT, outcome TEXT, time_to_goal_s REAL, chosen TEXT,
-// failure TEXT, simulated_s REAL, piece INTEGER PRIMARY KEY): one row a played corner episode.
+// episodes(episode INTEGER, draw INTEGER, strategy TEXT, outcome TEXT, time_to_goal_s REAL,
+// chosen TEXT, failure TEXT, simulated_s REAL, push_failed TEXT, features TEXT (the decision's
+// features as JSON), piece INTEGER PRIMARY KEY): one row a played corner episode.
 LedgerTable corner_episode_table();
 // The sweep's episodes table: the same with the grid point first, row INTEGER (0-based, the
 // result's "rows" order) and params TEXT (its JSON object of key: value).

@@ -44,8 +44,9 @@ bool in(const std::vector<std::string>& allowed, std::string_view value) {
 
 }  // namespace
 
-std::string corner_log_name(int episode, std::string_view strategy, bool gzip) {
-  return "corner_" + std::to_string(episode) + "_" + std::string(strategy) + (gzip ? ".log.gz" : ".log");
+std::string corner_log_name(int episode, std::string_view strategy, bool gzip, int draw) {
+  const std::string d = draw >= 0 ? "_d" + std::to_string(draw) : "";
+  return "corner_" + std::to_string(episode) + d + "_" + std::string(strategy) + (gzip ? ".log.gz" : ".log");
 }
 
 CornerLogFilter parse_corner_log_filter(std::string_view text) {
@@ -133,14 +134,16 @@ void write_corner_log_index(const CornerRequest& req, const json& episode_result
     const std::string strategy = r["strategy"], outcome = r["outcome"], chosen = r.value("chosen", "none");
     if (!keeps_log(req.log_only, strategy, outcome, chosen)) continue;
     const int episode = r["episode"];
-    const std::string file = corner_log_name(episode, strategy, req.log_gzip);
-    index.write_line(json{{"episode", episode},
-                          {"strategy", strategy},
-                          {"outcome", outcome},
-                          {"chosen", chosen},
-                          {"time_to_goal_s", r.value("time_to_goal_s", json(nullptr))},
-                          {"file", std::filesystem::exists(dir / file) ? json(file) : json(nullptr)}}
-                         .dump());
+    const int draw = req.draws > 1 ? r.value("draw", 0) : -1;
+    const std::string file = corner_log_name(episode, strategy, req.log_gzip, draw);
+    json line{{"episode", episode},
+              {"strategy", strategy},
+              {"outcome", outcome},
+              {"chosen", chosen},
+              {"time_to_goal_s", r.value("time_to_goal_s", json(nullptr))},
+              {"file", std::filesystem::exists(dir / file) ? json(file) : json(nullptr)}};
+    if (draw >= 0) line["draw"] = draw;
+    index.write_line(line.dump());
   }
   index.close();
 }

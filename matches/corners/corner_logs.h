@@ -17,8 +17,9 @@
 
 namespace mslsim {
 
-// "corner_3_push.log", "corner_3_push.log.gz".
-std::string corner_log_name(int episode, std::string_view strategy, bool gzip);
+// "corner_3_push.log", "corner_3_push.log.gz"; with a draw >= 0 (--draws N > 1)
+// "corner_3_d1_push.log".
+std::string corner_log_name(int episode, std::string_view strategy, bool gzip, int draw = -1);
 
 // --log-only "KEY=VALUE,KEY=VALUE,...": keys strategy (push, handle, auto), outcome (goal, saved,
 // blocked, intercepted, out, timeout, failed) and chosen (push, pass, ..., none); values of one

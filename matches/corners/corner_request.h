@@ -35,6 +35,9 @@ struct CornerRequest {
   Config config;
   std::uint64_t seed = 1;
   int episodes = 100;
+  // Noise draws of every situation (--draws): draw d of episode k is episode k with
+  // corner.noise_draw = d (on top of the configured corner.noise_draw).
+  int draws = 1;
   std::vector<agents::CornerStrategy> strategies = all_corner_strategies();
   std::string home{kDefaultTeam};  // preset name or team file
   std::string away{kDefaultTeam};

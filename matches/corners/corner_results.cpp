@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <map>
+#include <cmath>
 #include <set>
+#include <tuple>
 
 #include "matches/config/config.h"
 #include "matches/corners/corner_selection.h"
+#include "matches/corners/situation_summary.h"
 #include "matches/statistics.h"
 #include "strategy/strategy.h"
 
@@ -14,7 +17,7 @@ namespace mslsim {
 using nlohmann::json;
 
 json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
-  json e = {{"episode", r.episode}, {"strategy", std::string(agents::to_string(r.strategy))},
+  json e = {{"episode", r.episode}, {"draw", r.draw}, {"strategy", std::string(agents::to_string(r.strategy))},
             {"outcome", std::string(to_string(r.outcome))},
             {"time_to_goal_s", r.outcome == CornerOutcome::Goal ? json(r.time_to_goal) : json(nullptr)},
             {"chosen", r.chosen}, {"situation", r.situation}, {"simulated_s", r.simulated_s}};
@@ -28,7 +31,8 @@ json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
                      {"pass_rank", d.pass_rank},
                      {"push_soft", d.push_soft},
                      {"pass_soft", d.pass_soft},
-                     {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))}};
+                     {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))},
+                     {"features", corner_features_json(d.features)}};
     if (d.at_setup) {
       e["decision"]["spot_push"] = {d.spot_push.x, d.spot_push.y};
       e["decision"]["spot_pass"] = {d.spot_pass.x, d.spot_pass.y};
@@ -42,9 +46,19 @@ json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
   return e;
 }
 
+json corner_features_json(const agents::CornerFeatures& f) {
+  json out = json::object();
+  for (const agents::CornerFeatureField& field : agents::corner_feature_fields()) {
+    const double v = f.*field.member;
+    out[field.name] = std::isfinite(v) ? json(v) : json(nullptr);
+  }
+  return out;
+}
+
 json corner_statistics(const json& episodes, const std::vector<std::string>& strategies) {
   json stats = json::object();
-  std::map<std::string, std::map<int, bool>> success;  // strategy -> episode -> goal
+  // strategy -> (episode, draw) -> goal
+  std::map<std::string, std::map<std::pair<int, int>, bool>> success;
   for (const auto& name : strategies) {
     std::int64_t n = 0, goals = 0;
     json outcomes = json::object();
@@ -57,7 +71,7 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
       const std::string outcome = e["outcome"];
       outcomes[outcome] = outcomes[outcome].get<int>() + 1;
       const bool goal = outcome == "goal";
-      success[name][e["episode"].get<int>()] = goal;
+      success[name][{e["episode"].get<int>(), e.value("draw", 0)}] = goal;
       if (goal) {
         ++goals;
         times.push_back(e["time_to_goal_s"].get<double>());
@@ -92,7 +106,8 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
                         {"difference", t.difference()}, {"difference_ci95", {d.lo, d.hi}}});
     }
   }
-  return {{"strategies", stats}, {"paired", paired}, {"selection", corner_selection(episodes)}};
+  return {{"strategies", stats}, {"paired", paired}, {"selection", corner_selection(episodes)},
+          {"situations", situation_summary(episodes)}};
 }
 
 json merge_corner_results(const std::vector<json>& shards) {
@@ -103,6 +118,8 @@ json merge_corner_results(const std::vector<json>& shards) {
     for (const char* key : {"seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order"})
       if (s[key] != first[key])
         throw InputError(std::string("merge: the results differ in \"") + key + "\": not shards of the same work");
+    if (s.value("draws", 1) != first.value("draws", 1))
+      throw InputError("merge: the results differ in \"draws\": not shards of the same work");
     if (s["shard"]["count"] != first["shard"]["count"]) throw InputError("merge: shard counts differ");
   }
   std::vector<json> all;
@@ -115,11 +132,11 @@ json merge_corner_results(const std::vector<json>& shards) {
   if (static_cast<int>(indices.size()) != first["shard"]["count"].get<int>())
     throw InputError("merge: " + std::to_string(indices.size()) + " of " + first["shard"]["count"].dump() +
                      " shards given");
-  // The unsharded order: by episode, then the strategy order.
+  // The unsharded order: by episode, then draw, then the strategy order.
   const auto order = first["strategy_order"].get<std::vector<std::string>>();
   auto rank = [&](const json& e) {
     const auto it = std::find(order.begin(), order.end(), e["strategy"].get<std::string>());
-    return std::pair(e["episode"].get<int>(), it - order.begin());
+    return std::tuple(e["episode"].get<int>(), e.value("draw", 0), it - order.begin());
   };
   std::sort(all.begin(), all.end(), [&](const json& a, const json& b) { return rank(a) < rank(b); });
   json episodes = all;
@@ -134,6 +151,7 @@ json merge_corner_results(const std::vector<json>& shards) {
   out["strategies"] = stats["strategies"];
   out["paired"] = stats["paired"];
   out["selection"] = stats["selection"];
+  if (first.contains("situations")) out["situations"] = stats["situations"];
   out["episode_results"] = episodes;
   out["timing"] = {{"wall_s", wall}, {"simulated_s", simulated}, {"merged_shards", shards.size()}};
   return out;

@@ -13,14 +13,18 @@
 
 namespace mslsim {
 
-// {"episode", "strategy", "outcome", "time_to_goal_s" (null without a goal), "chosen", "situation"
+// {"episode", "draw", "strategy", "outcome", "time_to_goal_s" (null without a goal), "chosen", "situation"
 // (corner_situation_json), "simulated_s"}, the corner play's "decision" when one was made ({t, at:
-// setup|taker, chosen, free_choice, push_rank, pass_rank, push_soft, pass_soft, push_failed, and at
-// setup spot_push, spot_pass}), with --trace its "trace", and for a failed episode its "failure"
+// setup|taker, chosen, free_choice, push_rank, pass_rank, push_soft, pass_soft, push_failed, features
+// (corner_features_json), and at setup spot_push, spot_pass}), with --trace its "trace", and for a failed episode its "failure"
 // and the seed.
 nlohmann::json corner_episode_record(const CornerEpisode& episode, std::uint64_t seed);
 
-// Statistics of a list of episode records (the "strategies", "paired" and "selection" blocks):
+// The decision-time features as {name: value} (agents/corner_features.h; null where not measured).
+nlohmann::json corner_features_json(const agents::CornerFeatures& features);
+
+// Statistics of a list of episode records (the "strategies", "paired", "selection" and
+// "situations" blocks), each episode and noise draw paired across the strategies:
 // Wilson intervals of the success rates, exact McNemar tests of each pair of strategies, the
 // selector against the per-episode best forced play (matches/corners/corner_selection.h).
 nlohmann::json corner_statistics(const nlohmann::json& episodes, const std::vector<std::string>& strategies);

@@ -3,7 +3,10 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "matches/corners/ev_oracle.h"
 #include "matches/statistics.h"
 
 namespace mslsim {
@@ -33,9 +36,9 @@ json interval_json(const Interval& i) { return json::array({i.lo, i.hi}); }
 }  // namespace
 
 json corner_selection(const json& episodes) {
-  std::map<int, Paired> by_episode;
+  std::map<std::pair<int, int>, Paired> by_episode;  // (episode, draw)
   for (const auto& e : episodes) {
-    Paired& p = by_episode[e.at("episode").get<int>()];
+    Paired& p = by_episode[{e.at("episode").get<int>(), e.value("draw", 0)}];
     const std::string s = e.at("strategy");
     (s == "push" ? p.push : s == "handle" ? p.handle : p.automatic) = &e;
   }
@@ -45,8 +48,10 @@ json corner_selection(const json& episodes) {
   std::int64_t equals_chosen = 0, free_compared = 0, free_agrees = 0;
   json mismatches = json::array();
   json by_choice = json::object();
-  for (const auto& [k, p] : by_episode) {
+  std::vector<DrawOutcome> draws;
+  for (const auto& [key, p] : by_episode) {
     if (!p.complete()) continue;
+    const int k = key.first;
     ++n;
     const bool gp = goal(p.push), gh = goal(p.handle), ga = goal(p.automatic);
     const bool go = gp || gh;
@@ -58,6 +63,7 @@ json corner_selection(const json& episodes) {
     against_push.add(ga, gp);
     against_handle.add(ga, gh);
     const std::string c = chosen(*p.automatic);
+    draws.push_back({k, key.second, gp, gh, ga, c});
     json& row = by_choice[c];
     if (row.is_null()) row = {{"episodes", 0}, {"auto_goals", 0}, {"push_goals", 0}, {"handle_goals", 0}};
     row["episodes"] = row["episodes"].get<int>() + 1;
@@ -81,7 +87,7 @@ json corner_selection(const json& episodes) {
   const bool push_better = push_goals >= handle_goals;
   const PairedTable& vs = push_better ? against_push : against_handle;
   const auto rate = [n](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(n); };
-  return {
+  json out = {
       {"episodes", n},
       {"oracle", {{"goals", oracle}, {"success_rate", rate(oracle)}, {"ci95", interval_json(wilson_interval(oracle, n))}}},
       {"regret",
@@ -104,6 +110,19 @@ json corner_selection(const json& episodes) {
         {"mismatches", mismatches},
         {"free_choice_compared", free_compared},
         {"free_choice_agrees", free_agrees}}}};
+  const CrossFitOracle ev = cross_fitted_oracle(draws);
+  if (ev.episodes > 0) {
+    const auto ev_rate = [&](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(ev.episodes); };
+    out["ev_oracle"] = {{"goals", ev.goals},
+                        {"episodes", ev.episodes},
+                        {"rate", ev_rate(ev.goals)},
+                        {"ci95", interval_json(wilson_interval(ev.goals, ev.episodes))}};
+    out["ev_regret"] = {{"goals", ev.goals - ev.auto_goals},
+                        {"rate", ev_rate(ev.goals - ev.auto_goals)},
+                        {"ci95", interval_json(ev.against_auto.difference_ci95())}};
+    out["ev_auto_agrees"] = {{"episodes", ev.episodes}, {"agrees", ev.auto_agrees}, {"share", ev_rate(ev.auto_agrees)}};
+  }
+  return out;
 }
 
 }  // namespace mslsim

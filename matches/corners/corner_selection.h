@@ -17,6 +17,10 @@ namespace mslsim {
 //   by_choice   {push|pass: {episodes, auto_goals, push_goals, handle_goals}}: where the choice cost
 //   consistency {episodes, auto_equals_chosen, mismatches: [episode...], free_choice_compared,
 //                free_choice_agrees}
+// Each (episode, noise draw) is one paired unit. With two draws or more of the situations also
+//   ev_oracle   {goals, episodes, rate, ci95}: the cross-fitted oracle (matches/corners/ev_oracle.h)
+//   ev_regret   {goals, rate, ci95}: ev_oracle - auto, Newcombe's paired interval
+//   ev_auto_agrees {episodes, agrees, share}: auto chose the play the other half of the draws favours
 nlohmann::json corner_selection(const nlohmann::json& episodes);
 
 }  // namespace mslsim

@@ -60,6 +60,18 @@ std::string corner_table(const json& result) {
       << better << " only " << vs["forced_only"].get<int>() << ", difference " << 100.0 * vs["difference"].get<double>()
       << "% [" << 100.0 * vs["ci95"][0].get<double>() << ", " << 100.0 * vs["ci95"][1].get<double>()
       << "], exact McNemar p = " << std::setprecision(4) << vs["mcnemar_p"].get<double>() << "\n";
+    if (sel.contains("ev_oracle")) {
+      const json& ev = sel["ev_oracle"];
+      const json& er = sel["ev_regret"];
+      const json& ag = sel["ev_auto_agrees"];
+      o << "cross-fitted over " << result.value("draws", 1) << " draws (even/odd halves): oracle "
+        << ev["goals"].get<int>() << " goals of " << ev["episodes"].get<int>() << " [" << std::setprecision(3)
+        << ev["ci95"][0].get<double>() << ", " << ev["ci95"][1].get<double>() << "], auto's regret "
+        << er["goals"].get<int>() << " goals (" << std::setprecision(1) << 100.0 * er["rate"].get<double>() << "% ["
+        << 100.0 * er["ci95"][0].get<double>() << ", " << 100.0 * er["ci95"][1].get<double>()
+        << "]); auto chose the play the other half favours in " << ag["agrees"].get<int>() << " of "
+        << ag["episodes"].get<int>() << " (" << 100.0 * ag["share"].get<double>() << "%)\n";
+    }
     const json& c = sel["consistency"];
     o << "auto played the forced play it chose in " << c["auto_equals_chosen"].get<int>() << " of "
       << c["episodes"].get<int>() << " episodes\n";

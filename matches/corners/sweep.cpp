@@ -30,7 +30,7 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
     simulated += r["timing"]["simulated_s"].get<double>();
     goals.emplace_back();
     for (const auto& e : records)
-      if (e["strategy"] == judged) goals.back()[e["episode"].get<int>()] = e["outcome"] == "goal";
+      if (e["strategy"] == judged) goals.back()[{e["episode"].get<int>(), e.value("draw", 0)}] = e["outcome"] == "goal";
     rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
                     {"strategies", r["strategies"]}, {"paired", r["paired"]}, {"selection", r["selection"]}});
   }
@@ -46,6 +46,7 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
           {"configuration", run_configuration_json(base.config, home, away)},
           {"seed", base.seed},
           {"episodes", base.episodes},
+          {"draws", base.draws},
           {"config_hash", run_config_hash(base.config, home, away)},
           {"teams", teams_json(home, away)},  // the base's; each row names its own
           {"judged_by", judged},
@@ -97,7 +98,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
                           base.config.number("corner.progress_interval"), "episodes",
                           corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
                                               static_cast<std::int64_t>(base.strategies.size()),
-                                              static_cast<std::int64_t>(batches.size()))};
+                                              static_cast<std::int64_t>(batches.size()), base.draws)};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, sweep_identity(base, params), sweep_episode_table());
 }

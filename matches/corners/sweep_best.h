@@ -5,14 +5,15 @@
 #pragma once
 
 #include <map>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace mslsim {
 
-// One grid point's episodes: episode -> goal (the judged strategy).
-using EpisodeGoals = std::map<int, bool>;
+// One grid point's episodes: (episode, noise draw) -> goal (the judged strategy).
+using EpisodeGoals = std::map<std::pair<int, int>, bool>;
 
 struct SweepBest {
   nlohmann::json best;                       // {"row", "success_rate", "tie", "tied_rows"}

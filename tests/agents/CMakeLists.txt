@@ -13,6 +13,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_pass_lane.cpp
     test_corner_receiver.cpp
     test_corner_decision.cpp
+    test_corner_features.cpp
     test_skill_rankings.cpp
     test_ball_actions.cpp
     test_rule_keeping.cpp

@@ -1,7 +1,7 @@
 mslsim_add_test_suite(NAME config_tests
   SOURCES test_config.cpp test_config_hash.cpp test_team_scope.cpp test_team_precedence.cpp test_team_extends.cpp
           test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_statistics.cpp test_agent_params.cpp
-          test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp
+          test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp test_ev_oracle.cpp
   LIBS matches)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 
@@ -10,7 +10,8 @@ mslsim_add_test_suite(NAME matches_tests
   SOURCES test_corner_situation.cpp test_corner_setup.cpp test_corner_fast_positioning.cpp test_corner_outcome.cpp
           test_corner_episode.cpp test_corner_batch.cpp test_corner_results.cpp test_corner_selection.cpp test_corner_trace.cpp test_match_loop_observer.cpp
           test_sweep.cpp test_team_file.cpp test_experiment_push_accuracy.cpp test_match_roles.cpp test_log_events.cpp
-          test_corner_logs.cpp test_experiment_cor.cpp
+          test_corner_logs.cpp test_experiment_cor.cpp test_corner_draws.cpp test_corner_analysis.cpp
+          test_corner_episode_csv.cpp
   LIBS matches)
 target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Golden log hashes hold for the Release binary they were recorded with (DESIGN §3: the same

@@ -38,6 +38,15 @@ mslsim.selectionSection = function (r, root) {
     ["auto - " + sel.better_forced + " (the better forced play)", mslsim.cell((vs.auto_only ?? 0) - (vs.forced_only ?? 0)), mslsim.percent(vs.difference), range(vs.ci95)]]));
   root.append(el("p", { class: "hint" }, "Paired intervals of a difference: Newcombe's method 10; auto against " + sel.better_forced +
     ": auto only " + mslsim.cell(vs.auto_only) + ", " + sel.better_forced + " only " + mslsim.cell(vs.forced_only) + ", exact McNemar p " + mslsim.pValue(vs.mcnemar_p) + "."));
+  if (sel.ev_oracle) {
+    const ev = sel.ev_oracle, er = sel.ev_regret || {}, ag = sel.ev_auto_agrees || {};
+    root.append(el("h3", {}, "The oracle without chance (cross-fitted over " + (r.draws ?? "?") + " draws)"));
+    root.append(mslsim.table(["", "goals", "rate", "95% interval"], [
+      ["per situation the play the other half of the draws favours", mslsim.cell(ev.goals), mslsim.percent(ev.rate), range(ev.ci95)],
+      ["auto's regret against it", mslsim.cell(er.goals), mslsim.percent(er.rate), range(er.ci95)],
+      ["auto chose the play the other half favours", mslsim.cell(ag.agrees), mslsim.percent(ag.share), "of " + mslsim.cell(ag.episodes)]]));
+    root.append(el("p", { class: "hint" }, "Each situation's even draws choose the play (more goals; a tie: the play with more goals in that half over the batch, push if equal) scored on its odd draws, and the other way round: unlike the per-episode best above, another noise draw of the same play cannot pass for a better choice."));
+  }
   const by = sel.by_choice || {};
   root.append(mslsim.table(["auto chose", "episodes", "auto scored", "push scored there", "handle scored there"],
     Object.keys(by).map((k) => [k, mslsim.cell(by[k].episodes), mslsim.cell(by[k].auto_goals), mslsim.cell(by[k].push_goals), mslsim.cell(by[k].handle_goals)])));
@@ -75,6 +84,7 @@ mslsim.cornersReport = function (d, root) {
   }
 
   if (r.selection && r.selection.oracle) mslsim.selectionSection(r, root);
+  mslsim.situationsSection(d, root);
 
   const episodes = Array.isArray(r.episode_results) ? r.episode_results : null;
   root.append(el("h2", {}, "Time to goal"));
