@@ -65,7 +65,8 @@ void add_corners_command(CLI::App& app) {
     request.seed = options->seed;
     request.episodes = *episodes;
     request.draws = *draws;
-    if (!table->empty()) check_corner_csv_path(*table, "--table");  // before the batch: exit 2 now
+    // Before the batch: exit 2 now, not after it (rank 0 writes the table).
+    if (!table->empty() && is_root()) check_corner_csv_path(*table, "--table");
     if (!strategies->empty()) request.strategies = parse_corner_strategies(*strategies);
     request.home = *home;
     request.away = *away;
