@@ -7,10 +7,10 @@
 namespace mslsim {
 namespace {
 
-// Episodes 0..n-1, goals where `goals` has a 1.
+// Episodes 0..n-1 (draw 0), goals where `goals` has a 1.
 EpisodeGoals row(const std::string& goals) {
   EpisodeGoals g;
-  for (std::size_t k = 0; k < goals.size(); ++k) g[static_cast<int>(k)] = goals[k] == '1';
+  for (std::size_t k = 0; k < goals.size(); ++k) g[{static_cast<int>(k), 0}] = goals[k] == '1';
   return g;
 }
 
