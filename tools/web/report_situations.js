@@ -22,7 +22,7 @@ mslsim.situationsSection = function (d, root) {
 };
 
 // The spot (the receiver's lateral offset towards the corner, its distance from the goal line)
-// in bins on the field, the corner on the right: blue where the push scored more, orange where
+// in bins on the field, the corner marked by the ball: blue where the push scored more, orange where
 // handling did, grey where the difference is not significant; auto's choices as dots.
 mslsim.situationMap = function (d, map, root) {
   const el = mslsim.el, f = d.field, hl = f.length / 2, hw = f.width / 2;
@@ -46,6 +46,9 @@ mslsim.situationMap = function (d, map, root) {
         " m from the line: push " + mslsim.percent(b.push.rate) + ", handle " + mslsim.percent(b.handle.rate) + ", difference " + mslsim.percent(b.difference) +
         (b.auto ? ", auto pushed " + b.auto.push_chosen + " of " + b.auto.episodes : ""))));
   }
+  // The corner the ball is taken from: lateral offsets are positive towards it.
+  m.svg.append(mslsim.svg("circle", { cx: m.u(hw - 0.25, hl - 0.25), cy: m.v(hw - 0.25, hl - 0.25), r: 6, fill: "white", stroke: "#111", "stroke-width": 1.5, class: "corner-ball" },
+    mslsim.svg("title", {}, "the corner (the ball)")));
   for (const c of map.auto_choices || []) {
     const x = c[0], y = hl - c[1];
     m.svg.append(mslsim.svg("circle", { cx: m.u(x, y), cy: m.v(x, y), r: 2.2, fill: c[2] === "push" ? "#08306b" : "#7f2704", "fill-opacity": 0.7, class: "auto-choice" }));
@@ -55,5 +58,5 @@ mslsim.situationMap = function (d, map, root) {
   root.append(el("div", { class: "legend" }, [["rgb(33,102,172)", "push scored more (significant)"], ["rgb(214,96,39)", "handling scored more (significant)"],
     ["rgb(200,200,200)", "no significant difference"], ["#08306b", "auto pushed (dot)"], ["#7f2704", "auto passed (dot)"]].map(([c, t]) =>
     el("span", { class: "legend-item" }, el("span", { class: "swatch", style: "background:" + c }), t))));
-  root.append(el("p", { class: "hint" }, "Bins: quantiles of the receiver's offset towards the corner (drawn with the corner on the right) and of its distance from the goal line, as the taker saw them; the colour's strength is the difference's size. Dots: auto's choice in each episode (first draw)."));
+  root.append(el("p", { class: "hint" }, "Bins: quantiles of the receiver's offset towards the corner (the white ball: every corner drawn as this one) and of its distance from the goal line, as the taker saw them; the colour's strength is the difference's size. Dots: auto's choice in each episode (first draw)."));
 };
