@@ -1,4 +1,4 @@
-// The only place that turns agents.* configuration keys into agents::AgentParams (DESIGN §5).
+// The only place that turns agents.* configuration keys into agents::AgentParams (docs/design.md §5).
 // The key table is matches/config/agents.json (units, ranges, sources); the binding below is the
 // only list of which key sets which field (the fields' in-class defaults are the schema's,
 // tests/agents/test_agent_params.cpp).
@@ -261,12 +261,7 @@ std::span<const AgentParamBinding> agent_param_bindings() {
 
 agents::AgentParams agent_params(const Config& c) {
   agents::AgentParams p;
-  for (const AgentParamBinding& b : agent_param_bindings()) {
-    if (b.number) b.number(p) = c.number(b.key);
-    else if (b.integer) b.integer(p) = c.integer(b.key);
-    else if (b.flag) b.flag(p) = c.flag(b.key);
-    else b.set_text(p, c.text(b.key));
-  }
+  apply_bindings(agent_param_bindings(), c, p);
   // The housing the agents believe in is the engine's robot housing (it has no configuration
   // key of its own: the engine builds its bodies from engine::kHousingOutline).
   static_assert(engine::kHousingFaces == agents::kHousingVertices);
