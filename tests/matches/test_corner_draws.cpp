@@ -71,13 +71,19 @@ TEST(CornerDraws, EachDrawIsTheNoiseDrawRunEpisodeByEpisode) {
   EXPECT_GT(differing_outcomes, 0);
 }
 
-TEST(CornerDraws, OneDrawIsTheRunWithoutDraws) {
-  CornerRequest req = small_corner_request(2);
-  const json plain = run_corners(req);
-  req.draws = 1;
+TEST(CornerDraws, OneDrawKeepsTheOrderOfEpisodesAndStrategies) {
+  const json plain = run_corners(small_corner_request(2));
   EXPECT_EQ(plain["draws"], 1);
-  for (const auto& e : plain["episode_results"]) EXPECT_EQ(e["draw"], 0);
-  EXPECT_EQ(without_timing(plain), without_timing(run_corners(req)));
+  const std::vector<std::string> order{"push", "handle", "auto"};
+  ASSERT_EQ(plain["episode_results"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const json& e = plain["episode_results"][i];
+    EXPECT_EQ(e["episode"], static_cast<int>(i / 3));
+    EXPECT_EQ(e["strategy"], order[i % 3]);
+    EXPECT_EQ(e["draw"], 0);
+  }
+  // One draw: no cross-fitted oracle (it needs two halves).
+  EXPECT_FALSE(plain["selection"].contains("ev_oracle"));
 }
 
 TEST(CornerDraws, SituationsCountEveryDrawsGoals) {
