@@ -97,8 +97,11 @@ TEST(CornerDraws, SituationsCountEveryDrawsGoals) {
     EXPECT_EQ(s["draws"], kDraws);
     for (const char* name : {"push", "handle", "auto"}) EXPECT_EQ(s["goals"][name], (goals[{k, name}])) << k << name;
     // The first draw's decision's features.
-    for (const auto& e : r["episode_results"])
-      if (e["episode"] == k && e["draw"] == 0 && e["strategy"] == "push") EXPECT_EQ(s["features"], e["decision"]["features"]);
+    for (const auto& e : r["episode_results"]) {
+      if (e["episode"] == k && e["draw"] == 0 && e["strategy"] == "push") {
+        EXPECT_EQ(s["features"], e["decision"]["features"]);
+      }
+    }
   }
   // The per-strategy tallies count every episode: situations x draws.
   EXPECT_EQ(r["strategies"]["push"]["episodes"], kEpisodes * kDraws);
