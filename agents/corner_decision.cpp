@@ -18,12 +18,14 @@ RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelecto
 }
 
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
-                                  const SkillSelector& selector, const SetPlayParams& p, const CornerHook* hook) {
+                                  const SkillSelector& selector, const SetPlayParams& p, const CornerHook* hook,
+                                  const CornerFeatures& features) {
   const RestartKickChoice free = restart_push_or_pass(ranks, selector, p);
   CornerDecision d;
   d.t = t;
   d.at_setup = at_setup;
   d.ranks = ranks;
+  d.features = features;
   d.selection = free.choice;
   d.free_choice = free.push ? Skill::Push : Skill::Pass;
   d.chosen = strategy == CornerStrategy::Push ? Skill::Push : strategy == CornerStrategy::Handle ? Skill::Pass : d.free_choice;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 
+#include "agents/corner_features.h"
 #include "agents/params.h"
 #include "agents/skill_selector.h"
 #include "agents/team_frame.h"
@@ -46,6 +47,7 @@ struct CornerDecision {
   RestartRanks ranks;               // what it was made on
   std::optional<SkillChoice> selection;  // the selector's record of the free choice
   V2 spot_push = V2::Zero(), spot_pass = V2::Zero();  // setup: the spots the plays take (team frame)
+  CornerFeatures features;          // what the taker knew (agents/corner_features.h)
   bool made() const { return t >= 0.0; }
 };
 // A chooser of auto's play of one's own (a Python selector, a plugin's; agents.h CornerChooser):
@@ -53,10 +55,11 @@ struct CornerDecision {
 using CornerHook = std::function<Skill(const CornerDecision&)>;
 
 // The decision at time t: the selector's free choice, pinned by a forced strategy; under auto the
-// hook's answer when there is one (the free choice stays the skill selector's).
+// hook's answer when there is one (the free choice stays the skill selector's). The features
+// (what the decider knew) are part of the decision, so that the hook sees them too.
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
                                   const SkillSelector& selector, const SetPlayParams& p,
-                                  const CornerHook* hook = nullptr);
+                                  const CornerHook* hook = nullptr, const CornerFeatures& features = {});
 
 // How the corner receiver positions before START: at its nominal spot while a setup decision
 // is pending; as a push play (the push's spot, in its push pose) or a pass play (the pass's

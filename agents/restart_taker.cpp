@@ -130,7 +130,9 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     // alone (the team agent imposes it on the taker's selector), whatever pinned it.
     const CornerDecision d = in.corner_decision.made()
                                  ? in.corner_decision
-                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play, in.corner_hook);
+                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play, in.corner_hook,
+                                                      corner_features({s, from, m.pos, anchor.pos, mate, r.push, r.push_soft,
+                                                                       r.pass, r.pass_soft}));
     if (!in.corner_decision.made()) out.corner_decision = d;
     decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
   }

@@ -263,7 +263,9 @@ struct TeamAgent::Impl {
     corner.decision = decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
     corner.decision.spot_push = r.spot_push;
     corner.decision.spot_pass = r.spot_pass;
-    // A chooser of one's own sees the decision with its spots.
+    corner.decision.features = corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
+                                                 r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
+    // A chooser of one's own sees the decision with its spots and features.
     if (corner.strategy == CornerStrategy::Auto && corner_hook)
       corner.decision.chosen = corner_hook(corner.decision) == Skill::Push ? Skill::Push : Skill::Pass;
     selector[taker.id - 1].force(corner.decision.chosen);
@@ -509,6 +511,7 @@ CornerDecisionRecord TeamAgent::Impl::corner_record(const CornerDecision& d) con
   r.push_soft = d.ranks.push_soft;
   r.pass_soft = d.ranks.pass_soft;
   r.failed = d.ranks.failed;
+  r.features = d.features;
   if (d.at_setup) {
     r.spot_push = m.frame.to_global(d.spot_push);
     r.spot_pass = m.frame.to_global(d.spot_pass);

@@ -96,12 +96,6 @@ py::object released(const std::function<json()>& body) {
   return to_python(result);
 }
 
-void no_draws_yet(int draws) {
-  if (draws != 1)
-    throw InputError("--draws: must be 1 in this build (noise draws per episode are not there yet), got " +
-                     std::to_string(draws));
-}
-
 py::object corners(int episodes, std::uint64_t seed, int threads, const py::object& home, const py::object& away,
                    const py::object& set, const py::object& strategy, int draws, const py::object& selector,
                    const py::object& config, const py::object& decide, bool trace) {
@@ -114,7 +108,7 @@ py::object corners(int episodes, std::uint64_t seed, int threads, const py::obje
   if (!decide.is_none()) a.decide = decide.cast<std::string>();
   a.trace = trace;
   a.quiet = true;
-  no_draws_yet(draws);
+  a.draws = draws;
   CornerRequest request = tools::corners_request(a);
   if (!selector.is_none()) request.selector = python_selector(selector);
   return released([&] { return run_corners(request, nullptr); });

@@ -37,6 +37,7 @@ add_executable(mslsim
   cmd_sweep.cpp
   cmd_tune.cpp
   cmd_merge.cpp
+  cmd_analyze.cpp
   cmd_tournament.cpp
   cmd_standings.cpp
   bench_engine.cpp

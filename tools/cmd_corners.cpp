@@ -2,6 +2,7 @@
 #include "tools/ledger_options.h"
 
 #include "matches/corners/corner_benchmark.h"
+#include "matches/corners/corner_episode_csv.h"
 #include "matches/config/default_team.h"
 #include "matches/batch/mpi_ranks.h"
 #include "tools/command_requests.h"
@@ -22,6 +23,11 @@ void add_corners_command(CLI::App& app) {
   cmd->add_option("--episodes", a.episodes, "situations; each is played once per strategy (paired)")
       ->check(at_least(0.0))
       ->capture_default_str();
+  add_draws_option(*cmd, a.draws);
+  cmd->add_option("--table", a.table,
+                  "write one CSV row per episode (episode, draw, strategy, outcome, goal, chosen, the "
+                  "decision-time features); gzip when F ends in .gz")
+      ->type_name("F.csv[.gz]");
   cmd->add_option("--shard", a.shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
   cmd->add_option("--log-dir", a.log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
   cmd->add_flag("--log-gz", a.log_gz, "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");
@@ -42,9 +48,12 @@ void add_corners_command(CLI::App& app) {
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     const CornerRequest request = corners_request(*args);
+    // Before the batch: exit 2 now, not after it (rank 0 writes the table).
+    if (!args->table.empty() && is_root()) check_corner_csv_path(args->table, "--table");
     nlohmann::json result;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
     if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
+    if (!args->table.empty()) write_corner_csv(args->table, result["episode_results"], "--table");
     if (!args->quiet) print_summary(args->common, corner_table(result));
     write_json_result(args->common, result);
   });

@@ -23,6 +23,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--episodes", a.episodes, "paired corner episodes per grid point")
       ->check(at_least(0.0))
       ->capture_default_str();
+  add_draws_option(*cmd, a.draws);
   cmd->add_option("--home", a.home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", a.away, "the defending team (preset or team file)")->capture_default_str();
   cmd->add_flag("--quiet", a.quiet, "no progress lines and no table");

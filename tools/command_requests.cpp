@@ -29,6 +29,8 @@ CornerRequest corners_request(const CornersArgs& a) {
   if (!a.decide.empty()) request.config.set_value("agents.set_play.corner_decide", a.decide, "--decide");
   request.seed = a.common.seed;
   request.episodes = a.episodes;
+  check_bound(a.draws, 1, true, "--draws");
+  request.draws = a.draws;
   if (!a.strategies.empty()) request.strategies = parse_corner_strategies(a.strategies);
   request.home = a.home;
   request.away = a.away;
@@ -58,6 +60,8 @@ std::pair<CornerRequest, std::vector<GridParam>> sweep_request(const SweepArgs& 
   request.config = resolve_config(a.common);
   request.seed = a.common.seed;
   request.episodes = a.episodes;
+  check_bound(a.draws, 1, true, "--draws");
+  request.draws = a.draws;
   request.strategies = {agents::CornerStrategy::Auto};
   if (!a.strategies.empty()) request.strategies = parse_corner_strategies(a.strategies);
   request.home = a.home;

@@ -69,6 +69,13 @@ def test_a_strategy_outside_the_list_is_a_value_error_naming_it():
         mslsim.corners(1, strategy="sideways")
 
 
-def test_draws_other_than_one_are_refused_until_the_batch_has_them():
+def test_corners_with_draws_equal_the_command_line():
+    cli = cli_result("corners", "--episodes", 2, "--seed", 4, "--threads", 2, "--draws", 2)
+    py = mslsim.corners(2, seed=4, threads=2, draws=2)
+    assert [e["draw"] for e in py["episode_results"]].count(1) == 6
+    assert without_timing(py) == without_timing(cli)
+
+
+def test_draws_below_one_are_a_value_error_naming_them():
     with pytest.raises(ValueError, match="--draws"):
-        mslsim.corners(1, draws=2)
+        mslsim.corners(1, draws=0)
