@@ -8,6 +8,16 @@ endif()
 
 option(MSLSIM_WERROR "Treat warnings as errors (CI)" OFF)
 option(MSLSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# libFuzzer targets over the readers (tests/fuzz, tools/fuzz): clang only; every library is then
+# instrumented for the fuzzer's coverage and address sanitizer.
+option(MSLSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(MSLSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MSLSIM_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++; tools/fuzz sets it)")
+  endif()
+  add_compile_options(-fsanitize=address,fuzzer-no-link -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -10,7 +10,19 @@ add_custom_command(OUTPUT ${fragments_cpp}
   DEPENDS ${MSLSIM_CONFIG_FRAGMENTS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
   COMMENT "Embedding configuration schema fragments"
   VERBATIM)
-add_library(mslsim_config STATIC config/config.cpp ${fragments_cpp})
+# The JSON Schemas of results and logs (docs/schemas/*.json), embedded for report and merge.
+file(GLOB MSLSIM_RESULT_SCHEMAS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/schemas/*.json)
+list(SORT MSLSIM_RESULT_SCHEMAS)
+string(REPLACE ";" "|" schemas_arg "${MSLSIM_RESULT_SCHEMAS}")
+set(schemas_cpp ${CMAKE_CURRENT_BINARY_DIR}/result_schemas.cpp)
+add_custom_command(OUTPUT ${schemas_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${schemas_cpp} "-DFRAGMENTS=${schemas_arg}" -DFUNCTION=result_schema_files
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+  DEPENDS ${MSLSIM_RESULT_SCHEMAS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
+  COMMENT "Embedding the result and log schemas"
+  VERBATIM)
+add_library(mslsim_config STATIC config/config.cpp config/guarded_json.cpp config/json_schema.cpp ${fragments_cpp}
+  ${schemas_cpp})
 target_include_directories(mslsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim_config PUBLIC nlohmann_json::nlohmann_json PRIVATE mslsim_flags)
 
@@ -43,11 +55,11 @@ set(MATCHES_SOURCES
   match/goal_line_crossing.cpp match/push_tally.cpp match/match_runner.cpp match/kpi.cpp
   experiments/experiment_cor.cpp experiments/experiment_push_accuracy.cpp
   batch/batch.cpp batch/batch_ranks.cpp batch/rank_messages.cpp batch/mpi_ranks.cpp
-  batch/batch_progress.cpp batch/ledger.cpp batch/batch_ledger.cpp
+  batch/batch_progress.cpp batch/ledger.cpp batch/ledger_digest.cpp batch/batch_ledger.cpp
   corners/corner_situation.cpp corners/corner_setup.cpp corners/corner_fast_positioning.cpp
   corners/corner_outcome.cpp corners/corner_trace.cpp corners/corner_episode.cpp
   corners/corner_batch.cpp corners/corner_results.cpp corners/corner_selection.cpp
-  corners/corner_logs.cpp corners/corner_table.cpp corners/corner_ledger.cpp
+  corners/corner_logs.cpp corners/corner_log_folder.cpp corners/corner_table.cpp corners/corner_ledger.cpp
   corners/sweep.cpp corners/sweep_best.cpp
   tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp
   tournament/tournament_ledger.cpp

@@ -19,7 +19,7 @@ target_link_libraries(mslsim_pictures PUBLIC matches PRIVATE mslsim_flags)
 
 # The command line's option parsing (options every command takes, the corner batches' values),
 # a library of its own so that tests reach it without main().
-add_library(cli_options STATIC common_options.cpp corner_options.cpp grid_options.cpp)
+add_library(cli_options STATIC common_options.cpp corner_options.cpp grid_options.cpp output_file.cpp)
 target_include_directories(cli_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli_options PUBLIC matches CLI11::CLI11 PRIVATE mslsim_flags)
 

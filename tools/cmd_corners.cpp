@@ -28,7 +28,7 @@ void add_corners_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", *episodes, "situations; each is played once per strategy (paired)")
-      ->check(at_least(0.0))
+      ->check(positive_integer())
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
   cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
@@ -66,10 +66,14 @@ void add_corners_command(CLI::App& app) {
     request.progress = !*quiet;
     request.trace = *trace;
     nlohmann::json result;
-    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
-    if (!is_root()) return;  // rank 0 writes the result and the table (DESIGN §5c)
+    std::optional<std::string> log_failure;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) {
+      result = run_corners(request, ledger_options, &log_failure);
+    });
+    if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!*quiet) print_summary(*options, corner_table(result));
-    write_json_result(*options, result);
+    write_json_result(*options, result);  // on its own disk, whatever the log folder's
+    if (log_failure) throw InputError(*log_failure + " (the result is complete; the logs are not)");
   });
 }
 

@@ -1,6 +1,8 @@
 #include <iostream>
 #include <optional>
 
+#include "matches/config/guarded_json.h"
+#include "matches/config/json_schema.h"
 #include "matches/match/log_file.h"
 
 #include "tools/commands.h"
@@ -20,11 +22,12 @@ void add_merge_command(CLI::App& app) {
     for (const auto& f : *files) {
       const std::optional<std::string> text = read_whole_file(f);  // plain or gzip
       if (!text) throw InputError("merge: '" + f + "' cannot be read");
-      try {
-        shards.push_back(nlohmann::json::parse(*text));
-      } catch (const nlohmann::json::exception& e) {
-        throw InputError("merge: '" + f + "' is not JSON: " + e.what());
-      }
+      const std::string source = "merge: result file '" + f + "'";
+      nlohmann::json shard = read_guarded_json(*text, source);
+      // Checked against mslsim.corners/1's JSON Schema (docs/schemas/corners.json) before merging.
+      if (const auto bad = schema_violation(shard, embedded_schema("corners")))
+        throw InputError(source + ": not a valid mslsim.corners/1 result: " + *bad);
+      shards.push_back(std::move(shard));
     }
     CommonOptions o;
     o.json_out = *out;

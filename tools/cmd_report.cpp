@@ -2,6 +2,8 @@
 #include <optional>
 #include <sstream>
 
+#include "matches/config/guarded_json.h"
+#include "matches/config/json_schema.h"
 #include "matches/match/log_file.h"
 
 #include "tools/commands.h"
@@ -19,26 +21,30 @@ constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", 
 json read_result(const std::string& path) {
   const std::optional<std::string> text = read_whole_file(path);  // plain or gzip
   if (!text) throw InputError("result file '" + path + "': cannot be read");
-  json result;
-  try {
-    result = json::parse(*text);
-  } catch (const json::parse_error& e) {
+  const std::string source = "result file '" + path + "'";
+  if (!is_guarded_json(*text)) {
     std::string first_line;
     std::getline(std::istringstream(*text) >> std::ws, first_line);
-    try {  // a JSON Lines log: the first line is its header
-      const json head = json::parse(first_line);
-      if (head.is_object() && head.value("type", "") == "header")
-        throw InputError("result file '" + path + "': it is a " + head.value("schema", std::string("JSON Lines")) +
+    if (is_guarded_json(first_line)) {  // a JSON Lines log: the first line is its header
+      const json head = read_guarded_json(first_line, source);
+      if (head.is_object() && head.contains("type") && head["type"] == "header")
+        throw InputError(source + ": it is a " +
+                         (head.contains("schema") && head["schema"].is_string() ? head["schema"].get<std::string>()
+                                                                                 : std::string("JSON Lines")) +
                          " log, not a result (mslsim replay draws logs)");
-    } catch (const json::parse_error&) {
     }
-    throw InputError("result file '" + path + "': not JSON (" + std::string(e.what()) + ")");
   }
+  const json result = read_guarded_json(*text, source);
   if (!result.is_object() || !result.contains("schema") || !result["schema"].is_string())
-    throw InputError("result file '" + path + "': expected a JSON object with a \"schema\"");
+    throw InputError(source + ": expected a JSON object with a \"schema\"");
   const std::string schema = result["schema"];
   for (const char* s : kReportSchemas)
-    if (schema == s) return result;
+    if (schema == s) {
+      // Checked against its JSON Schema (docs/schemas/) before anything is drawn from it.
+      if (const auto bad = schema_violation(result, *schema_for_result(schema)))
+        throw InputError(source + ": not a valid " + schema + " result: " + *bad);
+      return result;
+    }
   throw InputError("result file '" + path + "': schema '" + schema +
                    "' is not one the report draws (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)");
 }

@@ -21,11 +21,12 @@ void add_standings_command(CLI::App& app) {
     // The ledger's identity (refused, naming the file, when missing, foreign or corrupt) names
     // the entrants in their order, those without a finished game too; the games table holds the
     // games finished so far.
-    const LedgerSnapshot ledger = read_ledger(*path);
+    const VerifiedGames verified = read_verified_games(*path);
+    const LedgerSnapshot& ledger = verified.ledger;
     const std::string command = ledger.identity.value("command", "");
     if (command != "tournament")
       throw InputError("ledger '" + *path + "': not a tournament's (it keeps a " + command + " batch)");
-    const std::vector<nlohmann::json> games = read_ledger_games(*path);
+    const std::vector<nlohmann::json>& games = verified.games;
     std::vector<std::string> names;
     for (const auto& t : ledger.identity["teams"]) names.push_back(t["name"]);
     nlohmann::json s = tournament_standings(names, games, config.number("tournament.rating_prior_draws"));

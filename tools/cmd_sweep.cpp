@@ -27,7 +27,7 @@ void add_sweep_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", *episodes, "paired corner episodes per grid point")
-      ->check(at_least(0.0))
+      ->check(positive_integer())
       ->capture_default_str();
   cmd->add_option("--home", *home, "the attacking team (preset or team file)")->capture_default_str();
   cmd->add_option("--away", *away, "the defending team (preset or team file)")->capture_default_str();

@@ -1,6 +1,8 @@
 #include "tools/common_options.h"
 
+#include "matches/batch/mpi_ranks.h"
 #include "matches/match/log_file.h"
+#include "tools/output_file.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <iostream>
 #include <optional>
 #include <string_view>
@@ -63,9 +66,28 @@ CLI::Validator unsigned_integer() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-        return digits ? std::string() : "must be a whole number >= 0, got '" + text + "'";
+        if (!digits) return "must be a whole number >= 0, got '" + text + "'";
+        std::uint64_t v = 0;  // from_chars refuses what does not fit, where strtoull would clamp
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec == std::errc::result_out_of_range)
+          return "must fit 64 bits (at most 18446744073709551615), got '" + text + "'";
+        return {};
       },
       "");  // the type name says UINT already
+}
+
+CLI::Validator positive_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        int v = 0;
+        const auto r = digits ? std::from_chars(text.data(), text.data() + text.size(), v) : std::from_chars_result{};
+        if (!digits || r.ec != std::errc() || v < 1)
+          return "must be a whole number >= 1 (and at most " + std::to_string(std::numeric_limits<int>::max()) +
+                 "), got '" + text + "'";
+        return {};
+      },
+      "");
 }
 
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool threads) {
@@ -91,9 +113,13 @@ Config resolve_config(const CommonOptions& o) {
 }
 
 int thread_count(const CommonOptions& o) {
-  if (o.threads > 0) return o.threads;
   const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : static_cast<int>(n);
+  const int cores = n == 0 ? 1 : static_cast<int>(n);
+  if (o.threads <= 0) return cores;
+  if (o.threads > cores && is_root())  // said once, by rank 0: more threads than cores only share the cores, results are the same
+    std::cerr << "mslsim: note: --threads " << o.threads << " is more than the " << cores
+              << " cores here; all " << o.threads << " threads run, sharing the cores (results do not depend on it)\n";
+  return o.threads;
 }
 
 void print_summary(const CommonOptions& o, const std::string& text) {
@@ -102,26 +128,7 @@ void print_summary(const CommonOptions& o, const std::string& text) {
 
 void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   if (o.json_out.empty()) return;
-  const std::string text = result.dump(2) + "\n";
-  if (o.json_out == "-") {
-    std::cout << text << std::flush;
-    return;
-  }
-  const std::filesystem::path target(o.json_out);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp";
-  try {  // gzip when the name ends in .gz, as logs (DESIGN §5c)
-    LogLineWriter out(tmp.string(), is_gzip_path(o.json_out));
-    out.write_line(result.dump(2));
-    out.close();
-  } catch (const InputError&) {
-    throw InputError("--json '" + o.json_out + "': cannot be written");
-  } catch (const std::runtime_error&) {
-    throw InputError("--json '" + o.json_out + "': write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) throw InputError("--json '" + o.json_out + "': " + ec.message());
+  write_output_file(o.json_out, result.dump(2) + "\n", "--json", o.json_out != "-" && is_gzip_path(o.json_out));
 }
 
 namespace {

@@ -31,7 +31,8 @@ void add_common_options(CLI::App& cmd, CommonOptions& options, bool threads = tr
 CLI::Validator at_least(double lo);                // value >= lo
 CLI::Validator greater_than(double lo);            // value > lo
 CLI::Validator within(double lo, double hi);       // lo <= value <= hi
-CLI::Validator unsigned_integer();                 // digits only: "-1" is not wrapped round
+CLI::Validator unsigned_integer();                 // digits only, within 64 bits: "-1" is not wrapped round, 2^64 not clamped
+CLI::Validator positive_integer();                 // a count >= 1 that fits an int
 
 // Embedded defaults, then each --config file in order, then each --set in order.
 Config resolve_config(const CommonOptions& options);

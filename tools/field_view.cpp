@@ -38,6 +38,7 @@ std::vector<WorldPoint> box(double x0, double x1, double y0, double y1) { return
 }  // namespace
 
 FieldGeometry field_from_json(const json& field) {
+  if (!field.is_object()) throw InputError("field: expected an object of lengths in metres");
   const FieldGeometry d = kFieldMsl2024;
   FieldGeometry f = d;
   const std::string preset = field.value("preset", std::string());

@@ -1,4 +1,4 @@
-// mslsim: the command line (DESIGN §5). Exit 0 on success, 2 on bad usage, configuration or
+// mslsim: the command line (docs/design.md §5). Exit 0 on success, 2 on bad usage, configuration or
 // input (the message names the flag, key, file or line), 1 on an internal failure.
 #include <cstdio>
 #include <exception>
@@ -12,6 +12,7 @@
 #include "matches/batch/mpi_ranks.h"
 #include "matches/version.h"
 #include "tools/commands.h"
+#include "tools/output_file.h"
 
 namespace {
 
@@ -68,6 +69,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   }
   try {
     app.parse(argc, argv);
+    if (&out == &std::cout) mslsim::tools::check_standard_output("mslsim");  // a full device is an error
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e, out, err);
   } catch (const CLI::CallForAllHelp& e) {

@@ -1,4 +1,5 @@
 #include "tools/web_page.h"
+#include "tools/output_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -38,20 +39,7 @@ std::string html_page(const PageSpec& spec, const nlohmann::json& data) {
 }
 
 void write_text_file(const std::string& path, const std::string& text, const std::string& option) {
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out || !(out << text) || !out.flush()) {
-      std::remove(partial.c_str());
-      throw InputError(option + " '" + path + "': cannot be written");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    std::remove(partial.c_str());
-    throw InputError(option + " '" + path + "': cannot be written (" + ec.message() + ")");
-  }
+  write_output_file(path, text, option);
 }
 
 }  // namespace mslsim::tools

@@ -18,6 +18,8 @@
 #include <utility>
 
 #include "matches/config/config.h"
+#include "matches/config/guarded_json.h"
+#include "matches/batch/ledger_digest.h"
 
 #ifndef MSLSIM_VERSION
 #define MSLSIM_VERSION "unknown"
@@ -206,6 +208,10 @@ void check_is_ledger(const Connection& c, bool quick_check) {
     if (verdict != "ok") refuse(c.path(), "corrupt (" + verdict.value_or("no verdict") + "): it cannot be resumed");
   }
   const std::int64_t version = c.integer("PRAGMA user_version");
+  if (version < kLedgerSchemaVersion)
+    refuse(c.path(), "written by an older mslsim (ledger schema version " + std::to_string(version) +
+                         ", without digests); this binary reads version " + std::to_string(kLedgerSchemaVersion) +
+                         ": start the run again with another file");
   if (version > kLedgerSchemaVersion)
     refuse(c.path(), "written by a newer mslsim (ledger schema version " + std::to_string(version) +
                          "; this binary reads up to " + std::to_string(kLedgerSchemaVersion) + ")");
@@ -217,27 +223,64 @@ void check_is_ledger(const Connection& c, bool quick_check) {
 
 json parse_stored(const Connection& c, const std::string& text, const std::string& what) {
   try {
-    return json::parse(text);
-  } catch (const json::exception&) {
-    refuse(c.path(), "corrupt: " + what + " is not JSON");
+    return read_guarded_json(text, what);
+  } catch (const InputError& e) {
+    refuse(c.path(), std::string("corrupt: ") + e.what());
   }
 }
 
-std::map<std::int64_t, json> read_records(const Connection& c) {
+// The stored identity, checked against its digest: its text (what every other digest is keyed
+// with) and its JSON.
+std::pair<std::string, json> read_identity(const Connection& c) {
+  const Stmt s = c.prepare("SELECT identity, digest FROM run WHERE id = 1");
+  if (!c.step(s.get(), "reading the identity")) refuse(c.path(), "corrupt: no run row");
+  const char* text = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
+  const char* digest = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
+  const std::string identity = text ? text : "";
+  if (!digest || identity_digest(identity) != digest)
+    refuse(c.path(), "run row: the identity does not match its digest (the ledger was edited); it cannot be trusted");
+  return {identity, parse_stored(c, identity, "the identity")};
+}
+
+std::map<std::int64_t, json> read_records(const Connection& c, const std::string& identity) {
   std::map<std::int64_t, json> out;
-  const Stmt s = c.prepare("SELECT piece, record FROM pieces ORDER BY piece");
+  const Stmt s = c.prepare("SELECT piece, record, digest FROM pieces ORDER BY piece");
   while (c.step(s.get(), "reading the pieces")) {
     const std::int64_t piece = sqlite3_column_int64(s.get(), 0);
-    const char* text = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
-    out.emplace_hint(out.end(), piece, parse_stored(c, text ? text : "", "piece " + std::to_string(piece) + "'s record"));
+    const char* raw = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
+    const char* digest = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 2));
+    const std::string text = raw ? raw : "";
+    if (!digest || content_digest(identity, piece, text) != digest)
+      refuse(c.path(), "pieces row " + std::to_string(piece) +
+                           ": the record does not match its digest (edited, moved, or copied from another ledger)");
+    out.emplace_hint(out.end(), piece, parse_stored(c, text, "pieces row " + std::to_string(piece) + "'s record"));
   }
   return out;
 }
 
-std::optional<json> read_result(const Connection& c) {
-  const auto text = c.text("SELECT result FROM run WHERE id = 1");
-  if (!text) return std::nullopt;
-  return parse_stored(c, *text, "the result");
+std::optional<json> read_result(const Connection& c, const std::string& identity) {
+  const Stmt s = c.prepare("SELECT result, result_digest FROM run WHERE id = 1");
+  if (!c.step(s.get(), "reading the result") || sqlite3_column_type(s.get(), 0) == SQLITE_NULL) return std::nullopt;
+  const std::string text = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
+  const char* digest = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
+  if (!digest || content_digest(identity, kResultPiece, text) != digest)
+    refuse(c.path(), "run row: the stored result does not match its digest (edited or forged)");
+  return parse_stored(c, text, "the result");
+}
+
+// A kind's own table and the pieces agree row for row (a deleted or added row is an edit).
+void check_table_matches_pieces(const Connection& c, const std::string& table) {
+  const std::string t = identifier(table);
+  for (const auto& [sql, what] :
+       {std::pair<std::string, std::string>{"SELECT piece FROM " + t + " WHERE piece NOT IN (SELECT piece FROM pieces) "
+                                            "ORDER BY piece LIMIT 1",
+                                            " has no record in pieces (the pieces row was deleted)"},
+        {"SELECT piece FROM pieces WHERE piece NOT IN (SELECT piece FROM " + t + ") ORDER BY piece LIMIT 1",
+         " has no row in " + table + " (that row was deleted)"}}) {
+    const Stmt s = c.prepare(sql);
+    if (c.step(s.get(), "comparing " + table + " with pieces"))
+      refuse(c.path(), table + " and pieces disagree: piece " + std::to_string(sqlite3_column_int64(s.get(), 0)) + what);
+  }
 }
 
 void remove_with_sidecars(const std::string& path) {
@@ -256,7 +299,7 @@ void sync_file(const std::string& path) {
 // A new ledger: built complete under a temporary name beside `path`, then hard-linked into place
 // (which fails when `path` appeared meanwhile) so that a kill never leaves half a ledger there.
 void create_ledger(const std::string& path, const json& identity, const std::optional<LedgerTable>& table) {
-  const std::string tmp = path + ".creating";
+  const std::string tmp = path + ".creating." + std::to_string(::getpid());  // one a process: racers never share it
   remove_with_sidecars(tmp);
   {
     Connection c = connect(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
@@ -267,15 +310,16 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
       c.exec("PRAGMA application_id = " + std::to_string(kLedgerApplicationId));
       c.exec("PRAGMA user_version = " + std::to_string(kLedgerSchemaVersion));
       c.exec("CREATE TABLE run(id INTEGER PRIMARY KEY CHECK (id = 1), schema TEXT NOT NULL, identity TEXT NOT NULL, "
-             "created_utc TEXT NOT NULL, result TEXT, finished_utc TEXT)");
-      c.exec("CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT NOT NULL)");
+             "created_utc TEXT NOT NULL, result TEXT, finished_utc TEXT, digest TEXT NOT NULL, result_digest TEXT)");
+      c.exec("CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT NOT NULL, digest TEXT NOT NULL)");
       c.exec("CREATE TABLE sessions(session INTEGER PRIMARY KEY, started_utc TEXT NOT NULL, "
              "pieces_at_start INTEGER NOT NULL, command_line TEXT)");
       if (table) c.exec(create_table_sql(*table));
-      const Stmt s = c.prepare("INSERT INTO run(id, schema, identity, created_utc) VALUES (1, ?1, ?2, ?3)");
+      const Stmt s = c.prepare("INSERT INTO run(id, schema, identity, created_utc, digest) VALUES (1, ?1, ?2, ?3, ?4)");
       bind_text(s.get(), 1, kLedgerSchema);
       bind_text(s.get(), 2, identity.dump());
       bind_text(s.get(), 3, utc_now());
+      bind_text(s.get(), 4, identity_digest(identity.dump()));
       c.step(s.get(), "writing the identity");
       c.exec("COMMIT");
     } catch (...) {
@@ -286,9 +330,10 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
   sync_file(tmp);
   if (::link(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
-    if (err == EEXIST) {
+    if (err == EEXIST) {  // it did not exist when this command began: another one created it since
       remove_with_sidecars(tmp);
-      refuse(path, "already exists: add --resume to continue it, or remove it to start again");
+      refuse(path, "was created a moment ago by another mslsim starting the same ledger; that one runs it, this one "
+                   "does not (add --resume once it has ended to continue it, or give another --ledger file)");
     }
     std::error_code ec;  // a file system without hard links: rename (the check above stands)
     fs::rename(tmp, path, ec);
@@ -340,7 +385,8 @@ struct Ledger::Impl {
   std::optional<LedgerTable> table;
   std::vector<json::json_pointer> pointers;
   Stmt insert_piece, insert_row;
-  bool in_transaction = false, finished = false;
+  std::string identity;  // the stored identity's text: what every digest is keyed with
+  bool in_transaction = false, finished = false, session_noted = false;
   int pending = 0;
   std::chrono::steady_clock::time_point since;
 
@@ -357,6 +403,17 @@ struct Ledger::Impl {
     in_transaction = true;
     pending = 0;
     since = std::chrono::steady_clock::now();
+    if (!session_noted) note_session();
+  }
+  // The session's row, written with this session's first change: a resume refused before it
+  // does any work leaves the file as it was.
+  void note_session() {
+    const Stmt s = db.prepare("INSERT INTO sessions(started_utc, pieces_at_start, command_line) VALUES (?1, "
+                              "(SELECT count(*) FROM pieces), ?2)");
+    bind_text(s.get(), 1, utc_now());
+    bind_text(s.get(), 2, process_command_line());
+    db.step(s.get(), "recording the session");
+    session_noted = true;
   }
   void commit() {
     if (!in_transaction) return;
@@ -386,8 +443,8 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
   const Connection& c = impl->db;
   sqlite3_busy_timeout(c.get(), static_cast<int>(kLedgerLockWait.count()));
   check_is_ledger(c, resume);
-  const auto stored_text = c.text("SELECT identity FROM run WHERE id = 1");
-  const json stored = parse_stored(c, stored_text.value_or(""), "the identity");
+  const auto [stored_text, stored] = read_identity(c);
+  impl->identity = stored_text;
   if (const auto diff = first_difference(stored, identity)) {
     const auto started = c.text("SELECT command_line FROM sessions ORDER BY session LIMIT 1");
     refuse(path, "belongs to another run: " + *diff + ". Resume it with the command that started it and --resume" +
@@ -402,19 +459,16 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
       refuse(path, "its table " + impl->table->name + " has columns (" + column_list(found) + "), expected (" +
                        column_list(expected) + ")");
   }
+  // Everything stored must match its digest, and a kind's table its pieces, before any work.
+  if (impl->table) check_table_matches_pieces(c, impl->table->name);
+  read_records(c, impl->identity);
+  impl->finished = read_result(c, impl->identity).has_value();
   // Another connection's write lock shows here (a WAL database lets it read above).
   c.exec("PRAGMA synchronous = NORMAL");  // WAL: a commit survives a kill; a power cut may drop the last few
   c.exec("BEGIN IMMEDIATE");
-  {
-    const Stmt s = c.prepare("INSERT INTO sessions(started_utc, pieces_at_start, command_line) VALUES (?1, "
-                             "(SELECT count(*) FROM pieces), ?2)");
-    bind_text(s.get(), 1, utc_now());
-    bind_text(s.get(), 2, process_command_line());
-    c.step(s.get(), "recording the session");
-  }
-  c.exec("COMMIT");
+  c.exec("ROLLBACK");  // nothing written: the session's row waits for the first change
   sqlite3_busy_timeout(c.get(), static_cast<int>(kLedgerBusyWait.count()));
-  impl->insert_piece = c.prepare("INSERT INTO pieces(piece, record) VALUES (?1, ?2)");
+  impl->insert_piece = c.prepare("INSERT INTO pieces(piece, record, digest) VALUES (?1, ?2, ?3)");
   if (impl->table) {
     std::vector<std::string> names;
     for (const LedgerColumn& col : impl->table->columns) {
@@ -430,12 +484,11 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
     impl->insert_row = c.prepare("INSERT INTO " + identifier(impl->table->name) + "(" + column_list(names) +
                                  ") VALUES (" + params + ")");
   }
-  impl->finished = read_result(c).has_value();
   impl->db.opening = false;
   return Ledger(std::move(impl));
 }
 
-std::map<std::int64_t, json> Ledger::done() const { return read_records(impl_->db); }
+std::map<std::int64_t, json> Ledger::done() const { return read_records(impl_->db, impl_->identity); }
 
 void Ledger::record(std::int64_t piece, const json& record) {
   Impl& m = *impl_;
@@ -445,7 +498,9 @@ void Ledger::record(std::int64_t piece, const json& record) {
   sqlite3_stmt* s = m.insert_piece.get();
   sqlite3_reset(s);
   sqlite3_bind_int64(s, 1, piece);
-  bind_text(s, 2, record.dump());  // nlohmann writes the shortest text that reads back bit for bit
+  const std::string text = record.dump();  // nlohmann writes the shortest text that reads back bit for bit
+  bind_text(s, 2, text);
+  bind_text(s, 3, content_digest(m.identity, piece, text));
   const int rc = sqlite3_step(s);
   sqlite3_reset(s);
   if ((rc & 0xff) == SQLITE_CONSTRAINT) throw std::logic_error("ledger: piece " + std::to_string(piece) + " recorded twice");
@@ -469,9 +524,11 @@ void Ledger::flush() { impl_->commit(); }
 void Ledger::finish(const json& result) {
   Impl& m = *impl_;
   m.begin();
-  const Stmt s = m.db.prepare("UPDATE run SET result = ?1, finished_utc = ?2 WHERE id = 1");
-  bind_text(s.get(), 1, result.dump());
+  const Stmt s = m.db.prepare("UPDATE run SET result = ?1, finished_utc = ?2, result_digest = ?3 WHERE id = 1");
+  const std::string text = result.dump();
+  bind_text(s.get(), 1, text);
   bind_text(s.get(), 2, utc_now());
+  bind_text(s.get(), 3, content_digest(m.identity, kResultPiece, text));
   m.db.step(s.get(), "storing the result");
   m.commit();
   m.finished = true;
@@ -480,7 +537,7 @@ void Ledger::finish(const json& result) {
   sqlite3_wal_checkpoint_v2(m.db.get(), nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
 }
 
-std::optional<json> Ledger::result() const { return read_result(impl_->db); }
+std::optional<json> Ledger::result() const { return read_result(impl_->db, impl_->identity); }
 
 const std::string& Ledger::path() const { return impl_->db.path(); }
 
@@ -493,9 +550,10 @@ LedgerSnapshot read_ledger(const std::string& path) {
   c.exec("BEGIN");  // one snapshot: the identity, records and result agree
   check_is_ledger(c, false);
   LedgerSnapshot snap;
-  snap.identity = parse_stored(c, c.text("SELECT identity FROM run WHERE id = 1").value_or(""), "the identity");
-  snap.records = read_records(c);
-  snap.result = read_result(c);
+  const auto [identity_text, identity] = read_identity(c);
+  snap.identity = identity;
+  snap.records = read_records(c, identity_text);
+  snap.result = read_result(c, identity_text);
   c.exec("COMMIT");
   return snap;
 }

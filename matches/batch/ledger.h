@@ -4,10 +4,13 @@
 // the pieces not recorded, so its result is that of an uninterrupted run: nothing is lost (a piece
 // is either recorded whole or played again) and nothing is counted twice (a piece has one row).
 //
-// Tables (schema mslsim.ledger/1, PRAGMA application_id kLedgerApplicationId, user_version 1):
-//   run(id = 1, schema, identity, created_utc, result, finished_utc)   the run; result NULL until done
-//   pieces(piece INTEGER PRIMARY KEY, record TEXT)                     a finished piece's JSON record
-//   sessions(session, started_utc, pieces_at_start, command_line)      each open, for the curious
+// Tables (schema mslsim.ledger/1, PRAGMA application_id kLedgerApplicationId, user_version 2):
+//   run(id = 1, schema, identity, created_utc, result, finished_utc, digest, result_digest)
+//                                                      the run; result NULL until done
+//   pieces(piece INTEGER PRIMARY KEY, record TEXT, digest TEXT)   a finished piece's JSON record
+//   sessions(session, started_utc, pieces_at_start, command_line)  each session that changed it
+// Every stored identity, record and result carries its digest (ledger_digest.h), checked on
+// every read: a mismatch is an InputError naming the ledger and the row.
 //   and a kind's own table when given (games for tournaments, episodes for corners and sweeps):
 //   one row a finished piece, its columns read from the record, written in the same transaction.
 //
@@ -27,7 +30,7 @@
 namespace mslsim {
 
 inline constexpr const char* kLedgerSchema = "mslsim.ledger/1";
-inline constexpr int kLedgerSchemaVersion = 1;         // PRAGMA user_version
+inline constexpr int kLedgerSchemaVersion = 2;         // PRAGMA user_version (2: digests)
 inline constexpr int kLedgerApplicationId = 0x4D534C4C;  // PRAGMA application_id: "MSLL"
 
 // When pending records are committed: after this many pieces or this long after the first

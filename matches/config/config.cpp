@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "matches/config/guarded_json.h"
 #include "matches/config/config_fragments.h"
 
 namespace mslsim {
@@ -113,8 +114,8 @@ std::vector<ConfigKey> load_schema() {
   for (const auto& fragment : config_fragments()) {
     json doc;
     try {
-      doc = json::parse(fragment.text, nullptr, true, true);
-    } catch (const json::parse_error& e) {
+      doc = read_guarded_json(fragment.text, "config schema " + std::string(fragment.name), {.comments = true});
+    } catch (const InputError& e) {
       throw std::logic_error("config schema " + std::string(fragment.name) + ": " + e.what());
     }
     for (const auto& [key, spec] : doc.items()) {
@@ -372,21 +373,7 @@ void Config::merge_file(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  json doc;
-  try {
-    doc = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
-    const std::size_t line = line_of(text, byte);
-    const std::size_t line_start = text.rfind('\n', byte == 0 ? 0 : byte - 1);
-    const std::size_t column = byte - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-    std::string what = e.what();
-    if (auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-    throw InputError("config file '" + path + "' line " + std::to_string(line) + " column " +
-                     std::to_string(column) + ": malformed JSON: " + what);
-  } catch (const json::out_of_range& e) {
-    throw InputError("config file '" + path + "': a number overflows a double (" + std::string(e.what()) + ")");
-  }
+  const json doc = read_guarded_json(text, "config file '" + path + "'", {.comments = true});
   if (!doc.is_object()) throw InputError("config file '" + path + "': expected a JSON object");
   Config trial = *this;  // all or nothing: a bad file changes no value
   try {
@@ -421,11 +408,11 @@ json Config::parse_value(std::string_view key, std::string_view text, std::strin
     value = std::string(text);
   } else {
     try {
-      value = json::parse(text);
-    } catch (const json::parse_error&) {
-      value = std::string(text);  // a bare word: let the type check say what was expected
-    } catch (const json::out_of_range&) {
-      throw InputError(named + ": '" + std::string(text) + "' overflows a double (NaN and infinity are not allowed)");
+      value = read_guarded_json(text, named);
+    } catch (const InputError&) {
+      // A bare word: let the type check say what was expected; anything else is refused as read.
+      if (text.empty() || !std::isalpha(static_cast<unsigned char>(text.front()))) throw;
+      value = std::string(text);
     }
   }
   return checked(*k, key, value, origin);

@@ -1,4 +1,5 @@
 #include "matches/config/team_file.h"
+#include "matches/config/guarded_json.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -30,15 +31,7 @@ std::string preset_list() {
 }
 
 json parse_team(const std::string& text, const std::string& label) {
-  json doc;
-  try {
-    doc = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    const std::size_t byte = e.byte == 0 ? 0 : e.byte - 1;
-    const auto line =
-        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(byte, text.size())), '\n');
-    throw InputError(label + " line " + std::to_string(line) + ": malformed JSON: " + e.what());
-  }
+  const json doc = read_guarded_json(text, label, {.comments = true});
   if (!doc.is_object()) throw InputError(label + ": expected a JSON object");
   for (const auto& [key, _] : doc.items())
     if (key != "name" && key != "description" && key != "extends" && key != "parameters")

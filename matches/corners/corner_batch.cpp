@@ -8,6 +8,7 @@
 #include "matches/corners/corner_logs.h"
 #include "matches/corners/corner_results.h"
 #include "matches/corners/corner_situation.h"
+#include "matches/match/log_file.h"
 #include "matches/config/team_file.h"
 #include "matches/version.h"
 
@@ -25,7 +26,14 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
   for (auto s : req_.strategies) names_.emplace_back(agents::to_string(s));
   // Validate teams and configuration once, before the batch: bad input is exit 2, not N failures.
   teams_ = load_corner_teams(req_);
-  if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
+  if (req_.log_dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(*req_.log_dir, ec);
+    if (ec) throw InputError("--log-dir '" + *req_.log_dir + "': cannot be created (" + ec.message() + ")");
+    logs_ = std::make_shared<LogFolderHealth>(*req_.log_dir);
+  }
+  unlogged_ = req_;
+  unlogged_.log_dir.reset();
   for (int k = 0; k < req_.episodes; ++k)  // this shard's episodes: k % N == K - 1
     if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
 }
@@ -45,7 +53,14 @@ json CornerBatch::play(std::int64_t piece) const {
   const CornerStrategy s = req_.strategies[i % per];
   CornerEpisode r;
   try {
-    r = play_corner_episode(req_, teams_, k, s);
+    try {
+      r = play_corner_episode(logs_ && !logs_->stopped() ? req_ : unlogged_, teams_, k, s);
+    } catch (const LogWriteError& e) {  // the log folder failed, not the episode: play it unlogged
+      logs_->stop(e.what());
+      std::error_code ec;
+      std::filesystem::remove(std::filesystem::path(*req_.log_dir) / corner_log_name(k, agents::to_string(s), req_.log_gzip), ec);
+      r = play_corner_episode(unlogged_, teams_, k, s);
+    }
   } catch (const std::exception& e) {
     r = CornerEpisode{};
     r.episode = k;
@@ -90,12 +105,16 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
                       {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
 }
 
-json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
+json run_corners(const CornerRequest& req, const LedgerOptions* ledger, std::optional<std::string>* log_failure) {
   const CornerBatch batch(req);
   const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
                           [&](const std::vector<json>& records, const BatchPace& pace) {
                             json result = batch.result(records, pace.wall_s);
-                            write_corner_log_index(req, result["episode_results"]);
+                            try {
+                              if (!batch.log_failure()) write_corner_log_index(req, result["episode_results"]);
+                            } catch (const LogWriteError& e) {
+                              batch.log_failed(e.what());
+                            }
                             // This run's pace: the episodes it played, not those a resumed ledger held.
                             result["timing"]["episodes_per_s"] =
                                 pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
@@ -103,8 +122,13 @@ json run_corners(const CornerRequest& req, const LedgerOptions* ledger) {
                           },
                           req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes",
                           corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()))};
-  if (!ledger) return run_recorded_batch(run);
-  return run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table());
+  json result = ledger ? run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table())
+                       : run_recorded_batch(run);
+  if (const auto failure = batch.log_failure()) {
+    if (!log_failure) throw InputError(*failure);
+    *log_failure = failure;
+  }
+  return result;
 }
 
 }  // namespace mslsim

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "matches/batch/batch.h"
 #include "matches/batch/batch_progress.h"
 #include "matches/corners/corner_episode.h"
+#include "matches/corners/corner_log_folder.h"
 #include "matches/corners/corner_request.h"
 
 namespace mslsim {
@@ -28,9 +31,14 @@ class CornerBatch {
   const CornerTeams& teams() const { return teams_; }
   // The run's configuration hash: the world and both teams' resolved parameters (team_file.h).
   std::string config_hash() const;
+  // Why --log-dir stopped logging, when it did (corner_log_folder.h).
+  std::optional<std::string> log_failure() const { return logs_ ? logs_->failure() : std::nullopt; }
+  void log_failed(const std::string& what) const { if (logs_) logs_->stop(what); }
 
  private:
   CornerRequest req_;
+  CornerRequest unlogged_;  // req_ without --log-dir: what is played once logging stopped
+  std::shared_ptr<LogFolderHealth> logs_;
   std::vector<std::string> names_;
   CornerTeams teams_;
   std::vector<int> mine_;
@@ -41,6 +49,9 @@ struct LedgerOptions;  // matches/batch/batch_ledger.h
 // The whole batch: mslsim.corners/1 with per-episode records (so shards merge exactly). With a
 // ledger (--ledger, --resume) it is resumable; a stop request throws BatchStopped. On an MPI
 // rank other than 0: null (rank 0 has the records, the result and the ledger).
-nlohmann::json run_corners(const CornerRequest& request, const LedgerOptions* ledger = nullptr);
+// When `log_failure` is given, a --log-dir that stopped logging is told there (the result is
+// still whole); without it, that is an InputError after the batch.
+nlohmann::json run_corners(const CornerRequest& request, const LedgerOptions* ledger = nullptr,
+                           std::optional<std::string>* log_failure = nullptr);
 
 }  // namespace mslsim

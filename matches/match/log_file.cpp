@@ -1,5 +1,7 @@
 #include "matches/match/log_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include <zlib.h>
@@ -21,6 +23,14 @@ int gz_error(void* f, std::string& message) {
   const char* text = gzerror(gz(f), &code);
   message = text ? text : "";
   return code;
+}
+
+// What went wrong in the last write: the system's reason when zlib says Z_ERRNO (a full disk).
+std::string write_reason(void* f, int saved_errno) {
+  std::string message;
+  const int code = f ? gz_error(f, message) : Z_ERRNO;
+  if ((code == Z_ERRNO || message.empty()) && saved_errno != 0) return std::strerror(saved_errno);
+  return message.empty() ? "zlib error " + std::to_string(code) : message;
 }
 
 }  // namespace
@@ -106,7 +116,7 @@ LogLineWriter::LogLineWriter(const std::string& path) : LogLineWriter(path, is_g
 
 LogLineWriter::LogLineWriter(const std::string& path, bool gzip) : path_(path), compressed_(gzip) {
   file_ = gzopen(path.c_str(), compressed_ ? kWriteMode : kPlainWriteMode);
-  if (!file_) throw InputError("log file '" + path + "': cannot be written");
+  if (!file_) throw LogWriteError("log file '" + path + "': cannot be written (" + std::strerror(errno) + ")");
   gzbuffer(gz(file_), kChunk);
 }
 
@@ -121,26 +131,24 @@ void LogLineWriter::write_line(std::string_view line) {
   if (!file_) throw std::logic_error("log '" + path_ + "' written after it was closed");
   const bool ok = (line.empty() || gzwrite(gz(file_), line.data(), static_cast<unsigned>(line.size())) > 0) &&
                   gzputc(gz(file_), '\n') == '\n';
-  if (!ok) {
-    std::string message;
-    gz_error(file_, message);
-    throw std::runtime_error("log '" + path_ + "': write failed (" + message + ")");
-  }
+  if (!ok) throw LogWriteError("log file '" + path_ + "': write failed (" + write_reason(file_, errno) + ")");
 }
 
 void LogLineWriter::flush() {
-  if (file_ && gzflush(gz(file_), Z_SYNC_FLUSH) != Z_OK) {
-    std::string message;
-    gz_error(file_, message);
-    throw std::runtime_error("log '" + path_ + "': flush failed (" + message + ")");
-  }
+  if (file_ && gzflush(gz(file_), Z_SYNC_FLUSH) != Z_OK)
+    throw LogWriteError("log file '" + path_ + "': flush failed (" + write_reason(file_, errno) + ")");
 }
 
 void LogLineWriter::close() {
   if (!file_) return;
+  errno = 0;
   const int rc = gzclose_w(gz(file_));
+  const int saved = errno;
   file_ = nullptr;
-  if (rc != Z_OK) throw std::runtime_error("log '" + path_ + "': closing failed (zlib error " + std::to_string(rc) + ")");
+  if (rc != Z_OK)
+    throw LogWriteError("log file '" + path_ + "': closing failed (" +
+                        (rc == Z_ERRNO && saved != 0 ? std::string(std::strerror(saved)) : "zlib error " + std::to_string(rc)) +
+                        ")");
 }
 
 }  // namespace mslsim

@@ -8,7 +8,16 @@
 #include <string>
 #include <string_view>
 
+#include "matches/config/input_error.h"
+
 namespace mslsim {
+
+// A file that could not be written (created, written, flushed or closed): names it and the
+// system's reason ("No space left on device"). An InputError: exit 2 (docs/robustness.md).
+class LogWriteError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 // True when `path` names a gzip file (it ends in ".gz"): the writer compresses those.
 bool is_gzip_path(std::string_view path);
@@ -49,7 +58,7 @@ class LogLineReader {
 
 class LogLineWriter {
  public:
-  // Creates or truncates `path`, gzip when is_gzip_path(path); InputError when it cannot.
+  // Creates or truncates `path`, gzip when is_gzip_path(path); LogWriteError when it cannot.
   explicit LogLineWriter(const std::string& path);
   // The same, gzip as `gzip` says (a temporary file whose name does not end in .gz).
   LogLineWriter(const std::string& path, bool gzip);
@@ -57,12 +66,12 @@ class LogLineWriter {
   LogLineWriter(const LogLineWriter&) = delete;
   LogLineWriter& operator=(const LogLineWriter&) = delete;
 
-  // Writes `line` and a '\n'; std::runtime_error when the write fails.
+  // Writes `line` and a '\n'; LogWriteError when the write fails.
   void write_line(std::string_view line);
   // Makes everything written so far readable (a complete gzip block): a reader of a log still
   // being written, or of one whose writer was killed afterwards, sees every line up to here.
   void flush();
-  // Finishes the file (the gzip trailer); std::runtime_error when that fails. Idempotent.
+  // Finishes the file (the gzip trailer); LogWriteError when that fails. Idempotent.
   void close();
   const std::string& path() const { return path_; }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "matches/config/guarded_json.h"
 #include "matches/version.h"
 
 namespace mslsim {
@@ -74,7 +75,7 @@ namespace {
     LogLineReader whole(path);
     std::string text, line;
     while (whole.next(line)) text += line + '\n';
-    const json j = json::parse(text);
+    const json j = read_guarded_json(text, "log file '" + path + "'");
     if (j.is_object() && j.contains("schema") && j["schema"].is_string()) schema = j["schema"];
   } catch (const std::exception&) {  // not JSON as a whole either: the line's own reason is all
   }
@@ -91,9 +92,10 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
   if (!lines_.next(line)) throw InputError("log file '" + path + "': empty");
   json record;
   try {
-    record = json::parse(line);
-  } catch (const json::parse_error&) {
-    not_a_log(path, "the first line is not a JSON header line");
+    record = read_guarded_json(line, "log file '" + path + "' line 1");
+  } catch (const InputError& e) {
+    if (!is_guarded_json(line, {.max_depth = std::size_t(-1)})) not_a_log(path, "the first line is not a JSON header line");
+    throw;  // JSON, but too deep, with a duplicate key or a number past a double
   }
   if (!record.is_object() || !record.contains("type") || !record["type"].is_string()) {
     if (record.is_object() && record.contains("schema")) not_a_log(path, "no header line");
@@ -105,6 +107,9 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
     throw InputError(where() + ": schema '" + schema + "' is not " + std::string(kLogSchema) + " (or " +
                      std::string(kOldLogSchema) + ")");
   if (!lines_.last_line_had_newline()) throw InputError(where() + ": truncated (the header has no newline)");
+  for (const char* section : {"config", "field", "teams"})
+    if (record.contains(section) && !record[section].is_object())
+      throw InputError(where() + ": the header's \"" + section + "\" is not an object");
   header_ = std::move(record);
 }
 
@@ -114,11 +119,7 @@ bool MatchLogReader::next(json& record) {
     if (!lines_.next(line)) return false;
   } while (line.empty());
   const std::string where = lines_.where();
-  try {
-    record = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw InputError(where + ": malformed or truncated JSON line (" + std::string(e.what()) + ")");
-  }
+  record = read_guarded_json(line, where);
   if (!record.is_object() || !record.contains("type") || !record["type"].is_string())
     throw InputError(where + ": expected an object with a \"type\"");
   if (has_summary_) throw InputError(where + ": a line after the summary");

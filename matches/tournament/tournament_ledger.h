@@ -31,4 +31,14 @@ LedgerTable games_table();
 // missing, not SQLite, or has no games table.
 std::vector<nlohmann::json> read_ledger_games(const std::string& path);
 
+// The ledger (read_ledger) and its games table, each row checked against its piece's
+// digest-checked record: a row that differs from its record or has none, goals below zero, a team
+// playing itself or one that is not an entrant, and in a finished ledger a record without its row,
+// are InputErrors naming the ledger and the row's piece.
+struct VerifiedGames {
+  LedgerSnapshot ledger;
+  std::vector<nlohmann::json> games;
+};
+VerifiedGames read_verified_games(const std::string& path);
+
 }  // namespace mslsim

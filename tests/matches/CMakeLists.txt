@@ -1,9 +1,10 @@
 mslsim_add_test_suite(NAME config_tests
   SOURCES test_config.cpp test_config_hash.cpp test_team_scope.cpp test_team_precedence.cpp test_team_extends.cpp
           test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_statistics.cpp test_agent_params.cpp
-          test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp
-  LIBS matches)
-target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+          test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp test_guarded_json.cpp test_fuzz_regressions.cpp test_json_schema.cpp
+  LIBS matches SQLite::SQLite3)
+target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The scenario suites: the whole stack (engine, referee, agents).
 mslsim_add_test_suite(NAME matches_tests
@@ -53,7 +54,7 @@ endif()
 
 # The batch ledger: the library (SQLite opened directly, as a user's sqlite3 sees the file) and
 # the command line killed and resumed; the longer kill runs carry the label heavy.
-mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp LIBS matches SQLite::SQLite3)
+mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp test_ledger_digest.cpp LIBS matches SQLite::SQLite3)
 target_compile_definitions(ledger_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 foreach(suite ledger_cli_tests heavy_ledger_cli_tests)
   mslsim_add_test_suite(NAME ${suite} SOURCES test_ledger_cli.cpp LIBS matches SQLite::SQLite3)
