@@ -271,12 +271,12 @@ std::optional<json> read_result(const Connection& c, const std::string& identity
 // A kind's own table and the pieces agree row for row (a deleted or added row is an edit).
 void check_table_matches_pieces(const Connection& c, const std::string& table) {
   const std::string t = identifier(table);
-  for (const auto& [sql, what] :
-       {std::pair<std::string, std::string>{"SELECT piece FROM " + t + " WHERE piece NOT IN (SELECT piece FROM pieces) "
-                                            "ORDER BY piece LIMIT 1",
-                                            " has no record in pieces (the pieces row was deleted)"},
-        {"SELECT piece FROM pieces WHERE piece NOT IN (SELECT piece FROM " + t + ") ORDER BY piece LIMIT 1",
-         " has no row in " + table + " (that row was deleted)"}}) {
+  const std::pair<std::string, std::string> checks[] = {
+      {"SELECT piece FROM " + t + " WHERE piece NOT IN (SELECT piece FROM pieces) ORDER BY piece LIMIT 1",
+       " has no record in pieces (the pieces row was deleted)"},
+      {"SELECT piece FROM pieces WHERE piece NOT IN (SELECT piece FROM " + t + ") ORDER BY piece LIMIT 1",
+       " has no row in " + table + " (that row was deleted)"}};
+  for (const auto& [sql, what] : checks) {
     const Stmt s = c.prepare(sql);
     if (c.step(s.get(), "comparing " + table + " with pieces"))
       refuse(c.path(), table + " and pieces disagree: piece " + std::to_string(sqlite3_column_int64(s.get(), 0)) + what);

@@ -27,10 +27,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "matches/config/input_error.h"
-
 namespace mslsim {
 
+// Bad usage, configuration or input: the command exits with code 2 and prints what().
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 enum class ConfigType : std::uint8_t { Number, Integer, Bool, String };
 

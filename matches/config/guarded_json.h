@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "matches/config/input_error.h"
+#include "matches/config/config.h"
 
 namespace mslsim {
 

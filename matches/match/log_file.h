@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "matches/config/input_error.h"
+#include "matches/config/config.h"
 
 namespace mslsim {
 

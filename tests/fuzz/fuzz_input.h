@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-#include "matches/config/input_error.h"
+#include "matches/config/config.h"
 
 namespace mslsim::fuzz {
 
