@@ -16,7 +16,7 @@
 
 namespace {
 
-// The commands whose work is shared among MPI ranks (DESIGN §5c); any other would run once per rank.
+// The commands whose work is shared among MPI ranks (docs/design.md §5c); any other would run once per rank.
 bool shares_among_ranks(const std::string& command) {
   return command == "corners" || command == "sweep" || command == "tournament";
 }
