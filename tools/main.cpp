@@ -69,7 +69,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   }
   try {
     app.parse(argc, argv);
-    if (&out == &std::cout) mslsim::tools::check_standard_output("mslsim");  // a full device is an error
+    if (&out == &std::cout) mslsim::tools::check_standard_output("");  // a full device is an error
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e, out, err);
   } catch (const CLI::CallForAllHelp& e) {

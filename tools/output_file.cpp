@@ -87,7 +87,7 @@ void check_standard_output(const std::string& what) {
   std::cout.flush();
   if (!std::cout) {
     const int err = errno;
-    throw InputError(what + ": standard output: write failed (" +
+    throw InputError((what.empty() ? std::string() : what + ": ") + "standard output: write failed (" +
                      (err != 0 ? std::string(std::strerror(err)) : std::string("the stream is in error")) + ")");
   }
 }

@@ -17,7 +17,8 @@ namespace mslsim::tools {
 void write_output_file(const std::string& target, std::string_view text, const std::string& option, bool gzip = false);
 
 // Flushes standard output and says whether everything written to it arrived; a failed write to
-// a full device is otherwise lost silently. The message names the system's reason.
+// a full device is otherwise lost silently. The message ("WHAT: standard output: write failed
+// (REASON)", WHAT left out when empty) names the system's reason when there is one.
 void check_standard_output(const std::string& what);
 
 }  // namespace mslsim::tools

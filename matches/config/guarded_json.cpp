@@ -61,10 +61,13 @@ class GuardedBuilder {
  private:
   [[noreturn]] void fail(const std::string& what) const { throw InputError(std::string(source_) + ": " + what); }
 
-  // The key path of the innermost open container: "teams.home", "rows[3].params".
+  // The key path of the innermost open container: "teams.home", "rows[3].params"; a long one
+  // keeps its first segments and says how deep it goes.
   std::string path() const {
+    constexpr std::size_t kShown = 8;  // segments shown before "..."
     std::string out;
-    for (std::size_t i = 1; i < path_.size(); ++i) out += path_[i];
+    for (std::size_t i = 1; i < path_.size() && i <= kShown; ++i) out += path_[i];
+    if (path_.size() > kShown + 1) out += "... (" + std::to_string(path_.size() - 1) + " levels)";
     return out.empty() ? out : (out.front() == '.' ? out.substr(1) : out);
   }
 
@@ -76,7 +79,7 @@ class GuardedBuilder {
     }
     json& parent = *stack_.back();
     if (parent.is_array()) {
-      segment = "[" + std::to_string(parent.size()) + "]";
+      segment.assign(1, '[').append(std::to_string(parent.size())).push_back(']');
       parent.push_back(std::move(v));
       return &parent.back();
     }

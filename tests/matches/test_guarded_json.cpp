@@ -45,7 +45,7 @@ TEST(GuardedJson, DepthLimitIs256Containers) {
   EXPECT_EQ(refusal(nested_objects(256)), "");
   const std::string deep = refusal(nested_objects(257));
   EXPECT_EQ(deep.rfind("file 'x.json': nested deeper than 256 levels", 0), 0U) << deep;
-  EXPECT_NE(deep.find("k.k.k"), std::string::npos) << "names the key path: " << deep;
+  EXPECT_NE(deep.find("(at 'k.k.k.k.k.k.k.k... (256 levels)')"), std::string::npos) << "names the key path: " << deep;
 }
 
 TEST(GuardedJson, HundredThousandDeepIsRefusedNotACrash) {
