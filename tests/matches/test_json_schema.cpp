@@ -44,16 +44,14 @@ TEST(JsonSchema, RequiredPropertiesAndAdditionalProperties) {
 }
 
 TEST(JsonSchema, ItemsEnumMinimumMaximumAndNestedPaths) {
-  const json schema = {{"properties",
-                        {{"rows", {{"type", "array"},
-                                   {"items", {{"properties", {{"outcome", {{"enum", {"goal", "saved"}}}},
-                                                              {"p", {{"minimum", 0}, {"maximum", 1}}}}}}}}}}}}};
-  EXPECT_EQ(violation({{"rows", {{{"outcome", "goal"}, {"p", 0.5}}}}}, schema), "");
-  EXPECT_EQ(violation({{"rows", {{{"outcome", "goal"}}, {{"outcome", "won"}}}}}, schema),
+  const json schema = json::parse(R"({"properties": {"rows": {"type": "array", "items": {"properties": {
+      "outcome": {"enum": ["goal", "saved"]}, "p": {"minimum": 0, "maximum": 1}}}}}})");
+  EXPECT_EQ(violation(json::parse(R"({"rows": [{"outcome": "goal", "p": 0.5}]})"), schema), "");
+  EXPECT_EQ(violation(json::parse(R"({"rows": [{"outcome": "goal"}, {"outcome": "won"}]})"), schema),
             "rows[1].outcome: expected one of [\"goal\",\"saved\"], got \"won\"");
-  EXPECT_EQ(violation({{"rows", {{{"p", 1.5}}}}}, schema), "rows[0].p: must be <= 1, got 1.5");
-  EXPECT_EQ(violation({{"rows", {{{"p", -0.1}}}}}, schema), "rows[0].p: must be >= 0, got -0.1");
-  EXPECT_EQ(violation({{"rows", {{{"p", "x"}}}}}, schema), "") << "minimum applies to numbers only";
+  EXPECT_EQ(violation(json::parse(R"({"rows": [{"p": 1.5}]})"), schema), "rows[0].p: must be <= 1, got 1.5");
+  EXPECT_EQ(violation(json::parse(R"({"rows": [{"p": -0.1}]})"), schema), "rows[0].p: must be >= 0, got -0.1");
+  EXPECT_EQ(violation(json::parse(R"({"rows": [{"p": "x"}]})"), schema), "") << "minimum applies to numbers only";
 }
 
 TEST(JsonSchema, RefsToDefinitions) {
