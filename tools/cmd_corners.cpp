@@ -21,7 +21,7 @@ void add_corners_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", a.episodes, "situations; each is played once per strategy (paired)")
-      ->check(at_least(0.0))
+      ->check(at_least(1.0))
       ->capture_default_str();
   add_draws_option(*cmd, a.draws);
   cmd->add_option("--table", a.table,
@@ -51,11 +51,15 @@ void add_corners_command(CLI::App& app) {
     // Before the batch: exit 2 now, not after it (rank 0 writes the table).
     if (!args->table.empty() && is_root()) check_corner_csv_path(args->table, "--table");
     nlohmann::json result;
-    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_corners(request, ledger_options); });
+    std::optional<std::string> log_failure;
+    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) {
+      result = run_corners(request, ledger_options, &log_failure);
+    });
     if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
     if (!args->table.empty()) write_corner_csv(args->table, result["episode_results"], "--table");
     if (!args->quiet) print_summary(args->common, corner_table(result));
-    write_json_result(args->common, result);
+    write_json_result(args->common, result);  // on its own disk, whatever the log folder's
+    if (log_failure) throw InputError(*log_failure + " (the result is complete; the logs are not)");
   });
 }
 

@@ -21,7 +21,7 @@ void add_sweep_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", a.episodes, "paired corner episodes per grid point")
-      ->check(at_least(0.0))
+      ->check(at_least(1.0))
       ->capture_default_str();
   add_draws_option(*cmd, a.draws);
   cmd->add_option("--home", a.home, "the attacking team (preset or team file)")->capture_default_str();

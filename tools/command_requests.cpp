@@ -21,7 +21,7 @@ void check_bound(double value, double lo, bool inclusive, const std::string& fla
 }  // namespace
 
 CornerRequest corners_request(const CornersArgs& a) {
-  check_bound(a.episodes, 0, true, "--episodes");
+  check_bound(a.episodes, 1, true, "--episodes");
   if (!a.decide.empty() && a.decide != "setup" && a.decide != "taker")
     throw InputError("--decide: " + a.decide + " not in {setup,taker}");
   CornerRequest request;
@@ -54,7 +54,7 @@ MatchRequest match_request(const MatchArgs& a) {
 }
 
 std::pair<CornerRequest, std::vector<GridParam>> sweep_request(const SweepArgs& a) {
-  check_bound(a.episodes, 0, true, "--episodes");
+  check_bound(a.episodes, 1, true, "--episodes");
   if (a.params.empty()) throw InputError("--param is required");
   CornerRequest request;
   request.config = resolve_config(a.common);

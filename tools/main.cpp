@@ -12,6 +12,7 @@
 #include "matches/batch/mpi_ranks.h"
 #include "matches/version.h"
 #include "tools/commands.h"
+#include "tools/output_file.h"
 
 namespace {
 
@@ -70,6 +71,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   }
   try {
     app.parse(argc, argv);
+    if (&out == &std::cout) mslsim::tools::check_standard_output("");  // a full device is an error
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e, out, err);
   } catch (const CLI::CallForAllHelp& e) {
