@@ -1,6 +1,7 @@
 #include <sstream>
 
 #include "matches/config/config.h"
+#include "matches/config/guarded_json.h"
 #include "matches/corners/corner_analysis.h"
 #include "matches/match/log_file.h"
 #include "tools/commands.h"
@@ -24,12 +25,7 @@ void add_analyze_command(CLI::App& app) {
   cmd->callback([=] {
     const std::optional<std::string> text = read_whole_file(*path);
     if (!text) throw InputError("result file '" + *path + "': cannot be read");
-    nlohmann::json result;
-    try {
-      result = nlohmann::json::parse(*text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw InputError("result file '" + *path + "': not JSON (" + std::string(e.what()) + ")");
-    }
+    const nlohmann::json result = read_guarded_json(*text, "result file '" + *path + "'");
     if (!result.is_object() || result.value("schema", "") != "mslsim.corners/1")
       throw InputError("result file '" + *path + "': not a corners result (mslsim.corners/1)");
     const nlohmann::json analysis = corner_analysis(result, *by, *bins);
