@@ -66,3 +66,12 @@ if(MPI_C_FOUND)
 endif()
 # The ledger's identity names the binary's version (matches/batch/ledger.cpp).
 set_source_files_properties(batch/ledger.cpp PROPERTIES COMPILE_DEFINITIONS MSLSIM_VERSION="${PROJECT_VERSION}")
+
+# The MSL community's formats (docs/refbox.md): RefBox match-log zips read and written, their
+# KPIs. minizip is zlib's zip container (Debian libminizip-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+add_library(matches_refbox STATIC
+  refbox/zip_archive.cpp refbox/refbox_events.cpp refbox/refbox_log.cpp)
+target_include_directories(matches_refbox PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(matches_refbox PUBLIC matches nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP mslsim_flags)

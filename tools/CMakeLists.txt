@@ -13,9 +13,9 @@ add_custom_command(OUTPUT ${web_cpp}
 
 # The pictures of logs (render's SVG, replay's data, the view they share), a library of their own
 # so that tests/tools can check their geometry without the command line.
-add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp)
+add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp refbox_replay.cpp)
 target_include_directories(mslsim_pictures PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mslsim_pictures PUBLIC matches PRIVATE mslsim_flags)
+target_link_libraries(mslsim_pictures PUBLIC matches matches_refbox PRIVATE mslsim_flags)
 
 # The command line's option parsing (options every command takes, the corner batches' values),
 # a library of its own so that tests reach it without main().

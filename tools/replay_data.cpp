@@ -61,6 +61,13 @@ class StringTable {
   std::vector<std::string> strings_;
 };
 
+// The ball as one team saw it (a RefBox log's worldstates): its own columns beside the truth's.
+struct BallViewColumns {
+  std::string team;
+  DeltaColumn x{kReplayPositionUnit}, y{kReplayPositionUnit};
+  RunColumn present;
+};
+
 struct RobotColumns {
   std::string team;
   int id = 0;
@@ -107,6 +114,19 @@ class Packer {
     ball_y_.push(num(ball, "y"));
     ball_z_.push(num(ball, "z"));
     mode_.push(kept_, strings_.id(str(f, "play_mode")));
+    if (auto views = f.find("ball_views"); views != f.end() && views->is_array())
+      for (const auto& v : *views) {
+        BallViewColumns& c = ball_view(str(v, "team"));
+        const bool seen = v.contains("x") && v["x"].is_number();
+        if (seen) {
+          c.x.push(num(v, "x"));
+          c.y.push(num(v, "y"));
+        } else {
+          c.x.repeat();
+          c.y.repeat();
+        }
+        c.present.push(kept_, seen ? 1 : 0);
+      }
     if (f.contains("robots") && f["robots"].is_array())
       for (const auto& r : f["robots"]) {
         RobotColumns& c = robot(str(r, "team"), r.value("id", 0));
@@ -153,6 +173,9 @@ class Packer {
                         {"action", r.action.to_json()},
                         {"has_ball", r.has_ball.to_json()}});
     }
+    json views = json::array();
+    for (const auto& v : ball_views_)
+      views.push_back({{"team", v.team}, {"x", v.x.to_json()}, {"y", v.y.to_json()}, {"present", v.present.to_json()}});
     json head = header;
     head.erase("config");  // thousands of keys; the page needs only the few below
     const FieldGeometry field = field_from_json(header.contains("field") ? header["field"] : json::object());
@@ -172,7 +195,8 @@ class Packer {
               {"t", time_.to_json()},
               {"ball", {{"x", ball_x_.to_json()}, {"y", ball_y_.to_json()}, {"z", ball_z_.to_json()}}},
               {"play_mode", mode_.to_json()},
-              {"robots", robots}}},
+              {"robots", robots},
+              {"ball_views", views}}},
             {"strings", strings_.to_json()},
             {"events", events_},
             {"decisions", decisions_},
@@ -191,6 +215,19 @@ class Packer {
     return r;
   }
 
+  BallViewColumns& ball_view(const std::string& team) {
+    for (auto& v : ball_views_)
+      if (v.team == team) return v;
+    ball_views_.emplace_back();
+    ball_views_.back().team = team;
+    for (std::size_t i = 0; i < kept_; ++i) {
+      ball_views_.back().x.repeat();
+      ball_views_.back().y.repeat();
+    }
+    ball_views_.back().present.push(0, 0);
+    return ball_views_.back();
+  }
+
   void absent(RobotColumns& r) {
     r.x.repeat();
     r.y.repeat();
@@ -207,22 +244,29 @@ class Packer {
   RunColumn mode_;
   StringTable strings_;
   std::vector<RobotColumns> robots_;
+  std::vector<BallViewColumns> ball_views_;
   json events_ = json::array(), decisions_ = json::array();
 };
 
 }  // namespace
 
 json replay_data(MatchLogReader& log, const ReplayOptions& options) {
+  return replay_data(
+      log.header(), [&log](json& record) { return log.next(record); }, log.path(), options);
+}
+
+json replay_data(const json& header, const std::function<bool(json&)>& next, const std::string& source,
+                 const ReplayOptions& options) {
   Packer packer(options);
   json record, summary;
-  while (log.next(record)) {
+  while (next(record)) {
     const std::string& type = record["type"].get_ref<const std::string&>();
     if (type == "frame") packer.frame(record);
     else if (type == "event") packer.event(record);
     else summary = record;
   }
-  json data = packer.finish(log.header(), summary, log.path());
-  if (data["frames"]["count"] == 0) throw InputError("log file '" + log.path() + "': no frames to replay");
+  json data = packer.finish(header, summary, source);
+  if (data["frames"]["count"] == 0) throw InputError("log file '" + source + "': no frames to replay");
   return data;
 }
 

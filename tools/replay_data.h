@@ -4,6 +4,7 @@
 // its events and decisions kept as they are, rounded.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,5 +24,12 @@ inline constexpr double kReplayAngleUnit = 0.001;     // rad: headings in millir
 
 // Reads the whole log (InputError naming the file and line, as MatchLogReader does).
 nlohmann::json replay_data(MatchLogReader& log, const ReplayOptions& options);
+
+// The same from any source of records: a header and then frame, event and summary records
+// (`next` fills one and returns false after the last). A frame may carry "ball_views":
+// [{"team", "x", "y"}] (x absent: not seen), the ball as each team saw it, packed as
+// frames.ball_views [{"team", "x", "y", "present"}].
+nlohmann::json replay_data(const nlohmann::json& header, const std::function<bool(nlohmann::json&)>& next,
+                           const std::string& source, const ReplayOptions& options);
 
 }  // namespace mslsim::tools

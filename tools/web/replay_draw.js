@@ -46,6 +46,7 @@ mslsim.Painter = class {
     if (options.trail) this.drawTrail(g, replay.trail(state.frame, 2.0));
     const impacts = replay.impactsAt(state.t, 0.4);
     for (const r of state.robots) drawn.robots.push(this.drawRobot(g, r, options, impacts));
+    drawn.ballViews = (state.ballViews || []).map((b) => this.drawBallView(g, b));
     drawn.ball = this.drawBall(g, state.ball);
     drawn.labels = this.drawLabels(g, state, options, drawn);
     return drawn;
@@ -217,6 +218,18 @@ mslsim.Painter = class {
     const m = this.d.housing.mouth || [0.258, 0];
     const mx = r.x + c * m[0] - s * m[1], my = r.y + s * m[0] + c * m[1];
     return { team: r.team, id: r.id, u, v, mouth: [view.u(mx, my), view.v(mx, my)], theta: r.theta };
+  }
+
+  // The ball as one team saw it: a ring in the team's colour.
+  drawBallView(g, b) {
+    const view = this.view, r = this.d.ball_radius * view.ppm;
+    const u = view.u(b.x, b.y), v = view.v(b.x, b.y);
+    g.beginPath();
+    g.arc(u, v, Math.max(4, r * 1.6), 0, 2 * Math.PI);
+    g.strokeStyle = this.colours[b.team] || "white";
+    g.lineWidth = 2;
+    g.stroke();
+    return { team: b.team, u, v };
   }
 
   // The ball: its shadow on the floor, the ball raised by its height (and drawn larger, as

@@ -20,6 +20,8 @@ mslsim.Replay = class {
     this.t = sum(f.t, units.t);
     this.ball = { x: sum(f.ball.x, units.position), y: sum(f.ball.y, units.position), z: sum(f.ball.z, units.position) };
     this.mode = f.play_mode;
+    // The ball as each team saw it (a RefBox log's worldstates), when the data has it.
+    this.ballViews = (f.ball_views || []).map((v) => ({ team: v.team, x: sum(v.x, units.position), y: sum(v.y, units.position), present: v.present }));
     this.robots = f.robots.map((r) => ({
       team: r.team,
       id: r.id,
@@ -111,7 +113,8 @@ mslsim.Replay = class {
         hasBall: mslsim.Replay.runAt(r.hasBall, i) === 1,
       });
     }
-    return { t, frame: i, alpha, ball, robots, playMode: this.string(this.mode, i) };
+    const ballViews = this.ballViews.filter((v) => mslsim.Replay.runAt(v.present, i) === 1).map((v) => ({ team: v.team, x: v.x[i], y: v.y[i] }));
+    return { t, frame: i, alpha, ball, ballViews, robots, playMode: this.string(this.mode, i) };
   }
 
   score(t) {
