@@ -45,10 +45,11 @@ add_executable(mslsim
   bench_ledger.cpp
   web_page.cpp
   cmd_replay.cpp
+  cmd_kpis.cpp
   cmd_report.cpp
   ${web_cpp})
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mslsim PRIVATE cli_options mslsim_pictures matches CLI11::CLI11 mslsim_flags)
+target_link_libraries(mslsim PRIVATE cli_options mslsim_pictures matches matches_refbox CLI11::CLI11 mslsim_flags)
 
 # Google Benchmark micro-benchmarks of each part, where they exist.
 foreach(part strategy engine agents)

@@ -27,5 +27,6 @@ void add_replay_command(CLI::App& app);      // cmd_replay.cpp: replay LOG -o F.
 void add_report_command(CLI::App& app);      // cmd_report.cpp: report RESULT.json -o F.html
 void add_tournament_command(CLI::App& app);  // cmd_tournament.cpp
 void add_standings_command(CLI::App& app);   // cmd_standings.cpp
+void add_kpis_command(CLI::App& app);        // cmd_kpis.cpp: kpis LOG|F.zip
 
 }  // namespace mslsim::tools

@@ -68,3 +68,8 @@ mslsim_add_test_suite(NAME tournament_tests
   SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp
   LIBS matches cli_options SQLite::SQLite3)
 target_compile_definitions(tournament_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The MSL community's formats (matches/refbox): RefBox match-log zips and KPIs.
+mslsim_add_test_suite(NAME refbox_tests SOURCES test_refbox_log.cpp test_refbox_kpis.cpp LIBS matches_refbox)
+target_compile_definitions(refbox_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
