@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "agents/params.h"
 #include "messages/field_geometry.h"
@@ -99,6 +100,34 @@ struct PushPlanEvent {
   int face = -1;               // the push surface's housing face (engine::kHousingOutline order)
 };
 
+// What a team believes at a moment, in its team frame (+y towards the opponent goal, headings
+// counter-clockwise from +x; docs/design.md §2): each robot's own pose from its own worldmodel,
+// the ball of the robot that is surest of it, and the opponents that robot tracks. What a team
+// would send the RefBox as its worldstate (docs/refbox.md).
+struct TeamBelief {
+  struct Robot {
+    int id = 0;
+    Vec2 pos{}, vel{};
+    double theta = 0.0, omega = 0.0;
+    Vec2 target{};               // where its motion goal points
+    double target_heading = 0.0;
+    ActionKind action = ActionKind::Idle;
+    bool has_ball = false;
+  };
+  struct Ball {
+    Vec2 pos{}, vel{};
+    double z = 0.0;
+    double sigma = 0.0;  // standard deviation of the position, m
+    double age = 0.0;    // s since the estimate was last corrected
+  };
+  struct Opponent {
+    Vec2 pos{}, vel{};
+  };
+  std::vector<Robot> robots;  // the active robots whose own pose is valid, by id
+  std::optional<Ball> ball;
+  std::vector<Opponent> opponents;
+};
+
 class TeamAgent {
  public:
   TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed);
@@ -129,6 +158,9 @@ class TeamAgent {
   std::optional<Skill> corner_choice() const;
   // The same with what decided it.
   std::optional<CornerDecisionRecord> corner_decision() const;
+
+  // What the team believes now (reads only: play is the same with or without a look).
+  TeamBelief belief() const;
 
   // The online ball-deceleration estimate of robot id's worldmodel, if it has one.
   std::optional<double> bdf_estimate(int id) const;

@@ -72,6 +72,7 @@ set_source_files_properties(batch/ledger.cpp PROPERTIES COMPILE_DEFINITIONS MSLS
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 add_library(matches_refbox STATIC
-  refbox/zip_archive.cpp refbox/refbox_events.cpp refbox/refbox_log.cpp refbox/match_kpis.cpp refbox/log_kpis.cpp)
+  refbox/zip_archive.cpp refbox/refbox_events.cpp refbox/refbox_log.cpp refbox/match_kpis.cpp refbox/log_kpis.cpp
+  refbox/refbox_writer.cpp refbox/refbox_export.cpp)
 target_include_directories(matches_refbox PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(matches_refbox PUBLIC matches nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP mslsim_flags)

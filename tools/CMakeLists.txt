@@ -46,6 +46,7 @@ add_executable(mslsim
   web_page.cpp
   cmd_replay.cpp
   cmd_kpis.cpp
+  cmd_export.cpp
   cmd_report.cpp
   ${web_cpp})
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})

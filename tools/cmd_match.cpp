@@ -4,6 +4,7 @@
 
 #include "matches/config/default_team.h"
 #include "matches/match/match_runner.h"
+#include "matches/refbox/refbox_export.h"
 
 namespace mslsim::tools {
 
@@ -22,13 +23,30 @@ void add_match_command(CLI::App& app) {
   auto quiet = std::make_shared<bool>(false);
   cmd->add_flag("--quiet", *quiet, "no progress line and no summary");
   cmd->add_option("--log", *log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
+  auto refbox_log = std::make_shared<std::string>();
+  auto refbox = std::make_shared<refbox::ExportOptions>();
+  cmd->add_option("--refbox-log", *refbox_log, "also write the match as a RefBox match-log zip of each team's belief (docs/refbox.md)")
+      ->type_name("F.zip");
+  cmd->add_option("--refbox-rate", refbox->rate_hz, "worldstates a second per team in the RefBox log")
+      ->check(within(10.0, 100.0))->capture_default_str();
+  cmd->add_option("--refbox-epoch-ms", refbox->epoch0_ms, "the RefBox log's timestamp (epoch ms) of simulated t = 0")
+      ->check(at_least(0.0))->capture_default_str();
   cmd->callback([=] {
     Config config = resolve_config(*options);
     if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");
     MatchRequest request{config, options->seed, *home, *away, std::nullopt};
     if (!log->empty()) request.log_path = *log;
     request.progress = !*quiet;
+    std::optional<refbox::BeliefRecorder> recorder;
+    if (!refbox_log->empty()) {
+      recorder.emplace(*home, *away, *refbox);
+      request.on_tick = [&recorder](const MatchLoop& loop) { recorder->see(loop); };
+    }
     const nlohmann::json result = play_match(request);
+    if (recorder) {
+      recorder->result().set_names({result["home"].get<std::string>(), result["away"].get<std::string>()});
+      recorder->result().write(*refbox_log, refbox::timed_name(refbox->epoch0_ms));
+    }
     std::ostringstream line;
     line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
          << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()

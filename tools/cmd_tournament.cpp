@@ -1,13 +1,34 @@
+#include <filesystem>
+
 #include "tools/commands.h"
 
 #include "matches/batch/ledger.h"
 #include "matches/batch/mpi_ranks.h"
+#include "matches/refbox/refbox_export.h"
 #include "matches/tournament/tournament.h"
 #include "matches/tournament/tournament_standings.h"
 #include "tools/grid_options.h"
 #include "tools/ledger_options.h"
 
 namespace mslsim::tools {
+
+namespace {
+
+// A game's RefBox log: what each team believed, written to DIR/<game log's stem>.zip.
+class RefboxGameLog final : public GameWatcher {
+ public:
+  RefboxGameLog(const std::string& home, const std::string& away, std::string path, const refbox::ExportOptions& o)
+      : recorder_(home, away, o), path_(std::move(path)), epoch_ms_(o.epoch0_ms) {}
+  void see(const MatchLoop& loop) override { recorder_.see(loop); }
+  void finish() override { recorder_.result().write(path_, refbox::timed_name(epoch_ms_)); }
+
+ private:
+  refbox::BeliefRecorder recorder_;
+  std::string path_;
+  std::int64_t epoch_ms_;
+};
+
+}  // namespace
 
 void add_tournament_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -37,6 +58,12 @@ void add_tournament_command(CLI::App& app) {
       ->check(greater_than(0.0));
   cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per game into DIR (and index.jsonl)")
       ->type_name("DIR");
+  auto refbox_dir = std::make_shared<std::string>();
+  auto refbox = std::make_shared<refbox::ExportOptions>();
+  cmd->add_option("--refbox-log-dir", *refbox_dir, "write one RefBox match-log zip per game (each team's belief) into DIR (docs/refbox.md)")
+      ->type_name("DIR");
+  cmd->add_option("--refbox-rate", refbox->rate_hz, "worldstates a second per team in the RefBox logs")
+      ->check(within(10.0, 100.0))->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress lines and no tables");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
@@ -49,6 +76,16 @@ void add_tournament_command(CLI::App& app) {
     request.games = *games;
     request.threads = thread_count(*options);
     if (!log_dir->empty()) request.log_dir = *log_dir;
+    if (!refbox_dir->empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(*refbox_dir, ec);
+      if (ec) throw InputError("--refbox-log-dir: cannot create '" + *refbox_dir + "': " + ec.message());
+      const std::string dir = *refbox_dir;
+      const refbox::ExportOptions o = *refbox;
+      request.watch_game = [dir, o](const std::string& home, const std::string& away, const std::string& stem) {
+        return std::make_unique<RefboxGameLog>(home, away, (std::filesystem::path(dir) / (stem + ".zip")).string(), o);
+      };
+    }
     request.progress = !*quiet;
     nlohmann::json result;
     const std::string so_far = "the standings so far: " + shell_command({process_arguments().front(), "standings", ledger->path});

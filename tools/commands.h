@@ -28,5 +28,6 @@ void add_report_command(CLI::App& app);      // cmd_report.cpp: report RESULT.js
 void add_tournament_command(CLI::App& app);  // cmd_tournament.cpp
 void add_standings_command(CLI::App& app);   // cmd_standings.cpp
 void add_kpis_command(CLI::App& app);        // cmd_kpis.cpp: kpis LOG|F.zip
+void add_export_command(CLI::App& app);      // cmd_export.cpp: export refbox LOG -o F.zip
 
 }  // namespace mslsim::tools

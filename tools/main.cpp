@@ -43,6 +43,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   mslsim::tools::add_render_command(app);
   mslsim::tools::add_replay_command(app);
   mslsim::tools::add_kpis_command(app);
+  mslsim::tools::add_export_command(app);
   mslsim::tools::add_report_command(app);
   mslsim::tools::add_config_command(app);
 

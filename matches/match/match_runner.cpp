@@ -28,6 +28,7 @@ json play_match(const MatchRequest& request) {
   }
   const auto start = std::chrono::steady_clock::now();  // timing only, never the simulation
   loop.begin_match();
+  if (request.on_tick) request.on_tick(loop);
   json goals = json::array();
   json fouls = json::array();
   PushTally pushes;
@@ -38,6 +39,7 @@ json play_match(const MatchRequest& request) {
   }
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
+    if (request.on_tick) request.on_tick(loop);
     pushes.see_tick(loop);
     if (progress) progress->at(loop.time());
     for (const auto& e : loop.referee_events()) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -13,6 +14,8 @@
 
 namespace mslsim {
 
+class MatchLoop;
+
 struct MatchRequest {
   Config config;
   std::uint64_t seed = 1;
@@ -20,6 +23,8 @@ struct MatchRequest {
   std::string away{kDefaultTeam};
   std::optional<std::string> log_path;
   bool progress = false;  // a progress line on stderr (matches/batch/batch_progress.h)
+  // Called after begin_match and after every tick, to watch (a RefBox log's belief recorder).
+  std::function<void(const MatchLoop&)> on_tick = nullptr;
 };
 
 // Plays the match and returns the mslsim.match/1 result (wall-clock figures under "timing").

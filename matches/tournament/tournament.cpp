@@ -182,13 +182,18 @@ json TournamentBatch::play(std::int64_t piece) const {
                                              teams_json(home.team, away.team));
       loop.attach_log(log.get());
     }
+    std::unique_ptr<GameWatcher> watcher;
+    if (req_.watch_game) watcher = req_.watch_game(home.name, away.name, std::filesystem::path(log_file(piece)).stem().string());
     KpiCollector kpis(referee_.goalkeeper_id);
     loop.begin_match();
     kpis.on_step(kpi_step(loop));
+    if (watcher) watcher->see(loop);
     while (loop.referee().play_mode() != referee::PlayMode::Ended) {
       loop.tick();
       kpis.on_step(kpi_step(loop));
+      if (watcher) watcher->see(loop);
     }
+    if (watcher) watcher->finish();
     if (log) log->summary(loop.summary());
     const auto score = loop.referee().score();
     record["home_goals"] = score.home;

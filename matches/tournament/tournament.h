@@ -24,6 +24,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +69,16 @@ std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams, 
 // exactly by every JSON reader, a SQLite INTEGER, and --seed of `mslsim match`).
 std::uint64_t game_seed(std::uint64_t master, std::int64_t game, const std::string& a, const std::string& b);
 
+// Watches one game of a tournament as it is played (a RefBox log's recorder): told after
+// begin_match and after every tick, finished when the game ends. Only watches: the game is the
+// same with or without one. Made per game, from any thread.
+class GameWatcher {
+ public:
+  virtual ~GameWatcher() = default;
+  virtual void see(const MatchLoop& loop) = 0;
+  virtual void finish() = 0;
+};
+
 struct TournamentRequest {
   Config config;  // the world (engine, referee with its half duration, log rate) and both teams' base
   std::uint64_t seed = 1;
@@ -76,6 +88,10 @@ struct TournamentRequest {
   int threads = 1;                 // per process (per MPI rank)
   std::optional<std::string> log_dir;
   bool progress = false;  // progress lines with an ETA on stderr
+  // A watcher for each game, given its teams' names and the stem of its log's file name; null:
+  // none. Called concurrently.
+  std::function<std::unique_ptr<GameWatcher>(const std::string& home, const std::string& away, const std::string& stem)>
+      watch_game;
 };
 
 // The tournament as pieces for run_batch: entrants loaded, validated and resolved once.

@@ -4,6 +4,7 @@
 // read a RefBox zip or refuse one with exit 2 naming the file and entry.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -90,6 +91,65 @@ TEST(CliRefbox, RefusesAnUnreadableZipNamingTheFileAndEntry) {
   const CliResult r = run_mslsim("kpis " + no_b);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no .B.msl entry"), std::string::npos) << r.err;
+}
+
+// Round trip: a match exported as it is played, read back, has the match's goals and set pieces;
+// its worldstates carry every field of the RefBox's worldstate and say they are beliefs.
+TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
+  const std::string log = tmp_path("refbox_rt.jsonl"), zip = tmp_path("refbox_rt.zip"), res = tmp_path("refbox_rt.json");
+  const CliResult m = run_mslsim("match --half-duration 60 --seed 11 --quiet --log " + log + " --refbox-log " + zip + " --json " + res);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  const auto match = nlohmann::json::parse(slurp(res));
+  const CliResult kz = run_mslsim("kpis " + zip + " --json -"), kl = run_mslsim("kpis " + log + " --json -");
+  ASSERT_EQ(kz.exit_code, 0) << kz.err;
+  ASSERT_EQ(kl.exit_code, 0) << kl.err;
+  const auto z = nlohmann::json::parse(kz.out), l = nlohmann::json::parse(kl.out);
+  EXPECT_EQ(z["kind"], "refbox");
+  for (const char* side : {"home", "away"}) {
+    EXPECT_EQ(z["teams"][side]["goals"], match["score"][side]) << side;
+    EXPECT_EQ(z["teams"][side]["name"], match[side]) << side;
+    EXPECT_EQ(z["teams"][side]["set_pieces"], l["teams"][side]["set_pieces"]) << side;
+  }
+  EXPECT_EQ(z["set_pieces"], l["set_pieces"]);
+  EXPECT_EQ(z["starts"], l["starts"]);
+  EXPECT_EQ(z["stoppages"]["count"], l["stoppages"]["count"]);
+  EXPECT_NEAR(z["halves_s"].get<double>(), 120.0, 1e-6);
+  EXPECT_NEAR(z["in_play_s"].get<double>(), l["in_play_s"].get<double>(), 1e-6);
+  // The worldstates, read as Python's zipfile reads them (the community's reader does).
+  const std::string check = tmp_path("refbox_rt_check.txt");
+  const std::string py =
+      "import json,sys,zipfile\n"
+      "z=zipfile.ZipFile(sys.argv[1]); names=z.namelist(); out=open(sys.argv[2],'w')\n"
+      "a=json.loads(z.read([n for n in names if n.endswith('.A.msl')][0]))\n"
+      "need={'type','teamName','intention','robots','balls','obstacles','ageMs'}\n"
+      "rneed={'id','pose','targetPose','velocity','intention','batteryLevel','ballEngaged'}\n"
+      "ok=all(need<=set(e['worldstate']) and all(rneed<=set(r) for r in e['worldstate']['robots']) for e in a)\n"
+      "ts=[e['timestamp'] for e in a]; gaps=sorted(b-c for b,c in zip(ts[1:],ts))\n"
+      "out.write('%d %d %d %s %s\\n'%(len(names),len(a),int(ok),a[0]['mslsim']['worldstate'],gaps[len(gaps)//2]))\n";
+  { std::ofstream(tmp_path("refbox_rt_check.py")) << py; }
+  if (std::system(("python3 " + tmp_path("refbox_rt_check.py") + " " + zip + " " + check).c_str()) != 0) GTEST_SKIP() << "no python3";
+  std::istringstream in(slurp(check));
+  int entries = 0, samples = 0, ok = 0;
+  std::string source;
+  int gap = 0;
+  in >> entries >> samples >> ok >> source >> gap;
+  EXPECT_EQ(entries, 3);
+  EXPECT_GE(samples, 10 * 120);  // 10 Hz over the two halves and the break
+  EXPECT_EQ(ok, 1);
+  EXPECT_EQ(source, "belief");
+  EXPECT_EQ(gap, 100);  // ms: 10 Hz
+  // The same log exported afterwards: the truth, said so.
+  const std::string zip2 = tmp_path("refbox_rt_truth.zip");
+  const CliResult e = run_mslsim("export refbox " + log + " -o " + zip2 + " --rate 20");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.err.find("the worldstates are the truth"), std::string::npos);
+  const CliResult k2 = run_mslsim("kpis " + zip2 + " --json -");
+  const auto t = nlohmann::json::parse(k2.out);
+  for (const char* side : {"home", "away"}) {
+    EXPECT_EQ(t["teams"][side]["goals"], match["score"][side]);
+    // The truth at 20 Hz is the log's own frames: the same paths as the log gives.
+    EXPECT_NEAR(t["teams"][side]["distance_m"].get<double>(), l["teams"][side]["distance_m"].get<double>(), 0.5) << side;
+  }
 }
 
 }  // namespace
