@@ -38,6 +38,13 @@ std::string summary_text(const json& k) {
     for (const auto& r : t["robots"]) o << " " << r["id"] << ": " << num(r["distance_m"], 1) << " m";
     o << "\n";
   }
+  if (k["world_model_error"].is_object())
+    for (const char* side : {"home", "away"}) {
+      const json& e = k["world_model_error"][side];
+      o << k["teams"][side]["name"].get<std::string>() << " (" << side << ") world-model error: robots mean " << num(e["robots_m"]["mean"], 3)
+        << " m (p95 " << num(e["robots_m"]["p95"], 3) << "), ball mean " << num(e["ball_m"]["mean"], 3) << " m (p95 "
+        << num(e["ball_m"]["p95"], 3) << ")\n";
+    }
   for (const auto& m : k["missing"]) o << "not in this log: " << m.get<std::string>() << "\n";
   return o.str();
 }
@@ -49,6 +56,7 @@ void add_kpis_command(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json_out = std::make_shared<std::string>();
   auto o = std::make_shared<refbox::KpiOptions>();
+  auto beliefs = std::make_shared<std::string>();
   cmd->add_option("log", *path, "mslsim match log (plain or gzip) or RefBox match-log zip")->required()->type_name("LOG|F.zip");
   cmd->add_option("--json", *json_out, "write the result (mslsim.kpis/1) here ('-' = stdout)")->type_name("F");
   cmd->add_option("--moving-speed", o->moving_speed, "m/s: a robot at least this fast between two samples is moving")
@@ -59,13 +67,20 @@ void add_kpis_command(CLI::App& app) {
       ->check(greater_than(0.0))->capture_default_str();
   cmd->add_option("--pass-min-distance", o->pass_min_distance, "m: a RefBox log's change of ball holder nearer than this is no pass")
       ->check(at_least(0.0))->capture_default_str();
-  cmd->callback([path, json_out, o] {
+  cmd->add_option("--beliefs", *beliefs, "an mslsim log's world-model error: the RefBox zip `match --refbox-log` wrote for the same match")
+      ->type_name("F.zip");
+  cmd->callback([path, json_out, o, beliefs] {
     json k;
     if (refbox::is_zip_file(*path)) {
       k = refbox::match_kpis(refbox::kpi_source(refbox::read_refbox_zip(*path)), *o);
     } else {
       MatchLogReader log(*path);
-      k = refbox::match_kpis(refbox::kpi_source(log), *o);
+      refbox::KpiSource source = refbox::kpi_source(log);
+      if (!beliefs->empty()) {
+        source.world_model_error = refbox::world_model_error(refbox::read_refbox_zip(*beliefs), source);
+        source.missing = nlohmann::json::array();
+      }
+      k = refbox::match_kpis(source, *o);
     }
     CommonOptions common;
     common.json_out = *json_out;

@@ -153,6 +153,37 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+json world_model_error(const RefboxLog& beliefs, const KpiSource& truth) {
+  // A belief and a truth frame are the same moment when nearer than half of a 20 Hz frame.
+  constexpr double kSameMoment = 0.025;  // s
+  json out = json::object();
+  for (std::size_t team = 0; team < 2; ++team) {
+    const auto& frames = truth.samples[team];
+    std::vector<double> robot_err, ball_err;
+    std::size_t f = 0;
+    for (const auto& b : beliefs.teams[team].samples) {
+      while (f + 1 < frames.size() && frames[f + 1].t <= b.t + kSameMoment) ++f;
+      if (frames.empty() || std::abs(frames[f].t - b.t) > kSameMoment) continue;
+      const TeamSample& tr = frames[f];
+      for (const auto& r : b.robots)
+        for (const auto& q : tr.robots)
+          if (q.id == r.id) robot_err.push_back(std::hypot(r.x - q.x, r.y - q.y));
+      if (b.ball && tr.ball) ball_err.push_back(std::hypot(b.ball->x - tr.ball->x, b.ball->y - tr.ball->y));
+    }
+    auto stats = [](const std::vector<double>& v) {
+      double sum = 0;
+      for (double x : v) sum += x;
+      return json{{"mean", v.empty() ? 0.0 : rounded(sum / static_cast<double>(v.size()), 1e-4).get<double>()},
+                  {"p95", rounded(percentile(v, 95), 1e-4)},
+                  {"samples", v.size()}};
+    };
+    out[kTeamKeys[team]] = {{"robots_m", stats(robot_err)}, {"ball_m", stats(ball_err)}};
+  }
+  out["matched_s"] = kSameMoment;
+  out["beliefs"] = beliefs.path;
+  return out;
+}
+
 KpiSource kpi_source(const RefboxLog& log) {
   KpiSource s;
   s.source = log.path;

@@ -42,6 +42,12 @@ struct KpiSource {
 
 KpiSource kpi_source(const RefboxLog& log);
 
+// Each team's world-model error: its beliefs (a RefBox zip that mslsim wrote during the match,
+// `match --refbox-log`) against the truth of the same match's log (`source`, kind mslsim), at
+// the moments both hold: {home, away} of {"robots_m", "ball_m"} each {"mean", "p95", "samples"}
+// (the distance of a believed position from the true one), "matched_s" the tolerance.
+nlohmann::json world_model_error(const RefboxLog& beliefs, const KpiSource& truth);
+
 // The result, schema mslsim.kpis/1 (docs/refbox.md).
 nlohmann::json match_kpis(const KpiSource& source, const KpiOptions& options);
 

@@ -138,6 +138,21 @@ TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
   EXPECT_EQ(ok, 1);
   EXPECT_EQ(source, "belief");
   EXPECT_EQ(gap, 100);  // ms: 10 Hz
+  // The world-model error: the beliefs against the log's truth. The robots' own poses are
+  // believed to within centimetres (odometry and vision noise), the ball to decimetres (seen
+  // from afar, rolling, occluded); both errors are positive.
+  const CliResult w = run_mslsim("kpis " + log + " --beliefs " + zip + " --json -");
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  const auto wj = nlohmann::json::parse(w.out);
+  for (const char* side : {"home", "away"}) {
+    const auto& e = wj["world_model_error"][side];
+    EXPECT_GT(e["robots_m"]["samples"].get<int>(), 1000) << side;
+    EXPECT_GT(e["robots_m"]["mean"].get<double>(), 0.0) << side;
+    EXPECT_LT(e["robots_m"]["mean"].get<double>(), 0.2) << side;
+    EXPECT_GT(e["ball_m"]["mean"].get<double>(), e["robots_m"]["mean"].get<double>()) << side;
+    EXPECT_LT(e["ball_m"]["mean"].get<double>(), 2.0) << side;
+  }
+  EXPECT_TRUE(wj["missing"].empty());
   // The same log exported afterwards: the truth, said so.
   const std::string zip2 = tmp_path("refbox_rt_truth.zip");
   const CliResult e = run_mslsim("export refbox " + log + " -o " + zip2 + " --rate 20");
@@ -149,6 +164,27 @@ TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
     EXPECT_EQ(t["teams"][side]["goals"], match["score"][side]);
     // The truth at 20 Hz is the log's own frames: the same paths as the log gives.
     EXPECT_NEAR(t["teams"][side]["distance_m"].get<double>(), l["teams"][side]["distance_m"].get<double>(), 0.5) << side;
+  }
+}
+
+TEST(CliRefbox, TournamentWritesARefboxLogPerGame) {
+  const std::string dir = tmp_path("refbox_tournament");
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(tmp_path("refbox_tournament.sqlite"));
+  const CliResult t = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 30 --threads 2 --quiet --ledger " +
+                                 tmp_path("refbox_tournament.sqlite") + " --refbox-log-dir " + dir + " --json " + tmp_path("refbox_tournament.json"));
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto result = nlohmann::json::parse(slurp(tmp_path("refbox_tournament.json")));
+  ASSERT_EQ(result["game_results"].size(), 2U);
+  for (const auto& g : result["game_results"]) {
+    const std::string zip = dir + "/game_0_" + g["home"].get<std::string>() + "_vs_" + g["away"].get<std::string>() + ".zip";
+    const CliResult k = run_mslsim("kpis " + zip + " --json -");
+    ASSERT_EQ(k.exit_code, 0) << k.err;
+    const auto kpis = nlohmann::json::parse(k.out);
+    EXPECT_EQ(kpis["teams"]["home"]["name"], g["home"]);
+    EXPECT_EQ(kpis["teams"]["home"]["goals"], g["home_goals"]);
+    EXPECT_EQ(kpis["teams"]["away"]["goals"], g["away_goals"]);
+    EXPECT_EQ(kpis["teams"]["home"]["set_pieces"]["kickoff"], g["kpi"]["home"]["set_pieces"]["kickoff"]);
   }
 }
 
