@@ -23,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-// The documented view (docs/viewing.md, DESIGN §5c): the field's length across the screen,
+// The documented view (docs/viewing.md, docs/design.md §5c): the field's length across the screen,
 // global +y to the right and +x down, one scale; the page reports its scale and the pixel of
 // the world origin. Written out here on its own, not taken from the code under test.
 struct Pixel {
@@ -205,7 +205,7 @@ TEST(Browser, GzipCornerLogReplays) {
   expect_frame_drawn(frame, json::parse(p.element_text("mslsim-drawn")), img);
 }
 
-// The fields issue 16 adds to logs (DESIGN §5c, docs/logs.md), as a real corner log has them,
+// The fields mslsim.log/2 adds to logs (docs/design.md §5c, docs/logs.md), as a real corner log has them,
 // gzip: the header's version, teams, episode, strategy and situation; the push_plan, the impact
 // with its velocity vectors, the push touch, the goal with its crossing point and the closing
 // outcome. The page draws the plan where the view puts its POI and target, and names the rest.
@@ -382,6 +382,35 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
                          kpi_section),
               std::string::npos)
         << team;
+}
+
+// A tune's report: the trace has one point per evaluation at its training success, and the best
+// point's row is the highlighted one.
+TEST(Browser, TuneReportDrawsTheSearchTrace) {
+  MSLSIM_REQUIRE_CHROMIUM(chromium);
+  const std::string result = tmp_path("browser_tune.json"), html = tmp_path("browser_tune.html");
+  auto r = run_mslsim("tune --param agents.skill_selector.weights.push=0.1:2 --param agents.skill_selector.weights.pass=0.2:2 "
+                      "--episodes 6 --evaluations 5 --validate-seed 3 --threads 2 --quiet --json " + result);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mslsim("report " + result + " -o " + html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const PageLoad p = load_page(chromium, html, "", "browser_tune_report", 1300, 2200);
+  expect_loaded(p);
+  expect_not_blank(read_png(p.screenshot), 0.97);
+  const json j = json::parse(slurp(result));
+  const std::regex point(R"re(data-series="auto success per evaluation" data-evaluation="(\d+)" data-value="([^"]+)")re");
+  std::map<int, double> drawn;
+  for (std::sregex_iterator it(p.dom.begin(), p.dom.end(), point), end; it != end; ++it)
+    drawn[std::stoi((*it)[1])] = std::stod((*it)[2]);
+  ASSERT_EQ(drawn.size(), j["evaluations"].size());
+  for (std::size_t i = 0; i < j["evaluations"].size(); ++i) {
+    const json& t = j["evaluations"][i]["train"];
+    EXPECT_NEAR(drawn[static_cast<int>(i)], t["goals"].get<double>() / t["episodes"].get<double>(), 1e-12) << i;
+  }
+  // Each parameter has its trace, and the start and best table shows the validation goals.
+  for (const auto& s : j["params"]) EXPECT_NE(p.dom.find(s["key"].get<std::string>() + " over the evaluations"), std::string::npos);
+  const json& v = j["best"]["validation"];
+  EXPECT_NE(p.dom.find(std::to_string(v["goals"].get<int>()) + "/" + std::to_string(v["episodes"].get<int>())), std::string::npos);
 }
 
 }  // namespace
