@@ -13,9 +13,9 @@ add_custom_command(OUTPUT ${web_cpp}
 
 # The pictures of logs (render's SVG, replay's data, the view they share), a library of their own
 # so that tests/tools can check their geometry without the command line.
-add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp)
+add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp refbox_replay.cpp)
 target_include_directories(mslsim_pictures PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mslsim_pictures PUBLIC matches PRIVATE mslsim_flags)
+target_link_libraries(mslsim_pictures PUBLIC matches matches_refbox PRIVATE mslsim_flags)
 
 # The command line's option parsing (options every command takes, the corner batches' values),
 # a library of its own so that tests reach it without main().
@@ -48,10 +48,12 @@ add_executable(mslsim
   bench_ledger.cpp
   web_page.cpp
   cmd_replay.cpp
+  cmd_kpis.cpp
+  cmd_export.cpp
   cmd_report.cpp
   ${web_cpp})
 target_include_directories(mslsim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mslsim PRIVATE cli_options mslsim_pictures matches CLI11::CLI11 mslsim_flags)
+target_link_libraries(mslsim PRIVATE cli_options mslsim_pictures matches matches_refbox CLI11::CLI11 mslsim_flags)
 
 # Google Benchmark micro-benchmarks of each part, where they exist.
 foreach(part strategy engine agents)

@@ -85,3 +85,7 @@ add_dependencies(plugin_tests test_plugin_wrong_abi test_plugin_wild_commands st
 target_compile_definitions(plugin_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
   WRONG_ABI_PLUGIN="$<TARGET_FILE:test_plugin_wrong_abi>" WILD_PLUGIN="$<TARGET_FILE:test_plugin_wild_commands>"
   EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples")
+# The MSL community's formats (matches/refbox): RefBox match-log zips and KPIs.
+mslsim_add_test_suite(NAME refbox_tests SOURCES test_refbox_log.cpp test_refbox_kpis.cpp LIBS matches_refbox)
+target_compile_definitions(refbox_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
