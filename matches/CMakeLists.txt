@@ -10,7 +10,7 @@ add_custom_command(OUTPUT ${fragments_cpp}
   DEPENDS ${MSLSIM_CONFIG_FRAGMENTS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
   COMMENT "Embedding configuration schema fragments"
   VERBATIM)
-add_library(mslsim_config STATIC config/config.cpp ${fragments_cpp})
+add_library(mslsim_config STATIC config/config.cpp config/config_rules.cpp ${fragments_cpp})
 target_include_directories(mslsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim_config PUBLIC nlohmann_json::nlohmann_json PRIVATE mslsim_flags)
 
@@ -36,7 +36,7 @@ add_custom_target(mslsim_version_file
   COMMENT "mslsim version from git"
   VERBATIM)
 set(MATCHES_SOURCES
-  statistics.cpp
+  statistics.cpp p_value_text.cpp
   config/engine_params.cpp config/referee_params.cpp config/agent_params.cpp config/team_file.cpp
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp

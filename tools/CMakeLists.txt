@@ -13,13 +13,13 @@ add_custom_command(OUTPUT ${web_cpp}
 
 # The pictures of logs (render's SVG, replay's data, the view they share), a library of their own
 # so that tests/tools can check their geometry without the command line.
-add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp replay_data.cpp)
+add_library(mslsim_pictures STATIC field_view.cpp svg_render.cpp svg_legend.cpp replay_data.cpp)
 target_include_directories(mslsim_pictures PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim_pictures PUBLIC matches PRIVATE mslsim_flags)
 
 # The command line's option parsing (options every command takes, the corner batches' values),
 # a library of its own so that tests reach it without main().
-add_library(cli_options STATIC common_options.cpp corner_options.cpp grid_options.cpp)
+add_library(cli_options STATIC common_options.cpp corner_options.cpp grid_options.cpp size_text.cpp bench_table.cpp)
 target_include_directories(cli_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cli_options PUBLIC matches CLI11::CLI11 PRIVATE mslsim_flags)
 

@@ -1,7 +1,7 @@
 #include <iostream>
-#include <sstream>
 
 #include "tools/bench.h"
+#include "tools/bench_table.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -29,11 +29,8 @@ void add_bench_command(CLI::App& app) {
       else if (part == "strategy") r = bench_strategy(bench);
       else if (part == "agents") r = bench_agents(bench);
       else r = bench_matches(bench);
-      std::ostringstream line;  // each part's figures as it finishes; the JSON only with --json (DESIGN §5)
-      line << part << ":";
-      for (const auto& [k, v] : r.items())
-        if (v.is_primitive()) line << "  " << k << "=" << v.dump();
-      print_summary(*options, line.str() + "\n");
+      // Each part's figures as it finishes; the JSON only with --json (docs/design.md §5).
+      print_summary(*options, bench_table(part, r));
       result[part] = std::move(r);
     }
     write_json_result(*options, result);

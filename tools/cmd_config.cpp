@@ -2,6 +2,7 @@
 
 #include "tools/commands.h"
 
+#include "matches/config/config_rules.h"
 #include "matches/config/default_team.h"
 #include "matches/config/team_file.h"
 
@@ -22,6 +23,11 @@ nlohmann::json schema_json() {
     if (k.display_only) d["display_only"] = true;
     out[k.key] = d;
   }
+  // The relations between two keys (matches/config/config_rules.h), as the fragments declare them.
+  nlohmann::json rules = nlohmann::json::array();
+  for (const ConfigRule& r : config_rules())
+    rules.push_back({{"key", r.key}, {r.at_most ? "at_most" : "at_least", r.bound}, {"source", r.source}});
+  out["rules"] = rules;
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include "matches/corners/corner_benchmark.h"
 #include "matches/config/default_team.h"
 #include "matches/batch/mpi_ranks.h"
+#include "matches/match/match_log.h"
 #include "tools/corner_options.h"
 
 namespace mslsim::tools {
@@ -31,7 +32,7 @@ void add_corners_command(CLI::App& app) {
       ->check(at_least(0.0))
       ->capture_default_str();
   cmd->add_option("--shard", *shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
-  cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
+  cmd->add_option("--log-dir", *log_dir, "write one " + std::string(kLogSchema) + " log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
   auto log_gz = std::make_shared<bool>(false);
   auto log_only = std::make_shared<std::string>();
   cmd->add_flag("--log-gz", *log_gz, "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");

@@ -1,8 +1,10 @@
+#include <iomanip>
 #include <sstream>
 
 #include "tools/commands.h"
 
 #include "matches/config/default_team.h"
+#include "matches/match/match_log.h"
 #include "matches/match/match_runner.h"
 
 namespace mslsim::tools {
@@ -21,7 +23,7 @@ void add_match_command(CLI::App& app) {
       ->check(greater_than(0.0));
   auto quiet = std::make_shared<bool>(false);
   cmd->add_flag("--quiet", *quiet, "no progress line and no summary");
-  cmd->add_option("--log", *log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
+  cmd->add_option("--log", *log, "write the match log (" + std::string(kLogSchema) + " JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
   cmd->callback([=] {
     Config config = resolve_config(*options);
     if (*half > 0) config.set_value("referee.half_duration", *half, "--half-duration");
@@ -30,9 +32,10 @@ void add_match_command(CLI::App& app) {
     request.progress = !*quiet;
     const nlohmann::json result = play_match(request);
     std::ostringstream line;
-    line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
-         << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()
-         << " s simulated in " << result["timing"]["wall_s"].get<double>() << " s)\n";
+    line << std::fixed << std::setprecision(1) << "home " << result["home"].get<std::string>() << " "
+         << result["score"]["home"] << " - " << result["score"]["away"] << " " << result["away"].get<std::string>()
+         << " away  (" << result["simulated_s"].get<double>() << " s simulated in "
+         << result["timing"]["wall_s"].get<double>() << " s)\n";
     if (!*quiet) print_summary(*options, line.str());
     write_json_result(*options, result);
   });

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "tools/commands.h"
+#include "matches/match/match_log.h"
 #include "tools/svg_render.h"
 #include "tools/web_page.h"
 
@@ -12,7 +13,7 @@ void add_render_command(CLI::App& app) {
   auto t = std::make_shared<double>(0.0);
   auto out = std::make_shared<std::string>();
   auto options = std::make_shared<SvgOptions>();
-  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/2 or /1, plain or gzip)")->required()->type_name("LOG");
+  cmd->add_option("log", *log_path, "match or corner-episode log (" + std::string(kLogSchema) + " or " + std::string(kOldLogSchema) + ", plain or gzip)")->required()->type_name("LOG");
   cmd->add_option("--t", *t, "simulated time in s: the last frame at or before it")
       ->check(at_least(0.0))
       ->capture_default_str();

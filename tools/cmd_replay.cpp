@@ -1,7 +1,9 @@
 #include <iostream>
 
 #include "tools/commands.h"
+#include "matches/match/match_log.h"
 #include "tools/replay_data.h"
+#include "tools/size_text.h"
 #include "tools/web_page.h"
 
 namespace mslsim::tools {
@@ -11,7 +13,7 @@ void add_replay_command(CLI::App& app) {
   auto log_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto options = std::make_shared<ReplayOptions>();
-  cmd->add_option("log", *log_path, "match or corner-episode log (mslsim.log/2 or /1, plain or gzip)")->required()->type_name("LOG");
+  cmd->add_option("log", *log_path, "match or corner-episode log (" + std::string(kLogSchema) + " or " + std::string(kOldLogSchema) + ", plain or gzip)")->required()->type_name("LOG");
   cmd->add_option("-o,--output", *out, "HTML file to write")->required()->type_name("F.html");
   cmd->add_option("--rate", options->max_rate_hz, "keep at most this many frames a second (0: every logged frame)")
       ->check(at_least(0.0))
@@ -27,7 +29,7 @@ void add_replay_command(CLI::App& app) {
     write_text_file(*out, page);
     std::cerr << "wrote " << *out << " (" << data["frames"]["count"].get<std::size_t>() << " frames, "
               << data["events"].size() << " events, " << data["decisions"].size() << " decisions; "
-              << (page.size() + 512 * 1024) / (1024 * 1024) << " MB)\n";
+              << size_text(page.size()) << ")\n";
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include "tools/commands.h"
 #include "tools/field_view.h"
+#include "tools/size_text.h"
 #include "tools/web_page.h"
 
 namespace mslsim::tools {
@@ -13,7 +14,15 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tournament/1"};
+constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tournament/1",
+                                          "mslsim.standings/1"};
+
+// "mslsim.corners/1, mslsim.sweep/1, ..." for messages and --help.
+std::string schema_list() {
+  std::string out;
+  for (const char* s : kReportSchemas) out += (out.empty() ? "" : ", ") + std::string(s);
+  return out;
+}
 
 // The result file, checked: JSON, an object, one of the schemas the report draws.
 json read_result(const std::string& path) {
@@ -40,16 +49,16 @@ json read_result(const std::string& path) {
   for (const char* s : kReportSchemas)
     if (schema == s) return result;
   throw InputError("result file '" + path + "': schema '" + schema +
-                   "' is not one the report draws (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)");
+                   "' is not one the report draws (" + schema_list() + ")");
 }
 
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep or tournament result");
+  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep or tournament result, or a tournament's standings");
   auto result_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("result", *result_path, "result JSON (mslsim.corners/1, mslsim.sweep/1, mslsim.tournament/1)")
+  cmd->add_option("result", *result_path, "result JSON (" + schema_list() + ")")
       ->required()
       ->type_name("RESULT.json");
   cmd->add_option("-o,--output", *out, "HTML file to write")->required()->type_name("F.html");
@@ -75,7 +84,7 @@ void add_report_command(CLI::App& app) {
                                        data);
     write_text_file(*out, page);
     std::cerr << "wrote " << *out << " (" << result["schema"].get<std::string>() << ", "
-              << (page.size() + 1023) / 1024 << " KB)\n";
+              << size_text(page.size()) << ")\n";
   });
 }
 

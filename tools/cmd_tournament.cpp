@@ -2,6 +2,7 @@
 
 #include "matches/batch/ledger.h"
 #include "matches/batch/mpi_ranks.h"
+#include "matches/match/match_log.h"
 #include "matches/tournament/tournament.h"
 #include "matches/tournament/tournament_standings.h"
 #include "tools/grid_options.h"
@@ -35,8 +36,11 @@ void add_tournament_command(CLI::App& app) {
       ->check(at_least(1.0));
   cmd->add_option("--half-duration", *half, "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
-  cmd->add_option("--log-dir", *log_dir, "write one mslsim.log/1 log per game into DIR (and index.jsonl)")
+  cmd->add_option("--log-dir", *log_dir,
+                  "write one " + std::string(kLogSchema) + " log per game into DIR (and index.jsonl)")
       ->type_name("DIR");
+  auto log_gz = std::make_shared<bool>(false);
+  cmd->add_flag("--log-gz", *log_gz, "--log-dir's logs gzip-compressed (game_K_HOME_vs_AWAY.log.gz)");
   cmd->add_flag("--quiet", *quiet, "no progress lines and no tables");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
@@ -49,6 +53,8 @@ void add_tournament_command(CLI::App& app) {
     request.games = *games;
     request.threads = thread_count(*options);
     if (!log_dir->empty()) request.log_dir = *log_dir;
+    if (*log_gz && log_dir->empty()) throw InputError("--log-gz needs --log-dir DIR (the logs it applies to)");
+    request.log_gzip = *log_gz;
     request.progress = !*quiet;
     nlohmann::json result;
     const std::string so_far = "the standings so far: " + shell_command({process_arguments().front(), "standings", ledger->path});

@@ -1,5 +1,6 @@
 #include "tools/common_options.h"
 
+#include "matches/config/config_rules.h"
 #include "matches/match/log_file.h"
 
 #include <algorithm>
@@ -87,6 +88,8 @@ Config resolve_config(const CommonOptions& o) {
   Config config = Config::defaults();
   for (const auto& f : o.config_files) config.merge_file(f);
   for (const auto& s : o.sets) config.set(s);
+  // The world's relations between keys; a team's (agents.*) are checked once its file is laid under.
+  check_config_rules(config, "--config/--set", /*world_only=*/true);
   return config;
 }
 

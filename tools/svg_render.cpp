@@ -8,13 +8,13 @@
 
 #include "engine/engine.h"
 #include "tools/field_view.h"
+#include "tools/svg_legend.h"
 
 namespace mslsim::tools {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kLegendHeight = 62.0;       // px under the field
 constexpr double kLabelFont = 11.0;          // px
 constexpr double kCharWidth = 0.62;          // of the font size: DejaVu Sans' mean advance
 constexpr double kRobotReach = 0.33;         // m: the housing's circumradius (0.30) and a little
@@ -189,28 +189,24 @@ void draw_labels(std::ostream& o, const FieldView& view, const json& robots, con
   }
 }
 
-void draw_legend(std::ostream& o, const FieldView& view, const SvgScene& s) {
-  const double top = view.height_px(), width = view.width_px();
-  o << "<rect x=\"0\" y=\"" << fmt(top) << "\" width=\"" << fmt(width) << "\" height=\"" << fmt(kLegendHeight)
-    << "\" fill=\"#1d232b\"/>\n";
-  double u = 10;
+// The legend's entries: each team with its colour and the way it attacks, the score, the time
+// and play mode, the key to the labels (laid out by tools/svg_legend.h).
+std::vector<LegendEntry> legend_entries(const SvgScene& s) {
+  std::vector<LegendEntry> out;
   for (const auto& [team, arrow] : {std::pair<std::string, const char*>{"home", "attacks \xE2\x86\x92 (+y)"},
-                                    {"away", "attacks \xE2\x86\x90 (\xE2\x88\x92y)"}}) {
-    const std::string label = team_name(s.header, team) + " (" + team + ") " + arrow;
-    o << "<rect x=\"" << fmt(u) << "\" y=\"" << fmt(top + 9) << "\" width=\"12\" height=\"12\" fill=\""
-      << (team == "home" ? kHomeColour : kAwayColour) << "\"/>\n";
-    o << "<text x=\"" << fmt(u + 17) << "\" y=\"" << fmt(top + 20) << "\" font-size=\"13\" fill=\"white\">" << escape(label)
-      << "</text>\n";
-    u += 17 + 0.62 * 13 * static_cast<double>(label.size()) + 24;
-  }
-  o << "<text x=\"" << fmt(width - 10) << "\" y=\"" << fmt(top + 22) << "\" font-size=\"18\" font-weight=\"bold\""
-    << " fill=\"white\" text-anchor=\"end\">" << escape(team_name(s.header, "home")) << " " << s.home_goals << " \xE2\x80\x93 "
-    << s.away_goals << " " << escape(team_name(s.header, "away")) << "</text>\n";
+                                    {"away", "attacks \xE2\x86\x90 (\xE2\x88\x92y)"}})
+    out.push_back({team_name(s.header, team) + " (" + team + ") " + arrow, 13.0, "white", false,
+                   team == "home" ? kHomeColour : kAwayColour});
+  out.push_back({team_name(s.header, "home") + " " + std::to_string(s.home_goals) + " \xE2\x80\x93 " +
+                     std::to_string(s.away_goals) + " " + team_name(s.header, "away"),
+                 18.0, "white", true, ""});
   std::string line = "t = " + fmt(num(s.frame, "t")) + " s \xC2\xB7 " + str(s.frame, "play_mode");
   if (s.header.contains("episode")) line += " \xC2\xB7 corner episode " + s.header["episode"].dump();
   if (s.header.contains("strategy") && s.header["strategy"].is_string()) line += ", strategy " + str(s.header, "strategy");
-  line += " \xC2\xB7 labels: GK goalkeeper, AM/AA attacker main/assist, DM/DA/DA2 defender main/assists; yellow edge: the front face";
-  o << "<text x=\"10\" y=\"" << fmt(top + 46) << "\" font-size=\"12\" fill=\"#c7d0d9\">" << escape(line) << "</text>\n";
+  out.push_back({line, 12.0, "#c7d0d9", false, ""});
+  out.push_back({"labels: GK goalkeeper, AM/AA attacker main/assist, DM/DA/DA2 defender main/assists; yellow edge: the front face",
+                 12.0, "#c7d0d9", false, ""});
+  return out;
 }
 
 }  // namespace
@@ -242,9 +238,12 @@ SvgScene scene_at(MatchLogReader& log, double t) {
 std::string render_frame_svg(const SvgScene& s, const SvgOptions& options) {
   const FieldGeometry field = field_from_json(s.header.contains("field") ? s.header["field"] : json::object());
   const FieldView view(field, options.pixels_per_metre, kViewMargin);
+  const LegendLayout legend = layout_legend(legend_entries(s), view.width_px());
+  const double height = view.height_px() + legend.height;
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(view.width_px()) << "\" height=\""
-    << fmt(view.height_px() + kLegendHeight) << "\" font-family=\"DejaVu Sans, Liberation Sans, Arial, sans-serif\">\n";
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(view.width_px()) << "\" height=\"" << fmt(height)
+    << "\" viewBox=\"0 0 " << fmt(view.width_px()) << " " << fmt(height)
+    << "\" font-family=\"DejaVu Sans, Liberation Sans, Arial, sans-serif\">\n";
   o << "<rect x=\"0\" y=\"0\" width=\"" << fmt(view.width_px()) << "\" height=\"" << fmt(view.height_px())
     << "\" fill=\"#24552a\"/>\n";
   draw_field(o, view, field);
@@ -259,7 +258,7 @@ std::string render_frame_svg(const SvgScene& s, const SvgOptions& options) {
     blocked.push_back(draw_ball(o, view, s.frame["ball"], logged_ball_radius(s.header)));
   }
   if (options.labels) draw_labels(o, view, robots, centres, blocked);
-  draw_legend(o, view, s);
+  o << legend_svg(legend, view.height_px(), view.width_px());
   o << "</svg>\n";
   return o.str();
 }

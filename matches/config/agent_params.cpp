@@ -4,6 +4,8 @@
 // tests/agents/test_agent_params.cpp).
 #include "matches/config/agent_params.h"
 
+#include "matches/config/config_rules.h"
+
 #include <vector>
 
 #include "engine/engine.h"
@@ -277,12 +279,7 @@ agents::AgentParams agent_params(const Config& c) {
   if (push_sum > 1.0 + 1e-9)
     throw InputError("agents.push.ranking.*.lambda_max: the three maxima sum to " + std::to_string(push_sum) +
                      ", expected at most 1 (thesis (3.3))");
-  if (p.push.poi_max_dist < p.push.poi_min_dist)
-    throw InputError("agents.push.poi_max_dist: expected at least agents.push.poi_min_dist");
-  if (p.kick.pass_speed_max < p.kick.pass_speed_min)
-    throw InputError("agents.kick.pass_speed_max: expected at least agents.kick.pass_speed_min");
-  if (p.defence.area_settle > p.defence.area_margin)
-    throw InputError("agents.defence.area_settle: expected at most agents.defence.area_margin");
+  check_config_rules(c, "");  // the relations between two keys (the schema's "rules")
   return p;
 }
 

@@ -118,6 +118,7 @@ std::vector<ConfigKey> load_schema() {
       throw std::logic_error("config schema " + std::string(fragment.name) + ": " + e.what());
     }
     for (const auto& [key, spec] : doc.items()) {
+      if (key == "rules") continue;  // relations between keys (config_rules.h)
       keys.push_back(parse_spec(key, spec, std::string(fragment.name)));
       json v = keys.back().default_value;
       if (std::string err = check_value(keys.back(), v); !err.empty())
@@ -178,8 +179,15 @@ std::string unknown_key_message(std::string_view key) {
   // One team's key ("home.agents.K") is suggested under its team.
   std::string_view scope;
   if (key.starts_with("home.") || key.starts_with("away.")) scope = key.substr(0, 5);
-  if (auto near = closest_config_key(key.substr(scope.size()))) msg += " (did you mean '" + std::string(scope) + *near + "'?)";
-  return msg;
+  const auto near = closest_config_key(key.substr(scope.size()));
+  if (!near) return msg;
+  if (Config::find_key(*near)) return msg + " (did you mean '" + std::string(scope) + *near + "'?)";
+  // A section: name a few of its keys.
+  std::string keys;
+  int shown = 0;
+  for (const auto& k : Config::schema())
+    if (k.key.starts_with(*near + ".") && shown++ < 4) keys += (keys.empty() ? "" : ", ") + k.key.substr(near->size() + 1);
+  return msg + " (did you mean a key of '" + std::string(scope) + *near + "': " + keys + (shown > 4 ? ", ...?)" : "?)");
 }
 
 // 1-based line of the byte offset `pos` in `text`.
@@ -235,20 +243,39 @@ const ConfigKey* Config::find_key(std::string_view key) {
 }
 
 std::optional<std::string> closest_config_key(std::string_view key) {
-  std::optional<std::string> best;
-  std::size_t best_d = std::max<std::size_t>(2, key.size() / 4) + 1;
-  const std::string_view leaf = key.substr(key.rfind('.') == std::string_view::npos ? 0 : key.rfind('.') + 1);
-  for (const auto& k : Config::schema()) {
-    std::size_t d = edit_distance(key, k.key);
-    // The right leaf under the wrong section ("ball.e_n" for "impact.e_n") is a good guess too.
-    const std::string_view kleaf = std::string_view(k.key).substr(k.key.rfind('.') + 1);
-    if (kleaf == leaf) d = std::min<std::size_t>(d, 2);
-    if (d < best_d) {
-      best_d = d;
-      best = k.key;
-    }
+  // Whole dotted keys and their sections ("agents.skill_selector.weights") are ranked by edit
+  // distance; a tie goes to the one under the typed key's own parent, then to the right leaf
+  // under another section ("ball.e_n" for "impact.e_n"), then by name.
+  const auto parent_of = [](std::string_view k) {
+    const auto dot = k.rfind('.');
+    return dot == std::string_view::npos ? std::string_view() : k.substr(0, dot);
+  };
+  const auto leaf_of = [](std::string_view k) {
+    const auto dot = k.rfind('.');
+    return dot == std::string_view::npos ? k : k.substr(dot + 1);
+  };
+  const std::size_t limit = std::max<std::size_t>(2, key.size() / 4);
+  std::set<std::string> candidates;
+  for (const auto& k : Config::schema())
+    for (std::string_view c = k.key; !c.empty(); c = parent_of(c)) candidates.emplace(c);
+  struct Rank {
+    std::size_t distance, whole;  // with the right-leaf shortcut; of the whole dotted key
+    bool other_parent, other_leaf;
+    std::string name;
+    auto operator<=>(const Rank&) const = default;
+  };
+  std::optional<Rank> best;
+  for (const std::string& c : candidates) {
+    const std::size_t whole = edit_distance(key, c);
+    const bool same_leaf = leaf_of(c) == leaf_of(key);
+    // The right leaf under the wrong section: a key's, not a section's.
+    const std::size_t d = same_leaf && Config::find_key(c) ? std::min<std::size_t>(whole, 2) : whole;
+    if (d > limit) continue;
+    const Rank r{d, whole, parent_of(c) != parent_of(key), !same_leaf, c};
+    if (!best || r < *best) best = r;
   }
-  return best;
+  if (!best) return std::nullopt;
+  return best->name;
 }
 
 Config Config::defaults() {

@@ -1,5 +1,7 @@
 #include "matches/config/engine_params.h"
 
+#include "matches/config/config_rules.h"
+
 #include <numbers>
 #include <string>
 
@@ -54,12 +56,7 @@ engine::EngineParams engine_params(const Config& c) {
   r.handler_depth = c.number("robot.handler_depth");
   r.contact_friction = c.number("robot.contact_friction");
   r.contact_restitution = c.number("robot.contact_restitution");
-  if (r.min_lob_angle > r.max_lob_angle)
-    throw InputError("robot.min_lob_angle (" + std::to_string(c.number("robot.min_lob_angle")) +
-                     " deg) must not exceed robot.max_lob_angle (" +
-                     std::to_string(c.number("robot.max_lob_angle")) + " deg)");
-  if (r.capture_speed_certain > r.capture_speed_max)
-    throw InputError("robot.capture_speed_certain must not exceed robot.capture_speed_max");
+  check_config_rules(c, "", true);  // the lob angles and capture speeds (the schema's "rules")
 
   auto& i = p.impact;
   i.e_n = c.number("impact.e_n");

@@ -1,6 +1,8 @@
 // Fills referee::RefereeParams from the `referee.*` keys of matches/config/referee.json.
 #include "matches/config/referee_params.h"
 
+#include "matches/config/config_rules.h"
+
 namespace mslsim {
 
 referee::RefereeParams referee_params(const Config& c) {
@@ -11,11 +13,7 @@ referee::RefereeParams referee_params(const Config& c) {
   p.stop_duration = c.number("referee.stop_duration");
   p.positioning_min_time = c.number("referee.positioning_min_time");
   p.positioning_time = c.number("referee.positioning_time");
-  if (p.positioning_time < p.positioning_min_time) {
-    throw InputError("referee.positioning_time (" + std::to_string(p.positioning_time) +
-                     " s) must be >= referee.positioning_min_time (" +
-                     std::to_string(p.positioning_min_time) + " s)");
-  }
+  check_config_rules(c, "", true);  // positioning_min_time <= positioning_time (the schema's "rules")
   p.placement_tolerance = c.number("referee.placement_tolerance");
   p.placed_speed = c.number("referee.placed_speed");
   p.placed_hold = c.number("referee.placed_hold");

@@ -1,5 +1,7 @@
 #include "matches/config/team_file.h"
 
+#include "matches/config/config_rules.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +121,8 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base, std::op
     for (const auto& [key, value] : base.team_values(*side))
       team.config.set_value(key, value, std::string(to_string(*side)) + ".agents setting");
   team.config.drop_team_values();
+  // Relations between keys hold for the team as it plays (the schema's "rules").
+  check_config_rules(team.config, "team '" + team.name + "'" + (side ? " (" + std::string(to_string(*side)) + ")" : ""));
   return team;
 }
 

@@ -36,9 +36,8 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
   CornerSituation s;
   s.episode = episode;
   s.corner_x_sign = (r.next() & 1) ? 1.0 : -1.0;
-  double lo = config.number("corner.receiver_dist_min"), hi = config.number("corner.receiver_dist_max");
-  if (hi < lo) std::swap(lo, hi);
-  s.receiver_dist = r.uniform(lo, hi);
+  // corner.receiver_dist_min <= _max: a rule of the schema.
+  s.receiver_dist = r.uniform(config.number("corner.receiver_dist_min"), config.number("corner.receiver_dist_max"));
   s.receiver_x = r.uniform(0.0, config.number("corner.receiver_x_max"));
   const double j = config.number("corner.start_jitter");
   const double hl = field.half_length(), hw = field.half_width();

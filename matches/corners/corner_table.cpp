@@ -1,5 +1,7 @@
 #include "matches/corners/corner_table.h"
 
+#include "matches/p_value_text.h"
+
 #include <iomanip>
 #include <sstream>
 
@@ -17,9 +19,15 @@ std::string seconds(const json& t) {
 }
 }  // namespace
 
+std::string corner_sides_line(const json& result) {
+  if (!result.contains("teams") || !result["teams"].is_object()) return {};
+  const auto name = [&](const char* side) { return result["teams"][side].value("name", std::string("?")); };
+  return "home (attacking): " + name("home") + ", away (defending): " + name("away") + "\n";
+}
+
 std::string corner_table(const json& result) {
   std::ostringstream o;
-  o << std::fixed;
+  o << std::fixed << corner_sides_line(result);
   o << "strategy  episodes  goals  success  95% CI          goal saved blocked intercepted  out timeout failed"
        "  t_goal mean/median\n";
   for (const auto& name : result["strategy_order"]) {
@@ -43,7 +51,7 @@ std::string corner_table(const json& result) {
     o << "paired " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": both "
       << p["both"].get<int>() << ", " << p["a"].get<std::string>() << " only " << p["a_only"].get<int>() << ", "
       << p["b"].get<std::string>() << " only " << p["b_only"].get<int>() << ", neither " << p["neither"].get<int>()
-      << ", exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>() << ", difference "
+      << ", exact McNemar p " << p_value_phrase(p["mcnemar_p"].get<double>()) << ", difference "
       << std::setprecision(1) << 100.0 * p.value("difference", 0.0) << "% [" << 100.0 * p["difference_ci95"][0].get<double>()
       << ", " << 100.0 * p["difference_ci95"][1].get<double>() << "]\n";
   if (result.contains("selection") && result["selection"].is_object()) {
@@ -59,7 +67,7 @@ std::string corner_table(const json& result) {
     o << "auto vs the better forced play (" << better << "): auto only " << vs["auto_only"].get<int>() << ", "
       << better << " only " << vs["forced_only"].get<int>() << ", difference " << 100.0 * vs["difference"].get<double>()
       << "% [" << 100.0 * vs["ci95"][0].get<double>() << ", " << 100.0 * vs["ci95"][1].get<double>()
-      << "], exact McNemar p = " << std::setprecision(4) << vs["mcnemar_p"].get<double>() << "\n";
+      << "], exact McNemar p " << p_value_phrase(vs["mcnemar_p"].get<double>()) << "\n";
     const json& c = sel["consistency"];
     o << "auto played the forced play it chose in " << c["auto_equals_chosen"].get<int>() << " of "
       << c["episodes"].get<int>() << " episodes\n";

@@ -9,5 +9,7 @@
 namespace mslsim {
 
 std::string corner_table(const nlohmann::json& result);  // of an mslsim.corners/1 result
+// "home (attacking): A, away (defending): B\n" of a result's "teams" ("" when it has none).
+std::string corner_sides_line(const nlohmann::json& result);
 
 }  // namespace mslsim

@@ -7,7 +7,9 @@
 
 #include "matches/batch/batch_ledger.h"
 #include "matches/corners/corner_ledger.h"
+#include "matches/corners/corner_table.h"
 #include "matches/corners/sweep_best.h"
+#include "matches/p_value_text.h"
 #include "matches/config/team_file.h"
 #include "matches/version.h"
 
@@ -37,6 +39,8 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
   // The best by the judged strategy's success rate, ties named, every row paired against it.
   const SweepBest best = sweep_best(goals);
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["against_best"] = best.against_best[i];
+  const auto differ = same_rates_other_choices(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["choices_differ_from"] = differ[i];
   json best_json = best.best;
   if (!best_json["row"].is_null()) best_json["params"] = rows[best_json["row"].get<std::size_t>()]["params"];
   const TeamSpec home = load_team(base.home, base.config, TeamScope::Home);
@@ -75,7 +79,11 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
       req.config.set_value(key, value, "--param");
       row[key] = value;
     }
-    batches.emplace_back(req);
+    try {  // a point that breaks a relation between keys is refused before the batch starts
+      batches.emplace_back(req);
+    } catch (const InputError& e) {
+      throw InputError("sweep grid point " + grid_point_label(point) + ": " + e.what());
+    }
     settings.push_back(std::move(row));
     first.push_back(first.back() + batches.back().pieces());
   }
@@ -104,7 +112,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
 
 std::string sweep_table(const json& result) {
   std::ostringstream o;
-  o << std::fixed << std::setprecision(3);
+  o << std::fixed << std::setprecision(3) << corner_sides_line(result);
   const std::string judged = result["judged_by"];
   const json& best = result["best"];
   const auto tied = [&](std::size_t i) {
@@ -119,15 +127,23 @@ std::string sweep_table(const json& result) {
     // '*' the best, '=' a row tied with it.
     line << (best["row"] == i ? "* " : tied(i) ? "= " : "  ");
     for (const auto& [k, v] : row["params"].items()) line << k << "=" << v.dump() << "  ";
-    for (const auto& [name, s] : row["strategies"].items())
+    for (const auto& [name, s] : row["strategies"].items()) {
       line << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>() << ", "
            << s["ci95"][1].get<double>() << "]  ";
+      if (const std::string chose = choices_text(s); !chose.empty()) line << "(chose " << chose << ")  ";
+    }
     if (best["row"] != i && row.contains("against_best"))
-      line << "vs best: McNemar p = " << std::setprecision(4) << row["against_best"]["mcnemar_p"].get<double>();
+      line << "vs best: McNemar p " << p_value_phrase(row["against_best"]["mcnemar_p"].get<double>()) << "  ";
+    if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty()) line << "(tie, choices differ)";
     std::string text = line.str();
     text.erase(text.find_last_not_of(' ') + 1);
     o << text << "\n";
   }
+  for (const auto& row : result["rows"])
+    if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty()) {
+      o << "(tie, choices differ): the same goals of the same episodes as another row, but the choices differ\n";
+      break;
+    }
   if (best["row"].is_null()) {
     o << "best: none (no grid point)\n";
   } else if (best["tie"].get<bool>()) {

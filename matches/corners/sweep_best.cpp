@@ -62,4 +62,35 @@ SweepBest sweep_best(const std::vector<EpisodeGoals>& rows) {
   return out;
 }
 
+std::vector<std::vector<std::size_t>> same_rates_other_choices(const json& rows) {
+  const auto same_goals = [](const json& a, const json& b) {
+    if (a.size() != b.size()) return false;
+    for (const auto& [name, s] : a.items())
+      if (!b.contains(name) || s.value("goals", -1) != b[name].value("goals", -1) ||
+          s.value("episodes", -1) != b[name].value("episodes", -1))
+        return false;
+    return true;
+  };
+  const auto other_choices = [](const json& a, const json& b) {
+    for (const auto& [name, s] : a.items())
+      if (s.value("chosen", json()) != b[name].value("chosen", json())) return true;
+    return false;
+  };
+  std::vector<std::vector<std::size_t>> out(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows.size(); ++j)
+      if (i != j && same_goals(rows[i]["strategies"], rows[j]["strategies"]) &&
+          other_choices(rows[i]["strategies"], rows[j]["strategies"]))
+        out[i].push_back(j);
+  return out;
+}
+
+std::string choices_text(const json& strategy) {
+  std::string text;
+  if (!strategy.contains("chosen") || !strategy["chosen"].is_object()) return text;
+  for (const auto& [skill, count] : strategy["chosen"].items())
+    text += (text.empty() ? "" : " / ") + skill + " " + count.dump();
+  return text;
+}
+
 }  // namespace mslsim

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,5 +24,13 @@ struct SweepBest {
 // The first of the highest rates is "row" (ties keep the earliest grid point: deterministic);
 // "tied_rows" lists every row with that rate. An empty sweep has no best (row null).
 SweepBest sweep_best(const std::vector<EpisodeGoals>& rows);
+
+// Rows that read the same but played differently (a row's "choices_differ_from"): for each row
+// of a sweep's "rows", the other rows whose every strategy scored the same goals of the same
+// episodes while some strategy's "chosen" counts (auto's push / pass choices) differ.
+std::vector<std::vector<std::size_t>> same_rates_other_choices(const nlohmann::json& rows);
+
+// Auto's choices of a row's strategy as a table shows them: "push 80 / pass 120" ("" if none).
+std::string choices_text(const nlohmann::json& strategy);
 
 }  // namespace mslsim

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "matches/config/agent_params.h"
+#include "matches/config/config_rules.h"
 #include "matches/config/engine_params.h"
 #include "matches/match/kpi.h"
 #include "matches/match/match_log.h"
@@ -82,6 +83,7 @@ Entrant make_variant(const Entrant& base, const GridPoint& point) {
     v.team.config.set_value(key, value, "--vary");
     v.vary[key] = value;
   }
+  check_config_rules(v.team.config, "--vary grid point " + grid_point_label(point) + " of team '" + base.name + "'");
   if (!point.empty()) v.name = base.name + "[" + grid_point_label(point) + "]";
   v.team.name = v.name;
   return v;
@@ -153,7 +155,7 @@ TournamentBatch::Game TournamentBatch::game_of(std::int64_t piece) const {
 std::string TournamentBatch::log_file(std::int64_t piece) const {
   const Game g = game_of(piece);
   return "game_" + std::to_string(g.game) + "_" + file_names_[static_cast<std::size_t>(g.home)] + "_vs_" +
-         file_names_[static_cast<std::size_t>(g.away)] + ".log";
+         file_names_[static_cast<std::size_t>(g.away)] + (req_.log_gzip ? ".log.gz" : ".log");
 }
 
 std::pair<int, int> TournamentBatch::teams_of(std::int64_t piece) const {

@@ -75,6 +75,7 @@ struct TournamentRequest {
   int games = 1;                   // per ordered pair
   int threads = 1;                 // per process (per MPI rank)
   std::optional<std::string> log_dir;
+  bool log_gzip = false;  // --log-gz: the logs gzip-compressed (NAME.log.gz, log_file.h)
   bool progress = false;  // progress lines with an ETA on stderr
 };
 

@@ -61,5 +61,25 @@ TEST(SweepBest, NoRowsNoBest) {
   EXPECT_TRUE(b.against_best.empty());
 }
 
+// The push-weight sweep, by hand: rows 0-2 score 30 of 200 for auto, row 3 scores 31;
+// auto chose push 80, 120, 80 and 188 times. Rows 0 and 1 read the same and chose differently,
+// row 2 reads and chose as row 0 (no mark against it, but row 1's), row 3 scores differently.
+TEST(SweepBest, RowsOfTheSameGoalsButOtherChoicesAreNamed) {
+  const auto strat = [](int goals, int push) {
+    return nlohmann::json{{"auto", {{"episodes", 200}, {"goals", goals}, {"chosen", {{"pass", 200 - push}, {"push", push}}}}}};
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [goals, push] : std::vector<std::pair<int, int>>{{30, 80}, {30, 120}, {30, 80}, {31, 188}})
+    rows.push_back({{"strategies", strat(goals, push)}});
+  const auto differ = same_rates_other_choices(rows);
+  ASSERT_EQ(differ.size(), 4u);
+  EXPECT_EQ(differ[0], (std::vector<std::size_t>{1}));
+  EXPECT_EQ(differ[1], (std::vector<std::size_t>{0, 2}));
+  EXPECT_EQ(differ[2], (std::vector<std::size_t>{1}));
+  EXPECT_TRUE(differ[3].empty());
+  EXPECT_EQ(choices_text(rows[3]["strategies"]["auto"]), "pass 12 / push 188");
+  EXPECT_EQ(choices_text(nlohmann::json{{"goals", 1}}), "");
+}
+
 }  // namespace
 }  // namespace mslsim

@@ -31,5 +31,18 @@ target_compile_definitions(browser_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:ms
 gtest_discover_tests(browser_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 400)
 
 # The pictures' geometry: the shared view, render's SVG, the replay's packed data.
-mslsim_add_test_suite(NAME pictures_tests SOURCES test_pictures.cpp LIBS mslsim_pictures)
+mslsim_add_test_suite(NAME pictures_tests SOURCES test_pictures.cpp test_svg_legend.cpp LIBS mslsim_pictures)
 target_compile_definitions(pictures_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The sample outputs of README.md and docs/*.md against today's binary (tools/regen-docs; wall
+# seconds and rates masked). The quick ones always; those marked heavy (full matches, long
+# batches) under label heavy.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_samples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/regen-docs --check --light
+           --binary $<TARGET_FILE:mslsim>)
+  set_tests_properties(docs_samples PROPERTIES LABELS docs TIMEOUT 300)
+  add_test(NAME docs_samples_heavy COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/regen-docs --check --heavy
+           --binary $<TARGET_FILE:mslsim>)
+  set_tests_properties(docs_samples_heavy PROPERTIES LABELS "heavy;docs" TIMEOUT 1800)
+endif()

@@ -384,5 +384,54 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
         << team;
 }
 
+// The page's drawn width (body data-document-width, set once drawn) at a window of `width`.
+int document_width(const PageLoad& p) {
+  std::smatch m;
+  const std::regex w(R"re(data-document-width="([0-9]+)")re");
+  return std::regex_search(p.body_attributes, m, w) ? std::stoi(m[1]) : -1;
+}
+
+// Reports that fit a laptop: a tournament of long variant names (its matrix, KPI table and
+// ratings), the standings of its ledger, and a sweep grid of two long keys and three
+// strategies, each no wider than a 1280 px window; long names are given a key.
+TEST(Browser, ReportsOfLongNamesFitA1280PxWindow) {
+  MSLSIM_REQUIRE_CHROMIUM(chromium);
+  const std::string tour = tmp_path("browser_wide_tournament.json"), ledger = tmp_path("browser_wide.sqlite");
+  const std::string standings = tmp_path("browser_wide_standings.json");
+  std::filesystem::remove(ledger);
+  auto r = run_mslsim("tournament --teams thesis2013,push_averse --vary agents.push.ranking.dist.lambda_max=0.3,0.35 "
+                      "--vary agents.skill_selector.weights.push=1.25 --games 1 --half-duration 10 --threads 2 --quiet "
+                      "--ledger " + ledger + " --json " + tour);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mslsim("standings " + ledger + " --json " + standings);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string longest = "thesis2013[agents.push.ranking.dist.lambda_max=0.35,agents.skill_selector.weights.push=1.25]";
+  for (const auto& [result, tag] : {std::pair<std::string, std::string>{tour, "browser_wide_tournament"}, {standings, "browser_wide_standings"}}) {
+    const std::string html = tmp_path(tag + ".html");
+    r = run_mslsim("report " + result + " -o " + html);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const PageLoad p = load_page(chromium, html, "", tag, 1280, 1000);
+    expect_loaded(p);
+    const int width = document_width(p);
+    EXPECT_GT(width, 0) << tag;
+    EXPECT_LE(width, 1280) << tag << " is wider than the window";
+    EXPECT_NE(p.dom.find("<h2>Key</h2>"), std::string::npos) << tag << ": long names get a key";
+    EXPECT_NE(p.dom.find(longest), std::string::npos) << tag << ": the key spells the name out";
+    EXPECT_NE(p.dom.find("<h2>Pairwise</h2>"), std::string::npos) << tag;
+  }
+
+  const std::string sweep = tmp_path("browser_wide_sweep.json"), sweep_html = tmp_path("browser_wide_sweep.html");
+  r = run_mslsim("sweep --param home.agents.push.ranking.orientation.lambda_max=0.2,0.3 "
+                 "--param home.agents.skill_selector.weights.push=0.25,1 --strategy push,handle,auto --episodes 2 --threads 2 --quiet --json " + sweep);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_mslsim("report " + sweep + " -o " + sweep_html);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const PageLoad s = load_page(chromium, sweep_html, "", "browser_wide_sweep", 1280, 1000);
+  expect_loaded(s);
+  EXPECT_GT(document_width(s), 0);
+  EXPECT_LE(document_width(s), 1280) << "the sweep grid is wider than the window";
+  EXPECT_NE(s.dom.find("auto chose"), std::string::npos) << "the grid shows auto's choices";
+}
+
 }  // namespace
 }  // namespace mslsim::testing

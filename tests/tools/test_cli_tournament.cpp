@@ -1,6 +1,8 @@
 // `mslsim tournament` and `mslsim standings` as a user meets them: the result's contract
 // fields, and bad input refused with exit 2 naming what was wrong.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -94,6 +96,49 @@ TEST(CliStandings, AFinishedLedgerGivesTheTournamentsStandingsAndACornersLedgerI
   const auto refused = run_mslsim("standings " + corners);
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_TRUE(contains(refused.err, corners) && contains(refused.err, "not a tournament")) << refused.err;
+}
+
+// --log-gz writes the games' logs gzip-compressed (as corners does), each a log that reads back,
+// named in index.jsonl; the help names the current log schema.
+TEST(CliTournament, LogsCanBeGzippedAndTheHelpNamesTheCurrentSchema) {
+  const std::string dir = tmp_path("tournament_gz_logs");
+  std::filesystem::remove_all(dir);
+  auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --quiet --log-dir " + dir + " --log-gz");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream index(dir + "/index.jsonl");
+  int logs = 0;
+  for (std::string line; std::getline(index, line); ++logs) {
+    const auto entry = nlohmann::json::parse(line);
+    const std::string file = entry["file"];
+    EXPECT_TRUE(file.ends_with(".log.gz")) << file;
+    std::ifstream in(dir + "/" + file, std::ios::binary);
+    unsigned char magic[2] = {0, 0};
+    in.read(reinterpret_cast<char*>(magic), 2);
+    EXPECT_EQ(magic[0], 0x1f) << file << " is not gzip";
+    EXPECT_EQ(magic[1], 0x8b) << file << " is not gzip";
+    // It reads back as a log: render draws a frame of it.
+    r = run_mslsim("render " + dir + "/" + file + " -o " + tmp_path("tournament_gz.svg"));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(logs, 2);
+  r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --log-gz");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--log-gz needs --log-dir")) << r.err;
+  r = run_mslsim("tournament --help");
+  EXPECT_TRUE(contains(r.out, "mslsim.log/2")) << r.out;
+  EXPECT_FALSE(contains(r.out, "mslsim.log/1")) << r.out;
+  EXPECT_TRUE(contains(r.out, "--log-gz")) << r.out;
+}
+
+// A --vary grid point that breaks a relation between two keys is refused before the first game,
+// naming the point and both keys.
+TEST(CliTournament, AGridPointThatBreaksARuleIsRefusedBeforeTheBatch) {
+  const auto r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 "
+                            "--vary agents.push.poi_min_dist=0.5,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--vary grid point agents.push.poi_min_dist=3")) << r.err;
+  EXPECT_TRUE(contains(r.err, "'agents.push.poi_max_dist'")) << r.err;
+  EXPECT_FALSE(contains(r.err, "games")) << "refused before any game: " << r.err;
 }
 
 }  // namespace

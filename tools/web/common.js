@@ -27,6 +27,8 @@ mslsim.data = function () {
 mslsim.ready = function () {
   if (document.body.dataset.error) return;
   document.body.dataset.readyMs = String(Math.round(performance.now()));
+  // The drawn page's width in CSS pixels (the browser tests hold it to the window's).
+  document.body.dataset.documentWidth = String(document.documentElement.scrollWidth);
   document.body.dataset.ready = "1";
 };
 
@@ -53,13 +55,16 @@ mslsim.fill = function (e, attrs, children) {
   }
 };
 
+// The replay's mark of the selected robot (a dashed square), apart from the ring of "holds the ball".
+mslsim.selectionColour = "#00e5ff";
+
 // Numbers as people read them.
 mslsim.fixed = (v, digits) => (typeof v === "number" && isFinite(v) ? v.toFixed(digits) : "–");
 mslsim.percent = (v, digits = 1) => (typeof v === "number" && isFinite(v) ? (100 * v).toFixed(digits) + "%" : "–");
+// As the terminal prints it (matches/p_value_text.h): "< 0.0001" below 0.0001, else four decimals.
 mslsim.pValue = function (p) {
   if (typeof p !== "number" || !isFinite(p)) return "–";
-  if (p === 0) return "0";
-  return p < 0.001 ? p.toExponential(1) : p.toFixed(3);
+  return p < 1e-4 ? "< 0.0001" : p.toFixed(4);
 };
 mslsim.clock = function (t) {
   const s = Math.max(0, t);

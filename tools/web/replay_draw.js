@@ -182,8 +182,8 @@ mslsim.Painter = class {
     this.path(g, world, true);
     g.fillStyle = this.colours[r.team] || "#888";
     g.fill();
-    g.strokeStyle = r.key === options.selected ? "#ffeb3b" : "#111";
-    g.lineWidth = r.key === options.selected ? 3 : 1.5;
+    g.strokeStyle = "#111";
+    g.lineWidth = 1.5;
     g.stroke();
     // The front face (the mouth, DESIGN §3) drawn thick: the heading at a glance.
     const f = this.d.housing.front_face || 0;
@@ -205,6 +205,16 @@ mslsim.Painter = class {
       g.strokeStyle = "#ffd54f";
       g.lineWidth = 2;
       g.stroke();
+    }
+    // The selection: a dashed cyan square round the robot, unlike the solid yellow ring of
+    // "holds the ball".
+    if (r.key === options.selected) {
+      const half = 0.5 * view.ppm;
+      g.setLineDash([6, 4]);
+      g.strokeStyle = mslsim.selectionColour;
+      g.lineWidth = 2;
+      g.strokeRect(u - half, v - half, 2 * half, 2 * half);
+      g.setLineDash([]);
     }
     if (options.ids) {
       g.fillStyle = "white";

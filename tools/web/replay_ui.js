@@ -103,7 +103,7 @@ mslsim.ReplayApp = class {
         mslsim.el("b", {}, this.painter.teamName(team)), " (" + team + ") ", mslsim.el("span", { class: "arrow" }, dir)));
     }
     legend.append(mslsim.el("div", { class: "row hint" },
-      "Yellow edge: the front face with the ball mouth. Ring: holds the ball. Orange: the ball, its shadow on the floor, ",
+      "Yellow edge: the front face with the ball mouth. Solid yellow ring: holds the ball. Dashed cyan square: the robot you selected (click one). Orange: the ball, its shadow on the floor, ",
       "raised by its height; trail: its last 2 s. Yellow cross and ring: a push plan's point of intercept and target. ",
       "Roles: GK goalkeeper, AM/AA attacker main/assist, DM/DA/DA2 defender main/assists."));
   }

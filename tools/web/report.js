@@ -6,6 +6,7 @@ mslsim.reportSections = {
   "mslsim.corners/1": { draw: (d, root) => mslsim.cornersReport(d, root), uses: ["schema", "version", "configuration", "seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order", "shard", "strategies", "paired", "decide", "selection", "episode_results", "timing"] },
   "mslsim.sweep/1": { draw: (d, root) => mslsim.sweepReport(d, root), uses: ["schema", "version", "configuration", "seed", "episodes", "config_hash", "teams", "judged_by", "rows", "best", "timing"] },
   "mslsim.tournament/1": { draw: (d, root) => mslsim.tournamentReport(d, root), uses: mslsim.tournamentUses },
+  "mslsim.standings/1": { draw: (d, root) => mslsim.tournamentReport(d, root), uses: mslsim.tournamentUses.concat(["ledger"]) },
 };
 
 window.addEventListener("DOMContentLoaded", () => {

@@ -4,7 +4,13 @@
 "use strict";
 
 mslsim.palette = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"];
+// One colour per strategy in every report, whichever strategies a result holds and in whatever order.
+mslsim.strategyColours = { push: "#1f77b4", handle: "#d62728", auto: "#2ca02c" };
+mslsim.strategyColour = (name, k = 0) => mslsim.strategyColours[name] || mslsim.palette[(3 + k) % 10];
 mslsim.outcomeColours = { goal: "#2e7d32", saved: "#1565c0", blocked: "#6d4c41", intercepted: "#f9a825", out: "#90a4ae", timeout: "#7e57c2", failed: "#c62828" };
+
+// A goal's dot on the green field maps: the outcome's green would vanish on the grass.
+mslsim.goalOnGrass = "#ffd600";
 
 mslsim.chart = {};
 

@@ -45,7 +45,7 @@ mslsim.selectionSection = function (r, root) {
 
 mslsim.cornersReport = function (d, root) {
   const r = d.result, names = mslsim.strategyNames(r), el = mslsim.el;
-  const colourOf = (n) => mslsim.palette[names.indexOf(n) % 10];
+  const colourOf = (n) => mslsim.strategyColour(n, names.indexOf(n));
   root.append(el("h1", {}, "Corner benchmark"));
   root.append(el("p", {}, (r.episodes ?? "?") + " paired episodes (every strategy plays the same situations), seed " + r.seed +
     ", " + (r.home || "home") + " attacking against " + (r.away || "away") + ", configuration " + (r.config_hash || "?") +
@@ -119,14 +119,14 @@ mslsim.cornerMap = function (d, episodes, names, root) {
     const m = mslsim.chart.field(d, box, 380);
     for (const s of mine) {
       const o = s.e.outcome;
-      m.svg.append(mslsim.svg("circle", { cx: m.u(s.p[0], s.p[1]), cy: m.v(s.p[0], s.p[1]), r: o === "goal" ? 4 : 3, fill: mslsim.outcomeColours[o] || "#999", stroke: o === "goal" ? "white" : "none", "fill-opacity": 0.85 },
+      m.svg.append(mslsim.svg("circle", { cx: m.u(s.p[0], s.p[1]), cy: m.v(s.p[0], s.p[1]), r: o === "goal" ? 4 : 3, fill: o === "goal" ? mslsim.goalOnGrass : mslsim.outcomeColours[o] || "#999", stroke: o === "goal" ? "#1d232b" : "none", "fill-opacity": 0.9 },
         mslsim.svg("title", {}, "episode " + s.e.episode + ": " + o + (s.e.chosen ? " (" + s.e.chosen + ")" : ""))));
     }
     const goals = mine.filter((s) => s.e.outcome === "goal").length;
     wrap.append(el("div", {}, el("h3", {}, n + ": " + goals + " goals of " + mine.length), m.svg));
   }
   root.append(wrap);
-  root.append(el("div", { class: "legend" }, mslsim.outcomeOrder.map((o) => el("span", { class: "legend-item" }, el("span", { class: "swatch", style: "background:" + mslsim.outcomeColours[o] }), o))));
+  root.append(el("div", { class: "legend" }, mslsim.outcomeOrder.map((o) => el("span", { class: "legend-item" }, el("span", { class: "swatch", style: "background:" + (o === "goal" ? mslsim.goalOnGrass : mslsim.outcomeColours[o]) }), o))));
   root.append(el("p", { class: "hint" }, "Each dot: the spot of one episode's receiver (handle) or pusher (push), coloured by what followed." +
     (d.field.own ? "" : " The result names no field: drawn on the " + (d.field.preset || "default") + " field.")));
 };

@@ -10,7 +10,7 @@ mslsim.sweepReport = function (d, root) {
   const bestRow = r.best && Number.isInteger(r.best.row) ? r.best.row : -1;
   const tied = r.best && Array.isArray(r.best.tied_rows) ? r.best.tied_rows : [bestRow];  // rows of the best rate
   const paired = rows.some((row) => row.against_best);  // each row against the best (McNemar)
-  const colourOf = (n) => mslsim.palette[names.indexOf(n) % 10];
+  const colourOf = (n) => mslsim.strategyColour(n, names.indexOf(n));
   const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
   const valuesOf = (k) => {
     const out = [];
@@ -24,13 +24,22 @@ mslsim.sweepReport = function (d, root) {
   if (r.teams) root.append(mslsim.sidesTable(r.teams), el("p", { class: "hint" }, "The teams before the grid's values (a home.agents.* key moves the home team only)."));
 
   root.append(el("h2", {}, "Grid"));
-  const head = keys.concat(names.flatMap((n) => [n + " goals", n + " success", n + " 95% interval"])).concat(paired ? ["McNemar p vs best"] : []);
+  // Auto's choices (push / pass counts) show what moved when the rates do not.
+  const choosers = names.filter((n) => rows.some((row) => row.strategies && row.strategies[n] && row.strategies[n].chosen));
+  const choices = (s) => (s && s.chosen ? Object.entries(s.chosen).map(([k, v]) => k + " " + v).join(" / ") : "–");
+  const marked = rows.some((row) => Array.isArray(row.choices_differ_from) && row.choices_differ_from.length);
+  const head = keys.concat(names.flatMap((n) => [n + " goals (success)", n + " 95% interval"]), choosers.map((n) => n + " chose"))
+    .concat(paired ? ["McNemar p vs best"] : [], marked ? ["note"] : []);
   root.append(mslsim.table(head, rows.map((row) => keys.map((k) => mslsim.cell((row.params || {})[k])).concat(names.flatMap((n) => {
     const s = (row.strategies || {})[n];
-    if (!s) return ["–", "–", "–"];
-    return [s.goals + "/" + s.episodes, mslsim.percent(s.success_rate), "[" + mslsim.percent((s.ci95 || [])[0]) + ", " + mslsim.percent((s.ci95 || [])[1]) + "]"];
-  })).concat(paired ? [row.against_best ? mslsim.pValue(row.against_best.mcnemar_p) : "–"] : [])),
+    if (!s) return ["–", "–"];
+    return [s.goals + "/" + s.episodes + " (" + mslsim.percent(s.success_rate) + ")", "[" + mslsim.percent((s.ci95 || [])[0]) + ", " + mslsim.percent((s.ci95 || [])[1]) + "]"];
+  }), choosers.map((n) => choices((row.strategies || {})[n])))
+    .concat(paired ? [row.against_best ? mslsim.pValue(row.against_best.mcnemar_p) : "–"] : [],
+      marked ? [Array.isArray(row.choices_differ_from) && row.choices_differ_from.length ? "tie, choices differ" : ""] : [])),
   { nameColumns: keys.length, rowClass: (j) => (tied.includes(j) ? "best" : null) }));
+  if (marked) root.append(el("p", { class: "hint" }, "tie, choices differ: the same goals of the same episodes as another grid point, but " +
+    choosers.join(", ") + " chose differently."));
   if (bestRow >= 0)
     root.append(el("p", { class: "hint" }, tied.length > 1
       ? "Highlighted: a tie of " + tied.length + " grid points for the best " + judged + " success rate."
