@@ -141,7 +141,7 @@ std::string sweep_table(const json& result) {
   }
   for (const auto& row : result["rows"])
     if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty()) {
-      o << "(tie, choices differ): the same goals of the same episodes as another row, but the choices differ\n";
+      o << "(tie, choices differ): the same goal counts on the same episodes as another row, but the choices differ\n";
       break;
     }
   if (best["row"].is_null()) {

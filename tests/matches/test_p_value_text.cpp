@@ -1,5 +1,7 @@
 // How p-values print (matches/p_value_text.h): four decimals, and "< 0.0001" below 0.0001 so
 // that a tiny p never reads 0.0000 (the report page prints the same, tools/web/common.js).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "matches/p_value_text.h"

@@ -38,7 +38,7 @@ mslsim.sweepReport = function (d, root) {
     .concat(paired ? [row.against_best ? mslsim.pValue(row.against_best.mcnemar_p) : "–"] : [],
       marked ? [Array.isArray(row.choices_differ_from) && row.choices_differ_from.length ? "tie, choices differ" : ""] : [])),
   { nameColumns: keys.length, rowClass: (j) => (tied.includes(j) ? "best" : null) }));
-  if (marked) root.append(el("p", { class: "hint" }, "tie, choices differ: the same goals of the same episodes as another grid point, but " +
+  if (marked) root.append(el("p", { class: "hint" }, "tie, choices differ: the same goal counts on the same episodes as another grid point, but " +
     choosers.join(", ") + " chose differently."));
   if (bestRow >= 0)
     root.append(el("p", { class: "hint" }, tied.length > 1
