@@ -242,6 +242,8 @@ const ConfigKey* Config::find_key(std::string_view key) {
   return (it != keys.end() && it->key == key) ? &*it : nullptr;
 }
 
+// The suggestion may be a section (a key's dotted prefix, "agents.skill_selector.weights"):
+// unknown_key_message then names a few of its keys.
 std::optional<std::string> closest_config_key(std::string_view key) {
   // Whole dotted keys and their sections ("agents.skill_selector.weights") are ranked by edit
   // distance; a tie goes to the one under the typed key's own parent, then to the right leaf

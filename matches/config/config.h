@@ -134,8 +134,7 @@ class Config {
   std::set<std::string, std::less<>> explicit_;
 };
 
-// "Did you mean" suggestion for an unknown key: the closest schema key or section (a key's dotted
-// prefix, "agents.skill_selector.weights"), by edit distance of the whole dotted key, if close enough.
+// "Did you mean" suggestion for an unknown key: the closest schema key, if close enough.
 std::optional<std::string> closest_config_key(std::string_view key);
 
 }  // namespace mslsim

@@ -1,7 +1,8 @@
 // The render's legend (tools/svg_legend.h) at every allowed --scale (5 to 400 px/m, tools/
 // cmd_render.cpp), for a match log and a corner log, long team names included: every entry's box
-// lies inside the SVG's viewBox, no two boxes overlap, and each text line fits in its box by an
-// independent estimate of its width (0.62 em per character, DejaVu Sans' mean advance).
+// lies inside the SVG's viewBox (to the rounding of its printed numbers), no two boxes overlap,
+// and each text line fits in its box by an independent estimate of its width (0.62 em per
+// character, DejaVu Sans' mean advance).
 #include <regex>
 #include <sstream>
 #include <string>
@@ -64,16 +65,16 @@ void check_legend(const std::string& svg, double scale, const std::string& what)
     const std::string tag = what + " at --scale " + std::to_string(scale) + ", entry " + std::to_string(boxes.size());
     EXPECT_GE(r.u, 0.0) << tag;
     EXPECT_GE(r.v, 0.0) << tag;
-    EXPECT_LE(r.u + r.w, width + 0.01) << tag;
-    EXPECT_LE(r.v + r.h, height + 0.01) << tag;
+    EXPECT_LE(r.u + r.w, width + 0.03) << tag;
+    EXPECT_LE(r.v + r.h, height + 0.03) << tag;
     const std::string inner = (*it)[5];
     for (std::sregex_iterator t(inner.begin(), inner.end(), text); t != end; ++t) {
       const double x = std::stod((*t)[1]), y = std::stod((*t)[2]), fs = std::stod((*t)[3]);
       const double line_w = 0.62 * fs * static_cast<double>(code_points(unescape((*t)[4])));
-      EXPECT_LE(x + line_w, r.u + r.w + 0.01) << tag << ": '" << (*t)[4] << "' runs out of its box";
-      EXPECT_LE(x + line_w, width + 0.01) << tag << ": '" << (*t)[4] << "' is clipped";
-      EXPECT_GE(y - fs, r.v - 0.01) << tag;
-      EXPECT_LE(y + 0.25 * fs, r.v + r.h + 0.01) << tag << ": a descender below the box";
+      EXPECT_LE(x + line_w, r.u + r.w + 0.03) << tag << ": '" << (*t)[4] << "' runs out of its box";
+      EXPECT_LE(x + line_w, width + 0.03) << tag << ": '" << (*t)[4] << "' is clipped";
+      EXPECT_GE(y - fs, r.v - 0.03) << tag;
+      EXPECT_LE(y + 0.25 * fs, r.v + r.h + 0.03) << tag << ": a descender below the box";
     }
     boxes.push_back(r);
   }
@@ -106,16 +107,18 @@ TEST(SvgLegend, InsideThePictureAndApartAtEveryScale) {
   }
 }
 
+LegendEntry plain(const std::string& text) { return {text, 10.0, "white", false, ""}; }
+
 // The layout wraps words onto lines and rows, and a word wider than the picture is cut.
 TEST(SvgLegend, WrapsAndCutsToTheWidth) {
-  const LegendLayout wide = layout_legend({{"a b", 10.0}, {"c d", 10.0}}, 1000);
+  const LegendLayout wide = layout_legend({plain("a b"), plain("c d")}, 1000);
   ASSERT_EQ(wide.entries.size(), 2u);
   EXPECT_EQ(wide.entries[0].lines, (std::vector<std::string>{"a b"}));
   EXPECT_DOUBLE_EQ(wide.entries[0].box.v, wide.entries[1].box.v);  // one row
-  const LegendLayout narrow = layout_legend({{"aaaa bbbb", 10.0}, {"cccc", 10.0}}, 8 + 8 + 0.64 * 10 * 4);
+  const LegendLayout narrow = layout_legend({plain("aaaa bbbb"), plain("cccc")}, 8 + 8 + 0.64 * 10 * 4);
   EXPECT_EQ(narrow.entries[0].lines, (std::vector<std::string>{"aaaa", "bbbb"}));
   EXPECT_GT(narrow.entries[1].box.v, narrow.entries[0].box.v);  // a row of its own
-  const LegendLayout cut = layout_legend({{std::string(200, 'x'), 10.0}}, 100);
+  const LegendLayout cut = layout_legend({plain(std::string(200, 'x'))}, 100);
   EXPECT_GT(cut.entries[0].lines.size(), 1u);
   for (const auto& line : cut.entries[0].lines) EXPECT_LE(legend_text_width(line, cut.entries[0].font_px), 100 - 16 + 1e-9);
 }
