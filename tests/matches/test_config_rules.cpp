@@ -63,7 +63,7 @@ TEST(ConfigRules, HoldForTheDefaultsAndEveryPreset) {
     EXPECT_NO_THROW(load_team(name, Config::defaults())) << name;
 }
 
-// The case of the issue: home's nearest POI distance above its farthest.
+// Home's nearest POI distance above its farthest (each alone is in range).
 TEST(ConfigRules, ABrokenTeamRuleNamesBothKeysAndValues) {
   Config c = Config::defaults();
   c.set("home.agents.push.poi_min_dist=1.8");

@@ -61,7 +61,7 @@ TEST(SweepBest, NoRowsNoBest) {
   EXPECT_TRUE(b.against_best.empty());
 }
 
-// The push-weight sweep, by hand: rows 0-2 score 30 of 200 for auto, row 3 scores 31;
+// A push-weight sweep worked by hand: rows 0-2 score 30 of 200 for auto, row 3 scores 31;
 // auto chose push 80, 120, 80 and 188 times. Rows 0 and 1 read the same and chose differently,
 // row 2 reads and chose as row 0 (no mark against it, but row 1's), row 3 scores differently.
 TEST(SweepBest, RowsOfTheSameGoalsButOtherChoicesAreNamed) {
