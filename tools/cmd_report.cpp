@@ -14,8 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tournament/1",
-                                          "mslsim.standings/1"};
+constexpr const char* kReportSchemas[] = {"mslsim.corners/1", "mslsim.sweep/1", "mslsim.tune/1",
+                                          "mslsim.tournament/1", "mslsim.standings/1"};
 
 // "mslsim.corners/1, mslsim.sweep/1, ..." for messages and --help.
 std::string schema_list() {
@@ -55,7 +55,7 @@ json read_result(const std::string& path) {
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep or tournament result, or a tournament's standings");
+  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep, tune or tournament result, or a tournament's standings");
   auto result_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("result", *result_path, "result JSON (" + schema_list() + ")")
@@ -79,7 +79,7 @@ void add_report_command(CLI::App& app) {
     const std::string page = html_page({"mslsim report: " + *result_path,
                                         {"page.css", "report.css"},
                                         "report.html",
-                                        {"common.js", "report_charts.js", "report_corners.js", "report_sweep.js",
+                                        {"common.js", "report_charts.js", "report_corners.js", "report_sweep.js", "report_tune.js",
                                          "report_tournament.js", "report.js"}},
                                        data);
     write_text_file(*out, page);
