@@ -431,6 +431,7 @@ TEST(Browser, ReportsOfLongNamesFitA1280PxWindow) {
   EXPECT_GT(document_width(s), 0);
   EXPECT_LE(document_width(s), 1280) << "the sweep grid is wider than the window";
   EXPECT_NE(s.dom.find("auto chose"), std::string::npos) << "the grid shows auto's choices";
+}
 
 // A tune's report: the trace has one point per evaluation at its training success, and the best
 // point's row is the highlighted one.
