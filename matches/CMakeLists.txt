@@ -21,7 +21,7 @@ add_custom_command(OUTPUT ${schemas_cpp}
   DEPENDS ${MSLSIM_RESULT_SCHEMAS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_config.cmake
   COMMENT "Embedding the result and log schemas"
   VERBATIM)
-add_library(mslsim_config STATIC config/config.cpp config/guarded_json.cpp config/json_schema.cpp ${fragments_cpp}
+add_library(mslsim_config STATIC config/config.cpp config/config_rules.cpp config/guarded_json.cpp config/json_schema.cpp ${fragments_cpp}
   ${schemas_cpp})
 target_include_directories(mslsim_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mslsim_config PUBLIC nlohmann_json::nlohmann_json PRIVATE mslsim_flags)
@@ -48,7 +48,7 @@ add_custom_target(mslsim_version_file
   COMMENT "mslsim version from git"
   VERBATIM)
 set(MATCHES_SOURCES
-  statistics.cpp
+  statistics.cpp p_value_text.cpp
   config/engine_params.cpp config/referee_params.cpp config/agent_params.cpp config/team_file.cpp
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp

@@ -5,6 +5,7 @@
 #include "matches/corners/corner_episode_csv.h"
 #include "matches/config/default_team.h"
 #include "matches/batch/mpi_ranks.h"
+#include "matches/match/match_log.h"
 #include "tools/command_requests.h"
 
 namespace mslsim::tools {
@@ -29,7 +30,7 @@ void add_corners_command(CLI::App& app) {
                   "decision-time features); gzip when F ends in .gz")
       ->type_name("F.csv[.gz]");
   cmd->add_option("--shard", a.shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
-  cmd->add_option("--log-dir", a.log_dir, "write one mslsim.log/2 log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
+  cmd->add_option("--log-dir", a.log_dir, "write one " + std::string(kLogSchema) + " log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
   cmd->add_flag("--log-gz", a.log_gz, "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");
   cmd->add_option("--log-only", a.log_only,
                   "keep only these logs: KEY=VALUE,... with keys strategy, outcome, chosen (e.g. outcome=goal,strategy=push)")

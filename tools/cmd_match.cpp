@@ -1,6 +1,8 @@
+#include <iomanip>
 #include <sstream>
 
 #include "tools/commands.h"
+#include "matches/match/match_log.h"
 
 #include "matches/config/default_team.h"
 #include "matches/match/match_runner.h"
@@ -19,7 +21,7 @@ void add_match_command(CLI::App& app) {
   cmd->add_option("--half-duration", a.half_duration, "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
   cmd->add_flag("--quiet", a.quiet, "no progress line and no summary");
-  cmd->add_option("--log", a.log, "write the match log (mslsim.log/2 JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
+  cmd->add_option("--log", a.log, "write the match log (" + std::string(kLogSchema) + " JSON Lines; gzip when FILE ends in .gz) to FILE")->type_name("FILE");
   auto refbox_log = std::make_shared<std::string>();
   auto refbox = std::make_shared<refbox::ExportOptions>();
   cmd->add_option("--refbox-log", *refbox_log, "also write the match as a RefBox match-log zip of each team's belief (docs/refbox.md)")
@@ -41,9 +43,10 @@ void add_match_command(CLI::App& app) {
       recorder->result().write(*refbox_log, refbox::timed_name(refbox->epoch0_ms));
     }
     std::ostringstream line;
-    line << result["home"].get<std::string>() << " " << result["score"]["home"] << " - " << result["score"]["away"]
-         << " " << result["away"].get<std::string>() << "  (" << result["simulated_s"].get<double>()
-         << " s simulated in " << result["timing"]["wall_s"].get<double>() << " s)\n";
+    line << std::fixed << std::setprecision(1) << "home " << result["home"].get<std::string>() << " "
+         << result["score"]["home"] << " - " << result["score"]["away"] << " " << result["away"].get<std::string>()
+         << " away  (" << result["simulated_s"].get<double>() << " s simulated in "
+         << result["timing"]["wall_s"].get<double>() << " s)\n";
     if (!args->quiet) print_summary(args->common, line.str());
     write_json_result(args->common, result);
   });

@@ -4,6 +4,7 @@
 
 #include "matches/batch/ledger.h"
 #include "matches/batch/mpi_ranks.h"
+#include "matches/match/match_log.h"
 #include "matches/refbox/refbox_export.h"
 #include "matches/tournament/tournament.h"
 #include "matches/tournament/tournament_standings.h"
@@ -51,7 +52,7 @@ void add_tournament_command(CLI::App& app) {
       ->check(at_least(1.0));
   cmd->add_option("--half-duration", a.half_duration, "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
-  cmd->add_option("--log-dir", a.log_dir, "write one mslsim.log/1 log per game into DIR (and index.jsonl)")
+  cmd->add_option("--log-dir", a.log_dir, "write one " + std::string(kLogSchema) + " log per game into DIR (and index.jsonl)")
       ->type_name("DIR");
   auto refbox_dir = std::make_shared<std::string>();
   auto refbox = std::make_shared<refbox::ExportOptions>();
@@ -59,6 +60,7 @@ void add_tournament_command(CLI::App& app) {
       ->type_name("DIR");
   cmd->add_option("--refbox-rate", refbox->rate_hz, "worldstates a second per team in the RefBox logs")
       ->check(within(10.0, 100.0))->capture_default_str();
+  cmd->add_flag("--log-gz", a.log_gz, "--log-dir's logs gzip-compressed (game_K_HOME_vs_AWAY.log.gz)");
   cmd->add_flag("--quiet", a.quiet, "no progress lines and no tables");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {

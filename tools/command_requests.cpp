@@ -86,6 +86,8 @@ TournamentRequest tournament_request(const TournamentArgs& a) {
   request.games = a.games;
   request.threads = thread_count(a.common);
   if (!a.log_dir.empty()) request.log_dir = a.log_dir;
+  if (a.log_gz && a.log_dir.empty()) throw InputError("--log-gz needs --log-dir DIR (the logs it applies to)");
+  request.log_gzip = a.log_gz;
   request.progress = !a.quiet;
   return request;
 }

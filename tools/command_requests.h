@@ -61,6 +61,7 @@ struct TournamentArgs {
   int games = 0;
   double half_duration = 0.0;  // s; 0: referee.half_duration
   std::string log_dir;
+  bool log_gz = false;  // --log-gz: the logs gzip-compressed (needs log_dir)
   bool quiet = false;
 };
 TournamentRequest tournament_request(const TournamentArgs& args);

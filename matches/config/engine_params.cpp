@@ -3,6 +3,8 @@
 // in-class defaults are the schema's (tests/engine/test_engine_params.cpp).
 #include "matches/config/engine_params.h"
 
+#include "matches/config/config_rules.h"
+
 #include <numbers>
 #include <string>
 #include <vector>
@@ -99,13 +101,7 @@ std::span<const EngineParamBinding> engine_param_bindings() {
 engine::EngineParams engine_params(const Config& c) {
   engine::EngineParams p;
   apply_bindings(engine_param_bindings(), c, p);
-  const auto& r = p.robot;
-  if (r.min_lob_angle > r.max_lob_angle)
-    throw InputError("robot.min_lob_angle (" + std::to_string(c.number("robot.min_lob_angle")) +
-                     " deg) must not exceed robot.max_lob_angle (" +
-                     std::to_string(c.number("robot.max_lob_angle")) + " deg)");
-  if (r.capture_speed_certain > r.capture_speed_max)
-    throw InputError("robot.capture_speed_certain must not exceed robot.capture_speed_max");
+  check_config_rules(c, "", /*world_only=*/true);  // the lob angles and capture speeds (the schema's "rules")
   return p;
 }
 

@@ -3,6 +3,8 @@
 // in-class defaults are the schema's (tests/referee/test_referee_params.cpp).
 #include "matches/config/referee_params.h"
 
+#include "matches/config/config_rules.h"
+
 #include <string>
 #include <vector>
 
@@ -62,11 +64,7 @@ std::span<const RefereeParamBinding> referee_param_bindings() {
 referee::RefereeParams referee_params(const Config& c) {
   referee::RefereeParams p;
   apply_bindings(referee_param_bindings(), c, p);
-  if (p.positioning_time < p.positioning_min_time) {
-    throw InputError("referee.positioning_time (" + std::to_string(p.positioning_time) +
-                     " s) must be >= referee.positioning_min_time (" +
-                     std::to_string(p.positioning_min_time) + " s)");
-  }
+  check_config_rules(c, "", /*world_only=*/true);  // positioning_min_time <= positioning_time (the schema's "rules")
   return p;
 }
 

@@ -1,7 +1,7 @@
 # The command line as a user meets it: exit codes, messages, outputs.
 mslsim_add_test_suite(NAME cli_tests SOURCES test_cli.cpp test_cli_teams.cpp test_viewing_cli.cpp test_cli_tournament.cpp test_cli_logs.cpp
   test_analysis_recipes.cpp test_cli_tune.cpp test_cli_draws.cpp test_cli_robustness.cpp test_cli_refbox.cpp
-  LIBS matches SQLite::SQLite3)
+  test_cli_terminal.cpp LIBS matches SQLite::SQLite3)
 add_dependencies(cli_tests mslsim)
 target_compile_definitions(cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
   MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}" MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,5 +32,18 @@ target_compile_definitions(browser_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:ms
 gtest_discover_tests(browser_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS browser TIMEOUT 400)
 
 # The pictures' geometry: the shared view, render's SVG, the replay's packed data.
-mslsim_add_test_suite(NAME pictures_tests SOURCES test_pictures.cpp LIBS mslsim_pictures)
+mslsim_add_test_suite(NAME pictures_tests SOURCES test_pictures.cpp test_svg_legend.cpp LIBS mslsim_pictures)
 target_compile_definitions(pictures_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# The sample outputs of README.md and docs/*.md against today's binary (tools/regen-docs; wall
+# seconds and rates masked). The quick ones always; those marked heavy (full matches, long
+# batches) under label heavy.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs_samples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/regen-docs --check --light
+           --binary $<TARGET_FILE:mslsim>)
+  set_tests_properties(docs_samples PROPERTIES LABELS docs TIMEOUT 300)
+  add_test(NAME docs_samples_heavy COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/regen-docs --check --heavy
+           --binary $<TARGET_FILE:mslsim>)
+  set_tests_properties(docs_samples_heavy PROPERTIES LABELS "heavy;docs" TIMEOUT 1800)
+endif()
