@@ -9,6 +9,10 @@ add_library(agents STATIC
   scene.cpp
   skill_rankings.cpp
   push_play.cpp
+  keeper_aim.cpp
+  run_up.cpp
+  first_time_shot.cpp
+  turn_away.cpp
   role_behaviours.cpp
   penalty_area_rule.cpp
   goal_area_rule.cpp

@@ -2,6 +2,7 @@
 
 #include "agents/ball_actions.h"
 #include "agents/housing.h"
+#include "agents/turn_away.h"
 
 namespace mslsim::agents {
 
@@ -156,7 +157,10 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
     out.intent.action = ActionKind::AssistPosition;
     return out;
   }
-  if (!s.self.has_ball) return without_ball(team, in, std::move(out));
+  if (!s.self.has_ball) {
+    out.state.turn_dir = 0;
+    return without_ball(team, in, std::move(out));
+  }
 
   // With the ball: the candidates (cached at the evaluation rate), the selector's choice.
   const double carried = dribbled(in.clock, s.self, p.robot);
@@ -190,6 +194,11 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
   };
   const auto shoot = [&]() {
     goal = aim_and_kick(s, goal_view(s, s.self.pos).aim, p.kick.shoot_speed, 0.0);
+    // The way round away from the nearest opponent, chosen once per holding (agents/turn_away.h).
+    if (p.handling.turn_away) {
+      if (st.turn_dir == 0) st.turn_dir = turn_direction(s, goal.heading);
+      if (st.turn_dir != 0) goal.heading = turn_heading(s.self.theta, goal.heading, st.turn_dir, p.handling.turn_away_step);
+    }
     out.intent.action = ActionKind::Shoot;
   };
   if (!c || (c->skill == Skill::Dribble && !may_carry)) {

@@ -46,6 +46,7 @@ struct AttackerMainState {
   // s: when each robot's receive test last held (agents.roles.action_hold).
   std::array<double, kRobotsPerTeam> receive_held{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
   int must_shoot = 0;  // a corner receiver that must turn and shoot (agents/corner_receiver.h)
+  int turn_dir = 0;    // agents.handling.turn_away: the way round of the turn to the shot (+1 / -1), kept while it holds the ball
 };
 
 struct AttackerInputs {

@@ -182,6 +182,25 @@ struct PushParams {
   double ready_angle = 0.1;                       // rad: ... and this
   double ready_timeout = 4.0;                     // s after START the shooter waits at most for the pusher
   bool predict_from_kick_heading = false;         // until tracked, the pass runs along the kicker's heading (else the plan)
+  // The aim past the keeper (agents/keeper_aim.h): off = the middle of the open goal (the thesis').
+  bool keeper_aim = false;
+  double keeper_reach = 0.41;        // m: the keeper stops a ball this near its centre (housing + ball radius)
+  double keeper_reaction = 0.2;      // s after the push before the keeper answers it
+  double keeper_aim_inset = 0.25;    // m: the aimed point stays this far inside a post
+  int keeper_aim_samples = 17;       // candidate points across the goal mouth
+  double keeper_aim_hysteresis = 0.05;  // m of margin a new aim must gain over the kept one
+  // The run-up (agents/run_up.h): where a dynamic push gains, pre-orient back from the push pose.
+  bool run_up = false;
+};
+
+// agents.handling.*: the reception's own options (agents/first_time_shot.h, agents/turn_away.h).
+struct HandlingParams {
+  bool first_time_shot = false;                   // kick the arriving pass on when the reception faces the goal
+  PartialRankingParams first_time_angle{1.0, 1.0};  // |angle| between the ball's coming and the aim, rad (3.2)
+  double first_time_min = 0.3;                    // the first-time ranking (x open fraction) must exceed this
+  bool turn_away = false;                         // the turn to the shot swings the ball away from the nearest blocker
+  PartialRankingParams turn_away_dist{1.0, 2.0};  // the blocker's distance from the ball, m (3.2)
+  double turn_away_step = 1.0;                    // rad: the heading commanded ahead of the robot on the way round
 };
 
 // agents.skill_selector.*: rankings x weights, hysteresis (thesis §2.2.2.1). The thesis gives
@@ -322,6 +341,7 @@ struct AgentParams {
   DefenceParams defence;
   SetPlayParams set_play;
   AssistFieldParams mufield;
+  HandlingParams handling;
 };
 
 }  // namespace mslsim::agents

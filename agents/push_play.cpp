@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/first_time_shot.h"
 #include "agents/housing.h"
+#include "agents/keeper_aim.h"
+#include "agents/run_up.h"
 #include "agents/skill_rankings.h"
 
 namespace mslsim::agents {
@@ -87,10 +90,17 @@ SurfacePose widest_surface(const V2& poi, double phi_s, double heading, const Ro
   return best < 0 ? SurfacePose{} : surface_pose(best, poi, phi_s, robot);
 }
 
-SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
-                           const RobotBelief& robot) {
-  const strategy::PushSolution st =
-      strategy::solve_static_push(task.planned_poi - task.shooter, task.target - task.planned_poi, coeffs);
+SurfacePose preorient_pose(PushTask& task, double heading, const AgentParams& p) {
+  const RobotBelief& robot = p.robot;
+  if (const std::optional<RunUp> run = plan_run_up(task.shooter, task.planned_poi, task.target, p)) {
+    if (task.surface < 0) task.surface = widest_surface(task.planned_poi, run->phi_s, heading, robot).surface;
+    SurfacePose sp = surface_pose(task.surface, task.planned_poi, run->phi_s, robot);
+    sp.pose.pos -= run->vr.normalized() * run->back;
+    return sp;
+  }
+  const strategy::PushSolution st = strategy::solve_static_push(task.planned_poi - task.shooter,
+                                                                task.target - task.planned_poi,
+                                                                {p.model.e_n, p.model.e_t});
   const double phi = st.feasible ? st.phi_s : 0.0;
   if (task.surface < 0) task.surface = widest_surface(task.planned_poi, phi, heading, robot).surface;
   return surface_pose(task.surface, task.planned_poi, phi, robot);
@@ -179,7 +189,19 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   const double t_bp = travel.time;
   const strategy::BallMotion at_poi = strategy::predict_ball(s.ball_motion(), t_bp, s.ball_belief());
   const V2 v1 = at_poi.vel;
-  const V2 v2_dir = task.target - poi;
+  // Where the pushed ball goes: the planned target, or (agents.push.keeper_aim) the point past the
+  // keeper as the pusher now sees it, for the speed the static push would give the ball.
+  if (p.push.keeper_aim) {
+    const strategy::PushSolution aim_st = strategy::solve_static_push(v1, (task.aim_set ? task.aim : task.target) - poi, coeffs);
+    const double out_speed =
+        aim_st.feasible ? strategy::forward_impact(v1, V2::Zero(), aim_st.phi_s, impact_model(p), coeffs).norm() : 0.0;
+    if (out_speed > 0.0) {
+      task.aim = keeper_aim_target(s, poi, out_speed, t_bp, task.aim_set ? task.aim : task.target);
+      task.aim_set = true;
+    }
+  }
+  const V2 aim = task.aim_set ? task.aim : task.target;
+  const V2 v2_dir = aim - poi;
   step.poi = poi;
   step.t_ball_to_poi = t_bp;
 
@@ -209,7 +231,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   double phi = st.feasible ? st.phi_s : 0.0;
   // What the log records of the push (nothing here decides): the impact model's outgoing ball.
   const auto plan = [&](double phi_s, const V2& vr, int surface) {
-    step.plan = PlannedPush{poi, phi_s, task.target, v1, vr,
+    step.plan = PlannedPush{poi, phi_s, aim, v1, vr,
                          strategy::forward_impact(v1, vr, phi_s, impact_model(p), coeffs), t_bp, surface};
   };
   if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, p.robot).surface;
@@ -306,7 +328,6 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
 
 PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   const AgentParams& p = *s.params;
-  const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
   PushStep step;
   step.goal.handler_on = false;  // a push, not a capture
   step.goal.avoid_obstacles = false;
@@ -349,7 +370,7 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   if (!task.shot || !task.moving_seen) {
     // §3.2 pre-orienting: the static-push orientation for the planned pass, in the pose (3.28)
     // whose surface meets the planned POI, so that a pass on its plan is pushed standing still.
-    const SurfacePose sp = preorient_pose(task, s.self.theta, coeffs, p.robot);
+    const SurfacePose sp = preorient_pose(task, s.self.theta, p);
     step.action = ActionKind::PreOrient;
     step.goal.target = sp.pose.pos;
     step.goal.heading = sp.pose.heading;
@@ -419,6 +440,11 @@ ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool interc
   step.goal.avoid_obstacles = false;
   // The ball passed the receiver without being caught.
   if ((s.self.pos - s.ball.pos).dot(u) < -p.robot.radius && !hit.found) step.missed = true;
+  // A reception that faces the goal: met with the mouth to the aim and kicked on (agents.handling.first_time_shot).
+  if (p.handling.first_time_shot && hit.found) {
+    const FirstTimeShot ft = first_time_shot(s, hit.point, u);
+    if (ft.take) step.goal = ft.goal;
+  }
   return step;
 }
 

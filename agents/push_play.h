@@ -52,6 +52,8 @@ struct PushTask {
   double t_kick = 0.0;          // when the pass was kicked ...
   double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
   V2 kick_dir = V2::Zero();     // ... and where: the kicker's heading (zero = the planned pass)
+  V2 aim = V2::Zero();          // agents.push.keeper_aim: the point past the keeper kept from the last tick ...
+  bool aim_set = false;         // ... once there is one
 };
 
 // The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate
@@ -89,9 +91,10 @@ SurfacePose widest_surface(const V2& poi, double phi_s, double heading, const Ro
 
 // §3.2 pre-orienting: the static push for the planned pass (shooter -> planned POI -> target)
 // and the pose (3.28) that meets the planned POI with the task's surface (chosen now, the
-// widest, if none is yet: there is time to turn before the pass).
-SurfacePose preorient_pose(PushTask& task, double heading, const strategy::ImpactCoefficients& coeffs,
-                           const RobotBelief& robot);
+// widest, if none is yet: there is time to turn before the pass). With a run-up
+// (agents.push.run_up, agents/run_up.h) the dynamic push's pose instead, stood back from along
+// its impact velocity by the bang-bang distance.
+SurfacePose preorient_pose(PushTask& task, double heading, const AgentParams& p);
 
 // The receiver of a flat pass (ball handling): face the ball, then move onto its path with
 // the mouth towards it (§1.2: little speed across the ball's path).

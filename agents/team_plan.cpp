@@ -80,7 +80,7 @@ bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, 
   task.shooter = from;
   task.planned_poi = poi;
   task.target = target;
-  const SurfacePose sp = preorient_pose(task, pusher.self.theta, {p.model.e_n, p.model.e_t}, p.robot);
+  const SurfacePose sp = preorient_pose(task, pusher.self.theta, p);
   return std::abs(wrap_angle(sp.pose.heading - pusher.self.theta)) <= p.push.ready_angle &&
          (sp.pose.pos - pusher.self.pos).norm() <= p.push.ready_dist &&
          pusher.self.vel.norm() <= p.push.max_pusher_speed;

@@ -22,6 +22,10 @@ mslsim_add_test_suite(NAME agents_tests
     test_attacker_main.cpp
     test_shot_lane.cpp
     test_scene.cpp
+    test_keeper_aim.cpp
+    test_run_up.cpp
+    test_first_time_shot.cpp
+    test_turn_away.cpp
     ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp
   LIBS agents mslsim_config)
 

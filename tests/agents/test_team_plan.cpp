@@ -104,7 +104,7 @@ TEST(TeamPlan, ThePusherIsReadyInItsPoseAndStill) {
   task.shooter = from;
   task.planned_poi = poi;
   task.target = target;
-  const SurfacePose sp = preorient_pose(task, 0.0, {t.p.model.e_n, t.p.model.e_t}, t.p.robot);
+  const SurfacePose sp = preorient_pose(task, 0.0, t.p);
   t.place(3, sp.pose.pos, sp.pose.heading);
   EXPECT_TRUE(pusher_ready(task, t.scene(3), from, poi, target));
   t.place(3, sp.pose.pos + V2(0.3, 0.0), sp.pose.heading);
