@@ -186,7 +186,7 @@ struct PushParams {
   bool keeper_aim = false;
   double keeper_reach = 0.41;        // m: the keeper stops a ball this near its centre (housing + ball radius)
   double keeper_reaction = 0.2;      // s after the push before the keeper answers it
-  double keeper_aim_inset = 0.25;    // m: the aimed point stays this far inside a post
+  double keeper_aim_inset = 0.1;     // m: the aimed points stay this far inside a post
   int keeper_aim_samples = 17;       // candidate points across the goal mouth
   double keeper_aim_hysteresis = 0.05;  // m of margin a new aim must gain over the kept one
   // The run-up (agents/run_up.h): where a dynamic push gains, pre-orient back from the push pose.
