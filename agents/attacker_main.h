@@ -48,6 +48,11 @@ struct AttackerMainState {
   int must_shoot = 0;  // a corner receiver that must turn and shoot (agents/corner_receiver.h)
   int turn_dir = 0;    // agents.handling.turn_away: the way round of the turn to the shot (+1 / -1), kept while it holds the ball
 };
+// A new set piece given: no corner receiver must shoot any more.
+inline AttackerMainState reset_on_set_piece(AttackerMainState s) {
+  s.must_shoot = 0;
+  return s;
+}
 
 struct AttackerInputs {
   double t = 0.0;
