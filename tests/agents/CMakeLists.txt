@@ -23,6 +23,10 @@ mslsim_add_test_suite(NAME agents_tests
     test_attacker_main.cpp
     test_shot_lane.cpp
     test_scene.cpp
+    test_keeper_aim.cpp
+    test_run_up.cpp
+    test_first_time_shot.cpp
+    test_turn_away.cpp
     test_team_roles.cpp
     test_role_behaviours.cpp
     test_team_agent.cpp
