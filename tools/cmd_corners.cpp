@@ -7,6 +7,7 @@
 #include "matches/batch/mpi_ranks.h"
 #include "matches/match/match_log.h"
 #include "tools/command_requests.h"
+#include "tools/corner_options.h"
 
 namespace mslsim::tools {
 

@@ -5,6 +5,7 @@
 #include "matches/batch/mpi_ranks.h"
 #include "matches/corners/sweep.h"
 #include "tools/command_requests.h"
+#include "tools/corner_options.h"
 
 namespace mslsim::tools {
 
