@@ -95,9 +95,15 @@ class GuardedBuilder {
   }
 
   bool open(json&& container) {
-    if (stack_.size() >= max_depth_)
+    if (stack_.size() >= max_depth_) {
+      // Named where the refused container would stand: the open one's path and its own slot.
+      if (!stack_.empty()) {
+        const json& parent = *stack_.back();
+        path_.push_back(parent.is_array() ? "[" + std::to_string(parent.size()) + "]" : "." + pending_key_);
+      }
       fail("nested deeper than " + std::to_string(max_depth_) + " levels" +
            (path().empty() ? std::string() : " (at '" + path() + "')"));
+    }
     std::string segment;
     json* node = place(std::move(container), segment);
     stack_.push_back(node);
