@@ -99,7 +99,9 @@ class GuardedBuilder {
       // Named where the refused container would stand: the open one's path and its own slot.
       if (!stack_.empty()) {
         const json& parent = *stack_.back();
-        path_.push_back(parent.is_array() ? "[" + std::to_string(parent.size()) + "]" : "." + pending_key_);
+        std::string segment(1, parent.is_array() ? '[' : '.');
+        segment += parent.is_array() ? std::to_string(parent.size()) + "]" : pending_key_;
+        path_.push_back(std::move(segment));
       }
       fail("nested deeper than " + std::to_string(max_depth_) + " levels" +
            (path().empty() ? std::string() : " (at '" + path() + "')"));
