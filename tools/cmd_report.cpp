@@ -51,8 +51,10 @@ json read_result(const std::string& path) {
   for (const char* s : kReportSchemas)
     if (schema == s) {
       // Checked against its JSON Schema (docs/schemas/) before anything is drawn from it.
-      if (const auto bad = schema_violation(result, *schema_for_result(schema)))
-        throw InputError(source + ": not a valid " + schema + " result: " + *bad);
+      // (mslsim.tune/1 has no JSON Schema of its own yet: it is drawn as it is.)
+      if (const json* checked = schema_for_result(schema))
+        if (const auto bad = schema_violation(result, *checked))
+          throw InputError(source + ": not a valid " + schema + " result: " + *bad);
       return result;
     }
   throw InputError("result file '" + path + "': schema '" + schema +

@@ -282,7 +282,7 @@ TEST(CliMatches, CornersResultHasTheContractFields) {
   EXPECT_TRUE(j["timing"].contains("simulated_s"));
   auto bad = run_mslsim("corners --episodes -3");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_TRUE(contains(bad.err, "--episodes: must be >= 0, got -3")) << bad.err;
+  EXPECT_TRUE(contains(bad.err, "--episodes: must be >= 1, got -3")) << bad.err;
   bad = run_mslsim("corners --shard 3/2");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(contains(bad.err, "--shard")) << bad.err;
@@ -342,8 +342,8 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(path));
   EXPECT_EQ(j["schema"], "mslsim.bench/1");
-  // A summary line per part on stdout, the JSON only in the file (docs/design.md §5: a short human summary).
-  EXPECT_TRUE(contains(r.out, "agents:") && contains(r.out, "matches:")) << r.out;
+  // A table per part on stdout, the JSON only in the file (docs/design.md §5: a short human summary).
+  EXPECT_TRUE(contains(r.out, "agents\n") && contains(r.out, "matches\n")) << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
   const auto& a = j["agents"];
   ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);

@@ -37,7 +37,7 @@ TEST(GridOptions, BadTextNamesTheParamAndWhy) {
       {std::string(kPushWeight) + "=1,x", "expected a number"},
       {std::string(kPushWeight) + "=1,nan", "NaN"},
       {std::string(kPushWeight) + "=-1", ">="},  // below the schema's minimum
-      {std::string(kPushWeight) + "=1,,2", "expected a number"},
+      {std::string(kPushWeight) + "=1,,2", "empty, no value"},
   };
   for (const auto& [text, why] : cases) {
     try {
