@@ -7,6 +7,7 @@
 
 #include "engine/engine.h"
 #include "matches/config/agent_params.h"
+#include "tests/param_binding_checks.h"
 
 using namespace mslsim;
 
@@ -83,43 +84,11 @@ TEST(AgentParams, InconsistentValuesAreInputErrors) {
 
 namespace {
 
-// The schema's entry of an agents.* key.
-const ConfigKey& schema_key(std::string_view key) {
-  const ConfigKey* k = Config::find_key(key);
-  EXPECT_NE(k, nullptr) << key;
-  return *k;
-}
-
-// A valid value of `k` other than its default, one step off it (down first: several maxima sum
-// to exactly 1, thesis (3.3)); `up` for the other direction.
-nlohmann::json other_value(const ConfigKey& k, bool up) {
-  const nlohmann::json& d = k.default_value;
-  switch (k.type) {
-    case ConfigType::Bool: return !d.get<bool>();
-    case ConfigType::String:
-      for (const std::string& c : k.choices)
-        if (c != d.get<std::string>()) return c;
-      return d;
-    case ConfigType::Integer: {
-      const int v = d.get<int>() + (up ? 1 : -1);
-      return (k.min && v < *k.min) || (k.max && v > *k.max) ? d.get<int>() + (up ? -1 : 1) : v;
-    }
-    case ConfigType::Number: break;
-  }
-  const double x = d.get<double>();
-  const double step = x != 0.0 ? 1e-3 * std::abs(x) : 1e-3;
-  double v = x + (up ? step : -step);
-  if ((k.min && v <= *k.min) || (k.max && v >= *k.max)) v = x + (up ? -step : step);
-  return v;
-}
-
-// The field a binding reads, as JSON (to compare with the schema).
-nlohmann::json field_value(const AgentParamBinding& b, agents::AgentParams& p) {
-  if (b.number) return b.number(p);
-  if (b.integer) return b.integer(p);
-  if (b.flag) return b.flag(p);
-  return std::string(b.text(p));
-}
+// The shared binding helpers (schema_key, other_value: down first, since several maxima sum to
+// exactly 1, thesis (3.3); field_value) of tests/param_binding_checks.h.
+using param_checks::field_value;
+using param_checks::other_value;
+using param_checks::schema_key;
 
 }  // namespace
 
