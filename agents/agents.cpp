@@ -29,7 +29,8 @@ std::string_view to_string(ActionKind a) {
   return "?";
 }
 
-std::string_view role_name(const RobotStatus& s) { return s.role ? to_string(*s.role) : std::string_view{}; }
-
+std::string_view role_name(const RobotStatus& s) {
+  return s.role ? to_string(*s.role) : std::string_view{};
+}
 
 }  // namespace mslsim::agents

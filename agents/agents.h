@@ -1,5 +1,5 @@
-// The agents' public surface (docs/design.md §1): one TeamAgent runs the five robots of a team, each
-// with the thesis' stack (§2.2.2): Observation -> WorldModel -> RoleAssignment -> role
+// The agents' public surface (docs/design.md §1): one TeamAgent runs the five robots of a team,
+// each with the thesis' stack (§2.2.2): Observation -> WorldModel -> RoleAssignment -> role
 // behaviour / SkillSelector -> Action -> motion -> DriveCommand (robot frame). It sees the
 // world only through observations and referee commands, and acts only through drive commands.
 #pragma once
@@ -49,13 +49,14 @@ struct RobotStatus {
   bool active = false;
   std::optional<Role> role;
   ActionKind action = ActionKind::Idle;
-  std::optional<Skill> skill;  // the attacker main's current skill
-  Vec2 target{};               // where its motion goal points (global frame), for inspection
-  double target_heading = 0.0; // and the heading it wants there (global frame)
+  std::optional<Skill> skill;   // the attacker main's current skill
+  Vec2 target{};                // where its motion goal points (global frame), for inspection
+  double target_heading = 0.0;  // and the heading it wants there (global frame)
 };
 std::string_view role_name(const RobotStatus& s);  // "" when no role
 
-// A role or action change, with the rankings that decided (docs/design.md §5 `role` / `action` events).
+// A role or action change, with the rankings that decided (docs/design.md §5 `role` / `action`
+// events).
 struct DecisionEvent {
   enum class Kind : std::uint8_t { Role, Action } kind = Kind::Action;
   double t = 0.0;
@@ -70,28 +71,31 @@ struct DecisionEvent {
 // How the last own corner's play was decided: when, on which rankings, what the skill
 // selector chose freely and the play taken (the forced strategy's or the free choice).
 struct CornerDecisionRecord {
-  double t = 0.0;         // s
-  bool at_setup = false;  // before START (agents.set_play.corner_decide setup) or at the taker
-  Skill chosen = Skill::Pass;       // push or pass
+  double t = 0.0;              // s
+  bool at_setup = false;       // before START (agents.set_play.corner_decide setup) or at the taker
+  Skill chosen = Skill::Pass;  // push or pass
   Skill free_choice = Skill::Pass;  // what auto would play
-  double push_rank = 0.0, pass_rank = 0.0;  // (3.1) and the pass ranking, 0 when a hard condition fails
+  double push_rank = 0.0,
+         pass_rank = 0.0;  // (3.1) and the pass ranking, 0 when a hard condition fails
   double push_soft = 0.0, pass_soft = 0.0;  // the same without their yes/no parts
-  int failed = 0;                           // the push's failed hard condition (strategy::PushHardCondition, 0: none)
-  Vec2 spot_push{}, spot_pass{};            // setup: the receiver's spot for each play (global frame)
-  CornerFeatures features;                  // what the taker knew then, in the team frame
+  int failed = 0;  // the push's failed hard condition (strategy::PushHardCondition, 0: none)
+  Vec2 spot_push{}, spot_pass{};  // setup: the receiver's spot for each play (global frame)
+  CornerFeatures features;        // what the taker knew then, in the team frame
 };
 
-// A chooser of auto's corner play of one's own (the Python module's selector, a plugin's): given the
-// decision as made (free_choice the skill selector's, chosen not yet final), push or pass. It may
-// throw: the exception leaves TeamAgent::tick.
+// A chooser of auto's corner play of one's own (the Python module's selector, a plugin's): given
+// the decision as made (free_choice the skill selector's, chosen not yet final), push or pass. It
+// may throw: the exception leaves TeamAgent::tick.
 using CornerChooser = std::function<Skill(const CornerDecisionRecord&)>;
 
 // True for the push action (push_static, push_dynamic): the log's `touch` says "push" only for
 // a robot doing it (docs/design.md §5c).
-constexpr bool is_push_action(ActionKind a) { return a == ActionKind::PushStatic || a == ActionKind::PushDynamic; }
+constexpr bool is_push_action(ActionKind a) {
+  return a == ActionKind::PushStatic || a == ActionKind::PushDynamic;
+}
 
-// A push as its robot planned it when the push started (docs/design.md §5c `push_plan`), global frame:
-// the POI (the ball's centre at impact), the push-surface rotation phi_s of (3.7)-(3.12) in
+// A push as its robot planned it when the push started (docs/design.md §5c `push_plan`), global
+// frame: the POI (the ball's centre at impact), the push-surface rotation phi_s of (3.7)-(3.12) in
 // [0, 2 pi), the target, the ball's velocity predicted at the POI, the robot's planned velocity
 // at impact (zero for a static push) and the outgoing velocity of the agent's impact model.
 struct PushPlanEvent {
@@ -118,7 +122,7 @@ struct TeamBelief {
     int id = 0;
     Vec2 pos{}, vel{};
     double theta = 0.0, omega = 0.0;
-    Vec2 target{};               // where its motion goal points
+    Vec2 target{};  // where its motion goal points
     double target_heading = 0.0;
     ActionKind action = ActionKind::Idle;
     bool has_ball = false;

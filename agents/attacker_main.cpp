@@ -85,17 +85,20 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
   const WorldModel& wm = team.wm[in.id - 1];
   const int i = in.id - 1;
   // Lost the ball before passing: the planned pass is off.
-  if (out.plan.kind != TeamPlan::Kind::None && out.plan.passer == in.id && !out.plan.shot) out.plan = {};
+  if (out.plan.kind != TeamPlan::Kind::None && out.plan.passer == in.id && !out.plan.shot)
+    out.plan = {};
   // A corner receiver that lost the ball (shot or taken) is no longer bound to shoot.
   if (out.state.must_shoot == in.id && s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed)
     out.state.must_shoot = 0;
   const double rec = receive_ranking(s, s.self.pos);
-  const bool receivable = rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm.opponent_controls_ball();
+  const bool receivable =
+      rec > 0.0 && s.ball.vel.norm() >= p.kick.detect_speed && !wm.opponent_controls_ball();
   if (receivable) out.state.receive_held[i] = in.t;
   // The receive test flickers at its edges (its ranking's terms touch zero): a receive goes
   // on for agents.roles.action_hold after the test last held.
-  if (!receivable && in.previous == ActionKind::Receive && in.t - out.state.receive_held[i] < p.roles.action_hold &&
-      s.ball.valid && !wm.opponent_controls_ball()) {
+  if (!receivable && in.previous == ActionKind::Receive &&
+      in.t - out.state.receive_held[i] < p.roles.action_hold && s.ball.valid &&
+      !wm.opponent_controls_ball()) {
     out.intent.goal = receiver_step(s, s.self.pos, true, false).goal;
     out.intent.action = ActionKind::Receive;
     return out;
@@ -112,8 +115,8 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
   task.shooter = s.ball.pos;
   task.target = push_target(s, s.self.pos);
   {
-    strategy::PushSituation ps =
-        push_situation(s, s.ball.pos, 0, {s.self.pos, s.self.theta}, s.self.vel, in.id, task.target, true);
+    strategy::PushSituation ps = push_situation(s, s.ball.pos, 0, {s.self.pos, s.self.theta},
+                                                s.self.vel, in.id, task.target, true);
     // POI: where the ball passes nearest to the robot.
     const V2 u = s.ball.vel.normalized();
     ps.poi = s.ball.pos + u * (s.self.pos - s.ball.pos).dot(u);
@@ -144,7 +147,8 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
 
 }  // namespace
 
-AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, AttackerMainState state) {
+AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
+                                AttackerMainState state) {
   const AgentParams& p = team.p;
   const Scene& s = team.scene(in.id);
   AttackerStep out;
@@ -185,7 +189,8 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
   out.intent.choice = c;
   // Carrying the ball on is no longer an option once it is at the rule's limits (distance, or
   // standing still with it: a blocked or finished dribble); then it is shot anyway.
-  const bool may_carry = carried < p.skill_selector.dribble_limit && !must_release(in.clock, in.t, p.kick);
+  const bool may_carry =
+      carried < p.skill_selector.dribble_limit && !must_release(in.clock, in.t, p.kick);
   // Towards the goal by `ahead`, within the rule's dribble distance.
   const auto dribble = [&](const V2& ahead) {
     goal.target = dribble_to(in.clock, s.self.pos + ahead, s.self.pos, s.opp_goal(), p);
@@ -197,14 +202,18 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
     // The way round away from the nearest opponent, chosen once per holding (agents/turn_away.h).
     if (p.handling.turn_away) {
       if (st.turn_dir == 0) st.turn_dir = turn_direction(s, goal.heading);
-      if (st.turn_dir != 0) goal.heading = turn_heading(s.self.theta, goal.heading, st.turn_dir, p.handling.turn_away_step);
+      if (st.turn_dir != 0)
+        goal.heading =
+            turn_heading(s.self.theta, goal.heading, st.turn_dir, p.handling.turn_away_step);
     }
     out.intent.action = ActionKind::Shoot;
   };
   if (!c || (c->skill == Skill::Dribble && !may_carry)) {
     // Nothing ranks: carry the ball towards the goal while the rule allows, then shoot anyway.
-    if (!c && may_carry) dribble((s.opp_goal() - s.self.pos).normalized());
-    else shoot();
+    if (!c && may_carry)
+      dribble((s.opp_goal() - s.self.pos).normalized());
+    else
+      shoot();
     return out;
   }
   TeamPlan& plan = out.plan;
@@ -243,7 +252,8 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
       if (mate == 0) break;
       const PushPlan& pp = cand.push;
       if (plan.kind != TeamPlan::Kind::Push || plan.receiver != mate) {
-        const RobotTrack anchor = push_anchor(s.mates[mate - 1], in.plan, team.game, team.roles, team.set_pose);
+        const RobotTrack anchor =
+            push_anchor(s.mates[mate - 1], in.plan, team.game, team.roles, team.set_pose);
         plan = push_plan(in.id, mate, s.self.pos, pp.poi, pp.target, anchor.pos, false);
       }
       plan.push.planned_poi = pp.poi;
@@ -252,8 +262,10 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, 
                                           p.kick.pass_speed_min, p.kick.pass_speed_max);
       goal = aim_and_kick(s, pp.poi, speed, 0.0);
       if (!must_release(in.clock, in.t, p.kick)) {
-        if (goal.kick && !push_pass_aimed(s, team.wm[in.id - 1].self_omega(), pp.poi)) goal.kick = false;
-        if (!pusher_ready(plan.push, team.scene(mate), s.self.pos, pp.poi, pp.target)) goal.kick = false;
+        if (goal.kick && !push_pass_aimed(s, team.wm[in.id - 1].self_omega(), pp.poi))
+          goal.kick = false;
+        if (!pusher_ready(plan.push, team.scene(mate), s.self.pos, pp.poi, pp.target))
+          goal.kick = false;
       }
       out.intent.action = ActionKind::PassForPush;
       break;

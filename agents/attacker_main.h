@@ -4,13 +4,13 @@
 // (agents.skill_selector.weights.<skill>) and an anti-toggle bonus for the current skill
 // (agents.skill_selector.hysteresis); the skill selector takes the best weighted one.
 //
-// | candidate | viable when                                          | score                          |
-// | shoot     | in the opponent half, part of the goal mouth open    | distance (3.2) + open fraction |
-// | pass      | a team-mate's lane is free (else a lob pass over it) | length (3.2) + receiver's shot |
-// | dribble   | free space ahead, the dribble limit not used up      | free space                     |
-// | lob       | about the ideal distance, the flat shot blocked      | distance (3.2) + blocking      |
-// | push      | a team-mate's push ranks (no hard condition fails)   | the push ranking (§3.3.1.2)    |
-// | receive   | (without the ball) the ball comes at the robot       | path offset + relative speed   |
+// | candidate | viable when                                          | score | | shoot     | in the
+// opponent half, part of the goal mouth open    | distance (3.2) + open fraction | | pass      | a
+// team-mate's lane is free (else a lob pass over it) | length (3.2) + receiver's shot | | dribble
+// | free space ahead, the dribble limit not used up      | free space                     | | lob
+// | about the ideal distance, the flat shot blocked      | distance (3.2) + blocking      | | push
+// | a team-mate's push ranks (no hard condition fails)   | the push ranking (§3.3.1.2)    | |
+// receive   | (without the ball) the ball comes at the robot       | path offset + relative speed |
 //
 // Without the ball it receives a ball coming at it, or pushes it on when that ranks better,
 // or goes for the free ball.
@@ -46,7 +46,8 @@ struct AttackerMainState {
   // s: when each robot's receive test last held (agents.roles.action_hold).
   std::array<double, kRobotsPerTeam> receive_held{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};
   int must_shoot = 0;  // a corner receiver that must turn and shoot (agents/corner_receiver.h)
-  int turn_dir = 0;    // agents.handling.turn_away: the way round of the turn to the shot (+1 / -1), kept while it holds the ball
+  int turn_dir = 0;  // agents.handling.turn_away: the way round of the turn to the shot (+1 / -1),
+                     // kept while it holds the ball
 };
 // A new set piece given: no corner receiver must shoot any more.
 inline AttackerMainState reset_on_set_piece(AttackerMainState s) {
@@ -61,8 +62,8 @@ struct AttackerInputs {
   const SkillSelector& selector;
   ActionKind previous = ActionKind::Idle;  // its action of the last tick
   bool evaluate = false;                   // an evaluation tick: the candidates are rated again
-  const BallHandlingClock& clock;          // the dribble and hold-still rules (agents/rule_keeping.h)
-  int locked = 0;                          // the taker under its retouch lock
+  const BallHandlingClock& clock;  // the dribble and hold-still rules (agents/rule_keeping.h)
+  int locked = 0;                  // the taker under its retouch lock
 };
 struct AttackerStep {
   RobotIntent intent;
@@ -70,6 +71,7 @@ struct AttackerStep {
   AttackerMainState state;
   std::optional<SentKick> kick;  // a pass or push pass kicked this tick
 };
-AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in, AttackerMainState state);
+AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
+                                AttackerMainState state);
 
 }  // namespace mslsim::agents

@@ -13,20 +13,25 @@ double pass_kick_speed(const Scene& s, double dist) {
 MotionGoal avoid_ball(MotionGoal goal, const V2& ball, const V2& self, const AgentParams& p) {
   const double approach = p.robot.front_offset + p.robot.ball_radius + p.kick.approach_dist;
   goal.avoid_extra = true;
-  goal.extra = {ball, std::max(p.robot.ball_radius, approach - p.robot.radius - p.motion.arrive_tolerance)};
-  if ((self - ball).norm() < 2.0 * approach + p.robot.radius) goal.speed_limit = p.robot.with_ball_forward;
+  goal.extra = {
+      ball, std::max(p.robot.ball_radius, approach - p.robot.radius - p.motion.arrive_tolerance)};
+  if ((self - ball).norm() < 2.0 * approach + p.robot.radius)
+    goal.speed_limit = p.robot.with_ball_forward;
   return goal;
 }
 
-bool lined_up_behind(const V2& self, const V2& ball, const V2& dir, double across, const AgentParams& p) {
+bool lined_up_behind(const V2& self, const V2& ball, const V2& dir, double across,
+                     const AgentParams& p) {
   const V2 rel = self - ball;
   const double behind = -rel.dot(dir);
   const double off = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
   const double mouth = p.robot.front_offset + p.robot.ball_radius;
-  return behind > 0.0 && off < across && behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
+  return behind > 0.0 && off < across &&
+         behind <= mouth + p.kick.approach_dist + p.motion.arrive_tolerance;
 }
 
-MotionGoal approach_placed_ball(MotionGoal goal, const V2& ball, const V2& self, const AgentParams& p) {
+MotionGoal approach_placed_ball(MotionGoal goal, const V2& ball, const V2& self,
+                                const AgentParams& p) {
   const V2 back = goal.target - ball;
   if (back.norm() <= 0.0) return goal;
   const V2 dir = -back / back.norm();  // the way the ball will be played
@@ -65,9 +70,10 @@ MotionGoal aim_and_kick(const Scene& s, const V2& aim, double speed, double lob)
     }
   }
   const double err = std::abs(wrap_angle(want - s.self.theta));
-  const V2 mouth = s.self.pos + V2(std::cos(s.self.theta), std::sin(s.self.theta)) * p.robot.front_offset;
-  const bool at_ball = s.self.has_ball ||
-                       (s.ball.valid && (s.ball.pos - mouth).norm() <= p.robot.ball_radius + p.kick.reach);
+  const V2 mouth =
+      s.self.pos + V2(std::cos(s.self.theta), std::sin(s.self.theta)) * p.robot.front_offset;
+  const bool at_ball = s.self.has_ball || (s.ball.valid && (s.ball.pos - mouth).norm() <=
+                                                               p.robot.ball_radius + p.kick.reach);
   if (err <= p.kick.aim_tolerance && at_ball && lined_up) {
     goal.kick = true;
     goal.kick_speed = std::min(speed, p.robot.max_kick_speed);

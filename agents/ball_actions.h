@@ -12,7 +12,9 @@
 namespace mslsim::agents {
 
 // The heading from `from` towards `to` (team frame).
-inline double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+inline double heading_to(const V2& from, const V2& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
 
 // Where the held ball is: at the mouth, ahead of the centre.
 inline V2 mouth_at(const RobotBelief& robot, const V2& pos, double theta) {
@@ -42,12 +44,14 @@ MotionGoal avoid_ball(MotionGoal goal, const V2& ball, const V2& self, const Age
 
 // On the line through the ball along `dir`, behind it, within `across` of the line and no
 // farther back than the approach point: from here the robot goes straight in.
-bool lined_up_behind(const V2& self, const V2& ball, const V2& dir, double across, const AgentParams& p);
+bool lined_up_behind(const V2& self, const V2& ball, const V2& dir, double across,
+                     const AgentParams& p);
 
 // The taker's way to its place at the placed ball (goal.target, behind it): round the ball to
 // the approach point first, then straight in. Its place lies inside the zone avoid_ball keeps
 // clear, where no way round is planned: coming from the wrong side it walked into the ball.
-MotionGoal approach_placed_ball(MotionGoal goal, const V2& ball, const V2& self, const AgentParams& p);
+MotionGoal approach_placed_ball(MotionGoal goal, const V2& ball, const V2& self,
+                                const AgentParams& p);
 
 // Aim the ball at `aim` and kick at `speed` (lob angle 0 = flat) when the heading is right.
 // With the ball in the handler the robot turns in place; without, it drives to the ball.

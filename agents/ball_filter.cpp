@@ -52,7 +52,7 @@ bool BallFilter::update(double t, const V2& z, double sigma) {
     initialised_ = true;
     updates_since_reset_ = 0;
   };
-  if (t < t_) return false;  // out-of-order frame: ignore
+  if (t < t_) return false;                                   // out-of-order frame: ignore
   if (!initialised_ || t - t_ > params_.ball_lost_timeout) {  // a new track
     const bool was = initialised_;
     init();

@@ -4,7 +4,8 @@
 
 namespace mslsim::agents {
 
-RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelector& selector, const SetPlayParams& p) {
+RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelector& selector,
+                                       const SetPlayParams& p) {
   SkillValues v{};
   v[static_cast<int>(Skill::Push)] = r.push;
   v[static_cast<int>(Skill::Pass)] = r.pass;
@@ -17,8 +18,9 @@ RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelecto
   return {c && c->skill == Skill::Push, true, c};
 }
 
-CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
-                                  const SkillSelector& selector, const SetPlayParams& p, const CornerHook* hook,
+CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks,
+                                  CornerStrategy strategy, const SkillSelector& selector,
+                                  const SetPlayParams& p, const CornerHook* hook,
                                   const CornerFeatures& features) {
   const RestartKickChoice free = restart_push_or_pass(ranks, selector, p);
   CornerDecision d;
@@ -28,8 +30,11 @@ CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& r
   d.features = features;
   d.selection = free.choice;
   d.free_choice = free.push ? Skill::Push : Skill::Pass;
-  d.chosen = strategy == CornerStrategy::Push ? Skill::Push : strategy == CornerStrategy::Handle ? Skill::Pass : d.free_choice;
-  if (strategy == CornerStrategy::Auto && hook && *hook) d.chosen = (*hook)(d) == Skill::Push ? Skill::Push : Skill::Pass;
+  d.chosen = strategy == CornerStrategy::Push     ? Skill::Push
+             : strategy == CornerStrategy::Handle ? Skill::Pass
+                                                  : d.free_choice;
+  if (strategy == CornerStrategy::Auto && hook && *hook)
+    d.chosen = (*hook)(d) == Skill::Push ? Skill::Push : Skill::Pass;
   return d;
 }
 

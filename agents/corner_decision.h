@@ -37,29 +37,33 @@ struct RestartKickChoice {
 // decide, scaled by agents.set_play.fallback_scale far below any real ranking, so that the
 // weights still steer; a pass, the restart that is always possible, never ranks below
 // agents.set_play.pass_floor.
-RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelector& selector, const SetPlayParams& p);
+RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelector& selector,
+                                       const SetPlayParams& p);
 
 struct CornerDecision {
-  double t = -1.0;         // s; < 0: not made yet
-  bool at_setup = false;   // before START (setup) or at the taker
-  Skill chosen = Skill::Pass;       // the play: push or pass (ball handling)
-  Skill free_choice = Skill::Pass;  // the selector's choice, whatever the strategy pins
-  RestartRanks ranks;               // what it was made on
+  double t = -1.0;                       // s; < 0: not made yet
+  bool at_setup = false;                 // before START (setup) or at the taker
+  Skill chosen = Skill::Pass;            // the play: push or pass (ball handling)
+  Skill free_choice = Skill::Pass;       // the selector's choice, whatever the strategy pins
+  RestartRanks ranks;                    // what it was made on
   std::optional<SkillChoice> selection;  // the selector's record of the free choice
-  V2 spot_push = V2::Zero(), spot_pass = V2::Zero();  // setup: the spots the plays take (team frame)
-  CornerFeatures features;          // what the taker knew (agents/corner_features.h)
+  V2 spot_push = V2::Zero(),
+     spot_pass = V2::Zero();  // setup: the spots the plays take (team frame)
+  CornerFeatures features;    // what the taker knew (agents/corner_features.h)
   bool made() const { return t >= 0.0; }
 };
 // A chooser of auto's play of one's own (a Python selector, a plugin's; agents.h CornerChooser):
-// given the decision as made (its free choice the skill selector's), it returns the play, push or pass.
+// given the decision as made (its free choice the skill selector's), it returns the play, push or
+// pass.
 using CornerHook = std::function<Skill(const CornerDecision&)>;
 
 // The decision at time t: the selector's free choice, pinned by a forced strategy; under auto the
 // hook's answer when there is one (the free choice stays the skill selector's). The features
 // (what the decider knew) are part of the decision, so that the hook sees them too.
-CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks, CornerStrategy strategy,
-                                  const SkillSelector& selector, const SetPlayParams& p,
-                                  const CornerHook* hook = nullptr, const CornerFeatures& features = {});
+CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks,
+                                  CornerStrategy strategy, const SkillSelector& selector,
+                                  const SetPlayParams& p, const CornerHook* hook = nullptr,
+                                  const CornerFeatures& features = {});
 
 // How the corner receiver positions before START: at its nominal spot while a setup decision
 // is pending; as a push play (the push's spot, in its push pose) or a pass play (the pass's

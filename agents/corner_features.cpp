@@ -71,13 +71,16 @@ CornerFeatures corner_features(const CornerFeatureInputs& in) {
   f.poi_x = poi.x();
   f.poi_y = poi.y();
   f.push_pass_length = (poi - in.ball).norm();
-  f.push_pass_time = ball_travel_time(
-      f.push_pass_length,
-      kick_speed_for(f.push_pass_length, p.push.arrival_speed, s.bdf, p.kick.pass_speed_min, p.kick.pass_speed_max), s.bdf);
+  f.push_pass_time =
+      ball_travel_time(f.push_pass_length,
+                       kick_speed_for(f.push_pass_length, p.push.arrival_speed, s.bdf,
+                                      p.kick.pass_speed_min, p.kick.pass_speed_max),
+                       s.bdf);
   f.d_s = (poi - in.pusher_spot).norm();
   f.poi_target_dist = push.ranking.dist;
-  f.open_goal_width = goal_view(s, poi, in.receiver_id).open_fraction *
-                      (s.field->goal_width - 2.0 * (s.field->goal_post_radius + p.robot.ball_radius));
+  f.open_goal_width =
+      goal_view(s, poi, in.receiver_id).open_fraction *
+      (s.field->goal_width - 2.0 * (s.field->goal_post_radius + p.robot.ball_radius));
   // The keeper: the opponent nearest the goal's centre; the field defenders: the others.
   std::size_t keeper = s.opponents.size();
   double keeper_d = std::numeric_limits<double>::infinity();
@@ -98,9 +101,12 @@ CornerFeatures corner_features(const CornerFeatureInputs& in) {
   for (std::size_t i = 0; i < s.opponents.size(); ++i) {
     if (i == keeper) continue;
     const V2& c = s.opponents[i].centre;
-    const double line = segment_distance(c, in.ball, in.receiver_spot), spot = (c - in.receiver_spot).norm();
-    f.defender_pass_line_dist = std::isnan(f.defender_pass_line_dist) ? line : std::min(f.defender_pass_line_dist, line);
-    f.defender_spot_dist = std::isnan(f.defender_spot_dist) ? spot : std::min(f.defender_spot_dist, spot);
+    const double line = segment_distance(c, in.ball, in.receiver_spot),
+                 spot = (c - in.receiver_spot).norm();
+    f.defender_pass_line_dist =
+        std::isnan(f.defender_pass_line_dist) ? line : std::min(f.defender_pass_line_dist, line);
+    f.defender_spot_dist =
+        std::isnan(f.defender_spot_dist) ? spot : std::min(f.defender_spot_dist, spot);
   }
   const strategy::PushRanking& k = push.ranking;
   f.push_rank = push.found ? k.value : 0.0;

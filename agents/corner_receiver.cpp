@@ -12,7 +12,8 @@ namespace mslsim::agents {
 
 double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, double stop_below) {
   const AgentParams& p = *s.params;
-  const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction, p.robot.max_accel};
+  const LaneThreat threat{p.robot.ball_radius, p.kick.pass_speed_max, p.set_play.defender_reaction,
+                          p.robot.max_accel};
   // A push's POI lies towards the goal from the pusher: the pass goes there.
   const V2 poi = spot + (s.opp_goal() - spot).normalized() * planned_poi_distance(p.push);
   const double to_spot = lane_margin(sp.ball, spot, s.opponents, threat, stop_below);
@@ -20,7 +21,8 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot, do
   return std::min(to_spot, lane_margin(sp.ball, poi, s.opponents, threat, stop_below));
 }
 
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost) {
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current,
+                    double drift_cost) {
   const AgentParams& p = *s.params;
   const FieldGeometry& f = *s.field;
   const double search = p.set_play.corner_spot_search;
@@ -62,7 +64,9 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
     // judging a lane once it cannot.
     const double bound = p.set_play.corner_lane_clearance - c.drift;
     if (bound < best_score || (bound == best_score && c.index > best_index)) continue;
-    const double v = std::min(corner_lane_margin(s, sp, c.q, best_score + c.drift), p.set_play.corner_lane_clearance) - c.drift;
+    const double v = std::min(corner_lane_margin(s, sp, c.q, best_score + c.drift),
+                              p.set_play.corner_lane_clearance) -
+                     c.drift;
     if (v > best_score || (v == best_score && c.index < best_index)) {
       best_score = v;
       best = c.q;
@@ -72,8 +76,8 @@ V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const
   return best;
 }
 
-bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int receiver_id, double heading,
-                     const V2& spot) {
+bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int receiver_id,
+                     double heading, const V2& spot) {
   if (!taker_view) return true;
   RobotTrack at;
   at.id = receiver_id;
@@ -83,13 +87,16 @@ bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int rec
   return plan_push(*taker_view, ball, taker, at, false).found;
 }
 
-SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker, const SetPiece& sp,
-                              const V2& nominal, const V2& ball) {
+SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker,
+                              const SetPiece& sp, const V2& nominal, const V2& ball) {
   const SetPlayParams& p = receiver.params->set_play;
-  const bool open = corner_lane_margin(receiver, sp, nominal) >= p.corner_lane_closed_fraction * p.corner_lane_clearance;
+  const bool open = corner_lane_margin(receiver, sp, nominal) >=
+                    p.corner_lane_closed_fraction * p.corner_lane_clearance;
   SetupRanks out;
-  out.spot_push = open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_push_drift_cost);
-  out.spot_pass = open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_spot_drift_cost);
+  out.spot_push =
+      open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_push_drift_cost);
+  out.spot_pass =
+      open ? nominal : best_corner_spot(receiver, sp, nominal, nominal, p.corner_spot_drift_cost);
   RobotTrack at;
   at.id = receiver.self_id;
   at.valid = true;
@@ -118,31 +125,36 @@ CornerReceiverState corner_receiver_spot(CornerReceiverState st, const CornerSpo
   if (!st.spot_set) st.spot = in.nominal;
   const bool judge = !st.spot_set || in.judge;
   const bool lanes_closed =
-      judge && (!st.spot_set || corner_lane_margin(s, in.set_piece, st.spot) < p.corner_lane_closed_fraction * p.corner_lane_clearance);
+      judge && (!st.spot_set || corner_lane_margin(s, in.set_piece, st.spot) <
+                                    p.corner_lane_closed_fraction * p.corner_lane_clearance);
   if (judge && in.positioning == CornerPositioning::Shared && p.corner_push_forecast) {
-    const V2 push_spot = st.for_push && !lanes_closed
-                             ? st.spot
-                             : best_corner_spot(s, in.set_piece, in.nominal, st.spot, p.corner_push_drift_cost);
+    const V2 push_spot =
+        st.for_push && !lanes_closed
+            ? st.spot
+            : best_corner_spot(s, in.set_piece, in.nominal, st.spot, p.corner_push_drift_cost);
     const bool was_for_push = st.for_push;
-    st.for_push = push_would_rank(in.taker_view, in.live_ball, in.taker, s.self_id, s.self.theta, push_spot);
+    st.for_push =
+        push_would_rank(in.taker_view, in.live_ball, in.taker, s.self_id, s.self.theta, push_spot);
     if (st.for_push)
       st.spot = push_spot;
     else if (was_for_push || lanes_closed)
       st.spot = best_corner_spot(s, in.set_piece, in.nominal, st.spot, p.corner_spot_drift_cost);
   } else if (judge && lanes_closed) {
-    const double drift_cost =
-        in.positioning == CornerPositioning::Pass ? p.corner_spot_drift_cost : p.corner_push_drift_cost;
+    const double drift_cost = in.positioning == CornerPositioning::Pass ? p.corner_spot_drift_cost
+                                                                        : p.corner_push_drift_cost;
     st.spot = best_corner_spot(s, in.set_piece, in.nominal, st.spot, drift_cost);
   }
   st.spot_set = true;
   return st;
 }
 
-std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal, const SetPiece& sp,
-                                           std::optional<Role> role, CornerPositioning positioning, bool for_push) {
+std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal,
+                                           const SetPiece& sp, std::optional<Role> role,
+                                           CornerPositioning positioning, bool for_push) {
   if (!(sp.ours && sp.kind == RefboxCommandKind::Corner)) return std::nullopt;
   if (role != Role::AttackerAssist) return std::nullopt;
-  if (positioning == CornerPositioning::Nominal || positioning == CornerPositioning::Pass) return std::nullopt;
+  if (positioning == CornerPositioning::Nominal || positioning == CornerPositioning::Pass)
+    return std::nullopt;
   if (positioning == CornerPositioning::Shared && !for_push) return std::nullopt;
   PushTask task;
   task.spot = goal.target;

@@ -29,17 +29,18 @@ double corner_lane_margin(const Scene& s, const SetPiece& sp, const V2& spot,
 // opponents by agents.set_play.corner_lane_clearance, drifting as little
 // as possible; `current` is kept unless another is clearly better (no wandering). Its search: a
 // grid of agents.set_play.corner_spot_grid, `drift_cost` (m of lane margin) per metre of drift
-// (corner_spot_drift_cost for a corner play that must pass, corner_push_drift_cost for one that may push) and a bonus
-// for staying (corner_spot_keep_bonus).
-V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current, double drift_cost);
+// (corner_spot_drift_cost for a corner play that must pass, corner_push_drift_cost for one that may
+// push) and a bonus for staying (corner_spot_keep_bonus).
+V2 best_corner_spot(const Scene& s, const SetPiece& sp, const V2& nominal, const V2& current,
+                    double drift_cost);
 
 // ---- the push forecast -------------------------------------------------------------------------
 
 // Would the taker's push to the receiver `receiver_id` rank (no hard condition fails,
 // §3.3.1.1) with it standing still at `spot`, facing `heading`? `taker_view`: the scene the
 // taker decides on (null: no taker chosen yet, then the push's spot, as without the forecast).
-bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int receiver_id, double heading,
-                     const V2& spot);
+bool push_would_rank(const Scene* taker_view, const V2& ball, int taker, int receiver_id,
+                     double heading, const V2& spot);
 
 // ---- the receiver's spot before START ----------------------------------------------------------
 
@@ -103,8 +104,8 @@ struct SetupRanks {
   V2 spot_push = V2::Zero(), spot_pass = V2::Zero();
   PushPlan push;  // the push's plan from spot_push
 };
-SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker, const SetPiece& sp,
-                              const V2& nominal, const V2& ball);
+SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, int taker,
+                              const SetPiece& sp, const V2& nominal, const V2& ball);
 
 // ---- pre-orienting before START and the shot after a reception ---------------------------------
 
@@ -113,7 +114,8 @@ SetupRanks corner_setup_ranks(const Scene& receiver, const Scene& taker_view, in
 // waits in the push pose (3.28) for the planned POI; while the taker may still pass instead
 // (a shared positioning), the pusher keeps its spot (a receiver there) and only turns. Nothing
 // when it does not pre-orient (no own corner, another role, a pass play, a pending decision).
-std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal, const SetPiece& sp,
-                                           std::optional<Role> role, CornerPositioning positioning, bool for_push);
+std::optional<MotionGoal> corner_preorient(const Scene& s, const MotionGoal& goal,
+                                           const SetPiece& sp, std::optional<Role> role,
+                                           CornerPositioning positioning, bool for_push);
 
 }  // namespace mslsim::agents

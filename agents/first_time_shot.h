@@ -17,11 +17,12 @@ double first_time_angle(const V2& ball_dir, const V2& meet, const V2& aim);
 double first_time_ranking(double angle, double open_fraction, const PartialRankingParams& r);
 
 struct FirstTimeShot {
-  bool take = false;     // its ranking exceeds agents.handling.first_time_min
+  bool take = false;  // its ranking exceeds agents.handling.first_time_min
   double ranking = 0.0;
   double heading = 0.0;  // facing the aim from the meeting point
   V2 aim = V2::Zero();
-  MotionGoal goal;       // the centre behind the meeting point along that heading, the kick armed once aimed
+  MotionGoal
+      goal;  // the centre behind the meeting point along that heading, the kick armed once aimed
 };
 // For the pass along `ball_dir` (unit) met at `meet` by the receiver of scene `s`.
 FirstTimeShot first_time_shot(const Scene& s, const V2& meet, const V2& ball_dir);

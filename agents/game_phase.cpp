@@ -2,7 +2,8 @@
 
 namespace mslsim::agents {
 
-PhaseStep apply_refbox(const GamePhase& now, const RefboxCommand& c, Team team, const TeamFrame& frame) {
+PhaseStep apply_refbox(const GamePhase& now, const RefboxCommand& c, Team team,
+                       const TeamFrame& frame) {
   PhaseStep out{now, PhaseChange::Stopped};
   GamePhase& g = out.next;
   switch (c.kind) {
@@ -50,12 +51,15 @@ const BallBelief* most_certain_own_ball(const std::array<Scene, kRobotsPerTeam>&
   return best;
 }
 
-RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t, const SetPlayParams& p) {
+RestartWatch watch_restart(const GamePhase& g, const BallBelief* best, double t,
+                           const SetPlayParams& p) {
   const SetPiece& sp = g.set_piece;
   RestartWatch w;
-  const bool moved = best && (best->pos - sp.ball).norm() >= p.in_play_distance + p.in_play_sigmas * best->sigma;
+  const bool moved =
+      best && (best->pos - sp.ball).norm() >= p.in_play_distance + p.in_play_sigmas * best->sigma;
   w.live_ball = sp.ball;
-  if (best && !sp.ours && (best->pos - sp.ball).norm() < p.in_play_distance) w.live_ball = best->pos;
+  if (best && !sp.ours && (best->pos - sp.ball).norm() < p.in_play_distance)
+    w.live_ball = best->pos;
   w.in_play = moved || (!sp.ours && t - g.t_start >= p.kick_limit);
   return w;
 }

@@ -1,7 +1,7 @@
-// The opponents' goal area on the agents' side (docs/design.md §3b, referee FoulRule::GoalAreaIntrusion:
-// no robot may stay in the opponents' goal area): targets inside it, grown by a margin, are
-// moved to its nearest edge; a robot inside heads out that way. Team frame: the opponents'
-// goal line is at y = +length / 2.
+// The opponents' goal area on the agents' side (docs/design.md §3b, referee
+// FoulRule::GoalAreaIntrusion: no robot may stay in the opponents' goal area): targets inside it,
+// grown by a margin, are moved to its nearest edge; a robot inside heads out that way. Team frame:
+// the opponents' goal line is at y = +length / 2.
 #pragma once
 
 #include "agents/team_frame.h"

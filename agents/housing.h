@@ -1,6 +1,6 @@
 // What the agents believe about their own robot's shape: the housing outline of their
-// parameters (agents.robot.housing, the engine's robot housing of docs/design.md §3: the Falcons robot
-// model, whose robots derive from Tech United's), its flat faces being the push surfaces
+// parameters (agents.robot.housing, the engine's robot housing of docs/design.md §3: the Falcons
+// robot model, whose robots derive from Tech United's), its flat faces being the push surfaces
 // (thesis Fig. 1.1, §3.3.2.3 "surface offset"). The mouth is on the front face.
 #pragma once
 

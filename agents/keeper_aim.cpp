@@ -61,7 +61,8 @@ KeeperAim keeper_aim(const KeeperAimInput& in, const V2& previous, double hyster
   if (!best.found) return best;
   best.margin = best_margin;
   // The kept aim stays unless the best beats it clearly (and its lane is still free).
-  const bool keep = std::abs(previous.y() - in.goal_line_y) < 1e-9 && std::abs(previous.x()) <= half &&
+  const bool keep = std::abs(previous.y() - in.goal_line_y) < 1e-9 &&
+                    std::abs(previous.x()) <= half &&
                     lane_free(in.poi, previous, in.blockers, in.ball_radius);
   if (keep) {
     const double kept = keeper_margin(in, previous);
@@ -86,7 +87,8 @@ int keeper_index(const Scene& s) {
   return best;
 }
 
-V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push, const V2& previous) {
+V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push,
+                     const V2& previous) {
   const AgentParams& p = *s.params;
   const int k = keeper_index(s);
   if (k < 0) return previous;

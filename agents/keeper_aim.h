@@ -23,10 +23,11 @@ struct KeeperAimInput {
   double keeper_amax = 0.0;      // m/s^2 (agents.robot.max_accel)
   double goal_line_y = 0.0;      // m
   double goal_half_width = 0.0;  // m, centre to post
-  double inset = 0.0;            // m the aimed points stay inside a post (agents.push.keeper_aim_inset)
-  int samples = 2;               // candidate points (agents.push.keeper_aim_samples)
-  double ball_radius = 0.0;      // m: the lane's half width
-  std::span<const strategy::Circle> blockers;  // the other robots a pushed ball must pass (not the keeper)
+  double inset = 0.0;        // m the aimed points stay inside a post (agents.push.keeper_aim_inset)
+  int samples = 2;           // candidate points (agents.push.keeper_aim_samples)
+  double ball_radius = 0.0;  // m: the lane's half width
+  std::span<const strategy::Circle>
+      blockers;  // the other robots a pushed ball must pass (not the keeper)
 };
 
 // The keeper's margin for a ball pushed from the POI at `aim`: over the ball's straight path to
@@ -57,6 +58,7 @@ int keeper_index(const Scene& s);
 
 // The keeper aim for a push at `poi` from the pusher's scene, or `fallback` (the planned target)
 // when no keeper is seen or no lane is free. `previous`: the aim kept from the last tick.
-V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push, const V2& previous);
+V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push,
+                     const V2& previous);
 
 }  // namespace mslsim::agents

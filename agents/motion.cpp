@@ -70,8 +70,8 @@ double approach_speed(double dist, double vmax, double amax, double gain) {
 }
 
 double turn_rate(double error, double omega_max, double alpha_max, double gain) {
-  const double mag = std::min({omega_max, std::sqrt(2.0 * alpha_max * std::abs(error)),
-                               gain * std::abs(error)});
+  const double mag =
+      std::min({omega_max, std::sqrt(2.0 * alpha_max * std::abs(error)), gain * std::abs(error)});
   return error >= 0.0 ? mag : -mag;
 }
 
@@ -121,7 +121,8 @@ V2 brake_with_limits(const V2& v, std::span<const BrakeLimit> limits) {
 }  // namespace
 
 V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
-                       double radius, double gap_kept, double amax, std::span<const V2> velocities) {
+                       double radius, double gap_kept, double amax,
+                       std::span<const V2> velocities) {
   // Each obstacle's direction and allowed closing speed do not depend on the velocity: computed
   // once, then the passes only project (no allocation for a team's worth of obstacles).
   // Standing still: no obstacle is closed on, nothing to cut.
@@ -130,7 +131,8 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
   std::array<BrakeLimit, kInlineLimits> inline_limits;
   std::vector<BrakeLimit> many;
   if (obstacles.size() > kInlineLimits) many.resize(obstacles.size());
-  const std::span<BrakeLimit> store = many.empty() ? std::span<BrakeLimit>(inline_limits) : std::span<BrakeLimit>(many);
+  const std::span<BrakeLimit> store =
+      many.empty() ? std::span<BrakeLimit>(inline_limits) : std::span<BrakeLimit>(many);
   // A cut only takes speed away, so no closing speed ever exceeds |v| <= |v.x| + |v.y|: a limit
   // that allows more than that (with a margin far above the rounding) never cuts, and is left
   // out without changing the result.
@@ -147,7 +149,8 @@ V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Ci
     double room = std::max(0.0, dist - obstacles[k].radius - radius - gap_kept);
     if (amax > 0.0) {
       // allowed >= sqrt(2 amax room) - |velocity| and |velocity| <= |x| + |y|.
-      const double drift = k < velocities.size() ? std::abs(velocities[k].x()) + std::abs(velocities[k].y()) : 0.0;
+      const double drift =
+          k < velocities.size() ? std::abs(velocities[k].x()) + std::abs(velocities[k].y()) : 0.0;
       const double need = speed_bound + drift;
       if (2.0 * amax * room >= need * need * (1.0 + kBrakeBoundMargin)) continue;
     }
@@ -182,11 +185,13 @@ DriveCommand drive(const MotionGoal& goal, const SelfState& self,
     const double hy = field.half_length() + motion.field_margin;
     target.x() = std::clamp(target.x(), -hx, hx);
     target.y() = std::clamp(target.y(), -hy, hy);
-    V2 via = goal.avoid_obstacles
-                 ? sub_target(self.pos, target, obstacles, robot.radius + motion.obstacle_clearance, motion)
-                 : target;
-    if (goal.avoid_extra) via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius, motion);
-    // A way round an obstacle may not lead through the opponents' goal area either (docs/design.md §3b).
+    V2 via = goal.avoid_obstacles ? sub_target(self.pos, target, obstacles,
+                                               robot.radius + motion.obstacle_clearance, motion)
+                                  : target;
+    if (goal.avoid_extra)
+      via = sub_target(self.pos, via, std::span(&goal.extra, 1), robot.radius, motion);
+    // A way round an obstacle may not lead through the opponents' goal area either (docs/design.md
+    // §3b).
     if (via != target) via = outside_opponent_goal_area(field, motion.goal_area_margin, via);
     const double to_via = (via - self.pos).norm();
     // Through a sub-target the robot need not stop: brake only for the remaining path.

@@ -14,8 +14,8 @@
 namespace mslsim::agents {
 
 struct MotionGoal {
-  V2 target = V2::Zero();      // team frame
-  double heading = 0.0;        // team frame
+  V2 target = V2::Zero();  // team frame
+  double heading = 0.0;    // team frame
   // Velocity mode: command this velocity (team frame) instead of driving to `target` — the
   // pusher's velocity limiting (4.16) and the time-and-velocity planner produce it.
   bool velocity_mode = false;
@@ -61,7 +61,8 @@ V2 clip_with_ball(const V2& v_robot, double forward, double sideways);
 // (a robot may follow one that moves away; it never drives towards one that comes at it).
 // Obstacles beyond the end of `velocities` stand still.
 V2 brake_for_obstacles(const V2& v, const V2& self, std::span<const strategy::Circle> obstacles,
-                       double radius, double gap_kept, double amax, std::span<const V2> velocities = {});
+                       double radius, double gap_kept, double amax,
+                       std::span<const V2> velocities = {});
 
 DriveCommand drive(const MotionGoal& goal, const SelfState& self,
                    std::span<const strategy::Circle> obstacles, const MotionParams& motion,

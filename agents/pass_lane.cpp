@@ -22,7 +22,9 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
   const auto gap_at = [&](const strategy::Circle& o, double u) {
     return (from + u * d - o.centre).norm() - o.radius - threat.ball_radius;
   };
-  const auto margin_at = [&](const strategy::Circle& o, double u) { return gap_at(o, u) - reach_at(u); };
+  const auto margin_at = [&](const strategy::Circle& o, double u) {
+    return gap_at(o, u) - reach_at(u);
+  };
   const double most_reach = reach_at(1.0);
   // First every opponent's nearest point (cheap), so that the least is low before the costly
   // search along the lane starts and prunes more of it.
@@ -43,7 +45,8 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
     if (k < n) {
       gap_nearest = nearest_gap[k];
     } else {
-      const double nearest = len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double nearest =
+          len2 > 0.0 ? std::clamp((o.centre - from).dot(d) / len2, 0.0, 1.0) : 0.0;
       gap_nearest = gap_at(o, nearest);
     }
     // No point of the lane can be worse than its nearest gap less the most reach: skip it.
@@ -58,7 +61,8 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
       }
     }
     // Refined between the best sample's neighbours (golden section: smooth there) ...
-    double lo = std::max(0.0, (best - 1.0) / kLaneSamples), hi = std::min(1.0, (best + 1.0) / kLaneSamples);
+    double lo = std::max(0.0, (best - 1.0) / kLaneSamples),
+           hi = std::min(1.0, (best + 1.0) / kLaneSamples);
     least = std::min(least, best_value);
     if (least < stop_below) return least;
     // ... unless no point there can be worse than the nearest gap less the reach at its end.
@@ -66,8 +70,10 @@ double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circl
     constexpr double kGolden = 0.6180339887498949;
     for (int it = 0; it < kLaneRefinements; ++it) {
       const double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
-      if (margin_at(o, a) < margin_at(o, b)) hi = b;
-      else lo = a;
+      if (margin_at(o, a) < margin_at(o, b))
+        hi = b;
+      else
+        lo = a;
     }
     least = std::min(least, margin_at(o, 0.5 * (lo + hi)));
     if (least < stop_below) return least;

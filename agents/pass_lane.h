@@ -24,7 +24,8 @@ struct LaneThreat {
 // `stop_below`: once the margin is known to be below it, the value returned is some margin
 // below it (the caller only needs to know it loses).
 double lane_margin(const V2& from, const V2& to, std::span<const strategy::Circle> opponents,
-                   const LaneThreat& threat, double stop_below = -std::numeric_limits<double>::infinity());
+                   const LaneThreat& threat,
+                   double stop_below = -std::numeric_limits<double>::infinity());
 // Samples along the lane for that least (plus each opponent's nearest point), refined around
 // the least sample.
 inline constexpr int kLaneSamples = 16;

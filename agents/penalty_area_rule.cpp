@@ -22,12 +22,16 @@ GuardedArea grown(const GuardedArea& a, double extra) {
   return g;
 }
 
-bool inside(const GuardedArea& a, const V2& p) { return std::abs(p.x()) < a.half_width && p.y() < a.front_y; }
+bool inside(const GuardedArea& a, const V2& p) {
+  return std::abs(p.x()) < a.half_width && p.y() < a.front_y;
+}
 
 namespace {
 
 // How far `p` is inside (distance to the nearest edge; the goal-line side is open).
-double depth(const GuardedArea& a, const V2& p) { return std::min(a.half_width - std::abs(p.x()), a.front_y - p.y()); }
+double depth(const GuardedArea& a, const V2& p) {
+  return std::min(a.half_width - std::abs(p.x()), a.front_y - p.y());
+}
 
 struct Segment {
   V2 a, b;
@@ -71,7 +75,8 @@ bool nearest_on_outside(const Segment& s, const V2& p, const strategy::Circle& c
 
 }  // namespace
 
-V2 nearest_outside(const GuardedArea& a, const V2& p, const std::optional<strategy::Circle>& keep_out) {
+V2 nearest_outside(const GuardedArea& a, const V2& p,
+                   const std::optional<strategy::Circle>& keep_out) {
   if (!inside(a, p)) return p;
   const std::array<Segment, 3> edges{{
       {{-a.half_width, a.front_y}, {a.half_width, a.front_y}},
@@ -105,16 +110,18 @@ bool crosses(const GuardedArea& a, const V2& from, const V2& to) {
   const auto clip = [&](double start, double rate, double bound) {  // start + rate * u < bound
     if (rate == 0.0) return start < bound;
     const double u = (bound - start) / rate;
-    if (rate > 0.0) hi = std::min(hi, u);
-    else lo = std::max(lo, u);
+    if (rate > 0.0)
+      hi = std::min(hi, u);
+    else
+      lo = std::max(lo, u);
     return lo < hi;
   };
   return clip(from.x(), d.x(), a.half_width) && clip(-from.x(), -d.x(), a.half_width) &&
          clip(from.y(), d.y(), a.front_y) && lo < hi;
 }
 
-AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const GuardedArea& area, double settle,
-                                  const std::optional<strategy::Circle>& keep_out) {
+AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const GuardedArea& area,
+                                  double settle, const std::optional<strategy::Circle>& keep_out) {
   AreaRuling out;
   const int n = std::min<int>(static_cast<int>(robots.size()), kRobotsPerTeam);
   const GuardedArea settled = grown(area, -settle);
@@ -140,8 +147,14 @@ AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const Gua
     const bool wants = r.movable && wants_in[i];
     if (!in_now && !wants && !(!r.movable && inside(area, r.pos))) continue;
     const bool fixed_inside = !r.movable && inside(area, r.pos);
-    const Key k{fixed_inside, r.urgent && wants, in_now && wants, in_now, in_now ? depth(area, r.pos) : 0.0,
-                r.rank, wants ? depth(area, r.target) : -1.0, -i};
+    const Key k{fixed_inside,
+                r.urgent && wants,
+                in_now && wants,
+                in_now,
+                in_now ? depth(area, r.pos) : 0.0,
+                r.rank,
+                wants ? depth(area, r.target) : -1.0,
+                -i};
     if (!best || k > *best) {
       best = k;
       out.permit = i;

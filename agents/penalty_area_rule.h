@@ -1,7 +1,7 @@
-// The own-penalty-area rule on the agents' side (docs/design.md §3b, referee FoulRule::PenaltyAreaCrowded):
-// at most one robot besides the goalkeeper may stay inside its own penalty area. Given the
-// targets the behaviours chose for the team's field robots in one tick, keep at most one of
-// them inside the area grown by a margin and move the others just outside it.
+// The own-penalty-area rule on the agents' side (docs/design.md §3b, referee
+// FoulRule::PenaltyAreaCrowded): at most one robot besides the goalkeeper may stay inside its own
+// penalty area. Given the targets the behaviours chose for the team's field robots in one tick,
+// keep at most one of them inside the area grown by a margin and move the others just outside it.
 // Team frame: the own goal line is at y = -length / 2.
 #pragma once
 
@@ -20,9 +20,9 @@ namespace mslsim::agents {
 // towards the goal line: a point behind the goal line within its width counts as inside (a
 // robot gets there only through the area).
 struct GuardedArea {
-  double half_width = 0.0;  // |x| below this: inside (the area's half width + margin)
-  double front_y = 0.0;     // y below this: inside (the area's front line + margin)
-  double goal_line_y = 0.0; // the own goal line (the side edges end there)
+  double half_width = 0.0;   // |x| below this: inside (the area's half width + margin)
+  double front_y = 0.0;      // y below this: inside (the area's front line + margin)
+  double goal_line_y = 0.0;  // the own goal line (the side edges end there)
 };
 
 GuardedArea guarded_area(const FieldGeometry& f, double margin);
@@ -63,12 +63,12 @@ struct AreaRuling {
 // At most one of `robots` (at most kRobotsPerTeam) gets a target inside `area`. The permit goes,
 // in this order, to a robot that cannot be moved and is inside, the urgent robot with a target
 // inside, a robot already inside (`area` shrunk by `settle`: a robot parked on the boundary is
-// not inside) that wants to stay, then one leaving (the deepest of them), the higher rank, the target deepest inside (farthest from the boundary),
-// the lower index. Every other movable robot with a target inside gets the boundary point
-// outside `keep_out` nearest to it, or, when the robot itself is inside, nearest to the robot
-// (the shortest way out); while a permit is held, an outside robot whose straight path would
-// cross the area (shrunk by `settle`) goes first to the front corner on its way round. Targets
-// outside are left alone otherwise.
+// not inside) that wants to stay, then one leaving (the deepest of them), the higher rank, the
+// target deepest inside (farthest from the boundary), the lower index. Every other movable robot
+// with a target inside gets the boundary point outside `keep_out` nearest to it, or, when the robot
+// itself is inside, nearest to the robot (the shortest way out); while a permit is held, an outside
+// robot whose straight path would cross the area (shrunk by `settle`) goes first to the front
+// corner on its way round. Targets outside are left alone otherwise.
 AreaRuling keep_penalty_area_rule(std::span<const AreaRequest> robots, const GuardedArea& area,
                                   double settle,
                                   const std::optional<strategy::Circle>& keep_out = std::nullopt);

@@ -24,10 +24,12 @@ constexpr double kSameWidth = 1e-3;  // m
 
 strategy::ImpactModel impact_model(const AgentParams& p) {
   return p.model.impact == ImpactBelief::Rigid ? strategy::ImpactModel::Rigid
-                                                : strategy::ImpactModel::Thesis;
+                                               : strategy::ImpactModel::Thesis;
 }
 
-double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+double heading_to(const V2& from, const V2& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
 
 // Shortest time from rest to rest over `dist` at `vmax` and `amax` (the trapezoidal profile).
 double rest_to_rest_time(double dist, double vmax, double amax) {
@@ -40,7 +42,8 @@ double rest_to_rest_time(double dist, double vmax, double amax) {
 SurfacePose surface_pose(int surface, const V2& poi, double phi_s, const RobotBelief& robot) {
   SurfacePose sp;
   sp.surface = surface;
-  sp.pose = strategy::pose_for_push(poi, phi_s, push_surfaces(robot).faces[surface], robot.ball_radius);
+  sp.pose =
+      strategy::pose_for_push(poi, phi_s, push_surfaces(robot).faces[surface], robot.ball_radius);
   return sp;
 }
 
@@ -51,7 +54,8 @@ namespace {
 // whole pose of the chosen one only.
 struct SurfaceHeadings {
   SurfaceHeadings(double phi_s, const RobotBelief& robot)
-      : normal(std::atan2(std::cos(phi_s), std::sin(phi_s))), surfaces(push_surfaces(robot).faces) {}
+      : normal(std::atan2(std::cos(phi_s), std::sin(phi_s))),
+        surfaces(push_surfaces(robot).faces) {}
   double operator()(int i) const { return strategy::wrap_angle(normal - surfaces[i].normal_angle); }
   double normal;
   std::array<strategy::PushSurface, kPushSurfaceCount> surfaces;
@@ -92,17 +96,19 @@ SurfacePose widest_surface(const V2& poi, double phi_s, double heading, const Ro
 
 SurfacePose preorient_pose(PushTask& task, double heading, const AgentParams& p) {
   const RobotBelief& robot = p.robot;
-  if (const std::optional<RunUp> run = plan_run_up(task.shooter, task.planned_poi, task.target, p)) {
-    if (task.surface < 0) task.surface = widest_surface(task.planned_poi, run->phi_s, heading, robot).surface;
+  if (const std::optional<RunUp> run =
+          plan_run_up(task.shooter, task.planned_poi, task.target, p)) {
+    if (task.surface < 0)
+      task.surface = widest_surface(task.planned_poi, run->phi_s, heading, robot).surface;
     SurfacePose sp = surface_pose(task.surface, task.planned_poi, run->phi_s, robot);
     sp.pose.pos -= run->vr.normalized() * run->back;
     return sp;
   }
-  const strategy::PushSolution st = strategy::solve_static_push(task.planned_poi - task.shooter,
-                                                                task.target - task.planned_poi,
-                                                                {p.model.e_n, p.model.e_t});
+  const strategy::PushSolution st = strategy::solve_static_push(
+      task.planned_poi - task.shooter, task.target - task.planned_poi, {p.model.e_n, p.model.e_t});
   const double phi = st.feasible ? st.phi_s : 0.0;
-  if (task.surface < 0) task.surface = widest_surface(task.planned_poi, phi, heading, robot).surface;
+  if (task.surface < 0)
+    task.surface = widest_surface(task.planned_poi, phi, heading, robot).surface;
   return surface_pose(task.surface, task.planned_poi, phi, robot);
 }
 
@@ -180,21 +186,26 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
     return step;
   }
   const V2 poi = s.ball.pos + u * a;
-  const strategy::BallTravel travel = strategy::ball_time_to_distance(s.ball_motion(), a, s.ball_belief());
+  const strategy::BallTravel travel =
+      strategy::ball_time_to_distance(s.ball_motion(), a, s.ball_belief());
   if (!travel.reached) {
     step.status = PushStatus::Aborted;
     step.reason = "ball_stops_before_poi";
     return step;
   }
   const double t_bp = travel.time;
-  const strategy::BallMotion at_poi = strategy::predict_ball(s.ball_motion(), t_bp, s.ball_belief());
+  const strategy::BallMotion at_poi =
+      strategy::predict_ball(s.ball_motion(), t_bp, s.ball_belief());
   const V2 v1 = at_poi.vel;
   // Where the pushed ball goes: the planned target, or (agents.push.keeper_aim) the point past the
   // keeper as the pusher now sees it, for the speed the static push would give the ball.
   if (p.push.keeper_aim) {
-    const strategy::PushSolution aim_st = strategy::solve_static_push(v1, (task.aim_set ? task.aim : task.target) - poi, coeffs);
+    const strategy::PushSolution aim_st =
+        strategy::solve_static_push(v1, (task.aim_set ? task.aim : task.target) - poi, coeffs);
     const double out_speed =
-        aim_st.feasible ? strategy::forward_impact(v1, V2::Zero(), aim_st.phi_s, impact_model(p), coeffs).norm() : 0.0;
+        aim_st.feasible
+            ? strategy::forward_impact(v1, V2::Zero(), aim_st.phi_s, impact_model(p), coeffs).norm()
+            : 0.0;
     if (out_speed > 0.0) {
       task.aim = keeper_aim_target(s, poi, out_speed, t_bp, task.aim_set ? task.aim : task.target);
       task.aim_set = true;
@@ -208,9 +219,9 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   // Condition 3: the hard conditions of §3.3.1.2 that hold during the whole push (a forced
   // push is tried whatever they say: the benchmark compares it with the forced reception).
   if (!task.forced) {
-    strategy::PushSituation ps = push_situation(s, task.shooter, task.shooter_id,
-                                                {s.self.pos, s.self.theta}, s.self.vel, s.self_id,
-                                                task.target, true);
+    strategy::PushSituation ps =
+        push_situation(s, task.shooter, task.shooter_id, {s.self.pos, s.self.theta}, s.self.vel,
+                       s.self_id, task.target, true);
     ps.poi = poi;
     ps.surfaces = push_surfaces(p.robot).list;
     const strategy::PushRanking r = strategy::push_ranking(ps, push_ranking_params(p, *s.field));
@@ -231,8 +242,9 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   double phi = st.feasible ? st.phi_s : 0.0;
   // What the log records of the push (nothing here decides): the impact model's outgoing ball.
   const auto plan = [&](double phi_s, const V2& vr, int surface) {
-    step.plan = PlannedPush{poi, phi_s, aim, v1, vr,
-                         strategy::forward_impact(v1, vr, phi_s, impact_model(p), coeffs), t_bp, surface};
+    step.plan = PlannedPush{
+        poi,  phi_s,  aim, v1, vr, strategy::forward_impact(v1, vr, phi_s, impact_model(p), coeffs),
+        t_bp, surface};
   };
   if (task.surface < 0) task.surface = best_surface(poi, phi, s.self.theta, p.robot).surface;
   SurfacePose sp = surface_pose(task.surface, poi, phi, p.robot);
@@ -242,7 +254,8 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   // Otherwise the push is planned as without the planner (below): a plan the robot cannot drive
   // would leave it standing with its surface turned for a velocity it does not have.
   // (A push committed to standing plans no trajectory: it could not become dynamic.)
-  if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0 && !task.static_push) {
+  if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0 &&
+      !task.static_push) {
     const strategy::PushSolution dyn = strategy::solve_dynamic_push(
         v1, v2_dir.normalized() * p.push.dynamic_push_speed, impact_model(p), coeffs);
     if (dyn.feasible) {
@@ -272,10 +285,12 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
       const double tau = std::min(tr.duration, s.t - task.dynamic_t0);
       // The velocity the plan has when this command ends (it holds until the next strategy
       // tick): commanding it sooner would drive the robot at a fraction of its acceleration.
-      const double ahead = std::min(tr.duration, tau + std::max(1.0 / p.rates.strategy_hz, s.command_period));
+      const double ahead =
+          std::min(tr.duration, tau + std::max(1.0 / p.rates.strategy_hz, s.command_period));
       step.action = ActionKind::PushDynamic;
       step.goal.velocity_mode = true;
-      step.goal.velocity = tr.at(ahead).vel + p.motion.position_gain * (tr.at(tau).pos - s.self.pos);
+      step.goal.velocity =
+          tr.at(ahead).vel + p.motion.position_gain * (tr.at(tau).pos - s.self.pos);
       const PlannedPush& pp = task.dynamic_push_plan;
       step.goal.heading = surface_pose(pp.surface, pp.poi, pp.phi_s, p.robot).pose.heading;
       step.plan = pp;
@@ -299,7 +314,8 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
 
   // Dynamic push, velocity limiting (4.16): reach the POI pose when the ball does, target
   // projected behind.
-  strategy::VelocityLimit vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
+  strategy::VelocityLimit vl =
+      strategy::velocity_limiting(s.self.pos, sp.pose.pos, t_bp, p.push.target_behind);
   if (vl.speed > 0.0) {
     strategy::PushAngleRequest req;
     req.v1 = v1;
@@ -323,7 +339,6 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   return step;
 }
 
-
 }  // namespace
 
 PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
@@ -335,7 +350,8 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   // The kick is commanded before the ball leaves: until it is seen rolling, keep waiting.
   // Its direction must be known too: a freshly kicked ball's velocity is a few noisy frames old,
   // and the conditions below would abort on a wrong one.
-  const bool tracked = s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed && s.ball.vel_sigma <= p.push.track_vel_sigma;
+  const bool tracked = s.ball.valid && s.ball.vel.norm() >= p.kick.detect_speed &&
+                       s.ball.vel_sigma <= p.push.track_vel_sigma;
   if (task.shot && tracked && !task.was_close) {
     task.moving_seen = true;
     task.last_track = s.ball_motion();
@@ -345,7 +361,8 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   // sight): go on with the last good track, not with a ball that seems to stand still.
   if (task.moving_seen && !tracked && !task.was_close) {
     Scene held = s;
-    const strategy::BallMotion now = strategy::predict_ball(task.last_track, s.t - task.t_last_track, s.ball_belief());
+    const strategy::BallMotion now =
+        strategy::predict_ball(task.last_track, s.t - task.t_last_track, s.ball_belief());
     held.ball.valid = true;
     held.ball.pos = now.pos;
     held.ball.vel = now.vel;
@@ -357,11 +374,13 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
     Scene planned = s;
     // Along the kicker's heading when it fired (a team-mate's own pose, shared), else the plan.
     const bool heading = p.push.predict_from_kick_heading && task.kick_dir.norm() > 0.0;
-    const V2 dir = heading ? V2(task.kick_dir.normalized()) : V2((task.planned_poi - task.shooter).normalized());
+    const V2 dir = heading ? V2(task.kick_dir.normalized())
+                           : V2((task.planned_poi - task.shooter).normalized());
     strategy::BallMotion kicked;
     kicked.pos = task.shooter;
     kicked.vel = dir * task.kick_speed;
-    const strategy::BallMotion now = strategy::predict_ball(kicked, s.t - task.t_kick, s.ball_belief());
+    const strategy::BallMotion now =
+        strategy::predict_ball(kicked, s.t - task.t_kick, s.ball_belief());
     planned.ball.valid = true;
     planned.ball.pos = now.pos;
     planned.ball.vel = now.vel;
@@ -381,8 +400,8 @@ PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted) {
   return pusher_track(s, task, intercepted, true);
 }
 
-
-ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted, std::optional<V2> lob_catch) {
+ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool intercepted,
+                          std::optional<V2> lob_catch) {
   const AgentParams& p = *s.params;
   ReceiveStep step;
   step.goal.handler_on = true;
@@ -431,16 +450,19 @@ ReceiveStep receiver_step(const Scene& s, const V2& spot, bool shot, bool interc
   reach.vmax = p.robot.max_speed;
   reach.amax = p.robot.max_accel;
   const double horizon = strategy::ball_stop_time(s.ball_motion(), s.ball_belief());
-  const strategy::BallIntercept hit =
-      strategy::ball_intercept(s.ball_motion(), s.ball_belief(), reach, horizon, kInterceptScanStep);
-  const V2 meet = hit.found ? hit.point : s.ball.pos + u * strategy::ball_stop_distance(s.ball_motion(), s.ball_belief());
+  const strategy::BallIntercept hit = strategy::ball_intercept(s.ball_motion(), s.ball_belief(),
+                                                               reach, horizon, kInterceptScanStep);
+  const V2 meet =
+      hit.found ? hit.point
+                : s.ball.pos + u * strategy::ball_stop_distance(s.ball_motion(), s.ball_belief());
   // Mouth towards the ball, centre behind the meeting point along the ball's path.
   step.goal.target = meet + u * (p.robot.front_offset + p.robot.ball_radius);
   step.goal.heading = std::atan2(-u.y(), -u.x());
   step.goal.avoid_obstacles = false;
   // The ball passed the receiver without being caught.
   if ((s.self.pos - s.ball.pos).dot(u) < -p.robot.radius && !hit.found) step.missed = true;
-  // A reception that faces the goal: met with the mouth to the aim and kicked on (agents.handling.first_time_shot).
+  // A reception that faces the goal: met with the mouth to the aim and kicked on
+  // (agents.handling.first_time_shot).
   if (p.handling.first_time_shot && hit.found) {
     const FirstTimeShot ft = first_time_shot(s, hit.point, u);
     if (ft.take) step.goal = ft.goal;
@@ -468,8 +490,8 @@ MotionGoal intercept_ball_goal(const Scene& s) {
     reach.vmax = p.robot.max_speed;
     reach.amax = p.robot.max_accel;
     const double horizon = strategy::ball_stop_time(s.ball_motion(), s.ball_belief());
-    const strategy::BallIntercept hit =
-        strategy::ball_intercept(s.ball_motion(), s.ball_belief(), reach, horizon, kInterceptScanStep);
+    const strategy::BallIntercept hit = strategy::ball_intercept(
+        s.ball_motion(), s.ball_belief(), reach, horizon, kInterceptScanStep);
     ball = hit.found ? hit.point
                      : strategy::predict_ball(s.ball_motion(), horizon, s.ball_belief()).pos;
   }

@@ -37,31 +37,34 @@ struct PushTask {
   V2 shooter = V2::Zero();      // where the pass comes from
   V2 spot = V2::Zero();         // the pusher's fixed spot: the POI line runs from it to the target
   int shooter_id = 0;
-  bool shot = false;            // the pass is on its way
-  int surface = -1;             // chosen push surface (index into push_surfaces()), -1 = none yet
-  bool was_close = false;       // finished condition 4: the ball came within the threshold
-  bool moving_seen = false;     // the pass was seen rolling (a kick command is not a kick yet)
-  bool forced = false;          // the push must be tried (corner benchmark): no abort on cond. 3
-  bool static_push = false;     // committed to waiting in the pose (static push, §3.2)
-  bool dynamic_push = false;    // committed to the planner's dynamic push (§6.2): its trajectory was feasible
+  bool shot = false;         // the pass is on its way
+  int surface = -1;          // chosen push surface (index into push_surfaces()), -1 = none yet
+  bool was_close = false;    // finished condition 4: the ball came within the threshold
+  bool moving_seen = false;  // the pass was seen rolling (a kick command is not a kick yet)
+  bool forced = false;       // the push must be tried (corner benchmark): no abort on cond. 3
+  bool static_push = false;  // committed to waiting in the pose (static push, §3.2)
+  bool dynamic_push =
+      false;  // committed to the planner's dynamic push (§6.2): its trajectory was feasible
   strategy::Trajectory dynamic_plan;  // ... the last feasible one, followed in time from ...
   double dynamic_t0 = 0.0;            // ... when it was made (s)
   PlannedPush dynamic_push_plan;      // ... and the push it drives
-  strategy::BallMotion last_track;  // the last reliable sight of the pass (worldmodel) ...
-  double t_last_track = 0.0;         // ... and when
-  double t_kick = 0.0;          // when the pass was kicked ...
-  double kick_speed = 0.0;      // ... and how hard (0 = unknown: wait until it is seen)
-  V2 kick_dir = V2::Zero();     // ... and where: the kicker's heading (zero = the planned pass)
-  V2 aim = V2::Zero();          // agents.push.keeper_aim: the point past the keeper kept from the last tick ...
-  bool aim_set = false;         // ... once there is one
+  strategy::BallMotion last_track;    // the last reliable sight of the pass (worldmodel) ...
+  double t_last_track = 0.0;          // ... and when
+  double t_kick = 0.0;                // when the pass was kicked ...
+  double kick_speed = 0.0;            // ... and how hard (0 = unknown: wait until it is seen)
+  V2 kick_dir = V2::Zero();  // ... and where: the kicker's heading (zero = the planned pass)
+  V2 aim =
+      V2::Zero();  // agents.push.keeper_aim: the point past the keeper kept from the last tick ...
+  bool aim_set = false;  // ... once there is one
 };
 
 // The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate
 // range on the pusher-target line (agents.push.poi_min_dist / poi_max_dist), m from the pusher.
-inline double planned_poi_distance(const PushParams& p) { return 0.5 * (p.poi_min_dist + p.poi_max_dist); }
+inline double planned_poi_distance(const PushParams& p) {
+  return 0.5 * (p.poi_min_dist + p.poi_max_dist);
+}
 
 enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
-
 
 struct PushStep {
   ActionKind action = ActionKind::PreOrient;
@@ -76,8 +79,8 @@ struct PushStep {
 // One tick of the pusher. `intercepted` is the worldmodel's flag (condition 1).
 PushStep pusher_step(const Scene& s, PushTask& task, bool intercepted);
 
-// Of `robot`'s housing (agents/housing.h), with its ball radius: the surface (index) and pose that give the surface rotation phi_s with the least rotation
-// from the robot's current heading.
+// Of `robot`'s housing (agents/housing.h), with its ball radius: the surface (index) and pose that
+// give the surface rotation phi_s with the least rotation from the robot's current heading.
 struct SurfacePose {
   int surface = 0;
   strategy::RobotPose pose;

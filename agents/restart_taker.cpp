@@ -24,7 +24,8 @@ int choose_taker(const V2& ball, const std::array<Scene, kRobotsPerTeam>& scenes
 }
 
 RestartRanks TakerRankings::ranks() const {
-  return {push.found ? push.ranking.value : 0.0, pass, push_soft, pass_soft, static_cast<int>(push.ranking.failed)};
+  return {push.found ? push.ranking.value : 0.0, pass, push_soft, pass_soft,
+          static_cast<int>(push.ranking.failed)};
 }
 
 namespace {
@@ -94,7 +95,8 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
   }
   if (sp.kind == RefboxCommandKind::Penalty) {
     // A penalty is direct: shoot.
-    goal = aim_and_kick(s, goal_view(s, s.ball.valid ? s.ball.pos : sp.ball).aim, p.kick.shoot_speed, 0.0);
+    goal = aim_and_kick(s, goal_view(s, s.ball.valid ? s.ball.pos : sp.ball).aim,
+                        p.kick.shoot_speed, 0.0);
     out.intent.action = ActionKind::Shoot;
     send();
     return out;
@@ -128,11 +130,13 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
   } else {
     // The corner play, decided once: before START, or now. What follows depends on the decision
     // alone (the team agent imposes it on the taker's selector), whatever pinned it.
-    const CornerDecision d = in.corner_decision.made()
-                                 ? in.corner_decision
-                                 : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play, in.corner_hook,
-                                                      corner_features({s, from, m.pos, anchor.pos, mate, r.push, r.push_soft,
-                                                                       r.pass, r.pass_soft}));
+    const CornerDecision d =
+        in.corner_decision.made()
+            ? in.corner_decision
+            : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play,
+                                 in.corner_hook,
+                                 corner_features({s, from, m.pos, anchor.pos, mate, r.push,
+                                                  r.push_soft, r.pass, r.pass_soft}));
     if (!in.corner_decision.made()) out.corner_decision = d;
     decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
   }
@@ -152,20 +156,23 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
     // A corner's push play is tried whatever its hard conditions say once decided (as the
     // forced push always was): it is the play the benchmark compares with ball handling.
     const bool committed = corner;
-    if (plan.kind != TeamPlan::Kind::Push) plan = push_plan(id, mate, from, poi, target, anchor.pos, committed);
+    if (plan.kind != TeamPlan::Kind::Push)
+      plan = push_plan(id, mate, from, poi, target, anchor.pos, committed);
     plan.push.planned_poi = poi;
     plan.push.target = target;
     const bool late = t - g.t_start >= p.push.ready_timeout;
     const bool ready = pusher_ready(plan.push, team.scene(mate), from, poi, target) || late;
-    const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf, p.kick.pass_speed_min,
-                                        p.kick.pass_speed_max);
+    const double speed = kick_speed_for((poi - from).norm(), p.push.arrival_speed, s.bdf,
+                                        p.kick.pass_speed_min, p.kick.pass_speed_max);
     goal = aim_and_kick(s, poi, speed, 0.0);
     const bool release = in.must_release;
-    if (goal.kick && !release && !push_pass_aimed(s, team.wm[id - 1].self_omega(), poi)) goal.kick = false;
+    if (goal.kick && !release && !push_pass_aimed(s, team.wm[id - 1].self_omega(), poi))
+      goal.kick = false;
     if (!release && !(ready && (hard_ok || committed || late))) goal.kick = false;
     out.intent.action = ActionKind::PassForPush;
   } else {
-    if (plan.kind != TeamPlan::Kind::Receive) plan = receive_plan(id, mate, team.scene(mate).self.pos);
+    if (plan.kind != TeamPlan::Kind::Receive)
+      plan = receive_plan(id, mate, team.scene(mate).self.pos);
     const double d = (m.pos - from).norm();
     goal = aim_and_kick(s, m.pos, pass_kick_speed(s, d), 0.0);
     out.intent.action = ActionKind::Pass;

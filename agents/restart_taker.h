@@ -1,5 +1,5 @@
-// The restart taker of an own set piece (docs/design.md §3b): the field robot nearest the placed ball.
-// Before START it goes round the ball to its place behind it; after START it waits for the
+// The restart taker of an own set piece (docs/design.md §3b): the field robot nearest the placed
+// ball. Before START it goes round the ball to its place behind it; after START it waits for the
 // receivers to settle (agents.set_play.taker_wait), then a penalty is shot, and any other
 // restart (indirect) is passed or push-passed to a team-mate, the corner play for an own
 // corner. Its kick is confirmed when seen leaving (agents/team_plan.h RestartKick).
@@ -29,7 +29,7 @@ struct TakerRankings {
   double pass = 0.0;       // the flat pass
   double push_soft = 0.0;  // the same without the hard conditions and lanes
   double pass_soft = 0.0;
-  int mate = 0;            // for whom
+  int mate = 0;  // for whom
   bool valid = false;
   RestartRanks ranks() const;  // the decision's inputs
 };
@@ -69,7 +69,7 @@ struct TakerStep {
   std::optional<SentKick> confirmed;  // its kick was seen leaving this tick
   // The decision it made this tick (push or pass; at a corner, the corner play's).
   std::optional<RestartKickChoice> decision;
-  bool corner = false;  // ... at an own corner
+  bool corner = false;                            // ... at an own corner
   std::optional<CornerDecision> corner_decision;  // the corner play, decided this tick
 };
 // After START of an own set piece. The taker alone: the team-mates hold their set-play spots.

@@ -18,7 +18,7 @@ struct RobotIntent {
   // ranking was 0), and the decision with its rankings, for the log.
   bool selected = false;
   std::optional<SkillChoice> choice;
-  bool stop = false;  // standing still: a zero command
+  bool stop = false;                     // standing still: a zero command
   std::optional<PlannedPush> push_plan;  // a push's plan of this tick (the log's push_plan)
 };
 

@@ -103,8 +103,10 @@ RoleAssignment::Prelude RoleAssignment::prelude(const RoleInputs& in) const {
   auto had = [&](int id, Role r) { return previous[id - 1] == r; };
   if (in.freeze) {
     bool same = true;
-    for (int id = 1; id <= kRobotsPerTeam; ++id) same = same && active(id) == previous[id - 1].has_value();
-    if (in.forced_attacker && active(*in.forced_attacker)) same = same && had(*in.forced_attacker, Role::AttackerMain);
+    for (int id = 1; id <= kRobotsPerTeam; ++id)
+      same = same && active(id) == previous[id - 1].has_value();
+    if (in.forced_attacker && active(*in.forced_attacker))
+      same = same && had(*in.forced_attacker, Role::AttackerMain);
     if (same) {
       out.frozen = true;
       return out;
@@ -136,17 +138,19 @@ RoleAssignment::Prelude RoleAssignment::prelude(const RoleInputs& in) const {
   out.keeper = keeper;
   // Attacker main: the set play's taker, else the ball holder (else the first at the ball).
   auto field = [&](int id) { return active(id) && id != keeper; };
-  if (in.forced_attacker && field(*in.forced_attacker)) out.attacker = *in.forced_attacker;
-  else if (in.ball_holder && field(*in.ball_holder)) out.attacker = *in.ball_holder;
+  if (in.forced_attacker && field(*in.forced_attacker))
+    out.attacker = *in.forced_attacker;
+  else if (in.ball_holder && field(*in.ball_holder))
+    out.attacker = *in.ball_holder;
   for (int id = 1; id <= kRobotsPerTeam; ++id) out.n_field += field(id) ? 1 : 0;
   return out;
 }
 
 std::array<Role, 4> RoleAssignment::matching_order(const RoleInputs& in) {
-  return in.defensive ? std::array<Role, 4>{Role::DefenderMain, Role::DefenderAssist, Role::DefenderAssist2,
-                                            Role::AttackerAssist}
-                      : std::array<Role, 4>{Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist,
-                                            Role::DefenderAssist2};
+  return in.defensive ? std::array<Role, 4>{Role::DefenderMain, Role::DefenderAssist,
+                                            Role::DefenderAssist2, Role::AttackerAssist}
+                      : std::array<Role, 4>{Role::AttackerAssist, Role::DefenderMain,
+                                            Role::DefenderAssist, Role::DefenderAssist2};
 }
 
 RoleAssignment::Needs RoleAssignment::needs(const RoleInputs& in) const {
@@ -157,7 +161,8 @@ RoleAssignment::Needs RoleAssignment::needs(const RoleInputs& in) const {
   // Any field robot becomes attacker main; the matching hands out the first of the rest.
   const int n = std::max(0, pre.n_field - 1);
   const std::array<Role, 4> order = matching_order(in);
-  for (int k = 0; k < n && k < static_cast<int>(order.size()); ++k) out.spot[static_cast<int>(order[k])] = true;
+  for (int k = 0; k < n && k < static_cast<int>(order.size()); ++k)
+    out.spot[static_cast<int>(order[k])] = true;
   return out;
 }
 
@@ -182,11 +187,13 @@ const RoleTable& RoleAssignment::assign(const RoleInputs& in) {
   if (attacker == 0) {
     int best = 0;
     for (int id = 1; id <= kRobotsPerTeam; ++id)
-      if (field(id) && (best == 0 || in.time_to_ball[id - 1] < in.time_to_ball[best - 1])) best = id;
+      if (field(id) && (best == 0 || in.time_to_ball[id - 1] < in.time_to_ball[best - 1]))
+        best = id;
     attacker = best;
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       if (field(id) && had(id, Role::AttackerMain) && best != 0 &&
-          (in.time_to_ball[best - 1] > in.time_to_ball[id - 1] - params_.attacker_hysteresis || dwelling(in, id)))
+          (in.time_to_ball[best - 1] > in.time_to_ball[id - 1] - params_.attacker_hysteresis ||
+           dwelling(in, id)))
         attacker = id;
     }
   }

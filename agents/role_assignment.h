@@ -15,17 +15,17 @@
 namespace mslsim::agents {
 
 struct RoleInputs {
-  std::array<bool, kRobotsPerTeam> active{};   // robots in play (index id - 1)
-  std::array<V2, kRobotsPerTeam> pos{};        // team frame
+  std::array<bool, kRobotsPerTeam> active{};          // robots in play (index id - 1)
+  std::array<V2, kRobotsPerTeam> pos{};               // team frame
   std::array<double, kRobotsPerTeam> time_to_ball{};  // s, from the ball's predicted motion
-  std::optional<int> ball_holder;              // team-mate id holding the ball
-  std::optional<int> forced_attacker;          // a set play's taker (id)
-  bool defensive = false;                      // defender assist 2 replaces the attacker assist
+  std::optional<int> ball_holder;                     // team-mate id holding the ball
+  std::optional<int> forced_attacker;                 // a set play's taker (id)
+  bool defensive = false;  // defender assist 2 replaces the attacker assist
   // Positioning for a set piece: keep the roles as they are while the same robots play (a
   // swap would send two robots across each other's paths while the referee waits for them).
   bool freeze = false;
-  std::array<V2, kRoleCount> spot{};           // where each role wants to be, index = Role
-  double t = 0.0;                              // s: now (for the roles' dwell time)
+  std::array<V2, kRoleCount> spot{};  // where each role wants to be, index = Role
+  double t = 0.0;                     // s: now (for the roles' dwell time)
 };
 
 using RoleTable = std::array<std::optional<Role>, kRobotsPerTeam>;
@@ -55,8 +55,8 @@ class RoleAssignment {
     bool frozen = false;  // the roles stay as they are
     int n_active = 0;
     int keeper = 0;
-    int attacker = 0;     // forced or ball holder; 0 = the first at the ball
-    int n_field = 0;      // active robots other than the keeper
+    int attacker = 0;  // forced or ball holder; 0 = the first at the ball
+    int n_field = 0;   // active robots other than the keeper
   };
   static std::array<Role, 4> matching_order(const RoleInputs& in);
   Prelude prelude(const RoleInputs& in) const;

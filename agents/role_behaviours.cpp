@@ -17,7 +17,8 @@ bool keeper_takes_ball(const Scene& s) {
   const FieldGeometry& field = *s.field;
   if (!s.ball.valid || s.ball.vel.norm() >= p.kick.detect_speed) return false;
   const V2 b = s.ball.pos;
-  if (std::abs(b.x()) > 0.5 * field.penalty_area_width || b.y() > -field.half_length() + field.penalty_area_depth)
+  if (std::abs(b.x()) > 0.5 * field.penalty_area_width ||
+      b.y() > -field.half_length() + field.penalty_area_depth)
     return false;
   const double mine = (b - s.self.pos).norm();
   for (const RobotTrack& m : s.mates)
@@ -101,10 +102,13 @@ namespace {
 double exit_distance(const GuardedArea& a, const V2& from, const V2& u) {
   double d = std::numeric_limits<double>::infinity();
   if (u.y() > 0.0) d = std::min(d, (a.front_y - from.y()) / u.y());
-  if (u.x() != 0.0) d = std::min(d, (a.half_width - from.x() * (u.x() > 0.0 ? 1.0 : -1.0)) / std::abs(u.x()));
+  if (u.x() != 0.0)
+    d = std::min(d, (a.half_width - from.x() * (u.x() > 0.0 ? 1.0 : -1.0)) / std::abs(u.x()));
   return d;
 }
-GuardedArea own_area(const Scene& s) { return guarded_area(*s.field, s.params->defence.area_margin); }
+GuardedArea own_area(const Scene& s) {
+  return guarded_area(*s.field, s.params->defence.area_margin);
+}
 }  // namespace
 
 V2 block_spot(const Scene& s) {
@@ -116,8 +120,8 @@ V2 block_spot(const Scene& s) {
   if (len <= 0.0) return goal + V2(0.0, dist);
   const V2 u = d / len;
   const V2 spot = goal + u * dist;
-  // Outside the own penalty area when the ball leaves room for it (docs/design.md §3b: one field robot
-  // in the area, better the ball chaser or a marker): further out on the same line, at the
+  // Outside the own penalty area when the ball leaves room for it (docs/design.md §3b: one field
+  // robot in the area, better the ball chaser or a marker): further out on the same line, at the
   // area's edge, no nearer to the ball than the marking distance.
   const GuardedArea area = own_area(s);
   if (!inside(area, spot)) return spot;
@@ -151,13 +155,15 @@ V2 mark_spot(const Scene& s, int k) {
   }
   for (int i = 0; i < static_cast<int>(s.opponents.size()) && i < 16; ++i)
     if (i != carrier) list[n++] = &s.opponents[i];
-  std::sort(list.begin(), list.begin() + n, [&](const strategy::Circle* a, const strategy::Circle* b) {
-    return (a->centre - goal).norm() < (b->centre - goal).norm();
-  });
+  std::sort(list.begin(), list.begin() + n,
+            [&](const strategy::Circle* a, const strategy::Circle* b) {
+              return (a->centre - goal).norm() < (b->centre - goal).norm();
+            });
   if (k >= n) {
     // Nobody to mark: a side spot between ball and goal, outside the own penalty area.
     const double side = k == 0 ? -1.0 : 1.0;
-    return nearest_outside(own_area(s), block_spot(s) + V2(side * s.params->defence.mark_dist, 0.0));
+    return nearest_outside(own_area(s),
+                           block_spot(s) + V2(side * s.params->defence.mark_dist, 0.0));
   }
   const V2 opp = list[k]->centre;
   const V2 d = goal - opp;
@@ -233,7 +239,7 @@ V2 assist_spot(const Scene& s) {
   const double margin = s.params->robot.radius;
   grid.x_min = -s.field->half_width() + margin;
   grid.x_max = s.field->half_width() - margin;
-  grid.y_min = 0.0;  // the opponent half
+  grid.y_min = 0.0;                                                         // the opponent half
   grid.y_max = s.field->half_length() - s.field->goal_area_depth - margin;  // out of the goal area
   grid.nx = s.params->mufield.grid_nx;
   grid.ny = s.params->mufield.grid_ny;

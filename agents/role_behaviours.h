@@ -17,11 +17,12 @@ struct BehaviourStep {
 };
 
 // The goalkeeper in play: a held ball is cleared (holding it still is a foul after 1 s,
-// docs/design.md §3b): a flat pass to the best-placed field player or, with nobody free, a clearance at the
-// opponents' goal; a slow ball in the own penalty area that it is nearest to of all robots is
-// its to take (the field robots may not crowd the area); else it covers and saves. The shot
-// test flickers at its edges: a save goes on towards where it aimed for agents.roles.action_hold
-// after the test last held (`previous`: the keeper's action of the last tick).
+// docs/design.md §3b): a flat pass to the best-placed field player or, with nobody free, a
+// clearance at the opponents' goal; a slow ball in the own penalty area that it is nearest to of
+// all robots is its to take (the field robots may not crowd the area); else it covers and saves.
+// The shot test flickers at its edges: a save goes on towards where it aimed for
+// agents.roles.action_hold after the test last held (`previous`: the keeper's action of the last
+// tick).
 struct KeeperSave {
   double held = kLongAgo;  // s: when the shot test last held
   MotionGoal goal;         // the save's goal then

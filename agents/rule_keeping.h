@@ -30,16 +30,18 @@ struct BallHandlingClock {
 // The clock after one strategy tick: the catch point is taken when the ball is caught; the
 // standstill (agents.kick.hold_still_speed / hold_still_omega, `omega` from the worldmodel) is
 // judged by the robot's own view.
-inline BallHandlingClock track_ball_handling(BallHandlingClock clock, const SelfState& self, double omega, double t,
-                                             const AgentParams& p) {
+inline BallHandlingClock track_ball_handling(BallHandlingClock clock, const SelfState& self,
+                                             double omega, double t, const AgentParams& p) {
   if (self.has_ball && !clock.had_ball) clock.catch_pos = mouth_at(p.robot, self.pos, self.theta);
   clock.had_ball = self.has_ball;
-  const bool moving = self.vel.norm() >= p.kick.hold_still_speed || std::abs(omega) >= p.kick.hold_still_omega;
+  const bool moving =
+      self.vel.norm() >= p.kick.hold_still_speed || std::abs(omega) >= p.kick.hold_still_omega;
   if (!self.has_ball || moving) clock.still_since = t;
   return clock;
 }
 // How far the robot has carried the ball it holds (the rule counts the ball).
-inline double dribbled(const BallHandlingClock& clock, const SelfState& self, const RobotBelief& robot) {
+inline double dribbled(const BallHandlingClock& clock, const SelfState& self,
+                       const RobotBelief& robot) {
   return (mouth_at(robot, self.pos, self.theta) - clock.catch_pos).norm();
 }
 // Held still with the ball for agents.kick.hold_still_budget: waiting longer is a foul, so a
@@ -50,8 +52,8 @@ inline bool must_release(const BallHandlingClock& clock, double t, const KickPar
 // A dribble towards `target` (facing the opponent goal from `self_pos`) cut where the ball
 // would be agents.skill_selector.dribble_limit from its catch point (the ball sits at the mouth,
 // so a turn moves it too).
-V2 dribble_to(const BallHandlingClock& clock, const V2& target, const V2& self_pos, const V2& opp_goal,
-              const AgentParams& p);
+V2 dribble_to(const BallHandlingClock& clock, const V2& target, const V2& self_pos,
+              const V2& opp_goal, const AgentParams& p);
 
 // ---- the taker's retouch lock (one team) -------------------------------------------------------
 
@@ -75,7 +77,8 @@ using AreaMoves = std::array<std::optional<V2>, kRobotsPerTeam>;
 // The robot going for the ball (the taker at a restart, the attacker main in play) is the
 // urgent one; STOP makes the robots inside without the permit walk out (the set piece that
 // follows leaves them too little time); at a set piece the placed ball's zone stays free.
-AreaMoves keep_penalty_area(const std::array<RobotIntent, kRobotsPerTeam>& intents, const TeamView& team, int taker);
+AreaMoves keep_penalty_area(const std::array<RobotIntent, kRobotsPerTeam>& intents,
+                            const TeamView& team, int taker);
 // An intent sent to `target` by the rule: a standing robot that must move walks.
 RobotIntent walk_to(RobotIntent in, const V2& target);
 
@@ -83,8 +86,11 @@ RobotIntent walk_to(RobotIntent in, const V2& target);
 
 // No target in the opponents' goal area (grown by agents.motion.goal_area_margin), whatever chose
 // it: the target `goal` may drive to.
-inline V2 goal_area_target(const MotionGoal& goal, const FieldGeometry& field, const MotionParams& motion) {
-  return goal.velocity_mode ? goal.target : outside_opponent_goal_area(field, motion.goal_area_margin, goal.target);
+inline V2 goal_area_target(const MotionGoal& goal, const FieldGeometry& field,
+                           const MotionParams& motion) {
+  return goal.velocity_mode
+             ? goal.target
+             : outside_opponent_goal_area(field, motion.goal_area_margin, goal.target);
 }
 // While positioning, the zone round the placed ball that a robot other than the taker treats as
 // an obstacle (no touching it, no crossing the distance circle): half the margin inside the

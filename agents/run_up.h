@@ -21,11 +21,11 @@ double run_up_time(double distance, double amax);
 // The planned pass at the POI: kicked from `shooter` to arrive at `poi` with `arrival` (m/s)
 // on a ball decelerating at `bdf` (< 0) and a kick within [kick_min, kick_max] (3.5), (3.6).
 struct PlannedPass {
-  V2 v1 = V2::Zero();   // the ball's velocity at the POI
-  double time = 0.0;    // s from the kick to the POI
+  V2 v1 = V2::Zero();  // the ball's velocity at the POI
+  double time = 0.0;   // s from the kick to the POI
 };
-PlannedPass planned_pass(const V2& shooter, const V2& poi, double arrival, double bdf, double kick_min,
-                         double kick_max);
+PlannedPass planned_pass(const V2& shooter, const V2& poi, double arrival, double bdf,
+                         double kick_min, double kick_max);
 
 // The dynamic push the run-up prepares: its surface rotation and impact velocity, and where it
 // starts (`back` m behind the POI pose along -vr, reached from rest in `time` s).
@@ -39,6 +39,7 @@ struct RunUp {
 // push does not send the ball faster than the static one (agents.push.dynamic_push_speed against
 // the static push's outgoing speed), needs more than the robot's top speed, or takes longer than
 // the planned pass.
-std::optional<RunUp> plan_run_up(const V2& shooter, const V2& poi, const V2& target, const AgentParams& p);
+std::optional<RunUp> plan_run_up(const V2& shooter, const V2& poi, const V2& target,
+                                 const AgentParams& p);
 
 }  // namespace mslsim::agents

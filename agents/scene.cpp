@@ -52,7 +52,8 @@ GoalView goal_view(const Scene& s, const V2& from, int shooter_id) {
   // `from` itself (the view from a mate's own spot) is the shooter, not a blocker.
   std::array<strategy::Circle, kMaxOpponentTracks + kRobotsPerTeam> blockers{};
   std::size_t nb = 0;
-  const bool skip_mate = shooter_id >= 1 && shooter_id <= kRobotsPerTeam && s.mates[shooter_id - 1].valid;
+  const bool skip_mate =
+      shooter_id >= 1 && shooter_id <= kRobotsPerTeam && s.mates[shooter_id - 1].valid;
   for (const strategy::Circle& c : s.obstacles)
     if (nb < blockers.size() && (c.centre - from).norm() > c.radius &&
         !(skip_mate && c.centre == s.mates[shooter_id - 1].pos))

@@ -17,7 +17,8 @@ namespace mslsim::agents {
 
 struct Scene {
   double t = 0.0;
-  double command_period = 0.0;  // s a command of this tick holds (until the next strategy tick); 0 = unknown
+  double command_period =
+      0.0;  // s a command of this tick holds (until the next strategy tick); 0 = unknown
   const FieldGeometry* field = nullptr;
   const AgentParams* params = nullptr;
   int self_id = 0;

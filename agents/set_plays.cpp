@@ -11,7 +11,9 @@
 namespace mslsim::agents {
 
 namespace {
-double heading_to(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+double heading_to(const V2& from, const V2& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
 // A copy of `s` in per-thread storage that keeps its vectors' capacity: the set-play poses ask
 // "what if the ball were at its spot" for every robot on every tick.
 Scene& scratch_scene(const Scene& s) {
@@ -70,9 +72,11 @@ bool taker_aim_uses_assist(const SetPiece& sp) {
 
 bool set_play_pose_uses_assist(Role role, const SetPiece& sp) {
   switch (role) {
-    case Role::AttackerMain: return sp.ours && sp.kind != RefboxCommandKind::DropBall && taker_aim_uses_assist(sp);
+    case Role::AttackerMain:
+      return sp.ours && sp.kind != RefboxCommandKind::DropBall && taker_aim_uses_assist(sp);
     case Role::AttackerAssist:
-      return !(sp.ours && sp.kind == RefboxCommandKind::Corner) && sp.kind != RefboxCommandKind::Kickoff;
+      return !(sp.ours && sp.kind == RefboxCommandKind::Corner) &&
+             sp.kind != RefboxCommandKind::Kickoff;
     default: return false;
   }
 }
@@ -98,7 +102,8 @@ V2 set_piece_mark_spot(const Scene& s, const SetPiece& sp, int k) {
   std::array<V2, 2 * kRobotsPerTeam> threats{};
   int n = 0;
   for (const auto& o : s.opponents) {
-    if (&o == taker || (o.centre - goal).norm() > p.defence.mark_zone || n >= static_cast<int>(threats.size()))
+    if (&o == taker || (o.centre - goal).norm() > p.defence.mark_zone ||
+        n >= static_cast<int>(threats.size()))
       continue;
     int at = n++;
     while (at > 0 && (threats[at - 1] - goal).norm() > (o.centre - goal).norm()) {
@@ -141,10 +146,13 @@ strategy::RobotPose set_play_pose(Role role, const SetPiece& sp, Scene& s, const
       target = sp.ball + (s.own_goal() - sp.ball).normalized() * keep;
       break;
     case Role::AttackerAssist:
-      if (sp.ours && sp.kind == RefboxCommandKind::Corner) target = corner_spot(sp, p.set_play, f);
-      else if (kickoff) target = V2(sp.ball.x() + p.set_play.distance_margin + p.set_play.teammate_distance,
-                                    -p.robot.radius - p.set_play.distance_margin);
-      else target = assist;
+      if (sp.ours && sp.kind == RefboxCommandKind::Corner)
+        target = corner_spot(sp, p.set_play, f);
+      else if (kickoff)
+        target = V2(sp.ball.x() + p.set_play.distance_margin + p.set_play.teammate_distance,
+                    -p.robot.radius - p.set_play.distance_margin);
+      else
+        target = assist;
       break;
     case Role::DefenderMain: {
       const PlacedBall placed(s, sp.ball, false);
@@ -243,10 +251,12 @@ namespace mslsim::agents {
 
 TeamSetPlay team_set_play_poses(const SetPiece& live, const RoleTable& roles,
                                 const std::array<bool, kRobotsPerTeam>& active, int taker,
-                                std::array<Scene, kRobotsPerTeam>& scenes, const AssistSpot& assist) {
+                                std::array<Scene, kRobotsPerTeam>& scenes,
+                                const AssistSpot& assist) {
   TeamSetPlay out;
   const auto add = [&](int i) {
-    if (std::find(out.order.begin(), out.order.begin() + out.n, i) == out.order.begin() + out.n) out.order[out.n++] = i;
+    if (std::find(out.order.begin(), out.order.begin() + out.n, i) == out.order.begin() + out.n)
+      out.order[out.n++] = i;
   };
   if (taker != 0 && active[taker - 1]) add(taker - 1);
   for (int r = 0; r < kRoleCount; ++r)
@@ -255,14 +265,16 @@ TeamSetPlay team_set_play_poses(const SetPiece& live, const RoleTable& roles,
   for (int k = 0; k < out.n; ++k) {
     const int i = out.order[k];
     const Role role = *roles[i];
-    out.poses[i] = set_play_pose(role, live, scenes[i], set_play_pose_uses_assist(role, live) ? assist.get() : V2(V2::Zero()));
+    out.poses[i] =
+        set_play_pose(role, live, scenes[i],
+                      set_play_pose_uses_assist(role, live) ? assist.get() : V2(V2::Zero()));
   }
   return out;
 }
 
-std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(const TeamSetPlay& team, const RoleTable& roles,
-                                                                        int taker, const SetPiece& live,
-                                                                        const AgentParams& p, const FieldGeometry& f) {
+std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(
+    const TeamSetPlay& team, const RoleTable& roles, int taker, const SetPiece& live,
+    const AgentParams& p, const FieldGeometry& f) {
   std::array<strategy::RobotPose, kRobotsPerTeam> poses = team.poses;
   std::array<V2, kRobotsPerTeam> targets{};
   std::array<bool, kRobotsPerTeam> movable{};
@@ -273,8 +285,9 @@ std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(const Te
     movable[k] = i + 1 != taker && roles[i] != Role::Goalkeeper;
   }
   const V2 bounds(f.half_width() - p.robot.radius, f.half_length() - p.robot.radius);
-  separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n), live.ball,
-                   keep_distance(live, p.set_play), 2.0 * p.robot.radius + p.motion.obstacle_clearance, bounds);
+  separate_targets(std::span(targets.data(), n), std::span<const bool>(movable.data(), n),
+                   live.ball, keep_distance(live, p.set_play),
+                   2.0 * p.robot.radius + p.motion.obstacle_clearance, bounds);
   for (int k = 0; k < n; ++k) {
     const int i = team.order[k];
     if (targets[k] == poses[i].pos) continue;

@@ -1,6 +1,6 @@
-// Set plays for every restart (docs/design.md §3b), active and passive: where each role stands before
-// START, keeping the rule distances (opponents 3 m, the taker's team-mates 2 m, everyone 1 m at
-// a dropped ball, everyone in the own half at kick-off), the taker behind the ball facing its
+// Set plays for every restart (docs/design.md §3b), active and passive: where each role stands
+// before START, keeping the rule distances (opponents 3 m, the taker's team-mates 2 m, everyone 1 m
+// at a dropped ball, everyone in the own half at kick-off), the taker behind the ball facing its
 // aim, the receiver or pusher of the corner play before the goal (thesis Fig. 3.1).
 #pragma once
 
@@ -22,8 +22,9 @@ struct SetPiece {
   V2 ball = V2::Zero();  // team frame
 };
 
-// The distance a non-taking robot keeps from the ball: the rule's (agents.set_play.opponent_distance,
-// teammate_distance, dropped_ball_distance: the referee's by default), margin included.
+// The distance a non-taking robot keeps from the ball: the rule's
+// (agents.set_play.opponent_distance, teammate_distance, dropped_ball_distance: the referee's by
+// default), margin included.
 double keep_distance(const SetPiece& sp, const SetPlayParams& p);
 // `target` moved radially out of the circle of radius `dist` around `ball` (towards the own goal
 // when it is at the centre), and into the own half at a kick-off.
@@ -74,11 +75,12 @@ struct TeamSetPlay {
 // if the ball were at its spot" (each as it was when this returns).
 TeamSetPlay team_set_play_poses(const SetPiece& live, const RoleTable& roles,
                                 const std::array<bool, kRobotsPerTeam>& active, int taker,
-                                std::array<Scene, kRobotsPerTeam>& scenes, const AssistSpot& assist);
+                                std::array<Scene, kRobotsPerTeam>& scenes,
+                                const AssistSpot& assist);
 // The poses separated (separate_targets: the taker and the keeper keep theirs; then by the
 // order), a moved robot facing the ball.
-std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(const TeamSetPlay& team, const RoleTable& roles,
-                                                                        int taker, const SetPiece& live,
-                                                                        const AgentParams& p, const FieldGeometry& f);
+std::array<strategy::RobotPose, kRobotsPerTeam> separate_set_play_poses(
+    const TeamSetPlay& team, const RoleTable& roles, int taker, const SetPiece& live,
+    const AgentParams& p, const FieldGeometry& f);
 
 }  // namespace mslsim::agents

@@ -26,10 +26,12 @@ bool inside_triangle(const ShotLane& l, const V2& p) {
 // The triangle's point nearest to p.
 V2 closest_in_lane(const ShotLane& l, const V2& p) {
   if (inside_triangle(l, p)) return p;
-  const V2 c[3] = {closest_on_segment(p, l.ball, l.post_left), closest_on_segment(p, l.post_left, l.post_right),
+  const V2 c[3] = {closest_on_segment(p, l.ball, l.post_left),
+                   closest_on_segment(p, l.post_left, l.post_right),
                    closest_on_segment(p, l.post_right, l.ball)};
-  return *std::min_element(std::begin(c), std::end(c),
-                           [&](const V2& a, const V2& b) { return (a - p).squaredNorm() < (b - p).squaredNorm(); });
+  return *std::min_element(std::begin(c), std::end(c), [&](const V2& a, const V2& b) {
+    return (a - p).squaredNorm() < (b - p).squaredNorm();
+  });
 }
 
 // Enough steps along a way of a few metres to find where it first enters a lane whose inflated
@@ -43,7 +45,9 @@ constexpr double kDegenerateArea = 1e-9;
 
 }  // namespace
 
-double shot_lane_distance(const ShotLane& lane, const V2& p) { return (closest_in_lane(lane, p) - p).norm(); }
+double shot_lane_distance(const ShotLane& lane, const V2& p) {
+  return (closest_in_lane(lane, p) - p).norm();
+}
 
 V2 clear_of_shot_lane(const ShotLane& lane, const V2& from, const V2& to) {
   const double d_from = shot_lane_distance(lane, from);
@@ -55,8 +59,9 @@ V2 clear_of_shot_lane(const ShotLane& lane, const V2& from, const V2& to) {
     // Inside: out over the side edge towards `to` (the robot is heading that way anyway).
     const V2 axis = 0.5 * (lane.post_left + lane.post_right) - lane.ball;
     const bool left = cross(axis, to - from) > 0.0;  // `to` lies to the left of the axis
-    const V2 post = cross(axis, lane.post_left - lane.ball) > 0.0 ? (left ? lane.post_left : lane.post_right)
-                                                                   : (left ? lane.post_right : lane.post_left);
+    const V2 post = cross(axis, lane.post_left - lane.ball) > 0.0
+                        ? (left ? lane.post_left : lane.post_right)
+                        : (left ? lane.post_right : lane.post_left);
     const V2 edge = post - lane.ball;
     V2 normal(-edge.y(), edge.x());  // pointing left of the edge
     if (!left) normal = -normal;
@@ -68,7 +73,8 @@ V2 clear_of_shot_lane(const ShotLane& lane, const V2& from, const V2& to) {
   // within the margin since the last evaluated one are skipped (not for a degenerate triangle,
   // whose "inside" test is a line). The same first sample, so the same result.
   const double way = (to - from).norm();
-  const bool lipschitz = std::abs(cross(lane.post_left - lane.ball, lane.post_right - lane.ball)) > kDegenerateArea;
+  const bool lipschitz =
+      std::abs(cross(lane.post_left - lane.ball, lane.post_right - lane.ball)) > kDegenerateArea;
   double s_known = 0.0, d_known = d_from;
   double prev = 0.0;
   for (int k = 1; k <= kWaySamples; ++k) {

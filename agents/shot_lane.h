@@ -9,9 +9,9 @@ namespace mslsim::agents {
 
 struct ShotLane {
   V2 ball = V2::Zero();
-  V2 post_left = V2::Zero();   // the posts' inner edges the shot can pass
+  V2 post_left = V2::Zero();  // the posts' inner edges the shot can pass
   V2 post_right = V2::Zero();
-  double margin = 0.0;         // m: a robot centre closer than this to the triangle is in the way
+  double margin = 0.0;  // m: a robot centre closer than this to the triangle is in the way
 };
 
 // Distance from p to the triangle (0 inside it).

@@ -59,7 +59,8 @@ double soft_pass_ranking(const Scene& s, const V2& from, const RobotTrack& mate)
   if (!mate.valid) return 0.0;
   const double len = (mate.pos - from).norm();
   if (len < p.pass_min_dist) return 0.0;
-  return strategy::partial_ranking(len, sp(p.pass_dist)) + p.pass_receiver_weight * shoot_ranking(s, mate.pos);
+  return strategy::partial_ranking(len, sp(p.pass_dist)) +
+         p.pass_receiver_weight * shoot_ranking(s, mate.pos);
 }
 
 LobPass lob_pass(const Scene& s, const V2& from, const RobotTrack& mate) {
@@ -73,31 +74,38 @@ LobPass lob_pass(const Scene& s, const V2& from, const RobotTrack& mate) {
   const strategy::LobBelief belief{p.model.gravity, p.model.floor_restitution};
   const double catch_height = p.robot.ball_radius;
   const double mouth = p.robot.front_offset + p.robot.ball_radius;
-  const auto speed = strategy::lob_speed_for_catch(len - mouth - p.kick.lob_pass_catch_margin, p.kick.lob_pass_angle,
-                                                   catch_height, p.kick.pass_speed_min, p.robot.max_lob_speed, belief);
-  const strategy::LobFlight flight = strategy::lob_flight(*speed, p.kick.lob_pass_angle, catch_height, belief);
+  const auto speed = strategy::lob_speed_for_catch(
+      len - mouth - p.kick.lob_pass_catch_margin, p.kick.lob_pass_angle, catch_height,
+      p.kick.pass_speed_min, p.robot.max_lob_speed, belief);
+  const strategy::LobFlight flight =
+      strategy::lob_flight(*speed, p.kick.lob_pass_angle, catch_height, belief);
   const double over = p.robot.height + p.kick.lob_pass_clearance;
   for (const strategy::Circle& o : s.opponents) {
     const V2 rel = o.centre - from;
     const double along = rel.dot(u);
     const double across = std::abs(rel.x() * u.y() - rel.y() * u.x());
-    if (across >= o.radius + p.robot.ball_radius || along + o.radius <= 0.0 || along - o.radius >= len) continue;
+    if (across >= o.radius + p.robot.ball_radius || along + o.radius <= 0.0 ||
+        along - o.radius >= len)
+      continue;
     // Under the first flight it must pass above the whole housing (the flight is concave: its
     // lowest point over the housing is at one of its edges); where it bounces or rolls, no one.
     if (along - o.radius <= 0.0 || along + o.radius >= flight.first_landing) return lob;
     if (std::min(strategy::lob_height_at(*speed, p.kick.lob_pass_angle, along - o.radius, belief),
-                 strategy::lob_height_at(*speed, p.kick.lob_pass_angle, along + o.radius, belief)) < over)
+                 strategy::lob_height_at(*speed, p.kick.lob_pass_angle, along + o.radius, belief)) <
+        over)
       return lob;
   }
-  const double arrival = sel.receive_speed.lambda_max > 0.0
-                             ? strategy::partial_ranking(flight.horizontal_speed, sp(sel.receive_speed)) /
-                                   sel.receive_speed.lambda_max
-                             : 1.0;
+  const double arrival =
+      sel.receive_speed.lambda_max > 0.0
+          ? strategy::partial_ranking(flight.horizontal_speed, sp(sel.receive_speed)) /
+                sel.receive_speed.lambda_max
+          : 1.0;
   lob.found = true;
   lob.speed = *speed;
   lob.angle = p.kick.lob_pass_angle;
   lob.catchable_from = flight.catchable_from;
-  lob.ranking = sel.lob_pass_factor * soft_pass_ranking(s, from, mate) * receiver_freedom(s, from, mate.pos) * arrival;
+  lob.ranking = sel.lob_pass_factor * soft_pass_ranking(s, from, mate) *
+                receiver_freedom(s, from, mate.pos) * arrival;
   return lob;
 }
 
@@ -113,12 +121,14 @@ double receiver_freedom(const Scene& s, const V2& from, const V2& receiver) {
   // Receive, turn from the passer to the goal with the ball, shoot (§1.2: ball handling is
   // slow): the time it needs against the time the nearest opponent needs to get there.
   const V2 facing = from - receiver, to_goal = s.opp_goal() - receiver;
-  const double turn = std::abs(wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - std::atan2(facing.y(), facing.x())));
+  const double turn = std::abs(
+      wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - std::atan2(facing.y(), facing.x())));
   const double needs = turn / p.robot.with_ball_omega;
   const double keeper_line = s.field->half_length() - s.field->goal_area_depth;
   double arrives = std::numeric_limits<double>::infinity();
   for (const strategy::Circle& o : s.opponents) {
-    if (o.centre.y() > keeper_line && std::abs(o.centre.x()) < 0.5 * s.field->goal_area_width) continue;  // the keeper stays home
+    if (o.centre.y() > keeper_line && std::abs(o.centre.x()) < 0.5 * s.field->goal_area_width)
+      continue;  // the keeper stays home
     const double gap = std::max(0.0, (o.centre - receiver).norm() - o.radius - p.robot.radius);
     arrives = std::min(arrives, gap / p.robot.max_speed);
   }
@@ -146,8 +156,10 @@ double lob_ranking(const Scene& s, const V2& from) {
   const auto& p = s.params->skill_selector;
   const double dist = (s.opp_goal() - from).norm();
   const GoalView view = goal_view(s, from);
-  const double distance_part = strategy::partial_ranking(std::abs(dist - p.lob_ideal_dist), sp(p.lob_dist));
-  return distance_part + p.lob_blocked_max * (1.0 - view.open_fraction) * (distance_part > 0.0 ? 1.0 : 0.0);
+  const double distance_part =
+      strategy::partial_ranking(std::abs(dist - p.lob_ideal_dist), sp(p.lob_dist));
+  return distance_part +
+         p.lob_blocked_max * (1.0 - view.open_fraction) * (distance_part > 0.0 ? 1.0 : 0.0);
 }
 
 double receive_ranking(const Scene& s, const V2& receiver) {
@@ -173,7 +185,8 @@ strategy::PushRankingParams push_ranking_params(const AgentParams& p, const Fiel
   r.dist = sp(p.push.dist);
   r.push_angle = sp(p.push.push_angle);
   r.orientation = sp(p.push.orientation);
-  const double expansion = strategy::expansion_from_accuracy(p.push.accuracy_offset, p.push.accuracy_distance);
+  const double expansion =
+      strategy::expansion_from_accuracy(p.push.accuracy_offset, p.push.accuracy_distance);
   r.ball_path = {p.robot.ball_radius, 0.0};
   r.pushed_path = {p.robot.ball_radius, expansion};
   r.pusher_path = {p.robot.radius, 0.0};

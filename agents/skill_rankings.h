@@ -13,8 +13,8 @@ namespace mslsim::agents {
 // A rising partial ranking: 0 at x = 0, lambda_max from x >= full (the mirror of (3.2)).
 double rising_ranking(double x, double lambda_max, double full);
 
-// Shooting from `from`: 0 in the own half (no goal from there, docs/design.md §3b), else distance to
-// the goal (3.2) plus the open fraction of the goal mouth.
+// Shooting from `from`: 0 in the own half (no goal from there, docs/design.md §3b), else distance
+// to the goal (3.2) plus the open fraction of the goal mouth.
 double shoot_ranking(const Scene& s, const V2& from);
 
 // A flat pass from `from` to team-mate `mate`: 0 when too short or its lane is blocked; else

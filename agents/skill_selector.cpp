@@ -4,7 +4,8 @@
 
 namespace mslsim::agents {
 
-std::optional<SkillChoice> SkillSelector::choose(const SkillValues& rankings, std::optional<Skill> current) const {
+std::optional<SkillChoice> SkillSelector::choose(const SkillValues& rankings,
+                                                 std::optional<Skill> current) const {
   SkillChoice c;
   int best = -1;
   for (int i = 0; i < kSkillCount; ++i) {

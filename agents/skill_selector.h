@@ -33,9 +33,14 @@ class SkillSelector {
   }
   // The same choice without changing the selector (from `current`, or its own current skill);
   // commit() then makes it the current one.
-  std::optional<SkillChoice> choose(const SkillValues& rankings) const { return choose(rankings, current_); }
-  std::optional<SkillChoice> choose(const SkillValues& rankings, std::optional<Skill> current) const;
-  void commit(const std::optional<SkillChoice>& c) { current_ = c ? std::optional<Skill>(c->skill) : std::nullopt; }
+  std::optional<SkillChoice> choose(const SkillValues& rankings) const {
+    return choose(rankings, current_);
+  }
+  std::optional<SkillChoice> choose(const SkillValues& rankings,
+                                    std::optional<Skill> current) const;
+  void commit(const std::optional<SkillChoice>& c) {
+    current_ = c ? std::optional<Skill>(c->skill) : std::nullopt;
+  }
   // Forget the current skill (a new situation: possession changed, a set play began).
   void reset() { current_.reset(); }
   // Impose a skill (a forced corner strategy); later selections start from it.

@@ -66,7 +66,8 @@ struct TeamAgent::Impl {
   std::array<BallHandlingClock, kRobotsPerTeam> ball_clock{};
   RetouchLock lock;
   DefensiveSwitch defensive;
-  std::array<double, kRobotsPerTeam> kicked_at{kLongAgo, kLongAgo, kLongAgo, kLongAgo, kLongAgo};  // s: last kick command
+  std::array<double, kRobotsPerTeam> kicked_at{kLongAgo, kLongAgo, kLongAgo, kLongAgo,
+                                               kLongAgo};  // s: last kick command
   AssistSpot assist;
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   std::array<RobotIntent, kRobotsPerTeam> intent{};
@@ -74,8 +75,7 @@ struct TeamAgent::Impl {
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t), p(params), field(f), frame(t), rng(seed ^ team_key(t)),
-        roles(params.roles) {
+      : team(t), p(params), field(f), frame(t), rng(seed ^ team_key(t)), roles(params.roles) {
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       wm[i] = WorldModel(t, i + 1, params.worldmodel, params.model, params.robot);
       selector[i] = SkillSelector(params.skill_selector);
@@ -94,7 +94,12 @@ struct TeamAgent::Impl {
 
   void emit(DecisionEvent::Kind kind, double t, int id, std::string_view from, std::string_view to,
             const SkillChoice* choice) {
-    events.push_back({.kind = kind, .t = t, .id = id, .from = from, .to = to, .has_rankings = choice != nullptr,
+    events.push_back({.kind = kind,
+                      .t = t,
+                      .id = id,
+                      .from = from,
+                      .to = to,
+                      .has_rankings = choice != nullptr,
                       .rankings = choice ? choice->rankings : SkillValues{},
                       .weighted = choice ? choice->weighted : SkillValues{}});
   }
@@ -129,7 +134,8 @@ struct TeamAgent::Impl {
     plan = plan_shot(plan, k);
     for (auto& w : wm) {
       w.clear_intercepted();
-      if (k.restart_filters) w.ball_kicked(k.t, now);  // the ball the filters held still is moving now
+      if (k.restart_filters)
+        w.ball_kicked(k.t, now);  // the ball the filters held still is moving now
     }
   }
 
@@ -145,7 +151,8 @@ struct TeamAgent::Impl {
     next_strategy = t + 1.0 / p.rates.strategy_hz;
     // How long this tick's commands hold: the spacing of the strategy ticks so far (the match
     // tick caps agents.rates.strategy_hz).
-    const double command_period = std::max(1.0 / p.rates.strategy_hz, last_strategy >= 0.0 ? t - last_strategy : 0.0);
+    const double command_period =
+        std::max(1.0 / p.rates.strategy_hz, last_strategy >= 0.0 ? t - last_strategy : 0.0);
     last_strategy = t;
 
     // Team communication at the worldmodel rate, through a lossy channel.
@@ -199,7 +206,8 @@ struct TeamAgent::Impl {
     if (game.phase == Phase::Positioning && taker.id == 0 && sp.ours)
       taker.id = choose_taker(sp.ball, scene, active, p.roles.goalkeeper_id);
     if (game.phase == Phase::Restart) {
-      const RestartWatch w = watch_restart(game, most_certain_own_ball(scene, active), t, p.set_play);
+      const RestartWatch w =
+          watch_restart(game, most_certain_own_ball(scene, active), t, p.set_play);
       game.live_ball = w.live_ball;
       if (w.in_play) {
         game.phase = Phase::Play;
@@ -219,7 +227,8 @@ struct TeamAgent::Impl {
 
   void assign_roles(double t, const Scene& coordinator_view) {
     const TeamRoleInputs in = team_role_inputs(
-        view, {t, coordinator_view, taker.id, lock.id, plan, kicked_at, corner.receiver, defensive}, roles);
+        view, {t, coordinator_view, taker.id, lock.id, plan, kicked_at, corner.receiver, defensive},
+        roles);
     defensive = in.defensive;
     const RoleTable before = roles.roles();
     const RoleTable& now = roles.assign(in.in);
@@ -243,13 +252,15 @@ struct TeamAgent::Impl {
       const int i = poses.order[k];
       if (!game.our_corner() || roles.roles()[i] != Role::AttackerAssist) continue;
       const Scene* taker_view = tk == 0 ? nullptr : active[tk - 1] ? &scene[tk - 1] : &scene[i];
-      if (p.set_play.corner_decide == CornerDecide::Setup && game.phase == Phase::Positioning && !corner.decision.made() &&
-          tk != 0 && active[tk - 1] && t - corner.t_given >= p.set_play.corner_decide_delay)
+      if (p.set_play.corner_decide == CornerDecide::Setup && game.phase == Phase::Positioning &&
+          !corner.decision.made() && tk != 0 && active[tk - 1] &&
+          t - corner.t_given >= p.set_play.corner_decide_delay)
         decide_at_setup(t, scene[i], scene[tk - 1], poses.poses[i].pos);
-      corner.receiver = corner_receiver_spot(corner.receiver, {scene[i], game.set_piece, poses.poses[i].pos,
-                                                               corner_positioning(p.set_play.corner_decide, corner.decision),
-                                                               evaluate_now && game.phase == Phase::Positioning,
-                                                               taker_view, taker.id, game.live_ball});
+      corner.receiver = corner_receiver_spot(
+          corner.receiver,
+          {scene[i], game.set_piece, poses.poses[i].pos,
+           corner_positioning(p.set_play.corner_decide, corner.decision),
+           evaluate_now && game.phase == Phase::Positioning, taker_view, taker.id, game.live_ball});
       poses.poses[i].pos = corner.receiver.spot;
     }
     const auto separated = separate_set_play_poses(poses, roles.roles(), tk, live, p, field);
@@ -258,16 +269,21 @@ struct TeamAgent::Impl {
 
   // The corner play decided before START, from the rankings each play would have from its own
   // spot as the taker sees them.
-  void decide_at_setup(double t, const Scene& receiver, const Scene& taker_view, const V2& nominal) {
-    const SetupRanks r = corner_setup_ranks(receiver, taker_view, taker.id, game.set_piece, nominal, game.live_ball);
-    corner.decision = decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
+  void decide_at_setup(double t, const Scene& receiver, const Scene& taker_view,
+                       const V2& nominal) {
+    const SetupRanks r =
+        corner_setup_ranks(receiver, taker_view, taker.id, game.set_piece, nominal, game.live_ball);
+    corner.decision =
+        decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
     corner.decision.spot_push = r.spot_push;
     corner.decision.spot_pass = r.spot_pass;
-    corner.decision.features = corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
-                                                 r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
+    corner.decision.features =
+        corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
+                         r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
     // A chooser of one's own sees the decision with its spots and features.
     if (corner.strategy == CornerStrategy::Auto && corner_hook)
-      corner.decision.chosen = corner_hook(corner.decision) == Skill::Push ? Skill::Push : Skill::Pass;
+      corner.decision.chosen =
+          corner_hook(corner.decision) == Skill::Push ? Skill::Push : Skill::Pass;
     selector[taker.id - 1].force(corner.decision.chosen);
   }
 
@@ -285,13 +301,15 @@ struct TeamAgent::Impl {
       in.goal.handler_on = false;
       in.stop = true;  // standing still: a zero command
       return;
-    } else if (game.phase == Phase::Positioning || (game.phase == Phase::Restart && !game.set_piece.ours)) {
+    } else if (game.phase == Phase::Positioning ||
+               (game.phase == Phase::Restart && !game.set_piece.ours)) {
       in = at_set_play_pose(id, *role, true);
     } else if (game.phase == Phase::Restart) {
       // The taker, its pass's receiver following the plan, the others at their spots.
       in = id == taker.id ? taker_intent(t, evaluate)
-           : plan.kind != TeamPlan::Kind::None && id == plan.receiver ? plan_intent(id)
-                                                                      : at_set_play_pose(id, *role, false);
+           : plan.kind != TeamPlan::Kind::None && id == plan.receiver
+               ? plan_intent(id)
+               : at_set_play_pose(id, *role, false);
     } else if (plan.kind != TeamPlan::Kind::None && (id == plan.receiver || id == plan.passer)) {
       // The passer executes the pass it chose (the attacker main chose it; kept until kicked).
       in = id == plan.passer && !plan.shot ? attacker_intent(t, id, evaluate) : plan_intent(id);
@@ -309,16 +327,20 @@ struct TeamAgent::Impl {
   // own set piece, the taker's team-mates hold their spots. A corner pusher pre-orients.
   RobotIntent at_set_play_pose(int id, Role role, bool positioning) const {
     const Scene& s = scene[id - 1];
-    RobotIntent in = intent_of(hold_goal(s), role == Role::Goalkeeper ? ActionKind::KeeperCover : ActionKind::SetPlayPosition);
+    RobotIntent in =
+        intent_of(hold_goal(s),
+                  role == Role::Goalkeeper ? ActionKind::KeeperCover : ActionKind::SetPlayPosition);
     in.goal.target = set_pose[id - 1].pos;
     in.goal.heading = set_pose[id - 1].heading;
     if (positioning) {
       in.goal.handler_on = false;
-      if (id == taker.id) in.goal = approach_placed_ball(in.goal, game.set_piece.ball, s.self.pos, p);
+      if (id == taker.id)
+        in.goal = approach_placed_ball(in.goal, game.set_piece.ball, s.self.pos, p);
     }
-    if (const auto g = corner_preorient(s, in.goal, game.set_piece, role,
-                                          corner_positioning(p.set_play.corner_decide, corner.decision),
-                                          corner.receiver.for_push)) {
+    if (const auto g =
+            corner_preorient(s, in.goal, game.set_piece, role,
+                             corner_positioning(p.set_play.corner_decide, corner.decision),
+                             corner.receiver.for_push)) {
       in.goal = *g;
       in.action = ActionKind::PreOrient;
     }
@@ -327,8 +349,9 @@ struct TeamAgent::Impl {
 
   RobotIntent taker_intent(double t, bool evaluate) {
     const int id = taker.id;
-    const TakerStep st = taker_step(view, {t, plan, taker, evaluate, corner.strategy, corner.decision, selector[id - 1],
-                                           must_release(ball_clock[id - 1], t, p.kick), &corner_hook});
+    const TakerStep st = taker_step(
+        view, {t, plan, taker, evaluate, corner.strategy, corner.decision, selector[id - 1],
+               must_release(ball_clock[id - 1], t, p.kick), &corner_hook});
     plan = st.plan;
     taker = st.taker;
     if (st.confirmed) on_kick(*st.confirmed, t);
@@ -341,16 +364,19 @@ struct TeamAgent::Impl {
   }
 
   RobotIntent plan_intent(int id) {
-    const PlanStep st = plan_step(plan, scene[id - 1], wm[id - 1].intercepted_by_opponent(), assist);
+    const PlanStep st =
+        plan_step(plan, scene[id - 1], wm[id - 1].intercepted_by_opponent(), assist);
     plan = st.plan;
-    if (st.received && shoots_after_reception(corner.active, corner.decision)) attacker.must_shoot = id;
+    if (st.received && shoots_after_reception(corner.active, corner.decision))
+      attacker.must_shoot = id;
     return st.intent;
   }
 
   RobotIntent attacker_intent(double t, int id, bool evaluate) {
-    AttackerStep st = attacker_main_step(
-        view, {t, id, plan, selector[id - 1], status[id - 1].action, evaluate, ball_clock[id - 1], lock.id},
-        std::move(attacker));
+    AttackerStep st = attacker_main_step(view,
+                                         {t, id, plan, selector[id - 1], status[id - 1].action,
+                                          evaluate, ball_clock[id - 1], lock.id},
+                                         std::move(attacker));
     plan = st.plan;
     attacker = std::move(st.state);
     if (st.kick) on_kick(*st.kick, t);
@@ -406,30 +432,43 @@ struct TeamAgent::Impl {
     if (positions_for_set_piece(in.action, game.phase)) {
       zone_obstacles.assign(s.obstacles.begin(), s.obstacles.end());
       if (id != taker.id)
-        zone_obstacles.push_back(set_piece_zone(game.live_ball, keep_distance(game.set_piece, p.set_play), p));
+        zone_obstacles.push_back(
+            set_piece_zone(game.live_ball, keep_distance(game.set_piece, p.set_play), p));
       obstacles = zone_obstacles;
     }
     const DriveCommand c = drive(goal, s.self, obstacles, p.motion, p.robot, field, s.obstacle_vel);
-    status[i].target = frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
+    status[i].target =
+        frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
     status[i].target_heading = frame.heading_to_global(goal.heading);
     return c;
   }
 
   // A push's plan in the global frame (the log's push_plan): phi_s turns with the frame.
-  PushPlanEvent push_plan_event(double t, int id, ActionKind action, const PlannedPush& planned) const {
+  PushPlanEvent push_plan_event(double t, int id, ActionKind action,
+                                const PlannedPush& planned) const {
     constexpr double kTwoPi = 2.0 * std::numbers::pi;
     double phi = frame.flipped() ? planned.phi_s + std::numbers::pi : planned.phi_s;
     phi = std::fmod(phi, kTwoPi);
     if (phi < 0.0) phi += kTwoPi;
-    return {.t = t, .id = id, .action = action, .poi = frame.to_global(planned.poi), .phi_s = phi,
-            .target = frame.to_global(planned.target), .v1 = frame.to_global(planned.v1), .vr = frame.to_global(planned.vr),
-            .v2 = frame.to_global(planned.v2), .t_ball_to_poi = planned.t_ball_to_poi, .face = housing_face(planned.surface)};
+    return {.t = t,
+            .id = id,
+            .action = action,
+            .poi = frame.to_global(planned.poi),
+            .phi_s = phi,
+            .target = frame.to_global(planned.target),
+            .v1 = frame.to_global(planned.v1),
+            .vr = frame.to_global(planned.vr),
+            .v2 = frame.to_global(planned.v2),
+            .t_ball_to_poi = planned.t_ball_to_poi,
+            .face = housing_face(planned.surface)};
   }
 
-  void finish(double t, int id, ActionKind action, const SkillChoice* choice, const DriveCommand& c) {
+  void finish(double t, int id, ActionKind action, const SkillChoice* choice,
+              const DriveCommand& c) {
     const int i = id - 1;
     if (status[i].action != action || (choice && choice->changed))
-      emit(DecisionEvent::Kind::Action, t, id, to_string(status[i].action), to_string(action), choice);
+      emit(DecisionEvent::Kind::Action, t, id, to_string(status[i].action), to_string(action),
+           choice);
     status[i].active = true;
     status[i].role = roles.roles()[i];
     status[i].action = action;
@@ -438,13 +477,15 @@ struct TeamAgent::Impl {
   }
 
   void set_inactive(double t, int i) {
-    if (status[i].role) emit(DecisionEvent::Kind::Role, t, i + 1, to_string(*status[i].role), "", nullptr);
+    if (status[i].role)
+      emit(DecisionEvent::Kind::Role, t, i + 1, to_string(*status[i].role), "", nullptr);
     status[i] = {};
     cmd[i] = {};
   }
 };
 
-TeamAgent::TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field, std::uint64_t seed)
+TeamAgent::TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field,
+                     std::uint64_t seed)
     : impl_(std::make_unique<Impl>(team, params, field, seed)) {}
 TeamAgent::~TeamAgent() = default;
 TeamAgent::TeamAgent(TeamAgent&&) noexcept = default;
@@ -483,7 +524,9 @@ std::optional<Skill> TeamAgent::corner_choice() const {
   return d.made() ? std::optional<Skill>(d.chosen) : std::nullopt;
 }
 
-void TeamAgent::set_controller(std::shared_ptr<TeamController> controller) { impl_->controller = std::move(controller); }
+void TeamAgent::set_controller(std::shared_ptr<TeamController> controller) {
+  impl_->controller = std::move(controller);
+}
 
 void TeamAgent::set_corner_chooser(CornerChooser chooser) {
   Impl& m = *impl_;
@@ -543,7 +586,8 @@ TeamBelief TeamAgent::belief() const {
   }
   if (surest) {
     const BallBelief& ball = surest->ball();
-    b.ball = TeamBelief::Ball{{ball.pos.x(), ball.pos.y()}, {ball.vel.x(), ball.vel.y()}, ball.z, ball.sigma, ball.age};
+    b.ball = TeamBelief::Ball{
+        {ball.pos.x(), ball.pos.y()}, {ball.vel.x(), ball.vel.y()}, ball.z, ball.sigma, ball.age};
     for (const auto& o : surest->opponents())
       if (o.valid) b.opponents.push_back({{o.pos.x(), o.pos.y()}, {o.vel.x(), o.vel.y()}});
   }

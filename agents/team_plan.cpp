@@ -7,8 +7,8 @@
 
 namespace mslsim::agents {
 
-TeamPlan push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target, const V2& spot,
-                   bool forced) {
+TeamPlan push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target,
+                   const V2& spot, bool forced) {
   TeamPlan plan;
   plan.kind = TeamPlan::Kind::Push;
   plan.passer = passer;
@@ -44,7 +44,8 @@ TeamPlan plan_shot(TeamPlan plan, const SentKick& kick) {
   return plan;
 }
 
-RestartKick send_restart_kick(const RestartKick& k, double t, const MotionGoal& goal, double heading) {
+RestartKick send_restart_kick(const RestartKick& k, double t, const MotionGoal& goal,
+                              double heading) {
   RestartKick out = k;
   out.pending = true;
   out.t_sent = t;
@@ -60,7 +61,8 @@ RestartKick confirm_restart_kick(const RestartKick& k) {
   return out;
 }
 
-RobotTrack push_anchor(const RobotTrack& m, const TeamPlan& plan, const GamePhase& game, const RoleTable& roles,
+RobotTrack push_anchor(const RobotTrack& m, const TeamPlan& plan, const GamePhase& game,
+                       const RoleTable& roles,
                        const std::array<strategy::RobotPose, kRobotsPerTeam>& set_pose) {
   RobotTrack a = m;
   if (plan.kind == TeamPlan::Kind::Push && plan.receiver == m.id) {
@@ -72,9 +74,11 @@ RobotTrack push_anchor(const RobotTrack& m, const TeamPlan& plan, const GamePhas
   return a;
 }
 
-bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, const V2& poi, const V2& target) {
+bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, const V2& poi,
+                  const V2& target) {
   const AgentParams& p = *pusher.params;
-  const strategy::PushSolution st = strategy::solve_static_push(poi - from, target - poi, {p.model.e_n, p.model.e_t});
+  const strategy::PushSolution st =
+      strategy::solve_static_push(poi - from, target - poi, {p.model.e_n, p.model.e_t});
   if (!st.feasible) return false;
   PushTask task = planned;
   task.shooter = from;
@@ -86,7 +90,8 @@ bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, 
          pusher.self.vel.norm() <= p.push.max_pusher_speed;
 }
 
-PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted, const AssistSpot& assist) {
+PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted,
+                   const AssistSpot& assist) {
   PlanStep out;
   out.plan = plan;
   out.intent.goal = hold_goal(s);
@@ -128,10 +133,10 @@ PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted, const
   return out;
 }
 
-V2 shot_lane_target(const MotionGoal& goal, ActionKind action, const Scene& s, std::optional<int> holder,
-                    const TeamPlan& plan) {
-  if (action != ActionKind::AssistPosition && action != ActionKind::MoveTo && action != ActionKind::DefendBlock &&
-      action != ActionKind::DefendMark)
+V2 shot_lane_target(const MotionGoal& goal, ActionKind action, const Scene& s,
+                    std::optional<int> holder, const TeamPlan& plan) {
+  if (action != ActionKind::AssistPosition && action != ActionKind::MoveTo &&
+      action != ActionKind::DefendBlock && action != ActionKind::DefendMark)
     return goal.target;
   if (goal.velocity_mode || s.self.has_ball) return goal.target;
   // The shot comes from the ball at a team-mate's mouth, or, while a push is planned, from the

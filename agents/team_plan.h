@@ -32,8 +32,8 @@ struct TeamPlan {
 // A push pass from `from` to the POI of `receiver`'s push towards `target`, the POI line
 // starting at the pusher's fixed `spot`; `forced`: the push must be tried (no abort on §3.3.2.1
 // condition 3).
-TeamPlan push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target, const V2& spot,
-                   bool forced);
+TeamPlan push_plan(int passer, int receiver, const V2& from, const V2& poi, const V2& target,
+                   const V2& spot, bool forced);
 // A pass to `receiver`, who waits at `spot`.
 TeamPlan receive_plan(int passer, int receiver, const V2& spot);
 
@@ -62,7 +62,8 @@ struct RestartKick {
   double heading = 0.0;  // the taker's heading when it sent the kick (the pass's direction)
   SentKick sent() const { return {t_sent, goal.kick_speed, heading, std::nullopt, true}; }
 };
-RestartKick send_restart_kick(const RestartKick& k, double t, const MotionGoal& goal, double heading);
+RestartKick send_restart_kick(const RestartKick& k, double t, const MotionGoal& goal,
+                              double heading);
 RestartKick confirm_restart_kick(const RestartKick& k);
 
 // ---- what the plan's parts share ---------------------------------------------------------------
@@ -71,12 +72,14 @@ RestartKick confirm_restart_kick(const RestartKick& k);
 // push already planned, or its corner spot while an own corner is positioned or restarted),
 // not where the pre-orienting robot stands, so that the POI the shooter aims at stays where
 // the pusher waits for it.
-RobotTrack push_anchor(const RobotTrack& m, const TeamPlan& plan, const GamePhase& game, const RoleTable& roles,
+RobotTrack push_anchor(const RobotTrack& m, const TeamPlan& plan, const GamePhase& game,
+                       const RoleTable& roles,
                        const std::array<strategy::RobotPose, kRobotsPerTeam>& set_pose);
 
 // §3.2: the pusher (its scene) stands pre-oriented in the push pose for the planned POI, slow
 // enough; `planned`: the plan's push task (its surface), for the pass from `from`.
-bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, const V2& poi, const V2& target);
+bool pusher_ready(const PushTask& planned, const Scene& pusher, const V2& from, const V2& poi,
+                  const V2& target);
 
 // The plan's step for its receiver and for its passer once the pass is on its way (before, the
 // passer is the attacker main that chose it). `intercepted`: the robot's worldmodel flag.
@@ -85,12 +88,13 @@ struct PlanStep {
   TeamPlan plan;          // the plan after the step (ended: Kind::None)
   bool received = false;  // the receiver of a pass holds the ball
 };
-PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted, const AssistSpot& assist);
+PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted,
+                   const AssistSpot& assist);
 
 // Team-mates on their way somewhere wait at the edge of the ball holder's (or the planned
 // push's) way to the goal rather than walk through it (it may shoot any moment): the target
 // `goal` heads for now. `holder`: the team-mate holding the ball, from the robot's worldmodel.
-V2 shot_lane_target(const MotionGoal& goal, ActionKind action, const Scene& s, std::optional<int> holder,
-                    const TeamPlan& plan);
+V2 shot_lane_target(const MotionGoal& goal, ActionKind action, const Scene& s,
+                    std::optional<int> holder, const TeamPlan& plan);
 
 }  // namespace mslsim::agents

@@ -35,6 +35,7 @@ struct TeamRoleInputs {
   RoleInputs in;
   DefensiveSwitch defensive;
 };
-TeamRoleInputs team_role_inputs(const TeamView& team, const RoleContext& c, const RoleAssignment& roles);
+TeamRoleInputs team_role_inputs(const TeamView& team, const RoleContext& c,
+                                const RoleAssignment& roles);
 
 }  // namespace mslsim::agents

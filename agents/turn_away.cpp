@@ -40,12 +40,14 @@ int turn_direction(const Scene& s, double want) {
   }
   const int away = away_direction(s.self.theta, mouth, nearest->centre);
   if (away == short_dir) return short_dir;
-  return away_turn_ranking(dist, p.handling.turn_away_dist) > short_turn_ranking(error) ? away : short_dir;
+  return away_turn_ranking(dist, p.handling.turn_away_dist) > short_turn_ranking(error) ? away
+                                                                                        : short_dir;
 }
 
 double turn_heading(double theta, double want, int dir, double step) {
   double way = wrap_angle(want - theta);  // the short way, (-pi, pi]
-  if (std::abs(way) <= step) return want;  // the last step, or an aim that moved a little: straight to it
+  if (std::abs(way) <= step)
+    return want;  // the last step, or an aim that moved a little: straight to it
   if (dir > 0 && way < 0.0) way += 2.0 * std::numbers::pi;
   if (dir < 0 && way > 0.0) way -= 2.0 * std::numbers::pi;
   if (std::abs(way) <= step) return want;

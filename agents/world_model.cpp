@@ -211,12 +211,15 @@ void WorldModel::update(double t) {
     const SharedPacket* best = nullptr;
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       if (!packet_valid_[i] || !packets_[i].ball_valid) continue;
-      if (t - packets_[i].ball_t > params_.ball_lost_timeout || packets_[i].ball_t < ball_ignore_before_) continue;
+      if (t - packets_[i].ball_t > params_.ball_lost_timeout ||
+          packets_[i].ball_t < ball_ignore_before_)
+        continue;
       if (best == nullptr || packets_[i].ball_t > best->ball_t) best = &packets_[i];
     }
     if (best != nullptr) {
       const BallMotionEstimate b = roll_ball({best->ball_pos, best->ball_vel}, d, t - best->ball_t);
-      ball_ = {true, false, t - best->ball_t, b.pos, b.vel, 0.0, best->ball_sigma, best->ball_vel_sigma};
+      ball_ = {true,  false, t - best->ball_t, b.pos,
+               b.vel, 0.0,   best->ball_sigma, best->ball_vel_sigma};
     }
   }
 

@@ -44,13 +44,13 @@ struct SharedPacket {
 // The ball as the worldmodel believes it now.
 struct BallBelief {
   bool valid = false;
-  bool own = false;          // from own vision (else shared by a team-mate)
-  double age = 0.0;          // s since the estimate was last corrected
+  bool own = false;  // from own vision (else shared by a team-mate)
+  double age = 0.0;  // s since the estimate was last corrected
   V2 pos = V2::Zero();
   V2 vel = V2::Zero();
-  double z = 0.0;            // last observed height
-  double sigma = 0.0;        // standard deviation of the position, m
-  double vel_sigma = 0.0;    // standard deviation of the velocity, m/s
+  double z = 0.0;          // last observed height
+  double sigma = 0.0;      // standard deviation of the position, m
+  double vel_sigma = 0.0;  // standard deviation of the velocity, m/s
 };
 
 inline constexpr int kMaxOpponentTracks = 8;
@@ -150,8 +150,8 @@ class WorldModel {
 // Team communication (thesis §2.2.1): every robot in play sends its packet to each team-mate,
 // in id order; `lost()` draws whether one packet is lost on the way.
 template <class Lost>
-void share_packets(std::array<WorldModel, kRobotsPerTeam>& wm, const std::array<bool, kRobotsPerTeam>& active,
-                   double t, Lost&& lost) {
+void share_packets(std::array<WorldModel, kRobotsPerTeam>& wm,
+                   const std::array<bool, kRobotsPerTeam>& active, double t, Lost&& lost) {
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     if (!active[i]) continue;
     const SharedPacket packet = wm[i].make_packet(t);

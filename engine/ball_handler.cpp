@@ -38,7 +38,8 @@ void World::Impl::release(int i) {
 void World::Impl::keep_or_release_held_ball() {
   if (holder < 0) return;
   const int h = holder;
-  if (!robots[h].cmd.handler_on || !within_ball_limits(robot_motion(h), robot_theta(h), p.robot, norm(kMouth)))
+  if (!robots[h].cmd.handler_on ||
+      !within_ball_limits(robot_motion(h), robot_theta(h), p.robot, norm(kMouth)))
     release(h);
   else
     hold_at_mouth(h);
@@ -77,7 +78,8 @@ void World::Impl::kick(int i) {
   // The kicker's spread (robot.kick_*_noise): drawn only when configured, from its own stream,
   // so that an exact kicker leaves every other stream's draws as they were.
   double spread = 0.0;
-  if (p.robot.kick_speed_noise > 0.0) speed = std::max(0.0, speed * (1.0 + p.robot.kick_speed_noise * kick_rng.normal()));
+  if (p.robot.kick_speed_noise > 0.0)
+    speed = std::max(0.0, speed * (1.0 + p.robot.kick_speed_noise * kick_rng.normal()));
   if (p.robot.kick_angle_noise > 0.0) spread = p.robot.kick_angle_noise * kick_rng.normal();
   const Vec2 heading = rotate({1.0, 0.0}, robot_theta(i) + spread);
   Vec2 v;
@@ -121,11 +123,13 @@ void World::Impl::try_capture() {
     const Vec2 mouth = to_world(i, kMouth);
     const double rel = norm(ball_vel() - point_velocity(i, mouth));
     double probability = 0.0;
-    if (rel <= p.robot.capture_speed_certain) probability = 1.0;
+    if (rel <= p.robot.capture_speed_certain)
+      probability = 1.0;
     else if (rel < p.robot.capture_speed_max)
       probability = (p.robot.capture_speed_max - rel) /
                     (p.robot.capture_speed_max - p.robot.capture_speed_certain);
-    if (!(probability >= 1.0 || (probability > 0.0 && capture_rng.uniform() < probability))) continue;
+    if (!(probability >= 1.0 || (probability > 0.0 && capture_rng.uniform() < probability)))
+      continue;
     holder = i;
     captured = true;
     hold_at_mouth(i);

@@ -115,7 +115,8 @@ void World::Impl::impacts() {
     if (surely_apart(i)) continue;  // no contact: the exact tests below would find none
     if (holder >= 0) {
       // Another housing reaching a held ball knocks it out of the handler.
-      const auto c = housing_contact(rotate(ball_pos() - robot_pos(i), -robot_theta(i)), p.ball.radius);
+      const auto c =
+          housing_contact(rotate(ball_pos() - robot_pos(i), -robot_theta(i)), p.ball.radius);
       if (!c) continue;
       release(holder);
     }

@@ -59,7 +59,8 @@ void flight_step(VerticalBall& ball, const BallParams& params, double dt) {
   double remaining = dt;
   while (remaining > 0.0) {
     // Exact ballistic motion; time until the bottom touches the floor.
-    const double t_hit = (ball.vz + std::sqrt(ball.vz * ball.vz + 2.0 * g * std::max(ball.z, 0.0))) / g;
+    const double t_hit =
+        (ball.vz + std::sqrt(ball.vz * ball.vz + 2.0 * g * std::max(ball.z, 0.0))) / g;
     if (t_hit > remaining) {
       ball.z += ball.vz * remaining - 0.5 * g * remaining * remaining;
       ball.vz -= g * remaining;

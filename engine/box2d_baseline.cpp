@@ -34,7 +34,8 @@ struct Box2dBaseline::Impl {
     field->CreateFixture(&barrier, 0.0f);
     const double px = 0.5 * f.goal_width + f.goal_post_radius;
     for (double s : {-1.0, 1.0}) {
-      const double py = s * (f.half_length() - 0.5 * f.line_width), back = s * (f.half_length() + f.goal_depth);
+      const double py = s * (f.half_length() - 0.5 * f.line_width),
+                   back = s * (f.half_length() + f.goal_depth);
       for (double sx : {-1.0, 1.0}) {
         b2CircleShape post;
         post.m_p = v2(sx * px, py);
@@ -52,7 +53,8 @@ struct Box2dBaseline::Impl {
     for (int i = 0; i < 2 * kRobotsPerTeam; ++i) {
       b2BodyDef def;
       def.type = b2_dynamicBody;
-      def.position = v2(-4.0 + 2.0 * (i % kRobotsPerTeam), (i < kRobotsPerTeam ? -1.0 : 1.0) * (2.0 + 0.5 * i));
+      def.position = v2(-4.0 + 2.0 * (i % kRobotsPerTeam),
+                        (i < kRobotsPerTeam ? -1.0 : 1.0) * (2.0 + 0.5 * i));
       robots[i] = world.CreateBody(&def);
       for (const b2PolygonShape& half : housing_halves()) robots[i]->CreateFixture(&half, density);
     }
@@ -63,7 +65,8 @@ struct Box2dBaseline::Impl {
     ball = world.CreateBody(&bdef);
     b2CircleShape circle;
     circle.m_radius = static_cast<float>(p.ball.radius);
-    ball->CreateFixture(&circle, static_cast<float>(p.ball.mass / (std::numbers::pi * p.ball.radius * p.ball.radius)));
+    ball->CreateFixture(&circle, static_cast<float>(p.ball.mass / (std::numbers::pi *
+                                                                   p.ball.radius * p.ball.radius)));
     ball->SetLinearVelocity(v2(1.0, 2.0));
   }
 };

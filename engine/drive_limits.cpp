@@ -42,7 +42,8 @@ DriveState limit_drive(const DriveState& current, double theta, const DriveComma
   // The current motion may exceed the limits after a collision: never speed up beyond them.
   if (norm(next.v) > p.max_speed && norm(next.v) > norm(current.v)) next.v = current.v;
   omega = std::clamp(omega, -max_omega, max_omega);
-  next.omega = current.omega + std::clamp(omega - current.omega, -p.max_alpha * dt, p.max_alpha * dt);
+  next.omega =
+      current.omega + std::clamp(omega - current.omega, -p.max_alpha * dt, p.max_alpha * dt);
   return next;
 }
 

@@ -1,6 +1,7 @@
 // The omni-wheel base's limits (internal): a DriveCommand in the robot frame becomes a
 // velocity set-point in the global frame within speed, acceleration/braking and rotation
-// limits, and within the with-ball limits while the handler holds the ball (docs/design.md §3 table).
+// limits, and within the with-ball limits while the handler holds the ball (docs/design.md §3
+// table).
 #pragma once
 
 #include "engine/engine.h"

@@ -17,71 +17,74 @@
 
 namespace mslsim::engine {
 
-// ---- parameters (filled from the configuration in one place: matches/config/engine_params.cpp) -----
-// The in-class defaults are the schema's (matches/config/engine.json), in the engine's units
+// ---- parameters (filled from the configuration in one place: matches/config/engine_params.cpp)
+// ----- The in-class defaults are the schema's (matches/config/engine.json), in the engine's units
 // (angles in rad): EngineParams{} is the default world (tests/engine/test_engine_params.cpp).
 
 enum class BallModel : std::uint8_t { ConstantDeceleration, SlipThenRoll };
 
 struct BallParams {
-  double radius = 0.11;              // m
-  double mass = 0.43;                // kg
-  double bdf = -0.6;                 // rolling deceleration, m/s^2, < 0 (thesis' BDF)
+  double radius = 0.11;  // m
+  double mass = 0.43;    // kg
+  double bdf = -0.6;     // rolling deceleration, m/s^2, < 0 (thesis' BDF)
   BallModel model = BallModel::ConstantDeceleration;
-  double slide_to_roll_ratio = 0.61; // rolling speed / sliding speed at the end of the slip phase
-  double slip_deceleration = 3.9;   // m/s^2 (> 0) while sliding: mu_slide * g
-  double floor_restitution = 0.65;   // vertical COR of a bounce on the floor
-  double gravity = 9.81;             // m/s^2 (> 0)
-  double wall_restitution = 0.5;    // goal posts, side nets from outside and the barrier
+  double slide_to_roll_ratio = 0.61;  // rolling speed / sliding speed at the end of the slip phase
+  double slip_deceleration = 3.9;     // m/s^2 (> 0) while sliding: mu_slide * g
+  double floor_restitution = 0.65;    // vertical COR of a bounce on the floor
+  double gravity = 9.81;              // m/s^2 (> 0)
+  double wall_restitution = 0.5;      // goal posts, side nets from outside and the barrier
 };
 
 struct RobotParams {
-  double mass = 35.0;                 // kg
-  double height = 0.8;               // m; a lobbed ball higher than this flies over
-  double max_speed = 5.0;            // m/s
-  double max_accel = 2.5;            // m/s^2 speeding up
-  double max_brake = 4.0;            // m/s^2 slowing down
-  double max_omega = 6.0;            // rad/s
-  double max_alpha = 5.0;            // rad/s^2
-  double with_ball_forward = 1.5;    // m/s, limits while holding the ball
-  double with_ball_sideways = 0.5;   // m/s (sideways and backwards)
-  double with_ball_omega = 2.5;      // rad/s
-  double with_ball_accel = 1.0;      // m/s^2
-  double max_kick_speed = 10.0;       // m/s flat
-  double kick_speed_noise = 0.0;     // standard deviation of the kick speed, relative (0 = exact)
-  double kick_angle_noise = 0.0;     // standard deviation of the kick direction, rad (0 = exact)
-  double max_lob_speed = 9.5;        // m/s
-  double min_lob_angle = 17.0 * std::numbers::pi / 180.0;        // rad
-  double max_lob_angle = 48.0 * std::numbers::pi / 180.0;        // rad
-  double capture_speed_certain = 3.0;  // relative speed below which the handler always captures, m/s
-  double capture_speed_max = 7.0;      // relative speed at which capture probability reaches 0, m/s
-  double capture_range = 0.4;          // m, robot centre to ball centre (the ball touching the
-                                       // front face is at 0.258 + radius)
-  double capture_half_angle = 20.0 * std::numbers::pi / 180.0;     // rad either side of the heading, seen from the robot centre
-  double handler_hold_release_tolerance = 0.3;  // m/s over the with-ball limits before the ball is lost
-  double handler_depth = 0.06;          // m of the held ball inside the front face (rule: <= 1/3 diameter)
-  double contact_friction = 0.3;       // Box2D friction of robot-robot and robot-barrier contacts
-  double contact_restitution = 0.1;    // Box2D restitution of robot-robot and robot-barrier contacts
+  double mass = 35.0;               // kg
+  double height = 0.8;              // m; a lobbed ball higher than this flies over
+  double max_speed = 5.0;           // m/s
+  double max_accel = 2.5;           // m/s^2 speeding up
+  double max_brake = 4.0;           // m/s^2 slowing down
+  double max_omega = 6.0;           // rad/s
+  double max_alpha = 5.0;           // rad/s^2
+  double with_ball_forward = 1.5;   // m/s, limits while holding the ball
+  double with_ball_sideways = 0.5;  // m/s (sideways and backwards)
+  double with_ball_omega = 2.5;     // rad/s
+  double with_ball_accel = 1.0;     // m/s^2
+  double max_kick_speed = 10.0;     // m/s flat
+  double kick_speed_noise = 0.0;    // standard deviation of the kick speed, relative (0 = exact)
+  double kick_angle_noise = 0.0;    // standard deviation of the kick direction, rad (0 = exact)
+  double max_lob_speed = 9.5;       // m/s
+  double min_lob_angle = 17.0 * std::numbers::pi / 180.0;  // rad
+  double max_lob_angle = 48.0 * std::numbers::pi / 180.0;  // rad
+  double capture_speed_certain =
+      3.0;                         // relative speed below which the handler always captures, m/s
+  double capture_speed_max = 7.0;  // relative speed at which capture probability reaches 0, m/s
+  double capture_range = 0.4;      // m, robot centre to ball centre (the ball touching the
+                                   // front face is at 0.258 + radius)
+  double capture_half_angle = 20.0 * std::numbers::pi /
+                              180.0;  // rad either side of the heading, seen from the robot centre
+  double handler_hold_release_tolerance =
+      0.3;                      // m/s over the with-ball limits before the ball is lost
+  double handler_depth = 0.06;  // m of the held ball inside the front face (rule: <= 1/3 diameter)
+  double contact_friction = 0.3;     // Box2D friction of robot-robot and robot-barrier contacts
+  double contact_restitution = 0.1;  // Box2D restitution of robot-robot and robot-barrier contacts
 };
 
 struct ImpactParams {
-  double e_n = 0.71;    // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
-  double e_t = 0.8;    // tangential coefficient of restitution
-  double noise = 0.0;  // standard deviation of e_n and e_t per impact
+  double e_n = 0.71;         // normal coefficient of restitution (thesis §3.3.2.3: 0.71)
+  double e_t = 0.8;          // tangential coefficient of restitution
+  double noise = 0.0;        // standard deviation of e_n and e_t per impact
   double push_speed = 0.05;  // m/s: a housing impact is a push when the surface moves into the
-                            // ball at least this fast along the normal, else a bounce
+                             // ball at least this fast along the normal, else a bounce
 };
 
 struct SensorParams {
-  double noise = 1.0;           // scale of all perception noise; 0 = perfect
-  double rate_hz = 68.0;         // vision frames per second
-  double latency = 0.1;         // s between capture and delivery
-  double range = 8.0;           // m; beyond this the ball and robots are not seen
-  double ball_sigma_a = 0.01;    // ball position sigma(d) = a d^2 + b d + c, m
+  double noise = 1.0;          // scale of all perception noise; 0 = perfect
+  double rate_hz = 68.0;       // vision frames per second
+  double latency = 0.1;        // s between capture and delivery
+  double range = 8.0;          // m; beyond this the ball and robots are not seen
+  double ball_sigma_a = 0.01;  // ball position sigma(d) = a d^2 + b d + c, m
   double ball_sigma_b = -0.01;
   double ball_sigma_c = 0.039;
-  double robot_sigma = 0.05;     // m, position noise of other robots
-  double self_sigma = 0.02;      // m, own localisation noise
+  double robot_sigma = 0.05;       // m, position noise of other robots
+  double self_sigma = 0.02;        // m, own localisation noise
   double self_theta_sigma = 0.01;  // rad
 };
 
@@ -105,8 +108,8 @@ inline constexpr Vec2 kHousingOutline[kHousingFaces] = {
     {0.258, -0.066}, {0.258, 0.066},   {0.216, 0.177},   {0.074, 0.259},  {-0.110, 0.227},
     {-0.259, 0.150}, {-0.259, -0.150}, {-0.110, -0.227}, {0.074, -0.259}, {0.216, -0.177},
 };
-// The back corners' y (+-0.150) are not in the Falcons outline of docs/design.md §3; any value below
-// 0.201 keeps the housing convex. The mouth is the centre of the front face.
+// The back corners' y (+-0.150) are not in the Falcons outline of docs/design.md §3; any value
+// below 0.201 keeps the housing convex. The mouth is the centre of the front face.
 inline constexpr Vec2 kMouth = {0.258, 0.0};
 
 // ---- truth ----------------------------------------------------------------------------------
@@ -152,13 +155,13 @@ constexpr std::string_view to_string(TouchHow h) {
 // static robot: the thesis' static push, or a ball that simply bounced off).
 // Every push and bounce comes with an Impact event of the same step.
 enum class EventKind : std::uint8_t {
-  Touch,        // a robot touched the ball: kick, push, capture, bounce (see above)
-  Impact,       // ball-housing impact with its velocities and the face hit
-  Release,      // the ball handler lost or let go of the ball (not after a kick: Touch kick)
-  LineCrossed,  // the whole ball crossed a touch line or goal line (out of the field)
-  GoalEntered,  // the whole ball passed the goal line between the posts with its bottom under
-                // the crossbar; y > 0: the away team's goal. Comes with that step's LineCrossed.
-  RobotContact, // two robots started touching
+  Touch,         // a robot touched the ball: kick, push, capture, bounce (see above)
+  Impact,        // ball-housing impact with its velocities and the face hit
+  Release,       // the ball handler lost or let go of the ball (not after a kick: Touch kick)
+  LineCrossed,   // the whole ball crossed a touch line or goal line (out of the field)
+  GoalEntered,   // the whole ball passed the goal line between the posts with its bottom under
+                 // the crossbar; y > 0: the away team's goal. Comes with that step's LineCrossed.
+  RobotContact,  // two robots started touching
 };
 
 enum class Line : std::uint8_t { Touch, Goal };
@@ -169,7 +172,7 @@ struct Event {
   Team team = Team::Home;  // robot involved (Touch, Impact, Release, RobotContact: the first)
   int id = 0;
   TouchHow how = TouchHow::Bounce;  // Touch; Impact: push or bounce as its Touch
-  double x = 0.0, y = 0.0;  // ball position at the event
+  double x = 0.0, y = 0.0;          // ball position at the event
   // Impact: ball velocity just before and after, robot velocity at the contact point, normal.
   Vec2 v_before, v_after, v_surface, normal;
   int face = -1;  // Impact / Touch push|bounce: housing face hit (kHousingOutline), -1 otherwise
@@ -186,8 +189,8 @@ struct Event {
 
 class World {
  public:
-  // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (docs/design.md §3).
-  // All ten robots start active, waiting in the safety border beside their own half (x =
+  // Streams of randomness derive from (seed, episode, stream id) by a fixed hash (docs/design.md
+  // §3). All ten robots start active, waiting in the safety border beside their own half (x =
   // -(half_width + border / 2), 1 m apart); the ball at rest on the centre spot.
   // Throws std::invalid_argument for inconsistent params (engine_params() validates first).
   World(const EngineParams& params, std::uint64_t seed, std::uint64_t episode = 0);

@@ -16,7 +16,9 @@ inline std::array<b2PolygonShape, 2> housing_halves() {
   std::array<b2PolygonShape, 2> halves;
   const double sides[2] = {1.0, -1.0};
   for (int h = 0; h < 2; ++h) {
-    const auto at = [](double x, double y) { return b2Vec2(static_cast<float>(x), static_cast<float>(y)); };
+    const auto at = [](double x, double y) {
+      return b2Vec2(static_cast<float>(x), static_cast<float>(y));
+    };
     b2Vec2 v[7];
     int n = 0;
     v[n++] = at(kHousingOutline[1].x, 0.0);

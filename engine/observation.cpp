@@ -10,8 +10,11 @@ namespace mslsim::engine {
 
 void World::Impl::sync_state() {
   const Vec2 b = ball_pos(), v = ball_vel();
-  state.ball = {b.x, b.y, vertical.z, v.x, v.y, vertical.vz, in_goal,
-                p.ball.model == BallModel::SlipThenRoll && holder < 0 && is_sliding(planar)};
+  state.ball = {
+      b.x,        b.y,
+      vertical.z, v.x,
+      v.y,        vertical.vz,
+      in_goal,    p.ball.model == BallModel::SlipThenRoll && holder < 0 && is_sliding(planar)};
   state.robots.resize(kRobotCount);
   for (int i = 0; i < kRobotCount; ++i) {
     const RobotSlot& r = robots[i];
@@ -47,8 +50,7 @@ void World::Impl::capture_frames() {
     r.frames.push_back(std::move(o));
     // Frames superseded by a newer deliverable one are never returned: drop them, so the
     // queue stays at latency x rate frames even for a robot nobody observes.
-    while (r.frames.size() >= 2 &&
-           r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9) {
+    while (r.frames.size() >= 2 && r.frames[1].t_capture + p.sensors.latency <= state.t + 1e-9) {
       r.spare.push_back(std::move(r.frames.front()));
       r.frames.pop_front();
     }

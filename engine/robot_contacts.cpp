@@ -9,7 +9,8 @@ namespace mslsim::engine {
 void ContactListener::PreSolve(b2Contact* contact, const b2Manifold*) {
   // A ball above the crossbar flies over the posts and nets.
   const FixtureKind a = kind_of(contact->GetFixtureA()), b = kind_of(contact->GetFixtureB());
-  if (((a == FixtureKind::Ball && b == FixtureKind::Goal) || (a == FixtureKind::Goal && b == FixtureKind::Ball)) &&
+  if (((a == FixtureKind::Ball && b == FixtureKind::Goal) ||
+       (a == FixtureKind::Goal && b == FixtureKind::Ball)) &&
       ball_z > goal_height)
     contact->SetEnabled(false);
 }
@@ -20,8 +21,9 @@ void ContactListener::BeginContact(b2Contact* contact) {
   if (touching[*pair]++ > 0) return;
   b2WorldManifold wm;
   contact->GetWorldManifold(&wm);
-  const b2Vec2 point = contact->GetManifold()->pointCount > 0 ? wm.points[0]
-                                                               : contact->GetFixtureA()->GetBody()->GetPosition();
+  const b2Vec2 point = contact->GetManifold()->pointCount > 0
+                           ? wm.points[0]
+                           : contact->GetFixtureA()->GetBody()->GetPosition();
   const b2Vec2 va = contact->GetFixtureA()->GetBody()->GetLinearVelocityFromWorldPoint(point);
   const b2Vec2 vb = contact->GetFixtureB()->GetBody()->GetLinearVelocityFromWorldPoint(point);
   double closing = static_cast<double>(b2Dot(va - vb, wm.normal));  // normal points A -> B

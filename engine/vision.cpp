@@ -10,8 +10,8 @@ double ball_sigma(const SensorParams& p, double d) {
   return p.ball_sigma_a * d * d + p.ball_sigma_b * d + p.ball_sigma_c;
 }
 
-Observation capture_observation(const WorldState& truth, std::size_t viewer,
-                                const SensorParams& p, RandomStream& rng) {
+Observation capture_observation(const WorldState& truth, std::size_t viewer, const SensorParams& p,
+                                RandomStream& rng) {
   Observation o;
   capture_observation(truth, viewer, p, rng, o);
   return o;
@@ -31,7 +31,8 @@ void capture_observation(const WorldState& truth, std::size_t viewer, const Sens
   o.t_capture = truth.t;
   o.team = me.team;
   o.id = me.id;
-  o.self = {me.x + draw(p.self_sigma), me.y + draw(p.self_sigma), me.theta + draw(p.self_theta_sigma)};
+  o.self = {me.x + draw(p.self_sigma), me.y + draw(p.self_sigma),
+            me.theta + draw(p.self_theta_sigma)};
   o.self_velocity = {me.vx, me.vy};
   o.self_omega = me.omega;
   o.has_ball = me.has_ball;

@@ -18,7 +18,8 @@ constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 }  // namespace
 
-World::Impl::Impl(const EngineParams& params, std::uint64_t seed, std::uint64_t episode) : p(params) {
+World::Impl::Impl(const EngineParams& params, std::uint64_t seed, std::uint64_t episode)
+    : p(params) {
   validate(p);
   const double contact_reach = housing_circumradius() + p.ball.radius + kQuickRejectMargin;
   contact_reach2 = contact_reach * contact_reach;
@@ -48,7 +49,8 @@ void World::Impl::drive_robots(double dt) {
   for (int i = 0; i < kRobotCount; ++i) {
     RobotSlot& r = robots[i];
     if (!r.active) continue;
-    const DriveState next = limit_drive(robot_motion(i), robot_theta(i), r.cmd, p.robot, holder == i, dt);
+    const DriveState next =
+        limit_drive(robot_motion(i), robot_theta(i), r.cmd, p.robot, holder == i, dt);
     r.body->SetLinearVelocity(to_b2(next.v));
     r.body->SetAngularVelocity(static_cast<float>(next.omega));
   }

@@ -1,13 +1,12 @@
 // World::Impl (internal to engine/): the state the world's parts share, the accessors they all
 // use, and each part's functions, defined in the file named after it:
 //   world.cpp            construction, the order of a step, the public World
-//   world_setup.cpp      the parameters' checks and the Box2D bodies: barrier, posts, nets, ball, robots
-//   ball_handler.cpp     the ball handler and the kicker: capture, hold, release, kick [§2.1.4]
-//   ball_impacts.cpp     ball-housing impacts (docs/design.md §3), the ball kept out of nets, posts, barrier
-//   robot_contacts.cpp   Box2D's contact callbacks: robot-robot contacts, a ball over the goal
-//   goals_lines.cpp      the ball over a line or into a goal
-//   observation.cpp      the truth state and each robot's vision frames
-//   robot_clearance.cpp  room for a robot at a pose
+//   world_setup.cpp      the parameters' checks and the Box2D bodies: barrier, posts, nets, ball,
+//   robots ball_handler.cpp     the ball handler and the kicker: capture, hold, release, kick
+//   [§2.1.4] ball_impacts.cpp     ball-housing impacts (docs/design.md §3), the ball kept out of
+//   nets, posts, barrier robot_contacts.cpp   Box2D's contact callbacks: robot-robot contacts, a
+//   ball over the goal goals_lines.cpp      the ball over a line or into a goal observation.cpp the
+//   truth state and each robot's vision frames robot_clearance.cpp  room for a robot at a pose
 #pragma once
 
 #include <array>
@@ -54,13 +53,16 @@ enum class FixtureKind : std::uintptr_t { None = 0, Ball = 1, Robot = 2, Wall = 
 inline std::uintptr_t tag(FixtureKind kind, int index = 0) {
   return (static_cast<std::uintptr_t>(kind) << 8) | static_cast<std::uintptr_t>(index);
 }
-inline FixtureKind kind_of(b2Fixture* f) { return static_cast<FixtureKind>(f->GetUserData().pointer >> 8); }
+inline FixtureKind kind_of(b2Fixture* f) {
+  return static_cast<FixtureKind>(f->GetUserData().pointer >> 8);
+}
 inline int index_of(b2Fixture* f) { return static_cast<int>(f->GetUserData().pointer & 0xff); }
 
 // Home 1..5 are robots 0..4, away 1..5 robots 5..9; std::out_of_range for another id.
 inline int robot_index(Team team, int id) {
   if (id < 1 || id > kRobotsPerTeam)
-    throw std::out_of_range("robot id " + std::to_string(id) + " is not in 1.." + std::to_string(kRobotsPerTeam));
+    throw std::out_of_range("robot id " + std::to_string(id) + " is not in 1.." +
+                            std::to_string(kRobotsPerTeam));
   return (team == Team::Home ? 0 : kRobotsPerTeam) + id - 1;
 }
 
@@ -81,7 +83,8 @@ struct RobotSlot {
   bool kicked_in_zone = false;  // this robot kicked the ball, which has not left its zone yet
   std::deque<Observation> frames;
   std::vector<Observation> spare;  // delivered or dropped frames, their storage reused
-  FixtureBoxMemo boxes;  // the housing halves' last broad-phase boxes (box2d_overrides/fixture_boxes.h)
+  FixtureBoxMemo
+      boxes;  // the housing halves' last broad-phase boxes (box2d_overrides/fixture_boxes.h)
 };
 
 // Box2D's contact callbacks (robot_contacts.cpp).

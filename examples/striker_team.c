@@ -20,30 +20,30 @@
 #define EXPORT
 #endif
 
-static const double kKeeperLine = 0.5;       /* m ahead of the own goal line */
-static const double kRestartDistance = 3.2;  /* m from the ball at an opponent's restart (rule: 3) */
-static const double kBehindBall = 0.45;      /* m behind the ball, lining up to take it */
-static const double kShootRange = 9.0;       /* m to the goal's centre: a shot; further, a long ball */
-static const double kAimTolerance = 0.08;    /* rad: shoot or pass when facing the aim this well */
-static const double kShotSpeed = 9.0;        /* m/s */
-static const double kPassSpeed = 5.0;        /* m/s */
-static const double kPositionGain = 2.0;     /* 1/s: velocity per metre of position error */
-static const double kTurnGain = 4.0;         /* 1/s: omega per radian of heading error */
-static const double kDribbleSpeed = 1.0;     /* m/s with the ball */
+static const double kKeeperLine = 0.5;      /* m ahead of the own goal line */
+static const double kRestartDistance = 3.2; /* m from the ball at an opponent's restart (rule: 3) */
+static const double kBehindBall = 0.45;     /* m behind the ball, lining up to take it */
+static const double kShootRange = 9.0;    /* m to the goal's centre: a shot; further, a long ball */
+static const double kAimTolerance = 0.08; /* rad: shoot or pass when facing the aim this well */
+static const double kShotSpeed = 9.0;     /* m/s */
+static const double kPassSpeed = 5.0;     /* m/s */
+static const double kPositionGain = 2.0;  /* 1/s: velocity per metre of position error */
+static const double kTurnGain = 4.0;      /* 1/s: omega per radian of heading error */
+static const double kDribbleSpeed = 1.0;  /* m/s with the ball */
 static const double kRestartPlayedAfter = 3.0; /* s after START: an own restart is over */
 
 typedef struct team {
   mslsim_plugin_setup setup;
-  double attack;        /* +1: towards +y (home), -1 (away) */
-  double wing;          /* +1 or -1: the side the seed picks for restart passes */
+  double attack; /* +1: towards +y (home), -1 (away) */
+  double wing;   /* +1 or -1: the side the seed picks for restart passes */
   mslsim_refbox command;
-  int set_piece;        /* the last set piece's kind (MSLSIM_STOP: none since the last START) */
+  int set_piece; /* the last set piece's kind (MSLSIM_STOP: none since the last START) */
   int set_piece_team;
-  double start_t;       /* s: the last START */
+  double start_t;         /* s: the last START */
   int set_piece_at_start; /* the set piece that START started */
   int set_piece_team_at_start;
-  int taker;            /* an own restart's taker (robot index), -1 none */
-  int taker_kicked;     /* it has kicked: it may not touch the ball again before another robot */
+  int taker;        /* an own restart's taker (robot index), -1 none */
+  int taker_kicked; /* it has kicked: it may not touch the ball again before another robot */
 } team;
 
 static double wrap(double a) {
@@ -53,7 +53,8 @@ static double wrap(double a) {
 }
 
 /* Drive towards (x, y) facing `heading`: a proportional step in the robot's frame. */
-static mslsim_robot_command go(const team* t, const mslsim_observation* o, double x, double y, double heading) {
+static mslsim_robot_command go(const team* t, const mslsim_observation* o, double x, double y,
+                               double heading) {
   mslsim_robot_command c;
   memset(&c, 0, sizeof c);
   const double gx = kPositionGain * (x - o->x), gy = kPositionGain * (y - o->y);
@@ -87,9 +88,10 @@ static int ball_of(const mslsim_team_input* in, double* bx, double* by) {
   return best >= 0.0;
 }
 
-/* Take the ball and carry it to `aim`, kicking at `speed` once facing it (and, for a shot, in range). */
-static mslsim_robot_command play_ball(const team* t, const mslsim_observation* o, double bx, double by, double ax,
-                                      double ay, double speed, int shot) {
+/* Take the ball and carry it to `aim`, kicking at `speed` once facing it (and, for a shot, in
+ * range). */
+static mslsim_robot_command play_ball(const team* t, const mslsim_observation* o, double bx,
+                                      double by, double ax, double ay, double speed, int shot) {
   const double to_aim = atan2(ay - by, ax - bx);
   if (!o->has_ball) {
     /* Behind the ball on the aim's line, then onto it. */
@@ -106,32 +108,35 @@ static mslsim_robot_command play_ball(const team* t, const mslsim_observation* o
     c.kick = 1;
     c.kick_speed = shot && range >= kShootRange ? kPassSpeed : speed;
   } else if (shot) {
-    c.vx = kDribbleSpeed * 0.2;  /* turning with the ball: creep forward, keep it */
+    c.vx = kDribbleSpeed * 0.2; /* turning with the ball: creep forward, keep it */
   }
   return c;
 }
 
-static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command out[MSLSIM_ROBOTS_PER_TEAM]) {
+static void tick(void* self, const mslsim_team_input* in,
+                 mslsim_robot_command out[MSLSIM_ROBOTS_PER_TEAM]) {
   team* t = (team*)self;
   memset(out, 0, sizeof(mslsim_robot_command) * MSLSIM_ROBOTS_PER_TEAM);
   const int kind = t->command.kind;
-  if (kind == MSLSIM_STOP || kind == MSLSIM_HALF_TIME || kind == MSLSIM_END_GAME || kind == MSLSIM_GOAL ||
-      t->command.t < 0)
+  if (kind == MSLSIM_STOP || kind == MSLSIM_HALF_TIME || kind == MSLSIM_END_GAME ||
+      kind == MSLSIM_GOAL || t->command.t < 0)
     return; /* standing still */
   double bx = 0.0, by = 0.0;
   const int seen = ball_of(in, &bx, &by);
   const int ours = t->setup.team;
-  const int positioning = kind != MSLSIM_START;  /* a set piece called, START not yet */
+  const int positioning = kind != MSLSIM_START; /* a set piece called, START not yet */
   const int own_restart = (positioning ? t->command.team : t->set_piece_team_at_start) == ours;
-  const int restart_on = positioning ||
-                         (t->set_piece_at_start != MSLSIM_STOP && in->t - t->start_t < kRestartPlayedAfter);
+  const int restart_on = positioning || (t->set_piece_at_start != MSLSIM_STOP &&
+                                         in->t - t->start_t < kRestartPlayedAfter);
   const double gy = goal_y(t);
 
   /* The keeper. */
   const double half_goal = 0.5 * t->setup.goal_width;
   const double kx = seen ? fmax(-half_goal, fmin(half_goal, bx)) : 0.0;
   const mslsim_observation* keeper = &in->robots[0];
-  if (keeper->valid) out[0] = go(t, keeper, kx, -gy + t->attack * kKeeperLine, atan2(by - keeper->y, bx - keeper->x));
+  if (keeper->valid)
+    out[0] =
+        go(t, keeper, kx, -gy + t->attack * kKeeperLine, atan2(by - keeper->y, bx - keeper->x));
 
   /* The field robots: the nearest to the ball plays it (or takes the restart). An own restart's
    * taker that has kicked leaves the ball to the others until the restart is over (no double
@@ -152,7 +157,8 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
       nearest = i;
     }
   }
-  const double spots[3][2] = {{0.0, -0.25}, {1.0, 0.15}, {-1.0, 0.15}}; /* x, y as fractions of the half-field */
+  const double spots[3][2] = {
+      {0.0, -0.25}, {1.0, 0.15}, {-1.0, 0.15}}; /* x, y as fractions of the half-field */
   int spot = 0;
   int receiver = -1;
   for (int i = 1; i < MSLSIM_ROBOTS_PER_TEAM; ++i) {
@@ -163,7 +169,7 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
         /* Pass to the wing team-mate. */
         const double rx = t->wing * 0.5 * t->setup.field_width * 0.5, ry = by + t->attack * 2.0;
         if (positioning) {
-          const double aim = atan2(ry - by, rx - bx);  /* behind the ball on the pass's line */
+          const double aim = atan2(ry - by, rx - bx); /* behind the ball on the pass's line */
           out[i] = go(t, o, bx - kBehindBall * cos(aim), by - kBehindBall * sin(aim), aim);
         } else {
           t->taker = i;
@@ -199,7 +205,8 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
     const mslsim_observation* o = &in->robots[nearest];
     const double dx = o->x - bx, dy = o->y - by, d = hypot(dx, dy);
     if (d < kRestartDistance && d > 1e-6)
-      out[nearest] = go(t, o, bx + dx * kRestartDistance / d, by + dy * kRestartDistance / d, atan2(-dy, -dx));
+      out[nearest] =
+          go(t, o, bx + dx * kRestartDistance / d, by + dy * kRestartDistance / d, atan2(-dy, -dx));
     else
       out[nearest] = go(t, o, o->x, o->y, atan2(-dy, -dx));
   }

@@ -11,7 +11,8 @@ namespace mslsim {
 
 class OwnCodeError : public std::runtime_error {
  public:
-  OwnCodeError(const std::string& what, std::exception_ptr cause) : std::runtime_error(what), cause_(std::move(cause)) {}
+  OwnCodeError(const std::string& what, std::exception_ptr cause)
+      : std::runtime_error(what), cause_(std::move(cause)) {}
   const std::exception_ptr& cause() const { return cause_; }
 
  private:

@@ -29,7 +29,8 @@ double mcnemar_exact_p(std::int64_t b, std::int64_t c) {
   const double log_half_n = static_cast<double>(n) * std::log(0.5);
   double log_sum = -INFINITY;
   for (std::int64_t i = 0; i <= k; ++i) {
-    const double term = std::lgamma(static_cast<double>(n) + 1) - std::lgamma(static_cast<double>(i) + 1) -
+    const double term = std::lgamma(static_cast<double>(n) + 1) -
+                        std::lgamma(static_cast<double>(i) + 1) -
                         std::lgamma(static_cast<double>(n - i) + 1) + log_half_n;
     const double hi = std::max(log_sum, term);
     log_sum = hi + std::log(std::exp(log_sum - hi) + std::exp(term - hi));
@@ -37,15 +38,18 @@ double mcnemar_exact_p(std::int64_t b, std::int64_t c) {
   return std::min(1.0, 2.0 * std::exp(log_sum));
 }
 
-Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only, std::int64_t neither) {
+Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only,
+                                    std::int64_t neither) {
   const std::int64_t n = both + a_only + b_only + neither;
   if (n <= 0) return {-1.0, 1.0};
   const double nn = static_cast<double>(n);
-  const double p1 = static_cast<double>(both + a_only) / nn, p2 = static_cast<double>(both + b_only) / nn;
+  const double p1 = static_cast<double>(both + a_only) / nn,
+               p2 = static_cast<double>(both + b_only) / nn;
   const Interval w1 = wilson_interval(both + a_only, n), w2 = wilson_interval(both + b_only, n);
   // The correlation of the two outcomes, its numerator shrunk by n / 2 towards 0 when positive
   // (Newcombe's continuity adjustment of phi); 0 when a margin is empty.
-  const double margins = static_cast<double>(both + a_only) * static_cast<double>(b_only + neither) *
+  const double margins = static_cast<double>(both + a_only) *
+                         static_cast<double>(b_only + neither) *
                          static_cast<double>(both + b_only) * static_cast<double>(a_only + neither);
   double cross = static_cast<double>(both) * static_cast<double>(neither) -
                  static_cast<double>(a_only) * static_cast<double>(b_only);
@@ -88,8 +92,8 @@ double beta_continued_fraction(double a, double b, double x) {
 double regularized_beta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) +
-                                b * std::log1p(-x));
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
+                                a * std::log(x) + b * std::log1p(-x));
   if (x < (a + 1.0) / (a + b + 2.0)) return front * beta_continued_fraction(a, b, x) / a;
   return 1.0 - front * beta_continued_fraction(b, a, 1.0 - x) / b;
 }
@@ -97,7 +101,9 @@ double regularized_beta(double a, double b, double x) {
 }  // namespace
 
 double student_t_975(double df) {
-  const auto two_sided_tail = [df](double t) { return regularized_beta(0.5 * df, 0.5, df / (df + t * t)); };
+  const auto two_sided_tail = [df](double t) {
+    return regularized_beta(0.5 * df, 0.5, df / (df + t * t));
+  };
   double lo = 0.0, hi = 1.0;
   while (two_sided_tail(hi) > 0.05) hi *= 2.0;
   for (int i = 0; i < 200 && hi - lo > 1e-13 * hi; ++i) {

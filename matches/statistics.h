@@ -1,7 +1,7 @@
-// Statistics of the corner benchmark (docs/design.md §5, mslsim.corners/1): Wilson score intervals of
-// success rates, the exact two-sided McNemar test of paired outcomes, and Newcombe's interval
-// of a paired difference; and of the tournament's pairings (mslsim.tournament/1): Student's t
-// interval of a mean.
+// Statistics of the corner benchmark (docs/design.md §5, mslsim.corners/1): Wilson score intervals
+// of success rates, the exact two-sided McNemar test of paired outcomes, and Newcombe's interval of
+// a paired difference; and of the tournament's pairings (mslsim.tournament/1): Student's t interval
+// of a mean.
 #pragma once
 
 #include <array>
@@ -27,7 +27,8 @@ double mcnemar_exact_p(std::int64_t a_only, std::int64_t b_only);
 // correlation of paired data) at 95% for the difference of two paired success rates,
 // (a_only - b_only) / n: `both`, `a_only`, `b_only`, `neither` are the four cells of the paired
 // table. n = 0 gives [-1, 1].
-Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only, std::int64_t neither);
+Interval paired_difference_interval(std::int64_t both, std::int64_t a_only, std::int64_t b_only,
+                                    std::int64_t neither);
 
 // The four cells of a paired table: two plays' successes over the same episodes, one add() an
 // episode; its McNemar p, its difference of rates (a - b) / n and Newcombe's interval of it.
@@ -36,8 +37,12 @@ struct PairedTable {
   void add(bool a, bool b) { (a && b ? both : a ? a_only : b ? b_only : neither) += 1; }
   std::int64_t n() const { return both + a_only + b_only + neither; }
   double mcnemar_p() const { return mcnemar_exact_p(a_only, b_only); }
-  double difference() const { return n() ? static_cast<double>(a_only - b_only) / static_cast<double>(n()) : 0.0; }
-  Interval difference_ci95() const { return paired_difference_interval(both, a_only, b_only, neither); }
+  double difference() const {
+    return n() ? static_cast<double>(a_only - b_only) / static_cast<double>(n()) : 0.0;
+  }
+  Interval difference_ci95() const {
+    return paired_difference_interval(both, a_only, b_only, neither);
+  }
 };
 
 // The two-sided 95% quantile of Student's t with df >= 1 degrees of freedom (t_{0.975, df}):
@@ -53,7 +58,7 @@ struct MeanInterval {
 };
 MeanInterval mean_t_interval(const std::vector<double>& values);
 
-double mean(const std::vector<double>& values);    // 0 when empty
-double median(std::vector<double> values);         // 0 when empty
+double mean(const std::vector<double>& values);  // 0 when empty
+double median(std::vector<double> values);       // 0 when empty
 
 }  // namespace mslsim

@@ -39,7 +39,8 @@ inline constexpr FieldGeometry kFieldMsl2024{
     .border = 1.0,
     .goal_width = 2.4,
     .goal_height = 1.0,
-    .goal_depth = 0.6,  // rulebook: net at least 0.5 m behind the line; MSL goals are built ~0.6 m deep
+    .goal_depth =
+        0.6,  // rulebook: net at least 0.5 m behind the line; MSL goals are built ~0.6 m deep
     .goal_post_radius = 0.0625,  // 0.125 m posts, the line width
     .penalty_area_depth = 2.25,
     .penalty_area_width = 6.9,

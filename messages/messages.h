@@ -1,7 +1,7 @@
 // The messages that cross between engine, referee and agents (docs/design.md §1).
 // Plain value types, header-only target `messages`: the only thing agents share with the
-// engine and the referee. Global frame (docs/design.md §2): origin at the centre spot, +y towards the
-// away team's goal, x across, angles counter-clockwise from +x, SI units.
+// engine and the referee. Global frame (docs/design.md §2): origin at the centre spot, +y towards
+// the away team's goal, x across, angles counter-clockwise from +x, SI units.
 #pragma once
 
 #include <cstdint>
@@ -45,13 +45,13 @@ struct Observation {
   double t_capture = 0.0;  // simulated time the frame describes, s
   Team team = Team::Home;
   int id = 0;
-  Pose self;                   // noisy localisation
-  Vec2 self_velocity;          // encoder velocity, global frame, m/s
-  double self_omega = 0.0;     // rad/s
-  bool has_ball = false;       // ball-handler sensor
+  Pose self;                // noisy localisation
+  Vec2 self_velocity;       // encoder velocity, global frame, m/s
+  double self_omega = 0.0;  // rad/s
+  bool has_ball = false;    // ball-handler sensor
   bool ball_seen = false;
-  Vec2 ball;                   // noisy ball position (ground projection), m
-  double ball_z = 0.0;         // estimated ball height, m (0 when rolling)
+  Vec2 ball;                          // noisy ball position (ground projection), m
+  double ball_z = 0.0;                // estimated ball height, m (0 when rolling)
   std::vector<ObservedRobot> robots;  // everyone else in range, both teams
 };
 
@@ -61,9 +61,9 @@ struct Observation {
 // as a real omni-wheel base takes it. The engine applies its own velocity, acceleration and
 // rotation limits to whatever is commanded.
 struct DriveCommand {
-  double vx = 0.0;     // m/s, forward
-  double vy = 0.0;     // m/s, left
-  double omega = 0.0;  // rad/s, counter-clockwise
+  double vx = 0.0;         // m/s, forward
+  double vy = 0.0;         // m/s, left
+  double omega = 0.0;      // rad/s, counter-clockwise
   bool handler_on = true;  // ball handler active (captures and holds)
   // Kick: fired once when `kick` is true and the ball is in the mouth (or within reach).
   bool kick = false;

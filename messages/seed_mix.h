@@ -1,7 +1,8 @@
 // The one seed mixer of mslsim (part of the header-only `messages` target, so that the agents
 // may use it): splitmix64's output function. Every random stream derives from the master seed
-// through it (docs/design.md §3 determinism): the engine's streams (engine/random_stream.h), the corner
-// situations (matches/corner_benchmark.cpp), the agents' seeds (matches/match/match_loop.cpp).
+// through it (docs/design.md §3 determinism): the engine's streams (engine/random_stream.h), the
+// corner situations (matches/corner_benchmark.cpp), the agents' seeds
+// (matches/match/match_loop.cpp).
 #pragma once
 
 #include <cstdint>
@@ -23,6 +24,8 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
 
 // A team's agents key their seed (already mixed per team) with this, so that two teams given
 // the same seed still draw apart: kGoldenGamma for home, xxHash's PRIME64_2 for away.
-constexpr std::uint64_t team_key(Team t) { return t == Team::Home ? kGoldenGamma : 0xC2B2AE3D27D4EB4FULL; }
+constexpr std::uint64_t team_key(Team t) {
+  return t == Team::Home ? kGoldenGamma : 0xC2B2AE3D27D4EB4FULL;
+}
 
 }  // namespace mslsim

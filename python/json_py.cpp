@@ -37,7 +37,8 @@ json from_python(const py::handle& v) {
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   if (py::isinstance<py::dict>(v)) {
     json out = json::object();
-    for (const auto& [key, value] : v.cast<py::dict>()) out[py::str(key).cast<std::string>()] = from_python(value);
+    for (const auto& [key, value] : v.cast<py::dict>())
+      out[py::str(key).cast<std::string>()] = from_python(value);
     return out;
   }
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {

@@ -18,8 +18,8 @@ template <class T>
 py::array numpy(std::vector<T>&& v, const py::dtype& dtype = py::dtype::of<T>()) {
   auto* owner = new std::vector<T>(std::move(v));
   const py::capsule base(owner, [](void* p) { delete static_cast<std::vector<T>*>(p); });
-  return py::array(dtype, {static_cast<py::ssize_t>(owner->size())}, {static_cast<py::ssize_t>(sizeof(T))},
-                   owner->data(), base);
+  return py::array(dtype, {static_cast<py::ssize_t>(owner->size())},
+                   {static_cast<py::ssize_t>(sizeof(T))}, owner->data(), base);
 }
 
 py::tuple category(CategoryColumn&& c) {

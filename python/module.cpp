@@ -1,7 +1,7 @@
 // The Python module's extension _mslsim (docs/design.md §5d, docs/python.md): the commands corners,
 // match, sweep and tournament through the same requests as the command line
-// (tools/command_requests.h), their JSON results as dicts; the log reader's columns. Simulations run
-// with the GIL released; a selector of one's own takes it for each call.
+// (tools/command_requests.h), their JSON results as dicts; the log reader's columns. Simulations
+// run with the GIL released; a selector of one's own takes it for each call.
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -48,7 +48,8 @@ std::vector<std::string> strings_of(const py::object& v, const char* name, bool 
                          py::repr(v).cast<std::string>());
   for (const auto& item : v) {
     if (!py::isinstance<py::str>(item))
-      throw py::type_error(std::string(name) + ": expected strings, got " + py::repr(item).cast<std::string>());
+      throw py::type_error(std::string(name) + ": expected strings, got " +
+                           py::repr(item).cast<std::string>());
     out.push_back(item.cast<std::string>());
   }
   return out;
@@ -60,12 +61,14 @@ std::vector<std::string> sets_of(const py::object& v) {
   std::vector<std::string> out;
   for (const auto& [key, value] : v.cast<py::dict>()) {
     const json j = from_python(value);
-    out.push_back(py::str(key).cast<std::string>() + "=" + (j.is_string() ? j.get<std::string>() : j.dump()));
+    out.push_back(py::str(key).cast<std::string>() + "=" +
+                  (j.is_string() ? j.get<std::string>() : j.dump()));
   }
   return out;
 }
 
-tools::CommonOptions common(std::uint64_t seed, int threads, const py::object& set, const py::object& config) {
+tools::CommonOptions common(std::uint64_t seed, int threads, const py::object& set,
+                            const py::object& config) {
   tools::CommonOptions o;
   o.seed = seed;
   o.threads = threads;
@@ -76,7 +79,8 @@ tools::CommonOptions common(std::uint64_t seed, int threads, const py::object& s
 
 std::string team_or(const py::object& v, const char* name) {
   if (v.is_none()) return std::string(kDefaultTeam);
-  if (!py::isinstance<py::str>(v)) throw py::type_error(std::string(name) + ": expected a preset name or a team file");
+  if (!py::isinstance<py::str>(v))
+    throw py::type_error(std::string(name) + ": expected a preset name or a team file");
   return v.cast<std::string>();
 }
 
@@ -96,9 +100,10 @@ py::object released(const std::function<json()>& body) {
   return to_python(result);
 }
 
-py::object corners(int episodes, std::uint64_t seed, int threads, const py::object& home, const py::object& away,
-                   const py::object& set, const py::object& strategy, int draws, const py::object& selector,
-                   const py::object& config, const py::object& decide, bool trace) {
+py::object corners(int episodes, std::uint64_t seed, int threads, const py::object& home,
+                   const py::object& away, const py::object& set, const py::object& strategy,
+                   int draws, const py::object& selector, const py::object& config,
+                   const py::object& decide, bool trace) {
   tools::CornersArgs a;
   a.common = common(seed, threads, set, config);
   a.episodes = episodes;
@@ -114,9 +119,9 @@ py::object corners(int episodes, std::uint64_t seed, int threads, const py::obje
   return released([&] { return run_corners(request, nullptr); });
 }
 
-py::object sweep(const py::object& param, int episodes, std::uint64_t seed, int threads, const py::object& home,
-                 const py::object& away, const py::object& set, const py::object& strategy,
-                 const py::object& selector, const py::object& config) {
+py::object sweep(const py::object& param, int episodes, std::uint64_t seed, int threads,
+                 const py::object& home, const py::object& away, const py::object& set,
+                 const py::object& strategy, const py::object& selector, const py::object& config) {
   tools::SweepArgs a;
   a.common = common(seed, threads, set, config);
   a.params = strings_of(param, "param", false);
@@ -130,8 +135,9 @@ py::object sweep(const py::object& param, int episodes, std::uint64_t seed, int 
   return released([&] { return run_sweep(request.first, request.second, nullptr); });
 }
 
-py::object match(std::uint64_t seed, const py::object& home, const py::object& away, double half_duration,
-                 const py::object& set, const py::object& config, const py::object& log) {
+py::object match(std::uint64_t seed, const py::object& home, const py::object& away,
+                 double half_duration, const py::object& set, const py::object& config,
+                 const py::object& log) {
   tools::MatchArgs a;
   a.common = common(seed, 1, set, config);
   a.home = team_or(home, "home");
@@ -143,9 +149,9 @@ py::object match(std::uint64_t seed, const py::object& home, const py::object& a
   return released([&] { return play_match(request); });
 }
 
-py::object tournament(const py::object& teams, int games, std::uint64_t seed, int threads, double half_duration,
-                      const py::object& vary, const py::object& set, const py::object& config,
-                      const py::object& log_dir) {
+py::object tournament(const py::object& teams, int games, std::uint64_t seed, int threads,
+                      double half_duration, const py::object& vary, const py::object& set,
+                      const py::object& config, const py::object& log_dir) {
   tools::TournamentArgs a;
   a.common = common(seed, threads, set, config);
   a.teams = strings_of(teams, "teams", true);
@@ -190,37 +196,49 @@ PYBIND11_MODULE(_mslsim, m) {
         py::arg("strategy") = py::none(), py::arg("draws") = 1, py::arg("selector") = py::none(),
         py::arg("config") = py::none(), py::arg("decide") = py::none(), py::arg("trace") = false,
         "the corner benchmark (mslsim corners): the mslsim.corners/1 result as a dict");
-  m.def("sweep", &mp::sweep, py::arg("param"), py::arg("episodes") = 100, py::arg("seed") = 1, py::arg("threads") = 0,
-        py::arg("home") = py::none(), py::arg("away") = py::none(), py::arg("set") = py::none(),
-        py::arg("strategy") = py::none(), py::arg("selector") = py::none(), py::arg("config") = py::none(),
+  m.def("sweep", &mp::sweep, py::arg("param"), py::arg("episodes") = 100, py::arg("seed") = 1,
+        py::arg("threads") = 0, py::arg("home") = py::none(), py::arg("away") = py::none(),
+        py::arg("set") = py::none(), py::arg("strategy") = py::none(),
+        py::arg("selector") = py::none(), py::arg("config") = py::none(),
         "a grid over configuration keys (mslsim sweep): the mslsim.sweep/1 result as a dict");
-  m.def("match", &mp::match, py::arg("seed") = 1, py::arg("home") = py::none(), py::arg("away") = py::none(),
-        py::arg("half_duration") = 0.0, py::arg("set") = py::none(), py::arg("config") = py::none(),
-        py::arg("log") = py::none(), "one full match (mslsim match): the mslsim.match/1 result as a dict");
+  m.def("match", &mp::match, py::arg("seed") = 1, py::arg("home") = py::none(),
+        py::arg("away") = py::none(), py::arg("half_duration") = 0.0, py::arg("set") = py::none(),
+        py::arg("config") = py::none(), py::arg("log") = py::none(),
+        "one full match (mslsim match): the mslsim.match/1 result as a dict");
   m.def("tournament", &mp::tournament, py::arg("teams"), py::arg("games"), py::arg("seed") = 1,
         py::arg("threads") = 0, py::arg("half_duration") = 0.0, py::arg("vary") = py::none(),
-        py::arg("set") = py::none(), py::arg("config") = py::none(), py::arg("log_dir") = py::none(),
+        py::arg("set") = py::none(), py::arg("config") = py::none(),
+        py::arg("log_dir") = py::none(),
         "a round robin (mslsim tournament): the mslsim.tournament/1 result as a dict");
-  py::class_<mp::MotionWorld>(m, "MotionWorld", "one robot alone on the field, driven in its own frame")
+  py::class_<mp::MotionWorld>(m, "MotionWorld",
+                              "one robot alone on the field, driven in its own frame")
       .def(py::init([](std::uint64_t seed, const py::object& set, const py::object& config) {
-             return mp::MotionWorld(mslsim::tools::resolve_config(mp::common(seed, 1, set, config)), seed);
+             return mp::MotionWorld(mslsim::tools::resolve_config(mp::common(seed, 1, set, config)),
+                                    seed);
            }),
            py::arg("seed") = 1, py::arg("set") = py::none(), py::arg("config") = py::none())
       .def("place", &mp::MotionWorld::place, py::arg("x"), py::arg("y"), py::arg("theta"))
-      .def("drive", [](mp::MotionWorld& w, double vx, double vy, double omega, int steps) {
-             if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(omega))
-               throw py::value_error("drive: vx, vy and omega must be finite numbers");
-             if (steps < 0) throw py::value_error("drive: steps must be >= 0");
-             py::gil_scoped_release release;
-             w.drive(vx, vy, omega, steps);
-           }, py::arg("vx"), py::arg("vy"), py::arg("omega"), py::arg("steps") = 1)
+      .def(
+          "drive",
+          [](mp::MotionWorld& w, double vx, double vy, double omega, int steps) {
+            if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(omega))
+              throw py::value_error("drive: vx, vy and omega must be finite numbers");
+            if (steps < 0) throw py::value_error("drive: steps must be >= 0");
+            py::gil_scoped_release release;
+            w.drive(vx, vy, omega, steps);
+          },
+          py::arg("vx"), py::arg("vy"), py::arg("omega"), py::arg("steps") = 1)
       .def("state", &mp::MotionWorld::state, "x, y, theta, vx, vy, omega (global frame)")
       .def_property_readonly("time", &mp::MotionWorld::time)
       .def_property_readonly("dt", &mp::MotionWorld::dt)
-      .def_property_readonly("max_speed", [](const mp::MotionWorld& w) { return w.robot().max_speed; })
-      .def_property_readonly("max_omega", [](const mp::MotionWorld& w) { return w.robot().max_omega; })
-      .def_property_readonly("half_length", [](const mp::MotionWorld& w) { return w.field().half_length(); })
-      .def_property_readonly("half_width", [](const mp::MotionWorld& w) { return w.field().half_width(); });
+      .def_property_readonly("max_speed",
+                             [](const mp::MotionWorld& w) { return w.robot().max_speed; })
+      .def_property_readonly("max_omega",
+                             [](const mp::MotionWorld& w) { return w.robot().max_omega; })
+      .def_property_readonly("half_length",
+                             [](const mp::MotionWorld& w) { return w.field().half_length(); })
+      .def_property_readonly("half_width",
+                             [](const mp::MotionWorld& w) { return w.field().half_width(); });
   m.def("read_log_columns", &mp::read_log_columns, py::arg("path"),
         "a log's columns as numpy arrays (mslsim.read_log makes the DataFrames)");
 }

@@ -4,14 +4,17 @@
 
 namespace mslsim::python {
 
-MotionWorld::MotionWorld(const Config& config, std::uint64_t seed) : world_(engine_params(config), seed) {
+MotionWorld::MotionWorld(const Config& config, std::uint64_t seed)
+    : world_(engine_params(config), seed) {
   for (const Team team : {Team::Home, Team::Away})
     for (int id = 1; id <= kRobotsPerTeam; ++id)
       if (team != Team::Home || id != 1) world_.set_robot_active(team, id, false);
   world_.place_ball(0.0, 0.0);
 }
 
-void MotionWorld::place(double x, double y, double theta) { world_.place_robot(Team::Home, 1, {x, y, theta}); }
+void MotionWorld::place(double x, double y, double theta) {
+  world_.place_robot(Team::Home, 1, {x, y, theta});
+}
 
 void MotionWorld::drive(double vx, double vy, double omega, int steps) {
   DriveCommand cmd;

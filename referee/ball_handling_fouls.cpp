@@ -1,5 +1,5 @@
-// Ball handling (docs/design.md §3b, MSL rules "ball handling"): the ball may enter the convex hull of
-// the housing by at most 1/3 of its diameter; dribbling at most 3 m from where the ball was
+// Ball handling (docs/design.md §3b, MSL rules "ball handling"): the ball may enter the convex hull
+// of the housing by at most 1/3 of its diameter; dribbling at most 3 m from where the ball was
 // caught, 2 m of it backwards; holding the ball at standstill at most 1 s.
 #include <algorithm>
 #include <iterator>
@@ -50,8 +50,8 @@ double dribble_distance(Vec2 catch_point, Vec2 ball) {
 }
 
 double backward_dribble(Vec2 catch_point, Vec2 ball, double heading) {
-  const double along = (ball.x - catch_point.x) * std::cos(heading) +
-                       (ball.y - catch_point.y) * std::sin(heading);
+  const double along =
+      (ball.x - catch_point.x) * std::cos(heading) + (ball.y - catch_point.y) * std::sin(heading);
   return std::max(0.0, -along);
 }
 

@@ -1,6 +1,6 @@
-// The referee's game state machine (docs/design.md §3b): halves and half time; STOP, set-piece command
-// with the placed ball, positioning, START; ball in play; goals, outs, fouls and a stuck game
-// lead back to STOP. The rule decisions themselves are the pure functions of referee/rules.h.
+// The referee's game state machine (docs/design.md §3b): halves and half time; STOP, set-piece
+// command with the placed ball, positioning, START; ball in play; goals, outs, fouls and a stuck
+// game lead back to STOP. The rule decisions themselves are the pure functions of referee/rules.h.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -23,10 +23,8 @@ bool is_set_piece(RefboxCommandKind k) {
     case RefboxCommandKind::Throwin:
     case RefboxCommandKind::Corner:
     case RefboxCommandKind::Penalty:
-    case RefboxCommandKind::DropBall:
-      return true;
-    default:
-      return false;
+    case RefboxCommandKind::DropBall: return true;
+    default: return false;
   }
 }
 
@@ -88,8 +86,8 @@ void Referee::emit_command(const engine::WorldState& s, RefboxCommandKind kind,
   e.command.t = s.t;
   e.places_ball = placed_ball.has_value();
   e.ball = s.ball;
-  if (placed_ball) e.ball = engine::BallState{placed_ball->x, placed_ball->y, 0.0, 0.0, 0.0, 0.0,
-                                              false};
+  if (placed_ball)
+    e.ball = engine::BallState{placed_ball->x, placed_ball->y, 0.0, 0.0, 0.0, 0.0, false};
   e.robots = s.robots;
   last_command_ = e.command;
   out_.push_back(std::move(e));
@@ -166,8 +164,8 @@ std::span<const RefereeEvent> Referee::begin_match(const engine::WorldState& s) 
 std::span<const RefereeEvent> Referee::begin_set_piece(const engine::WorldState& s,
                                                        RefboxCommandKind kind,
                                                        std::optional<Team> team, Vec2 ball) {
-  require(is_set_piece(kind), "begin_set_piece needs a set-piece command, got " +
-                                  std::string(to_string(kind)));
+  require(is_set_piece(kind),
+          "begin_set_piece needs a set-piece command, got " + std::string(to_string(kind)));
   require(team.has_value() == (kind != RefboxCommandKind::DropBall),
           "a set piece names its team (a dropped ball has none)");
   require(in_field(field_, ball), "the set-piece ball must be inside the field");
@@ -203,13 +201,14 @@ void Referee::update_set_piece(const engine::WorldState& s) {
   // Distances count from the ball where it is (a taker may nudge it within the placement
   // tolerance), or from its spot when START will put it back there.
   const Vec2 ball = ball_displaced(s) ? spot_ : ball_of(s);
-  const auto close = too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, ball,
-                                      s.robots);
+  const auto close =
+      too_close_robots(field_, params_, set_piece_->kind, set_piece_->team, ball, s.robots);
   // Placed: the distances hold and the robots have stopped moving (a referee waits for both),
   // and have for placed_hold: a robot that merely passes through zero speed is not standing.
-  const bool settled = std::none_of(s.robots.begin(), s.robots.end(), [&](const engine::RobotState& r) {
-    return r.active && std::hypot(r.vx, r.vy) > params_.placed_speed;
-  });
+  const bool settled =
+      std::none_of(s.robots.begin(), s.robots.end(), [&](const engine::RobotState& r) {
+        return r.active && std::hypot(r.vx, r.vy) > params_.placed_speed;
+      });
   if (close.empty() && settled) {
     if (!placed_since_) placed_since_ = s.t;
   } else {
@@ -247,8 +246,7 @@ void Referee::foul(const engine::WorldState& s, RobotRef offender, FoulRule rule
   e.x = where.x;
   e.y = where.y;
   out_.push_back(std::move(e));
-  call_restart(s, foul_restart(field_, params_, offender.team, where,
-                               rule == FoulRule::Charging));
+  call_restart(s, foul_restart(field_, params_, offender.team, where, rule == FoulRule::Charging));
 }
 
 bool Referee::handle_touch(const engine::WorldState& s, const engine::Event& e) {
@@ -431,16 +429,14 @@ void Referee::update_play(const engine::WorldState& s, std::span<const engine::E
       }
       case engine::EventKind::RobotContact: {
         Vec2 where;
-        if (const auto offender =
-                charging_offender(e, s.robots, previous_robots_,
-                                  params_.charging_closing_speed, &where)) {
+        if (const auto offender = charging_offender(e, s.robots, previous_robots_,
+                                                    params_.charging_closing_speed, &where)) {
           foul(s, *offender, FoulRule::Charging, where);
           return;
         }
         break;
       }
-      default:
-        break;
+      default: break;
     }
   }
 
@@ -483,12 +479,8 @@ std::span<const RefereeEvent> Referee::update(const engine::WorldState& s,
                                               std::span<const engine::Event> events) {
   clear_output();
   switch (mode_) {
-    case PlayMode::Play:
-      update_play(s, events);
-      break;
-    case PlayMode::SetPiece:
-      update_set_piece(s);
-      break;
+    case PlayMode::Play: update_play(s, events); break;
+    case PlayMode::SetPiece: update_set_piece(s); break;
     case PlayMode::Stopped:
       if (pending_ && s.t + kTimeEpsilon >= pending_at_) give_set_piece(s, *pending_);
       break;
@@ -500,8 +492,7 @@ std::span<const RefereeEvent> Referee::update(const engine::WorldState& s,
         give_set_piece(s, *pending_);
       }
       break;
-    case PlayMode::Ended:
-      break;
+    case PlayMode::Ended: break;
   }
   if (match_clock_ && mode_ != PlayMode::HalfTime && mode_ != PlayMode::Ended &&
       s.t - half_start_ + kTimeEpsilon >= params_.half_duration) {

@@ -1,5 +1,5 @@
-// Goal validity (docs/design.md §3b): the whole ball over the goal line between the posts and under the
-// crossbar; no restart scores directly (MSL set pieces are indirect: a second robot of the team
+// Goal validity (docs/design.md §3b): the whole ball over the goal line between the posts and under
+// the crossbar; no restart scores directly (MSL set pieces are indirect: a second robot of the team
 // must touch, unless an opponent touched it — FIFA Law 13 "touched another player"); the
 // shooter must be in the opponent half; own goals count. A penalty (FIFA Law 14) may score
 // directly: the caller then passes no restart team. An invalid goal restarts as the ball
@@ -13,8 +13,8 @@ namespace mslsim::referee {
 
 namespace {
 int count_team(std::span<const RobotRef> touchers, Team t) {
-  return static_cast<int>(
-      std::count_if(touchers.begin(), touchers.end(), [t](const RobotRef& r) { return r.team == t; }));
+  return static_cast<int>(std::count_if(touchers.begin(), touchers.end(),
+                                        [t](const RobotRef& r) { return r.team == t; }));
 }
 }  // namespace
 

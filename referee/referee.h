@@ -1,5 +1,5 @@
-// The referee of mslsim (docs/design.md §3b): reads the engine's truth after every step and runs the
-// game like an MSL referee with a RefBox — play modes, set pieces with their placement and
+// The referee of mslsim (docs/design.md §3b): reads the engine's truth after every step and runs
+// the game like an MSL referee with a RefBox — play modes, set pieces with their placement and
 // distances, goals, out of play and fouls. Every decision is a RefereeEvent, which the match
 // log writes as an `event` line (docs/design.md §5).
 //
@@ -39,16 +39,16 @@ namespace mslsim::referee {
 // RefereeParams{} is the default referee (tests/referee/test_referee_params.cpp).
 struct RefereeParams {
   // Match
-  double half_duration = 900.0;        // s per half (rules: 15 min)
-  double half_time_break = 2.0;      // s of simulated break between HALF_TIME and SECOND_HALF
-  Team first_kickoff = Team::Home;   // kicks off the first half; the other team the second
+  double half_duration = 900.0;     // s per half (rules: 15 min)
+  double half_time_break = 2.0;     // s of simulated break between HALF_TIME and SECOND_HALF
+  Team first_kickoff = Team::Home;  // kicks off the first half; the other team the second
   // Set-piece sequence: STOP, (stop_duration) set-piece command, positioning, START
   double stop_duration = 1.0;         // s between STOP and the set-piece command
   double positioning_min_time = 0.5;  // s at least between the set-piece command and START
-  double positioning_time = 10.0;      // s at most; START then even if robots are too close
+  double positioning_time = 10.0;     // s at most; START then even if robots are too close
   double placement_tolerance = 0.1;   // m; a ball moved further before START is placed again
   double placed_speed = 0.2;          // m/s; START only once every robot is slower (placed)
-  double placed_hold = 0.25;           // s the robots must have stayed placed before START
+  double placed_hold = 0.25;          // s the robots must have stayed placed before START
   // Distances from the ball at a set piece (robot centre to ball centre)
   double opponent_distance = 3.0;      // m (rules: 3 m)
   double teammate_distance = 2.0;      // m, the taker's team-mates (rules: 2 m)
@@ -57,20 +57,21 @@ struct RefereeParams {
   double in_play_distance = 0.5;  // m the ball must move freely after START (rules: 0.5 m)
   double kick_limit = 7.0;        // s after START without a kick: in play anyway (rules: 7 s)
   // Stuck game: the ball must move stuck_distance within stuck_time, else a dropped ball
-  double stuck_time = 10.0;      // s
+  double stuck_time = 10.0;     // s
   double stuck_distance = 0.5;  // m
   // Ball handling (rules: 1/3 of the diameter, 3 m, 2 m backwards, 1 s at standstill)
-  double max_intrusion_fraction = 1.0 / 3.0;  // of the ball diameter inside the housing's convex hull
-  double max_dribble_distance = 3.0;    // m from where the ball was caught
-  double max_backward_dribble = 2.0;    // m against the robot's heading from the catch point
-  double max_hold_still_time = 1.0;     // s holding the ball at standstill
-  double still_speed = 0.1;             // m/s below which a robot stands still
-  double still_omega = 0.2;             // rad/s below which a robot does not turn
+  double max_intrusion_fraction =
+      1.0 / 3.0;                      // of the ball diameter inside the housing's convex hull
+  double max_dribble_distance = 3.0;  // m from where the ball was caught
+  double max_backward_dribble = 2.0;  // m against the robot's heading from the catch point
+  double max_hold_still_time = 1.0;   // s holding the ball at standstill
+  double still_speed = 0.1;           // m/s below which a robot stands still
+  double still_omega = 0.2;           // rad/s below which a robot does not turn
   // Other fouls
   double charging_closing_speed = 1.5;  // m/s; a robot contact closing faster is charging
   double area_violation_time = 1.0;     // s a penalty-area / goal-area violation may last
   // Placement
-  double restart_spot_x = 3.5;     // m, |x| of the restart spots on the penalty-mark lines
+  double restart_spot_x = 3.5;      // m, |x| of the restart spots on the penalty-mark lines
   double corner_ball_inset = 0.25;  // m of the ball centre from both lines inside the corner arc
   // Who is the goalkeeper (robot id 1..5 of each team)
   int goalkeeper_id = 1;
@@ -90,14 +91,14 @@ constexpr std::string_view to_string(PlayMode m) {
 }
 
 enum class FoulRule : std::uint8_t {
-  BallInHull,           // more than 1/3 of the ball's diameter inside the housing's hull
-  DribbleDistance,      // dribbled more than 3 m from where the ball was caught
-  DribbleBackwards,     // dribbled more than 2 m backwards
-  HoldingStill,         // held the ball at standstill for more than 1 s
-  Charging,             // drove into an opponent faster than the closing-speed threshold
-  PenaltyAreaCrowded,   // a second non-goalkeeper robot in its own penalty area
-  GoalAreaIntrusion,    // a robot in the opponents' goal area
-  DoubleTouch,          // the kicker touched the ball again before another robot did
+  BallInHull,          // more than 1/3 of the ball's diameter inside the housing's hull
+  DribbleDistance,     // dribbled more than 3 m from where the ball was caught
+  DribbleBackwards,    // dribbled more than 2 m backwards
+  HoldingStill,        // held the ball at standstill for more than 1 s
+  Charging,            // drove into an opponent faster than the closing-speed threshold
+  PenaltyAreaCrowded,  // a second non-goalkeeper robot in its own penalty area
+  GoalAreaIntrusion,   // a robot in the opponents' goal area
+  DoubleTouch,         // the kicker touched the ball again before another robot did
 };
 
 constexpr std::string_view to_string(FoulRule r) {
@@ -146,8 +147,8 @@ struct RobotRef {
   friend bool operator==(const RobotRef&, const RobotRef&) = default;
 };
 
-// One decision of the referee; the log's `event` line (docs/design.md §5). Which fields are meaningful
-// depends on `kind`:
+// One decision of the referee; the log's `event` line (docs/design.md §5). Which fields are
+// meaningful depends on `kind`:
 //   refbox          command (kind, team, placed ball, t), places_ball, ball + robots snapshot
 //   out             line, x, y (where it crossed), robot = last touch (empty if none)
 //   goal            team = credited, robot = scorer, valid, reason, x, y
@@ -281,13 +282,13 @@ class Referee {
   std::optional<double> placed_since_;  // since when the distances hold and every robot stands
   Vec2 spot_;
   double start_t_ = 0.0;
-  Vec2 start_ball_;                   // where the ball lay at START
+  Vec2 start_ball_;  // where the ball lay at START
   bool taken_ = false;
   std::optional<Team> restart_team_;
-  bool restart_direct_ = false;       // a penalty may score directly (FIFA Law 14)
+  bool restart_direct_ = false;  // a penalty may score directly (FIFA Law 14)
   std::optional<RobotRef> kicker_;
-  bool kicker_alone_ = true;          // no robot but the kicker touched since it took the kick
-  std::vector<RobotRef> touchers_;    // distinct robots that touched since START
+  bool kicker_alone_ = true;        // no robot but the kicker touched since it took the kick
+  std::vector<RobotRef> touchers_;  // distinct robots that touched since START
   std::optional<TouchRecord> last_touch_;
   // Play
   Vec2 progress_point_;

@@ -19,8 +19,7 @@ std::span<const RefereeEvent> Referee::begin_match(engine::World& world) {
   return out_;
 }
 
-std::span<const RefereeEvent> Referee::begin_set_piece(engine::World& world,
-                                                       RefboxCommandKind kind,
+std::span<const RefereeEvent> Referee::begin_set_piece(engine::World& world, RefboxCommandKind kind,
                                                        std::optional<Team> team, Vec2 ball) {
   begin_set_piece(world.state(), kind, team, ball);
   apply_placements(world);

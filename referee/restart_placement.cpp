@@ -1,6 +1,6 @@
-// Where each restart puts the ball (docs/design.md §3b "Placement"): kick-off on the centre mark, a free
-// kick where the foul happened (the nearest restart spot if inside a penalty area), a penalty on
-// the penalty mark, a dropped ball where the ball was.
+// Where each restart puts the ball (docs/design.md §3b "Placement"): kick-off on the centre mark, a
+// free kick where the foul happened (the nearest restart spot if inside a penalty area), a penalty
+// on the penalty mark, a dropped ball where the ball was.
 #include "referee/rules.h"
 
 namespace mslsim::referee {

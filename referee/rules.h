@@ -40,7 +40,8 @@ Restart foul_restart(const FieldGeometry& f, const RefereeParams& p, Team offend
 // Dropped ball where the ball is (inside the field; the nearest restart spot in a penalty area).
 Restart dropped_ball_restart(const FieldGeometry& f, const RefereeParams& p, Vec2 ball);
 
-// ---- out_of_play.cpp: the whole ball over a line -------------------------------------------------
+// ---- out_of_play.cpp: the whole ball over a line
+// -------------------------------------------------
 
 // The opponents of the last toucher restart: a throw-in on the touch line where it crossed; over
 // a goal line a corner (last touch by the defending team) or a goal kick (by the attackers).
@@ -52,9 +53,9 @@ Restart out_of_play_restart(const FieldGeometry& f, const RefereeParams& p, engi
 
 struct GoalContext {
   std::optional<RobotRef> last_touch;
-  Vec2 last_touch_robot_position;        // where the last toucher stood when it touched
-  std::optional<Team> restart_team;      // the team that took the last restart (empty: nobody)
-  std::span<const RobotRef> touchers;    // distinct robots that touched since that START
+  Vec2 last_touch_robot_position;      // where the last toucher stood when it touched
+  std::optional<Team> restart_team;    // the team that took the last restart (empty: nobody)
+  std::span<const RobotRef> touchers;  // distinct robots that touched since that START
 };
 
 struct GoalDecision {
@@ -88,7 +89,8 @@ double dribble_distance(Vec2 catch_point, Vec2 ball);
 double backward_dribble(Vec2 catch_point, Vec2 ball, double heading);
 bool standing_still(const engine::RobotState& r, double still_speed, double still_omega);
 
-// ---- charging.cpp ----------------------------------------------------------------------------------
+// ---- charging.cpp
+// ----------------------------------------------------------------------------------
 
 // A contact between robots of different teams closing faster than the threshold is charging;
 // the offender is the robot that drove harder into the other: the larger velocity component
@@ -99,7 +101,6 @@ std::optional<RobotRef> charging_offender(const engine::Event& contact,
                                           std::span<const engine::RobotState> before,
                                           double closing_speed_threshold, Vec2* where);
 
-const engine::RobotState* find_robot(std::span<const engine::RobotState> robots, Team team,
-                                     int id);
+const engine::RobotState* find_robot(std::span<const engine::RobotState> robots, Team team, int id);
 
 }  // namespace mslsim::referee

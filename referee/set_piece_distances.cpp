@@ -1,5 +1,5 @@
-// Distances at a set piece (docs/design.md §3b, MSL rules Law 13 adaptation): opponents at least 3 m
-// from the ball, one defender excepted inside its own penalty area (not at kick-off or goal
+// Distances at a set piece (docs/design.md §3b, MSL rules Law 13 adaptation): opponents at least 3
+// m from the ball, one defender excepted inside its own penalty area (not at kick-off or goal
 // kick); the taker's team-mates at least 2 m; everyone 1 m at a dropped ball. Kick-off (FIFA
 // Law 8): every robot in its own half, the opponents outside the centre circle. Penalty
 // (FIFA Law 14): everyone but the taker and the defending goalkeeper (in its goal area) keeps
@@ -58,8 +58,8 @@ std::vector<RobotRef> too_close_robots(const FieldGeometry& f, const RefereePara
     const Team defending = other(*taking);
     for (const auto& r : robots) {
       if (!r.active || is_taker(r)) continue;
-      const bool keeper_in_goal_area = r.team == defending && r.id == p.goalkeeper_id &&
-                                       in_goal_area(f, defending, {r.x, r.y});
+      const bool keeper_in_goal_area =
+          r.team == defending && r.id == p.goalkeeper_id && in_goal_area(f, defending, {r.x, r.y});
       if (!keeper_in_goal_area && distance(r, ball) < p.opponent_distance) {
         out.push_back({r.team, r.id});
       }

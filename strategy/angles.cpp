@@ -13,7 +13,9 @@ double wrap_angle(double a) {
   // quotient is +-1 and a -+ 2 pi is exact (Sterbenz), as remainder is (a zero keeps the sign
   // of a, as remainder's does).
   const double m = std::abs(a);
-  double w = m <= kPi ? a : m < 2.5 * kPi ? (a > 0.0 ? a - kTwoPi : -(m - kTwoPi)) : std::remainder(a, kTwoPi);
+  double w = m <= kPi        ? a
+             : m < 2.5 * kPi ? (a > 0.0 ? a - kTwoPi : -(m - kTwoPi))
+                             : std::remainder(a, kTwoPi);
   if (w <= -std::numbers::pi) w += kTwoPi;
   return w;
 }

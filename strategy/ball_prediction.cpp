@@ -152,19 +152,21 @@ double gap_closing_bound(double ball_speed, const RobotReach& robot) {
 
 }  // namespace
 
-BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
-                             double horizon, double step) {
+BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief,
+                             const RobotReach& robot, double horizon, double step) {
   const BallPath path(ball, belief);
   const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
   auto gap = [&](double t) {
-    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    const double grow =
+        t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
     const Vec2 centre = robot.pos + robot.vel * t;
     return (path.pos(t) - centre).norm() - (robot.reach_radius + grow);
   };
   // gap(t) <= 0, as gap evaluates it: the squared comparison decides unless the distance is
   // within a relative kSignMargin of the reach (then the square root does, as in gap).
   auto closed = [&](double t) {
-    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    const double grow =
+        t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
     const Vec2 centre = robot.pos + robot.vel * t;
     const Vec2 d = path.pos(t) - centre;
     const double reach = robot.reach_radius + grow;

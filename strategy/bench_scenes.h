@@ -14,7 +14,9 @@ namespace mslsim::strategy::bench {
 class SceneRng {
  public:
   explicit SceneRng(std::uint64_t seed) : engine_(seed ^ 0x5eed5eed5eedULL) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53); }
+  double uniform(double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53);
+  }
 
  private:
   std::mt19937_64 engine_;
@@ -39,7 +41,8 @@ inline MuField twelve_bells(std::uint64_t seed) {
 }
 
 // Push-angle requests whose direction is reachable (made by the forward model), both models.
-inline std::vector<PushAngleRequest> push_angle_cases(std::uint64_t seed, int n, PushAngleMethod method) {
+inline std::vector<PushAngleRequest> push_angle_cases(std::uint64_t seed, int n,
+                                                      PushAngleMethod method) {
   SceneRng rng(seed);
   std::vector<PushAngleRequest> out;
   for (int i = 0; i < n; ++i) {
@@ -65,7 +68,8 @@ inline std::vector<DynamicCase> dynamic_cases(std::uint64_t seed, int n) {
   SceneRng rng(seed);
   std::vector<DynamicCase> out;
   for (int i = 0; i < n; ++i) {
-    out.push_back({{rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-5, 5), rng.uniform(-5, 5)},
+    out.push_back({{rng.uniform(-5, 5), rng.uniform(-5, 5)},
+                   {rng.uniform(-5, 5), rng.uniform(-5, 5)},
                    i % 2 ? ImpactModel::Rigid : ImpactModel::Thesis});
   }
   return out;

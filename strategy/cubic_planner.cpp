@@ -9,15 +9,15 @@
 
 namespace mslsim::strategy {
 
-double Cubic1D::q(double t) const { return a0 + t * (a1 + t * (a2 + t * a3)); }       // (4.1)
-double Cubic1D::qd(double t) const { return a1 + t * (2.0 * a2 + 3.0 * a3 * t); }    // (4.2)
-double Cubic1D::qdd(double t) const { return 2.0 * a2 + 6.0 * a3 * t; }              // (4.3)
+double Cubic1D::q(double t) const { return a0 + t * (a1 + t * (a2 + t * a3)); }    // (4.1)
+double Cubic1D::qd(double t) const { return a1 + t * (2.0 * a2 + 3.0 * a3 * t); }  // (4.2)
+double Cubic1D::qdd(double t) const { return 2.0 * a2 + 6.0 * a3 * t; }            // (4.3)
 
 Cubic1D cubic_1d(double t0, double q0, double qd0, double tf, double qf, double qdf) {
   // (4.4)-(4.8)
   Eigen::Matrix4d m;
-  m << 1, t0, t0 * t0, t0 * t0 * t0, 0, 1, 2 * t0, 3 * t0 * t0, 1, tf, tf * tf, tf * tf * tf, 0, 1, 2 * tf,
-      3 * tf * tf;
+  m << 1, t0, t0 * t0, t0 * t0 * t0, 0, 1, 2 * t0, 3 * t0 * t0, 1, tf, tf * tf, tf * tf * tf, 0, 1,
+      2 * tf, 3 * tf * tf;
   const Eigen::Vector4d a = m.fullPivLu().solve(Eigen::Vector4d(q0, qd0, qf, qdf));
   return {a(0), a(1), a(2), a(3), t0, tf};
 }
@@ -36,7 +36,8 @@ double cubic_max_accel(const Cubic1D& c) {
   return std::max(std::abs(c.qdd(c.t0)), std::abs(c.qdd(c.tf)));  // (4.13)
 }
 
-bool cubic_2d_feasible_sampled(const Cubic1D& x, const Cubic1D& y, double vmax, double amax, double time_step) {
+bool cubic_2d_feasible_sampled(const Cubic1D& x, const Cubic1D& y, double vmax, double amax,
+                               double time_step) {
   // Algorithm 4.1, (4.14), (4.15)
   const long n = static_cast<long>(std::floor((x.tf - x.t0) / time_step + 1e-9));
   for (long k = 0; k <= n; ++k) {
@@ -98,7 +99,8 @@ double cubic_2d_max_speed(const Cubic1D& x, const Cubic1D& y) {
 
 bool cubic_2d_feasible_exact(const Cubic1D& x, const Cubic1D& y, double vmax, double amax) {
   // The acceleration is linear in t, so its norm is convex: maximal at an end.
-  const double amax_seen = std::max(std::hypot(x.qdd(x.t0), y.qdd(x.t0)), std::hypot(x.qdd(x.tf), y.qdd(x.tf)));
+  const double amax_seen =
+      std::max(std::hypot(x.qdd(x.t0), y.qdd(x.t0)), std::hypot(x.qdd(x.tf), y.qdd(x.tf)));
   return cubic_2d_max_speed(x, y) <= vmax && amax_seen <= amax;
 }
 

@@ -18,7 +18,8 @@ PushSolution solve_dynamic_push(const Vec2& v1, const Vec2& v2, ImpactModel mode
   const double R = std::hypot(A, B);
   const double scale = std::max({v1.norm(), v2.norm(), 1e-300});
   if (!(R > 1e-12 * scale)) {
-    out.reason = "v2 equals e_t * v1: every surface rotation matches the tangential law, none is determined";
+    out.reason =
+        "v2 equals e_t * v1: every surface rotation matches the tangential law, none is determined";
     out.v2 = v2;
     return out;
   }
@@ -30,8 +31,9 @@ PushSolution solve_dynamic_push(const Vec2& v1, const Vec2& v2, ImpactModel mode
     const double v2yp = detail::push_frame_y(v2, c, s);
     // Normal law solved for Vr_yp, with Vr_xp = 0 (3.22): (3.21) for `thesis`, rigid-body
     // restitution V2_yp = Vr_yp - e_n (V1_yp - Vr_yp) for `rigid`.
-    const double vryp = model == ImpactModel::Thesis ? v2yp / coeffs.e_n + v1yp
-                                                     : (v2yp + coeffs.e_n * v1yp) / (1.0 + coeffs.e_n);
+    const double vryp = model == ImpactModel::Thesis
+                            ? v2yp / coeffs.e_n + v1yp
+                            : (v2yp + coeffs.e_n * v1yp) / (1.0 + coeffs.e_n);
     if (!(v1yp - vryp < -1e-12 * scale)) continue;  // the ball must arrive on the surface's side
     out.feasible = true;
     out.phi_s = phi;
@@ -53,7 +55,9 @@ Vec2 required_outgoing(const Vec2& poi, const Vec2& target, double speed) {
   return n > 0.0 ? Vec2(d * (speed / n)) : Vec2(Vec2::Zero());  // (3.18)
 }
 
-double angular_offset(double offset, double distance) { return std::atan(offset / distance); }  // (3.26)
+double angular_offset(double offset, double distance) {
+  return std::atan(offset / distance);
+}  // (3.26)
 
 double push_angle(const Vec2& v1, const Vec2& v2) {
   return wrap_angle(std::atan2(v2.y(), v2.x()) - std::atan2(-v1.y(), -v1.x()));

@@ -35,9 +35,11 @@ double lob_height_at(double speed, double angle, double x, const LobBelief& beli
   return std::max(0.0, speed * std::sin(angle) * t - 0.5 * belief.gravity * t * t);
 }
 
-std::optional<double> lob_speed_for_catch(double dist, double angle, double catch_height, double v_min,
-                                          double v_max, const LobBelief& belief) {
-  const auto reach = [&](double v) { return lob_flight(v, angle, catch_height, belief).catchable_from; };
+std::optional<double> lob_speed_for_catch(double dist, double angle, double catch_height,
+                                          double v_min, double v_max, const LobBelief& belief) {
+  const auto reach = [&](double v) {
+    return lob_flight(v, angle, catch_height, belief).catchable_from;
+  };
   if (v_max < v_min || reach(v_min) > dist) return std::nullopt;
   if (reach(v_max) <= dist) return v_max;
   // catchable_from rises with the speed (the flights lengthen, and a faster lob needs more

@@ -1,6 +1,7 @@
 // Mu-fields (§2.2.4) and their evaluation over the field grid and point lists (§3.3.1.1).
 // Gaussian bells are separable, exp(-dx^2/2s^2) exp(-dy^2/2s^2), so a bell over the grid is one
-// rank-1 update of two short vectors (docs/design.md §6; `mslsim bench --only strategy` measures it).
+// rank-1 update of two short vectors (docs/design.md §6; `mslsim bench --only strategy` measures
+// it).
 #include <algorithm>
 #include <cmath>
 
@@ -51,12 +52,14 @@ bool segment_blocked(const Vec2& p, const Vec2& q, const std::vector<Circle>& bl
   // A blocker whose centre lies beyond the segment's bounding box grown by its radius (and a
   // margin far above the rounding) is farther than its radius from the segment: not looked at.
   constexpr double kBoxMargin = 1e-9;  // m
-  const double x_lo = std::min(p.x(), q.x()) - kBoxMargin, x_hi = std::max(p.x(), q.x()) + kBoxMargin;
-  const double y_lo = std::min(p.y(), q.y()) - kBoxMargin, y_hi = std::max(p.y(), q.y()) + kBoxMargin;
+  const double x_lo = std::min(p.x(), q.x()) - kBoxMargin,
+               x_hi = std::max(p.x(), q.x()) + kBoxMargin;
+  const double y_lo = std::min(p.y(), q.y()) - kBoxMargin,
+               y_hi = std::max(p.y(), q.y()) + kBoxMargin;
   for (const Circle& c : blockers) {
     const double r = c.radius;
-    if (r >= 0.0 && (c.centre.x() < x_lo - r || c.centre.x() > x_hi + r || c.centre.y() < y_lo - r ||
-                     c.centre.y() > y_hi + r))
+    if (r >= 0.0 && (c.centre.x() < x_lo - r || c.centre.x() > x_hi + r ||
+                     c.centre.y() < y_lo - r || c.centre.y() > y_hi + r))
       continue;
     if (within_sq(segment_distance_sq(c.centre, p, q), r)) return true;
   }
@@ -76,14 +79,11 @@ double mu_value(const MuFunction& f, const Vec2& p) {
   switch (f.kind) {
     case MuKind::GaussianBell:
       return f.beta * std::exp(-(p - f.a).squaredNorm() / (2.0 * f.sigma * f.sigma));
-    case MuKind::RampNear:
-      return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1);
-    case MuKind::RampFar:
-      return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1));
+    case MuKind::RampNear: return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1);
+    case MuKind::RampFar: return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1));
     case MuKind::LineDistance:
       return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1);
-    case MuKind::LineOfSight:
-      return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta;
+    case MuKind::LineOfSight: return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta;
     case MuKind::Region: {
       const double d = rectangle_distance(p, f.a, f.b);
       if (d <= 0.0) return f.beta;
@@ -100,12 +100,15 @@ Vec2 FieldGrid::cell(int i, int j) const {
 Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
   Eigen::ArrayXXd values = Eigen::ArrayXXd::Zero(grid.nx, grid.ny);
   const double hx = (grid.x_max - grid.x_min) / grid.nx, hy = (grid.y_max - grid.y_min) / grid.ny;
-  const Eigen::ArrayXd xs = grid.x_min + hx * (Eigen::ArrayXd::LinSpaced(grid.nx, 0, grid.nx - 1) + 0.5);
-  const Eigen::ArrayXd ys = grid.y_min + hy * (Eigen::ArrayXd::LinSpaced(grid.ny, 0, grid.ny - 1) + 0.5);
+  const Eigen::ArrayXd xs =
+      grid.x_min + hx * (Eigen::ArrayXd::LinSpaced(grid.nx, 0, grid.nx - 1) + 0.5);
+  const Eigen::ArrayXd ys =
+      grid.y_min + hy * (Eigen::ArrayXd::LinSpaced(grid.ny, 0, grid.ny - 1) + 0.5);
   // All bells at once: values += Gx * Gy^T with one column per bell (beta folded into Gx),
   // a single small matrix product instead of one pass over the grid per bell.
-  const auto bells = std::count_if(field.sub_fields.begin(), field.sub_fields.end(),
-                                   [](const MuFunction& f) { return f.kind == MuKind::GaussianBell; });
+  const auto bells =
+      std::count_if(field.sub_fields.begin(), field.sub_fields.end(),
+                    [](const MuFunction& f) { return f.kind == MuKind::GaussianBell; });
   if (bells > 0) {
     Eigen::MatrixXd gx(grid.nx, bells), gy(grid.ny, bells);
     Eigen::Index b = 0;
@@ -127,23 +130,27 @@ Eigen::ArrayXXd evaluate_grid(const MuField& field, const FieldGrid& grid) {
   };
   for (const MuFunction& f : field.sub_fields) {
     switch (f.kind) {
-      case MuKind::GaussianBell:
-        break;
+      case MuKind::GaussianBell: break;
       case MuKind::RampNear:
-        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1); });
+        add_cells([&](const Vec2& p) {
+          return f.beta * ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1);
+        });
         break;
       case MuKind::RampFar:
-        add_cells([&](const Vec2& p) { return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1)); });
+        add_cells([&](const Vec2& p) {
+          return f.beta * (1.0 - ramp_down_sq((p - f.a).squaredNorm(), f.r0, f.r1));
+        });
         break;
       case MuKind::LineDistance:
-        add_cells([&](const Vec2& p) { return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1); });
+        add_cells([&](const Vec2& p) {
+          return f.beta * ramp_down_sq(segment_distance_sq(p, f.a, f.b), f.r0, f.r1);
+        });
         break;
       case MuKind::LineOfSight:
-        add_cells([&](const Vec2& p) { return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta; });
+        add_cells(
+            [&](const Vec2& p) { return segment_blocked(p, f.a, f.blockers) ? 0.0 : f.beta; });
         break;
-      case MuKind::Region:
-        add_cells([&](const Vec2& p) { return mu_value(f, p); });
-        break;
+      case MuKind::Region: add_cells([&](const Vec2& p) { return mu_value(f, p); }); break;
     }
   }
   return values;
@@ -162,7 +169,8 @@ Eigen::ArrayXd evaluate_points(const MuField& field, std::span<const Vec2> point
       values += f.beta * (((px - f.a.x()).square() + (py - f.a.y()).square()) * c).exp();
       continue;
     }
-    for (Eigen::Index k = 0; k < n; ++k) values(k) += mu_value(f, points[static_cast<std::size_t>(k)]);
+    for (Eigen::Index k = 0; k < n; ++k)
+      values(k) += mu_value(f, points[static_cast<std::size_t>(k)]);
   }
   return values;
 }
@@ -190,11 +198,13 @@ namespace {
 void keep_best(std::vector<MuMaximum>& maxima, int top_n) {
   std::stable_sort(maxima.begin(), maxima.end(),
                    [](const MuMaximum& a, const MuMaximum& b) { return a.value > b.value; });
-  if (top_n > 0 && maxima.size() > static_cast<std::size_t>(top_n)) maxima.resize(static_cast<std::size_t>(top_n));
+  if (top_n > 0 && maxima.size() > static_cast<std::size_t>(top_n))
+    maxima.resize(static_cast<std::size_t>(top_n));
 }
 }  // namespace
 
-std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid, int top_n) {
+std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid,
+                                   int top_n) {
   std::vector<MuMaximum> out;
   const auto nx = static_cast<int>(values.rows()), ny = static_cast<int>(values.cols());
   if (top_n == 1 && nx > 0 && ny > 0) {
@@ -248,7 +258,8 @@ std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGri
   return out;
 }
 
-std::vector<MuMaximum> line_maxima(const Eigen::ArrayXd& values, std::span<const Vec2> points, int top_n) {
+std::vector<MuMaximum> line_maxima(const Eigen::ArrayXd& values, std::span<const Vec2> points,
+                                   int top_n) {
   std::vector<MuMaximum> out;
   const auto n = static_cast<int>(values.size());
   for (int k = 0; k < n; ++k) {

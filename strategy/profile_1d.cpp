@@ -45,7 +45,8 @@ struct Line {
 
 }  // namespace
 
-Envelope::Envelope(double v0_, double v1_, const Limits1D& lim, double T_) : v0(v0_), v1(v1_), vm(lim.vmax), a(lim.amax), T(T_) {}
+Envelope::Envelope(double v0_, double v1_, const Limits1D& lim, double T_)
+    : v0(v0_), v1(v1_), vm(lim.vmax), a(lim.amax), T(T_) {}
 
 double Envelope::velocity(double vc, double t) const {
   const double upper = std::min({v0 + a * t, v1 + a * (T - t), std::max(vm, v0 - a * t)});
@@ -54,7 +55,8 @@ double Envelope::velocity(double vc, double t) const {
 }
 
 int Envelope::breakpoints(double vc, double* out) const {
-  const std::array<Line, 7> lines{{{v0, a}, {v0, -a}, {v1 + a * T, -a}, {v1 - a * T, a}, {vm, 0.0}, {-vm, 0.0}, {vc, 0.0}}};
+  const std::array<Line, 7> lines{
+      {{v0, a}, {v0, -a}, {v1 + a * T, -a}, {v1 - a * T, a}, {vm, 0.0}, {-vm, 0.0}, {vc, 0.0}}};
   int n = 0;
   out[n++] = 0.0;
   out[n++] = T;
@@ -141,7 +143,8 @@ double min_time_1d(double x0, double v0, double x1, double v1, const Limits1D& l
   return t + (2.0 * vm - v - w) / a + (d - d_ramps) / vm;
 }
 
-bool feasible_at_time_1d(double x0, double v0, double x1, double v1, const Limits1D& lim, double T) {
+bool feasible_at_time_1d(double x0, double v0, double x1, double v1, const Limits1D& lim,
+                         double T) {
   const double d = x1 - x0;
   const double scale = 1.0 + std::abs(d) + std::abs(v0) * T + std::abs(v1) * T;
   const double tol = 1e-9 * scale;
@@ -153,7 +156,8 @@ bool feasible_at_time_1d(double x0, double v0, double x1, double v1, const Limit
   return env.distance(-lim.vmax) <= d + tol && env.distance(lim.vmax) >= d - tol;
 }
 
-std::optional<Profile1D> plan_at_time_1d(double x0, double v0, double x1, double v1, const Limits1D& lim, double T) {
+std::optional<Profile1D> plan_at_time_1d(double x0, double v0, double x1, double v1,
+                                         const Limits1D& lim, double T) {
   if (!feasible_at_time_1d(x0, v0, x1, v1, lim, T)) return std::nullopt;
   if (detail::degenerate_limits(lim)) {
     Profile1D p;

@@ -17,7 +17,7 @@ constexpr double kPi = std::numbers::pi;
 PushSolution finish(const PushAngleRequest& r, double phi, double c, double s) {
   PushSolution out;
   auto normal = [&](const Vec2& v) { return c * v.y() + s * v.x(); };  // push-frame y, (3.8)
-  if (!(normal(r.v1) - normal(r.vr) < 0.0)) {  // the other side: phi + pi
+  if (!(normal(r.v1) - normal(r.vr) < 0.0)) {                          // the other side: phi + pi
     phi += kPi;
     c = -c;
     s = -s;
@@ -30,14 +30,18 @@ PushSolution finish(const PushAngleRequest& r, double phi, double c, double s) {
   const bool arrives = normal(r.v1) - normal(r.vr) < 0.0;
   out.feasible = arrives && out.direction_error <= r.max_direction_error;
   if (!arrives) {
-    out.reason = "the ball does not move towards the surface at any rotation (relative velocity zero)";
+    out.reason =
+        "the ball does not move towards the surface at any rotation (relative velocity zero)";
   } else if (!out.feasible) {
-    out.reason = "no surface rotation sends the ball in the requested direction at this robot velocity";
+    out.reason =
+        "no surface rotation sends the ball in the requested direction at this robot velocity";
   }
   return out;
 }
 
-PushSolution finish(const PushAngleRequest& r, double phi) { return finish(r, phi, std::cos(phi), std::sin(phi)); }
+PushSolution finish(const PushAngleRequest& r, double phi) {
+  return finish(r, phi, std::cos(phi), std::sin(phi));
+}
 
 // Algorithm 3.1 over [0, pi) with `smallestDiff = angleDiff` restored.
 double brute_force_angle(const PushAngleRequest& r) {
@@ -47,7 +51,8 @@ double brute_force_angle(const PushAngleRequest& r) {
   for (long i = 0; i < n; ++i) {
     const double angle = static_cast<double>(i) * r.step;
     if (angle >= kPi) break;
-    const Vec2 v2 = detail::forward_impact_cs(r.v1, r.vr, std::cos(angle), std::sin(angle), r.model, r.coeffs);
+    const Vec2 v2 =
+        detail::forward_impact_cs(r.v1, r.vr, std::cos(angle), std::sin(angle), r.model, r.coeffs);
     const double diff = angle_between(r.v2, v2);
     if (diff < smallest_diff) {
       smallest_diff = diff;
@@ -59,7 +64,8 @@ double brute_force_angle(const PushAngleRequest& r) {
 
 // Angle error of the forward model's direction at phi.
 double direction_error_at(const PushAngleRequest& r, double phi) {
-  const Vec2 v2 = detail::forward_impact_cs(r.v1, r.vr, std::cos(phi), std::sin(phi), r.model, r.coeffs);
+  const Vec2 v2 =
+      detail::forward_impact_cs(r.v1, r.vr, std::cos(phi), std::sin(phi), r.model, r.coeffs);
   return std::atan2(std::abs(detail::cross(r.v2, v2)), r.v2.dot(v2));
 }
 

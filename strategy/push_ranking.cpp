@@ -13,7 +13,8 @@ double partial_ranking(double x, const PartialRankingParams& p) {
   return std::min(p.lambda_max, std::max(0.0, -p.lambda_max / p.zero_at * x + p.lambda_max));
 }
 
-bool trapezium_free(const Vec2& from, const Vec2& to, const Trapezium& shape, std::span<const Circle> obstacles) {
+bool trapezium_free(const Vec2& from, const Vec2& to, const Trapezium& shape,
+                    std::span<const Circle> obstacles) {
   const Vec2 d = to - from;
   const double len = d.norm();
   const Vec2 u = len > 0.0 ? Vec2(d / len) : Vec2(1.0, 0.0);
@@ -62,13 +63,17 @@ bool inside_zone(const Vec2& p, const PushRankingParams& k, double goal_line_y) 
 }
 
 PushHardCondition first_failed(const PushSituation& s, const PushRankingParams& k) {
-  if (!trapezium_free(s.ball, s.poi, k.ball_path, s.obstacles)) return PushHardCondition::BallPathBlocked;
-  if (!trapezium_free(s.pusher.pos, s.target, k.pushed_path, s.obstacles)) return PushHardCondition::PushedPathBlocked;
-  if (!trapezium_free(s.pusher.pos, s.poi, k.pusher_path, s.obstacles)) return PushHardCondition::PusherPathBlocked;
+  if (!trapezium_free(s.ball, s.poi, k.ball_path, s.obstacles))
+    return PushHardCondition::BallPathBlocked;
+  if (!trapezium_free(s.pusher.pos, s.target, k.pushed_path, s.obstacles))
+    return PushHardCondition::PushedPathBlocked;
+  if (!trapezium_free(s.pusher.pos, s.poi, k.pusher_path, s.obstacles))
+    return PushHardCondition::PusherPathBlocked;
   if (!(s.poi.y() > 0.0)) return PushHardCondition::PoiInOwnHalf;
   if (!inside_zone(s.pusher.pos, k, s.goal_line_y)) return PushHardCondition::PusherOutsideZone;
   if (!s.ball_shot) {
-    if ((s.shooter - s.pusher.pos).norm() < k.min_shooter_distance) return PushHardCondition::ShooterTooClose;
+    if ((s.shooter - s.pusher.pos).norm() < k.min_shooter_distance)
+      return PushHardCondition::ShooterTooClose;
     if (s.pusher_vel.norm() > k.max_pusher_speed) return PushHardCondition::PusherTooFast;
   }
   return PushHardCondition::None;
@@ -80,7 +85,9 @@ PushRanking push_ranking(const PushSituation& s, const PushRankingParams& k) {
   PushRanking r;
   const Vec2 incoming = s.poi - s.ball, outgoing = s.target - s.poi;
   r.dist = outgoing.norm();
-  r.push_angle = incoming.norm() > 0.0 && outgoing.norm() > 0.0 ? std::abs(push_angle(incoming, outgoing)) : 0.0;
+  r.push_angle = incoming.norm() > 0.0 && outgoing.norm() > 0.0
+                     ? std::abs(push_angle(incoming, outgoing))
+                     : 0.0;
   // Required rotation: the static-push surface rotation at the POI, over every push surface.
   const PushSolution sol = solve_static_push(incoming, outgoing, k.coeffs);
   r.phi_s = sol.phi_s;
@@ -93,13 +100,16 @@ PushRanking push_ranking(const PushSituation& s, const PushRankingParams& k) {
   const double normal_direction = std::atan2(std::cos(sol.phi_s), std::sin(sol.phi_s));
   for (const PushSurface& f : surfaces) {
     const double heading = wrap_angle(normal_direction - f.normal_angle);  // pose_for_push's phi_f
-    r.required_rotation = std::min(r.required_rotation, std::abs(wrap_angle(heading - s.pusher.heading)));
+    r.required_rotation =
+        std::min(r.required_rotation, std::abs(wrap_angle(heading - s.pusher.heading)));
   }
   r.dist_rank = partial_ranking(r.dist, k.dist);
   r.push_angle_rank = partial_ranking(r.push_angle, k.push_angle);
   r.orientation_rank = partial_ranking(r.required_rotation, k.orientation);
   r.failed = first_failed(s, k);
-  r.value = r.failed == PushHardCondition::None ? r.dist_rank + r.push_angle_rank + r.orientation_rank : 0.0;
+  r.value = r.failed == PushHardCondition::None
+                ? r.dist_rank + r.push_angle_rank + r.orientation_rank
+                : 0.0;
   return r;
 }
 
@@ -107,7 +117,8 @@ PoiChoice choose_poi(const PushSituation& s, const PushRankingParams& k, int n) 
   PoiChoice out;
   const int m = std::max(n, 2);
   std::vector<Vec2> points;
-  for (int i = 1; i <= m; ++i) points.push_back(s.pusher.pos + (s.target - s.pusher.pos) * (static_cast<double>(i) / (m + 1)));
+  for (int i = 1; i <= m; ++i)
+    points.push_back(s.pusher.pos + (s.target - s.pusher.pos) * (static_cast<double>(i) / (m + 1)));
   Eigen::ArrayXd values(m);
   std::vector<PushRanking> rankings;
   PushSituation c = s;

@@ -43,7 +43,8 @@ PushSolution static_solution(const Vec2& v1, const Vec2& v2_direction, double th
   out.direction_error = angle_between(out.v2, v2_direction);
   out.ball_separates = detail::push_frame_y(out.v2, c, s) > 0.0;
   out.feasible = detail::ball_arrives_cs(v1, out.vr, c, s) && out.ball_separates;
-  if (!out.feasible) out.reason = "the requested direction needs a grazing impact (push angle near pi)";
+  if (!out.feasible)
+    out.reason = "the requested direction needs a grazing impact (push angle near pi)";
   return out;
 }
 
@@ -57,7 +58,8 @@ bool valid_static_request(const Vec2& v1, const Vec2& v2_direction, PushSolution
 
 }  // namespace
 
-PushSolution solve_static_push(const Vec2& v1, const Vec2& v2_direction, const ImpactCoefficients& coeffs) {
+PushSolution solve_static_push(const Vec2& v1, const Vec2& v2_direction,
+                               const ImpactCoefficients& coeffs) {
   PushSolution out;
   if (!valid_static_request(v1, v2_direction, out)) return out;
   const double psi = push_angle(v1, v2_direction);
@@ -65,7 +67,8 @@ PushSolution solve_static_push(const Vec2& v1, const Vec2& v2_direction, const I
 }
 
 StaticPushLut::StaticPushLut(const ImpactCoefficients& coeffs, double step) : coeffs_(coeffs) {
-  if (!(step > 0.0) || step > 0.5) throw std::invalid_argument("StaticPushLut: step must be in (0, 0.5]");
+  if (!(step > 0.0) || step > 0.5)
+    throw std::invalid_argument("StaticPushLut: step must be in (0, 0.5]");
   // Apply the forward model to unit balls of every incidence in (-pi/2, pi/2) at `step`.
   const double half = std::numbers::pi / 2.0;
   const int n = static_cast<int>(std::floor(2.0 * half / step));
@@ -83,7 +86,8 @@ double StaticPushLut::incidence_for(double signed_push_angle) const {
   if (it == push_angles_.begin()) return incidences_.front();
   if (it == push_angles_.end()) return incidences_.back();
   const std::size_t i = static_cast<std::size_t>(it - push_angles_.begin());
-  const double f = (signed_push_angle - push_angles_[i - 1]) / (push_angles_[i] - push_angles_[i - 1]);
+  const double f =
+      (signed_push_angle - push_angles_[i - 1]) / (push_angles_[i] - push_angles_[i - 1]);
   return incidences_[i - 1] + f * (incidences_[i] - incidences_[i - 1]);
 }
 

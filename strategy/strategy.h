@@ -92,14 +92,14 @@ struct BallIntercept {
   Vec2 point = Vec2::Zero();  // the ball's position then
   BallMotion ball;            // the ball's motion state then
 };
-BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
-                             double horizon, double step);
+BallIntercept ball_intercept(const BallMotion& ball, const BallBelief& belief,
+                             const RobotReach& robot, double horizon, double step);
 
 // Lob flight (not in the thesis; docs/design.md §3's lob): a ball kicked at `angle` above the floor
 // with `speed` along it flies without drag, bounces with the floor's vertical restitution and
 // keeps its horizontal speed until it rolls. z is the height of the ball's bottom.
 struct LobBelief {
-  double gravity = 9.81;           // m/s^2
+  double gravity = 9.81;            // m/s^2
   double floor_restitution = 0.65;  // vertical, per bounce
 };
 struct LobFlight {
@@ -116,8 +116,8 @@ LobFlight lob_flight(double speed, double angle, double catch_height, const LobB
 double lob_height_at(double speed, double angle, double x, const LobBelief& belief);
 // The fastest kick in [v_min, v_max] whose ball is catchable within `dist` (catchable_from
 // grows with the speed); none when even v_min lands its bounces farther.
-std::optional<double> lob_speed_for_catch(double dist, double angle, double catch_height, double v_min,
-                                          double v_max, const LobBelief& belief);
+std::optional<double> lob_speed_for_catch(double dist, double angle, double catch_height,
+                                          double v_min, double v_max, const LobBelief& belief);
 
 // ---------------------------------------------------------------------------------------------
 // 2. Impact models (§3.3.2.3, (3.7)-(3.14), docs/design.md §4)
@@ -149,12 +149,12 @@ bool ball_arrives(const Vec2& v1, const Vec2& vr, double phi_s);
 
 struct PushSolution {
   bool feasible = false;
-  double phi_s = 0.0;           // surface rotation, in [0, 2 pi)
-  Vec2 vr = Vec2::Zero();       // robot velocity at impact (global)
-  Vec2 v2 = Vec2::Zero();       // outgoing ball velocity the forward model gives
-  double direction_error = 0.0; // angle between v2 and the requested direction, rad
-  bool ball_separates = false;  // the pushed ball moves away from the surface (v2_p.y > vr_p.y)
-  std::string reason;           // why not feasible (empty when feasible)
+  double phi_s = 0.0;            // surface rotation, in [0, 2 pi)
+  Vec2 vr = Vec2::Zero();        // robot velocity at impact (global)
+  Vec2 v2 = Vec2::Zero();        // outgoing ball velocity the forward model gives
+  double direction_error = 0.0;  // angle between v2 and the requested direction, rad
+  bool ball_separates = false;   // the pushed ball moves away from the surface (v2_p.y > vr_p.y)
+  std::string reason;            // why not feasible (empty when feasible)
 };
 
 // (3.17)/(3.18): the outgoing ball velocity from the POI towards the target, `speed` long
@@ -176,7 +176,8 @@ double push_angle(const Vec2& v1, const Vec2& v2);
 // Static push (Vr = 0; both models agree): the surface rotation that sends v1 along v2's
 // direction. Exact: with k = e_t/e_n and incidence theta, the push angle is
 // -(theta + atan(k tan theta)), which inverts to a quadratic in tan(theta).
-PushSolution solve_static_push(const Vec2& v1, const Vec2& v2_direction, const ImpactCoefficients& coeffs);
+PushSolution solve_static_push(const Vec2& v1, const Vec2& v2_direction,
+                               const ImpactCoefficients& coeffs);
 
 // The thesis' static-push lookup table: push angle against incidence over a step (§3.3.2.3).
 class StaticPushLut {
@@ -207,7 +208,7 @@ struct PushAngleRequest {
   ImpactModel model = ImpactModel::Thesis;
   ImpactCoefficients coeffs;
   PushAngleMethod method = PushAngleMethod::Search;
-  double step = 0.01;              // Brute only, rad
+  double step = 0.01;                 // Brute only, rad
   double max_direction_error = 0.05;  // feasible only when direction_error <= this, rad
 };
 // Both methods return phi_s in [0, 2 pi) on the side where the ball arrives (the forward model
@@ -226,7 +227,8 @@ struct RobotPose {
 };
 // The robot heading that gives `surface` the rotation phi_s, and the robot centre so that a
 // ball of `ball_radius` touching the surface centre has its centre at `poi`.
-RobotPose pose_for_push(const Vec2& poi, double phi_s, const PushSurface& surface, double ball_radius);
+RobotPose pose_for_push(const Vec2& poi, double phi_s, const PushSurface& surface,
+                        double ball_radius);
 
 // ---------------------------------------------------------------------------------------------
 // 4. Rankings (§3.3.1)
@@ -251,17 +253,18 @@ struct Trapezium {
   double start_half_width = 0.0;
   double expansion = 0.0;
 };
-bool trapezium_free(const Vec2& from, const Vec2& to, const Trapezium& shape, std::span<const Circle> obstacles);
+bool trapezium_free(const Vec2& from, const Vec2& to, const Trapezium& shape,
+                    std::span<const Circle> obstacles);
 // The expansion rate that covers an average offset `offset` at `distance` (3.26).
 double expansion_from_accuracy(double offset, double distance);
 
 struct PushRankingParams {
-  PartialRankingParams dist{0.4, 6.0};           // distance POI -> target, m
-  PartialRankingParams push_angle{0.3, 2.5};     // |push angle|, rad
-  PartialRankingParams orientation{0.3, 3.1416}; // |required rotation|, rad
-  Trapezium ball_path{0.15, 0.0};     // ball -> POI
-  Trapezium pushed_path{0.15, 0.05};  // pusher -> target
-  Trapezium pusher_path{0.3, 0.0};    // pusher -> POI (the robot's body)
+  PartialRankingParams dist{0.4, 6.0};            // distance POI -> target, m
+  PartialRankingParams push_angle{0.3, 2.5};      // |push angle|, rad
+  PartialRankingParams orientation{0.3, 3.1416};  // |required rotation|, rad
+  Trapezium ball_path{0.15, 0.0};                 // ball -> POI
+  Trapezium pushed_path{0.15, 0.05};              // pusher -> target
+  Trapezium pusher_path{0.3, 0.0};                // pusher -> POI (the robot's body)
   // The trapezium before the opponent goal the pusher must be in (team frame, goal line at
   // y = goal_line_y): half-width near_half_width at the goal line, far_half_width at
   // goal_line_y - depth.
@@ -275,27 +278,28 @@ struct PushRankingParams {
 
 enum class PushHardCondition : std::uint8_t {
   None,
-  BallPathBlocked,        // ball -> POI
-  PushedPathBlocked,      // pusher -> target
-  PusherPathBlocked,      // pusher -> POI
+  BallPathBlocked,    // ball -> POI
+  PushedPathBlocked,  // pusher -> target
+  PusherPathBlocked,  // pusher -> POI
   PoiInOwnHalf,
-  PusherOutsideZone,      // not inside the trapezium before the goal
-  ShooterTooClose,        // before the shot only
-  PusherTooFast,          // before the shot only
+  PusherOutsideZone,  // not inside the trapezium before the goal
+  ShooterTooClose,    // before the shot only
+  PusherTooFast,      // before the shot only
 };
 const char* to_string(PushHardCondition c);
 
 // Everything in the team frame (+y towards the opponent goal, centre line y = 0). Obstacles
 // are the other robots (not the shooter or the pusher).
 struct PushSituation {
-  Vec2 ball = Vec2::Zero();      // where the ball is (at the shooter before the shot)
+  Vec2 ball = Vec2::Zero();  // where the ball is (at the shooter before the shot)
   Vec2 shooter = Vec2::Zero();
   RobotPose pusher;
   Vec2 pusher_vel = Vec2::Zero();
   Vec2 target = Vec2::Zero();
   Vec2 poi = Vec2::Zero();
   std::vector<Circle> obstacles;
-  std::vector<PushSurface> surfaces;  // the pusher's push surfaces; empty = one at the centre facing +x
+  std::vector<PushSurface>
+      surfaces;  // the pusher's push surfaces; empty = one at the centre facing +x
   double ball_radius = 0.11;
   double goal_line_y = 9.0;
   bool ball_shot = false;
@@ -324,12 +328,12 @@ PoiChoice choose_poi(const PushSituation& s, const PushRankingParams& p, int n);
 // ---------------------------------------------------------------------------------------------
 
 enum class MuKind : std::uint8_t {
-  GaussianBell,    // beta * exp(-|p - a|^2 / (2 sigma^2)), separable on grids
-  RampNear,        // fuzzy "close to a": beta for d <= r0, linear to 0 at r1 (d = |p - a|)
-  RampFar,         // fuzzy "far from a": 0 for d <= r0, linear to beta at r1
-  LineDistance,    // fuzzy "close to segment a-b": beta for d <= r0, 0 from r1
-  LineOfSight,     // beta when the segment p -> a is free of `blockers` (circles), else 0
-  Region,          // beta inside the rectangle [a, b] (corners), fading to 0 over r0 outside
+  GaussianBell,  // beta * exp(-|p - a|^2 / (2 sigma^2)), separable on grids
+  RampNear,      // fuzzy "close to a": beta for d <= r0, linear to 0 at r1 (d = |p - a|)
+  RampFar,       // fuzzy "far from a": 0 for d <= r0, linear to beta at r1
+  LineDistance,  // fuzzy "close to segment a-b": beta for d <= r0, 0 from r1
+  LineOfSight,   // beta when the segment p -> a is free of `blockers` (circles), else 0
+  Region,        // beta inside the rectangle [a, b] (corners), fading to 0 over r0 outside
 };
 struct MuFunction {
   MuKind kind = MuKind::GaussianBell;
@@ -368,7 +372,8 @@ struct MuMaximum {
 // best first, at most top_n (0 = all).
 std::vector<MuMaximum> grid_maxima(const Eigen::ArrayXXd& values, const FieldGrid& grid, int top_n);
 // Local maxima of values along an ordered point list (a line), best first.
-std::vector<MuMaximum> line_maxima(const Eigen::ArrayXd& values, std::span<const Vec2> points, int top_n);
+std::vector<MuMaximum> line_maxima(const Eigen::ArrayXd& values, std::span<const Vec2> points,
+                                   int top_n);
 
 // ---------------------------------------------------------------------------------------------
 // 6. Trajectory planners (§2.2.3, §4.3, §4.4, §6.2)
@@ -401,7 +406,8 @@ struct TrapezoidCommand {
   TrapezoidCase which = TrapezoidCase::Arrived;
   double accel = 0.0;
 };
-TrapezoidCommand trapezoid_command(double x, double v, double x_target, double vmax, double amax, double dt);
+TrapezoidCommand trapezoid_command(double x, double v, double x_target, double vmax, double amax,
+                                   double dt);
 Profile1D plan_trapezoid(double x0, double v0, double x_target, double vmax, double amax);
 
 // 1D bang-bang with |v| <= vmax, |a| <= amax. A start above vmax first brakes to vmax.
@@ -414,7 +420,8 @@ double min_time_1d(double x0, double v0, double x1, double v1, const Limits1D& l
 // Whether (x1, v1) can be reached at exactly T.
 bool feasible_at_time_1d(double x0, double v0, double x1, double v1, const Limits1D& lim, double T);
 // A profile that arrives exactly at T (nullopt when infeasible).
-std::optional<Profile1D> plan_at_time_1d(double x0, double v0, double x1, double v1, const Limits1D& lim, double T);
+std::optional<Profile1D> plan_at_time_1d(double x0, double v0, double x1, double v1,
+                                         const Limits1D& lim, double T);
 
 // Cubic polynomial (4.1)-(4.8) and its checks.
 struct Cubic1D {
@@ -429,7 +436,8 @@ double cubic_max_speed(const Cubic1D& c);  // (4.9)-(4.11), as magnitudes
 double cubic_max_accel(const Cubic1D& c);  // (4.12), (4.13)
 // Algorithm 4.1 (sampled at time_step) and the exact check (critical points of |v|^2; |a| is
 // maximal at an end because it is convex in t).
-bool cubic_2d_feasible_sampled(const Cubic1D& x, const Cubic1D& y, double vmax, double amax, double time_step);
+bool cubic_2d_feasible_sampled(const Cubic1D& x, const Cubic1D& y, double vmax, double amax,
+                               double time_step);
 bool cubic_2d_feasible_exact(const Cubic1D& x, const Cubic1D& y, double vmax, double amax);
 double cubic_2d_max_speed(const Cubic1D& x, const Cubic1D& y);
 
@@ -439,7 +447,8 @@ struct VelocityLimit {
   Vec2 target = Vec2::Zero();    // the projected target for the trapezoidal planner
   double speed = 0.0;
 };
-VelocityLimit velocity_limiting(const Vec2& robot, const Vec2& poi, double t_ball_to_poi, double projection);
+VelocityLimit velocity_limiting(const Vec2& robot, const Vec2& poi, double t_ball_to_poi,
+                                double projection);
 
 // §6.2: reach a position and velocity (and optionally a heading and rotation speed) at a given
 // time, or as fast as possible, within norm bounds |v| <= vmax, |a| <= amax, and |omega| <=

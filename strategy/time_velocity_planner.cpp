@@ -33,8 +33,10 @@ struct Split {
   Axis x, y;
 };
 
-Split split_for(const MotionState& from, const MotionState& to, double vmax, double amax, double alpha) {
-  const double c = alpha >= kHalfPi ? 0.0 : std::cos(alpha), s = alpha <= 0.0 ? 0.0 : std::sin(alpha);
+Split split_for(const MotionState& from, const MotionState& to, double vmax, double amax,
+                double alpha) {
+  const double c = alpha >= kHalfPi ? 0.0 : std::cos(alpha),
+               s = alpha <= 0.0 ? 0.0 : std::sin(alpha);
   return {{from.pos.x(), from.vel.x(), to.pos.x(), to.vel.x(), {vmax * c, amax * c}},
           {from.pos.y(), from.vel.y(), to.pos.y(), to.vel.y(), {vmax * s, amax * s}}};
 }
@@ -85,7 +87,8 @@ struct Choice {
 };
 
 // Scan alpha over the allowed splits (ends included) and refine the best by golden section.
-Choice fastest_split(const MotionState& from, const MotionState& to, double vmax, double amax, bool require_fit) {
+Choice fastest_split(const MotionState& from, const MotionState& to, double vmax, double amax,
+                     bool require_fit) {
   constexpr int kScan = 24;
   Choice best;
   double lo0 = 0.0, hi0 = kHalfPi;
@@ -94,7 +97,9 @@ Choice fastest_split(const MotionState& from, const MotionState& to, double vmax
     if (lo0 > hi0 + 1e-12) return best;
     hi0 = std::max(lo0, hi0);
   }
-  auto eval = [&](double alpha) { return common_time(split_for(from, to, vmax, amax, std::clamp(alpha, lo0, hi0))); };
+  auto eval = [&](double alpha) {
+    return common_time(split_for(from, to, vmax, amax, std::clamp(alpha, lo0, hi0)));
+  };
   int best_i = -1;
   for (int i = 0; i <= kScan; ++i) {
     const double alpha = lo0 + (hi0 - lo0) * i / kScan;
@@ -105,7 +110,8 @@ Choice fastest_split(const MotionState& from, const MotionState& to, double vmax
     }
   }
   if (best_i < 0) return best;
-  double lo = lo0 + (hi0 - lo0) * std::max(0, best_i - 1) / kScan, hi = lo0 + (hi0 - lo0) * std::min(kScan, best_i + 1) / kScan;
+  double lo = lo0 + (hi0 - lo0) * std::max(0, best_i - 1) / kScan,
+         hi = lo0 + (hi0 - lo0) * std::min(kScan, best_i + 1) / kScan;
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
   double fa = eval(a), fb = eval(b);
@@ -124,8 +130,8 @@ Choice fastest_split(const MotionState& from, const MotionState& to, double vmax
 
 // A split on which both axes arrive exactly at T, the nearest to `prefer` (tried first: for
 // T at or after the fastest time it usually works).
-std::optional<double> split_at_time(const MotionState& from, const MotionState& to, double vmax, double amax,
-                                    double T, double prefer, bool require_fit) {
+std::optional<double> split_at_time(const MotionState& from, const MotionState& to, double vmax,
+                                    double amax, double T, double prefer, bool require_fit) {
   double lo = 0.0, hi = kHalfPi;
   if (require_fit) {
     std::tie(lo, hi) = fit_range(from, to, vmax);
@@ -159,7 +165,8 @@ std::string seconds(double t) {
 // Check the planned profiles against the norm bounds, exactly: on every interval between the
 // two axes' piece boundaries the velocity is affine (its norm convex, so largest at an end)
 // and the acceleration constant. The last word on `feasible`.
-bool within_limits(const Trajectory& tr, double vmax, double amax, double& worst_v, double& worst_a) {
+bool within_limits(const Trajectory& tr, double vmax, double amax, double& worst_v,
+                   double& worst_a) {
   worst_v = worst_a = 0.0;
   std::vector<double> cuts{0.0, tr.duration};
   for (const Profile1D* p : {&tr.x, &tr.y}) {
@@ -256,7 +263,8 @@ Trajectory plan_split(const TrajectoryRequest& rq) {
 
   // Rotation: its own limits, synchronised to the common time.
   const double theta_goal = rq.from.theta + wrap_angle(rq.to.theta - rq.from.theta);
-  const Axis rot{rq.from.theta, rq.from.omega, theta_goal, rq.to.omega, {rq.omega_max, rq.alpha_max}};
+  const Axis rot{
+      rq.from.theta, rq.from.omega, theta_goal, rq.to.omega, {rq.omega_max, rq.alpha_max}};
   double T = fast.T;
   double alpha = fast.alpha;
   bool on_time = true;
@@ -319,8 +327,8 @@ Trajectory plan_split(const TrajectoryRequest& rq) {
   if (!limits_ok) {
     if (!reason.empty()) reason += "; ";
     std::ostringstream o;
-    o << "the speed split cannot hold both end velocities: peak speed " << worst_v << " m/s, acceleration "
-      << worst_a << " m/s^2";
+    o << "the speed split cannot hold both end velocities: peak speed " << worst_v
+      << " m/s, acceleration " << worst_a << " m/s^2";
     reason += o.str();
   }
   tr.feasible = reason.empty() && on_time && limits_ok;
@@ -378,14 +386,16 @@ void plan_rotation_over(const TrajectoryRequest& rq, Trajectory& tr) {
     return;
   }
   const double goal = rq.from.theta + wrap_angle(rq.to.theta - rq.from.theta);
-  auto rot = plan_at_time_1d(rq.from.theta, rq.from.omega, goal, rq.to.omega, {rq.omega_max, rq.alpha_max}, tr.duration);
+  auto rot = plan_at_time_1d(rq.from.theta, rq.from.omega, goal, rq.to.omega,
+                             {rq.omega_max, rq.alpha_max}, tr.duration);
   if (rot) {
     tr.theta = *rot;
     return;
   }
   tr.theta = {rq.from.theta, rq.from.omega, {}};
   tr.feasible = false;
-  tr.reason += std::string(tr.reason.empty() ? "" : "; ") + "the rotation cannot be synchronised to " + seconds(tr.duration);
+  tr.reason += std::string(tr.reason.empty() ? "" : "; ") +
+               "the rotation cannot be synchronised to " + seconds(tr.duration);
 }
 
 // The straight start/end fractions to try, from the least to the most conservative.
@@ -401,7 +411,8 @@ std::vector<std::pair<double, double>> fallbacks(const TrajectoryRequest& rq) {
     if (lo > 0.0) out.emplace_back(lo, 1.0);
   }
   constexpr double kRoom = 0.7;  // end speeds at most this fraction of vmax leave room
-  out.emplace_back(v0n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v0n) : 1.0, v1n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v1n) : 1.0);
+  out.emplace_back(v0n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v0n) : 1.0,
+                   v1n > 0.0 ? std::min(1.0, kRoom * rq.vmax / v1n) : 1.0);
   out.emplace_back(0.0, 0.0);  // rest to rest in the middle: always possible
   return out;
 }
@@ -411,9 +422,11 @@ std::vector<std::pair<double, double>> fallbacks(const TrajectoryRequest& rq) {
 Trajectory fastest_plan(const TrajectoryRequest& untimed) {
   Trajectory best = plan_split(untimed);
   // Neither axis can beat its own 1D optimum at the full bounds.
-  const double lower = std::max(
-      min_time_1d(untimed.from.pos.x(), untimed.from.vel.x(), untimed.to.pos.x(), untimed.to.vel.x(), {untimed.vmax, untimed.amax}),
-      min_time_1d(untimed.from.pos.y(), untimed.from.vel.y(), untimed.to.pos.y(), untimed.to.vel.y(), {untimed.vmax, untimed.amax}));
+  const double lower =
+      std::max(min_time_1d(untimed.from.pos.x(), untimed.from.vel.x(), untimed.to.pos.x(),
+                           untimed.to.vel.x(), {untimed.vmax, untimed.amax}),
+               min_time_1d(untimed.from.pos.y(), untimed.from.vel.y(), untimed.to.pos.y(),
+                           untimed.to.vel.y(), {untimed.vmax, untimed.amax}));
   constexpr double kSlowFactor = 1.25;  // worth trying the alternatives beyond this
   if (best.feasible && best.duration <= kSlowFactor * lower + 0.05) return best;
   for (const auto& [lambda, mu] : fallbacks(untimed)) {
@@ -434,7 +447,8 @@ Trajectory plan_within(const TrajectoryRequest& rq) {
   Trajectory fastest = fastest_plan(untimed);
   if (*rq.time < fastest.duration) {
     fastest.feasible = false;
-    fastest.reason = "time " + seconds(*rq.time) + " too short: the fastest arrival takes " + seconds(fastest.duration);
+    fastest.reason = "time " + seconds(*rq.time) + " too short: the fastest arrival takes " +
+                     seconds(fastest.duration);
     return fastest;
   }
   for (const auto& [lambda, mu] : fallbacks(rq)) {
@@ -461,7 +475,8 @@ Trajectory plan_trajectory(const TrajectoryRequest& request) {
     rq.to.vel *= rq.vmax / rq.to.vel.norm();
   }
   if (rq.from.vel.norm() > rq.vmax) {
-    notes += std::string(notes.empty() ? "" : "; ") + "start speed exceeds vmax; the trajectory brakes first";
+    notes += std::string(notes.empty() ? "" : "; ") +
+             "start speed exceeds vmax; the trajectory brakes first";
   }
   Trajectory tr = plan_within(rq);
   if (!notes.empty()) {

@@ -6,20 +6,22 @@
 
 namespace mslsim::strategy {
 
-TrapezoidCommand trapezoid_command(double x, double v, double x_target, double vmax, double amax, double dt) {
+TrapezoidCommand trapezoid_command(double x, double v, double x_target, double vmax, double amax,
+                                   double dt) {
   const double e = x_target - x;
   if (std::abs(e) <= 0.5 * amax * dt * dt && std::abs(v) <= amax * dt) {
     return {TrapezoidCase::Arrived, std::clamp(-v / dt, -amax, amax)};
   }
   const double dir = e >= 0.0 ? 1.0 : -1.0;
-  const double along = v * dir;  // speed towards the target
+  const double along = v * dir;                                     // speed towards the target
   if (along < 0.0) return {TrapezoidCase::Accelerate, dir * amax};  // case 1: moving away
-  if (std::abs(v) > vmax) {                                          // case 4: above vmax
+  if (std::abs(v) > vmax) {                                         // case 4: above vmax
     return {TrapezoidCase::OverSpeed, -dir * std::min(amax, (std::abs(v) - vmax) / dt)};
   }
   const double stop = along * along / (2.0 * amax);
   if (stop >= std::abs(e) - along * dt) {  // case 3: brake to reach zero at the target
-    return {TrapezoidCase::Decelerate, -dir * std::min(amax, along * along / (2.0 * std::max(std::abs(e), 1e-12)))};
+    return {TrapezoidCase::Decelerate,
+            -dir * std::min(amax, along * along / (2.0 * std::max(std::abs(e), 1e-12)))};
   }
   if (along < vmax) return {TrapezoidCase::Accelerate, dir * std::min(amax, (vmax - along) / dt)};
   return {TrapezoidCase::Cruise, 0.0};  // case 2

@@ -80,7 +80,8 @@ void expect_every_key_bound_once(std::span<const ParamBinding<P>> bindings,
   std::set<std::string> bound;
   for (const ParamBinding<P>& b : bindings) {
     EXPECT_TRUE(bound.insert(std::string(b.key)).second) << "bound twice: " << b.key;
-    const int accessors = (b.number != nullptr) + (b.integer != nullptr) + (b.flag != nullptr) + (b.text != nullptr);
+    const int accessors =
+        (b.number != nullptr) + (b.integer != nullptr) + (b.flag != nullptr) + (b.text != nullptr);
     EXPECT_EQ(accessors, 1) << b.key;
     EXPECT_EQ(b.text != nullptr, b.set_text != nullptr) << b.key;
   }
@@ -114,7 +115,8 @@ void expect_each_key_reaches_its_own_field(std::span<const ParamBinding<P>> bind
     EXPECT_EQ(field_value(b, *p), as_field(b, v)) << b.key;
     for (const ParamBinding<P>& other : bindings) {
       if (other.key == b.key) continue;
-      EXPECT_EQ(field_value(other, *p), field_value(other, base)) << b.key << " moved " << other.key;
+      EXPECT_EQ(field_value(other, *p), field_value(other, base))
+          << b.key << " moved " << other.key;
     }
   }
 }

@@ -39,7 +39,9 @@ class Stopwatch {
       : clock_(cpu == Cpu::Thread ? CLOCK_THREAD_CPUTIME_ID : CLOCK_PROCESS_CPUTIME_ID),
         wall0_(std::chrono::steady_clock::now()),
         cpu0_(cpu_now()) {}
-  double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count(); }
+  double wall_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  }
   double cpu_s() const { return cpu_now() - cpu0_; }
 
  private:

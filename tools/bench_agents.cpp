@@ -3,9 +3,10 @@
 // same bodies at the same step, and the rest of the tick broken down: engine step (Box2D,
 // the engine's own laws and the vision capture), observation delivery, referee, logging.
 //
-// The ticks are MatchLoop's own (matches/match/match_loop.h): a PhaseTimer, the loop's TickObserver,
-// reads the steady clock (cheap) as each phase ends; the figures are scaled by the run's thread
-// CPU time over its wall time, so time spent waiting for a core on a shared machine is not charged.
+// The ticks are MatchLoop's own (matches/match/match_loop.h): a PhaseTimer, the loop's
+// TickObserver, reads the steady clock (cheap) as each phase ends; the figures are scaled by the
+// run's thread CPU time over its wall time, so time spent waiting for a core on a shared machine is
+// not charged.
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -78,7 +79,8 @@ Breakdown corner_breakdown(const BenchOptions& o) {
   double simulated = 0.0;
   const Stopwatch watch;
   for (int episode = 0; episode == 0 || watch.wall_s() < o.min_time_s; ++episode)
-    simulated += play_corner_episode(req, teams, episode, agents::CornerStrategy::Auto, &timer).simulated_s;
+    simulated +=
+        play_corner_episode(req, teams, episode, agents::CornerStrategy::Auto, &timer).simulated_s;
   return finish(timer, simulated, watch.cpu_s(), watch.wall_s());
 }
 
@@ -101,7 +103,8 @@ Breakdown match_breakdown(const BenchOptions& o, double seconds) {
 nlohmann::json report(const Breakdown& b, const Box2dFloor& floor) {
   nlohmann::json phases = nlohmann::json::object();
   for (int p = 0; p < kTickPhaseCount; ++p)
-    phases[std::string(to_string(static_cast<TickPhase>(p)))] = b.us_per_tick[static_cast<std::size_t>(p)];
+    phases[std::string(to_string(static_cast<TickPhase>(p)))] =
+        b.us_per_tick[static_cast<std::size_t>(p)];
   const auto us = [&](TickPhase p) { return b.us_per_tick[static_cast<std::size_t>(p)]; };
   const double agents_us = us(TickPhase::AgentsHome) + us(TickPhase::AgentsAway);
   return {{"ticks", b.ticks},
@@ -110,7 +113,8 @@ nlohmann::json report(const Breakdown& b, const Box2dFloor& floor) {
           {"tick_us", b.tick_us},
           {"agents_us_per_tick", agents_us},
           {"agents_us_per_simulated_s", agents_us * static_cast<double>(b.ticks) / b.simulated_s},
-          {"box2d_us_per_simulated_s", floor.cpu_us_per_step * static_cast<double>(b.ticks) / b.simulated_s},
+          {"box2d_us_per_simulated_s",
+           floor.cpu_us_per_step * static_cast<double>(b.ticks) / b.simulated_s},
           {"agents_over_box2d", agents_us / floor.cpu_us_per_step},
           {"engine_step_over_box2d", us(TickPhase::EngineStep) / floor.cpu_us_per_step},
           {"stack_over_box2d", b.tick_us / floor.cpu_us_per_step},

@@ -52,7 +52,9 @@ Pair measure(const engine::EngineParams& p, std::uint64_t seed, double min_time)
   for (int i = 0; i < 2 * kRobotsPerTeam; ++i) {
     const Team team = i < kRobotsPerTeam ? Team::Home : Team::Away;
     const int id = i % kRobotsPerTeam + 1;
-    world.place_robot(team, id, {-4.0 + 2.0 * (id - 1), (team == Team::Home ? -1.0 : 1.0) * (2.0 + 0.5 * i), 0.0});
+    world.place_robot(
+        team, id,
+        {-4.0 + 2.0 * (id - 1), (team == Team::Home ? -1.0 : 1.0) * (2.0 + 0.5 * i), 0.0});
   }
   world.place_ball(0.0, 0.0, 0.0, 1.0, 2.0);
   r.world_us = time_per_step(

@@ -1,6 +1,6 @@
-// The ledger's cost in `mslsim bench --only matches` (docs/design.md §5b: under 2% of a corner batch):
-// real corner records written into a temporary ledger with its episodes table and its commit
-// batching, per piece, against the CPU time a corner piece takes on one thread.
+// The ledger's cost in `mslsim bench --only matches` (docs/design.md §5b: under 2% of a corner
+// batch): real corner records written into a temporary ledger with its episodes table and its
+// commit batching, per piece, against the CPU time a corner piece takes on one thread.
 #include <unistd.h>
 
 #include <filesystem>
@@ -13,7 +13,8 @@ namespace mslsim::tools {
 
 nlohmann::json bench_ledger(const nlohmann::json& records, double piece_cpu_s, double min_time_s) {
   namespace fs = std::filesystem;
-  const fs::path path = fs::temp_directory_path() / ("mslsim-bench-ledger-" + std::to_string(::getpid()) + ".sqlite");
+  const fs::path path =
+      fs::temp_directory_path() / ("mslsim-bench-ledger-" + std::to_string(::getpid()) + ".sqlite");
   const auto remove = [&] {
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);
   };
@@ -21,7 +22,8 @@ nlohmann::json bench_ledger(const nlohmann::json& records, double piece_cpu_s, d
   std::int64_t pieces = 0;
   double wall = 0.0, cpu = 0.0;
   {
-    Ledger ledger = Ledger::open(path.string(), {{"command", "bench"}}, false, corner_episode_table());
+    Ledger ledger =
+        Ledger::open(path.string(), {{"command", "bench"}}, false, corner_episode_table());
     const Stopwatch watch;
     do {
       for (const auto& r : records) ledger.record(pieces++, r);

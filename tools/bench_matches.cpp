@@ -1,8 +1,8 @@
 // `mslsim bench --only matches`: the full stack (engine, referee, ten agents, the match loop)
 // on paired corner episodes and on normal play from a match, against bare Box2D stepping the
 // same bodies at the same step, side by side in one run (the goal: the full stack at most
-// 1.5x, never more than 3x, bare Box2D's time per simulated second). Ratios come from CPU time (robust on a shared machine); the
-// wall-clock figures are reported beside them.
+// 1.5x, never more than 3x, bare Box2D's time per simulated second). Ratios come from CPU time
+// (robust on a shared machine); the wall-clock figures are reported beside them.
 #include <cmath>
 
 #include "agents/corner_features.h"
@@ -67,8 +67,9 @@ double corner_features_cpu_us(const Config& config, double min_time_s) {
     s.mates[static_cast<std::size_t>(i)].pos = agents::V2(-2.0 + i, -2.0);
   }
   s.mates[4].pos = spot;
-  for (const agents::V2& o : {agents::V2(0.0, hl - 0.6), agents::V2(-1.5, hl - 2.5), agents::V2(1.5, hl - 2.5),
-                             agents::V2(3.0, hl - 4.0), agents::V2(-1.0, hl - 5.5)})
+  for (const agents::V2& o :
+       {agents::V2(0.0, hl - 0.6), agents::V2(-1.5, hl - 2.5), agents::V2(1.5, hl - 2.5),
+        agents::V2(3.0, hl - 4.0), agents::V2(-1.0, hl - 5.5)})
     s.opponents.push_back({o, p.robot.radius});
   s.obstacles = s.opponents;
   s.obstacles.push_back({spot, p.robot.radius});
@@ -78,7 +79,8 @@ double corner_features_cpu_us(const Config& config, double min_time_s) {
   const Stopwatch watch;
   do {
     for (int k = 0; k < 100; ++k, ++calls)
-      sink += agents::corner_features({s, ball, spot, spot, 5, push, 0.5, 0.5, 0.5}).open_goal_width;
+      sink +=
+          agents::corner_features({s, ball, spot, spot, 5, push, 0.5, 0.5, 0.5}).open_goal_width;
   } while (watch.wall_s() < min_time_s);
   const double us = 1e6 * watch.cpu_s() / static_cast<double>(calls);
   return std::isfinite(sink) ? us : -1.0;
@@ -102,7 +104,8 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const nlohmann::json r = run_corners(req);
   const double c_wall = corner_watch.wall_s(), c_cpu = corner_watch.cpu_s();
   const double simulated = r["timing"]["simulated_s"].get<double>();
-  const double episodes = static_cast<double>(req.episodes) * static_cast<double>(req.strategies.size());
+  const double episodes =
+      static_cast<double>(req.episodes) * static_cast<double>(req.strategies.size());
   const double mean_episode = simulated / episodes;
   const double corner_sim_per_cpu = simulated / c_cpu;
   const double episode_cpu_us = 1e6 * c_cpu / episodes;
@@ -113,7 +116,8 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double half = options.quick ? 2.0 : 20.0;
   match_config.set_value("referee.half_duration", half, "bench");
   const Stopwatch match_watch(Stopwatch::Cpu::Process);
-  const nlohmann::json m = play_match({match_config, options.seed, std::string(kDefaultTeam), std::string(kDefaultTeam), std::nullopt});
+  const nlohmann::json m = play_match({match_config, options.seed, std::string(kDefaultTeam),
+                                       std::string(kDefaultTeam), std::nullopt});
   const double m_wall = match_watch.wall_s(), m_cpu = match_watch.cpu_s();
   const double m_sim = m["simulated_s"].get<double>();
   const double match_sim_per_cpu = m_sim / m_cpu;
@@ -134,42 +138,43 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double t_games = static_cast<double>(t["games_played"].get<std::int64_t>());
   const double tour_sim_per_cpu = t_sim / t_cpu;
   // A full-length game: two halves of the configured referee.half_duration and the break.
-  const double full_game_s =
-      2.0 * options.config.number("referee.half_duration") + options.config.number("referee.half_time_break");
+  const double full_game_s = 2.0 * options.config.number("referee.half_duration") +
+                             options.config.number("referee.half_time_break");
 
   // Two cores, each running whole episodes: episodes of n simulated seconds per second.
   auto per_s_on_2 = [&](double n) { return 2.0 * corner_sim_per_cpu / n; };
-  nlohmann::json out = {{"dt", dt},
-          {"clock", "ratios from CPU time; *_wall from the wall clock (includes waiting for a core)"},
-          {"box2d_step_cpu_us", floor.cpu_us_per_step},
-          {"box2d_simulated_s_per_cpu_s", box2d_sim_per_cpu},
-          {"box2d_simulated_s_per_wall_s", box2d_sim_per_wall},
-          {"corner_episodes", episodes},
-          {"corner_episodes_per_cpu_s", episodes / c_cpu},
-          {"corner_episodes_per_s", episodes / c_wall},
-          {"corner_stack_simulated_s_per_cpu_s", corner_sim_per_cpu},
-          {"corner_stack_simulated_s_per_wall_s", simulated / c_wall},
-          {"corner_stack_over_box2d", box2d_sim_per_cpu / corner_sim_per_cpu},
-          {"corner_tick_cpu_us", 1e6 * c_cpu * dt / simulated},
-          {"mean_episode_simulated_s", mean_episode},
-          {"corner_episode_cpu_us", episode_cpu_us},
-          {"corner_features_cpu_us", features_us},
-          {"corner_features_over_episode", features_us / episode_cpu_us},
-          {"match_simulated_s", m_sim},
-          {"match_stack_simulated_s_per_cpu_s", match_sim_per_cpu},
-          {"match_stack_simulated_s_per_wall_s", m_sim / m_wall},
-          {"match_stack_over_box2d", box2d_sim_per_cpu / match_sim_per_cpu},
-          {"match_tick_cpu_us", 1e6 * m_cpu * dt / m_sim},
-          {"tournament_games", t_games},
-          {"tournament_game_simulated_s", t_sim / t_games},
-          {"tournament_stack_simulated_s_per_cpu_s", tour_sim_per_cpu},
-          {"tournament_over_match", match_sim_per_cpu / tour_sim_per_cpu},
-          {"tournament_games_per_cpu_hour", 3600.0 * t_games / t_cpu},
-          {"tournament_full_games_per_cpu_hour", 3600.0 * tour_sim_per_cpu / full_game_s},
-          {"projected_episodes_per_s_2_threads", per_s_on_2(mean_episode)},
-          {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
-          {"projected_10000_paired_corners_s_on_2_threads",
-           10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)}};
+  nlohmann::json out = {
+      {"dt", dt},
+      {"clock", "ratios from CPU time; *_wall from the wall clock (includes waiting for a core)"},
+      {"box2d_step_cpu_us", floor.cpu_us_per_step},
+      {"box2d_simulated_s_per_cpu_s", box2d_sim_per_cpu},
+      {"box2d_simulated_s_per_wall_s", box2d_sim_per_wall},
+      {"corner_episodes", episodes},
+      {"corner_episodes_per_cpu_s", episodes / c_cpu},
+      {"corner_episodes_per_s", episodes / c_wall},
+      {"corner_stack_simulated_s_per_cpu_s", corner_sim_per_cpu},
+      {"corner_stack_simulated_s_per_wall_s", simulated / c_wall},
+      {"corner_stack_over_box2d", box2d_sim_per_cpu / corner_sim_per_cpu},
+      {"corner_tick_cpu_us", 1e6 * c_cpu * dt / simulated},
+      {"mean_episode_simulated_s", mean_episode},
+      {"corner_episode_cpu_us", episode_cpu_us},
+      {"corner_features_cpu_us", features_us},
+      {"corner_features_over_episode", features_us / episode_cpu_us},
+      {"match_simulated_s", m_sim},
+      {"match_stack_simulated_s_per_cpu_s", match_sim_per_cpu},
+      {"match_stack_simulated_s_per_wall_s", m_sim / m_wall},
+      {"match_stack_over_box2d", box2d_sim_per_cpu / match_sim_per_cpu},
+      {"match_tick_cpu_us", 1e6 * m_cpu * dt / m_sim},
+      {"tournament_games", t_games},
+      {"tournament_game_simulated_s", t_sim / t_games},
+      {"tournament_stack_simulated_s_per_cpu_s", tour_sim_per_cpu},
+      {"tournament_over_match", match_sim_per_cpu / tour_sim_per_cpu},
+      {"tournament_games_per_cpu_hour", 3600.0 * t_games / t_cpu},
+      {"tournament_full_games_per_cpu_hour", 3600.0 * tour_sim_per_cpu / full_game_s},
+      {"projected_episodes_per_s_2_threads", per_s_on_2(mean_episode)},
+      {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
+      {"projected_10000_paired_corners_s_on_2_threads",
+       10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)}};
   out.update(bench_ledger(r["episode_results"], c_cpu / episodes, options.min_time_s));
   return out;
 }

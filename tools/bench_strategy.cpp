@@ -1,5 +1,5 @@
-// `mslsim bench --only strategy` (docs/design.md §5, mslsim.bench/1): the mu-field over the field and
-// on a line, the push solvers and the planners, each against a baseline measured here (the
+// `mslsim bench --only strategy` (docs/design.md §5, mslsim.bench/1): the mu-field over the field
+// and on a line, the push solvers and the planners, each against a baseline measured here (the
 // naive mu-field loop, Algorithm 3.1). Wall-clock time is used here and only here.
 #include <algorithm>
 #include <chrono>
@@ -53,7 +53,8 @@ nlohmann::json bench_strategy(const BenchOptions& o) {
 
   const st::FieldGrid grid = st::bench::field_grid();
   const st::MuField bells = st::bench::twelve_bells(o.seed);
-  const double grid_s = mean_seconds(t, [&] { g_sink = g_sink + st::evaluate_grid(bells, grid)(7, 9); });
+  const double grid_s =
+      mean_seconds(t, [&] { g_sink = g_sink + st::evaluate_grid(bells, grid)(7, 9); });
   const double naive_s = mean_seconds(t, [&] { g_sink = g_sink + naive_grid(bells, grid)(7, 9); });
   r["mufield_grid_cells"] = grid.nx * grid.ny;
   r["mufield_grid_sub_fields"] = bells.sub_fields.size();
@@ -62,7 +63,8 @@ nlohmann::json bench_strategy(const BenchOptions& o) {
   r["mufield_grid_speedup"] = naive_s / grid_s;
   const auto line = st::line_points(st::Vec2(-3, 1), st::Vec2(0, 9), 100);
   r["mufield_line_points"] = line.size();
-  r["mufield_line_us"] = 1e6 * mean_seconds(t, [&] { g_sink = g_sink + st::evaluate_points(bells, line)(3); });
+  r["mufield_line_us"] =
+      1e6 * mean_seconds(t, [&] { g_sink = g_sink + st::evaluate_points(bells, line)(3); });
 
   const int n = o.quick ? 200 : 2000;
   const auto brute_cases = st::bench::push_angle_cases(o.seed, n, st::PushAngleMethod::Brute);
@@ -73,9 +75,11 @@ nlohmann::json bench_strategy(const BenchOptions& o) {
     search_err = std::max(search_err, st::solve_push_angle(search_cases[i]).direction_error);
   }
   std::size_t k = 0;
-  const double brute_s = mean_seconds(t, [&] { g_sink = g_sink + st::solve_push_angle(brute_cases[k++ % n]).phi_s; });
+  const double brute_s =
+      mean_seconds(t, [&] { g_sink = g_sink + st::solve_push_angle(brute_cases[k++ % n]).phi_s; });
   k = 0;
-  const double search_s = mean_seconds(t, [&] { g_sink = g_sink + st::solve_push_angle(search_cases[k++ % n]).phi_s; });
+  const double search_s =
+      mean_seconds(t, [&] { g_sink = g_sink + st::solve_push_angle(search_cases[k++ % n]).phi_s; });
   r["push_angle_cases"] = n;
   r["push_angle_brute_step_rad"] = 0.01;
   r["push_angle_brute_us"] = brute_s * 1e6;
@@ -88,33 +92,41 @@ nlohmann::json bench_strategy(const BenchOptions& o) {
   const auto dyn = st::bench::dynamic_cases(o.seed, 1024);
   const st::ImpactCoefficients coeffs;
   k = 0;
-  r["reversed_dynamic_ns"] = 1e9 * mean_seconds(t, [&] {
-    const auto& c = dyn[k++ % dyn.size()];
-    g_sink = g_sink + st::solve_dynamic_push(c.v1, c.v2, c.model, coeffs).phi_s;
-  });
+  r["reversed_dynamic_ns"] =
+      1e9 * mean_seconds(t, [&] {
+        const auto& c = dyn[k++ % dyn.size()];
+        g_sink = g_sink + st::solve_dynamic_push(c.v1, c.v2, c.model, coeffs).phi_s;
+      });
   k = 0;
   r["reversed_static_ns"] = 1e9 * mean_seconds(t, [&] {
-    const auto& c = dyn[k++ % dyn.size()];
-    g_sink = g_sink + st::solve_static_push(c.v1, c.v2, coeffs).phi_s;
-  });
+                              const auto& c = dyn[k++ % dyn.size()];
+                              g_sink = g_sink + st::solve_static_push(c.v1, c.v2, coeffs).phi_s;
+                            });
   k = 0;
   r["forward_impact_ns"] = 1e9 * mean_seconds(t, [&] {
-    const auto& c = dyn[k++ % dyn.size()];
-    g_sink = g_sink + st::forward_impact(c.v1, c.v2, 0.3, c.model, coeffs).x();
-  });
+                             const auto& c = dyn[k++ % dyn.size()];
+                             g_sink =
+                                 g_sink + st::forward_impact(c.v1, c.v2, 0.3, c.model, coeffs).x();
+                           });
 
   const int m = o.quick ? 20 : 200;
   const auto fastest = st::bench::trajectory_cases(o.seed, m, false);
   const auto timed = st::bench::trajectory_cases(o.seed + 1, m, true);
   k = 0;
-  r["planner_fastest_us"] = 1e6 * mean_seconds(t, [&] { g_sink = g_sink + st::plan_trajectory(fastest[k++ % m]).duration; });
+  r["planner_fastest_us"] = 1e6 * mean_seconds(t, [&] {
+                              g_sink = g_sink + st::plan_trajectory(fastest[k++ % m]).duration;
+                            });
   k = 0;
-  r["planner_timed_us"] = 1e6 * mean_seconds(t, [&] { g_sink = g_sink + st::plan_trajectory(timed[k++ % m]).duration; });
+  r["planner_timed_us"] = 1e6 * mean_seconds(t, [&] {
+                            g_sink = g_sink + st::plan_trajectory(timed[k++ % m]).duration;
+                          });
   k = 0;
-  r["planner_min_time_1d_ns"] = 1e9 * mean_seconds(t, [&] {
-    const auto& c = fastest[k++ % m];
-    g_sink = g_sink + st::min_time_1d(c.from.pos.x(), c.from.vel.x(), c.to.pos.x(), c.to.vel.x(), {c.vmax, c.amax});
-  });
+  r["planner_min_time_1d_ns"] =
+      1e9 * mean_seconds(t, [&] {
+        const auto& c = fastest[k++ % m];
+        g_sink = g_sink + st::min_time_1d(c.from.pos.x(), c.from.vel.x(), c.to.pos.x(),
+                                          c.to.vel.x(), {c.vmax, c.amax});
+      });
   int feasible = 0;
   for (const auto& c : timed) feasible += st::plan_trajectory(c).feasible ? 1 : 0;
   r["planner_timed_feasible_fraction"] = static_cast<double>(feasible) / m;

@@ -21,7 +21,8 @@ std::string figure(const json& v) {
   return v.dump();
 }
 
-void flatten(const json& node, const std::string& path, std::vector<std::pair<std::string, std::string>>& out) {
+void flatten(const json& node, const std::string& path,
+             std::vector<std::pair<std::string, std::string>>& out) {
   if (node.is_object()) {
     for (const auto& [k, v] : node.items()) flatten(v, path.empty() ? k : path + "." + k, out);
   } else if (node.is_array()) {
@@ -30,7 +31,8 @@ void flatten(const json& node, const std::string& path, std::vector<std::pair<st
       for (const auto& v : node) list += (list.empty() ? "" : ", ") + figure(v);
       out.emplace_back(path, "[" + list + "]");
     } else {
-      for (std::size_t i = 0; i < node.size(); ++i) flatten(node[i], path + "[" + std::to_string(i) + "]", out);
+      for (std::size_t i = 0; i < node.size(); ++i)
+        flatten(node[i], path + "[" + std::to_string(i) + "]", out);
     }
   } else {
     out.emplace_back(path, figure(node));
@@ -45,7 +47,8 @@ std::string bench_table(const std::string& part, const json& figures) {
   std::size_t width = 0;
   for (const auto& [k, _] : rows) width = std::max(width, k.size());
   std::string text = part + "\n";
-  for (const auto& [k, v] : rows) text += "  " + k + std::string(width - k.size() + 2, ' ') + v + "\n";
+  for (const auto& [k, v] : rows)
+    text += "  " + k + std::string(width - k.size() + 2, ' ') + v + "\n";
   return text;
 }
 

@@ -26,7 +26,8 @@ nlohmann::json schema_json() {
   // The relations between two keys (matches/config/config_rules.h), as the fragments declare them.
   nlohmann::json rules = nlohmann::json::array();
   for (const ConfigRule& r : config_rules())
-    rules.push_back({{"key", r.key}, {r.at_most ? "at_most" : "at_least", r.bound}, {"source", r.source}});
+    rules.push_back(
+        {{"key", r.key}, {r.at_most ? "at_most" : "at_least", r.bound}, {"source", r.source}});
   out["rules"] = rules;
   return out;
 }
@@ -48,18 +49,20 @@ void add_config_command(CLI::App& app) {
   config->require_subcommand(1);
 
   auto* dump = config->add_subcommand(
-      "dump",
-      "print the fully resolved configuration as JSON: the world and the default team (" + std::string(kDefaultTeam) +
-          "), after --config and --set; or one team's agents.* (--team)");
+      "dump", "print the fully resolved configuration as JSON: the world and the default team (" +
+                  std::string(kDefaultTeam) +
+                  "), after --config and --set; or one team's agents.* (--team)");
   auto options = std::make_shared<CommonOptions>();
-  dump->add_option("--config", options->config_files, "JSON configuration file(s)")->type_name("FILE");
+  dump->add_option("--config", options->config_files, "JSON configuration file(s)")
+      ->type_name("FILE");
   dump->add_option("--set", options->sets, "override one key: dotted.key=value (repeatable)")
       ->type_name("KEY=VALUE");
   auto describe = std::make_shared<bool>(false);
   auto team = std::make_shared<std::string>();
   dump->add_flag("--describe", *describe,
                  "print the schema instead: every key with its default, unit, range and source");
-  dump->add_option("--team", *team, "print this team's resolved agents.* (a preset name or a team file)")
+  dump->add_option("--team", *team,
+                   "print this team's resolved agents.* (a preset name or a team file)")
       ->type_name("TEAM");
   dump->callback([options, describe, team] {
     if (*describe) {

@@ -12,40 +12,52 @@
 namespace mslsim::tools {
 
 void add_corners_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand(
-      "corners",
-      "the corner benchmark: paired active-corner episodes, push versus ball handling (receive, turn, shoot)");
+  auto* cmd = app.add_subcommand("corners",
+                                 "the corner benchmark: paired active-corner episodes, push versus "
+                                 "ball handling (receive, turn, shoot)");
   auto args = std::make_shared<CornersArgs>();
   CornersArgs& a = *args;
   add_common_options(*cmd, a.common);
   auto ledger = std::make_shared<LedgerCli>();
-  cmd->add_option("--strategy", a.strategies, "strategies, comma-separated: push, handle, auto (default all)")
+  cmd->add_option("--strategy", a.strategies,
+                  "strategies, comma-separated: push, handle, auto (default all)")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", a.episodes, "situations; each is played once per strategy (paired)")
       ->check(at_least(1.0))
       ->capture_default_str();
   add_draws_option(*cmd, a.draws);
-  cmd->add_option("--table", a.table,
-                  "write one CSV row per episode (episode, draw, strategy, outcome, goal, chosen, the "
-                  "decision-time features); gzip when F ends in .gz")
+  cmd->add_option(
+         "--table", a.table,
+         "write one CSV row per episode (episode, draw, strategy, outcome, goal, chosen, the "
+         "decision-time features); gzip when F ends in .gz")
       ->type_name("F.csv[.gz]");
-  cmd->add_option("--shard", a.shard, "run the K-th of N interleaved slices of the episodes")->capture_default_str();
-  cmd->add_option("--log-dir", a.log_dir, "write one " + std::string(kLogSchema) + " log per episode into DIR, and DIR/index.jsonl")->type_name("DIR");
-  cmd->add_flag("--log-gz", a.log_gz, "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");
+  cmd->add_option("--shard", a.shard, "run the K-th of N interleaved slices of the episodes")
+      ->capture_default_str();
+  cmd->add_option(
+         "--log-dir", a.log_dir,
+         "write one " + std::string(kLogSchema) + " log per episode into DIR, and DIR/index.jsonl")
+      ->type_name("DIR");
+  cmd->add_flag("--log-gz", a.log_gz,
+                "--log-dir's logs gzip-compressed (corner_K_STRATEGY.log.gz)");
   cmd->add_option("--log-only", a.log_only,
-                  "keep only these logs: KEY=VALUE,... with keys strategy, outcome, chosen (e.g. outcome=goal,strategy=push)")
+                  "keep only these logs: KEY=VALUE,... with keys strategy, outcome, chosen (e.g. "
+                  "outcome=goal,strategy=push)")
       ->type_name("FILTER");
-  cmd->add_option("--home", a.home, "the attacking team (preset or team file)")->capture_default_str();
-  cmd->add_option("--away", a.away, "the defending team (preset or team file)")->capture_default_str();
-  cmd->add_option("--decide", a.decide,
-                  "when the corner play is decided: taker (at the taker after START, one positioning for "
-                  "both plays) or setup (before START, each play positioned its own way); "
-                  "--set agents.set_play.corner_decide=X, default taker")
+  cmd->add_option("--home", a.home, "the attacking team (preset or team file)")
+      ->capture_default_str();
+  cmd->add_option("--away", a.away, "the defending team (preset or team file)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--decide", a.decide,
+         "when the corner play is decided: taker (at the taker after START, one positioning for "
+         "both plays) or setup (before START, each play positioned its own way); "
+         "--set agents.set_play.corner_decide=X, default taker")
       ->check(CLI::IsMember({"setup", "taker"}));
-  cmd->add_flag("--trace", a.trace,
-               "each episode record carries what happened after START: the kick, whether the receiver "
-               "reached the pass first, how the ball left its push, the last touch");
+  cmd->add_flag(
+      "--trace", a.trace,
+      "each episode record carries what happened after START: the kick, whether the receiver "
+      "reached the pass first, how the ball left its push, the last touch");
   cmd->add_flag("--quiet", a.quiet, "no progress line and no table");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {

@@ -39,8 +39,9 @@ json read_result(const std::string& path) {
       const json head = read_guarded_json(first_line, source);
       if (head.is_object() && head.contains("type") && head["type"] == "header")
         throw InputError(source + ": it is a " +
-                         (head.contains("schema") && head["schema"].is_string() ? head["schema"].get<std::string>()
-                                                                                 : std::string("JSON Lines")) +
+                         (head.contains("schema") && head["schema"].is_string()
+                              ? head["schema"].get<std::string>()
+                              : std::string("JSON Lines")) +
                          " log, not a result (mslsim replay draws logs)");
     }
   }
@@ -66,16 +67,19 @@ json read_result(const std::string& path) {
 json situation_analysis(const json& result) {
   json features = json::array();
   try {
-    for (const char* f : {"receiver_line_dist", "receiver_lateral", "pass_length", "defender_pass_line_dist",
-                          "open_goal_width", "keeper_poi_dist", "push_rank"})
+    for (const char* f :
+         {"receiver_line_dist", "receiver_lateral", "pass_length", "defender_pass_line_dist",
+          "open_goal_width", "keeper_poi_dist", "push_rank"})
       features.push_back(corner_analysis(result, {f}, 5));
     json map = corner_analysis(result, {"receiver_lateral", "receiver_line_dist"}, 4);
     json choices = json::array();
     for (const auto& e : result["episode_results"])
-      if (e["strategy"] == "auto" && e.value("draw", 0) == 0 && e.contains("decision") && e["decision"].contains("features")) {
+      if (e["strategy"] == "auto" && e.value("draw", 0) == 0 && e.contains("decision") &&
+          e["decision"].contains("features")) {
         const json& f = e["decision"]["features"];
         if (f["receiver_lateral"].is_number() && f["receiver_line_dist"].is_number())
-          choices.push_back({f["receiver_lateral"], f["receiver_line_dist"], e["decision"]["chosen"]});
+          choices.push_back(
+              {f["receiver_lateral"], f["receiver_line_dist"], e["decision"]["chosen"]});
       }
     map["auto_choices"] = choices;
     return {{"features", features}, {"map", map}};
@@ -87,7 +91,9 @@ json situation_analysis(const json& result) {
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("report", "an HTML report with charts of a corners, sweep, tune or tournament result, or a tournament's standings");
+  auto* cmd = app.add_subcommand("report",
+                                 "an HTML report with charts of a corners, sweep, tune or "
+                                 "tournament result, or a tournament's standings");
   auto result_path = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("result", *result_path, "result JSON (" + schema_list() + ")")
@@ -100,21 +106,25 @@ void add_report_command(CLI::App& app) {
     const bool own_field = result.contains("field") && result["field"].is_object();
     const FieldGeometry field = field_from_json(own_field ? result["field"] : json::object());
     json data = {{"format", "mslsim.report/1"},
-                       {"source", *result_path},
-                       {"result", result},
-                       {"field", {{"own", own_field}, {"preset", std::string(field.preset)},
-                                  {"length", field.length}, {"width", field.width}}},
-                       {"view", FieldView(field, 1.0, kViewMargin).to_json()},
-                       {"shapes", field_shapes_to_json(field_shapes(field))},
-                       {"line_width", field.line_width},
-                       {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}}};
+                 {"source", *result_path},
+                 {"result", result},
+                 {"field",
+                  {{"own", own_field},
+                   {"preset", std::string(field.preset)},
+                   {"length", field.length},
+                   {"width", field.width}}},
+                 {"view", FieldView(field, 1.0, kViewMargin).to_json()},
+                 {"shapes", field_shapes_to_json(field_shapes(field))},
+                 {"line_width", field.line_width},
+                 {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}}};
     if (result["schema"] == "mslsim.corners/1") data["analysis"] = situation_analysis(result);
-    const std::string page = html_page({"mslsim report: " + *result_path,
-                                        {"page.css", "report.css"},
-                                        "report.html",
-                                        {"common.js", "report_charts.js", "report_corners.js", "report_situations.js", "report_sweep.js", "report_tune.js",
-                                         "report_tournament.js", "report.js"}},
-                                       data);
+    const std::string page =
+        html_page({"mslsim report: " + *result_path,
+                   {"page.css", "report.css"},
+                   "report.html",
+                   {"common.js", "report_charts.js", "report_corners.js", "report_situations.js",
+                    "report_sweep.js", "report_tune.js", "report_tournament.js", "report.js"}},
+                  data);
     write_text_file(*out, page);
     std::cerr << "wrote " << *out << " (" << result["schema"].get<std::string>() << ", "
               << size_text(page.size()) << ")\n";

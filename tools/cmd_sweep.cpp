@@ -10,23 +10,29 @@
 namespace mslsim::tools {
 
 void add_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "a grid over configuration keys on paired corner episodes; names the best");
+  auto* cmd = app.add_subcommand(
+      "sweep", "a grid over configuration keys on paired corner episodes; names the best");
   auto args = std::make_shared<SweepArgs>();
   SweepArgs& a = *args;
   add_common_options(*cmd, a.common);
   auto ledger = std::make_shared<LedgerCli>();
-  cmd->add_option("--param", a.params, "key=v1,v2,... (repeatable: the grid is every combination); home.agents.K or away.agents.K for one team")
+  cmd->add_option("--param", a.params,
+                  "key=v1,v2,... (repeatable: the grid is every combination); home.agents.K or "
+                  "away.agents.K for one team")
       ->required()
       ->type_name("KEY=V1,V2");
-  cmd->add_option("--strategy", a.strategies, "strategies (default auto); the first judges the best")
+  cmd->add_option("--strategy", a.strategies,
+                  "strategies (default auto); the first judges the best")
       ->delimiter(',')
       ->check(CLI::IsMember({"push", "handle", "auto"}));
   cmd->add_option("--episodes", a.episodes, "paired corner episodes per grid point")
       ->check(at_least(1.0))
       ->capture_default_str();
   add_draws_option(*cmd, a.draws);
-  cmd->add_option("--home", a.home, "the attacking team (preset or team file)")->capture_default_str();
-  cmd->add_option("--away", a.away, "the defending team (preset or team file)")->capture_default_str();
+  cmd->add_option("--home", a.home, "the attacking team (preset or team file)")
+      ->capture_default_str();
+  cmd->add_option("--away", a.away, "the defending team (preset or team file)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", a.quiet, "no progress lines and no table");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {

@@ -18,7 +18,8 @@ namespace {
 // A game's RefBox log: what each team believed, written to DIR/<game log's stem>.zip.
 class RefboxGameLog final : public GameWatcher {
  public:
-  RefboxGameLog(const std::string& home, const std::string& away, std::string path, const refbox::ExportOptions& o)
+  RefboxGameLog(const std::string& home, const std::string& away, std::string path,
+                const refbox::ExportOptions& o)
       : recorder_(home, away, o), path_(std::move(path)), epoch_ms_(o.epoch0_ms) {}
   void see(const MatchLoop& loop) override { recorder_.see(loop); }
   void finish() override { recorder_.result().write(path_, refbox::timed_name(epoch_ms_)); }
@@ -33,8 +34,9 @@ class RefboxGameLog final : public GameWatcher {
 
 void add_tournament_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "tournament", "a round robin of full matches: every ordered pair of teams plays --games N; standings with "
-                    "Bradley-Terry ratings, pairings and KPIs");
+      "tournament",
+      "a round robin of full matches: every ordered pair of teams plays --games N; standings with "
+      "Bradley-Terry ratings, pairings and KPIs");
   auto args = std::make_shared<TournamentArgs>();
   TournamentArgs& a = *args;
   add_common_options(*cmd, a.common);
@@ -44,23 +46,33 @@ void add_tournament_command(CLI::App& app) {
       ->delimiter(',')
       ->type_name("A,B,..");
   cmd->add_option("--vary", a.vary,
-                  "agents.KEY=V1,V2,..: every team becomes one variant per value, NAME[KEY=V], the value its own "
+                  "agents.KEY=V1,V2,..: every team becomes one variant per value, NAME[KEY=V], the "
+                  "value its own "
                   "(repeatable: a grid)")
       ->type_name("KEY=V1,V2");
-  cmd->add_option("--games", a.games, "games of every ordered pair (both orders of a game share its seed)")
+  cmd->add_option("--games", a.games,
+                  "games of every ordered pair (both orders of a game share its seed)")
       ->required()
       ->check(at_least(1.0));
-  cmd->add_option("--half-duration", a.half_duration, "simulated seconds per half (default: referee.half_duration)")
+  cmd->add_option("--half-duration", a.half_duration,
+                  "simulated seconds per half (default: referee.half_duration)")
       ->check(greater_than(0.0));
-  cmd->add_option("--log-dir", a.log_dir, "write one " + std::string(kLogSchema) + " log per game into DIR (and index.jsonl)")
+  cmd->add_option(
+         "--log-dir", a.log_dir,
+         "write one " + std::string(kLogSchema) + " log per game into DIR (and index.jsonl)")
       ->type_name("DIR");
   auto refbox_dir = std::make_shared<std::string>();
   auto refbox = std::make_shared<refbox::ExportOptions>();
-  cmd->add_option("--refbox-log-dir", *refbox_dir, "write one RefBox match-log zip per game (each team's belief) into DIR (docs/refbox.md)")
+  cmd->add_option(
+         "--refbox-log-dir", *refbox_dir,
+         "write one RefBox match-log zip per game (each team's belief) into DIR (docs/refbox.md)")
       ->type_name("DIR");
-  cmd->add_option("--refbox-rate", refbox->rate_hz, "worldstates a second per team in the RefBox logs")
-      ->check(within(10.0, 100.0))->capture_default_str();
-  cmd->add_flag("--log-gz", a.log_gz, "--log-dir's logs gzip-compressed (game_K_HOME_vs_AWAY.log.gz)");
+  cmd->add_option("--refbox-rate", refbox->rate_hz,
+                  "worldstates a second per team in the RefBox logs")
+      ->check(within(10.0, 100.0))
+      ->capture_default_str();
+  cmd->add_flag("--log-gz", a.log_gz,
+                "--log-dir's logs gzip-compressed (game_K_HOME_vs_AWAY.log.gz)");
   cmd->add_flag("--quiet", a.quiet, "no progress lines and no tables");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
@@ -68,17 +80,26 @@ void add_tournament_command(CLI::App& app) {
     if (!refbox_dir->empty()) {
       std::error_code ec;
       std::filesystem::create_directories(*refbox_dir, ec);
-      if (ec) throw InputError("--refbox-log-dir: cannot create '" + *refbox_dir + "': " + ec.message());
+      if (ec)
+        throw InputError("--refbox-log-dir: cannot create '" + *refbox_dir + "': " + ec.message());
       const std::string dir = *refbox_dir;
       const refbox::ExportOptions o = *refbox;
-      request.watch_game = [dir, o](const std::string& home, const std::string& away, const std::string& stem) {
-        return std::make_unique<RefboxGameLog>(home, away, (std::filesystem::path(dir) / (stem + ".zip")).string(), o);
+      request.watch_game = [dir, o](const std::string& home, const std::string& away,
+                                    const std::string& stem) {
+        return std::make_unique<RefboxGameLog>(
+            home, away, (std::filesystem::path(dir) / (stem + ".zip")).string(), o);
       };
     }
     nlohmann::json result;
-    const std::string so_far = "the standings so far: " + shell_command({process_arguments().front(), "standings", ledger->path});
-    run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) { result = run_tournament(request, ledger_options); },
-                    so_far);
+    const std::string so_far =
+        "the standings so far: " +
+        shell_command({process_arguments().front(), "standings", ledger->path});
+    run_with_ledger(
+        *ledger,
+        [&](const LedgerOptions* ledger_options) {
+          result = run_tournament(request, ledger_options);
+        },
+        so_far);
     if (!is_root()) return;  // rank 0 writes the result and the tables (docs/design.md §5c)
     if (!args->quiet) print_summary(args->common, standings_table(result));
     write_json_result(args->common, result);

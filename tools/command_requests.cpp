@@ -26,7 +26,8 @@ CornerRequest corners_request(const CornersArgs& a) {
     throw InputError("--decide: " + a.decide + " not in {setup,taker}");
   CornerRequest request;
   request.config = resolve_config(a.common);
-  if (!a.decide.empty()) request.config.set_value("agents.set_play.corner_decide", a.decide, "--decide");
+  if (!a.decide.empty())
+    request.config.set_value("agents.set_play.corner_decide", a.decide, "--decide");
   request.seed = a.common.seed;
   request.episodes = a.episodes;
   check_bound(a.draws, 1, true, "--draws");
@@ -46,7 +47,8 @@ CornerRequest corners_request(const CornersArgs& a) {
 MatchRequest match_request(const MatchArgs& a) {
   if (a.half_duration != 0.0) check_bound(a.half_duration, 0, false, "--half-duration");
   Config config = resolve_config(a.common);
-  if (a.half_duration > 0) config.set_value("referee.half_duration", a.half_duration, "--half-duration");
+  if (a.half_duration > 0)
+    config.set_value("referee.half_duration", a.half_duration, "--half-duration");
   MatchRequest request{config, a.common.seed, a.home, a.away, std::nullopt};
   if (!a.log.empty()) request.log_path = a.log;
   request.progress = !a.quiet;
@@ -79,14 +81,16 @@ TournamentRequest tournament_request(const TournamentArgs& a) {
   if (a.half_duration != 0.0) check_bound(a.half_duration, 0, false, "--half-duration");
   TournamentRequest request;
   request.config = resolve_config(a.common);
-  if (a.half_duration > 0) request.config.set_value("referee.half_duration", a.half_duration, "--half-duration");
+  if (a.half_duration > 0)
+    request.config.set_value("referee.half_duration", a.half_duration, "--half-duration");
   request.seed = a.common.seed;
   request.teams = a.teams;
   for (const auto& v : a.vary) request.vary.push_back(parse_grid_param(v, "--vary"));
   request.games = a.games;
   request.threads = thread_count(a.common);
   if (!a.log_dir.empty()) request.log_dir = a.log_dir;
-  if (a.log_gz && a.log_dir.empty()) throw InputError("--log-gz needs --log-dir DIR (the logs it applies to)");
+  if (a.log_gz && a.log_dir.empty())
+    throw InputError("--log-gz needs --log-dir DIR (the logs it applies to)");
   request.log_gzip = a.log_gz;
   request.progress = !a.quiet;
   return request;

@@ -21,8 +21,8 @@ struct CornersArgs {
   CommonOptions common;
   std::vector<std::string> strategies;  // push, handle, auto (empty: all)
   int episodes = 100;
-  int draws = 1;        // noise draws of every situation
-  std::string table;    // --table F.csv[.gz]; empty: none
+  int draws = 1;      // noise draws of every situation
+  std::string table;  // --table F.csv[.gz]; empty: none
   std::string shard = "1/1";
   std::string log_dir;  // empty: no logs
   bool log_gz = false;

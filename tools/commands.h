@@ -17,7 +17,8 @@ struct CommandExit {
 void add_config_command(CLI::App& app);      // cmd_config.cpp: config dump
 void add_solve_command(CLI::App& app);       // cmd_solve.cpp: solve push | solve trajectory
 void add_experiment_command(CLI::App& app);  // cmd_experiment.cpp: experiment cor | push-accuracy
-void add_bench_command(CLI::App& app);       // cmd_bench.cpp: bench [--only engine|strategy|agents|matches]
+void add_bench_command(
+    CLI::App& app);  // cmd_bench.cpp: bench [--only engine|strategy|agents|matches]
 void add_render_command(CLI::App& app);      // cmd_render.cpp: render LOG --t S -o F.svg
 void add_match_command(CLI::App& app);       // cmd_match.cpp
 void add_corners_command(CLI::App& app);     // cmd_corners.cpp

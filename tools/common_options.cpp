@@ -51,22 +51,27 @@ CLI::Validator bounded(std::function<bool(double)> ok, std::string expectation, 
 }  // namespace
 
 CLI::Validator at_least(double lo) {
-  return bounded([lo](double v) { return v >= lo; }, ">= " + shortest(lo), lo == 0.0 ? "NONNEGATIVE" : ">=" + shortest(lo));
+  return bounded([lo](double v) { return v >= lo; }, ">= " + shortest(lo),
+                 lo == 0.0 ? "NONNEGATIVE" : ">=" + shortest(lo));
 }
 
 CLI::Validator greater_than(double lo) {
-  return bounded([lo](double v) { return v > lo; }, "> " + shortest(lo), lo == 0.0 ? "POSITIVE" : ">" + shortest(lo));
+  return bounded([lo](double v) { return v > lo; }, "> " + shortest(lo),
+                 lo == 0.0 ? "POSITIVE" : ">" + shortest(lo));
 }
 
 CLI::Validator within(double lo, double hi) {
-  return bounded([lo, hi](double v) { return v >= lo && v <= hi; }, "in [" + shortest(lo) + ", " + shortest(hi) + "]",
+  return bounded([lo, hi](double v) { return v >= lo && v <= hi; },
+                 "in [" + shortest(lo) + ", " + shortest(hi) + "]",
                  "[" + shortest(lo) + ", " + shortest(hi) + "]");
 }
 
 CLI::Validator unsigned_integer() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return c >= '0' && c <= '9';
+        });
         if (!digits) return "must be a whole number >= 0, got '" + text + "'";
         std::uint64_t v = 0;  // from_chars refuses what does not fit, where strtoull would clamp
         const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -80,26 +85,33 @@ CLI::Validator unsigned_integer() {
 CLI::Validator positive_integer() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return c >= '0' && c <= '9';
+        });
         int v = 0;
-        const auto r = digits ? std::from_chars(text.data(), text.data() + text.size(), v) : std::from_chars_result{};
+        const auto r = digits ? std::from_chars(text.data(), text.data() + text.size(), v)
+                              : std::from_chars_result{};
         if (!digits || r.ec != std::errc() || v < 1)
-          return "must be a whole number >= 1 (and at most " + std::to_string(std::numeric_limits<int>::max()) +
-                 "), got '" + text + "'";
+          return "must be a whole number >= 1 (and at most " +
+                 std::to_string(std::numeric_limits<int>::max()) + "), got '" + text + "'";
         return {};
       },
       "");
 }
 
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool threads) {
-  cmd.add_option("--config", o.config_files, "JSON configuration file(s) over the embedded defaults")
+  cmd.add_option("--config", o.config_files,
+                 "JSON configuration file(s) over the embedded defaults")
       ->type_name("FILE");
   cmd.add_option("--set", o.sets, "override one key: dotted.key=value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  cmd.add_option("--seed", o.seed, "master seed of every random stream")->check(unsigned_integer())->capture_default_str();
+  cmd.add_option("--seed", o.seed, "master seed of every random stream")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   if (threads)
-    cmd.add_option("--threads", o.threads, "worker threads (0 = all cores); results do not depend on it")
+    cmd.add_option("--threads", o.threads,
+                   "worker threads (0 = all cores); results do not depend on it")
         ->check(at_least(0.0))
         ->capture_default_str();
   cmd.add_option("--json", o.json_out, "write the machine-readable result to FILE ('-' = stdout)")
@@ -110,7 +122,8 @@ Config resolve_config(const CommonOptions& o) {
   Config config = Config::defaults();
   for (const auto& f : o.config_files) config.merge_file(f);
   for (const auto& s : o.sets) config.set(s);
-  // The world's relations between keys; a team's (agents.*) are checked once its file is laid under.
+  // The world's relations between keys; a team's (agents.*) are checked once its file is laid
+  // under.
   check_config_rules(config, "--config/--set", /*world_only=*/true);
   return config;
 }
@@ -119,9 +132,11 @@ int thread_count(const CommonOptions& o) {
   const unsigned n = std::thread::hardware_concurrency();
   const int cores = n == 0 ? 1 : static_cast<int>(n);
   if (o.threads <= 0) return cores;
-  if (o.threads > cores && is_root())  // said once, by rank 0: more threads than cores only share the cores, results are the same
+  if (o.threads > cores && is_root())  // said once, by rank 0: more threads than cores only share
+                                       // the cores, results are the same
     std::cerr << "mslsim: note: --threads " << o.threads << " is more than the " << cores
-              << " cores here; all " << o.threads << " threads run, sharing the cores (results do not depend on it)\n";
+              << " cores here; all " << o.threads
+              << " threads run, sharing the cores (results do not depend on it)\n";
   return o.threads;
 }
 
@@ -131,7 +146,8 @@ void print_summary(const CommonOptions& o, const std::string& text) {
 
 void write_json_result(const CommonOptions& o, const nlohmann::json& result) {
   if (o.json_out.empty()) return;
-  write_output_file(o.json_out, result.dump(2) + "\n", "--json", o.json_out != "-" && is_gzip_path(o.json_out));
+  write_output_file(o.json_out, result.dump(2) + "\n", "--json",
+                    o.json_out != "-" && is_gzip_path(o.json_out));
 }
 
 namespace {
@@ -141,7 +157,8 @@ double parse_one(std::string_view part, const std::string& flag, const std::stri
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
   const std::optional<double> v = whole_number(s);
   if (!v) throw InputError(flag + " '" + text + "': '" + s + "' is not a number");
-  if (!std::isfinite(*v)) throw InputError(flag + " '" + text + "': NaN and infinity are not allowed");
+  if (!std::isfinite(*v))
+    throw InputError(flag + " '" + text + "': NaN and infinity are not allowed");
   return *v;
 }
 }  // namespace
@@ -158,7 +175,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
   return out;
 }
 
-std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag) {
+std::vector<double> parse_numbers(const std::string& text, std::size_t count,
+                                  const std::string& flag) {
   auto v = parse_number_list(text, flag);
   if (v.size() != count)
     throw InputError(flag + " '" + text + "': expected " + std::to_string(count) +

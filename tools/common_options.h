@@ -28,11 +28,12 @@ void add_common_options(CLI::App& cmd, CommonOptions& options, bool threads = tr
 // Checks of a numeric option that say what is wrong ("must be >= 0, got -5"); CLI11's own
 // NonNegativeNumber and Range print their bounds to six decimals, up to DBL_MAX. The option's
 // name is put in front by CLI11.
-CLI::Validator at_least(double lo);                // value >= lo
-CLI::Validator greater_than(double lo);            // value > lo
-CLI::Validator within(double lo, double hi);       // lo <= value <= hi
-CLI::Validator unsigned_integer();                 // digits only, within 64 bits: "-1" is not wrapped round, 2^64 not clamped
-CLI::Validator positive_integer();                 // a count >= 1 that fits an int
+CLI::Validator at_least(double lo);           // value >= lo
+CLI::Validator greater_than(double lo);       // value > lo
+CLI::Validator within(double lo, double hi);  // lo <= value <= hi
+CLI::Validator
+unsigned_integer();  // digits only, within 64 bits: "-1" is not wrapped round, 2^64 not clamped
+CLI::Validator positive_integer();  // a count >= 1 that fits an int
 
 // Embedded defaults, then each --config file in order, then each --set in order.
 Config resolve_config(const CommonOptions& options);
@@ -49,7 +50,8 @@ void print_summary(const CommonOptions& options, const std::string& text);
 void write_json_result(const CommonOptions& options, const nlohmann::json& result);
 
 // Parse "x,y" (or "x,y,vx,vy", ...) for flag `flag`; throws InputError naming the flag.
-std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& flag);
+std::vector<double> parse_numbers(const std::string& text, std::size_t count,
+                                  const std::string& flag);
 // Parse a comma list of finite numbers of any length >= 1.
 std::vector<double> parse_number_list(const std::string& text, const std::string& flag);
 

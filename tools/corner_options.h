@@ -20,8 +20,8 @@ Shard parse_shard(const std::string& text);
 // "push", "handle", "auto" -> strategies, in the order given; InputError naming --strategy for
 // anything else or a strategy given twice.
 std::vector<agents::CornerStrategy> parse_corner_strategies(const std::vector<std::string>& names);
-// --log-gz and --log-only (matches/corners/corner_logs.h) into `request`; InputError naming the option when
-// either is given without --log-dir, or for a bad filter.
+// --log-gz and --log-only (matches/corners/corner_logs.h) into `request`; InputError naming the
+// option when either is given without --log-dir, or for a bad filter.
 void set_log_options(CornerRequest& request, bool gzip, const std::string& only);
 
 }  // namespace mslsim::tools

@@ -2,10 +2,11 @@
 // world maps to the screen, the field's drawing and the robot housing, all in world metres.
 //
 // The field lies with its length across the screen: global +y (the home team's attack,
-// docs/design.md §2) points right and global +x points down. On a screen whose v axis points down that is the
-// world turned by -90 degrees, a rotation and no mirror (docs/design.md §5c): a counter-clockwise turn
-// in the world, from +x towards +y, is a counter-clockwise turn on the screen, from down towards
-// right. The replay page takes these axes from to_json() and never restates them.
+// docs/design.md §2) points right and global +x points down. On a screen whose v axis points down
+// that is the world turned by -90 degrees, a rotation and no mirror (docs/design.md §5c): a
+// counter-clockwise turn in the world, from +x towards +y, is a counter-clockwise turn on the
+// screen, from down towards right. The replay page takes these axes from to_json() and never
+// restates them.
 #pragma once
 
 #include <array>
@@ -40,9 +41,9 @@ struct ScreenPoint {
   double v = 0.0;  // pixels down from its top edge
 };
 
-// The field block of a log header (docs/design.md §5): every key present is read; a missing one takes
-// the msl2024 preset's value, so that a log of another tool still draws. InputError naming the
-// key when one is not a positive number.
+// The field block of a log header (docs/design.md §5): every key present is read; a missing one
+// takes the msl2024 preset's value, so that a log of another tool still draws. InputError naming
+// the key when one is not a positive number.
 FieldGeometry field_from_json(const nlohmann::json& field);
 
 class FieldView {
@@ -63,7 +64,8 @@ class FieldView {
   double u_min_, u_max_, v_min_, v_max_;
 };
 
-// A robot's housing (docs/design.md §3, engine::kHousingOutline) placed at (x, y) with heading theta.
+// A robot's housing (docs/design.md §3, engine::kHousingOutline) placed at (x, y) with heading
+// theta.
 std::vector<WorldPoint> housing_in_world(double x, double y, double theta);
 // The housing outline in the robot frame (x forward to the mouth), for the page.
 nlohmann::json housing_to_json();
@@ -72,7 +74,7 @@ nlohmann::json housing_to_json();
 struct FieldShape {
   enum class Kind { Surface, Line, Dot };
   Kind kind = Kind::Line;
-  std::string name;                // "border", "field", "net_home", "net_away", "post", "line", "mark"
+  std::string name;  // "border", "field", "net_home", "net_away", "post", "line", "mark"
   std::vector<WorldPoint> points;  // a polygon (surface), a polyline (line) or the centre (dot)
   bool closed = false;             // a line that returns to its first point
   double radius = 0.0;             // a dot's, m

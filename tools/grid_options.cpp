@@ -12,7 +12,8 @@ GridParam parse_grid_param(const std::string& text, const std::string& flag) {
   std::size_t start = eq + 1;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    const std::string v = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string v =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     try {
       p.values.push_back(Config::parse_value(p.key, v, flag));
     } catch (const InputError& e) {

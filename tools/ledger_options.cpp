@@ -20,7 +20,8 @@ static_assert(std::atomic<int>::is_always_lock_free);
 extern "C" void on_stop_signal(int sig) {
   stop_signal.store(sig);
   static const char msg[] =
-      "\nmslsim: stopping: the running pieces finish and are recorded (a second signal quits at once)\n";
+      "\nmslsim: stopping: the running pieces finish and are recorded (a second signal quits at "
+      "once)\n";
   const ssize_t ignored = ::write(STDERR_FILENO, msg, sizeof msg - 1);
   (void)ignored;
 }
@@ -46,17 +47,20 @@ class StopSignals {
   StopSignals& operator=(const StopSignals&) = delete;
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace
 
 void add_ledger_options(CLI::App& cmd, LedgerCli& o) {
-  auto* ledger = cmd.add_option("--ledger", o.path,
-                                "record every finished piece in this SQLite file, so that a killed or stopped "
-                                "batch can be resumed (docs/ledger.md)")
-                     ->type_name("F.sqlite");
-  cmd.add_flag("--resume", o.resume, "continue the batch of an existing --ledger (the same command and arguments)")
+  auto* ledger =
+      cmd.add_option("--ledger", o.path,
+                     "record every finished piece in this SQLite file, so that a killed or stopped "
+                     "batch can be resumed (docs/ledger.md)")
+          ->type_name("F.sqlite");
+  cmd.add_flag("--resume", o.resume,
+               "continue the batch of an existing --ledger (the same command and arguments)")
       ->needs(ledger);
 }
 
@@ -83,7 +87,8 @@ void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOp
     body(&options);
   } catch (const BatchStopped& e) {
     const int sig = stop_signal.load();
-    std::cerr << "mslsim: " << e.what() << " (stopped by " << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ")\n"
+    std::cerr << "mslsim: " << e.what() << " (stopped by "
+              << (sig == SIGTERM ? "SIGTERM" : "SIGINT") << ")\n"
               << "mslsim: resume with: " << resume_command() << "\n";
     if (!stopped_note.empty()) std::cerr << "mslsim: " << stopped_note << "\n";
     throw CommandExit{128 + (sig ? sig : SIGINT)};

@@ -26,7 +26,8 @@ void add_ledger_options(CLI::App& cmd, LedgerCli& options);
 // Runs `body` with the ledger's options (nullptr without --ledger), with the stop signals caught
 // while it runs. A stopped batch (BatchStopped) is reported (with `stopped_note` after the resume
 // command, when given) and ends in CommandExit.
-void run_with_ledger(const LedgerCli& options, const std::function<void(const LedgerOptions*)>& body,
+void run_with_ledger(const LedgerCli& options,
+                     const std::function<void(const LedgerOptions*)>& body,
                      const std::string& stopped_note = {});
 
 // The command line that continues this process's batch: its own arguments with --resume.

@@ -16,13 +16,15 @@
 
 namespace {
 
-// The commands whose work is shared among MPI ranks (docs/design.md §5c); any other would run once per rank.
+// The commands whose work is shared among MPI ranks (docs/design.md §5c); any other would run once
+// per rank.
 bool shares_among_ranks(const std::string& command) {
   return command == "corners" || command == "sweep" || command == "tournament";
 }
 
 // The command line; its own messages go to `out` and `err` (held back on MPI ranks other than 0).
-int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& out, std::ostream& err) {
+int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& out,
+        std::ostream& err) {
   CLI::App app{
       "mslsim: a fast, deterministic RoboCup Middle-Size-League simulator and strategy benchmark.\n"
       "Two five-robot teams on a Box2D field, an MSL referee, and agents that run the full role /\n"
@@ -67,8 +69,9 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   }
   if (mslsim::process_ranks() > 1 && !(argc > 1 && shares_among_ranks(argv[1]))) {
     if (mslsim::is_root())
-      err << "mslsim: error: under mpirun only corners, sweep and tournament share their work among the ranks; "
-                   "run this without mpirun\n";
+      err << "mslsim: error: under mpirun only corners, sweep and tournament share their work "
+             "among the ranks; "
+             "run this without mpirun\n";
     return 2;
   }
   try {

@@ -20,7 +20,8 @@ BENCHMARK(BM_MuFieldGrid12Bells)->Unit(benchmark::kMicrosecond);
 
 void BM_MuFieldLine(benchmark::State& state) {
   const auto field = st::bench::twelve_bells(1);
-  const auto line = st::line_points(st::Vec2(-3, 1), st::Vec2(0, 9), static_cast<int>(state.range(0)));
+  const auto line =
+      st::line_points(st::Vec2(-3, 1), st::Vec2(0, 9), static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(st::evaluate_points(field, line));
 }
 BENCHMARK(BM_MuFieldLine)->Arg(25)->Arg(100)->Unit(benchmark::kMicrosecond);
@@ -30,7 +31,8 @@ void BM_PushAngle(benchmark::State& state, st::PushAngleMethod method) {
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(st::solve_push_angle(cases[k++ % cases.size()]));
 }
-BENCHMARK_CAPTURE(BM_PushAngle, brute_step_0_01, st::PushAngleMethod::Brute)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_PushAngle, brute_step_0_01, st::PushAngleMethod::Brute)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_PushAngle, search, st::PushAngleMethod::Search)->Unit(benchmark::kNanosecond);
 
 void BM_ReversedDynamic(benchmark::State& state) {
@@ -68,8 +70,8 @@ void BM_MinTime1D(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& c = cases[i++ % cases.size()];
-    benchmark::DoNotOptimize(
-        st::min_time_1d(c.from.pos.x(), c.from.vel.x(), c.to.pos.x(), c.to.vel.x(), {c.vmax, c.amax}));
+    benchmark::DoNotOptimize(st::min_time_1d(c.from.pos.x(), c.from.vel.x(), c.to.pos.x(),
+                                             c.to.vel.x(), {c.vmax, c.amax}));
   }
 }
 BENCHMARK(BM_MinTime1D);

@@ -15,15 +15,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void refuse(const std::string& option, const std::string& target, const std::string& why) {
+[[noreturn]] void refuse(const std::string& option, const std::string& target,
+                         const std::string& why) {
   throw InputError(option + " '" + target + "': " + why);
 }
 
 // Plain bytes through one descriptor, every write and the close checked.
-void write_plain(const std::string& path, std::string_view text, int flags, const std::string& option,
-                 const std::string& target) {
+void write_plain(const std::string& path, std::string_view text, int flags,
+                 const std::string& option, const std::string& target) {
   const int fd = ::open(path.c_str(), flags | O_WRONLY | O_CLOEXEC, 0644);
-  if (fd < 0) refuse(option, target, std::string("cannot be written (") + std::strerror(errno) + ")");
+  if (fd < 0)
+    refuse(option, target, std::string("cannot be written (") + std::strerror(errno) + ")");
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
@@ -35,11 +37,12 @@ void write_plain(const std::string& path, std::string_view text, int flags, cons
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0) refuse(option, target, std::string("write failed at close (") + std::strerror(errno) + ")");
+  if (::close(fd) != 0)
+    refuse(option, target, std::string("write failed at close (") + std::strerror(errno) + ")");
 }
 
-void write_to(const std::string& path, std::string_view text, bool gzip, int flags, const std::string& option,
-              const std::string& target) {
+void write_to(const std::string& path, std::string_view text, bool gzip, int flags,
+              const std::string& option, const std::string& target) {
   if (!gzip) return write_plain(path, text, flags, option, target);
   try {
     LogLineWriter out(path, true);
@@ -54,7 +57,8 @@ void write_to(const std::string& path, std::string_view text, bool gzip, int fla
 
 }  // namespace
 
-void write_output_file(const std::string& target, std::string_view text, const std::string& option, bool gzip) {
+void write_output_file(const std::string& target, std::string_view text, const std::string& option,
+                       bool gzip) {
   if (target == "-") {
     std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
     check_standard_output(option + " '-'");
@@ -87,8 +91,9 @@ void check_standard_output(const std::string& what) {
   std::cout.flush();
   if (!std::cout) {
     const int err = errno;
-    throw InputError((what.empty() ? std::string() : what + ": ") + "standard output: write failed (" +
-                     (err != 0 ? std::string(std::strerror(err)) : std::string("the stream is in error")) + ")");
+    throw InputError(
+        (what.empty() ? std::string() : what + ": ") + "standard output: write failed (" +
+        (err != 0 ? std::string(std::strerror(err)) : std::string("the stream is in error")) + ")");
   }
 }
 

@@ -14,7 +14,8 @@
 namespace mslsim::tools {
 
 // Writes `text` to `target` as `option` ("--json", "-o") names it; gzip-compressed when `gzip`.
-void write_output_file(const std::string& target, std::string_view text, const std::string& option, bool gzip = false);
+void write_output_file(const std::string& target, std::string_view text, const std::string& option,
+                       bool gzip = false);
 
 // Flushes standard output and says whether everything written to it arrived; a failed write to
 // a full device is otherwise lost silently. The message ("WHAT: standard output: write failed

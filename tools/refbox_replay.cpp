@@ -22,8 +22,8 @@ std::optional<std::string> mode_after(RefboxCode c, const std::string& now) {
   if (refbox::is_set_piece(c)) return std::string("set_piece");
   if (c == RefboxCode::HalfTime) return std::string("half_time");
   if (c == RefboxCode::EndGame) return std::string("ended");
-  if (c == RefboxCode::FirstHalf || c == RefboxCode::SecondHalf || c == RefboxCode::OvertimeFirstHalf ||
-      c == RefboxCode::OvertimeSecondHalf)
+  if (c == RefboxCode::FirstHalf || c == RefboxCode::SecondHalf ||
+      c == RefboxCode::OvertimeFirstHalf || c == RefboxCode::OvertimeSecondHalf)
     return std::string("stopped");
   (void)now;
   return std::nullopt;
@@ -50,11 +50,13 @@ RefboxRecords refbox_records(const refbox::RefboxLog& log, double rate_hz) {
   json teams = json::object();
   for (int t = 0; t < 2; ++t) {
     const auto& track = log.teams[static_cast<std::size_t>(t)];
-    teams[team_key(t)] = {{"name", track.name.empty() ? track.short_name : track.name}, {"short_name", track.short_name},
+    teams[team_key(t)] = {{"name", track.name.empty() ? track.short_name : track.name},
+                          {"short_name", track.short_name},
                           {"origin", "refbox log"}};
   }
-  out.header = {{"type", "header"}, {"schema", "refbox.match_log"}, {"source", log.path}, {"stem", log.stem},
-                {"epoch0_ms", log.epoch0_ms}, {"field", field_to_json(field)}, {"teams", teams}, {"repairs", log.repairs}};
+  out.header = {{"type", "header"}, {"schema", "refbox.match_log"}, {"source", log.path},
+                {"stem", log.stem}, {"epoch0_ms", log.epoch0_ms},   {"field", field_to_json(field)},
+                {"teams", teams},   {"repairs", log.repairs}};
 
   double begin = std::numeric_limits<double>::infinity(), end = -begin;
   for (const auto& track : log.teams)
@@ -82,33 +84,53 @@ RefboxRecords refbox_records(const refbox::RefboxLog& log, double rate_hz) {
         const auto& samples = log.teams[static_cast<std::size_t>(team)].samples;
         auto& i = next[static_cast<std::size_t>(team)];
         while (i < samples.size() && samples[i].t <= t + 1e-9) ++i;
-        const refbox::TeamSample* s = i > 0 && t - samples[i - 1].t <= kRefboxHoldS ? &samples[i - 1] : nullptr;
+        const refbox::TeamSample* s =
+            i > 0 && t - samples[i - 1].t <= kRefboxHoldS ? &samples[i - 1] : nullptr;
         json view = {{"team", team_key(team)}};
         if (s) {
           for (const auto& r : s->robots)
-            robots.push_back({{"team", team_key(team)}, {"id", r.id}, {"x", r.x}, {"y", r.y}, {"theta", r.theta},
-                              {"vx", r.vx}, {"vy", r.vy}, {"omega", r.omega}, {"role", ""}, {"action", ""},
+            robots.push_back({{"team", team_key(team)},
+                              {"id", r.id},
+                              {"x", r.x},
+                              {"y", r.y},
+                              {"theta", r.theta},
+                              {"vx", r.vx},
+                              {"vy", r.vy},
+                              {"omega", r.omega},
+                              {"role", ""},
+                              {"action", ""},
                               {"has_ball", r.ball_engaged}});
           if (s->ball) {
             view["x"] = s->ball->x;
             view["y"] = s->ball->y;
-            if (!main_ball) main_ball = json{{"x", s->ball->x}, {"y", s->ball->y}, {"z", s->ball->z}};
+            if (!main_ball)
+              main_ball = json{{"x", s->ball->x}, {"y", s->ball->y}, {"z", s->ball->z}};
           }
         }
         views.push_back(view);
       }
       if (main_ball) ball = *main_ball;
-      frames.push_back({{"type", "frame"}, {"t", t}, {"play_mode", mode}, {"ball", ball}, {"robots", robots}, {"ball_views", views}});
+      frames.push_back({{"type", "frame"},
+                        {"t", t},
+                        {"play_mode", mode},
+                        {"ball", ball},
+                        {"robots", robots},
+                        {"ball_views", views}});
     }
   }
   // Frames and events merged in time order (an event before the frame of the same time).
   std::size_t f = 0;
   for (const auto& e : log.events.lines) {
     const double te = log.t_of(e.epoch_ms);
-    while (f < frames.size() && frames[f]["t"].get<double>() < te - 1e-9) out.records.push_back(std::move(frames[f++]));
+    while (f < frames.size() && frames[f]["t"].get<double>() < te - 1e-9)
+      out.records.push_back(std::move(frames[f++]));
     out.records.push_back(event_json(log, e));
     if (e.code == RefboxCode::GoalPlus && e.team != refbox::kNoTeam)
-      out.records.push_back({{"type", "event"}, {"kind", "goal"}, {"t", te}, {"team", team_key(e.team)}, {"valid", true}});
+      out.records.push_back({{"type", "event"},
+                             {"kind", "goal"},
+                             {"t", te},
+                             {"team", team_key(e.team)},
+                             {"valid", true}});
   }
   while (f < frames.size()) out.records.push_back(std::move(frames[f++]));
   out.records.push_back({{"type", "summary"}, {"repairs", log.repairs}});

@@ -175,32 +175,38 @@ class Packer {
     }
     json views = json::array();
     for (const auto& v : ball_views_)
-      views.push_back({{"team", v.team}, {"x", v.x.to_json()}, {"y", v.y.to_json()}, {"present", v.present.to_json()}});
+      views.push_back({{"team", v.team},
+                       {"x", v.x.to_json()},
+                       {"y", v.y.to_json()},
+                       {"present", v.present.to_json()}});
     json head = header;
     head.erase("config");  // thousands of keys; the page needs only the few below
-    const FieldGeometry field = field_from_json(header.contains("field") ? header["field"] : json::object());
+    const FieldGeometry field =
+        field_from_json(header.contains("field") ? header["field"] : json::object());
     const FieldView view(field, 1.0, kViewMargin);
-    return {{"format", "mslsim.replay/1"},
-            {"source", source},
-            {"header", head},
-            {"ball_radius", logged_ball_radius(header)},
-            {"view", view.to_json()},
-            {"shapes", field_shapes_to_json(field_shapes(field))},
-            {"line_width", field.line_width},
-            {"housing", housing_to_json()},
-            {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}},
-            {"units", {{"t", kReplayTimeUnit}, {"position", kReplayPositionUnit}, {"angle", kReplayAngleUnit}}},
-            {"frames",
-             {{"count", kept_},
-              {"t", time_.to_json()},
-              {"ball", {{"x", ball_x_.to_json()}, {"y", ball_y_.to_json()}, {"z", ball_z_.to_json()}}},
-              {"play_mode", mode_.to_json()},
-              {"robots", robots},
-              {"ball_views", views}}},
-            {"strings", strings_.to_json()},
-            {"events", events_},
-            {"decisions", decisions_},
-            {"summary", summary}};
+    return {
+        {"format", "mslsim.replay/1"},
+        {"source", source},
+        {"header", head},
+        {"ball_radius", logged_ball_radius(header)},
+        {"view", view.to_json()},
+        {"shapes", field_shapes_to_json(field_shapes(field))},
+        {"line_width", field.line_width},
+        {"housing", housing_to_json()},
+        {"team_colours", {{"home", kHomeColour}, {"away", kAwayColour}}},
+        {"units",
+         {{"t", kReplayTimeUnit}, {"position", kReplayPositionUnit}, {"angle", kReplayAngleUnit}}},
+        {"frames",
+         {{"count", kept_},
+          {"t", time_.to_json()},
+          {"ball", {{"x", ball_x_.to_json()}, {"y", ball_y_.to_json()}, {"z", ball_z_.to_json()}}},
+          {"play_mode", mode_.to_json()},
+          {"robots", robots},
+          {"ball_views", views}}},
+        {"strings", strings_.to_json()},
+        {"events", events_},
+        {"decisions", decisions_},
+        {"summary", summary}};
   }
 
  private:
@@ -255,18 +261,22 @@ json replay_data(MatchLogReader& log, const ReplayOptions& options) {
       log.header(), [&log](json& record) { return log.next(record); }, log.path(), options);
 }
 
-json replay_data(const json& header, const std::function<bool(json&)>& next, const std::string& source,
-                 const ReplayOptions& options) {
+json replay_data(const json& header, const std::function<bool(json&)>& next,
+                 const std::string& source, const ReplayOptions& options) {
   Packer packer(options);
   json record, summary;
   while (next(record)) {
     const std::string& type = record["type"].get_ref<const std::string&>();
-    if (type == "frame") packer.frame(record);
-    else if (type == "event") packer.event(record);
-    else summary = record;
+    if (type == "frame")
+      packer.frame(record);
+    else if (type == "event")
+      packer.event(record);
+    else
+      summary = record;
   }
   json data = packer.finish(header, summary, source);
-  if (data["frames"]["count"] == 0) throw InputError("log file '" + source + "': no frames to replay");
+  if (data["frames"]["count"] == 0)
+    throw InputError("log file '" + source + "': no frames to replay");
   return data;
 }
 

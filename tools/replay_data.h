@@ -29,7 +29,8 @@ nlohmann::json replay_data(MatchLogReader& log, const ReplayOptions& options);
 // (`next` fills one and returns false after the last). A frame may carry "ball_views":
 // [{"team", "x", "y"}] (x absent: not seen), the ball as each team saw it, packed as
 // frames.ball_views [{"team", "x", "y", "present"}].
-nlohmann::json replay_data(const nlohmann::json& header, const std::function<bool(nlohmann::json&)>& next,
+nlohmann::json replay_data(const nlohmann::json& header,
+                           const std::function<bool(nlohmann::json&)>& next,
                            const std::string& source, const ReplayOptions& options);
 
 }  // namespace mslsim::tools

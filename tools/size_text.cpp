@@ -9,7 +9,8 @@ std::string size_text(std::uintmax_t bytes) {
   if (bytes < kKilo) return std::to_string(bytes) + " bytes";
   if (bytes < kMega) return std::to_string((bytes + kKilo / 2) / kKilo) + " KB";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / static_cast<double>(kMega));
+  std::snprintf(buf, sizeof buf, "%.1f MB",
+                static_cast<double>(bytes) / static_cast<double>(kMega));
   return buf;
 }
 

@@ -7,13 +7,13 @@
 namespace mslsim::tools {
 namespace {
 
-constexpr double kPad = 8.0;          // px: the band's margin and the gap between entries
-constexpr double kSwatch = 12.0;      // px: a team's colour square
-constexpr double kSwatchGap = 5.0;    // px between the square and its text
-constexpr double kAdvance = 0.64;     // of the font size per code point: at least DejaVu Sans' mean
-constexpr double kLineHeight = 1.3;   // of the font size
-constexpr double kMinFont = 4.0;      // px: the smallest a word is shrunk to
-constexpr double kBold = 1.12;        // a bold face's advance against the regular one
+constexpr double kPad = 8.0;         // px: the band's margin and the gap between entries
+constexpr double kSwatch = 12.0;     // px: a team's colour square
+constexpr double kSwatchGap = 5.0;   // px between the square and its text
+constexpr double kAdvance = 0.64;    // of the font size per code point: at least DejaVu Sans' mean
+constexpr double kLineHeight = 1.3;  // of the font size
+constexpr double kMinFont = 4.0;     // px: the smallest a word is shrunk to
+constexpr double kBold = 1.12;       // a bold face's advance against the regular one
 
 std::size_t code_points(const std::string& s) {
   return static_cast<std::size_t>(std::count_if(s.begin(), s.end(), [](char c) {
@@ -36,7 +36,12 @@ std::string fmt(double v) {
 
 std::string escape(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+  for (char c : s)
+    out += c == '<'   ? "&lt;"
+           : c == '>' ? "&gt;"
+           : c == '&' ? "&amp;"
+           : c == '"' ? "&quot;"
+                      : std::string(1, c);
   return out;
 }
 
@@ -51,7 +56,8 @@ PlacedEntry wrap(const LegendEntry& e, double room) {
   const std::vector<std::string> words = words_of(e.text);
   double widest = 0;
   for (const auto& w : words) widest = std::max(widest, width_of(w, 1.0));
-  if (widest > 0) p.font_px = std::clamp(std::min(e.font_px, (room - indent) / widest), kMinFont, e.font_px);
+  if (widest > 0)
+    p.font_px = std::clamp(std::min(e.font_px, (room - indent) / widest), kMinFont, e.font_px);
   // A word wider than the room even at the smallest font (a long variant name at a small
   // --scale) is cut into pieces that fit.
   std::vector<std::string> pieces;
@@ -60,7 +66,8 @@ PlacedEntry wrap(const LegendEntry& e, double room) {
     while (indent + width_of(rest, p.font_px) > room && code_points(rest) > 1) {
       std::size_t cut = rest.size();
       while (cut > 1 && indent + width_of(rest.substr(0, cut), p.font_px) > room) --cut;
-      while (cut > 1 && (static_cast<unsigned char>(rest[cut]) & 0xC0) == 0x80) --cut;  // not inside a code point
+      while (cut > 1 && (static_cast<unsigned char>(rest[cut]) & 0xC0) == 0x80)
+        --cut;  // not inside a code point
       pieces.push_back(rest.substr(0, cut));
       rest = rest.substr(cut);
     }
@@ -80,7 +87,8 @@ PlacedEntry wrap(const LegendEntry& e, double room) {
   double w = 0;
   for (const auto& l : p.lines) w = std::max(w, width_of(l, p.font_px));
   p.box.w = indent + w;
-  p.box.h = std::max(e.swatch.empty() ? 0.0 : kSwatch, kLineHeight * p.font_px * static_cast<double>(p.lines.size()));
+  p.box.h = std::max(e.swatch.empty() ? 0.0 : kSwatch,
+                     kLineHeight * p.font_px * static_cast<double>(p.lines.size()));
   return p;
 }
 
@@ -113,24 +121,24 @@ LegendLayout layout_legend(const std::vector<LegendEntry>& entries, double width
 
 std::string legend_svg(const LegendLayout& layout, double top, double width_px) {
   std::ostringstream o;
-  o << "<rect x=\"0\" y=\"" << fmt(top) << "\" width=\"" << fmt(width_px) << "\" height=\"" << fmt(layout.height)
-    << "\" fill=\"#1d232b\"/>\n";
+  o << "<rect x=\"0\" y=\"" << fmt(top) << "\" width=\"" << fmt(width_px) << "\" height=\""
+    << fmt(layout.height) << "\" fill=\"#1d232b\"/>\n";
   for (const PlacedEntry& p : layout.entries) {
     const double u = p.box.u, v = top + p.box.v;
-    o << "<g class=\"legend-item\" data-box=\"" << fmt(u) << " " << fmt(v) << " " << fmt(p.box.w) << " " << fmt(p.box.h)
-      << "\">";
+    o << "<g class=\"legend-item\" data-box=\"" << fmt(u) << " " << fmt(v) << " " << fmt(p.box.w)
+      << " " << fmt(p.box.h) << "\">";
     double text_u = u;
     if (!p.entry.swatch.empty()) {
-      o << "<rect x=\"" << fmt(u) << "\" y=\"" << fmt(v) << "\" width=\"" << fmt(kSwatch) << "\" height=\"" << fmt(kSwatch)
-        << "\" fill=\"" << p.entry.swatch << "\"/>";
+      o << "<rect x=\"" << fmt(u) << "\" y=\"" << fmt(v) << "\" width=\"" << fmt(kSwatch)
+        << "\" height=\"" << fmt(kSwatch) << "\" fill=\"" << p.entry.swatch << "\"/>";
       text_u += kSwatch + kSwatchGap;
     }
     for (std::size_t i = 0; i < p.lines.size(); ++i) {
       // Baseline at 1.0 of the font from the line's top: the descenders stay inside the line's box.
       const double baseline = v + kLineHeight * p.font_px * static_cast<double>(i) + p.font_px;
-      o << "<text x=\"" << fmt(text_u) << "\" y=\"" << fmt(baseline) << "\" font-size=\"" << fmt(p.font_px) << "\""
-        << (p.entry.bold ? " font-weight=\"bold\"" : "") << " fill=\"" << p.entry.fill << "\">" << escape(p.lines[i])
-        << "</text>";
+      o << "<text x=\"" << fmt(text_u) << "\" y=\"" << fmt(baseline) << "\" font-size=\""
+        << fmt(p.font_px) << "\"" << (p.entry.bold ? " font-weight=\"bold\"" : "") << " fill=\""
+        << p.entry.fill << "\">" << escape(p.lines[i]) << "</text>";
     }
     o << "</g>\n";
   }

@@ -10,7 +10,7 @@
 namespace mslsim::tools {
 
 struct LegendEntry {
-  std::string text;    // UTF-8
+  std::string text;  // UTF-8
   double font_px = 13.0;
   std::string fill = "white";
   bool bold = false;

@@ -22,17 +22,22 @@ std::string html_page(const PageSpec& spec, const nlohmann::json& data) {
   std::string escaped;
   escaped.reserve(json.size() + json.size() / 64);
   for (char c : json) {
-    if (c == '<') escaped += "\\u003c";  // only inside strings: JSON itself has no '<'
-    else escaped += c;
+    if (c == '<')
+      escaped += "\\u003c";  // only inside strings: JSON itself has no '<'
+    else
+      escaped += c;
   }
   std::string title;
-  for (char c : spec.title) title += c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                     "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
-                     title + "</title>\n<style>\n";
+  for (char c : spec.title)
+    title += c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : std::string(1, c);
+  std::string page =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
+      title + "</title>\n<style>\n";
   for (auto name : spec.styles) page += std::string(web_asset(name)) + "\n";
   page += "</style>\n</head>\n<body>\n" + std::string(web_asset(spec.body)) +
-          "\n<script id=\"mslsim-data\" type=\"application/json\">" + escaped + "</script>\n<script>\n";
+          "\n<script id=\"mslsim-data\" type=\"application/json\">" + escaped +
+          "</script>\n<script>\n";
   for (auto name : spec.scripts) page += std::string(web_asset(name)) + "\n";
   page += "</script>\n</body>\n</html>\n";
   return page;

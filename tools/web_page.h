@@ -1,6 +1,7 @@
-// The pages of `replay` and `report`: one self-contained HTML file each (docs/design.md §5c), its style,
-// markup and scripts taken from tools/web/ (embedded in the binary at build time) and its data
-// as JSON in <script id="mslsim-data" type="application/json">. Nothing comes from the network.
+// The pages of `replay` and `report`: one self-contained HTML file each (docs/design.md §5c), its
+// style, markup and scripts taken from tools/web/ (embedded in the binary at build time) and its
+// data as JSON in <script id="mslsim-data" type="application/json">. Nothing comes from the
+// network.
 #pragma once
 
 #include <initializer_list>
@@ -26,6 +27,7 @@ std::string html_page(const PageSpec& spec, const nlohmann::json& data);
 
 // Writes `text` to `path` through a temporary beside it, so that a failed write leaves an older
 // file as it was. InputError naming the path when it cannot be written.
-void write_text_file(const std::string& path, const std::string& text, const std::string& option = "-o");
+void write_text_file(const std::string& path, const std::string& text,
+                     const std::string& option = "-o");
 
 }  // namespace mslsim::tools

@@ -16,7 +16,9 @@ int box2d_overrides_linked() {
   return static_cast<int>(counts.size());
 }
 
-void set_box2d_wall_clock_timer(bool on) { box2d_overrides::wall_clock.store(on, std::memory_order_relaxed); }
+void set_box2d_wall_clock_timer(bool on) {
+  box2d_overrides::wall_clock.store(on, std::memory_order_relaxed);
+}
 
 std::string_view box2d_override_name(Box2dOverride which) {
   switch (which) {

@@ -20,9 +20,10 @@ bool box2d_overrides_built();
 int box2d_overrides_linked();
 
 // Debian's libbox2d times every step with gettimeofday (b2Timer, profiling only), a large
-// part of a step (docs/design.md §6; the share in README.md here). The overridden b2Timer does nothing by default; for the benchmark only, the
-// packaged behaviour (reading the wall clock) can be switched back on to measure the gain. Without
-// the overrides the library's timer always reads the clock, and this switch does nothing.
+// part of a step (docs/design.md §6; the share in README.md here). The overridden b2Timer does
+// nothing by default; for the benchmark only, the packaged behaviour (reading the wall clock) can
+// be switched back on to measure the gain. Without the overrides the library's timer always reads
+// the clock, and this switch does nothing.
 void set_box2d_wall_clock_timer(bool on);
 
 // The overridden functions, each counted on every call (box2d_override_calls).

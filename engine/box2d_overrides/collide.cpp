@@ -30,10 +30,10 @@ void read_collide_calls(Box2dOverrideCounts& out) {
 
 namespace {
 
-using CollidePolygons = void (*)(b2Manifold*, const b2PolygonShape*, const b2Transform&, const b2PolygonShape*,
-                                 const b2Transform&);
-using CollideEdgeAndPolygon = void (*)(b2Manifold*, const b2EdgeShape*, const b2Transform&, const b2PolygonShape*,
-                                       const b2Transform&);
+using CollidePolygons = void (*)(b2Manifold*, const b2PolygonShape*, const b2Transform&,
+                                 const b2PolygonShape*, const b2Transform&);
+using CollideEdgeAndPolygon = void (*)(b2Manifold*, const b2EdgeShape*, const b2Transform&,
+                                       const b2PolygonShape*, const b2Transform&);
 
 // Polygon 2's points in polygon 1's frame: xf1^T (xf2 v) (b2MulT of the two, as the library
 // composes them).
@@ -46,8 +46,8 @@ struct Relative {
 // Does the face of polygon 1 that points most towards polygon 2's centroid leave all of polygon 2
 // farther than `limit` beyond it? (Its least vertex separation is a lower bound of
 // b2FindMaxSeparation's greatest.)
-bool face_separates(const b2PolygonShape& p1, const b2Transform& xf1, const b2PolygonShape& p2, const b2Transform& xf2,
-                    float limit) {
+bool face_separates(const b2PolygonShape& p1, const b2Transform& xf1, const b2PolygonShape& p2,
+                    const b2Transform& xf2, float limit) {
   const Relative to1(xf1, xf2);
   const b2Vec2 towards = to1(p2.m_centroid) - p1.m_centroid;
   int32 best = 0;
@@ -72,42 +72,49 @@ bool face_separates(const b2PolygonShape& p1, const b2Transform& xf1, const b2Po
 float sure_separation(float radii, const b2Transform& xf_a, const b2Transform& xf_b) {
   constexpr float kAbsolute = 1e-4f;  // m
   constexpr float kRelative = 1e-5f;  // of the farther position's largest coordinate
-  const float place = std::max(std::max(std::abs(xf_a.p.x), std::abs(xf_a.p.y)), std::max(std::abs(xf_b.p.x), std::abs(xf_b.p.y)));
+  const float place = std::max(std::max(std::abs(xf_a.p.x), std::abs(xf_a.p.y)),
+                               std::max(std::abs(xf_b.p.x), std::abs(xf_b.p.y)));
   return radii + kAbsolute + kRelative * place;
 }
 
 }  // namespace
 
-bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b, const b2Transform& xf_b) {
+bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b,
+                  const b2Transform& xf_b) {
   const float limit = sure_separation(a.m_radius + b.m_radius, xf_a, xf_b);
   return face_separates(a, xf_a, b, xf_b, limit) || face_separates(b, xf_b, a, xf_a, limit);
 }
 
-bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge, const b2PolygonShape& polygon,
-                   const b2Transform& xf_polygon) {
+bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge,
+                   const b2PolygonShape& polygon, const b2Transform& xf_polygon) {
   const b2Transform to_edge = b2MulT(xf_edge, xf_polygon);
   b2Vec2 along = edge.m_vertex2 - edge.m_vertex1;
   if (!(along.Normalize() > 0.0f)) return false;
   const b2Vec2 normal(along.y, -along.x);
   // The side of the first vertex; every other must be beyond the radii on that side too.
   const float limit = sure_separation(polygon.m_radius + edge.m_radius, xf_edge, xf_polygon);
-  const float side = b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[0]) - edge.m_vertex1) > 0.0f ? 1.0f : -1.0f;
+  const float side =
+      b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[0]) - edge.m_vertex1) > 0.0f ? 1.0f : -1.0f;
   for (int32 i = 0; i < polygon.m_count; ++i)
-    if (!(side * b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[i]) - edge.m_vertex1) > limit)) return false;
+    if (!(side * b2Dot(normal, b2Mul(to_edge, polygon.m_vertices[i]) - edge.m_vertex1) > limit))
+      return false;
   return true;
 }
 
-void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
-                              const b2PolygonShape* b, const b2Transform& xf_b) {
+void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a,
+                              const b2Transform& xf_a, const b2PolygonShape* b,
+                              const b2Transform& xf_b) {
   static const auto f = box2d_library_definition<CollidePolygons>(
       "_Z17b2CollidePolygonsP10b2ManifoldPK14b2PolygonShapeRK11b2TransformS3_S6_");
   f(manifold, a, xf_a, b, xf_b);
 }
 
-void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge, const b2Transform& xf_edge,
-                                      const b2PolygonShape* polygon, const b2Transform& xf_polygon) {
+void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge,
+                                      const b2Transform& xf_edge, const b2PolygonShape* polygon,
+                                      const b2Transform& xf_polygon) {
   static const auto f = box2d_library_definition<CollideEdgeAndPolygon>(
-      "_Z23b2CollideEdgeAndPolygonP10b2ManifoldPK11b2EdgeShapeRK11b2TransformPK14b2PolygonShapeS6_");
+      "_Z23b2CollideEdgeAndPolygonP10b2ManifoldPK11b2EdgeShapeRK11b2TransformPK14b2PolygonShapeS6"
+      "_");
   f(manifold, edge, xf_edge, polygon, xf_polygon);
 }
 

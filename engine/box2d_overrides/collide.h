@@ -24,20 +24,23 @@ namespace mslsim::engine {
 // True only if b2CollidePolygons leaves no manifold point: a face of A (or of B), the one whose
 // outward normal points most towards the other polygon's centroid, has every vertex of the other
 // polygon farther beyond it than the two radii and a rounding margin. False says nothing.
-bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b, const b2Transform& xf_b);
+bool surely_apart(const b2PolygonShape& a, const b2Transform& xf_a, const b2PolygonShape& b,
+                  const b2Transform& xf_b);
 
 // True only if b2CollideEdgeAndPolygon leaves no manifold point: every vertex of the polygon lies
 // on the same side of the edge's line, farther from it than the two radii and a rounding margin.
 // False says nothing.
-bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge, const b2PolygonShape& polygon,
-                   const b2Transform& xf_polygon);
+bool surely_beside(const b2EdgeShape& edge, const b2Transform& xf_edge,
+                   const b2PolygonShape& polygon, const b2Transform& xf_polygon);
 
 // The library's b2CollideEdgeAndPolygon itself, for tests.
-void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge, const b2Transform& xf_edge,
-                                      const b2PolygonShape* polygon, const b2Transform& xf_polygon);
+void library_collide_edge_and_polygon(b2Manifold* manifold, const b2EdgeShape* edge,
+                                      const b2Transform& xf_edge, const b2PolygonShape* polygon,
+                                      const b2Transform& xf_polygon);
 
 // The library's b2CollidePolygons itself (libbox2d's definition, under the override), for tests.
-void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a, const b2Transform& xf_a,
-                              const b2PolygonShape* b, const b2Transform& xf_b);
+void library_collide_polygons(b2Manifold* manifold, const b2PolygonShape* a,
+                              const b2Transform& xf_a, const b2PolygonShape* b,
+                              const b2Transform& xf_b);
 
 }  // namespace mslsim::engine

@@ -44,10 +44,14 @@ bool broad_phase_keeps(const b2AABB& tree, const b2AABB& swept, const b2Vec2& di
   b2Vec2 lo = swept.lowerBound - grow;
   b2Vec2 hi = swept.upperBound + grow;
   const b2Vec2 ahead = b2_aabbMultiplier * displacement;
-  if (ahead.x < 0.0f) lo.x += ahead.x;
-  else hi.x += ahead.x;
-  if (ahead.y < 0.0f) lo.y += ahead.y;
-  else hi.y += ahead.y;
+  if (ahead.x < 0.0f)
+    lo.x += ahead.x;
+  else
+    hi.x += ahead.x;
+  if (ahead.y < 0.0f)
+    lo.y += ahead.y;
+  else
+    hi.y += ahead.y;
   // Kept while the tree's box still holds the swept one and is no larger than the fattened box
   // grown by four more extensions.
   if (!tree.Contains(swept)) return false;
@@ -85,11 +89,12 @@ BoxSlack keep_slack(const b2AABB& tree, const b2AABB& ref_box, PolygonReach reac
 
 b2Vec2 box_shift(const b2Transform& ref, const b2Transform& xf, PolygonReach reach) {
   const float dc = std::abs(xf.q.c - ref.q.c), ds = std::abs(xf.q.s - ref.q.s);
-  return {dc * reach.x + ds * reach.y + std::abs(xf.p.x - ref.p.x), ds * reach.x + dc * reach.y + std::abs(xf.p.y - ref.p.y)};
+  return {dc * reach.x + ds * reach.y + std::abs(xf.p.x - ref.p.x),
+          ds * reach.x + dc * reach.y + std::abs(xf.p.y - ref.p.y)};
 }
 
-bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref, PolygonReach reach,
-                 float radius, const b2Transform& xf1, const b2Transform& xf2) {
+bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref,
+                 PolygonReach reach, float radius, const b2Transform& xf1, const b2Transform& xf2) {
   const BoxSlack slack = keep_slack(tree, ref_box, reach, radius);
   const b2Vec2 d1 = box_shift(ref, xf1, reach), d2 = box_shift(ref, xf2, reach);
   return d1.x <= slack.x && d1.y <= slack.y && d2.x <= slack.x && d2.y <= slack.y;
@@ -100,12 +105,17 @@ bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& r
 namespace {
 
 // The same 16 bytes: the same floats, signed zeros and all (a box is a function of them).
-bool same_bits(const b2Transform& a, const b2Transform& b) { return std::memcmp(&a, &b, sizeof(b2Transform)) == 0; }
-bool same_bits(const b2AABB& a, const b2AABB& b) { return std::memcmp(&a, &b, sizeof(b2AABB)) == 0; }
+bool same_bits(const b2Transform& a, const b2Transform& b) {
+  return std::memcmp(&a, &b, sizeof(b2Transform)) == 0;
+}
+bool same_bits(const b2AABB& a, const b2AABB& b) {
+  return std::memcmp(&a, &b, sizeof(b2AABB)) == 0;
+}
 
 // The slack of a memo's fixture k in the tree's box `tree` (found again only when that box has
 // changed: it moves only with its proxy).
-mslsim::engine::BoxSlack memo_slack(mslsim::engine::FixtureBoxMemo& memo, int k, const b2AABB& tree, float radius) {
+mslsim::engine::BoxSlack memo_slack(mslsim::engine::FixtureBoxMemo& memo, int k, const b2AABB& tree,
+                                    float radius) {
   if (!memo.slack_valid[k] || !same_bits(memo.tree[k], tree)) {
     memo.tree[k] = tree;
     memo.slack[k] = mslsim::engine::keep_slack(tree, memo.box[k], memo.reach[k], radius);
@@ -116,7 +126,8 @@ mslsim::engine::BoxSlack memo_slack(mslsim::engine::FixtureBoxMemo& memo, int k,
 
 // The memo's slot of fixture f (claimed on its first synchronisation, with its polygon's
 // reach), or -1 when it is full.
-int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f, const b2PolygonShape& polygon) {
+int memo_slot(mslsim::engine::FixtureBoxMemo& memo, const b2Fixture* f,
+              const b2PolygonShape& polygon) {
   for (int k = 0; k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k) {
     if (memo.fixture[k] == f) return k;
     if (memo.fixture[k] == nullptr) {
@@ -147,7 +158,8 @@ void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 chil
   const __m128 sn = _mm_setr_ps(xf.q.s, -xf.q.c, 0.0f, 0.0f);
   const __m128 p = _mm_setr_ps(xf.p.x, xf.p.y, 0.0f, 0.0f);
   const auto world = [&](const b2Vec2& v) {
-    return _mm_add_ps(_mm_sub_ps(_mm_mul_ps(cs, _mm_set1_ps(v.x)), _mm_mul_ps(sn, _mm_set1_ps(v.y))), p);
+    return _mm_add_ps(
+        _mm_sub_ps(_mm_mul_ps(cs, _mm_set1_ps(v.x)), _mm_mul_ps(sn, _mm_set1_ps(v.y))), p);
   };
   __m128 lower = world(m_vertices[0]);
   __m128 upper = lower;
@@ -165,15 +177,17 @@ void b2PolygonShape::ComputeAABB(b2AABB* aabb, const b2Transform& xf, int32 chil
 }
 #endif
 
-void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, const b2Transform& xf2) {
+void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1,
+                            const b2Transform& xf2) {
   // Each proxy's box covers the shape at both transforms; the tree moves it only when the new
   // box leaves its fattened one (broad_phase_keeps, the tree's own first test): otherwise the
   // library's MoveProxy returns at once and changes nothing, so it is not called. A polygon's
   // boxes come from the override above directly (no virtual call); a memo's box is reused for
   // the same transform, and the memo keeps the end box (b2Body::SynchronizeFixtures below
   // bounds the next steps' boxes from it).
-  const b2PolygonShape* polygon =
-      m_shape->GetType() == b2Shape::e_polygon ? static_cast<const b2PolygonShape*>(m_shape) : nullptr;
+  const b2PolygonShape* polygon = m_shape->GetType() == b2Shape::e_polygon
+                                      ? static_cast<const b2PolygonShape*>(m_shape)
+                                      : nullptr;
   auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_body->GetUserData().pointer);
   if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
   ++mslsim::engine::fixture_calls.calls;
@@ -205,7 +219,9 @@ void b2Fixture::Synchronize(b2BroadPhase* broadPhase, const b2Transform& xf1, co
     }
     proxy.aabb.Combine(at1, at2);
     const b2Vec2 displacement = at2.GetCenter() - at1.GetCenter();
-    if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb, displacement)) continue;
+    if (mslsim::engine::broad_phase_keeps(broadPhase->GetFatAABB(proxy.proxyId), proxy.aabb,
+                                          displacement))
+      continue;
     broadPhase->MoveProxy(proxy.proxyId, proxy.aabb, displacement);
     moved = true;
   }
@@ -219,15 +235,18 @@ void b2Body::SynchronizeFixtures() {
   ++mslsim::engine::body_calls.calls;
   b2BroadPhase* broadPhase = &m_world->m_contactManager.m_broadPhase;
   if ((m_flags & b2Body::e_awakeFlag) == 0) {
-    for (b2Fixture* f = m_fixtureList; f != nullptr; f = f->m_next) f->Synchronize(broadPhase, m_xf, m_xf);
+    for (b2Fixture* f = m_fixtureList; f != nullptr; f = f->m_next)
+      f->Synchronize(broadPhase, m_xf, m_xf);
     return;
   }
   auto* memo = reinterpret_cast<mslsim::engine::FixtureBoxMemo*>(m_userData.pointer);
   if (memo != nullptr && memo->magic != mslsim::engine::FixtureBoxMemo::kMagic) memo = nullptr;
   using SweepEnd = mslsim::engine::FixtureBoxMemo::SweepEnd;
-  const SweepEnd start{m_sweep.c0.x, m_sweep.c0.y, m_sweep.a0, m_sweep.localCenter.x, m_sweep.localCenter.y};
+  const SweepEnd start{m_sweep.c0.x, m_sweep.c0.y, m_sweep.a0, m_sweep.localCenter.x,
+                       m_sweep.localCenter.y};
   b2Transform xf1;
-  if (memo != nullptr && memo->end_valid && std::memcmp(&start, &memo->end, sizeof(SweepEnd)) == 0) {
+  if (memo != nullptr && memo->end_valid &&
+      std::memcmp(&start, &memo->end, sizeof(SweepEnd)) == 0) {
     xf1 = memo->end_xf;
   } else {
     xf1.q.Set(m_sweep.a0);
@@ -243,7 +262,8 @@ void b2Body::SynchronizeFixtures() {
     // when the tree surely keeps both proxies (each box shifts no farther than its slack,
     // surely_kept), the library's Synchronize calls would change nothing the simulation reads
     // (only each proxy.aabb, which GetAABB alone reads): none is made.
-    bool kept = memo->valid[0] && memo->valid[1] && std::memcmp(&memo->xf[0], &memo->xf[1], sizeof(b2Transform)) == 0;
+    bool kept = memo->valid[0] && memo->valid[1] &&
+                std::memcmp(&memo->xf[0], &memo->xf[1], sizeof(b2Transform)) == 0;
     const b2Fixture* f = m_fixtureList;
     for (int k = 0; kept && k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k, f = f->m_next)
       kept = f != nullptr && memo->fixture[k] == f && f->m_proxyCount == 1;
@@ -255,8 +275,8 @@ void b2Body::SynchronizeFixtures() {
       const b2Vec2 d = b2Max(d1, d2);
       f = m_fixtureList;
       for (int k = 0; kept && k < mslsim::engine::FixtureBoxMemo::kFixtures; ++k, f = f->m_next) {
-        const mslsim::engine::BoxSlack slack =
-            memo_slack(*memo, k, broadPhase->GetFatAABB(f->m_proxies[0].proxyId), f->m_shape->m_radius);
+        const mslsim::engine::BoxSlack slack = memo_slack(
+            *memo, k, broadPhase->GetFatAABB(f->m_proxies[0].proxyId), f->m_shape->m_radius);
         kept = d.x <= slack.x && d.y <= slack.y;
       }
       if (kept) {
@@ -266,5 +286,6 @@ void b2Body::SynchronizeFixtures() {
     }
   }
   // Otherwise the library's calls (each fixture's exact test; the memo's boxes all at m_xf after).
-  for (b2Fixture* fx = m_fixtureList; fx != nullptr; fx = fx->m_next) fx->Synchronize(broadPhase, xf1, m_xf);
+  for (b2Fixture* fx = m_fixtureList; fx != nullptr; fx = fx->m_next)
+    fx->Synchronize(broadPhase, xf1, m_xf);
 }

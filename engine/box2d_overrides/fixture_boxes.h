@@ -1,7 +1,7 @@
 // b2PolygonShape::ComputeAABB overridden (fixture_boxes.cpp), as b2Timer is (timer.cpp): Box2D
 // calls it twice per fixture of every moving body on every step (b2Fixture::Synchronize; its
-// share of a corner batch in README.md here). The override computes the same floats, both coordinates
-// of a vertex in one SSE register: each lane does the library's operations in its order
+// share of a corner batch in README.md here). The override computes the same floats, both
+// coordinates of a vertex in one SSE register: each lane does the library's operations in its order
 // (b2Mul's products, difference and sum, then b2Min / b2Max, which are minps / maxps exactly),
 // so every bound is the library's, bit for bit.
 //
@@ -62,8 +62,8 @@ b2Vec2 box_shift(const b2Transform& ref, const b2Transform& xf, PolygonReach rea
 // True only if the tree keeps the proxy of a polygon whose box at `ref` is `ref_box` after it
 // moved to the swept box of its boxes at xf1 and xf2 (both shifts within the slack). False
 // says nothing: the exact test must decide.
-bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref, PolygonReach reach,
-                 float radius, const b2Transform& xf1, const b2Transform& xf2);
+bool surely_kept(const b2AABB& tree, const b2AABB& ref_box, const b2Transform& ref,
+                 PolygonReach reach, float radius, const b2Transform& xf1, const b2Transform& xf2);
 
 // The boxes of a body's (up to two) polygon fixtures, each at the transform it was last computed
 // for (and the polygon's reach, taken when the fixture claims its slot: a fixture's shape does

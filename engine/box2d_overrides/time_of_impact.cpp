@@ -24,7 +24,9 @@ thread_local constinit Box2dOverrideCalls toi_calls{};
 }  // namespace
 
 namespace box2d_overrides {
-void read_time_of_impact_calls(Box2dOverrideCounts& out) { out[static_cast<int>(Box2dOverride::TimeOfImpact)] = toi_calls; }
+void read_time_of_impact_calls(Box2dOverrideCounts& out) {
+  out[static_cast<int>(Box2dOverride::TimeOfImpact)] = toi_calls;
+}
 }  // namespace box2d_overrides
 
 namespace {
@@ -33,7 +35,8 @@ using TimeOfImpact = void (*)(b2TOIOutput*, const b2TOIInput*);
 
 // The same centre and angle at both ends of the sweep (bit for bit): the body stands.
 bool stands(const b2Sweep& s) {
-  return std::memcmp(&s.c0, &s.c, sizeof(b2Vec2)) == 0 && std::memcmp(&s.a0, &s.a, sizeof(float)) == 0;
+  return std::memcmp(&s.c0, &s.c, sizeof(b2Vec2)) == 0 &&
+         std::memcmp(&s.a0, &s.a, sizeof(float)) == 0;
 }
 
 struct P {
@@ -46,7 +49,8 @@ double dist(P a, P b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y)
 double segment_distance(P p, P a, P b) {
   const double ex = b.x - a.x, ey = b.y - a.y;
   const double len2 = ex * ex + ey * ey;
-  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
+  const double t =
+      len2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
   return dist(p, {a.x + t * ex, a.y + t * ey});
 }
 
@@ -69,14 +73,18 @@ bool surely_never_touching(const b2TOIInput& input) {
     const double dy = static_cast<double>(mover.m_vertices[i].y) - ms.localCenter.y;
     reach2 = std::max(reach2, dx * dx + dy * dy);
   }
-  const P mid{0.5 * (static_cast<double>(ms.c0.x) + ms.c.x), 0.5 * (static_cast<double>(ms.c0.y) + ms.c.y)};
+  const P mid{0.5 * (static_cast<double>(ms.c0.x) + ms.c.x),
+              0.5 * (static_cast<double>(ms.c0.y) + ms.c.y)};
   const double half_path = 0.5 * dist({ms.c.x, ms.c.y}, {ms.c0.x, ms.c0.y});
   // The standing core, where its sweep puts it (the same transform at every t, up to rounding).
   // (Walls, posts and nets are at angle 0: no trigonometry for them.)
   const double c = ss.a == 0.0f ? 1.0 : std::cos(static_cast<double>(ss.a));
   const double s = ss.a == 0.0f ? 0.0 : std::sin(static_cast<double>(ss.a));
-  const P origin{ss.c.x - (c * ss.localCenter.x - s * ss.localCenter.y), ss.c.y - (s * ss.localCenter.x + c * ss.localCenter.y)};
-  const auto world = [&](const b2Vec2& v) { return P{origin.x + (c * v.x - s * v.y), origin.y + (s * v.x + c * v.y)}; };
+  const P origin{ss.c.x - (c * ss.localCenter.x - s * ss.localCenter.y),
+                 ss.c.y - (s * ss.localCenter.x + c * ss.localCenter.y)};
+  const auto world = [&](const b2Vec2& v) {
+    return P{origin.x + (c * v.x - s * v.y), origin.y + (s * v.x + c * v.y)};
+  };
   double gap = 0.0, scale = 0.0;
   if (stander.m_count == 1 || stander.m_count == 2) {
     const P q0 = world(stander.m_vertices[0]), q1 = world(stander.m_vertices[stander.m_count - 1]);
@@ -90,7 +98,8 @@ bool surely_never_touching(const b2TOIInput& input) {
       centre = {centre.x + w.x / stander.m_count, centre.y + w.y / stander.m_count};
     }
     double radius = 0.0;
-    for (int32 i = 0; i < stander.m_count; ++i) radius = std::max(radius, dist(world(stander.m_vertices[i]), centre));
+    for (int32 i = 0; i < stander.m_count; ++i)
+      radius = std::max(radius, dist(world(stander.m_vertices[i]), centre));
     gap = dist(mid, centre) - radius;
     scale = std::max(std::abs(centre.x), std::abs(centre.y)) + radius;
   } else {
@@ -102,13 +111,15 @@ bool surely_never_touching(const b2TOIInput& input) {
   scale = std::max({scale, std::abs(mid.x), std::abs(mid.y)}) + reach + half_path;
   const double margin = 1e-3 + 1e-5 * scale;
   const double total_radius = static_cast<double>(input.proxyA.m_radius) + input.proxyB.m_radius;
-  const double target = std::max(static_cast<double>(b2_linearSlop), total_radius - 3.0 * b2_linearSlop);
+  const double target =
+      std::max(static_cast<double>(b2_linearSlop), total_radius - 3.0 * b2_linearSlop);
   const double tolerance = 0.25 * b2_linearSlop;
   return gap - reach - half_path - margin > target + tolerance;
 }
 
 void library_time_of_impact(b2TOIOutput* output, const b2TOIInput* input) {
-  static const auto f = box2d_library_definition<TimeOfImpact>("_Z14b2TimeOfImpactP11b2TOIOutputPK10b2TOIInput");
+  static const auto f =
+      box2d_library_definition<TimeOfImpact>("_Z14b2TimeOfImpactP11b2TOIOutputPK10b2TOIInput");
   f(output, input);
 }
 

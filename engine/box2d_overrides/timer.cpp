@@ -11,7 +11,9 @@
 namespace {
 // This thread's calls of each member (internal.h).
 thread_local constinit std::uint64_t constructor_calls = 0, reset_calls = 0, read_calls = 0;
-bool wall_clock_on() { return mslsim::engine::box2d_overrides::wall_clock.load(std::memory_order_relaxed); }
+bool wall_clock_on() {
+  return mslsim::engine::box2d_overrides::wall_clock.load(std::memory_order_relaxed);
+}
 }  // namespace
 
 namespace mslsim::engine::box2d_overrides {

@@ -16,8 +16,10 @@ namespace mslsim {
 using nlohmann::json;
 
 int lane_count(int threads) {
-  const auto tbb_threads = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  return static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, tbb_threads));
+  const auto tbb_threads =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return static_cast<int>(
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), 1, tbb_threads));
 }
 
 void play_lanes(int threads, const PlayPiece& play, PieceSource& source) {
@@ -37,7 +39,8 @@ void play_lanes(int threads, const PlayPiece& play, PieceSource& source) {
   };
   tbb::task_arena arena(lanes);
   arena.execute([&] {
-    // One task a lane, each taking pieces one by one: pieces differ in length (a saved ball plays on).
+    // One task a lane, each taking pieces one by one: pieces differ in length (a saved ball plays
+    // on).
     tbb::parallel_for(
         tbb::blocked_range<int>(0, lanes, 1),
         [&](const tbb::blocked_range<int>& r) {
@@ -48,8 +51,8 @@ void play_lanes(int threads, const PlayPiece& play, PieceSource& source) {
   if (first_error) std::rethrow_exception(first_error);
 }
 
-PieceDispenser::PieceDispenser(std::int64_t pieces, const std::map<std::int64_t, json>& done, const BatchHooks& hooks,
-                               int ranks)
+PieceDispenser::PieceDispenser(std::int64_t pieces, const std::map<std::int64_t, json>& done,
+                               const BatchHooks& hooks, int ranks)
     : hooks_(hooks),
       records_(static_cast<std::size_t>(std::max<std::int64_t>(0, pieces))),
       rank_pieces_(static_cast<std::size_t>(std::max(1, ranks)), 0) {
@@ -103,7 +106,8 @@ BatchOutcome PieceDispenser::finish() {
   std::lock_guard lock(finished_);
   BatchOutcome out;
   out.records = std::move(records_);
-  out.complete = std::none_of(out.records.begin(), out.records.end(), [](const json& r) { return r.is_null(); });
+  out.complete = std::none_of(out.records.begin(), out.records.end(),
+                              [](const json& r) { return r.is_null(); });
   out.played = played_;
   out.ranks = static_cast<int>(rank_pieces_.size());
   out.rank_pieces = rank_pieces_;
@@ -124,8 +128,8 @@ json batch_timing(const BatchOutcome& out) {
   return t;
 }
 
-BatchOutcome run_batch(std::int64_t pieces, const PlayPiece& play, int threads, const std::map<std::int64_t, json>& done,
-                       const BatchHooks& hooks) {
+BatchOutcome run_batch(std::int64_t pieces, const PlayPiece& play, int threads,
+                       const std::map<std::int64_t, json>& done, const BatchHooks& hooks) {
   if (RankLink* link = process_rank_link(); link && link->ranks() > 1)
     return run_batch_ranks(*link, pieces, play, threads, done, hooks);
   const auto start = std::chrono::steady_clock::now();  // timing only

@@ -1,6 +1,6 @@
-// Inside one process of a batch (matches/batch/batch.h): lanes, one a thread, each taking the next piece
-// from a source, playing it and handing its record back, until the source has none. The source is
-// the batch's own dispenser (one process, or rank 0) or what rank 0 handed this rank.
+// Inside one process of a batch (matches/batch/batch.h): lanes, one a thread, each taking the next
+// piece from a source, playing it and handing its record back, until the source has none. The
+// source is the batch's own dispenser (one process, or rank 0) or what rank 0 handed this rank.
 #pragma once
 
 #include <cstdint>
@@ -41,8 +41,8 @@ void play_lanes(int threads, const PlayPiece& play, PieceSource& source);
 // the records coming back, each handed to the `finished` hook on one thread at a time.
 class PieceDispenser final : public PieceSource {
  public:
-  PieceDispenser(std::int64_t pieces, const std::map<std::int64_t, nlohmann::json>& done, const BatchHooks& hooks,
-                 int ranks);
+  PieceDispenser(std::int64_t pieces, const std::map<std::int64_t, nlohmann::json>& done,
+                 const BatchHooks& hooks, int ranks);
   std::optional<std::int64_t> next() override;
   // Up to n pieces; fewer once none is left, a stop was requested or the batch failed.
   std::vector<std::int64_t> take(std::int64_t n);

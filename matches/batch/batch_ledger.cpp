@@ -7,16 +7,17 @@ namespace mslsim {
 
 using nlohmann::json;
 
-BatchStopped::BatchStopped(const std::string& ledger_path, std::int64_t recorded_pieces, std::int64_t total_pieces,
-                           const std::string& unit)
-    : std::runtime_error("stopped: " + std::to_string(recorded_pieces) + " of " + std::to_string(total_pieces) + " " +
-                         unit + " are recorded in the ledger '" + ledger_path + "'"),
+BatchStopped::BatchStopped(const std::string& ledger_path, std::int64_t recorded_pieces,
+                           std::int64_t total_pieces, const std::string& unit)
+    : std::runtime_error("stopped: " + std::to_string(recorded_pieces) + " of " +
+                         std::to_string(total_pieces) + " " + unit +
+                         " are recorded in the ledger '" + ledger_path + "'"),
       path(ledger_path),
       recorded(recorded_pieces),
       total(total_pieces) {}
 
-json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options, const json& identity,
-                        const std::optional<LedgerTable>& table) {
+json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options,
+                        const json& identity, const std::optional<LedgerTable>& table) {
   // Under MPI ranks only rank 0 opens the ledger (its `finished` hook sees every rank's
   // records); the other ranks never touch the file, and play what rank 0 hands out.
   const bool root = is_root();
@@ -34,8 +35,8 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   const auto from_ledger = static_cast<std::int64_t>(done.size());
   std::optional<BatchProgressLine> progress;
   if (!batch.progress_label.empty())
-    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit, from_ledger,
-                     batch.progress_detail);
+    progress.emplace(batch.progress_label, batch.pieces, batch.progress_interval_s, batch.unit,
+                     from_ledger, batch.progress_detail);
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t piece, const json& record) {
     if (ledger) ledger->record(piece, record);

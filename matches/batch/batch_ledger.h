@@ -1,7 +1,8 @@
-// A batch (matches/batch/batch.h) kept in a ledger (matches/batch/ledger.h, docs/design.md §5b): the pieces the
-// ledger holds are not played again, every finished piece is recorded as it finishes, and a stop
-// request (SIGINT, SIGTERM) ends the batch cleanly with everything that finished recorded. The
-// one path behind `corners`, `sweep` and `tournament`, with a ledger or without.
+// A batch (matches/batch/batch.h) kept in a ledger (matches/batch/ledger.h, docs/design.md §5b):
+// the pieces the ledger holds are not played again, every finished piece is recorded as it
+// finishes, and a stop request (SIGINT, SIGTERM) ends the batch cleanly with everything that
+// finished recorded. The one path behind `corners`, `sweep` and `tournament`, with a ledger or
+// without.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,8 @@ struct LedgerOptions {
 // A batch stopped before its end by stop_requested: what finished is committed to the ledger.
 class BatchStopped : public std::runtime_error {
  public:
-  BatchStopped(const std::string& path, std::int64_t recorded, std::int64_t total, const std::string& unit);
+  BatchStopped(const std::string& path, std::int64_t recorded, std::int64_t total,
+               const std::string& unit);
   std::string path;
   std::int64_t recorded = 0;  // pieces in the ledger now
   std::int64_t total = 0;
@@ -48,12 +50,15 @@ struct RecordedBatch {
   PlayPiece play;
   int threads = 1;
   // The result of the whole batch from every piece's record in piece order.
-  std::function<nlohmann::json(const std::vector<nlohmann::json>& records, const BatchPace& pace)> result;
-  // A progress line on stderr (matches/batch/batch_progress.h: "corners: 120/300 episodes, ..."); empty: none.
+  std::function<nlohmann::json(const std::vector<nlohmann::json>& records, const BatchPace& pace)>
+      result;
+  // A progress line on stderr (matches/batch/batch_progress.h: "corners: 120/300 episodes, ...");
+  // empty: none.
   std::string progress_label;
   double progress_interval_s = 1.0;
   std::string unit = "pieces";  // what a piece is called in messages ("episodes", "games")
-  std::string progress_detail;  // what the pieces are made of ("300 situations x 3 strategies"); "" none
+  std::string
+      progress_detail;  // what the pieces are made of ("300 situations x 3 strategies"); "" none
 };
 
 // Plays the batch and returns its result. With a ledger: a finished ledger gives its stored

@@ -18,21 +18,23 @@ namespace mslsim {
 // when given, the rate (`played` per wall second, `played` < 0 meaning `done`: "UNIT/s", or
 // "Nx real time" when `real_time`: done is simulated seconds) and what is left at that rate
 // ("ETA 19 s", "ETA 3 min 05 s", "ETA 1 h 02 min"), or "done in W s" once done reaches total.
-std::string progress_text(const std::string& label, double done, double total, const std::string& unit,
-                          const std::string& detail, bool real_time, double wall_s, double played = -1.0);
+std::string progress_text(const std::string& label, double done, double total,
+                          const std::string& unit, const std::string& detail, bool real_time,
+                          double wall_s, double played = -1.0);
 
 // What a corner batch's episodes are made of: "300 situations x 3 strategies", with
 // "4 grid points x " before it for a sweep, " x 8 draws" after the situations with --draws
 // (singulars for one).
-std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies, std::int64_t grid_points = 1,
-                                std::int64_t draws = 1);
+std::string corner_batch_detail(std::int64_t situations, std::int64_t strategies,
+                                std::int64_t grid_points = 1, std::int64_t draws = 1);
 
 class BatchProgressLine {
  public:
   // `unit`: what a piece is ("episodes", "games"); `from_ledger`: pieces already done by an
   // earlier run; `detail`: what the total is made of, e.g. "300 situations x 3 strategies".
-  BatchProgressLine(std::string label, std::int64_t total, double interval_s, std::string unit = "episodes",
-                    std::int64_t from_ledger = 0, std::string detail = "");
+  BatchProgressLine(std::string label, std::int64_t total, double interval_s,
+                    std::string unit = "episodes", std::int64_t from_ledger = 0,
+                    std::string detail = "");
   void count(std::int64_t done_now);
 
  private:
@@ -47,7 +49,7 @@ class BatchProgressLine {
 class MatchProgressLine {
  public:
   MatchProgressLine(double total_s, double interval_s);
-  void at(double simulated_s);  // a line when the interval has passed
+  void at(double simulated_s);      // a line when the interval has passed
   void finish(double simulated_s);  // the last line
 
  private:

@@ -26,7 +26,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 std::string rank_name(int rank, const std::string& host) {
   return "rank " + std::to_string(rank) + " (" + host + ")";
@@ -81,8 +83,12 @@ WorkerFailure failure_of(std::exception_ptr e) {
 // Rank 0's service thread: answers every report of the other ranks until each has said goodbye.
 class RootService {
  public:
-  RootService(RankLink& link, PieceDispenser& dispenser, std::int64_t pieces, const RankTimes& times)
-      : link_(link), dispenser_(dispenser), pieces_(pieces), times_(times),
+  RootService(RankLink& link, PieceDispenser& dispenser, std::int64_t pieces,
+              const RankTimes& times)
+      : link_(link),
+        dispenser_(dispenser),
+        pieces_(pieces),
+        times_(times),
         workers_(static_cast<std::size_t>(link.ranks())) {}
 
   void run() {
@@ -145,10 +151,11 @@ class RootService {
     for (std::size_t r = 1; r < workers_.size(); ++r) {
       const Worker& w = workers_[r];
       if (w.bye || seconds_since(w.heard) < times_.silence_s) continue;
-      failure_ = WorkerFailure{rank_name(static_cast<int>(r), w.host) + " has not been heard from for " +
-                                   seconds_text(times_.silence_s) +
-                                   ": it died or hangs. What finished is kept (the ledger); --resume completes the run",
-                               false};
+      failure_ = WorkerFailure{
+          rank_name(static_cast<int>(r), w.host) + " has not been heard from for " +
+              seconds_text(times_.silence_s) +
+              ": it died or hangs. What finished is kept (the ledger); --resume completes the run",
+          false};
       return;
     }
   }
@@ -163,8 +170,8 @@ class RootService {
       w.host = report.hello->host;
       w.hello = true;
       if (report.hello->pieces != pieces_) {
-        failure_ = WorkerFailure{who + " has " + std::to_string(report.hello->pieces) + " pieces to play, rank 0 has " +
-                                     std::to_string(pieces_) +
+        failure_ = WorkerFailure{who + " has " + std::to_string(report.hello->pieces) +
+                                     " pieces to play, rank 0 has " + std::to_string(pieces_) +
                                      ": every rank must run the same command with the same files",
                                  true};
         return false;
@@ -178,14 +185,15 @@ class RootService {
     }
     for (auto& [i, record] : report.records) {
       if (w.outstanding.erase(i) == 0)
-        throw std::runtime_error(who + " sent the record of piece " + std::to_string(i) + ", not handed to it");
+        throw std::runtime_error(who + " sent the record of piece " + std::to_string(i) +
+                                 ", not handed to it");
       dispenser_.deliver(i, std::move(record), d.from);
     }
     RootReply reply;
     if (report.bye) {
       if (!w.outstanding.empty())
-        throw std::runtime_error(who + " said goodbye with " + std::to_string(w.outstanding.size()) +
-                                 " pieces unfinished");
+        throw std::runtime_error(who + " said goodbye with " +
+                                 std::to_string(w.outstanding.size()) + " pieces unfinished");
       w.bye = true;
       reply.more = false;
       send(d.from, reply);
@@ -240,7 +248,8 @@ class RootService {
 };
 
 BatchOutcome run_root(RankLink& link, std::int64_t pieces, const PlayPiece& play, int threads,
-                      const std::map<std::int64_t, json>& done, const BatchHooks& hooks, const RankTimes& times) {
+                      const std::map<std::int64_t, json>& done, const BatchHooks& hooks,
+                      const RankTimes& times) {
   PieceDispenser dispenser(pieces, done, hooks, link.ranks());
   RootService service(link, dispenser, pieces, times);
   std::thread server([&] { service.run(); });
@@ -327,7 +336,8 @@ class HandedPieces final : public PieceSource {
       r.failure = failure_;
       return r;
     }
-    r.records.assign(std::make_move_iterator(outbox_.begin()), std::make_move_iterator(outbox_.end()));
+    r.records.assign(std::make_move_iterator(outbox_.begin()),
+                     std::make_move_iterator(outbox_.end()));
     outbox_.clear();
     r.bye = finished();
     r.want = want();
@@ -336,10 +346,12 @@ class HandedPieces final : public PieceSource {
 
  private:
   // A piece per lane, and while pieces are short the reserve: the pieces the lanes play in
-  // reserve_s at the mean time of those finished (at least one per lane), so no lane waits for rank 0.
+  // reserve_s at the mean time of those finished (at least one per lane), so no lane waits for rank
+  // 0.
   std::int64_t want() const {
     if (!more_ || stopped_) return 0;
-    return std::max<std::int64_t>(0, lanes_ + reserve() - static_cast<std::int64_t>(queue_.size()) - running_);
+    return std::max<std::int64_t>(
+        0, lanes_ + reserve() - static_cast<std::int64_t>(queue_.size()) - running_);
   }
   std::int64_t reserve() const {
     if (finished_ == 0) return 0;
@@ -377,8 +389,9 @@ std::optional<WorkerFailure> await_closing(RankLink& link, const RankTimes& time
       continue;
     }
     if (seconds_since(heard) > times.silence_s)
-      return WorkerFailure{"rank 0 has not closed the batch nor spoken to " + rank_name(link.rank(), link.host()) +
-                               " for " + seconds_text(times.silence_s) + ": it died or hangs",
+      return WorkerFailure{"rank 0 has not closed the batch nor spoken to " +
+                               rank_name(link.rank(), link.host()) + " for " +
+                               seconds_text(times.silence_s) + ": it died or hangs",
                            false};
     sleep.wait();
   }
@@ -387,8 +400,8 @@ std::optional<WorkerFailure> await_closing(RankLink& link, const RankTimes& time
 // A worker rank's link thread: hello, then one report per answer, until goodbye (then the
 // closing) or abandon.
 // Returns a failure of the link itself (rank 0 silent), if any.
-std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, std::int64_t pieces, int lanes,
-                                         const RankTimes& times) {
+std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, std::int64_t pieces,
+                                         int lanes, const RankTimes& times) {
   WorkerReport report;
   report.hello = WorkerHello{link.host(), pieces, lanes};
   report.want = lanes;
@@ -401,8 +414,8 @@ std::optional<WorkerFailure> worker_link(RankLink& link, HandedPieces& handed, s
     while (!(d = link.receive(0))) {
       if (seconds_since(sent) > times.silence_s) {
         handed.stop();
-        return WorkerFailure{"rank 0 has not answered " + rank_name(link.rank(), link.host()) + " for " +
-                                 seconds_text(times.silence_s) + ": it died or hangs",
+        return WorkerFailure{"rank 0 has not answered " + rank_name(link.rank(), link.host()) +
+                                 " for " + seconds_text(times.silence_s) + ": it died or hangs",
                              false};
       }
       sleep.wait();
@@ -444,8 +457,9 @@ BatchOutcome run_worker(RankLink& link, std::int64_t pieces, const PlayPiece& pl
 
 }  // namespace
 
-BatchOutcome run_batch_ranks(RankLink& link, std::int64_t pieces, const PlayPiece& play, int threads,
-                             const std::map<std::int64_t, json>& done, const BatchHooks& hooks, const RankTimes& times) {
+BatchOutcome run_batch_ranks(RankLink& link, std::int64_t pieces, const PlayPiece& play,
+                             int threads, const std::map<std::int64_t, json>& done,
+                             const BatchHooks& hooks, const RankTimes& times) {
   const auto start = Clock::now();  // timing only
   BatchOutcome out = link.rank() == 0 ? run_root(link, pieces, play, threads, done, hooks, times)
                                       : run_worker(link, pieces, play, threads, times);

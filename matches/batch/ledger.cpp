@@ -48,14 +48,17 @@ using Stmt = std::unique_ptr<sqlite3_stmt, StmtFinalizer>;
 
 // What an SQLite failure means for the user. While a ledger is being opened every failure is bad
 // input (exit 2) that names the file; once it runs, a failure (a full disk) is an internal one.
-[[noreturn]] void fail(sqlite3* db, int rc, const std::string& path, const std::string& doing, bool opening) {
+[[noreturn]] void fail(sqlite3* db, int rc, const std::string& path, const std::string& doing,
+                       bool opening) {
   const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
   switch (rc & 0xff) {
     case SQLITE_NOTADB: refuse(path, "not an SQLite database, so not an mslsim ledger");
-    case SQLITE_CORRUPT: refuse(path, "corrupt (" + msg + "): it cannot be resumed; start again with another file");
+    case SQLITE_CORRUPT:
+      refuse(path, "corrupt (" + msg + "): it cannot be resumed; start again with another file");
     case SQLITE_BUSY:
     case SQLITE_LOCKED:
-      refuse(path, "locked by another process holding a write lock on it (" + msg + "); wait for it or stop it");
+      refuse(path, "locked by another process holding a write lock on it (" + msg +
+                       "); wait for it or stop it");
     default: break;
   }
   if (opening) refuse(path, doing + ": " + msg);
@@ -70,12 +73,16 @@ class Connection {
   bool opening = true;
 
   void check(int rc, const std::string& doing) const {
-    if (rc != SQLITE_OK && rc != SQLITE_ROW && rc != SQLITE_DONE) fail(db_.get(), rc, path_, doing, opening);
+    if (rc != SQLITE_OK && rc != SQLITE_ROW && rc != SQLITE_DONE)
+      fail(db_.get(), rc, path_, doing, opening);
   }
-  void exec(const std::string& sql) const { check(sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, nullptr), sql); }
+  void exec(const std::string& sql) const {
+    check(sqlite3_exec(db_.get(), sql.c_str(), nullptr, nullptr, nullptr), sql);
+  }
   Stmt prepare(const std::string& sql) const {
     sqlite3_stmt* s = nullptr;
-    check(sqlite3_prepare_v3(db_.get(), sql.c_str(), -1, SQLITE_PREPARE_PERSISTENT, &s, nullptr), sql);
+    check(sqlite3_prepare_v3(db_.get(), sql.c_str(), -1, SQLITE_PREPARE_PERSISTENT, &s, nullptr),
+          sql);
     return Stmt(s);
   }
   // Steps a statement: true while it has a row.
@@ -112,7 +119,9 @@ Connection connect(const std::string& path, int flags) {
 // An identifier of the code's own tables and columns, quoted; never user text.
 std::string identifier(const std::string& name) {
   const bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0])) &&
-                  std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+                  std::all_of(name.begin(), name.end(), [](char c) {
+                    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                  });
   if (!ok) throw std::logic_error("ledger: '" + name + "' is not a plain SQL identifier");
   return "\"" + name + "\"";
 }
@@ -128,7 +137,8 @@ std::string utc_now() {
 
 void require_finite(const json& j, std::int64_t piece) {
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
-    throw std::logic_error("ledger: piece " + std::to_string(piece) + "'s record holds NaN or infinity");
+    throw std::logic_error("ledger: piece " + std::to_string(piece) +
+                           "'s record holds NaN or infinity");
   if (j.is_structured())
     for (const auto& v : j) require_finite(v, piece);
 }
@@ -139,21 +149,28 @@ void bind_text(sqlite3_stmt* s, int i, const std::string& text) {
 
 // A JSON value into an SQLite parameter, keeping its type (an object or array as JSON text).
 void bind_value(sqlite3_stmt* s, int i, const json* v) {
-  if (!v || v->is_null()) sqlite3_bind_null(s, i);
-  else if (v->is_boolean()) sqlite3_bind_int(s, i, v->get<bool>() ? 1 : 0);
-  else if (v->is_number_integer() && (!v->is_number_unsigned() || v->get<std::uint64_t>() <= INT64_MAX))
+  if (!v || v->is_null())
+    sqlite3_bind_null(s, i);
+  else if (v->is_boolean())
+    sqlite3_bind_int(s, i, v->get<bool>() ? 1 : 0);
+  else if (v->is_number_integer() &&
+           (!v->is_number_unsigned() || v->get<std::uint64_t>() <= INT64_MAX))
     sqlite3_bind_int64(s, i, v->get<std::int64_t>());
-  else if (v->is_number_float()) sqlite3_bind_double(s, i, v->get<double>());
-  else if (v->is_string()) bind_text(s, i, v->get_ref<const std::string&>());
-  else bind_text(s, i, v->dump());
+  else if (v->is_number_float())
+    sqlite3_bind_double(s, i, v->get<double>());
+  else if (v->is_string())
+    bind_text(s, i, v->get_ref<const std::string&>());
+  else
+    bind_text(s, i, v->dump());
 }
 
 std::string create_table_sql(const LedgerTable& t) {
   std::string sql = "CREATE TABLE " + identifier(t.name) + "(";
   for (const auto& c : t.columns) {
-    const bool type_ok = !c.sql_type.empty() && std::all_of(c.sql_type.begin(), c.sql_type.end(), [](char ch) {
-      return std::isalpha(static_cast<unsigned char>(ch));
-    });
+    const bool type_ok =
+        !c.sql_type.empty() && std::all_of(c.sql_type.begin(), c.sql_type.end(), [](char ch) {
+          return std::isalpha(static_cast<unsigned char>(ch));
+        });
     if (!type_ok) throw std::logic_error("ledger: '" + c.sql_type + "' is not an SQL column type");
     sql += identifier(c.name) + " " + c.sql_type + ", ";
   }
@@ -167,10 +184,12 @@ std::string column_list(const std::vector<std::string>& names) {
 }
 
 // The first key whose value differs ("teams.home.config_hash"), objects compared key by key.
-std::optional<std::string> first_difference(const json& ledger, const json& here, const std::string& prefix = "") {
+std::optional<std::string> first_difference(const json& ledger, const json& here,
+                                            const std::string& prefix = "") {
   if (!ledger.is_object() || !here.is_object()) {
     if (ledger == here) return std::nullopt;
-    return "\"" + prefix + "\" is " + ledger.dump() + " in the ledger, " + here.dump() + " in this command";
+    return "\"" + prefix + "\" is " + ledger.dump() + " in the ledger, " + here.dump() +
+           " in this command";
   }
   std::vector<std::string> keys;
   for (const auto& [k, v] : ledger.items()) keys.push_back(k);
@@ -179,8 +198,10 @@ std::optional<std::string> first_difference(const json& ledger, const json& here
   std::sort(keys.begin(), keys.end());
   for (const auto& k : keys) {
     const std::string key = prefix.empty() ? k : prefix + "." + k;
-    if (!ledger.contains(k)) return "\"" + key + "\" is absent from the ledger, " + here[k].dump() + " in this command";
-    if (!here.contains(k)) return "\"" + key + "\" is " + ledger[k].dump() + " in the ledger, absent from this command";
+    if (!ledger.contains(k))
+      return "\"" + key + "\" is absent from the ledger, " + here[k].dump() + " in this command";
+    if (!here.contains(k))
+      return "\"" + key + "\" is " + ledger[k].dump() + " in the ledger, absent from this command";
     if (auto d = first_difference(ledger[k], here[k], key)) return d;
   }
   return std::nullopt;
@@ -190,7 +211,8 @@ std::vector<std::string> table_columns(const Connection& c, const std::string& t
   std::vector<std::string> names;
   const Stmt s = c.prepare("SELECT name FROM pragma_table_info(?1) ORDER BY cid");
   bind_text(s.get(), 1, table);
-  while (c.step(s.get(), "reading the tables")) names.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)));
+  while (c.step(s.get(), "reading the tables"))
+    names.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0)));
   return names;
 }
 
@@ -205,20 +227,24 @@ void check_is_ledger(const Connection& c, bool quick_check) {
   }
   if (quick_check) {
     const auto verdict = c.text("PRAGMA quick_check");
-    if (verdict != "ok") refuse(c.path(), "corrupt (" + verdict.value_or("no verdict") + "): it cannot be resumed");
+    if (verdict != "ok")
+      refuse(c.path(), "corrupt (" + verdict.value_or("no verdict") + "): it cannot be resumed");
   }
   const std::int64_t version = c.integer("PRAGMA user_version");
   if (version < kLedgerSchemaVersion)
-    refuse(c.path(), "written by an older mslsim (ledger schema version " + std::to_string(version) +
-                         ", without digests); this binary reads version " + std::to_string(kLedgerSchemaVersion) +
-                         ": start the run again with another file");
+    refuse(c.path(),
+           "written by an older mslsim (ledger schema version " + std::to_string(version) +
+               ", without digests); this binary reads version " +
+               std::to_string(kLedgerSchemaVersion) + ": start the run again with another file");
   if (version > kLedgerSchemaVersion)
     refuse(c.path(), "written by a newer mslsim (ledger schema version " + std::to_string(version) +
                          "; this binary reads up to " + std::to_string(kLedgerSchemaVersion) + ")");
   const std::vector<std::string> run = table_columns(c, "run"), pieces = table_columns(c, "pieces");
-  if (run.empty() || pieces.empty()) refuse(c.path(), "carries the mslsim application id but has no run or pieces table");
+  if (run.empty() || pieces.empty())
+    refuse(c.path(), "carries the mslsim application id but has no run or pieces table");
   if (c.text("SELECT schema FROM run WHERE id = 1") != std::string(kLedgerSchema))
-    refuse(c.path(), "not a " + std::string(kLedgerSchema) + " ledger (its run table has no such schema row)");
+    refuse(c.path(), "not a " + std::string(kLedgerSchema) +
+                         " ledger (its run table has no such schema row)");
 }
 
 json parse_stored(const Connection& c, const std::string& text, const std::string& what) {
@@ -238,7 +264,9 @@ std::pair<std::string, json> read_identity(const Connection& c) {
   const char* digest = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
   const std::string identity = text ? text : "";
   if (!digest || identity_digest(identity) != digest)
-    refuse(c.path(), "run row: the identity does not match its digest (the ledger was edited); it cannot be trusted");
+    refuse(c.path(),
+           "run row: the identity does not match its digest (the ledger was edited); it cannot be "
+           "trusted");
   return {identity, parse_stored(c, identity, "the identity")};
 }
 
@@ -252,15 +280,18 @@ std::map<std::int64_t, json> read_records(const Connection& c, const std::string
     const std::string text = raw ? raw : "";
     if (!digest || content_digest(identity, piece, text) != digest)
       refuse(c.path(), "pieces row " + std::to_string(piece) +
-                           ": the record does not match its digest (edited, moved, or copied from another ledger)");
-    out.emplace_hint(out.end(), piece, parse_stored(c, text, "pieces row " + std::to_string(piece) + "'s record"));
+                           ": the record does not match its digest (edited, moved, or copied from "
+                           "another ledger)");
+    out.emplace_hint(out.end(), piece,
+                     parse_stored(c, text, "pieces row " + std::to_string(piece) + "'s record"));
   }
   return out;
 }
 
 std::optional<json> read_result(const Connection& c, const std::string& identity) {
   const Stmt s = c.prepare("SELECT result, result_digest FROM run WHERE id = 1");
-  if (!c.step(s.get(), "reading the result") || sqlite3_column_type(s.get(), 0) == SQLITE_NULL) return std::nullopt;
+  if (!c.step(s.get(), "reading the result") || sqlite3_column_type(s.get(), 0) == SQLITE_NULL)
+    return std::nullopt;
   const std::string text = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 0));
   const char* digest = reinterpret_cast<const char*>(sqlite3_column_text(s.get(), 1));
   if (!digest || content_digest(identity, kResultPiece, text) != digest)
@@ -272,14 +303,17 @@ std::optional<json> read_result(const Connection& c, const std::string& identity
 void check_table_matches_pieces(const Connection& c, const std::string& table) {
   const std::string t = identifier(table);
   const std::pair<std::string, std::string> checks[] = {
-      {"SELECT piece FROM " + t + " WHERE piece NOT IN (SELECT piece FROM pieces) ORDER BY piece LIMIT 1",
+      {"SELECT piece FROM " + t +
+           " WHERE piece NOT IN (SELECT piece FROM pieces) ORDER BY piece LIMIT 1",
        " has no record in pieces (the pieces row was deleted)"},
-      {"SELECT piece FROM pieces WHERE piece NOT IN (SELECT piece FROM " + t + ") ORDER BY piece LIMIT 1",
+      {"SELECT piece FROM pieces WHERE piece NOT IN (SELECT piece FROM " + t +
+           ") ORDER BY piece LIMIT 1",
        " has no row in " + table + " (that row was deleted)"}};
   for (const auto& [sql, what] : checks) {
     const Stmt s = c.prepare(sql);
     if (c.step(s.get(), "comparing " + table + " with pieces"))
-      refuse(c.path(), table + " and pieces disagree: piece " + std::to_string(sqlite3_column_int64(s.get(), 0)) + what);
+      refuse(c.path(), table + " and pieces disagree: piece " +
+                           std::to_string(sqlite3_column_int64(s.get(), 0)) + what);
   }
 }
 
@@ -298,8 +332,10 @@ void sync_file(const std::string& path) {
 
 // A new ledger: built complete under a temporary name beside `path`, then hard-linked into place
 // (which fails when `path` appeared meanwhile) so that a kill never leaves half a ledger there.
-void create_ledger(const std::string& path, const json& identity, const std::optional<LedgerTable>& table) {
-  const std::string tmp = path + ".creating." + std::to_string(::getpid());  // one a process: racers never share it
+void create_ledger(const std::string& path, const json& identity,
+                   const std::optional<LedgerTable>& table) {
+  const std::string tmp =
+      path + ".creating." + std::to_string(::getpid());  // one a process: racers never share it
   remove_with_sidecars(tmp);
   {
     Connection c = connect(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
@@ -309,13 +345,20 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
       c.exec("BEGIN IMMEDIATE");
       c.exec("PRAGMA application_id = " + std::to_string(kLedgerApplicationId));
       c.exec("PRAGMA user_version = " + std::to_string(kLedgerSchemaVersion));
-      c.exec("CREATE TABLE run(id INTEGER PRIMARY KEY CHECK (id = 1), schema TEXT NOT NULL, identity TEXT NOT NULL, "
-             "created_utc TEXT NOT NULL, result TEXT, finished_utc TEXT, digest TEXT NOT NULL, result_digest TEXT)");
-      c.exec("CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT NOT NULL, digest TEXT NOT NULL)");
-      c.exec("CREATE TABLE sessions(session INTEGER PRIMARY KEY, started_utc TEXT NOT NULL, "
-             "pieces_at_start INTEGER NOT NULL, command_line TEXT)");
+      c.exec(
+          "CREATE TABLE run(id INTEGER PRIMARY KEY CHECK (id = 1), schema TEXT NOT NULL, identity "
+          "TEXT NOT NULL, "
+          "created_utc TEXT NOT NULL, result TEXT, finished_utc TEXT, digest TEXT NOT NULL, "
+          "result_digest TEXT)");
+      c.exec(
+          "CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT NOT NULL, digest TEXT NOT "
+          "NULL)");
+      c.exec(
+          "CREATE TABLE sessions(session INTEGER PRIMARY KEY, started_utc TEXT NOT NULL, "
+          "pieces_at_start INTEGER NOT NULL, command_line TEXT)");
       if (table) c.exec(create_table_sql(*table));
-      const Stmt s = c.prepare("INSERT INTO run(id, schema, identity, created_utc, digest) VALUES (1, ?1, ?2, ?3, ?4)");
+      const Stmt s = c.prepare(
+          "INSERT INTO run(id, schema, identity, created_utc, digest) VALUES (1, ?1, ?2, ?3, ?4)");
       bind_text(s.get(), 1, kLedgerSchema);
       bind_text(s.get(), 2, identity.dump());
       bind_text(s.get(), 3, utc_now());
@@ -332,8 +375,11 @@ void create_ledger(const std::string& path, const json& identity, const std::opt
     const int err = errno;
     if (err == EEXIST) {  // it did not exist when this command began: another one created it since
       remove_with_sidecars(tmp);
-      refuse(path, "was created a moment ago by another mslsim starting the same ledger; that one runs it, this one "
-                   "does not (add --resume once it has ended to continue it, or give another --ledger file)");
+      refuse(path,
+             "was created a moment ago by another mslsim starting the same ledger; that one runs "
+             "it, this one "
+             "does not (add --resume once it has ended to continue it, or give another --ledger "
+             "file)");
     }
     std::error_code ec;  // a file system without hard links: rename (the check above stands)
     fs::rename(tmp, path, ec);
@@ -373,7 +419,9 @@ LockFile lock_ledger(const std::string& path) {
   if (fd < 0) refuse(path, std::string("cannot be opened: ") + std::strerror(errno));
   LockFile lock(fd);
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
-    refuse(path, "in use by another mslsim process (it holds the ledger's lock); wait for it to end or stop it");
+    refuse(path,
+           "in use by another mslsim process (it holds the ledger's lock); wait for it to end or "
+           "stop it");
   return lock;
 }
 
@@ -390,7 +438,8 @@ struct Ledger::Impl {
   int pending = 0;
   std::chrono::steady_clock::time_point since;
 
-  Impl(LockFile l, Connection c, std::optional<LedgerTable> t) : lock(std::move(l)), db(std::move(c)), table(std::move(t)) {}
+  Impl(LockFile l, Connection c, std::optional<LedgerTable> t)
+      : lock(std::move(l)), db(std::move(c)), table(std::move(t)) {}
   ~Impl() {
     try {
       commit();
@@ -408,8 +457,9 @@ struct Ledger::Impl {
   // The session's row, written with this session's first change: a resume refused before it
   // does any work leaves the file as it was.
   void note_session() {
-    const Stmt s = db.prepare("INSERT INTO sessions(started_utc, pieces_at_start, command_line) VALUES (?1, "
-                              "(SELECT count(*) FROM pieces), ?2)");
+    const Stmt s = db.prepare(
+        "INSERT INTO sessions(started_utc, pieces_at_start, command_line) VALUES (?1, "
+        "(SELECT count(*) FROM pieces), ?2)");
     bind_text(s.get(), 1, utc_now());
     bind_text(s.get(), 2, process_command_line());
     db.step(s.get(), "recording the session");
@@ -428,18 +478,22 @@ Ledger::Ledger(Ledger&&) noexcept = default;
 Ledger& Ledger::operator=(Ledger&&) noexcept = default;
 Ledger::~Ledger() = default;
 
-Ledger Ledger::open(const std::string& path, const json& identity, bool resume, std::optional<LedgerTable> table) {
+Ledger Ledger::open(const std::string& path, const json& identity, bool resume,
+                    std::optional<LedgerTable> table) {
   if (!identity.is_object()) throw std::logic_error("ledger: the identity must be a JSON object");
   if (table) create_table_sql(*table);  // checks the identifiers before anything is written
   std::error_code ec;
   const bool exists = fs::exists(fs::symlink_status(path, ec)) || fs::exists(path, ec);
-  if (!resume && exists) refuse(path, "already exists: add --resume to continue it, or remove it to start again");
-  if (resume && !exists) refuse(path, "does not exist: there is nothing to resume (leave out --resume to start it)");
+  if (!resume && exists)
+    refuse(path, "already exists: add --resume to continue it, or remove it to start again");
+  if (resume && !exists)
+    refuse(path, "does not exist: there is nothing to resume (leave out --resume to start it)");
   if (fs::is_directory(path, ec)) refuse(path, "is a directory, not a ledger");
   if (!resume) create_ledger(path, identity, table);
 
   LockFile lock = lock_ledger(path);
-  auto impl = std::make_unique<Impl>(std::move(lock), connect(path, SQLITE_OPEN_READWRITE), std::move(table));
+  auto impl = std::make_unique<Impl>(std::move(lock), connect(path, SQLITE_OPEN_READWRITE),
+                                     std::move(table));
   const Connection& c = impl->db;
   sqlite3_busy_timeout(c.get(), static_cast<int>(kLedgerLockWait.count()));
   check_is_ledger(c, resume);
@@ -447,8 +501,10 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
   impl->identity = stored_text;
   if (const auto diff = first_difference(stored, identity)) {
     const auto started = c.text("SELECT command_line FROM sessions ORDER BY session LIMIT 1");
-    refuse(path, "belongs to another run: " + *diff + ". Resume it with the command that started it and --resume" +
-                     (started ? " (it was started as: " + *started + ")" : "") + ", or give another --ledger file");
+    refuse(path, "belongs to another run: " + *diff +
+                     ". Resume it with the command that started it and --resume" +
+                     (started ? " (it was started as: " + *started + ")" : "") +
+                     ", or give another --ledger file");
   }
   if (impl->table) {
     std::vector<std::string> expected;
@@ -456,15 +512,16 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
     expected.emplace_back("piece");
     const auto found = table_columns(c, impl->table->name);
     if (found != expected)
-      refuse(path, "its table " + impl->table->name + " has columns (" + column_list(found) + "), expected (" +
-                       column_list(expected) + ")");
+      refuse(path, "its table " + impl->table->name + " has columns (" + column_list(found) +
+                       "), expected (" + column_list(expected) + ")");
   }
   // Everything stored must match its digest, and a kind's table its pieces, before any work.
   if (impl->table) check_table_matches_pieces(c, impl->table->name);
   read_records(c, impl->identity);
   impl->finished = read_result(c, impl->identity).has_value();
   // Another connection's write lock shows here (a WAL database lets it read above).
-  c.exec("PRAGMA synchronous = NORMAL");  // WAL: a commit survives a kill; a power cut may drop the last few
+  c.exec("PRAGMA synchronous = NORMAL");  // WAL: a commit survives a kill; a power cut may drop the
+                                          // last few
   c.exec("BEGIN IMMEDIATE");
   c.exec("ROLLBACK");  // nothing written: the session's row waits for the first change
   sqlite3_busy_timeout(c.get(), static_cast<int>(kLedgerBusyWait.count()));
@@ -481,41 +538,48 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume, 
       params += i > 1 ? ",?" : "?";
       params += std::to_string(i);
     }
-    impl->insert_row = c.prepare("INSERT INTO " + identifier(impl->table->name) + "(" + column_list(names) +
-                                 ") VALUES (" + params + ")");
+    impl->insert_row = c.prepare("INSERT INTO " + identifier(impl->table->name) + "(" +
+                                 column_list(names) + ") VALUES (" + params + ")");
   }
   impl->db.opening = false;
   return Ledger(std::move(impl));
 }
 
-std::map<std::int64_t, json> Ledger::done() const { return read_records(impl_->db, impl_->identity); }
+std::map<std::int64_t, json> Ledger::done() const {
+  return read_records(impl_->db, impl_->identity);
+}
 
 void Ledger::record(std::int64_t piece, const json& record) {
   Impl& m = *impl_;
-  if (m.finished) throw std::logic_error("ledger: piece " + std::to_string(piece) + " recorded after finish()");
+  if (m.finished)
+    throw std::logic_error("ledger: piece " + std::to_string(piece) + " recorded after finish()");
   require_finite(record, piece);
   m.begin();
   sqlite3_stmt* s = m.insert_piece.get();
   sqlite3_reset(s);
   sqlite3_bind_int64(s, 1, piece);
-  const std::string text = record.dump();  // nlohmann writes the shortest text that reads back bit for bit
+  const std::string text =
+      record.dump();  // nlohmann writes the shortest text that reads back bit for bit
   bind_text(s, 2, text);
   bind_text(s, 3, content_digest(m.identity, piece, text));
   const int rc = sqlite3_step(s);
   sqlite3_reset(s);
-  if ((rc & 0xff) == SQLITE_CONSTRAINT) throw std::logic_error("ledger: piece " + std::to_string(piece) + " recorded twice");
+  if ((rc & 0xff) == SQLITE_CONSTRAINT)
+    throw std::logic_error("ledger: piece " + std::to_string(piece) + " recorded twice");
   m.db.check(rc, "recording piece " + std::to_string(piece));
   if (m.table) {
     sqlite3_stmt* r = m.insert_row.get();
     sqlite3_reset(r);
     for (std::size_t i = 0; i < m.pointers.size(); ++i)
-      bind_value(r, static_cast<int>(i + 1), record.contains(m.pointers[i]) ? &record.at(m.pointers[i]) : nullptr);
+      bind_value(r, static_cast<int>(i + 1),
+                 record.contains(m.pointers[i]) ? &record.at(m.pointers[i]) : nullptr);
     sqlite3_bind_int64(r, static_cast<int>(m.pointers.size() + 1), piece);
     const int rrc = sqlite3_step(r);
     sqlite3_reset(r);
     m.db.check(rrc, "recording piece " + std::to_string(piece) + " in " + m.table->name);
   }
-  if (++m.pending >= kLedgerCommitPieces || std::chrono::steady_clock::now() - m.since >= kLedgerCommitInterval)
+  if (++m.pending >= kLedgerCommitPieces ||
+      std::chrono::steady_clock::now() - m.since >= kLedgerCommitInterval)
     m.commit();
 }
 
@@ -524,7 +588,8 @@ void Ledger::flush() { impl_->commit(); }
 void Ledger::finish(const json& result) {
   Impl& m = *impl_;
   m.begin();
-  const Stmt s = m.db.prepare("UPDATE run SET result = ?1, finished_utc = ?2, result_digest = ?3 WHERE id = 1");
+  const Stmt s = m.db.prepare(
+      "UPDATE run SET result = ?1, finished_utc = ?2, result_digest = ?3 WHERE id = 1");
   const std::string text = result.dump();
   bind_text(s.get(), 1, text);
   bind_text(s.get(), 2, utc_now());
@@ -576,7 +641,8 @@ json binary_identity() {
     }
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return json{{"version", MSLSIM_VERSION}, {"binary", any ? std::string(hex) : std::string("unknown")}};
+    return json{{"version", MSLSIM_VERSION},
+                {"binary", any ? std::string(hex) : std::string("unknown")}};
   }();
   return identity;
 }

@@ -1,5 +1,5 @@
-// A crash-safe ledger of a batch (docs/design.md §5b, docs/ledger.md): one SQLite file in WAL mode that
-// holds the run's identity, every finished piece's record and, once the batch is done, its
+// A crash-safe ledger of a batch (docs/design.md §5b, docs/ledger.md): one SQLite file in WAL mode
+// that holds the run's identity, every finished piece's record and, once the batch is done, its
 // result. A batch killed at any moment (SIGKILL included) and resumed from its ledger plays only
 // the pieces not recorded, so its result is that of an uninterrupted run: nothing is lost (a piece
 // is either recorded whole or played again) and nothing is counted twice (a piece has one row).
@@ -30,7 +30,7 @@
 namespace mslsim {
 
 inline constexpr const char* kLedgerSchema = "mslsim.ledger/1";
-inline constexpr int kLedgerSchemaVersion = 2;         // PRAGMA user_version (2: digests)
+inline constexpr int kLedgerSchemaVersion = 2;           // PRAGMA user_version (2: digests)
 inline constexpr int kLedgerApplicationId = 0x4D534C4C;  // PRAGMA application_id: "MSLL"
 
 // When pending records are committed: after this many pieces or this long after the first
@@ -51,7 +51,8 @@ struct LedgerColumn {
   std::string json_pointer;
 };
 struct LedgerTable {
-  std::string name;  // e.g. games(home TEXT, ...); a `piece INTEGER PRIMARY KEY` column is added last
+  std::string
+      name;  // e.g. games(home TEXT, ...); a `piece INTEGER PRIMARY KEY` column is added last
   std::vector<LedgerColumn> columns;
 };
 
@@ -75,8 +76,8 @@ class Ledger {
   // recorded once: a second record of it is a std::logic_error, and so is a record holding NaN
   // or infinity (JSON has no text for them). Doubles read back bit for bit.
   void record(std::int64_t piece, const nlohmann::json& record);
-  void flush();                              // commit what is pending now
-  void finish(const nlohmann::json& result);  // the final result stored; marks the run complete
+  void flush();                                  // commit what is pending now
+  void finish(const nlohmann::json& result);     // the final result stored; marks the run complete
   std::optional<nlohmann::json> result() const;  // the stored result of a finished ledger
   const std::string& path() const;
 

@@ -28,10 +28,14 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
-std::string identity_digest(std::string_view identity_text) { return hex16(mix64(fnv1a64(identity_text))); }
+std::string identity_digest(std::string_view identity_text) {
+  return hex16(mix64(fnv1a64(identity_text)));
+}
 
-std::string content_digest(std::string_view identity_text, std::int64_t piece, std::string_view text) {
-  const std::uint64_t key = mix64(fnv1a64(identity_text) + kGoldenGamma * static_cast<std::uint64_t>(piece + 2));
+std::string content_digest(std::string_view identity_text, std::int64_t piece,
+                           std::string_view text) {
+  const std::uint64_t key =
+      mix64(fnv1a64(identity_text) + kGoldenGamma * static_cast<std::uint64_t>(piece + 2));
   return hex16(mix64(key ^ fnv1a64(text)));
 }
 

@@ -23,6 +23,7 @@ std::string identity_digest(std::string_view identity_text);
 // The digest of a stored text under an identity: piece >= 0 for a piece's record, kResultPiece for
 // the run's final result.
 inline constexpr std::int64_t kResultPiece = -1;
-std::string content_digest(std::string_view identity_text, std::int64_t piece, std::string_view text);
+std::string content_digest(std::string_view identity_text, std::int64_t piece,
+                           std::string_view text);
 
 }  // namespace mslsim

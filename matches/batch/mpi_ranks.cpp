@@ -34,7 +34,8 @@ const char* system_env(const char* name) { return std::getenv(name); }
 
 LauncherView launcher_view(const Environment& env) {
   LauncherView v;
-  for (const char* key : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"}) v.launched = v.launched || env(key);
+  for (const char* key : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
+    v.launched = v.launched || env(key);
   if (!v.launched) return v;
   for (const char* key : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"})
     if (const auto n = whole(env(key)); n && v.size == 0) v.size = *n;
@@ -76,7 +77,8 @@ class MpiLink final : public RankLink {
     pending_.emplace_back();
     Pending& p = pending_.back();
     p.bytes = std::move(bytes);
-    check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, kBatchTag, comm_, &p.request),
+    check(MPI_Isend(p.bytes.data(), static_cast<int>(p.bytes.size()), MPI_BYTE, to, kBatchTag,
+                    comm_, &p.request),
           "MPI_Isend");
     progress();
   }
@@ -86,7 +88,8 @@ class MpiLink final : public RankLink {
     int flag = 0;
     MPI_Message message;
     MPI_Status status;
-    check(MPI_Improbe(from == kAnyRank ? MPI_ANY_SOURCE : from, kBatchTag, comm_, &flag, &message, &status),
+    check(MPI_Improbe(from == kAnyRank ? MPI_ANY_SOURCE : from, kBatchTag, comm_, &flag, &message,
+                      &status),
           "MPI_Improbe");
     if (!flag) return std::nullopt;
     int count = 0;
@@ -135,7 +138,8 @@ MpiSession::MpiSession(int& argc, char**& argv) {
   // Serialized: during a batch only its service or link thread calls MPI.
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   if (provided < MPI_THREAD_SERIALIZED) {
-    refusal_ = "this MPI library does not allow calls from more than one thread (MPI_THREAD_SERIALIZED)";
+    refusal_ =
+        "this MPI library does not allow calls from more than one thread (MPI_THREAD_SERIALIZED)";
     return;
   }
   g_link = std::make_unique<MpiLink>();
@@ -171,8 +175,10 @@ bool built_with_mpi() { return false; }
 MpiSession::MpiSession(int&, char**&) {
   const LauncherView v = launcher_view(system_env);
   if (v.launched && (v.size > 1 || v.rank > 0))
-    refusal_ = "started by an MPI launcher as one of several ranks, but this mslsim was built without MPI "
-               "(install openmpi-bin and libopenmpi-dev and rebuild); run it without mpirun, or share the work with --shard K/N";
+    refusal_ =
+        "started by an MPI launcher as one of several ranks, but this mslsim was built without MPI "
+        "(install openmpi-bin and libopenmpi-dev and rebuild); run it without mpirun, or share the "
+        "work with --shard K/N";
 }
 
 MpiSession::~MpiSession() = default;

@@ -1,5 +1,5 @@
-// This process's place in an MPI job (docs/design.md §5c). The same `mslsim` binary runs alone or as
-// one of the ranks that `mpirun -np N` (or Slurm's `srun`) starts: MPI is initialised only when
+// This process's place in an MPI job (docs/design.md §5c). The same `mslsim` binary runs alone or
+// as one of the ranks that `mpirun -np N` (or Slurm's `srun`) starts: MPI is initialised only when
 // the environment shows such a launcher, so a process started without one runs exactly as it
 // would without MPI, with no MPI call, message or cost. The build works without OpenMPI
 // (libopenmpi-dev); such a binary refuses to run as one of several ranks.

@@ -1,7 +1,7 @@
-// Messages between the ranks of one job (docs/design.md §5c): the transport a batch shares its pieces
-// over. MPI's is matches/batch/mpi_ranks.cpp; tests use one made of threads in one process. Every call
-// returns at once: a rank that waits sleeps between polls of its own choosing, because OpenMPI's
-// blocking calls spin a core.
+// Messages between the ranks of one job (docs/design.md §5c): the transport a batch shares its
+// pieces over. MPI's is matches/batch/mpi_ranks.cpp; tests use one made of threads in one process.
+// Every call returns at once: a rank that waits sleeps between polls of its own choosing, because
+// OpenMPI's blocking calls spin a core.
 #pragma once
 
 #include <optional>
@@ -19,7 +19,7 @@ struct RankDelivery {
 class RankLink {
  public:
   virtual ~RankLink() = default;
-  virtual int rank() const = 0;          // 0 .. ranks() - 1
+  virtual int rank() const = 0;  // 0 .. ranks() - 1
   virtual int ranks() const = 0;
   virtual std::string host() const = 0;  // this rank's host name, for messages
   // Queues `bytes` for rank `to`; the link keeps them until they are delivered. Two messages from

@@ -30,8 +30,8 @@ json from_bytes(std::string_view bytes, int from) {
     if (!j.is_object()) throw std::runtime_error("not an object");
     return j;
   } catch (const std::exception& e) {
-    throw std::runtime_error("rank " + std::to_string(from) + " sent a message that is not a batch message (" +
-                             e.what() + ")");
+    throw std::runtime_error("rank " + std::to_string(from) +
+                             " sent a message that is not a batch message (" + e.what() + ")");
   }
 }
 
@@ -39,7 +39,9 @@ json from_bytes(std::string_view bytes, int from) {
 
 std::string encode(const WorkerReport& r) {
   json j = json::object();
-  if (r.hello) j[kHello] = {{"host", r.hello->host}, {"pieces", r.hello->pieces}, {"threads", r.hello->threads}};
+  if (r.hello)
+    j[kHello] = {
+        {"host", r.hello->host}, {"pieces", r.hello->pieces}, {"threads", r.hello->threads}};
   if (!r.records.empty()) {
     json records = json::array();
     for (const auto& [i, record] : r.records) records.push_back({i, record});
@@ -70,13 +72,16 @@ WorkerReport decode_report(std::string_view bytes, int from) {
                             h.at("threads").get<int>()};
     }
     if (j.contains(kRecords))
-      for (const json& e : j.at(kRecords)) r.records.emplace_back(e.at(0).get<std::int64_t>(), e.at(1));
+      for (const json& e : j.at(kRecords))
+        r.records.emplace_back(e.at(0).get<std::int64_t>(), e.at(1));
     r.want = j.value(kWant, std::int64_t{0});
     r.bye = j.value(kBye, false);
     if (j.contains(kFailure))
-      r.failure = WorkerFailure{j.at(kFailure).at("what").get<std::string>(), j.at(kFailure).at("input").get<bool>()};
+      r.failure = WorkerFailure{j.at(kFailure).at("what").get<std::string>(),
+                                j.at(kFailure).at("input").get<bool>()};
   } catch (const json::exception& e) {
-    throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed report (" + e.what() + ")");
+    throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed report (" +
+                             e.what() + ")");
   }
   return r;
 }
@@ -90,7 +95,8 @@ RootReply decode_reply(std::string_view bytes, int from) {
     r.abandon = j.value(kAbandon, false);
     r.closed = j.value(kClosed, false);
   } catch (const json::exception& e) {
-    throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed reply (" + e.what() + ")");
+    throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed reply (" +
+                             e.what() + ")");
   }
   return r;
 }

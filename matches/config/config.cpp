@@ -35,9 +35,9 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
     throw std::logic_error("config schema " + fragment + ": key '" + key + "': " + what);
   };
   if (!spec.is_object()) fail("description must be an object");
-  static const std::vector<std::string> allowed = {"default", "type", "unit", "min", "max",
-                                                   "min_exclusive", "max_exclusive", "choices",
-                                                   "source", "doc", "display_only", "default_from"};
+  static const std::vector<std::string> allowed = {
+      "default",       "type",    "unit",   "min", "max",          "min_exclusive",
+      "max_exclusive", "choices", "source", "doc", "display_only", "default_from"};
   for (const auto& [field, _] : spec.items())
     if (std::find(allowed.begin(), allowed.end(), field) == allowed.end())
       fail("unknown field '" + field + "'");
@@ -49,12 +49,18 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   k.default_value = spec.at("default");
   const json& d = k.default_value;
   std::string declared = spec.value("type", "");
-  if (declared == "integer") k.type = ConfigType::Integer;
-  else if (!declared.empty()) fail("unknown type '" + declared + "'");
-  else if (d.is_boolean()) k.type = ConfigType::Bool;
-  else if (d.is_string()) k.type = ConfigType::String;
-  else if (d.is_number()) k.type = ConfigType::Number;
-  else fail("default must be a number, bool or string");
+  if (declared == "integer")
+    k.type = ConfigType::Integer;
+  else if (!declared.empty())
+    fail("unknown type '" + declared + "'");
+  else if (d.is_boolean())
+    k.type = ConfigType::Bool;
+  else if (d.is_string())
+    k.type = ConfigType::String;
+  else if (d.is_number())
+    k.type = ConfigType::Number;
+  else
+    fail("default must be a number, bool or string");
   if ((k.type == ConfigType::Number || k.type == ConfigType::Integer) && !spec.contains("unit"))
     fail("numbers need a unit (use \"1\" for dimensionless)");
   k.unit = spec.value("unit", "");
@@ -65,7 +71,8 @@ ConfigKey parse_spec(const std::string& key, const json& spec, const std::string
   k.min_exclusive = spec.value("min_exclusive", false);
   k.max_exclusive = spec.value("max_exclusive", false);
   if (spec.contains("choices")) k.choices = spec.at("choices").get<std::vector<std::string>>();
-  if (spec.contains("display_only") && !spec.at("display_only").is_boolean()) fail("display_only must be true or false");
+  if (spec.contains("display_only") && !spec.at("display_only").is_boolean())
+    fail("display_only must be true or false");
   k.display_only = spec.value("display_only", false);
   if (spec.contains("default_from")) k.default_from = spec.at("default_from").get<std::string>();
   return k;
@@ -114,7 +121,8 @@ std::vector<ConfigKey> load_schema() {
   for (const auto& fragment : config_fragments()) {
     json doc;
     try {
-      doc = read_guarded_json(fragment.text, "config schema " + std::string(fragment.name), {.comments = true});
+      doc = read_guarded_json(fragment.text, "config schema " + std::string(fragment.name),
+                              {.comments = true});
     } catch (const InputError& e) {
       throw std::logic_error("config schema " + std::string(fragment.name) + ": " + e.what());
     }
@@ -141,13 +149,17 @@ std::vector<ConfigKey> load_schema() {
   // the same default (so that the defaults are the same whichever is read).
   for (const ConfigKey& k : keys) {
     if (k.default_from.empty()) continue;
-    const auto from = std::lower_bound(keys.begin(), keys.end(), k.default_from,
-                                       [](const ConfigKey& a, const std::string& s) { return a.key < s; });
+    const auto from =
+        std::lower_bound(keys.begin(), keys.end(), k.default_from,
+                         [](const ConfigKey& a, const std::string& s) { return a.key < s; });
     if (from == keys.end() || from->key != k.default_from)
-      throw std::logic_error("config schema: key '" + k.key + "' follows the unknown key '" + k.default_from + "'");
-    if (from->type != k.type || !from->default_from.empty() || from->default_value != k.default_value)
-      throw std::logic_error("config schema: key '" + k.key + "' must have the type and default of '" +
-                             k.default_from + "', which follows no other key");
+      throw std::logic_error("config schema: key '" + k.key + "' follows the unknown key '" +
+                             k.default_from + "'");
+    if (from->type != k.type || !from->default_from.empty() ||
+        from->default_value != k.default_value)
+      throw std::logic_error("config schema: key '" + k.key +
+                             "' must have the type and default of '" + k.default_from +
+                             "', which follows no other key");
   }
   return keys;
 }
@@ -187,14 +199,17 @@ std::string unknown_key_message(std::string_view key) {
   std::string keys;
   int shown = 0;
   for (const auto& k : Config::schema())
-    if (k.key.starts_with(*near + ".") && shown++ < 4) keys += (keys.empty() ? "" : ", ") + k.key.substr(near->size() + 1);
-  return msg + " (did you mean a key of '" + std::string(scope) + *near + "': " + keys + (shown > 4 ? ", ...?)" : "?)");
+    if (k.key.starts_with(*near + ".") && shown++ < 4)
+      keys += (keys.empty() ? "" : ", ") + k.key.substr(near->size() + 1);
+  return msg + " (did you mean a key of '" + std::string(scope) + *near + "': " + keys +
+         (shown > 4 ? ", ...?)" : "?)");
 }
 
 // 1-based line of the byte offset `pos` in `text`.
 std::size_t line_of(std::string_view text, std::size_t pos) {
   pos = std::min(pos, text.size());
-  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+  return 1 + static_cast<std::size_t>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
 }
 
 // Where the nested key path appears in the raw JSON text: each component is searched as a
@@ -272,7 +287,8 @@ std::optional<std::string> closest_config_key(std::string_view key) {
     const std::size_t whole = edit_distance(key, c);
     const bool same_leaf = leaf_of(c) == leaf_of(key);
     // The right leaf under the wrong section: a key's, not a section's.
-    const std::size_t d = same_leaf && Config::find_key(c) ? std::min<std::size_t>(whole, 2) : whole;
+    const std::size_t d =
+        same_leaf && Config::find_key(c) ? std::min<std::size_t>(whole, 2) : whole;
     if (d > limit) continue;
     const Rank r{d, whole, parent_of(c) != parent_of(key), !same_leaf, c};
     if (!best || r < *best) best = r;
@@ -289,35 +305,42 @@ Config Config::defaults() {
 
 std::string_view to_string(TeamScope scope) { return scope == TeamScope::Home ? "home" : "away"; }
 
-std::string ScopedKey::spelled() const { return scope ? std::string(to_string(*scope)) + "." + key : key; }
+std::string ScopedKey::spelled() const {
+  return scope ? std::string(to_string(*scope)) + "." + key : key;
+}
 
 ScopedKey parse_scoped_key(std::string_view key, std::string_view origin) {
   const std::string where = origin.empty() ? "" : " (" + std::string(origin) + ")";
   const std::size_t dot = key.find('.');
   const std::string_view head = key.substr(0, dot);
-  const std::string_view rest = dot == std::string_view::npos ? std::string_view() : key.substr(dot + 1);
+  const std::string_view rest =
+      dot == std::string_view::npos ? std::string_view() : key.substr(dot + 1);
   std::optional<TeamScope> scope;
-  if (head == "home") scope = TeamScope::Home;
-  else if (head == "away") scope = TeamScope::Away;
+  if (head == "home")
+    scope = TeamScope::Home;
+  else if (head == "away")
+    scope = TeamScope::Away;
   if (!scope) {
     if (Config::find_key(key)) return {std::nullopt, std::string(key)};
     // "hme.agents.K": a misspelt team rather than an unknown section.
     if (!rest.empty() && !is_section(head) && rest.starts_with("agents."))
       throw InputError("configuration key '" + std::string(key) + "'" + where + ": unknown team '" +
-                       std::string(head) + "' (one team's key is home.agents.KEY or away.agents.KEY)");
+                       std::string(head) +
+                       "' (one team's key is home.agents.KEY or away.agents.KEY)");
     throw InputError(unknown_key_message(key) + where);
   }
   if (!rest.starts_with("agents."))
     throw InputError("configuration key '" + std::string(key) + "'" + where +
-                     ": only agents.* keys belong to one team (expected " + std::string(head) + ".agents.KEY)");
-  if (!Config::find_key(rest))
-    throw InputError(unknown_key_message(key) + where);
+                     ": only agents.* keys belong to one team (expected " + std::string(head) +
+                     ".agents.KEY)");
+  if (!Config::find_key(rest)) throw InputError(unknown_key_message(key) + where);
   return {scope, std::string(rest)};
 }
 
 namespace {
 // The value as the schema stores it; throws on a bad value. `spelled`: the key as given.
-json checked(const ConfigKey& k, std::string_view spelled, const json& value, std::string_view origin) {
+json checked(const ConfigKey& k, std::string_view spelled, const json& value,
+             std::string_view origin) {
   const std::string where = origin.empty() ? "" : " (" + std::string(origin) + ")";
   json v = value;
   if (std::string err = check_value(k, v); !err.empty())
@@ -339,7 +362,8 @@ void Config::set_value(std::string_view key, const json& value, std::string_view
   std::vector<std::pair<std::string, json>> followers;
   for (const ConfigKey& f : schema())
     if (f.default_from == k.key && !explicit_.contains(f.key))
-      followers.emplace_back(f.key, checked(f, f.key, v, std::string(origin) + ", followed from '" + k.key + "'"));
+      followers.emplace_back(
+          f.key, checked(f, f.key, v, std::string(origin) + ", followed from '" + k.key + "'"));
   values_.insert_or_assign(k.key, std::move(v));
   explicit_.insert(k.key);
   for (auto& [f, fv] : followers) values_.insert_or_assign(f, std::move(fv));
@@ -416,8 +440,9 @@ void Config::merge_file(const std::string& path) {
       const std::string key = msg.substr(q1 + 1, q2 - q1 - 1);
       const std::string tag = "(file '" + path + "')";
       if (auto t = msg.find(tag); t != std::string::npos)
-        msg.replace(t, tag.size(),
-                    "in file '" + path + "' line " + std::to_string(line_of_key(text, split_dots(key))));
+        msg.replace(
+            t, tag.size(),
+            "in file '" + path + "' line " + std::to_string(line_of_key(text, split_dots(key))));
     }
     throw InputError(msg);
   }
@@ -429,8 +454,8 @@ json Config::parse_value(std::string_view key, std::string_view text, std::strin
   const std::string named = std::string(origin) + " " + std::string(key);
   std::string lower;
   for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == "nan" || lower == "-nan" || lower == "inf" || lower == "-inf" || lower == "infinity" ||
-      lower == "-infinity")
+  if (lower == "nan" || lower == "-nan" || lower == "inf" || lower == "-inf" ||
+      lower == "infinity" || lower == "-infinity")
     throw InputError(named + ": NaN and infinity are not allowed");
   json value;
   if (k->type == ConfigType::String && (text.empty() || text.front() != '"')) {
@@ -464,7 +489,8 @@ const json& Config::value(std::string_view key) const {
 
 double Config::number(std::string_view key) const {
   const json& v = value(key);
-  if (!v.is_number()) throw std::logic_error("configuration key '" + std::string(key) + "' is not a number");
+  if (!v.is_number())
+    throw std::logic_error("configuration key '" + std::string(key) + "' is not a number");
   return v.get<double>();
 }
 
@@ -477,13 +503,15 @@ int Config::integer(std::string_view key) const {
 
 bool Config::flag(std::string_view key) const {
   const json& v = value(key);
-  if (!v.is_boolean()) throw std::logic_error("configuration key '" + std::string(key) + "' is not a bool");
+  if (!v.is_boolean())
+    throw std::logic_error("configuration key '" + std::string(key) + "' is not a bool");
   return v.get<bool>();
 }
 
 const std::string& Config::text(std::string_view key) const {
   const json& v = value(key);
-  if (!v.is_string()) throw std::logic_error("configuration key '" + std::string(key) + "' is not a string");
+  if (!v.is_string())
+    throw std::logic_error("configuration key '" + std::string(key) + "' is not a string");
   return v.get_ref<const std::string&>();
 }
 
@@ -507,14 +535,16 @@ json nested(const std::map<std::string, json, std::less<>>& values, bool with_di
 json Config::to_json() const {
   json out = nested(values_, true);
   for (TeamScope scope : {TeamScope::Home, TeamScope::Away})
-    if (!team_values(scope).empty()) out[std::string(to_string(scope))] = nested(team_values(scope), true);
+    if (!team_values(scope).empty())
+      out[std::string(to_string(scope))] = nested(team_values(scope), true);
   return out;
 }
 
 json Config::result_json() const {
   json out = nested(values_, false);
   for (TeamScope scope : {TeamScope::Home, TeamScope::Away})
-    if (!team_values(scope).empty()) out[std::string(to_string(scope))] = nested(team_values(scope), false);
+    if (!team_values(scope).empty())
+      out[std::string(to_string(scope))] = nested(team_values(scope), false);
   return out;
 }
 

@@ -94,7 +94,8 @@ class Config {
   static void validate(std::string_view key, const nlohmann::json& value, std::string_view origin);
   // A value given as text for `key` (scoped or not), as --set reads it, validated and stored
   // the way the schema stores it (an integer 10 for a number key is 10.0).
-  static nlohmann::json parse_value(std::string_view key, std::string_view text, std::string_view origin);
+  static nlohmann::json parse_value(std::string_view key, std::string_view text,
+                                    std::string_view origin);
 
   double number(std::string_view key) const;  // Number or Integer keys
   int integer(std::string_view key) const;

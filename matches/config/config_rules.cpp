@@ -18,9 +18,12 @@ std::string shortest(double x) {
 
 void check_numeric(const std::string& key, const std::string& fragment) {
   const ConfigKey* k = Config::find_key(key);
-  if (!k) throw std::logic_error("config schema " + fragment + ": rule names the unknown key '" + key + "'");
+  if (!k)
+    throw std::logic_error("config schema " + fragment + ": rule names the unknown key '" + key +
+                           "'");
   if (k->type != ConfigType::Number && k->type != ConfigType::Integer)
-    throw std::logic_error("config schema " + fragment + ": rule names the non-numeric key '" + key + "'");
+    throw std::logic_error("config schema " + fragment + ": rule names the non-numeric key '" +
+                           key + "'");
 }
 
 std::vector<ConfigRule> load_rules() {
@@ -29,11 +32,14 @@ std::vector<ConfigRule> load_rules() {
     const json doc = json::parse(fragment.text, nullptr, true, true);
     if (!doc.contains("rules")) continue;
     const std::string name(fragment.name);
-    if (!doc["rules"].is_array()) throw std::logic_error("config schema " + name + ": \"rules\" must be an array");
+    if (!doc["rules"].is_array())
+      throw std::logic_error("config schema " + name + ": \"rules\" must be an array");
     for (const json& r : doc["rules"]) {
-      if (!r.is_object() || !r.contains("key") || !r.contains("source") || r.contains("at_most") == r.contains("at_least"))
-        throw std::logic_error("config schema " + name + ": a rule is {\"key\", \"at_most\" or \"at_least\", \"source\"}: " +
-                               r.dump());
+      if (!r.is_object() || !r.contains("key") || !r.contains("source") ||
+          r.contains("at_most") == r.contains("at_least"))
+        throw std::logic_error(
+            "config schema " + name +
+            ": a rule is {\"key\", \"at_most\" or \"at_least\", \"source\"}: " + r.dump());
       ConfigRule rule;
       rule.key = r["key"].get<std::string>();
       rule.at_most = r.contains("at_most");
@@ -69,8 +75,8 @@ std::string broken_config_rule(const Config& config, bool world_only) {
       return k.unit.empty() || k.unit == "1" ? std::string() : " " + k.unit;
     };
     return "configuration key '" + r.key + "' = " + shortest(a) + unit(r.key) +
-           (r.at_most ? " must not exceed '" : " must be at least '") + r.bound + "' = " + shortest(b) + unit(r.bound) +
-           " (" + r.source + ")";
+           (r.at_most ? " must not exceed '" : " must be at least '") + r.bound +
+           "' = " + shortest(b) + unit(r.bound) + " (" + r.source + ")";
   }
   return {};
 }

@@ -15,11 +15,11 @@
 namespace mslsim {
 
 struct ConfigRule {
-  std::string key;       // the key bounded, e.g. "agents.push.poi_min_dist"
-  std::string bound;     // the key it is bounded by, e.g. "agents.push.poi_max_dist"
-  bool at_most = true;   // key <= bound (false: key >= bound)
-  std::string source;    // why the relation holds
-  std::string fragment;  // the schema fragment that declares it
+  std::string key;          // the key bounded, e.g. "agents.push.poi_min_dist"
+  std::string bound;        // the key it is bounded by, e.g. "agents.push.poi_max_dist"
+  bool at_most = true;      // key <= bound (false: key >= bound)
+  std::string source;       // why the relation holds
+  std::string fragment;     // the schema fragment that declares it
   bool world_only() const;  // neither key is a team's (agents.*)
 };
 

@@ -43,23 +43,29 @@ class GuardedBuilder {
   bool key(json::string_t& k) {
     json& object = *stack_.back();
     if (object.contains(k))
-      fail("duplicate key '" + k + "' " + (path_.size() <= 1 ? std::string("at the top level") : "in '" + path() + "'"));
+      fail("duplicate key '" + k + "' " +
+           (path_.size() <= 1 ? std::string("at the top level") : "in '" + path() + "'"));
     pending_key_ = k;
     slot_ = &object[std::move(k)];
     return true;
   }
 
-  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& e) {
     const std::string at = line_and_column(text_, position == 0 ? 0 : position - 1);
     if (e.id == 406)  // nlohmann's number overflow
-      fail("the number '" + token + "' at " + at + " does not fit a double (NaN and infinity are not JSON)");
+      fail("the number '" + token + "' at " + at +
+           " does not fit a double (NaN and infinity are not JSON)");
     std::string what = e.what();
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    fail(text_.empty() ? "malformed JSON: empty, no value" : "malformed JSON at " + at + ": " + what);
+    fail(text_.empty() ? "malformed JSON: empty, no value"
+                       : "malformed JSON at " + at + ": " + what);
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(std::string(source_) + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(std::string(source_) + ": " + what);
+  }
 
   // The key path of the innermost open container: "teams.home", "rows[3].params"; a long one
   // keeps its first segments and says how deep it goes.
@@ -130,7 +136,8 @@ class GuardedBuilder {
 
 }  // namespace
 
-json read_guarded_json(std::string_view text, std::string_view source, const JsonReadOptions& options) {
+json read_guarded_json(std::string_view text, std::string_view source,
+                       const JsonReadOptions& options) {
   GuardedBuilder builder(text, source, options.max_depth);
   json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true, options.comments);
   return builder.take();

@@ -29,7 +29,8 @@ struct JsonReadOptions {
 };
 
 // The parsed document, or an InputError "<source>: <what is wrong> at <line/column or key path>".
-nlohmann::json read_guarded_json(std::string_view text, std::string_view source, const JsonReadOptions& options = {});
+nlohmann::json read_guarded_json(std::string_view text, std::string_view source,
+                                 const JsonReadOptions& options = {});
 
 // True when `text` is one guarded JSON document (no exception, for sniffing a file's kind).
 bool is_guarded_json(std::string_view text, const JsonReadOptions& options = {});

@@ -31,7 +31,8 @@ std::string type_of(const json& v) {
 bool has_type(const json& v, const std::string& name) {
   if (name == "number") return v.is_number();
   if (name == "integer")
-    return v.is_number_integer() || (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
+    return v.is_number_integer() ||
+           (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
   return type_of(v) == name;
 }
 
@@ -42,16 +43,21 @@ std::string shown(const json& v) {
   return text;
 }
 
-std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string member(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
 
 class Validator {
  public:
   explicit Validator(const json& root) : root_(root) {}
 
-  std::optional<std::string> check(const json& v, const json& schema, const std::string& path) const {
+  std::optional<std::string> check(const json& v, const json& schema,
+                                   const std::string& path) const {
     const json& s = resolve(schema);
     if (!s.is_object()) return std::nullopt;
-    auto fail = [&](const std::string& what) { return (path.empty() ? std::string("(top level)") : path) + ": " + what; };
+    auto fail = [&](const std::string& what) {
+      return (path.empty() ? std::string("(top level)") : path) + ": " + what;
+    };
     if (const auto t = s.find("type"); t != s.end()) {
       bool ok = false;
       std::string names;
@@ -75,14 +81,16 @@ class Validator {
     if (v.is_object()) {
       if (const auto r = s.find("required"); r != s.end())
         for (const auto& key : *r)
-          if (!v.contains(key.get<std::string>())) return fail("missing required key \"" + key.get<std::string>() + "\"");
+          if (!v.contains(key.get<std::string>()))
+            return fail("missing required key \"" + key.get<std::string>() + "\"");
       const auto props = s.find("properties");
       const auto extra = s.find("additionalProperties");
       for (const auto& [key, value] : v.items()) {
         if (props != s.end() && props->contains(key)) {
           if (auto bad = check(value, (*props)[key], member(path, key))) return bad;
         } else if (extra != s.end()) {
-          if (extra->is_boolean() && !extra->get<bool>()) return fail("unknown key \"" + key + "\"");
+          if (extra->is_boolean() && !extra->get<bool>())
+            return fail("unknown key \"" + key + "\"");
           if (auto bad = check(value, *extra, member(path, key))) return bad;
         }
       }
@@ -100,7 +108,8 @@ class Validator {
     if (!schema.is_object() || !schema.contains("$ref")) return schema;
     const std::string ref = schema["$ref"].get<std::string>();
     const std::string prefix = "#/definitions/";
-    if (ref.rfind(prefix, 0) != 0 || !root_.contains("definitions") || !root_["definitions"].contains(ref.substr(prefix.size())))
+    if (ref.rfind(prefix, 0) != 0 || !root_.contains("definitions") ||
+        !root_["definitions"].contains(ref.substr(prefix.size())))
       throw std::logic_error("json schema: unresolved $ref '" + ref + "'");
     return root_["definitions"][ref.substr(prefix.size())];
   }
@@ -124,15 +133,17 @@ const json& embedded_schema(std::string_view name) {
     return out;
   }();
   const auto it = schemas.find(name);
-  if (it == schemas.end()) throw std::out_of_range("no embedded schema '" + std::string(name) + "'");
+  if (it == schemas.end())
+    throw std::out_of_range("no embedded schema '" + std::string(name) + "'");
   return it->second;
 }
 
 const json* schema_for_result(std::string_view schema) {
-  static const std::map<std::string, std::string, std::less<>> names = {{"mslsim.corners/1", "corners"},
-                                                                        {"mslsim.sweep/1", "sweep"},
-                                                                        {"mslsim.tournament/1", "tournament"},
-                                                                        {"mslsim.standings/1", "standings"}};
+  static const std::map<std::string, std::string, std::less<>> names = {
+      {"mslsim.corners/1", "corners"},
+      {"mslsim.sweep/1", "sweep"},
+      {"mslsim.tournament/1", "tournament"},
+      {"mslsim.standings/1", "standings"}};
   const auto it = names.find(schema);
   return it == names.end() ? nullptr : &embedded_schema(it->second);
 }

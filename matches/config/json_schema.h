@@ -18,7 +18,8 @@ namespace mslsim {
 // The first violation of `schema` by `value`, as "PATH: what is wrong" (PATH like
 // "strategies.push.goals" or "episode_results[3].outcome"; "(top level)" for the document);
 // nothing when the value is valid.
-std::optional<std::string> schema_violation(const nlohmann::json& value, const nlohmann::json& schema);
+std::optional<std::string> schema_violation(const nlohmann::json& value,
+                                            const nlohmann::json& schema);
 
 // The schema docs/schemas/NAME.json embedded in the binary ("corners", "sweep", "tournament",
 // "standings", "log_header", "log_frame", "log_event"); std::out_of_range for another name.

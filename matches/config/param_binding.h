@@ -30,10 +30,14 @@ struct ParamBinding {
 template <class P>
 void apply_bindings(std::span<const ParamBinding<P>> bindings, const Config& config, P& p) {
   for (const ParamBinding<P>& b : bindings) {
-    if (b.number) b.number(p) = b.to_field ? b.to_field(config.number(b.key)) : config.number(b.key);
-    else if (b.integer) b.integer(p) = config.integer(b.key);
-    else if (b.flag) b.flag(p) = config.flag(b.key);
-    else b.set_text(p, config.text(b.key));
+    if (b.number)
+      b.number(p) = b.to_field ? b.to_field(config.number(b.key)) : config.number(b.key);
+    else if (b.integer)
+      b.integer(p) = config.integer(b.key);
+    else if (b.flag)
+      b.flag(p) = config.flag(b.key);
+    else
+      b.set_text(p, config.text(b.key));
   }
 }
 

@@ -37,7 +37,8 @@ std::string value_text(const json& v) {
 
 std::string grid_point_label(const GridPoint& point) {
   std::string out;
-  for (const auto& [key, value] : point) out += (out.empty() ? "" : ",") + key + "=" + value_text(value);
+  for (const auto& [key, value] : point)
+    out += (out.empty() ? "" : ",") + key + "=" + value_text(value);
   return out;
 }
 

@@ -1,5 +1,5 @@
-// A grid over configuration keys (`sweep --param`, `tournament --vary`; docs/design.md §5b): each key
-// with its values, every combination a grid point. A key is a schema key, agents.K for both
+// A grid over configuration keys (`sweep --param`, `tournament --vary`; docs/design.md §5b): each
+// key with its values, every combination a grid point. A key is a schema key, agents.K for both
 // teams, or home.agents.K / away.agents.K for one team (config.h ScopedKey); the values are
 // stored as the schema stores them (tools/grid_options.h reads them from the command line).
 #pragma once

@@ -38,28 +38,35 @@ json parse_team(const std::string& text, const std::string& label) {
   const json doc = read_guarded_json(text, label, {.comments = true});
   if (!doc.is_object()) throw InputError(label + ": expected a JSON object");
   for (const auto& [key, _] : doc.items())
-    if (key != "name" && key != "description" && key != "extends" && key != "parameters" && key != "plugin")
-      throw InputError(label + ": unknown field '" + key + "' (expected name, description, extends, parameters, plugin)");
+    if (key != "name" && key != "description" && key != "extends" && key != "parameters" &&
+        key != "plugin")
+      throw InputError(label + ": unknown field '" + key +
+                       "' (expected name, description, extends, parameters, plugin)");
   if (!doc.contains("name") || !doc["name"].is_string() || doc["name"].get<std::string>().empty())
     throw InputError(label + ": \"name\" must be a non-empty string");
   if (doc.contains("description") && !doc["description"].is_string())
     throw InputError(label + ": \"description\" must be a string");
-  if (doc.contains("extends") && (!doc["extends"].is_string() || doc["extends"].get<std::string>().empty()))
+  if (doc.contains("extends") &&
+      (!doc["extends"].is_string() || doc["extends"].get<std::string>().empty()))
     throw InputError(label + ": \"extends\" must name a preset or a team file");
   if (doc.contains("parameters") && !doc["parameters"].is_object())
     throw InputError(label + ": \"parameters\" must be an object");
-  if (doc.contains("plugin") && (!doc["plugin"].is_string() || doc["plugin"].get<std::string>().empty()))
-    throw InputError(label + ": \"plugin\" must name a shared library (PATH.so, relative to the team file)");
+  if (doc.contains("plugin") &&
+      (!doc["plugin"].is_string() || doc["plugin"].get<std::string>().empty()))
+    throw InputError(
+        label + ": \"plugin\" must name a shared library (PATH.so, relative to the team file)");
   return doc;
 }
 
 // A preset by name, else a file (relative to `dir` when given and the path is relative).
-std::optional<TeamLayer> read_layer(std::string_view name_or_path, const std::optional<fs::path>& dir) {
+std::optional<TeamLayer> read_layer(std::string_view name_or_path,
+                                    const std::optional<fs::path>& dir) {
   for (const auto& f : team_preset_files())
     if (std::string(f.name) == std::string(name_or_path) + ".json") {
       const std::string name(name_or_path);
       const std::string label = "team preset '" + name + "'";
-      return TeamLayer{name, label, "preset:" + name, true, std::nullopt, parse_team(std::string(f.text), label)};
+      return TeamLayer{name, label,        "preset:" + name,
+                       true, std::nullopt, parse_team(std::string(f.text), label)};
     }
   fs::path path{std::string(name_or_path)};
   if (dir && path.is_relative()) path = *dir / path;
@@ -71,7 +78,11 @@ std::optional<TeamLayer> read_layer(std::string_view name_or_path, const std::op
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(path, ec);
   const std::string label = "team file '" + path.string() + "'";
-  return TeamLayer{path.string(), label, "file:" + (ec ? path : canonical).string(), false, path.parent_path(),
+  return TeamLayer{path.string(),
+                   label,
+                   "file:" + (ec ? path : canonical).string(),
+                   false,
+                   path.parent_path(),
                    parse_team(buffer.str(), label)};
 }
 
@@ -80,14 +91,16 @@ std::vector<TeamLayer> read_chain(std::string_view name_or_path) {
   std::vector<TeamLayer> chain;
   std::optional<TeamLayer> layer = read_layer(name_or_path, std::nullopt);
   if (!layer)
-    throw InputError("team '" + std::string(name_or_path) + "': neither a preset (" + preset_list() +
-                     ") nor a readable file");
+    throw InputError("team '" + std::string(name_or_path) + "': neither a preset (" +
+                     preset_list() + ") nor a readable file");
   while (true) {
-    const auto seen = std::find_if(chain.begin(), chain.end(), [&](const TeamLayer& l) { return l.id == layer->id; });
+    const auto seen = std::find_if(chain.begin(), chain.end(),
+                                   [&](const TeamLayer& l) { return l.id == layer->id; });
     if (seen != chain.end()) {
       std::string cycle;
       for (auto it = seen; it != chain.end(); ++it) cycle += it->origin + " -> ";
-      throw InputError(chain.front().label + ": its extends chain is a cycle: " + cycle + layer->origin);
+      throw InputError(chain.front().label + ": its extends chain is a cycle: " + cycle +
+                       layer->origin);
     }
     chain.push_back(std::move(*layer));
     const TeamLayer& child = chain.back();
@@ -98,13 +111,15 @@ std::vector<TeamLayer> read_chain(std::string_view name_or_path) {
     if (!layer || (child.preset && !layer->preset)) {
       std::string what = "neither a preset (" + preset_list() + ")";
       if (!child.preset)
-        what += " nor a readable file (relative to '" + (child.dir->empty() ? std::string(".") : child.dir->string()) + "')";
+        what += " nor a readable file (relative to '" +
+                (child.dir->empty() ? std::string(".") : child.dir->string()) + "')";
       throw InputError(child.label + ": extends '" + parent + "', " + what);
     }
   }
 }
 
-TeamSpec resolve_team(std::string_view name_or_path, const Config& base, std::optional<TeamScope> side) {
+TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
+                      std::optional<TeamScope> side) {
   const std::vector<TeamLayer> chain = read_chain(name_or_path);
   TeamSpec team{chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}, {}};
   for (std::size_t i = 1; i < chain.size(); ++i) team.extends.push_back(chain[i].origin);
@@ -120,16 +135,19 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base, std::op
     }
   // The root first: each team overrides only what it names.
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-    if (it->doc.contains("parameters")) team.config.merge_json(it->doc["parameters"], it->label, "agents");
+    if (it->doc.contains("parameters"))
+      team.config.merge_json(it->doc["parameters"], it->label, "agents");
   // What the user set for both teams (--config, --set, a sweep's --param) wins over the chain,
-  for (const auto& key : base.explicit_keys()) team.config.set_value(key, base.value(key), "explicit setting");
+  for (const auto& key : base.explicit_keys())
+    team.config.set_value(key, base.value(key), "explicit setting");
   // and what the user set for this team wins over that.
   if (side)
     for (const auto& [key, value] : base.team_values(*side))
       team.config.set_value(key, value, std::string(to_string(*side)) + ".agents setting");
   team.config.drop_team_values();
   // Relations between keys hold for the team as it plays (the schema's "rules").
-  check_config_rules(team.config, "team '" + team.name + "'" + (side ? " (" + std::string(to_string(*side)) + ")" : ""));
+  check_config_rules(team.config, "team '" + team.name + "'" +
+                                      (side ? " (" + std::string(to_string(*side)) + ")" : ""));
   return team;
 }
 
@@ -158,10 +176,14 @@ json team_agents_json(const TeamSpec& team) {
   return {{"agents", all["agents"]}};
 }
 
-std::string team_config_hash(const TeamSpec& team) { return config_hash_of(team_agents_json(team)); }
+std::string team_config_hash(const TeamSpec& team) {
+  return config_hash_of(team_agents_json(team));
+}
 
 json team_json(const TeamSpec& team) {
-  json j = {{"name", team.name}, {"origin", team.origin}, {"extends", team.extends},
+  json j = {{"name", team.name},
+            {"origin", team.origin},
+            {"extends", team.extends},
             {"config_hash", team_config_hash(team)}};
   if (!team.plugin.empty()) j["plugin"] = team.plugin;
   return j;
@@ -184,7 +206,9 @@ json world_json(const Config& config) {
 }  // namespace
 
 json run_configuration_json(const Config& config, const TeamSpec& home, const TeamSpec& away) {
-  return {{"world", world_json(config)}, {"home", team_agents_json(home)}, {"away", team_agents_json(away)}};
+  return {{"world", world_json(config)},
+          {"home", team_agents_json(home)},
+          {"away", team_agents_json(away)}};
 }
 
 std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away) {

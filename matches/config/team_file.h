@@ -47,10 +47,12 @@ nlohmann::json teams_json(const TeamSpec& home, const TeamSpec& away);
 // The run's configuration hash (results' "config_hash"): the world's keys and both teams'
 // resolved agents.*, no display-only key. Equal resolutions hash equal however they were spelled.
 std::string run_config_hash(const Config& config, const TeamSpec& home, const TeamSpec& away);
-// The same for a tournament's entrants: the world's keys and each team's resolved agents.*, in order.
+// The same for a tournament's entrants: the world's keys and each team's resolved agents.*, in
+// order.
 std::string run_config_hash(const Config& config, const std::vector<TeamSpec>& teams);
 // What that hash covers, as results carry it ("configuration"): {"world": {the world's keys},
 // "home": {"agents": {..}}, "away": {"agents": {..}}}, every value resolved.
-nlohmann::json run_configuration_json(const Config& config, const TeamSpec& home, const TeamSpec& away);
+nlohmann::json run_configuration_json(const Config& config, const TeamSpec& home,
+                                      const TeamSpec& away);
 
 }  // namespace mslsim

@@ -26,7 +26,8 @@ struct Unit {
 
 // A feature's value of a unit: a number, a text, or null.
 json value_of(const Unit& u, const std::string& feature) {
-  if (feature == "push_failed") return u.decision ? u.decision->value("push_failed", json(nullptr)) : json(nullptr);
+  if (feature == "push_failed")
+    return u.decision ? u.decision->value("push_failed", json(nullptr)) : json(nullptr);
   if (!u.features || !u.features->contains(feature)) return nullptr;
   return (*u.features)[feature];
 }
@@ -53,30 +54,38 @@ std::vector<double> quantile_edges(std::vector<double> v, int bins) {
 struct Axis {
   std::string feature;
   bool text = false;
-  std::vector<double> edges;     // numeric: inner edges
-  double lo = 0.0, hi = 0.0;     // numeric: the values' range
+  std::vector<double> edges;        // numeric: inner edges
+  double lo = 0.0, hi = 0.0;        // numeric: the values' range
   std::vector<std::string> values;  // text: the categories, sorted
   std::size_t bins() const { return text ? values.size() : edges.size() + 1; }
   std::size_t bin_of(const json& v) const {
-    if (text) return static_cast<std::size_t>(std::lower_bound(values.begin(), values.end(), v.get<std::string>()) - values.begin());
-    return static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), v.get<double>()) - edges.begin());
+    if (text)
+      return static_cast<std::size_t>(
+          std::lower_bound(values.begin(), values.end(), v.get<std::string>()) - values.begin());
+    return static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), v.get<double>()) -
+                                    edges.begin());
   }
   json key(std::size_t b) const {
     if (text) return {{"feature", feature}, {"value", values[b]}};
-    return {{"feature", feature}, {"lo", b == 0 ? lo : edges[b - 1]}, {"hi", b == edges.size() ? hi : edges[b]}};
+    return {{"feature", feature},
+            {"lo", b == 0 ? lo : edges[b - 1]},
+            {"hi", b == edges.size() ? hi : edges[b]}};
   }
 };
 
 json rate_json(std::int64_t goals, std::int64_t n) {
   const Interval ci = wilson_interval(goals, n);
-  return {{"goals", goals}, {"episodes", n}, {"rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
+  return {{"goals", goals},
+          {"episodes", n},
+          {"rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
           {"ci95", {ci.lo, ci.hi}}};
 }
 
 }  // namespace
 
 json corner_analysis(const json& result, const std::vector<std::string>& by, int bins) {
-  if (result.value("schema", "") != "mslsim.corners/1") throw InputError("analyze: the result is not mslsim.corners/1");
+  if (result.value("schema", "") != "mslsim.corners/1")
+    throw InputError("analyze: the result is not mslsim.corners/1");
   if (by.empty() || by.size() > 2) throw InputError("--by: one feature or two (F or F,F2)");
   if (bins < 1) throw InputError("--bins must be >= 1");
   const std::vector<std::string> known = known_features();
@@ -92,7 +101,8 @@ json corner_analysis(const json& result, const std::vector<std::string>& by, int
     const std::string s = e.at("strategy");
     const bool goal = e.at("outcome") == "goal";
     (s == "push" ? u.push : s == "handle" ? u.handle : u.automatic) = goal;
-    if (s == "auto") u.auto_chosen = e.contains("decision") ? e["decision"].value("chosen", "none") : "none";
+    if (s == "auto")
+      u.auto_chosen = e.contains("decision") ? e["decision"].value("chosen", "none") : "none";
     if (!u.features && e.contains("decision") && e["decision"].contains("features")) {
       u.features = &e["decision"]["features"];
       u.decision = &e["decision"];
@@ -101,7 +111,8 @@ json corner_analysis(const json& result, const std::vector<std::string>& by, int
   std::vector<const Unit*> paired;
   for (const auto& [k, u] : units)
     if (u.push && u.handle) paired.push_back(&u);
-  if (paired.empty()) throw InputError("analyze: the result has no episode played with both push and handle");
+  if (paired.empty())
+    throw InputError("analyze: the result has no episode played with both push and handle");
   // The axes, from the units that have a value of every feature asked.
   std::vector<const Unit*> valued;
   for (const Unit* u : paired) {
@@ -186,7 +197,9 @@ std::string corner_analysis_table(const json& a) {
   std::ostringstream o;
   o << std::fixed;
   for (const auto& f : a["by"]) o << std::left << std::setw(20) << f.get<std::string>();
-  o << std::right << " episodes   push  95% CI           handle  95% CI           push-handle  95% CI            p       auto   chose push\n";
+  o << std::right
+    << " episodes   push  95% CI           handle  95% CI           push-handle  95% CI            "
+       "p       auto   chose push\n";
   const auto pct = [](double x) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(1) << 100.0 * x;
@@ -204,19 +217,23 @@ std::string corner_analysis_table(const json& a) {
     }
     const json& p = b["push"];
     const json& h = b["handle"];
-    o << std::right << std::setw(9) << b["episodes"].get<std::int64_t>() << std::setw(7) << pct(p["rate"]) << "%  ["
-      << std::setw(4) << pct(p["ci95"][0]) << ", " << std::setw(4) << pct(p["ci95"][1]) << "]" << std::setw(8)
-      << pct(h["rate"]) << "%  [" << std::setw(4) << pct(h["ci95"][0]) << ", " << std::setw(4) << pct(h["ci95"][1])
-      << "]" << std::setw(11) << pct(b["difference"]) << "%  [" << std::setw(5) << pct(b["difference_ci95"][0]) << ", "
-      << std::setw(5) << pct(b["difference_ci95"][1]) << "]" << (b["significant"].get<bool>() ? "*" : " ")
-      << std::setw(7) << std::setprecision(4) << b["mcnemar_p"].get<double>();
+    o << std::right << std::setw(9) << b["episodes"].get<std::int64_t>() << std::setw(7)
+      << pct(p["rate"]) << "%  [" << std::setw(4) << pct(p["ci95"][0]) << ", " << std::setw(4)
+      << pct(p["ci95"][1]) << "]" << std::setw(8) << pct(h["rate"]) << "%  [" << std::setw(4)
+      << pct(h["ci95"][0]) << ", " << std::setw(4) << pct(h["ci95"][1]) << "]" << std::setw(11)
+      << pct(b["difference"]) << "%  [" << std::setw(5) << pct(b["difference_ci95"][0]) << ", "
+      << std::setw(5) << pct(b["difference_ci95"][1]) << "]"
+      << (b["significant"].get<bool>() ? "*" : " ") << std::setw(7) << std::setprecision(4)
+      << b["mcnemar_p"].get<double>();
     if (b.contains("auto"))
-      o << std::setw(8) << pct(b["auto"]["rate"]) << "%" << std::setw(8) << b["auto"]["push_chosen"].get<std::int64_t>()
-        << " of " << b["auto"]["episodes"].get<std::int64_t>();
+      o << std::setw(8) << pct(b["auto"]["rate"]) << "%" << std::setw(8)
+        << b["auto"]["push_chosen"].get<std::int64_t>() << " of "
+        << b["auto"]["episodes"].get<std::int64_t>();
     o << "\n";
   }
   o << a["episodes"].get<std::int64_t>() << " paired episodes (situations x draws)";
-  if (a["missing"].get<std::int64_t>() > 0) o << ", " << a["missing"].get<std::int64_t>() << " without a value";
+  if (a["missing"].get<std::int64_t>() > 0)
+    o << ", " << a["missing"].get<std::int64_t>() << " without a value";
   o << "; '*': the difference's 95% interval excludes 0\n";
   return o.str();
 }

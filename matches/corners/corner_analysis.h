@@ -22,7 +22,8 @@ namespace mslsim {
 //  "push_chosen", "difference", "difference_ci95", "mcnemar_p", "significant"}]}.
 // InputError for a result that is not mslsim.corners/1, lacks push or handle, or a feature it
 // does not have (the message lists those it has), or bins < 1.
-nlohmann::json corner_analysis(const nlohmann::json& result, const std::vector<std::string>& by, int bins);
+nlohmann::json corner_analysis(const nlohmann::json& result, const std::vector<std::string>& by,
+                               int bins);
 
 std::string corner_analysis_table(const nlohmann::json& analysis);
 

@@ -15,8 +15,8 @@
 
 namespace mslsim {
 
-using nlohmann::json;
 using agents::CornerStrategy;
+using nlohmann::json;
 
 std::vector<CornerStrategy> all_corner_strategies() {
   return {CornerStrategy::Push, CornerStrategy::Handle, CornerStrategy::Auto};
@@ -31,7 +31,9 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
   if (req_.log_dir) {
     std::error_code ec;
     std::filesystem::create_directories(*req_.log_dir, ec);
-    if (ec) throw InputError("--log-dir '" + *req_.log_dir + "': cannot be created (" + ec.message() + ")");
+    if (ec)
+      throw InputError("--log-dir '" + *req_.log_dir + "': cannot be created (" + ec.message() +
+                       ")");
     logs_ = std::make_shared<LogFolderHealth>(*req_.log_dir);
   }
   unlogged_ = req_;
@@ -40,12 +42,15 @@ CornerBatch::CornerBatch(const CornerRequest& request) : req_(request) {
     if (k % req_.shard.count == req_.shard.index - 1) mine_.push_back(k);
 }
 
-std::string CornerBatch::config_hash() const { return run_config_hash(req_.config, teams_.home, teams_.away); }
+std::string CornerBatch::config_hash() const {
+  return run_config_hash(req_.config, teams_.home, teams_.away);
+}
 
 std::int64_t CornerBatch::situations() const { return static_cast<std::int64_t>(mine_.size()); }
 
 std::int64_t CornerBatch::pieces() const {
-  return static_cast<std::int64_t>(mine_.size() * static_cast<std::size_t>(req_.draws) * req_.strategies.size());
+  return static_cast<std::int64_t>(mine_.size() * static_cast<std::size_t>(req_.draws) *
+                                   req_.strategies.size());
 }
 
 json CornerBatch::play(std::int64_t piece) const {
@@ -53,18 +58,21 @@ json CornerBatch::play(std::int64_t piece) const {
   const auto draws = static_cast<std::size_t>(req_.draws);
   const auto i = static_cast<std::size_t>(piece);
   const int k = mine_[i / (per * draws)];
-  const int draw = static_cast<int>(req_.config.integer("corner.noise_draw")) + static_cast<int>((i / per) % draws);
+  const int draw = static_cast<int>(req_.config.integer("corner.noise_draw")) +
+                   static_cast<int>((i / per) % draws);
   const CornerStrategy s = req_.strategies[i % per];
   CornerEpisode r;
   try {
     try {
-      r = play_corner_episode(logs_ && !logs_->stopped() ? req_ : unlogged_, teams_, k, s, nullptr, draw);
+      r = play_corner_episode(logs_ && !logs_->stopped() ? req_ : unlogged_, teams_, k, s, nullptr,
+                              draw);
     } catch (const LogWriteError& e) {  // the log folder failed, not the episode: play it unlogged
       logs_->stop(e.what());
       std::error_code ec;
-      std::filesystem::remove(std::filesystem::path(*req_.log_dir) /
-                                  corner_log_name(k, agents::to_string(s), req_.log_gzip, req_.draws > 1 ? draw : -1),
-                              ec);
+      std::filesystem::remove(
+          std::filesystem::path(*req_.log_dir) /
+              corner_log_name(k, agents::to_string(s), req_.log_gzip, req_.draws > 1 ? draw : -1),
+          ec);
       r = play_corner_episode(unlogged_, teams_, k, s, nullptr, draw);
     }
   } catch (const OwnCodeError&) {
@@ -112,29 +120,40 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
           {"selection", stats["selection"]},
           {"situations", stats["situations"]},
           {"episode_results", episodes},
-          {"timing", {{"wall_s", wall_s}, {"simulated_s", simulated}, {"threads", req_.threads},
-                      {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+          {"timing",
+           {{"wall_s", wall_s},
+            {"simulated_s", simulated},
+            {"threads", req_.threads},
+            {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
 }
 
-json run_corners(const CornerRequest& req, const LedgerOptions* ledger, std::optional<std::string>* log_failure) {
+json run_corners(const CornerRequest& req, const LedgerOptions* ledger,
+                 std::optional<std::string>* log_failure) {
   const CornerBatch batch(req);
-  const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
-                          [&](const std::vector<json>& records, const BatchPace& pace) {
-                            json result = batch.result(records, pace.wall_s);
-                            try {
-                              if (!batch.log_failure()) write_corner_log_index(req, result["episode_results"]);
-                            } catch (const LogWriteError& e) {
-                              batch.log_failed(e.what());
-                            }
-                            // This run's pace: the episodes it played, not those a resumed ledger held.
-                            result["timing"]["episodes_per_s"] =
-                                pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
-                            return result;
-                          },
-                          req.progress ? "corners" : "", req.config.number("corner.progress_interval"), "episodes",
-                          corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()), 1, req.draws)};
-  json result = ledger ? run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table())
-                       : run_recorded_batch(run);
+  const RecordedBatch run{
+      batch.pieces(),
+      [&](std::int64_t i) { return batch.play(i); },
+      req.threads,
+      [&](const std::vector<json>& records, const BatchPace& pace) {
+        json result = batch.result(records, pace.wall_s);
+        try {
+          if (!batch.log_failure()) write_corner_log_index(req, result["episode_results"]);
+        } catch (const LogWriteError& e) {
+          batch.log_failed(e.what());
+        }
+        // This run's pace: the episodes it played, not those a resumed ledger held.
+        result["timing"]["episodes_per_s"] =
+            pace.wall_s > 0 ? static_cast<double>(pace.played) / pace.wall_s : 0.0;
+        return result;
+      },
+      req.progress ? "corners" : "",
+      req.config.number("corner.progress_interval"),
+      "episodes",
+      corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()), 1,
+                          req.draws)};
+  json result =
+      ledger ? run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table())
+             : run_recorded_batch(run);
   if (const auto failure = batch.log_failure()) {
     if (!log_failure) throw InputError(*failure);
     *log_failure = failure;

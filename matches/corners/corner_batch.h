@@ -1,7 +1,7 @@
-// A corner batch (docs/design.md §5 `mslsim corners`) as pieces for run_batch (matches/batch/batch.h):
-// piece i is this shard's episode i / (D S) played with noise draw (i / S) % D and strategy i % S
-// (D draws, S strategies), its record an episode record (corner_results.h). The teams are loaded
-// and validated once.
+// A corner batch (docs/design.md §5 `mslsim corners`) as pieces for run_batch
+// (matches/batch/batch.h): piece i is this shard's episode i / (D S) played with noise draw (i / S)
+// % D and strategy i % S (D draws, S strategies), its record an episode record (corner_results.h).
+// The teams are loaded and validated once.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,9 @@ class CornerBatch {
   std::string config_hash() const;
   // Why --log-dir stopped logging, when it did (corner_log_folder.h).
   std::optional<std::string> log_failure() const { return logs_ ? logs_->failure() : std::nullopt; }
-  void log_failed(const std::string& what) const { if (logs_) logs_->stop(what); }
+  void log_failed(const std::string& what) const {
+    if (logs_) logs_->stop(what);
+  }
 
  private:
   CornerRequest req_;

@@ -23,13 +23,13 @@ struct CornerEpisode {
   int draw = 0;  // the noise draw played (corner.noise_draw)
   agents::CornerStrategy strategy = agents::CornerStrategy::Auto;
   CornerOutcome outcome = CornerOutcome::Failed;
-  double time_to_goal = 0.0;  // s from START, goals only
+  double time_to_goal = 0.0;    // s from START, goals only
   std::string chosen = "none";  // the skill the corner taker chose ("push", "pass") or "none"
-  std::string failure;        // failed: the reason
+  std::string failure;          // failed: the reason
   double simulated_s = 0.0;
   std::optional<agents::CornerDecisionRecord> decision;  // how the corner play was decided
-  std::optional<CornerTrace> trace;                      // what happened after START (request.trace)
-  nlohmann::json situation;   // corner_situation_json (null when it could not be worked out)
+  std::optional<CornerTrace> trace;  // what happened after START (request.trace)
+  nlohmann::json situation;          // corner_situation_json (null when it could not be worked out)
 };
 
 // The two teams of a request, loaded and validated once for a batch, and their engine, referee
@@ -44,10 +44,12 @@ CornerTeams load_corner_teams(const CornerRequest& request);  // InputError on a
 // One episode of the request's teams; `observer` (optional) is told about every tick. `draw`:
 // the noise draw to play (docs/corners.md "Repeated draws"), the request's corner.noise_draw
 // when absent.
-CornerEpisode play_corner_episode(const CornerRequest& request, const CornerTeams& teams, int episode,
-                                  agents::CornerStrategy strategy, TickObserver* observer = nullptr,
+CornerEpisode play_corner_episode(const CornerRequest& request, const CornerTeams& teams,
+                                  int episode, agents::CornerStrategy strategy,
+                                  TickObserver* observer = nullptr,
                                   std::optional<int> draw = std::nullopt);
 // The same, loading the teams first (tests, single episodes).
-CornerEpisode play_corner_episode(const CornerRequest& request, int episode, agents::CornerStrategy strategy);
+CornerEpisode play_corner_episode(const CornerRequest& request, int episode,
+                                  agents::CornerStrategy strategy);
 
 }  // namespace mslsim

@@ -41,8 +41,9 @@ std::string corner_csv_row(const json& e) {
   const json none;
   const json& d = e.contains("decision") ? e["decision"] : none;
   const json& features = d.is_object() && d.contains("features") ? d["features"] : none;
-  std::string row = cell(e.at("episode")) + "," + cell(e.value("draw", 0)) + "," + cell(e.at("strategy")) + "," +
-                    cell(e.at("outcome")) + "," + (e.at("outcome") == "goal" ? "1" : "0") + "," +
+  std::string row = cell(e.at("episode")) + "," + cell(e.value("draw", 0)) + "," +
+                    cell(e.at("strategy")) + "," + cell(e.at("outcome")) + "," +
+                    (e.at("outcome") == "goal" ? "1" : "0") + "," +
                     cell(e.value("chosen", std::string("none")));
   for (const auto& f : agents::corner_feature_fields()) {
     row.push_back(',');
@@ -55,11 +56,13 @@ std::string corner_csv_row(const json& e) {
 
 void check_corner_csv_path(const std::string& path, const std::string& option) {
   const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path dir =
+      p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(option + " '" + path + "': the folder '" + dir.string() + "' does not exist");
-  if (std::filesystem::is_directory(p, ec)) throw InputError(option + " '" + path + "': is a folder");
+  if (std::filesystem::is_directory(p, ec))
+    throw InputError(option + " '" + path + "': is a folder");
   try {
     LogLineWriter probe(temporary(path), false);
     probe.close();
@@ -70,7 +73,8 @@ void check_corner_csv_path(const std::string& path, const std::string& option) {
   std::filesystem::remove(temporary(path), ec);
 }
 
-void write_corner_csv(const std::string& path, const json& episode_results, const std::string& option) {
+void write_corner_csv(const std::string& path, const json& episode_results,
+                      const std::string& option) {
   const std::string tmp = temporary(path);
   try {
     LogLineWriter out(tmp, is_gzip_path(path));

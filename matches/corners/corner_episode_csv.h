@@ -19,6 +19,7 @@ std::string corner_csv_row(const nlohmann::json& episode_record);
 void check_corner_csv_path(const std::string& path, const std::string& option);
 // The table of `episode_results`, gzip when the path ends in .gz, written to a temporary beside
 // the path and renamed: never half-written under its name. InputError naming `option`.
-void write_corner_csv(const std::string& path, const nlohmann::json& episode_results, const std::string& option);
+void write_corner_csv(const std::string& path, const nlohmann::json& episode_results,
+                      const std::string& option);
 
 }  // namespace mslsim

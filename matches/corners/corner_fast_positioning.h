@@ -12,10 +12,11 @@
 namespace mslsim {
 
 struct FastPositioning {
-  int rounds = 10;       // corner.fast_positioning_rounds: at most this many rounds
-  double look = 0.12;    // corner.fast_positioning_look: s the agents look between rounds
-  double settled = 0.1;  // corner.fast_positioning_settled: m, a round moving no robot farther is calm
-  double gap = 0.005;    // corner.fast_positioning_gap: m kept to every other housing, else it walks
+  int rounds = 10;     // corner.fast_positioning_rounds: at most this many rounds
+  double look = 0.12;  // corner.fast_positioning_look: s the agents look between rounds
+  double settled =
+      0.1;  // corner.fast_positioning_settled: m, a round moving no robot farther is calm
+  double gap = 0.005;  // corner.fast_positioning_gap: m kept to every other housing, else it walks
 };
 FastPositioning fast_positioning(const Config& config);
 

@@ -10,7 +10,8 @@ namespace {
 
 // Everything but the shard and the grid: the teams block of the results (name, origin, extends,
 // each team's config_hash) and the run's config_hash (the world and both teams' resolved agents.*).
-json batch_identity(const std::string& command, const CornerRequest& r, const TeamSpec& home, const TeamSpec& away) {
+json batch_identity(const std::string& command, const CornerRequest& r, const TeamSpec& home,
+                    const TeamSpec& away) {
   std::vector<std::string> strategies;
   for (auto s : r.strategies) strategies.emplace_back(agents::to_string(s));
   json id = {{"command", command},
@@ -25,11 +26,15 @@ json batch_identity(const std::string& command, const CornerRequest& r, const Te
 }
 
 std::vector<LedgerColumn> episode_columns() {
-  return {{"episode", "INTEGER", "/episode"},     {"draw", "INTEGER", "/draw"},
+  return {{"episode", "INTEGER", "/episode"},
+          {"draw", "INTEGER", "/draw"},
           {"strategy", "TEXT", "/strategy"},
-          {"outcome", "TEXT", "/outcome"},        {"time_to_goal_s", "REAL", "/time_to_goal_s"},
-          {"chosen", "TEXT", "/chosen"},          {"failure", "TEXT", "/failure"},
-          {"simulated_s", "REAL", "/simulated_s"},   {"push_failed", "TEXT", "/decision/push_failed"},
+          {"outcome", "TEXT", "/outcome"},
+          {"time_to_goal_s", "REAL", "/time_to_goal_s"},
+          {"chosen", "TEXT", "/chosen"},
+          {"failure", "TEXT", "/failure"},
+          {"simulated_s", "REAL", "/simulated_s"},
+          {"push_failed", "TEXT", "/decision/push_failed"},
           {"features", "TEXT", "/decision/features"}};
 }
 

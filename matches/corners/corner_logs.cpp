@@ -14,17 +14,17 @@ namespace {
 
 constexpr std::string_view kFlag = "--log-only";
 
-std::vector<std::string> strategy_names() {
-  return {"push", "handle", "auto"};
-}
+std::vector<std::string> strategy_names() { return {"push", "handle", "auto"}; }
 std::vector<std::string> outcome_names() {
   std::vector<std::string> out;
-  for (int o = 0; o < kCornerOutcomeCount; ++o) out.emplace_back(to_string(static_cast<CornerOutcome>(o)));
+  for (int o = 0; o < kCornerOutcomeCount; ++o)
+    out.emplace_back(to_string(static_cast<CornerOutcome>(o)));
   return out;
 }
 std::vector<std::string> chosen_names() {  // what the corner taker may choose, or "none"
   std::vector<std::string> out;
-  for (int s = 0; s < agents::kSkillCount; ++s) out.emplace_back(agents::to_string(static_cast<agents::Skill>(s)));
+  for (int s = 0; s < agents::kSkillCount; ++s)
+    out.emplace_back(agents::to_string(static_cast<agents::Skill>(s)));
   out.emplace_back("none");
   return out;
 }
@@ -46,12 +46,15 @@ bool in(const std::vector<std::string>& allowed, std::string_view value) {
 
 std::string corner_log_name(int episode, std::string_view strategy, bool gzip, int draw) {
   const std::string d = draw >= 0 ? "_d" + std::to_string(draw) : "";
-  return "corner_" + std::to_string(episode) + d + "_" + std::string(strategy) + (gzip ? ".log.gz" : ".log");
+  return "corner_" + std::to_string(episode) + d + "_" + std::string(strategy) +
+         (gzip ? ".log.gz" : ".log");
 }
 
 CornerLogFilter parse_corner_log_filter(std::string_view text) {
   CornerLogFilter f;
-  if (text.empty()) throw InputError(std::string(kFlag) + ": expected KEY=VALUE[,KEY=VALUE...] (keys strategy, outcome, chosen)");
+  if (text.empty())
+    throw InputError(std::string(kFlag) +
+                     ": expected KEY=VALUE[,KEY=VALUE...] (keys strategy, outcome, chosen)");
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
@@ -76,7 +79,8 @@ CornerLogFilter parse_corner_log_filter(std::string_view text) {
       throw InputError(where + "unknown key '" + key + "' (expected strategy, outcome or chosen)");
     }
     if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
-      throw InputError(where + "unknown " + key + " '" + value + "' (expected " + joined(allowed) + ")");
+      throw InputError(where + "unknown " + key + " '" + value + "' (expected " + joined(allowed) +
+                       ")");
     if (std::find(list->begin(), list->end(), value) == list->end()) list->push_back(value);
     start = comma + 1;
   }
@@ -97,9 +101,12 @@ std::string to_string(const CornerLogFilter& f) {
   return out;
 }
 
-bool logs_strategy(const CornerLogFilter& f, std::string_view strategy) { return in(f.strategies, strategy); }
+bool logs_strategy(const CornerLogFilter& f, std::string_view strategy) {
+  return in(f.strategies, strategy);
+}
 
-bool keeps_log(const CornerLogFilter& f, std::string_view strategy, std::string_view outcome, std::string_view chosen) {
+bool keeps_log(const CornerLogFilter& f, std::string_view strategy, std::string_view outcome,
+               std::string_view chosen) {
   return in(f.strategies, strategy) && in(f.outcomes, outcome) && in(f.chosen, chosen);
 }
 
@@ -110,13 +117,14 @@ json corner_log_header(const CornerSituation& situation, agents::CornerStrategy 
 }
 
 json corner_outcome_event(const CornerEpisode& e, double t) {
-  json j = {{"t", t},
-            {"kind", "outcome"},
-            {"episode", e.episode},
-            {"strategy", std::string(agents::to_string(e.strategy))},
-            {"outcome", std::string(to_string(e.outcome))},
-            {"time_to_goal_s", e.outcome == CornerOutcome::Goal ? json(e.time_to_goal) : json(nullptr)},
-            {"chosen", e.chosen}};
+  json j = {
+      {"t", t},
+      {"kind", "outcome"},
+      {"episode", e.episode},
+      {"strategy", std::string(agents::to_string(e.strategy))},
+      {"outcome", std::string(to_string(e.outcome))},
+      {"time_to_goal_s", e.outcome == CornerOutcome::Goal ? json(e.time_to_goal) : json(nullptr)},
+      {"chosen", e.chosen}};
   if (e.outcome == CornerOutcome::Failed) j["failure"] = e.failure;
   return j;
 }
@@ -131,7 +139,8 @@ void write_corner_log_index(const CornerRequest& req, const json& episode_result
   const std::filesystem::path dir(*req.log_dir);
   LogLineWriter index((dir / corner_log_index_name(req.shard)).string());
   for (const auto& r : episode_results) {
-    const std::string strategy = r["strategy"], outcome = r["outcome"], chosen = r.value("chosen", "none");
+    const std::string strategy = r["strategy"], outcome = r["outcome"],
+                      chosen = r.value("chosen", "none");
     if (!keeps_log(req.log_only, strategy, outcome, chosen)) continue;
     const int episode = r["episode"];
     const int draw = req.draws > 1 ? r.value("draw", 0) : -1;

@@ -1,6 +1,6 @@
-// The logs of a corner batch's --log-dir (docs/design.md §5c, docs/logs.md): one log per episode and
-// strategy, corner_K_STRATEGY.log (or .log.gz with --log-gz), whose header names the episode, the
-// strategy and the situation and whose last event is the `outcome`; `--log-only` keeps some of
+// The logs of a corner batch's --log-dir (docs/design.md §5c, docs/logs.md): one log per episode
+// and strategy, corner_K_STRATEGY.log (or .log.gz with --log-gz), whose header names the episode,
+// the strategy and the situation and whose last event is the `outcome`; `--log-only` keeps some of
 // them; and index.jsonl, one line per kept log: episode, strategy, outcome, chosen,
 // time_to_goal_s, file.
 #pragma once
@@ -27,7 +27,8 @@ std::string corner_log_name(int episode, std::string_view strategy, bool gzip, i
 CornerLogFilter parse_corner_log_filter(std::string_view text);
 // "strategy=push,outcome=goal" (the filter as it would be given; "" for none).
 std::string to_string(const CornerLogFilter& filter);
-bool logs_strategy(const CornerLogFilter& filter, std::string_view strategy);  // worth writing at all
+bool logs_strategy(const CornerLogFilter& filter,
+                   std::string_view strategy);  // worth writing at all
 bool keeps_log(const CornerLogFilter& filter, std::string_view strategy, std::string_view outcome,
                std::string_view chosen);
 

@@ -17,7 +17,8 @@ std::string_view to_string(CornerOutcome o) {
 
 void CornerJudge::watch_start(std::span<const referee::RefereeEvent> referee_events) {
   for (const auto& e : referee_events)
-    if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start && !start_)
+    if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start &&
+        !start_)
       start_ = e.t;
 }
 
@@ -38,15 +39,19 @@ void CornerJudge::see_tick(double now, std::span<const referee::RefereeEvent> re
       outcome_ = CornerOutcome::Out;
     } else if (e.kind == referee::RefereeEventKind::Foul) {
       // A foul stops the corner: the attack is over (the defence's foul blocked it).
-      outcome_ = (e.robot && e.robot->team == Team::Away) ? CornerOutcome::Blocked : CornerOutcome::Intercepted;
+      outcome_ = (e.robot && e.robot->team == Team::Away) ? CornerOutcome::Blocked
+                                                          : CornerOutcome::Intercepted;
     }
   }
   if (outcome_) return;
   for (const auto& e : engine_events) {
     if (e.kind != engine::EventKind::Touch || e.team != Team::Away) continue;
-    if (e.id == away_keeper_) outcome_ = CornerOutcome::Saved;
-    else if (e.how == engine::TouchHow::Capture) outcome_ = CornerOutcome::Intercepted;
-    else outcome_ = CornerOutcome::Blocked;
+    if (e.id == away_keeper_)
+      outcome_ = CornerOutcome::Saved;
+    else if (e.how == engine::TouchHow::Capture)
+      outcome_ = CornerOutcome::Intercepted;
+    else
+      outcome_ = CornerOutcome::Blocked;
     return;
   }
   if (now - *start_ >= duration_) outcome_ = CornerOutcome::Timeout;

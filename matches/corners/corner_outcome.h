@@ -1,6 +1,6 @@
-// How a corner episode ends (docs/design.md §5 mslsim.corners/1 "outcomes"): the judge watches what each
-// tick of the episode produced, from the referee's START on, and names the first thing that ends
-// the home team's attack: a valid goal, the ball out (an invalid or own goal too), a foul, an
+// How a corner episode ends (docs/design.md §5 mslsim.corners/1 "outcomes"): the judge watches what
+// each tick of the episode produced, from the referee's START on, and names the first thing that
+// ends the home team's attack: a valid goal, the ball out (an invalid or own goal too), a foul, an
 // away robot's touch (the keeper's a save, a capture an interception, any other a block), or
 // corner.duration seconds without any of these (a timeout).
 #pragma once

@@ -26,8 +26,9 @@ struct Shard {
 // takes an inlined initializer list here for uninitialized, -Wmaybe-uninitialized.)
 std::vector<agents::CornerStrategy> all_corner_strategies();
 
-// Which episodes' logs --log-dir keeps (--log-only, matches/corners/corner_logs.h): an episode is kept
-// when its strategy, its outcome and its chosen skill are each in their list (an empty list: any).
+// Which episodes' logs --log-dir keeps (--log-only, matches/corners/corner_logs.h): an episode is
+// kept when its strategy, its outcome and its chosen skill are each in their list (an empty list:
+// any).
 struct CornerLogFilter {
   std::vector<std::string> strategies;
   std::vector<std::string> outcomes;
@@ -54,10 +55,10 @@ struct CornerRequest {
   int threads = 1;
   Shard shard;
   std::optional<std::string> log_dir;
-  bool log_gzip = false;       // --log-gz: corner_K_S.log.gz
-  CornerLogFilter log_only;    // --log-only
-  bool progress = false;  // a progress line on stderr
-  bool trace = false;     // each episode record carries its trace (matches/corners/corner_trace.h)
+  bool log_gzip = false;     // --log-gz: corner_K_S.log.gz
+  CornerLogFilter log_only;  // --log-only
+  bool progress = false;     // a progress line on stderr
+  bool trace = false;  // each episode record carries its trace (matches/corners/corner_trace.h)
   CornerSelector selector;  // auto's corner play of one's own (empty: the skill selector's)
 };
 

@@ -17,16 +17,17 @@ namespace mslsim {
 using nlohmann::json;
 
 json corner_decision_json(const agents::CornerDecisionRecord& d) {
-  json j = {{"t", d.t},
-            {"at", d.at_setup ? "setup" : "taker"},
-            {"chosen", std::string(agents::to_string(d.chosen))},
-            {"free_choice", std::string(agents::to_string(d.free_choice))},
-            {"push_rank", d.push_rank},
-            {"pass_rank", d.pass_rank},
-            {"push_soft", d.push_soft},
-            {"pass_soft", d.pass_soft},
-            {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))},
-            {"features", corner_features_json(d.features)}};
+  json j = {
+      {"t", d.t},
+      {"at", d.at_setup ? "setup" : "taker"},
+      {"chosen", std::string(agents::to_string(d.chosen))},
+      {"free_choice", std::string(agents::to_string(d.free_choice))},
+      {"push_rank", d.push_rank},
+      {"pass_rank", d.pass_rank},
+      {"push_soft", d.push_soft},
+      {"pass_soft", d.pass_soft},
+      {"push_failed", strategy::to_string(static_cast<strategy::PushHardCondition>(d.failed))},
+      {"features", corner_features_json(d.features)}};
   if (d.at_setup) {
     j["spot_push"] = {d.spot_push.x, d.spot_push.y};
     j["spot_pass"] = {d.spot_pass.x, d.spot_pass.y};
@@ -35,10 +36,15 @@ json corner_decision_json(const agents::CornerDecisionRecord& d) {
 }
 
 json corner_episode_record(const CornerEpisode& r, std::uint64_t seed) {
-  json e = {{"episode", r.episode}, {"draw", r.draw}, {"strategy", std::string(agents::to_string(r.strategy))},
-            {"outcome", std::string(to_string(r.outcome))},
-            {"time_to_goal_s", r.outcome == CornerOutcome::Goal ? json(r.time_to_goal) : json(nullptr)},
-            {"chosen", r.chosen}, {"situation", r.situation}, {"simulated_s", r.simulated_s}};
+  json e = {
+      {"episode", r.episode},
+      {"draw", r.draw},
+      {"strategy", std::string(agents::to_string(r.strategy))},
+      {"outcome", std::string(to_string(r.outcome))},
+      {"time_to_goal_s", r.outcome == CornerOutcome::Goal ? json(r.time_to_goal) : json(nullptr)},
+      {"chosen", r.chosen},
+      {"situation", r.situation},
+      {"simulated_s", r.simulated_s}};
   if (r.decision) e["decision"] = corner_decision_json(*r.decision);
   if (r.trace) e["trace"] = trace_json(*r.trace);
   if (r.outcome == CornerOutcome::Failed) {
@@ -64,7 +70,8 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
   for (const auto& name : strategies) {
     std::int64_t n = 0, goals = 0;
     json outcomes = json::object();
-    for (int o = 0; o < kCornerOutcomeCount; ++o) outcomes[std::string(to_string(static_cast<CornerOutcome>(o)))] = 0;
+    for (int o = 0; o < kCornerOutcomeCount; ++o)
+      outcomes[std::string(to_string(static_cast<CornerOutcome>(o)))] = 0;
     std::vector<double> times;
     json chosen = json::object();
     for (const auto& e : episodes) {
@@ -89,8 +96,9 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
               {"success_rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
               {"ci95", {ci.lo, ci.hi}},
               {"outcomes", outcomes},
-              {"time_to_goal_s", {{"mean", times.empty() ? json(nullptr) : json(mean(times))},
-                                  {"median", times.empty() ? json(nullptr) : json(median(times))}}}};
+              {"time_to_goal_s",
+               {{"mean", times.empty() ? json(nullptr) : json(mean(times))},
+                {"median", times.empty() ? json(nullptr) : json(median(times))}}}};
     if (name == "auto") s["chosen"] = chosen;
     stats[name] = std::move(s);
   }
@@ -103,12 +111,20 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
         if (it != success[strategies[j]].end()) t.add(a, it->second);
       }
       const Interval d = t.difference_ci95();
-      paired.push_back({{"a", strategies[i]}, {"b", strategies[j]}, {"both", t.both}, {"a_only", t.a_only},
-                        {"b_only", t.b_only}, {"neither", t.neither}, {"mcnemar_p", t.mcnemar_p()},
-                        {"difference", t.difference()}, {"difference_ci95", {d.lo, d.hi}}});
+      paired.push_back({{"a", strategies[i]},
+                        {"b", strategies[j]},
+                        {"both", t.both},
+                        {"a_only", t.a_only},
+                        {"b_only", t.b_only},
+                        {"neither", t.neither},
+                        {"mcnemar_p", t.mcnemar_p()},
+                        {"difference", t.difference()},
+                        {"difference_ci95", {d.lo, d.hi}}});
     }
   }
-  return {{"strategies", stats}, {"paired", paired}, {"selection", corner_selection(episodes)},
+  return {{"strategies", stats},
+          {"paired", paired},
+          {"selection", corner_selection(episodes)},
           {"situations", situation_summary(episodes)}};
 }
 
@@ -116,13 +132,17 @@ json merge_corner_results(const std::vector<json>& shards) {
   if (shards.empty()) throw InputError("merge: no results given");
   const json& first = shards.front();
   for (const auto& s : shards) {
-    if (s.value("schema", "") != "mslsim.corners/1") throw InputError("merge: a result is not mslsim.corners/1");
-    for (const char* key : {"seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order"})
+    if (s.value("schema", "") != "mslsim.corners/1")
+      throw InputError("merge: a result is not mslsim.corners/1");
+    for (const char* key :
+         {"seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order"})
       if (s[key] != first[key])
-        throw InputError(std::string("merge: the results differ in \"") + key + "\": not shards of the same work");
+        throw InputError(std::string("merge: the results differ in \"") + key +
+                         "\": not shards of the same work");
     if (s.value("draws", 1) != first.value("draws", 1))
       throw InputError("merge: the results differ in \"draws\": not shards of the same work");
-    if (s["shard"]["count"] != first["shard"]["count"]) throw InputError("merge: shard counts differ");
+    if (s["shard"]["count"] != first["shard"]["count"])
+      throw InputError("merge: shard counts differ");
   }
   std::vector<json> all;
   std::set<int> indices;
@@ -132,15 +152,16 @@ json merge_corner_results(const std::vector<json>& shards) {
     for (const auto& e : s["episode_results"]) all.push_back(e);
   }
   if (static_cast<int>(indices.size()) != first["shard"]["count"].get<int>())
-    throw InputError("merge: " + std::to_string(indices.size()) + " of " + first["shard"]["count"].dump() +
-                     " shards given");
+    throw InputError("merge: " + std::to_string(indices.size()) + " of " +
+                     first["shard"]["count"].dump() + " shards given");
   // The unsharded order: by episode, then draw, then the strategy order.
   const auto order = first["strategy_order"].get<std::vector<std::string>>();
   auto rank = [&](const json& e) {
     const auto it = std::find(order.begin(), order.end(), e["strategy"].get<std::string>());
     return std::tuple(e["episode"].get<int>(), e.value("draw", 0), it - order.begin());
   };
-  std::sort(all.begin(), all.end(), [&](const json& a, const json& b) { return rank(a) < rank(b); });
+  std::sort(all.begin(), all.end(),
+            [&](const json& a, const json& b) { return rank(a) < rank(b); });
   json episodes = all;
   json stats = corner_statistics(episodes, order);
   double wall = 0.0, simulated = 0.0;

@@ -65,7 +65,8 @@ json corner_selection(const json& episodes) {
     const std::string c = chosen(*p.automatic);
     draws.push_back({k, key.second, gp, gh, ga, c});
     json& row = by_choice[c];
-    if (row.is_null()) row = {{"episodes", 0}, {"auto_goals", 0}, {"push_goals", 0}, {"handle_goals", 0}};
+    if (row.is_null())
+      row = {{"episodes", 0}, {"auto_goals", 0}, {"push_goals", 0}, {"handle_goals", 0}};
     row["episodes"] = row["episodes"].get<int>() + 1;
     row["auto_goals"] = row["auto_goals"].get<int>() + ga;
     row["push_goals"] = row["push_goals"].get<int>() + gp;
@@ -87,32 +88,36 @@ json corner_selection(const json& episodes) {
   const bool push_better = push_goals >= handle_goals;
   const PairedTable& vs = push_better ? against_push : against_handle;
   const auto rate = [n](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(n); };
-  json out = {
-      {"episodes", n},
-      {"oracle", {{"goals", oracle}, {"success_rate", rate(oracle)}, {"ci95", interval_json(wilson_interval(oracle, n))}}},
-      {"regret",
-       {{"goals", oracle - auto_goals},
-        {"rate", rate(oracle - auto_goals)},
-        {"ci95", interval_json(regret.difference_ci95())}}},
-      {"better_forced", push_better ? "push" : "handle"},
-      {"auto_vs_better",
-       {{"both", vs.both},
-        {"auto_only", vs.a_only},
-        {"forced_only", vs.b_only},
-        {"neither", vs.neither},
-        {"mcnemar_p", vs.mcnemar_p()},
-        {"difference", vs.difference()},
-        {"ci95", interval_json(vs.difference_ci95())}}},
-      {"by_choice", by_choice},
-      {"consistency",
-       {{"episodes", n},
-        {"auto_equals_chosen", equals_chosen},
-        {"mismatches", mismatches},
-        {"free_choice_compared", free_compared},
-        {"free_choice_agrees", free_agrees}}}};
+  json out = {{"episodes", n},
+              {"oracle",
+               {{"goals", oracle},
+                {"success_rate", rate(oracle)},
+                {"ci95", interval_json(wilson_interval(oracle, n))}}},
+              {"regret",
+               {{"goals", oracle - auto_goals},
+                {"rate", rate(oracle - auto_goals)},
+                {"ci95", interval_json(regret.difference_ci95())}}},
+              {"better_forced", push_better ? "push" : "handle"},
+              {"auto_vs_better",
+               {{"both", vs.both},
+                {"auto_only", vs.a_only},
+                {"forced_only", vs.b_only},
+                {"neither", vs.neither},
+                {"mcnemar_p", vs.mcnemar_p()},
+                {"difference", vs.difference()},
+                {"ci95", interval_json(vs.difference_ci95())}}},
+              {"by_choice", by_choice},
+              {"consistency",
+               {{"episodes", n},
+                {"auto_equals_chosen", equals_chosen},
+                {"mismatches", mismatches},
+                {"free_choice_compared", free_compared},
+                {"free_choice_agrees", free_agrees}}}};
   const CrossFitOracle ev = cross_fitted_oracle(draws);
   if (ev.episodes > 0) {
-    const auto ev_rate = [&](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(ev.episodes); };
+    const auto ev_rate = [&](std::int64_t k) {
+      return static_cast<double>(k) / static_cast<double>(ev.episodes);
+    };
     out["ev_oracle"] = {{"goals", ev.goals},
                         {"episodes", ev.episodes},
                         {"rate", ev_rate(ev.goals)},
@@ -120,7 +125,8 @@ json corner_selection(const json& episodes) {
     out["ev_regret"] = {{"goals", ev.goals - ev.auto_goals},
                         {"rate", ev_rate(ev.goals - ev.auto_goals)},
                         {"ci95", interval_json(ev.against_auto.difference_ci95())}};
-    out["ev_auto_agrees"] = {{"episodes", ev.episodes}, {"agrees", ev.auto_agrees}, {"share", ev_rate(ev.auto_agrees)}};
+    out["ev_auto_agrees"] = {
+        {"episodes", ev.episodes}, {"agrees", ev.auto_agrees}, {"share", ev_rate(ev.auto_agrees)}};
   }
   return out;
 }

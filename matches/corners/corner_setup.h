@@ -11,6 +11,7 @@
 namespace mslsim {
 
 // Returns the ball's corner spot.
-Vec2 set_up_corner(MatchLoop& loop, const CornerSituation& situation, agents::CornerStrategy strategy, int defenders);
+Vec2 set_up_corner(MatchLoop& loop, const CornerSituation& situation,
+                   agents::CornerStrategy strategy, int defenders);
 
 }  // namespace mslsim

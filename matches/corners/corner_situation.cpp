@@ -31,13 +31,15 @@ Pose jittered(SituationRandom& r, double x, double y, double theta, double jitte
 
 CornerSituation corner_situation(const Config& config, std::uint64_t seed, int episode) {
   const FieldGeometry field = *field_preset(config.text("field.preset"));
-  SituationRandom r{seed * kGoldenGamma ^ (static_cast<std::uint64_t>(episode) + 1) * 0xD1B54A32D192ED03ull ^
+  SituationRandom r{seed * kGoldenGamma ^
+                    (static_cast<std::uint64_t>(episode) + 1) * 0xD1B54A32D192ED03ull ^
                     kSituationStream};
   CornerSituation s;
   s.episode = episode;
   s.corner_x_sign = (r.next() & 1) ? 1.0 : -1.0;
   // corner.receiver_dist_min <= _max: a rule of the schema.
-  s.receiver_dist = r.uniform(config.number("corner.receiver_dist_min"), config.number("corner.receiver_dist_max"));
+  s.receiver_dist = r.uniform(config.number("corner.receiver_dist_min"),
+                              config.number("corner.receiver_dist_max"));
   s.receiver_x = r.uniform(0.0, config.number("corner.receiver_x_max"));
   const double j = config.number("corner.start_jitter");
   const double hl = field.half_length(), hw = field.half_width();
@@ -51,8 +53,8 @@ CornerSituation corner_situation(const Config& config, std::uint64_t seed, int e
   {
     // The taker behind the ball as seen from the receiver spot (the corner play's line), a
     // little off it: the thesis' shooter waits at the ball, not across the field.
-    const Vec2 ball = referee::corner_spot(field, config.number("referee.corner_ball_inset"), Team::Away,
-                                           {sx * hw, hl});
+    const Vec2 ball = referee::corner_spot(field, config.number("referee.corner_ball_inset"),
+                                           Team::Away, {sx * hw, hl});
     const double spot_x = sx * s.receiver_x, spot_y = hl - s.receiver_dist;
     s.ball = ball;
     s.spot = {spot_x, spot_y};

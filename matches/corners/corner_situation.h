@@ -15,11 +15,11 @@ namespace mslsim {
 
 struct CornerSituation {
   int episode = 0;
-  double corner_x_sign = 1.0;     // +1: the corner at +x, -1: at -x (home attacks +y)
-  double receiver_dist = 0.0;     // m from the goal line: the pusher / receiver spot
-  double receiver_x = 0.0;        // m lateral offset towards the ball
-  Vec2 ball;                      // where the corner is taken (the referee's corner spot)
-  Vec2 spot;                      // the pusher / receiver spot (global frame)
+  double corner_x_sign = 1.0;       // +1: the corner at +x, -1: at -x (home attacks +y)
+  double receiver_dist = 0.0;       // m from the goal line: the pusher / receiver spot
+  double receiver_x = 0.0;          // m lateral offset towards the ball
+  Vec2 ball;                        // where the corner is taken (the referee's corner spot)
+  Vec2 spot;                        // the pusher / receiver spot (global frame)
   Pose home_start[kRobotsPerTeam];  // where the robots are at the CORNER command; the
   Pose away_start[kRobotsPerTeam];  // positioning phase moves them to their set-play places
 };

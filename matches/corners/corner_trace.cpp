@@ -6,12 +6,13 @@ namespace mslsim {
 
 using nlohmann::json;
 
-void CornerTracer::see_tick(double since_start, std::span<const engine::Event> events, const engine::WorldState& world,
-                            const Statuses& home) {
+void CornerTracer::see_tick(double since_start, std::span<const engine::Event> events,
+                            const engine::WorldState& world, const Statuses& home) {
   CornerTrace& tr = trace_;
   if (tr.receiver == 0)
     for (int id = 1; id <= kRobotsPerTeam; ++id)
-      if (home[static_cast<std::size_t>(id - 1)].role == agents::Role::AttackerAssist) tr.receiver = id;
+      if (home[static_cast<std::size_t>(id - 1)].role == agents::Role::AttackerAssist)
+        tr.receiver = id;
   if (want_pass_speed_) {
     tr.pass_speed = std::hypot(world.ball.vx, world.ball.vy);
     want_pass_speed_ = false;
@@ -53,8 +54,9 @@ void CornerTracer::see_tick(double since_start, std::span<const engine::Event> e
 namespace {
 
 json touch_json(const CornerTrace::Touch& t) {
-  return {{"t", t.t}, {"team", std::string(to_string(t.team))}, {"id", t.id},
-          {"how", std::string(engine::to_string(t.how))}, {"x", t.at.x}, {"y", t.at.y}};
+  return {{"t", t.t},    {"team", std::string(to_string(t.team))},
+          {"id", t.id},  {"how", std::string(engine::to_string(t.how))},
+          {"x", t.at.x}, {"y", t.at.y}};
 }
 
 }  // namespace
@@ -66,8 +68,12 @@ json trace_json(const CornerTrace& tr) {
   if (tr.first_after_kick) j["first_after_kick"] = touch_json(*tr.first_after_kick);
   if (tr.push) {
     const CornerTrace::Push& p = *tr.push;
-    j["push"] = {{"action", p.action}, {"face", p.face},     {"v_in", p.v_in},
-                 {"v_out", p.v_out},   {"pusher_speed", p.pusher_speed}, {"on_target", p.on_target}};
+    j["push"] = {{"action", p.action},
+                 {"face", p.face},
+                 {"v_in", p.v_in},
+                 {"v_out", p.v_out},
+                 {"pusher_speed", p.pusher_speed},
+                 {"on_target", p.on_target}};
     j["push"]["goal_line_x"] = p.goal_line_x ? json(*p.goal_line_x) : json(nullptr);
   }
   if (tr.last) j["last_touch"] = touch_json(*tr.last);

@@ -23,8 +23,8 @@ struct DrawOutcome {
 };
 
 struct CrossFitOracle {
-  std::int64_t episodes = 0;     // (episode, draw) units scored: those of situations with both halves
-  std::int64_t goals = 0;        // the chosen play's goals on the other half
+  std::int64_t episodes = 0;  // (episode, draw) units scored: those of situations with both halves
+  std::int64_t goals = 0;     // the chosen play's goals on the other half
   std::int64_t auto_goals = 0;   // auto's on the same units
   std::int64_t auto_agrees = 0;  // units where auto played the play the other half favours
   PairedTable against_auto;      // a: the oracle's goal, b: auto's

@@ -32,7 +32,9 @@ json situation_summary(const json& episodes) {
   for (const auto& [k, s] : by_episode) {
     json goals = json::object();
     for (const auto& [name, g] : s.goals) goals[name] = g;
-    out.push_back({{"episode", k}, {"features", s.features}, {"goals", goals},
+    out.push_back({{"episode", k},
+                   {"features", s.features},
+                   {"goals", goals},
                    {"draws", static_cast<int>(s.draws.size())}});
   }
   return out;

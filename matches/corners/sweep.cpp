@@ -19,9 +19,10 @@ using nlohmann::json;
 
 namespace {
 
-json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& points, const std::vector<CornerBatch>& batches,
-                  const std::vector<json>& settings, const std::vector<std::int64_t>& first,
-                  const std::vector<json>& all, double wall_s) {
+json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& points,
+                  const std::vector<CornerBatch>& batches, const std::vector<json>& settings,
+                  const std::vector<std::int64_t>& first, const std::vector<json>& all,
+                  double wall_s) {
   json rows = json::array();
   double simulated = 0.0;
   std::vector<EpisodeGoals> goals;  // per row, the judged strategy's
@@ -32,9 +33,14 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
     simulated += r["timing"]["simulated_s"].get<double>();
     goals.emplace_back();
     for (const auto& e : records)
-      if (e["strategy"] == judged) goals.back()[{e["episode"].get<int>(), e.value("draw", 0)}] = e["outcome"] == "goal";
-    rows.push_back({{"params", settings[i]}, {"config_hash", r["config_hash"]}, {"teams", r["teams"]},
-                    {"strategies", r["strategies"]}, {"paired", r["paired"]}, {"selection", r["selection"]}});
+      if (e["strategy"] == judged)
+        goals.back()[{e["episode"].get<int>(), e.value("draw", 0)}] = e["outcome"] == "goal";
+    rows.push_back({{"params", settings[i]},
+                    {"config_hash", r["config_hash"]},
+                    {"teams", r["teams"]},
+                    {"strategies", r["strategies"]},
+                    {"paired", r["paired"]},
+                    {"selection", r["selection"]}});
   }
   // The best by the judged strategy's success rate, ties named, every row paired against it.
   const SweepBest best = sweep_best(goals);
@@ -42,7 +48,8 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
   const auto differ = same_rates_other_choices(rows);
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i]["choices_differ_from"] = differ[i];
   json best_json = best.best;
-  if (!best_json["row"].is_null()) best_json["params"] = rows[best_json["row"].get<std::size_t>()]["params"];
+  if (!best_json["row"].is_null())
+    best_json["params"] = rows[best_json["row"].get<std::size_t>()]["params"];
   const TeamSpec home = load_team(base.home, base.config, TeamScope::Home);
   const TeamSpec away = load_team(base.away, base.config, TeamScope::Away);
   return {{"schema", "mslsim.sweep/1"},
@@ -61,11 +68,13 @@ json sweep_result(const CornerRequest& base, const std::vector<GridPoint>& point
 
 }  // namespace
 
-json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, const LedgerOptions* ledger) {
+json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params,
+               const LedgerOptions* ledger) {
   if (params.empty()) throw InputError("sweep: give at least one --param key=v1,v2,...");
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
-      if (params[i].key == params[j].key) throw InputError("sweep: --param " + params[i].key + " given twice");
+      if (params[i].key == params[j].key)
+        throw InputError("sweep: --param " + params[i].key + " given twice");
   // Every grid point's corner batch, played as one batch of pieces (row by row in piece order),
   // so that threads, a ledger and MPI ranks see the whole sweep at once.
   const auto points = grid_points(params);
@@ -89,7 +98,8 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
     first.push_back(first.back() + batches.back().pieces());
   }
   const auto row_of = [&](std::int64_t piece) {
-    return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), piece) - first.begin() - 1);
+    return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), piece) -
+                                    first.begin() - 1);
   };
   // A piece's record also names its grid point, for the ledger's episodes table.
   const auto play = [&](std::int64_t piece) {
@@ -102,11 +112,17 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params, 
   const auto result = [&](const std::vector<json>& records, const BatchPace& pace) {
     return sweep_result(base, points, batches, settings, first, records, pace.wall_s);
   };
-  const RecordedBatch run{first.back(), play, base.threads, result, base.progress ? "sweep" : "",
-                          base.config.number("corner.progress_interval"), "episodes",
-                          corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
-                                              static_cast<std::int64_t>(base.strategies.size()),
-                                              static_cast<std::int64_t>(batches.size()), base.draws)};
+  const RecordedBatch run{
+      first.back(),
+      play,
+      base.threads,
+      result,
+      base.progress ? "sweep" : "",
+      base.config.number("corner.progress_interval"),
+      "episodes",
+      corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
+                          static_cast<std::int64_t>(base.strategies.size()),
+                          static_cast<std::int64_t>(batches.size()), base.draws)};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, sweep_identity(base, params), sweep_episode_table());
 }
@@ -129,27 +145,31 @@ std::string sweep_table(const json& result) {
     line << (best["row"] == i ? "* " : tied(i) ? "= " : "  ");
     for (const auto& [k, v] : row["params"].items()) line << k << "=" << v.dump() << "  ";
     for (const auto& [name, s] : row["strategies"].items()) {
-      line << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>() << ", "
-           << s["ci95"][1].get<double>() << "]  ";
-      if (const std::string chose = choices_text(s); !chose.empty()) line << "(chose " << chose << ")  ";
+      line << name << " " << s["success_rate"].get<double>() << " [" << s["ci95"][0].get<double>()
+           << ", " << s["ci95"][1].get<double>() << "]  ";
+      if (const std::string chose = choices_text(s); !chose.empty())
+        line << "(chose " << chose << ")  ";
     }
     if (best["row"] != i && row.contains("against_best"))
-      line << "vs best: McNemar p " << p_value_phrase(row["against_best"]["mcnemar_p"].get<double>()) << "  ";
-    if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty()) line << "(tie, choices differ)";
+      line << "vs best: McNemar p "
+           << p_value_phrase(row["against_best"]["mcnemar_p"].get<double>()) << "  ";
+    if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty())
+      line << "(tie, choices differ)";
     std::string text = line.str();
     text.erase(text.find_last_not_of(' ') + 1);
     o << text << "\n";
   }
   for (const auto& row : result["rows"])
     if (row.contains("choices_differ_from") && !row["choices_differ_from"].empty()) {
-      o << "(tie, choices differ): the same goal counts on the same episodes as another row, but the choices differ\n";
+      o << "(tie, choices differ): the same goal counts on the same episodes as another row, but "
+           "the choices differ\n";
       break;
     }
   if (best["row"].is_null()) {
     o << "best: none (no grid point)\n";
   } else if (best["tie"].get<bool>()) {
-    o << "best (by " << judged << " success rate): a tie of " << best["tied_rows"].size() << " rows ('*' and '='), "
-      << best["params"].dump() << " first\n";
+    o << "best (by " << judged << " success rate): a tie of " << best["tied_rows"].size()
+      << " rows ('*' and '='), " << best["params"].dump() << " first\n";
   } else {
     o << "best (by " << judged << " success rate): " << best["params"].dump() << "\n";
   }

@@ -22,10 +22,12 @@ double rate_of(const EpisodeGoals& g) {
 
 // goals_a / n_a == goals_b / n_b without rounding (a tie is exact).
 bool same_rate(const EpisodeGoals& a, const EpisodeGoals& b) {
-  return goals_of(a) * static_cast<std::int64_t>(b.size()) == goals_of(b) * static_cast<std::int64_t>(a.size());
+  return goals_of(a) * static_cast<std::int64_t>(b.size()) ==
+         goals_of(b) * static_cast<std::int64_t>(a.size());
 }
 bool higher_rate(const EpisodeGoals& a, const EpisodeGoals& b) {
-  return goals_of(a) * static_cast<std::int64_t>(b.size()) > goals_of(b) * static_cast<std::int64_t>(a.size());
+  return goals_of(a) * static_cast<std::int64_t>(b.size()) >
+         goals_of(b) * static_cast<std::int64_t>(a.size());
 }
 
 }  // namespace
@@ -33,7 +35,8 @@ bool higher_rate(const EpisodeGoals& a, const EpisodeGoals& b) {
 SweepBest sweep_best(const std::vector<EpisodeGoals>& rows) {
   SweepBest out;
   if (rows.empty()) {
-    out.best = {{"row", nullptr}, {"success_rate", nullptr}, {"tie", false}, {"tied_rows", json::array()}};
+    out.best = {
+        {"row", nullptr}, {"success_rate", nullptr}, {"tie", false}, {"tied_rows", json::array()}};
     return out;
   }
   std::size_t best = 0;
@@ -42,7 +45,10 @@ SweepBest sweep_best(const std::vector<EpisodeGoals>& rows) {
   json tied = json::array();
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (same_rate(rows[i], rows[best])) tied.push_back(i);
-  out.best = {{"row", best}, {"success_rate", rate_of(rows[best])}, {"tie", tied.size() > 1}, {"tied_rows", tied}};
+  out.best = {{"row", best},
+              {"success_rate", rate_of(rows[best])},
+              {"tie", tied.size() > 1},
+              {"tied_rows", tied}};
   for (std::size_t i = 0; i < rows.size(); ++i) {
     PairedTable t;
     for (const auto& [episode, a] : rows[i]) {

@@ -34,7 +34,9 @@ constexpr nlopt_algorithm kAlgorithm = NLOPT_GN_DIRECT_L;
 
 // Ledger pieces: 0 the start on the training seed, 1..M the optimiser's evaluations, then the
 // start and the best on the validation seed.
-std::int64_t validation_piece(const TuneRequest& r, bool best) { return r.evaluations + 1 + (best ? 1 : 0); }
+std::int64_t validation_piece(const TuneRequest& r, bool best) {
+  return r.evaluations + 1 + (best ? 1 : 0);
+}
 
 // Stops the search from inside NLopt's callback, which must not throw through C code.
 struct Stopped {};
@@ -60,17 +62,22 @@ json goals_json(const Evaluation& e) {
 // a (a point) against b (the start) on the same episodes: McNemar and Newcombe (statistics.h).
 json paired_json(const Evaluation& a, const Evaluation& b) {
   PairedTable t;
-  for (std::size_t k = 0; k < a.goals.size() && k < b.goals.size(); ++k) t.add(a.goals[k], b.goals[k]);
+  for (std::size_t k = 0; k < a.goals.size() && k < b.goals.size(); ++k)
+    t.add(a.goals[k], b.goals[k]);
   const Interval ci = t.difference_ci95();
-  return {{"both", t.both},         {"a_only", t.a_only},
-          {"b_only", t.b_only},     {"neither", t.neither},
-          {"mcnemar_p", t.mcnemar_p()}, {"difference", t.difference()},
+  return {{"both", t.both},
+          {"a_only", t.a_only},
+          {"b_only", t.b_only},
+          {"neither", t.neither},
+          {"mcnemar_p", t.mcnemar_p()},
+          {"difference", t.difference()},
           {"difference_ci95", {ci.lo, ci.hi}}};
 }
 
 class Tuner {
  public:
-  Tuner(const TuneRequest& request, const LedgerOptions* options) : req_(request), options_(options) {}
+  Tuner(const TuneRequest& request, const LedgerOptions* options)
+      : req_(request), options_(options) {}
 
   json run() {
     const auto t0 = std::chrono::steady_clock::now();
@@ -81,29 +88,38 @@ class Tuner {
     away_ = start_batch.teams().away;
     config_hash_ = start_batch.config_hash();
     if (options_) {
-      ledger_.emplace(Ledger::open(options_->path, tune_identity(req_), options_->resume, tune_evaluation_table()));
+      ledger_.emplace(Ledger::open(options_->path, tune_identity(req_), options_->resume,
+                                   tune_evaluation_table()));
       done_ = ledger_->done();
       if (auto stored = ledger_->result()) return *stored;
     }
     const std::int64_t pieces = req_.evaluations + 1 + (req_.validate_seed ? 2 : 0);
     if (req_.base.progress)
-      progress_.emplace("tune", pieces * req_.base.episodes, req_.base.config.number("corner.progress_interval"),
-                        "episodes", static_cast<std::int64_t>(done_.size()) * req_.base.episodes,
-                        std::to_string(pieces) + " batches x " + std::to_string(req_.base.episodes) + " situations");
+      progress_.emplace("tune", pieces * req_.base.episodes,
+                        req_.base.config.number("corner.progress_interval"), "episodes",
+                        static_cast<std::int64_t>(done_.size()) * req_.base.episodes,
+                        std::to_string(pieces) + " batches x " +
+                            std::to_string(req_.base.episodes) + " situations");
     try {
       const json start_params = start_values();
       const Evaluation start = evaluate(0, "train", start_params, req_.base.seed, true);
-      if (start.refused()) throw InputError("tune: the start's configuration is refused: " + start.record["refused"].get<std::string>());
+      if (start.refused())
+        throw InputError("tune: the start's configuration is refused: " +
+                         start.record["refused"].get<std::string>());
       search();
       json result = build(start, start_params);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      result["timing"] = {{"wall_s", wall}, {"simulated_s", simulated_s_}, {"threads", req_.base.threads},
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      result["timing"] = {{"wall_s", wall},
+                          {"simulated_s", simulated_s_},
+                          {"threads", req_.base.threads},
                           {"evaluations_from_ledger", static_cast<std::int64_t>(done_.size())}};
       if (ledger_) ledger_->finish(result);
       return result;
     } catch (const Stopped&) {
       ledger_->flush();
-      throw BatchStopped(options_->path, static_cast<std::int64_t>(ledger_->done().size()), pieces, "evaluations");
+      throw BatchStopped(options_->path, static_cast<std::int64_t>(ledger_->done().size()), pieces,
+                         "evaluations");
     }
   }
 
@@ -120,13 +136,17 @@ class Tuner {
     return out;
   }
 
-  bool stop_requested() const { return options_ && options_->stop_requested && options_->stop_requested(); }
+  bool stop_requested() const {
+    return options_ && options_->stop_requested && options_->stop_requested();
+  }
 
   // Piece `piece`: the ledger's record when it holds one, else the batch played with `params`
   // applied (none for the start) on `seed`, recorded.
-  Evaluation evaluate(std::int64_t piece, const std::string& kind, const json& params, std::uint64_t seed, bool start) {
+  Evaluation evaluate(std::int64_t piece, const std::string& kind, const json& params,
+                      std::uint64_t seed, bool start) {
     if (const auto it = done_.find(piece); it != done_.end()) {
-      if (it->second["params"] != params)  // the identity fixes every input: this is a broken ledger
+      if (it->second["params"] !=
+          params)  // the identity fixes every input: this is a broken ledger
         throw InputError("ledger '" + options_->path + "': evaluation " + std::to_string(piece) +
                          " holds other parameters than this run makes");
       Evaluation e = from_record(it->second);
@@ -156,8 +176,8 @@ class Tuner {
         if (progress_) progress_->count(1);
       };
       hooks.stop_requested = [&] { return stop_requested(); };
-      const BatchOutcome out = run_batch(batch->pieces(), [&](std::int64_t i) { return batch->play(i); },
-                                         r.threads, {}, hooks);
+      const BatchOutcome out = run_batch(
+          batch->pieces(), [&](std::int64_t i) { return batch->play(i); }, r.threads, {}, hooks);
       if (!out.complete) throw Stopped{};
       for (const auto& e : out.records) {  // one strategy: record i is episode i
         goals.push_back(e["outcome"] == "goal");
@@ -193,7 +213,8 @@ class Tuner {
   }
 
   double evaluate_point(const std::vector<double>& x) {
-    if (static_cast<int>(evaluations_.size()) >= req_.evaluations) {  // the budget, whatever NLopt counts
+    if (static_cast<int>(evaluations_.size()) >=
+        req_.evaluations) {  // the budget, whatever NLopt counts
       nlopt_force_stop(opt_);
       return 0.0;
     }
@@ -220,9 +241,12 @@ class Tuner {
 
   void report(const Evaluation& e) const {
     std::ostringstream o;
-    o << "tune: evaluation " << evaluations_.size() - 1 << " (" << evaluations_.size() << " of " << req_.evaluations << "): ";
-    if (e.refused()) o << "refused (" << e.record["refused"].get<std::string>() << ")";
-    else o << "scored " << e.goal_count() << " of " << e.goals.size();
+    o << "tune: evaluation " << evaluations_.size() - 1 << " (" << evaluations_.size() << " of "
+      << req_.evaluations << "): ";
+    if (e.refused())
+      o << "refused (" << e.record["refused"].get<std::string>() << ")";
+    else
+      o << "scored " << e.goal_count() << " of " << e.goals.size();
     o << ", " << e.record["params"].dump() << "\n";
     std::cerr << o.str() << std::flush;
   }
@@ -250,7 +274,9 @@ class Tuner {
     nlopt_destroy(opt_);
     opt_ = nullptr;
     if (error_) std::rethrow_exception(error_);  // Stopped, an InputError, a failure
-    stop_reason_ = static_cast<int>(evaluations_.size()) >= req_.evaluations ? "budget" : nlopt_result_to_string(r);
+    stop_reason_ = static_cast<int>(evaluations_.size()) >= req_.evaluations
+                       ? "budget"
+                       : nlopt_result_to_string(r);
   }
 
   json build(const Evaluation& start, const json& start_params) {
@@ -259,23 +285,31 @@ class Tuner {
     for (std::size_t i = 0; i < evaluations_.size(); ++i) {
       const Evaluation& e = evaluations_[i];
       json row = {{"params", e.record["params"]}};
-      if (e.refused()) row["refused"] = e.record["refused"];
-      else row["train"] = goals_json(e);
+      if (e.refused())
+        row["refused"] = e.record["refused"];
+      else
+        row["train"] = goals_json(e);
       if (e.record.contains("repeat_of")) row["repeat_of"] = e.record["repeat_of"];
       evals.push_back(row);
       if (!e.refused() && (!best || e.goal_count() > evaluations_[*best].goal_count())) best = i;
     }
-    json start_json = {{"params", start_params}, {"train", goals_json(start)}, {"config_hash", start.record["config_hash"]}};
+    json start_json = {{"params", start_params},
+                       {"train", goals_json(start)},
+                       {"config_hash", start.record["config_hash"]}};
     json best_json = nullptr;
     if (best) {
       const Evaluation& b = evaluations_[*best];
       json train = goals_json(b);
       train["against_start"] = paired_json(b, start);
-      best_json = {{"evaluation", *best}, {"params", b.record["params"]}, {"train", train},
+      best_json = {{"evaluation", *best},
+                   {"params", b.record["params"]},
+                   {"train", train},
                    {"config_hash", b.record["config_hash"]}};
       if (req_.validate_seed) {
-        const Evaluation vs = evaluate(validation_piece(req_, false), "validation", start_params, *req_.validate_seed, true);
-        const Evaluation vb = evaluate(validation_piece(req_, true), "validation", b.record["params"], *req_.validate_seed, false);
+        const Evaluation vs = evaluate(validation_piece(req_, false), "validation", start_params,
+                                       *req_.validate_seed, true);
+        const Evaluation vb = evaluate(validation_piece(req_, true), "validation",
+                                       b.record["params"], *req_.validate_seed, false);
         start_json["validation"] = goals_json(vs);
         json validation = goals_json(vb);
         validation["against_start"] = paired_json(vb, vs);
@@ -283,7 +317,8 @@ class Tuner {
       }
     }
     json space = json::array();
-    for (const auto& p : req_.params) space.push_back({{"key", p.key}, {"lo", p.lo}, {"hi", p.hi}, {"integer", p.integer}});
+    for (const auto& p : req_.params)
+      space.push_back({{"key", p.key}, {"lo", p.lo}, {"hi", p.hi}, {"integer", p.integer}});
     return {{"schema", "mslsim.tune/1"},
             {"version", std::string(mslsim_version())},
             {"configuration", run_configuration_json(req_.base.config, home_, away_)},
@@ -295,8 +330,11 @@ class Tuner {
             {"home", req_.base.home},
             {"away", req_.base.away},
             {"teams", teams_json(home_, away_)},
-            {"algorithm", {{"name", nlopt_algorithm_name(kAlgorithm)}, {"nlopt", "NLOPT_GN_DIRECT_L"},
-                           {"budget", req_.evaluations}, {"stopped_by", stop_reason_}}},
+            {"algorithm",
+             {{"name", nlopt_algorithm_name(kAlgorithm)},
+              {"nlopt", "NLOPT_GN_DIRECT_L"},
+              {"budget", req_.evaluations},
+              {"stopped_by", stop_reason_}}},
             {"params", space},
             {"start", start_json},
             {"best", best_json},
@@ -322,10 +360,13 @@ class Tuner {
 
 json run_tune(const TuneRequest& request, const LedgerOptions* ledger) {
   check_tune_space(request.params);
-  if (request.evaluations < 1) throw InputError("--evaluations must be >= 1, got " + std::to_string(request.evaluations));
+  if (request.evaluations < 1)
+    throw InputError("--evaluations must be >= 1, got " + std::to_string(request.evaluations));
   if (request.base.strategies.size() != 1) throw InputError("--strategy: tune judges one strategy");
   if (request.base.episodes < 1) throw InputError("--episodes must be >= 1 for tune");
-  if (process_ranks() > 1) throw InputError("tune: runs in one process (its evaluations follow one another); start it without mpirun");
+  if (process_ranks() > 1)
+    throw InputError(
+        "tune: runs in one process (its evaluations follow one another); start it without mpirun");
   return Tuner(request, ledger).run();
 }
 
@@ -334,16 +375,19 @@ namespace {
 std::string rate_text(const json& g) {
   std::ostringstream o;
   const double n = g["episodes"].get<double>();
-  o << g["goals"].get<std::int64_t>() << " of " << g["episodes"].get<std::int64_t>() << " (" << std::fixed
-    << std::setprecision(1) << (n > 0 ? 100.0 * g["goals"].get<double>() / n : 0.0) << "%)";
+  o << g["goals"].get<std::int64_t>() << " of " << g["episodes"].get<std::int64_t>() << " ("
+    << std::fixed << std::setprecision(1) << (n > 0 ? 100.0 * g["goals"].get<double>() / n : 0.0)
+    << "%)";
   return o.str();
 }
 
 std::string paired_text(const json& p) {
   std::ostringstream o;
-  o << std::fixed << std::setprecision(1) << "best only " << p["a_only"].get<std::int64_t>() << ", start only "
-    << p["b_only"].get<std::int64_t>() << ", difference " << 100.0 * p["difference"].get<double>() << "% ["
-    << 100.0 * p["difference_ci95"][0].get<double>() << ", " << 100.0 * p["difference_ci95"][1].get<double>()
+  o << std::fixed << std::setprecision(1) << "best only " << p["a_only"].get<std::int64_t>()
+    << ", start only " << p["b_only"].get<std::int64_t>() << ", difference "
+    << 100.0 * p["difference"].get<double>() << "% ["
+    << 100.0 * p["difference_ci95"][0].get<double>() << ", "
+    << 100.0 * p["difference_ci95"][1].get<double>()
     << "], exact McNemar p = " << std::setprecision(4) << p["mcnemar_p"].get<double>();
   return o.str();
 }
@@ -353,26 +397,32 @@ std::string paired_text(const json& p) {
 std::string tune_table(const json& result) {
   std::ostringstream o;
   const json& best = result["best"];
-  o << "tune: " << result["strategy"].get<std::string>() << " goals on " << result["episodes"] << " paired situations of seed "
-    << result["seed"] << ", " << result["evaluations"].size() << " evaluations (" << result["algorithm"]["nlopt"].get<std::string>()
-    << ", stopped by " << result["algorithm"]["stopped_by"].get<std::string>() << ")\n";
-  o << "  start  " << rate_text(result["start"]["train"]) << "  " << result["start"]["params"].dump() << "\n";
+  o << "tune: " << result["strategy"].get<std::string>() << " goals on " << result["episodes"]
+    << " paired situations of seed " << result["seed"] << ", " << result["evaluations"].size()
+    << " evaluations (" << result["algorithm"]["nlopt"].get<std::string>() << ", stopped by "
+    << result["algorithm"]["stopped_by"].get<std::string>() << ")\n";
+  o << "  start  " << rate_text(result["start"]["train"]) << "  "
+    << result["start"]["params"].dump() << "\n";
   for (std::size_t i = 0; i < result["evaluations"].size(); ++i) {
     const json& e = result["evaluations"][i];
     const bool is_best = !best.is_null() && best["evaluation"].get<std::size_t>() == i;
     o << (is_best ? "* " : "  ") << std::setw(5) << i << "  "
-      << (e.contains("refused") ? "refused: " + e["refused"].get<std::string>() : rate_text(e["train"])) << "  "
-      << e["params"].dump() << (e.contains("repeat_of") ? "  (= " + e["repeat_of"].dump() + ")" : "") << "\n";
+      << (e.contains("refused") ? "refused: " + e["refused"].get<std::string>()
+                                : rate_text(e["train"]))
+      << "  " << e["params"].dump()
+      << (e.contains("repeat_of") ? "  (= " + e["repeat_of"].dump() + ")" : "") << "\n";
   }
   if (best.is_null()) {
     o << "best: none (every point was refused)\n";
     return o.str();
   }
   o << "best: evaluation " << best["evaluation"] << ", " << rate_text(best["train"]) << " vs start "
-    << rate_text(result["start"]["train"]) << ": " << paired_text(best["train"]["against_start"]) << "\n";
+    << rate_text(result["start"]["train"]) << ": " << paired_text(best["train"]["against_start"])
+    << "\n";
   if (best.contains("validation"))
-    o << "validation on seed " << result["validate_seed"] << ": best " << rate_text(best["validation"]) << ", start "
-      << rate_text(result["start"]["validation"]) << ": " << paired_text(best["validation"]["against_start"]) << "\n";
+    o << "validation on seed " << result["validate_seed"] << ": best "
+      << rate_text(best["validation"]) << ", start " << rate_text(result["start"]["validation"])
+      << ": " << paired_text(best["validation"]["against_start"]) << "\n";
   return o.str();
 }
 
@@ -397,8 +447,12 @@ json tune_identity(const TuneRequest& r) {
 
 LedgerTable tune_evaluation_table() {
   return {"evaluations",
-          {{"kind", "TEXT", "/kind"}, {"evaluation", "INTEGER", "/evaluation"}, {"seed", "INTEGER", "/seed"},
-           {"params", "TEXT", "/params"}, {"goals", "INTEGER", "/goals"}, {"episodes", "INTEGER", "/episodes"},
+          {{"kind", "TEXT", "/kind"},
+           {"evaluation", "INTEGER", "/evaluation"},
+           {"seed", "INTEGER", "/seed"},
+           {"params", "TEXT", "/params"},
+           {"goals", "INTEGER", "/goals"},
+           {"episodes", "INTEGER", "/episodes"},
            {"refused", "TEXT", "/refused"}}};
 }
 

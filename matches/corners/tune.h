@@ -25,7 +25,7 @@ struct TuneRequest {
   // progress. No shard or logs.
   CornerRequest base;
   std::vector<TuneParam> params;
-  int evaluations = 30;                      // the optimiser's budget (start not counted)
+  int evaluations = 30;                        // the optimiser's budget (start not counted)
   std::optional<std::uint64_t> validate_seed;  // --validate-seed
 };
 

@@ -23,7 +23,9 @@ constexpr int kWindow = 20;
 struct V2 {
   double x = 0.0, y = 0.0;
 };
-V2 rot(V2 a, double t) { return {std::cos(t) * a.x - std::sin(t) * a.y, std::sin(t) * a.x + std::cos(t) * a.y}; }
+V2 rot(V2 a, double t) {
+  return {std::cos(t) * a.x - std::sin(t) * a.y, std::sin(t) * a.x + std::cos(t) * a.y};
+}
 double dot(V2 a, V2 b) { return a.x * b.x + a.y * b.y; }
 
 // Least-squares x(t) = a + b (t - t0) + c (t - t0)^2 over the samples; returns b = x'(t0).
@@ -43,7 +45,8 @@ double fitted_velocity(const std::vector<double>& t, const std::vector<double>& 
   // Normal equations [s0 s1 s2; s1 s2 s3; s2 s3 s4] [a b c] = r, Cramer's rule for b.
   auto det3 = [](double a11, double a12, double a13, double a21, double a22, double a23, double a31,
                  double a32, double a33) {
-    return a11 * (a22 * a33 - a23 * a32) - a12 * (a21 * a33 - a23 * a31) + a13 * (a21 * a32 - a22 * a31);
+    return a11 * (a22 * a33 - a23 * a32) - a12 * (a21 * a33 - a23 * a31) +
+           a13 * (a21 * a32 - a22 * a31);
   };
   const double d = det3(s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4]);
   const double db = det3(s[0], r[0], s[2], s[1], r[1], s[3], s[2], r[2], s[4]);
@@ -87,7 +90,8 @@ nlohmann::json experiment_cor(const Config& config, const CorExperimentOptions& 
   for (double speed : options.speeds) {
     engine::World w(p, options.seed, episode++);
     for (Team team : {Team::Home, Team::Away})
-      for (int id = 1; id <= kRobotsPerTeam; ++id) w.set_robot_active(team, id, id == 1 && team == Team::Home);
+      for (int id = 1; id <= kRobotsPerTeam; ++id)
+        w.set_robot_active(team, id, id == 1 && team == Team::Home);
     w.place_robot(Team::Home, 1, {0.0, 0.0, theta});
     DriveCommand stand;
     stand.handler_on = false;  // a push surface, not the ball handler
@@ -95,7 +99,8 @@ nlohmann::json experiment_cor(const Config& config, const CorExperimentOptions& 
     // Launch so that the ball arrives with `speed` after rolling 2 m: (3.5)-(3.6) solved for
     // v0 (the measured speed_in is what counts; this only aims the experiment).
     const double v0 = std::sqrt(speed * speed - 2.0 * p.ball.bdf * kShotDistance);
-    const V2 start{centre_at_impact.x - kShotDistance * in_dir.x, centre_at_impact.y - kShotDistance * in_dir.y};
+    const V2 start{centre_at_impact.x - kShotDistance * in_dir.x,
+                   centre_at_impact.y - kShotDistance * in_dir.y};
     w.place_ball(start.x, start.y, 0.0, v0 * in_dir.x, v0 * in_dir.y);
 
     // The trajectory, as a camera above the robot would record it.
@@ -118,11 +123,14 @@ nlohmann::json experiment_cor(const Config& config, const CorExperimentOptions& 
     }
     const int K = closest;  // the step of the impact: nearest the surface
     if (K < kWindow + 1 || static_cast<int>(along.size()) < K + kWindow + 1)
-      throw std::runtime_error("experiment cor: the ball did not reach the surface at " + std::to_string(speed) + " m/s");
+      throw std::runtime_error("experiment cor: the ball did not reach the surface at " +
+                               std::to_string(speed) + " m/s");
     // Contact moment inside step K: where the incoming ball reached one radius from the face.
-    std::vector<double> tb(ts.begin() + K - kWindow, ts.begin() + K), nb(along.begin() + K - kWindow, along.begin() + K),
+    std::vector<double> tb(ts.begin() + K - kWindow, ts.begin() + K),
+        nb(along.begin() + K - kWindow, along.begin() + K),
         xb(across.begin() + K - kWindow, across.begin() + K);
-    std::vector<double> ta(ts.begin() + K, ts.begin() + K + kWindow), na(along.begin() + K, along.begin() + K + kWindow),
+    std::vector<double> ta(ts.begin() + K, ts.begin() + K + kWindow),
+        na(along.begin() + K, along.begin() + K + kWindow),
         xa(across.begin() + K, across.begin() + K + kWindow);
     const double vn_guess = (along[K - 1] - along[K - 2]) / (ts[K - 1] - ts[K - 2]);
     const double t_contact = ts[K - 1] + (vn_guess < 0.0 ? along[K - 1] / -vn_guess : 0.0);

@@ -15,7 +15,7 @@ namespace mslsim {
 struct CorExperimentOptions {
   std::vector<double> speeds;  // ball speed just before the impact, m/s (> 0)
   double angle_deg = 0.0;      // incoming angle from the surface normal; 0 = perpendicular
-  int face = 2;                // housing face shot at (engine::kHousingOutline), a flat push surface
+  int face = 2;  // housing face shot at (engine::kHousingOutline), a flat push surface
   std::uint64_t seed = 1;
 };
 

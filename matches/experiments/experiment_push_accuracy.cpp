@@ -32,7 +32,10 @@ constexpr double kShotSeenSpeed = 0.5;  // m/s
 }  // namespace
 
 PushAccuracyProbe::PushAccuracyProbe(Vec2 pusher, Vec2 target, double shot_distance, double discard)
-    : pusher_(pusher), target_(target), shot_distance_(shot_distance), discard_(discard),
+    : pusher_(pusher),
+      target_(target),
+      shot_distance_(shot_distance),
+      discard_(discard),
       along_(std::numeric_limits<double>::quiet_NaN()) {
   const double lx = target.x - pusher.x, ly = target.y - pusher.y;
   const double len = std::hypot(lx, ly);
@@ -63,7 +66,8 @@ PushAccuracyProbe::Result PushAccuracyProbe::observe(const engine::BallState& b,
     // The event comes once the whole ball is over the line; where its centre crossed the line
     // lies back along its straight path (the thesis' tape measure on the goal line). The net
     // has stopped the ball by now: its path is the last tick's velocity.
-    const double x = std::fabs(last_v_.y) > 0.0 ? e.x - last_v_.x / last_v_.y * (e.y - target_.y) : e.x;
+    const double x =
+        std::fabs(last_v_.y) > 0.0 ? e.x - last_v_.x / last_v_.y * (e.y - target_.y) : e.x;
     offset_ = x - target_.x;
     return result_ = Result::Kept;
   }
@@ -75,9 +79,9 @@ namespace {
 
 struct Trial {
   enum class Result { Kept, Discarded, Missed } result = Result::Missed;
-  double offset = 0.0;  // |x where the ball crossed the goal line - target x|, m
+  double offset = 0.0;       // |x where the ball crossed the goal line - target x|, m
   double goal_line_x = 0.0;  // signed x of the crossing (kept trials)
-  double along = 0.0;   // where the pass crossed the pusher-target line, m from the pusher
+  double along = 0.0;        // where the pass crossed the pusher-target line, m from the pusher
   // The pusher's first impact (what the push did): the action it ran, its motion, the ball.
   bool impact = false;
   std::string action;
@@ -85,7 +89,7 @@ struct Trial {
   double robot_x = 0.0, robot_y = 0.0, heading = 0.0, want_heading = 0.0;
   double robot_speed = 0.0, omega = 0.0, surface_speed = 0.0;
   Vec2 v_before, v_after;
-  double out_error = 0.0;  // angle from the ball's outgoing velocity to the target, rad (signed)
+  double out_error = 0.0;    // angle from the ball's outgoing velocity to the target, rad (signed)
   double face_offset = 0.0;  // ball centre along the face hit, from the face's centre, m
   double face_half = 0.0;    // half the face's length, m
 };
@@ -117,16 +121,20 @@ void record_impact(MatchLoop& loop, const engine::Event& e, const Vec2& target, 
   const double c = std::cos(r.theta), sn = std::sin(r.theta);
   const double bx = c * (e.x - r.x) + sn * (e.y - r.y), by = -sn * (e.x - r.x) + c * (e.y - r.y);
   const Vec2 fa = engine::kHousingOutline[static_cast<std::size_t>(e.face)];
-  const Vec2 fb = engine::kHousingOutline[static_cast<std::size_t>((e.face + 1) % engine::kHousingFaces)];
+  const Vec2 fb =
+      engine::kHousingOutline[static_cast<std::size_t>((e.face + 1) % engine::kHousingFaces)];
   const double fx = fb.x - fa.x, fy = fb.y - fa.y, fl = std::hypot(fx, fy);
   t.face_offset = ((bx - 0.5 * (fa.x + fb.x)) * fx + (by - 0.5 * (fa.y + fb.y)) * fy) / fl;
   t.face_half = 0.5 * fl;
 }
 
-Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial, int situation_index) {
+Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit, int trial,
+                int situation_index) {
   TeamSpec home = load_team(req.team, req.config, TeamScope::Home);
-  home.config.set_value("agents.set_play.corner_receiver_dist", sit.pusher_dist, "push-accuracy situation");
-  home.config.set_value("agents.set_play.corner_receiver_x", sit.pusher_x, "push-accuracy situation");
+  home.config.set_value("agents.set_play.corner_receiver_dist", sit.pusher_dist,
+                        "push-accuracy situation");
+  home.config.set_value("agents.set_play.corner_receiver_x", sit.pusher_x,
+                        "push-accuracy situation");
   // The thesis' pusher stands at a fixed position (no looking for a freer lane: there is nobody).
   home.config.set_value("agents.set_play.corner_spot_search", 0.0, "push-accuracy situation");
   home.config.set_value("agents.push.poi_min_dist", req.shot_distance, "push-accuracy D_s");
@@ -134,10 +142,13 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
   // The experiment pushes, known before START: the push play positions in its own way from the
   // first tick (pre-oriented in its push pose, thesis §5.1), as the corner benchmark's setup
   // decision does once made.
-  home.config.set_value("agents.set_play.corner_decide", "setup", "push-accuracy: the push is known before START");
-  home.config.set_value("agents.set_play.corner_decide_delay", 0.0, "push-accuracy: the push is known before START");
+  home.config.set_value("agents.set_play.corner_decide", "setup",
+                        "push-accuracy: the push is known before START");
+  home.config.set_value("agents.set_play.corner_decide_delay", 0.0,
+                        "push-accuracy: the push is known before START");
   TeamSpec away = load_team(req.team, req.config, TeamScope::Away);
-  const std::uint64_t episode = static_cast<std::uint64_t>(situation_index) * 1000003ull + static_cast<std::uint64_t>(trial);
+  const std::uint64_t episode =
+      static_cast<std::uint64_t>(situation_index) * 1000003ull + static_cast<std::uint64_t>(trial);
   MatchLoop loop(MatchSpec{req.config, req.seed, episode, home, away});
   const FieldGeometry& field = loop.world().field();
   const double hl = field.half_length();
@@ -147,28 +158,33 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
     if (id != 4 && id != 5) loop.world().set_robot_active(Team::Home, id, false);
   const double sx = sit.corner_x_sign;
   const Vec2 pusher{sx * sit.pusher_x, hl - sit.pusher_dist};
-  loop.world().place_robot(Team::Home, 4, {sx * (field.half_width() - 1.5), hl - 2.0, 0.5 * 3.141592653589793});
+  loop.world().place_robot(Team::Home, 4,
+                           {sx * (field.half_width() - 1.5), hl - 2.0, 0.5 * 3.141592653589793});
   loop.world().place_robot(Team::Home, 5, {pusher.x, pusher.y, 0.5 * 3.141592653589793});
   loop.team(Team::Home).set_corner_strategy(agents::CornerStrategy::Push);
-  const Vec2 ball = referee::corner_spot(field, loop.referee().params().corner_ball_inset, Team::Away,
-                                         {sx * field.half_width(), hl});
+  const Vec2 ball = referee::corner_spot(field, loop.referee().params().corner_ball_inset,
+                                         Team::Away, {sx * field.half_width(), hl});
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
   const Vec2 target{0.0, hl};
   PushAccuracyProbe probe(pusher, target, req.shot_distance, req.discard);
   bool kicked = false;
   Trial t;
-  const double cap = loop.referee().params().positioning_time + loop.referee().params().stop_duration +
-                     req.config.number("corner.duration") + 5.0;
+  const double cap = loop.referee().params().positioning_time +
+                     loop.referee().params().stop_duration + req.config.number("corner.duration") +
+                     5.0;
   while (loop.time() < cap) {
     loop.tick();
     for (const auto& e : loop.engine_events()) {
-      if (e.kind == engine::EventKind::Touch && e.team == Team::Home && e.how == engine::TouchHow::Kick && !kicked) {
+      if (e.kind == engine::EventKind::Touch && e.team == Team::Home &&
+          e.how == engine::TouchHow::Kick && !kicked) {
         kicked = true;
         probe.shot();
       }
-      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && !t.impact) record_impact(loop, e, target, t);
+      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && !t.impact)
+        record_impact(loop, e, target, t);
     }
-    const PushAccuracyProbe::Result r = probe.observe(loop.world().state().ball, loop.engine_events());
+    const PushAccuracyProbe::Result r =
+        probe.observe(loop.world().state().ball, loop.engine_events());
     t.along = probe.along();
     if (r == PushAccuracyProbe::Result::Discarded) {
       t.result = Trial::Result::Discarded;
@@ -190,7 +206,8 @@ Trial run_trial(const PushAccuracyRequest& req, const PushAccuracySituation& sit
 
 json run_push_accuracy(const PushAccuracyRequest& req) {
   if (req.trials < 1) throw InputError("--trials must be >= 1");
-  const auto situations = req.situations.empty() ? default_push_accuracy_situations() : req.situations;
+  const auto situations =
+      req.situations.empty() ? default_push_accuracy_situations() : req.situations;
   load_team(req.team, req.config);
   std::vector<Trial> trials(situations.size() * static_cast<std::size_t>(req.trials));
   const auto start = std::chrono::steady_clock::now();
@@ -198,8 +215,9 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, trials.size(), [&](std::size_t i) {
       const std::size_t s = i / static_cast<std::size_t>(req.trials);
-      trials[i] = run_trial(req, situations[s], static_cast<int>(i % static_cast<std::size_t>(req.trials)),
-                            static_cast<int>(s));
+      trials[i] =
+          run_trial(req, situations[s], static_cast<int>(i % static_cast<std::size_t>(req.trials)),
+                    static_cast<int>(s));
     });
   });
   json rows = json::array();
@@ -209,7 +227,8 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
     json details = json::array();
     int discarded = 0, missed = 0;
     for (int k = 0; k < req.trials; ++k) {
-      const Trial& t = trials[s * static_cast<std::size_t>(req.trials) + static_cast<std::size_t>(k)];
+      const Trial& t =
+          trials[s * static_cast<std::size_t>(req.trials) + static_cast<std::size_t>(k)];
       json d = {{"result", result_name(t.result)}, {"along_m", t.along}};
       if (t.result == Trial::Result::Kept) d["goal_line_offset_m"] = t.goal_line_x;
       if (t.impact)
@@ -227,14 +246,18 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
                        {"face_offset_m", t.face_offset},
                        {"face_half_length_m", t.face_half}};
       details.push_back(d);
-      if (t.result == Trial::Result::Kept) offsets.push_back(t.offset);
-      else if (t.result == Trial::Result::Discarded) ++discarded;
-      else ++missed;
+      if (t.result == Trial::Result::Kept)
+        offsets.push_back(t.offset);
+      else if (t.result == Trial::Result::Discarded)
+        ++discarded;
+      else
+        ++missed;
     }
     all.insert(all.end(), offsets.begin(), offsets.end());
     rows.push_back({{"name", situations[s].name},
-                    {"pusher", {{"x", situations[s].corner_x_sign * situations[s].pusher_x},
-                                {"dist_from_goal_line", situations[s].pusher_dist}}},
+                    {"pusher",
+                     {{"x", situations[s].corner_x_sign * situations[s].pusher_x},
+                      {"dist_from_goal_line", situations[s].pusher_dist}}},
                     {"kept", offsets.size()},
                     {"discarded", discarded},
                     {"missed", missed},
@@ -243,7 +266,8 @@ json run_push_accuracy(const PushAccuracyRequest& req) {
                     {"offsets_m", offsets},
                     {"trials", details}});
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return {{"schema", "mslsim.experiment.push_accuracy/1"},
           {"seed", req.seed},
           {"episodes", trials.size()},

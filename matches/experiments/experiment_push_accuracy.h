@@ -28,7 +28,7 @@ struct PushAccuracySituation {
 struct PushAccuracyRequest {
   Config config;
   std::uint64_t seed = 1;
-  int trials = 20;           // per situation
+  int trials = 20;             // per situation
   double shot_distance = 1.2;  // D_s, m (thesis §5.1)
   double discard = 0.5;        // m (thesis §5.1)
   std::string team{kDefaultTeam};

@@ -1,6 +1,6 @@
-// Where the ball's centre crossed a goal line (docs/design.md §5c: a goal's x, y, z): the engine reports a
-// goal once the whole ball is over the line (docs/design.md §3b), a ball radius and a few steps later;
-// the centre's crossing lies within one step, between the ball before and after it.
+// Where the ball's centre crossed a goal line (docs/design.md §5c: a goal's x, y, z): the engine
+// reports a goal once the whole ball is over the line (docs/design.md §3b), a ball radius and a few
+// steps later; the centre's crossing lies within one step, between the ball before and after it.
 #pragma once
 
 #include <optional>
@@ -20,6 +20,7 @@ struct GoalLineCrossing {
 // `before` (at t0) to `after` (at t1), linearly interpolated along the step (the ball moves on a
 // line within a step of a few milliseconds); nothing when it did not cross a goal line.
 std::optional<GoalLineCrossing> goal_line_crossing(const engine::BallState& before, double t0,
-                                                   const engine::BallState& after, double t1, double half_length);
+                                                   const engine::BallState& after, double t1,
+                                                   double half_length);
 
 }  // namespace mslsim

@@ -24,7 +24,9 @@ std::string_view to_string(SetPieceKind k) {
 
 namespace {
 
-std::size_t slot(Team t, int id) { return static_cast<std::size_t>((t == Team::Home ? 0 : kRobotsPerTeam) + id - 1); }
+std::size_t slot(Team t, int id) {
+  return static_cast<std::size_t>((t == Team::Home ? 0 : kRobotsPerTeam) + id - 1);
+}
 
 bool is_push(ActionKind a) { return a == ActionKind::PushStatic || a == ActionKind::PushDynamic; }
 bool is_shot_kick(ActionKind a) { return a == ActionKind::Shoot || a == ActionKind::Lob; }
@@ -96,8 +98,8 @@ void KpiCollector::on_referee(const referee::RefereeEvent& e) {
     case RefereeEventKind::Goal:
       if (!e.valid || !e.team) break;
       ++kpis_.of(*e.team).goals;
-      if (goal_from_push_ && e.robot && goal_from_push_->team == *e.team && e.robot->team == goal_from_push_->team &&
-          e.robot->id == goal_from_push_->id)
+      if (goal_from_push_ && e.robot && goal_from_push_->team == *e.team &&
+          e.robot->team == goal_from_push_->team && e.robot->id == goal_from_push_->id)
         ++kpis_.of(*e.team).pushes_scored;
       break;
     case RefereeEventKind::Foul: {
@@ -111,9 +113,7 @@ void KpiCollector::on_referee(const referee::RefereeEvent& e) {
       if (const auto kind = set_piece_of(e.command.kind); kind && e.command.team)
         ++kpis_.of(*e.command.team).set_pieces[static_cast<std::size_t>(*kind)];
       break;
-    case RefereeEventKind::Out:
-      drop_pending();
-      break;
+    case RefereeEventKind::Out: drop_pending(); break;
     default: break;
   }
 }
@@ -130,18 +130,23 @@ void KpiCollector::on_step(const KpiStep& s) {
     last = std::array<double, 2>{r.x, r.y};
   }
   // A goal wins over the line crossing of the same step (the engine reports both).
-  const bool goal_entered = std::any_of(s.engine_events.begin(), s.engine_events.end(),
-                                        [](const engine::Event& e) { return e.kind == engine::EventKind::GoalEntered; });
+  const bool goal_entered =
+      std::any_of(s.engine_events.begin(), s.engine_events.end(),
+                  [](const engine::Event& e) { return e.kind == engine::EventKind::GoalEntered; });
   goal_from_push_.reset();
   for (const auto& e : s.engine_events) {
-    if (e.kind == engine::EventKind::Touch) on_touch(e, s.actions[slot(e.team, e.id)]);
-    else if (e.kind == engine::EventKind::GoalEntered) on_goal_entered(e);
-    else if (e.kind == engine::EventKind::LineCrossed && !goal_entered) drop_pending();
+    if (e.kind == engine::EventKind::Touch)
+      on_touch(e, s.actions[slot(e.team, e.id)]);
+    else if (e.kind == engine::EventKind::GoalEntered)
+      on_goal_entered(e);
+    else if (e.kind == engine::EventKind::LineCrossed && !goal_entered)
+      drop_pending();
   }
   for (const auto& e : s.referee_events) on_referee(e);
   const double dt = last_t_ ? s.t - *last_t_ : 0.0;
   last_t_ = s.t;
-  if (s.play_mode == referee::PlayMode::Play && last_touch_) kpis_.of(last_touch_->team).possession_s += dt;
+  if (s.play_mode == referee::PlayMode::Play && last_touch_)
+    kpis_.of(last_touch_->team).possession_s += dt;
 }
 
 KpiStep kpi_step(const MatchLoop& loop) {
@@ -152,14 +157,16 @@ KpiStep kpi_step(const MatchLoop& loop) {
   s.engine_events = loop.engine_events();
   s.referee_events = loop.referee_events();
   for (const auto& e : s.engine_events)
-    if (e.kind == engine::EventKind::Touch) s.actions[slot(e.team, e.id)] = loop.team(e.team).status(e.id).action;
+    if (e.kind == engine::EventKind::Touch)
+      s.actions[slot(e.team, e.id)] = loop.team(e.team).status(e.id).action;
   return s;
 }
 
 json kpi_json(const TeamKpis& k, const TeamKpis& opponent) {
   json set_pieces = json::object();
   for (int i = 0; i < kSetPieceKinds; ++i)
-    set_pieces[std::string(to_string(static_cast<SetPieceKind>(i)))] = k.set_pieces[static_cast<std::size_t>(i)];
+    set_pieces[std::string(to_string(static_cast<SetPieceKind>(i)))] =
+        k.set_pieces[static_cast<std::size_t>(i)];
   const double both = k.possession_s + opponent.possession_s;
   return {{"shots", k.shots},
           {"shots_on_target", k.shots_on_target},

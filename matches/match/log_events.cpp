@@ -8,7 +8,9 @@ namespace {
 
 std::string_view line_name(engine::Line l) { return l == engine::Line::Touch ? "touch" : "goal"; }
 
-json team_or_null(const std::optional<Team>& t) { return t ? json(std::string(to_string(*t))) : json(nullptr); }
+json team_or_null(const std::optional<Team>& t) {
+  return t ? json(std::string(to_string(*t))) : json(nullptr);
+}
 
 json robot_ref_json(const std::optional<referee::RobotRef>& r) {
   if (!r) return nullptr;
@@ -38,7 +40,8 @@ json robot_json(const engine::RobotState& r, const agents::RobotStatus* status) 
   return j;
 }
 
-json referee_event_json(const referee::RefereeEvent& e, const std::optional<GoalLineCrossing>& crossing) {
+json referee_event_json(const referee::RefereeEvent& e,
+                        const std::optional<GoalLineCrossing>& crossing) {
   using referee::RefereeEventKind;
   json j = {{"t", e.t}, {"kind", std::string(to_string(e.kind))}};
   switch (e.kind) {
@@ -95,7 +98,8 @@ json referee_event_json(const referee::RefereeEvent& e, const std::optional<Goal
 }
 
 std::string_view logged_touch_how(const engine::Event& e, bool pushing) {
-  if (e.how == engine::TouchHow::Push || e.how == engine::TouchHow::Bounce) return pushing ? "push" : "bounce";
+  if (e.how == engine::TouchHow::Push || e.how == engine::TouchHow::Bounce)
+    return pushing ? "push" : "bounce";
   return engine::to_string(e.how);
 }
 

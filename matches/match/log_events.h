@@ -1,6 +1,6 @@
-// The JSON of what a match log records (docs/design.md §5, §5c; every field in docs/logs.md): frames'
-// ball and robots, and the event lines. The match loop joins what only it knows of both sides
-// (a touch's engine contact and the toucher's action; a goal and where the ball's centre
+// The JSON of what a match log records (docs/design.md §5, §5c; every field in docs/logs.md):
+// frames' ball and robots, and the event lines. The match loop joins what only it knows of both
+// sides (a touch's engine contact and the toucher's action; a goal and where the ball's centre
 // crossed the line) and hands the parts here; tests and tools use the same functions.
 #pragma once
 

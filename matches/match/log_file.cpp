@@ -11,7 +11,7 @@
 namespace mslsim {
 namespace {
 
-constexpr unsigned kChunk = 1u << 16;  // bytes read or buffered per zlib call
+constexpr unsigned kChunk = 1u << 16;      // bytes read or buffered per zlib call
 constexpr const char* kWriteMode = "wb6";  // gzip level 6, zlib's default trade of size for time
 constexpr const char* kPlainWriteMode = "wbT";  // zlib's transparent mode: no compression
 
@@ -35,7 +35,9 @@ std::string write_reason(void* f, int saved_errno) {
 
 }  // namespace
 
-bool is_gzip_path(std::string_view path) { return path.size() > 3 && path.substr(path.size() - 3) == ".gz"; }
+bool is_gzip_path(std::string_view path) {
+  return path.size() > 3 && path.substr(path.size() - 3) == ".gz";
+}
 
 LogLineReader::LogLineReader(const std::string& path) : path_(path) {
   file_ = gzopen(path.c_str(), "rb");
@@ -48,7 +50,9 @@ LogLineReader::~LogLineReader() {
   if (file_) gzclose_r(gz(file_));
 }
 
-std::string LogLineReader::where() const { return "log file '" + path_ + "' line " + std::to_string(line_number_); }
+std::string LogLineReader::where() const {
+  return "log file '" + path_ + "' line " + std::to_string(line_number_);
+}
 
 bool LogLineReader::fill() {
   if (at_end_) return false;
@@ -63,8 +67,8 @@ bool LogLineReader::fill() {
   // lines before the break are whole, so the error is raised when nothing more comes.
   if (n < 0 || (n == 0 && code != Z_OK)) {
     const std::string what = code == Z_ERRNO ? "cannot be read" : "truncated or corrupt gzip data";
-    throw InputError("log file '" + path_ + "' line " + std::to_string(line_number_ + 1) + ": " + what +
-                     " (zlib: " + message + ")");
+    throw InputError("log file '" + path_ + "' line " + std::to_string(line_number_ + 1) + ": " +
+                     what + " (zlib: " + message + ")");
   }
   buffer_.resize(old + static_cast<std::size_t>(n));
   if (n == 0) at_end_ = true;
@@ -101,9 +105,11 @@ std::optional<std::string> read_whole_file(const std::string& path) {
     const int n = gzread(f, chunk.data(), kChunk);
     std::string message;
     const int code = gz_error(f, message);
-    if (n < 0 || (n == 0 && code != Z_OK)) {  // a cut gzip stream ends with an error, not at its end
+    if (n < 0 ||
+        (n == 0 && code != Z_OK)) {  // a cut gzip stream ends with an error, not at its end
       gzclose_r(f);
-      throw InputError("file '" + path + "': truncated or corrupt gzip data (zlib: " + message + ")");
+      throw InputError("file '" + path + "': truncated or corrupt gzip data (zlib: " + message +
+                       ")");
     }
     if (n == 0) break;
     text.append(chunk, 0, static_cast<std::size_t>(n));
@@ -116,7 +122,9 @@ LogLineWriter::LogLineWriter(const std::string& path) : LogLineWriter(path, is_g
 
 LogLineWriter::LogLineWriter(const std::string& path, bool gzip) : path_(path), compressed_(gzip) {
   file_ = gzopen(path.c_str(), compressed_ ? kWriteMode : kPlainWriteMode);
-  if (!file_) throw LogWriteError("log file '" + path + "': cannot be written (" + std::strerror(errno) + ")");
+  if (!file_)
+    throw LogWriteError("log file '" + path + "': cannot be written (" + std::strerror(errno) +
+                        ")");
   gzbuffer(gz(file_), kChunk);
 }
 
@@ -129,14 +137,18 @@ LogLineWriter::~LogLineWriter() {
 
 void LogLineWriter::write_line(std::string_view line) {
   if (!file_) throw std::logic_error("log '" + path_ + "' written after it was closed");
-  const bool ok = (line.empty() || gzwrite(gz(file_), line.data(), static_cast<unsigned>(line.size())) > 0) &&
-                  gzputc(gz(file_), '\n') == '\n';
-  if (!ok) throw LogWriteError("log file '" + path_ + "': write failed (" + write_reason(file_, errno) + ")");
+  const bool ok =
+      (line.empty() || gzwrite(gz(file_), line.data(), static_cast<unsigned>(line.size())) > 0) &&
+      gzputc(gz(file_), '\n') == '\n';
+  if (!ok)
+    throw LogWriteError("log file '" + path_ + "': write failed (" + write_reason(file_, errno) +
+                        ")");
 }
 
 void LogLineWriter::flush() {
   if (file_ && gzflush(gz(file_), Z_SYNC_FLUSH) != Z_OK)
-    throw LogWriteError("log file '" + path_ + "': flush failed (" + write_reason(file_, errno) + ")");
+    throw LogWriteError("log file '" + path_ + "': flush failed (" + write_reason(file_, errno) +
+                        ")");
 }
 
 void LogLineWriter::close() {
@@ -147,7 +159,8 @@ void LogLineWriter::close() {
   file_ = nullptr;
   if (rc != Z_OK)
     throw LogWriteError("log file '" + path_ + "': closing failed (" +
-                        (rc == Z_ERRNO && saved != 0 ? std::string(std::strerror(saved)) : "zlib error " + std::to_string(rc)) +
+                        (rc == Z_ERRNO && saved != 0 ? std::string(std::strerror(saved))
+                                                     : "zlib error " + std::to_string(rc)) +
                         ")");
 }
 

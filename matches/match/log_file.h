@@ -1,5 +1,5 @@
-// A log file read or written line by line, plain text or gzip (docs/design.md §5c: a log whose name ends
-// in .gz is gzip, and every reader of logs reads both). zlib does the compression; the reader
+// A log file read or written line by line, plain text or gzip (docs/design.md §5c: a log whose name
+// ends in .gz is gzip, and every reader of logs reads both). zlib does the compression; the reader
 // tells gzip from plain text by the file's first bytes, so a renamed file still reads.
 #pragma once
 

@@ -14,24 +14,28 @@ namespace {
 
 double number(const json& o, const char* key, const std::string& where) {
   const auto it = o.find(key);
-  if (it == o.end() || !it->is_number()) throw InputError(where + ": \"" + key + "\" is missing or not a number");
+  if (it == o.end() || !it->is_number())
+    throw InputError(where + ": \"" + key + "\" is missing or not a number");
   return it->get<double>();
 }
 
 std::string_view text_or_empty(const json& o, const char* key) {
   const auto it = o.find(key);
-  return it != o.end() && it->is_string() ? std::string_view(it->get_ref<const std::string&>()) : std::string_view();
+  return it != o.end() && it->is_string() ? std::string_view(it->get_ref<const std::string&>())
+                                          : std::string_view();
 }
 
 std::int16_t id_or_none(const json& o) {
   const auto it = o.find("id");
-  return it != o.end() && it->is_number_integer() ? static_cast<std::int16_t>(it->get<int>()) : std::int16_t{-1};
+  return it != o.end() && it->is_number_integer() ? static_cast<std::int16_t>(it->get<int>())
+                                                  : std::int16_t{-1};
 }
 
 void add_frame(const json& f, double t, RobotTable& r, BallTable& b, const std::string& where) {
   const std::int64_t ms = to_ms(t);
   const auto ball = f.find("ball");
-  if (ball == f.end() || !ball->is_object()) throw InputError(where + ": a frame without a \"ball\"");
+  if (ball == f.end() || !ball->is_object())
+    throw InputError(where + ": a frame without a \"ball\"");
   b.t_ms.push_back(ms);
   b.x.push_back(number(*ball, "x", where));
   b.y.push_back(number(*ball, "y", where));
@@ -41,7 +45,8 @@ void add_frame(const json& f, double t, RobotTable& r, BallTable& b, const std::
   b.vz.push_back(number(*ball, "vz", where));
   b.play_mode.push(text_or_empty(f, "play_mode"));
   const auto robots = f.find("robots");
-  if (robots == f.end() || !robots->is_array()) throw InputError(where + ": a frame without \"robots\"");
+  if (robots == f.end() || !robots->is_array())
+    throw InputError(where + ": a frame without \"robots\"");
   for (const json& o : *robots) {
     r.t_ms.push_back(ms);
     r.team.push(text_or_empty(o, "team"));
@@ -60,9 +65,12 @@ void add_frame(const json& f, double t, RobotTable& r, BallTable& b, const std::
 }
 
 // An event's fields other than t, kind, team and id, nested objects flattened with '.'.
-void flatten(const json& o, const std::string& prefix, std::vector<std::pair<std::string, const json*>>& out) {
+void flatten(const json& o, const std::string& prefix,
+             std::vector<std::pair<std::string, const json*>>& out) {
   for (const auto& [key, value] : o.items()) {
-    if (prefix.empty() && (key == "type" || key == "t" || key == "kind" || key == "team" || key == "id")) continue;
+    if (prefix.empty() &&
+        (key == "type" || key == "t" || key == "kind" || key == "team" || key == "id"))
+      continue;
     const std::string name = prefix.empty() ? key : prefix + "." + key;
     if (value.is_object() && !value.empty())
       flatten(value, name, out);

@@ -30,18 +30,16 @@ json field_to_json(const FieldGeometry& f) {
 MatchLogWriter::MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
                                const FieldGeometry& field, const json& teams, const json& extra)
     : out_(path) {
-  json header = {{"type", "header"},
-                 {"schema", kLogSchema},
-                 {"version", std::string(mslsim_version())},
-                 {"seed", seed},
-                 {"config", config.to_json()},
-                 {"field", field_to_json(field)}};
+  json header = {
+      {"type", "header"}, {"schema", kLogSchema},       {"version", std::string(mslsim_version())},
+      {"seed", seed},     {"config", config.to_json()}, {"field", field_to_json(field)}};
   if (!teams.is_null()) header["teams"] = teams;
   if (extra.is_object()) header.update(extra);
   write_line(header);
 }
 
-MatchLogWriter::~MatchLogWriter() = default;  // LogLineWriter closes (a log without summary: still running)
+MatchLogWriter::~MatchLogWriter() =
+    default;  // LogLineWriter closes (a log without summary: still running)
 
 void MatchLogWriter::write_line(const json& line) {
   if (closed_) throw std::logic_error("log '" + path() + "' written after its summary");
@@ -79,9 +77,12 @@ namespace {
     if (j.is_object() && j.contains("schema") && j["schema"].is_string()) schema = j["schema"];
   } catch (const std::exception&) {  // not JSON as a whole either: the line's own reason is all
   }
-  std::string message = "log file '" + path + "' line 1: not a match log (" + std::string(kLogSchema) + "): ";
-  if (!schema.empty()) message += "it is a " + schema + " result (mslsim report draws results)";
-  else message += why;
+  std::string message =
+      "log file '" + path + "' line 1: not a match log (" + std::string(kLogSchema) + "): ";
+  if (!schema.empty())
+    message += "it is a " + schema + " result (mslsim report draws results)";
+  else
+    message += why;
   throw InputError(message);
 }
 
@@ -94,7 +95,8 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
   try {
     record = read_guarded_json(line, "log file '" + path + "' line 1");
   } catch (const InputError& e) {
-    if (!is_guarded_json(line, {.max_depth = std::size_t(-1)})) not_a_log(path, "the first line is not a JSON header line");
+    if (!is_guarded_json(line, {.max_depth = std::size_t(-1)}))
+      not_a_log(path, "the first line is not a JSON header line");
     throw;  // JSON, but too deep, with a duplicate key or a number past a double
   }
   if (!record.is_object() || !record.contains("type") || !record["type"].is_string()) {
@@ -104,9 +106,10 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
   if (record["type"] != "header") throw InputError(where() + ": the first line must be the header");
   const std::string schema = record.value("schema", std::string("?"));
   if (schema != kLogSchema && schema != kOldLogSchema)
-    throw InputError(where() + ": schema '" + schema + "' is not " + std::string(kLogSchema) + " (or " +
-                     std::string(kOldLogSchema) + ")");
-  if (!lines_.last_line_had_newline()) throw InputError(where() + ": truncated (the header has no newline)");
+    throw InputError(where() + ": schema '" + schema + "' is not " + std::string(kLogSchema) +
+                     " (or " + std::string(kOldLogSchema) + ")");
+  if (!lines_.last_line_had_newline())
+    throw InputError(where() + ": truncated (the header has no newline)");
   for (const char* section : {"config", "field", "teams"})
     if (record.contains(section) && !record[section].is_object())
       throw InputError(where() + ": the header's \"" + section + "\" is not an object");
@@ -125,7 +128,8 @@ bool MatchLogReader::next(json& record) {
   if (has_summary_) throw InputError(where + ": a line after the summary");
   const std::string& type = record["type"].get_ref<const std::string&>();
   if (type == "frame") {
-    if (!record.contains("t") || !record["t"].is_number()) throw InputError(where + ": a frame without a numeric \"t\"");
+    if (!record.contains("t") || !record["t"].is_number())
+      throw InputError(where + ": a frame without a numeric \"t\"");
     const double t = record["t"].get<double>();
     if (has_frame_ && t < last_frame_t_) throw InputError(where + ": frame time goes backwards");
     has_frame_ = true;
@@ -147,9 +151,12 @@ MatchLog read_match_log(const std::string& path) {
   json record;
   while (reader.next(record)) {
     const std::string type = record["type"];
-    if (type == "frame") log.frames.push_back(std::move(record));
-    else if (type == "event") log.events.push_back(std::move(record));
-    else log.summary = std::move(record);
+    if (type == "frame")
+      log.frames.push_back(std::move(record));
+    else if (type == "event")
+      log.events.push_back(std::move(record));
+    else
+      log.summary = std::move(record);
   }
   return log;
 }

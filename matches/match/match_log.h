@@ -1,6 +1,6 @@
-// The match log, JSON Lines schema mslsim.log/2 (docs/design.md §5, §5c; every field in docs/logs.md): a
-// header line, frame lines, event lines, a summary line. Written by matches, read back by
-// `mslsim render`, `replay` and tests, which read mslsim.log/1 logs as well.
+// The match log, JSON Lines schema mslsim.log/2 (docs/design.md §5, §5c; every field in
+// docs/logs.md): a header line, frame lines, event lines, a summary line. Written by matches, read
+// back by `mslsim render`, `replay` and tests, which read mslsim.log/1 logs as well.
 #pragma once
 
 #include <cstdint>
@@ -28,8 +28,8 @@ class MatchLogWriter {
  public:
   // Opens `path` (InputError when it cannot; gzip when it ends in .gz, log_file.h) and writes the
   // header line: the schema, the binary's version, the seed, the resolved configuration, the
-  // field, `teams` (docs/design.md §5b, team_file.h teams_json) when given, and the fields of `extra` (a
-  // corner episode's episode, strategy and situation).
+  // field, `teams` (docs/design.md §5b, team_file.h teams_json) when given, and the fields of
+  // `extra` (a corner episode's episode, strategy and situation).
   MatchLogWriter(const std::string& path, std::uint64_t seed, const Config& config,
                  const FieldGeometry& field, const nlohmann::json& teams = nullptr,
                  const nlohmann::json& extra = nullptr);
@@ -53,7 +53,7 @@ struct MatchLog {
   nlohmann::json header;
   std::vector<nlohmann::json> frames;  // in time order
   std::vector<nlohmann::json> events;
-  nlohmann::json summary;              // null when the log has no summary line (still running)
+  nlohmann::json summary;  // null when the log has no summary line (still running)
 };
 
 // A log read record by record, plain or gzip (a full match is too big to hold as JSON at once),

@@ -39,12 +39,18 @@ std::string_view to_string(TickPhase phase) {
 }
 
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away) {
-  return {engine_params(config), referee_params(config), agent_params(home.config), agent_params(away.config),
-          config.number("log.rate_hz"), home.plugin, away.plugin};
+  return {engine_params(config),
+          referee_params(config),
+          agent_params(home.config),
+          agent_params(away.config),
+          config.number("log.rate_hz"),
+          home.plugin,
+          away.plugin};
 }
 
 struct MatchLoop::Impl {
-  Impl(const MatchSpec& spec) : Impl(resolve_match(spec.config, spec.home, spec.away), spec.seed, spec.episode) {}
+  Impl(const MatchSpec& spec)
+      : Impl(resolve_match(spec.config, spec.home, spec.away), spec.seed, spec.episode) {}
   Impl(const ResolvedMatch& r, std::uint64_t seed, std::uint64_t episode)
       : physics(r.physics),
         world(physics, seed, episode),
@@ -57,14 +63,16 @@ struct MatchLoop::Impl {
   }
 
   // A plugin team (docs/plugins.md) drives its team or chooses its corner plays, as it says.
-  void attach_plugin(Team t, const std::string& path, const agents::AgentParams& params, std::uint64_t seed,
-                     std::uint64_t episode) {
+  void attach_plugin(Team t, const std::string& path, const agents::AgentParams& params,
+                     std::uint64_t seed, std::uint64_t episode) {
     if (path.empty()) return;
-    auto plugin = std::make_shared<PluginTeam>(open_plugin(path, std::string(to_string(t)) + " team"),
-                                               PluginTeamSetup{t, seed, episode, physics.field, physics.robot,
-                                                               params.rates.strategy_hz});
+    auto plugin = std::make_shared<PluginTeam>(
+        open_plugin(path, std::string(to_string(t)) + " team"),
+        PluginTeamSetup{t, seed, episode, physics.field, physics.robot, params.rates.strategy_hz});
     if (plugin->chooses_corner())
-      team(t).set_corner_chooser([p = plugin.get()](const agents::CornerDecisionRecord& d) { return p->choose_corner(d); });
+      team(t).set_corner_chooser([p = plugin.get()](const agents::CornerDecisionRecord& d) {
+        return p->choose_corner(d);
+      });
     if (plugin->drives()) team(t).set_controller(plugin);
     plugins[static_cast<std::size_t>(t)] = std::move(plugin);
   }
@@ -93,9 +101,11 @@ struct MatchLoop::Impl {
   // the newest crossing of each goal line is kept for the goal that follows it.
   void note_goal_line(const engine::BallState& before, double t0) {
     engine::BallState after = world.state().ball;
-    for (const auto& e : world.events())  // the net stops a ball that went in: its height as it crossed
+    for (const auto& e :
+         world.events())  // the net stops a ball that went in: its height as it crossed
       if (e.kind == engine::EventKind::LineCrossed && e.line == engine::Line::Goal) after.z = e.z;
-    if (const auto c = goal_line_crossing(before, t0, after, world.time(), physics.field.half_length()))
+    if (const auto c =
+            goal_line_crossing(before, t0, after, world.time(), physics.field.half_length()))
       crossing[c->y > 0.0 ? 1 : 0] = c;
   }
 
@@ -106,7 +116,8 @@ struct MatchLoop::Impl {
 
   void log_events(std::span<const agents::DecisionEvent> home_decisions,
                   std::span<const agents::DecisionEvent> away_decisions,
-                  std::span<const agents::PushPlanEvent> home_plans, std::span<const agents::PushPlanEvent> away_plans) {
+                  std::span<const agents::PushPlanEvent> home_plans,
+                  std::span<const agents::PushPlanEvent> away_plans) {
     for (const Team t : {Team::Home, Team::Away})
       if (const auto& plugin = plugins[static_cast<std::size_t>(t)])
         for (const PluginClamp& c : plugin->take_clamps())
@@ -152,7 +163,8 @@ struct MatchLoop::Impl {
   MatchLogWriter* log = nullptr;
   TickObserver* observer = nullptr;
   std::vector<referee::RefereeEvent> referee_events;
-  std::array<std::optional<GoalLineCrossing>, 2> crossing;  // the home team's goal line (-y), the away team's
+  std::array<std::optional<GoalLineCrossing>, 2>
+      crossing;  // the home team's goal line (-y), the away team's
 
   void phase_ends(TickPhase p) {
     if (observer) observer->phase_ends(p);
@@ -219,12 +231,18 @@ engine::World& MatchLoop::world() { return impl_->world; }
 const engine::World& MatchLoop::world() const { return impl_->world; }
 const referee::Referee& MatchLoop::referee() const { return impl_->referee; }
 agents::TeamAgent& MatchLoop::team(Team t) { return impl_->team(t); }
-const agents::TeamAgent& MatchLoop::team(Team t) const { return t == Team::Home ? impl_->home : impl_->away; }
-std::span<const referee::RefereeEvent> MatchLoop::referee_events() const { return impl_->referee_events; }
+const agents::TeamAgent& MatchLoop::team(Team t) const {
+  return t == Team::Home ? impl_->home : impl_->away;
+}
+std::span<const referee::RefereeEvent> MatchLoop::referee_events() const {
+  return impl_->referee_events;
+}
 std::span<const engine::Event> MatchLoop::engine_events() const { return impl_->world.events(); }
 
 json MatchLoop::event_json(const referee::RefereeEvent& e) const { return impl_->event_json(e); }
-std::string_view MatchLoop::touch_how(const engine::Event& e) const { return logged_touch_how(e, impl_->pushing(e)); }
+std::string_view MatchLoop::touch_how(const engine::Event& e) const {
+  return logged_touch_how(e, impl_->pushing(e));
+}
 
 json MatchLoop::summary() const {
   const auto score = impl_->referee.score();

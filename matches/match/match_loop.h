@@ -26,15 +26,15 @@
 
 namespace mslsim {
 
-// A team: its name, its own resolved configuration (matches/config/team_file.h: the base configuration
-// with the team chain's `agents.*` parameters, then the user's, merged over it) and where it
-// came from.
+// A team: its name, its own resolved configuration (matches/config/team_file.h: the base
+// configuration with the team chain's `agents.*` parameters, then the user's, merged over it) and
+// where it came from.
 struct TeamSpec {
   std::string name;
   Config config;
   std::string origin;                // the preset's name or the team file's path
   std::vector<std::string> extends;  // the presets and files it extends, nearest first
-  std::string plugin;                // a plugin team's shared library (docs/plugins.md), checked; "" none
+  std::string plugin;  // a plugin team's shared library (docs/plugins.md), checked; "" none
 };
 
 struct MatchSpec {
@@ -58,7 +58,14 @@ struct ResolvedMatch {
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 
 // The phases of one tick, in the order they run (docs/design.md §1).
-enum class TickPhase : std::uint8_t { Observation, AgentsHome, AgentsAway, EngineStep, Referee, Logging };
+enum class TickPhase : std::uint8_t {
+  Observation,
+  AgentsHome,
+  AgentsAway,
+  EngineStep,
+  Referee,
+  Logging
+};
 inline constexpr int kTickPhaseCount = 6;
 std::string_view to_string(TickPhase phase);  // "observation", "agents_home", ... "logging"
 
@@ -106,8 +113,8 @@ class MatchLoop {
   // The log's summary line content: score and duration.
   nlohmann::json summary() const;
 
-  // What the log makes of the last tick's events (docs/design.md §5c): a referee event as logged (a goal
-  // with where the ball's centre crossed the line), and a touch's or impact's `how` (push only
+  // What the log makes of the last tick's events (docs/design.md §5c): a referee event as logged (a
+  // goal with where the ball's centre crossed the line), and a touch's or impact's `how` (push only
   // for a robot doing the push action, logged_touch_how).
   nlohmann::json event_json(const referee::RefereeEvent& event) const;
   std::string_view touch_how(const engine::Event& touch) const;

@@ -16,7 +16,8 @@ namespace mslsim {
 using nlohmann::json;
 
 json play_match(const MatchRequest& request) {
-  MatchSpec spec{request.config, request.seed, 0, load_team(request.home, request.config, TeamScope::Home),
+  MatchSpec spec{request.config, request.seed, 0,
+                 load_team(request.home, request.config, TeamScope::Home),
                  load_team(request.away, request.config, TeamScope::Away)};
   const json teams = teams_json(spec.home, spec.away);
   MatchLoop loop(spec);
@@ -35,7 +36,8 @@ json play_match(const MatchRequest& request) {
   std::optional<MatchProgressLine> progress;
   if (request.progress) {
     const auto& r = loop.referee().params();
-    progress.emplace(2.0 * r.half_duration + r.half_time_break, request.config.number("corner.progress_interval"));
+    progress.emplace(2.0 * r.half_duration + r.half_time_break,
+                     request.config.number("corner.progress_interval"));
   }
   while (loop.referee().play_mode() != referee::PlayMode::Ended) {
     loop.tick();
@@ -47,7 +49,8 @@ json play_match(const MatchRequest& request) {
       if (e.kind == referee::RefereeEventKind::Foul) fouls.push_back(loop.event_json(e));
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress->finish(loop.time());
   json summary = loop.summary();
   if (log) log->summary(summary);
@@ -65,8 +68,10 @@ json play_match(const MatchRequest& request) {
           {"fouls", fouls},
           {"pushes", pushes.to_json()},
           {"simulated_s", loop.time()},
-          {"timing", {{"wall_s", wall}, {"simulated_s", loop.time()},
-                      {"realtime_factor", wall > 0 ? loop.time() / wall : 0.0}}}};
+          {"timing",
+           {{"wall_s", wall},
+            {"simulated_s", loop.time()},
+            {"realtime_factor", wall > 0 ? loop.time() / wall : 0.0}}}};
 }
 
 }  // namespace mslsim

@@ -16,7 +16,8 @@ void PushTally::see_tick(const MatchLoop& loop) {
     last_ = Touch{e.team, push};
   }
   for (const auto& e : loop.referee_events())
-    if (e.kind == referee::RefereeEventKind::Goal && e.valid && e.team && last_ && last_->push && last_->team == *e.team)
+    if (e.kind == referee::RefereeEventKind::Goal && e.valid && e.team && last_ && last_->push &&
+        last_->team == *e.team)
       ++teams_[index(*e.team)].scored;
 }
 
@@ -24,7 +25,8 @@ nlohmann::json PushTally::to_json() const {
   nlohmann::json out;
   for (Team t : {Team::Home, Team::Away}) {
     const Counts& c = teams_[index(t)];
-    out[std::string(to_string(t))] = {{"started", c.started}, {"touched", c.touched}, {"scored", c.scored}};
+    out[std::string(to_string(t))] = {
+        {"started", c.started}, {"touched", c.touched}, {"scored", c.scored}};
   }
   return out;
 }

@@ -9,9 +9,13 @@
 namespace mslsim {
 
 nlohmann::json plugin_clamp_event_json(Team team, const PluginClamp& c) {
-  return {{"t", c.t},       {"kind", "plugin_clamp"},
-          {"team", std::string(to_string(team))}, {"id", c.id}, {"field", c.field},
-          {"value", std::isfinite(c.value) ? nlohmann::json(c.value) : nlohmann::json(nullptr)}, {"to", c.to}};
+  return {{"t", c.t},
+          {"kind", "plugin_clamp"},
+          {"team", std::string(to_string(team))},
+          {"id", c.id},
+          {"field", c.field},
+          {"value", std::isfinite(c.value) ? nlohmann::json(c.value) : nlohmann::json(nullptr)},
+          {"to", c.to}};
 }
 
 double clamp_command(double value, double lo, double hi, bool& clamped) {
@@ -37,8 +41,8 @@ PluginTeam::PluginTeam(std::shared_ptr<const PluginLibrary> library, const Plugi
   s.max_kick_speed = setup.robot.max_kick_speed;
   s.strategy_hz = setup.strategy_hz;
   if (library_->create()(&s, &plugin_) != 0)
-    throw std::runtime_error("plugin team (" + std::string(to_string(setup.team)) + ", '" + library_->path() +
-                             "'): mslsim_plugin_create refused");
+    throw std::runtime_error("plugin team (" + std::string(to_string(setup.team)) + ", '" +
+                             library_->path() + "'): mslsim_plugin_create refused");
   input_.last_command.kind = MSLSIM_STOP;
   input_.last_command.team = -1;
   input_.last_command.t = -1.0;
@@ -93,7 +97,8 @@ void PluginTeam::on_observation(const Observation& obs) {
   o.ball_x = obs.ball.x;
   o.ball_y = obs.ball.y;
   o.ball_z = obs.ball_z;
-  o.seen_count = static_cast<std::int32_t>(std::min<std::size_t>(obs.robots.size(), MSLSIM_MAX_SEEN_ROBOTS));
+  o.seen_count =
+      static_cast<std::int32_t>(std::min<std::size_t>(obs.robots.size(), MSLSIM_MAX_SEEN_ROBOTS));
   for (int k = 0; k < o.seen_count; ++k) {
     const ObservedRobot& r = obs.robots[static_cast<std::size_t>(k)];
     o.seen[k] = {r.team == Team::Home ? 0 : 1, r.id, r.x, r.y, r.theta};

@@ -15,10 +15,12 @@ namespace {
 const char* kTeamKeys[2] = {"home", "away"};
 
 bool starts_half(RefboxCode c) {
-  return c == RefboxCode::FirstHalf || c == RefboxCode::SecondHalf || c == RefboxCode::OvertimeFirstHalf ||
-         c == RefboxCode::OvertimeSecondHalf;
+  return c == RefboxCode::FirstHalf || c == RefboxCode::SecondHalf ||
+         c == RefboxCode::OvertimeFirstHalf || c == RefboxCode::OvertimeSecondHalf;
 }
-bool ends_half(RefboxCode c) { return c == RefboxCode::HalfTime || c == RefboxCode::EndGame || starts_half(c); }
+bool ends_half(RefboxCode c) {
+  return c == RefboxCode::HalfTime || c == RefboxCode::EndGame || starts_half(c);
+}
 
 struct Interval {
   double from, to;
@@ -56,7 +58,8 @@ std::vector<Interval> in_play(const std::vector<KpiEvent>& events, double last_t
 }
 
 bool inside(const std::vector<Interval>& iv, double t) {
-  return std::any_of(iv.begin(), iv.end(), [t](const Interval& i) { return t >= i.from - 1e-9 && t <= i.to + 1e-9; });
+  return std::any_of(iv.begin(), iv.end(),
+                     [t](const Interval& i) { return t >= i.from - 1e-9 && t <= i.to + 1e-9; });
 }
 
 double overlap(const std::vector<Interval>& a, const std::vector<Interval>& b) {
@@ -91,8 +94,8 @@ struct EngagementKpis {
   std::array<double, 2> possession{};
 };
 
-EngagementKpis engagements(const KpiSource& s, const std::vector<KpiEvent>& events, const std::vector<Interval>& play,
-                           const KpiOptions& o) {
+EngagementKpis engagements(const KpiSource& s, const std::vector<KpiEvent>& events,
+                           const std::vector<Interval>& play, const KpiOptions& o) {
   struct Seen {
     double t;
     int team;
@@ -113,7 +116,8 @@ EngagementKpis engagements(const KpiSource& s, const std::vector<KpiEvent>& even
   double prev_t = all.empty() ? 0.0 : all.front().t;
   for (const auto& seen : all) {
     // Possession over the time since the previous sample, to the last contact's team.
-    if (holder && inside(play, prev_t) && inside(play, seen.t)) k.possession[static_cast<std::size_t>(holder->team)] += seen.t - prev_t;
+    if (holder && inside(play, prev_t) && inside(play, seen.t))
+      k.possession[static_cast<std::size_t>(holder->team)] += seen.t - prev_t;
     prev_t = seen.t;
     bool command = false;
     while (ev < events.size() && events[ev].t <= seen.t) {
@@ -168,14 +172,17 @@ json world_model_error(const RefboxLog& beliefs, const KpiSource& truth) {
       for (const auto& r : b.robots)
         for (const auto& q : tr.robots)
           if (q.id == r.id) robot_err.push_back(std::hypot(r.x - q.x, r.y - q.y));
-      if (b.ball && tr.ball) ball_err.push_back(std::hypot(b.ball->x - tr.ball->x, b.ball->y - tr.ball->y));
+      if (b.ball && tr.ball)
+        ball_err.push_back(std::hypot(b.ball->x - tr.ball->x, b.ball->y - tr.ball->y));
     }
     auto stats = [](const std::vector<double>& v) {
       double sum = 0;
       for (double x : v) sum += x;
-      return json{{"mean", v.empty() ? 0.0 : rounded(sum / static_cast<double>(v.size()), 1e-4).get<double>()},
-                  {"p95", rounded(percentile(v, 95), 1e-4)},
-                  {"samples", v.size()}};
+      return json{
+          {"mean",
+           v.empty() ? 0.0 : rounded(sum / static_cast<double>(v.size()), 1e-4).get<double>()},
+          {"p95", rounded(percentile(v, 95), 1e-4)},
+          {"samples", v.size()}};
     };
     out[kTeamKeys[team]] = {{"robots_m", stats(robot_err)}, {"ball_m", stats(ball_err)}};
   }
@@ -193,7 +200,8 @@ KpiSource kpi_source(const RefboxLog& log) {
     s.samples[t] = log.teams[t].samples;
   }
   for (const auto& e : log.events.lines) s.events.push_back({log.t_of(e.epoch_ms), e.code, e.team});
-  std::stable_sort(s.events.begin(), s.events.end(), [](const KpiEvent& a, const KpiEvent& b) { return a.t < b.t; });
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const KpiEvent& a, const KpiEvent& b) { return a.t < b.t; });
   s.missing.push_back("shots, shots on target and pushes: a RefBox log holds no kicks");
   s.missing.push_back("fouls: the event lines give only cards (counted as cards)");
   s.missing.push_back("world-model error: a RefBox log holds only each team's belief, no truth");
@@ -234,9 +242,12 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
   for (const auto& e : s.events) {
     const bool in = inside(match, e.t);
     if (e.code == RefboxCode::Start) ++starts_all;
-    if (e.code == RefboxCode::GoalPlus && e.team != kNoTeam) ++goals[static_cast<std::size_t>(e.team)];
-    if (e.code == RefboxCode::GoalMinus && e.team != kNoTeam) --goals[static_cast<std::size_t>(e.team)];
-    if ((e.code == RefboxCode::YellowCard || e.code == RefboxCode::RedCard) && e.team != kNoTeam) ++cards[static_cast<std::size_t>(e.team)];
+    if (e.code == RefboxCode::GoalPlus && e.team != kNoTeam)
+      ++goals[static_cast<std::size_t>(e.team)];
+    if (e.code == RefboxCode::GoalMinus && e.team != kNoTeam)
+      --goals[static_cast<std::size_t>(e.team)];
+    if ((e.code == RefboxCode::YellowCard || e.code == RefboxCode::RedCard) && e.team != kNoTeam)
+      ++cards[static_cast<std::size_t>(e.team)];
     if (!in) {
       if (is_set_piece(e.code)) ++outside;
       continue;
@@ -245,7 +256,8 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
     if (e.code == RefboxCode::Stop) ++stops;
     if (is_set_piece(e.code)) {
       ++kinds[std::string(kind_key(e.code))];
-      if (e.team != kNoTeam) ++team_kinds[static_cast<std::size_t>(e.team)][std::string(kind_key(e.code))];
+      if (e.team != kNoTeam)
+        ++team_kinds[static_cast<std::size_t>(e.team)][std::string(kind_key(e.code))];
     }
   }
   const EngagementKpis eng = engagements(s, s.events, play, o);
@@ -263,8 +275,10 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
           const double dt = sample.t - p.last->first;
           const double d = std::hypot(r.x - p.last->second[0], r.y - p.last->second[1]);
           if (dt <= 0) continue;  // a repeated sample
-          if (dt > o.max_gap) ++p.gaps;
-          else if (d / dt > o.jump_speed) ++p.jumps;
+          if (dt > o.max_gap)
+            ++p.gaps;
+          else if (d / dt > o.jump_speed)
+            ++p.jumps;
           else {
             p.distance += d;
             ++pairs;
@@ -285,13 +299,17 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
     json robots = json::array();
     double total = 0;
     for (const auto& [id, p] : paths) {
-      robots.push_back({{"id", id}, {"distance_m", rounded(p.distance)}, {"distance_1hz_m", rounded(paths_1hz[id].distance)},
-                        {"samples", p.samples}, {"jumps_left_out", p.jumps},
+      robots.push_back({{"id", id},
+                        {"distance_m", rounded(p.distance)},
+                        {"distance_1hz_m", rounded(paths_1hz[id].distance)},
+                        {"samples", p.samples},
+                        {"jumps_left_out", p.jumps},
                         {"gaps", p.gaps}});
       total += p.distance;
     }
     json set_pieces = json::object();
-    for (const char* k : {"kickoff", "free_kick", "goal_kick", "throw_in", "corner", "penalty", "drop_ball"})
+    for (const char* k :
+         {"kickoff", "free_kick", "goal_kick", "throw_in", "corner", "penalty", "drop_ball"})
       set_pieces[k] = team_kinds[team].contains(k) ? team_kinds[team].at(k) : 0;
     json t = {{"name", s.names[team]},
               {"goals", goals[team]},
@@ -300,8 +318,12 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
               {"distance_m", rounded(total)},
               {"robots", robots},
               {"speed_while_moving_m_s",
-               {{"p50", rounded(percentile(speeds, 50))}, {"p90", rounded(percentile(speeds, 90))},
-                {"p99", rounded(percentile(speeds, 99))}, {"moving_share", pairs ? rounded(static_cast<double>(speeds.size()) / static_cast<double>(pairs)) : json(0.0)},
+               {{"p50", rounded(percentile(speeds, 50))},
+                {"p90", rounded(percentile(speeds, 90))},
+                {"p99", rounded(percentile(speeds, 99))},
+                {"moving_share",
+                 pairs ? rounded(static_cast<double>(speeds.size()) / static_cast<double>(pairs))
+                       : json(0.0)},
                 {"pairs", pairs}}}};
     if (s.tournament[team].is_object()) {
       for (auto it = s.tournament[team].begin(); it != s.tournament[team].end(); ++it)
@@ -322,13 +344,17 @@ json match_kpis(const KpiSource& s, const KpiOptions& o) {
     teams[kTeamKeys[team]] = t;
   }
   json per_kind = json::object();
-  for (const char* k : {"kickoff", "free_kick", "goal_kick", "throw_in", "corner", "penalty", "drop_ball"})
-    per_kind[k] = {{"count", kinds.contains(k) ? kinds.at(k) : 0}, {"per_10_min", rounded((kinds.contains(k) ? kinds.at(k) : 0) * per10)}};
+  for (const char* k :
+       {"kickoff", "free_kick", "goal_kick", "throw_in", "corner", "penalty", "drop_ball"})
+    per_kind[k] = {{"count", kinds.contains(k) ? kinds.at(k) : 0},
+                   {"per_10_min", rounded((kinds.contains(k) ? kinds.at(k) : 0) * per10)}};
   return {{"schema", "mslsim.kpis/1"},
           {"source", s.source},
           {"kind", s.kind},
           {"definitions",
-           {{"moving_speed_m_s", o.moving_speed}, {"jump_speed_m_s", o.jump_speed}, {"max_gap_s", o.max_gap},
+           {{"moving_speed_m_s", o.moving_speed},
+            {"jump_speed_m_s", o.jump_speed},
+            {"max_gap_s", o.max_gap},
             {"pass_min_distance_m", o.pass_min_distance}}},
           {"samples_span_s", std::isfinite(first) ? rounded(last - first) : json(0.0)},
           {"halves_s", rounded(halves_s)},

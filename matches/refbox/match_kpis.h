@@ -15,10 +15,12 @@
 namespace mslsim::refbox {
 
 struct KpiOptions {
-  double moving_speed = 0.2;       // m/s: a robot slower than this between two samples stands (above pose noise)
-  double jump_speed = 7.0;         // m/s: faster than any MSL robot drives: a relocalisation, not driven
-  double max_gap = 1.0;            // s: samples farther apart are not joined into a path
-  double pass_min_distance = 1.0;  // m: a change of ball holder nearer than this is a duel, not a pass
+  double moving_speed =
+      0.2;  // m/s: a robot slower than this between two samples stands (above pose noise)
+  double jump_speed = 7.0;  // m/s: faster than any MSL robot drives: a relocalisation, not driven
+  double max_gap = 1.0;     // s: samples farther apart are not joined into a path
+  double pass_min_distance =
+      1.0;  // m: a change of ball holder nearer than this is a duel, not a pass
 };
 
 struct KpiEvent {
@@ -29,15 +31,15 @@ struct KpiEvent {
 
 // What the KPIs are computed from.
 struct KpiSource {
-  std::string source, kind;                         // the file; "refbox" or "mslsim"
-  std::array<std::string, 2> names;                 // the log's own team names (team A / home first)
-  std::array<std::vector<TeamSample>, 2> samples;   // each team's robots over time, global frame
-  std::vector<KpiEvent> events;                     // the RefBox commands, in time order
+  std::string source, kind;                        // the file; "refbox" or "mslsim"
+  std::array<std::string, 2> names;                // the log's own team names (team A / home first)
+  std::array<std::vector<TeamSample>, 2> samples;  // each team's robots over time, global frame
+  std::vector<KpiEvent> events;                    // the RefBox commands, in time order
   // Per team {shots, passes, ...} as docs/tournament.md defines them (an mslsim log), or null:
   // then passes and possession come from the robots' ballEngaged.
   std::array<nlohmann::json, 2> tournament{nullptr, nullptr};
-  nlohmann::json world_model_error = nullptr;       // per team, when the log holds the beliefs
-  nlohmann::json missing = nlohmann::json::array(); // what the log cannot give, in words
+  nlohmann::json world_model_error = nullptr;        // per team, when the log holds the beliefs
+  nlohmann::json missing = nlohmann::json::array();  // what the log cannot give, in words
 };
 
 KpiSource kpi_source(const RefboxLog& log);

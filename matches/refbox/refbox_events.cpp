@@ -37,7 +37,8 @@ constexpr std::array<std::pair<RefboxCode, std::string_view>, 20> kDescriptions{
 std::string squeezed_lower(std::string_view s) {
   std::string out;
   for (char c : s)
-    if (!std::isspace(static_cast<unsigned char>(c)) && c != '_') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!std::isspace(static_cast<unsigned char>(c)) && c != '_')
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 
@@ -52,7 +53,8 @@ std::vector<std::string_view> split(std::string_view line, char sep) {
   std::size_t from = 0;
   for (;;) {
     const std::size_t at = line.find(sep, from);
-    out.push_back(line.substr(from, at == std::string_view::npos ? std::string_view::npos : at - from));
+    out.push_back(
+        line.substr(from, at == std::string_view::npos ? std::string_view::npos : at - from));
     if (at == std::string_view::npos) return out;
     from = at + 1;
   }
@@ -68,13 +70,15 @@ std::optional<std::int64_t> integer(std::string_view s) {
 
 // "CYAN Throw In" -> (team A, "Throw In").
 std::pair<int, std::string_view> colour_prefix(std::string_view d) {
-  for (const auto& [word, team] : {std::pair<std::string_view, int>{"CYAN ", kTeamA}, {"MAGENTA ", kTeamB}})
+  for (const auto& [word, team] :
+       {std::pair<std::string_view, int>{"CYAN ", kTeamA}, {"MAGENTA ", kTeamB}})
     if (d.size() > word.size() && squeezed_lower(d.substr(0, word.size())) == squeezed_lower(word))
       return {team, trim(d.substr(word.size()))};
   return {kNoTeam, d};
 }
 
-int team_of_field(std::string_view f, const std::vector<std::string>& a, const std::vector<std::string>& b) {
+int team_of_field(std::string_view f, const std::vector<std::string>& a,
+                  const std::vector<std::string>& b) {
   const std::string s = squeezed_lower(f);
   if (s.empty()) return kNoTeam;
   if (s == "cyan" || s == "a") return kTeamA;
@@ -104,8 +108,9 @@ RefboxCode code_of(std::string_view description) {
 }
 
 bool is_set_piece(RefboxCode c) {
-  return c == RefboxCode::Kickoff || c == RefboxCode::FreeKick || c == RefboxCode::GoalKick || c == RefboxCode::ThrowIn ||
-         c == RefboxCode::Corner || c == RefboxCode::Penalty || c == RefboxCode::DropBall;
+  return c == RefboxCode::Kickoff || c == RefboxCode::FreeKick || c == RefboxCode::GoalKick ||
+         c == RefboxCode::ThrowIn || c == RefboxCode::Corner || c == RefboxCode::Penalty ||
+         c == RefboxCode::DropBall;
 }
 
 namespace {
@@ -203,11 +208,14 @@ std::string clock_text(double seconds) {
 }
 
 std::string format_event_line(const EventLine& e) {
-  std::string out = std::to_string(e.epoch_ms) + "," + e.gametime + "," + e.game_state + "," + e.description;
+  std::string out =
+      std::to_string(e.epoch_ms) + "," + e.gametime + "," + e.game_state + "," + e.description;
   if (e.robot) out += ",robotID:" + std::to_string(*e.robot);
   out += ",";
-  if (e.team == kTeamA) out += "CYAN";
-  else if (e.team == kTeamB) out += "MAGENTA";
+  if (e.team == kTeamA)
+    out += "CYAN";
+  else if (e.team == kTeamB)
+    out += "MAGENTA";
   return out;
 }
 

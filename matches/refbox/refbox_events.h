@@ -14,9 +14,27 @@
 namespace mslsim::refbox {
 
 enum class RefboxCode : std::uint8_t {
-  Start, Stop, Kickoff, FreeKick, GoalKick, ThrowIn, Corner, Penalty, DropBall, GoalPlus, GoalMinus,
-  FirstHalf, SecondHalf, OvertimeFirstHalf, OvertimeSecondHalf, HalfTime, EndGame, ResetGame,
-  YellowCard, RedCard, Other
+  Start,
+  Stop,
+  Kickoff,
+  FreeKick,
+  GoalKick,
+  ThrowIn,
+  Corner,
+  Penalty,
+  DropBall,
+  GoalPlus,
+  GoalMinus,
+  FirstHalf,
+  SecondHalf,
+  OvertimeFirstHalf,
+  OvertimeSecondHalf,
+  HalfTime,
+  EndGame,
+  ResetGame,
+  YellowCard,
+  RedCard,
+  Other
 };
 
 // The RefBox's description of a code ("START", "Throw In", "Goal+", ...).
@@ -28,7 +46,8 @@ bool is_set_piece(RefboxCode code);
 // name of the same style for codes mslsim has no command for ("OVERTIME_FIRST_HALF", "RED_CARD").
 std::string_view command_name_of(RefboxCode code);
 // The code of an mslsim command name; Other when it has none.
-RefboxCode code_of_command(std::string_view command);  // kick-off, free kick, goal kick, throw-in, corner, penalty, drop ball
+RefboxCode code_of_command(std::string_view command);  // kick-off, free kick, goal kick, throw-in,
+                                                       // corner, penalty, drop ball
 
 // Team A of a RefBox log plays CYAN, team B MAGENTA (the RefBox's own default colours).
 inline constexpr int kNoTeam = -1;
@@ -37,8 +56,8 @@ inline constexpr int kTeamB = 1;
 
 struct EventLine {
   std::int64_t epoch_ms = 0;
-  std::string gametime;     // "MM:SS(MM:SS)": the game clock and the running clock, as written
-  std::string game_state;   // "1st Half", "2nd Half - STOP", ...
+  std::string gametime;    // "MM:SS(MM:SS)": the game clock and the running clock, as written
+  std::string game_state;  // "1st Half", "2nd Half - STOP", ...
   RefboxCode code = RefboxCode::Other;
   std::string description;  // as written, without the colour
   int team = kNoTeam;       // kTeamA, kTeamB or kNoTeam
@@ -54,7 +73,8 @@ struct EventLines {
 
 // `team_names`: the names (long and short) of team A and B, to read today's team field when it
 // names a team rather than a colour.
-EventLines parse_event_lines(std::string_view text, const std::vector<std::string>& team_a_names = {},
+EventLines parse_event_lines(std::string_view text,
+                             const std::vector<std::string>& team_a_names = {},
                              const std::vector<std::string>& team_b_names = {});
 
 // One line in today's layout; the team field is CYAN, MAGENTA or empty.

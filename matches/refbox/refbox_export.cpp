@@ -13,8 +13,8 @@ std::string timed_name(std::int64_t epoch_ms) {
   std::tm tm{};
   gmtime_r(&s, &tm);
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%04d%02d%02d_%02d%02d%02d", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday, tm.tm_hour,
-                tm.tm_min, tm.tm_sec);
+  std::snprintf(buf, sizeof buf, "%04d%02d%02d_%02d%02d%02d", tm.tm_year + 1900, tm.tm_mon + 1,
+                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec);
   return buf;
 }
 
@@ -22,13 +22,16 @@ namespace {
 int team_of(std::optional<Team> t) { return !t ? kNoTeam : *t == Team::Home ? kTeamA : kTeamB; }
 }  // namespace
 
-BeliefRecorder::BeliefRecorder(const std::string& home_name, const std::string& away_name, ExportOptions options)
-    : short_{short_team_name(home_name), short_team_name(away_name)}, out_({home_name, away_name}, "belief", options) {}
+BeliefRecorder::BeliefRecorder(const std::string& home_name, const std::string& away_name,
+                               ExportOptions options)
+    : short_{short_team_name(home_name), short_team_name(away_name)},
+      out_({home_name, away_name}, "belief", options) {}
 
 void BeliefRecorder::see(const MatchLoop& loop) {
   const double t = loop.time();
   for (const auto& e : loop.referee_events())
-    if (e.kind == referee::RefereeEventKind::Refbox) out_.command(t, to_string(e.command.kind), team_of(e.command.team));
+    if (e.kind == referee::RefereeEventKind::Refbox)
+      out_.command(t, to_string(e.command.kind), team_of(e.command.team));
   if (!out_.due(t)) return;
   for (const Team team : {Team::Home, Team::Away})
     out_.worldstate(team == Team::Home ? kTeamA : kTeamB, t,
@@ -41,7 +44,8 @@ RefboxExport export_log(MatchLogReader& log, ExportOptions options) {
   std::array<std::string, 2> names{"home", "away"};
   for (std::size_t t = 0; t < 2; ++t) {
     const char* key = t == 0 ? "home" : "away";
-    if (h.contains("teams") && h["teams"].contains(key)) names[t] = h["teams"][key].value("name", key);
+    if (h.contains("teams") && h["teams"].contains(key))
+      names[t] = h["teams"][key].value("name", key);
   }
   RefboxExport out(names, "truth", options);
   json r;
@@ -50,7 +54,9 @@ RefboxExport export_log(MatchLogReader& log, ExportOptions options) {
     if (type == "event" && r.value("kind", std::string()) == "refbox") {
       const json team = r.value("team", json(nullptr));
       out.command(r.value("t", 0.0), r.value("command", std::string()),
-                  team == "home" ? kTeamA : team == "away" ? kTeamB : kNoTeam);
+                  team == "home"   ? kTeamA
+                  : team == "away" ? kTeamB
+                                   : kNoTeam);
       continue;
     }
     if (type != "frame") continue;
@@ -82,16 +88,20 @@ RefboxExport export_log(MatchLogReader& log, ExportOptions options) {
         }
       if (r.contains("ball") && r["ball"].is_object()) {
         const json& ball = r["ball"];
-        b.ball = agents::TeamBelief::Ball{{sign * ball.value("x", 0.0), sign * ball.value("y", 0.0)},
-                                          {sign * ball.value("vx", 0.0), sign * ball.value("vy", 0.0)},
-                                          ball.value("z", 0.0), 0.0, 0.0};
+        b.ball =
+            agents::TeamBelief::Ball{{sign * ball.value("x", 0.0), sign * ball.value("y", 0.0)},
+                                     {sign * ball.value("vx", 0.0), sign * ball.value("vy", 0.0)},
+                                     ball.value("z", 0.0),
+                                     0.0,
+                                     0.0};
       }
       json ws = worldstate_json(b, short_team_name(names[static_cast<std::size_t>(team)]));
       // The robots' actions are the log's own.
       if (r.contains("robots"))
         for (auto& wr : ws["robots"])
           for (const auto& rb : r["robots"])
-            if (rb.value("team", std::string()) == key && rb.value("id", 0) == wr["id"]) wr["intention"] = rb.value("action", std::string());
+            if (rb.value("team", std::string()) == key && rb.value("id", 0) == wr["id"])
+              wr["intention"] = rb.value("action", std::string());
       out.worldstate(team, t, std::move(ws));
     }
     out.sampled();

@@ -24,14 +24,19 @@ constexpr double kKeeperSideMinY = 3.0;  // m: well inside a half of the 18-22 m
 constexpr double kField2016MaxKeeperY = 9.6;  // m
 
 // The fields the RefBox's worldstate schema (MSLWMD) names, by level.
-const std::set<std::string, std::less<>> kEntryFields{"teamName", "timestamp", "gametimeMs", "worldstate"};
-const std::set<std::string, std::less<>> kWorldFields{"type", "teamName", "intention", "robots", "balls", "obstacles", "ageMs"};
-const std::set<std::string, std::less<>> kRobotFields{"id", "pose", "targetPose", "velocity", "intention", "batteryLevel", "ballEngaged"};
+const std::set<std::string, std::less<>> kEntryFields{"teamName", "timestamp", "gametimeMs",
+                                                      "worldstate"};
+const std::set<std::string, std::less<>> kWorldFields{"type",  "teamName",  "intention", "robots",
+                                                      "balls", "obstacles", "ageMs"};
+const std::set<std::string, std::less<>> kRobotFields{
+    "id", "pose", "targetPose", "velocity", "intention", "batteryLevel", "ballEngaged"};
 const std::set<std::string, std::less<>> kBallFields{"position", "velocity", "confidence"};
-const std::set<std::string, std::less<>> kObstacleFields{"position", "velocity", "radius", "confidence"};
+const std::set<std::string, std::less<>> kObstacleFields{"position", "velocity", "radius",
+                                                         "confidence"};
 
 // Names real teams write for a schema field.
-const std::map<std::string, std::string, std::less<>> kAliases{{"target pose", "targetPose"}, {"targetpose", "targetPose"}};
+const std::map<std::string, std::string, std::less<>> kAliases{{"target pose", "targetPose"},
+                                                               {"targetpose", "targetPose"}};
 
 // What one entry (.A.msl or .B.msl) held that the schema does not say, counted by kind and path.
 struct Tally {
@@ -43,8 +48,9 @@ struct Tally {
       for (const auto& [k, v] : x) o[k] = v;
       return o;
     };
-    return {{"entries", entries}, {"missing_fields", m(missing)}, {"null_values", m(nulls)},
-            {"renamed_fields", m(renamed)}, {"extra_fields", m(extra)}, {"dropped", m(dropped)},
+    return {{"entries", entries},          {"missing_fields", m(missing)},
+            {"null_values", m(nulls)},     {"renamed_fields", m(renamed)},
+            {"extra_fields", m(extra)},    {"dropped", m(dropped)},
             {"out_of_order", out_of_order}};
   }
 };
@@ -62,9 +68,11 @@ const json* field(const json& obj, std::string_view name, const std::string& whe
   return nullptr;
 }
 
-void note_extra(const json& obj, const std::set<std::string, std::less<>>& known, const std::string& where, Tally& tally) {
+void note_extra(const json& obj, const std::set<std::string, std::less<>>& known,
+                const std::string& where, Tally& tally) {
   for (auto it = obj.begin(); it != obj.end(); ++it)
-    if (!known.contains(it.key()) && !kAliases.contains(it.key())) ++tally.extra[where + "." + it.key()];
+    if (!known.contains(it.key()) && !kAliases.contains(it.key()))
+      ++tally.extra[where + "." + it.key()];
 }
 
 std::optional<double> number(const json* v, const std::string& path, Tally& tally) {
@@ -124,14 +132,17 @@ void read_entry(const json& e, RawTrack& track) {
     ++tally.dropped["entry without timestamp"];
     return;
   }
-  if (const json* n = field(e, "teamName", "entry", tally); n && n->is_string() && track.name.empty()) track.name = n->get<std::string>();
+  if (const json* n = field(e, "teamName", "entry", tally);
+      n && n->is_string() && track.name.empty())
+    track.name = n->get<std::string>();
   const json* ws = field(e, "worldstate", "entry", tally);
   if (!ws || !ws->is_object()) {
     ++tally.dropped["entry without worldstate"];
     return;
   }
   note_extra(*ws, kWorldFields, "worldstate", tally);
-  if (const json* n = field(*ws, "teamName", "worldstate", tally); n && n->is_string() && track.short_name.empty())
+  if (const json* n = field(*ws, "teamName", "worldstate", tally);
+      n && n->is_string() && track.short_name.empty())
     track.short_name = n->get<std::string>();
   field(*ws, "type", "worldstate", tally);
   field(*ws, "intention", "worldstate", tally);
@@ -152,8 +163,10 @@ void read_entry(const json& e, RawTrack& track) {
       field(r, "intention", "robot", tally);
       field(r, "batteryLevel", "robot", tally);
       const auto vel = vec3(field(r, "velocity", "robot", tally), "robot.velocity", tally);
-      const auto engaged = number(field(r, "ballEngaged", "robot", tally), "robot.ballEngaged", tally);
-      s.robots.push_back({static_cast<int>(*id), *pose, vel.value_or(std::array<double, 3>{}), engaged.value_or(0.0) > 0.5});
+      const auto engaged =
+          number(field(r, "ballEngaged", "robot", tally), "robot.ballEngaged", tally);
+      s.robots.push_back({static_cast<int>(*id), *pose, vel.value_or(std::array<double, 3>{}),
+                          engaged.value_or(0.0) > 0.5});
     }
   if (const json* balls = field(*ws, "balls", "worldstate", tally); balls && balls->is_array()) {
     double best = -std::numeric_limits<double>::infinity();
@@ -162,7 +175,8 @@ void read_entry(const json& e, RawTrack& track) {
       note_extra(b, kBallFields, "ball", tally);
       const auto pos = vec3(field(b, "position", "ball", tally), "ball.position", tally);
       const auto vel = vec3(field(b, "velocity", "ball", tally), "ball.velocity", tally);
-      const double conf = number(field(b, "confidence", "ball", tally), "ball.confidence", tally).value_or(0.0);
+      const double conf =
+          number(field(b, "confidence", "ball", tally), "ball.confidence", tally).value_or(0.0);
       if (pos && conf > best) {
         best = conf;
         s.ball = pos;
@@ -171,12 +185,15 @@ void read_entry(const json& e, RawTrack& track) {
       }
     }
   }
-  if (const json* obstacles = field(*ws, "obstacles", "worldstate", tally); obstacles && obstacles->is_array())
+  if (const json* obstacles = field(*ws, "obstacles", "worldstate", tally);
+      obstacles && obstacles->is_array())
     for (const auto& o : *obstacles) {
       if (!o.is_object()) continue;
       note_extra(o, kObstacleFields, "obstacle", tally);
-      for (const char* k : {"position", "velocity"}) vec3(field(o, k, "obstacle", tally), std::string("obstacle.") + k, tally);
-      for (const char* k : {"radius", "confidence"}) number(field(o, k, "obstacle", tally), std::string("obstacle.") + k, tally);
+      for (const char* k : {"position", "velocity"})
+        vec3(field(o, k, "obstacle", tally), std::string("obstacle.") + k, tally);
+      for (const char* k : {"radius", "confidence"})
+        number(field(o, k, "obstacle", tally), std::string("obstacle.") + k, tally);
     }
   if (!track.samples.empty() && s.epoch_ms < track.samples.back().epoch_ms) ++tally.out_of_order;
   track.samples.push_back(std::move(s));
@@ -201,14 +218,20 @@ RawTrack read_track(const std::string& path, const ZipEntry& z, json& notes) {
   };
   try {
     json rest = json::parse(z.data, cb);
-    if (!top_is_array) throw InputError("zip file '" + path + "' entry '" + z.name + "': not a JSON array of worldstate entries");
+    if (!top_is_array)
+      throw InputError("zip file '" + path + "' entry '" + z.name +
+                       "': not a JSON array of worldstate entries");
   } catch (const json::parse_error& e) {
-    const bool at_end = e.byte + 1 >= z.data.size() || z.data.find_first_not_of(" \t\r\n", e.byte) == std::string::npos;
+    const bool at_end = e.byte + 1 >= z.data.size() ||
+                        z.data.find_first_not_of(" \t\r\n", e.byte) == std::string::npos;
     if (!top_is_array || track.tally.entries == 0 || !at_end)
-      throw InputError("zip file '" + path + "' entry '" + z.name + "': not JSON (" + e.what() + ")");
-    notes.push_back(z.name + ": truncated after entry " + std::to_string(track.tally.entries) + "; the entries before it are kept");
+      throw InputError("zip file '" + path + "' entry '" + z.name + "': not JSON (" + e.what() +
+                       ")");
+    notes.push_back(z.name + ": truncated after entry " + std::to_string(track.tally.entries) +
+                    "; the entries before it are kept");
   }
-  std::stable_sort(track.samples.begin(), track.samples.end(), [](const RawSample& a, const RawSample& b) { return a.epoch_ms < b.epoch_ms; });
+  std::stable_sort(track.samples.begin(), track.samples.end(),
+                   [](const RawSample& a, const RawSample& b) { return a.epoch_ms < b.epoch_ms; });
   return track;
 }
 
@@ -272,21 +295,30 @@ RefboxLog read_refbox_zip(const std::string& path) {
   const std::vector<ZipEntry> entries = read_zip(path);
   const ZipEntry *a = nullptr, *b = nullptr, *ev = nullptr;
   for (const auto& e : entries) {
-    if (ends_with(e.name, ".A.msl")) a = a ? a : &e;
-    else if (ends_with(e.name, ".B.msl")) b = b ? b : &e;
-    else if (ends_with(e.name, ".merged.msl")) continue;
-    else if (ends_with(e.name, ".msl")) ev = ev ? ev : &e;
+    if (ends_with(e.name, ".A.msl"))
+      a = a ? a : &e;
+    else if (ends_with(e.name, ".B.msl"))
+      b = b ? b : &e;
+    else if (ends_with(e.name, ".merged.msl"))
+      continue;
+    else if (ends_with(e.name, ".msl"))
+      ev = ev ? ev : &e;
   }
-  if (!a || !b) throw InputError("zip file '" + path + "': no " + std::string(!a ? ".A.msl" : ".B.msl") +
-                                 " entry (a RefBox match log holds <stem>.A.msl, <stem>.B.msl and <stem>.msl)");
+  if (!a || !b)
+    throw InputError("zip file '" + path + "': no " + std::string(!a ? ".A.msl" : ".B.msl") +
+                     " entry (a RefBox match log holds <stem>.A.msl, <stem>.B.msl and <stem>.msl)");
   RefboxLog log;
   log.path = path;
   log.stem = a->name.substr(0, a->name.size() - 6);
-  if (const auto slash = log.stem.rfind('/'); slash != std::string::npos) log.stem = log.stem.substr(slash + 1);
+  if (const auto slash = log.stem.rfind('/'); slash != std::string::npos)
+    log.stem = log.stem.substr(slash + 1);
   json notes = json::array();
   std::array<RawTrack, 2> raw{read_track(path, *a, notes), read_track(path, *b, notes)};
-  if (ev) log.events = parse_event_lines(ev->data, {raw[0].name, raw[0].short_name}, {raw[1].name, raw[1].short_name});
-  else notes.push_back("no <stem>.msl entry: no event lines");
+  if (ev)
+    log.events = parse_event_lines(ev->data, {raw[0].name, raw[0].short_name},
+                                   {raw[1].name, raw[1].short_name});
+  else
+    notes.push_back("no <stem>.msl entry: no event lines");
 
   std::int64_t epoch0 = std::numeric_limits<std::int64_t>::max();
   for (const auto& t : raw)
@@ -297,17 +329,19 @@ RefboxLog read_refbox_zip(const std::string& path) {
   // Segments between the half commands; a team's frame is judged in each.
   std::vector<std::int64_t> cuts{std::numeric_limits<std::int64_t>::min()};
   for (const auto& e : log.events.lines)
-    if (e.code == RefboxCode::FirstHalf || e.code == RefboxCode::SecondHalf || e.code == RefboxCode::OvertimeFirstHalf ||
-        e.code == RefboxCode::OvertimeSecondHalf)
+    if (e.code == RefboxCode::FirstHalf || e.code == RefboxCode::SecondHalf ||
+        e.code == RefboxCode::OvertimeFirstHalf || e.code == RefboxCode::OvertimeSecondHalf)
       cuts.push_back(e.epoch_ms);
   cuts.push_back(std::numeric_limits<std::int64_t>::max());
   std::array<std::optional<bool>, 2> last_turn;
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     FrameSegment seg;
     seg.from_t = k == 0 ? -std::numeric_limits<double>::infinity() : log.t_of(cuts[k]);
-    seg.to_t = k + 2 == cuts.size() ? std::numeric_limits<double>::infinity() : log.t_of(cuts[k + 1]);
+    seg.to_t =
+        k + 2 == cuts.size() ? std::numeric_limits<double>::infinity() : log.t_of(cuts[k + 1]);
     for (int team = 0; team < 2; ++team) {
-      seg.keeper_y[static_cast<std::size_t>(team)] = keeper_y(raw[static_cast<std::size_t>(team)], cuts[k], cuts[k + 1]);
+      seg.keeper_y[static_cast<std::size_t>(team)] =
+          keeper_y(raw[static_cast<std::size_t>(team)], cuts[k], cuts[k + 1]);
       const auto& ky = seg.keeper_y[static_cast<std::size_t>(team)];
       // Team A (home) defends -y in the global frame, team B +y.
       if (ky) last_turn[static_cast<std::size_t>(team)] = team == kTeamA ? *ky > 0 : *ky < 0;
@@ -356,7 +390,8 @@ RefboxLog read_refbox_zip(const std::string& path) {
         ts.robots.push_back(p);
       }
       if (s.ball) {
-        BallSeen seen{sign * (*s.ball)[0], sign * (*s.ball)[1], (*s.ball)[2], 0, 0, s.ball_confidence};
+        BallSeen seen{sign * (*s.ball)[0], sign * (*s.ball)[1], (*s.ball)[2], 0, 0,
+                      s.ball_confidence};
         if (s.ball_velocity) {
           seen.vx = sign * (*s.ball_velocity)[0];
           seen.vy = sign * (*s.ball_velocity)[1];
@@ -367,14 +402,16 @@ RefboxLog read_refbox_zip(const std::string& path) {
     }
     // The sampling rate: the median interval between samples.
     std::vector<double> gaps;
-    for (std::size_t i = 1; i < out.samples.size(); ++i) gaps.push_back(out.samples[i].t - out.samples[i - 1].t);
+    for (std::size_t i = 1; i < out.samples.size(); ++i)
+      gaps.push_back(out.samples[i].t - out.samples[i - 1].t);
     const double gap = median(gaps);
     json segs = json::array();
     for (const auto& f : log.frames)
-      segs.push_back({{"from_t", std::isfinite(f.from_t) ? json(f.from_t) : json(nullptr)},
-                      {"to_t", std::isfinite(f.to_t) ? json(f.to_t) : json(nullptr)},
-                      {"keeper_y_own_frame", f.keeper_y[ti] ? json(*f.keeper_y[ti]) : json(nullptr)},
-                      {"turned", f.turned[ti]}});
+      segs.push_back(
+          {{"from_t", std::isfinite(f.from_t) ? json(f.from_t) : json(nullptr)},
+           {"to_t", std::isfinite(f.to_t) ? json(f.to_t) : json(nullptr)},
+           {"keeper_y_own_frame", f.keeper_y[ti] ? json(*f.keeper_y[ti]) : json(nullptr)},
+           {"turned", f.turned[ti]}});
     json t = r.tally.to_json();
     t["entry"] = team == kTeamA ? a->name : b->name;
     t["team"] = out.name;
@@ -384,8 +421,10 @@ RefboxLog read_refbox_zip(const std::string& path) {
     t["frames"] = segs;
     repairs["teams"].push_back(t);
   }
-  repairs["events"] = {{"lines", log.events.lines.size()}, {"skipped_lines", log.events.skipped},
-                       {"layout_2016", log.events.layout_2016}, {"layout_today", log.events.layout_today},
+  repairs["events"] = {{"lines", log.events.lines.size()},
+                       {"skipped_lines", log.events.skipped},
+                       {"layout_2016", log.events.layout_2016},
+                       {"layout_today", log.events.layout_today},
                        {"unknown_descriptions", log.events.unknown_descriptions}};
   log.repairs = std::move(repairs);
   return log;

@@ -38,8 +38,8 @@ struct TeamSample {
 };
 
 struct TeamTrack {
-  std::string name;        // the entries' teamName ("Tech Uni")
-  std::string short_name;  // the worldstate's teamName ("TUE")
+  std::string name;                 // the entries' teamName ("Tech Uni")
+  std::string short_name;           // the worldstate's teamName ("TUE")
   std::vector<TeamSample> samples;  // in time order
 };
 
@@ -55,11 +55,14 @@ struct RefboxLog {
   std::string path, stem;
   std::array<TeamTrack, 2> teams;  // kTeamA (CYAN, home), kTeamB (MAGENTA, away)
   EventLines events;
-  std::int64_t epoch0_ms = 0;      // t = 0: the first worldstate or event line
+  std::int64_t epoch0_ms = 0;  // t = 0: the first worldstate or event line
   std::vector<FrameSegment> frames;
-  std::string field_preset;        // msl2016 or msl2024 (messages/field_geometry.h), from the keepers' depth
-  nlohmann::json repairs;          // what was missing or repaired, per entry (docs/refbox.md)
-  double t_of(std::int64_t epoch_ms) const { return static_cast<double>(epoch_ms - epoch0_ms) / 1000.0; }
+  std::string
+      field_preset;  // msl2016 or msl2024 (messages/field_geometry.h), from the keepers' depth
+  nlohmann::json repairs;  // what was missing or repaired, per entry (docs/refbox.md)
+  double t_of(std::int64_t epoch_ms) const {
+    return static_cast<double>(epoch_ms - epoch0_ms) / 1000.0;
+  }
 };
 
 // True when `path` is a zip archive (by its first bytes), so commands can take a log or a zip.

@@ -18,6 +18,7 @@ std::vector<ZipEntry> read_zip(const std::string& path);
 
 // Writes `entries` deflated to a temporary beside `path` and renames it over `path`, so that
 // nothing half-written is ever left under the final name. InputError naming the file.
-void write_zip(const std::string& path, const std::vector<ZipEntry>& entries, long long modified_epoch_s = 0);
+void write_zip(const std::string& path, const std::vector<ZipEntry>& entries,
+               long long modified_epoch_s = 0);
 
 }  // namespace mslsim::refbox

@@ -18,8 +18,12 @@ constexpr double kScoreTolerance = 1e-11;
 // games' terms): a change within this relative margin is not a descent.
 constexpr double kLikelihoodRounding = 1e-13;
 
-double log_sigmoid(double x) { return x >= 0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x)); }
-double sigmoid(double x) { return x >= 0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x)); }
+double log_sigmoid(double x) {
+  return x >= 0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x));
+}
+double sigmoid(double x) {
+  return x >= 0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
+}
 
 // Scores W (W(i, j): i's wins + half draws against j) and games N (symmetric), virtual draws in.
 struct Tallies {
@@ -32,8 +36,8 @@ Tallies tallies(int n, const std::vector<PairRecord>& records, double prior_draw
   Tallies t{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
   for (const auto& r : records) {
     if (r.a < 0 || r.b < 0 || r.a >= n || r.b >= n || r.a == r.b)
-      throw std::invalid_argument("Bradley-Terry: a record names teams " + std::to_string(r.a) + " and " +
-                                  std::to_string(r.b) + " of " + std::to_string(n));
+      throw std::invalid_argument("Bradley-Terry: a record names teams " + std::to_string(r.a) +
+                                  " and " + std::to_string(r.b) + " of " + std::to_string(n));
     if (!(r.games >= 0.0) || !(r.a_score >= 0.0) || r.a_score > r.games || !std::isfinite(r.games))
       throw std::invalid_argument("Bradley-Terry: a record's score must lie in [0, games]");
     t.wins(r.a, r.b) += r.a_score;
@@ -103,21 +107,27 @@ void score_and_information(const Tallies& t, const Eigen::VectorXd& theta, Eigen
 
 }  // namespace
 
-double BradleyTerryFit::lo(int i) const { return theta(i) - kZ95 * std::sqrt(std::max(0.0, covariance(i, i))); }
-double BradleyTerryFit::hi(int i) const { return theta(i) + kZ95 * std::sqrt(std::max(0.0, covariance(i, i))); }
+double BradleyTerryFit::lo(int i) const {
+  return theta(i) - kZ95 * std::sqrt(std::max(0.0, covariance(i, i)));
+}
+double BradleyTerryFit::hi(int i) const {
+  return theta(i) + kZ95 * std::sqrt(std::max(0.0, covariance(i, i)));
+}
 
 double bradley_terry_probability(const BradleyTerryFit& fit, int i, int j) {
   return sigmoid(fit.theta(i) - fit.theta(j));
 }
 
-BradleyTerryFit fit_bradley_terry(int n, const std::vector<PairRecord>& records, double prior_draws) {
+BradleyTerryFit fit_bradley_terry(int n, const std::vector<PairRecord>& records,
+                                  double prior_draws) {
   if (n < 1) throw std::invalid_argument("Bradley-Terry: no teams");
   BradleyTerryFit fit{Eigen::VectorXd::Zero(n), Eigen::MatrixXd::Zero(n, n), 0};
   if (n == 1) return fit;
   const Tallies t = tallies(n, records, prior_draws);
   if (!strongly_connected(t.wins))
     throw std::domain_error(
-        "Bradley-Terry: no finite maximum (a group of teams never scored against the rest); use prior draws > 0");
+        "Bradley-Terry: no finite maximum (a group of teams never scored against the rest); use "
+        "prior draws > 0");
   const double total = t.games.sum() / 2.0;
   const Eigen::MatrixXd ones = Eigen::MatrixXd::Ones(n, n);
   Eigen::VectorXd g;

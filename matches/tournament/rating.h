@@ -42,7 +42,8 @@ struct BradleyTerryFit {
 // InputError-free: throws std::invalid_argument for bad records (indices, negative counts, a
 // score above the games) and std::domain_error when prior_draws = 0 and no finite maximum
 // exists (Ford's condition fails).
-BradleyTerryFit fit_bradley_terry(int teams, const std::vector<PairRecord>& records, double prior_draws);
+BradleyTerryFit fit_bradley_terry(int teams, const std::vector<PairRecord>& records,
+                                  double prior_draws);
 
 // The probability that team i beats team j under a fit (a draw counted half).
 double bradley_terry_probability(const BradleyTerryFit& fit, int i, int j);

@@ -46,7 +46,9 @@ std::uint64_t fnv1a64(std::string_view s) {
 // A file name part: letters, digits, '.', '-' and '_' kept, anything else '_'.
 std::string file_safe(const std::string& s) {
   std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
+  for (char c : s)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') ? c : '_';
   return out;
 }
 
@@ -57,17 +59,19 @@ void check_vary(const std::vector<GridParam>& vary) {
     const GridParam& p = vary[i];
     const ScopedKey key = parse_scoped_key(p.key, "--vary");
     if (key.scope)
-      throw InputError("--vary " + p.key + ": a tournament's teams play both home and away; vary " + key.key +
-                       " (it applies to the variant's own team)");
+      throw InputError("--vary " + p.key + ": a tournament's teams play both home and away; vary " +
+                       key.key + " (it applies to the variant's own team)");
     if (key.key.rfind(kAgentsPrefix, 0) != 0)
-      throw InputError("--vary " + p.key + ": not a team's key (only agents.* keys differ between teams; " +
+      throw InputError("--vary " + p.key +
+                       ": not a team's key (only agents.* keys differ between teams; " +
                        "set the world's keys with --set)");
     for (std::size_t j = 0; j < i; ++j)
       if (vary[j].key == p.key) throw InputError("--vary " + p.key + " given twice");
     for (std::size_t a = 0; a < p.values.size(); ++a)
       for (std::size_t b = 0; b < a; ++b)
         if (p.values[a] == p.values[b])
-          throw InputError("--vary " + p.key + ": the value " + p.values[a].dump() + " is given twice");
+          throw InputError("--vary " + p.key + ": the value " + p.values[a].dump() +
+                           " is given twice");
   }
 }
 
@@ -83,19 +87,22 @@ Entrant make_variant(const Entrant& base, const GridPoint& point) {
     v.team.config.set_value(key, value, "--vary");
     v.vary[key] = value;
   }
-  check_config_rules(v.team.config, "--vary grid point " + grid_point_label(point) + " of team '" + base.name + "'");
+  check_config_rules(v.team.config, "--vary grid point " + grid_point_label(point) + " of team '" +
+                                        base.name + "'");
   if (!point.empty()) v.name = base.name + "[" + grid_point_label(point) + "]";
   v.team.name = v.name;
   return v;
 }
 
-std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams, const std::vector<GridParam>& vary,
-                                         const Config& base) {
+std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams,
+                                         const std::vector<GridParam>& vary, const Config& base) {
   check_vary(vary);
   for (TeamScope side : {TeamScope::Home, TeamScope::Away})
     if (!base.team_values(side).empty())
-      throw InputError("--set " + std::string(to_string(side)) + "." + base.team_values(side).begin()->first +
-                       ": a tournament's teams play both home and away, so one side's values have no team; set " +
+      throw InputError("--set " + std::string(to_string(side)) + "." +
+                       base.team_values(side).begin()->first +
+                       ": a tournament's teams play both home and away, so one side's values have "
+                       "no team; set " +
                        "agents.K for every team, vary it with --vary, or give a team file");
   const auto grid = grid_points(vary);
   std::vector<Entrant> out;
@@ -111,15 +118,18 @@ std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams, 
       out.push_back(std::move(v));
     }
   }
-  if (out.size() < 2) throw InputError("--teams: a tournament needs at least two teams (or variants), got " +
-                                       std::to_string(out.size()));
+  if (out.size() < 2)
+    throw InputError("--teams: a tournament needs at least two teams (or variants), got " +
+                     std::to_string(out.size()));
   return out;
 }
 
-std::uint64_t game_seed(std::uint64_t master, std::int64_t game, const std::string& a, const std::string& b) {
+std::uint64_t game_seed(std::uint64_t master, std::int64_t game, const std::string& a,
+                        const std::string& b) {
   const auto& [lo, hi] = std::minmax(a, b);
   const std::uint64_t pair = fnv1a64(lo + std::string(1, '\0') + hi);
-  return splitmix64(master ^ splitmix64(pair ^ splitmix64(static_cast<std::uint64_t>(game)))) >> kSeedDrop;
+  return splitmix64(master ^ splitmix64(pair ^ splitmix64(static_cast<std::uint64_t>(game)))) >>
+         kSeedDrop;
 }
 
 TournamentBatch::TournamentBatch(const TournamentRequest& request) : req_(request) {
@@ -132,7 +142,8 @@ TournamentBatch::TournamentBatch(const TournamentRequest& request) : req_(reques
   for (const auto& e : entrants_) file_names_.push_back(file_safe(e.name));
   for (const auto& f : file_names_)
     if (!seen.insert(f).second) {  // two names alike once made file-safe: number them instead
-      for (std::size_t i = 0; i < file_names_.size(); ++i) file_names_[i] = "team" + std::to_string(i);
+      for (std::size_t i = 0; i < file_names_.size(); ++i)
+        file_names_[i] = "team" + std::to_string(i);
       break;
     }
   if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
@@ -154,8 +165,9 @@ TournamentBatch::Game TournamentBatch::game_of(std::int64_t piece) const {
 
 std::string TournamentBatch::log_file(std::int64_t piece) const {
   const Game g = game_of(piece);
-  return "game_" + std::to_string(g.game) + "_" + file_names_[static_cast<std::size_t>(g.home)] + "_vs_" +
-         file_names_[static_cast<std::size_t>(g.away)] + (req_.log_gzip ? ".log.gz" : ".log");
+  return "game_" + std::to_string(g.game) + "_" + file_names_[static_cast<std::size_t>(g.home)] +
+         "_vs_" + file_names_[static_cast<std::size_t>(g.away)] +
+         (req_.log_gzip ? ".log.gz" : ".log");
 }
 
 std::pair<int, int> TournamentBatch::teams_of(std::int64_t piece) const {
@@ -190,7 +202,9 @@ json TournamentBatch::play(std::int64_t piece) const {
       loop.attach_log(log.get());
     }
     std::unique_ptr<GameWatcher> watcher;
-    if (req_.watch_game) watcher = req_.watch_game(home.name, away.name, std::filesystem::path(log_file(piece)).stem().string());
+    if (req_.watch_game)
+      watcher = req_.watch_game(home.name, away.name,
+                                std::filesystem::path(log_file(piece)).stem().string());
     KpiCollector kpis(referee_.goalkeeper_id);
     loop.begin_match();
     kpis.on_step(kpi_step(loop));
@@ -216,8 +230,11 @@ json TournamentBatch::play(std::int64_t piece) const {
 }
 
 json TournamentBatch::identity() const {
-  json id = {{"command", "tournament"}, {"teams", entrants_json()}, {"games", req_.games},
-             {"seed", req_.seed},       {"config_hash", config_hash()}};
+  json id = {{"command", "tournament"},
+             {"teams", entrants_json()},
+             {"games", req_.games},
+             {"seed", req_.seed},
+             {"config_hash", config_hash()}};
   id.update(binary_identity());
   return id;
 }
@@ -243,12 +260,14 @@ json TournamentBatch::result(const std::vector<json>& records, const BatchPace& 
     const json& r = records[i];
     if (r.is_null()) continue;
     simulated += r.value("simulated_s", 0.0);
-    if (!pace.from_ledger.count(static_cast<std::int64_t>(i))) simulated_here += r.value("simulated_s", 0.0);
+    if (!pace.from_ledger.count(static_cast<std::int64_t>(i)))
+      simulated_here += r.value("simulated_s", 0.0);
     json g = r;
     g.erase("simulated_s");  // timing, not a result
     games.push_back(std::move(g));
   }
-  json s = tournament_standings(names, games.get<std::vector<json>>(), req_.config.number("tournament.rating_prior_draws"));
+  json s = tournament_standings(names, games.get<std::vector<json>>(),
+                                req_.config.number("tournament.rating_prior_draws"));
   const double wall = pace.wall_s;
   return {{"schema", "mslsim.tournament/1"},
           {"seed", req_.seed},
@@ -266,9 +285,12 @@ json TournamentBatch::result(const std::vector<json>& records, const BatchPace& 
           {"rating", s["rating"]},
           {"game_results", games},
           // This call's own pace: the games it played (a resumed ledger's games came for free).
-          {"timing", {{"wall_s", wall}, {"simulated_s", simulated}, {"threads", req_.threads},
-                      {"games_per_s", wall > 0 ? static_cast<double>(pace.played) / wall : 0.0},
-                      {"realtime_factor", wall > 0 ? simulated_here / wall : 0.0}}}};
+          {"timing",
+           {{"wall_s", wall},
+            {"simulated_s", simulated},
+            {"threads", req_.threads},
+            {"games_per_s", wall > 0 ? static_cast<double>(pace.played) / wall : 0.0},
+            {"realtime_factor", wall > 0 ? simulated_here / wall : 0.0}}}};
 }
 
 void TournamentBatch::write_log_index(const json& result) const {
@@ -280,7 +302,8 @@ void TournamentBatch::write_log_index(const json& result) const {
                   {"home", r["home"]},
                   {"away", r["away"]},
                   {"seed", r["seed"]},
-                  {"score", {{"home", r.value("home_goals", 0)}, {"away", r.value("away_goals", 0)}}},
+                  {"score",
+                   {{"home", r.value("home_goals", 0)}, {"away", r.value("away_goals", 0)}}},
                   {"file", log_file(piece++)}}
                  .dump()
           << "\n";
@@ -289,10 +312,18 @@ void TournamentBatch::write_log_index(const json& result) const {
 
 json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger) {
   const TournamentBatch batch(req);
-  const RecordedBatch run{batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, req.threads,
-                          [&](const std::vector<json>& records, const BatchPace& pace) { return batch.result(records, pace); },
-                          req.progress ? "tournament" : "", req.config.number("corner.progress_interval"), "games", ""};
-  json result = ledger ? run_recorded_batch(run, ledger, batch.identity(), games_table()) : run_recorded_batch(run);
+  const RecordedBatch run{batch.pieces(),
+                          [&](std::int64_t i) { return batch.play(i); },
+                          req.threads,
+                          [&](const std::vector<json>& records, const BatchPace& pace) {
+                            return batch.result(records, pace);
+                          },
+                          req.progress ? "tournament" : "",
+                          req.config.number("corner.progress_interval"),
+                          "games",
+                          ""};
+  json result = ledger ? run_recorded_batch(run, ledger, batch.identity(), games_table())
+                       : run_recorded_batch(run);
   if (result.is_null()) return result;  // another MPI rank: rank 0 has the records
   if (req.log_dir) batch.write_log_index(result);
   return result;

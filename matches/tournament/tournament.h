@@ -1,5 +1,5 @@
-// `mslsim tournament` (docs/design.md §5b, mslsim.tournament/1): a round robin in which every ordered
-// pair of teams plays `games` full matches (the real match loop, both teams' whole stacks),
+// `mslsim tournament` (docs/design.md §5b, mslsim.tournament/1): a round robin in which every
+// ordered pair of teams plays `games` full matches (the real match loop, both teams' whole stacks),
 // played as pieces of one batch (matches/batch/batch_ledger.h) on threads and MPI ranks, optionally
 // kept in a ledger (its games table: matches/tournament/tournament_ledger.h).
 //
@@ -13,7 +13,8 @@
 // k and the unordered pair of team names only (not of the other teams, their order, or the
 // thread count): game_seed() below. Replaying it: `mslsim match --seed S --home A --away B`.
 //
-// Teams are main's (matches/config/team_file.h): a preset or a team file with its extends chain, under
+// Teams are main's (matches/config/team_file.h): a preset or a team file with its extends chain,
+// under
 // --config and --set agents.K (both teams' values: here every entrant's). A team plays home and
 // away, so one side's values (--set home.agents.K) have no meaning here and are refused.
 //
@@ -48,7 +49,7 @@ void check_vary(const std::vector<GridParam>& vary);
 struct Entrant {
   std::string name;  // the team's name, or NAME[key=value,...] for a variant (team.name too)
   nlohmann::json vary = nlohmann::json::object();  // the variant's settings {key: value}
-  TeamSpec team;     // resolved: origin and extends as loaded, the variant's values set
+  TeamSpec team;  // resolved: origin and extends as loaded, the variant's values set
 };
 
 // {"name", "origin", "extends", "config_hash", "vary"}: the results' teams block of one team
@@ -61,13 +62,14 @@ Entrant make_variant(const Entrant& base, const GridPoint& point);
 // Every team given (a preset name or a team file) times every point of the --vary grid.
 // InputError for an unknown team, a bad --vary (check_vary), one side's values in `base`, two
 // entrants of one name, or fewer than two entrants.
-std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams, const std::vector<GridParam>& vary,
-                                         const Config& base);
+std::vector<Entrant> tournament_entrants(const std::vector<std::string>& teams,
+                                         const std::vector<GridParam>& vary, const Config& base);
 
 // The seed of game k between teams a and b, in either order: splitmix64 of the master seed,
 // the game number and the FNV-1a hash of the two names sorted ("lo\0hi"), kept to 53 bits (read
 // exactly by every JSON reader, a SQLite INTEGER, and --seed of `mslsim match`).
-std::uint64_t game_seed(std::uint64_t master, std::int64_t game, const std::string& a, const std::string& b);
+std::uint64_t game_seed(std::uint64_t master, std::int64_t game, const std::string& a,
+                        const std::string& b);
 
 // Watches one game of a tournament as it is played (a RefBox log's recorder): told after
 // begin_match and after every tick, finished when the game ends. Only watches: the game is the
@@ -80,7 +82,8 @@ class GameWatcher {
 };
 
 struct TournamentRequest {
-  Config config;  // the world (engine, referee with its half duration, log rate) and both teams' base
+  Config
+      config;  // the world (engine, referee with its half duration, log rate) and both teams' base
   std::uint64_t seed = 1;
   std::vector<std::string> teams;  // preset names or team files
   std::vector<GridParam> vary;     // the --vary grid
@@ -91,7 +94,8 @@ struct TournamentRequest {
   bool progress = false;  // progress lines with an ETA on stderr
   // A watcher for each game, given its teams' names and the stem of its log's file name; null:
   // none. Called concurrently.
-  std::function<std::unique_ptr<GameWatcher>(const std::string& home, const std::string& away, const std::string& stem)>
+  std::function<std::unique_ptr<GameWatcher>(const std::string& home, const std::string& away,
+                                             const std::string& stem)>
       watch_game;
 };
 
@@ -105,12 +109,13 @@ class TournamentBatch {
   nlohmann::json play(std::int64_t piece) const;
   // mslsim.tournament/1 of the records (index order; null where a game was not played: then
   // "complete" is false). `pace` fills "timing" only.
-  nlohmann::json result(const std::vector<nlohmann::json>& records, const BatchPace& pace = {}) const;
+  nlohmann::json result(const std::vector<nlohmann::json>& records,
+                        const BatchPace& pace = {}) const;
   // What makes the results of a ledger: the command, the entrants (entrant_json), games, seed,
   // the configuration's hash and the binary (ledger.h).
   nlohmann::json identity() const;
   nlohmann::json entrants_json() const;  // every entrant's entrant_json, in entrant order
-  std::string config_hash() const;    // the world and every entrant's resolved agents.*
+  std::string config_hash() const;       // the world and every entrant's resolved agents.*
   // --log-dir's index.jsonl of a finished result: one line a game (game, home, away, seed,
   // score, file), in piece order. Written by rank 0 (each rank writes the logs it played).
   void write_log_index(const nlohmann::json& result) const;
@@ -140,6 +145,7 @@ class TournamentBatch {
 // keeps what was played and --resume finishes it). Under MPI ranks the games are shared among
 // them; on a rank other than 0: null (rank 0 has the records, the result, the ledger and the
 // --log-dir's index.jsonl; each rank writes the logs of the games it played).
-nlohmann::json run_tournament(const TournamentRequest& request, const LedgerOptions* ledger = nullptr);
+nlohmann::json run_tournament(const TournamentRequest& request,
+                              const LedgerOptions* ledger = nullptr);
 
 }  // namespace mslsim

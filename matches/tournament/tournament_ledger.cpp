@@ -31,8 +31,8 @@ std::vector<KpiColumn> kpi_columns() {
                               {"pushes_scored", "INTEGER", "/pushes_scored"},
                               {"possession_s", "REAL", "/possession_s"},
                               {"possession_share", "REAL", "/possession_share"}};
-  static const char* const kSetPieceColumns[kSetPieceKinds] = {"kickoffs", "free_kicks", "goal_kicks",
-                                                               "throw_ins", "corners",   "penalties"};
+  static const char* const kSetPieceColumns[kSetPieceKinds] = {
+      "kickoffs", "free_kicks", "goal_kicks", "throw_ins", "corners", "penalties"};
   for (int i = 0; i < kSetPieceKinds; ++i)
     c.push_back({kSetPieceColumns[i], "INTEGER",
                  "/set_pieces/" + std::string(to_string(static_cast<SetPieceKind>(i)))});
@@ -45,12 +45,16 @@ std::vector<KpiColumn> kpi_columns() {
 
 const std::vector<LedgerColumn>& games_columns() {
   static const std::vector<LedgerColumn> columns = [] {
-    std::vector<LedgerColumn> c = {{"home", "TEXT", "/home"},           {"away", "TEXT", "/away"},
-                                 {"game", "INTEGER", "/game"},        {"seed", "INTEGER", "/seed"},
-                                 {"home_goals", "INTEGER", "/home_goals"}, {"away_goals", "INTEGER", "/away_goals"}};
+    std::vector<LedgerColumn> c = {{"home", "TEXT", "/home"},
+                                   {"away", "TEXT", "/away"},
+                                   {"game", "INTEGER", "/game"},
+                                   {"seed", "INTEGER", "/seed"},
+                                   {"home_goals", "INTEGER", "/home_goals"},
+                                   {"away_goals", "INTEGER", "/away_goals"}};
     for (const char* side : {"home", "away"})
       for (const auto& k : kpi_columns())
-        c.push_back({std::string(side) + "_" + k.suffix, k.sql_type, "/kpi/" + std::string(side) + k.pointer});
+        c.push_back({std::string(side) + "_" + k.suffix, k.sql_type,
+                     "/kpi/" + std::string(side) + k.pointer});
     c.push_back({"simulated_s", "REAL", "/simulated_s"});
     c.push_back({"failure", "TEXT", "/failure"});
     return c;
@@ -102,7 +106,8 @@ VerifiedGames read_verified_games(const std::string& path) {
   std::set<std::string> teams;
   if (ledger.identity.contains("teams") && ledger.identity["teams"].is_array())
     for (const auto& t : ledger.identity["teams"])
-      if (t.is_object() && t.contains("name") && t["name"].is_string()) teams.insert(t["name"].get<std::string>());
+      if (t.is_object() && t.contains("name") && t["name"].is_string())
+        teams.insert(t["name"].get<std::string>());
   for (const auto& [piece, game] : rows) {
     const std::string row = "ledger '" + path + "': games row of piece " + std::to_string(piece);
     const auto record = ledger.records.find(piece);
@@ -111,22 +116,28 @@ VerifiedGames read_verified_games(const std::string& path) {
     json expected = json::object();  // the record's values where the table keeps them
     for (const auto& c : games_columns()) {
       const json::json_pointer at(c.json_pointer);
-      if (record->second.contains(at) && !record->second.at(at).is_null()) expected[at] = record->second.at(at);
+      if (record->second.contains(at) && !record->second.at(at).is_null())
+        expected[at] = record->second.at(at);
     }
     if (expected != game) throw InputError(row + " differs from its record (the table was edited)");
     for (const char* side : {"home_goals", "away_goals"})
-      if (game.contains(side) && (!game[side].is_number_integer() || game[side].get<std::int64_t>() < 0))
+      if (game.contains(side) &&
+          (!game[side].is_number_integer() || game[side].get<std::int64_t>() < 0))
         throw InputError(row + ": " + side + " " + game[side].dump() + " is impossible");
     for (const char* side : {"home", "away"})
-      if (!game.contains(side) || !game[side].is_string() || (!teams.empty() && !teams.count(game[side].get<std::string>())))
-        throw InputError(row + ": " + side + " " + (game.contains(side) ? game[side].dump() : std::string("missing")) +
+      if (!game.contains(side) || !game[side].is_string() ||
+          (!teams.empty() && !teams.count(game[side].get<std::string>())))
+        throw InputError(row + ": " + side + " " +
+                         (game.contains(side) ? game[side].dump() : std::string("missing")) +
                          " is not an entrant of the run");
-    if (game["home"] == game["away"]) throw InputError(row + ": a team cannot play itself (" + game["home"].dump() + ")");
+    if (game["home"] == game["away"])
+      throw InputError(row + ": a team cannot play itself (" + game["home"].dump() + ")");
     games.push_back(game);
   }
   if (ledger.result && rows.size() != ledger.records.size())  // finished: nothing is on its way
-    throw InputError("ledger '" + path + "': " + std::to_string(ledger.records.size()) + " pieces but " +
-                     std::to_string(rows.size()) + " games rows (the ledger was edited)");
+    throw InputError("ledger '" + path + "': " + std::to_string(ledger.records.size()) +
+                     " pieces but " + std::to_string(rows.size()) +
+                     " games rows (the ledger was edited)");
   return out;
 }
 
@@ -139,7 +150,8 @@ std::vector<std::pair<std::int64_t, json>> read_game_rows(const std::string& pat
     throw InputError(where + ": cannot be opened: " + sqlite3_errmsg(c.db));
   sqlite3_busy_timeout(c.db, kBusyTimeoutMs);
   sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(c.db, "SELECT * FROM games ORDER BY game, home, away", -1, &stmt, nullptr) != SQLITE_OK) {
+  if (sqlite3_prepare_v2(c.db, "SELECT * FROM games ORDER BY game, home, away", -1, &stmt,
+                         nullptr) != SQLITE_OK) {
     const std::string why = sqlite3_errmsg(c.db);
     throw InputError(where + (why.find("no such table") != std::string::npos
                                   ? ": no games table (not a tournament ledger)"
@@ -155,10 +167,13 @@ std::vector<std::pair<std::int64_t, json>> read_game_rows(const std::string& pat
       switch (sqlite3_column_type(stmt, i)) {
         case SQLITE_INTEGER: v = static_cast<std::int64_t>(sqlite3_column_int64(stmt, i)); break;
         case SQLITE_FLOAT: v = sqlite3_column_double(stmt, i); break;
-        case SQLITE_TEXT: v = std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, i))); break;
+        case SQLITE_TEXT:
+          v = std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, i)));
+          break;
         default: break;
       }
-      if (std::string_view(sqlite3_column_name(stmt, i)) == "piece" && v.is_number_integer()) piece = v.get<std::int64_t>();
+      if (std::string_view(sqlite3_column_name(stmt, i)) == "piece" && v.is_number_integer())
+        piece = v.get<std::int64_t>();
       row.emplace_back(sqlite3_column_name(stmt, i), std::move(v));
     }
     games.emplace_back(piece, game_from_row(row));

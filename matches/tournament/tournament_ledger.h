@@ -1,5 +1,5 @@
-// The tournament's ledger (docs/design.md §5b; the ledger of matches/batch/ledger.h, which corners, sweeps and
-// tournaments share): its `games` table, one row a finished game, and the reader behind
+// The tournament's ledger (docs/design.md §5b; the ledger of matches/batch/ledger.h, which corners,
+// sweeps and tournaments share): its `games` table, one row a finished game, and the reader behind
 // `mslsim standings LEDGER`, which reads the games table back, also while a tournament is still
 // writing it (SQLite WAL: readers never block the writer).
 #pragma once
@@ -14,9 +14,10 @@
 
 namespace mslsim {
 
-// The games table's columns and where each value sits in a game record: home TEXT, away TEXT, game INTEGER, seed INTEGER, home_goals INTEGER, away_goals INTEGER
-// (docs/design.md §5b), then each side's KPIs (home_shots, ..., away_distance_m; matches/match/kpi.h),
-// simulated_s REAL and failure TEXT (NULL for a game played to its end).
+// The games table's columns and where each value sits in a game record: home TEXT, away TEXT, game
+// INTEGER, seed INTEGER, home_goals INTEGER, away_goals INTEGER (docs/design.md §5b), then each
+// side's KPIs (home_shots, ..., away_distance_m; matches/match/kpi.h), simulated_s REAL and failure
+// TEXT (NULL for a game played to its end).
 const std::vector<LedgerColumn>& games_columns();
 
 // A game record from one row of the games table (the columns' values at their pointers; NULL

@@ -43,33 +43,39 @@ void add_numbers(json& into, const json& from) {
 }
 
 int goals_of(const json& g, const char* key) {
-  if (!g.contains(key) || !g[key].is_number_integer()) throw InputError(std::string("a game record has no \"") + key + "\"");
+  if (!g.contains(key) || !g[key].is_number_integer())
+    throw InputError(std::string("a game record has no \"") + key + "\"");
   return g[key].get<int>();
 }
 
 }  // namespace
 
-json tournament_standings(const std::vector<std::string>& team_names, const std::vector<json>& records,
-                          double prior_draws) {
+json tournament_standings(const std::vector<std::string>& team_names,
+                          const std::vector<json>& records, double prior_draws) {
   std::vector<std::string> names = team_names;
   std::sort(names.begin(), names.end());
   const auto index_of = [&](const json& name) {
     const auto it = std::lower_bound(names.begin(), names.end(), name.get<std::string>());
     if (it == names.end() || *it != name.get<std::string>())
-      throw InputError("a game names team '" + name.get<std::string>() + "', which is not in the tournament");
+      throw InputError("a game names team '" + name.get<std::string>() +
+                       "', which is not in the tournament");
     return static_cast<int>(it - names.begin());
   };
   std::vector<const json*> games;
   int failed = 0;
   for (const auto& r : records) {
     if (r.is_null()) continue;
-    if (r.contains("failure")) ++failed;
-    else games.push_back(&r);
+    if (r.contains("failure"))
+      ++failed;
+    else
+      games.push_back(&r);
   }
   const auto key = [](const json* g) {
-    return std::tuple((*g)["game"].get<std::int64_t>(), (*g)["home"].get<std::string>(), (*g)["away"].get<std::string>());
+    return std::tuple((*g)["game"].get<std::int64_t>(), (*g)["home"].get<std::string>(),
+                      (*g)["away"].get<std::string>());
   };
-  std::sort(games.begin(), games.end(), [&](const json* a, const json* b) { return key(a) < key(b); });
+  std::sort(games.begin(), games.end(),
+            [&](const json* a, const json* b) { return key(a) < key(b); });
 
   const int n = static_cast<int>(names.size());
   std::vector<Tally> tally(static_cast<std::size_t>(n));
@@ -95,7 +101,8 @@ json tournament_standings(const std::vector<std::string>& team_names, const std:
       const json& k = (*g)["kpi"];
       add_numbers(kpis[static_cast<std::size_t>(h)], k["home"]);
       add_numbers(kpis[static_cast<std::size_t>(a)], k["away"]);
-      const double both = k["home"].value("possession_s", 0.0) + k["away"].value("possession_s", 0.0);
+      const double both =
+          k["home"].value("possession_s", 0.0) + k["away"].value("possession_s", 0.0);
       possession_both[static_cast<std::size_t>(h)] += both;
       possession_both[static_cast<std::size_t>(a)] += both;
     }
@@ -116,7 +123,8 @@ json tournament_standings(const std::vector<std::string>& team_names, const std:
   try {
     fit = fit_bradley_terry(std::max(1, n), pairs, prior_draws);
   } catch (const std::domain_error& e) {
-    throw InputError("tournament.rating_prior_draws = " + json(prior_draws).dump() + ": " + e.what());
+    throw InputError("tournament.rating_prior_draws = " + json(prior_draws).dump() + ": " +
+                     e.what());
   }
 
   std::vector<int> order(static_cast<std::size_t>(n));
@@ -124,7 +132,8 @@ json tournament_standings(const std::vector<std::string>& team_names, const std:
   const auto rank_key = [&](int i) {
     const Tally& t = tally[static_cast<std::size_t>(i)];
     return std::tuple(-std::llround(fit.theta(i) / kRatingTieResolution), -t.points(),
-                      -(t.goals_for - t.goals_against), -t.goals_for, names[static_cast<std::size_t>(i)]);
+                      -(t.goals_for - t.goals_against), -t.goals_for,
+                      names[static_cast<std::size_t>(i)]);
   };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return rank_key(a) < rank_key(b); });
 
@@ -177,7 +186,8 @@ json tournament_standings(const std::vector<std::string>& team_names, const std:
           {"rating",
            {{"model", "bradley_terry"},
             {"draw", "half a win to each"},
-            {"scale", "natural log-strength, mean 0: P(i beats j) = 1 / (1 + exp(rating_j - rating_i))"},
+            {"scale",
+             "natural log-strength, mean 0: P(i beats j) = 1 / (1 + exp(rating_j - rating_i))"},
             {"prior_draws", prior_draws},
             {"interval", "95% Wald, observed information under sum(rating) = 0"}}},
           {"games_played", games.size()},
@@ -201,30 +211,35 @@ std::string standings_table(const json& r) {
   std::ostringstream o;
   std::size_t width = 4;
   for (const auto& s : r["standings"]) width = std::max(width, s["team"].get<std::string>().size());
-  o << std::fixed << "  # " << std::left << std::setw(static_cast<int>(width)) << "team" << std::right
-    << "     P    W    D    L    GF    GA    GD   Pts   rating  95% interval\n";
+  o << std::fixed << "  # " << std::left << std::setw(static_cast<int>(width)) << "team"
+    << std::right << "     P    W    D    L    GF    GA    GD   Pts   rating  95% interval\n";
   int rank = 0;
   for (const auto& s : r["standings"]) {
-    o << std::setw(3) << ++rank << " " << std::left << std::setw(static_cast<int>(width)) << s["team"].get<std::string>()
-      << std::right << std::setw(6) << s["played"].get<int>() << std::setw(5) << s["won"].get<int>() << std::setw(5)
-      << s["drawn"].get<int>() << std::setw(5) << s["lost"].get<int>() << std::setw(6) << s["goals_for"].get<int>()
-      << std::setw(6) << s["goals_against"].get<int>() << std::setw(6) << signed_int(s["goal_difference"].get<int>())
-      << std::setw(6) << s["points"].get<int>() << std::setprecision(3) << std::showpos << std::setw(9)
-      << shown(s["rating"].get<double>()) << "  [" << shown(s["rating_ci"][0].get<double>()) << ", "
+    o << std::setw(3) << ++rank << " " << std::left << std::setw(static_cast<int>(width))
+      << s["team"].get<std::string>() << std::right << std::setw(6) << s["played"].get<int>()
+      << std::setw(5) << s["won"].get<int>() << std::setw(5) << s["drawn"].get<int>()
+      << std::setw(5) << s["lost"].get<int>() << std::setw(6) << s["goals_for"].get<int>()
+      << std::setw(6) << s["goals_against"].get<int>() << std::setw(6)
+      << signed_int(s["goal_difference"].get<int>()) << std::setw(6) << s["points"].get<int>()
+      << std::setprecision(3) << std::showpos << std::setw(9) << shown(s["rating"].get<double>())
+      << "  [" << shown(s["rating_ci"][0].get<double>()) << ", "
       << shown(s["rating_ci"][1].get<double>()) << "]" << std::noshowpos << "\n";
   }
-  if (!r["pairings"].empty()) o << "pairings (mean goal difference a - b per game, 95% t interval):\n";
+  if (!r["pairings"].empty())
+    o << "pairings (mean goal difference a - b per game, 95% t interval):\n";
   for (const auto& p : r["pairings"]) {
-    o << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": " << p["games"].get<int>()
-      << " games, " << p["a_wins"].get<int>() << "-" << p["draws"].get<int>() << "-" << p["b_wins"].get<int>()
-      << " (w-d-l), goals " << p["a_goals"].get<int>() << ":" << p["b_goals"].get<int>() << ", mean "
+    o << "  " << p["a"].get<std::string>() << " vs " << p["b"].get<std::string>() << ": "
+      << p["games"].get<int>() << " games, " << p["a_wins"].get<int>() << "-"
+      << p["draws"].get<int>() << "-" << p["b_wins"].get<int>() << " (w-d-l), goals "
+      << p["a_goals"].get<int>() << ":" << p["b_goals"].get<int>() << ", mean "
       << std::setprecision(2) << std::showpos << p["mean_goal_difference"].get<double>();
     if (p["ci95"].is_array())
       o << " [" << p["ci95"][0].get<double>() << ", " << p["ci95"][1].get<double>() << "]";
     o << std::noshowpos << "\n";
   }
   if (!r["kpis"].empty()) {
-    o << "KPIs summed over each team's games (on target / completed / scored of the column before):\n"
+    o << "KPIs summed over each team's games (on target / completed / scored of the column "
+         "before):\n"
       << "    " << std::left << std::setw(static_cast<int>(width)) << "team" << std::right
       << "  shots  on_t  passes  compl  pushes  scored  possession  corners  fouls  distance_m\n";
     for (const auto& s : r["standings"]) {
@@ -232,13 +247,15 @@ std::string standings_table(const json& r) {
       if (!r["kpis"].contains(team) || !r["kpis"][team].contains("shots")) continue;
       const json& k = r["kpis"][team];
       const auto count = [&](const char* key) { return k.value(key, std::int64_t{0}); };
-      const std::int64_t corners = k.contains("set_pieces") ? k["set_pieces"].value("corner", std::int64_t{0}) : 0;
-      o << "    " << std::left << std::setw(static_cast<int>(width)) << team << std::right << std::setw(7)
-        << count("shots") << std::setw(6) << count("shots_on_target") << std::setw(8) << count("passes")
-        << std::setw(7) << count("passes_completed") << std::setw(8) << count("pushes") << std::setw(8)
-        << count("pushes_scored") << std::setprecision(1) << std::setw(11) << 100.0 * k.value("possession_share", 0.0)
-        << "%" << std::setw(9) << corners << std::setw(7) << count("fouls") << std::setprecision(0) << std::setw(12)
-        << k.value("distance_m", 0.0) << "\n";
+      const std::int64_t corners =
+          k.contains("set_pieces") ? k["set_pieces"].value("corner", std::int64_t{0}) : 0;
+      o << "    " << std::left << std::setw(static_cast<int>(width)) << team << std::right
+        << std::setw(7) << count("shots") << std::setw(6) << count("shots_on_target")
+        << std::setw(8) << count("passes") << std::setw(7) << count("passes_completed")
+        << std::setw(8) << count("pushes") << std::setw(8) << count("pushes_scored")
+        << std::setprecision(1) << std::setw(11) << 100.0 * k.value("possession_share", 0.0) << "%"
+        << std::setw(9) << corners << std::setw(7) << count("fouls") << std::setprecision(0)
+        << std::setw(12) << k.value("distance_m", 0.0) << "\n";
     }
   }
   return o.str();

@@ -1,7 +1,8 @@
 // The standings of a tournament (docs/design.md §5b mslsim.tournament/1) from its game records, the
 // same for `mslsim tournament` and for `mslsim standings LEDGER` (which reads the records back
 // from the ledger's games table): points (3 a win, 1 a draw), goals, the Bradley-Terry rating
-// with its 95% interval (matches/tournament/rating.h), the pairwise table and the teams' KPIs summed.
+// with its 95% interval (matches/tournament/rating.h), the pairwise table and the teams' KPIs
+// summed.
 #pragma once
 
 #include <string>
@@ -26,8 +27,8 @@ namespace mslsim {
 //    Student t interval over the games; null under two games)};
 //  - kpis: {team: the KPIs summed over its games; possession_share is its possession time over
 //    both sides' in those games}.
-nlohmann::json tournament_standings(const std::vector<std::string>& teams, const std::vector<nlohmann::json>& games,
-                                    double prior_draws);
+nlohmann::json tournament_standings(const std::vector<std::string>& teams,
+                                    const std::vector<nlohmann::json>& games, double prior_draws);
 
 // The terminal tables of a result holding the blocks above: standings, pairings, KPIs.
 std::string standings_table(const nlohmann::json& result);

@@ -65,7 +65,8 @@ struct SpotBounds {
   double y_max, x_max, keep;
 };
 inline SpotBounds spot_bounds(const World& w) {
-  return {w.f.half_length() - w.f.goal_area_depth - w.p.robot.radius, w.f.half_width() - w.p.robot.radius,
+  return {w.f.half_length() - w.f.goal_area_depth - w.p.robot.radius,
+          w.f.half_width() - w.p.robot.radius,
           2.0 + w.p.set_play.distance_margin};  // the rulebook's 2 m
 }
 

@@ -29,7 +29,8 @@ void holds_ball(test::TeamFixture& t, const V2& pos) {
 
 AttackerStep step(test::TeamFixture& t, const SkillSelector& sel, const BallHandlingClock& clock,
                   AttackerMainState state = {}, const TeamPlan& plan = TeamPlan{}, int locked = 0) {
-  return attacker_main_step(t.view, {1.0, 2, plan, sel, ActionKind::Idle, true, clock, locked}, std::move(state));
+  return attacker_main_step(t.view, {1.0, 2, plan, sel, ActionKind::Idle, true, clock, locked},
+                            std::move(state));
 }
 
 }  // namespace
@@ -39,11 +40,14 @@ AttackerStep step(test::TeamFixture& t, const SkillSelector& sel, const BallHand
 TEST(AttackerMain, ShootIsViableInTheOpponentHalfAndScoresByDistance) {
   test::TeamFixture t;
   holds_ball(t, V2(0.0, 6.0));
-  const double near = rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
+  const double near =
+      rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
   holds_ball(t, V2(0.0, 2.0));
-  const double far = rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
+  const double far =
+      rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
   holds_ball(t, V2(0.0, -2.0));
-  const double own = rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
+  const double own =
+      rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Shoot)];
   EXPECT_GT(near, far);
   EXPECT_GT(far, 0.0);
   EXPECT_EQ(own, 0.0);
@@ -94,7 +98,8 @@ TEST(AttackerMain, ABlockedPassIsLobbedOverTheBlocker) {
 TEST(AttackerMain, DribbleIsNotViableBeyondTheLimit) {
   test::TeamFixture t;
   holds_ball(t, V2(0.0, 2.0));
-  EXPECT_GT(rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Dribble)], 0.0);
+  EXPECT_GT(rate_candidates(t.scene(2), 0.0, anchors_of(t.scene(2))).rankings[idx(Skill::Dribble)],
+            0.0);
   EXPECT_EQ(rate_candidates(t.scene(2), t.p.skill_selector.dribble_limit, anchors_of(t.scene(2)))
                 .rankings[idx(Skill::Dribble)],
             0.0);

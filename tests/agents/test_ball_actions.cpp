@@ -21,7 +21,8 @@ constexpr double kPi = std::numbers::pi;
 TEST(BallActions, KickSpeedArrivesWithTheWantedSpeed) {
   test::Noise n(101);
   for (int k = 0; k < 200; ++k) {
-    const double dist = n.uniform(0.5, 12.0), arrival = n.uniform(0.5, 4.0), bdf = n.uniform(-1.5, -0.3);
+    const double dist = n.uniform(0.5, 12.0), arrival = n.uniform(0.5, 4.0),
+                 bdf = n.uniform(-1.5, -0.3);
     const double v0 = kick_speed_for(dist, arrival, bdf, 0.0, 100.0);
     double x = 0.0, v = v0;
     const double dt = 1e-5;

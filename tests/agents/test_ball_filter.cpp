@@ -82,7 +82,8 @@ TEST(BallFilter, AKickTripsTheGateAndTheVelocityIsRelearnt) {
   test::Noise n(5);
   const double sigma = 0.04, dt = 1.0 / 68.0;
   double t = 0.0;
-  for (int k = 0; k < 68; ++k, t += dt) f.update(t, V2(1.0, 1.0) + V2(n.normal(), n.normal()) * sigma, sigma);
+  for (int k = 0; k < 68; ++k, t += dt)
+    f.update(t, V2(1.0, 1.0) + V2(n.normal(), n.normal()) * sigma, sigma);
   EXPECT_LT(f.predict(t).vel.norm(), 0.2);
   // Kicked at 6 m/s along +x at t_kick.
   const double t_kick = t;
@@ -145,7 +146,8 @@ TEST(BallFilter, AKickTheTeamKnowsOfIsLearntFromFarAway) {
       const double sigma = 0.34, dt = 1.0 / 68.0;
       f.hold(0.0, truth.p0, V2::Zero());  // placed for the restart
       double t = dt;
-      for (int k = 0; k < 68; ++k, t += dt) f.update(t, truth.p0 + V2(n.normal(), n.normal()) * sigma, sigma);
+      for (int k = 0; k < 68; ++k, t += dt)
+        f.update(t, truth.p0 + V2(n.normal(), n.normal()) * sigma, sigma);
       const double t_kick = t;
       if (told) f.kicked(0.0);
       for (int k = 0; k < 34; ++k, t += dt)  // half a second of the pass

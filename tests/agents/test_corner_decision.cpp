@@ -33,9 +33,12 @@ TEST(CornerDecision, ForcedStrategiesPinThePlayAndAutoPlaysTheFreeChoice) {
   for (int k = 0; k < 500; ++k) {
     const RestartRanks r = ranks(n.uniform(0, 1), n.uniform(0, 1));
     const Skill better = r.push > r.pass ? Skill::Push : Skill::Pass;
-    const CornerDecision push = decide_corner_play(1.0, false, r, CornerStrategy::Push, sel, SetPlayParams{});
-    const CornerDecision handle = decide_corner_play(1.0, false, r, CornerStrategy::Handle, sel, SetPlayParams{});
-    const CornerDecision automatic = decide_corner_play(1.0, false, r, CornerStrategy::Auto, sel, SetPlayParams{});
+    const CornerDecision push =
+        decide_corner_play(1.0, false, r, CornerStrategy::Push, sel, SetPlayParams{});
+    const CornerDecision handle =
+        decide_corner_play(1.0, false, r, CornerStrategy::Handle, sel, SetPlayParams{});
+    const CornerDecision automatic =
+        decide_corner_play(1.0, false, r, CornerStrategy::Auto, sel, SetPlayParams{});
     EXPECT_EQ(push.chosen, Skill::Push);
     EXPECT_EQ(handle.chosen, Skill::Pass);
     EXPECT_EQ(automatic.chosen, better);
@@ -65,10 +68,13 @@ TEST(CornerDecision, AHookOfOnesOwnChoosesAutosPlayAndForcedStrategiesStayPinned
     const Skill better = r.push > r.pass ? Skill::Push : Skill::Pass;
     const Skill other = better == Skill::Push ? Skill::Pass : Skill::Push;
     calls = 0;
-    const CornerDecision push = decide_corner_play(1.0, false, r, CornerStrategy::Push, sel, SetPlayParams{}, &opposite);
-    const CornerDecision handle = decide_corner_play(1.0, false, r, CornerStrategy::Handle, sel, SetPlayParams{}, &opposite);
+    const CornerDecision push =
+        decide_corner_play(1.0, false, r, CornerStrategy::Push, sel, SetPlayParams{}, &opposite);
+    const CornerDecision handle =
+        decide_corner_play(1.0, false, r, CornerStrategy::Handle, sel, SetPlayParams{}, &opposite);
     EXPECT_EQ(calls, 0);
-    const CornerDecision automatic = decide_corner_play(1.0, false, r, CornerStrategy::Auto, sel, SetPlayParams{}, &opposite);
+    const CornerDecision automatic =
+        decide_corner_play(1.0, false, r, CornerStrategy::Auto, sel, SetPlayParams{}, &opposite);
     EXPECT_EQ(calls, 1);
     EXPECT_EQ(push.chosen, Skill::Push);
     EXPECT_EQ(handle.chosen, Skill::Pass);
@@ -76,7 +82,9 @@ TEST(CornerDecision, AHookOfOnesOwnChoosesAutosPlayAndForcedStrategiesStayPinned
     EXPECT_EQ(automatic.free_choice, better);
   }
   const CornerHook empty;
-  EXPECT_EQ(decide_corner_play(1.0, false, ranks(0.9, 0.1), CornerStrategy::Auto, sel, SetPlayParams{}, &empty).chosen,
+  EXPECT_EQ(decide_corner_play(1.0, false, ranks(0.9, 0.1), CornerStrategy::Auto, sel,
+                               SetPlayParams{}, &empty)
+                .chosen,
             Skill::Push);
 }
 
@@ -85,17 +93,19 @@ TEST(CornerDecision, TheWeightsSteerTheFreeChoice) {
   SkillSelectorParams half;
   half.weights.fill(1.0);
   half.weights[static_cast<int>(Skill::Push)] = 0.5;
-  const CornerDecision d =
-      decide_corner_play(2.0, true, ranks(0.8, 0.5), CornerStrategy::Auto, SkillSelector{half}, SetPlayParams{});
+  const CornerDecision d = decide_corner_play(2.0, true, ranks(0.8, 0.5), CornerStrategy::Auto,
+                                              SkillSelector{half}, SetPlayParams{});
   EXPECT_EQ(d.chosen, Skill::Pass);
   ASSERT_TRUE(d.selection);
   EXPECT_DOUBLE_EQ(d.selection->weighted[static_cast<int>(Skill::Push)], 0.4);
   EXPECT_TRUE(d.at_setup);
   // Neither ranks: the soft values decide (x fallback_scale), the weights still steering.
-  EXPECT_EQ(decide_corner_play(2.0, false, ranks(0, 0, 0.9, 0.2), CornerStrategy::Auto, SkillSelector{half}, SetPlayParams{})
+  EXPECT_EQ(decide_corner_play(2.0, false, ranks(0, 0, 0.9, 0.2), CornerStrategy::Auto,
+                               SkillSelector{half}, SetPlayParams{})
                 .chosen,
             Skill::Push);
-  EXPECT_EQ(decide_corner_play(2.0, false, ranks(0, 0, 0.3, 0.2), CornerStrategy::Auto, SkillSelector{half}, SetPlayParams{})
+  EXPECT_EQ(decide_corner_play(2.0, false, ranks(0, 0, 0.3, 0.2), CornerStrategy::Auto,
+                               SkillSelector{half}, SetPlayParams{})
                 .chosen,
             Skill::Pass);
 }

@@ -71,7 +71,8 @@ TEST(CornerFeatures, TheLeftCornerMirrorsTheLateralOffset) {
   World w;
   const double hl = w.f.half_length();
   w.opponent(0.0, hl - 0.5);
-  const CornerFeatures f = features_of(w, V2(-(w.f.half_width() - 0.25), hl - 0.25), V2(-1.5, hl - 2.0));
+  const CornerFeatures f =
+      features_of(w, V2(-(w.f.half_width() - 0.25), hl - 0.25), V2(-1.5, hl - 2.0));
   EXPECT_DOUBLE_EQ(f.receiver_lateral, 1.5);
   // Only the keeper is seen: no field defender to measure.
   EXPECT_TRUE(std::isnan(f.defender_spot_dist));
@@ -81,11 +82,13 @@ TEST(CornerFeatures, TheLeftCornerMirrorsTheLateralOffset) {
 TEST(CornerFeatures, NothingSeenIsNaNNotZero) {
   World w;
   const double hl = w.f.half_length();
-  const CornerFeatures f = features_of(w, V2(w.f.half_width() - 0.25, hl - 0.25), V2(1.0, hl - 3.0));
+  const CornerFeatures f =
+      features_of(w, V2(w.f.half_width() - 0.25, hl - 0.25), V2(1.0, hl - 3.0));
   EXPECT_TRUE(std::isnan(f.keeper_x));
   EXPECT_TRUE(std::isnan(f.keeper_poi_dist));
   // With no blocker at all the whole aimable mouth is open from the POI.
-  EXPECT_NEAR(f.open_goal_width, w.f.goal_width - 2.0 * (w.f.goal_post_radius + w.p.robot.ball_radius), 1e-9);
+  EXPECT_NEAR(f.open_goal_width,
+              w.f.goal_width - 2.0 * (w.f.goal_post_radius + w.p.robot.ball_radius), 1e-9);
 }
 
 TEST(CornerFeatures, EveryFieldHasAUniqueNameAndAUnit) {
@@ -93,6 +96,7 @@ TEST(CornerFeatures, EveryFieldHasAUniqueNameAndAUnit) {
   EXPECT_GE(fields.size(), 30u);
   for (std::size_t i = 0; i < fields.size(); ++i) {
     EXPECT_GT(std::string(fields[i].unit).size(), 0u);
-    for (std::size_t j = i + 1; j < fields.size(); ++j) EXPECT_NE(std::string(fields[i].name), fields[j].name);
+    for (std::size_t j = i + 1; j < fields.size(); ++j)
+      EXPECT_NE(std::string(fields[i].name), fields[j].name);
   }
 }

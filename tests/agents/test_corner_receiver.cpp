@@ -44,26 +44,29 @@ TEST(CornerReceiver, CornerLaneMarginIsTheWorseOfTheSpotAndPoiLanes) {
   // An opponent on the spot lane's middle: that lane decides (about -0.41 - reach).
   w.s.opponents.clear();
   w.opponent(3.75, 9.25);
-  EXPECT_NEAR(corner_lane_margin(w.s, sp, spot), lane_margin(sp.ball, spot, w.s.opponents, th), 1e-9);
+  EXPECT_NEAR(corner_lane_margin(w.s, sp, spot), lane_margin(sp.ball, spot, w.s.opponents, th),
+              1e-9);
   EXPECT_LT(corner_lane_margin(w.s, sp, spot), -0.41);
 }
 
 // ---- best_corner_spot ------------------------------------------------------------------------
-
-
 
 TEST(CornerReceiver, BestCornerSpotWithoutOpponentsStaysPut) {
   World w;
   const SetPiece sp = our_corner();
   const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
   EXPECT_NEAR((nominal - V2(1, 8)).norm(), 0.0, 1e-12);
-  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, nominal, w.p.set_play.corner_spot_drift_cost), nominal);
+  EXPECT_EQ(best_corner_spot(w.s, sp, nominal, nominal, w.p.set_play.corner_spot_drift_cost),
+            nominal);
   // A current spot close to the nominal one is kept (no wandering) ...
   const V2 near = nominal + V2(0.2, -0.1);
   EXPECT_EQ(best_corner_spot(w.s, sp, nominal, near, w.p.set_play.corner_spot_drift_cost), near);
   // ... one far off it, with nothing to avoid, goes back to the nominal spot.
   const V2 far = nominal + V2(-2.0, 0.0);
-  EXPECT_NEAR((best_corner_spot(w.s, sp, nominal, far, w.p.set_play.corner_spot_drift_cost) - nominal).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(
+      (best_corner_spot(w.s, sp, nominal, far, w.p.set_play.corner_spot_drift_cost) - nominal)
+          .norm(),
+      0.0, 1e-12);
 }
 
 TEST(CornerReceiver, BestCornerSpotLeavesABlockedLane) {
@@ -89,14 +92,18 @@ TEST(CornerReceiver, BestCornerSpotLeavesABlockedLane) {
         if (std::hypot(dx, dy) > 2.5 || q.y() > b.y_max || std::abs(q.x()) > b.x_max) continue;
         const double m = corner_lane_margin(w.s, sp, q);
         best_found = std::max(best_found, m);
-        if (m >= w.p.set_play.corner_lane_clearance) nearest_clear = std::min(nearest_clear, std::hypot(dx, dy));
+        if (m >= w.p.set_play.corner_lane_clearance)
+          nearest_clear = std::min(nearest_clear, std::hypot(dx, dy));
       }
     ASSERT_GT(best_found, w.p.set_play.corner_lane_clearance);
-    // The clearance is a soft target traded against the drift (agents.set_play.corner_spot_drift_cost per metre): the
-    // chosen spot clears the lane by the clearance less at most what drifting on to the
-    // nearest fully clear spot (5 cm scan) would cost, plus half a search cell's diagonal.
+    // The clearance is a soft target traded against the drift
+    // (agents.set_play.corner_spot_drift_cost per metre): the chosen spot clears the lane by the
+    // clearance less at most what drifting on to the nearest fully clear spot (5 cm scan) would
+    // cost, plus half a search cell's diagonal.
     EXPECT_GE(after, w.p.set_play.corner_lane_clearance -
-                         w.p.set_play.corner_spot_drift_cost * (nearest_clear - (got - nominal).norm() + w.p.set_play.corner_spot_grid * std::sqrt(0.5)))
+                         w.p.set_play.corner_spot_drift_cost *
+                             (nearest_clear - (got - nominal).norm() +
+                              w.p.set_play.corner_spot_grid * std::sqrt(0.5)))
         << got.transpose() << " nearest clear spot " << nearest_clear << " m off";
     EXPECT_LE((got - nominal).norm(), w.p.set_play.corner_spot_search + 1e-9);
   }
@@ -117,8 +124,8 @@ TEST(CornerReceiver, BestCornerSpotStaysInItsRegionAndIsStable) {
     if (k % 3 == 0) {
       do {
         current = nominal + V2(n.uniform(-2.5, 2.5), n.uniform(-2.5, 2.5));
-      } while ((current - nominal).norm() > 2.5 || current.y() > b.y_max || std::abs(current.x()) > b.x_max ||
-               (current - sp.ball).norm() < b.keep);
+      } while ((current - nominal).norm() > 2.5 || current.y() > b.y_max ||
+               std::abs(current.x()) > b.x_max || (current - sp.ball).norm() < b.keep);
     }
     const V2 got = best_corner_spot(w.s, sp, nominal, current, w.p.set_play.corner_spot_drift_cost);
     EXPECT_LE((got - nominal).norm(), w.p.set_play.corner_spot_search + 1e-9) << k;
@@ -128,11 +135,13 @@ TEST(CornerReceiver, BestCornerSpotStaysInItsRegionAndIsStable) {
     // Moving farther off the nominal spot than the current one only for a better lane.
     const double clr = w.p.set_play.corner_lane_clearance;
     if (got != current && (got - nominal).norm() > (current - nominal).norm() + 1e-9) {
-      EXPECT_GT(std::min(corner_lane_margin(w.s, sp, got), clr), std::min(corner_lane_margin(w.s, sp, current), clr))
+      EXPECT_GT(std::min(corner_lane_margin(w.s, sp, got), clr),
+                std::min(corner_lane_margin(w.s, sp, current), clr))
           << k;
     }
     // No wandering: from the chosen spot, the same scene keeps it.
-    EXPECT_EQ(best_corner_spot(w.s, sp, nominal, got, w.p.set_play.corner_spot_drift_cost), got) << k;
+    EXPECT_EQ(best_corner_spot(w.s, sp, nominal, got, w.p.set_play.corner_spot_drift_cost), got)
+        << k;
     // A dearer drift (a pusher's, agents.set_play.corner_push_drift_cost) never ends farther off
     // the nominal spot: maximising min(margin, clearance) - cost x drift, the best drift cannot
     // grow with the cost (if the dearer search chose a farther spot, the cheaper one would
@@ -157,21 +166,24 @@ TEST(CornerReceiver, BestCornerSpotIsTheFullScansChoice) {
     const SetPiece sp = our_corner(k % 2 ? 1.0 : -1.0);
     const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
     const int opponents = 1 + k % 5;
-    for (int o = 0; o < opponents; ++o) w.opponent(n.uniform(-3.0, 6.5) * (k % 2 ? 1.0 : -1.0), n.uniform(5.0, 10.5));
+    for (int o = 0; o < opponents; ++o)
+      w.opponent(n.uniform(-3.0, 6.5) * (k % 2 ? 1.0 : -1.0), n.uniform(5.0, 10.5));
     const V2 current = nominal + V2(n.uniform(-1, 1), n.uniform(-1, 1));
     const SpotBounds b = spot_bounds(w);
     const double clearance = w.p.set_play.corner_lane_clearance;
     const auto score = [&](const V2& q) {
-      return std::min(corner_lane_margin(w.s, sp, q), clearance) - w.p.set_play.corner_spot_drift_cost * (q - nominal).norm();
+      return std::min(corner_lane_margin(w.s, sp, q), clearance) -
+             w.p.set_play.corner_spot_drift_cost * (q - nominal).norm();
     };
     V2 want = current;
     double best = score(current) + w.p.set_play.corner_spot_keep_bonus;
-    const int steps = static_cast<int>(std::floor(w.p.set_play.corner_spot_search / w.p.set_play.corner_spot_grid));
+    const int steps = static_cast<int>(
+        std::floor(w.p.set_play.corner_spot_search / w.p.set_play.corner_spot_grid));
     for (int i = -steps; i <= steps; ++i)
       for (int j = -steps; j <= steps; ++j) {
         const V2 q = nominal + w.p.set_play.corner_spot_grid * V2(i, j);
-        if ((q - nominal).norm() > w.p.set_play.corner_spot_search || q.y() > b.y_max || std::abs(q.x()) > b.x_max ||
-            (q - sp.ball).norm() < b.keep)
+        if ((q - nominal).norm() > w.p.set_play.corner_spot_search || q.y() > b.y_max ||
+            std::abs(q.x()) > b.x_max || (q - sp.ball).norm() < b.keep)
           continue;
         const double v = score(q);
         if (v > best) {
@@ -201,30 +213,33 @@ TEST(CornerReceiver, ThePushForecast) {
   EXPECT_FALSE(push_would_rank(&w.s, sp.ball, 4, 3, 0.0, V2(1, 2)));
 }
 
-// Before START the spot is judged on the evaluation ticks only; a pass play with open lanes stays at its nominal spot, and leaves it for a better lane when a defender
-// stands on it.
+// Before START the spot is judged on the evaluation ticks only; a pass play with open lanes stays
+// at its nominal spot, and leaves it for a better lane when a defender stands on it.
 TEST(CornerReceiver, TheSpotBeforeStart) {
   World w;
   const SetPiece sp = our_corner();
   const V2 nominal = corner_spot(sp, w.p.set_play, w.f);
   w.s.self_id = 3;
   w.s.self.pos = nominal;
-  CornerReceiverState st = corner_receiver_spot({}, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball});
+  CornerReceiverState st = corner_receiver_spot(
+      {}, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball});
   EXPECT_TRUE(st.spot_set);
   EXPECT_EQ(st.spot, nominal);
   const V2 mid = 0.5 * (sp.ball + nominal);
   w.opponent(mid.x(), mid.y());
   // Not an evaluation tick: the spot stays.
-  EXPECT_EQ(corner_receiver_spot(st, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball}).spot,
+  EXPECT_EQ(corner_receiver_spot(
+                st, {w.s, sp, nominal, CornerPositioning::Pass, false, nullptr, 0, sp.ball})
+                .spot,
             nominal);
-  const CornerReceiverState moved =
-      corner_receiver_spot(st, {w.s, sp, nominal, CornerPositioning::Pass, true, nullptr, 0, sp.ball});
+  const CornerReceiverState moved = corner_receiver_spot(
+      st, {w.s, sp, nominal, CornerPositioning::Pass, true, nullptr, 0, sp.ball});
   EXPECT_NE(moved.spot, nominal);
   EXPECT_GT(corner_lane_margin(w.s, sp, moved.spot), corner_lane_margin(w.s, sp, nominal) + 0.5);
   // While a setup decision is pending the receiver stands at its nominal spot, whatever blocks it,
   // and searches afresh once decided.
-  const CornerReceiverState pending =
-      corner_receiver_spot(moved, {w.s, sp, nominal, CornerPositioning::Nominal, true, nullptr, 0, sp.ball});
+  const CornerReceiverState pending = corner_receiver_spot(
+      moved, {w.s, sp, nominal, CornerPositioning::Nominal, true, nullptr, 0, sp.ball});
   EXPECT_EQ(pending.spot, nominal);
   EXPECT_FALSE(pending.spot_set);
 }
@@ -240,17 +255,24 @@ TEST(CornerReceiver, PreOrientingBeforeStart) {
   MotionGoal at_spot;
   at_spot.target = V2(1, 8);
   at_spot.heading = 0.3;
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Pass, true));
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Nominal, true));
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, false));
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, sp, Role::DefenderMain, CornerPositioning::Push, true));
+  EXPECT_FALSE(
+      corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Pass, true));
+  EXPECT_FALSE(
+      corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Nominal, true));
+  EXPECT_FALSE(
+      corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, false));
+  EXPECT_FALSE(
+      corner_preorient(w.s, at_spot, sp, Role::DefenderMain, CornerPositioning::Push, true));
   SetPiece theirs = sp;
   theirs.ours = false;
-  EXPECT_FALSE(corner_preorient(w.s, at_spot, theirs, Role::AttackerAssist, CornerPositioning::Push, true));
-  const auto turned = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, true);
+  EXPECT_FALSE(
+      corner_preorient(w.s, at_spot, theirs, Role::AttackerAssist, CornerPositioning::Push, true));
+  const auto turned =
+      corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Shared, true);
   ASSERT_TRUE(turned);
   EXPECT_EQ(turned->target, at_spot.target);
-  const auto pushing = corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Push, true);
+  const auto pushing =
+      corner_preorient(w.s, at_spot, sp, Role::AttackerAssist, CornerPositioning::Push, true);
   ASSERT_TRUE(pushing);
   EXPECT_DOUBLE_EQ(pushing->heading, turned->heading);
   // The pose the pusher's own step gives for the planned POI (1.3 m towards the goal target).
@@ -258,7 +280,7 @@ TEST(CornerReceiver, PreOrientingBeforeStart) {
   task.spot = at_spot.target;
   task.shooter = sp.ball;
   task.target = push_target(w.s, at_spot.target);
-  task.planned_poi = at_spot.target + (task.target - at_spot.target).normalized() * planned_poi_distance(w.p.push);
+  task.planned_poi =
+      at_spot.target + (task.target - at_spot.target).normalized() * planned_poi_distance(w.p.push);
   EXPECT_EQ(pushing->target, pusher_step(w.s, task, false).goal.target);
 }
-

@@ -31,10 +31,14 @@ struct Fixture {
 
 TEST(FirstTimeShot, TheAngleIsBetweenTheWayBackAlongThePassAndTheAim) {
   // A pass rolling in -x met at the origin: the way back is +x.
-  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(0.0, 1.0)), std::numbers::pi / 2, 1e-12);
-  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(1.0, 1.0)), std::numbers::pi / 4, 1e-12);
-  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(1.0, -1.0)), std::numbers::pi / 4, 1e-12);
-  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(-1.0, 0.0)), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(0.0, 1.0)), std::numbers::pi / 2,
+              1e-12);
+  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(1.0, 1.0)), std::numbers::pi / 4,
+              1e-12);
+  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(1.0, -1.0)), std::numbers::pi / 4,
+              1e-12);
+  EXPECT_NEAR(first_time_angle(V2(-1.0, 0.0), V2(0.0, 0.0), V2(-1.0, 0.0)), std::numbers::pi,
+              1e-12);
 }
 
 TEST(FirstTimeShot, TheRankingIsThePartialRankingOfTheAngleTimesTheOpenGoal) {
@@ -58,7 +62,8 @@ TEST(FirstTimeShot, APassFromBesideTheGoalIsKickedOnFacingTheAim) {
   EXPECT_NEAR(ft.ranking, 1.0 - (std::numbers::pi / 2 - std::atan2(2.7, 1.8)), 1e-9);
   EXPECT_TRUE(ft.take);
   EXPECT_NEAR(ft.heading, std::numbers::pi / 2, 1e-12);
-  // The mouth on the meeting point: the centre front_offset + ball radius behind it along the heading.
+  // The mouth on the meeting point: the centre front_offset + ball radius behind it along the
+  // heading.
   EXPECT_NEAR(ft.goal.target.x(), 0.0, 1e-12);
   EXPECT_NEAR(ft.goal.target.y(), 7.6 - (fx.p.robot.front_offset + fx.p.robot.ball_radius), 1e-12);
   EXPECT_TRUE(ft.goal.kick);  // aimed: the kicker is armed

@@ -32,7 +32,8 @@ TEST(GamePhase, TheRefboxSequenceOfASetPiece) {
   PhaseStep st = apply_refbox(g, command(RefboxCommandKind::Stop, 1.0), Team::Home, home);
   EXPECT_EQ(st.next.phase, Phase::Stopped);
   EXPECT_EQ(st.change, PhaseChange::Stopped);
-  st = apply_refbox(st.next, command(RefboxCommandKind::Corner, 2.0, Team::Home, {6.75, 10.75}), Team::Home, home);
+  st = apply_refbox(st.next, command(RefboxCommandKind::Corner, 2.0, Team::Home, {6.75, 10.75}),
+                    Team::Home, home);
   EXPECT_EQ(st.next.phase, Phase::Positioning);
   EXPECT_EQ(st.change, PhaseChange::SetPieceGiven);
   EXPECT_TRUE(st.next.set_piece.ours);
@@ -45,17 +46,21 @@ TEST(GamePhase, TheRefboxSequenceOfASetPiece) {
   EXPECT_DOUBLE_EQ(st.next.t_start, 5.0);
   EXPECT_TRUE(st.next.set_play());
   // START without a set piece before it resumes play; half time halts.
-  EXPECT_EQ(apply_refbox(GamePhase{}, command(RefboxCommandKind::Start, 6.0), Team::Home, home).change,
-            PhaseChange::Resumed);
-  const PhaseStep halted = apply_refbox(st.next, command(RefboxCommandKind::HalfTime, 7.0), Team::Home, home);
+  EXPECT_EQ(
+      apply_refbox(GamePhase{}, command(RefboxCommandKind::Start, 6.0), Team::Home, home).change,
+      PhaseChange::Resumed);
+  const PhaseStep halted =
+      apply_refbox(st.next, command(RefboxCommandKind::HalfTime, 7.0), Team::Home, home);
   EXPECT_EQ(halted.next.phase, Phase::Halted);
   EXPECT_TRUE(halted.next.stopped());
 }
 
-// The away team sees the same corner in its own frame (docs/design.md §2: turned by pi) and as theirs.
+// The away team sees the same corner in its own frame (docs/design.md §2: turned by pi) and as
+// theirs.
 TEST(GamePhase, TheAwayTeamSeesTheSetPieceInItsFrame) {
-  const PhaseStep st = apply_refbox(GamePhase{}, command(RefboxCommandKind::Corner, 2.0, Team::Home, {6.75, 10.75}),
-                                    Team::Away, TeamFrame(Team::Away));
+  const PhaseStep st =
+      apply_refbox(GamePhase{}, command(RefboxCommandKind::Corner, 2.0, Team::Home, {6.75, 10.75}),
+                   Team::Away, TeamFrame(Team::Away));
   EXPECT_FALSE(st.next.set_piece.ours);
   EXPECT_FALSE(st.next.our_corner());
   EXPECT_EQ(st.next.set_piece.ball, V2(-6.75, -10.75));
@@ -64,15 +69,16 @@ TEST(GamePhase, TheAwayTeamSeesTheSetPieceInItsFrame) {
 // A dropped ball is in play at START (no restart phase).
 TEST(GamePhase, ADroppedBallIsInPlayAtStart) {
   const TeamFrame home(Team::Home);
-  PhaseStep st = apply_refbox(GamePhase{}, command(RefboxCommandKind::DropBall, 1.0, std::nullopt, {1, 2}),
-                              Team::Home, home);
+  PhaseStep st =
+      apply_refbox(GamePhase{}, command(RefboxCommandKind::DropBall, 1.0, std::nullopt, {1, 2}),
+                   Team::Home, home);
   st = apply_refbox(st.next, command(RefboxCommandKind::Start, 2.0), Team::Home, home);
   EXPECT_EQ(st.next.phase, Phase::Play);
   EXPECT_EQ(st.change, PhaseChange::Started);
 }
 
-// In play once the ball moved 0.5 m (docs/design.md §3b), believed beyond two of the estimate's sigmas;
-// seeded random displacements and noises.
+// In play once the ball moved 0.5 m (docs/design.md §3b), believed beyond two of the estimate's
+// sigmas; seeded random displacements and noises.
 TEST(GamePhase, InPlayOnceTheBallMovedHalfAMetreBeyondItsNoise) {
   test::Noise n(5);
   GamePhase g;
@@ -88,13 +94,14 @@ TEST(GamePhase, InPlayOnceTheBallMovedHalfAMetreBeyondItsNoise) {
     b.pos = g.set_piece.ball + d * V2(std::cos(a), std::sin(a));
     const double edge = 0.5 + 2.0 * b.sigma;
     if (std::abs(d - edge) < 1e-9) continue;  // rounding decides on the edge
-    EXPECT_EQ(watch_restart(g, &b, 1.0, SetPlayParams{}).in_play, d > edge) << d << " sigma " << b.sigma;
+    EXPECT_EQ(watch_restart(g, &b, 1.0, SetPlayParams{}).in_play, d > edge)
+        << d << " sigma " << b.sigma;
   }
   EXPECT_FALSE(watch_restart(g, nullptr, 1.0, SetPlayParams{}).in_play);  // nobody sees the ball
 }
 
-// Not kicked within 7 s of START, the defenders may approach (docs/design.md §3b): the ball is in play
-// for the passive team, never by the clock for the taking team; the passive team keeps its
+// Not kicked within 7 s of START, the defenders may approach (docs/design.md §3b): the ball is in
+// play for the passive team, never by the clock for the taking team; the passive team keeps its
 // distance from the ball where it is while nudged less than 0.5 m.
 TEST(GamePhase, TheKickLimitAndTheNudgedBall) {
   GamePhase g;

@@ -31,7 +31,8 @@ TEST(GoalAreaRule, TargetsInsideGoToTheNearestEdgeOfTheGrownArea) {
 TEST(GoalAreaRule, NoTargetEndsInsideRandom) {
   const FieldGeometry f = kFieldMsl2024;
   test::Noise n(31);
-  const double margin = 0.2, hw = 0.5 * f.goal_area_width + margin, front = f.half_length() - f.goal_area_depth - margin;
+  const double margin = 0.2, hw = 0.5 * f.goal_area_width + margin,
+               front = f.half_length() - f.goal_area_depth - margin;
   for (int k = 0; k < 1000; ++k) {
     const V2 t(n.uniform(-4, 4), n.uniform(8, 12));
     const V2 r = outside_opponent_goal_area(f, margin, t);
@@ -43,8 +44,8 @@ TEST(GoalAreaRule, NoTargetEndsInsideRandom) {
     // On the boundary, by the shorter of the ways out: the front, or the nearer side edge
     // (which ends at the goal line: from behind it, the way is to that end).
     EXPECT_FALSE(std::abs(r.x()) < hw - 1e-9 && r.y() > front + 1e-9) << k;
-    const double way =
-        std::min(t.y() - front, std::hypot(hw - std::abs(t.x()), std::max(0.0, t.y() - f.half_length())));
+    const double way = std::min(
+        t.y() - front, std::hypot(hw - std::abs(t.x()), std::max(0.0, t.y() - f.half_length())));
     EXPECT_NEAR((r - t).norm(), way, 1e-9) << k;
   }
 }

@@ -98,7 +98,8 @@ TEST(KeeperAim, BlockedLanesAreNotAimedAt) {
 
 TEST(KeeperAim, TheKeptAimStaysWithinTheHysteresis) {
   KeeperAimInput in = input();
-  in.keeper = V2(-0.05, 10.6);  // nearly central: the right end is only a little better than the left
+  in.keeper =
+      V2(-0.05, 10.6);  // nearly central: the right end is only a little better than the left
   const V2 left(-(1.2 - 0.25), 11.0);
   const KeeperAim free = keeper_aim(in, left, 0.0);
   EXPECT_GT(free.aim.x(), 0.0);

@@ -63,7 +63,8 @@ TEST(Motion, DriveCommandsStayWithinTheLimits) {
     SelfState self{V2(n.uniform(-7, 7), n.uniform(-11, 11)), V2(n.uniform(-2, 2), n.uniform(-2, 2)),
                    n.uniform(-4, 4), k % 2 == 0};
     std::vector<strategy::Circle> obstacles;
-    for (int o = 0; o < 4; ++o) obstacles.push_back({V2(n.uniform(-7, 7), n.uniform(-11, 11)), robot.radius});
+    for (int o = 0; o < 4; ++o)
+      obstacles.push_back({V2(n.uniform(-7, 7), n.uniform(-11, 11)), robot.radius});
     const DriveCommand c = drive(g, self, obstacles, motion, robot, kFieldMsl2024);
     const double speed = std::hypot(c.vx, c.vy);
     EXPECT_LE(speed, robot.max_speed + 1e-9);
@@ -86,13 +87,14 @@ TEST(Motion, CommandIsInTheRobotFrame) {
   g.heading = std::numbers::pi / 2;
   g.avoid_obstacles = false;
   // Facing +y (team frame) and going +y: all of it is forward speed.
-  const DriveCommand fwd =
-      drive(g, SelfState{V2(0, 0), V2::Zero(), std::numbers::pi / 2, false}, {}, motion_params(), robot, kFieldMsl2024);
+  const DriveCommand fwd = drive(g, SelfState{V2(0, 0), V2::Zero(), std::numbers::pi / 2, false},
+                                 {}, motion_params(), robot, kFieldMsl2024);
   EXPECT_NEAR(fwd.vx, robot.max_speed, 1e-9);
   EXPECT_NEAR(fwd.vy, 0.0, 1e-9);
   EXPECT_NEAR(fwd.omega, 0.0, 1e-12);
   // Facing +x: the same motion is to the robot's left.
-  const DriveCommand left = drive(g, SelfState{V2(0, 0), V2::Zero(), 0.0, false}, {}, motion_params(), robot, kFieldMsl2024);
+  const DriveCommand left = drive(g, SelfState{V2(0, 0), V2::Zero(), 0.0, false}, {},
+                                  motion_params(), robot, kFieldMsl2024);
   EXPECT_NEAR(left.vx, 0.0, 1e-9);
   EXPECT_NEAR(left.vy, robot.max_speed, 1e-9);
   EXPECT_GT(left.omega, 0.0);  // turning counter-clockwise towards +y
@@ -108,7 +110,8 @@ TEST(Motion, TargetsStayOnTheFieldAndKicksPassThrough) {
   g.kick_lob_angle = 0.5;
   g.handler_on = false;
   // At the clamp limit (half width + margin = 7.5 m) the robot stops.
-  const DriveCommand c = drive(g, SelfState{V2(7.5, 0), V2::Zero(), 0.0, false}, {}, motion_params(), robot, kFieldMsl2024);
+  const DriveCommand c = drive(g, SelfState{V2(7.5, 0), V2::Zero(), 0.0, false}, {},
+                               motion_params(), robot, kFieldMsl2024);
   EXPECT_NEAR(c.vx, 0.0, 1e-9);
   EXPECT_TRUE(c.kick);
   EXPECT_DOUBLE_EQ(c.kick_speed, 6.0);
@@ -150,8 +153,8 @@ TEST(Motion, BrakeForObstaclesHandWorked) {
   const V2 fast = brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5);
   EXPECT_NEAR(fast.x(), std::sqrt(6.75), 1e-12);
   EXPECT_NEAR(fast.y(), 1.0, 1e-12);
-  EXPECT_EQ(brake_for_obstacles(V2(2, 1), V2(0, 0), o, 0.3, 0.05, 2.5), V2(2, 1));   // slow enough
-  EXPECT_EQ(brake_for_obstacles(V2(-3, 1), V2(0, 0), o, 0.3, 0.05, 2.5), V2(-3, 1)); // moving away
+  EXPECT_EQ(brake_for_obstacles(V2(2, 1), V2(0, 0), o, 0.3, 0.05, 2.5), V2(2, 1));    // slow enough
+  EXPECT_EQ(brake_for_obstacles(V2(-3, 1), V2(0, 0), o, 0.3, 0.05, 2.5), V2(-3, 1));  // moving away
   // In contact: no closing at all, sliding past is still allowed.
   const std::vector<strategy::Circle> touching{{V2(0.5, 0), 0.3}};
   const V2 stop = brake_for_obstacles(V2(4, 1), V2(0, 0), touching, 0.3, 0.05, 2.5);
@@ -164,7 +167,8 @@ TEST(Motion, BrakeForOneObstacleRandom) {
   for (int k = 0; k < 1000; ++k) {
     const V2 self(n.uniform(-5, 5), n.uniform(-5, 5));
     const double a = n.uniform(-std::numbers::pi, std::numbers::pi), dist = n.uniform(0.1, 5.0);
-    const std::vector<strategy::Circle> o{{self + dist * V2(std::cos(a), std::sin(a)), n.uniform(0.2, 0.4)}};
+    const std::vector<strategy::Circle> o{
+        {self + dist * V2(std::cos(a), std::sin(a)), n.uniform(0.2, 0.4)}};
     const V2 v(n.uniform(-5, 5), n.uniform(-5, 5));
     const double radius = 0.3, gap = n.uniform(0.0, 0.1), amax = n.uniform(1.0, 4.0);
     const V2 out = brake_for_obstacles(v, self, o, radius, gap, amax);
@@ -203,14 +207,16 @@ TEST(Motion, BrakeForObstaclesWithinAQuarterTurnRandom) {
     const V2 out = brake_for_obstacles(v, self, o, 0.3, 0.05, 2.5);
     EXPECT_LE(out.norm(), v.norm() + 1e-12) << k;
     for (int i = 0; i < m; ++i)
-      EXPECT_LE(out.dot(dirs[i]), std::sqrt(2.0 * 2.5 * std::max(0.0, dists[i] - 0.65)) + 1e-9) << k << " " << i;
+      EXPECT_LE(out.dot(dirs[i]), std::sqrt(2.0 * 2.5 * std::max(0.0, dists[i] - 0.65)) + 1e-9)
+          << k << " " << i;
   }
 }
 
 namespace {
 // The plain definition: every obstacle's limit kept, the passes repeated until none cuts.
-V2 brake_keeping_every_limit(const V2& v, const V2& self, const std::vector<strategy::Circle>& obstacles,
-                             double radius, double gap, double amax, const std::vector<V2>& velocities) {
+V2 brake_keeping_every_limit(const V2& v, const V2& self,
+                             const std::vector<strategy::Circle>& obstacles, double radius,
+                             double gap, double amax, const std::vector<V2>& velocities) {
   std::vector<std::pair<V2, double>> limits;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const V2 d = obstacles[k].centre - self;
@@ -298,10 +304,12 @@ TEST(Motion, BrakeForMovingObstaclesHandWorked) {
   // Room 1.35 m: 2.598 m/s of closing. Moving away at 1 m/s, it could brake to a stop in
   // 1 / (2 * 2.5) = 0.2 m more: room 1.55 m, sqrt(2 * 2.5 * 1.55) = 2.784 m/s (not 2.598 + 1).
   const std::vector<V2> away{V2(1, 0.7)};
-  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, away).x(), std::sqrt(7.75), 1e-12);
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, away).x(), std::sqrt(7.75),
+              1e-12);
   // Coming at us at 2 m/s: 0.598 m/s; at 3 m/s: not at all (it is not pushed back, though).
   const std::vector<V2> coming{V2(-2, 0)}, fast{V2(-3, 0)};
-  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, coming).x(), std::sqrt(6.75) - 2.0, 1e-12);
+  EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, coming).x(),
+              std::sqrt(6.75) - 2.0, 1e-12);
   EXPECT_NEAR(brake_for_obstacles(V2(4, 1), V2(0, 0), o, 0.3, 0.05, 2.5, fast).x(), 0.0, 1e-12);
   EXPECT_EQ(brake_for_obstacles(V2(-1, 1), V2(0, 0), o, 0.3, 0.05, 2.5, fast), V2(-1, 1));
   // An obstacle beyond the velocities given stands still (the set-piece zone appended last).
@@ -317,7 +325,8 @@ TEST(Motion, BrakeForMovingObstaclesRandom) {
     std::vector<V2> w;
     const int m = 1 + k % 3;
     for (int i = 0; i < m; ++i) {
-      const double a = n.uniform(-0.25 * std::numbers::pi, 0.25 * std::numbers::pi);  // within a quarter turn
+      const double a =
+          n.uniform(-0.25 * std::numbers::pi, 0.25 * std::numbers::pi);  // within a quarter turn
       o.push_back({n.uniform(0.7, 4.0) * V2(std::cos(a), std::sin(a)), 0.3});
       w.emplace_back(n.uniform(-3, 3), n.uniform(-3, 3));
     }
@@ -329,7 +338,8 @@ TEST(Motion, BrakeForMovingObstaclesRandom) {
       const V2 u = o[i].centre / dist;
       // Two robots braking at 2.5 m/s^2 stay apart: v^2 / 2a <= room + w^2 / 2a when it moves away.
       const double w_away = std::max(0.0, w[i].dot(u)), w_coming = std::min(0.0, w[i].dot(u));
-      const double allowed = std::max(0.0, std::sqrt(2.0 * 2.5 * std::max(0.0, dist - 0.65) + w_away * w_away) + w_coming);
+      const double allowed = std::max(
+          0.0, std::sqrt(2.0 * 2.5 * std::max(0.0, dist - 0.65) + w_away * w_away) + w_coming);
       EXPECT_LE(out.dot(u), allowed + 1e-9) << k << " " << i;
     }
   }
@@ -343,7 +353,8 @@ TEST(Motion, SubTargetNearAZoneEdgeNeedsNoDetour) {
   const std::vector<strategy::Circle> o{{V2(4, 0), 0.3}};
   const double inflate = 0.45, r = 0.75;
   // A target 5 cm beyond the zone's far edge: on the edge, no detour.
-  EXPECT_EQ(sub_target(V2(0, 0), V2(4 + r + 0.05, 0), o, inflate, MotionParams{}), V2(4 + r + 0.05, 0));
+  EXPECT_EQ(sub_target(V2(0, 0), V2(4 + r + 0.05, 0), o, inflate, MotionParams{}),
+            V2(4 + r + 0.05, 0));
   // 0.5 m beyond it: a detour beside the obstacle, just outside its zone.
   const V2 via = sub_target(V2(0, 0), V2(4 + r + 0.5, 0), o, inflate, MotionParams{});
   EXPECT_NE(via, V2(4 + r + 0.5, 0));

@@ -37,8 +37,9 @@ void for_lane_samples(const V2& from, const V2& to, int n, Fn fn) {
 
 // The header's definition by a second method: the point of the lane nearest each opponent
 // found by sampling, its clearance less the reach at the time the ball passes that point.
-double sampled_closest_point_margin(const V2& from, const V2& to, const std::vector<strategy::Circle>& opps,
-                                    const LaneThreat& th, int n) {
+double sampled_closest_point_margin(const V2& from, const V2& to,
+                                    const std::vector<strategy::Circle>& opps, const LaneThreat& th,
+                                    int n) {
   double least = kInf;
   for (const auto& o : opps) {
     double best = kInf, at = 0.0;
@@ -56,8 +57,9 @@ double sampled_closest_point_margin(const V2& from, const V2& to, const std::vec
 
 // The physical margin: the least, over every point of the lane, of the opponent's clearance
 // to it less what it covers before the ball is there.
-double sampled_interception_margin(const V2& from, const V2& to, const std::vector<strategy::Circle>& opps,
-                                   const LaneThreat& th, int n) {
+double sampled_interception_margin(const V2& from, const V2& to,
+                                   const std::vector<strategy::Circle>& opps, const LaneThreat& th,
+                                   int n) {
   double least = kInf;
   for (const auto& o : opps)
     for_lane_samples(from, to, n, [&](const V2& q, double along) {
@@ -81,7 +83,8 @@ TEST(PassLane, LaneMarginHandWorkedCases) {
   // 0.39. A little further on its reach has grown faster than its distance: the least is lower.
   const double beside = one(V2(0, 0), V2(8, 0), V2(4, 1));
   EXPECT_LT(beside, 0.39);
-  EXPECT_NEAR(beside, sampled_interception_margin(V2(0, 0), V2(8, 0), {{V2(4, 1), 0.3}}, th, 20000), 1e-3);
+  EXPECT_NEAR(beside, sampled_interception_margin(V2(0, 0), V2(8, 0), {{V2(4, 1), 0.3}}, th, 20000),
+              1e-3);
   // Beyond the end of a 4 m lane, 2 m on: gap 1.59; the ball arrives at the end after 0.5 s.
   EXPECT_NEAR(one(V2(0, 0), V2(4, 0), V2(6, 0)), 1.39, 1e-12);
   // Behind the passer: the nearest point is the start, passed at t = 0: no reach.
@@ -95,7 +98,8 @@ TEST(PassLane, LaneMarginHandWorkedCases) {
   // On the lane: overlapping by 0.41 and 0.2 m more reach.
   EXPECT_NEAR(one(V2(0, 0), V2(8, 0), V2(4, 0)), -0.61, 1e-12);
   // A rotated copy of the first case (the lane along (3, 4) / 5, the opponent 1 m to its left).
-  EXPECT_NEAR(one(V2(1, 1), V2(1 + 8 * 0.6, 1 + 8 * 0.8), V2(1 + 4 * 0.6 - 0.8, 1 + 4 * 0.8 + 0.6)), beside, 1e-9);
+  EXPECT_NEAR(one(V2(1, 1), V2(1 + 8 * 0.6, 1 + 8 * 0.8), V2(1 + 4 * 0.6 - 0.8, 1 + 4 * 0.8 + 0.6)),
+              beside, 1e-9);
   // Several opponents: the worst counts; none: nothing to fear.
   const std::vector<strategy::Circle> two{{V2(4, 1), 0.3}, {V2(-1, 0), 0.3}};
   EXPECT_NEAR(lane_margin(V2(0, 0), V2(8, 0), two, th), beside, 1e-12);
@@ -111,10 +115,11 @@ TEST(PassLane, LaneMarginWithoutReachIsTheSampledClearance) {
     const V2 from(n.uniform(-7, 7), n.uniform(-11, 11)), to(n.uniform(-7, 7), n.uniform(-11, 11));
     std::vector<strategy::Circle> opps;
     const int m = 1 + k % 3;
-    for (int i = 0; i < m; ++i) opps.push_back({V2(n.uniform(-7, 7), n.uniform(-11, 11)), n.uniform(0.2, 0.4)});
+    for (int i = 0; i < m; ++i)
+      opps.push_back({V2(n.uniform(-7, 7), n.uniform(-11, 11)), n.uniform(0.2, 0.4)});
     const double expected = sampled_interception_margin(from, to, opps, th, 4000);
-    // Sample spacing <= 27 m / 4000: the sampled minimum lies above the true one by < spacing^2 / gap
-    // away from the lane, by < spacing on it.
+    // Sample spacing <= 27 m / 4000: the sampled minimum lies above the true one by < spacing^2 /
+    // gap away from the lane, by < spacing on it.
     EXPECT_NEAR(lane_margin(from, to, opps, th), expected, 7e-3) << k;
     EXPECT_LE(lane_margin(from, to, opps, th), expected + 1e-12) << k;
   }
@@ -156,15 +161,17 @@ TEST(PassLane, LaneMarginIsNeverBelowThePhysicalInterceptionMargin) {
 
 // The opponent's reach keeps growing (quadratically) after the ball passes the lane's point
 // nearest it while its distance to the lane grows only slowly at first, so it can meet the ball
-// later along the lane (found as a bug in the nearest-point model, fixed). Hand-worked: a 10 m pass at 8 m/s along +x, an
-// opponent (r 0.3) 1.5 m off the lane at x = 8: lane_margin = 1.5 - 0.41 - 0.5 * 2.5 * 0.9^2 =
-// 0.0775, but at x = 8.45 (t = 1.056 s) the gap is sqrt(0.45^2 + 1.5^2) - 0.41 = 1.156 and the
-// reach 1.25 * 0.956^2 = 1.143: only 0.013 m. Over random corner passes the closest-point value
-// is up to ~0.15 m optimistic at margins below 0.5 m (half the 0.3 m corner_lane_clearance).
+// later along the lane (found as a bug in the nearest-point model, fixed). Hand-worked: a 10 m pass
+// at 8 m/s along +x, an opponent (r 0.3) 1.5 m off the lane at x = 8: lane_margin = 1.5 - 0.41 -
+// 0.5 * 2.5 * 0.9^2 = 0.0775, but at x = 8.45 (t = 1.056 s) the gap is sqrt(0.45^2 + 1.5^2) - 0.41
+// = 1.156 and the reach 1.25 * 0.956^2 = 1.143: only 0.013 m. Over random corner passes the
+// closest-point value is up to ~0.15 m optimistic at margins below 0.5 m (half the 0.3 m
+// corner_lane_clearance).
 TEST(PassLane, LaneMarginIsTheLeastOverTheWholeLane) {
   const LaneThreat th{0.11, 8.0, 0.1, 2.5};
   const std::vector<strategy::Circle> o{{V2(8, 1.5), 0.3}};
   const double physical = sampled_interception_margin(V2(0, 0), V2(10, 0), o, th, 10000);
   EXPECT_NEAR(physical, 0.013, 1e-3);
-  EXPECT_NEAR(lane_margin(V2(0, 0), V2(10, 0), o, th), physical, 0.005);  // not the nearest point's 0.0775
+  EXPECT_NEAR(lane_margin(V2(0, 0), V2(10, 0), o, th), physical,
+              0.005);  // not the nearest point's 0.0775
 }

@@ -1,6 +1,7 @@
-// The one-robot penalty-area rule on the agents' side (docs/design.md §3b, FoulRule::PenaltyAreaCrowded).
-// Expectations come from the rulebook box (2.25 m deep, 6.9 m wide on the 22 m field) written out
-// here, a brute-force scan of the area's edge, and dense sampling of paths.
+// The one-robot penalty-area rule on the agents' side (docs/design.md §3b,
+// FoulRule::PenaltyAreaCrowded). Expectations come from the rulebook box (2.25 m deep, 6.9 m wide
+// on the 22 m field) written out here, a brute-force scan of the area's edge, and dense sampling of
+// paths.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,7 +97,7 @@ TEST(PenaltyAreaRule, TheRobotAlreadyInsideKeepsThePermitOverADeeperNewcomer) {
 TEST(PenaltyAreaRule, OfTwoRobotsInsideTheDeeperStaysAndTheOtherTakesTheShortestWayOut) {
   std::vector<AreaRequest> r(2);
   r[0] = {{-3.0, -9.5}, {0.0, -10.0}, true, false, 1};  // near the left edge, wants the middle
-  r[1] = {{0.5, -10.2}, {0.5, -10.2}};                   // deeper, stays
+  r[1] = {{0.5, -10.2}, {0.5, -10.2}};                  // deeper, stays
   const AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
   EXPECT_EQ(out.permit, 1);
   EXPECT_FALSE(out.moved[1]);
@@ -107,8 +108,8 @@ TEST(PenaltyAreaRule, OfTwoRobotsInsideTheDeeperStaysAndTheOtherTakesTheShortest
 
 TEST(PenaltyAreaRule, TheBallChaserGetsThePermitEvenOverARobotInside) {
   std::vector<AreaRequest> r(3);
-  r[0] = {{-1.0, -9.5}, {-1.0, -9.5}};  // a marker inside
-  r[1] = {{0.0, -6.0}, {0.5, -10.0}, true, true};  // attacker main after the ball in the area
+  r[0] = {{-1.0, -9.5}, {-1.0, -9.5}};                // a marker inside
+  r[1] = {{0.0, -6.0}, {0.5, -10.0}, true, true};     // attacker main after the ball in the area
   r[2] = {{2.0, -7.0}, {1.0, -9.0}, true, false, 1};  // defender main
   const AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
   EXPECT_EQ(out.permit, 1);
@@ -131,8 +132,8 @@ TEST(PenaltyAreaRule, TheDefenderMainWinsOverAMarkerWhenNeitherIsInside) {
 // time its noisy position says "inside" (that was move_to <-> stop every few ticks).
 TEST(PenaltyAreaRule, ARobotStandingInTheMarginBandIsNotMovedAgain) {
   std::vector<AreaRequest> r(2);
-  r[0] = {{0.5, -9.9}, {0.5, -9.9}};                        // the permit holder, deep inside
-  const V2 band{kHalfWidth - 0.03, -9.6};                   // 3 cm inside the guarded edge
+  r[0] = {{0.5, -9.9}, {0.5, -9.9}};       // the permit holder, deep inside
+  const V2 band{kHalfWidth - 0.03, -9.6};  // 3 cm inside the guarded edge
   r[1] = {band, band};
   AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
   EXPECT_EQ(out.permit, 0);
@@ -152,8 +153,8 @@ TEST(PenaltyAreaRule, ARobotStandingInTheMarginBandIsNotMovedAgain) {
 
 TEST(PenaltyAreaRule, ARobotWithTheBallInsideOccupiesTheAreaAndIsNeverMoved) {
   std::vector<AreaRequest> r(2);
-  r[0] = {{0.0, -6.0}, {0.0, -10.0}, true, true};     // urgent, but ...
-  r[1] = {{0.5, -9.5}, {0.7, -9.4}, false, false};    // ... a team-mate has the ball inside
+  r[0] = {{0.0, -6.0}, {0.0, -10.0}, true, true};   // urgent, but ...
+  r[1] = {{0.5, -9.5}, {0.7, -9.4}, false, false};  // ... a team-mate has the ball inside
   const AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
   EXPECT_EQ(out.permit, 1);
   EXPECT_FALSE(out.moved[1]);
@@ -162,8 +163,8 @@ TEST(PenaltyAreaRule, ARobotWithTheBallInsideOccupiesTheAreaAndIsNeverMoved) {
 
 TEST(PenaltyAreaRule, AnOutsideRobotGoesRoundTheAreaNotThroughIt) {
   std::vector<AreaRequest> r(2);
-  r[0] = {{0.0, -10.0}, {0.0, -10.0}};     // inside: holds the permit
-  r[1] = {{-4.5, -10.0}, {4.5, -10.0}};    // beside it, wants the other side
+  r[0] = {{0.0, -10.0}, {0.0, -10.0}};   // inside: holds the permit
+  r[1] = {{-4.5, -10.0}, {4.5, -10.0}};  // beside it, wants the other side
   AreaRuling out = keep_penalty_area_rule(r, area(), kSettle);
   EXPECT_EQ(out.permit, 0);
   EXPECT_NEAR(out.targets[1].x(), -kHalfWidth, 1e-12);  // first the near front corner
@@ -217,15 +218,19 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
       r[i].rank = n.uniform() < 0.3 ? 1 : 0;
     }
     std::optional<strategy::Circle> zone;
-    if (n.uniform() < 0.3) zone = strategy::Circle{V2(n.uniform(-4, 4), n.uniform(-8.0, -6.0)), 3.3};
+    if (n.uniform() < 0.3)
+      zone = strategy::Circle{V2(n.uniform(-4, 4), n.uniform(-8.0, -6.0)), 3.3};
     const AreaRuling out = keep_penalty_area_rule(r, a, kSettle, zone);
 
     int fixed_inside = 0, movable_inside = 0;
     for (int i = 0; i < count; ++i) {
       if (!r[i].movable && in_box(r[i].pos)) ++fixed_inside;
       // A robot standing in the band between the settled and the guarded area is no claim.
-      const bool standing_in_band = (r[i].target - r[i].pos).norm() <= kSettle && !in_box(r[i].pos, -kSettle);
-      if (r[i].movable && in_box(out.targets[i]) && !(standing_in_band && out.targets[i] == r[i].target)) ++movable_inside;
+      const bool standing_in_band =
+          (r[i].target - r[i].pos).norm() <= kSettle && !in_box(r[i].pos, -kSettle);
+      if (r[i].movable && in_box(out.targets[i]) &&
+          !(standing_in_band && out.targets[i] == r[i].target))
+        ++movable_inside;
       if (!r[i].movable) {
         EXPECT_EQ(out.targets[i], r[i].target) << k;
       }
@@ -240,16 +245,18 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
 
     bool any_claim = false;
     for (int i = 0; i < count; ++i)
-      any_claim = any_claim || in_box(r[i].pos, -kSettle) || (r[i].movable && in_box(r[i].target)) ||
-                  (!r[i].movable && in_box(r[i].pos));
+      any_claim = any_claim || in_box(r[i].pos, -kSettle) ||
+                  (r[i].movable && in_box(r[i].target)) || (!r[i].movable && in_box(r[i].pos));
     EXPECT_EQ(out.permit >= 0, any_claim) << k;
     if (out.permit >= 0) {
       // The permit holder keeps its target; a robot already inside holds it unless the ball
       // chaser or a robot that cannot be moved needs it.
       EXPECT_EQ(out.targets[out.permit], r[out.permit].target) << k;
-      if (!r[out.permit].urgent && fixed_inside == 0 && !(urgent >= 0 && in_box(r[urgent].target))) {
+      if (!r[out.permit].urgent && fixed_inside == 0 &&
+          !(urgent >= 0 && in_box(r[urgent].target))) {
         bool someone_inside = false;
-        for (int i = 0; i < count; ++i) someone_inside = someone_inside || in_box(r[i].pos, -kSettle);
+        for (int i = 0; i < count; ++i)
+          someone_inside = someone_inside || in_box(r[i].pos, -kSettle);
         if (someone_inside) {
           EXPECT_TRUE(in_box(r[out.permit].pos, -kSettle)) << k;
         }
@@ -263,11 +270,13 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
         bool crosses_area = false;
         for (int j = 1; j < 2000; ++j) {
           const double u = j / 2000.0;
-          crosses_area = crosses_area || in_box(r[i].pos + u * (r[i].target - r[i].pos), -kSettle - 1e-3);
+          crosses_area =
+              crosses_area || in_box(r[i].pos + u * (r[i].target - r[i].pos), -kSettle - 1e-3);
         }
         if (!out.moved[i]) {
           const bool inside_now = in_box(r[i].pos, -kSettle);
-          EXPECT_TRUE(!crosses_area || inside_now || out.permit < 0) << "case " << k << " robot " << i;
+          EXPECT_TRUE(!crosses_area || inside_now || out.permit < 0)
+              << "case " << k << " robot " << i;
           EXPECT_EQ(out.targets[i], r[i].target);
         } else {
           ++detours;
@@ -280,7 +289,8 @@ TEST(PenaltyAreaRule, RandomTeamsNeverHaveTwoTargetsInside) {
       ASSERT_TRUE(out.moved[i]) << k;
       ++moved_in;
       const V2 q = out.targets[i];
-      const bool corner = std::abs(std::abs(q.x()) - kHalfWidth) < 1e-12 && std::abs(q.y() - kFront) < 1e-12;
+      const bool corner =
+          std::abs(std::abs(q.x()) - kHalfWidth) < 1e-12 && std::abs(q.y() - kFront) < 1e-12;
       EXPECT_LT(to_edge(q), 1e-9) << k;
       // The edge point nearest to the target, or to the robot when it is inside (its way out).
       const V2 from = in_box(r[i].pos, -kSettle) ? r[i].pos : r[i].target;
@@ -317,11 +327,14 @@ TEST(PenaltyAreaRule, TheDefenderMainBlocksOutsideTheAreaWhenTheBallIsBeyondIt) 
     EXPECT_LT((spot - goal).norm(), (s.ball.pos - goal).norm()) << k;
     // A ball more than the marking distance beyond the grown area leaves room outside it.
     bool room = true;
-    for (double d = 0.0; d <= p.defence.mark_dist; d += 0.01) room = room && !in_box(s.ball.pos - u * d, 0.0);
+    for (double d = 0.0; d <= p.defence.mark_dist; d += 0.01)
+      room = room && !in_box(s.ball.pos - u * d, 0.0);
     if (room) {
       ++checked;
-      EXPECT_FALSE(in_box(spot, -1e-9)) << k << " ball " << s.ball.pos.transpose() << " spot " << spot.transpose();
-      EXPECT_GE((spot - goal).norm(), std::min(p.defence.block_dist, 0.5 * (s.ball.pos - goal).norm()) - 1e-9);
+      EXPECT_FALSE(in_box(spot, -1e-9))
+          << k << " ball " << s.ball.pos.transpose() << " spot " << spot.transpose();
+      EXPECT_GE((spot - goal).norm(),
+                std::min(p.defence.block_dist, 0.5 * (s.ball.pos - goal).norm()) - 1e-9);
     }
   }
   EXPECT_GT(checked, 800);
@@ -335,8 +348,8 @@ TEST(PenaltyAreaRule, OnlyTheFirstMarkerFollowsAnOpponentIntoTheArea) {
   s.params = &p;
   s.ball.valid = true;
   s.ball.pos = V2(0.0, 0.0);
-  s.opponents = {{V2(0.0, 0.3), p.robot.radius},     // the ball carrier (not marked)
-                 {V2(-1.0, -9.5), p.robot.radius},   // two attackers in our area
+  s.opponents = {{V2(0.0, 0.3), p.robot.radius},    // the ball carrier (not marked)
+                 {V2(-1.0, -9.5), p.robot.radius},  // two attackers in our area
                  {V2(1.5, -9.8), p.robot.radius}};
   const V2 first = mark_spot(s, 0), second = mark_spot(s, 1);
   EXPECT_TRUE(in_box(first));  // goal-side of the nearer one, 1 m towards the goal

@@ -59,18 +59,20 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   // centre (robot frame, turned by the heading) plus a ball radius along its outward normal.
   const strategy::PushSurface surf = push_surfaces(fx.p.robot).faces[fx.task.surface];
   const double c = std::cos(st.goal.heading), sn = std::sin(st.goal.heading);
-  const V2 centre = st.goal.target + V2(c * surf.centre.x() - sn * surf.centre.y(), sn * surf.centre.x() + c * surf.centre.y());
+  const V2 centre = st.goal.target + V2(c * surf.centre.x() - sn * surf.centre.y(),
+                                        sn * surf.centre.x() + c * surf.centre.y());
   const double na = st.goal.heading + surf.normal_angle;
   const V2 ball_at = centre + V2(std::cos(na), std::sin(na)) * fx.p.robot.ball_radius;
   EXPECT_NEAR((ball_at - fx.task.planned_poi).norm(), 0.0, 1e-9);
-  // The prepared push uses the widest face, the flat back (0.30 m, docs/design.md §3's outline: x = -0.259,
-  // |y| <= 0.150): the most room for a pass that misses the POI.
+  // The prepared push uses the widest face, the flat back (0.30 m, docs/design.md §3's outline: x =
+  // -0.259, |y| <= 0.150): the most room for a pass that misses the POI.
   EXPECT_NEAR(surf.centre.x(), -0.259, 1e-12);
   EXPECT_NEAR(surf.centre.y(), 0.0, 1e-12);
   // Independent check through the forward model: a static robot with this heading bounces the
   // planned pass towards the target.
   const double n = st.goal.heading + push_surfaces(fx.p.robot).faces[fx.task.surface].normal_angle;
-  const double phi = std::atan2(std::cos(n), std::sin(n));  // normal (cos n, sin n) = (sin phi, cos phi)
+  const double phi =
+      std::atan2(std::cos(n), std::sin(n));  // normal (cos n, sin n) = (sin phi, cos phi)
   const V2 v1 = (fx.task.planned_poi - fx.task.shooter).normalized() * 3.0;
   const V2 v2 = strategy::forward_impact(v1, V2::Zero(), phi, strategy::ImpactModel::Thesis,
                                          {fx.p.model.e_n, fx.p.model.e_t});
@@ -123,7 +125,8 @@ TEST(PushPlay, FinishedCondition3AHardConditionAborts) {
   Fixture fx;
   fx.shoot(4.0, 1.0);
   // An opponent parks on the pushed ball's path to the target.
-  fx.s.opponents.push_back({fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
+  fx.s.opponents.push_back(
+      {fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
   const PushStep st = pusher_step(fx.s, fx.task, false);
   EXPECT_EQ(st.status, PushStatus::Aborted);
   EXPECT_FALSE(st.reason.empty());
@@ -139,7 +142,8 @@ TEST(PushPlay, FinishedCondition3AfterTheShotOnlyWhileTheBallCouldBeReceived) {
     fx.shoot(speed, 1.0);
     fx.task.moving_seen = true;
     fx.s.ball.vel_sigma = 0.0;
-    fx.s.opponents.push_back({fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
+    fx.s.opponents.push_back(
+        {fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
     const PushStep st = pusher_step(fx.s, fx.task, false);
     if (speed < limit) {
       EXPECT_EQ(st.status, PushStatus::Aborted) << speed;
@@ -153,7 +157,8 @@ TEST(PushPlay, FinishedCondition3AfterTheShotOnlyWhileTheBallCouldBeReceived) {
 TEST(PushPlay, FinishedCondition4TheBallCameAndWent) {
   Fixture fx;
   fx.shoot(4.0, 1.0);
-  const double threshold = fx.p.robot.radius + 2.0 * fx.p.robot.ball_radius + fx.p.push.finished_margin;
+  const double threshold =
+      fx.p.robot.radius + 2.0 * fx.p.robot.ball_radius + fx.p.push.finished_margin;
   fx.s.ball.pos = fx.s.self.pos + V2(threshold * 0.8, 0.0);
   EXPECT_EQ(pusher_step(fx.s, fx.task, false).status, PushStatus::Running);
   EXPECT_TRUE(fx.task.was_close);
@@ -256,14 +261,17 @@ namespace {
 
 // The surface choices by their plain definition: every surface's whole pose, then the least
 // turn (best) or the widest face with the least turn among equally wide ones (widest).
-SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, const RobotBelief& r, bool widest_first) {
+SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, const RobotBelief& r,
+                              bool widest_first) {
   SurfacePose best;
   double widest = -1.0, least = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kPushSurfaceCount; ++i) {
     const SurfacePose sp = surface_pose(i, poi, phi_s, r);
     const double turn = std::abs(wrap_angle(sp.pose.heading - heading));
     const double half = push_surfaces(r).half_length[i];
-    const bool take = widest_first ? (half > widest + 1e-3 || (half > widest - 1e-3 && turn < least)) : turn < least;
+    const bool take = widest_first
+                          ? (half > widest + 1e-3 || (half > widest - 1e-3 && turn < least))
+                          : turn < least;
     if (take) {
       widest = std::max(widest, half);
       least = turn;
@@ -275,13 +283,16 @@ SurfacePose best_of_all_poses(const V2& poi, double phi_s, double heading, const
 
 TEST(PushPlay, SurfaceChoicesNeedOnlyTheChosenPose) {
   std::mt19937_64 rng(77);
-  const auto u = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  const auto u = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
   for (int k = 0; k < 2000; ++k) {
     const V2 poi(u(-6, 6), u(-9, 9));
     const double phi = u(-3.2, 3.2), heading = u(-3.2, 3.2);
     const RobotBelief r;
     for (bool widest_first : {false, true}) {
-      const SurfacePose a = widest_first ? widest_surface(poi, phi, heading, r) : best_surface(poi, phi, heading, r);
+      const SurfacePose a =
+          widest_first ? widest_surface(poi, phi, heading, r) : best_surface(poi, phi, heading, r);
       const SurfacePose b = best_of_all_poses(poi, phi, heading, r, widest_first);
       EXPECT_EQ(a.surface, b.surface) << k;
       EXPECT_EQ(a.pose.heading, b.pose.heading) << k;
@@ -299,13 +310,16 @@ TEST(PushPlay, SurfaceChoicesNeedOnlyTheChosenPose) {
 TEST(PushPlay, PushSurfacesOfARegularHousing) {
   const double R = 0.3, step = 2.0 * std::numbers::pi / 10.0;
   HousingOutline decagon{};
-  for (int i = 0; i < kHousingVertices; ++i) decagon[i] = {R * std::cos((i - 0.5) * step), R * std::sin((i - 0.5) * step)};
+  for (int i = 0; i < kHousingVertices; ++i)
+    decagon[i] = {R * std::cos((i - 0.5) * step), R * std::sin((i - 0.5) * step)};
   const PushSurfaces ps = push_surfaces(decagon);
   ASSERT_EQ(ps.list.size(), static_cast<std::size_t>(kPushSurfaceCount));
   for (int k = 0; k < kPushSurfaceCount; ++k) {
     const double a = (k + 2) * step;  // face k + 2's outward direction
     EXPECT_NEAR(wrap_angle(ps.faces[k].normal_angle - a), 0.0, 1e-12) << k;
-    EXPECT_NEAR((ps.faces[k].centre - R * std::cos(0.5 * step) * V2(std::cos(a), std::sin(a))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(
+        (ps.faces[k].centre - R * std::cos(0.5 * step) * V2(std::cos(a), std::sin(a))).norm(), 0.0,
+        1e-12);
     EXPECT_NEAR(ps.half_length[k], R * std::sin(0.5 * step), 1e-12);
     EXPECT_EQ(ps.list[static_cast<std::size_t>(k)].normal_angle, ps.faces[k].normal_angle);
   }
@@ -336,7 +350,8 @@ DrivenPush drive_push(Fixture& fx, double dt) {
   for (double t = 0.0; t < 3.0; t += dt) {
     const PushStep st = pusher_step(fx.s, fx.task, false);
     if (st.status != PushStatus::Running) {
-      out.ended = std::string(st.reason) + " at t = " + std::to_string(t) + " " + std::to_string(static_cast<int>(st.action));
+      out.ended = std::string(st.reason) + " at t = " + std::to_string(t) + " " +
+                  std::to_string(static_cast<int>(st.action));
       break;
     }
     if (st.plan) out.plan = st.plan;
@@ -380,7 +395,8 @@ Fixture standing_time_velocity_pusher() {
 // fifth of its acceleration and it would arrive nearly standing.
 TEST(PushPlay, ADynamicPushIsDrivenAsPlanned) {
   Fixture fx = standing_time_velocity_pusher();
-  fx.p.push.dynamic_push_speed = 3.0;  // a little more than the static rebound: the robot meets the ball at about 0.6 m/s
+  fx.p.push.dynamic_push_speed =
+      3.0;  // a little more than the static rebound: the robot meets the ball at about 0.6 m/s
   fx.shoot(4.0, 3.0);
   const DrivenPush d = drive_push(fx, 0.005);
   ASSERT_TRUE(d.reached) << d.ended;
@@ -411,16 +427,18 @@ TEST(PushPlay, ADynamicPushTheRobotCannotDriveIsAStaticPush) {
   // The independent bound: the dynamic solution's robot velocity against what a standing robot
   // can reach in the time the ball needs.
   const strategy::PushSolution dyn = strategy::solve_dynamic_push(
-      v1, (fx.task.target - st.poi).normalized() * fx.p.push.dynamic_push_speed, strategy::ImpactModel::Thesis,
-      {fx.p.model.e_n, fx.p.model.e_t});
+      v1, (fx.task.target - st.poi).normalized() * fx.p.push.dynamic_push_speed,
+      strategy::ImpactModel::Thesis, {fx.p.model.e_n, fx.p.model.e_t});
   ASSERT_TRUE(dyn.feasible);
-  const double reach = (std::sqrt(2.0) / (2.0 + std::sqrt(2.0))) * fx.p.robot.max_accel * st.t_ball_to_poi;
+  const double reach =
+      (std::sqrt(2.0) / (2.0 + std::sqrt(2.0))) * fx.p.robot.max_accel * st.t_ball_to_poi;
   ASSERT_GT(dyn.vr.norm(), reach);
   EXPECT_EQ(st.action, ActionKind::PushStatic);
   EXPECT_EQ(st.plan->vr, V2::Zero());
   // Standing, its surface sends the pass at the target (the forward model, robot at rest).
-  const V2 v2 = strategy::forward_impact(v1, V2::Zero(), st.plan->phi_s, strategy::ImpactModel::Thesis,
-                                         {fx.p.model.e_n, fx.p.model.e_t});
+  const V2 v2 =
+      strategy::forward_impact(v1, V2::Zero(), st.plan->phi_s, strategy::ImpactModel::Thesis,
+                               {fx.p.model.e_n, fx.p.model.e_t});
   const V2 want = fx.task.target - st.poi;
   EXPECT_NEAR(std::atan2(v2.y(), v2.x()), std::atan2(want.y(), want.x()), 0.02);
 }

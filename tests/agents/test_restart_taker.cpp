@@ -67,7 +67,8 @@ TEST(RestartTaker, TheSelectorTakesTheBetterWeightedRanking) {
   EXPECT_FALSE(restart_push_or_pass(rankings(0.3, 0.6), plain, SetPlayParams{}).push);
   SkillSelectorParams averse;
   averse.weights[static_cast<int>(Skill::Push)] = 0.4;
-  EXPECT_FALSE(restart_push_or_pass(rankings(0.6, 0.3), SkillSelector{averse}, SetPlayParams{}).push);
+  EXPECT_FALSE(
+      restart_push_or_pass(rankings(0.6, 0.3), SkillSelector{averse}, SetPlayParams{}).push);
   // Hysteresis: having chosen the pass, a push better by less than 0.1 does not take over.
   SkillSelector chose_pass{equal};
   chose_pass.force(Skill::Pass);
@@ -92,7 +93,8 @@ TEST(RestartTaker, ARestartIsAlwaysTaken) {
   test::Noise n(3);
   for (int k = 0; k < 200; ++k) {
     const double real = n.uniform(0.01, 1.0);
-    EXPECT_TRUE(restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), sel, SetPlayParams{}).push);
+    EXPECT_TRUE(
+        restart_push_or_pass(rankings(real, 0.0, 0.0, n.uniform(0, 1)), sel, SetPlayParams{}).push);
   }
 }
 
@@ -108,11 +110,13 @@ TEST(RestartTaker, TheTakerWaitsThenShootsAPenalty) {
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
-  TakerStep st = taker_step(t.view, {10.2, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
+  TakerStep st = taker_step(t.view, {10.2, plan, taker, false, CornerStrategy::Auto,
+                                     CornerDecision{}, sel, false, nullptr});
   EXPECT_EQ(st.intent.action, ActionKind::SetPlayPosition);
   EXPECT_FALSE(st.intent.goal.kick);
   EXPECT_FALSE(st.intent.goal.handler_on);
-  st = taker_step(t.view, {10.6, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
+  st = taker_step(t.view, {10.6, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel,
+                           false, nullptr});
   EXPECT_EQ(st.intent.action, ActionKind::Shoot);
   EXPECT_TRUE(st.intent.goal.kick);
   EXPECT_TRUE(st.taker.kick.pending);
@@ -135,13 +139,15 @@ TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
   taker.kick = send_restart_kick(RestartKick{}, 11.0, commanded, 0.0);
   const TeamPlan plan;
   const SkillSelector sel{SkillSelectorParams{}};
-  TakerStep st = taker_step(t.view, {11.1, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
+  TakerStep st = taker_step(t.view, {11.1, plan, taker, false, CornerStrategy::Auto,
+                                     CornerDecision{}, sel, false, nullptr});
   EXPECT_TRUE(st.intent.goal.kick);
   EXPECT_EQ(st.intent.goal.target, t.scene(4).self.pos);
   EXPECT_FALSE(st.confirmed);
   // Seen leaving: confirmed with the command's time and speed; the taker backs off.
   t.ball(ball + V2(0.3, 0.0), V2(5.0, 0.0));
-  st = taker_step(t.view, {11.2, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
+  st = taker_step(t.view, {11.2, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel,
+                           false, nullptr});
   ASSERT_TRUE(st.confirmed);
   EXPECT_DOUBLE_EQ(st.confirmed->t, 11.0);
   EXPECT_DOUBLE_EQ(st.confirmed->speed, 6.0);
@@ -150,7 +156,8 @@ TEST(RestartTaker, APendingKickIsConfirmedOrTriedAgain) {
   EXPECT_FALSE(st.intent.goal.handler_on);
   // Not seen within the confirm time: tried again.
   t.ball(ball);
-  st = taker_step(t.view, {11.0 + t.p.kick.confirm_time + 0.01, plan, taker, false, CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
+  st = taker_step(t.view, {11.0 + t.p.kick.confirm_time + 0.01, plan, taker, false,
+                           CornerStrategy::Auto, CornerDecision{}, sel, false, nullptr});
   EXPECT_FALSE(st.taker.kick.pending);
   EXPECT_FALSE(st.confirmed);
 }
@@ -163,7 +170,8 @@ TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
   RestartTakerState taker;
   taker.id = 4;
   const SkillSelector sel{SkillSelectorParams{}};
-  const TakerStep st = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, CornerDecision{}, sel, false, nullptr});
+  const TakerStep st = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push,
+                                           CornerDecision{}, sel, false, nullptr});
   ASSERT_TRUE(st.decision);
   EXPECT_TRUE(st.decision->push);
   EXPECT_TRUE(st.corner);
@@ -180,7 +188,8 @@ TEST(RestartTaker, AForcedCornerPushPlansThePushToTheAssist) {
   EXPECT_TRUE(st.taker.rankings.valid);
   EXPECT_EQ(st.taker.rankings.mate, 3);
   // Handle: a pass to the same team-mate instead.
-  const TakerStep pass = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, CornerDecision{}, sel, false, nullptr});
+  const TakerStep pass = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle,
+                                             CornerDecision{}, sel, false, nullptr});
   EXPECT_EQ(pass.intent.action, ActionKind::Pass);
   EXPECT_EQ(pass.plan.kind, TeamPlan::Kind::Receive);
   EXPECT_FALSE(pass.decision->push);
@@ -201,13 +210,15 @@ TEST(RestartTaker, ADecidedCornerPlayIsPlayedWhateverRanksNow) {
   CornerDecision pass;
   pass.t = 9.5;
   pass.chosen = Skill::Pass;
-  const TakerStep a = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, pass, sel, false, nullptr});
+  const TakerStep a = taker_step(
+      t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Push, pass, sel, false, nullptr});
   EXPECT_EQ(a.plan.kind, TeamPlan::Kind::Receive);
   EXPECT_FALSE(a.corner_decision);
   EXPECT_FALSE(a.intent.selected);
   CornerDecision push = pass;
   push.chosen = Skill::Push;
-  const TakerStep b = taker_step(t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, push, sel, false, nullptr});
+  const TakerStep b = taker_step(
+      t.view, {11.0, TeamPlan{}, taker, true, CornerStrategy::Handle, push, sel, false, nullptr});
   EXPECT_EQ(b.plan.kind, TeamPlan::Kind::Push);
   EXPECT_TRUE(b.plan.push.forced);
   EXPECT_FALSE(b.corner_decision);

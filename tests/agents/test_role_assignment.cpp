@@ -57,8 +57,8 @@ TEST(RoleAssignment, ExactlyOneGoalkeeperAndOneAttackerMain) {
     // One keeper: the configured one, or a stand-in when three or more robots remain.
     EXPECT_EQ(count(t, Role::Goalkeeper), (in.active[0] || active >= 3) ? 1 : 0);
     EXPECT_EQ(count(t, Role::AttackerMain), (active >= 2 || !in.active[0]) ? 1 : 0);
-    for (Role r : {Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist,
-                   Role::DefenderAssist2})
+    for (Role r :
+         {Role::AttackerAssist, Role::DefenderMain, Role::DefenderAssist, Role::DefenderAssist2})
       EXPECT_LE(count(t, r), 1);
     for (int i = 0; i < kRobotsPerTeam; ++i) EXPECT_EQ(t[i].has_value(), in.active[i]);
     if (in.active[0]) {
@@ -248,8 +248,10 @@ TEST(RoleAssignment, InputsItSaysItDoesNotNeedDoNotChangeTheRoles) {
     b.assign(warm);
     RoleInputs in = situation(n);
     for (int i = 0; i < kRobotsPerTeam; ++i) in.active[i] = n.uniform() > 0.15;
-    if (n.uniform() < 0.3) in.ball_holder = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
-    if (n.uniform() < 0.3) in.forced_attacker = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
+    if (n.uniform() < 0.3)
+      in.ball_holder = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
+    if (n.uniform() < 0.3)
+      in.forced_attacker = 1 + static_cast<int>(n.uniform() * kRobotsPerTeam) % kRobotsPerTeam;
     in.defensive = n.uniform() < 0.5;
     in.freeze = n.uniform() < 0.3;
     const RoleAssignment::Needs needs = a.needs(in);

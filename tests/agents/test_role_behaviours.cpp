@@ -18,13 +18,15 @@ using namespace mslsim::agents;
 
 namespace {
 
-constexpr double kLineY = -11.0 + 0.4;     // the keeper's line
+constexpr double kLineY = -11.0 + 0.4;         // the keeper's line
 constexpr double kAreaHalfWidth = 3.45 + 0.3;  // the own penalty area grown by area_margin
 constexpr double kAreaFrontY = -11.0 + 2.25 + 0.3;
 
 bool in_grown_area(const V2& p) { return std::abs(p.x()) < kAreaHalfWidth && p.y() < kAreaFrontY; }
 
-double heading(const V2& from, const V2& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+double heading(const V2& from, const V2& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
 
 }  // namespace
 
@@ -34,7 +36,8 @@ TEST(RoleBehaviours, TheKeeperCoversOnTheBallGoalLine) {
   t.ball(V2(3.0, 0.0));
   const BehaviourStep b = goalkeeper_step(t.scene(1));
   EXPECT_EQ(b.action, ActionKind::KeeperCover);
-  EXPECT_NEAR(b.goal.target.x(), 3.0 * 0.4 / 11.0, 1e-12);  // similar triangles from the goal centre
+  EXPECT_NEAR(b.goal.target.x(), 3.0 * 0.4 / 11.0,
+              1e-12);  // similar triangles from the goal centre
   EXPECT_NEAR(b.goal.target.y(), kLineY, 1e-12);
   EXPECT_NEAR(b.goal.heading, heading(b.goal.target, V2(3.0, 0.0)), 1e-12);
   EXPECT_FALSE(b.goal.avoid_obstacles);
@@ -175,11 +178,13 @@ TEST(RoleBehaviours, FieldRolesDispatch) {
   t.opponent(V2(-1.0, -6.0));
   AssistSpot assist;
   assist.refresh(t.scene(3));
-  EXPECT_EQ(field_role_step(Role::DefenderMain, t.scene(4), assist).action, ActionKind::DefendBlock);
+  EXPECT_EQ(field_role_step(Role::DefenderMain, t.scene(4), assist).action,
+            ActionKind::DefendBlock);
   const BehaviourStep m0 = field_role_step(Role::DefenderAssist, t.scene(5), assist);
   EXPECT_EQ(m0.action, ActionKind::DefendMark);
   EXPECT_EQ(m0.goal.target, mark_spot(t.scene(5), 0));
-  EXPECT_EQ(field_role_step(Role::DefenderAssist2, t.scene(5), assist).goal.target, mark_spot(t.scene(5), 1));
+  EXPECT_EQ(field_role_step(Role::DefenderAssist2, t.scene(5), assist).goal.target,
+            mark_spot(t.scene(5), 1));
   const BehaviourStep a = field_role_step(Role::AttackerAssist, t.scene(3), assist);
   EXPECT_EQ(a.action, ActionKind::AssistPosition);
   EXPECT_EQ(a.goal.target, assist.get());

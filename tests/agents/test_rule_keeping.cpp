@@ -1,5 +1,5 @@
-// The rules the team keeps by itself (agents/rule_keeping.h) against the rulebook (docs/design.md §3b):
-// the dribble distance, the hold-still budget, the retouch lock, one field robot in the own
+// The rules the team keeps by itself (agents/rule_keeping.h) against the rulebook (docs/design.md
+// §3b): the dribble distance, the hold-still budget, the retouch lock, one field robot in the own
 // penalty area, the opponents' goal area, the placed ball's zone.
 #include <gtest/gtest.h>
 
@@ -69,14 +69,15 @@ TEST(RuleKeeping, DribbleToNeverCarriesTheBallBeyondTheLimit) {
     const double heading = std::atan2(goal.y() - self.y(), goal.x() - self.x());
     const double carried = (mouth_at(p.robot, out, heading) - c.catch_pos).norm();
     EXPECT_LE(carried, p.skill_selector.dribble_limit + 1e-9);
-    if ((mouth_at(p.robot, target, heading) - c.catch_pos).norm() <= p.skill_selector.dribble_limit) {
+    if ((mouth_at(p.robot, target, heading) - c.catch_pos).norm() <=
+        p.skill_selector.dribble_limit) {
       EXPECT_EQ(out, target);
     }
   }
 }
 
-// No second touch by the taker (docs/design.md §3b): it stays locked for agents.set_play.retouch_lock
-// unless a team-mate has the ball or an opponent intercepted it.
+// No second touch by the taker (docs/design.md §3b): it stays locked for
+// agents.set_play.retouch_lock unless a team-mate has the ball or an opponent intercepted it.
 TEST(RuleKeeping, RetouchLock) {
   const AgentParams p;
   const RetouchLock l = lock_taker(4, 10.0, p.set_play);
@@ -87,9 +88,9 @@ TEST(RuleKeeping, RetouchLock) {
   EXPECT_EQ(release_lock(l, 10.5, false, true).id, 0);
 }
 
-// At most one field robot in the own penalty area (docs/design.md §3b): three field robots sent into it
-// in play, one keeps its target there (the attacker main going for the ball), the others are
-// sent to the area's edge; the goalkeeper is not counted.
+// At most one field robot in the own penalty area (docs/design.md §3b): three field robots sent
+// into it in play, one keeps its target there (the attacker main going for the ball), the others
+// are sent to the area's edge; the goalkeeper is not counted.
 TEST(RuleKeeping, OneFieldRobotInTheOwnPenaltyArea) {
   test::TeamFixture t;
   const double front = -t.f.half_length() + t.f.penalty_area_depth;

@@ -30,7 +30,8 @@ struct Corner {
 }  // namespace
 
 TEST(RunUp, TheBangBangBound) {
-  // From rest at 2.5 m/s^2 over 0.338 m: v = sqrt(2 a s) = 1.3 m/s, t = sqrt(2 s / a) = 0.52 s = v / a.
+  // From rest at 2.5 m/s^2 over 0.338 m: v = sqrt(2 a s) = 1.3 m/s, t = sqrt(2 s / a) = 0.52 s = v
+  // / a.
   EXPECT_NEAR(run_up_speed(0.338, 2.5), 1.3, 1e-12);
   EXPECT_NEAR(run_up_time(0.338, 2.5), 0.52, 1e-12);
   EXPECT_NEAR(run_up_distance(1.3, 2.5), 0.338, 1e-12);

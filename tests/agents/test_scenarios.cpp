@@ -1,5 +1,5 @@
-// Scenario tests with the engine and the referee (the tick of docs/design.md §1, written out here so the
-// agents can be tested before and apart from the matches runners): fixed situations, each
+// Scenario tests with the engine and the referee (the tick of docs/design.md §1, written out here
+// so the agents can be tested before and apart from the matches runners): fixed situations, each
 // asserting an outcome and that the rules were kept.
 #include <gtest/gtest.h>
 
@@ -57,7 +57,8 @@ class Pitch {
     for (int id = 1; id <= kRobotsPerTeam; ++id) {
       world_.command(Team::Home, id, h[static_cast<std::size_t>(id - 1)]);
       // A frozen away robot stands where it was put (a blocker, not a player).
-      world_.command(Team::Away, id, frozen_away.count(id) ? DriveCommand{} : a[static_cast<std::size_t>(id - 1)]);
+      world_.command(Team::Away, id,
+                     frozen_away.count(id) ? DriveCommand{} : a[static_cast<std::size_t>(id - 1)]);
     }
     world_.step();
     deliver(referee_.update(world_));
@@ -104,28 +105,43 @@ Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy,
   loop.world().place_robot(Team::Home, 4, {hw - 1.5, hl - 2.0, kHalfPi});
   loop.world().place_robot(Team::Home, 5, {1.0, hl - 3.0, kHalfPi});
   loop.team(Team::Home).set_corner_strategy(strategy);
-  const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
+  const Vec2 ball =
+      referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
   Outcome out;
   while (loop.time() < duration) {
     loop.tick();
-    out.pusher_actions.insert(std::string(agents::to_string(loop.team(Team::Home).status(5).action)));
+    out.pusher_actions.insert(
+        std::string(agents::to_string(loop.team(Team::Home).status(5).action)));
     out.pusher_had_ball |= loop.world().robot(Team::Home, 5).has_ball;
     for (const auto& e : loop.world().events())
-      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 && out.pusher_action_at_impact.empty())
-        out.pusher_action_at_impact = std::string(agents::to_string(loop.team(Team::Home).status(5).action));
+      if (e.kind == engine::EventKind::Impact && e.team == Team::Home && e.id == 5 &&
+          out.pusher_action_at_impact.empty())
+        out.pusher_action_at_impact =
+            std::string(agents::to_string(loop.team(Team::Home).status(5).action));
     for (const auto& e : loop.events()) out.fouls += e.kind == referee::RefereeEventKind::Foul;
     if (std::getenv("TRACE")) {
       static int k = 0;
-      for (const auto& e : loop.events()) printf("t=%.3f event %s %s\n", loop.time(), std::string(referee::to_string(e.kind)).c_str(), e.kind == referee::RefereeEventKind::Refbox ? std::string(to_string(e.command.kind)).c_str() : e.kind == referee::RefereeEventKind::Foul ? std::string(referee::to_string(e.rule)).c_str() : "");
+      for (const auto& e : loop.events())
+        printf("t=%.3f event %s %s\n", loop.time(), std::string(referee::to_string(e.kind)).c_str(),
+               e.kind == referee::RefereeEventKind::Refbox
+                   ? std::string(to_string(e.command.kind)).c_str()
+               : e.kind == referee::RefereeEventKind::Foul
+                   ? std::string(referee::to_string(e.rule)).c_str()
+                   : "");
       if (++k % 25 == 0) {
         const auto& b = loop.world().state().ball;
         const auto& r4 = loop.world().robot(Team::Home, 4);
         const auto& r5 = loop.world().robot(Team::Home, 5);
-        printf("t=%.2f mode=%s ball=(%.2f,%.2f v %.2f,%.2f) r4=(%.2f,%.2f,%.2f %s %s) r5=(%.2f,%.2f,%.2f %s %s)\n", loop.time(),
-               std::string(referee::to_string(loop.referee().play_mode())).c_str(), b.x, b.y, b.vx, b.vy, r4.x, r4.y, r4.theta,
-               std::string(agents::to_string(loop.team(Team::Home).status(4).action)).c_str(), r4.has_ball ? "B" : "",
-               r5.x, r5.y, r5.theta, std::string(agents::to_string(loop.team(Team::Home).status(5).action)).c_str(), r5.has_ball ? "B" : "");
+        printf(
+            "t=%.2f mode=%s ball=(%.2f,%.2f v %.2f,%.2f) r4=(%.2f,%.2f,%.2f %s %s) "
+            "r5=(%.2f,%.2f,%.2f %s %s)\n",
+            loop.time(), std::string(referee::to_string(loop.referee().play_mode())).c_str(), b.x,
+            b.y, b.vx, b.vy, r4.x, r4.y, r4.theta,
+            std::string(agents::to_string(loop.team(Team::Home).status(4).action)).c_str(),
+            r4.has_ball ? "B" : "", r5.x, r5.y, r5.theta,
+            std::string(agents::to_string(loop.team(Team::Home).status(5).action)).c_str(),
+            r5.has_ball ? "B" : "");
         const auto& c4 = loop.last_home[3];
         printf("   cmd4 vx %.2f vy %.2f w %.2f kick %d\n", c4.vx, c4.vy, c4.omega, c4.kick);
       }
@@ -137,14 +153,15 @@ Outcome corner_on_open_goal(const Config& home, agents::CornerStrategy strategy,
   return out;
 }
 
-int goals_over_seeds(const Config& home, agents::CornerStrategy strategy, const char* required_action,
-                     int seeds, bool need_capture = false) {
+int goals_over_seeds(const Config& home, agents::CornerStrategy strategy,
+                     const char* required_action, int seeds, bool need_capture = false) {
   int goals = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     const Outcome o = corner_on_open_goal(home, strategy, static_cast<std::uint64_t>(seed), 15.0);
     EXPECT_EQ(o.fouls, 0) << "seed " << seed;
     EXPECT_EQ(o.away_goals, 0) << "seed " << seed;
-    EXPECT_TRUE(o.pusher_actions.count(required_action)) << "seed " << seed << ": no " << required_action;
+    EXPECT_TRUE(o.pusher_actions.count(required_action))
+        << "seed " << seed << ": no " << required_action;
     if (need_capture) {
       EXPECT_TRUE(o.pusher_had_ball) << "seed " << seed;
     }
@@ -167,7 +184,8 @@ TEST(Scenario, PreOrientedStaticPushScoresOnAnOpenGoal) {
   home.set("agents.push.pass_prediction=kick_heading");
   int goals = 0;
   for (int seed = 1; seed <= 3; ++seed) {
-    const Outcome o = corner_on_open_goal(home, agents::CornerStrategy::Push, static_cast<std::uint64_t>(seed), 15.0);
+    const Outcome o = corner_on_open_goal(home, agents::CornerStrategy::Push,
+                                          static_cast<std::uint64_t>(seed), 15.0);
     EXPECT_EQ(o.fouls, 0) << "seed " << seed;
     EXPECT_EQ(o.away_goals, 0) << "seed " << seed;
     EXPECT_EQ(o.pusher_action_at_impact, "push_static") << "seed " << seed;
@@ -192,9 +210,11 @@ TEST(Scenario, DynamicPushScoresOnAnOpenGoal) {
 }
 
 // The handle corner on an open goal: the taker passes, robot 5 receives with its handler, turns
-// and shoots; the passer keeps out of the shot's way. 18 of the first 20 seeds scored when this was written (two bounced off the handler).
+// and shoots; the passer keeps out of the shot's way. 18 of the first 20 seeds scored when this was
+// written (two bounced off the handler).
 TEST(Scenario, ReceiveTurnAndShootScoresOnAnOpenGoal) {
-  EXPECT_GE(goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 10, true), 9);
+  EXPECT_GE(
+      goals_over_seeds(Config::defaults(), agents::CornerStrategy::Handle, "receive", 10, true), 9);
 }
 
 TEST(Scenario, KeeperSavesASlowStraightShot) {
@@ -203,8 +223,10 @@ TEST(Scenario, KeeperSavesASlowStraightShot) {
     Pitch loop(Config::defaults(), Config::defaults(), static_cast<std::uint64_t>(seed));
     const FieldGeometry& f = loop.world().field();
     const double hl = f.half_length();
-    for (int id = 1; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Away, id, false);
-    for (int id = 2; id <= kRobotsPerTeam; ++id) loop.world().set_robot_active(Team::Home, id, false);
+    for (int id = 1; id <= kRobotsPerTeam; ++id)
+      loop.world().set_robot_active(Team::Away, id, false);
+    for (int id = 2; id <= kRobotsPerTeam; ++id)
+      loop.world().set_robot_active(Team::Home, id, false);
     loop.world().place_robot(Team::Home, 1, {0.0, -hl + 0.5, kHalfPi});
     const Vec2 spot{0.5, -hl + 5.0};
     loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, spot);
@@ -238,7 +260,8 @@ TEST(Scenario, PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
     loop.world().place_robot(Team::Away, 3, {1.0, -hl + 4.0, -kHalfPi});
     loop.world().place_robot(Team::Away, 4, {-1.0, -hl + 5.0, -kHalfPi});
     loop.world().place_robot(Team::Away, 5, {0.0, 0.0, -kHalfPi});
-    const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Home, {hw, -hl});
+    const Vec2 ball =
+        referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Home, {hw, -hl});
     loop.begin_set_piece(RefboxCommandKind::Corner, Team::Away, ball);
     bool started = false, in_play = false;
     double closest = 1e9, closest_to_ball = 1e9;
@@ -246,8 +269,11 @@ TEST(Scenario, PassiveCornerKeepsThreeMetresUntilTheBallIsInPlay) {
     while (loop.time() < 30.0 && !in_play) {
       loop.tick();
       for (const auto& e : loop.events()) {
-        if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Start) started = true;
-        if (e.kind == referee::RefereeEventKind::TooClose && e.team == Team::Home) ++too_close_events;
+        if (e.kind == referee::RefereeEventKind::Refbox &&
+            e.command.kind == RefboxCommandKind::Start)
+          started = true;
+        if (e.kind == referee::RefereeEventKind::TooClose && e.team == Team::Home)
+          ++too_close_events;
         if (e.kind == referee::RefereeEventKind::SetPieceTaken) in_play = true;
       }
       if (!started) continue;
@@ -283,7 +309,8 @@ TEST(Scenario, BetweenStrategyTicksOnlyTheMotionLayerRuns) {
     loop.world().place_robot(Team::Home, id, {-4.0 + 2.0 * id, -3.0, kHalfPi});
     loop.world().place_robot(Team::Away, id, {-4.0 + 2.0 * id, 3.0, -kHalfPi});
   }
-  const Vec2 ball = referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
+  const Vec2 ball =
+      referee::corner_spot(f, loop.referee().params().corner_ball_inset, Team::Away, {hw, hl});
   loop.begin_set_piece(RefboxCommandKind::Corner, Team::Home, ball);
   int strategy_ticks_with_events = 0, motion_ticks = 0, motion_ticks_changed = 0;
   std::array<DriveCommand, kRobotsPerTeam> before{};
@@ -298,7 +325,8 @@ TEST(Scenario, BetweenStrategyTicksOnlyTheMotionLayerRuns) {
       ++motion_ticks;
       bool changed = false;
       for (int i = 0; i < kRobotsPerTeam; ++i)
-        changed = changed || loop.last_home[i].vx != before[i].vx || loop.last_home[i].vy != before[i].vy ||
+        changed = changed || loop.last_home[i].vx != before[i].vx ||
+                  loop.last_home[i].vy != before[i].vy ||
                   loop.last_home[i].omega != before[i].omega;
       motion_ticks_changed += changed ? 1 : 0;
     }
@@ -330,7 +358,8 @@ HoldOutcome play_holder(int id, Vec2 at, double heading, std::uint64_t seed, dou
   loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, {at.x + 3.0, at.y + 3.0});
   while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
   EXPECT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
-  const double mouth = Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
+  const double mouth =
+      Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
   const Vec2 ball{at.x + std::cos(heading) * mouth, at.y + std::sin(heading) * mouth};
   // Back where it started (it may have moved for the dropped ball), at rest, the ball at its mouth.
   loop.world().place_robot(Team::Home, id, {at.x, at.y, heading});
@@ -351,13 +380,14 @@ HoldOutcome play_holder(int id, Vec2 at, double heading, std::uint64_t seed, dou
 }  // namespace
 
 // A keeper that has caught the ball passes or clears it: holding it at standstill for more than
-// 1 s is a foul (MSL rules, ball handling; docs/design.md §3b). A team-mate upfield is not needed: with
-// nobody free it clears at the far goal.
+// 1 s is a foul (MSL rules, ball handling; docs/design.md §3b). A team-mate upfield is not needed:
+// with nobody free it clears at the far goal.
 TEST(Scenario, AKeeperWithTheBallGetsRidOfItWithinASecond) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const double hl = engine_params(Config::defaults()).field.half_length();
     const HoldOutcome o = play_holder(1, {0.3, -hl + 0.5}, kHalfPi, seed, 3.0);
-    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": " << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
+    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": "
+                                 << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
     EXPECT_GT(o.ball_travel, 3.0) << "seed " << seed;
     EXPECT_FALSE(o.holds_at_end) << "seed " << seed;
   }
@@ -369,9 +399,11 @@ TEST(Scenario, AKeeperWithTheBallGetsRidOfItWithinASecond) {
 TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const HoldOutcome o = play_holder(4, {1.0, -3.0}, 0.0, seed, 8.0);
-    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": " << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
+    EXPECT_TRUE(o.fouls.empty()) << "seed " << seed << ": "
+                                 << (o.fouls.empty() ? "" : referee::to_string(o.fouls[0]));
     EXPECT_FALSE(o.holds_at_end) << "seed " << seed;
-    EXPECT_GT(o.ball_travel, 3.0) << "seed " << seed;  // it let the ball go (a shot), not carried it
+    EXPECT_GT(o.ball_travel, 3.0) << "seed "
+                                  << seed;  // it let the ball go (a shot), not carried it
   }
 }
 
@@ -398,7 +430,8 @@ TEST(Scenario, ALobPassFliesOverABlockerAndIsReceived) {
     loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, {4.0, -6.0});
     while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
     ASSERT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
-    const double mouth = Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
+    const double mouth =
+        Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
     loop.world().place_robot(Team::Home, 4, {at.x, at.y, kHalfPi});
     loop.world().place_robot(Team::Home, 5, {0.4, 5.0, -kHalfPi});
     loop.world().place_robot(Team::Away, 3, {0.0, -1.8, -kHalfPi});
@@ -409,7 +442,8 @@ TEST(Scenario, ALobPassFliesOverABlockerAndIsReceived) {
     bool passed_over = false;
     int fouls = 0;
     const double t_end = loop.time() + 6.0;
-    while (loop.time() < t_end && loop.referee().play_mode() == referee::PlayMode::Play && !mate_had_ball) {
+    while (loop.time() < t_end && loop.referee().play_mode() == referee::PlayMode::Play &&
+           !mate_had_ball) {
       loop.tick();
       passer_actions.insert(std::string(agents::to_string(loop.team(Team::Home).status(4).action)));
       mate_had_ball = loop.world().robot(Team::Home, 5).has_ball;
@@ -420,7 +454,8 @@ TEST(Scenario, ALobPassFliesOverABlockerAndIsReceived) {
       passed_over |= beyond;
       for (const auto& e : loop.world().events())
         EXPECT_FALSE(!passed_over && e.kind == engine::EventKind::Impact && e.team == Team::Away)
-            << "seed " << seed << ": the blocker was hit at t = " << loop.time() << ", ball z " << loop.world().state().ball.z;
+            << "seed " << seed << ": the blocker was hit at t = " << loop.time() << ", ball z "
+            << loop.world().state().ball.z;
     }
     EXPECT_TRUE(passer_actions.count("lob_pass")) << "seed " << seed;
     EXPECT_GT(highest, 0.8) << "seed " << seed;  // over the blocker's 80 cm

@@ -38,7 +38,7 @@ struct Fixture {
   }
 };
 
-constexpr Role kRoles[] = {Role::Goalkeeper, Role::AttackerMain, Role::AttackerAssist,
+constexpr Role kRoles[] = {Role::Goalkeeper,   Role::AttackerMain,   Role::AttackerAssist,
                            Role::DefenderMain, Role::DefenderAssist, Role::DefenderAssist2};
 
 }  // namespace
@@ -56,7 +56,8 @@ TEST(SetPlays, PassiveRobotsKeepThreeMetresFromTheBall) {
     for (Role r : kRoles) {
       const auto pose = set_play_pose(r, sp, fx.s, V2(0, 5));
       // The rule distance (docs/design.md §3b), the margin kept as well.
-      EXPECT_GE((pose.pos - sp.ball).norm(), kOpponentDistance + fx.p.set_play.distance_margin - 1e-9)
+      EXPECT_GE((pose.pos - sp.ball).norm(),
+                kOpponentDistance + fx.p.set_play.distance_margin - 1e-9)
           << to_string(r) << " at " << pose.pos.transpose() << " ball " << sp.ball.transpose();
     }
   }
@@ -77,10 +78,11 @@ TEST(SetPlays, TeamMatesOfTheTakerKeepTwoMetresAndTheTakerFacesItsAim) {
         const V2 to_ball = sp.ball - pose.pos;
         EXPECT_NEAR(std::atan2(to_ball.y(), to_ball.x()), pose.heading, 1e-9);  // ball ahead
         const V2 to_aim = aim - sp.ball;
-        EXPECT_NEAR(std::atan2(to_aim.y(), to_aim.x()), pose.heading, 1e-9);    // aim beyond it
+        EXPECT_NEAR(std::atan2(to_aim.y(), to_aim.x()), pose.heading, 1e-9);  // aim beyond it
         continue;
       }
-      EXPECT_GE((pose.pos - sp.ball).norm(), kTeammateDistance + fx.p.set_play.distance_margin - 1e-9);
+      EXPECT_GE((pose.pos - sp.ball).norm(),
+                kTeammateDistance + fx.p.set_play.distance_margin - 1e-9);
     }
     // The corner receiver / pusher waits before the goal (thesis Fig. 3.1).
     const V2 spot = set_play_pose(Role::AttackerAssist, sp, fx.s, V2(1, 6)).pos;
@@ -101,7 +103,8 @@ TEST(SetPlays, KickoffEveryoneInTheOwnHalf) {
       const auto pose = set_play_pose(r, sp, fx.s, V2(2, 6));
       EXPECT_LT(pose.pos.y(), 0.0) << to_string(r);
       if (!(ours && r == Role::AttackerMain)) {
-        EXPECT_GE(pose.pos.norm(), (ours ? kTeammateDistance : kOpponentDistance) - 1e-9) << to_string(r);
+        EXPECT_GE(pose.pos.norm(), (ours ? kTeammateDistance : kOpponentDistance) - 1e-9)
+            << to_string(r);
       }
     }
   }
@@ -114,7 +117,8 @@ TEST(SetPlays, DroppedBallOneMetre) {
   sp.kind = RefboxCommandKind::DropBall;
   sp.ball = V2(1, 1);
   for (Role r : kRoles)
-    EXPECT_GE((set_play_pose(r, sp, fx.s, V2(1, 1.5)).pos - sp.ball).norm(), kDroppedBallDistance - 1e-9);
+    EXPECT_GE((set_play_pose(r, sp, fx.s, V2(1, 1.5)).pos - sp.ball).norm(),
+              kDroppedBallDistance - 1e-9);
 }
 
 TEST(SetPlays, KeepClearMovesRadially) {
@@ -129,9 +133,9 @@ TEST(SetPlays, KeepClearMovesRadially) {
 // they do, some role and set piece shows it matters.
 TEST(SetPlays, PosesThatDoNotUseTheAssistSpotIgnoreIt) {
   test::Noise n(47);
-  constexpr RefboxCommandKind kKinds[] = {RefboxCommandKind::Kickoff, RefboxCommandKind::Freekick,
+  constexpr RefboxCommandKind kKinds[] = {RefboxCommandKind::Kickoff,  RefboxCommandKind::Freekick,
                                           RefboxCommandKind::Goalkick, RefboxCommandKind::Throwin,
-                                          RefboxCommandKind::Corner, RefboxCommandKind::Penalty,
+                                          RefboxCommandKind::Corner,   RefboxCommandKind::Penalty,
                                           RefboxCommandKind::DropBall};
   int used_and_mattered = 0;
   for (int k = 0; k < 300; ++k) {
@@ -290,10 +294,10 @@ TEST(SetPlays, SetPieceManMarkingGoesGoalSideOfTheNearestReceivers) {
   w.p.defence.set_piece_man_marking = true;
   const SetPiece sp = their_corner();
   // Listed far ones first: the order of the list must not matter.
-  w.opponent(0.0, 0.0);     // 11 m from our goal: beyond mark_zone, left free
-  w.opponent(-2.0, -6.0);   // sqrt(29) = 5.385 m from the goal
-  w.opponent(6.8, -10.6);   // the taker (nearest the ball) is kept away by the rule distance
-  w.opponent(1.0, -8.0);    // sqrt(10) = 3.162 m
+  w.opponent(0.0, 0.0);    // 11 m from our goal: beyond mark_zone, left free
+  w.opponent(-2.0, -6.0);  // sqrt(29) = 5.385 m from the goal
+  w.opponent(6.8, -10.6);  // the taker (nearest the ball) is kept away by the rule distance
+  w.opponent(1.0, -8.0);   // sqrt(10) = 3.162 m
   // 1 m from the receiver towards the goal centre (0, -11).
   const V2 a = set_piece_mark_spot(w.s, sp, 0);
   EXPECT_NEAR(a.x(), 1.0 - 1.0 / std::sqrt(10.0), 1e-12);
@@ -345,11 +349,14 @@ TEST(SetPlays, SetPieceManMarkingRandomScenes) {
     const V2 goal(0, -11);
     std::size_t taker = 0;
     for (std::size_t i = 1; i < w.s.opponents.size(); ++i)
-      if ((w.s.opponents[i].centre - sp.ball).norm() < (w.s.opponents[taker].centre - sp.ball).norm()) taker = i;
+      if ((w.s.opponents[i].centre - sp.ball).norm() <
+          (w.s.opponents[taker].centre - sp.ball).norm())
+        taker = i;
     std::vector<double> dists;
     std::vector<V2> marked;
     for (std::size_t i = 0; i < w.s.opponents.size(); ++i)
-      if (i != taker && (w.s.opponents[i].centre - goal).norm() <= 8.0) marked.push_back(w.s.opponents[i].centre);
+      if (i != taker && (w.s.opponents[i].centre - goal).norm() <= 8.0)
+        marked.push_back(w.s.opponents[i].centre);
     std::sort(marked.begin(), marked.end(),
               [&](const V2& a, const V2& b) { return (a - goal).norm() < (b - goal).norm(); });
     for (int d = 0; d < 2; ++d) {
@@ -450,7 +457,8 @@ TEST(SetPlays, SeparateTargetsRandomScenes) {
       V2 q;
       const double r = n.uniform();
       if (i > 0 && r < 0.5) {
-        q = t[static_cast<std::size_t>(n.uniform() * i)] + V2(n.uniform(-sep, sep), n.uniform(-sep, sep));
+        q = t[static_cast<std::size_t>(n.uniform() * i)] +
+            V2(n.uniform(-sep, sep), n.uniform(-sep, sep));
       } else if (r < 0.75) {
         const double a = n.uniform(-std::numbers::pi, std::numbers::pi);
         q = ball + keep * V2(std::cos(a), std::sin(a));
@@ -461,7 +469,8 @@ TEST(SetPlays, SeparateTargetsRandomScenes) {
       mv[i] = n.uniform() < 0.8;
     }
     const std::vector<V2> before = t;
-    separate_targets(t, std::span<const bool>(mv, static_cast<std::size_t>(m)), ball, keep, sep, bounds);
+    separate_targets(t, std::span<const bool>(mv, static_cast<std::size_t>(m)), ball, keep, sep,
+                     bounds);
     EXPECT_EQ(t[0], before[0]) << k;
     for (int i = 1; i < m; ++i) {
       const std::vector<V2> earlier(t.begin(), t.begin() + i);
@@ -525,7 +534,7 @@ TEST(SetPlays, SeparateTargetsRandomScenes) {
       EXPECT_LT(longest_free(offset - step), step + h) << k << " " << i << " moved " << offset;
     }
   }
-  EXPECT_GT(moved_total, 200);  // the scenes do collide
+  EXPECT_GT(moved_total, 200);            // the scenes do collide
   EXPECT_LT(unsolved, moved_total / 20);  // and nearly always a free place exists
   RecordProperty("moved", moved_total);
   RecordProperty("unsolved", unsolved);

@@ -23,8 +23,8 @@ ShotLane worked_lane() {
 
 // A random lane to the goal line y = 11 (posts at +-half): ball x in [-bx, bx], y in [y0, y1];
 // drawn in the order ball x, ball y, half, margin.
-ShotLane random_goal_lane(mslsim::agents::test::Noise& noise, double bx, double y0, double y1, double half_lo,
-                          double half_hi, double margin_lo, double margin_hi) {
+ShotLane random_goal_lane(mslsim::agents::test::Noise& noise, double bx, double y0, double y1,
+                          double half_lo, double half_hi, double margin_lo, double margin_hi) {
   ShotLane l;
   const double x = noise.uniform(-bx, bx);
   const double y = noise.uniform(y0, y1);
@@ -55,7 +55,8 @@ TEST(ShotLane, DistanceIsZeroInsideAndMatchesTheEdgeLineOutside) {
   const ShotLane l = worked_lane();
   EXPECT_DOUBLE_EQ(shot_lane_distance(l, V2(0.0, 5.0)), 0.0);
   // Beside the left edge (the line through (0,0) and (-1,10), normal (10,1)/sqrt(101)).
-  EXPECT_NEAR(shot_lane_distance(l, V2(-3.0, 5.0)), std::abs(10.0 * -3.0 + 5.0) / std::sqrt(101.0), 1e-12);
+  EXPECT_NEAR(shot_lane_distance(l, V2(-3.0, 5.0)), std::abs(10.0 * -3.0 + 5.0) / std::sqrt(101.0),
+              1e-12);
   // Behind the ball: the distance to the ball vertex.
   EXPECT_NEAR(shot_lane_distance(l, V2(0.0, -2.0)), 2.0, 1e-12);
   // Beyond the goal line, between the posts: to the mouth.

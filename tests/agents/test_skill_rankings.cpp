@@ -27,7 +27,8 @@ TEST(SkillRankings, ReceiverFreedomHandWorked) {
   // gap 4.4 m = 0.88 s: 0.88 - 0.6283 = 0.2517.
   w.s.opponents.clear();
   w.opponent(0, 0);
-  EXPECT_NEAR(receiver_freedom(w.s, V2(5, 5), V2(0, 5)), 0.88 - 0.5 * std::numbers::pi / 2.5, 1e-12);
+  EXPECT_NEAR(receiver_freedom(w.s, V2(5, 5), V2(0, 5)), 0.88 - 0.5 * std::numbers::pi / 2.5,
+              1e-12);
   // An opponent next to the receiver: no time at all.
   w.s.opponents.clear();
   w.opponent(0.55, 5);
@@ -63,7 +64,8 @@ TEST(SkillRankings, ReceiverFreedomIsMonotoneInTheOpponentsDistance) {
     double last = -1.0;
     for (double d = 0.0; d <= 10.0; d += 0.5) {
       w.s.opponents.clear();
-      w.opponent(rec.x() + d * dir.x(), std::min(rec.y() + d * dir.y(), 10.0));  // never in the goal area
+      w.opponent(rec.x() + d * dir.x(),
+                 std::min(rec.y() + d * dir.y(), 10.0));  // never in the goal area
       const double f = receiver_freedom(w.s, from, rec);
       EXPECT_GE(f, 0.0);
       EXPECT_LE(f, 1.0);

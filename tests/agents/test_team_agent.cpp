@@ -57,7 +57,8 @@ Observation frame(const Situation& s, Team team, int id, double t) {
   o.ball_seen = true;
   o.ball = s.ball;
   for (int j = 1; j <= kRobotsPerTeam; ++j)
-    if (j != id && s.seen[j - 1]) o.robots.push_back({team, j, s.home[j - 1].x, s.home[j - 1].y, s.home[j - 1].theta});
+    if (j != id && s.seen[j - 1])
+      o.robots.push_back({team, j, s.home[j - 1].x, s.home[j - 1].y, s.home[j - 1].theta});
   for (int k = 0; k < static_cast<int>(s.away.size()); ++k)
     o.robots.push_back({other(team), k + 1, s.away[k].x, s.away[k].y, 0.0});
   return o;
@@ -70,8 +71,9 @@ AgentParams params() {
 }
 
 // Plays `agent` on the still situation from `t0` for `duration`; returns the last commands.
-std::array<DriveCommand, kRobotsPerTeam> play(TeamAgent& agent, const Situation& s, double t0, double duration,
-                                              std::vector<std::array<DriveCommand, kRobotsPerTeam>>* all = nullptr) {
+std::array<DriveCommand, kRobotsPerTeam> play(
+    TeamAgent& agent, const Situation& s, double t0, double duration,
+    std::vector<std::array<DriveCommand, kRobotsPerTeam>>* all = nullptr) {
   std::array<DriveCommand, kRobotsPerTeam> cmd{};
   double next_frame = t0;
   const int steps = static_cast<int>(std::lround(duration / kStep));
@@ -88,7 +90,9 @@ std::array<DriveCommand, kRobotsPerTeam> play(TeamAgent& agent, const Situation&
   return cmd;
 }
 
-bool still(const DriveCommand& c) { return c.vx == 0.0 && c.vy == 0.0 && c.omega == 0.0 && !c.kick; }
+bool still(const DriveCommand& c) {
+  return c.vx == 0.0 && c.vy == 0.0 && c.omega == 0.0 && !c.kick;
+}
 
 }  // namespace
 
@@ -160,7 +164,8 @@ TEST(TeamAgent, StopStandsEveryRobotStill) {
   play(agent, s, 0.3 + kStep, 0.5, &all);
   for (const auto& cmd : all)
     for (int id = 1; id <= kRobotsPerTeam; ++id) EXPECT_TRUE(still(cmd[id - 1])) << id;
-  for (int id = 1; id <= kRobotsPerTeam; ++id) EXPECT_EQ(agent.status(id).action, ActionKind::Stop) << id;
+  for (int id = 1; id <= kRobotsPerTeam; ++id)
+    EXPECT_EQ(agent.status(id).action, ActionKind::Stop) << id;
 }
 
 // A kick-off for the home team: each team positions in its own half (home y <= 0, away y >= 0),
@@ -172,7 +177,8 @@ TEST(TeamAgent, KickOffPositionsInTheOwnHalf) {
   TeamAgent away(Team::Away, p, kFieldMsl2024, 1);
   Situation s;
   s.ball = {0.0, 0.0};
-  const Situation turned = s.turned();  // the away team's robots where the home team's stand, turned
+  const Situation turned =
+      s.turned();  // the away team's robots where the home team's stand, turned
   for (TeamAgent* a : {&home, &away}) {
     play(*a, a == &home ? s : turned, 0.0, 0.2);
     a->on_refbox({RefboxCommandKind::Stop, std::nullopt, {}, 0.2});

@@ -120,7 +120,8 @@ TEST(TeamPlan, ThePusherIsReadyInItsPoseAndStill) {
 // pass holding the ball ends the plan.
 TEST(TeamPlan, ThePassersAndTheReceiversSteps) {
   test::TeamFixture t;
-  const TeamPlan plan = plan_shot(receive_plan(2, 3, V2(1, 7)), SentKick{1.0, 5.0, 0.0, V2(5, 5), false});
+  const TeamPlan plan =
+      plan_shot(receive_plan(2, 3, V2(1, 7)), SentKick{1.0, 5.0, 0.0, V2(5, 5), false});
   t.place(2, V2(5, 5), 0.0);
   const PlanStep passer = plan_step(plan, t.scene(2), false, t.assist);
   EXPECT_EQ(passer.intent.action, ActionKind::AssistPosition);
@@ -153,6 +154,7 @@ TEST(TeamPlan, TeamMatesKeepOutOfTheShotLane) {
     const V2 to = shot_lane_target(g, ActionKind::AssistPosition, t.scene(3), 2, TeamPlan{});
     EXPECT_GE(shot_lane_distance(lane, to), margin - 1e-6) << k;
     EXPECT_EQ(shot_lane_target(g, ActionKind::Receive, t.scene(3), 2, TeamPlan{}), g.target);
-    EXPECT_EQ(shot_lane_target(g, ActionKind::AssistPosition, t.scene(3), std::nullopt, TeamPlan{}), g.target);
+    EXPECT_EQ(shot_lane_target(g, ActionKind::AssistPosition, t.scene(3), std::nullopt, TeamPlan{}),
+              g.target);
   }
 }

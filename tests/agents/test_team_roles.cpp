@@ -33,7 +33,8 @@ struct Inputs {
     t.ball(V2(0.0, 0.0));
   }
   TeamRoleInputs at(double now, DefensiveSwitch defensive = {}) {
-    const RoleContext c{now, t.scene(coordinator), taker, locked, plan, kicked_at, receiver, defensive};
+    const RoleContext c{now,      t.scene(coordinator), taker, locked, plan, kicked_at, receiver,
+                        defensive};
     return team_role_inputs(t.view, c, roles);
   }
   static constexpr double kHalfPi = 1.5707963267948966;

@@ -45,8 +45,9 @@ TEST(TurnAway, ANearBlockerOnTheShortWayTurnsTheRobotTheLongWay) {
   // short way 1 - 2 (pi / 2) / (2 pi) = 0.5: clockwise.
   fx.blocker(V2(0.6, 6.8));
   EXPECT_NEAR(short_turn_ranking(want), 0.5, 1e-12);
-  EXPECT_NEAR(away_turn_ranking((V2(0.6, 6.8) - V2(0.368, 6.0)).norm(), fx.p.handling.turn_away_dist),
-              1.0 - std::hypot(0.232, 0.8) / 2.0, 1e-12);
+  EXPECT_NEAR(
+      away_turn_ranking((V2(0.6, 6.8) - V2(0.368, 6.0)).norm(), fx.p.handling.turn_away_dist),
+      1.0 - std::hypot(0.232, 0.8) / 2.0, 1e-12);
   EXPECT_EQ(turn_direction(fx.s, want), -1);
   // Farther (1.5 m: 0.25 < 0.5): the short way.
   fx.blocker(V2(0.368, 7.5));

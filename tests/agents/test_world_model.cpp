@@ -245,7 +245,8 @@ TEST(WorldModel, OwnPoseLatencyRandom) {
     wm.on_observation(o);
     wm.update(t0 + lag);
     const double sign = team == Team::Home ? 1.0 : -1.0;
-    const V2 expected = sign * V2(pose.x + o.self_velocity.x * lag, pose.y + o.self_velocity.y * lag);
+    const V2 expected =
+        sign * V2(pose.x + o.self_velocity.x * lag, pose.y + o.self_velocity.y * lag);
     EXPECT_NEAR((wm.self_pos() - expected).norm(), 0.0, 1e-9) << k;
   }
 }

@@ -52,7 +52,8 @@ TEST(BallHandler, CapturesASlowBallArrivingInTheMouth) {
 }
 
 TEST(BallHandler, CapturesOnlyWithTheMouthTowardsTheBall) {
-  for (double deg : {0.0, 8.0, -12.0, 17.0}) EXPECT_TRUE(roll_at_robot(deg * kPi / 180, 2.0)) << deg;
+  for (double deg : {0.0, 8.0, -12.0, 17.0})
+    EXPECT_TRUE(roll_at_robot(deg * kPi / 180, 2.0)) << deg;
   for (double deg : {30.0, -45.0, 90.0, 180.0, -135.0})
     EXPECT_FALSE(roll_at_robot(deg * kPi / 180, 2.0)) << deg;
   EXPECT_FALSE(roll_at_robot(0.0, 2.0, 1, /*handler=*/false));
@@ -77,7 +78,7 @@ TEST(BallHandler, HoldsTheBallWithinTheWithBallLimits) {
   ASSERT_TRUE(w.robot(Team::Home, 1).has_ball);
   const EngineParams& p = w.params();
   DriveCommand fast;
-  fast.vx = 4.0;  // more than the 1.5 m/s allowed with the ball
+  fast.vx = 4.0;     // more than the 1.5 m/s allowed with the ball
   fast.omega = 0.5;  // a curve of 1.5 m/s x 0.5 rad/s needs 0.75 m/s^2, within the 1 m/s^2
   w.command(Team::Home, 1, fast);
   double prev = 0.0;
@@ -160,7 +161,8 @@ TEST(BallHandler, AnotherHousingReachingAHeldBallKnocksItLoose) {
   for (int k = 0; k < 1000 && !away_touch; ++k) {
     w.step();
     released |= has_event(w, EventKind::Release);
-    for (const Event& e : w.events()) away_touch |= e.kind == EventKind::Touch && e.team == Team::Away;
+    for (const Event& e : w.events())
+      away_touch |= e.kind == EventKind::Touch && e.team == Team::Away;
   }
   EXPECT_TRUE(released);
   EXPECT_TRUE(away_touch);
@@ -238,7 +240,8 @@ TEST(BallHandler, AKickCommandRepeatedEveryStepFiresOncePerBall) {
   for (int k = 0; k < 500; ++k) {
     w.command(Team::Home, 1, kick);  // as an agent would, every tick
     w.step();
-    for (const Event& e : w.events()) kicks += e.kind == EventKind::Touch && e.how == TouchHow::Kick;
+    for (const Event& e : w.events())
+      kicks += e.kind == EventKind::Touch && e.how == TouchHow::Kick;
   }
   EXPECT_EQ(kicks, 1);
   EXPECT_NEAR(w.state().ball.vx, 3.0 + w.params().ball.bdf * (w.time() - 0.002 * 2), 0.02);

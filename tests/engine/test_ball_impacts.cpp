@@ -48,7 +48,8 @@ TEST(Impact, OutgoingVelocityFollowsTheRigidBodyLawOverRandomCases) {
     const Vec2 n_local = face_normal(face);
     const Vec2 on_face = {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
     const double r = p.ball.radius;
-    const Vec2 centre_local = {on_face.x + (r - 0.001) * n_local.x, on_face.y + (r - 0.001) * n_local.y};
+    const Vec2 centre_local = {on_face.x + (r - 0.001) * n_local.x,
+                               on_face.y + (r - 0.001) * n_local.y};
     const Vec2 centre = {1.0 + rot(centre_local, theta).x, 2.0 + rot(centre_local, theta).y};
     // Ball velocity relative to the surface: into the face at up to 60 deg off the normal.
     const Vec2 n = rot(n_local, theta);

@@ -49,7 +49,7 @@ TEST(BallRolling, DistanceAfterAGivenTimeBeforeStopping) {
   for (int k = 0; k < steps; ++k) w.step();
   const double t = w.time();
   EXPECT_NEAR(w.state().ball.x, 3.0 * t + 0.5 * p.ball.bdf * t * t, 3.0 * p.dt);  // (3.5)
-  EXPECT_NEAR(w.state().ball.vx, 3.0 + p.ball.bdf * t, 1e-4);                      // (3.6)
+  EXPECT_NEAR(w.state().ball.vx, 3.0 + p.ball.bdf * t, 1e-4);                     // (3.6)
 }
 
 // A hollow sphere (I = 2/3 m r^2) kicked without spin slides with friction mu g until

@@ -30,7 +30,8 @@ b2PolygonShape random_polygon(std::mt19937_64& rng, int k) {
   for (int i = 0; i < n; ++i) {
     // Now and then a half disc (a housing half: the cut face through the origin).
     const float span = k % 3 == 0 ? 3.1415926f : 6.2831853f;
-    const float a = span * static_cast<float>(i) / static_cast<float>(k % 3 == 0 ? n - 1 : n) + 0.1f * unit(rng);
+    const float a = span * static_cast<float>(i) / static_cast<float>(k % 3 == 0 ? n - 1 : n) +
+                    0.1f * unit(rng);
     const float r = 0.1f + 0.15f * std::abs(unit(rng));
     v[i].Set(r * std::cos(a), r * std::sin(a));
   }
@@ -99,15 +100,20 @@ TEST(Box2dCollide, SurelyBesideOnlyWhenTheLibraryFindsNoPoint) {
       edge.SetOneSided(v1 - d, v1, v2, v2 + d);
     }
     b2Transform xf_edge;
-    xf_edge.Set(k % 3 == 0 ? b2Vec2(0.0f, 0.0f) : b2Vec2(unit(rng), unit(rng)), k % 3 == 0 ? 0.0f : unit(rng));
+    xf_edge.Set(k % 3 == 0 ? b2Vec2(0.0f, 0.0f) : b2Vec2(unit(rng), unit(rng)),
+                k % 3 == 0 ? 0.0f : unit(rng));
     // The polygon beside the edge (either side), somewhere along it or past an end.
     const b2Vec2 normal(d.y, -d.x);
     const float t = -0.3f + 1.6f * std::abs(unit(rng));
     b2Transform xf_polygon;
-    xf_polygon.Set(b2Mul(xf_edge, v1 + t * len * d + (k % 4 < 2 ? 1.0f : -1.0f) * gap(rng) * normal), 7.0f * unit(rng));
+    xf_polygon.Set(
+        b2Mul(xf_edge, v1 + t * len * d + (k % 4 < 2 ? 1.0f : -1.0f) * gap(rng) * normal),
+        7.0f * unit(rng));
     compare_once(
         k, surely_beside(edge, xf_edge, polygon, xf_polygon), tally,
-        [&](b2Manifold* m) { library_collide_edge_and_polygon(m, &edge, xf_edge, &polygon, xf_polygon); },
+        [&](b2Manifold* m) {
+          library_collide_edge_and_polygon(m, &edge, xf_edge, &polygon, xf_polygon);
+        },
         [&](b2Manifold* m) { b2CollideEdgeAndPolygon(m, &edge, xf_edge, &polygon, xf_polygon); });
     if (HasFatalFailure()) return;
   }

@@ -49,7 +49,8 @@ std::uint32_t bits(float f) { return std::bit_cast<std::uint32_t>(f); }
 
 TEST(Box2dAabb, PolygonBoundsAreTheLibrarysBitForBit) {
   std::mt19937_64 rng(20261217);
-  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f), angle(-7.0f, 7.0f);
+  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f),
+      angle(-7.0f, 7.0f);
   for (int k = 0; k < 20000; ++k) {
     b2PolygonShape shape;
     if (k % 5 == 0) {
@@ -58,7 +59,8 @@ TEST(Box2dAabb, PolygonBoundsAreTheLibrarysBitForBit) {
       b2Vec2 v[b2_maxPolygonVertices];
       const int n = 3 + k % (b2_maxPolygonVertices - 2);
       for (int i = 0; i < n; ++i) {
-        const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
+        const float a =
+            6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
         const float r = 0.2f + std::abs(coord(rng));
         v[i].Set(r * std::cos(a), r * std::sin(a));
       }
@@ -70,7 +72,8 @@ TEST(Box2dAabb, PolygonBoundsAreTheLibrarysBitForBit) {
     if (k % 3 == 0) shape.m_vertices[0].Set(0.0f, shape.m_vertices[0].y);
     b2Transform xf;
     // Now and then a position or rotation of exact zeros (signed zeros in the products).
-    xf.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)), k % 11 == 0 ? 0.0f : angle(rng));
+    xf.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)),
+           k % 11 == 0 ? 0.0f : angle(rng));
     b2AABB got;
     shape.ComputeAABB(&got, xf, 0);
     const b2AABB want = aabb_by_definition(shape, xf);
@@ -122,7 +125,8 @@ TEST(Box2dAabb, BroadPhaseKeepsExactlyWhenTheTreeDoesNotMove) {
 // given the exact swept box and displacement, leaves the proxy where it is; and it holds often.
 TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
   std::mt19937_64 rng(20261220);
-  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f), angle(-7.0f, 7.0f);
+  std::uniform_real_distribution<float> coord(-0.4f, 0.4f), place(-12.0f, 12.0f),
+      angle(-7.0f, 7.0f);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   const auto box_at = [](const b2PolygonShape& s, const b2Transform& xf) {
     b2AABB b;
@@ -131,7 +135,8 @@ TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
   };
   const auto near = [&](const b2Transform& from, float reach) {
     b2Transform xf;
-    xf.Set(from.p + reach * b2Vec2(unit(rng), unit(rng)), from.q.GetAngle() + 2.0f * reach * unit(rng));
+    xf.Set(from.p + reach * b2Vec2(unit(rng), unit(rng)),
+           from.q.GetAngle() + 2.0f * reach * unit(rng));
     return xf;
   };
   int sure = 0, kept = 0, huge = 0;
@@ -140,7 +145,8 @@ TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
     b2Vec2 v[b2_maxPolygonVertices];
     const int n = 3 + k % (b2_maxPolygonVertices - 2);
     for (int i = 0; i < n; ++i) {
-      const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
+      const float a =
+          6.2831853f * static_cast<float>(i) / static_cast<float>(n) + 0.3f * coord(rng);
       const float r = 0.05f + std::abs(coord(rng));
       v[i].Set(0.1f * coord(rng) + r * std::cos(a), r * std::sin(a));
     }
@@ -153,7 +159,8 @@ TEST(Box2dAabb, SurelyKeptOnlyWhenTheTreeKeeps) {
     }
     // The tree's box: made at xf0, now and then moved on with a (fast) predicted motion.
     b2Transform xf0;
-    xf0.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)), k % 11 == 0 ? 0.0f : angle(rng));
+    xf0.Set(k % 7 == 0 ? b2Vec2(0.0f, -0.0f) : b2Vec2(place(rng), place(rng)),
+            k % 11 == 0 ? 0.0f : angle(rng));
     b2DynamicTree tree;
     const int32 id = tree.CreateProxy(box_at(shape, xf0), nullptr);
     if (k % 3 == 0) {
@@ -200,7 +207,8 @@ TEST(Box2dAabb, StartTransformIsTheLibrarysBitForBit) {
     def.position.Set(-6.0f + 2.1f * static_cast<float>(i), 0.5f * static_cast<float>(i % 3));
     b2Body* b = world.CreateBody(&def);
     b2PolygonShape box;
-    box.SetAsBox(0.2f, 0.15f, b2Vec2(0.05f * static_cast<float>(i + 1), -0.03f * static_cast<float>(i)), 0.3f);
+    box.SetAsBox(0.2f, 0.15f,
+                 b2Vec2(0.05f * static_cast<float>(i + 1), -0.03f * static_cast<float>(i)), 0.3f);
     b->CreateFixture(&box, 1.0f);
     bodies.push_back(b);
   }
@@ -266,7 +274,9 @@ TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
       b2BodyDef def;
       def.type = b2_dynamicBody;
       def.position.Set(-3.0f + 1.1f * static_cast<float>(i), 0.3f * static_cast<float>(i % 2));
-      if (t == &with) def.userData.pointer = reinterpret_cast<std::uintptr_t>(&memos[static_cast<std::size_t>(i)]);
+      if (t == &with)
+        def.userData.pointer =
+            reinterpret_cast<std::uintptr_t>(&memos[static_cast<std::size_t>(i)]);
       b2Body* b = t->world.CreateBody(&def);
       for (float side : {1.0f, -1.0f}) {
         b2Vec2 v[4] = {{0.0f, 0.0f}, {0.25f, 0.0f}, {0.2f, side * 0.2f}, {0.0f, side * 0.25f}};
@@ -324,7 +334,7 @@ TEST(Box2dAabb, BoxesKeptInAMemoChangeNothing) {
     skipped += stale_boxes(with.bodies, without.bodies);
   }
   for (const FixtureBoxMemo& m : memos) reused += m.valid[0] && m.valid[1] && m.end_valid ? 1 : 0;
-  EXPECT_EQ(reused, 6);  // every body's two fixtures and its start transform used their memo
+  EXPECT_EQ(reused, 6);      // every body's two fixtures and its start transform used their memo
   EXPECT_GT(skipped, 2000);  // and often computed no box at all
 }
 

@@ -21,9 +21,11 @@ namespace mslsim::engine::testing {
 namespace {
 
 constexpr Box2dOverride kAll[kBox2dOverrides] = {
-    Box2dOverride::TimerConstructor,   Box2dOverride::TimerReset,      Box2dOverride::TimerGetMilliseconds,
-    Box2dOverride::PolygonComputeAabb, Box2dOverride::FixtureSynchronize, Box2dOverride::BodySynchronizeFixtures,
-    Box2dOverride::TimeOfImpact,       Box2dOverride::CollidePolygons, Box2dOverride::CollideEdgeAndPolygon,
+    Box2dOverride::TimerConstructor,      Box2dOverride::TimerReset,
+    Box2dOverride::TimerGetMilliseconds,  Box2dOverride::PolygonComputeAabb,
+    Box2dOverride::FixtureSynchronize,    Box2dOverride::BodySynchronizeFixtures,
+    Box2dOverride::TimeOfImpact,          Box2dOverride::CollidePolygons,
+    Box2dOverride::CollideEdgeAndPolygon,
 };
 
 // The overrides that can leave a call to the library (all but the timer and the polygon bounds).
@@ -34,7 +36,8 @@ bool has_shortcut(Box2dOverride k) {
 
 Box2dOverrideCounts minus(const Box2dOverrideCounts& a, const Box2dOverrideCounts& b) {
   Box2dOverrideCounts d;
-  for (int k = 0; k < kBox2dOverrides; ++k) d[k] = {a[k].calls - b[k].calls, a[k].decided - b[k].decided};
+  for (int k = 0; k < kBox2dOverrides; ++k)
+    d[k] = {a[k].calls - b[k].calls, a[k].decided - b[k].decided};
   return d;
 }
 
@@ -48,7 +51,8 @@ Box2dOverrideCounts calls_inside(int steps, Step&& step, Between&& between) {
     between(n);
     const Box2dOverrideCounts before = box2d_override_calls();
     for (int k = 0; k < kBox2dOverrides; ++k)
-      EXPECT_EQ(before[k].calls, before_between[k].calls) << box2d_override_name(kAll[k]) << " outside Step";
+      EXPECT_EQ(before[k].calls, before_between[k].calls)
+          << box2d_override_name(kAll[k]) << " outside Step";
     step();
     const Box2dOverrideCounts d = minus(box2d_override_calls(), before);
     for (int k = 0; k < kBox2dOverrides; ++k) {
@@ -73,8 +77,10 @@ void expect_each_reached(const Box2dOverrideCounts& c, int steps) {
     }
   }
   // Step times itself (a b2Timer, read at its end) every time.
-  EXPECT_GE(c[static_cast<int>(Box2dOverride::TimerConstructor)].calls, static_cast<std::uint64_t>(steps));
-  EXPECT_GE(c[static_cast<int>(Box2dOverride::TimerGetMilliseconds)].calls, static_cast<std::uint64_t>(steps));
+  EXPECT_GE(c[static_cast<int>(Box2dOverride::TimerConstructor)].calls,
+            static_cast<std::uint64_t>(steps));
+  EXPECT_GE(c[static_cast<int>(Box2dOverride::TimerGetMilliseconds)].calls,
+            static_cast<std::uint64_t>(steps));
 }
 
 b2Vec2 v2(double x, double y) { return {static_cast<float>(x), static_cast<float>(y)}; }
@@ -116,8 +122,9 @@ TEST(Box2dOverrides, EachIsReachedFromInsideTheLibrarysStep) {
     double phase;
   };
   const std::vector<Swing> swings = {
-      {v2(3.35, 0.0), v2(1, 0), 0.0},   {v2(0.0, 1.35), v2(0, 1), 1.0},  {v2(-1.7, 1.9), v2(0, 1), 2.0},
-      {v2(-1.5, -1.0), v2(1, 0), 0.0},  {v2(-0.5, -1.0), v2(-1, 0), 0.0}, {v2(1.5, -1.5), v2(1, 1), 0.5},
+      {v2(3.35, 0.0), v2(1, 0), 0.0},   {v2(0.0, 1.35), v2(0, 1), 1.0},
+      {v2(-1.7, 1.9), v2(0, 1), 2.0},   {v2(-1.5, -1.0), v2(1, 0), 0.0},
+      {v2(-0.5, -1.0), v2(-1, 0), 0.0}, {v2(1.5, -1.5), v2(1, 1), 0.5},
   };
   std::vector<FixtureBoxMemo> memos(swings.size());
   std::vector<b2Body*> robots;
@@ -130,9 +137,11 @@ TEST(Box2dOverrides, EachIsReachedFromInsideTheLibrarysStep) {
       [&](int n) {
         const double t = static_cast<double>(kDt) * n;
         for (std::size_t i = 0; i < robots.size(); ++i) {
-          const double speed = 0.8 * std::cos(1.6 * t + swings[i].phase);  // +-0.5 m about the place
+          const double speed =
+              0.8 * std::cos(1.6 * t + swings[i].phase);  // +-0.5 m about the place
           robots[i]->SetLinearVelocity(static_cast<float>(speed) * swings[i].axis);
-          robots[i]->SetAngularVelocity(static_cast<float>(0.5 * std::sin(0.7 * t + static_cast<double>(i))));
+          robots[i]->SetAngularVelocity(
+              static_cast<float>(0.5 * std::sin(0.7 * t + static_cast<double>(i))));
         }
       });
   expect_each_reached(inside, kSteps);

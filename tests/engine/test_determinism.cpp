@@ -25,7 +25,8 @@ std::uint64_t run_scene(std::uint64_t seed, int steps, std::vector<Observation>*
     const Team t = i < kRobotsPerTeam ? Team::Home : Team::Away;
     const int id = i % kRobotsPerTeam + 1;
     const double side = t == Team::Home ? -1.0 : 1.0;
-    w.place_robot(t, id, {-4.0 + 2.0 * (id - 1), side * (1.0 + 0.7 * id), side > 0 ? -kPi / 2 : kPi / 2});
+    w.place_robot(t, id,
+                  {-4.0 + 2.0 * (id - 1), side * (1.0 + 0.7 * id), side > 0 ? -kPi / 2 : kPi / 2});
   }
   w.place_ball(0.3, -0.2, 0.0, 1.0, 2.5);
   for (int k = 0; k < steps; ++k) {
@@ -57,14 +58,16 @@ std::uint64_t run_scene(std::uint64_t seed, int steps, std::vector<Observation>*
 
 bool same_frame(const Observation& a, const Observation& b) {
   if (a.t_capture != b.t_capture || a.team != b.team || a.id != b.id || a.self.x != b.self.x ||
-      a.self.y != b.self.y || a.self.theta != b.self.theta || a.self_velocity.x != b.self_velocity.x ||
-      a.self_velocity.y != b.self_velocity.y || a.self_omega != b.self_omega || a.has_ball != b.has_ball ||
-      a.ball_seen != b.ball_seen || a.ball.x != b.ball.x || a.ball.y != b.ball.y || a.ball_z != b.ball_z ||
+      a.self.y != b.self.y || a.self.theta != b.self.theta ||
+      a.self_velocity.x != b.self_velocity.x || a.self_velocity.y != b.self_velocity.y ||
+      a.self_omega != b.self_omega || a.has_ball != b.has_ball || a.ball_seen != b.ball_seen ||
+      a.ball.x != b.ball.x || a.ball.y != b.ball.y || a.ball_z != b.ball_z ||
       a.robots.size() != b.robots.size())
     return false;
   for (std::size_t k = 0; k < a.robots.size(); ++k) {
     const ObservedRobot &p = a.robots[k], &q = b.robots[k];
-    if (p.team != q.team || p.id != q.id || p.x != q.x || p.y != q.y || p.theta != q.theta) return false;
+    if (p.team != q.team || p.id != q.id || p.x != q.x || p.y != q.y || p.theta != q.theta)
+      return false;
   }
   return true;
 }
@@ -79,7 +82,8 @@ TEST(Determinism, RecycledFramesAreTheSameFrames) {
     EXPECT_EQ(h1, h2);
     ASSERT_EQ(fresh.size(), recycled.size()) << sparse;
     ASSERT_GT(fresh.size(), 1000u);
-    for (std::size_t k = 0; k < fresh.size(); ++k) EXPECT_TRUE(same_frame(fresh[k], recycled[k])) << sparse << " " << k;
+    for (std::size_t k = 0; k < fresh.size(); ++k)
+      EXPECT_TRUE(same_frame(fresh[k], recycled[k])) << sparse << " " << k;
   }
 }
 

@@ -103,7 +103,8 @@ DriveState limit_drive_with_roots(const DriveState& current, double theta, const
   next.v = {current.v.x + step.x, current.v.y + step.y};
   if (n(next.v) > p.max_speed && n(next.v) > n(current.v)) next.v = current.v;
   omega = std::clamp(omega, -max_omega, max_omega);
-  next.omega = current.omega + std::clamp(omega - current.omega, -p.max_alpha * dt, p.max_alpha * dt);
+  next.omega =
+      current.omega + std::clamp(omega - current.omega, -p.max_alpha * dt, p.max_alpha * dt);
   return next;
 }
 
@@ -122,7 +123,8 @@ TEST(DriveLimits, SquaredPreTestsGiveTheSameMotionBitForBit) {
     DriveCommand cmd;
     const double b = 2.0 * kPi * rng.uniform();
     // On the speed limit exactly, just off it, or anywhere.
-    const double want = k % 3 == 0 ? p.max_speed * (1.0 + (rng.uniform() - 0.5) * 1e-12) : 8.0 * rng.uniform();
+    const double want =
+        k % 3 == 0 ? p.max_speed * (1.0 + (rng.uniform() - 0.5) * 1e-12) : 8.0 * rng.uniform();
     cmd.vx = want * std::cos(b);
     cmd.vy = want * std::sin(b);
     if (k % 11 == 0) {  // the command equals the current motion (in the robot frame)

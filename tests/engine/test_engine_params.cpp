@@ -53,7 +53,7 @@ TEST(EngineParams, SetValuesReachTheParams) {
 
 TEST(EngineParams, BadValuesAreInputErrors) {
   Config c = Config::defaults();
-  EXPECT_THROW(c.set("ball.bdf=0.3"), InputError);        // the BDF is < 0
+  EXPECT_THROW(c.set("ball.bdf=0.3"), InputError);  // the BDF is < 0
   EXPECT_THROW(c.set("field.preset=msl1999"), InputError);
   EXPECT_THROW(c.set("ball.model=magnus"), InputError);
   EXPECT_THROW(c.set("sim.dt=0"), InputError);

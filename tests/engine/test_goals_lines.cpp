@@ -125,7 +125,8 @@ TEST(Lines, TouchLineCrossingWithTheBallHeight) {
   // A ball that stays on the line (not wholly over) is not out.
   World v(p, 1);
   clear_robots(v);
-  v.place_ball(p.field.half_width() - 1.0, 2.0, 0.0, std::sqrt(2.0 * 0.6 * (1.0 + 0.5 * p.ball.radius)), 0.0);
+  v.place_ball(p.field.half_width() - 1.0, 2.0, 0.0,
+               std::sqrt(2.0 * 0.6 * (1.0 + 0.5 * p.ball.radius)), 0.0);
   EXPECT_EQ(roll(v, 2000).touch_lines, 0);
 }
 

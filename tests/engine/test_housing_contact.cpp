@@ -18,7 +18,8 @@ TEST(Housing, OutlineIsConvexCounterClockwiseAndWithinTheFootprint) {
     EXPECT_LE(std::abs(a.x), 0.26);
     EXPECT_LE(std::abs(a.y), 0.26);
   }
-  // Shoelace by hand of the housing outline (docs/design.md §3) is about 0.22 m^2 (a 0.517 x 0.518 box less corners).
+  // Shoelace by hand of the housing outline (docs/design.md §3) is about 0.22 m^2 (a 0.517 x 0.518
+  // box less corners).
   EXPECT_GT(housing_area(), 0.18);
   EXPECT_LT(housing_area(), 0.517 * 0.518);
 }

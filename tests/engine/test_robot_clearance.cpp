@@ -14,8 +14,8 @@
 namespace mslsim::engine::testing {
 namespace {
 
-constexpr double kSkin = 2 * 0.01;    // two polygon skins
-constexpr double kFloatTol = 2e-5;    // Box2D's float geometry
+constexpr double kSkin = 2 * 0.01;  // two polygon skins
+constexpr double kFloatTol = 2e-5;  // Box2D's float geometry
 
 double outline_max_y() {
   double m = 0.0;
@@ -27,7 +27,8 @@ TEST(RobotClearance, NoOtherRobotLeavesInfiniteRoom) {
   World w(quiet_params(), 1);
   clear_robots(w);
   add_robot(w, Team::Home, 2, {0.0, 0.0, 0.0});
-  EXPECT_EQ(w.robot_clearance(Team::Home, 2, {1.0, 1.0, 0.0}), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(w.robot_clearance(Team::Home, 2, {1.0, 1.0, 0.0}),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(RobotClearance, SideBySideTheGapIsTheDistanceLessTheWidthAndSkins) {
@@ -41,7 +42,8 @@ TEST(RobotClearance, SideBySideTheGapIsTheDistanceLessTheWidthAndSkins) {
     EXPECT_NEAR(w.robot_clearance(Team::Away, 3, {0.0, d, 0.0}), d - width - kSkin, kFloatTol) << d;
   }
   // Mouth to mouth along x: the front faces (x = 0.258) of both.
-  EXPECT_NEAR(w.robot_clearance(Team::Away, 3, {0.8, 0.0, std::numbers::pi}), 0.8 - 2 * 0.258 - kSkin, kFloatTol);
+  EXPECT_NEAR(w.robot_clearance(Team::Away, 3, {0.8, 0.0, std::numbers::pi}),
+              0.8 - 2 * 0.258 - kSkin, kFloatTol);
 }
 
 TEST(RobotClearance, OverlappingHousingsHaveNoGapAndItsOwnPlaceDoesNotCount) {
@@ -54,8 +56,10 @@ TEST(RobotClearance, OverlappingHousingsHaveNoGapAndItsOwnPlaceDoesNotCount) {
   EXPECT_GT(w.robot_clearance(Team::Home, 2, {0.0, 0.0, 0.0}), 1.0);
   // An inactive robot is off the field.
   w.set_robot_active(Team::Home, 2, false);
-  EXPECT_EQ(w.robot_clearance(Team::Home, 3, {0.3, 0.0, 0.0}), std::numeric_limits<double>::infinity());
-  EXPECT_THROW((void)w.robot_clearance(Team::Home, 3, {std::nan(""), 0.0, 0.0}), std::invalid_argument);
+  EXPECT_EQ(w.robot_clearance(Team::Home, 3, {0.3, 0.0, 0.0}),
+            std::numeric_limits<double>::infinity());
+  EXPECT_THROW((void)w.robot_clearance(Team::Home, 3, {std::nan(""), 0.0, 0.0}),
+               std::invalid_argument);
 }
 
 // Any two poses: the gap lies between the centre distance less two circumradii and less two
@@ -104,7 +108,8 @@ TEST(RobotClearance, TheNearestFirstCutGivesTheMinimumOverEveryRobot) {
     }
     clear_robots(w);
     for (int i = 0; i < 2 * kRobotsPerTeam; ++i)
-      add_robot(w, i < kRobotsPerTeam ? Team::Home : Team::Away, i % kRobotsPerTeam + 1, poses[static_cast<std::size_t>(i)]);
+      add_robot(w, i < kRobotsPerTeam ? Team::Home : Team::Away, i % kRobotsPerTeam + 1,
+                poses[static_cast<std::size_t>(i)]);
     EXPECT_EQ(w.robot_clearance(Team::Home, 1, trial), least) << k;
   }
 }

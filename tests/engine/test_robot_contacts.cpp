@@ -39,8 +39,10 @@ TEST(RobotContacts, RobotsCollideWithEachOtherAndTheBarrier) {
       // and touch again, more slowly: a new contact each time.
       const double s = 0.5 * (2.0 - 2.0 * kMouth.x - 0.02);
       const double first = 2.0 * std::sqrt(2.0 * p.robot.max_accel * s);
-      if (!contact) EXPECT_NEAR(e->closing_speed, first, 0.05);
-      else EXPECT_LT(e->closing_speed, 0.2 * first);
+      if (!contact)
+        EXPECT_NEAR(e->closing_speed, first, 0.05);
+      else
+        EXPECT_LT(e->closing_speed, 0.2 * first);
       contact = true;
       EXPECT_EQ(e->other_team, Team::Away);
     }

@@ -70,7 +70,12 @@ TEST(Sensors, NoiseFollowsTheConfiguredSigmas) {
     w.step();
     if (auto o = w.observe(Team::Home, 1)) {
       const double bx = o->ball.x - d, ox = o->robots.at(0).y - 5.0, self = o->self.x;
-      sx += bx; sxx += bx * bx; rx += ox; rxx += ox * ox; ex += self; exx += self * self;
+      sx += bx;
+      sxx += bx * bx;
+      rx += ox;
+      rxx += ox * ox;
+      ex += self;
+      exx += self * self;
       ++n;
     }
   }

@@ -19,8 +19,8 @@ namespace mslsim::fuzz {
 // The input written to this process's own file; its path.
 inline std::string as_file(const std::uint8_t* data, std::size_t size, const char* suffix) {
   const std::string path = "/tmp/mslsim_fuzz_" + std::to_string(::getpid()) + suffix;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sqlite3* db = nullptr;
   sqlite3_open(path.c_str(), &db);
   sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(db, "UPDATE pieces SET record = ?1, digest = ?2 WHERE piece = 0", -1, &s, nullptr);
+  sqlite3_prepare_v2(db, "UPDATE pieces SET record = ?1, digest = ?2 WHERE piece = 0", -1, &s,
+                     nullptr);
   const std::string digest = mslsim::content_digest(kIdentity.dump(), 0, text);
   sqlite3_bind_text(s, 1, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 2, digest.c_str(), -1, SQLITE_TRANSIENT);

@@ -4,5 +4,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = mslsim::fuzz::as_file(data, size, ".team.json");
-  return mslsim::fuzz::accepted_or_refused([&] { mslsim::load_team(path, mslsim::Config::defaults()); });
+  return mslsim::fuzz::accepted_or_refused(
+      [&] { mslsim::load_team(path, mslsim::Config::defaults()); });
 }

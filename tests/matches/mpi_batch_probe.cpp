@@ -47,16 +47,26 @@ Options parse(int argc, char** argv) {
       if (k + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return std::string(argv[++k]);
     };
-    if (a == "--pieces") o.pieces = std::stoll(value());
-    else if (a == "--threads") o.threads = std::stoi(value());
-    else if (a == "--piece-ms") o.piece_ms = std::stoi(value());
-    else if (a == "--records") o.records = value();
-    else if (a == "--json") o.json_out = value();
-    else if (a == "--resume") o.resume = true;
-    else if (a == "--die-rank") o.die_rank = std::stoi(value());
-    else if (a == "--die-after") o.die_after = std::stoi(value());
-    else if (a == "--throw-rank") o.throw_rank = std::stoi(value());
-    else throw std::invalid_argument("unknown argument " + a);
+    if (a == "--pieces")
+      o.pieces = std::stoll(value());
+    else if (a == "--threads")
+      o.threads = std::stoi(value());
+    else if (a == "--piece-ms")
+      o.piece_ms = std::stoi(value());
+    else if (a == "--records")
+      o.records = value();
+    else if (a == "--json")
+      o.json_out = value();
+    else if (a == "--resume")
+      o.resume = true;
+    else if (a == "--die-rank")
+      o.die_rank = std::stoi(value());
+    else if (a == "--die-after")
+      o.die_after = std::stoi(value());
+    else if (a == "--throw-rank")
+      o.throw_rank = std::stoi(value());
+    else
+      throw std::invalid_argument("unknown argument " + a);
   }
   return o;
 }
@@ -77,8 +87,10 @@ int run(const Options& o) {
   const int rank = mslsim::process_rank();
   std::atomic<int> played_here{0};
   const mslsim::PlayPiece play = [&](std::int64_t i) {
-    if (rank == o.throw_rank) throw std::runtime_error("piece " + std::to_string(i) + " broke on purpose");
-    std::this_thread::sleep_for(std::chrono::milliseconds(o.piece_ms) + mslsim::testing::toy_duration(i));
+    if (rank == o.throw_rank)
+      throw std::runtime_error("piece " + std::to_string(i) + " broke on purpose");
+    std::this_thread::sleep_for(std::chrono::milliseconds(o.piece_ms) +
+                                mslsim::testing::toy_duration(i));
     if (rank == o.die_rank && ++played_here > o.die_after) std::raise(SIGKILL);
     return mslsim::testing::toy_record(i);
   };
@@ -89,7 +101,9 @@ int run(const Options& o) {
     if (o.resume && !o.records.empty()) done = read_done(o.records);
     if (!o.records.empty()) {
       records.open(o.records, o.resume ? std::ios::app : std::ios::trunc);
-      hooks.finished = [&](std::int64_t i, const json& record) { records << json::array({i, record}).dump() << "\n" << std::flush; };
+      hooks.finished = [&](std::int64_t i, const json& record) {
+        records << json::array({i, record}).dump() << "\n" << std::flush;
+      };
     }
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
@@ -98,7 +112,9 @@ int run(const Options& o) {
   const mslsim::BatchOutcome out = mslsim::run_batch(o.pieces, play, o.threads, done, hooks);
   if (!out.root) return 0;
   if (!o.json_out.empty())
-    std::ofstream(o.json_out) << json{{"records", out.records}, {"complete", out.complete}, {"played", out.played},
+    std::ofstream(o.json_out) << json{{"records", out.records},
+                                      {"complete", out.complete},
+                                      {"played", out.played},
                                       {"timing", mslsim::batch_timing(out)}}
                                      .dump()
                               << "\n";

@@ -24,12 +24,13 @@ TEST(AgentParams, DefaultsAreTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(p.push.accuracy_offset, 0.14);
   EXPECT_EQ(p.motion.planner, agents::MotionPlanner::VelocityLimiting);
   // (3.3): the three push maxima sum to at most 1.
-  EXPECT_LE(p.push.dist.lambda_max + p.push.push_angle.lambda_max + p.push.orientation.lambda_max, 1.0);
+  EXPECT_LE(p.push.dist.lambda_max + p.push.push_angle.lambda_max + p.push.orientation.lambda_max,
+            1.0);
 }
 
 TEST(AgentParams, TheDesignKeysExist) {
-  for (const char* k : {"agents.model.bdf", "agents.model.e_n", "agents.model.e_t", "agents.model.impact",
-                        "agents.skill_selector.hysteresis"})
+  for (const char* k : {"agents.model.bdf", "agents.model.e_n", "agents.model.e_t",
+                        "agents.model.impact", "agents.skill_selector.hysteresis"})
     EXPECT_NE(Config::find_key(k), nullptr) << k;
   for (const char* m : {"dist", "push_angle", "orientation"})
     for (const char* f : {"lambda_max", "zero_at"}) {
@@ -37,8 +38,8 @@ TEST(AgentParams, TheDesignKeysExist) {
       EXPECT_NE(Config::find_key(key), nullptr) << key;
     }
   for (int s = 0; s < agents::kSkillCount; ++s) {
-    const std::string key =
-        "agents.skill_selector.weights." + std::string(agents::to_string(static_cast<agents::Skill>(s)));
+    const std::string key = "agents.skill_selector.weights." +
+                            std::string(agents::to_string(static_cast<agents::Skill>(s)));
     EXPECT_NE(Config::find_key(key), nullptr) << key;
   }
 }
@@ -111,7 +112,8 @@ TEST(AgentParams, EverySchemaKeyIsBoundOnce) {
   std::set<std::string> bound;
   for (const AgentParamBinding& b : agent_param_bindings()) {
     EXPECT_TRUE(bound.insert(std::string(b.key)).second) << "bound twice: " << b.key;
-    const int accessors = (b.number != nullptr) + (b.integer != nullptr) + (b.flag != nullptr) + (b.text != nullptr);
+    const int accessors =
+        (b.number != nullptr) + (b.integer != nullptr) + (b.flag != nullptr) + (b.text != nullptr);
     EXPECT_EQ(accessors, 1) << b.key;
     EXPECT_EQ(b.text != nullptr, b.set_text != nullptr) << b.key;
   }
@@ -144,7 +146,8 @@ TEST(AgentParams, EachKeyReachesItsOwnField) {
     EXPECT_EQ(field_value(b, *p), v) << b.key;
     for (const AgentParamBinding& other : agent_param_bindings()) {
       if (other.key == b.key) continue;
-      EXPECT_EQ(field_value(other, *p), field_value(other, base)) << b.key << " moved " << other.key;
+      EXPECT_EQ(field_value(other, *p), field_value(other, base))
+          << b.key << " moved " << other.key;
     }
   }
 }

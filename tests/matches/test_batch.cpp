@@ -1,6 +1,6 @@
-// The batch runner in one process (matches/batch/batch.h): records in index order whatever the threads,
-// `finished` once per piece and never two at once, pieces done before not played again, a stop
-// that hands out no more pieces, a piece's exception rethrown. Ranks: test_batch_ranks.cpp.
+// The batch runner in one process (matches/batch/batch.h): records in index order whatever the
+// threads, `finished` once per piece and never two at once, pieces done before not played again, a
+// stop that hands out no more pieces, a piece's exception rethrown. Ranks: test_batch_ranks.cpp.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -25,7 +25,8 @@ TEST(Batch, RecordsComeInIndexOrderWhateverTheThreads) {
     EXPECT_TRUE(out.root);
     EXPECT_EQ(out.played, 50);
     ASSERT_EQ(out.records.size(), 50u);
-    for (std::int64_t i = 0; i < 50; ++i) EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
+    for (std::int64_t i = 0; i < 50; ++i)
+      EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
     EXPECT_EQ(batch_timing(out), json({{"ranks", 1}}));
   }
 }
@@ -59,7 +60,8 @@ TEST(Batch, PiecesDoneBeforeAreNotPlayedAgain) {
   EXPECT_TRUE(out.complete);
   EXPECT_EQ(out.played, 8);
   EXPECT_EQ(plays, 8);
-  for (std::int64_t i = 0; i < 10; ++i) EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
+  for (std::int64_t i = 0; i < 10; ++i)
+    EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
 }
 
 TEST(Batch, AStopHandsOutNoMorePieces) {

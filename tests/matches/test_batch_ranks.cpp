@@ -1,7 +1,7 @@
-// A batch shared among ranks (matches/batch/batch_ranks.h, docs/design.md §5c), with the ranks as threads of
-// this process joined by an in-process link: rank 0 returns exactly the records one process
-// gets, whatever the ranks and threads; only rank 0 calls `finished`, once per piece; pieces
-// done before are not played again; a worker's failure, a silent worker, a silent rank 0 and
+// A batch shared among ranks (matches/batch/batch_ranks.h, docs/design.md §5c), with the ranks as
+// threads of this process joined by an in-process link: rank 0 returns exactly the records one
+// process gets, whatever the ranks and threads; only rank 0 calls `finished`, once per piece;
+// pieces done before are not played again; a worker's failure, a silent worker, a silent rank 0 and
 // ranks that disagree on the work each fail the batch naming the rank. The messages keep every
 // value of a record bit for bit. MPI itself: tests/matches/test_mpi_batch.cpp (label mpi).
 #include <gtest/gtest.h>
@@ -84,15 +84,18 @@ RankTimes quick_times() {
 }
 
 struct RankRun {
-  std::vector<BatchOutcome> outcomes;           // by rank
-  std::vector<std::exception_ptr> errors;       // by rank
-  std::vector<std::vector<std::int64_t>> finished;  // by rank: the indices `finished` was called with
-  std::vector<std::int64_t> plays;              // by rank: pieces played
+  std::vector<BatchOutcome> outcomes;      // by rank
+  std::vector<std::exception_ptr> errors;  // by rank
+  std::vector<std::vector<std::int64_t>>
+      finished;                     // by rank: the indices `finished` was called with
+  std::vector<std::int64_t> plays;  // by rank: pieces played
 };
 
 // Runs the batch on `ranks` threads-as-ranks; `play_on(rank)` is that rank's play function.
-RankRun run_on_ranks(int ranks, std::int64_t pieces, int threads, const std::map<std::int64_t, json>& done,
-                     const std::function<json(int, std::int64_t)>& play_on, const RankTimes& times = quick_times(),
+RankRun run_on_ranks(int ranks, std::int64_t pieces, int threads,
+                     const std::map<std::int64_t, json>& done,
+                     const std::function<json(int, std::int64_t)>& play_on,
+                     const RankTimes& times = quick_times(),
                      const std::function<bool()>& stop = {}) {
   ThreadLinks links(ranks);
   RankRun run;
@@ -137,11 +140,14 @@ TEST(BatchRanks, RankZeroReturnsTheSingleProcessRecordsForAnyRanksAndThreads) {
   constexpr std::int64_t kPieces = 60;
   const BatchOutcome alone = run_batch(kPieces, play_toy, 1);
   ASSERT_TRUE(alone.complete);
-  for (std::int64_t i = 0; i < kPieces; ++i) ASSERT_EQ(alone.records[static_cast<std::size_t>(i)], toy_record(i));
+  for (std::int64_t i = 0; i < kPieces; ++i)
+    ASSERT_EQ(alone.records[static_cast<std::size_t>(i)], toy_record(i));
   for (int ranks : {1, 2, 3, 5})
     for (int threads : {1, 2}) {
-      const RankRun run = run_on_ranks(ranks, kPieces, threads, {}, [](int, std::int64_t i) { return play_toy(i); });
-      for (int r = 0; r < ranks; ++r) ASSERT_FALSE(run.errors[static_cast<std::size_t>(r)]) << what(run.errors[r]);
+      const RankRun run = run_on_ranks(ranks, kPieces, threads, {},
+                                       [](int, std::int64_t i) { return play_toy(i); });
+      for (int r = 0; r < ranks; ++r)
+        ASSERT_FALSE(run.errors[static_cast<std::size_t>(r)]) << what(run.errors[r]);
       const BatchOutcome& root = run.outcomes[0];
       EXPECT_TRUE(root.root);
       EXPECT_TRUE(root.complete);
@@ -152,7 +158,8 @@ TEST(BatchRanks, RankZeroReturnsTheSingleProcessRecordsForAnyRanksAndThreads) {
       std::int64_t total = 0;
       for (int r = 0; r < ranks; ++r) {
         total += run.plays[static_cast<std::size_t>(r)];
-        EXPECT_EQ(root.rank_pieces[static_cast<std::size_t>(r)], run.plays[static_cast<std::size_t>(r)]);
+        EXPECT_EQ(root.rank_pieces[static_cast<std::size_t>(r)],
+                  run.plays[static_cast<std::size_t>(r)]);
       }
       EXPECT_EQ(total, kPieces);
       // `finished`: on rank 0 only, once for every piece.
@@ -180,7 +187,8 @@ TEST(BatchRanks, BatchesOneAfterAnotherNeverMeet) {
         outcomes[static_cast<std::size_t>(r)].push_back(run_batch_ranks(
             links[r], n,
             [r](std::int64_t i) {
-              if (r == 2) std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the slow one
+              if (r == 2)
+                std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the slow one
               return toy_record(i);
             },
             2, {}, {}, quick_times()));
@@ -190,7 +198,8 @@ TEST(BatchRanks, BatchesOneAfterAnotherNeverMeet) {
     const BatchOutcome& root = outcomes[0][b];
     EXPECT_TRUE(root.complete) << "batch " << b;
     ASSERT_EQ(root.records.size(), static_cast<std::size_t>(sizes[b]));
-    for (std::int64_t i = 0; i < sizes[b]; ++i) EXPECT_EQ(root.records[static_cast<std::size_t>(i)], toy_record(i));
+    for (std::int64_t i = 0; i < sizes[b]; ++i)
+      EXPECT_EQ(root.records[static_cast<std::size_t>(i)], toy_record(i));
   }
 }
 
@@ -199,12 +208,14 @@ TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
   // ask, nor take them all into its reserve (50 ms of work: 17 pieces).
   const RankRun run = run_on_ranks(3, 150, 1, {}, [](int, std::int64_t i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
-    return json{{"episode", i}, {"strategy", "handle"}, {"outcome", "blocked"}, {"time_to_goal_s", 0.0},
-                {"chosen", "none"}, {"simulated_s", 6.34 + 0.01 * static_cast<double>(i)}};
+    return json{{"episode", i},         {"strategy", "handle"},
+                {"outcome", "blocked"}, {"time_to_goal_s", 0.0},
+                {"chosen", "none"},     {"simulated_s", 6.34 + 0.01 * static_cast<double>(i)}};
   });
   ASSERT_FALSE(run.errors[0]) << what(run.errors[0]);
   const BatchOutcome& root = run.outcomes[0];
-  for (int r = 0; r < 3; ++r) EXPECT_GT(root.rank_pieces[static_cast<std::size_t>(r)], 5) << "rank " << r;
+  for (int r = 0; r < 3; ++r)
+    EXPECT_GT(root.rank_pieces[static_cast<std::size_t>(r)], 5) << "rank " << r;
   const std::int64_t remote = root.played - root.rank_pieces[0];
   // A report (the record, the want) and an answer (the next pieces) per piece, plus a hello,
   // goodbyes and heartbeats.
@@ -215,7 +226,8 @@ TEST(BatchRanks, EveryRankTakesPiecesAndTheTrafficIsAFewHundredBytesAPiece) {
 // A worker's lanes do not wait for rank 0's answers. Here each answer takes 10 to 20 ms
 // (both sides poll every 10 ms) and a piece 2 ms. Keeping one piece per lane in reserve, a worker
 // would play about 4 ms of work per round trip, a sixth of the pieces; with the reserve worth
-// `reserve_s` of its pieces it plays about as many as rank 0. Without any reserve at all, far fewer.
+// `reserve_s` of its pieces it plays about as many as rank 0. Without any reserve at all, far
+// fewer.
 TEST(BatchRanks, AWorkersReserveHidesRankZerosSlowAnswers) {
   RankTimes times = quick_times();
   times.poll_min_s = times.poll_max_s = 0.01;
@@ -226,13 +238,16 @@ TEST(BatchRanks, AWorkersReserveHidesRankZerosSlowAnswers) {
   constexpr std::int64_t kPieces = 400;
   const RankRun run = run_on_ranks(2, kPieces, 1, {}, sleepy, times);
   ASSERT_FALSE(run.errors[0]) << what(run.errors[0]);
-  EXPECT_GT(run.plays[1], kPieces * 35 / 100) << "rank 1 played " << run.plays[1] << " of " << kPieces;
+  EXPECT_GT(run.plays[1], kPieces * 35 / 100)
+      << "rank 1 played " << run.plays[1] << " of " << kPieces;
   times.reserve_s = 0.0;  // one piece per lane in reserve
   const RankRun thin = run_on_ranks(2, kPieces, 1, {}, sleepy, times);
   ASSERT_FALSE(thin.errors[0]) << what(thin.errors[0]);
-  EXPECT_LT(thin.plays[1], kPieces * 30 / 100) << "rank 1 played " << thin.plays[1] << " of " << kPieces;
+  EXPECT_LT(thin.plays[1], kPieces * 30 / 100)
+      << "rank 1 played " << thin.plays[1] << " of " << kPieces;
   for (std::int64_t i = 0; i < kPieces; ++i)
-    EXPECT_EQ(run.outcomes[0].records[static_cast<std::size_t>(i)], thin.outcomes[0].records[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(run.outcomes[0].records[static_cast<std::size_t>(i)],
+              thin.outcomes[0].records[static_cast<std::size_t>(i)]);
 }
 
 TEST(BatchRanks, PiecesDoneBeforeAreNotPlayedAgain) {
@@ -248,7 +263,8 @@ TEST(BatchRanks, PiecesDoneBeforeAreNotPlayedAgain) {
   EXPECT_TRUE(root.complete);
   EXPECT_EQ(root.played, kPieces - 5);
   EXPECT_EQ(run.finished[0].size(), static_cast<std::size_t>(kPieces - 5));
-  for (std::int64_t i = 0; i < kPieces; ++i) EXPECT_EQ(root.records[static_cast<std::size_t>(i)], toy_record(i));
+  for (std::int64_t i = 0; i < kPieces; ++i)
+    EXPECT_EQ(root.records[static_cast<std::size_t>(i)], toy_record(i));
 }
 
 TEST(BatchRanks, AStopHandsOutNoMorePiecesAndKeepsWhatFinished) {
@@ -329,7 +345,8 @@ TEST(BatchRanks, RanksThatDisagreeOnTheWorkAreBadInputNamingTheRank) {
   worker.join();
   ASSERT_TRUE(root_error);
   const std::string message = what(root_error);
-  EXPECT_NE(message.find("rank 1 (host1) has 12 pieces to play, rank 0 has 10"), std::string::npos) << message;
+  EXPECT_NE(message.find("rank 1 (host1) has 12 pieces to play, rank 0 has 10"), std::string::npos)
+      << message;
   EXPECT_THROW(std::rethrow_exception(root_error), InputError);
 }
 
@@ -349,7 +366,8 @@ TEST(BatchRanks, ASilentWorkerFailsTheBatchNamingItWhileHeartbeatsKeepALongPiece
     EXPECT_TRUE(run.outcomes[0].complete);
     EXPECT_EQ(run.plays[1], 1) << "rank 1 played the long piece";
   }
-  // A rank that says who it is and then nothing (it died, under a launcher that does not end the job).
+  // A rank that says who it is and then nothing (it died, under a launcher that does not end the
+  // job).
   ThreadLinks links(2);
   WorkerReport hello;
   hello.hello = WorkerHello{"host1", 8, 1};
@@ -360,7 +378,9 @@ TEST(BatchRanks, ASilentWorkerFailsTheBatchNamingItWhileHeartbeatsKeepALongPiece
     run_batch_ranks(links[0], 8, play_toy, 1, {}, {}, times);
     FAIL() << "a silent rank must fail the batch";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("rank 1 (host1) has not been heard from for"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rank 1 (host1) has not been heard from for"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
@@ -373,7 +393,9 @@ TEST(BatchRanks, ASilentRankZeroFailsAWorker) {
     run_batch_ranks(links[1], 8, play_toy, 1, {}, {}, times);
     FAIL() << "a worker whose rank 0 never answers must fail";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("rank 0 has not answered rank 1 (host1)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rank 0 has not answered rank 1 (host1)"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -384,7 +406,8 @@ TEST(RankMessages, RecordsTravelBitForBit) {
     if (!std::isfinite(x)) x = -0.0;  // JSON has no NaN or infinity; a record never holds them
     WorkerReport report;
     const auto n = static_cast<std::int64_t>(bits() >> 1);
-    report.records.emplace_back(n, json{{"x", x}, {"n", -n}, {"u", bits()}, {"s", "é\"\n"}, {"a", {x, 1, false}}});
+    report.records.emplace_back(
+        n, json{{"x", x}, {"n", -n}, {"u", bits()}, {"s", "é\"\n"}, {"a", {x, 1, false}}});
     report.want = k;
     report.bye = k % 2 == 0;
     const WorkerReport back = decode_report(encode(report), 3);
@@ -410,8 +433,9 @@ TEST(RankMessages, GarbageIsAnErrorNamingTheSender) {
   report.records.emplace_back(7, toy_record(7));
   const std::string whole = encode(report);
   const std::vector<std::uint8_t> number = json::to_cbor(json(5));
-  for (const std::string& bytes : {std::string("not a message"), std::string(), whole.substr(0, whole.size() - 1),
-                                   std::string(number.begin(), number.end())}) {
+  for (const std::string& bytes :
+       {std::string("not a message"), std::string(), whole.substr(0, whole.size() - 1),
+        std::string(number.begin(), number.end())}) {
     try {
       decode_report(bytes, 4);
       FAIL() << "garbage decoded";
@@ -430,7 +454,8 @@ TEST(Launcher, OnlyAnMpiLaunchersEnvironmentMarksAProcessAsARank) {
     });
   };
   EXPECT_FALSE(view({}).launched);
-  EXPECT_FALSE(view({{"SLURM_PROCID", "0"}, {"SLURM_NTASKS", "4"}}).launched) << "srun alone is no MPI launch";
+  EXPECT_FALSE(view({{"SLURM_PROCID", "0"}, {"SLURM_NTASKS", "4"}}).launched)
+      << "srun alone is no MPI launch";
   const LauncherView ompi = view({{"OMPI_COMM_WORLD_SIZE", "3"}, {"OMPI_COMM_WORLD_RANK", "2"}});
   EXPECT_TRUE(ompi.launched);
   EXPECT_EQ(ompi.size, 3);

@@ -91,8 +91,10 @@ TEST(ConfigSet, WrongTypeNamesKeyAndExpectation) {
   const std::string msg = error_of([&] { c.set("corner.duration=fast"); });
   EXPECT_NE(msg.find("'corner.duration'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("expected a number"), std::string::npos) << msg;
-  EXPECT_NE(error_of([&] { c.set("corner.duration=true"); }).find("expected a number"), std::string::npos);
-  EXPECT_NE(error_of([&] { c.set("corner.duration=[1]"); }).find("expected a number"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner.duration=true"); }).find("expected a number"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner.duration=[1]"); }).find("expected a number"),
+            std::string::npos);
 }
 
 TEST(ConfigSet, OutOfRangeNamesTheBound) {
@@ -116,9 +118,11 @@ TEST(ConfigSet, NanAndInfinityAreRejected) {
 
 TEST(ConfigSet, MalformedAssignment) {
   Config c = Config::defaults();
-  EXPECT_NE(error_of([&] { c.set("corner.duration"); }).find("expected dotted.key=value"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner.duration"); }).find("expected dotted.key=value"),
+            std::string::npos);
   EXPECT_NE(error_of([&] { c.set("=3"); }).find("expected dotted.key=value"), std::string::npos);
-  EXPECT_NE(error_of([&] { c.set("corner=3"); }).find("unknown configuration key 'corner'"), std::string::npos);
+  EXPECT_NE(error_of([&] { c.set("corner=3"); }).find("unknown configuration key 'corner'"),
+            std::string::npos);
 }
 
 TEST(ConfigSet, FailedSetChangesNothing) {
@@ -129,16 +133,18 @@ TEST(ConfigSet, FailedSetChangesNothing) {
 
 TEST(ConfigFile, NestedAndDottedKeysMerge) {
   Config c = Config::defaults();
-  c.merge_file(write_file("good.json", "{\n  // comments are allowed\n  \"corner\": {\"duration\": 7},\n"
-                                       "  \"log.rate_hz\": 5\n}\n"));
+  c.merge_file(write_file("good.json",
+                          "{\n  // comments are allowed\n  \"corner\": {\"duration\": 7},\n"
+                          "  \"log.rate_hz\": 5\n}\n"));
   EXPECT_DOUBLE_EQ(c.number("corner.duration"), 7.0);
   EXPECT_DOUBLE_EQ(c.number("log.rate_hz"), 5.0);
 }
 
 TEST(ConfigFile, UnknownKeyNamesFileAndLine) {
   Config c = Config::defaults();
-  const std::string path = write_file("unknown.json", "{\n  \"corner\": {\n    \"duration\": 7,\n"
-                                                      "    \"durashun\": 8\n  }\n}\n");
+  const std::string path = write_file("unknown.json",
+                                      "{\n  \"corner\": {\n    \"duration\": 7,\n"
+                                      "    \"durashun\": 8\n  }\n}\n");
   const std::string msg = error_of([&] { c.merge_file(path); });
   EXPECT_NE(msg.find("'corner.durashun'"), std::string::npos) << msg;
   EXPECT_NE(msg.find(path + "' line 4"), std::string::npos) << msg;
@@ -156,14 +162,15 @@ TEST(ConfigFile, WrongTypeNamesLine) {
 
 TEST(ConfigFile, SectionGivenAValue) {
   Config c = Config::defaults();
-  const std::string msg = error_of([&] { c.merge_file(write_file("section.json", "{\"corner\": 3}")); });
+  const std::string msg =
+      error_of([&] { c.merge_file(write_file("section.json", "{\"corner\": 3}")); });
   EXPECT_NE(msg.find("section 'corner'"), std::string::npos) << msg;
 }
 
 TEST(ConfigFile, KeyGivenAnObject) {
   Config c = Config::defaults();
-  const std::string msg =
-      error_of([&] { c.merge_file(write_file("object.json", "{\"corner\": {\"duration\": {\"x\": 1}}}")); });
+  const std::string msg = error_of(
+      [&] { c.merge_file(write_file("object.json", "{\"corner\": {\"duration\": {\"x\": 1}}}")); });
   EXPECT_NE(msg.find("got an object"), std::string::npos) << msg;
 }
 
@@ -177,12 +184,15 @@ TEST(ConfigFile, MalformedJsonNamesLineAndColumn) {
 
 TEST(ConfigFile, TruncatedAndMissingAndNotAnObject) {
   Config c = Config::defaults();
-  EXPECT_NE(error_of([&] { c.merge_file(write_file("trunc.json", "{\"corner\": {\"dura")); })
-                .find("malformed JSON"),
+  EXPECT_NE(error_of([&] {
+              c.merge_file(write_file("trunc.json", "{\"corner\": {\"dura"));
+            }).find("malformed JSON"),
             std::string::npos);
   EXPECT_NE(error_of([&] { c.merge_file("/nonexistent/mslsim.json"); }).find("cannot be read"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { c.merge_file(write_file("array.json", "[1, 2]")); }).find("expected a JSON object"),
+  EXPECT_NE(error_of([&] {
+              c.merge_file(write_file("array.json", "[1, 2]"));
+            }).find("expected a JSON object"),
             std::string::npos);
   EXPECT_NE(error_of([&] { c.merge_file(write_file("empty.json", "")); }).find("malformed JSON"),
             std::string::npos);
@@ -190,8 +200,9 @@ TEST(ConfigFile, TruncatedAndMissingAndNotAnObject) {
 
 TEST(ConfigJson, PrefixRestrictsTeamFiles) {
   Config c = Config::defaults();
-  const std::string msg =
-      error_of([&] { c.merge_json(nlohmann::json{{"duration", 3}}, "team 'x'", "log"); });
+  const std::string msg = error_of([&] {
+    c.merge_json(nlohmann::json{{"duration", 3}}, "team 'x'", "log");
+  });
   EXPECT_NE(msg.find("'log.duration'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("team 'x'"), std::string::npos) << msg;
 }
@@ -230,9 +241,9 @@ TEST(Config, ValidateChecksAsSetValueDoes) {
   Config c = Config::defaults();
   EXPECT_NO_THROW(Config::validate("agents.set_play.corner_receiver_dist", 3.5, "test"));
   for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
-           {"agents.set_play.corner_receiver_dist", 0.0},   // min exclusive
-           {"agents.set_play.corner_receiver_x", 11.0},     // above max
-           {"agents.set_play.corner_receiver_x", "wide"},   // not a number
+           {"agents.set_play.corner_receiver_dist", 0.0},  // min exclusive
+           {"agents.set_play.corner_receiver_x", 11.0},    // above max
+           {"agents.set_play.corner_receiver_x", "wide"},  // not a number
            {"agents.set_play.no_such_key", 1.0}}) {
     std::string a, b;
     try {
@@ -260,7 +271,8 @@ namespace {
 // may still set its own (the explicit value wins whatever the referee's changes to after).
 TEST(ConfigFollow, AKeyFollowsItsSourceUnlessSetItself) {
   Config c = Config::defaults();
-  EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"), c.number("referee.opponent_distance"));
+  EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"),
+                   c.number("referee.opponent_distance"));
   c.set("referee.opponent_distance=4");
   EXPECT_DOUBLE_EQ(c.number("agents.set_play.opponent_distance"), 4.0);
   EXPECT_FALSE(c.explicit_keys().contains("agents.set_play.opponent_distance"));

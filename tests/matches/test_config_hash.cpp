@@ -17,15 +17,18 @@ std::string write(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string run_hash(const Config& c, const std::string& home = "thesis2013", const std::string& away = "thesis2013") {
-  return run_config_hash(c, load_team(home, c, TeamScope::Home), load_team(away, c, TeamScope::Away));
+std::string run_hash(const Config& c, const std::string& home = "thesis2013",
+                     const std::string& away = "thesis2013") {
+  return run_config_hash(c, load_team(home, c, TeamScope::Home),
+                         load_team(away, c, TeamScope::Away));
 }
 
 TEST(ConfigHash, DisplayOnlyKeysAreMarkedAndLeftOut) {
   const ConfigKey* progress = Config::find_key("corner.progress_interval");
   ASSERT_NE(progress, nullptr);
   EXPECT_TRUE(progress->display_only);
-  for (const char* plays : {"corner.duration", "log.rate_hz", "sim.dt", "agents.skill_selector.weights.push"})
+  for (const char* plays :
+       {"corner.duration", "log.rate_hz", "sim.dt", "agents.skill_selector.weights.push"})
     EXPECT_FALSE(Config::find_key(plays)->display_only) << plays;
   const Config a = Config::defaults();
   Config b = a;
@@ -47,7 +50,8 @@ TEST(ConfigHash, DifferentTeamsDifferentHashes) {
     if (name == "thesis2013") continue;
     EXPECT_TRUE(hashes.insert(run_hash(c, name, "thesis2013")).second) << "home " << name;
     EXPECT_TRUE(hashes.insert(run_hash(c, "thesis2013", name)).second) << "away " << name;
-    EXPECT_NE(team_config_hash(load_team(name, c)), team_config_hash(load_team("thesis2013", c))) << name;
+    EXPECT_NE(team_config_hash(load_team(name, c)), team_config_hash(load_team("thesis2013", c)))
+        << name;
   }
   // One team's value changes the run's hash and that team's own, not the other's.
   Config scoped = c;
@@ -76,8 +80,8 @@ TEST(ConfigHash, EqualResolutionsSpelledDifferentlyHashEqual) {
   scoped.set("home.agents.skill_selector.weights.push=2.0");
   Config both = c;
   both.set("agents.skill_selector.weights.push=2");
-  both.set("away.agents.skill_selector.weights.push=" + load_team("thesis2013", c).config.value(
-                                                            "agents.skill_selector.weights.push").dump());
+  both.set("away.agents.skill_selector.weights.push=" +
+           load_team("thesis2013", c).config.value("agents.skill_selector.weights.push").dump());
   const std::string h = run_hash(c, light, "thesis2013");
   EXPECT_NE(h, base);
   EXPECT_EQ(run_hash(scoped), h);

@@ -37,15 +37,18 @@ bool has_rule(const std::string& key, const std::string& bound, bool at_most) {
 // (nearest / farthest, lowest / highest, slowest / fastest, min / max): each is a rule.
 TEST(ConfigRules, DeclareEveryRelationTheSchemaStates) {
   EXPECT_TRUE(has_rule("agents.push.poi_min_dist", "agents.push.poi_max_dist", true));
-  EXPECT_TRUE(has_rule("agents.defence.area_settle", "agents.defence.area_margin", true));  // "must not exceed"
+  EXPECT_TRUE(has_rule("agents.defence.area_settle", "agents.defence.area_margin",
+                       true));  // "must not exceed"
   EXPECT_TRUE(has_rule("agents.kick.pass_speed_min", "agents.kick.pass_speed_max", true));
   EXPECT_TRUE(has_rule("robot.min_lob_angle", "robot.max_lob_angle", true));
   EXPECT_TRUE(has_rule("robot.capture_speed_certain", "robot.capture_speed_max", true));
   EXPECT_TRUE(has_rule("referee.positioning_min_time", "referee.positioning_time", true));
   EXPECT_TRUE(has_rule("corner.receiver_dist_min", "corner.receiver_dist_max", true));
-  EXPECT_TRUE(has_rule("agents.kick.hold_still_budget", "referee.ball_handling.max_hold_still_time", true));
+  EXPECT_TRUE(
+      has_rule("agents.kick.hold_still_budget", "referee.ball_handling.max_hold_still_time", true));
   // Every "must not exceed K" / "at most K" naming another key in a description is a rule.
-  const std::regex stated(R"((must not exceed|at most|not more than|at least|less than) ((agents|referee|robot|corner|ball|impact|sim)\.[a-z_.]+[a-z_]))");
+  const std::regex stated(
+      R"((must not exceed|at most|not more than|at least|less than) ((agents|referee|robot|corner|ball|impact|sim)\.[a-z_.]+[a-z_]))");
   for (const ConfigKey& k : Config::schema())
     for (const std::string& text : {k.doc, k.source})
       for (std::sregex_iterator it(text.begin(), text.end(), stated), end; it != end; ++it) {
@@ -95,7 +98,8 @@ TEST(ConfigRules, WorldOnlyChecksLeaveTeamKeysToTheTeams) {
   EXPECT_NE(broken_config_rule(c), "");
   c.set("referee.positioning_time=0.2");  // below positioning_min_time 0.5 s
   const std::string msg = broken_config_rule(c, true);
-  EXPECT_NE(msg.find("'referee.positioning_min_time' = 0.5 s must not exceed 'referee.positioning_time' = 0.2 s"),
+  EXPECT_NE(msg.find("'referee.positioning_min_time' = 0.5 s must not exceed "
+                     "'referee.positioning_time' = 0.2 s"),
             std::string::npos)
       << msg;
 }
@@ -118,7 +122,8 @@ TEST(ConfigRules, RefuseExactlyTheWrongOrderOverRandomValues) {
       c.set_value(r.key, x, "test");
       c.set_value(r.bound, y, "test");
       const bool holds = r.at_most ? x <= y : x >= y;
-      EXPECT_EQ(broken_config_rule(c).empty(), holds) << r.key << "=" << x << " " << r.bound << "=" << y;
+      EXPECT_EQ(broken_config_rule(c).empty(), holds)
+          << r.key << "=" << x << " " << r.bound << "=" << y;
     }
   }
 }
@@ -127,13 +132,15 @@ TEST(ConfigRules, RefuseExactlyTheWrongOrderOverRandomValues) {
 // parent, a misspelt leaf its own key, not a key that merely shares the leaf.
 TEST(ConfigRules, DidYouMeanRanksWholeDottedKeys) {
   EXPECT_EQ(closest_config_key("agents.skill_selector.weigths"), "agents.skill_selector.weights");
-  EXPECT_EQ(closest_config_key("agents.skill_selector.weigths.push"), "agents.skill_selector.weights.push");
+  EXPECT_EQ(closest_config_key("agents.skill_selector.weigths.push"),
+            "agents.skill_selector.weights.push");
   EXPECT_EQ(closest_config_key("agents.push.poi_min_dits"), "agents.push.poi_min_dist");
   EXPECT_EQ(closest_config_key("ball.e_n"), "impact.e_n");  // the right leaf under another section
   EXPECT_EQ(closest_config_key("completely.unrelated.words"), std::nullopt);
   Config c = Config::defaults();
   const std::string msg = error_of([&] { c.set("agents.skill_selector.weigths=1"); });
-  EXPECT_NE(msg.find("did you mean a key of 'agents.skill_selector.weights'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("did you mean a key of 'agents.skill_selector.weights'"), std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("push"), std::string::npos) << msg;
 }
 

@@ -11,9 +11,13 @@ namespace {
 
 using nlohmann::json;
 
-json record(int k, int draw, const std::string& strategy, bool goal, double line, double lateral, const char* failed,
-            const char* chosen) {
-  json e = {{"episode", k}, {"draw", draw}, {"strategy", strategy}, {"outcome", goal ? "goal" : "saved"}, {"chosen", chosen}};
+json record(int k, int draw, const std::string& strategy, bool goal, double line, double lateral,
+            const char* failed, const char* chosen) {
+  json e = {{"episode", k},
+            {"draw", draw},
+            {"strategy", strategy},
+            {"outcome", goal ? "goal" : "saved"},
+            {"chosen", chosen}};
   e["decision"] = {{"chosen", chosen},
                    {"push_failed", failed},
                    {"features", {{"receiver_line_dist", line}, {"receiver_lateral", lateral}}}};

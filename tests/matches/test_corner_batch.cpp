@@ -12,8 +12,8 @@
 namespace mslsim {
 namespace {
 
-using testing::without_timing;
 using testing::small_corner_request;
+using testing::without_timing;
 
 TEST(CornerBatch, ThreadCountDoesNotChangeTheResult) {
   CornerRequest one = small_corner_request(6);
@@ -57,12 +57,16 @@ TEST(CornerBatch, TheResultNamesItsBinaryConfigurationAndSituations) {
   EXPECT_DOUBLE_EQ(c["home"]["agents"]["skill_selector"]["weights"]["push"].get<double>(), 0.7);
   EXPECT_DOUBLE_EQ(c["away"]["agents"]["skill_selector"]["weights"]["push"].get<double>(),
                    Config::defaults().number("agents.skill_selector.weights.push"));
-  EXPECT_DOUBLE_EQ(c["world"]["corner"]["duration"].get<double>(), r.config.number("corner.duration"));
+  EXPECT_DOUBLE_EQ(c["world"]["corner"]["duration"].get<double>(),
+                   r.config.number("corner.duration"));
   EXPECT_FALSE(c["world"].contains("agents"));
   for (const auto& e : result["episode_results"]) {
-    EXPECT_EQ(e["situation"], corner_situation_json(corner_situation(r.config, r.seed, e["episode"].get<int>())));
-    if (e["outcome"] == "goal") EXPECT_GT(e["time_to_goal_s"].get<double>(), 0.0);
-    else EXPECT_TRUE(e["time_to_goal_s"].is_null()) << e.dump();
+    EXPECT_EQ(e["situation"],
+              corner_situation_json(corner_situation(r.config, r.seed, e["episode"].get<int>())));
+    if (e["outcome"] == "goal")
+      EXPECT_GT(e["time_to_goal_s"].get<double>(), 0.0);
+    else
+      EXPECT_TRUE(e["time_to_goal_s"].is_null()) << e.dump();
   }
   for (const auto& [name, s] : result["strategies"].items()) {
     EXPECT_EQ(s["goals"].get<int>() == 0, s["time_to_goal_s"]["mean"].is_null()) << name;

@@ -65,7 +65,8 @@ TEST(CornerDraws, EachDrawIsTheNoiseDrawRunEpisodeByEpisode) {
       EXPECT_EQ(m["situation"], e["situation"]);
     }
     if (d > 0)
-      for (const auto& [key, m] : mine) differing_outcomes += m["decision"] != of_draw(r, 0)[key]["decision"];
+      for (const auto& [key, m] : mine)
+        differing_outcomes += m["decision"] != of_draw(r, 0)[key]["decision"];
   }
   // Other draws are other noise: some decision differs from draw 0's (the rankings are measured).
   EXPECT_GT(differing_outcomes, 0);
@@ -95,7 +96,8 @@ TEST(CornerDraws, SituationsCountEveryDrawsGoals) {
   for (const auto& s : r["situations"]) {
     const int k = s["episode"];
     EXPECT_EQ(s["draws"], kDraws);
-    for (const char* name : {"push", "handle", "auto"}) EXPECT_EQ(s["goals"][name], (goals[{k, name}])) << k << name;
+    for (const char* name : {"push", "handle", "auto"})
+      EXPECT_EQ(s["goals"][name], (goals[{k, name}])) << k << name;
     // The first draw's decision's features.
     for (const auto& e : r["episode_results"]) {
       if (e["episode"] == k && e["draw"] == 0 && e["strategy"] == "push") {
@@ -125,9 +127,11 @@ TEST(CornerDraws, EveryDecisionCarriesEveryFeature) {
   for (const auto& e : drawn()["episode_results"]) {
     ASSERT_TRUE(e.contains("decision")) << e.dump();
     const json& f = e["decision"]["features"];
-    for (const auto& field : agents::corner_feature_fields()) EXPECT_TRUE(f.contains(field.name)) << field.name;
+    for (const auto& field : agents::corner_feature_fields())
+      EXPECT_TRUE(f.contains(field.name)) << field.name;
     // The spot's distances to the goal line and to the goal's centre (at x = 0): Pythagoras.
-    const double x = f["receiver_x"], line = f["receiver_line_dist"], goal = f["receiver_goal_dist"];
+    const double x = f["receiver_x"], line = f["receiver_line_dist"],
+                 goal = f["receiver_goal_dist"];
     EXPECT_NEAR(goal * goal, x * x + line * line, 1e-9);
     EXPECT_GT(line, 0.0);
   }

@@ -1,5 +1,5 @@
-// One corner episode (matches/corners/corner_episode.h): one corner from CORNER to its end, the same
-// situation for every strategy, START during fast positioning, the batch's resolved parameters
+// One corner episode (matches/corners/corner_episode.h): one corner from CORNER to its end, the
+// same situation for every strategy, START during fast positioning, the batch's resolved parameters
 // equal to an episode's own.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,8 @@ using testing::small_corner_request;
 // A START missed during fast positioning once let episodes run on into a second corner.
 TEST(CornerEpisode, IsOneCornerFromStartToItsEnd) {
   CornerRequest req = small_corner_request(0);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mslsim_test_one_corner";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "mslsim_test_one_corner";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   req.log_dir = dir.string();
@@ -30,7 +31,8 @@ TEST(CornerEpisode, IsOneCornerFromStartToItsEnd) {
     for (agents::CornerStrategy s : req.strategies) {
       const CornerEpisode e = play_corner_episode(req, k, s);
       EXPECT_NE(e.outcome, CornerOutcome::Failed) << k << " " << e.failure;
-      std::ifstream log(dir / ("corner_" + std::to_string(k) + "_" + std::string(agents::to_string(s)) + ".log"));
+      std::ifstream log(
+          dir / ("corner_" + std::to_string(k) + "_" + std::string(agents::to_string(s)) + ".log"));
       ASSERT_TRUE(log) << k;
       int corners = 0, starts = 0;
       double t_start = -1.0, t_end = -1.0;
@@ -94,8 +96,10 @@ TEST(CornerEpisode, ResolvedOnceEqualsResolvedPerEpisode) {
       EXPECT_EQ(b["strategy"].get<std::string>(), std::string(agents::to_string(s)));
       EXPECT_EQ(b["outcome"].get<std::string>(), std::string(to_string(e.outcome))) << k;
       // A time only for a goal (null otherwise).
-      if (e.outcome == CornerOutcome::Goal) EXPECT_EQ(b["time_to_goal_s"].get<double>(), e.time_to_goal) << k;
-      else EXPECT_TRUE(b["time_to_goal_s"].is_null()) << k;
+      if (e.outcome == CornerOutcome::Goal)
+        EXPECT_EQ(b["time_to_goal_s"].get<double>(), e.time_to_goal) << k;
+      else
+        EXPECT_TRUE(b["time_to_goal_s"].is_null()) << k;
       EXPECT_EQ(b["situation"], e.situation) << k;
       EXPECT_EQ(b["chosen"].get<std::string>(), e.chosen) << k;
     }
@@ -120,7 +124,8 @@ nlohmann::json corner_robots(const std::filesystem::path& log_path) {
 // Another noise draw (corner.noise_draw) plays the same situations: every robot where it was at
 // the CORNER command; the noise, and so some outcomes, differ.
 TEST(CornerEpisode, AnotherNoiseDrawKeepsTheSituations) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mslsim_test_noise_draw";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "mslsim_test_noise_draw";
   std::filesystem::remove_all(dir);
   CornerRequest a = testing::small_corner_request(0);
   a.log_dir = (dir / "a").string();
@@ -137,7 +142,8 @@ TEST(CornerEpisode, AnotherNoiseDrawKeepsTheSituations) {
     const nlohmann::json ra = corner_robots(dir / "a" / name), rb = corner_robots(dir / "b" / name);
     ASSERT_FALSE(ra.is_null());
     EXPECT_EQ(ra, rb) << "episode " << k;
-    differ += ea.outcome != eb.outcome || ea.time_to_goal != eb.time_to_goal || ea.simulated_s != eb.simulated_s;
+    differ += ea.outcome != eb.outcome || ea.time_to_goal != eb.time_to_goal ||
+              ea.simulated_s != eb.simulated_s;
   }
   EXPECT_GT(differ, 0);
   std::filesystem::remove_all(dir);

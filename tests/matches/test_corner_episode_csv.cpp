@@ -20,7 +20,8 @@ json a_record() {
   json features = json::object();
   for (const auto& f : agents::corner_feature_fields()) features[f.name] = 0.5;
   features["keeper_x"] = nullptr;  // not seen
-  json e = {{"episode", 7}, {"draw", 2}, {"strategy", "auto"}, {"outcome", "goal"}, {"chosen", "push"}};
+  json e = {
+      {"episode", 7}, {"draw", 2}, {"strategy", "auto"}, {"outcome", "goal"}, {"chosen", "push"}};
   e["decision"] = {{"chosen", "push"}, {"push_failed", "none"}, {"features", features}};
   return e;
 }
@@ -57,7 +58,8 @@ TEST(CornerEpisodeCsv, ARowHasACellPerColumn) {
     EXPECT_EQ(cells[i], columns[i] == "keeper_x" ? "" : "0.5") << columns[i];
   EXPECT_EQ(cells.back(), "none");
   // A failed episode, no decision: empty feature cells.
-  json failed = {{"episode", 1}, {"draw", 0}, {"strategy", "push"}, {"outcome", "failed"}, {"chosen", "none"}};
+  json failed = {
+      {"episode", 1}, {"draw", 0}, {"strategy", "push"}, {"outcome", "failed"}, {"chosen", "none"}};
   const auto f = split(corner_csv_row(failed));
   ASSERT_EQ(f.size(), columns.size());
   EXPECT_EQ(f[4], "0");

@@ -1,6 +1,6 @@
-// Fast positioning (matches/corners/corner_fast_positioning.h): the robots are put where their agents
-// want them, never onto one another, within the configured rounds, and START comes sooner than
-// after the walk.
+// Fast positioning (matches/corners/corner_fast_positioning.h): the robots are put where their
+// agents want them, never onto one another, within the configured rounds, and START comes sooner
+// than after the walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,8 @@ struct Corner {
       : loop(MatchSpec{c, 6, static_cast<std::uint64_t>(episode), load_team("thesis2013", c),
                        load_team("thesis2013", c)}),
         judge(c.integer("referee.goalkeeper_id"), c.number("corner.duration")) {
-    set_up_corner(loop, corner_situation(c, 6, episode), agents::CornerStrategy::Auto, c.integer("corner.defenders"));
+    set_up_corner(loop, corner_situation(c, 6, episode), agents::CornerStrategy::Auto,
+                  c.integer("corner.defenders"));
   }
   MatchLoop loop;
   CornerJudge judge;
@@ -53,13 +54,15 @@ TEST(CornerFastPositioning, PlacesWithinItsRoundsAndNeverOntoARobot) {
       for (int id = 1; id <= kRobotsPerTeam; ++id) {
         const auto& r = corner.loop.world().robot(t, id);
         if (!r.active) continue;
-        EXPECT_GT(corner.loop.world().robot_clearance(t, id, {r.x, r.y, r.theta}), 0.0) << k << " " << id;
+        EXPECT_GT(corner.loop.world().robot_clearance(t, id, {r.x, r.y, r.theta}), 0.0)
+            << k << " " << id;
         const agents::RobotStatus st = corner.loop.team(t).status(id);
         if (corner.judge.start() || !st.role) continue;
         // No tick since the last round: its target is where it was put, unless a robot was there.
         const Pose target{st.target.x, st.target.y, st.target_heading};
         const bool placed = std::hypot(r.x - target.x, r.y - target.y) < 1e-6;
-        EXPECT_TRUE(placed || corner.loop.world().robot_clearance(t, id, target) < p.gap) << k << " " << id;
+        EXPECT_TRUE(placed || corner.loop.world().robot_clearance(t, id, target) < p.gap)
+            << k << " " << id;
       }
   }
 }

@@ -1,6 +1,6 @@
-// A corner batch's --log-dir (matches/corners/corner_logs.h, docs/design.md §5c): logs that say which episode,
-// strategy, teams and situation they are and end with their outcome; index.jsonl equal to the
-// result; --log-only keeping exactly the logs asked for; --log-gz; a bad filter named.
+// A corner batch's --log-dir (matches/corners/corner_logs.h, docs/design.md §5c): logs that say
+// which episode, strategy, teams and situation they are and end with their outcome; index.jsonl
+// equal to the result; --log-only keeping exactly the logs asked for; --log-gz; a bad filter named.
 #include <filesystem>
 #include <map>
 #include <set>
@@ -46,8 +46,8 @@ TEST(CornerLogs, EachLogNamesItsEpisodeAndEndsWithItsOutcome) {
     const json& line = index[i];
     for (const char* key : {"episode", "strategy", "outcome", "chosen", "time_to_goal_s"})
       EXPECT_EQ(line[key], record[key]) << key << " of line " << i;
-    const std::string expected_file = "corner_" + std::to_string(record["episode"].get<int>()) + "_" +
-                                      record["strategy"].get<std::string>() + ".log";
+    const std::string expected_file = "corner_" + std::to_string(record["episode"].get<int>()) +
+                                      "_" + record["strategy"].get<std::string>() + ".log";
     ASSERT_EQ(line["file"], expected_file);
     const MatchLog log = read_match_log((dir / expected_file).string());
     EXPECT_EQ(log.header["episode"], record["episode"]);
@@ -85,7 +85,8 @@ TEST(CornerLogs, TheSituationIsWhereTheEpisodePutsTheBallAndTheSpot) {
   // The spot is receiver_dist before the away goal line, receiver_x towards the ball's side.
   const double half_length = 0.5 * log.header["field"]["length"].get<double>();
   EXPECT_NEAR(s["spot"][1].get<double>(), half_length - s["receiver_dist"].get<double>(), 1e-12);
-  EXPECT_NEAR(s["spot"][0].get<double>(), s["corner_x_sign"].get<double>() * s["receiver_x"].get<double>(), 1e-12);
+  EXPECT_NEAR(s["spot"][0].get<double>(),
+              s["corner_x_sign"].get<double>() * s["receiver_x"].get<double>(), 1e-12);
 }
 
 TEST(CornerLogs, LogOnlyKeepsTheLogsAskedForAndTheIndexListsThem) {
@@ -99,14 +100,16 @@ TEST(CornerLogs, LogOnlyKeepsTheLogsAskedForAndTheIndexListsThem) {
   std::set<std::string> expected;
   for (const auto& r : result["episode_results"])
     if ((r["strategy"] == "push" || r["strategy"] == "auto") && r["outcome"] == "blocked")
-      expected.insert("corner_" + std::to_string(r["episode"].get<int>()) + "_" + r["strategy"].get<std::string>() + ".log.gz");
+      expected.insert("corner_" + std::to_string(r["episode"].get<int>()) + "_" +
+                      r["strategy"].get<std::string>() + ".log.gz");
   ASSERT_FALSE(expected.empty()) << "no blocked push or auto corner in 6: choose another seed";
   std::set<std::string> logs;
   for (const auto& f : std::filesystem::directory_iterator(dir))
     if (f.path().filename() != "index.jsonl") logs.insert(f.path().filename().string());
   EXPECT_EQ(logs, expected);
   std::set<std::string> listed;
-  for (const auto& line : read_index(dir / "index.jsonl")) listed.insert(line["file"].get<std::string>());
+  for (const auto& line : read_index(dir / "index.jsonl"))
+    listed.insert(line["file"].get<std::string>());
   EXPECT_EQ(listed, expected);
   for (const auto& f : expected) {
     LogLineReader raw((dir / f).string());
@@ -123,15 +126,16 @@ TEST(CornerLogs, AShardWritesItsOwnIndex) {
 }
 
 TEST(CornerLogs, FilterTermsAreParsedAndBadOnesNamed) {
-  const CornerLogFilter f = parse_corner_log_filter("outcome=goal,strategy=push,outcome=saved,chosen=none");
+  const CornerLogFilter f =
+      parse_corner_log_filter("outcome=goal,strategy=push,outcome=saved,chosen=none");
   EXPECT_EQ(f.outcomes, (std::vector<std::string>{"goal", "saved"}));
   EXPECT_EQ(f.strategies, (std::vector<std::string>{"push"}));
   EXPECT_EQ(f.chosen, (std::vector<std::string>{"none"}));
   EXPECT_EQ(to_string(f), "strategy=push,outcome=goal,outcome=saved,chosen=none");
   EXPECT_TRUE(keeps_log(f, "push", "saved", "none"));
-  EXPECT_FALSE(keeps_log(f, "auto", "saved", "none"));   // another strategy
-  EXPECT_FALSE(keeps_log(f, "push", "blocked", "none"));  // another outcome
-  EXPECT_FALSE(keeps_log(f, "push", "goal", "push"));     // another choice
+  EXPECT_FALSE(keeps_log(f, "auto", "saved", "none"));                     // another strategy
+  EXPECT_FALSE(keeps_log(f, "push", "blocked", "none"));                   // another outcome
+  EXPECT_FALSE(keeps_log(f, "push", "goal", "push"));                      // another choice
   EXPECT_TRUE(keeps_log(CornerLogFilter{}, "handle", "timeout", "pass"));  // no filter: every log
   EXPECT_TRUE(logs_strategy(f, "push"));
   EXPECT_FALSE(logs_strategy(f, "handle"));
@@ -143,7 +147,8 @@ TEST(CornerLogs, FilterTermsAreParsedAndBadOnesNamed) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(error_of("outcome=gol").find("unknown outcome 'gol'"), std::string::npos) << error_of("outcome=gol");
+  EXPECT_NE(error_of("outcome=gol").find("unknown outcome 'gol'"), std::string::npos)
+      << error_of("outcome=gol");
   EXPECT_NE(error_of("team=home").find("unknown key 'team'"), std::string::npos);
   EXPECT_NE(error_of("strategy=").find("'strategy=' is not KEY=VALUE"), std::string::npos);
   EXPECT_NE(error_of("goal").find("'goal' is not KEY=VALUE"), std::string::npos);

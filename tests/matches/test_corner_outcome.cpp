@@ -64,7 +64,8 @@ CornerJudge started() {
 
 TEST(CornerJudge, NothingIsJudgedBeforeStart) {
   CornerJudge j(kKeeper, kDuration);
-  const std::vector<RefereeEvent> events{goal(1.0, Team::Home, true), of_kind(RefereeEventKind::Out, 1.0)};
+  const std::vector<RefereeEvent> events{goal(1.0, Team::Home, true),
+                                         of_kind(RefereeEventKind::Out, 1.0)};
   const std::vector<engine::Event> touches{touch(Team::Away, kKeeper, engine::TouchHow::Capture)};
   j.see_tick(1.0, events, touches);
   j.see_tick(100.0, {}, {});
@@ -156,7 +157,8 @@ TEST(CornerJudge, TheRefereesEventsComeBeforeTheTouchesOfTheSameTick) {
 
 TEST(CornerJudge, TheFirstOutcomeStays) {
   CornerJudge j = started();
-  const std::vector<RefereeEvent> out{of_kind(RefereeEventKind::Out, 4.0)}, later{goal(5.0, Team::Home, true)};
+  const std::vector<RefereeEvent> out{of_kind(RefereeEventKind::Out, 4.0)},
+      later{goal(5.0, Team::Home, true)};
   j.see_tick(4.0, out, {});
   j.see_tick(5.0, later, {});
   EXPECT_EQ(*j.outcome(), CornerOutcome::Out);
@@ -173,8 +175,10 @@ TEST(CornerJudge, TimeoutAtTheDurationAfterStart) {
 }
 
 TEST(CornerOutcome, NamesAreTheResultSchemas) {
-  const char* names[kCornerOutcomeCount] = {"goal", "saved", "blocked", "intercepted", "out", "timeout", "failed"};
-  for (int o = 0; o < kCornerOutcomeCount; ++o) EXPECT_EQ(to_string(static_cast<CornerOutcome>(o)), names[o]);
+  const char* names[kCornerOutcomeCount] = {"goal", "saved",   "blocked", "intercepted",
+                                            "out",  "timeout", "failed"};
+  for (int o = 0; o < kCornerOutcomeCount; ++o)
+    EXPECT_EQ(to_string(static_cast<CornerOutcome>(o)), names[o]);
 }
 
 }  // namespace

@@ -13,8 +13,8 @@
 namespace mslsim {
 namespace {
 
-using testing::without_timing;
 using testing::small_corner_request;
+using testing::without_timing;
 
 TEST(CornerResults, ShardsMergeIntoTheUnshardedResult) {
   const CornerRequest whole = small_corner_request(7);
@@ -62,7 +62,9 @@ TEST(CornerResults, StatisticsAgreeWithTheEpisodeRecords) {
   }
   ASSERT_EQ(r["paired"].size(), 3u);
   for (const auto& p : r["paired"])
-    EXPECT_EQ(p["both"].get<int>() + p["a_only"].get<int>() + p["b_only"].get<int>() + p["neither"].get<int>(), 8);
+    EXPECT_EQ(p["both"].get<int>() + p["a_only"].get<int>() + p["b_only"].get<int>() +
+                  p["neither"].get<int>(),
+              8);
 }
 
 }  // namespace

@@ -18,7 +18,10 @@ namespace {
 using nlohmann::json;
 
 json record(int episode, const std::string& strategy, bool goal, const std::string& chosen) {
-  json e = {{"episode", episode}, {"strategy", strategy}, {"outcome", goal ? "goal" : "saved"}, {"chosen", chosen}};
+  json e = {{"episode", episode},
+            {"strategy", strategy},
+            {"outcome", goal ? "goal" : "saved"},
+            {"chosen", chosen}};
   e["decision"] = {{"chosen", chosen}, {"free_choice", chosen}};
   return e;
 }
@@ -30,7 +33,9 @@ json worked_episodes() {
   const struct {
     bool push, handle, automatic;
     const char* chosen;
-  } rows[] = {{true, false, true, "push"}, {false, true, false, "push"}, {false, false, false, "pass"},
+  } rows[] = {{true, false, true, "push"},
+              {false, true, false, "push"},
+              {false, false, false, "pass"},
               {true, true, true, "pass"}};
   for (int k = 0; k < 4; ++k) {
     e.push_back(record(k, "push", rows[k].push, rows[k].chosen));
@@ -104,7 +109,8 @@ TEST_P(AutoPlaysTheForcedPlayItChose, EpisodeByEpisode) {
   const json result = run_corners(r);
   EXPECT_EQ(result["decide"], GetParam());
   std::map<std::pair<int, std::string>, json> by;
-  for (const auto& e : result["episode_results"]) by[{e["episode"].get<int>(), e["strategy"].get<std::string>()}] = e;
+  for (const auto& e : result["episode_results"])
+    by[{e["episode"].get<int>(), e["strategy"].get<std::string>()}] = e;
   int decided = 0;
   for (int k = 0; k < 12; ++k) {
     const json& a = by.at({k, "auto"});
@@ -127,7 +133,8 @@ TEST_P(AutoPlaysTheForcedPlayItChose, EpisodeByEpisode) {
   EXPECT_TRUE(result["selection"]["consistency"]["mismatches"].empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Decide, AutoPlaysTheForcedPlayItChose, ::testing::Values("taker", "setup"));
+INSTANTIATE_TEST_SUITE_P(Decide, AutoPlaysTheForcedPlayItChose,
+                         ::testing::Values("taker", "setup"));
 
 }  // namespace
 }  // namespace mslsim

@@ -1,6 +1,6 @@
-// The start of a corner episode (matches/corners/corner_setup.h): the situation's poses, the defence
-// reduced to its keeper and corner.defenders field robots, and the referee's CORNER for home
-// with the ball inside the corner arc (MSL rules: inset from both lines).
+// The start of a corner episode (matches/corners/corner_setup.h): the situation's poses, the
+// defence reduced to its keeper and corner.defenders field robots, and the referee's CORNER for
+// home with the ball inside the corner arc (MSL rules: inset from both lines).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +11,9 @@
 namespace mslsim {
 namespace {
 
-MatchSpec spec(const Config& c) { return {c, 4, 0, load_team("thesis2013", c), load_team("thesis2013", c)}; }
+MatchSpec spec(const Config& c) {
+  return {c, 4, 0, load_team("thesis2013", c), load_team("thesis2013", c)};
+}
 
 TEST(CornerSetup, RobotsStandWhereTheSituationPutsThem) {
   const Config c = Config::defaults();
@@ -59,7 +61,8 @@ TEST(CornerSetup, TheRefereeGivesHomeACornerAtTheSituationsSide) {
     EXPECT_EQ(loop.referee().play_mode(), referee::PlayMode::SetPiece);
     bool corner = false;
     for (const auto& e : loop.referee_events())
-      if (e.kind == referee::RefereeEventKind::Refbox && e.command.kind == RefboxCommandKind::Corner) {
+      if (e.kind == referee::RefereeEventKind::Refbox &&
+          e.command.kind == RefboxCommandKind::Corner) {
         corner = true;
         EXPECT_EQ(e.command.team, Team::Home);
       }

@@ -1,5 +1,5 @@
-// The corner episode's trace (matches/corners/corner_trace.h) on scripted ticks worked by hand, and on a
-// real traced batch: a trace never changes the play.
+// The corner episode's trace (matches/corners/corner_trace.h) on scripted ticks worked by hand, and
+// on a real traced batch: a trace never changes the play.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +24,7 @@ engine::Event touch(Team team, int id, engine::TouchHow how, double x, double y)
 
 CornerTracer::Statuses statuses(agents::ActionKind receiver_action) {
   CornerTracer::Statuses s{};
-  s[3].role = agents::Role::AttackerMain;  // the taker, 4
+  s[3].role = agents::Role::AttackerMain;    // the taker, 4
   s[2].role = agents::Role::AttackerAssist;  // the receiver, 3
   s[2].action = receiver_action;
   return s;
@@ -37,8 +37,9 @@ TEST(CornerTrace, AScriptedPush) {
   const FieldGeometry field = *field_preset("msl2024");
   CornerTracer tr(field);
   engine::WorldState w;
-  tr.see_tick(0.5, std::vector<engine::Event>{touch(Team::Home, 4, engine::TouchHow::Kick, 6.8, 10.8)}, w,
-              statuses(agents::ActionKind::PreOrient));
+  tr.see_tick(0.5,
+              std::vector<engine::Event>{touch(Team::Home, 4, engine::TouchHow::Kick, 6.8, 10.8)},
+              w, statuses(agents::ActionKind::PreOrient));
   w.ball.vx = -6.0;
   w.ball.vy = -1.0;
   tr.see_tick(0.505, {}, w, statuses(agents::ActionKind::PreOrient));
@@ -52,10 +53,13 @@ TEST(CornerTrace, AScriptedPush) {
   impact.v_after = {2.0, 4.0};
   impact.v_surface = {0.3, 0.4};
   impact.face = 5;
-  tr.see_tick(1.4, std::vector<engine::Event>{impact, touch(Team::Home, 3, engine::TouchHow::Push, 1.0, 9.0)}, w,
-              statuses(agents::ActionKind::PushStatic));
-  tr.see_tick(1.9, std::vector<engine::Event>{touch(Team::Away, 1, engine::TouchHow::Bounce, 1.8, 10.6)}, w,
-              statuses(agents::ActionKind::PushStatic));
+  tr.see_tick(
+      1.4,
+      std::vector<engine::Event>{impact, touch(Team::Home, 3, engine::TouchHow::Push, 1.0, 9.0)}, w,
+      statuses(agents::ActionKind::PushStatic));
+  tr.see_tick(1.9,
+              std::vector<engine::Event>{touch(Team::Away, 1, engine::TouchHow::Bounce, 1.8, 10.6)},
+              w, statuses(agents::ActionKind::PushStatic));
   const CornerTrace& t = tr.trace();
   EXPECT_EQ(t.receiver, 3);
   ASSERT_TRUE(t.kick);
@@ -82,17 +86,21 @@ TEST(CornerTrace, TheDefenceFirst) {
   const FieldGeometry field = *field_preset("msl2024");
   CornerTracer tr(field);
   const engine::WorldState w;
-  tr.see_tick(0.5, std::vector<engine::Event>{touch(Team::Home, 4, engine::TouchHow::Kick, 6.8, 10.8)}, w,
-              statuses(agents::ActionKind::Receive));
-  tr.see_tick(0.9, std::vector<engine::Event>{touch(Team::Away, 2, engine::TouchHow::Bounce, 4.0, 9.5)}, w,
-              statuses(agents::ActionKind::Receive));
+  tr.see_tick(0.5,
+              std::vector<engine::Event>{touch(Team::Home, 4, engine::TouchHow::Kick, 6.8, 10.8)},
+              w, statuses(agents::ActionKind::Receive));
+  tr.see_tick(0.9,
+              std::vector<engine::Event>{touch(Team::Away, 2, engine::TouchHow::Bounce, 4.0, 9.5)},
+              w, statuses(agents::ActionKind::Receive));
   engine::Event impact;
   impact.kind = engine::EventKind::Impact;
   impact.team = Team::Home;
   impact.id = 3;
   impact.v_after = {1.0, -2.0};
-  tr.see_tick(1.2, std::vector<engine::Event>{impact, touch(Team::Home, 3, engine::TouchHow::Bounce, 2.0, 8.0)}, w,
-              statuses(agents::ActionKind::Receive));
+  tr.see_tick(
+      1.2,
+      std::vector<engine::Event>{impact, touch(Team::Home, 3, engine::TouchHow::Bounce, 2.0, 8.0)},
+      w, statuses(agents::ActionKind::Receive));
   const CornerTrace& t = tr.trace();
   EXPECT_FALSE(t.receiver_reached);
   EXPECT_EQ(t.first_after_kick->team, Team::Away);

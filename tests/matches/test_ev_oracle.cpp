@@ -15,7 +15,9 @@
 namespace mslsim {
 namespace {
 
-DrawOutcome unit(int k, int d, bool p, bool h, bool a, const char* chosen) { return {k, d, p, h, a, chosen}; }
+DrawOutcome unit(int k, int d, bool p, bool h, bool a, const char* chosen) {
+  return {k, d, p, h, a, chosen};
+}
 
 // Situation 0: push scores in draws 0, 2, 3, handle in 1; situation 1: handle in 1 and 3.
 // Even half of 0: push 2 - 0: push, scored on draws 1, 3: 1 goal. Odd half of 0: 1 - 1, a
@@ -47,7 +49,8 @@ TEST(EvOracle, AWorkedBatch) {
 TEST(EvOracle, AFullTieGoesToThePush) {
   // Even half: no goal at all, over the batch neither: push, which misses draw 1; the odd
   // half's handle misses draw 0.
-  const CrossFitOracle o = cross_fitted_oracle({unit(0, 0, false, false, false, "push"), unit(0, 1, false, true, true, "pass")});
+  const CrossFitOracle o = cross_fitted_oracle(
+      {unit(0, 0, false, false, false, "push"), unit(0, 1, false, true, true, "pass")});
   EXPECT_EQ(o.episodes, 2);
   EXPECT_EQ(o.goals, 0);
 }
@@ -82,11 +85,16 @@ Expected straightforward(const std::vector<DrawOutcome>& units) {
           h += u.handle;
         }
       std::string play;
-      if (p > h) play = "push";
-      else if (h > p) play = "handle";
-      else if (batch_push[half] > batch_handle[half]) play = "push";
-      else if (batch_handle[half] > batch_push[half]) play = "handle";
-      else play = "push";
+      if (p > h)
+        play = "push";
+      else if (h > p)
+        play = "handle";
+      else if (batch_push[half] > batch_handle[half])
+        play = "push";
+      else if (batch_handle[half] > batch_push[half])
+        play = "handle";
+      else
+        play = "push";
       for (const auto& u : units) {
         if (u.episode != k || u.draw % 2 == half) continue;
         e.episodes += 1;
@@ -102,8 +110,10 @@ TEST(EvOracle, RandomBatchesMatchTheDefinition) {
   std::mt19937_64 rng(2026);
   for (int c = 0; c < 300; ++c) {
     std::vector<DrawOutcome> units;
-    const int situations = 1 + static_cast<int>(rng() % 12), draws = 1 + static_cast<int>(rng() % 7);
-    const double p_push = static_cast<double>(rng() % 100) / 100.0, p_handle = static_cast<double>(rng() % 100) / 100.0;
+    const int situations = 1 + static_cast<int>(rng() % 12),
+              draws = 1 + static_cast<int>(rng() % 7);
+    const double p_push = static_cast<double>(rng() % 100) / 100.0,
+                 p_handle = static_cast<double>(rng() % 100) / 100.0;
     std::bernoulli_distribution push(p_push), handle(p_handle), coin(0.5);
     for (int k = 0; k < situations; ++k)
       for (int d = 0; d < draws; ++d) {

@@ -25,8 +25,8 @@ struct ScriptedPush {
 // A robot stands so that its back face (outward normal at `normal_angle`) is touched by a ball
 // centred at `contact`; the ball comes along `in_angle` at `speed`, from 2 m before the contact.
 // The probe watches for the pusher at `pusher` aiming at `target` with D_s = `shot_distance`.
-ScriptedPush scripted_push(const Config& config, Vec2 contact, double normal_angle, double in_angle, double speed,
-                           Vec2 pusher, Vec2 target, double shot_distance) {
+ScriptedPush scripted_push(const Config& config, Vec2 contact, double normal_angle, double in_angle,
+                           double speed, Vec2 pusher, Vec2 target, double shot_distance) {
   const engine::EngineParams ep = engine_params(config);
   engine::World world(ep, 1, 0);
   for (Team team : {Team::Home, Team::Away})
@@ -34,7 +34,8 @@ ScriptedPush scripted_push(const Config& config, Vec2 contact, double normal_ang
       if (!(team == Team::Home && id == 5)) world.set_robot_active(team, id, false);
   const Vec2 n{std::cos(normal_angle), std::sin(normal_angle)};
   const double reach = kBackFaceX + ep.ball.radius;
-  world.place_robot(Team::Home, 5, {contact.x - reach * n.x, contact.y - reach * n.y, normal_angle - kPi});
+  world.place_robot(Team::Home, 5,
+                    {contact.x - reach * n.x, contact.y - reach * n.y, normal_angle - kPi});
   const Vec2 d{std::cos(in_angle), std::sin(in_angle)};
   world.place_ball(contact.x - 2.0 * d.x, contact.y - 2.0 * d.y, 0.0, speed * d.x, speed * d.y);
   PushAccuracyProbe probe(pusher, target, shot_distance, 0.5);
@@ -68,15 +69,16 @@ TEST(PushAccuracyExperiment, ProbeMeasuresAStraightPushBackAtTheGoalLine) {
   const Vec2 u{(target.x - contact.x) / std::hypot(target.x - contact.x, target.y - contact.y),
                (target.y - contact.y) / std::hypot(target.x - contact.x, target.y - contact.y)};
   const Vec2 pusher{contact.x - 1.2 * u.x, contact.y - 1.2 * u.y};  // the pass crosses at D_s = 1.2
-  const ScriptedPush r = scripted_push(config, contact, normal, normal + kPi, 5.0, pusher, target, 1.2);
+  const ScriptedPush r =
+      scripted_push(config, contact, normal, normal + kPi, 5.0, pusher, target, 1.2);
   ASSERT_EQ(r.result, PushAccuracyProbe::Result::Kept);
   EXPECT_NEAR(r.along, 1.2, 1e-3);
   EXPECT_NEAR(r.offset, 0.3, 5e-3);
 }
 
 // An oblique static push: the hand-worked rigid restitution (thesis (3.13), (3.14) for a standing
-// robot; docs/design.md §3) with e_n 0.71, e_t 0.8, the normal at 70 deg and the ball coming along 215 deg
-// (35 deg incidence): v1 = (cos 215, sin 215); in the face's frame t = (sin 70, -cos 70),
+// robot; docs/design.md §3) with e_n 0.71, e_t 0.8, the normal at 70 deg and the ball coming along
+// 215 deg (35 deg incidence): v1 = (cos 215, sin 215); in the face's frame t = (sin 70, -cos 70),
 // v1.n = cos 145 = -0.81915, v1.t = cos(215 - (-20)) = cos 235 = -0.57358;
 // v2 = 0.8 (-0.57358) t + 0.71 (0.81915) n = (-0.43119 + 0.19892, 0.15694 + 0.54653)
 //    = (-0.23227, 0.70347); from the contact (0.5, hl - 2.4) the ball crosses y = hl at
@@ -88,8 +90,8 @@ TEST(PushAccuracyExperiment, ProbeMeasuresAnObliqueStaticPushAtTheGoalLine) {
   const double len = std::hypot(target.x - contact.x, target.y - contact.y);
   const Vec2 u{(target.x - contact.x) / len, (target.y - contact.y) / len};
   const Vec2 pusher{contact.x - 1.2 * u.x, contact.y - 1.2 * u.y};
-  const ScriptedPush r =
-      scripted_push(config, contact, 70.0 * kPi / 180.0, 215.0 * kPi / 180.0, 5.0, pusher, target, 1.2);
+  const ScriptedPush r = scripted_push(config, contact, 70.0 * kPi / 180.0, 215.0 * kPi / 180.0,
+                                       5.0, pusher, target, 1.2);
   ASSERT_EQ(r.result, PushAccuracyProbe::Result::Kept);
   EXPECT_NEAR(r.along, 1.2, 1e-3);
   // The ball enters the housing by up to 5 mm before the impact is resolved: up to 3 mm along
@@ -105,8 +107,8 @@ TEST(PushAccuracyExperiment, ProbeDiscardsAPassThatMissesDsByMoreThanHalfAMetre)
   const double len = std::hypot(target.x - contact.x, target.y - contact.y);
   const Vec2 u{(target.x - contact.x) / len, (target.y - contact.y) / len};
   const Vec2 pusher{contact.x - 1.8 * u.x, contact.y - 1.8 * u.y};  // the pass crosses at 1.8 m
-  const ScriptedPush r =
-      scripted_push(config, contact, 70.0 * kPi / 180.0, 215.0 * kPi / 180.0, 5.0, pusher, target, 1.2);
+  const ScriptedPush r = scripted_push(config, contact, 70.0 * kPi / 180.0, 215.0 * kPi / 180.0,
+                                       5.0, pusher, target, 1.2);
   EXPECT_EQ(r.result, PushAccuracyProbe::Result::Discarded);
   EXPECT_NEAR(r.along, 1.8, 1e-3);
 }
@@ -126,7 +128,8 @@ TEST(PushAccuracyExperiment, PerfectPerceptionPushesWithinAFewCentimetres) {
     const nlohmann::json r = run_push_accuracy(req);
     for (const auto& s : r["situations"]) {
       EXPECT_EQ(s["kept"].get<int>(), 2) << s["name"] << " " << prediction;
-      EXPECT_LT(s["mean_abs_offset_m"].get<double>(), std::string(prediction) == "plan" ? 0.08 : 0.02)
+      EXPECT_LT(s["mean_abs_offset_m"].get<double>(),
+                std::string(prediction) == "plan" ? 0.08 : 0.02)
           << s["name"] << " " << prediction;
     }
   }

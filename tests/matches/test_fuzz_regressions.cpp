@@ -52,7 +52,8 @@ void read_as(const std::string& reader, const std::string& path) {
     sqlite3* db = nullptr;
     sqlite3_open(ledger.c_str(), &db);
     sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "UPDATE pieces SET record = ?1, digest = ?2 WHERE piece = 0", -1, &s, nullptr);
+    sqlite3_prepare_v2(db, "UPDATE pieces SET record = ?1, digest = ?2 WHERE piece = 0", -1, &s,
+                       nullptr);
     const std::string digest = content_digest(identity.dump(), 0, text);
     sqlite3_bind_text(s, 1, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
     sqlite3_bind_text(s, 2, digest.c_str(), -1, SQLITE_TRANSIENT);
@@ -86,15 +87,18 @@ TEST_P(FuzzInputs, RegressionsAreRefusedNamingTheFile) {
   ASSERT_FALSE(files.empty());
   for (const auto& f : files) {
     const std::string why = outcome(GetParam(), f.string());
-    EXPECT_NE(why.find(f.string()), std::string::npos) << f << " must be refused naming it, got: '" << why << "'";
+    EXPECT_NE(why.find(f.string()), std::string::npos)
+        << f << " must be refused naming it, got: '" << why << "'";
   }
 }
 
 TEST_P(FuzzInputs, TheSeedCorpusIsRead) {
-  for (const auto& f : inputs("corpus", GetParam())) EXPECT_EQ(outcome(GetParam(), f.string()), "") << f;
+  for (const auto& f : inputs("corpus", GetParam()))
+    EXPECT_EQ(outcome(GetParam(), f.string()), "") << f;
 }
 
-INSTANTIATE_TEST_SUITE_P(Readers, FuzzInputs, ::testing::Values("config", "team", "log", "result", "ledger_row"));
+INSTANTIATE_TEST_SUITE_P(Readers, FuzzInputs,
+                         ::testing::Values("config", "team", "log", "result", "ledger_row"));
 
 }  // namespace
 }  // namespace mslsim

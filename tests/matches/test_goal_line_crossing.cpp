@@ -1,5 +1,5 @@
-// Where the ball's centre crossed a goal line (docs/design.md §5c): worked cases of the interpolation
-// within a step, and every step that does not cross.
+// Where the ball's centre crossed a goal line (docs/design.md §5c): worked cases of the
+// interpolation within a step, and every step that does not cross.
 #include <gtest/gtest.h>
 
 #include "matches/match/goal_line_crossing.h"
@@ -19,7 +19,8 @@ constexpr double kHalfLength = 11.0;
 
 TEST(GoalLineCrossing, AStepOverTheAwayLineIsInterpolated) {
   // From y 10.96 to 11.06 at x 0.2 -> 0.3, z 0.4 -> 0.3, in 0.01 s: the line at 40% of the step.
-  const auto c = goal_line_crossing(ball(0.2, 10.96, 0.4), 5.0, ball(0.3, 11.06, 0.3), 5.01, kHalfLength);
+  const auto c =
+      goal_line_crossing(ball(0.2, 10.96, 0.4), 5.0, ball(0.3, 11.06, 0.3), 5.01, kHalfLength);
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->t, 5.004, 1e-12);
   EXPECT_NEAR(c->x, 0.24, 1e-12);
@@ -44,11 +45,14 @@ TEST(GoalLineCrossing, ACentreOnTheLineCrossesWhenItLeaves) {
 }
 
 TEST(GoalLineCrossing, StepsThatDoNotCrossGiveNothing) {
-  EXPECT_FALSE(goal_line_crossing(ball(0, 5), 0, ball(0, 6), 0.01, kHalfLength));        // in the field
-  EXPECT_FALSE(goal_line_crossing(ball(0, 11.2), 0, ball(0, 11.3), 0.01, kHalfLength));  // beyond already
-  EXPECT_FALSE(goal_line_crossing(ball(0, 11.1), 0, ball(0, 10.9), 0.01, kHalfLength));  // coming back in
+  EXPECT_FALSE(goal_line_crossing(ball(0, 5), 0, ball(0, 6), 0.01, kHalfLength));  // in the field
+  EXPECT_FALSE(
+      goal_line_crossing(ball(0, 11.2), 0, ball(0, 11.3), 0.01, kHalfLength));  // beyond already
+  EXPECT_FALSE(
+      goal_line_crossing(ball(0, 11.1), 0, ball(0, 10.9), 0.01, kHalfLength));  // coming back in
   EXPECT_FALSE(goal_line_crossing(ball(0, -11.1), 0, ball(0, -10.9), 0.01, kHalfLength));
-  EXPECT_FALSE(goal_line_crossing(ball(0, 10.9), 0, ball(0, 11.0), 0.01, kHalfLength));  // onto the line only
+  EXPECT_FALSE(goal_line_crossing(ball(0, 10.9), 0, ball(0, 11.0), 0.01,
+                                  kHalfLength));  // onto the line only
 }
 
 }  // namespace

@@ -11,7 +11,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string nested_arrays(std::size_t depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+std::string nested_arrays(std::size_t depth) {
+  return std::string(depth, '[') + std::string(depth, ']');
+}
 
 std::string nested_objects(std::size_t depth) {
   std::string s;
@@ -45,13 +47,15 @@ TEST(GuardedJson, DepthLimitIs256Containers) {
   EXPECT_EQ(refusal(nested_objects(256)), "");
   const std::string deep = refusal(nested_objects(257));
   EXPECT_EQ(deep.rfind("file 'x.json': nested deeper than 256 levels", 0), 0U) << deep;
-  EXPECT_NE(deep.find("(at 'k.k.k.k.k.k.k.k... (256 levels)')"), std::string::npos) << "names the key path: " << deep;
+  EXPECT_NE(deep.find("(at 'k.k.k.k.k.k.k.k... (256 levels)')"), std::string::npos)
+      << "names the key path: " << deep;
 }
 
 TEST(GuardedJson, HundredThousandDeepIsRefusedNotACrash) {
   EXPECT_NE(refusal(nested_arrays(100000)).find("deeper than 256"), std::string::npos);
   EXPECT_NE(refusal(nested_objects(100000)).find("deeper than 256"), std::string::npos);
-  EXPECT_NE(refusal(std::string(100000, '[')).find("deeper than 256"), std::string::npos) << "unclosed too";
+  EXPECT_NE(refusal(std::string(100000, '[')).find("deeper than 256"), std::string::npos)
+      << "unclosed too";
 }
 
 TEST(GuardedJson, ACallerMayAskForLessDepth) {
@@ -66,7 +70,8 @@ TEST(GuardedJson, DuplicateKeysAreRefusedAtTopLevelAndNested) {
   EXPECT_EQ(nested, "file 'x.json': duplicate key 'e_n' in 'impact'");
   const std::string in_array = refusal(R"({"rows":[{"a":1},{"a":1,"a":2}]})");
   EXPECT_EQ(in_array, "file 'x.json': duplicate key 'a' in 'rows[1]'");
-  EXPECT_EQ(refusal(R"({"a":{"x":1},"b":{"x":1}})"), "") << "one key in two objects is no duplicate";
+  EXPECT_EQ(refusal(R"({"a":{"x":1},"b":{"x":1}})"), "")
+      << "one key in two objects is no duplicate";
   EXPECT_EQ(refusal(R"([{"x":1},{"x":2}])"), "");
 }
 
@@ -79,7 +84,8 @@ TEST(GuardedJson, NumbersPastADoubleAreRefused) {
   EXPECT_NE(refusal("[-1e309]").find("'-1e309'"), std::string::npos);
   std::string digits(401, '0');
   digits.front() = '1';
-  EXPECT_NE(refusal(digits).find("does not fit a double"), std::string::npos) << "a 401-digit integer is past a double too";
+  EXPECT_NE(refusal(digits).find("does not fit a double"), std::string::npos)
+      << "a 401-digit integer is past a double too";
 }
 
 TEST(GuardedJson, NaNAndInfinityLiteralsAreNotJson) {
@@ -92,7 +98,8 @@ TEST(GuardedJson, TruncatedAndEmptyInputNameWhere) {
   EXPECT_EQ(cut.rfind("file 'x.json': malformed JSON at line 2", 0), 0U) << cut;
   EXPECT_EQ(refusal(""), "file 'x.json': malformed JSON: empty, no value");
   EXPECT_NE(refusal("   \n").find("malformed JSON"), std::string::npos);
-  EXPECT_NE(refusal("{} {}").find("malformed JSON at line 1"), std::string::npos) << "one document only";
+  EXPECT_NE(refusal("{} {}").find("malformed JSON at line 1"), std::string::npos)
+      << "one document only";
 }
 
 TEST(GuardedJson, AByteOrderMarkIsSkipped) {
@@ -126,7 +133,8 @@ TEST(GuardedJson, RoundTripsRandomDocuments) {
     for (std::size_t d = 0; d < depth; ++d) {
       (*at)["n"] = static_cast<double>(next() % 1000) / 7.0;
       (*at)["s"] = std::to_string(next());
-      (*at)["a"] = json::array({static_cast<std::int64_t>(next()) - (1LL << 30), nullptr, d % 2 == 0});
+      (*at)["a"] =
+          json::array({static_cast<std::int64_t>(next()) - (1LL << 30), nullptr, d % 2 == 0});
       at = &((*at)["child"] = json::object());
     }
     EXPECT_EQ(read_guarded_json(doc.dump(), "t"), doc);

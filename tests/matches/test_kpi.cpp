@@ -29,7 +29,8 @@ class Script {
     e.id = id;
     e.how = how;
     engine_.push_back(e);
-    step_.actions[static_cast<std::size_t>((team == Team::Home ? 0 : kRobotsPerTeam) + id - 1)] = action;
+    step_.actions[static_cast<std::size_t>((team == Team::Home ? 0 : kRobotsPerTeam) + id - 1)] =
+        action;
     return *this;
   }
   Script& crossed(engine::Line line, double y) {
@@ -172,7 +173,8 @@ TEST(Kpi, AShotSavedByTheKeeperIsOnTargetBlockedOrWideIsNot) {
   s.crossed(engine::Line::Goal, -11.0).step(3.5);  // wide
   s.touch(Team::Away, 3, TouchHow::Kick, ActionKind::Shoot).step(4.0);
   s.refbox(RefboxCommandKind::Stop).step(4.1, referee::PlayMode::Stopped);  // play stopped
-  s.goal_entered(-11.0).step(4.5, referee::PlayMode::Stopped);  // after the stop: no longer that shot
+  s.goal_entered(-11.0).step(4.5,
+                             referee::PlayMode::Stopped);  // after the stop: no longer that shot
   EXPECT_EQ(s.away().shots, 4);
   EXPECT_EQ(s.away().shots_on_target, 1);
   EXPECT_EQ(s.home().shots, 0);
@@ -181,7 +183,10 @@ TEST(Kpi, AShotSavedByTheKeeperIsOnTargetBlockedOrWideIsNot) {
 TEST(Kpi, AGoalWinsOverTheLineCrossingOfItsStep) {
   Script s;
   s.touch(Team::Away, 3, TouchHow::Kick, ActionKind::Shoot).step(1.0);
-  s.crossed(engine::Line::Goal, -11.0).goal_entered(-11.0).goal(Team::Away, Team::Away, 3).step(1.5);
+  s.crossed(engine::Line::Goal, -11.0)
+      .goal_entered(-11.0)
+      .goal(Team::Away, Team::Away, 3)
+      .step(1.5);
   EXPECT_EQ(s.away().shots_on_target, 1);
   EXPECT_EQ(s.away().goals, 1);
   EXPECT_EQ(s.away().pushes_scored, 0);  // a kick, not a push
@@ -228,16 +233,32 @@ TEST(Kpi, PossessionIsPlayTimeSinceTheTeamsLastTouch) {
 TEST(Kpi, SetPiecesByKindAndFoulsByTeam) {
   Script s;
   s.refbox(RefboxCommandKind::Kickoff, Team::Home).refbox(RefboxCommandKind::Start).step(0.0);
-  s.refbox(RefboxCommandKind::Corner, Team::Away).refbox(RefboxCommandKind::Corner, Team::Away).step(1.0);
-  s.refbox(RefboxCommandKind::Freekick, Team::Home).refbox(RefboxCommandKind::Throwin, Team::Away).step(2.0);
-  s.refbox(RefboxCommandKind::Goalkick, Team::Home).refbox(RefboxCommandKind::Penalty, Team::Away).step(3.0);
-  s.refbox(RefboxCommandKind::DropBall).refbox(RefboxCommandKind::Goal, Team::Home).step(4.0);  // no set piece of a team
+  s.refbox(RefboxCommandKind::Corner, Team::Away)
+      .refbox(RefboxCommandKind::Corner, Team::Away)
+      .step(1.0);
+  s.refbox(RefboxCommandKind::Freekick, Team::Home)
+      .refbox(RefboxCommandKind::Throwin, Team::Away)
+      .step(2.0);
+  s.refbox(RefboxCommandKind::Goalkick, Team::Home)
+      .refbox(RefboxCommandKind::Penalty, Team::Away)
+      .step(3.0);
+  s.refbox(RefboxCommandKind::DropBall)
+      .refbox(RefboxCommandKind::Goal, Team::Home)
+      .step(4.0);  // no set piece of a team
   s.foul(Team::Away, 2).foul(Team::Away, 3).foul(Team::Home, 1).step(5.0);
   const nlohmann::json h = kpi_json(s.home(), s.away()), a = kpi_json(s.away(), s.home());
-  EXPECT_EQ(h["set_pieces"], (nlohmann::json{{"kickoff", 1}, {"free_kick", 1}, {"goal_kick", 1}, {"throw_in", 0},
-                                             {"corner", 0}, {"penalty", 0}}));
-  EXPECT_EQ(a["set_pieces"], (nlohmann::json{{"kickoff", 0}, {"free_kick", 0}, {"goal_kick", 0}, {"throw_in", 1},
-                                             {"corner", 2}, {"penalty", 1}}));
+  EXPECT_EQ(h["set_pieces"], (nlohmann::json{{"kickoff", 1},
+                                             {"free_kick", 1},
+                                             {"goal_kick", 1},
+                                             {"throw_in", 0},
+                                             {"corner", 0},
+                                             {"penalty", 0}}));
+  EXPECT_EQ(a["set_pieces"], (nlohmann::json{{"kickoff", 0},
+                                             {"free_kick", 0},
+                                             {"goal_kick", 0},
+                                             {"throw_in", 1},
+                                             {"corner", 2},
+                                             {"penalty", 1}}));
   EXPECT_EQ(h["fouls"], 1);
   EXPECT_EQ(a["fouls"], 2);
 }
@@ -245,11 +266,11 @@ TEST(Kpi, SetPiecesByKindAndFoulsByTeam) {
 TEST(Kpi, DistanceIsThePathOfEveryActiveRobot) {
   Script s;
   s.robot(Team::Home, 1, 0, 0).robot(Team::Away, 2, 1, 1).step(0.0);
-  s.robot(Team::Home, 1, 3, 4).robot(Team::Away, 2, 1, 1).step(0.1);   // home 5 m
-  s.robot(Team::Home, 1, 3, 4).robot(Team::Away, 2, 1, 3).step(0.2);   // away 2 m
+  s.robot(Team::Home, 1, 3, 4).robot(Team::Away, 2, 1, 1).step(0.1);         // home 5 m
+  s.robot(Team::Home, 1, 3, 4).robot(Team::Away, 2, 1, 3).step(0.2);         // away 2 m
   s.robot(Team::Home, 1, 0, 0, false).robot(Team::Away, 2, 1, 3).step(0.3);  // taken off: no path
-  s.robot(Team::Home, 1, 9, 9).robot(Team::Away, 2, 1, 3).step(0.4);   // back on: a new start
-  s.robot(Team::Home, 1, 9, 10).robot(Team::Away, 2, 1, 3).step(0.5);  // home 1 m
+  s.robot(Team::Home, 1, 9, 9).robot(Team::Away, 2, 1, 3).step(0.4);         // back on: a new start
+  s.robot(Team::Home, 1, 9, 10).robot(Team::Away, 2, 1, 3).step(0.5);        // home 1 m
   EXPECT_NEAR(s.home().distance_m, 6.0, 1e-12);
   EXPECT_NEAR(s.away().distance_m, 2.0, 1e-12);
 }
@@ -270,7 +291,8 @@ TEST(Kpi, ARealMatchAgreesWithTheRefereesCounts) {
         if (e.command.kind == RefboxCommandKind::Corner) ++corners[t];
         if (e.command.kind == RefboxCommandKind::Kickoff) ++kickoffs[t];
       }
-      if (e.kind == referee::RefereeEventKind::Foul && e.robot) ++fouls[e.robot->team == Team::Home ? 0 : 1];
+      if (e.kind == referee::RefereeEventKind::Foul && e.robot)
+        ++fouls[e.robot->team == Team::Home ? 0 : 1];
     }
   };
   loop.begin_match();

@@ -1,7 +1,7 @@
-// The batch ledger (matches/batch/ledger.h, docs/design.md §5b): records read back exactly as written, every
-// refused file is an InputError naming it, commits are batched as documented, a process killed
-// at random moments leaves only whole pieces behind, and a stopped batch resumed from its ledger
-// gives the uninterrupted batch's result.
+// The batch ledger (matches/batch/ledger.h, docs/design.md §5b): records read back exactly as
+// written, every refused file is an InputError naming it, commits are batched as documented, a
+// process killed at random moments leaves only whole pieces behind, and a stopped batch resumed
+// from its ledger gives the uninterrupted batch's result.
 #include <fcntl.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -32,15 +32,20 @@ namespace fs = std::filesystem;
 
 std::string fresh_path(const std::string& name) {
   const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/ledger_" + name + ".sqlite";
-  for (const char* suffix : {"", "-wal", "-shm", "-journal", ".creating"}) fs::remove(path + suffix);
+  for (const char* suffix : {"", "-wal", "-shm", "-journal", ".creating"})
+    fs::remove(path + suffix);
   return path;
 }
 
-const json kIdentity = {{"command", "test"}, {"seed", 7}, {"teams", {{"home", {{"name", "a"}, {"config_hash", "h1"}}}}}};
+const json kIdentity = {{"command", "test"},
+                        {"seed", 7},
+                        {"teams", {{"home", {{"name", "a"}, {"config_hash", "h1"}}}}}};
 
 const LedgerTable kTable{"episodes",
-                         {{"episode", "INTEGER", "/episode"}, {"outcome", "TEXT", "/outcome"},
-                          {"time_s", "REAL", "/time_s"}, {"extra", "TEXT", "/extra"}}};
+                         {{"episode", "INTEGER", "/episode"},
+                          {"outcome", "TEXT", "/outcome"},
+                          {"time_s", "REAL", "/time_s"},
+                          {"extra", "TEXT", "/extra"}}};
 
 // The message of the InputError that `f` throws ("" when it throws none).
 template <class F>
@@ -53,7 +58,9 @@ std::string refusal(F&& f) {
   return "";
 }
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 // A random JSON value of every type, with doubles drawn from random bit patterns (subnormals,
 // signed zeros, extremes), so that a round trip that loses one bit is seen.
@@ -72,18 +79,21 @@ json random_value(std::mt19937_64& rng, int depth) {
     }
     case 5: {
       std::string s;
-      const char* parts[] = {"a", "\"", "\\", "\n", "\xc3\xa9", "\xe2\x82\xac", "'", " ", "\x01", "}"};
+      const char* parts[] = {"a", "\"", "\\",   "\n", "\xc3\xa9", "\xe2\x82\xac",
+                             "'", " ",  "\x01", "}"};
       for (int i = static_cast<int>(rng() % 6); i > 0; --i) s += parts[rng() % 10];
       return s;
     }
     case 6: {
       json a = json::array();
-      for (int i = static_cast<int>(rng() % 4); i > 0; --i) a.push_back(random_value(rng, depth + 1));
+      for (int i = static_cast<int>(rng() % 4); i > 0; --i)
+        a.push_back(random_value(rng, depth + 1));
       return a;
     }
     default: {
       json o = json::object();
-      for (int i = static_cast<int>(rng() % 4); i > 0; --i) o["k" + std::to_string(rng() % 10)] = random_value(rng, depth + 1);
+      for (int i = static_cast<int>(rng() % 4); i > 0; --i)
+        o["k" + std::to_string(rng() % 10)] = random_value(rng, depth + 1);
       return o;
     }
   }
@@ -99,7 +109,9 @@ void expect_identical(const json& a, const json& b, const std::string& where) {
   }
   ASSERT_EQ(a.type(), b.type()) << where << ": " << a.dump() << " vs " << b.dump();
   if (a.is_number_float()) {
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.get<double>()), std::bit_cast<std::uint64_t>(b.get<double>())) << where;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.get<double>()),
+              std::bit_cast<std::uint64_t>(b.get<double>()))
+        << where;
   } else if (a.is_structured()) {
     ASSERT_EQ(a.size(), b.size()) << where;
     if (a.is_object()) {
@@ -108,7 +120,8 @@ void expect_identical(const json& a, const json& b, const std::string& where) {
         expect_identical(v, b[k], where + "/" + k);
       }
     } else {
-      for (std::size_t i = 0; i < a.size(); ++i) expect_identical(a[i], b[i], where + "/" + std::to_string(i));
+      for (std::size_t i = 0; i < a.size(); ++i)
+        expect_identical(a[i], b[i], where + "/" + std::to_string(i));
     }
   } else {
     EXPECT_EQ(a, b) << where;
@@ -121,17 +134,21 @@ struct RawDb {
     EXPECT_EQ(sqlite3_open_v2(path.c_str(), &db, flags, nullptr), SQLITE_OK);
   }
   ~RawDb() { sqlite3_close_v2(db); }
-  int exec(const std::string& sql) { return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr); }
+  int exec(const std::string& sql) {
+    return sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
+  }
   std::vector<std::vector<std::string>> rows(const std::string& sql) {
     std::vector<std::vector<std::string>> out;
     sqlite3_stmt* s = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr), SQLITE_OK)
+        << sqlite3_errmsg(db);
     while (sqlite3_step(s) == SQLITE_ROW) {
       std::vector<std::string> row;
       for (int i = 0; i < sqlite3_column_count(s); ++i) {
         const auto* t = sqlite3_column_text(s, i);
         const char* declared = sqlite3_column_decltype(s, i);
-        row.push_back(t ? std::string(reinterpret_cast<const char*>(t)) + ":" + (declared ? declared : "")
+        row.push_back(t ? std::string(reinterpret_cast<const char*>(t)) + ":" +
+                              (declared ? declared : "")
                         : std::string("NULL"));
       }
       out.push_back(row);
@@ -149,7 +166,8 @@ TEST(Ledger, RecordsReadBackAsWrittenBitForBit) {
   {
     Ledger ledger = Ledger::open(path, kIdentity, false);
     for (std::int64_t piece = 0; piece < 400; ++piece) {
-      json record = {{"value", random_value(rng, 0)}, {"double", std::bit_cast<double>(rng() & ~(0x7FFull << 52))}};
+      json record = {{"value", random_value(rng, 0)},
+                     {"double", std::bit_cast<double>(rng() & ~(0x7FFull << 52))}};
       if (piece % 7 == 0) record["zero"] = -0.0;
       if (piece % 11 == 0) record["max"] = std::numeric_limits<double>::max();
       if (piece % 13 == 0) record["min"] = std::numeric_limits<double>::denorm_min();
@@ -176,10 +194,11 @@ TEST(Ledger, KindTableHoldsOneTypedRowPerPiece) {
     ledger.flush();
   }
   RawDb db(path);
-  const auto rows = db.rows("SELECT episode, outcome, time_s, extra, piece, typeof(time_s) FROM episodes ORDER BY piece");
+  const auto rows = db.rows(
+      "SELECT episode, outcome, time_s, extra, piece, typeof(time_s) FROM episodes ORDER BY piece");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"4:INTEGER", "goal:TEXT", "2.5:REAL", "{\"a\":1}:TEXT", "0:INTEGER",
-                                               "real:"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"4:INTEGER", "goal:TEXT", "2.5:REAL",
+                                               "{\"a\":1}:TEXT", "0:INTEGER", "real:"}));
   EXPECT_EQ(rows[1][2], "NULL");
   EXPECT_EQ(rows[1][3], "NULL");
   EXPECT_EQ(rows[1][4], "1:INTEGER");
@@ -208,7 +227,8 @@ TEST(Ledger, APieceIsRecordedOnceAndNeverWithNaN) {
   ledger.record(3, {{"episode", 3}});
   EXPECT_THROW(ledger.record(3, {{"episode", 3}}), std::logic_error);
   EXPECT_THROW(ledger.record(4, {{"x", {1.0, std::nan("")}}}), std::logic_error);
-  EXPECT_THROW(ledger.record(5, {{"x", -std::numeric_limits<double>::infinity()}}), std::logic_error);
+  EXPECT_THROW(ledger.record(5, {{"x", -std::numeric_limits<double>::infinity()}}),
+               std::logic_error);
   ledger.record(6, {{"episode", 6}});
   ledger.flush();
   const auto snap = read_ledger(path);
@@ -225,17 +245,21 @@ TEST(Ledger, CommitsAreBatchedByPiecesAndByTime) {
   const bool quick = std::chrono::steady_clock::now() - start < kLedgerCommitInterval;
   // Another process's view (read_ledger is a connection of its own).
   if (quick) {
-    EXPECT_EQ(read_ledger(path).records.size(), 0u) << "fewer than a batch, sooner than the interval";
+    EXPECT_EQ(read_ledger(path).records.size(), 0u)
+        << "fewer than a batch, sooner than the interval";
   }
   ledger.record(kLedgerCommitPieces - 1, {{"i", 0}});
-  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces)) << "a full batch";
+  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces))
+      << "a full batch";
   ledger.record(100, {{"i", 100}});
   std::this_thread::sleep_for(kLedgerCommitInterval + std::chrono::milliseconds(20));
   ledger.record(101, {{"i", 101}});
-  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces) + 2) << "the interval";
+  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces) + 2)
+      << "the interval";
   ledger.record(102, {{"i", 102}});
   ledger.flush();
-  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces) + 3) << "flush";
+  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(kLedgerCommitPieces) + 3)
+      << "flush";
 }
 
 TEST(Ledger, SnapshotReadsALedgerBeingWritten) {
@@ -254,7 +278,8 @@ TEST(LedgerRefusal, ExistsWithoutResumeAndMissingWithResume) {
   const std::string path = fresh_path("exists");
   { Ledger l = Ledger::open(path, kIdentity, false); }
   std::string why = refusal([&] { Ledger::open(path, kIdentity, false); });
-  EXPECT_TRUE(contains(why, path) && contains(why, "already exists") && contains(why, "--resume")) << why;
+  EXPECT_TRUE(contains(why, path) && contains(why, "already exists") && contains(why, "--resume"))
+      << why;
   const std::string missing = fresh_path("missing");
   why = refusal([&] { Ledger::open(missing, kIdentity, true); });
   EXPECT_TRUE(contains(why, missing) && contains(why, "does not exist")) << why;
@@ -270,7 +295,9 @@ TEST(LedgerRefusal, IdentityMismatchNamesTheFirstDifferingKeyAndBothValues) {
   other["teams"]["home"]["config_hash"] = "h2";
   std::string why = refusal([&] { Ledger::open(path, other, true); });
   EXPECT_TRUE(contains(why, path)) << why;
-  EXPECT_TRUE(contains(why, "\"teams.home.config_hash\" is \"h1\" in the ledger, \"h2\" in this command")) << why;
+  EXPECT_TRUE(
+      contains(why, "\"teams.home.config_hash\" is \"h1\" in the ledger, \"h2\" in this command"))
+      << why;
   other = kIdentity;
   other["seed"] = 8;
   other["shard"] = "1/2";  // "seed" comes first
@@ -294,7 +321,9 @@ TEST(LedgerRefusal, NotSQLiteForeignEmptyAndNewerFiles) {
   const std::string foreign = fresh_path("foreign");
   {
     RawDb db(foreign);
-    db.exec("CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT); INSERT INTO pieces VALUES (0, '{}')");
+    db.exec(
+        "CREATE TABLE pieces(piece INTEGER PRIMARY KEY, record TEXT); INSERT INTO pieces VALUES "
+        "(0, '{}')");
   }
   why = refusal([&] { Ledger::open(foreign, kIdentity, true); });
   EXPECT_TRUE(contains(why, foreign) && contains(why, "not an mslsim ledger")) << why;
@@ -324,7 +353,10 @@ TEST(LedgerRefusal, TruncatedOrOverwrittenFileIsCorrupt) {
     {
       Ledger ledger = Ledger::open(path, kIdentity, false, kTable);
       for (int i = 0; i < 3000; ++i)
-        ledger.record(i, {{"episode", i}, {"outcome", "goal"}, {"time_s", 0.001 * i}, {"pad", std::string(40, 'x')}});
+        ledger.record(i, {{"episode", i},
+                          {"outcome", "goal"},
+                          {"time_s", 0.001 * i},
+                          {"pad", std::string(40, 'x')}});
       ledger.finish({{"done", true}});
     }
     const auto size = fs::file_size(path);
@@ -338,7 +370,8 @@ TEST(LedgerRefusal, TruncatedOrOverwrittenFileIsCorrupt) {
       f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
     }
     const std::string why = refusal([&] { Ledger::open(path, kIdentity, true, kTable); });
-    EXPECT_TRUE(contains(why, path) && (contains(why, "corrupt") || contains(why, "malformed"))) << why;
+    EXPECT_TRUE(contains(why, path) && (contains(why, "corrupt") || contains(why, "malformed")))
+        << why;
   }
 }
 
@@ -347,7 +380,10 @@ TEST(LedgerRefusal, LockedByAnotherWriterOrAnotherLedger) {
   { Ledger l = Ledger::open(path, kIdentity, false); }
   {
     RawDb other(path);
-    ASSERT_EQ(other.exec("BEGIN IMMEDIATE; INSERT INTO sessions(started_utc, pieces_at_start) VALUES ('x', 0)"), SQLITE_OK);
+    ASSERT_EQ(
+        other.exec(
+            "BEGIN IMMEDIATE; INSERT INTO sessions(started_utc, pieces_at_start) VALUES ('x', 0)"),
+        SQLITE_OK);
     const std::string why = refusal([&] { Ledger::open(path, kIdentity, true); });
     EXPECT_TRUE(contains(why, path) && contains(why, "locked")) << why;
     other.exec("ROLLBACK");
@@ -359,7 +395,11 @@ TEST(LedgerRefusal, LockedByAnotherWriterOrAnotherLedger) {
 }
 
 // The deterministic record of piece i in the kill tests.
-json piece_record(std::int64_t i) { return {{"episode", i}, {"outcome", i % 3 ? "saved" : "goal"}, {"time_s", 1.0 / (1.0 + static_cast<double>(i))}}; }
+json piece_record(std::int64_t i) {
+  return {{"episode", i},
+          {"outcome", i % 3 ? "saved" : "goal"},
+          {"time_s", 1.0 / (1.0 + static_cast<double>(i))}};
+}
 
 // A child process records pieces 0, 1, 2, ... until it is killed with SIGKILL at a random
 // moment; every piece left behind is whole (its record and its table row), and a resume takes up
@@ -435,11 +475,13 @@ TEST(RecordedBatch, StoppedAndResumedGivesTheUninterruptedResult) {
     FAIL() << "the stop was not honoured";
   } catch (const BatchStopped& e) {
     recorded = e.recorded;
-    EXPECT_EQ(e.recorded, 50) << "the 50 pieces started before the stop finish and are recorded, no more";
+    EXPECT_EQ(e.recorded, 50)
+        << "the 50 pieces started before the stop finish and are recorded, no more";
     EXPECT_EQ(e.total, kPieces);
     EXPECT_TRUE(contains(e.what(), path));
   }
-  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(recorded)) << "flushed, all of them";
+  EXPECT_EQ(read_ledger(path).records.size(), static_cast<std::size_t>(recorded))
+      << "flushed, all of them";
   const int before = plays.load();
   options = {path, true, nullptr};
   json resumed = run_recorded_batch(batch, &options, kIdentity);

@@ -1,7 +1,7 @@
-// `--ledger` and `--resume` as a user meets them (docs/design.md §5b, docs/ledger.md): `mslsim corners`
-// and `mslsim sweep` killed with SIGKILL at random moments (after a random delay, or once the
-// ledger holds a random number of pieces) and resumed, until done, give exactly the result of an
-// uninterrupted run outside "timing"; SIGINT and SIGTERM stop cleanly and print the command that
+// `--ledger` and `--resume` as a user meets them (docs/design.md §5b, docs/ledger.md): `mslsim
+// corners` and `mslsim sweep` killed with SIGKILL at random moments (after a random delay, or once
+// the ledger holds a random number of pieces) and resumed, until done, give exactly the result of
+// an uninterrupted run outside "timing"; SIGINT and SIGTERM stop cleanly and print the command that
 // resumes; every refused ledger is exit 2 naming the file. Built twice: the light variant in the
 // suite, the heavier one (MSLSIM_LEDGER_HEAVY: more and longer runs) under the label heavy.
 #include <signal.h>
@@ -31,8 +31,8 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 #ifdef MSLSIM_LEDGER_HEAVY
-constexpr int kTrials = 30;      // ledgers, each killed up to kKillsPerTrial times
-constexpr int kEpisodes = 40;    // corners per trial (x3 strategies)
+constexpr int kTrials = 30;    // ledgers, each killed up to kKillsPerTrial times
+constexpr int kEpisodes = 40;  // corners per trial (x3 strategies)
 constexpr int kSweepTrials = 6;
 #else
 constexpr int kTrials = 6;
@@ -41,11 +41,14 @@ constexpr int kSweepTrials = 2;
 #endif
 constexpr int kKillsPerTrial = 3;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 std::string fresh(const std::string& name) {
   const std::string path = tmp_path("ledgercli_" + name);
-  for (const char* suffix : {"", "-wal", "-shm", ".creating", ".creating-wal", ".creating-shm"}) fs::remove(path + suffix);
+  for (const char* suffix : {"", "-wal", "-shm", ".creating", ".creating-wal", ".creating-shm"})
+    fs::remove(path + suffix);
   return path;
 }
 
@@ -57,7 +60,8 @@ json read_json(const std::string& path) {
 
 // The mslsim binary as a child process, its output into files; returns its pid.
 pid_t start(const std::string& args_text, const std::string& out, const std::string& err) {
-  const std::string cmd = "exec " + std::string(MSLSIM_BINARY) + " " + args_text + " >" + out + " 2>" + err + " </dev/null";
+  const std::string cmd = "exec " + std::string(MSLSIM_BINARY) + " " + args_text + " >" + out +
+                          " 2>" + err + " </dev/null";
   const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
   pid_t pid = -1;
   EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
@@ -87,8 +91,8 @@ std::size_t recorded(const std::string& ledger) {
 }
 
 // Waits until the child has ended or the ledger holds at least `pieces` (or `limit` passed).
-void wait_for_pieces(pid_t pid, const std::string& ledger, std::size_t pieces, std::chrono::milliseconds limit,
-                     int& code, bool& done) {
+void wait_for_pieces(pid_t pid, const std::string& ledger, std::size_t pieces,
+                     std::chrono::milliseconds limit, int& code, bool& done) {
   const auto start_time = std::chrono::steady_clock::now();
   done = false;
   while (std::chrono::steady_clock::now() - start_time < limit) {
@@ -107,7 +111,8 @@ json killed_and_resumed(const std::string& args, const std::string& name, std::m
   fs::remove(out);
   for (int attempt = 0;; ++attempt) {
     // Killed before it made its ledger, a run starts again rather than resumes.
-    const std::string cmd = args + " --quiet --json " + out + " --ledger " + ledger + (fs::exists(ledger) ? " --resume" : "");
+    const std::string cmd = args + " --quiet --json " + out + " --ledger " + ledger +
+                            (fs::exists(ledger) ? " --resume" : "");
     const std::string err = tmp_path(name + ".err");
     const pid_t pid = start(cmd, "/dev/null", err);
     int code = -1;
@@ -116,7 +121,8 @@ json killed_and_resumed(const std::string& args, const std::string& name, std::m
       code = wait_for(pid);
       done = true;
     } else if (rng() % 2 == 0) {
-      const auto delay = std::chrono::milliseconds(rng() % static_cast<std::uint64_t>(span.count() + 1));
+      const auto delay =
+          std::chrono::milliseconds(rng() % static_cast<std::uint64_t>(span.count() + 1));
       wait_for_pieces(pid, ledger, SIZE_MAX, delay, code, done);
     } else {
       wait_for_pieces(pid, ledger, 1 + rng() % pieces, span * 4, code, done);
@@ -139,11 +145,13 @@ std::chrono::milliseconds timed_run(const std::string& args, const std::string& 
   const auto t0 = std::chrono::steady_clock::now();
   const CliResult r = run_mslsim(args + " --quiet --json " + out);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0);
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                               t0);
 }
 
 TEST(LedgerCli, CornersKilledAtRandomMomentsAndResumedEqualTheUninterruptedRun) {
-  const std::string args = "corners --episodes " + std::to_string(kEpisodes) + " --seed 4 --threads 2";
+  const std::string args =
+      "corners --episodes " + std::to_string(kEpisodes) + " --seed 4 --threads 2";
   const std::string base = tmp_path("ledgercli_corners_base.json");
   const auto span = timed_run(args, base);
   const json expected = read_json(base);
@@ -156,19 +164,23 @@ TEST(LedgerCli, CornersKilledAtRandomMomentsAndResumedEqualTheUninterruptedRun) 
   }
   EXPECT_GE(kills, kTrials) << "the runs were mostly not interrupted: the test proves little";
   RecordProperty("kills", kills);
-  std::cout << "[ ledger   ] " << kills << " kills -9 in " << kTrials << " ledgers, every one resumed to the same result\n";
+  std::cout << "[ ledger   ] " << kills << " kills -9 in " << kTrials
+            << " ledgers, every one resumed to the same result\n";
 }
 
 TEST(LedgerCli, SweepKilledAtRandomMomentsAndResumedEqualsTheUninterruptedRun) {
   const std::string args =
-      "sweep --param agents.skill_selector.weights.push=0.5,2 --strategy auto,push --episodes 6 --seed 9 --threads 2";
+      "sweep --param agents.skill_selector.weights.push=0.5,2 --strategy auto,push --episodes 6 "
+      "--seed 9 --threads 2";
   const std::string base = tmp_path("ledgercli_sweep_base.json");
   const auto span = timed_run(args, base);
   const json expected = read_json(base);
   std::mt19937_64 rng(77);
   int kills = 0;
   for (int trial = 0; trial < kSweepTrials; ++trial)
-    EXPECT_EQ(killed_and_resumed(args, "sweep_" + std::to_string(trial), rng, span, 24, kills).dump(), expected.dump())
+    EXPECT_EQ(
+        killed_and_resumed(args, "sweep_" + std::to_string(trial), rng, span, 24, kills).dump(),
+        expected.dump())
         << "trial " << trial;
 }
 
@@ -181,7 +193,8 @@ TEST(LedgerCli, StopSignalPrintsTheResumeCommandWhichFinishesTheRun) {
   const json expected = read_json(base);
   for (const int sig : {SIGTERM, SIGINT}) {
     const std::string name = sig == SIGTERM ? "term" : "int";
-    const std::string ledger = fresh("stop_" + name + ".sqlite"), out = tmp_path("ledgercli_stop_" + name + ".json");
+    const std::string ledger = fresh("stop_" + name + ".sqlite"),
+                      out = tmp_path("ledgercli_stop_" + name + ".json");
     const std::string err = tmp_path("ledgercli_stop_" + name + ".err");
     fs::remove(out);
     const pid_t pid = start(args + " --json " + out + " --ledger " + ledger, "/dev/null", err);
@@ -215,7 +228,8 @@ TEST(LedgerCli, FinishedLedgerResumedGivesTheResultWithoutPlaying) {
   const std::string first = slurp(out);
   const std::string logs = tmp_path("ledgercli_finished_logs");
   fs::remove_all(logs);
-  const CliResult r = run_mslsim(args + " --resume --threads 1 --log-dir " + logs + " --json " + out);
+  const CliResult r =
+      run_mslsim(args + " --resume --threads 1 --log-dir " + logs + " --json " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(out), first) << "the stored result, timing and all";
   EXPECT_TRUE(!fs::exists(logs) || fs::is_empty(logs)) << "nothing was played";
@@ -226,7 +240,8 @@ TEST(LedgerCli, RefusedLedgersAreExitTwoNamingTheFile) {
   const std::string args = "corners --strategy push --quiet --json " + tmp_path("ledgercli_r.json");
   const std::string work = " --episodes 2 --seed 5";
   ASSERT_EQ(run_mslsim(args + work + " --ledger " + ledger).exit_code, 0);
-  const auto refused = [&](const std::string& extra, const std::string& file, const std::string& why) {
+  const auto refused = [&](const std::string& extra, const std::string& file,
+                           const std::string& why) {
     const bool own_work = contains(extra, "--seed") || contains(extra, "--episodes");
     const CliResult r = run_mslsim(args + (own_work ? "" : work) + " " + extra);
     EXPECT_EQ(r.exit_code, 2) << extra << ": " << r.err;
@@ -235,19 +250,23 @@ TEST(LedgerCli, RefusedLedgersAreExitTwoNamingTheFile) {
   refused("--ledger " + ledger, ledger, "already exists");
   const std::string missing = fresh("missing.sqlite");
   refused("--ledger " + missing + " --resume", missing, "does not exist");
-  refused("--ledger " + ledger + " --resume --episodes 2 --seed 6", ledger, "\"seed\" is 5 in the ledger, 6 in this command");
-  refused("--ledger " + ledger + " --resume --episodes 3 --seed 5", ledger, "\"episodes\" is 2 in the ledger, 3");
+  refused("--ledger " + ledger + " --resume --episodes 2 --seed 6", ledger,
+          "\"seed\" is 5 in the ledger, 6 in this command");
+  refused("--ledger " + ledger + " --resume --episodes 3 --seed 5", ledger,
+          "\"episodes\" is 2 in the ledger, 3");
   refused("--ledger " + ledger + " --resume --set corner.duration=9", ledger, "config_hash");
   refused("--resume", "--resume", "--ledger");
 
   const std::string text = fresh("text.sqlite");
-  std::ofstream(text) << "not a database, but long enough to have a header of sorts..........................\n";
+  std::ofstream(text)
+      << "not a database, but long enough to have a header of sorts..........................\n";
   refused("--ledger " + text + " --resume", text, "not an SQLite database");
   const std::string foreign = fresh("foreign.sqlite");
   {
     sqlite3* db = nullptr;
     sqlite3_open(foreign.c_str(), &db);
-    sqlite3_exec(db, "CREATE TABLE games(home TEXT); INSERT INTO games VALUES ('x')", nullptr, nullptr, nullptr);
+    sqlite3_exec(db, "CREATE TABLE games(home TEXT); INSERT INTO games VALUES ('x')", nullptr,
+                 nullptr, nullptr);
     sqlite3_close(db);
   }
   refused("--ledger " + foreign + " --resume", foreign, "not an mslsim ledger");
@@ -258,7 +277,8 @@ TEST(LedgerCli, RefusedLedgersAreExitTwoNamingTheFile) {
 
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(ledger.c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "BEGIN IMMEDIATE; DELETE FROM sessions", nullptr, nullptr, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "BEGIN IMMEDIATE; DELETE FROM sessions", nullptr, nullptr, nullptr),
+            SQLITE_OK);
   refused("--ledger " + ledger + " --resume", ledger, "locked");
   sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
   sqlite3_close(db);

@@ -26,7 +26,8 @@ TEST(LedgerDigest, IsSixteenHexDigits) {
 }
 
 TEST(LedgerDigest, AnEditAMoveOrAnotherIdentityChangesIt) {
-  const std::string id = R"({"command":"corners","seed":5})", other = R"({"command":"corners","seed":6})";
+  const std::string id = R"({"command":"corners","seed":5})",
+                    other = R"({"command":"corners","seed":6})";
   const std::string record = R"({"episode":3,"outcome":"goal"})";
   const std::string d = content_digest(id, 7, record);
   EXPECT_EQ(content_digest(id, 7, record), d) << "a function of its inputs only";
@@ -40,7 +41,8 @@ TEST(LedgerDigest, AnEditAMoveOrAnotherIdentityChangesIt) {
     for (int bit = 0; bit < 8; ++bit) {
       std::string flipped = record;
       flipped[i] = static_cast<char>(flipped[i] ^ (1 << bit));
-      EXPECT_TRUE(seen.insert(content_digest(id, 7, flipped)).second) << "byte " << i << " bit " << bit;
+      EXPECT_TRUE(seen.insert(content_digest(id, 7, flipped)).second)
+          << "byte " << i << " bit " << bit;
     }
 }
 

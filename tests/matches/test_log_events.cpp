@@ -1,5 +1,5 @@
-// The events of mslsim.log/2 (docs/design.md §5c, docs/logs.md): an impact's parts worked by hand, a
-// touch's `how` joined with the toucher's action, a goal's own_goal; and, over the logs of real
+// The events of mslsim.log/2 (docs/design.md §5c, docs/logs.md): an impact's parts worked by hand,
+// a touch's `how` joined with the toucher's action, a goal's own_goal; and, over the logs of real
 // matches and corner episodes, every push touch by a robot doing the push action and no other,
 // every impact with its touch, every push plan at the start of a push with the outgoing velocity
 // the impact model gives in the global frame, and every goal on the line between the posts.
@@ -61,7 +61,8 @@ TEST(LogEvents, ATouchIsAPushOnlyForTheRobotDoingThePushAction) {
       {engine::TouchHow::Capture, false, "capture"}, {engine::TouchHow::Capture, true, "capture"}};
   for (const auto& [how, pushing, logged] : table) {
     e.how = how;
-    EXPECT_EQ(touch_event_json(e, pushing)["how"], logged) << engine::to_string(how) << " " << pushing;
+    EXPECT_EQ(touch_event_json(e, pushing)["how"], logged)
+        << engine::to_string(how) << " " << pushing;
   }
 }
 
@@ -112,7 +113,9 @@ Counts check_log(const std::string& path, const strategy::ImpactCoefficients& co
   Counts n;
   for (const auto& e : log.events) {
     const std::string kind = e["kind"];
-    const Robot who = e.contains("team") && e.contains("id") && e["id"].is_number() ? Robot{e["team"], e["id"]} : Robot{};
+    const Robot who = e.contains("team") && e.contains("id") && e["id"].is_number()
+                          ? Robot{e["team"], e["id"]}
+                          : Robot{};
     if (kind == "touch" && e.contains("face")) {  // a housing contact
       const bool pushing = is_push_action(action_at(who, e["t"]));
       EXPECT_EQ(e["how"], pushing ? "push" : "bounce") << path << " t " << e["t"];
@@ -123,30 +126,37 @@ Counts check_log(const std::string& path, const strategy::ImpactCoefficients& co
       ++n.impacts;
       bool touched = false;
       for (const auto& t : log.events)
-        touched = touched || (t["kind"] == "touch" && t["t"] == e["t"] && t["team"] == e["team"] && t["id"] == e["id"] &&
-                              t["how"] == e["how"] && t["face"] == e["face"]);
+        touched = touched || (t["kind"] == "touch" && t["t"] == e["t"] && t["team"] == e["team"] &&
+                              t["id"] == e["id"] && t["how"] == e["how"] && t["face"] == e["face"]);
       EXPECT_TRUE(touched) << "an impact without its touch: " << e.dump();
       EXPECT_LT(e["v_in_n"].get<double>(), 0.0) << "the ball approached the surface";
     } else if (kind == "push_plan") {
       ++n.plans;
       bool started = false;
       for (const auto& a : log.events)
-        started = started || (a["kind"] == "action" && a["t"] == e["t"] && a["team"] == e["team"] && a["id"] == e["id"] &&
-                              is_push_action(a["to"]) && !is_push_action(a["from"]) && a["to"] == e["action"]);
+        started = started || (a["kind"] == "action" && a["t"] == e["t"] && a["team"] == e["team"] &&
+                              a["id"] == e["id"] && is_push_action(a["to"]) &&
+                              !is_push_action(a["from"]) && a["to"] == e["action"]);
       EXPECT_TRUE(started) << "a push plan not at the start of a push: " << e.dump();
       const double phi = e["phi_s"];
       EXPECT_GE(phi, 0.0);
       EXPECT_LT(phi, 2.0 * std::numbers::pi);
-      EXPECT_GE(e["face"].get<int>(), 2);  // the push surfaces: not the front face or its neighbours
+      EXPECT_GE(e["face"].get<int>(),
+                2);  // the push surfaces: not the front face or its neighbours
       EXPECT_LE(e["face"].get<int>(), 8);
       // The impact model in the global frame, with the global phi_s: the logged v2.
-      const auto vec = [](const json& v) { return strategy::Vec2(v[0].get<double>(), v[1].get<double>()); };
-      const strategy::Vec2 v2 = strategy::forward_impact(vec(e["v1"]), vec(e["vr"]), phi, strategy::ImpactModel::Thesis, coeffs);
+      const auto vec = [](const json& v) {
+        return strategy::Vec2(v[0].get<double>(), v[1].get<double>());
+      };
+      const strategy::Vec2 v2 = strategy::forward_impact(vec(e["v1"]), vec(e["vr"]), phi,
+                                                         strategy::ImpactModel::Thesis, coeffs);
       EXPECT_NEAR(v2.x(), e["v2"][0].get<double>(), 1e-9) << e.dump();
       EXPECT_NEAR(v2.y(), e["v2"][1].get<double>(), 1e-9) << e.dump();
     } else if (kind == "goal") {
       ++n.goals;
-      EXPECT_EQ(e["own_goal"].get<bool>(), e["scorer"].is_object() && e["scorer"]["team"] != e["team"]) << e.dump();
+      EXPECT_EQ(e["own_goal"].get<bool>(),
+                e["scorer"].is_object() && e["scorer"]["team"] != e["team"])
+          << e.dump();
       EXPECT_DOUBLE_EQ(std::abs(e["y"].get<double>()), half_length) << e.dump();
       EXPECT_LT(std::abs(e["x"].get<double>()), goal_half) << e.dump();
       EXPECT_LE(e["t_cross"].get<double>(), e["t"].get<double>());
@@ -192,7 +202,8 @@ TEST(LogEvents, CornerPushesLogTheirPlansAndPushTouches) {
   for (int k = 0; k < 12; ++k) {
     const CornerEpisode e = play_corner_episode(req, k, agents::CornerStrategy::Push);
     goals += e.outcome == CornerOutcome::Goal;
-    const Counts n = check_log((dir / ("corner_" + std::to_string(k) + "_push.log")).string(), default_belief());
+    const Counts n =
+        check_log((dir / ("corner_" + std::to_string(k) + "_push.log")).string(), default_belief());
     EXPECT_EQ(n.plans, 1) << "one push a corner, episode " << k;
     all.push_touches += n.push_touches;
     all.goals += n.goals;

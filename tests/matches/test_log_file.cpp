@@ -1,6 +1,6 @@
-// Log files line by line, plain or gzip (matches/match/log_file.h), and the log reader on top of them:
-// a round trip both ways, files made by the system's own gzip, truncated and corrupt gzip data,
-// and files that are not logs.
+// Log files line by line, plain or gzip (matches/match/log_file.h), and the log reader on top of
+// them: a round trip both ways, files made by the system's own gzip, truncated and corrupt gzip
+// data, and files that are not logs.
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -14,7 +14,9 @@
 namespace mslsim {
 namespace {
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/logfile_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/logfile_" + name;
+}
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -118,7 +120,8 @@ TEST(LogFile, TruncatedGzipNamesTheFileAndTheLineItBrokeIn) {
   write_lines(path, lines);
   const std::string bytes = read_bytes(path);
   for (const double keep : {0.1, 0.5, 0.99}) {
-    write_bytes(path, bytes.substr(0, static_cast<std::size_t>(keep * static_cast<double>(bytes.size()))));
+    write_bytes(
+        path, bytes.substr(0, static_cast<std::size_t>(keep * static_cast<double>(bytes.size()))));
     LogLineReader r(path);
     std::string line;
     std::size_t complete = 0;
@@ -144,9 +147,11 @@ TEST(LogFile, CorruptGzipIsAnInputError) {
   const std::string path = tmp("corrupt.log.gz");
   write_lines(path, lines);
   std::string bytes = read_bytes(path);
-  for (std::size_t k = bytes.size() / 2; k < bytes.size() / 2 + 64; ++k) bytes[k] = static_cast<char>(~bytes[k]);
+  for (std::size_t k = bytes.size() / 2; k < bytes.size() / 2 + 64; ++k)
+    bytes[k] = static_cast<char>(~bytes[k]);
   write_bytes(path, bytes);
-  ASSERT_NE(std::system(("gzip -t " + path + " 2>/dev/null").c_str()), 0);  // gzip agrees it is broken
+  ASSERT_NE(std::system(("gzip -t " + path + " 2>/dev/null").c_str()),
+            0);  // gzip agrees it is broken
   EXPECT_THROW(read_lines(path), InputError);
 }
 
@@ -203,7 +208,8 @@ TEST(LogFile, AFileThatIsNoLogSaysSo) {
   };
   // A pretty-printed result, as --json writes it: named for what it is.
   const std::string result = tmp("result.json");
-  write_bytes(result, nlohmann::json{{"schema", "mslsim.corners/1"}, {"episodes", 3}}.dump(2) + "\n");
+  write_bytes(result,
+              nlohmann::json{{"schema", "mslsim.corners/1"}, {"episodes", 3}}.dump(2) + "\n");
   std::string what = message(result);
   EXPECT_NE(what.find(result + "' line 1: not a match log"), std::string::npos) << what;
   EXPECT_NE(what.find("mslsim.corners/1 result"), std::string::npos) << what;
@@ -217,7 +223,9 @@ TEST(LogFile, AFileThatIsNoLogSaysSo) {
   write_bytes(text, "hello\nworld\n");
   what = message(text);
   EXPECT_NE(what.find(text + "' line 1: not a match log"), std::string::npos) << what;
-  write_bytes(text, std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
+  write_bytes(text, std::string("\x7f"
+                                "ELF\x02\x01\x01\0\0\0",
+                                10));
   EXPECT_NE(message(text).find("not a match log"), std::string::npos);
   write_bytes(text, "");
   EXPECT_NE(message(text).find("empty"), std::string::npos);

@@ -14,7 +14,9 @@ using namespace mslsim;
 
 namespace {
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/logtables_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/logtables_" + name;
+}
 
 const char* const kLines[] = {
     R"({"type":"header","schema":"mslsim.log/2","seed":3})",
@@ -69,7 +71,8 @@ TEST(LogTables, ColumnsHoldTheRowsOfAHandWrittenLogPlainOrGzip) {
     EXPECT_EQ(t.events.team.codes, (std::vector<std::int16_t>{0, 0, -1}));
     EXPECT_EQ(t.events.id, (std::vector<std::int16_t>{2, -1, -1}));
     // (each event's fields in key order, as nlohmann::json keeps them)
-    const std::vector<std::string> fields{"how", "x", "y", "scorer.id", "scorer.team", "valid", "command"};
+    const std::vector<std::string> fields{"how",         "x",     "y",      "scorer.id",
+                                          "scorer.team", "valid", "command"};
     ASSERT_EQ(t.events.field_names, fields);
     for (const auto& column : t.events.fields) EXPECT_EQ(column.size(), 3u);
     EXPECT_EQ(t.events.fields[0][0], "capture");
@@ -84,7 +87,9 @@ TEST(LogTables, WhatIsNotALogIsRefusedNamingTheFileAndLine) {
   const std::string path = tmp("broken.log");
   {
     std::ofstream out(path);
-    out << kLines[0] << "\n" << R"({"type":"frame","t":1,"robots":[]})" << "\n";
+    out << kLines[0] << "\n"
+        << R"({"type":"frame","t":1,"robots":[]})"
+        << "\n";
   }
   try {
     read_log_tables(path);

@@ -71,26 +71,31 @@ TEST(MatchLog, ReaderRejectsBadStructure) {
   };
   expect_error("", "empty");
   expect_error("{\"type\":\"frame\",\"t\":0}\n", "first line must be the header");
-  expect_error("{\"type\":\"header\",\"schema\":\"other/2\"}\n", "is not mslsim.log/2 (or mslsim.log/1)");
+  expect_error("{\"type\":\"header\",\"schema\":\"other/2\"}\n",
+               "is not mslsim.log/2 (or mslsim.log/1)");
   const std::string header = "{\"type\":\"header\",\"schema\":\"mslsim.log/1\"}\n";
-  expect_error(header + "{\"type\":\"frame\",\"t\":1}\n{\"type\":\"frame\",\"t\":0.5}\n", "backwards");
+  expect_error(header + "{\"type\":\"frame\",\"t\":1}\n{\"type\":\"frame\",\"t\":0.5}\n",
+               "backwards");
   expect_error(header + "{\"type\":\"frame\"}\n", "without a numeric");
   expect_error(header + "{\"type\":\"blob\"}\n", "unknown line type");
-  expect_error(header + "{\"type\":\"summary\"}\n{\"type\":\"frame\",\"t\":1}\n", "after the summary");
+  expect_error(header + "{\"type\":\"summary\"}\n{\"type\":\"frame\",\"t\":1}\n",
+               "after the summary");
   expect_error(header + "[1]\n", "expected an object");
 }
 
 TEST(MatchLog, LogsOfTheFormerSchemaStillRead) {
   const std::string p = tmp("old_schema.log");
-  std::ofstream(p, std::ios::trunc) << "{\"type\":\"header\",\"schema\":\"mslsim.log/1\",\"seed\":3}\n"
-                                    << "{\"type\":\"frame\",\"t\":0.5}\n{\"type\":\"summary\"}\n";
+  std::ofstream(p, std::ios::trunc)
+      << "{\"type\":\"header\",\"schema\":\"mslsim.log/1\",\"seed\":3}\n"
+      << "{\"type\":\"frame\",\"t\":0.5}\n{\"type\":\"summary\"}\n";
   const MatchLog log = read_match_log(p);
   EXPECT_EQ(log.header["seed"], 3);
   EXPECT_EQ(log.frames.size(), 1u);
 }
 
 TEST(MatchLog, UnwritablePathIsAnInputError) {
-  EXPECT_THROW(MatchLogWriter("/nonexistent/dir/x.log", 1, Config::defaults(), kFieldMsl2024), InputError);
+  EXPECT_THROW(MatchLogWriter("/nonexistent/dir/x.log", 1, Config::defaults(), kFieldMsl2024),
+               InputError);
 }
 
 }  // namespace

@@ -50,8 +50,10 @@ TEST(TickObserver, ThePlayIsTheSameWithOne) {
 }
 
 TEST(TickPhase, NamesAreTheBenchmarksKeys) {
-  const char* names[kTickPhaseCount] = {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"};
-  for (int p = 0; p < kTickPhaseCount; ++p) EXPECT_EQ(to_string(static_cast<TickPhase>(p)), names[p]);
+  const char* names[kTickPhaseCount] = {"observation", "agents_home", "agents_away",
+                                        "engine_step", "referee",     "logging"};
+  for (int p = 0; p < kTickPhaseCount; ++p)
+    EXPECT_EQ(to_string(static_cast<TickPhase>(p)), names[p]);
 }
 
 }  // namespace

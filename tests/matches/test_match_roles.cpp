@@ -1,6 +1,7 @@
 // Roles are assigned dynamically with hysteresis so that they do not flicker, read back
 // from a match log as a user would: every `role` event, and how long each robot kept the role it
-// left; the same for the actions. A short match (two halves of 60 s) between the thesis' tuning and the push-averse team.
+// left; the same for the actions. A short match (two halves of 60 s) between the thesis' tuning and
+// the push-averse team.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -45,7 +46,8 @@ TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) 
   // Shorter than the worldmodel period (10 Hz): a flicker, not a decision.
   const auto [stints, short_stints] = stints_of(log, "role", 0.1);
   ASSERT_GT(stints, 20);  // the roles do change with the play
-  EXPECT_LE(short_stints, stints / 50) << short_stints << " of " << stints << " roles kept less than 0.1 s";
+  EXPECT_LE(short_stints, stints / 50)
+      << short_stints << " of " << stints << " roles kept less than 0.1 s";
 
   // Actions: a receive or a keeper save goes on for agents.roles.action_hold after its test last
   // held, and a robot standing at the edge of its own penalty area at STOP is not sent out again
@@ -53,7 +55,8 @@ TEST(MatchRoles, RolesDoNotFlickerAndEveryTeamKeepsOneKeeperAndOneAttackerMain) 
   // lasted less than 50 ms (a full match at seed 1: 1799 of 7973; now 370 of 6487).
   const auto [actions, short_actions] = stints_of(log, "action", 0.05);
   ASSERT_GT(actions, 100);
-  EXPECT_LE(short_actions, actions / 20) << short_actions << " of " << actions << " actions kept less than 50 ms";
+  EXPECT_LE(short_actions, actions / 20)
+      << short_actions << " of " << actions << " actions kept less than 50 ms";
 
   // In every frame of play: one goalkeeper and one attacker main per team with robots on the field.
   int frames_checked = 0;

@@ -26,7 +26,8 @@ struct Seen {
   std::atomic<std::int64_t> plays{0};
 };
 
-BatchOutcome run_here(std::int64_t pieces, int threads, Seen& seen, const std::map<std::int64_t, json>& done = {}) {
+BatchOutcome run_here(std::int64_t pieces, int threads, Seen& seen,
+                      const std::map<std::int64_t, json>& done = {}) {
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t i, const json&) { seen.finished.insert(i); };
   return run_batch(
@@ -46,7 +47,8 @@ void expect_toy_records(const BatchOutcome& out, std::int64_t pieces) {
   }
   EXPECT_TRUE(out.complete);
   ASSERT_EQ(out.records.size(), static_cast<std::size_t>(pieces));
-  for (std::int64_t i = 0; i < pieces; ++i) EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
+  for (std::int64_t i = 0; i < pieces; ++i)
+    EXPECT_EQ(out.records[static_cast<std::size_t>(i)], toy_record(i));
 }
 
 TEST(MpiBatch, RankZeroGetsTheRecordsOfOneProcess) {

@@ -21,11 +21,14 @@ using namespace mslsim;
 
 namespace {
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/plugin_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/plugin_" + name;
+}
 
 std::string team_file(const std::string& name, const std::string& plugin) {
   const std::string path = tmp(name + ".json");
-  std::ofstream(path) << R"({"name": ")" << name << R"(", "extends": "thesis2013", "plugin": ")" << plugin << "\"}\n";
+  std::ofstream(path) << R"({"name": ")" << name << R"(", "extends": "thesis2013", "plugin": ")"
+                      << plugin << "\"}\n";
   return path;
 }
 
@@ -38,7 +41,9 @@ std::string refusal(const std::string& team) {
   return "";
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 }  // namespace
 
@@ -100,7 +105,8 @@ TEST(PluginTeam, OutOfRangeCommandsAreClampedAndLoggedNamingTheTeamAndTheRobot) 
     if (e.field_names[c] == "to") to = c;
   }
   int nan_vx = 0, omega = 0, kick = 0;
-  const double max_omega = r.config.number("robot.max_omega"), max_kick = r.config.number("robot.max_kick_speed");
+  const double max_omega = r.config.number("robot.max_omega"),
+               max_kick = r.config.number("robot.max_kick_speed");
   for (std::size_t i = 0; i < e.t_ms.size(); ++i) {
     if (e.kind.names[static_cast<std::size_t>(e.kind.codes[i])] != "plugin_clamp") continue;
     EXPECT_EQ(e.team.names[static_cast<std::size_t>(e.team.codes[i])], "away");
@@ -147,10 +153,11 @@ TEST(PluginTeam, TheExampleStrikerTeamPlaysAMatch) {
   for (std::size_t i = 0; i < rb.t_ms.size(); ++i) {
     if (rb.team.names[static_cast<std::size_t>(rb.team.codes[i])] != "home") continue;
     moved = std::max(moved, std::hypot(rb.vx[i], rb.vy[i]));
-    if (rb.id[i] == 1 && rb.t_ms[i] > 10000) keeper_far = std::max(keeper_far, rb.y[i] + half_length);
+    if (rb.id[i] == 1 && rb.t_ms[i] > 10000)
+      keeper_far = std::max(keeper_far, rb.y[i] + half_length);
   }
-  EXPECT_GT(moved, 0.5);         // m/s: the team drives
-  EXPECT_LT(keeper_far, 3.0);    // m from its goal line
+  EXPECT_GT(moved, 0.5);       // m/s: the team drives
+  EXPECT_LT(keeper_far, 3.0);  // m from its goal line
 }
 
 // The corner-selector plugin replaces only auto's choice: each auto episode plays the plugin's
@@ -168,7 +175,8 @@ TEST(PluginTeam, TheCornerSelectorPluginChoosesAutosPlay) {
   for (const auto& e : result["episode_results"]) {
     if (!e.contains("decision")) continue;
     const auto& d = e["decision"];
-    const bool push = d["push_rank"].get<double>() > 0.0 && d["push_rank"].get<double>() >= 0.8 * d["pass_rank"].get<double>();
+    const bool push = d["push_rank"].get<double>() > 0.0 &&
+                      d["push_rank"].get<double>() >= 0.8 * d["pass_rank"].get<double>();
     EXPECT_EQ(d["chosen"], push ? "push" : "pass") << e.dump();
     ++decided;
   }

@@ -1,5 +1,5 @@
-// The Bradley-Terry rating (matches/tournament/rating.h) against closed forms worked by hand, a second
-// method (the MM algorithm of Hunter 2004), and the round robin's order theorem.
+// The Bradley-Terry rating (matches/tournament/rating.h) against closed forms worked by hand, a
+// second method (the MM algorithm of Hunter 2004), and the round robin's order theorem.
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -30,9 +30,9 @@ void expect_two_team_closed_form(double a_score, double games, double prior) {
 }
 
 TEST(BradleyTerry, TwoTeamsIsTheWinShareClosedForm) {
-  expect_two_team_closed_form(7, 10, 0);   // 7 wins, 3 losses: p = 0.7
+  expect_two_team_closed_form(7, 10, 0);  // 7 wins, 3 losses: p = 0.7
   expect_two_team_closed_form(3, 10, 0);
-  expect_two_team_closed_form(50, 100, 0); // even: both 0
+  expect_two_team_closed_form(50, 100, 0);  // even: both 0
 }
 
 TEST(BradleyTerry, ADrawIsHalfAWinToEach) {
@@ -124,7 +124,8 @@ TEST(BradleyTerry, NewtonAgreesWithTheMmAlgorithm) {
     const double prior = trial % 3 == 0 ? 0.5 : 1.0;
     const BradleyTerryFit fit = fit_bradley_terry(n, records, prior);
     const Eigen::VectorXd mm = mm_fit(n, records, prior);
-    for (int i = 0; i < n; ++i) EXPECT_NEAR(fit.theta(i), mm(i), 1e-8) << "trial " << trial << " team " << i;
+    for (int i = 0; i < n; ++i)
+      EXPECT_NEAR(fit.theta(i), mm(i), 1e-8) << "trial " << trial << " team " << i;
     EXPECT_NEAR(fit.theta.sum(), 0.0, 1e-12);
   }
 }
@@ -149,7 +150,8 @@ TEST(BradleyTerry, BalancedRoundRobinOrdersByScore) {
     const BradleyTerryFit fit = fit_bradley_terry(n, records, 1.0);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        const double si = score[static_cast<std::size_t>(i)], sj = score[static_cast<std::size_t>(j)];
+        const double si = score[static_cast<std::size_t>(i)],
+                     sj = score[static_cast<std::size_t>(j)];
         if (si > sj) {
           EXPECT_GT(fit.theta(i), fit.theta(j));
         }

@@ -10,7 +10,8 @@
 namespace mslsim::refbox {
 namespace {
 
-const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) + "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
+const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) +
+                             "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
 
 TEST(MatchKpis, PercentileWorkedCases) {
   EXPECT_DOUBLE_EQ(percentile({4, 1, 3, 2}, 50), 2.5);
@@ -29,10 +30,12 @@ KpiSource worked() {
   s.kind = "worked";
   s.names = {"Alpha", "Bravo"};
   using C = RefboxCode;
-  s.events = {{-5, C::Kickoff, kTeamA}, {0, C::FirstHalf, kNoTeam}, {1, C::Start, kNoTeam}, {61, C::Stop, kNoTeam},
-              {70, C::ThrowIn, kTeamB}, {75, C::Start, kNoTeam}, {135, C::Stop, kNoTeam}, {140, C::HalfTime, kNoTeam},
-              {198, C::Kickoff, kTeamB}, {200, C::SecondHalf, kNoTeam}, {205, C::Start, kNoTeam}, {265, C::Stop, kNoTeam},
-              {300, C::GoalPlus, kTeamA}, {320, C::EndGame, kNoTeam}, {330, C::Penalty, kTeamB}};
+  s.events = {
+      {-5, C::Kickoff, kTeamA},      {0, C::FirstHalf, kNoTeam},  {1, C::Start, kNoTeam},
+      {61, C::Stop, kNoTeam},        {70, C::ThrowIn, kTeamB},    {75, C::Start, kNoTeam},
+      {135, C::Stop, kNoTeam},       {140, C::HalfTime, kNoTeam}, {198, C::Kickoff, kTeamB},
+      {200, C::SecondHalf, kNoTeam}, {205, C::Start, kNoTeam},    {265, C::Stop, kNoTeam},
+      {300, C::GoalPlus, kTeamA},    {320, C::EndGame, kNoTeam},  {330, C::Penalty, kTeamB}};
   // 10 Hz from t = 5 to 30 s. A1 drives +x at 1 m/s from t = 5 to 15 (10 m), then jumps 20 m (a
   // relocalisation) and stands. A2 stands at (5, 0) with 5 mm of noise (below the moving speed).
   // Ball: A1 holds it at t = 10 (x = 5), A2 at t = 12 (a completed pass, 5 m... see below),

@@ -18,9 +18,12 @@
 namespace mslsim::refbox {
 namespace {
 
-const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) + "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
+const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) +
+                             "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/refbox_log_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/refbox_log_" + name;
+}
 
 TEST(RefboxEvents, Reads2016Layout) {
   const EventLines ev = parse_event_lines(
@@ -109,13 +112,17 @@ TEST(RefboxFrames, PoseConversionRoundTripsOnRandomPoses) {
 std::string entry(const std::string& team, long long ts, double keeper_y, bool quirks) {
   const std::string target = quirks ? "\"target pose\"" : "\"targetPose\"";
   const std::string ball_velocity = quirks ? "[null, null, null]" : "[0.5, 0, 0]";
-  return "{\"teamName\":\"" + team + "\",\"timestamp\":" + std::to_string(ts) + ",\"gametimeMs\":0,\"worldstate\":{" +
-         "\"type\":\"worldstate\",\"teamName\":\"" + team.substr(0, 3) + "\",\"intention\":\"x\",\"ageMs\":10,\"robots\":[" +
-         "{\"id\":1,\"pose\":[0.2," + std::to_string(keeper_y) + ",0.0]," + target + ":[0,0,0],\"velocity\":[0,0,0]," +
+  return "{\"teamName\":\"" + team + "\",\"timestamp\":" + std::to_string(ts) +
+         ",\"gametimeMs\":0,\"worldstate\":{" + "\"type\":\"worldstate\",\"teamName\":\"" +
+         team.substr(0, 3) + "\",\"intention\":\"x\",\"ageMs\":10,\"robots\":[" +
+         "{\"id\":1,\"pose\":[0.2," + std::to_string(keeper_y) + ",0.0]," + target +
+         ":[0,0,0],\"velocity\":[0,0,0]," +
          "\"intention\":\"keep\",\"batteryLevel\":90,\"ballEngaged\":0}," +
-         "{\"id\":2,\"pose\":[null,null,null]," + target + ":[0,0,0],\"velocity\":[0,0,0],\"intention\":\"\",\"batteryLevel\":90,\"ballEngaged\":0}]," +
-         "\"balls\":[{\"position\":[1.0,2.0,0.0],\"velocity\":" + ball_velocity + ",\"confidence\":0.9}],\"obstacles\":[]" +
-         (quirks ? ",\"extraField\":1" : "") + "}}";
+         "{\"id\":2,\"pose\":[null,null,null]," + target +
+         ":[0,0,0],\"velocity\":[0,0,0],\"intention\":\"\",\"batteryLevel\":90,\"ballEngaged\":0}]"
+         "," +
+         "\"balls\":[{\"position\":[1.0,2.0,0.0],\"velocity\":" + ball_velocity +
+         ",\"confidence\":0.9}],\"obstacles\":[]" + (quirks ? ",\"extraField\":1" : "") + "}}";
 }
 
 std::string track(const std::string& team, double keeper_y, bool quirks, int n, long long t0) {
@@ -127,9 +134,12 @@ std::string track(const std::string& team, double keeper_y, bool quirks, int n, 
 TEST(RefboxLogRead, TurnsEachTeamFromItsOwnFrameByItsKeeper) {
   // Team A writes in its own frame (keeper at -8.7); team B in the global frame (keeper at +8.7).
   const std::string path = tmp("frames.zip");
-  write_zip(path, {{"m.A.msl", track("Alpha", -8.7, true, 20, 1000000)},
-                   {"m.B.msl", track("Bravo", 8.7, false, 10, 1000050)},
-                   {"m.msl", "1000000,00:00(00:00),Pre-Game,1,1st half\n1000500,00:00(00:00),1st Half,s,START\n"}});
+  write_zip(
+      path,
+      {{"m.A.msl", track("Alpha", -8.7, true, 20, 1000000)},
+       {"m.B.msl", track("Bravo", 8.7, false, 10, 1000050)},
+       {"m.msl",
+        "1000000,00:00(00:00),Pre-Game,1,1st half\n1000500,00:00(00:00),1st Half,s,START\n"}});
   const RefboxLog log = read_refbox_zip(path);
   EXPECT_EQ(log.stem, "m");
   EXPECT_EQ(log.teams[0].name, "Alpha");
@@ -140,7 +150,8 @@ TEST(RefboxLogRead, TurnsEachTeamFromItsOwnFrameByItsKeeper) {
   ASSERT_EQ(log.teams[0].samples[0].robots.size(), 1U);
   EXPECT_NEAR(log.teams[0].samples[0].robots[0].y, -8.7, 1e-9);
   EXPECT_NEAR(log.teams[1].samples[0].robots[0].y, 8.7, 1e-9);
-  EXPECT_NEAR(log.teams[1].samples[0].robots[0].x, 0.2, 1e-9);  // B wrote the global frame: left as is
+  EXPECT_NEAR(log.teams[1].samples[0].robots[0].x, 0.2,
+              1e-9);  // B wrote the global frame: left as is
   EXPECT_NEAR(log.teams[0].samples[0].robots[0].x, 0.2, 1e-9);
   EXPECT_NEAR(log.teams[1].samples[0].t, 0.05, 1e-9);
   EXPECT_EQ(log.field_preset, "msl2016");
@@ -157,7 +168,8 @@ TEST(RefboxLogRead, TurnsEachTeamFromItsOwnFrameByItsKeeper) {
   EXPECT_EQ(ra["dropped"]["robot without id or pose"], 20);
   EXPECT_EQ(ra["extra_fields"]["worldstate.extraField"], 20);
   EXPECT_NEAR(ra["rate_hz"].get<double>(), 10.0, 1e-6);
-  EXPECT_FALSE(log.repairs["teams"][1].contains("renamed_fields") && !log.repairs["teams"][1]["renamed_fields"].empty());
+  EXPECT_FALSE(log.repairs["teams"][1].contains("renamed_fields") &&
+               !log.repairs["teams"][1]["renamed_fields"].empty());
 }
 
 TEST(RefboxLogRead, KeepsATruncatedArray) {
@@ -211,7 +223,8 @@ TEST(RefboxLogRead, ReadsTheRealExcerpt) {
   EXPECT_EQ(r[0]["renamed_fields"]["robot.target pose -> targetPose"], 1615);
   EXPECT_EQ(r[1]["null_values"]["obstacle.position"], 1116);
   EXPECT_EQ(r[1]["null_values"]["obstacle.velocity"], 3309);
-  for (std::size_t i = 1; i < log.teams[0].samples.size(); ++i) EXPECT_LE(log.teams[0].samples[i - 1].t, log.teams[0].samples[i].t);
+  for (std::size_t i = 1; i < log.teams[0].samples.size(); ++i)
+    EXPECT_LE(log.teams[0].samples[i - 1].t, log.teams[0].samples[i].t);
   // Nobody is at a goal in the excerpt (before kick-off, along the side line): the MSL
   // convention applies, each team in its own frame, so Water is turned and both teams line up
   // at the same side line, x = +5.9 and +6.4.

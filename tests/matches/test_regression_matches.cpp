@@ -21,7 +21,8 @@
 namespace mslsim {
 namespace {
 
-const std::string kGoldenPath = std::string(MSLSIM_SOURCE_DIR) + "/tests/matches/golden/regression_hashes.json";
+const std::string kGoldenPath =
+    std::string(MSLSIM_SOURCE_DIR) + "/tests/matches/golden/regression_hashes.json";
 
 std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/" + name; }
 
@@ -44,10 +45,12 @@ nlohmann::json log_hashes(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  const std::size_t eol = std::min(text.size(), text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1);
+  const std::size_t eol = std::min(
+      text.size(), text.find('\n') == std::string::npos ? text.size() : text.find('\n') + 1);
   nlohmann::json header = nlohmann::json::parse(text.substr(0, eol));
   header.erase("version");
-  return {{"header", fnv1a(header.dump() + "\n")}, {"play", fnv1a(std::string_view(text).substr(eol))}};
+  return {{"header", fnv1a(header.dump() + "\n")},
+          {"play", fnv1a(std::string_view(text).substr(eol))}};
 }
 
 nlohmann::json golden() {
@@ -64,11 +67,15 @@ void check_or_record(const std::string& name, const nlohmann::json& value) {
     GTEST_SKIP() << "re-recorded " << name << " = " << value.dump();
   }
   const nlohmann::json g = golden();
-  ASSERT_TRUE(g.contains(name)) << name << " has no golden value: re-record with MSLSIM_RERECORD_GOLDEN=1";
+  ASSERT_TRUE(g.contains(name)) << name
+                                << " has no golden value: re-record with MSLSIM_RERECORD_GOLDEN=1";
   if (value.is_object() && value.contains("play")) {
-    EXPECT_EQ(value["play"], g[name]["play"]) << name << ": the play changed (frames or events; if intended, re-record)";
-    EXPECT_EQ(value["header"], g[name]["header"]) << name << ": the log header changed (a configuration key or a "
-                                                     "header field; if intended, re-record)";
+    EXPECT_EQ(value["play"], g[name]["play"])
+        << name << ": the play changed (frames or events; if intended, re-record)";
+    EXPECT_EQ(value["header"], g[name]["header"])
+        << name
+        << ": the log header changed (a configuration key or a "
+           "header field; if intended, re-record)";
   } else {
     EXPECT_EQ(value, g[name]) << name << ": changed (if intended, re-record)";
   }
@@ -100,12 +107,15 @@ TEST_P(RegressionMatch, LogHashIsGoldenAndRepeatable) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Matches, RegressionMatch,
-                         ::testing::Values(MatchCase{"match_thesis_vs_thesis_2024", "thesis2013", "thesis2013", "msl2024", 1},
-                                           MatchCase{"match_thesis_vs_averse_2016", "thesis2013", "push_averse", "msl2016", 2}),
+                         ::testing::Values(MatchCase{"match_thesis_vs_thesis_2024", "thesis2013",
+                                                     "thesis2013", "msl2024", 1},
+                                           MatchCase{"match_thesis_vs_averse_2016", "thesis2013",
+                                                     "push_averse", "msl2016", 2}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(RegressionCorners, EpisodeLogsAreGolden) {
-  for (auto strategy : {agents::CornerStrategy::Push, agents::CornerStrategy::Handle, agents::CornerStrategy::Auto}) {
+  for (auto strategy : {agents::CornerStrategy::Push, agents::CornerStrategy::Handle,
+                        agents::CornerStrategy::Auto}) {
     CornerRequest req;
     req.config = Config::defaults();
     req.seed = 7;
@@ -138,9 +148,11 @@ TEST(RegressionCorners, ReferenceBatchEndsAsRecorded) {
       chosen[s] += c == "push" ? 'P' : c == "pass" ? 'p' : c == "none" ? '-' : '?';
     }
     // A time to goal is null without a goal (recorded as 0.0 before: the same hash).
-    times[s] += (e["time_to_goal_s"].is_null() ? nlohmann::json(0.0) : e["time_to_goal_s"]).dump() + ",";
+    times[s] +=
+        (e["time_to_goal_s"].is_null() ? nlohmann::json(0.0) : e["time_to_goal_s"]).dump() + ",";
   }
-  for (const auto& [s, o] : outcomes) record[s] = {{"outcomes", o}, {"times_hash", fnv1a(times[s])}};
+  for (const auto& [s, o] : outcomes)
+    record[s] = {{"outcomes", o}, {"times_hash", fnv1a(times[s])}};
   record["auto"]["chosen"] = chosen["auto"];
   check_or_record("corners_seed11_24", record);
 }

@@ -67,7 +67,8 @@ TEST(McNemar, AgreesWithDirectBinomialSums) {
         binom = binom * (n - i) / (i + 1);
       }
       const double expected = n == 0 ? 1.0 : std::min(1.0, 2.0 * tail / std::pow(2.0, n));
-      EXPECT_NEAR(mcnemar_exact_p(b, c), expected, 1e-10 * std::max(1.0, expected)) << b << "," << c;
+      EXPECT_NEAR(mcnemar_exact_p(b, c), expected, 1e-10 * std::max(1.0, expected))
+          << b << "," << c;
     }
   }
 }
@@ -83,8 +84,12 @@ TEST(McNemar, LargeCountsDoNotUnderflow) {
 // probabilities: the 95% interval holds the true difference in about 95% of the samples.
 TEST(PairedDifference, CoversTheTrueDifferenceAtItsLevel) {
   std::mt19937_64 rng(20261218);
-  struct Case { double both, a_only, b_only; int n; };
-  for (const Case c : {Case{0.10, 0.08, 0.03, 300}, Case{0.05, 0.10, 0.10, 500}, Case{0.30, 0.02, 0.06, 200}}) {
+  struct Case {
+    double both, a_only, b_only;
+    int n;
+  };
+  for (const Case c :
+       {Case{0.10, 0.08, 0.03, 300}, Case{0.05, 0.10, 0.10, 500}, Case{0.30, 0.02, 0.06, 200}}) {
     const double truth = c.a_only - c.b_only;
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int covered = 0;
@@ -93,7 +98,10 @@ TEST(PairedDifference, CoversTheTrueDifferenceAtItsLevel) {
       std::int64_t cells[4] = {0, 0, 0, 0};
       for (int i = 0; i < c.n; ++i) {
         const double x = u(rng);
-        ++cells[x < c.both ? 0 : x < c.both + c.a_only ? 1 : x < c.both + c.a_only + c.b_only ? 2 : 3];
+        ++cells[x < c.both                         ? 0
+                : x < c.both + c.a_only            ? 1
+                : x < c.both + c.a_only + c.b_only ? 2
+                                                   : 3];
       }
       const Interval ci = paired_difference_interval(cells[0], cells[1], cells[2], cells[3]);
       covered += ci.lo <= truth && truth <= ci.hi;
@@ -156,7 +164,8 @@ TEST(StudentT, QuantilesAreTheTabulatedOnes) {
   EXPECT_NEAR(student_t_975(10), 2.228138852, 1e-8);
   EXPECT_NEAR(student_t_975(30), 2.042272456, 1e-8);
   EXPECT_NEAR(student_t_975(1e7), 1.959963985, 1e-6);  // the normal quantile in the limit
-  // df = 2 in closed form: F(t) = 1/2 + t / (2 sqrt(2 + t^2)) = 0.975 gives t = sqrt(2 q^2 / (1 - q^2)), q = 0.95.
+  // df = 2 in closed form: F(t) = 1/2 + t / (2 sqrt(2 + t^2)) = 0.975 gives t = sqrt(2 q^2 / (1 -
+  // q^2)), q = 0.95.
   EXPECT_NEAR(student_t_975(2), std::sqrt(2.0 * 0.95 * 0.95 / (1.0 - 0.95 * 0.95)), 1e-10);
 }
 

@@ -26,7 +26,8 @@ std::map<std::string, std::map<std::string, int>> outcome_counts(const nlohmann:
 }
 
 // Every outcome of every strategy: the two 95% Wilson intervals overlap.
-void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::json& result_b, const char* what) {
+void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::json& result_b,
+                                const char* what) {
   const auto a = outcome_counts(result_a);
   const auto b = outcome_counts(result_b);
   for (const auto& [strategy, by_outcome] : a) {
@@ -37,9 +38,11 @@ void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::
         const auto o = s->second.find(outcome);
         return o == s->second.end() ? 0 : o->second;
       };
-      const Interval ia = wilson_interval(count(a), kEpisodes), ib = wilson_interval(count(b), kEpisodes);
+      const Interval ia = wilson_interval(count(a), kEpisodes),
+                     ib = wilson_interval(count(b), kEpisodes);
       EXPECT_TRUE(ia.lo <= ib.hi && ib.lo <= ia.hi)
-          << what << ": " << strategy << " " << outcome << ": " << count(a) << " vs " << count(b) << " of " << kEpisodes;
+          << what << ": " << strategy << " " << outcome << ": " << count(a) << " vs " << count(b)
+          << " of " << kEpisodes;
     }
   }
 }
@@ -47,10 +50,12 @@ void expect_outcome_rates_agree(const nlohmann::json& result_a, const nlohmann::
 // Paired: episode k is the same corner at both steps, so a step that changed the outcome would
 // show in the discordant pairs long before the intervals part. Per strategy, goal or not: the
 // exact McNemar test does not reject equality at the 1% level.
-void expect_paired_goals_agree(const nlohmann::json& result_a, const nlohmann::json& result_b, const char* what) {
+void expect_paired_goals_agree(const nlohmann::json& result_a, const nlohmann::json& result_b,
+                               const char* what) {
   std::map<std::pair<std::string, int>, bool> goal_a;
   for (const auto& e : result_a.at("episode_results"))
-    goal_a[{e.at("strategy").get<std::string>(), e.at("episode").get<int>()}] = e.at("outcome") == "goal";
+    goal_a[{e.at("strategy").get<std::string>(), e.at("episode").get<int>()}] =
+        e.at("outcome") == "goal";
   std::map<std::string, std::pair<std::int64_t, std::int64_t>> discordant;
   int paired = 0;
   for (const auto& e : result_b.at("episode_results")) {
@@ -66,7 +71,8 @@ void expect_paired_goals_agree(const nlohmann::json& result_a, const nlohmann::j
   EXPECT_EQ(paired, static_cast<int>(goal_a.size()));
   for (const auto& [strategy, d] : discordant)
     EXPECT_GE(mcnemar_exact_p(d.first, d.second), 0.01)
-        << what << ": " << strategy << " goals only at the first " << d.first << ", only at the second " << d.second;
+        << what << ": " << strategy << " goals only at the first " << d.first
+        << ", only at the second " << d.second;
 }
 
 // The fine reference: a 1 ms step and the strategy at the thesis' 1 kHz (§2.2.1, §3.3).

@@ -77,8 +77,11 @@ TEST(Sweep, EachRowIsTheCornerBatchOfItsSettingAndTheBestIsNamed) {
     if (row["strategies"]["auto"]["success_rate"].get<double>() == best_rate) tied.push_back(i);
     const json& vs = row["against_best"];
     EXPECT_EQ(vs["row"].get<std::size_t>(), best_row);
-    EXPECT_EQ(vs["both"].get<int>() + vs["a_only"].get<int>() + vs["b_only"].get<int>() + vs["neither"].get<int>(), episodes);
-    EXPECT_EQ(vs["a_only"].get<int>() - vs["b_only"].get<int>(), row["strategies"]["auto"]["goals"].get<int>() - best_goals);
+    EXPECT_EQ(vs["both"].get<int>() + vs["a_only"].get<int>() + vs["b_only"].get<int>() +
+                  vs["neither"].get<int>(),
+              episodes);
+    EXPECT_EQ(vs["a_only"].get<int>() - vs["b_only"].get<int>(),
+              row["strategies"]["auto"]["goals"].get<int>() - best_goals);
   }
   EXPECT_EQ(result["best"]["tied_rows"], tied);
   EXPECT_EQ(result["best"]["tie"].get<bool>(), tied.size() > 1);

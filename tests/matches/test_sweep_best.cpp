@@ -1,5 +1,5 @@
-// A sweep's best grid point (matches/corners/sweep_best.h): the first of the highest rates, exact ties
-// named, each row paired against the best on its episodes, worked by hand.
+// A sweep's best grid point (matches/corners/sweep_best.h): the first of the highest rates, exact
+// ties named, each row paired against the best on its episodes, worked by hand.
 #include <gtest/gtest.h>
 
 #include "matches/corners/sweep_best.h"
@@ -37,7 +37,8 @@ TEST(SweepBest, TheHighestRateWinsAndEveryRowIsPairedWithIt) {
   EXPECT_EQ(r2["b_only"], 5);
   EXPECT_EQ(r2["both"], 0);
   EXPECT_EQ(r2["neither"], 3);
-  EXPECT_NEAR(r2["mcnemar_p"].get<double>(), 2.0 * (1.0 + 7.0 + 21.0) / 128.0, 1e-12);  // 2 P(X <= 2), X ~ B(7, 1/2)
+  EXPECT_NEAR(r2["mcnemar_p"].get<double>(), 2.0 * (1.0 + 7.0 + 21.0) / 128.0,
+              1e-12);  // 2 P(X <= 2), X ~ B(7, 1/2)
   // The best against itself: every episode concordant.
   EXPECT_EQ(b.against_best[1]["a_only"], 0);
   EXPECT_EQ(b.against_best[1]["b_only"], 0);
@@ -66,10 +67,14 @@ TEST(SweepBest, NoRowsNoBest) {
 // row 2 reads and chose as row 0 (no mark against it, but row 1's), row 3 scores differently.
 TEST(SweepBest, RowsOfTheSameGoalsButOtherChoicesAreNamed) {
   const auto strat = [](int goals, int push) {
-    return nlohmann::json{{"auto", {{"episodes", 200}, {"goals", goals}, {"chosen", {{"pass", 200 - push}, {"push", push}}}}}};
+    return nlohmann::json{{"auto",
+                           {{"episodes", 200},
+                            {"goals", goals},
+                            {"chosen", {{"pass", 200 - push}, {"push", push}}}}}};
   };
   nlohmann::json rows = nlohmann::json::array();
-  for (const auto& [goals, push] : std::vector<std::pair<int, int>>{{30, 80}, {30, 120}, {30, 80}, {31, 188}})
+  for (const auto& [goals, push] :
+       std::vector<std::pair<int, int>>{{30, 80}, {30, 120}, {30, 80}, {31, 188}})
     rows.push_back({{"strategies", strat(goals, push)}});
   const auto differ = same_rates_other_choices(rows);
   ASSERT_EQ(differ.size(), 4u);

@@ -65,10 +65,13 @@ TEST(TeamExtends, APresetParentThenTheFilesOwnParameters) {
 TEST(TeamExtends, AChainOfFilesWithRelativePathsFromEachFile) {
   const fs::path dir = folder();
   // leaf.json in dir/teams extends ../base/mid.json, which extends root.json beside itself.
-  write(dir / "base" / "root.json", R"({"name": "root", "parameters": {"skill_selector": {"weights": {"push": 0.2, "pass": 0.7}}}})");
+  write(
+      dir / "base" / "root.json",
+      R"({"name": "root", "parameters": {"skill_selector": {"weights": {"push": 0.2, "pass": 0.7}}}})");
   write(dir / "base" / "mid.json", R"({"name": "mid", "extends": "root.json",
       "parameters": {"skill_selector": {"weights": {"push": 0.3}}}})");
-  const std::string leaf = write(dir / "teams" / "leaf.json", R"({"name": "leaf", "extends": "../base/mid.json",
+  const std::string leaf =
+      write(dir / "teams" / "leaf.json", R"({"name": "leaf", "extends": "../base/mid.json",
       "parameters": {"model": {"impact": "rigid"}}})");
   const TeamSpec t = load_team(leaf, Config::defaults());
   EXPECT_EQ(t.name, "leaf");
@@ -93,7 +96,8 @@ TEST(TeamExtends, ACycleNamesItsFiles) {
   write(dir / "c.json", R"({"name": "c", "extends": "./b.json"})");
   const std::string e = error_of(a);
   EXPECT_NE(e.find("cycle"), std::string::npos) << e;
-  EXPECT_NE(e.find((dir / "b.json").string() + " -> " + (dir / "c.json").string() + " -> " + (dir / "b.json").string()),
+  EXPECT_NE(e.find((dir / "b.json").string() + " -> " + (dir / "c.json").string() + " -> " +
+                   (dir / "b.json").string()),
             std::string::npos)
       << e;
   const std::string self = write(dir / "self.json", R"({"name": "self", "extends": "self.json"})");
@@ -109,7 +113,8 @@ TEST(TeamExtends, AMissingParentIsNamed) {
   EXPECT_NE(e.find("thesis2013"), std::string::npos) << "the presets are listed: " << e;
   // A parent's own bad key names the parent.
   write(dir / "bad.json", R"({"name": "bad", "parameters": {"push": {"poi_min_dits": 1}}})");
-  const std::string child = write(dir / "child.json", R"({"name": "child", "extends": "bad.json"})");
+  const std::string child =
+      write(dir / "child.json", R"({"name": "child", "extends": "bad.json"})");
   const std::string e2 = error_of(child);
   EXPECT_NE(e2.find("bad.json"), std::string::npos) << e2;
   EXPECT_NE(e2.find("agents.push.poi_min_dits"), std::string::npos) << e2;
@@ -127,7 +132,8 @@ TEST(TeamExtends, EveryPresetResolves) {
     EXPECT_EQ(t.origin, name);
     for (const auto& parent : t.extends) {
       const auto names = team_preset_names();
-      EXPECT_NE(std::find(names.begin(), names.end(), parent), names.end()) << name << " extends " << parent;
+      EXPECT_NE(std::find(names.begin(), names.end(), parent), names.end())
+          << name << " extends " << parent;
     }
     EXPECT_NO_THROW(agent_params(t.config)) << name;
   }

@@ -28,15 +28,21 @@ double away_push(const std::string& team, const Config& c) {
 }
 
 TEST(TeamPrecedence, EachLevelOverTheOneBelow) {
-  const std::string root = write("root.json", R"({"name": "root", "parameters": {"skill_selector": {"weights": {"push": 0.2}}}})");
-  const std::string leaf = write("leaf.json", "{\"name\": \"leaf\", \"extends\": \"precedence_root.json\", "
-                                              "\"parameters\": {\"skill_selector\": {\"weights\": {\"push\": 0.3}}}}");
+  const std::string root =
+      write("root.json",
+            R"({"name": "root", "parameters": {"skill_selector": {"weights": {"push": 0.2}}}})");
+  const std::string leaf =
+      write("leaf.json",
+            "{\"name\": \"leaf\", \"extends\": \"precedence_root.json\", "
+            "\"parameters\": {\"skill_selector\": {\"weights\": {\"push\": 0.3}}}}");
   const std::string bare = write("bare.json", R"({"name": "bare"})");
-  const std::string config = write("config.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.4}}}})");
+  const std::string config =
+      write("config.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.4}}}})");
   Config c = Config::defaults();
-  EXPECT_DOUBLE_EQ(home_push(bare, c), Config::defaults().number(kPush));  // 1: the embedded defaults
-  EXPECT_DOUBLE_EQ(home_push(root, c), 0.2);                                // 2: the team file
-  EXPECT_DOUBLE_EQ(home_push(leaf, c), 0.3);                                //    its child over it
+  EXPECT_DOUBLE_EQ(home_push(bare, c),
+                   Config::defaults().number(kPush));  // 1: the embedded defaults
+  EXPECT_DOUBLE_EQ(home_push(root, c), 0.2);           // 2: the team file
+  EXPECT_DOUBLE_EQ(home_push(leaf, c), 0.3);           //    its child over it
   c.merge_file(config);
   EXPECT_DOUBLE_EQ(home_push(leaf, c), 0.4);  // 3: --config over the chain
   c.set("agents.skill_selector.weights.push=0.5");
@@ -54,8 +60,10 @@ TEST(TeamPrecedence, EachLevelOverTheOneBelow) {
 
 // Among --config files and --set, the later wins (command order), whatever their kind.
 TEST(TeamPrecedence, ConfigFilesThenSetsInOrder) {
-  const std::string first = write("first.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.3}}}})");
-  const std::string second = write("second.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.35}}}})");
+  const std::string first =
+      write("first.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.3}}}})");
+  const std::string second =
+      write("second.json", R"({"agents": {"skill_selector": {"weights": {"push": 0.35}}}})");
   Config c = Config::defaults();
   c.merge_file(first);
   c.merge_file(second);

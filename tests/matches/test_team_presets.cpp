@@ -31,7 +31,8 @@ TEST(TeamPresets, EveryPresetDescribesItself) {
 
 // The thesis' future work and nothing else: the rigid impact belief and the §6.2 planner.
 TEST(TeamPresets, RigidPlannerIsThesis2013WithTheRigidBeliefAndTheTimeVelocityPlanner) {
-  EXPECT_EQ(load_team("rigid_planner", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  EXPECT_EQ(load_team("rigid_planner", Config::defaults()).extends,
+            std::vector<std::string>{"thesis2013"});
   const std::map<std::string, json> expected{{"agents.model.impact", "rigid"},
                                              {"agents.motion.planner", "time_velocity"}};
   EXPECT_EQ(differences("rigid_planner", "thesis2013"), expected);
@@ -46,12 +47,14 @@ TEST(TeamPresets, Thesis2013IsTheEmbeddedDefaults) {
   EXPECT_EQ(t.config, Config::defaults());
   for (const auto& f : team_preset_files()) {
     if (std::string(f.name) != "thesis2013.json") continue;
-    EXPECT_FALSE(json::parse(f.text, nullptr, true, true)["parameters"].empty()) << "it names its values";
+    EXPECT_FALSE(json::parse(f.text, nullptr, true, true)["parameters"].empty())
+        << "it names its values";
   }
 }
 
 TEST(TeamPresets, PushAverseIsThesis2013WithBallHandlingFirst) {
-  EXPECT_EQ(load_team("push_averse", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  EXPECT_EQ(load_team("push_averse", Config::defaults()).extends,
+            std::vector<std::string>{"thesis2013"});
   const std::map<std::string, json> expected{{"agents.skill_selector.weights.pass", 1.2},
                                              {"agents.skill_selector.weights.push", 0.1},
                                              {"agents.skill_selector.weights.receive", 1.2}};
@@ -59,7 +62,8 @@ TEST(TeamPresets, PushAverseIsThesis2013WithBallHandlingFirst) {
 }
 
 TEST(TeamPresets, HeadingPredictionIsThesis2013WithThePassFromTheHeadingAWideDsAndPushWeightOne) {
-  EXPECT_EQ(load_team("heading_prediction", Config::defaults()).extends, std::vector<std::string>{"thesis2013"});
+  EXPECT_EQ(load_team("heading_prediction", Config::defaults()).extends,
+            std::vector<std::string>{"thesis2013"});
   const std::map<std::string, json> expected{{"agents.push.poi_min_dist", 0.6},
                                              {"agents.push.poi_max_dist", 2.0},
                                              {"agents.push.pass_prediction", "kick_heading"},

@@ -29,7 +29,8 @@ std::string error_of(const std::string& assignment) {
 struct Sides {
   agents::AgentParams home, away;
 };
-Sides sides(const Config& c, const std::string& home = "thesis2013", const std::string& away = "thesis2013") {
+Sides sides(const Config& c, const std::string& home = "thesis2013",
+            const std::string& away = "thesis2013") {
   return {agent_params(load_team(home, c, TeamScope::Home).config),
           agent_params(load_team(away, c, TeamScope::Away).config)};
 }
@@ -56,8 +57,9 @@ TEST(ScopedKey, BadScopesAndKeysAreNamed) {
       {"visitors.agents.model.impact=rigid", "unknown team 'visitors'"},
       {"home.ball.bdf=-0.5", "only agents.* keys belong to one team"},
       {"away.sim.dt=0.01", "only agents.* keys belong to one team"},
-      {"home.agents.model.impcat=rigid", "unknown configuration key 'home.agents.model.impcat' (did you mean "
-                                         "'home.agents.model.impact'?)"},
+      {"home.agents.model.impcat=rigid",
+       "unknown configuration key 'home.agents.model.impcat' (did you mean "
+       "'home.agents.model.impact'?)"},
       {"home.agents.model.impact=stiff", "expected one of thesis, rigid"},
       {"away.agents.skill_selector.weights.push=nan", "NaN"},
       {"home=1", "only agents.* keys belong to one team"},
@@ -74,9 +76,11 @@ TEST(TeamScope, OneTeamsValueReachesThatTeamOnly) {
   c.set("home.agents.skill_selector.weights.push=0.25");
   c.set("away.agents.model.impact=rigid");
   const Sides s = sides(c);
-  EXPECT_DOUBLE_EQ(s.home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)], 0.25);
-  EXPECT_DOUBLE_EQ(s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
-                   plain.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)]);
+  EXPECT_DOUBLE_EQ(s.home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
+                   0.25);
+  EXPECT_DOUBLE_EQ(
+      s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
+      plain.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)]);
   EXPECT_EQ(s.home.model.impact, plain.home.model.impact);
   EXPECT_EQ(s.away.model.impact, agents::ImpactBelief::Rigid);
   EXPECT_NE(plain.away.model.impact, agents::ImpactBelief::Rigid);
@@ -91,8 +95,10 @@ TEST(TeamScope, BothTeamsValueReachesBoth) {
   Config c = Config::defaults();
   c.set("agents.skill_selector.weights.push=0.75");
   const Sides s = sides(c, "thesis2013", "push_averse");
-  EXPECT_DOUBLE_EQ(s.home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)], 0.75);
-  EXPECT_DOUBLE_EQ(s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)], 0.75);
+  EXPECT_DOUBLE_EQ(s.home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
+                   0.75);
+  EXPECT_DOUBLE_EQ(s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
+                   0.75);
 }
 
 TEST(TeamScope, AConfigFileNamesOneTeamUnderHomeOrAway) {
@@ -103,11 +109,14 @@ TEST(TeamScope, AConfigFileNamesOneTeamUnderHomeOrAway) {
   c.merge_file(path);
   EXPECT_DOUBLE_EQ(c.number("corner.duration"), 8.0);
   const Sides s = sides(c);
-  EXPECT_DOUBLE_EQ(s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)], 0.4);
+  EXPECT_DOUBLE_EQ(s.away.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
+                   0.4);
   EXPECT_DOUBLE_EQ(s.home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)],
-                   sides(Config::defaults()).home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)]);
+                   sides(Config::defaults())
+                       .home.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)]);
   // The dump names it where it was given, and reads back to the same configuration.
-  EXPECT_DOUBLE_EQ(c.to_json()["away"]["agents"]["skill_selector"]["weights"]["push"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(c.to_json()["away"]["agents"]["skill_selector"]["weights"]["push"].get<double>(),
+                   0.4);
   const std::string again = std::string(MSLSIM_TEST_TMPDIR) + "/scoped_config_again.json";
   std::ofstream(again) << c.to_json().dump();
   Config d = Config::defaults();
@@ -122,7 +131,8 @@ TEST(TeamScope, AConfigFileNamesOneTeamUnderHomeOrAway) {
     e.merge_file(path);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& err) {
-    EXPECT_NE(std::string(err.what()).find("home.agents.model.impcat"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("home.agents.model.impcat"), std::string::npos)
+        << err.what();
     EXPECT_NE(std::string(err.what()).find("line 3"), std::string::npos) << err.what();
   }
 }

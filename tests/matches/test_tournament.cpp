@@ -1,7 +1,8 @@
-// The tournament (matches/tournament/tournament.h): seeds shared by both orders of a pairing and each game
-// the `mslsim match` of its seed; the same result whatever the thread count and however often it
-// was stopped and resumed, with a ledger or without; --vary's names and scoping; the teams block
-// of main's teams (origin, extends, config_hash) for every entrant; bad input refused with its name.
+// The tournament (matches/tournament/tournament.h): seeds shared by both orders of a pairing and
+// each game the `mslsim match` of its seed; the same result whatever the thread count and however
+// often it was stopped and resumed, with a ledger or without; --vary's names and scoping; the teams
+// block of main's teams (origin, extends, config_hash) for every entrant; bad input refused with
+// its name.
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -59,7 +60,8 @@ TEST(Tournament, GameSeedsAreSharedByBothOrdersAndNothingElse) {
         const std::uint64_t s = game_seed(master, k, a, b);
         EXPECT_EQ(s, game_seed(master, k, b, a));
         EXPECT_LT(s, 1ull << 53);  // exact in a double: jq and JavaScript read it as it is
-        EXPECT_TRUE(seen.insert(s).second) << "seed repeated: " << master << " " << k << " " << a << b;
+        EXPECT_TRUE(seen.insert(s).second)
+            << "seed repeated: " << master << " " << k << " " << a << b;
       }
 }
 
@@ -73,7 +75,8 @@ TEST(Tournament, PiecesGoRoundByRoundAndBothOrdersOfAGameShareItsSeed) {
     const json r = batch.play(p);
     EXPECT_EQ(r["game"], 0);
     EXPECT_FALSE(r.contains("failure")) << r.dump();
-    games.insert({r["game"].get<std::int64_t>(), r["home"].get<std::string>(), r["away"].get<std::string>()});
+    games.insert({r["game"].get<std::int64_t>(), r["home"].get<std::string>(),
+                  r["away"].get<std::string>()});
     // std::minmax returns references: to named strings, not to temporaries.
     const std::string home = r["home"].get<std::string>(), away = r["away"].get<std::string>();
     const auto& [lo, hi] = std::minmax(home, away);
@@ -120,8 +123,9 @@ TEST(Tournament, AGameIsTheMatchOfItsSeed) {
   const TournamentBatch batch(req);
   for (std::int64_t p : {0, 3}) {
     const json g = batch.play(p);
-    const json m = play_match({req.config, g["seed"].get<std::uint64_t>(), g["home"].get<std::string>(),
-                               g["away"].get<std::string>(), std::nullopt});
+    const json m =
+        play_match({req.config, g["seed"].get<std::uint64_t>(), g["home"].get<std::string>(),
+                    g["away"].get<std::string>(), std::nullopt});
     EXPECT_EQ(g["home_goals"], m["score"]["home"]);
     EXPECT_EQ(g["away_goals"], m["score"]["away"]);
     EXPECT_DOUBLE_EQ(g["simulated_s"].get<double>(), m["simulated_s"].get<double>());
@@ -158,16 +162,21 @@ TEST(Tournament, StoppedAndResumedEqualsUninterrupted) {
     BatchHooks hooks;
     hooks.stop_requested = [&] { return asked++ >= stop_after; };
     std::map<std::int64_t, json> kept;
-    hooks.finished = [&](std::int64_t i, const json& r) { kept[i] = json::parse(r.dump()); };  // a round trip as text
-    const BatchOutcome part = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, 1, {}, hooks);
+    hooks.finished = [&](std::int64_t i, const json& r) {
+      kept[i] = json::parse(r.dump());
+    };  // a round trip as text
+    const BatchOutcome part = run_batch(
+        batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, 1, {}, hooks);
     EXPECT_FALSE(part.complete);
     EXPECT_EQ(static_cast<int>(kept.size()), stop_after);
     const json partial = batch.result(part.records);
     EXPECT_FALSE(partial["complete"].get<bool>());
     EXPECT_EQ(partial["games_played"], stop_after);
-    const BatchOutcome rest = run_batch(batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, 2, kept);
+    const BatchOutcome rest = run_batch(
+        batch.pieces(), [&](std::int64_t i) { return batch.play(i); }, 2, kept);
     EXPECT_EQ(rest.played, batch.pieces() - stop_after);
-    EXPECT_EQ(without_timing(batch.result(rest.records)), without_timing(whole)) << "stopped after " << stop_after;
+    EXPECT_EQ(without_timing(batch.result(rest.records)), without_timing(whole))
+        << "stopped after " << stop_after;
   }
 }
 
@@ -175,7 +184,8 @@ TEST(Tournament, ALedgerStoppedAndResumedEqualsUninterrupted) {
   const TournamentRequest req = small_request();
   const json whole = run_tournament(req);
   for (int stop_after : {0, 4}) {
-    const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/tournament_resume_" + std::to_string(stop_after) + ".sqlite";
+    const std::string path = std::string(MSLSIM_TEST_TMPDIR) + "/tournament_resume_" +
+                             std::to_string(stop_after) + ".sqlite";
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
     std::atomic<int> asked{0};
     const LedgerOptions first{path, false, [&] { return asked++ >= stop_after; }};
@@ -196,7 +206,8 @@ TEST(Tournament, ALedgerStoppedAndResumedEqualsUninterrupted) {
     std::vector<std::string> names;
     for (const auto& t : whole["teams"]) names.push_back(t["name"]);
     const json from_table = tournament_standings(names, read_ledger_games(path), 1.0);
-    for (const char* block : {"standings", "pairings", "kpis"}) EXPECT_EQ(from_table[block], whole[block]) << block;
+    for (const char* block : {"standings", "pairings", "kpis"})
+      EXPECT_EQ(from_table[block], whole[block]) << block;
     // The ledger's identity names every entrant as the result does, and a finished ledger gives
     // its stored result.
     EXPECT_EQ(read_ledger(path).identity["teams"], whole["teams"]);
@@ -238,10 +249,13 @@ TEST(Tournament, EveryEntrantCarriesTheTeamsBlockOfItsTeam) {
   logged.log_dir = std::string(MSLSIM_TEST_TMPDIR) + "/tournament_logs";
   const TournamentBatch with_logs(logged);
   with_logs.play(0);
-  const MatchLog log = read_match_log((std::filesystem::path(*logged.log_dir) / with_logs.log_file(0)).string());
+  const MatchLog log =
+      read_match_log((std::filesystem::path(*logged.log_dir) / with_logs.log_file(0)).string());
   const auto [h, a] = with_logs.teams_of(0);
-  EXPECT_EQ(log.header["teams"]["home"], team_json(with_logs.entrants()[static_cast<std::size_t>(h)].team));
-  EXPECT_EQ(log.header["teams"]["away"], team_json(with_logs.entrants()[static_cast<std::size_t>(a)].team));
+  EXPECT_EQ(log.header["teams"]["home"],
+            team_json(with_logs.entrants()[static_cast<std::size_t>(h)].team));
+  EXPECT_EQ(log.header["teams"]["away"],
+            team_json(with_logs.entrants()[static_cast<std::size_t>(a)].team));
 }
 
 TEST(Tournament, VariantsAreNamedAndScopedToTheirOwnTeam) {
@@ -252,8 +266,9 @@ TEST(Tournament, VariantsAreNamedAndScopedToTheirOwnTeam) {
   std::vector<std::string> names;
   for (const auto& e : batch.entrants()) names.push_back(e.name);
   const std::string k = kPushKey;
-  EXPECT_EQ(names, (std::vector<std::string>{"thesis2013[" + k + "=0.25]", "thesis2013[" + k + "=2]",
-                                             "push_averse[" + k + "=0.25]", "push_averse[" + k + "=2]"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"thesis2013[" + k + "=0.25]", "thesis2013[" + k + "=2]",
+                                      "push_averse[" + k + "=0.25]", "push_averse[" + k + "=2]"}));
   EXPECT_EQ(batch.pieces(), 4 * 3);
   for (const auto& e : batch.entrants()) {
     const double want = e.name.find("=0.25]") != std::string::npos ? 0.25 : 2.0;
@@ -270,8 +285,10 @@ TEST(Tournament, VariantsAreNamedAndScopedToTheirOwnTeam) {
     const auto weight = [&](const agents::AgentParams& a) {
       return a.skill_selector.weights[static_cast<std::size_t>(agents::Skill::Push)];
     };
-    EXPECT_DOUBLE_EQ(weight(m.home), batch.entrants()[static_cast<std::size_t>(home)].team.config.number(kPushKey));
-    EXPECT_DOUBLE_EQ(weight(m.away), batch.entrants()[static_cast<std::size_t>(away)].team.config.number(kPushKey));
+    EXPECT_DOUBLE_EQ(weight(m.home),
+                     batch.entrants()[static_cast<std::size_t>(home)].team.config.number(kPushKey));
+    EXPECT_DOUBLE_EQ(weight(m.away),
+                     batch.entrants()[static_cast<std::size_t>(away)].team.config.number(kPushKey));
   }
 }
 
@@ -281,7 +298,8 @@ TEST(Tournament, AVariedGridOfOneTeamPlaysItself) {
   req.vary = {vary(std::string(kPushKey) + "=0.5,1"), vary("agents.model.impact=thesis,rigid")};
   const TournamentBatch batch(req);
   ASSERT_EQ(batch.entrants().size(), 4u);
-  EXPECT_EQ(batch.entrants()[1].name, "thesis2013[" + std::string(kPushKey) + "=0.5,agents.model.impact=rigid]");
+  EXPECT_EQ(batch.entrants()[1].name,
+            "thesis2013[" + std::string(kPushKey) + "=0.5,agents.model.impact=rigid]");
   EXPECT_EQ(batch.entrants()[1].team.config.text("agents.model.impact"), "rigid");
 }
 
@@ -306,11 +324,13 @@ TEST(Tournament, BadInputIsRefusedNamingIt) {
       TournamentBatch b(r);
     });
   };
-  EXPECT_NE(refused("agents.skill_selector.weights.pushh=1,2").find("weights.pushh"), std::string::npos);
+  EXPECT_NE(refused("agents.skill_selector.weights.pushh=1,2").find("weights.pushh"),
+            std::string::npos);
   EXPECT_NE(refused("ball.bdf=-0.5,-0.7").find("ball.bdf"), std::string::npos);
   EXPECT_NE(refused("ball.bdf=-0.5,-0.7").find("not a team's key"), std::string::npos);
   EXPECT_NE(refused("home.agents.skill_selector.weights.push=1").find("home."), std::string::npos);
-  EXPECT_NE(refused("home.agents.skill_selector.weights.push=1").find("both home and away"), std::string::npos);
+  EXPECT_NE(refused("home.agents.skill_selector.weights.push=1").find("both home and away"),
+            std::string::npos);
   EXPECT_NE(refused(std::string(kPushKey) + "=1,x").find(kPushKey), std::string::npos);
   EXPECT_NE(refused(std::string(kPushKey) + "=1,1.0").find("twice"), std::string::npos);
   EXPECT_NE(refused(std::string(kPushKey)).find("--vary"), std::string::npos);

@@ -1,6 +1,6 @@
-// Standings from game records (matches/tournament/tournament_standings.h) against a small tournament
-// worked by hand, and the ledger's games table read back (matches/tournament/tournament_ledger.h), also
-// while a writer holds it open.
+// Standings from game records (matches/tournament/tournament_standings.h) against a small
+// tournament worked by hand, and the ledger's games table read back
+// (matches/tournament/tournament_ledger.h), also while a writer holds it open.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -20,13 +20,21 @@ namespace {
 
 using nlohmann::json;
 
-json game(const std::string& home, const std::string& away, int k, int hg, int ag, int home_shots = 0,
-          double home_possession = 0.0, double away_possession = 0.0) {
+json game(const std::string& home, const std::string& away, int k, int hg, int ag,
+          int home_shots = 0, double home_possession = 0.0, double away_possession = 0.0) {
   const auto side = [](int shots, double possession, int corners) {
-    return json{{"shots", shots}, {"possession_s", possession}, {"set_pieces", {{"corner", corners}}}};
+    return json{
+        {"shots", shots}, {"possession_s", possession}, {"set_pieces", {{"corner", corners}}}};
   };
-  return {{"home", home},        {"away", away}, {"game", k}, {"seed", 100 + k}, {"home_goals", hg},
-          {"away_goals", ag},    {"kpi", {{"home", side(home_shots, home_possession, 1)}, {"away", side(0, away_possession, 2)}}}};
+  return {
+      {"home", home},
+      {"away", away},
+      {"game", k},
+      {"seed", 100 + k},
+      {"home_goals", hg},
+      {"away_goals", ag},
+      {"kpi",
+       {{"home", side(home_shots, home_possession, 1)}, {"away", side(0, away_possession, 2)}}}};
 }
 
 // Three teams, both orders once each:
@@ -34,8 +42,9 @@ json game(const std::string& home, const std::string& away, int k, int hg, int a
 // A: W2 D1 L1, goals 6:2, 7 points, score 2.5; C: W2 D1 L1, 4:5, 7 points, score 2.5;
 // B: W0 D2 L2, 3:6, 2 points, score 1.
 std::vector<json> hand_games() {
-  return {game("A", "B", 0, 2, 0, 5, 30, 10), game("B", "A", 0, 1, 1, 3, 20, 20), game("A", "C", 0, 0, 1, 4, 10, 30),
-          game("C", "A", 0, 0, 3, 2, 5, 15),  game("B", "C", 0, 2, 2, 1, 25, 25), game("C", "B", 0, 1, 0, 6, 40, 0)};
+  return {game("A", "B", 0, 2, 0, 5, 30, 10), game("B", "A", 0, 1, 1, 3, 20, 20),
+          game("A", "C", 0, 0, 1, 4, 10, 30), game("C", "A", 0, 0, 3, 2, 5, 15),
+          game("B", "C", 0, 2, 2, 1, 25, 25), game("C", "B", 0, 1, 0, 6, 40, 0)};
 }
 
 const json& row_of(const json& standings, const std::string& team) {
@@ -78,7 +87,8 @@ TEST(TournamentStandings, HandWorkedTable) {
 
 TEST(TournamentStandings, RatingsAreTheBradleyTerryFitOfThePairScores) {
   // Pair scores by hand (sorted A, B, C): A-B 1.5 of 2, A-C 1 of 2, B-C 0.5 of 2.
-  const BradleyTerryFit fit = fit_bradley_terry(3, {{0, 1, 1.5, 2}, {0, 2, 1.0, 2}, {1, 2, 0.5, 2}}, 1.0);
+  const BradleyTerryFit fit =
+      fit_bradley_terry(3, {{0, 1, 1.5, 2}, {0, 2, 1.0, 2}, {1, 2, 0.5, 2}}, 1.0);
   const json r = tournament_standings({"A", "B", "C"}, hand_games(), 1.0);
   const char* names[] = {"A", "B", "C"};
   for (int i = 0; i < 3; ++i) {
@@ -177,7 +187,8 @@ std::string tmp(const std::string& name) {
 
 void exec(sqlite3* db, const std::string& sql) {
   char* err = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "") << " in " << sql;
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK)
+      << (err ? err : "") << " in " << sql;
 }
 
 // Writes the records as a ledger would: a WAL database with the games table of games_columns().
@@ -198,10 +209,14 @@ sqlite3* write_games(const std::string& path, const std::vector<json>& games, bo
     for (std::size_t i = 0; i < games_columns().size(); ++i) {
       const json::json_pointer p(games_columns()[i].json_pointer);
       const int at = static_cast<int>(i) + 1;
-      if (!g.contains(p)) sqlite3_bind_null(st, at);
-      else if (g[p].is_string()) sqlite3_bind_text(st, at, g[p].get<std::string>().c_str(), -1, SQLITE_TRANSIENT);
-      else if (g[p].is_number_integer()) sqlite3_bind_int64(st, at, g[p].get<std::int64_t>());
-      else sqlite3_bind_double(st, at, g[p].get<double>());
+      if (!g.contains(p))
+        sqlite3_bind_null(st, at);
+      else if (g[p].is_string())
+        sqlite3_bind_text(st, at, g[p].get<std::string>().c_str(), -1, SQLITE_TRANSIENT);
+      else if (g[p].is_number_integer())
+        sqlite3_bind_int64(st, at, g[p].get<std::int64_t>());
+      else
+        sqlite3_bind_double(st, at, g[p].get<double>());
     }
     EXPECT_EQ(sqlite3_step(st), SQLITE_DONE);
     sqlite3_finalize(st);
@@ -216,7 +231,8 @@ TEST(TournamentLedgerReader, ReadsTheGamesTableBackIntoRecords) {
   sqlite3_close(write_games(path, games));
   const std::vector<json> back = read_ledger_games(path);
   ASSERT_EQ(back.size(), games.size());
-  EXPECT_EQ(tournament_standings({"A", "B", "C"}, back, 1.0), tournament_standings({"A", "B", "C"}, games, 1.0));
+  EXPECT_EQ(tournament_standings({"A", "B", "C"}, back, 1.0),
+            tournament_standings({"A", "B", "C"}, games, 1.0));
   for (const auto& g : back) EXPECT_FALSE(g.contains("failure"));  // NULL columns are left out
 }
 
@@ -226,7 +242,9 @@ TEST(TournamentLedgerReader, ReadsWhatIsCommittedWhileAWriterHoldsTheFile) {
   sqlite3* writer = write_games(path, {games.begin(), games.begin() + 4});
   // The writer keeps its connection and starts the next transaction without committing it.
   exec(writer, "BEGIN IMMEDIATE");
-  exec(writer, "INSERT INTO games(home, away, game, seed, home_goals, away_goals) VALUES('B', 'C', 0, 1, 9, 9)");
+  exec(writer,
+       "INSERT INTO games(home, away, game, seed, home_goals, away_goals) VALUES('B', 'C', 0, 1, "
+       "9, 9)");
   const std::vector<json> seen = read_ledger_games(path);
   EXPECT_EQ(seen.size(), 4u);
   exec(writer, "COMMIT");
@@ -247,7 +265,8 @@ TEST(TournamentLedgerReader, RefusesWhatIsNotATournamentLedgerNamingIt) {
   };
   expect_error(tmp("no_such_ledger.sqlite"), "no such file");
   const std::string text = tmp("not_a_ledger.sqlite");
-  std::ofstream(text) << "this is not SQLite, just text long enough to have a header of some kind..........\n";
+  std::ofstream(text)
+      << "this is not SQLite, just text long enough to have a header of some kind..........\n";
   expect_error(text, "ledger");
   const std::string other = tmp("other_tables.sqlite");
   sqlite3* db = nullptr;

@@ -69,15 +69,21 @@ TEST(Tune, EvaluationsAreTheCornerBatchesOfTheirPointsAndTheBestIsTheFirstHighes
   EXPECT_EQ(r["best"]["train"]["goals"].get<int>(), best_goals);
   // Paired against the start: the cells count every episode; their margins are the two goals.
   const json& tp = r["best"]["train"]["against_start"];
-  EXPECT_EQ(tp["both"].get<int>() + tp["a_only"].get<int>() + tp["b_only"].get<int>() + tp["neither"].get<int>(), 8);
+  EXPECT_EQ(tp["both"].get<int>() + tp["a_only"].get<int>() + tp["b_only"].get<int>() +
+                tp["neither"].get<int>(),
+            8);
   EXPECT_EQ(tp["both"].get<int>() + tp["a_only"].get<int>(), best_goals);
-  EXPECT_EQ(tp["both"].get<int>() + tp["b_only"].get<int>(), r["start"]["train"]["goals"].get<int>());
+  EXPECT_EQ(tp["both"].get<int>() + tp["b_only"].get<int>(),
+            r["start"]["train"]["goals"].get<int>());
   // The validation: start and best on seed 4's situations, as corners plays them there.
   EXPECT_EQ(r["start"]["validation"]["goals"].get<int>(), corner_goals(t.base, json::object(), 4));
-  EXPECT_EQ(r["best"]["validation"]["goals"].get<int>(), corner_goals(t.base, r["best"]["params"], 4));
+  EXPECT_EQ(r["best"]["validation"]["goals"].get<int>(),
+            corner_goals(t.base, r["best"]["params"], 4));
   const json& vp = r["best"]["validation"]["against_start"];
-  EXPECT_EQ(vp["both"].get<int>() + vp["a_only"].get<int>(), r["best"]["validation"]["goals"].get<int>());
-  EXPECT_EQ(vp["both"].get<int>() + vp["b_only"].get<int>(), r["start"]["validation"]["goals"].get<int>());
+  EXPECT_EQ(vp["both"].get<int>() + vp["a_only"].get<int>(),
+            r["best"]["validation"]["goals"].get<int>());
+  EXPECT_EQ(vp["both"].get<int>() + vp["b_only"].get<int>(),
+            r["start"]["validation"]["goals"].get<int>());
 }
 
 // DIRECT (Jones, Perttunen and Stuckman 1993) samples the centre of the box first, then, the box
@@ -91,11 +97,13 @@ TEST(Tune, TheSearchIsDirects) {
   const double cx = (0.1 + 2) / 2, cy = (0.2 + 2) / 2, dx = (2 - 0.1) / 3, dy = (2 - 0.2) / 3;
   EXPECT_NEAR(at(0).first, cx, 1e-12);
   EXPECT_NEAR(at(0).second, cy, 1e-12);
-  std::vector<std::pair<double, double>> expected{{cx - dx, cy}, {cx + dx, cy}, {cx, cy - dy}, {cx, cy + dy}};
+  std::vector<std::pair<double, double>> expected{
+      {cx - dx, cy}, {cx + dx, cy}, {cx, cy - dy}, {cx, cy + dy}};
   for (std::size_t i = 1; i < 5; ++i) {
     bool found = false;
     for (const auto& e : expected)
-      found = found || (std::abs(at(i).first - e.first) < 1e-12 && std::abs(at(i).second - e.second) < 1e-12);
+      found = found || (std::abs(at(i).first - e.first) < 1e-12 &&
+                        std::abs(at(i).second - e.second) < 1e-12);
     EXPECT_TRUE(found) << "evaluation " << i << ": " << at(i).first << ", " << at(i).second;
   }
   EXPECT_EQ(r["algorithm"]["stopped_by"], "budget");
@@ -158,7 +166,8 @@ TEST(Tune, AStoppedTuneResumesToTheSameResult) {
 // (3.3)) is recorded with the reason, plays nothing, and is never the best.
 TEST(Tune, ARefusedPointIsRecordedAndNeverBest) {
   TuneRequest t = small_tune(3);
-  t.params = {parse_tune_param("agents.push.ranking.dist.lambda_max=0.2:0.6", "--param")};  // + 0.3 + 0.3
+  t.params = {
+      parse_tune_param("agents.push.ranking.dist.lambda_max=0.2:0.6", "--param")};  // + 0.3 + 0.3
   const json r = run_tune(t);
   ASSERT_EQ(r["evaluations"].size(), 3u);
   int refused = 0;

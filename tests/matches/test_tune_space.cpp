@@ -21,7 +21,9 @@ std::string refusal(const std::string& text) {
   return "";
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 TEST(TuneSpace, ReadsKeyAndBounds) {
   const TuneParam p = parse_tune_param("agents.skill_selector.weights.push=0.1:2.5", "--param");
@@ -29,17 +31,21 @@ TEST(TuneSpace, ReadsKeyAndBounds) {
   EXPECT_DOUBLE_EQ(p.lo, 0.1);
   EXPECT_DOUBLE_EQ(p.hi, 2.5);
   EXPECT_FALSE(p.integer);
-  const TuneParam scoped = parse_tune_param("home.agents.skill_selector.weights.push=0:1", "--param");
+  const TuneParam scoped =
+      parse_tune_param("home.agents.skill_selector.weights.push=0:1", "--param");
   EXPECT_EQ(scoped.key, "home.agents.skill_selector.weights.push");
-  EXPECT_TRUE(parse_tune_param("agents.skill_selector.goal_samples=3:20", "--param").integer);  // "type": "integer"
+  EXPECT_TRUE(parse_tune_param("agents.skill_selector.goal_samples=3:20", "--param")
+                  .integer);  // "type": "integer"
 }
 
 TEST(TuneSpace, BadRangesAndKeysAreRefusedNamingThem) {
   // LO > HI, and an empty range.
-  EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=2:1"), "expected LO < HI")) << refusal("agents.skill_selector.weights.push=2:1");
+  EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=2:1"), "expected LO < HI"))
+      << refusal("agents.skill_selector.weights.push=2:1");
   EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=1:1"), "expected LO < HI"));
   // Not a number key: a string and a bool of the schema.
-  EXPECT_TRUE(has(refusal("agents.set_play.corner_decide=0:1"), "agents.set_play.corner_decide is not a number key"));
+  EXPECT_TRUE(has(refusal("agents.set_play.corner_decide=0:1"),
+                  "agents.set_play.corner_decide is not a number key"));
   // Outside the schema's range (weights.push: 0..100; lambda_max: 0..1).
   EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=-1:1"), "within the schema's"));
   EXPECT_TRUE(has(refusal("agents.push.ranking.dist.lambda_max=0.2:1.5"), "within the schema's"));
@@ -49,8 +55,10 @@ TEST(TuneSpace, BadRangesAndKeysAreRefusedNamingThem) {
   EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=0.1"), "expected KEY=LO:HI"));
   EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push"), "expected KEY=LO:HI"));
   EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=a:1"), "'a' is not a finite number"));
-  EXPECT_TRUE(has(refusal("agents.skill_selector.weights.push=0:nan"), "'nan' is not a finite number"));
-  EXPECT_TRUE(has(refusal("agents.skill_selector.weights.psh=0:1"), "agents.skill_selector.weights.push"));  // did you mean
+  EXPECT_TRUE(
+      has(refusal("agents.skill_selector.weights.push=0:nan"), "'nan' is not a finite number"));
+  EXPECT_TRUE(has(refusal("agents.skill_selector.weights.psh=0:1"),
+                  "agents.skill_selector.weights.push"));  // did you mean
   // An integer key whose range rounds to one value.
   EXPECT_TRUE(has(refusal("agents.skill_selector.goal_samples=3.1:3.4"), "takes one value"));
   EXPECT_THROW(check_tune_space({}), InputError);
@@ -66,13 +74,15 @@ TEST(TuneSpace, IntegerKeysRoundAndNumbersStayAsTheyAre) {
   EXPECT_EQ(tune_value(i, 6.49), json(6));
   EXPECT_TRUE(tune_value(i, 11.0).is_number_integer());
   const json point = tune_point({n, i}, {1.25, 8.6});
-  EXPECT_EQ(point, (json{{"agents.skill_selector.weights.push", 1.25}, {"agents.skill_selector.goal_samples", 9}}));
+  EXPECT_EQ(point, (json{{"agents.skill_selector.weights.push", 1.25},
+                         {"agents.skill_selector.goal_samples", 9}}));
 }
 
 // Applying a point is --set KEY=V: the same configuration, and the same for one team's key.
 TEST(TuneSpace, APointIsAppliedAsSetWould) {
   Config a = Config::defaults(), b = Config::defaults();
-  apply_tune_point(a, {{"agents.skill_selector.weights.push", 1.25}, {"home.agents.skill_selector.goal_samples", 9}});
+  apply_tune_point(a, {{"agents.skill_selector.weights.push", 1.25},
+                       {"home.agents.skill_selector.goal_samples", 9}});
   b.set("agents.skill_selector.weights.push=1.25");
   b.set("home.agents.skill_selector.goal_samples=9");
   EXPECT_TRUE(a == b);

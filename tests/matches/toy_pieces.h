@@ -15,12 +15,17 @@ namespace mslsim::testing {
 
 inline nlohmann::json toy_record(std::int64_t i) {
   const double x = static_cast<double>(i);
-  return {{"piece", i}, {"root", std::sqrt(x + 0.5)}, {"third", 1.0 / (x + 3.0)}, {"label", "piece " + std::to_string(i)},
+  return {{"piece", i},
+          {"root", std::sqrt(x + 0.5)},
+          {"third", 1.0 / (x + 3.0)},
+          {"label", "piece " + std::to_string(i)},
           {"odd", i % 2 == 1}};
 }
 
 // 0 to 1.6 ms, varying from piece to piece.
-inline std::chrono::microseconds toy_duration(std::int64_t i) { return std::chrono::microseconds((i * 7 % 5) * 400); }
+inline std::chrono::microseconds toy_duration(std::int64_t i) {
+  return std::chrono::microseconds((i * 7 % 5) * 400);
+}
 
 inline nlohmann::json play_toy(std::int64_t i) {
   std::this_thread::sleep_for(toy_duration(i));

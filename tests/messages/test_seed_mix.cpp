@@ -22,7 +22,8 @@ TEST(SeedMix, IsSplitmix64) {
 // The engine's per-stream seeds as they were before the mixer was shared (recorded values).
 TEST(SeedMix, TheEnginesStreamSeedsAreUnchanged) {
   EXPECT_EQ(engine::derive_stream_seed(1, 0, engine::kStreamImpacts), 0xF77CBB64AAE4A0BCULL);
-  EXPECT_NE(engine::derive_stream_seed(1, 0, engine::kStreamImpacts), engine::derive_stream_seed(1, 1, engine::kStreamImpacts));
+  EXPECT_NE(engine::derive_stream_seed(1, 0, engine::kStreamImpacts),
+            engine::derive_stream_seed(1, 1, engine::kStreamImpacts));
 }
 
 TEST(SeedMix, TheTeamsKeysDiffer) {

@@ -16,7 +16,8 @@ namespace mslsim::referee::test {
 
 constexpr double kBallRadius = 0.11;  // FIFA size 5 (docs/design.md §3)
 
-// The rulebook values of docs/design.md §3b and the referee.json defaults, written out independently.
+// The rulebook values of docs/design.md §3b and the referee.json defaults, written out
+// independently.
 inline RefereeParams rule_params() {
   RefereeParams p;
   p.half_duration = 900.0;

@@ -1,5 +1,5 @@
-// Ball handling (docs/design.md §3b): at most 1/3 of the ball's diameter inside the housing's convex
-// hull, dribbling at most 3 m from the catch point (2 m backwards), holding at standstill at
+// Ball handling (docs/design.md §3b): at most 1/3 of the ball's diameter inside the housing's
+// convex hull, dribbling at most 3 m from the catch point (2 m backwards), holding at standstill at
 // most 1 s. The hull depth is checked against hand-placed balls in front of known faces over
 // many random robot poses.
 #include <algorithm>
@@ -92,7 +92,8 @@ TEST(Charging, TheRobotDrivingIntoTheOtherIsTheOffender) {
       robot(Team::Away, 4, {0.5, 0.5}, 0.0, {0.0, 0.0}),
   };
   Vec2 where;
-  auto off = charging_offender(contact(1.0, Team::Away, 3, Team::Home, 2, 2.3), rs, rs, 1.5, &where);
+  auto off =
+      charging_offender(contact(1.0, Team::Away, 3, Team::Home, 2, 2.3), rs, rs, 1.5, &where);
   ASSERT_TRUE(off.has_value());
   EXPECT_EQ(*off, (RobotRef{Team::Home, 2}));
   EXPECT_NEAR(where.x, 0.25, 1e-12);
@@ -122,8 +123,10 @@ TEST(Charging, TheRobotDrivingIntoTheOtherIsTheOffender) {
                           &where);
   ASSERT_TRUE(off.has_value());
   EXPECT_EQ(*off, (RobotRef{Team::Away, 3}));
-  EXPECT_FALSE(charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 1.4), rs, rs, 1.5, &where));
-  EXPECT_FALSE(charging_offender(contact(1.0, Team::Away, 4, Team::Away, 3, 3.0), rs, rs, 1.5, &where));
+  EXPECT_FALSE(
+      charging_offender(contact(1.0, Team::Home, 2, Team::Away, 3, 1.4), rs, rs, 1.5, &where));
+  EXPECT_FALSE(
+      charging_offender(contact(1.0, Team::Away, 4, Team::Away, 3, 3.0), rs, rs, 1.5, &where));
 }
 
 }  // namespace

@@ -12,12 +12,12 @@ class FieldRegions : public testing::TestWithParam<Side> {};
 TEST_P(FieldRegions, PenaltyAreaEdgesBelongToTheArea) {
   const Side s = GetParam();
   const auto& f = kFieldMsl2024;
-  const Team home = s.t(Team::Home);  // defends y = -11 (as built)
-  EXPECT_TRUE(in_penalty_area(f, home, s.p(0.0, -11.0)));       // on the goal line
-  EXPECT_TRUE(in_penalty_area(f, home, s.p(3.45, -8.75)));      // the far corner of the area
-  EXPECT_FALSE(in_penalty_area(f, home, s.p(3.46, -9.0)));      // beside it
-  EXPECT_FALSE(in_penalty_area(f, home, s.p(0.0, -8.74)));      // in front of it
-  EXPECT_FALSE(in_penalty_area(f, home, s.p(0.0, -11.01)));     // behind the goal line
+  const Team home = s.t(Team::Home);                               // defends y = -11 (as built)
+  EXPECT_TRUE(in_penalty_area(f, home, s.p(0.0, -11.0)));          // on the goal line
+  EXPECT_TRUE(in_penalty_area(f, home, s.p(3.45, -8.75)));         // the far corner of the area
+  EXPECT_FALSE(in_penalty_area(f, home, s.p(3.46, -9.0)));         // beside it
+  EXPECT_FALSE(in_penalty_area(f, home, s.p(0.0, -8.74)));         // in front of it
+  EXPECT_FALSE(in_penalty_area(f, home, s.p(0.0, -11.01)));        // behind the goal line
   EXPECT_FALSE(in_penalty_area(f, other(home), s.p(0.0, -10.0)));  // not the other team's area
   EXPECT_TRUE(in_penalty_area(f, other(home), s.p(-1.0, 10.0)));
 }

@@ -43,8 +43,8 @@ class Game : public testing::TestWithParam<Side> {
     return copy;
   }
   // Ticks until `pred` holds after a tick (at most `limit` seconds); returns the tick's output.
-  std::vector<RefereeEvent> tick_until(const std::function<bool(const std::vector<RefereeEvent>&)>& pred,
-                                       double limit = 60.0) {
+  std::vector<RefereeEvent> tick_until(
+      const std::function<bool(const std::vector<RefereeEvent>&)>& pred, double limit = 60.0) {
     const double end = t + limit;
     while (t < end) {
       auto out = tick();
@@ -146,7 +146,6 @@ TEST_P(Game, StartWaitsForTheRobotsAndRecordsTooCloseAtTheEndOfPositioning) {
   EXPECT_TRUE(of_kind(quick, E::TooClose).empty());
 }
 
-
 TEST_P(Game, StartWaitsUntilTheRobotsAreStillAndComesByTheTimeLimitIfTheyNeverAre) {
   make();
   put(home(4), 1.0, 1.6);
@@ -180,7 +179,7 @@ TEST_P(Game, DistancesCountFromWhereTheBallIs) {
   put(home(4), 1.0, 1.6);
   put(away(2), 1.0, 5.05);  // 3.05 m from the spot
   record(ref->begin_set_piece(now(), K::Freekick, H(), P(1.0, 2.0)));
-  move_ball(1.0, 2.08);     // nudged 0.08 m towards it (within the placement tolerance)
+  move_ball(1.0, 2.08);  // nudged 0.08 m towards it (within the placement tolerance)
   const auto out = tick_until([](const auto& o) { return has_command(o, K::Start); });
   EXPECT_NEAR(t, 10.0, 1e-9);  // 2.97 m from the ball: too close until the time ran out
   const auto close = of_kind(out, E::TooClose);
@@ -262,8 +261,8 @@ TEST_P(Game, AValidGoalScoresAndTheConcedingTeamKicksOff) {
   move_ball(0.5, 7.3);
   tick({touch(t, H(), 2, P(0.5, 7.3))});
   move_ball(0.3, 11.05);
-  const auto out = tick({line_crossed(t, engine::Line::Goal, P(0.3, 11.05)),
-                         goal_entered(t, P(0.3, 11.05))});
+  const auto out =
+      tick({line_crossed(t, engine::Line::Goal, P(0.3, 11.05)), goal_entered(t, P(0.3, 11.05))});
   const auto goals = of_kind(out, E::Goal);
   ASSERT_EQ(goals.size(), 1u);
   EXPECT_TRUE(goals[0].valid);

@@ -97,8 +97,9 @@ TEST(RefereeParamsFromConfig, InClassDefaultsAreTheSchemaDefaults) {
 
 TEST(RefereeParamsFromConfig, EverySchemaKeyIsBoundOnce) {
   param_checks::expect_every_key_bound_once(
-      referee_param_bindings(),
-      std::function<bool(const ConfigKey&)>([](const ConfigKey& k) { return k.key.rfind("referee.", 0) == 0; }));
+      referee_param_bindings(), std::function<bool(const ConfigKey&)>([](const ConfigKey& k) {
+        return k.key.rfind("referee.", 0) == 0;
+      }));
 }
 
 TEST(RefereeParamsFromConfig, EachKeyReachesItsOwnField) {

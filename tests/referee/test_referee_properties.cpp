@@ -1,6 +1,6 @@
 // Properties of the referee over many seeded random games (random robots, ball and engine
-// events, hand-built truth): the RefBox command sequence keeps its grammar (docs/design.md §3b: STOP,
-// set-piece command with the placed ball, positioning, START), every decision stops play,
+// events, hand-built truth): the RefBox command sequence keeps its grammar (docs/design.md §3b:
+// STOP, set-piece command with the placed ball, positioning, START), every decision stops play,
 // placements lie inside the field, positioning lasts between its limits, and the score is the
 // count of valid goal events — whatever happens on the field.
 #include <algorithm>
@@ -53,15 +53,18 @@ TEST(RefereeProperties, RandomGamesKeepTheCommandGrammarAndTheScore) {
       s.t += dt;
       // Robots wander (sometimes into areas), the ball drifts; now and then an engine event.
       for (auto& r : s.robots) {
-        r.x = std::clamp(r.x + uniform(rng, -0.05, 0.05), -f.half_width() - 0.5, f.half_width() + 0.5);
-        r.y = std::clamp(r.y + uniform(rng, -0.05, 0.05), -f.half_length() - 0.5, f.half_length() + 0.5);
+        r.x = std::clamp(r.x + uniform(rng, -0.05, 0.05), -f.half_width() - 0.5,
+                         f.half_width() + 0.5);
+        r.y = std::clamp(r.y + uniform(rng, -0.05, 0.05), -f.half_length() - 0.5,
+                         f.half_length() + 0.5);
         r.vx = uniform(rng, -2.0, 2.0);
         r.vy = uniform(rng, -2.0, 2.0);
         r.theta = uniform(rng, -3.14, 3.14);
         r.has_ball = false;
       }
       s.ball.x = std::clamp(s.ball.x + uniform(rng, -0.04, 0.04), -f.half_width(), f.half_width());
-      s.ball.y = std::clamp(s.ball.y + uniform(rng, -0.04, 0.04), -f.half_length(), f.half_length());
+      s.ball.y =
+          std::clamp(s.ball.y + uniform(rng, -0.04, 0.04), -f.half_length(), f.half_length());
       std::vector<engine::Event> evs;
       const int what = pick(rng, 200);
       const Team team = pick(rng, 2) ? Team::Home : Team::Away;
@@ -82,7 +85,8 @@ TEST(RefereeProperties, RandomGamesKeepTheCommandGrammarAndTheScore) {
         evs.push_back(line_crossed(s.t, engine::Line::Goal, at));
         evs.push_back(goal_entered(s.t, at, pick(rng, 4) == 0 ? 0.85 : 0.0));
       } else if (what == 9) {
-        evs.push_back(contact(s.t, team, id, other(team), 1 + pick(rng, 5), uniform(rng, 0.0, 3.0)));
+        evs.push_back(
+            contact(s.t, team, id, other(team), 1 + pick(rng, 5), uniform(rng, 0.0, 3.0)));
       } else if (what == 10) {
         s.robots[pick(rng, 10)].has_ball = true;
       }

@@ -20,15 +20,20 @@ constexpr double kPi = std::numbers::pi;
 using K = RefboxCommandKind;
 using E = RefereeEventKind;
 
-// The engine defaults of docs/design.md §3 (matches/config/engine.json), written out so that this suite
-// needs no configuration; perfect sensors and impacts without noise.
+// The engine defaults of docs/design.md §3 (matches/config/engine.json), written out so that this
+// suite needs no configuration; perfect sensors and impacts without noise.
 engine::EngineParams world_params() {
   engine::EngineParams p;
   p.dt = 0.002;
   p.field = kFieldMsl2024;
-  p.ball = {.radius = 0.11, .mass = 0.43, .bdf = -0.6,
-            .model = engine::BallModel::ConstantDeceleration, .slide_to_roll_ratio = 0.61,
-            .slip_deceleration = 3.9, .floor_restitution = 0.65, .gravity = 9.81,
+  p.ball = {.radius = 0.11,
+            .mass = 0.43,
+            .bdf = -0.6,
+            .model = engine::BallModel::ConstantDeceleration,
+            .slide_to_roll_ratio = 0.61,
+            .slip_deceleration = 3.9,
+            .floor_restitution = 0.65,
+            .gravity = 9.81,
             .wall_restitution = 0.5};
   auto& r = p.robot;
   r.mass = 35.0;
@@ -55,9 +60,16 @@ engine::EngineParams world_params() {
   r.contact_friction = 0.3;
   r.contact_restitution = 0.1;
   p.impact = {.e_n = 0.71, .e_t = 0.8, .noise = 0.0, .push_speed = 0.05};
-  p.sensors = {.noise = 0.0, .rate_hz = 68.0, .latency = 0.1, .range = 8.0, .ball_sigma_a = 0.01,
-               .ball_sigma_b = -0.01, .ball_sigma_c = 0.039, .robot_sigma = 0.05,
-               .self_sigma = 0.02, .self_theta_sigma = 0.01};
+  p.sensors = {.noise = 0.0,
+               .rate_hz = 68.0,
+               .latency = 0.1,
+               .range = 8.0,
+               .ball_sigma_a = 0.01,
+               .ball_sigma_b = -0.01,
+               .ball_sigma_c = 0.039,
+               .robot_sigma = 0.05,
+               .self_sigma = 0.02,
+               .self_theta_sigma = 0.01};
   return p;
 }
 
@@ -207,11 +219,16 @@ TEST_P(RefereeWorld, AScriptedHalfKickoffGoalRestartOutThrowInHalfTime) {
     if (e.kind == E::Refbox) cmds.emplace_back(e.command.kind, e.command.team);
   }
   const Team H = s.t(Team::Home), A = s.t(Team::Away);
-  const std::vector<std::pair<K, std::optional<Team>>> want = {
-      {K::Start, std::nullopt},   {K::Stop, std::nullopt},    {K::Goal, H},
-      {K::Kickoff, A},            {K::Start, std::nullopt},   {K::Stop, std::nullopt},
-      {K::Throwin, H},            {K::Start, std::nullopt},   {K::Stop, std::nullopt},
-      {K::HalfTime, std::nullopt}};
+  const std::vector<std::pair<K, std::optional<Team>>> want = {{K::Start, std::nullopt},
+                                                               {K::Stop, std::nullopt},
+                                                               {K::Goal, H},
+                                                               {K::Kickoff, A},
+                                                               {K::Start, std::nullopt},
+                                                               {K::Stop, std::nullopt},
+                                                               {K::Throwin, H},
+                                                               {K::Start, std::nullopt},
+                                                               {K::Stop, std::nullopt},
+                                                               {K::HalfTime, std::nullopt}};
   EXPECT_EQ(cmds, want);  // FIRST_HALF and the first KICKOFF came from begin_match()
   const auto goals = of_kind(log, E::Goal);
   ASSERT_EQ(goals.size(), 1u);

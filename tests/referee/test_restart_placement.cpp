@@ -1,5 +1,5 @@
-// Restart placement (docs/design.md §3b): throw-in on the touch line where the ball crossed; corner in
-// the nearest corner arc; goal kick on the nearest restart spot of the penalty-mark line; free
+// Restart placement (docs/design.md §3b): throw-in on the touch line where the ball crossed; corner
+// in the nearest corner arc; goal kick on the nearest restart spot of the penalty-mark line; free
 // kick where the foul happened (nearest restart spot inside a penalty area); penalty on the
 // penalty mark; dropped ball where the ball was.
 #include <cmath>
@@ -21,8 +21,7 @@ class Placement : public testing::TestWithParam<Side> {
 
 TEST_P(Placement, ThrowInForTheOpponentsWhereTheBallCrossed) {
   const Side s = GetParam();
-  const Restart r = out_of_play_restart(f, p, engine::Line::Touch, s.p(7.11, 2.5),
-                                        s.t(Team::Home));
+  const Restart r = out_of_play_restart(f, p, engine::Line::Touch, s.p(7.11, 2.5), s.t(Team::Home));
   EXPECT_EQ(r.kind, RefboxCommandKind::Throwin);
   EXPECT_EQ(r.team, s.t(Team::Away));
   expect_at(r.ball, s.p(7.0, 2.5));
@@ -31,8 +30,8 @@ TEST_P(Placement, ThrowInForTheOpponentsWhereTheBallCrossed) {
 TEST_P(Placement, CornerWhenTheDefenderTouchedLast) {
   const Side s = GetParam();
   // Over the home goal line, left of the goal, last touched by a home robot.
-  const Restart r = out_of_play_restart(f, p, engine::Line::Goal, s.p(-2.5, -11.11),
-                                        s.t(Team::Home));
+  const Restart r =
+      out_of_play_restart(f, p, engine::Line::Goal, s.p(-2.5, -11.11), s.t(Team::Home));
   EXPECT_EQ(r.kind, RefboxCommandKind::Corner);
   EXPECT_EQ(r.team, s.t(Team::Away));
   expect_at(r.ball, s.p(-7.0 + 0.25, -11.0 + 0.25));
@@ -42,8 +41,7 @@ TEST_P(Placement, CornerWhenTheDefenderTouchedLast) {
 
 TEST_P(Placement, GoalKickWhenTheAttackerTouchedLast) {
   const Side s = GetParam();
-  const Restart r = out_of_play_restart(f, p, engine::Line::Goal, s.p(4.0, 11.11),
-                                        s.t(Team::Home));
+  const Restart r = out_of_play_restart(f, p, engine::Line::Goal, s.p(4.0, 11.11), s.t(Team::Home));
   EXPECT_EQ(r.kind, RefboxCommandKind::Goalkick);
   EXPECT_EQ(r.team, s.t(Team::Away));
   expect_at(r.ball, s.p(3.5, 11.0 - 3.6));
@@ -106,8 +104,7 @@ TEST_P(Placement, KickoffOnTheCentreMark) {
   expect_at(r.ball, {0.0, 0.0});
 }
 
-INSTANTIATE_TEST_SUITE_P(BothSides, Placement, testing::Values(Side{false}, Side{true}),
-                         side_name);
+INSTANTIATE_TEST_SUITE_P(BothSides, Placement, testing::Values(Side{false}, Side{true}), side_name);
 
 }  // namespace
 }  // namespace mslsim::referee::test

@@ -55,7 +55,7 @@ TEST_P(Distances, OneDefenderMayStayInItsPenaltyArea) {
   auto v = check(RefboxCommandKind::Freekick, s.t(Team::Home), ball);
   ASSERT_EQ(v.size(), 1u);  // the keeper is the excepted one
   EXPECT_TRUE(has(v, s.t(Team::Away), 2));
-  put(away(1), 6.0, 5.0);   // keeper away: now robot 2 is the one excepted
+  put(away(1), 6.0, 5.0);  // keeper away: now robot 2 is the one excepted
   EXPECT_TRUE(check(RefboxCommandKind::Freekick, s.t(Team::Home), ball).empty());
   put(away(3), -2.0, 7.5);  // outside the area and too close: no exception
   v = check(RefboxCommandKind::Freekick, s.t(Team::Home), ball);
@@ -79,15 +79,15 @@ TEST_P(Distances, KickoffOwnHalfAndCentreCircle) {
   put(home(3), 0.0, -0.4);  // the taker
   put(away(3), 0.0, 2.1);   // outside the 2 m circle though within 3 m: fine at kick-off
   EXPECT_TRUE(check(RefboxCommandKind::Kickoff, s.t(Team::Home), ball).empty());
-  put(away(3), 0.0, 1.9);   // inside the circle
-  put(home(4), 3.0, 0.2);   // in the opponent half
+  put(away(3), 0.0, 1.9);  // inside the circle
+  put(home(4), 3.0, 0.2);  // in the opponent half
   auto v = check(RefboxCommandKind::Kickoff, s.t(Team::Home), ball);
   EXPECT_EQ(v.size(), 2u);
   EXPECT_TRUE(has(v, s.t(Team::Away), 3));
   EXPECT_TRUE(has(v, s.t(Team::Home), 4));
   put(away(3), 0.0, 2.1);
   put(home(4), 3.0, -0.2);
-  put(home(3), 0.0, 0.4);   // even the taker must be in its own half
+  put(home(3), 0.0, 0.4);  // even the taker must be in its own half
   v = check(RefboxCommandKind::Kickoff, s.t(Team::Home), ball);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_TRUE(has(v, s.t(Team::Home), 3));
@@ -100,7 +100,7 @@ TEST_P(Distances, DroppedBallEveryoneOneMetre) {
   auto v = check(RefboxCommandKind::DropBall, std::nullopt, ball);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_TRUE(has(v, s.t(Team::Home), 2));
-  put(away(2), -2.0, 1.9);   // 0.9 m
+  put(away(2), -2.0, 1.9);  // 0.9 m
   v = check(RefboxCommandKind::DropBall, std::nullopt, ball);
   EXPECT_EQ(v.size(), 2u);
 }
@@ -115,11 +115,11 @@ TEST_P(Distances, PenaltyKeeperInItsGoalAreaAndTheTakerExempt) {
   ASSERT_EQ(v.size(), 1u);
   EXPECT_TRUE(has(v, s.t(Team::Home), 5));
   put(home(5), 4.0, 5.0);
-  put(away(1), 0.0, 9.5);           // keeper out of its goal area, 2.1 m: too close
+  put(away(1), 0.0, 9.5);  // keeper out of its goal area, 2.1 m: too close
   v = check(RefboxCommandKind::Penalty, s.t(Team::Home), ball);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_TRUE(has(v, s.t(Team::Away), 1));
-  put(away(1), 0.5, 10.3);          // back in its goal area (2.94 m): exempt
+  put(away(1), 0.5, 10.3);  // back in its goal area (2.94 m): exempt
   EXPECT_TRUE(check(RefboxCommandKind::Penalty, s.t(Team::Home), ball).empty());
 }
 
@@ -130,8 +130,7 @@ TEST_P(Distances, InactiveRobotsAreIgnored) {
   EXPECT_TRUE(check(RefboxCommandKind::Freekick, s.t(Team::Home), ball).empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(BothSides, Distances, testing::Values(Side{false}, Side{true}),
-                         side_name);
+INSTANTIATE_TEST_SUITE_P(BothSides, Distances, testing::Values(Side{false}, Side{true}), side_name);
 
 }  // namespace
 }  // namespace mslsim::referee::test

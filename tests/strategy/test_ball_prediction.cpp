@@ -95,15 +95,16 @@ TEST(BallPrediction, InterceptByAStandingRobot) {
   EXPECT_NEAR((m.point - mover.pos).norm(), 0.4 + grow, 1e-6);
 }
 
-
 // The plain definition of the scan: every sample's gap evaluated with predict_ball, the first
 // closed one refined by 60 halvings.
-BallIntercept every_sample_intercept(const BallMotion& ball, const BallBelief& belief, const RobotReach& robot,
-                                     double horizon, double step) {
+BallIntercept every_sample_intercept(const BallMotion& ball, const BallBelief& belief,
+                                     const RobotReach& robot, double horizon, double step) {
   auto gap = [&](double t) {
     const double tv = robot.amax > 0.0 ? robot.vmax / robot.amax : 0.0;
-    const double grow = t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
-    return (predict_ball(ball, t, belief).pos - (robot.pos + robot.vel * t)).norm() - (robot.reach_radius + grow);
+    const double grow =
+        t <= tv ? 0.5 * robot.amax * t * t : 0.5 * robot.amax * tv * tv + robot.vmax * (t - tv);
+    return (predict_ball(ball, t, belief).pos - (robot.pos + robot.vel * t)).norm() -
+           (robot.reach_radius + grow);
   };
   BallIntercept out;
   double prev = 0.0;
@@ -142,7 +143,8 @@ TEST(BallPrediction, InterceptSkipsOnlySamplesThatCannotClose) {
       ball.roll_speed = belief.slide_to_roll * ball.vel.norm();
     }
     const RobotReach robot{rng.vec(-6.0, 6.0), rng.vec(-3.0, 3.0), rng.uniform(0.2, 0.5),
-                           k % 5 == 0 ? 0.0 : rng.uniform(1.0, 5.0), k % 7 == 0 ? 0.0 : rng.uniform(0.5, 3.0)};
+                           k % 5 == 0 ? 0.0 : rng.uniform(1.0, 5.0),
+                           k % 7 == 0 ? 0.0 : rng.uniform(0.5, 3.0)};
     const double horizon = ball_stop_time(ball, belief);
     const double step = k % 2 == 0 ? 0.02 : 0.01;
     const BallIntercept a = ball_intercept(ball, belief, robot, horizon, step);

@@ -1,5 +1,5 @@
-// Forward impact models (3.7)-(3.14) and the rigid-body law of docs/design.md §4, against hand-worked
-// numbers.
+// Forward impact models (3.7)-(3.14) and the rigid-body law of docs/design.md §4, against
+// hand-worked numbers.
 #include <cmath>
 #include <numbers>
 
@@ -55,7 +55,8 @@ TEST(ImpactModel, CosSinFormsAreTheAngleFormsBitForBit) {
 
 TEST(ImpactModel, ThesisModelHandWorked) {
   // phi_s = 0: V2x = 0.8 * 1, V2y = 0.71 * (1 - (-2)) = 2.13 (3.13), (3.14).
-  const Vec2 v2 = forward_impact(Vec2(1.0, -2.0), Vec2(0.5, 1.0), 0.0, ImpactModel::Thesis, kCoeffs);
+  const Vec2 v2 =
+      forward_impact(Vec2(1.0, -2.0), Vec2(0.5, 1.0), 0.0, ImpactModel::Thesis, kCoeffs);
   EXPECT_NEAR(v2.x(), 0.8, 1e-15);
   EXPECT_NEAR(v2.y(), 2.13, 1e-15);
 }
@@ -72,7 +73,8 @@ TEST(ImpactModel, RigidModelHandWorked) {
 
 TEST(ImpactModel, RotatedSurfaceBouncesBack) {
   // Normal (sin, cos)(pi/2) = +x; a ball moving along -x comes back at e_n times its speed.
-  const Vec2 v2 = forward_impact(Vec2(-2.0, 0.0), Vec2::Zero(), kPi / 2, ImpactModel::Thesis, kCoeffs);
+  const Vec2 v2 =
+      forward_impact(Vec2(-2.0, 0.0), Vec2::Zero(), kPi / 2, ImpactModel::Thesis, kCoeffs);
   EXPECT_NEAR(v2.x(), 1.42, 1e-14);
   EXPECT_NEAR(v2.y(), 0.0, 1e-14);
   EXPECT_TRUE(ball_arrives(Vec2(-2.0, 0.0), Vec2::Zero(), kPi / 2));

@@ -24,7 +24,8 @@ TEST(MuField, SubFunctionsHandWorked) {
   MuFunction line{MuKind::LineDistance, 1.0, Vec2(0, 0), Vec2(4, 0), 1, 0.0, 2.0, {}};
   EXPECT_NEAR(mu_value(line, Vec2(2, 1)), 0.5, 1e-15);
   EXPECT_NEAR(mu_value(line, Vec2(5, 0)), 0.5, 1e-15);  // beyond the end: distance to b
-  MuFunction sight{MuKind::LineOfSight, 1.0, Vec2(0, 5), Vec2::Zero(), 1, 0, 1, {Circle{Vec2(0, 2.5), 0.3}}};
+  MuFunction sight{MuKind::LineOfSight,        1.0, Vec2(0, 5), Vec2::Zero(), 1, 0, 1,
+                   {Circle{Vec2(0, 2.5), 0.3}}};
   EXPECT_DOUBLE_EQ(mu_value(sight, Vec2(0, 0)), 0.0);
   EXPECT_DOUBLE_EQ(mu_value(sight, Vec2(1, 0)), 1.0);
   MuFunction region{MuKind::Region, 0.5, Vec2(0, 0), Vec2(6, 9), 1, 1.0, 1, {}};
@@ -122,10 +123,19 @@ TEST(MuField, GridOfEveryNonBellKindEqualsSubFunctions) {
   for (int trial = 0; trial < 3; ++trial) {
     MuField f;
     const auto point = [&] { return Vec2(rng.uniform(-6, 6), rng.uniform(-9, 9)); };
-    f.sub_fields.push_back({MuKind::RampNear, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0.5, 4.0, {}});
-    f.sub_fields.push_back({MuKind::RampFar, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 1.0, 3.0, {}});
-    f.sub_fields.push_back({MuKind::LineDistance, rng.uniform(-1, 1), point(), point(), 1, 0.3, 1.5, {}});
-    f.sub_fields.push_back({MuKind::LineOfSight, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0, 1,
+    f.sub_fields.push_back(
+        {MuKind::RampNear, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 0.5, 4.0, {}});
+    f.sub_fields.push_back(
+        {MuKind::RampFar, rng.uniform(-1, 1), point(), Vec2::Zero(), 1, 1.0, 3.0, {}});
+    f.sub_fields.push_back(
+        {MuKind::LineDistance, rng.uniform(-1, 1), point(), point(), 1, 0.3, 1.5, {}});
+    f.sub_fields.push_back({MuKind::LineOfSight,
+                            rng.uniform(-1, 1),
+                            point(),
+                            Vec2::Zero(),
+                            1,
+                            0,
+                            1,
                             {Circle{point(), 0.3}, Circle{point(), 0.5}, Circle{point(), 0.26}}});
     f.sub_fields.push_back({MuKind::Region, rng.uniform(-1, 1), point(), point(), 1, 1.0, 1, {}});
     const Eigen::ArrayXXd v = evaluate_grid(f, grid);
@@ -144,7 +154,9 @@ TEST(MuField, GridOfEveryNonBellKindEqualsSubFunctions) {
 TEST(MuField, RampsAndSightsBitForBitByTheirDistances) {
   // Ramps and lines of sight skip the square root where the ramp's ends decide: the values are
   // exactly those of the distance formulas, also at points placed on the ends themselves.
-  const auto ramp = [](double d, double r0, double r1) { return d <= r0 ? 1.0 : d >= r1 ? 0.0 : (r1 - d) / (r1 - r0); };
+  const auto ramp = [](double d, double r0, double r1) {
+    return d <= r0 ? 1.0 : d >= r1 ? 0.0 : (r1 - d) / (r1 - r0);
+  };
   const auto seg = [](const Vec2& p, const Vec2& a, const Vec2& b) {
     const Vec2 ab = b - a;
     const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);

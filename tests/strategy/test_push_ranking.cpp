@@ -137,10 +137,13 @@ TEST(PushRanking, PoiFromTheLineMuField) {
 // push surface's pose at the POI (3.28): the same double as taking pose_for_push per surface.
 TEST(PushRanking, RequiredRotationIsTheLeastTurnToAnySurfacePose) {
   std::mt19937_64 rng(3);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  };
   std::vector<PushSurface> surfaces;
   for (int k = 0; k < 6; ++k)
-    surfaces.push_back({Vec2(uniform(-0.3, 0.3), uniform(-0.3, 0.3)), uniform(-std::numbers::pi, std::numbers::pi)});
+    surfaces.push_back({Vec2(uniform(-0.3, 0.3), uniform(-0.3, 0.3)),
+                        uniform(-std::numbers::pi, std::numbers::pi)});
   const PushRankingParams params;
   for (int k = 0; k < 2000; ++k) {
     PushSituation s = base();
@@ -151,11 +154,13 @@ TEST(PushRanking, RequiredRotationIsTheLeastTurnToAnySurfacePose) {
     s.surfaces = k % 5 == 0 ? std::vector<PushSurface>{} : surfaces;
     const PushRanking r = push_ranking(s, params);
     const PushSolution sol = solve_static_push(s.poi - s.ball, s.target - s.poi, params.coeffs);
-    const std::vector<PushSurface> used = s.surfaces.empty() ? std::vector<PushSurface>{PushSurface{}} : s.surfaces;
+    const std::vector<PushSurface> used =
+        s.surfaces.empty() ? std::vector<PushSurface>{PushSurface{}} : s.surfaces;
     double least = std::numeric_limits<double>::infinity();
     for (const PushSurface& f : used)
-      least = std::min(least, std::abs(wrap_angle(pose_for_push(s.poi, sol.phi_s, f, s.ball_radius).heading -
-                                                  s.pusher.heading)));
+      least = std::min(
+          least, std::abs(wrap_angle(pose_for_push(s.poi, sol.phi_s, f, s.ball_radius).heading -
+                                     s.pusher.heading)));
     ASSERT_EQ(r.required_rotation, least) << "case " << k;
     EXPECT_LE(r.required_rotation, std::numbers::pi);
   }

@@ -38,16 +38,17 @@ TEST(DynamicPush, MatchesCorrectedPrintedEquations) {
     const Vec2 v1 = rng.vec(-5, 5), v2 = rng.vec(-5, 5);
     const auto sol = solve_dynamic_push(v1, v2, ImpactModel::Thesis, kCoeffs);
     if (!sol.feasible) continue;
-    const double root = std::sqrt(et * et * v1.x() * v1.x() + et * et * v1.y() * v1.y() -
-                                  2 * et * v1.x() * v2.x() - 2 * et * v1.y() * v2.y() + v2.x() * v2.x() +
-                                  v2.y() * v2.y());
+    const double root =
+        std::sqrt(et * et * v1.x() * v1.x() + et * et * v1.y() * v1.y() - 2 * et * v1.x() * v2.x() -
+                  2 * et * v1.y() * v2.y() + v2.x() * v2.x() + v2.y() * v2.y());
     const double den = v2.x() - et * v1.x();
     const double phi_a = -2 * std::atan((v2.y() + root - et * v1.y()) / den);
     const double phi_b = -2 * std::atan((v2.y() - root - et * v1.y()) / den);
     EXPECT_LT(std::min(angle_distance(sol.phi_s, phi_a), angle_distance(sol.phi_s, phi_b)), 1e-9);
     const double p = sol.phi_s;
-    const double vrx = (1 / en) * (v2.y() * std::sin(2 * p) / 2 + v2.x() * std::pow(std::sin(p), 2)) +
-                       (v1.y() * std::sin(2 * p) / 2 + v1.x() * std::pow(std::sin(p), 2));
+    const double vrx =
+        (1 / en) * (v2.y() * std::sin(2 * p) / 2 + v2.x() * std::pow(std::sin(p), 2)) +
+        (v1.y() * std::sin(2 * p) / 2 + v1.x() * std::pow(std::sin(p), 2));
     const double vry = (1 / en) * (std::cos(p) * (v2.y() * std::cos(p) + v2.x() * std::sin(p))) +
                        std::cos(p) * (v1.y() * std::cos(p) + v1.x() * std::sin(p));
     EXPECT_NEAR(sol.vr.x(), vrx, 1e-9);
@@ -183,7 +184,8 @@ TEST(PushAngle, SearchIsExactAndNeverWorseThanAFineScan) {
 TEST(PushAngle, HandWorkedStaticCaseAgreesWithStaticSolver) {
   // With vr = 0 the search solves the static push: same direction, exact.
   const Vec2 v1(1.5, -2.0), d(0.3, 1.0);
-  const auto s = solve_push_angle(request_for(v1, Vec2::Zero(), d, ImpactModel::Thesis, PushAngleMethod::Search));
+  const auto s = solve_push_angle(
+      request_for(v1, Vec2::Zero(), d, ImpactModel::Thesis, PushAngleMethod::Search));
   const auto e = solve_static_push(v1, d, kCoeffs);
   ASSERT_TRUE(s.feasible);
   EXPECT_NEAR(angle_distance(s.phi_s, e.phi_s), 0.0, 1e-9);

@@ -115,7 +115,8 @@ void check_trajectory(const Trajectory& tr, const TrajectoryRequest& rq, bool ex
     if (k > 0) {  // finite-difference acceleration between samples
       const double dt = samples[k].t - samples[k - 1].t;
       if (dt > 1e-6) {
-        EXPECT_LE((samples[k].state.vel - samples[k - 1].state.vel).norm() / dt, rq.amax * (1 + 1e-6));
+        EXPECT_LE((samples[k].state.vel - samples[k - 1].state.vel).norm() / dt,
+                  rq.amax * (1 + 1e-6));
       }
     }
   }
@@ -136,8 +137,9 @@ TEST(Planner2D, RandomRequestsRespectLimitsAndArrive) {
     const auto fast = plan_trajectory(rq);
     check_trajectory(fast, rq, fast.feasible);
     // Never faster than the norm bounds allow on either axis alone.
-    const double lb = std::max(min_time_1d(rq.from.pos.x(), v0.x(), rq.to.pos.x(), v1.x(), {vmax, amax}),
-                               min_time_1d(rq.from.pos.y(), v0.y(), rq.to.pos.y(), v1.y(), {vmax, amax}));
+    const double lb =
+        std::max(min_time_1d(rq.from.pos.x(), v0.x(), rq.to.pos.x(), v1.x(), {vmax, amax}),
+                 min_time_1d(rq.from.pos.y(), v0.y(), rq.to.pos.y(), v1.y(), {vmax, amax}));
     EXPECT_GE(fast.duration, lb - 1e-9);
     if (!fast.feasible) continue;
     ++feasible;

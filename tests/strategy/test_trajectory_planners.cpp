@@ -14,7 +14,8 @@ TEST(Trapezoid, StepwiseControlMatchesThePlannedMinimumTime) {
   // Rest to rest over 6 m at vmax 2, amax 1: T = 6 / 2 + 2 / 1 = 5 s; all four cases appear
   // when starting above vmax and moving away.
   const double dt = 1e-3;
-  for (const auto& [v0, expect_cases] : {std::pair{0.0, 3}, std::pair{-1.0, 4}, std::pair{3.0, 4}}) {
+  for (const auto& [v0, expect_cases] :
+       {std::pair{0.0, 3}, std::pair{-1.0, 4}, std::pair{3.0, 4}}) {
     double x = 0.0, v = v0, t = 0.0;
     bool seen[5] = {false, false, false, false, false};
     while (t < 30.0) {
@@ -52,8 +53,10 @@ TEST(Cubic, ExactTwoDimensionalCheckAgainstDenseSampling) {
   test::Rng rng(81);
   for (int i = 0; i < 300; ++i) {
     const double T = rng.uniform(0.5, 5);
-    const Cubic1D x = cubic_1d(0, rng.uniform(-3, 3), rng.uniform(-2, 2), T, rng.uniform(-3, 3), rng.uniform(-2, 2));
-    const Cubic1D y = cubic_1d(0, rng.uniform(-3, 3), rng.uniform(-2, 2), T, rng.uniform(-3, 3), rng.uniform(-2, 2));
+    const Cubic1D x = cubic_1d(0, rng.uniform(-3, 3), rng.uniform(-2, 2), T, rng.uniform(-3, 3),
+                               rng.uniform(-2, 2));
+    const Cubic1D y = cubic_1d(0, rng.uniform(-3, 3), rng.uniform(-2, 2), T, rng.uniform(-3, 3),
+                               rng.uniform(-2, 2));
     double sampled = 0.0;
     for (int k = 0; k <= 20000; ++k) {
       const double t = T * k / 20000.0;
@@ -66,7 +69,8 @@ TEST(Cubic, ExactTwoDimensionalCheckAgainstDenseSampling) {
     const double vmax = exact * rng.uniform(0.5, 1.5);
     const double amax = 1e9;
     if (std::abs(vmax - exact) > 1e-3) {
-      EXPECT_EQ(cubic_2d_feasible_exact(x, y, vmax, amax), cubic_2d_feasible_sampled(x, y, vmax, amax, 1e-4));
+      EXPECT_EQ(cubic_2d_feasible_exact(x, y, vmax, amax),
+                cubic_2d_feasible_sampled(x, y, vmax, amax, 1e-4));
     }
     // 1D checks never exceed the 2D ones.
     EXPECT_LE(cubic_max_speed(x), exact + 1e-12);

@@ -32,8 +32,8 @@ TEST(WrapAngle, BitIdenticalToTheDefinitionOverRandomAngles) {
 
 TEST(WrapAngle, EdgesAndHandWorkedValues) {
   constexpr double kPi = std::numbers::pi;
-  for (double a : {0.0, kPi, -kPi, 2.0 * kPi, -2.0 * kPi, 2.5 * kPi, -2.5 * kPi, 3.0 * kPi, -3.0 * kPi,
-                   std::nextafter(kPi, 10.0), std::nextafter(-kPi, -10.0), 1e5})
+  for (double a : {0.0, kPi, -kPi, 2.0 * kPi, -2.0 * kPi, 2.5 * kPi, -2.5 * kPi, 3.0 * kPi,
+                   -3.0 * kPi, std::nextafter(kPi, 10.0), std::nextafter(-kPi, -10.0), 1e5})
     EXPECT_EQ(bits(wrap_angle(a)), bits(by_definition(a))) << a;
   EXPECT_EQ(wrap_angle(-kPi), kPi);  // the interval is (-pi, pi]
   EXPECT_NEAR(wrap_angle(1.5 * kPi), -0.5 * kPi, 1e-12);

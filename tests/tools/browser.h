@@ -32,11 +32,12 @@ inline std::string find_chromium() {
 
 // Outside CI a machine without a browser skips (ctest reports it as skipped); CI installs
 // chromium (.ci/run), so there its absence is a failure.
-#define MSLSIM_REQUIRE_CHROMIUM(binary)                                                                   \
-  const std::string binary = ::mslsim::testing::find_chromium();                                         \
-  if (binary.empty()) {                                                                                  \
-    if (std::getenv("CI")) FAIL() << "chromium is not installed, and CI must run the browser tests";      \
-    GTEST_SKIP() << "chromium is not installed (apt-get install chromium): browser test skipped";        \
+#define MSLSIM_REQUIRE_CHROMIUM(binary)                                                           \
+  const std::string binary = ::mslsim::testing::find_chromium();                                  \
+  if (binary.empty()) {                                                                           \
+    if (std::getenv("CI"))                                                                        \
+      FAIL() << "chromium is not installed, and CI must run the browser tests";                   \
+    GTEST_SKIP() << "chromium is not installed (apt-get install chromium): browser test skipped"; \
   }
 
 struct PageLoad {
@@ -46,7 +47,9 @@ struct PageLoad {
   std::string screenshot;  // PNG path
   std::string body_attributes;
 
-  bool has_attribute(const std::string& a) const { return body_attributes.find(a) != std::string::npos; }
+  bool has_attribute(const std::string& a) const {
+    return body_attributes.find(a) != std::string::npos;
+  }
   // Script errors the page caught (data-error) or the console reported (uncaught ones).
   std::string script_errors() const {
     std::string out;
@@ -66,8 +69,12 @@ struct PageLoad {
     if (open == std::string::npos) return {};
     const std::size_t start = dom.find('>', open) + 1, end = dom.find("</", start);
     std::string s = dom.substr(start, end - start);
-    for (const auto& [entity, c] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}})
-      for (std::size_t k = 0; (k = s.find(entity, k)) != std::string::npos; k += c.size()) s.replace(k, entity.size(), c);
+    for (const auto& [entity, c] : {std::pair<std::string, std::string>{"&lt;", "<"},
+                                    {"&gt;", ">"},
+                                    {"&quot;", "\""},
+                                    {"&amp;", "&"}})
+      for (std::size_t k = 0; (k = s.find(entity, k)) != std::string::npos; k += c.size())
+        s.replace(k, entity.size(), c);
     return s;
   }
 };
@@ -75,23 +82,27 @@ struct PageLoad {
 // Loads file://PATH#FRAGMENT in a fresh profile, at a device scale of 1 (CSS pixels are the
 // screenshot's pixels), with every network host unresolvable: a page that needed the network
 // would show it. `tag` names the files kept beside the test's other outputs.
-inline PageLoad load_page(const std::string& chromium, const std::string& html, const std::string& fragment,
-                          const std::string& tag, int width = 1400, int height = 1000) {
+inline PageLoad load_page(const std::string& chromium, const std::string& html,
+                          const std::string& fragment, const std::string& tag, int width = 1400,
+                          int height = 1000) {
   PageLoad r;
   const std::string profile = tmp_path("chromium-profile-" + tag);
   std::filesystem::remove_all(profile);
   r.screenshot = tmp_path(tag + ".png");
   std::filesystem::remove(r.screenshot);
   const std::string dom = tmp_path(tag + ".dom.html"), log = tmp_path(tag + ".browser.log");
-  const std::string url = "file://" + std::filesystem::absolute(html).string() + (fragment.empty() ? "" : "#" + fragment);
-  const std::string cmd = "timeout 120 '" + chromium +
-                          "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
-                          " --disable-background-networking --disable-component-update --disable-sync"
-                          " --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir='" + profile +
-                          "' --force-device-scale-factor=1 --hide-scrollbars --window-size=" + std::to_string(width) + "," +
-                          std::to_string(height) +
-                          " --virtual-time-budget=5000 --enable-logging=stderr --v=0 --dump-dom --screenshot='" +
-                          r.screenshot + "' '" + url + "' >'" + dom + "' 2>'" + log + "' </dev/null";
+  const std::string url = "file://" + std::filesystem::absolute(html).string() +
+                          (fragment.empty() ? "" : "#" + fragment);
+  const std::string cmd =
+      "timeout 120 '" + chromium +
+      "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+      " --disable-background-networking --disable-component-update --disable-sync"
+      " --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir='" +
+      profile +
+      "' --force-device-scale-factor=1 --hide-scrollbars --window-size=" + std::to_string(width) +
+      "," + std::to_string(height) +
+      " --virtual-time-budget=5000 --enable-logging=stderr --v=0 --dump-dom --screenshot='" +
+      r.screenshot + "' '" + url + "' >'" + dom + "' 2>'" + log + "' </dev/null";
   const int status = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.dom = slurp(dom);

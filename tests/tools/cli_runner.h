@@ -17,7 +17,9 @@ struct CliResult {
   std::string err;  // standard error
 };
 
-inline std::string tmp_path(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/" + name; }
+inline std::string tmp_path(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/" + name;
+}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -34,7 +36,8 @@ inline CliResult run_mslsim(const std::string& args) {
   const std::string tag = std::string(info ? info->test_suite_name() : "cli") + "." +
                           (info ? info->name() : "run") + "." + std::to_string(counter++);
   const std::string out = tmp_path(tag + ".out"), err = tmp_path(tag + ".err");
-  const std::string cmd = std::string(MSLSIM_BINARY) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const std::string cmd =
+      std::string(MSLSIM_BINARY) + " " + args + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -17,7 +17,9 @@ namespace mslsim::testing {
 struct PngImage {
   int width = 0, height = 0;
   std::vector<std::array<std::uint8_t, 3>> rgb;  // row by row
-  std::array<std::uint8_t, 3> at(int x, int y) const { return rgb[static_cast<std::size_t>(y) * width + x]; }
+  std::array<std::uint8_t, 3> at(int x, int y) const {
+    return rgb[static_cast<std::size_t>(y) * width + x];
+  }
 };
 
 inline PngImage read_png(const std::string& path) {
@@ -29,7 +31,8 @@ inline PngImage read_png(const std::string& path) {
            (static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + 2])) << 8) |
            static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + 3]));
   };
-  if (bytes.size() < 33 || bytes.compare(1, 3, "PNG") != 0) throw std::runtime_error(path + ": not a PNG");
+  if (bytes.size() < 33 || bytes.compare(1, 3, "PNG") != 0)
+    throw std::runtime_error(path + ": not a PNG");
   PngImage img;
   int channels = 0;
   std::string packed;
@@ -54,7 +57,8 @@ inline PngImage read_png(const std::string& path) {
   const std::size_t stride = static_cast<std::size_t>(img.width) * channels;
   std::vector<unsigned char> raw((stride + 1) * static_cast<std::size_t>(img.height));
   uLongf size = static_cast<uLongf>(raw.size());
-  if (uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(packed.data()), static_cast<uLong>(packed.size())) != Z_OK ||
+  if (uncompress(raw.data(), &size, reinterpret_cast<const Bytef*>(packed.data()),
+                 static_cast<uLong>(packed.size())) != Z_OK ||
       size != raw.size())
     throw std::runtime_error(path + ": image data does not inflate");
   // Undo the per-row filters (none, sub, up, average, Paeth).
@@ -67,9 +71,12 @@ inline PngImage read_png(const std::string& path) {
       const int a = i >= static_cast<std::size_t>(channels) ? row[i - channels] : 0, b = prev[i],
                 c = i >= static_cast<std::size_t>(channels) ? prev[i - channels] : 0;
       int p = line[i + 1];
-      if (filter == 1) p += a;
-      else if (filter == 2) p += b;
-      else if (filter == 3) p += (a + b) / 2;
+      if (filter == 1)
+        p += a;
+      else if (filter == 2)
+        p += b;
+      else if (filter == 3)
+        p += (a + b) / 2;
       else if (filter == 4) {
         const int e = a + b - c, pa = std::abs(e - a), pb = std::abs(e - b), pc = std::abs(e - c);
         p += (pa <= pb && pa <= pc) ? a : pb <= pc ? b : c;
@@ -77,7 +84,8 @@ inline PngImage read_png(const std::string& path) {
       row[i] = static_cast<unsigned char>(p & 0xff);
     }
     for (int x = 0; x < img.width; ++x)
-      img.rgb.push_back({row[static_cast<std::size_t>(x) * channels], row[static_cast<std::size_t>(x) * channels + 1],
+      img.rgb.push_back({row[static_cast<std::size_t>(x) * channels],
+                         row[static_cast<std::size_t>(x) * channels + 1],
                          row[static_cast<std::size_t>(x) * channels + 2]});
     prev = row;
   }

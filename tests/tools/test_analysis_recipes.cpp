@@ -30,7 +30,8 @@ std::map<std::string, std::string> recipes_of(const std::string& page_path) {
   const std::string page = slurp(std::string(MSLSIM_SOURCE_DIR) + "/" + page_path);
   std::map<std::string, std::string> out;
   const std::regex block(R"(<!-- recipe: ([a-z_]+) -->\n```sh\n([\s\S]*?)\n```)");
-  for (std::sregex_iterator it(page.begin(), page.end(), block), end; it != end; ++it) out[(*it)[1]] = (*it)[2];
+  for (std::sregex_iterator it(page.begin(), page.end(), block), end; it != end; ++it)
+    out[(*it)[1]] = (*it)[2];
   return out;
 }
 std::map<std::string, std::string> recipes() { return recipes_of("docs/analysis.md"); }
@@ -39,11 +40,14 @@ std::map<std::string, std::string> recipes() { return recipes_of("docs/analysis.
 // word for word, so that the tests below run the README's too.
 TEST(AnalysisRecipesInTheReadme, ShowsOneOfThePagesRecipesWordForWord) {
   const auto page = recipes(), readme = recipes_of("README.md");
-  ASSERT_EQ(readme.size(), 1u) << "README.md shows one recipe and links docs/analysis.md for the rest";
+  ASSERT_EQ(readme.size(), 1u)
+      << "README.md shows one recipe and links docs/analysis.md for the rest";
   const auto& [name, command] = *readme.begin();
   ASSERT_TRUE(page.count(name)) << "README.md's recipe " << name << " is not in docs/analysis.md";
-  EXPECT_EQ(command, page.at(name)) << "README.md's recipe " << name << " differs from docs/analysis.md's";
-  EXPECT_NE(slurp(std::string(MSLSIM_SOURCE_DIR) + "/README.md").find("](docs/analysis.md)"), std::string::npos)
+  EXPECT_EQ(command, page.at(name))
+      << "README.md's recipe " << name << " differs from docs/analysis.md's";
+  EXPECT_NE(slurp(std::string(MSLSIM_SOURCE_DIR) + "/README.md").find("](docs/analysis.md)"),
+            std::string::npos)
       << "README.md links docs/analysis.md";
 }
 
@@ -81,7 +85,8 @@ class AnalysisRecipes : public ::testing::Test {
       GTEST_SKIP() << "jq is not installed (apt-get install jq): the recipes cannot run";
     }
     r_ = recipes();
-    for (const char* name : {"pushes", "started", "scored", "goals", "corner_index", "corner_pushes", "corner_goals"})
+    for (const char* name :
+         {"pushes", "started", "scored", "goals", "corner_index", "corner_pushes", "corner_goals"})
       ASSERT_TRUE(r_.count(name)) << "docs/analysis.md has no recipe " << name;
   }
   std::map<std::string, std::string> r_;
@@ -92,13 +97,15 @@ TEST_F(AnalysisRecipes, MatchPushesGoalsAndWhereTheBallWasAreTheResults) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // Seed 1's two minutes hold a push that scored (the home team's) and pushes of both teams.
-  const auto run = run_mslsim("match --half-duration 60 --seed 1 --log " + dir + "/match.log.gz --json " + dir + "/match.json");
+  const auto run = run_mslsim("match --half-duration 60 --seed 1 --log " + dir +
+                              "/match.log.gz --json " + dir + "/match.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json result = json::parse(slurp(dir + "/match.json"));
   const auto touched = per_team(json::parse(shell(dir, r_["pushes"])), "pushes");
   const auto started = per_team(json::parse(shell(dir, r_["started"])), "started");
   std::map<std::string, int> scored{{"home", 0}, {"away", 0}};
-  for (const auto& s : json::parse(shell(dir, r_["scored"]))) ++scored[s["team"].get<std::string>()];
+  for (const auto& s : json::parse(shell(dir, r_["scored"])))
+    ++scored[s["team"].get<std::string>()];
   for (const char* team : {"home", "away"}) {
     EXPECT_EQ(touched.at(team), result["pushes"][team]["touched"].get<int>()) << team;
     EXPECT_EQ(started.at(team), result["pushes"][team]["started"].get<int>()) << team;
@@ -119,8 +126,8 @@ TEST_F(AnalysisRecipes, CornerBatchGoalsPerStrategyAndPushGoals) {
   const std::string dir = tmp_path("recipes_corners");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  const auto run = run_mslsim("corners --episodes 12 --seed 1 --threads 2 --quiet --log-dir " + dir +
-                              "/corners --log-gz --json " + dir + "/corners.json");
+  const auto run = run_mslsim("corners --episodes 12 --seed 1 --threads 2 --quiet --log-dir " +
+                              dir + "/corners --log-gz --json " + dir + "/corners.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json result = json::parse(slurp(dir + "/corners.json"));
   const json index = json::parse(shell(dir, r_["corner_index"]));
@@ -143,7 +150,8 @@ TEST_F(AnalysisRecipes, CornerBatchGoalsPerStrategyAndPushGoals) {
     EXPECT_DOUBLE_EQ(std::abs(g["y"].get<double>()), 11.0) << g.dump();  // msl2024: 22 m long
   }
   for (const auto& e : result["episode_results"])
-    if (e["strategy"] == "push" && e["outcome"] == "goal") goal_episodes.insert(e["episode"].get<int>());
+    if (e["strategy"] == "push" && e["outcome"] == "goal")
+      goal_episodes.insert(e["episode"].get<int>());
   for (int k : goal_episodes) EXPECT_TRUE(listed.count(k)) << "episode " << k;
 }
 

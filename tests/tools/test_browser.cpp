@@ -38,7 +38,8 @@ constexpr const char* kHome = "#1f5fd6";
 constexpr const char* kAway = "#d62f8c";
 
 std::array<int, 3> hex(const std::string& c) {
-  return {std::stoi(c.substr(1, 2), nullptr, 16), std::stoi(c.substr(3, 2), nullptr, 16), std::stoi(c.substr(5, 2), nullptr, 16)};
+  return {std::stoi(c.substr(1, 2), nullptr, 16), std::stoi(c.substr(3, 2), nullptr, 16),
+          std::stoi(c.substr(5, 2), nullptr, 16)};
 }
 double colour_distance(std::array<std::uint8_t, 3> a, std::array<int, 3> b) {
   return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
@@ -46,7 +47,8 @@ double colour_distance(std::array<std::uint8_t, 3> a, std::array<int, 3> b) {
 
 void expect_loaded(const PageLoad& p) {
   EXPECT_EQ(p.exit_code, 0) << p.log.substr(0, 2000);
-  EXPECT_TRUE(p.has_attribute("data-ready=\"1\"")) << "body: " << p.body_attributes << "\n" << p.script_errors();
+  EXPECT_TRUE(p.has_attribute("data-ready=\"1\"")) << "body: " << p.body_attributes << "\n"
+                                                   << p.script_errors();
   EXPECT_EQ(p.script_errors(), "");
 }
 
@@ -64,7 +66,8 @@ void expect_not_blank(const PngImage& img, double max_share = 0.6) {
 
 std::string make_match_log(const std::string& name) {
   const std::string log = tmp_path(name);
-  const auto r = run_mslsim("match --half-duration 15 --seed 2 --log " + log + " --json " + tmp_path(name + ".json"));
+  const auto r = run_mslsim("match --half-duration 15 --seed 2 --log " + log + " --json " +
+                            tmp_path(name + ".json"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return log;
 }
@@ -100,7 +103,8 @@ void expect_frame_drawn(const json& frame, const json& drawn, const PngImage& im
     const Pixel c = expected_pixel(drawn, x, y);
     EXPECT_NEAR(d["u"].get<double>(), c.u, tolerance) << r.dump();
     EXPECT_NEAR(d["v"].get<double>(), c.v, tolerance) << r.dump();
-    const Pixel m = expected_pixel(drawn, x + 0.258 * std::cos(theta), y + 0.258 * std::sin(theta));  // the mouth
+    const Pixel m = expected_pixel(drawn, x + 0.258 * std::cos(theta),
+                                   y + 0.258 * std::sin(theta));  // the mouth
     EXPECT_NEAR(d["mouth"][0].get<double>(), m.u, tolerance + 0.001 * ppm) << r.dump();
     EXPECT_NEAR(d["mouth"][1].get<double>(), m.v, tolerance + 0.001 * ppm) << r.dump();
     // A point inside the housing's back corner (robot frame (-0.2, 0.12), 0.06 m inside its
@@ -112,8 +116,9 @@ void expect_frame_drawn(const json& frame, const json& drawn, const PngImage& im
     const int py = static_cast<int>(std::lround(back.v + drawn["canvas"]["top"].get<double>()));
     if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
     const auto rgb = img.at(px, py);
-    seen += r["team"].get<std::string>() + " " + std::to_string(r["id"].get<int>()) + " at (" + std::to_string(px) + ", " +
-            std::to_string(py) + "): " + std::to_string(rgb[0]) + "," + std::to_string(rgb[1]) + "," + std::to_string(rgb[2]) + "\n";
+    seen += r["team"].get<std::string>() + " " + std::to_string(r["id"].get<int>()) + " at (" +
+            std::to_string(px) + ", " + std::to_string(py) + "): " + std::to_string(rgb[0]) + "," +
+            std::to_string(rgb[1]) + "," + std::to_string(rgb[2]) + "\n";
     if (colour_distance(rgb, hex(r["team"] == "home" ? kHome : kAway)) < 40) ++coloured;
   }
   EXPECT_GE(coloured, static_cast<int>(0.8 * static_cast<double>(frame["robots"].size()))) << seen;
@@ -131,13 +136,15 @@ void expect_frame_drawn(const json& frame, const json& drawn, const PngImage& im
     EXPECT_LE(a[1] + a[3], h);
     for (std::size_t j = i + 1; j < labels.size(); ++j) {
       const auto o = labels[j]["box"].get<std::vector<double>>();
-      EXPECT_FALSE(a[0] < o[0] + o[2] && o[0] < a[0] + a[2] && a[1] < o[1] + o[3] && o[1] < a[1] + a[3])
+      EXPECT_FALSE(a[0] < o[0] + o[2] && o[0] < a[0] + a[2] && a[1] < o[1] + o[3] &&
+                   o[1] < a[1] + a[3])
           << labels[i].dump() << " overlaps " << labels[j].dump();
     }
     for (const auto& r : frame["robots"]) {
       const Pixel c = expected_pixel(drawn, r["x"], r["y"]);
       const double nu = std::clamp(c.u, a[0], a[0] + a[2]), nv = std::clamp(c.v, a[1], a[1] + a[3]);
-      EXPECT_GT(std::hypot(nu - c.u, nv - c.v), 0.3 * ppm - 0.5) << labels[i].dump() << " covers " << r.dump();
+      EXPECT_GT(std::hypot(nu - c.u, nv - c.v), 0.3 * ppm - 0.5)
+          << labels[i].dump() << " covers " << r.dump();
     }
   }
   EXPECT_GE(labels.size(), frame["robots"].size() / 2) << "most labels find a place";
@@ -145,13 +152,15 @@ void expect_frame_drawn(const json& frame, const json& drawn, const PngImage& im
 
 TEST(Browser, ReplayDrawsTheLogsFramesAndSeekingChangesThePicture) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
-  const std::string log_path = make_match_log("browser_match.log"), html = tmp_path("browser_match.html");
+  const std::string log_path = make_match_log("browser_match.log"),
+                    html = tmp_path("browser_match.html");
   auto r = run_mslsim("replay " + log_path + " -o " + html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Self-contained: no address outside the page but the SVG namespace.
   const std::string page = slurp(html);
   std::string stripped = page;
-  for (std::size_t k; (k = stripped.find("http://www.w3.org/2000/svg")) != std::string::npos;) stripped.erase(k, 26);
+  for (std::size_t k; (k = stripped.find("http://www.w3.org/2000/svg")) != std::string::npos;)
+    stripped.erase(k, 26);
   EXPECT_EQ(stripped.find("http://"), std::string::npos);
   EXPECT_EQ(stripped.find("https://"), std::string::npos);
 
@@ -159,12 +168,14 @@ TEST(Browser, ReplayDrawsTheLogsFramesAndSeekingChangesThePicture) {
   const json& early = frame_near(log, 9.0);
   const json& later = frame_near(log, 21.0);
   const PageLoad a = load_page(chromium, html, time_fragment(early["t"]), "browser_replay_a");
-  const PageLoad b = load_page(chromium, html, time_fragment(later["t"]) + "&robot=home:2", "browser_replay_b");
+  const PageLoad b =
+      load_page(chromium, html, time_fragment(later["t"]) + "&robot=home:2", "browser_replay_b");
   expect_loaded(a);
   expect_loaded(b);
   const PngImage ia = read_png(a.screenshot), ib = read_png(b.screenshot);
   expect_not_blank(ia);
-  const json da = json::parse(a.element_text("mslsim-drawn")), db = json::parse(b.element_text("mslsim-drawn"));
+  const json da = json::parse(a.element_text("mslsim-drawn")),
+             db = json::parse(b.element_text("mslsim-drawn"));
   expect_frame_drawn(early, da, ia);
   expect_frame_drawn(later, db, ib);
   // Seeking changed the picture: many pixels of the field differ.
@@ -174,16 +185,19 @@ TEST(Browser, ReplayDrawsTheLogsFramesAndSeekingChangesThePicture) {
   EXPECT_GT(changed, 2000);
   // The selected robot's decisions are listed under its team's name (the log header's; both
   // sides play the default team here).
-  const std::size_t panel = b.dom.find("id=\"robot-panel\""), events = b.dom.find("id=\"events-panel\"");
+  const std::size_t panel = b.dom.find("id=\"robot-panel\""),
+                    events = b.dom.find("id=\"events-panel\"");
   ASSERT_LT(panel, events);
-  EXPECT_NE(b.dom.substr(panel, events - panel).find(std::string(kDefaultTeam) + " 2"), std::string::npos)
+  EXPECT_NE(b.dom.substr(panel, events - panel).find(std::string(kDefaultTeam) + " 2"),
+            std::string::npos)
       << b.dom.substr(panel, 400);
 }
 
 TEST(Browser, GzipCornerLogReplays) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
   const std::string dir = tmp_path("browser_corner_logs");
-  auto r = run_mslsim("corners --episodes 1 --strategy push --threads 1 --quiet --log-dir " + dir + " --json " + dir + ".json");
+  auto r = run_mslsim("corners --episodes 1 --strategy push --threads 1 --quiet --log-dir " + dir +
+                      " --json " + dir + ".json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string plain = dir + "/corner_0_push.log", packed = tmp_path("browser_corner.log.gz");
   {
@@ -205,16 +219,19 @@ TEST(Browser, GzipCornerLogReplays) {
   expect_frame_drawn(frame, json::parse(p.element_text("mslsim-drawn")), img);
 }
 
-// The fields mslsim.log/2 adds to logs (docs/design.md §5c, docs/logs.md), as a real corner log has them,
-// gzip: the header's version, teams, episode, strategy and situation; the push_plan, the impact
-// with its velocity vectors, the push touch, the goal with its crossing point and the closing
-// outcome. The page draws the plan where the view puts its POI and target, and names the rest.
+// The fields mslsim.log/2 adds to logs (docs/design.md §5c, docs/logs.md), as a real corner log has
+// them, gzip: the header's version, teams, episode, strategy and situation; the push_plan, the
+// impact with its velocity vectors, the push touch, the goal with its crossing point and the
+// closing outcome. The page draws the plan where the view puts its POI and target, and names the
+// rest.
 TEST(Browser, ReplayDrawsTheNewerLogFields) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
   const std::string dir = tmp_path("browser_newer_logs");
   std::filesystem::remove_all(dir);
   // Seed 1's episode 1 is a push that scores.
-  auto r = run_mslsim("corners --episodes 2 --seed 1 --strategy push --threads 1 --quiet --log-gz --log-dir " + dir);
+  auto r = run_mslsim(
+      "corners --episodes 2 --seed 1 --strategy push --threads 1 --quiet --log-gz --log-dir " +
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string path = dir + "/corner_1_push.log.gz";
   const MatchLog log = read_match_log(path);
@@ -251,13 +268,16 @@ TEST(Browser, ReplayDrawsTheNewerLogFields) {
   };
   const json& h = log.header;
   const std::string side = h["situation"]["side"];
-  const std::string impact_text = "impact home " + impact["id"].dump() + " face " + impact["face"].dump() + " " +
-                                  speed(impact["v_in"]) + " → " + speed(impact["v_out"]) + " m/s";
-  for (const std::string& text : {h["teams"]["home"]["name"].get<std::string>() + " v " + h["teams"]["away"]["name"].get<std::string>(),
-                                 std::string("corner episode 1"), std::string("strategy push"), "corner " + side,
-                                 "mslsim " + h["version"].get<std::string>(), impact_text,
-                                 "push plan home " + plan["id"].dump() + " (" + plan["action"].get<std::string>() + ")",
-                                 "GOAL home by home " + goal["scorer"]["id"].dump(), std::string("outcome: goal")})
+  const std::string impact_text = "impact home " + impact["id"].dump() + " face " +
+                                  impact["face"].dump() + " " + speed(impact["v_in"]) + " → " +
+                                  speed(impact["v_out"]) + " m/s";
+  for (const std::string& text :
+       {h["teams"]["home"]["name"].get<std::string>() + " v " +
+            h["teams"]["away"]["name"].get<std::string>(),
+        std::string("corner episode 1"), std::string("strategy push"), "corner " + side,
+        "mslsim " + h["version"].get<std::string>(), impact_text,
+        "push plan home " + plan["id"].dump() + " (" + plan["action"].get<std::string>() + ")",
+        "GOAL home by home " + goal["scorer"]["id"].dump(), std::string("outcome: goal")})
     EXPECT_NE(p.dom.find(text), std::string::npos) << text;
 }
 
@@ -269,7 +289,8 @@ std::string percent(double v) {
 
 TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
-  const std::string result = tmp_path("browser_corners.json"), html = tmp_path("browser_corners.html");
+  const std::string result = tmp_path("browser_corners.json"),
+                    html = tmp_path("browser_corners.html");
   auto r = run_mslsim("corners --episodes 12 --threads 2 --quiet --json " + result);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mslsim("report " + result + " -o " + html);
@@ -278,7 +299,8 @@ TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
   expect_loaded(p);
   expect_not_blank(read_png(p.screenshot), 0.97);
   const json j = json::parse(slurp(result));
-  EXPECT_NE(p.dom.find("mslsim " + j["version"].get<std::string>()), std::string::npos) << "the binary that made it";
+  EXPECT_NE(p.dom.find("mslsim " + j["version"].get<std::string>()), std::string::npos)
+      << "the binary that made it";
   // The error bars span the Wilson intervals of the result, in the strategies' order.
   const std::regex bar(R"re(data-lo="([^"]+)" data-hi="([^"]+)")re");
   std::vector<std::pair<double, double>> bars;
@@ -287,36 +309,46 @@ TEST(Browser, CornersReportShowsTheResultsOwnFigures) {
   const auto order = j["strategy_order"].get<std::vector<std::string>>();
   ASSERT_EQ(bars.size(), order.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
-    EXPECT_NEAR(bars[k].first, j["strategies"][order[k]]["ci95"][0].get<double>(), 1e-12) << order[k];
-    EXPECT_NEAR(bars[k].second, j["strategies"][order[k]]["ci95"][1].get<double>(), 1e-12) << order[k];
+    EXPECT_NEAR(bars[k].first, j["strategies"][order[k]]["ci95"][0].get<double>(), 1e-12)
+        << order[k];
+    EXPECT_NEAR(bars[k].second, j["strategies"][order[k]]["ci95"][1].get<double>(), 1e-12)
+        << order[k];
   }
   for (const auto& [name, s] : j["strategies"].items()) {
-    EXPECT_NE(p.dom.find("<td class=\"name\">" + name + "</td><td>" + std::to_string(s["episodes"].get<int>()) + "</td><td>" +
-                         std::to_string(s["goals"].get<int>()) + "</td><td>" + percent(s["success_rate"]) + "</td>"),
+    EXPECT_NE(p.dom.find("<td class=\"name\">" + name + "</td><td>" +
+                         std::to_string(s["episodes"].get<int>()) + "</td><td>" +
+                         std::to_string(s["goals"].get<int>()) + "</td><td>" +
+                         percent(s["success_rate"]) + "</td>"),
               std::string::npos)
         << name;
   }
   for (const auto& pair : j["paired"])
     EXPECT_NE(p.dom.find("<td>" + std::to_string(pair["a_only"].get<int>()) + "</td><td>" +
                          std::to_string(pair["b_only"].get<int>()) + "</td><td>" +
-                         std::to_string(pair["neither"].get<int>()) + "</td><td>" + percent(pair["difference"]) + " [" +
-                         percent(pair["difference_ci95"][0]) + ", " + percent(pair["difference_ci95"][1]) + "]</td>"),
+                         std::to_string(pair["neither"].get<int>()) + "</td><td>" +
+                         percent(pair["difference"]) + " [" + percent(pair["difference_ci95"][0]) +
+                         ", " + percent(pair["difference_ci95"][1]) + "]</td>"),
               std::string::npos)
         << pair.dump();
   // The selector's section: the oracle's and the regret's goals, as the result has them.
   const json& sel = j["selection"];
-  EXPECT_NE(p.dom.find("per-episode best of push and handle</td><td>" + std::to_string(sel["oracle"]["goals"].get<int>()) +
-                       "</td>"),
+  EXPECT_NE(p.dom.find("per-episode best of push and handle</td><td>" +
+                       std::to_string(sel["oracle"]["goals"].get<int>()) + "</td>"),
             std::string::npos);
-  EXPECT_NE(p.dom.find("auto's regret against it</td><td>" + std::to_string(sel["regret"]["goals"].get<int>()) + "</td>"),
+  EXPECT_NE(p.dom.find("auto's regret against it</td><td>" +
+                       std::to_string(sel["regret"]["goals"].get<int>()) + "</td>"),
             std::string::npos);
 }
 
 TEST(Browser, SweepAndTournamentReportsDraw) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
-  const std::string sweep = tmp_path("browser_sweep.json"), sweep_html = tmp_path("browser_sweep.html");
-  auto r = run_mslsim("sweep --param impact.e_n=0.6,0.8 --param agents.model.e_n=0.6,0.8 --strategy push --episodes 3 --threads 2 "
-                      "--quiet --json " + sweep);
+  const std::string sweep = tmp_path("browser_sweep.json"),
+                    sweep_html = tmp_path("browser_sweep.html");
+  auto r = run_mslsim(
+      "sweep --param impact.e_n=0.6,0.8 --param agents.model.e_n=0.6,0.8 --strategy push "
+      "--episodes 3 --threads 2 "
+      "--quiet --json " +
+      sweep);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mslsim("report " + sweep + " -o " + sweep_html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -330,13 +362,18 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
   const std::string map = s.dom.substr(heat, s.dom.find("</svg>", heat) - heat);
   for (std::size_t at = 0; (at = map.find("data-value=\"", at)) != std::string::npos; ++at)
     cells.insert(std::stod(map.substr(at + 12)));
-  for (const auto& row : j["rows"]) rates.insert(row["strategies"]["push"]["success_rate"].get<double>());
+  for (const auto& row : j["rows"])
+    rates.insert(row["strategies"]["push"]["success_rate"].get<double>());
   EXPECT_EQ(cells, rates);
 
   // A real tournament, with a field of a later version added: the page draws what the command
   // writes and still shows what it does not know.
-  const std::string tour = tmp_path("browser_tournament.json"), tour_html = tmp_path("browser_tournament.html");
-  r = run_mslsim("tournament --teams thesis2013,rigid_planner,push_averse --games 2 --half-duration 60 --seed 2 --threads 2 --quiet --json " + tour);
+  const std::string tour = tmp_path("browser_tournament.json"),
+                    tour_html = tmp_path("browser_tournament.html");
+  r = run_mslsim(
+      "tournament --teams thesis2013,rigid_planner,push_averse --games 2 --half-duration 60 --seed "
+      "2 --threads 2 --quiet --json " +
+      tour);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json tj = json::parse(slurp(tour));
   tj["a_field_from_the_future"] = {{"answer", 42}};
@@ -349,14 +386,17 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
   const PageLoad t = load_page(chromium, tour_html, "", "browser_tournament_report", 1300, 1600);
   expect_loaded(t);
   expect_not_blank(read_png(t.screenshot), 0.97);
-  EXPECT_NE(t.dom.find("a_field_from_the_future"), std::string::npos) << "a field the report does not know is shown";
-  EXPECT_EQ(t.dom.find("game_results</h3>"), std::string::npos) << "the games are drawn as a table of their own, not as other fields";
+  EXPECT_NE(t.dom.find("a_field_from_the_future"), std::string::npos)
+      << "a field the report does not know is shown";
+  EXPECT_EQ(t.dom.find("game_results</h3>"), std::string::npos)
+      << "the games are drawn as a table of their own, not as other fields";
   // Each team's row of the matrix against each other team holds the pairing's mean goal
   // difference from the row's side: as written for a against b, negated for b against a.
   const auto& pairings = tj["pairings"];
   ASSERT_EQ(pairings.size(), 3u);
-  ASSERT_TRUE(std::any_of(pairings.begin(), pairings.end(), [](const json& p) { return p["mean_goal_difference"] != 0.0; }))
-      << "seed 2 gives pairings that are not level, so that a cell's sign is tested";
+  ASSERT_TRUE(std::any_of(pairings.begin(), pairings.end(), [](const json& p) {
+    return p["mean_goal_difference"] != 0.0;
+  })) << "seed 2 gives pairings that are not level, so that a cell's sign is tested";
   std::multiset<double> means, expected;
   for (std::size_t at = 0; (at = t.dom.find("data-mean=\"", at)) != std::string::npos; ++at)
     means.insert(std::stod(t.dom.substr(at + 11)));
@@ -377,7 +417,8 @@ TEST(Browser, SweepAndTournamentReportsDraw) {
   const std::size_t kpi_section = t.dom.find("<h2>KPIs</h2>");
   ASSERT_NE(kpi_section, std::string::npos);
   for (const auto& [team, k] : tj["kpis"].items())
-    EXPECT_NE(t.dom.find("<td class=\"name\">" + team + "</td><td>" + std::to_string(k["shots"].get<int>()) + "</td><td>" +
+    EXPECT_NE(t.dom.find("<td class=\"name\">" + team + "</td><td>" +
+                             std::to_string(k["shots"].get<int>()) + "</td><td>" +
                              std::to_string(k["shots_on_target"].get<int>()) + "</td>",
                          kpi_section),
               std::string::npos)
@@ -396,17 +437,26 @@ int document_width(const PageLoad& p) {
 // strategies, each no wider than a 1280 px window; long names are given a key.
 TEST(Browser, ReportsOfLongNamesFitA1280PxWindow) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
-  const std::string tour = tmp_path("browser_wide_tournament.json"), ledger = tmp_path("browser_wide.sqlite");
+  const std::string tour = tmp_path("browser_wide_tournament.json"),
+                    ledger = tmp_path("browser_wide.sqlite");
   const std::string standings = tmp_path("browser_wide_standings.json");
   std::filesystem::remove(ledger);
-  auto r = run_mslsim("tournament --teams thesis2013,push_averse --vary agents.push.ranking.dist.lambda_max=0.3,0.35 "
-                      "--vary agents.skill_selector.weights.push=1.25 --games 1 --half-duration 10 --threads 2 --quiet "
-                      "--ledger " + ledger + " --json " + tour);
+  auto r = run_mslsim(
+      "tournament --teams thesis2013,push_averse --vary "
+      "agents.push.ranking.dist.lambda_max=0.3,0.35 "
+      "--vary agents.skill_selector.weights.push=1.25 --games 1 --half-duration 10 --threads 2 "
+      "--quiet "
+      "--ledger " +
+      ledger + " --json " + tour);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mslsim("standings " + ledger + " --json " + standings);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string longest = "thesis2013[agents.push.ranking.dist.lambda_max=0.35,agents.skill_selector.weights.push=1.25]";
-  for (const auto& [result, tag] : {std::pair<std::string, std::string>{tour, "browser_wide_tournament"}, {standings, "browser_wide_standings"}}) {
+  const std::string longest =
+      "thesis2013[agents.push.ranking.dist.lambda_max=0.35,agents.skill_selector.weights.push=1."
+      "25]";
+  for (const auto& [result, tag] :
+       {std::pair<std::string, std::string>{tour, "browser_wide_tournament"},
+        {standings, "browser_wide_standings"}}) {
     const std::string html = tmp_path(tag + ".html");
     r = run_mslsim("report " + result + " -o " + html);
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -420,9 +470,13 @@ TEST(Browser, ReportsOfLongNamesFitA1280PxWindow) {
     EXPECT_NE(p.dom.find("<h2>Pairwise</h2>"), std::string::npos) << tag;
   }
 
-  const std::string sweep = tmp_path("browser_wide_sweep.json"), sweep_html = tmp_path("browser_wide_sweep.html");
-  r = run_mslsim("sweep --param home.agents.push.ranking.orientation.lambda_max=0.2,0.3 "
-                 "--param home.agents.skill_selector.weights.push=0.25,1 --strategy push,handle,auto --episodes 2 --threads 2 --quiet --json " + sweep);
+  const std::string sweep = tmp_path("browser_wide_sweep.json"),
+                    sweep_html = tmp_path("browser_wide_sweep.html");
+  r = run_mslsim(
+      "sweep --param home.agents.push.ranking.orientation.lambda_max=0.2,0.3 "
+      "--param home.agents.skill_selector.weights.push=0.25,1 --strategy push,handle,auto "
+      "--episodes 2 --threads 2 --quiet --json " +
+      sweep);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mslsim("report " + sweep + " -o " + sweep_html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -438,8 +492,11 @@ TEST(Browser, ReportsOfLongNamesFitA1280PxWindow) {
 TEST(Browser, TuneReportDrawsTheSearchTrace) {
   MSLSIM_REQUIRE_CHROMIUM(chromium);
   const std::string result = tmp_path("browser_tune.json"), html = tmp_path("browser_tune.html");
-  auto r = run_mslsim("tune --param agents.skill_selector.weights.push=0.1:2 --param agents.skill_selector.weights.pass=0.2:2 "
-                      "--episodes 6 --evaluations 5 --validate-seed 3 --threads 2 --quiet --json " + result);
+  auto r = run_mslsim(
+      "tune --param agents.skill_selector.weights.push=0.1:2 --param "
+      "agents.skill_selector.weights.pass=0.2:2 "
+      "--episodes 6 --evaluations 5 --validate-seed 3 --threads 2 --quiet --json " +
+      result);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_mslsim("report " + result + " -o " + html);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -447,19 +504,25 @@ TEST(Browser, TuneReportDrawsTheSearchTrace) {
   expect_loaded(p);
   expect_not_blank(read_png(p.screenshot), 0.97);
   const json j = json::parse(slurp(result));
-  const std::regex point(R"re(data-series="auto success per evaluation" data-evaluation="(\d+)" data-value="([^"]+)")re");
+  const std::regex point(
+      R"re(data-series="auto success per evaluation" data-evaluation="(\d+)" data-value="([^"]+)")re");
   std::map<int, double> drawn;
   for (std::sregex_iterator it(p.dom.begin(), p.dom.end(), point), end; it != end; ++it)
     drawn[std::stoi((*it)[1])] = std::stod((*it)[2]);
   ASSERT_EQ(drawn.size(), j["evaluations"].size());
   for (std::size_t i = 0; i < j["evaluations"].size(); ++i) {
     const json& t = j["evaluations"][i]["train"];
-    EXPECT_NEAR(drawn[static_cast<int>(i)], t["goals"].get<double>() / t["episodes"].get<double>(), 1e-12) << i;
+    EXPECT_NEAR(drawn[static_cast<int>(i)], t["goals"].get<double>() / t["episodes"].get<double>(),
+                1e-12)
+        << i;
   }
   // Each parameter has its trace, and the start and best table shows the validation goals.
-  for (const auto& s : j["params"]) EXPECT_NE(p.dom.find(s["key"].get<std::string>() + " over the evaluations"), std::string::npos);
+  for (const auto& s : j["params"])
+    EXPECT_NE(p.dom.find(s["key"].get<std::string>() + " over the evaluations"), std::string::npos);
   const json& v = j["best"]["validation"];
-  EXPECT_NE(p.dom.find(std::to_string(v["goals"].get<int>()) + "/" + std::to_string(v["episodes"].get<int>())), std::string::npos);
+  EXPECT_NE(p.dom.find(std::to_string(v["goals"].get<int>()) + "/" +
+                       std::to_string(v["episodes"].get<int>())),
+            std::string::npos);
 }
 
 }  // namespace

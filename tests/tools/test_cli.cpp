@@ -1,5 +1,5 @@
-// Exit codes and messages of the command line (docs/design.md §5): 0 success, 2 bad usage/config/input
-// with the cause named, never a crash.
+// Exit codes and messages of the command line (docs/design.md §5): 0 success, 2 bad
+// usage/config/input with the cause named, never a crash.
 #include <cmath>
 #include <fstream>
 #include <utility>
@@ -13,11 +13,14 @@
 namespace mslsim::testing {
 namespace {
 
-bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool contains(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 TEST(Cli, HelpExitsZero) {
   EXPECT_EQ(run_mslsim("--help").exit_code, 0);
-  for (const char* cmd : {"corners", "match", "sweep", "tune", "merge", "experiment", "solve", "bench", "render", "config"}) {
+  for (const char* cmd : {"corners", "match", "sweep", "tune", "merge", "experiment", "solve",
+                          "bench", "render", "config"}) {
     const auto r = run_mslsim(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd << ": " << r.err;
     EXPECT_TRUE(contains(r.out, "Usage")) << cmd;
@@ -73,10 +76,11 @@ TEST(Cli, BadConfigurationIsExitTwoWithTheCause) {
 
 TEST(Cli, RenderDrawsAFrameAndRejectsATruncatedLog) {
   const std::string log = tmp_path("tiny.log");
-  std::ofstream(log) << R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{"length":22,"width":14,"border":1,"goal_width":2.4,"goal_depth":0.6,"penalty_area_depth":2.25,"penalty_area_width":6.9,"goal_area_depth":0.75,"goal_area_width":3.9,"penalty_mark":3.6,"centre_circle_radius":2,"corner_arc_radius":0.75}})"
-                     << "\n"
-                     << R"({"type":"frame","t":0.5,"play_mode":"play","ball":{"x":1,"y":2,"z":0.4,"vx":0,"vy":0,"vz":0},"robots":[{"team":"home","id":1,"x":0,"y":-10,"theta":1.57,"vx":0,"vy":0,"omega":0,"role":"goalkeeper","action":"move_to","has_ball":false}]})"
-                     << "\n";
+  std::ofstream(log)
+      << R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{"length":22,"width":14,"border":1,"goal_width":2.4,"goal_depth":0.6,"penalty_area_depth":2.25,"penalty_area_width":6.9,"goal_area_depth":0.75,"goal_area_width":3.9,"penalty_mark":3.6,"centre_circle_radius":2,"corner_arc_radius":0.75}})"
+      << "\n"
+      << R"({"type":"frame","t":0.5,"play_mode":"play","ball":{"x":1,"y":2,"z":0.4,"vx":0,"vy":0,"vz":0},"robots":[{"team":"home","id":1,"x":0,"y":-10,"theta":1.57,"vx":0,"vy":0,"omega":0,"role":"goalkeeper","action":"move_to","has_ball":false}]})"
+      << "\n";
   const std::string svg = tmp_path("tiny.svg");
   auto r = run_mslsim("render " + log + " --t 1 -o " + svg);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -100,8 +104,8 @@ namespace {
 
 // (3.7)-(3.14) written out independently: rotate into the push frame, apply the printed model,
 // rotate back.
-std::pair<double, double> thesis_forward(double v1x, double v1y, double vrx, double vry, double phi, double en,
-                                         double et) {
+std::pair<double, double> thesis_forward(double v1x, double v1y, double vrx, double vry, double phi,
+                                         double en, double et) {
   const double c = std::cos(phi), s = std::sin(phi);
   const double v1xp = c * v1x - s * v1y, v1yp = c * v1y + s * v1x;
   const double vryp = c * vry + s * vrx;
@@ -130,7 +134,8 @@ TEST(Cli, BadNumbersNameTheOptionTheRuleAndTheValue) {
 }
 
 TEST(CliSolve, DynamicPushReachesTheRequestedVelocity) {
-  const auto r = run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8 --json -");
+  const auto r =
+      run_mslsim("solve push --v1 -2,0.5 --v2 0.3,3 --model thesis --e-n 0.71 --e-t 0.8 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "mslsim.solve.push/1");
@@ -160,7 +165,8 @@ TEST(CliSolve, BadArgumentsNameTheFlag) {
 
 TEST(CliSolve, FastestRestToRestIsTheBangBangTime) {
   // 3 m at amax 2.5 m/s^2 peaks at sqrt(3 * 2.5) = 2.74 m/s < vmax 5: T = 2 sqrt(d / a).
-  const auto r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0 --vmax 5 --amax 2.5 --sample 0.01 --json -");
+  const auto r = run_mslsim(
+      "solve trajectory --from 0,0,0,0 --to 3,0,0,0 --vmax 5 --amax 2.5 --sample 0.01 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "mslsim.solve.trajectory/1");
@@ -172,7 +178,8 @@ TEST(CliSolve, FastestRestToRestIsTheBangBangTime) {
   EXPECT_NEAR(samples.front()["t"].get<double>(), 0.0, 1e-12);
   EXPECT_NEAR(samples.back()["t"].get<double>(), T, 1e-9);
   EXPECT_NEAR(samples.back()["x"].get<double>(), 3.0, 1e-6);
-  for (const auto& s : samples) EXPECT_LE(std::hypot(s["vx"].get<double>(), s["vy"].get<double>()), 5.0 + 1e-9);
+  for (const auto& s : samples)
+    EXPECT_LE(std::hypot(s["vx"].get<double>(), s["vy"].get<double>()), 5.0 + 1e-9);
 }
 
 TEST(CliSolve, TooLittleTimeIsInfeasibleNotAnError) {
@@ -194,7 +201,7 @@ TEST(CliSolve, PrintsATableAndJsonOnlyWhenAsked) {
   r = run_mslsim(args + " --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_TRUE(contains(r.err, "phi_s           " )) << r.err;  // the table moved to stderr
+  EXPECT_TRUE(contains(r.err, "phi_s           ")) << r.err;  // the table moved to stderr
   const std::string path = tmp_path("solve_push.json");
   r = run_mslsim(args + " --json " + path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -203,20 +210,25 @@ TEST(CliSolve, PrintsATableAndJsonOnlyWhenAsked) {
   r = run_mslsim("solve trajectory --from 0,0,0,0 --to 3,0,0,0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "solve trajectory")) << r.out;
-  EXPECT_TRUE(contains(r.out, "     3.000     0.000     0.000     0.000")) << "the last sample, at rest at x = 3: " << r.out;
+  EXPECT_TRUE(contains(r.out, "     3.000     0.000     0.000     0.000"))
+      << "the last sample, at rest at x = 3: " << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
 }
 
 // Commands that would ignore --threads refuse it as any unknown option.
 TEST(Cli, CommandsOfOneThreadRefuseThreads) {
-  for (const std::string cmd : {"match --half-duration 1", "solve push --v1 -1,0 --v2 0,1",
-                                "solve trajectory --from 0,0,0,0 --to 1,0,0,0", "experiment cor --speeds 2"}) {
+  for (const std::string cmd :
+       {"match --half-duration 1", "solve push --v1 -1,0 --v2 0,1",
+        "solve trajectory --from 0,0,0,0 --to 1,0,0,0", "experiment cor --speeds 2"}) {
     const auto r = run_mslsim(cmd + " --threads 2");
     EXPECT_EQ(r.exit_code, 2) << cmd;
     EXPECT_TRUE(contains(r.err, "--threads")) << cmd << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << cmd;
   }
-  EXPECT_EQ(run_mslsim("experiment push-accuracy --trials 1 --threads 2 --json " + tmp_path("pa.json")).exit_code, 0);
+  EXPECT_EQ(
+      run_mslsim("experiment push-accuracy --trials 1 --threads 2 --json " + tmp_path("pa.json"))
+          .exit_code,
+      0);
 }
 
 // Without --json a summary, as every command prints one: the situations and the overall offset.
@@ -232,7 +244,8 @@ TEST(CliExperiment, PushAccuracyPrintsASummaryAndJsonOnlyWhenAsked) {
 }
 
 TEST(CliExperiment, CorMeasuresTheConfiguredCoefficients) {
-  const auto r = run_mslsim("experiment cor --speeds 2,3 --angle 30 --set impact.e_n=0.6 --set impact.e_t=0.7 --json -");
+  const auto r = run_mslsim(
+      "experiment cor --speeds 2,3 --angle 30 --set impact.e_n=0.6 --set impact.e_t=0.7 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "mslsim.experiment.cor/1");
@@ -342,28 +355,33 @@ TEST(Cli, BenchAgentsAndMatchesReportThePhasesAndTheFloor) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(slurp(path));
   EXPECT_EQ(j["schema"], "mslsim.bench/1");
-  // A table per part on stdout, the JSON only in the file (docs/design.md §5: a short human summary).
+  // A table per part on stdout, the JSON only in the file (docs/design.md §5: a short human
+  // summary).
   EXPECT_TRUE(contains(r.out, "agents\n") && contains(r.out, "matches\n")) << r.out;
   EXPECT_FALSE(contains(r.out, "{")) << r.out;
   const auto& a = j["agents"];
   ASSERT_GT(a["box2d_step_us"].get<double>(), 0.0);
   for (const char* situation : {"corner", "match"}) {
     const auto& s = a[situation];
-    for (const char* phase : {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"})
+    for (const char* phase :
+         {"observation", "agents_home", "agents_away", "engine_step", "referee", "logging"})
       EXPECT_GE(s["us_per_tick"][phase].get<double>(), 0.0) << situation << " " << phase;
     EXPECT_GT(s["us_per_tick"]["agents_home"].get<double>(), 0.0) << situation;
     EXPECT_GT(s["us_per_tick"]["engine_step"].get<double>(), 0.0) << situation;
     EXPECT_GT(s["agents_over_box2d"].get<double>(), 0.0) << situation;
     // One tick per configured step.
     const double per_second = 1.0 / Config::defaults().number("sim.dt");
-    EXPECT_NEAR(s["ticks"].get<double>() / s["simulated_s"].get<double>(), per_second, 1.0) << situation;
+    EXPECT_NEAR(s["ticks"].get<double>() / s["simulated_s"].get<double>(), per_second, 1.0)
+        << situation;
   }
-  EXPECT_GT(a["match"]["us_per_tick"]["logging"].get<double>(), 0.0);  // the match logs, to /dev/null
+  EXPECT_GT(a["match"]["us_per_tick"]["logging"].get<double>(),
+            0.0);  // the match logs, to /dev/null
   const auto& m = j["matches"];
   EXPECT_EQ(m["corner_episodes"].get<double>(), 6.0);  // 2 situations x 3 strategies
-  for (const char* key : {"corner_episodes_per_s", "corner_stack_over_box2d", "match_stack_over_box2d",
-                          "box2d_simulated_s_per_wall_s", "corner_stack_simulated_s_per_wall_s",
-                          "projected_episodes_per_s_2_threads"})
+  for (const char* key :
+       {"corner_episodes_per_s", "corner_stack_over_box2d", "match_stack_over_box2d",
+        "box2d_simulated_s_per_wall_s", "corner_stack_simulated_s_per_wall_s",
+        "projected_episodes_per_s_2_threads"})
     EXPECT_GT(m[key].get<double>(), 0.0) << key;
   EXPECT_GE(m["match_simulated_s"].get<double>(), 4.0);  // two halves of 2 s
 }

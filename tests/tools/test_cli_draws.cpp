@@ -11,7 +11,9 @@
 namespace mslsim::testing {
 namespace {
 
-bool contains(const std::string& text, const std::string& needle) { return text.find(needle) != std::string::npos; }
+bool contains(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
 
 TEST(CliDraws, BadDrawsAreExitTwoNamingTheOption) {
   for (const char* v : {"0", "-1", "x", "1.5"}) {
@@ -19,14 +21,18 @@ TEST(CliDraws, BadDrawsAreExitTwoNamingTheOption) {
     EXPECT_EQ(r.exit_code, 2) << v;
     EXPECT_TRUE(contains(r.err, "--draws")) << v << ": " << r.err;
   }
-  EXPECT_EQ(run_mslsim("sweep --episodes 1 --quiet --param agents.skill_selector.hysteresis=0.1 --draws 0").exit_code, 2);
+  EXPECT_EQ(run_mslsim(
+                "sweep --episodes 1 --quiet --param agents.skill_selector.hysteresis=0.1 --draws 0")
+                .exit_code,
+            2);
 }
 
 TEST(CliDraws, ATableThatCannotBeWrittenIsRefusedBeforeTheBatch) {
   const std::string missing = tmp_path("no_such_folder_for_tables/t.csv");
   const std::string result = tmp_path("draws_refused.json");
   std::filesystem::remove(result);
-  const auto r = run_mslsim("corners --episodes 50 --threads 1 --table " + missing + " --json " + result);
+  const auto r =
+      run_mslsim("corners --episodes 50 --threads 1 --table " + missing + " --json " + result);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, "--table")) << r.err;
   EXPECT_TRUE(contains(r.err, "no_such_folder_for_tables")) << r.err;
@@ -36,7 +42,8 @@ TEST(CliDraws, ATableThatCannotBeWrittenIsRefusedBeforeTheBatch) {
 
 TEST(CliDraws, TheTableHasARowPerEpisodeAndAnalyzeBinsThePairs) {
   const std::string table = tmp_path("draws_table.csv"), result = tmp_path("draws_result.json");
-  const auto r = run_mslsim("corners --episodes 2 --draws 2 --threads 2 --quiet --table " + table + " --json " + result);
+  const auto r = run_mslsim("corners --episodes 2 --draws 2 --threads 2 --quiet --table " + table +
+                            " --json " + result);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(slurp(table));
   std::string header, line;

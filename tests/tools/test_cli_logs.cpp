@@ -19,18 +19,23 @@ using nlohmann::json;
 using testing::run_mslsim;
 using testing::tmp_path;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 // The file's first two bytes are gzip's magic number.
 bool is_gzip_file(const std::string& path) {
   const std::string head = testing::slurp(path).substr(0, 2);
-  return head.size() == 2 && static_cast<unsigned char>(head[0]) == 0x1f && static_cast<unsigned char>(head[1]) == 0x8b;
+  return head.size() == 2 && static_cast<unsigned char>(head[0]) == 0x1f &&
+         static_cast<unsigned char>(head[1]) == 0x8b;
 }
 
 TEST(CliLogs, AMatchLogNamedGzIsGzipWithTheSameLinesAndReadsBack) {
-  const std::string plain = tmp_path("cli_logs_match.log"), packed = tmp_path("cli_logs_match.log.gz");
+  const std::string plain = tmp_path("cli_logs_match.log"),
+                    packed = tmp_path("cli_logs_match.log.gz");
   ASSERT_EQ(run_mslsim("match --half-duration 5 --seed 4 --log " + plain).exit_code, 0);
-  auto r = run_mslsim("match --half-duration 5 --seed 4 --log " + packed + " --json " + tmp_path("cli_logs_match.json.gz"));
+  auto r = run_mslsim("match --half-duration 5 --seed 4 --log " + packed + " --json " +
+                      tmp_path("cli_logs_match.json.gz"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(is_gzip_file(packed));
   EXPECT_FALSE(is_gzip_file(plain));
@@ -47,15 +52,18 @@ TEST(CliLogs, AMatchLogNamedGzIsGzipWithTheSameLinesAndReadsBack) {
 }
 
 TEST(CliLogs, CornerLogsGzipAResultGzipAndTheirReaders) {
-  const std::string dir = tmp_path("cli_logs_corners"), result = tmp_path("cli_logs_corners.json.gz");
+  const std::string dir = tmp_path("cli_logs_corners"),
+                    result = tmp_path("cli_logs_corners.json.gz");
   std::filesystem::remove_all(dir);
-  auto r = run_mslsim("corners --episodes 2 --threads 2 --quiet --log-dir " + dir + " --log-gz --json " + result);
+  auto r = run_mslsim("corners --episodes 2 --threads 2 --quiet --log-dir " + dir +
+                      " --log-gz --json " + result);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(is_gzip_file(result));
   const json j = json::parse(*read_whole_file(result));
   std::set<std::string> files;
   LogLineReader index(dir + "/index.jsonl");
-  for (std::string line; index.next(line);) files.insert(json::parse(line)["file"].get<std::string>());
+  for (std::string line; index.next(line);)
+    files.insert(json::parse(line)["file"].get<std::string>());
   EXPECT_EQ(files.size(), j["episode_results"].size());
   for (const auto& f : files) {
     EXPECT_TRUE(f.ends_with(".log.gz")) << f;
@@ -79,12 +87,15 @@ TEST(CliLogs, LogOnlyKeepsThePushGoalsAndABadFilterIsNamed) {
   const json j = json::parse(testing::slurp(result));
   std::set<std::string> expected, present;
   for (const auto& e : j["episode_results"])
-    if (e["strategy"] == "push" && e["outcome"] == "goal") expected.insert("corner_" + e["episode"].dump() + "_push.log");
+    if (e["strategy"] == "push" && e["outcome"] == "goal")
+      expected.insert("corner_" + e["episode"].dump() + "_push.log");
   ASSERT_FALSE(expected.empty()) << "no push goal in 8 corners of seed 1: choose another seed";
-  for (const auto& f : std::filesystem::directory_iterator(dir)) present.insert(f.path().filename().string());
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    present.insert(f.path().filename().string());
   expected.insert("index.jsonl");
   EXPECT_EQ(present, expected);
-  for (const auto& bad : {std::string("outcome=gool"), std::string("team=home"), std::string("strategy")}) {
+  for (const auto& bad :
+       {std::string("outcome=gool"), std::string("team=home"), std::string("strategy")}) {
     r = run_mslsim("corners --episodes 1 --quiet --log-dir " + dir + "_bad --log-only " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_TRUE(contains(r.err, "--log-only '" + bad + "'")) << r.err;
@@ -99,7 +110,9 @@ TEST(CliLogs, TheBinaryNamesItsVersionAsLogsAndResultsDo) {
   const auto r = run_mslsim("--version");
   ASSERT_EQ(r.exit_code, 0);
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(mslsim (0\.1\.0\+(g[0-9a-f]{12}(\.dirty)?|unknown)))"))) << r.out;
+  ASSERT_TRUE(std::regex_search(
+      r.out, m, std::regex(R"(mslsim (0\.1\.0\+(g[0-9a-f]{12}(\.dirty)?|unknown)))")))
+      << r.out;
   const std::string log = tmp_path("cli_logs_version.log");
   ASSERT_EQ(run_mslsim("match --half-duration 1 --log " + log).exit_code, 0);
   EXPECT_EQ(read_match_log(log).header["version"], m[1].str());

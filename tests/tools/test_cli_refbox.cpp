@@ -14,14 +14,18 @@
 namespace mslsim::testing {
 namespace {
 
-const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) + "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
+const std::string kExcerpt = std::string(MSLSIM_SOURCE_DIR) +
+                             "/tests/matches/data/refbox/2016-07-03_TechUnited-Water_excerpt.zip";
 
 TEST(CliRefbox, KpisOfALogAgreeWithTheTournamentCollector) {
   const std::string dir = tmp_path("refbox_kpis_logs");
   std::filesystem::remove_all(dir);
   std::filesystem::remove(tmp_path("refbox_kpis.sqlite"));
-  const CliResult t = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 60 --threads 2 --quiet --ledger " +
-                                 tmp_path("refbox_kpis.sqlite") + " --log-dir " + dir + " --json " + tmp_path("refbox_kpis_t.json"));
+  const CliResult t = run_mslsim(
+      "tournament --teams thesis2013,push_averse --games 1 --half-duration 60 --threads 2 --quiet "
+      "--ledger " +
+      tmp_path("refbox_kpis.sqlite") + " --log-dir " + dir + " --json " +
+      tmp_path("refbox_kpis_t.json"));
   ASSERT_EQ(t.exit_code, 0) << t.err;
   const auto result = nlohmann::json::parse(slurp(tmp_path("refbox_kpis_t.json")));
   std::ifstream index(dir + "/index.jsonl");
@@ -33,7 +37,8 @@ TEST(CliRefbox, KpisOfALogAgreeWithTheTournamentCollector) {
     for (const auto& g : result["game_results"])
       if (g["home"] == entry["home"] && g["away"] == entry["away"]) game = g;
     ASSERT_TRUE(game.is_object());
-    const CliResult k = run_mslsim("kpis " + dir + "/" + entry["file"].get<std::string>() + " --json -");
+    const CliResult k =
+        run_mslsim("kpis " + dir + "/" + entry["file"].get<std::string>() + " --json -");
     ASSERT_EQ(k.exit_code, 0) << k.err;
     const auto kpis = nlohmann::json::parse(k.out);
     EXPECT_EQ(kpis["kind"], "mslsim");
@@ -42,17 +47,23 @@ TEST(CliRefbox, KpisOfALogAgreeWithTheTournamentCollector) {
       const auto& theirs = game["kpi"][side];
       EXPECT_EQ(mine["name"], game[side]);
       EXPECT_EQ(mine["goals"], game[std::string(side) + "_goals"]);
-      for (const char* key : {"shots", "shots_on_target", "passes", "passes_completed", "pushes", "pushes_scored", "fouls"})
+      for (const char* key : {"shots", "shots_on_target", "passes", "passes_completed", "pushes",
+                              "pushes_scored", "fouls"})
         EXPECT_EQ(mine[key], theirs[key]) << side << " " << key;
       for (auto it = theirs["set_pieces"].begin(); it != theirs["set_pieces"].end(); ++it)
         EXPECT_EQ(mine["set_pieces"][it.key()], it.value()) << side << " " << it.key();
       // Possession in 50 ms frames against 10 ms steps; paths through 20 Hz frames are a
       // little shorter than through every step.
-      EXPECT_NEAR(mine["possession_s"].get<double>(), theirs["possession_s"].get<double>(), 0.5) << side;
-      EXPECT_NEAR(mine["distance_m"].get<double>(), theirs["distance_m"].get<double>(), 0.01 * theirs["distance_m"].get<double>()) << side;
-      EXPECT_LE(mine["distance_m"].get<double>(), theirs["distance_m"].get<double>() + 1e-6) << side;
+      EXPECT_NEAR(mine["possession_s"].get<double>(), theirs["possession_s"].get<double>(), 0.5)
+          << side;
+      EXPECT_NEAR(mine["distance_m"].get<double>(), theirs["distance_m"].get<double>(),
+                  0.01 * theirs["distance_m"].get<double>())
+          << side;
+      EXPECT_LE(mine["distance_m"].get<double>(), theirs["distance_m"].get<double>() + 1e-6)
+          << side;
     }
-    EXPECT_FALSE(kpis["missing"].empty());  // the log holds no beliefs: the world-model error is missing
+    EXPECT_FALSE(
+        kpis["missing"].empty());  // the log holds no beliefs: the world-model error is missing
     ++checked;
   }
   EXPECT_EQ(checked, 2);
@@ -76,10 +87,12 @@ TEST(CliRefbox, RefusesAnUnreadableZipNamingTheFileAndEntry) {
   // A zip whose B entry is not JSON: written by the reader's own library would beg the
   // question, so the bytes come from Python's zipfile when present, else the test skips.
   const std::string zip = tmp_path("refbox_bad.zip");
-  const std::string cmd = "python3 -c \"import zipfile; z=zipfile.ZipFile('" + zip +
-                          "','w'); z.writestr('s.A.msl','[]'); z.writestr('s.B.msl','not json'); z.close()\"";
+  const std::string cmd =
+      "python3 -c \"import zipfile; z=zipfile.ZipFile('" + zip +
+      "','w'); z.writestr('s.A.msl','[]'); z.writestr('s.B.msl','not json'); z.close()\"";
   if (std::system(cmd.c_str()) != 0) GTEST_SKIP() << "python3 not available";
-  for (const std::string& command : {"replay " + zip + " -o " + tmp_path("refbox_bad.html"), "kpis " + zip}) {
+  for (const std::string& command :
+       {"replay " + zip + " -o " + tmp_path("refbox_bad.html"), "kpis " + zip}) {
     const CliResult r = run_mslsim(command);
     EXPECT_EQ(r.exit_code, 2) << command;
     EXPECT_NE(r.err.find(zip), std::string::npos) << r.err;
@@ -87,7 +100,10 @@ TEST(CliRefbox, RefusesAnUnreadableZipNamingTheFileAndEntry) {
   }
   EXPECT_FALSE(std::filesystem::exists(tmp_path("refbox_bad.html")));
   const std::string no_b = tmp_path("refbox_no_b.zip");
-  ASSERT_EQ(std::system(("python3 -c \"import zipfile; z=zipfile.ZipFile('" + no_b + "','w'); z.writestr('s.A.msl','[]'); z.close()\"").c_str()), 0);
+  ASSERT_EQ(std::system(("python3 -c \"import zipfile; z=zipfile.ZipFile('" + no_b +
+                         "','w'); z.writestr('s.A.msl','[]'); z.close()\"")
+                            .c_str()),
+            0);
   const CliResult r = run_mslsim("kpis " + no_b);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no .B.msl entry"), std::string::npos) << r.err;
@@ -96,11 +112,14 @@ TEST(CliRefbox, RefusesAnUnreadableZipNamingTheFileAndEntry) {
 // Round trip: a match exported as it is played, read back, has the match's goals and set pieces;
 // its worldstates carry every field of the RefBox's worldstate and say they are beliefs.
 TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
-  const std::string log = tmp_path("refbox_rt.jsonl"), zip = tmp_path("refbox_rt.zip"), res = tmp_path("refbox_rt.json");
-  const CliResult m = run_mslsim("match --half-duration 60 --seed 11 --quiet --log " + log + " --refbox-log " + zip + " --json " + res);
+  const std::string log = tmp_path("refbox_rt.jsonl"), zip = tmp_path("refbox_rt.zip"),
+                    res = tmp_path("refbox_rt.json");
+  const CliResult m = run_mslsim("match --half-duration 60 --seed 11 --quiet --log " + log +
+                                 " --refbox-log " + zip + " --json " + res);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   const auto match = nlohmann::json::parse(slurp(res));
-  const CliResult kz = run_mslsim("kpis " + zip + " --json -"), kl = run_mslsim("kpis " + log + " --json -");
+  const CliResult kz = run_mslsim("kpis " + zip + " --json -"),
+                  kl = run_mslsim("kpis " + log + " --json -");
   ASSERT_EQ(kz.exit_code, 0) << kz.err;
   ASSERT_EQ(kl.exit_code, 0) << kl.err;
   const auto z = nlohmann::json::parse(kz.out), l = nlohmann::json::parse(kl.out);
@@ -123,11 +142,15 @@ TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
       "a=json.loads(z.read([n for n in names if n.endswith('.A.msl')][0]))\n"
       "need={'type','teamName','intention','robots','balls','obstacles','ageMs'}\n"
       "rneed={'id','pose','targetPose','velocity','intention','batteryLevel','ballEngaged'}\n"
-      "ok=all(need<=set(e['worldstate']) and all(rneed<=set(r) for r in e['worldstate']['robots']) for e in a)\n"
+      "ok=all(need<=set(e['worldstate']) and all(rneed<=set(r) for r in e['worldstate']['robots']) "
+      "for e in a)\n"
       "ts=[e['timestamp'] for e in a]; gaps=sorted(b-c for b,c in zip(ts[1:],ts))\n"
-      "out.write('%d %d %d %s %s\\n'%(len(names),len(a),int(ok),a[0]['mslsim']['worldstate'],gaps[len(gaps)//2]))\n";
+      "out.write('%d %d %d %s "
+      "%s\\n'%(len(names),len(a),int(ok),a[0]['mslsim']['worldstate'],gaps[len(gaps)//2]))\n";
   { std::ofstream(tmp_path("refbox_rt_check.py")) << py; }
-  if (std::system(("python3 " + tmp_path("refbox_rt_check.py") + " " + zip + " " + check).c_str()) != 0) GTEST_SKIP() << "no python3";
+  if (std::system(
+          ("python3 " + tmp_path("refbox_rt_check.py") + " " + zip + " " + check).c_str()) != 0)
+    GTEST_SKIP() << "no python3";
   std::istringstream in(slurp(check));
   int entries = 0, samples = 0, ok = 0;
   std::string source;
@@ -163,7 +186,9 @@ TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
   for (const char* side : {"home", "away"}) {
     EXPECT_EQ(t["teams"][side]["goals"], match["score"][side]);
     // The truth at 20 Hz is the log's own frames: the same paths as the log gives.
-    EXPECT_NEAR(t["teams"][side]["distance_m"].get<double>(), l["teams"][side]["distance_m"].get<double>(), 0.5) << side;
+    EXPECT_NEAR(t["teams"][side]["distance_m"].get<double>(),
+                l["teams"][side]["distance_m"].get<double>(), 0.5)
+        << side;
   }
 }
 
@@ -171,20 +196,25 @@ TEST(CliRefbox, TournamentWritesARefboxLogPerGame) {
   const std::string dir = tmp_path("refbox_tournament");
   std::filesystem::remove_all(dir);
   std::filesystem::remove(tmp_path("refbox_tournament.sqlite"));
-  const CliResult t = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 30 --threads 2 --quiet --ledger " +
-                                 tmp_path("refbox_tournament.sqlite") + " --refbox-log-dir " + dir + " --json " + tmp_path("refbox_tournament.json"));
+  const CliResult t = run_mslsim(
+      "tournament --teams thesis2013,push_averse --games 1 --half-duration 30 --threads 2 --quiet "
+      "--ledger " +
+      tmp_path("refbox_tournament.sqlite") + " --refbox-log-dir " + dir + " --json " +
+      tmp_path("refbox_tournament.json"));
   ASSERT_EQ(t.exit_code, 0) << t.err;
   const auto result = nlohmann::json::parse(slurp(tmp_path("refbox_tournament.json")));
   ASSERT_EQ(result["game_results"].size(), 2U);
   for (const auto& g : result["game_results"]) {
-    const std::string zip = dir + "/game_0_" + g["home"].get<std::string>() + "_vs_" + g["away"].get<std::string>() + ".zip";
+    const std::string zip = dir + "/game_0_" + g["home"].get<std::string>() + "_vs_" +
+                            g["away"].get<std::string>() + ".zip";
     const CliResult k = run_mslsim("kpis " + zip + " --json -");
     ASSERT_EQ(k.exit_code, 0) << k.err;
     const auto kpis = nlohmann::json::parse(k.out);
     EXPECT_EQ(kpis["teams"]["home"]["name"], g["home"]);
     EXPECT_EQ(kpis["teams"]["home"]["goals"], g["home_goals"]);
     EXPECT_EQ(kpis["teams"]["away"]["goals"], g["away_goals"]);
-    EXPECT_EQ(kpis["teams"]["home"]["set_pieces"]["kickoff"], g["kpi"]["home"]["set_pieces"]["kickoff"]);
+    EXPECT_EQ(kpis["teams"]["home"]["set_pieces"]["kickoff"],
+              g["kpi"]["home"]["set_pieces"]["kickoff"]);
   }
 }
 

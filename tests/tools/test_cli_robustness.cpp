@@ -24,7 +24,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 std::string write_file(const std::string& name, const std::string& text) {
   const std::string path = tmp_path("robust_" + name);
@@ -46,7 +48,8 @@ json without_timing(json j) {
   return j;
 }
 
-const std::string kHeader = R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{}})";
+const std::string kHeader =
+    R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{}})";
 
 TEST(CliRobustness, DeepNestingIsExitTwoNamingTheFileInEveryReader) {
   const std::string nested = deep(100000);
@@ -55,12 +58,14 @@ TEST(CliRobustness, DeepNestingIsExitTwoNamingTheFileInEveryReader) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, config) && contains(r.err, "nested deeper than 256")) << r.err;
 
-  const std::string team = write_file("deep_team.json", "{\"name\":\"x\",\"parameters\":" + nested + "}");
+  const std::string team =
+      write_file("deep_team.json", "{\"name\":\"x\",\"parameters\":" + nested + "}");
   r = run_mslsim("corners --episodes 1 --home " + team);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, team) && contains(r.err, "nested deeper")) << r.err;
 
-  const std::string result = write_file("deep_result.json", "{\"schema\":\"mslsim.corners/1\",\"x\":" + nested + "}");
+  const std::string result =
+      write_file("deep_result.json", "{\"schema\":\"mslsim.corners/1\",\"x\":" + nested + "}");
   r = run_mslsim("report " + result + " -o " + tmp_path("robust_deep.html"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, result) && contains(r.err, "nested deeper")) << r.err;
@@ -68,7 +73,9 @@ TEST(CliRobustness, DeepNestingIsExitTwoNamingTheFileInEveryReader) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, result)) << r.err;
 
-  const std::string log = write_file("deep_log.jsonl", kHeader + "\n{\"type\":\"event\",\"t\":0,\"kind\":\"x\",\"v\":" + nested + "}\n");
+  const std::string log =
+      write_file("deep_log.jsonl",
+                 kHeader + "\n{\"type\":\"event\",\"t\":0,\"kind\":\"x\",\"v\":" + nested + "}\n");
   r = run_mslsim("replay " + log + " -o " + tmp_path("robust_deep_replay.html"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, log + "' line 2") && contains(r.err, "nested deeper")) << r.err;
@@ -76,8 +83,12 @@ TEST(CliRobustness, DeepNestingIsExitTwoNamingTheFileInEveryReader) {
 
 TEST(CliRobustness, ADeepEventLineCostsLittleMemoryInReplay) {
   // 5,000 levels once cost 791 MB; under a 300 MB address-space limit it is refused, not killed.
-  const std::string log = write_file("deep5000.jsonl", kHeader + "\n{\"type\":\"event\",\"t\":0,\"kind\":\"x\",\"v\":" + deep(5000) + "}\n");
-  EXPECT_EQ(shell("ulimit -v 300000; \"$M\" replay " + log + " -o " + tmp_path("robust_5000.html") + " 2>/dev/null"), 2);
+  const std::string log = write_file(
+      "deep5000.jsonl",
+      kHeader + "\n{\"type\":\"event\",\"t\":0,\"kind\":\"x\",\"v\":" + deep(5000) + "}\n");
+  EXPECT_EQ(shell("ulimit -v 300000; \"$M\" replay " + log + " -o " + tmp_path("robust_5000.html") +
+                  " 2>/dev/null"),
+            2);
 }
 
 TEST(CliRobustness, DuplicateKeysAndHugeNumbersAreExitTwo) {
@@ -86,17 +97,20 @@ TEST(CliRobustness, DuplicateKeysAndHugeNumbersAreExitTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, dup) && contains(r.err, "duplicate key 'impact'")) << r.err;
 
-  const std::string team = write_file("huge_team.json", R"({"name":"x","parameters":{"agents.model.e_n":1e309}})");
+  const std::string team =
+      write_file("huge_team.json", R"({"name":"x","parameters":{"agents.model.e_n":1e309}})");
   r = run_mslsim("corners --episodes 1 --home " + team);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, team) && contains(r.err, "'1e309'")) << r.err;
 
-  const std::string result = write_file("huge_result.json", R"({"schema":"mslsim.corners/1","seed":-1e309})");
+  const std::string result =
+      write_file("huge_result.json", R"({"schema":"mslsim.corners/1","seed":-1e309})");
   r = run_mslsim("merge " + result);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, result) && contains(r.err, "does not fit a double")) << r.err;
 
-  const std::string log = write_file("huge_log.jsonl", kHeader + "\n{\"type\":\"frame\",\"t\":1e309}\n");
+  const std::string log =
+      write_file("huge_log.jsonl", kHeader + "\n{\"type\":\"frame\",\"t\":1e309}\n");
   r = run_mslsim("replay " + log + " -o " + tmp_path("robust_huge.html"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, log + "' line 2")) << r.err;
@@ -104,19 +118,24 @@ TEST(CliRobustness, DuplicateKeysAndHugeNumbersAreExitTwo) {
 
 TEST(CliRobustness, AHeaderFieldThatIsNoObjectIsExitTwo) {
   const std::string log =
-      write_file("field_header.jsonl", R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":7})" "\n");
+      write_file("field_header.jsonl",
+                 R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":7})"
+                 "\n");
   const auto r = run_mslsim("replay " + log + " -o " + tmp_path("robust_field.html"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.err, log + "' line 1") && contains(r.err, "\"field\" is not an object")) << r.err;
+  EXPECT_TRUE(contains(r.err, log + "' line 1") && contains(r.err, "\"field\" is not an object"))
+      << r.err;
 }
 
 TEST(CliRobustness, SeedsPast64BitsAndZeroEpisodesAreRefused) {
-  for (const char* seed : {"18446744073709551616", "36893488147419103232", "100000000000000000000000"}) {
+  for (const char* seed :
+       {"18446744073709551616", "36893488147419103232", "100000000000000000000000"}) {
     const auto r = run_mslsim(std::string("corners --episodes 1 --seed ") + seed);
     EXPECT_EQ(r.exit_code, 2) << seed;
     EXPECT_TRUE(contains(r.err, "--seed") && contains(r.err, "64 bits")) << r.err;
   }
-  const auto top = run_mslsim("corners --episodes 1 --strategy push --quiet --seed 18446744073709551615 --json -");
+  const auto top = run_mslsim(
+      "corners --episodes 1 --strategy push --quiet --seed 18446744073709551615 --json -");
   ASSERT_EQ(top.exit_code, 0) << top.err;
   EXPECT_EQ(json::parse(top.out)["seed"].get<std::uint64_t>(), 18446744073709551615ULL);
   for (const char* cmd : {"corners --episodes 0", "sweep --episodes 0 --param impact.e_n=0.6"}) {
@@ -136,8 +155,9 @@ TEST(CliRobustness, DevicesAsOutputsAreWrittenInPlaceAndAFailedWriteIsAnError) {
   const std::string run = "corners --episodes 1 --strategy push --quiet ";
   auto r = run_mslsim(run + "--json /dev/full");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.err, "--json '/dev/full'") && contains(r.err, "No space left on device")) << r.err;
-  struct stat st{};
+  EXPECT_TRUE(contains(r.err, "--json '/dev/full'") && contains(r.err, "No space left on device"))
+      << r.err;
+  struct stat st {};
   ASSERT_EQ(::stat("/dev/full", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/full is still a device";
   r = run_mslsim(run + "--json /dev/null");
@@ -148,12 +168,15 @@ TEST(CliRobustness, DevicesAsOutputsAreWrittenInPlaceAndAFailedWriteIsAnError) {
   // Standard output on a full device: the result, and the human summary, are checked.
   EXPECT_EQ(shell("\"$M\" " + run + "--json - > /dev/full 2>/dev/null"), 2);
   EXPECT_EQ(shell("\"$M\" config dump > /dev/full 2>/dev/null"), 2);
-  EXPECT_EQ(shell("\"$M\" corners --episodes 1 --strategy push > /dev/full 2>/dev/null"), 2) << "the table";
+  EXPECT_EQ(shell("\"$M\" corners --episodes 1 --strategy push > /dev/full 2>/dev/null"), 2)
+      << "the table";
   // A named pipe is written through, and stays a pipe.
   const std::string fifo = tmp_path("robust_fifo"), got = tmp_path("robust_fifo.out");
   fs::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(shell("cat " + fifo + " > " + got + " & \"$M\" " + run + "--json " + fifo + "; s=$?; wait; exit $s"), 0);
+  EXPECT_EQ(shell("cat " + fifo + " > " + got + " & \"$M\" " + run + "--json " + fifo +
+                  "; s=$?; wait; exit $s"),
+            0);
   ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
   EXPECT_TRUE(S_ISFIFO(st.st_mode));
   EXPECT_EQ(json::parse(slurp(got))["schema"], "mslsim.corners/1");
@@ -167,8 +190,10 @@ TEST(CliRobustness, DevicesAsOutputsAreWrittenInPlaceAndAFailedWriteIsAnError) {
 TEST(CliRobustness, AFullLogFolderStopsLoggingAndTheResultIsStillWritten) {
   const std::string dir = tmp_path("robust_small_fs");
   fs::create_directories(dir);
-  if (shell("umount " + dir + " 2>/dev/null; mount -t tmpfs -o size=64k tmpfs " + dir + " 2>/dev/null") != 0)
-    GTEST_SKIP() << "mount -t tmpfs is not permitted here: the full-disk test needs it (run as root)";
+  if (shell("umount " + dir + " 2>/dev/null; mount -t tmpfs -o size=64k tmpfs " + dir +
+            " 2>/dev/null") != 0)
+    GTEST_SKIP()
+        << "mount -t tmpfs is not permitted here: the full-disk test needs it (run as root)";
   const std::string out = tmp_path("robust_full.json"), plain = tmp_path("robust_full_plain.json");
   const std::string run = "corners --episodes 4 --strategy push,handle --quiet --seed 3 ";
   const auto r = run_mslsim(run + "--log-dir " + dir + " --json " + out);
@@ -208,20 +233,26 @@ TEST(CliRobustness, AnEditedLedgerIsRefusedNamingTheRowAndLeftAsItWas) {
   struct Case {
     std::string sql, says;
   };
-  for (const Case& c : {Case{"UPDATE pieces SET record = '{}' WHERE piece = 1", "pieces row 1"},
-                        Case{"UPDATE pieces SET record = replace(record, '\"outcome\":\"', '\"outcome\":\"x') WHERE piece = 0",
-                             "pieces row 0"},
-                        Case{"UPDATE run SET result = replace(result, '\"goals\":', '\"goals\":1') ", "stored result"},
-                        Case{"UPDATE run SET identity = replace(identity, '\"seed\":5', '\"seed\":6')", "identity"},
-                        Case{"DELETE FROM pieces WHERE piece = 1", "piece 1"},
-                        Case{"UPDATE pieces SET digest = (SELECT digest FROM pieces WHERE piece = 0) WHERE piece = 1",
-                             "pieces row 1"}}) {
+  for (const Case& c :
+       {Case{"UPDATE pieces SET record = '{}' WHERE piece = 1", "pieces row 1"},
+        Case{"UPDATE pieces SET record = replace(record, '\"outcome\":\"', '\"outcome\":\"x') "
+             "WHERE piece = 0",
+             "pieces row 0"},
+        Case{"UPDATE run SET result = replace(result, '\"goals\":', '\"goals\":1') ",
+             "stored result"},
+        Case{"UPDATE run SET identity = replace(identity, '\"seed\":5', '\"seed\":6')", "identity"},
+        Case{"DELETE FROM pieces WHERE piece = 1", "piece 1"},
+        Case{"UPDATE pieces SET digest = (SELECT digest FROM pieces WHERE piece = 0) WHERE piece = "
+             "1",
+             "pieces row 1"}}) {
     const CornerLedger l = corner_ledger("edited");
     edit(l.path, c.sql);
     const std::string before = slurp(l.path);
     const auto r = run_mslsim(l.resume);
     EXPECT_EQ(r.exit_code, 2) << c.sql << "\n" << r.err;
-    EXPECT_TRUE(contains(r.err, "ledger '" + l.path + "'") && contains(r.err, c.says)) << c.sql << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, "ledger '" + l.path + "'") && contains(r.err, c.says))
+        << c.sql << "\n"
+        << r.err;
     EXPECT_EQ(slurp(l.path), before) << "a refused resume changes nothing: " << c.sql;
   }
 }
@@ -229,17 +260,23 @@ TEST(CliRobustness, AnEditedLedgerIsRefusedNamingTheRowAndLeftAsItWas) {
 TEST(CliRobustness, StandingsRefuseImpossibleOrEditedGames) {
   const std::string path = tmp_path("robust_tournament.sqlite");
   for (const char* s : {"", "-wal", "-shm"}) fs::remove(path + s);
-  ASSERT_EQ(run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --quiet --ledger " + path).exit_code, 0);
+  ASSERT_EQ(run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 "
+                       "--quiet --ledger " +
+                       path)
+                .exit_code,
+            0);
   ASSERT_EQ(run_mslsim("standings " + path).exit_code, 0);
-  for (const std::string& sql : {std::string("UPDATE games SET home_goals = -1 WHERE piece = 0"),
-                                 std::string("UPDATE games SET away = home WHERE piece = 1"),
-                                 std::string("UPDATE games SET away_goals = away_goals + 1 WHERE piece = 0")}) {
+  for (const std::string& sql :
+       {std::string("UPDATE games SET home_goals = -1 WHERE piece = 0"),
+        std::string("UPDATE games SET away = home WHERE piece = 1"),
+        std::string("UPDATE games SET away_goals = away_goals + 1 WHERE piece = 0")}) {
     const std::string copy = tmp_path("robust_tournament_edit.sqlite");
     fs::copy_file(path, copy, fs::copy_options::overwrite_existing);
     edit(copy, sql);
     const auto r = run_mslsim("standings " + copy);
     EXPECT_EQ(r.exit_code, 2) << sql;
-    EXPECT_TRUE(contains(r.err, "ledger '" + copy + "': games row of piece")) << sql << "\n" << r.err;
+    EXPECT_TRUE(contains(r.err, "ledger '" + copy + "': games row of piece")) << sql << "\n"
+                                                                              << r.err;
   }
 }
 
@@ -249,7 +286,8 @@ TEST(CliRobustness, TwoFreshStartsOnOnePathRunOnceAndTheOtherSaysSo) {
     for (const char* s : {"", "-wal", "-shm"}) fs::remove(path + s);
     const std::string a = tmp_path("robust_race_a.err"), b = tmp_path("robust_race_b.err");
     const std::string cmd = "\"$M\" corners --episodes 1 --strategy push --quiet --ledger " + path;
-    shell(cmd + " 2>" + a + "; echo $? >" + a + ".rc & " + cmd + " 2>" + b + "; echo $? >" + b + ".rc; wait");
+    shell(cmd + " 2>" + a + "; echo $? >" + a + ".rc & " + cmd + " 2>" + b + "; echo $? >" + b +
+          ".rc; wait");
     const int ra = std::stoi(slurp(a + ".rc")), rb = std::stoi(slurp(b + ".rc"));
     EXPECT_EQ((ra == 0) + (rb == 0), 1) << "exactly one runs: " << ra << " " << rb;
     const std::string loser = ra == 0 ? slurp(b) : slurp(a);
@@ -261,7 +299,8 @@ TEST(CliRobustness, TwoFreshStartsOnOnePathRunOnceAndTheOtherSaysSo) {
 
 void expect_valid(const json& value, const char* schema, const std::string& what) {
   const auto bad = schema_violation(value, embedded_schema(schema));
-  EXPECT_FALSE(bad.has_value()) << what << " against docs/schemas/" << schema << ".json: " << bad.value_or("");
+  EXPECT_FALSE(bad.has_value()) << what << " against docs/schemas/" << schema
+                                << ".json: " << bad.value_or("");
 }
 
 TEST(CliRobustness, EveryCommandsOutputValidatesAgainstItsSchema) {
@@ -273,7 +312,10 @@ TEST(CliRobustness, EveryCommandsOutputValidatesAgainstItsSchema) {
   expect_valid(json::parse(r.out), "sweep", "sweep");
   const std::string ledger = tmp_path("robust_schema_tournament.sqlite");
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(ledger + suffix);
-  r = run_mslsim("tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --quiet --json - --ledger " + ledger);
+  r = run_mslsim(
+      "tournament --teams thesis2013,push_averse --games 1 --half-duration 2 --quiet --json - "
+      "--ledger " +
+      ledger);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_valid(json::parse(r.out), "tournament", "tournament");
   r = run_mslsim("standings " + ledger + " --json -");
@@ -286,7 +328,8 @@ TEST(CliRobustness, EveryCommandsOutputValidatesAgainstItsSchema) {
   for (std::string line; std::getline(in, line); ++lines) {
     const json j = json::parse(line);
     const std::string type = j["type"];
-    if (type != "summary") expect_valid(j, ("log_" + type).c_str(), "log line " + std::to_string(lines + 1));
+    if (type != "summary")
+      expect_valid(j, ("log_" + type).c_str(), "log line " + std::to_string(lines + 1));
   }
   EXPECT_GT(lines, 10);
 }
@@ -297,8 +340,10 @@ TEST(CliRobustness, ReportAndMergeRefuseAResultOfTheRightSchemaWithWrongTypes) {
   json swapped = json::parse(r.out), missing = swapped;
   swapped["strategies"]["push"]["goals"] = true;
   missing["strategies"]["handle"].erase("ci95");
-  for (const auto& [name, doc, says] : {std::tuple{"swapped", swapped, std::string("strategies.push.goals: expected integer")},
-                                        std::tuple{"missing", missing, std::string("strategies.handle: missing required key \"ci95\"")}}) {
+  for (const auto& [name, doc, says] :
+       {std::tuple{"swapped", swapped, std::string("strategies.push.goals: expected integer")},
+        std::tuple{"missing", missing,
+                   std::string("strategies.handle: missing required key \"ci95\"")}}) {
     const std::string path = write_file(std::string("schema_") + name + ".json", doc.dump());
     const auto rep = run_mslsim("report " + path + " -o " + tmp_path("robust_schema.html"));
     EXPECT_EQ(rep.exit_code, 2) << name;

@@ -24,10 +24,13 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 const std::string kTune =
-    "tune --param agents.skill_selector.weights.push=0.1:2 --param agents.push.ranking.dist.lambda_max=0.2:0.4 "
+    "tune --param agents.skill_selector.weights.push=0.1:2 --param "
+    "agents.push.ranking.dist.lambda_max=0.2:0.4 "
     "--episodes 10 --seed 5 --evaluations 6 --threads 2";
 
 json without_timing(const std::string& path) {
@@ -42,7 +45,8 @@ TEST(CliTune, TheBestPointReproducesWithCorners) {
   const std::string out = tmp_path("clitune_best.json"), again = tmp_path("clitune_again.json");
   const CliResult r = run_mslsim(kTune + " --validate-seed 6 --json " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(contains(r.err, "tune: evaluation 5 (6 of 6): scored ")) << "progress per evaluation on stderr";
+  EXPECT_TRUE(contains(r.err, "tune: evaluation 5 (6 of 6): scored "))
+      << "progress per evaluation on stderr";
   EXPECT_TRUE(contains(r.err, "ETA") || contains(r.err, "done in")) << r.err;
   const json j = json::parse(slurp(out));
   const std::string mark = "reproduce the best's training batch: mslsim corners ";
@@ -61,7 +65,8 @@ TEST(CliTune, TheBestPointReproducesWithCorners) {
   on_6.replace(on_6.find("--seed 5 "), 9, "--seed 6 ");
   const CliResult v = run_mslsim("corners " + on_6 + " --threads 2 --quiet --json " + again);
   ASSERT_EQ(v.exit_code, 0) << v.err;
-  EXPECT_EQ(json::parse(slurp(again))["strategies"]["auto"]["goals"], j["best"]["validation"]["goals"]);
+  EXPECT_EQ(json::parse(slurp(again))["strategies"]["auto"]["goals"],
+            j["best"]["validation"]["goals"]);
 }
 
 TEST(CliTune, BadRangesAndKeysAreExitTwoNamingThem) {
@@ -69,7 +74,8 @@ TEST(CliTune, BadRangesAndKeysAreExitTwoNamingThem) {
   fs::remove(out);
   const std::pair<std::string, std::string> cases[] = {
       {"--param agents.skill_selector.weights.push=2:0.5", "expected LO < HI"},
-      {"--param agents.set_play.corner_decide=0:1", "agents.set_play.corner_decide is not a number key"},
+      {"--param agents.set_play.corner_decide=0:1",
+       "agents.set_play.corner_decide is not a number key"},
       {"--param agents.skill_selector.weights.push=0:200", "within the schema's"},
       {"--param agents.skill_selector.weights.pushh=0:1", "agents.skill_selector.weights.push"},
       {"--param agents.skill_selector.weights.push=0:1 --evaluations 0", "--evaluations"},
@@ -79,13 +85,16 @@ TEST(CliTune, BadRangesAndKeysAreExitTwoNamingThem) {
     const CliResult r = run_mslsim("tune " + args + " --episodes 2 --json " + out);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_TRUE(contains(r.err, message)) << args << "\n" << r.err;
-    EXPECT_TRUE(contains(r.err, "--param") || contains(r.err, "--evaluations") || contains(r.err, "--strategy")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--param") || contains(r.err, "--evaluations") ||
+                contains(r.err, "--strategy"))
+        << r.err;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
 }
 
 pid_t start(const std::string& args) {
-  const std::string cmd = "exec " + std::string(MSLSIM_BINARY) + " " + args + " >/dev/null 2>/dev/null </dev/null";
+  const std::string cmd =
+      "exec " + std::string(MSLSIM_BINARY) + " " + args + " >/dev/null 2>/dev/null </dev/null";
   const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
   pid_t pid = -1;
   EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
@@ -110,8 +119,8 @@ TEST(CliTune, KilledAfterSomeEvaluationsAndResumedEqualsTheUninterruptedRun) {
   ASSERT_EQ(run_mslsim(kTune + " --validate-seed 6 --quiet --json " + base).exit_code, 0);
   int kills = 0;
   for (const std::size_t k : {2u, 5u}) {
-    const pid_t pid = start(kTune + " --validate-seed 6 --quiet --json " + out + " --ledger " + ledger +
-                            (fs::exists(ledger) ? " --resume" : ""));
+    const pid_t pid = start(kTune + " --validate-seed 6 --quiet --json " + out + " --ledger " +
+                            ledger + (fs::exists(ledger) ? " --resume" : ""));
     int status = 0;
     const auto t0 = std::chrono::steady_clock::now();
     bool ended = false;
@@ -131,7 +140,8 @@ TEST(CliTune, KilledAfterSomeEvaluationsAndResumedEqualsTheUninterruptedRun) {
   }
   EXPECT_EQ(kills, 2) << "both runs were killed part way";
   EXPECT_FALSE(fs::exists(out)) << "no result before the end";
-  const CliResult r = run_mslsim(kTune + " --validate-seed 6 --quiet --json " + out + " --ledger " + ledger + " --resume");
+  const CliResult r = run_mslsim(kTune + " --validate-seed 6 --quiet --json " + out + " --ledger " +
+                                 ledger + " --resume");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(without_timing(out).dump(), without_timing(base).dump());
   EXPECT_GE(json::parse(slurp(out))["timing"]["evaluations_from_ledger"].get<int>(), 5);

@@ -29,10 +29,15 @@ TEST(CornerOptions, ShardIsKOfN) {
 
 TEST(CornerOptions, StrategiesInTheOrderGiven) {
   using agents::CornerStrategy;
-  EXPECT_EQ(parse_corner_strategies({"auto", "push"}), (std::vector{CornerStrategy::Auto, CornerStrategy::Push}));
+  EXPECT_EQ(parse_corner_strategies({"auto", "push"}),
+            (std::vector{CornerStrategy::Auto, CornerStrategy::Push}));
   EXPECT_EQ(parse_corner_strategies({"handle"}), std::vector{CornerStrategy::Handle});
-  EXPECT_NE(message_of([] { parse_corner_strategies({"kick"}); }).find("'kick'"), std::string::npos);
-  EXPECT_NE(message_of([] { parse_corner_strategies({"push", "push"}); }).find("twice"), std::string::npos);
+  EXPECT_NE(message_of([] { parse_corner_strategies({"kick"}); }).find("'kick'"),
+            std::string::npos);
+  EXPECT_NE(message_of([] {
+              parse_corner_strategies({"push", "push"});
+            }).find("twice"),
+            std::string::npos);
 }
 
 }  // namespace

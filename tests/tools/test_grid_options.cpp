@@ -52,7 +52,8 @@ TEST(GridOptions, BadTextNamesTheParamAndWhy) {
 }
 
 TEST(GridOptions, OneTeamsKeyIsKeptAsGivenAndItsBadScopeNamed) {
-  const GridParam p = parse_grid_param("home.agents.skill_selector.weights.push=0.25,0.5,1", "--vary");
+  const GridParam p =
+      parse_grid_param("home.agents.skill_selector.weights.push=0.25,0.5,1", "--vary");
   EXPECT_EQ(p.key, "home.agents.skill_selector.weights.push");
   ASSERT_EQ(p.values.size(), 3u);
   EXPECT_EQ(p.values[2], json(1.0));
@@ -61,7 +62,8 @@ TEST(GridOptions, OneTeamsKeyIsKeptAsGivenAndItsBadScopeNamed) {
   const std::pair<const char*, const char*> cases[] = {
       {"hoem.agents.skill_selector.weights.push=1", "unknown team 'hoem'"},
       {"home.corner.duration=5", "only agents.* keys belong to one team"},
-      {"away.agents.skill_selector.wieghts.push=1", "unknown configuration key 'away.agents.skill_selector.wieghts.push'"},
+      {"away.agents.skill_selector.wieghts.push=1",
+       "unknown configuration key 'away.agents.skill_selector.wieghts.push'"},
       {"home.agents.model.impact=thesis,stiff", "expected one of thesis, rigid"},
   };
   for (const auto& [text, why] : cases) {

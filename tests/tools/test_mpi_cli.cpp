@@ -1,5 +1,5 @@
-// `mslsim` started by mpirun (label mpi, docs/design.md §5c): corners, sweeps and tournaments on 2 and 3
-// ranks give the one-process result outside "timing"; one rank prints the progress, the table
+// `mslsim` started by mpirun (label mpi, docs/design.md §5c): corners, sweeps and tournaments on 2
+// and 3 ranks give the one-process result outside "timing"; one rank prints the progress, the table
 // and the result; each rank writes the logs of the episodes or games it played; rank 0 alone
 // keeps the ledger, and a ledger whose job was killed mid-run (SIGKILL to rank 0 or to a worker)
 // resumes, with mpirun or without, to the uninterrupted result; bad input is told once; other
@@ -40,7 +40,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/mpi_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/mpi_" + name;
+}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
@@ -60,8 +62,10 @@ constexpr int kHung = 124;  // timeout's exit code
 Outcome run(const std::string& command) {
   static int counter = 0;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string tag = tmp(std::string(info ? info->name() : "run") + "." + std::to_string(counter++));
-  const std::string full = "timeout -k 5 90 " + command + " >" + tag + ".out 2>" + tag + ".err </dev/null";
+  const std::string tag =
+      tmp(std::string(info ? info->name() : "run") + "." + std::to_string(counter++));
+  const std::string full =
+      "timeout -k 5 90 " + command + " >" + tag + ".out 2>" + tag + ".err </dev/null";
   const int status = std::system(full.c_str());
   Outcome r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -73,7 +77,9 @@ Outcome run(const std::string& command) {
 const std::string kMslsim = MSLSIM_BINARY;
 const std::string kProbe = MSLSIM_PROBE;
 
-std::string mpirun(int ranks) { return std::string(MSLSIM_MPIRUN) + " --oversubscribe -np " + std::to_string(ranks) + " "; }
+std::string mpirun(int ranks) {
+  return std::string(MSLSIM_MPIRUN) + " --oversubscribe -np " + std::to_string(ranks) + " ";
+}
 
 json without_timing(json j) {
   j.erase("timing");
@@ -95,8 +101,10 @@ class MpiCli : public ::testing::Test {
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
     if (access(MSLSIM_MPIRUN, X_OK) != 0) {
-      if (std::getenv("MSLSIM_MPI_REQUIRED")) FAIL() << "mpirun '" << MSLSIM_MPIRUN << "' is missing";
-      GTEST_SKIP() << "mpirun '" << MSLSIM_MPIRUN << "' is missing: install openmpi-bin to run the MPI tests";
+      if (std::getenv("MSLSIM_MPI_REQUIRED"))
+        FAIL() << "mpirun '" << MSLSIM_MPIRUN << "' is missing";
+      GTEST_SKIP() << "mpirun '" << MSLSIM_MPIRUN
+                   << "' is missing: install openmpi-bin to run the MPI tests";
     }
   }
 };
@@ -107,7 +115,8 @@ class MpiCli : public ::testing::Test {
 // the run failed all the same, and the ranks' messages came before. That crash, and only that
 // one, stands for the expected code.
 void expect_abort_exit(const Outcome& r, int code) {
-  const bool launcher_crashed = r.exit_code == 128 + SIGSEGV && r.err.find("orte_finalize") != std::string::npos &&
+  const bool launcher_crashed = r.exit_code == 128 + SIGSEGV &&
+                                r.err.find("orte_finalize") != std::string::npos &&
                                 r.err.find("mpiexec") != std::string::npos;
   if (!launcher_crashed) {
     EXPECT_EQ(r.exit_code, code) << r.err;
@@ -121,9 +130,11 @@ TEST_F(MpiCli, CornersOnTwoAndThreeRanksGiveTheOneProcessResult) {
   EXPECT_EQ(one.err, "") << "no MPI noise without mpirun";
   const json single = read_json(tmp("c1.json"));
   EXPECT_EQ(single["timing"]["ranks"], 1);
-  const Outcome two = run(mpirun(2) + kMslsim + work + " --threads 1 --quiet --json " + tmp("c2.json"));
+  const Outcome two =
+      run(mpirun(2) + kMslsim + work + " --threads 1 --quiet --json " + tmp("c2.json"));
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  const Outcome three = run(mpirun(3) + kMslsim + work + " --threads 2 --quiet --json " + tmp("c3.json"));
+  const Outcome three =
+      run(mpirun(3) + kMslsim + work + " --threads 2 --quiet --json " + tmp("c3.json"));
   ASSERT_EQ(three.exit_code, 0) << three.err;
   for (const auto& [file, ranks] : {std::pair{"c2.json", 2}, std::pair{"c3.json", 3}}) {
     const json shared = read_json(tmp(file));
@@ -150,21 +161,24 @@ TEST_F(MpiCli, EachRankWritesTheLogsOfTheEpisodesItPlayed) {
   const std::string one_dir = tmp("logs1"), two_dir = tmp("logs2");
   fs::remove_all(one_dir);
   fs::remove_all(two_dir);
-  const std::string work = " corners --episodes 6 --strategy push,auto --threads 1 --quiet --json - --log-dir ";
+  const std::string work =
+      " corners --episodes 6 --strategy push,auto --threads 1 --quiet --json - --log-dir ";
   ASSERT_EQ(run(kMslsim + work + one_dir).exit_code, 0);
   const Outcome two = run(mpirun(2) + kMslsim + work + two_dir);
   ASSERT_EQ(two.exit_code, 0) << two.err;
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(one_dir)) names.insert(e.path().filename().string());
   std::set<std::string> shared_names;
-  for (const auto& e : fs::directory_iterator(two_dir)) shared_names.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(two_dir))
+    shared_names.insert(e.path().filename().string());
   EXPECT_EQ(shared_names, names);
   EXPECT_GE(names.size(), 12u);
   for (const auto& n : names) EXPECT_EQ(slurp(two_dir + "/" + n), slurp(one_dir + "/" + n)) << n;
 }
 
 TEST_F(MpiCli, SweepsOnTwoAndThreeRanksGiveTheOneProcessResult) {
-  const std::string work = " sweep --param corner.duration=6,8 --episodes 8 --strategy push,auto --quiet --json ";
+  const std::string work =
+      " sweep --param corner.duration=6,8 --episodes 8 --strategy push,auto --quiet --json ";
   ASSERT_EQ(run(kMslsim + work + tmp("s1.json") + " --threads 1").exit_code, 0);
   const Outcome two = run(mpirun(2) + kMslsim + work + tmp("s2.json") + " --threads 1");
   ASSERT_EQ(two.exit_code, 0) << two.err;
@@ -180,13 +194,16 @@ TEST_F(MpiCli, SweepsOnTwoAndThreeRanksGiveTheOneProcessResult) {
 TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
   // A tournament is a batch of games through run_batch, as a sweep is of episodes.
   const std::string work =
-      " tournament --teams thesis2013,push_averse,heading_prediction --games 1 --half-duration 5 --seed 4 --quiet";
+      " tournament --teams thesis2013,push_averse,heading_prediction --games 1 --half-duration 5 "
+      "--seed 4 --quiet";
   const std::string one_logs = tmp("tlogs1"), two_logs = tmp("tlogs2");
   fs::remove_all(one_logs);
   fs::remove_all(two_logs);
-  const Outcome one = run(kMslsim + work + " --threads 1 --log-dir " + one_logs + " --json " + tmp("t1.json"));
+  const Outcome one =
+      run(kMslsim + work + " --threads 1 --log-dir " + one_logs + " --json " + tmp("t1.json"));
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  const Outcome two = run(mpirun(2) + kMslsim + work + " --threads 1 --log-dir " + two_logs + " --json " + tmp("t2.json"));
+  const Outcome two = run(mpirun(2) + kMslsim + work + " --threads 1 --log-dir " + two_logs +
+                          " --json " + tmp("t2.json"));
   ASSERT_EQ(two.exit_code, 0) << two.err;
   const Outcome three = run(mpirun(3) + kMslsim + work + " --threads 2 --json " + tmp("t3.json"));
   ASSERT_EQ(three.exit_code, 0) << three.err;
@@ -203,7 +220,8 @@ TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
   // Each rank writes the logs of the games it played, rank 0 the index: the one process's files.
   std::set<std::string> names, shared_names;
   for (const auto& e : fs::directory_iterator(one_logs)) names.insert(e.path().filename().string());
-  for (const auto& e : fs::directory_iterator(two_logs)) shared_names.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(two_logs))
+    shared_names.insert(e.path().filename().string());
   EXPECT_EQ(shared_names, names);
   EXPECT_EQ(names.size(), 7u) << "six games and index.jsonl";
   for (const auto& n : names) EXPECT_EQ(slurp(two_logs + "/" + n), slurp(one_logs + "/" + n)) << n;
@@ -211,14 +229,17 @@ TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
   // find it existing or locked); resumed finished on three ranks it gives its stored result.
   const std::string ledger = tmp("t.sqlite");
   for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(ledger + suffix);
-  const Outcome kept = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger + " --json " + tmp("t2l.json"));
+  const Outcome kept = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger +
+                           " --json " + tmp("t2l.json"));
   ASSERT_EQ(kept.exit_code, 0) << kept.err;
   EXPECT_EQ(without_timing(read_json(tmp("t2l.json"))), without_timing(single));
-  const Outcome again =
-      run(mpirun(3) + kMslsim + work + " --threads 1 --ledger " + ledger + " --resume --json " + tmp("t3l.json"));
+  const Outcome again = run(mpirun(3) + kMslsim + work + " --threads 1 --ledger " + ledger +
+                            " --resume --json " + tmp("t3l.json"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(read_json(tmp("t3l.json")), read_json(tmp("t2l.json"))) << "the stored result, timing included";
-  // A refused ledger (here: it exists, no --resume) is told once, by rank 0, and ends the job with 2.
+  EXPECT_EQ(read_json(tmp("t3l.json")), read_json(tmp("t2l.json")))
+      << "the stored result, timing included";
+  // A refused ledger (here: it exists, no --resume) is told once, by rank 0, and ends the job
+  // with 2.
   const Outcome refused = run(mpirun(2) + kMslsim + work + " --threads 1 --ledger " + ledger);
   expect_abort_exit(refused, 2);
   EXPECT_EQ(count(refused.err, "already exists"), 1u) << refused.err;
@@ -226,7 +247,8 @@ TEST_F(MpiCli, TournamentsOnTwoAndThreeRanksGiveTheOneProcessResult) {
 
 // A command in the background, its output into files named after `tag`; the test waits for it.
 pid_t start(const std::string& command, const std::string& tag) {
-  const std::string cmd = "exec " + command + " >" + tmp(tag + ".out") + " 2>" + tmp(tag + ".err") + " </dev/null";
+  const std::string cmd =
+      "exec " + command + " >" + tmp(tag + ".out") + " 2>" + tmp(tag + ".err") + " </dev/null";
   const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
   pid_t pid = -1;
   EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
@@ -314,7 +336,8 @@ TEST_F(MpiCli, ALedgerKilledMidRunOnRanksResumesWithOrWithoutMpirunToTheUninterr
     if (!victim) {
       kill(job, SIGKILL);
       wait_within(job, std::chrono::seconds(10));
-      FAIL() << c.name << ": rank " << c.killed_rank << " not found; the job ended before the kill?\n"
+      FAIL() << c.name << ": rank " << c.killed_rank
+             << " not found; the job ended before the kill?\n"
              << slurp(tmp(c.name + ".err"));
     }
     kill(*victim, SIGKILL);
@@ -324,13 +347,14 @@ TEST_F(MpiCli, ALedgerKilledMidRunOnRanksResumesWithOrWithoutMpirunToTheUninterr
     const std::size_t kept = ledger_pieces(ledger);
     EXPECT_GT(kept, 0u) << c.name;
     EXPECT_LT(kept, kPieces) << c.name << ": the kill came too late to test anything";
-    const Outcome resumed = run(c.resume_with + kMslsim + work + " --threads 1 --ledger " + ledger + " --resume --json " +
-                                tmp(c.name + ".json"));
+    const Outcome resumed = run(c.resume_with + kMslsim + work + " --threads 1 --ledger " + ledger +
+                                " --resume --json " + tmp(c.name + ".json"));
     ASSERT_EQ(resumed.exit_code, 0) << c.name << ": " << resumed.err;
     const json got = read_json(tmp(c.name + ".json"));
     EXPECT_EQ(without_timing(got), expected) << c.name;
     EXPECT_EQ(got["timing"]["ranks"], c.resume_with.empty() ? 1 : 2) << c.name;
-    EXPECT_EQ(got["timing"]["pieces_from_ledger"].get<std::size_t>(), kept) << c.name << ": nothing kept was replayed";
+    EXPECT_EQ(got["timing"]["pieces_from_ledger"].get<std::size_t>(), kept)
+        << c.name << ": nothing kept was replayed";
     EXPECT_EQ(ledger_pieces(ledger), kPieces) << c.name << ": every episode recorded, each once";
   }
 }
@@ -342,7 +366,8 @@ TEST_F(MpiCli, BadInputIsToldOnceAndOtherCommandsRefuseToRunOnRanks) {
   const Outcome other = run(mpirun(2) + kMslsim + " config dump");
   expect_abort_exit(other, 2);
   EXPECT_EQ(other.out, "");
-  EXPECT_EQ(count(other.err, "only corners, sweep and tournament share their work"), 1u) << other.err;
+  EXPECT_EQ(count(other.err, "only corners, sweep and tournament share their work"), 1u)
+      << other.err;
 }
 
 TEST_F(MpiCli, AFailingRankFailsTheRunNamingTheRankAndItsHost) {
@@ -383,11 +408,13 @@ TEST_F(MpiCli, AKilledRankLosesNothingThatFinishedAndResumeCompletesTheRun) {
   auto kept = records_in(records, lines);
   EXPECT_EQ(lines, kept.size()) << "a piece recorded twice";
   EXPECT_GT(kept.size(), 0u);
-  EXPECT_LT(kept.size(), static_cast<std::size_t>(kPieces)) << "the kill came too late to test anything";
+  EXPECT_LT(kept.size(), static_cast<std::size_t>(kPieces))
+      << "the kill came too late to test anything";
   for (const auto& [i, record] : kept) EXPECT_EQ(record, toy_record(i)) << i;
   // Resumed on two ranks, and this time rank 0 (the one keeping the records) is killed.
   const std::size_t first = kept.size();
-  const Outcome resumed_killed = run(mpirun(2) + kProbe + slow + " --resume --die-rank 0 --die-after 10");
+  const Outcome resumed_killed =
+      run(mpirun(2) + kProbe + slow + " --resume --die-rank 0 --die-after 10");
   EXPECT_NE(resumed_killed.exit_code, 0);
   EXPECT_NE(resumed_killed.exit_code, kHung) << "the job hung";
   kept = records_in(records, lines);
@@ -396,16 +423,19 @@ TEST_F(MpiCli, AKilledRankLosesNothingThatFinishedAndResumeCompletesTheRun) {
   EXPECT_LT(kept.size(), static_cast<std::size_t>(kPieces));
   // Resumed without mpirun: the rest, and the result of an uninterrupted run.
   const std::size_t second = kept.size();
-  const Outcome finished = run(kProbe + work + " --piece-ms 0 --resume --json " + tmp("probe.json"));
+  const Outcome finished =
+      run(kProbe + work + " --piece-ms 0 --resume --json " + tmp("probe.json"));
   ASSERT_EQ(finished.exit_code, 0) << finished.err;
   EXPECT_EQ(finished.err, "");
   const json result = read_json(tmp("probe.json"));
   EXPECT_TRUE(result["complete"].get<bool>());
   EXPECT_EQ(result["played"].get<std::size_t>(), static_cast<std::size_t>(kPieces) - second);
   ASSERT_EQ(result["records"].size(), static_cast<std::size_t>(kPieces));
-  for (std::int64_t i = 0; i < kPieces; ++i) EXPECT_EQ(result["records"][static_cast<std::size_t>(i)], toy_record(i)) << i;
+  for (std::int64_t i = 0; i < kPieces; ++i)
+    EXPECT_EQ(result["records"][static_cast<std::size_t>(i)], toy_record(i)) << i;
   kept = records_in(records, lines);
-  EXPECT_EQ(lines, static_cast<std::size_t>(kPieces)) << "each piece recorded exactly once over the three runs";
+  EXPECT_EQ(lines, static_cast<std::size_t>(kPieces))
+      << "each piece recorded exactly once over the three runs";
   EXPECT_EQ(kept.size(), static_cast<std::size_t>(kPieces));
 }
 
@@ -413,16 +443,19 @@ TEST_F(MpiCli, AResumeOnRanksAfterAKillGivesTheUninterruptedResult) {
   constexpr std::int64_t kPieces = 90;
   const std::string records = tmp("records_np.jsonl");
   fs::remove(records);
-  const std::string work = " --pieces " + std::to_string(kPieces) + " --piece-ms 10 --records " + records;
+  const std::string work =
+      " --pieces " + std::to_string(kPieces) + " --piece-ms 10 --records " + records;
   EXPECT_NE(run(mpirun(2) + kProbe + work + " --die-rank 1 --die-after 3").exit_code, 0);
   std::size_t lines = 0;
   const std::size_t kept = records_in(records, lines).size();
-  const Outcome resumed = run(mpirun(3) + kProbe + work + " --resume --threads 2 --json " + tmp("probe_np.json"));
+  const Outcome resumed =
+      run(mpirun(3) + kProbe + work + " --resume --threads 2 --json " + tmp("probe_np.json"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const json result = read_json(tmp("probe_np.json"));
   EXPECT_EQ(result["played"].get<std::size_t>(), static_cast<std::size_t>(kPieces) - kept);
   EXPECT_EQ(result["timing"]["ranks"], 3);
-  for (std::int64_t i = 0; i < kPieces; ++i) EXPECT_EQ(result["records"][static_cast<std::size_t>(i)], toy_record(i)) << i;
+  for (std::int64_t i = 0; i < kPieces; ++i)
+    EXPECT_EQ(result["records"][static_cast<std::size_t>(i)], toy_record(i)) << i;
   EXPECT_EQ(records_in(records, lines).size(), static_cast<std::size_t>(kPieces));
   EXPECT_EQ(lines, static_cast<std::size_t>(kPieces));
 }

@@ -20,7 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string tmp(const std::string& name) { return std::string(MSLSIM_TEST_TMPDIR) + "/pictures_" + name; }
+std::string tmp(const std::string& name) {
+  return std::string(MSLSIM_TEST_TMPDIR) + "/pictures_" + name;
+}
 
 // Signed area of a triangle, counter-clockwise positive in a y-up frame.
 double signed_area(double ax, double ay, double bx, double by, double cx, double cy) {
@@ -33,12 +35,14 @@ TEST(FieldView, IsARotationOfTheWorldNotAMirror) {
   std::uniform_real_distribution<double> coord(-12, 12);
   for (int i = 0; i < 2000; ++i) {
     const double p[6] = {coord(rng), coord(rng), coord(rng), coord(rng), coord(rng), coord(rng)};
-    const ScreenPoint a = view.to_screen(p[0], p[1]), b = view.to_screen(p[2], p[3]), c = view.to_screen(p[4], p[5]);
+    const ScreenPoint a = view.to_screen(p[0], p[1]), b = view.to_screen(p[2], p[3]),
+                      c = view.to_screen(p[4], p[5]);
     // The screen's v points down: (u, -v) is the y-up frame a person sees.
     const double world = signed_area(p[0], p[1], p[2], p[3], p[4], p[5]);
     const double screen = signed_area(a.u, -a.v, b.u, -b.v, c.u, -c.v);
     EXPECT_NEAR(screen, 37.0 * 37.0 * world, 1e-6 * std::abs(screen) + 1e-6);
-    EXPECT_NEAR(std::hypot(a.u - b.u, a.v - b.v), 37.0 * std::hypot(p[0] - p[2], p[1] - p[3]), 1e-9);
+    EXPECT_NEAR(std::hypot(a.u - b.u, a.v - b.v), 37.0 * std::hypot(p[0] - p[2], p[1] - p[3]),
+                1e-9);
   }
 }
 
@@ -47,13 +51,15 @@ TEST(FieldView, HomeDefendsTheLeftAndHeadingsTurnCounterClockwise) {
   const auto home_goal = view.to_screen(0, -11), away_goal = view.to_screen(0, 11);
   EXPECT_LT(home_goal.u, away_goal.u);  // +y (home's attack, docs/design.md §2) to the right
   EXPECT_NEAR(home_goal.v, away_goal.v, 1e-9);
-  const auto centre = view.to_screen(0, 0), plus_x = view.to_screen(1, 0), plus_y = view.to_screen(0, 1);
+  const auto centre = view.to_screen(0, 0), plus_x = view.to_screen(1, 0),
+             plus_y = view.to_screen(0, 1);
   EXPECT_GT(plus_x.v, centre.v);  // +x down
   EXPECT_NEAR(plus_x.u, centre.u, 1e-9);
   EXPECT_GT(plus_y.u, centre.u);
   // A quarter turn counter-clockwise in the world, heading 0 to pi/2, goes from down to right:
   // on a screen seen y-up that is counter-clockwise too (the cross product is positive).
-  const double d0u = plus_x.u - centre.u, d0v = -(plus_x.v - centre.v), d1u = plus_y.u - centre.u, d1v = -(plus_y.v - centre.v);
+  const double d0u = plus_x.u - centre.u, d0v = -(plus_x.v - centre.v), d1u = plus_y.u - centre.u,
+               d1v = -(plus_y.v - centre.v);
   EXPECT_GT(d0u * d1v - d0v * d1u, 0.0);
 }
 
@@ -61,15 +67,16 @@ TEST(FieldView, ThePictureHoldsTheBorderAndTheNets) {
   for (const FieldGeometry& f : {kFieldMsl2024, kFieldMsl2016}) {
     const FieldView view(f, 25.0, 0.3);
     for (double x : {-f.half_width() - f.border, f.half_width() + f.border})
-      for (double y : {-f.half_length() - f.border, f.half_length() + f.border, -f.half_length() - f.goal_depth,
-                       f.half_length() + f.goal_depth}) {
+      for (double y : {-f.half_length() - f.border, f.half_length() + f.border,
+                       -f.half_length() - f.goal_depth, f.half_length() + f.goal_depth}) {
         const ScreenPoint p = view.to_screen(x, y);
         EXPECT_GE(p.u, 0.0);
         EXPECT_GE(p.v, 0.0);
         EXPECT_LE(p.u, view.width_px());
         EXPECT_LE(p.v, view.height_px());
       }
-    EXPECT_NEAR(view.width_px(), 25.0 * (f.length + 2 * std::max(f.border, f.goal_depth) + 0.6), 1e-9);
+    EXPECT_NEAR(view.width_px(), 25.0 * (f.length + 2 * std::max(f.border, f.goal_depth) + 0.6),
+                1e-9);
   }
 }
 
@@ -78,13 +85,15 @@ TEST(FieldShapes, AreTheRulebookField) {
   int arcs = 0, marks = 0;
   for (const auto& s : field_shapes(f)) {
     if (s.kind == FieldShape::Kind::Dot && s.name == "mark" && std::abs(s.points[0][1]) > 1) {
-      EXPECT_NEAR(std::abs(s.points[0][1]), 11.0 - 3.6, 1e-12);  // penalty marks 3.6 m from the goal line
+      EXPECT_NEAR(std::abs(s.points[0][1]), 11.0 - 3.6,
+                  1e-12);  // penalty marks 3.6 m from the goal line
       ++marks;
     }
     if (s.kind != FieldShape::Kind::Line || s.points.size() < 5 || s.closed) continue;
     // A corner arc: every point 0.75 m from one field corner, inside the field.
     const double cx = s.points[0][0] > 0 ? 7.0 : -7.0;
-    const double cy = std::abs(std::abs(s.points[0][1]) - 11.0) < 0.8 ? (s.points[0][1] > 0 ? 11.0 : -11.0) : 0.0;
+    const double cy =
+        std::abs(std::abs(s.points[0][1]) - 11.0) < 0.8 ? (s.points[0][1] > 0 ? 11.0 : -11.0) : 0.0;
     if (cy == 0.0) continue;
     ++arcs;
     for (const auto& p : s.points) {
@@ -98,8 +107,8 @@ TEST(FieldShapes, AreTheRulebookField) {
 }
 
 TEST(Housing, TheFrontFaceTurnsWithTheHeading) {
-  // Heading pi/2 faces +y: the front face (docs/design.md §3, x = +0.258 in the robot frame) lies at
-  // y = 1 + 0.258 across x = 2 -+ 0.066.
+  // Heading pi/2 faces +y: the front face (docs/design.md §3, x = +0.258 in the robot frame) lies
+  // at y = 1 + 0.258 across x = 2 -+ 0.066.
   const auto p = housing_in_world(2.0, 1.0, std::numbers::pi / 2);
   EXPECT_NEAR(p[0][1], 1.258, 1e-12);
   EXPECT_NEAR(p[1][1], 1.258, 1e-12);
@@ -116,19 +125,39 @@ std::string sample_log(const std::string& name, std::vector<json>* frames = null
     json robots = json::array();
     for (int id = 1; id <= 3; ++id) {
       if (id == 3 && i < 10) continue;
-      robots.push_back({{"team", id == 2 ? "away" : "home"}, {"id", id}, {"x", 3 * u(rng)}, {"y", 8 * u(rng)},
-                        {"theta", 3 * u(rng)}, {"role", i < 20 ? "attacker_main" : "goalkeeper"},
-                        {"action", "move_to"}, {"has_ball", i == 7}});
+      robots.push_back({{"team", id == 2 ? "away" : "home"},
+                        {"id", id},
+                        {"x", 3 * u(rng)},
+                        {"y", 8 * u(rng)},
+                        {"theta", 3 * u(rng)},
+                        {"role", i < 20 ? "attacker_main" : "goalkeeper"},
+                        {"action", "move_to"},
+                        {"has_ball", i == 7}});
     }
-    json f = {{"t", 0.05 * i}, {"play_mode", i < 5 ? "stopped" : "play"},
-              {"ball", {{"x", u(rng)}, {"y", u(rng)}, {"z", i == 30 ? 0.4 : 0.0}}}, {"robots", robots}};
+    json f = {{"t", 0.05 * i},
+              {"play_mode", i < 5 ? "stopped" : "play"},
+              {"ball", {{"x", u(rng)}, {"y", u(rng)}, {"z", i == 30 ? 0.4 : 0.0}}},
+              {"robots", robots}};
     if (frames) frames->push_back(f);
     w.frame(f);
-    if (i == 12) w.event({{"t", 0.6}, {"kind", "goal"}, {"team", "home"}, {"valid", true}, {"x", 0.1234567}});
-    if (i == 14) w.event({{"t", 0.7}, {"kind", "goal"}, {"team", "away"}, {"valid", false}, {"reason", "indirect"}});
-    if (i == 16) w.event({{"t", 0.8}, {"kind", "action"}, {"team", "home"}, {"id", 1}, {"from", "a"}, {"to", "b"},
-                          {"rankings", {{"push", 0.5}}}});
-    if (i == 20) w.event({{"t", 1.0}, {"kind", "refbox"}, {"command", "STOP"}, {"robots", json::array()}});
+    if (i == 12)
+      w.event({{"t", 0.6}, {"kind", "goal"}, {"team", "home"}, {"valid", true}, {"x", 0.1234567}});
+    if (i == 14)
+      w.event({{"t", 0.7},
+               {"kind", "goal"},
+               {"team", "away"},
+               {"valid", false},
+               {"reason", "indirect"}});
+    if (i == 16)
+      w.event({{"t", 0.8},
+               {"kind", "action"},
+               {"team", "home"},
+               {"id", 1},
+               {"from", "a"},
+               {"to", "b"},
+               {"rankings", {{"push", 0.5}}}});
+    if (i == 20)
+      w.event({{"t", 1.0}, {"kind", "refbox"}, {"command", "STOP"}, {"robots", json::array()}});
   }
   w.summary({{"score", {{"home", 1}, {"away", 0}}}});
   return path;
@@ -154,7 +183,8 @@ TEST(ReplayData, ColumnsGiveBackTheLogsNumbers) {
   const json d = replay_data(log, {});
   EXPECT_FALSE(d["header"].contains("config"));
   EXPECT_EQ(d["frames"]["count"], 40);
-  const auto t = unpack(d["frames"]["t"], kReplayTimeUnit), bx = unpack(d["frames"]["ball"]["x"], kReplayPositionUnit);
+  const auto t = unpack(d["frames"]["t"], kReplayTimeUnit),
+             bx = unpack(d["frames"]["ball"]["x"], kReplayPositionUnit);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     EXPECT_NEAR(t[i], frames[i]["t"].get<double>(), 0.5 * kReplayTimeUnit + 1e-12);
     EXPECT_NEAR(bx[i], frames[i]["ball"]["x"].get<double>(), 0.5 * kReplayPositionUnit + 1e-12);
@@ -193,7 +223,8 @@ TEST(ReplayData, KeepsAtMostTheRateAsked) {
 // Pixel of a world point in render's picture, from the documented view: the picture starts at
 // the border (or the nets, if deeper) plus 0.3 m; +y right, +x down.
 std::pair<double, double> documented(const FieldGeometry& f, double ppm, double x, double y) {
-  return {ppm * (y + f.half_length() + std::max(f.border, f.goal_depth) + 0.3), ppm * (x + f.half_width() + f.border + 0.3)};
+  return {ppm * (y + f.half_length() + std::max(f.border, f.goal_depth) + 0.3),
+          ppm * (x + f.half_width() + f.border + 0.3)};
 }
 
 TEST(SvgRender, RobotsScoreAndLabelsWhereTheyBelong) {
@@ -224,11 +255,13 @@ TEST(SvgRender, RobotsScoreAndLabelsWhereTheyBelong) {
   const auto& robots = scene.frame["robots"];
   ASSERT_EQ(centres.size(), robots.size());
   for (std::size_t k = 0; k < robots.size(); ++k) {
-    // The mean of the outline's ten vertices (docs/design.md §3: x = 0.258, 0.258, 0.216, 0.074, -0.11,
-    // -0.259 and their mirror images) lies 0.0358 m ahead of the centre, on the robot's axis.
+    // The mean of the outline's ten vertices (docs/design.md §3: x = 0.258, 0.258, 0.216, 0.074,
+    // -0.11, -0.259 and their mirror images) lies 0.0358 m ahead of the centre, on the robot's
+    // axis.
     const double th = robots[k]["theta"], off = 0.0358;
-    const auto [eu, ev] = documented(kFieldMsl2024, 30.0, robots[k]["x"].get<double>() + off * std::cos(th),
-                                     robots[k]["y"].get<double>() + off * std::sin(th));
+    const auto [eu, ev] =
+        documented(kFieldMsl2024, 30.0, robots[k]["x"].get<double>() + off * std::cos(th),
+                   robots[k]["y"].get<double>() + off * std::sin(th));
     EXPECT_NEAR(centres[k].first, eu, 0.05);
     EXPECT_NEAR(centres[k].second, ev, 0.05);
   }

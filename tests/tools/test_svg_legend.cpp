@@ -30,8 +30,14 @@ std::string write_log(const std::string& name, const json& teams, const json& ex
   w.frame({{"t", 12.5},
            {"play_mode", "play"},
            {"ball", {{"x", 0.5}, {"y", 9.0}, {"z", 0.0}}},
-           {"robots", json::array({{{"team", "home"}, {"id", 2}, {"x", 0.0}, {"y", 8.0}, {"theta", 1.0},
-                                    {"role", "attacker_main"}, {"action", "push_dynamic"}, {"has_ball", false}}})}});
+           {"robots", json::array({{{"team", "home"},
+                                    {"id", 2},
+                                    {"x", 0.0},
+                                    {"y", 8.0},
+                                    {"theta", 1.0},
+                                    {"role", "attacker_main"},
+                                    {"action", "push_dynamic"},
+                                    {"has_ball", false}}})}});
   w.summary({{"score", {{"home", 0}, {"away", 0}}}});
   return path;
 }
@@ -48,21 +54,27 @@ std::size_t code_points(const std::string& s) {
 }
 
 std::string unescape(std::string s) {
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}})
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}})
     for (std::size_t p; (p = s.find(from)) != std::string::npos;) s.replace(p, from.size(), to);
   return s;
 }
 
 void check_legend(const std::string& svg, double scale, const std::string& what) {
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(viewBox="0 0 ([0-9.]+) ([0-9.]+)")re"))) << what;
+  ASSERT_TRUE(std::regex_search(svg, m, std::regex(R"re(viewBox="0 0 ([0-9.]+) ([0-9.]+)")re")))
+      << what;
   const double width = std::stod(m[1]), height = std::stod(m[2]);
-  const std::regex item(R"re(<g class="legend-item" data-box="([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)">(.*?)</g>)re");
-  const std::regex text(R"re(<text x="([-0-9.]+)" y="([-0-9.]+)" font-size="([0-9.]+)"[^>]*>([^<]*)</text>)re");
+  const std::regex item(
+      R"re(<g class="legend-item" data-box="([-0-9.]+) ([-0-9.]+) ([-0-9.]+) ([-0-9.]+)">(.*?)</g>)re");
+  const std::regex text(
+      R"re(<text x="([-0-9.]+)" y="([-0-9.]+)" font-size="([0-9.]+)"[^>]*>([^<]*)</text>)re");
   std::vector<Rect> boxes;
   for (std::sregex_iterator it(svg.begin(), svg.end(), item), end; it != end; ++it) {
-    const Rect r{std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]), std::stod((*it)[4])};
-    const std::string tag = what + " at --scale " + std::to_string(scale) + ", entry " + std::to_string(boxes.size());
+    const Rect r{std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]),
+                 std::stod((*it)[4])};
+    const std::string tag =
+        what + " at --scale " + std::to_string(scale) + ", entry " + std::to_string(boxes.size());
     EXPECT_GE(r.u, 0.0) << tag;
     EXPECT_GE(r.v, 0.0) << tag;
     EXPECT_LE(r.u + r.w, width + 0.03) << tag;
@@ -82,18 +94,24 @@ void check_legend(const std::string& svg, double scale, const std::string& what)
   for (std::size_t i = 0; i < boxes.size(); ++i)
     for (std::size_t j = i + 1; j < boxes.size(); ++j) {
       const Rect &a = boxes[i], &b = boxes[j];
-      const bool apart = a.u + a.w <= b.u || b.u + b.w <= a.u || a.v + a.h <= b.v || b.v + b.h <= a.v;
-      EXPECT_TRUE(apart) << what << " at --scale " << scale << ": entries " << i << " and " << j << " overlap";
+      const bool apart =
+          a.u + a.w <= b.u || b.u + b.w <= a.u || a.v + a.h <= b.v || b.v + b.h <= a.v;
+      EXPECT_TRUE(apart) << what << " at --scale " << scale << ": entries " << i << " and " << j
+                         << " overlap";
     }
 }
 
 TEST(SvgLegend, InsideThePictureAndApartAtEveryScale) {
-  const std::string variant = "thesis2013[agents.push.ranking.dist.lambda_max=0.5,agents.skill_selector.weights.push=1.25]";
+  const std::string variant =
+      "thesis2013[agents.push.ranking.dist.lambda_max=0.5,agents.skill_selector.weights.push=1.25]";
   const std::vector<std::pair<std::string, std::string>> logs = {
       {"match log", write_log("match.log", teams("thesis2013", "heading_prediction"), nullptr)},
-      {"corner log", write_log("corner.log", teams("thesis2013", "thesis2013"),
-                               {{"episode", 217}, {"strategy", "handle"}, {"situation", {{"receiver_dist", 3.0}}}})},
-      {"match log of long variant names", write_log("variants.log", teams(variant, variant + "x"), nullptr)}};
+      {"corner log",
+       write_log(
+           "corner.log", teams("thesis2013", "thesis2013"),
+           {{"episode", 217}, {"strategy", "handle"}, {"situation", {{"receiver_dist", 3.0}}}})},
+      {"match log of long variant names",
+       write_log("variants.log", teams(variant, variant + "x"), nullptr)}};
   for (const auto& [what, path] : logs) {
     std::vector<double> scales;
     for (int s = 5; s <= 400; ++s) scales.push_back(s);
@@ -101,7 +119,8 @@ TEST(SvgLegend, InsideThePictureAndApartAtEveryScale) {
     for (double scale : scales) {
       MatchLogReader log(path);
       const SvgScene scene = scene_at(log, 100.0);
-      check_legend(render_frame_svg(scene, {.pixels_per_metre = scale, .labels = true}), scale, what);
+      check_legend(render_frame_svg(scene, {.pixels_per_metre = scale, .labels = true}), scale,
+                   what);
       if (::testing::Test::HasFailure()) return;  // one scale's report is enough
     }
   }
@@ -115,12 +134,14 @@ TEST(SvgLegend, WrapsAndCutsToTheWidth) {
   ASSERT_EQ(wide.entries.size(), 2u);
   EXPECT_EQ(wide.entries[0].lines, (std::vector<std::string>{"a b"}));
   EXPECT_DOUBLE_EQ(wide.entries[0].box.v, wide.entries[1].box.v);  // one row
-  const LegendLayout narrow = layout_legend({plain("aaaa bbbb"), plain("cccc")}, 8 + 8 + 0.64 * 10 * 4);
+  const LegendLayout narrow =
+      layout_legend({plain("aaaa bbbb"), plain("cccc")}, 8 + 8 + 0.64 * 10 * 4);
   EXPECT_EQ(narrow.entries[0].lines, (std::vector<std::string>{"aaaa", "bbbb"}));
   EXPECT_GT(narrow.entries[1].box.v, narrow.entries[0].box.v);  // a row of its own
   const LegendLayout cut = layout_legend({plain(std::string(200, 'x'))}, 100);
   EXPECT_GT(cut.entries[0].lines.size(), 1u);
-  for (const auto& line : cut.entries[0].lines) EXPECT_LE(legend_text_width(line, cut.entries[0].font_px), 100 - 16 + 1e-9);
+  for (const auto& line : cut.entries[0].lines)
+    EXPECT_LE(legend_text_width(line, cut.entries[0].font_px), 100 - 16 + 1e-9);
 }
 
 }  // namespace

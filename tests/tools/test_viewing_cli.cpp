@@ -11,7 +11,9 @@
 namespace mslsim::testing {
 namespace {
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 const char* kTinyLog =
     R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{"length":18,"width":12,"border":1.5}})"
@@ -31,18 +33,26 @@ TEST(CliViewing, ReplayWritesOneSelfContainedPage) {
   EXPECT_FALSE(contains(page, "<link")) << "styles are inline";
   // The data: one frame, the robot at its place to 5 mm, the field of the header (18 x 12 m).
   const std::size_t start = page.find('>', page.find("id=\"mslsim-data\"")) + 1;
-  const auto data = nlohmann::json::parse(page.substr(start, page.find("</script>", start) - start));
+  const auto data =
+      nlohmann::json::parse(page.substr(start, page.find("</script>", start) - start));
   EXPECT_EQ(data["format"], "mslsim.replay/1");
   EXPECT_EQ(data["frames"]["count"], 1);
-  EXPECT_EQ(data["frames"]["robots"][0]["y"][0].get<double>() * data["units"]["position"].get<double>(), 4.0);
-  EXPECT_NEAR(data["view"]["u_max"].get<double>() - data["view"]["u_min"].get<double>(), 18 + 2 * 1.5 + 0.6, 1e-9);
+  EXPECT_EQ(
+      data["frames"]["robots"][0]["y"][0].get<double>() * data["units"]["position"].get<double>(),
+      4.0);
+  EXPECT_NEAR(data["view"]["u_max"].get<double>() - data["view"]["u_min"].get<double>(),
+              18 + 2 * 1.5 + 0.6, 1e-9);
 }
 
 TEST(CliViewing, InputOfTheWrongKindIsExitTwoNamingTheFile) {
   const std::string result = tmp_path("viewing_result.json"), log = tmp_path("viewing_log.log");
-  std::ofstream(result) << nlohmann::json{{"schema", "mslsim.corners/1"}, {"strategies", nlohmann::json::object()}}.dump(2);
+  std::ofstream(result) << nlohmann::json{{"schema", "mslsim.corners/1"},
+                                          {"strategies", nlohmann::json::object()}}
+                               .dump(2);
   std::ofstream(log) << kTinyLog;
-  for (const auto& cmd : std::vector<std::string>{"render " + result + " -o " + tmp_path("x.svg"), "replay " + result + " -o " + tmp_path("x.html")}) {
+  for (const auto& cmd :
+       std::vector<std::string>{"render " + result + " -o " + tmp_path("x.svg"),
+                                "replay " + result + " -o " + tmp_path("x.html")}) {
     const auto r = run_mslsim(cmd);
     EXPECT_EQ(r.exit_code, 2) << cmd;
     EXPECT_TRUE(contains(r.err, result + "' line 1: not a match log")) << r.err;
@@ -71,7 +81,8 @@ TEST(CliViewing, RenderIsTheWorldTurnedWithALegend) {
   // The away robot at (0, 4): u = 20 (4 + 9 + 1.5 + 0.3), v = 20 (0 + 6 + 1.5 + 0.3) is its
   // centre; its id is written there.
   EXPECT_TRUE(contains(r.out, "<text x=\"296.00\" y=\"156.00\"")) << r.out.substr(0, 400);
-  EXPECT_TRUE(contains(r.out, "away (away) attacks")) << "the legend names each team and its direction";
+  EXPECT_TRUE(contains(r.out, "away (away) attacks"))
+      << "the legend names each team and its direction";
   EXPECT_TRUE(contains(r.out, "home 0 \xE2\x80\x93 0 away")) << "the score";
   EXPECT_TRUE(contains(r.out, ">AM dribble</text>"));
 }

@@ -6,7 +6,8 @@
 #include "agents/plugin/mslsim_plugin.h"
 
 static int ticks;
-static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command out[MSLSIM_ROBOTS_PER_TEAM]) {
+static void tick(void* self, const mslsim_team_input* in,
+                 mslsim_robot_command out[MSLSIM_ROBOTS_PER_TEAM]) {
   (void)self;
   (void)in;
   ++ticks;
@@ -16,8 +17,11 @@ static void tick(void* self, const mslsim_team_input* in, mslsim_robot_command o
   out[2].kick_speed = 1000.0;
 }
 
-__attribute__((visibility("default"))) uint32_t mslsim_plugin_abi_version(void) { return MSLSIM_PLUGIN_ABI_VERSION; }
-__attribute__((visibility("default"))) int mslsim_plugin_create(const mslsim_plugin_setup* s, mslsim_plugin* out) {
+__attribute__((visibility("default"))) uint32_t mslsim_plugin_abi_version(void) {
+  return MSLSIM_PLUGIN_ABI_VERSION;
+}
+__attribute__((visibility("default"))) int mslsim_plugin_create(const mslsim_plugin_setup* s,
+                                                                mslsim_plugin* out) {
   (void)s;
   memset(out, 0, sizeof *out);
   out->tick = tick;
