@@ -29,8 +29,13 @@ add_library(agents STATIC
   team_roles.cpp
   restart_taker.cpp
   corner_receiver.cpp
+  corner_play.cpp
+  set_play_intent.cpp
   attacker_main.cpp
   agents.cpp
+  team_sensing.cpp
+  team_motion.cpp
+  team_belief.cpp
   team_agent.cpp
 )
 target_include_directories(agents PUBLIC ${PROJECT_SOURCE_DIR})

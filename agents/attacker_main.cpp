@@ -277,4 +277,21 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
   return out;
 }
 
+void AttackerMain::reset(const PhaseEvent& e) {
+  if (e.change == PhaseChange::SetPieceGiven) s_ = reset_on_set_piece(s_);
+}
+
+PartTick<AttackerStep> AttackerMain::tick(const TeamView& team, const AttackerInputs& in) {
+  PartTick<AttackerStep> out;
+  out.intent = attacker_main_step(team, in, std::move(s_));
+  s_ = std::move(out.intent.state);
+  out.diag.robot = in.id;
+  out.diag.decided = to_string(out.intent.intent.action);
+  if (out.intent.kick) {
+    out.status = PartStatus::Passed;
+    out.diag.reason = "kicked";
+  }
+  return out;
+}
+
 }  // namespace mslsim::agents

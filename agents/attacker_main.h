@@ -19,6 +19,7 @@
 #include <array>
 #include <optional>
 
+#include "agents/part.h"
 #include "agents/robot_intent.h"
 #include "agents/rule_keeping.h"
 #include "agents/skill_rankings.h"
@@ -73,5 +74,26 @@ struct AttackerStep {
 };
 AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
                                 AttackerMainState state);
+
+// The attacker main as a part (agents/part.h): it owns its cached candidates, the receive tests'
+// clocks, the corner receiver that must shoot and the way round of its turn; its Params are
+// agents.skill_selector.*. Passed on a tick it kicks (a pass, a push pass or a shot it
+// planned); diagnostics name its action.
+class AttackerMain {
+ public:
+  using Params = SkillSelectorParams;
+  explicit AttackerMain(const Params& p) : p_(&p) {}
+  // A new set piece given: no corner receiver must shoot any more.
+  void reset(const PhaseEvent& e);
+  // The receiver `id` of a corner's pass holds the ball and must turn and shoot.
+  void on_corner_reception(int id) { s_.must_shoot = id; }
+  PartTick<AttackerStep> tick(const TeamView& team, const AttackerInputs& in);
+  const AttackerMainState& state() const { return s_; }
+  const Params& params() const { return *p_; }
+
+ private:
+  const Params* p_;
+  AttackerMainState s_;
+};
 
 }  // namespace mslsim::agents

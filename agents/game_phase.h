@@ -47,6 +47,13 @@ struct PhaseStep {
   GamePhase next;
   PhaseChange change = PhaseChange::Stopped;
 };
+// A RefBox command as a part hears it (agents/part.h): what it did to the game phase, the phase
+// after it, and when.
+struct PhaseEvent {
+  PhaseChange change = PhaseChange::Stopped;
+  const GamePhase& next;
+  double t = 0.0;
+};
 PhaseStep apply_refbox(const GamePhase& now, const RefboxCommand& c, Team team,
                        const TeamFrame& frame);
 

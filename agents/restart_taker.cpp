@@ -181,4 +181,48 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
   return out;
 }
 
+// ---- the part ----------------------------------------------------------------------------------
+
+void RestartTaker::reset(const PhaseEvent& e) {
+  if (e.change == PhaseChange::SetPieceGiven) s_ = reset_on_set_piece(s_);
+}
+
+void RestartTaker::choose(const TeamView& team) {
+  if (team.game.phase == Phase::Positioning && s_.id == 0 && team.game.set_piece.ours)
+    s_.id = choose_taker(team.game.set_piece.ball, team.scenes, team.active,
+                         team.p.roles.goalkeeper_id);
+}
+
+std::optional<SentKick> RestartTaker::on_in_play(double t, bool ours) {
+  std::optional<SentKick> went;
+  if (s_.kick.pending) {  // in play: the kick went
+    s_.kick = confirm_restart_kick(s_.kick);
+    went = s_.kick.sent();
+  }
+  if (ours && s_.id != 0) lock_ = lock_taker(s_.id, t, *p_);
+  return went;
+}
+
+void RestartTaker::watch_lock(const TeamView& team, double t, const Scene& coordinator_view) {
+  if (lock_.id == 0) return;
+  const WorldModel& wm = team.wm[lock_.id - 1];
+  const std::optional<int> holder = wm.teammate_with_ball();
+  const bool other_has = coordinator_view.ball.valid && holder && *holder != lock_.id;
+  lock_ = release_lock(lock_, t, other_has, wm.intercepted_by_opponent());
+}
+
+PartTick<TakerStep> RestartTaker::tick(const TeamView& team, const Inputs& in) {
+  PartTick<TakerStep> out;
+  out.intent = taker_step(team, {in.t, in.plan, s_, in.evaluate, in.corner_strategy,
+                                 in.corner_decision, in.selector, in.must_release, in.corner_hook});
+  s_ = out.intent.taker;
+  out.diag.robot = s_.id;
+  if (out.intent.decision) out.diag.decided = out.intent.decision->push ? "push" : "pass";
+  if (out.intent.confirmed) {
+    out.status = PartStatus::Passed;
+    out.diag.reason = "kick_seen";
+  }
+  return out;
+}
+
 }  // namespace mslsim::agents

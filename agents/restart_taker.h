@@ -9,6 +9,7 @@
 #include <span>
 
 #include "agents/corner_decision.h"
+#include "agents/part.h"
 #include "agents/robot_intent.h"
 #include "agents/rule_keeping.h"
 #include "agents/skill_rankings.h"
@@ -76,5 +77,53 @@ struct TakerStep {
 // At an own corner the play is the corner decision's (made here at the taker's first ranking
 // when not made before START); every other restart is the skill selector's (restart_push_or_pass).
 TakerStep taker_step(const TeamView& team, const TakerInputs& in);
+
+// ---- the part ----------------------------------------------------------------------------------
+
+// The restart taker as a part (agents/part.h): it owns who takes, its rankings, its kick and its
+// retouch lock; its Params are agents.set_play.*. It chooses itself while an own set piece is
+// positioned, steps after START, sees its kick go when the ball is in play, and stays off the
+// ball under the lock until a team-mate has it.
+class RestartTaker {
+ public:
+  using Params = SetPlayParams;
+  explicit RestartTaker(const Params& p) : p_(&p) {}
+
+  // A new set piece given: no taker chosen, no kick sent, the rankings to be made again.
+  void reset(const PhaseEvent& e);
+  // Positioning an own set piece: the field robot nearest the placed ball takes, chosen once.
+  void choose(const TeamView& team);
+  // The restart's ball is in play at `t`: a kick still pending went (returned, to be counted),
+  // and the taker of an own set piece is locked (agents.set_play.retouch_lock).
+  std::optional<SentKick> on_in_play(double t, bool ours);
+  // The lock's release (release_lock): another team-mate holds the ball as the locked robot's
+  // worldmodel sees it (the ball seen by the coordinator `coordinator_view`), or an opponent
+  // intercepted it.
+  void watch_lock(const TeamView& team, double t, const Scene& coordinator_view);
+
+  // The taker's step after START (taker_step; `in.taker` is this part's state). Passed when its
+  // kick was seen leaving; diagnostics name the restart chosen ("push" / "pass").
+  struct Inputs {
+    double t = 0.0;
+    const TeamPlan& plan;
+    bool evaluate = false;
+    CornerStrategy corner_strategy = CornerStrategy::Auto;
+    const CornerDecision& corner_decision;
+    const SkillSelector& selector;
+    bool must_release = false;
+    const CornerHook* corner_hook = nullptr;
+  };
+  PartTick<TakerStep> tick(const TeamView& team, const Inputs& in);
+
+  int id() const { return s_.id; }
+  int locked() const { return lock_.id; }
+  const RestartTakerState& state() const { return s_; }
+  const RetouchLock& lock() const { return lock_; }
+
+ private:
+  const Params* p_;
+  RestartTakerState s_;
+  RetouchLock lock_;
+};
 
 }  // namespace mslsim::agents

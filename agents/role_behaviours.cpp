@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "agents/ball_actions.h"
+#include "agents/game_phase.h"
 #include "agents/penalty_area_rule.h"
 #include "agents/push_play.h"
 #include "agents/skill_rankings.h"
@@ -51,6 +52,22 @@ KeeperStep keeper_step(const Scene& s, const KeeperSave& save, ActionKind previo
     if (s.ball.valid) out.step.goal.heading = heading_to(out.step.goal.target, s.ball.pos);
     out.step.action = ActionKind::KeeperSave;
   }
+  return out;
+}
+
+void Goalkeeper::reset(const PhaseEvent& e) {
+  if (e.change == PhaseChange::Stopped || e.change == PhaseChange::Halted ||
+      e.change == PhaseChange::SetPieceGiven)
+    save_ = {};
+}
+
+PartTick<BehaviourStep> Goalkeeper::tick(const Scene& s, ActionKind previous, double t) {
+  const KeeperStep k = keeper_step(s, save_[s.self_id - 1], previous, t);
+  save_[s.self_id - 1] = k.save;
+  PartTick<BehaviourStep> out;
+  out.intent = k.step;
+  out.diag.robot = s.self_id;
+  out.diag.decided = to_string(k.step.action);
   return out;
 }
 

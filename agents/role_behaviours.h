@@ -3,10 +3,12 @@
 // best spot of its mu-field (thesis Fig. 2.12).
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "agents/agents.h"
 #include "agents/motion.h"
+#include "agents/part.h"
 #include "agents/scene.h"
 
 namespace mslsim::agents {
@@ -32,6 +34,25 @@ struct KeeperStep {
   KeeperSave save;
 };
 KeeperStep keeper_step(const Scene& s, const KeeperSave& save, ActionKind previous, double t);
+
+// The goalkeeper as a part (agents/part.h): it owns each robot's save (whoever keeps goal); its
+// Params are agents.goalkeeper.*. A phase change that stops the game (STOP, half time, a set piece
+// given) ends a save: the robots stand or position before play goes on. Diagnostics name its
+// action.
+class Goalkeeper {
+ public:
+  using Params = KeeperParams;
+  explicit Goalkeeper(const Params& p) : p_(&p) {}
+  void reset(const PhaseEvent& e);
+  PartTick<BehaviourStep> tick(const Scene& s, ActionKind previous, double t);
+  const KeeperSave& save(int id) const { return save_[id - 1]; }
+  const Params& params() const { return *p_; }
+
+ private:
+  const Params* p_;
+  std::array<KeeperSave, kRobotsPerTeam> save_{};
+};
+
 // Whether the keeper takes a slow ball in its own penalty area (it is the nearest robot to it).
 bool keeper_takes_ball(const Scene& s);
 

@@ -1,29 +1,27 @@
-// The team (thesis §2.2.2): five worldmodels, one role assignment, and the parts that decide,
-// ordered here once per strategy tick: the game phase (agents/game_phase.h), the roles
-// (team_roles.h), the set-play poses with the corner receiver's spot (set_plays.h,
-// corner_receiver.h), each robot's part (restart_taker.h, team_plan.h, attacker_main.h,
-// role_behaviours.h), the rules kept over all five (rule_keeping.h), and the motion.
+// The team (thesis §2.2.2): its senses (team_sensing.h), one role assignment, and its parts
+// (agents/part.h) ordered once per strategy tick over the TeamView: the game phase and the restart
+// taker, the roles (team_roles.h), the set-play poses with the corner play's receiver, each
+// robot's part (the taker, the plan, the attacker main, the role behaviours, the goalkeeper), the
+// rules kept over all five (rule_keeping.h), the motion. The agent never writes into a part.
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numbers>
-#include <random>
 #include <vector>
 
 #include "agents/agents.h"
 #include "agents/attacker_main.h"
 #include "agents/ball_actions.h"
-#include "agents/corner_receiver.h"
+#include "agents/corner_play.h"
 #include "agents/game_phase.h"
-#include "agents/housing.h"
 #include "agents/restart_taker.h"
+#include "agents/set_play_intent.h"
 #include "agents/role_behaviours.h"
 #include "agents/rule_keeping.h"
 #include "agents/team_plan.h"
+#include "agents/team_belief.h"
 #include "agents/team_controller.h"
+#include "agents/team_motion.h"
 #include "agents/team_roles.h"
+#include "agents/team_sensing.h"
 #include "agents/team_view.h"
-#include "messages/seed_mix.h"
 
 namespace mslsim::agents {
 
@@ -32,99 +30,59 @@ struct TeamAgent::Impl {
   AgentParams p;
   FieldGeometry field;
   TeamFrame frame;
-  std::mt19937_64 rng;  // team communication's packet loss
-
-  // Each robot's own view: its worldmodel, when it was last seen, its scene of this tick.
-  std::array<WorldModel, kRobotsPerTeam> wm;
-  std::array<double, kRobotsPerTeam> last_obs{};
-  std::array<bool, kRobotsPerTeam> active{};
-  std::array<Scene, kRobotsPerTeam> scene;
+  // Each robot's own view: its worldmodel, whether it is in play, its scene of this tick.
+  TeamSensing sensing;
+  std::array<WorldModel, kRobotsPerTeam>& wm = sensing.wm;
+  const std::array<bool, kRobotsPerTeam>& active = sensing.active;
+  std::array<Scene, kRobotsPerTeam>& scene = sensing.scene;
   RoleAssignment roles;
   std::array<SkillSelector, kRobotsPerTeam> selector;
-  // What the team shows and sends.
-  std::array<RobotStatus, kRobotsPerTeam> status{};
-  std::array<DriveCommand, kRobotsPerTeam> cmd{};
   std::vector<DecisionEvent> events;
-  std::vector<PushPlanEvent> push_plans;
   // The layers' clocks (agents.rates.*).
-  double next_share = 0.0, next_strategy = 0.0, next_eval = 0.0;
+  double next_strategy = 0.0, next_eval = 0.0;
   double last_strategy = -1.0;  // the previous strategy tick's time (none yet: -1)
   bool started = false;
-  bool evaluate_now = false;
 
-  // The parts' states.
+  // The team's representations: the game phase, the plan of a pass, the rules' clocks.
   GamePhase game;
-  RestartTakerState taker;
   TeamPlan plan;
-  CornerPlay corner;
-  CornerChooser corner_chooser;  // auto's corner play of one's own (set_corner_chooser), if any
-  CornerHook corner_hook;        // the same on the decision as made here
-  CornerDecisionRecord corner_record(const CornerDecision& d) const;  // global frame
-  std::shared_ptr<TeamController> controller;  // a team's control of one's own, if any
-  AttackerMainState attacker;
-  std::array<KeeperSave, kRobotsPerTeam> keeper{};
   std::array<BallHandlingClock, kRobotsPerTeam> ball_clock{};
-  RetouchLock lock;
   DefensiveSwitch defensive;
   std::array<double, kRobotsPerTeam> kicked_at{kLongAgo, kLongAgo, kLongAgo, kLongAgo,
                                                kLongAgo};  // s: last kick command
   AssistSpot assist;
   std::array<strategy::RobotPose, kRobotsPerTeam> set_pose{};  // this tick's set-play poses
   std::array<RobotIntent, kRobotsPerTeam> intent{};
-  std::vector<strategy::Circle> zone_obstacles;  // scratch: obstacles plus the set-piece zone
+  // The parts (agents/part.h), each owning its state, in the order of a strategy tick.
+  RestartTaker taker{p.set_play};
+  CornerPlayPart corner{p.set_play, frame};
+  AttackerMain attacker{p.skill_selector};
+  Goalkeeper keeper{p.goalkeeper};
+  TeamMotion motion{p, field, frame};
+  std::shared_ptr<TeamController> controller;  // a team's control of one's own, if any
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t), p(params), field(f), frame(t), rng(seed ^ team_key(t)), roles(params.roles) {
-    for (int i = 0; i < kRobotsPerTeam; ++i) {
-      wm[i] = WorldModel(t, i + 1, params.worldmodel, params.model, params.robot);
-      selector[i] = SkillSelector(params.skill_selector);
-      last_obs[i] = -std::numeric_limits<double>::infinity();
-      scene[i].opponents.reserve(2 * kRobotsPerTeam);
-      scene[i].obstacles.reserve(kMaxOpponentTracks + kRobotsPerTeam);
-      scene[i].obstacle_vel.reserve(kMaxOpponentTracks + kRobotsPerTeam);
-    }
+      : team(t), p(params), field(f), frame(t), sensing(t, p, field, seed), roles(params.roles) {
+    for (auto& s : selector) s = SkillSelector(params.skill_selector);
     assist.reserve(2 * kRobotsPerTeam);
     events.reserve(4 * kRobotsPerTeam);
-    push_plans.reserve(kRobotsPerTeam);
-    zone_obstacles.reserve(2 * kRobotsPerTeam + 1);
   }
 
-  double uniform() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-  void emit(DecisionEvent::Kind kind, double t, int id, std::string_view from, std::string_view to,
-            const SkillChoice* choice) {
-    events.push_back({.kind = kind,
-                      .t = t,
-                      .id = id,
-                      .from = from,
-                      .to = to,
-                      .has_rankings = choice != nullptr,
-                      .rankings = choice ? choice->rankings : SkillValues{},
-                      .weighted = choice ? choice->weighted : SkillValues{}});
-  }
-
-  // ---- refbox ----------------------------------------------------------------------------
+  // ---- refbox: the phase changes, each part hears it and resets itself ----------------------
   void on_refbox(const RefboxCommand& c) {
     const PhaseStep step = apply_refbox(game, c, team, frame);
-    switch (step.change) {
-      case PhaseChange::Stopped:
-      case PhaseChange::Halted: plan = {}; break;
-      case PhaseChange::Started:
-        // START puts a ball knocked during positioning back on its spot: what the robots saw
-        // of it before is stale (and would look like "moved 0.5 m" to the passive team).
-        for (auto& w : wm) w.ball_placed(c.t, game.set_piece.ball);
-        break;
-      case PhaseChange::Resumed: break;
-      case PhaseChange::SetPieceGiven:
-        // Each part resets itself (agents/restart_taker.h, corner_receiver.h, attacker_main.h).
-        taker = reset_on_set_piece(taker);
-        plan = {};
-        corner = reset_on_set_piece(corner, step.next.our_corner(), c.t);
-        attacker = reset_on_set_piece(attacker);
-        for (auto& s : selector) s.reset();
-        break;
-    }
+    const PhaseEvent e{step.change, step.next, c.t};
+    // START puts a ball knocked during positioning back on its spot (a stale sight of it would
+    // look like "moved 0.5 m" to the passive team).
+    if (step.change == PhaseChange::Started) sensing.ball_placed(c.t, game.set_piece.ball);
+    if (step.change != PhaseChange::Started && step.change != PhaseChange::Resumed) plan = {};
+    taker.reset(e);
+    corner.reset(e);
+    attacker.reset(e);
+    keeper.reset(e);
+    if (step.change == PhaseChange::SetPieceGiven)
+      for (auto& s : selector) s.reset();
     game = step.next;
   }
 
@@ -132,20 +90,16 @@ struct TeamAgent::Impl {
   // plan is shot, the team's filters hear of it.
   void on_kick(const SentKick& k, double now) {
     plan = plan_shot(plan, k);
-    for (auto& w : wm) {
-      w.clear_intercepted();
-      if (k.restart_filters)
-        w.ball_kicked(k.t, now);  // the ball the filters held still is moving now
-    }
+    sensing.ball_kicked(k.t, now, k.restart_filters);
   }
 
   // ---- one strategy tick ----------------------------------------------------------------
   std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
     events.clear();
-    push_plans.clear();
+    motion.begin_tick();
     if (started && t + 1e-12 < next_strategy) {
-      motion_tick(t);
-      return cmd;
+      motion.hold(t, wm, scene, intent, game, taker.id());
+      return motion.commands();
     }
     started = true;
     next_strategy = t + 1.0 / p.rates.strategy_hz;
@@ -155,24 +109,10 @@ struct TeamAgent::Impl {
         std::max(1.0 / p.rates.strategy_hz, last_strategy >= 0.0 ? t - last_strategy : 0.0);
     last_strategy = t;
 
-    // Team communication at the worldmodel rate, through a lossy channel.
-    if (t >= next_share) {
-      next_share = t + 1.0 / p.rates.worldmodel_hz;
-      share_packets(wm, active, t, [&] { return uniform() < p.worldmodel.packet_loss; });
-    }
-    for (int i = 0; i < kRobotsPerTeam; ++i) {
-      active[i] = t - last_obs[i] <= p.worldmodel.robot_timeout;
-      if (!active[i]) continue;
-      wm[i].update(t);
-      build_scene(scene[i], wm[i], t, p, field);
-      scene[i].command_period = command_period;
-    }
-    int coordinator = 0;
-    for (int i = kRobotsPerTeam; i >= 1; --i)
-      if (active[i - 1]) coordinator = i;
+    const int coordinator = sensing.update(t, command_period);
     if (coordinator == 0) {
       for (int i = 0; i < kRobotsPerTeam; ++i) set_inactive(t, i);
-      return cmd;
+      return motion.commands();
     }
     const Scene& coordinator_view = scene[coordinator - 1];
 
@@ -183,12 +123,11 @@ struct TeamAgent::Impl {
       assist.refresh(coordinator_view);
     }
     assign_roles(t, coordinator_view);
-    evaluate_now = evaluate;
-    if (game.set_play()) plan_set_play_poses(t);
+    if (game.set_play()) plan_set_play_poses(t, evaluate);
 
     for (int i = 0; i < kRobotsPerTeam; ++i)
       if (active[i]) act(t, i + 1, evaluate);
-    const AreaMoves moves = keep_penalty_area(intent, view, taker.id);
+    const AreaMoves moves = keep_penalty_area(intent, view, taker.id());
     for (int i = 0; i < kRobotsPerTeam; ++i)
       if (moves[i]) intent[i] = walk_to(intent[i], *moves[i]);
     for (int i = 0; i < kRobotsPerTeam; ++i) {
@@ -196,98 +135,72 @@ struct TeamAgent::Impl {
         set_inactive(t, i);
         continue;
       }
-      drive_robot(t, i + 1);
+      const RobotIntent& in = intent[i];
+      const std::optional<TeamMotion::Change> changed = motion.drive(
+          t, i + 1, in, scene[i], game, taker.id(), roles.roles()[i], selector[i].current());
+      if (changed)
+        events.push_back(decision_event(DecisionEvent::Kind::Action, t, i + 1,
+                                        to_string(changed->from), to_string(in.action),
+                                        in.stop || !in.choice ? nullptr : &*in.choice));
     }
-    return cmd;
+    return motion.commands();
   }
 
+  // The restart's ball in play (agents/game_phase.h), the taker chosen, its kick and its lock.
   void update_phase(double t, const Scene& coordinator_view) {
-    const SetPiece& sp = game.set_piece;
-    if (game.phase == Phase::Positioning && taker.id == 0 && sp.ours)
-      taker.id = choose_taker(sp.ball, scene, active, p.roles.goalkeeper_id);
+    taker.choose(view);
     if (game.phase == Phase::Restart) {
       const RestartWatch w =
           watch_restart(game, most_certain_own_ball(scene, active), t, p.set_play);
       game.live_ball = w.live_ball;
       if (w.in_play) {
         game.phase = Phase::Play;
-        if (taker.kick.pending) {  // in play: the kick went
-          taker.kick = confirm_restart_kick(taker.kick);
-          on_kick(taker.kick.sent(), t);
-        }
-        if (sp.ours && taker.id != 0) lock = lock_taker(taker.id, t, p.set_play);
+        if (const std::optional<SentKick> went = taker.on_in_play(t, game.set_piece.ours))
+          on_kick(*went, t);
       }
     }
-    if (lock.id != 0) {
-      const std::optional<int> holder = wm[lock.id - 1].teammate_with_ball();
-      const bool other_has = coordinator_view.ball.valid && holder && *holder != lock.id;
-      lock = release_lock(lock, t, other_has, wm[lock.id - 1].intercepted_by_opponent());
-    }
+    taker.watch_lock(view, t, coordinator_view);
   }
 
   void assign_roles(double t, const Scene& coordinator_view) {
-    const TeamRoleInputs in = team_role_inputs(
-        view, {t, coordinator_view, taker.id, lock.id, plan, kicked_at, corner.receiver, defensive},
-        roles);
+    const TeamRoleInputs in =
+        team_role_inputs(view,
+                         {t, coordinator_view, taker.id(), taker.locked(), plan, kicked_at,
+                          corner.state().receiver, defensive},
+                         roles);
     defensive = in.defensive;
     const RoleTable before = roles.roles();
     const RoleTable& now = roles.assign(in.in);
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       if (before[i] == now[i]) continue;
-      emit(DecisionEvent::Kind::Role, t, i + 1, before[i] ? to_string(*before[i]) : "",
-           now[i] ? to_string(*now[i]) : "", nullptr);
+      events.push_back(decision_event(DecisionEvent::Kind::Role, t, i + 1,
+                                      before[i] ? to_string(*before[i]) : "",
+                                      now[i] ? to_string(*now[i]) : "", nullptr));
       if (now[i] != Role::AttackerMain) selector[i].reset();
     }
   }
 
   // Every robot's set-play pose for this tick (agents/set_plays.h); the corner receiver takes
-  // its own spot (agents/corner_receiver.h) before they are separated, once a setup decision of
-  // the corner play is due, after it (agents/corner_decision.h).
-  void plan_set_play_poses(double t) {
+  // its own spot (agents/corner_play.h) before they are separated, the play decided there when
+  // a setup decision is due (the taker's selector then follows it).
+  void plan_set_play_poses(double t, bool evaluate) {
     SetPiece live = game.set_piece;
     live.ball = game.live_ball;
-    const int tk = taker.id;
+    const int tk = taker.id();
     TeamSetPlay poses = team_set_play_poses(live, roles.roles(), active, tk, scene, assist);
     for (int k = 0; k < poses.n; ++k) {
       const int i = poses.order[k];
       if (!game.our_corner() || roles.roles()[i] != Role::AttackerAssist) continue;
-      const Scene* taker_view = tk == 0 ? nullptr : active[tk - 1] ? &scene[tk - 1] : &scene[i];
-      if (p.set_play.corner_decide == CornerDecide::Setup && game.phase == Phase::Positioning &&
-          !corner.decision.made() && tk != 0 && active[tk - 1] &&
-          t - corner.t_given >= p.set_play.corner_decide_delay)
-        decide_at_setup(t, scene[i], scene[tk - 1], poses.poses[i].pos);
-      corner.receiver = corner_receiver_spot(
-          corner.receiver,
-          {scene[i], game.set_piece, poses.poses[i].pos,
-           corner_positioning(p.set_play.corner_decide, corner.decision),
-           evaluate_now && game.phase == Phase::Positioning, taker_view, taker.id, game.live_ball});
-      poses.poses[i].pos = corner.receiver.spot;
+      const PartTick<CornerSpot> c = corner.tick(
+          view, {t, i + 1, poses.poses[i].pos, tk, evaluate, tk ? &selector[tk - 1] : nullptr});
+      if (c.intent.decided) selector[tk - 1].force(corner.state().decision.chosen);
+      poses.poses[i].pos = c.intent.spot;
     }
     const auto separated = separate_set_play_poses(poses, roles.roles(), tk, live, p, field);
     for (int k = 0; k < poses.n; ++k) set_pose[poses.order[k]] = separated[poses.order[k]];
   }
 
-  // The corner play decided before START, from the rankings each play would have from its own
-  // spot as the taker sees them.
-  void decide_at_setup(double t, const Scene& receiver, const Scene& taker_view,
-                       const V2& nominal) {
-    const SetupRanks r =
-        corner_setup_ranks(receiver, taker_view, taker.id, game.set_piece, nominal, game.live_ball);
-    corner.decision =
-        decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
-    corner.decision.spot_push = r.spot_push;
-    corner.decision.spot_pass = r.spot_pass;
-    corner.decision.features =
-        corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
-                         r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
-    // A chooser of one's own sees the decision with its spots and features.
-    if (corner.strategy == CornerStrategy::Auto && corner_hook)
-      corner.decision.chosen =
-          corner_hook(corner.decision) == Skill::Push ? Skill::Push : Skill::Pass;
-    selector[taker.id - 1].force(corner.decision.chosen);
-  }
-
-  // ---- per robot --------------------------------------------------------------------------
+  // ---- per robot: which part decides ------------------------------------------------------
   void act(double t, int id, bool evaluate) {
     const int i = id - 1;
     const Scene& s = scene[i];
@@ -306,7 +219,7 @@ struct TeamAgent::Impl {
       in = at_set_play_pose(id, *role, true);
     } else if (game.phase == Phase::Restart) {
       // The taker, its pass's receiver following the plan, the others at their spots.
-      in = id == taker.id ? taker_intent(t, evaluate)
+      in = id == taker.id() ? taker_intent(t, evaluate)
            : plan.kind != TeamPlan::Kind::None && id == plan.receiver
                ? plan_intent(id)
                : at_set_play_pose(id, *role, false);
@@ -322,165 +235,53 @@ struct TeamAgent::Impl {
     if (in.selected) selector[i].commit(in.choice);
   }
 
-  // At the set-play pose: before START (and for the passive team until the ball is in play)
-  // with the handler off and the taker going round the ball to its place; after START of an
-  // own set piece, the taker's team-mates hold their spots. A corner pusher pre-orients.
   RobotIntent at_set_play_pose(int id, Role role, bool positioning) const {
-    const Scene& s = scene[id - 1];
-    RobotIntent in =
-        intent_of(hold_goal(s),
-                  role == Role::Goalkeeper ? ActionKind::KeeperCover : ActionKind::SetPlayPosition);
-    in.goal.target = set_pose[id - 1].pos;
-    in.goal.heading = set_pose[id - 1].heading;
-    if (positioning) {
-      in.goal.handler_on = false;
-      if (id == taker.id)
-        in.goal = approach_placed_ball(in.goal, game.set_piece.ball, s.self.pos, p);
-    }
-    if (const auto g =
-            corner_preorient(s, in.goal, game.set_piece, role,
-                             corner_positioning(p.set_play.corner_decide, corner.decision),
-                             corner.receiver.for_push)) {
-      in.goal = *g;
-      in.action = ActionKind::PreOrient;
-    }
-    return in;
+    return set_play_intent(view, id, role, positioning, taker.id(), corner.positioning(),
+                           corner.state().receiver.for_push);
   }
 
   RobotIntent taker_intent(double t, bool evaluate) {
-    const int id = taker.id;
-    const TakerStep st = taker_step(
-        view, {t, plan, taker, evaluate, corner.strategy, corner.decision, selector[id - 1],
-               must_release(ball_clock[id - 1], t, p.kick), &corner_hook});
-    plan = st.plan;
-    taker = st.taker;
-    if (st.confirmed) on_kick(*st.confirmed, t);
-    if (st.corner_decision) {
-      corner.decision = *st.corner_decision;
-      selector[id - 1].force(corner.decision.chosen);
-    }
-    if (st.decision) corner.active = st.corner;
-    return st.intent;
+    const int id = taker.id();
+    const PartTick<TakerStep> st = taker.tick(
+        view, {t, plan, evaluate, corner.state().strategy, corner.state().decision,
+               selector[id - 1], must_release(ball_clock[id - 1], t, p.kick), corner.hook()});
+    plan = st.intent.plan;
+    if (st.intent.confirmed) on_kick(*st.intent.confirmed, t);
+    if (corner.on_taker(st.intent)) selector[id - 1].force(corner.state().decision.chosen);
+    return st.intent.intent;
   }
 
   RobotIntent plan_intent(int id) {
     const PlanStep st =
         plan_step(plan, scene[id - 1], wm[id - 1].intercepted_by_opponent(), assist);
     plan = st.plan;
-    if (st.received && shoots_after_reception(corner.active, corner.decision))
-      attacker.must_shoot = id;
+    if (st.received && corner.shoots_after_reception()) attacker.on_corner_reception(id);
     return st.intent;
   }
 
   RobotIntent attacker_intent(double t, int id, bool evaluate) {
-    AttackerStep st = attacker_main_step(view,
-                                         {t, id, plan, selector[id - 1], status[id - 1].action,
-                                          evaluate, ball_clock[id - 1], lock.id},
-                                         std::move(attacker));
-    plan = st.plan;
-    attacker = std::move(st.state);
-    if (st.kick) on_kick(*st.kick, t);
-    return st.intent;
+    const PartTick<AttackerStep> st =
+        attacker.tick(view, {t, id, plan, selector[id - 1], motion.status()[id - 1].action,
+                             evaluate, ball_clock[id - 1], taker.locked()});
+    plan = st.intent.plan;
+    if (st.intent.kick) on_kick(*st.intent.kick, t);
+    return st.intent.intent;
   }
 
   // The role behaviours in normal play.
   RobotIntent role_intent(double t, int id, Role role, bool evaluate) {
     const Scene& s = scene[id - 1];
     if (role == Role::AttackerMain) return attacker_intent(t, id, evaluate);
-    if (role != Role::Goalkeeper) {
-      const BehaviourStep b = field_role_step(role, s, assist);
-      return intent_of(b.goal, b.action);
-    }
-    const KeeperStep k = keeper_step(s, keeper[id - 1], status[id - 1].action, t);
-    keeper[id - 1] = k.save;
-    return intent_of(k.step.goal, k.step.action);
-  }
-
-  // ---- motion ------------------------------------------------------------------------------
-  // Between strategy ticks (agents.rates.strategy_hz below the match tick): the motion layer
-  // alone, at every tick, drives each robot's held goal from its own pose brought to now
-  // (thesis §2.2.1: motion runs faster than the decisions it executes).
-  void motion_tick(double t) {
-    for (int i = 0; i < kRobotsPerTeam; ++i) {
-      if (!status[i].active || intent[i].stop) continue;
-      wm[i].advance_self(t);
-      scene[i].self = {wm[i].self_pos(), wm[i].self_vel(), wm[i].self_theta(), wm[i].has_ball()};
-      cmd[i] = motion_command(i + 1);
-    }
-  }
-
-  void drive_robot(double t, int id) {
-    const RobotIntent& in = intent[id - 1];
-    if (is_push_action(in.action) && !is_push_action(status[id - 1].action) && in.push_plan)
-      push_plans.push_back(push_plan_event(t, id, in.action, *in.push_plan));
-    if (in.stop) {
-      finish(t, id, in.action, nullptr, DriveCommand{});
-      return;
-    }
-    finish(t, id, in.action, in.choice ? &*in.choice : nullptr, motion_command(id));
-  }
-
-  // The motion layer for robot id: its intent's goal to a drive command, and the status target.
-  DriveCommand motion_command(int id) {
-    const int i = id - 1;
-    const RobotIntent& in = intent[i];
-    const Scene& s = scene[i];
-    MotionGoal goal = in.goal;
-    goal.target = goal_area_target(goal, field, p.motion);
-    // While positioning, the zone round the placed ball is an obstacle too (the taker's aside).
-    std::span<const strategy::Circle> obstacles = s.obstacles;
-    if (positions_for_set_piece(in.action, game.phase)) {
-      zone_obstacles.assign(s.obstacles.begin(), s.obstacles.end());
-      if (id != taker.id)
-        zone_obstacles.push_back(
-            set_piece_zone(game.live_ball, keep_distance(game.set_piece, p.set_play), p));
-      obstacles = zone_obstacles;
-    }
-    const DriveCommand c = drive(goal, s.self, obstacles, p.motion, p.robot, field, s.obstacle_vel);
-    status[i].target =
-        frame.to_global(goal.velocity_mode ? V2(s.self.pos + goal.velocity) : goal.target);
-    status[i].target_heading = frame.heading_to_global(goal.heading);
-    return c;
-  }
-
-  // A push's plan in the global frame (the log's push_plan): phi_s turns with the frame.
-  PushPlanEvent push_plan_event(double t, int id, ActionKind action,
-                                const PlannedPush& planned) const {
-    constexpr double kTwoPi = 2.0 * std::numbers::pi;
-    double phi = frame.flipped() ? planned.phi_s + std::numbers::pi : planned.phi_s;
-    phi = std::fmod(phi, kTwoPi);
-    if (phi < 0.0) phi += kTwoPi;
-    return {.t = t,
-            .id = id,
-            .action = action,
-            .poi = frame.to_global(planned.poi),
-            .phi_s = phi,
-            .target = frame.to_global(planned.target),
-            .v1 = frame.to_global(planned.v1),
-            .vr = frame.to_global(planned.vr),
-            .v2 = frame.to_global(planned.v2),
-            .t_ball_to_poi = planned.t_ball_to_poi,
-            .face = housing_face(planned.surface)};
-  }
-
-  void finish(double t, int id, ActionKind action, const SkillChoice* choice,
-              const DriveCommand& c) {
-    const int i = id - 1;
-    if (status[i].action != action || (choice && choice->changed))
-      emit(DecisionEvent::Kind::Action, t, id, to_string(status[i].action), to_string(action),
-           choice);
-    status[i].active = true;
-    status[i].role = roles.roles()[i];
-    status[i].action = action;
-    status[i].skill = selector[i].current();
-    cmd[i] = c;
+    const BehaviourStep b = role == Role::Goalkeeper
+                                ? keeper.tick(s, motion.status()[id - 1].action, t).intent
+                                : field_role_step(role, s, assist);
+    return intent_of(b.goal, b.action);
   }
 
   void set_inactive(double t, int i) {
-    if (status[i].role)
-      emit(DecisionEvent::Kind::Role, t, i + 1, to_string(*status[i].role), "", nullptr);
-    status[i] = {};
-    cmd[i] = {};
+    if (const std::optional<Role> had = motion.set_inactive(i))
+      events.push_back(
+          decision_event(DecisionEvent::Kind::Role, t, i + 1, to_string(*had), "", nullptr));
   }
 };
 
@@ -501,8 +302,7 @@ void TeamAgent::on_refbox(const RefboxCommand& command) {
 void TeamAgent::on_observation(const Observation& obs) {
   if (obs.team != impl_->team || obs.id < 1 || obs.id > kRobotsPerTeam) return;
   if (impl_->controller) return impl_->controller->on_observation(obs);
-  impl_->wm[obs.id - 1].on_observation(obs);
-  impl_->last_obs[obs.id - 1] = std::max(impl_->last_obs[obs.id - 1], obs.t_capture);
+  impl_->sensing.on_observation(obs);
 }
 
 std::array<DriveCommand, kRobotsPerTeam> TeamAgent::tick(double t) {
@@ -512,15 +312,15 @@ std::array<DriveCommand, kRobotsPerTeam> TeamAgent::tick(double t) {
 
 RobotStatus TeamAgent::status(int id) const {
   if (id < 1 || id > kRobotsPerTeam) return {};
-  return impl_->status[id - 1];
+  return impl_->motion.status()[id - 1];
 }
 
 std::span<const DecisionEvent> TeamAgent::decisions() const { return impl_->events; }
-std::span<const PushPlanEvent> TeamAgent::push_plans() const { return impl_->push_plans; }
+std::span<const PushPlanEvent> TeamAgent::push_plans() const { return impl_->motion.push_plans(); }
 
-void TeamAgent::set_corner_strategy(CornerStrategy s) { impl_->corner.strategy = s; }
+void TeamAgent::set_corner_strategy(CornerStrategy s) { impl_->corner.set_strategy(s); }
 std::optional<Skill> TeamAgent::corner_choice() const {
-  const CornerDecision& d = impl_->corner.decision;
+  const CornerDecision& d = impl_->corner.state().decision;
   return d.made() ? std::optional<Skill>(d.chosen) : std::nullopt;
 }
 
@@ -529,69 +329,16 @@ void TeamAgent::set_controller(std::shared_ptr<TeamController> controller) {
 }
 
 void TeamAgent::set_corner_chooser(CornerChooser chooser) {
-  Impl& m = *impl_;
-  m.corner_chooser = std::move(chooser);
-  m.corner_hook = nullptr;
-  if (m.corner_chooser)  // Impl stays where it is for the agent's life (it moves by its pointer)
-    m.corner_hook = [&m](const CornerDecision& d) { return m.corner_chooser(m.corner_record(d)); };
+  impl_->corner.set_chooser(std::move(chooser));
 }
 
 std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
-  const CornerDecision& d = impl_->corner.decision;
-  if (!d.made()) return std::nullopt;
-  return impl_->corner_record(d);
-}
-
-CornerDecisionRecord TeamAgent::Impl::corner_record(const CornerDecision& d) const {
-  const Impl& m = *this;
-  CornerDecisionRecord r;
-  r.t = d.t;
-  r.at_setup = d.at_setup;
-  r.chosen = d.chosen;
-  r.free_choice = d.free_choice;
-  r.push_rank = d.ranks.push;
-  r.pass_rank = d.ranks.pass;
-  r.push_soft = d.ranks.push_soft;
-  r.pass_soft = d.ranks.pass_soft;
-  r.failed = d.ranks.failed;
-  r.features = d.features;
-  if (d.at_setup) {
-    r.spot_push = m.frame.to_global(d.spot_push);
-    r.spot_pass = m.frame.to_global(d.spot_pass);
-  }
-  return r;
+  if (!impl_->corner.state().decision.made()) return std::nullopt;
+  return impl_->corner.record();
 }
 
 TeamBelief TeamAgent::belief() const {
-  const Impl& m = *impl_;
-  TeamBelief b;
-  const WorldModel* surest = nullptr;
-  for (int i = 0; i < kRobotsPerTeam; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const WorldModel& wm = m.wm[k];
-    if (!m.active[k] || !wm.self_valid()) continue;
-    TeamBelief::Robot r;
-    r.id = i + 1;
-    r.pos = {wm.self_pos().x(), wm.self_pos().y()};
-    r.vel = {wm.self_vel().x(), wm.self_vel().y()};
-    r.theta = wm.self_theta();
-    r.omega = wm.self_omega();
-    const V2 target = m.frame.point(m.status[k].target);
-    r.target = {target.x(), target.y()};
-    r.target_heading = m.frame.heading(m.status[k].target_heading);
-    r.action = m.status[k].action;
-    r.has_ball = wm.has_ball();
-    b.robots.push_back(r);
-    if (wm.ball().valid && (!surest || wm.ball().sigma < surest->ball().sigma)) surest = &wm;
-  }
-  if (surest) {
-    const BallBelief& ball = surest->ball();
-    b.ball = TeamBelief::Ball{
-        {ball.pos.x(), ball.pos.y()}, {ball.vel.x(), ball.vel.y()}, ball.z, ball.sigma, ball.age};
-    for (const auto& o : surest->opponents())
-      if (o.valid) b.opponents.push_back({{o.pos.x(), o.pos.y()}, {o.vel.x(), o.vel.y()}});
-  }
-  return b;
+  return team_belief(impl_->wm, impl_->active, impl_->motion.status(), impl_->frame);
 }
 
 std::optional<double> TeamAgent::bdf_estimate(int id) const {
