@@ -31,31 +31,47 @@ struct PlannedPush {
   int surface = -1;            // index into push_surfaces()
 };
 
+// The pusher's sight of the pass (when to go): how it was kicked, as the team knows it, and its
+// last reliable sight in the worldmodel.
+struct PushPassSight {
+  bool moving_seen = false;         // the pass was seen rolling (a kick command is not a kick yet)
+  strategy::BallMotion last_track;  // the last reliable sight of the pass (worldmodel) ...
+  double t_last_track = 0.0;        // ... and when
+  double t_kick = 0.0;              // when the pass was kicked ...
+  double kick_speed = 0.0;          // ... and how hard (0 = unknown: wait until it is seen)
+  V2 kick_dir = V2::Zero();         // ... and where: the kicker's heading (zero = the planned pass)
+};
+
+// How the pusher meets the ball, once committed: waiting in the pose (a static push, §3.2) or the
+// planner's dynamic push (§6.2), which follows its last feasible trajectory.
+struct PushCommitment {
+  bool static_push = false;
+  bool dynamic_push = false;          // its trajectory was feasible
+  strategy::Trajectory dynamic_plan;  // ... the last feasible one, followed in time from ...
+  double dynamic_t0 = 0.0;            // ... when it was made (s)
+  PlannedPush dynamic_push_plan;      // ... and the push it drives
+};
+
+// Where the pushed ball goes with agents.push.keeper_aim: the point past the keeper kept from the
+// last tick, once there is one.
+struct PushAim {
+  V2 point = V2::Zero();
+  bool set = false;
+};
+
 struct PushTask {
   V2 target = V2::Zero();       // where the pushed ball should go (team frame)
   V2 planned_poi = V2::Zero();  // the shooter's POI
   V2 shooter = V2::Zero();      // where the pass comes from
   V2 spot = V2::Zero();         // the pusher's fixed spot: the POI line runs from it to the target
   int shooter_id = 0;
-  bool shot = false;         // the pass is on its way
-  int surface = -1;          // chosen push surface (index into push_surfaces()), -1 = none yet
-  bool was_close = false;    // finished condition 4: the ball came within the threshold
-  bool moving_seen = false;  // the pass was seen rolling (a kick command is not a kick yet)
-  bool forced = false;       // the push must be tried (corner benchmark): no abort on cond. 3
-  bool static_push = false;  // committed to waiting in the pose (static push, §3.2)
-  bool dynamic_push =
-      false;  // committed to the planner's dynamic push (§6.2): its trajectory was feasible
-  strategy::Trajectory dynamic_plan;  // ... the last feasible one, followed in time from ...
-  double dynamic_t0 = 0.0;            // ... when it was made (s)
-  PlannedPush dynamic_push_plan;      // ... and the push it drives
-  strategy::BallMotion last_track;    // the last reliable sight of the pass (worldmodel) ...
-  double t_last_track = 0.0;          // ... and when
-  double t_kick = 0.0;                // when the pass was kicked ...
-  double kick_speed = 0.0;            // ... and how hard (0 = unknown: wait until it is seen)
-  V2 kick_dir = V2::Zero();  // ... and where: the kicker's heading (zero = the planned pass)
-  V2 aim =
-      V2::Zero();  // agents.push.keeper_aim: the point past the keeper kept from the last tick ...
-  bool aim_set = false;  // ... once there is one
+  bool shot = false;       // the pass is on its way
+  int surface = -1;        // chosen push surface (index into push_surfaces()), -1 = none yet
+  bool forced = false;     // the push must be tried (corner benchmark): no abort on cond. 3
+  bool was_close = false;  // finished condition 4: the ball came within the threshold
+  PushPassSight sight;     // when to go
+  PushCommitment commit;   // how it meets the ball
+  PushAim aim;             // where the pushed ball goes (agents.push.keeper_aim)
 };
 
 // The POI the shooter plans before it sees the pusher's mu-field: the middle of the candidate

@@ -38,9 +38,9 @@ TeamPlan plan_shot(TeamPlan plan, const SentKick& kick) {
   plan.t_shot = kick.t;
   plan.push.shot = true;
   if (kick.from) plan.push.shooter = *kick.from;
-  plan.push.t_kick = kick.t;
-  plan.push.kick_speed = kick.speed;
-  plan.push.kick_dir = V2(std::cos(kick.heading), std::sin(kick.heading));
+  plan.push.sight.t_kick = kick.t;
+  plan.push.sight.kick_speed = kick.speed;
+  plan.push.sight.kick_dir = V2(std::cos(kick.heading), std::sin(kick.heading));
   return plan;
 }
 

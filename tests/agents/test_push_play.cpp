@@ -140,7 +140,7 @@ TEST(PushPlay, FinishedCondition3AfterTheShotOnlyWhileTheBallCouldBeReceived) {
   for (const double speed : {limit - 1.0, limit + 1.0}) {
     Fixture fx;
     fx.shoot(speed, 1.0);
-    fx.task.moving_seen = true;
+    fx.task.sight.moving_seen = true;
     fx.s.ball.vel_sigma = 0.0;
     fx.s.opponents.push_back(
         {fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
@@ -232,13 +232,13 @@ TEST(PushPlay, UntilTrackedThePassIsPredictedAlongTheKickersHeading) {
     Fixture fx;
     fx.p.push.predict_from_kick_heading = heading;
     fx.task.shot = true;
-    fx.task.t_kick = 0.0;
-    fx.task.kick_speed = 6.0;
+    fx.task.sight.t_kick = 0.0;
+    fx.task.sight.kick_speed = 6.0;
     const V2 planned = (fx.task.planned_poi - fx.task.shooter).normalized();
     const double off = 0.03;  // rad: the kicker fired this far off the plan
     const V2 d(std::cos(off) * planned.x() - std::sin(off) * planned.y(),
                std::sin(off) * planned.x() + std::cos(off) * planned.y());
-    fx.task.kick_dir = d;
+    fx.task.sight.kick_dir = d;
     fx.s.t = 0.1;
     fx.s.ball.valid = false;  // the worldmodel has not got the pass yet
     const PushStep st = pusher_step(fx.s, fx.task, false);

@@ -42,16 +42,17 @@ TEST(TeamPlan, AKickMarksThePlanShot) {
   EXPECT_TRUE(restart.shot);
   EXPECT_TRUE(restart.push.shot);
   EXPECT_DOUBLE_EQ(restart.t_shot, 12.0);
-  EXPECT_DOUBLE_EQ(restart.push.t_kick, 12.0);
-  EXPECT_DOUBLE_EQ(restart.push.kick_speed, 7.5);
-  EXPECT_NEAR(restart.push.kick_dir.norm(), 1.0, 1e-12);
-  EXPECT_NEAR(std::atan2(restart.push.kick_dir.y(), restart.push.kick_dir.x()), heading, 1e-12);
+  EXPECT_DOUBLE_EQ(restart.push.sight.t_kick, 12.0);
+  EXPECT_DOUBLE_EQ(restart.push.sight.kick_speed, 7.5);
+  EXPECT_NEAR(restart.push.sight.kick_dir.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(std::atan2(restart.push.sight.kick_dir.y(), restart.push.sight.kick_dir.x()), heading,
+              1e-12);
   EXPECT_EQ(restart.push.shooter, V2(6.5, 10.5));
   // The same kick in normal play, from where the passer stands: only the shooter differs.
   const TeamPlan normal = plan_shot(plan, SentKick{12.0, 7.5, heading, V2(6.0, 10.0), true});
   EXPECT_EQ(normal.push.shooter, V2(6.0, 10.0));
-  EXPECT_EQ(normal.push.kick_dir, restart.push.kick_dir);
-  EXPECT_DOUBLE_EQ(normal.push.t_kick, restart.push.t_kick);
+  EXPECT_EQ(normal.push.sight.kick_dir, restart.push.sight.kick_dir);
+  EXPECT_DOUBLE_EQ(normal.push.sight.t_kick, restart.push.sight.t_kick);
   // No plan, nothing to mark.
   EXPECT_FALSE(plan_shot(TeamPlan{}, SentKick{1.0, 1.0, 0.0, std::nullopt, false}).shot);
 }
