@@ -30,6 +30,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_team_roles.cpp
     test_role_behaviours.cpp
     test_team_agent.cpp
+    test_parts.cpp
     ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp
   LIBS agents mslsim_config)
 

@@ -442,3 +442,30 @@ TEST(PushPlay, ADynamicPushTheRobotCannotDriveIsAStaticPush) {
   const V2 want = fx.task.target - st.poi;
   EXPECT_NEAR(std::atan2(v2.y(), v2.x()), std::atan2(want.y(), want.x()), 0.02);
 }
+
+// The push's state in its slices (agents/push_play.h): the sight of the pass remembers its last
+// reliable track, so that a ball lost from sight afterwards is pushed on that track (the same
+// straight path, so the same POI) instead of aborting as "ball_lost"; a static push, once
+// committed, stays static.
+TEST(PushPlay, TheSightRemembersThePassAndTheCommitmentHolds) {
+  Fixture fx;
+  fx.s.t = 1.0;
+  fx.shoot(4.0, 1.0);
+  const PushStep seen = pusher_step(fx.s, fx.task, false);
+  ASSERT_EQ(seen.status, PushStatus::Running) << seen.reason;
+  EXPECT_TRUE(fx.task.sight.moving_seen);
+  EXPECT_EQ(fx.task.sight.last_track.pos, fx.s.ball.pos);
+  EXPECT_DOUBLE_EQ(fx.task.sight.t_last_track, 1.0);
+  const bool committed_static = fx.task.commit.static_push;
+  EXPECT_EQ(committed_static, seen.action == ActionKind::PushStatic);
+  fx.s.t = 1.05;
+  fx.s.ball.valid = false;  // lost from sight
+  const PushStep held = pusher_step(fx.s, fx.task, false);
+  EXPECT_EQ(held.status, PushStatus::Running) << held.reason;
+  EXPECT_DOUBLE_EQ(fx.task.sight.t_last_track, 1.0);
+  EXPECT_NEAR((held.poi - seen.poi).norm(), 0.0, 1e-9);
+  EXPECT_LT(held.t_ball_to_poi, seen.t_ball_to_poi);
+  if (committed_static) {
+    EXPECT_EQ(held.action, ActionKind::PushStatic);
+  }
+}
