@@ -137,7 +137,7 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
     out.intent.goal = st.goal;
     out.intent.action = st.action;
     out.intent.push_plan = st.plan;
-    if (st.status != PushStatus::Running) out.plan = {};
+    if (st.status != PartStatus::Running) out.plan = {};
     return out;
   }
   out.intent.goal = receiver_step(s, s.self.pos, true, false).goal;

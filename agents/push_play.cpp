@@ -115,7 +115,7 @@ SurfacePose preorient_pose(PushTask& task, double heading, const AgentParams& p)
 namespace {
 
 PushStep aborted(PushStep step, std::string_view reason) {
-  step.status = PushStatus::Aborted;
+  step.status = PartStatus::Failed;
   step.reason = reason;
   return step;
 }
@@ -228,7 +228,7 @@ std::optional<PushStep> through_ball(const Scene& s, bool& was_close, const Push
   // A noisy own pose must not end the push of a ball that is still coming.
   const bool leaving = (s.ball.pos - s.self.pos).dot(s.ball.vel - s.self.vel) > 0.0;
   if (d_ball > threshold && leaving) {
-    step.status = PushStatus::Finished;
+    step.status = PartStatus::Passed;
     step.reason = "pushed";
   }
   return step;

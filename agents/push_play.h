@@ -12,6 +12,7 @@
 
 #include "agents/agents.h"
 #include "agents/motion.h"
+#include "agents/part.h"
 #include "agents/scene.h"
 
 namespace mslsim::agents {
@@ -80,13 +81,13 @@ inline double planned_poi_distance(const PushParams& p) {
   return 0.5 * (p.poi_min_dist + p.poi_max_dist);
 }
 
-enum class PushStatus : std::uint8_t { Running, Finished, Aborted };
-
+// One tick of the pusher as a part's tick (agents/part.h): running, passed when the ball was
+// pushed (§3.3.2.1 condition 4), failed when the push aborts (conditions 1-3, the ball lost).
 struct PushStep {
   ActionKind action = ActionKind::PreOrient;
   MotionGoal goal;
-  PushStatus status = PushStatus::Running;
-  std::string_view reason;  // why it finished or aborted
+  PartStatus status = PartStatus::Running;
+  std::string_view reason;  // why it passed or failed ("pushed", "ball_past_poi", ...)
   V2 poi = V2::Zero();
   double t_ball_to_poi = 0.0;
   std::optional<PlannedPush> plan;  // a push_static / push_dynamic step whose POI is planned

@@ -115,7 +115,7 @@ PlanStep plan_step(const TeamPlan& plan, const Scene& s, bool intercepted,
     goal = st.goal;
     out.intent.action = st.action;
     out.intent.push_plan = st.plan;
-    if (st.status != PushStatus::Running) {
+    if (st.status != PartStatus::Running) {
       out.plan = {};
       out.intent.action = ActionKind::MoveTo;
     }

@@ -52,7 +52,7 @@ TEST(PushPlay, PreOrientationSendsThePlannedPassToTheTarget) {
   Fixture fx;
   const PushStep st = pusher_step(fx.s, fx.task, false);
   EXPECT_EQ(st.action, ActionKind::PreOrient);
-  EXPECT_EQ(st.status, PushStatus::Running);
+  EXPECT_EQ(st.status, PartStatus::Running);
   ASSERT_GE(fx.task.surface, 0);
   EXPECT_FALSE(st.goal.handler_on);
   // §3.2 / (3.28): the robot waits where the chosen surface meets the planned POI: the surface
@@ -86,7 +86,7 @@ TEST(PushPlay, AfterTheShotThePusherHeadsForThePoiInTime) {
   Fixture fx;
   fx.shoot(4.0, 1.0);
   const PushStep st = pusher_step(fx.s, fx.task, false);
-  EXPECT_EQ(st.status, PushStatus::Running) << st.reason;
+  EXPECT_EQ(st.status, PartStatus::Running) << st.reason;
   // The POI lies on the line pusher -> target (thesis §3.3.2.1 condition 2's POI).
   const V2 w = (fx.task.target - fx.s.self.pos).normalized();
   const V2 rel = st.poi - fx.s.self.pos;
@@ -108,7 +108,7 @@ TEST(PushPlay, FinishedCondition1InterceptedAborts) {
   Fixture fx;
   fx.shoot(4.0, 1.0);
   const PushStep st = pusher_step(fx.s, fx.task, true);
-  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_EQ(st.status, PartStatus::Failed);
   EXPECT_EQ(st.reason, "intercepted");
 }
 
@@ -117,7 +117,7 @@ TEST(PushPlay, FinishedCondition2BallPastThePoiAborts) {
   fx.shoot(4.0, 1.0);
   fx.s.ball.vel = -fx.s.ball.vel;  // rolling back towards the corner: no crossing ahead
   const PushStep st = pusher_step(fx.s, fx.task, false);
-  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_EQ(st.status, PartStatus::Failed);
   EXPECT_EQ(st.reason, "ball_past_poi");
 }
 
@@ -128,7 +128,7 @@ TEST(PushPlay, FinishedCondition3AHardConditionAborts) {
   fx.s.opponents.push_back(
       {fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
   const PushStep st = pusher_step(fx.s, fx.task, false);
-  EXPECT_EQ(st.status, PushStatus::Aborted);
+  EXPECT_EQ(st.status, PartStatus::Failed);
   EXPECT_FALSE(st.reason.empty());
 }
 
@@ -146,10 +146,10 @@ TEST(PushPlay, FinishedCondition3AfterTheShotOnlyWhileTheBallCouldBeReceived) {
         {fx.s.self.pos + (fx.task.target - fx.s.self.pos) * 0.8, fx.p.robot.radius});
     const PushStep st = pusher_step(fx.s, fx.task, false);
     if (speed < limit) {
-      EXPECT_EQ(st.status, PushStatus::Aborted) << speed;
+      EXPECT_EQ(st.status, PartStatus::Failed) << speed;
       EXPECT_EQ(st.reason, "pushed_path_blocked") << speed;
     } else {
-      EXPECT_EQ(st.status, PushStatus::Running) << speed;
+      EXPECT_EQ(st.status, PartStatus::Running) << speed;
     }
   }
 }
@@ -160,12 +160,12 @@ TEST(PushPlay, FinishedCondition4TheBallCameAndWent) {
   const double threshold =
       fx.p.robot.radius + 2.0 * fx.p.robot.ball_radius + fx.p.push.finished_margin;
   fx.s.ball.pos = fx.s.self.pos + V2(threshold * 0.8, 0.0);
-  EXPECT_EQ(pusher_step(fx.s, fx.task, false).status, PushStatus::Running);
+  EXPECT_EQ(pusher_step(fx.s, fx.task, false).status, PartStatus::Running);
   EXPECT_TRUE(fx.task.was_close);
   fx.s.ball.pos = fx.s.self.pos + V2(0.0, threshold * 1.5);  // pushed away
   fx.s.ball.vel = V2(0.0, 2.0);
   const PushStep st = pusher_step(fx.s, fx.task, false);
-  EXPECT_EQ(st.status, PushStatus::Finished);
+  EXPECT_EQ(st.status, PartStatus::Passed);
   EXPECT_EQ(st.reason, "pushed");
 }
 
@@ -242,7 +242,7 @@ TEST(PushPlay, UntilTrackedThePassIsPredictedAlongTheKickersHeading) {
     fx.s.t = 0.1;
     fx.s.ball.valid = false;  // the worldmodel has not got the pass yet
     const PushStep st = pusher_step(fx.s, fx.task, false);
-    ASSERT_EQ(st.status, PushStatus::Running) << st.reason;
+    ASSERT_EQ(st.status, PartStatus::Running) << st.reason;
     // shooter + a d = planned_poi + b w, by Cramer's rule.
     const V2 w = (fx.task.target - fx.task.planned_poi).normalized();
     const V2 dir = heading ? d : planned;
@@ -349,7 +349,7 @@ DrivenPush drive_push(Fixture& fx, double dt) {
   const double a = fx.p.robot.max_accel;
   for (double t = 0.0; t < 3.0; t += dt) {
     const PushStep st = pusher_step(fx.s, fx.task, false);
-    if (st.status != PushStatus::Running) {
+    if (st.status != PartStatus::Running) {
       out.ended = std::string(st.reason) + " at t = " + std::to_string(t) + " " +
                   std::to_string(static_cast<int>(st.action));
       break;
@@ -420,7 +420,7 @@ TEST(PushPlay, ADynamicPushTheRobotCannotDriveIsAStaticPush) {
   const double to_poi = 7.5 * 0.7;
   fx.shoot(7.5, (fx.task.planned_poi - fx.task.shooter).norm() - to_poi);
   const PushStep st = pusher_step(fx.s, fx.task, false);
-  ASSERT_EQ(st.status, PushStatus::Running) << st.reason;
+  ASSERT_EQ(st.status, PartStatus::Running) << st.reason;
   ASSERT_TRUE(st.plan);
   const V2 v1 = st.plan->v1;  // the pass as it reaches the POI
   EXPECT_NEAR(v1.dot(u), 7.5 + fx.p.model.bdf * st.t_ball_to_poi, 0.01);
@@ -452,7 +452,7 @@ TEST(PushPlay, TheSightRemembersThePassAndTheCommitmentHolds) {
   fx.s.t = 1.0;
   fx.shoot(4.0, 1.0);
   const PushStep seen = pusher_step(fx.s, fx.task, false);
-  ASSERT_EQ(seen.status, PushStatus::Running) << seen.reason;
+  ASSERT_EQ(seen.status, PartStatus::Running) << seen.reason;
   EXPECT_TRUE(fx.task.sight.moving_seen);
   EXPECT_EQ(fx.task.sight.last_track.pos, fx.s.ball.pos);
   EXPECT_DOUBLE_EQ(fx.task.sight.t_last_track, 1.0);
@@ -461,7 +461,7 @@ TEST(PushPlay, TheSightRemembersThePassAndTheCommitmentHolds) {
   fx.s.t = 1.05;
   fx.s.ball.valid = false;  // lost from sight
   const PushStep held = pusher_step(fx.s, fx.task, false);
-  EXPECT_EQ(held.status, PushStatus::Running) << held.reason;
+  EXPECT_EQ(held.status, PartStatus::Running) << held.reason;
   EXPECT_DOUBLE_EQ(fx.task.sight.t_last_track, 1.0);
   EXPECT_NEAR((held.poi - seen.poi).norm(), 0.0, 1e-9);
   EXPECT_LT(held.t_ball_to_poi, seen.t_ball_to_poi);
