@@ -291,32 +291,33 @@ std::optional<PushStep> planner_push(const Scene& s, PushCommitment& c, const Me
   return step;
 }
 
-// Meeting the ball at the POI. The surface rotation: static push first; then, for the velocity
-// the robot will have, the push angle (the thesis' Alg. 3.1 replaced by the exact search).
-PushStep meet_ball(const Scene& s, PushTask& task, const MeetPoint& m, const V2& aim,
-                   PushStep step) {
+// Meeting the ball at the POI with the task's `surface` (chosen now if none is yet) as committed
+// (`c`). The surface rotation: static push first; then, for the velocity the robot will have,
+// the push angle (the thesis' Alg. 3.1 replaced by the exact search).
+PushStep meet_ball(const Scene& s, int& surface, PushCommitment& c, const MeetPoint& m,
+                   const V2& aim, PushStep step) {
   const AgentParams& p = *s.params;
   const strategy::ImpactCoefficients coeffs{p.model.e_n, p.model.e_t};
   const V2 v2_dir = aim - m.poi;
   const strategy::PushSolution st = strategy::solve_static_push(m.v1, v2_dir, coeffs);
   double phi = st.feasible ? st.phi_s : 0.0;
-  if (task.surface < 0) task.surface = best_surface(m.poi, phi, s.self.theta, p.robot).surface;
-  SurfacePose sp = surface_pose(task.surface, m.poi, phi, p.robot);
+  if (surface < 0) surface = best_surface(m.poi, phi, s.self.theta, p.robot).surface;
+  SurfacePose sp = surface_pose(surface, m.poi, phi, p.robot);
 
   // A plan the robot cannot drive would leave it standing with its surface turned for a velocity
   // it does not have: without a feasible trajectory the push is planned as without the planner.
   // (A push committed to standing plans no trajectory: it could not become dynamic.)
   if (p.motion.planner == MotionPlanner::TimeVelocity && p.push.dynamic_push_speed > 0.0 &&
-      !task.commit.static_push)
-    if (std::optional<PushStep> dyn = planner_push(s, task.commit, m, aim, step)) return *dyn;
+      !c.static_push)
+    if (std::optional<PushStep> dyn = planner_push(s, c, m, aim, step)) return *dyn;
 
   // Static push (§3.2): a pose the robot can reach and stop in before the ball does is waited
   // for standing, pre-oriented for the ball's current path; once chosen, it stays a static push
   // (a robot slowing into the pose would otherwise switch to a dynamic push at the last moment).
   const double dist_static = (sp.pose.pos - s.self.pos).norm();
-  if (task.commit.static_push || dist_static <= p.motion.arrive_tolerance ||
+  if (c.static_push || dist_static <= p.motion.arrive_tolerance ||
       rest_to_rest_time(dist_static, p.robot.max_speed, p.robot.max_accel) <= m.t_ball) {
-    task.commit.static_push = true;
+    c.static_push = true;
     step.action = ActionKind::PushStatic;
     step.goal.target = sp.pose.pos;
     step.goal.heading = sp.pose.heading;
@@ -339,7 +340,7 @@ PushStep meet_ball(const Scene& s, PushTask& task, const MeetPoint& m, const V2&
     const strategy::PushSolution pa = strategy::solve_push_angle(req);
     if (pa.feasible) {
       phi = pa.phi_s;
-      sp = surface_pose(task.surface, m.poi, phi, p.robot);
+      sp = surface_pose(surface, m.poi, phi, p.robot);
       vl = strategy::velocity_limiting(s.self.pos, sp.pose.pos, m.t_ball, p.push.target_behind);
     }
   }
@@ -370,7 +371,7 @@ PushStep pusher_track(const Scene& s, PushTask& task, bool intercepted, bool bal
   step.t_ball_to_poi = m.t_ball;
   if (const std::string_view failed = failed_condition(s, task, m); !failed.empty())
     return aborted(step, failed);
-  return meet_ball(s, task, m, aim, step);
+  return meet_ball(s, task.surface, task.commit, m, aim, step);
 }
 
 // ---- when to go: the pass as the pusher knows it -----------------------------------------------
