@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -292,11 +293,18 @@ TEST(BatchRanks, AStopHandsOutNoMorePiecesAndKeepsWhatFinished) {
 
 TEST(BatchRanks, AWorkersFailureFailsTheBatchOnRankZeroNamingTheRankAndHost) {
   for (const bool input : {false, true}) {
+    // Ranks 0 and 1 hold their pieces until rank 2 has been handed one (or 5 s have passed), so
+    // that a late-starting rank 2 thread on a loaded machine still meets a piece to fail on.
+    std::atomic<bool> rank2_started{false};
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     const RankRun run = run_on_ranks(3, 40, 2, {}, [&](int rank, std::int64_t i) -> json {
       if (rank == 2) {
+        rank2_started = true;
         if (input) throw InputError("team file 'x.json' cannot be read");
         throw std::runtime_error("piece " + std::to_string(i) + " broke");
       }
+      while (!rank2_started && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
       return play_toy(i);
     });
     ASSERT_TRUE(run.errors[0]) << "rank 0 must fail";
