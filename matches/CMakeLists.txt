@@ -53,7 +53,7 @@ set(MATCHES_SOURCES
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp
   match/goal_line_crossing.cpp match/push_tally.cpp match/match_runner.cpp match/kpi.cpp
-  match/log_tables.cpp plugin/plugin_library.cpp plugin/plugin_team.cpp
+  match/log_tables.cpp plugin/plugin_library.cpp plugin/plugin_team.cpp plugin/plugin_guard.cpp
   experiments/experiment_cor.cpp experiments/experiment_push_accuracy.cpp
   batch/batch.cpp batch/batch_ranks.cpp batch/rank_messages.cpp batch/mpi_ranks.cpp
   batch/batch_progress.cpp batch/ledger.cpp batch/ledger_digest.cpp batch/batch_ledger.cpp

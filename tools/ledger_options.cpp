@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "matches/batch/mpi_ranks.h"
+#include "matches/plugin/plugin_guard.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -82,6 +83,9 @@ void run_with_ledger(const LedgerCli& o, const std::function<void(const LedgerOp
     return;
   }
   const StopSignals signals;
+  // A plugin that crashes ends the run (matches/plugin/plugin_guard.h): its line says what is kept.
+  set_plugin_crash_advice("finished pieces are kept in the ledger '" + o.path +
+                          "': fix the plugin and rerun with --resume: " + resume_command());
   const LedgerOptions options{o.path, o.resume, [] { return stop_signal.load() != 0; }};
   try {
     body(&options);

@@ -1,6 +1,9 @@
 #include "matches/batch/batch_ledger.h"
 
+#include <iostream>
+
 #include "matches/batch/batch_progress.h"
+#include "matches/config/team_file.h"
 #include "matches/batch/mpi_ranks.h"
 
 namespace mslsim {
@@ -16,6 +19,26 @@ BatchStopped::BatchStopped(const std::string& ledger_path, std::int64_t recorded
       recorded(recorded_pieces),
       total(total_pieces) {}
 
+namespace {
+
+// A resume whose plugin teams' libraries differ from those of the ledger's last session says so:
+// the pieces it holds were played with the old ones (docs/plugins.md "Plugins and the ledger").
+void say_changed_plugins(const Ledger& ledger, const json& plugins, std::size_t done,
+                         const std::string& unit) {
+  const json before = ledger.last_session_plugins().value_or(json::object());
+  for (const auto& [team, digest] : plugins.items()) {
+    if (!before.contains(team) || before[team] == digest) continue;
+    std::cerr << "mslsim: note: the plugin of team '" << team << "' has changed since the ledger '"
+              << ledger.path() << "' was last written (library digest "
+              << before[team].get<std::string>() << ", now " << digest.get<std::string>()
+              << "): its " << done << " finished " << unit
+              << " were played with the old library and are kept; the rest are played with this "
+                 "one (the sessions table records both)\n";
+  }
+}
+
+}  // namespace
+
 json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options,
                         const json& identity, const std::optional<LedgerTable>& table) {
   // Under MPI ranks only rank 0 opens the ledger (its `finished` hook sees every rank's
@@ -24,8 +47,13 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   std::optional<Ledger> ledger;
   std::map<std::int64_t, json> done;
   if (options && root) {
-    ledger.emplace(Ledger::open(options->path, identity, options->resume, table));
+    // The plugins' digests are the session's, not the run's: a fixed plugin resumes the ledger.
+    const json plugins = plugin_digests(identity);
+    ledger.emplace(
+        Ledger::open(options->path, without_plugin_digests(identity), options->resume, table));
     done = ledger->done();
+    if (!done.empty()) say_changed_plugins(*ledger, plugins, done.size(), batch.unit);
+    ledger->set_session_plugins(plugins);
     if (auto stored = ledger->result()) {  // finished before: nothing to play
       // The other ranks have joined this batch: close it with every piece done.
       if (process_ranks() > 1) run_batch(batch.pieces, batch.play, batch.threads, done);

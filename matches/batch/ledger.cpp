@@ -355,7 +355,7 @@ void create_ledger(const std::string& path, const json& identity,
           "NULL)");
       c.exec(
           "CREATE TABLE sessions(session INTEGER PRIMARY KEY, started_utc TEXT NOT NULL, "
-          "pieces_at_start INTEGER NOT NULL, command_line TEXT)");
+          "pieces_at_start INTEGER NOT NULL, command_line TEXT, plugins TEXT)");
       if (table) c.exec(create_table_sql(*table));
       const Stmt s = c.prepare(
           "INSERT INTO run(id, schema, identity, created_utc, digest) VALUES (1, ?1, ?2, ?3, ?4)");
@@ -434,6 +434,7 @@ struct Ledger::Impl {
   std::vector<json::json_pointer> pointers;
   Stmt insert_piece, insert_row;
   std::string identity;  // the stored identity's text: what every digest is keyed with
+  json session_plugins;  // this session's plugin digests (set_session_plugins)
   bool in_transaction = false, finished = false, session_noted = false;
   int pending = 0;
   std::chrono::steady_clock::time_point since;
@@ -457,11 +458,20 @@ struct Ledger::Impl {
   // The session's row, written with this session's first change: a resume refused before it
   // does any work leaves the file as it was.
   void note_session() {
+    // A ledger made before sessions had their plugins gets the column (additive: older binaries
+    // read the rows as before).
+    const auto columns = table_columns(db, "sessions");
+    if (std::find(columns.begin(), columns.end(), "plugins") == columns.end())
+      db.exec("ALTER TABLE sessions ADD COLUMN plugins TEXT");
     const Stmt s = db.prepare(
-        "INSERT INTO sessions(started_utc, pieces_at_start, command_line) VALUES (?1, "
-        "(SELECT count(*) FROM pieces), ?2)");
+        "INSERT INTO sessions(started_utc, pieces_at_start, command_line, plugins) VALUES (?1, "
+        "(SELECT count(*) FROM pieces), ?2, ?3)");
     bind_text(s.get(), 1, utc_now());
     bind_text(s.get(), 2, process_command_line());
+    if (session_plugins.is_object() && !session_plugins.empty())
+      bind_text(s.get(), 3, session_plugins.dump());
+    else
+      sqlite3_bind_null(s.get(), 3);
     db.step(s.get(), "recording the session");
     session_noted = true;
   }
@@ -545,6 +555,21 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume,
   return Ledger(std::move(impl));
 }
 
+void Ledger::set_session_plugins(const json& plugins) {
+  if (impl_->session_noted)
+    throw std::logic_error("ledger: the session's plugins are set after its first change");
+  impl_->session_plugins = plugins;
+}
+
+std::optional<json> Ledger::last_session_plugins() const {
+  const auto columns = table_columns(impl_->db, "sessions");
+  if (std::find(columns.begin(), columns.end(), "plugins") == columns.end()) return std::nullopt;
+  const auto text = impl_->db.text(
+      "SELECT plugins FROM sessions WHERE plugins IS NOT NULL ORDER BY session DESC LIMIT 1");
+  if (!text) return std::nullopt;
+  return parse_stored(impl_->db, *text, "the sessions table's plugins");
+}
+
 std::map<std::int64_t, json> Ledger::done() const {
   return read_records(impl_->db, impl_->identity);
 }
@@ -625,24 +650,8 @@ LedgerSnapshot read_ledger(const std::string& path) {
 
 json binary_identity() {
   static const json identity = [] {
-    // FNV-1a 64 of the running executable's bytes.
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    std::ifstream exe("/proc/self/exe", std::ios::binary);
-    std::vector<char> buf(1 << 16);
-    bool any = false;
-    while (exe) {
-      exe.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-      const auto n = static_cast<std::size_t>(exe.gcount());
-      for (std::size_t i = 0; i < n; ++i) {
-        h ^= static_cast<unsigned char>(buf[i]);
-        h *= 0x100000001b3ull;
-      }
-      any = any || n > 0;
-    }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    return json{{"version", MSLSIM_VERSION},
-                {"binary", any ? std::string(hex) : std::string("unknown")}};
+    const auto digest = file_digest("/proc/self/exe");  // the running executable's bytes
+    return json{{"version", MSLSIM_VERSION}, {"binary", digest.value_or("unknown")}};
   }();
   return identity;
 }

@@ -8,7 +8,9 @@
 //   run(id = 1, schema, identity, created_utc, result, finished_utc, digest, result_digest)
 //                                                      the run; result NULL until done
 //   pieces(piece INTEGER PRIMARY KEY, record TEXT, digest TEXT)   a finished piece's JSON record
-//   sessions(session, started_utc, pieces_at_start, command_line)  each session that changed it
+//   sessions(session, started_utc, pieces_at_start, command_line, plugins)  each session that
+//                                                      changed it; plugins: the digests of the
+//                                                      plugin teams' libraries it played with
 // Every stored identity, record and result carries its digest (ledger_digest.h), checked on
 // every read: a mismatch is an InputError naming the ledger and the row.
 //   and a kind's own table when given (games for tournaments, episodes for corners and sweeps):
@@ -72,6 +74,11 @@ class Ledger {
   ~Ledger();  // commits what is pending
 
   std::map<std::int64_t, nlohmann::json> done() const;  // finished pieces' records
+  // This session's plugin teams {team name: library digest}, written in its sessions row (set it
+  // before the first record; an empty object or null writes NULL), and the newest row's that has
+  // any (docs/plugins.md "Plugins and the ledger").
+  void set_session_plugins(const nlohmann::json& plugins);
+  std::optional<nlohmann::json> last_session_plugins() const;
   // Durable within a bounded delay (kLedgerCommitPieces / kLedgerCommitInterval). A piece is
   // recorded once: a second record of it is a std::logic_error, and so is a record holding NaN
   // or infinity (JSON has no text for them). Doubles read back bit for bit.

@@ -1,6 +1,8 @@
 #include "matches/batch/ledger_digest.h"
 
 #include <cstdio>
+#include <fstream>
+#include <vector>
 
 #include "messages/seed_mix.h"
 
@@ -19,13 +21,27 @@ std::string hex16(std::uint64_t h) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = kFnvOffset;
+std::uint64_t fnv1a64(std::string_view bytes) { return fnv1a64(bytes, kFnvOffset); }
+
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);
     h *= kFnvPrime;
   }
   return h;
+}
+
+std::optional<std::string> file_digest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::uint64_t h = kFnvOffset;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    h = fnv1a64(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())), h);
+  }
+  if (in.bad()) return std::nullopt;
+  return hex16(h);
 }
 
 std::string identity_digest(std::string_view identity_text) {

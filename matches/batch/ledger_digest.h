@@ -10,12 +10,19 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
 namespace mslsim {
 
 std::uint64_t fnv1a64(std::string_view bytes);
+// FNV-1a 64 continued from `h` (the hash of the bytes before): chunks give the hash of the whole.
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h);
+
+// FNV-1a 64 of a file's bytes, as 16 lower-case hex digits (the binary of binary_identity, a
+// plugin team's library); nullopt when it cannot be read.
+std::optional<std::string> file_digest(const std::string& path);
 
 // The identity's own digest (stored in run.digest): 16 lower-case hex digits.
 std::string identity_digest(std::string_view identity_text);

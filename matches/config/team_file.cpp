@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "matches/batch/ledger_digest.h"
 #include "matches/plugin/plugin_library.h"
 
 namespace mslsim {
@@ -121,7 +122,8 @@ std::vector<TeamLayer> read_chain(std::string_view name_or_path) {
 TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
                       std::optional<TeamScope> side) {
   const std::vector<TeamLayer> chain = read_chain(name_or_path);
-  TeamSpec team{chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}, {}};
+  TeamSpec team{
+      chain.front().doc["name"].get<std::string>(), base, chain.front().origin, {}, {}, {}};
   for (std::size_t i = 1; i < chain.size(); ++i) team.extends.push_back(chain[i].origin);
   // The nearest plugin of the chain (a preset has none: it has no folder), loaded once to check it.
   for (const TeamLayer& layer : chain)
@@ -131,6 +133,9 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
       if (path.is_relative()) path = *layer.dir / path;
       team.plugin = path.lexically_normal().string();
       check_plugin(team.plugin, layer.label);
+      const auto digest = file_digest(team.plugin);
+      if (!digest) throw InputError(layer.label + ": plugin '" + team.plugin + "': cannot be read");
+      team.plugin_digest = *digest;
       break;
     }
   // The root first: each team overrides only what it names.
@@ -185,12 +190,45 @@ json team_json(const TeamSpec& team) {
             {"origin", team.origin},
             {"extends", team.extends},
             {"config_hash", team_config_hash(team)}};
-  if (!team.plugin.empty()) j["plugin"] = team.plugin;
+  if (!team.plugin.empty()) {
+    j["plugin"] = team.plugin;
+    j["plugin_digest"] = team.plugin_digest;
+  }
   return j;
 }
 
 json teams_json(const TeamSpec& home, const TeamSpec& away) {
   return {{"home", team_json(home)}, {"away", team_json(away)}};
+}
+
+json without_plugin_digests(json teams) {
+  if (teams.is_object()) {
+    teams.erase("plugin_digest");
+    for (auto& [key, value] : teams.items()) value = without_plugin_digests(std::move(value));
+  } else if (teams.is_array()) {
+    for (auto& value : teams) value = without_plugin_digests(std::move(value));
+  }
+  return teams;
+}
+
+namespace {
+
+void collect_plugin_digests(const json& j, json& digests) {
+  if (j.is_object()) {
+    if (j.contains("plugin_digest") && j.contains("name") && j["name"].is_string())
+      digests[j["name"].get<std::string>()] = j["plugin_digest"];
+    for (const auto& [key, value] : j.items()) collect_plugin_digests(value, digests);
+  } else if (j.is_array()) {
+    for (const auto& value : j) collect_plugin_digests(value, digests);
+  }
+}
+
+}  // namespace
+
+json plugin_digests(const json& teams) {
+  json digests = json::object();
+  collect_plugin_digests(teams, digests);
+  return digests;
 }
 
 namespace {

@@ -40,9 +40,16 @@ TeamSpec load_team(std::string_view name_or_path, const Config& base, TeamScope 
 nlohmann::json team_agents_json(const TeamSpec& team);
 std::string team_config_hash(const TeamSpec& team);
 
-// {"name", "origin", "extends", "config_hash"} of a team; {"home": .., "away": ..} of both.
+// {"name", "origin", "extends", "config_hash"} of a team, with "plugin" and "plugin_digest" for a
+// plugin team; {"home": .., "away": ..} of both.
 nlohmann::json team_json(const TeamSpec& team);
 nlohmann::json teams_json(const TeamSpec& home, const TeamSpec& away);
+// A teams block (or any JSON holding team blocks) without the plugins' digests: what a ledger's
+// identity keeps, so that a rebuilt plugin resumes its ledger (docs/plugins.md "Plugins and the
+// ledger").
+nlohmann::json without_plugin_digests(nlohmann::json teams);
+// {team name: plugin_digest} of every team block in `teams` with a plugin (an empty object: none).
+nlohmann::json plugin_digests(const nlohmann::json& teams);
 
 // The run's configuration hash (results' "config_hash"): the world's keys and both teams'
 // resolved agents.*, no display-only key. Equal resolutions hash equal however they were spelled.

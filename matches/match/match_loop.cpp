@@ -45,7 +45,9 @@ ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const Te
           agent_params(away.config),
           config.number("log.rate_hz"),
           home.plugin,
-          away.plugin};
+          away.plugin,
+          home.name,
+          away.name};
 }
 
 struct MatchLoop::Impl {
@@ -58,17 +60,18 @@ struct MatchLoop::Impl {
         home(Team::Home, r.home, physics.field, mix(seed, episode, kHomeAgentStream)),
         away(Team::Away, r.away, physics.field, mix(seed, episode, kAwayAgentStream)),
         log_period(1.0 / r.log_rate_hz) {
-    attach_plugin(Team::Home, r.home_plugin, r.home, seed, episode);
-    attach_plugin(Team::Away, r.away_plugin, r.away, seed, episode);
+    attach_plugin(Team::Home, r.home_plugin, r.home_name, r.home, seed, episode);
+    attach_plugin(Team::Away, r.away_plugin, r.away_name, r.away, seed, episode);
   }
 
   // A plugin team (docs/plugins.md) drives its team or chooses its corner plays, as it says.
-  void attach_plugin(Team t, const std::string& path, const agents::AgentParams& params,
-                     std::uint64_t seed, std::uint64_t episode) {
+  void attach_plugin(Team t, const std::string& path, const std::string& name,
+                     const agents::AgentParams& params, std::uint64_t seed, std::uint64_t episode) {
     if (path.empty()) return;
-    auto plugin = std::make_shared<PluginTeam>(
-        open_plugin(path, std::string(to_string(t)) + " team"),
-        PluginTeamSetup{t, seed, episode, physics.field, physics.robot, params.rates.strategy_hz});
+    auto plugin =
+        std::make_shared<PluginTeam>(open_plugin(path, std::string(to_string(t)) + " team"),
+                                     PluginTeamSetup{t, name, seed, episode, physics.field,
+                                                     physics.robot, params.rates.strategy_hz});
     if (plugin->chooses_corner())
       team(t).set_corner_chooser([p = plugin.get()](const agents::CornerDecisionRecord& d) {
         return p->choose_corner(d);

@@ -34,7 +34,8 @@ struct TeamSpec {
   Config config;
   std::string origin;                // the preset's name or the team file's path
   std::vector<std::string> extends;  // the presets and files it extends, nearest first
-  std::string plugin;  // a plugin team's shared library (docs/plugins.md), checked; "" none
+  std::string plugin;         // a plugin team's shared library (docs/plugins.md), checked; "" none
+  std::string plugin_digest;  // FNV-1a 64 of that library's bytes (16 hex digits); "" none
 };
 
 struct MatchSpec {
@@ -54,6 +55,7 @@ struct ResolvedMatch {
   agents::AgentParams away;
   double log_rate_hz = 0.0;
   std::string home_plugin, away_plugin;  // TeamSpec::plugin of each side
+  std::string home_name, away_name;      // TeamSpec::name of each side (a plugin's crash names it)
 };
 ResolvedMatch resolve_match(const Config& config, const TeamSpec& home, const TeamSpec& away);
 

@@ -12,7 +12,9 @@ PluginLibrary::PluginLibrary(const std::string& path, const std::string& label) 
   const std::string who = label + ": plugin '" + path + "'";
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(who + ": no such file");
-  handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // A name without a slash is a file here, not a library for dlopen to search its path for.
+  const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle_) {
     const char* why = dlerror();
     throw InputError(who + ": not a shared library that loads (" +

@@ -25,7 +25,7 @@ double clamp_command(double value, double lo, double hi, bool& clamped) {
 }
 
 PluginTeam::PluginTeam(std::shared_ptr<const PluginLibrary> library, const PluginTeamSetup& setup)
-    : library_(std::move(library)), setup_(setup) {
+    : library_(std::move(library)), setup_(setup), site_{setup.name, library_->path()} {
   mslsim_plugin_setup s{};
   s.abi_version = MSLSIM_PLUGIN_ABI_VERSION;
   s.team = setup.team == Team::Home ? 0 : 1;
@@ -40,9 +40,15 @@ PluginTeam::PluginTeam(std::shared_ptr<const PluginLibrary> library, const Plugi
   s.max_omega = setup.robot.max_omega;
   s.max_kick_speed = setup.robot.max_kick_speed;
   s.strategy_hz = setup.strategy_hz;
-  if (library_->create()(&s, &plugin_) != 0)
-    throw std::runtime_error("plugin team (" + std::string(to_string(setup.team)) + ", '" +
-                             library_->path() + "'): mslsim_plugin_create refused");
+  int refused = 0;
+  {
+    const PluginCallGuard guard(site_, "mslsim_plugin_create");
+    refused = library_->create()(&s, &plugin_);
+  }
+  if (refused != 0)
+    throw std::runtime_error("plugin team '" + setup.name + "' (" +
+                             std::string(to_string(setup.team)) + ", '" + library_->path() +
+                             "'): mslsim_plugin_create refused");
   input_.last_command.kind = MSLSIM_STOP;
   input_.last_command.team = -1;
   input_.last_command.t = -1.0;
@@ -53,7 +59,9 @@ PluginTeam::PluginTeam(std::shared_ptr<const PluginLibrary> library, const Plugi
 }
 
 PluginTeam::~PluginTeam() {
-  if (plugin_.destroy) plugin_.destroy(plugin_.self);
+  if (!plugin_.destroy) return;
+  const PluginCallGuard guard(site_, "destroy");
+  plugin_.destroy(plugin_.self);
 }
 
 agents::Skill PluginTeam::choose_corner(const agents::CornerDecisionRecord& d) {
@@ -68,6 +76,7 @@ agents::Skill PluginTeam::choose_corner(const agents::CornerDecisionRecord& d) {
   c.push_failed = d.failed;
   c.episode = static_cast<std::int32_t>(setup_.episode);
   c.seed = setup_.seed;
+  const PluginCallGuard guard(site_, "choose_corner");
   return plugin_.choose_corner(plugin_.self, &c) != 0 ? agents::Skill::Push : agents::Skill::Pass;
 }
 
@@ -78,7 +87,9 @@ void PluginTeam::on_refbox(const RefboxCommand& command) {
   r.ball_x = command.ball.x;
   r.ball_y = command.ball.y;
   r.t = command.t;
-  if (plugin_.on_refbox) plugin_.on_refbox(plugin_.self, &r);
+  if (!plugin_.on_refbox) return;
+  const PluginCallGuard guard(site_, "on_refbox");
+  plugin_.on_refbox(plugin_.self, &r);
 }
 
 void PluginTeam::on_observation(const Observation& obs) {
@@ -131,7 +142,10 @@ std::array<DriveCommand, kRobotsPerTeam> PluginTeam::tick(double t) {
   next_tick_ = std::max(next_tick_ + 1.0 / setup_.strategy_hz, t);
   input_.t = t;
   mslsim_robot_command out[MSLSIM_ROBOTS_PER_TEAM] = {};
-  plugin_.tick(plugin_.self, &input_, out);
+  {
+    const PluginCallGuard guard(site_, "tick");
+    plugin_.tick(plugin_.self, &input_, out);
+  }
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     held_[static_cast<std::size_t>(i)] = command_of(out[i], i + 1, t);
     input_.robots[i].fresh = 0;

@@ -18,6 +18,7 @@
 #include "agents/plugin/mslsim_plugin.h"
 #include "agents/team_controller.h"
 #include "engine/engine.h"
+#include "matches/plugin/plugin_guard.h"
 #include "matches/plugin/plugin_library.h"
 #include "messages/field_geometry.h"
 
@@ -25,6 +26,7 @@ namespace mslsim {
 
 struct PluginTeamSetup {
   Team team = Team::Home;
+  std::string name;  // the team's name (a crash of its plugin names it: plugin_guard.h)
   std::uint64_t seed = 0, episode = 0;
   FieldGeometry field;
   engine::RobotParams robot;
@@ -49,7 +51,8 @@ double clamp_command(double value, double lo, double hi, bool& clamped);
 class PluginTeam : public agents::TeamController {
  public:
   // Calls the plugin's mslsim_plugin_create; std::runtime_error naming the team and the file when
-  // it refuses.
+  // it refuses. Every call into the plugin runs under a PluginCallGuard (a crash ends the run
+  // naming the team).
   PluginTeam(std::shared_ptr<const PluginLibrary> library, const PluginTeamSetup& setup);
   ~PluginTeam() override;
   PluginTeam(const PluginTeam&) = delete;
@@ -69,6 +72,7 @@ class PluginTeam : public agents::TeamController {
   DriveCommand command_of(const mslsim_robot_command& c, int id, double t);
   std::shared_ptr<const PluginLibrary> library_;
   PluginTeamSetup setup_;
+  PluginSite site_;  // every call into the plugin is guarded (plugin_guard.h)
   mslsim_plugin plugin_{};
   mslsim_team_input input_{};
   std::array<DriveCommand, kRobotsPerTeam> held_{};

@@ -183,7 +183,9 @@ ResolvedMatch TournamentBatch::match_params(std::int64_t piece) const {
           agents_[static_cast<std::size_t>(g.away)],
           req_.config.number("log.rate_hz"),
           entrants_[static_cast<std::size_t>(g.home)].team.plugin,
-          entrants_[static_cast<std::size_t>(g.away)].team.plugin};
+          entrants_[static_cast<std::size_t>(g.away)].team.plugin,
+          entrants_[static_cast<std::size_t>(g.home)].name,
+          entrants_[static_cast<std::size_t>(g.away)].name};
 }
 
 json TournamentBatch::play(std::int64_t piece) const {

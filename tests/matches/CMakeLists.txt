@@ -56,7 +56,7 @@ endif()
 
 # The batch ledger: the library (SQLite opened directly, as a user's sqlite3 sees the file) and
 # the command line killed and resumed; the longer kill runs carry the label heavy.
-mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp test_ledger_digest.cpp LIBS matches SQLite::SQLite3)
+mslsim_add_test_suite(NAME ledger_tests SOURCES test_ledger.cpp test_ledger_digest.cpp test_plugin_digests.cpp LIBS matches SQLite::SQLite3)
 target_compile_definitions(ledger_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 foreach(suite ledger_cli_tests heavy_ledger_cli_tests)
   mslsim_add_test_suite(NAME ${suite} SOURCES test_ledger_cli.cpp LIBS matches SQLite::SQLite3)
@@ -80,7 +80,7 @@ foreach(plugin wrong_abi wild_commands)
   target_link_libraries(test_plugin_${plugin} PRIVATE m)
   set_target_properties(test_plugin_${plugin} PROPERTIES C_VISIBILITY_PRESET hidden)
 endforeach()
-mslsim_add_test_suite(NAME plugin_tests SOURCES test_plugin_team.cpp LIBS matches)
+mslsim_add_test_suite(NAME plugin_tests SOURCES test_plugin_team.cpp test_plugin_guard.cpp LIBS matches)
 add_dependencies(plugin_tests test_plugin_wrong_abi test_plugin_wild_commands striker_team corner_selector)
 target_compile_definitions(plugin_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
   WRONG_ABI_PLUGIN="$<TARGET_FILE:test_plugin_wrong_abi>" WILD_PLUGIN="$<TARGET_FILE:test_plugin_wild_commands>"

@@ -5,6 +5,21 @@ mslsim_add_test_suite(NAME cli_tests SOURCES test_cli.cpp test_cli_teams.cpp tes
 add_dependencies(cli_tests mslsim)
 target_compile_definitions(cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
   MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}" MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A plugin that crashes ends the run naming its team, and its ledger resumes with the fixed
+# plugin (docs/plugins.md): one test plugin built twice, crashing at its N-th tick of episode K and fixed.
+foreach(build crashing fixed)
+  add_library(test_plugin_chaser_${build} MODULE plugins/chaser.c)
+  target_include_directories(test_plugin_chaser_${build} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(test_plugin_chaser_${build} PRIVATE m)
+  set_target_properties(test_plugin_chaser_${build} PROPERTIES C_VISIBILITY_PRESET hidden C_STANDARD 11)
+  target_compile_options(test_plugin_chaser_${build} PRIVATE -ffp-contract=off)
+endforeach()
+target_compile_definitions(test_plugin_chaser_crashing PRIVATE CRASH_EPISODE=40 CRASH_AT_TICK=100)
+mslsim_add_test_suite(NAME plugin_cli_tests SOURCES test_cli_plugin_crash.cpp LIBS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(plugin_cli_tests mslsim test_plugin_chaser_crashing test_plugin_chaser_fixed)
+target_compile_definitions(plugin_cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
+  MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}" CRASHING_PLUGIN="$<TARGET_FILE:test_plugin_chaser_crashing>"
+  FIXED_PLUGIN="$<TARGET_FILE:test_plugin_chaser_fixed>")
 # The command line's option parsing, without the binary.
 mslsim_add_test_suite(NAME cli_options_tests SOURCES test_corner_options.cpp test_grid_options.cpp LIBS cli_options)
 
@@ -40,6 +55,9 @@ target_compile_definitions(pictures_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CU
 # batches) under label heavy.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  # tools/fit-kinematics recovers the kinematics a synthetic RefBox log was made with.
+  add_test(NAME fit_kinematics_self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/fit-kinematics --self-test)
+  set_tests_properties(fit_kinematics_self_test PROPERTIES LABELS docs TIMEOUT 120)
   add_test(NAME docs_samples COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/regen-docs --check --light
            --binary $<TARGET_FILE:mslsim>)
   set_tests_properties(docs_samples PROPERTIES LABELS docs TIMEOUT 300)

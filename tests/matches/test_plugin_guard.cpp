@@ -1,0 +1,97 @@
+// The guard around plugin calls (matches/plugin/plugin_guard.h, docs/plugins.md "A plugin that
+// crashes"): a fault inside a guarded call, on the main thread or another one, by a bad write,
+// an abort or a stack overflow, ends the process with exit code 2 and the line naming the team,
+// the library, the signal and the entry point; a fault outside any guarded call keeps its
+// default action (the process is killed by the signal), before and after guarded calls.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <thread>
+
+#include "matches/plugin/plugin_guard.h"
+
+using namespace mslsim;
+
+namespace {
+
+const PluginSite kSite{"crasher", "/plugins/libcrash.so"};
+
+volatile int* volatile g_nowhere = nullptr;
+
+void write_through_null() { *g_nowhere = 1; }
+
+// Deep enough to run off any thread's stack; the volatile keeps it from becoming a loop.
+int recurse(int depth) {
+  if (depth < 0) return 0;  // never: an end the compiler cannot rule out
+  volatile char frame[4096];
+  frame[0] = static_cast<char>(depth);
+  return recurse(depth + 1) + frame[0];
+}
+
+}  // namespace
+
+TEST(PluginGuardDeathTest, TheLineNamesTheTeamTheLibraryTheSignalAndTheEntryPoint) {
+  EXPECT_EQ(plugin_crash_line(kSite, "tick", "SIGSEGV"),
+            "mslsim: the plugin of team 'crasher' (/plugins/libcrash.so) crashed (SIGSEGV) in "
+            "tick; fix the plugin and run again\n");
+}
+
+TEST(PluginGuardDeathTest, AFaultInsideAGuardedCallExitsTwoWithTheLine) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const PluginCallGuard guard(kSite, "tick");
+        write_through_null();
+      },
+      ::testing::ExitedWithCode(kPluginCrashExitCode),
+      "the plugin of team 'crasher' \\(/plugins/libcrash.so\\) crashed \\(SIGSEGV\\) in tick");
+  EXPECT_EXIT(
+      {
+        const PluginCallGuard guard(kSite, "choose_corner");
+        std::abort();
+      },
+      ::testing::ExitedWithCode(kPluginCrashExitCode), "crashed \\(SIGABRT\\) in choose_corner");
+}
+
+TEST(PluginGuardDeathTest, AStackOverflowOnAnotherThreadIsCaughtOnItsAlternateStack) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        std::thread worker([] {
+          const PluginCallGuard guard(kSite, "on_refbox");
+          std::exit(recurse(0));
+        });
+        worker.join();
+      },
+      ::testing::ExitedWithCode(kPluginCrashExitCode), "crashed \\(SIGSEGV\\) in on_refbox");
+}
+
+TEST(PluginGuardDeathTest, AFaultOutsideGuardedCallsKeepsItsDefaultAction) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        { const PluginCallGuard guard(kSite, "tick"); }  // the handlers are installed now
+        write_through_null();
+      },
+      ::testing::KilledBySignal(SIGSEGV), "");
+  EXPECT_EXIT(
+      {
+        { const PluginCallGuard guard(kSite, "tick"); }
+        std::raise(SIGFPE);
+      },
+      ::testing::KilledBySignal(SIGFPE), "");
+}
+
+TEST(PluginGuardDeathTest, NestedGuardsNameTheInnermostCallAndRestoreTheOuter) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const PluginSite other{"second", "/plugins/libsecond.so"};
+  EXPECT_EXIT(
+      {
+        const PluginCallGuard outer(kSite, "tick");
+        { const PluginCallGuard inner(other, "destroy"); }
+        write_through_null();
+      },
+      ::testing::ExitedWithCode(kPluginCrashExitCode),
+      "team 'crasher' \\(/plugins/libcrash.so\\) crashed \\(SIGSEGV\\) in tick");
+}
