@@ -27,6 +27,8 @@
 #endif
 
 static const double kKeeperLine = 0.3;        /* m ahead of the own goal line */
+static const double kKeeperArc = 0.8;         /* m from the goal's centre: the keeper's arc */
+static const double kShotSpeedMin = 1.0;      /* m/s towards the goal: a shot to meet on the line */
 static const double kKeeperPostMargin = 0.25; /* m inside the posts: the keeper's reach */
 static const double kRestartDistance = 3.3; /* m from the ball at an opponent's restart (rule: 3) */
 static const double kDropDistance = 1.3;    /* m at a dropped ball (rule: 1) */
@@ -34,6 +36,8 @@ static const double kBehindBall = 0.5;      /* m behind the ball, lining up to t
 static const double kLinedUp = 0.6;         /* rad: within this of the aim line, go for the ball */
 static const double kCloseIn = 1.0;         /* m: this near, go for the ball whatever the side */
 static const double kTakeSpeed = 1.5;       /* m/s onto the ball (the handler takes under 3) */
+static const double kTurnFirst = 0.7;       /* m: this near the ball, face it before driving on */
+static const double kMouthAngle = 0.3;      /* rad: facing the ball this well (the mouth: 0.35) */
 static const double kShootRange = 9.0;      /* m to the goal line: shoot when the lane is open */
 static const double kLaneClear = 0.45;      /* m: no opponent nearer the shot's line than this */
 static const double kAimTolerance = 0.07;   /* rad: kick when facing the aim this well */
@@ -42,8 +46,8 @@ static const double kPassSpeed = 4.0;       /* m/s: an own restart's pass */
 static const double kMaxDribble = 2.0;      /* m from where the ball was taken (rule: 3) */
 static const double kDribbleSpeed = 1.2;    /* m/s forward with the ball */
 static const double kMarkGap = 0.9;         /* m from the marked opponent towards the own goal */
-static const double kSafeSpeed = 1.2;       /* m/s near an opponent (charging above 1.5) */
-static const double kNear = 0.7;            /* m between centres: robots about to touch */
+static const double kSafeSpeed = 0.7;       /* m/s near an opponent (charging above 1.5) */
+static const double kNear = 0.8;            /* m between centres: robots about to touch */
 static const double kBrake = 2.5;           /* m/s^2 the team plans to brake at */
 static const double kPositionGain = 2.5;    /* 1/s: velocity per metre of position error */
 static const double kTurnGain = 4.0;        /* 1/s: omega per radian of heading error */
@@ -160,8 +164,11 @@ static mslsim_robot_command attack_ball(team* t, int i, const mslsim_observation
     const int lined_up = fabs(from_behind) < kLinedUp || d < kCloseIn;
     const double back = lined_up ? 0.0 : kBehindBall;
     const double speed = d < kCloseIn ? fmin(kTakeSpeed, safe_speed(t, o)) : safe_speed(t, o);
-    return go(t, o, bx - back * cos(to_aim), by - back * sin(to_aim), atan2(by - o->y, bx - o->x),
-              speed);
+    const double face = atan2(by - o->y, bx - o->x);
+    /* At the ball but not facing it: turn first (the mouth takes it, the housing knocks it). */
+    if (d < kTurnFirst && fabs(wrap(face - o->theta)) > kMouthAngle)
+      return go(t, o, o->x, o->y, face, 0.0);
+    return go(t, o, bx - back * cos(to_aim), by - back * sin(to_aim), face, speed);
   }
   if (t->holder != i) {
     t->holder = i;
@@ -269,15 +276,25 @@ static void tick(void* self, const mslsim_team_input* in,
     t->taker_kicked = 0;
   }
 
-  /* The keeper: where the ball's track crosses the goal line, else level with the ball. */
+  /* The keeper: where the ball's track crosses the goal line when it comes at the goal, else on
+   * an arc around the goal's centre, on the line to the ball (covering both posts alike). */
   const mslsim_observation* keeper = &in->robots[0];
   if (keeper->valid) {
-    double kx = bx;
-    const double toward = t->ball_vy * -t->attack;
-    if (toward > 0.5) kx = bx + t->ball_vx * (fabs(own_goal_y - by) / toward);
     const double reach = 0.5 * t->setup.goal_width - kKeeperPostMargin;
-    out[0] = go(t, keeper, clampd(kx, -reach, reach), own_goal_y + t->attack * kKeeperLine,
-                atan2(by - keeper->y, bx - keeper->x), t->setup.max_speed);
+    const double line_y = own_goal_y + t->attack * kKeeperLine;
+    const double toward = t->ball_vy * -t->attack;
+    double kx, ky;
+    if (toward > kShotSpeedMin) {
+      kx = clampd(bx + t->ball_vx * (fabs(line_y - by) / toward), -reach, reach);
+      ky = line_y;
+    } else {
+      const double dx = bx, dy = by - own_goal_y, d = hypot(dx, dy);
+      kx = d > 1e-6 ? kKeeperArc * dx / d : 0.0;
+      ky = own_goal_y + (d > 1e-6 ? kKeeperArc * dy / d : t->attack * kKeeperArc);
+      kx = clampd(kx, -reach, reach);
+      if ((ky - line_y) * t->attack < 0) ky = line_y;
+    }
+    out[0] = go(t, keeper, kx, ky, atan2(by - keeper->y, bx - keeper->x), t->setup.max_speed);
   }
 
   /* The attacker: the field robot nearest the ball (not a restart's taker that has kicked). */

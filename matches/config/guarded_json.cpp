@@ -23,10 +23,12 @@ std::string line_and_column(std::string_view text, std::size_t byte) {
 // the same tree as json::parse, refusing what the reader's contract refuses as it goes.
 class GuardedBuilder {
  public:
-  GuardedBuilder(std::string_view text, std::string_view source, std::size_t max_depth)
-      : text_(text), source_(source), max_depth_(max_depth) {}
+  GuardedBuilder(std::string_view text, std::string_view source, std::size_t max_depth,
+                 const JsonElementFn* element = nullptr)
+      : text_(text), source_(source), max_depth_(max_depth), element_(element) {}
 
   json take() { return std::move(root_); }
+  JsonArrayRead array_read() const { return {truncated_, elements_}; }
 
   bool null() { return value(nullptr); }
   bool boolean(bool v) { return value(v); }
@@ -52,6 +54,14 @@ class GuardedBuilder {
 
   bool parse_error(std::size_t position, const std::string& token,
                    const nlohmann::detail::exception& e) {
+    // An array read element by element and cut off after whole elements: they are kept.
+    // (nlohmann counts the end of the input as a character read: a cut is past the last byte.)
+    if (element_ && elements_ > 0 &&
+        text_.find_first_not_of(" \t\r\n", position == 0 ? 0 : position - 1) ==
+            std::string_view::npos) {
+      truncated_ = true;
+      return false;
+    }
     const std::string at = line_and_column(text_, position == 0 ? 0 : position - 1);
     if (e.id == 406)  // nlohmann's number overflow
       fail("the number '" + token + "' at " + at +
@@ -95,12 +105,22 @@ class GuardedBuilder {
   }
 
   bool value(json&& v) {
+    if (element_ && stack_.empty()) fail("not a JSON array");
     std::string segment;
     place(std::move(v), segment);
+    if (element_ && stack_.size() == 1) hand_over();
     return true;
   }
 
+  // The top array's last element, complete: given to the caller and dropped.
+  void hand_over() {
+    json& top = *stack_.front();
+    (*element_)(std::move(top.back()), elements_++);
+    top.erase(top.size() - 1);
+  }
+
   bool open(json&& container) {
+    if (element_ && stack_.empty() && !container.is_array()) fail("not a JSON array");
     if (stack_.size() >= max_depth_) {
       // Named where the refused container would stand: the open one's path and its own slot.
       if (!stack_.empty()) {
@@ -122,6 +142,7 @@ class GuardedBuilder {
   bool close() {
     stack_.pop_back();
     path_.pop_back();
+    if (element_ && stack_.size() == 1) hand_over();
     return true;
   }
 
@@ -131,7 +152,10 @@ class GuardedBuilder {
   std::vector<json*> stack_;       // the open containers, outermost first
   std::vector<std::string> path_;  // each open container's segment of the key path
   std::string pending_key_;
-  json* slot_ = nullptr;  // the open object's member that the next value fills
+  json* slot_ = nullptr;          // the open object's member that the next value fills
+  const JsonElementFn* element_;  // reading an array element by element (nullptr: a whole tree)
+  std::size_t elements_ = 0;
+  bool truncated_ = false;
 };
 
 }  // namespace
@@ -141,6 +165,14 @@ json read_guarded_json(std::string_view text, std::string_view source,
   GuardedBuilder builder(text, source, options.max_depth);
   json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true, options.comments);
   return builder.take();
+}
+
+JsonArrayRead read_guarded_json_array(std::string_view text, std::string_view source,
+                                      const JsonElementFn& element,
+                                      const JsonReadOptions& options) {
+  GuardedBuilder builder(text, source, options.max_depth, &element);
+  json::sax_parse(text, &builder, json::input_format_t::json, /*strict=*/true, options.comments);
+  return builder.array_read();
 }
 
 bool is_guarded_json(std::string_view text, const JsonReadOptions& options) {

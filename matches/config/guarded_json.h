@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,21 @@ struct JsonReadOptions {
 // The parsed document, or an InputError "<source>: <what is wrong> at <line/column or key path>".
 nlohmann::json read_guarded_json(std::string_view text, std::string_view source,
                                  const JsonReadOptions& options = {});
+
+// A top-level array read element by element (a RefBox track of 100 MB): each element, once
+// complete, is given to `element` with its index and dropped, so memory stays that of the largest
+// element. The same refusals as read_guarded_json (depth counted from the array), and "not a JSON
+// array" for another top-level value. A text cut off after at least one whole element, with
+// nothing but the cut after it, is not refused: `truncated` says so, and the whole elements before
+// the cut have been given.
+using JsonElementFn = std::function<void(nlohmann::json&& element, std::size_t index)>;
+struct JsonArrayRead {
+  bool truncated = false;
+  std::size_t elements = 0;
+};
+JsonArrayRead read_guarded_json_array(std::string_view text, std::string_view source,
+                                      const JsonElementFn& element,
+                                      const JsonReadOptions& options = {});
 
 // True when `text` is one guarded JSON document (no exception, for sniffing a file's kind).
 bool is_guarded_json(std::string_view text, const JsonReadOptions& options = {});

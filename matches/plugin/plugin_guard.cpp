@@ -39,8 +39,17 @@ const char* signal_name(int sig) {
 constexpr std::size_t kLinePieces = 11;
 std::array<const char*, kLinePieces> line_pieces(const PluginSite& site, const char* entry,
                                                  const char* sig, const char* advice) {
-  return {"mslsim: the plugin of team '", site.team.c_str(), "' (", site.path.c_str(),
-          ") crashed (", sig, ") in ", entry, "; ", advice, "\n"};
+  return {"mslsim: the plugin of team '",
+          site.team.c_str(),
+          "' (",
+          site.path.c_str(),
+          ") crashed (",
+          sig,
+          ") in ",
+          entry,
+          "; ",
+          advice,
+          "\n"};
 }
 
 std::size_t length(const char* s) {  // strlen is not on every list of async-signal-safe calls

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "matches/config/config.h"
+#include "matches/config/guarded_json.h"
 #include "matches/refbox/zip_archive.h"
 
 namespace mslsim::refbox {
@@ -200,36 +201,27 @@ void read_entry(const json& e, RawTrack& track) {
 }
 
 // Reads a team's JSON array entry by entry (a whole match is 100 MB or more of JSON: each entry
-// is dropped once read). A truncated array (the RefBox stopped mid-write) keeps what was read.
+// is dropped once read) with the guarded reader (matches/config/guarded_json.h: no nesting past
+// its limit, no duplicate key, no number past a double; extra fields and nulls are JSON and read as
+// ever). A truncated array (the RefBox stopped mid-write) keeps what was read.
 RawTrack read_track(const std::string& path, const ZipEntry& z, json& notes) {
   RawTrack track;
-  bool top_is_array = false;
-  json::parser_callback_t cb = [&](int depth, json::parse_event_t event, json& parsed) {
-    if (depth == 0 && event == json::parse_event_t::array_start) top_is_array = true;
-    if (depth == 1 && top_is_array && event == json::parse_event_t::value) {
-      read_entry(parsed, track);
-      return false;
-    }
-    if (depth == 1 && top_is_array && event == json::parse_event_t::object_end) {
-      read_entry(parsed, track);
-      return false;
-    }
-    return true;
-  };
+  const std::string source = "zip file '" + path + "' entry '" + z.name + "'";
+  JsonArrayRead read;
   try {
-    json rest = json::parse(z.data, cb);
-    if (!top_is_array)
-      throw InputError("zip file '" + path + "' entry '" + z.name +
-                       "': not a JSON array of worldstate entries");
-  } catch (const json::parse_error& e) {
-    const bool at_end = e.byte + 1 >= z.data.size() ||
-                        z.data.find_first_not_of(" \t\r\n", e.byte) == std::string::npos;
-    if (!top_is_array || track.tally.entries == 0 || !at_end)
-      throw InputError("zip file '" + path + "' entry '" + z.name + "': not JSON (" + e.what() +
-                       ")");
+    read = read_guarded_json_array(z.data, source,
+                                   [&](json&& entry, std::size_t) { read_entry(entry, track); });
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.find("not a JSON array") != std::string::npos)
+      throw InputError(source + ": not a JSON array of worldstate entries");
+    if (const auto m = what.find("malformed JSON"); m != std::string::npos)
+      throw InputError(source + ": not JSON (" + what.substr(m) + ")");
+    throw;  // too deep, a duplicate key, a number past a double: named as the reader says
+  }
+  if (read.truncated)
     notes.push_back(z.name + ": truncated after entry " + std::to_string(track.tally.entries) +
                     "; the entries before it are kept");
-  }
   std::stable_sort(track.samples.begin(), track.samples.end(),
                    [](const RawSample& a, const RawSample& b) { return a.epoch_ms < b.epoch_ms; });
   return track;

@@ -1,6 +1,7 @@
 // The guarded JSON reader (matches/config/guarded_json.h): every edge of its contract, each
 // against the rule it states (docs/robustness.md), not against the parser's own output.
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -142,4 +143,57 @@ TEST(GuardedJson, RoundTripsRandomDocuments) {
 }
 
 }  // namespace
+// An array read element by element (read_guarded_json_array): each element whole and in order,
+// the same refusals with the depth counted from the array, another top-level value refused, and a
+// text cut off after whole elements kept up to the cut.
+TEST(GuardedJsonArray, GivesEachElementInOrderAndRefusesAsTheWholeReaderDoes) {
+  std::vector<nlohmann::json> got;
+  const auto keep = [&](nlohmann::json&& e, std::size_t i) {
+    EXPECT_EQ(i, got.size());
+    got.push_back(std::move(e));
+  };
+  const auto r = read_guarded_json_array(R"([1, {"a": [2, null]}, "x", [], {}])", "f", keep);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_EQ(r.elements, 5u);
+  EXPECT_EQ(nlohmann::json(got), nlohmann::json::parse(R"([1, {"a": [2, null]}, "x", [], {}])"));
+  const auto refused = [&](const std::string& text) {
+    try {
+      read_guarded_json_array(text, "entry 'e'", [](nlohmann::json&&, std::size_t) {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refused(R"([{"t": 1, "t": 2}])").find("entry 'e': duplicate key 't'"),
+            std::string::npos);
+  EXPECT_NE(refused("[1e309]").find("does not fit a double"), std::string::npos);
+  // The array and 255 containers inside it are 256 levels: read; one more is refused.
+  const auto in_array = [](std::size_t depth) {
+    std::string s(1, '[');
+    s.append(nested_arrays(depth)).push_back(']');
+    return s;
+  };
+  EXPECT_EQ(refused(in_array(255)), "");
+  EXPECT_NE(refused(in_array(256)).find("nested deeper than 256"), std::string::npos);
+  EXPECT_NE(refused(R"({"a": 1})").find("not a JSON array"), std::string::npos);
+  EXPECT_NE(refused("7").find("not a JSON array"), std::string::npos);
+  EXPECT_NE(refused("[1, }").find("malformed JSON"), std::string::npos) << "not a cut: an error";
+  EXPECT_NE(refused("[").find("malformed JSON"), std::string::npos) << "no whole element";
+}
+
+TEST(GuardedJsonArray, ATextCutAfterWholeElementsKeepsThem) {
+  std::size_t n = 0;
+  const auto count = [&](nlohmann::json&&, std::size_t) { ++n; };
+  const auto r = read_guarded_json_array(R"([{"a": 1}, {"b": [1, 2, {"c": )", "f", count);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_EQ(n, 1u);
+  EXPECT_EQ(r.elements, 1u);
+  n = 0;  // cut inside a number, a string and a key, with no space before the cut
+  for (const char* cut :
+       {R"([{"a": 1}, {"b": 12)", R"([{"a": 1}, {"b": "tex)", R"([{"a": 1}, {"b)"}) {
+    EXPECT_TRUE(read_guarded_json_array(cut, "f", count).truncated) << cut;
+  }
+  EXPECT_EQ(n, 3u);
+}
+
 }  // namespace mslsim

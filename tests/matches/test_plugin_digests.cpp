@@ -31,7 +31,8 @@ std::string tmp(const std::string& name) {
 
 std::string fresh_ledger(const std::string& name) {
   const std::string path = tmp(name + ".sqlite");
-  for (const char* suffix : {"", "-wal", "-shm", "-journal", ".creating"}) fs::remove(path + suffix);
+  for (const char* suffix : {"", "-wal", "-shm", "-journal", ".creating"})
+    fs::remove(path + suffix);
   return path;
 }
 
@@ -72,7 +73,9 @@ json identity_with(const std::string& digest) {
 // A batch of `pieces` trivial pieces, its result the sum of the pieces' values.
 RecordedBatch counting_batch(std::int64_t pieces) {
   return {pieces,
-          [](std::int64_t i) { return json{{"value", i}}; },
+          [](std::int64_t i) {
+            return json{{"value", i}};
+          },
           1,
           [](const std::vector<json>& records, const BatchPace&) {
             std::int64_t sum = 0;

@@ -1,8 +1,8 @@
 // A plugin that crashes ends the run naming its team (docs/plugins.md "A plugin that crashes"),
 // and its ledger resumes once the plugin is fixed (docs/plugins.md "Plugins and the ledger"): a
-// team whose plugin writes through a null pointer at its N-th tick of an episode makes `corners --ledger`
-// exit 2 with one line naming the team, the library, the signal and the entry point; the same
-// command with --resume, the fixed library built from the same source in its place, says that
+// team whose plugin writes through a null pointer at its N-th tick of an episode makes `corners
+// --ledger` exit 2 with one line naming the team, the library, the signal and the entry point; the
+// same command with --resume, the fixed library built from the same source in its place, says that
 // the plugin changed, plays only the episodes that did not finish, and gives exactly the result
 // of a fresh run with the fixed plugin. The ledger's sessions record each library's digest.
 #include <sqlite3.h>
@@ -59,8 +59,9 @@ struct PluginFolder {
   PluginFolder() {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(team) << R"({"name": "crasher", "extends": "thesis2013", "plugin": "libchaser.so"})"
-                        << "\n";
+    std::ofstream(team)
+        << R"({"name": "crasher", "extends": "thesis2013", "plugin": "libchaser.so"})"
+        << "\n";
   }
   void install(const std::string& built) const {
     fs::copy_file(built, library, fs::copy_options::overwrite_existing);
@@ -72,17 +73,16 @@ const std::string kCorners = " --strategy push --episodes 64 --seed 5 --threads 
 TEST(CliPluginCrash, ACrashEndsTheRunNamingTheTeamAndTheFixedPluginResumesToTheFreshResult) {
   const PluginFolder folder;
   const std::string ledger = folder.dir + "/run.sqlite";
-  const std::string args =
-      "corners --home " + folder.team + kCorners + " --ledger " + ledger + " --json " +
-      folder.dir + "/resumed.json";
+  const std::string args = "corners --home " + folder.team + kCorners + " --ledger " + ledger +
+                           " --json " + folder.dir + "/resumed.json";
 
   folder.install(CRASHING_PLUGIN);
   const CliResult crashed = run_mslsim(args);
   EXPECT_EQ(crashed.exit_code, 2) << crashed.err;
   EXPECT_TRUE(contains(crashed.err, "mslsim: the plugin of team 'crasher' (" + folder.library +
                                         ") crashed (SIGSEGV) in tick; finished pieces are kept "
-                                        "in the ledger '" + ledger +
-                                        "': fix the plugin and rerun with --resume"))
+                                        "in the ledger '" +
+                                        ledger + "': fix the plugin and rerun with --resume"))
       << crashed.err;
   EXPECT_FALSE(fs::exists(folder.dir + "/resumed.json")) << "no result of a crashed run";
   const auto kept = column(ledger, "SELECT count(*) FROM pieces");

@@ -109,6 +109,30 @@ TEST(CliRefbox, RefusesAnUnreadableZipNamingTheFileAndEntry) {
   EXPECT_NE(r.err.find("no .B.msl entry"), std::string::npos) << r.err;
 }
 
+// The reader is the guarded one (matches/config/guarded_json.h): an entry nested deeper than its
+// limit, one with a key twice and one with a number past a double are exit 2 naming the zip and
+// the entry, while a real file's extra fields and nulls still read (the excerpt, above).
+TEST(CliRefbox, RefusesADeepADuplicateKeyAndAnOverflowingEntryNamingTheZipAndEntry) {
+  const struct {
+    std::string name, b_entry, why;
+  } cases[] = {
+      {"deep", "'[' + '{\\\"worldstate\\\":' * 300 + '1' + '}' * 300 + ']'",
+       "nested deeper than 256"},
+      {"duplicate", "'[{\\\"timestamp\\\":1,\\\"timestamp\\\":2}]'", "duplicate key 'timestamp'"},
+      {"overflow", "'[{\\\"timestamp\\\":1e309}]'", "does not fit a double"}};
+  for (const auto& c : cases) {
+    const std::string zip = tmp_path("refbox_" + c.name + ".zip");
+    const std::string cmd = "python3 -c \"import zipfile; z=zipfile.ZipFile('" + zip +
+                            "','w'); z.writestr('s.A.msl','[]'); z.writestr('s.B.msl'," +
+                            c.b_entry + "); z.close()\"";
+    if (std::system(cmd.c_str()) != 0) GTEST_SKIP() << "python3 not available";
+    const CliResult r = run_mslsim("kpis " + zip);
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("zip file '" + zip + "' entry 's.B.msl': "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.why), std::string::npos) << r.err;
+  }
+}
+
 // Round trip: a match exported as it is played, read back, has the match's goals and set pieces;
 // its worldstates carry every field of the RefBox's worldstate and say they are beliefs.
 TEST(CliRefbox, RoundTripKeepsGoalsAndSetPieces) {
