@@ -2,7 +2,7 @@ mslsim_add_test_suite(NAME config_tests
   SOURCES test_config.cpp test_config_hash.cpp test_team_scope.cpp test_team_precedence.cpp test_team_extends.cpp
           test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_log_tables.cpp test_statistics.cpp test_agent_params.cpp
           test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp test_tune_space.cpp test_ev_oracle.cpp
-          test_guarded_json.cpp test_fuzz_regressions.cpp test_json_schema.cpp test_config_rules.cpp test_p_value_text.cpp
+          test_guarded_json.cpp test_fuzz_regressions.cpp test_json_schema.cpp test_config_rules.cpp test_p_value_text.cpp test_world_presets.cpp
   LIBS matches SQLite::SQLite3)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
   MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
