@@ -9,7 +9,8 @@
 namespace mslsim {
 namespace {
 
-const std::string kPreset = std::string(MSLSIM_SOURCE_DIR) + "/matches/config/worlds/robocup2016.json";
+const std::string kPreset =
+    std::string(MSLSIM_SOURCE_DIR) + "/matches/config/worlds/robocup2016.json";
 
 TEST(WorldPresets, Robocup2016SetsTheSpeedLimitAndNothingElse) {
   Config c = Config::defaults();
