@@ -24,6 +24,7 @@ add_library(agents STATIC
   rule_keeping.cpp
   corner_decision.cpp
   corner_features.cpp
+  corner_model.cpp
   game_phase.cpp
   team_plan.cpp
   team_roles.cpp

@@ -21,7 +21,7 @@ RestartKickChoice restart_push_or_pass(const RestartRanks& r, const SkillSelecto
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks,
                                   CornerStrategy strategy, const SkillSelector& selector,
                                   const SetPlayParams& p, const CornerHook* hook,
-                                  const CornerFeatures& features) {
+                                  const CornerFeatures& features, const CornerModel* model) {
   const RestartKickChoice free = restart_push_or_pass(ranks, selector, p);
   CornerDecision d;
   d.t = t;
@@ -30,6 +30,7 @@ CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& r
   d.features = features;
   d.selection = free.choice;
   d.free_choice = free.push ? Skill::Push : Skill::Pass;
+  if (model) d.free_choice = corner_model_choice(*model, features);
   d.chosen = strategy == CornerStrategy::Push     ? Skill::Push
              : strategy == CornerStrategy::Handle ? Skill::Pass
                                                   : d.free_choice;

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "agents/corner_features.h"
+#include "agents/corner_model.h"
 #include "agents/params.h"
 #include "agents/skill_selector.h"
 #include "agents/team_frame.h"
@@ -58,12 +59,15 @@ struct CornerDecision {
 using CornerHook = std::function<Skill(const CornerDecision&)>;
 
 // The decision at time t: the selector's free choice, pinned by a forced strategy; under auto the
-// hook's answer when there is one (the free choice stays the skill selector's). The features
-// (what the decider knew) are part of the decision, so that the hook sees them too.
+// hook's answer when there is one (the free choice stays the selector's). With a learned model
+// (agents.skill_selector.corner_model) the free choice is the model's: the play with the higher
+// predicted success on `features`. The features (what the decider knew) are part of the
+// decision, so that the hook sees them too.
 CornerDecision decide_corner_play(double t, bool at_setup, const RestartRanks& ranks,
                                   CornerStrategy strategy, const SkillSelector& selector,
                                   const SetPlayParams& p, const CornerHook* hook = nullptr,
-                                  const CornerFeatures& features = {});
+                                  const CornerFeatures& features = {},
+                                  const CornerModel* model = nullptr);
 
 // How the corner receiver positions before START: at its nominal spot while a setup decision
 // is pending; as a push play (the push's spot, in its push pose) or a pass play (the pass's

@@ -6,9 +6,13 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <string>
 #include <string_view>
 
 namespace mslsim::agents {
+
+struct CornerModel;  // agents/corner_model.h
 
 // The time of an event that never happened (s): every clock "since" it has run forever.
 inline constexpr double kLongAgo = -std::numeric_limits<double>::infinity();
@@ -241,6 +245,10 @@ struct SkillSelectorParams {
   double lob_blocked_max = 0.4;  // x (1 - open fraction): a lob helps when the shot is blocked
   PartialRankingParams receive_offset{0.6, 1.5};  // ball path's distance from the receiver, m
   PartialRankingParams receive_speed{0.4, 7.0};   // ball speed relative to the receiver, m/s
+  // A learned corner selector's file (agents/corner_model.h), "" none; the model itself, read
+  // from it by matches/config (corner_model_file.h), null when none.
+  std::string corner_model;
+  std::shared_ptr<const CornerModel> corner_model_fit;
 };
 
 // agents.kick.*: kick speeds.

@@ -136,7 +136,8 @@ TakerStep taker_step(const TeamView& team, const TakerInputs& in) {
             : decide_corner_play(t, false, r.ranks(), in.corner_strategy, in.selector, p.set_play,
                                  in.corner_hook,
                                  corner_features({s, from, m.pos, anchor.pos, mate, r.push,
-                                                  r.push_soft, r.pass, r.pass_soft}));
+                                                  r.push_soft, r.pass, r.pass_soft}),
+                                 p.skill_selector.corner_model_fit.get());
     if (!in.corner_decision.made()) out.corner_decision = d;
     decision = {d.chosen == Skill::Push, false, out.corner_decision ? d.selection : std::nullopt};
   }

@@ -273,13 +273,14 @@ struct TeamAgent::Impl {
                        const V2& nominal) {
     const SetupRanks r =
         corner_setup_ranks(receiver, taker_view, taker.id, game.set_piece, nominal, game.live_ball);
-    corner.decision =
-        decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play);
-    corner.decision.spot_push = r.spot_push;
-    corner.decision.spot_pass = r.spot_pass;
-    corner.decision.features =
+    const CornerFeatures features =
         corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
                          r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
+    corner.decision =
+        decide_corner_play(t, true, r.ranks, corner.strategy, selector[taker.id - 1], p.set_play,
+                           nullptr, features, p.skill_selector.corner_model_fit.get());
+    corner.decision.spot_push = r.spot_push;
+    corner.decision.spot_pass = r.spot_pass;
     // A chooser of one's own sees the decision with its spots and features.
     if (corner.strategy == CornerStrategy::Auto && corner_hook)
       corner.decision.chosen =

@@ -50,6 +50,7 @@ add_custom_target(mslsim_version_file
 set(MATCHES_SOURCES
   statistics.cpp p_value_text.cpp
   config/engine_params.cpp config/referee_params.cpp config/agent_params.cpp config/team_file.cpp
+  config/corner_model_file.cpp
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp
   match/goal_line_crossing.cpp match/push_tally.cpp match/match_runner.cpp match/kpi.cpp
@@ -63,6 +64,7 @@ set(MATCHES_SOURCES
   corners/corner_logs.cpp corners/corner_log_folder.cpp corners/corner_table.cpp corners/corner_ledger.cpp
   corners/sweep.cpp corners/sweep_best.cpp corners/tune_space.cpp corners/tune.cpp
   corners/ev_oracle.cpp corners/situation_summary.cpp corners/corner_episode_csv.cpp corners/corner_analysis.cpp
+  corners/corner_training_set.cpp corners/corner_model_fit.cpp
   tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp
   tournament/tournament_ledger.cpp
   ${teams_cpp} ${version_cpp})

@@ -37,6 +37,7 @@ add_executable(mslsim
   cmd_corners.cpp
   cmd_sweep.cpp
   cmd_tune.cpp
+  cmd_learn.cpp
   cmd_merge.cpp
   cmd_analyze.cpp
   cmd_tournament.cpp

@@ -24,6 +24,7 @@ void add_match_command(CLI::App& app);       // cmd_match.cpp
 void add_corners_command(CLI::App& app);     // cmd_corners.cpp
 void add_sweep_command(CLI::App& app);       // cmd_sweep.cpp
 void add_tune_command(CLI::App& app);        // cmd_tune.cpp
+void add_learn_command(CLI::App& app);       // cmd_learn.cpp: learn corner-selector RESULT.. -o M
 void add_merge_command(CLI::App& app);       // cmd_merge.cpp
 void add_analyze_command(CLI::App& app);     // cmd_analyze.cpp: analyze RESULT.json --by F[,F2]
 void add_replay_command(CLI::App& app);      // cmd_replay.cpp: replay LOG -o F.html

@@ -38,6 +38,7 @@ int run(int argc, char** argv, const mslsim::MpiSession& session, std::ostream& 
   mslsim::tools::add_match_command(app);
   mslsim::tools::add_sweep_command(app);
   mslsim::tools::add_tune_command(app);
+  mslsim::tools::add_learn_command(app);
   mslsim::tools::add_merge_command(app);
   mslsim::tools::add_analyze_command(app);
   mslsim::tools::add_tournament_command(app);

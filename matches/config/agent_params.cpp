@@ -5,6 +5,7 @@
 #include "matches/config/agent_params.h"
 
 #include "matches/config/config_rules.h"
+#include "matches/config/corner_model_file.h"
 
 #include <vector>
 
@@ -218,6 +219,10 @@ std::span<const AgentParamBinding> agent_param_bindings() {
              [](P& p) -> double& { return p.skill_selector.receive_speed.lambda_max; }),
       number("agents.skill_selector.receive_speed.zero_at",
              [](P& p) -> double& { return p.skill_selector.receive_speed.zero_at; }),
+      choice(
+          "agents.skill_selector.corner_model",
+          [](P& p, std::string_view v) { p.skill_selector.corner_model = std::string(v); },
+          [](const P& p) -> std::string_view { return p.skill_selector.corner_model; }),
       number("agents.kick.shoot_speed", [](P& p) -> double& { return p.kick.shoot_speed; }),
       number("agents.kick.pass_speed_min", [](P& p) -> double& { return p.kick.pass_speed_min; }),
       number("agents.kick.pass_speed_max", [](P& p) -> double& { return p.kick.pass_speed_max; }),
@@ -390,6 +395,9 @@ agents::AgentParams agent_params(const Config& c) {
     throw InputError("agents.push.ranking.*.lambda_max: the three maxima sum to " +
                      std::to_string(push_sum) + ", expected at most 1 (thesis (3.3))");
   check_config_rules(c, "");  // the relations between two keys (the schema's "rules")
+  if (!p.skill_selector.corner_model.empty())
+    p.skill_selector.corner_model_fit =
+        load_corner_model(p.skill_selector.corner_model, kCornerModelKey).model;
   return p;
 }
 

@@ -143,7 +143,8 @@ const json* schema_for_result(std::string_view schema) {
       {"mslsim.corners/1", "corners"},
       {"mslsim.sweep/1", "sweep"},
       {"mslsim.tournament/1", "tournament"},
-      {"mslsim.standings/1", "standings"}};
+      {"mslsim.standings/1", "standings"},
+      {"mslsim.corner_model/1", "corner_model"}};
   const auto it = names.find(schema);
   return it == names.end() ? nullptr : &embedded_schema(it->second);
 }

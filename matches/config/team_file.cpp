@@ -2,6 +2,7 @@
 #include "matches/config/guarded_json.h"
 
 #include "matches/config/config_rules.h"
+#include "matches/config/corner_model_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -137,6 +138,18 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
     if (it->doc.contains("parameters"))
       team.config.merge_json(it->doc["parameters"], it->label, "agents");
+  // A corner model named by a team file is relative to that file's folder (the nearest that
+  // names it wins, as its value does); one named by the user, to the working folder.
+  for (const TeamLayer& layer : chain) {
+    if (!layer.doc.contains("parameters")) continue;
+    Config probe = Config::defaults();
+    probe.merge_json(layer.doc["parameters"], layer.label, "agents");
+    if (!probe.explicit_keys().contains(kCornerModelKey)) continue;
+    fs::path path{probe.text(kCornerModelKey)};
+    if (!path.empty() && path.is_relative() && layer.dir) path = *layer.dir / path;
+    team.config.set_value(kCornerModelKey, path.lexically_normal().string(), layer.label);
+    break;
+  }
   // What the user set for both teams (--config, --set, a sweep's --param) wins over the chain,
   for (const auto& key : base.explicit_keys())
     team.config.set_value(key, base.value(key), "explicit setting");
@@ -146,8 +159,12 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
       team.config.set_value(key, value, std::string(to_string(*side)) + ".agents setting");
   team.config.drop_team_values();
   // Relations between keys hold for the team as it plays (the schema's "rules").
-  check_config_rules(team.config, "team '" + team.name + "'" +
-                                      (side ? " (" + std::string(to_string(*side)) + ")" : ""));
+  const std::string label =
+      "team '" + team.name + "'" + (side ? " (" + std::string(to_string(*side)) + ")" : "");
+  check_config_rules(team.config, label);
+  // Its corner model, read once here so that a bad one is named with the team before any play.
+  if (const std::string& model = team.config.text(kCornerModelKey); !model.empty())
+    load_corner_model(model, label + " " + std::string(kCornerModelKey));
   return team;
 }
 
@@ -173,7 +190,11 @@ TeamSpec load_team(std::string_view name_or_path, const Config& base, TeamScope 
 
 json team_agents_json(const TeamSpec& team) {
   json all = team.config.result_json();
-  return {{"agents", all["agents"]}};
+  json j = {{"agents", all["agents"]}};
+  // A corner model's file is its content: two different models never share a hash.
+  if (const std::string& model = team.config.text(kCornerModelKey); !model.empty())
+    j["corner_model_digest"] = load_corner_model(model, kCornerModelKey).digest;
+  return j;
 }
 
 std::string team_config_hash(const TeamSpec& team) {

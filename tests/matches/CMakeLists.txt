@@ -3,6 +3,7 @@ mslsim_add_test_suite(NAME config_tests
           test_team_presets.cpp test_param_grid.cpp test_match_log.cpp test_log_file.cpp test_log_tables.cpp test_statistics.cpp test_agent_params.cpp
           test_goal_line_crossing.cpp test_sweep_best.cpp test_batch_progress.cpp test_tune_space.cpp test_ev_oracle.cpp
           test_guarded_json.cpp test_fuzz_regressions.cpp test_json_schema.cpp test_config_rules.cpp test_p_value_text.cpp
+          test_corner_model_fit.cpp
   LIBS matches SQLite::SQLite3)
 target_compile_definitions(config_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}"
   MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
