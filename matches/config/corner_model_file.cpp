@@ -52,7 +52,8 @@ agents::CornerPlayModel play_model(const json& doc, const char* play, std::size_
 
 agents::CornerModel corner_model_from_json(const json& doc, std::string_view source) {
   const std::string src(source);
-  if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != std::string(kCornerModelSchema))
+  if (!doc.is_object() || !doc.contains("schema") ||
+      doc["schema"] != std::string(kCornerModelSchema))
     throw InputError(src + ": not a corner model (expected schema " +
                      std::string(kCornerModelSchema) + ")");
   if (const auto bad = schema_violation(doc, embedded_schema("corner_model")))

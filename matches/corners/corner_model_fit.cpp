@@ -15,9 +15,9 @@
 
 namespace mslsim {
 
-using nlohmann::json;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using nlohmann::json;
 
 namespace {
 
@@ -32,7 +32,9 @@ constexpr double kInterceptBound = 50.0;
 constexpr double kRelativeTolerance = 1e-12;
 constexpr int kMaxEvaluations = 20000;
 
-double softplus(double z) { return z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)); }
+double softplus(double z) {
+  return z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z));
+}
 double sigmoid(double z) {
   return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
 }
@@ -70,7 +72,8 @@ double log_loss(double p, double y) {
 
 MatrixXd rows_of(const MatrixXd& x, const std::vector<Eigen::Index>& rows) {
   MatrixXd out(static_cast<Eigen::Index>(rows.size()), x.cols());
-  for (std::size_t i = 0; i < rows.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = x.row(rows[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    out.row(static_cast<Eigen::Index>(i)) = x.row(rows[i]);
   return out;
 }
 VectorXd rows_of(const VectorXd& y, const std::vector<Eigen::Index>& rows) {
@@ -214,7 +217,8 @@ json learn_corner_model(const TrainingSet& set, const LearnOptions& options) {
   for (const PlayData* p : {&push, &handle}) {
     const double goals = p->y.sum();
     if (goals == 0.0 || goals == static_cast<double>(n))
-      throw InputError(std::string("learn: forced ") + p->name + (goals == 0.0 ? " never scored" : " always scored") +
+      throw InputError(std::string("learn: forced ") + p->name +
+                       (goals == 0.0 ? " never scored" : " always scored") +
                        " in the results: nothing to learn");
   }
   const Folds folds = grouped_folds(set, options.folds);
@@ -230,9 +234,11 @@ json learn_corner_model(const TrainingSet& set, const LearnOptions& options) {
     for (const double lambda : options.lambdas) {
       VectorXd pred(n);
       for (std::size_t f = 0; f < k; ++f) {
-        const PlayFit fit = fit_play(rows_of(p->x, folds.train[f]), rows_of(p->y, folds.train[f]), lambda);
+        const PlayFit fit =
+            fit_play(rows_of(p->x, folds.train[f]), rows_of(p->y, folds.train[f]), lambda);
         const VectorXd q = fit.predict(rows_of(p->x, folds.test[f]));
-        for (std::size_t i = 0; i < folds.test[f].size(); ++i) pred[folds.test[f][i]] = q[static_cast<Eigen::Index>(i)];
+        for (std::size_t i = 0; i < folds.test[f].size(); ++i)
+          pred[folds.test[f][i]] = q[static_cast<Eigen::Index>(i)];
       }
       double loss = 0.0;
       for (Eigen::Index i = 0; i < n; ++i) loss += log_loss(pred[i], p->y[i]);
@@ -262,12 +268,15 @@ json learn_corner_model(const TrainingSet& set, const LearnOptions& options) {
   // decision was made on (the forced push's: both forced plays decide on the same view).
   std::vector<bool> choose_push(static_cast<std::size_t>(n));
   for (std::size_t f = 0; f < k; ++f) {
-    const PlayFit pf = fit_play(rows_of(push.x, folds.train[f]), rows_of(push.y, folds.train[f]), best_lambda["push"]);
-    const PlayFit hf = fit_play(rows_of(handle.x, folds.train[f]), rows_of(handle.y, folds.train[f]), best_lambda["handle"]);
+    const PlayFit pf = fit_play(rows_of(push.x, folds.train[f]), rows_of(push.y, folds.train[f]),
+                                best_lambda["push"]);
+    const PlayFit hf = fit_play(rows_of(handle.x, folds.train[f]),
+                                rows_of(handle.y, folds.train[f]), best_lambda["handle"]);
     const MatrixXd test = rows_of(push.x, folds.test[f]);
     const VectorXd pp = pf.predict(test), ph = hf.predict(test);
     for (std::size_t i = 0; i < folds.test[f].size(); ++i)
-      choose_push[static_cast<std::size_t>(folds.test[f][i])] = pp[static_cast<Eigen::Index>(i)] > ph[static_cast<Eigen::Index>(i)];
+      choose_push[static_cast<std::size_t>(folds.test[f][i])] =
+          pp[static_cast<Eigen::Index>(i)] > ph[static_cast<Eigen::Index>(i)];
   }
   std::int64_t policy = 0, pushes = 0, push_goals = 0, handle_goals = 0, auto_goals = 0, oracle = 0;
   bool with_auto = true;
@@ -313,7 +322,8 @@ json learn_corner_model(const TrainingSet& set, const LearnOptions& options) {
 
   json plays = json::object();
   for (const PlayData* p : {&push, &handle})
-    plays[p->name] = play_model_json(fit_play(p->x, p->y, best_lambda[p->name]), best_lambda[p->name]);
+    plays[p->name] =
+        play_model_json(fit_play(p->x, p->y, best_lambda[p->name]), best_lambda[p->name]);
   return {{"schema", std::string(kCornerModelSchema)},
           {"features", set.features},
           {"plays", plays},
@@ -329,24 +339,27 @@ std::string corner_model_table(const json& model) {
   const json& cv = model["cv"];
   std::ostringstream out;
   out << std::fixed;
-  out << "corner model: " << model["features"].size() << " features, "
-      << model["training"]["units"] << " paired units (" << model["training"]["situations"]
-      << " situations x draws) from " << model["training"]["results"].size() << " result(s); "
-      << cv["folds"] << " folds by situation\n";
+  out << "corner model: " << model["features"].size() << " features, " << model["training"]["units"]
+      << " paired units (" << model["training"]["situations"] << " situations x draws) from "
+      << model["training"]["results"].size() << " result(s); " << cv["folds"]
+      << " folds by situation\n";
   out << "play     lambda   cv log loss  (no features)  cv Brier\n";
   for (const char* play : {"push", "handle"}) {
     const json& p = cv["plays"][play];
-    out << std::left << std::setw(8) << play << std::right << " " << std::setw(7)
-        << std::setprecision(4) << p["lambda"].get<double>() << "  " << std::setw(11)
-        << p["log_loss"].get<double>() << "  " << std::setw(13) << p["base_log_loss"].get<double>()
-        << "  " << std::setw(8) << p["brier"].get<double>() << "\n";
+    std::ostringstream lambda;
+    lambda << p["lambda"].get<double>();  // the grid's spelling: 0.0001, 1e-06
+    out << std::left << std::setw(8) << play << std::right << " " << std::setw(7) << lambda.str()
+        << "  " << std::setprecision(4) << std::setw(11) << p["log_loss"].get<double>() << "  "
+        << std::setw(13) << p["base_log_loss"].get<double>() << "  " << std::setw(8)
+        << p["brier"].get<double>() << "\n";
   }
   auto line = [&](const char* name, const json& r) {
     if (r.is_null()) return;
-    out << std::left << std::setw(34) << name << std::right << std::setw(6) << r["goals"] << " of "
-        << r["episodes"] << "  " << std::setprecision(1) << std::setw(5)
-        << 100.0 * r["rate"].get<double>() << "%  [" << std::setprecision(3)
-        << r["ci95"][0].get<double>() << ", " << r["ci95"][1].get<double>() << "]\n";
+    out << std::left << std::setw(34) << name << std::right << std::setw(6)
+        << r["goals"].get<std::int64_t>() << " of " << r["episodes"].get<std::int64_t>() << "  "
+        << std::setprecision(1) << std::setw(5) << 100.0 * r["rate"].get<double>() << "%  ["
+        << std::setprecision(3) << r["ci95"][0].get<double>() << ", " << r["ci95"][1].get<double>()
+        << "]\n";
   };
   line("cv policy (higher predicted play)", cv["policy"]);
   line("forced push", cv["forced_push"]);
@@ -354,13 +367,14 @@ std::string corner_model_table(const json& model) {
   line("auto (the thesis' selector)", cv["auto"]);
   line("per-situation oracle (in sample)", cv["oracle"]);
   const json& v = cv["policy_vs_better_forced"];
-  out << "cv policy chose push in " << cv["policy_push_chosen"] << " of " << cv["policy"]["episodes"]
-      << "; vs the better forced play (" << v["better_forced"].get<std::string>()
-      << "): policy only " << v["policy_only"] << ", forced only " << v["forced_only"]
-      << ", difference " << std::setprecision(1) << 100.0 * v["difference"].get<double>() << "% ["
+  out << "cv policy chose push in " << cv["policy_push_chosen"] << " of "
+      << cv["policy"]["episodes"] << "; vs the better forced play ("
+      << v["better_forced"].get<std::string>() << "): policy only " << v["policy_only"]
+      << ", forced only " << v["forced_only"] << ", difference " << std::setprecision(1)
+      << 100.0 * v["difference"].get<double>() << "% ["
       << 100.0 * v["difference_ci95"][0].get<double>() << ", "
-      << 100.0 * v["difference_ci95"][1].get<double>() << "], exact McNemar p = "
-      << std::setprecision(4) << v["mcnemar_p"].get<double>() << "\n";
+      << 100.0 * v["difference_ci95"][1].get<double>()
+      << "], exact McNemar p = " << std::setprecision(4) << v["mcnemar_p"].get<double>() << "\n";
   return out.str();
 }
 

@@ -4,8 +4,8 @@
 // folds grouped by situation (the draws of one situation never straddle training and test), and
 // the cross-validated figures: log loss and Brier per play, and the policy value of choosing the
 // play with the higher predicted success on the held-out folds. The model is written as
-// mslsim.corner_model/1 (docs/schemas/corner_model.json), read by matches/config/corner_model_file.h
-// and evaluated by agents/corner_model.h.
+// mslsim.corner_model/1 (docs/schemas/corner_model.json), read by
+// matches/config/corner_model_file.h and evaluated by agents/corner_model.h.
 #pragma once
 
 #include <string>

@@ -67,7 +67,8 @@ TrainingSet corner_training_set(const std::vector<NamedResult>& results) {
       plays[{e.value("episode", 0), e.value("draw", 0)}][strategy] = std::move(p);
     }
     if (!push || !handle)
-      throw InputError(label + ": learning needs both forced plays (--strategy push,handle[,auto])");
+      throw InputError(label +
+                       ": learning needs both forced plays (--strategy push,handle[,auto])");
     std::map<int, int> situation;  // episode -> its number
     const std::size_t before = set.units.size();
     for (auto& [key, by] : plays) {

@@ -12,7 +12,7 @@
 namespace mslsim {
 
 struct TrainingUnit {
-  int situation = 0;                     // (result, episode) numbered in order of appearance
+  int situation = 0;  // (result, episode) numbered in order of appearance
   int draw = 0;
   std::vector<double> push_x, handle_x;  // each forced play's features (NaN: not measured)
   bool push_goal = false, handle_goal = false;

@@ -189,9 +189,11 @@ TEST(CornerModelFit, NothingToLearnIsNamed) {
     learn_corner_model(set, {});
     FAIL() << "a play without a goal was learned from";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("forced push never scored"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("forced push never scored"), std::string::npos)
+        << e.what();
   }
-  EXPECT_THROW(learn_corner_model(synthetic_set(3, 2, 2), {}), InputError);  // 3 situations, 5 folds
+  EXPECT_THROW(learn_corner_model(synthetic_set(3, 2, 2), {}),
+               InputError);  // 3 situations, 5 folds
 }
 
 // A bad model document: each named, never taken for a model.

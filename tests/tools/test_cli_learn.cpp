@@ -50,20 +50,21 @@ const Learned& learned() {
     out.dir = tmp_path("learn");
     fs::create_directories(out.dir + "/teams");
     for (const char* seed : {"31", "32"}) {
-      const CliResult r =
-          run_mslsim(std::string("corners --episodes 16 --draws 2 --strategy push,handle --quiet ") +
-                     "--threads 2 --seed " + seed + " --json " + out.dir + "/train" + seed + ".json");
+      const CliResult r = run_mslsim(
+          std::string("corners --episodes 16 --draws 2 --strategy push,handle --quiet ") +
+          "--threads 2 --seed " + seed + " --json " + out.dir + "/train" + seed + ".json");
       EXPECT_EQ(r.exit_code, 0) << r.err;
     }
     out.model = out.dir + "/teams/model.json";
-    const CliResult r = run_mslsim("learn corner-selector " + out.dir + "/train31.json " +
-                                   out.dir + "/train32.json --folds 3 -o " + out.model);
+    const CliResult r = run_mslsim("learn corner-selector " + out.dir + "/train31.json " + out.dir +
+                                   "/train32.json --folds 3 -o " + out.model);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "cv policy")) << r.out;
     out.doc = json::parse(slurp(out.model));
     // A team that names the model relative to its own file.
-    write(out.dir + "/teams/learned.json",
-          R"({"name": "learned", "parameters": {"skill_selector": {"corner_model": "model.json"}}})");
+    write(
+        out.dir + "/teams/learned.json",
+        R"({"name": "learned", "parameters": {"skill_selector": {"corner_model": "model.json"}}})");
     return out;
   }();
   return l;
@@ -91,9 +92,9 @@ class LearnedAutoPlaysTheForcedPlayItChose : public ::testing::TestWithParam<con
 TEST_P(LearnedAutoPlaysTheForcedPlayItChose, OnUnseenSituations) {
   const json& model = learned().doc;
   const std::string out = tmp_path(std::string("learn/play_") + GetParam() + ".json");
-  const CliResult r = run_mslsim("corners --episodes 10 --seed 33 --threads 2 --quiet --home " +
-                                 learned().dir + "/teams/learned.json --decide " + GetParam() +
-                                 " --json " + out);
+  const CliResult r =
+      run_mslsim("corners --episodes 10 --seed 33 --threads 2 --quiet --home " + learned().dir +
+                 "/teams/learned.json --decide " + GetParam() + " --json " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json result = json::parse(slurp(out));
   std::map<std::pair<int, std::string>, json> by;
@@ -179,8 +180,9 @@ TEST(CliLearn, BadModelsAreExitTwoNamingThem) {
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
     EXPECT_TRUE(contains(r.err, c.name) && contains(r.err, c.what)) << c.name << ": " << r.err;
   }
-  const CliResult missing = run_mslsim(
-      "corners --episodes 1 --quiet --set agents.skill_selector.corner_model=" + dir + "/none.json");
+  const CliResult missing =
+      run_mslsim("corners --episodes 1 --quiet --set agents.skill_selector.corner_model=" + dir +
+                 "/none.json");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_TRUE(contains(missing.err, "none.json") && contains(missing.err, "cannot be read"))
       << missing.err;
@@ -189,8 +191,8 @@ TEST(CliLearn, BadModelsAreExitTwoNamingThem) {
 TEST(CliLearn, LearningFromTheWrongResultsIsExitTwoWithNothingWritten) {
   const Learned& l = learned();
   const std::string only_push = tmp_path("learn/only_push.json");
-  ASSERT_EQ(run_mslsim("corners --episodes 2 --strategy push --quiet --json " + only_push).exit_code,
-            0);
+  ASSERT_EQ(
+      run_mslsim("corners --episodes 2 --strategy push --quiet --json " + only_push).exit_code, 0);
   const std::string model = tmp_path("learn/never.json");
   fs::remove(model);
   CliResult r = run_mslsim("learn corner-selector " + only_push + " -o " + model);
