@@ -6,6 +6,7 @@
 
 #include "agents/corner_features.h"
 #include "matches/config/config.h"
+#include "matches/config/json_schema.h"
 
 namespace mslsim {
 
@@ -30,8 +31,8 @@ std::vector<double> features_of(const json& episode, const std::vector<std::stri
   std::vector<double> x;
   for (const std::string& name : names) {
     if (!f->contains(name))
-      throw InputError(label + ": episode " + episode["episode"].dump() + " lacks feature '" +
-                       name + "'");
+      throw InputError(label + ": episode " + episode.value("episode", json(-1)).dump() +
+                       " lacks feature '" + name + "'");
     const json& v = (*f)[name];
     if (!v.is_null() && !v.is_number())
       throw InputError(label + ": feature '" + name + "' is not a number: " + v.dump());
@@ -48,8 +49,10 @@ TrainingSet corner_training_set(const std::vector<NamedResult>& results) {
   for (const NamedResult& r : results) {
     const std::string label = "result file '" + r.path + "'";
     const json& doc = r.result;
-    if (!doc.is_object() || doc.value("schema", "") != "mslsim.corners/1")
+    if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != "mslsim.corners/1")
       throw InputError(label + ": not a corners result (mslsim.corners/1)");
+    if (const auto bad = schema_violation(doc, *schema_for_result("mslsim.corners/1")))
+      throw InputError(label + ": not a valid mslsim.corners/1 result: " + *bad);
     if (!doc.contains("episode_results") || !doc["episode_results"].is_array())
       throw InputError(label + ": no episode_results[]");
     // (episode, draw) -> strategy -> the play
