@@ -11,6 +11,7 @@
 
 #include "matches/config/config.h"
 #include "matches/config/corner_model_file.h"
+#include "matches/p_value_text.h"
 #include "matches/statistics.h"
 
 namespace mslsim {
@@ -373,8 +374,8 @@ std::string corner_model_table(const json& model) {
       << ", forced only " << v["forced_only"] << ", difference " << std::setprecision(1)
       << 100.0 * v["difference"].get<double>() << "% ["
       << 100.0 * v["difference_ci95"][0].get<double>() << ", "
-      << 100.0 * v["difference_ci95"][1].get<double>()
-      << "], exact McNemar p = " << std::setprecision(4) << v["mcnemar_p"].get<double>() << "\n";
+      << 100.0 * v["difference_ci95"][1].get<double>() << "], exact McNemar p "
+      << p_value_phrase(v["mcnemar_p"].get<double>()) << "\n";
   return out.str();
 }
 

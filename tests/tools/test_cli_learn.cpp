@@ -87,40 +87,41 @@ TEST(CliLearn, TheModelNamesItsInputsAndFigures) {
   EXPECT_EQ(slurp(again), slurp(learned().model));
 }
 
-class LearnedAutoPlaysTheForcedPlayItChose : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(LearnedAutoPlaysTheForcedPlayItChose, OnUnseenSituations) {
+// Both decision points (a parameterised test's name would hold a '/', which cli_runner.h puts in
+// its output files' names).
+TEST(CliLearn, LearnedAutoPlaysTheForcedPlayItChoseOnUnseenSituations) {
   const json& model = learned().doc;
-  const std::string out = tmp_path(std::string("learn/play_") + GetParam() + ".json");
-  const CliResult r =
-      run_mslsim("corners --episodes 10 --seed 33 --threads 2 --quiet --home " + learned().dir +
-                 "/teams/learned.json --decide " + GetParam() + " --json " + out);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const json result = json::parse(slurp(out));
-  std::map<std::pair<int, std::string>, json> by;
-  for (const auto& e : result["episode_results"])
-    by[{e["episode"].get<int>(), e["strategy"].get<std::string>()}] = e;
-  int decided = 0;
-  for (int k = 0; k < 10; ++k) {
-    const json& a = by.at({k, "auto"});
-    if (!a.contains("decision")) continue;
-    ++decided;
-    const std::string chosen = a["decision"]["chosen"];
-    const json& f = a["decision"]["features"];
-    const bool push = predicted(model, "push", f) > predicted(model, "handle", f);
-    EXPECT_EQ(chosen, push ? "push" : "pass") << "episode " << k;
-    const json& forced = by.at({k, chosen == "push" ? "push" : "handle"});
-    EXPECT_EQ(forced["outcome"], a["outcome"]) << "episode " << k << ", auto chose " << chosen;
-    EXPECT_EQ(forced["time_to_goal_s"], a["time_to_goal_s"]) << "episode " << k;
-    for (const char* s : {"push", "handle"})
-      EXPECT_EQ(by.at({k, s})["decision"]["free_choice"], chosen) << "episode " << k << " " << s;
+  for (const std::string decide : {"taker", "setup"}) {
+    SCOPED_TRACE(decide);
+    const std::string out = tmp_path("learn/play_" + decide + ".json");
+    const CliResult r =
+        run_mslsim("corners --episodes 10 --seed 33 --threads 2 --quiet --home " + learned().dir +
+                   "/teams/learned.json --decide " + decide + " --json " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json result = json::parse(slurp(out));
+    std::map<std::pair<int, std::string>, json> by;
+    for (const auto& e : result["episode_results"])
+      by[{e["episode"].get<int>(), e["strategy"].get<std::string>()}] = e;
+    int decided = 0;
+    for (int k = 0; k < 10; ++k) {
+      const json& a = by.at({k, "auto"});
+      if (!a.contains("decision")) continue;
+      ++decided;
+      EXPECT_EQ(a["decision"]["at"], decide);
+      const std::string chosen = a["decision"]["chosen"];
+      const json& f = a["decision"]["features"];
+      const bool push = predicted(model, "push", f) > predicted(model, "handle", f);
+      EXPECT_EQ(chosen, push ? "push" : "pass") << "episode " << k;
+      const json& forced = by.at({k, chosen == "push" ? "push" : "handle"});
+      EXPECT_EQ(forced["outcome"], a["outcome"]) << "episode " << k << ", auto chose " << chosen;
+      EXPECT_EQ(forced["time_to_goal_s"], a["time_to_goal_s"]) << "episode " << k;
+      for (const char* s : {"push", "handle"})
+        EXPECT_EQ(by.at({k, s})["decision"]["free_choice"], chosen) << "episode " << k << " " << s;
+    }
+    EXPECT_GE(decided, 8);
+    EXPECT_TRUE(result["selection"]["consistency"]["mismatches"].empty());
   }
-  EXPECT_GE(decided, 8);
-  EXPECT_TRUE(result["selection"]["consistency"]["mismatches"].empty());
 }
-
-INSTANTIATE_TEST_SUITE_P(Decide, LearnedAutoPlaysTheForcedPlayItChose,
-                         ::testing::Values("taker", "setup"));
 
 TEST(CliLearn, TheConfigurationHashCoversTheModelsContent) {
   const Learned& l = learned();
@@ -139,8 +140,7 @@ TEST(CliLearn, TheConfigurationHashCoversTheModelsContent) {
   fs::copy_file(l.dir + "/teams/learned.json", l.dir + "/other/learned.json",
                 fs::copy_options::overwrite_existing);
   EXPECT_NE(with, hash("--home " + l.dir + "/other/learned.json"));
-  // The same model set by --set (relative to the working folder): the same play, the same
-  // model digest in the hash.
+  // A team's resolved agents.* show the model's digest.
   const CliResult r = run_mslsim("config dump --team " + l.dir + "/teams/learned.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "corner_model_digest")) << r.out;
