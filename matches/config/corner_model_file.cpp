@@ -1,11 +1,12 @@
 #include "matches/config/corner_model_file.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "matches/config/config.h"
 #include "matches/config/guarded_json.h"
 #include "matches/config/json_schema.h"
-#include "matches/match/log_file.h"
 
 namespace mslsim {
 
@@ -85,9 +86,11 @@ agents::CornerModel corner_model_from_json(const json& doc, std::string_view sou
 
 CornerModelFile load_corner_model(const std::string& path, std::string_view source) {
   const std::string label = std::string(source) + ": corner model '" + path + "'";
-  const std::optional<std::string> text = read_whole_file(path);
-  if (!text) throw InputError(label + ": cannot be read");
-  const json doc = read_guarded_json(*text, label);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) throw InputError(label + ": cannot be read");
+  const json doc = read_guarded_json(text.str(), label);
   return {std::make_shared<const agents::CornerModel>(corner_model_from_json(doc, label)),
           config_hash_of(doc)};
 }

@@ -31,6 +31,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_role_behaviours.cpp
     test_team_agent.cpp
     ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp
+    ${PROJECT_SOURCE_DIR}/matches/config/corner_model_file.cpp
   LIBS agents mslsim_config)
 
 # Scenario tests with the engine and the referee (their own small match loop).
