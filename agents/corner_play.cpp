@@ -62,13 +62,13 @@ void CornerPlayPart::decide_at_setup(double t, const Scene& receiver, const Scen
                                      const SkillSelector& selector) {
   const SetupRanks r =
       corner_setup_ranks(receiver, taker_view, taker, game.set_piece, nominal, game.live_ball);
-  CornerDecision& d = c_.decision;
-  d = decide_corner_play(t, true, r.ranks, c_.strategy, selector, *p_);
-  d.spot_push = r.spot_push;
-  d.spot_pass = r.spot_pass;
-  d.features =
+  const CornerFeatures features =
       corner_features({taker_view, game.live_ball, r.spot_pass, r.spot_push, receiver.self_id,
                        r.push, r.ranks.push_soft, r.ranks.pass, r.ranks.pass_soft});
+  CornerDecision& d = c_.decision;
+  d = decide_corner_play(t, true, r.ranks, c_.strategy, selector, *p_, nullptr, features, model_);
+  d.spot_push = r.spot_push;
+  d.spot_pass = r.spot_pass;
   // A chooser of one's own sees the decision with its spots and features.
   if (c_.strategy == CornerStrategy::Auto && hook_)
     d.chosen = hook_(d) == Skill::Push ? Skill::Push : Skill::Pass;

@@ -26,7 +26,9 @@ struct CornerSpot {
 class CornerPlayPart {
  public:
   using Params = SetPlayParams;
-  CornerPlayPart(const Params& p, const TeamFrame& frame) : p_(&p), frame_(&frame) {}
+  // `model`: the learned corner model auto decides by (agents.skill_selector.corner_model), if any.
+  CornerPlayPart(const Params& p, const TeamFrame& frame, const CornerModel* model = nullptr)
+      : p_(&p), frame_(&frame), model_(model) {}
   // The chooser's hook refers to this part: it stays where it is (as the team agent's Impl does).
   CornerPlayPart(const CornerPlayPart&) = delete;
   CornerPlayPart& operator=(const CornerPlayPart&) = delete;
@@ -74,6 +76,7 @@ class CornerPlayPart {
 
   const Params* p_;
   const TeamFrame* frame_;
+  const CornerModel* model_;
   CornerPlay c_;
   CornerChooser chooser_;
   CornerHook hook_;  // the chooser on the decision as made here (team frame)

@@ -55,7 +55,7 @@ struct TeamAgent::Impl {
   std::array<RobotIntent, kRobotsPerTeam> intent{};
   // The parts (agents/part.h), each owning its state, in the order of a strategy tick.
   RestartTaker taker{p.set_play};
-  CornerPlayPart corner{p.set_play, frame};
+  CornerPlayPart corner{p.set_play, frame, p.skill_selector.corner_model_fit.get()};
   AttackerMain attacker{p.skill_selector};
   Goalkeeper keeper{p.goalkeeper};
   TeamMotion motion{p, field, frame};
