@@ -53,7 +53,10 @@ std::vector<std::string> column(const std::string& db_path, const std::string& s
 // drives the whole team (the crashing build faults at its 100th tick of episode 40: the ledger
 // commits every 16 episodes, so some are kept).
 struct PluginFolder {
-  std::string dir = tmp_path("plugin_crash");
+  // A folder of each test's own: ctest runs the tests of this file side by side, and a library
+  // copied over one that another test's run has mapped faults there (SIGBUS).
+  std::string dir = tmp_path(std::string("plugin_crash_") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::string team = dir + "/crasher.json";
   std::string library = dir + "/libchaser.so";
   PluginFolder() {
