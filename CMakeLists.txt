@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
-project(mslsim VERSION 0.1.0 LANGUAGES CXX)
+# C too: the examples' plugins (examples/) and FindMPI's C component; enabled here, in the top
+# directory, since a language enabled only in a subdirectory leaves CMake without its rules
+# (the fuzz build, MSLSIM_MPI=OFF, failed to generate).
+project(mslsim VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default: the benchmark and the corner batches are the main job.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -38,7 +41,6 @@ find_package(benchmark REQUIRED)
 # among the ranks mpirun starts; without it everything else is the same.
 option(MSLSIM_MPI "Share batches among MPI ranks when MPI is found" ON)
 if(MSLSIM_MPI)
-  enable_language(C)  # FindMPI's C component (the C API, called from C++) needs it
   find_package(MPI COMPONENTS C)
 endif()
 if(MPI_C_FOUND)

@@ -1,7 +1,6 @@
 # The examples (docs/plugins.md, docs/python.md): two plugin teams built as shared libraries into
 # ${CMAKE_BINARY_DIR}/examples, each with its team file copied beside it (the team file names the
 # library relative to itself). They use only the C ABI header, not the project's libraries.
-enable_language(C)
 set(MSLSIM_EXAMPLES_DIR ${CMAKE_BINARY_DIR}/examples)
 foreach(example striker_team corner_selector)
   add_library(${example} MODULE ${example}.c)

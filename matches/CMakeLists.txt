@@ -53,14 +53,14 @@ set(MATCHES_SOURCES
   config/param_grid.cpp
   match/match_log.cpp match/log_file.cpp match/match_loop.cpp match/log_events.cpp
   match/goal_line_crossing.cpp match/push_tally.cpp match/match_runner.cpp match/kpi.cpp
-  match/log_tables.cpp plugin/plugin_library.cpp plugin/plugin_team.cpp
+  match/log_tables.cpp match/log_folder_health.cpp plugin/plugin_library.cpp plugin/plugin_team.cpp
   experiments/experiment_cor.cpp experiments/experiment_push_accuracy.cpp
   batch/batch.cpp batch/batch_ranks.cpp batch/rank_messages.cpp batch/mpi_ranks.cpp
   batch/batch_progress.cpp batch/ledger.cpp batch/ledger_digest.cpp batch/batch_ledger.cpp
   corners/corner_situation.cpp corners/corner_setup.cpp corners/corner_fast_positioning.cpp
   corners/corner_outcome.cpp corners/corner_trace.cpp corners/corner_episode.cpp
-  corners/corner_batch.cpp corners/corner_results.cpp corners/corner_selection.cpp
-  corners/corner_logs.cpp corners/corner_log_folder.cpp corners/corner_table.cpp corners/corner_ledger.cpp
+  corners/corner_batch.cpp corners/corner_tally.cpp corners/corner_results.cpp corners/corner_selection.cpp
+  corners/corner_logs.cpp corners/corner_table.cpp corners/corner_ledger.cpp
   corners/sweep.cpp corners/sweep_best.cpp corners/tune_space.cpp corners/tune.cpp
   corners/ev_oracle.cpp corners/situation_summary.cpp corners/corner_episode_csv.cpp corners/corner_analysis.cpp
   tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp

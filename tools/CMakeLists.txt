@@ -45,6 +45,7 @@ add_executable(mslsim
   bench_strategy.cpp
   bench_agents.cpp
   bench_matches.cpp
+  bench_memory.cpp
   bench_ledger.cpp
   web_page.cpp
   cmd_replay.cpp

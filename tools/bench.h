@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <ctime>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,12 +19,16 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   double min_time_s = 0.3;  // minimum wall time per measurement
   bool quick = false;       // --quick: fewer repeats (smoke runs in the test suite)
+  // --memory-situations: the corner batches of the memory part (situations, x 3 strategies)
+  std::vector<int> memory_situations = {333, 3333};
 };
 
 nlohmann::json bench_engine(const BenchOptions& options);    // bench_engine.cpp
 nlohmann::json bench_strategy(const BenchOptions& options);  // bench_strategy.cpp
 nlohmann::json bench_agents(const BenchOptions& options);    // bench_agents.cpp
 nlohmann::json bench_matches(const BenchOptions& options);   // bench_matches.cpp
+// A corner batch's peak RSS growth per episode, held against streamed (bench_memory.cpp).
+nlohmann::json bench_memory(const BenchOptions& options);
 // The ledger writing `records` (corner episode records) for at least min_time_s, against a
 // corner piece's CPU time: ledger_us_per_piece, ledger_over_corner_piece (bench_ledger.cpp).
 nlohmann::json bench_ledger(const nlohmann::json& records, double piece_cpu_s, double min_time_s);

@@ -59,18 +59,27 @@ void add_corners_command(CLI::App& app) {
       "each episode record carries what happened after START: the kick, whether the receiver "
       "reached the pass first, how the ball left its push, the last touch");
   cmd->add_flag("--quiet", a.quiet, "no progress line and no table");
+  cmd->add_flag("--no-episodes", a.no_episodes,
+                "leave episode_results and situations out of the result: the episodes go to "
+                "--ledger or --table as they finish and memory stays flat in --episodes");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     const CornerRequest request = corners_request(*args);
+    if (args->no_episodes && args->table.empty() && ledger->path.empty())
+      throw InputError("--no-episodes needs --ledger or --table: the episodes would be lost");
     // Before the batch: exit 2 now, not after it (rank 0 writes the table).
     if (!args->table.empty() && is_root()) check_corner_csv_path(args->table, "--table");
+    std::optional<CornerCsvStream> stream;  // --no-episodes: the table written as they finish
+    if (args->no_episodes && !args->table.empty() && is_root())
+      stream.emplace(args->table, "--table");
     nlohmann::json result;
     std::optional<std::string> log_failure;
     run_with_ledger(*ledger, [&](const LedgerOptions* ledger_options) {
-      result = run_corners(request, ledger_options, &log_failure);
+      result = run_corners(request, ledger_options, &log_failure, stream ? &*stream : nullptr);
     });
     if (!is_root()) return;  // rank 0 writes the result and the table (docs/design.md §5c)
-    if (!args->table.empty()) write_corner_csv(args->table, result["episode_results"], "--table");
+    if (!args->table.empty() && !stream)
+      write_corner_csv(args->table, result["episode_results"], "--table");
     if (!args->quiet) print_summary(args->common, corner_table(result));
     write_json_result(args->common, result);  // on its own disk, whatever the log folder's
     if (log_failure) throw InputError(*log_failure + " (the result is complete; the logs are not)");

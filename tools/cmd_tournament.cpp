@@ -91,18 +91,20 @@ void add_tournament_command(CLI::App& app) {
       };
     }
     nlohmann::json result;
+    std::optional<std::string> log_failure;
     const std::string so_far =
         "the standings so far: " +
         shell_command({process_arguments().front(), "standings", ledger->path});
     run_with_ledger(
         *ledger,
         [&](const LedgerOptions* ledger_options) {
-          result = run_tournament(request, ledger_options);
+          result = run_tournament(request, ledger_options, &log_failure);
         },
         so_far);
     if (!is_root()) return;  // rank 0 writes the result and the tables (docs/design.md §5c)
     if (!args->quiet) print_summary(args->common, standings_table(result));
-    write_json_result(args->common, result);
+    write_json_result(args->common, result);  // on its own disk, whatever the log folder's
+    if (log_failure) throw InputError(*log_failure + " (the result is complete; the logs are not)");
   });
 }
 

@@ -41,6 +41,7 @@ CornerRequest corners_request(const CornersArgs& a) {
   set_log_options(request, a.log_gz, a.log_only);
   request.progress = !a.quiet;
   request.trace = a.trace;
+  request.episode_results = !a.no_episodes;
   return request;
 }
 

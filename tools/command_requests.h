@@ -31,6 +31,7 @@ struct CornersArgs {
   std::string decide;  // setup | taker | empty
   bool quiet = false;
   bool trace = false;
+  bool no_episodes = false;  // --no-episodes
 };
 CornerRequest corners_request(const CornersArgs& args);
 

@@ -92,7 +92,10 @@ bool PieceDispenser::more() {
 void PieceDispenser::deliver(std::int64_t i, json record, int rank) {
   std::lock_guard lock(finished_);
   if (hooks_.finished) hooks_.finished(i, record);
-  records_[static_cast<std::size_t>(i)] = std::move(record);
+  if (hooks_.keep_records)
+    records_[static_cast<std::size_t>(i)] = std::move(record);
+  else
+    records_[static_cast<std::size_t>(i)] = true;  // done, handed on, not held
   ++played_;
   ++rank_pieces_[static_cast<std::size_t>(rank)];
 }

@@ -31,6 +31,9 @@ struct BatchHooks {
   // pieces already running finish (and reach `finished`), the rest stay unplayed. With MPI ranks
   // rank 0 polls it before handing out each piece to any rank; the other ranks do not.
   std::function<bool()> stop_requested;
+  // False: a finished record goes to `finished` only; the outcome's records are then `true`
+  // markers (a record streamed away, not held: memory flat in the pieces, corner_tally.h).
+  bool keep_records = true;
 };
 
 struct BatchOutcome {

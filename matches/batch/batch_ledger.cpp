@@ -25,12 +25,22 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   std::map<std::int64_t, json> done;
   if (options && root) {
     ledger.emplace(Ledger::open(options->path, identity, options->resume, table));
-    done = ledger->done();
-    if (auto stored = ledger->result()) {  // finished before: nothing to play
+    if (auto stored = ledger->result()) {                 // finished before: nothing to play
+      if (batch.stream) ledger->each_done(batch.stream);  // the table written again from it
       // The other ranks have joined this batch: close it with every piece done.
-      if (process_ranks() > 1) run_batch(batch.pieces, batch.play, batch.threads, done);
+      if (process_ranks() > 1) {
+        for (std::int64_t i = 0; i < batch.pieces; ++i) done.emplace(i, true);
+        run_batch(batch.pieces, batch.play, batch.threads, done);
+      }
       return *stored;
     }
+    if (batch.stream)  // streamed: each record handed on, a marker kept
+      ledger->each_done([&](std::int64_t piece, const json& record) {
+        batch.stream(piece, record);
+        done.emplace_hint(done.end(), piece, true);
+      });
+    else
+      done = ledger->done();
   }
   const auto from_ledger = static_cast<std::int64_t>(done.size());
   std::optional<BatchProgressLine> progress;
@@ -40,8 +50,10 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t piece, const json& record) {
     if (ledger) ledger->record(piece, record);
+    if (batch.stream) batch.stream(piece, record);
     if (progress) progress->count(1);
   };
+  hooks.keep_records = !batch.stream;
   if (ledger && options->stop_requested) hooks.stop_requested = options->stop_requested;
   const BatchOutcome out = run_batch(batch.pieces, batch.play, batch.threads, done, hooks);
   if (!out.root) return json();  // another MPI rank: rank 0 has the records
@@ -52,7 +64,7 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   }
   BatchPace pace{out.wall_s, out.played, {}};
   for (const auto& [piece, record] : done) pace.from_ledger.insert(piece);
-  json result = batch.result(out.records, pace);
+  json result = batch.result(batch.stream ? std::vector<json>() : out.records, pace);
   result["timing"].update(batch_timing(out));
   if (ledger) {
     result["timing"]["pieces_from_ledger"] = from_ledger;

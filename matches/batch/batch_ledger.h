@@ -59,6 +59,10 @@ struct RecordedBatch {
   std::string unit = "pieces";  // what a piece is called in messages ("episodes", "games")
   std::string
       progress_detail;  // what the pieces are made of ("300 situations x 3 strategies"); "" none
+  // Set: the records are streamed, not held (memory flat in the pieces): each record is given
+  // here once, on one thread at a time: first those a resumed ledger holds (piece order), then
+  // each played piece's as it finishes; `result` is then called with no records.
+  std::function<void(std::int64_t piece, const nlohmann::json& record)> stream;
 };
 
 // Plays the batch and returns its result. With a ledger: a finished ledger gives its stored

@@ -270,8 +270,8 @@ std::pair<std::string, json> read_identity(const Connection& c) {
   return {identity, parse_stored(c, identity, "the identity")};
 }
 
-std::map<std::int64_t, json> read_records(const Connection& c, const std::string& identity) {
-  std::map<std::int64_t, json> out;
+void each_record(const Connection& c, const std::string& identity,
+                 const std::function<void(std::int64_t, const json&)>& f) {
   const Stmt s = c.prepare("SELECT piece, record, digest FROM pieces ORDER BY piece");
   while (c.step(s.get(), "reading the pieces")) {
     const std::int64_t piece = sqlite3_column_int64(s.get(), 0);
@@ -282,9 +282,15 @@ std::map<std::int64_t, json> read_records(const Connection& c, const std::string
       refuse(c.path(), "pieces row " + std::to_string(piece) +
                            ": the record does not match its digest (edited, moved, or copied from "
                            "another ledger)");
-    out.emplace_hint(out.end(), piece,
-                     parse_stored(c, text, "pieces row " + std::to_string(piece) + "'s record"));
+    f(piece, parse_stored(c, text, "pieces row " + std::to_string(piece) + "'s record"));
   }
+}
+
+std::map<std::int64_t, json> read_records(const Connection& c, const std::string& identity) {
+  std::map<std::int64_t, json> out;
+  each_record(c, identity, [&](std::int64_t piece, const json& record) {
+    out.emplace_hint(out.end(), piece, record);
+  });
   return out;
 }
 
@@ -517,7 +523,7 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume,
   }
   // Everything stored must match its digest, and a kind's table its pieces, before any work.
   if (impl->table) check_table_matches_pieces(c, impl->table->name);
-  read_records(c, impl->identity);
+  each_record(c, impl->identity, [](std::int64_t, const json&) {});  // checked, not held
   impl->finished = read_result(c, impl->identity).has_value();
   // Another connection's write lock shows here (a WAL database lets it read above).
   c.exec("PRAGMA synchronous = NORMAL");  // WAL: a commit survives a kill; a power cut may drop the
@@ -547,6 +553,10 @@ Ledger Ledger::open(const std::string& path, const json& identity, bool resume,
 
 std::map<std::int64_t, json> Ledger::done() const {
   return read_records(impl_->db, impl_->identity);
+}
+
+void Ledger::each_done(const std::function<void(std::int64_t, const json&)>& f) const {
+  each_record(impl_->db, impl_->identity, f);
 }
 
 void Ledger::record(std::int64_t piece, const json& record) {

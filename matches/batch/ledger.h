@@ -18,6 +18,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -72,6 +73,9 @@ class Ledger {
   ~Ledger();  // commits what is pending
 
   std::map<std::int64_t, nlohmann::json> done() const;  // finished pieces' records
+  // The same records one at a time in piece order, none held (a streamed batch's resume).
+  void each_done(
+      const std::function<void(std::int64_t piece, const nlohmann::json& record)>& f) const;
   // Durable within a bounded delay (kLedgerCommitPieces / kLedgerCommitInterval). A piece is
   // recorded once: a second record of it is a std::logic_error, and so is a record holding NaN
   // or infinity (JSON has no text for them). Doubles read back bit for bit.

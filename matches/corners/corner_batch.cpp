@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "matches/batch/batch_ledger.h"
+#include "matches/corners/corner_episode_csv.h"
 #include "matches/corners/corner_ledger.h"
 #include "matches/corners/corner_logs.h"
 #include "matches/corners/corner_results.h"
@@ -91,6 +92,46 @@ json CornerBatch::play(std::int64_t piece) const {
   return corner_episode_record(r, req_.seed);
 }
 
+namespace {
+
+json corners_result(const CornerRequest& req, const CornerTeams& teams,
+                    const std::vector<std::string>& names, const std::string& config_hash,
+                    json stats, json episodes, double simulated, double n, double wall_s) {
+  json out = {{"schema", "mslsim.corners/1"},
+              {"version", std::string(mslsim_version())},
+              {"configuration", run_configuration_json(req.config, teams.home, teams.away)},
+              {"seed", req.seed},
+              {"episodes", req.episodes},
+              {"draws", req.draws},
+              {"config_hash", config_hash},
+              {"home", req.home},
+              {"away", req.away},
+              {"teams", teams_json(teams.home, teams.away)},
+              {"strategy_order", names},
+              {"shard", {{"index", req.shard.index}, {"count", req.shard.count}}},
+              {"strategies", stats["strategies"]},
+              {"paired", stats["paired"]},
+              {"decide", teams.home.config.text("agents.set_play.corner_decide")},
+              {"selection", stats["selection"]},
+              {"timing",
+               {{"wall_s", wall_s},
+                {"simulated_s", simulated},
+                {"threads", req.threads},
+                {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+  if (!episodes.is_null()) {  // without them (--no-episodes) they are in the ledger or the table
+    out["situations"] = stats["situations"];
+    out["episode_results"] = std::move(episodes);
+  }
+  return out;
+}
+
+}  // namespace
+
+json CornerBatch::result(const CornerTally& tally, double wall_s) const {
+  return corners_result(req_, teams_, names_, config_hash(), tally.statistics(), nullptr,
+                        tally.simulated_s(), static_cast<double>(tally.records()), wall_s);
+}
+
 json CornerBatch::result(const std::vector<json>& records, double wall_s) const {
   json episodes = json::array();
   double simulated = 0.0;
@@ -102,42 +143,27 @@ json CornerBatch::result(const std::vector<json>& records, double wall_s) const 
   }
   json stats = corner_statistics(episodes, names_);
   const double n = static_cast<double>(records.size());
-  return {{"schema", "mslsim.corners/1"},
-          {"version", std::string(mslsim_version())},
-          {"configuration", run_configuration_json(req_.config, teams_.home, teams_.away)},
-          {"seed", req_.seed},
-          {"episodes", req_.episodes},
-          {"draws", req_.draws},
-          {"config_hash", config_hash()},
-          {"home", req_.home},
-          {"away", req_.away},
-          {"teams", teams_json(teams_.home, teams_.away)},
-          {"strategy_order", names_},
-          {"shard", {{"index", req_.shard.index}, {"count", req_.shard.count}}},
-          {"strategies", stats["strategies"]},
-          {"paired", stats["paired"]},
-          {"decide", teams_.home.config.text("agents.set_play.corner_decide")},
-          {"selection", stats["selection"]},
-          {"situations", stats["situations"]},
-          {"episode_results", episodes},
-          {"timing",
-           {{"wall_s", wall_s},
-            {"simulated_s", simulated},
-            {"threads", req_.threads},
-            {"episodes_per_s", wall_s > 0 ? n / wall_s : 0.0}}}};
+  return corners_result(req_, teams_, names_, config_hash(), std::move(stats), std::move(episodes),
+                        simulated, n, wall_s);
 }
 
 json run_corners(const CornerRequest& req, const LedgerOptions* ledger,
-                 std::optional<std::string>* log_failure) {
+                 std::optional<std::string>* log_failure, CornerCsvStream* table) {
   const CornerBatch batch(req);
-  const RecordedBatch run{
+  if (!req.episode_results && req.log_dir)
+    throw InputError("--no-episodes with --log-dir: the log folder's index lists every episode");
+  std::optional<CornerTally> tally;
+  if (!req.episode_results) tally.emplace(batch.strategy_names(), req.draws);
+  RecordedBatch run{
       batch.pieces(),
       [&](std::int64_t i) { return batch.play(i); },
       req.threads,
       [&](const std::vector<json>& records, const BatchPace& pace) {
-        json result = batch.result(records, pace.wall_s);
+        json result =
+            tally ? batch.result(*tally, pace.wall_s) : batch.result(records, pace.wall_s);
         try {
-          if (!batch.log_failure()) write_corner_log_index(req, result["episode_results"]);
+          if (!batch.log_failure() && !tally)
+            write_corner_log_index(req, result["episode_results"]);
         } catch (const LogWriteError& e) {
           batch.log_failed(e.what());
         }
@@ -150,10 +176,17 @@ json run_corners(const CornerRequest& req, const LedgerOptions* ledger,
       req.config.number("corner.progress_interval"),
       "episodes",
       corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()), 1,
-                          req.draws)};
+                          req.draws),
+      {}};
+  if (tally)
+    run.stream = [&](std::int64_t piece, const json& record) {
+      tally->add(piece, record);
+      if (table) table->add(piece, record);
+    };
   json result =
       ledger ? run_recorded_batch(run, ledger, corner_identity(batch), corner_episode_table())
              : run_recorded_batch(run);
+  if (table && tally && !result.is_null()) table->commit();
   if (const auto failure = batch.log_failure()) {
     if (!log_failure) throw InputError(*failure);
     *log_failure = failure;

@@ -93,4 +93,55 @@ void write_corner_csv(const std::string& path, const json& episode_results,
   if (ec) throw InputError(option + " '" + path + "': " + ec.message());
 }
 
+CornerCsvStream::CornerCsvStream(std::string path, std::string option)
+    : path_(std::move(path)), option_(std::move(option)) {
+  try {
+    out_ = std::make_unique<LogLineWriter>(temporary(path_), is_gzip_path(path_));
+    std::string header;
+    for (const auto& c : corner_csv_columns()) header += (header.empty() ? "" : ",") + c;
+    out_->write_line(header);
+  } catch (const std::exception&) {
+    out_.reset();
+    std::error_code ec;
+    std::filesystem::remove(temporary(path_), ec);
+    throw InputError(option_ + " '" + path_ + "': cannot be written");
+  }
+}
+
+CornerCsvStream::~CornerCsvStream() {
+  if (committed_) return;
+  try {
+    out_.reset();
+  } catch (const std::exception&) {  // the file is removed below whatever its state
+  }
+  std::error_code ec;
+  std::filesystem::remove(temporary(path_), ec);
+}
+
+void CornerCsvStream::add(std::int64_t piece, const json& record) {
+  waiting_.emplace(piece, corner_csv_row(record));
+  try {
+    for (auto it = waiting_.begin(); it != waiting_.end() && it->first == next_;
+         it = waiting_.erase(it), ++next_)
+      out_->write_line(it->second);
+  } catch (const std::exception&) {
+    throw InputError(option_ + " '" + path_ + "': cannot be written");
+  }
+}
+
+void CornerCsvStream::commit() {
+  if (!waiting_.empty())
+    throw std::logic_error("corner table: the row of piece " + std::to_string(next_) +
+                           " never arrived");
+  try {
+    out_->close();
+  } catch (const std::exception&) {
+    throw InputError(option_ + " '" + path_ + "': cannot be written");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary(path_), path_, ec);
+  if (ec) throw InputError(option_ + " '" + path_ + "': " + ec.message());
+  committed_ = true;
+}
+
 }  // namespace mslsim

@@ -44,6 +44,8 @@ json corner_identity(const CornerBatch& batch) {
   const CornerRequest& request = batch.request();
   json id = batch_identity("corners", request, batch.teams().home, batch.teams().away);
   id["shard"] = std::to_string(request.shard.index) + "/" + std::to_string(request.shard.count);
+  // --no-episodes stores a result without the episode lists: not the same run's result.
+  if (!request.episode_results) id["episode_results"] = false;
   return id;
 }
 

@@ -59,6 +59,10 @@ struct CornerRequest {
   CornerLogFilter log_only;  // --log-only
   bool progress = false;     // a progress line on stderr
   bool trace = false;  // each episode record carries its trace (matches/corners/corner_trace.h)
+  // --no-episodes (false): the result without its per-episode lists ("episode_results",
+  // "situations"), the records streamed to the ledger or the table instead of held, memory flat
+  // in the episodes (matches/corners/corner_tally.h).
+  bool episode_results = true;
   CornerSelector selector;  // auto's corner play of one's own (empty: the skill selector's)
 };
 

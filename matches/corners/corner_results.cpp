@@ -143,6 +143,10 @@ json merge_corner_results(const std::vector<json>& shards) {
       throw InputError("merge: the results differ in \"draws\": not shards of the same work");
     if (s["shard"]["count"] != first["shard"]["count"])
       throw InputError("merge: shard counts differ");
+    if (!s.contains("episode_results"))
+      throw InputError(
+          "merge: a result without episode_results (corners --no-episodes) cannot be "
+          "merged; its episodes are in its ledger or table");
   }
   std::vector<json> all;
   std::set<int> indices;

@@ -122,7 +122,8 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params,
       "episodes",
       corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
                           static_cast<std::int64_t>(base.strategies.size()),
-                          static_cast<std::int64_t>(batches.size()), base.draws)};
+                          static_cast<std::int64_t>(batches.size()), base.draws),
+      {}};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, sweep_identity(base, params), sweep_episode_table());
 }

@@ -10,6 +10,7 @@
 #include "matches/config/config_rules.h"
 #include "matches/config/engine_params.h"
 #include "matches/match/kpi.h"
+#include "matches/match/log_file.h"
 #include "matches/match/match_log.h"
 #include "matches/config/referee_params.h"
 #include "matches/config/team_file.h"
@@ -146,7 +147,14 @@ TournamentBatch::TournamentBatch(const TournamentRequest& request) : req_(reques
         file_names_[i] = "team" + std::to_string(i);
       break;
     }
-  if (req_.log_dir) std::filesystem::create_directories(*req_.log_dir);
+  if (req_.log_dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(*req_.log_dir, ec);
+    if (ec)
+      throw InputError("--log-dir '" + *req_.log_dir + "': cannot be created (" + ec.message() +
+                       ")");
+    logs_ = std::make_shared<LogFolderHealth>(*req_.log_dir);
+  }
 }
 
 std::int64_t TournamentBatch::pieces() const {
@@ -187,6 +195,18 @@ ResolvedMatch TournamentBatch::match_params(std::int64_t piece) const {
 }
 
 json TournamentBatch::play(std::int64_t piece) const {
+  if (!logs_ || logs_->stopped()) return play_game(piece, false);
+  try {
+    return play_game(piece, true);
+  } catch (const LogWriteError& e) {  // the log folder failed, not the game: play it unlogged
+    logs_->stop(e.what());
+    std::error_code ec;
+    std::filesystem::remove(std::filesystem::path(*req_.log_dir) / log_file(piece), ec);
+    return play_game(piece, false);
+  }
+}
+
+json TournamentBatch::play_game(std::int64_t piece, bool logged) const {
   const Game g = game_of(piece);
   const Entrant& home = entrants_[static_cast<std::size_t>(g.home)];
   const Entrant& away = entrants_[static_cast<std::size_t>(g.away)];
@@ -195,7 +215,7 @@ json TournamentBatch::play(std::int64_t piece) const {
   try {
     MatchLoop loop(match_params(piece), seed, 0);
     std::unique_ptr<MatchLogWriter> log;
-    if (req_.log_dir) {
+    if (logged) {
       const auto path = std::filesystem::path(*req_.log_dir) / log_file(piece);
       log = std::make_unique<MatchLogWriter>(path.string(), seed, req_.config, loop.world().field(),
                                              teams_json(home.team, away.team));
@@ -222,6 +242,10 @@ json TournamentBatch::play(std::int64_t piece) const {
     record["kpi"] = {{"home", kpi_json(kpis.kpis().home, kpis.kpis().away)},
                      {"away", kpi_json(kpis.kpis().away, kpis.kpis().home)}};
     record["simulated_s"] = loop.time();
+  } catch (const LogWriteError& e) {
+    if (logged) throw;  // the log folder's failure: play() plays the game again without it
+    record["failure"] = e.what();
+    record["simulated_s"] = 0.0;
   } catch (const std::exception& e) {
     record["failure"] = e.what();
     record["simulated_s"] = 0.0;
@@ -294,23 +318,35 @@ json TournamentBatch::result(const std::vector<json>& records, const BatchPace& 
 }
 
 void TournamentBatch::write_log_index(const json& result) const {
-  std::ofstream index(std::filesystem::path(*req_.log_dir) / "index.jsonl", std::ios::trunc);
-  // game_results are the games in piece order; a finished tournament has every piece.
-  std::int64_t piece = 0;
-  for (const json& r : result["game_results"]) {
-    index << json{{"game", r["game"]},
-                  {"home", r["home"]},
-                  {"away", r["away"]},
-                  {"seed", r["seed"]},
-                  {"score",
-                   {{"home", r.value("home_goals", 0)}, {"away", r.value("away_goals", 0)}}},
-                  {"file", log_file(piece++)}}
-                 .dump()
-          << "\n";
+  if (!logs_ || logs_->stopped()) return;  // the logs are not whole: no index claims they are
+  const auto path = std::filesystem::path(*req_.log_dir) / "index.jsonl";
+  const std::string tmp = path.string() + ".partial";
+  try {
+    LogLineWriter index(tmp, false);
+    // game_results are the games in piece order; a finished tournament has every piece.
+    std::int64_t piece = 0;
+    for (const json& r : result["game_results"])
+      index.write_line(
+          json{{"game", r["game"]},
+               {"home", r["home"]},
+               {"away", r["away"]},
+               {"seed", r["seed"]},
+               {"score", {{"home", r.value("home_goals", 0)}, {"away", r.value("away_goals", 0)}}},
+               {"file", log_file(piece++)}}
+              .dump());
+    index.close();
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw LogWriteError("log index '" + path.string() + "': " + ec.message());
+  } catch (const LogWriteError& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    logs_->stop(e.what());
   }
 }
 
-json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger) {
+json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger,
+                    std::optional<std::string>* log_failure) {
   const TournamentBatch batch(req);
   const RecordedBatch run{batch.pieces(),
                           [&](std::int64_t i) { return batch.play(i); },
@@ -321,11 +357,16 @@ json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger) {
                           req.progress ? "tournament" : "",
                           req.config.number("corner.progress_interval"),
                           "games",
-                          ""};
+                          "",
+                          {}};
   json result = ledger ? run_recorded_batch(run, ledger, batch.identity(), games_table())
                        : run_recorded_batch(run);
   if (result.is_null()) return result;  // another MPI rank: rank 0 has the records
   if (req.log_dir) batch.write_log_index(result);
+  if (const auto failure = batch.log_failure()) {
+    if (!log_failure) throw InputError(*failure);
+    *log_failure = failure;
+  }
   return result;
 }
 

@@ -35,6 +35,7 @@
 
 #include "matches/batch/batch_ledger.h"
 #include "matches/config/config.h"
+#include "matches/match/log_folder_health.h"
 #include "matches/match/match_loop.h"
 #include "matches/config/param_grid.h"
 
@@ -117,8 +118,12 @@ class TournamentBatch {
   nlohmann::json entrants_json() const;  // every entrant's entrant_json, in entrant order
   std::string config_hash() const;       // the world and every entrant's resolved agents.*
   // --log-dir's index.jsonl of a finished result: one line a game (game, home, away, seed,
-  // score, file), in piece order. Written by rank 0 (each rank writes the logs it played).
+  // score, file), in piece order. Written by rank 0 (each rank writes the logs it played),
+  // beside its name and renamed into place; a failed write stops the log folder.
   void write_log_index(const nlohmann::json& result) const;
+  // Why --log-dir stopped logging, when it did (matches/match/log_folder_health.h): the first
+  // log that could not be written; its game was played again without a log, the rest too.
+  std::optional<std::string> log_failure() const { return logs_ ? logs_->failure() : std::nullopt; }
   // The entrants (indices into entrants()) playing home and away in `piece`, and the resolved
   // parameters its match loop is built from.
   std::pair<int, int> teams_of(std::int64_t piece) const;
@@ -139,13 +144,18 @@ class TournamentBatch {
   engine::EngineParams physics_;
   referee::RefereeParams referee_;
   std::vector<agents::AgentParams> agents_;
+  std::shared_ptr<LogFolderHealth> logs_;
+  nlohmann::json play_game(std::int64_t piece, bool logged) const;
 };
 
 // The whole tournament (with a ledger: resumable; a stop request throws BatchStopped, the ledger
 // keeps what was played and --resume finishes it). Under MPI ranks the games are shared among
 // them; on a rank other than 0: null (rank 0 has the records, the result, the ledger and the
 // --log-dir's index.jsonl; each rank writes the logs of the games it played).
+// A --log-dir that stopped logging (a full disk) is told in `log_failure` when given (the result
+// is whole, its games those of a run without logs); without it, that is an InputError after it.
 nlohmann::json run_tournament(const TournamentRequest& request,
-                              const LedgerOptions* ledger = nullptr);
+                              const LedgerOptions* ledger = nullptr,
+                              std::optional<std::string>* log_failure = nullptr);
 
 }  // namespace mslsim

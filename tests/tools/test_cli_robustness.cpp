@@ -208,6 +208,36 @@ TEST(CliRobustness, AFullLogFolderStopsLoggingAndTheResultIsStillWritten) {
       << "the episodes are those of a run without logs";
 }
 
+TEST(CliRobustness, AFullTournamentLogFolderStopsLoggingAndTheResultIsStillWritten) {
+  const std::string dir = tmp_path("robust_small_fs_games");
+  fs::create_directories(dir);
+  if (shell("umount " + dir + " 2>/dev/null; mount -t tmpfs -o size=64k tmpfs " + dir +
+            " 2>/dev/null") != 0)
+    GTEST_SKIP()
+        << "mount -t tmpfs is not permitted here: the full-disk test needs it (run as root)";
+  const std::string out = tmp_path("robust_full_games.json"),
+                    plain = tmp_path("robust_full_games_plain.json");
+  // Each game's log is far more than 64 KiB: the first fills the folder.
+  const std::string run =
+      "tournament --teams thesis2013,push_averse --games 2 --half-duration 5 --quiet --seed 3 ";
+  const auto r = run_mslsim(run + "--threads 2 --log-dir " + dir + " --json " + out);
+  const auto p = run_mslsim(run + "--json " + plain);
+  const bool no_index = !fs::exists(dir + "/index.jsonl");
+  const bool no_partial = !fs::exists(dir + "/index.jsonl.partial");
+  shell("umount " + dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--log-dir '" + dir + "': logging stopped at the first failure") &&
+              contains(r.err, "No space left on device") &&
+              contains(r.err, "(the result is complete; the logs are not)"))
+      << r.err;
+  EXPECT_TRUE(no_index && no_partial) << "no index claims the logs are whole";
+  ASSERT_EQ(p.exit_code, 0);
+  const json logged = json::parse(slurp(out));
+  EXPECT_EQ(logged["games_failed"], 0) << "a full log folder is not a failed game";
+  EXPECT_EQ(without_timing(logged), without_timing(json::parse(slurp(plain))))
+      << "the games are those of a run without logs";
+}
+
 // A finished corner ledger, its bytes, and the resume command.
 struct CornerLedger {
   std::string path, resume;

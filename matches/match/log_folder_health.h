@@ -1,8 +1,8 @@
-// A batch's --log-dir, watched (docs/robustness.md): the first log that cannot be written (a full
-// disk, a folder gone) stops logging for the rest of the batch, with one named error on standard
-// error at that moment; the episode is played again without its log (play is deterministic, so
-// its record is the same) and its partial file removed. The batch goes on, its result is written,
-// and the command then fails naming the folder.
+// A batch's --log-dir (corners, tournament), watched (docs/robustness.md): the first log that
+// cannot be written (a full disk, a folder gone) stops logging for the rest of the batch, with one
+// named error on standard error at that moment; the episode is played again without its log (play
+// is deterministic, so its record is the same) and its partial file removed. The batch goes on, its
+// result is written, and the command then fails naming the folder.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "matches/corners/corner_log_folder.h"
+#include "matches/match/log_folder_health.h"
 
 #include <iostream>
 
