@@ -49,8 +49,7 @@ double rss_growth(const BenchOptions& options, int situations, bool streamed) {
       std::filesystem::temp_directory_path() /
       ("mslsim_bench_memory_" + std::to_string(::getpid()) + ".ledger");
   const auto remove_ledger = [&] {
-    for (const char* s : {"", "-wal", "-shm"})
-      std::filesystem::remove(ledger_path.string() + s);
+    for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(ledger_path.string() + s);
   };
   remove_ledger();
   ::malloc_trim(0);
@@ -78,11 +77,11 @@ json mode_figures(const BenchOptions& options, const std::vector<int>& sizes, bo
   const json& first = runs.front();
   const json& last = runs.back();
   const double d_episodes = last["episodes"].get<double>() - first["episodes"].get<double>();
-  const double slope = d_episodes > 0 ? 1e6 *
-                                            (last["rss_growth_mb"].get<double>() -
-                                             first["rss_growth_mb"].get<double>()) /
-                                            d_episodes
-                                      : 0.0;
+  const double slope =
+      d_episodes > 0
+          ? 1e6 * (last["rss_growth_mb"].get<double>() - first["rss_growth_mb"].get<double>()) /
+                d_episodes
+          : 0.0;
   return {{"runs", runs}, {"slope_bytes_per_episode", slope}};
 }
 
@@ -92,9 +91,9 @@ json bench_memory(const BenchOptions& options) {
   // Situations of each batch (each played with push, handle and auto): held only up to the
   // second size (the held records of the largest would take gigabytes).
   const std::vector<int> streamed = options.memory_situations;
-  std::vector<int> held(streamed.begin(), streamed.begin() + std::min<std::ptrdiff_t>(
-                                                                 2, static_cast<std::ptrdiff_t>(
-                                                                        streamed.size())));
+  std::vector<int> held(
+      streamed.begin(),
+      streamed.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(streamed.size())));
   json s = mode_figures(options, streamed, true);
   json h = mode_figures(options, held, false);
   const double hs = h["slope_bytes_per_episode"].get<double>();

@@ -76,7 +76,8 @@ void CornerTally::add(std::int64_t piece, const json& e) {
   Unit& unit = sit.draws[e.value("draw", 0)];
   unit.resize(names_.size());
   unit[s] = std::move(f);
-  if (++sit.arrived == static_cast<std::int64_t>(draws_) * static_cast<std::int64_t>(names_.size())) {
+  if (++sit.arrived ==
+      static_cast<std::int64_t>(draws_) * static_cast<std::int64_t>(names_.size())) {
     fold(episode, sit);
     pending_.erase(episode);
   }
@@ -178,15 +179,14 @@ json CornerTally::statistics() const {
     json outcomes = json::object();
     for (const auto& [o, k] : s.outcomes) outcomes[o] = static_cast<int>(k);
     const Interval ci = wilson_interval(s.goals, s.n);
-    json j = {
-        {"episodes", s.n},
-        {"goals", s.goals},
-        {"success_rate", s.n ? static_cast<double>(s.goals) / static_cast<double>(s.n) : 0.0},
-        {"ci95", {ci.lo, ci.hi}},
-        {"outcomes", outcomes},
-        {"time_to_goal_s",
-         {{"mean", times.empty() ? json(nullptr) : json(mean(times))},
-          {"median", times.empty() ? json(nullptr) : json(median(times))}}}};
+    json j = {{"episodes", s.n},
+              {"goals", s.goals},
+              {"success_rate", s.n ? static_cast<double>(s.goals) / static_cast<double>(s.n) : 0.0},
+              {"ci95", {ci.lo, ci.hi}},
+              {"outcomes", outcomes},
+              {"time_to_goal_s",
+               {{"mean", times.empty() ? json(nullptr) : json(mean(times))},
+                {"median", times.empty() ? json(nullptr) : json(median(times))}}}};
     if (t.names_[i] == "auto") {
       json chosen = json::object();
       for (const auto& [c, k] : s.chosen) chosen[c] = static_cast<int>(k);

@@ -40,9 +40,9 @@ class CornerTally {
     bool goal = false;
     std::string outcome;
     double time_to_goal_s = 0.0;
-    std::string chosen;                       // the record's "chosen" ("none" when absent)
-    std::optional<std::string> decided;       // decision.chosen, when a decision was made
-    std::optional<std::string> free_choice;   // decision.free_choice
+    std::string chosen;                      // the record's "chosen" ("none" when absent)
+    std::optional<std::string> decided;      // decision.chosen, when a decision was made
+    std::optional<std::string> free_choice;  // decision.free_choice
   };
   // One strategy's counts.
   struct Strategy {
@@ -80,9 +80,9 @@ class CornerTally {
   std::int64_t units_ = 0, oracle_ = 0, push_goals_ = 0, handle_goals_ = 0, auto_goals_ = 0;
   PairedTable regret_, against_push_, against_handle_;
   std::int64_t equals_chosen_ = 0, free_compared_ = 0, free_agrees_ = 0;
-  std::vector<std::pair<int, int>> mismatches_;              // (episode, draw)
+  std::vector<std::pair<int, int>> mismatches_;                   // (episode, draw)
   std::map<std::string, std::array<std::int64_t, 4>> by_choice_;  // episodes, auto, push, handle
-  std::array<std::array<std::int64_t, 2>, 2> ev_halves_{};   // [half][push, handle] goals
+  std::array<std::array<std::int64_t, 2>, 2> ev_halves_{};        // [half][push, handle] goals
   EvPart ev_decided_;
   std::array<std::array<EvPart, 2>, 2> ev_tied_{};  // [choosing half][push chosen, handle chosen]
 };

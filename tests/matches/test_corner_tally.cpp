@@ -47,9 +47,10 @@ Batch random_batch(std::mt19937_64& rng) {
         const bool goal = std::bernoulli_distribution(p_goal)(rng);
         const auto other = static_cast<CornerOutcome>(
             std::uniform_int_distribution<int>(1, kCornerOutcomeCount - 1)(rng));
-        const std::string outcome =
-            goal ? "goal" : std::string(to_string(other)) == "goal" ? "saved"
-                                                                    : std::string(to_string(other));
+        const std::string outcome = goal ? "goal"
+                                    : std::string(to_string(other)) == "goal"
+                                        ? "saved"
+                                        : std::string(to_string(other));
         const std::string chosen = choices[std::uniform_int_distribution<int>(0, 2)(rng)];
         json e = {{"episode", k},
                   {"draw", d},

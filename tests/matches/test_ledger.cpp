@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <thread>
 
@@ -498,6 +499,48 @@ TEST(RecordedBatch, StoppedAndResumedGivesTheUninterruptedResult) {
   const json again = run_recorded_batch(batch, &options, kIdentity);
   EXPECT_EQ(plays.load(), after) << "a finished ledger plays nothing";
   EXPECT_EQ(again, stored);
+}
+
+// The same batch streamed (RecordedBatch::stream, as corners --no-episodes): every record reaches
+// the stream exactly once across a stop and a resume (the ledger's first, in piece order), the
+// result is given no records, and a finished ledger streams its records again.
+TEST(RecordedBatch, AStreamedBatchSeesEveryRecordOnceAcrossAStopAndAResume) {
+  constexpr std::int64_t kPieces = 120;
+  RecordedBatch batch;
+  batch.pieces = kPieces;
+  batch.threads = 2;
+  batch.play = [](std::int64_t i) { return json{{"i", i}}; };
+  std::map<std::int64_t, int> seen;
+  std::vector<std::int64_t> order;
+  batch.stream = [&](std::int64_t piece, const json& record) {
+    EXPECT_EQ(record["i"], piece);
+    ++seen[piece];
+    order.push_back(piece);
+  };
+  std::size_t given = 99;
+  batch.result = [&](const std::vector<json>& records, const BatchPace&) {
+    given = records.size();
+    return json{{"n", static_cast<std::int64_t>(seen.size())}, {"timing", json::object()}};
+  };
+  const std::string path = fresh_path("streamed_batch");
+  std::atomic<int> polls{0};
+  LedgerOptions options{path, false, [&] { return ++polls > 40; }};
+  EXPECT_THROW(run_recorded_batch(batch, &options, kIdentity), BatchStopped);
+  EXPECT_EQ(seen.size(), 40u);
+  seen.clear();
+  order.clear();
+  options = {path, true, nullptr};
+  const json result = run_recorded_batch(batch, &options, kIdentity);
+  EXPECT_EQ(given, 0u) << "no records held for the result";
+  EXPECT_EQ(result["n"], kPieces);
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(kPieces));
+  for (const auto& [piece, n] : seen) EXPECT_EQ(n, 1) << "piece " << piece;
+  for (std::size_t i = 0; i < 40; ++i)
+    EXPECT_EQ(order[i], static_cast<std::int64_t>(i)) << "the ledger's records first, in order";
+  seen.clear();
+  const json again = run_recorded_batch(batch, &options, kIdentity);
+  EXPECT_EQ(again, result);
+  EXPECT_EQ(seen.size(), static_cast<std::size_t>(kPieces)) << "a finished ledger streams again";
 }
 
 }  // namespace
