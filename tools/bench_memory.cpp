@@ -2,8 +2,9 @@
 // memory grows with its episodes, held (the default result, every record kept) against streamed
 // to a ledger (--no-episodes --ledger). Each batch runs in this process on two threads from a
 // trimmed heap, with the kernel's peak-RSS mark reset before it (/proc/self/clear_refs); its
-// growth is the peak above the resident size it started from. The slope between the smallest
-// and largest batch is the memory each further episode costs.
+// growth is the peak above the resident size it started from. The slope between the two largest
+// batches is the memory each further episode costs (the first batch also pays what is made once:
+// the teams, the thread pool, SQLite's caches).
 #include <malloc.h>
 #include <unistd.h>
 
@@ -74,7 +75,7 @@ json mode_figures(const BenchOptions& options, const std::vector<int>& sizes, bo
                     {"rss_growth_mb", growth / 1e6},
                     {"rss_growth_bytes_per_episode", growth / (per * n)}});
   }
-  const json& first = runs.front();
+  const json& first = runs[runs.size() - 2];  // the two largest: sizes >= 2 (cmd_bench.cpp)
   const json& last = runs.back();
   const double d_episodes = last["episodes"].get<double>() - first["episodes"].get<double>();
   const double slope =

@@ -1,7 +1,7 @@
 # The command line as a user meets it: exit codes, messages, outputs.
 mslsim_add_test_suite(NAME cli_tests SOURCES test_cli.cpp test_cli_teams.cpp test_viewing_cli.cpp test_cli_tournament.cpp test_cli_logs.cpp
   test_analysis_recipes.cpp test_cli_tune.cpp test_cli_draws.cpp test_cli_robustness.cpp test_cli_refbox.cpp
-  test_cli_terminal.cpp LIBS matches SQLite::SQLite3)
+  test_cli_terminal.cpp test_cli_memory.cpp LIBS matches SQLite::SQLite3)
 add_dependencies(cli_tests mslsim)
 target_compile_definitions(cli_tests PRIVATE MSLSIM_BINARY="$<TARGET_FILE:mslsim>"
   MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}" MSLSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
