@@ -85,7 +85,8 @@ RecordedBatch counting_batch(std::int64_t pieces) {
           "",
           1.0,
           "episodes",
-          ""};
+          "",
+          {}};
 }
 
 // What `f` writes on std::cerr.
