@@ -51,7 +51,13 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
     const json plugins = plugin_digests(identity);
     ledger.emplace(
         Ledger::open(options->path, without_plugin_digests(identity), options->resume, table));
-    done = ledger->done();
+    if (batch.stream)  // streamed: each record handed on (a finished ledger's too), a marker kept
+      ledger->each_done([&](std::int64_t piece, const json& record) {
+        batch.stream(piece, record);
+        done.emplace_hint(done.end(), piece, true);
+      });
+    else
+      done = ledger->done();
     if (!done.empty()) say_changed_plugins(*ledger, plugins, done.size(), batch.unit);
     ledger->set_session_plugins(plugins);
     if (auto stored = ledger->result()) {  // finished before: nothing to play
@@ -68,8 +74,10 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   BatchHooks hooks;
   hooks.finished = [&](std::int64_t piece, const json& record) {
     if (ledger) ledger->record(piece, record);
+    if (batch.stream) batch.stream(piece, record);
     if (progress) progress->count(1);
   };
+  hooks.keep_records = !batch.stream;
   if (ledger && options->stop_requested) hooks.stop_requested = options->stop_requested;
   const BatchOutcome out = run_batch(batch.pieces, batch.play, batch.threads, done, hooks);
   if (!out.root) return json();  // another MPI rank: rank 0 has the records
@@ -80,7 +88,7 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
   }
   BatchPace pace{out.wall_s, out.played, {}};
   for (const auto& [piece, record] : done) pace.from_ledger.insert(piece);
-  json result = batch.result(out.records, pace);
+  json result = batch.result(batch.stream ? std::vector<json>() : out.records, pace);
   result["timing"].update(batch_timing(out));
   if (ledger) {
     result["timing"]["pieces_from_ledger"] = from_ledger;

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -74,6 +75,9 @@ class Ledger {
   ~Ledger();  // commits what is pending
 
   std::map<std::int64_t, nlohmann::json> done() const;  // finished pieces' records
+  // The same records one at a time in piece order, none held (a streamed batch's resume).
+  void each_done(
+      const std::function<void(std::int64_t piece, const nlohmann::json& record)>& f) const;
   // This session's plugin teams {team name: library digest}, written in its sessions row (set it
   // before the first record; an empty object or null writes NULL), and the newest row's that has
   // any (docs/plugins.md "Plugins and the ledger").
