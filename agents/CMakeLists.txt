@@ -30,6 +30,7 @@ add_library(agents STATIC
   restart_taker.cpp
   corner_receiver.cpp
   attacker_main.cpp
+  deliberation.cpp
   agents.cpp
   team_agent.cpp
 )

@@ -84,6 +84,13 @@ using HousingOutline = std::array<std::array<double, 2>, kHousingVertices>;
 
 // ---- parameter groups -----------------------------------------------------------------------
 
+// agents.rates.deliberation: when the deliberative layer (worldmodel .. actions) runs between
+// the strategy ticks' cap: at every one, or only on new information (agents/deliberation.h).
+enum class Deliberation : std::uint8_t { EveryTick, OnEvents };
+constexpr std::string_view to_string(Deliberation d) {
+  return d == Deliberation::EveryTick ? "every_tick" : "on_events";
+}
+
 // agents.rates.*: how often each layer runs (thesis §2.2.1: vision 68 Hz from the engine,
 // worldmodel 10 Hz, motion 1 kHz).
 struct RateParams {
@@ -91,6 +98,7 @@ struct RateParams {
   double strategy_hz =
       1000.0;  // worldmodel .. actions (capped by the match tick); motion runs every tick
   double evaluation_hz = 10.0;  // expensive evaluations: mu-fields, rankings (cached between)
+  Deliberation deliberation = Deliberation::EveryTick;  // docs/design.md §1
 };
 
 // agents.model.*: the agents' physical beliefs (may differ from the engine's truth).

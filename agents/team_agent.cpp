@@ -14,6 +14,7 @@
 #include "agents/attacker_main.h"
 #include "agents/ball_actions.h"
 #include "agents/corner_receiver.h"
+#include "agents/deliberation.h"
 #include "agents/game_phase.h"
 #include "agents/housing.h"
 #include "agents/restart_taker.h"
@@ -51,6 +52,7 @@ struct TeamAgent::Impl {
   double last_strategy = -1.0;  // the previous strategy tick's time (none yet: -1)
   bool started = false;
   bool evaluate_now = false;
+  DeliberationGate gate;  // when the deliberative layer runs (agents/deliberation.h)
 
   // The parts' states.
   GamePhase game;
@@ -75,7 +77,13 @@ struct TeamAgent::Impl {
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t), p(params), field(f), frame(t), rng(seed ^ team_key(t)), roles(params.roles) {
+      : team(t),
+        p(params),
+        field(f),
+        frame(t),
+        rng(seed ^ team_key(t)),
+        roles(params.roles),
+        gate(params.rates.deliberation) {
     for (int i = 0; i < kRobotsPerTeam; ++i) {
       wm[i] = WorldModel(t, i + 1, params.worldmodel, params.model, params.robot);
       selector[i] = SkillSelector(params.skill_selector);
@@ -140,13 +148,34 @@ struct TeamAgent::Impl {
   }
 
   // ---- one strategy tick ----------------------------------------------------------------
+  // The reactive layer alone between strategy ticks and, on_events, at those without new
+  // information; else a deliberation (docs/design.md §1, agents/deliberation.h).
   std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
     events.clear();
     push_plans.clear();
-    if (started && t + 1e-12 < next_strategy) {
+    if (started && (t + 1e-12 < next_strategy || !gate.due(t))) {
       motion_tick(t);
       return cmd;
     }
+    const PlanMark before = mark();
+    deliberate(t);
+    double next_timer = next_share;
+    std::uint8_t kicking = 0;
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (active[i]) next_timer = std::min(next_timer, last_obs[i] + p.worldmodel.robot_timeout);
+      if (kicked_at[i] == t) kicking = static_cast<std::uint8_t>(kicking | (1u << i));
+    }
+    gate.deliberated({.plan_changed = mark() != before,
+                      .decided = !events.empty(),
+                      .pushed = !push_plans.empty(),
+                      .kicking = kicking},
+                     next_timer);
+    return cmd;
+  }
+
+  PlanMark mark() const { return plan_mark(plan, game, taker.id, lock.id, corner.decision.made()); }
+
+  std::array<DriveCommand, kRobotsPerTeam> deliberate(double t) {
     started = true;
     next_strategy = t + 1.0 / p.rates.strategy_hz;
     // How long this tick's commands hold: the spacing of the strategy ticks so far (the match
@@ -495,12 +524,14 @@ Team TeamAgent::team() const { return impl_->team; }
 
 void TeamAgent::on_refbox(const RefboxCommand& command) {
   if (impl_->controller) return impl_->controller->on_refbox(command);
+  impl_->gate.news();
   impl_->on_refbox(command);
 }
 
 void TeamAgent::on_observation(const Observation& obs) {
   if (obs.team != impl_->team || obs.id < 1 || obs.id > kRobotsPerTeam) return;
   if (impl_->controller) return impl_->controller->on_observation(obs);
+  impl_->gate.news();
   impl_->wm[obs.id - 1].on_observation(obs);
   impl_->last_obs[obs.id - 1] = std::max(impl_->last_obs[obs.id - 1], obs.t_capture);
 }

@@ -141,6 +141,30 @@ nlohmann::json bench_matches(const BenchOptions& options) {
   const double full_game_s = 2.0 * options.config.number("referee.half_duration") +
                              options.config.number("referee.half_time_break");
 
+  // The stack over bare Box2D in each deliberation mode (docs/design.md §1), on the same corners
+  // and the same match: the configured mode's figures are the ones above, the other's are run.
+  const std::string configured = options.config.text("agents.rates.deliberation");
+  nlohmann::json deliberation = {{"configured", configured}};
+  for (const char* mode : {"every_tick", "on_events"}) {
+    double corner_rate = corner_sim_per_cpu, match_rate = match_sim_per_cpu;
+    if (configured != mode) {
+      CornerRequest q = req;
+      q.config.set_value("agents.rates.deliberation", mode, "bench");
+      const Stopwatch qc(Stopwatch::Cpu::Process);
+      const nlohmann::json qr = run_corners(q);
+      corner_rate = qr["timing"]["simulated_s"].get<double>() / qc.cpu_s();
+      Config mc = match_config;
+      mc.set_value("agents.rates.deliberation", mode, "bench");
+      const Stopwatch qm(Stopwatch::Cpu::Process);
+      const nlohmann::json qmr = play_match(
+          {mc, options.seed, std::string(kDefaultTeam), std::string(kDefaultTeam), std::nullopt});
+      match_rate = qmr["simulated_s"].get<double>() / qm.cpu_s();
+    }
+    deliberation[mode] = {{"corner_stack_over_box2d", box2d_sim_per_cpu / corner_rate},
+                          {"match_stack_over_box2d", box2d_sim_per_cpu / match_rate},
+                          {"corner_tick_cpu_us", 1e6 * dt / corner_rate}};
+  }
+
   // Two cores, each running whole episodes: episodes of n simulated seconds per second.
   auto per_s_on_2 = [&](double n) { return 2.0 * corner_sim_per_cpu / n; };
   nlohmann::json out = {
@@ -174,7 +198,8 @@ nlohmann::json bench_matches(const BenchOptions& options) {
       {"projected_episodes_per_s_2_threads", per_s_on_2(mean_episode)},
       {"projected_episodes_per_s_2_threads_10s", per_s_on_2(10.0)},
       {"projected_10000_paired_corners_s_on_2_threads",
-       10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)}};
+       10000.0 * static_cast<double>(req.strategies.size()) / per_s_on_2(mean_episode)},
+      {"deliberation", std::move(deliberation)}};
   out.update(bench_ledger(r["episode_results"], c_cpu / episodes, options.min_time_s));
   return out;
 }

@@ -14,6 +14,7 @@ namespace mslsim {
 
 namespace {
 
+using agents::Deliberation;
 using agents::ImpactBelief;
 using agents::MotionPlanner;
 using P = agents::AgentParams;
@@ -39,6 +40,13 @@ std::span<const AgentParamBinding> agent_param_bindings() {
       number("agents.rates.worldmodel_hz", [](P& p) -> double& { return p.rates.worldmodel_hz; }),
       number("agents.rates.strategy_hz", [](P& p) -> double& { return p.rates.strategy_hz; }),
       number("agents.rates.evaluation_hz", [](P& p) -> double& { return p.rates.evaluation_hz; }),
+      choice(
+          "agents.rates.deliberation",
+          [](P& p, std::string_view v) {
+            p.rates.deliberation =
+                v == "on_events" ? Deliberation::OnEvents : Deliberation::EveryTick;
+          },
+          [](const P& p) -> std::string_view { return agents::to_string(p.rates.deliberation); }),
       number("agents.model.bdf", [](P& p) -> double& { return p.model.bdf; }),
       number("agents.model.e_n", [](P& p) -> double& { return p.model.e_n; }),
       number("agents.model.e_t", [](P& p) -> double& { return p.model.e_t; }),

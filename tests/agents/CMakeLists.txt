@@ -28,6 +28,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_first_time_shot.cpp
     test_turn_away.cpp
     test_team_roles.cpp
+    test_deliberation.cpp
     test_role_behaviours.cpp
     test_team_agent.cpp
     ${PROJECT_SOURCE_DIR}/matches/config/agent_params.cpp

@@ -1,7 +1,9 @@
 // The corner benchmark's outcome rates at the default step agree with a 1 ms step and
 // the full strategy rate within their 95% Wilson intervals, and the paired goals pass the exact
-// McNemar test (the step is a cost, not a result). Heavy: hundreds of episodes at 1 ms; the
-// ctest label is `heavy_tests` (tools/run test -LE heavy skips it).
+// McNemar test (the step is a cost, not a result); so does deciding on events
+// (agents.rates.deliberation on_events, docs/design.md §1) against the every-tick reference.
+// Heavy: hundreds of episodes at 1 ms; the ctest label is `heavy_tests` (tools/run test -LE heavy
+// skips it). The 2000-corner runs at three seeds: docs/defaults.md.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -95,6 +97,18 @@ TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultsAgreeWithTheFineReference) {
   const nlohmann::json a = run_corners(coarse), b = run_corners(fine);
   expect_outcome_rates_agree(a, b, "default vs 1 ms step, 1 kHz strategy");
   expect_paired_goals_agree(a, b, "default vs 1 ms step, 1 kHz strategy");
+}
+
+TEST(StepAgreement, CornerOutcomeRatesOnEventsAgreeWithTheEveryTickFineReference) {
+  CornerRequest events = default_request();
+  events.config.set_value("agents.rates.deliberation", "on_events", "test");
+  CornerRequest fine = default_request();
+  fine.config.set_value("sim.dt", kFineStep, "test");
+  fine.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
+  fine.config.set_value("agents.rates.deliberation", "every_tick", "test");
+  const nlohmann::json a = run_corners(events), b = run_corners(fine);
+  expect_outcome_rates_agree(a, b, "on_events vs every tick at 1 ms, 1 kHz strategy");
+  expect_paired_goals_agree(a, b, "on_events vs every tick at 1 ms, 1 kHz strategy");
 }
 
 }  // namespace

@@ -1,0 +1,34 @@
+// The deliberative layer's gate (agents/deliberation.h, docs/design.md §1).
+#include "agents/deliberation.h"
+
+namespace mslsim::agents {
+
+namespace {
+// A clock due at t is due at a tick that lands on it up to rounding (the team agent's clocks).
+constexpr double kClockSlack = 1e-12;  // s
+}  // namespace
+
+PlanMark plan_mark(const TeamPlan& plan, const GamePhase& game, int taker, int lock,
+                   bool corner_decided) {
+  return {.kind = plan.kind,
+          .passer = plan.passer,
+          .receiver = plan.receiver,
+          .shot = plan.shot,
+          .phase = game.phase,
+          .taker = taker,
+          .lock = lock,
+          .corner_decided = corner_decided};
+}
+
+bool DeliberationGate::due(double t) const {
+  return mode_ == Deliberation::EveryTick || news_ || t + kClockSlack >= wake_;
+}
+
+void DeliberationGate::deliberated(const DeliberationOutcome& outcome, double next_timer) {
+  const bool new_kick = (outcome.kicking & ~kicking_) != 0;
+  news_ = outcome.plan_changed || outcome.decided || outcome.pushed || new_kick;
+  kicking_ = outcome.kicking;
+  wake_ = next_timer;
+}
+
+}  // namespace mslsim::agents
