@@ -63,7 +63,7 @@ class DeliberationGate {
 
  private:
   Deliberation mode_ = Deliberation::EveryTick;
-  bool news_ = true;  // nothing deliberated yet
+  bool news_ = true;          // nothing deliberated yet
   std::uint8_t kicking_ = 0;  // the robots the last deliberation commanded to kick
   double wake_ = -std::numeric_limits<double>::infinity();
 };

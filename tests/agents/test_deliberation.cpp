@@ -39,9 +39,9 @@ TEST(Deliberation, OnEventsIsDueAtItsClock) {
   DeliberationGate g(Deliberation::OnEvents);
   g.deliberated(kNothing, 0.1);  // the next team packet at 0.1 s
   EXPECT_FALSE(g.due(0.095));
-  EXPECT_TRUE(g.due(0.1));  // a tick landing on the clock
+  EXPECT_TRUE(g.due(0.1));          // a tick landing on the clock
   EXPECT_TRUE(g.due(0.1 - 1e-13));  // ... up to rounding
-  EXPECT_TRUE(g.due(0.105));  // the first tick after it
+  EXPECT_TRUE(g.due(0.105));        // the first tick after it
 }
 
 TEST(Deliberation, EachOutcomeOfADeliberationCallsForAnother) {

@@ -13,7 +13,7 @@ mslsim_add_test_suite(NAME matches_tests
           test_corner_episode.cpp test_corner_batch.cpp test_corner_results.cpp test_corner_selection.cpp test_corner_trace.cpp test_match_loop_observer.cpp
           test_sweep.cpp test_team_file.cpp test_experiment_push_accuracy.cpp test_match_roles.cpp test_log_events.cpp
           test_corner_logs.cpp test_experiment_cor.cpp test_tune.cpp test_corner_draws.cpp test_corner_analysis.cpp
-          test_corner_episode_csv.cpp
+          test_corner_episode_csv.cpp test_deliberation_agreement.cpp
   LIBS matches)
 target_compile_definitions(matches_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 # Golden log hashes hold for the Release binary they were recorded with (docs/design.md §3: the same
