@@ -137,7 +137,7 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
     out.intent.goal = st.goal;
     out.intent.action = st.action;
     out.intent.push_plan = st.plan;
-    if (st.status != PushStatus::Running) out.plan = {};
+    if (st.status != PartStatus::Running) out.plan = {};
     return out;
   }
   out.intent.goal = receiver_step(s, s.self.pos, true, false).goal;
@@ -274,6 +274,23 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
   if (goal.kick && (c->skill == Skill::Pass || c->skill == Skill::Push))
     out.kick = SentKick{in.t, goal.kick_speed, s.self.theta, s.self.pos, c->skill == Skill::Push};
   if (goal.kick && st.must_shoot == in.id) st.must_shoot = 0;
+  return out;
+}
+
+void AttackerMain::reset(const PhaseEvent& e) {
+  if (e.change == PhaseChange::SetPieceGiven) s_ = reset_on_set_piece(s_);
+}
+
+PartTick<AttackerStep> AttackerMain::tick(const TeamView& team, const AttackerInputs& in) {
+  PartTick<AttackerStep> out;
+  out.intent = attacker_main_step(team, in, std::move(s_));
+  s_ = std::move(out.intent.state);
+  out.diag.robot = in.id;
+  out.diag.decided = to_string(out.intent.intent.action);
+  if (out.intent.kick) {
+    out.status = PartStatus::Passed;
+    out.diag.reason = "kicked";
+  }
   return out;
 }
 
