@@ -33,6 +33,7 @@ add_library(agents STATIC
   corner_play.cpp
   set_play_intent.cpp
   attacker_main.cpp
+  deliberation.cpp
   agents.cpp
   team_sensing.cpp
   team_motion.cpp

@@ -10,6 +10,7 @@
 #include "agents/attacker_main.h"
 #include "agents/ball_actions.h"
 #include "agents/corner_play.h"
+#include "agents/deliberation.h"
 #include "agents/game_phase.h"
 #include "agents/restart_taker.h"
 #include "agents/role_behaviours.h"
@@ -42,6 +43,7 @@ struct TeamAgent::Impl {
   double next_strategy = 0.0, next_eval = 0.0;
   double last_strategy = -1.0;  // the previous strategy tick's time (none yet: -1)
   bool started = false;
+  DeliberationGate gate;  // when the deliberative layer runs (agents/deliberation.h)
 
   // The team's representations: the game phase, the plan of a pass, the rules' clocks.
   GamePhase game;
@@ -63,7 +65,13 @@ struct TeamAgent::Impl {
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t), p(params), field(f), frame(t), sensing(t, p, field, seed), roles(params.roles) {
+      : team(t),
+        p(params),
+        field(f),
+        frame(t),
+        sensing(t, p, field, seed),
+        roles(params.roles),
+        gate(params.rates.deliberation) {
     for (auto& s : selector) s = SkillSelector(params.skill_selector);
     assist.reserve(2 * kRobotsPerTeam);
     events.reserve(4 * kRobotsPerTeam);
@@ -94,13 +102,37 @@ struct TeamAgent::Impl {
   }
 
   // ---- one strategy tick ----------------------------------------------------------------
+  // The reactive layer alone between strategy ticks and, on_events, at those without new
+  // information; else a deliberation (docs/design.md §1, agents/deliberation.h).
   std::array<DriveCommand, kRobotsPerTeam> tick(double t) {
     events.clear();
     motion.begin_tick();
-    if (started && t + 1e-12 < next_strategy) {
+    if (started && (t + 1e-12 < next_strategy || !gate.due(t))) {
       motion.hold(t, wm, scene, intent, game, taker.id());
       return motion.commands();
     }
+    const PlanMark before = mark();
+    deliberate(t);
+    double next_timer = sensing.next_share();
+    std::uint8_t kicking = 0;
+    for (int i = 0; i < kRobotsPerTeam; ++i) {
+      if (active[i])
+        next_timer = std::min(next_timer, sensing.last_obs[i] + p.worldmodel.robot_timeout);
+      if (kicked_at[i] == t) kicking = static_cast<std::uint8_t>(kicking | (1u << i));
+    }
+    gate.deliberated({.plan_changed = mark() != before,
+                      .decided = !events.empty(),
+                      .pushed = !motion.push_plans().empty(),
+                      .kicking = kicking},
+                     next_timer);
+    return motion.commands();
+  }
+
+  PlanMark mark() const {
+    return plan_mark(plan, game, taker.id(), taker.locked(), corner.state().decision.made());
+  }
+
+  std::array<DriveCommand, kRobotsPerTeam> deliberate(double t) {
     started = true;
     next_strategy = t + 1.0 / p.rates.strategy_hz;
     // How long this tick's commands hold: the spacing of the strategy ticks so far (the match
@@ -296,12 +328,14 @@ Team TeamAgent::team() const { return impl_->team; }
 
 void TeamAgent::on_refbox(const RefboxCommand& command) {
   if (impl_->controller) return impl_->controller->on_refbox(command);
+  impl_->gate.news();
   impl_->on_refbox(command);
 }
 
 void TeamAgent::on_observation(const Observation& obs) {
   if (obs.team != impl_->team || obs.id < 1 || obs.id > kRobotsPerTeam) return;
   if (impl_->controller) return impl_->controller->on_observation(obs);
+  impl_->gate.news();
   impl_->sensing.on_observation(obs);
 }
 

@@ -36,6 +36,9 @@ struct TeamSensing {
     }
   }
 
+  // When the next team packets are due (s; agents.rates.worldmodel_hz).
+  double next_share() const { return next_share_; }
+
   std::array<WorldModel, kRobotsPerTeam> wm;
   std::array<double, kRobotsPerTeam> last_obs{};  // s: when each robot was last seen
   std::array<bool, kRobotsPerTeam> active{};
