@@ -1,6 +1,8 @@
 // The deliberative layer's gate (agents/deliberation.h, docs/design.md §1).
 #include "agents/deliberation.h"
 
+#include <algorithm>
+
 namespace mslsim::agents {
 
 namespace {
@@ -29,6 +31,21 @@ void DeliberationGate::deliberated(const DeliberationOutcome& outcome, double ne
   news_ = outcome.plan_changed || outcome.decided || outcome.pushed || new_kick;
   kicking_ = outcome.kicking;
   wake_ = next_timer;
+}
+
+std::uint8_t kicking_mask(const std::array<double, kRobotsPerTeam>& kicked_at, double t) {
+  std::uint8_t kicking = 0;
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    if (kicked_at[i] == t) kicking = static_cast<std::uint8_t>(kicking | (1u << i));
+  return kicking;
+}
+
+double next_team_clock(double next_share, const std::array<double, kRobotsPerTeam>& last_obs,
+                       const std::array<bool, kRobotsPerTeam>& active, double robot_timeout) {
+  double next = next_share;
+  for (int i = 0; i < kRobotsPerTeam; ++i)
+    if (active[i]) next = std::min(next, last_obs[i] + robot_timeout);
+  return next;
 }
 
 }  // namespace mslsim::agents

@@ -6,6 +6,7 @@
 // team agent asks at each of its strategy ticks.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -42,6 +43,13 @@ struct DeliberationOutcome {
   bool pushed = false;
   std::uint8_t kicking = 0;
 };
+
+// The robots (bit id - 1) whose last kick command was given at t.
+std::uint8_t kicking_mask(const std::array<double, kRobotsPerTeam>& kicked_at, double t);
+// When the team's clocks are next due (s): the next team packet, or the first vision timeout
+// (agents.worldmodel.robot_timeout after its last frame) of a robot in play.
+double next_team_clock(double next_share, const std::array<double, kRobotsPerTeam>& last_obs,
+                       const std::array<bool, kRobotsPerTeam>& active, double robot_timeout);
 
 // Whether the deliberative layer runs at a strategy tick. every_tick: always (the reference).
 // on_events: at a vision frame or referee command received since the last deliberation, after a

@@ -43,7 +43,7 @@ struct TeamAgent::Impl {
   double next_strategy = 0.0, next_eval = 0.0;
   double last_strategy = -1.0;  // the previous strategy tick's time (none yet: -1)
   bool started = false;
-  DeliberationGate gate;  // when the deliberative layer runs (agents/deliberation.h)
+  DeliberationGate gate{p.rates.deliberation};  // when the deliberative layer runs
 
   // The team's representations: the game phase, the plan of a pass, the rules' clocks.
   GamePhase game;
@@ -65,13 +65,7 @@ struct TeamAgent::Impl {
   const TeamView view{p, field, scene, wm, active, roles.roles(), set_pose, game, assist};
 
   Impl(Team t, const AgentParams& params, const FieldGeometry& f, std::uint64_t seed)
-      : team(t),
-        p(params),
-        field(f),
-        frame(t),
-        sensing(t, p, field, seed),
-        roles(params.roles),
-        gate(params.rates.deliberation) {
+      : team(t), p(params), field(f), frame(t), sensing(t, p, field, seed), roles(params.roles) {
     for (auto& s : selector) s = SkillSelector(params.skill_selector);
     assist.reserve(2 * kRobotsPerTeam);
     events.reserve(4 * kRobotsPerTeam);
@@ -113,18 +107,12 @@ struct TeamAgent::Impl {
     }
     const PlanMark before = mark();
     deliberate(t);
-    double next_timer = sensing.next_share();
-    std::uint8_t kicking = 0;
-    for (int i = 0; i < kRobotsPerTeam; ++i) {
-      if (active[i])
-        next_timer = std::min(next_timer, sensing.last_obs[i] + p.worldmodel.robot_timeout);
-      if (kicked_at[i] == t) kicking = static_cast<std::uint8_t>(kicking | (1u << i));
-    }
     gate.deliberated({.plan_changed = mark() != before,
                       .decided = !events.empty(),
                       .pushed = !motion.push_plans().empty(),
-                      .kicking = kicking},
-                     next_timer);
+                      .kicking = kicking_mask(kicked_at, t)},
+                     next_team_clock(sensing.next_share(), sensing.last_obs, active,
+                                     p.worldmodel.robot_timeout));
     return motion.commands();
   }
 
@@ -143,7 +131,7 @@ struct TeamAgent::Impl {
 
     const int coordinator = sensing.update(t, command_period);
     if (coordinator == 0) {
-      for (int i = 0; i < kRobotsPerTeam; ++i) set_inactive(t, i);
+      for (int i = 0; i < kRobotsPerTeam; ++i) motion.retire(t, i, events);
       return motion.commands();
     }
     const Scene& coordinator_view = scene[coordinator - 1];
@@ -162,19 +150,7 @@ struct TeamAgent::Impl {
     const AreaMoves moves = keep_penalty_area(intent, view, taker.id());
     for (int i = 0; i < kRobotsPerTeam; ++i)
       if (moves[i]) intent[i] = walk_to(intent[i], *moves[i]);
-    for (int i = 0; i < kRobotsPerTeam; ++i) {
-      if (!active[i]) {
-        set_inactive(t, i);
-        continue;
-      }
-      const RobotIntent& in = intent[i];
-      const std::optional<TeamMotion::Change> changed = motion.drive(
-          t, i + 1, in, scene[i], game, taker.id(), roles.roles()[i], selector[i].current());
-      if (changed)
-        events.push_back(decision_event(DecisionEvent::Kind::Action, t, i + 1,
-                                        to_string(changed->from), to_string(in.action),
-                                        in.stop || !in.choice ? nullptr : &*in.choice));
-    }
+    motion.drive_team(t, intent, scene, active, game, taker.id(), roles.roles(), selector, events);
     return motion.commands();
   }
 
@@ -309,12 +285,6 @@ struct TeamAgent::Impl {
                                 : field_role_step(role, s, assist);
     return intent_of(b.goal, b.action);
   }
-
-  void set_inactive(double t, int i) {
-    if (const std::optional<Role> had = motion.set_inactive(i))
-      events.push_back(
-          decision_event(DecisionEvent::Kind::Role, t, i + 1, to_string(*had), "", nullptr));
-  }
 };
 
 TeamAgent::TeamAgent(Team team, const AgentParams& params, const FieldGeometry& field,
@@ -361,11 +331,9 @@ std::optional<Skill> TeamAgent::corner_choice() const {
 void TeamAgent::set_controller(std::shared_ptr<TeamController> controller) {
   impl_->controller = std::move(controller);
 }
-
 void TeamAgent::set_corner_chooser(CornerChooser chooser) {
   impl_->corner.set_chooser(std::move(chooser));
 }
-
 std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
   if (!impl_->corner.state().decision.made()) return std::nullopt;
   return impl_->corner.record();
@@ -374,7 +342,6 @@ std::optional<CornerDecisionRecord> TeamAgent::corner_decision() const {
 TeamBelief TeamAgent::belief() const {
   return team_belief(impl_->wm, impl_->active, impl_->motion.status(), impl_->frame);
 }
-
 std::optional<double> TeamAgent::bdf_estimate(int id) const {
   if (id < 1 || id > kRobotsPerTeam) return std::nullopt;
   return impl_->wm[id - 1].bdf_estimate();

@@ -110,4 +110,30 @@ DriveCommand TeamMotion::command(int id, const RobotIntent& in, const Scene& s,
   return c;
 }
 
+void TeamMotion::drive_team(double t, const std::array<RobotIntent, kRobotsPerTeam>& intents,
+                            const std::array<Scene, kRobotsPerTeam>& scenes,
+                            const std::array<bool, kRobotsPerTeam>& active, const GamePhase& game,
+                            int taker, const RoleTable& roles,
+                            const std::array<SkillSelector, kRobotsPerTeam>& selectors,
+                            std::vector<DecisionEvent>& events) {
+  for (int i = 0; i < kRobotsPerTeam; ++i) {
+    if (!active[i]) {
+      retire(t, i, events);
+      continue;
+    }
+    const RobotIntent& in = intents[i];
+    if (const std::optional<Change> changed =
+            drive(t, i + 1, in, scenes[i], game, taker, roles[i], selectors[i].current()))
+      events.push_back(decision_event(DecisionEvent::Kind::Action, t, i + 1,
+                                      to_string(changed->from), to_string(in.action),
+                                      in.stop || !in.choice ? nullptr : &*in.choice));
+  }
+}
+
+void TeamMotion::retire(double t, int i, std::vector<DecisionEvent>& events) {
+  if (const std::optional<Role> had = set_inactive(i))
+    events.push_back(
+        decision_event(DecisionEvent::Kind::Role, t, i + 1, to_string(*had), "", nullptr));
+}
+
 }  // namespace mslsim::agents

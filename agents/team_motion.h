@@ -13,7 +13,9 @@
 #include "agents/agents.h"
 #include "agents/game_phase.h"
 #include "agents/robot_intent.h"
+#include "agents/role_assignment.h"
 #include "agents/scene.h"
+#include "agents/skill_selector.h"
 #include "agents/team_frame.h"
 #include "agents/world_model.h"
 
@@ -49,6 +51,16 @@ class TeamMotion {
                               std::optional<Skill> skill);
   // Out of play: status and command cleared; the role it had, if any (for the decision log).
   std::optional<Role> set_inactive(int i);
+  // A deliberation's commands: every robot in play drives its intent, the others are set out
+  // of play; the role and action changes go to `events` (the decision log).
+  void drive_team(double t, const std::array<RobotIntent, kRobotsPerTeam>& intents,
+                  const std::array<Scene, kRobotsPerTeam>& scenes,
+                  const std::array<bool, kRobotsPerTeam>& active, const GamePhase& game, int taker,
+                  const RoleTable& roles,
+                  const std::array<SkillSelector, kRobotsPerTeam>& selectors,
+                  std::vector<DecisionEvent>& events);
+  // Robot i (0-based) out of play, its lost role logged.
+  void retire(double t, int i, std::vector<DecisionEvent>& events);
 
   const std::array<RobotStatus, kRobotsPerTeam>& status() const { return status_; }
   const std::array<DriveCommand, kRobotsPerTeam>& commands() const { return cmd_; }
