@@ -244,8 +244,11 @@ TEST(BatchRanks, AWorkersReserveHidesRankZerosSlowAnswers) {
   times.reserve_s = 0.0;  // one piece per lane in reserve
   const RankRun thin = run_on_ranks(2, kPieces, 1, {}, sleepy, times);
   ASSERT_FALSE(thin.errors[0]) << what(thin.errors[0]);
-  EXPECT_LT(thin.plays[1], kPieces * 30 / 100)
-      << "rank 1 played " << thin.plays[1] << " of " << kPieces;
+  // About a sixth quiet; a loaded machine stretches the 2 ms sleeps (up to a third was seen at
+  // load 20), so the reserve's gain is judged against the run with it.
+  EXPECT_LT(thin.plays[1], run.plays[1] * 3 / 4)
+      << "rank 1 played " << thin.plays[1] << " of " << kPieces << " without a reserve, "
+      << run.plays[1] << " with it";
   for (std::int64_t i = 0; i < kPieces; ++i)
     EXPECT_EQ(run.outcomes[0].records[static_cast<std::size_t>(i)],
               thin.outcomes[0].records[static_cast<std::size_t>(i)]);
