@@ -16,7 +16,8 @@
 
 namespace mslsim {
 
-inline std::map<std::string, std::map<std::string, int>> outcome_counts(const nlohmann::json& result) {
+inline std::map<std::string, std::map<std::string, int>> outcome_counts(
+    const nlohmann::json& result) {
   std::map<std::string, std::map<std::string, int>> counts;
   for (const auto& e : result.at("episode_results"))
     ++counts[e.at("strategy").get<std::string>()][e.at("outcome").get<std::string>()];
@@ -49,8 +50,8 @@ inline void expect_outcome_rates_agree(const nlohmann::json& result_a,
 // Paired: episode k is the same corner at both steps, so a step that changed the outcome would
 // show in the discordant pairs long before the intervals part. Per strategy, goal or not: the
 // exact McNemar test does not reject equality at the 1% level.
-inline void expect_paired_goals_agree(const nlohmann::json& result_a, const nlohmann::json& result_b,
-                               const char* what) {
+inline void expect_paired_goals_agree(const nlohmann::json& result_a,
+                                      const nlohmann::json& result_b, const char* what) {
   std::map<std::pair<std::string, int>, bool> goal_a;
   for (const auto& e : result_a.at("episode_results"))
     goal_a[{e.at("strategy").get<std::string>(), e.at("episode").get<int>()}] =
