@@ -85,18 +85,37 @@ json corner_selection(const json& episodes) {
     }
   }
   if (n == 0) return nullptr;
-  const bool push_better = push_goals >= handle_goals;
-  const PairedTable& vs = push_better ? against_push : against_handle;
+  SelectionCounts c{.episodes = n,
+                    .oracle = oracle,
+                    .auto_goals = auto_goals,
+                    .push_goals = push_goals,
+                    .handle_goals = handle_goals,
+                    .regret = regret,
+                    .against_push = against_push,
+                    .against_handle = against_handle,
+                    .by_choice = by_choice,
+                    .mismatches = mismatches,
+                    .equals_chosen = equals_chosen,
+                    .free_compared = free_compared,
+                    .free_agrees = free_agrees,
+                    .ev = cross_fitted_oracle(draws)};
+  return selection_block(c);
+}
+
+json selection_block(const SelectionCounts& c) {
+  const std::int64_t n = c.episodes;
+  const bool push_better = c.push_goals >= c.handle_goals;
+  const PairedTable& vs = push_better ? c.against_push : c.against_handle;
   const auto rate = [n](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(n); };
   json out = {{"episodes", n},
               {"oracle",
-               {{"goals", oracle},
-                {"success_rate", rate(oracle)},
-                {"ci95", interval_json(wilson_interval(oracle, n))}}},
+               {{"goals", c.oracle},
+                {"success_rate", rate(c.oracle)},
+                {"ci95", interval_json(wilson_interval(c.oracle, n))}}},
               {"regret",
-               {{"goals", oracle - auto_goals},
-                {"rate", rate(oracle - auto_goals)},
-                {"ci95", interval_json(regret.difference_ci95())}}},
+               {{"goals", c.oracle - c.auto_goals},
+                {"rate", rate(c.oracle - c.auto_goals)},
+                {"ci95", interval_json(c.regret.difference_ci95())}}},
               {"better_forced", push_better ? "push" : "handle"},
               {"auto_vs_better",
                {{"both", vs.both},
@@ -106,14 +125,14 @@ json corner_selection(const json& episodes) {
                 {"mcnemar_p", vs.mcnemar_p()},
                 {"difference", vs.difference()},
                 {"ci95", interval_json(vs.difference_ci95())}}},
-              {"by_choice", by_choice},
+              {"by_choice", c.by_choice},
               {"consistency",
                {{"episodes", n},
-                {"auto_equals_chosen", equals_chosen},
-                {"mismatches", mismatches},
-                {"free_choice_compared", free_compared},
-                {"free_choice_agrees", free_agrees}}}};
-  const CrossFitOracle ev = cross_fitted_oracle(draws);
+                {"auto_equals_chosen", c.equals_chosen},
+                {"mismatches", c.mismatches},
+                {"free_choice_compared", c.free_compared},
+                {"free_choice_agrees", c.free_agrees}}}};
+  const CrossFitOracle& ev = c.ev;
   if (ev.episodes > 0) {
     const auto ev_rate = [&](std::int64_t k) {
       return static_cast<double>(k) / static_cast<double>(ev.episodes);

@@ -5,7 +5,12 @@
 // that play's, episode by episode; the free choice under each forced play equal to auto's).
 #pragma once
 
+#include <cstdint>
+
 #include <nlohmann/json.hpp>
+
+#include "matches/corners/ev_oracle.h"
+#include "matches/statistics.h"
 
 namespace mslsim {
 
@@ -24,5 +29,16 @@ namespace mslsim {
 //   paired interval ev_auto_agrees {episodes, agrees, share}: auto chose the play the other half of
 //   the draws favours
 nlohmann::json corner_selection(const nlohmann::json& episodes);
+
+// What a "selection" block is made of, counted by corner_selection (every record at once) or by
+// CornerTally (matches/corners/corner_tally.h, as the records arrive): the block from them.
+struct SelectionCounts {
+  std::int64_t episodes = 0, oracle = 0, auto_goals = 0, push_goals = 0, handle_goals = 0;
+  PairedTable regret, against_push, against_handle;
+  nlohmann::json by_choice, mismatches;  // {push|pass: {...}}, [episode...]
+  std::int64_t equals_chosen = 0, free_compared = 0, free_agrees = 0;
+  CrossFitOracle ev;  // episodes 0: no situation with draws in both halves
+};
+nlohmann::json selection_block(const SelectionCounts& c);
 
 }  // namespace mslsim

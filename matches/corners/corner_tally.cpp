@@ -1,5 +1,7 @@
 #include "matches/corners/corner_tally.h"
 
+#include "matches/corners/corner_selection.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -10,8 +12,6 @@ namespace mslsim {
 using nlohmann::json;
 
 namespace {
-
-json interval_json(const Interval& i) { return json::array({i.lo, i.hi}); }
 
 constexpr int half_of(int draw) { return draw % 2 == 0 ? 0 : 1; }
 
@@ -216,9 +216,6 @@ json CornerTally::statistics() const {
 json CornerTally::selection_json() const {
   const std::int64_t n = units_;
   if (n == 0) return nullptr;
-  const bool push_better = push_goals_ >= handle_goals_;
-  const PairedTable& vs = push_better ? against_push_ : against_handle_;
-  const auto rate = [n](std::int64_t k) { return static_cast<double>(k) / static_cast<double>(n); };
   json by_choice = json::object();
   for (const auto& [c, row] : by_choice_)
     by_choice[c] = {{"episodes", static_cast<int>(row[0])},
@@ -229,52 +226,32 @@ json CornerTally::selection_json() const {
   std::sort(order.begin(), order.end());  // (episode, draw) order, as corner_selection's
   json mismatches = json::array();
   for (const auto& [episode, draw] : order) mismatches.push_back(episode);
-  json out = {{"episodes", n},
-              {"oracle",
-               {{"goals", oracle_},
-                {"success_rate", rate(oracle_)},
-                {"ci95", interval_json(wilson_interval(oracle_, n))}}},
-              {"regret",
-               {{"goals", oracle_ - auto_goals_},
-                {"rate", rate(oracle_ - auto_goals_)},
-                {"ci95", interval_json(regret_.difference_ci95())}}},
-              {"better_forced", push_better ? "push" : "handle"},
-              {"auto_vs_better",
-               {{"both", vs.both},
-                {"auto_only", vs.a_only},
-                {"forced_only", vs.b_only},
-                {"neither", vs.neither},
-                {"mcnemar_p", vs.mcnemar_p()},
-                {"difference", vs.difference()},
-                {"ci95", interval_json(vs.difference_ci95())}}},
-              {"by_choice", by_choice},
-              {"consistency",
-               {{"episodes", n},
-                {"auto_equals_chosen", equals_chosen_},
-                {"mismatches", mismatches},
-                {"free_choice_compared", free_compared_},
-                {"free_choice_agrees", free_agrees_}}}};
+  SelectionCounts c{.episodes = n,
+                    .oracle = oracle_,
+                    .auto_goals = auto_goals_,
+                    .push_goals = push_goals_,
+                    .handle_goals = handle_goals_,
+                    .regret = regret_,
+                    .against_push = against_push_,
+                    .against_handle = against_handle_,
+                    .by_choice = by_choice,
+                    .mismatches = mismatches,
+                    .equals_chosen = equals_chosen_,
+                    .free_compared = free_compared_,
+                    .free_agrees = free_agrees_,
+                    .ev = {}};
   // The tied halves take the play their half favoured over the whole batch (the push on a tie).
   EvPart ev = ev_decided_;
   for (std::size_t chooser = 0; chooser < 2; ++chooser) {
     const bool push = ev_halves_[chooser][0] >= ev_halves_[chooser][1];
     add_part(ev, ev_tied_[chooser][push ? 0 : 1]);
   }
-  if (ev.episodes > 0) {
-    const auto ev_rate = [&](std::int64_t k) {
-      return static_cast<double>(k) / static_cast<double>(ev.episodes);
-    };
-    out["ev_oracle"] = {{"goals", ev.goals},
-                        {"episodes", ev.episodes},
-                        {"rate", ev_rate(ev.goals)},
-                        {"ci95", interval_json(wilson_interval(ev.goals, ev.episodes))}};
-    out["ev_regret"] = {{"goals", ev.goals - ev.auto_goals},
-                        {"rate", ev_rate(ev.goals - ev.auto_goals)},
-                        {"ci95", interval_json(ev.against_auto.difference_ci95())}};
-    out["ev_auto_agrees"] = {
-        {"episodes", ev.episodes}, {"agrees", ev.auto_agrees}, {"share", ev_rate(ev.auto_agrees)}};
-  }
-  return out;
+  c.ev = {.episodes = ev.episodes,
+          .goals = ev.goals,
+          .auto_goals = ev.auto_goals,
+          .auto_agrees = ev.auto_agrees,
+          .against_auto = ev.against_auto};
+  return selection_block(c);
 }
 
 }  // namespace mslsim
