@@ -56,6 +56,13 @@ PushCandidate rate_push(const Scene& s, const std::array<RobotTrack, kRobotsPerT
   return c;
 }
 
+// Whether the flat pass to `mate` still has a free lane in this scene (docs/design.md §1: a kick
+// decided on cached ratings is checked against the scene it is kicked in).
+bool flat_lane_holds(const Scene& s, int mate) {
+  const V2 from = s.ball.valid ? s.ball.pos : s.self.pos;
+  return mate != 0 && pass_ranking(s, from, s.mates[mate - 1]) > 0.0;
+}
+
 }  // namespace
 
 AttackerCandidates rate_candidates(const Scene& s, double dribbled,
@@ -270,6 +277,14 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
       out.intent.action = ActionKind::PassForPush;
       break;
     }
+  }
+  // A kick cannot be taken back: a flat pass rated on an earlier scene (the cache) whose lane is
+  // blocked now (the receiver or a blocker seen elsewhere since) is rated again before it goes.
+  if (goal.kick && !in.evaluate && c->skill == Skill::Pass && !cand.lob.found &&
+      !flat_lane_holds(s, cand.pass_mate)) {
+    AttackerInputs again = in;
+    again.evaluate = true;
+    return attacker_main_step(team, again, std::move(out.state));
   }
   if (goal.kick && (c->skill == Skill::Pass || c->skill == Skill::Push))
     out.kick = SentKick{in.t, goal.kick_speed, s.self.theta, s.self.pos, c->skill == Skill::Push};

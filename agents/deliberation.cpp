@@ -48,4 +48,11 @@ double next_team_clock(double next_share, const std::array<double, kRobotsPerTea
   return next;
 }
 
+double next_clock_after(double t, double from, std::initializer_list<double> delays) {
+  double next = std::numeric_limits<double>::infinity();
+  for (const double d : delays)
+    if (from + d > t + kClockSlack) next = std::min(next, from + d);
+  return next;
+}
+
 }  // namespace mslsim::agents

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 
 #include "agents/game_phase.h"
@@ -51,12 +52,17 @@ std::uint8_t kicking_mask(const std::array<double, kRobotsPerTeam>& kicked_at, d
 double next_team_clock(double next_share, const std::array<double, kRobotsPerTeam>& last_obs,
                        const std::array<bool, kRobotsPerTeam>& active, double robot_timeout);
 
+// The first of the clocks `from + d` (s), d of `delays`, after t; none after t: +infinity. The
+// restart's and the corner's timers (the taker's wait, the push's ready timeout, the passive
+// team's kick limit after START; the setup decision's delay after the CORNER).
+double next_clock_after(double t, double from, std::initializer_list<double> delays);
+
 // Whether the deliberative layer runs at a strategy tick. every_tick: always (the reference).
 // on_events: at a vision frame or referee command received since the last deliberation, after a
 // deliberation with an outcome, or when a clock of the team is due (the team packets at
-// agents.rates.worldmodel_hz, a robot's vision timeout agents.worldmodel.robot_timeout): the
-// first strategy tick at or after it. The evaluations (agents.rates.evaluation_hz) bring no news:
-// they run at the first deliberation after they are due.
+// agents.rates.worldmodel_hz, a robot's vision timeout agents.worldmodel.robot_timeout, the
+// evaluations agents.rates.evaluation_hz, a restart's or corner's timer): the first strategy tick
+// at or after it.
 class DeliberationGate {
  public:
   DeliberationGate() = default;

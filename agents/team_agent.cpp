@@ -111,9 +111,23 @@ struct TeamAgent::Impl {
                       .decided = !events.empty(),
                       .pushed = !motion.push_plans().empty(),
                       .kicking = kicking_mask(kicked_at, t)},
-                     next_team_clock(sensing.next_share(), sensing.last_obs, active,
-                                     p.worldmodel.robot_timeout));
+                     next_clock(t));
     return motion.commands();
+  }
+
+  // When a clock of the team is next due (s): its packets, a vision timeout, the evaluations,
+  // the restart's and the corner's timers (agents/deliberation.h).
+  double next_clock(double t) const {
+    double next = std::min(next_eval, next_team_clock(sensing.next_share(), sensing.last_obs,
+                                                      active, p.worldmodel.robot_timeout));
+    if (game.phase == Phase::Restart)
+      next = std::min(next, next_clock_after(t, game.t_start,
+                                             {p.set_play.taker_wait, p.push.ready_timeout,
+                                              p.set_play.kick_limit}));
+    if (game.phase == Phase::Positioning && game.our_corner())
+      next = std::min(
+          next, next_clock_after(t, corner.state().t_given, {p.set_play.corner_decide_delay}));
+    return next;
   }
 
   PlanMark mark() const {

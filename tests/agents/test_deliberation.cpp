@@ -3,6 +3,7 @@
 // clock; and a plan mark changes with each thing it marks.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "agents/deliberation.h"
@@ -116,4 +117,23 @@ TEST(Deliberation, APlanMarkChangesWithEachThingItMarks) {
   TeamPlan receiver = plan;
   receiver.receiver = 4;
   EXPECT_NE(plan_mark(receiver, game, 0, 0, false), m);
+}
+
+// The restart's and the corner's timers: the first of START (or the CORNER) + each delay that
+// is still ahead, by hand: START at 2.0 s with delays 0.5, 1.0 and 3.0 s.
+TEST(Deliberation, TheNextTimerIsTheFirstStillAhead) {
+  EXPECT_DOUBLE_EQ(next_clock_after(2.1, 2.0, {0.5, 1.0, 3.0}), 2.5);
+  EXPECT_DOUBLE_EQ(next_clock_after(2.5, 2.0, {0.5, 1.0, 3.0}), 3.0);  // 2.5 is due now: passed
+  EXPECT_DOUBLE_EQ(next_clock_after(2.7, 2.0, {3.0, 1.0, 0.5}), 3.0);  // order does not matter
+  EXPECT_DOUBLE_EQ(next_clock_after(4.9, 2.0, {0.5, 1.0, 3.0}), 5.0);
+  EXPECT_EQ(next_clock_after(5.0, 2.0, {0.5, 1.0, 3.0}), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(next_clock_after(0.0, 0.0, {}), std::numeric_limits<double>::infinity());
+}
+
+// A timer woken at is a deliberation at the first strategy tick at or after it, even with no news.
+TEST(Deliberation, OnEventsWakesAtATimerWithoutNews) {
+  DeliberationGate g(Deliberation::OnEvents);
+  g.deliberated(kNothing, next_clock_after(1.0, 0.8, {0.3}));  // due at 1.1 s
+  for (int k = 1; k < 20; ++k) EXPECT_FALSE(g.due(1.0 + k * kTick)) << k;
+  EXPECT_TRUE(g.due(1.0 + 20 * kTick));
 }
