@@ -19,7 +19,9 @@ const PluginSite kSite{"crasher", "/plugins/libcrash.so"};
 
 volatile int* volatile g_nowhere = nullptr;
 
-void write_through_null() { *g_nowhere = 1; }
+// A bad write, as a faulty plugin makes it; the undefined-behaviour sanitizer would report and end
+// the process first (exit 1), so it is told to let the write reach the hardware's fault.
+__attribute__((no_sanitize("undefined"))) void write_through_null() { *g_nowhere = 1; }
 
 // Deep enough to run off any thread's stack; the volatile keeps it from becoming a loop.
 int recurse(int depth) {

@@ -3,8 +3,11 @@
 // or pipes stay what they are and a failed write is an error; a full log folder keeps the result;
 // arguments past their range are refused; a ledger that was edited is refused and left as it was.
 #include <sqlite3.h>
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,6 +44,20 @@ int shell(const std::string& script) {
   const std::string cmd = "M='" + std::string(MSLSIM_BINARY) + "'; " + script;
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// A shell command's exit status and the peak resident memory (kB) of the command and everything it
+// waited for: wait4 reports the one child's figures, whatever else this process has run.
+std::pair<int, long> shell_with_peak_rss(const std::string& script) {
+  const std::string cmd = "M='" + std::string(MSLSIM_BINARY) + "'; " + script;
+  const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0)
+    return {-1, 0};
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid) return {-1, 0};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), usage.ru_maxrss};
 }
 
 json without_timing(json j) {
@@ -82,13 +99,17 @@ TEST(CliRobustness, DeepNestingIsExitTwoNamingTheFileInEveryReader) {
 }
 
 TEST(CliRobustness, ADeepEventLineCostsLittleMemoryInReplay) {
-  // 5,000 levels once cost 791 MB; under a 300 MB address-space limit it is refused, not killed.
+  // 5,000 levels once cost 791 MB of memory before the reader refused them; now the refusal costs
+  // what the binary's start does (9 MB here; a sanitizer build's runtime adds its own tens of MB).
+  // The peak resident memory is measured rather than capped with `ulimit -v`, which a sanitizer
+  // build's shadow memory would exceed before main.
   const std::string log = write_file(
       "deep5000.jsonl",
       kHeader + "\n{\"type\":\"event\",\"t\":0,\"kind\":\"x\",\"v\":" + deep(5000) + "}\n");
-  EXPECT_EQ(shell("ulimit -v 300000; \"$M\" replay " + log + " -o " + tmp_path("robust_5000.html") +
-                  " 2>/dev/null"),
-            2);
+  const auto [code, peak_kb] = shell_with_peak_rss("\"$M\" replay " + log + " -o " +
+                                                   tmp_path("robust_5000.html") + " 2>/dev/null");
+  EXPECT_EQ(code, 2);
+  EXPECT_LT(peak_kb, 300 * 1024) << "peak resident memory " << peak_kb << " kB";
 }
 
 TEST(CliRobustness, DuplicateKeysAndHugeNumbersAreExitTwo) {
