@@ -65,7 +65,7 @@ set(MATCHES_SOURCES
   corners/sweep.cpp corners/sweep_best.cpp corners/tune_space.cpp corners/tune.cpp
   corners/ev_oracle.cpp corners/situation_summary.cpp corners/corner_episode_csv.cpp corners/corner_analysis.cpp
   corners/corner_training_set.cpp corners/corner_model_fit.cpp
-  tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp
+  tournament/rating.cpp tournament/tournament.cpp tournament/tournament_standings.cpp tournament/tournament_tally.cpp
   tournament/tournament_ledger.cpp
   ${teams_cpp} ${version_cpp})
 add_library(matches STATIC ${MATCHES_SOURCES})

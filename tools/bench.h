@@ -21,13 +21,17 @@ struct BenchOptions {
   bool quick = false;       // --quick: fewer repeats (smoke runs in the test suite)
   // --memory-situations: the corner batches of the memory part (situations, x 3 strategies)
   std::vector<int> memory_situations = {333, 3333};
+  // --memory-games: the tournaments of the memory part (games of each ordered pair of two teams)
+  std::vector<int> memory_games = {50, 500};
+  double memory_half_duration_s = 4.0;  // --memory-half-duration: those games' halves, s
 };
 
 nlohmann::json bench_engine(const BenchOptions& options);    // bench_engine.cpp
 nlohmann::json bench_strategy(const BenchOptions& options);  // bench_strategy.cpp
 nlohmann::json bench_agents(const BenchOptions& options);    // bench_agents.cpp
 nlohmann::json bench_matches(const BenchOptions& options);   // bench_matches.cpp
-// A corner batch's peak RSS growth per episode, held against streamed (bench_memory.cpp).
+// A corner batch's peak RSS growth per episode and a tournament's per game, held against
+// streamed (bench_memory.cpp).
 nlohmann::json bench_memory(const BenchOptions& options);
 // The ledger writing `records` (corner episode records) for at least min_time_s, against a
 // corner piece's CPU time: ledger_us_per_piece, ledger_over_corner_piece (bench_ledger.cpp).

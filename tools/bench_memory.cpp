@@ -1,19 +1,22 @@
-// `mslsim bench --only memory` (docs/corners.md "Memory"): how a corner batch's peak resident
-// memory grows with its episodes, held (the default result, every record kept) against streamed
-// to a ledger (--no-episodes --ledger). Each batch runs in this process on two threads from a
-// trimmed heap, with the kernel's peak-RSS mark reset before it (/proc/self/clear_refs); its
-// growth is the peak above the resident size it started from. The slope between the two largest
-// batches is the memory each further episode costs (the first batch also pays what is made once:
-// the teams, the thread pool, SQLite's caches).
+// `mslsim bench --only memory` (docs/corners.md and docs/tournament.md "Memory"): how a corner
+// batch's peak resident memory grows with its episodes, and a tournament's with its games, held
+// (the default result, every record kept) against streamed to a ledger (corners --no-episodes,
+// tournament --no-games). Each batch runs in this process on two threads from a trimmed heap,
+// with the kernel's peak-RSS mark reset before it (/proc/self/clear_refs); its growth is the peak
+// above the resident size it started from. The slope between the two largest batches is the
+// memory each further piece costs (the first batch also pays what is made once: the teams, the
+// thread pool, SQLite's caches).
 #include <malloc.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 
 #include "matches/batch/batch_ledger.h"
 #include "matches/corners/corner_batch.h"
+#include "matches/tournament/tournament.h"
 #include "tools/bench.h"
 
 namespace mslsim::tools {
@@ -38,14 +41,9 @@ double status_bytes(const std::string& name) {
   return 0.0;
 }
 
-// The peak RSS a batch of `situations` adds over the RSS it starts from.
-double rss_growth(const BenchOptions& options, int situations, bool streamed) {
-  CornerRequest req;
-  req.config = options.config;
-  req.seed = options.seed;
-  req.episodes = situations;
-  req.threads = 2;
-  req.episode_results = !streamed;
+// The peak RSS that `run` (given a ledger, or null to hold the records) adds over the RSS it
+// starts from.
+double rss_growth(bool streamed, const std::function<void(const LedgerOptions*)>& run) {
   const std::filesystem::path ledger_path =
       std::filesystem::temp_directory_path() /
       ("mslsim_bench_memory_" + std::to_string(::getpid()) + ".ledger");
@@ -58,50 +56,101 @@ double rss_growth(const BenchOptions& options, int situations, bool streamed) {
   const double start = status_bytes("VmRSS");
   {
     const LedgerOptions ledger{ledger_path.string(), false, {}};
-    const json result = run_corners(req, streamed ? &ledger : nullptr);
+    run(streamed ? &ledger : nullptr);
   }
   const double peak = status_bytes("VmHWM");
   remove_ledger();
   return peak - start;
 }
 
-json mode_figures(const BenchOptions& options, const std::vector<int>& sizes, bool streamed) {
+double corner_growth(const BenchOptions& options, int situations, bool streamed) {
+  CornerRequest req;
+  req.config = options.config;
+  req.seed = options.seed;
+  req.episodes = situations;
+  req.threads = 2;
+  req.episode_results = !streamed;
+  return rss_growth(streamed, [&](const LedgerOptions* ledger) { run_corners(req, ledger); });
+}
+
+// A round robin of two teams (thesis2013 and push_averse), `games` of each ordered pair, with
+// halves of options.memory_half_duration_s: the records' memory, not the match's, is measured.
+double tournament_growth(const BenchOptions& options, int games, bool streamed) {
+  TournamentRequest req;
+  req.config = options.config;
+  req.config.set_value("referee.half_duration", options.memory_half_duration_s,
+                       "--memory-half-duration");
+  req.seed = options.seed;
+  req.teams = {"thesis2013", "push_averse"};
+  req.games = games;
+  req.threads = 2;
+  req.game_results = !streamed;
+  return rss_growth(streamed, [&](const LedgerOptions* ledger) { run_tournament(req, ledger); });
+}
+
+// Runs of each size (`per` pieces a size unit) and the slope between the two largest.
+json mode_figures(const std::vector<int>& sizes, const char* size_name, const char* piece_name,
+                  double per, const std::function<double(int)>& growth_of) {
   json runs = json::array();
-  const double per = static_cast<double>(all_corner_strategies().size());
+  const std::string per_piece = std::string("rss_growth_bytes_per_") + piece_name;
   for (int n : sizes) {
-    const double growth = rss_growth(options, n, streamed);
-    runs.push_back({{"situations", n},
-                    {"episodes", per * n},
+    const double growth = growth_of(n);
+    runs.push_back({{size_name, n},
+                    {std::string(piece_name) + "s", per * n},
                     {"rss_growth_mb", growth / 1e6},
-                    {"rss_growth_bytes_per_episode", growth / (per * n)}});
+                    {per_piece, growth / (per * n)}});
   }
   const json& first = runs[runs.size() - 2];  // the two largest: sizes >= 2 (cmd_bench.cpp)
   const json& last = runs.back();
-  const double d_episodes = last["episodes"].get<double>() - first["episodes"].get<double>();
+  const std::string pieces = std::string(piece_name) + "s";
+  const double d_pieces = last[pieces].get<double>() - first[pieces].get<double>();
   const double slope =
-      d_episodes > 0
+      d_pieces > 0
           ? 1e6 * (last["rss_growth_mb"].get<double>() - first["rss_growth_mb"].get<double>()) /
-                d_episodes
+                d_pieces
           : 0.0;
-  return {{"runs", runs}, {"slope_bytes_per_episode", slope}};
+  return {{"runs", runs}, {std::string("slope_bytes_per_") + piece_name, slope}};
+}
+
+// The first two sizes: the held records of the largest would take gigabytes.
+std::vector<int> first_two(const std::vector<int>& sizes) {
+  return {sizes.begin(),
+          sizes.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(sizes.size()))};
+}
+
+double ratio(const json& held, const json& streamed, const std::string& key) {
+  const double s = streamed[key].get<double>();
+  return s > 0 ? held[key].get<double>() / s : 0.0;
 }
 
 }  // namespace
 
 json bench_memory(const BenchOptions& options) {
-  // Situations of each batch (each played with push, handle and auto): held only up to the
-  // second size (the held records of the largest would take gigabytes).
-  const std::vector<int> streamed = options.memory_situations;
-  std::vector<int> held(
-      streamed.begin(),
-      streamed.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(streamed.size())));
-  json s = mode_figures(options, streamed, true);
-  json h = mode_figures(options, held, false);
+  // Corner batches of `situations`, each played with push, handle and auto.
+  const double per = static_cast<double>(all_corner_strategies().size());
+  const auto corners = [&](bool streamed) {
+    return [&options, streamed](int n) { return corner_growth(options, n, streamed); };
+  };
+  json s = mode_figures(options.memory_situations, "situations", "episode", per, corners(true));
+  json h = mode_figures(first_two(options.memory_situations), "situations", "episode", per,
+                        corners(false));
+  // Tournaments of `games` per ordered pair of two teams: two games each.
+  const auto tournaments = [&](bool streamed) {
+    return [&options, streamed](int n) { return tournament_growth(options, n, streamed); };
+  };
+  json ts = mode_figures(options.memory_games, "games_per_pair", "game", 2.0, tournaments(true));
+  json th = mode_figures(first_two(options.memory_games), "games_per_pair", "game", 2.0,
+                         tournaments(false));
   const double hs = h["slope_bytes_per_episode"].get<double>();
   const double ss = s["slope_bytes_per_episode"].get<double>();
+  json tournament = {{"streamed", ts}, {"held", th}};
+  const double tss = ts["slope_bytes_per_game"].get<double>();
+  tournament["held_over_streamed_slope"] =
+      tss > 0 ? json(ratio(th, ts, "slope_bytes_per_game")) : json(nullptr);
   return {{"streamed", s},
           {"held", h},
-          {"held_over_streamed_slope", ss > 0 ? json(hs / ss) : json(nullptr)}};
+          {"held_over_streamed_slope", ss > 0 ? json(hs / ss) : json(nullptr)},
+          {"tournament", tournament}};
 }
 
 }  // namespace mslsim::tools

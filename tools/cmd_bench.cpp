@@ -25,13 +25,33 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->delimiter(',')
       ->capture_default_str();
+  auto games = std::make_shared<std::vector<int>>(BenchOptions{}.memory_games);
+  cmd->add_option(
+         "--memory-games", *games,
+         "the memory part's tournaments of two teams, in games of each ordered pair (x 2); "
+         "the held records are measured at the first two")
+      ->check(CLI::PositiveNumber)
+      ->delimiter(',')
+      ->capture_default_str();
+  auto half = std::make_shared<double>(BenchOptions{}.memory_half_duration_s);
+  cmd->add_option("--memory-half-duration", *half,
+                  "the halves of those tournaments' games, simulated seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   auto quick = std::make_shared<bool>(false);
   cmd->add_flag("--quick", *quick, "short measurements (a smoke run, figures are rough)");
-  cmd->callback([options, only, quick, memory] {
-    BenchOptions bench{resolve_config(*options), options->seed, *quick ? 0.02 : 0.3, *quick,
-                       *memory};
+  cmd->callback([options, only, quick, memory, games, half] {
+    BenchOptions bench{resolve_config(*options),
+                       options->seed,
+                       *quick ? 0.02 : 0.3,
+                       *quick,
+                       *memory,
+                       *games,
+                       *half};
     if (bench.memory_situations.size() < 2)
       throw InputError("--memory-situations: give two sizes or more (the slope is between them)");
+    if (bench.memory_games.size() < 2)
+      throw InputError("--memory-games: give two sizes or more (the slope is between them)");
     const std::vector<std::string> parts =
         only->empty() ? std::vector<std::string>{"engine", "strategy", "agents", "matches"} : *only;
     nlohmann::json result = {{"schema", "mslsim.bench/1"},

@@ -74,9 +74,14 @@ void add_tournament_command(CLI::App& app) {
   cmd->add_flag("--log-gz", a.log_gz,
                 "--log-dir's logs gzip-compressed (game_K_HOME_vs_AWAY.log.gz)");
   cmd->add_flag("--quiet", a.quiet, "no progress lines and no tables");
+  cmd->add_flag("--no-games", a.no_games,
+                "leave game_results out of the result: the games go to --ledger as they finish and "
+                "memory stays flat in --games");
   add_ledger_options(*cmd, *ledger);
   cmd->callback([=] {
     TournamentRequest request = tournament_request(*args);
+    if (args->no_games && ledger->path.empty())
+      throw InputError("--no-games needs --ledger: the games would be lost");
     if (!refbox_dir->empty()) {
       std::error_code ec;
       std::filesystem::create_directories(*refbox_dir, ec);

@@ -94,6 +94,7 @@ TournamentRequest tournament_request(const TournamentArgs& a) {
     throw InputError("--log-gz needs --log-dir DIR (the logs it applies to)");
   request.log_gzip = a.log_gz;
   request.progress = !a.quiet;
+  request.game_results = !a.no_games;
   return request;
 }
 

@@ -64,6 +64,7 @@ struct TournamentArgs {
   std::string log_dir;
   bool log_gz = false;  // --log-gz: the logs gzip-compressed (needs log_dir)
   bool quiet = false;
+  bool no_games = false;  // --no-games
 };
 TournamentRequest tournament_request(const TournamentArgs& args);
 

@@ -51,12 +51,13 @@ json run_recorded_batch(const RecordedBatch& batch, const LedgerOptions* options
     const json plugins = plugin_digests(identity);
     ledger.emplace(
         Ledger::open(options->path, without_plugin_digests(identity), options->resume, table));
-    if (batch.stream)  // streamed: each record handed on (a finished ledger's too), a marker kept
+    if (batch.stream) {  // streamed: each record handed on (a finished ledger's too), a marker kept
       ledger->each_done([&](std::int64_t piece, const json& record) {
         batch.stream(piece, record);
         done.emplace_hint(done.end(), piece, true);
       });
-    else
+      if (batch.streamed_from_ledger) batch.streamed_from_ledger();
+    } else
       done = ledger->done();
     if (!done.empty()) say_changed_plugins(*ledger, plugins, done.size(), batch.unit);
     ledger->set_session_plugins(plugins);

@@ -63,6 +63,9 @@ struct RecordedBatch {
   // here once, on one thread at a time: first those a resumed ledger holds (piece order), then
   // each played piece's as it finishes; `result` is then called with no records.
   std::function<void(std::int64_t piece, const nlohmann::json& record)> stream;
+  // Streamed with a ledger: called once the records a resumed ledger held have been streamed,
+  // before any played piece's (a streamed batch's pace counts only what this run played).
+  std::function<void()> streamed_from_ledger;
 };
 
 // Plays the batch and returns its result. With a ledger: a finished ledger gives its stored

@@ -177,6 +177,7 @@ json run_corners(const CornerRequest& req, const LedgerOptions* ledger,
       "episodes",
       corner_batch_detail(batch.situations(), static_cast<std::int64_t>(req.strategies.size()), 1,
                           req.draws),
+      {},
       {}};
   if (tally)
     run.stream = [&](std::int64_t piece, const json& record) {

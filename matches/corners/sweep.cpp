@@ -123,6 +123,7 @@ json run_sweep(const CornerRequest& base, const std::vector<GridParam>& params,
       corner_batch_detail(batches.empty() ? 0 : batches.front().situations(),
                           static_cast<std::int64_t>(base.strategies.size()),
                           static_cast<std::int64_t>(batches.size()), base.draws),
+      {},
       {}};
   if (!ledger) return run_recorded_batch(run);
   return run_recorded_batch(run, ledger, sweep_identity(base, params), sweep_episode_table());

@@ -16,6 +16,7 @@
 #include "matches/config/team_file.h"
 #include "matches/tournament/tournament_ledger.h"
 #include "matches/tournament/tournament_standings.h"
+#include "matches/tournament/tournament_tally.h"
 
 namespace mslsim {
 
@@ -278,8 +279,6 @@ std::string TournamentBatch::config_hash() const {
 }
 
 json TournamentBatch::result(const std::vector<json>& records, const BatchPace& pace) const {
-  std::vector<std::string> names;
-  for (const auto& e : entrants_) names.push_back(e.name);
   json games = json::array();
   double simulated = 0.0, simulated_here = 0.0;  // all games; the games this call played
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -292,31 +291,55 @@ json TournamentBatch::result(const std::vector<json>& records, const BatchPace& 
     g.erase("simulated_s");  // timing, not a result
     games.push_back(std::move(g));
   }
-  json s = tournament_standings(names, games.get<std::vector<json>>(),
+  json s = tournament_standings(entrant_names(), games.get<std::vector<json>>(),
                                 req_.config.number("tournament.rating_prior_draws"));
+  const auto played = static_cast<std::int64_t>(games.size());
+  return assemble(std::move(s), played, std::move(games), simulated, simulated_here, pace);
+}
+
+json TournamentBatch::result(const TournamentTally& tally, const BatchPace& pace) const {
+  return assemble(tally.standings(), tally.records(), std::nullopt, tally.simulated_s(),
+                  tally.simulated_here_s(), pace);
+}
+
+TournamentTally TournamentBatch::tally() const {
+  const auto n = static_cast<std::int64_t>(entrants_.size());
+  return TournamentTally(entrant_names(), n * (n - 1),
+                         req_.config.number("tournament.rating_prior_draws"));
+}
+
+std::vector<std::string> TournamentBatch::entrant_names() const {
+  std::vector<std::string> names;
+  for (const auto& e : entrants_) names.push_back(e.name);
+  return names;
+}
+
+json TournamentBatch::assemble(json s, std::int64_t records, std::optional<json> games,
+                               double simulated, double simulated_here,
+                               const BatchPace& pace) const {
   const double wall = pace.wall_s;
-  return {{"schema", "mslsim.tournament/1"},
-          {"seed", req_.seed},
-          {"games", req_.games},
-          {"half_duration_s", req_.config.number("referee.half_duration")},
-          {"config_hash", config_hash()},
-          {"teams", entrants_json()},
-          {"games_total", pieces()},
-          {"games_played", s["games_played"]},
-          {"games_failed", s["games_failed"]},
-          {"complete", static_cast<std::int64_t>(games.size()) == pieces()},
-          {"standings", s["standings"]},
-          {"pairings", s["pairings"]},
-          {"kpis", s["kpis"]},
-          {"rating", s["rating"]},
-          {"game_results", games},
-          // This call's own pace: the games it played (a resumed ledger's games came for free).
-          {"timing",
-           {{"wall_s", wall},
-            {"simulated_s", simulated},
-            {"threads", req_.threads},
-            {"games_per_s", wall > 0 ? static_cast<double>(pace.played) / wall : 0.0},
-            {"realtime_factor", wall > 0 ? simulated_here / wall : 0.0}}}};
+  json result = {{"schema", "mslsim.tournament/1"},
+                 {"seed", req_.seed},
+                 {"games", req_.games},
+                 {"half_duration_s", req_.config.number("referee.half_duration")},
+                 {"config_hash", config_hash()},
+                 {"teams", entrants_json()},
+                 {"games_total", pieces()},
+                 {"games_played", s["games_played"]},
+                 {"games_failed", s["games_failed"]},
+                 {"complete", records == pieces()},
+                 {"standings", s["standings"]},
+                 {"pairings", s["pairings"]},
+                 {"kpis", s["kpis"]},
+                 {"rating", s["rating"]}};
+  if (games) result["game_results"] = std::move(*games);
+  // This call's own pace: the games it played (a resumed ledger's games came for free).
+  result["timing"] = {{"wall_s", wall},
+                      {"simulated_s", simulated},
+                      {"threads", req_.threads},
+                      {"games_per_s", wall > 0 ? static_cast<double>(pace.played) / wall : 0.0},
+                      {"realtime_factor", wall > 0 ? simulated_here / wall : 0.0}};
+  return result;
 }
 
 void TournamentBatch::write_log_index(const json& result) const {
@@ -350,17 +373,26 @@ void TournamentBatch::write_log_index(const json& result) const {
 json run_tournament(const TournamentRequest& req, const LedgerOptions* ledger,
                     std::optional<std::string>* log_failure) {
   const TournamentBatch batch(req);
-  const RecordedBatch run{batch.pieces(),
-                          [&](std::int64_t i) { return batch.play(i); },
-                          req.threads,
-                          [&](const std::vector<json>& records, const BatchPace& pace) {
-                            return batch.result(records, pace);
-                          },
-                          req.progress ? "tournament" : "",
-                          req.config.number("corner.progress_interval"),
-                          "games",
-                          "",
-                          {}};
+  if (!req.game_results && req.log_dir)
+    throw InputError("--no-games with --log-dir: the log folder's index lists every game");
+  std::optional<TournamentTally> tally;
+  if (!req.game_results) tally.emplace(batch.tally());
+  RecordedBatch run{batch.pieces(),
+                    [&](std::int64_t i) { return batch.play(i); },
+                    req.threads,
+                    [&](const std::vector<json>& records, const BatchPace& pace) {
+                      return tally ? batch.result(*tally, pace) : batch.result(records, pace);
+                    },
+                    req.progress ? "tournament" : "",
+                    req.config.number("corner.progress_interval"),
+                    "games",
+                    "",
+                    {},
+                    {}};
+  if (tally) {
+    run.stream = [&](std::int64_t piece, const json& record) { tally->add(piece, record); };
+    run.streamed_from_ledger = [&] { tally->mark_resumed(); };
+  }
   json result = ledger ? run_recorded_batch(run, ledger, batch.identity(), games_table())
                        : run_recorded_batch(run);
   if (result.is_null()) return result;  // another MPI rank: rank 0 has the records

@@ -38,6 +38,7 @@
 #include "matches/match/log_folder_health.h"
 #include "matches/match/match_loop.h"
 #include "matches/config/param_grid.h"
+#include "matches/tournament/tournament_tally.h"
 
 namespace mslsim {
 
@@ -93,6 +94,9 @@ struct TournamentRequest {
   std::optional<std::string> log_dir;
   bool log_gzip = false;  // --log-gz: the logs gzip-compressed (NAME.log.gz, log_file.h)
   bool progress = false;  // progress lines with an ETA on stderr
+  // false (--no-games): the records are streamed into the ledger and the standings, not held, and
+  // the result has no "game_results" (memory flat in the games, tournament_tally.h).
+  bool game_results = true;
   // A watcher for each game, given its teams' names and the stem of its log's file name; null:
   // none. Called concurrently.
   std::function<std::unique_ptr<GameWatcher>(const std::string& home, const std::string& away,
@@ -112,6 +116,9 @@ class TournamentBatch {
   // "complete" is false). `pace` fills "timing" only.
   nlohmann::json result(const std::vector<nlohmann::json>& records,
                         const BatchPace& pace = {}) const;
+  // The same result of streamed records (--no-games): every block but "game_results".
+  nlohmann::json result(const TournamentTally& tally, const BatchPace& pace = {}) const;
+  TournamentTally tally() const;  // an empty tally of this tournament's games
   // What makes the results of a ledger: the command, the entrants (entrant_json), games, seed,
   // the configuration's hash and the binary (ledger.h).
   nlohmann::json identity() const;
@@ -137,6 +144,10 @@ class TournamentBatch {
     std::int64_t game = 0;
   };
   Game game_of(std::int64_t piece) const;
+  std::vector<std::string> entrant_names() const;
+  nlohmann::json assemble(nlohmann::json standings, std::int64_t records,
+                          std::optional<nlohmann::json> games, double simulated_s,
+                          double simulated_here_s, const BatchPace& pace) const;
 
   TournamentRequest req_;
   std::vector<Entrant> entrants_;

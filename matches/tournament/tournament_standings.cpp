@@ -22,12 +22,6 @@ namespace {
 // a balanced round robin's equal scores give equal ratings up to rounding.
 constexpr double kRatingTieResolution = 1e-9;
 
-struct Tally {
-  int played = 0, won = 0, drawn = 0, lost = 0, goals_for = 0, goals_against = 0;
-  int points() const { return 3 * won + drawn; }
-  double score() const { return won + 0.5 * drawn; }
-};
-
 // Adds every number of `from` into `into` (objects recursively); integers stay integers.
 void add_numbers(json& into, const json& from) {
   for (const auto& [key, v] : from.items()) {
@@ -50,87 +44,82 @@ int goals_of(const json& g, const char* key) {
 
 }  // namespace
 
-json tournament_standings(const std::vector<std::string>& team_names,
-                          const std::vector<json>& records, double prior_draws) {
-  std::vector<std::string> names = team_names;
-  std::sort(names.begin(), names.end());
-  const auto index_of = [&](const json& name) {
-    const auto it = std::lower_bound(names.begin(), names.end(), name.get<std::string>());
-    if (it == names.end() || *it != name.get<std::string>())
-      throw InputError("a game names team '" + name.get<std::string>() +
-                       "', which is not in the tournament");
-    return static_cast<int>(it - names.begin());
-  };
-  std::vector<const json*> games;
-  int failed = 0;
-  for (const auto& r : records) {
-    if (r.is_null()) continue;
-    if (r.contains("failure"))
-      ++failed;
-    else
-      games.push_back(&r);
-  }
-  const auto key = [](const json* g) {
-    return std::tuple((*g)["game"].get<std::int64_t>(), (*g)["home"].get<std::string>(),
-                      (*g)["away"].get<std::string>());
-  };
-  std::sort(games.begin(), games.end(),
-            [&](const json* a, const json* b) { return key(a) < key(b); });
+StandingsTally::StandingsTally(const std::vector<std::string>& team_names, double prior_draws)
+    : names_(team_names), prior_draws_(prior_draws) {
+  std::sort(names_.begin(), names_.end());
+  const auto n = names_.size();
+  tally_.resize(n);
+  kpis_.assign(n, json::object());
+  possession_both_.assign(n, 0.0);
+}
 
+int StandingsTally::index_of(const json& name) const {
+  const auto it = std::lower_bound(names_.begin(), names_.end(), name.get<std::string>());
+  if (it == names_.end() || *it != name.get<std::string>())
+    throw InputError("a game names team '" + name.get<std::string>() +
+                     "', which is not in the tournament");
+  return static_cast<int>(it - names_.begin());
+}
+
+bool StandingsTally::canonical_less(const json& a, const json& b) {
+  const auto key = [](const json& g) {
+    return std::tuple(g["game"].get<std::int64_t>(), g["home"].get<std::string>(),
+                      g["away"].get<std::string>());
+  };
+  return key(a) < key(b);
+}
+
+void StandingsTally::add(const json& g) {
+  if (g.contains("failure")) {
+    ++failed_;
+    return;
+  }
+  ++played_;
+  const int h = index_of(g["home"]), a = index_of(g["away"]);
+  const int hg = goals_of(g, "home_goals"), ag = goals_of(g, "away_goals");
+  for (const auto& [me, mine, theirs] : {std::tuple(h, hg, ag), std::tuple(a, ag, hg)}) {
+    Tally& t = tally_[static_cast<std::size_t>(me)];
+    ++t.played;
+    t.goals_for += mine;
+    t.goals_against += theirs;
+    (mine > theirs ? t.won : mine < theirs ? t.lost : t.drawn) += 1;
+  }
+  if (g.contains("kpi")) {
+    const json& k = g["kpi"];
+    add_numbers(kpis_[static_cast<std::size_t>(h)], k["home"]);
+    add_numbers(kpis_[static_cast<std::size_t>(a)], k["away"]);
+    const double both = k["home"].value("possession_s", 0.0) + k["away"].value("possession_s", 0.0);
+    possession_both_[static_cast<std::size_t>(h)] += both;
+    possession_both_[static_cast<std::size_t>(a)] += both;
+  }
+  const int lo = std::min(h, a), hi = std::max(h, a);
+  PairGames& p = by_pair_[{lo, hi}];
+  p.differences.push_back(lo == h ? hg - ag : ag - hg);
+  p.a_goals += lo == h ? hg : ag;
+  p.b_goals += lo == h ? ag : hg;
+}
+
+json StandingsTally::result() const {
+  const auto& names = names_;
   const int n = static_cast<int>(names.size());
-  std::vector<Tally> tally(static_cast<std::size_t>(n));
-  std::vector<json> kpis(static_cast<std::size_t>(n), json::object());
-  std::vector<double> possession_both(static_cast<std::size_t>(n), 0.0);
-  // Per pair a < b: the goal differences a - b, game by game, and the goals.
-  struct PairGames {
-    std::vector<int> differences;
-    int a_goals = 0, b_goals = 0;
-  };
-  std::map<std::pair<int, int>, PairGames> by_pair;
-  for (const json* g : games) {
-    const int h = index_of((*g)["home"]), a = index_of((*g)["away"]);
-    const int hg = goals_of(*g, "home_goals"), ag = goals_of(*g, "away_goals");
-    for (const auto& [me, mine, theirs] : {std::tuple(h, hg, ag), std::tuple(a, ag, hg)}) {
-      Tally& t = tally[static_cast<std::size_t>(me)];
-      ++t.played;
-      t.goals_for += mine;
-      t.goals_against += theirs;
-      (mine > theirs ? t.won : mine < theirs ? t.lost : t.drawn) += 1;
-    }
-    if (g->contains("kpi")) {
-      const json& k = (*g)["kpi"];
-      add_numbers(kpis[static_cast<std::size_t>(h)], k["home"]);
-      add_numbers(kpis[static_cast<std::size_t>(a)], k["away"]);
-      const double both =
-          k["home"].value("possession_s", 0.0) + k["away"].value("possession_s", 0.0);
-      possession_both[static_cast<std::size_t>(h)] += both;
-      possession_both[static_cast<std::size_t>(a)] += both;
-    }
-    const int lo = std::min(h, a), hi = std::max(h, a);
-    PairGames& p = by_pair[{lo, hi}];
-    p.differences.push_back(lo == h ? hg - ag : ag - hg);
-    p.a_goals += lo == h ? hg : ag;
-    p.b_goals += lo == h ? ag : hg;
-  }
-
   std::vector<PairRecord> pairs;
-  for (const auto& [ab, p] : by_pair) {
+  for (const auto& [ab, p] : by_pair_) {
     double score = 0.0;
     for (int d : p.differences) score += d > 0 ? 1.0 : d == 0 ? 0.5 : 0.0;
     pairs.push_back({ab.first, ab.second, score, static_cast<double>(p.differences.size())});
   }
   BradleyTerryFit fit;
   try {
-    fit = fit_bradley_terry(std::max(1, n), pairs, prior_draws);
+    fit = fit_bradley_terry(std::max(1, n), pairs, prior_draws_);
   } catch (const std::domain_error& e) {
-    throw InputError("tournament.rating_prior_draws = " + json(prior_draws).dump() + ": " +
+    throw InputError("tournament.rating_prior_draws = " + json(prior_draws_).dump() + ": " +
                      e.what());
   }
 
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
   const auto rank_key = [&](int i) {
-    const Tally& t = tally[static_cast<std::size_t>(i)];
+    const Tally& t = tally_[static_cast<std::size_t>(i)];
     return std::tuple(-std::llround(fit.theta(i) / kRatingTieResolution), -t.points(),
                       -(t.goals_for - t.goals_against), -t.goals_for,
                       names[static_cast<std::size_t>(i)]);
@@ -140,7 +129,7 @@ json tournament_standings(const std::vector<std::string>& team_names,
   json standings = json::array();
   json kpi_block = json::object();
   for (int i : order) {
-    const Tally& t = tally[static_cast<std::size_t>(i)];
+    const Tally& t = tally_[static_cast<std::size_t>(i)];
     standings.push_back({{"team", names[static_cast<std::size_t>(i)]},
                          {"played", t.played},
                          {"won", t.won},
@@ -153,15 +142,15 @@ json tournament_standings(const std::vector<std::string>& team_names,
                          {"score", t.score()},
                          {"rating", fit.theta(i)},
                          {"rating_ci", {fit.lo(i), fit.hi(i)}}});
-    json k = kpis[static_cast<std::size_t>(i)];
+    json k = kpis_[static_cast<std::size_t>(i)];
     if (k.contains("possession_s")) {
-      const double both = possession_both[static_cast<std::size_t>(i)];
+      const double both = possession_both_[static_cast<std::size_t>(i)];
       k["possession_share"] = both > 0 ? k["possession_s"].get<double>() / both : 0.0;
     }
     kpi_block[names[static_cast<std::size_t>(i)]] = std::move(k);
   }
   json pairings = json::array();
-  for (const auto& [ab, p] : by_pair) {
+  for (const auto& [ab, p] : by_pair_) {
     int a_wins = 0, draws = 0, b_wins = 0;
     std::vector<double> d;
     for (int x : p.differences) {
@@ -188,10 +177,27 @@ json tournament_standings(const std::vector<std::string>& team_names,
             {"draw", "half a win to each"},
             {"scale",
              "natural log-strength, mean 0: P(i beats j) = 1 / (1 + exp(rating_j - rating_i))"},
-            {"prior_draws", prior_draws},
+            {"prior_draws", prior_draws_},
             {"interval", "95% Wald, observed information under sum(rating) = 0"}}},
-          {"games_played", games.size()},
-          {"games_failed", failed}};
+          {"games_played", played_},
+          {"games_failed", failed_}};
+}
+
+json tournament_standings(const std::vector<std::string>& team_names,
+                          const std::vector<json>& records, double prior_draws) {
+  StandingsTally tally(team_names, prior_draws);
+  std::vector<const json*> games;
+  for (const auto& r : records) {
+    if (r.is_null()) continue;
+    if (r.contains("failure"))
+      tally.add(r);  // counted, not tallied: its place in the order does not matter
+    else
+      games.push_back(&r);
+  }
+  std::sort(games.begin(), games.end(),
+            [](const json* a, const json* b) { return StandingsTally::canonical_less(*a, *b); });
+  for (const json* g : games) tally.add(*g);
+  return tally.result();
 }
 
 namespace {

@@ -5,7 +5,10 @@
 // summed.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +32,40 @@ namespace mslsim {
 //    both sides' in those games}.
 nlohmann::json tournament_standings(const std::vector<std::string>& teams,
                                     const std::vector<nlohmann::json>& games, double prior_draws);
+
+// The same blocks built one game at a time, for a tournament whose records are streamed rather
+// than held (matches/tournament/tournament_tally.h): the games must be added in the canonical
+// order (canonical_less), a failed record anywhere. Its memory is the teams' tallies and one
+// goal difference per game (an int), not the records.
+class StandingsTally {
+ public:
+  StandingsTally(const std::vector<std::string>& teams, double prior_draws);
+  void add(const nlohmann::json& game);
+  nlohmann::json result() const;
+  // The canonical order of game records: by game number, then home, then away (names).
+  static bool canonical_less(const nlohmann::json& a, const nlohmann::json& b);
+
+ private:
+  struct Tally {
+    int played = 0, won = 0, drawn = 0, lost = 0, goals_for = 0, goals_against = 0;
+    int points() const { return 3 * won + drawn; }
+    double score() const { return won + 0.5 * drawn; }
+  };
+  // Per pair a < b: the goal differences a - b, game by game, and the goals.
+  struct PairGames {
+    std::vector<int> differences;
+    int a_goals = 0, b_goals = 0;
+  };
+  int index_of(const nlohmann::json& name) const;
+
+  std::vector<std::string> names_;  // sorted
+  double prior_draws_;
+  std::vector<Tally> tally_;
+  std::vector<nlohmann::json> kpis_;
+  std::vector<double> possession_both_;
+  std::map<std::pair<int, int>, PairGames> by_pair_;
+  std::int64_t played_ = 0, failed_ = 0;
+};
 
 // The terminal tables of a result holding the blocks above: standings, pairings, KPIs.
 std::string standings_table(const nlohmann::json& result);

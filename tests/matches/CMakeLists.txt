@@ -69,7 +69,7 @@ target_compile_definitions(heavy_ledger_cli_tests PRIVATE MSLSIM_LEDGER_HEAVY=1)
 
 # The tournament: ratings, KPIs, standings, the ledger's games table, and short round robins.
 mslsim_add_test_suite(NAME tournament_tests
-  SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp
+  SOURCES test_rating.cpp test_kpi.cpp test_tournament_standings.cpp test_tournament.cpp test_tournament_tally.cpp
   LIBS matches cli_options SQLite::SQLite3)
 target_compile_definitions(tournament_tests PRIVATE MSLSIM_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}")
 
