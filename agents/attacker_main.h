@@ -4,13 +4,13 @@
 // (agents.skill_selector.weights.<skill>) and an anti-toggle bonus for the current skill
 // (agents.skill_selector.hysteresis); the skill selector takes the best weighted one.
 //
-// | candidate | viable when                                          | score | | shoot     | in the
-// opponent half, part of the goal mouth open    | distance (3.2) + open fraction | | pass      | a
-// team-mate's lane is free (else a lob pass over it) | length (3.2) + receiver's shot | | dribble
-// | free space ahead, the dribble limit not used up      | free space                     | | lob
-// | about the ideal distance, the flat shot blocked      | distance (3.2) + blocking      | | push
-// | a team-mate's push ranks (no hard condition fails)   | the push ranking (§3.3.1.2)    | |
-// receive   | (without the ball) the ball comes at the robot       | path offset + relative speed |
+// | candidate | viable when                                          | score                          |
+// | shoot     | in the opponent half, part of the goal mouth open    | distance (3.2) + open fraction |
+// | pass      | a team-mate's lane is free (else a lob pass over it) | length (3.2) + receiver's shot |
+// | dribble   | free space ahead, the dribble limit not used up      | free space                     |
+// | lob       | about the ideal distance, the flat shot blocked      | distance (3.2) + blocking      |
+// | push      | a team-mate's push ranks (no hard condition fails)   | the push ranking (§3.3.1.2)    |
+// | receive   | (without the ball) the ball comes at the robot       | path offset + relative speed   |
 //
 // Without the ball it receives a ball coming at it, or pushes it on when that ranks better,
 // or goes for the free ball.

@@ -2,11 +2,14 @@
 // use, and each part's functions, defined in the file named after it:
 //   world.cpp            construction, the order of a step, the public World
 //   world_setup.cpp      the parameters' checks and the Box2D bodies: barrier, posts, nets, ball,
-//   robots ball_handler.cpp     the ball handler and the kicker: capture, hold, release, kick
-//   [§2.1.4] ball_impacts.cpp     ball-housing impacts (docs/design.md §3), the ball kept out of
-//   nets, posts, barrier robot_contacts.cpp   Box2D's contact callbacks: robot-robot contacts, a
-//   ball over the goal goals_lines.cpp      the ball over a line or into a goal observation.cpp the
-//   truth state and each robot's vision frames robot_clearance.cpp  room for a robot at a pose
+//     robots
+//   ball_handler.cpp     the ball handler and the kicker: capture, hold, release, kick [§2.1.4]
+//   ball_impacts.cpp     ball-housing impacts (docs/design.md §3), the ball kept out of nets,
+//     posts, barrier
+//   robot_contacts.cpp   Box2D's contact callbacks: robot-robot contacts, a ball over the goal
+//   goals_lines.cpp      the ball over a line or into a goal
+//   observation.cpp      the truth state and each robot's vision frames
+//   robot_clearance.cpp  room for a robot at a pose
 #pragma once
 
 #include <array>

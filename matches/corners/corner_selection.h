@@ -19,15 +19,17 @@ namespace mslsim {
 //   oracle      {goals, success_rate, ci95}: Wilson
 //   regret      {goals, rate, ci95}: oracle - auto, Newcombe's paired interval
 //   better_forced, auto_vs_better {both, auto_only, forced_only, neither, mcnemar_p, difference,
-//   ci95} by_choice   {push|pass: {episodes, auto_goals, push_goals, handle_goals}}: where the
-//   choice cost consistency {episodes, auto_equals_chosen, mismatches: [episode...],
-//   free_choice_compared,
+//     ci95}
+//   by_choice   {push|pass: {episodes, auto_goals, push_goals, handle_goals}}: where the choice
+//     cost
+//   consistency {episodes, auto_equals_chosen, mismatches: [episode...], free_choice_compared,
 //                free_choice_agrees}
 // Each (episode, noise draw) is one paired unit. With two draws or more of the situations also
 //   ev_oracle   {goals, episodes, rate, ci95}: the cross-fitted oracle
-//   (matches/corners/ev_oracle.h) ev_regret   {goals, rate, ci95}: ev_oracle - auto, Newcombe's
-//   paired interval ev_auto_agrees {episodes, agrees, share}: auto chose the play the other half of
-//   the draws favours
+//     (matches/corners/ev_oracle.h)
+//   ev_regret   {goals, rate, ci95}: ev_oracle - auto, Newcombe's paired interval
+//   ev_auto_agrees {episodes, agrees, share}: auto chose the play the other half of the draws
+//     favours
 nlohmann::json corner_selection(const nlohmann::json& episodes);
 
 // What a "selection" block is made of, counted by corner_selection (every record at once) or by
