@@ -102,7 +102,7 @@ struct RateParams {
   double strategy_hz =
       1000.0;  // worldmodel .. actions (capped by the match tick); motion runs every tick
   double evaluation_hz = 10.0;  // expensive evaluations: mu-fields, rankings (cached between)
-  Deliberation deliberation = Deliberation::OnEvents;  // docs/design.md §1
+  Deliberation deliberation = Deliberation::EveryTick;  // docs/design.md §1
 };
 
 // agents.model.*: the agents' physical beliefs (may differ from the engine's truth).

@@ -32,17 +32,15 @@ CornerRequest default_request() {
   return r;
 }
 
-// The step alone: both decide at every tick.
-TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultStepAgreeWithTheFineReference) {
-  CornerRequest coarse = default_request();
-  coarse.config.set_value("agents.rates.deliberation", "every_tick", "test");
+TEST(StepAgreement, CornerOutcomeRatesAtTheDefaultsAgreeWithTheFineReference) {
+  const CornerRequest coarse = default_request();
   CornerRequest fine = coarse;
   fine.config.set_value("sim.dt", kFineStep, "test");
   fine.config.set_value("agents.rates.strategy_hz", kFullStrategyRate, "test");
   ASSERT_GT(coarse.config.number("sim.dt"), kFineStep);
   const nlohmann::json a = run_corners(coarse), b = run_corners(fine);
-  expect_outcome_rates_agree(a, b, kEpisodes, "default step vs 1 ms step, 1 kHz strategy");
-  expect_paired_goals_agree(a, b, "default step vs 1 ms step, 1 kHz strategy");
+  expect_outcome_rates_agree(a, b, kEpisodes, "default vs 1 ms step, 1 kHz strategy");
+  expect_paired_goals_agree(a, b, "default vs 1 ms step, 1 kHz strategy");
 }
 
 TEST(StepAgreement, CornerOutcomeRatesOnEventsAgreeWithTheEveryTickFineReference) {
