@@ -10,6 +10,7 @@ add_library(agents STATIC
   skill_rankings.cpp
   push_play.cpp
   keeper_aim.cpp
+  keeper_partial.cpp
   run_up.cpp
   first_time_shot.cpp
   turn_away.cpp

@@ -1,7 +1,10 @@
 #include "agents/attacker_main.h"
 
+#include <limits>
+
 #include "agents/ball_actions.h"
 #include "agents/housing.h"
+#include "agents/keeper_partial.h"
 #include "agents/turn_away.h"
 
 namespace mslsim::agents {
@@ -121,7 +124,18 @@ AttackerStep without_ball(const TeamView& team, const AttackerInputs& in, Attack
     const V2 u = s.ball.vel.normalized();
     ps.poi = s.ball.pos + u * (s.self.pos - s.ball.pos).dot(u);
     ps.surfaces = push_surfaces(p.robot).list;
-    r[idx(Skill::Push)] = strategy::push_ranking(ps, push_ranking_params(p, *s.field)).value;
+    const strategy::PushRankingParams rp = push_ranking_params(p, *s.field);
+    if (rp.keeper.lambda_max > 0.0) {  // the keeper partial: the rolling ball pushed there
+      const strategy::BallTravel travel = strategy::ball_time_to_distance(
+          s.ball_motion(), (ps.poi - s.ball.pos).norm(), s.ball_belief());
+      if (travel.reached)
+        ps.keeper_overlap = push_keeper_overlap(
+            s, ps.poi, task.target,
+            strategy::predict_ball(s.ball_motion(), travel.time, s.ball_belief()).vel, travel.time);
+      else
+        ps.keeper_overlap = std::numeric_limits<double>::infinity();  // no push: nothing to rank
+    }
+    r[idx(Skill::Push)] = strategy::push_ranking(ps, rp).value;
   }
   const std::optional<SkillChoice> c = in.selector.choose(r);
   out.intent.selected = true;

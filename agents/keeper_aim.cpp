@@ -87,16 +87,10 @@ int keeper_index(const Scene& s) {
   return best;
 }
 
-V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push,
-                     const V2& previous) {
+KeeperAimInput keeper_aim_input(const Scene& s, int k, const V2& poi, double ball_speed,
+                                double t_to_push) {
   const AgentParams& p = *s.params;
-  const int k = keeper_index(s);
-  if (k < 0) return previous;
   const auto ki = static_cast<std::size_t>(k);
-  std::array<strategy::Circle, kMaxOpponentTracks + kRobotsPerTeam> others{};
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < s.opponents.size() && n < others.size(); ++i)
-    if (i != ki) others[n++] = s.opponents[i];
   KeeperAimInput in;
   in.poi = poi;
   in.ball_speed = ball_speed;
@@ -112,6 +106,20 @@ V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_
   in.inset = p.push.keeper_aim_inset;
   in.samples = p.push.keeper_aim_samples;
   in.ball_radius = p.robot.ball_radius;
+  return in;
+}
+
+V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push,
+                     const V2& previous) {
+  const AgentParams& p = *s.params;
+  const int k = keeper_index(s);
+  if (k < 0) return previous;
+  const auto ki = static_cast<std::size_t>(k);
+  std::array<strategy::Circle, kMaxOpponentTracks + kRobotsPerTeam> others{};
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.opponents.size() && n < others.size(); ++i)
+    if (i != ki) others[n++] = s.opponents[i];
+  KeeperAimInput in = keeper_aim_input(s, k, poi, ball_speed, t_to_push);
   in.blockers = std::span<const strategy::Circle>(others.data(), n);
   const KeeperAim aim = keeper_aim(in, previous, p.push.keeper_aim_hysteresis);
   return aim.found ? aim.aim : previous;

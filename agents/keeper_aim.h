@@ -56,6 +56,11 @@ KeeperAim keeper_aim(const KeeperAimInput& in, const V2& previous, double hyster
 // The scene's keeper: the opponent nearest the goal it defends (index into s.opponents, -1 = none).
 int keeper_index(const Scene& s);
 
+// The input for the scene's keeper `k` (keeper_index) and a ball pushed from `poi` at
+// `ball_speed` in `t_to_push` s, the parameters from agents.push.keeper_* (no blockers).
+KeeperAimInput keeper_aim_input(const Scene& s, int k, const V2& poi, double ball_speed,
+                                double t_to_push);
+
 // The keeper aim for a push at `poi` from the pusher's scene, or `fallback` (the planned target)
 // when no keeper is seen or no lane is free. `previous`: the aim kept from the last tick.
 V2 keeper_aim_target(const Scene& s, const V2& poi, double ball_speed, double t_to_push,

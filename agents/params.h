@@ -186,12 +186,13 @@ struct PushParams {
   PartialRankingParams dist{0.4, 8.0};            // POI to target distance, m
   PartialRankingParams push_angle{0.3, 2.0};      // |phi_push|, rad
   PartialRankingParams orientation{0.3, 3.1416};  // |phi_orient|, rad
-  double zone_goal_half_width = 2.5;     // m, half width of the pusher trapezium at the goal line
-  double zone_far_half_width = 5.0;      // m, half width at its far side
-  double zone_depth = 6.5;               // m from the goal line into the field
-  double min_shooter_pusher_dist = 2.0;  // m, before the shot
-  double max_pusher_speed = 0.5;         // m/s, before the shot
-  double accuracy_offset = 0.14;         // m: the push's average offset (thesis §5.1: 0.14) ...
+  PartialRankingParams keeper{0.0, 1.0};  // the keeper's overlap on the pushed ball's path, m
+  double zone_goal_half_width = 2.5;      // m, half width of the pusher trapezium at the goal line
+  double zone_far_half_width = 5.0;       // m, half width at its far side
+  double zone_depth = 6.5;                // m from the goal line into the field
+  double min_shooter_pusher_dist = 2.0;   // m, before the shot
+  double max_pusher_speed = 0.5;          // m/s, before the shot
+  double accuracy_offset = 0.14;          // m: the push's average offset (thesis §5.1: 0.14) ...
   double accuracy_distance = 3.0;   // m: ... at this distance; gives the trapezium expansion (3.26)
   int poi_count = 12;               // candidate POIs on the pusher-target line (push mu-field)
   double poi_min_dist = 1.2;        // m: the nearest candidate's distance from the pusher ...

@@ -1,6 +1,8 @@
 #include "agents/skill_rankings.h"
 
 #include "agents/housing.h"
+#include "agents/keeper_partial.h"
+#include "agents/run_up.h"
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +113,7 @@ LobPass lob_pass(const Scene& s, const V2& from, const RobotTrack& mate) {
 
 double soft_push_ranking(const strategy::PushRanking& r) {
   // The (3.2) partials the ranking sums when no hard condition fails.
-  return r.dist_rank + r.push_angle_rank + r.orientation_rank;
+  return r.dist_rank + r.push_angle_rank + r.orientation_rank + r.keeper_rank;
 }
 
 double receiver_freedom(const Scene& s, const V2& from, const V2& receiver) {
@@ -185,6 +187,7 @@ strategy::PushRankingParams push_ranking_params(const AgentParams& p, const Fiel
   r.dist = sp(p.push.dist);
   r.push_angle = sp(p.push.push_angle);
   r.orientation = sp(p.push.orientation);
+  r.keeper = sp(p.push.keeper);
   const double expansion =
       strategy::expansion_from_accuracy(p.push.accuracy_offset, p.push.accuracy_distance);
   r.ball_path = {p.robot.ball_radius, 0.0};
@@ -245,6 +248,11 @@ PushPlan plan_push(const Scene& s, const V2& shooter, int shooter_id, const Robo
   for (int i = 0; i < n; ++i) {
     const double d = p.push.poi_min_dist + (d_max - p.push.poi_min_dist) * i / std::max(1, n - 1);
     ps.poi = pusher.pos + dir * d;
+    if (rp.keeper.lambda_max > 0.0) {  // the keeper partial: the pass to this POI, then the push
+      const PlannedPass pass = planned_pass(ps.ball, ps.poi, p.push.arrival_speed, p.model.bdf,
+                                            p.kick.pass_speed_min, p.kick.pass_speed_max);
+      ps.keeper_overlap = push_keeper_overlap(s, ps.poi, plan.target, pass.v1, pass.time);
+    }
     const strategy::PushRanking r = strategy::push_ranking(ps, rp);
     // The largest value on the line (ties: the nearer POI, less travel for the pusher).
     if (r.value > best) {

@@ -106,9 +106,11 @@ PushRanking push_ranking(const PushSituation& s, const PushRankingParams& k) {
   r.dist_rank = partial_ranking(r.dist, k.dist);
   r.push_angle_rank = partial_ranking(r.push_angle, k.push_angle);
   r.orientation_rank = partial_ranking(r.required_rotation, k.orientation);
+  // (3.2) of the keeper's overlap (docs/design.md §4): off, it adds an exact 0.
+  r.keeper_rank = k.keeper.lambda_max > 0.0 ? partial_ranking(s.keeper_overlap, k.keeper) : 0.0;
   r.failed = first_failed(s, k);
   r.value = r.failed == PushHardCondition::None
-                ? r.dist_rank + r.push_angle_rank + r.orientation_rank
+                ? r.dist_rank + r.push_angle_rank + r.orientation_rank + r.keeper_rank
                 : 0.0;
   return r;
 }

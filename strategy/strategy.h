@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -262,9 +263,12 @@ struct PushRankingParams {
   PartialRankingParams dist{0.4, 6.0};            // distance POI -> target, m
   PartialRankingParams push_angle{0.3, 2.5};      // |push angle|, rad
   PartialRankingParams orientation{0.3, 3.1416};  // |required rotation|, rad
-  Trapezium ball_path{0.15, 0.0};                 // ball -> POI
-  Trapezium pushed_path{0.15, 0.05};              // pusher -> target
-  Trapezium pusher_path{0.3, 0.0};                // pusher -> POI (the robot's body)
+  // Not the thesis': the keeper's overlap on the pushed ball's path, m (docs/design.md §4).
+  // lambda_max 0 (the default) leaves the thesis' ranking as it is.
+  PartialRankingParams keeper{0.0, 1.0};
+  Trapezium ball_path{0.15, 0.0};     // ball -> POI
+  Trapezium pushed_path{0.15, 0.05};  // pusher -> target
+  Trapezium pusher_path{0.3, 0.0};    // pusher -> POI (the robot's body)
   // The trapezium before the opponent goal the pusher must be in (team frame, goal line at
   // y = goal_line_y): half-width near_half_width at the goal line, far_half_width at
   // goal_line_y - depth.
@@ -303,13 +307,18 @@ struct PushSituation {
   double ball_radius = 0.11;
   double goal_line_y = 9.0;
   bool ball_shot = false;
+  // m: how far the keeper, as the pusher sees it, reaches past the pushed ball's path (the
+  // caller's measure, agents/keeper_partial.h); -inf: no keeper can reach it. Read only when
+  // the keeper partial's lambda_max is above 0.
+  double keeper_overlap = -std::numeric_limits<double>::infinity();
 };
 struct PushRanking {
   double value = 0.0;  // 0 when a hard condition fails, else the sum of the partials
   PushHardCondition failed = PushHardCondition::None;
   double dist = 0.0, push_angle = 0.0, required_rotation = 0.0;  // measured variables
   double dist_rank = 0.0, push_angle_rank = 0.0, orientation_rank = 0.0;
-  double phi_s = 0.0;  // the static-push surface rotation used for the orientation
+  double keeper_rank = 0.0;  // 0 unless the keeper partial is on (its lambda_max above 0)
+  double phi_s = 0.0;        // the static-push surface rotation used for the orientation
 };
 PushRanking push_ranking(const PushSituation& s, const PushRankingParams& p);
 

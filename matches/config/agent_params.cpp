@@ -130,6 +130,10 @@ std::span<const AgentParamBinding> agent_param_bindings() {
              [](P& p) -> double& { return p.push.orientation.lambda_max; }),
       number("agents.push.ranking.orientation.zero_at",
              [](P& p) -> double& { return p.push.orientation.zero_at; }),
+      number("agents.push.ranking.keeper.lambda_max",
+             [](P& p) -> double& { return p.push.keeper.lambda_max; }),
+      number("agents.push.ranking.keeper.zero_at",
+             [](P& p) -> double& { return p.push.keeper.zero_at; }),
       number("agents.push.zone.goal_half_width",
              [](P& p) -> double& { return p.push.zone_goal_half_width; }),
       number("agents.push.zone.far_half_width",
@@ -396,11 +400,11 @@ agents::AgentParams agent_params(const Config& c) {
   static_assert(engine::kHousingFaces == agents::kHousingVertices);
   for (int i = 0; i < agents::kHousingVertices; ++i)
     p.robot.housing[i] = {engine::kHousingOutline[i].x, engine::kHousingOutline[i].y};
-  // (3.3): the push ranking's maxima sum to at most 1.
-  const double push_sum =
-      p.push.dist.lambda_max + p.push.push_angle.lambda_max + p.push.orientation.lambda_max;
+  // (3.3): the push ranking's maxima sum to at most 1 (the keeper partial's with them).
+  const double push_sum = p.push.dist.lambda_max + p.push.push_angle.lambda_max +
+                          p.push.orientation.lambda_max + p.push.keeper.lambda_max;
   if (push_sum > 1.0 + 1e-9)
-    throw InputError("agents.push.ranking.*.lambda_max: the three maxima sum to " +
+    throw InputError("agents.push.ranking.*.lambda_max: the maxima sum to " +
                      std::to_string(push_sum) + ", expected at most 1 (thesis (3.3))");
   check_config_rules(c, "");  // the relations between two keys (the schema's "rules")
   if (!p.skill_selector.corner_model.empty())

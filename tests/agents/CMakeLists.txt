@@ -24,6 +24,7 @@ mslsim_add_test_suite(NAME agents_tests
     test_shot_lane.cpp
     test_scene.cpp
     test_keeper_aim.cpp
+    test_keeper_partial.cpp
     test_run_up.cpp
     test_first_time_shot.cpp
     test_turn_away.cpp

@@ -74,6 +74,26 @@ TEST(AgentParams, OverridesReachTheStruct) {
   EXPECT_EQ(p.roles.goalkeeper_id, 3);
 }
 
+// (3.3) counts the keeper partial's maximum (docs/design.md §4): at the thesis' 0.4 + 0.3 + 0.3
+// there is no room for it, and a team makes room by lowering the other maxima.
+TEST(AgentParams, TheKeeperMaximumCountsInTheSumOfMaxima) {
+  Config full = Config::defaults();
+  full.set("agents.push.ranking.keeper.lambda_max=0.2");  // 0.4 + 0.3 + 0.3 + 0.2 = 1.2
+  try {
+    (void)agent_params(full);
+    ADD_FAILURE() << "the sum 1.2 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("lambda_max"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1.2"), std::string::npos) << e.what();
+  }
+  Config room = full;
+  room.set("agents.push.ranking.dist.lambda_max=0.2");  // 0.2 + 0.3 + 0.3 + 0.2 = 1
+  const agents::AgentParams p = agent_params(room);
+  EXPECT_DOUBLE_EQ(p.push.keeper.lambda_max, 0.2);
+  EXPECT_DOUBLE_EQ(p.push.keeper.zero_at, 1.0);  // the schema's default, m
+  EXPECT_DOUBLE_EQ(agent_params(Config::defaults()).push.keeper.lambda_max, 0.0);  // the thesis'
+}
+
 TEST(AgentParams, InconsistentValuesAreInputErrors) {
   Config c = Config::defaults();
   c.set("agents.push.ranking.dist.lambda_max=0.9");  // 0.9 + 0.3 + 0.3 > 1 (3.3)
@@ -126,14 +146,18 @@ TEST(AgentParams, EverySchemaKeyIsBoundOnce) {
 // Each key reaches its own field and no other: one key at a time set one step off its default,
 // only that key's field changes, to that value.
 TEST(AgentParams, EachKeyReachesItsOwnField) {
-  agents::AgentParams base = agent_params(Config::defaults());
+  // The thesis' push maxima sum to exactly 1 (3.3): the keeper partial's, 0 by default, has room
+  // for its step only below a distance maximum lowered for every case alike.
+  Config start = Config::defaults();
+  start.set("agents.push.ranking.dist.lambda_max=0.39");
+  agents::AgentParams base = agent_params(start);
   for (const AgentParamBinding& b : agent_param_bindings()) {
     const ConfigKey& k = schema_key(b.key);
     std::optional<agents::AgentParams> p;
     nlohmann::json v;
     for (bool up : {false, true}) {
       v = other_value(k, up);
-      Config c = Config::defaults();
+      Config c = start;
       c.set_value(b.key, v, "test");
       try {
         p = agent_params(c);
