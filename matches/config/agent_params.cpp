@@ -392,6 +392,17 @@ std::span<const AgentParamBinding> agent_param_bindings() {
   return table;
 }
 
+void check_push_maxima(const Config& c, const std::string& where) {
+  // (3.3): the push ranking's maxima sum to at most 1 (the keeper partial's with them).
+  double sum = 0.0;
+  for (const char* m : {"dist", "push_angle", "orientation", "keeper"})
+    sum += c.number(std::string("agents.push.ranking.") + m + ".lambda_max");
+  if (sum > 1.0 + 1e-9)
+    throw InputError((where.empty() ? "" : where + ": ") +
+                     "agents.push.ranking.*.lambda_max: the maxima sum to " + std::to_string(sum) +
+                     ", expected at most 1 (thesis (3.3))");
+}
+
 agents::AgentParams agent_params(const Config& c) {
   agents::AgentParams p;
   apply_bindings(agent_param_bindings(), c, p);
@@ -400,12 +411,7 @@ agents::AgentParams agent_params(const Config& c) {
   static_assert(engine::kHousingFaces == agents::kHousingVertices);
   for (int i = 0; i < agents::kHousingVertices; ++i)
     p.robot.housing[i] = {engine::kHousingOutline[i].x, engine::kHousingOutline[i].y};
-  // (3.3): the push ranking's maxima sum to at most 1 (the keeper partial's with them).
-  const double push_sum = p.push.dist.lambda_max + p.push.push_angle.lambda_max +
-                          p.push.orientation.lambda_max + p.push.keeper.lambda_max;
-  if (push_sum > 1.0 + 1e-9)
-    throw InputError("agents.push.ranking.*.lambda_max: the maxima sum to " +
-                     std::to_string(push_sum) + ", expected at most 1 (thesis (3.3))");
+  check_push_maxima(c, "");
   check_config_rules(c, "");  // the relations between two keys (the schema's "rules")
   if (!p.skill_selector.corner_model.empty())
     p.skill_selector.corner_model_fit =

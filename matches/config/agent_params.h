@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 
 #include "agents/params.h"
 #include "matches/config/config.h"
@@ -18,5 +19,9 @@ std::span<const AgentParamBinding> agent_param_bindings();
 // Throws InputError when values are inconsistent with each other (e.g. the push ranking's
 // maxima summing above 1, thesis (3.3)).
 agents::AgentParams agent_params(const Config& config);
+
+// (3.3): the push ranking's maxima (the keeper partial's among them) sum to at most 1, else an
+// InputError naming the keys and `where` (a team, before any play; "" inside agent_params).
+void check_push_maxima(const Config& config, const std::string& where);
 
 }  // namespace mslsim

@@ -1,6 +1,7 @@
 #include "matches/config/team_file.h"
 #include "matches/config/guarded_json.h"
 
+#include "matches/config/agent_params.h"
 #include "matches/config/config_rules.h"
 #include "matches/config/corner_model_file.h"
 
@@ -167,6 +168,7 @@ TeamSpec resolve_team(std::string_view name_or_path, const Config& base,
   const std::string label =
       "team '" + team.name + "'" + (side ? " (" + std::string(to_string(*side)) + ")" : "");
   check_config_rules(team.config, label);
+  check_push_maxima(team.config, label);
   // Its corner model, read once here so that a bad one is named with the team before any play.
   if (const std::string& model = team.config.text(kCornerModelKey); !model.empty())
     load_corner_model(model, label + " " + std::string(kCornerModelKey));

@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
 
 #include "engine/engine.h"
 #include "matches/config/agent_params.h"
+#include "matches/config/team_file.h"
 #include "tests/param_binding_checks.h"
 
 using namespace mslsim;
@@ -92,6 +95,28 @@ TEST(AgentParams, TheKeeperMaximumCountsInTheSumOfMaxima) {
   EXPECT_DOUBLE_EQ(p.push.keeper.lambda_max, 0.2);
   EXPECT_DOUBLE_EQ(p.push.keeper.zero_at, 1.0);  // the schema's default, m
   EXPECT_DOUBLE_EQ(agent_params(Config::defaults()).push.keeper.lambda_max, 0.0);  // the thesis'
+}
+
+// A team whose maxima break (3.3) is refused when it is loaded, named, before any play.
+TEST(AgentParams, ATeamWhoseMaximaSumPastOneIsRefusedWhenLoaded) {
+  const std::filesystem::path dir =
+      std::filesystem::path(MSLSIM_TEST_TMPDIR) / "agent_params_keeper_team";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "keeper_full.json").string();
+  std::ofstream(path) << R"({"name": "keeper_full", "extends": "thesis2013", "parameters":
+      {"push": {"ranking": {"keeper": {"lambda_max": 0.2}}}}})";
+  try {
+    (void)load_team(path, Config::defaults());
+    ADD_FAILURE() << "a team with maxima summing to 1.2 was loaded";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("keeper_full"), std::string::npos) << what;
+    EXPECT_NE(what.find("lambda_max"), std::string::npos) << what;
+  }
+  std::ofstream(path) << R"({"name": "keeper_room", "extends": "thesis2013", "parameters":
+      {"push": {"ranking": {"dist": {"lambda_max": 0.2}, "keeper": {"lambda_max": 0.2}}}}})";
+  EXPECT_DOUBLE_EQ(agent_params(load_team(path, Config::defaults()).config).push.keeper.lambda_max,
+                   0.2);
 }
 
 TEST(AgentParams, InconsistentValuesAreInputErrors) {
