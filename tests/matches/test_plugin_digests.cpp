@@ -86,6 +86,7 @@ RecordedBatch counting_batch(std::int64_t pieces) {
           1.0,
           "episodes",
           "",
+          {},
           {}};
 }
 
