@@ -294,8 +294,10 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
   }
   // A kick cannot be taken back: a flat pass rated on an earlier scene (the cache) whose lane is
   // blocked now (the receiver or a blocker seen elsewhere since) is rated again before it goes.
-  if (goal.kick && !in.evaluate && c->skill == Skill::Pass && !cand.lob.found &&
-      !flat_lane_holds(s, cand.pass_mate)) {
+  // Deciding on events only (docs/design.md §1): there the cache can be a packet behind; at every
+  // tick the thesis' stack kicks on its evaluation as it stands (its play unchanged).
+  if (team.p.rates.deliberation == Deliberation::OnEvents && goal.kick && !in.evaluate &&
+      c->skill == Skill::Pass && !cand.lob.found && !flat_lane_holds(s, cand.pass_mate)) {
     AttackerInputs again = in;
     again.evaluate = true;
     return attacker_main_step(team, again, std::move(out.state));
