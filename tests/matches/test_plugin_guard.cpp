@@ -2,8 +2,11 @@
 // crashes"): a fault inside a guarded call, on the main thread or another one, by a bad write,
 // an abort or a stack overflow, ends the process with exit code 2 and the line naming the team,
 // the library, the signal and the entry point; a fault outside any guarded call keeps its
-// default action (the process is killed by the signal), before and after guarded calls.
+// earlier action (killed by the signal, or the address sanitizer's report), before and after
+// guarded calls.
 #include <gtest/gtest.h>
+
+#include <sys/wait.h>
 
 #include <csignal>
 #include <cstdlib>
@@ -69,6 +72,33 @@ TEST(PluginGuardDeathTest, AStackOverflowOnAnotherThreadIsCaughtOnItsAlternateSt
       ::testing::ExitedWithCode(kPluginCrashExitCode), "crashed \\(SIGSEGV\\) in on_refbox");
 }
 
+// Built with the address sanitizer (GCC's macro, clang's feature test).
+#if defined(__SANITIZE_ADDRESS__)
+#define MSLSIM_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MSLSIM_TEST_ASAN 1
+#endif
+#endif
+
+// How a process dies of `signal` with the action it had before any guard: the signal's default
+// (killed by it), or under the address sanitizer that runtime's own report (it installs handlers
+// for SIGSEGV, SIGBUS and SIGFPE first, and ends the process itself). Not the guard's exit code.
+bool died_as_without_a_guard(int status, int signal) {
+#ifdef MSLSIM_TEST_ASAN
+  (void)signal;
+  return !(WIFEXITED(status) && WEXITSTATUS(status) == kPluginCrashExitCode);
+#else
+  return WIFSIGNALED(status) && WTERMSIG(status) == signal;
+#endif
+}
+
+#ifdef MSLSIM_TEST_ASAN
+constexpr const char* kUnguardedReport = "AddressSanitizer";
+#else
+constexpr const char* kUnguardedReport = "";
+#endif
+
 TEST(PluginGuardDeathTest, AFaultOutsideGuardedCallsKeepsItsDefaultAction) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(
@@ -76,13 +106,13 @@ TEST(PluginGuardDeathTest, AFaultOutsideGuardedCallsKeepsItsDefaultAction) {
         { const PluginCallGuard guard(kSite, "tick"); }  // the handlers are installed now
         write_through_null();
       },
-      ::testing::KilledBySignal(SIGSEGV), "");
+      [](int status) { return died_as_without_a_guard(status, SIGSEGV); }, kUnguardedReport);
   EXPECT_EXIT(
       {
         { const PluginCallGuard guard(kSite, "tick"); }
         std::raise(SIGFPE);
       },
-      ::testing::KilledBySignal(SIGFPE), "");
+      [](int status) { return died_as_without_a_guard(status, SIGFPE); }, kUnguardedReport);
 }
 
 TEST(PluginGuardDeathTest, NestedGuardsNameTheInnermostCallAndRestoreTheOuter) {
