@@ -118,11 +118,6 @@ std::vector<int> first_two(const std::vector<int>& sizes) {
           sizes.begin() + std::min<std::ptrdiff_t>(2, static_cast<std::ptrdiff_t>(sizes.size()))};
 }
 
-double ratio(const json& held, const json& streamed, const std::string& key) {
-  const double s = streamed[key].get<double>();
-  return s > 0 ? held[key].get<double>() / s : 0.0;
-}
-
 }  // namespace
 
 json bench_memory(const BenchOptions& options) {
@@ -144,9 +139,9 @@ json bench_memory(const BenchOptions& options) {
   const double hs = h["slope_bytes_per_episode"].get<double>();
   const double ss = s["slope_bytes_per_episode"].get<double>();
   json tournament = {{"streamed", ts}, {"held", th}};
+  const double ths = th["slope_bytes_per_game"].get<double>();
   const double tss = ts["slope_bytes_per_game"].get<double>();
-  tournament["held_over_streamed_slope"] =
-      tss > 0 ? json(ratio(th, ts, "slope_bytes_per_game")) : json(nullptr);
+  tournament["held_over_streamed_slope"] = tss > 0 ? json(ths / tss) : json(nullptr);
   return {{"streamed", s},
           {"held", h},
           {"held_over_streamed_slope", ss > 0 ? json(hs / ss) : json(nullptr)},
