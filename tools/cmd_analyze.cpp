@@ -1,9 +1,8 @@
 #include <sstream>
 
 #include "matches/config/config.h"
-#include "matches/config/guarded_json.h"
 #include "matches/corners/corner_analysis.h"
-#include "matches/match/log_file.h"
+#include "matches/corners/corner_results.h"
 #include "tools/commands.h"
 
 namespace mslsim::tools {
@@ -31,11 +30,7 @@ void add_analyze_command(CLI::App& app) {
                   "write the analysis (mslsim.analysis/1) to F, - for standard output")
       ->type_name("F");
   cmd->callback([=] {
-    const std::optional<std::string> text = read_whole_file(*path);
-    if (!text) throw InputError("result file '" + *path + "': cannot be read");
-    const nlohmann::json result = read_guarded_json(*text, "result file '" + *path + "'");
-    if (!result.is_object() || result.value("schema", "") != "mslsim.corners/1")
-      throw InputError("result file '" + *path + "': not a corners result (mslsim.corners/1)");
+    const nlohmann::json result = read_corners_result(*path);
     const nlohmann::json analysis = corner_analysis(result, *by, *bins);
     CommonOptions o;
     o.json_out = *json_out;

@@ -3,9 +3,8 @@
 #include <sstream>
 
 #include "matches/config/config.h"
-#include "matches/config/guarded_json.h"
 #include "matches/corners/corner_model_fit.h"
-#include "matches/match/log_file.h"
+#include "matches/corners/corner_results.h"
 #include "tools/commands.h"
 #include "tools/output_file.h"
 
@@ -46,9 +45,7 @@ void add_learn_command(CLI::App& app) {
   cmd->callback([=] {
     std::vector<NamedResult> results;
     for (const std::string& path : *paths) {
-      const std::optional<std::string> text = read_whole_file(path);
-      if (!text) throw InputError("result file '" + path + "': cannot be read");
-      results.push_back({path, read_guarded_json(*text, "result file '" + path + "'")});
+      results.push_back({path, read_corners_result(path)});
     }
     const nlohmann::json model = learn_corner_model(corner_training_set(results), *options);
     write_output_file(*model_out, model.dump(2) + "\n", "-o");

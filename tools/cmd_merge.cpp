@@ -1,10 +1,7 @@
 #include <iostream>
 #include <optional>
 
-#include "matches/config/guarded_json.h"
-#include "matches/config/json_schema.h"
-#include "matches/match/log_file.h"
-
+#include "matches/corners/corner_results.h"
 #include "tools/commands.h"
 
 #include "matches/corners/corner_benchmark.h"
@@ -24,14 +21,8 @@ void add_merge_command(CLI::App& app) {
   cmd->callback([=] {
     std::vector<nlohmann::json> shards;
     for (const auto& f : *files) {
-      const std::optional<std::string> text = read_whole_file(f);  // plain or gzip
-      if (!text) throw InputError("merge: '" + f + "' cannot be read");
-      const std::string source = "merge: result file '" + f + "'";
-      nlohmann::json shard = read_guarded_json(*text, source);
       // Checked against mslsim.corners/1's JSON Schema (docs/schemas/corners.json) before merging.
-      if (const auto bad = schema_violation(shard, embedded_schema("corners")))
-        throw InputError(source + ": not a valid mslsim.corners/1 result: " + *bad);
-      shards.push_back(std::move(shard));
+      shards.push_back(read_corners_result(f));
     }
     CommonOptions o;
     o.json_out = *out;

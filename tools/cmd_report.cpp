@@ -77,7 +77,8 @@ json situation_analysis(const json& result) {
       if (e["strategy"] == "auto" && e.value("draw", 0) == 0 && e.contains("decision") &&
           e["decision"].contains("features")) {
         const json& f = e["decision"]["features"];
-        if (f["receiver_lateral"].is_number() && f["receiver_line_dist"].is_number())
+        if (f.contains("receiver_lateral") && f["receiver_lateral"].is_number() &&
+            f.contains("receiver_line_dist") && f["receiver_line_dist"].is_number())
           choices.push_back(
               {f["receiver_lateral"], f["receiver_line_dist"], e["decision"]["chosen"]});
       }

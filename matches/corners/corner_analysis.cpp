@@ -84,8 +84,11 @@ json rate_json(std::int64_t goals, std::int64_t n) {
 }  // namespace
 
 json corner_analysis(const json& result, const std::vector<std::string>& by, int bins) {
-  if (result.value("schema", "") != "mslsim.corners/1")
+  // The fields' types are the reader's to check (read_corners_result, corner_results.h).
+  if (!result.is_object() || !result.contains("schema") || result["schema"] != "mslsim.corners/1")
     throw InputError("analyze: the result is not mslsim.corners/1");
+  if (!result.contains("episode_results"))
+    throw InputError("analyze: the result has no episode_results (corners --no-episodes)");
   if (by.empty() || by.size() > 2) throw InputError("--by: one feature or two (F or F,F2)");
   if (bins < 1) throw InputError("--bins must be >= 1");
   const std::vector<std::string> known = known_features();

@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <cmath>
 #include <set>
 #include <tuple>
 
 #include "matches/config/config.h"
+#include "matches/config/guarded_json.h"
+#include "matches/config/json_schema.h"
 #include "matches/corners/corner_selection.h"
 #include "matches/corners/situation_summary.h"
+#include "matches/match/log_file.h"
 #include "matches/statistics.h"
 #include "strategy/strategy.h"
 
@@ -83,7 +87,11 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
       success[name][{e["episode"].get<int>(), e.value("draw", 0)}] = goal;
       if (goal) {
         ++goals;
-        times.push_back(e["time_to_goal_s"].get<double>());
+        const json time = e.value("time_to_goal_s", json());
+        if (!time.is_number())
+          throw InputError("episode " + e["episode"].dump() + " (" + name +
+                           "): a goal without a numeric time_to_goal_s");
+        times.push_back(time.get<double>());
       }
       if (name == "auto") {
         const std::string c = e.value("chosen", "none");
@@ -128,15 +136,31 @@ json corner_statistics(const json& episodes, const std::vector<std::string>& str
           {"situations", situation_summary(episodes)}};
 }
 
+json read_corners_result(const std::string& path) {
+  const std::string source = "result file '" + path + "'";
+  const std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw InputError(source + ": cannot be read");
+  json doc = read_guarded_json(*text, source);
+  if (!doc.is_object() || !doc.contains("schema") || doc["schema"] != "mslsim.corners/1")
+    throw InputError(source + ": not a corners result (mslsim.corners/1)");
+  if (const auto bad = embedded_json_schema("corners").violation(doc))
+    throw InputError(source + ": not a valid mslsim.corners/1 result: " + *bad);
+  return doc;
+}
+
 json merge_corner_results(const std::vector<json>& shards) {
   if (shards.empty()) throw InputError("merge: no results given");
   const json& first = shards.front();
   for (const auto& s : shards) {
-    if (s.value("schema", "") != "mslsim.corners/1")
+    if (!s.contains("schema") || s["schema"] != "mslsim.corners/1")
       throw InputError("merge: a result is not mslsim.corners/1");
+    for (const char* key : {"shard", "strategy_order", "timing"})
+      if (!s.contains(key))
+        throw InputError(std::string("merge: a result without \"") + key +
+                         "\": not a shard of a corners run");
     for (const char* key :
          {"seed", "episodes", "config_hash", "home", "away", "teams", "strategy_order"})
-      if (s[key] != first[key])
+      if (s.value(key, json()) != first.value(key, json()))
         throw InputError(std::string("merge: the results differ in \"") + key +
                          "\": not shards of the same work");
     if (s.value("draws", 1) != first.value("draws", 1))

@@ -35,4 +35,9 @@ nlohmann::json corner_statistics(const nlohmann::json& episodes,
 // Shard results of the same work -> exactly the unsharded result (outside "timing").
 nlohmann::json merge_corner_results(const std::vector<nlohmann::json>& shards);
 
+// A corners result file (plain or gzip) as merge, analyze and learn read it: guarded JSON
+// (guarded_json.h), an mslsim.corners/1 object that meets docs/schemas/corners.json. InputError
+// naming the file and what is wrong otherwise.
+nlohmann::json read_corners_result(const std::string& path);
+
 }  // namespace mslsim

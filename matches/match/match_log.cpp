@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "matches/config/guarded_json.h"
+#include "matches/config/json_schema.h"
 #include "matches/version.h"
 
 namespace mslsim {
@@ -88,6 +89,25 @@ namespace {
 
 }  // namespace
 
+namespace {
+
+// A frame or an event against its schema (docs/schemas/log_frame.json, log_event.json): the
+// fields that render, replay, kpis and export read without asking, with their types. An event of
+// a kind the schema lists (definitions/kind_NAME) meets that kind's fields too; another kind is
+// read with the common fields only, so that a newer writer's events pass through.
+void check_shape(const json& record, const std::string& type, const std::string& where) {
+  if (type == "summary") return;  // free-form: read by nothing but the replay's page
+  const JsonSchema& schema = embedded_json_schema(type == "frame" ? "log_frame" : "log_event");
+  auto bad = schema.violation(record);
+  if (!bad && type == "event") {
+    const std::string kind = "kind_" + record["kind"].get<std::string>();
+    if (schema.has_definition(kind)) bad = schema.violation(record, kind);
+  }
+  if (bad) throw InputError(where + ": " + (type == "frame" ? "a frame: " : "an event: ") + *bad);
+}
+
+}  // namespace
+
 MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
   std::string line;
   if (!lines_.next(line)) throw InputError("log file '" + path + "': empty");
@@ -104,15 +124,18 @@ MatchLogReader::MatchLogReader(const std::string& path) : lines_(path) {
     throw InputError(where() + ": expected an object with a \"type\"");
   }
   if (record["type"] != "header") throw InputError(where() + ": the first line must be the header");
-  const std::string schema = record.value("schema", std::string("?"));
+  const json& schema = record.contains("schema") ? record["schema"] : json("?");
   if (schema != kLogSchema && schema != kOldLogSchema)
-    throw InputError(where() + ": schema '" + schema + "' is not " + std::string(kLogSchema) +
+    throw InputError(where() + ": schema " + schema.dump() + " is not " + std::string(kLogSchema) +
                      " (or " + std::string(kOldLogSchema) + ")");
   if (!lines_.last_line_had_newline())
     throw InputError(where() + ": truncated (the header has no newline)");
   for (const char* section : {"config", "field", "teams"})
     if (record.contains(section) && !record[section].is_object())
       throw InputError(where() + ": the header's \"" + section + "\" is not an object");
+  // The fields every reader of a log relies on, with their types (docs/schemas/log_header.json).
+  if (const auto bad = embedded_json_schema("log_header").violation(record))
+    throw InputError(where() + ": the header: " + *bad);
   header_ = std::move(record);
 }
 
@@ -139,6 +162,7 @@ bool MatchLogReader::next(json& record) {
   } else if (type != "event") {
     throw InputError(where + ": unknown line type '" + type + "'");
   }
+  check_shape(record, type, where);
   if (!lines_.last_line_had_newline() && !has_summary_)
     throw InputError(where + ": truncated (no newline at the end and no summary)");
   return true;

@@ -16,6 +16,8 @@
 #include "matches/config/config.h"
 #include "matches/config/guarded_json.h"
 #include "matches/config/team_file.h"
+#include "matches/corners/corner_analysis.h"
+#include "matches/corners/corner_results.h"
 #include "matches/match/log_file.h"
 #include "matches/match/match_log.h"
 
@@ -65,8 +67,14 @@ void read_as(const std::string& reader, const std::string& path) {
     } catch (const InputError& e) {
       throw InputError(path + ": " + e.what());  // named after the input, as the others are
     }
-  } else {
-    read_guarded_json(read_whole_file(path).value_or(""), "result file '" + path + "'");
+  } else {  // as merge, analyze and learn read a corners result (tests/fuzz/fuzz_result.cpp)
+    const nlohmann::json result = read_corners_result(path);
+    try {
+      merge_corner_results({result});
+      corner_analysis(result, {"receiver_line_dist"}, 3);
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
   }
 }
 

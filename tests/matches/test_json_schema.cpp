@@ -73,6 +73,45 @@ TEST(JsonSchema, RefsToDefinitions) {
                std::logic_error);
 }
 
+TEST(JsonSchema, ItemCountsAreBoundsInclusive) {
+  const json pair = {{"type", "array"}, {"minItems", 2}, {"maxItems", 2}};
+  EXPECT_EQ(violation(json::array({1, 2}), pair), "");
+  EXPECT_EQ(violation(json::array({1}), pair), "(top level): expected at least 2 items, got 1");
+  EXPECT_EQ(violation(json::array({1, 2, 3}), pair),
+            "(top level): expected at most 2 items, got 3");
+  EXPECT_EQ(violation("ab", pair), "(top level): expected array, got string \"ab\"");
+  EXPECT_EQ(violation("ab", {{"minItems", 3}}), "") << "item counts apply to arrays only";
+}
+
+TEST(JsonSchema, PreparedOnceAnswersAsTheOneOffCheck) {
+  // A definition that refers to itself (a tree of nodes), checked as a whole and by definition.
+  const json schema = {
+      {"definitions",
+       {{"node",
+         {{"type", "object"},
+          {"required", {"id"}},
+          {"properties",
+           {{"id", {{"type", "integer"}, {"minimum", 0}}},
+            {"children", {{"type", "array"}, {"items", {{"$ref", "#/definitions/node"}}}}}}}}}}},
+      {"properties", {{"root", {{"$ref", "#/definitions/node"}}}}}};
+  const JsonSchema prepared(schema);
+  const json good = {{"root", {{"id", 1}, {"children", {{{"id", 2}}, {{"id", 3}}}}}}};
+  json bad = good;
+  bad["root"]["children"][1]["children"] = {{{"id", -4}}};
+  EXPECT_EQ(prepared.violation(good), std::nullopt);
+  EXPECT_EQ(prepared.violation(bad).value_or(""),
+            "root.children[1].children[0].id: must be >= 0, got -4");
+  EXPECT_EQ(prepared.violation(bad), schema_violation(bad, schema));
+  EXPECT_EQ(prepared.violation(json{{"children", json::array()}}, "node").value_or(""),
+            "(top level): missing required key \"id\"");
+  EXPECT_TRUE(prepared.has_definition("node"));
+  EXPECT_FALSE(prepared.has_definition("leaf"));
+  EXPECT_THROW(prepared.violation(good, "leaf"), std::out_of_range);
+  EXPECT_THROW(JsonSchema(json{{"type", "float"}}), std::logic_error) << "not a JSON Schema type";
+  // The embedded schemas prepared once: the same object each time.
+  EXPECT_EQ(&embedded_json_schema("log_frame"), &embedded_json_schema("log_frame"));
+}
+
 TEST(JsonSchema, EmbeddedSchemasAreThereAndMapResults) {
   for (const char* name :
        {"corners", "sweep", "tournament", "standings", "log_header", "log_frame", "log_event"})

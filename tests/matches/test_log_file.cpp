@@ -184,9 +184,17 @@ TEST(LogFile, GzipMatchLogReadsAsThePlainOne) {
   const std::string plain = tmp("match.log"), packed = tmp("match.log.gz");
   {
     MatchLogWriter w(plain, 7, Config::defaults(), kFieldMsl2024);
-    w.frame({{"t", 0.0}, {"play_mode", "stopped"}});
-    w.event({{"t", 0.01}, {"kind", "refbox"}, {"command", "START"}});
-    w.frame({{"t", 0.05}, {"play_mode", "play"}});
+    const nlohmann::json ball = {{"x", 0.0},  {"y", 0.0},  {"z", 0.0},
+                                 {"vx", 0.0}, {"vy", 0.0}, {"vz", 0.0}};
+    const nlohmann::json none = nlohmann::json::array();
+    w.frame({{"t", 0.0}, {"play_mode", "stopped"}, {"ball", ball}, {"robots", none}});
+    w.event({{"t", 0.01},
+             {"kind", "refbox"},
+             {"command", "START"},
+             {"team", nullptr},
+             {"ball", ball},
+             {"robots", none}});
+    w.frame({{"t", 0.05}, {"play_mode", "play"}, {"ball", ball}, {"robots", none}});
     w.summary({{"score", {{"home", 0}, {"away", 2}}}});
   }
   write_lines(packed, read_lines(plain));

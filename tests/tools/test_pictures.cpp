@@ -136,18 +136,39 @@ std::string sample_log(const std::string& name, std::vector<json>* frames = null
     }
     json f = {{"t", 0.05 * i},
               {"play_mode", i < 5 ? "stopped" : "play"},
-              {"ball", {{"x", u(rng)}, {"y", u(rng)}, {"z", i == 30 ? 0.4 : 0.0}}},
+              {"ball",
+               {{"x", u(rng)},
+                {"y", u(rng)},
+                {"z", i == 30 ? 0.4 : 0.0},
+                {"vx", 0.0},
+                {"vy", 0.0},
+                {"vz", 0.0}}},
               {"robots", robots}};
     if (frames) frames->push_back(f);
     w.frame(f);
-    if (i == 12)
-      w.event({{"t", 0.6}, {"kind", "goal"}, {"team", "home"}, {"valid", true}, {"x", 0.1234567}});
-    if (i == 14)
-      w.event({{"t", 0.7},
-               {"kind", "goal"},
-               {"team", "away"},
-               {"valid", false},
-               {"reason", "indirect"}});
+    // A goal event with every field a goal has (docs/schemas/log_event.json, kind_goal).
+    const auto goal = [](double t, const char* team, bool valid) {
+      return json{{"t", t},
+                  {"kind", "goal"},
+                  {"team", team},
+                  {"scorer", nullptr},
+                  {"own_goal", false},
+                  {"valid", valid},
+                  {"x", 0.0},
+                  {"y", 9.0},
+                  {"z", 0.0},
+                  {"t_cross", t}};
+    };
+    if (i == 12) {
+      json g = goal(0.6, "home", true);
+      g["x"] = 0.1234567;
+      w.event(g);
+    }
+    if (i == 14) {
+      json g = goal(0.7, "away", false);
+      g["reason"] = "indirect";
+      w.event(g);
+    }
     if (i == 16)
       w.event({{"t", 0.8},
                {"kind", "action"},
@@ -157,7 +178,12 @@ std::string sample_log(const std::string& name, std::vector<json>* frames = null
                {"to", "b"},
                {"rankings", {{"push", 0.5}}}});
     if (i == 20)
-      w.event({{"t", 1.0}, {"kind", "refbox"}, {"command", "STOP"}, {"robots", json::array()}});
+      w.event({{"t", 1.0},
+               {"kind", "refbox"},
+               {"command", "STOP"},
+               {"team", nullptr},
+               {"ball", f["ball"]},
+               {"robots", json::array()}});
   }
   w.summary({{"score", {{"home", 1}, {"away", 0}}}});
   return path;

@@ -29,7 +29,7 @@ std::string write_log(const std::string& name, const json& teams, const json& ex
   MatchLogWriter w(path, 3, Config::defaults(), kFieldMsl2024, teams, extra);
   w.frame({{"t", 12.5},
            {"play_mode", "play"},
-           {"ball", {{"x", 0.5}, {"y", 9.0}, {"z", 0.0}}},
+           {"ball", {{"x", 0.5}, {"y", 9.0}, {"z", 0.0}, {"vx", 0.0}, {"vy", 0.0}, {"vz", 0.0}}},
            {"robots", json::array({{{"team", "home"},
                                     {"id", 2},
                                     {"x", 0.0},

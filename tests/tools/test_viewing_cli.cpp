@@ -18,7 +18,7 @@ bool contains(const std::string& s, const std::string& part) {
 const char* kTinyLog =
     R"({"type":"header","schema":"mslsim.log/1","seed":1,"config":{},"field":{"length":18,"width":12,"border":1.5}})"
     "\n"
-    R"({"type":"frame","t":0.5,"play_mode":"play","ball":{"x":1,"y":2,"z":0},"robots":[{"team":"away","id":3,"x":0,"y":4,"theta":0,"role":"attacker_main","action":"dribble","has_ball":true}]})"
+    R"({"type":"frame","t":0.5,"play_mode":"play","ball":{"x":1,"y":2,"z":0,"vx":0,"vy":0,"vz":0},"robots":[{"team":"away","id":3,"x":0,"y":4,"theta":0,"role":"attacker_main","action":"dribble","has_ball":true}]})"
     "\n";
 
 TEST(CliViewing, ReplayWritesOneSelfContainedPage) {
