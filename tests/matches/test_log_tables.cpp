@@ -19,15 +19,17 @@ std::string tmp(const std::string& name) {
 }
 
 const char* const kLines[] = {
-    R"({"type":"header","schema":"mslsim.log/2","seed":3})",
+    R"({"type":"header","schema":"mslsim.log/2","seed":3,"config":{},"field":{}})",
     R"({"type":"frame","t":735.0500000000001,"play_mode":"play","ball":{"x":1,"y":2,"z":0,"vx":0.5,"vy":0,"vz":0},)"
     R"("robots":[{"team":"home","id":1,"x":-5,"y":0,"theta":0.1,"vx":0,"vy":0,"omega":0,"has_ball":false,"role":"goalkeeper","action":"keeper_cover"},)"
     R"({"team":"away","id":2,"x":3,"y":1,"theta":3,"vx":1,"vy":0,"omega":0.5,"has_ball":true,"role":"","action":""}]})",
     R"({"type":"event","t":735.06,"kind":"touch","team":"away","id":2,"how":"capture","x":1.1,"y":2})",
     R"({"type":"frame","t":735.1,"play_mode":"stopped","ball":{"x":1.2,"y":2,"z":0,"vx":0,"vy":0,"vz":0},)"
     R"("robots":[{"team":"away","id":2,"x":3.1,"y":1,"theta":3,"vx":1,"vy":0,"omega":0.5,"has_ball":true,"role":"attacker_main","action":"dribble"}]})",
-    R"({"type":"event","t":735.1004,"kind":"goal","team":"away","scorer":{"team":"away","id":2},"valid":true})",
-    R"({"type":"event","t":736,"kind":"refbox","command":"STOP","team":null})",
+    R"({"type":"event","t":735.1004,"kind":"goal","team":"away","scorer":{"team":"away","id":2},"own_goal":false,)"
+    R"("valid":true,"x":0.1,"y":9,"z":0,"t_cross":735.1})",
+    R"({"type":"event","t":736,"kind":"refbox","command":"STOP","team":null,)"
+    R"("ball":{"x":1.2,"y":2,"z":0,"vx":0,"vy":0,"vz":0},"robots":[]})",
     R"({"type":"summary","score":{"home":0,"away":1}})",
 };
 
@@ -71,15 +73,19 @@ TEST(LogTables, ColumnsHoldTheRowsOfAHandWrittenLogPlainOrGzip) {
     EXPECT_EQ(t.events.team.codes, (std::vector<std::int16_t>{0, 0, -1}));
     EXPECT_EQ(t.events.id, (std::vector<std::int16_t>{2, -1, -1}));
     // (each event's fields in key order, as nlohmann::json keeps them)
-    const std::vector<std::string> fields{"how",         "x",     "y",      "scorer.id",
-                                          "scorer.team", "valid", "command"};
+    const std::vector<std::string> fields{
+        "how",     "x",      "y",      "own_goal", "scorer.id", "scorer.team",
+        "t_cross", "valid",  "z",      "ball.vx",  "ball.vy",   "ball.vz",
+        "ball.x",  "ball.y", "ball.z", "command",  "robots"};
     ASSERT_EQ(t.events.field_names, fields);
     for (const auto& column : t.events.fields) EXPECT_EQ(column.size(), 3u);
     EXPECT_EQ(t.events.fields[0][0], "capture");
     EXPECT_TRUE(t.events.fields[0][1].is_null());
-    EXPECT_EQ(t.events.fields[3][1], 2);  // scorer.id
-    EXPECT_EQ(t.events.fields[6][2], "STOP");
-    EXPECT_TRUE(t.events.fields[6][0].is_null());
+    EXPECT_EQ(t.events.fields[1][1], 0.1);   // the goal's x, in the touch's column
+    EXPECT_EQ(t.events.fields[4][1], 2);     // scorer.id
+    EXPECT_EQ(t.events.fields[12][2], 1.2);  // the refbox event's ball.x
+    EXPECT_EQ(t.events.fields[15][2], "STOP");
+    EXPECT_TRUE(t.events.fields[15][0].is_null());
   }
 }
 
