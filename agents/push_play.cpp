@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/ball_actions.h"
 #include "agents/first_time_shot.h"
 #include "agents/housing.h"
 #include "agents/keeper_aim.h"
@@ -25,10 +26,6 @@ constexpr double kSameWidth = 1e-3;  // m
 strategy::ImpactModel impact_model(const AgentParams& p) {
   return p.model.impact == ImpactBelief::Rigid ? strategy::ImpactModel::Rigid
                                                : strategy::ImpactModel::Thesis;
-}
-
-double heading_to(const V2& from, const V2& to) {
-  return std::atan2(to.y() - from.y(), to.x() - from.x());
 }
 
 // Shortest time from rest to rest over `dist` at `vmax` and `amax` (the trapezoidal profile).

@@ -5,15 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/ball_actions.h"
 #include "agents/push_play.h"
 #include "agents/role_behaviours.h"
 
 namespace mslsim::agents {
 
 namespace {
-double heading_to(const V2& from, const V2& to) {
-  return std::atan2(to.y() - from.y(), to.x() - from.x());
-}
 // A copy of `s` in per-thread storage that keeps its vectors' capacity: the set-play poses ask
 // "what if the ball were at its spot" for every robot on every tick.
 Scene& scratch_scene(const Scene& s) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -60,5 +61,10 @@ MeanInterval mean_t_interval(const std::vector<double>& values);
 
 double mean(const std::vector<double>& values);  // 0 when empty
 double median(std::vector<double> values);       // 0 when empty
+
+// The logistic function 1 / (1 + e^-x), in the form that cannot overflow for either sign of x.
+inline double sigmoid(double x) {
+  return x >= 0.0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
+}
 
 }  // namespace mslsim

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "tools/field_view.h"
+#include "tools/log_fields.h"
 
 namespace mslsim::tools {
 namespace {
@@ -75,16 +76,6 @@ struct RobotColumns {
   RunColumn present, role, action, has_ball;
   std::size_t frames = 0;  // frames filled so far (a robot may join late)
 };
-
-double num(const json& j, const char* key) {
-  auto it = j.find(key);
-  return (it != j.end() && it->is_number()) ? it->get<double>() : 0.0;
-}
-
-std::string str(const json& j, const char* key) {
-  auto it = j.find(key);
-  return (it != j.end() && it->is_string()) ? it->get<std::string>() : std::string();
-}
 
 // Numbers rounded to a millimetre (or a thousandth), all the way down: events read better and
 // weigh less, and nothing drawn needs more.

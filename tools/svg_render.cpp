@@ -8,7 +8,9 @@
 
 #include "engine/engine.h"
 #include "tools/field_view.h"
+#include "tools/log_fields.h"
 #include "tools/svg_legend.h"
+#include "tools/svg_text.h"
 
 namespace mslsim::tools {
 namespace {
@@ -18,35 +20,6 @@ using nlohmann::json;
 constexpr double kLabelFont = 11.0;   // px
 constexpr double kCharWidth = 0.62;   // of the font size: DejaVu Sans' mean advance
 constexpr double kRobotReach = 0.33;  // m: the housing's circumradius (0.30) and a little
-
-double num(const json& j, const char* key, double fallback = 0.0) {
-  auto it = j.find(key);
-  return (it != j.end() && it->is_number()) ? it->get<double>() : fallback;
-}
-
-std::string str(const json& j, const char* key) {
-  auto it = j.find(key);
-  return (it != j.end() && it->is_string()) ? it->get<std::string>() : std::string();
-}
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(2);
-  o << v;
-  return o.str();
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += c == '<'   ? "&lt;"
-           : c == '>' ? "&gt;"
-           : c == '&' ? "&amp;"
-           : c == '"' ? "&quot;"
-                      : std::string(1, c);
-  return out;
-}
 
 std::string points(const FieldView& view, const std::vector<WorldPoint>& world) {
   std::string s;

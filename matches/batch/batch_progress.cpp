@@ -32,10 +32,6 @@ std::string duration_text(double s) {
   return buf;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 }  // namespace
 
 std::string progress_text(const std::string& label, double done, double total,

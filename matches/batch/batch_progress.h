@@ -14,6 +14,11 @@
 
 namespace mslsim {
 
+// Seconds of the steady clock since `t`.
+inline double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 // The text of one line (pure, for tests): `done` of `total` `unit`, then `detail` in brackets
 // when given, the rate (`played` per wall second, `played` < 0 meaning `done`: "UNIT/s", or
 // "Nx real time" when `real_time`: done is simulated seconds) and what is left at that rate

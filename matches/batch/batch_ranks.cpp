@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "matches/batch/batch_lanes.h"
+#include "matches/batch/batch_progress.h"
 #include "matches/config/config.h"
 #include "matches/batch/rank_messages.h"
 
@@ -25,10 +26,6 @@ using nlohmann::json;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::string rank_name(int rank, const std::string& host) {
   return "rank " + std::to_string(rank) + " (" + host + ")";

@@ -13,7 +13,9 @@
 
 namespace mslsim {
 
-namespace {
+// Named, not anonymous: the three binding tables each have their own P and helpers, and a unity
+// build may compile them as one unit.
+namespace agent_keys {
 
 using agents::Deliberation;
 using agents::ImpactBelief;
@@ -34,9 +36,10 @@ AgentParamBinding choice(std::string_view key, void (*set)(P&, std::string_view)
   return {.key = key, .set_text = set, .text = get};
 }
 
-}  // namespace
+}  // namespace agent_keys
 
 std::span<const AgentParamBinding> agent_param_bindings() {
+  using namespace agent_keys;
   static const std::vector<AgentParamBinding> table = {
       number("agents.rates.worldmodel_hz", [](P& p) -> double& { return p.rates.worldmodel_hz; }),
       number("agents.rates.strategy_hz", [](P& p) -> double& { return p.rates.strategy_hz; }),

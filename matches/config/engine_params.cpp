@@ -11,7 +11,9 @@
 
 namespace mslsim {
 
-namespace {
+// Named, not anonymous: the three binding tables each have their own P and helpers, and a unity
+// build may compile them as one unit.
+namespace engine_keys {
 
 using P = engine::EngineParams;
 
@@ -29,9 +31,10 @@ EngineParamBinding choice(std::string_view key, void (*set)(P&, std::string_view
   return {.key = key, .set_text = set, .text = get};
 }
 
-}  // namespace
+}  // namespace engine_keys
 
 std::span<const EngineParamBinding> engine_param_bindings() {
+  using namespace engine_keys;
   static const std::vector<EngineParamBinding> table = {
       number("sim.dt", [](P& p) -> double& { return p.dt; }),
       choice(

@@ -10,7 +10,9 @@
 
 namespace mslsim {
 
-namespace {
+// Named, not anonymous: the three binding tables each have their own P and helpers, and a unity
+// build may compile them as one unit.
+namespace referee_keys {
 
 using P = referee::RefereeParams;
 
@@ -25,9 +27,10 @@ RefereeParamBinding choice(std::string_view key, void (*set)(P&, std::string_vie
   return {.key = key, .set_text = set, .text = get};
 }
 
-}  // namespace
+}  // namespace referee_keys
 
 std::span<const RefereeParamBinding> referee_param_bindings() {
+  using namespace referee_keys;
   static const std::vector<RefereeParamBinding> table = {
       choice(
           "referee.first_kickoff",

@@ -73,6 +73,8 @@ struct Axis {
   }
 };
 
+}  // namespace
+
 json rate_json(std::int64_t goals, std::int64_t n) {
   const Interval ci = wilson_interval(goals, n);
   return {{"goals", goals},
@@ -80,8 +82,6 @@ json rate_json(std::int64_t goals, std::int64_t n) {
           {"rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
           {"ci95", {ci.lo, ci.hi}}};
 }
-
-}  // namespace
 
 json corner_analysis(const json& result, const std::vector<std::string>& by, int bins) {
   // The fields' types are the reader's to check (read_corners_result, corner_results.h).

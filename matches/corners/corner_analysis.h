@@ -5,6 +5,7 @@
 // Newcombe's interval and the exact McNemar p, and how often auto chose the push there.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,8 @@ nlohmann::json corner_analysis(const nlohmann::json& result, const std::vector<s
                                int bins);
 
 std::string corner_analysis_table(const nlohmann::json& analysis);
+
+// {goals, episodes, rate, ci95}: a success rate with its Wilson 95% interval (0 of 0: rate 0).
+nlohmann::json rate_json(std::int64_t goals, std::int64_t n);
 
 }  // namespace mslsim

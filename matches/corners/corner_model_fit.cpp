@@ -11,6 +11,7 @@
 
 #include "matches/config/config.h"
 #include "matches/config/corner_model_file.h"
+#include "matches/corners/corner_analysis.h"
 #include "matches/p_value_text.h"
 #include "matches/statistics.h"
 
@@ -35,9 +36,6 @@ constexpr int kMaxEvaluations = 20000;
 
 double softplus(double z) {
   return z > 0.0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z));
-}
-double sigmoid(double z) {
-  return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
 }
 
 struct Problem {
@@ -119,14 +117,6 @@ struct PlayData {
   MatrixXd x;
   VectorXd y;
 };
-
-json rate_json(std::int64_t goals, std::int64_t n) {
-  const Interval ci = wilson_interval(goals, n);
-  return {{"goals", goals},
-          {"episodes", n},
-          {"rate", n ? static_cast<double>(goals) / static_cast<double>(n) : 0.0},
-          {"ci95", {ci.lo, ci.hi}}};
-}
 
 json play_model_json(const PlayFit& f, double lambda) {
   auto vec = [](const VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };

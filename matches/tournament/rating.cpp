@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "matches/statistics.h"
 
 namespace mslsim {
 
@@ -20,9 +21,6 @@ constexpr double kLikelihoodRounding = 1e-13;
 
 double log_sigmoid(double x) {
   return x >= 0 ? -std::log1p(std::exp(-x)) : x - std::log1p(std::exp(x));
-}
-double sigmoid(double x) {
-  return x >= 0 ? 1.0 / (1.0 + std::exp(-x)) : std::exp(x) / (1.0 + std::exp(x));
 }
 
 // Scores W (W(i, j): i's wins + half draws against j) and games N (symmetric), virtual draws in.
