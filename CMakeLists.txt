@@ -14,6 +14,10 @@ option(MSLSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" O
 # libFuzzer targets over the readers (tests/fuzz, tools/fuzz): clang only; every library is then
 # instrumented for the fuzzer's coverage and address sanitizer.
 option(MSLSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+# A unity build compiles the product's sources (not the tests) eight to a unit: a fresh build of
+# the binary takes a quarter of the CPU (the headers, json and CLI11 above all, are parsed once a
+# batch), an edit rebuilds its batch. tools/run turns it on; a developer's own build may not.
+option(MSLSIM_UNITY_BUILD "Compile the product's sources eight to a unit (tools/run: on)" OFF)
 if(MSLSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "MSLSIM_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++; tools/fuzz sets it)")
@@ -145,6 +149,10 @@ add_subdirectory(referee)
 add_subdirectory(agents)
 add_subdirectory(matches)
 add_subdirectory(tools)
+if(MSLSIM_UNITY_BUILD)
+  set_target_properties(engine referee strategy agents mslsim_config matches matches_refbox
+    cli_options mslsim_pictures mslsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 add_subdirectory(python)
 add_subdirectory(examples)
 
