@@ -79,27 +79,27 @@ std::string member(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-// One schema object with its keywords looked up once and its "$ref"s resolved to nodes.
-struct Node {
-  unsigned types = 0;      // 0: any type
-  std::string type_names;  // "integer or null", for the message
-  const json* enumeration = nullptr;
-  const json* minimum = nullptr;
-  const json* maximum = nullptr;
-  const json* min_items = nullptr;
-  const json* max_items = nullptr;
-  std::vector<std::string> required;
-  std::map<std::string, const Node*, std::less<>> properties;
-  enum class Extra { any, forbidden, schema } extra = Extra::any;
-  const Node* extra_node = nullptr;
-  const Node* items = nullptr;
-};
-
 }  // namespace
 
 // Nodes live in a deque (stable addresses); a definition is compiled once, its node made before
 // its body so that a definition may refer to itself.
 struct JsonSchema::Impl {
+  // One schema object with its keywords looked up once and its "$ref"s resolved to nodes.
+  struct Node {
+    unsigned types = 0;      // 0: any type
+    std::string type_names;  // "integer or null", for the message
+    const json* enumeration = nullptr;
+    const json* minimum = nullptr;
+    const json* maximum = nullptr;
+    const json* min_items = nullptr;
+    const json* max_items = nullptr;
+    std::vector<std::string> required;
+    std::map<std::string, const Node*, std::less<>> properties;
+    enum class Extra { any, forbidden, schema } extra = Extra::any;
+    const Node* extra_node = nullptr;
+    const Node* items = nullptr;
+  };
+
   explicit Impl(const json& schema) : root(schema) {
     if (root.is_object() && root.contains("definitions"))
       for (const auto& [name, body] : root["definitions"].items()) definition(name, body);
