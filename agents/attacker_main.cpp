@@ -219,7 +219,8 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
     out.intent.action = ActionKind::Dribble;
   };
   const auto shoot = [&]() {
-    goal = aim_and_kick(s, goal_view(s, s.self.pos).aim, p.kick.shoot_speed, 0.0);
+    const V2 aim = goal_view(s, s.self.pos).aim;
+    goal = arm_shot(aim_and_kick(s, aim, p.kick.shoot_speed, 0.0), s, p.kick.shoot_speed, 0.0);
     // The way round away from the nearest opponent, chosen once per holding (agents/turn_away.h).
     if (p.handling.turn_away) {
       if (st.turn_dir == 0) st.turn_dir = turn_direction(s, goal.heading);
@@ -241,7 +242,8 @@ AttackerStep attacker_main_step(const TeamView& team, const AttackerInputs& in,
   switch (c->skill) {
     case Skill::Shoot: shoot(); break;
     case Skill::Lob:
-      goal = aim_and_kick(s, s.opp_goal(), p.kick.lob_speed, p.kick.lob_angle);
+      goal = arm_shot(aim_and_kick(s, s.opp_goal(), p.kick.lob_speed, p.kick.lob_angle), s,
+                      p.kick.lob_speed, p.kick.lob_angle);
       out.intent.action = ActionKind::Lob;
       break;
     case Skill::Dribble:

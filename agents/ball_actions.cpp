@@ -82,6 +82,22 @@ MotionGoal aim_and_kick(const Scene& s, const V2& aim, double speed, double lob)
   return goal;
 }
 
+MotionGoal arm_shot(MotionGoal goal, const Scene& s, double speed, double lob) {
+  const AgentParams& p = *s.params;
+  if (goal.kick || !s.self.has_ball || p.rates.deliberation != Deliberation::OnEvents) return goal;
+  goal.kick_armed = true;
+  goal.kick_heading = goal.heading;
+  goal.kick_speed = std::min(speed, p.robot.max_kick_speed);
+  goal.kick_lob_angle = lob;
+  return goal;
+}
+
+bool armed_shot_fires(const MotionGoal& goal, const SelfState& self, const KickParams& kick) {
+  // The condition of aim_and_kick with the ball held (at the ball and lined up by holding it).
+  return goal.kick_armed && !goal.kick && self.has_ball &&
+         std::abs(wrap_angle(goal.kick_heading - self.theta)) <= kick.aim_tolerance;
+}
+
 bool push_pass_aimed(const Scene& s, double omega, const V2& poi) {
   const KickParams& k = s.params->kick;
   const V2 from = s.self.has_ball || !s.ball.valid ? s.self.pos : s.ball.pos;

@@ -29,6 +29,12 @@ struct MotionGoal {
   bool kick = false;
   double kick_speed = 0.0;
   double kick_lob_angle = 0.0;
+  // A shot held between deliberations (deciding on events): the reactive layer fires it at the
+  // first tick the robot, holding the ball, heads within agents.kick.aim_tolerance of
+  // `kick_heading` (team frame; kick_speed and kick_lob_angle set), as a deliberation at that
+  // tick would (docs/design.md §1).
+  bool kick_armed = false;
+  double kick_heading = 0.0;
 };
 
 struct SelfState {

@@ -37,7 +37,8 @@ BehaviourStep keeper_clear(const Scene& s) {
     const double d = (to - s.self.pos).norm();
     return {ActionKind::Pass, aim_and_kick(s, to, pass_kick_speed(s, d), 0.0)};
   }
-  return {ActionKind::Shoot, aim_and_kick(s, s.opp_goal(), s.params->kick.shoot_speed, 0.0)};
+  const double speed = s.params->kick.shoot_speed;
+  return {ActionKind::Shoot, arm_shot(aim_and_kick(s, s.opp_goal(), speed, 0.0), s, speed, 0.0)};
 }
 }  // namespace
 

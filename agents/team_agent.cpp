@@ -102,7 +102,11 @@ struct TeamAgent::Impl {
     events.clear();
     motion.begin_tick();
     if (started && (t + 1e-12 < next_strategy || !gate.due(t))) {
-      motion.hold(t, wm, scene, intent, game, taker.id());
+      // A shot the reactive layer fired is a kick the deliberations see, as theirs.
+      const std::uint8_t fired = motion.hold(t, wm, scene, intent, game, taker.id());
+      for (int i = 0; i < kRobotsPerTeam; ++i)
+        if ((fired >> i) & 1u) kicked_at[i] = t;
+      if (fired != 0) gate.news();
       return motion.commands();
     }
     const PlanMark before = mark();

@@ -48,16 +48,25 @@ TeamMotion::TeamMotion(const AgentParams& p, const FieldGeometry& field, const T
 // Between strategy ticks (agents.rates.strategy_hz below the match tick): the motion layer
 // alone, at every tick, drives each robot's held goal from its own pose brought to now
 // (thesis §2.2.1: motion runs faster than the decisions it executes).
-void TeamMotion::hold(double t, std::array<WorldModel, kRobotsPerTeam>& wm,
-                      std::array<Scene, kRobotsPerTeam>& scenes,
-                      const std::array<RobotIntent, kRobotsPerTeam>& intents, const GamePhase& game,
-                      int taker) {
+std::uint8_t TeamMotion::hold(double t, std::array<WorldModel, kRobotsPerTeam>& wm,
+                              std::array<Scene, kRobotsPerTeam>& scenes,
+                              const std::array<RobotIntent, kRobotsPerTeam>& intents,
+                              const GamePhase& game, int taker) {
+  std::uint8_t fired = 0;
   for (int i = 0; i < kRobotsPerTeam; ++i) {
     if (!status_[i].active || intents[i].stop) continue;
     wm[i].advance_self(t);
     scenes[i].self = {wm[i].self_pos(), wm[i].self_vel(), wm[i].self_theta(), wm[i].has_ball()};
+    if (armed_shot_fires(intents[i].goal, scenes[i].self, p_->kick)) {
+      RobotIntent shot = intents[i];
+      shot.goal.kick = true;
+      cmd_[i] = command(i + 1, shot, scenes[i], game, taker);
+      fired = static_cast<std::uint8_t>(fired | (1u << i));
+      continue;
+    }
     cmd_[i] = command(i + 1, intents[i], scenes[i], game, taker);
   }
+  return fired;
 }
 
 std::optional<TeamMotion::Change> TeamMotion::drive(double t, int id, const RobotIntent& in,

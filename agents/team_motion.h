@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -35,11 +36,13 @@ class TeamMotion {
 
   // A strategy tick begins: no push plan logged yet.
   void begin_tick() { push_plans_.clear(); }
-  // Between strategy ticks: every robot in play and not standing still drives its held goal.
-  void hold(double t, std::array<WorldModel, kRobotsPerTeam>& wm,
-            std::array<Scene, kRobotsPerTeam>& scenes,
-            const std::array<RobotIntent, kRobotsPerTeam>& intents, const GamePhase& game,
-            int taker);
+  // Between strategy ticks: every robot in play and not standing still drives its held goal,
+  // and an armed shot (MotionGoal::kick_armed) fires once aimed. The robots (bit id - 1) whose
+  // shot it fired.
+  std::uint8_t hold(double t, std::array<WorldModel, kRobotsPerTeam>& wm,
+                    std::array<Scene, kRobotsPerTeam>& scenes,
+                    const std::array<RobotIntent, kRobotsPerTeam>& intents, const GamePhase& game,
+                    int taker);
 
   // The robot's status and command of a strategy tick; a push that starts logs its plan. What
   // it did before, when its action changed (or `choice` changed), for the decision log.

@@ -63,6 +63,69 @@ TEST(BallActions, AimAndKickWithTheBallKicksOnlyWhenAimed) {
   }
 }
 
+// Deciding on events, a shot not yet aimed with the ball held is armed for the reactive layer
+// with its aim, speed and lob; aimed, it is a kick as at every tick; without the ball, or at
+// every tick (each tick a deliberation), nothing is armed and the goal is aim_and_kick's.
+TEST(BallActions, ArmShotArmsOnlyAnUnaimedHeldShotOnEvents) {
+  test::TeamFixture t;
+  const V2 aim(0.0, 11.0), self(2.0, 6.0);
+  const double want = heading_to(self, aim);
+  for (const Deliberation mode : {Deliberation::EveryTick, Deliberation::OnEvents})
+    for (const bool held : {false, true})
+      for (const double off : {0.0, 0.3}) {
+        t.p.rates.deliberation = mode;
+        t.place(2, self, want + off, held);
+        t.ball(mouth_at(t.p.robot, self, want + off));
+        const MotionGoal kicked = aim_and_kick(t.scene(2), aim, 12.0, 0.6);
+        const MotionGoal g = arm_shot(kicked, t.scene(2), 12.0, 0.6);
+        const bool armed = mode == Deliberation::OnEvents && held && !kicked.kick;
+        EXPECT_EQ(g.kick_armed, armed) << to_string(mode) << " held " << held << " off " << off;
+        EXPECT_EQ(g.kick, kicked.kick);
+        EXPECT_EQ(g.heading, kicked.heading);
+        if (armed) {
+          EXPECT_NEAR(g.kick_heading, want, 1e-12);
+          EXPECT_DOUBLE_EQ(g.kick_speed, t.p.robot.max_kick_speed);  // 12 asked, 10 possible
+          EXPECT_DOUBLE_EQ(g.kick_lob_angle, 0.6);
+        } else {
+          EXPECT_EQ(g.kick_speed, kicked.kick_speed);
+        }
+      }
+}
+
+// The armed shot fires exactly where aim_and_kick would kick the held ball: within
+// agents.kick.aim_tolerance of its heading, across the +-pi seam as well; never without the
+// ball, unarmed, or already kicking (a second method: aim_and_kick itself at the same pose).
+TEST(BallActions, AnArmedShotFiresWhereAimAndKickWouldKick) {
+  test::TeamFixture t;
+  t.p.rates.deliberation = Deliberation::OnEvents;
+  test::Noise n(707);
+  const V2 self(-1.0, 4.0);
+  for (int k = 0; k < 400; ++k) {
+    const double aim_heading = n.uniform(-kPi, kPi);
+    const V2 aim = self + V2(std::cos(aim_heading), std::sin(aim_heading)) * 5.0;
+    // Start well off the aim: armed, not kicked.
+    t.place(2, self, aim_heading + 0.5, true);
+    t.ball(mouth_at(t.p.robot, self, aim_heading + 0.5));
+    const MotionGoal g = arm_shot(aim_and_kick(t.scene(2), aim, 8.0, 0.0), t.scene(2), 8.0, 0.0);
+    ASSERT_TRUE(g.kick_armed);
+    // Then the robot at another heading: does the armed shot fire, would aim_and_kick kick?
+    const double theta = std::remainder(aim_heading + n.uniform(-0.12, 0.12), 2.0 * kPi);
+    t.place(2, self, theta, true);
+    t.ball(mouth_at(t.p.robot, self, theta));
+    const bool kicks = aim_and_kick(t.scene(2), aim, 8.0, 0.0).kick;
+    EXPECT_EQ(armed_shot_fires(g, t.scene(2).self, t.p.kick), kicks) << theta - aim_heading;
+    SelfState without = t.scene(2).self;
+    without.has_ball = false;
+    EXPECT_FALSE(armed_shot_fires(g, without, t.p.kick));
+    MotionGoal unarmed = g;
+    unarmed.kick_armed = false;
+    EXPECT_FALSE(armed_shot_fires(unarmed, t.scene(2).self, t.p.kick));
+    MotionGoal kicking = g;
+    kicking.kick = true;
+    EXPECT_FALSE(armed_shot_fires(kicking, t.scene(2).self, t.p.kick));
+  }
+}
+
 // Without the ball the robot first goes round it to the approach point behind it (the ball an
 // obstacle), then straight in; it kicks only lined up with the ball in reach.
 TEST(BallActions, AimAndKickWithoutTheBallGoesBehindItFirst) {

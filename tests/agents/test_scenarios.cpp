@@ -407,6 +407,66 @@ TEST(Scenario, ALoneAttackerDribblesWithinTheRuleAndThenShoots) {
   }
 }
 
+namespace {
+
+// A lone home attacker holding the ball 4 m before the away goal at `heading` (rad), in play:
+// when its kick (a touch "kick") first sent the ball off (s; -1: none within 5 s).
+struct ShotTiming {
+  double t = -1.0;
+};
+ShotTiming lone_turn_and_shoot(const char* deliberation, std::uint64_t seed, double heading) {
+  Config home = Config::defaults();
+  home.set_value("agents.rates.deliberation", deliberation, "test");
+  Pitch loop(home, Config::defaults(), seed);
+  for (int k = 1; k <= kRobotsPerTeam; ++k) {
+    loop.world().set_robot_active(Team::Away, k, false);
+    loop.world().set_robot_active(Team::Home, k, k == 4);
+  }
+  const double hl = loop.world().field().half_length();
+  const Vec2 at{1.5, hl - 4.0};
+  loop.world().place_robot(Team::Home, 4, {at.x, at.y, heading});
+  loop.begin_set_piece(RefboxCommandKind::DropBall, std::nullopt, {at.x - 4.0, at.y - 4.0});
+  while (loop.time() < 20.0 && loop.referee().play_mode() != referee::PlayMode::Play) loop.tick();
+  EXPECT_EQ(loop.referee().play_mode(), referee::PlayMode::Play);
+  const double mouth =
+      Config::defaults().number("agents.robot.front_offset") + loop.world().params().ball.radius;
+  loop.world().place_robot(Team::Home, 4, {at.x, at.y, heading});
+  loop.world().place_ball(at.x + std::cos(heading) * mouth, at.y + std::sin(heading) * mouth, 0.0,
+                          0.0, 0.0);
+  ShotTiming out;
+  const double t_end = loop.time() + 5.0;
+  while (loop.time() < t_end && out.t < 0.0) {
+    loop.tick();
+    for (const auto& e : loop.world().events())
+      if (e.kind == engine::EventKind::Touch && e.how == engine::TouchHow::Kick &&
+          e.team == Team::Home)
+        out.t = loop.time();
+  }
+  return out;
+}
+
+}  // namespace
+
+// Deciding on events (docs/design.md §1), a shot held between deliberations is the reactive
+// layer's to fire: the turning robot kicks at the tick its heading comes within the aim
+// tolerance, as every tick's stack does, not at the next vision frame's deliberation, when the
+// heading has often turned past it (a later, different shot: on_events' handle corners scored
+// 0.85 points more than the every-tick reference before). Same seeds, same noise: the two
+// modes' shots leave within a tick of each other.
+TEST(Scenario, OnEventsAHeldShotLeavesWhenEveryTicksDoes) {
+  const double tick = engine_params(Config::defaults()).dt;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    // Its back to the goal, give or take: a long turn with the ball.
+    const double heading = -kHalfPi + 0.1 * static_cast<double>(seed % 8) - 0.35;
+    const ShotTiming every = lone_turn_and_shoot("every_tick", seed, heading);
+    const ShotTiming events = lone_turn_and_shoot("on_events", seed, heading);
+    ASSERT_GT(every.t, 0.0) << "seed " << seed << ": no shot at every tick";
+    ASSERT_GT(events.t, 0.0) << "seed " << seed << ": no shot on events";
+    EXPECT_LE(std::abs(events.t - every.t), tick + 1e-9)
+        << "seed " << seed << ": every tick " << every.t << " s, on events " << events.t << " s";
+  }
+}
+
 // A lob pass over a blocker (not in the thesis; "pass flat or lob"): the flat lane to
 // the only team-mate is blocked by an opponent 2.2 m ahead of the ball holder, the mate is
 // 9 m away and free. The holder lobs, the ball flies over the blocker, and the mate takes it
