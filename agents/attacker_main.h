@@ -87,6 +87,11 @@ class AttackerMain {
   void reset(const PhaseEvent& e);
   // The receiver `id` of a corner's pass holds the ball and must turn and shoot.
   void on_corner_reception(int id) { s_.must_shoot = id; }
+  // The reactive layer fired robot `id`'s armed shot: a shot as one kicked on a tick of its own
+  // (a corner receiver that must shoot has shot).
+  void on_shot_fired(int id) {
+    if (s_.must_shoot == id) s_.must_shoot = 0;
+  }
   PartTick<AttackerStep> tick(const TeamView& team, const AttackerInputs& in);
   const AttackerMainState& state() const { return s_; }
   const Params& params() const { return *p_; }

@@ -105,7 +105,10 @@ struct TeamAgent::Impl {
       // A shot the reactive layer fired is a kick the deliberations see, as theirs.
       const std::uint8_t fired = motion.hold(t, wm, scene, intent, game, taker.id());
       for (int i = 0; i < kRobotsPerTeam; ++i)
-        if ((fired >> i) & 1u) kicked_at[i] = t;
+        if ((fired >> i) & 1u) {
+          kicked_at[i] = t;
+          attacker.on_shot_fired(i + 1);
+        }
       if (fired != 0) gate.news();
       return motion.commands();
     }

@@ -259,6 +259,18 @@ TEST(AttackerMainPart, ACornerReceiverMustShootUntilTheNextSetPiece) {
   EXPECT_EQ(attacker.state().must_shoot, 0);
 }
 
+// A shot the reactive layer fired for the corner's receiver is its shot (as one it kicked at a
+// tick of its own): it no longer must shoot; another robot's shot changes nothing.
+TEST(AttackerMainPart, AFiredArmedShotIsTheCornerReceiversShot) {
+  test::TeamFixture t;
+  AttackerMain attacker(t.p.skill_selector);
+  attacker.on_corner_reception(3);
+  attacker.on_shot_fired(2);
+  EXPECT_EQ(attacker.state().must_shoot, 3);
+  attacker.on_shot_fired(3);
+  EXPECT_EQ(attacker.state().must_shoot, 0);
+}
+
 // Holding the ball with only the pass weighted, the attacker main kicks the pass to the free
 // team-mate at once: passed, its diagnostics naming the action; the plan is the pass's.
 TEST(AttackerMainPart, PassedOnTheTickItKicks) {
