@@ -57,10 +57,10 @@ MotionGoal approach_placed_ball(MotionGoal goal, const V2& ball, const V2& self,
 // With the ball in the handler the robot turns in place; without, it drives to the ball.
 MotionGoal aim_and_kick(const Scene& s, const V2& aim, double speed, double lob);
 // A shot of aim_and_kick (`goal` as it returned it, its `speed` and `lob`) not yet aimed, with
-// the ball held, is
-// armed for the reactive layer when the team decides on events (MotionGoal::kick_armed): every
-// tick's stack would fire it at the tick the turning robot's heading first comes within the
-// tolerance, a deliberation a vision frame later often finds the heading past it.
+// the ball held, is armed for the reactive layer when the team decides on events
+// (MotionGoal::kick_armed): every tick's stack would fire it at the tick the turning robot's
+// heading first comes within the tolerance; a deliberation a vision frame later often finds the
+// heading past it.
 MotionGoal arm_shot(MotionGoal goal, const Scene& s, double speed, double lob);
 // Whether a held goal's armed shot fires now, for a robot in `self` (the reactive layer).
 bool armed_shot_fires(const MotionGoal& goal, const SelfState& self, const KickParams& kick);
