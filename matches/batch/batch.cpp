@@ -54,26 +54,33 @@ void play_lanes(int threads, const PlayPiece& play, PieceSource& source) {
 PieceDispenser::PieceDispenser(std::int64_t pieces, const std::map<std::int64_t, json>& done,
                                const BatchHooks& hooks, int ranks)
     : hooks_(hooks),
-      records_(static_cast<std::size_t>(std::max<std::int64_t>(0, pieces))),
+      pieces_(std::max<std::int64_t>(0, pieces)),
+      given_done_(static_cast<std::size_t>(pieces_), false),
+      records_(hooks.keep_records ? static_cast<std::size_t>(pieces_) : 0),
+      have_(static_cast<std::size_t>(pieces_), false),
       rank_pieces_(static_cast<std::size_t>(std::max(1, ranks)), 0) {
-  for (std::int64_t i = 0; i < pieces; ++i) {
-    if (const auto it = done.find(i); it != done.end())
-      records_[static_cast<std::size_t>(i)] = it->second;
-    else
-      todo_.push_back(i);
+  for (auto it = done.lower_bound(0); it != done.end() && it->first < pieces_; ++it) {
+    const auto i = static_cast<std::size_t>(it->first);
+    given_done_[i] = have_[i] = true;
+    if (hooks_.keep_records) records_[i] = it->second;
   }
+}
+
+std::int64_t PieceDispenser::first_to_play() {
+  while (next_ < pieces_ && given_done_[static_cast<std::size_t>(next_)]) ++next_;
+  return next_;
 }
 
 std::vector<std::int64_t> PieceDispenser::take(std::int64_t n) {
   std::vector<std::int64_t> out;
   std::lock_guard lock(hand_out_);
-  while (static_cast<std::int64_t>(out.size()) < n && !todo_.empty() && !stopped_ && !failed_) {
+  while (static_cast<std::int64_t>(out.size()) < n && first_to_play() < pieces_ && !stopped_ &&
+         !failed_) {
     if (hooks_.stop_requested && hooks_.stop_requested()) {
       stopped_ = true;
       break;
     }
-    out.push_back(todo_.front());
-    todo_.pop_front();
+    out.push_back(next_++);
   }
   return out;
 }
@@ -86,16 +93,14 @@ std::optional<std::int64_t> PieceDispenser::next() {
 
 bool PieceDispenser::more() {
   std::lock_guard lock(hand_out_);
-  return !todo_.empty() && !stopped_ && !failed_;
+  return first_to_play() < pieces_ && !stopped_ && !failed_;
 }
 
 void PieceDispenser::deliver(std::int64_t i, json record, int rank) {
   std::lock_guard lock(finished_);
   if (hooks_.finished) hooks_.finished(i, record);
-  if (hooks_.keep_records)
-    records_[static_cast<std::size_t>(i)] = std::move(record);
-  else
-    records_[static_cast<std::size_t>(i)] = true;  // done, handed on, not held
+  have_[static_cast<std::size_t>(i)] = true;  // done; its record handed on, held if kept
+  if (hooks_.keep_records) records_[static_cast<std::size_t>(i)] = std::move(record);
   ++played_;
   ++rank_pieces_[static_cast<std::size_t>(rank)];
 }
@@ -109,8 +114,7 @@ BatchOutcome PieceDispenser::finish() {
   std::lock_guard lock(finished_);
   BatchOutcome out;
   out.records = std::move(records_);
-  out.complete = std::none_of(out.records.begin(), out.records.end(),
-                              [](const json& r) { return r.is_null(); });
+  out.complete = std::all_of(have_.begin(), have_.end(), [](bool h) { return h; });
   out.played = played_;
   out.ranks = static_cast<int>(rank_pieces_.size());
   out.rank_pieces = rank_pieces_;

@@ -31,14 +31,14 @@ struct BatchHooks {
   // pieces already running finish (and reach `finished`), the rest stay unplayed. With MPI ranks
   // rank 0 polls it before handing out each piece to any rank; the other ranks do not.
   std::function<bool()> stop_requested;
-  // False: a finished record goes to `finished` only; the outcome's records are then `true`
-  // markers (a record streamed away, not held: memory flat in the pieces, corner_tally.h).
+  // False: a finished record goes to `finished` only and the outcome's records are empty (a
+  // record streamed away, not held: the batch keeps a bit a piece, corner_tally.h).
   bool keep_records = true;
 };
 
 struct BatchOutcome {
   // Index order; pieces given as already done are included; empty where a piece was not played
-  // (the batch was stopped).
+  // (the batch was stopped). Empty altogether when the hooks did not keep records.
   std::vector<nlohmann::json> records;
   bool complete = true;     // every piece has a record
   std::int64_t played = 0;  // pieces played by this call

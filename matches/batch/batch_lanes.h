@@ -54,12 +54,21 @@ class PieceDispenser final : public PieceSource {
   BatchOutcome finish();
 
  private:
+  // The first piece at or after next_ not given as done, or pieces_ (under hand_out_).
+  std::int64_t first_to_play();
+
   const BatchHooks& hooks_;
-  std::mutex hand_out_;  // todo_, stopped_, failed_
-  std::deque<std::int64_t> todo_;
+  const std::int64_t pieces_;
+  // Pieces are handed out in index order: the next candidate and the pieces given as done (a
+  // bit a piece, not an index queue: a streamed batch's memory stays flat in its length).
+  std::mutex hand_out_;  // next_, stopped_, failed_
+  std::int64_t next_ = 0;
+  std::vector<bool> given_done_;
   bool stopped_ = false, failed_ = false;
-  std::mutex finished_;  // the hook, records_, counts
+  std::mutex finished_;  // the hook, records_, have_, counts
+  // Each piece's record when the hooks keep them (index order); else only a bit a piece: done.
   std::vector<nlohmann::json> records_;
+  std::vector<bool> have_;
   std::vector<std::int64_t> rank_pieces_;
   std::int64_t played_ = 0;
 };
