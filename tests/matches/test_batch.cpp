@@ -3,10 +3,13 @@
 // stop that hands out no more pieces, a piece's exception rethrown. Ranks: test_batch_ranks.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
+#include <random>
 #include <set>
 #include <stdexcept>
+#include <vector>
 
 #include "matches/batch/batch.h"
 #include "tests/matches/toy_pieces.h"
@@ -74,6 +77,57 @@ TEST(Batch, AStopHandsOutNoMorePieces) {
   int records = 0;
   for (const auto& r : out.records) records += r.is_null() ? 0 : 1;
   EXPECT_EQ(records, 6);
+}
+
+// Records streamed away (keep_records false, a --no-episodes batch): every piece not done before
+// reaches `finished` exactly once, on one thread, with its own record; on one lane in index
+// order; the outcome holds no records and is complete. Over random sets of pieces done before
+// (a resumed ledger), against a plain count of what was left.
+TEST(Batch, StreamedRecordsReachFinishedOnceEachAndAreNotHeld) {
+  std::mt19937_64 rng(2026);
+  for (int round = 0; round < 40; ++round) {
+    const std::int64_t pieces = std::uniform_int_distribution<std::int64_t>(0, 60)(rng);
+    std::map<std::int64_t, json> done;
+    for (std::int64_t i = 0; i < pieces; ++i)
+      if (std::bernoulli_distribution(0.3)(rng)) done.emplace(i, true);
+    for (const int threads : {1, 2}) {
+      std::vector<std::int64_t> order;
+      BatchHooks hooks;
+      hooks.keep_records = false;
+      hooks.finished = [&](std::int64_t i, const json& record) {
+        EXPECT_EQ(record, toy_record(i));
+        order.push_back(i);
+      };
+      const BatchOutcome out = run_batch(pieces, play_toy, threads, done, hooks);
+      EXPECT_TRUE(out.complete);
+      EXPECT_TRUE(out.records.empty());
+      std::vector<std::int64_t> left;
+      for (std::int64_t i = 0; i < pieces; ++i)
+        if (!done.count(i)) left.push_back(i);
+      EXPECT_EQ(out.played, static_cast<std::int64_t>(left.size()));
+      if (threads == 1) {
+        EXPECT_EQ(order, left) << "round " << round;  // one lane: index order
+      } else {
+        std::sort(order.begin(), order.end());
+        EXPECT_EQ(order, left) << "round " << round;
+      }
+    }
+  }
+}
+
+// A stop in a streamed batch: it is incomplete, and exactly the pieces finished were handed on.
+TEST(Batch, AStreamedBatchStoppedIsIncomplete) {
+  std::atomic<int> polls{0};
+  int finished = 0;
+  BatchHooks hooks;
+  hooks.keep_records = false;
+  hooks.stop_requested = [&] { return ++polls > 5; };
+  hooks.finished = [&](std::int64_t, const json&) { ++finished; };
+  const BatchOutcome out = run_batch(30, play_toy, 2, {{0, true}, {2, true}}, hooks);
+  EXPECT_FALSE(out.complete);
+  EXPECT_EQ(out.played, 5);
+  EXPECT_EQ(finished, 5);
+  EXPECT_TRUE(out.records.empty());
 }
 
 TEST(Batch, APiecesExceptionIsRethrownAndStopsTheBatch) {
