@@ -411,10 +411,7 @@ namespace {
 
 // A lone home attacker holding the ball 4 m before the away goal at `heading` (rad), in play:
 // when its kick (a touch "kick") first sent the ball off (s; -1: none within 5 s).
-struct ShotTiming {
-  double t = -1.0;
-};
-ShotTiming lone_turn_and_shoot(const char* deliberation, std::uint64_t seed, double heading) {
+double lone_turn_and_shoot(const char* deliberation, std::uint64_t seed, double heading) {
   Config home = Config::defaults();
   home.set_value("agents.rates.deliberation", deliberation, "test");
   Pitch loop(home, Config::defaults(), seed);
@@ -433,16 +430,16 @@ ShotTiming lone_turn_and_shoot(const char* deliberation, std::uint64_t seed, dou
   loop.world().place_robot(Team::Home, 4, {at.x, at.y, heading});
   loop.world().place_ball(at.x + std::cos(heading) * mouth, at.y + std::sin(heading) * mouth, 0.0,
                           0.0, 0.0);
-  ShotTiming out;
+  double shot = -1.0;
   const double t_end = loop.time() + 5.0;
-  while (loop.time() < t_end && out.t < 0.0) {
+  while (loop.time() < t_end && shot < 0.0) {
     loop.tick();
     for (const auto& e : loop.world().events())
       if (e.kind == engine::EventKind::Touch && e.how == engine::TouchHow::Kick &&
           e.team == Team::Home)
-        out.t = loop.time();
+        shot = loop.time();
   }
-  return out;
+  return shot;
 }
 
 }  // namespace
@@ -450,20 +447,19 @@ ShotTiming lone_turn_and_shoot(const char* deliberation, std::uint64_t seed, dou
 // Deciding on events (docs/design.md §1), a shot held between deliberations is the reactive
 // layer's to fire: the turning robot kicks at the tick its heading comes within the aim
 // tolerance, as every tick's stack does, not at the next vision frame's deliberation, when the
-// heading has often turned past it (a later, different shot: on_events' handle corners scored
-// 0.85 points more than the every-tick reference before). Same seeds, same noise: the two
+// heading has often turned past it (a later, different shot). Same seeds, same noise: the two
 // modes' shots leave within a tick of each other.
 TEST(Scenario, OnEventsAHeldShotLeavesWhenEveryTicksDoes) {
   const double tick = engine_params(Config::defaults()).dt;
   for (std::uint64_t seed = 1; seed <= 16; ++seed) {
     // Its back to the goal, give or take: a long turn with the ball.
     const double heading = -kHalfPi + 0.1 * static_cast<double>(seed % 8) - 0.35;
-    const ShotTiming every = lone_turn_and_shoot("every_tick", seed, heading);
-    const ShotTiming events = lone_turn_and_shoot("on_events", seed, heading);
-    ASSERT_GT(every.t, 0.0) << "seed " << seed << ": no shot at every tick";
-    ASSERT_GT(events.t, 0.0) << "seed " << seed << ": no shot on events";
-    EXPECT_LE(std::abs(events.t - every.t), tick + 1e-9)
-        << "seed " << seed << ": every tick " << every.t << " s, on events " << events.t << " s";
+    const double every = lone_turn_and_shoot("every_tick", seed, heading);
+    const double events = lone_turn_and_shoot("on_events", seed, heading);
+    ASSERT_GT(every, 0.0) << "seed " << seed << ": no shot at every tick";
+    ASSERT_GT(events, 0.0) << "seed " << seed << ": no shot on events";
+    EXPECT_LE(std::abs(events - every), tick + 1e-9)
+        << "seed " << seed << ": every tick " << every << " s, on events " << events << " s";
   }
 }
 
